@@ -1,0 +1,1 @@
+//! quick-xml writer for [`crate::ModelDescription`].

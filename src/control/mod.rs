@@ -1,0 +1,1 @@
+//! Control library (planner, tracker, laws).

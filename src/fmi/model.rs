@@ -1,0 +1,106 @@
+//! The contract between the generic FMI layer and one FMU's model code.
+
+use model_description::ModelDescription;
+
+/// Status a model operation reports back to the layer (maps onto `fmi2Status`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ModelStatus {
+    /// `fmi2Warning`: the call succeeded, a warning was logged.
+    Warning,
+    /// `fmi2Discard`: the step could not be completed, state unchanged.
+    Discard,
+    /// `fmi2Error`: the call failed; the instance enters the error state.
+    Error,
+}
+
+/// An error from model code: status plus a message that names the function's
+/// subject (parameter, variable, value).
+#[derive(Clone, Debug, PartialEq)]
+pub struct ModelError {
+    pub status: ModelStatus,
+    pub message: String,
+}
+
+impl ModelError {
+    pub fn error(message: impl Into<String>) -> Self {
+        Self { status: ModelStatus::Error, message: message.into() }
+    }
+    pub fn discard(message: impl Into<String>) -> Self {
+        Self { status: ModelStatus::Discard, message: message.into() }
+    }
+}
+
+pub type ModelResult<T = ()> = Result<T, ModelError>;
+
+/// Where model code sends non-error messages; the layer decides (from
+/// `fmi2SetDebugLogging` and the categories) whether they reach the importer.
+pub trait ModelLog {
+    /// Category `logStatusWarning`; the calling function's status becomes `fmi2Warning`.
+    fn warning(&mut self, message: &str);
+    /// Category `logEvents`: noteworthy model events (integrator statistics, ...).
+    fn event(&mut self, message: &str);
+}
+
+/// One FMU's model: its variables' values, its parameters' validation and its
+/// time stepping. The layer has already checked, before any of these is called:
+/// the state machine, the value reference (it exists and has the right type),
+/// causality/variability against the current state, that a Real value is finite,
+/// and the communication point and step size. Model code only computes.
+///
+/// Values: every variable is addressed by its value reference from
+/// [`FmuModel::description`]. Getters take `&mut self` so an output that
+/// depends on inputs can be recomputed lazily after an input was set.
+pub trait FmuModel: Send {
+    /// The static description this model was built from (same object the XML
+    /// is written from).
+    fn description(&self) -> &'static ModelDescription;
+
+    /// Put every variable back to its start value and the model back to the
+    /// state right after instantiation (used by `fmi2Reset`).
+    fn reset(&mut self);
+
+    fn get_real(&mut self, vr: u32) -> f64;
+    fn get_integer(&mut self, vr: u32) -> i32;
+    fn get_boolean(&mut self, vr: u32) -> bool;
+
+    /// Set one value. Range checks of parameters belong in
+    /// [`FmuModel::exit_initialization_mode`]; an input the model cannot take
+    /// is rejected here (no data changed).
+    fn set_real(&mut self, vr: u32, value: f64) -> ModelResult;
+    fn set_integer(&mut self, vr: u32, value: i32) -> ModelResult;
+    fn set_boolean(&mut self, vr: u32, value: bool) -> ModelResult;
+
+    /// `fmi2SetupExperiment`: tolerance (if defined), start time, stop time (if defined).
+    fn setup_experiment(&mut self, tolerance: Option<f64>, start_time: f64, stop_time: Option<f64>);
+
+    /// `fmi2ExitInitializationMode`: validate every parameter (an error names the
+    /// parameter and its value), build the model and compute the initial state
+    /// and outputs. On error nothing the importer can observe may have changed
+    /// except the instance being in the error state.
+    fn exit_initialization_mode(&mut self, log: &mut dyn ModelLog) -> ModelResult;
+
+    /// `fmi2DoStep` from `t` over `h` (both already checked: `h > 0`, finite,
+    /// `t` matches the end of the previous step). On error the model's state must
+    /// be what it was before the call (so a master can retry or roll back).
+    fn do_step(&mut self, t: f64, h: f64, log: &mut dyn ModelLog) -> ModelResult;
+
+    /// Deep copy for `fmi2GetFMUstate`.
+    fn clone_model(&self) -> Box<dyn FmuModel>;
+
+    /// Append the model's complete state (every variable value and internal
+    /// state) to `out`, in a fixed little-endian format.
+    fn serialize(&self, out: &mut Vec<u8>);
+
+    /// Inverse of [`FmuModel::serialize`]; a malformed or truncated buffer is an
+    /// error and leaves `self` unchanged.
+    fn deserialize(&mut self, bytes: &[u8]) -> ModelResult;
+}
+
+/// An entry of the FMU registry: how the layer finds and builds a model from
+/// the GUID that `fmi2Instantiate` receives.
+pub struct FmuEntry {
+    /// The FMU's description (GUID included), built once.
+    pub description: fn() -> &'static ModelDescription,
+    /// Builds a new model with every variable at its start value.
+    pub instantiate: fn() -> Box<dyn FmuModel>,
+}
