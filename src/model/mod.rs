@@ -1,1 +1,26 @@
-//! Robot model.
+//! The robot model: the paper's continuum free-floating space robot (Sections
+//! 3.1, 3.2, 4; eqs. 1-55), read with MODEL-NOTES.md. Knows nothing about FMI.
+//!
+//! Pinocchio-style split: an immutable [`Model`] built from validated
+//! [`Params`], a reusable [`Data`] workspace, and algorithms as free functions
+//! ([`forward_kinematics`], [`crba`], [`bias_forces`], [`forward_dynamics`],
+//! [`reduced_dynamics`], ...). The arm is integrated in the singularity-free
+//! bending coordinates of [`pcc`]; [`coords`] maps to the paper's `(phi, theta)`.
+
+pub mod coords;
+pub mod dynamics;
+pub mod integrate;
+pub mod kinematics;
+pub mod momentum;
+pub mod params;
+pub mod pcc;
+pub mod robot;
+pub mod so3;
+
+pub use dynamics::{
+    bias_forces, compute_all, crba, forward_dynamics, kinetic_energy, potential_energy,
+    reduced_dynamics,
+};
+pub use kinematics::{forward_kinematics, Configuration};
+pub use params::{ParamError, Params};
+pub use robot::{Data, Matrix12, Matrix6, Model, Vector12, NQ, NV};

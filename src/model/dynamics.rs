@@ -1,0 +1,195 @@
+//! Free-floating Lagrangian dynamics (paper Section 4.2, eqs. 42-55;
+//! MODEL-NOTES.md section 3):
+//!
+//! `M(qbar) nu_dot + C(qbar, nu) nu + [0; K x] = [0; tau]`, base free (`tau0 = 0`),
+//! `M = sum_k J_k^T diag(m_k I, R_k I_k R_k^T) J_k` over the base and every body
+//! (paper eqs. 16-21, 46), the velocity-product term by Kane's method
+//! `C nu = sum_k J_k^T [m_k Jdot_k nu; I_k^w alpha_bias_k + w_k x (I_k^w w_k)]`,
+//! and the elastic force `K x` with `K = E I_xx / l` per bending coordinate
+//! (`U = sum (K/2) theta_i^2 = sum (K/2)(a_i^2 + b_i^2)`).
+
+use super::kinematics::{forward_kinematics, Configuration};
+use super::robot::{Data, Matrix12, Matrix6, Model, Vector12};
+use nalgebra::{Cholesky, Matrix3, Matrix3x6, Vector3, Vector6, U12, U6};
+
+#[inline]
+fn world_inertia(r: &Matrix3<f64>, i: &Vector3<f64>) -> Matrix3<f64> {
+    r * Matrix3::from_diagonal(i) * r.transpose()
+}
+
+/// Composite-rigid-body assembly of the mass matrix `M` (12x12) into
+/// `data.mass`. Needs [`forward_kinematics`] first. Exploits the structure of
+/// each body's Jacobian: base columns `[I, -[p - r0]x; 0, I]`, joint columns
+/// zero beyond the body's segment; only the upper triangle of the joint block
+/// is accumulated.
+pub fn crba(model: &Model, data: &mut Data) {
+    let p = &model.params;
+    let mut mtot = p.base_mass;
+    let mut mc = Vector3::zeros();
+    let mut i00 = world_inertia(&data.r0, &p.base_inertia);
+    let mut mvq = Matrix3x6::zeros();
+    let mut mwq = Matrix3x6::zeros();
+    let mut mqq = Matrix6::zeros();
+    for (body, bd) in model.bodies.iter().zip(data.bodies.iter()) {
+        let m = body.mass;
+        let rho = bd.p - data.p0;
+        let iw = world_inertia(&bd.r, &body.inertia);
+        mtot += m;
+        mc += rho * m;
+        i00 += iw + (Matrix3::identity() * rho.norm_squared() - rho * rho.transpose()) * m;
+        let nc = bd.ncols;
+        let mut iwjw = Matrix3x6::zeros();
+        for c in 0..nc {
+            let jv = bd.jv.column(c);
+            let jw = bd.jw.column(c);
+            let ij = iw * jw;
+            iwjw.set_column(c, &ij);
+            let mjv = jv * m;
+            let col_v = mvq.column(c) + mjv;
+            mvq.set_column(c, &col_v);
+            let col_w = mwq.column(c) + rho.cross(&mjv) + ij;
+            mwq.set_column(c, &col_w);
+        }
+        for c in 0..nc {
+            let mjv = bd.jv.column(c) * m;
+            let ij = iwjw.column(c);
+            for r in 0..=c {
+                mqq[(r, c)] += bd.jv.column(r).dot(&mjv) + bd.jw.column(r).dot(&ij);
+            }
+        }
+    }
+    let mm = &mut data.mass;
+    mm.fixed_view_mut::<3, 3>(0, 0)
+        .copy_from(&(Matrix3::identity() * mtot));
+    let k = super::pcc::skew(&mc);
+    mm.fixed_view_mut::<3, 3>(0, 3).copy_from(&(-k));
+    mm.fixed_view_mut::<3, 3>(3, 0).copy_from(&k);
+    mm.fixed_view_mut::<3, 3>(3, 3).copy_from(&i00);
+    mm.fixed_view_mut::<3, 6>(0, 6).copy_from(&mvq);
+    mm.fixed_view_mut::<3, 6>(3, 6).copy_from(&mwq);
+    mm.fixed_view_mut::<6, 3>(6, 0).copy_from(&mvq.transpose());
+    mm.fixed_view_mut::<6, 3>(6, 3).copy_from(&mwq.transpose());
+    for c in 0..6 {
+        for r in 0..=c {
+            mm[(6 + r, 6 + c)] = mqq[(r, c)];
+            mm[(6 + c, 6 + r)] = mqq[(r, c)];
+        }
+    }
+}
+
+/// Velocity-product term `C(qbar, nu) nu` into `data.bias` (Kane's method;
+/// equals Lagrange's `Mdot nu - d/dqbar(nu^T M nu)/2` mapped to the
+/// quasi-velocities). Needs [`forward_kinematics`] with the same `nu`.
+pub fn bias_forces(model: &Model, data: &mut Data) {
+    let p = &model.params;
+    let i0 = world_inertia(&data.r0, &p.base_inertia);
+    let w0 = data.frames[0].w;
+    let mut f_lin = Vector3::zeros();
+    let mut f_ang = w0.cross(&(i0 * w0));
+    let mut fq = Vector6::zeros();
+    for (body, bd) in model.bodies.iter().zip(data.bodies.iter()) {
+        let iw = world_inertia(&bd.r, &body.inertia);
+        let f = bd.a_bias * body.mass;
+        let t = iw * bd.alpha_bias + bd.w.cross(&(iw * bd.w));
+        f_lin += f;
+        f_ang += (bd.p - data.p0).cross(&f) + t;
+        for c in 0..bd.ncols {
+            fq[c] += bd.jv.column(c).dot(&f) + bd.jw.column(c).dot(&t);
+        }
+    }
+    data.bias.fixed_rows_mut::<3>(0).copy_from(&f_lin);
+    data.bias.fixed_rows_mut::<3>(3).copy_from(&f_ang);
+    data.bias.fixed_rows_mut::<6>(6).copy_from(&fq);
+}
+
+/// Kinematics, `M` and `C nu` in one call (everything the dynamics needs).
+pub fn compute_all(model: &Model, data: &mut Data, cfg: &Configuration, nu: &Vector12) {
+    forward_kinematics(model, data, cfg, nu);
+    crba(model, data);
+    bias_forces(model, data);
+}
+
+/// Why a dynamics evaluation has no answer.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum DynamicsError {
+    /// `M` is not numerically positive definite (non-finite state or parameters).
+    SingularMass,
+    /// The acceleration is not finite.
+    NonFinite,
+}
+
+/// Forward dynamics of the free-floating robot: the generalized acceleration
+/// `nu_dot` for joint forces `tau` (conjugate to the bending coordinates,
+/// N m) with the elastic force `-K x` added, and a joint-acceleration
+/// disturbance `delta` entering as the internal joint force `A delta`
+/// (so the joint acceleration gains exactly `delta`, and momentum is kept).
+/// Stores `nu_dot` in `data.nu_dot`. Needs [`compute_all`] first.
+pub fn forward_dynamics(
+    model: &Model,
+    data: &mut Data,
+    cfg: &Configuration,
+    tau: &Vector6<f64>,
+    delta: &Vector6<f64>,
+) -> Result<Vector12, DynamicsError> {
+    let joint_force = tau - cfg.x * model.stiffness;
+    data.joint_force = joint_force;
+    let mut rhs = -data.bias;
+    let mut jr = rhs.fixed_rows_mut::<6>(6);
+    jr += joint_force;
+    let chol = Cholesky::<f64, U12>::new(data.mass).ok_or(DynamicsError::SingularMass)?;
+    let mut nu_dot = chol.solve(&rhs);
+    if delta.iter().any(|d| *d != 0.0) {
+        // Joint force A delta: x_dd += delta, base += -M00^-1 M0q delta.
+        let m00 = data.mass.fixed_view::<6, 6>(0, 0).into_owned();
+        let m0q = data.mass.fixed_view::<6, 6>(0, 6).into_owned();
+        let c00 = Cholesky::<f64, U6>::new(m00).ok_or(DynamicsError::SingularMass)?;
+        let base = c00.solve(&(m0q * delta));
+        let mut b = nu_dot.fixed_rows_mut::<6>(0);
+        b -= base;
+        let mut j = nu_dot.fixed_rows_mut::<6>(6);
+        j += delta;
+    }
+    if nu_dot.iter().any(|v| !v.is_finite()) {
+        return Err(DynamicsError::NonFinite);
+    }
+    data.nu_dot = nu_dot;
+    Ok(nu_dot)
+}
+
+/// Reduced joint-space model with the base eliminated (paper eqs. 52-55):
+/// `A xdd + B = tau`, `A = M_qq - M_q0 M_00^-1 M_0q`,
+/// `B = C_q + K x - M_q0 M_00^-1 C_0` (bending coordinates). Needs [`compute_all`].
+pub fn reduced_dynamics(
+    model: &Model,
+    data: &Data,
+    cfg: &Configuration,
+) -> Result<(Matrix6, Vector6<f64>), DynamicsError> {
+    let m00 = data.mass.fixed_view::<6, 6>(0, 0).into_owned();
+    let m0q = data.mass.fixed_view::<6, 6>(0, 6).into_owned();
+    let mqq = data.mass.fixed_view::<6, 6>(6, 6).into_owned();
+    let c0 = data.bias.fixed_rows::<6>(0).into_owned();
+    let cq = data.bias.fixed_rows::<6>(6).into_owned();
+    let chol = Cholesky::<f64, U6>::new(m00).ok_or(DynamicsError::SingularMass)?;
+    let x = chol.solve(&m0q); // M00^-1 M0q
+    let y = chol.solve(&c0);
+    let a = mqq - m0q.transpose() * x;
+    let b = cq + cfg.x * model.stiffness - m0q.transpose() * y;
+    Ok((a, b))
+}
+
+/// Kinetic energy `K = nu^T M nu / 2` (J). Needs [`crba`].
+pub fn kinetic_energy(data: &Data, nu: &Vector12) -> f64 {
+    0.5 * nu.dot(&(data.mass * nu))
+}
+
+/// Elastic potential energy `U = sum (E I_xx / 2 l) theta_i^2` (J).
+pub fn potential_energy(model: &Model, cfg: &Configuration) -> f64 {
+    0.5 * model.stiffness * cfg.x.norm_squared()
+}
+
+/// The 12x12 mass matrix as a fresh value (convenience for tests and tools).
+pub fn mass_matrix(model: &Model, data: &mut Data, cfg: &Configuration) -> Matrix12 {
+    forward_kinematics(model, data, cfg, &Vector12::zeros());
+    crba(model, data);
+    data.mass
+}

@@ -1,0 +1,430 @@
+//! Time integration of the full free-floating state: explicit Euler (the
+//! paper's ode1), classic RK4, and the embedded Dormand-Prince 5(4) pair with
+//! error control.
+//!
+//! State vector `y` (25): `[r0 (3), quat0 (w, x, y, z) (4), x (6), v0 (3), w0 (3), xdot (6)]`,
+//! `r0_dot = v0`, `quat0_dot = (0, w0) (x) quat0 / 2` (w0 inertial), `x_dot = xdot`,
+//! `nu_dot` from [`forward_dynamics`]. The quaternion is renormalized after each
+//! internal step. Open loop, the stiff bending modes (about 1.6e3 rad/s) make
+//! explicit Euler unstable at any practical step and limit RK4 to about 1 ms;
+//! the adaptive method resolves them to its tolerance.
+
+use super::dynamics::{compute_all, forward_dynamics, DynamicsError};
+use super::kinematics::Configuration;
+use super::robot::{Data, Model, Vector12};
+use nalgebra::{Quaternion, SVector, UnitQuaternion, Vector3, Vector6};
+use std::fmt;
+
+/// Length of the state vector.
+pub const NY: usize = 25;
+pub type StateVec = SVector<f64, NY>;
+
+/// Position and velocity of the robot, packed as described in the module doc.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct State(pub StateVec);
+
+impl State {
+    pub fn new(cfg: &Configuration, nu: &Vector12) -> Self {
+        let mut y = StateVec::zeros();
+        y.fixed_rows_mut::<3>(0).copy_from(&cfg.r0);
+        let q = cfg.q0.quaternion();
+        y[3] = q.w;
+        y[4] = q.i;
+        y[5] = q.j;
+        y[6] = q.k;
+        y.fixed_rows_mut::<6>(7).copy_from(&cfg.x);
+        y.fixed_rows_mut::<12>(13).copy_from(nu);
+        State(y)
+    }
+    pub fn configuration(&self) -> Configuration {
+        let y = &self.0;
+        Configuration {
+            r0: y.fixed_rows::<3>(0).into_owned(),
+            q0: UnitQuaternion::from_quaternion(Quaternion::new(y[3], y[4], y[5], y[6])),
+            x: y.fixed_rows::<6>(7).into_owned(),
+        }
+    }
+    pub fn nu(&self) -> Vector12 {
+        self.0.fixed_rows::<12>(13).into_owned()
+    }
+    pub fn is_finite(&self) -> bool {
+        self.0.iter().all(|v| v.is_finite())
+    }
+    fn normalize_quaternion(&mut self) {
+        let n = (self.0[3] * self.0[3]
+            + self.0[4] * self.0[4]
+            + self.0[5] * self.0[5]
+            + self.0[6] * self.0[6])
+            .sqrt();
+        for k in 3..7 {
+            self.0[k] /= n;
+        }
+    }
+}
+
+/// Joint forces acting during integration, evaluated at every stage.
+pub trait JointInput {
+    /// `(tau_x, delta)` at time `t` and configuration `cfg`: joint forces
+    /// conjugate to the bending coordinates (without the elastic force) and the
+    /// joint-acceleration disturbance (see [`forward_dynamics`]).
+    fn at(&mut self, t: f64, cfg: &Configuration) -> (Vector6<f64>, Vector6<f64>);
+}
+
+impl<F: FnMut(f64, &Configuration) -> (Vector6<f64>, Vector6<f64>)> JointInput for F {
+    fn at(&mut self, t: f64, cfg: &Configuration) -> (Vector6<f64>, Vector6<f64>) {
+        self(t, cfg)
+    }
+}
+
+/// Integration method.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Solver {
+    /// Explicit Euler (MATLAB ode1, the paper's scheme).
+    Euler,
+    /// Classic fourth-order Runge-Kutta.
+    Rk4,
+    /// Dormand-Prince 5(4) with error control.
+    Adaptive,
+}
+
+/// Settings of [`integrate`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Settings {
+    pub solver: Solver,
+    /// Largest internal step (s); fixed-step methods split a step into
+    /// `ceil(h/h_max - 1e-9)` equal internal steps.
+    pub h_max: f64,
+    /// Relative and absolute tolerance of the adaptive method.
+    pub tol: f64,
+    /// Most internal steps one call may take.
+    pub max_steps: u64,
+}
+
+impl Default for Settings {
+    fn default() -> Self {
+        Self {
+            solver: Solver::Rk4,
+            h_max: 1e-3,
+            tol: 1e-8,
+            max_steps: 1_000_000,
+        }
+    }
+}
+
+/// Why an integration call produced no result (the state is left unchanged).
+#[derive(Clone, Debug, PartialEq)]
+pub enum IntegrationError {
+    /// The state or its derivative became NaN or infinite at time `t`.
+    NonFinite { t: f64 },
+    /// The mass matrix could not be factorized at time `t`.
+    Dynamics { t: f64, error: DynamicsError },
+    /// The adaptive step size fell below what `t` can resolve.
+    StepSizeCollapse { t: f64, h: f64 },
+    /// More than `max_steps` internal steps would be needed.
+    TooManySteps { needed: f64, max_steps: u64 },
+    /// A step size that is not positive and finite.
+    BadStep { h: f64 },
+}
+
+impl fmt::Display for IntegrationError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::NonFinite { t } => {
+                write!(f, "the state became non-finite at t = {t} s (diverged)")
+            }
+            Self::Dynamics { t, error } => write!(f, "dynamics failed at t = {t} s: {error:?}"),
+            Self::StepSizeCollapse { t, h } => {
+                write!(f, "adaptive step size collapsed to {h:e} s at t = {t} s")
+            }
+            Self::TooManySteps { needed, max_steps } => {
+                write!(
+                    f,
+                    "the step needs {needed} internal steps, more than the limit {max_steps}"
+                )
+            }
+            Self::BadStep { h } => write!(f, "step size {h} is not positive and finite"),
+        }
+    }
+}
+
+impl std::error::Error for IntegrationError {}
+
+/// Counters of one [`integrate`] call.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Stats {
+    pub steps: u64,
+    pub rejected: u64,
+    pub evaluations: u64,
+}
+
+/// `dy/dt` at `(t, y)`.
+pub fn derivative(
+    model: &Model,
+    data: &mut Data,
+    t: f64,
+    y: &State,
+    input: &mut dyn JointInput,
+) -> Result<StateVec, IntegrationError> {
+    let cfg = y.configuration();
+    let nu = y.nu();
+    compute_all(model, data, &cfg, &nu);
+    let (tau, delta) = input.at(t, &cfg);
+    let nud = forward_dynamics(model, data, &cfg, &tau, &delta).map_err(|error| match error {
+        DynamicsError::NonFinite => IntegrationError::NonFinite { t },
+        error => IntegrationError::Dynamics { t, error },
+    })?;
+    let mut yd = StateVec::zeros();
+    let v0 = nu.fixed_rows::<3>(0);
+    let w0: Vector3<f64> = nu.fixed_rows::<3>(3).into_owned();
+    yd.fixed_rows_mut::<3>(0).copy_from(&v0);
+    let (qw, qv) = (cfg.q0.w, cfg.q0.imag());
+    yd[3] = -0.5 * w0.dot(&qv);
+    yd.fixed_rows_mut::<3>(4)
+        .copy_from(&((w0 * qw + w0.cross(&qv)) * 0.5));
+    yd.fixed_rows_mut::<6>(7).copy_from(&nu.fixed_rows::<6>(6));
+    yd.fixed_rows_mut::<12>(13).copy_from(&nud);
+    Ok(yd)
+}
+
+fn checked(y: State, t: f64) -> Result<State, IntegrationError> {
+    if y.is_finite() {
+        Ok(y)
+    } else {
+        Err(IntegrationError::NonFinite { t })
+    }
+}
+
+fn euler_step(
+    model: &Model,
+    data: &mut Data,
+    t: f64,
+    y: &State,
+    h: f64,
+    input: &mut dyn JointInput,
+) -> Result<State, IntegrationError> {
+    let k1 = derivative(model, data, t, y, input)?;
+    let mut out = State(y.0 + k1 * h);
+    out.normalize_quaternion();
+    checked(out, t + h)
+}
+
+fn rk4_step(
+    model: &Model,
+    data: &mut Data,
+    t: f64,
+    y: &State,
+    h: f64,
+    input: &mut dyn JointInput,
+) -> Result<State, IntegrationError> {
+    let k1 = derivative(model, data, t, y, input)?;
+    let k2 = derivative(
+        model,
+        data,
+        t + 0.5 * h,
+        &State(y.0 + k1 * (0.5 * h)),
+        input,
+    )?;
+    let k3 = derivative(
+        model,
+        data,
+        t + 0.5 * h,
+        &State(y.0 + k2 * (0.5 * h)),
+        input,
+    )?;
+    let k4 = derivative(model, data, t + h, &State(y.0 + k3 * h), input)?;
+    let mut out = State(y.0 + (k1 + (k2 + k3) * 2.0 + k4) * (h / 6.0));
+    out.normalize_quaternion();
+    checked(out, t + h)
+}
+
+// Dormand-Prince 5(4) tableau (Dormand & Prince 1980).
+const C: [f64; 7] = [0.0, 1.0 / 5.0, 3.0 / 10.0, 4.0 / 5.0, 8.0 / 9.0, 1.0, 1.0];
+const A: [[f64; 6]; 7] = [
+    [0.0; 6],
+    [1.0 / 5.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+    [3.0 / 40.0, 9.0 / 40.0, 0.0, 0.0, 0.0, 0.0],
+    [44.0 / 45.0, -56.0 / 15.0, 32.0 / 9.0, 0.0, 0.0, 0.0],
+    [
+        19372.0 / 6561.0,
+        -25360.0 / 2187.0,
+        64448.0 / 6561.0,
+        -212.0 / 729.0,
+        0.0,
+        0.0,
+    ],
+    [
+        9017.0 / 3168.0,
+        -355.0 / 33.0,
+        46732.0 / 5247.0,
+        49.0 / 176.0,
+        -5103.0 / 18656.0,
+        0.0,
+    ],
+    [
+        35.0 / 384.0,
+        0.0,
+        500.0 / 1113.0,
+        125.0 / 192.0,
+        -2187.0 / 6784.0,
+        11.0 / 84.0,
+    ],
+];
+/// Fifth-order weights minus fourth-order weights (error estimate).
+const E: [f64; 7] = [
+    71.0 / 57600.0,
+    0.0,
+    -71.0 / 16695.0,
+    71.0 / 1920.0,
+    -17253.0 / 339200.0,
+    22.0 / 525.0,
+    -1.0 / 40.0,
+];
+
+/// One attempted Dormand-Prince step: the fifth-order result and the error norm
+/// (RMS of the error over `tol (1 + max(|y|, |y_new|))`).
+fn dp_step(
+    model: &Model,
+    data: &mut Data,
+    t: f64,
+    y: &State,
+    h: f64,
+    tol: f64,
+    input: &mut dyn JointInput,
+) -> Result<(State, f64), IntegrationError> {
+    let mut k = [StateVec::zeros(); 7];
+    k[0] = derivative(model, data, t, y, input)?;
+    for s in 1..7 {
+        let mut ys = y.0;
+        for (j, kj) in k.iter().enumerate().take(s) {
+            if A[s][j] != 0.0 {
+                ys += kj * (h * A[s][j]);
+            }
+        }
+        k[s] = derivative(model, data, t + C[s] * h, &State(ys), input)?;
+    }
+    let mut y5 = y.0;
+    let mut err = StateVec::zeros();
+    for s in 0..6 {
+        if A[6][s] != 0.0 {
+            y5 += k[s] * (h * A[6][s]);
+        }
+    }
+    for s in 0..7 {
+        if E[s] != 0.0 {
+            err += k[s] * (h * E[s]);
+        }
+    }
+    let mut sum = 0.0;
+    for i in 0..NY {
+        let sc = tol * (1.0 + y.0[i].abs().max(y5[i].abs()));
+        sum += (err[i] / sc).powi(2);
+    }
+    let norm = (sum / NY as f64).sqrt();
+    Ok((State(y5), norm))
+}
+
+/// Advances `y` from `t` over `h`. `h_adapt` carries the adaptive method's
+/// step-size proposal from call to call (ignored by fixed-step methods; `0`
+/// lets it choose). On error `y` and `h_adapt` are unchanged.
+pub fn integrate(
+    model: &Model,
+    data: &mut Data,
+    y: &mut State,
+    t: f64,
+    h: f64,
+    settings: &Settings,
+    h_adapt: &mut f64,
+    input: &mut dyn JointInput,
+) -> Result<Stats, IntegrationError> {
+    if !(h > 0.0 && h.is_finite()) {
+        return Err(IntegrationError::BadStep { h });
+    }
+    let mut stats = Stats::default();
+    let mut cur = *y;
+    match settings.solver {
+        Solver::Euler | Solver::Rk4 => {
+            let needed = (h / settings.h_max - 1e-9).ceil().max(1.0);
+            if !(needed <= settings.max_steps as f64) {
+                return Err(IntegrationError::TooManySteps {
+                    needed,
+                    max_steps: settings.max_steps,
+                });
+            }
+            let n = needed as u64;
+            let hs = h / n as f64;
+            for i in 0..n {
+                let ti = t + i as f64 * hs;
+                cur = match settings.solver {
+                    Solver::Euler => euler_step(model, data, ti, &cur, hs, input)?,
+                    _ => rk4_step(model, data, ti, &cur, hs, input)?,
+                };
+                stats.steps += 1;
+            }
+            stats.evaluations = stats.steps
+                * if settings.solver == Solver::Euler {
+                    1
+                } else {
+                    4
+                };
+        }
+        Solver::Adaptive => {
+            let t_end = t + h;
+            let mut tc = t;
+            let mut hc = if *h_adapt > 0.0 {
+                *h_adapt
+            } else {
+                settings.h_max.min(1e-4)
+            };
+            hc = hc.min(settings.h_max);
+            let mut proposal = hc;
+            while tc < t_end {
+                if stats.steps + stats.rejected >= settings.max_steps {
+                    return Err(IntegrationError::TooManySteps {
+                        needed: (stats.steps + stats.rejected + 1) as f64,
+                        max_steps: settings.max_steps,
+                    });
+                }
+                let last = t_end - tc <= hc * (1.0 + 1e-12);
+                let hs = if last { t_end - tc } else { hc };
+                if hs <= 16.0 * f64::EPSILON * tc.abs().max(1.0) && !last {
+                    return Err(IntegrationError::StepSizeCollapse { t: tc, h: hs });
+                }
+                let (ynew, err) = dp_step(model, data, tc, &cur, hs, settings.tol, input)?;
+                stats.evaluations += 6;
+                if err.is_finite() && err <= 1.0 {
+                    let mut ynew = ynew;
+                    ynew.normalize_quaternion();
+                    cur = checked(ynew, tc + hs)?;
+                    tc = if last { t_end } else { tc + hs };
+                    stats.steps += 1;
+                    let fac = if err == 0.0 {
+                        5.0
+                    } else {
+                        (0.9 * err.powf(-0.2)).clamp(0.2, 5.0)
+                    };
+                    let hn = (hs * fac).min(settings.h_max);
+                    if !last {
+                        proposal = hn;
+                    } else if hs >= 0.5 * hc {
+                        proposal = hn;
+                    }
+                    hc = hn;
+                } else {
+                    stats.rejected += 1;
+                    let fac = if err.is_finite() {
+                        (0.9 * err.powf(-0.2)).clamp(0.1, 0.9)
+                    } else {
+                        0.1
+                    };
+                    hc = hs * fac;
+                    if hc <= 16.0 * f64::EPSILON * tc.abs().max(1.0) {
+                        return Err(IntegrationError::StepSizeCollapse { t: tc, h: hc });
+                    }
+                }
+            }
+            *h_adapt = proposal;
+        }
+    }
+    *y = cur;
+    Ok(stats)
+}

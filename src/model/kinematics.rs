@@ -1,0 +1,132 @@
+//! Whole-robot kinematics (paper Section 3.2, eqs. 10-26): pose, velocity,
+//! Jacobians and velocity-product accelerations of every body, propagated
+//! segment by segment from the free-floating base.
+//!
+//! Generalized velocity `nu = [v0, w0, xdot]` (12): velocity of the base
+//! centre of mass, base angular velocity (both inertial frame), and the rates
+//! of the bending coordinates `x = [a1, b1, a2, b2, a3, b3]` (see [`super::pcc`]).
+//! For a body at `p`, `v = v0 + w0 x (p - r0) + Jv xdot`, `w = w0 + Jw xdot`.
+
+use super::params::SEGMENTS;
+use super::pcc::{section, section_bias};
+use super::robot::{BodyData, Data, Model, Vector12};
+use nalgebra::{Matrix3, Matrix3x6, UnitQuaternion, Vector2, Vector3, Vector6};
+
+/// Configuration of the robot: base pose and bending coordinates.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Configuration {
+    /// Base centre of mass, inertial frame (m).
+    pub r0: Vector3<f64>,
+    /// Base attitude, body to inertial.
+    pub q0: UnitQuaternion<f64>,
+    /// Bending coordinates `[a1, b1, a2, b2, a3, b3]` (rad).
+    pub x: Vector6<f64>,
+}
+
+impl Configuration {
+    /// Base at `r0` with attitude `q0`, arm at bending coordinates `x`.
+    pub fn new(r0: Vector3<f64>, q0: UnitQuaternion<f64>, x: Vector6<f64>) -> Self {
+        Self { r0, q0, x }
+    }
+}
+
+#[inline]
+fn seg2(v: &Vector6<f64>, i: usize) -> Vector2<f64> {
+    Vector2::new(v[2 * i], v[2 * i + 1])
+}
+
+/// Places the body of section `s` of segment `i` relative to its start frame `f`.
+#[inline]
+fn propagate(
+    l: f64,
+    f: &BodyData,
+    i: usize,
+    xi: &Vector2<f64>,
+    xdi: &Vector2<f64>,
+    s: f64,
+    out: &mut BodyData,
+) {
+    let sec = section(l, xi, s);
+    let bias = section_bias(l, xi, xdi, s);
+    let ri = &f.r;
+    let rho = ri * sec.p;
+    out.p = f.p + rho;
+    out.r = ri * sec.r;
+    let c0 = 2 * i;
+    for c in 0..c0 {
+        let jw = f.jw.column(c).into_owned();
+        out.jv.set_column(c, &(f.jv.column(c) + jw.cross(&rho)));
+        out.jw.set_column(c, &jw);
+    }
+    let dp = ri * sec.dp;
+    let om = ri * sec.om;
+    out.jv.fixed_view_mut::<3, 2>(0, c0).copy_from(&dp);
+    out.jw.fixed_view_mut::<3, 2>(0, c0).copy_from(&om);
+    for c in c0 + 2..6 {
+        out.jv.set_column(c, &Vector3::zeros());
+        out.jw.set_column(c, &Vector3::zeros());
+    }
+    out.ncols = c0 + 2;
+    let v_rel = dp * xdi;
+    let w_rel = om * xdi;
+    out.v = f.v + f.w.cross(&rho) + v_rel;
+    out.w = f.w + w_rel;
+    out.a_bias = f.a_bias
+        + f.alpha_bias.cross(&rho)
+        + f.w.cross(&f.w.cross(&rho))
+        + f.w.cross(&v_rel) * 2.0
+        + ri * bias.p;
+    out.alpha_bias = f.alpha_bias + f.w.cross(&w_rel) + ri * bias.om;
+}
+
+/// Fills `data` with the pose, velocity, joint Jacobian columns and
+/// `Jdot nu` of the base frame, every body and every segment frame (the
+/// end effector is `data.frames[3]`).
+pub fn forward_kinematics(model: &Model, data: &mut Data, cfg: &Configuration, nu: &Vector12) {
+    let l = model.params.seg_length;
+    let r0 = cfg.q0.to_rotation_matrix().into_inner();
+    data.r0 = r0;
+    data.p0 = cfg.r0;
+    let v0 = nu.fixed_rows::<3>(0).into_owned();
+    let w0 = nu.fixed_rows::<3>(3).into_owned();
+    let xd = nu.fixed_rows::<6>(6).into_owned();
+    let mount = r0 * model.params.mount;
+    let f0 = &mut data.frames[0];
+    f0.p = cfg.r0 + mount;
+    f0.r = r0;
+    f0.jv = Matrix3x6::zeros();
+    f0.jw = Matrix3x6::zeros();
+    f0.ncols = 0;
+    f0.v = v0 + w0.cross(&mount);
+    f0.w = w0;
+    f0.a_bias = w0.cross(&w0.cross(&mount));
+    f0.alpha_bias = Vector3::zeros();
+    let mut k = 0;
+    for i in 0..SEGMENTS {
+        let xi = seg2(&cfg.x, i);
+        let xdi = seg2(&xd, i);
+        let f = data.frames[i];
+        while k < model.bodies.len() && model.bodies[k].segment == i {
+            propagate(l, &f, i, &xi, &xdi, model.bodies[k].s, &mut data.bodies[k]);
+            k += 1;
+        }
+        let mut end = BodyData::default();
+        propagate(l, &f, i, &xi, &xdi, 1.0, &mut end);
+        data.frames[i + 1] = end;
+    }
+}
+
+/// Full 6x12 Jacobian `[v; w] = J nu` of a point-and-frame with kinematic
+/// data `b` (filled by [`forward_kinematics`]), base at `p0`.
+pub fn body_jacobian(b: &BodyData, p0: &Vector3<f64>) -> nalgebra::SMatrix<f64, 6, 12> {
+    let mut j = nalgebra::SMatrix::<f64, 6, 12>::zeros();
+    j.fixed_view_mut::<3, 3>(0, 0)
+        .copy_from(&Matrix3::identity());
+    j.fixed_view_mut::<3, 3>(0, 3)
+        .copy_from(&(-super::pcc::skew(&(b.p - p0))));
+    j.fixed_view_mut::<3, 3>(3, 3)
+        .copy_from(&Matrix3::identity());
+    j.fixed_view_mut::<3, 6>(0, 6).copy_from(&b.jv);
+    j.fixed_view_mut::<3, 6>(3, 6).copy_from(&b.jw);
+    j
+}

@@ -1,0 +1,286 @@
+//! Piecewise-constant-curvature kinematics of one segment (paper Section 3.1,
+//! eqs. 1-9; MODEL-NOTES.md section 1), in singularity-free bending coordinates.
+//!
+//! The paper describes a segment by `(phi, theta)`: the section at arc
+//! parameter `s in [0, 1]` sits at `Rz(phi) p(theta, s)`,
+//! `p = (l/theta) [1 - cos(s theta), 0, sin(s theta)]`, with orientation
+//! `Rz(phi) Ry(s theta) Rz(-phi)`. That orientation is the rotation by `s theta`
+//! about `(-sin phi, cos phi, 0)`, i.e. the rotation vector
+//! `rho = s E x`, `E = [[0,-1],[1,0],[0,0]]`, in the bending coordinates
+//! `x = (a, b) = (theta cos phi, theta sin phi)` (Della Santina et al., RA-L 2020).
+//! In `x` everything is an entire function of `w = s^2 (a^2 + b^2)`:
+//!
+//! * `R = I + c1(w) [rho]x + c2(w) [rho]x^2` (Rodrigues),
+//! * `p = l (s^2 c2(w) [a, b, 0] + s c1(w) e_z)`,
+//! * angular velocity in the segment's start frame `omega = J_l(rho) s E xdot`,
+//!   `J_l = I + c2(w) [rho]x + c3(w) [rho]x^2` (left Jacobian of SO(3)),
+//!
+//! with `c_k(w) = sum_n (-w)^n / (2n + k)!` (`c1 = sin u/u`, `c2 = (1 - cos u)/u^2`,
+//! `c3 = (u - sin u)/u^3`, `u = sqrt w`). The series is used for `w < 1`, so
+//! `theta = 0` and tiny `theta` are exact and smooth; closed forms above.
+
+use nalgebra::{Matrix3, Matrix3x2, Vector2, Vector3};
+
+/// `c_k(w)` for k = 1, 2, 3 and their first and second derivatives in `w`.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct SeriesFns {
+    /// `[c1, c2, c3]`
+    pub c: [f64; 3],
+    /// `[c1', c2', c3']`
+    pub d1: [f64; 3],
+    /// `[c1'', c2'', c3'']`
+    pub d2: [f64; 3],
+}
+
+/// Number of series terms for `w < 1`: the first omitted term of `c1` is below 1e-26.
+const SERIES_TERMS: usize = 13;
+
+/// Evaluates [`SeriesFns`] at `w >= 0`.
+pub fn series_fns(w: f64) -> SeriesFns {
+    let mut out = SeriesFns::default();
+    if w < 1.0 {
+        for k in 1..=3usize {
+            // term_n = (-1)^n w^n / (2n+k)!
+            let mut fact = (1..=k).map(|i| i as f64).product::<f64>();
+            let (mut c, mut d1, mut d2) = (0.0, 0.0, 0.0);
+            let mut wn = 1.0; // w^n
+            let mut wn1 = 0.0; // w^(n-1)
+            let mut wn2 = 0.0; // w^(n-2)
+            for n in 0..SERIES_TERMS {
+                let sign = if n % 2 == 0 { 1.0 } else { -1.0 };
+                let coef = sign / fact;
+                c += coef * wn;
+                d1 += coef * n as f64 * wn1;
+                d2 += coef * (n * n.saturating_sub(1)) as f64 * wn2;
+                wn2 = wn1;
+                wn1 = if n == 0 { 1.0 } else { wn1 * w };
+                wn *= w;
+                let m = (2 * n + k) as f64;
+                fact *= (m + 1.0) * (m + 2.0);
+            }
+            out.c[k - 1] = c;
+            out.d1[k - 1] = d1;
+            out.d2[k - 1] = d2;
+        }
+    } else {
+        let u = w.sqrt();
+        let (s, co) = u.sin_cos();
+        let c0 = co;
+        let c1 = s / u;
+        let c2 = (1.0 - co) / w;
+        let c3 = (1.0 - c1) / w;
+        // c_k' = (c_{k-1} - k c_k) / (2w),  c_k'' = (c_{k-1}' - (k+2) c_k') / (2w)
+        let c0d = -0.5 * c1;
+        let c1d = (c0 - c1) / (2.0 * w);
+        let c2d = (c1 - 2.0 * c2) / (2.0 * w);
+        let c3d = (c2 - 3.0 * c3) / (2.0 * w);
+        out.c = [c1, c2, c3];
+        out.d1 = [c1d, c2d, c3d];
+        out.d2 = [
+            (c0d - 3.0 * c1d) / (2.0 * w),
+            (c1d - 4.0 * c2d) / (2.0 * w),
+            (c2d - 5.0 * c3d) / (2.0 * w),
+        ];
+    }
+    out
+}
+
+/// Skew-symmetric cross-product matrix, `[v]x y = v x y`.
+#[inline]
+pub fn skew(v: &Vector3<f64>) -> Matrix3<f64> {
+    Matrix3::new(0.0, -v.z, v.y, v.z, 0.0, -v.x, -v.y, v.x, 0.0)
+}
+
+/// Kinematics of the section at arc parameter `s` of one segment, in the
+/// segment's start frame.
+#[derive(Clone, Copy, Debug)]
+pub struct Section {
+    /// Position of the section (m).
+    pub p: Vector3<f64>,
+    /// Orientation of the section frame.
+    pub r: Matrix3<f64>,
+    /// `dp/dx` (m per unit bending coordinate), columns `(a, b)`.
+    pub dp: Matrix3x2<f64>,
+    /// Angular-velocity map: `omega = om * xdot` (rad/s, start frame).
+    pub om: Matrix3x2<f64>,
+}
+
+/// Velocity-product terms of a section for a bending rate `xd` (with `xdd = 0`).
+#[derive(Clone, Copy, Debug)]
+pub struct SectionBias {
+    /// `d^2 p/dx^2 [xd, xd]` (m/s^2).
+    pub p: Vector3<f64>,
+    /// `(d om/dt) xd` (rad/s^2).
+    pub om: Vector3<f64>,
+}
+
+#[inline]
+fn e_map(v: &Vector2<f64>) -> Vector3<f64> {
+    Vector3::new(-v.y, v.x, 0.0)
+}
+
+/// Pose, `dp/dx` and the angular-velocity map of the section at `s` (paper
+/// eqs. 1-5 rewritten in bending coordinates; module doc).
+pub fn section(l: f64, x: &Vector2<f64>, s: f64) -> Section {
+    let w = s * s * x.norm_squared();
+    let f = series_fns(w);
+    let [c1, c2, c3] = f.c;
+    let rho = e_map(x) * s;
+    let k = skew(&rho);
+    let k2 = k * k;
+    let r = Matrix3::identity() + k * c1 + k2 * c2;
+    let v = Vector3::new(x.x, x.y, 0.0);
+    let ez = Vector3::z();
+    let p = (v * (s * s * c2) + ez * (s * c1)) * l;
+    let mut dp = Matrix3x2::zeros();
+    for j in 0..2 {
+        let dw = 2.0 * s * s * x[j];
+        let mut ej = Vector3::zeros();
+        ej[j] = 1.0;
+        let col = (v * (s * s * f.d1[1] * dw) + ej * (s * s * c2) + ez * (s * f.d1[0] * dw)) * l;
+        dp.set_column(j, &col);
+    }
+    let jl = Matrix3::identity() + k * c2 + k2 * c3;
+    // s E = s [[0,-1],[1,0],[0,0]]
+    let mut om = Matrix3x2::zeros();
+    om.set_column(0, &(jl.column(1) * s));
+    om.set_column(1, &(-jl.column(0) * s));
+    Section { p, r, dp, om }
+}
+
+/// Velocity-product terms of the section at `s` for bending rates `xd`.
+pub fn section_bias(l: f64, x: &Vector2<f64>, xd: &Vector2<f64>, s: f64) -> SectionBias {
+    let s2 = s * s;
+    let w = s2 * x.norm_squared();
+    let f = series_fns(w);
+    let dw = 2.0 * s2 * x.dot(xd);
+    let ddw = 2.0 * s2 * xd.norm_squared();
+    let v = Vector3::new(x.x, x.y, 0.0);
+    let vd = Vector3::new(xd.x, xd.y, 0.0);
+    let ez = Vector3::z();
+    let p = (v * (s2 * (f.d2[1] * dw * dw + f.d1[1] * ddw))
+        + vd * (2.0 * s2 * f.d1[1] * dw)
+        + ez * (s * (f.d2[0] * dw * dw + f.d1[0] * ddw)))
+        * l;
+    let rho = e_map(x) * s;
+    let rhod = e_map(xd) * s;
+    let rxd = rho.cross(&rhod);
+    // d/dt(J_l) rhod = c2' dw (rho x rhod) + c3' dw rho x (rho x rhod) + c3 rhod x (rho x rhod)
+    let om = rxd * (f.d1[1] * dw) + rho.cross(&rxd) * (f.d1[2] * dw) + rhod.cross(&rxd) * f.c[2];
+    SectionBias { p, om }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn closed(w: f64) -> [f64; 3] {
+        let u = w.sqrt();
+        [u.sin() / u, (1.0 - u.cos()) / w, (u - u.sin()) / (u * w)]
+    }
+
+    #[test]
+    fn series_matches_closed_form_and_is_continuous() {
+        for &w in &[0.3, 0.7, 0.999999, 1.0, 1.000001, 2.0, 9.8] {
+            let f = series_fns(w);
+            let c = closed(w);
+            for k in 0..3 {
+                assert!((f.c[k] - c[k]).abs() < 1e-14, "w={w} k={k}");
+            }
+            // derivatives against central differences of the values
+            let h = 1e-5;
+            let (fp, fm) = (series_fns(w + h), series_fns(w - h));
+            for k in 0..3 {
+                let d1 = (fp.c[k] - fm.c[k]) / (2.0 * h);
+                let d2 = (fp.d1[k] - fm.d1[k]) / (2.0 * h);
+                assert!(
+                    (d1 - f.d1[k]).abs() < 1e-9,
+                    "d1 w={w} k={k}: {d1} vs {}",
+                    f.d1[k]
+                );
+                assert!(
+                    (d2 - f.d2[k]).abs() < 1e-9,
+                    "d2 w={w} k={k}: {d2} vs {}",
+                    f.d2[k]
+                );
+            }
+        }
+        let z = series_fns(0.0);
+        assert_eq!(z.c, [1.0, 0.5, 1.0 / 6.0]);
+        assert_eq!(z.d1, [-1.0 / 6.0, -1.0 / 24.0, -1.0 / 120.0]);
+    }
+
+    #[test]
+    fn section_matches_paper_form() {
+        let l = 0.45;
+        for &(phi, theta, s) in &[
+            (0.8f64, 0.8f64, 1.0f64),
+            (-2.0, 2.9, 0.35),
+            (1.0, 1e-3, 0.7),
+        ] {
+            let x = Vector2::new(theta * phi.cos(), theta * phi.sin());
+            let sec = section(l, &x, s);
+            let rz =
+                |a: f64| Matrix3::new(a.cos(), -a.sin(), 0.0, a.sin(), a.cos(), 0.0, 0.0, 0.0, 1.0);
+            let ry =
+                |a: f64| Matrix3::new(a.cos(), 0.0, a.sin(), 0.0, 1.0, 0.0, -a.sin(), 0.0, a.cos());
+            let p = rz(phi)
+                * Vector3::new(1.0 - (s * theta).cos(), 0.0, (s * theta).sin())
+                * (l / theta);
+            let r = rz(phi) * ry(s * theta) * rz(-phi);
+            assert!((sec.p - p).norm() < 1e-12);
+            assert!((sec.r - r).norm() < 1e-12);
+        }
+        let straight = section(l, &Vector2::zeros(), 0.5);
+        assert_eq!(straight.p, Vector3::new(0.0, 0.0, 0.225));
+        assert_eq!(straight.r, Matrix3::identity());
+    }
+}
+
+#[cfg(test)]
+mod fd_tests {
+    use super::*;
+
+    #[test]
+    fn section_derivatives_match_finite_differences() {
+        let l = 0.45;
+        for &(x, xd, s) in &[
+            (Vector2::new(0.3, -0.5), Vector2::new(0.7, 0.2), 0.6),
+            (Vector2::new(1e-9, 0.0), Vector2::new(0.7, -0.4), 1.0),
+            (Vector2::new(0.0, 0.0), Vector2::new(0.7, -0.4), 0.5),
+            (Vector2::new(-2.0, 2.2), Vector2::new(-0.3, 0.9), 1.0),
+        ] {
+            let h = 1e-6;
+            let sec = section(l, &x, s);
+            let (sp, sm) = (section(l, &(x + xd * h), s), section(l, &(x - xd * h), s));
+            let v_fd = (sp.p - sm.p) / (2.0 * h);
+            assert!(
+                (sec.dp * xd - v_fd).norm() < 1e-8 * (1.0 + v_fd.norm()),
+                "dp"
+            );
+            let d = sp.r * sm.r.transpose();
+            let w_fd = nalgebra::UnitQuaternion::from_matrix(&d).scaled_axis() / (2.0 * h);
+            assert!(
+                (sec.om * xd - w_fd).norm() < 1e-8 * (1.0 + w_fd.norm()),
+                "om {} vs {}",
+                sec.om * xd,
+                w_fd
+            );
+            let b = section_bias(l, &x, &xd, s);
+            let a_fd = (sp.dp * xd - sm.dp * xd) / (2.0 * h);
+            assert!(
+                (b.p - a_fd).norm() < 1e-7 * (1.0 + a_fd.norm()),
+                "p bias {} vs {}",
+                b.p,
+                a_fd
+            );
+            let al_fd = (sp.om * xd - sm.om * xd) / (2.0 * h);
+            assert!(
+                (b.om - al_fd).norm() < 1e-7 * (1.0 + al_fd.norm()),
+                "om bias {} vs {}",
+                b.om,
+                al_fd
+            );
+        }
+    }
+}
