@@ -8,7 +8,7 @@
 //! For a body at `p`, `v = v0 + w0 x (p - r0) + Jv xdot`, `w = w0 + Jw xdot`.
 
 use super::params::SEGMENTS;
-use super::pcc::{section, section_bias};
+use super::pcc::section_and_bias;
 use super::robot::{BodyData, Data, Model, Vector12};
 use nalgebra::{Matrix3, Matrix3x6, UnitQuaternion, Vector2, Vector3, Vector6};
 
@@ -46,8 +46,7 @@ fn propagate(
     s: f64,
     out: &mut BodyData,
 ) {
-    let sec = section(l, xi, s);
-    let bias = section_bias(l, xi, xdi, s);
+    let (sec, bias) = section_and_bias(l, xi, xdi, s);
     let ri = &f.r;
     let rho = ri * sec.p;
     out.p = f.p + rho;

@@ -35,32 +35,47 @@ pub struct SeriesFns {
 /// Number of series terms for `w < 1`: the first omitted term of `c1` is below 1e-26.
 const SERIES_TERMS: usize = 13;
 
+/// `COEF[k-1][n] = (-1)^n / (2n + k)!`.
+const COEF: [[f64; SERIES_TERMS]; 3] = {
+    let mut t = [[0.0; SERIES_TERMS]; 3];
+    let mut k = 1;
+    while k <= 3 {
+        let mut n = 0;
+        while n < SERIES_TERMS {
+            let mut f = 1.0;
+            let mut i = 2;
+            while i <= 2 * n + k {
+                f *= i as f64;
+                i += 1;
+            }
+            t[k - 1][n] = if n % 2 == 0 { 1.0 / f } else { -1.0 / f };
+            n += 1;
+        }
+        k += 1;
+    }
+    t
+};
+
 /// Evaluates [`SeriesFns`] at `w >= 0`.
 pub fn series_fns(w: f64) -> SeriesFns {
     let mut out = SeriesFns::default();
     if w < 1.0 {
-        for k in 1..=3usize {
-            // term_n = (-1)^n w^n / (2n+k)!
-            let mut fact = (1..=k).map(|i| i as f64).product::<f64>();
+        for k in 0..3 {
+            // Horner for c, c', c'' from the same coefficients.
+            let a = &COEF[k];
             let (mut c, mut d1, mut d2) = (0.0, 0.0, 0.0);
-            let mut wn = 1.0; // w^n
-            let mut wn1 = 0.0; // w^(n-1)
-            let mut wn2 = 0.0; // w^(n-2)
-            for n in 0..SERIES_TERMS {
-                let sign = if n % 2 == 0 { 1.0 } else { -1.0 };
-                let coef = sign / fact;
-                c += coef * wn;
-                d1 += coef * n as f64 * wn1;
-                d2 += coef * (n * n.saturating_sub(1)) as f64 * wn2;
-                wn2 = wn1;
-                wn1 = if n == 0 { 1.0 } else { wn1 * w };
-                wn *= w;
-                let m = (2 * n + k) as f64;
-                fact *= (m + 1.0) * (m + 2.0);
+            for n in (0..SERIES_TERMS).rev() {
+                c = c * w + a[n];
+                if n >= 1 {
+                    d1 = d1 * w + a[n] * n as f64;
+                }
+                if n >= 2 {
+                    d2 = d2 * w + a[n] * (n * (n - 1)) as f64;
+                }
             }
-            out.c[k - 1] = c;
-            out.d1[k - 1] = d1;
-            out.d2[k - 1] = d2;
+            out.c[k] = c;
+            out.d1[k] = d1;
+            out.d2[k] = d2;
         }
     } else {
         let u = w.sqrt();
@@ -122,8 +137,21 @@ fn e_map(v: &Vector2<f64>) -> Vector3<f64> {
 /// Pose, `dp/dx` and the angular-velocity map of the section at `s` (paper
 /// eqs. 1-5 rewritten in bending coordinates; module doc).
 pub fn section(l: f64, x: &Vector2<f64>, s: f64) -> Section {
-    let w = s * s * x.norm_squared();
-    let f = series_fns(w);
+    section_from(l, x, s, &series_fns(s * s * x.norm_squared()))
+}
+
+/// [`section`] and [`section_bias`] sharing one series evaluation.
+pub fn section_and_bias(
+    l: f64,
+    x: &Vector2<f64>,
+    xd: &Vector2<f64>,
+    s: f64,
+) -> (Section, SectionBias) {
+    let f = series_fns(s * s * x.norm_squared());
+    (section_from(l, x, s, &f), bias_from(l, x, xd, s, &f))
+}
+
+fn section_from(l: f64, x: &Vector2<f64>, s: f64, f: &SeriesFns) -> Section {
     let [c1, c2, c3] = f.c;
     let rho = e_map(x) * s;
     let k = skew(&rho);
@@ -150,9 +178,11 @@ pub fn section(l: f64, x: &Vector2<f64>, s: f64) -> Section {
 
 /// Velocity-product terms of the section at `s` for bending rates `xd`.
 pub fn section_bias(l: f64, x: &Vector2<f64>, xd: &Vector2<f64>, s: f64) -> SectionBias {
+    bias_from(l, x, xd, s, &series_fns(s * s * x.norm_squared()))
+}
+
+fn bias_from(l: f64, x: &Vector2<f64>, xd: &Vector2<f64>, s: f64, f: &SeriesFns) -> SectionBias {
     let s2 = s * s;
-    let w = s2 * x.norm_squared();
-    let f = series_fns(w);
     let dw = 2.0 * s2 * x.dot(xd);
     let ddw = 2.0 * s2 * xd.norm_squared();
     let v = Vector3::new(x.x, x.y, 0.0);
