@@ -97,7 +97,7 @@ pub fn normalize(q: &Quaternion<f64>) -> Result<UnitQuaternion<f64>, AttitudeErr
         return Err(AttitudeError::NonFinite);
     }
     let n = q.norm();
-    if !(n > 1e-12) || !n.is_finite() {
+    if !n.is_finite() || n <= 1e-12 {
         return Err(AttitudeError::ZeroNorm);
     }
     Ok(UnitQuaternion::new_unchecked(q / n))

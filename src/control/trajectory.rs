@@ -105,7 +105,7 @@ impl TrapezoidProfile {
     /// boundaries and takes the value of the phase that starts there.
     pub fn eval(&self, tau: f64) -> (f64, f64, f64) {
         let (t, ta, v, a) = (self.duration, self.ta, self.vmax, self.amax);
-        if !(tau > 0.0) {
+        if tau.is_nan() || tau <= 0.0 {
             (0.0, 0.0, 0.0)
         } else if tau >= t {
             (1.0, 0.0, 0.0)
@@ -321,13 +321,31 @@ mod tests {
             TaskTrajectory::new(p0, &q0, z, &q, t0, tt, f)
         };
         assert_eq!(mk(z, q, 0.0, 0.0, 0.2), Err(TrajectoryError::Duration(0.0)));
-        assert!(matches!(mk(z, q, 0.0, f64::NAN, 0.2), Err(TrajectoryError::Duration(_))));
-        assert!(matches!(mk(z, q, 0.0, f64::INFINITY, 0.2), Err(TrajectoryError::Duration(_))));
-        assert_eq!(mk(z, q, 0.0, 1.0, 0.0), Err(TrajectoryError::AccelFrac(0.0)));
-        assert_eq!(mk(z, q, 0.0, 1.0, 0.6), Err(TrajectoryError::AccelFrac(0.6)));
-        assert!(matches!(mk(z, q, 0.0, 1.0, f64::NAN), Err(TrajectoryError::AccelFrac(_))));
+        assert!(matches!(
+            mk(z, q, 0.0, f64::NAN, 0.2),
+            Err(TrajectoryError::Duration(_))
+        ));
+        assert!(matches!(
+            mk(z, q, 0.0, f64::INFINITY, 0.2),
+            Err(TrajectoryError::Duration(_))
+        ));
+        assert_eq!(
+            mk(z, q, 0.0, 1.0, 0.0),
+            Err(TrajectoryError::AccelFrac(0.0))
+        );
+        assert_eq!(
+            mk(z, q, 0.0, 1.0, 0.6),
+            Err(TrajectoryError::AccelFrac(0.6))
+        );
+        assert!(matches!(
+            mk(z, q, 0.0, 1.0, f64::NAN),
+            Err(TrajectoryError::AccelFrac(_))
+        ));
         assert!(mk(z, q, 0.0, 1.0, 0.5).is_ok());
-        assert_eq!(mk(z, q, f64::NAN, 1.0, 0.2), Err(TrajectoryError::NonFinite("t0")));
+        assert_eq!(
+            mk(z, q, f64::NAN, 1.0, 0.2),
+            Err(TrajectoryError::NonFinite("t0"))
+        );
         assert_eq!(
             mk(Vector3::new(f64::NAN, 0.0, 0.0), q, 0.0, 1.0, 0.2),
             Err(TrajectoryError::NonFinite("p0"))
@@ -347,13 +365,29 @@ mod tests {
                 let s = task.sample(t);
                 assert_eq!(s.p, p0);
                 assert_eq!(s.q, q0);
-                assert_eq!((s.v, s.a, s.w, s.dw), (Vector3::zeros(), Vector3::zeros(), Vector3::zeros(), Vector3::zeros()));
+                assert_eq!(
+                    (s.v, s.a, s.w, s.dw),
+                    (
+                        Vector3::zeros(),
+                        Vector3::zeros(),
+                        Vector3::zeros(),
+                        Vector3::zeros()
+                    )
+                );
             }
             for &t in &[task.t_end(), task.t_end() + 3.0, f64::INFINITY] {
                 let s = task.sample(t);
                 assert_eq!(s.p, pg);
                 assert_eq!(s.q, qg);
-                assert_eq!((s.v, s.a, s.w, s.dw), (Vector3::zeros(), Vector3::zeros(), Vector3::zeros(), Vector3::zeros()));
+                assert_eq!(
+                    (s.v, s.a, s.w, s.dw),
+                    (
+                        Vector3::zeros(),
+                        Vector3::zeros(),
+                        Vector3::zeros(),
+                        Vector3::zeros()
+                    )
+                );
             }
             // just before the end the pose is within O(h^2) of the goal
             let s = task.sample(task.t_end() - 1e-6);
@@ -388,11 +422,19 @@ mod tests {
             let vmax = task.peak_speed();
             let amax = task.distance() * pr.accel();
             let d = 1e-9;
-            for tb in [t0, t0 + pr.ramp_time(), task.t_end() - pr.ramp_time(), task.t_end()] {
+            for tb in [
+                t0,
+                t0 + pr.ramp_time(),
+                task.t_end() - pr.ramp_time(),
+                task.t_end(),
+            ] {
                 let (a, b) = (task.sample(tb - d), task.sample(tb + d));
                 assert!((a.p - b.p).norm() <= 2.0 * d * vmax * (1.0 + 1e-6) + 1e-15);
                 assert!((a.v - b.v).norm() <= 2.0 * d * amax * (1.0 + 1e-6) + 1e-15);
-                assert!((a.w - b.w).norm() <= 2.0 * d * task.angle() * pr.accel() * (1.0 + 1e-6) + 1e-15);
+                assert!(
+                    (a.w - b.w).norm()
+                        <= 2.0 * d * task.angle() * pr.accel() * (1.0 + 1e-6) + 1e-15
+                );
                 assert!((a.q.into_inner() - b.q.into_inner()).norm() < 1e-8);
             }
             // dense grid: Lipschitz bounds hold everywhere, quaternion has no sign jump
@@ -403,7 +445,10 @@ mod tests {
                 let s = task.sample(t);
                 assert!((s.p - prev.p).norm() <= h * vmax * (1.0 + 1e-9) + 1e-15);
                 assert!((s.v - prev.v).norm() <= h * amax * (1.0 + 1e-9) + 1e-15);
-                assert!((s.q.into_inner() - prev.q.into_inner()).norm() <= h * task.peak_angular_speed() * 0.5 * (1.0 + 1e-6) + 1e-15);
+                assert!(
+                    (s.q.into_inner() - prev.q.into_inner()).norm()
+                        <= h * task.peak_angular_speed() * 0.5 * (1.0 + 1e-6) + 1e-15
+                );
                 prev = s;
                 t += h;
             }

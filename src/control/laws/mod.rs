@@ -45,7 +45,7 @@ pub use explicit_time::ExplicitTime;
 pub use finite_time::{FiniteTime, FiniteTimePower};
 pub use predefined_time::PredefinedTime;
 pub use proportional::Proportional;
-pub use sliding::SlidingSurface;
+pub use sliding::{sat, SlidingSurface};
 
 use nalgebra::SVector;
 use std::fmt;
@@ -261,7 +261,7 @@ pub(crate) mod testutil {
         /// random vectors of norm in (0, r_max]: even draws uniform in the
         /// norm, odd draws log-uniform over four decades
         pub fn ball<const N: usize>(&mut self, k: usize, r_max: f64) -> SVector<f64, N> {
-            let r = if k % 2 == 0 {
+            let r = if k.is_multiple_of(2) {
                 r_max * (1.0 - self.uniform())
             } else {
                 r_max * 10f64.powf(-4.0 * self.uniform())

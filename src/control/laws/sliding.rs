@@ -14,7 +14,8 @@
 //! | finite-time | [`super::FiniteTimePower`]`(beta, g)` | `de + beta sig(e)^g` | `beta g |e|_d^(g-1) de` |
 //! | conventional | [`super::Proportional`]`(lambda)` ([`SlidingSurface::linear`]) | `de + lambda e` | `lambda de` |
 //!
-//! `k1 = e_sc^m/(m T_c)`, `|e|_d = max(|e|, delta)`, `delta = 1e-6`.
+//! `k1 = e_sc^m/(m T_c)`, `|e|_d = max(|e|, delta)`, `delta = 1e-6`. The
+//! robust term uses [`sat`].
 
 use super::{floor_abs, signed_speed, LawError, Proportional, RadialLaw};
 use nalgebra::SVector;
@@ -70,6 +71,24 @@ impl<L: RadialLaw> SlidingSurface<L> {
     ) -> SVector<f64, N> {
         self.phi_derivative(e).component_mul(de)
     }
+}
+
+/// Boundary-layer saturation of the robust term `k sat(s/phi)` (paper eq. 72,
+/// MODEL-NOTES.md section 7, `phi = 0.05`): elementwise `clamp(s_i/phi, -1, 1)`.
+/// `phi <= 0` (or `NaN`) gives the discontinuous `sign(s_i)` (0 at 0); a `NaN`
+/// component stays `NaN`.
+pub fn sat<const N: usize>(s: &SVector<f64, N>, phi: f64) -> SVector<f64, N> {
+    s.map(|x| {
+        if x.is_nan() {
+            x
+        } else if phi > 0.0 {
+            (x / phi).clamp(-1.0, 1.0)
+        } else if x == 0.0 {
+            0.0
+        } else {
+            x.signum()
+        }
+    })
 }
 
 impl SlidingSurface<Proportional> {
@@ -133,6 +152,16 @@ mod tests {
         let bound = k1 * (1.0 - m) * 1e-6f64.powf(-m);
         assert!((s.phi_rate(&e, &de)[3] - bound * 0.5).abs() < 1e-9);
         assert!(s.phi_rate(&e, &de).iter().all(|v| v.is_finite()));
+    }
+
+    #[test]
+    fn saturation() {
+        let s = Vector6::new(-1.0, -0.05, -0.01, 0.0, 0.02, 0.3);
+        let out = sat(&s, 0.05);
+        let expect = Vector6::new(-1.0, -1.0, -0.2, 0.0, 0.4, 1.0);
+        assert!((out - expect).norm() < 1e-15);
+        assert_eq!(sat(&s, 0.0), Vector6::new(-1.0, -1.0, -1.0, 0.0, 1.0, 1.0));
+        assert!(sat(&Vector6::repeat(f64::NAN), 0.05)[0].is_nan());
     }
 
     #[test]
