@@ -6,6 +6,7 @@
 //! writer, by the generated documentation and by the tests. Nothing in here
 //! knows about any particular model.
 
+pub mod sample;
 pub mod writer;
 
 /// `causality` attribute of a ScalarVariable (FMI 2.0 section 2.2.7).
@@ -99,6 +100,31 @@ pub struct BaseUnit {
     pub offset: f64,
 }
 
+impl BaseUnit {
+    /// Dimensionless, factor 1, offset 0 (unlike `Default`, whose factor is 0).
+    pub const ONE: BaseUnit = BaseUnit {
+        kg: 0,
+        m: 0,
+        s: 0,
+        a: 0,
+        k: 0,
+        mol: 0,
+        cd: 0,
+        rad: 0,
+        factor: 1.0,
+        offset: 0.0,
+    };
+
+    /// The factor as written: 0 (the `Default` value) means the XSD default 1.
+    pub fn effective_factor(&self) -> f64 {
+        if self.factor == 0.0 {
+            1.0
+        } else {
+            self.factor
+        }
+    }
+}
+
 /// `<DisplayUnit name factor offset>`.
 #[derive(Clone, Debug, PartialEq)]
 pub struct DisplayUnit {
@@ -190,5 +216,25 @@ impl ModelDescription {
     /// Variable with this name, if any.
     pub fn variable_by_name(&self, name: &str) -> Option<&ScalarVariable> {
         self.variables.iter().find(|v| v.name == name)
+    }
+    /// This description with [`ModelDescription::guid`] set to
+    /// [`writer::guid`] of the rest (any change of interface or defaults
+    /// changes it).
+    pub fn with_guid(mut self) -> Self {
+        self.guid = String::new();
+        self.guid = writer::guid(&self);
+        self
+    }
+    /// The `modelDescription.xml` text ([`writer::to_xml`]).
+    pub fn to_xml(&self) -> String {
+        writer::to_xml(self)
+    }
+    /// 1-based index of the variable with this value reference in
+    /// `ModelVariables` (as used by `ModelStructure`), if any.
+    pub fn index_of(&self, vr: u32) -> Option<usize> {
+        self.variables
+            .iter()
+            .position(|v| v.value_reference == vr)
+            .map(|i| i + 1)
     }
 }

@@ -1,0 +1,6 @@
+fn main() {
+    print!(
+        "{}",
+        model_description::writer::to_xml(&model_description::sample::sample())
+    );
+}
