@@ -1,0 +1,204 @@
+//! Command-line interface of `fmu-build`.
+
+use std::path::{Path, PathBuf};
+
+use model_description::sample::sample;
+use model_description::ModelDescription;
+
+use crate::cargo::{build_shared_library, target_dir, workspace_root};
+use crate::fmu::{check_description, write_fmu, write_xml, BuiltFmu};
+
+const USAGE: &str = "\
+usage: fmu-build <command> [options]
+
+commands:
+  build [--out DIR] [--profile PROFILE]
+        build libspacerobot.so (cargo, default profile release) and package
+        every registered FMU as DIR/<ModelIdentifier>.fmu (default target/fmu)
+  xml [--out DIR]
+        write every FMU's modelDescription.xml to DIR/<ModelIdentifier>.xml
+        (default modelDescription/generated, the checked-in copies)
+  run [--out DIR] [--profile PROFILE]
+        build the FMUs, then run the main job (not implemented yet)
+  sample [--out DIR] [--so PATH]
+        developer aid: write the writer's sample description as
+        DIR/WriterSample.xml and DIR/WriterSample.fmu (default
+        target/fmu-sample), packaged with PATH or the built libspacerobot.so
+  help  show this text
+";
+
+/// Parsed options of a subcommand.
+#[derive(Debug, Default, PartialEq)]
+struct Opts {
+    out: Option<PathBuf>,
+    profile: Option<String>,
+    so: Option<PathBuf>,
+}
+
+fn parse_opts(args: &[String], allowed: &[&str]) -> Result<Opts, String> {
+    let mut o = Opts::default();
+    let mut it = args.iter();
+    while let Some(a) = it.next() {
+        let (key, inline) = match a.split_once('=') {
+            Some((k, v)) if k.starts_with("--") => (k, Some(v.to_string())),
+            _ => (a.as_str(), None),
+        };
+        if !allowed.contains(&key) {
+            return Err(format!("unexpected argument {a:?}"));
+        }
+        let value = match inline {
+            Some(v) => v,
+            None => it
+                .next()
+                .cloned()
+                .ok_or_else(|| format!("{key} needs a value"))?,
+        };
+        match key {
+            "--out" => o.out = Some(PathBuf::from(value)),
+            "--profile" => o.profile = Some(value),
+            "--so" => o.so = Some(PathBuf::from(value)),
+            _ => unreachable!(),
+        }
+    }
+    Ok(o)
+}
+
+/// Every registered FMU description, checked.
+fn descriptions() -> Result<Vec<&'static ModelDescription>, String> {
+    let mds: Vec<_> = spacerobot::fmus::registry()
+        .iter()
+        .map(|e| (e.description)())
+        .collect();
+    for md in &mds {
+        check_description(md)?;
+    }
+    let mut ids: Vec<&str> = mds
+        .iter()
+        .map(|m| m.co_simulation.model_identifier.as_str())
+        .collect();
+    ids.sort_unstable();
+    if let Some(w) = ids.windows(2).find(|w| w[0] == w[1]) {
+        return Err(format!("model identifier {} is registered twice", w[0]));
+    }
+    Ok(mds)
+}
+
+fn report(b: &BuiltFmu) {
+    println!(
+        "built {}: {} ({} bytes, GUID {})",
+        b.model_identifier,
+        b.path.display(),
+        b.size,
+        b.guid
+    );
+}
+
+/// `build`: the shared library, then one .fmu per registry entry.
+pub fn build(out: &Path, profile: &str) -> Result<Vec<BuiltFmu>, String> {
+    let mds = descriptions()?;
+    let so = build_shared_library(profile)?;
+    if mds.is_empty() {
+        println!("the FMU registry (spacerobot::fmus::registry) is empty: no FMU to package");
+    }
+    let mut built = Vec::new();
+    for md in mds {
+        let b = write_fmu(out, md, &so)?;
+        report(&b);
+        built.push(b);
+    }
+    Ok(built)
+}
+
+fn run_cmd(cmd: &str, rest: &[String]) -> Result<(), String> {
+    match cmd {
+        "build" | "run" => {
+            let o = parse_opts(rest, &["--out", "--profile"])?;
+            let out = o.out.unwrap_or_else(|| target_dir().join("fmu"));
+            let built = build(&out, o.profile.as_deref().unwrap_or("release"))?;
+            if cmd == "run" {
+                println!(
+                    "{} FMU(s) in {}; the main job runner is not implemented yet, nothing else to run",
+                    built.len(),
+                    out.display()
+                );
+            }
+            Ok(())
+        }
+        "xml" => {
+            let o = parse_opts(rest, &["--out"])?;
+            let out = o
+                .out
+                .unwrap_or_else(|| workspace_root().join("modelDescription/generated"));
+            let mds = descriptions()?;
+            if mds.is_empty() {
+                println!("the FMU registry is empty: no modelDescription.xml to write");
+            }
+            for md in mds {
+                println!("wrote {}", write_xml(&out, md)?.display());
+            }
+            Ok(())
+        }
+        "sample" => {
+            let o = parse_opts(rest, &["--out", "--so"])?;
+            let out = o.out.unwrap_or_else(|| target_dir().join("fmu-sample"));
+            let so = match o.so {
+                Some(p) => p,
+                None => build_shared_library("release")?,
+            };
+            let md = sample();
+            println!("wrote {}", write_xml(&out, &md)?.display());
+            report(&write_fmu(&out, &md, &so)?);
+            Ok(())
+        }
+        "help" | "--help" | "-h" => {
+            print!("{USAGE}");
+            Ok(())
+        }
+        other => Err(format!("unknown command {other:?}\n\n{USAGE}")),
+    }
+}
+
+/// Runs the CLI with `args` (without the program name); returns the exit code.
+pub fn main(args: Vec<String>) -> i32 {
+    let Some((cmd, rest)) = args.split_first() else {
+        eprint!("{USAGE}");
+        return 2;
+    };
+    match run_cmd(cmd, rest) {
+        Ok(()) => 0,
+        Err(e) => {
+            eprintln!("fmu-build: error: {e}");
+            1
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn s(v: &[&str]) -> Vec<String> {
+        v.iter().map(|x| x.to_string()).collect()
+    }
+
+    #[test]
+    fn parses_options() {
+        let o = parse_opts(
+            &s(&["--out", "d", "--profile=dev"]),
+            &["--out", "--profile"],
+        )
+        .unwrap();
+        assert_eq!(o.out, Some(PathBuf::from("d")));
+        assert_eq!(o.profile.as_deref(), Some("dev"));
+        assert!(parse_opts(&s(&["--so", "x"]), &["--out"]).is_err());
+        assert!(parse_opts(&s(&["--out"]), &["--out"]).is_err());
+        assert!(parse_opts(&s(&["stray"]), &["--out"]).is_err());
+    }
+
+    #[test]
+    fn unknown_command_fails() {
+        assert_eq!(main(s(&["frobnicate"])), 1);
+        assert_eq!(main(vec![]), 2);
+        assert_eq!(main(s(&["help"])), 0);
+    }
+}

@@ -1,0 +1,9 @@
+//! Library behind the `fmu-build` CLI: deterministic zip archives
+//! ([`archive`]), FMU packaging ([`fmu`]), generated documentation
+//! ([`docs`]), building the shared library ([`cargo`]) and the CLI ([`cli`]).
+
+pub mod archive;
+pub mod cargo;
+pub mod cli;
+pub mod docs;
+pub mod fmu;

@@ -1,0 +1,169 @@
+//! Packaging tests with the writer's sample description and a stand-in
+//! shared library: archive structure, metadata and byte-identical rebuilds.
+
+use std::io::{Cursor, Read};
+use std::path::PathBuf;
+
+use fmu_build::archive::{zip_bytes, ArchiveEntry};
+use fmu_build::docs::index_html;
+use fmu_build::fmu::{check_description, fmu_entries, write_fmu};
+use model_description::sample::{sample, SAMPLE_IDENTIFIER};
+use model_description::writer::to_xml;
+use zip::{CompressionMethod, ZipArchive};
+
+const FAKE_SO: &[u8] = b"\x7fELF stand-in shared library bytes for packaging tests";
+
+fn scratch(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("fmu-build-test-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+#[test]
+fn fmu_layout_and_metadata() {
+    let md = sample();
+    let bytes = zip_bytes(&fmu_entries(&md, FAKE_SO.to_vec())).unwrap();
+    let mut z = ZipArchive::new(Cursor::new(bytes)).unwrap();
+    let so_name = format!("binaries/linux64/{SAMPLE_IDENTIFIER}.so");
+    let names: Vec<String> = (0..z.len())
+        .map(|i| z.by_index(i).unwrap().name().unwrap().to_string())
+        .collect();
+    assert_eq!(
+        names,
+        [
+            "modelDescription.xml",
+            "binaries/",
+            "binaries/linux64/",
+            so_name.as_str(),
+            "documentation/",
+            "documentation/index.html"
+        ]
+    );
+    for i in 0..z.len() {
+        let mut f = z.by_index(i).unwrap();
+        let t = f.last_modified().expect("timestamp");
+        assert_eq!(
+            (
+                t.year(),
+                t.month(),
+                t.day(),
+                t.hour(),
+                t.minute(),
+                t.second()
+            ),
+            (1980, 1, 1, 0, 0, 0)
+        );
+        let mode = f.unix_mode().expect("unix mode") & 0o777;
+        let name = f.name().unwrap().to_string();
+        if f.is_dir() {
+            assert_eq!(mode, 0o755, "{name}");
+        } else {
+            assert_eq!(f.compression(), CompressionMethod::Deflated, "{name}");
+            assert_eq!(
+                mode,
+                if name.ends_with(".so") { 0o755 } else { 0o644 },
+                "{name}"
+            );
+            let mut data = Vec::new();
+            f.read_to_end(&mut data).unwrap();
+            match name.as_str() {
+                "modelDescription.xml" => assert_eq!(data, to_xml(&md).into_bytes()),
+                "documentation/index.html" => assert_eq!(data, index_html(&md).into_bytes()),
+                _ => assert_eq!(data, FAKE_SO),
+            }
+        }
+    }
+}
+
+#[test]
+fn repeated_builds_are_byte_identical() {
+    let (a, b) = (scratch("a"), scratch("b"));
+    let so = a.join("lib.so");
+    std::fs::write(&so, FAKE_SO).unwrap();
+    let fa = write_fmu(&a.join("out"), &sample(), &so).unwrap();
+    let fb = write_fmu(&b.join("out"), &sample(), &so).unwrap();
+    assert_eq!(
+        fa.path.file_name().unwrap(),
+        format!("{SAMPLE_IDENTIFIER}.fmu").as_str()
+    );
+    assert_eq!(fa.guid, sample().guid);
+    let (ba, bb) = (
+        std::fs::read(&fa.path).unwrap(),
+        std::fs::read(&fb.path).unwrap(),
+    );
+    assert_eq!(ba.len() as u64, fa.size);
+    assert!(ba == bb, "two builds of the same FMU differ");
+    // A different binary gives a different archive.
+    std::fs::write(&so, b"other").unwrap();
+    let fc = write_fmu(&b.join("out2"), &sample(), &so).unwrap();
+    assert_ne!(std::fs::read(fc.path).unwrap(), ba);
+    let _ = std::fs::remove_dir_all(a);
+    let _ = std::fs::remove_dir_all(b);
+}
+
+#[test]
+fn archive_rejects_bad_paths() {
+    for p in ["", "/abs", "a/../b", "a\\b", "dir/", "a//b", "./a"] {
+        assert!(
+            zip_bytes(&[ArchiveEntry::file(p, "x")]).is_err(),
+            "{p:?} accepted"
+        );
+    }
+    let dup = [
+        ArchiveEntry::file("a/b", "1"),
+        ArchiveEntry::file("a/b", "2"),
+    ];
+    assert!(zip_bytes(&dup).is_err());
+    // Directories appear once, before their first file, in entry order.
+    let bytes = zip_bytes(&[
+        ArchiveEntry::file("z/1", "1"),
+        ArchiveEntry::file("a/2", "2"),
+        ArchiveEntry::file("z/3", "3"),
+    ])
+    .unwrap();
+    let mut z = ZipArchive::new(Cursor::new(bytes)).unwrap();
+    let names: Vec<String> = (0..z.len())
+        .map(|i| z.by_index(i).unwrap().name().unwrap().to_string())
+        .collect();
+    assert_eq!(names, ["z/", "z/1", "a/", "a/2", "z/3"]);
+}
+
+#[test]
+fn stale_guid_is_rejected() {
+    let mut md = sample();
+    md.model_name.push('!');
+    let err = check_description(&md).unwrap_err();
+    assert!(err.contains("GUID"), "{err}");
+    assert!(check_description(&md.with_guid()).is_ok());
+    let mut bad = sample();
+    bad.co_simulation.model_identifier = "has space".into();
+    assert!(check_description(&bad.with_guid()).is_err());
+}
+
+#[test]
+fn documentation_lists_variables_units_and_paper() {
+    let md = sample();
+    let html = index_html(&md);
+    assert!(html.starts_with("<!DOCTYPE html>"));
+    assert!(!html.to_ascii_lowercase().contains("<script"));
+    for v in &md.variables {
+        assert!(
+            html.contains(&format!("<code>{}</code>", v.name)),
+            "{}",
+            v.name
+        );
+    }
+    assert!(html.contains("Joint angle &lt;input&gt; &amp; &quot;quoted&quot;"));
+    assert!(html.contains("rad (shown in deg)"));
+    assert!(html.contains("deg = 57.29577951308232 &times; rad"));
+    assert!(html.contains("kg&middot;m<sup>-1</sup>&middot;s<sup>-2</sup>"));
+    assert!(html.contains("<th>Step size</th><td class=\"num\">0.001</td>"));
+    assert!(html.contains("Appl") && html.contains("2025, 15, 2730"));
+    assert!(html.contains(&md.guid));
+    // One data row per variable, unit and log category.
+    assert_eq!(
+        html.matches("<tr><td>").count(),
+        md.variables.len() + md.units.len() + md.log_categories.len()
+    );
+}
