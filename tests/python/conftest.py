@@ -1,0 +1,52 @@
+"""Fixtures for the Python tests: where the built FMUs are, which FMUs are
+expected (one per checked-in modelDescription/generated/<id>.xml) and a
+helper to run the fmu-build CLI."""
+
+import os
+import subprocess
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+FMU_DIR = ROOT / "target" / "fmu"
+GOLDEN_DIR = ROOT / "modelDescription" / "generated"
+
+
+def expected_ids():
+    """Model identifiers of the registered FMUs (the Rust golden test keeps
+    one checked-in XML per registry entry)."""
+    return sorted(p.stem for p in GOLDEN_DIR.glob("*.xml"))
+
+
+def fmu_ids():
+    """Expected FMUs plus any other .fmu found in target/fmu."""
+    found = {p.stem for p in FMU_DIR.glob("*.fmu")}
+    return sorted(found | set(expected_ids()))
+
+
+def run_fmu_build(*args):
+    """Runs `cargo run --release -p fmu-build -- ARGS` in the repo; returns stdout."""
+    cargo = os.environ.get("CARGO", "cargo")
+    cmd = [cargo, "run", "--release", "-q", "-p", "fmu-build", "--", *map(str, args)]
+    res = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True)
+    assert res.returncode == 0, f"{' '.join(cmd)} failed:\n{res.stdout}\n{res.stderr}"
+    return res.stdout
+
+
+@pytest.fixture(params=fmu_ids())
+def fmu_path(request):
+    """Path of one built FMU; fails (not skips) if an expected one is missing."""
+    path = FMU_DIR / f"{request.param}.fmu"
+    if not path.is_file():
+        pytest.fail(f"{path} is missing: run `cargo run --release -p fmu-build -- build` first")
+    return path
+
+
+@pytest.fixture(scope="session")
+def sample_dir(tmp_path_factory):
+    """Folder with WriterSample.xml and WriterSample.fmu from `fmu-build sample`."""
+    out = tmp_path_factory.mktemp("sample")
+    run_fmu_build("sample", "--out", out)
+    assert (out / "WriterSample.xml").is_file() and (out / "WriterSample.fmu").is_file()
+    return out
