@@ -23,10 +23,16 @@ pub struct ModelError {
 
 impl ModelError {
     pub fn error(message: impl Into<String>) -> Self {
-        Self { status: ModelStatus::Error, message: message.into() }
+        Self {
+            status: ModelStatus::Error,
+            message: message.into(),
+        }
     }
     pub fn discard(message: impl Into<String>) -> Self {
-        Self { status: ModelStatus::Discard, message: message.into() }
+        Self {
+            status: ModelStatus::Discard,
+            message: message.into(),
+        }
     }
 }
 

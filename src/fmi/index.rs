@@ -1,0 +1,164 @@
+//! Precomputed value-reference index of a [`ModelDescription`]: vr ->
+//! variable position, its type and the states in which it may be set
+//! (FMI 2.0 standard section 2.2.7 and footnotes 1, 3, 6 of the table in
+//! section 4.2.4). Built once per instance at `fmi2Instantiate`, so the hot
+//! path of `fmi2Get*`/`fmi2Set*` is an array lookup.
+
+use model_description::{
+    Causality, Initial, ModelDescription, ScalarVariable, VarType, Variability,
+};
+
+use super::state::{MachineState, StateMask};
+
+/// Type of a variable (there are no String variables).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Kind {
+    Real,
+    Integer,
+    Boolean,
+}
+
+impl Kind {
+    /// The FMI type name.
+    pub fn name(self) -> &'static str {
+        match self {
+            Kind::Real => "Real",
+            Kind::Integer => "Integer",
+            Kind::Boolean => "Boolean",
+        }
+    }
+
+    fn of(var: &ScalarVariable) -> Kind {
+        match var.var_type {
+            VarType::Real { .. } => Kind::Real,
+            VarType::Integer { .. } => Kind::Integer,
+            VarType::Boolean { .. } => Kind::Boolean,
+        }
+    }
+}
+
+/// What the layer needs to know about one variable on the hot path.
+#[derive(Clone, Copy, Debug)]
+pub struct VarInfo {
+    pub kind: Kind,
+    /// States in which `fmi2Set*` may change this variable.
+    pub settable: StateMask,
+}
+
+/// Largest vr range stored densely, relative to the variable count.
+const DENSE_LIMIT: u64 = 4096;
+
+enum Lookup {
+    /// `slots[vr]` = position + 1 (0: no such vr).
+    Dense(Vec<u32>),
+    /// Sorted `(vr, position)` pairs, for sparse value references.
+    Sparse(Vec<(u32, u32)>),
+}
+
+/// vr -> (position in `description.variables`, [`VarInfo`]).
+pub struct VarIndex {
+    lookup: Lookup,
+    info: Vec<VarInfo>,
+}
+
+/// States in which `var` may be set (section 2.2.7). Outputs, calculated
+/// parameters, independent variables and constants never; fixed parameters in
+/// instantiated/initializationMode; tunable parameters also in stepComplete;
+/// inputs in initializationMode and stepComplete, and in instantiated if they
+/// have a start value; locals only where their `initial` allows it.
+pub fn settable_states(var: &ScalarVariable) -> StateMask {
+    let inst = MachineState::Instantiated.bit();
+    let init = MachineState::InitializationMode.bit();
+    let complete = MachineState::StepComplete.bit();
+    let has_start = match var.var_type {
+        VarType::Real { start, .. } => start.is_some(),
+        VarType::Integer { start, .. } => start.is_some(),
+        VarType::Boolean { start } => start.is_some(),
+    };
+    if var.variability == Variability::Constant {
+        return 0;
+    }
+    match var.causality {
+        Causality::Output | Causality::CalculatedParameter | Causality::Independent => 0,
+        Causality::Parameter => match var.variability {
+            Variability::Tunable => inst | init | complete,
+            _ => inst | init,
+        },
+        Causality::Input => {
+            if has_start {
+                inst | init | complete
+            } else {
+                init | complete
+            }
+        }
+        Causality::Local => match (var.initial, has_start) {
+            (Some(Initial::Exact), true) => inst | init,
+            (Some(Initial::Approx), true) => inst,
+            _ => 0,
+        },
+    }
+}
+
+impl VarIndex {
+    /// Builds the index; a duplicate value reference is an error (names both).
+    pub fn build(desc: &ModelDescription) -> Result<Self, String> {
+        let n = desc.variables.len();
+        let info: Vec<VarInfo> = desc
+            .variables
+            .iter()
+            .map(|v| VarInfo {
+                kind: Kind::of(v),
+                settable: settable_states(v),
+            })
+            .collect();
+        let mut pairs: Vec<(u32, u32)> = desc
+            .variables
+            .iter()
+            .enumerate()
+            .map(|(i, v)| (v.value_reference, i as u32))
+            .collect();
+        pairs.sort_unstable();
+        for w in pairs.windows(2) {
+            if w[0].0 == w[1].0 {
+                return Err(format!(
+                    "value reference {} is used by both '{}' and '{}'",
+                    w[0].0,
+                    desc.variables[w[0].1 as usize].name,
+                    desc.variables[w[1].1 as usize].name
+                ));
+            }
+        }
+        let max_vr = pairs.last().map(|p| p.0 as u64).unwrap_or(0);
+        let lookup = if max_vr < DENSE_LIMIT + 4 * n as u64 {
+            let mut slots = vec![0u32; max_vr as usize + 1];
+            for &(vr, pos) in &pairs {
+                slots[vr as usize] = pos + 1;
+            }
+            Lookup::Dense(slots)
+        } else {
+            Lookup::Sparse(pairs)
+        };
+        Ok(Self { lookup, info })
+    }
+
+    /// Position of the variable with value reference `vr`.
+    #[inline]
+    pub fn position(&self, vr: u32) -> Option<usize> {
+        match &self.lookup {
+            Lookup::Dense(slots) => match slots.get(vr as usize) {
+                Some(&p) if p != 0 => Some(p as usize - 1),
+                _ => None,
+            },
+            Lookup::Sparse(pairs) => pairs
+                .binary_search_by_key(&vr, |p| p.0)
+                .ok()
+                .map(|i| pairs[i].1 as usize),
+        }
+    }
+
+    /// Info of the variable at `pos`.
+    #[inline]
+    pub fn info(&self, pos: usize) -> VarInfo {
+        self.info[pos]
+    }
+}

@@ -1,0 +1,992 @@
+//! The safe-Rust core of one FMU instance. Each method mirrors one FMI 2.0
+//! function (standard sections 2.1 and 4.2), checks the state machine through
+//! [`super::state::allowed`], validates its arguments, calls the model and
+//! returns the `fmi2Status`. Every `fmi2Error` puts the instance into the
+//! error state and is logged; the C ABI in [`super::abi`] only converts
+//! pointers into the `Option`s and slices these methods take (`None` = a NULL
+//! pointer where the array length is > 0).
+
+use std::any::Any;
+use std::ffi::c_int;
+use std::fmt;
+
+use model_description::ModelDescription;
+
+use super::fmustate::{FmuState, LayerState};
+use super::index::{Kind, VarIndex};
+use super::logging::{LogCategory, LogSink, Logger, OptList};
+use super::model::{FmuEntry, FmuModel, ModelError, ModelResult, ModelStatus};
+use super::state::{allowed, Func, MachineState};
+use super::types::{Fmi2Status, Fmi2StatusKind, Fmi2Type};
+
+/// Relative tolerance of the communication point check in `fmi2DoStep`.
+pub const TIME_TOLERANCE: f64 = 1e-9;
+
+/// One instance of an FMU: its model, the layer's state and its logger.
+pub struct Instance {
+    name: String,
+    description: &'static ModelDescription,
+    index: VarIndex,
+    model: Box<dyn FmuModel>,
+    layer: LayerState,
+    logger: Logger,
+    scratch_real: Vec<f64>,
+    scratch_int: Vec<i32>,
+    scratch_bool: Vec<bool>,
+}
+
+/// Starts a method: sets the function for the log prefix, traces the call
+/// (formatted only if `logCalls` is on) and returns `fmi2Error` if the state
+/// machine forbids the call.
+macro_rules! enter {
+    ($self:ident, $func:expr) => {
+        enter!($self, $func, "")
+    };
+    ($self:ident, $func:expr, $($fmt:tt)*) => {{
+        $self.logger.begin($func);
+        if $self.logger.enabled(LogCategory::Calls) {
+            $self.logger.call(format_args!($($fmt)*));
+        }
+        if !allowed($func, $self.layer.machine) {
+            return $self.forbidden();
+        }
+    }};
+}
+
+/// Why a value reference was rejected.
+enum BadVr {
+    Unknown,
+    WrongType(usize),
+}
+
+/// Text of a panic payload.
+fn panic_text(payload: &(dyn Any + Send)) -> &str {
+    if let Some(s) = payload.downcast_ref::<&str>() {
+        s
+    } else if let Some(s) = payload.downcast_ref::<String>() {
+        s
+    } else {
+        "(non-string panic payload)"
+    }
+}
+
+impl Instance {
+    /// `fmi2Instantiate` (section 2.1.5): finds the entry of `entries` whose
+    /// GUID is `guid` and builds a fresh instance in the instantiated state.
+    /// Fails (reason logged through `sink`) for a type other than
+    /// Co-Simulation, an unknown GUID, an inconsistent description or a panic
+    /// of the model constructor.
+    pub fn instantiate(
+        entries: &[FmuEntry],
+        instance_name: &str,
+        fmu_type: c_int,
+        guid: &str,
+        sink: Option<Box<dyn LogSink>>,
+        logging_on: bool,
+    ) -> Option<Instance> {
+        let mut logger = Logger::new(sink, logging_on);
+        logger.begin(Func::Instantiate);
+        if logger.enabled(LogCategory::Calls) {
+            logger.call(format_args!(
+                "instanceName=\"{instance_name}\", fmuType={fmu_type}, fmuGUID=\"{guid}\", loggingOn={logging_on}"
+            ));
+        }
+        match Fmi2Type::from_raw(fmu_type) {
+            Some(Fmi2Type::CoSimulation) => {}
+            Some(Fmi2Type::ModelExchange) => {
+                logger.error(format_args!(
+                    "fmuType fmi2ModelExchange is not supported: this FMU implements Co-Simulation only"
+                ));
+                return None;
+            }
+            None => {
+                logger.error(format_args!("fmuType {fmu_type} is not an fmi2Type"));
+                return None;
+            }
+        }
+        let Some(entry) = entries.iter().find(|e| (e.description)().guid == guid) else {
+            logger.error(format_args!(
+                "fmuGUID \"{guid}\" does not match the GUID of any FMU in this binary"
+            ));
+            return None;
+        };
+        let description = (entry.description)();
+        let index = match VarIndex::build(description) {
+            Ok(ix) => ix,
+            Err(e) => {
+                logger.error(format_args!(
+                    "invalid model description of '{}': {e}",
+                    description.model_name
+                ));
+                return None;
+            }
+        };
+        let model = match std::panic::catch_unwind(entry.instantiate) {
+            Ok(m) => m,
+            Err(p) => {
+                logger.error(format_args!(
+                    "panic while creating the model: {}",
+                    panic_text(&*p)
+                ));
+                return None;
+            }
+        };
+        Some(Instance {
+            name: instance_name.to_string(),
+            description,
+            index,
+            model,
+            layer: LayerState::fresh(),
+            logger,
+            scratch_real: Vec::new(),
+            scratch_int: Vec::new(),
+            scratch_bool: Vec::new(),
+        })
+    }
+
+    /// Instance name given to `fmi2Instantiate`.
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+
+    /// The FMU's description.
+    pub fn description(&self) -> &'static ModelDescription {
+        self.description
+    }
+
+    /// Current state of the state machine.
+    pub fn state(&self) -> MachineState {
+        self.layer.machine
+    }
+
+    /// Expected communication point of the next `fmi2DoStep`.
+    pub fn time(&self) -> f64 {
+        self.layer.time
+    }
+
+    /// Number of successful `fmi2DoStep` calls since instantiation/reset.
+    pub fn step_count(&self) -> u64 {
+        self.layer.step_count
+    }
+
+    // ----- helpers -------------------------------------------------------
+
+    /// Logs an error, enters the error state, returns `fmi2Error`.
+    #[cold]
+    fn fail(&mut self, args: fmt::Arguments<'_>) -> Fmi2Status {
+        self.logger.error(args);
+        self.layer.machine = MachineState::Error;
+        Fmi2Status::Error
+    }
+
+    #[cold]
+    fn forbidden(&mut self) -> Fmi2Status {
+        let state = self.layer.machine;
+        self.fail(format_args!(
+            "not allowed in state {state} (FMI 2.0 section 4.2.4)"
+        ))
+    }
+
+    #[cold]
+    fn null_arg(&mut self, what: &str) -> Fmi2Status {
+        self.fail(format_args!("argument {what} is NULL"))
+    }
+
+    /// `fmi2OK`, or `fmi2Warning` if a warning was issued during the call.
+    #[inline]
+    fn done(&self) -> Fmi2Status {
+        if self.logger.warned() {
+            Fmi2Status::Warning
+        } else {
+            Fmi2Status::OK
+        }
+    }
+
+    /// Maps a model error onto the call's status (Error: error state).
+    fn model_error(&mut self, e: ModelError) -> Fmi2Status {
+        match e.status {
+            ModelStatus::Error => self.fail(format_args!("{}", e.message)),
+            ModelStatus::Discard => {
+                self.logger.discard(format_args!("{}", e.message));
+                Fmi2Status::Discard
+            }
+            ModelStatus::Warning => {
+                self.logger.warning(format_args!("{}", e.message));
+                Fmi2Status::Warning
+            }
+        }
+    }
+
+    /// An argument the C layer found unusable (NULL, foreign FMU state, ...):
+    /// logged as `func: reason`, error state.
+    pub fn reject(&mut self, func: Func, reason: fmt::Arguments<'_>) -> Fmi2Status {
+        self.logger.begin(func);
+        self.fail(reason)
+    }
+
+    /// A panic escaped model code during `func`: logged, error state.
+    pub fn panicked(&mut self, func: Func, payload: &(dyn Any + Send)) -> Fmi2Status {
+        self.layer.machine = MachineState::Error;
+        self.logger.begin(func);
+        let text = panic_text(payload);
+        self.fail(format_args!("panic in model code: {text}"))
+    }
+
+    /// `fmi2FreeInstance` (the C layer frees the memory): traces the call.
+    pub fn free_instance(&mut self) {
+        self.logger.begin(Func::FreeInstance);
+        if self.logger.enabled(LogCategory::Calls) {
+            self.logger.call(format_args!(""));
+        }
+    }
+
+    #[inline]
+    fn lookup(&self, vr: u32, kind: Kind) -> Result<usize, BadVr> {
+        match self.index.position(vr) {
+            Some(pos) if self.index.info(pos).kind == kind => Ok(pos),
+            Some(pos) => Err(BadVr::WrongType(pos)),
+            None => Err(BadVr::Unknown),
+        }
+    }
+
+    #[cold]
+    fn bad_vr(
+        &mut self,
+        vr: u32,
+        kind: &str,
+        why: BadVr,
+        value: Option<&dyn fmt::Display>,
+    ) -> Fmi2Status {
+        let value = match value {
+            Some(v) => format!(" (value {v})"),
+            None => String::new(),
+        };
+        match why {
+            BadVr::Unknown => self.fail(format_args!(
+                "unknown value reference {vr} for a variable of type {kind}{value}"
+            )),
+            BadVr::WrongType(pos) => {
+                let var = &self.description.variables[pos];
+                let actual = self.index.info(pos).kind.name();
+                self.fail(format_args!(
+                    "variable '{}' (vr {vr}) is of type {actual}, not {kind}{value}",
+                    var.name
+                ))
+            }
+        }
+    }
+
+    // ----- logging -------------------------------------------------------
+
+    /// `fmi2SetDebugLogging` (section 2.1.5): `categories` `None` (nCategories
+    /// = 0) enables every category; an unknown name is an error and changes
+    /// nothing.
+    pub fn set_debug_logging(
+        &mut self,
+        logging_on: bool,
+        categories: Option<&[&str]>,
+    ) -> Fmi2Status {
+        enter!(
+            self,
+            Func::SetDebugLogging,
+            "loggingOn={logging_on}, categories={}",
+            OptList(categories)
+        );
+        match self.logger.configure(logging_on, categories) {
+            Ok(()) => self.done(),
+            Err(name) => {
+                let known: Vec<&str> = LogCategory::ALL.iter().map(|c| c.name()).collect();
+                self.fail(format_args!(
+                    "unknown log category \"{name}\" (known: {})",
+                    known.join(", ")
+                ))
+            }
+        }
+    }
+
+    // ----- life cycle ----------------------------------------------------
+
+    /// `fmi2SetupExperiment` (section 2.1.6): records the start time (the
+    /// first communication point), passes tolerance/stop time only if defined.
+    pub fn setup_experiment(
+        &mut self,
+        tolerance: Option<f64>,
+        start_time: f64,
+        stop_time: Option<f64>,
+    ) -> Fmi2Status {
+        enter!(
+            self,
+            Func::SetupExperiment,
+            "tolerance={tolerance:?}, startTime={start_time}, stopTime={stop_time:?}"
+        );
+        if !start_time.is_finite() {
+            return self.fail(format_args!("startTime {start_time} is not finite"));
+        }
+        if let Some(tol) = tolerance {
+            if !(tol.is_finite() && tol > 0.0) {
+                return self.fail(format_args!("tolerance {tol} must be finite and > 0"));
+            }
+        }
+        if let Some(stop) = stop_time {
+            if !(stop.is_finite() && stop >= start_time) {
+                return self.fail(format_args!(
+                    "stopTime {stop} must be finite and >= startTime {start_time}"
+                ));
+            }
+        }
+        self.model
+            .setup_experiment(tolerance, start_time, stop_time);
+        let l = &mut self.layer;
+        l.setup_done = true;
+        l.tolerance = tolerance;
+        l.start_time = start_time;
+        l.time = start_time;
+        l.last_successful_time = start_time;
+        l.stop_time = stop_time;
+        self.done()
+    }
+
+    /// `fmi2EnterInitializationMode`. If `fmi2SetupExperiment` was skipped,
+    /// it is done here with the default experiment's start time (or 0).
+    pub fn enter_initialization_mode(&mut self) -> Fmi2Status {
+        enter!(self, Func::EnterInitializationMode);
+        if !self.layer.setup_done {
+            let start = self
+                .description
+                .default_experiment
+                .and_then(|d| d.start_time)
+                .unwrap_or(0.0);
+            self.logger.event(format_args!(
+                "fmi2SetupExperiment was not called; using startTime {start}, no tolerance, no stopTime"
+            ));
+            self.model.setup_experiment(None, start, None);
+            let l = &mut self.layer;
+            l.setup_done = true;
+            l.start_time = start;
+            l.time = start;
+            l.last_successful_time = start;
+        }
+        self.layer.machine = MachineState::InitializationMode;
+        self.done()
+    }
+
+    /// `fmi2ExitInitializationMode`: the model validates its parameters and
+    /// computes its initial state; then stepComplete. A model `Discard` is
+    /// treated as an error (it is no valid result here).
+    pub fn exit_initialization_mode(&mut self) -> Fmi2Status {
+        enter!(self, Func::ExitInitializationMode);
+        match self.model.exit_initialization_mode(&mut self.logger) {
+            Ok(()) => {}
+            Err(e) if e.status == ModelStatus::Warning => {
+                self.logger.warning(format_args!("{}", e.message))
+            }
+            Err(e) => return self.fail(format_args!("{}", e.message)),
+        }
+        self.layer.machine = MachineState::StepComplete;
+        self.done()
+    }
+
+    /// `fmi2Terminate`: terminated state (values can still be read).
+    pub fn terminate(&mut self) -> Fmi2Status {
+        enter!(self, Func::Terminate);
+        self.layer.machine = MachineState::Terminated;
+        self.done()
+    }
+
+    /// `fmi2Reset`: model back to its start values, instance in the
+    /// instantiated state exactly as after `fmi2Instantiate` (the debug
+    /// logging settings are kept).
+    pub fn reset(&mut self) -> Fmi2Status {
+        enter!(self, Func::Reset);
+        self.model.reset();
+        self.layer = LayerState::fresh();
+        self.done()
+    }
+
+    // ----- getters and setters (section 2.1.7) ---------------------------
+
+    fn get_values<T, O>(
+        &mut self,
+        kind: Kind,
+        vr: Option<&[u32]>,
+        value: Option<&mut [O]>,
+        get: fn(&mut dyn FmuModel, u32) -> T,
+        conv: fn(T) -> O,
+    ) -> Fmi2Status {
+        let Some(vr) = vr else {
+            return self.null_arg("vr");
+        };
+        let Some(value) = value else {
+            return self.null_arg("value");
+        };
+        if vr.len() != value.len() {
+            return self.fail(format_args!(
+                "vr and value have different lengths ({} and {})",
+                vr.len(),
+                value.len()
+            ));
+        }
+        for (&r, out) in vr.iter().zip(value.iter_mut()) {
+            match self.lookup(r, kind) {
+                Ok(_) => *out = conv(get(&mut *self.model, r)),
+                Err(why) => return self.bad_vr(r, kind.name(), why, None),
+            }
+        }
+        self.done()
+    }
+
+    /// `fmi2GetReal`.
+    pub fn get_real(&mut self, vr: Option<&[u32]>, value: Option<&mut [f64]>) -> Fmi2Status {
+        enter!(self, Func::GetReal, "vr={}", OptList(vr));
+        self.get_values(Kind::Real, vr, value, |m, r| m.get_real(r), |v| v)
+    }
+
+    /// `fmi2GetInteger`.
+    pub fn get_integer(&mut self, vr: Option<&[u32]>, value: Option<&mut [i32]>) -> Fmi2Status {
+        enter!(self, Func::GetInteger, "vr={}", OptList(vr));
+        self.get_values(Kind::Integer, vr, value, |m, r| m.get_integer(r), |v| v)
+    }
+
+    /// `fmi2GetBoolean` (values `fmi2True` = 1 / `fmi2False` = 0).
+    pub fn get_boolean(&mut self, vr: Option<&[u32]>, value: Option<&mut [c_int]>) -> Fmi2Status {
+        enter!(self, Func::GetBoolean, "vr={}", OptList(vr));
+        self.get_values(
+            Kind::Boolean,
+            vr,
+            value,
+            |m, r| m.get_boolean(r),
+            |v| v as c_int,
+        )
+    }
+
+    /// Validates every value first (vr, type, causality/variability against
+    /// the state, `valid`), then applies them in order; if the model rejects
+    /// one, the values already applied by this call are restored, so a
+    /// rejected call changes no data.
+    #[allow(clippy::too_many_arguments)]
+    fn set_values<I: Copy + fmt::Display, T: Copy>(
+        &mut self,
+        kind: Kind,
+        vr: Option<&[u32]>,
+        value: Option<&[I]>,
+        valid: fn(I) -> bool,
+        conv: fn(I) -> T,
+        get: fn(&mut dyn FmuModel, u32) -> T,
+        set: fn(&mut dyn FmuModel, u32, T) -> ModelResult,
+        scratch: fn(&mut Self) -> &mut Vec<T>,
+    ) -> Fmi2Status {
+        let Some(vr) = vr else {
+            return self.null_arg("vr");
+        };
+        let Some(value) = value else {
+            return self.null_arg("value");
+        };
+        if vr.len() != value.len() {
+            return self.fail(format_args!(
+                "vr and value have different lengths ({} and {})",
+                vr.len(),
+                value.len()
+            ));
+        }
+        let state = self.layer.machine;
+        for (&r, &v) in vr.iter().zip(value) {
+            let pos = match self.lookup(r, kind) {
+                Ok(pos) => pos,
+                Err(why) => return self.bad_vr(r, kind.name(), why, Some(&v)),
+            };
+            if self.index.info(pos).settable & state.bit() == 0 {
+                let var = &self.description.variables[pos];
+                return self.fail(format_args!(
+                    "variable '{}' (vr {r}, causality {:?}, variability {:?}) cannot be set in state {state} (value {v}); nothing was set",
+                    var.name, var.causality, var.variability
+                ));
+            }
+            if !valid(v) {
+                let var = &self.description.variables[pos];
+                return self.fail(format_args!(
+                    "value {v} of variable '{}' (vr {r}) is not finite; nothing was set",
+                    var.name
+                ));
+            }
+        }
+        if vr.len() == 1 {
+            if let Err(e) = set(&mut *self.model, vr[0], conv(value[0])) {
+                return self.model_error(e);
+            }
+            return self.done();
+        }
+        let mut old = std::mem::take(scratch(self));
+        old.clear();
+        old.extend(vr.iter().map(|&r| get(&mut *self.model, r)));
+        let mut result = None;
+        for (i, (&r, &v)) in vr.iter().zip(value).enumerate() {
+            match set(&mut *self.model, r, conv(v)) {
+                Ok(()) => {}
+                Err(e) if e.status == ModelStatus::Warning => {
+                    self.logger.warning(format_args!("{}", e.message))
+                }
+                Err(e) => {
+                    for j in (0..i).rev() {
+                        let _ = set(&mut *self.model, vr[j], old[j]);
+                    }
+                    result = Some(e);
+                    break;
+                }
+            }
+        }
+        *scratch(self) = old;
+        match result {
+            Some(e) => self.model_error(e),
+            None => self.done(),
+        }
+    }
+
+    /// `fmi2SetReal`: NaN and ±Inf are rejected.
+    pub fn set_real(&mut self, vr: Option<&[u32]>, value: Option<&[f64]>) -> Fmi2Status {
+        enter!(
+            self,
+            Func::SetReal,
+            "vr={}, value={}",
+            OptList(vr),
+            OptList(value)
+        );
+        self.set_values(
+            Kind::Real,
+            vr,
+            value,
+            f64::is_finite,
+            |v| v,
+            |m, r| m.get_real(r),
+            |m, r, v| m.set_real(r, v),
+            |s| &mut s.scratch_real,
+        )
+    }
+
+    /// `fmi2SetInteger`.
+    pub fn set_integer(&mut self, vr: Option<&[u32]>, value: Option<&[i32]>) -> Fmi2Status {
+        enter!(
+            self,
+            Func::SetInteger,
+            "vr={}, value={}",
+            OptList(vr),
+            OptList(value)
+        );
+        self.set_values(
+            Kind::Integer,
+            vr,
+            value,
+            |_| true,
+            |v| v,
+            |m, r| m.get_integer(r),
+            |m, r, v| m.set_integer(r, v),
+            |s| &mut s.scratch_int,
+        )
+    }
+
+    /// `fmi2SetBoolean`: any nonzero value is true.
+    pub fn set_boolean(&mut self, vr: Option<&[u32]>, value: Option<&[c_int]>) -> Fmi2Status {
+        enter!(
+            self,
+            Func::SetBoolean,
+            "vr={}, value={}",
+            OptList(vr),
+            OptList(value)
+        );
+        self.set_values(
+            Kind::Boolean,
+            vr,
+            value,
+            |_| true,
+            |v| v != 0,
+            |m, r| m.get_boolean(r),
+            |m, r, v| m.set_boolean(r, v),
+            |s| &mut s.scratch_bool,
+        )
+    }
+
+    fn no_strings(&mut self, vr: Option<&[u32]>, value_present: bool) -> Fmi2Status {
+        let Some(vr) = vr else {
+            return self.null_arg("vr");
+        };
+        let Some(&r) = vr.first() else {
+            return self.done();
+        };
+        if !value_present {
+            return self.null_arg("value");
+        }
+        match self.index.position(r) {
+            Some(pos) => self.bad_vr(r, "String", BadVr::WrongType(pos), None),
+            None => self.bad_vr(r, "String", BadVr::Unknown, None),
+        }
+    }
+
+    /// `fmi2GetString`: this FMU has no String variables; nvr = 0 is OK.
+    pub fn get_string(&mut self, vr: Option<&[u32]>, value_present: bool) -> Fmi2Status {
+        enter!(self, Func::GetString, "vr={}", OptList(vr));
+        self.no_strings(vr, value_present)
+    }
+
+    /// `fmi2SetString`: this FMU has no String variables; nvr = 0 is OK.
+    pub fn set_string(&mut self, vr: Option<&[u32]>, value_present: bool) -> Fmi2Status {
+        enter!(self, Func::SetString, "vr={}", OptList(vr));
+        self.no_strings(vr, value_present)
+    }
+
+    // ----- unsupported optional functions ---------------------------------
+
+    /// `fmi2GetDirectionalDerivative`: not supported.
+    pub fn get_directional_derivative(&mut self) -> Fmi2Status {
+        enter!(self, Func::GetDirectionalDerivative);
+        self.fail(format_args!(
+            "not supported (providesDirectionalDerivative is false)"
+        ))
+    }
+
+    /// `fmi2SetRealInputDerivatives`: not supported.
+    pub fn set_real_input_derivatives(&mut self) -> Fmi2Status {
+        enter!(self, Func::SetRealInputDerivatives);
+        self.fail(format_args!(
+            "not supported (canInterpolateInputs is false)"
+        ))
+    }
+
+    /// `fmi2GetRealOutputDerivatives`: not supported.
+    pub fn get_real_output_derivatives(&mut self) -> Fmi2Status {
+        enter!(self, Func::GetRealOutputDerivatives);
+        self.fail(format_args!(
+            "not supported (maxOutputDerivativeOrder is 0)"
+        ))
+    }
+
+    // ----- stepping (section 4.2.2) --------------------------------------
+
+    /// `fmi2DoStep`: `h` must be > 0 and finite, `t` finite and equal to the
+    /// end of the previous step (or the start time) within
+    /// [`TIME_TOLERANCE`]` * max(1, |t|)`, and the step must not end after a
+    /// defined stop time. Model `Discard` -> stepFailed, `Error` -> error.
+    pub fn do_step(&mut self, t: f64, h: f64, no_set_fmu_state_prior: bool) -> Fmi2Status {
+        enter!(
+            self,
+            Func::DoStep,
+            "currentCommunicationPoint={t}, communicationStepSize={h}, noSetFMUStatePriorToCurrentPoint={no_set_fmu_state_prior}"
+        );
+        if !(h.is_finite() && h > 0.0) {
+            return self.fail(format_args!(
+                "communicationStepSize {h} must be > 0 and finite"
+            ));
+        }
+        if !t.is_finite() {
+            return self.fail(format_args!("currentCommunicationPoint {t} is not finite"));
+        }
+        let expected = self.layer.time;
+        let tol = TIME_TOLERANCE * expected.abs().max(1.0);
+        if (t - expected).abs() > tol {
+            return self.fail(format_args!(
+                "currentCommunicationPoint {t} is not the end of the previous step {expected} (difference {:e}, tolerance {tol:e})",
+                t - expected
+            ));
+        }
+        if let Some(stop) = self.layer.stop_time {
+            if t + h > stop + TIME_TOLERANCE * stop.abs().max(1.0) {
+                return self.fail(format_args!(
+                    "step from {t} over {h} ends after stopTime {stop}"
+                ));
+            }
+        }
+        match self.model.do_step(t, h, &mut self.logger) {
+            Ok(()) => {}
+            Err(e) => match e.status {
+                ModelStatus::Warning => self.logger.warning(format_args!("{}", e.message)),
+                ModelStatus::Discard => {
+                    self.layer.machine = MachineState::StepFailed;
+                    self.logger.discard(format_args!(
+                        "step from {t} over {h} discarded: {}",
+                        e.message
+                    ));
+                    return Fmi2Status::Discard;
+                }
+                ModelStatus::Error => {
+                    return self.fail(format_args!("step from {t} over {h} failed: {}", e.message));
+                }
+            },
+        }
+        let l = &mut self.layer;
+        l.time = t + h;
+        l.last_successful_time = l.time;
+        l.step_count += 1;
+        l.machine = MachineState::StepComplete;
+        self.done()
+    }
+
+    /// `fmi2CancelStep`: only allowed in stepInProgress, which is never
+    /// entered (no asynchronous steps), so this is always an error.
+    pub fn cancel_step(&mut self) -> Fmi2Status {
+        enter!(self, Func::CancelStep);
+        self.fail(format_args!("no asynchronous step to cancel"))
+    }
+
+    // ----- status (section 4.2.3) ------------------------------------------
+
+    /// Common part of `fmi2Get*Status`: the kind must be an `fmi2StatusKind`
+    /// and the value pointer non-NULL.
+    fn status_kind(
+        &mut self,
+        kind: c_int,
+        value_present: bool,
+    ) -> Result<Fmi2StatusKind, Fmi2Status> {
+        let Some(k) = Fmi2StatusKind::from_raw(kind) else {
+            return Err(self.fail(format_args!("{kind} is not an fmi2StatusKind")));
+        };
+        if !value_present {
+            return Err(self.null_arg("value"));
+        }
+        Ok(k)
+    }
+
+    /// A status kind this function cannot report: `fmi2Discard` with a log.
+    fn no_status(&mut self, kind: Fmi2StatusKind, why: &str) -> Fmi2Status {
+        self.logger
+            .discard(format_args!("{} is not available: {why}", kind.name()));
+        Fmi2Status::Discard
+    }
+
+    /// `fmi2GetStatus`: `fmi2DoStepStatus` only exists for asynchronous
+    /// steps (never here) -> `fmi2Discard`, like every non-fmi2Status kind.
+    pub fn get_status(&mut self, kind: c_int, value_present: bool) -> Fmi2Status {
+        enter!(self, Func::GetStatus, "s={kind}");
+        let k = match self.status_kind(kind, value_present) {
+            Ok(k) => k,
+            Err(s) => return s,
+        };
+        match k {
+            Fmi2StatusKind::DoStepStatus => {
+                self.no_status(k, "fmi2DoStep never returns fmi2Pending")
+            }
+            _ => self.no_status(k, "not a status of type fmi2Status"),
+        }
+    }
+
+    /// `fmi2GetRealStatus`: `fmi2LastSuccessfulTime` is the end of the last
+    /// successful step (the start time before the first).
+    pub fn get_real_status(&mut self, kind: c_int, value: Option<&mut f64>) -> Fmi2Status {
+        enter!(self, Func::GetRealStatus, "s={kind}");
+        let k = match self.status_kind(kind, value.is_some()) {
+            Ok(k) => k,
+            Err(s) => return s,
+        };
+        match (k, value) {
+            (Fmi2StatusKind::LastSuccessfulTime, Some(v)) => {
+                *v = self.layer.last_successful_time;
+                self.done()
+            }
+            _ => self.no_status(k, "not a status of type fmi2Real"),
+        }
+    }
+
+    /// `fmi2GetIntegerStatus`: FMI 2.0 defines no Integer status.
+    pub fn get_integer_status(&mut self, kind: c_int, value: Option<&mut c_int>) -> Fmi2Status {
+        enter!(self, Func::GetIntegerStatus, "s={kind}");
+        match self.status_kind(kind, value.is_some()) {
+            Ok(k) => self.no_status(k, "FMI 2.0 defines no status of type fmi2Integer"),
+            Err(s) => s,
+        }
+    }
+
+    /// `fmi2GetBooleanStatus`: `fmi2Terminated` is always false (the slave
+    /// never asks to end the simulation).
+    pub fn get_boolean_status(&mut self, kind: c_int, value: Option<&mut c_int>) -> Fmi2Status {
+        enter!(self, Func::GetBooleanStatus, "s={kind}");
+        let k = match self.status_kind(kind, value.is_some()) {
+            Ok(k) => k,
+            Err(s) => return s,
+        };
+        match (k, value) {
+            (Fmi2StatusKind::Terminated, Some(v)) => {
+                *v = 0;
+                self.done()
+            }
+            _ => self.no_status(k, "not a status of type fmi2Boolean"),
+        }
+    }
+
+    /// `fmi2GetStringStatus`: `fmi2PendingStatus` only exists for
+    /// asynchronous steps (never here).
+    pub fn get_string_status(&mut self, kind: c_int, value_present: bool) -> Fmi2Status {
+        enter!(self, Func::GetStringStatus, "s={kind}");
+        match self.status_kind(kind, value_present) {
+            Ok(k @ Fmi2StatusKind::PendingStatus) => {
+                self.no_status(k, "no asynchronous step is pending")
+            }
+            Ok(k) => self.no_status(k, "not a status of type fmi2String"),
+            Err(s) => s,
+        }
+    }
+
+    // ----- FMU state (section 2.1.8) ---------------------------------------
+
+    fn same_fmu(&self, st: &FmuState) -> bool {
+        std::ptr::eq(st.description, self.description)
+            || st.description.guid == self.description.guid
+    }
+
+    #[cold]
+    fn foreign_state(&mut self, st_guid: &str) -> Fmi2Status {
+        let own = &self.description.guid;
+        self.fail(format_args!("the FMU state belongs to the FMU with GUID \"{st_guid}\", not to this FMU (GUID \"{own}\")"))
+    }
+
+    fn snapshot(&self) -> FmuState {
+        FmuState::new(self.description, self.layer, self.model.clone_model())
+    }
+
+    /// `fmi2GetFMUstate`: a deep copy of the model and the layer's state.
+    /// With `reuse` (a state previously returned, `*FMUstate != NULL`) that
+    /// state is overwritten and `None` returned; else a new state is returned.
+    pub fn get_fmu_state(
+        &mut self,
+        reuse: Option<&mut FmuState>,
+    ) -> (Fmi2Status, Option<Box<FmuState>>) {
+        self.logger.begin(Func::GetFMUstate);
+        if self.logger.enabled(LogCategory::Calls) {
+            self.logger
+                .call(format_args!("reuse existing state: {}", reuse.is_some()));
+        }
+        if !allowed(Func::GetFMUstate, self.layer.machine) {
+            return (self.forbidden(), None);
+        }
+        match reuse {
+            Some(st) => {
+                if !self.same_fmu(st) {
+                    return (self.foreign_state(st.guid()), None);
+                }
+                *st = self.snapshot();
+                (self.done(), None)
+            }
+            None => (self.done(), Some(Box::new(self.snapshot()))),
+        }
+    }
+
+    /// `fmi2SetFMUstate`: restores model and layer state (also the machine
+    /// state, so it leaves the error state). The FMU state stays valid.
+    pub fn set_fmu_state(&mut self, st: &FmuState) -> Fmi2Status {
+        enter!(
+            self,
+            Func::SetFMUstate,
+            "state in machine state {}",
+            st.machine_state()
+        );
+        if !self.same_fmu(st) {
+            return self.foreign_state(st.guid());
+        }
+        self.model = st.model.clone_model();
+        self.layer = st.layer;
+        self.done()
+    }
+
+    /// `fmi2FreeFMUstate`: drops `st`. If the call is not allowed the state
+    /// is handed back (not freed).
+    pub fn free_fmu_state(&mut self, st: Box<FmuState>) -> (Fmi2Status, Option<Box<FmuState>>) {
+        self.logger.begin(Func::FreeFMUstate);
+        if self.logger.enabled(LogCategory::Calls) {
+            self.logger.call(format_args!(""));
+        }
+        if !allowed(Func::FreeFMUstate, self.layer.machine) {
+            return (self.forbidden(), Some(st));
+        }
+        drop(st);
+        (self.done(), None)
+    }
+
+    /// `fmi2SerializedFMUstateSize`.
+    pub fn serialized_fmu_state_size(
+        &mut self,
+        st: &FmuState,
+        size: Option<&mut usize>,
+    ) -> Fmi2Status {
+        enter!(self, Func::SerializedFMUstateSize);
+        if !self.same_fmu(st) {
+            return self.foreign_state(st.guid());
+        }
+        let Some(size) = size else {
+            return self.null_arg("size");
+        };
+        *size = st.bytes().len();
+        self.done()
+    }
+
+    /// `fmi2SerializeFMUstate`: writes the bytes (module
+    /// [`super::fmustate`]) to the start of `out`, which must be at least
+    /// `fmi2SerializedFMUstateSize` bytes long.
+    pub fn serialize_fmu_state(&mut self, st: &FmuState, out: Option<&mut [u8]>) -> Fmi2Status {
+        enter!(
+            self,
+            Func::SerializeFMUstate,
+            "size={}",
+            out.as_ref().map_or(0, |o| o.len())
+        );
+        if !self.same_fmu(st) {
+            return self.foreign_state(st.guid());
+        }
+        let Some(out) = out else {
+            return self.null_arg("serializedState");
+        };
+        let bytes = st.bytes();
+        if out.len() < bytes.len() {
+            let (have, need) = (out.len(), bytes.len());
+            return self.fail(format_args!(
+                "size {have} is too small, fmi2SerializedFMUstateSize gives {need}"
+            ));
+        }
+        out[..bytes.len()].copy_from_slice(bytes);
+        self.done()
+    }
+
+    /// `fmi2DeSerializeFMUstate`: checks magic, version, GUID, lengths and
+    /// checksum, then builds an FMU state (into `reuse` if given, else a new
+    /// one is returned). On any failure nothing is created or changed.
+    pub fn deserialize_fmu_state(
+        &mut self,
+        bytes: Option<&[u8]>,
+        reuse: Option<&mut FmuState>,
+    ) -> (Fmi2Status, Option<Box<FmuState>>) {
+        self.logger.begin(Func::DeSerializeFMUstate);
+        if self.logger.enabled(LogCategory::Calls) {
+            let n = bytes.map_or(0, |b| b.len());
+            self.logger.call(format_args!(
+                "size={n}, reuse existing state: {}",
+                reuse.is_some()
+            ));
+        }
+        if !allowed(Func::DeSerializeFMUstate, self.layer.machine) {
+            return (self.forbidden(), None);
+        }
+        let Some(bytes) = bytes else {
+            return (self.null_arg("serializedState"), None);
+        };
+        if let Some(st) = reuse.as_deref() {
+            if !self.same_fmu(st) {
+                return (self.foreign_state(st.guid()), None);
+            }
+        }
+        match FmuState::decode(self.description, &*self.model, bytes) {
+            Err(msg) => (self.fail(format_args!("{msg}; nothing was changed")), None),
+            Ok(st) => match reuse {
+                Some(target) => {
+                    *target = st;
+                    (self.done(), None)
+                }
+                None => (self.done(), Some(Box::new(st))),
+            },
+        }
+    }
+}
+
+impl fmt::Debug for Instance {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.debug_struct("Instance")
+            .field("name", &self.name)
+            .field("model", &self.description.model_name)
+            .field("layer", &self.layer)
+            .finish()
+    }
+}

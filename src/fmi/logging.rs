@@ -1,0 +1,325 @@
+//! Logging (FMI 2.0 standard sections 2.1.5 `fmi2CallbackLogger` and
+//! `fmi2SetDebugLogging`, 2.2.4 `<LogCategories>`).
+//!
+//! The instance's [`Logger`] decides what is sent; the [`LogSink`] it sends to
+//! is pluggable: [`CLogSink`] calls the importer's C callback, tests plug in a
+//! Rust closure. Errors are always sent; every other message only when logging
+//! is on and its category is enabled, and is not even formatted otherwise.
+
+use std::ffi::{c_char, CStr, CString};
+use std::fmt::{self, Write as _};
+
+use model_description::LogCategory as LogCategoryDesc;
+
+use super::model::ModelLog;
+use super::state::Func;
+use super::types::{fmi2CallbackLogger, fmi2ComponentEnvironment, Fmi2Status};
+
+/// The log categories this layer emits (names as in `<LogCategories>`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[repr(u8)]
+pub enum LogCategory {
+    /// Messages of calls that return `fmi2Error` (always sent).
+    StatusError = 0,
+    /// Messages of calls that return `fmi2Warning` or `fmi2Discard`.
+    StatusWarning = 1,
+    /// Noteworthy model events (model code's [`ModelLog::event`]).
+    Events = 2,
+    /// Every FMI call with its arguments.
+    Calls = 3,
+}
+
+impl LogCategory {
+    /// Every category, in `<LogCategories>` order.
+    pub const ALL: [LogCategory; 4] = [
+        LogCategory::StatusError,
+        LogCategory::StatusWarning,
+        LogCategory::Events,
+        LogCategory::Calls,
+    ];
+
+    /// Name as used in `<LogCategories>` and `fmi2SetDebugLogging`.
+    pub fn name(self) -> &'static str {
+        match self {
+            LogCategory::StatusError => "logStatusError",
+            LogCategory::StatusWarning => "logStatusWarning",
+            LogCategory::Events => "logEvents",
+            LogCategory::Calls => "logCalls",
+        }
+    }
+
+    /// The same name as a C string, for the callback.
+    pub fn c_name(self) -> &'static CStr {
+        match self {
+            LogCategory::StatusError => c"logStatusError",
+            LogCategory::StatusWarning => c"logStatusWarning",
+            LogCategory::Events => c"logEvents",
+            LogCategory::Calls => c"logCalls",
+        }
+    }
+
+    /// Description as written into `<LogCategories>`.
+    pub fn description(self) -> &'static str {
+        match self {
+            LogCategory::StatusError => "Messages of calls that return fmi2Error (always logged)",
+            LogCategory::StatusWarning => {
+                "Messages of calls that return fmi2Warning or fmi2Discard"
+            }
+            LogCategory::Events => {
+                "Noteworthy model events (initialization, integrator statistics)"
+            }
+            LogCategory::Calls => "Every FMI function call with its arguments",
+        }
+    }
+
+    /// Category by name (as given to `fmi2SetDebugLogging`).
+    pub fn from_name(name: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|c| c.name() == name)
+    }
+
+    const fn bit(self) -> u8 {
+        1 << (self as u8)
+    }
+}
+
+/// The `<LogCategories>` of every FMU built on this layer: an FMU definition
+/// puts these into its `ModelDescription::log_categories`.
+pub fn log_categories() -> Vec<LogCategoryDesc> {
+    LogCategory::ALL
+        .iter()
+        .map(|c| LogCategoryDesc {
+            name: c.name().to_string(),
+            description: c.description().to_string(),
+        })
+        .collect()
+}
+
+/// Where an instance's messages go. `message` already starts with the FMI
+/// function name.
+pub trait LogSink: Send {
+    fn log(&mut self, status: Fmi2Status, category: LogCategory, message: &str);
+}
+
+impl<F: FnMut(Fmi2Status, LogCategory, &str) + Send> LogSink for F {
+    fn log(&mut self, status: Fmi2Status, category: LogCategory, message: &str) {
+        self(status, category, message)
+    }
+}
+
+/// The importer's `fmi2CallbackLogger`, its environment pointer and the
+/// instance name it is called with.
+pub struct CLogSink {
+    logger: fmi2CallbackLogger,
+    env: fmi2ComponentEnvironment,
+    instance_name: CString,
+}
+
+// SAFETY: the environment pointer is only handed back to the importer's own
+// callback; FMI 2.0 leaves thread-safety of one instance to the importer
+// (section 2.1.3: an instance is not called concurrently).
+unsafe impl Send for CLogSink {}
+
+impl CLogSink {
+    /// A sink for `logger`, called with `env` and `instance_name`.
+    pub fn new(
+        logger: fmi2CallbackLogger,
+        env: fmi2ComponentEnvironment,
+        instance_name: &str,
+    ) -> Self {
+        Self {
+            logger,
+            env,
+            instance_name: to_cstring(instance_name),
+        }
+    }
+}
+
+/// A C string of `s`, NUL bytes replaced (they would truncate the message).
+fn to_cstring(s: &str) -> CString {
+    CString::new(s.replace('\0', "\u{FFFD}")).unwrap_or_default()
+}
+
+impl LogSink for CLogSink {
+    fn log(&mut self, status: Fmi2Status, category: LogCategory, message: &str) {
+        let msg = to_cstring(message);
+        let fmt: *const c_char = c"%s".as_ptr();
+        // SAFETY: the importer gave us this callback for this purpose; every
+        // pointer is a valid NUL-terminated string that outlives the call, and
+        // the format "%s" consumes exactly the one variadic `char*` argument.
+        unsafe {
+            (self.logger)(
+                self.env,
+                self.instance_name.as_ptr(),
+                status,
+                category.c_name().as_ptr(),
+                fmt,
+                msg.as_ptr(),
+            )
+        }
+    }
+}
+
+/// An instance's logging state: the sink, `loggingOn`, the enabled categories,
+/// the function being executed (message prefix) and whether a warning was
+/// issued during that call.
+pub struct Logger {
+    sink: Option<Box<dyn LogSink>>,
+    logging_on: bool,
+    enabled: u8,
+    current: Func,
+    warned: bool,
+    buf: String,
+}
+
+const ALL_CATEGORIES: u8 = 0b1111;
+
+impl Logger {
+    /// A logger sending to `sink` (None: nothing is sent), `loggingOn` as given
+    /// to `fmi2Instantiate`, every category enabled.
+    pub fn new(sink: Option<Box<dyn LogSink>>, logging_on: bool) -> Self {
+        Self {
+            sink,
+            logging_on,
+            enabled: ALL_CATEGORIES,
+            current: Func::Instantiate,
+            warned: false,
+            buf: String::new(),
+        }
+    }
+
+    /// Starts a new FMI call: message prefix `func`, no warning yet.
+    #[inline]
+    pub fn begin(&mut self, func: Func) {
+        self.current = func;
+        self.warned = false;
+    }
+
+    /// The function whose call is in progress.
+    pub fn current(&self) -> Func {
+        self.current
+    }
+
+    /// Whether a warning was issued since [`Logger::begin`].
+    #[inline]
+    pub fn warned(&self) -> bool {
+        self.warned
+    }
+
+    /// Whether messages of `category` would be sent now.
+    #[inline]
+    pub fn enabled(&self, category: LogCategory) -> bool {
+        self.sink.is_some() && self.logging_on && (self.enabled & category.bit()) != 0
+    }
+
+    /// `fmi2SetDebugLogging`: sets `loggingOn` and the enabled categories
+    /// (`None`: all). Unknown names are returned as the error (nothing changed).
+    pub fn configure(
+        &mut self,
+        logging_on: bool,
+        categories: Option<&[&str]>,
+    ) -> Result<(), String> {
+        let mask = match categories {
+            None => ALL_CATEGORIES,
+            Some(names) => {
+                let mut mask = 0u8;
+                for name in names {
+                    match LogCategory::from_name(name) {
+                        Some(c) => mask |= c.bit(),
+                        None => return Err((*name).to_string()),
+                    }
+                }
+                mask
+            }
+        };
+        self.logging_on = logging_on;
+        self.enabled = mask;
+        Ok(())
+    }
+
+    /// Formats `args` after the current function name and sends it.
+    fn send(&mut self, status: Fmi2Status, category: LogCategory, args: fmt::Arguments<'_>) {
+        if let Some(sink) = self.sink.as_mut() {
+            self.buf.clear();
+            let _ = write!(self.buf, "{}: {}", self.current.name(), args);
+            sink.log(status, category, &self.buf);
+        }
+    }
+
+    /// An error message: always sent (if there is a sink).
+    pub fn error(&mut self, args: fmt::Arguments<'_>) {
+        self.send(Fmi2Status::Error, LogCategory::StatusError, args);
+    }
+
+    /// A warning: marks the call as `fmi2Warning`; sent if enabled.
+    pub fn warning(&mut self, args: fmt::Arguments<'_>) {
+        self.warned = true;
+        if self.enabled(LogCategory::StatusWarning) {
+            self.send(Fmi2Status::Warning, LogCategory::StatusWarning, args);
+        }
+    }
+
+    /// The reason of an `fmi2Discard`; sent if `logStatusWarning` is enabled.
+    pub fn discard(&mut self, args: fmt::Arguments<'_>) {
+        if self.enabled(LogCategory::StatusWarning) {
+            self.send(Fmi2Status::Discard, LogCategory::StatusWarning, args);
+        }
+    }
+
+    /// A model event; sent if enabled.
+    pub fn event(&mut self, args: fmt::Arguments<'_>) {
+        if self.enabled(LogCategory::Events) {
+            self.send(Fmi2Status::OK, LogCategory::Events, args);
+        }
+    }
+
+    /// A call trace line (caller checks [`Logger::enabled`] first to skip
+    /// building the arguments).
+    pub fn call(&mut self, args: fmt::Arguments<'_>) {
+        if self.enabled(LogCategory::Calls) {
+            self.send(Fmi2Status::OK, LogCategory::Calls, args);
+        }
+    }
+}
+
+/// Model code's messages go through the same path, prefixed by the FMI
+/// function being executed.
+impl ModelLog for Logger {
+    fn warning(&mut self, message: &str) {
+        Logger::warning(self, format_args!("{message}"));
+    }
+    fn event(&mut self, message: &str) {
+        Logger::event(self, format_args!("{message}"));
+    }
+}
+
+/// `Display` of a slice for call traces, at most 16 elements.
+pub struct List<'a, T>(pub &'a [T]);
+
+impl<T: fmt::Display> fmt::Display for List<'_, T> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        const MAX: usize = 16;
+        f.write_str("[")?;
+        for (i, v) in self.0.iter().take(MAX).enumerate() {
+            if i > 0 {
+                f.write_str(", ")?;
+            }
+            write!(f, "{v}")?;
+        }
+        if self.0.len() > MAX {
+            write!(f, ", ... ({} in all)", self.0.len())?;
+        }
+        f.write_str("]")
+    }
+}
+
+/// `Display` of an optional slice for call traces (`NULL` for `None`).
+pub struct OptList<'a, T>(pub Option<&'a [T]>);
+
+impl<T: fmt::Display> fmt::Display for OptList<'_, T> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self.0 {
+            Some(s) => List(s).fmt(f),
+            None => f.write_str("NULL"),
+        }
+    }
+}

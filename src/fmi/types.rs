@@ -1,0 +1,146 @@
+//! C types of the FMI 2.0 interface, laid out exactly as in
+//! `fmi2TypesPlatform.h` and `fmi2FunctionTypes.h` (FMI 2.0 standard,
+//! sections 2.1.2 and 2.1.3).
+//!
+//! Enumerations that the importer passes *in* (`fmi2Type`, `fmi2StatusKind`)
+//! are received as `c_int` at the ABI and converted with `from_raw`, so an
+//! out-of-range value from C is an error message instead of undefined
+//! behaviour. `fmi2Status`, which only this library produces, is a
+//! `#[repr(C)]` enum.
+
+#![allow(non_camel_case_types, non_snake_case)]
+
+use std::ffi::{c_char, c_int, c_uint, c_void};
+
+/// `fmi2Component`: pointer to an FMU instance.
+pub type fmi2Component = *mut c_void;
+/// `fmi2ComponentEnvironment`: importer's pointer, handed back to its callbacks.
+pub type fmi2ComponentEnvironment = *mut c_void;
+/// `fmi2FMUstate`: pointer to a saved FMU state.
+pub type fmi2FMUstate = *mut c_void;
+/// `fmi2ValueReference`.
+pub type fmi2ValueReference = c_uint;
+/// `fmi2Real`.
+pub type fmi2Real = f64;
+/// `fmi2Integer`.
+pub type fmi2Integer = c_int;
+/// `fmi2Boolean` (`fmi2True` = 1, `fmi2False` = 0).
+pub type fmi2Boolean = c_int;
+/// `fmi2Char`.
+pub type fmi2Char = c_char;
+/// `fmi2String`: NUL-terminated C string.
+pub type fmi2String = *const fmi2Char;
+/// `fmi2Byte`.
+pub type fmi2Byte = c_char;
+
+/// `fmi2True`.
+pub const FMI2_TRUE: fmi2Boolean = 1;
+/// `fmi2False`.
+pub const FMI2_FALSE: fmi2Boolean = 0;
+
+/// `fmi2Status` (section 2.1.3): result of every FMI function.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum Fmi2Status {
+    OK = 0,
+    Warning = 1,
+    Discard = 2,
+    Error = 3,
+    Fatal = 4,
+    Pending = 5,
+}
+
+impl Fmi2Status {
+    /// The C name, e.g. `"fmi2Error"`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Fmi2Status::OK => "fmi2OK",
+            Fmi2Status::Warning => "fmi2Warning",
+            Fmi2Status::Discard => "fmi2Discard",
+            Fmi2Status::Error => "fmi2Error",
+            Fmi2Status::Fatal => "fmi2Fatal",
+            Fmi2Status::Pending => "fmi2Pending",
+        }
+    }
+}
+
+/// `fmi2Type` (section 2.1.5): which interface `fmi2Instantiate` is asked for.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Fmi2Type {
+    ModelExchange = 0,
+    CoSimulation = 1,
+}
+
+impl Fmi2Type {
+    /// Converts the raw C value; `None` if it is no `fmi2Type`.
+    pub fn from_raw(raw: c_int) -> Option<Self> {
+        match raw {
+            0 => Some(Fmi2Type::ModelExchange),
+            1 => Some(Fmi2Type::CoSimulation),
+            _ => None,
+        }
+    }
+}
+
+/// `fmi2StatusKind` (section 4.2.3): what `fmi2Get*Status` is asked for.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Fmi2StatusKind {
+    DoStepStatus = 0,
+    PendingStatus = 1,
+    LastSuccessfulTime = 2,
+    Terminated = 3,
+}
+
+impl Fmi2StatusKind {
+    /// Converts the raw C value; `None` if it is no `fmi2StatusKind`.
+    pub fn from_raw(raw: c_int) -> Option<Self> {
+        match raw {
+            0 => Some(Fmi2StatusKind::DoStepStatus),
+            1 => Some(Fmi2StatusKind::PendingStatus),
+            2 => Some(Fmi2StatusKind::LastSuccessfulTime),
+            3 => Some(Fmi2StatusKind::Terminated),
+            _ => None,
+        }
+    }
+
+    /// The C name, e.g. `"fmi2LastSuccessfulTime"`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Fmi2StatusKind::DoStepStatus => "fmi2DoStepStatus",
+            Fmi2StatusKind::PendingStatus => "fmi2PendingStatus",
+            Fmi2StatusKind::LastSuccessfulTime => "fmi2LastSuccessfulTime",
+            Fmi2StatusKind::Terminated => "fmi2Terminated",
+        }
+    }
+}
+
+/// `fmi2CallbackLogger`: variadic in C (`const char* message, ...`). This
+/// library always calls it with the message format `"%s"` and the text as the
+/// single variadic argument.
+pub type fmi2CallbackLogger = unsafe extern "C" fn(
+    fmi2ComponentEnvironment,
+    fmi2String,
+    Fmi2Status,
+    fmi2String,
+    fmi2String,
+    ...
+);
+/// `fmi2CallbackAllocateMemory` (not used: Rust allocates).
+pub type fmi2CallbackAllocateMemory = unsafe extern "C" fn(usize, usize) -> *mut c_void;
+/// `fmi2CallbackFreeMemory` (not used).
+pub type fmi2CallbackFreeMemory = unsafe extern "C" fn(*mut c_void);
+/// `fmi2StepFinished` (not used: no asynchronous `fmi2DoStep`).
+pub type fmi2StepFinished = unsafe extern "C" fn(fmi2ComponentEnvironment, Fmi2Status);
+
+/// `fmi2CallbackFunctions` (section 2.1.5). A NULL function pointer is `None`.
+#[repr(C)]
+#[derive(Clone, Copy)]
+pub struct fmi2CallbackFunctions {
+    pub logger: Option<fmi2CallbackLogger>,
+    pub allocateMemory: Option<fmi2CallbackAllocateMemory>,
+    pub freeMemory: Option<fmi2CallbackFreeMemory>,
+    pub stepFinished: Option<fmi2StepFinished>,
+    pub componentEnvironment: fmi2ComponentEnvironment,
+}
