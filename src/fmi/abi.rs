@@ -34,7 +34,7 @@ struct Component {
 
 /// The instance behind `c`, if `c` is a live component of this library.
 unsafe fn component<'a>(c: fmi2Component) -> Option<&'a mut Instance> {
-    if c.is_null() || (c as usize) % std::mem::align_of::<Component>() != 0 {
+    if c.is_null() || !(c as usize).is_multiple_of(std::mem::align_of::<Component>()) {
         return None;
     }
     let comp = c as *mut Component;
@@ -92,7 +92,7 @@ unsafe fn out_slice<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
 
 /// The FMU state behind `p`, if it is a live state created by this library.
 unsafe fn fmu_state<'a>(p: fmi2FMUstate) -> Option<&'a mut FmuState> {
-    if p.is_null() || (p as usize) % std::mem::align_of::<FmuState>() != 0 {
+    if p.is_null() || !(p as usize).is_multiple_of(std::mem::align_of::<FmuState>()) {
         return None;
     }
     let st = p as *mut FmuState;
@@ -114,13 +114,13 @@ unsafe fn c_text<'a>(p: fmi2String) -> Option<Cow<'a, str>> {
 
 /// `fmi2GetTypesPlatform`: `"default"`.
 #[no_mangle]
-pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
+pub unsafe extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
     c"default".as_ptr()
 }
 
 /// `fmi2GetVersion`: `"2.0"`.
 #[no_mangle]
-pub extern "C" fn fmi2GetVersion() -> *const c_char {
+pub unsafe extern "C" fn fmi2GetVersion() -> *const c_char {
     c"2.0".as_ptr()
 }
 

@@ -11,7 +11,8 @@
 //! * [`abi`]: the exported `fmi2*` functions.
 //!
 //! An FMU definition implements [`FmuModel`], puts [`log_categories`] into its
-//! description's `log_categories`, and adds an [`FmuEntry`] to the registry.
+//! description's `log_categories` and [`co_simulation_capabilities`] into its
+//! `co_simulation`, and adds an [`FmuEntry`] to the registry.
 
 pub mod abi;
 pub mod fmustate;
@@ -31,3 +32,23 @@ pub use logging::{log_categories, LogCategory, LogSink, Logger};
 pub use model::*;
 pub use state::{Func, MachineState};
 pub use types::{Fmi2Status, Fmi2StatusKind, Fmi2Type};
+
+/// The `<CoSimulation>` capability flags (FMI 2.0 section 4.3.1) that match
+/// this layer: variable step size, FMU state get/set and serialization; no
+/// input interpolation, output derivatives, directional derivatives or
+/// asynchronous steps; the importer's memory functions are never used.
+pub fn co_simulation_capabilities(model_identifier: &str) -> model_description::CoSimulation {
+    model_description::CoSimulation {
+        model_identifier: model_identifier.to_string(),
+        needs_execution_tool: false,
+        can_handle_variable_communication_step_size: true,
+        can_interpolate_inputs: false,
+        max_output_derivative_order: 0,
+        can_run_asynchronuously: false,
+        can_be_instantiated_only_once_per_process: false,
+        can_not_use_memory_management_functions: true,
+        can_get_and_set_fmu_state: true,
+        can_serialize_fmu_state: true,
+        provides_directional_derivative: false,
+    }
+}

@@ -5,7 +5,9 @@ use model_description::ModelDescription;
 /// Status a model operation reports back to the layer (maps onto `fmi2Status`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum ModelStatus {
-    /// `fmi2Warning`: the call succeeded, a warning was logged.
+    /// `fmi2Warning`: the call succeeded, a warning was logged. (Returned in
+    /// an `Err`, the layer treats the operation as done and logs the message
+    /// under `logStatusWarning`.)
     Warning,
     /// `fmi2Discard`: the step could not be completed, state unchanged.
     Discard,

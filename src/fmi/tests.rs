@@ -1297,7 +1297,7 @@ mod c_abi {
     use super::*;
     use crate::fmi::abi::*;
     use crate::fmi::types::*;
-    use std::ffi::{c_void, CStr};
+    use std::ffi::CStr;
     use std::ptr;
 
     fn callbacks() -> fmi2CallbackFunctions {
@@ -1640,7 +1640,7 @@ mod c_abi {
             assert!(last_error(&logs).contains("not an FMU state"));
             assert_eq!(fmi2SetFMUstate(c, ptr::null_mut()), Fmi2Status::Error);
             // a component pointer is no FMU state
-            assert_eq!(fmi2SetFMUstate(c, c as *mut c_void), Fmi2Status::Error);
+            assert_eq!(fmi2SetFMUstate(c, c), Fmi2Status::Error);
             fmi2FreeInstance(c);
         }
     }
@@ -1731,4 +1731,21 @@ fn overhead() {
     let bare = t0.elapsed().as_nanos() as f64 / n as f64;
     println!("fmi2GetReal {get:.1} ns, fmi2DoStep {st:.1} ns, bare do_step {bare:.1} ns");
     let _: c_int = 0;
+}
+
+#[test]
+fn capabilities_match_the_layer() {
+    let cs = super::co_simulation_capabilities("Test");
+    assert_eq!(cs.model_identifier, "Test");
+    assert!(cs.can_get_and_set_fmu_state && cs.can_serialize_fmu_state);
+    assert!(
+        cs.can_handle_variable_communication_step_size
+            && cs.can_not_use_memory_management_functions
+    );
+    assert!(
+        !cs.provides_directional_derivative
+            && !cs.can_interpolate_inputs
+            && !cs.can_run_asynchronuously
+    );
+    assert_eq!(cs.max_output_derivative_order, 0);
 }
