@@ -435,7 +435,8 @@ impl Instance {
         self.done()
     }
 
-    /// `fmi2GetReal`.
+    /// `fmi2GetReal`. In initializationMode every variable may be read (the
+    /// standard's footnote 2 only guarantees outputs; reading more is harmless).
     pub fn get_real(&mut self, vr: Option<&[u32]>, value: Option<&mut [f64]>) -> Fmi2Status {
         enter!(self, Func::GetReal, "vr={}", OptList(vr));
         self.get_values(Kind::Real, vr, value, |m, r| m.get_real(r), |v| v)

@@ -12,7 +12,26 @@
 //!
 //! An FMU definition implements [`FmuModel`], puts [`log_categories`] into its
 //! description's `log_categories` and [`co_simulation_capabilities`] into its
-//! `co_simulation`, and adds an [`FmuEntry`] to the registry.
+//! `co_simulation`, and adds an [`FmuEntry`] to the registry:
+//!
+//! ```ignore
+//! fn description() -> &'static ModelDescription {
+//!     static D: OnceLock<ModelDescription> = OnceLock::new();
+//!     D.get_or_init(|| ModelDescription {
+//!         co_simulation: fmi::co_simulation_capabilities("Plant"),
+//!         log_categories: fmi::log_categories(),
+//!         ..
+//!     })
+//! }
+//! fn instantiate() -> Box<dyn FmuModel> { Box::new(Plant::new(description())) }
+//! pub const PLANT: FmuEntry = FmuEntry { description, instantiate };
+//! ```
+//!
+//! The layer checks the state machine, value references, types,
+//! causality/variability, finiteness of Reals and the communication points
+//! before calling the model, so model code only computes. Every `fmi2Error`
+//! puts the instance into the error state; a model panic is caught, logged
+//! and turned into `fmi2Error` for that instance only.
 
 pub mod abi;
 pub mod fmustate;
