@@ -2,6 +2,72 @@
 //! (enforced once, here), logging through the importer's callback, FMU state
 //! get/set/serialize. It knows nothing about robots: an FMU plugs in by
 //! implementing [`FmuModel`] and listing itself in [`crate::fmus::registry`].
+//!
+//! * [`types`]: `#[repr(C)]` types of `fmi2TypesPlatform.h`/`fmi2FunctionTypes.h`.
+//! * [`state`]: machine states, functions and the table of section 4.2.4.
+//! * [`instance`]: [`Instance`], the safe core (one per FMU instance).
+//! * [`logging`]: log categories ([`log_categories`]), [`Logger`], [`LogSink`].
+//! * [`fmustate`]: [`FmuState`] and its serialized format.
+//! * [`abi`]: the exported `fmi2*` functions.
+//!
+//! An FMU definition implements [`FmuModel`], puts [`log_categories`] into its
+//! description's `log_categories` and [`co_simulation_capabilities`] into its
+//! `co_simulation`, and adds an [`FmuEntry`] to the registry:
+//!
+//! ```ignore
+//! fn description() -> &'static ModelDescription {
+//!     static D: OnceLock<ModelDescription> = OnceLock::new();
+//!     D.get_or_init(|| ModelDescription {
+//!         co_simulation: fmi::co_simulation_capabilities("Plant"),
+//!         log_categories: fmi::log_categories(),
+//!         ..
+//!     })
+//! }
+//! fn instantiate() -> Box<dyn FmuModel> { Box::new(Plant::new(description())) }
+//! pub const PLANT: FmuEntry = FmuEntry { description, instantiate };
+//! ```
+//!
+//! The layer checks the state machine, value references, types,
+//! causality/variability, finiteness of Reals and the communication points
+//! before calling the model, so model code only computes. Every `fmi2Error`
+//! puts the instance into the error state; a model panic is caught, logged
+//! and turned into `fmi2Error` for that instance only.
 
+pub mod abi;
+pub mod fmustate;
+pub mod index;
+pub mod instance;
+pub mod logging;
 mod model;
+pub mod state;
+pub mod types;
+
+#[cfg(test)]
+mod tests;
+
+pub use fmustate::FmuState;
+pub use instance::Instance;
+pub use logging::{log_categories, LogCategory, LogSink, Logger};
 pub use model::*;
+pub use state::{Func, MachineState};
+pub use types::{Fmi2Status, Fmi2StatusKind, Fmi2Type};
+
+/// The `<CoSimulation>` capability flags (FMI 2.0 section 4.3.1) that match
+/// this layer: variable step size, FMU state get/set and serialization; no
+/// input interpolation, output derivatives, directional derivatives or
+/// asynchronous steps; the importer's memory functions are never used.
+pub fn co_simulation_capabilities(model_identifier: &str) -> model_description::CoSimulation {
+    model_description::CoSimulation {
+        model_identifier: model_identifier.to_string(),
+        needs_execution_tool: false,
+        can_handle_variable_communication_step_size: true,
+        can_interpolate_inputs: false,
+        max_output_derivative_order: 0,
+        can_run_asynchronuously: false,
+        can_be_instantiated_only_once_per_process: false,
+        can_not_use_memory_management_functions: true,
+        can_get_and_set_fmu_state: true,
+        can_serialize_fmu_state: true,
+        provides_directional_derivative: false,
+    }
+}
