@@ -91,8 +91,8 @@ pub fn index_html(md: &ModelDescription) -> String {
     let _ = writeln!(
         h,
         "<p>This is an FMI 2.0 Co-Simulation FMU (model identifier <code>{id}</code>) for \
-         64-bit Linux. The binary <code>binaries/linux64/{id}.so</code> contains its own \
-         solver; an importer sets inputs and parameters, calls <code>fmi2DoStep</code> and \
+         64-bit Linux. The binary <code>binaries/linux64/{id}.so</code> implements the \
+         model; an importer sets parameters and inputs, calls <code>fmi2DoStep</code> and \
          reads the outputs. The modelDescription.xml and this page are generated from the \
          same variable table.</p>"
     );
@@ -170,7 +170,10 @@ pub fn index_html(md: &ModelDescription) -> String {
     h.push_str("</table>\n");
 
     if !md.units.is_empty() {
-        h.push_str("<h2>Units</h2>\n<table>\n<tr><th>Unit</th><th>In SI base units</th><th>Display units</th></tr>\n");
+        h.push_str(
+            "<h2>Units</h2>\n<table>\n<tr><th>Unit</th><th>In SI base units</th>\
+             <th>Display units</th></tr>\n",
+        );
         for u in &md.units {
             let b = &u.base;
             let mut si: Vec<String> = [
@@ -208,7 +211,7 @@ pub fn index_html(md: &ModelDescription) -> String {
                 .iter()
                 .map(|d| {
                     let mut s = format!(
-                        "{} = {} &times; {}",
+                        "{}: value = {} &times; value in {}",
                         esc(&d.name),
                         format_real(d.factor),
                         esc(&u.name)

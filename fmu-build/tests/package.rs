@@ -156,7 +156,7 @@ fn documentation_lists_variables_units_and_paper() {
     }
     assert!(html.contains("Joint angle &lt;input&gt; &amp; &quot;quoted&quot;"));
     assert!(html.contains("rad (shown in deg)"));
-    assert!(html.contains("deg = 57.29577951308232 &times; rad"));
+    assert!(html.contains("deg: value = 57.29577951308232 &times; value in rad"));
     assert!(html.contains("kg&middot;m<sup>-1</sup>&middot;s<sup>-2</sup>"));
     assert!(html.contains("<th>Step size</th><td class=\"num\">0.001</td>"));
     assert!(html.contains("Appl") && html.contains("2025, 15, 2730"));
