@@ -8,6 +8,7 @@
 //! bending coordinates of [`pcc`]; [`coords`] maps to the paper's `(phi, theta)`.
 
 pub mod coords;
+pub mod disturbance;
 pub mod dynamics;
 pub mod integrate;
 pub mod kinematics;

@@ -1,0 +1,554 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="ContinuumSpaceRobot" guid="{5c406209-a9ad-52f7-e152-e31420d2f508}" description="Free-floating satellite with a three-segment cable-driven continuum arm (piecewise constant curvature, Lagrangian dynamics, free base with momentum conservation); Tang et al., Appl. Sci. 2025, 15, 2730" author="spacerobot developers" version="0.1.0" generationTool="fmu-build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="ContinuumSpaceRobot" canHandleVariableCommunicationStepSize="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
+  <UnitDefinitions>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="deg/s" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+      <DisplayUnit name="deg/s2" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="m2">
+      <BaseUnit m="2"/>
+    </Unit>
+    <Unit name="m4">
+      <BaseUnit m="4"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="kg/m3">
+      <BaseUnit kg="1" m="-3"/>
+    </Unit>
+    <Unit name="N/m2">
+      <BaseUnit kg="1" m="-1" s="-2"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="J">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="kg.m/s">
+      <BaseUnit kg="1" m="1" s="-1"/>
+    </Unit>
+    <Unit name="kg.m2/s">
+      <BaseUnit kg="1" m="2" s="-1"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logStatusError" description="Messages of calls that return fmi2Error (always logged)"/>
+    <Category name="logStatusWarning" description="Messages of calls that return fmi2Warning or fmi2Discard"/>
+    <Category name="logEvents" description="Noteworthy model events (initialization, integrator statistics)"/>
+    <Category name="logCalls" description="Every FMI function call with its arguments"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="15" stepSize="0.001"/>
+  <ModelVariables>
+    <ScalarVariable name="tau[1]" valueReference="0" description="Generalized joint forces conjugate to q = [phi1, theta1, ..., theta3]" causality="input" variability="continuous">
+      <Real unit="N.m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau[2]" valueReference="1" description="Generalized joint forces conjugate to q = [phi1, theta1, ..., theta3]" causality="input" variability="continuous">
+      <Real unit="N.m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau[3]" valueReference="2" description="Generalized joint forces conjugate to q = [phi1, theta1, ..., theta3]" causality="input" variability="continuous">
+      <Real unit="N.m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau[4]" valueReference="3" description="Generalized joint forces conjugate to q = [phi1, theta1, ..., theta3]" causality="input" variability="continuous">
+      <Real unit="N.m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau[5]" valueReference="4" description="Generalized joint forces conjugate to q = [phi1, theta1, ..., theta3]" causality="input" variability="continuous">
+      <Real unit="N.m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau[6]" valueReference="5" description="Generalized joint forces conjugate to q = [phi1, theta1, ..., theta3]" causality="input" variability="continuous">
+      <Real unit="N.m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="d[1]" valueReference="6" description="Joint-acceleration disturbance, enters as the internal joint force A(q) d" causality="input" variability="continuous">
+      <Real unit="rad/s2" displayUnit="deg/s2" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="d[2]" valueReference="7" description="Joint-acceleration disturbance, enters as the internal joint force A(q) d" causality="input" variability="continuous">
+      <Real unit="rad/s2" displayUnit="deg/s2" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="d[3]" valueReference="8" description="Joint-acceleration disturbance, enters as the internal joint force A(q) d" causality="input" variability="continuous">
+      <Real unit="rad/s2" displayUnit="deg/s2" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="d[4]" valueReference="9" description="Joint-acceleration disturbance, enters as the internal joint force A(q) d" causality="input" variability="continuous">
+      <Real unit="rad/s2" displayUnit="deg/s2" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="d[5]" valueReference="10" description="Joint-acceleration disturbance, enters as the internal joint force A(q) d" causality="input" variability="continuous">
+      <Real unit="rad/s2" displayUnit="deg/s2" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="d[6]" valueReference="11" description="Joint-acceleration disturbance, enters as the internal joint force A(q) d" causality="input" variability="continuous">
+      <Real unit="rad/s2" displayUnit="deg/s2" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q[1]" valueReference="12" description="Joint angles [phi1, theta1, phi2, theta2, phi3, theta3]; theta &gt;= 0, phi unwrapped" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="q[2]" valueReference="13" description="Joint angles [phi1, theta1, phi2, theta2, phi3, theta3]; theta &gt;= 0, phi unwrapped" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="q[3]" valueReference="14" description="Joint angles [phi1, theta1, phi2, theta2, phi3, theta3]; theta &gt;= 0, phi unwrapped" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="q[4]" valueReference="15" description="Joint angles [phi1, theta1, phi2, theta2, phi3, theta3]; theta &gt;= 0, phi unwrapped" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="q[5]" valueReference="16" description="Joint angles [phi1, theta1, phi2, theta2, phi3, theta3]; theta &gt;= 0, phi unwrapped" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="q[6]" valueReference="17" description="Joint angles [phi1, theta1, phi2, theta2, phi3, theta3]; theta &gt;= 0, phi unwrapped" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd[1]" valueReference="18" description="Joint rates" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd[2]" valueReference="19" description="Joint rates" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd[3]" valueReference="20" description="Joint rates" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd[4]" valueReference="21" description="Joint rates" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd[5]" valueReference="22" description="Joint rates" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd[6]" valueReference="23" description="Joint rates" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="qdd[1]" valueReference="24" description="Joint accelerations from the forward dynamics under the current inputs" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="qdd[2]" valueReference="25" description="Joint accelerations from the forward dynamics under the current inputs" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="qdd[3]" valueReference="26" description="Joint accelerations from the forward dynamics under the current inputs" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="qdd[4]" valueReference="27" description="Joint accelerations from the forward dynamics under the current inputs" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="qdd[5]" valueReference="28" description="Joint accelerations from the forward dynamics under the current inputs" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="qdd[6]" valueReference="29" description="Joint accelerations from the forward dynamics under the current inputs" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.r[1]" valueReference="30" description="Base centre of mass, inertial frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.r[2]" valueReference="31" description="Base centre of mass, inertial frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.r[3]" valueReference="32" description="Base centre of mass, inertial frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.quat[1]" valueReference="33" description="Base attitude quaternion (w, x, y, z), body to inertial, w &gt;= 0" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="base.quat[2]" valueReference="34" description="Base attitude quaternion (w, x, y, z), body to inertial, w &gt;= 0" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="base.quat[3]" valueReference="35" description="Base attitude quaternion (w, x, y, z), body to inertial, w &gt;= 0" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="base.quat[4]" valueReference="36" description="Base attitude quaternion (w, x, y, z), body to inertial, w &gt;= 0" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="base.euler[1]" valueReference="37" description="Base 3-2-1 Euler angles [phi0, theta0, psi0], R0 = Rz(psi0) Ry(theta0) Rx(phi0)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.euler[2]" valueReference="38" description="Base 3-2-1 Euler angles [phi0, theta0, psi0], R0 = Rz(psi0) Ry(theta0) Rx(phi0)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.euler[3]" valueReference="39" description="Base 3-2-1 Euler angles [phi0, theta0, psi0], R0 = Rz(psi0) Ry(theta0) Rx(phi0)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.v[1]" valueReference="40" description="Velocity of the base centre of mass" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.v[2]" valueReference="41" description="Velocity of the base centre of mass" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.v[3]" valueReference="42" description="Velocity of the base centre of mass" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.w[1]" valueReference="43" description="Base angular velocity, inertial frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.w[2]" valueReference="44" description="Base angular velocity, inertial frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.w[3]" valueReference="45" description="Base angular velocity, inertial frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.r[1]" valueReference="46" description="End-effector position (tip of segment 3)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.r[2]" valueReference="47" description="End-effector position (tip of segment 3)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.r[3]" valueReference="48" description="End-effector position (tip of segment 3)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.quat[1]" valueReference="49" description="End-effector attitude quaternion (w, x, y, z), w &gt;= 0" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.quat[2]" valueReference="50" description="End-effector attitude quaternion (w, x, y, z), w &gt;= 0" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.quat[3]" valueReference="51" description="End-effector attitude quaternion (w, x, y, z), w &gt;= 0" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.quat[4]" valueReference="52" description="End-effector attitude quaternion (w, x, y, z), w &gt;= 0" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.v[1]" valueReference="53" description="End-effector linear velocity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.v[2]" valueReference="54" description="End-effector linear velocity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.v[3]" valueReference="55" description="End-effector linear velocity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.w[1]" valueReference="56" description="End-effector angular velocity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.w[2]" valueReference="57" description="End-effector angular velocity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.w[3]" valueReference="58" description="End-effector angular velocity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="P[1]" valueReference="59" description="Total linear momentum" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg.m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="P[2]" valueReference="60" description="Total linear momentum" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg.m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="P[3]" valueReference="61" description="Total linear momentum" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg.m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="L[1]" valueReference="62" description="Total angular momentum about the inertial origin" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg.m2/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="L[2]" valueReference="63" description="Total angular momentum about the inertial origin" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg.m2/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="L[3]" valueReference="64" description="Total angular momentum about the inertial origin" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg.m2/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="com[1]" valueReference="65" description="System centre of mass" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="com[2]" valueReference="66" description="System centre of mass" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="com[3]" valueReference="67" description="System centre of mass" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="K" valueReference="68" description="Kinetic energy" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="U" valueReference="69" description="Elastic potential energy" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.m" valueReference="70" description="Base mass" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="240"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.I[1]" valueReference="71" description="Principal inertia of the base about its centre of mass, base frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="104.97"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.I[2]" valueReference="72" description="Principal inertia of the base about its centre of mass, base frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="34.97"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.I[3]" valueReference="73" description="Principal inertia of the base about its centre of mass, base frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="103.34"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.b[1]" valueReference="74" description="Arm mount point in the base frame, from the base centre of mass" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.35"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.b[2]" valueReference="75" description="Arm mount point in the base frame, from the base centre of mass" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.b[3]" valueReference="76" description="Arm mount point in the base frame, from the base centre of mass" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="seg.l" valueReference="77" description="Length of each of the 3 segments" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.45"/>
+    </ScalarVariable>
+    <ScalarVariable name="rod.rho" valueReference="78" description="Elastic rod density" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg/m3" start="4510"/>
+    </ScalarVariable>
+    <ScalarVariable name="rod.E" valueReference="79" description="Elastic rod Young&apos;s modulus" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m2" start="1.05e11"/>
+    </ScalarVariable>
+    <ScalarVariable name="rod.A" valueReference="80" description="Elastic rod cross-section area (Table 1 prints 0.07; 7.07e-4 is consistent with Ixx and Ir)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m2" start="0.000707"/>
+    </ScalarVariable>
+    <ScalarVariable name="rod.Ixx" valueReference="81" description="Elastic rod area moment of inertia; bending stiffness E Ixx / l per segment" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m4" start="3.98e-8"/>
+    </ScalarVariable>
+    <ScalarVariable name="rod.Ir[1]" valueReference="82" description="Principal inertia of one rod element of length seg.l/rod.n (z along the backbone)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="3.23e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="rod.Ir[2]" valueReference="83" description="Principal inertia of one rod element of length seg.l/rod.n (z along the backbone)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="3.23e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="rod.Ir[3]" valueReference="84" description="Principal inertia of one rod element of length seg.l/rod.n (z along the backbone)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="1.61e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="rod.n" valueReference="85" description="Rod elements per segment, at s = (j + 1/2)/rod.n" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="100" start="10"/>
+    </ScalarVariable>
+    <ScalarVariable name="disc.m" valueReference="86" description="Mass of one support disc" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="0.117"/>
+    </ScalarVariable>
+    <ScalarVariable name="disc.I[1]" valueReference="87" description="Principal inertia of one support disc (z along the backbone)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="5.42e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="disc.I[2]" valueReference="88" description="Principal inertia of one support disc (z along the backbone)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="5.42e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="disc.I[3]" valueReference="89" description="Principal inertia of one support disc (z along the backbone)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="0.0001064"/>
+    </ScalarVariable>
+    <ScalarVariable name="disc.n" valueReference="90" description="Support discs per segment, at s = j/disc.n" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="100" start="3"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_reg" valueReference="91" description="Regularization of the phi joint force near a straight segment: mapped as tau_phi*theta/(theta^2 + theta_reg^2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.001"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_start[1]" valueReference="92" description="Initial joint angles (Table 2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.8"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_start[2]" valueReference="93" description="Initial joint angles (Table 2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.8"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_start[3]" valueReference="94" description="Initial joint angles (Table 2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.8"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_start[4]" valueReference="95" description="Initial joint angles (Table 2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.8"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_start[5]" valueReference="96" description="Initial joint angles (Table 2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.8"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_start[6]" valueReference="97" description="Initial joint angles (Table 2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.8"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd_start[1]" valueReference="98" description="Initial joint rates" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd_start[2]" valueReference="99" description="Initial joint rates" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd_start[3]" valueReference="100" description="Initial joint rates" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd_start[4]" valueReference="101" description="Initial joint rates" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd_start[5]" valueReference="102" description="Initial joint rates" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd_start[6]" valueReference="103" description="Initial joint rates" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.r_start[1]" valueReference="104" description="Initial base position" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.r_start[2]" valueReference="105" description="Initial base position" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.r_start[3]" valueReference="106" description="Initial base position" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.euler_start[1]" valueReference="107" description="Initial base 3-2-1 Euler angles" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.euler_start[2]" valueReference="108" description="Initial base 3-2-1 Euler angles" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.euler_start[3]" valueReference="109" description="Initial base 3-2-1 Euler angles" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.v_start[1]" valueReference="110" description="Initial base velocity (used when zero_momentum = false)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.v_start[2]" valueReference="111" description="Initial base velocity (used when zero_momentum = false)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.v_start[3]" valueReference="112" description="Initial base velocity (used when zero_momentum = false)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.w_start[1]" valueReference="113" description="Initial base angular velocity (used when zero_momentum = false)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.w_start[2]" valueReference="114" description="Initial base angular velocity (used when zero_momentum = false)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.w_start[3]" valueReference="115" description="Initial base angular velocity (used when zero_momentum = false)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="zero_momentum" valueReference="116" description="Choose the initial base velocity so that the total momentum is zero" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver" valueReference="117" description="Integrator: 1 explicit Euler (paper&apos;s ode1), 2 classic RK4, 3 adaptive Dormand-Prince 5(4)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="3" start="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="h_max" valueReference="118" description="Largest internal step; a communication step is split into ceil(h/h_max - 1e-9) equal steps (solvers 1, 2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.001"/>
+    </ScalarVariable>
+    <ScalarVariable name="tol" valueReference="119" description="Tolerance of the adaptive solver (the master&apos;s tolerance from fmi2SetupExperiment wins when given)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1e-8"/>
+    </ScalarVariable>
+    <ScalarVariable name="dist.amp" valueReference="120" description="Amplitude of the paper&apos;s disturbance D = amp (sin t + r), added to d" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s2" displayUnit="deg/s2" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="dist.seed" valueReference="121" description="Seed of the disturbance&apos;s counter-based random numbers" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="-2147483648" max="2147483647" start="1"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="13" dependencies=""/>
+      <Unknown index="14" dependencies=""/>
+      <Unknown index="15" dependencies=""/>
+      <Unknown index="16" dependencies=""/>
+      <Unknown index="17" dependencies=""/>
+      <Unknown index="18" dependencies=""/>
+      <Unknown index="19" dependencies=""/>
+      <Unknown index="20" dependencies=""/>
+      <Unknown index="21" dependencies=""/>
+      <Unknown index="22" dependencies=""/>
+      <Unknown index="23" dependencies=""/>
+      <Unknown index="24" dependencies=""/>
+      <Unknown index="25" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
+      <Unknown index="26" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
+      <Unknown index="27" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
+      <Unknown index="28" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
+      <Unknown index="29" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
+      <Unknown index="30" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
+      <Unknown index="31" dependencies=""/>
+      <Unknown index="32" dependencies=""/>
+      <Unknown index="33" dependencies=""/>
+      <Unknown index="34" dependencies=""/>
+      <Unknown index="35" dependencies=""/>
+      <Unknown index="36" dependencies=""/>
+      <Unknown index="37" dependencies=""/>
+      <Unknown index="38" dependencies=""/>
+      <Unknown index="39" dependencies=""/>
+      <Unknown index="40" dependencies=""/>
+      <Unknown index="41" dependencies=""/>
+      <Unknown index="42" dependencies=""/>
+      <Unknown index="43" dependencies=""/>
+      <Unknown index="44" dependencies=""/>
+      <Unknown index="45" dependencies=""/>
+      <Unknown index="46" dependencies=""/>
+      <Unknown index="47" dependencies=""/>
+      <Unknown index="48" dependencies=""/>
+      <Unknown index="49" dependencies=""/>
+      <Unknown index="50" dependencies=""/>
+      <Unknown index="51" dependencies=""/>
+      <Unknown index="52" dependencies=""/>
+      <Unknown index="53" dependencies=""/>
+      <Unknown index="54" dependencies=""/>
+      <Unknown index="55" dependencies=""/>
+      <Unknown index="56" dependencies=""/>
+      <Unknown index="57" dependencies=""/>
+      <Unknown index="58" dependencies=""/>
+      <Unknown index="59" dependencies=""/>
+      <Unknown index="60" dependencies=""/>
+      <Unknown index="61" dependencies=""/>
+      <Unknown index="62" dependencies=""/>
+      <Unknown index="63" dependencies=""/>
+      <Unknown index="64" dependencies=""/>
+      <Unknown index="65" dependencies=""/>
+      <Unknown index="66" dependencies=""/>
+      <Unknown index="67" dependencies=""/>
+      <Unknown index="68" dependencies=""/>
+      <Unknown index="69" dependencies=""/>
+      <Unknown index="70" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="13"/>
+      <Unknown index="14"/>
+      <Unknown index="15"/>
+      <Unknown index="16"/>
+      <Unknown index="17"/>
+      <Unknown index="18"/>
+      <Unknown index="19"/>
+      <Unknown index="20"/>
+      <Unknown index="21"/>
+      <Unknown index="22"/>
+      <Unknown index="23"/>
+      <Unknown index="24"/>
+      <Unknown index="25"/>
+      <Unknown index="26"/>
+      <Unknown index="27"/>
+      <Unknown index="28"/>
+      <Unknown index="29"/>
+      <Unknown index="30"/>
+      <Unknown index="31"/>
+      <Unknown index="32"/>
+      <Unknown index="33"/>
+      <Unknown index="34"/>
+      <Unknown index="35"/>
+      <Unknown index="36"/>
+      <Unknown index="37"/>
+      <Unknown index="38"/>
+      <Unknown index="39"/>
+      <Unknown index="40"/>
+      <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="50"/>
+      <Unknown index="51"/>
+      <Unknown index="52"/>
+      <Unknown index="53"/>
+      <Unknown index="54"/>
+      <Unknown index="55"/>
+      <Unknown index="56"/>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
+      <Unknown index="59"/>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
+      <Unknown index="66"/>
+      <Unknown index="67"/>
+      <Unknown index="68"/>
+      <Unknown index="69"/>
+      <Unknown index="70"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

@@ -1,0 +1,687 @@
+//! `ContinuumSpaceRobot`: the plant FMU (INTERFACE.md, plant table). Glue
+//! between the FMI layer and the robot model: reads parameters and inputs from
+//! its value store, integrates the model over each communication step and
+//! writes the outputs. No physics and no FMI rules live here.
+
+use super::robot_params::{self, RobotParamVrs};
+use super::vars::{self, bytes, Table, Values, U};
+use crate::fmi::{FmuModel, ModelError, ModelLog, ModelResult};
+use crate::model::coords::{
+    bending_from_paper, bending_rates_from_paper, force_to_bending, paper_accel_from_bending,
+    paper_from_bending,
+};
+use crate::model::disturbance::disturbance;
+use crate::model::integrate::{integrate, IntegrationError, Settings, Solver, State};
+use crate::model::momentum::{base_velocity_for_momentum, center_of_mass, momentum};
+use crate::model::{
+    compute_all, forward_dynamics, kinetic_energy, potential_energy, so3, Configuration, Data,
+    Model, Vector12,
+};
+use model_description::{DefaultExperiment, ModelDescription};
+use nalgebra::{UnitQuaternion, Vector2, Vector3, Vector6};
+use std::sync::OnceLock;
+
+pub const MODEL_IDENTIFIER: &str = "ContinuumSpaceRobot";
+
+/// Value references of the plant's variables (first element of each vector).
+#[derive(Clone, Copy, Debug)]
+pub struct PlantVrs {
+    pub tau: u32,
+    pub d: u32,
+    pub q: u32,
+    pub qd: u32,
+    pub qdd: u32,
+    pub base_r: u32,
+    pub base_quat: u32,
+    pub base_euler: u32,
+    pub base_v: u32,
+    pub base_w: u32,
+    pub ee_r: u32,
+    pub ee_quat: u32,
+    pub ee_v: u32,
+    pub ee_w: u32,
+    pub p: u32,
+    pub l: u32,
+    pub com: u32,
+    pub k: u32,
+    pub u: u32,
+    pub robot: RobotParamVrs,
+    pub q_start: u32,
+    pub qd_start: u32,
+    pub base_r_start: u32,
+    pub base_euler_start: u32,
+    pub base_v_start: u32,
+    pub base_w_start: u32,
+    pub zero_momentum: u32,
+    pub solver: u32,
+    pub h_max: u32,
+    pub tol: u32,
+    pub dist_amp: u32,
+    pub dist_seed: u32,
+}
+
+fn build() -> (ModelDescription, PlantVrs) {
+    let mut t = Table::default();
+    let z6 = [0.0; 6];
+    let tau = t.real_inputs(
+        "tau",
+        U("N.m"),
+        &z6,
+        "Generalized joint forces conjugate to q = [phi1, theta1, ..., theta3]",
+    );
+    let d = t.real_inputs(
+        "d",
+        U("rad/s2"),
+        &z6,
+        "Joint-acceleration disturbance, enters as the internal joint force A(q) d",
+    );
+    let q = t.real_outputs(
+        "q",
+        U("rad"),
+        6,
+        "Joint angles [phi1, theta1, phi2, theta2, phi3, theta3]; theta >= 0, phi unwrapped",
+    );
+    let qd = t.real_outputs("qd", U("rad/s"), 6, "Joint rates");
+    let qdd = t.real_outputs(
+        "qdd",
+        U("rad/s2"),
+        6,
+        "Joint accelerations from the forward dynamics under the current inputs",
+    );
+    let base_r = t.real_outputs("base.r", U("m"), 3, "Base centre of mass, inertial frame");
+    let base_quat = t.real_outputs(
+        "base.quat",
+        U(""),
+        4,
+        "Base attitude quaternion (w, x, y, z), body to inertial, w >= 0",
+    );
+    let base_euler = t.real_outputs(
+        "base.euler",
+        U("rad"),
+        3,
+        "Base 3-2-1 Euler angles [phi0, theta0, psi0], R0 = Rz(psi0) Ry(theta0) Rx(phi0)",
+    );
+    let base_v = t.real_outputs("base.v", U("m/s"), 3, "Velocity of the base centre of mass");
+    let base_w = t.real_outputs(
+        "base.w",
+        U("rad/s"),
+        3,
+        "Base angular velocity, inertial frame",
+    );
+    let ee_r = t.real_outputs(
+        "ee.r",
+        U("m"),
+        3,
+        "End-effector position (tip of segment 3)",
+    );
+    let ee_quat = t.real_outputs(
+        "ee.quat",
+        U(""),
+        4,
+        "End-effector attitude quaternion (w, x, y, z), w >= 0",
+    );
+    let ee_v = t.real_outputs("ee.v", U("m/s"), 3, "End-effector linear velocity");
+    let ee_w = t.real_outputs("ee.w", U("rad/s"), 3, "End-effector angular velocity");
+    let p = t.real_outputs("P", U("kg.m/s"), 3, "Total linear momentum");
+    let l = t.real_outputs(
+        "L",
+        U("kg.m2/s"),
+        3,
+        "Total angular momentum about the inertial origin",
+    );
+    let com = t.real_outputs("com", U("m"), 3, "System centre of mass");
+    let k = t.real_output("K", U("J"), "Kinetic energy");
+    let u = t.real_output("U", U("J"), "Elastic potential energy");
+    let robot = robot_params::declare(&mut t);
+    let q_start = t.real_params(
+        "q_start",
+        U("rad"),
+        &[0.8; 6],
+        "Initial joint angles (Table 2)",
+    );
+    let qd_start = t.real_params("qd_start", U("rad/s"), &z6, "Initial joint rates");
+    let base_r_start = t.real_params("base.r_start", U("m"), &[0.0; 3], "Initial base position");
+    let base_euler_start = t.real_params(
+        "base.euler_start",
+        U("rad"),
+        &[0.0; 3],
+        "Initial base 3-2-1 Euler angles",
+    );
+    let base_v_start = t.real_params(
+        "base.v_start",
+        U("m/s"),
+        &[0.0; 3],
+        "Initial base velocity (used when zero_momentum = false)",
+    );
+    let base_w_start = t.real_params(
+        "base.w_start",
+        U("rad/s"),
+        &[0.0; 3],
+        "Initial base angular velocity (used when zero_momentum = false)",
+    );
+    let zero_momentum = t.bool_param(
+        "zero_momentum",
+        true,
+        "Choose the initial base velocity so that the total momentum is zero",
+    );
+    let solver = t.int_param("solver", 2, 1, 3, "Integrator: 1 explicit Euler (paper's ode1), 2 classic RK4, 3 adaptive Dormand-Prince 5(4)");
+    let h_max = t.real_param("h_max", U("s"), 1e-3, "Largest internal step; a communication step is split into ceil(h/h_max - 1e-9) equal steps (solvers 1, 2)");
+    let tol = t.real_param("tol", U(""), 1e-8, "Tolerance of the adaptive solver (the master's tolerance from fmi2SetupExperiment wins when given)");
+    let dist_amp = t.real_param(
+        "dist.amp",
+        U("rad/s2"),
+        0.0,
+        "Amplitude of the paper's disturbance D = amp (sin t + r), added to d",
+    );
+    let dist_seed = t.int_param(
+        "dist.seed",
+        1,
+        i32::MIN,
+        i32::MAX,
+        "Seed of the disturbance's counter-based random numbers",
+    );
+    let vrs = PlantVrs {
+        tau,
+        d,
+        q,
+        qd,
+        qdd,
+        base_r,
+        base_quat,
+        base_euler,
+        base_v,
+        base_w,
+        ee_r,
+        ee_quat,
+        ee_v,
+        ee_w,
+        p,
+        l,
+        com,
+        k,
+        u,
+        robot,
+        q_start,
+        qd_start,
+        base_r_start,
+        base_euler_start,
+        base_v_start,
+        base_w_start,
+        zero_momentum,
+        solver,
+        h_max,
+        tol,
+        dist_amp,
+        dist_seed,
+    };
+    let inputs: Vec<u32> = (0..12).map(|i| tau + i).collect();
+    let model_structure = t.model_structure(|vr| {
+        if (qdd..qdd + 6).contains(&vr) {
+            inputs.clone()
+        } else {
+            vec![]
+        }
+    });
+    let md = ModelDescription {
+        model_name: MODEL_IDENTIFIER.to_string(),
+        guid: String::new(),
+        description: "Free-floating satellite with a three-segment cable-driven continuum arm (piecewise constant curvature, \
+                      Lagrangian dynamics, free base with momentum conservation); Tang et al., Appl. Sci. 2025, 15, 2730"
+            .to_string(),
+        author: "spacerobot developers".to_string(),
+        version: env!("CARGO_PKG_VERSION").to_string(),
+        generation_tool: format!("fmu-build {}", env!("CARGO_PKG_VERSION")),
+        co_simulation: crate::fmi::co_simulation_capabilities(MODEL_IDENTIFIER),
+        units: vars::units(&t.vars),
+        log_categories: crate::fmi::log_categories(),
+        default_experiment: Some(DefaultExperiment { start_time: Some(0.0), stop_time: Some(15.0), tolerance: None, step_size: Some(1e-3) }),
+        variables: t.vars,
+        model_structure,
+    };
+    (md.with_guid(), vrs)
+}
+
+fn table() -> &'static (ModelDescription, PlantVrs) {
+    static TABLE: OnceLock<(ModelDescription, PlantVrs)> = OnceLock::new();
+    TABLE.get_or_init(build)
+}
+
+/// The plant's modelDescription (single source of truth of its variables).
+pub fn description() -> &'static ModelDescription {
+    &table().0
+}
+
+/// The plant's value references.
+pub fn vrs() -> &'static PlantVrs {
+    &table().1
+}
+
+/// Builds a plant instance with every variable at its start value.
+pub fn instantiate() -> Box<dyn FmuModel> {
+    Box::new(Plant::new())
+}
+
+/// What exists after `fmi2ExitInitializationMode`.
+#[derive(Clone)]
+struct Running {
+    model: Model,
+    data: Data,
+    settings: Settings,
+    theta_reg: f64,
+    y: State,
+    /// `phi` of the last output (unwrapping reference, direction of a straight segment).
+    phi_last: [f64; 3],
+    /// Adaptive step-size proposal carried between steps.
+    h_adapt: f64,
+}
+
+/// The plant model code.
+#[derive(Clone)]
+pub struct Plant {
+    vals: Values,
+    run: Option<Box<Running>>,
+    tolerance: Option<f64>,
+    t_start: f64,
+    /// `qdd` must be recomputed (an input changed).
+    qdd_dirty: bool,
+}
+
+impl Plant {
+    pub fn new() -> Self {
+        Self {
+            vals: Values::start(&description().variables),
+            run: None,
+            tolerance: None,
+            t_start: 0.0,
+            qdd_dirty: false,
+        }
+    }
+
+    fn initialize(&mut self) -> ModelResult<Running> {
+        let v = vrs();
+        let vals = &self.vals;
+        let (params, theta_reg) = robot_params::params(vals, &v.robot)?;
+        let solver = match vals.get(v.solver) as i32 {
+            1 => Solver::Euler,
+            2 => Solver::Rk4,
+            3 => Solver::Adaptive,
+            s => {
+                return Err(ModelError::error(format!(
+                    "parameter solver = {s} must be 1 (Euler), 2 (RK4) or 3 (adaptive)"
+                )))
+            }
+        };
+        let h_max = vals.get(v.h_max);
+        if !(h_max > 0.0 && h_max.is_finite()) {
+            return Err(ModelError::error(format!(
+                "parameter h_max = {h_max} must be positive and finite"
+            )));
+        }
+        let tol_param = vals.get(v.tol);
+        if !(tol_param > 0.0 && tol_param < 1.0) {
+            return Err(ModelError::error(format!(
+                "parameter tol = {tol_param} must be in (0, 1)"
+            )));
+        }
+        let tol = self
+            .tolerance
+            .filter(|t| *t > 0.0 && *t < 1.0)
+            .unwrap_or(tol_param);
+        let q0 = vals.vec::<6>(v.q_start);
+        for i in 0..3 {
+            let th = q0[2 * i + 1];
+            if th < 0.0 {
+                return Err(ModelError::error(format!(
+                    "parameter q_start[{}] = {th} is a bending angle theta and must be >= 0",
+                    2 * i + 2
+                )));
+            }
+        }
+        let model = Model::new(params).map_err(|e| ModelError::error(e.to_string()))?;
+        let mut data = Data::new(&model);
+        let qd0 = vals.vec::<6>(v.qd_start);
+        let x = bending_from_paper(&q0);
+        let xd = bending_rates_from_paper(&q0, &qd0);
+        let cfg = Configuration::new(
+            vals.vec::<3>(v.base_r_start),
+            so3::quat_from_euler321(&vals.vec::<3>(v.base_euler_start)),
+            x,
+        );
+        let mut nu = Vector12::zeros();
+        nu.fixed_rows_mut::<6>(6).copy_from(&xd);
+        if vals.get(v.zero_momentum) != 0.0 {
+            compute_all(&model, &mut data, &cfg, &nu);
+            let v0 = base_velocity_for_momentum(&data, &Vector3::zeros(), &Vector3::zeros(), &xd)
+                .ok_or_else(|| {
+                ModelError::error(
+                    "fmi2ExitInitializationMode: the base momentum matrix H0 is singular",
+                )
+            })?;
+            nu.fixed_rows_mut::<6>(0).copy_from(&v0);
+        } else {
+            nu.fixed_rows_mut::<3>(0)
+                .copy_from(&vals.vec::<3>(v.base_v_start));
+            nu.fixed_rows_mut::<3>(3)
+                .copy_from(&vals.vec::<3>(v.base_w_start));
+        }
+        let phi_last = [q0[0], q0[2], q0[4]];
+        Ok(Running {
+            model,
+            data,
+            settings: Settings {
+                solver,
+                h_max,
+                tol,
+                max_steps: 1_000_000,
+            },
+            theta_reg,
+            y: State::new(&cfg, &nu),
+            phi_last,
+            h_adapt: 0.0,
+        })
+    }
+
+    /// Writes every output from the running state and the current inputs.
+    fn write_outputs(&mut self) -> ModelResult {
+        let v = *vrs();
+        let Some(run) = self.run.as_deref_mut() else {
+            return Ok(());
+        };
+        let cfg = run.y.configuration();
+        let nu = run.y.nu();
+        let (model, data) = (&run.model, &mut run.data);
+        compute_all(model, data, &cfg, &nu);
+        let xd = nu.fixed_rows::<6>(6).into_owned();
+        let (q, qd) = paper_from_bending(&cfg.x, &xd, &run.phi_last);
+        let vals = &mut self.vals;
+        vals.set_slice(v.q, q.as_slice());
+        vals.set_slice(v.qd, qd.as_slice());
+        vals.set_slice(v.base_r, cfg.r0.as_slice());
+        vals.set_slice(v.base_quat, &so3::quat_wxyz_positive(&cfg.q0));
+        vals.set_slice(v.base_euler, so3::euler321_from_matrix(&data.r0).as_slice());
+        vals.set_slice(v.base_v, nu.fixed_rows::<3>(0).into_owned().as_slice());
+        vals.set_slice(v.base_w, nu.fixed_rows::<3>(3).into_owned().as_slice());
+        let ee = data.frames[3];
+        vals.set_slice(v.ee_r, ee.p.as_slice());
+        vals.set_slice(
+            v.ee_quat,
+            &so3::quat_wxyz_positive(&UnitQuaternion::from_matrix(&ee.r)),
+        );
+        vals.set_slice(v.ee_v, ee.v.as_slice());
+        vals.set_slice(v.ee_w, ee.w.as_slice());
+        let (p, l) = momentum(data, &nu);
+        vals.set_slice(v.p, p.as_slice());
+        vals.set_slice(v.l, l.as_slice());
+        vals.set_slice(v.com, center_of_mass(model, data).as_slice());
+        vals.set(v.k, kinetic_energy(data, &nu));
+        vals.set(v.u, potential_energy(model, &cfg));
+        self.qdd_dirty = true;
+        self.update_qdd()
+    }
+
+    /// Recomputes `qdd` (depends on the inputs `tau`, `d`).
+    fn update_qdd(&mut self) -> ModelResult {
+        if !self.qdd_dirty {
+            return Ok(());
+        }
+        let v = *vrs();
+        let t_now = 0.0; // the disturbance term is not part of qdd's inputs: d only
+        let _ = t_now;
+        let Some(run) = self.run.as_deref_mut() else {
+            return Ok(());
+        };
+        let cfg = run.y.configuration();
+        let nu = run.y.nu();
+        let tau_q = self.vals.vec::<6>(v.tau);
+        let dq = self.vals.vec::<6>(v.d);
+        let (tau, delta) = joint_input(&cfg.x, &tau_q, &dq, &run.phi_last, run.theta_reg);
+        compute_all(&run.model, &mut run.data, &cfg, &nu);
+        let nud = forward_dynamics(&run.model, &mut run.data, &cfg, &tau, &delta)
+            .map_err(|e| ModelError::error(format!("qdd: forward dynamics failed: {e:?}")))?;
+        let xd = nu.fixed_rows::<6>(6).into_owned();
+        let xdd = nud.fixed_rows::<6>(6).into_owned();
+        let qd = self.vals.vec::<6>(v.qd);
+        let qdd = paper_accel_from_bending(&cfg.x, &xd, &xdd, &qd);
+        self.vals.set_slice(v.qdd, qdd.as_slice());
+        self.qdd_dirty = false;
+        Ok(())
+    }
+}
+
+impl Default for Plant {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+/// Bending-coordinate joint force and disturbance for paper-coordinate
+/// inputs: `tau_x` by [`force_to_bending`], and the disturbance `d` (rad/s^2 in
+/// `q`) as the bending acceleration `(dx/dq) d`, whose joint force `A (dx/dq) d`
+/// is the paper's `A(q) d` written in bending coordinates.
+fn joint_input(
+    x: &Vector6<f64>,
+    tau_q: &Vector6<f64>,
+    d_q: &Vector6<f64>,
+    phi_last: &[f64; 3],
+    theta_reg: f64,
+) -> (Vector6<f64>, Vector6<f64>) {
+    let tau = force_to_bending(x, tau_q, phi_last, theta_reg);
+    let mut delta = Vector6::zeros();
+    for i in 0..3 {
+        let xi = Vector2::new(x[2 * i], x[2 * i + 1]);
+        let th = xi.norm();
+        let (c, s) = if th < crate::model::coords::STRAIGHT {
+            (phi_last[i].cos(), phi_last[i].sin())
+        } else {
+            (xi.x / th, xi.y / th)
+        };
+        let (dp, dt) = (d_q[2 * i], d_q[2 * i + 1]);
+        delta[2 * i] = dt * c - dp * th * s;
+        delta[2 * i + 1] = dt * s + dp * th * c;
+    }
+    (tau, delta)
+}
+
+/// Largest bending angle (rad) or generalized speed accepted as a physical result.
+const DIVERGED: f64 = 1e6;
+
+impl FmuModel for Plant {
+    fn description(&self) -> &'static ModelDescription {
+        description()
+    }
+
+    fn reset(&mut self) {
+        *self = Plant::new();
+    }
+
+    fn get_real(&mut self, vr: u32) -> f64 {
+        if (vrs().qdd..vrs().qdd + 6).contains(&vr) && self.qdd_dirty {
+            // An error here leaves the previous qdd; the step reports the failure.
+            let _ = self.update_qdd();
+        }
+        self.vals.get(vr)
+    }
+
+    fn get_integer(&mut self, vr: u32) -> i32 {
+        self.vals.get(vr) as i32
+    }
+
+    fn get_boolean(&mut self, vr: u32) -> bool {
+        self.vals.get(vr) != 0.0
+    }
+
+    fn set_real(&mut self, vr: u32, value: f64) -> ModelResult {
+        self.vals.set(vr, value);
+        let v = vrs();
+        if (v.tau..v.tau + 12).contains(&vr) {
+            self.qdd_dirty = true;
+        }
+        Ok(())
+    }
+
+    fn set_integer(&mut self, vr: u32, value: i32) -> ModelResult {
+        self.vals.set(vr, value as f64);
+        Ok(())
+    }
+
+    fn set_boolean(&mut self, vr: u32, value: bool) -> ModelResult {
+        self.vals.set(vr, value as i32 as f64);
+        Ok(())
+    }
+
+    fn setup_experiment(
+        &mut self,
+        tolerance: Option<f64>,
+        start_time: f64,
+        _stop_time: Option<f64>,
+    ) {
+        self.tolerance = tolerance;
+        self.t_start = start_time;
+    }
+
+    fn exit_initialization_mode(&mut self, log: &mut dyn ModelLog) -> ModelResult {
+        let run = self.initialize()?;
+        let solver = run.settings.solver;
+        self.run = Some(Box::new(run));
+        if let Err(e) = self.write_outputs() {
+            self.run = None;
+            return Err(e);
+        }
+        log.event(&format!(
+            "fmi2ExitInitializationMode: {} bodies, solver {solver:?}",
+            self.run.as_ref().map_or(0, |r| r.model.bodies.len() + 1)
+        ));
+        Ok(())
+    }
+
+    fn do_step(&mut self, t: f64, h: f64, log: &mut dyn ModelLog) -> ModelResult {
+        let v = *vrs();
+        let tau_q = self.vals.vec::<6>(v.tau);
+        let d_q = self.vals.vec::<6>(v.d);
+        let amp = self.vals.get(v.dist_amp);
+        let seed = self.vals.get(v.dist_seed) as i32;
+        let t_start = self.t_start;
+        let Some(run) = self.run.as_deref_mut() else {
+            return Err(ModelError::error(
+                "fmi2DoStep: the model is not initialized",
+            ));
+        };
+        let phi_last = run.phi_last;
+        let theta_reg = run.theta_reg;
+        let mut input = |ts: f64, cfg: &Configuration| {
+            let dist = disturbance(amp, seed, ts, t_start);
+            let d = d_q + Vector6::from_column_slice(&dist);
+            joint_input(&cfg.x, &tau_q, &d, &phi_last, theta_reg)
+        };
+        let mut y = run.y;
+        let mut h_adapt = run.h_adapt;
+        let stats = integrate(
+            &run.model,
+            &mut run.data,
+            &mut y,
+            t,
+            h,
+            &run.settings,
+            &mut h_adapt,
+            &mut input,
+        )
+        .map_err(|e| {
+            let what = match e {
+                IntegrationError::TooManySteps { .. } => {
+                    "step too long for the internal step limit"
+                }
+                IntegrationError::StepSizeCollapse { .. } => "adaptive step size collapsed",
+                _ => "integration failed",
+            };
+            ModelError::error(format!("fmi2DoStep(t = {t}, h = {h}): {what}: {e}"))
+        })?;
+        let x_max = (0..3)
+            .map(|i| Vector2::new(y.0[7 + 2 * i], y.0[8 + 2 * i]).norm())
+            .fold(0.0, f64::max);
+        let nu_max = y.nu().amax();
+        if !(x_max < DIVERGED && nu_max < DIVERGED) {
+            return Err(ModelError::error(format!(
+                "fmi2DoStep(t = {t}, h = {h}): the state diverged (largest bending angle {x_max:e} rad, largest generalized speed {nu_max:e}); the state is left at t = {t}"
+            )));
+        }
+        run.y = y;
+        run.h_adapt = h_adapt;
+        let (q, _) = paper_from_bending(
+            &y.configuration().x,
+            &y.nu().fixed_rows::<6>(6).into_owned(),
+            &run.phi_last,
+        );
+        run.phi_last = [q[0], q[2], q[4]];
+        if run.settings.solver == Solver::Adaptive {
+            log.event(&format!(
+                "fmi2DoStep(t = {t}, h = {h}): {} steps, {} rejected",
+                stats.steps, stats.rejected
+            ));
+        }
+        self.write_outputs()
+    }
+
+    fn clone_model(&self) -> Box<dyn FmuModel> {
+        Box::new(self.clone())
+    }
+
+    fn serialize(&self, out: &mut Vec<u8>) {
+        bytes::put_f64s(out, &self.vals.0);
+        let mut misc = vec![
+            self.t_start,
+            self.tolerance.map_or(f64::NAN, |t| t),
+            self.qdd_dirty as i32 as f64,
+        ];
+        if let Some(run) = &self.run {
+            misc.push(1.0);
+            misc.extend_from_slice(run.y.0.as_slice());
+            misc.extend_from_slice(&run.phi_last);
+            misc.push(run.h_adapt);
+        } else {
+            misc.push(0.0);
+        }
+        bytes::put_f64s(out, &misc);
+    }
+
+    fn deserialize(&mut self, buf: &[u8]) -> ModelResult {
+        let bad = || {
+            ModelError::error(
+                "fmi2DeSerializeFMUstate: the plant state in the buffer is malformed or truncated",
+            )
+        };
+        let mut b = buf;
+        let vals = bytes::get_f64s(&mut b, Some(self.vals.0.len())).ok_or_else(bad)?;
+        let misc = bytes::get_f64s(&mut b, None).ok_or_else(bad)?;
+        if !b.is_empty() || misc.len() < 4 {
+            return Err(bad());
+        }
+        let mut next = Plant {
+            vals: Values(vals),
+            run: None,
+            tolerance: None,
+            t_start: misc[0],
+            qdd_dirty: misc[2] != 0.0,
+        };
+        next.tolerance = if misc[1].is_nan() {
+            None
+        } else {
+            Some(misc[1])
+        };
+        if misc[3] != 0.0 {
+            if misc.len() != 4 + 25 + 3 + 1 {
+                return Err(bad());
+            }
+            let mut run = next.initialize()?;
+            run.y = State(nalgebra::SVector::<f64, 25>::from_column_slice(
+                &misc[4..29],
+            ));
+            run.phi_last = [misc[29], misc[30], misc[31]];
+            run.h_adapt = misc[32];
+            next.run = Some(Box::new(run));
+        } else if misc.len() != 4 {
+            return Err(bad());
+        }
+        *self = next;
+        Ok(())
+    }
+}

@@ -1,0 +1,321 @@
+//! Building an FMU's variable table: the single source of truth of its
+//! variables (name, value reference, causality, variability, initial, unit,
+//! start, description). Value references are given in declaration order, so
+//! appending variables keeps existing references stable.
+//!
+//! Also the unit table (SI base-unit exponents, `deg` display units on angles)
+//! shared by both FMUs, and the value store [`Values`] the models keep their
+//! variables in (indexed by value reference).
+
+use model_description::*;
+
+/// Collects the variables of one FMU.
+#[derive(Default)]
+pub struct Table {
+    pub vars: Vec<ScalarVariable>,
+}
+
+/// A Real variable's unit and display unit.
+#[derive(Clone, Copy)]
+pub struct U(pub &'static str);
+
+impl Table {
+    fn push(
+        &mut self,
+        name: String,
+        causality: Causality,
+        variability: Variability,
+        initial: Option<Initial>,
+        var_type: VarType,
+        description: &str,
+    ) -> u32 {
+        let vr = self.vars.len() as u32;
+        self.vars.push(ScalarVariable {
+            name,
+            value_reference: vr,
+            description: description.to_string(),
+            causality,
+            variability,
+            initial,
+            var_type,
+        });
+        vr
+    }
+
+    fn real_type(unit: U, start: Option<f64>) -> VarType {
+        let display_unit = display_unit_of(unit.0).map(str::to_string);
+        VarType::Real {
+            unit: if unit.0.is_empty() {
+                None
+            } else {
+                Some(unit.0.to_string())
+            },
+            display_unit,
+            start,
+            min: None,
+            max: None,
+        }
+    }
+
+    /// `n` Real parameters `name[1..n]` (fixed, exact) with start values `start`; returns the first vr.
+    pub fn real_params(&mut self, name: &str, unit: U, start: &[f64], description: &str) -> u32 {
+        let first = self.vars.len() as u32;
+        for (i, s) in start.iter().enumerate() {
+            let n = if start.len() == 1 && !name.ends_with(']') {
+                name.to_string()
+            } else {
+                format!("{name}[{}]", i + 1)
+            };
+            self.push(
+                n,
+                Causality::Parameter,
+                Variability::Fixed,
+                Some(Initial::Exact),
+                Self::real_type(unit, Some(*s)),
+                description,
+            );
+        }
+        first
+    }
+
+    /// One scalar Real parameter.
+    pub fn real_param(&mut self, name: &str, unit: U, start: f64, description: &str) -> u32 {
+        self.push(
+            name.to_string(),
+            Causality::Parameter,
+            Variability::Fixed,
+            Some(Initial::Exact),
+            Self::real_type(unit, Some(start)),
+            description,
+        )
+    }
+
+    pub fn int_param(
+        &mut self,
+        name: &str,
+        start: i32,
+        min: i32,
+        max: i32,
+        description: &str,
+    ) -> u32 {
+        self.push(
+            name.to_string(),
+            Causality::Parameter,
+            Variability::Fixed,
+            Some(Initial::Exact),
+            VarType::Integer {
+                start: Some(start),
+                min: Some(min),
+                max: Some(max),
+            },
+            description,
+        )
+    }
+
+    pub fn bool_param(&mut self, name: &str, start: bool, description: &str) -> u32 {
+        self.push(
+            name.to_string(),
+            Causality::Parameter,
+            Variability::Fixed,
+            Some(Initial::Exact),
+            VarType::Boolean { start: Some(start) },
+            description,
+        )
+    }
+
+    /// `start.len()` continuous Real inputs `name[i]`; returns the first vr.
+    pub fn real_inputs(&mut self, name: &str, unit: U, start: &[f64], description: &str) -> u32 {
+        let first = self.vars.len() as u32;
+        for (i, s) in start.iter().enumerate() {
+            self.push(
+                format!("{name}[{}]", i + 1),
+                Causality::Input,
+                Variability::Continuous,
+                None,
+                Self::real_type(unit, Some(*s)),
+                description,
+            );
+        }
+        first
+    }
+
+    /// `n` continuous Real outputs (`name[i]`, or `name` when `n == 0`... use [`Table::real_output`]); returns the first vr.
+    pub fn real_outputs(&mut self, name: &str, unit: U, n: usize, description: &str) -> u32 {
+        let first = self.vars.len() as u32;
+        for i in 0..n {
+            self.push(
+                format!("{name}[{}]", i + 1),
+                Causality::Output,
+                Variability::Continuous,
+                Some(Initial::Calculated),
+                Self::real_type(unit, None),
+                description,
+            );
+        }
+        first
+    }
+
+    pub fn real_output(&mut self, name: &str, unit: U, description: &str) -> u32 {
+        self.push(
+            name.to_string(),
+            Causality::Output,
+            Variability::Continuous,
+            Some(Initial::Calculated),
+            Self::real_type(unit, None),
+            description,
+        )
+    }
+
+    /// `ModelStructure`: every output, in index order, as an output and an
+    /// initial unknown. `feedthrough(vr)` lists the input vrs an output depends on
+    /// directly. Initial unknowns leave `dependencies` out (they depend on the
+    /// parameters and the inputs).
+    pub fn model_structure(&self, feedthrough: impl Fn(u32) -> Vec<u32>) -> ModelStructure {
+        let index_of = |vr: u32| {
+            self.vars
+                .iter()
+                .position(|v| v.value_reference == vr)
+                .unwrap()
+                + 1
+        };
+        let mut ms = ModelStructure::default();
+        for (i, v) in self.vars.iter().enumerate() {
+            if v.causality == Causality::Output {
+                let mut deps: Vec<usize> = feedthrough(v.value_reference)
+                    .into_iter()
+                    .map(index_of)
+                    .collect();
+                deps.sort_unstable();
+                ms.outputs.push(Unknown {
+                    index: i + 1,
+                    dependencies: Some(deps),
+                });
+                ms.initial_unknowns.push(Unknown {
+                    index: i + 1,
+                    dependencies: None,
+                });
+            }
+        }
+        ms
+    }
+}
+
+fn display_unit_of(unit: &str) -> Option<&'static str> {
+    match unit {
+        "rad" => Some("deg"),
+        "rad/s" => Some("deg/s"),
+        "rad/s2" => Some("deg/s2"),
+        _ => None,
+    }
+}
+
+/// The units used by the two FMUs, with their SI base-unit exponents.
+pub fn units(used: &[ScalarVariable]) -> Vec<Unit> {
+    let deg = 180.0 / std::f64::consts::PI;
+    let b = |kg: i32, m: i32, s: i32, rad: i32| BaseUnit {
+        kg,
+        m,
+        s,
+        rad,
+        factor: 1.0,
+        ..Default::default()
+    };
+    let all: Vec<(&str, BaseUnit, Option<&str>)> = vec![
+        ("rad", b(0, 0, 0, 1), Some("deg")),
+        ("rad/s", b(0, 0, -1, 1), Some("deg/s")),
+        ("rad/s2", b(0, 0, -2, 1), Some("deg/s2")),
+        ("m", b(0, 1, 0, 0), None),
+        ("m/s", b(0, 1, -1, 0), None),
+        ("m2", b(0, 2, 0, 0), None),
+        ("m4", b(0, 4, 0, 0), None),
+        ("s", b(0, 0, 1, 0), None),
+        ("kg", b(1, 0, 0, 0), None),
+        ("kg.m2", b(1, 2, 0, 0), None),
+        ("kg/m3", b(1, -3, 0, 0), None),
+        ("N/m2", b(1, -1, -2, 0), None),
+        ("N.m", b(1, 2, -2, 0), None),
+        ("J", b(1, 2, -2, 0), None),
+        ("kg.m/s", b(1, 1, -1, 0), None),
+        ("kg.m2/s", b(1, 2, -1, 0), None),
+    ];
+    all.into_iter()
+        .filter(|(name, _, _)| {
+            used.iter()
+                .any(|v| matches!(&v.var_type, VarType::Real { unit: Some(u), .. } if u == name))
+        })
+        .map(|(name, base, du)| Unit {
+            name: name.to_string(),
+            base,
+            display_units: du
+                .map(|d| {
+                    vec![DisplayUnit {
+                        name: d.to_string(),
+                        factor: deg,
+                        offset: 0.0,
+                    }]
+                })
+                .unwrap_or_default(),
+        })
+        .collect()
+}
+
+/// Every variable's current value, indexed by value reference (Integer and
+/// Boolean values are stored exactly as f64).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Values(pub Vec<f64>);
+
+impl Values {
+    /// Start values of a table (outputs 0).
+    pub fn start(vars: &[ScalarVariable]) -> Self {
+        Values(
+            vars.iter()
+                .map(|v| match &v.var_type {
+                    VarType::Real { start, .. } => start.unwrap_or(0.0),
+                    VarType::Integer { start, .. } => start.unwrap_or(0) as f64,
+                    VarType::Boolean { start } => start.map(|b| b as i32 as f64).unwrap_or(0.0),
+                })
+                .collect(),
+        )
+    }
+    #[inline]
+    pub fn get(&self, vr: u32) -> f64 {
+        self.0[vr as usize]
+    }
+    #[inline]
+    pub fn set(&mut self, vr: u32, v: f64) {
+        self.0[vr as usize] = v;
+    }
+    /// `N` consecutive values from `first`.
+    pub fn vec<const N: usize>(&self, first: u32) -> nalgebra::SVector<f64, N> {
+        nalgebra::SVector::<f64, N>::from_fn(|i, _| self.0[first as usize + i])
+    }
+    pub fn set_slice(&mut self, first: u32, v: &[f64]) {
+        self.0[first as usize..first as usize + v.len()].copy_from_slice(v);
+    }
+}
+
+/// Little-endian byte writer/reader for model state serialization.
+pub mod bytes {
+    pub fn put_f64s(out: &mut Vec<u8>, v: &[f64]) {
+        out.extend_from_slice(&(v.len() as u64).to_le_bytes());
+        for x in v {
+            out.extend_from_slice(&x.to_le_bytes());
+        }
+    }
+
+    /// Reads what [`put_f64s`] wrote; `None` on a short buffer or a length mismatch.
+    pub fn get_f64s(buf: &mut &[u8], expected_len: Option<usize>) -> Option<Vec<f64>> {
+        if buf.len() < 8 {
+            return None;
+        }
+        let n = u64::from_le_bytes(buf[..8].try_into().ok()?) as usize;
+        if expected_len.is_some_and(|e| e != n) || buf.len() < 8 + 8 * n {
+            return None;
+        }
+        let v = (0..n)
+            .map(|i| f64::from_le_bytes(buf[8 + 8 * i..16 + 8 * i].try_into().unwrap()))
+            .collect();
+        *buf = &buf[8 + 8 * n..];
+        Some(v)
+    }
+}

@@ -1,0 +1,242 @@
+//! The plant FMU's model code through the `FmuModel` trait (below the C
+//! layer): initial outputs, momentum and centre of mass under torque, state
+//! serialization, divergence detection, parameter validation.
+
+use spacerobot::fmi::{FmuModel, ModelLog, ModelStatus};
+use spacerobot::fmus::plant;
+
+struct NoLog;
+impl ModelLog for NoLog {
+    fn warning(&mut self, _m: &str) {}
+    fn event(&mut self, _m: &str) {}
+}
+
+fn get(m: &mut dyn FmuModel, name: &str) -> f64 {
+    let vr = plant::description()
+        .variable_by_name(name)
+        .unwrap_or_else(|| panic!("no {name}"))
+        .value_reference;
+    m.get_real(vr)
+}
+
+fn set(m: &mut dyn FmuModel, name: &str, v: f64) {
+    let var = plant::description()
+        .variable_by_name(name)
+        .unwrap_or_else(|| panic!("no {name}"));
+    match var.var_type {
+        model_description::VarType::Real { .. } => m.set_real(var.value_reference, v).unwrap(),
+        model_description::VarType::Integer { .. } => {
+            m.set_integer(var.value_reference, v as i32).unwrap()
+        }
+        model_description::VarType::Boolean { .. } => {
+            m.set_boolean(var.value_reference, v != 0.0).unwrap()
+        }
+    }
+}
+
+fn vec(m: &mut dyn FmuModel, name: &str, n: usize) -> Vec<f64> {
+    (1..=n).map(|i| get(m, &format!("{name}[{i}]"))).collect()
+}
+
+#[test]
+fn initial_outputs_reproduce_model_notes_check() {
+    let mut m = plant::instantiate();
+    m.setup_experiment(None, 0.0, None);
+    m.exit_initialization_mode(&mut NoLog).unwrap();
+    let ee = vec(m.as_mut(), "ee.r", 3);
+    let quat = vec(m.as_mut(), "ee.quat", 4);
+    for (a, b) in ee.iter().zip([1.031, 0.701, 0.880]) {
+        assert!((a - b).abs() < 1e-3, "ee.r = {ee:?}");
+    }
+    for (a, b) in quat.iter().zip([0.362, -0.669, 0.649, 0.0]) {
+        assert!((a - b).abs() < 1e-3, "ee.quat = {quat:?}");
+    }
+    assert_eq!(vec(m.as_mut(), "q", 6), vec![0.8; 6]);
+    // at rest, zero momentum, holding nothing: qdd is the stiffness pulling back
+    let qdd = vec(m.as_mut(), "qdd", 6);
+    assert!(
+        qdd[1] < -1.0,
+        "theta1 accelerates towards straight: {qdd:?}"
+    );
+    // torque input changes qdd at once (direct feedthrough)
+    let k = 1.05e11 * 3.98e-8 / 0.45;
+    for i in 0..3 {
+        set(m.as_mut(), &format!("tau[{}]", 2 * i + 2), k * 0.8);
+    }
+    let qdd = vec(m.as_mut(), "qdd", 6);
+    assert!(
+        qdd.iter().all(|a| a.abs() < 1e-6),
+        "holding torque gives qdd = 0: {qdd:?}"
+    );
+}
+
+fn run(m: &mut dyn FmuModel, steps: usize, h: f64, torque: impl Fn(f64) -> [f64; 6]) -> (f64, f64) {
+    let com0 = vec(m, "com", 3);
+    let (mut pmax, mut cmax) = (0.0f64, 0.0f64);
+    for i in 0..steps {
+        let t = i as f64 * h;
+        for (j, tj) in torque(t).iter().enumerate() {
+            set(m, &format!("tau[{}]", j + 1), *tj);
+        }
+        m.do_step(t, h, &mut NoLog).unwrap();
+        let p = vec(m, "P", 3);
+        let l = vec(m, "L", 3);
+        let com = vec(m, "com", 3);
+        pmax = pmax.max(p.iter().chain(&l).fold(0.0, |a: f64, b| a.max(b.abs())));
+        cmax = cmax.max(
+            com.iter()
+                .zip(&com0)
+                .map(|(a, b)| (a - b).abs())
+                .fold(0.0, f64::max),
+        );
+    }
+    (pmax, cmax)
+}
+
+fn smooth(t: f64) -> [f64; 6] {
+    let k = 1.05e11 * 3.98e-8 / 0.45;
+    let mut u = [0.0; 6];
+    for (j, uj) in u.iter_mut().enumerate() {
+        let f = 1.0 + 0.3 * j as f64;
+        // bending torques: hold plus +-10 N m; bending-plane torques +-0.02 N m
+        // (the phi axes carry little inertia: 0.3 N m spins them up to K = 4 J in
+        // 2 s, a motion RK4 at 1 ms no longer resolves to 1e-7)
+        *uj = if j % 2 == 1 {
+            k * 0.8 + 10.0 * (f * t).sin()
+        } else {
+            0.02 * (f * t).sin()
+        };
+    }
+    u
+}
+
+#[test]
+fn momentum_stays_zero_and_com_fixed_under_torque() {
+    let mut m = plant::instantiate();
+    m.setup_experiment(None, 0.0, None);
+    m.exit_initialization_mode(&mut NoLog).unwrap();
+    let (p, c) = run(m.as_mut(), 2000, 1e-3, smooth);
+    eprintln!("plant, RK4 1 ms, 2 s: max |P|,|L| = {p:e}, com drift = {c:e} m");
+    assert!(p < 1e-7 && c < 1e-8, "momentum {p:e}, com {c:e}");
+}
+
+#[test]
+fn serialized_state_continues_bit_identically() {
+    let mut a = plant::instantiate();
+    a.setup_experiment(None, 0.0, None);
+    set(a.as_mut(), "dist.amp", 20.0);
+    a.exit_initialization_mode(&mut NoLog).unwrap();
+    run(a.as_mut(), 100, 1e-3, smooth);
+    let mut buf = Vec::new();
+    a.serialize(&mut buf);
+    let mut b = plant::instantiate();
+    b.deserialize(&buf).unwrap();
+    let t0 = 0.1;
+    for i in 0..50 {
+        let t = t0 + i as f64 * 1e-3;
+        for m in [&mut a, &mut b] {
+            for (j, tj) in smooth(t).iter().enumerate() {
+                set(m.as_mut(), &format!("tau[{}]", j + 1), *tj);
+            }
+            m.do_step(t, 1e-3, &mut NoLog).unwrap();
+        }
+    }
+    for vr in 0..plant::description().variables.len() as u32 {
+        assert_eq!(
+            a.get_real(vr).to_bits(),
+            b.get_real(vr).to_bits(),
+            "vr {vr}"
+        );
+    }
+    // truncated buffers are errors and change nothing
+    let mut c = plant::instantiate();
+    for cut in [0, 7, buf.len() / 2, buf.len() - 1] {
+        assert!(c.deserialize(&buf[..cut]).is_err());
+    }
+}
+
+#[test]
+fn straight_start_simulates() {
+    let mut m = plant::instantiate();
+    for i in 1..=6 {
+        set(m.as_mut(), &format!("q_start[{i}]"), 0.0);
+    }
+    // (at h_max = 1e-3 the momentum error of this run is 3.4e-7: the fast
+    // bending modes are excited from rest; 0.5 ms resolves them)
+    set(m.as_mut(), "h_max", 5e-4);
+    m.exit_initialization_mode(&mut NoLog).unwrap();
+    // a bending torque from straight, swing through straight
+    // Bend the straight arm out with non-negative theta torques (a theta force
+    // at theta = 0 has a discontinuous direction). No phi torque: near straight
+    // it is amplified up to 1/(2 theta_reg) and spins the bending plane, a
+    // motion that needs a finer step than 1 ms (momentum error 5e-5 at 1 ms,
+    // 1.8e-7 at 0.125 ms with +-0.01 N m).
+    let (p, _) = run(m.as_mut(), 1000, 1e-3, |t| {
+        let r = 1.0 - t.cos();
+        [0.0, 200.0 * r, 0.0, 100.0 * r, 0.0, 50.0 * r]
+    });
+    assert!(p < 1e-7, "{p:e}");
+    let q = vec(m.as_mut(), "q", 6);
+    assert!(q.iter().all(|v| v.is_finite()));
+}
+
+#[test]
+fn divergence_is_an_error_and_keeps_the_state() {
+    let mut m = plant::instantiate();
+    set(m.as_mut(), "solver", 1.0);
+    set(m.as_mut(), "h_max", 1e-2);
+    m.exit_initialization_mode(&mut NoLog).unwrap();
+    for i in 1..=6 {
+        set(m.as_mut(), &format!("tau[{i}]"), 1e6);
+    }
+    let mut failed = None;
+    for i in 0..1000 {
+        let before: Vec<f64> = (0..20).map(|vr| m.get_real(vr)).collect();
+        match m.do_step(i as f64 * 1e-2, 1e-2, &mut NoLog) {
+            Ok(()) => {}
+            Err(e) => {
+                assert_eq!(e.status, ModelStatus::Error);
+                assert!(
+                    e.message.contains("diverged") || e.message.contains("non-finite"),
+                    "{}",
+                    e.message
+                );
+                let after: Vec<f64> = (0..20).map(|vr| m.get_real(vr)).collect();
+                assert_eq!(before, after, "a failed step keeps outputs");
+                failed = Some(i);
+                break;
+            }
+        }
+        for vr in 0..plant::description().variables.len() as u32 {
+            assert!(m.get_real(vr).is_finite());
+        }
+    }
+    assert!(failed.is_some(), "Euler at 10 ms with 1e6 N m must blow up");
+}
+
+#[test]
+fn bad_parameters_are_rejected_at_initialization() {
+    for (name, value, expect) in [
+        ("base.m", -1.0, "base.m"),
+        ("rod.n", 0.0, "rod.n"),
+        ("disc.n", 101.0, "disc.n"),
+        ("solver", 4.0, "solver"),
+        ("h_max", 0.0, "h_max"),
+        ("tol", 0.0, "tol"),
+        ("q_start[2]", -0.1, "q_start[2]"),
+        ("theta_reg", -1.0, "theta_reg"),
+    ] {
+        let mut m = plant::instantiate();
+        set(m.as_mut(), name, value);
+        let e = m.exit_initialization_mode(&mut NoLog).unwrap_err();
+        assert!(e.message.contains(expect), "{name}: {}", e.message);
+    }
+}
+
+#[test]
+fn a_huge_step_is_an_error_not_a_hang() {
+    let mut m = plant::instantiate();
+    m.exit_initialization_mode(&mut NoLog).unwrap();
+    let e = m.do_step(0.0, 1e6, &mut NoLog).unwrap_err();
+    assert!(e.message.contains("internal step limit"), "{}", e.message);
+}
