@@ -5,5 +5,7 @@
 pub mod archive;
 pub mod cargo;
 pub mod cli;
+pub mod cosim;
 pub mod docs;
 pub mod fmu;
+pub mod plot;

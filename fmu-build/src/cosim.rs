@@ -1,0 +1,310 @@
+//! A small co-simulation master on the `fmi` crate's FMI 2.0 importer (an
+//! importer independent of this project's FMI layer): loads the plant and the
+//! controller `.fmu`, wires Figure 7 of the paper, and steps both with one
+//! fixed Gauss-Seidel order at every communication point `t_k`:
+//!
+//! 1. read the plant's outputs `q, qd, base.*, ee.*`,
+//! 2. set them as the controller's inputs,
+//! 3. read the controller's `tau`,
+//! 4. set it as the plant's input,
+//! 5. `fmi2DoStep(t_k, h)` on the plant, then on the controller.
+//!
+//! The fmpy script `examples/closed_loop_fmpy.py` uses the same order, so the
+//! two masters agree to rounding.
+
+use fmi::fmi2::import::Fmi2Import;
+use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
+use fmi::fmi2::schema::ScalarVariableElement;
+use fmi::traits::FmiImport;
+use std::collections::HashMap;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+/// Plant outputs connected to the controller inputs of the same name (Figure 7).
+pub const MEASURED: [(&str, usize); 8] = [
+    ("q", 6),
+    ("qd", 6),
+    ("base.r", 3),
+    ("base.quat", 4),
+    ("base.v", 3),
+    ("base.w", 3),
+    ("ee.r", 3),
+    ("ee.quat", 4),
+];
+
+/// Names `base[1]..base[n]`.
+pub fn vector_names(base: &str, n: usize) -> Vec<String> {
+    (1..=n).map(|i| format!("{base}[{i}]")).collect()
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Kind {
+    Real,
+    Integer,
+    Boolean,
+}
+
+/// One co-simulation slave loaded through the `fmi` crate.
+pub struct Slave {
+    inst: InstanceCS,
+    vars: HashMap<String, (u32, Kind)>,
+    _import: Fmi2Import,
+    pub name: String,
+}
+
+impl Slave {
+    /// Unzips and instantiates `path` (co-simulation).
+    pub fn load(path: &Path, name: &str) -> Result<Self, String> {
+        let import: Fmi2Import =
+            fmi::import::from_path(path).map_err(|e| format!("{}: {e}", path.display()))?;
+        let md = import.model_description();
+        let mut vars = HashMap::new();
+        for v in &md.model_variables.variables {
+            let kind = match v.elem {
+                ScalarVariableElement::Real(_) => Kind::Real,
+                ScalarVariableElement::Integer(_) => Kind::Integer,
+                ScalarVariableElement::Boolean(_) => Kind::Boolean,
+                _ => continue,
+            };
+            vars.insert(v.name.clone(), (v.value_reference, kind));
+        }
+        let inst = InstanceCS::new(&import, name, false, false)
+            .map_err(|e| format!("{name}: fmi2Instantiate failed: {e}"))?;
+        Ok(Self {
+            inst,
+            vars,
+            _import: import,
+            name: name.to_string(),
+        })
+    }
+
+    fn var(&self, name: &str) -> Result<(u32, Kind), String> {
+        self.vars
+            .get(name)
+            .copied()
+            .ok_or_else(|| format!("{}: no variable {name:?}", self.name))
+    }
+
+    /// Value references of Real variables.
+    pub fn real_vrs(&self, names: &[String]) -> Result<Vec<u32>, String> {
+        names
+            .iter()
+            .map(|n| match self.var(n)? {
+                (vr, Kind::Real) => Ok(vr),
+                _ => Err(format!("{}: {n} is not a Real", self.name)),
+            })
+            .collect()
+    }
+
+    /// Sets a parameter or input by name, converting `value` to its type.
+    pub fn set(&mut self, name: &str, value: f64) -> Result<(), String> {
+        let (vr, kind) = self.var(name)?;
+        let r = match kind {
+            Kind::Real => self.inst.set_real(&[vr], &[value]),
+            Kind::Integer => self.inst.set_integer(&[vr], &[value as i32]),
+            Kind::Boolean => self.inst.set_boolean(&[vr], &[(value != 0.0) as i32]),
+        };
+        r.map(|_| ())
+            .map_err(|e| format!("{}: setting {name} = {value}: {e:?}", self.name))
+    }
+
+    pub fn get_reals(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), String> {
+        self.inst
+            .get_real(vrs, out)
+            .map(|_| ())
+            .map_err(|e| format!("{}: fmi2GetReal: {e:?}", self.name))
+    }
+
+    pub fn set_reals(&mut self, vrs: &[u32], vals: &[f64]) -> Result<(), String> {
+        self.inst
+            .set_real(vrs, vals)
+            .map(|_| ())
+            .map_err(|e| format!("{}: fmi2SetReal: {e:?}", self.name))
+    }
+
+    /// Setup experiment, parameters, initialization mode.
+    pub fn initialize(
+        &mut self,
+        start: f64,
+        stop: f64,
+        params: &[(String, f64)],
+    ) -> Result<(), String> {
+        let n = self.name.clone();
+        self.inst
+            .setup_experiment(None, start, Some(stop))
+            .map_err(|e| format!("{n}: fmi2SetupExperiment: {e:?}"))?;
+        self.inst
+            .enter_initialization_mode()
+            .map_err(|e| format!("{n}: fmi2EnterInitializationMode: {e:?}"))?;
+        for (k, v) in params {
+            self.set(k, *v)?;
+        }
+        Ok(())
+    }
+
+    pub fn exit_initialization(&mut self) -> Result<(), String> {
+        let n = self.name.clone();
+        self.inst
+            .exit_initialization_mode()
+            .map(|_| ())
+            .map_err(|e| format!("{n}: fmi2ExitInitializationMode: {e:?}"))
+    }
+
+    pub fn do_step(&mut self, t: f64, h: f64) -> Result<(), String> {
+        self.inst
+            .do_step(t, h, true)
+            .map(|_| ())
+            .map_err(|e| format!("{}: fmi2DoStep(t = {t}, h = {h}): {e:?}", self.name))
+    }
+}
+
+/// What to run.
+#[derive(Clone, Debug)]
+pub struct LoopSpec {
+    pub plant: PathBuf,
+    pub controller: PathBuf,
+    pub t_end: f64,
+    /// Communication step (s).
+    pub h: f64,
+    pub plant_params: Vec<(String, f64)>,
+    pub controller_params: Vec<(String, f64)>,
+    /// Record every `record_every`-th communication point (and the last).
+    pub record_every: usize,
+}
+
+/// Recorded signals (one column per name, one row per recorded point).
+#[derive(Clone, Debug, Default)]
+pub struct LoopResult {
+    pub names: Vec<String>,
+    pub rows: Vec<Vec<f64>>,
+    pub wall_seconds: f64,
+    pub steps: usize,
+}
+
+impl LoopResult {
+    pub fn column(&self, name: &str) -> Option<Vec<f64>> {
+        let i = self.names.iter().position(|n| n == name)?;
+        Some(self.rows.iter().map(|r| r[i]).collect())
+    }
+}
+
+/// Signals recorded from the plant and from the controller.
+pub fn recorded_plant() -> Vec<String> {
+    let mut v = Vec::new();
+    for (n, k) in [
+        ("q", 6),
+        ("qd", 6),
+        ("ee.r", 3),
+        ("ee.quat", 4),
+        ("base.r", 3),
+        ("P", 3),
+        ("L", 3),
+        ("com", 3),
+    ] {
+        v.extend(vector_names(n, k));
+    }
+    v.push("K".into());
+    v.push("U".into());
+    v
+}
+
+pub fn recorded_controller() -> Vec<String> {
+    let mut v = Vec::new();
+    for (n, k) in [
+        ("tau", 6),
+        ("q_d", 6),
+        ("qd_d", 6),
+        ("qdd_d", 6),
+        ("ee_d.r", 3),
+        ("ee_d.quat", 4),
+        ("s", 6),
+    ] {
+        v.extend(vector_names(n, k));
+    }
+    v.push("err.pos".into());
+    v.push("err.att".into());
+    v
+}
+
+/// Runs the closed loop; `progress(t)` is called about every 1% of the horizon.
+pub fn run_loop(spec: &LoopSpec, mut progress: impl FnMut(f64)) -> Result<LoopResult, String> {
+    let mut plant = Slave::load(&spec.plant, "plant")?;
+    let mut ctrl = Slave::load(&spec.controller, "controller")?;
+    let measured: Vec<String> = MEASURED
+        .iter()
+        .flat_map(|(n, k)| vector_names(n, *k))
+        .collect();
+    let tau = vector_names("tau", 6);
+    let p_meas = plant.real_vrs(&measured)?;
+    let c_meas = ctrl.real_vrs(&measured)?;
+    let c_tau = ctrl.real_vrs(&tau)?;
+    let p_tau = plant.real_vrs(&tau)?;
+    let rec_p = recorded_plant();
+    let rec_c = recorded_controller();
+    let p_rec = plant.real_vrs(&rec_p)?;
+    let c_rec = ctrl.real_vrs(&rec_c)?;
+    let mut names = vec!["time".to_string()];
+    names.extend(rec_p.iter().cloned());
+    names.extend(rec_c.iter().cloned());
+
+    plant.initialize(0.0, spec.t_end, &spec.plant_params)?;
+    plant.exit_initialization()?;
+    // the controller's initialization sees the plant's initial outputs (task start)
+    ctrl.initialize(0.0, spec.t_end, &spec.controller_params)?;
+    let mut m = vec![0.0; p_meas.len()];
+    plant.get_reals(&p_meas, &mut m)?;
+    ctrl.set_reals(&c_meas, &m)?;
+    ctrl.exit_initialization()?;
+
+    let n = (spec.t_end / spec.h).round() as usize;
+    let mut u = [0.0; 6];
+    let mut rows = Vec::with_capacity(n / spec.record_every.max(1) + 2);
+    let mut rp = vec![0.0; p_rec.len()];
+    let mut rc = vec![0.0; c_rec.len()];
+    let every = (n / 100).max(1);
+    let start = Instant::now();
+    for k in 0..=n {
+        let t = k as f64 * spec.h;
+        plant.get_reals(&p_meas, &mut m)?;
+        ctrl.set_reals(&c_meas, &m)?;
+        ctrl.get_reals(&c_tau, &mut u)?;
+        plant.set_reals(&p_tau, &u)?;
+        if k % spec.record_every.max(1) == 0 || k == n {
+            plant.get_reals(&p_rec, &mut rp)?;
+            ctrl.get_reals(&c_rec, &mut rc)?;
+            let mut row = Vec::with_capacity(names.len());
+            row.push(t);
+            row.extend_from_slice(&rp);
+            row.extend_from_slice(&rc);
+            rows.push(row);
+        }
+        if k == n {
+            break;
+        }
+        plant.do_step(t, spec.h)?;
+        ctrl.do_step(t, spec.h)?;
+        if k % every == 0 {
+            progress(t);
+        }
+    }
+    Ok(LoopResult {
+        names,
+        rows,
+        wall_seconds: start.elapsed().as_secs_f64(),
+        steps: n,
+    })
+}
+
+/// Writes a result as CSV (header line of names).
+pub fn write_csv(path: &Path, r: &LoopResult) -> Result<(), String> {
+    use std::io::Write;
+    let f = std::fs::File::create(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let mut w = std::io::BufWriter::new(f);
+    let io = |e: std::io::Error| format!("{}: {e}", path.display());
+    writeln!(w, "{}", r.names.join(",")).map_err(io)?;
+    for row in &r.rows {
+        let line: Vec<String> = row.iter().map(|v| format!("{v:e}")).collect();
+        writeln!(w, "{}", line.join(",")).map_err(io)?;
+    }
+    Ok(())
+}
