@@ -19,7 +19,9 @@ commands:
         write every FMU's modelDescription.xml to DIR/<ModelIdentifier>.xml
         (default modelDescription/generated, the checked-in copies)
   run [--out DIR] [--profile PROFILE]
-        build the FMUs, then run the main job (not implemented yet)
+        build the FMUs, then run the main job: the paper's combined scenario
+        (Section 7.3) through the co-simulation runner; writes CSV and PNG
+        plots under out/main/
   sample [--out DIR] [--so PATH]
         developer aid: write the writer's sample description as
         DIR/WriterSample.xml and DIR/WriterSample.fmu (default
@@ -116,11 +118,9 @@ fn run_cmd(cmd: &str, rest: &[String]) -> Result<(), String> {
             let out = o.out.unwrap_or_else(|| target_dir().join("fmu"));
             let built = build(&out, o.profile.as_deref().unwrap_or("release"))?;
             if cmd == "run" {
-                println!(
-                    "{} FMU(s) in {}; the main job runner is not implemented yet, nothing else to run",
-                    built.len(),
-                    out.display()
-                );
+                let _ = built;
+                let results = workspace_root().join("out").join("main");
+                crate::mainjob::main_job(&out, &results)?;
             }
             Ok(())
         }

@@ -8,4 +8,5 @@ pub mod cli;
 pub mod cosim;
 pub mod docs;
 pub mod fmu;
+pub mod mainjob;
 pub mod plot;

@@ -1,0 +1,301 @@
+//! The main job (README's first command): the paper's combined scenario
+//! (Section 7.3: explicit-time planner with measured pose feedback feeding the
+//! explicit-time tracker on the free-floating plant, Table 2 start, 1 ms
+//! communication steps, 15 s) through the co-simulation runner, with a
+//! progress display, a short report, CSV trajectories and PNG plots.
+
+use crate::cosim::{run_loop, write_csv, LoopResult, LoopSpec};
+use crate::plot::{plot_panels, Panel, Series};
+use std::io::Write;
+use std::path::Path;
+
+/// Figures of one closed-loop run.
+#[derive(Clone, Debug)]
+pub struct Metrics {
+    /// End-effector position error `||ee.r - ee_d.r||` over time (m).
+    pub pos_err: Vec<f64>,
+    /// End-effector attitude error angle between `ee.quat` and `ee_d.quat` (deg).
+    pub att_err_deg: Vec<f64>,
+    /// Joint tracking error `||q - q_d||` over time (rad, phi wrapped).
+    pub joint_err: Vec<f64>,
+    pub peak_joint_speed: f64,
+    pub peak_tau: f64,
+}
+
+fn col(r: &LoopResult, name: &str) -> Vec<f64> {
+    r.column(name)
+        .unwrap_or_else(|| panic!("column {name} not recorded"))
+}
+
+fn vcols(r: &LoopResult, base: &str, n: usize) -> Vec<Vec<f64>> {
+    (1..=n).map(|i| col(r, &format!("{base}[{i}]"))).collect()
+}
+
+fn wrap(a: f64) -> f64 {
+    let t = std::f64::consts::TAU;
+    a - t * (a / t).round()
+}
+
+/// Errors and peaks from a recorded run (plant measurements against the
+/// controller's desired values).
+pub fn metrics(r: &LoopResult) -> Metrics {
+    let (ee, eed) = (vcols(r, "ee.r", 3), vcols(r, "ee_d.r", 3));
+    let (qe, qed) = (vcols(r, "ee.quat", 4), vcols(r, "ee_d.quat", 4));
+    let (q, qd) = (vcols(r, "q", 6), vcols(r, "q_d", 6));
+    let (qdot, tau) = (vcols(r, "qd", 6), vcols(r, "tau", 6));
+    let n = r.rows.len();
+    let mut m = Metrics {
+        pos_err: vec![],
+        att_err_deg: vec![],
+        joint_err: vec![],
+        peak_joint_speed: 0.0,
+        peak_tau: 0.0,
+    };
+    for k in 0..n {
+        m.pos_err.push(
+            (0..3)
+                .map(|i| (ee[i][k] - eed[i][k]).powi(2))
+                .sum::<f64>()
+                .sqrt(),
+        );
+        let dot: f64 = (0..4).map(|i| qe[i][k] * qed[i][k]).sum();
+        m.att_err_deg
+            .push(2.0 * dot.abs().min(1.0).acos().to_degrees());
+        m.joint_err.push(
+            (0..6)
+                .map(|i| {
+                    let d = q[i][k] - qd[i][k];
+                    if i % 2 == 0 {
+                        wrap(d)
+                    } else {
+                        d
+                    }
+                })
+                .map(|d| d * d)
+                .sum::<f64>()
+                .sqrt(),
+        );
+        for i in 0..6 {
+            m.peak_joint_speed = m.peak_joint_speed.max(qdot[i][k].abs());
+            m.peak_tau = m.peak_tau.max(tau[i][k].abs());
+        }
+    }
+    m
+}
+
+/// First time after which `e` stays below `bound` (None if it ends above).
+pub fn settle_time(t: &[f64], e: &[f64], bound: f64) -> Option<f64> {
+    match e.iter().rposition(|v| !(*v < bound)) {
+        None => t.first().copied(),
+        Some(i) if i + 1 < t.len() => Some(t[i + 1]),
+        _ => None,
+    }
+}
+
+fn fmt_settle(s: Option<f64>) -> String {
+    s.map_or("never (above at the end)".to_string(), |t| {
+        format!("{t:.3} s")
+    })
+}
+
+/// Runs the combined scenario and writes `out/closed_loop.csv` and the plots.
+pub fn main_job(fmu_dir: &Path, out: &Path) -> Result<(), String> {
+    std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
+    let spec = LoopSpec {
+        plant: fmu_dir.join("ContinuumSpaceRobot.fmu"),
+        controller: fmu_dir.join("ExplicitTimeController.fmu"),
+        t_end: 15.0,
+        h: 1e-3,
+        // the accurate plant (RK4, h_max = 1 ms) with the controller's
+        // zero-order-hold correction: both FMUs' defaults
+        plant_params: vec![],
+        controller_params: vec![],
+        record_every: 10,
+    };
+    println!(
+        "main job: paper Section 7.3 (explicit-time planner, measured pose feedback, explicit-time tracker), \
+         Table 2 start, 15 s in 1 ms steps; plant RK4 (h_max 1 ms), ctrl.zoh_comp = true (the FMUs' defaults)"
+    );
+    let r = run_loop(&spec, |t| {
+        let pct = (t / spec.t_end * 100.0).round() as usize;
+        let bar: String = (0..50)
+            .map(|i| if i * 2 < pct { '#' } else { '.' })
+            .collect();
+        eprint!("\r  [{bar}] {pct:3}%  t = {t:6.3} s");
+        let _ = std::io::stderr().flush();
+    })?;
+    eprintln!("\r  [{}] 100%  t = {:6.3} s", "#".repeat(50), spec.t_end);
+    let t = col(&r, "time");
+    let m = metrics(&r);
+    let last = t.len() - 1;
+    println!("result:");
+    println!(
+        "  final end-effector position error  {:.3e} m",
+        m.pos_err[last]
+    );
+    println!(
+        "  final end-effector attitude error  {:.3e} deg",
+        m.att_err_deg[last]
+    );
+    for (b, name) in [(1e-6, "1e-6 m (paper)"), (1e-3, "1e-3 m")] {
+        println!(
+            "  position error stayed below {name:15} from {}",
+            fmt_settle(settle_time(&t, &m.pos_err, b))
+        );
+    }
+    for (b, name) in [(1e-3, "1e-3 deg (paper)"), (0.5, "0.5 deg")] {
+        println!(
+            "  attitude error stayed below {name:15} from {}",
+            fmt_settle(settle_time(&t, &m.att_err_deg, b))
+        );
+    }
+    println!(
+        "  joint tracking error at 15 s       {:.3e} rad",
+        m.joint_err[last]
+    );
+    println!(
+        "  peak joint speed                   {:.3} rad/s",
+        m.peak_joint_speed
+    );
+    println!("  peak |tau|                         {:.1} N m", m.peak_tau);
+    println!(
+        "  wall time                          {:.2} s ({} steps)",
+        r.wall_seconds, r.steps
+    );
+    println!(
+        "  real-time factor                   {:.1}x",
+        spec.t_end / r.wall_seconds
+    );
+    let csv = out.join("closed_loop.csv");
+    write_csv(&csv, &r)?;
+    plots(out, &t, &r, &m)?;
+    println!(
+        "wrote {} and the plots errors.png, joints.png, tracking.png, torques.png under {}",
+        csv.display(),
+        out.display()
+    );
+    Ok(())
+}
+
+fn panel<'a>(title: &str, y_label: &str, log_y: bool, series: Vec<Series<'a>>) -> Panel<'a> {
+    Panel {
+        title: title.into(),
+        y_label: y_label.into(),
+        log_y,
+        series,
+    }
+}
+
+/// The main job's PNG plots.
+pub fn plots(out: &Path, t: &[f64], r: &LoopResult, m: &Metrics) -> Result<(), String> {
+    plot_panels(
+        &out.join("errors.png"),
+        t,
+        &[
+            panel(
+                "End-effector position error",
+                "m",
+                true,
+                vec![Series {
+                    label: "|p - p_d|".into(),
+                    y: &m.pos_err,
+                }],
+            ),
+            panel(
+                "End-effector attitude error",
+                "deg",
+                true,
+                vec![Series {
+                    label: "angle(q, q_d)".into(),
+                    y: &m.att_err_deg,
+                }],
+            ),
+        ],
+    )?;
+    let q = vcols(r, "q", 6);
+    let qd = vcols(r, "q_d", 6);
+    let names = ["phi1", "theta1", "phi2", "theta2", "phi3", "theta3"];
+    let mut jp = Vec::new();
+    for seg in 0..3 {
+        jp.push(panel(
+            &format!("Segment {}: joint angles and plan", seg + 1),
+            "rad",
+            false,
+            vec![
+                Series {
+                    label: names[2 * seg].into(),
+                    y: &q[2 * seg],
+                },
+                Series {
+                    label: format!("{} planned", names[2 * seg]),
+                    y: &qd[2 * seg],
+                },
+                Series {
+                    label: names[2 * seg + 1].into(),
+                    y: &q[2 * seg + 1],
+                },
+                Series {
+                    label: format!("{} planned", names[2 * seg + 1]),
+                    y: &qd[2 * seg + 1],
+                },
+            ],
+        ));
+    }
+    plot_panels(&out.join("joints.png"), t, &jp)?;
+    let qdot = vcols(r, "qd", 6);
+    plot_panels(
+        &out.join("tracking.png"),
+        t,
+        &[
+            panel(
+                "Joint tracking error",
+                "rad",
+                true,
+                vec![Series {
+                    label: "|q - q_d|".into(),
+                    y: &m.joint_err,
+                }],
+            ),
+            panel(
+                "Joint speeds",
+                "rad/s",
+                false,
+                (0..6)
+                    .map(|i| Series {
+                        label: names[i].into(),
+                        y: &qdot[i],
+                    })
+                    .collect(),
+            ),
+        ],
+    )?;
+    let tau = vcols(r, "tau", 6);
+    plot_panels(
+        &out.join("torques.png"),
+        t,
+        &[
+            panel(
+                "Bending torques",
+                "N m",
+                false,
+                (0..3)
+                    .map(|i| Series {
+                        label: format!("tau_{}", names[2 * i + 1]),
+                        y: &tau[2 * i + 1],
+                    })
+                    .collect(),
+            ),
+            panel(
+                "Bending-plane torques",
+                "N m",
+                false,
+                (0..3)
+                    .map(|i| Series {
+                        label: format!("tau_{}", names[2 * i]),
+                        y: &tau[2 * i],
+                    })
+                    .collect(),
+            ),
+        ],
+    )
+}
