@@ -1,6 +1,6 @@
 //! Control library: attitude helpers, convergence laws and the task
-//! trajectory of Tang et al. (2025). Knows nothing about FMI and does not
-//! depend on the robot model.
+//! trajectory, planner and tracking controller of Tang et al. (2025). Knows
+//! nothing about FMI.
 //!
 //! * [`attitude`]: Hamilton quaternions `(w, x, y, z)` (body to inertial),
 //!   modified Rodrigues parameters with the shadow-set switch, `G(sigma)`,
@@ -13,9 +13,17 @@
 //! * [`trajectory`]: the task: straight-line position and fixed-axis rotation
 //!   with trapezoidal velocity profiles.
 //!
-//! The planner and the tracking controller, which need the robot model, are
-//! built on top of these elsewhere.
+//! * [`planner`]: the joint-path planner (Section 5, eqs. 56-62) with its own
+//!   free-floating kinematic model at zero momentum, and the comparators of
+//!   Section 7.1.
+//! * [`tracker`]: the model-based sliding-mode tracking controllers (Section 6,
+//!   eqs. 63-65, 72) and the comparators of Section 7.2.
+//!
+//! The planner and the tracker use the robot model ([`crate::model`]); the
+//! other modules do not.
 
 pub mod attitude;
 pub mod laws;
+pub mod planner;
+pub mod tracker;
 pub mod trajectory;

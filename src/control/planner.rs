@@ -1,0 +1,820 @@
+//! Joint-path planner (paper Section 5, eqs. 56-62; comparators of Section 7.1;
+//! MODEL-NOTES.md sections 4-7; INTERFACE.md `plan.*`).
+//!
+//! # What it computes
+//!
+//! The planner owns a kinematic model of the robot: planned joint angles `q_d`
+//! in the paper's coordinates `[phi1, theta1, ..., theta3]` (rad) and the base
+//! pose `(r0, quat0)` this model implies. It assumes zero total momentum
+//! (INTERFACE.md: the paper's `C = 0`), so the base velocity is
+//! `V0 = [v0; w0] = -H0^-1 Hm xdot` (eq. 32 with `C = 0`, momentum about the
+//! base centre of mass), `xdot = (dx/dq) qdot_d` the bending-coordinate rates.
+//!
+//! At time `t`, with the desired pose `(p_d, quat_d)` and twist `V_ed = [v_d; w_d]`
+//! from the [`TaskTrajectory`]:
+//!
+//! ```text
+//! e      = [p - p_d; sigma(quat_d^-1 (x) quat)]          (eqs. 36-39, MRP with shadow switch)
+//! J_e    = blockdiag(I3, G(sigma) R_E^T / 4)                (eq. 35, R_E of the pose used in e)
+//! J_g,q  = J_g,x (dx/dq)(q_d)                               (eq. 33 in paper coordinates)
+//! J      = J_e J_g,q,   xi = J_e J_0 H0^-1 C - J_e V_ed = -J_e V_ed   (eq. 41, C = 0)
+//! qdot_d = DLS(J) (law(e) - xi) = DLS(J) (law(e) + J_e V_ed)           (eqs. 60-61)
+//! ```
+//!
+//! Sign check of `xi`: `e_dot = J_e ([v; w] - [v_d; w_d])` (see
+//! [`super::attitude`]) and `[v; w] = J_g,q qdot` at zero momentum, so
+//! `e_dot = J qdot - J_e V_ed`, i.e. `xi = -J_e V_ed`; with an invertible `J`
+//! the closed loop is exactly `e_dot = law(e)`.
+//!
+//! `(p, quat)` is the planner model's end-effector pose (`plan.feedback = 0`,
+//! Section 7.1) or the measured one (`plan.feedback = 1`, Section 7.3). `J`
+//! always comes from the planner's own model.
+//!
+//! Laws (`plan.method`), all vector-norm forms ([`NormForm`]):
+//!
+//! | method | law(e) | parameters |
+//! |---|---|---|
+//! | 1 explicit-time (eq. 56) | `-(e_c^m/(m T_p)) e / ||e||^m` | `Tp, m, ec` |
+//! | 2 finite-time (reconstructed, MODEL-NOTES 6) | `-c 2^-alpha ||e||^(2 alpha - 2) e` | `c, alpha` |
+//! | 3 proportional | `-K e` | `K` |
+//! | 4 DLS only (eq. 74, no pose feedback) | `0` | |
+//! | 5 predefined-time (MODEL-NOTES 7) | `-(1/(p T_p)) exp(||e||^p) e / ||e||^p` | `p, Tp` |
+//!
+//! # Damped least squares (eqs. 61-62, MODEL-NOTES.md section 5)
+//!
+//! With the SVD `J = sum_i sigma_i u_i v_i^T`,
+//! `DLS(J) = sum_i sigma_i / (sigma_i^2 + lambda_i^2) v_i u_i^T`, where the
+//! damping enters **squared** and
+//! `lambda_i = (lambda_max/2)(1 + cos(pi sigma_i/eps))` for `sigma_i < eps`,
+//! else `0` ([`dls_damping`]). The gain `f(sigma) = sigma/(sigma^2 + lambda^2)`
+//! is continuous in `sigma` (at `sigma = eps` the damping is 0 with zero slope,
+//! at `sigma = 0` the gain is 0), so `DLS(J)` is a continuous function of `J`
+//! and bounded by `max_sigma f(sigma)` ([`dls_gain_bound`]). `eps = 0` turns the
+//! damping off (plain pseudo-inverse over the nonzero singular values).
+//!
+//! # Integration and `qdd_d`
+//!
+//! [`Planner::advance`] integrates `q_d` and the base pose with explicit Euler
+//! (the paper's ode1) in `ceil(h/h_max - 1e-9)` equal internal steps of at most
+//! `plan.h_max`; the base attitude is updated by the exact exponential of the
+//! held angular velocity, `quat0 <- exp(w0 dt / 2) (x) quat0` (inertial `w0`),
+//! `r0 <- r0 + v0 dt`.
+//!
+//! `qdd_d` is a forward difference along the planner's own Euler step:
+//! `qdd_d(t) = (qdot_d(t + dt; state advanced by one Euler step dt) - qdot_d(t)) / dt`
+//! with `dt = plan.h_max`. When the communication step equals `plan.h_max`
+//! (the paper's scheme) this is exact for the discrete sequence:
+//! `qdot_d,k+1 = qdot_d,k + h qdd_d,k`. Its look-ahead pose under
+//! `plan.feedback = 1` is the measured pose moved by the planner model's
+//! motion over `dt` (below).
+//!
+//! With `plan.feedback = 1` and a communication step split into several
+//! internal steps, the measured pose is only known at the start of the step;
+//! inside it the planner uses the measured pose moved by its own model's
+//! displacement since the start: `p = p_meas + (p_model(t_i) - p_model(t))`,
+//! `quat = quat_model(t_i) (x) quat_model(t)^-1 (x) quat_meas`.
+//!
+//! `q_d` is integrated as is: it is not wrapped and `theta` is not forced to
+//! be nonnegative (a planned path through `theta = 0` keeps a continuous
+//! representation; the arm's DLS makes `phi_dot` vanish there).
+//!
+//! # State
+//!
+//! [`Planner::save_state`] / [`Planner::load_state`] write and read
+//! [`STATE_LEN`] `f64`s: `[initialized (0/1), q_d (6), r0 (3),
+//! quat0 (w, x, y, z) (4), task start p (3), task start quat (4),
+//! task goal p (3), task goal quat (4), task t0, task T, task accel_frac]`.
+//! The task is rebuilt from its stored inputs, so a restored planner is
+//! bit-identical to the saved one.
+//!
+//! The evaluation path allocates nothing (fixed-size `nalgebra` types, the
+//! model's preallocated [`Data`]).
+
+use super::attitude::{
+    attitude_error_angle, pose_error, pose_error_jacobian, positive_w, quat_from_rotation_matrix,
+    quat_from_rotation_vector, to_wxyz,
+};
+use super::laws::{
+    ConvergenceLaw, ExplicitTime, FiniteTime, LawError, NormForm, PredefinedTime, Proportional,
+};
+use super::trajectory::{TaskSample, TaskTrajectory, TrajectoryError};
+use crate::model::coords::{bending_from_paper, paper_jacobian};
+use crate::model::momentum::{base_velocity_for_momentum, generalized_jacobian};
+use crate::model::params::ParamError;
+use crate::model::{
+    crba, forward_kinematics, Configuration, Data, Matrix6, Model, Params, Vector12,
+};
+use nalgebra::{Quaternion, UnitQuaternion, Vector3, Vector6, SVD};
+use std::f64::consts::PI;
+use std::fmt;
+
+/// Number of `f64`s of the planner's serialized state (module doc).
+pub const STATE_LEN: usize = 1 + 6 + 3 + 4 + 3 + 4 + 3 + 4 + 3;
+
+/// Planner law (`plan.method`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum PlanMethod {
+    /// 1: explicit-time (eq. 56, the paper's method).
+    ExplicitTime = 1,
+    /// 2: finite-time (ref. 26, reconstructed form).
+    FiniteTime = 2,
+    /// 3: proportional `-K e`.
+    Proportional = 3,
+    /// 4: DLS only, feed-forward without pose feedback (eq. 74).
+    DlsOnly = 4,
+    /// 5: predefined-time (ref. 24).
+    PredefinedTime = 5,
+}
+
+impl PlanMethod {
+    /// From the interface integer `plan.method`.
+    pub fn from_index(i: i64) -> Option<Self> {
+        Some(match i {
+            1 => Self::ExplicitTime,
+            2 => Self::FiniteTime,
+            3 => Self::Proportional,
+            4 => Self::DlsOnly,
+            5 => Self::PredefinedTime,
+            _ => return None,
+        })
+    }
+}
+
+/// Where the pose in the pose error comes from (`plan.feedback`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Feedback {
+    /// 0: the planner's own kinematic model (Section 7.1).
+    Model = 0,
+    /// 1: the measured end-effector pose (Section 7.3).
+    Measured = 1,
+}
+
+impl Feedback {
+    /// From the interface integer `plan.feedback`.
+    pub fn from_index(i: i64) -> Option<Self> {
+        match i {
+            0 => Some(Self::Model),
+            1 => Some(Self::Measured),
+            _ => None,
+        }
+    }
+}
+
+/// Planner parameters (INTERFACE.md names and defaults in the field docs).
+#[derive(Clone, Debug, PartialEq)]
+pub struct PlannerParams {
+    /// `plan.method` (default 1, explicit-time).
+    pub method: PlanMethod,
+    /// `plan.feedback` (default 1, measured pose).
+    pub feedback: Feedback,
+    /// `plan.Tp` (5 s): explicit-time and predefined-time horizon.
+    pub tp: f64,
+    /// `plan.m` (0.25): explicit-time exponent, `0 < m < 1/2`.
+    pub m: f64,
+    /// `plan.ec` (3): explicit-time error bound `e_c`.
+    pub ec: f64,
+    /// `plan.K` (3 1/s): proportional gain.
+    pub k: f64,
+    /// `plan.c` (0.2): finite-time gain.
+    pub c: f64,
+    /// `plan.alpha` (0.7): finite-time exponent, `1/2 < alpha < 1`.
+    pub alpha: f64,
+    /// `plan.p` (0.3): predefined-time exponent, `0 < p < 1`.
+    pub p: f64,
+    /// `plan.lambda_max` (0.01): largest DLS damping.
+    pub lambda_max: f64,
+    /// `plan.eps` (0.01): singular-value threshold of the damping (0: none).
+    pub eps: f64,
+    /// `plan.h_max` (1e-3 s): largest internal Euler step.
+    pub h_max: f64,
+    /// `plan.q_start` (0.8 rad all): joint angles the task's start pose is
+    /// computed from (the paper's expected initial state).
+    pub q_start: Vector6<f64>,
+}
+
+impl Default for PlannerParams {
+    fn default() -> Self {
+        Self {
+            method: PlanMethod::ExplicitTime,
+            feedback: Feedback::Measured,
+            tp: 5.0,
+            m: 0.25,
+            ec: 3.0,
+            k: 3.0,
+            c: 0.2,
+            alpha: 0.7,
+            p: 0.3,
+            lambda_max: 0.01,
+            eps: 0.01,
+            h_max: 1e-3,
+            q_start: Vector6::repeat(0.8),
+        }
+    }
+}
+
+/// Task parameters (INTERFACE.md `task.*`): the goal and timing; the start is
+/// the forward kinematics at `plan.q_start` with the measured base.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TaskParams {
+    /// `task.r_goal` (m), default `[0.85, 0.48, 0.38]`.
+    pub r_goal: Vector3<f64>,
+    /// `task.quat_goal` (w, x, y, z), default `[0.22, -0.67, 0.71, 0.00]`
+    /// (normalized when the trajectory is built).
+    pub quat_goal: Quaternion<f64>,
+    /// `task.t0` (0 s).
+    pub t0: f64,
+    /// `task.T` (10 s).
+    pub duration: f64,
+    /// `task.accel_frac` (0.2).
+    pub accel_frac: f64,
+}
+
+impl Default for TaskParams {
+    fn default() -> Self {
+        Self {
+            r_goal: Vector3::new(0.85, 0.48, 0.38),
+            quat_goal: Quaternion::new(0.22, -0.67, 0.71, 0.0),
+            t0: 0.0,
+            duration: 10.0,
+            accel_frac: 0.2,
+        }
+    }
+}
+
+/// A pose: position (m) and attitude (body to inertial).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Pose {
+    pub p: Vector3<f64>,
+    pub q: UnitQuaternion<f64>,
+}
+
+impl Pose {
+    pub fn new(p: Vector3<f64>, q: UnitQuaternion<f64>) -> Self {
+        Self { p, q }
+    }
+    pub fn identity() -> Self {
+        Self::new(Vector3::zeros(), UnitQuaternion::identity())
+    }
+}
+
+/// What the planner outputs at one time (INTERFACE.md controller outputs).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PlannerOutput {
+    /// Planned joint angles `[phi1, theta1, ...]` (rad).
+    pub q_d: Vector6<f64>,
+    /// Planned joint rates (rad/s), eq. 61.
+    pub qd_d: Vector6<f64>,
+    /// Planned joint accelerations (rad/s^2), forward difference (module doc).
+    pub qdd_d: Vector6<f64>,
+    /// Pose error `[p - p_d; sigma]` (m, MRP).
+    pub e_pose: Vector6<f64>,
+    /// Desired end-effector pose at `t` (quaternion with `w >= 0`).
+    pub ee_d: Pose,
+    /// Desired end-effector twist `[v_d; w_d]` at `t` (m/s, rad/s, inertial).
+    pub ee_d_twist: Vector6<f64>,
+    /// The planner model's end-effector pose at `t`.
+    pub ee_model: Pose,
+    /// `||p - p_d||` (m).
+    pub err_pos: f64,
+    /// Attitude error angle `4 atan ||sigma||` (rad).
+    pub err_att: f64,
+    /// Smallest singular value of `J = J_e J_g,q`.
+    pub sigma_min: f64,
+}
+
+/// Why the planner has no answer.
+#[derive(Clone, Debug, PartialEq)]
+pub enum PlannerError {
+    /// A robot parameter is invalid.
+    Model(ParamError),
+    /// A planner gain is invalid (name as in INTERFACE.md).
+    Law(LawError),
+    /// A planner parameter outside its range: (name, value).
+    Param(&'static str, f64),
+    /// The task cannot be built.
+    Trajectory(TrajectoryError),
+    /// `outputs_at`/`advance` before `init`.
+    NotInitialized,
+    /// The base inertia block `H0` is not positive definite (non-finite state).
+    Singular,
+    /// A result is NaN or infinite.
+    NonFinite,
+    /// A serialized state of the wrong length or with non-finite entries.
+    BadState,
+}
+
+impl fmt::Display for PlannerError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::Model(e) => write!(f, "planner model: {e}"),
+            Self::Law(e) => write!(f, "planner law: {e}"),
+            Self::Param(n, v) => write!(f, "planner parameter {n} = {v} is out of range"),
+            Self::Trajectory(e) => write!(f, "planner task: {e}"),
+            Self::NotInitialized => write!(f, "planner used before initialization"),
+            Self::Singular => write!(f, "planner model: base inertia not positive definite"),
+            Self::NonFinite => write!(f, "planner result is not finite"),
+            Self::BadState => write!(f, "planner state has the wrong length or is not finite"),
+        }
+    }
+}
+
+impl std::error::Error for PlannerError {}
+
+impl From<LawError> for PlannerError {
+    fn from(e: LawError) -> Self {
+        Self::Law(e)
+    }
+}
+impl From<TrajectoryError> for PlannerError {
+    fn from(e: TrajectoryError) -> Self {
+        Self::Trajectory(e)
+    }
+}
+impl From<ParamError> for PlannerError {
+    fn from(e: ParamError) -> Self {
+        Self::Model(e)
+    }
+}
+
+/// DLS damping of eq. 62: `lambda = (lambda_max/2)(1 + cos(pi sigma/eps))` for
+/// `0 <= sigma < eps`, else 0 (also 0 for `eps <= 0`).
+#[inline]
+pub fn dls_damping(sigma: f64, lambda_max: f64, eps: f64) -> f64 {
+    if eps > 0.0 && sigma < eps {
+        0.5 * lambda_max * (1.0 + (PI * sigma.max(0.0) / eps).cos())
+    } else {
+        0.0
+    }
+}
+
+/// The DLS gain of one singular value, `sigma / (sigma^2 + lambda(sigma)^2)`
+/// (eq. 61, the damping squared); 0 at `sigma = 0`.
+#[inline]
+pub fn dls_gain(sigma: f64, lambda_max: f64, eps: f64) -> f64 {
+    let l = dls_damping(sigma, lambda_max, eps);
+    let d = sigma * sigma + l * l;
+    if d > 0.0 {
+        sigma / d
+    } else {
+        0.0
+    }
+}
+
+/// `sup_sigma dls_gain(sigma)` over `sigma > 0` (numerically, 2000 samples
+/// of `[0, eps]` plus the undamped value `1/eps` at the threshold): the bound
+/// `||DLS(J) y|| <= dls_gain_bound ||y||`. Infinite when `eps <= 0` or
+/// `lambda_max <= 0` (no damping, unbounded gain near `sigma = 0`).
+pub fn dls_gain_bound(lambda_max: f64, eps: f64) -> f64 {
+    if !(eps > 0.0 && lambda_max > 0.0) {
+        return f64::INFINITY;
+    }
+    let mut best = 1.0 / eps;
+    for i in 1..=2000 {
+        let s = eps * i as f64 / 2000.0;
+        best = best.max(dls_gain(s, lambda_max, eps));
+    }
+    best
+}
+
+/// `DLS(J) y` (eq. 61) and the smallest singular value of `J`.
+pub fn dls_solve(j: &Matrix6, y: &Vector6<f64>, lambda_max: f64, eps: f64) -> (Vector6<f64>, f64) {
+    let svd = SVD::new(*j, true, true);
+    let (u, vt) = (svd.u.unwrap(), svd.v_t.unwrap());
+    let mut out = Vector6::zeros();
+    let mut smin = f64::INFINITY;
+    for i in 0..6 {
+        let s = svd.singular_values[i];
+        smin = smin.min(s);
+        let g = dls_gain(s, lambda_max, eps);
+        if g != 0.0 {
+            let c = u.column(i).dot(y) * g;
+            out += vt.row(i).transpose() * c;
+        }
+    }
+    (out, smin)
+}
+
+/// The selected law as a vector field `e -> e_dot`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Law {
+    Explicit(NormForm<ExplicitTime>),
+    Finite(NormForm<FiniteTime>),
+    Prop(NormForm<Proportional>),
+    None,
+    Predefined(NormForm<PredefinedTime>),
+}
+
+impl Law {
+    #[inline]
+    fn rate(&self, e: &Vector6<f64>) -> Vector6<f64> {
+        match self {
+            Law::Explicit(l) => l.rate(e),
+            Law::Finite(l) => l.rate(e),
+            Law::Prop(l) => l.rate(e),
+            Law::None => Vector6::zeros(),
+            Law::Predefined(l) => l.rate(e),
+        }
+    }
+}
+
+/// The planner's integrated state.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct PlanState {
+    q_d: Vector6<f64>,
+    r0: Vector3<f64>,
+    quat0: UnitQuaternion<f64>,
+}
+
+/// Stored inputs of the task trajectory (to rebuild it from a saved state).
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct TaskInputs {
+    p0: Vector3<f64>,
+    q0: Quaternion<f64>,
+    pg: Vector3<f64>,
+    qg: Quaternion<f64>,
+    t0: f64,
+    duration: f64,
+    accel_frac: f64,
+}
+
+impl TaskInputs {
+    fn build(&self) -> Result<TaskTrajectory, TrajectoryError> {
+        TaskTrajectory::new(
+            self.p0,
+            &self.q0,
+            self.pg,
+            &self.qg,
+            self.t0,
+            self.duration,
+            self.accel_frac,
+        )
+    }
+}
+
+/// One evaluation of eq. 61 at a planner state.
+#[derive(Clone, Copy, Debug)]
+struct Eval {
+    qd: Vector6<f64>,
+    /// base twist `[v0; w0]` at zero momentum
+    v0: Vector6<f64>,
+    e: Vector6<f64>,
+    model_pose: Pose,
+    sample: TaskSample,
+    sigma_min: f64,
+}
+
+/// The joint-path planner (module doc). `Clone` snapshots it completely.
+#[derive(Clone, Debug)]
+pub struct Planner {
+    params: PlannerParams,
+    model: Model,
+    data: Data,
+    law: Law,
+    state: Option<(PlanState, TaskInputs, TaskTrajectory)>,
+}
+
+impl Planner {
+    /// Validates the parameters (every gain, whatever the method) and builds
+    /// the planner's robot model.
+    pub fn new(params: PlannerParams, model_params: Params) -> Result<Self, PlannerError> {
+        let et = NormForm(ExplicitTime::new(params.ec, params.m, params.tp)?);
+        let ft = NormForm(FiniteTime::new(params.c, params.alpha)?);
+        let pr = NormForm(Proportional::new(params.k)?);
+        let pt = NormForm(PredefinedTime::new(params.p, params.tp)?);
+        if !(params.lambda_max.is_finite() && params.lambda_max >= 0.0) {
+            return Err(PlannerError::Param("plan.lambda_max", params.lambda_max));
+        }
+        if !(params.eps.is_finite() && params.eps >= 0.0) {
+            return Err(PlannerError::Param("plan.eps", params.eps));
+        }
+        if !(params.h_max.is_finite() && params.h_max > 0.0) {
+            return Err(PlannerError::Param("plan.h_max", params.h_max));
+        }
+        if let Some(v) = params.q_start.iter().find(|v| !v.is_finite()) {
+            return Err(PlannerError::Param("plan.q_start", *v));
+        }
+        let law = match params.method {
+            PlanMethod::ExplicitTime => Law::Explicit(et),
+            PlanMethod::FiniteTime => Law::Finite(ft),
+            PlanMethod::Proportional => Law::Prop(pr),
+            PlanMethod::DlsOnly => Law::None,
+            PlanMethod::PredefinedTime => Law::Predefined(pt),
+        };
+        let model = Model::new(model_params)?;
+        let data = Data::new(&model);
+        Ok(Self {
+            params,
+            model,
+            data,
+            law,
+            state: None,
+        })
+    }
+
+    /// The parameters.
+    pub fn params(&self) -> &PlannerParams {
+        &self.params
+    }
+
+    /// The planner's robot model.
+    pub fn model(&self) -> &Model {
+        &self.model
+    }
+
+    /// End-effector pose by forward kinematics at joint angles `q` (paper
+    /// coordinates) with the base at `base` (its centre of mass and attitude).
+    pub fn forward_pose(&mut self, base: &Pose, q: &Vector6<f64>) -> Pose {
+        let cfg = Configuration::new(base.p, base.q, bending_from_paper(q));
+        forward_kinematics(&self.model, &mut self.data, &cfg, &Vector12::zeros());
+        let f = &self.data.frames[3];
+        Pose::new(f.p, quat_from_rotation_matrix(&f.r))
+    }
+
+    /// Initializes from the measured base pose and joint angles: the task
+    /// starts at the forward kinematics at `plan.q_start` with the measured
+    /// base and moves to `task`'s goal; the planner's own model starts at the
+    /// measured `q` and base pose (so a difference between `q` and
+    /// `plan.q_start` is an initial pose error, Section 7.1).
+    pub fn init(
+        &mut self,
+        base: &Pose,
+        q_meas: &Vector6<f64>,
+        task: &TaskParams,
+    ) -> Result<(), PlannerError> {
+        let q_start = self.params.q_start;
+        let start = self.forward_pose(base, &q_start);
+        let inputs = TaskInputs {
+            p0: start.p,
+            q0: start.q.into_inner(),
+            pg: task.r_goal,
+            qg: task.quat_goal,
+            t0: task.t0,
+            duration: task.duration,
+            accel_frac: task.accel_frac,
+        };
+        self.init_with_task(base, q_meas, inputs)
+    }
+
+    /// Like [`Planner::init`] with an explicit task: from `start` to `goal`
+    /// over `[t0, t0 + duration]` (goal = start gives a constant desired pose).
+    #[allow(clippy::too_many_arguments)]
+    pub fn init_with_poses(
+        &mut self,
+        base: &Pose,
+        q_meas: &Vector6<f64>,
+        start: &Pose,
+        goal: &Pose,
+        t0: f64,
+        duration: f64,
+        accel_frac: f64,
+    ) -> Result<(), PlannerError> {
+        let inputs = TaskInputs {
+            p0: start.p,
+            q0: start.q.into_inner(),
+            pg: goal.p,
+            qg: goal.q.into_inner(),
+            t0,
+            duration,
+            accel_frac,
+        };
+        self.init_with_task(base, q_meas, inputs)
+    }
+
+    fn init_with_task(
+        &mut self,
+        base: &Pose,
+        q_meas: &Vector6<f64>,
+        inputs: TaskInputs,
+    ) -> Result<(), PlannerError> {
+        if q_meas.iter().chain(base.p.iter()).any(|v| !v.is_finite()) {
+            return Err(PlannerError::NonFinite);
+        }
+        let traj = inputs.build()?;
+        let st = PlanState {
+            q_d: *q_meas,
+            r0: base.p,
+            quat0: base.q,
+        };
+        self.state = Some((st, inputs, traj));
+        Ok(())
+    }
+
+    /// Whether [`Planner::init`] (or a state load) has run.
+    pub fn is_initialized(&self) -> bool {
+        self.state.is_some()
+    }
+
+    /// The task trajectory (after initialization).
+    pub fn trajectory(&self) -> Option<&TaskTrajectory> {
+        self.state.as_ref().map(|s| &s.2)
+    }
+
+    /// Planned joint angles (after initialization).
+    pub fn q_d(&self) -> Option<Vector6<f64>> {
+        self.state.as_ref().map(|s| s.0.q_d)
+    }
+
+    /// The planner model's base pose (after initialization).
+    pub fn base_pose(&self) -> Option<Pose> {
+        self.state.as_ref().map(|s| Pose::new(s.0.r0, s.0.quat0))
+    }
+
+    /// Eq. 61 at state `st`, time `t`; `pose` replaces the model pose in the
+    /// error when given (measured feedback).
+    fn eval(
+        &mut self,
+        traj: &TaskTrajectory,
+        st: &PlanState,
+        t: f64,
+        pose: Option<&Pose>,
+    ) -> Result<Eval, PlannerError> {
+        let cfg = Configuration::new(st.r0, st.quat0, bending_from_paper(&st.q_d));
+        forward_kinematics(&self.model, &mut self.data, &cfg, &Vector12::zeros());
+        crba(&self.model, &mut self.data);
+        let jx = paper_jacobian(&st.q_d);
+        let jg = generalized_jacobian(&self.data).ok_or(PlannerError::Singular)? * jx;
+        let f = &self.data.frames[3];
+        let model_pose = Pose::new(f.p, quat_from_rotation_matrix(&f.r));
+        let model_r = f.r;
+        let (p, q, r_e) = match pose {
+            Some(ps) => (ps.p, ps.q, ps.q.to_rotation_matrix().into_inner()),
+            None => (model_pose.p, model_pose.q, model_r),
+        };
+        let sample = traj.sample(t);
+        let e = pose_error(&p, &q, &sample.p, &sample.q);
+        let sigma = Vector3::new(e[3], e[4], e[5]);
+        let je = pose_error_jacobian(&sigma, &r_e);
+        let j = je * jg;
+        let vd = Vector6::new(
+            sample.v.x, sample.v.y, sample.v.z, sample.w.x, sample.w.y, sample.w.z,
+        );
+        // xi = -J_e V_ed (C = 0), rhs = law(e) - xi
+        let rhs = self.law.rate(&e) + je * vd;
+        let (qd, sigma_min) = dls_solve(&j, &rhs, self.params.lambda_max, self.params.eps);
+        let xd = jx * qd;
+        let v0 = base_velocity_for_momentum(&self.data, &Vector3::zeros(), &Vector3::zeros(), &xd)
+            .ok_or(PlannerError::Singular)?;
+        if qd.iter().chain(v0.iter()).any(|v| !v.is_finite()) {
+            return Err(PlannerError::NonFinite);
+        }
+        Ok(Eval {
+            qd,
+            v0,
+            e,
+            model_pose,
+            sample,
+            sigma_min,
+        })
+    }
+
+    /// One explicit Euler step of length `dt` with rates `ev`.
+    fn euler(st: &PlanState, ev: &Eval, dt: f64) -> PlanState {
+        let w0 = Vector3::new(ev.v0[3], ev.v0[4], ev.v0[5]);
+        let v0 = Vector3::new(ev.v0[0], ev.v0[1], ev.v0[2]);
+        PlanState {
+            q_d: st.q_d + ev.qd * dt,
+            r0: st.r0 + v0 * dt,
+            quat0: quat_from_rotation_vector(&(w0 * dt)) * st.quat0,
+        }
+    }
+
+    /// Measured pose moved by the model's motion from `from` to `to` (module doc).
+    fn propagate(meas: &Pose, from: &Pose, to: &Pose) -> Pose {
+        Pose::new(meas.p + (to.p - from.p), to.q * from.q.inverse() * meas.q)
+    }
+
+    /// The outputs at time `t` (s) for the current state; `measured` is the
+    /// measured end-effector pose (used only with `plan.feedback = 1`). Does not
+    /// advance the planner (only its scratch workspace changes).
+    pub fn outputs_at(&mut self, t: f64, measured: &Pose) -> Result<PlannerOutput, PlannerError> {
+        let (st, _, traj) = self.state.ok_or(PlannerError::NotInitialized)?;
+        let fb = self.params.feedback == Feedback::Measured;
+        let ev = self.eval(&traj, &st, t, fb.then_some(measured))?;
+        let dt = self.params.h_max;
+        let st1 = Self::euler(&st, &ev, dt);
+        let meas1 = if fb {
+            // model pose after the look-ahead step
+            let m1 = self.forward_pose(&Pose::new(st1.r0, st1.quat0), &st1.q_d);
+            Some(Self::propagate(measured, &ev.model_pose, &m1))
+        } else {
+            None
+        };
+        let ev1 = self.eval(&traj, &st1, t + dt, meas1.as_ref())?;
+        let qdd = (ev1.qd - ev.qd) / dt;
+        let s = &ev.sample;
+        let sigma = Vector3::new(ev.e[3], ev.e[4], ev.e[5]);
+        Ok(PlannerOutput {
+            q_d: st.q_d,
+            qd_d: ev.qd,
+            qdd_d: qdd,
+            e_pose: ev.e,
+            ee_d: Pose::new(s.p, positive_w(&s.q)),
+            ee_d_twist: Vector6::new(s.v.x, s.v.y, s.v.z, s.w.x, s.w.y, s.w.z),
+            ee_model: ev.model_pose,
+            err_pos: Vector3::new(ev.e[0], ev.e[1], ev.e[2]).norm(),
+            err_att: attitude_error_angle(&sigma),
+            sigma_min: ev.sigma_min,
+        })
+    }
+
+    /// Advances the planner from `t` over a communication step `h` (s) in
+    /// `ceil(h/h_max - 1e-9)` equal explicit Euler steps; `measured` is the
+    /// measured end-effector pose at `t` (used only with `plan.feedback = 1`).
+    /// On error the state is unchanged.
+    pub fn advance(&mut self, t: f64, h: f64, measured: &Pose) -> Result<(), PlannerError> {
+        if !(h > 0.0 && h.is_finite()) {
+            return Err(PlannerError::Param("step size", h));
+        }
+        let (mut st, inputs, traj) = self.state.ok_or(PlannerError::NotInitialized)?;
+        let fb = self.params.feedback == Feedback::Measured;
+        let n = (h / self.params.h_max - 1e-9).ceil().max(1.0) as u64;
+        let dt = h / n as f64;
+        let mut model0: Option<Pose> = None;
+        for i in 0..n {
+            let ti = t + i as f64 * dt;
+            let ev = if fb {
+                match model0 {
+                    None => {
+                        let ev = self.eval(&traj, &st, ti, Some(measured))?;
+                        model0 = Some(ev.model_pose);
+                        ev
+                    }
+                    Some(m0) => {
+                        let mi = self.forward_pose(&Pose::new(st.r0, st.quat0), &st.q_d);
+                        let pi = Self::propagate(measured, &m0, &mi);
+                        self.eval(&traj, &st, ti, Some(&pi))?
+                    }
+                }
+            } else {
+                self.eval(&traj, &st, ti, None)?
+            };
+            st = Self::euler(&st, &ev, dt);
+        }
+        self.state = Some((st, inputs, traj));
+        Ok(())
+    }
+
+    /// Writes the state (module doc) into `out[..STATE_LEN]`.
+    pub fn save_state(&self, out: &mut [f64]) -> Result<(), PlannerError> {
+        if out.len() < STATE_LEN {
+            return Err(PlannerError::BadState);
+        }
+        out[..STATE_LEN].fill(0.0);
+        if let Some((st, ti, _)) = &self.state {
+            out[0] = 1.0;
+            out[1..7].copy_from_slice(st.q_d.as_slice());
+            out[7..10].copy_from_slice(st.r0.as_slice());
+            out[10..14].copy_from_slice(&to_wxyz(st.quat0.quaternion()));
+            out[14..17].copy_from_slice(ti.p0.as_slice());
+            out[17..21].copy_from_slice(&to_wxyz(&ti.q0));
+            out[21..24].copy_from_slice(ti.pg.as_slice());
+            out[24..28].copy_from_slice(&to_wxyz(&ti.qg));
+            out[28] = ti.t0;
+            out[29] = ti.duration;
+            out[30] = ti.accel_frac;
+        }
+        Ok(())
+    }
+
+    /// The state as a vector of [`STATE_LEN`] `f64`s.
+    pub fn state_vec(&self) -> Vec<f64> {
+        let mut v = vec![0.0; STATE_LEN];
+        self.save_state(&mut v).expect("length is STATE_LEN");
+        v
+    }
+
+    /// Restores a state written by [`Planner::save_state`] (parameters are
+    /// not part of the state). On error the planner is unchanged.
+    pub fn load_state(&mut self, s: &[f64]) -> Result<(), PlannerError> {
+        if s.len() < STATE_LEN || s[..STATE_LEN].iter().any(|v| !v.is_finite()) {
+            return Err(PlannerError::BadState);
+        }
+        if s[0] == 0.0 {
+            self.state = None;
+            return Ok(());
+        }
+        let v3 = |k: usize| Vector3::new(s[k], s[k + 1], s[k + 2]);
+        let qt = |k: usize| Quaternion::new(s[k], s[k + 1], s[k + 2], s[k + 3]);
+        let q0 = qt(10);
+        if (q0.norm() - 1.0).abs() > 1e-6 {
+            return Err(PlannerError::BadState);
+        }
+        let st = PlanState {
+            q_d: Vector6::from_column_slice(&s[1..7]),
+            r0: v3(7),
+            quat0: UnitQuaternion::new_unchecked(q0),
+        };
+        let ti = TaskInputs {
+            p0: v3(14),
+            q0: qt(17),
+            pg: v3(21),
+            qg: qt(24),
+            t0: s[28],
+            duration: s[29],
+            accel_frac: s[30],
+        };
+        let traj = ti.build()?;
+        self.state = Some((st, ti, traj));
+        Ok(())
+    }
+}
