@@ -76,7 +76,14 @@
 //!
 //! `q_d` is integrated as is: it is not wrapped and `theta` is not forced to
 //! be nonnegative (a planned path through `theta = 0` keeps a continuous
-//! representation; the arm's DLS makes `phi_dot` vanish there).
+//! representation; the DLS makes `phi_dot` vanish there, and the planned path
+//! does not depend on the representation, since `(phi, theta) -> (phi + pi,
+//! -theta)` only flips the sign of a column of `J`). The **outputs** use the
+//! interface's representation `theta >= 0`: a segment with `theta < 0` is
+//! reported as `(phi + pi, -theta)` with its `theta` rates negated
+//! ([`super::tracker::align_desired`]), so `phi_d` jumps by `pi` where a
+//! planned segment passes through straight (Table 2's path does, segment 3 at
+//! about 7.4 s). [`Planner::q_d`] returns the raw internal state.
 //!
 //! # State
 //!
@@ -97,6 +104,7 @@ use super::attitude::{
 use super::laws::{
     ConvergenceLaw, ExplicitTime, FiniteTime, LawError, NormForm, PredefinedTime, Proportional,
 };
+use super::tracker::align_desired;
 use super::trajectory::{TaskSample, TaskTrajectory, TrajectoryError};
 use crate::model::coords::{bending_from_paper, paper_jacobian};
 use crate::model::momentum::{base_velocity_for_momentum, generalized_jacobian};
@@ -260,7 +268,7 @@ impl Pose {
 /// What the planner outputs at one time (INTERFACE.md controller outputs).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PlannerOutput {
-    /// Planned joint angles `[phi1, theta1, ...]` (rad).
+    /// Planned joint angles `[phi1, theta1, ...]` (rad), `theta >= 0` (module doc).
     pub q_d: Vector6<f64>,
     /// Planned joint rates (rad/s), eq. 61.
     pub qd_d: Vector6<f64>,
@@ -701,12 +709,13 @@ impl Planner {
         };
         let ev1 = self.eval(&traj, &st1, t + dt, meas1.as_ref())?;
         let qdd = (ev1.qd - ev.qd) / dt;
+        let (q_out, qd_out, qdd_out) = align_desired(&st.q_d, &ev.qd, &qdd);
         let s = &ev.sample;
         let sigma = Vector3::new(ev.e[3], ev.e[4], ev.e[5]);
         Ok(PlannerOutput {
-            q_d: st.q_d,
-            qd_d: ev.qd,
-            qdd_d: qdd,
+            q_d: q_out,
+            qd_d: qd_out,
+            qdd_d: qdd_out,
             e_pose: ev.e,
             ee_d: Pose::new(s.p, positive_w(&s.q)),
             ee_d_twist: Vector6::new(s.v.x, s.v.y, s.v.z, s.w.x, s.w.y, s.w.z),

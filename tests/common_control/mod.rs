@@ -78,3 +78,228 @@ pub fn plan_table2(method: PlanMethod, eps: f64, q0: f64, t_end: f64) -> PlanRun
         .expect("init");
     run_initialized(&mut pl, t_end)
 }
+
+// ---------------------------------------------------------------------------
+// Library-level closed loop (no FMI): the plant, the disturbance, the loop.
+
+use spacerobot::control::tracker::{BaseState, TrackMethod, Tracker, TrackerParams};
+use spacerobot::model::coords::{
+    bending_from_paper, force_to_bending, paper_from_bending, paper_jacobian,
+};
+use spacerobot::model::integrate::{integrate, Settings, Solver, State};
+use spacerobot::model::{Configuration, Data, Model, Vector12};
+use std::sync::OnceLock;
+
+/// The paper's disturbance `D = amp (sin t + r)` (eq. 71), `r` uniform in
+/// [0, 1) per joint per millisecond `floor((t - t_start)/1e-3)` from a
+/// counter hash (splitmix64 of seed, joint, index), as INTERFACE.md specifies
+/// for the plant's `dist.*` (the model library has no such function yet).
+pub fn disturbance(amp: f64, seed: u64, t: f64) -> Vector6<f64> {
+    let idx = (t / 1e-3 + 1e-9).floor().max(0.0) as u64;
+    Vector6::from_fn(|j, _| {
+        let mut z = seed
+            .wrapping_mul(0x9E37_79B9_7F4A_7C15)
+            .wrapping_add((j as u64) << 40)
+            .wrapping_add(idx)
+            .wrapping_add(0x9E37_79B9_7F4A_7C15);
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^= z >> 31;
+        let r = (z >> 11) as f64 / (1u64 << 53) as f64;
+        amp * (t.sin() + r)
+    })
+}
+
+/// The plant: the full model, integrated over each held step.
+pub struct Plant {
+    pub model: Model,
+    data: Data,
+    pub state: State,
+    settings: Settings,
+    phi: [f64; 3],
+    pub theta_reg: f64,
+}
+
+/// Measured joint and base state.
+#[derive(Clone, Copy, Debug)]
+pub struct Meas {
+    pub q: Vector6<f64>,
+    pub qd: Vector6<f64>,
+    pub base: BaseState,
+}
+
+impl Plant {
+    /// At rest (zero momentum) at joint angles `q0`, base at the origin.
+    pub fn new(q0: &Vector6<f64>, solver: Solver, h_max: f64) -> Self {
+        let model = Model::new(Params::default()).unwrap();
+        let data = Data::new(&model);
+        let cfg = Configuration::new(
+            Vector3::zeros(),
+            UnitQuaternion::identity(),
+            bending_from_paper(q0),
+        );
+        let state = State::new(&cfg, &Vector12::zeros());
+        Self {
+            model,
+            data,
+            state,
+            settings: Settings {
+                solver,
+                h_max,
+                ..Settings::default()
+            },
+            phi: [q0[0], q0[2], q0[4]],
+            theta_reg: 1e-3,
+        }
+    }
+
+    pub fn measure(&self) -> Meas {
+        let cfg = self.state.configuration();
+        let nu = self.state.nu();
+        let xd = nu.fixed_rows::<6>(6).into_owned();
+        let (q, qd) = paper_from_bending(&cfg.x, &xd, &self.phi);
+        Meas {
+            q,
+            qd,
+            base: BaseState {
+                r: cfg.r0,
+                q: cfg.q0,
+                v: nu.fixed_rows::<3>(0).into_owned(),
+                w: nu.fixed_rows::<3>(3).into_owned(),
+            },
+        }
+    }
+
+    /// Holds the joint force `u` (conjugate to q) over `[t, t + h]`; the
+    /// disturbance `d(t)` (q coordinates) enters as `delta_x = J_x d`.
+    pub fn step(&mut self, t: f64, h: f64, u: &Vector6<f64>, dist: Option<(f64, u64)>) {
+        let phi = self.phi;
+        let reg = self.theta_reg;
+        let mut input = |ts: f64, cfg: &Configuration| {
+            let tau = force_to_bending(&cfg.x, u, &phi, reg);
+            let delta = match dist {
+                Some((amp, seed)) => {
+                    let (q, _) = paper_from_bending(&cfg.x, &Vector6::zeros(), &phi);
+                    paper_jacobian(&q) * disturbance(amp, seed, ts)
+                }
+                None => Vector6::zeros(),
+            };
+            (tau, delta)
+        };
+        let mut ha = 0.0;
+        integrate(
+            &self.model,
+            &mut self.data,
+            &mut self.state,
+            t,
+            h,
+            &self.settings,
+            &mut ha,
+            &mut input,
+        )
+        .expect("plant step");
+        let m = self.measure();
+        self.phi = [m.q[0], m.q[2], m.q[4]];
+    }
+}
+
+/// Section 7.2's planned path: from `plan.q_start = 0.8` with the planner's own
+/// model (feedback 0), explicit-time method, default parameters, 15 s at 1 ms.
+pub fn planned_path() -> &'static PlanRun {
+    static PATH: OnceLock<PlanRun> = OnceLock::new();
+    PATH.get_or_init(|| plan_table2(PlanMethod::ExplicitTime, 0.01, 0.8, 15.0))
+}
+
+/// Record of one closed-loop run, sampled at every `t_k = k H`.
+pub struct LoopRun {
+    /// joint error norm `||q - q_d||`
+    pub e: Vec<f64>,
+    /// sliding variable norm
+    pub s: Vec<f64>,
+    /// `max_i |u_i|`
+    pub u_abs: Vec<f64>,
+    /// `max_i |A_q (v - qdd_d)|_i`
+    pub feedback: Vec<f64>,
+    /// `max_i |u_i(t_k) - u_i(t_{k-1})|`
+    pub du: Vec<f64>,
+}
+
+impl LoopRun {
+    pub fn at(&self, t: f64) -> usize {
+        (t / H).round() as usize
+    }
+    /// First time after which `x` stays below `bound` to the end (s), if any.
+    pub fn settle(x: &[f64], bound: f64) -> Option<f64> {
+        let last_bad = x.iter().rposition(|v| *v >= bound);
+        match last_bad {
+            None => Some(0.0),
+            Some(k) if k + 1 < x.len() => Some((k + 1) as f64 * H),
+            _ => None,
+        }
+    }
+    pub fn peak(x: &[f64], from: f64, to: f64) -> f64 {
+        let (a, b) = ((from / H).round() as usize, (to / H).round() as usize);
+        x[a..=b.min(x.len() - 1)]
+            .iter()
+            .cloned()
+            .fold(0.0, f64::max)
+    }
+    pub fn rms(x: &[f64], from: f64, to: f64) -> f64 {
+        let (a, b) = ((from / H).round() as usize, (to / H).round() as usize);
+        let s = &x[a..=b.min(x.len() - 1)];
+        (s.iter().map(|v| v * v).sum::<f64>() / s.len() as f64).sqrt()
+    }
+}
+
+/// Tracker parameters for a method with robust gain `k` and `zoh_comp`.
+pub fn tracker_params(method: TrackMethod, k: f64, zoh_comp: bool) -> TrackerParams {
+    TrackerParams {
+        method,
+        k,
+        zoh_comp,
+        ..TrackerParams::default()
+    }
+}
+
+/// Robot starting at `q = 0.83` (at rest) tracking [`planned_path`] to `t_end`:
+/// sampled every `H`, torque held over each step, plant integrated by
+/// `solver` with internal step `h_max`.
+pub fn closed_loop(
+    tp: TrackerParams,
+    solver: Solver,
+    h_max: f64,
+    t_end: f64,
+    dist: Option<(f64, u64)>,
+) -> LoopRun {
+    let path = planned_path();
+    let mut plant = Plant::new(&Vector6::repeat(0.83), solver, h_max);
+    let mut tr = Tracker::new(tp, Params::default()).unwrap();
+    plant.theta_reg = tr.params().theta_reg;
+    let n = (t_end / H).round() as usize;
+    let mut run = LoopRun {
+        e: Vec::with_capacity(n + 1),
+        s: Vec::with_capacity(n + 1),
+        u_abs: Vec::with_capacity(n + 1),
+        feedback: Vec::with_capacity(n + 1),
+        du: Vec::with_capacity(n + 1),
+    };
+    let mut u_prev: Option<Vector6<f64>> = None;
+    for k in 0..=n {
+        let t = k as f64 * H;
+        let m = plant.measure();
+        let p = &path.out[k];
+        let o = tr
+            .evaluate(&m.q, &m.qd, &m.base, &p.q_d, &p.qd_d, &p.qdd_d, H)
+            .expect("tracker");
+        run.e.push(o.e.norm());
+        run.s.push(o.s.norm());
+        run.u_abs.push(o.u.amax());
+        run.feedback.push(o.feedback.amax());
+        run.du.push(u_prev.map_or(0.0, |up| (o.u - up).amax()));
+        u_prev = Some(o.u);
+        if k < n {
+            plant.step(t, H, &o.u, dist);
+        }
+    }
+    run
+}

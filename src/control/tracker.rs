@@ -1,0 +1,568 @@
+//! Model-based sliding-mode tracking controllers (paper Section 6, eqs. 63-65,
+//! 72; comparators of Section 7.2; MODEL-NOTES.md sections 5 and 7;
+//! INTERFACE.md `ctrl.*`).
+//!
+//! # Joint-space model (paper coordinates)
+//!
+//! From the **measured** state (base pose and twist, `q`, `qdot`) the robot
+//! model gives `A_x xdd + B_x = tau_x` in bending coordinates
+//! ([`crate::model::reduced_dynamics`], stiffness `K x` and velocity terms in
+//! `B_x`). With `x = x(q)`, `J_x = dx/dq`, `xdd = J_x qdd + b(q, qdot)`
+//! ([`paper_accel_bias`]) and `tau_x = J_x^-T u`:
+//!
+//! ```text
+//! A_q qdd + B_q = u,   A_q = J_x^T A_x J_x,   B_q = J_x^T (A_x b + B_x)     (eq. 55)
+//! ```
+//!
+//! # Laws (elementwise, `sig(x)^a = |x|^a sign(x)`, `|e|_d = max(|e|, delta)`)
+//!
+//! `e = q - q_d`, `de = qdot - qdot_d`, and every law gives `u = B_q + A_q v`:
+//!
+//! | `ctrl.method` | surface `s` | `v` |
+//! |---|---|---|
+//! | 1 explicit-time (eqs. 63-65, 72) | `de + k1 sig(e)^(1-m)` | `qdd_d - k1 (1-m) |e|_d^-m de - k2 sig(s)^(1-m) - k sat(s/phi)` |
+//! | 2 predefined-time | `de + Phi(e)` | `qdd_d - Phi'(e) de - Phi(s) - k sat(s/phi)` |
+//! | 3 finite-time | `de + beta sig(e)^g` | `qdd_d - beta g |e|_d^(g-1) de - rho sig(s)^g - k sat(s/phi)` |
+//! | 4 conventional | `de + lambda e` | `qdd_d - lambda de - k sat(s/phi)` |
+//!
+//! `k1 = e_sc^m/(m T_c)`, `k2 = s_c^m/(m T_c)`,
+//! `Phi(x) = exp(|x|^p) sig(x)^(1-p)/(p T_c)`; the robust term sits inside the
+//! bracket, so `k` is an acceleration (rad/s^2, `k > |D|`). The conventional
+//! law has no reaching term besides `k sat(s/phi)` (linear gain `k/phi` inside
+//! the boundary layer): with `k = 0` it holds `s` constant and does not converge.
+//! `ctrl.method = 0` (off) commands `u = 0` (no torque at all, not even the
+//! stiffness compensation) and reports `s = 0`.
+//!
+//! The `|e|^-m` factor (and `|e|^(g-1)`, and `Phi'`) is singular at `e = 0`
+//! while `de != 0`; it is evaluated at `|e|_d = max(|e|, delta)` (continuous,
+//! bounded by `k1 (1-m) delta^-m`, [`crate::control::laws::floor_abs`]).
+//!
+//! # Corrections for the sampled loop (MODEL-NOTES.md section 7)
+//!
+//! * `ctrl.zoh_comp`: the torque is held over the next communication step
+//!   while the spring force `K theta` keeps changing; the mid-step value is
+//!   predicted by adding `K (h/2) thetadot` to each bending torque
+//!   `u_theta`, `K = E I_xx / l`, `h` the previous communication step.
+//! * `phi` torque pre-compensation (`phi_comp`, default true): the plant maps
+//!   `u_phi` to bending coordinates with `theta/(theta^2 + theta_reg^2)`
+//!   instead of the exact `1/theta`. The tracker sends
+//!   `u_phi (theta_c^2 + theta_reg^2)/theta_c^2`, `theta_c = max(theta, 10 theta_reg)`,
+//!   which makes the applied force exact for `theta >= 10 theta_reg` and keeps
+//!   the factor continuous and at most 1.01 below (where the `phi` force is
+//!   attenuated as the plant intends). `theta_reg` must equal the plant's.
+//! * `ctrl.u_max > 0`: elementwise clamp of the final command to `[-u_max, u_max]`.
+//!
+//! # Representation of `q_d`
+//!
+//! `(phi, theta)` and `(phi + pi, -theta)` are the same arm shape. The
+//! measured `theta` is nonnegative; a desired segment with `theta_d < 0` is
+//! flipped to `(phi_d + pi, -theta_d)` (rates: `thetadot_d`, `thetaddot_d`
+//! negated), and `phi` errors are wrapped to `(-pi, pi]`, so the error does not
+//! depend on how either side unwrapped its angles. Through a straight segment
+//! the `phi` error may jump; there the `phi` direction carries no inertia and
+//! its force is scaled by `theta` in the plant.
+//!
+//! # Near straight (an addition to the paper)
+//!
+//! `(phi, theta)` is singular at `theta = 0`: a segment passing close to
+//! straight has a measured `phidot ~ (lateral speed)/theta` that the joint-space
+//! law tries to remove with bounded accelerations, so the arm is driven around
+//! the straight pose ever faster (centripetal term `theta phidot^2` in `b`);
+//! in the 1 ms loop this diverged within 20 ms on the Table 2 path, whose third
+//! segment passes through straight at about 7.37 s. So each segment's command
+//! is formed as a bending-coordinate acceleration
+//! `xdd_i = w_i (J_x v_q + b)_i + (1 - w_i) v_x,i`, where `v_q` is the paper's
+//! law above, `v_x` the **same** law applied elementwise to the bending
+//! coordinates (`e_x = x(q) - x(q_d)`, `de_x = xdot - xdot_d`,
+//! `xdd_d = J_x(q_d) qdd_d + b(q_d, qdot_d)`), and
+//! `w_i = straight_weight(min(theta_i, theta_d,i), theta_lo, theta_hi)`;
+//! then `u = J_x^T (A_x xdd + B_x)`. With every `w_i = 1` (all segments bent
+//! more than `theta_hi = 0.03 rad`) this is exactly `u = B_q + A_q v_q`.
+//! The reported `s` is blended the same way.
+//!
+//! The evaluation allocates nothing (the model's preallocated [`Data`]).
+
+use super::laws::{
+    sat, Elementwise, ExplicitTime, FiniteTimePower, LawError, PredefinedTime, Proportional,
+    SlidingSurface,
+};
+use crate::model::coords::{bending_from_paper, paper_accel_bias, paper_jacobian};
+use crate::model::params::ParamError;
+use crate::model::{
+    compute_all, reduced_dynamics, Configuration, Data, Matrix6, Model, Params, Vector12,
+};
+use nalgebra::{UnitQuaternion, Vector3, Vector6};
+use std::f64::consts::PI;
+use std::fmt;
+
+/// Tracking law (`ctrl.method`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum TrackMethod {
+    /// 0: off, `u = 0`.
+    Off = 0,
+    /// 1: explicit-time SMC (eqs. 63-65, 72).
+    ExplicitTime = 1,
+    /// 2: predefined-time SMC.
+    PredefinedTime = 2,
+    /// 3: finite-time SMC.
+    FiniteTime = 3,
+    /// 4: conventional SMC (linear surface).
+    Conventional = 4,
+}
+
+impl TrackMethod {
+    /// From the interface integer `ctrl.method`.
+    pub fn from_index(i: i64) -> Option<Self> {
+        Some(match i {
+            0 => Self::Off,
+            1 => Self::ExplicitTime,
+            2 => Self::PredefinedTime,
+            3 => Self::FiniteTime,
+            4 => Self::Conventional,
+            _ => return None,
+        })
+    }
+}
+
+/// Tracker parameters (INTERFACE.md names and defaults in the field docs).
+#[derive(Clone, Debug, PartialEq)]
+pub struct TrackerParams {
+    /// `ctrl.method` (1).
+    pub method: TrackMethod,
+    /// `ctrl.zoh_comp` (true): add `K (h/2) thetadot` to the bending torques.
+    pub zoh_comp: bool,
+    /// `ctrl.Tc` (2.5 s).
+    pub tc: f64,
+    /// `ctrl.m` (0.3), `0 < m < 1/2`.
+    pub m: f64,
+    /// `ctrl.esc` (0.05 rad): surface error bound `e_sc`.
+    pub esc: f64,
+    /// `ctrl.sc` (1 rad/s): reaching-law bound `s_c`.
+    pub sc: f64,
+    /// `ctrl.p` (0.3): predefined-time exponent.
+    pub p: f64,
+    /// `ctrl.beta` (1): finite-time surface gain.
+    pub beta: f64,
+    /// `ctrl.g` (0.5): finite-time exponent.
+    pub g: f64,
+    /// `ctrl.rho` (2): finite-time reaching gain.
+    pub rho: f64,
+    /// `ctrl.lambda` (2 1/s): conventional surface slope.
+    pub lambda: f64,
+    /// `ctrl.k` (45 rad/s^2): robust gain (0 = no robust term).
+    pub k: f64,
+    /// `ctrl.phi` (0.05 rad/s): boundary layer.
+    pub phi: f64,
+    /// `ctrl.delta` (1e-6 rad): floor of `|e|` in the singular factors.
+    pub delta: f64,
+    /// `ctrl.u_max` (0 = no saturation, N m).
+    pub u_max: f64,
+    /// `theta_reg` (1e-3 rad): the plant's regularization of the `phi` force.
+    pub theta_reg: f64,
+    /// Pre-compensate the plant's `phi`-force regularization (true; module doc).
+    pub phi_comp: bool,
+    /// Below this bending angle (rad, default 0.01) a segment is tracked in
+    /// bending coordinates (module doc, "Near straight").
+    pub theta_lo: f64,
+    /// Above this bending angle (rad, default 0.03) a segment is tracked by the
+    /// paper's `(phi, theta)` law; blended in between.
+    pub theta_hi: f64,
+}
+
+impl Default for TrackerParams {
+    fn default() -> Self {
+        Self {
+            method: TrackMethod::ExplicitTime,
+            zoh_comp: true,
+            tc: 2.5,
+            m: 0.3,
+            esc: 0.05,
+            sc: 1.0,
+            p: 0.3,
+            beta: 1.0,
+            g: 0.5,
+            rho: 2.0,
+            lambda: 2.0,
+            k: 45.0,
+            phi: 0.05,
+            delta: 1e-6,
+            u_max: 0.0,
+            theta_reg: 1e-3,
+            phi_comp: true,
+            theta_lo: 0.01,
+            theta_hi: 0.03,
+        }
+    }
+}
+
+/// Measured base state (inertial frame): centre of mass (m), attitude (body
+/// to inertial), CoM velocity (m/s), angular velocity (rad/s).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BaseState {
+    pub r: Vector3<f64>,
+    pub q: UnitQuaternion<f64>,
+    pub v: Vector3<f64>,
+    pub w: Vector3<f64>,
+}
+
+impl BaseState {
+    /// At rest at the origin with identity attitude.
+    pub fn rest() -> Self {
+        Self {
+            r: Vector3::zeros(),
+            q: UnitQuaternion::identity(),
+            v: Vector3::zeros(),
+            w: Vector3::zeros(),
+        }
+    }
+}
+
+/// Everything one tracker evaluation computes.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TrackerOutput {
+    /// Joint force command (N m), conjugate to `q`.
+    pub u: Vector6<f64>,
+    /// Sliding variable (rad/s).
+    pub s: Vector6<f64>,
+    /// Joint error `q - q_d` (rad, `phi` wrapped, module doc).
+    pub e: Vector6<f64>,
+    /// Joint-rate error (rad/s).
+    pub de: Vector6<f64>,
+    /// Model feed-forward `B_q + A_q qdd_d` (N m).
+    pub u_ff: Vector6<f64>,
+    /// Feedback part `A_q (v - qdd_d)` (N m), before the sampled-loop
+    /// corrections and saturation.
+    pub feedback: Vector6<f64>,
+}
+
+/// Why the tracker has no answer.
+#[derive(Clone, Debug, PartialEq)]
+pub enum TrackerError {
+    /// A robot parameter is invalid.
+    Model(ParamError),
+    /// A gain is invalid.
+    Law(LawError),
+    /// A parameter outside its range: (name, value).
+    Param(&'static str, f64),
+    /// The measured state gives no dynamics (non-finite or singular mass matrix).
+    Dynamics,
+    /// The command is not finite.
+    NonFinite,
+}
+
+impl fmt::Display for TrackerError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::Model(e) => write!(f, "tracker model: {e}"),
+            Self::Law(e) => write!(f, "tracker law: {e}"),
+            Self::Param(n, v) => write!(f, "tracker parameter {n} = {v} is out of range"),
+            Self::Dynamics => write!(f, "tracker: no dynamics at the measured state"),
+            Self::NonFinite => write!(f, "tracker command is not finite"),
+        }
+    }
+}
+
+impl std::error::Error for TrackerError {}
+
+impl From<LawError> for TrackerError {
+    fn from(e: LawError) -> Self {
+        Self::Law(e)
+    }
+}
+impl From<ParamError> for TrackerError {
+    fn from(e: ParamError) -> Self {
+        Self::Model(e)
+    }
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Law {
+    Off,
+    Explicit(SlidingSurface<ExplicitTime>, Elementwise<ExplicitTime>),
+    Predefined(SlidingSurface<PredefinedTime>, Elementwise<PredefinedTime>),
+    Finite(
+        SlidingSurface<FiniteTimePower>,
+        Elementwise<FiniteTimePower>,
+    ),
+    Conventional(SlidingSurface<Proportional>),
+}
+
+impl Law {
+    /// `(s, Phi'(e) de + reaching(s))`: the surface and what is subtracted
+    /// from `qdd_d` besides the robust term.
+    #[inline]
+    fn terms(&self, e: &Vector6<f64>, de: &Vector6<f64>) -> (Vector6<f64>, Vector6<f64>) {
+        match self {
+            Law::Off => (Vector6::zeros(), Vector6::zeros()),
+            Law::Explicit(sf, r) => {
+                let s = sf.surface(e, de);
+                (s, sf.phi_rate(e, de) + r.value(&s))
+            }
+            Law::Predefined(sf, r) => {
+                let s = sf.surface(e, de);
+                (s, sf.phi_rate(e, de) + r.value(&s))
+            }
+            Law::Finite(sf, r) => {
+                let s = sf.surface(e, de);
+                (s, sf.phi_rate(e, de) + r.value(&s))
+            }
+            Law::Conventional(sf) => {
+                let s = sf.surface(e, de);
+                (s, sf.phi_rate(e, de))
+            }
+        }
+    }
+}
+
+/// Wraps an angle to `(-pi, pi]`.
+#[inline]
+fn wrap(a: f64) -> f64 {
+    a - 2.0 * PI * ((a + PI) / (2.0 * PI)).ceil() + 2.0 * PI
+}
+
+/// Weight of the `(phi, theta)` law for a segment bent by `theta` (rad):
+/// 0 below `lo`, 1 above `hi`, the C1 smoothstep `3 x^2 - 2 x^3` between.
+#[inline]
+pub fn straight_weight(theta: f64, lo: f64, hi: f64) -> f64 {
+    if theta >= hi {
+        1.0
+    } else if theta <= lo {
+        0.0
+    } else {
+        let x = (theta - lo) / (hi - lo);
+        x * x * (3.0 - 2.0 * x)
+    }
+}
+
+/// Desired joint state in the measured representation (`theta_d >= 0`, module doc).
+pub fn align_desired(
+    q_d: &Vector6<f64>,
+    qd_d: &Vector6<f64>,
+    qdd_d: &Vector6<f64>,
+) -> (Vector6<f64>, Vector6<f64>, Vector6<f64>) {
+    let (mut q, mut qd, mut qdd) = (*q_d, *qd_d, *qdd_d);
+    for i in 0..3 {
+        if q[2 * i + 1] < 0.0 {
+            q[2 * i] += PI;
+            q[2 * i + 1] = -q[2 * i + 1];
+            qd[2 * i + 1] = -qd[2 * i + 1];
+            qdd[2 * i + 1] = -qdd[2 * i + 1];
+        }
+    }
+    (q, qd, qdd)
+}
+
+/// The tracking controller (module doc).
+#[derive(Clone, Debug)]
+pub struct Tracker {
+    params: TrackerParams,
+    model: Model,
+    data: Data,
+    law: Law,
+}
+
+impl Tracker {
+    /// Validates every gain (whatever the method) and builds the model.
+    pub fn new(params: TrackerParams, model_params: Params) -> Result<Self, TrackerError> {
+        let d = params.delta;
+        let et = SlidingSurface::new(ExplicitTime::new(params.esc, params.m, params.tc)?, d)?;
+        let etr = Elementwise(ExplicitTime::new(params.sc, params.m, params.tc)?);
+        let pt = SlidingSurface::new(PredefinedTime::new(params.p, params.tc)?, d)?;
+        let ptr = Elementwise(PredefinedTime::new(params.p, params.tc)?);
+        let ft = SlidingSurface::new(FiniteTimePower::new(params.beta, params.g)?, d)?;
+        let ftr = Elementwise(FiniteTimePower::new(params.rho, params.g)?);
+        let cv = SlidingSurface::new(Proportional::new(params.lambda)?, d)?;
+        for (name, v, ok) in [
+            ("ctrl.k", params.k, params.k >= 0.0),
+            ("ctrl.phi", params.phi, params.phi > 0.0),
+            ("ctrl.u_max", params.u_max, params.u_max >= 0.0),
+            ("theta_reg", params.theta_reg, params.theta_reg >= 0.0),
+            ("theta_lo", params.theta_lo, params.theta_lo >= 0.0),
+            (
+                "theta_hi",
+                params.theta_hi,
+                params.theta_hi > params.theta_lo,
+            ),
+        ] {
+            if !(v.is_finite() && ok) {
+                return Err(TrackerError::Param(name, v));
+            }
+        }
+        let law = match params.method {
+            TrackMethod::Off => Law::Off,
+            TrackMethod::ExplicitTime => Law::Explicit(et, etr),
+            TrackMethod::PredefinedTime => Law::Predefined(pt, ptr),
+            TrackMethod::FiniteTime => Law::Finite(ft, ftr),
+            TrackMethod::Conventional => Law::Conventional(cv),
+        };
+        let model = Model::new(model_params)?;
+        let data = Data::new(&model);
+        Ok(Self {
+            params,
+            model,
+            data,
+            law,
+        })
+    }
+
+    /// The parameters.
+    pub fn params(&self) -> &TrackerParams {
+        &self.params
+    }
+
+    /// `(A_x, B_x, J_x, b)` at a measured state: the reduced model in bending
+    /// coordinates, `dx/dq` and `xdd - J_x qdd`.
+    fn bending_model(
+        &mut self,
+        q: &Vector6<f64>,
+        qd: &Vector6<f64>,
+        base: &BaseState,
+    ) -> Result<(Matrix6, Vector6<f64>, Matrix6, Vector6<f64>), TrackerError> {
+        let jx = paper_jacobian(q);
+        let cfg = Configuration::new(base.r, base.q, bending_from_paper(q));
+        let mut nu = Vector12::zeros();
+        nu.fixed_rows_mut::<3>(0).copy_from(&base.v);
+        nu.fixed_rows_mut::<3>(3).copy_from(&base.w);
+        nu.fixed_rows_mut::<6>(6).copy_from(&(jx * qd));
+        compute_all(&self.model, &mut self.data, &cfg, &nu);
+        let (ax, bx) =
+            reduced_dynamics(&self.model, &self.data, &cfg).map_err(|_| TrackerError::Dynamics)?;
+        Ok((ax, bx, jx, paper_accel_bias(q, qd)))
+    }
+
+    /// `(A_q, B_q)` of eq. 55 in paper coordinates at a measured state.
+    pub fn joint_space_model(
+        &mut self,
+        q: &Vector6<f64>,
+        qd: &Vector6<f64>,
+        base: &BaseState,
+    ) -> Result<(Matrix6, Vector6<f64>), TrackerError> {
+        let (ax, bx, jx, b) = self.bending_model(q, qd, base)?;
+        Ok((jx.transpose() * ax * jx, jx.transpose() * (ax * b + bx)))
+    }
+
+    /// The full evaluation at a measured state; `h_prev` is the previous
+    /// communication step (s) for `zoh_comp`. Only the scratch workspace changes.
+    #[allow(clippy::too_many_arguments)]
+    pub fn evaluate(
+        &mut self,
+        q: &Vector6<f64>,
+        qd: &Vector6<f64>,
+        base: &BaseState,
+        q_d: &Vector6<f64>,
+        qd_d: &Vector6<f64>,
+        qdd_d: &Vector6<f64>,
+        h_prev: f64,
+    ) -> Result<TrackerOutput, TrackerError> {
+        let (q_d, qd_d, qdd_d) = align_desired(q_d, qd_d, qdd_d);
+        let mut e = q - q_d;
+        for i in 0..3 {
+            e[2 * i] = wrap(e[2 * i]);
+        }
+        let de = qd - qd_d;
+        if self.params.method == TrackMethod::Off {
+            return Ok(TrackerOutput {
+                u: Vector6::zeros(),
+                s: Vector6::zeros(),
+                e,
+                de,
+                u_ff: Vector6::zeros(),
+                feedback: Vector6::zeros(),
+            });
+        }
+        let (ax, bx, jx, b) = self.bending_model(q, qd, base)?;
+        let p = &self.params;
+        // the paper's law in (phi, theta): commanded qdd = v_q
+        let (s_q, terms_q) = self.law.terms(&e, &de);
+        let v_q = qdd_d - terms_q - sat(&s_q, p.phi) * p.k;
+        // as a bending-coordinate acceleration
+        let mut xdd = jx * v_q + b;
+        let mut s = s_q;
+        // near-straight segments: the same law on the bending coordinates
+        let w = Vector3::from_fn(|i, _| {
+            straight_weight(q[2 * i + 1].min(q_d[2 * i + 1]), p.theta_lo, p.theta_hi)
+        });
+        if w.iter().any(|wi| *wi < 1.0) {
+            let jxd = paper_jacobian(&q_d);
+            let e_x = bending_from_paper(q) - bending_from_paper(&q_d);
+            let de_x = jx * qd - jxd * qd_d;
+            let xdd_d = jxd * qdd_d + paper_accel_bias(&q_d, &qd_d);
+            let (s_x, terms_x) = self.law.terms(&e_x, &de_x);
+            let v_x = xdd_d - terms_x - sat(&s_x, p.phi) * p.k;
+            for i in 0..3 {
+                for j in [2 * i, 2 * i + 1] {
+                    xdd[j] = w[i] * xdd[j] + (1.0 - w[i]) * v_x[j];
+                    s[j] = w[i] * s_q[j] + (1.0 - w[i]) * s_x[j];
+                }
+            }
+        }
+        let jt = jx.transpose();
+        let u_ff = jt * (ax * (jx * qdd_d + b) + bx);
+        let mut u = jt * (ax * xdd + bx);
+        let feedback = u - u_ff;
+        for i in 0..3 {
+            if p.zoh_comp && h_prev > 0.0 {
+                u[2 * i + 1] += self.model.stiffness * 0.5 * h_prev * qd[2 * i + 1];
+            }
+            if p.phi_comp {
+                let tc = q[2 * i + 1].abs().max(10.0 * p.theta_reg);
+                if tc > 0.0 {
+                    u[2 * i] *= (tc * tc + p.theta_reg * p.theta_reg) / (tc * tc);
+                }
+            }
+        }
+        if p.u_max > 0.0 {
+            u = u.map(|v| v.clamp(-p.u_max, p.u_max));
+        }
+        if u.iter().any(|v| !v.is_finite()) {
+            return Err(TrackerError::NonFinite);
+        }
+        Ok(TrackerOutput {
+            u,
+            s,
+            e,
+            de,
+            u_ff,
+            feedback,
+        })
+    }
+
+    /// `(u, s)`: the joint force command (N m) and the sliding variable (rad/s)
+    /// at a measured state (see [`Tracker::evaluate`]).
+    #[allow(clippy::too_many_arguments)]
+    pub fn torque(
+        &mut self,
+        q: &Vector6<f64>,
+        qd: &Vector6<f64>,
+        base: &BaseState,
+        q_d: &Vector6<f64>,
+        qd_d: &Vector6<f64>,
+        qdd_d: &Vector6<f64>,
+        h_prev: f64,
+    ) -> Result<(Vector6<f64>, Vector6<f64>), TrackerError> {
+        let o = self.evaluate(q, qd, base, q_d, qd_d, qdd_d, h_prev)?;
+        Ok((o.u, o.s))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn wrap_and_align() {
+        for a in [-7.0, -PI, -1.0, 0.0, 1.0, PI, 4.0, 10.0] {
+            let w = wrap(a);
+            assert!(w > -PI - 1e-12 && w <= PI + 1e-12);
+            let k = (a - w) / (2.0 * PI);
+            assert!((k - k.round()).abs() < 1e-12);
+        }
+        let q = Vector6::new(0.2, -0.3, 0.0, 0.5, 1.0, -1e-3);
+        let (qa, _, _) = align_desired(&q, &q, &q);
+        assert_eq!(
+            bending_from_paper(&qa).map(|v| (v * 1e12).round()),
+            bending_from_paper(&q).map(|v| (v * 1e12).round())
+        );
+        assert!(qa[1] >= 0.0 && qa[5] >= 0.0);
+    }
+}
