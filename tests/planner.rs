@@ -34,7 +34,7 @@ fn dls_damping_closed_form() {
     assert!((dls_gain(0.02, lm, eps) - 50.0).abs() < 1e-12);
     let b = dls_gain_bound(lm, eps);
     eprintln!("DLS gain bound (lambda_max = eps = 0.01): {b:.2}");
-    assert!(b.is_finite() && b >= 100.0 && b < 1000.0);
+    assert!(b.is_finite() && (100.0..1000.0).contains(&b));
     // DLS of a diagonal matrix is the diagonal of the gains
     let j = Matrix6::from_diagonal(&Vector6::new(1.0, 0.5, 0.02, 0.008, 1e-4, 0.0));
     let y = Vector6::repeat(1.0);

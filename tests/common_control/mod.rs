@@ -212,8 +212,10 @@ pub fn planned_path() -> &'static PlanRun {
 
 /// Record of one closed-loop run, sampled at every `t_k = k H`.
 pub struct LoopRun {
-    /// joint error norm `||q - q_d||`
+    /// joint error norm `||q - q_d||` (phi wrapped)
     pub e: Vec<f64>,
+    /// shape error `||x(q) - x(q_d)||` in bending coordinates (representation-free)
+    pub e_x: Vec<f64>,
     /// sliding variable norm
     pub s: Vec<f64>,
     /// `max_i |u_i|`
@@ -278,6 +280,7 @@ pub fn closed_loop(
     let n = (t_end / H).round() as usize;
     let mut run = LoopRun {
         e: Vec::with_capacity(n + 1),
+        e_x: Vec::with_capacity(n + 1),
         s: Vec::with_capacity(n + 1),
         u_abs: Vec::with_capacity(n + 1),
         feedback: Vec::with_capacity(n + 1),
@@ -292,6 +295,8 @@ pub fn closed_loop(
             .evaluate(&m.q, &m.qd, &m.base, &p.q_d, &p.qd_d, &p.qdd_d, H)
             .expect("tracker");
         run.e.push(o.e.norm());
+        run.e_x
+            .push((bending_from_paper(&m.q) - bending_from_paper(&p.q_d)).norm());
         run.s.push(o.s.norm());
         run.u_abs.push(o.u.amax());
         run.feedback.push(o.feedback.amax());
