@@ -43,6 +43,11 @@
 //!   while the spring force `K theta` keeps changing; the mid-step value is
 //!   predicted by adding `K (h/2) thetadot` to each bending torque
 //!   `u_theta`, `K = E I_xx / l`, `h` the previous communication step.
+//!   This is a first-order prediction: for a bending mode with `omega h` near
+//!   `pi/2` (theta3, about 1560 rad/s at 1 ms) a held step keeps only
+//!   `cos(omega h) + (omega h/2) sin(omega h)` (about 0.79) of the joint
+//!   velocity instead of 0.01 uncorrected; the rest is left to the feedback
+//!   (tests: error at 2.5 s 2.7e-1 rad uncorrected, 8.9e-3 rad corrected).
 //! * `phi` torque pre-compensation (`phi_comp`, default true): the plant maps
 //!   `u_phi` to bending coordinates with `theta/(theta^2 + theta_reg^2)`
 //!   instead of the exact `1/theta`. The tracker sends
