@@ -2,16 +2,23 @@
 //! [`model_description::ModelDescription`]), read by the C layer, the XML
 //! writer, the documentation and the tests.
 
+pub mod controller;
 pub mod plant;
 pub mod robot_params;
 pub mod vars;
 
 use crate::fmi::FmuEntry;
 
-static REGISTRY: [FmuEntry; 1] = [FmuEntry {
-    description: plant::description,
-    instantiate: plant::instantiate,
-}];
+static REGISTRY: [FmuEntry; 2] = [
+    FmuEntry {
+        description: plant::description,
+        instantiate: plant::instantiate,
+    },
+    FmuEntry {
+        description: controller::description,
+        instantiate: controller::instantiate,
+    },
+];
 
 /// Every FMU this shared library implements; `fmi2Instantiate` picks one by GUID.
 pub fn registry() -> &'static [FmuEntry] {

@@ -415,8 +415,9 @@ impl Plant {
         vals.set_slice(v.com, center_of_mass(model, data).as_slice());
         vals.set(v.k, kinetic_energy(data, &nu));
         vals.set(v.u, potential_energy(model, &cfg));
+        // qdd is computed when it is read (it depends on the inputs too)
         self.qdd_dirty = true;
-        self.update_qdd()
+        Ok(())
     }
 
     /// Recomputes `qdd` (depends on the inputs `tau`, `d`).
@@ -425,8 +426,6 @@ impl Plant {
             return Ok(());
         }
         let v = *vrs();
-        let t_now = 0.0; // the disturbance term is not part of qdd's inputs: d only
-        let _ = t_now;
         let Some(run) = self.run.as_deref_mut() else {
             return Ok(());
         };

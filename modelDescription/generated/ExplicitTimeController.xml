@@ -1,0 +1,579 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="ExplicitTimeController" guid="{279c551c-f378-7b1b-4e25-9e66e364d31d}" description="Explicit-time pose-feedback trajectory planner with dynamic-damping DLS and explicit-time terminal sliding-mode tracking controller (plus finite-time, predefined-time, proportional and conventional comparison laws) for the continuum free-floating space robot; Tang et al., Appl. Sci. 2025, 15, 2730" author="spacerobot developers" version="0.1.0" generationTool="fmu-build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="ExplicitTimeController" canHandleVariableCommunicationStepSize="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
+  <UnitDefinitions>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="deg/s" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+      <DisplayUnit name="deg/s2" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="m2">
+      <BaseUnit m="2"/>
+    </Unit>
+    <Unit name="m4">
+      <BaseUnit m="4"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="kg/m3">
+      <BaseUnit kg="1" m="-3"/>
+    </Unit>
+    <Unit name="N/m2">
+      <BaseUnit kg="1" m="-1" s="-2"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logStatusError" description="Messages of calls that return fmi2Error (always logged)"/>
+    <Category name="logStatusWarning" description="Messages of calls that return fmi2Warning or fmi2Discard"/>
+    <Category name="logEvents" description="Noteworthy model events (initialization, integrator statistics)"/>
+    <Category name="logCalls" description="Every FMI function call with its arguments"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="15" stepSize="0.001"/>
+  <ModelVariables>
+    <ScalarVariable name="q[1]" valueReference="0" description="Measured joint angles [phi1, theta1, ..., theta3]" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0.8"/>
+    </ScalarVariable>
+    <ScalarVariable name="q[2]" valueReference="1" description="Measured joint angles [phi1, theta1, ..., theta3]" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0.8"/>
+    </ScalarVariable>
+    <ScalarVariable name="q[3]" valueReference="2" description="Measured joint angles [phi1, theta1, ..., theta3]" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0.8"/>
+    </ScalarVariable>
+    <ScalarVariable name="q[4]" valueReference="3" description="Measured joint angles [phi1, theta1, ..., theta3]" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0.8"/>
+    </ScalarVariable>
+    <ScalarVariable name="q[5]" valueReference="4" description="Measured joint angles [phi1, theta1, ..., theta3]" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0.8"/>
+    </ScalarVariable>
+    <ScalarVariable name="q[6]" valueReference="5" description="Measured joint angles [phi1, theta1, ..., theta3]" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0.8"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd[1]" valueReference="6" description="Measured joint rates" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd[2]" valueReference="7" description="Measured joint rates" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd[3]" valueReference="8" description="Measured joint rates" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd[4]" valueReference="9" description="Measured joint rates" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd[5]" valueReference="10" description="Measured joint rates" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd[6]" valueReference="11" description="Measured joint rates" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.r[1]" valueReference="12" description="Measured base centre of mass" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.r[2]" valueReference="13" description="Measured base centre of mass" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.r[3]" valueReference="14" description="Measured base centre of mass" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.quat[1]" valueReference="15" description="Measured base attitude quaternion (w, x, y, z)" causality="input" variability="continuous">
+      <Real start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.quat[2]" valueReference="16" description="Measured base attitude quaternion (w, x, y, z)" causality="input" variability="continuous">
+      <Real start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.quat[3]" valueReference="17" description="Measured base attitude quaternion (w, x, y, z)" causality="input" variability="continuous">
+      <Real start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.quat[4]" valueReference="18" description="Measured base attitude quaternion (w, x, y, z)" causality="input" variability="continuous">
+      <Real start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.v[1]" valueReference="19" description="Measured base velocity" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.v[2]" valueReference="20" description="Measured base velocity" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.v[3]" valueReference="21" description="Measured base velocity" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.w[1]" valueReference="22" description="Measured base angular velocity, inertial frame" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.w[2]" valueReference="23" description="Measured base angular velocity, inertial frame" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.w[3]" valueReference="24" description="Measured base angular velocity, inertial frame" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.r[1]" valueReference="25" description="Measured end-effector position" causality="input" variability="continuous">
+      <Real unit="m" start="1.0308802953472922"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.r[2]" valueReference="26" description="Measured end-effector position" causality="input" variability="continuous">
+      <Real unit="m" start="0.7010606048254118"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.r[3]" valueReference="27" description="Measured end-effector position" causality="input" variability="continuous">
+      <Real unit="m" start="0.8799480390600224"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.quat[1]" valueReference="28" description="Measured end-effector attitude quaternion (w, x, y, z)" causality="input" variability="continuous">
+      <Real start="0.36235775447667334"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.quat[2]" valueReference="29" description="Measured end-effector attitude quaternion (w, x, y, z)" causality="input" variability="continuous">
+      <Real start="-0.6686039152750138"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.quat[3]" valueReference="30" description="Measured end-effector attitude quaternion (w, x, y, z)" causality="input" variability="continuous">
+      <Real start="0.649357884567166"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.quat[4]" valueReference="31" description="Measured end-effector attitude quaternion (w, x, y, z)" causality="input" variability="continuous">
+      <Real start="-4.151273269797162e-17"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau[1]" valueReference="32" description="Joint force command, conjugate to q" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau[2]" valueReference="33" description="Joint force command, conjugate to q" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau[3]" valueReference="34" description="Joint force command, conjugate to q" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau[4]" valueReference="35" description="Joint force command, conjugate to q" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau[5]" valueReference="36" description="Joint force command, conjugate to q" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau[6]" valueReference="37" description="Joint force command, conjugate to q" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_d[1]" valueReference="38" description="Planned joint angles" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_d[2]" valueReference="39" description="Planned joint angles" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_d[3]" valueReference="40" description="Planned joint angles" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_d[4]" valueReference="41" description="Planned joint angles" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_d[5]" valueReference="42" description="Planned joint angles" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_d[6]" valueReference="43" description="Planned joint angles" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd_d[1]" valueReference="44" description="Planned joint rates (eq. 61)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd_d[2]" valueReference="45" description="Planned joint rates (eq. 61)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd_d[3]" valueReference="46" description="Planned joint rates (eq. 61)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd_d[4]" valueReference="47" description="Planned joint rates (eq. 61)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd_d[5]" valueReference="48" description="Planned joint rates (eq. 61)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="qd_d[6]" valueReference="49" description="Planned joint rates (eq. 61)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="qdd_d[1]" valueReference="50" description="Planned joint accelerations" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="qdd_d[2]" valueReference="51" description="Planned joint accelerations" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="qdd_d[3]" valueReference="52" description="Planned joint accelerations" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="qdd_d[4]" valueReference="53" description="Planned joint accelerations" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="qdd_d[5]" valueReference="54" description="Planned joint accelerations" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="qdd_d[6]" valueReference="55" description="Planned joint accelerations" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee_d.r[1]" valueReference="56" description="Desired end-effector position at this time" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee_d.r[2]" valueReference="57" description="Desired end-effector position at this time" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee_d.r[3]" valueReference="58" description="Desired end-effector position at this time" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee_d.quat[1]" valueReference="59" description="Desired end-effector attitude quaternion (w, x, y, z), w &gt;= 0" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="ee_d.quat[2]" valueReference="60" description="Desired end-effector attitude quaternion (w, x, y, z), w &gt;= 0" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="ee_d.quat[3]" valueReference="61" description="Desired end-effector attitude quaternion (w, x, y, z), w &gt;= 0" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="ee_d.quat[4]" valueReference="62" description="Desired end-effector attitude quaternion (w, x, y, z), w &gt;= 0" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="e_pose[1]" valueReference="63" description="Planner pose error [p - p_d (m); sigma (MRP of q_d^-1 q)]" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="e_pose[2]" valueReference="64" description="Planner pose error [p - p_d (m); sigma (MRP of q_d^-1 q)]" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="e_pose[3]" valueReference="65" description="Planner pose error [p - p_d (m); sigma (MRP of q_d^-1 q)]" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="e_pose[4]" valueReference="66" description="Planner pose error [p - p_d (m); sigma (MRP of q_d^-1 q)]" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="e_pose[5]" valueReference="67" description="Planner pose error [p - p_d (m); sigma (MRP of q_d^-1 q)]" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="e_pose[6]" valueReference="68" description="Planner pose error [p - p_d (m); sigma (MRP of q_d^-1 q)]" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="s[1]" valueReference="69" description="Tracking controller&apos;s sliding variable" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="s[2]" valueReference="70" description="Tracking controller&apos;s sliding variable" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="s[3]" valueReference="71" description="Tracking controller&apos;s sliding variable" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="s[4]" valueReference="72" description="Tracking controller&apos;s sliding variable" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="s[5]" valueReference="73" description="Tracking controller&apos;s sliding variable" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="s[6]" valueReference="74" description="Tracking controller&apos;s sliding variable" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="err.pos" valueReference="75" description="End-effector position error ||p - p_d||" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="err.att" valueReference="76" description="End-effector attitude error angle 4 atan ||sigma||" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.m" valueReference="77" description="Base mass" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="240"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.I[1]" valueReference="78" description="Principal inertia of the base about its centre of mass, base frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="104.97"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.I[2]" valueReference="79" description="Principal inertia of the base about its centre of mass, base frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="34.97"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.I[3]" valueReference="80" description="Principal inertia of the base about its centre of mass, base frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="103.34"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.b[1]" valueReference="81" description="Arm mount point in the base frame, from the base centre of mass" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.35"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.b[2]" valueReference="82" description="Arm mount point in the base frame, from the base centre of mass" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="base.b[3]" valueReference="83" description="Arm mount point in the base frame, from the base centre of mass" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="seg.l" valueReference="84" description="Length of each of the 3 segments" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.45"/>
+    </ScalarVariable>
+    <ScalarVariable name="rod.rho" valueReference="85" description="Elastic rod density" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg/m3" start="4510"/>
+    </ScalarVariable>
+    <ScalarVariable name="rod.E" valueReference="86" description="Elastic rod Young&apos;s modulus" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m2" start="1.05e11"/>
+    </ScalarVariable>
+    <ScalarVariable name="rod.A" valueReference="87" description="Elastic rod cross-section area (Table 1 prints 0.07; 7.07e-4 is consistent with Ixx and Ir)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m2" start="0.000707"/>
+    </ScalarVariable>
+    <ScalarVariable name="rod.Ixx" valueReference="88" description="Elastic rod area moment of inertia; bending stiffness E Ixx / l per segment" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m4" start="3.98e-8"/>
+    </ScalarVariable>
+    <ScalarVariable name="rod.Ir[1]" valueReference="89" description="Principal inertia of one rod element of length seg.l/rod.n (z along the backbone)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="3.23e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="rod.Ir[2]" valueReference="90" description="Principal inertia of one rod element of length seg.l/rod.n (z along the backbone)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="3.23e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="rod.Ir[3]" valueReference="91" description="Principal inertia of one rod element of length seg.l/rod.n (z along the backbone)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="1.61e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="rod.n" valueReference="92" description="Rod elements per segment, at s = (j + 1/2)/rod.n" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="100" start="10"/>
+    </ScalarVariable>
+    <ScalarVariable name="disc.m" valueReference="93" description="Mass of one support disc" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="0.117"/>
+    </ScalarVariable>
+    <ScalarVariable name="disc.I[1]" valueReference="94" description="Principal inertia of one support disc (z along the backbone)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="5.42e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="disc.I[2]" valueReference="95" description="Principal inertia of one support disc (z along the backbone)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="5.42e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="disc.I[3]" valueReference="96" description="Principal inertia of one support disc (z along the backbone)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="0.0001064"/>
+    </ScalarVariable>
+    <ScalarVariable name="disc.n" valueReference="97" description="Support discs per segment, at s = j/disc.n" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="100" start="3"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_reg" valueReference="98" description="Regularization of the phi joint force near a straight segment: mapped as tau_phi*theta/(theta^2 + theta_reg^2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.001"/>
+    </ScalarVariable>
+    <ScalarVariable name="task.r_goal[1]" valueReference="99" description="Goal end-effector position" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.85"/>
+    </ScalarVariable>
+    <ScalarVariable name="task.r_goal[2]" valueReference="100" description="Goal end-effector position" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.48"/>
+    </ScalarVariable>
+    <ScalarVariable name="task.r_goal[3]" valueReference="101" description="Goal end-effector position" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.38"/>
+    </ScalarVariable>
+    <ScalarVariable name="task.quat_goal[1]" valueReference="102" description="Goal end-effector attitude (w, x, y, z), normalized at initialization" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.22"/>
+    </ScalarVariable>
+    <ScalarVariable name="task.quat_goal[2]" valueReference="103" description="Goal end-effector attitude (w, x, y, z), normalized at initialization" causality="parameter" variability="fixed" initial="exact">
+      <Real start="-0.67"/>
+    </ScalarVariable>
+    <ScalarVariable name="task.quat_goal[3]" valueReference="104" description="Goal end-effector attitude (w, x, y, z), normalized at initialization" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.71"/>
+    </ScalarVariable>
+    <ScalarVariable name="task.quat_goal[4]" valueReference="105" description="Goal end-effector attitude (w, x, y, z), normalized at initialization" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="task.t0" valueReference="106" description="Start time of the task" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="task.T" valueReference="107" description="Duration of the task" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="10"/>
+    </ScalarVariable>
+    <ScalarVariable name="task.accel_frac" valueReference="108" description="Fraction of task.T of each acceleration phase (trapezoidal profiles)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.2"/>
+    </ScalarVariable>
+    <ScalarVariable name="plan.q_start[1]" valueReference="109" description="Joint angles the desired task starts from (the paper&apos;s expected initial state)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.8"/>
+    </ScalarVariable>
+    <ScalarVariable name="plan.q_start[2]" valueReference="110" description="Joint angles the desired task starts from (the paper&apos;s expected initial state)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.8"/>
+    </ScalarVariable>
+    <ScalarVariable name="plan.q_start[3]" valueReference="111" description="Joint angles the desired task starts from (the paper&apos;s expected initial state)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.8"/>
+    </ScalarVariable>
+    <ScalarVariable name="plan.q_start[4]" valueReference="112" description="Joint angles the desired task starts from (the paper&apos;s expected initial state)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.8"/>
+    </ScalarVariable>
+    <ScalarVariable name="plan.q_start[5]" valueReference="113" description="Joint angles the desired task starts from (the paper&apos;s expected initial state)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.8"/>
+    </ScalarVariable>
+    <ScalarVariable name="plan.q_start[6]" valueReference="114" description="Joint angles the desired task starts from (the paper&apos;s expected initial state)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.8"/>
+    </ScalarVariable>
+    <ScalarVariable name="plan.method" valueReference="115" description="Planner law: 1 explicit-time, 2 finite-time, 3 proportional, 4 DLS only, 5 predefined-time" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="5" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="plan.feedback" valueReference="116" description="Pose feedback: 0 the planner&apos;s own kinematic model (Section 7.1), 1 the measured end-effector pose (Section 7.3)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="plan.Tp" valueReference="117" description="Explicit-time / predefined-time planning horizon T_p" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="5"/>
+    </ScalarVariable>
+    <ScalarVariable name="plan.m" valueReference="118" description="Explicit-time exponent m, 0 &lt; m &lt; 1/2" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="plan.ec" valueReference="119" description="Explicit-time error bound e_c" causality="parameter" variability="fixed" initial="exact">
+      <Real start="3"/>
+    </ScalarVariable>
+    <ScalarVariable name="plan.K" valueReference="120" description="Proportional planner gain K (1/s)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="3"/>
+    </ScalarVariable>
+    <ScalarVariable name="plan.c" valueReference="121" description="Finite-time planner gain c" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.2"/>
+    </ScalarVariable>
+    <ScalarVariable name="plan.alpha" valueReference="122" description="Finite-time planner exponent alpha, 1/2 &lt; alpha &lt; 1" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.7"/>
+    </ScalarVariable>
+    <ScalarVariable name="plan.p" valueReference="123" description="Predefined-time planner exponent p, 0 &lt; p &lt; 1" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.3"/>
+    </ScalarVariable>
+    <ScalarVariable name="plan.lambda_max" valueReference="124" description="Largest damping of the damped least squares" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="plan.eps" valueReference="125" description="Singular-value threshold below which damping acts (the paper gives none)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="plan.h_max" valueReference="126" description="Largest internal explicit Euler step of the planner&apos;s own model" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.001"/>
+    </ScalarVariable>
+    <ScalarVariable name="ctrl.method" valueReference="127" description="Tracking law: 0 off, 1 explicit-time SMC, 2 predefined-time SMC, 3 finite-time SMC, 4 conventional SMC" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="4" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="ctrl.zoh_comp" valueReference="128" description="Add the stiffness change expected over the held step, K (h/2) thetadot, to the bending torques" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="ctrl.Tc" valueReference="129" description="Explicit-time / predefined-time tracking horizon T_c" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="2.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="ctrl.m" valueReference="130" description="Explicit-time tracking exponent m, 0 &lt; m &lt; 1/2" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.3"/>
+    </ScalarVariable>
+    <ScalarVariable name="ctrl.esc" valueReference="131" description="Explicit-time joint error bound e_sc" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="ctrl.sc" valueReference="132" description="Explicit-time sliding variable bound s_c" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="ctrl.p" valueReference="133" description="Predefined-time tracking exponent p" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.3"/>
+    </ScalarVariable>
+    <ScalarVariable name="ctrl.beta" valueReference="134" description="Finite-time surface gain beta" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="ctrl.g" valueReference="135" description="Finite-time exponent g" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="ctrl.rho" valueReference="136" description="Finite-time reaching gain rho" causality="parameter" variability="fixed" initial="exact">
+      <Real start="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="ctrl.lambda" valueReference="137" description="Conventional sliding surface slope lambda (1/s)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="ctrl.k" valueReference="138" description="Robust gain k of k sat(s/phi), an acceleration (k &gt; |D|)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s2" displayUnit="deg/s2" start="45"/>
+    </ScalarVariable>
+    <ScalarVariable name="ctrl.phi" valueReference="139" description="Boundary layer phi of sat(s/phi)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="deg/s" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="ctrl.delta" valueReference="140" description="Floor of |e| in the |e|^-m factors" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="ctrl.u_max" valueReference="141" description="Elementwise torque saturation (0 = none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" start="0"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="33" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
+      <Unknown index="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
+      <Unknown index="35" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
+      <Unknown index="36" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
+      <Unknown index="37" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
+      <Unknown index="38" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
+      <Unknown index="39" dependencies=""/>
+      <Unknown index="40" dependencies=""/>
+      <Unknown index="41" dependencies=""/>
+      <Unknown index="42" dependencies=""/>
+      <Unknown index="43" dependencies=""/>
+      <Unknown index="44" dependencies=""/>
+      <Unknown index="45" dependencies="26 27 28 29 30 31 32"/>
+      <Unknown index="46" dependencies="26 27 28 29 30 31 32"/>
+      <Unknown index="47" dependencies="26 27 28 29 30 31 32"/>
+      <Unknown index="48" dependencies="26 27 28 29 30 31 32"/>
+      <Unknown index="49" dependencies="26 27 28 29 30 31 32"/>
+      <Unknown index="50" dependencies="26 27 28 29 30 31 32"/>
+      <Unknown index="51" dependencies="26 27 28 29 30 31 32"/>
+      <Unknown index="52" dependencies="26 27 28 29 30 31 32"/>
+      <Unknown index="53" dependencies="26 27 28 29 30 31 32"/>
+      <Unknown index="54" dependencies="26 27 28 29 30 31 32"/>
+      <Unknown index="55" dependencies="26 27 28 29 30 31 32"/>
+      <Unknown index="56" dependencies="26 27 28 29 30 31 32"/>
+      <Unknown index="57" dependencies=""/>
+      <Unknown index="58" dependencies=""/>
+      <Unknown index="59" dependencies=""/>
+      <Unknown index="60" dependencies=""/>
+      <Unknown index="61" dependencies=""/>
+      <Unknown index="62" dependencies=""/>
+      <Unknown index="63" dependencies=""/>
+      <Unknown index="64" dependencies="26 27 28 29 30 31 32"/>
+      <Unknown index="65" dependencies="26 27 28 29 30 31 32"/>
+      <Unknown index="66" dependencies="26 27 28 29 30 31 32"/>
+      <Unknown index="67" dependencies="26 27 28 29 30 31 32"/>
+      <Unknown index="68" dependencies="26 27 28 29 30 31 32"/>
+      <Unknown index="69" dependencies="26 27 28 29 30 31 32"/>
+      <Unknown index="70" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 26 27 28 29 30 31 32"/>
+      <Unknown index="71" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 26 27 28 29 30 31 32"/>
+      <Unknown index="72" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 26 27 28 29 30 31 32"/>
+      <Unknown index="73" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 26 27 28 29 30 31 32"/>
+      <Unknown index="74" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 26 27 28 29 30 31 32"/>
+      <Unknown index="75" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 26 27 28 29 30 31 32"/>
+      <Unknown index="76" dependencies="26 27 28 29 30 31 32"/>
+      <Unknown index="77" dependencies="26 27 28 29 30 31 32"/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="33"/>
+      <Unknown index="34"/>
+      <Unknown index="35"/>
+      <Unknown index="36"/>
+      <Unknown index="37"/>
+      <Unknown index="38"/>
+      <Unknown index="39"/>
+      <Unknown index="40"/>
+      <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="50"/>
+      <Unknown index="51"/>
+      <Unknown index="52"/>
+      <Unknown index="53"/>
+      <Unknown index="54"/>
+      <Unknown index="55"/>
+      <Unknown index="56"/>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
+      <Unknown index="59"/>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
+      <Unknown index="66"/>
+      <Unknown index="67"/>
+      <Unknown index="68"/>
+      <Unknown index="69"/>
+      <Unknown index="70"/>
+      <Unknown index="71"/>
+      <Unknown index="72"/>
+      <Unknown index="73"/>
+      <Unknown index="74"/>
+      <Unknown index="75"/>
+      <Unknown index="76"/>
+      <Unknown index="77"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

@@ -1,0 +1,819 @@
+//! `ExplicitTimeController`: planner + tracking controller FMU (INTERFACE.md,
+//! controller table; the paper's Figure 7). Glue between the FMI layer and
+//! [`crate::control`]: reads the measured state from its inputs, evaluates the
+//! planner and the tracker at each communication point from the inputs set for
+//! it, and advances the planner's own state in `fmi2DoStep`.
+
+use super::robot_params::{self, RobotParamVrs};
+use super::vars::{bytes, Table, Values, U};
+use crate::control::planner::{
+    Feedback, PlanMethod, Planner, PlannerParams, Pose, TaskParams, STATE_LEN,
+};
+use crate::control::tracker::{BaseState, TrackMethod, Tracker, TrackerParams};
+use crate::fmi::{FmuModel, ModelError, ModelLog, ModelResult};
+use crate::model::coords::bending_from_paper;
+use crate::model::{forward_kinematics, so3, Configuration, Data, Model, Params, Vector12};
+use model_description::{DefaultExperiment, ModelDescription};
+use nalgebra::{Quaternion, UnitQuaternion, Vector3, Vector6};
+use std::sync::OnceLock;
+
+pub const MODEL_IDENTIFIER: &str = "ExplicitTimeController";
+
+/// Value references of the controller's variables (first element of each vector).
+#[derive(Clone, Copy, Debug)]
+pub struct ControllerVrs {
+    pub q: u32,
+    pub qd: u32,
+    pub base_r: u32,
+    pub base_quat: u32,
+    pub base_v: u32,
+    pub base_w: u32,
+    pub ee_r: u32,
+    pub ee_quat: u32,
+    pub tau: u32,
+    pub q_d: u32,
+    pub qd_d: u32,
+    pub qdd_d: u32,
+    pub ee_d_r: u32,
+    pub ee_d_quat: u32,
+    pub e_pose: u32,
+    pub s: u32,
+    pub err_pos: u32,
+    pub err_att: u32,
+    pub robot: RobotParamVrs,
+    pub r_goal: u32,
+    pub quat_goal: u32,
+    pub task_t0: u32,
+    pub task_t: u32,
+    pub accel_frac: u32,
+    pub plan_q_start: u32,
+    pub plan_method: u32,
+    pub plan_feedback: u32,
+    pub plan_tp: u32,
+    pub plan_m: u32,
+    pub plan_ec: u32,
+    pub plan_k: u32,
+    pub plan_c: u32,
+    pub plan_alpha: u32,
+    pub plan_p: u32,
+    pub plan_lambda_max: u32,
+    pub plan_eps: u32,
+    pub plan_h_max: u32,
+    pub ctrl_method: u32,
+    pub zoh_comp: u32,
+    pub ctrl_tc: u32,
+    pub ctrl_m: u32,
+    pub ctrl_esc: u32,
+    pub ctrl_sc: u32,
+    pub ctrl_p: u32,
+    pub ctrl_beta: u32,
+    pub ctrl_g: u32,
+    pub ctrl_rho: u32,
+    pub ctrl_lambda: u32,
+    pub ctrl_k: u32,
+    pub ctrl_phi: u32,
+    pub ctrl_delta: u32,
+    pub ctrl_u_max: u32,
+}
+
+/// The plant's default initial end-effector pose (Table 2, `q = 0.8`), the
+/// start value of the controller's `ee.*` inputs.
+fn default_ee_pose() -> (Vector3<f64>, [f64; 4]) {
+    let model = Model::new(Params::default()).expect("default parameters are valid");
+    let mut data = Data::new(&model);
+    let cfg = Configuration::new(
+        Vector3::zeros(),
+        UnitQuaternion::identity(),
+        bending_from_paper(&Vector6::repeat(0.8)),
+    );
+    forward_kinematics(&model, &mut data, &cfg, &Vector12::zeros());
+    let ee = &data.frames[3];
+    (
+        ee.p,
+        so3::quat_wxyz_positive(&UnitQuaternion::from_matrix(&ee.r)),
+    )
+}
+
+fn build() -> (ModelDescription, ControllerVrs) {
+    let mut t = Table::default();
+    let (ee_p, ee_q) = default_ee_pose();
+    let q = t.real_inputs(
+        "q",
+        U("rad"),
+        &[0.8; 6],
+        "Measured joint angles [phi1, theta1, ..., theta3]",
+    );
+    let qd = t.real_inputs("qd", U("rad/s"), &[0.0; 6], "Measured joint rates");
+    let base_r = t.real_inputs("base.r", U("m"), &[0.0; 3], "Measured base centre of mass");
+    let base_quat = t.real_inputs(
+        "base.quat",
+        U(""),
+        &[1.0, 0.0, 0.0, 0.0],
+        "Measured base attitude quaternion (w, x, y, z)",
+    );
+    let base_v = t.real_inputs("base.v", U("m/s"), &[0.0; 3], "Measured base velocity");
+    let base_w = t.real_inputs(
+        "base.w",
+        U("rad/s"),
+        &[0.0; 3],
+        "Measured base angular velocity, inertial frame",
+    );
+    let ee_r = t.real_inputs(
+        "ee.r",
+        U("m"),
+        ee_p.as_slice(),
+        "Measured end-effector position",
+    );
+    let ee_quat = t.real_inputs(
+        "ee.quat",
+        U(""),
+        &ee_q,
+        "Measured end-effector attitude quaternion (w, x, y, z)",
+    );
+    let tau = t.real_outputs("tau", U("N.m"), 6, "Joint force command, conjugate to q");
+    let q_d = t.real_outputs("q_d", U("rad"), 6, "Planned joint angles");
+    let qd_d = t.real_outputs("qd_d", U("rad/s"), 6, "Planned joint rates (eq. 61)");
+    let qdd_d = t.real_outputs("qdd_d", U("rad/s2"), 6, "Planned joint accelerations");
+    let ee_d_r = t.real_outputs(
+        "ee_d.r",
+        U("m"),
+        3,
+        "Desired end-effector position at this time",
+    );
+    let ee_d_quat = t.real_outputs(
+        "ee_d.quat",
+        U(""),
+        4,
+        "Desired end-effector attitude quaternion (w, x, y, z), w >= 0",
+    );
+    let e_pose = t.real_outputs(
+        "e_pose",
+        U(""),
+        6,
+        "Planner pose error [p - p_d (m); sigma (MRP of q_d^-1 q)]",
+    );
+    let s = t.real_outputs("s", U("rad/s"), 6, "Tracking controller's sliding variable");
+    let err_pos = t.real_output("err.pos", U("m"), "End-effector position error ||p - p_d||");
+    let err_att = t.real_output(
+        "err.att",
+        U("rad"),
+        "End-effector attitude error angle 4 atan ||sigma||",
+    );
+    let robot = robot_params::declare(&mut t);
+    let tp = TaskParams::default();
+    let r_goal = t.real_params(
+        "task.r_goal",
+        U("m"),
+        tp.r_goal.as_slice(),
+        "Goal end-effector position",
+    );
+    let qg = tp.quat_goal;
+    let quat_goal = t.real_params(
+        "task.quat_goal",
+        U(""),
+        &[qg.w, qg.i, qg.j, qg.k],
+        "Goal end-effector attitude (w, x, y, z), normalized at initialization",
+    );
+    let task_t0 = t.real_param("task.t0", U("s"), tp.t0, "Start time of the task");
+    let task_t = t.real_param("task.T", U("s"), tp.duration, "Duration of the task");
+    let accel_frac = t.real_param(
+        "task.accel_frac",
+        U(""),
+        tp.accel_frac,
+        "Fraction of task.T of each acceleration phase (trapezoidal profiles)",
+    );
+    let pp = PlannerParams::default();
+    let plan_q_start = t.real_params(
+        "plan.q_start",
+        U("rad"),
+        pp.q_start.as_slice(),
+        "Joint angles the desired task starts from (the paper's expected initial state)",
+    );
+    let plan_method = t.int_param("plan.method", 1, 1, 5, "Planner law: 1 explicit-time, 2 finite-time, 3 proportional, 4 DLS only, 5 predefined-time");
+    let plan_feedback = t.int_param("plan.feedback", 1, 0, 1, "Pose feedback: 0 the planner's own kinematic model (Section 7.1), 1 the measured end-effector pose (Section 7.3)");
+    let plan_tp = t.real_param(
+        "plan.Tp",
+        U("s"),
+        pp.tp,
+        "Explicit-time / predefined-time planning horizon T_p",
+    );
+    let plan_m = t.real_param(
+        "plan.m",
+        U(""),
+        pp.m,
+        "Explicit-time exponent m, 0 < m < 1/2",
+    );
+    let plan_ec = t.real_param("plan.ec", U(""), pp.ec, "Explicit-time error bound e_c");
+    let plan_k = t.real_param("plan.K", U(""), pp.k, "Proportional planner gain K (1/s)");
+    let plan_c = t.real_param("plan.c", U(""), pp.c, "Finite-time planner gain c");
+    let plan_alpha = t.real_param(
+        "plan.alpha",
+        U(""),
+        pp.alpha,
+        "Finite-time planner exponent alpha, 1/2 < alpha < 1",
+    );
+    let plan_p = t.real_param(
+        "plan.p",
+        U(""),
+        pp.p,
+        "Predefined-time planner exponent p, 0 < p < 1",
+    );
+    let plan_lambda_max = t.real_param(
+        "plan.lambda_max",
+        U(""),
+        pp.lambda_max,
+        "Largest damping of the damped least squares",
+    );
+    let plan_eps = t.real_param(
+        "plan.eps",
+        U(""),
+        pp.eps,
+        "Singular-value threshold below which damping acts (the paper gives none)",
+    );
+    let plan_h_max = t.real_param(
+        "plan.h_max",
+        U("s"),
+        pp.h_max,
+        "Largest internal explicit Euler step of the planner's own model",
+    );
+    let cp = TrackerParams::default();
+    let ctrl_method = t.int_param("ctrl.method", 1, 0, 4, "Tracking law: 0 off, 1 explicit-time SMC, 2 predefined-time SMC, 3 finite-time SMC, 4 conventional SMC");
+    let zoh_comp = t.bool_param("ctrl.zoh_comp", true, "Add the stiffness change expected over the held step, K (h/2) thetadot, to the bending torques");
+    let ctrl_tc = t.real_param(
+        "ctrl.Tc",
+        U("s"),
+        cp.tc,
+        "Explicit-time / predefined-time tracking horizon T_c",
+    );
+    let ctrl_m = t.real_param(
+        "ctrl.m",
+        U(""),
+        cp.m,
+        "Explicit-time tracking exponent m, 0 < m < 1/2",
+    );
+    let ctrl_esc = t.real_param(
+        "ctrl.esc",
+        U(""),
+        cp.esc,
+        "Explicit-time joint error bound e_sc",
+    );
+    let ctrl_sc = t.real_param(
+        "ctrl.sc",
+        U(""),
+        cp.sc,
+        "Explicit-time sliding variable bound s_c",
+    );
+    let ctrl_p = t.real_param("ctrl.p", U(""), cp.p, "Predefined-time tracking exponent p");
+    let ctrl_beta = t.real_param("ctrl.beta", U(""), cp.beta, "Finite-time surface gain beta");
+    let ctrl_g = t.real_param("ctrl.g", U(""), cp.g, "Finite-time exponent g");
+    let ctrl_rho = t.real_param("ctrl.rho", U(""), cp.rho, "Finite-time reaching gain rho");
+    let ctrl_lambda = t.real_param(
+        "ctrl.lambda",
+        U(""),
+        cp.lambda,
+        "Conventional sliding surface slope lambda (1/s)",
+    );
+    let ctrl_k = t.real_param(
+        "ctrl.k",
+        U("rad/s2"),
+        cp.k,
+        "Robust gain k of k sat(s/phi), an acceleration (k > |D|)",
+    );
+    let ctrl_phi = t.real_param(
+        "ctrl.phi",
+        U("rad/s"),
+        cp.phi,
+        "Boundary layer phi of sat(s/phi)",
+    );
+    let ctrl_delta = t.real_param(
+        "ctrl.delta",
+        U("rad"),
+        cp.delta,
+        "Floor of |e| in the |e|^-m factors",
+    );
+    let ctrl_u_max = t.real_param(
+        "ctrl.u_max",
+        U("N.m"),
+        cp.u_max,
+        "Elementwise torque saturation (0 = none)",
+    );
+    let vrs = ControllerVrs {
+        q,
+        qd,
+        base_r,
+        base_quat,
+        base_v,
+        base_w,
+        ee_r,
+        ee_quat,
+        tau,
+        q_d,
+        qd_d,
+        qdd_d,
+        ee_d_r,
+        ee_d_quat,
+        e_pose,
+        s,
+        err_pos,
+        err_att,
+        robot,
+        r_goal,
+        quat_goal,
+        task_t0,
+        task_t,
+        accel_frac,
+        plan_q_start,
+        plan_method,
+        plan_feedback,
+        plan_tp,
+        plan_m,
+        plan_ec,
+        plan_k,
+        plan_c,
+        plan_alpha,
+        plan_p,
+        plan_lambda_max,
+        plan_eps,
+        plan_h_max,
+        ctrl_method,
+        zoh_comp,
+        ctrl_tc,
+        ctrl_m,
+        ctrl_esc,
+        ctrl_sc,
+        ctrl_p,
+        ctrl_beta,
+        ctrl_g,
+        ctrl_rho,
+        ctrl_lambda,
+        ctrl_k,
+        ctrl_phi,
+        ctrl_delta,
+        ctrl_u_max,
+    };
+    let all_inputs: Vec<u32> = (q..ee_quat + 4).collect();
+    let ee_inputs: Vec<u32> = (ee_r..ee_quat + 4).collect();
+    let joint_and_ee: Vec<u32> = (q..qd + 12).chain(ee_r..ee_quat + 4).collect();
+    let model_structure = t.model_structure(|vr| {
+        if (tau..tau + 6).contains(&vr) {
+            all_inputs.clone()
+        } else if (qd_d..qdd_d + 6).contains(&vr)
+            || (e_pose..e_pose + 6).contains(&vr)
+            || vr == err_pos
+            || vr == err_att
+        {
+            // pose feedback from the measured end effector (plan.feedback = 1)
+            ee_inputs.clone()
+        } else if (s..s + 6).contains(&vr) {
+            joint_and_ee.clone()
+        } else {
+            vec![]
+        }
+    });
+    let md = ModelDescription {
+        model_name: MODEL_IDENTIFIER.to_string(),
+        guid: String::new(),
+        description: "Explicit-time pose-feedback trajectory planner with dynamic-damping DLS and explicit-time terminal \
+                      sliding-mode tracking controller (plus finite-time, predefined-time, proportional and conventional \
+                      comparison laws) for the continuum free-floating space robot; Tang et al., Appl. Sci. 2025, 15, 2730"
+            .to_string(),
+        author: "spacerobot developers".to_string(),
+        version: env!("CARGO_PKG_VERSION").to_string(),
+        generation_tool: format!("fmu-build {}", env!("CARGO_PKG_VERSION")),
+        co_simulation: crate::fmi::co_simulation_capabilities(MODEL_IDENTIFIER),
+        units: super::vars::units(&t.vars),
+        log_categories: crate::fmi::log_categories(),
+        default_experiment: Some(DefaultExperiment { start_time: Some(0.0), stop_time: Some(15.0), tolerance: None, step_size: Some(1e-3) }),
+        variables: t.vars,
+        model_structure,
+    };
+    (md.with_guid(), vrs)
+}
+
+fn table() -> &'static (ModelDescription, ControllerVrs) {
+    static TABLE: OnceLock<(ModelDescription, ControllerVrs)> = OnceLock::new();
+    TABLE.get_or_init(build)
+}
+
+/// The controller's modelDescription (single source of truth of its variables).
+pub fn description() -> &'static ModelDescription {
+    &table().0
+}
+
+/// The controller's value references.
+pub fn vrs() -> &'static ControllerVrs {
+    &table().1
+}
+
+/// Builds a controller instance with every variable at its start value.
+pub fn instantiate() -> Box<dyn FmuModel> {
+    Box::new(Controller::new())
+}
+
+/// Communication step assumed for `ctrl.zoh_comp` before the first step (s).
+const FIRST_STEP: f64 = 1e-3;
+
+/// What exists after `fmi2ExitInitializationMode`.
+#[derive(Clone)]
+struct Running {
+    planner: Planner,
+    tracker: Tracker,
+    /// Time of the current communication point (s).
+    t: f64,
+    /// Previous communication step (s).
+    h_prev: f64,
+}
+
+/// The controller model code.
+#[derive(Clone)]
+pub struct Controller {
+    vals: Values,
+    run: Option<Box<Running>>,
+    t_start: f64,
+    /// Outputs must be recomputed from the inputs (an input changed, or a step).
+    dirty: bool,
+}
+
+fn bad(name: &str, value: f64, why: &str) -> ModelError {
+    ModelError::error(format!(
+        "fmi2ExitInitializationMode: parameter {name} = {value} {why}"
+    ))
+}
+
+impl Controller {
+    pub fn new() -> Self {
+        Self {
+            vals: Values::start(&description().variables),
+            run: None,
+            t_start: 0.0,
+            dirty: false,
+        }
+    }
+
+    fn int(&self, vr: u32) -> i64 {
+        self.vals.get(vr) as i64
+    }
+
+    /// Reads and validates every parameter (the error names it and its value).
+    fn parameters(
+        &self,
+        log: &mut dyn ModelLog,
+    ) -> ModelResult<(Params, PlannerParams, TaskParams, TrackerParams)> {
+        let v = vrs();
+        let vals = &self.vals;
+        let (robot, theta_reg) = robot_params::params(vals, &v.robot)?;
+        let positive = |name: &str, vr: u32| {
+            let x = vals.get(vr);
+            if x > 0.0 && x.is_finite() {
+                Ok(x)
+            } else {
+                Err(bad(name, x, "must be positive and finite"))
+            }
+        };
+        let nonneg = |name: &str, vr: u32| {
+            let x = vals.get(vr);
+            if x >= 0.0 && x.is_finite() {
+                Ok(x)
+            } else {
+                Err(bad(name, x, "must be finite and >= 0"))
+            }
+        };
+        let exponent = |name: &str, vr: u32| {
+            let x = vals.get(vr);
+            if x > 0.0 && x < 0.5 {
+                Ok(x)
+            } else {
+                Err(bad(name, x, "must be in (0, 1/2) (explicit-time exponent)"))
+            }
+        };
+        let unit_open = |name: &str, vr: u32| {
+            let x = vals.get(vr);
+            if x > 0.0 && x < 1.0 {
+                Ok(x)
+            } else {
+                Err(bad(name, x, "must be in (0, 1)"))
+            }
+        };
+        let method = PlanMethod::from_index(self.int(v.plan_method))
+            .ok_or_else(|| bad("plan.method", vals.get(v.plan_method), "must be 1..5"))?;
+        let feedback = Feedback::from_index(self.int(v.plan_feedback))
+            .ok_or_else(|| bad("plan.feedback", vals.get(v.plan_feedback), "must be 0 or 1"))?;
+        let alpha = vals.get(v.plan_alpha);
+        if !(alpha > 0.5 && alpha < 1.0) {
+            return Err(bad("plan.alpha", alpha, "must be in (1/2, 1)"));
+        }
+        let plan = PlannerParams {
+            method,
+            feedback,
+            tp: positive("plan.Tp", v.plan_tp)?,
+            m: exponent("plan.m", v.plan_m)?,
+            ec: positive("plan.ec", v.plan_ec)?,
+            k: nonneg("plan.K", v.plan_k)?,
+            c: positive("plan.c", v.plan_c)?,
+            alpha,
+            p: unit_open("plan.p", v.plan_p)?,
+            lambda_max: nonneg("plan.lambda_max", v.plan_lambda_max)?,
+            eps: nonneg("plan.eps", v.plan_eps)?,
+            h_max: positive("plan.h_max", v.plan_h_max)?,
+            q_start: vals.vec::<6>(v.plan_q_start),
+        };
+        let qg = vals.vec::<4>(v.quat_goal);
+        let n = qg.norm();
+        if !(n > 1e-12 && n.is_finite()) {
+            return Err(bad(
+                "task.quat_goal",
+                n,
+                "(norm) must be finite and non-zero",
+            ));
+        }
+        if (n - 1.0).abs() > 1e-3 {
+            log.warning(&format!(
+                "fmi2ExitInitializationMode: task.quat_goal has norm {n}, normalized"
+            ));
+        }
+        let task = TaskParams {
+            r_goal: vals.vec::<3>(v.r_goal),
+            quat_goal: Quaternion::new(qg[0] / n, qg[1] / n, qg[2] / n, qg[3] / n),
+            t0: vals.get(v.task_t0),
+            duration: positive("task.T", v.task_t)?,
+            accel_frac: {
+                let f = vals.get(v.accel_frac);
+                if !(f > 0.0 && f <= 0.5) {
+                    return Err(bad("task.accel_frac", f, "must be in (0, 1/2]"));
+                }
+                f
+            },
+        };
+        if !task.t0.is_finite() {
+            return Err(bad("task.t0", task.t0, "must be finite"));
+        }
+        let method = TrackMethod::from_index(self.int(v.ctrl_method))
+            .ok_or_else(|| bad("ctrl.method", vals.get(v.ctrl_method), "must be 0..4"))?;
+        let g = vals.get(v.ctrl_g);
+        if !(g > 0.0 && g < 1.0) {
+            return Err(bad("ctrl.g", g, "must be in (0, 1)"));
+        }
+        let ctrl = TrackerParams {
+            method,
+            zoh_comp: vals.get(v.zoh_comp) != 0.0,
+            tc: positive("ctrl.Tc", v.ctrl_tc)?,
+            m: exponent("ctrl.m", v.ctrl_m)?,
+            esc: positive("ctrl.esc", v.ctrl_esc)?,
+            sc: positive("ctrl.sc", v.ctrl_sc)?,
+            p: unit_open("ctrl.p", v.ctrl_p)?,
+            beta: positive("ctrl.beta", v.ctrl_beta)?,
+            g,
+            rho: positive("ctrl.rho", v.ctrl_rho)?,
+            lambda: positive("ctrl.lambda", v.ctrl_lambda)?,
+            k: nonneg("ctrl.k", v.ctrl_k)?,
+            phi: positive("ctrl.phi", v.ctrl_phi)?,
+            delta: positive("ctrl.delta", v.ctrl_delta)?,
+            u_max: nonneg("ctrl.u_max", v.ctrl_u_max)?,
+            theta_reg,
+            ..TrackerParams::default()
+        };
+        Ok((robot, plan, task, ctrl))
+    }
+
+    fn measured_base(&self) -> BaseState {
+        let v = vrs();
+        let q = self.vals.vec::<4>(v.base_quat);
+        BaseState {
+            r: self.vals.vec::<3>(v.base_r),
+            q: UnitQuaternion::from_quaternion(Quaternion::new(q[0], q[1], q[2], q[3])),
+            v: self.vals.vec::<3>(v.base_v),
+            w: self.vals.vec::<3>(v.base_w),
+        }
+    }
+
+    fn measured_ee(&self) -> Pose {
+        let v = vrs();
+        let q = self.vals.vec::<4>(v.ee_quat);
+        Pose::new(
+            self.vals.vec::<3>(v.ee_r),
+            UnitQuaternion::from_quaternion(Quaternion::new(q[0], q[1], q[2], q[3])),
+        )
+    }
+
+    /// `check_reach`: reject a goal beyond the arm's reach from the mount at the
+    /// measured base (at initialization; not when restoring a saved state).
+    fn build_running(&self, log: &mut dyn ModelLog, check_reach: bool) -> ModelResult<Running> {
+        let (robot, plan, task, ctrl) = self.parameters(log)?;
+        let base = self.measured_base();
+        let mount = base.r + base.q * robot.mount;
+        let dist = (task.r_goal - mount).norm();
+        if check_reach && dist > robot.arm_length() {
+            return Err(ModelError::error(format!(
+                "fmi2ExitInitializationMode: parameter task.r_goal = [{}, {}, {}] is {dist} m from the arm's mount, farther than the arm's length {} m",
+                task.r_goal.x,
+                task.r_goal.y,
+                task.r_goal.z,
+                robot.arm_length()
+            )));
+        }
+        let mut planner = Planner::new(plan, robot.clone())
+            .map_err(|e| ModelError::error(format!("fmi2ExitInitializationMode: {e}")))?;
+        let tracker = Tracker::new(ctrl, robot)
+            .map_err(|e| ModelError::error(format!("fmi2ExitInitializationMode: {e}")))?;
+        let q = self.vals.vec::<6>(vrs().q);
+        planner
+            .init(&Pose::new(base.r, base.q), &q, &task)
+            .map_err(|e| ModelError::error(format!("fmi2ExitInitializationMode: {e}")))?;
+        Ok(Running {
+            planner,
+            tracker,
+            t: self.t_start,
+            h_prev: FIRST_STEP,
+        })
+    }
+
+    /// Recomputes every output from the inputs set for the current point.
+    fn update_outputs(&mut self) -> ModelResult {
+        if !self.dirty {
+            return Ok(());
+        }
+        let v = *vrs();
+        let ee = self.measured_ee();
+        let base = self.measured_base();
+        let q = self.vals.vec::<6>(v.q);
+        let qd = self.vals.vec::<6>(v.qd);
+        let Some(run) = self.run.as_deref_mut() else {
+            return Ok(());
+        };
+        let t = run.t;
+        let po = run
+            .planner
+            .outputs_at(t, &ee)
+            .map_err(|e| ModelError::error(format!("planner at t = {t}: {e}")))?;
+        let to = run
+            .tracker
+            .evaluate(&q, &qd, &base, &po.q_d, &po.qd_d, &po.qdd_d, run.h_prev)
+            .map_err(|e| ModelError::error(format!("tracker at t = {t}: {e}")))?;
+        let vals = &mut self.vals;
+        vals.set_slice(v.tau, to.u.as_slice());
+        vals.set_slice(v.q_d, po.q_d.as_slice());
+        vals.set_slice(v.qd_d, po.qd_d.as_slice());
+        vals.set_slice(v.qdd_d, po.qdd_d.as_slice());
+        vals.set_slice(v.ee_d_r, po.ee_d.p.as_slice());
+        vals.set_slice(v.ee_d_quat, &so3::quat_wxyz_positive(&po.ee_d.q));
+        vals.set_slice(v.e_pose, po.e_pose.as_slice());
+        vals.set_slice(v.s, to.s.as_slice());
+        vals.set(v.err_pos, po.err_pos);
+        vals.set(v.err_att, po.err_att);
+        self.dirty = false;
+        Ok(())
+    }
+}
+
+impl Default for Controller {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl FmuModel for Controller {
+    fn description(&self) -> &'static ModelDescription {
+        description()
+    }
+
+    fn reset(&mut self) {
+        *self = Controller::new();
+    }
+
+    fn get_real(&mut self, vr: u32) -> f64 {
+        if self.dirty {
+            // On failure the previous outputs stay; the next fmi2DoStep reports it.
+            let _ = self.update_outputs();
+        }
+        self.vals.get(vr)
+    }
+
+    fn get_integer(&mut self, vr: u32) -> i32 {
+        self.vals.get(vr) as i32
+    }
+
+    fn get_boolean(&mut self, vr: u32) -> bool {
+        self.vals.get(vr) != 0.0
+    }
+
+    fn set_real(&mut self, vr: u32, value: f64) -> ModelResult {
+        self.vals.set(vr, value);
+        if vr < vrs().tau {
+            // an input: outputs follow it (direct feedthrough)
+            self.dirty = self.run.is_some();
+        }
+        Ok(())
+    }
+
+    fn set_integer(&mut self, vr: u32, value: i32) -> ModelResult {
+        self.vals.set(vr, value as f64);
+        Ok(())
+    }
+
+    fn set_boolean(&mut self, vr: u32, value: bool) -> ModelResult {
+        self.vals.set(vr, value as i32 as f64);
+        Ok(())
+    }
+
+    fn setup_experiment(
+        &mut self,
+        _tolerance: Option<f64>,
+        start_time: f64,
+        _stop_time: Option<f64>,
+    ) {
+        self.t_start = start_time;
+    }
+
+    fn exit_initialization_mode(&mut self, log: &mut dyn ModelLog) -> ModelResult {
+        let run = self.build_running(log, true)?;
+        let prev = (self.run.take(), self.vals.clone());
+        self.run = Some(Box::new(run));
+        self.dirty = true;
+        if let Err(e) = self.update_outputs() {
+            (self.run, self.vals) = prev;
+            return Err(ModelError::error(format!(
+                "fmi2ExitInitializationMode: {}",
+                e.message
+            )));
+        }
+        log.event(
+            "fmi2ExitInitializationMode: planner and tracker initialized from the measured state",
+        );
+        Ok(())
+    }
+
+    fn do_step(&mut self, t: f64, h: f64, _log: &mut dyn ModelLog) -> ModelResult {
+        // outputs at t must be those of the inputs held over the step
+        self.update_outputs().map_err(|e| {
+            ModelError::error(format!("fmi2DoStep(t = {t}, h = {h}): {}", e.message))
+        })?;
+        let ee = self.measured_ee();
+        let Some(run) = self.run.as_deref_mut() else {
+            return Err(ModelError::error(
+                "fmi2DoStep: the model is not initialized",
+            ));
+        };
+        run.planner.advance(t, h, &ee).map_err(|e| {
+            ModelError::error(format!("fmi2DoStep(t = {t}, h = {h}): planner: {e}"))
+        })?;
+        run.h_prev = h;
+        run.t = t + h;
+        self.dirty = true;
+        Ok(())
+    }
+
+    fn clone_model(&self) -> Box<dyn FmuModel> {
+        Box::new(self.clone())
+    }
+
+    fn serialize(&self, out: &mut Vec<u8>) {
+        bytes::put_f64s(out, &self.vals.0);
+        let mut misc = vec![self.t_start, self.dirty as i32 as f64];
+        if let Some(run) = &self.run {
+            misc.push(1.0);
+            misc.push(run.t);
+            misc.push(run.h_prev);
+            misc.extend_from_slice(&run.planner.state_vec());
+        } else {
+            misc.push(0.0);
+        }
+        bytes::put_f64s(out, &misc);
+    }
+
+    fn deserialize(&mut self, buf: &[u8]) -> ModelResult {
+        let bad = || {
+            ModelError::error("fmi2DeSerializeFMUstate: the controller state in the buffer is malformed or truncated")
+        };
+        let mut b = buf;
+        let vals = bytes::get_f64s(&mut b, Some(self.vals.0.len())).ok_or_else(bad)?;
+        let misc = bytes::get_f64s(&mut b, None).ok_or_else(bad)?;
+        if !b.is_empty() || misc.len() < 3 {
+            return Err(bad());
+        }
+        let mut next = Controller {
+            vals: Values(vals),
+            run: None,
+            t_start: misc[0],
+            dirty: misc[1] != 0.0,
+        };
+        if misc[2] != 0.0 {
+            if misc.len() != 5 + STATE_LEN {
+                return Err(bad());
+            }
+            struct Quiet;
+            impl ModelLog for Quiet {
+                fn warning(&mut self, _: &str) {}
+                fn event(&mut self, _: &str) {}
+            }
+            let mut run = next.build_running(&mut Quiet, false)?;
+            run.t = misc[3];
+            run.h_prev = misc[4];
+            run.planner.load_state(&misc[5..]).map_err(|_| bad())?;
+            next.run = Some(Box::new(run));
+        } else if misc.len() != 3 {
+            return Err(bad());
+        }
+        *self = next;
+        Ok(())
+    }
+}
