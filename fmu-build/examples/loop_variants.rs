@@ -11,20 +11,10 @@ fn main() {
         .and_then(|s| s.parse().ok())
         .unwrap_or(15.0);
     for (name, pp, cp) in [
+        ("RK4 1e-4, zoh, fb1", vec![("h_max", 1e-4)], vec![]),
         (
             "RK4 1e-4, zoh, fb0",
             vec![("h_max", 1e-4)],
-            vec![("plan.feedback", 0.0)],
-        ),
-        (
-            "RK4 1e-4, no zoh, fb0",
-            vec![("h_max", 1e-4)],
-            vec![("plan.feedback", 0.0), ("ctrl.zoh_comp", 0.0)],
-        ),
-        ("RK4 1e-3, zoh, fb0", vec![], vec![("plan.feedback", 0.0)]),
-        (
-            "adaptive, zoh, fb0",
-            vec![("solver", 3.0)],
             vec![("plan.feedback", 0.0)],
         ),
     ] {
