@@ -26,6 +26,11 @@ commands:
         developer aid: write the writer's sample description as
         DIR/WriterSample.xml and DIR/WriterSample.fmu (default
         target/fmu-sample), packaged with PATH or the built libspacerobot.so
+  loop [--fmus DIR] [--t-end T] [--h H] [--record-every N] [--csv PATH]
+       [--plant NAME=VALUE]... [--ctrl NAME=VALUE]...
+        run the closed loop (plant + controller, the documented Gauss-Seidel
+        order of fmu_build::cosim) on already built FMUs (default target/fmu)
+        with parameter overrides; prints the figures, writes the trajectory CSV
   help  show this text
 ";
 
@@ -150,6 +155,7 @@ fn run_cmd(cmd: &str, rest: &[String]) -> Result<(), String> {
             report(&write_fmu(&out, &md, &so)?);
             Ok(())
         }
+        "loop" => loop_cmd(rest),
         "help" | "--help" | "-h" => {
             print!("{USAGE}");
             Ok(())
@@ -201,4 +207,59 @@ mod tests {
         assert_eq!(main(vec![]), 2);
         assert_eq!(main(s(&["help"])), 0);
     }
+}
+
+/// `loop`: the closed loop with parameter overrides, for scripts and tests.
+fn loop_cmd(args: &[String]) -> Result<(), String> {
+    use crate::cosim::{run_loop, write_csv, LoopSpec};
+    let mut fmus = target_dir().join("fmu");
+    let mut spec = LoopSpec {
+        plant: PathBuf::new(),
+        controller: PathBuf::new(),
+        t_end: 15.0,
+        h: 1e-3,
+        plant_params: vec![],
+        controller_params: vec![],
+        record_every: 1,
+    };
+    let mut csv: Option<PathBuf> = None;
+    let mut it = args.iter();
+    let num = |v: Option<&String>, k: &str| -> Result<f64, String> {
+        v.ok_or_else(|| format!("{k} needs a value"))?
+            .parse::<f64>()
+            .map_err(|e| format!("{k}: {e}"))
+    };
+    let kv = |v: Option<&String>, k: &str| -> Result<(String, f64), String> {
+        let v = v.ok_or_else(|| format!("{k} needs NAME=VALUE"))?;
+        let (n, x) = v
+            .split_once('=')
+            .ok_or_else(|| format!("{k} {v:?}: expected NAME=VALUE"))?;
+        let x = match x {
+            "true" => 1.0,
+            "false" => 0.0,
+            _ => x.parse::<f64>().map_err(|e| format!("{k} {v:?}: {e}"))?,
+        };
+        Ok((n.to_string(), x))
+    };
+    while let Some(a) = it.next() {
+        match a.as_str() {
+            "--fmus" => fmus = PathBuf::from(it.next().ok_or("--fmus needs a value")?),
+            "--t-end" => spec.t_end = num(it.next(), a)?,
+            "--h" => spec.h = num(it.next(), a)?,
+            "--record-every" => spec.record_every = num(it.next(), a)? as usize,
+            "--csv" => csv = Some(PathBuf::from(it.next().ok_or("--csv needs a value")?)),
+            "--plant" => spec.plant_params.push(kv(it.next(), a)?),
+            "--ctrl" => spec.controller_params.push(kv(it.next(), a)?),
+            other => return Err(format!("loop: unexpected argument {other:?}")),
+        }
+    }
+    spec.plant = fmus.join("ContinuumSpaceRobot.fmu");
+    spec.controller = fmus.join("ExplicitTimeController.fmu");
+    let r = run_loop(&spec, |_| {})?;
+    crate::mainjob::print_summary(&r, &spec);
+    if let Some(p) = csv {
+        write_csv(&p, &r)?;
+        println!("wrote {}", p.display());
+    }
+    Ok(())
 }

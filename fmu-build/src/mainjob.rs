@@ -98,6 +98,53 @@ fn fmt_settle(s: Option<f64>) -> String {
     })
 }
 
+/// Prints the short result of a run (errors, settling, peaks, speed).
+pub fn print_summary(r: &LoopResult, spec: &LoopSpec) -> (Vec<f64>, Metrics) {
+    let t = col(r, "time");
+    let m = metrics(r);
+    let last = t.len() - 1;
+    println!("result:");
+    println!(
+        "  final end-effector position error  {:.3e} m",
+        m.pos_err[last]
+    );
+    println!(
+        "  final end-effector attitude error  {:.3e} deg",
+        m.att_err_deg[last]
+    );
+    for (b, name) in [(1e-6, "1e-6 m (paper)"), (1e-3, "1e-3 m")] {
+        println!(
+            "  position error stayed below {name:16} from {}",
+            fmt_settle(settle_time(&t, &m.pos_err, b))
+        );
+    }
+    for (b, name) in [(1e-3, "1e-3 deg (paper)"), (0.5, "0.5 deg")] {
+        println!(
+            "  attitude error stayed below {name:16} from {}",
+            fmt_settle(settle_time(&t, &m.att_err_deg, b))
+        );
+    }
+    println!(
+        "  joint tracking error: max {:.3e} rad, at the end {:.3e} rad",
+        m.joint_err.iter().cloned().fold(0.0, f64::max),
+        m.joint_err[last]
+    );
+    println!(
+        "  peak joint speed                   {:.3} rad/s",
+        m.peak_joint_speed
+    );
+    println!("  peak |tau|                         {:.1} N m", m.peak_tau);
+    println!(
+        "  wall time                          {:.2} s ({} steps)",
+        r.wall_seconds, r.steps
+    );
+    println!(
+        "  real-time factor                   {:.1}x",
+        spec.t_end / r.wall_seconds
+    );
+    (t, m)
+}
+
 /// Runs the combined scenario and writes `out/closed_loop.csv` and the plots.
 pub fn main_job(fmu_dir: &Path, out: &Path) -> Result<(), String> {
     std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
@@ -125,47 +172,7 @@ pub fn main_job(fmu_dir: &Path, out: &Path) -> Result<(), String> {
         let _ = std::io::stderr().flush();
     })?;
     eprintln!("\r  [{}] 100%  t = {:6.3} s", "#".repeat(50), spec.t_end);
-    let t = col(&r, "time");
-    let m = metrics(&r);
-    let last = t.len() - 1;
-    println!("result:");
-    println!(
-        "  final end-effector position error  {:.3e} m",
-        m.pos_err[last]
-    );
-    println!(
-        "  final end-effector attitude error  {:.3e} deg",
-        m.att_err_deg[last]
-    );
-    for (b, name) in [(1e-6, "1e-6 m (paper)"), (1e-3, "1e-3 m")] {
-        println!(
-            "  position error stayed below {name:15} from {}",
-            fmt_settle(settle_time(&t, &m.pos_err, b))
-        );
-    }
-    for (b, name) in [(1e-3, "1e-3 deg (paper)"), (0.5, "0.5 deg")] {
-        println!(
-            "  attitude error stayed below {name:15} from {}",
-            fmt_settle(settle_time(&t, &m.att_err_deg, b))
-        );
-    }
-    println!(
-        "  joint tracking error at 15 s       {:.3e} rad",
-        m.joint_err[last]
-    );
-    println!(
-        "  peak joint speed                   {:.3} rad/s",
-        m.peak_joint_speed
-    );
-    println!("  peak |tau|                         {:.1} N m", m.peak_tau);
-    println!(
-        "  wall time                          {:.2} s ({} steps)",
-        r.wall_seconds, r.steps
-    );
-    println!(
-        "  real-time factor                   {:.1}x",
-        spec.t_end / r.wall_seconds
-    );
+    let (t, m) = print_summary(&r, &spec);
     let csv = out.join("closed_loop.csv");
     write_csv(&csv, &r)?;
     plots(out, &t, &r, &m)?;
