@@ -110,7 +110,7 @@ use crate::model::coords::{bending_from_paper, paper_jacobian};
 use crate::model::momentum::{base_velocity_for_momentum, generalized_jacobian};
 use crate::model::params::ParamError;
 use crate::model::{
-    crba, forward_kinematics, Configuration, Data, Matrix6, Model, Params, Vector12,
+    crba_momentum, forward_kinematics, Configuration, Data, Matrix6, Model, Params, Vector12,
 };
 use nalgebra::{Quaternion, UnitQuaternion, Vector3, Vector6, SVD};
 use std::f64::consts::PI;
@@ -479,6 +479,11 @@ pub struct Planner {
     data: Data,
     law: Law,
     state: Option<(PlanState, TaskInputs, TaskTrajectory)>,
+    /// The last two evaluations, keyed by (state, time, pose fed back): a
+    /// communication step evaluates the same point in `outputs_at` and in
+    /// `advance`, and the look-ahead point again at the next step. A pure
+    /// memo: results are bit-identical with or without it.
+    memo: [Option<(PlanState, f64, Option<Pose>, Eval)>; 2],
 }
 
 impl Planner {
@@ -516,6 +521,7 @@ impl Planner {
             data,
             law,
             state: None,
+            memo: [None, None],
         })
     }
 
@@ -604,6 +610,7 @@ impl Planner {
             quat0: base.q,
         };
         self.state = Some((st, inputs, traj));
+        self.memo = [None, None];
         Ok(())
     }
 
@@ -636,9 +643,28 @@ impl Planner {
         t: f64,
         pose: Option<&Pose>,
     ) -> Result<Eval, PlannerError> {
+        let key = (st, t.to_bits(), pose.copied());
+        for (mst, mt, mpose, ev) in self.memo.iter().flatten() {
+            if mst == key.0 && mt.to_bits() == key.1 && *mpose == key.2 {
+                return Ok(*ev);
+            }
+        }
+        let ev = self.eval_uncached(traj, st, t, pose)?;
+        self.memo[1] = self.memo[0].take();
+        self.memo[0] = Some((*st, t, pose.copied(), ev));
+        Ok(ev)
+    }
+
+    fn eval_uncached(
+        &mut self,
+        traj: &TaskTrajectory,
+        st: &PlanState,
+        t: f64,
+        pose: Option<&Pose>,
+    ) -> Result<Eval, PlannerError> {
         let cfg = Configuration::new(st.r0, st.quat0, bending_from_paper(&st.q_d));
         forward_kinematics(&self.model, &mut self.data, &cfg, &Vector12::zeros());
-        crba(&self.model, &mut self.data);
+        crba_momentum(&self.model, &mut self.data);
         let jx = paper_jacobian(&st.q_d);
         let jg = generalized_jacobian(&self.data).ok_or(PlannerError::Singular)? * jx;
         let f = &self.data.frames[3];
@@ -800,6 +826,7 @@ impl Planner {
         }
         if s[0] == 0.0 {
             self.state = None;
+            self.memo = [None, None];
             return Ok(());
         }
         let v3 = |k: usize| Vector3::new(s[k], s[k + 1], s[k + 2]);
@@ -824,6 +851,7 @@ impl Planner {
         };
         let traj = ti.build()?;
         self.state = Some((st, ti, traj));
+        self.memo = [None, None];
         Ok(())
     }
 }

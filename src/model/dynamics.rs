@@ -23,6 +23,17 @@ fn world_inertia(r: &Matrix3<f64>, i: &Vector3<f64>) -> Matrix3<f64> {
 /// zero beyond the body's segment; only the upper triangle of the joint block
 /// is accumulated.
 pub fn crba(model: &Model, data: &mut Data) {
+    crba_rows(model, data, true)
+}
+
+/// Only the base rows of `M` (`H0 = M_00`, `Hm = M_0q`, and their transposes),
+/// all that momentum and the generalized Jacobian need (eqs. 31-33); the joint
+/// block `M_qq` of `data.mass` is left as it was.
+pub fn crba_momentum(model: &Model, data: &mut Data) {
+    crba_rows(model, data, false)
+}
+
+fn crba_rows(model: &Model, data: &mut Data, joint_block: bool) {
     let p = &model.params;
     let mut mtot = p.base_mass;
     let mut mc = Vector3::zeros();
@@ -50,11 +61,13 @@ pub fn crba(model: &Model, data: &mut Data) {
             let col_w = mwq.column(c) + rho.cross(&mjv) + ij;
             mwq.set_column(c, &col_w);
         }
-        for c in 0..nc {
-            let mjv = bd.jv.column(c) * m;
-            let ij = iwjw.column(c);
-            for r in 0..=c {
-                mqq[(r, c)] += bd.jv.column(r).dot(&mjv) + bd.jw.column(r).dot(&ij);
+        if joint_block {
+            for c in 0..nc {
+                let mjv = bd.jv.column(c) * m;
+                let ij = iwjw.column(c);
+                for r in 0..=c {
+                    mqq[(r, c)] += bd.jv.column(r).dot(&mjv) + bd.jw.column(r).dot(&ij);
+                }
             }
         }
     }
@@ -69,10 +82,12 @@ pub fn crba(model: &Model, data: &mut Data) {
     mm.fixed_view_mut::<3, 6>(3, 6).copy_from(&mwq);
     mm.fixed_view_mut::<6, 3>(6, 0).copy_from(&mvq.transpose());
     mm.fixed_view_mut::<6, 3>(6, 3).copy_from(&mwq.transpose());
-    for c in 0..6 {
-        for r in 0..=c {
-            mm[(6 + r, 6 + c)] = mqq[(r, c)];
-            mm[(6 + c, 6 + r)] = mqq[(r, c)];
+    if joint_block {
+        for c in 0..6 {
+            for r in 0..=c {
+                mm[(6 + r, 6 + c)] = mqq[(r, c)];
+                mm[(6 + c, 6 + r)] = mqq[(r, c)];
+            }
         }
     }
 }

@@ -8,7 +8,7 @@
 //! For a body at `p`, `v = v0 + w0 x (p - r0) + Jv xdot`, `w = w0 + Jw xdot`.
 
 use super::params::SEGMENTS;
-use super::pcc::section_and_bias;
+use super::pcc::{section, section_and_bias, SectionBias};
 use super::robot::{BodyData, Data, Model, Vector12};
 use nalgebra::{Matrix3, Matrix3x6, UnitQuaternion, Vector2, Vector3, Vector6};
 
@@ -35,8 +35,10 @@ fn seg2(v: &Vector6<f64>, i: usize) -> Vector2<f64> {
     Vector2::new(v[2 * i], v[2 * i + 1])
 }
 
-/// Places the body of section `s` of segment `i` relative to its start frame `f`.
+/// Places the body of section `s` of segment `i` relative to its start frame
+/// `f`; `moving = false` (all velocities zero) skips the velocity terms.
 #[inline]
+#[allow(clippy::too_many_arguments)]
 fn propagate(
     l: f64,
     f: &BodyData,
@@ -44,9 +46,18 @@ fn propagate(
     xi: &Vector2<f64>,
     xdi: &Vector2<f64>,
     s: f64,
+    moving: bool,
     out: &mut BodyData,
 ) {
-    let (sec, bias) = section_and_bias(l, xi, xdi, s);
+    let (sec, bias) = if moving {
+        section_and_bias(l, xi, xdi, s)
+    } else {
+        let zero = SectionBias {
+            p: Vector3::zeros(),
+            om: Vector3::zeros(),
+        };
+        (section(l, xi, s), zero)
+    };
     let ri = &f.r;
     let rho = ri * sec.p;
     out.p = f.p + rho;
@@ -66,6 +77,13 @@ fn propagate(
         out.jw.set_column(c, &Vector3::zeros());
     }
     out.ncols = c0 + 2;
+    if !moving {
+        out.v = Vector3::zeros();
+        out.w = Vector3::zeros();
+        out.a_bias = Vector3::zeros();
+        out.alpha_bias = Vector3::zeros();
+        return;
+    }
     let v_rel = dp * xdi;
     let w_rel = om * xdi;
     out.v = f.v + f.w.cross(&rho) + v_rel;
@@ -100,17 +118,27 @@ pub fn forward_kinematics(model: &Model, data: &mut Data, cfg: &Configuration, n
     f0.w = w0;
     f0.a_bias = w0.cross(&w0.cross(&mount));
     f0.alpha_bias = Vector3::zeros();
+    let moving = nu.iter().any(|v| *v != 0.0);
     let mut k = 0;
     for i in 0..SEGMENTS {
         let xi = seg2(&cfg.x, i);
         let xdi = seg2(&xd, i);
         let f = data.frames[i];
         while k < model.bodies.len() && model.bodies[k].segment == i {
-            propagate(l, &f, i, &xi, &xdi, model.bodies[k].s, &mut data.bodies[k]);
+            propagate(
+                l,
+                &f,
+                i,
+                &xi,
+                &xdi,
+                model.bodies[k].s,
+                moving,
+                &mut data.bodies[k],
+            );
             k += 1;
         }
         let mut end = BodyData::default();
-        propagate(l, &f, i, &xi, &xdi, 1.0, &mut end);
+        propagate(l, &f, i, &xi, &xdi, 1.0, moving, &mut end);
         data.frames[i + 1] = end;
     }
 }

@@ -19,8 +19,8 @@ pub mod robot;
 pub mod so3;
 
 pub use dynamics::{
-    bias_forces, compute_all, crba, forward_dynamics, kinetic_energy, potential_energy,
-    reduced_dynamics,
+    bias_forces, compute_all, crba, crba_momentum, forward_dynamics, kinetic_energy,
+    potential_energy, reduced_dynamics,
 };
 pub use kinematics::{forward_kinematics, Configuration};
 pub use params::{ParamError, Params};
