@@ -6,7 +6,7 @@
 
 use crate::cosim::{run_loop, write_csv, LoopResult, LoopSpec};
 use crate::plot::{plot_panels, Panel, Series};
-use std::io::Write;
+use std::io::{IsTerminal, Write};
 use std::path::Path;
 
 /// Figures of one closed-loop run.
@@ -16,9 +16,21 @@ pub struct Metrics {
     pub pos_err: Vec<f64>,
     /// End-effector attitude error angle between `ee.quat` and `ee_d.quat` (deg).
     pub att_err_deg: Vec<f64>,
-    /// Joint tracking error `||q - q_d||` over time (rad, phi wrapped).
+    /// Joint tracking error `||q - q_d||` over time (rad, phi wrapped). Near a
+    /// straight segment the phi error is meaningless (see `shape_err`).
     pub joint_err: Vec<f64>,
+    /// Shape tracking error `||x(q) - x(q_d)||` in bending coordinates
+    /// `(theta cos phi, theta sin phi)` (rad): well defined through straight.
+    pub shape_err: Vec<f64>,
+    /// Per-segment bending speed `|(thetadot, theta phidot)|` over time (rad/s).
+    pub bending_speed: [Vec<f64>; 3],
+    /// Largest `|qd_i|` over all six joint rates (rad/s). Near a straight
+    /// segment `phidot` is ill-defined (it can be huge while the arm barely
+    /// moves), so see also `peak_bending_speed`.
     pub peak_joint_speed: f64,
+    /// Largest per-segment bending-coordinate speed
+    /// `|(thetadot, theta phidot)|` (rad/s), the physical rate of shape change.
+    pub peak_bending_speed: f64,
     pub peak_tau: f64,
 }
 
@@ -48,7 +60,10 @@ pub fn metrics(r: &LoopResult) -> Metrics {
         pos_err: vec![],
         att_err_deg: vec![],
         joint_err: vec![],
+        shape_err: vec![],
+        bending_speed: [vec![], vec![], vec![]],
         peak_joint_speed: 0.0,
+        peak_bending_speed: 0.0,
         peak_tau: 0.0,
     };
     for k in 0..n {
@@ -78,6 +93,25 @@ pub fn metrics(r: &LoopResult) -> Metrics {
         for i in 0..6 {
             m.peak_joint_speed = m.peak_joint_speed.max(qdot[i][k].abs());
             m.peak_tau = m.peak_tau.max(tau[i][k].abs());
+        }
+        let mut se = 0.0;
+        for seg in 0..3 {
+            let (ph, th, phd_, thd_) = (
+                q[2 * seg][k],
+                q[2 * seg + 1][k],
+                qd[2 * seg][k],
+                qd[2 * seg + 1][k],
+            );
+            se += (th * ph.cos() - thd_ * phd_.cos()).powi(2)
+                + (th * ph.sin() - thd_ * phd_.sin()).powi(2);
+        }
+        m.shape_err.push(se.sqrt());
+        for seg in 0..3 {
+            let (th, thd, phd) = (q[2 * seg + 1][k], qdot[2 * seg + 1][k], qdot[2 * seg][k]);
+            m.bending_speed[seg].push((thd * thd + th * th * phd * phd).sqrt());
+            m.peak_bending_speed = m
+                .peak_bending_speed
+                .max((thd * thd + th * th * phd * phd).sqrt());
         }
     }
     m
@@ -130,8 +164,17 @@ pub fn print_summary(r: &LoopResult, spec: &LoopSpec) -> (Vec<f64>, Metrics) {
         m.joint_err[last]
     );
     println!(
-        "  peak joint speed                   {:.3} rad/s",
+        "  shape tracking error |x(q) - x(q_d)|: max {:.3e} rad, at the end {:.3e} rad",
+        m.shape_err.iter().cloned().fold(0.0, f64::max),
+        m.shape_err[last]
+    );
+    println!(
+        "  peak joint speed                   {:.3} rad/s (all |qd|; phidot is ill-defined near straight)",
         m.peak_joint_speed
+    );
+    println!(
+        "  peak bending speed                 {:.3} rad/s (per segment |(thetadot, theta phidot)|)",
+        m.peak_bending_speed
     );
     println!("  peak |tau|                         {:.1} N m", m.peak_tau);
     println!(
@@ -153,25 +196,34 @@ pub fn main_job(fmu_dir: &Path, out: &Path) -> Result<(), String> {
         controller: fmu_dir.join("ExplicitTimeController.fmu"),
         t_end: 15.0,
         h: 1e-3,
-        // the accurate plant (RK4, h_max = 1 ms) with the controller's
-        // zero-order-hold correction: both FMUs' defaults
-        plant_params: vec![],
+        // The accurate plant: RK4 at 0.1 ms internal steps. At its default
+        // h_max = 1 ms, RK4 does not resolve the bending modes (about 1.6e3
+        // rad/s, omega h = 1.6) and the sampled loop loses tracking; the
+        // controller keeps its default zero-order-hold correction.
+        plant_params: vec![("h_max".to_string(), 1e-4)],
         controller_params: vec![],
         record_every: 10,
     };
     println!(
         "main job: paper Section 7.3 (explicit-time planner, measured pose feedback, explicit-time tracker), \
-         Table 2 start, 15 s in 1 ms steps; plant RK4 (h_max 1 ms), ctrl.zoh_comp = true (the FMUs' defaults)"
+         Table 2 start, 15 s in 1 ms steps; accurate plant (RK4, h_max 0.1 ms), controller defaults (ctrl.zoh_comp = true)"
     );
+    let tty = std::io::stderr().is_terminal();
     let r = run_loop(&spec, |t| {
         let pct = (t / spec.t_end * 100.0).round() as usize;
-        let bar: String = (0..50)
-            .map(|i| if i * 2 < pct { '#' } else { '.' })
-            .collect();
-        eprint!("\r  [{bar}] {pct:3}%  t = {t:6.3} s");
-        let _ = std::io::stderr().flush();
+        if tty {
+            let bar: String = (0..50)
+                .map(|i| if i * 2 < pct { '#' } else { '.' })
+                .collect();
+            eprint!("\r  [{bar}] {pct:3}%  t = {t:6.3} s");
+            let _ = std::io::stderr().flush();
+        } else if pct % 10 == 0 {
+            eprintln!("  {pct:3}%  t = {t:6.3} s");
+        }
     })?;
-    eprintln!("\r  [{}] 100%  t = {:6.3} s", "#".repeat(50), spec.t_end);
+    if tty {
+        eprintln!("\r  [{}] 100%  t = {:6.3} s", "#".repeat(50), spec.t_end);
+    }
     let (t, m) = print_summary(&r, &spec);
     let csv = out.join("closed_loop.csv");
     write_csv(&csv, &r)?;
@@ -249,7 +301,6 @@ pub fn plots(out: &Path, t: &[f64], r: &LoopResult, m: &Metrics) -> Result<(), S
         ));
     }
     plot_panels(&out.join("joints.png"), t, &jp)?;
-    let qdot = vcols(r, "qd", 6);
     plot_panels(
         &out.join("tracking.png"),
         t,
@@ -258,19 +309,25 @@ pub fn plots(out: &Path, t: &[f64], r: &LoopResult, m: &Metrics) -> Result<(), S
                 "Joint tracking error",
                 "rad",
                 true,
-                vec![Series {
-                    label: "|q - q_d|".into(),
-                    y: &m.joint_err,
-                }],
+                vec![
+                    Series {
+                        label: "|q - q_d| (phi wrapped)".into(),
+                        y: &m.joint_err,
+                    },
+                    Series {
+                        label: "|x(q) - x(q_d)| (bending coordinates)".into(),
+                        y: &m.shape_err,
+                    },
+                ],
             ),
             panel(
-                "Joint speeds",
+                "Bending speed per segment |(thetadot, theta phidot)|",
                 "rad/s",
                 false,
-                (0..6)
+                (0..3)
                     .map(|i| Series {
-                        label: names[i].into(),
-                        y: &qdot[i],
+                        label: format!("segment {}", i + 1),
+                        y: &m.bending_speed[i],
                     })
                     .collect(),
             ),

@@ -98,8 +98,26 @@ pub fn plot_panels(path: &Path, x: &[f64], panels: &[Panel]) -> Result<(), Strin
             ($chart:expr, $map:expr) => {{
                 let mut chart = $chart.map_err(|e| err(e.to_string()))?;
                 let mut mesh = chart.configure_mesh();
+                let yfmt = |v: &f64| {
+                    if p.log_y {
+                        format!("{v:.0e}")
+                    } else {
+                        let a = v.abs();
+                        if a != 0.0 && !(1e-3..1e5).contains(&a) {
+                            format!("{v:.1e}")
+                        } else {
+                            format!("{v:.3}")
+                                .trim_end_matches('0')
+                                .trim_end_matches('.')
+                                .to_string()
+                        }
+                    }
+                };
                 if text {
-                    mesh.x_desc("t (s)").y_desc(p.y_label.as_str());
+                    mesh.x_desc("t (s)")
+                        .y_desc(p.y_label.as_str())
+                        .y_label_formatter(&yfmt)
+                        .x_label_formatter(&|v| format!("{v:.1}"));
                 } else {
                     mesh.disable_x_mesh().disable_y_mesh();
                 }
