@@ -439,6 +439,11 @@ impl Instance {
     /// standard's footnote 2 only guarantees outputs; reading more is harmless).
     pub fn get_real(&mut self, vr: Option<&[u32]>, value: Option<&mut [f64]>) -> Fmi2Status {
         enter!(self, Func::GetReal, "vr={}", OptList(vr));
+        if vr.is_some_and(|v| !v.is_empty()) {
+            if let Err(e) = self.model.update_outputs() {
+                return self.model_error(e);
+            }
+        }
         self.get_values(Kind::Real, vr, value, |m, r| m.get_real(r), |v| v)
     }
 

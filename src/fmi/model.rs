@@ -78,6 +78,14 @@ pub trait FmuModel: Send {
     fn set_integer(&mut self, vr: u32, value: i32) -> ModelResult;
     fn set_boolean(&mut self, vr: u32, value: bool) -> ModelResult;
 
+    /// Brings every output that depends on the inputs up to date before
+    /// `fmi2GetReal` reads any (direct feedthrough). An output that cannot be
+    /// computed for the current inputs (e.g. they overflow it) is an error of
+    /// that `fmi2GetReal` call, never a non-finite value. Default: nothing to do.
+    fn update_outputs(&mut self) -> ModelResult {
+        Ok(())
+    }
+
     /// `fmi2SetupExperiment`: tolerance (if defined), start time, stop time (if defined).
     fn setup_experiment(&mut self, tolerance: Option<f64>, start_time: f64, stop_time: Option<f64>);
 

@@ -628,7 +628,7 @@ impl Controller {
     }
 
     /// Recomputes every output from the inputs set for the current point.
-    fn update_outputs(&mut self) -> ModelResult {
+    fn refresh_outputs(&mut self) -> ModelResult {
         if !self.dirty {
             return Ok(());
         }
@@ -683,9 +683,13 @@ impl FmuModel for Controller {
     fn get_real(&mut self, vr: u32) -> f64 {
         if self.dirty {
             // On failure the previous outputs stay; the next fmi2DoStep reports it.
-            let _ = self.update_outputs();
+            let _ = self.refresh_outputs();
         }
         self.vals.get(vr)
+    }
+
+    fn update_outputs(&mut self) -> ModelResult {
+        self.refresh_outputs()
     }
 
     fn get_integer(&mut self, vr: u32) -> i32 {
@@ -729,7 +733,7 @@ impl FmuModel for Controller {
         let prev = (self.run.take(), self.vals.clone());
         self.run = Some(Box::new(run));
         self.dirty = true;
-        if let Err(e) = self.update_outputs() {
+        if let Err(e) = self.refresh_outputs() {
             (self.run, self.vals) = prev;
             return Err(ModelError::error(format!(
                 "fmi2ExitInitializationMode: {}",
@@ -744,7 +748,7 @@ impl FmuModel for Controller {
 
     fn do_step(&mut self, t: f64, h: f64, _log: &mut dyn ModelLog) -> ModelResult {
         // outputs at t must be those of the inputs held over the step
-        self.update_outputs().map_err(|e| {
+        self.refresh_outputs().map_err(|e| {
             ModelError::error(format!("fmi2DoStep(t = {t}, h = {h}): {}", e.message))
         })?;
         let ee = self.measured_ee();

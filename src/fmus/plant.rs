@@ -441,6 +441,13 @@ impl Plant {
         let xdd = nud.fixed_rows::<6>(6).into_owned();
         let qd = self.vals.vec::<6>(v.qd);
         let qdd = paper_accel_from_bending(&cfg.x, &xd, &xdd, &qd);
+        if qdd.iter().any(|a| !a.is_finite()) {
+            return Err(ModelError::error(format!(
+                "fmi2GetReal: qdd is not finite for the current inputs tau = {:?}, d = {:?}",
+                tau_q.as_slice(),
+                dq.as_slice()
+            )));
+        }
         self.vals.set_slice(v.qdd, qdd.as_slice());
         self.qdd_dirty = false;
         Ok(())
@@ -501,6 +508,10 @@ impl FmuModel for Plant {
         self.vals.get(vr)
     }
 
+    fn update_outputs(&mut self) -> ModelResult {
+        self.update_qdd()
+    }
+
     fn get_integer(&mut self, vr: u32) -> i32 {
         self.vals.get(vr) as i32
     }
@@ -539,16 +550,28 @@ impl FmuModel for Plant {
     }
 
     fn exit_initialization_mode(&mut self, log: &mut dyn ModelLog) -> ModelResult {
-        let run = self.initialize()?;
+        // Built on a copy: a failure leaves every value as it was.
+        let mut next = self.clone();
+        let run = next.initialize()?;
         let solver = run.settings.solver;
-        self.run = Some(Box::new(run));
-        if let Err(e) = self.write_outputs() {
-            self.run = None;
-            return Err(e);
+        let bodies = run.model.bodies.len() + 1;
+        next.run = Some(Box::new(run));
+        next.write_outputs()?;
+        next.update_qdd()
+            .map_err(|e| ModelError::error(format!("fmi2ExitInitializationMode: {}", e.message)))?;
+        if let Some(var) = description()
+            .variables
+            .iter()
+            .find(|var| !next.vals.get(var.value_reference).is_finite())
+        {
+            return Err(ModelError::error(format!(
+                "fmi2ExitInitializationMode: the initial state gives a non-finite {} (check q_start, qd_start, base.*_start)",
+                var.name
+            )));
         }
+        *self = next;
         log.event(&format!(
-            "fmi2ExitInitializationMode: {} bodies, solver {solver:?}",
-            self.run.as_ref().map_or(0, |r| r.model.bodies.len() + 1)
+            "fmi2ExitInitializationMode: {bodies} bodies, solver {solver:?}"
         ));
         Ok(())
     }

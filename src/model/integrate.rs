@@ -368,6 +368,14 @@ pub fn integrate(
                 };
         }
         Solver::Adaptive => {
+            // steps never exceed h_max: refuse at once what cannot fit
+            let needed = (h / settings.h_max - 1e-9).ceil();
+            if !(needed <= settings.max_steps as f64) {
+                return Err(IntegrationError::TooManySteps {
+                    needed,
+                    max_steps: settings.max_steps,
+                });
+            }
             let t_end = t + h;
             let mut tc = t;
             let mut hc = if *h_adapt > 0.0 {
