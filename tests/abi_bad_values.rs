@@ -340,6 +340,47 @@ fn huge_and_denormal_values_are_judged_by_what_they_do() {
     eprintln!("huge/denormal values: {n} cases, outcomes {outcomes:?}");
 }
 
+/// A huge but finite input is accepted by fmi2SetReal; the outputs read
+/// afterwards (qdd depends on the inputs directly) must still be finite, and
+/// the next step must be OK with finite outputs or an error.
+#[test]
+#[ignore = "bug: plant: fmi2SetReal(d[4] = f64::MAX) in stepComplete returns fmi2OK, then fmi2GetReal(qdd[4]) returns fmi2OK with inf \
+            (update_qdd does not reject a non-finite result; found by tests/fuzz_fmi_calls.rs)"]
+fn huge_inputs_never_give_non_finite_outputs() {
+    let mut failures = Vec::new();
+    for fmu in abi::fmus() {
+        for v in fmu
+            .inputs()
+            .into_iter()
+            .filter(|v| matches!(v.var_type, VarType::Real { .. }))
+        {
+            for x in [f64::MAX, -f64::MAX, 1e300, -1e300, 1e200] {
+                let mut i = stepped(fmu, 2);
+                let s = i.set_reals(&[v.value_reference], &[x]);
+                if !ok_status(s) {
+                    continue; // rejecting it is fine too
+                }
+                if let Err(e) = outputs_finite(&i) {
+                    failures.push(format!("{}: {} = {x:e} accepted, then {e}", fmu.id, v.name));
+                    continue;
+                }
+                let s = i.step(1e-3);
+                if ok_status(s) {
+                    if let Err(e) = outputs_finite(&i) {
+                        failures.push(format!("{}: {} = {x:e}: step OK, then {e}", fmu.id, v.name));
+                    }
+                }
+            }
+        }
+    }
+    assert!(
+        failures.is_empty(),
+        "{} failures:\n{}",
+        failures.len(),
+        failures.join("\n")
+    );
+}
+
 /// A failed fmi2ExitInitializationMode must leave the data as they were
 /// (FmuModel contract; issue: outputs never non-finite).
 #[test]
