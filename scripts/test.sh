@@ -46,6 +46,15 @@ cargo run --release -p fmu-build -- build
 section "Rust tests (cargo test --workspace)"
 cargo test --workspace
 
+section "Fuzzing, bounded (tests/fuzz_fmi_calls.rs, fixed seed)"
+FUZZ_CASES=20000 FUZZ_SEED=2 cargo test -q --test fuzz_fmi_calls -- --nocapture
+
+section "Valgrind memcheck (scripts/valgrind.sh, 200 cycles per FMU)"
+bash scripts/valgrind.sh 200
+
+section "Memory of one instance (cargo bench --bench memory)"
+cargo bench -q --bench memory
+
 section "Python tests (pytest tests/python)"
 "$PY" -m pytest tests/python -q
 

@@ -140,7 +140,8 @@ struct Fuzzed {
     log: Log,
     states: Vec<fmi2FMUstate>,
     t: f64,
-    /// a huge input was accepted (known bug: non-finite qdd)
+    /// a huge input was accepted at some point (known bug: non-finite qdd;
+    /// sticky, as saved FMU states may bring it back)
     huge_input_set: bool,
     _cb: Box<fmi2CallbackFunctions>,
 }
@@ -503,9 +504,6 @@ fn check_sequence(index: usize, ops: &[Op]) -> Result<(), TestCaseError> {
             || matches!(*op, Op::SetRealPair(_, x, _, y) if x.abs() > 1e100 || y.abs() > 1e100)
         {
             f.huge_input_set = true;
-        }
-        if matches!(op, Op::Reset | Op::Restart | Op::SetState(_)) && s <= 1 {
-            f.huge_input_set = false;
         }
         CALLS.fetch_add(1, Ordering::Relaxed);
         let after = f.machine();

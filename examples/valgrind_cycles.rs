@@ -1,0 +1,133 @@
+//! Issue item 4: instantiate/initialize/step/free cycles and FMU-state
+//! get/set/serialize/deserialize/free cycles through the C ABI of the built
+//! binary of every registry FMU (the same loader as the ABI tests), including
+//! the error paths (forbidden calls, non-finite values, a failed
+//! initialization, a diverging step, corrupted serialized states).
+//!
+//! `cargo run --release --example valgrind_cycles -- [CYCLES]` (default
+//! 10000); `scripts/valgrind.sh` runs it under valgrind memcheck with a
+//! reduced count.
+
+#[path = "../tests/abi/mod.rs"]
+mod abi;
+
+use abi::{ok_status, ERROR};
+
+fn main() {
+    let cycles: usize = std::env::args()
+        .nth(1)
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(10_000);
+    let started = std::time::Instant::now();
+    for fmu in abi::fmus() {
+        let inputs: Vec<u32> = fmu
+            .inputs()
+            .iter()
+            .filter(|v| abi::ty(v) == abi::Ty::Real)
+            .map(|v| v.value_reference)
+            .collect();
+        let mut calls = 0u64;
+        // life cycles
+        for n in 0..cycles {
+            let mut i = fmu.instantiate("cycle");
+            let s = i.set_debug_logging(n % 2 == 0, &[]);
+            assert!(ok_status(s));
+            let s = i.setup(0.0);
+            assert!(ok_status(s));
+            assert!(ok_status(i.enter_init()));
+            assert!(ok_status(i.exit_init()));
+            for k in 0..3 {
+                let vals = vec![0.1 * (k as f64 + n as f64 % 7.0); inputs.len()];
+                assert!(ok_status(i.set_reals(&inputs, &vals)));
+                let s = i.step(1e-3);
+                assert!(ok_status(s), "{:?}", i.lines());
+                let _ = i.outputs();
+            }
+            // error paths every few cycles
+            match n % 4 {
+                0 => {
+                    if let Some(&vr) = inputs.first() {
+                        assert_eq!(i.set_reals(&[vr], &[f64::NAN]), ERROR);
+                    }
+                }
+                1 => assert_eq!(i.do_step_raw(i.t + 1.0, 1e-3), ERROR),
+                2 => {
+                    let s = i.reset();
+                    assert!(ok_status(s));
+                    assert!(ok_status(i.enter_init()));
+                    if fmu.var("h_max").is_some() {
+                        assert!(ok_status(i.set_by_name("h_max", -1.0)));
+                        assert_eq!(i.exit_init(), ERROR);
+                    }
+                }
+                _ => assert!(ok_status(i.terminate())),
+            }
+            i.clear_log();
+            drop(i); // fmi2FreeInstance
+            calls += 12;
+        }
+        // FMU state cycles on one instance
+        let mut i = fmu.initialized("states", &[]);
+        let s = i.step(1e-3);
+        assert!(ok_status(s));
+        let mut saved: abi::fmi2FMUstate = std::ptr::null_mut();
+        for n in 0..cycles {
+            let (s, mut st) = i.get_state();
+            assert!(ok_status(s));
+            let (s, bytes) = i.serialize_state(st);
+            assert!(ok_status(s));
+            let (s, mut st2) = i.deserialize_state(&bytes);
+            assert!(ok_status(s));
+            assert!(ok_status(i.set_state(st2)));
+            // overwrite an existing state (fmi2GetFMUstate with *FMUstate != NULL)
+            let s = unsafe { (fmu.fns().fmi2GetFMUstate)(i.c, &mut st2) };
+            assert!(ok_status(s));
+            if n % 5 == 0 {
+                // a corrupted buffer is rejected and allocates nothing
+                let mut bad = bytes.clone();
+                let k = n % bad.len();
+                bad[k] ^= 0x10;
+                let (s, p) = i.deserialize_state(&bad);
+                assert_eq!(s, ERROR);
+                assert!(p.is_null());
+                assert!(ok_status(i.set_state(st)));
+            }
+            if n % 100 == 0 {
+                if !saved.is_null() {
+                    assert!(ok_status(i.free_state(&mut saved)));
+                }
+                let (s, p) = i.get_state();
+                assert!(ok_status(s));
+                saved = p;
+            }
+            assert!(ok_status(i.free_state(&mut st)));
+            assert!(ok_status(i.free_state(&mut st2)));
+            i.clear_log();
+            calls += 8;
+        }
+        // divergence (plant): the failing step's error path
+        if fmu.var("solver").is_some() {
+            for _ in 0..(cycles / 100).max(1) {
+                let mut i = fmu.initialized("diverge", &[("solver", 1.0), ("h_max", 1e-2)]);
+                assert!(ok_status(i.set_reals(&inputs, &vec![1e6; inputs.len()])));
+                let mut failed = false;
+                for _ in 0..100 {
+                    if i.step(1e-2) == ERROR {
+                        failed = true;
+                        break;
+                    }
+                }
+                assert!(failed);
+            }
+        }
+        if !saved.is_null() {
+            assert!(ok_status(i.free_state(&mut saved)));
+        }
+        drop(i);
+        println!(
+            "{}: {cycles} instance cycles + {cycles} FMU-state cycles ({calls} calls) OK",
+            fmu.id
+        );
+    }
+    println!("done in {:.1} s", started.elapsed().as_secs_f64());
+}
