@@ -8,8 +8,8 @@
 //! * `SPACEROBOT_FMU_SO=<path>`: this shared library for every FMU;
 //! * `target/fmu/<id>.fmu` (or `$SPACEROBOT_FMU_DIR/<id>.fmu`): its binary,
 //!   extracted to `target/abi-tests/<id>-<pid>.so` and loaded from there;
-//! * the `libspacerobot.so` cargo built beside the test executable (printed
-//!   as a note: run `cargo run --release -p fmu-build -- build` to test the
+//! * a `libspacerobot.so` cargo built beside the test executable or in
+//!   `target/release` (printed as a note: run `cargo run --release -p fmu-build -- build` to test the
 //!   packaged binaries).
 //!
 //! The types below are this test's own copy of `fmi2TypesPlatform.h` /
@@ -279,8 +279,12 @@ fn sibling_cdylib() -> Option<PathBuf> {
     if dir.ends_with("deps") || dir.ends_with("examples") {
         dir = dir.parent()?;
     }
-    let p = dir.join("libspacerobot.so");
-    p.exists().then_some(p)
+    [
+        dir.join("libspacerobot.so"),
+        target_dir().join("release/libspacerobot.so"),
+    ]
+    .into_iter()
+    .find(|p| p.exists())
 }
 
 fn load(path: &Path) -> Arc<Lib> {
