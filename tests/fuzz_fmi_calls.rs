@@ -143,6 +143,9 @@ struct Fuzzed {
     /// a huge input was accepted at some point (known bug: non-finite qdd;
     /// sticky, as saved FMU states may bring it back)
     huge_input_set: bool,
+    /// an fmi2ExitInitializationMode failed (known bug: non-finite outputs
+    /// left in the error state)
+    init_failed: bool,
     _cb: Box<fmi2CallbackFunctions>,
 }
 
@@ -200,6 +203,7 @@ impl Fuzzed {
             states: Vec::new(),
             t: 0.0,
             huge_input_set: false,
+            init_failed: false,
             _cb: cb,
         }
     }
@@ -545,7 +549,10 @@ fn check_sequence(index: usize, ops: &[Op]) -> Result<(), TestCaseError> {
             // known bug (abi_bad_values.rs, huge_inputs_never_give_non_finite_outputs):
             // a huge finite input makes the lazily computed qdd outputs non-finite
             let huge = |x: f64| x.abs() > 1e100;
-            let known_bug = (matches!(op, Op::Exit | Op::Restart) && s == 3)
+            if matches!(op, Op::Exit | Op::Restart) && s == 3 {
+                f.init_failed = true;
+            }
+            let known_bug = (after == ERROR && f.init_failed)
                 || matches!(*op, Op::SetReal(_, x) if huge(x))
                 || matches!(*op, Op::SetRealPair(_, x, _, y) if huge(x) || huge(y))
                 || f.huge_input_set;
