@@ -5,7 +5,7 @@
 //!
 //! Run: `cargo bench --bench controller`
 
-use spacerobot::fmi::{FmuModel, ModelLog};
+use spacerobot::fmi::ModelLog;
 use spacerobot::fmus::{controller, plant};
 use std::time::Instant;
 

@@ -344,8 +344,6 @@ fn huge_and_denormal_values_are_judged_by_what_they_do() {
 /// afterwards (qdd depends on the inputs directly) must still be finite, and
 /// the next step must be OK with finite outputs or an error.
 #[test]
-#[ignore = "bug: plant: fmi2SetReal(d[4] = f64::MAX) in stepComplete returns fmi2OK, then fmi2GetReal(qdd[4]) returns fmi2OK with inf \
-            (update_qdd does not reject a non-finite result; found by tests/fuzz_fmi_calls.rs)"]
 fn huge_inputs_never_give_non_finite_outputs() {
     let mut failures = Vec::new();
     for fmu in abi::fmus() {
@@ -384,8 +382,6 @@ fn huge_inputs_never_give_non_finite_outputs() {
 /// A failed fmi2ExitInitializationMode must leave the data as they were
 /// (FmuModel contract; issue: outputs never non-finite).
 #[test]
-#[ignore = "bug: plant exit_initialization_mode writes the outputs before the qdd/forward-dynamics check fails; \
-            after the fmi2Error the outputs hold inf/NaN (e.g. qd_start[1] = 1e300 -> K = NaN)"]
 fn failed_initialization_changes_no_data() {
     let cases: &[(&str, &str, f64)] = &[
         ("ContinuumSpaceRobot", "qd_start[1]", 1e300),
@@ -761,8 +757,6 @@ fn bad_step_sizes_and_communication_points() {
 /// The adaptive solver refuses an over-long step as quickly as the fixed-step
 /// ones (whose limit check happens before integrating).
 #[test]
-#[ignore = "bug: plant solver=3 fmi2DoStep(h = 1e6) takes ~50 s (1e6 internal steps) before fmi2Error; \
-            the adaptive branch of integrate() has no up-front h/h_max > max_steps check"]
 fn adaptive_step_over_the_limit_fails_fast() {
     for fmu in abi::fmus().iter().filter(|f| f.var("solver").is_some()) {
         let mut i = fmu.initialized("huge", &[("solver", 3.0)]);

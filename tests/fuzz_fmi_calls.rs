@@ -140,12 +140,6 @@ struct Fuzzed {
     log: Log,
     states: Vec<fmi2FMUstate>,
     t: f64,
-    /// a huge input was accepted at some point (known bug: non-finite qdd;
-    /// sticky, as saved FMU states may bring it back)
-    huge_input_set: bool,
-    /// an fmi2ExitInitializationMode failed (known bug: non-finite outputs
-    /// left in the error state)
-    init_failed: bool,
     _cb: Box<fmi2CallbackFunctions>,
 }
 
@@ -202,8 +196,6 @@ impl Fuzzed {
             log,
             states: Vec::new(),
             t: 0.0,
-            huge_input_set: false,
-            init_failed: false,
             _cb: cb,
         }
     }
@@ -504,11 +496,6 @@ fn check_sequence(index: usize, ops: &[Op]) -> Result<(), TestCaseError> {
         let before = f.machine();
         f.log.lock().unwrap().clear();
         let s = f.call(op);
-        if s <= 1 && matches!(*op, Op::SetReal(_, x) if x.abs() > 1e100)
-            || matches!(*op, Op::SetRealPair(_, x, _, y) if x.abs() > 1e100 || y.abs() > 1e100)
-        {
-            f.huge_input_set = true;
-        }
         CALLS.fetch_add(1, Ordering::Relaxed);
         let after = f.machine();
         if matches!(op, Op::Step(..)) && (s == 0 || s == 1) {
@@ -543,20 +530,22 @@ fn check_sequence(index: usize, ops: &[Op]) -> Result<(), TestCaseError> {
         }
         if matches!(after, INIT | COMPLETE | FAILED | TERMINATED | ERROR) {
             let (gs, v) = f.get_outputs();
-            prop_assert!(gs == 0, "{}: fmi2GetReal(outputs) returned {gs}", ctx());
-            // known bug (tests/abi_bad_values.rs, failed_initialization_changes_no_data):
-            // a failed fmi2ExitInitializationMode can leave non-finite outputs
-            // known bug (abi_bad_values.rs, huge_inputs_never_give_non_finite_outputs):
-            // a huge finite input makes the lazily computed qdd outputs non-finite
-            let huge = |x: f64| x.abs() > 1e100;
-            if matches!(op, Op::Exit | Op::Restart) && s == 3 {
-                f.init_failed = true;
-            }
-            let known_bug = (after == ERROR && f.init_failed)
-                || matches!(*op, Op::SetReal(_, x) if huge(x))
-                || matches!(*op, Op::SetRealPair(_, x, _, y) if huge(x) || huge(y))
-                || f.huge_input_set;
-            if !known_bug {
+            // An output that cannot be computed for the current inputs (a huge
+            // finite input overflowing qdd) makes fmi2GetReal an error;
+            // otherwise every output is finite.
+            prop_assert!(
+                gs == 0 || gs == 3,
+                "{}: fmi2GetReal(outputs) returned {gs}",
+                ctx()
+            );
+            if gs == 3 {
+                prop_assert_eq!(
+                    f.machine(),
+                    ERROR,
+                    "{}: fmi2GetReal error without the error state",
+                    ctx()
+                );
+            } else {
                 prop_assert!(
                     v.iter().all(|x| x.is_finite()),
                     "{}: non-finite output {:?}",

@@ -439,12 +439,21 @@ impl Instance {
     /// standard's footnote 2 only guarantees outputs; reading more is harmless).
     pub fn get_real(&mut self, vr: Option<&[u32]>, value: Option<&mut [f64]>) -> Fmi2Status {
         enter!(self, Func::GetReal, "vr={}", OptList(vr));
+        let mut warned = false;
         if vr.is_some_and(|v| !v.is_empty()) {
-            if let Err(e) = self.model.update_outputs() {
-                return self.model_error(e);
+            match self.model.update_outputs() {
+                Ok(()) => {}
+                Err(e) if e.status == ModelStatus::Warning => {
+                    self.logger.warning(format_args!("{}", e.message));
+                    warned = true;
+                }
+                Err(e) => return self.model_error(e),
             }
         }
-        self.get_values(Kind::Real, vr, value, |m, r| m.get_real(r), |v| v)
+        match self.get_values(Kind::Real, vr, value, |m, r| m.get_real(r), |v| v) {
+            Fmi2Status::OK if warned => Fmi2Status::Warning,
+            s => s,
+        }
     }
 
     /// `fmi2GetInteger`.

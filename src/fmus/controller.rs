@@ -689,7 +689,38 @@ impl FmuModel for Controller {
     }
 
     fn update_outputs(&mut self) -> ModelResult {
-        self.refresh_outputs()
+        if self.run.is_some() {
+            return self.refresh_outputs();
+        }
+        // Initialization mode: the outputs the current parameters and inputs
+        // give at the start (computed on a copy); a warning if they cannot be.
+        struct Quiet;
+        impl ModelLog for Quiet {
+            fn warning(&mut self, _: &str) {}
+            fn event(&mut self, _: &str) {}
+        }
+        let mut next = self.clone();
+        let computed = next.build_running(&mut Quiet, true).and_then(|run| {
+            next.run = Some(Box::new(run));
+            next.dirty = true;
+            next.refresh_outputs()
+        });
+        if let Err(e) = computed {
+            return Err(ModelError {
+                status: crate::fmi::ModelStatus::Warning,
+                message: format!(
+                    "fmi2GetReal: outputs not computed in initialization mode: {}",
+                    e.message
+                ),
+            });
+        }
+        for var in &description().variables {
+            if var.causality == model_description::Causality::Output {
+                self.vals
+                    .set(var.value_reference, next.vals.get(var.value_reference));
+            }
+        }
+        Ok(())
     }
 
     fn get_integer(&mut self, vr: u32) -> i32 {

@@ -454,6 +454,38 @@ impl Plant {
     }
 }
 
+impl Plant {
+    /// In initialization mode the outputs are those of the initial state the
+    /// current parameters and inputs give (FMI 2.0: initial unknowns can be
+    /// read before `fmi2ExitInitializationMode`); computed on a copy. If the
+    /// parameters do not yet describe a valid robot, the outputs keep their
+    /// values and the read is a warning.
+    fn initial_outputs(&mut self) -> ModelResult {
+        let mut next = self.clone();
+        let computed = next.initialize().and_then(|run| {
+            next.run = Some(Box::new(run));
+            next.write_outputs()?;
+            next.update_qdd()
+        });
+        if let Err(e) = computed {
+            return Err(ModelError {
+                status: crate::fmi::ModelStatus::Warning,
+                message: format!(
+                    "fmi2GetReal: outputs not computed in initialization mode: {}",
+                    e.message
+                ),
+            });
+        }
+        for var in &description().variables {
+            if var.causality == model_description::Causality::Output {
+                self.vals
+                    .set(var.value_reference, next.vals.get(var.value_reference));
+            }
+        }
+        Ok(())
+    }
+}
+
 impl Default for Plant {
     fn default() -> Self {
         Self::new()
@@ -509,6 +541,9 @@ impl FmuModel for Plant {
     }
 
     fn update_outputs(&mut self) -> ModelResult {
+        if self.run.is_none() {
+            return self.initial_outputs();
+        }
         self.update_qdd()
     }
 
