@@ -1,0 +1,280 @@
+"""Shared helpers of the fmpy examples: where the FMUs are, a thin
+``FMU2Slave`` wrapper with by-name access and preallocated ctypes buffers
+for the hot loop, the recorded signals of the Rust runner
+(``fmu-build/src/cosim.rs``) and the figures of ``fmu-build/src/mainjob.rs``.
+
+Nothing here changes a value on its way between the two FMUs: the plant's
+outputs are read into a ctypes ``double`` buffer and that same buffer is
+handed to the controller, so the loop is bit-identical to the Rust one.
+"""
+
+from __future__ import annotations
+
+import ctypes
+import math
+import os
+import shutil
+import tempfile
+import weakref
+from pathlib import Path
+
+import numpy as np
+from fmpy import extract, read_model_description
+from fmpy.fmi2 import FMU2Slave, fmi2Real, fmi2ValueReference
+
+ROOT = Path(__file__).resolve().parents[1]
+FMU_DIR = Path(os.environ.get("SPACEROBOT_FMU_DIR", ROOT / "target" / "fmu"))
+PLANT_ID = "ContinuumSpaceRobot"
+CTRL_ID = "ExplicitTimeController"
+
+
+def vector_names(base: str, n: int) -> list[str]:
+    """``base[1]..base[n]`` (FMI structured naming, 1-based)."""
+    return [f"{base}[{i}]" for i in range(1, n + 1)]
+
+
+def _names(spec) -> list[str]:
+    out = []
+    for n, k in spec:
+        out.extend(vector_names(n, k) if k else [n])
+    return out
+
+
+#: Plant outputs wired to the controller inputs of the same name (Figure 7),
+#: in the order of ``cosim::MEASURED``.
+MEASURED = _names(
+    [("q", 6), ("qd", 6), ("base.r", 3), ("base.quat", 4), ("base.v", 3), ("base.w", 3), ("ee.r", 3), ("ee.quat", 4)]
+)
+#: ``cosim::recorded_plant()``
+RECORDED_PLANT = _names(
+    [("q", 6), ("qd", 6), ("ee.r", 3), ("ee.quat", 4), ("base.r", 3), ("P", 3), ("L", 3), ("com", 3), ("K", 0), ("U", 0)]
+)
+#: ``cosim::recorded_controller()``
+RECORDED_CONTROLLER = _names(
+    [
+        ("tau", 6),
+        ("q_d", 6),
+        ("qd_d", 6),
+        ("qdd_d", 6),
+        ("ee_d.r", 3),
+        ("ee_d.quat", 4),
+        ("s", 6),
+        ("err.pos", 0),
+        ("err.att", 0),
+    ]
+)
+#: Column names of the Rust runner's CSV: time, plant, controller.
+COLUMNS = ["time"] + RECORDED_PLANT + RECORDED_CONTROLLER
+
+JOINTS = ["phi1", "theta1", "phi2", "theta2", "phi3", "theta3"]
+PLAN_METHODS = {1: "explicit-time", 2: "finite-time", 3: "proportional", 4: "DLS only", 5: "predefined-time"}
+CTRL_METHODS = {1: "explicit-time", 2: "predefined-time", 3: "finite-time", 4: "conventional"}
+
+_EXTRACTED: dict[str, tuple] = {}
+
+
+def fmu_path(model_id: str) -> Path:
+    p = FMU_DIR / f"{model_id}.fmu"
+    if not p.is_file():
+        raise FileNotFoundError(f"{p} is missing: run `cargo run --release -p fmu-build -- build` first")
+    return p
+
+
+def _unpacked(model_id: str):
+    """(model description, unzip directory) of an FMU, extracted once per process."""
+    if model_id not in _EXTRACTED:
+        path = fmu_path(model_id)
+        md = read_model_description(str(path))
+        d = tempfile.mkdtemp(prefix=f"{model_id}-")
+        extract(str(path), unzipdir=d)
+        weakref.finalize(md, shutil.rmtree, d, True)
+        _EXTRACTED[model_id] = (md, d)
+    return _EXTRACTED[model_id]
+
+
+class Buffer:
+    """Value references and a ctypes value array for one fixed set of Reals."""
+
+    def __init__(self, vrs):
+        self.n = len(vrs)
+        self.vr = (fmi2ValueReference * self.n)(*vrs)
+        self.val = (fmi2Real * self.n)()
+        self.view = np.ctypeslib.as_array(self.val)  # shares memory with val
+
+
+class Slave:
+    """One co-simulation instance of the plant or the controller through
+    ``fmpy.fmi2.FMU2Slave``, with variables by name."""
+
+    def __init__(self, model_id: str, instance_name: str):
+        md, unzipdir = _unpacked(model_id)
+        self.md = md
+        self.name = instance_name
+        self.vars = {v.name: v for v in md.modelVariables}
+        self.fmu = FMU2Slave(
+            guid=md.guid,
+            unzipDirectory=unzipdir,
+            modelIdentifier=md.coSimulation.modelIdentifier,
+            instanceName=instance_name,
+        )
+        # visible = false, loggingOn = false (as the Rust runner's InstanceCS::new)
+        self.fmu.instantiate(visible=False, loggingOn=False)
+        self._c = self.fmu.component
+
+    def vr(self, name: str) -> int:
+        try:
+            return self.vars[name].valueReference
+        except KeyError:
+            raise KeyError(f"{self.name}: no variable {name!r}") from None
+
+    def buffer(self, names) -> Buffer:
+        for n in names:
+            if self.vars[n].type != "Real":
+                raise TypeError(f"{self.name}: {n} is not a Real")
+        return Buffer([self.vr(n) for n in names])
+
+    def set(self, name: str, value) -> None:
+        """Sets a parameter or input by name, converted to its type as the Rust
+        runner does (Integer: truncation, Boolean: value != 0)."""
+        var = self.vars.get(name)
+        if var is None:
+            raise KeyError(f"{self.name}: no variable {name!r}")
+        if var.type == "Integer":
+            self.fmu.setInteger([var.valueReference], [int(value)])
+        elif var.type == "Boolean":
+            self.fmu.setBoolean([var.valueReference], [float(value) != 0.0])
+        else:
+            self.fmu.setReal([var.valueReference], [float(value)])
+
+    def get(self, names) -> np.ndarray:
+        return np.array(self.fmu.getReal([self.vr(n) for n in names]))
+
+    def read(self, b: Buffer) -> None:
+        self.fmu.fmi2GetReal(self._c, b.vr, b.n, b.val)
+
+    def write(self, b: Buffer, src: Buffer | None = None) -> None:
+        """Sets ``b``'s variables to ``src``'s values (same length), or to ``b``'s own."""
+        self.fmu.fmi2SetReal(self._c, b.vr, b.n, (src or b).val)
+
+    def initialize(self, start: float, stop: float, params: dict) -> None:
+        """setupExperiment (no tolerance), enterInitializationMode, parameters."""
+        self.fmu.setupExperiment(tolerance=None, startTime=start, stopTime=stop)
+        self.fmu.enterInitializationMode()
+        for k, v in params.items():
+            self.set(k, v)
+
+    def exit_initialization(self) -> None:
+        self.fmu.exitInitializationMode()
+
+    def do_step(self, t: float, h: float) -> None:
+        self.fmu.fmi2DoStep(self._c, t, h, 1)
+
+    def close(self) -> None:
+        try:
+            self.fmu.terminate()
+        finally:
+            self.fmu.freeInstance()
+
+
+def parse_assignments(items) -> dict:
+    """``["name=value", ...]`` to a dict; ``true``/``false`` as 1/0 (like the Rust CLI)."""
+    out = {}
+    for it in items or []:
+        name, sep, val = it.partition("=")
+        if not sep:
+            raise ValueError(f"{it!r}: expected NAME=VALUE")
+        out[name] = 1.0 if val == "true" else 0.0 if val == "false" else float(val)
+    return out
+
+
+# ---------------------------------------------------------------------------
+# Figures (fmu-build/src/mainjob.rs)
+
+
+def wrap(a):
+    """Angle wrapped as ``a - 2 pi round(a / 2 pi)`` (mainjob.rs)."""
+    t = 2.0 * math.pi
+    return a - t * np.round(a / t)
+
+
+def cols(data: dict, base: str, n: int) -> np.ndarray:
+    """(rows, n) array of ``base[1..n]``."""
+    return np.stack([data[c] for c in vector_names(base, n)], axis=1)
+
+
+def joint_error(q: np.ndarray, q_d: np.ndarray) -> np.ndarray:
+    """(rows, 6) q - q_d with the phi entries (1, 3, 5) wrapped."""
+    e = q - q_d
+    e[:, 0::2] = wrap(e[:, 0::2])
+    return e
+
+
+def bending(q: np.ndarray) -> np.ndarray:
+    """Bending coordinates ``(theta cos phi, theta sin phi)`` per segment: the
+    representation-free shape (phi is meaningless where a segment is straight)."""
+    phi, th = q[:, 0::2], q[:, 1::2]
+    return np.concatenate([th * np.cos(phi), th * np.sin(phi)], axis=1)
+
+
+def metrics(data: dict) -> dict:
+    """End-effector and joint errors of a recorded loop run (mainjob::metrics)."""
+    ee, eed = cols(data, "ee.r", 3), cols(data, "ee_d.r", 3)
+    qe, qed = cols(data, "ee.quat", 4), cols(data, "ee_d.quat", 4)
+    q, q_d = cols(data, "q", 6), cols(data, "q_d", 6)
+    pos = np.sqrt(((ee - eed) ** 2).sum(axis=1))
+    dot = np.minimum(np.abs((qe * qed).sum(axis=1)), 1.0)
+    att = np.degrees(2.0 * np.arccos(dot))
+    je = joint_error(q, q_d)
+    return {
+        "pos_err": pos,
+        "att_err_deg": att,
+        "joint_err": np.sqrt((je**2).sum(axis=1)),
+        "shape_err": np.sqrt(((bending(q) - bending(q_d)) ** 2).sum(axis=1)),
+        "rate_err": np.sqrt(((cols(data, "qd", 6) - cols(data, "qd_d", 6)) ** 2).sum(axis=1)),
+        "peak_joint_speed": float(np.abs(cols(data, "qd", 6)).max()),
+        "peak_tau": float(np.abs(cols(data, "tau", 6)).max()),
+    }
+
+
+def settle_time(t, e, bound):
+    """First time after which ``e`` stays below ``bound`` (None if it ends above)."""
+    bad = np.nonzero(~(np.asarray(e) < bound))[0]
+    if bad.size == 0:
+        return float(t[0])
+    i = bad[-1]
+    return float(t[i + 1]) if i + 1 < len(t) else None
+
+
+def fmt_settle(s) -> str:
+    return "never (above at the end)" if s is None else f"{s:.3f} s"
+
+
+def print_summary(data: dict, t_end: float, wall: float, steps: int) -> dict:
+    """The Rust runner's ``print_summary`` for a recorded run."""
+    t = data["time"]
+    m = metrics(data)
+    print("result:")
+    print(f"  final end-effector position error  {m['pos_err'][-1]:.3e} m")
+    print(f"  final end-effector attitude error  {m['att_err_deg'][-1]:.3e} deg")
+    for b, name in [(1e-6, "1e-6 m (paper)"), (1e-3, "1e-3 m")]:
+        print(f"  position error stayed below {name:16} from {fmt_settle(settle_time(t, m['pos_err'], b))}")
+    for b, name in [(1e-3, "1e-3 deg (paper)"), (0.5, "0.5 deg")]:
+        print(f"  attitude error stayed below {name:16} from {fmt_settle(settle_time(t, m['att_err_deg'], b))}")
+    print(f"  joint tracking error: max {m['joint_err'].max():.3e} rad, at the end {m['joint_err'][-1]:.3e} rad")
+    print(f"  peak joint speed                   {m['peak_joint_speed']:.3f} rad/s")
+    print(f"  peak |tau|                         {m['peak_tau']:.1f} N m")
+    print(f"  wall time                          {wall:.2f} s ({steps} steps)")
+    print(f"  real-time factor                   {t_end / wall:.1f}x")
+    return m
+
+
+def sig3(x) -> str:
+    """Deterministic 3-significant-digit formatting for the results table."""
+    if x is None:
+        return "never"
+    x = float(x)
+    if not math.isfinite(x):
+        return str(x)
+    if x == 0.0:
+        return "0"
+    return f"{x:.3g}" if 1e-3 <= abs(x) < 1e4 else f"{x:.2e}"
