@@ -154,6 +154,74 @@ def run_loop(
     return LoopResult(names, data[:row], wall, n, t_end)
 
 
+def measured_at(q_start, plant_params=None):
+    """The plant's measured outputs (``MEASURED``, by name) right after
+    initialization at joint angles ``q_start`` (a number or 6 values): the
+    plant FMU used as a forward-kinematics evaluator (base at rest at the
+    origin, zero momentum, unless ``plant_params`` say otherwise)."""
+    q = [float(q_start)] * 6 if np.isscalar(q_start) else [float(v) for v in q_start]
+    params = dict(plant_params or {})
+    params.update({f"q_start[{i + 1}]": v for i, v in enumerate(q)})
+    plant = Slave(PLANT_ID, "fk")
+    try:
+        plant.initialize(0.0, 1.0, params)
+        plant.exit_initialization()
+        b = plant.buffer(MEASURED)
+        plant.read(b)
+        return dict(zip(MEASURED, b.view.tolist()))
+    finally:
+        plant.close()
+
+
+PLANNER_RECORDED = (
+    vector_names("q_d", 6)
+    + vector_names("qd_d", 6)
+    + vector_names("qdd_d", 6)
+    + vector_names("ee_d.r", 3)
+    + vector_names("ee_d.quat", 4)
+    + vector_names("e_pose", 6)
+    + ["err.pos", "err.att"]
+)
+
+
+def run_planner(t_end, h=1e-3, ctrl_params=None, inputs=None, record_every=1):
+    """The controller FMU alone: setupExperiment(0, t_end), initialization
+    mode, parameters, ``inputs`` (``{name: value}``, e.g. ``measured_at(0.83)``;
+    unset inputs keep their start values), exitInitializationMode, then
+    doStep(t_k, h) for k = 0..n-1 with the inputs unchanged; records
+    ``time`` + ``PLANNER_RECORDED`` at every ``record_every``-th point and the
+    last. With ``plan.feedback = 0`` the planner integrates its own model, so
+    the inputs only fix the start (Section 7.1); the model's end-effector
+    position is ``ee_d.r + e_pose[1..3]``."""
+    ctrl = Slave(CTRL_ID, "planner")
+    try:
+        ctrl.initialize(0.0, t_end, dict(ctrl_params or {}))
+        for k, v in (inputs or {}).items():
+            ctrl.set(k, v)
+        ctrl.exit_initialization()
+        rec = ctrl.buffer(PLANNER_RECORDED)
+        n = int(round(t_end / h))
+        every = max(int(record_every), 1)
+        n_rows = n // every + 1 + (1 if n % every else 0)
+        data = np.empty((n_rows, 1 + len(PLANNER_RECORDED)))
+        row = 0
+        start = time.perf_counter()
+        for k in range(n + 1):
+            t = k * h
+            if k % every == 0 or k == n:
+                ctrl.read(rec)
+                data[row, 0] = t
+                data[row, 1:] = rec.view
+                row += 1
+            if k == n:
+                break
+            ctrl.do_step(t, h)
+        wall = time.perf_counter() - start
+    finally:
+        ctrl.close()
+    return LoopResult(["time"] + PLANNER_RECORDED, data[:row], wall, n, t_end)
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0], formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--t-end", type=float, default=15.0, help="horizon (s), default 15")

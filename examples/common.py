@@ -120,6 +120,7 @@ class Slave:
         # visible = false, loggingOn = false (as the Rust runner's InstanceCS::new)
         self.fmu.instantiate(visible=False, loggingOn=False)
         self._c = self.fmu.component
+        self.initialized = False
 
     def vr(self, name: str) -> int:
         try:
@@ -165,13 +166,15 @@ class Slave:
 
     def exit_initialization(self) -> None:
         self.fmu.exitInitializationMode()
+        self.initialized = True
 
     def do_step(self, t: float, h: float) -> None:
         self.fmu.fmi2DoStep(self._c, t, h, 1)
 
     def close(self) -> None:
         try:
-            self.fmu.terminate()
+            if self.initialized:
+                self.fmu.terminate()
         finally:
             self.fmu.freeInstance()
 
