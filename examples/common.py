@@ -281,3 +281,78 @@ def sig3(x) -> str:
     if x == 0.0:
         return "0"
     return f"{x:.3g}" if 1e-3 <= abs(x) < 1e4 else f"{x:.2e}"
+
+
+# ---------------------------------------------------------------------------
+# The Section 7 scenarios (shared by the section7_*.py scripts and results_table.py)
+
+#: The paper's scheme (MODEL-NOTES section 7): the plant integrated by the same
+#: explicit Euler step as the loop (solver 1, h_max = 1 ms = communication step)
+#: and no zero-order-hold correction in the controller.
+PAPER_PLANT = {"solver": 1}
+PAPER_CTRL = {"ctrl.zoh_comp": 0}
+#: The paper's disturbance D = 20 (sin t + rand) (eq. 71), seeded.
+DISTURBANCE = {"dist.amp": 20, "dist.seed": 1}
+#: Segment 3 passes through straight near 7.37 s on the planned path; phi3 is
+#: ill-defined there. Settling "within 2 Tc" is judged before this window.
+CROSSING = (6.5, 8.5)
+
+
+def q_start(value, name="q_start"):
+    return {f"{name}[{i}]": float(value) for i in range(1, 7)}
+
+
+def planning_run(method, q0, t_end, record_every=1):
+    """Section 7.1: the controller FMU alone, its planner integrating its own
+    model (plan.feedback = 0) from joint angles q0 (0.8: no initial error;
+    0.83: the paper's initial error), its inputs set to the plant FMU's
+    measured outputs at q0 (``measured_at``)."""
+    from closed_loop_fmpy import measured_at, run_planner
+
+    return run_planner(
+        t_end,
+        ctrl_params={"plan.feedback": 0, "plan.method": method},
+        inputs=measured_at(q0),
+        record_every=record_every,
+    )
+
+
+def tracking_run(method, disturbance, t_end, record_every=1):
+    """Section 7.2: the robot at rest at q = 0.83 tracks the path planned from
+    the expected state q = 0.8 (plan.q_start = 0.8, plan.feedback = 0).
+
+    The planner's own model starts from the controller's q inputs at
+    exitInitializationMode; the Rust runner's order sets them to the measured
+    0.83, which would plan from the actual state (no tracking error at t = 0).
+    To reproduce Section 7.2 the controller's inputs at initialization are the
+    plant's outputs at the expected state 0.8 (``ctrl_init_inputs``); from the
+    first communication point on it sees the measured plant as usual."""
+    from closed_loop_fmpy import measured_at, run_loop
+
+    plant = {**PAPER_PLANT, **q_start(0.83)}
+    if disturbance:
+        plant.update(DISTURBANCE)
+    ctrl = {**PAPER_CTRL, "plan.feedback": 0, **q_start(0.8, "plan.q_start"), "ctrl.method": method}
+    return run_loop(
+        t_end,
+        plant_params=plant,
+        ctrl_params=ctrl,
+        record_every=record_every,
+        ctrl_init_inputs=measured_at(0.8),
+    )
+
+
+def combined_run(disturbance, t_end, record_every=1):
+    """Section 7.3: explicit-time planner with measured pose feedback
+    (plan.feedback = 1, the default) feeding the explicit-time tracker, Table 2
+    start, the paper's scheme; optionally the disturbance."""
+    from closed_loop_fmpy import run_loop
+
+    plant = dict(PAPER_PLANT)
+    if disturbance:
+        plant.update(DISTURBANCE)
+    return run_loop(t_end, plant_params=plant, ctrl_params=dict(PAPER_CTRL), record_every=record_every)
+
+
+def norm_rows(x):
+    return np.sqrt((np.asarray(x) ** 2).sum(axis=1))
