@@ -72,7 +72,9 @@ def planning(t_end):
             e0 = float(e[0])
             pred = TP * (e0**PLAN_M - 1e-6**PLAN_M) / PLAN_EC**PLAN_M if (m == 1 and e0 > 1e-6) else None
             task = window(t, 0, min(10.0, t[-1]))
-            fig[(q0, m)] = dict(peak=peak, pos=float(pos[-1]), att=float(att[-1]))
+            fig[(q0, m)] = dict(peak=peak, pos=float(pos[-1]), att=float(att[-1]), first=first_below(t, e, 1e-6),
+                                pred=pred, stay=settle_time(t, pos, 1e-6), dmax=float(pos[task].max()),
+                                dmid=float(pos[window(t, 4.0, min(10.0, t[-1]))].max()) if t[-1] >= 4.0 else 0.0)
             rows.append(
                 [
                     f"{'a' if m == 1 else 'b' if m == 2 else 'c' if m == 3 else 'd' if m == 4 else '-'}: "
@@ -100,6 +102,12 @@ def planning(t_end):
         "final pos. err. (m)",
         "final att. err. (deg)",
     ]
+    # the closed form without damping: plan.eps = 1e-4 (tests/planner.rs)
+    from closed_loop_fmpy import measured_at, run_planner
+
+    r = run_planner(min(4.0, t_end), ctrl_params={"plan.feedback": 0, "plan.method": 1, "plan.eps": 1e-4},
+                    inputs=measured_at(0.83))
+    fig["undamped_first"] = first_below(r["time"], norm_rows(cols(r.as_dict(), "e_pose", 6)), 1e-6)
     return table(header, rows), fig
 
 
@@ -118,18 +126,24 @@ def tracking(t_end):
             pre = window(t, 0, min(CROSSING[0], t[-1]))
             k2 = min(int(round(2 * TC / 1e-3)), len(t) - 1)
             late = window(t, min(2 * TC, t[-1]), t[-1])
-            fig[(dist, m)] = dict(u1=float(u1.max()), e2=float(e[k2]), du1=float(du1.max()) if du1.size else 0.0)
+            tv = float(du1.sum())
+            du_late = float(du1[10:].max()) if du1.size > 10 else 0.0
+            settle5 = settle_time(t[pre], e[pre], 1e-5)
+            first6 = first_below(t, e, 1e-6)
+            fig[(dist, m)] = dict(u1=float(u1.max()), e2=float(e[k2]), tv=tv, du_late=du_late,
+                                  settle5=settle5, first6=first6, ee=float(mt["pos_err"][-1]))
             rows.append(
                 [
                     f"{'abcd'[m - 1]}: {CTRL_METHODS[m]} ({m})",
                     "D = 20 (sin t + r)" if dist else "none",
-                    ts(settle_time(t[pre], e[pre], 1e-5)),
-                    ts(settle_time(t[pre], e[pre], 1e-6)),
+                    ts(settle5),
+                    ts(first6),
                     sig3(e[k2]),
                     sig3(np.sqrt(np.mean(x[late] ** 2))),
                     sig3(s[k2]),
                     sig3(u1.max()),
-                    sig3(du1.max() if du1.size else 0.0),
+                    sig3(tv),
+                    sig3(du_late),
                     sig3(mt["peak_tau"]),
                     sig3(e[-1]),
                     sig3(mt["pos_err"][-1]),
@@ -139,16 +153,23 @@ def tracking(t_end):
         "tracker (ctrl.method)",
         "disturbance",
         "‖e‖ < 1e-5 rad on [t, 6.5 s] from (s)",
-        "‖e‖ < 1e-6 rad on [t, 6.5 s] from (s)",
+        "‖e‖ first < 1e-6 rad at (s)",
         "‖e(2 Tc)‖ (rad)",
         "RMS shape err. on [2 Tc, end] (rad)",
         "‖s(2 Tc)‖ (rad/s)",
         "peak \\|u1\\| (N m)",
-        "max \\|Δu1\\| per step (N m)",
+        "total variation of u1 (N m)",
+        "max \\|Δu1\\| per step after 10 ms (N m)",
         "peak \\|u\\| (N m)",
         "final ‖e‖ (rad)",
         "final ee pos. err. (m)",
     ]
+    # the same loop with the robot starting on the planned path (q = 0.8)
+    from closed_loop_fmpy import run_loop
+    from common import PAPER_CTRL, PAPER_PLANT
+
+    r = run_loop(t_end, plant_params={**PAPER_PLANT}, ctrl_params={**PAPER_CTRL, "plan.feedback": 0})
+    fig["on_path_ee"] = float(metrics(r.as_dict())["pos_err"][-1])
     return table(header, rows), fig
 
 
@@ -163,7 +184,8 @@ def combined(t_end):
         outside = ~window(t, *CROSSING)
         qd = np.abs(cols(d, "qd", 6))
         after = window(t, min(10.0, t[-1]), t[-1])
-        fig[dist] = dict(pos=float(pos[-1]), att=float(att[-1]), e=float(mt["joint_err"][-1]))
+        fig[dist] = dict(pos=float(pos[-1]), att=float(att[-1]), e=float(mt["joint_err"][-1]),
+                         stay=settle_time(t, pos, 1e-6), max=float(pos.max()), after=float(pos[after].max()))
         rows.append(
             [
                 "D = 20 (sin t + r)" if dist else "none (paper settings)",
@@ -200,52 +222,77 @@ def combined(t_end):
 
 
 def verdicts(pf, tf, cf):
-    """The paper's claims against the measured figures, in words."""
+    """The paper's claims against the measured figures, in words (numbers from the tables)."""
     et, pt, ft = pf[(0.8, 1)], pf[(0.8, 5)], pf[(0.8, 2)]
     et3, pt3, ft3 = pf[(0.83, 1)], pf[(0.83, 5)], pf[(0.83, 2)]
     fb_ok = all(pf[(q0, m)]["pos"] < 1e-6 and pf[(q0, m)]["att"] < 1e-3 for q0 in (0.8, 0.83) for m in (1, 2, 3, 5))
-    u = {m: tf[(False, m)]["u1"] for m in (1, 2, 3, 4)}
-    ud = {m: tf[(True, m)]["u1"] for m in (1, 2, 3, 4)}
+    lower = et["peak"] < pt["peak"] and et3["peak"] < pt3["peak"]
+    tr = {m: tf[(False, m)] for m in (1, 2, 3, 4)}
+    trd = {m: tf[(True, m)] for m in (1, 2, 3, 4)}
+    within = tr[1]["settle5"] is not None and tr[1]["settle5"] <= 2 * TC
+    u_low = all(tr[1]["u1"] < tr[m]["u1"] for m in (2, 3, 4))
+    tv_low = all(tr[1]["tv"] < tr[m]["tv"] for m in (2, 3, 4))
+    comb_ok = cf[False]["pos"] < 1e-6 and cf[False]["att"] < 1e-3
+    pct = lambda a, b: f"{100 * (b - a) / b:.0f} %"  # noqa: E731
+    first = et3["first"]
     lines = [
         "| claim (paper, MODEL-NOTES section 5) | here | verdict |",
         "|---|---|---|",
-        "| planning error converges within T_p = 5 s (Figs. 8, 13) | explicit-time, q(0) = 0.83: ‖e‖ reaches 1e-6 "
-        "where the explicit-time closed form says (table 1), well within T_p; but the pose error rises again to "
-        "a few 1e-4 m / 0.2 deg where the damped least squares is active (about 6-8.7 s, near the "
-        "free-floating near-singularity; segment 3 passes through straight near 7.37 s) and stays below "
-        "1e-6 m only from the times in table 1 | agree on the initial convergence; disagree on staying small: "
-        "the DLS damping (eps = 0.01) leaves a residual along the damped direction (MODEL-NOTES section 6) |",
-        f"| feedback planners reach 1e-6 m / 1e-3 deg, DLS only keeps its error (Figs. 8-9, 13-14) | final errors "
-        f"of every feedback planner are {'below' if fb_ok else 'NOT all below'} 1e-6 m / 1e-3 deg (explicit-time "
-        f"{sig3(et['pos'])} m, {sig3(et['att'])} deg: the damping is off at the end of the path, so each law "
-        f"converges to its own discrete-time floor); DLS only keeps {sig3(pf[(0.83, 4)]['pos'])} m with the "
-        "initial error | agree |",
-        f"| explicit-time planner has lower joint speed than predefined-time (Figs. 10, 15) | peak \\|qd_d\\| "
+        f"| planning error converges within T_p = 5 s (Figs. 8, 13) | explicit-time from q(0) = 0.83: ‖e‖ "
+        f"first below 1e-6 at {ts(first)} s; the closed form {et3['pred']:.3f} s holds without damping "
+        f"(plan.eps = 1e-4: {ts(pf['undamped_first'])} s), the damping active near the singular region "
+        f"around 1.7 s slows it; then the pose error rises again to {sig3(et3['dmid'])} m where the damped "
+        "least squares is active "
+        f"(about 6-8.7 s) and stays below 1e-6 m only from {ts(et3['stay'])} s | agree on the first "
+        "convergence (within T_p); not on staying converged: DLS damping (eps = 0.01) leaves a residual along "
+        "the damped direction (MODEL-NOTES section 6) |",
+        f"| feedback planners remove the error, DLS only keeps it (Figs. 8-9, 13-14) | final errors of the "
+        f"feedback planners are {'all below' if fb_ok else 'NOT all below'} 1e-6 m / 1e-3 deg (explicit-time "
+        f"{sig3(et['pos'])} m, {sig3(et['att'])} deg: damping is off at the end of the path, so each law reaches "
+        f"its own discrete-time floor); DLS only keeps {sig3(pf[(0.83, 4)]['pos'])} m with the initial error | "
+        f"{'agree' if fb_ok else 'disagree'} |",
+        f"| explicit-time planner: lower joint speed than predefined-time (Figs. 10, 15) | peak \\|qd_d\\| "
         f"{sig3(et['peak'])} vs {sig3(pt['peak'])} rad/s (q(0) = 0.8), {sig3(et3['peak'])} vs "
         f"{sig3(pt3['peak'])} rad/s (0.83); finite-time {sig3(ft['peak'])} / {sig3(ft3['peak'])} rad/s | "
-        f"{'agree' if et['peak'] < pt['peak'] and et3['peak'] < pt3['peak'] else 'disagree'}, but the margin to "
-        "predefined-time is small (about 1-2 %); the clear gain is over finite-time. Proportional (no explicit "
-        "time) plans slower still |",
-        "| tracking error converges within 2 T_c = 5 s (Figs. 16, 18-19) | without disturbance the explicit-time "
-        "tracker's ‖q - q_d‖ stays below 1e-6 rad from about 2 s on (table 2), predefined-time earlier (as the "
-        "paper says), finite-time chatters near 1e-6 rad, conventional only decays exponentially | agree "
-        "(without disturbance) |",
-        "| ... also under D = 20 (sin t + rand) | with the robust term k = 45, phi = 0.05 every law stays in the "
-        "boundary layer: ‖e‖ of order 1e-2 rad, no convergence to zero (table 2) | disagree: the paper's figures "
-        "show convergence; with a boundary layer phi = 0.05 (the paper gives neither k nor phi) the error "
-        "settles near (phi \\|D\\|/k / k1)^(1/(1-m)) per joint |",
-        f"| explicit-time controller needs smaller, smoother inputs than predefined-time (Fig. 17) | peak "
-        f"\\|u1\\| {sig3(u[1])} vs {sig3(u[2])} N m (finite-time {sig3(u[3])}, conventional {sig3(u[4])}) "
-        f"without D; with D {sig3(ud[1])} vs {sig3(ud[2])} N m; the peak is the first step (0.03 rad initial "
-        "error). The total peak \\|u\\| (~1.9e4 N m) is the stiffness compensation and is the same for all "
-        "laws | agree on \\|u1\\| (smallest of the four, by about 8 %), not on \\|u\\|; the feedback effort "
-        "\\|u - u_ff\\| is not an FMU output, so \\|u1\\| (no stiffness, as the paper's Fig. 17) stands in "
-        "for it |",
-        f"| combined run: position error below 1e-6 m, attitude error below 1e-3 deg (Figs. 20-21) | final "
-        f"{sig3(cf[False]['pos'])} m, {sig3(cf[False]['att'])} deg; final joint error {sig3(cf[False]['e'])} rad "
-        "(table 3). During the move the error reaches a few 1e-4 m in the damped region | agree at the end |",
-        "| combined run with D | the boundary layer again: errors of order 1e-3 m, 0.1 deg (table 3) | "
-        "(the paper shows no disturbed combined run) |",
+        f"{'agree' if lower else 'disagree'}, but by only {pct(et['peak'], pt['peak'])} / "
+        f"{pct(et3['peak'], pt3['peak'])} over predefined-time ({pct(et['peak'], ft['peak'])} / "
+        f"{pct(et3['peak'], ft3['peak'])} over finite-time); proportional (not explicit-time) plans slower "
+        "still |",
+        f"| tracking error converges within 2 T_c = 5 s (Figs. 16, 18-19) | no disturbance: explicit-time "
+        f"‖q - q_d‖ stays below 1e-5 rad from {ts(tr[1]['settle5'])} s (to 6.5 s), first below 1e-6 at "
+        f"{ts(tr[1]['first6'])} s, {sig3(tr[1]['e2'])} rad at 2 T_c; predefined-time {ts(tr[2]['settle5'])} s "
+        f"(faster, as the paper says), finite-time {ts(tr[3]['settle5'])} s but chattering near 1e-6 rad, "
+        f"conventional only exponential ({sig3(tr[4]['e2'])} rad at 2 T_c). Near segment 3's straight crossing "
+        "(7.4 s) every error rises to about 1e-5-1e-4 rad before it settles again | "
+        f"{'agree' if within else 'disagree'} (without disturbance) |",
+        f"| ... also under D = 20 (sin t + rand) | k = 45, phi = 0.05: every law stays in the boundary layer, "
+        f"‖e(2 T_c)‖ {sig3(trd[1]['e2'])} (explicit-time) to {sig3(trd[3]['e2'])} rad (finite-time), no "
+        "convergence to zero | disagree: the paper's figures show convergence; with a boundary layer phi = 0.05 "
+        "(the paper gives neither k nor phi) the error settles near (phi \\|D\\|/k / k1)^(1/(1-m)) per joint "
+        "for the explicit-time law |",
+        f"| explicit-time controller: smaller, smoother inputs than predefined-time (Fig. 17) | no disturbance: "
+        f"peak \\|u1\\| {sig3(tr[1]['u1'])} vs {sig3(tr[2]['u1'])} N m (finite-time {sig3(tr[3]['u1'])}, "
+        f"conventional {sig3(tr[4]['u1'])}), all at the first step (the 0.03 rad initial error); total "
+        f"variation of u1 {sig3(tr[1]['tv'])} vs {sig3(tr[2]['tv'])} N m (finite-time {sig3(tr[3]['tv'])}, "
+        f"conventional {sig3(tr[4]['tv'])}). With D the boundary layer dominates: peak \\|u1\\| "
+        f"{sig3(trd[1]['u1'])} vs {sig3(trd[2]['u1'])} N m, total variation {sig3(trd[1]['tv'])} vs "
+        f"{sig3(trd[2]['tv'])} N m. The total peak \\|u\\| (about 1.9e4 N m) is the stiffness compensation, "
+        f"the same for every law | {'agree' if u_low else 'disagree'} on the peak of \\|u1\\| (by "
+        f"{pct(tr[1]['u1'], tr[2]['u1'])}), {'agree' if tv_low else 'disagree'} on smoothness (total variation) "
+        "without disturbance; no difference under D; not about \\|u\\|. The feedback effort \\|u - u_ff\\| "
+        "is not an FMU output: \\|u1\\| (no stiffness term, the paper's Fig. 17) stands in for it |",
+        f"| combined run: position error below 1e-6 m, attitude error below 1e-3 deg (Figs. 20-21) | at the "
+        f"end {sig3(cf[False]['pos'])} m, {sig3(cf[False]['att'])} deg, joint error {sig3(cf[False]['e'])} rad "
+        f"(table 3); below 1e-6 m from {ts(cf[False]['stay'])} s; during the move up to "
+        f"{sig3(cf[False]['max'])} m in the damped region | {'agree' if comb_ok else 'disagree'} at the end |",
+        f"| (no paper figure) joint tracking without pose feedback | the tracking runs (table 2) end "
+        f"{sig3(tr[1]['ee'])} m off the desired end-effector position although ‖q - q_d‖ reaches "
+        f"{sig3(tr[1]['e2'])} rad: the free-floating base moves differently while the arm corrects the 0.03 rad "
+        f"initial error (non-holonomic), and the planner's own model does not see it; started on the path "
+        f"(q = 0.8) the same loop ends {sig3(tf['on_path_ee'])} m off. Pose feedback (Section 7.3) removes "
+        "this | - |",
+        f"| (no paper figure) combined run with D | the boundary layer again: {sig3(cf[True]['after'])} m at most "
+        "after the task (table 3) | - |",
     ]
     return "\n".join(lines)
 
