@@ -31,6 +31,14 @@ commands:
         run the closed loop (plant + controller, the documented Gauss-Seidel
         order of fmu_build::cosim) on already built FMUs (default target/fmu)
         with parameter overrides; prints the figures, writes the trajectory CSV
+  ssp [--fmus DIR] [--out PATH]
+        write the closed loop as an SSP 1.0 archive (SystemStructure.ssd with
+        the paper's parameter sets, resources/<Model>.fmu from DIR, default
+        target/fmu) to PATH (default target/ssp/ContinuumSpaceRobotLoop.ssp)
+  crosscheck [--fmus DIR] [--out DIR]
+        write the FMI cross-check folders DIR/fmus/2.0/cs/linux64/spacerobot/
+        <version>/<Model>/ (.fmu, _in.csv, _ref.csv, _ref.opt, README.md;
+        default DIR target/crosscheck) for the built FMUs
   help  show this text
 ";
 
@@ -156,6 +164,8 @@ fn run_cmd(cmd: &str, rest: &[String]) -> Result<(), String> {
             Ok(())
         }
         "loop" => loop_cmd(rest),
+        "ssp" => crate::ssp::cli(rest),
+        "crosscheck" => crate::crosscheck::cli(rest),
         "help" | "--help" | "-h" => {
             print!("{USAGE}");
             Ok(())

@@ -1,0 +1,361 @@
+//! The closed loop of the paper's Figure 7 as an SSP 1.0 archive
+//! (`fmu-build ssp`): `SystemStructure.ssd` plus both FMUs under
+//! `resources/`, written with the deterministic zip helper.
+//!
+//! The SSD follows the SSP 1.0 schema (namespaces
+//! `http://ssp-standard.org/SSP1/...`, checked against the normative XSD
+//! that fmpy ships, in `tests/python/test_ssp.py`) and what DNV's libcosim
+//! reads from it:
+//! - one `ssd:Component` per FMU (`type="application/x-fmu-sharedlibrary"`,
+//!   `source="resources/<Model>.fmu"`, instance names [`PLANT`] and
+//!   [`CONTROLLER`]), each declaring an `ssd:Connector` (kind input/output,
+//!   `ssc:Real`) for every connected variable: libcosim refuses a
+//!   connection whose connectors are not declared, and needs the type element;
+//! - one `ssd:Connection` per signal of Figure 7: the plant's measured outputs
+//!   ([`crate::cosim::MEASURED`]) to the controller inputs of the same names,
+//!   the controller's `tau[1..6]` to the plant's `tau[1..6]`;
+//! - an inline `ssd:ParameterBindings` / `ssv:ParameterSet` per component
+//!   with **every** parameter (causality `parameter`) of that FMU at its start
+//!   value: the paper's Table 1 (robot), Table 2 (start state, solver) and the
+//!   planner/tracker gains, equal to the FMU defaults by construction (read
+//!   from the same descriptions the modelDescription.xml is written from), so
+//!   the archive documents the whole scenario;
+//! - `ssd:DefaultExperiment startTime="0" stopTime="15"` carrying the OSP
+//!   annotation (`osp:FixedStepAlgorithm baseStepSize="0.001"`) that libcosim
+//!   takes as its master algorithm; without it (and without a step size given
+//!   by the caller) libcosim has no algorithm to run. Other tools ignore it.
+
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+use model_description::{Causality, ModelDescription, VarType};
+
+use crate::archive::{write_zip, ArchiveEntry};
+use crate::cosim::{vector_names, MEASURED};
+
+/// Name of the system and of the archive (`<SYSTEM_NAME>.ssp`).
+pub const SYSTEM_NAME: &str = "ContinuumSpaceRobotLoop";
+/// Instance (component) names in the SSD.
+pub const PLANT: &str = "plant";
+pub const CONTROLLER: &str = "controller";
+pub const PLANT_MODEL: &str = "ContinuumSpaceRobot";
+pub const CONTROLLER_MODEL: &str = "ExplicitTimeController";
+
+const NS_SSD: &str = "http://ssp-standard.org/SSP1/SystemStructureDescription";
+const NS_SSC: &str = "http://ssp-standard.org/SSP1/SystemStructureCommon";
+const NS_SSV: &str = "http://ssp-standard.org/SSP1/SystemStructureParameterValues";
+const NS_OSP: &str = "http://opensimulationplatform.com/SSP/OSPAnnotations";
+
+/// One connection: (start element, start connector, end element, end connector).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Connection {
+    pub start_element: &'static str,
+    pub start_connector: String,
+    pub end_element: &'static str,
+    pub end_connector: String,
+}
+
+/// The signals of Figure 7: plant measurements to the controller, `tau` back.
+pub fn connections() -> Vec<Connection> {
+    let mut v: Vec<Connection> = MEASURED
+        .iter()
+        .flat_map(|(n, k)| vector_names(n, *k))
+        .map(|n| Connection {
+            start_element: PLANT,
+            start_connector: n.clone(),
+            end_element: CONTROLLER,
+            end_connector: n,
+        })
+        .collect();
+    v.extend(vector_names("tau", 6).into_iter().map(|n| Connection {
+        start_element: CONTROLLER,
+        start_connector: n.clone(),
+        end_element: PLANT,
+        end_connector: n,
+    }));
+    v
+}
+
+/// XML attribute/text escaping.
+pub fn esc(s: &str) -> String {
+    let mut o = String::with_capacity(s.len());
+    for c in s.chars() {
+        match c {
+            '&' => o.push_str("&amp;"),
+            '<' => o.push_str("&lt;"),
+            '>' => o.push_str("&gt;"),
+            '"' => o.push_str("&quot;"),
+            '\'' => o.push_str("&apos;"),
+            c => o.push(c),
+        }
+    }
+    o
+}
+
+/// An `xs:double` literal that reads back to the same `f64`.
+fn dbl(x: f64) -> String {
+    format!("{x:e}")
+}
+
+/// `(name, ssv element, value literal)` of every parameter of `md`, in
+/// description order.
+pub fn parameter_values(
+    md: &ModelDescription,
+) -> Result<Vec<(String, &'static str, String)>, String> {
+    let mut out = Vec::new();
+    for v in &md.variables {
+        if v.causality != Causality::Parameter {
+            continue;
+        }
+        let missing = || format!("{}: parameter {} has no start value", md.model_name, v.name);
+        let (kind, lit) = match &v.var_type {
+            VarType::Real { start, .. } => ("Real", dbl(start.ok_or_else(missing)?)),
+            VarType::Integer { start, .. } => ("Integer", start.ok_or_else(missing)?.to_string()),
+            VarType::Boolean { start } => ("Boolean", start.ok_or_else(missing)?.to_string()),
+        };
+        out.push((v.name.clone(), kind, lit));
+    }
+    Ok(out)
+}
+
+/// Checks that `name` is a Real variable of `md` with the given causality.
+fn check_real(md: &ModelDescription, name: &str, causality: Causality) -> Result<(), String> {
+    match md.variables.iter().find(|v| v.name == name) {
+        Some(v) if v.is_real() && v.causality == causality => Ok(()),
+        Some(v) => Err(format!(
+            "{}: {name} is not a Real {causality:?} (found {:?}, {:?})",
+            md.model_name, v.causality, v.var_type
+        )),
+        None => Err(format!("{}: no variable {name:?}", md.model_name)),
+    }
+}
+
+fn component(
+    out: &mut String,
+    name: &str,
+    md: &ModelDescription,
+    connectors: &[(String, &str)],
+) -> Result<(), String> {
+    let id = &md.co_simulation.model_identifier;
+    let _ = writeln!(
+        out,
+        r#"      <ssd:Component name="{}" type="application/x-fmu-sharedlibrary" source="resources/{}.fmu" implementation="CoSimulation">"#,
+        esc(name),
+        esc(id)
+    );
+    out.push_str("        <ssd:Connectors>\n");
+    for (c, kind) in connectors {
+        let causality = if *kind == "input" {
+            Causality::Input
+        } else {
+            Causality::Output
+        };
+        check_real(md, c, causality)?;
+        let _ = writeln!(
+            out,
+            r#"          <ssd:Connector name="{}" kind="{kind}"><ssc:Real/></ssd:Connector>"#,
+            esc(c)
+        );
+    }
+    out.push_str("        </ssd:Connectors>\n");
+    out.push_str("        <ssd:ParameterBindings>\n          <ssd:ParameterBinding>\n            <ssd:ParameterValues>\n");
+    let _ = writeln!(
+        out,
+        r#"              <ssv:ParameterSet version="1.0" name="{}" description="{} defaults: the paper's values (Tables 1 and 2)">"#,
+        esc(&format!("{id}-paper")),
+        esc(id)
+    );
+    out.push_str("                <ssv:Parameters>\n");
+    for (p, kind, lit) in parameter_values(md)? {
+        let _ = writeln!(
+            out,
+            r#"                  <ssv:Parameter name="{}"><ssv:{kind} value="{}"/></ssv:Parameter>"#,
+            esc(&p),
+            esc(&lit)
+        );
+    }
+    out.push_str("                </ssv:Parameters>\n              </ssv:ParameterSet>\n");
+    out.push_str("            </ssd:ParameterValues>\n          </ssd:ParameterBinding>\n        </ssd:ParameterBindings>\n");
+    out.push_str("      </ssd:Component>\n");
+    Ok(())
+}
+
+/// `SystemStructure.ssd` for the plant and controller descriptions, with
+/// communication step `step` (s) and stop time `stop` (s) in the default
+/// experiment.
+pub fn ssd_xml(
+    plant: &ModelDescription,
+    ctrl: &ModelDescription,
+    step: f64,
+    stop: f64,
+) -> Result<String, String> {
+    let conns = connections();
+    let mut p_conn: Vec<(String, &str)> = Vec::new();
+    let mut c_conn: Vec<(String, &str)> = Vec::new();
+    for c in &conns {
+        let (start, end) = if c.start_element == PLANT {
+            (&mut p_conn, &mut c_conn)
+        } else {
+            (&mut c_conn, &mut p_conn)
+        };
+        start.push((c.start_connector.clone(), "output"));
+        end.push((c.end_connector.clone(), "input"));
+    }
+    // outputs first, then inputs, each in connection order
+    let order = |v: &mut Vec<(String, &str)>| v.sort_by_key(|(_, k)| *k != "output");
+    order(&mut p_conn);
+    order(&mut c_conn);
+
+    let mut x = String::new();
+    x.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
+    let _ = writeln!(
+        x,
+        r#"<ssd:SystemStructureDescription xmlns:ssd="{NS_SSD}" xmlns:ssc="{NS_SSC}" xmlns:ssv="{NS_SSV}" xmlns:osp="{NS_OSP}" version="1.0" name="{SYSTEM_NAME}" generationTool="fmu-build {}">"#,
+        env!("CARGO_PKG_VERSION")
+    );
+    let _ = writeln!(
+        x,
+        r#"  <ssd:System name="{SYSTEM_NAME}" description="Continuum free-floating space robot (plant) under the explicit-time planner and tracking controller: the paper's Figure 7, Section 7.3 scenario">"#
+    );
+    x.push_str("    <ssd:Elements>\n");
+    component(&mut x, PLANT, plant, &p_conn)?;
+    component(&mut x, CONTROLLER, ctrl, &c_conn)?;
+    x.push_str("    </ssd:Elements>\n    <ssd:Connections>\n");
+    for c in &conns {
+        let _ = writeln!(
+            x,
+            r#"      <ssd:Connection startElement="{}" startConnector="{}" endElement="{}" endConnector="{}"/>"#,
+            c.start_element,
+            esc(&c.start_connector),
+            c.end_element,
+            esc(&c.end_connector)
+        );
+    }
+    x.push_str("    </ssd:Connections>\n  </ssd:System>\n");
+    let _ = writeln!(
+        x,
+        r#"  <ssd:DefaultExperiment startTime="0" stopTime="{}">"#,
+        dbl(stop)
+    );
+    x.push_str(
+        "    <ssd:Annotations>\n      <ssc:Annotation type=\"com.opensimulationplatform\">\n",
+    );
+    let _ = writeln!(
+        x,
+        r#"        <osp:Algorithm><osp:FixedStepAlgorithm baseStepSize="{}"/></osp:Algorithm>"#,
+        dbl(step)
+    );
+    x.push_str("      </ssc:Annotation>\n    </ssd:Annotations>\n  </ssd:DefaultExperiment>\n");
+    x.push_str("</ssd:SystemStructureDescription>\n");
+    Ok(x)
+}
+
+fn registered(id: &str) -> Result<&'static ModelDescription, String> {
+    spacerobot::fmus::registry()
+        .iter()
+        .map(|e| (e.description)())
+        .find(|m| m.co_simulation.model_identifier == id)
+        .ok_or_else(|| format!("no registered FMU {id}"))
+}
+
+/// The archive entries: the SSD and `resources/<Model>.fmu` read from `fmu_dir`.
+pub fn ssp_entries(fmu_dir: &Path) -> Result<Vec<ArchiveEntry>, String> {
+    let plant = registered(PLANT_MODEL)?;
+    let ctrl = registered(CONTROLLER_MODEL)?;
+    let ex = plant.default_experiment.clone().unwrap_or_default();
+    let step = ex.step_size.unwrap_or(1e-3);
+    let stop = ex.stop_time.unwrap_or(15.0);
+    let mut entries = vec![ArchiveEntry::file(
+        "SystemStructure.ssd",
+        ssd_xml(plant, ctrl, step, stop)?,
+    )];
+    for id in [PLANT_MODEL, CONTROLLER_MODEL] {
+        let p = fmu_dir.join(format!("{id}.fmu"));
+        let bytes = std::fs::read(&p).map_err(|e| {
+            format!(
+                "cannot read {}: {e} (run `fmu-build build` first)",
+                p.display()
+            )
+        })?;
+        entries.push(ArchiveEntry::file(format!("resources/{id}.fmu"), bytes));
+    }
+    Ok(entries)
+}
+
+/// Writes the SSP archive to `out`; returns its path.
+pub fn write_ssp(fmu_dir: &Path, out: &Path) -> Result<PathBuf, String> {
+    let entries = ssp_entries(fmu_dir)?;
+    write_zip(out, &entries).map_err(|e| format!("cannot write {}: {e}", out.display()))?;
+    Ok(out.to_path_buf())
+}
+
+/// Parses `[--fmus DIR] [--out PATH]` (defaults `target/fmu` and
+/// `target/<default_out>`).
+pub fn fmus_out_args(
+    args: &[String],
+    cmd: &str,
+    default_out: &str,
+) -> Result<(PathBuf, PathBuf), String> {
+    let target = crate::cargo::target_dir();
+    let mut fmus = target.join("fmu");
+    let mut out = target.join(default_out);
+    let mut it = args.iter();
+    while let Some(a) = it.next() {
+        let (k, inline) = match a.split_once('=') {
+            Some((k, v)) if k.starts_with("--") => (k, Some(v.to_string())),
+            _ => (a.as_str(), None),
+        };
+        let mut value = || {
+            inline
+                .clone()
+                .or_else(|| it.next().cloned())
+                .ok_or_else(|| format!("{cmd}: {k} needs a value"))
+        };
+        match k {
+            "--fmus" => fmus = PathBuf::from(value()?),
+            "--out" => out = PathBuf::from(value()?),
+            _ => return Err(format!("{cmd}: unexpected argument {a:?}")),
+        }
+    }
+    Ok((fmus, out))
+}
+
+/// `fmu-build ssp [--fmus DIR] [--out PATH]`.
+pub fn cli(args: &[String]) -> Result<(), String> {
+    let default = format!("ssp/{SYSTEM_NAME}.ssp");
+    let (fmus, out) = fmus_out_args(args, "ssp", &default)?;
+    let p = write_ssp(&fmus, &out)?;
+    let size = std::fs::metadata(&p).map(|m| m.len()).unwrap_or(0);
+    println!("wrote {} ({size} bytes)", p.display());
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn figure7_connections() {
+        let c = connections();
+        assert_eq!(c.len(), 6 + 6 + 3 + 4 + 3 + 3 + 3 + 4 + 6);
+        assert!(c.iter().any(|c| c.start_element == CONTROLLER
+            && c.start_connector == "tau[6]"
+            && c.end_connector == "tau[6]"));
+    }
+
+    #[test]
+    fn ssd_declares_every_connector_and_the_defaults() {
+        let p = registered(PLANT_MODEL).unwrap();
+        let k = registered(CONTROLLER_MODEL).unwrap();
+        let x = ssd_xml(p, k, 1e-3, 15.0).unwrap();
+        assert!(x.contains(r#"<ssd:Connector name="ee.quat[4]" kind="output"><ssc:Real/>"#));
+        assert!(x.contains(r#"<ssd:Connector name="tau[1]" kind="input"><ssc:Real/>"#));
+        assert!(x.contains(r#"<ssv:Parameter name="plan.Tp"><ssv:Real value="5e0"/>"#));
+        assert!(x.contains(r#"<ssv:Parameter name="solver"><ssv:Integer value="2"/>"#));
+        assert!(x.contains(r#"<ssv:Parameter name="ctrl.zoh_comp"><ssv:Boolean value="true"/>"#));
+        assert!(x.contains(r#"baseStepSize="1e-3""#));
+        assert_eq!(x.matches("<ssd:Connection ").count(), connections().len());
+        // deterministic
+        assert_eq!(x, ssd_xml(p, k, 1e-3, 15.0).unwrap());
+    }
+}
