@@ -161,7 +161,8 @@ fn start_of(md: &ModelDescription, name: &str) -> Result<f64, String> {
 
 /// The plant's input table: a smooth torque profile around the torque that
 /// holds the Table 2 start (`tau_theta = k theta_start`, `k = E Ixx / l`
-/// the bending stiffness), `1 - cos(pi t)` shaped so it starts at rest;
+/// the bending stiffness), `1 - cos(pi t)` shaped so it starts at rest
+/// (`tau[2i] = k (0.8 + 0.025 i r)`, `tau[2i-1] = 0.05 i r` N m, `r = 1 - cos(pi t)`);
 /// `d[1..6] = 0`.
 pub fn plant_inputs(md: &ModelDescription) -> Result<Table, String> {
     let k = start_of(md, "rod.E")? * start_of(md, "rod.Ixx")? / start_of(md, "seg.l")?;
@@ -184,8 +185,8 @@ pub fn plant_inputs(md: &ModelDescription) -> Result<Table, String> {
             {
                 // theta joints (even): bend by up to 0.05 (segment) rad more
                 Some(i) if i % 2 == 0 => k * (q0[i - 1] + 0.025 * (i / 2) as f64 * ramp),
-                // phi joints (odd): a few N m
-                Some(i) => ((i + 1) / 2) as f64 * ramp,
+                // phi joints (odd): a tenth of a N m, the closed loop's order
+                Some(i) => 0.05 * ((i + 1) / 2) as f64 * ramp,
                 None if n.starts_with("d[") => 0.0,
                 None => return Err(format!("plant input {n}: no profile defined")),
             };
@@ -369,7 +370,7 @@ pub fn write_crosscheck(fmu_dir: &Path, out: &Path) -> Result<Vec<PathBuf>, Stri
             &pin,
             "a smooth joint-force profile: `tau[2i] = k (0.8 + 0.025 i (1 - cos(pi t)))` on the bending \
              joints (k = E Ixx / l, the torque that holds the Table 2 start), \
-             `tau[2i-1] = i (1 - cos(pi t))` N m on the bending-plane joints, `d[1..6] = 0`.",
+             `tau[2i-1] = 0.05 i (1 - cos(pi t))` N m on the bending-plane joints, `d[1..6] = 0`.",
         )?,
         write_model(
             out,
