@@ -1,0 +1,119 @@
+"""FMI cross-check artifacts (`fmu-build crosscheck`): the vendor-repository
+layout passes `python -m fmpy.cross_check.validate_vendor_repo`, the files
+fit the size limits, and fmpy re-simulating each FMU from its `_in.csv` and
+`_ref.opt` reproduces `_ref.csv`.
+
+The references are simulated by the Rust side through the `fmi` crate
+importer with the same call sequence and the same input interpolation as
+fmpy's `simulate_fmu` (inputs set at each communication point before
+fmi2DoStep, linearly interpolated between the 10 ms rows of `_in.csv` with
+fmpy's formula, outputs read after the step), so the agreement is to
+rounding: REF_RTOL of each signal's scale (it is in fact bit for bit)."""
+
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+from fmpy import read_model_description, simulate_fmu
+from fmpy.util import read_csv, read_ref_opt_file
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+from conftest import FMU_DIR, ROOT, run_fmu_build  # noqa: E402
+
+MODELS = ["ContinuumSpaceRobot", "ExplicitTimeController"]
+REF_RTOL = 1e-12  # of max(|ref|, range of ref) per signal
+
+
+def crate_version():
+    for line in (ROOT / "Cargo.toml").read_text().splitlines():
+        if line.startswith("version = "):
+            return line.split('"')[1]
+    raise AssertionError("no workspace version in Cargo.toml")
+
+
+@pytest.fixture(scope="module")
+def repo(tmp_path_factory):
+    for m in MODELS:
+        if not (FMU_DIR / f"{m}.fmu").is_file():
+            run_fmu_build("build")
+    out = tmp_path_factory.mktemp("xc")
+    run_fmu_build("crosscheck", "--fmus", FMU_DIR, "--out", out)
+    return out
+
+
+def model_dir(repo, m):
+    return repo / "fmus" / "2.0" / "cs" / "linux64" / "spacerobot" / crate_version() / m
+
+
+def test_layout(repo):
+    for m in MODELS:
+        d = model_dir(repo, m)
+        assert sorted(p.name for p in d.iterdir()) == sorted(
+            [f"{m}.fmu", f"{m}_in.csv", f"{m}_ref.csv", f"{m}_ref.opt", "README.md"]
+        )
+        assert (d / f"{m}.fmu").read_bytes() == (FMU_DIR / f"{m}.fmu").read_bytes()
+        assert (d / f"{m}.fmu").stat().st_size < 5e6
+        for f in (f"{m}_in.csv", f"{m}_ref.csv"):
+            assert (d / f).stat().st_size < 1e6, f
+        opt = read_ref_opt_file(str(d / f"{m}_ref.opt"))
+        assert (opt["StartTime"], opt["StopTime"], opt["StepSize"]) == (0.0, 2.0, 1e-3)
+
+
+def test_validate_vendor_repo(repo):
+    p = subprocess.run(
+        [sys.executable, "-m", "fmpy.cross_check.validate_vendor_repo", str(repo)],
+        capture_output=True,
+        text=True,
+    )
+    assert p.returncode == 0, p.stdout + p.stderr
+    assert "0 problems found" in p.stdout, p.stdout
+    assert "Validated 2 FMUs" in p.stdout, p.stdout
+
+
+def test_csvs_cover_inputs_and_outputs(repo):
+    """fmpy's cross-check tool reads `_in.csv` with every input and
+    `_ref.csv` with every output (fmpy.util.read_csv(variable_names=...))."""
+    for m in MODELS:
+        d = model_dir(repo, m)
+        md = read_model_description(str(d / f"{m}.fmu"))
+        ins = [v.name for v in md.modelVariables if v.causality == "input"]
+        outs = [v.name for v in md.modelVariables if v.causality == "output"]
+        inp = read_csv(str(d / f"{m}_in.csv"), variable_names=ins)
+        ref = read_csv(str(d / f"{m}_ref.csv"), variable_names=outs)
+        assert inp.size <= 1000 and ref.size <= 1000  # no size warning
+        for a in (inp, ref):
+            for n in a.dtype.names:
+                assert np.all(np.isfinite(a[n])), (m, n)
+        assert ref["time"][0] == 0.0 and ref["time"][-1] == 2.0
+        assert np.allclose(np.diff(ref["time"]), 0.01)
+
+
+@pytest.mark.parametrize("m", MODELS)
+def test_fmpy_reproduces_reference(repo, m):
+    d = model_dir(repo, m)
+    ref = read_csv(str(d / f"{m}_ref.csv"))
+    inp = read_csv(str(d / f"{m}_in.csv"))
+    opt = read_ref_opt_file(str(d / f"{m}_ref.opt"))
+    outs = list(ref.dtype.names[1:])
+    res = simulate_fmu(
+        str(d / f"{m}.fmu"),
+        start_time=opt["StartTime"],
+        stop_time=opt["StopTime"],
+        output_interval=opt["StepSize"],
+        input=inp,
+        output=outs,
+    )
+    assert len(res) == round((opt["StopTime"] - opt["StartTime"]) / opt["StepSize"]) + 1
+    idx = np.searchsorted(res["time"], ref["time"] - 1e-9)
+    assert np.allclose(res["time"][idx], ref["time"], rtol=0, atol=1e-12)
+    worst = 0.0
+    for n in outs:
+        a, b = res[n][idx], ref[n]
+        scale = max(float(np.max(np.abs(b))), float(np.ptp(b)), 1e-300)
+        err = float(np.max(np.abs(a - b))) / scale
+        assert err <= REF_RTOL, (n, err)
+        worst = max(worst, err)
+    print(f"{m}: {len(outs)} outputs, worst relative difference {worst:.3g}")
