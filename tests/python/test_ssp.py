@@ -12,7 +12,8 @@ but the plant steps with the `tau` the controller computed at the end of
 its previous step (from the plant outputs at t_{k-1}): one step of delay in
 the `tau` path, which the Rust runner (Gauss-Seidel: plant outputs ->
 controller -> tau -> plant) does not have. The comparison tolerances below
-cover that delay (see LIBCOSIM_TOL).
+cover that delay (see DELAY_ENVELOPE; measured by emulating both orders
+with fmpy, and libcosim equals the Jacobi emulation to rounding).
 
 libcosim runs in a subprocess: a model error inside it raises a C++
 exception on a worker thread and aborts the whole process."""
@@ -43,20 +44,27 @@ NS = {
 MODELS = {"plant": "ContinuumSpaceRobot", "controller": "ExplicitTimeController"}
 MEASURED = [("q", 6), ("qd", 6), ("base.r", 3), ("base.quat", 4), ("base.v", 3),
             ("base.w", 3), ("ee.r", 3), ("ee.quat", 4)]
-T_END = 1.5  # s of closed loop compared with the Rust runner
+T_END = 1.0  # s of closed loop compared with the Rust runner
 RECORD_EVERY = 10  # steps (10 ms)
 
-# libcosim (Jacobi, one step of tau delay) against the Rust runner
-# (Gauss-Seidel), FMU defaults, 1 ms steps, over T_END. Measured: see the
-# README/report; the bounds are the measured maxima times about 3.
-LIBCOSIM_TOL = {
-    "ee.r": 3e-4,  # m, max |difference| of any component
-    "q": 3e-3,  # rad, max |difference| of any joint angle
-}
-# sanity of libcosim's own run (the paper's scenario: the end-effector
-# follows the planned pose from a 0 initial error within millimetres)
-SANE_ERR_POS = 0.05  # m, bound on err.pos over the run
-SANE_Q = 10.0  # rad, bound on |q|
+# libcosim's order (Jacobi: one step of delay on tau) against the Rust
+# runner (Gauss-Seidel), FMU defaults, 1 ms steps. Measured max |difference|
+# up to t = 0.1 / 0.5 / 1.0 s: end-effector position 1.4e-5 / 1.1e-3 /
+# 8.0e-3 m, joint angles 3.3e-4 / 9.5e-3 / 4.9e-2 rad: the delay removes
+# part of what ctrl.zoh_comp compensates (the stiffness change over the held
+# step, about k h thetadot with k = 9.3e3 N m/rad), a torque bias of order
+# 1 N m the tracker only partly rejects, so the difference grows like t^2..3.
+# Bounds: (up to time, ee.r tolerance in m, q tolerance in rad), about 3x
+# the measured envelope.
+DELAY_ENVELOPE = [(0.1, 5e-5, 1e-3), (0.5, 3.5e-3, 3e-2), (1.0, 2.5e-2, 0.15)]
+# libcosim against the same Jacobi order emulated with fmpy: rounding
+# (measured 8e-15)
+JACOBI_TOL = 1e-9
+# sanity of libcosim's own run over T_END (measured: err.pos 9.7e-3 m at 1 s
+# against 1.2e-4 m for the Rust runner; |P|, |L| about 1e-6)
+SANE_ERR_POS = 0.05  # m
+SANE_MOMENTUM = 1e-4  # kg m/s and kg m2/s
+COMPARED = [f"ee.r[{i}]" for i in range(1, 4)] + [f"q[{i}]" for i in range(1, 7)]
 
 
 def names(base, n):
@@ -312,28 +320,105 @@ def test_libcosim_applies_the_ssp_parameter_set(fmus, ssp, tmp_path):
     assert abs(res["plant.base.r[1]"][0] - 0.25) < 1e-3
 
 
+def emulate(fmus, t_end, order):
+    """The closed loop with fmpy in the Gauss-Seidel order of the Rust runner
+    (`order="gs"`) or in libcosim's Jacobi order (`"jacobi"`: both FMUs step,
+    then outputs are exchanged, so the plant steps with the tau the controller
+    computed at the end of its previous step). Records COMPARED every
+    RECORD_EVERY steps after the step."""
+    from fmpy import extract, read_model_description
+    from fmpy.fmi2 import FMU2Slave
+
+    def load(m):
+        f = str(fmus / f"{m}.fmu")
+        md = read_model_description(f)
+        s = FMU2Slave(guid=md.guid, unzipDirectory=extract(f), modelIdentifier=m, instanceName=m)
+        s.instantiate()
+        return s, {v.name: v.valueReference for v in md.modelVariables}
+
+    (p, pv), (c, cv) = load(MODELS["plant"]), load(MODELS["controller"])
+    pm, cm = [pv[x] for x in measured()], [cv[x] for x in measured()]
+    ptau, ctau = [pv[x] for x in names("tau", 6)], [cv[x] for x in names("tau", 6)]
+    rec = [pv[x] for x in COMPARED]
+    for s in (p, c):
+        s.setupExperiment(startTime=0.0, stopTime=t_end)
+        s.enterInitializationMode()
+    p.exitInitializationMode()
+    c.setReal(cm, p.getReal(pm))
+    c.exitInitializationMode()
+    u = c.getReal(ctau)
+    h, n = 1e-3, int(round(t_end / 1e-3))
+    out = {"time": [], **{x: [] for x in COMPARED}}
+    for k in range(n):
+        c.setReal(cm, p.getReal(pm))
+        if order == "gs":
+            u = c.getReal(ctau)
+        p.setReal(ptau, u)
+        p.doStep(k * h, h)
+        c.doStep(k * h, h)
+        if order == "jacobi":
+            u = c.getReal(ctau)  # outputs after the step, before new inputs
+        if (k + 1) % RECORD_EVERY == 0:
+            out["time"].append((k + 1) * h)
+            for x, v in zip(COMPARED, p.getReal(rec)):
+                out[x].append(v)
+    for s in (p, c):
+        s.terminate()
+        s.freeInstance()
+    return {k: np.array(v) for k, v in out.items()}
+
+
+def rows_at(rust_csv, t):
+    idx = np.array([int(np.argmin(np.abs(rust_csv["time"] - x))) for x in t])
+    assert np.allclose(rust_csv["time"][idx], t, atol=1e-9)
+    return idx
+
+
+def check_delay_envelope(t, got, rust_csv):
+    """max |got - Rust runner| within DELAY_ENVELOPE; returns the maxima."""
+    idx = rows_at(rust_csv, t)
+    seen = {}
+    for t_max, tol_ee, tol_q in DELAY_ENVELOPE:
+        m = t <= t_max + 1e-9
+        d_ee = max(float(np.max(np.abs(got[x][m] - rust_csv[x][idx][m]))) for x in COMPARED[:3])
+        d_q = max(float(np.max(np.abs(got[x][m] - rust_csv[x][idx][m]))) for x in COMPARED[3:])
+        seen[t_max] = (d_ee, d_q)
+        assert d_ee < tol_ee and d_q < tol_q, (t_max, d_ee, d_q, tol_ee, tol_q)
+    return seen
+
+
+def test_jacobi_order_explains_the_difference(fmus, rust_csv):
+    """Without libcosim: the Gauss-Seidel emulation is the Rust runner bit
+    for bit, and the Jacobi emulation stays within the delay envelope."""
+    gs = emulate(fmus, T_END, "gs")
+    idx = rows_at(rust_csv, gs["time"])
+    for x in COMPARED:
+        assert np.max(np.abs(gs[x] - rust_csv[x][idx])) <= 1e-12, x
+    jac = emulate(fmus, T_END, "jacobi")
+    seen = check_delay_envelope(jac["time"], jac, rust_csv)
+    print("Jacobi order vs Rust runner, max |d ee.r| m, |d q| rad:", seen)
+    # the delay does change the result: the envelope is not slack everywhere
+    assert seen[T_END][0] > 1e-4
+
+
 def test_libcosim_closed_loop_matches_rust_runner(fmus, ssp, tmp_path, rust_csv):
     require_libcosim_can_initialize(fmus, ssp, tmp_path)
     p, res = run_libcosim(ssp, tmp_path)
     assert p.returncode == 0, p.stderr[-3000:]
     t = np.array(res["time"])
     assert len(t) == int(round(T_END / 1e-3)) // RECORD_EVERY
-    rt = rust_csv["time"]
-    idx = [int(np.argmin(np.abs(rt - x))) for x in t]
-    assert np.allclose(rt[idx], t, atol=1e-9)
-    worst = {}
-    for base, n in [("ee.r", 3), ("q", 6)]:
-        d = max(
-            float(np.max(np.abs(np.array(res[f"plant.{x}"]) - rust_csv[x][idx])))
-            for x in names(base, n)
-        )
-        worst[base] = d
-    print("libcosim vs Rust runner, max |difference|:", worst)
-    for k, tol in LIBCOSIM_TOL.items():
-        assert worst[k] < tol, (k, worst[k], tol)
+    got = {x: np.array(res[f"plant.{x}"]) for x in COMPARED}
+    # libcosim steps in the Jacobi order, to rounding
+    jac = emulate(fmus, T_END, "jacobi")
+    assert np.allclose(jac["time"], t, atol=1e-9)
+    for x in COMPARED:
+        assert np.max(np.abs(got[x] - jac[x])) < JACOBI_TOL, x
+    seen = check_delay_envelope(t, got, rust_csv)
+    print("libcosim vs Rust runner, max |d ee.r| m, |d q| rad:", seen)
     # physically sane on its own: finite, tracking error bounded, momentum ~ 0
     for k, v in res.items():
         if isinstance(v, list) and v and isinstance(v[0], float):
             assert all(math.isfinite(x) for x in v), k
     assert max(res["controller.err.pos"]) < SANE_ERR_POS
-    assert max(abs(x) for q in names("q", 6) for x in res[f"plant.{q}"]) < SANE_Q
+    for b in ("P", "L"):
+        assert max(abs(x) for n in names(b, 3) for x in res[f"plant.{n}"]) < SANE_MOMENTUM, b
