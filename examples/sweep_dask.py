@@ -44,7 +44,7 @@ into its own temporary folder. This file is uploaded to the workers with
 Examples::
 
     .venv/bin/python examples/sweep_dask.py --seeds 1,2,3 --tc 1.5,2.5,3.5 --t-end 15
-    .venv/bin/python examples/sweep_dask.py --mode random --n-tasks 64 --q0-offsets -0.05,0.05 \\
+    .venv/bin/python examples/sweep_dask.py --mode random --n-tasks 64 --q0-offsets=-0.05,0.05 \\
         --tp 3,7 --tc 1.5,3.5 --ctrl-m 0.2,0.4 --scheduler tcp://head:8786
 """
 
@@ -271,7 +271,8 @@ def parse_args(argv=None):
     g.add_argument("--seeds", type=ints, default=[1, 2, 3],
                    help="dist.seed values (grid) / first seed (random: seed0 + task)")
     g.add_argument("--q0-offsets", type=floats, default=[0.0],
-                   help="offsets added to the plant's q_start[1..6] (rad; Table 2: 0.8)")
+                   help="offsets added to the plant's q_start[1..6] (rad; Table 2: 0.8); "
+                   "write --q0-offsets=-0.05,0.05 for a leading minus")
     g.add_argument("--tp", type=floats, default=[5.0], help="plan.Tp values (s)")
     g.add_argument("--tc", type=floats, default=[2.5], help="ctrl.Tc values (s)")
     g.add_argument("--ctrl-m", type=floats, default=[0.3], help="ctrl.m values")
@@ -306,6 +307,13 @@ def parse_args(argv=None):
     g.add_argument("--x", default=None, choices=["dq0", "plan.Tp", "ctrl.Tc", "ctrl.m", "seed"],
                    help="x axis of the plot (default: the first swept axis)")
     a = p.parse_args(argv)
+    swept = {"plan.Tp": "--tp", "ctrl.Tc": "--tc", "ctrl.m": "--ctrl-m"}
+    for n, _ in a.ctrl:
+        if n in swept:
+            p.error(f"--ctrl {n}=...: {n} is a sweep axis, use {swept[n]}")
+    for n, _ in a.plant:
+        if n == "dist.seed" or n.startswith("q_start"):
+            p.error(f"--plant {n}=...: {n} is swept, use --seeds / --q0-offsets")
     a.csv = a.csv or a.out / "sweep.csv"
     a.png = a.png or a.out / "sweep.png"
     return a
