@@ -45,8 +45,12 @@ pub struct Opts {
     /// Disturbance amplitude `dist.amp` (rad/s2) and `dist.seed`.
     pub dist_amp: f64,
     pub seed: i32,
-    /// Print each sample as it is taken (stdout) and a progress line (stderr).
+    /// Print each sample as it is taken.
     pub verbose: bool,
+    /// Extra plant / controller parameters, set after the scheme's (so they
+    /// override it: e.g. `solver = 2` for a diagnostic RK4 run).
+    pub plant_extra: Vec<(String, f64)>,
+    pub ctrl_extra: Vec<(String, f64)>,
 }
 
 impl Default for Opts {
@@ -59,6 +63,8 @@ impl Default for Opts {
             dist_amp: 0.0,
             seed: 1,
             verbose: false,
+            plant_extra: vec![],
+            ctrl_extra: vec![],
         }
     }
 }
@@ -82,6 +88,10 @@ pub struct Sample {
     pub rss_kb: u64,
     /// Wall time since the start of stepping (s).
     pub wall: f64,
+    /// `P`, `L`, `com` themselves.
+    pub p: [f64; 3],
+    pub l: [f64; 3],
+    pub com: [f64; 3],
 }
 
 /// Result of a long run.
@@ -128,11 +138,11 @@ pub fn rss_kb() -> u64 {
         .unwrap_or(0)
 }
 
-fn norm(v: &[f64]) -> f64 {
+pub fn norm(v: &[f64]) -> f64 {
     v.iter().map(|x| x * x).sum::<f64>().sqrt()
 }
 
-fn diff_norm(a: &[f64], b: &[f64]) -> f64 {
+pub fn diff_norm(a: &[f64], b: &[f64]) -> f64 {
     a.iter()
         .zip(b)
         .map(|(x, y)| (x - y) * (x - y))
@@ -159,12 +169,14 @@ pub fn run(opts: &Opts) -> Result<Report, String> {
     let p_mom = plant.real_vrs(&mom_names)?;
     let c_err = ctrl.real_vrs(&["err.pos".to_string(), "err.att".to_string()])?;
 
-    let plant_params = vec![
+    let mut plant_params = vec![
         ("solver".to_string(), 1.0),
         ("dist.amp".to_string(), opts.dist_amp),
         ("dist.seed".to_string(), opts.seed as f64),
     ];
-    let ctrl_params = vec![("ctrl.zoh_comp".to_string(), 0.0)];
+    let mut ctrl_params = vec![("ctrl.zoh_comp".to_string(), 0.0)];
+    plant_params.extend(opts.plant_extra.iter().cloned());
+    ctrl_params.extend(opts.ctrl_extra.iter().cloned());
     plant.initialize(0.0, opts.t_end, &plant_params)?;
     plant.exit_initialization()?;
     ctrl.initialize(0.0, opts.t_end, &ctrl_params)?;
@@ -223,6 +235,9 @@ pub fn run(opts: &Opts) -> Result<Report, String> {
                 err_att: err[1],
                 rss_kb: rss_kb(),
                 wall: start.elapsed().as_secs_f64(),
+                p: [mom[0], mom[1], mom[2]],
+                l: [mom[3], mom[4], mom[5]],
+                com: [mom[6], mom[7], mom[8]],
             };
             if !mom.iter().chain(err.iter()).all(|v| v.is_finite()) && rep.non_finite.is_none() {
                 rep.non_finite = Some((t, format!("P, L, com or err not finite: {mom:?} {err:?}")));
@@ -330,6 +345,26 @@ pub fn drifts(rep: &Report) -> Vec<Drift> {
     ]
 }
 
+/// Drift rates per hour of `P`, `L`, `com` (norms of the vector changes)
+/// between the first sample at or after `from` seconds and the last sample:
+/// the rates while the controller holds the goal (after `task.T`).
+pub fn hold_rates(rep: &Report, from: f64) -> Option<(f64, [f64; 3])> {
+    let a = rep.samples.iter().find(|s| s.t >= from - 1e-9)?;
+    let b = rep.samples.last()?;
+    let dt_h = (b.t - a.t) / 3600.0;
+    if dt_h <= 0.0 {
+        return None;
+    }
+    Some((
+        a.t,
+        [
+            diff_norm(&b.p, &a.p) / dt_h,
+            diff_norm(&b.l, &a.l) / dt_h,
+            diff_norm(&b.com, &a.com) / dt_h,
+        ],
+    ))
+}
+
 /// RSS (kB) at the first sample at or after `t` simulated seconds.
 pub fn rss_at(rep: &Report, t: f64) -> u64 {
     rep.samples
@@ -342,9 +377,9 @@ pub fn rss_at(rep: &Report, t: f64) -> u64 {
 pub fn print_report(opts: &Opts, rep: &Report) {
     println!();
     println!(
-        "closed loop, paper scheme (plant solver = 1 explicit Euler, ctrl.zoh_comp = false), \
-         h = {} s, dist.amp = {}, dist.seed = {}",
-        opts.h, opts.dist_amp, opts.seed
+        "closed loop, paper scheme (plant solver = 1 explicit Euler, ctrl.zoh_comp = false, then the overrides), \
+         h = {} s, dist.amp = {}, dist.seed = {}, overrides: plant {:?}, controller {:?}",
+        opts.h, opts.dist_amp, opts.seed, opts.plant_extra, opts.ctrl_extra
     );
     println!(
         "simulated {:.1} s ({} steps) in {:.1} s wall ({:.1}x real time)",
@@ -381,6 +416,13 @@ pub fn print_report(opts: &Opts, rep: &Report) {
             d.unit
         );
     }
+    if let Some((from, r)) = hold_rates(rep, 30.0) {
+        println!(
+            "rates while holding the goal (|x(T) - x({from} s)| / (T - {from} s)): P {:.3e} N s/h, \
+             L {:.3e} N m s/h, com {:.3e} m/h",
+            r[0], r[1], r[2]
+        );
+    }
     let first = rss_at(rep, 60.0);
     let last = rep.samples.last().map_or(0, |s| s.rss_kb);
     let max = rep.samples.iter().map(|s| s.rss_kb).max().unwrap_or(0);
@@ -393,7 +435,7 @@ pub fn print_report(opts: &Opts, rep: &Report) {
 fn usage() -> ! {
     eprintln!(
         "usage: long_run [--hours H | --minutes M | --seconds S] [--sample S] [--h H] \
-         [--dist-amp A] [--seed N] [--fmus DIR] [--quiet]"
+         [--dist-amp A] [--seed N] [--fmus DIR] [--quiet] [--plant NAME=V]... [--ctrl NAME=V]..."
     );
     std::process::exit(2)
 }
@@ -418,6 +460,20 @@ fn main() {
             "--seed" => o.seed = num(it.next()) as i32,
             "--fmus" => o.fmus = PathBuf::from(it.next().unwrap_or_else(|| usage())),
             "--quiet" => o.verbose = false,
+            "--plant" | "--ctrl" => {
+                let v = it.next().unwrap_or_else(|| usage());
+                let (n, x) = v.split_once('=').unwrap_or_else(|| usage());
+                let x = match x {
+                    "true" => 1.0,
+                    "false" => 0.0,
+                    _ => x.parse().unwrap_or_else(|_| usage()),
+                };
+                if a == "--plant" {
+                    o.plant_extra.push((n.to_string(), x));
+                } else {
+                    o.ctrl_extra.push((n.to_string(), x));
+                }
+            }
             _ => usage(),
         }
     }
