@@ -27,9 +27,11 @@ deterministic; wall time is the only column that changes).
 
 Per task it collects: final end-effector position error ``|ee.r - ee_d.r|``
 (m) and attitude error (angle between ``ee.quat`` and ``ee_d.quat``, deg),
-the maximum joint tracking error ``|q - q_d|`` (phi wrapped) after ``2 T_c``
-(NaN when the run ends before ``2 T_c``) and over the whole run, the final
-joint error, peak ``|tau|``, peak ``|qd|``, wall time and a status (``ok`` or
+the maximum joint tracking error after ``2 T_c`` (NaN when the run ends
+before ``2 T_c``) and over the whole run, and the final joint error, all in
+the segments' bending coordinates ``(theta cos phi, theta sin phi)`` (a segment
+passing straight flips ``phi`` by pi, so ``|q - q_d|`` with phi wrapped would
+show a spurious error of about pi there), peak ``|tau|``, peak ``|qd|``, wall time and a status (``ok`` or
 the error message: a failing task returns its error, it does not stop the
 sweep). The results go to one CSV table (``--csv``, one row per task, floats
 written with ``repr`` so they round-trip exactly), a printed summary and one PNG
@@ -158,8 +160,17 @@ class _Instance:
                 pass
 
 
-def _wrap(a):
-    return a - 2.0 * math.pi * round(a / (2.0 * math.pi))
+def _joint_err(q, qd):
+    """Joint tracking error in the segments' bending coordinates
+    ``(theta cos phi, theta sin phi)`` (rad): ``sqrt(sum_i |b_i - b_d,i|^2)``.
+    Unlike ``|q - q_d|`` with phi wrapped, it stays meaningful when a segment
+    passes straight, where ``phi`` jumps by about pi (in the plant and in the
+    plan at slightly different times)."""
+    e = 0.0
+    for i in (0, 2, 4):
+        (p, t), (pd, td) = (q[i], q[i + 1]), (qd[i], qd[i + 1])
+        e += (t * math.cos(p) - td * math.cos(pd)) ** 2 + (t * math.sin(p) - td * math.sin(pd)) ** 2
+    return math.sqrt(e)
 
 
 def run_task(task: dict, plant_fmu, ctrl_fmu) -> dict:
@@ -208,8 +219,7 @@ def run_task(task: dict, plant_fmu, ctrl_fmu) -> dict:
                 raise FloatingPointError(f"non-finite {', '.join(bad[:4])} at t = {t:.3f} s")
             # metrics at this communication point (as fmu_build::mainjob::metrics)
             q, qd, qdes = m[I_Q:I_Q + 6], m[I_QD:I_QD + 6], c[6:12]
-            je = math.sqrt(sum((_wrap(q[i] - qdes[i]) if i % 2 == 0 else q[i] - qdes[i]) ** 2
-                               for i in range(6)))
+            je = _joint_err(q, qdes)
             jmax = max(jmax, je)
             if k >= k_2tc:
                 late = True
@@ -508,6 +518,8 @@ def plot(path: Path, rows, x=None):
                         label=f"seed {s}" if len(seeds) <= 12 else None, alpha=0.8)
         if c != "peak_tau":
             ax.set_yscale("log")
+        else:
+            ax.ticklabel_format(axis="y", useOffset=False, style="plain")
         ax.set_xlabel(x)
         ax.set_title(label, fontsize=10)
         ax.grid(True, which="both", alpha=0.3)
