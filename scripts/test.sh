@@ -8,22 +8,10 @@ cd "$(dirname "${BASH_SOURCE[0]}")/.."
 section() { printf '\n===== %s =====\n' "$*"; }
 
 section "System packages"
-need=()
-dpkg -s libclang-dev >/dev/null 2>&1 || need+=(libclang-dev)
-command -v valgrind >/dev/null 2>&1 || need+=(valgrind)
-python3 -c 'import ensurepip' >/dev/null 2>&1 || need+=(python3-venv)
-if ((${#need[@]})); then
-    if [[ $(id -u) == 0 ]] && command -v apt-get >/dev/null; then
-        echo "installing: ${need[*]}"
-        apt-get update -q
-        DEBIAN_FRONTEND=noninteractive apt-get install -y -q "${need[@]}"
-    else
-        echo "error: missing ${need[*]}; install them (needs root)" >&2
-        exit 1
-    fi
-else
-    echo "libclang-dev, valgrind and python3 venv support are present"
-fi
+EXTRA_DEBS=(valgrind)
+python3 -c 'import ensurepip' >/dev/null 2>&1 || EXTRA_DEBS+=(python3-venv)
+source scripts/deps.sh
+echo "system packages present: libclang-dev, fonts-dejavu-core, ${EXTRA_DEBS[*]}"
 
 section "Python environment (.venv)"
 python3 -c 'import sys; sys.exit(sys.version_info < (3, 11))' ||
