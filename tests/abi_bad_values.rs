@@ -61,9 +61,19 @@ fn one_clear_line(i: &Inst, func: &str, var: &str, value: Option<f64>) -> Result
     Ok(())
 }
 
+/// Every output is finite, or reading them is refused: an output that the
+/// current (huge but finite) inputs overflow makes `fmi2GetReal` an error with
+/// a log line saying which output is not finite, never a non-finite value.
 fn outputs_finite(i: &Inst) -> Result<(), String> {
     let vrs = i.fmu.real_outputs();
     let (s, v) = i.get_reals(&vrs);
+    if s == abi::ERROR
+        && i.error_lines()
+            .iter()
+            .any(|l| l.message.contains("fmi2GetReal") && l.message.contains("not finite"))
+    {
+        return Ok(());
+    }
     if !ok_status(s) {
         return Err(format!("fmi2GetReal(outputs) returned {}", status_name(s)));
     }

@@ -531,10 +531,12 @@ fn check_sequence(index: usize, ops: &[Op]) -> Result<(), TestCaseError> {
         if matches!(after, INIT | COMPLETE | FAILED | TERMINATED | ERROR) {
             let (gs, v) = f.get_outputs();
             // An output that cannot be computed for the current inputs (a huge
-            // finite input overflowing qdd) makes fmi2GetReal an error;
-            // otherwise every output is finite.
+            // finite input overflowing qdd) makes fmi2GetReal an error; before
+            // a successful initialization, parameters that describe no robot
+            // make it a warning (outputs keep their values); otherwise every
+            // output is finite.
             prop_assert!(
-                gs == 0 || gs == 3,
+                gs == 0 || gs == 1 || gs == 3,
                 "{}: fmi2GetReal(outputs) returned {gs}",
                 ctx()
             );

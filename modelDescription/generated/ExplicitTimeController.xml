@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ExplicitTimeController" guid="{279c551c-f378-7b1b-4e25-9e66e364d31d}" description="Explicit-time pose-feedback trajectory planner with dynamic-damping DLS and explicit-time terminal sliding-mode tracking controller (plus finite-time, predefined-time, proportional and conventional comparison laws) for the continuum free-floating space robot; Tang et al., Appl. Sci. 2025, 15, 2730" author="spacerobot developers" version="0.1.0" generationTool="fmu-build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ExplicitTimeController" guid="{4c3f14a4-1fde-2125-a0f8-9759797cd356}" description="Explicit-time pose-feedback trajectory planner with dynamic-damping DLS and explicit-time terminal sliding-mode tracking controller (plus finite-time, predefined-time, proportional and conventional comparison laws) for the continuum free-floating space robot; Tang et al., Appl. Sci. 2025, 15, 2730" author="spacerobot developers" version="0.1.0" generationTool="fmu-build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ExplicitTimeController" canHandleVariableCommunicationStepSize="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -138,16 +138,16 @@
       <Real unit="m" start="0.8799480390600224"/>
     </ScalarVariable>
     <ScalarVariable name="ee.quat[1]" valueReference="28" description="Measured end-effector attitude quaternion (w, x, y, z)" causality="input" variability="continuous">
-      <Real start="0.36235775447667334"/>
+      <Real start="0.36235775447667345"/>
     </ScalarVariable>
     <ScalarVariable name="ee.quat[2]" valueReference="29" description="Measured end-effector attitude quaternion (w, x, y, z)" causality="input" variability="continuous">
       <Real start="-0.6686039152750138"/>
     </ScalarVariable>
     <ScalarVariable name="ee.quat[3]" valueReference="30" description="Measured end-effector attitude quaternion (w, x, y, z)" causality="input" variability="continuous">
-      <Real start="0.649357884567166"/>
+      <Real start="0.6493578845671661"/>
     </ScalarVariable>
     <ScalarVariable name="ee.quat[4]" valueReference="31" description="Measured end-effector attitude quaternion (w, x, y, z)" causality="input" variability="continuous">
-      <Real start="-4.151273269797162e-17"/>
+      <Real start="-0"/>
     </ScalarVariable>
     <ScalarVariable name="tau[1]" valueReference="32" description="Joint force command, conjugate to q" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>

@@ -116,6 +116,9 @@ use nalgebra::{Quaternion, UnitQuaternion, Vector3, Vector6, SVD};
 use std::f64::consts::PI;
 use std::fmt;
 
+/// Most internal Euler steps one `advance` may take (a longer step is an error).
+pub const MAX_INTERNAL_STEPS: u64 = 1_000_000;
+
 /// Number of `f64`s of the planner's serialized state (module doc).
 pub const STATE_LEN: usize = 1 + 6 + 3 + 4 + 3 + 4 + 3 + 4 + 3;
 
@@ -384,10 +387,24 @@ pub fn dls_gain_bound(lambda_max: f64, eps: f64) -> f64 {
     best
 }
 
-/// `DLS(J) y` (eq. 61) and the smallest singular value of `J`.
+/// Most iterations of the SVD (nalgebra's `SVD::new` does not stop on a
+/// non-finite matrix); 6x6 Jacobians converge in a few dozen.
+const SVD_MAX_ITERATIONS: usize = 1000;
+
+/// `DLS(J) y` (eq. 61) and the smallest singular value of `J`. A non-finite
+/// `J` or `y`, or an SVD that does not converge, gives NaN (the caller reports
+/// a non-finite result).
 pub fn dls_solve(j: &Matrix6, y: &Vector6<f64>, lambda_max: f64, eps: f64) -> (Vector6<f64>, f64) {
-    let svd = SVD::new(*j, true, true);
-    let (u, vt) = (svd.u.unwrap(), svd.v_t.unwrap());
+    let nan = (Vector6::repeat(f64::NAN), f64::NAN);
+    if j.iter().chain(y.iter()).any(|v| !v.is_finite()) {
+        return nan;
+    }
+    let Some(svd) = SVD::try_new(*j, true, true, f64::EPSILON, SVD_MAX_ITERATIONS) else {
+        return nan;
+    };
+    let (Some(u), Some(vt)) = (svd.u, svd.v_t) else {
+        return nan;
+    };
     let mut out = Vector6::zeros();
     let mut smin = f64::INFINITY;
     for i in 0..6 {
@@ -762,7 +779,14 @@ impl Planner {
         }
         let (mut st, inputs, traj) = self.state.ok_or(PlannerError::NotInitialized)?;
         let fb = self.params.feedback == Feedback::Measured;
-        let n = (h / self.params.h_max - 1e-9).ceil().max(1.0) as u64;
+        let needed = (h / self.params.h_max - 1e-9).ceil().max(1.0);
+        if !(needed <= MAX_INTERNAL_STEPS as f64) {
+            return Err(PlannerError::Param(
+                "plan.h_max (internal steps per communication step)",
+                needed,
+            ));
+        }
+        let n = needed as u64;
         let dt = h / n as f64;
         let mut model0: Option<Pose> = None;
         for i in 0..n {

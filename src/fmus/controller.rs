@@ -90,7 +90,7 @@ fn default_ee_pose() -> (Vector3<f64>, [f64; 4]) {
     let ee = &data.frames[3];
     (
         ee.p,
-        so3::quat_wxyz_positive(&UnitQuaternion::from_matrix(&ee.r)),
+        so3::quat_wxyz_positive(&crate::control::attitude::quat_from_rotation_matrix(&ee.r)),
     )
 }
 
@@ -435,9 +435,7 @@ pub struct Controller {
 }
 
 fn bad(name: &str, value: f64, why: &str) -> ModelError {
-    ModelError::error(format!(
-        "fmi2ExitInitializationMode: parameter {name} = {value} {why}"
-    ))
+    ModelError::error(format!("parameter {name} = {value} {why}"))
 }
 
 impl Controller {
@@ -527,9 +525,7 @@ impl Controller {
             ));
         }
         if (n - 1.0).abs() > 1e-3 {
-            log.warning(&format!(
-                "fmi2ExitInitializationMode: task.quat_goal has norm {n}, normalized"
-            ));
+            log.warning(&format!("task.quat_goal has norm {n}, normalized"));
         }
         let task = TaskParams {
             r_goal: vals.vec::<3>(v.r_goal),
@@ -575,50 +571,65 @@ impl Controller {
         Ok((robot, plan, task, ctrl))
     }
 
-    fn measured_base(&self) -> BaseState {
-        let v = vrs();
-        let q = self.vals.vec::<4>(v.base_quat);
-        BaseState {
-            r: self.vals.vec::<3>(v.base_r),
-            q: UnitQuaternion::from_quaternion(Quaternion::new(q[0], q[1], q[2], q[3])),
-            v: self.vals.vec::<3>(v.base_v),
-            w: self.vals.vec::<3>(v.base_w),
+    /// The measured quaternion input `name` (first vr `vr`), normalized; a
+    /// zero one is an error (it is no rotation). Scaled first, so tiny and
+    /// huge finite inputs normalize exactly.
+    fn measured_quat(&self, vr: u32, name: &str) -> ModelResult<UnitQuaternion<f64>> {
+        let q = self.vals.vec::<4>(vr);
+        let scale = q.amax();
+        if !(scale > 0.0 && scale.is_finite()) {
+            return Err(ModelError::error(format!(
+                "input {name} = {:?} is not a rotation (zero norm)",
+                q.as_slice()
+            )));
         }
+        let q = q / scale;
+        Ok(UnitQuaternion::from_quaternion(Quaternion::new(
+            q[0], q[1], q[2], q[3],
+        )))
     }
 
-    fn measured_ee(&self) -> Pose {
+    fn measured_base(&self) -> ModelResult<BaseState> {
         let v = vrs();
-        let q = self.vals.vec::<4>(v.ee_quat);
-        Pose::new(
+        Ok(BaseState {
+            r: self.vals.vec::<3>(v.base_r),
+            q: self.measured_quat(v.base_quat, "base.quat")?,
+            v: self.vals.vec::<3>(v.base_v),
+            w: self.vals.vec::<3>(v.base_w),
+        })
+    }
+
+    fn measured_ee(&self) -> ModelResult<Pose> {
+        let v = vrs();
+        Ok(Pose::new(
             self.vals.vec::<3>(v.ee_r),
-            UnitQuaternion::from_quaternion(Quaternion::new(q[0], q[1], q[2], q[3])),
-        )
+            self.measured_quat(v.ee_quat, "ee.quat")?,
+        ))
     }
 
     /// `check_reach`: reject a goal beyond the arm's reach from the mount at the
     /// measured base (at initialization; not when restoring a saved state).
     fn build_running(&self, log: &mut dyn ModelLog, check_reach: bool) -> ModelResult<Running> {
         let (robot, plan, task, ctrl) = self.parameters(log)?;
-        let base = self.measured_base();
+        let base = self.measured_base()?;
         let mount = base.r + base.q * robot.mount;
         let dist = (task.r_goal - mount).norm();
         if check_reach && dist > robot.arm_length() {
             return Err(ModelError::error(format!(
-                "fmi2ExitInitializationMode: parameter task.r_goal = [{}, {}, {}] is {dist} m from the arm's mount, farther than the arm's length {} m",
+                "parameter task.r_goal = [{}, {}, {}] is {dist} m from the arm's mount, farther than the arm's length {} m",
                 task.r_goal.x,
                 task.r_goal.y,
                 task.r_goal.z,
                 robot.arm_length()
             )));
         }
-        let mut planner = Planner::new(plan, robot.clone())
-            .map_err(|e| ModelError::error(format!("fmi2ExitInitializationMode: {e}")))?;
-        let tracker = Tracker::new(ctrl, robot)
-            .map_err(|e| ModelError::error(format!("fmi2ExitInitializationMode: {e}")))?;
+        let mut planner =
+            Planner::new(plan, robot.clone()).map_err(|e| ModelError::error(format!("{e}")))?;
+        let tracker = Tracker::new(ctrl, robot).map_err(|e| ModelError::error(format!("{e}")))?;
         let q = self.vals.vec::<6>(vrs().q);
         planner
             .init(&Pose::new(base.r, base.q), &q, &task)
-            .map_err(|e| ModelError::error(format!("fmi2ExitInitializationMode: {e}")))?;
+            .map_err(|e| ModelError::error(format!("{e}")))?;
         Ok(Running {
             planner,
             tracker,
@@ -633,8 +644,8 @@ impl Controller {
             return Ok(());
         }
         let v = *vrs();
-        let ee = self.measured_ee();
-        let base = self.measured_base();
+        let ee = self.measured_ee()?;
+        let base = self.measured_base()?;
         let q = self.vals.vec::<6>(v.q);
         let qd = self.vals.vec::<6>(v.qd);
         let Some(run) = self.run.as_deref_mut() else {
@@ -649,6 +660,21 @@ impl Controller {
             .tracker
             .evaluate(&q, &qd, &base, &po.q_d, &po.qd_d, &po.qdd_d, run.h_prev)
             .map_err(|e| ModelError::error(format!("tracker at t = {t}: {e}")))?;
+        let finite = po
+            .q_d
+            .iter()
+            .chain(po.qd_d.iter())
+            .chain(po.qdd_d.iter())
+            .chain(po.e_pose.iter())
+            .chain(to.s.iter())
+            .chain(to.u.iter())
+            .chain([po.err_pos, po.err_att].iter())
+            .all(|x| x.is_finite());
+        if !finite {
+            return Err(ModelError::error(format!(
+                "planner/tracker outputs at t = {t} are not finite for the current inputs"
+            )));
+        }
         let vals = &mut self.vals;
         vals.set_slice(v.tau, to.u.as_slice());
         vals.set_slice(v.q_d, po.q_d.as_slice());
@@ -690,7 +716,12 @@ impl FmuModel for Controller {
 
     fn update_outputs(&mut self) -> ModelResult {
         if self.run.is_some() {
-            return self.refresh_outputs();
+            return self.refresh_outputs().map_err(|e| {
+                ModelError::error(format!(
+                    "the outputs are not finite for the current inputs: {}",
+                    e.message
+                ))
+            });
         }
         // Initialization mode: the outputs the current parameters and inputs
         // give at the start (computed on a copy); a warning if they cannot be.
@@ -708,10 +739,7 @@ impl FmuModel for Controller {
         if let Err(e) = computed {
             return Err(ModelError {
                 status: crate::fmi::ModelStatus::Warning,
-                message: format!(
-                    "fmi2GetReal: outputs not computed in initialization mode: {}",
-                    e.message
-                ),
+                message: format!("outputs not computed in initialization mode: {}", e.message),
             });
         }
         for var in &description().variables {
@@ -766,31 +794,23 @@ impl FmuModel for Controller {
         self.dirty = true;
         if let Err(e) = self.refresh_outputs() {
             (self.run, self.vals) = prev;
-            return Err(ModelError::error(format!(
-                "fmi2ExitInitializationMode: {}",
-                e.message
-            )));
+            return Err(ModelError::error(format!("{}", e.message)));
         }
-        log.event(
-            "fmi2ExitInitializationMode: planner and tracker initialized from the measured state",
-        );
+        log.event("planner and tracker initialized from the measured state");
         Ok(())
     }
 
     fn do_step(&mut self, t: f64, h: f64, _log: &mut dyn ModelLog) -> ModelResult {
         // outputs at t must be those of the inputs held over the step
-        self.refresh_outputs().map_err(|e| {
-            ModelError::error(format!("fmi2DoStep(t = {t}, h = {h}): {}", e.message))
-        })?;
-        let ee = self.measured_ee();
+        self.refresh_outputs()
+            .map_err(|e| ModelError::error(format!("at t = {t}, h = {h}: {}", e.message)))?;
+        let ee = self.measured_ee()?;
         let Some(run) = self.run.as_deref_mut() else {
-            return Err(ModelError::error(
-                "fmi2DoStep: the model is not initialized",
-            ));
+            return Err(ModelError::error("the model is not initialized"));
         };
-        run.planner.advance(t, h, &ee).map_err(|e| {
-            ModelError::error(format!("fmi2DoStep(t = {t}, h = {h}): planner: {e}"))
-        })?;
+        run.planner
+            .advance(t, h, &ee)
+            .map_err(|e| ModelError::error(format!("at t = {t}, h = {h}: planner: {e}")))?;
         run.h_prev = h;
         run.t = t + h;
         self.dirty = true;
@@ -816,9 +836,8 @@ impl FmuModel for Controller {
     }
 
     fn deserialize(&mut self, buf: &[u8]) -> ModelResult {
-        let bad = || {
-            ModelError::error("fmi2DeSerializeFMUstate: the controller state in the buffer is malformed or truncated")
-        };
+        let bad =
+            || ModelError::error("the controller state in the buffer is malformed or truncated");
         let mut b = buf;
         let vals = bytes::get_f64s(&mut b, Some(self.vals.0.len())).ok_or_else(bad)?;
         let misc = bytes::get_f64s(&mut b, None).ok_or_else(bad)?;

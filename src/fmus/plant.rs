@@ -18,7 +18,7 @@ use crate::model::{
     Model, Vector12,
 };
 use model_description::{DefaultExperiment, ModelDescription};
-use nalgebra::{UnitQuaternion, Vector2, Vector3, Vector6};
+use nalgebra::{Vector2, Vector3, Vector6};
 use std::sync::OnceLock;
 
 pub const MODEL_IDENTIFIER: &str = "ContinuumSpaceRobot";
@@ -352,11 +352,7 @@ impl Plant {
         if vals.get(v.zero_momentum) != 0.0 {
             compute_all(&model, &mut data, &cfg, &nu);
             let v0 = base_velocity_for_momentum(&data, &Vector3::zeros(), &Vector3::zeros(), &xd)
-                .ok_or_else(|| {
-                ModelError::error(
-                    "fmi2ExitInitializationMode: the base momentum matrix H0 is singular",
-                )
-            })?;
+                .ok_or_else(|| ModelError::error("the base momentum matrix H0 is singular"))?;
             nu.fixed_rows_mut::<6>(0).copy_from(&v0);
         } else {
             nu.fixed_rows_mut::<3>(0)
@@ -405,7 +401,7 @@ impl Plant {
         vals.set_slice(v.ee_r, ee.p.as_slice());
         vals.set_slice(
             v.ee_quat,
-            &so3::quat_wxyz_positive(&UnitQuaternion::from_matrix(&ee.r)),
+            &so3::quat_wxyz_positive(&crate::control::attitude::quat_from_rotation_matrix(&ee.r)),
         );
         vals.set_slice(v.ee_v, ee.v.as_slice());
         vals.set_slice(v.ee_w, ee.w.as_slice());
@@ -435,15 +431,20 @@ impl Plant {
         let dq = self.vals.vec::<6>(v.d);
         let (tau, delta) = joint_input(&cfg.x, &tau_q, &dq, &run.phi_last, run.theta_reg);
         compute_all(&run.model, &mut run.data, &cfg, &nu);
-        let nud = forward_dynamics(&run.model, &mut run.data, &cfg, &tau, &delta)
-            .map_err(|e| ModelError::error(format!("qdd: forward dynamics failed: {e:?}")))?;
+        let nud = forward_dynamics(&run.model, &mut run.data, &cfg, &tau, &delta).map_err(|e| {
+            ModelError::error(format!(
+                "qdd is not finite for the current inputs tau = {:?}, d = {:?} (forward dynamics: {e:?})",
+                tau_q.as_slice(),
+                dq.as_slice()
+            ))
+        })?;
         let xd = nu.fixed_rows::<6>(6).into_owned();
         let xdd = nud.fixed_rows::<6>(6).into_owned();
         let qd = self.vals.vec::<6>(v.qd);
         let qdd = paper_accel_from_bending(&cfg.x, &xd, &xdd, &qd);
         if qdd.iter().any(|a| !a.is_finite()) {
             return Err(ModelError::error(format!(
-                "fmi2GetReal: qdd is not finite for the current inputs tau = {:?}, d = {:?}",
+                "qdd is not finite for the current inputs tau = {:?}, d = {:?}",
                 tau_q.as_slice(),
                 dq.as_slice()
             )));
@@ -470,10 +471,7 @@ impl Plant {
         if let Err(e) = computed {
             return Err(ModelError {
                 status: crate::fmi::ModelStatus::Warning,
-                message: format!(
-                    "fmi2GetReal: outputs not computed in initialization mode: {}",
-                    e.message
-                ),
+                message: format!("outputs not computed in initialization mode: {}", e.message),
             });
         }
         for var in &description().variables {
@@ -593,21 +591,19 @@ impl FmuModel for Plant {
         next.run = Some(Box::new(run));
         next.write_outputs()?;
         next.update_qdd()
-            .map_err(|e| ModelError::error(format!("fmi2ExitInitializationMode: {}", e.message)))?;
+            .map_err(|e| ModelError::error(format!("{}", e.message)))?;
         if let Some(var) = description()
             .variables
             .iter()
             .find(|var| !next.vals.get(var.value_reference).is_finite())
         {
             return Err(ModelError::error(format!(
-                "fmi2ExitInitializationMode: the initial state gives a non-finite {} (check q_start, qd_start, base.*_start)",
+                "the initial state gives a non-finite {} (check q_start, qd_start, base.*_start)",
                 var.name
             )));
         }
         *self = next;
-        log.event(&format!(
-            "fmi2ExitInitializationMode: {bodies} bodies, solver {solver:?}"
-        ));
+        log.event(&format!("{bodies} bodies, solver {solver:?}"));
         Ok(())
     }
 
@@ -619,9 +615,7 @@ impl FmuModel for Plant {
         let seed = self.vals.get(v.dist_seed) as i32;
         let t_start = self.t_start;
         let Some(run) = self.run.as_deref_mut() else {
-            return Err(ModelError::error(
-                "fmi2DoStep: the model is not initialized",
-            ));
+            return Err(ModelError::error("the model is not initialized"));
         };
         let phi_last = run.phi_last;
         let theta_reg = run.theta_reg;
@@ -650,7 +644,7 @@ impl FmuModel for Plant {
                 IntegrationError::StepSizeCollapse { .. } => "adaptive step size collapsed",
                 _ => "integration failed",
             };
-            ModelError::error(format!("fmi2DoStep(t = {t}, h = {h}): {what}: {e}"))
+            ModelError::error(format!("at t = {t}, h = {h}: {what}: {e}"))
         })?;
         let x_max = (0..3)
             .map(|i| Vector2::new(y.0[7 + 2 * i], y.0[8 + 2 * i]).norm())
@@ -658,7 +652,7 @@ impl FmuModel for Plant {
         let nu_max = y.nu().amax();
         if !(x_max < DIVERGED && nu_max < DIVERGED) {
             return Err(ModelError::error(format!(
-                "fmi2DoStep(t = {t}, h = {h}): the state diverged (largest bending angle {x_max:e} rad, largest generalized speed {nu_max:e}); the state is left at t = {t}"
+                "at t = {t}, h = {h}: the state diverged (largest bending angle {x_max:e} rad, largest generalized speed {nu_max:e}); the state is left at t = {t}"
             )));
         }
         run.y = y;
@@ -671,7 +665,7 @@ impl FmuModel for Plant {
         run.phi_last = [q[0], q[2], q[4]];
         if run.settings.solver == Solver::Adaptive {
             log.event(&format!(
-                "fmi2DoStep(t = {t}, h = {h}): {} steps, {} rejected",
+                "at t = {t}, h = {h}: {} steps, {} rejected",
                 stats.steps, stats.rejected
             ));
         }
@@ -701,11 +695,7 @@ impl FmuModel for Plant {
     }
 
     fn deserialize(&mut self, buf: &[u8]) -> ModelResult {
-        let bad = || {
-            ModelError::error(
-                "fmi2DeSerializeFMUstate: the plant state in the buffer is malformed or truncated",
-            )
-        };
+        let bad = || ModelError::error("the plant state in the buffer is malformed or truncated");
         let mut b = buf;
         let vals = bytes::get_f64s(&mut b, Some(self.vals.0.len())).ok_or_else(bad)?;
         let misc = bytes::get_f64s(&mut b, None).ok_or_else(bad)?;

@@ -23,6 +23,7 @@ fn world_inertia(r: &Matrix3<f64>, i: &Vector3<f64>) -> Matrix3<f64> {
 /// zero beyond the body's segment; only the upper triangle of the joint block
 /// is accumulated.
 pub fn crba(model: &Model, data: &mut Data) {
+    data.computed_for = None;
     crba_rows(model, data, true)
 }
 
@@ -30,6 +31,7 @@ pub fn crba(model: &Model, data: &mut Data) {
 /// all that momentum and the generalized Jacobian need (eqs. 31-33); the joint
 /// block `M_qq` of `data.mass` is left as it was.
 pub fn crba_momentum(model: &Model, data: &mut Data) {
+    data.computed_for = None;
     crba_rows(model, data, false)
 }
 
@@ -96,6 +98,7 @@ fn crba_rows(model: &Model, data: &mut Data, joint_block: bool) {
 /// equals Lagrange's `Mdot nu - d/dqbar(nu^T M nu)/2` mapped to the
 /// quasi-velocities). Needs [`forward_kinematics`] with the same `nu`.
 pub fn bias_forces(model: &Model, data: &mut Data) {
+    data.computed_for = None;
     let p = &model.params;
     let i0 = world_inertia(&data.r0, &p.base_inertia);
     let w0 = data.frames[0].w;
@@ -118,10 +121,28 @@ pub fn bias_forces(model: &Model, data: &mut Data) {
 }
 
 /// Kinematics, `M` and `C nu` in one call (everything the dynamics needs).
+/// Skips the work when `data` already holds the results for exactly this
+/// `(cfg, nu)` (an integrator step starts where the outputs were computed).
 pub fn compute_all(model: &Model, data: &mut Data, cfg: &Configuration, nu: &Vector12) {
+    let mut key = [0u64; 25];
+    let q = cfg.q0.quaternion();
+    let quat = [q.w, q.i, q.j, q.k];
+    let vals = cfg
+        .r0
+        .iter()
+        .chain(quat.iter())
+        .chain(cfg.x.iter())
+        .chain(nu.iter());
+    for (k, v) in key.iter_mut().zip(vals) {
+        *k = v.to_bits();
+    }
+    if data.computed_for == Some(key) {
+        return;
+    }
     forward_kinematics(model, data, cfg, nu);
     crba(model, data);
     bias_forces(model, data);
+    data.computed_for = Some(key);
 }
 
 /// Why a dynamics evaluation has no answer.

@@ -100,6 +100,7 @@ fn propagate(
 /// `Jdot nu` of the base frame, every body and every segment frame (the
 /// end effector is `data.frames[3]`).
 pub fn forward_kinematics(model: &Model, data: &mut Data, cfg: &Configuration, nu: &Vector12) {
+    data.computed_for = None;
     let l = model.params.seg_length;
     let r0 = cfg.q0.to_rotation_matrix().into_inner();
     data.r0 = r0;

@@ -137,6 +137,10 @@ pub struct Data {
     pub nu_dot: Vector12,
     /// Joint part of the last generalized joint force applied (elastic force included).
     pub joint_force: Vector6<f64>,
+    /// The `(configuration, nu)` that `mass` and `bias` were last computed for
+    /// by [`super::dynamics::compute_all`] (bit patterns); any other algorithm
+    /// that writes the workspace clears it.
+    pub computed_for: Option<[u64; 25]>,
 }
 
 impl Data {
@@ -150,6 +154,7 @@ impl Data {
             bias: Vector12::zeros(),
             nu_dot: Vector12::zeros(),
             joint_force: Vector6::zeros(),
+            computed_for: None,
         }
     }
 }
