@@ -20,11 +20,16 @@ fn main() {
         .unwrap_or(10_000);
     let started = std::time::Instant::now();
     for fmu in abi::fmus() {
-        let inputs: Vec<u32> = fmu
+        let real_inputs: Vec<_> = fmu
             .inputs()
-            .iter()
+            .into_iter()
             .filter(|v| abi::ty(v) == abi::Ty::Real)
-            .map(|v| v.value_reference)
+            .collect();
+        let inputs: Vec<u32> = real_inputs.iter().map(|v| v.value_reference).collect();
+        // values near the start values (a zero measured quaternion is rightly refused)
+        let starts: Vec<f64> = real_inputs
+            .iter()
+            .map(|v| abi::start(v).unwrap_or(0.0))
             .collect();
         let mut calls = 0u64;
         // life cycles
@@ -37,7 +42,10 @@ fn main() {
             assert!(ok_status(i.enter_init()));
             assert!(ok_status(i.exit_init()));
             for k in 0..3 {
-                let vals = vec![0.1 * (k as f64 + n as f64 % 7.0); inputs.len()];
+                let vals: Vec<f64> = starts
+                    .iter()
+                    .map(|s0| s0 + 0.01 * (k as f64 + n as f64 % 7.0))
+                    .collect();
                 assert!(ok_status(i.set_reals(&inputs, &vals)));
                 let s = i.step(1e-3);
                 assert!(ok_status(s), "{:?}", i.lines());
