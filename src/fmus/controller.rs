@@ -13,7 +13,7 @@ use crate::control::tracker::{BaseState, TrackMethod, Tracker, TrackerParams};
 use crate::fmi::{FmuModel, ModelError, ModelLog, ModelResult};
 use crate::model::coords::bending_from_paper;
 use crate::model::{forward_kinematics, so3, Configuration, Data, Model, Params, Vector12};
-use model_description::{DefaultExperiment, ModelDescription};
+use model_description::ModelDescription;
 use nalgebra::{Quaternion, UnitQuaternion, Vector3, Vector6};
 use std::sync::OnceLock;
 
@@ -370,24 +370,14 @@ fn build() -> (ModelDescription, ControllerVrs) {
             vec![]
         }
     });
-    let md = ModelDescription {
-        model_name: MODEL_IDENTIFIER.to_string(),
-        guid: String::new(),
-        description: "Explicit-time pose-feedback trajectory planner with dynamic-damping DLS and explicit-time terminal \
+    let md = t.into_description(
+        MODEL_IDENTIFIER,
+        "Explicit-time pose-feedback trajectory planner with dynamic-damping DLS and explicit-time terminal \
                       sliding-mode tracking controller (plus finite-time, predefined-time, proportional and conventional \
-                      comparison laws) for the continuum free-floating space robot; Tang et al., Appl. Sci. 2025, 15, 2730"
-            .to_string(),
-        author: "spacerobot developers".to_string(),
-        version: env!("CARGO_PKG_VERSION").to_string(),
-        generation_tool: format!("fmu-build {}", env!("CARGO_PKG_VERSION")),
-        co_simulation: crate::fmi::co_simulation_capabilities(MODEL_IDENTIFIER),
-        units: super::vars::units(&t.vars),
-        log_categories: crate::fmi::log_categories(),
-        default_experiment: Some(DefaultExperiment { start_time: Some(0.0), stop_time: Some(15.0), tolerance: None, step_size: Some(1e-3) }),
-        variables: t.vars,
+                      comparison laws) for the continuum free-floating space robot; Tang et al., Appl. Sci. 2025, 15, 2730",
         model_structure,
-    };
-    (md.with_guid(), vrs)
+    );
+    (md, vrs)
 }
 
 fn table() -> &'static (ModelDescription, ControllerVrs) {

@@ -4,7 +4,7 @@
 //! writes the outputs. No physics and no FMI rules live here.
 
 use super::robot_params::{self, RobotParamVrs};
-use super::vars::{self, bytes, Table, Values, U};
+use super::vars::{bytes, Table, Values, U};
 use crate::fmi::{FmuModel, ModelError, ModelLog, ModelResult};
 use crate::model::coords::{
     bending_from_paper, bending_rates_from_paper, force_to_bending, paper_accel_from_bending,
@@ -17,7 +17,7 @@ use crate::model::{
     compute_all, forward_dynamics, kinetic_energy, potential_energy, so3, Configuration, Data,
     Model, Vector12,
 };
-use model_description::{DefaultExperiment, ModelDescription};
+use model_description::ModelDescription;
 use nalgebra::{Vector2, Vector3, Vector6};
 use std::sync::OnceLock;
 
@@ -222,23 +222,13 @@ fn build() -> (ModelDescription, PlantVrs) {
             vec![]
         }
     });
-    let md = ModelDescription {
-        model_name: MODEL_IDENTIFIER.to_string(),
-        guid: String::new(),
-        description: "Free-floating satellite with a three-segment cable-driven continuum arm (piecewise constant curvature, \
-                      Lagrangian dynamics, free base with momentum conservation); Tang et al., Appl. Sci. 2025, 15, 2730"
-            .to_string(),
-        author: "spacerobot developers".to_string(),
-        version: env!("CARGO_PKG_VERSION").to_string(),
-        generation_tool: format!("fmu-build {}", env!("CARGO_PKG_VERSION")),
-        co_simulation: crate::fmi::co_simulation_capabilities(MODEL_IDENTIFIER),
-        units: vars::units(&t.vars),
-        log_categories: crate::fmi::log_categories(),
-        default_experiment: Some(DefaultExperiment { start_time: Some(0.0), stop_time: Some(15.0), tolerance: None, step_size: Some(1e-3) }),
-        variables: t.vars,
+    let md = t.into_description(
+        MODEL_IDENTIFIER,
+        "Free-floating satellite with a three-segment cable-driven continuum arm (piecewise constant curvature, \
+                      Lagrangian dynamics, free base with momentum conservation); Tang et al., Appl. Sci. 2025, 15, 2730",
         model_structure,
-    };
-    (md.with_guid(), vrs)
+    );
+    (md, vrs)
 }
 
 fn table() -> &'static (ModelDescription, PlantVrs) {

@@ -200,6 +200,39 @@ impl Table {
     }
 }
 
+impl Table {
+    /// The FMU's modelDescription from this table: the layer's capabilities
+    /// and log categories, the units the variables use, the default experiment
+    /// both FMUs share (0 to 15 s in 1 ms steps, INTERFACE.md), and the GUID.
+    pub fn into_description(
+        self,
+        model_identifier: &str,
+        description: &str,
+        model_structure: ModelStructure,
+    ) -> ModelDescription {
+        ModelDescription {
+            model_name: model_identifier.to_string(),
+            guid: String::new(),
+            description: description.to_string(),
+            author: "spacerobot developers".to_string(),
+            version: env!("CARGO_PKG_VERSION").to_string(),
+            generation_tool: format!("fmu-build {}", env!("CARGO_PKG_VERSION")),
+            co_simulation: crate::fmi::co_simulation_capabilities(model_identifier),
+            units: units(&self.vars),
+            log_categories: crate::fmi::log_categories(),
+            default_experiment: Some(DefaultExperiment {
+                start_time: Some(0.0),
+                stop_time: Some(15.0),
+                tolerance: None,
+                step_size: Some(1e-3),
+            }),
+            variables: self.vars,
+            model_structure,
+        }
+        .with_guid()
+    }
+}
+
 fn display_unit_of(unit: &str) -> Option<&'static str> {
     match unit {
         "rad" => Some("deg"),
