@@ -1,8 +1,26 @@
-//! Runs the combined scenario in several plant/controller settings and prints
-//! the figures (developer aid; the tests check the same numbers).
+//! The combined scenario in several plant/controller settings, side by side:
+//! the paper's scheme (plant explicit Euler at 1 ms, `ctrl.zoh_comp = false`)
+//! against the accurate plant (RK4 at 0.1 ms) with and without the
+//! controller's zero-order-hold correction, and the accurate plant at the
+//! default 1 ms internal step. Prints the figures and writes
+//! `out/variants/sampled_data.png` (shape tracking error and end-effector error
+//! over time), which shows what the sampled-data effect costs and what the
+//! correction recovers.
+//!
+//! Run: `cargo run --release -p fmu-build --example loop_variants -- [T_END]`
 use fmu_build::cosim::{run_loop, LoopSpec};
 use fmu_build::mainjob::metrics;
+use fmu_build::plot::{plot_panels, Panel, Series};
 use std::path::PathBuf;
+
+fn series(v: &[(String, Vec<f64>)]) -> Vec<Series<'_>> {
+    v.iter()
+        .map(|(n, y)| Series {
+            label: n.clone(),
+            y,
+        })
+        .collect()
+}
 
 fn main() {
     let dir = PathBuf::from("target/fmu");
@@ -10,14 +28,24 @@ fn main() {
         .nth(1)
         .and_then(|s| s.parse().ok())
         .unwrap_or(15.0);
-    for (name, pp, cp) in [
-        ("RK4 1e-4, zoh, fb1", vec![("h_max", 1e-4)], vec![]),
+    let variants: [(&str, Vec<(&str, f64)>, Vec<(&str, f64)>); 4] = [
         (
-            "RK4 1e-4, zoh, fb0",
-            vec![("h_max", 1e-4)],
-            vec![("plan.feedback", 0.0)],
+            "paper: Euler 1 ms, no zoh_comp",
+            vec![("solver", 1.0)],
+            vec![("ctrl.zoh_comp", 0.0)],
         ),
-    ] {
+        (
+            "RK4 0.1 ms, no zoh_comp",
+            vec![("h_max", 1e-4)],
+            vec![("ctrl.zoh_comp", 0.0)],
+        ),
+        ("RK4 0.1 ms, zoh_comp", vec![("h_max", 1e-4)], vec![]),
+        ("RK4 1 ms (default), zoh_comp", vec![], vec![]),
+    ];
+    let mut t = Vec::new();
+    let mut shape = Vec::new();
+    let mut pos = Vec::new();
+    for (name, pp, cp) in &variants {
         let spec = LoopSpec {
             plant: dir.join("ContinuumSpaceRobot.fmu"),
             controller: dir.join("ExplicitTimeController.fmu"),
@@ -31,13 +59,38 @@ fn main() {
             Ok(r) => {
                 let m = metrics(&r);
                 let n = m.pos_err.len() - 1;
-                let jmax = m.joint_err.iter().cloned().fold(0.0, f64::max);
-                let t = r.column("time").unwrap();
-                let at = |tt: f64| m.joint_err[t.iter().position(|x| *x >= tt - 1e-9).unwrap_or(n)];
-                println!("{name}: pos {:.3e} m, att {:.3e} deg, joint err max {:.3e}, at 1 s {:.3e}, 2.5 s {:.3e}, end {:.3e}, peak qd {:.3}, peak tau {:.0}, RTF {:.1}",
-                    m.pos_err[n], m.att_err_deg[n], jmax, at(1.0), at(2.5), m.joint_err[n], m.peak_joint_speed, m.peak_tau, t_end / r.wall_seconds);
+                let tt = r.column("time").unwrap();
+                let at = |x: f64| m.shape_err[tt.iter().position(|v| *v >= x - 1e-9).unwrap_or(n)];
+                let smax = m.shape_err.iter().cloned().fold(0.0, f64::max);
+                println!(
+                    "{name}: final pos {:.3e} m, att {:.3e} deg; shape error max {smax:.3e}, at 1 s {:.3e}, 2.5 s {:.3e}, end {:.3e} rad; \
+                     peak bending speed {:.3}, peak tau {:.0}, RTF {:.1}",
+                    m.pos_err[n], m.att_err_deg[n], at(1.0), at(2.5), m.shape_err[n], m.peak_bending_speed, m.peak_tau, t_end / r.wall_seconds
+                );
+                t = tt;
+                shape.push((name.to_string(), m.shape_err));
+                pos.push((name.to_string(), m.pos_err));
             }
             Err(e) => println!("{name}: error {e}"),
         }
     }
+    let out = PathBuf::from("out/variants");
+    std::fs::create_dir_all(&out).unwrap();
+    let panels = [
+        Panel {
+            title: "Shape tracking error |x(q) - x(q_d)|".into(),
+            y_label: "rad".into(),
+            log_y: true,
+            series: series(&shape),
+        },
+        Panel {
+            title: "End-effector position error".into(),
+            y_label: "m".into(),
+            log_y: true,
+            series: series(&pos),
+        },
+    ];
+    let png = out.join("sampled_data.png");
+    plot_panels(&png, &t, &panels).unwrap();
+    println!("wrote {}", png.display());
 }
