@@ -280,7 +280,15 @@ def sig3(x) -> str:
         return str(x)
     if x == 0.0:
         return "0"
+    if abs(x) < FLOOR:
+        # numerical floor: these digits are rounding noise, not results
+        return f"< {FLOOR:.0e}"
     return f"{x:.3g}" if 1e-3 <= abs(x) < 1e4 else f"{x:.2e}"
+
+
+#: Below this magnitude a figure is reported as "< 1e-09": at the numerical
+#: floor of the runs its digits change with any rounding difference.
+FLOOR = 1e-9
 
 
 # ---------------------------------------------------------------------------

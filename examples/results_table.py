@@ -4,7 +4,8 @@ what the two FMUs give through fmpy (planners 1-5 with and without initial
 error, trackers 1-4 with and without the disturbance, the combined scenario).
 
 Every number is formatted deterministically (3 significant digits, times to
-the millisecond), so CI regenerates the file and compares it byte for byte.
+the millisecond, figures below 1e-9 as "< 1e-09": their digits are rounding
+noise), so CI regenerates the file and compares it byte for byte.
 
     python examples/results_table.py [--t-end 15] [--out examples/RESULTS.md]
 """
