@@ -90,24 +90,16 @@ use spacerobot::model::integrate::{integrate, Settings, Solver, State};
 use spacerobot::model::{Configuration, Data, Model, Vector12};
 use std::sync::OnceLock;
 
-/// The paper's disturbance `D = amp (sin t + r)` (eq. 71), `r` uniform in
-/// [0, 1) per joint per millisecond `floor((t - t_start)/1e-3)` from a
-/// counter hash (splitmix64 of seed, joint, index), as INTERFACE.md specifies
-/// for the plant's `dist.*` (the model library has no such function yet).
+/// The paper's disturbance `D = amp (sin t + r)` (eq. 71): the plant FMU's
+/// own counter-hash disturbance ([`spacerobot::model::disturbance`]), from
+/// `t_start = 0`.
 pub fn disturbance(amp: f64, seed: u64, t: f64) -> Vector6<f64> {
-    let idx = (t / 1e-3 + 1e-9).floor().max(0.0) as u64;
-    Vector6::from_fn(|j, _| {
-        let mut z = seed
-            .wrapping_mul(0x9E37_79B9_7F4A_7C15)
-            .wrapping_add((j as u64) << 40)
-            .wrapping_add(idx)
-            .wrapping_add(0x9E37_79B9_7F4A_7C15);
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^= z >> 31;
-        let r = (z >> 11) as f64 / (1u64 << 53) as f64;
-        amp * (t.sin() + r)
-    })
+    Vector6::from_column_slice(&spacerobot::model::disturbance::disturbance(
+        amp,
+        seed as i32,
+        t,
+        0.0,
+    ))
 }
 
 /// The plant: the full model, integrated over each held step.
