@@ -49,6 +49,9 @@ fn main() {
         let t = Instant::now();
         let mut acc = 0.0;
         for _ in 0..n {
+            // the workspace memoizes the last state: clear it to time the full work
+            data.computed_for = None;
+            data.kinematics_for = None;
             compute_all(&model, &mut data, &cfg, &nu);
             acc += forward_dynamics(&model, &mut data, &cfg, &tau, &Vector6::zeros()).unwrap()[6];
         }

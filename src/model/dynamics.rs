@@ -124,18 +124,7 @@ pub fn bias_forces(model: &Model, data: &mut Data) {
 /// Skips the work when `data` already holds the results for exactly this
 /// `(cfg, nu)` (an integrator step starts where the outputs were computed).
 pub fn compute_all(model: &Model, data: &mut Data, cfg: &Configuration, nu: &Vector12) {
-    let mut key = [0u64; 25];
-    let q = cfg.q0.quaternion();
-    let quat = [q.w, q.i, q.j, q.k];
-    let vals = cfg
-        .r0
-        .iter()
-        .chain(quat.iter())
-        .chain(cfg.x.iter())
-        .chain(nu.iter());
-    for (k, v) in key.iter_mut().zip(vals) {
-        *k = v.to_bits();
-    }
+    let key = super::kinematics::state_key(cfg, nu);
     if data.computed_for == Some(key) {
         return;
     }

@@ -141,6 +141,9 @@ pub struct Data {
     /// by [`super::dynamics::compute_all`] (bit patterns); any other algorithm
     /// that writes the workspace clears it.
     pub computed_for: Option<[u64; 25]>,
+    /// The `(configuration, nu)` the kinematic quantities (bodies, frames)
+    /// were last computed for by [`super::kinematics::forward_kinematics`].
+    pub kinematics_for: Option<[u64; 25]>,
 }
 
 impl Data {
@@ -155,6 +158,7 @@ impl Data {
             nu_dot: Vector12::zeros(),
             joint_force: Vector6::zeros(),
             computed_for: None,
+            kinematics_for: None,
         }
     }
 }
