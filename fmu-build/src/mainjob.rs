@@ -73,9 +73,20 @@ pub fn metrics(r: &LoopResult) -> Metrics {
                 .sum::<f64>()
                 .sqrt(),
         );
-        let dot: f64 = (0..4).map(|i| qe[i][k] * qed[i][k]).sum();
-        m.att_err_deg
-            .push(2.0 * dot.abs().min(1.0).acos().to_degrees());
+        // angle of q_d^-1 q as 2 atan2(|vector part|, |w|): accurate for
+        // small angles, where acos of the dot product loses all digits
+        let (a, b) = (
+            [qed[0][k], qed[1][k], qed[2][k], qed[3][k]],
+            [qe[0][k], qe[1][k], qe[2][k], qe[3][k]],
+        );
+        let w = a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3];
+        let v = [
+            a[0] * b[1] - a[1] * b[0] - a[2] * b[3] + a[3] * b[2],
+            a[0] * b[2] + a[1] * b[3] - a[2] * b[0] - a[3] * b[1],
+            a[0] * b[3] - a[1] * b[2] + a[2] * b[1] - a[3] * b[0],
+        ];
+        let vn = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+        m.att_err_deg.push(2.0 * vn.atan2(w.abs()).to_degrees());
         m.joint_err.push(
             (0..6)
                 .map(|i| {
