@@ -176,26 +176,18 @@ pub fn index_html(md: &ModelDescription) -> String {
         );
         for u in &md.units {
             let b = &u.base;
-            let mut si: Vec<String> = [
-                ("kg", b.kg),
-                ("m", b.m),
-                ("s", b.s),
-                ("A", b.a),
-                ("K", b.k),
-                ("mol", b.mol),
-                ("cd", b.cd),
-                ("rad", b.rad),
-            ]
-            .into_iter()
-            .filter(|(_, e)| *e != 0)
-            .map(|(n, e)| {
-                if e == 1 {
-                    n.to_string()
-                } else {
-                    format!("{n}<sup>{e}</sup>")
-                }
-            })
-            .collect();
+            let mut si: Vec<String> = b
+                .exponents()
+                .into_iter()
+                .filter(|(_, e)| *e != 0)
+                .map(|(n, e)| {
+                    if e == 1 {
+                        n.to_string()
+                    } else {
+                        format!("{n}<sup>{e}</sup>")
+                    }
+                })
+                .collect();
             if si.is_empty() {
                 si.push("1".into());
             }

@@ -116,6 +116,20 @@ impl BaseUnit {
     };
 
     /// The factor as written: 0 (the `Default` value) means the XSD default 1.
+    /// The exponents with their SI names, in the XSD's attribute order.
+    pub fn exponents(&self) -> [(&'static str, i32); 8] {
+        [
+            ("kg", self.kg),
+            ("m", self.m),
+            ("s", self.s),
+            ("A", self.a),
+            ("K", self.k),
+            ("mol", self.mol),
+            ("cd", self.cd),
+            ("rad", self.rad),
+        ]
+    }
+
     pub fn effective_factor(&self) -> f64 {
         if self.factor == 0.0 {
             1.0

@@ -276,16 +276,7 @@ fn write_unit(w: &mut Writer<Vec<u8>>, u: &Unit) {
 /// factor/offset; `None` for a dimensionless unit with factor 1, offset 0.
 /// A factor of 0 (the `Default` value) is taken as the XSD default 1.
 fn base_unit_elem(b: &BaseUnit) -> Option<Elem> {
-    let exps = [
-        ("kg", b.kg),
-        ("m", b.m),
-        ("s", b.s),
-        ("A", b.a),
-        ("K", b.k),
-        ("mol", b.mol),
-        ("cd", b.cd),
-        ("rad", b.rad),
-    ];
+    let exps = b.exponents();
     let factor = b.effective_factor();
     if exps.iter().all(|(_, x)| *x == 0) && factor == 1.0 && b.offset == 0.0 {
         return None;
