@@ -7,7 +7,7 @@ mod common_control;
 use common_control::*;
 use nalgebra::Vector6;
 use spacerobot::control::laws::{ExplicitTime, RadialLaw};
-use spacerobot::control::tracker::{BaseState, TrackMethod, Tracker, TrackerParams};
+use spacerobot::control::tracker::{BaseState, Previous, TrackMethod, Tracker, TrackerParams};
 use spacerobot::model::coords::{bending_from_paper, force_to_bending};
 use spacerobot::model::integrate::Solver;
 use spacerobot::model::Params;
@@ -154,14 +154,14 @@ fn disturbance_rms_and_peak_input() {
 
 #[test]
 fn zoh_compensation_with_accurate_plant() {
-    let t = TC;
+    // issue 4: RK4 plant at 0.1 ms, torque held over 1 ms steps, k = 45
     let mut res = Vec::new();
     for comp in [false, true] {
         let r = closed_loop(
             tracker_params(TrackMethod::ExplicitTime, 45.0, comp),
             Solver::Rk4,
             1e-4,
-            t,
+            TC,
             None,
         );
         let e = *r.e.last().unwrap();
@@ -170,13 +170,39 @@ fn zoh_compensation_with_accurate_plant() {
         );
         res.push(e);
     }
-    // MODEL-NOTES section 7 reports 7e-3 vs 1e-4. Here: the uncorrected loop
-    // stays above 3e-3 rad, the correction gains more than a factor 10, but it
-    // does not reach 3e-4 rad: for theta3's mode (omega h ~ 1.56) a held step
-    // keeps only cos(wh) + (wh/2) sin(wh) ~ 0.79 of the joint velocity, so the
-    // boundary layer must supply the rest (see the report).
+    // MODEL-NOTES section 7 reports 7e-3 uncorrected; the mean-rate
+    // correction (tracker module doc) keeps a constant-rate motion of every
+    // mode exactly, so what is left is the planner path's curvature
     assert!(res[0] > 3e-3, "uncorrected {}", res[0]);
-    assert!(res[1] < res[0] / 10.0, "corrected {}", res[1]);
+    assert!(res[1] < 3e-4, "corrected {}", res[1]);
+}
+
+#[test]
+fn zoh_compensation_through_the_straight_crossing() {
+    // the whole 15 s path (segment 3 passes straight near 7.37 s), the plant
+    // at the FMU's default (RK4, h_max = 1 ms) and finer
+    for h_max in [1e-3, 1e-4] {
+        let r = closed_loop(
+            tracker_params(TrackMethod::ExplicitTime, 45.0, true),
+            Solver::Rk4,
+            h_max,
+            15.0,
+            None,
+        );
+        let peak_x = LoopRun::peak(&r.e_x, TC, 15.0);
+        let e_end = *r.e.last().unwrap();
+        eprintln!(
+            "zoh_comp, RK4 plant h_max {h_max:e}: peak shape error after Tc {peak_x:.3e} rad, \
+             ||e(15 s)|| {e_end:.3e} rad, peak |u| {:.1} N m",
+            LoopRun::peak(&r.u_abs, 0.0, 15.0)
+        );
+        // RK4 at 1 ms mis-integrates theta3's mode (omega h ~ 1.56), which the
+        // correction takes as exact: the error decays, but slowly
+        assert!(e_end < 1e-8, "{e_end}");
+        if h_max < 1e-3 {
+            assert!(peak_x < 1e-3, "{peak_x}");
+        }
+    }
 }
 
 fn table2_state() -> (Vector6<f64>, Vector6<f64>, BaseState) {
@@ -206,7 +232,7 @@ fn singular_factor_is_floored_and_continuous() {
             let t = -0.01 + 0.02 * i as f64 / n as f64;
             let e = Vector6::repeat(1e-3 * t.sin());
             out.push(
-                tr.evaluate(&q, &qd, &base, &(q - e), &qd_d, &qdd_d, H)
+                tr.evaluate(&q, &qd, &base, &(q - e), &qd_d, &qdd_d, &Previous::first(H))
                     .unwrap(),
             );
         }
@@ -254,8 +280,14 @@ fn phi_precompensation_makes_the_applied_force_exact() {
     .unwrap();
     let q_d = q - Vector6::repeat(0.01);
     let z = Vector6::zeros();
-    let u_on = on.torque(&q, &qd, &base, &q_d, &z, &z, H).unwrap().0;
-    let u_off = off.torque(&q, &qd, &base, &q_d, &z, &z, H).unwrap().0;
+    let u_on = on
+        .torque(&q, &qd, &base, &q_d, &z, &z, &Previous::first(H))
+        .unwrap()
+        .0;
+    let u_off = off
+        .torque(&q, &qd, &base, &q_d, &z, &z, &Previous::first(H))
+        .unwrap()
+        .0;
     let x = bending_from_paper(&q);
     let phi = [q[0], q[2], q[4]];
     let applied = force_to_bending(&x, &u_on, &phi, 1e-3);
@@ -272,7 +304,9 @@ fn feed_forward_matches_joint_space_model_and_off_is_zero() {
     let mut tr = Tracker::new(TrackerParams::default(), Params::default()).unwrap();
     let qdd_d = Vector6::new(0.3, -0.1, 0.2, 0.0, 0.5, -0.4);
     let q_d = q + Vector6::repeat(0.02);
-    let o = tr.evaluate(&q, &qd, &base, &q_d, &qd, &qdd_d, H).unwrap();
+    let o = tr
+        .evaluate(&q, &qd, &base, &q_d, &qd, &qdd_d, &Previous::first(H))
+        .unwrap();
     let (aq, bq) = tr.joint_space_model(&q, &qd, &base).unwrap();
     let ff = bq + aq * qdd_d;
     assert!((o.u_ff - ff).amax() < 1e-9 * ff.amax());
@@ -287,7 +321,9 @@ fn feed_forward_matches_joint_space_model_and_off_is_zero() {
         Params::default(),
     )
     .unwrap();
-    let (u, s) = off.torque(&q, &qd, &base, &q_d, &qd, &qdd_d, H).unwrap();
+    let (u, s) = off
+        .torque(&q, &qd, &base, &q_d, &qd, &qdd_d, &Previous::first(H))
+        .unwrap();
     assert_eq!((u, s), (Vector6::zeros(), Vector6::zeros()));
     // saturation clamps elementwise
     let mut sat = Tracker::new(
@@ -298,6 +334,8 @@ fn feed_forward_matches_joint_space_model_and_off_is_zero() {
         Params::default(),
     )
     .unwrap();
-    let (u, _) = sat.torque(&q, &qd, &base, &q_d, &qd, &qdd_d, H).unwrap();
+    let (u, _) = sat
+        .torque(&q, &qd, &base, &q_d, &qd, &qdd_d, &Previous::first(H))
+        .unwrap();
     assert!(u.amax() <= 100.0 && u[1] == 100.0);
 }

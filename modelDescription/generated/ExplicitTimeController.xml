@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ExplicitTimeController" guid="{4c3f14a4-1fde-2125-a0f8-9759797cd356}" description="Explicit-time pose-feedback trajectory planner with dynamic-damping DLS and explicit-time terminal sliding-mode tracking controller (plus finite-time, predefined-time, proportional and conventional comparison laws) for the continuum free-floating space robot; Tang et al., Appl. Sci. 2025, 15, 2730" author="spacerobot developers" version="0.1.0" generationTool="fmu-build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ExplicitTimeController" guid="{810adc59-9682-e8b7-6aac-9d06feaf7155}" description="Explicit-time pose-feedback trajectory planner with dynamic-damping DLS and explicit-time terminal sliding-mode tracking controller (plus finite-time, predefined-time, proportional and conventional comparison laws) for the continuum free-floating space robot; Tang et al., Appl. Sci. 2025, 15, 2730" author="spacerobot developers" version="0.1.0" generationTool="fmu-build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ExplicitTimeController" canHandleVariableCommunicationStepSize="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -437,7 +437,7 @@
     <ScalarVariable name="ctrl.method" valueReference="127" description="Tracking law: 0 off, 1 explicit-time SMC, 2 predefined-time SMC, 3 finite-time SMC, 4 conventional SMC" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="4" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="ctrl.zoh_comp" valueReference="128" description="Add the stiffness change expected over the held step, K (h/2) thetadot, to the bending torques" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ctrl.zoh_comp" valueReference="128" description="Held-step correction for an accurately integrated plant: add the spring change expected over the held step, K (h/2) thetadot, to the bending torques, with thetadot and the law&apos;s rate error taken as means over the previous step, (q_k - q_{k-1})/h (sampled rates and h = 1e-3 s at the first point); false for the paper&apos;s Euler scheme" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
     <ScalarVariable name="ctrl.Tc" valueReference="129" description="Explicit-time / predefined-time tracking horizon T_c" causality="parameter" variability="fixed" initial="exact">

@@ -40,14 +40,31 @@
 //! # Corrections for the sampled loop (MODEL-NOTES.md section 7)
 //!
 //! * `ctrl.zoh_comp`: the torque is held over the next communication step
-//!   while the spring force `K theta` keeps changing; the mid-step value is
-//!   predicted by adding `K (h/2) thetadot` to each bending torque
-//!   `u_theta`, `K = E I_xx / l`, `h` the previous communication step.
-//!   This is a first-order prediction: for a bending mode with `omega h` near
-//!   `pi/2` (theta3, about 1560 rad/s at 1 ms) a held step keeps only
-//!   `cos(omega h) + (omega h/2) sin(omega h)` (about 0.79) of the joint
-//!   velocity instead of 0.01 uncorrected; the rest is left to the feedback
-//!   (tests: error at 2.5 s 2.7e-1 rad uncorrected, 8.9e-3 rad corrected).
+//!   while the spring force `K theta` keeps changing. Two things follow, and
+//!   the correction mends both, given the previous sample ([`Previous`]:
+//!   `q_{k-1}` and the step `h` since):
+//!   1. The mid-step spring force is predicted: `K (h/2) thetadot_bar` is
+//!      added to each bending torque `u_theta` (`K = E I_xx / l`), with
+//!      `qdot_bar = (q_k - q_{k-1})/h` (`phi` differences wrapped) the
+//!      **mean** rate over the previous step, i.e. `K (theta_k - theta_{k-1})/2`.
+//!   2. The law's rate error uses the same mean rate,
+//!      `de = qdot_bar - (qdot_d - (h/2) qddot_d)` (both at `t_k - h/2`;
+//!      in bending coordinates `xdot_bar = (x_k - x_{k-1})/h`).
+//!
+//!   Why the mean and not the sampled rate: a held step makes a stiff mode
+//!   ripple inside the step, and its sampled velocity is biased. For one mode
+//!   `A thetaddot + K theta = u`, `omega^2 = K/A`, a motion at constant mean
+//!   rate `c` under a held torque has sampled rate
+//!   `c (omega h/2)/tan(omega h/2)` (0.79 c for theta3, whose mode at about
+//!   1560 rad/s has `omega h` near pi/2 at 1 ms), which the law takes for a
+//!   rate error. With the prediction of item 1, the held-step map of that
+//!   mode is, exactly and for every `omega h < pi`,
+//!   `d_{k+1} = ((1 - cos)/2) d_k + (sin/omega) thetadot_k`,
+//!   `thetadot_{k+1} = (omega sin/2) d_k + cos thetadot_k` (`d_k = theta_k - theta_{k-1}`,
+//!   `cos = cos(omega h)`): eigenvalues 1 (constant rate, kept without any
+//!   feedback) and `(cos(omega h) - 1)/2` (the ripple, damped). The first
+//!   sample has no predecessor: the sampled rate and the first step `h` are used.
+//!   Tests: error norm at 2.5 s with an accurate plant (see `tests/tracker.rs`).
 //! * `phi` torque pre-compensation (`phi_comp`, default true): the plant maps
 //!   `u_phi` to bending coordinates with `theta/(theta^2 + theta_reg^2)`
 //!   instead of the exact `1/theta`. The tracker sends
@@ -134,7 +151,7 @@ impl TrackMethod {
 pub struct TrackerParams {
     /// `ctrl.method` (1).
     pub method: TrackMethod,
-    /// `ctrl.zoh_comp` (true): add `K (h/2) thetadot` to the bending torques.
+    /// `ctrl.zoh_comp` (true): the held-step correction (module doc).
     pub zoh_comp: bool,
     /// `ctrl.Tc` (2.5 s).
     pub tc: f64,
@@ -219,6 +236,27 @@ impl BaseState {
             v: Vector3::zeros(),
             w: Vector3::zeros(),
         }
+    }
+}
+
+/// The previous communication step, for `ctrl.zoh_comp` (module doc).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Previous {
+    /// Measured joint angles at the previous point (rad); `None` at the first.
+    pub q: Option<Vector6<f64>>,
+    /// Step from the previous point to this one (s); at the first point the
+    /// step expected (the torque is read before the step is known).
+    pub h: f64,
+}
+
+impl Previous {
+    /// The first point: no predecessor, step `h` expected.
+    pub fn first(h: f64) -> Self {
+        Self { q: None, h }
+    }
+    /// After a step `h` from a point where the measured angles were `q`.
+    pub fn after(q: Vector6<f64>, h: f64) -> Self {
+        Self { q: Some(q), h }
     }
 }
 
@@ -446,8 +484,9 @@ impl Tracker {
         Ok((jx.transpose() * ax * jx, jx.transpose() * (ax * b + bx)))
     }
 
-    /// The full evaluation at a measured state; `h_prev` is the previous
-    /// communication step (s) for `zoh_comp`. Only the scratch workspace changes.
+    /// The full evaluation at a measured state; `prev` is the previous
+    /// communication step (for `zoh_comp`; ignored without it). Only the
+    /// scratch workspace changes.
     #[allow(clippy::too_many_arguments)]
     pub fn evaluate(
         &mut self,
@@ -457,14 +496,29 @@ impl Tracker {
         q_d: &Vector6<f64>,
         qd_d: &Vector6<f64>,
         qdd_d: &Vector6<f64>,
-        h_prev: f64,
+        prev: &Previous,
     ) -> Result<TrackerOutput, TrackerError> {
         let (q_d, qd_d, qdd_d) = align_desired(q_d, qd_d, qdd_d);
         let mut e = q - q_d;
         for i in 0..3 {
             e[2 * i] = wrap(e[2 * i]);
         }
-        let de = qd - qd_d;
+        let h = prev.h;
+        let zoh = self.params.zoh_comp && h > 0.0;
+        // the law's rates: sampled, or with zoh_comp the means over the
+        // previous step (module doc)
+        let q_prev = prev.q.filter(|_| zoh);
+        let (qd_law, qd_d_law) = match &q_prev {
+            Some(qp) => {
+                let mut r = q - qp;
+                for i in 0..3 {
+                    r[2 * i] = wrap(r[2 * i]);
+                }
+                (r / h, qd_d - qdd_d * (0.5 * h))
+            }
+            None => (*qd, qd_d),
+        };
+        let de = qd_law - qd_d_law;
         if self.params.method == TrackMethod::Off {
             return Ok(TrackerOutput {
                 u: Vector6::zeros(),
@@ -490,8 +544,14 @@ impl Tracker {
         if w.iter().any(|wi| *wi < 1.0) {
             let jxd = paper_jacobian(&q_d);
             let e_x = bending_from_paper(q) - bending_from_paper(&q_d);
-            let de_x = jx * qd - jxd * qd_d;
             let xdd_d = jxd * qdd_d + paper_accel_bias(&q_d, &qd_d);
+            let de_x = match &q_prev {
+                Some(qp) => {
+                    (bending_from_paper(q) - bending_from_paper(qp)) / h
+                        - (jxd * qd_d - xdd_d * (0.5 * h))
+                }
+                None => jx * qd - jxd * qd_d,
+            };
             let (s_x, terms_x) = self.law.terms(&e_x, &de_x);
             let v_x = xdd_d - terms_x - sat(&s_x, p.phi) * p.k;
             for i in 0..3 {
@@ -506,8 +566,8 @@ impl Tracker {
         let mut u = jt * (ax * xdd + bx);
         let feedback = u - u_ff;
         for i in 0..3 {
-            if p.zoh_comp && h_prev > 0.0 {
-                u[2 * i + 1] += self.model.stiffness * 0.5 * h_prev * qd[2 * i + 1];
+            if zoh {
+                u[2 * i + 1] += self.model.stiffness * 0.5 * h * qd_law[2 * i + 1];
             }
             if p.phi_comp {
                 let tc = q[2 * i + 1].abs().max(10.0 * p.theta_reg);
@@ -543,9 +603,9 @@ impl Tracker {
         q_d: &Vector6<f64>,
         qd_d: &Vector6<f64>,
         qdd_d: &Vector6<f64>,
-        h_prev: f64,
+        prev: &Previous,
     ) -> Result<(Vector6<f64>, Vector6<f64>), TrackerError> {
-        let o = self.evaluate(q, qd, base, q_d, qd_d, qdd_d, h_prev)?;
+        let o = self.evaluate(q, qd, base, q_d, qd_d, qdd_d, prev)?;
         Ok((o.u, o.s))
     }
 }

@@ -9,7 +9,7 @@ use super::vars::{bytes, Table, Values, U};
 use crate::control::planner::{
     Feedback, PlanMethod, Planner, PlannerParams, Pose, TaskParams, STATE_LEN,
 };
-use crate::control::tracker::{BaseState, TrackMethod, Tracker, TrackerParams};
+use crate::control::tracker::{BaseState, Previous, TrackMethod, Tracker, TrackerParams};
 use crate::fmi::{FmuModel, ModelError, ModelLog, ModelResult};
 use crate::model::coords::bending_from_paper;
 use crate::model::{forward_kinematics, so3, Configuration, Data, Model, Params, Vector12};
@@ -238,7 +238,7 @@ fn build() -> (ModelDescription, ControllerVrs) {
     );
     let cp = TrackerParams::default();
     let ctrl_method = t.int_param("ctrl.method", 1, 0, 4, "Tracking law: 0 off, 1 explicit-time SMC, 2 predefined-time SMC, 3 finite-time SMC, 4 conventional SMC");
-    let zoh_comp = t.bool_param("ctrl.zoh_comp", true, "Add the stiffness change expected over the held step, K (h/2) thetadot, to the bending torques");
+    let zoh_comp = t.bool_param("ctrl.zoh_comp", true, "Held-step correction for an accurately integrated plant: add the spring change expected over the held step, K (h/2) thetadot, to the bending torques, with thetadot and the law's rate error taken as means over the previous step, (q_k - q_{k-1})/h (sampled rates and h = 1e-3 s at the first point); false for the paper's Euler scheme");
     let ctrl_tc = t.real_param(
         "ctrl.Tc",
         U("s"),
@@ -403,6 +403,10 @@ pub fn instantiate() -> Box<dyn FmuModel> {
 /// Communication step assumed for `ctrl.zoh_comp` before the first step (s).
 const FIRST_STEP: f64 = 1e-3;
 
+/// End of the `misc` fields before the planner state in a serialized state:
+/// start, dirty, running, t, h, has q_prev, q_prev (6).
+const PREV_END: usize = 12;
+
 /// What exists after `fmi2ExitInitializationMode`.
 #[derive(Clone)]
 struct Running {
@@ -410,8 +414,8 @@ struct Running {
     tracker: Tracker,
     /// Time of the current communication point (s).
     t: f64,
-    /// Previous communication step (s).
-    h_prev: f64,
+    /// The previous communication step and the angles measured before it.
+    prev: Previous,
 }
 
 /// The controller model code.
@@ -624,7 +628,7 @@ impl Controller {
             planner,
             tracker,
             t: self.t_start,
-            h_prev: FIRST_STEP,
+            prev: Previous::first(FIRST_STEP),
         })
     }
 
@@ -648,7 +652,7 @@ impl Controller {
             .map_err(|e| ModelError::error(format!("planner at t = {t}: {e}")))?;
         let to = run
             .tracker
-            .evaluate(&q, &qd, &base, &po.q_d, &po.qd_d, &po.qdd_d, run.h_prev)
+            .evaluate(&q, &qd, &base, &po.q_d, &po.qd_d, &po.qdd_d, &run.prev)
             .map_err(|e| ModelError::error(format!("tracker at t = {t}: {e}")))?;
         let finite = po
             .q_d
@@ -795,13 +799,14 @@ impl FmuModel for Controller {
         self.refresh_outputs()
             .map_err(|e| ModelError::error(format!("at t = {t}, h = {h}: {}", e.message)))?;
         let ee = self.measured_ee()?;
+        let q = self.vals.vec::<6>(vrs().q);
         let Some(run) = self.run.as_deref_mut() else {
             return Err(ModelError::error("the model is not initialized"));
         };
         run.planner
             .advance(t, h, &ee)
             .map_err(|e| ModelError::error(format!("at t = {t}, h = {h}: planner: {e}")))?;
-        run.h_prev = h;
+        run.prev = Previous::after(q, h);
         run.t = t + h;
         self.dirty = true;
         Ok(())
@@ -817,7 +822,9 @@ impl FmuModel for Controller {
         if let Some(run) = &self.run {
             misc.push(1.0);
             misc.push(run.t);
-            misc.push(run.h_prev);
+            misc.push(run.prev.h);
+            misc.push(run.prev.q.is_some() as i32 as f64);
+            misc.extend_from_slice(run.prev.q.unwrap_or_default().as_slice());
             misc.extend_from_slice(&run.planner.state_vec());
         } else {
             misc.push(0.0);
@@ -841,7 +848,7 @@ impl FmuModel for Controller {
             dirty: misc[1] != 0.0,
         };
         if misc[2] != 0.0 {
-            if misc.len() != 5 + STATE_LEN {
+            if misc.len() != PREV_END + STATE_LEN {
                 return Err(bad());
             }
             struct Quiet;
@@ -851,8 +858,14 @@ impl FmuModel for Controller {
             }
             let mut run = next.build_running(&mut Quiet, false)?;
             run.t = misc[3];
-            run.h_prev = misc[4];
-            run.planner.load_state(&misc[5..]).map_err(|_| bad())?;
+            let q_prev = Vector6::from_column_slice(&misc[6..PREV_END]);
+            run.prev = Previous {
+                q: (misc[5] != 0.0).then_some(q_prev),
+                h: misc[4],
+            };
+            run.planner
+                .load_state(&misc[PREV_END..])
+                .map_err(|_| bad())?;
             next.run = Some(Box::new(run));
         } else if misc.len() != 3 {
             return Err(bad());

@@ -82,7 +82,7 @@ pub fn plan_table2(method: PlanMethod, eps: f64, q0: f64, t_end: f64) -> PlanRun
 // ---------------------------------------------------------------------------
 // Library-level closed loop (no FMI): the plant, the disturbance, the loop.
 
-use spacerobot::control::tracker::{BaseState, TrackMethod, Tracker, TrackerParams};
+use spacerobot::control::tracker::{BaseState, Previous, TrackMethod, Tracker, TrackerParams};
 use spacerobot::model::coords::{
     bending_from_paper, force_to_bending, paper_from_bending, paper_jacobian,
 };
@@ -279,13 +279,15 @@ pub fn closed_loop(
         du: Vec::with_capacity(n + 1),
     };
     let mut u_prev: Option<Vector6<f64>> = None;
+    let mut prev = Previous::first(H);
     for k in 0..=n {
         let t = k as f64 * H;
         let m = plant.measure();
         let p = &path.out[k];
         let o = tr
-            .evaluate(&m.q, &m.qd, &m.base, &p.q_d, &p.qd_d, &p.qdd_d, H)
+            .evaluate(&m.q, &m.qd, &m.base, &p.q_d, &p.qd_d, &p.qdd_d, &prev)
             .expect("tracker");
+        prev = Previous::after(m.q, H);
         run.e.push(o.e.norm());
         run.e_x
             .push((bending_from_paper(&m.q) - bending_from_paper(&p.q_d)).norm());
