@@ -99,11 +99,14 @@ fn main() {
                 acc += c.get_real(*vr);
             }
             std::hint::black_box(acc);
+            // tau as read before the step (the runners' Gauss-Seidel order;
+            // reading it after do_step would evaluate the new point with the
+            // old inputs, a second evaluation per step)
+            let tau: Vec<f64> = tau_c.iter().map(|vr| c.get_real(*vr)).collect();
             c.do_step(t, h, &mut NoLog).unwrap();
             tc += s.elapsed().as_secs_f64();
-            for (a, b) in tau_c.iter().zip(&tau_p) {
-                let u = c.get_real(*a);
-                p.set_real(*b, u).unwrap();
+            for (b, u) in tau_p.iter().zip(&tau) {
+                p.set_real(*b, *u).unwrap();
             }
             let s = Instant::now();
             p.do_step(t, h, &mut NoLog).unwrap();

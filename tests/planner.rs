@@ -7,8 +7,8 @@ use common_control::*;
 use nalgebra::Vector6;
 use spacerobot::control::laws::{ExplicitTime, RadialLaw};
 use spacerobot::control::planner::{
-    dls_damping, dls_gain, dls_gain_bound, dls_solve, Feedback, PlanMethod, Planner, PlannerParams,
-    TaskParams, STATE_LEN,
+    dls_damping, dls_gain, dls_gain_bound, dls_solve, dls_solve_fast, Feedback, PlanMethod,
+    Planner, PlannerParams, TaskParams, STATE_LEN,
 };
 use spacerobot::model::{Matrix6, Params};
 
@@ -56,8 +56,18 @@ fn dls_damping_closed_form() {
 /// samples shrinks in proportion to the sample spacing).
 fn sweep(name: &str, config: impl Fn(f64) -> Vector6<f64>, a: f64, b: f64, eps: f64) {
     let task = TaskParams::default();
-    let eval = |n: usize, eps: f64| {
+    let eval_with = |n: usize, eps: f64, report: bool| {
         let mut pl = planner(PlanMethod::ExplicitTime, Feedback::Model, eps);
+        if !report {
+            pl = Planner::new(
+                PlannerParams {
+                    report_sigma_min: false,
+                    ..pl.params().clone()
+                },
+                Params::default(),
+            )
+            .unwrap();
+        }
         let mut out = Vec::with_capacity(n + 1);
         for i in 0..=n {
             let c = a + (b - a) * i as f64 / n as f64;
@@ -67,6 +77,7 @@ fn sweep(name: &str, config: impl Fn(f64) -> Vector6<f64>, a: f64, b: f64, eps: 
         }
         out
     };
+    let eval = |n: usize, eps: f64| eval_with(n, eps, true);
     let bound = dls_gain_bound(0.01, eps);
     let max_jump = |o: &[spacerobot::control::planner::PlannerOutput]| {
         o.windows(2)
@@ -85,6 +96,20 @@ fn sweep(name: &str, config: impl Fn(f64) -> Vector6<f64>, a: f64, b: f64, eps: 
         assert!(o.qd_d.norm() <= bound * rhs_bound(o) * (1.0 + 1e-9));
     }
     let (jc, jf) = (max_jump(&coarse), max_jump(&fine));
+    // the FMU's path (no SVD where every singular value exceeds eps) gives
+    // the same rates, and takes the SVD exactly where damping can act
+    let fast = eval_with(800, eps, false);
+    let mut skipped = 0;
+    for (f, o) in fast.iter().zip(&fine) {
+        assert!((f.qd_d - o.qd_d).norm() <= 1e-11 * o.qd_d.norm().max(1e-3));
+        if f.sigma_min.is_nan() {
+            skipped += 1;
+            assert!(o.sigma_min > eps);
+        } else {
+            assert_eq!(f.sigma_min, o.sigma_min);
+        }
+    }
+    assert!(skipped > 0 && skipped < fast.len());
     // the undamped pseudo-inverse over the same sweep
     let undamped = eval(800, 0.0);
     let peak_u = undamped.iter().map(|o| o.qd_d.norm()).fold(0.0, f64::max);
@@ -276,4 +301,77 @@ fn advance_splits_into_internal_steps() {
     }
     let d = (a.q_d().unwrap() - b.q_d().unwrap()).amax();
     assert!(d < 1e-12, "{d}");
+}
+
+#[test]
+fn fast_dls_equals_svd_dls() {
+    // J = U diag(sigma) V^T with sigma_min swept through eps: the LU path is
+    // taken only above eps and agrees with the SVD there to rounding
+    let eps = 0.01;
+    let a = Matrix6::from_fn(|i, j| ((i * 7 + j * 3) as f64 * 0.37).sin());
+    let b = Matrix6::from_fn(|i, j| ((i * 5 + j * 11) as f64 * 0.23).cos());
+    let u = a.qr().q();
+    let v = b.qr().q();
+    let y = Vector6::new(0.3, -0.2, 0.1, 0.05, -0.4, 0.25);
+    let (mut fast_taken, mut svd_taken) = (0, 0);
+    for k in 0..=400 {
+        let smin = eps * (0.5 + k as f64 / 400.0);
+        let sigma = Vector6::new(1.3, 0.9, 0.5, 0.2, 0.05, smin);
+        let j = u * Matrix6::from_diagonal(&sigma) * v.transpose();
+        let (x_svd, s_svd) = dls_solve(&j, &y, 0.01, eps);
+        let (x_fast, s_fast) = dls_solve_fast(&j, &y, 0.01, eps);
+        assert!((s_svd - smin).abs() < 1e-12);
+        assert!(
+            (x_fast - x_svd).norm() <= 1e-11 * x_svd.norm(),
+            "sigma_min {smin}: {}",
+            (x_fast - x_svd).norm()
+        );
+        match s_fast {
+            None => {
+                assert!(smin > eps);
+                fast_taken += 1;
+            }
+            Some(s) => {
+                assert_eq!(s, s_svd);
+                svd_taken += 1;
+            }
+        }
+    }
+    eprintln!("fast DLS: LU path {fast_taken}, SVD path {svd_taken} of 401");
+    assert!(fast_taken > 150 && svd_taken > 150);
+    // non-finite input: NaN, never a panic
+    let mut bad = Matrix6::identity();
+    bad[(2, 3)] = f64::NAN;
+    assert!(dls_solve_fast(&bad, &y, 0.01, eps).0[0].is_nan());
+}
+
+#[test]
+fn fast_dls_planner_run_equals_svd_run() {
+    // the Table 2 task, 15 s: the FMU's path against the SVD at every step
+    let svd = plan_table2(PlanMethod::ExplicitTime, 0.01, 0.83, 15.0);
+    let mut pl = Planner::new(
+        PlannerParams {
+            report_sigma_min: false,
+            ..planner(PlanMethod::ExplicitTime, Feedback::Model, 0.01)
+                .params()
+                .clone()
+        },
+        Params::default(),
+    )
+    .unwrap();
+    pl.init(&base0(), &Vector6::repeat(0.83), &TaskParams::default())
+        .unwrap();
+    let fast = run_initialized(&mut pl, 15.0);
+    let worst = svd
+        .out
+        .iter()
+        .zip(&fast.out)
+        .map(|(a, b)| (a.q_d - b.q_d).amax())
+        .fold(0.0, f64::max);
+    let skipped = fast.out.iter().filter(|o| o.sigma_min.is_nan()).count();
+    eprintln!(
+        "fast DLS over the Table 2 run: largest |q_d difference| {worst:.2e} rad; SVD skipped at {skipped} of {} points",
+        fast.out.len()
+    );
+    assert!(worst < 1e-9 && skipped > 0);
 }

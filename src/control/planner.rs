@@ -107,12 +107,12 @@ use super::laws::{
 use super::tracker::align_desired;
 use super::trajectory::{TaskSample, TaskTrajectory, TrajectoryError};
 use crate::model::coords::{bending_from_paper, paper_jacobian};
-use crate::model::momentum::{base_velocity_for_momentum, generalized_jacobian};
+use crate::model::momentum::{generalized_jacobian_from, momentum_matrices};
 use crate::model::params::ParamError;
 use crate::model::{
     crba_momentum, forward_kinematics, Configuration, Data, Matrix6, Model, Params, Vector12,
 };
-use nalgebra::{Quaternion, UnitQuaternion, Vector3, Vector6, SVD};
+use nalgebra::{Cholesky, Matrix3, Quaternion, UnitQuaternion, Vector3, Vector6, SVD};
 use std::f64::consts::PI;
 use std::fmt;
 
@@ -201,6 +201,12 @@ pub struct PlannerParams {
     /// `plan.q_start` (0.8 rad all): joint angles the task's start pose is
     /// computed from (the paper's expected initial state).
     pub q_start: Vector6<f64>,
+    /// Library only, not an FMU parameter (default false): take the SVD at
+    /// every evaluation, so that [`PlannerOutput::sigma_min`] is always known.
+    /// Otherwise the planner uses [`dls_solve_fast`], which skips the SVD
+    /// where no damping can act: the same rates to rounding, at a fifth of
+    /// the cost.
+    pub report_sigma_min: bool,
 }
 
 impl Default for PlannerParams {
@@ -219,6 +225,7 @@ impl Default for PlannerParams {
             eps: 0.01,
             h_max: 1e-3,
             q_start: Vector6::repeat(0.8),
+            report_sigma_min: false,
         }
     }
 }
@@ -289,7 +296,9 @@ pub struct PlannerOutput {
     pub err_pos: f64,
     /// Attitude error angle `4 atan ||sigma||` (rad).
     pub err_att: f64,
-    /// Smallest singular value of `J = J_e J_g,q`.
+    /// Smallest singular value of `J = J_e J_g,q`; NaN where the SVD was not
+    /// taken (every singular value above `plan.eps`, see
+    /// [`PlannerParams::report_sigma_min`]).
     pub sigma_min: f64,
 }
 
@@ -419,6 +428,31 @@ pub fn dls_solve(j: &Matrix6, y: &Vector6<f64>, lambda_max: f64, eps: f64) -> (V
     (out, smin)
 }
 
+/// `DLS(J) y` without an SVD where no damping can act. When
+/// `J^T J - eps^2 (1 + 1e-9) I` has a Cholesky factor, every singular value
+/// of `J` exceeds `eps`, so every `lambda_i` is 0 (eq. 62) and
+/// `DLS(J) y = J^-1 y`, solved by LU with partial pivoting. Otherwise, or if
+/// that solve fails, [`dls_solve`]. The smallest singular value is returned
+/// only when the SVD was taken.
+pub fn dls_solve_fast(
+    j: &Matrix6,
+    y: &Vector6<f64>,
+    lambda_max: f64,
+    eps: f64,
+) -> (Vector6<f64>, Option<f64>) {
+    if j.iter().chain(y.iter()).all(|v| v.is_finite()) {
+        let margin = eps.max(0.0).powi(2) * (1.0 + 1e-9);
+        let shifted = j.transpose() * j - Matrix6::identity() * margin;
+        if Cholesky::new(shifted).is_some() {
+            if let Some(x) = j.lu().solve(y).filter(|x| x.iter().all(|v| v.is_finite())) {
+                return (x, None);
+            }
+        }
+    }
+    let (x, s) = dls_solve(j, y, lambda_max, eps);
+    (x, Some(s))
+}
+
 /// The selected law as a vector field `e -> e_dot`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 enum Law {
@@ -488,6 +522,18 @@ struct Eval {
     sigma_min: f64,
 }
 
+/// What eq. 61 needs of the planner's model at one state (no time, no pose
+/// error): `J_x = dx/dq`, `J_g,q = J_g J_x`, `H0^-1 Hm` (base motion at zero
+/// momentum), the model's end-effector pose and rotation matrix.
+#[derive(Clone, Copy, Debug)]
+struct Kin {
+    jx: Matrix6,
+    jg: Matrix6,
+    h0_inv_hm: Matrix6,
+    model_pose: Pose,
+    model_r: Matrix3<f64>,
+}
+
 /// The joint-path planner (module doc). `Clone` snapshots it completely.
 #[derive(Clone, Debug)]
 pub struct Planner {
@@ -501,6 +547,9 @@ pub struct Planner {
     /// `advance`, and the look-ahead point again at the next step. A pure
     /// memo: results are bit-identical with or without it.
     memo: [Option<(PlanState, f64, Option<Pose>, Eval)>; 2],
+    /// The model quantities of the last state evaluated: the look-ahead
+    /// state is the next point's state (a pure memo, like `memo`).
+    kin_memo: Option<(PlanState, Kin)>,
 }
 
 impl Planner {
@@ -539,6 +588,7 @@ impl Planner {
             law,
             state: None,
             memo: [None, None],
+            kin_memo: None,
         })
     }
 
@@ -628,6 +678,7 @@ impl Planner {
         };
         self.state = Some((st, inputs, traj));
         self.memo = [None, None];
+        self.kin_memo = None;
         Ok(())
     }
 
@@ -672,6 +723,32 @@ impl Planner {
         Ok(ev)
     }
 
+    /// [`Kin`] at `st`, memoized for the last state.
+    fn kin(&mut self, st: &PlanState) -> Result<Kin, PlannerError> {
+        if let Some((mst, k)) = &self.kin_memo {
+            if mst == st {
+                return Ok(*k);
+            }
+        }
+        let cfg = Configuration::new(st.r0, st.quat0, bending_from_paper(&st.q_d));
+        forward_kinematics(&self.model, &mut self.data, &cfg, &Vector12::zeros());
+        crba_momentum(&self.model, &mut self.data);
+        let jx = paper_jacobian(&st.q_d);
+        let (h0, hm) = momentum_matrices(&self.data);
+        let h0_inv_hm = Cholesky::new(h0).ok_or(PlannerError::Singular)?.solve(&hm);
+        let jg = generalized_jacobian_from(&self.data, &h0_inv_hm) * jx;
+        let f = &self.data.frames[3];
+        let k = Kin {
+            jx,
+            jg,
+            h0_inv_hm,
+            model_pose: Pose::new(f.p, quat_from_rotation_matrix(&f.r)),
+            model_r: f.r,
+        };
+        self.kin_memo = Some((*st, k));
+        Ok(k)
+    }
+
     fn eval_uncached(
         &mut self,
         traj: &TaskTrajectory,
@@ -679,14 +756,13 @@ impl Planner {
         t: f64,
         pose: Option<&Pose>,
     ) -> Result<Eval, PlannerError> {
-        let cfg = Configuration::new(st.r0, st.quat0, bending_from_paper(&st.q_d));
-        forward_kinematics(&self.model, &mut self.data, &cfg, &Vector12::zeros());
-        crba_momentum(&self.model, &mut self.data);
-        let jx = paper_jacobian(&st.q_d);
-        let jg = generalized_jacobian(&self.data).ok_or(PlannerError::Singular)? * jx;
-        let f = &self.data.frames[3];
-        let model_pose = Pose::new(f.p, quat_from_rotation_matrix(&f.r));
-        let model_r = f.r;
+        let Kin {
+            jx,
+            jg,
+            h0_inv_hm,
+            model_pose,
+            model_r,
+        } = self.kin(st)?;
         let (p, q, r_e) = match pose {
             Some(ps) => (ps.p, ps.q, ps.q.to_rotation_matrix().into_inner()),
             None => (model_pose.p, model_pose.q, model_r),
@@ -701,10 +777,15 @@ impl Planner {
         );
         // xi = -J_e V_ed (C = 0), rhs = law(e) - xi
         let rhs = self.law.rate(&e) + je * vd;
-        let (qd, sigma_min) = dls_solve(&j, &rhs, self.params.lambda_max, self.params.eps);
-        let xd = jx * qd;
-        let v0 = base_velocity_for_momentum(&self.data, &Vector3::zeros(), &Vector3::zeros(), &xd)
-            .ok_or(PlannerError::Singular)?;
+        let (lambda_max, eps) = (self.params.lambda_max, self.params.eps);
+        let (qd, sigma_min) = if self.params.report_sigma_min {
+            dls_solve(&j, &rhs, lambda_max, eps)
+        } else {
+            let (qd, s) = dls_solve_fast(&j, &rhs, lambda_max, eps);
+            (qd, s.unwrap_or(f64::NAN))
+        };
+        // base twist at zero momentum (eq. 32 with P = L = 0)
+        let v0 = -(h0_inv_hm * (jx * qd));
         if qd.iter().chain(v0.iter()).any(|v| !v.is_finite()) {
             return Err(PlannerError::NonFinite);
         }
@@ -745,7 +826,7 @@ impl Planner {
         let st1 = Self::euler(&st, &ev, dt);
         let meas1 = if fb {
             // model pose after the look-ahead step
-            let m1 = self.forward_pose(&Pose::new(st1.r0, st1.quat0), &st1.q_d);
+            let m1 = self.kin(&st1)?.model_pose;
             Some(Self::propagate(measured, &ev.model_pose, &m1))
         } else {
             None
@@ -799,7 +880,7 @@ impl Planner {
                         ev
                     }
                     Some(m0) => {
-                        let mi = self.forward_pose(&Pose::new(st.r0, st.quat0), &st.q_d);
+                        let mi = self.kin(&st)?.model_pose;
                         let pi = Self::propagate(measured, &m0, &mi);
                         self.eval(&traj, &st, ti, Some(&pi))?
                     }
@@ -851,6 +932,7 @@ impl Planner {
         if s[0] == 0.0 {
             self.state = None;
             self.memo = [None, None];
+            self.kin_memo = None;
             return Ok(());
         }
         let v3 = |k: usize| Vector3::new(s[k], s[k + 1], s[k + 2]);
@@ -876,6 +958,7 @@ impl Planner {
         let traj = ti.build()?;
         self.state = Some((st, ti, traj));
         self.memo = [None, None];
+        self.kin_memo = None;
         Ok(())
     }
 }

@@ -395,6 +395,14 @@ pub fn vrs() -> &'static ControllerVrs {
     &table().1
 }
 
+/// Whether `vr` is an output (value references are positions in the table).
+fn is_output(vr: u32) -> bool {
+    description()
+        .variables
+        .get(vr as usize)
+        .is_some_and(|v| v.causality == model_description::Causality::Output)
+}
+
 /// Builds a controller instance with every variable at its start value.
 pub fn instantiate() -> Box<dyn FmuModel> {
     Box::new(Controller::new())
@@ -402,6 +410,10 @@ pub fn instantiate() -> Box<dyn FmuModel> {
 
 /// Communication step assumed for `ctrl.zoh_comp` before the first step (s).
 const FIRST_STEP: f64 = 1e-3;
+
+/// Relative drift of the controller's clock from the master's communication
+/// points that is tolerated before re-syncing (`do_step`).
+const CLOCK_SYNC: f64 = 1e-12;
 
 /// End of the `misc` fields before the planner state in a serialized state:
 /// start, dirty, running, t, h, has q_prev, q_prev (6).
@@ -508,6 +520,7 @@ impl Controller {
             eps: nonneg("plan.eps", v.plan_eps)?,
             h_max: positive("plan.h_max", v.plan_h_max)?,
             q_start: vals.vec::<6>(v.plan_q_start),
+            report_sigma_min: false,
         };
         let qg = vals.vec::<4>(v.quat_goal);
         let n = qg.norm();
@@ -701,7 +714,10 @@ impl FmuModel for Controller {
     }
 
     fn get_real(&mut self, vr: u32) -> f64 {
-        if self.dirty {
+        // Only an output read brings the outputs up to date: the layer reads
+        // inputs and parameters too (to restore them if a set fails), and
+        // that must not evaluate the outputs for half-set inputs.
+        if self.dirty && is_output(vr) {
             // On failure the previous outputs stay; the next fmi2DoStep reports it.
             let _ = self.refresh_outputs();
         }
@@ -803,11 +819,20 @@ impl FmuModel for Controller {
         let Some(run) = self.run.as_deref_mut() else {
             return Err(ModelError::error("the model is not initialized"));
         };
+        // The controller keeps its own clock, t_k + h as the planner's
+        // look-ahead computes it, so that look-ahead is reused at the next
+        // point (a master's k h differs from it in the last bits); the
+        // master's point re-syncs it when they drift apart.
+        let t0 = if (t - run.t).abs() <= CLOCK_SYNC * t.abs().max(1.0) {
+            run.t
+        } else {
+            t
+        };
         run.planner
-            .advance(t, h, &ee)
+            .advance(t0, h, &ee)
             .map_err(|e| ModelError::error(format!("at t = {t}, h = {h}: planner: {e}")))?;
         run.prev = Previous::after(q, h);
-        run.t = t + h;
+        run.t = t0 + h;
         self.dirty = true;
         Ok(())
     }

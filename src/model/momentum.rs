@@ -55,12 +55,17 @@ pub fn base_velocity_for_momentum(
 /// twist for joint rates at zero total momentum. Needs `crba` and
 /// `forward_kinematics` (any `nu`).
 pub fn generalized_jacobian(data: &Data) -> Option<Matrix6> {
+    let (h0, hm) = momentum_matrices(data);
+    let ch = Cholesky::<f64, U6>::new(h0)?;
+    Some(generalized_jacobian_from(data, &ch.solve(&hm)))
+}
+
+/// [`generalized_jacobian`] given `H0^-1 Hm` (for callers that also need it).
+pub fn generalized_jacobian_from(data: &Data, h0_inv_hm: &Matrix6) -> Matrix6 {
     let j = body_jacobian(&data.frames[3], &data.p0);
     let j0: Matrix6 = j.fixed_view::<6, 6>(0, 0).into_owned();
     let jm: Matrix6 = j.fixed_view::<6, 6>(0, 6).into_owned();
-    let (h0, hm) = momentum_matrices(data);
-    let ch = Cholesky::<f64, U6>::new(h0)?;
-    Some(jm - j0 * ch.solve(&hm))
+    jm - j0 * h0_inv_hm
 }
 
 /// `J_0 H0^-1`: maps a momentum `[P; L_r0]` to the end-effector twist part

@@ -16,12 +16,14 @@ pub fn base0() -> Pose {
     Pose::new(Vector3::zeros(), UnitQuaternion::identity())
 }
 
-/// A planner with the given method, feedback and `eps`, other parameters default.
+/// A planner with the given method, feedback and `eps`, other parameters
+/// default, reporting `sigma_min` at every evaluation (the SVD path).
 pub fn planner(method: PlanMethod, feedback: Feedback, eps: f64) -> Planner {
     let p = PlannerParams {
         method,
         feedback,
         eps,
+        report_sigma_min: true,
         ..PlannerParams::default()
     };
     Planner::new(p, Params::default()).expect("valid planner parameters")
