@@ -339,3 +339,55 @@ fn feed_forward_matches_joint_space_model_and_off_is_zero() {
         .unwrap();
     assert!(u.amax() <= 100.0 && u[1] == 100.0);
 }
+
+#[test]
+fn zoh_mean_rate_needs_a_new_sample() {
+    // with zoh_comp the law uses (q - q_prev)/h; a previous sample equal to
+    // the current one (inputs not updated since the step) falls back to the
+    // sampled rates, exactly as at the first point
+    let (q, qd, base) = table2_state();
+    let mut tr = Tracker::new(TrackerParams::default(), Params::default()).unwrap();
+    let q_d = q + Vector6::repeat(0.01);
+    let z = Vector6::zeros();
+    let first = tr
+        .evaluate(&q, &qd, &base, &q_d, &z, &z, &Previous::first(H))
+        .unwrap();
+    let stale = tr
+        .evaluate(&q, &qd, &base, &q_d, &z, &z, &Previous::after(q, H))
+        .unwrap();
+    assert_eq!(first, stale);
+    // a real previous sample: the mean rate replaces the sampled one (here
+    // three times the mean) in the rate error; without zoh_comp it does not
+    let q_prev = q - qd * H;
+    let mean = tr
+        .evaluate(
+            &q,
+            &(qd * 3.0),
+            &base,
+            &q_d,
+            &z,
+            &z,
+            &Previous::after(q_prev, H),
+        )
+        .unwrap();
+    assert!((mean.de - qd).amax() < 1e-9, "{:?}", mean.de);
+    let off = Tracker::new(
+        TrackerParams {
+            zoh_comp: false,
+            ..TrackerParams::default()
+        },
+        Params::default(),
+    )
+    .unwrap()
+    .evaluate(
+        &q,
+        &(qd * 3.0),
+        &base,
+        &q_d,
+        &z,
+        &z,
+        &Previous::after(q_prev, H),
+    )
+    .unwrap();
+    assert_eq!(off.de, qd * 3.0);
+}

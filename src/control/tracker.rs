@@ -63,7 +63,10 @@
 //!   `thetadot_{k+1} = (omega sin/2) d_k + cos thetadot_k` (`d_k = theta_k - theta_{k-1}`,
 //!   `cos = cos(omega h)`): eigenvalues 1 (constant rate, kept without any
 //!   feedback) and `(cos(omega h) - 1)/2` (the ripple, damped). The first
-//!   sample has no predecessor: the sampled rate and the first step `h` are used.
+//!   sample has no predecessor: the sampled rate and the first step `h` are
+//!   used; so are they when the measured angles equal the previous sample's
+//!   (inputs not updated since the step, as when a master reads the outputs
+//!   before setting new inputs).
 //!   Tests: error norm at 2.5 s with an accurate plant (see `tests/tracker.rs`).
 //! * `phi` torque pre-compensation (`phi_comp`, default true): the plant maps
 //!   `u_phi` to bending coordinates with `theta/(theta^2 + theta_reg^2)`
@@ -507,7 +510,11 @@ impl Tracker {
         let zoh = self.params.zoh_comp && h > 0.0;
         // the law's rates: sampled, or with zoh_comp the means over the
         // previous step (module doc)
-        let q_prev = prev.q.filter(|_| zoh);
+        // a previous sample equal to this one means the inputs were not
+        // updated since the step (a Jacobi-type master reading the outputs
+        // before setting new inputs): then the sampled rates, which belong
+        // to those inputs, are used
+        let q_prev = prev.q.filter(|qp| zoh && qp != q);
         let (qd_law, qd_d_law) = match &q_prev {
             Some(qp) => {
                 let mut r = q - qp;

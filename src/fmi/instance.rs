@@ -53,6 +53,21 @@ macro_rules! enter {
     }};
 }
 
+/// The `value` array of a getter (`&mut [T]`) or setter (`&[T]`).
+trait ValueArray {
+    fn count(&self) -> usize;
+}
+impl<T> ValueArray for &[T] {
+    fn count(&self) -> usize {
+        self.len()
+    }
+}
+impl<T> ValueArray for &mut [T] {
+    fn count(&self) -> usize {
+        self.len()
+    }
+}
+
 /// Why a value reference was rejected.
 enum BadVr {
     Unknown,
@@ -190,6 +205,28 @@ impl Instance {
     #[cold]
     fn null_arg(&mut self, what: &str) -> Fmi2Status {
         self.fail(format_args!("argument {what} is NULL"))
+    }
+
+    /// The `vr`/`value` pair of a getter or setter: neither NULL, equal lengths.
+    fn array_args<'v, V: ValueArray>(
+        &mut self,
+        vr: Option<&'v [u32]>,
+        value: Option<V>,
+    ) -> Result<(&'v [u32], V), Fmi2Status> {
+        let Some(vr) = vr else {
+            return Err(self.null_arg("vr"));
+        };
+        let Some(value) = value else {
+            return Err(self.null_arg("value"));
+        };
+        if vr.len() != value.count() {
+            return Err(self.fail(format_args!(
+                "vr and value have different lengths ({} and {})",
+                vr.len(),
+                value.count()
+            )));
+        }
+        Ok((vr, value))
     }
 
     /// `fmi2OK`, or `fmi2Warning` if a warning was issued during the call.
@@ -413,19 +450,10 @@ impl Instance {
         get: fn(&mut dyn FmuModel, u32) -> T,
         conv: fn(T) -> O,
     ) -> Fmi2Status {
-        let Some(vr) = vr else {
-            return self.null_arg("vr");
+        let (vr, value) = match self.array_args(vr, value) {
+            Ok(a) => a,
+            Err(status) => return status,
         };
-        let Some(value) = value else {
-            return self.null_arg("value");
-        };
-        if vr.len() != value.len() {
-            return self.fail(format_args!(
-                "vr and value have different lengths ({} and {})",
-                vr.len(),
-                value.len()
-            ));
-        }
         for (&r, out) in vr.iter().zip(value.iter_mut()) {
             match self.lookup(r, kind) {
                 Ok(_) => *out = conv(get(&mut *self.model, r)),
@@ -490,19 +518,10 @@ impl Instance {
         set: fn(&mut dyn FmuModel, u32, T) -> ModelResult,
         scratch: fn(&mut Self) -> &mut Vec<T>,
     ) -> Fmi2Status {
-        let Some(vr) = vr else {
-            return self.null_arg("vr");
+        let (vr, value) = match self.array_args(vr, value) {
+            Ok(a) => a,
+            Err(status) => return status,
         };
-        let Some(value) = value else {
-            return self.null_arg("value");
-        };
-        if vr.len() != value.len() {
-            return self.fail(format_args!(
-                "vr and value have different lengths ({} and {})",
-                vr.len(),
-                value.len()
-            ));
-        }
         let state = self.layer.machine;
         for (&r, &v) in vr.iter().zip(value) {
             let pos = match self.lookup(r, kind) {

@@ -1,0 +1,76 @@
+#!/usr/bin/env python3
+"""Real-time factor of the combined 15 s scenario (paper settings: plant
+``solver = 1``, explicit Euler at the 1 ms communication step,
+``ctrl.zoh_comp = false``) through the Rust runner (``fmu-build loop``) and
+through fmpy (``closed_loop_fmpy.run_loop``), measured alternately in one run
+(``--repeat`` times each) so the shared machine's noise hits both alike.
+Prints each run, the medians, and the ratio Rust / fmpy. Targets (issue 5):
+>= 30x through the Rust runner, >= 10x through fmpy. Prints, asserts nothing.
+
+    python examples/bench_rtf.py [--t-end 15] [--repeat 3]
+
+Needs ``target/release/fmu-build`` and both FMUs in ``target/fmu`` (built by
+``cargo run --release -p fmu-build -- build``).
+"""
+
+from __future__ import annotations
+
+import argparse
+import re
+import statistics
+import subprocess
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from closed_loop_fmpy import run_loop  # noqa: E402
+
+ROOT = Path(__file__).resolve().parent.parent
+RUNNER = ROOT / "target" / "release" / "fmu-build"
+PLANT = {"solver": 1}
+CTRL = {"ctrl.zoh_comp": 0}
+
+
+def rust_rtf(t_end: float) -> float:
+    out = subprocess.run(
+        [str(RUNNER), "loop", "--t-end", str(t_end), "--plant", "solver=1", "--ctrl", "ctrl.zoh_comp=false"],
+        check=True,
+        capture_output=True,
+        text=True,
+        cwd=ROOT,
+    ).stdout
+    m = re.search(r"real-time factor\s+([0-9.]+)x", out)
+    if not m:
+        raise RuntimeError(f"no real-time factor in the runner's output:\n{out}")
+    return float(m.group(1))
+
+
+def fmpy_rtf(t_end: float) -> float:
+    # record_every = 1 as the Rust runner's `loop` records every point
+    r = run_loop(t_end, plant_params=PLANT, ctrl_params=CTRL, record_every=1)
+    return t_end / r.wall
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--t-end", type=float, default=15.0)
+    ap.add_argument("--repeat", type=int, default=3)
+    a = ap.parse_args(argv)
+    if not RUNNER.is_file():
+        print(f"missing {RUNNER}: run `cargo build --release -p fmu-build` and `fmu-build build`", file=sys.stderr)
+        return 2
+    rust, fmpy = [], []
+    for i in range(a.repeat):
+        rust.append(rust_rtf(a.t_end))
+        fmpy.append(fmpy_rtf(a.t_end))
+        print(f"run {i + 1}: Rust runner {rust[-1]:.1f}x, fmpy {fmpy[-1]:.1f}x real time")
+    mr, mf = statistics.median(rust), statistics.median(fmpy)
+    print(f"combined scenario, {a.t_end:g} s, paper settings (Euler plant at 1 ms, ctrl.zoh_comp = false):")
+    print(f"  Rust runner (fmi crate importer): median {mr:.1f}x real time (target >= 30x)")
+    print(f"  fmpy FMU2Slave loop:              median {mf:.1f}x real time (target >= 10x)")
+    print(f"  ratio Rust / fmpy:                {mr / mf:.2f}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
