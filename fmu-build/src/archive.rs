@@ -77,13 +77,22 @@ pub fn zip_bytes(entries: &[ArchiveEntry]) -> io::Result<Vec<u8>> {
     Ok(zip.finish().map_err(io::Error::other)?.into_inner())
 }
 
-/// Writes [`zip_bytes`] of `entries` to `path` (parent directories created).
+/// Writes [`zip_bytes`] of `entries` to `path` (parent directories
+/// created), atomically: into a temporary file beside it, then renamed, so a
+/// process reading the archive meanwhile sees the old one or the new one,
+/// never a part.
 pub fn write_zip(path: &Path, entries: &[ArchiveEntry]) -> io::Result<()> {
     let bytes = zip_bytes(entries)?;
     if let Some(parent) = path.parent() {
         std::fs::create_dir_all(parent)?;
     }
-    std::fs::write(path, bytes)
+    let mut tmp = path.as_os_str().to_owned();
+    tmp.push(format!(".{}.tmp", std::process::id()));
+    let tmp = std::path::PathBuf::from(tmp);
+    std::fs::write(&tmp, bytes)?;
+    std::fs::rename(&tmp, path).inspect_err(|_| {
+        let _ = std::fs::remove_file(&tmp);
+    })
 }
 
 fn check_path(p: &str) -> io::Result<()> {

@@ -18,7 +18,69 @@ use fmi::fmi2::schema::ScalarVariableElement;
 use fmi::traits::FmiImport;
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
+use std::sync::Mutex;
 use std::time::Instant;
+
+/// The FMUs' log messages. The `fmi` crate passes what an FMU sends to its
+/// logger callback on to the `log` crate, with the instance name as the
+/// target; this keeps the latest warnings and errors of each instance, so
+/// that a failed call's error text says what the FMU said.
+struct FmuMessages(Mutex<Vec<(String, String)>>);
+
+/// Messages kept (all instances together).
+const KEPT_MESSAGES: usize = 32;
+
+static FMU_MESSAGES: FmuMessages = FmuMessages(Mutex::new(Vec::new()));
+
+impl log::Log for FmuMessages {
+    fn enabled(&self, m: &log::Metadata) -> bool {
+        m.level() <= log::Level::Warn
+    }
+    fn log(&self, r: &log::Record) {
+        if self.enabled(r.metadata()) {
+            if let Ok(mut v) = self.0.lock() {
+                if v.len() == KEPT_MESSAGES {
+                    v.remove(0);
+                }
+                v.push((
+                    r.target().to_string(),
+                    format!("{}: {}", r.level(), r.args()),
+                ));
+            }
+        }
+    }
+    fn flush(&self) {}
+}
+
+/// Installs [`FMU_MESSAGES`] as the `log` logger (once; a logger installed
+/// before is kept, and then no FMU messages are captured).
+fn capture_fmu_messages() {
+    static ONCE: std::sync::Once = std::sync::Once::new();
+    ONCE.call_once(|| {
+        if log::set_logger(&FMU_MESSAGES).is_ok() {
+            log::set_max_level(log::LevelFilter::Warn);
+        }
+    });
+}
+
+/// Takes the kept messages of instance `name`, as `"; the FMU logged: ..."`
+/// (empty if there are none).
+fn fmu_said(name: &str) -> String {
+    let Ok(mut v) = FMU_MESSAGES.0.lock() else {
+        return String::new();
+    };
+    let mine: Vec<String> = v
+        .iter()
+        .filter(|(t, _)| t == name)
+        .map(|(_, m)| m.clone())
+        .collect();
+    v.retain(|(t, _)| t != name);
+    if mine.is_empty() {
+        String::new()
+    } else {
+        format!("; the FMU logged: {}", mine.join(" | "))
+    }
+}
 
 /// Plant outputs connected to the controller inputs of the same name (Figure 7).
 pub const MEASURED: [(&str, usize); 8] = [
@@ -55,6 +117,7 @@ pub struct Slave {
 impl Slave {
     /// Unzips and instantiates `path` (co-simulation).
     pub fn load(path: &Path, name: &str) -> Result<Self, String> {
+        capture_fmu_messages();
         let import: Fmi2Import =
             fmi::import::from_path(path).map_err(|e| format!("{}: {e}", path.display()))?;
         let md = import.model_description();
@@ -69,7 +132,7 @@ impl Slave {
             vars.insert(v.name.clone(), (v.value_reference, kind));
         }
         let inst = InstanceCS::new(&import, name, false, false)
-            .map_err(|e| format!("{name}: fmi2Instantiate failed: {e}"))?;
+            .map_err(|e| format!("{name}: fmi2Instantiate failed: {e}{}", fmu_said(name)))?;
         Ok(Self {
             inst,
             vars,
@@ -105,21 +168,21 @@ impl Slave {
             Kind::Boolean => self.inst.set_boolean(&[vr], &[(value != 0.0) as i32]),
         };
         r.map(|_| ())
-            .map_err(|e| format!("{}: setting {name} = {value}: {e:?}", self.name))
+            .map_err(|e| self.failed(format!("setting {name} = {value}: {e:?}")))
     }
 
     pub fn get_reals(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), String> {
         self.inst
             .get_real(vrs, out)
             .map(|_| ())
-            .map_err(|e| format!("{}: fmi2GetReal: {e:?}", self.name))
+            .map_err(|e| self.failed(format!("fmi2GetReal: {e:?}")))
     }
 
     pub fn set_reals(&mut self, vrs: &[u32], vals: &[f64]) -> Result<(), String> {
         self.inst
             .set_real(vrs, vals)
             .map(|_| ())
-            .map_err(|e| format!("{}: fmi2SetReal: {e:?}", self.name))
+            .map_err(|e| self.failed(format!("fmi2SetReal: {e:?}")))
     }
 
     /// Setup experiment, parameters, initialization mode.
@@ -129,13 +192,12 @@ impl Slave {
         stop: f64,
         params: &[(String, f64)],
     ) -> Result<(), String> {
-        let n = self.name.clone();
         self.inst
             .setup_experiment(None, start, Some(stop))
-            .map_err(|e| format!("{n}: fmi2SetupExperiment: {e:?}"))?;
+            .map_err(|e| self.failed(format!("fmi2SetupExperiment: {e:?}")))?;
         self.inst
             .enter_initialization_mode()
-            .map_err(|e| format!("{n}: fmi2EnterInitializationMode: {e:?}"))?;
+            .map_err(|e| self.failed(format!("fmi2EnterInitializationMode: {e:?}")))?;
         for (k, v) in params {
             self.set(k, *v)?;
         }
@@ -143,18 +205,22 @@ impl Slave {
     }
 
     pub fn exit_initialization(&mut self) -> Result<(), String> {
-        let n = self.name.clone();
         self.inst
             .exit_initialization_mode()
             .map(|_| ())
-            .map_err(|e| format!("{n}: fmi2ExitInitializationMode: {e:?}"))
+            .map_err(|e| self.failed(format!("fmi2ExitInitializationMode: {e:?}")))
     }
 
     pub fn do_step(&mut self, t: f64, h: f64) -> Result<(), String> {
         self.inst
             .do_step(t, h, true)
             .map(|_| ())
-            .map_err(|e| format!("{}: fmi2DoStep(t = {t}, h = {h}): {e:?}", self.name))
+            .map_err(|e| self.failed(format!("fmi2DoStep(t = {t}, h = {h}): {e:?}")))
+    }
+
+    /// Error text of a failed call: instance, call, and what the FMU logged.
+    fn failed(&self, what: String) -> String {
+        format!("{}: {what}{}", self.name, fmu_said(&self.name))
     }
 }
 

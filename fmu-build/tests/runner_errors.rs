@@ -1,0 +1,42 @@
+//! The runner's error texts carry what the FMU logged: a bad parameter stops
+//! the run with an error that names the instance, the FMI call, the
+//! parameter and its value.
+
+mod common;
+
+use common::fmus;
+use fmu_build::cosim::{run_loop, LoopSpec};
+
+fn spec(plant: &[(&str, f64)], ctrl: &[(&str, f64)]) -> LoopSpec {
+    let dir = fmus();
+    LoopSpec {
+        plant: dir.join("ContinuumSpaceRobot.fmu"),
+        controller: dir.join("ExplicitTimeController.fmu"),
+        t_end: 0.01,
+        h: 1e-3,
+        plant_params: plant.iter().map(|(k, v)| (k.to_string(), *v)).collect(),
+        controller_params: ctrl.iter().map(|(k, v)| (k.to_string(), *v)).collect(),
+        record_every: 1,
+    }
+}
+
+#[test]
+fn bad_parameters_are_reported_with_the_fmus_message() {
+    let e = run_loop(&spec(&[], &[("ctrl.m", 0.7)]), |_| {}).unwrap_err();
+    eprintln!("{e}");
+    assert!(
+        e.starts_with("controller: fmi2ExitInitializationMode"),
+        "{e}"
+    );
+    assert!(
+        e.contains("the FMU logged") && e.contains("ctrl.m = 0.7"),
+        "{e}"
+    );
+    let e = run_loop(&spec(&[("h_max", -1.0)], &[]), |_| {}).unwrap_err();
+    eprintln!("{e}");
+    assert!(e.starts_with("plant: fmi2ExitInitializationMode"), "{e}");
+    assert!(e.contains("h_max = -1"), "{e}");
+    // a good run afterwards: no stale message is attached to anything
+    let r = run_loop(&spec(&[], &[]), |_| {}).unwrap();
+    assert_eq!(r.steps, 10);
+}
