@@ -359,7 +359,15 @@ fn zoh_mean_rate_needs_a_new_sample() {
     // a real previous sample: the mean rate replaces the sampled one (here
     // three times the mean) in the rate error; without zoh_comp it does not
     let q_prev = q - qd * H;
-    let mean = tr
+    let de_with = |zoh_comp: bool| {
+        Tracker::new(
+            TrackerParams {
+                zoh_comp,
+                ..TrackerParams::default()
+            },
+            Params::default(),
+        )
+        .unwrap()
         .evaluate(
             &q,
             &(qd * 3.0),
@@ -369,25 +377,10 @@ fn zoh_mean_rate_needs_a_new_sample() {
             &z,
             &Previous::after(q_prev, H),
         )
-        .unwrap();
-    assert!((mean.de - qd).amax() < 1e-9, "{:?}", mean.de);
-    let off = Tracker::new(
-        TrackerParams {
-            zoh_comp: false,
-            ..TrackerParams::default()
-        },
-        Params::default(),
-    )
-    .unwrap()
-    .evaluate(
-        &q,
-        &(qd * 3.0),
-        &base,
-        &q_d,
-        &z,
-        &z,
-        &Previous::after(q_prev, H),
-    )
-    .unwrap();
-    assert_eq!(off.de, qd * 3.0);
+        .unwrap()
+        .de
+    };
+    let mean = de_with(true);
+    assert!((mean - qd).amax() < 1e-9, "{mean:?}");
+    assert_eq!(de_with(false), qd * 3.0);
 }
