@@ -131,10 +131,14 @@ fn outputs_follow_the_inputs_set_for_the_point() {
 
 #[test]
 fn serialized_state_continues_bit_identically() {
+    // the measured bending changes every step, so the state carries the
+    // previous sample (ctrl.zoh_comp's mean rate) as well as the planner's
+    let q2 = |k: usize| 0.83 + 1e-4 * (k as f64 * 0.01).sin();
     let mut a = controller::instantiate();
-    set(a.as_mut(), "q[2]", 0.83);
+    set(a.as_mut(), "q[2]", q2(0));
     a.exit_initialization_mode(&mut Log::default()).unwrap();
     for k in 0..50 {
+        set(a.as_mut(), "q[2]", q2(k));
         a.do_step(k as f64 * 1e-3, 1e-3, &mut Log::default())
             .unwrap();
     }
@@ -143,6 +147,9 @@ fn serialized_state_continues_bit_identically() {
     let mut b = controller::instantiate();
     b.deserialize(&buf).unwrap();
     for k in 50..100 {
+        for m in [&mut a, &mut b] {
+            set(m.as_mut(), "q[2]", q2(k));
+        }
         assert_eq!(outputs(a.as_mut()), outputs(b.as_mut()), "step {k}");
         a.do_step(k as f64 * 1e-3, 1e-3, &mut Log::default())
             .unwrap();
@@ -150,6 +157,12 @@ fn serialized_state_continues_bit_identically() {
             .unwrap();
     }
     assert_eq!(outputs(a.as_mut()), outputs(b.as_mut()));
+    // deserialize then serialize reproduces the buffer byte for byte
+    let mut fresh = controller::instantiate();
+    fresh.deserialize(&buf).unwrap();
+    let mut lost = Vec::new();
+    fresh.serialize(&mut lost);
+    assert_eq!(lost, buf);
     let mut c = controller::instantiate();
     for cut in [0, 9, buf.len() / 2, buf.len() - 1] {
         assert!(c.deserialize(&buf[..cut]).is_err());
