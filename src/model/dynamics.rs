@@ -8,14 +8,10 @@
 //! and the elastic force `K x` with `K = E I_xx / l` per bending coordinate
 //! (`U = sum (K/2) theta_i^2 = sum (K/2)(a_i^2 + b_i^2)`).
 
-use super::kinematics::{forward_kinematics, Configuration};
+use super::kinematics::{forward_kinematics, world_inertia, Configuration};
 use super::robot::{Data, Matrix12, Matrix6, Model, Vector12};
 use nalgebra::{Cholesky, Matrix3, Matrix3x6, Vector3, Vector6, U12, U6};
 
-#[inline]
-fn world_inertia(r: &Matrix3<f64>, i: &Vector3<f64>) -> Matrix3<f64> {
-    r * Matrix3::from_diagonal(i) * r.transpose()
-}
 
 /// Composite-rigid-body assembly of the mass matrix `M` (12x12) into
 /// `data.mass`. Needs [`forward_kinematics`] first. Exploits the structure of
@@ -46,7 +42,7 @@ fn crba_rows(model: &Model, data: &mut Data, joint_block: bool) {
     for (body, bd) in model.bodies.iter().zip(data.bodies.iter()) {
         let m = body.mass;
         let rho = bd.p - data.p0;
-        let iw = world_inertia(&bd.r, &body.inertia);
+        let iw = bd.iw;
         mtot += m;
         mc += rho * m;
         i00 += iw + (Matrix3::identity() * rho.norm_squared() - rho * rho.transpose()) * m;
@@ -106,7 +102,7 @@ pub fn bias_forces(model: &Model, data: &mut Data) {
     let mut f_ang = w0.cross(&(i0 * w0));
     let mut fq = Vector6::zeros();
     for (body, bd) in model.bodies.iter().zip(data.bodies.iter()) {
-        let iw = world_inertia(&bd.r, &body.inertia);
+        let iw = bd.iw;
         let f = bd.a_bias * body.mass;
         let t = iw * bd.alpha_bias + bd.w.cross(&(iw * bd.w));
         f_lin += f;

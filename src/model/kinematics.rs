@@ -96,6 +96,12 @@ fn propagate(
     out.alpha_bias = f.alpha_bias + f.w.cross(&w_rel) + ri * bias.om;
 }
 
+/// Rotational inertia `R diag(i) R^T` in the inertial frame (kg m^2).
+#[inline]
+pub fn world_inertia(r: &Matrix3<f64>, i: &Vector3<f64>) -> Matrix3<f64> {
+    r * Matrix3::from_diagonal(i) * r.transpose()
+}
+
 /// Bit pattern of `(cfg, nu)`, the key of the workspace memos.
 pub fn state_key(cfg: &Configuration, nu: &Vector12) -> [u64; 25] {
     let mut key = [0u64; 25];
@@ -157,6 +163,7 @@ pub fn forward_kinematics(model: &Model, data: &mut Data, cfg: &Configuration, n
                 moving,
                 &mut data.bodies[k],
             );
+            data.bodies[k].iw = world_inertia(&data.bodies[k].r, &model.bodies[k].inertia);
             k += 1;
         }
         let mut end = BodyData::default();

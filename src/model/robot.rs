@@ -99,6 +99,10 @@ pub struct BodyData {
     pub a_bias: Vector3<f64>,
     /// `Jdot_w * nu`, the angular acceleration at zero generalized acceleration (rad/s^2).
     pub alpha_bias: Vector3<f64>,
+    /// Rotational inertia in the inertial frame, `R I R^T` (kg m^2); filled
+    /// by `forward_kinematics` for the bodies (zero for the segment frames),
+    /// read by `crba` and `bias_forces`.
+    pub iw: Matrix3<f64>,
 }
 
 impl Default for BodyData {
@@ -113,6 +117,7 @@ impl Default for BodyData {
             w: Vector3::zeros(),
             a_bias: Vector3::zeros(),
             alpha_bias: Vector3::zeros(),
+            iw: Matrix3::zeros(),
         }
     }
 }
