@@ -12,7 +12,6 @@ use super::kinematics::{forward_kinematics, world_inertia, Configuration};
 use super::robot::{Data, Matrix12, Matrix6, Model, Vector12};
 use nalgebra::{Cholesky, Matrix3, Matrix3x6, Vector3, Vector6, U12, U6};
 
-
 /// Composite-rigid-body assembly of the mass matrix `M` (12x12) into
 /// `data.mass`. Needs [`forward_kinematics`] first. Exploits the structure of
 /// each body's Jacobian: base columns `[I, -[p - r0]x; 0, I]`, joint columns

@@ -56,26 +56,58 @@ const COEF: [[f64; SERIES_TERMS]; 3] = {
     t
 };
 
+/// Horner coefficients of the first derivatives: `D1[k-1][m] = (m+1) COEF[k-1][m+1]`.
+const D1: [[f64; SERIES_TERMS - 1]; 3] = {
+    let mut t = [[0.0; SERIES_TERMS - 1]; 3];
+    let mut k = 0;
+    while k < 3 {
+        let mut m = 0;
+        while m < SERIES_TERMS - 1 {
+            t[k][m] = COEF[k][m + 1] * (m + 1) as f64;
+            m += 1;
+        }
+        k += 1;
+    }
+    t
+};
+
+/// Horner coefficients of the second derivatives:
+/// `D2[k-1][m] = (m+2)(m+1) COEF[k-1][m+2]`.
+const D2: [[f64; SERIES_TERMS - 2]; 3] = {
+    let mut t = [[0.0; SERIES_TERMS - 2]; 3];
+    let mut k = 0;
+    while k < 3 {
+        let mut m = 0;
+        while m < SERIES_TERMS - 2 {
+            t[k][m] = COEF[k][m + 2] * ((m + 2) * (m + 1)) as f64;
+            m += 1;
+        }
+        k += 1;
+    }
+    t
+};
+
+#[inline]
+fn horner<const N: usize>(a: &[f64; N], w: f64) -> f64 {
+    a.iter().rev().fold(0.0, |acc, c| acc * w + c)
+}
+
 /// Evaluates [`SeriesFns`] at `w >= 0`.
 pub fn series_fns(w: f64) -> SeriesFns {
+    series_fns_to(w, true)
+}
+
+/// [`series_fns`] without the second derivatives (`d2` left zero) when
+/// `second` is false: all that positions and Jacobians need.
+pub fn series_fns_to(w: f64, second: bool) -> SeriesFns {
     let mut out = SeriesFns::default();
     if w < 1.0 {
         for k in 0..3 {
-            // Horner for c, c', c'' from the same coefficients.
-            let a = &COEF[k];
-            let (mut c, mut d1, mut d2) = (0.0, 0.0, 0.0);
-            for n in (0..SERIES_TERMS).rev() {
-                c = c * w + a[n];
-                if n >= 1 {
-                    d1 = d1 * w + a[n] * n as f64;
-                }
-                if n >= 2 {
-                    d2 = d2 * w + a[n] * (n * (n - 1)) as f64;
-                }
+            out.c[k] = horner(&COEF[k], w);
+            out.d1[k] = horner(&D1[k], w);
+            if second {
+                out.d2[k] = horner(&D2[k], w);
             }
-            out.c[k] = c;
-            out.d1[k] = d1;
-            out.d2[k] = d2;
         }
     } else {
         let u = w.sqrt();
@@ -137,7 +169,7 @@ fn e_map(v: &Vector2<f64>) -> Vector3<f64> {
 /// Pose, `dp/dx` and the angular-velocity map of the section at `s` (paper
 /// eqs. 1-5 rewritten in bending coordinates; module doc).
 pub fn section(l: f64, x: &Vector2<f64>, s: f64) -> Section {
-    section_from(l, x, s, &series_fns(s * s * x.norm_squared()))
+    section_from(l, x, s, &series_fns_to(s * s * x.norm_squared(), false))
 }
 
 /// [`section`] and [`section_bias`] sharing one series evaluation.
