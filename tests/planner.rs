@@ -5,7 +5,7 @@ mod common_control;
 
 use common_control::*;
 use nalgebra::Vector6;
-use spacerobot::control::laws::{ExplicitTime, RadialLaw};
+use spacerobot::control::laws::{ExplicitTime, FiniteTime, PredefinedTime, RadialLaw};
 use spacerobot::control::planner::{
     dls_damping, dls_gain, dls_gain_bound, dls_solve, dls_solve_fast, Feedback, PlanMethod,
     Planner, PlannerParams, TaskParams, STATE_LEN,
@@ -244,7 +244,45 @@ fn table2_methods() {
             );
             assert!(r.3.e_pose.norm() * 100.0 < dls.3.e_pose.norm());
         }
+        // Why the feedback planners' final residuals are not within 3x of
+        // each other (issue 4 asked for it): undamped, the pose error obeys
+        // e_{k+1} = e_k - h g(||e_k||) e_k/||e_k||, and a finite-time-type law
+        // (g(r) ~ r^b, b < 1) ends in the 2-cycle ||e|| = a with
+        // 2 a = h g(a). The floors differ by orders of magnitude because the
+        // exponents do (explicit-time b = 1 - m = 0.75, predefined-time
+        // 1 - p = 0.7, finite-time 2 alpha - 1 = 0.4); each residual is its
+        // own floor within 3x.
+        let p = PlannerParams::default();
+        let floors: [(i64, Box<dyn RadialLaw>); 3] = [
+            (1, Box::new(ExplicitTime::new(p.ec, p.m, p.tp).unwrap())),
+            (2, Box::new(FiniteTime::new(p.c, p.alpha).unwrap())),
+            (5, Box::new(PredefinedTime::new(p.p, p.tp).unwrap())),
+        ];
+        for (m, law) in &floors {
+            let a = two_cycle_amplitude(law.as_ref(), p.h_max);
+            let got = get(*m).3.e_pose.norm();
+            eprintln!("q0 {q0}, method {m}: final ||e|| {got:.3e}, Euler 2-cycle floor {a:.3e}");
+            assert!(
+                got < 3.0 * a && got > a / 3.0,
+                "method {m}: {got} vs floor {a}"
+            );
+        }
     }
+}
+
+/// The `a > 0` with `2 a = h g(a)` (bisection on a log scale), the amplitude
+/// of the Euler 2-cycle of `r_dot = -g(r)` for a law with `g(r)/r -> inf` at 0.
+fn two_cycle_amplitude(law: &dyn RadialLaw, h: f64) -> f64 {
+    let (mut lo, mut hi) = (1e-30f64, 1.0f64);
+    for _ in 0..200 {
+        let mid = (lo * hi).sqrt();
+        if h * law.speed(mid) > 2.0 * mid {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    (lo * hi).sqrt()
 }
 
 #[test]
