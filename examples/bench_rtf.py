@@ -9,13 +9,16 @@ Prints each run, the medians, and the ratio Rust / fmpy. Targets (issue 5):
 
     python examples/bench_rtf.py [--t-end 15] [--repeat 3]
 
-Needs ``target/release/fmu-build`` and both FMUs in ``target/fmu`` (built by
-``cargo run --release -p fmu-build -- build``).
+Needs both FMUs in ``target/fmu`` (``cargo run --release -p fmu-build --
+build``); the runner is started with ``cargo run --release -p fmu-build``
+(the real-time factor is measured inside it, so cargo's start-up does not
+count).
 """
 
 from __future__ import annotations
 
 import argparse
+import os
 import re
 import statistics
 import subprocess
@@ -26,14 +29,15 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from closed_loop_fmpy import run_loop  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
-RUNNER = ROOT / "target" / "release" / "fmu-build"
 PLANT = {"solver": 1}
 CTRL = {"ctrl.zoh_comp": 0}
 
 
 def rust_rtf(t_end: float) -> float:
+    cargo = os.environ.get("CARGO", "cargo")
     out = subprocess.run(
-        [str(RUNNER), "loop", "--t-end", str(t_end), "--plant", "solver=1", "--ctrl", "ctrl.zoh_comp=false"],
+        [cargo, "run", "--release", "-q", "-p", "fmu-build", "--", "loop", "--t-end", str(t_end),
+         "--plant", "solver=1", "--ctrl", "ctrl.zoh_comp=false"],
         check=True,
         capture_output=True,
         text=True,
@@ -56,9 +60,6 @@ def main(argv=None) -> int:
     ap.add_argument("--t-end", type=float, default=15.0)
     ap.add_argument("--repeat", type=int, default=3)
     a = ap.parse_args(argv)
-    if not RUNNER.is_file():
-        print(f"missing {RUNNER}: run `cargo build --release -p fmu-build` and `fmu-build build`", file=sys.stderr)
-        return 2
     rust, fmpy = [], []
     for i in range(a.repeat):
         rust.append(rust_rtf(a.t_end))

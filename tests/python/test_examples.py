@@ -80,6 +80,12 @@ def test_closed_loop_cli(tmp_path):
     assert len(lines) == 1 + 201
 
 
+def test_rtf_benchmark_runs():
+    out, _ = run("bench_rtf.py", "--t-end", 0.2, "--repeat", 1)
+    for what in ("Rust runner (fmi crate importer): median", "fmpy FMU2Slave loop:", "ratio Rust / fmpy:"):
+        assert what in out, out
+
+
 def test_results_table_is_current(tmp_path):
     new = tmp_path / "RESULTS.md"
     _, wall = run("results_table.py", "--out", new)
