@@ -180,6 +180,10 @@ pub fn main(args: Vec<String>) -> i32 {
         eprint!("{USAGE}");
         return 2;
     };
+    if rest.iter().any(|a| a == "--help" || a == "-h") {
+        print!("{USAGE}");
+        return 0;
+    }
     match run_cmd(cmd, rest) {
         Ok(()) => 0,
         Err(e) => {
@@ -216,6 +220,7 @@ mod tests {
         assert_eq!(main(s(&["frobnicate"])), 1);
         assert_eq!(main(vec![]), 2);
         assert_eq!(main(s(&["help"])), 0);
+        assert_eq!(main(s(&["loop", "--help"])), 0);
     }
 }
 
