@@ -218,3 +218,51 @@ fn own_model_planner_settles_at_the_explicit_time() {
     eprintln!("||e0|| = {e0:.4e}; closed form T(e0) = {t_settle:.4} s, to 1e-9: {t_tol:.4} s; reached at {tr:.4} s");
     assert!((tr - t_tol).abs() < 0.02 * t_tol, "reached {tr} vs {t_tol}");
 }
+
+#[test]
+fn outputs_do_not_depend_on_how_the_master_computes_its_time() {
+    // t_k = k h and t_{k+1} = t_k + h differ in the last bits; the controller
+    // keeps its own clock (re-synced only beyond 1e-12 relative), so both
+    // masters get bit-identical outputs; a master 1e-10 off (within the FMI
+    // layer's tolerance) is re-synced and stays within rounding of them
+    let h = 1e-3;
+    let q2 = |k: usize| 0.83 + 1e-4 * (k as f64 * 0.01).sin();
+    let run = |time: &dyn Fn(usize, f64) -> f64| {
+        let mut m = controller::instantiate();
+        set(m.as_mut(), "q[2]", q2(0));
+        m.exit_initialization_mode(&mut Log::default()).unwrap();
+        let (mut t, mut out) = (0.0, Vec::new());
+        for k in 0..600 {
+            set(m.as_mut(), "q[2]", q2(k));
+            out.push(outputs(m.as_mut()));
+            t = time(k, t);
+            m.do_step(t, h, &mut Log::default()).unwrap();
+            t += h;
+        }
+        out
+    };
+    let product = run(&|k, _| k as f64 * h);
+    let sum = run(&|_, t| t);
+    let mut acc = 0.0f64;
+    let mut differ = 0;
+    for k in 0..600 {
+        differ += ((k as f64 * h).to_bits() != acc.to_bits()) as usize;
+        acc += h;
+    }
+    assert!(
+        differ > 100,
+        "the two clocks must differ somewhere ({differ})"
+    );
+    assert_eq!(product, sum);
+    let off = run(&|k, _| k as f64 * h * (1.0 + 1e-10));
+    // position of tau[2] among the outputs (in value-reference order)
+    let i = controller::description()
+        .variables
+        .iter()
+        .filter(|v| v.causality == model_description::Causality::Output)
+        .position(|v| v.value_reference == vr("tau[2]"))
+        .unwrap();
+    let last = |o: &Vec<Vec<u64>>| f64::from_bits(o[599][i]);
+    let (a, b) = (last(&product), last(&off));
+    assert!((a - b).abs() <= 1e-6 * a.abs(), "{a} vs {b}");
+}
