@@ -23,6 +23,7 @@ use std::path::{Path, PathBuf};
 use model_description::{Causality, ModelDescription};
 
 use crate::cosim::{vector_names, Slave, MEASURED};
+use crate::fmu::registered;
 
 /// Cross-check settings of both models (written to `_ref.opt`).
 pub const START: f64 = 0.0;
@@ -283,14 +284,6 @@ fn readme(md: &ModelDescription, inputs_doc: &str, n_out: usize) -> String {
         knot = KNOT_EVERY as f64 * STEP * 1e3,
         rec = RECORD_EVERY as f64 * STEP * 1e3,
     )
-}
-
-fn registered(id: &str) -> Result<&'static ModelDescription, String> {
-    spacerobot::fmus::registry()
-        .iter()
-        .map(|e| (e.description)())
-        .find(|m| m.co_simulation.model_identifier == id)
-        .ok_or_else(|| format!("no registered FMU {id}"))
 }
 
 /// The model folder `out/fmus/2.0/cs/linux64/spacerobot/<version>/<id>`.

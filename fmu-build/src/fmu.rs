@@ -18,6 +18,15 @@ pub struct BuiltFmu {
     pub model_identifier: String,
 }
 
+/// The registered FMU description with model identifier `id`.
+pub fn registered(id: &str) -> Result<&'static ModelDescription, String> {
+    spacerobot::fmus::registry()
+        .iter()
+        .map(|e| (e.description)())
+        .find(|m| m.co_simulation.model_identifier == id)
+        .ok_or_else(|| format!("no registered FMU {id}"))
+}
+
 /// Checks what the packager relies on: a usable model identifier and a GUID
 /// that matches the description (see `ModelDescription::with_guid`).
 pub fn check_description(md: &ModelDescription) -> Result<(), String> {

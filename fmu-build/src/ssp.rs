@@ -32,6 +32,7 @@ use model_description::{Causality, ModelDescription, VarType};
 
 use crate::archive::{write_zip, ArchiveEntry};
 use crate::cosim::{vector_names, MEASURED};
+use crate::fmu::registered;
 
 /// Name of the system and of the archive (`<SYSTEM_NAME>.ssp`).
 pub const SYSTEM_NAME: &str = "ContinuumSpaceRobotLoop";
@@ -76,20 +77,9 @@ pub fn connections() -> Vec<Connection> {
     v
 }
 
-/// XML attribute/text escaping.
-pub fn esc(s: &str) -> String {
-    let mut o = String::with_capacity(s.len());
-    for c in s.chars() {
-        match c {
-            '&' => o.push_str("&amp;"),
-            '<' => o.push_str("&lt;"),
-            '>' => o.push_str("&gt;"),
-            '"' => o.push_str("&quot;"),
-            '\'' => o.push_str("&apos;"),
-            c => o.push(c),
-        }
-    }
-    o
+/// XML attribute escaping: the modelDescription writer's.
+fn esc(s: &str) -> std::borrow::Cow<'_, str> {
+    model_description::writer::escape_attr(s)
 }
 
 /// An `xs:double` literal that reads back to the same `f64`.
@@ -248,14 +238,6 @@ pub fn ssd_xml(
     x.push_str("      </ssc:Annotation>\n    </ssd:Annotations>\n  </ssd:DefaultExperiment>\n");
     x.push_str("</ssd:SystemStructureDescription>\n");
     Ok(x)
-}
-
-fn registered(id: &str) -> Result<&'static ModelDescription, String> {
-    spacerobot::fmus::registry()
-        .iter()
-        .map(|e| (e.description)())
-        .find(|m| m.co_simulation.model_identifier == id)
-        .ok_or_else(|| format!("no registered FMU {id}"))
 }
 
 /// The archive entries: the SSD and `resources/<Model>.fmu` read from `fmu_dir`.
