@@ -10,6 +10,7 @@ handed to the controller, so the loop is bit-identical to the Rust one.
 
 from __future__ import annotations
 
+import argparse
 import ctypes
 import math
 import os
@@ -177,6 +178,18 @@ class Slave:
                 self.fmu.terminate()
         finally:
             self.fmu.freeInstance()
+
+
+def figure_args(doc: str, argv=None) -> argparse.Namespace:
+    """Command line of the section7_*.py figure scripts: ``--t-end`` (s,
+    default 15) and ``--out`` (folder for the PNGs, default
+    ``examples/figures``, created)."""
+    ap = argparse.ArgumentParser(description=doc.split("\n\n")[0])
+    ap.add_argument("--t-end", type=float, default=15.0, help="horizon (s), default 15")
+    ap.add_argument("--out", type=Path, default=ROOT / "examples" / "figures", help="folder for the PNGs")
+    a = ap.parse_args(argv)
+    a.out.mkdir(parents=True, exist_ok=True)
+    return a
 
 
 def parse_assignments(items) -> dict:

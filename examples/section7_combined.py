@@ -11,7 +11,6 @@ feeding the explicit-time tracker, Table 2 start, the paper's scheme (plant
 
 from __future__ import annotations
 
-import argparse
 import sys
 from pathlib import Path
 
@@ -22,9 +21,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from common import CROSSING, combined_run, metrics  # noqa: E402
+from common import CROSSING, combined_run, figure_args, metrics  # noqa: E402
 
-HERE = Path(__file__).resolve().parent
 STYLE = {False: dict(color="tab:red", label="paper settings (no disturbance)"),
          True: dict(color="tab:blue", lw=0.8, label="with D = 20 (sin t + r), k = 45, phi = 0.05")}
 
@@ -42,11 +40,7 @@ def shade(ax, t_end):
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--t-end", type=float, default=15.0, help="horizon (s), default 15")
-    ap.add_argument("--out", type=Path, default=HERE / "figures", help="folder for the PNGs")
-    a = ap.parse_args(argv)
-    a.out.mkdir(parents=True, exist_ok=True)
+    a = figure_args(__doc__, argv)
     runs = {dist: combined_run(dist, a.t_end) for dist in (False, True)}
     for dist, r in runs.items():
         m = metrics(r.as_dict())

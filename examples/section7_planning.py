@@ -15,7 +15,6 @@ says finite-time).
 
 from __future__ import annotations
 
-import argparse
 import sys
 from pathlib import Path
 
@@ -26,9 +25,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from common import JOINTS, PLAN_METHODS, cols, planning_run  # noqa: E402
+from common import JOINTS, PLAN_METHODS, cols, figure_args, planning_run  # noqa: E402
 
-HERE = Path(__file__).resolve().parent
 LETTERS = {1: "a", 2: "b", 3: "c", 4: "d", 5: "PT"}
 COLORS = {1: "tab:red", 2: "tab:blue", 3: "tab:green", 4: "tab:gray", 5: "tab:purple"}
 
@@ -170,11 +168,7 @@ def path_figure(runs, path):
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--t-end", type=float, default=15.0, help="horizon (s), default 15")
-    ap.add_argument("--out", type=Path, default=HERE / "figures", help="folder for the PNGs")
-    a = ap.parse_args(argv)
-    a.out.mkdir(parents=True, exist_ok=True)
+    a = figure_args(__doc__, argv)
     runs = run_all(a.t_end)
     for (q0, m), r in sorted(runs.items()):
         qd = cols(r.as_dict(), "qd_d", 6)

@@ -16,7 +16,6 @@ c finite-time (3), d conventional (4).
 
 from __future__ import annotations
 
-import argparse
 import sys
 from pathlib import Path
 
@@ -27,9 +26,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from common import CROSSING, CTRL_METHODS, cols, metrics, norm_rows, tracking_run  # noqa: E402
+from common import CROSSING, CTRL_METHODS, cols, figure_args, metrics, norm_rows, tracking_run  # noqa: E402
 
-HERE = Path(__file__).resolve().parent
 LETTERS = {1: "a", 2: "b", 3: "c", 4: "d"}
 COLORS = {1: "tab:red", 2: "tab:blue", 3: "tab:green", 4: "tab:gray"}
 TC = 2.5
@@ -116,11 +114,7 @@ def figure(runs, key, fig_no, title, ylabel, path, note, smooth_disturbed=False)
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--t-end", type=float, default=15.0, help="horizon (s), default 15")
-    ap.add_argument("--out", type=Path, default=HERE / "figures", help="folder for the PNGs")
-    a = ap.parse_args(argv)
-    a.out.mkdir(parents=True, exist_ok=True)
+    a = figure_args(__doc__, argv)
     runs = run_all(a.t_end)
     for (dist, m), r in sorted(runs.items()):
         sg = signals(r)
