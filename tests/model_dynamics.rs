@@ -207,14 +207,6 @@ fn momentum_run(h: f64, t_end: f64) -> (f64, f64) {
         compute_all(&model, &mut data, &cfg, &nu);
         let (p, l) = momentum(&data, &nu);
         pmax = pmax.max(p.norm()).max(l.norm());
-        if std::env::var("MOM_DEBUG").is_ok() && i % 500 == 0 {
-            eprintln!(
-                "t={:.3} |P|={:e} |L|={:e}",
-                i as f64 * h,
-                p.norm(),
-                l.norm()
-            );
-        }
         cmax = cmax.max((center_of_mass(&model, &data) - com0).norm());
     }
     (pmax, cmax)
