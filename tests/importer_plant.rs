@@ -9,6 +9,8 @@
 //! The .fmu is built (`cargo run --release -p fmu-build -- build`, cargo from
 //! `CARGO` if set) when it is missing or older than the sources.
 
+mod common;
+
 use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::sync::{Mutex, OnceLock};
@@ -194,23 +196,6 @@ impl<'a> Slave<'a> {
     }
 }
 
-/// Joint torques of `smooth()` in tests/plant_model.rs: holding torques
-/// `k * 0.8` (`k = E Ixx / l`) plus 10 sin(f t) N m on theta, 0.02 sin(f t)
-/// N m on phi, `f = 1 + 0.3 j`.
-fn smooth(t: f64) -> [f64; 6] {
-    let k = 1.05e11 * 3.98e-8 / 0.45;
-    let mut u = [0.0; 6];
-    for (j, uj) in u.iter_mut().enumerate() {
-        let f = 1.0 + 0.3 * j as f64;
-        *uj = if j % 2 == 1 {
-            k * 0.8 + 10.0 * (f * t).sin()
-        } else {
-            0.02 * (f * t).sin()
-        };
-    }
-    u
-}
-
 fn max_abs_diff(a: &[f64], b: &[f64]) -> f64 {
     a.iter()
         .zip(b)
@@ -274,7 +259,7 @@ fn momentum_and_centre_of_mass_are_conserved_under_smooth_torque() {
     let (mut pmax, mut cmax) = (0.0f64, 0.0f64);
     for i in 0..2000 {
         let t = i as f64 * H;
-        s.set(&tau, &smooth(t));
+        s.set(&tau, &common::smooth_torques(t));
         s.inst.do_step(t, H, true).expect("fmi2DoStep");
         let m = s.get(&pl);
         pmax = pmax.max(m.iter().fold(0.0, |a, b| a.max(b.abs())));
@@ -317,7 +302,7 @@ fn c_abi_reproduces_the_in_process_model_bit_for_bit() {
     let tau = s.vrs("tau", 6);
     for i in 0..300 {
         let t = i as f64 * H;
-        let u = smooth(t);
+        let u = common::smooth_torques(t);
         s.set(&tau, &u);
         for (vr, x) in tau.iter().zip(u) {
             m.set_real(*vr, x).unwrap();

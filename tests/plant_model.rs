@@ -2,6 +2,8 @@
 //! layer): initial outputs, momentum and centre of mass under torque, state
 //! serialization, divergence detection, parameter validation.
 
+mod common;
+
 use spacerobot::fmi::{FmuModel, ModelLog, ModelStatus};
 use spacerobot::fmus::plant;
 
@@ -93,29 +95,12 @@ fn run(m: &mut dyn FmuModel, steps: usize, h: f64, torque: impl Fn(f64) -> [f64;
     (pmax, cmax)
 }
 
-fn smooth(t: f64) -> [f64; 6] {
-    let k = 1.05e11 * 3.98e-8 / 0.45;
-    let mut u = [0.0; 6];
-    for (j, uj) in u.iter_mut().enumerate() {
-        let f = 1.0 + 0.3 * j as f64;
-        // bending torques: hold plus +-10 N m; bending-plane torques +-0.02 N m
-        // (the phi axes carry little inertia: 0.3 N m spins them up to K = 4 J in
-        // 2 s, a motion RK4 at 1 ms no longer resolves to 1e-7)
-        *uj = if j % 2 == 1 {
-            k * 0.8 + 10.0 * (f * t).sin()
-        } else {
-            0.02 * (f * t).sin()
-        };
-    }
-    u
-}
-
 #[test]
 fn momentum_stays_zero_and_com_fixed_under_torque() {
     let mut m = plant::instantiate();
     m.setup_experiment(None, 0.0, None);
     m.exit_initialization_mode(&mut NoLog).unwrap();
-    let (p, c) = run(m.as_mut(), 2000, 1e-3, smooth);
+    let (p, c) = run(m.as_mut(), 2000, 1e-3, common::smooth_torques);
     eprintln!("plant, RK4 1 ms, 2 s: max |P|,|L| = {p:e}, com drift = {c:e} m");
     assert!(p < 1e-7 && c < 1e-8, "momentum {p:e}, com {c:e}");
 }
@@ -126,7 +111,7 @@ fn serialized_state_continues_bit_identically() {
     a.setup_experiment(None, 0.0, None);
     set(a.as_mut(), "dist.amp", 20.0);
     a.exit_initialization_mode(&mut NoLog).unwrap();
-    run(a.as_mut(), 100, 1e-3, smooth);
+    run(a.as_mut(), 100, 1e-3, common::smooth_torques);
     let mut buf = Vec::new();
     a.serialize(&mut buf);
     let mut b = plant::instantiate();
@@ -135,7 +120,7 @@ fn serialized_state_continues_bit_identically() {
     for i in 0..50 {
         let t = t0 + i as f64 * 1e-3;
         for m in [&mut a, &mut b] {
-            for (j, tj) in smooth(t).iter().enumerate() {
+            for (j, tj) in common::smooth_torques(t).iter().enumerate() {
                 set(m.as_mut(), &format!("tau[{}]", j + 1), *tj);
             }
             m.do_step(t, 1e-3, &mut NoLog).unwrap();

@@ -115,3 +115,23 @@ pub fn assert_close<const N: usize>(
         "{what}: {a:?} vs {b:?} (|diff| = {d:e}, scale {scale:e})"
     );
 }
+
+/// Smooth joint torques (N m) that move the plant from Table 2's pose:
+/// holding torques `k 0.8` (`k = E Ixx / l`) plus `10 sin(f t)` on theta,
+/// `0.02 sin(f t)` on phi, `f = 1 + 0.3 j` for joint `j`.
+pub fn smooth_torques(t: f64) -> [f64; 6] {
+    let k = 1.05e11 * 3.98e-8 / 0.45;
+    let mut u = [0.0; 6];
+    for (j, uj) in u.iter_mut().enumerate() {
+        let f = 1.0 + 0.3 * j as f64;
+        // bending torques: hold plus +-10 N m; bending-plane torques +-0.02 N m
+        // (the phi axes carry little inertia: 0.3 N m spins them up to K = 4 J in
+        // 2 s, a motion RK4 at 1 ms no longer resolves to 1e-7)
+        *uj = if j % 2 == 1 {
+            k * 0.8 + 10.0 * (f * t).sin()
+        } else {
+            0.02 * (f * t).sin()
+        };
+    }
+    u
+}
