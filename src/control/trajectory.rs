@@ -359,35 +359,17 @@ mod tests {
     #[test]
     fn endpoints_exact_and_at_rest_outside() {
         for task in [paper_task(), far_sign_task()] {
-            let (p0, q0) = task.start();
             let (pg, qg) = task.goal();
-            for &t in &[task.t0() - 5.0, task.t0(), f64::NAN, f64::NEG_INFINITY] {
-                let s = task.sample(t);
-                assert_eq!(s.p, p0);
-                assert_eq!(s.q, q0);
-                assert_eq!(
-                    (s.v, s.a, s.w, s.dw),
-                    (
-                        Vector3::zeros(),
-                        Vector3::zeros(),
-                        Vector3::zeros(),
-                        Vector3::zeros()
-                    )
-                );
-            }
-            for &t in &[task.t_end(), task.t_end() + 3.0, f64::INFINITY] {
-                let s = task.sample(t);
-                assert_eq!(s.p, pg);
-                assert_eq!(s.q, qg);
-                assert_eq!(
-                    (s.v, s.a, s.w, s.dw),
-                    (
-                        Vector3::zeros(),
-                        Vector3::zeros(),
-                        Vector3::zeros(),
-                        Vector3::zeros()
-                    )
-                );
+            let before = [task.t0() - 5.0, task.t0(), f64::NAN, f64::NEG_INFINITY];
+            let after = [task.t_end(), task.t_end() + 3.0, f64::INFINITY];
+            for (times, (p, q)) in [(&before[..], task.start()), (&after[..], task.goal())] {
+                for &t in times {
+                    let s = task.sample(t);
+                    assert_eq!(s.p, p);
+                    assert_eq!(s.q, q);
+                    let z = Vector3::zeros();
+                    assert_eq!((s.v, s.a, s.w, s.dw), (z, z, z, z));
+                }
             }
             // just before the end the pose is within O(h^2) of the goal
             let s = task.sample(task.t_end() - 1e-6);
