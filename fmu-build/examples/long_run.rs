@@ -26,7 +26,7 @@
 //! short version (CI).
 #![allow(dead_code)]
 
-use fmu_build::cosim::{vector_names, Slave, MEASURED};
+use fmu_build::cosim::{vector_names, Coupled};
 use std::io::Write;
 use std::path::PathBuf;
 use std::time::Instant;
@@ -152,23 +152,6 @@ pub fn diff_norm(a: &[f64], b: &[f64]) -> f64 {
 
 /// Runs the closed loop for `opts.t_end` simulated seconds.
 pub fn run(opts: &Opts) -> Result<Report, String> {
-    let mut plant = Slave::load(&opts.fmus.join("ContinuumSpaceRobot.fmu"), "plant")?;
-    let mut ctrl = Slave::load(&opts.fmus.join("ExplicitTimeController.fmu"), "controller")?;
-    let measured: Vec<String> = MEASURED
-        .iter()
-        .flat_map(|(n, k)| vector_names(n, *k))
-        .collect();
-    let tau = vector_names("tau", 6);
-    let p_meas = plant.real_vrs(&measured)?;
-    let c_meas = ctrl.real_vrs(&measured)?;
-    let c_tau = ctrl.real_vrs(&tau)?;
-    let p_tau = plant.real_vrs(&tau)?;
-    let mut mom_names = vector_names("P", 3);
-    mom_names.extend(vector_names("L", 3));
-    mom_names.extend(vector_names("com", 3));
-    let p_mom = plant.real_vrs(&mom_names)?;
-    let c_err = ctrl.real_vrs(&["err.pos".to_string(), "err.att".to_string()])?;
-
     let mut plant_params = vec![
         ("solver".to_string(), 1.0),
         ("dist.amp".to_string(), opts.dist_amp),
@@ -177,16 +160,25 @@ pub fn run(opts: &Opts) -> Result<Report, String> {
     let mut ctrl_params = vec![("ctrl.zoh_comp".to_string(), 0.0)];
     plant_params.extend(opts.plant_extra.iter().cloned());
     ctrl_params.extend(opts.ctrl_extra.iter().cloned());
-    plant.initialize(0.0, opts.t_end, &plant_params)?;
-    plant.exit_initialization()?;
-    ctrl.initialize(0.0, opts.t_end, &ctrl_params)?;
-    let mut m = vec![0.0; p_meas.len()];
-    plant.get_reals(&p_meas, &mut m)?;
-    ctrl.set_reals(&c_meas, &m)?;
-    ctrl.exit_initialization()?;
+    let mut lp = Coupled::start(
+        &opts.fmus.join("ContinuumSpaceRobot.fmu"),
+        &opts.fmus.join("ExplicitTimeController.fmu"),
+        (0.0, opts.t_end),
+        &plant_params,
+        &ctrl_params,
+    )?;
+    let measured = Coupled::measured_names();
+    let tau = vector_names("tau", 6);
+    let mut mom_names = vector_names("P", 3);
+    mom_names.extend(vector_names("L", 3));
+    mom_names.extend(vector_names("com", 3));
+    let p_mom = lp.plant.real_vrs(&mom_names)?;
+    let c_err = lp
+        .ctrl
+        .real_vrs(&["err.pos".to_string(), "err.att".to_string()])?;
 
     let mut mom = [0.0; 9];
-    plant.get_reals(&p_mom, &mut mom)?;
+    lp.plant.get_reals(&p_mom, &mut mom)?;
     let mut rep = Report {
         p0: [mom[0], mom[1], mom[2]],
         l0: [mom[3], mom[4], mom[5]],
@@ -195,7 +187,6 @@ pub fn run(opts: &Opts) -> Result<Report, String> {
     };
     let n = (opts.t_end / opts.h).round() as usize;
     let every = ((opts.sample / opts.h).round() as usize).max(1);
-    let mut u = [0.0; 6];
     let mut err = [0.0; 2];
     let start = Instant::now();
     if opts.verbose {
@@ -203,11 +194,8 @@ pub fn run(opts: &Opts) -> Result<Report, String> {
     }
     for k in 0..=n {
         let t = k as f64 * opts.h;
-        plant.get_reals(&p_meas, &mut m)?;
-        ctrl.set_reals(&c_meas, &m)?;
-        ctrl.get_reals(&c_tau, &mut u)?;
-        plant.set_reals(&p_tau, &u)?;
-        for (i, v) in m.iter().chain(u.iter()).enumerate() {
+        lp.exchange()?;
+        for (i, v) in lp.measured.iter().chain(lp.tau.iter()).enumerate() {
             if !v.is_finite() {
                 if rep.non_finite.is_none() {
                     let name = measured.get(i).unwrap_or_else(|| &tau[i - measured.len()]);
@@ -222,8 +210,8 @@ pub fn run(opts: &Opts) -> Result<Report, String> {
             break;
         }
         if k % every == 0 || k == n {
-            plant.get_reals(&p_mom, &mut mom)?;
-            ctrl.get_reals(&c_err, &mut err)?;
+            lp.plant.get_reals(&p_mom, &mut mom)?;
+            lp.ctrl.get_reals(&c_err, &mut err)?;
             let s = Sample {
                 t,
                 p_norm: norm(&mom[0..3]),
@@ -251,8 +239,7 @@ pub fn run(opts: &Opts) -> Result<Report, String> {
             rep.steps = n;
             break;
         }
-        plant.do_step(t, opts.h)?;
-        ctrl.do_step(t, opts.h)?;
+        lp.step(t, opts.h)?;
     }
     rep.wall = start.elapsed().as_secs_f64();
     Ok(rep)

@@ -294,36 +294,22 @@ pub fn recorded_controller() -> Vec<String> {
 
 /// Runs the closed loop; `progress(t)` is called about every 1% of the horizon.
 pub fn run_loop(spec: &LoopSpec, mut progress: impl FnMut(f64)) -> Result<LoopResult, String> {
-    let mut plant = Slave::load(&spec.plant, "plant")?;
-    let mut ctrl = Slave::load(&spec.controller, "controller")?;
-    let measured: Vec<String> = MEASURED
-        .iter()
-        .flat_map(|(n, k)| vector_names(n, *k))
-        .collect();
-    let tau = vector_names("tau", 6);
-    let p_meas = plant.real_vrs(&measured)?;
-    let c_meas = ctrl.real_vrs(&measured)?;
-    let c_tau = ctrl.real_vrs(&tau)?;
-    let p_tau = plant.real_vrs(&tau)?;
+    let mut lp = Coupled::start(
+        &spec.plant,
+        &spec.controller,
+        (0.0, spec.t_end),
+        &spec.plant_params,
+        &spec.controller_params,
+    )?;
     let rec_p = recorded_plant();
     let rec_c = recorded_controller();
-    let p_rec = plant.real_vrs(&rec_p)?;
-    let c_rec = ctrl.real_vrs(&rec_c)?;
+    let p_rec = lp.plant.real_vrs(&rec_p)?;
+    let c_rec = lp.ctrl.real_vrs(&rec_c)?;
     let mut names = vec!["time".to_string()];
     names.extend(rec_p.iter().cloned());
     names.extend(rec_c.iter().cloned());
 
-    plant.initialize(0.0, spec.t_end, &spec.plant_params)?;
-    plant.exit_initialization()?;
-    // the controller's initialization sees the plant's initial outputs (task start)
-    ctrl.initialize(0.0, spec.t_end, &spec.controller_params)?;
-    let mut m = vec![0.0; p_meas.len()];
-    plant.get_reals(&p_meas, &mut m)?;
-    ctrl.set_reals(&c_meas, &m)?;
-    ctrl.exit_initialization()?;
-
     let n = (spec.t_end / spec.h).round() as usize;
-    let mut u = [0.0; 6];
     let mut rows = Vec::with_capacity(n / spec.record_every.max(1) + 2);
     let mut rp = vec![0.0; p_rec.len()];
     let mut rc = vec![0.0; c_rec.len()];
@@ -331,13 +317,10 @@ pub fn run_loop(spec: &LoopSpec, mut progress: impl FnMut(f64)) -> Result<LoopRe
     let start = Instant::now();
     for k in 0..=n {
         let t = k as f64 * spec.h;
-        plant.get_reals(&p_meas, &mut m)?;
-        ctrl.set_reals(&c_meas, &m)?;
-        ctrl.get_reals(&c_tau, &mut u)?;
-        plant.set_reals(&p_tau, &u)?;
+        lp.exchange()?;
         if k % spec.record_every.max(1) == 0 || k == n {
-            plant.get_reals(&p_rec, &mut rp)?;
-            ctrl.get_reals(&c_rec, &mut rc)?;
+            lp.plant.get_reals(&p_rec, &mut rp)?;
+            lp.ctrl.get_reals(&c_rec, &mut rc)?;
             let mut row = Vec::with_capacity(names.len());
             row.push(t);
             row.extend_from_slice(&rp);
@@ -347,8 +330,7 @@ pub fn run_loop(spec: &LoopSpec, mut progress: impl FnMut(f64)) -> Result<LoopRe
         if k == n {
             break;
         }
-        plant.do_step(t, spec.h)?;
-        ctrl.do_step(t, spec.h)?;
+        lp.step(t, spec.h)?;
         if k % every == 0 {
             progress(t);
         }
@@ -359,6 +341,79 @@ pub fn run_loop(spec: &LoopSpec, mut progress: impl FnMut(f64)) -> Result<LoopRe
         wall_seconds: start.elapsed().as_secs_f64(),
         steps: n,
     })
+}
+
+/// Plant and controller wired as in Figure 7 and stepped in the order of the
+/// module doc: [`Coupled::exchange`] is items 1-4, [`Coupled::step`] item 5.
+pub struct Coupled {
+    pub plant: Slave,
+    pub ctrl: Slave,
+    p_meas: Vec<u32>,
+    c_meas: Vec<u32>,
+    p_tau: Vec<u32>,
+    c_tau: Vec<u32>,
+    /// The measured signals of the last exchange, in [`Coupled::measured_names`] order.
+    pub measured: Vec<f64>,
+    /// The torque of the last exchange.
+    pub tau: [f64; 6],
+}
+
+impl Coupled {
+    /// Loads both FMUs and initializes them (experiment from `t0` to
+    /// `t_end`, the given parameters); the controller's initialization sees
+    /// the plant's initial outputs as its inputs (they fix the task's start).
+    pub fn start(
+        plant: &Path,
+        controller: &Path,
+        (t0, t_end): (f64, f64),
+        plant_params: &[(String, f64)],
+        controller_params: &[(String, f64)],
+    ) -> Result<Self, String> {
+        let p = Slave::load(plant, "plant")?;
+        let c = Slave::load(controller, "controller")?;
+        let measured = Self::measured_names();
+        let tau = vector_names("tau", 6);
+        let mut lp = Coupled {
+            p_meas: p.real_vrs(&measured)?,
+            c_meas: c.real_vrs(&measured)?,
+            p_tau: p.real_vrs(&tau)?,
+            c_tau: c.real_vrs(&tau)?,
+            measured: vec![0.0; measured.len()],
+            tau: [0.0; 6],
+            plant: p,
+            ctrl: c,
+        };
+        lp.plant.initialize(t0, t_end, plant_params)?;
+        lp.plant.exit_initialization()?;
+        lp.ctrl.initialize(t0, t_end, controller_params)?;
+        lp.plant.get_reals(&lp.p_meas, &mut lp.measured)?;
+        lp.ctrl.set_reals(&lp.c_meas, &lp.measured)?;
+        lp.ctrl.exit_initialization()?;
+        Ok(lp)
+    }
+
+    /// Names of the signals the controller measures ([`MEASURED`]).
+    pub fn measured_names() -> Vec<String> {
+        MEASURED
+            .iter()
+            .flat_map(|(n, k)| vector_names(n, *k))
+            .collect()
+    }
+
+    /// Items 1-4 at the current point: plant outputs to the controller,
+    /// the controller's `tau` to the plant.
+    pub fn exchange(&mut self) -> Result<(), String> {
+        self.plant.get_reals(&self.p_meas, &mut self.measured)?;
+        self.ctrl.set_reals(&self.c_meas, &self.measured)?;
+        self.ctrl.get_reals(&self.c_tau, &mut self.tau)?;
+        self.plant.set_reals(&self.p_tau, &self.tau)
+    }
+
+    /// Item 5: `fmi2DoStep(t, h)` on the plant, then on the controller.
+    pub fn step(&mut self, t: f64, h: f64) -> Result<(), String> {
+        self.plant.do_step(t, h)?;
+        self.ctrl.do_step(t, h)
+    }
 }
 
 /// Writes a result as CSV (header line of names).

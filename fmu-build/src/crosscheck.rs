@@ -22,7 +22,7 @@ use std::path::{Path, PathBuf};
 
 use model_description::{Causality, ModelDescription};
 
-use crate::cosim::{vector_names, Slave, MEASURED};
+use crate::cosim::{Coupled, Slave};
 use crate::fmu::registered;
 
 /// Cross-check settings of both models (written to `_ref.opt`).
@@ -207,52 +207,37 @@ pub fn controller_inputs(
     ctrl_fmu: &Path,
     ctrl: &ModelDescription,
 ) -> Result<Table, String> {
-    let measured: Vec<String> = MEASURED
-        .iter()
-        .flat_map(|(n, k)| vector_names(n, *k))
-        .collect();
+    let measured = Coupled::measured_names();
     let inputs = names_of(ctrl, Causality::Input);
+    // where each controller input stands among the measured signals
+    let mut at = Vec::with_capacity(inputs.len());
     for n in &inputs {
-        if !measured.contains(n) {
-            return Err(format!(
-                "controller input {n} is not a measured plant output"
-            ));
+        match measured.iter().position(|m| m == n) {
+            Some(i) => at.push(i),
+            None => {
+                return Err(format!(
+                    "controller input {n} is not a measured plant output"
+                ))
+            }
         }
     }
-    let mut p = Slave::load(plant_fmu, "plant")?;
-    let mut c = Slave::load(ctrl_fmu, "controller")?;
-    let p_meas = p.real_vrs(&inputs)?;
-    let c_meas = c.real_vrs(&inputs)?;
-    let tau = vector_names("tau", 6);
-    let (c_tau, p_tau) = (c.real_vrs(&tau)?, p.real_vrs(&tau)?);
-    p.initialize(START, STOP, &[])?;
-    p.exit_initialization()?;
-    c.initialize(START, STOP, &[])?;
-    let mut m = vec![0.0; inputs.len()];
-    p.get_reals(&p_meas, &mut m)?;
-    c.set_reals(&c_meas, &m)?;
-    c.exit_initialization()?;
+    let mut lp = Coupled::start(plant_fmu, ctrl_fmu, (START, STOP), &[], &[])?;
     let n = ((STOP - START) / STEP).round() as usize;
-    let mut u = [0.0; 6];
     let mut t = Table {
         names: inputs.clone(),
         ..Default::default()
     };
     for k in 0..=n {
         let time = START + k as f64 * STEP;
-        p.get_reals(&p_meas, &mut m)?;
+        lp.exchange()?;
         if k % KNOT_EVERY == 0 {
             t.time.push(time);
-            t.rows.push(m.clone());
+            t.rows.push(at.iter().map(|&i| lp.measured[i]).collect());
         }
         if k == n {
             break;
         }
-        c.set_reals(&c_meas, &m)?;
-        c.get_reals(&c_tau, &mut u)?;
-        p.set_reals(&p_tau, &u)?;
-        p.do_step(time, STEP)?;
-        c.do_step(time, STEP)?;
+        lp.step(time, STEP)?;
     }
     Ok(t)
 }
