@@ -56,36 +56,34 @@ const COEF: [[f64; SERIES_TERMS]; 3] = {
     t
 };
 
-/// Horner coefficients of the first derivatives: `D1[k-1][m] = (m+1) COEF[k-1][m+1]`.
-const D1: [[f64; SERIES_TERMS - 1]; 3] = {
-    let mut t = [[0.0; SERIES_TERMS - 1]; 3];
+/// Horner coefficients of the `order`-th derivatives of the series:
+/// `[k-1][m] = (m+order)!/m! COEF[k-1][m+order]` (the integer factor formed
+/// exactly, then one rounding in the product).
+const fn derivative_coef<const N: usize>(order: usize) -> [[f64; N]; 3] {
+    let mut t = [[0.0; N]; 3];
     let mut k = 0;
     while k < 3 {
         let mut m = 0;
-        while m < SERIES_TERMS - 1 {
-            t[k][m] = COEF[k][m + 1] * (m + 1) as f64;
+        while m < N {
+            let mut factor = 1;
+            let mut i = m + 1;
+            while i <= m + order {
+                factor *= i;
+                i += 1;
+            }
+            t[k][m] = COEF[k][m + order] * factor as f64;
             m += 1;
         }
         k += 1;
     }
     t
-};
+}
 
-/// Horner coefficients of the second derivatives:
-/// `D2[k-1][m] = (m+2)(m+1) COEF[k-1][m+2]`.
-const D2: [[f64; SERIES_TERMS - 2]; 3] = {
-    let mut t = [[0.0; SERIES_TERMS - 2]; 3];
-    let mut k = 0;
-    while k < 3 {
-        let mut m = 0;
-        while m < SERIES_TERMS - 2 {
-            t[k][m] = COEF[k][m + 2] * ((m + 2) * (m + 1)) as f64;
-            m += 1;
-        }
-        k += 1;
-    }
-    t
-};
+/// First derivatives: `D1[k-1][m] = (m+1) COEF[k-1][m+1]`.
+const D1: [[f64; SERIES_TERMS - 1]; 3] = derivative_coef(1);
+
+/// Second derivatives: `D2[k-1][m] = (m+2)(m+1) COEF[k-1][m+2]`.
+const D2: [[f64; SERIES_TERMS - 2]; 3] = derivative_coef(2);
 
 #[inline]
 fn horner<const N: usize>(a: &[f64; N], w: f64) -> f64 {
