@@ -7,7 +7,7 @@ use super::robot_params::{self, RobotParamVrs};
 use super::vars::{bytes, Table, Values, U};
 use crate::fmi::{FmuModel, ModelError, ModelLog, ModelResult};
 use crate::model::coords::{
-    bending_from_paper, bending_rates_from_paper, force_to_bending, paper_accel_from_bending,
+    bending_from_paper, bending_rates_from_paper, joint_input, paper_accel_from_bending,
     paper_from_bending,
 };
 use crate::model::disturbance::disturbance;
@@ -15,7 +15,7 @@ use crate::model::integrate::{integrate, IntegrationError, Settings, Solver, Sta
 use crate::model::momentum::{base_velocity_for_momentum, center_of_mass, momentum};
 use crate::model::{
     compute_all, forward_dynamics, kinetic_energy, potential_energy, so3, Configuration, Data,
-    Model, Vector12,
+    Model, Params, Vector12,
 };
 use model_description::ModelDescription;
 use nalgebra::{Vector2, Vector3, Vector6};
@@ -66,8 +66,8 @@ fn build() -> (ModelDescription, PlantVrs) {
     let tau = t.real_inputs(
         "tau",
         U("N.m"),
-        &z6,
-        "Generalized joint forces conjugate to q = [phi1, theta1, ..., theta3]",
+        &holding_torque(&Params::default(), &Vector6::from_column_slice(&Q_START)),
+        "Generalized joint forces conjugate to q = [phi1, theta1, ..., theta3]; the start values hold the default start pose at rest",
     );
     let d = t.real_inputs(
         "d",
@@ -136,7 +136,7 @@ fn build() -> (ModelDescription, PlantVrs) {
     let q_start = t.real_params(
         "q_start",
         U("rad"),
-        &[0.8; 6],
+        &Q_START,
         "Initial joint angles (Table 2)",
     );
     let qd_start = t.real_params("qd_start", U("rad/s"), &z6, "Initial joint rates");
@@ -164,9 +164,9 @@ fn build() -> (ModelDescription, PlantVrs) {
         true,
         "Choose the initial base velocity so that the total momentum is zero",
     );
-    let solver = t.int_param("solver", 2, 1, 3, "Integrator: 1 explicit Euler (paper's ode1), 2 classic RK4, 3 adaptive Dormand-Prince 5(4)");
+    let solver = t.int_param("solver", 4, 1, 4, "Integrator: 1 explicit Euler (paper's ode1), 2 classic RK4, 3 adaptive Dormand-Prince 5(4), 4 modal collocation with error control (exact bending modes; default)");
     let h_max = t.real_param("h_max", U("s"), 1e-3, "Largest internal step; a communication step is split into ceil(h/h_max - 1e-9) equal steps (solvers 1, 2)");
-    let tol = t.real_param("tol", U(""), 1e-8, "Tolerance of the adaptive solver (the master's tolerance from fmi2SetupExperiment wins when given)");
+    let tol = t.real_param("tol", U(""), DEFAULT_TOL, "Relative tolerance of the error-controlled solvers 3 and 4 (the master's tolerance from fmi2SetupExperiment wins when given); solver 3 needs about 1e-8 for the accuracy solver 4 has at 1e-5");
     let dist_amp = t.real_param(
         "dist.amp",
         U("rad/s2"),
@@ -222,13 +222,45 @@ fn build() -> (ModelDescription, PlantVrs) {
             vec![]
         }
     });
-    let md = t.into_description(
+    let mut md = t.into_description(
         MODEL_IDENTIFIER,
         "Free-floating satellite with a three-segment cable-driven continuum arm (piecewise constant curvature, \
                       Lagrangian dynamics, free base with momentum conservation); Tang et al., Appl. Sci. 2025, 15, 2730",
         model_structure,
     );
+    if let Some(de) = md.default_experiment.as_mut() {
+        de.tolerance = Some(DEFAULT_TOL);
+    }
     (md, vrs)
+}
+
+/// Default tolerance of the error-controlled integrators (`tol`, and the
+/// `DefaultExperiment`): with the modal method it keeps the plant within
+/// about 1e-7 rad of a converged run under held torque (benches/integrators.rs).
+pub const DEFAULT_TOL: f64 = 1e-5;
+
+/// How the integrator is named in messages.
+fn solver_name(solver: Solver) -> &'static str {
+    match solver {
+        Solver::Euler => "explicit Euler (solver = 1)",
+        Solver::Rk4 => "classic RK4 (solver = 2)",
+        Solver::Adaptive => "adaptive Dormand-Prince 5(4) (solver = 3)",
+        Solver::Modal => "modal collocation (solver = 4)",
+    }
+}
+
+/// Default `q_start` (the paper's Table 2 pose).
+const Q_START: [f64; 6] = [0.8; 6];
+
+/// The joint torque (paper coordinates, N m) that holds the arm at rest at
+/// `q`: `K theta_i` on each theta joint, nothing on the phi joints.
+pub fn holding_torque(params: &Params, q: &Vector6<f64>) -> [f64; 6] {
+    let k = params.stiffness();
+    let mut tau = [0.0; 6];
+    for i in 0..3 {
+        tau[2 * i + 1] = k * q[2 * i + 1];
+    }
+    tau
 }
 
 fn table() -> &'static (ModelDescription, PlantVrs) {
@@ -295,9 +327,10 @@ impl Plant {
             1 => Solver::Euler,
             2 => Solver::Rk4,
             3 => Solver::Adaptive,
+            4 => Solver::Modal,
             s => {
                 return Err(ModelError::error(format!(
-                    "parameter solver = {s} must be 1 (Euler), 2 (RK4) or 3 (adaptive)"
+                    "parameter solver = {s} must be 1 (Euler), 2 (RK4), 3 (adaptive) or 4 (modal)"
                 )))
             }
         };
@@ -351,6 +384,8 @@ impl Plant {
                 .copy_from(&vals.vec::<3>(v.base_w_start));
         }
         let phi_last = [q0[0], q0[2], q0[4]];
+        compute_all(&model, &mut data, &cfg, &nu);
+        let conserved = momentum(&data, &nu);
         Ok(Running {
             model,
             data,
@@ -359,6 +394,7 @@ impl Plant {
                 h_max,
                 tol,
                 max_steps: 1_000_000,
+                momentum: Some(conserved),
             },
             theta_reg,
             y: State::new(&cfg, &nu),
@@ -480,34 +516,6 @@ impl Default for Plant {
     }
 }
 
-/// Bending-coordinate joint force and disturbance for paper-coordinate
-/// inputs: `tau_x` by [`force_to_bending`], and the disturbance `d` (rad/s^2 in
-/// `q`) as the bending acceleration `(dx/dq) d`, whose joint force `A (dx/dq) d`
-/// is the paper's `A(q) d` written in bending coordinates.
-fn joint_input(
-    x: &Vector6<f64>,
-    tau_q: &Vector6<f64>,
-    d_q: &Vector6<f64>,
-    phi_last: &[f64; 3],
-    theta_reg: f64,
-) -> (Vector6<f64>, Vector6<f64>) {
-    let tau = force_to_bending(x, tau_q, phi_last, theta_reg);
-    let mut delta = Vector6::zeros();
-    for i in 0..3 {
-        let xi = Vector2::new(x[2 * i], x[2 * i + 1]);
-        let th = xi.norm();
-        let (c, s) = if th < crate::model::coords::STRAIGHT {
-            (phi_last[i].cos(), phi_last[i].sin())
-        } else {
-            (xi.x / th, xi.y / th)
-        };
-        let (dp, dt) = (d_q[2 * i], d_q[2 * i + 1]);
-        delta[2 * i] = dt * c - dp * th * s;
-        delta[2 * i + 1] = dt * s + dp * th * c;
-    }
-    (tau, delta)
-}
-
 /// Largest bending angle (rad) or generalized speed accepted as a physical result.
 const DIVERGED: f64 = 1e6;
 
@@ -593,7 +601,26 @@ impl FmuModel for Plant {
             )));
         }
         *self = next;
-        log.event(&format!("{bodies} bodies, solver {solver:?}"));
+        log.event(&format!("{bodies} bodies, integrator: {}", solver_name(solver)));
+        let v = vrs();
+        let tau: Vec<f64> = (0..6).map(|i| self.vals.get(v.tau + i)).collect();
+        let run = self.run.as_deref().expect("set above");
+        let hold = holding_torque(&run.model.params, &self.vals.vec::<6>(v.q_start));
+        let starts = holding_torque(&Params::default(), &Vector6::from_column_slice(&Q_START));
+        if tau == starts && tau != hold {
+            log.event(&format!(
+                "tau keeps its start values, the holding torque of the default start pose; \
+                 at this q_start and these parameters the arm is held at rest by tau = {:?}, so it will move",
+                hold
+            ));
+        }
+        if solver == Solver::Euler {
+            log.event(
+                "explicit Euler (solver = 1) is the paper's scheme: pair it with the controller's \
+                 ctrl.zoh_comp = false and h_max equal to the communication step; the held-step \
+                 correction assumes an accurate plant and makes this loop diverge",
+            );
+        }
         Ok(())
     }
 

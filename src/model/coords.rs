@@ -160,3 +160,31 @@ pub fn force_to_bending(
     }
     t
 }
+
+/// Bending-coordinate joint force and disturbance for paper-coordinate
+/// inputs: `tau_x` by [`force_to_bending`], and the disturbance `d` (rad/s^2 in
+/// `q`) as the bending acceleration `(dx/dq) d`, whose joint force `A (dx/dq) d`
+/// is the paper's `A(q) d` written in bending coordinates.
+pub fn joint_input(
+    x: &Vector6<f64>,
+    tau_q: &Vector6<f64>,
+    d_q: &Vector6<f64>,
+    phi_last: &[f64; SEGMENTS],
+    theta_reg: f64,
+) -> (Vector6<f64>, Vector6<f64>) {
+    let tau = force_to_bending(x, tau_q, phi_last, theta_reg);
+    let mut delta = Vector6::zeros();
+    for i in 0..SEGMENTS {
+        let xi = Vector2::new(x[2 * i], x[2 * i + 1]);
+        let th = xi.norm();
+        let (c, s) = if th < STRAIGHT {
+            (phi_last[i].cos(), phi_last[i].sin())
+        } else {
+            (xi.x / th, xi.y / th)
+        };
+        let (dp, dt) = (d_q[2 * i], d_q[2 * i + 1]);
+        delta[2 * i] = dt * c - dp * th * s;
+        delta[2 * i + 1] = dt * s + dp * th * c;
+    }
+    (tau, delta)
+}

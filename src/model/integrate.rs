@@ -11,6 +11,8 @@
 
 use super::dynamics::{compute_all, forward_dynamics, DynamicsError};
 use super::kinematics::Configuration;
+use super::modal;
+use super::momentum::{base_velocity_for_momentum, momentum};
 use super::robot::{Data, Model, Vector12};
 use nalgebra::{Quaternion, SVector, UnitQuaternion, Vector3, Vector6};
 use std::fmt;
@@ -50,7 +52,7 @@ impl State {
     pub fn is_finite(&self) -> bool {
         self.0.iter().all(|v| v.is_finite())
     }
-    fn normalize_quaternion(&mut self) {
+    pub(crate) fn normalize_quaternion(&mut self) {
         let n = (self.0[3] * self.0[3]
             + self.0[4] * self.0[4]
             + self.0[5] * self.0[5]
@@ -85,6 +87,8 @@ pub enum Solver {
     Rk4,
     /// Dormand-Prince 5(4) with error control.
     Adaptive,
+    /// Modal collocation with error control ([`super::modal`]).
+    Modal,
 }
 
 /// Settings of [`integrate`].
@@ -98,6 +102,10 @@ pub struct Settings {
     pub tol: f64,
     /// Most internal steps one call may take.
     pub max_steps: u64,
+    /// The conserved momentum `(P, L about the origin)` that the modal method
+    /// projects the base velocity onto at each internal step and each call's
+    /// start (`None`: the momentum at the call's start).
+    pub momentum: Option<(Vector3<f64>, Vector3<f64>)>,
 }
 
 impl Default for Settings {
@@ -107,6 +115,7 @@ impl Default for Settings {
             h_max: 1e-3,
             tol: 1e-8,
             max_steps: 1_000_000,
+            momentum: None,
         }
     }
 }
@@ -323,6 +332,20 @@ fn dp_step(
     Ok((State(y5), norm))
 }
 
+/// `y` with the base velocity `V0 = H0^-1 ([P; L - r0 x P] - Hm xdot)` of the
+/// momentum `(p, l)` (eq. 32; `data` holds the mass matrix at `y`).
+fn project_momentum(data: &Data, y: &State, p: &Vector3<f64>, l: &Vector3<f64>) -> State {
+    let xd = y.0.fixed_rows::<6>(19).into_owned();
+    match base_velocity_for_momentum(data, p, l, &xd) {
+        Some(v0) if v0.iter().all(|v| v.is_finite()) => {
+            let mut out = *y;
+            out.0.fixed_rows_mut::<6>(13).copy_from(&v0);
+            out
+        }
+        _ => *y,
+    }
+}
+
 /// Advances `y` from `t` over `h`. `h_adapt` carries the adaptive method's
 /// step-size proposal from call to call (ignored by fixed-step methods; `0`
 /// lets it choose). On error `y` and `h_adapt` are unchanged.
@@ -423,6 +446,101 @@ pub fn integrate(
                         (0.9 * err.powf(-0.2)).clamp(0.1, 0.9)
                     } else {
                         0.1
+                    };
+                    hc = hs * fac;
+                    if hc <= 16.0 * f64::EPSILON * tc.abs().max(1.0) {
+                        return Err(IntegrationError::StepSizeCollapse { t: tc, h: hc });
+                    }
+                }
+            }
+            *h_adapt = proposal;
+        }
+        Solver::Modal => {
+            let needed = (h / settings.h_max - 1e-9).ceil();
+            if !(needed <= settings.max_steps as f64) {
+                return Err(IntegrationError::TooManySteps {
+                    needed,
+                    max_steps: settings.max_steps,
+                });
+            }
+            let t_end = t + h;
+            let mut tc = t;
+            let mut hc = if *h_adapt > 0.0 {
+                *h_adapt
+            } else {
+                settings.h_max
+            };
+            hc = hc.min(settings.h_max);
+            let mut proposal = hc;
+            let mut f0 = derivative(model, data, tc, &cur, input)?;
+            stats.evaluations += 1;
+            // the momentum every step is projected back onto (no external force
+            // acts); `M` depends on the configuration only, so the start's
+            // dynamics serve, the derivative changing by the order of the drift
+            let (p_ref, l_ref) = settings
+                .momentum
+                .unwrap_or_else(|| momentum(data, &cur.nu()));
+            cur = project_momentum(data, &cur, &p_ref, &l_ref);
+            let mut modes = modal::modes(model, data, tc, &cur.configuration(), input)?;
+            while tc < t_end {
+                if stats.steps + stats.rejected >= settings.max_steps {
+                    return Err(IntegrationError::TooManySteps {
+                        needed: (stats.steps + stats.rejected + 1) as f64,
+                        max_steps: settings.max_steps,
+                    });
+                }
+                let last = t_end - tc <= hc * (1.0 + 1e-12);
+                let hs = if last { t_end - tc } else { hc };
+                if hs <= 16.0 * f64::EPSILON * tc.abs().max(1.0) && !last {
+                    return Err(IntegrationError::StepSizeCollapse { t: tc, h: hs });
+                }
+                let att = modal::step(
+                    model,
+                    data,
+                    tc,
+                    &cur,
+                    &f0,
+                    &modes,
+                    hs,
+                    settings.tol,
+                    input,
+                )?;
+                stats.evaluations += att.evaluations;
+                let err = att.err;
+                if att.converged && err.is_finite() && err <= 1.0 {
+                    let mut ynew = att.y;
+                    ynew.normalize_quaternion();
+                    let ynew = checked(ynew, tc + hs)?;
+                    tc = if last { t_end } else { tc + hs };
+                    // next start: the dynamics there, then the base velocity that
+                    // restores the momentum (paper eq. 32); the change is of the
+                    // order of the step's error, so the derivative is kept
+                    cur = ynew;
+                    if tc < t_end {
+                        f0 = derivative(model, data, tc, &cur, input)?;
+                        stats.evaluations += 1;
+                        cur = project_momentum(data, &cur, &p_ref, &l_ref);
+                    }
+                    stats.steps += 1;
+                    let fac = if err == 0.0 {
+                        5.0
+                    } else {
+                        (0.9 * err.powf(-0.2)).clamp(0.2, 5.0)
+                    };
+                    let hn = (hs * fac).min(settings.h_max);
+                    if !last || hs >= 0.5 * hc {
+                        proposal = hn;
+                    }
+                    hc = hn;
+                    if tc < t_end {
+                        modes = modal::modes(model, data, tc, &cur.configuration(), input)?;
+                    }
+                } else {
+                    stats.rejected += 1;
+                    let fac = if att.converged && err.is_finite() {
+                        (0.9 * err.powf(-0.2)).clamp(0.1, 0.9)
+                    } else {
+                        0.5
                     };
                     hc = hs * fac;
                     if hc <= 16.0 * f64::EPSILON * tc.abs().max(1.0) {

@@ -12,6 +12,7 @@ pub mod disturbance;
 pub mod dynamics;
 pub mod integrate;
 pub mod kinematics;
+pub mod modal;
 pub mod momentum;
 pub mod params;
 pub mod pcc;

@@ -1,0 +1,431 @@
+//! Modal collocation: an integrator made for the stiff bending modes.
+//!
+//! Over one step `[t0, t0 + h]` the joint accelerations are written as
+//!
+//! `xdd(s) = a(s) + B_x (x(s) - xbar(s))`, `nu0_dot(s) = a0(s) + B_0 (x(s) - xbar(s))`,
+//!
+//! where `a` and `xbar` are the polynomials through the full dynamics'
+//! accelerations and joint positions at the collocation nodes `c_i h`
+//! (Lobatto points, `c = 0, 1/2, 1`), and `B = -M^-1 [0; I] K_eff` is the
+//! stiff part of the acceleration's Jacobian: `K_eff = K I - d tau_x/dx`,
+//! the elastic stiffness less the stiffness of the applied joint force (a
+//! held bending torque rotates with the bending plane), frozen at the step's
+//! start. `B_x = -A^-1 K_eff` (`A` the base-eliminated joint inertia, eqs.
+//! 52-55) has real eigenvalues `-mu_j`: with `A^-1 = L L^T` and
+//! `L^T K_eff L = V diag(mu) V^T`, the modes `w = (L V)^-1 (x - xbar)` obey
+//! `w'' = -mu w + (L V)^-1 p(s)`, `p = a_x - xbar''` a polynomial, which is
+//! solved exactly (the functions `G_n` below). So every bending mode, the
+//! fastest near 1.6e3 rad/s included, is propagated exactly in its linear
+//! part whatever the step; only the nonlinear remainder (inertia and
+//! velocity-product terms along the path) is collocated. The base velocity,
+//! position and attitude follow from the same closed forms (`nu0` by one
+//! integral, `r0` and the rotation vector by two).
+//!
+//! The nodes are found by fixed-point iteration (each sweep evaluates the full
+//! dynamics at the nodes after the first) from the frozen-forcing prediction.
+//! The error estimate is the distance to the same surrogate with linear
+//! interpolation (nodes `0, 1` only); steps are sized to keep it below the
+//! tolerance, like the Dormand-Prince controller of [`super::integrate`].
+
+use super::integrate::{derivative, IntegrationError, JointInput, State, StateVec, NY};
+use super::kinematics::Configuration;
+use super::robot::{Data, Matrix6, Model};
+use nalgebra::{Cholesky, SMatrix, SymmetricEigen, UnitQuaternion, Vector3, Vector6, U12, U6};
+
+/// Collocation nodes (fractions of the step): Lobatto, 3 points.
+const NODES: [f64; 4] = [0.0, 0.27639320225002106, 0.7236067977499789, 1.0];
+const M: usize = NODES.len();
+/// Highest `G_n` needed: `n = M + 3` (double integral of the highest forcing term).
+const NG: usize = M + 4;
+
+type Mat12x6 = SMatrix<f64, 12, 6>;
+
+/// The linear part of one step: `B = -M^-1 [0; I] K_eff` and its modes.
+#[derive(Clone, Copy, Debug)]
+pub struct Modes {
+    /// `B` (12x6): rows 0..6 the base, 6..12 the joints.
+    b: Mat12x6,
+    /// Mode shapes `Phi = L V` (columns) and their inverse.
+    phi: Matrix6,
+    phi_inv: Matrix6,
+    /// `mu_j` (1/s^2): `omega_j^2` of the stable modes.
+    mu: Vector6<f64>,
+}
+
+/// `G_n(mu, s) = sum_j (-mu)^j s^(2j+n) / (2j+n)!` for `n = 0..NG`:
+/// `G_0 = cos(sqrt(mu) s)`, `G_1 = sin(sqrt(mu) s)/sqrt(mu)`, `G_n' = G_(n-1)`,
+/// `G_(n+2) = (s^n/n! - G_n)/mu`; the series where `|mu| s^2` is small.
+fn g_functions(mu: f64, s: f64) -> [f64; NG + 1] {
+    let mut g = [0.0; NG + 1];
+    let z = mu * s * s;
+    if z.abs() < 0.25 {
+        for (n, gn) in g.iter_mut().enumerate() {
+            // term_0 = s^n/n!, term_(j+1) = term_j (-mu s^2)/((2j+n+1)(2j+n+2))
+            let mut term = s.powi(n as i32) / factorial(n);
+            let mut sum = term;
+            for j in 0..12 {
+                let a = (2 * j + n + 1) as f64;
+                term *= -z / (a * (a + 1.0));
+                sum += term;
+                if term.abs() <= 1e-17 * sum.abs() {
+                    break;
+                }
+            }
+            *gn = sum;
+        }
+    } else {
+        if mu > 0.0 {
+            let w = mu.sqrt();
+            let (sn, cs) = (w * s).sin_cos();
+            g[0] = cs;
+            g[1] = sn / w;
+        } else {
+            let w = (-mu).sqrt();
+            g[0] = (w * s).cosh();
+            g[1] = (w * s).sinh() / w;
+        }
+        for n in 0..NG - 1 {
+            g[n + 2] = (s.powi(n as i32) / factorial(n) - g[n]) / mu;
+        }
+    }
+    g
+}
+
+fn factorial(n: usize) -> f64 {
+    (1..=n).fold(1.0, |a, k| a * k as f64)
+}
+
+/// Monomial coefficients (in `u = s/h`) of the Lagrange basis polynomials of
+/// `nodes`: `l_i(u) = sum_k basis[i][k] u^k`.
+fn lagrange_basis<const N: usize>(nodes: &[f64; N]) -> [[f64; N]; N] {
+    let mut basis = [[0.0; N]; N];
+    for i in 0..N {
+        let mut poly = [0.0; N];
+        poly[0] = 1.0;
+        let mut deg = 0;
+        for j in 0..N {
+            if j == i {
+                continue;
+            }
+            let d = nodes[i] - nodes[j];
+            // poly *= (u - c_j)/d
+            let mut next = [0.0; N];
+            for k in 0..=deg {
+                next[k + 1] += poly[k] / d;
+                next[k] -= poly[k] * nodes[j] / d;
+            }
+            poly = next;
+            deg += 1;
+        }
+        basis[i] = poly;
+    }
+    basis
+}
+
+/// The linear part at the state whose dynamics `data` holds (after
+/// [`derivative`] at `(t, y)`): `K_eff` by forward differences of the joint
+/// input (cheap: no dynamics), `M^-1 [0; I]` from a Cholesky factor of `M`.
+pub fn modes(
+    model: &Model,
+    data: &Data,
+    t: f64,
+    cfg: &Configuration,
+    input: &mut dyn JointInput,
+) -> Result<Modes, IntegrationError> {
+    let bad = || IntegrationError::NonFinite { t };
+    let chol = Cholesky::<f64, U12>::new(data.mass).ok_or_else(bad)?;
+    let mut e = Mat12x6::zeros();
+    for j in 0..6 {
+        e[(6 + j, j)] = 1.0;
+    }
+    let w = chol.solve(&e);
+    let (tau0, _) = input.at(t, cfg);
+    let mut keff = Matrix6::identity() * model.stiffness;
+    for j in 0..6 {
+        let eps = 1e-7 * cfg.x[j].abs().max(1.0);
+        let mut c = *cfg;
+        c.x[j] += eps;
+        let (tau, _) = input.at(t, &c);
+        let col = (tau - tau0) / eps;
+        for i in 0..6 {
+            keff[(i, j)] -= col[i];
+        }
+    }
+    let keff = (keff + keff.transpose()) * 0.5;
+    let wx: Matrix6 = w.fixed_view::<6, 6>(6, 0).into_owned();
+    let wx = (wx + wx.transpose()) * 0.5;
+    let l = Cholesky::<f64, U6>::new(wx).ok_or_else(bad)?.l();
+    let s = l.transpose() * keff * l;
+    let eig = SymmetricEigen::new((s + s.transpose()) * 0.5);
+    let phi = l * eig.eigenvectors;
+    let l_inv = l.try_inverse().ok_or_else(bad)?;
+    let phi_inv = eig.eigenvectors.transpose() * l_inv;
+    Ok(Modes {
+        b: -(w * keff),
+        phi,
+        phi_inv,
+        mu: eig.eigenvalues,
+    })
+}
+
+/// The surrogate of one step, built from node values: polynomial
+/// coefficients (in `s`, seconds) and the modal initial conditions.
+#[derive(Clone, Copy)]
+struct Surrogate {
+    /// `a(s) = sum_k a[k] s^k` (12: base then joints).
+    a: [nalgebra::SVector<f64, 12>; M],
+    /// `xbar(s) = sum_k xbar[k] s^k`.
+    xbar: [Vector6<f64>; M],
+    /// Modal forcing `(L V)^-1 p(s) = sum_k q[k] s^k`.
+    q: [Vector6<f64>; M],
+    /// `w'(0)`.
+    wd0: Vector6<f64>,
+}
+
+/// Node values: the joint positions and the generalized accelerations.
+#[derive(Clone, Copy)]
+struct NodeValues {
+    x: Vector6<f64>,
+    nud: nalgebra::SVector<f64, 12>,
+}
+
+fn node_values(y: &State, f: &StateVec) -> NodeValues {
+    NodeValues {
+        x: y.0.fixed_rows::<6>(7).into_owned(),
+        nud: f.fixed_rows::<12>(13).into_owned(),
+    }
+}
+
+fn build<const N: usize>(
+    nodes: &[f64; N],
+    vals: &[NodeValues; N],
+    h: f64,
+    modes: &Modes,
+    xd0: &Vector6<f64>,
+) -> Surrogate {
+    let basis = lagrange_basis(nodes);
+    let mut a = [nalgebra::SVector::<f64, 12>::zeros(); M];
+    let mut xbar = [Vector6::zeros(); M];
+    let mut hk = 1.0;
+    for k in 0..N {
+        for i in 0..N {
+            a[k] += vals[i].nud * (basis[i][k] / hk);
+            xbar[k] += vals[i].x * (basis[i][k] / hk);
+        }
+        hk *= h;
+    }
+    let mut sg = Surrogate {
+        a,
+        xbar,
+        q: [Vector6::zeros(); M],
+        wd0: Vector6::zeros(),
+    };
+    finish(&mut sg, modes, xd0);
+    sg
+}
+
+/// The modal forcing and initial rate of a surrogate from its polynomials.
+fn finish(sg: &mut Surrogate, modes: &Modes, xd0: &Vector6<f64>) {
+    for k in 0..M {
+        let mut p: Vector6<f64> = sg.a[k].fixed_rows::<6>(6).into_owned();
+        if k + 2 < M {
+            p -= sg.xbar[k + 2] * ((k + 2) * (k + 1)) as f64;
+        }
+        sg.q[k] = modes.phi_inv * p;
+    }
+    sg.wd0 = modes.phi_inv * (xd0 - sg.xbar[1]);
+}
+
+/// The surrogate's state at `s` from the step's start state `y0`.
+fn evaluate(sg: &Surrogate, modes: &Modes, y0: &State, s: f64) -> State {
+    // modal solution with w(0) = 0
+    let mut w = Vector6::zeros();
+    let mut wd = Vector6::zeros();
+    let mut w1 = Vector6::zeros();
+    let mut w2 = Vector6::zeros();
+    for j in 0..6 {
+        let g = g_functions(modes.mu[j], s);
+        let mut fact = 1.0;
+        let (mut a, mut b, mut c, mut d) = (
+            g[1] * sg.wd0[j],
+            g[0] * sg.wd0[j],
+            g[2] * sg.wd0[j],
+            g[3] * sg.wd0[j],
+        );
+        for k in 0..M {
+            if k > 0 {
+                fact *= k as f64;
+            }
+            let qk = fact * sg.q[k][j];
+            a += qk * g[k + 2];
+            b += qk * g[k + 1];
+            c += qk * g[k + 3];
+            d += qk * g[k + 4];
+        }
+        w[j] = a;
+        wd[j] = b;
+        w1[j] = c;
+        w2[j] = d;
+    }
+    let mut xb = Vector6::zeros();
+    let mut xbd = Vector6::zeros();
+    let mut ai = nalgebra::SVector::<f64, 12>::zeros(); // int a
+    let mut aii = nalgebra::SVector::<f64, 12>::zeros(); // int int a
+    let mut sk = 1.0; // s^k
+    for k in 0..M {
+        xb += sg.xbar[k] * sk;
+        if k + 1 < M {
+            xbd += sg.xbar[k + 1] * ((k + 1) as f64 * sk);
+        }
+        ai += sg.a[k] * (sk * s / (k + 1) as f64);
+        aii += sg.a[k] * (sk * s * s / ((k + 1) * (k + 2)) as f64);
+        sk *= s;
+    }
+    let x = xb + modes.phi * w;
+    let xd = xbd + modes.phi * wd;
+    let z1 = modes.phi * w1;
+    let z2 = modes.phi * w2;
+    let nu0_start = y0.0.fixed_rows::<6>(13).into_owned();
+    let b0 = modes.b.fixed_view::<6, 6>(0, 0);
+    let nu0 = nu0_start + ai.fixed_rows::<6>(0) + b0 * z1;
+    let disp = nu0_start * s + aii.fixed_rows::<6>(0) + b0 * z2;
+    let mut out = y0.0;
+    for i in 0..3 {
+        out[i] += disp[i];
+    }
+    let q0 = UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(
+        y0.0[3], y0.0[4], y0.0[5], y0.0[6],
+    ));
+    let rot: Vector3<f64> = disp.fixed_rows::<3>(3).into_owned();
+    let q = UnitQuaternion::from_scaled_axis(rot) * q0;
+    out[3] = q.w;
+    out[4] = q.i;
+    out[5] = q.j;
+    out[6] = q.k;
+    out.fixed_rows_mut::<6>(7).copy_from(&x);
+    out.fixed_rows_mut::<6>(13).copy_from(&nu0);
+    out.fixed_rows_mut::<6>(19).copy_from(&xd);
+    State(out)
+}
+
+/// RMS of `a - b` over `tol (1 + max(|a|, |b|))`, component by component.
+pub fn scaled_distance(a: &StateVec, b: &StateVec, tol: f64) -> f64 {
+    let mut sum = 0.0;
+    for i in 0..NY {
+        let sc = tol * (1.0 + a[i].abs().max(b[i].abs()));
+        sum += ((a[i] - b[i]) / sc).powi(2);
+    }
+    (sum / NY as f64).sqrt()
+}
+
+/// Outcome of one attempted step.
+pub struct Attempt {
+    pub y: State,
+    /// Error estimate in units of the tolerance.
+    pub err: f64,
+    pub evaluations: u64,
+    /// Whether the node iteration converged.
+    pub converged: bool,
+}
+
+/// Most node sweeps per attempt.
+const MAX_SWEEPS: usize = 8;
+
+/// One attempted step from `(t0, y0)` over `h`; `f0` is the derivative at
+/// the start (its dynamics must be what `data` holds) and `modes` the linear
+/// part there.
+#[allow(clippy::too_many_arguments)]
+pub fn step(
+    model: &Model,
+    data: &mut Data,
+    t0: f64,
+    y0: &State,
+    f0: &StateVec,
+    modes: &Modes,
+    h: f64,
+    tol: f64,
+    input: &mut dyn JointInput,
+) -> Result<Attempt, IntegrationError> {
+    let xd0 = y0.0.fixed_rows::<6>(19).into_owned();
+    let v0 = node_values(y0, f0);
+    let mut vals = [v0; M];
+    // prediction: frozen forcing (every node equal to the start)
+    let mut sg = build(&NODES, &[v0; M], h, modes, &xd0);
+    let mut states = [*y0; M];
+    for i in 1..M {
+        states[i] = evaluate(&sg, modes, y0, NODES[i] * h);
+    }
+    let mut evaluations = 0;
+    let mut converged = false;
+    for _ in 0..MAX_SWEEPS {
+        for i in 1..M {
+            let f = derivative(model, data, t0 + NODES[i] * h, &states[i], input)?;
+            evaluations += 1;
+            vals[i] = node_values(&states[i], &f);
+        }
+        sg = build(&NODES, &vals, h, modes, &xd0);
+        let mut change: f64 = 0.0;
+        for i in 1..M {
+            let next = evaluate(&sg, modes, y0, NODES[i] * h);
+            change = change.max(scaled_distance(&next.0, &states[i].0, tol));
+            states[i] = next;
+        }
+        if change <= 0.05 {
+            converged = true;
+            break;
+        }
+    }
+    let y = evaluate(&sg, modes, y0, h);
+    // error estimate: what the highest-degree term of the node polynomials
+    // adds to the end state
+    let mut low = sg;
+    low.a[M - 1] = nalgebra::SVector::zeros();
+    low.xbar[M - 1] = Vector6::zeros();
+    finish(&mut low, modes, &xd0);
+    let y_low = evaluate(&low, modes, y0, h);
+    let err = scaled_distance(&y.0, &y_low.0, tol);
+    Ok(Attempt {
+        y,
+        err,
+        evaluations,
+        converged,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn g_functions_match_closed_forms_and_series() {
+        for &mu in &[2.5e6, 1.0e4, 3.0, 0.0, -40.0, -1.0e5] {
+            for &s in &[1e-5, 3e-4, 1e-3] {
+                let g = g_functions(mu, s);
+                // G_n'' = G_(n-2) - ... check the defining identity G_n = s^n/n! - mu G_(n+2)
+                for n in 0..NG - 1 {
+                    let lhs = g[n];
+                    let rhs = s.powi(n as i32) / factorial(n) - mu * g[n + 2];
+                    assert!(
+                        (lhs - rhs).abs() <= 1e-12 * lhs.abs().max(s.powi(n as i32) / factorial(n)),
+                        "mu {mu}, s {s}, n {n}: {lhs} vs {rhs}"
+                    );
+                }
+                if mu > 0.0 {
+                    let w = mu.sqrt();
+                    assert!((g[0] - (w * s).cos()).abs() < 1e-13);
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn lagrange_basis_interpolates_the_nodes() {
+        let b = lagrange_basis(&NODES);
+        for (i, bi) in b.iter().enumerate() {
+            for (j, &c) in NODES.iter().enumerate() {
+                let v: f64 = (0..M).map(|k| bi[k] * c.powi(k as i32)).sum();
+                assert!((v - if i == j { 1.0 } else { 0.0 }).abs() < 1e-14);
+            }
+        }
+    }
+}
