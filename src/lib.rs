@@ -9,8 +9,10 @@
 //! * [`fmi`]: the generic FMI 2.0 Co-Simulation layer (C ABI, state machine,
 //!   logging, FMU state). Knows nothing about robots.
 //! * [`fmus`]: the two FMUs (variable tables + glue between the layers).
+//! * [`fmtnum`]: numbers in messages (shortest exact form).
 
 pub mod control;
 pub mod fmi;
+pub mod fmtnum;
 pub mod fmus;
 pub mod model;

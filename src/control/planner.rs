@@ -326,14 +326,21 @@ pub enum PlannerError {
 impl fmt::Display for PlannerError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            Self::Model(e) => write!(f, "planner model: {e}"),
-            Self::Law(e) => write!(f, "planner law: {e}"),
-            Self::Param(n, v) => write!(f, "planner parameter {n} = {v} is out of range"),
+            Self::Model(e) => write!(f, "the planner's robot model: {e}"),
+            Self::Law(e) => write!(f, "planner {e}"),
+            Self::Param(n, v) => write!(
+                f,
+                "planner parameter {n} = {} is out of range",
+                crate::fmtnum::Num(*v)
+            ),
             Self::Trajectory(e) => write!(f, "planner task: {e}"),
-            Self::NotInitialized => write!(f, "planner used before initialization"),
-            Self::Singular => write!(f, "planner model: base inertia not positive definite"),
-            Self::NonFinite => write!(f, "planner result is not finite"),
-            Self::BadState => write!(f, "planner state has the wrong length or is not finite"),
+            Self::NotInitialized => write!(f, "the planner was used before its initialization"),
+            Self::Singular => write!(
+                f,
+                "the base inertia matrix H0 of the planner's model is not positive definite (the measured state is not finite or not physical)"
+            ),
+            Self::NonFinite => write!(f, "the planner's result is NaN or infinite"),
+            Self::BadState => write!(f, "the planner state has the wrong length or is not finite"),
         }
     }
 }

@@ -299,11 +299,18 @@ pub enum TrackerError {
 impl fmt::Display for TrackerError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            Self::Model(e) => write!(f, "tracker model: {e}"),
-            Self::Law(e) => write!(f, "tracker law: {e}"),
-            Self::Param(n, v) => write!(f, "tracker parameter {n} = {v} is out of range"),
-            Self::Dynamics => write!(f, "tracker: no dynamics at the measured state"),
-            Self::NonFinite => write!(f, "tracker command is not finite"),
+            Self::Model(e) => write!(f, "the tracker's robot model: {e}"),
+            Self::Law(e) => write!(f, "tracker {e}"),
+            Self::Param(n, v) => write!(
+                f,
+                "tracker parameter {n} = {} is out of range",
+                crate::fmtnum::Num(*v)
+            ),
+            Self::Dynamics => write!(
+                f,
+                "the measured state gives the tracker no dynamics (its mass matrix is singular or not finite)"
+            ),
+            Self::NonFinite => write!(f, "the tracker's command is NaN or infinite"),
         }
     }
 }

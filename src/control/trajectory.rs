@@ -45,10 +45,16 @@ pub enum TrajectoryError {
 impl fmt::Display for TrajectoryError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            TrajectoryError::Duration(t) => write!(f, "task duration T = {t}: expected T > 0"),
-            TrajectoryError::AccelFrac(a) => {
-                write!(f, "accel_frac = {a}: expected 0 < accel_frac <= 0.5")
-            }
+            TrajectoryError::Duration(t) => write!(
+                f,
+                "task duration T = {}: expected a finite T > 0",
+                crate::fmtnum::Num(*t)
+            ),
+            TrajectoryError::AccelFrac(a) => write!(
+                f,
+                "accel_frac = {}: expected 0 < accel_frac <= 0.5",
+                crate::fmtnum::Num(*a)
+            ),
             TrajectoryError::NonFinite(n) => write!(f, "{n} is not finite"),
             TrajectoryError::Quaternion(n, e) => write!(f, "{n}: {e}"),
         }

@@ -16,7 +16,7 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::ptr;
 
 use super::fmustate::{FmuState, STATE_MAGIC};
-use super::instance::Instance;
+use super::instance::{instantiate_failed, Instance};
 use super::logging::{CLogSink, LogSink, Logger};
 use super::model::FmuEntry;
 use super::state::Func;
@@ -182,13 +182,12 @@ pub unsafe fn instantiate_with(
         let logging_on = loggingOn != 0;
         let (Some(name), Some(guid)) = (name.as_deref(), c_text(fmuGUID)) else {
             let mut logger = Logger::new(sink, logging_on);
-            logger.begin(Func::Instantiate);
             let what = if instanceName.is_null() {
                 "instanceName"
             } else {
                 "fmuGUID"
             };
-            logger.error(format_args!("argument {what} is NULL"));
+            instantiate_failed(&mut logger, format_args!("argument {what} is NULL"));
             return ptr::null_mut();
         };
         match Instance::instantiate(entries, name, fmuType, &guid, sink, logging_on) {

@@ -14,13 +14,60 @@ use model_description::ModelDescription;
 
 use super::fmustate::{FmuState, LayerState};
 use super::index::{Kind, VarIndex};
-use super::logging::{LogCategory, LogSink, Logger, OptList};
+use super::logging::{Item, ListItem, LogCategory, LogSink, Logger, OptList};
 use super::model::{FmuEntry, FmuModel, ModelError, ModelResult, ModelStatus};
 use super::state::{allowed, Func, MachineState};
 use super::types::{Fmi2Status, Fmi2StatusKind, Fmi2Type};
+use crate::fmtnum::Num;
+use model_description::writer::{causality_str, variability_str};
 
 /// Relative tolerance of the communication point check in `fmi2DoStep`.
 pub const TIME_TOLERANCE: f64 = 1e-9;
+
+/// The end of every message of a call that returns `fmi2Error`: every such
+/// call leaves the instance in the error state, where these calls lead out.
+pub const ERROR_STATE_NEXT: &str = "the instance is now in the error state; go on with fmi2SetFMUstate (a state saved earlier), fmi2Reset, or fmi2FreeInstance";
+
+/// The end of every message of a failed `fmi2Instantiate`.
+pub const NOT_INSTANTIATED: &str =
+    "no instance was created (fmi2Instantiate returns NULL); call fmi2Instantiate again with corrected arguments";
+
+/// Logs why `fmi2Instantiate` fails (the one place its messages are ended).
+#[cold]
+pub fn instantiate_failed(logger: &mut Logger, reason: fmt::Arguments<'_>) {
+    logger.begin(Func::Instantiate);
+    logger.error(format_args!("{reason}; {NOT_INSTANTIATED}"));
+}
+
+/// `Display` of the states in `mask`, e.g. `stepComplete or stepFailed`.
+struct States(super::state::StateMask);
+
+impl fmt::Display for States {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let names: Vec<&str> = MachineState::ALL
+            .iter()
+            .filter(|s| self.0 & s.bit() != 0)
+            .map(|s| s.name())
+            .collect();
+        match names.split_last() {
+            None => f.write_str("no state"),
+            Some((last, [])) => f.write_str(last),
+            Some((last, rest)) => write!(f, "{} or {last}", rest.join(", ")),
+        }
+    }
+}
+
+/// `Display` of an optional real argument (`undefined` for `None`).
+struct OptNum(Option<f64>);
+
+impl fmt::Display for OptNum {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self.0 {
+            Some(x) => fmt::Display::fmt(&Num(x), f),
+            None => f.write_str("undefined"),
+        }
+    }
+}
 
 /// One instance of an FMU: its model, the layer's state and its logger.
 pub struct Instance {
@@ -109,40 +156,54 @@ impl Instance {
         match Fmi2Type::from_raw(fmu_type) {
             Some(Fmi2Type::CoSimulation) => {}
             Some(Fmi2Type::ModelExchange) => {
-                logger.error(format_args!(
-                    "fmuType fmi2ModelExchange is not supported: this FMU implements Co-Simulation only"
-                ));
+                instantiate_failed(
+                    &mut logger,
+                    format_args!(
+                        "fmuType fmi2ModelExchange is not supported: this FMU implements Co-Simulation only"
+                    ),
+                );
                 return None;
             }
             None => {
-                logger.error(format_args!("fmuType {fmu_type} is not an fmi2Type"));
+                instantiate_failed(
+                    &mut logger,
+                    format_args!(
+                        "fmuType {fmu_type} is not an fmi2Type (fmi2CoSimulation = 1)"
+                    ),
+                );
                 return None;
             }
         }
         let Some(entry) = entries.iter().find(|e| (e.description)().guid == guid) else {
-            logger.error(format_args!(
-                "fmuGUID \"{guid}\" does not match the GUID of any FMU in this binary"
-            ));
+            instantiate_failed(
+                &mut logger,
+                format_args!(
+                    "fmuGUID \"{guid}\" does not match the GUID of any FMU in this binary (use the guid of its modelDescription.xml)"
+                ),
+            );
             return None;
         };
         let description = (entry.description)();
         let index = match VarIndex::build(description) {
             Ok(ix) => ix,
             Err(e) => {
-                logger.error(format_args!(
-                    "invalid model description of '{}': {e}",
-                    description.model_name
-                ));
+                instantiate_failed(
+                    &mut logger,
+                    format_args!(
+                        "invalid model description of '{}': {e}",
+                        description.model_name
+                    ),
+                );
                 return None;
             }
         };
         let model = match std::panic::catch_unwind(entry.instantiate) {
             Ok(m) => m,
             Err(p) => {
-                logger.error(format_args!(
-                    "panic while creating the model: {}",
-                    panic_text(&*p)
-                ));
+                instantiate_failed(
+                    &mut logger,
+                    format_args!("panic while creating the model: {}", panic_text(&*p)),
+                );
                 return None;
             }
         };
@@ -186,19 +247,23 @@ impl Instance {
 
     // ----- helpers -------------------------------------------------------
 
-    /// Logs an error, enters the error state, returns `fmi2Error`.
+    /// Logs an error, enters the error state, returns `fmi2Error`: the one
+    /// place an `fmi2Error` is returned, so every such message ends with
+    /// [`ERROR_STATE_NEXT`].
     #[cold]
     fn fail(&mut self, args: fmt::Arguments<'_>) -> Fmi2Status {
-        self.logger.error(args);
         self.layer.machine = MachineState::Error;
+        self.logger.error(format_args!("{args}; {ERROR_STATE_NEXT}"));
         Fmi2Status::Error
     }
 
     #[cold]
     fn forbidden(&mut self) -> Fmi2Status {
         let state = self.layer.machine;
+        let func = self.logger.current();
         self.fail(format_args!(
-            "not allowed in state {state} (FMI 2.0 section 4.2.4)"
+            "not allowed in state {state}, only in {} (FMI 2.0 section 4.2.4)",
+            States(func.allowed_states())
         ))
     }
 
@@ -244,7 +309,11 @@ impl Instance {
         match e.status {
             ModelStatus::Error => self.fail(format_args!("{}", e.message)),
             ModelStatus::Discard => {
-                self.logger.discard(format_args!("{}", e.message));
+                let state = self.layer.machine;
+                self.logger.discard(format_args!(
+                    "{}; nothing was changed, the instance stays in state {state}",
+                    e.message
+                ));
                 Fmi2Status::Discard
             }
             ModelStatus::Warning => {
@@ -263,7 +332,6 @@ impl Instance {
 
     /// A panic escaped model code during `func`: logged, error state.
     pub fn panicked(&mut self, func: Func, payload: &(dyn Any + Send)) -> Fmi2Status {
-        self.layer.machine = MachineState::Error;
         self.logger.begin(func);
         let text = panic_text(payload);
         self.fail(format_args!("panic in model code: {text}"))
@@ -354,20 +422,28 @@ impl Instance {
         enter!(
             self,
             Func::SetupExperiment,
-            "tolerance={tolerance:?}, startTime={start_time}, stopTime={stop_time:?}"
+            "tolerance={}, startTime={}, stopTime={}",
+            OptNum(tolerance),
+            Num(start_time),
+            OptNum(stop_time)
         );
         if !start_time.is_finite() {
-            return self.fail(format_args!("startTime {start_time} is not finite"));
+            return self.fail(format_args!("startTime {} is not finite", Num(start_time)));
         }
         if let Some(tol) = tolerance {
             if !(tol.is_finite() && tol > 0.0) {
-                return self.fail(format_args!("tolerance {tol} must be finite and > 0"));
+                return self.fail(format_args!(
+                    "tolerance {} must be finite and > 0",
+                    Num(tol)
+                ));
             }
         }
         if let Some(stop) = stop_time {
             if !(stop.is_finite() && stop >= start_time) {
                 return self.fail(format_args!(
-                    "stopTime {stop} must be finite and >= startTime {start_time}"
+                    "stopTime {} must be finite and >= startTime {}",
+                    Num(stop),
+                    Num(start_time)
                 ));
             }
         }
@@ -394,7 +470,8 @@ impl Instance {
                 .and_then(|d| d.start_time)
                 .unwrap_or(0.0);
             self.logger.event(format_args!(
-                "fmi2SetupExperiment was not called; using startTime {start}, no tolerance, no stopTime"
+                "fmi2SetupExperiment was not called; using startTime {}, no tolerance, no stopTime",
+                Num(start)
             ));
             self.model.setup_experiment(None, start, None);
             let l = &mut self.layer;
@@ -507,7 +584,7 @@ impl Instance {
     /// one, the values already applied by this call are restored, so a
     /// rejected call changes no data.
     #[allow(clippy::too_many_arguments)]
-    fn set_values<I: Copy + fmt::Display, T: Copy>(
+    fn set_values<I: Copy + ListItem, T: Copy>(
         &mut self,
         kind: Kind,
         vr: Option<&[u32]>,
@@ -526,19 +603,23 @@ impl Instance {
         for (&r, &v) in vr.iter().zip(value) {
             let pos = match self.lookup(r, kind) {
                 Ok(pos) => pos,
-                Err(why) => return self.bad_vr(r, kind.name(), why, Some(&v)),
+                Err(why) => return self.bad_vr(r, kind.name(), why, Some(&Item(&v))),
             };
             if self.index.info(pos).settable & state.bit() == 0 {
                 let var = &self.description.variables[pos];
                 return self.fail(format_args!(
-                    "variable '{}' (vr {r}, causality {:?}, variability {:?}) cannot be set in state {state} (value {v}); nothing was set",
-                    var.name, var.causality, var.variability
+                    "variable '{}' (vr {r}, causality {}, variability {}) cannot be set in state {state} (value {}); nothing was set",
+                    var.name,
+                    causality_str(var.causality),
+                    variability_str(var.variability),
+                    Item(&v)
                 ));
             }
             if !valid(v) {
                 let var = &self.description.variables[pos];
                 return self.fail(format_args!(
-                    "value {v} of variable '{}' (vr {r}) is not finite; nothing was set",
+                    "value {} of variable '{}' (vr {r}) is not finite; nothing was set",
+                    Item(&v),
                     var.name
                 ));
             }
@@ -702,28 +783,34 @@ impl Instance {
         enter!(
             self,
             Func::DoStep,
-            "currentCommunicationPoint={t}, communicationStepSize={h}, noSetFMUStatePriorToCurrentPoint={no_set_fmu_state_prior}"
+            "currentCommunicationPoint={}, communicationStepSize={}, noSetFMUStatePriorToCurrentPoint={no_set_fmu_state_prior}",
+            Num(t),
+            Num(h)
         );
+        let (tn, hn) = (Num(t), Num(h));
         if !(h.is_finite() && h > 0.0) {
             return self.fail(format_args!(
-                "communicationStepSize {h} must be > 0 and finite"
+                "communicationStepSize {hn} must be > 0 and finite"
             ));
         }
         if !t.is_finite() {
-            return self.fail(format_args!("currentCommunicationPoint {t} is not finite"));
+            return self.fail(format_args!("currentCommunicationPoint {tn} is not finite"));
         }
         let expected = self.layer.time;
         let tol = TIME_TOLERANCE * expected.abs().max(1.0);
         if (t - expected).abs() > tol {
             return self.fail(format_args!(
-                "currentCommunicationPoint {t} is not the end of the previous step {expected} (difference {:e}, tolerance {tol:e})",
-                t - expected
+                "currentCommunicationPoint {tn} is not the end of the previous step {} (difference {}, tolerance {})",
+                Num(expected),
+                Num(t - expected),
+                Num(tol)
             ));
         }
         if let Some(stop) = self.layer.stop_time {
             if t + h > stop + TIME_TOLERANCE * stop.abs().max(1.0) {
                 return self.fail(format_args!(
-                    "step from {t} over {h} ends after stopTime {stop}"
+                    "the step from t = {tn} over h = {hn} ends after stopTime {}",
+                    Num(stop)
                 ));
             }
         }
@@ -734,13 +821,16 @@ impl Instance {
                 ModelStatus::Discard => {
                     self.layer.machine = MachineState::StepFailed;
                     self.logger.discard(format_args!(
-                        "step from {t} over {h} discarded: {}",
+                        "the step from t = {tn} over h = {hn} was discarded: {}; the instance is now in the stepFailed state (its values can be read); go on with fmi2SetFMUstate (a state saved earlier), fmi2Reset, fmi2Terminate, or fmi2FreeInstance",
                         e.message
                     ));
                     return Fmi2Status::Discard;
                 }
                 ModelStatus::Error => {
-                    return self.fail(format_args!("step from {t} over {h} failed: {}", e.message));
+                    return self.fail(format_args!(
+                        "the step from t = {tn} over h = {hn} failed: {}",
+                        e.message
+                    ));
                 }
             },
         }

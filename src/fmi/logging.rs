@@ -6,12 +6,13 @@
 //! Rust closure. Errors are always sent; every other message only when logging
 //! is on and its category is enabled, and is not even formatted otherwise.
 
-use std::ffi::{c_char, CStr, CString};
+use std::ffi::{CStr, CString};
 use std::fmt::{self, Write as _};
 
 use model_description::LogCategory as LogCategoryDesc;
 
 use super::model::ModelLog;
+use crate::fmtnum::Num;
 use super::state::Func;
 use super::types::{fmi2CallbackLogger, fmi2ComponentEnvironment, Fmi2Status};
 
@@ -139,20 +140,37 @@ fn to_cstring(s: &str) -> CString {
     CString::new(s.replace('\0', "\u{FFFD}")).unwrap_or_default()
 }
 
+/// `message` as the `message` argument of `fmi2CallbackLogger`, which is a
+/// printf format in C and may hold variable references `#<Type><vr>#`
+/// (FMI 2.0 section 2.1.5): `%` is written `%%` and `#` is written `##`, so
+/// a printf-style logger prints the text itself and one that expands
+/// variable references finds none; NUL bytes become U+FFFD.
+pub fn escape_message(message: &str) -> CString {
+    let mut out = String::with_capacity(message.len() + 8);
+    for ch in message.chars() {
+        match ch {
+            '%' => out.push_str("%%"),
+            '#' => out.push_str("##"),
+            '\0' => out.push('\u{FFFD}'),
+            c => out.push(c),
+        }
+    }
+    CString::new(out).unwrap_or_default()
+}
+
 impl LogSink for CLogSink {
     fn log(&mut self, status: Fmi2Status, category: LogCategory, message: &str) {
-        let msg = to_cstring(message);
-        let fmt: *const c_char = c"%s".as_ptr();
+        let msg = escape_message(message);
         // SAFETY: the importer gave us this callback for this purpose; every
-        // pointer is a valid NUL-terminated string that outlives the call, and
-        // the format "%s" consumes exactly the one variadic `char*` argument.
+        // pointer is a valid NUL-terminated string that outlives the call.
+        // The message is the format and needs no variadic argument: every
+        // `%` in it is part of a `%%`.
         unsafe {
             (self.logger)(
                 self.env,
                 self.instance_name.as_ptr(),
                 status,
                 category.c_name().as_ptr(),
-                fmt,
                 msg.as_ptr(),
             )
         }
@@ -292,10 +310,41 @@ impl ModelLog for Logger {
     }
 }
 
+/// An element of a [`List`]: numbers as in messages ([`Num`] for `f64`).
+pub trait ListItem {
+    fn show(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result;
+}
+
+impl ListItem for f64 {
+    fn show(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        fmt::Display::fmt(&Num(*self), f)
+    }
+}
+
+macro_rules! display_items {
+    ($($t:ty),*) => {$(
+        impl ListItem for $t {
+            fn show(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+                fmt::Display::fmt(self, f)
+            }
+        }
+    )*};
+}
+display_items!(u32, i32, bool, &str);
+
+/// `Display` of one value as in a [`List`] (`f64` through [`Num`]).
+pub struct Item<'a, T: ?Sized>(pub &'a T);
+
+impl<T: ListItem + ?Sized> fmt::Display for Item<'_, T> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        self.0.show(f)
+    }
+}
+
 /// `Display` of a slice for call traces, at most 16 elements.
 pub struct List<'a, T>(pub &'a [T]);
 
-impl<T: fmt::Display> fmt::Display for List<'_, T> {
+impl<T: ListItem> fmt::Display for List<'_, T> {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         const MAX: usize = 16;
         f.write_str("[")?;
@@ -303,7 +352,7 @@ impl<T: fmt::Display> fmt::Display for List<'_, T> {
             if i > 0 {
                 f.write_str(", ")?;
             }
-            write!(f, "{v}")?;
+            v.show(f)?;
         }
         if self.0.len() > MAX {
             write!(f, ", ... ({} in all)", self.0.len())?;
@@ -315,11 +364,35 @@ impl<T: fmt::Display> fmt::Display for List<'_, T> {
 /// `Display` of an optional slice for call traces (`NULL` for `None`).
 pub struct OptList<'a, T>(pub Option<&'a [T]>);
 
-impl<T: fmt::Display> fmt::Display for OptList<'_, T> {
+impl<T: ListItem> fmt::Display for OptList<'_, T> {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self.0 {
             Some(s) => List(s).fmt(f),
             None => f.write_str("NULL"),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn messages_are_escaped_for_printf_and_variable_references() {
+        let e = |s: &str| escape_message(s).into_string().unwrap();
+        assert_eq!(e("plain text"), "plain text");
+        assert_eq!(e("100% of #r3#"), "100%% of ##r3##");
+        assert_eq!(e("%s%n%%##"), "%%s%%n%%%%####");
+        assert_eq!(e("a\0b"), "a\u{FFFD}b");
+        assert_eq!(e(""), "");
+    }
+
+    #[test]
+    fn lists_show_numbers_in_shortest_form() {
+        let v = [1e300, 0.5, f64::NAN, 5.0];
+        assert_eq!(List(&v).to_string(), "[1e300, 0.5, NaN, 5]");
+        assert_eq!(OptList::<f64>(None).to_string(), "NULL");
+        let many: Vec<u32> = (0..20).collect();
+        assert!(List(&many).to_string().ends_with(", ... (20 in all)]"));
     }
 }

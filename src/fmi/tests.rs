@@ -9,7 +9,7 @@ use model_description::{
 };
 
 use super::fmustate::FmuState;
-use super::instance::Instance;
+use super::instance::{Instance, ERROR_STATE_NEXT, NOT_INSTANTIATED};
 use super::logging::{log_categories, LogCategory, LogSink};
 use super::model::{FmuEntry, FmuModel, ModelError, ModelLog, ModelResult};
 use super::state::{allowed, Func, MachineState};
@@ -420,13 +420,28 @@ fn step(inst: &mut Instance, h: f64) -> Fmi2Status {
     inst.do_step(t, h, false)
 }
 
+/// The error messages so far; each must end with where the instance stands
+/// and how to go on (the error state, or no instance after fmi2Instantiate).
 fn errors(logs: &Logs) -> Vec<String> {
-    logs.lock()
+    let errs: Vec<String> = logs
+        .lock()
         .unwrap()
         .iter()
         .filter(|l| l.0 == Fmi2Status::Error)
         .map(|l| l.2.clone())
-        .collect()
+        .collect();
+    for m in &errs {
+        let end = if m.starts_with("fmi2Instantiate:") {
+            NOT_INSTANTIATED
+        } else {
+            ERROR_STATE_NEXT
+        };
+        assert!(
+            m.ends_with(&format!("; {end}")),
+            "the message does not say how to go on: {m:?}"
+        );
+    }
+    errs
 }
 
 fn last_error(logs: &Logs) -> String {
@@ -1171,7 +1186,7 @@ fn errors_are_logged_even_when_logging_is_off() {
     assert_eq!(l[0].1, LogCategory::StatusError);
     assert_eq!(
         l[0].2,
-        "fmi2ExitInitializationMode: not allowed in state stepComplete (FMI 2.0 section 4.2.4)"
+        format!("fmi2ExitInitializationMode: not allowed in state stepComplete, only in initializationMode (FMI 2.0 section 4.2.4); {ERROR_STATE_NEXT}")
     );
 }
 
@@ -1248,8 +1263,9 @@ fn discard_is_logged_under_warning_category() {
         .unwrap()
         .iter()
         .any(|e| e.0 == Fmi2Status::Discard
-            && e.2.starts_with("fmi2DoStep: step from 0")
-            && e.2.contains("forced discard")));
+            && e.2.starts_with("fmi2DoStep: the step from t = 0 over h = 0.1 was discarded: ")
+            && e.2.contains("forced discard")
+            && e.2.ends_with("the instance is now in the stepFailed state (its values can be read); go on with fmi2SetFMUstate (a state saved earlier), fmi2Reset, fmi2Terminate, or fmi2FreeInstance")));
 }
 
 #[test]
@@ -1401,7 +1417,7 @@ mod c_abi {
             assert!(c.is_null());
             assert_eq!(
                 last_error(&logs),
-                "fmi2Instantiate: argument instanceName is NULL"
+                format!("fmi2Instantiate: argument instanceName is NULL; {NOT_INSTANTIATED}")
             );
             let c = instantiate_with(
                 entries(),
@@ -1488,7 +1504,10 @@ mod c_abi {
                 fmi2GetReal(c, [VR_U].as_ptr(), 1, ptr::null_mut()),
                 Fmi2Status::Error
             );
-            assert_eq!(last_error(&logs), "fmi2GetReal: argument value is NULL");
+            assert_eq!(
+                last_error(&logs),
+                format!("fmi2GetReal: argument value is NULL; {ERROR_STATE_NEXT}")
+            );
             assert_eq!(fmi2DoStep(c, 0.0, 0.1, 0), Fmi2Status::Error, "error state");
             assert_eq!(fmi2Reset(c), Fmi2Status::OK);
             assert_eq!(
@@ -1523,7 +1542,7 @@ mod c_abi {
             );
             assert_eq!(
                 last_error(&logs),
-                "fmi2SetDebugLogging: categories[1] is NULL"
+                format!("fmi2SetDebugLogging: categories[1] is NULL; {ERROR_STATE_NEXT}")
             );
             fmi2FreeInstance(c);
         }

@@ -117,8 +117,9 @@ impl Fmi2StatusKind {
 }
 
 /// `fmi2CallbackLogger`: variadic in C (`const char* message, ...`). This
-/// library always calls it with the message format `"%s"` and the text as the
-/// single variadic argument.
+/// library passes the formatted text as `message`, `%` written `%%` and `#`
+/// written `##` ([`super::logging::escape_message`]), and no variadic
+/// argument.
 pub type fmi2CallbackLogger = unsafe extern "C" fn(
     fmi2ComponentEnvironment,
     fmi2String,

@@ -4,6 +4,7 @@
 //! planner and the tracker at each communication point from the inputs set for
 //! it, and advances the planner's own state in `fmi2DoStep`.
 
+use crate::fmtnum::{Num, Nums};
 use super::robot_params::{self, RobotParamVrs};
 use super::vars::{bytes, Table, Values, U};
 use crate::control::planner::{
@@ -441,7 +442,7 @@ pub struct Controller {
 }
 
 fn bad(name: &str, value: f64, why: &str) -> ModelError {
-    ModelError::error(format!("parameter {name} = {value} {why}"))
+    ModelError::error(format!("parameter {name} = {} {why}", Num(value)))
 }
 
 impl Controller {
@@ -532,7 +533,7 @@ impl Controller {
             ));
         }
         if (n - 1.0).abs() > 1e-3 {
-            log.warning(&format!("task.quat_goal has norm {n}, normalized"));
+            log.warning(&format!("task.quat_goal has norm {}, normalized", Num(n)));
         }
         let task = TaskParams {
             r_goal: vals.vec::<3>(v.r_goal),
@@ -586,8 +587,8 @@ impl Controller {
         let scale = q.amax();
         if !(scale > 0.0 && scale.is_finite()) {
             return Err(ModelError::error(format!(
-                "input {name} = {:?} is not a rotation (zero norm)",
-                q.as_slice()
+                "input {name} = {} is not a rotation (zero or non-finite norm); check the measured quaternion",
+                Nums(q.as_slice())
             )));
         }
         let q = q / scale;
@@ -623,11 +624,10 @@ impl Controller {
         let dist = (task.r_goal - mount).norm();
         if check_reach && dist > robot.arm_length() {
             return Err(ModelError::error(format!(
-                "parameter task.r_goal = [{}, {}, {}] is {dist} m from the arm's mount, farther than the arm's length {} m",
-                task.r_goal.x,
-                task.r_goal.y,
-                task.r_goal.z,
-                robot.arm_length()
+                "parameter task.r_goal = {} is {} m from the arm's mount, farther than the arm's length {} m; choose a goal within reach",
+                Nums(task.r_goal.as_slice()),
+                Num(dist),
+                Num(robot.arm_length())
             )));
         }
         let mut planner =
@@ -662,11 +662,11 @@ impl Controller {
         let po = run
             .planner
             .outputs_at(t, &ee)
-            .map_err(|e| ModelError::error(format!("planner at t = {t}: {e}")))?;
+            .map_err(|e| ModelError::error(format!("planner at t = {} s: {e}", Num(t))))?;
         let to = run
             .tracker
             .evaluate(&q, &qd, &base, &po.q_d, &po.qd_d, &po.qdd_d, &run.prev)
-            .map_err(|e| ModelError::error(format!("tracker at t = {t}: {e}")))?;
+            .map_err(|e| ModelError::error(format!("tracker at t = {} s: {e}", Num(t))))?;
         let finite = po
             .q_d
             .iter()
@@ -679,7 +679,8 @@ impl Controller {
             .all(|x| x.is_finite());
         if !finite {
             return Err(ModelError::error(format!(
-                "planner/tracker outputs at t = {t} are not finite for the current inputs"
+                "planner/tracker outputs at t = {} s are not finite for the current inputs; check the measured inputs and the gains",
+                Num(t)
             )));
         }
         let vals = &mut self.vals;
@@ -813,7 +814,7 @@ impl FmuModel for Controller {
     fn do_step(&mut self, t: f64, h: f64, _log: &mut dyn ModelLog) -> ModelResult {
         // outputs at t must be those of the inputs held over the step
         self.refresh_outputs()
-            .map_err(|e| ModelError::error(format!("at t = {t}, h = {h}: {}", e.message)))?;
+            .map_err(|e| ModelError::error(format!("the outputs at the start of the step: {}", e.message)))?;
         let ee = self.measured_ee()?;
         let q = self.vals.vec::<6>(vrs().q);
         let Some(run) = self.run.as_deref_mut() else {
@@ -830,7 +831,7 @@ impl FmuModel for Controller {
         };
         run.planner
             .advance(t0, h, &ee)
-            .map_err(|e| ModelError::error(format!("at t = {t}, h = {h}: planner: {e}")))?;
+            .map_err(|e| ModelError::error(format!("planner: {e}")))?;
         run.prev = Previous::after(q, h);
         run.t = t0 + h;
         self.dirty = true;

@@ -6,6 +6,7 @@
 use super::robot_params::{self, RobotParamVrs};
 use super::vars::{bytes, Table, Values, U};
 use crate::fmi::{FmuModel, ModelError, ModelLog, ModelResult};
+use crate::fmtnum::{Num, Nums};
 use crate::model::coords::{
     bending_from_paper, bending_rates_from_paper, force_to_bending, paper_accel_from_bending,
     paper_from_bending,
@@ -304,13 +305,15 @@ impl Plant {
         let h_max = vals.get(v.h_max);
         if !(h_max > 0.0 && h_max.is_finite()) {
             return Err(ModelError::error(format!(
-                "parameter h_max = {h_max} must be positive and finite"
+                "parameter h_max = {} must be positive and finite",
+                Num(h_max)
             )));
         }
         let tol_param = vals.get(v.tol);
         if !(tol_param > 0.0 && tol_param < 1.0) {
             return Err(ModelError::error(format!(
-                "parameter tol = {tol_param} must be in (0, 1)"
+                "parameter tol = {} must be in (0, 1)",
+                Num(tol_param)
             )));
         }
         let tol = self
@@ -322,8 +325,9 @@ impl Plant {
             let th = q0[2 * i + 1];
             if th < 0.0 {
                 return Err(ModelError::error(format!(
-                    "parameter q_start[{}] = {th} is a bending angle theta and must be >= 0",
-                    2 * i + 2
+                    "parameter q_start[{}] = {} is a bending angle theta and must be >= 0",
+                    2 * i + 2,
+                    Num(th)
                 )));
             }
         }
@@ -423,9 +427,9 @@ impl Plant {
         compute_all(&run.model, &mut run.data, &cfg, &nu);
         let nud = forward_dynamics(&run.model, &mut run.data, &cfg, &tau, &delta).map_err(|e| {
             ModelError::error(format!(
-                "qdd is not finite for the current inputs tau = {:?}, d = {:?} (forward dynamics: {e:?})",
-                tau_q.as_slice(),
-                dq.as_slice()
+                "qdd cannot be computed for the current inputs tau = {}, d = {}: {e}; check the inputs tau and d",
+                Nums(tau_q.as_slice()),
+                Nums(dq.as_slice())
             ))
         })?;
         let xd = nu.fixed_rows::<6>(6).into_owned();
@@ -434,9 +438,9 @@ impl Plant {
         let qdd = paper_accel_from_bending(&cfg.x, &xd, &xdd, &qd);
         if qdd.iter().any(|a| !a.is_finite()) {
             return Err(ModelError::error(format!(
-                "qdd is not finite for the current inputs tau = {:?}, d = {:?}",
-                tau_q.as_slice(),
-                dq.as_slice()
+                "qdd is not finite for the current inputs tau = {}, d = {}; check the inputs tau and d",
+                Nums(tau_q.as_slice()),
+                Nums(dq.as_slice())
             )));
         }
         self.vals.set_slice(v.qdd, qdd.as_slice());
@@ -511,6 +515,61 @@ fn joint_input(
 /// Largest bending angle (rad) or generalized speed accepted as a physical result.
 const DIVERGED: f64 = 1e6;
 
+// ----- message texts ---------------------------------------------------------
+
+/// The integrator as messages name it: method, its `solver` value, `h_max`
+/// (and `tol` for the adaptive method).
+struct SolverText<'a>(&'a Settings);
+
+impl std::fmt::Display for SolverText<'_> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let s = self.0;
+        let h_max = Num(s.h_max);
+        match s.solver {
+            Solver::Euler => write!(f, "explicit Euler (solver = 1) at h_max = {h_max} s"),
+            Solver::Rk4 => write!(f, "RK4 (solver = 2) at h_max = {h_max} s"),
+            Solver::Adaptive => write!(
+                f,
+                "the adaptive Dormand-Prince 5(4) solver (solver = 3) with h_max = {h_max} s, tol = {}",
+                Num(s.tol)
+            ),
+        }
+    }
+}
+
+/// What to try when the state runs away.
+const DIVERGED_HINT: &str = "try a smaller h_max, or the adaptive solver (solver = 3), and check the inputs tau and d";
+
+/// The message of a failed [`integrate`] over the communication step (the
+/// FMI layer puts the step's `t` and `h` before it): what happened, when,
+/// with which solver, and what to try.
+fn integration_failure(e: &IntegrationError, settings: &Settings) -> String {
+    let solver = SolverText(settings);
+    match *e {
+        IntegrationError::NonFinite { t } => format!(
+            "the state became NaN or infinite (diverged) at t = {} s with {solver}; {DIVERGED_HINT}",
+            Num(t)
+        ),
+        IntegrationError::Dynamics { t, error } => format!(
+            "{error} at t = {} s with {solver}, the state has probably diverged; {DIVERGED_HINT}",
+            Num(t)
+        ),
+        IntegrationError::StepSizeCollapse { t, h } => format!(
+            "the internal step size collapsed to {} s at t = {} s with {solver}: the motion is too fast for this tolerance or diverged; try a larger tol or a shorter communication step, and check the inputs tau and d",
+            Num(h),
+            Num(t)
+        ),
+        IntegrationError::TooManySteps { needed, max_steps } => format!(
+            "the communication step needs {} internal steps with {solver}, more than the limit of {max_steps}; use a shorter communication step or a larger h_max",
+            Num(needed)
+        ),
+        IntegrationError::BadStep { h } => format!(
+            "the step size {} s is not positive and finite ({solver}); use a positive, finite communication step and h_max",
+            Num(h)
+        ),
+    }
+}
+
 impl FmuModel for Plant {
     fn description(&self) -> &'static ModelDescription {
         description()
@@ -576,7 +635,7 @@ impl FmuModel for Plant {
         // Built on a copy: a failure leaves every value as it was.
         let mut next = self.clone();
         let run = next.initialize()?;
-        let solver = run.settings.solver;
+        let settings = run.settings;
         let bodies = run.model.bodies.len() + 1;
         next.run = Some(Box::new(run));
         next.write_outputs()?;
@@ -593,7 +652,7 @@ impl FmuModel for Plant {
             )));
         }
         *self = next;
-        log.event(&format!("{bodies} bodies, solver {solver:?}"));
+        log.event(&format!("{bodies} bodies, {}", SolverText(&settings)));
         Ok(())
     }
 
@@ -626,23 +685,18 @@ impl FmuModel for Plant {
             &mut h_adapt,
             &mut input,
         )
-        .map_err(|e| {
-            let what = match e {
-                IntegrationError::TooManySteps { .. } => {
-                    "step too long for the internal step limit"
-                }
-                IntegrationError::StepSizeCollapse { .. } => "adaptive step size collapsed",
-                _ => "integration failed",
-            };
-            ModelError::error(format!("at t = {t}, h = {h}: {what}: {e}"))
-        })?;
+        .map_err(|e| ModelError::error(integration_failure(&e, &run.settings)))?;
         let x_max = (0..3)
             .map(|i| Vector2::new(y.0[7 + 2 * i], y.0[8 + 2 * i]).norm())
             .fold(0.0, f64::max);
         let nu_max = y.nu().amax();
         if !(x_max < DIVERGED && nu_max < DIVERGED) {
             return Err(ModelError::error(format!(
-                "at t = {t}, h = {h}: the state diverged (largest bending angle {x_max:e} rad, largest generalized speed {nu_max:e}); the state is left at t = {t}"
+                "the state diverged (largest bending angle {} rad, largest generalized speed {}) with {}; the state is left at t = {} s; {DIVERGED_HINT}",
+                Num(x_max),
+                Num(nu_max),
+                SolverText(&run.settings),
+                Num(t)
             )));
         }
         run.y = y;
@@ -655,8 +709,11 @@ impl FmuModel for Plant {
         run.phi_last = [q[0], q[2], q[4]];
         if run.settings.solver == Solver::Adaptive {
             log.event(&format!(
-                "at t = {t}, h = {h}: {} steps, {} rejected",
-                stats.steps, stats.rejected
+                "at t = {}, h = {}: {} steps, {} rejected",
+                Num(t),
+                Num(h),
+                stats.steps,
+                stats.rejected
             ));
         }
         self.write_outputs()

@@ -138,6 +138,17 @@ pub enum DynamicsError {
     NonFinite,
 }
 
+impl std::fmt::Display for DynamicsError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            DynamicsError::SingularMass => "the mass matrix became singular (not positive definite)",
+            DynamicsError::NonFinite => "the acceleration became NaN or infinite",
+        })
+    }
+}
+
+impl std::error::Error for DynamicsError {}
+
 /// Forward dynamics of the free-floating robot: the generalized acceleration
 /// `nu_dot` for joint forces `tau` (conjugate to the bending coordinates,
 /// N m) with the elastic force `-K x` added, and a joint-acceleration

@@ -18,16 +18,17 @@
 //! ## The logger callback
 //! `fmi2CallbackLogger` is C-variadic (`..., fmi2String message, ...)`) and
 //! stable Rust cannot define a variadic function. [`logger`] is declared as a
-//! non-variadic `extern "C" fn` with the five fixed arguments plus one
-//! `*const c_char` sixth argument. This is ABI-correct on x86_64 System V
-//! (and AArch64 Linux/AAPCS64): the caller of a variadic function puts the
-//! first six integer/pointer arguments, named or variadic, in rdi, rsi, rdx,
-//! rcx, r8, r9 (x0..x5), exactly as for a non-variadic callee, and only adds
-//! `%al` = number of vector registers used, which a non-variadic callee
-//! ignores. The layer always calls the logger with `message = "%s"` and the
-//! text as the one variadic argument, so the sixth parameter is that text; a
-//! call with any other format is recorded verbatim (flagged by
-//! [`LogLine::format_ok`] = false) without reading the sixth argument.
+//! non-variadic `extern "C" fn` with the five fixed arguments, like a plain
+//! logger of any importer (fmpy's ctypes callback, a C `puts`). This is
+//! ABI-correct on x86_64 System V (and AArch64 Linux/AAPCS64): the caller of
+//! a variadic function passes the named integer/pointer arguments in rdi,
+//! rsi, rdx, rcx, r8 (x0..x4), exactly as for a non-variadic callee, and only
+//! adds `%al` = number of vector registers used, which a non-variadic callee
+//! ignores. The layer's contract: `message` is the formatted text with `%`
+//! written `%%` and `#` written `##` and no variadic argument follows.
+//! [`logger`] keeps the argument as received ([`LogLine::raw`]) and the text
+//! it stands for ([`LogLine::message`]); [`LogLine::format_ok`] says whether
+//! the argument keeps the contract (no other `%` conversion, no single `#`).
 #![allow(
     dead_code,
     non_snake_case,
@@ -106,9 +107,32 @@ pub struct LogLine {
     pub instance: String,
     pub status: RawStatus,
     pub category: String,
+    /// The text: [`LogLine::raw`] with `%%` read as `%` and `##` as `#`.
     pub message: String,
-    /// The format was `"%s"` (the layer's contract).
+    /// The `message` argument as received.
+    pub raw: String,
+    /// [`LogLine::raw`] is a printf format without conversions (every `%`
+    /// is part of a `%%`) and every `#` is part of a `##` (the layer's contract).
     pub format_ok: bool,
+}
+
+/// The text of a `message` argument under the layer's contract (`%%` -> `%`,
+/// `##` -> `#`) and whether the argument keeps it.
+pub fn unescape(raw: &str) -> (String, bool) {
+    let mut out = String::with_capacity(raw.len());
+    let mut ok = true;
+    let mut chars = raw.chars().peekable();
+    while let Some(c) = chars.next() {
+        if c == '%' || c == '#' {
+            if chars.peek() == Some(&c) {
+                chars.next();
+            } else {
+                ok = false;
+            }
+        }
+        out.push(c);
+    }
+    (out, ok)
 }
 
 /// What the component environment points to: the captured lines.
@@ -126,23 +150,22 @@ unsafe fn text(p: *const c_char) -> String {
 }
 
 /// The logger callback; see the module documentation for why a non-variadic
-/// definition with six arguments is correct here.
+/// definition is correct here.
 pub unsafe extern "C" fn logger(
     env: *mut c_void,
     instance: fmi2String,
     status: RawStatus,
     category: fmi2String,
     message: fmi2String,
-    arg1: *const c_char,
 ) {
-    let format = text(message);
-    let format_ok = format == "%s";
-    let message = if format_ok { text(arg1) } else { format };
+    let raw = text(message);
+    let (message, format_ok) = unescape(&raw);
     let line = LogLine {
         instance: text(instance),
         status,
         category: text(category),
         message,
+        raw,
         format_ok,
     };
     if let Some(b) = (env as *const LogBox).as_ref() {
@@ -152,17 +175,11 @@ pub unsafe extern "C" fn logger(
     }
 }
 
-/// The callback as the C type (`transmute` of a 6-argument non-variadic fn
-/// pointer to the variadic pointer type; see the module documentation).
+/// The callback as the C type (`transmute` of the non-variadic fn pointer
+/// to the variadic pointer type; see the module documentation).
 pub fn logger_fn() -> LoggerFn {
-    let f: unsafe extern "C" fn(
-        *mut c_void,
-        fmi2String,
-        RawStatus,
-        fmi2String,
-        fmi2String,
-        *const c_char,
-    ) = logger;
+    let f: unsafe extern "C" fn(*mut c_void, fmi2String, RawStatus, fmi2String, fmi2String) =
+        logger;
     // SAFETY: same calling convention for these argument classes (module doc).
     unsafe { std::mem::transmute(f) }
 }

@@ -65,8 +65,10 @@ impl fmt::Display for LawError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write!(
             f,
-            "invalid law parameter {} = {}: expected {}",
-            self.name, self.value, self.expected
+            "gain {} = {} is out of range: expected {}",
+            self.name,
+            crate::fmtnum::Num(self.value),
+            self.expected
         )
     }
 }
