@@ -32,8 +32,10 @@ before ``2 T_c``) and over the whole run, and the final joint error, all in
 the segments' bending coordinates ``(theta cos phi, theta sin phi)`` (a segment
 passing straight flips ``phi`` by pi, so ``|q - q_d|`` with phi wrapped would
 show a spurious error of about pi there), peak ``|tau|``, peak ``|qd|``, wall time and a status (``ok`` or
-the error message: a failing task returns its error, it does not stop the
-sweep). The results go to one CSV table (``--csv``, one row per task, floats
+the error message, with the FMU's own error messages: a failing task returns
+its error, it does not stop the sweep). Each instance's messages go to a plain
+logger callback that the instance's owner holds (fmpy's process-wide logger
+proxy is not used). The results go to one CSV table (``--csv``, one row per task, floats
 written with ``repr`` so they round-trip exactly), a printed summary and one PNG
 (``--png``: final errors against the swept parameter, one marker per seed).
 
@@ -114,18 +116,41 @@ def _unzipped(fmu) -> tuple:
         return _CACHE[key]
 
 
+def _recording_callbacks(errors: list):
+    """``fmi2CallbackFunctions`` whose plain logger appends the text of each
+    error message to ``errors``. The FMUs pass the formatted text as the
+    ``message`` argument (``%`` as ``%%``, ``#`` as ``##``, no variadic
+    arguments), so no C proxy is needed. Keep the result as long as the
+    instance it is given to."""
+    from fmpy.fmi2 import (calloc, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE,
+                           fmi2CallbackFunctions, fmi2CallbackLoggerTYPE, free)
+
+    def log(env, instance, status, category, message):
+        if status >= 3:  # fmi2Error, fmi2Fatal
+            errors.append(message.decode("utf-8", "replace").replace("%%", "%").replace("##", "#"))
+
+    cb = fmi2CallbackFunctions()
+    cb.logger = fmi2CallbackLoggerTYPE(log)
+    cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+    cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+    return cb
+
+
 class _Instance:
-    """One FMU2Slave with typed parameter setting by name."""
+    """One FMU2Slave with typed parameter setting by name; owns the logger
+    callback of its instance and keeps its error messages in ``errors``."""
 
     def __init__(self, fmu, name):
         from fmpy.fmi2 import FMU2Slave
 
         md, unzipdir = _unzipped(fmu)
         self.vars = {v.name: v for v in md.modelVariables}
+        self.errors = []
+        self.callbacks = _recording_callbacks(self.errors)
         self.slave = FMU2Slave(guid=md.guid, unzipDirectory=unzipdir,
                                modelIdentifier=md.coSimulation.modelIdentifier,
                                instanceName=name)
-        self.slave.instantiate(loggingOn=False)
+        self.slave.instantiate(callbacks=self.callbacks, loggingOn=False)
         self.name = name
         self.live = True
 
@@ -244,8 +269,11 @@ def run_task(task: dict, plant_fmu, ctrl_fmu) -> dict:
         row["peak_qd"] = peak_qd
         row["status"] = "ok"
     except Exception as e:  # a failing task reports, it does not crash the sweep
-        msg = f"{type(e).__name__}: {e}".replace("\n", " ")
-        row["status"] = f"error: {msg}"
+        msg = f"{type(e).__name__}: {e}"
+        said = [f"{inst.name}: {m}" for inst in (plant, ctrl) if inst is not None for m in inst.errors]
+        if said:
+            msg += " The FMU said: " + " / ".join(said)
+        row["status"] = "error: " + msg.replace("\n", " ")
     finally:
         for inst in (ctrl, plant):
             if inst is not None:

@@ -156,7 +156,7 @@ fn model_messages_show_values_in_shortest_form() {
         for (name, value, needle) in [
             ("tol", 1e300, "parameter tol = 1e300 must be in (0, 1)"),
             ("h_max", -1e-300, "parameter h_max = -1e-300 must be positive"),
-            ("ctrl.m", 1e300, "m = 1e300 is out of range"),
+            ("ctrl.m", 1e300, "parameter ctrl.m = 1e300 must be in"),
         ] {
             if fmu.var(name).is_none() {
                 continue;

@@ -692,7 +692,7 @@ impl FmuModel for Plant {
         let nu_max = y.nu().amax();
         if !(x_max < DIVERGED && nu_max < DIVERGED) {
             return Err(ModelError::error(format!(
-                "the state diverged (largest bending angle {} rad, largest generalized speed {}) with {}; the state is left at t = {} s; {DIVERGED_HINT}",
+                "the state diverged (largest bending angle {} rad, largest generalized speed {}) with {}; the values stay those at t = {} s; {DIVERGED_HINT}",
                 Num(x_max),
                 Num(nu_max),
                 SolverText(&run.settings),

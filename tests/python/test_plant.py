@@ -9,27 +9,19 @@ deterministic (the disturbance is a counter-based hash of the seed)."""
 
 import math
 import struct
-from ctypes import addressof, byref, c_void_p, create_string_buffer
+from ctypes import addressof, c_void_p, create_string_buffer
 
 import numpy as np
 import pytest
 from fmpy import extract, read_model_description, simulate_fmu
 from fmpy.fmi1 import FMICallException
-from fmpy.fmi2 import (
-    FMU2Slave,
-    calloc,
-    fmi2CallbackAllocateMemoryTYPE,
-    fmi2CallbackFreeMemoryTYPE,
-    fmi2CallbackFunctions,
-    fmi2CallbackLoggerTYPE,
-    free,
-)
+from fmpy.fmi2 import FMU2Slave
 
 from conftest import FMU_DIR, run_fmu_build
+from fmu_log import ERROR_STATE_NEXT, FMI2_ERROR, LogRecorder
 
 ID = "ContinuumSpaceRobot"
 H = 1e-3
-FMI2_ERROR = 3
 K_STIFF = 1.05e11 * 3.98e-8 / 0.45  # E Ixx / l
 
 
@@ -52,36 +44,24 @@ def plant(plant_fmu, tmp_path_factory):
 
 
 class Slave:
-    """An FMU2Slave with a logger callback that records every message."""
+    """An FMU2Slave whose messages a plain logger callback records: the
+    slave owns the recorder (callback and callbacks struct) as long as the
+    instance lives."""
 
     def __init__(self, plant, name="plant"):
         md, unzipdir = plant
         self.md = md
         self.vr = {v.name: v.valueReference for v in md.modelVariables}
         self.outputs = [v.valueReference for v in md.modelVariables if v.causality == "output"]
-        self.messages = []  # (status, category, message)
-
-        def log(env, instance, status, category, message):
-            self.messages.append((status, category.decode(), message.decode()))
-
-        cb = fmi2CallbackFunctions()
-        cb.logger = fmi2CallbackLoggerTYPE(log)
-        cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
-        cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-        try:  # fmpy's C proxy formats the variadic message before calling `log`
-            from fmpy.logging import addLoggerProxy
-
-            addLoggerProxy(byref(cb))
-        except Exception:  # pragma: no cover - the proxy ships with fmpy
-            pass
-        self._log = log  # keep the Python callable alive with the struct
+        self.log = LogRecorder()
+        self.messages = self.log.messages  # (status, category, text)
         self.fmu = FMU2Slave(
             guid=md.guid,
             unzipDirectory=unzipdir,
             modelIdentifier=md.coSimulation.modelIdentifier,
             instanceName=name,
         )
-        self.fmu.instantiate(callbacks=cb, loggingOn=False)
+        self.fmu.instantiate(callbacks=self.log.callbacks, loggingOn=False)
 
     def vrs(self, name, n):
         return [self.vr[f"{name}[{i}]"] for i in range(1, n + 1)]
@@ -155,6 +135,8 @@ def expect_error(slave, call, *args):
     assert e.value.status == FMI2_ERROR, f"{e.value.function}: status {e.value.status}"
     new = slave.errors()[before:]
     assert new, f"{e.value.function} returned fmi2Error without a log message: {slave.messages}"
+    for _, _, m in new:
+        assert m.endswith(ERROR_STATE_NEXT), f"the message does not say how to go on: {m!r}"
     return e.value, new
 
 
