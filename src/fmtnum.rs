@@ -81,7 +81,7 @@ mod tests {
 
     #[test]
     fn reads_back_exactly() {
-        let mut x = 1.234_567_890_123_456_7e-310_f64;
+        let mut x = 1.234_567_890_123e-310_f64;
         while x.is_finite() {
             for v in [x, -x, x * 3.0, x / 7.0] {
                 let text = s(v);

@@ -340,6 +340,20 @@ fn errors_are_logged_through_the_callback() {
             .any(|(l, m)| *l == log::Level::Error && m.contains("fmi2DoStep")),
         "no error message for fmi2DoStep: {msgs:?}"
     );
+    // the fmi crate's logger is printf-style (C vsnprintf of the message
+    // argument): caller text with printf conversions and `#` comes through as
+    // written (`#` doubled: FMI 2.0's escape, expanded by variable-reference
+    // aware loggers), and the message says how to go on
+    let cat = "100%_#r1#_%s%n";
+    assert!(Common::set_debug_logging(&mut s.inst, true, &[cat]).is_err());
+    let all = messages_of("misuse-rs");
+    let (_, m) = all.last().expect("a message for fmi2SetDebugLogging");
+    assert!(
+        m.starts_with("fmi2SetDebugLogging: unknown log category \"100%_##r1##_%s%n\"")
+            && m.ends_with("the instance is now in the error state; go on with fmi2SetFMUstate (a state saved earlier), fmi2Reset, or fmi2FreeInstance"),
+        "{m:?}"
+    );
+    let msgs = all;
     // unknown value reference
     let mut v = [0.0];
     assert!(matches!(

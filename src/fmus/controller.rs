@@ -805,7 +805,7 @@ impl FmuModel for Controller {
         self.dirty = true;
         if let Err(e) = self.refresh_outputs() {
             (self.run, self.vals) = prev;
-            return Err(ModelError::error(format!("{}", e.message)));
+            return Err(ModelError::error(e.message));
         }
         log.event("planner and tracker initialized from the measured state");
         Ok(())

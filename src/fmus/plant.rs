@@ -427,7 +427,7 @@ impl Plant {
         compute_all(&run.model, &mut run.data, &cfg, &nu);
         let nud = forward_dynamics(&run.model, &mut run.data, &cfg, &tau, &delta).map_err(|e| {
             ModelError::error(format!(
-                "qdd cannot be computed for the current inputs tau = {}, d = {}: {e}; check the inputs tau and d",
+                "qdd is not finite for the current inputs tau = {}, d = {} ({e}); check the inputs tau and d",
                 Nums(tau_q.as_slice()),
                 Nums(dq.as_slice())
             ))
@@ -560,7 +560,7 @@ fn integration_failure(e: &IntegrationError, settings: &Settings) -> String {
             Num(t)
         ),
         IntegrationError::TooManySteps { needed, max_steps } => format!(
-            "the communication step needs {} internal steps with {solver}, more than the limit of {max_steps}; use a shorter communication step or a larger h_max",
+            "the communication step needs {} internal steps with {solver}, more than the internal step limit of {max_steps}; use a shorter communication step or a larger h_max",
             Num(needed)
         ),
         IntegrationError::BadStep { h } => format!(
@@ -640,7 +640,7 @@ impl FmuModel for Plant {
         next.run = Some(Box::new(run));
         next.write_outputs()?;
         next.update_qdd()
-            .map_err(|e| ModelError::error(format!("{}", e.message)))?;
+            .map_err(|e| ModelError::error(e.message))?;
         if let Some(var) = description()
             .variables
             .iter()
