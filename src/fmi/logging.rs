@@ -5,6 +5,15 @@
 //! is pluggable: [`CLogSink`] calls the importer's C callback, tests plug in a
 //! Rust closure. Errors are always sent; every other message only when logging
 //! is on and its category is enabled, and is not even formatted otherwise.
+//!
+//! The C callback gets each message already formatted as its `message`
+//! argument, with no variadic arguments; `%` is written `%%` and `#` is
+//! written `##` ([`escape_message`], the one place). So a plain logger that
+//! prints its `message` (a ctypes callback, `puts`) shows the text with those
+//! two characters doubled, and a printf-style logger (`vsnprintf`, fmpy's
+//! proxy) shows the text, `#` doubled as FMI 2.0's variable-reference escape.
+//! Every message of a call that returns `fmi2Error` ends with where the
+//! instance stands and how to go on (`super::instance::ERROR_STATE_NEXT`).
 
 use std::ffi::{CStr, CString};
 use std::fmt::{self, Write as _};
