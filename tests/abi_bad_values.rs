@@ -787,8 +787,9 @@ fn adaptive_step_over_the_limit_fails_fast() {
     }
 }
 
-/// Issue item 3, Euler: a step that diverges is an error, the outputs stay
-/// finite and the log says why.
+/// Euler: a step that diverges is discarded (the instance is then in
+/// stepFailed), `fmi2LastSuccessfulTime` is the failed step's start, the
+/// outputs stay finite and the log says why.
 #[test]
 fn divergence_is_never_ok() {
     let mut ran = 0;
@@ -826,11 +827,15 @@ fn divergence_is_never_ok() {
             let ctx = format!("{}: Euler, torque {torque}, h_max {h_max}, h {h}", fmu.id);
             let (k, s) = failed.unwrap_or_else(|| panic!("{ctx}: 2000 steps all fmi2OK"));
             assert!(
-                s == ERROR || s == abi::DISCARD,
+                s == abi::DISCARD,
                 "{ctx}: step {k} returned {}",
                 status_name(s)
             );
-            let lines = i.error_lines();
+            let mut last = f64::NAN;
+            let st = unsafe { (fmu.fns().fmi2GetRealStatus)(i.c, abi::LAST_SUCCESSFUL_TIME, &mut last) };
+            assert_eq!(st, OK, "{ctx}: fmi2GetRealStatus");
+            assert_eq!(last, i.t, "{ctx}: last successful time");
+            let lines: Vec<_> = i.lines().into_iter().filter(|l| l.status == abi::DISCARD).collect();
             assert_eq!(lines.len(), 1, "{ctx}: {lines:?}");
             assert!(
                 lines[0].message.starts_with("fmi2DoStep:")
@@ -862,12 +867,12 @@ fn divergence_is_never_ok() {
         let s = i.step(1e-2);
         assert_eq!(
             s,
-            ERROR,
+            abi::DISCARD,
             "{}: adaptive at t = 1e13: {}",
             fmu.id,
             status_name(s)
         );
-        let lines = i.error_lines();
+        let lines: Vec<_> = i.lines().into_iter().filter(|l| l.status == abi::DISCARD).collect();
         assert!(
             lines.len() == 1 && lines[0].message.contains("collapse"),
             "{lines:?}"
