@@ -249,6 +249,7 @@ fn energy_is_conserved_through_straight_with_adaptive_integrator() {
         h_max: 1e-3,
         tol: 1e-12,
         max_steps: 10_000_000,
+        momentum: None,
     };
     let mut zero = |_t: f64, _c: &Configuration| (Vector6::zeros(), Vector6::zeros());
     let mut ha = 0.0;

@@ -207,17 +207,16 @@ pub fn main_job(fmu_dir: &Path, out: &Path) -> Result<(), String> {
         controller: fmu_dir.join("ExplicitTimeController.fmu"),
         t_end: 15.0,
         h: 1e-3,
-        // The accurate plant: RK4 at 0.1 ms internal steps. At its default
-        // h_max = 1 ms, RK4 does not resolve the bending modes (about 1.6e3
-        // rad/s, omega h = 1.6) and the sampled loop loses tracking; the
-        // controller keeps its default zero-order-hold correction.
-        plant_params: vec![("h_max".to_string(), 1e-4)],
+        // Every parameter at the FMUs' defaults: the plant's modal
+        // collocation resolves the bending modes at any communication step,
+        // the controller keeps its zero-order-hold correction.
+        plant_params: vec![],
         controller_params: vec![],
         record_every: 10,
     };
     println!(
         "main job: paper Section 7.3 (explicit-time planner, measured pose feedback, explicit-time tracker), \
-         Table 2 start, 15 s in 1 ms steps; accurate plant (RK4, h_max 0.1 ms), controller defaults (ctrl.zoh_comp = true)"
+         Table 2 start, 15 s in 1 ms steps; both FMUs on their defaults (plant: modal collocation, tol 1e-5; controller: ctrl.zoh_comp = true)"
     );
     let tty = std::io::stderr().is_terminal();
     let r = run_loop(&spec, |t| {

@@ -333,7 +333,7 @@ mod tests {
         assert!(x.contains(r#"<ssd:Connector name="ee.quat[4]" kind="output"><ssc:Real/>"#));
         assert!(x.contains(r#"<ssd:Connector name="tau[1]" kind="input"><ssc:Real/>"#));
         assert!(x.contains(r#"<ssv:Parameter name="plan.Tp"><ssv:Real value="5e0"/>"#));
-        assert!(x.contains(r#"<ssv:Parameter name="solver"><ssv:Integer value="2"/>"#));
+        assert!(x.contains(r#"<ssv:Parameter name="solver"><ssv:Integer value="4"/>"#));
         assert!(x.contains(r#"<ssv:Parameter name="ctrl.zoh_comp"><ssv:Boolean value="true"/>"#));
         assert!(x.contains(r#"baseStepSize="1e-3""#));
         assert_eq!(x.matches("<ssd:Connection ").count(), connections().len());

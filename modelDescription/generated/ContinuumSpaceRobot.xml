@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ContinuumSpaceRobot" guid="{5c406209-a9ad-52f7-e152-e31420d2f508}" description="Free-floating satellite with a three-segment cable-driven continuum arm (piecewise constant curvature, Lagrangian dynamics, free base with momentum conservation); Tang et al., Appl. Sci. 2025, 15, 2730" author="spacerobot developers" version="0.1.0" generationTool="fmu-build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ContinuumSpaceRobot" guid="{b75a8fa4-16f9-07f1-24b3-69b8dae0d090}" description="Free-floating satellite with a three-segment cable-driven continuum arm (piecewise constant curvature, Lagrangian dynamics, free base with momentum conservation); Tang et al., Appl. Sci. 2025, 15, 2730" author="spacerobot developers" version="0.1.0" generationTool="fmu-build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ContinuumSpaceRobot" canHandleVariableCommunicationStepSize="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -60,25 +60,25 @@
     <Category name="logEvents" description="Noteworthy model events (initialization, integrator statistics)"/>
     <Category name="logCalls" description="Every FMI function call with its arguments"/>
   </LogCategories>
-  <DefaultExperiment startTime="0" stopTime="15" stepSize="0.001"/>
+  <DefaultExperiment startTime="0" stopTime="15" tolerance="1e-5" stepSize="0.001"/>
   <ModelVariables>
-    <ScalarVariable name="tau[1]" valueReference="0" description="Generalized joint forces conjugate to q = [phi1, theta1, ..., theta3]" causality="input" variability="continuous">
+    <ScalarVariable name="tau[1]" valueReference="0" description="Generalized joint forces conjugate to q = [phi1, theta1, ..., theta3]; the start values hold the default start pose at rest" causality="input" variability="continuous">
       <Real unit="N.m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="tau[2]" valueReference="1" description="Generalized joint forces conjugate to q = [phi1, theta1, ..., theta3]" causality="input" variability="continuous">
+    <ScalarVariable name="tau[2]" valueReference="1" description="Generalized joint forces conjugate to q = [phi1, theta1, ..., theta3]; the start values hold the default start pose at rest" causality="input" variability="continuous">
+      <Real unit="N.m" start="7429.333333333333"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau[3]" valueReference="2" description="Generalized joint forces conjugate to q = [phi1, theta1, ..., theta3]; the start values hold the default start pose at rest" causality="input" variability="continuous">
       <Real unit="N.m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="tau[3]" valueReference="2" description="Generalized joint forces conjugate to q = [phi1, theta1, ..., theta3]" causality="input" variability="continuous">
+    <ScalarVariable name="tau[4]" valueReference="3" description="Generalized joint forces conjugate to q = [phi1, theta1, ..., theta3]; the start values hold the default start pose at rest" causality="input" variability="continuous">
+      <Real unit="N.m" start="7429.333333333333"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau[5]" valueReference="4" description="Generalized joint forces conjugate to q = [phi1, theta1, ..., theta3]; the start values hold the default start pose at rest" causality="input" variability="continuous">
       <Real unit="N.m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="tau[4]" valueReference="3" description="Generalized joint forces conjugate to q = [phi1, theta1, ..., theta3]" causality="input" variability="continuous">
-      <Real unit="N.m" start="0"/>
-    </ScalarVariable>
-    <ScalarVariable name="tau[5]" valueReference="4" description="Generalized joint forces conjugate to q = [phi1, theta1, ..., theta3]" causality="input" variability="continuous">
-      <Real unit="N.m" start="0"/>
-    </ScalarVariable>
-    <ScalarVariable name="tau[6]" valueReference="5" description="Generalized joint forces conjugate to q = [phi1, theta1, ..., theta3]" causality="input" variability="continuous">
-      <Real unit="N.m" start="0"/>
+    <ScalarVariable name="tau[6]" valueReference="5" description="Generalized joint forces conjugate to q = [phi1, theta1, ..., theta3]; the start values hold the default start pose at rest" causality="input" variability="continuous">
+      <Real unit="N.m" start="7429.333333333333"/>
     </ScalarVariable>
     <ScalarVariable name="d[1]" valueReference="6" description="Joint-acceleration disturbance, enters as the internal joint force A(q) d" causality="input" variability="continuous">
       <Real unit="rad/s2" displayUnit="deg/s2" start="0"/>
@@ -413,14 +413,14 @@
     <ScalarVariable name="zero_momentum" valueReference="116" description="Choose the initial base velocity so that the total momentum is zero" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="solver" valueReference="117" description="Integrator: 1 explicit Euler (paper&apos;s ode1), 2 classic RK4, 3 adaptive Dormand-Prince 5(4)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="1" max="3" start="2"/>
+    <ScalarVariable name="solver" valueReference="117" description="Integrator: 1 explicit Euler (paper&apos;s ode1), 2 classic RK4, 3 adaptive Dormand-Prince 5(4), 4 modal collocation with error control (exact bending modes; default)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="4" start="4"/>
     </ScalarVariable>
     <ScalarVariable name="h_max" valueReference="118" description="Largest internal step; a communication step is split into ceil(h/h_max - 1e-9) equal steps (solvers 1, 2)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="tol" valueReference="119" description="Tolerance of the adaptive solver (the master&apos;s tolerance from fmi2SetupExperiment wins when given)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="1e-8"/>
+    <ScalarVariable name="tol" valueReference="119" description="Relative tolerance of the error-controlled solvers 3 and 4 (the master&apos;s tolerance from fmi2SetupExperiment wins when given); solver 3 needs about 1e-8 for the accuracy solver 4 has at 1e-5" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1e-5"/>
     </ScalarVariable>
     <ScalarVariable name="dist.amp" valueReference="120" description="Amplitude of the paper&apos;s disturbance D = amp (sin t + r), added to d" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s2" displayUnit="deg/s2" start="0"/>

@@ -232,7 +232,7 @@ fn build() -> (ModelDescription, PlantVrs) {
     if let Some(de) = md.default_experiment.as_mut() {
         de.tolerance = Some(DEFAULT_TOL);
     }
-    (md, vrs)
+    (md.with_guid(), vrs)
 }
 
 /// Default tolerance of the error-controlled integrators (`tol`, and the

@@ -3,6 +3,8 @@
 //! finite-difference helpers.
 #![allow(dead_code)]
 
+pub mod scenarios;
+
 use nalgebra::{Matrix3, UnitQuaternion, Vector3, Vector6};
 use spacerobot::model::{Configuration, Vector12};
 
