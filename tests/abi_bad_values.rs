@@ -529,7 +529,7 @@ const DOMAIN_CASES: &[(&str, &str, &[f64])] = &[
     ("ContinuumSpaceRobot", "rod.Ixx", &[0.0]),
     ("ContinuumSpaceRobot", "rod.n", &[0.0, 101.0, -1.0]),
     ("ContinuumSpaceRobot", "disc.n", &[0.0, 101.0]),
-    ("ContinuumSpaceRobot", "solver", &[0.0, 4.0, -1.0]),
+    ("ContinuumSpaceRobot", "solver", &[0.0, 5.0, -1.0]),
     ("ContinuumSpaceRobot", "h_max", &[0.0, -1e-3, -1e300]),
     ("ContinuumSpaceRobot", "tol", &[0.0, -1e-8, 1.0, 2.0]),
     ("ContinuumSpaceRobot", "theta_reg", &[-1e-3]),
@@ -733,7 +733,7 @@ fn bad_step_sizes_and_communication_points() {
                 failures.push(format!("{}: after a 1e-12 step: {e}", fmu.id));
             }
         }
-        // a step of 1e6 s: more than the internal step limit allows -> an error, quickly
+        // a step of 1e6 s: more than the internal step limit allows -> discarded, quickly
         for solver in [None, Some(1.0), Some(2.0)] {
             if solver.is_some() && fmu.var("solver").is_none() {
                 continue;
@@ -745,9 +745,13 @@ fn bad_step_sizes_and_communication_points() {
             let s = i.step(1e6);
             let dt = t.elapsed().as_secs_f64();
             let ctx = format!("{}: fmi2DoStep(h = 1e6) with solver {solver:?}", fmu.id);
-            if s != ERROR {
+            // the plant cannot do it (discard); the controller refuses it
+            let plant = fmu.var("solver").is_some();
+            let want = if plant { abi::DISCARD } else { ERROR };
+            let logged = i.lines().iter().filter(|l| l.status == want).count();
+            if s != want {
                 failures.push(format!("{ctx}: returned {}", status_name(s)));
-            } else if i.error_lines().len() != 1 {
+            } else if logged != 1 {
                 failures.push(format!("{ctx}: log {:?}", i.lines()));
             }
             if dt > 2.0 {
@@ -778,7 +782,7 @@ fn adaptive_step_over_the_limit_fails_fast() {
         });
         let dt = t.elapsed().as_secs_f64();
         i.t = 0.0;
-        assert_eq!(s, ERROR);
+        assert_eq!(s, abi::DISCARD);
         assert!(
             dt < 2.0,
             "{}: an over-long adaptive step took {dt} s to be refused",

@@ -25,6 +25,8 @@ fn defaults() -> Settings {
         solver: Solver::Modal,
         h_max: start("h_max"),
         tol: start("tol"),
+        // the plant conserves the momentum of its start (zero here)
+        momentum: Some((nalgebra::Vector3::zeros(), nalgebra::Vector3::zeros())),
         ..Settings::default()
     }
 }

@@ -54,7 +54,13 @@ fn initial_outputs_reproduce_model_notes_check() {
         assert!((a - b).abs() < 1e-3, "ee.quat = {quat:?}");
     }
     assert_eq!(vec(m.as_mut(), "q", 6), vec![0.8; 6]);
-    // at rest, zero momentum, holding nothing: qdd is the stiffness pulling back
+    // at rest under the default tau (the holding torque of this pose): no acceleration
+    let qdd = vec(m.as_mut(), "qdd", 6);
+    assert!(qdd.iter().all(|a| a.abs() < 1e-6), "held at rest: {qdd:?}");
+    // holding nothing: qdd is the stiffness pulling back
+    for k in 1..=6 {
+        set(m.as_mut(), &format!("tau[{k}]"), 0.0);
+    }
     let qdd = vec(m.as_mut(), "qdd", 6);
     assert!(
         qdd[1] < -1.0,
@@ -180,7 +186,7 @@ fn divergence_is_an_error_and_keeps_the_state() {
         match m.do_step(i as f64 * 1e-2, 1e-2, &mut NoLog) {
             Ok(()) => {}
             Err(e) => {
-                assert_eq!(e.status, ModelStatus::Error);
+                assert_eq!(e.status, ModelStatus::Discard);
                 assert!(
                     e.message.contains("diverged") || e.message.contains("non-finite"),
                     "{}",
@@ -205,7 +211,7 @@ fn bad_parameters_are_rejected_at_initialization() {
         ("base.m", -1.0, "base.m"),
         ("rod.n", 0.0, "rod.n"),
         ("disc.n", 101.0, "disc.n"),
-        ("solver", 4.0, "solver"),
+        ("solver", 5.0, "solver"),
         ("h_max", 0.0, "h_max"),
         ("tol", 0.0, "tol"),
         ("q_start[2]", -0.1, "q_start[2]"),

@@ -515,12 +515,11 @@ pub fn integrate(
                     // next start: the dynamics there, then the base velocity that
                     // restores the momentum (paper eq. 32); the change is of the
                     // order of the step's error, so the derivative is kept
-                    cur = ynew;
-                    if tc < t_end {
-                        f0 = derivative(model, data, tc, &cur, input)?;
-                        stats.evaluations += 1;
-                        cur = project_momentum(data, &cur, &p_ref, &l_ref);
-                    }
+                    // the next start's dynamics (at the call's end: the mass
+                    // matrix for the projection), then the momentum restored
+                    f0 = derivative(model, data, tc, &ynew, input)?;
+                    stats.evaluations += 1;
+                    cur = project_momentum(data, &ynew, &p_ref, &l_ref);
                     stats.steps += 1;
                     let fac = if err == 0.0 {
                         5.0
