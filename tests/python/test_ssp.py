@@ -188,7 +188,7 @@ def test_parameter_sets_are_the_fmu_defaults(ssd_root, fmus):
     # the paper's values the scenario is about
     plant = dict(_param_values(ssd_root, "plant"))
     ctrl = dict(_param_values(ssd_root, "controller"))
-    assert plant["solver"] == "2" and float(plant["h_max"]) == 1e-3
+    assert plant["solver"] == "4" and float(plant["h_max"]) == 1e-3
     assert all(float(plant[f"q_start[{i}]"]) == 0.8 for i in range(1, 7))
     for k, want in [("plan.Tp", 5), ("plan.m", 0.25), ("plan.ec", 3), ("ctrl.Tc", 2.5), ("ctrl.m", 0.3), ("task.T", 10)]:
         assert float(ctrl[k]) == want, k
