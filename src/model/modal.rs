@@ -236,15 +236,28 @@ fn finish(sg: &mut Surrogate, modes: &Modes, xd0: &Vector6<f64>) {
     sg.wd0 = modes.phi_inv * (xd0 - sg.xbar[1]);
 }
 
-/// The surrogate's state at `s` from the step's start state `y0`.
-fn evaluate(sg: &Surrogate, modes: &Modes, y0: &State, s: f64) -> State {
+/// `G_n(mu_j, s)` of every mode at one time `s` (they depend on the step's
+/// modes and node times only, so one table serves every sweep).
+type GTable = [[f64; NG + 1]; 6];
+
+fn g_table(modes: &Modes, s: f64) -> GTable {
+    let mut t = [[0.0; NG + 1]; 6];
+    for (j, tj) in t.iter_mut().enumerate() {
+        *tj = g_functions(modes.mu[j], s);
+    }
+    t
+}
+
+/// The surrogate's state at `s` (whose [`g_table`] is `gt`) from the step's
+/// start state `y0`.
+fn evaluate(sg: &Surrogate, modes: &Modes, y0: &State, s: f64, gt: &GTable) -> State {
     // modal solution with w(0) = 0
     let mut w = Vector6::zeros();
     let mut wd = Vector6::zeros();
     let mut w1 = Vector6::zeros();
     let mut w2 = Vector6::zeros();
     for j in 0..6 {
-        let g = g_functions(modes.mu[j], s);
+        let g = &gt[j];
         let mut fact = 1.0;
         let (mut a, mut b, mut c, mut d) = (
             g[1] * sg.wd0[j],
@@ -351,9 +364,13 @@ pub fn step(
     let mut vals = [v0; M];
     // prediction: frozen forcing (every node equal to the start)
     let mut sg = build(&NODES, &[v0; M], h, modes, &xd0);
+    let mut gts = [[[0.0; NG + 1]; 6]; M];
+    for i in 1..M {
+        gts[i] = g_table(modes, NODES[i] * h);
+    }
     let mut states = [*y0; M];
     for i in 1..M {
-        states[i] = evaluate(&sg, modes, y0, NODES[i] * h);
+        states[i] = evaluate(&sg, modes, y0, NODES[i] * h, &gts[i]);
     }
     let mut evaluations = 0;
     let mut converged = false;
@@ -366,7 +383,7 @@ pub fn step(
         sg = build(&NODES, &vals, h, modes, &xd0);
         let mut change: f64 = 0.0;
         for i in 1..M {
-            let next = evaluate(&sg, modes, y0, NODES[i] * h);
+            let next = evaluate(&sg, modes, y0, NODES[i] * h, &gts[i]);
             change = change.max(scaled_distance(&next.0, &states[i].0, tol));
             states[i] = next;
         }
@@ -375,14 +392,14 @@ pub fn step(
             break;
         }
     }
-    let y = evaluate(&sg, modes, y0, h);
+    let y = evaluate(&sg, modes, y0, h, &gts[M - 1]);
     // error estimate: what the highest-degree term of the node polynomials
     // adds to the end state
     let mut low = sg;
     low.a[M - 1] = nalgebra::SVector::zeros();
     low.xbar[M - 1] = Vector6::zeros();
     finish(&mut low, modes, &xd0);
-    let y_low = evaluate(&low, modes, y0, h);
+    let y_low = evaluate(&low, modes, y0, h, &gts[M - 1]);
     let err = scaled_distance(&y.0, &y_low.0, tol);
     Ok(Attempt {
         y,
