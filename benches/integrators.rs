@@ -35,7 +35,8 @@ fn main() {
         .into_iter()
         .filter(|(n, _)| only.is_empty() || only.split(',').any(|o| n.starts_with(o)))
         .collect();
-    let comms: &[f64] = if quick { &[1e-3] } else { &[1e-3, 1e-2] };
+    let comm_env: Vec<f64> = std::env::var("COMMS").unwrap_or_default().split(',').filter_map(|v| v.parse().ok()).collect();
+    let comms: &[f64] = if !comm_env.is_empty() { &comm_env } else if quick { &[1e-3] } else { &[1e-3, 1e-2] };
     for &h in comms {
         let reference = run(&converged(), h, t_end, &held_torque).unwrap();
         println!("held torque, {t_end} s, communication step {h} s (reference: RK4 at 2e-6 s)");

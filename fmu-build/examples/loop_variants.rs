@@ -1,8 +1,8 @@
 //! The combined scenario in several plant/controller settings, side by side:
 //! the paper's scheme (plant explicit Euler at 1 ms, `ctrl.zoh_comp = false`)
 //! against the accurate plant (RK4 at 0.1 ms) with and without the
-//! controller's zero-order-hold correction, and the accurate plant at the
-//! default 1 ms internal step. Prints the figures and writes
+//! controller's zero-order-hold correction, RK4 at 1 ms, and both FMUs on
+//! their defaults (the modal plant). Prints the figures and writes
 //! `out/variants/sampled_data.png` (shape tracking error and end-effector error
 //! over time), which shows what the sampled-data effect costs and what the
 //! correction recovers.
@@ -28,7 +28,7 @@ fn main() {
         .nth(1)
         .and_then(|s| s.parse().ok())
         .unwrap_or(15.0);
-    let variants: [(&str, Vec<(&str, f64)>, Vec<(&str, f64)>); 4] = [
+    let variants: [(&str, Vec<(&str, f64)>, Vec<(&str, f64)>); 5] = [
         (
             "paper: Euler 1 ms, no zoh_comp",
             vec![("solver", 1.0)],
@@ -36,11 +36,16 @@ fn main() {
         ),
         (
             "RK4 0.1 ms, no zoh_comp",
-            vec![("h_max", 1e-4)],
+            vec![("solver", 2.0), ("h_max", 1e-4)],
             vec![("ctrl.zoh_comp", 0.0)],
         ),
-        ("RK4 0.1 ms, zoh_comp", vec![("h_max", 1e-4)], vec![]),
-        ("RK4 1 ms (default), zoh_comp", vec![], vec![]),
+        (
+            "RK4 0.1 ms, zoh_comp",
+            vec![("solver", 2.0), ("h_max", 1e-4)],
+            vec![],
+        ),
+        ("RK4 1 ms, zoh_comp", vec![("solver", 2.0)], vec![]),
+        ("defaults: modal, zoh_comp", vec![], vec![]),
     ];
     let mut t = Vec::new();
     let mut shape = Vec::new();

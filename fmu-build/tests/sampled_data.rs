@@ -18,7 +18,7 @@ fn shape_error_at_end(zoh_comp: bool) -> f64 {
         controller: dir.join("ExplicitTimeController.fmu"),
         t_end: 2.5,
         h: 1e-3,
-        plant_params: vec![("h_max".into(), 1e-4)],
+        plant_params: vec![("solver".into(), 2.0), ("h_max".into(), 1e-4)],
         controller_params: vec![("ctrl.zoh_comp".into(), zoh_comp as i32 as f64)],
         record_every: 100,
     };

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ExplicitTimeController" guid="{810adc59-9682-e8b7-6aac-9d06feaf7155}" description="Explicit-time pose-feedback trajectory planner with dynamic-damping DLS and explicit-time terminal sliding-mode tracking controller (plus finite-time, predefined-time, proportional and conventional comparison laws) for the continuum free-floating space robot; Tang et al., Appl. Sci. 2025, 15, 2730" author="spacerobot developers" version="0.1.0" generationTool="fmu-build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ExplicitTimeController" guid="{7c42e75d-598a-0a70-ec0f-01a82bff9312}" description="Explicit-time pose-feedback trajectory planner with dynamic-damping DLS and explicit-time terminal sliding-mode tracking controller (plus finite-time, predefined-time, proportional and conventional comparison laws) for the continuum free-floating space robot; Tang et al., Appl. Sci. 2025, 15, 2730" author="spacerobot developers" version="0.1.0" generationTool="fmu-build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ExplicitTimeController" canHandleVariableCommunicationStepSize="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -437,46 +437,49 @@
     <ScalarVariable name="ctrl.method" valueReference="127" description="Tracking law: 0 off, 1 explicit-time SMC, 2 predefined-time SMC, 3 finite-time SMC, 4 conventional SMC" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="4" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="ctrl.zoh_comp" valueReference="128" description="Held-step correction for an accurately integrated plant: add the spring change expected over the held step, K (h/2) thetadot, to the bending torques, with thetadot and the law&apos;s rate error taken as means over the previous step, (q_k - q_{k-1})/h (sampled rates and h = 1e-3 s at the first point); false for the paper&apos;s Euler scheme" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ctrl.zoh_comp" valueReference="128" description="Held-step correction for an accurately integrated plant: add the spring change expected over the held sample period, K (Ts/2) thetadot, to the bending torques, with thetadot and the law&apos;s rate error taken as means over the previous period, (q_k - q_{k-1})/Ts (sampled rates at the first sample); false for the paper&apos;s Euler scheme" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="ctrl.Tc" valueReference="129" description="Explicit-time / predefined-time tracking horizon T_c" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ctrl.Ts" valueReference="129" description="Sample period: the controller samples its inputs and computes its outputs at t0 + k Ts only (a communication point within 1e-9 Ts of one counts as it) and holds them in between" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.001"/>
+    </ScalarVariable>
+    <ScalarVariable name="ctrl.Tc" valueReference="130" description="Explicit-time / predefined-time tracking horizon T_c" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="2.5"/>
     </ScalarVariable>
-    <ScalarVariable name="ctrl.m" valueReference="130" description="Explicit-time tracking exponent m, 0 &lt; m &lt; 1/2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ctrl.m" valueReference="131" description="Explicit-time tracking exponent m, 0 &lt; m &lt; 1/2" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.3"/>
     </ScalarVariable>
-    <ScalarVariable name="ctrl.esc" valueReference="131" description="Explicit-time joint error bound e_sc" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ctrl.esc" valueReference="132" description="Explicit-time joint error bound e_sc" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="ctrl.sc" valueReference="132" description="Explicit-time sliding variable bound s_c" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ctrl.sc" valueReference="133" description="Explicit-time sliding variable bound s_c" causality="parameter" variability="fixed" initial="exact">
       <Real start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="ctrl.p" valueReference="133" description="Predefined-time tracking exponent p" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ctrl.p" valueReference="134" description="Predefined-time tracking exponent p" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.3"/>
     </ScalarVariable>
-    <ScalarVariable name="ctrl.beta" valueReference="134" description="Finite-time surface gain beta" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ctrl.beta" valueReference="135" description="Finite-time surface gain beta" causality="parameter" variability="fixed" initial="exact">
       <Real start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="ctrl.g" valueReference="135" description="Finite-time exponent g" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ctrl.g" valueReference="136" description="Finite-time exponent g" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="ctrl.rho" valueReference="136" description="Finite-time reaching gain rho" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ctrl.rho" valueReference="137" description="Finite-time reaching gain rho" causality="parameter" variability="fixed" initial="exact">
       <Real start="2"/>
     </ScalarVariable>
-    <ScalarVariable name="ctrl.lambda" valueReference="137" description="Conventional sliding surface slope lambda (1/s)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ctrl.lambda" valueReference="138" description="Conventional sliding surface slope lambda (1/s)" causality="parameter" variability="fixed" initial="exact">
       <Real start="2"/>
     </ScalarVariable>
-    <ScalarVariable name="ctrl.k" valueReference="138" description="Robust gain k of k sat(s/phi), an acceleration (k &gt; |D|)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ctrl.k" valueReference="139" description="Robust gain k of k sat(s/phi), an acceleration (k &gt; |D|)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s2" displayUnit="deg/s2" start="45"/>
     </ScalarVariable>
-    <ScalarVariable name="ctrl.phi" valueReference="139" description="Boundary layer phi of sat(s/phi)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ctrl.phi" valueReference="140" description="Boundary layer phi of sat(s/phi)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="ctrl.delta" valueReference="140" description="Floor of |e| in the |e|^-m factors" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ctrl.delta" valueReference="141" description="Floor of |e| in the |e|^-m factors" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="ctrl.u_max" valueReference="141" description="Elementwise torque saturation (0 = none)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ctrl.u_max" valueReference="142" description="Elementwise torque saturation (0 = none)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" start="0"/>
     </ScalarVariable>
   </ModelVariables>

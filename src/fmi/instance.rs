@@ -503,6 +503,7 @@ impl Instance {
     /// `fmi2Terminate`: terminated state (values can still be read).
     pub fn terminate(&mut self) -> Fmi2Status {
         enter!(self, Func::Terminate);
+        self.model.terminate(&mut self.logger);
         self.layer.machine = MachineState::Terminated;
         self.done()
     }

@@ -100,6 +100,10 @@ pub trait FmuModel: Send {
     /// be what it was before the call (so a master can retry or roll back).
     fn do_step(&mut self, t: f64, h: f64, log: &mut dyn ModelLog) -> ModelResult;
 
+    /// `fmi2Terminate`: a chance to report a summary of the run (the
+    /// instance then is terminated whatever this logs).
+    fn terminate(&mut self, _log: &mut dyn ModelLog) {}
+
     /// Deep copy for `fmi2GetFMUstate`.
     fn clone_model(&self) -> Box<dyn FmuModel>;
 

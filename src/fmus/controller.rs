@@ -62,6 +62,7 @@ pub struct ControllerVrs {
     pub plan_h_max: u32,
     pub ctrl_method: u32,
     pub zoh_comp: u32,
+    pub ts: u32,
     pub ctrl_tc: u32,
     pub ctrl_m: u32,
     pub ctrl_esc: u32,
@@ -239,7 +240,8 @@ fn build() -> (ModelDescription, ControllerVrs) {
     );
     let cp = TrackerParams::default();
     let ctrl_method = t.int_param("ctrl.method", 1, 0, 4, "Tracking law: 0 off, 1 explicit-time SMC, 2 predefined-time SMC, 3 finite-time SMC, 4 conventional SMC");
-    let zoh_comp = t.bool_param("ctrl.zoh_comp", true, "Held-step correction for an accurately integrated plant: add the spring change expected over the held step, K (h/2) thetadot, to the bending torques, with thetadot and the law's rate error taken as means over the previous step, (q_k - q_{k-1})/h (sampled rates and h = 1e-3 s at the first point); false for the paper's Euler scheme");
+    let zoh_comp = t.bool_param("ctrl.zoh_comp", true, "Held-step correction for an accurately integrated plant: add the spring change expected over the held sample period, K (Ts/2) thetadot, to the bending torques, with thetadot and the law's rate error taken as means over the previous period, (q_k - q_{k-1})/Ts (sampled rates at the first sample); false for the paper's Euler scheme");
+    let ts = t.real_param("ctrl.Ts", U("s"), 1e-3, "Sample period: the controller samples its inputs and computes its outputs at t0 + k Ts only (a communication point within 1e-9 Ts of one counts as it) and holds them in between");
     let ctrl_tc = t.real_param(
         "ctrl.Tc",
         U("s"),
@@ -338,6 +340,7 @@ fn build() -> (ModelDescription, ControllerVrs) {
         plan_h_max,
         ctrl_method,
         zoh_comp,
+        ts,
         ctrl_tc,
         ctrl_m,
         ctrl_esc,
@@ -409,15 +412,90 @@ pub fn instantiate() -> Box<dyn FmuModel> {
     Box::new(Controller::new())
 }
 
-/// Communication step assumed for `ctrl.zoh_comp` before the first step (s).
-const FIRST_STEP: f64 = 1e-3;
+/// A communication point within this fraction of `ctrl.Ts` of a sample
+/// instant `t0 + k Ts` counts as that instant.
+const SAMPLE_TOL: f64 = 1e-9;
+
+/// The controller's sample clock: instants `t0 + k Ts`; what was measured at
+/// the last sample (the planner advances from it once the hold is over).
+#[derive(Clone, Copy, Debug)]
+struct SampleClock {
+    ts: f64,
+    t0: f64,
+    /// Grid index of the last sample (an off-grid sample: the last grid
+    /// instant before it).
+    k: u64,
+    /// Time of the last sample, and the pose and angles measured then.
+    t: f64,
+    ee: Pose,
+    q: Vector6<f64>,
+    /// The current communication point is a sample instant not taken yet:
+    /// the outputs follow the inputs (direct feedthrough).
+    pending: bool,
+    /// Steps that jumped over a sample instant or ended off the grid.
+    misaligned: u64,
+}
+
+/// Length of the sample clock in a serialized state.
+const CLOCK_LEN: usize = 3 + 1 + 7 + 6 + 2;
+
+impl SampleClock {
+    fn new(ts: f64, t0: f64) -> Self {
+        Self {
+            ts,
+            t0,
+            k: 0,
+            t: t0,
+            ee: Pose::new(Vector3::zeros(), nalgebra::UnitQuaternion::identity()),
+            q: Vector6::zeros(),
+            pending: true,
+            misaligned: 0,
+        }
+    }
+
+    fn to_vec(self) -> [f64; CLOCK_LEN] {
+        let mut v = [0.0; CLOCK_LEN];
+        v[0] = self.ts;
+        v[1] = self.t0;
+        v[2] = self.k as f64;
+        v[3] = self.t;
+        v[4..7].copy_from_slice(self.ee.p.as_slice());
+        let q = self.ee.q.quaternion();
+        v[7..11].copy_from_slice(&[q.w, q.i, q.j, q.k]);
+        v[11..17].copy_from_slice(self.q.as_slice());
+        v[17] = self.pending as i32 as f64;
+        v[18] = self.misaligned as f64;
+        v
+    }
+
+    fn from_slice(v: &[f64]) -> Option<Self> {
+        if v.len() != CLOCK_LEN {
+            return None;
+        }
+        let q = nalgebra::Quaternion::new(v[7], v[8], v[9], v[10]);
+        Some(Self {
+            ts: v[0],
+            t0: v[1],
+            k: v[2] as u64,
+            t: v[3],
+            ee: Pose::new(
+                Vector3::new(v[4], v[5], v[6]),
+                nalgebra::UnitQuaternion::new_unchecked(q),
+            ),
+            q: Vector6::from_column_slice(&v[11..17]),
+            pending: v[17] != 0.0,
+            misaligned: v[18] as u64,
+        })
+    }
+}
 
 /// Relative drift of the controller's clock from the master's communication
 /// points that is tolerated before re-syncing (`do_step`).
 const CLOCK_SYNC: f64 = 1e-12;
 
 /// End of the `misc` fields before the planner state in a serialized state:
-/// start, dirty, running, t, h, has q_prev, q_prev (6).
+/// start, dirty, running, t, h, has q_prev, q_prev (6); the sample clock
+/// follows the planner state.
 const PREV_END: usize = 12;
 
 /// What exists after `fmi2ExitInitializationMode`.
@@ -427,8 +505,9 @@ struct Running {
     tracker: Tracker,
     /// Time of the current communication point (s).
     t: f64,
-    /// The previous communication step and the angles measured before it.
+    /// The previous sample period and the angles measured at its start.
     prev: Previous,
+    clock: SampleClock,
 }
 
 /// The controller model code.
@@ -637,17 +716,27 @@ impl Controller {
         planner
             .init(&Pose::new(base.r, base.q), &q, &task)
             .map_err(|e| ModelError::error(format!("{e}")))?;
+        let ts = self.vals.get(vrs().ts);
+        if !(ts > 0.0 && ts.is_finite()) {
+            return Err(bad("ctrl.Ts", ts, "must be positive and finite (s)"));
+        }
         Ok(Running {
             planner,
             tracker,
             t: self.t_start,
-            prev: Previous::first(FIRST_STEP),
+            prev: Previous::first(ts),
+            clock: SampleClock::new(ts, self.t_start),
         })
     }
 
-    /// Recomputes every output from the inputs set for the current point.
+    /// Recomputes every output from the inputs set for the current point if
+    /// it is a sample instant; between samples the outputs are held.
     fn refresh_outputs(&mut self) -> ModelResult {
         if !self.dirty {
+            return Ok(());
+        }
+        if self.run.as_deref().is_some_and(|r| !r.clock.pending) {
+            self.dirty = false;
             return Ok(());
         }
         let v = *vrs();
@@ -811,8 +900,8 @@ impl FmuModel for Controller {
         Ok(())
     }
 
-    fn do_step(&mut self, t: f64, h: f64, _log: &mut dyn ModelLog) -> ModelResult {
-        // outputs at t must be those of the inputs held over the step
+    fn do_step(&mut self, t: f64, h: f64, log: &mut dyn ModelLog) -> ModelResult {
+        // at a sample instant: the outputs of the inputs set now, held from here
         self.refresh_outputs()
             .map_err(|e| ModelError::error(format!("the outputs at the start of the step: {}", e.message)))?;
         let ee = self.measured_ee()?;
@@ -820,22 +909,78 @@ impl FmuModel for Controller {
         let Some(run) = self.run.as_deref_mut() else {
             return Err(ModelError::error("the model is not initialized"));
         };
-        // The controller keeps its own clock, t_k + h as the planner's
+        // The controller keeps its own clock, t_k + Ts as the planner's
         // look-ahead computes it, so that look-ahead is reused at the next
-        // point (a master's k h differs from it in the last bits); the
+        // sample (a master's k h differs from it in the last bits); the
         // master's point re-syncs it when they drift apart.
-        let t0 = if (t - run.t).abs() <= CLOCK_SYNC * t.abs().max(1.0) {
+        let t_now = if (t - run.t).abs() <= CLOCK_SYNC * t.abs().max(1.0) {
             run.t
         } else {
             t
         };
+        let c = &mut run.clock;
+        if c.pending {
+            c.pending = false;
+            c.t = t_now;
+            c.ee = ee;
+            c.q = q;
+        }
+        let t_end = t_now + h;
+        let tol = SAMPLE_TOL * c.ts;
+        let t_next = c.t0 + (c.k + 1) as f64 * c.ts;
+        if t_end < t_next - tol {
+            // inside the hold: nothing is sampled
+            run.t = t_end;
+            self.dirty = true;
+            return Ok(());
+        }
+        let hold = if (t_end - t_next).abs() <= tol {
+            // lands on the next sample instant: a full period when the last
+            // sample was on the grid too (t_k + Ts is the planner's own clock)
+            let last_on_grid = (c.t - (c.t0 + c.k as f64 * c.ts)).abs() <= tol;
+            c.k += 1;
+            if last_on_grid {
+                c.ts
+            } else {
+                t_end - c.t
+            }
+        } else {
+            // jumped over a sample instant: sample at the step's end instead
+            c.misaligned += 1;
+            if c.misaligned == 1 {
+                log.event(&format!(
+                    "warning: the step from t = {} s over h = {} s jumps over a sample instant t0 + k Ts (ctrl.Ts = {} s): the controller samples at t = {} s instead and has held its outputs for the {} s since its last sample; steps that land on the sample instants keep it a sampled-data system",
+                    Num(t),
+                    Num(h),
+                    Num(c.ts),
+                    Num(t_end),
+                    Num(t_end - c.t)
+                ));
+            }
+            c.k = ((t_end - c.t0) / c.ts + SAMPLE_TOL).floor().max(0.0) as u64;
+            t_end - c.t
+        };
+        let (t_sample, ee_sample, q_sample) = (c.t, c.ee, c.q);
         run.planner
-            .advance(t0, h, &ee)
+            .advance(t_sample, hold, &ee_sample)
             .map_err(|e| ModelError::error(format!("planner: {e}")))?;
-        run.prev = Previous::after(q, h);
-        run.t = t0 + h;
+        run.prev = Previous::after(q_sample, hold);
+        run.t = t_sample + hold;
+        run.clock.pending = true;
         self.dirty = true;
         Ok(())
+    }
+
+    fn terminate(&mut self, log: &mut dyn ModelLog) {
+        if let Some(run) = self.run.as_deref() {
+            let n = run.clock.misaligned;
+            if n > 0 {
+                log.event(&format!(
+                    "{n} communication steps did not land on the sample instants t0 + k Ts (ctrl.Ts = {} s); at each the controller sampled at the step's end",
+                    Num(run.clock.ts)
+                ));
+            }
+        }
     }
 
     fn clone_model(&self) -> Box<dyn FmuModel> {
@@ -852,6 +997,7 @@ impl FmuModel for Controller {
             misc.push(run.prev.q.is_some() as i32 as f64);
             misc.extend_from_slice(run.prev.q.unwrap_or_default().as_slice());
             misc.extend_from_slice(&run.planner.state_vec());
+            misc.extend_from_slice(&run.clock.to_vec());
         } else {
             misc.push(0.0);
         }
@@ -874,7 +1020,7 @@ impl FmuModel for Controller {
             dirty: misc[1] != 0.0,
         };
         if misc[2] != 0.0 {
-            if misc.len() != PREV_END + STATE_LEN {
+            if misc.len() != PREV_END + STATE_LEN + CLOCK_LEN {
                 return Err(bad());
             }
             struct Quiet;
@@ -890,8 +1036,10 @@ impl FmuModel for Controller {
                 h: misc[4],
             };
             run.planner
-                .load_state(&misc[PREV_END..])
+                .load_state(&misc[PREV_END..PREV_END + STATE_LEN])
                 .map_err(|_| bad())?;
+            run.clock =
+                SampleClock::from_slice(&misc[PREV_END + STATE_LEN..]).ok_or_else(bad)?;
             next.run = Some(Box::new(run));
         } else if misc.len() != 3 {
             return Err(bad());
