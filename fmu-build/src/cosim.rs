@@ -365,9 +365,24 @@ impl Coupled {
     pub fn start(
         plant: &Path,
         controller: &Path,
+        span: (f64, f64),
+        plant_params: &[(String, f64)],
+        controller_params: &[(String, f64)],
+    ) -> Result<Self, String> {
+        Self::start_in_order(plant, controller, span, plant_params, controller_params, false)
+    }
+
+    /// Like [`Coupled::start`]; with `controller_first` the controller
+    /// leaves initialization before its inputs are set (they are set by the
+    /// first [`Coupled::exchange`]), as a master that initializes the FMUs in
+    /// another order would do.
+    pub fn start_in_order(
+        plant: &Path,
+        controller: &Path,
         (t0, t_end): (f64, f64),
         plant_params: &[(String, f64)],
         controller_params: &[(String, f64)],
+        controller_first: bool,
     ) -> Result<Self, String> {
         let p = Slave::load(plant, "plant")?;
         let c = Slave::load(controller, "controller")?;
@@ -386,8 +401,10 @@ impl Coupled {
         lp.plant.initialize(t0, t_end, plant_params)?;
         lp.plant.exit_initialization()?;
         lp.ctrl.initialize(t0, t_end, controller_params)?;
-        lp.plant.get_reals(&lp.p_meas, &mut lp.measured)?;
-        lp.ctrl.set_reals(&lp.c_meas, &lp.measured)?;
+        if !controller_first {
+            lp.plant.get_reals(&lp.p_meas, &mut lp.measured)?;
+            lp.ctrl.set_reals(&lp.c_meas, &lp.measured)?;
+        }
         lp.ctrl.exit_initialization()?;
         Ok(lp)
     }

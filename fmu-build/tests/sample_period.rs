@@ -120,3 +120,42 @@ fn steps_that_jump_over_sample_instants_still_run() {
     eprintln!("0.7 ms steps vs 1 ms, every 7 ms: {d:.3e} rad ({n} points)");
     assert!(d > 0.0 && d < 1e-2, "{d:e}");
 }
+
+/// Initialized before or after its inputs are set, the controller gives the
+/// same Gauss-Seidel run, bit for bit: its planner starts from its first
+/// sample. The plant starts away from `plan.q_start` so that the start matters.
+#[test]
+fn initialization_order_does_not_matter() {
+    let dir = fmus();
+    let plant = [("q_start[2]".to_string(), 0.83), ("q_start[4]".to_string(), 0.78)];
+    let run = |controller_first: bool| {
+        let mut lp = Coupled::start_in_order(
+            &dir.join("ContinuumSpaceRobot.fmu"),
+            &dir.join("ExplicitTimeController.fmu"),
+            (0.0, 0.31),
+            &plant,
+            &[],
+            controller_first,
+        )
+        .unwrap();
+        let names: Vec<String> = vector_names("q", 6)
+            .into_iter()
+            .chain(vector_names("ee.r", 3))
+            .collect();
+        let vrs = lp.plant.real_vrs(&names).unwrap();
+        let mut out = Vec::new();
+        for k in 0..300 {
+            lp.exchange().unwrap();
+            out.extend(lp.tau.iter().map(|v| v.to_bits()));
+            lp.step(k as f64 * 1e-3, 1e-3).unwrap();
+        }
+        let mut end = vec![0.0; names.len()];
+        lp.plant.get_reals(&vrs, &mut end).unwrap();
+        out.extend(end.iter().map(|v| v.to_bits()));
+        out
+    };
+    let (after, first) = (run(false), run(true));
+    assert_eq!(after.len(), first.len());
+    let differ = after.iter().zip(&first).filter(|(a, b)| a != b).count();
+    assert_eq!(differ, 0, "{differ} of {} values differ", after.len());
+}

@@ -434,10 +434,14 @@ struct SampleClock {
     pending: bool,
     /// Steps that jumped over a sample instant or ended off the grid.
     misaligned: u64,
+    /// No step was taken yet: the planner's start (the measured base and
+    /// angles) is taken from the inputs at the first sample, whenever the
+    /// master set them (before or after fmi2ExitInitializationMode).
+    first: bool,
 }
 
 /// Length of the sample clock in a serialized state.
-const CLOCK_LEN: usize = 3 + 1 + 7 + 6 + 2;
+const CLOCK_LEN: usize = 3 + 1 + 7 + 6 + 3;
 
 impl SampleClock {
     fn new(ts: f64, t0: f64) -> Self {
@@ -450,6 +454,7 @@ impl SampleClock {
             q: Vector6::zeros(),
             pending: true,
             misaligned: 0,
+            first: true,
         }
     }
 
@@ -465,6 +470,7 @@ impl SampleClock {
         v[11..17].copy_from_slice(self.q.as_slice());
         v[17] = self.pending as i32 as f64;
         v[18] = self.misaligned as f64;
+        v[19] = self.first as i32 as f64;
         v
     }
 
@@ -485,6 +491,7 @@ impl SampleClock {
             q: Vector6::from_column_slice(&v[11..17]),
             pending: v[17] != 0.0,
             misaligned: v[18] as u64,
+            first: v[19] != 0.0,
         })
     }
 }
@@ -739,6 +746,19 @@ impl Controller {
             self.dirty = false;
             return Ok(());
         }
+        if self.run.as_deref().is_some_and(|r| r.clock.first) {
+            // before the first step: the planner starts from the inputs set now
+            struct Quiet;
+            impl ModelLog for Quiet {
+                fn warning(&mut self, _: &str) {}
+                fn event(&mut self, _: &str) {}
+            }
+            let fresh = self.build_running(&mut Quiet, true)?;
+            let run = self.run.as_deref_mut().expect("checked above");
+            let clock = run.clock;
+            *run = fresh;
+            run.clock = clock;
+        }
         let v = *vrs();
         let ee = self.measured_ee()?;
         let base = self.measured_base()?;
@@ -919,6 +939,7 @@ impl FmuModel for Controller {
             t
         };
         let c = &mut run.clock;
+        c.first = false;
         if c.pending {
             c.pending = false;
             c.t = t_now;
