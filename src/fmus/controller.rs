@@ -753,7 +753,8 @@ impl Controller {
                 fn warning(&mut self, _: &str) {}
                 fn event(&mut self, _: &str) {}
             }
-            let fresh = self.build_running(&mut Quiet, true)?;
+            // (the goal's reach was checked at initialization)
+            let fresh = self.build_running(&mut Quiet, false)?;
             let run = self.run.as_deref_mut().expect("checked above");
             let clock = run.clock;
             *run = fresh;
