@@ -332,6 +332,47 @@ fn dp_step(
     Ok((State(y5), norm))
 }
 
+/// The first internal step of an error-controlled call: the proposal carried
+/// from the last call (`default` when there is none), at most `h_max`; an
+/// error at once when `h` needs more than `max_steps` steps of `h_max`.
+fn first_step_size(
+    h: f64,
+    settings: &Settings,
+    h_adapt: f64,
+    default: f64,
+) -> Result<f64, IntegrationError> {
+    let needed = (h / settings.h_max - 1e-9).ceil();
+    if !(needed <= settings.max_steps as f64) {
+        return Err(IntegrationError::TooManySteps {
+            needed,
+            max_steps: settings.max_steps,
+        });
+    }
+    Ok(if h_adapt > 0.0 { h_adapt } else { default }.min(settings.h_max))
+}
+
+/// Step-size factor after an accepted step with error norm `err` (both
+/// error-controlled methods' estimates are of local order 5).
+fn grow_factor(err: f64) -> f64 {
+    if err == 0.0 {
+        5.0
+    } else {
+        (0.9 * err.powf(-0.2)).clamp(0.2, 5.0)
+    }
+}
+
+/// Step-size factor after a rejected step (`usable`: the error norm means
+/// something; else a fixed cut).
+fn shrink_factor(err: f64, usable: bool) -> f64 {
+    if usable && err.is_finite() {
+        (0.9 * err.powf(-0.2)).clamp(0.1, 0.9)
+    } else if usable {
+        0.1
+    } else {
+        0.5
+    }
+}
+
 /// `y` with the base velocity `V0 = H0^-1 ([P; L - r0 x P] - Hm xdot)` of the
 /// momentum `(p, l)` (eq. 32; `data` holds the mass matrix at `y`).
 fn project_momentum(data: &Data, y: &State, p: &Vector3<f64>, l: &Vector3<f64>) -> State {
@@ -392,21 +433,9 @@ pub fn integrate(
         }
         Solver::Adaptive => {
             // steps never exceed h_max: refuse at once what cannot fit
-            let needed = (h / settings.h_max - 1e-9).ceil();
-            if !(needed <= settings.max_steps as f64) {
-                return Err(IntegrationError::TooManySteps {
-                    needed,
-                    max_steps: settings.max_steps,
-                });
-            }
             let t_end = t + h;
             let mut tc = t;
-            let mut hc = if *h_adapt > 0.0 {
-                *h_adapt
-            } else {
-                settings.h_max.min(1e-4)
-            };
-            hc = hc.min(settings.h_max);
+            let mut hc = first_step_size(h, settings, *h_adapt, settings.h_max.min(1e-4))?;
             let mut proposal = hc;
             while tc < t_end {
                 if stats.steps + stats.rejected >= settings.max_steps {
@@ -428,11 +457,7 @@ pub fn integrate(
                     cur = checked(ynew, tc + hs)?;
                     tc = if last { t_end } else { tc + hs };
                     stats.steps += 1;
-                    let fac = if err == 0.0 {
-                        5.0
-                    } else {
-                        (0.9 * err.powf(-0.2)).clamp(0.2, 5.0)
-                    };
+                    let fac = grow_factor(err);
                     let hn = (hs * fac).min(settings.h_max);
                     if !last {
                         proposal = hn;
@@ -442,11 +467,7 @@ pub fn integrate(
                     hc = hn;
                 } else {
                     stats.rejected += 1;
-                    let fac = if err.is_finite() {
-                        (0.9 * err.powf(-0.2)).clamp(0.1, 0.9)
-                    } else {
-                        0.1
-                    };
+                    let fac = shrink_factor(err, true);
                     hc = hs * fac;
                     if hc <= 16.0 * f64::EPSILON * tc.abs().max(1.0) {
                         return Err(IntegrationError::StepSizeCollapse { t: tc, h: hc });
@@ -456,21 +477,9 @@ pub fn integrate(
             *h_adapt = proposal;
         }
         Solver::Modal => {
-            let needed = (h / settings.h_max - 1e-9).ceil();
-            if !(needed <= settings.max_steps as f64) {
-                return Err(IntegrationError::TooManySteps {
-                    needed,
-                    max_steps: settings.max_steps,
-                });
-            }
             let t_end = t + h;
             let mut tc = t;
-            let mut hc = if *h_adapt > 0.0 {
-                *h_adapt
-            } else {
-                settings.h_max
-            };
-            hc = hc.min(settings.h_max);
+            let mut hc = first_step_size(h, settings, *h_adapt, settings.h_max)?;
             let mut proposal = hc;
             let mut f0 = derivative(model, data, tc, &cur, input)?;
             stats.evaluations += 1;
@@ -521,11 +530,7 @@ pub fn integrate(
                     stats.evaluations += 1;
                     cur = project_momentum(data, &ynew, &p_ref, &l_ref);
                     stats.steps += 1;
-                    let fac = if err == 0.0 {
-                        5.0
-                    } else {
-                        (0.9 * err.powf(-0.2)).clamp(0.2, 5.0)
-                    };
+                    let fac = grow_factor(err);
                     let hn = (hs * fac).min(settings.h_max);
                     if !last || hs >= 0.5 * hc {
                         proposal = hn;
@@ -536,11 +541,7 @@ pub fn integrate(
                     }
                 } else {
                     stats.rejected += 1;
-                    let fac = if att.converged && err.is_finite() {
-                        (0.9 * err.powf(-0.2)).clamp(0.1, 0.9)
-                    } else {
-                        0.5
-                    };
+                    let fac = shrink_factor(err, att.converged);
                     hc = hs * fac;
                     if hc <= 16.0 * f64::EPSILON * tc.abs().max(1.0) {
                         return Err(IntegrationError::StepSizeCollapse { t: tc, h: hc });
