@@ -351,6 +351,30 @@ fn first_step_size(
     Ok(if h_adapt > 0.0 { h_adapt } else { default }.min(settings.h_max))
 }
 
+/// The next attempt of an error-controlled call at `tc` with proposal `hc`:
+/// its size (the rest of the call when that is within `hc`) and whether it
+/// is the last; an error when the step limit is reached or the size collapses.
+fn next_step(
+    stats: &Stats,
+    settings: &Settings,
+    tc: f64,
+    t_end: f64,
+    hc: f64,
+) -> Result<(f64, bool), IntegrationError> {
+    if stats.steps + stats.rejected >= settings.max_steps {
+        return Err(IntegrationError::TooManySteps {
+            needed: (stats.steps + stats.rejected + 1) as f64,
+            max_steps: settings.max_steps,
+        });
+    }
+    let last = t_end - tc <= hc * (1.0 + 1e-12);
+    let hs = if last { t_end - tc } else { hc };
+    if hs <= 16.0 * f64::EPSILON * tc.abs().max(1.0) && !last {
+        return Err(IntegrationError::StepSizeCollapse { t: tc, h: hs });
+    }
+    Ok((hs, last))
+}
+
 /// Step-size factor after an accepted step with error norm `err` (both
 /// error-controlled methods' estimates are of local order 5).
 fn grow_factor(err: f64) -> f64 {
@@ -438,17 +462,7 @@ pub fn integrate(
             let mut hc = first_step_size(h, settings, *h_adapt, settings.h_max.min(1e-4))?;
             let mut proposal = hc;
             while tc < t_end {
-                if stats.steps + stats.rejected >= settings.max_steps {
-                    return Err(IntegrationError::TooManySteps {
-                        needed: (stats.steps + stats.rejected + 1) as f64,
-                        max_steps: settings.max_steps,
-                    });
-                }
-                let last = t_end - tc <= hc * (1.0 + 1e-12);
-                let hs = if last { t_end - tc } else { hc };
-                if hs <= 16.0 * f64::EPSILON * tc.abs().max(1.0) && !last {
-                    return Err(IntegrationError::StepSizeCollapse { t: tc, h: hs });
-                }
+                let (hs, last) = next_step(&stats, settings, tc, t_end, hc)?;
                 let (ynew, err) = dp_step(model, data, tc, &cur, hs, settings.tol, input)?;
                 stats.evaluations += 6;
                 if err.is_finite() && err <= 1.0 {
@@ -492,17 +506,7 @@ pub fn integrate(
             cur = project_momentum(data, &cur, &p_ref, &l_ref);
             let mut modes = modal::modes(model, data, tc, &cur.configuration(), input)?;
             while tc < t_end {
-                if stats.steps + stats.rejected >= settings.max_steps {
-                    return Err(IntegrationError::TooManySteps {
-                        needed: (stats.steps + stats.rejected + 1) as f64,
-                        max_steps: settings.max_steps,
-                    });
-                }
-                let last = t_end - tc <= hc * (1.0 + 1e-12);
-                let hs = if last { t_end - tc } else { hc };
-                if hs <= 16.0 * f64::EPSILON * tc.abs().max(1.0) && !last {
-                    return Err(IntegrationError::StepSizeCollapse { t: tc, h: hs });
-                }
+                let (hs, last) = next_step(&stats, settings, tc, t_end, hc)?;
                 let att = modal::step(
                     model,
                     data,
