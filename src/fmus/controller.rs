@@ -515,6 +515,8 @@ struct Running {
     /// The previous sample period and the angles measured at its start.
     prev: Previous,
     clock: SampleClock,
+    /// `plan.feedback = 1`: the planner follows the measured pose.
+    pose_feedback: bool,
 }
 
 /// The controller model code.
@@ -716,10 +718,11 @@ impl Controller {
                 Num(robot.arm_length())
             )));
         }
+        let q = self.vals.vec::<6>(vrs().q);
+        let pose_feedback = plan.feedback == Feedback::Measured;
         let mut planner =
             Planner::new(plan, robot.clone()).map_err(|e| ModelError::error(format!("{e}")))?;
         let tracker = Tracker::new(ctrl, robot).map_err(|e| ModelError::error(format!("{e}")))?;
-        let q = self.vals.vec::<6>(vrs().q);
         planner
             .init(&Pose::new(base.r, base.q), &q, &task)
             .map_err(|e| ModelError::error(format!("{e}")))?;
@@ -733,6 +736,7 @@ impl Controller {
             t: self.t_start,
             prev: Previous::first(ts),
             clock: SampleClock::new(ts, self.t_start),
+            pose_feedback,
         })
     }
 
@@ -746,8 +750,14 @@ impl Controller {
             self.dirty = false;
             return Ok(());
         }
-        if self.run.as_deref().is_some_and(|r| r.clock.first) {
-            // before the first step: the planner starts from the inputs set now
+        if self
+            .run
+            .as_deref()
+            .is_some_and(|r| r.clock.first && r.pose_feedback)
+        {
+            // before the first step, with pose feedback: the planner starts
+            // from the inputs set now (on its own model, plan.feedback = 0, it
+            // keeps the start it was initialized with, as Section 7.2 needs)
             struct Quiet;
             impl ModelLog for Quiet {
                 fn warning(&mut self, _: &str) {}
