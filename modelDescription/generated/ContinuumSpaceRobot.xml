@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ContinuumSpaceRobot" guid="{b75a8fa4-16f9-07f1-24b3-69b8dae0d090}" description="Free-floating satellite with a three-segment cable-driven continuum arm (piecewise constant curvature, Lagrangian dynamics, free base with momentum conservation); Tang et al., Appl. Sci. 2025, 15, 2730" author="spacerobot developers" version="0.1.0" generationTool="fmu-build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ContinuumSpaceRobot" guid="{ce96db85-842a-b5d4-a9b1-d4b6c73f1f42}" description="Free-floating satellite with a three-segment cable-driven continuum arm (piecewise constant curvature, Lagrangian dynamics, free base with momentum conservation); Tang et al., Appl. Sci. 2025, 15, 2730" author="spacerobot developers" version="0.1.0" generationTool="fmu-build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ContinuumSpaceRobot" canHandleVariableCommunicationStepSize="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -428,6 +428,21 @@
     <ScalarVariable name="dist.seed" valueReference="121" description="Seed of the disturbance&apos;s counter-based random numbers" causality="parameter" variability="fixed" initial="exact">
       <Integer min="-2147483648" max="2147483647" start="1"/>
     </ScalarVariable>
+    <ScalarVariable name="contract.geometry" valueReference="122" description="Parameter contract: fingerprint of the geometry parameters seg.l, base.b, rod.n, disc.n (FNV-1a of their exact bits, 0 = not checked); the plant&apos;s output is connected to the controller&apos;s input of the same name" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="contract.inertia" valueReference="123" description="Parameter contract: fingerprint of the masses and inertias parameters base.m, base.I, rod.rho, rod.A, rod.Ir, disc.m, disc.I (FNV-1a of their exact bits, 0 = not checked); the plant&apos;s output is connected to the controller&apos;s input of the same name" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="contract.stiffness" valueReference="124" description="Parameter contract: fingerprint of the rod stiffness parameters rod.E, rod.Ixx (FNV-1a of their exact bits, 0 = not checked); the plant&apos;s output is connected to the controller&apos;s input of the same name" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="contract.theta_reg" valueReference="125" description="Parameter contract: fingerprint of the phi-force regularization parameters theta_reg (FNV-1a of their exact bits, 0 = not checked); the plant&apos;s output is connected to the controller&apos;s input of the same name" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="contract.integrator" valueReference="126" description="Parameter contract: the plant&apos;s integrator class, 1 explicit Euler (solver = 1, needs ctrl.zoh_comp = false), 2 accurate (solver = 2, 3, 4), 0 = not checked; the plant&apos;s output is connected to the controller&apos;s input of the same name" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -489,66 +504,76 @@
       <Unknown index="68" dependencies=""/>
       <Unknown index="69" dependencies=""/>
       <Unknown index="70" dependencies=""/>
+      <Unknown index="123" dependencies=""/>
+      <Unknown index="124" dependencies=""/>
+      <Unknown index="125" dependencies=""/>
+      <Unknown index="126" dependencies=""/>
+      <Unknown index="127" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="13"/>
-      <Unknown index="14"/>
-      <Unknown index="15"/>
-      <Unknown index="16"/>
-      <Unknown index="17"/>
-      <Unknown index="18"/>
-      <Unknown index="19"/>
-      <Unknown index="20"/>
-      <Unknown index="21"/>
-      <Unknown index="22"/>
-      <Unknown index="23"/>
-      <Unknown index="24"/>
-      <Unknown index="25"/>
-      <Unknown index="26"/>
-      <Unknown index="27"/>
-      <Unknown index="28"/>
-      <Unknown index="29"/>
-      <Unknown index="30"/>
-      <Unknown index="31"/>
-      <Unknown index="32"/>
-      <Unknown index="33"/>
-      <Unknown index="34"/>
-      <Unknown index="35"/>
-      <Unknown index="36"/>
-      <Unknown index="37"/>
-      <Unknown index="38"/>
-      <Unknown index="39"/>
-      <Unknown index="40"/>
-      <Unknown index="41"/>
-      <Unknown index="42"/>
-      <Unknown index="43"/>
-      <Unknown index="44"/>
-      <Unknown index="45"/>
-      <Unknown index="46"/>
-      <Unknown index="47"/>
-      <Unknown index="48"/>
-      <Unknown index="49"/>
-      <Unknown index="50"/>
-      <Unknown index="51"/>
-      <Unknown index="52"/>
-      <Unknown index="53"/>
-      <Unknown index="54"/>
-      <Unknown index="55"/>
-      <Unknown index="56"/>
-      <Unknown index="57"/>
-      <Unknown index="58"/>
-      <Unknown index="59"/>
-      <Unknown index="60"/>
-      <Unknown index="61"/>
-      <Unknown index="62"/>
-      <Unknown index="63"/>
-      <Unknown index="64"/>
-      <Unknown index="65"/>
-      <Unknown index="66"/>
-      <Unknown index="67"/>
-      <Unknown index="68"/>
-      <Unknown index="69"/>
-      <Unknown index="70"/>
+      <Unknown index="13" dependencies="93 94 95 96 97 98"/>
+      <Unknown index="14" dependencies="93 94 95 96 97 98"/>
+      <Unknown index="15" dependencies="93 94 95 96 97 98"/>
+      <Unknown index="16" dependencies="93 94 95 96 97 98"/>
+      <Unknown index="17" dependencies="93 94 95 96 97 98"/>
+      <Unknown index="18" dependencies="93 94 95 96 97 98"/>
+      <Unknown index="19" dependencies="93 94 95 96 97 98 99 100 101 102 103 104"/>
+      <Unknown index="20" dependencies="93 94 95 96 97 98 99 100 101 102 103 104"/>
+      <Unknown index="21" dependencies="93 94 95 96 97 98 99 100 101 102 103 104"/>
+      <Unknown index="22" dependencies="93 94 95 96 97 98 99 100 101 102 103 104"/>
+      <Unknown index="23" dependencies="93 94 95 96 97 98 99 100 101 102 103 104"/>
+      <Unknown index="24" dependencies="93 94 95 96 97 98 99 100 101 102 103 104"/>
+      <Unknown index="25" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117"/>
+      <Unknown index="26" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117"/>
+      <Unknown index="27" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117"/>
+      <Unknown index="28" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117"/>
+      <Unknown index="29" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117"/>
+      <Unknown index="30" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117"/>
+      <Unknown index="31" dependencies="105 106 107"/>
+      <Unknown index="32" dependencies="105 106 107"/>
+      <Unknown index="33" dependencies="105 106 107"/>
+      <Unknown index="34" dependencies="108 109 110"/>
+      <Unknown index="35" dependencies="108 109 110"/>
+      <Unknown index="36" dependencies="108 109 110"/>
+      <Unknown index="37" dependencies="108 109 110"/>
+      <Unknown index="38" dependencies="108 109 110"/>
+      <Unknown index="39" dependencies="108 109 110"/>
+      <Unknown index="40" dependencies="108 109 110"/>
+      <Unknown index="41" dependencies="71 72 73 74 75 76 77 78 79 81 83 84 85 86 87 88 89 90 91 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117"/>
+      <Unknown index="42" dependencies="71 72 73 74 75 76 77 78 79 81 83 84 85 86 87 88 89 90 91 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117"/>
+      <Unknown index="43" dependencies="71 72 73 74 75 76 77 78 79 81 83 84 85 86 87 88 89 90 91 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117"/>
+      <Unknown index="44" dependencies="71 72 73 74 75 76 77 78 79 81 83 84 85 86 87 88 89 90 91 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117"/>
+      <Unknown index="45" dependencies="71 72 73 74 75 76 77 78 79 81 83 84 85 86 87 88 89 90 91 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117"/>
+      <Unknown index="46" dependencies="71 72 73 74 75 76 77 78 79 81 83 84 85 86 87 88 89 90 91 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117"/>
+      <Unknown index="47" dependencies="75 76 77 78 86 91 93 94 95 96 97 98 105 106 107 108 109 110"/>
+      <Unknown index="48" dependencies="75 76 77 78 86 91 93 94 95 96 97 98 105 106 107 108 109 110"/>
+      <Unknown index="49" dependencies="75 76 77 78 86 91 93 94 95 96 97 98 105 106 107 108 109 110"/>
+      <Unknown index="50" dependencies="75 76 77 78 86 91 93 94 95 96 97 98 105 106 107 108 109 110"/>
+      <Unknown index="51" dependencies="75 76 77 78 86 91 93 94 95 96 97 98 105 106 107 108 109 110"/>
+      <Unknown index="52" dependencies="75 76 77 78 86 91 93 94 95 96 97 98 105 106 107 108 109 110"/>
+      <Unknown index="53" dependencies="75 76 77 78 86 91 93 94 95 96 97 98 105 106 107 108 109 110"/>
+      <Unknown index="54" dependencies="71 72 73 74 75 76 77 78 79 81 83 84 85 86 87 88 89 90 91 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117"/>
+      <Unknown index="55" dependencies="71 72 73 74 75 76 77 78 79 81 83 84 85 86 87 88 89 90 91 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117"/>
+      <Unknown index="56" dependencies="71 72 73 74 75 76 77 78 79 81 83 84 85 86 87 88 89 90 91 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117"/>
+      <Unknown index="57" dependencies="71 72 73 74 75 76 77 78 79 81 83 84 85 86 87 88 89 90 91 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117"/>
+      <Unknown index="58" dependencies="71 72 73 74 75 76 77 78 79 81 83 84 85 86 87 88 89 90 91 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117"/>
+      <Unknown index="59" dependencies="71 72 73 74 75 76 77 78 79 81 83 84 85 86 87 88 89 90 91 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117"/>
+      <Unknown index="60" dependencies="71 72 73 74 75 76 77 78 79 81 83 84 85 86 87 88 89 90 91 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117"/>
+      <Unknown index="61" dependencies="71 72 73 74 75 76 77 78 79 81 83 84 85 86 87 88 89 90 91 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117"/>
+      <Unknown index="62" dependencies="71 72 73 74 75 76 77 78 79 81 83 84 85 86 87 88 89 90 91 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117"/>
+      <Unknown index="63" dependencies="71 72 73 74 75 76 77 78 79 81 83 84 85 86 87 88 89 90 91 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117"/>
+      <Unknown index="64" dependencies="71 72 73 74 75 76 77 78 79 81 83 84 85 86 87 88 89 90 91 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117"/>
+      <Unknown index="65" dependencies="71 72 73 74 75 76 77 78 79 81 83 84 85 86 87 88 89 90 91 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117"/>
+      <Unknown index="66" dependencies="71 72 73 74 75 76 77 78 79 81 83 84 85 86 87 88 89 90 91 93 94 95 96 97 98 105 106 107 108 109 110"/>
+      <Unknown index="67" dependencies="71 72 73 74 75 76 77 78 79 81 83 84 85 86 87 88 89 90 91 93 94 95 96 97 98 105 106 107 108 109 110"/>
+      <Unknown index="68" dependencies="71 72 73 74 75 76 77 78 79 81 83 84 85 86 87 88 89 90 91 93 94 95 96 97 98 105 106 107 108 109 110"/>
+      <Unknown index="69" dependencies="71 72 73 74 75 76 77 78 79 81 83 84 85 86 87 88 89 90 91 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117"/>
+      <Unknown index="70" dependencies="78 80 82 93 94 95 96 97 98"/>
+      <Unknown index="123" dependencies="75 76 77 78 86 91"/>
+      <Unknown index="124" dependencies="71 72 73 74 79 81 83 84 85 87 88 89 90"/>
+      <Unknown index="125" dependencies="80 82"/>
+      <Unknown index="126" dependencies="92"/>
+      <Unknown index="127" dependencies="118"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -5,6 +5,7 @@
 //! it, and advances the planner's own state in `fmi2DoStep`.
 
 use crate::fmtnum::{Num, Nums};
+use super::contract::{self, GROUPS};
 use super::robot_params::{self, RobotParamVrs};
 use super::vars::{bytes, Table, Values, U};
 use crate::control::planner::{
@@ -75,6 +76,11 @@ pub struct ControllerVrs {
     pub ctrl_phi: u32,
     pub ctrl_delta: u32,
     pub ctrl_u_max: u32,
+    /// The parameter contract's inputs, in [`contract::GROUPS`] order.
+    pub contract: [u32; 4],
+    /// `contract.integrator`.
+    pub integrator: u32,
+    pub check_params: u32,
 }
 
 /// The plant's default initial end-effector pose (Table 2, `q = 0.8`), the
@@ -298,6 +304,16 @@ fn build() -> (ModelDescription, ControllerVrs) {
         cp.u_max,
         "Elementwise torque saturation (0 = none)",
     );
+    let contract: [u32; 4] =
+        std::array::from_fn(|i| t.int_input(GROUPS[i].name, 0, &contract::description(&GROUPS[i])));
+    let integrator = t.int_input(contract::INTEGRATOR, 0, contract::INTEGRATOR_DESCRIPTION);
+    let check_params = t.bool_param(
+        "ctrl.check_params",
+        true,
+        "Check the parameter contract at every fmi2DoStep: a connected contract.* input (non-zero) that differs \
+         from this controller's own fingerprint, or a plant integrating with explicit Euler under ctrl.zoh_comp = true, \
+         is an error; false for deliberate model-error studies",
+    );
     let vrs = ControllerVrs {
         q,
         qd,
@@ -351,10 +367,14 @@ fn build() -> (ModelDescription, ControllerVrs) {
         ctrl_phi,
         ctrl_delta,
         ctrl_u_max,
+        contract,
+        integrator,
+        check_params,
     };
     let all_inputs: Vec<u32> = (q..ee_quat + 4).collect();
     let ee_inputs: Vec<u32> = (ee_r..ee_quat + 4).collect();
     let joint_and_ee: Vec<u32> = (q..qd + 12).chain(ee_r..ee_quat + 4).collect();
+    let initial = initial_dependencies(&t, &vrs);
     let model_structure = t.model_structure(|vr| {
         if (tau..tau + 6).contains(&vr) {
             all_inputs.clone()
@@ -370,7 +390,7 @@ fn build() -> (ModelDescription, ControllerVrs) {
         } else {
             vec![]
         }
-    });
+    }, initial);
     let md = t.into_description(
         MODEL_IDENTIFIER,
         "Explicit-time pose-feedback trajectory planner with dynamic-damping DLS and explicit-time terminal \
@@ -379,6 +399,50 @@ fn build() -> (ModelDescription, ControllerVrs) {
         model_structure,
     );
     (md, vrs)
+}
+
+/// What each output's initial value depends on (the outputs computed in
+/// Initialization Mode and at `fmi2ExitInitializationMode`): the planner's
+/// outputs on the measured pose inputs it starts from and follows (`q`,
+/// `base.r`, `base.quat`, `ee.*`) and on the robot, task and planner
+/// parameters; `s` and `tau` also on the measured rates and base velocity
+/// and on the tracker's parameters. The `contract.*` inputs and
+/// `ctrl.check_params` enter no output (only the check in `fmi2DoStep`).
+fn initial_dependencies(t: &Table, v: &ControllerVrs) -> impl Fn(u32) -> Vec<u32> {
+    let of = |names: &[&str]| t.vrs_of(names);
+    let robot: Vec<u32> = GROUPS[..3].iter().flat_map(|g| of(g.params)).collect();
+    let params_with = |prefix: &str| -> Vec<u32> {
+        t.vars
+            .iter()
+            .filter(|x| {
+                x.causality == model_description::Causality::Parameter
+                    && x.name.starts_with(prefix)
+                    && x.name != "ctrl.check_params"
+            })
+            .map(|x| x.value_reference)
+            .collect()
+    };
+    let planner: Vec<u32> = [
+        robot.as_slice(),
+        &params_with("task."),
+        &params_with("plan."),
+        &of(&["q", "base.r", "base.quat", "ee.r", "ee.quat"]),
+    ]
+    .concat();
+    let tracker: Vec<u32> = [
+        planner.as_slice(),
+        &params_with("ctrl."),
+        &of(&["theta_reg", "qd", "base.v", "base.w"]),
+    ]
+    .concat();
+    let v = *v;
+    move |vr: u32| {
+        if (v.tau..v.tau + 6).contains(&vr) || (v.s..v.s + 6).contains(&vr) {
+            tracker.clone()
+        } else {
+            planner.clone()
+        }
+    }
 }
 
 fn table() -> &'static (ModelDescription, ControllerVrs) {
@@ -429,6 +493,8 @@ struct Running {
     t: f64,
     /// The previous communication step and the angles measured before it.
     prev: Previous,
+    /// This controller's own parameter-contract fingerprints ([`contract::GROUPS`] order).
+    contract: [i32; 4],
 }
 
 /// The controller model code.
@@ -642,7 +708,63 @@ impl Controller {
             tracker,
             t: self.t_start,
             prev: Previous::first(FIRST_STEP),
+            contract: contract::fingerprints(description(), &self.vals),
         })
+    }
+
+    /// The parameter contract: every connected (non-zero) `contract.*` input
+    /// must equal this controller's own fingerprint, and an explicit Euler
+    /// plant needs `ctrl.zoh_comp = false`. The error names the groups and
+    /// the parameters to make equal, with this controller's values.
+    fn check_contract(&self, own: &[i32; 4]) -> ModelResult {
+        let v = vrs();
+        if self.vals.get(v.check_params) == 0.0 {
+            return Ok(());
+        }
+        let md = description();
+        let mut problems = Vec::new();
+        for (i, g) in GROUPS.iter().enumerate() {
+            let plant = self.vals.get(v.contract[i]) as i32;
+            if plant != 0 && plant != own[i] {
+                let values: Vec<String> = contract::members(md, g)
+                    .iter()
+                    .map(|(n, vr)| format!("{n} = {}", Num(self.vals.get(*vr))))
+                    .collect();
+                problems.push(format!(
+                    "the plant's {} parameters ({} = {plant}) differ from this controller's ({}): make {} equal in both FMUs \
+                     (this controller has {})",
+                    g.what,
+                    g.name,
+                    own[i],
+                    g.params.join(", "),
+                    values.join(", ")
+                ));
+            }
+        }
+        let class = self.vals.get(v.integrator) as i32;
+        let zoh = self.vals.get(v.zoh_comp) != 0.0;
+        match class {
+            0 | contract::INTEGRATOR_ACCURATE => {}
+            contract::INTEGRATOR_EULER if zoh => problems.push(format!(
+                "the plant integrates with explicit Euler ({} = {class}, solver = 1) and ctrl.zoh_comp = true: \
+                 the held-step correction assumes an accurate plant and makes this loop diverge; \
+                 set ctrl.zoh_comp = false (the paper's scheme) or give the plant solver = 2, 3 or 4",
+                contract::INTEGRATOR
+            )),
+            contract::INTEGRATOR_EULER => {}
+            c => problems.push(format!(
+                "{} = {c} is no known integrator class (1 explicit Euler, 2 accurate, 0 not checked); \
+                 connect it to the plant's output of the same name",
+                contract::INTEGRATOR
+            )),
+        }
+        if problems.is_empty() {
+            return Ok(());
+        }
+        Err(ModelError::error(format!(
+            "parameter contract with the plant not met: {}; or set ctrl.check_params = false for a deliberate model-error study",
+            problems.join("; ")
+        )))
     }
 
     /// Recomputes every output from the inputs set for the current point.
@@ -812,6 +934,10 @@ impl FmuModel for Controller {
     }
 
     fn do_step(&mut self, t: f64, h: f64, _log: &mut dyn ModelLog) -> ModelResult {
+        let Some(own) = self.run.as_deref().map(|r| r.contract) else {
+            return Err(ModelError::error("the model is not initialized"));
+        };
+        self.check_contract(&own)?;
         // outputs at t must be those of the inputs held over the step
         self.refresh_outputs()
             .map_err(|e| ModelError::error(format!("the outputs at the start of the step: {}", e.message)))?;

@@ -2,6 +2,7 @@
 //! [`model_description::ModelDescription`]), read by the C layer, the XML
 //! writer, the documentation and the tests.
 
+pub mod contract;
 pub mod controller;
 pub mod plant;
 pub mod robot_params;

@@ -3,6 +3,7 @@
 //! its value store, integrates the model over each communication step and
 //! writes the outputs. No physics and no FMI rules live here.
 
+use super::contract::{self, GROUPS};
 use super::robot_params::{self, RobotParamVrs};
 use super::vars::{bytes, Table, Values, U};
 use crate::fmi::{FmuModel, ModelError, ModelLog, ModelResult};
@@ -59,6 +60,10 @@ pub struct PlantVrs {
     pub tol: u32,
     pub dist_amp: u32,
     pub dist_seed: u32,
+    /// The parameter contract's fingerprints, in [`contract::GROUPS`] order.
+    pub contract: [u32; 4],
+    /// `contract.integrator`.
+    pub integrator: u32,
 }
 
 fn build() -> (ModelDescription, PlantVrs) {
@@ -181,6 +186,9 @@ fn build() -> (ModelDescription, PlantVrs) {
         i32::MAX,
         "Seed of the disturbance's counter-based random numbers",
     );
+    let contract: [u32; 4] =
+        std::array::from_fn(|i| t.int_output(GROUPS[i].name, &contract::description(&GROUPS[i])));
+    let integrator = t.int_output(contract::INTEGRATOR, contract::INTEGRATOR_DESCRIPTION);
     let vrs = PlantVrs {
         tau,
         d,
@@ -214,15 +222,21 @@ fn build() -> (ModelDescription, PlantVrs) {
         tol,
         dist_amp,
         dist_seed,
+        contract,
+        integrator,
     };
     let inputs: Vec<u32> = (0..12).map(|i| tau + i).collect();
-    let model_structure = t.model_structure(|vr| {
-        if (qdd..qdd + 6).contains(&vr) {
-            inputs.clone()
-        } else {
-            vec![]
-        }
-    });
+    let initial = initial_dependencies(&t, &vrs);
+    let model_structure = t.model_structure(
+        |vr| {
+            if (qdd..qdd + 6).contains(&vr) {
+                inputs.clone()
+            } else {
+                vec![]
+            }
+        },
+        |vr| initial(vr),
+    );
     let mut md = t.into_description(
         MODEL_IDENTIFIER,
         "Free-floating satellite with a three-segment cable-driven continuum arm (piecewise constant curvature, \
@@ -233,6 +247,65 @@ fn build() -> (ModelDescription, PlantVrs) {
         de.tolerance = Some(DEFAULT_TOL);
     }
     (md.with_guid(), vrs)
+}
+
+/// What each output's initial value (after `fmi2ExitInitializationMode`, and
+/// read in Initialization Mode) depends on: the start state and the robot
+/// parameters the quantity is computed from; only `qdd` also on the inputs
+/// `tau` and `d` (so a master that connects the controller's `tau` to the
+/// plant sees no algebraic loop at initialization). The integrator settings
+/// (`solver`, `h_max`, `tol`) and the disturbance (`dist.*`) enter no initial
+/// output, except `solver` the integrator class.
+fn initial_dependencies(t: &Table, v: &PlantVrs) -> impl Fn(u32) -> Vec<u32> {
+    let of = |names: &[&str]| t.vrs_of(names);
+    let geometry = of(GROUPS[0].params);
+    let inertia = of(GROUPS[1].params);
+    let stiffness = of(GROUPS[2].params);
+    let theta_reg = of(GROUPS[3].params);
+    let cat = |parts: &[&[u32]]| -> Vec<u32> { parts.concat() };
+    let q_start = of(&["q_start"]);
+    let qd_start = of(&["qd_start"]);
+    let r_start = of(&["base.r_start"]);
+    let euler_start = of(&["base.euler_start"]);
+    let v_start = of(&["base.v_start", "base.w_start", "zero_momentum"]);
+    let pose = cat(&[&q_start, &r_start, &euler_start, &geometry]);
+    // the base velocity makes the momentum zero (or is given): every mass,
+    // the whole configuration and the joint rates
+    let velocity = cat(&[&pose, &qd_start, &v_start, &inertia]);
+    let accel = cat(&[&velocity, &stiffness, &theta_reg, &of(&["tau", "d"])]);
+    let com = cat(&[&pose, &inertia]);
+    let energy = cat(&[&q_start, &stiffness, &of(&["seg.l"])]);
+    let qd = cat(&[&q_start, &qd_start]);
+    let rot = euler_start.clone();
+    let solver = vec![v.solver];
+    let (v, groups) = (*v, [geometry, inertia, stiffness, theta_reg]);
+    move |vr: u32| -> Vec<u32> {
+        let is = |first: u32, n: u32| (first..first + n).contains(&vr);
+        if is(v.q, 6) {
+            q_start.clone()
+        } else if is(v.qd, 6) {
+            qd.clone()
+        } else if is(v.qdd, 6) {
+            accel.clone()
+        } else if is(v.base_r, 3) {
+            r_start.clone()
+        } else if is(v.base_quat, 4) || is(v.base_euler, 3) {
+            rot.clone()
+        } else if is(v.ee_r, 3) || is(v.ee_quat, 4) {
+            pose.clone()
+        } else if is(v.com, 3) {
+            com.clone()
+        } else if vr == v.u {
+            energy.clone()
+        } else if let Some(i) = v.contract.iter().position(|c| *c == vr) {
+            groups[i].clone()
+        } else if vr == v.integrator {
+            solver.clone()
+        } else {
+            // base.v, base.w, ee.v, ee.w, P, L, K
+            velocity.clone()
+        }
+    }
 }
 
 /// Default tolerance of the error-controlled integrators (`tol`, and the
@@ -476,6 +549,17 @@ impl Plant {
 }
 
 impl Plant {
+    /// Writes the parameter contract's outputs from the parameters.
+    fn write_contract(&mut self) {
+        let v = vrs();
+        let fp = contract::fingerprints(description(), &self.vals);
+        for (vr, f) in v.contract.iter().zip(fp) {
+            self.vals.set(*vr, f64::from(f));
+        }
+        let class = contract::integrator_class(self.vals.get(v.solver) as i32);
+        self.vals.set(v.integrator, f64::from(class));
+    }
+
     /// In initialization mode the outputs are those of the initial state the
     /// current parameters and inputs give (FMI 2.0: initial unknowns can be
     /// read before `fmi2ExitInitializationMode`); computed on a copy. If the
@@ -486,6 +570,7 @@ impl Plant {
         let computed = next.initialize().and_then(|run| {
             next.run = Some(Box::new(run));
             next.write_outputs()?;
+            next.write_contract();
             next.update_qdd()
         });
         if let Err(e) = computed {
@@ -642,6 +727,7 @@ impl FmuModel for Plant {
         let bodies = run.model.bodies.len() + 1;
         next.run = Some(Box::new(run));
         next.write_outputs()?;
+        next.write_contract();
         next.update_qdd()
             .map_err(|e| ModelError::error(e.message))?;
         if let Some(var) = description()

@@ -123,6 +123,66 @@ impl Table {
         )
     }
 
+    /// A discrete Integer input with start value `start`.
+    pub fn int_input(&mut self, name: &str, start: i32, description: &str) -> u32 {
+        self.push(
+            name.to_string(),
+            Causality::Input,
+            Variability::Discrete,
+            None,
+            VarType::Integer {
+                start: Some(start),
+                min: None,
+                max: None,
+            },
+            description,
+        )
+    }
+
+    /// A discrete Integer output (`initial="calculated"`).
+    pub fn int_output(&mut self, name: &str, description: &str) -> u32 {
+        self.push(
+            name.to_string(),
+            Causality::Output,
+            Variability::Discrete,
+            Some(Initial::Calculated),
+            VarType::Integer {
+                start: None,
+                min: None,
+                max: None,
+            },
+            description,
+        )
+    }
+
+    /// The value reference of the variable `name` (panics if there is none:
+    /// the tables are fixed at build time).
+    pub fn vr(&self, name: &str) -> u32 {
+        self.vars
+            .iter()
+            .find(|v| v.name == name)
+            .unwrap_or_else(|| panic!("no variable {name}"))
+            .value_reference
+    }
+
+    /// Value references of every variable whose name is `name` or starts
+    /// with `name[` (a vector), in table order.
+    pub fn vrs_of(&self, names: &[&str]) -> Vec<u32> {
+        let mut out = Vec::new();
+        for n in names {
+            let before = out.len();
+            for v in &self.vars {
+                if v.name == *n
+                    || v.name.strip_prefix(n).is_some_and(|r| r.starts_with('['))
+                {
+                    out.push(v.value_reference);
+                }
+            }
+            assert!(out.len() > before, "no variable {n}");
+        }
+        out
+    }
+
     /// `start.len()` continuous Real inputs `name[i]`; returns the first vr.
     pub fn real_inputs(&mut self, name: &str, unit: U, start: &[f64], description: &str) -> u32 {
         let first = self.vars.len() as u32;
@@ -168,9 +228,16 @@ impl Table {
 
     /// `ModelStructure`: every output, in index order, as an output and an
     /// initial unknown. `feedthrough(vr)` lists the input vrs an output depends on
-    /// directly. Initial unknowns leave `dependencies` out (they depend on the
-    /// parameters and the inputs).
-    pub fn model_structure(&self, feedthrough: impl Fn(u32) -> Vec<u32>) -> ModelStructure {
+    /// directly at communication points; `initial(vr)` the knowns of
+    /// Initialization Mode (inputs, and parameters with `initial="exact"`,
+    /// FMI 2.0 section 2.2.8) its initial value depends on. Both lists are
+    /// written as `dependencies` (sorted indices); a known that is not an
+    /// input or an exact parameter is a bug of the table (panics at build).
+    pub fn model_structure(
+        &self,
+        feedthrough: impl Fn(u32) -> Vec<u32>,
+        initial: impl Fn(u32) -> Vec<u32>,
+    ) -> ModelStructure {
         let index_of = |vr: u32| {
             self.vars
                 .iter()
@@ -190,9 +257,26 @@ impl Table {
                     index: i + 1,
                     dependencies: Some(deps),
                 });
+                let mut known: Vec<usize> = initial(v.value_reference)
+                    .into_iter()
+                    .map(|vr| {
+                        let k = &self.vars[index_of(vr) - 1];
+                        assert!(
+                            k.causality == Causality::Input
+                                || (k.causality == Causality::Parameter
+                                    && k.initial == Some(Initial::Exact)),
+                            "{}: initial dependency {} is not a known of Initialization Mode",
+                            v.name,
+                            k.name
+                        );
+                        index_of(vr)
+                    })
+                    .collect();
+                known.sort_unstable();
+                known.dedup();
                 ms.initial_unknowns.push(Unknown {
                     index: i + 1,
-                    dependencies: None,
+                    dependencies: Some(known),
                 });
             }
         }
