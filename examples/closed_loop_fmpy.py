@@ -6,12 +6,13 @@ sequence of the Rust runner (``run_loop`` in ``fmu-build/src/cosim.rs``):
 * plant: instantiate, setupExperiment(startTime = 0, stopTime = t_end, no
   tolerance), enterInitializationMode, parameters, exitInitializationMode;
 * controller: the same, but the plant's measured outputs (``q, qd, base.r,
-  base.quat, base.v, base.w, ee.r, ee.quat``) are set as its inputs before
+  base.quat, base.v, base.w, ee.r, ee.quat``) and its Integer parameter
+  contract (``contract.*``) are set as its inputs of the same names before
   its exitInitializationMode (they fix the task's start);
 * for k = 0..n (t_k = k h, n = round(t_end / h)): read the plant's measured
-  outputs, set them on the controller, read the controller's ``tau``, set it
-  on the plant, record, then doStep(t_k, h) on the plant and on the
-  controller (not after the last point).
+  outputs and contract, set them on the controller, read the controller's
+  ``tau``, set it on the plant, record, then doStep(t_k, h) on the plant and
+  on the controller (not after the last point).
 
 The recorded columns are the Rust CSV's: ``time``, then
 ``cosim::recorded_plant()``, then ``cosim::recorded_controller()``.
@@ -31,6 +32,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from common import (  # noqa: E402
+    CONTRACT,
     CTRL_ID,
     MEASURED,
     PLANT_ID,
@@ -104,6 +106,7 @@ def run_loop(
     try:
         p_meas, c_meas = plant.buffer(MEASURED), ctrl.buffer(MEASURED)
         c_tau, p_tau = ctrl.buffer(TAU), plant.buffer(TAU)
+        p_int, c_int = plant.int_buffer(CONTRACT), ctrl.int_buffer(CONTRACT)
         rec_p = RECORDED_PLANT + list(extra_plant)
         rec_c = RECORDED_CONTROLLER + list(extra_controller)
         p_rec, c_rec = plant.buffer(rec_p), ctrl.buffer(rec_c)
@@ -116,6 +119,8 @@ def run_loop(
         ctrl.initialize(0.0, t_end, ctrl_params)
         plant.read(p_meas)
         ctrl.write(c_meas, p_meas)
+        plant.read_int(p_int)
+        ctrl.write_int(c_int, p_int)
         for k, v in (ctrl_init_inputs or {}).items():
             ctrl.set(k, v)
         ctrl.exit_initialization()
@@ -131,6 +136,8 @@ def run_loop(
             t = k * h
             plant.read(p_meas)
             ctrl.write(c_meas, p_meas)
+            plant.read_int(p_int)
+            ctrl.write_int(c_int, p_int)
             ctrl.read(c_tau)
             plant.write(p_tau, c_tau)
             if k % every == 0 or k == n:

@@ -21,7 +21,7 @@ from pathlib import Path
 
 import numpy as np
 from fmpy import extract, read_model_description
-from fmpy.fmi2 import FMU2Slave, fmi2Real, fmi2ValueReference
+from fmpy.fmi2 import FMU2Slave, fmi2Integer, fmi2Real, fmi2ValueReference
 
 ROOT = Path(__file__).resolve().parents[1]
 FMU_DIR = Path(os.environ.get("SPACEROBOT_FMU_DIR", ROOT / "target" / "fmu"))
@@ -46,6 +46,9 @@ def _names(spec) -> list[str]:
 MEASURED = _names(
     [("q", 6), ("qd", 6), ("base.r", 3), ("base.quat", 4), ("base.v", 3), ("base.w", 3), ("ee.r", 3), ("ee.quat", 4)]
 )
+#: Plant Integer outputs wired to the controller Integer inputs of the same
+#: name: the parameter contract (``cosim::contract_names()``).
+CONTRACT = ["contract.geometry", "contract.inertia", "contract.stiffness", "contract.theta_reg", "contract.integrator"]
 #: ``cosim::recorded_plant()``
 RECORDED_PLANT = _names(
     [("q", 6), ("qd", 6), ("ee.r", 3), ("ee.quat", 4), ("base.r", 3), ("P", 3), ("L", 3), ("com", 3), ("K", 0), ("U", 0)]
@@ -103,6 +106,15 @@ class Buffer:
         self.view = np.ctypeslib.as_array(self.val)  # shares memory with val
 
 
+class IntBuffer:
+    """Value references and a ctypes value array for one fixed set of Integers."""
+
+    def __init__(self, vrs):
+        self.n = len(vrs)
+        self.vr = (fmi2ValueReference * self.n)(*vrs)
+        self.val = (fmi2Integer * self.n)()
+
+
 class Slave:
     """One co-simulation instance of the plant or the controller through
     ``fmpy.fmi2.FMU2Slave``, with variables by name."""
@@ -134,6 +146,18 @@ class Slave:
             if self.vars[n].type != "Real":
                 raise TypeError(f"{self.name}: {n} is not a Real")
         return Buffer([self.vr(n) for n in names])
+
+    def int_buffer(self, names) -> IntBuffer:
+        for n in names:
+            if self.vars[n].type != "Integer":
+                raise TypeError(f"{self.name}: {n} is not an Integer")
+        return IntBuffer([self.vr(n) for n in names])
+
+    def read_int(self, b: IntBuffer) -> None:
+        self.fmu.fmi2GetInteger(self._c, b.vr, b.n, b.val)
+
+    def write_int(self, b: IntBuffer, src: IntBuffer) -> None:
+        self.fmu.fmi2SetInteger(self._c, b.vr, b.n, src.val)
 
     def set(self, name: str, value) -> None:
         """Sets a parameter or input by name, converted to its type as the Rust

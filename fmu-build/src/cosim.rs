@@ -3,7 +3,9 @@
 //! controller `.fmu`, wires Figure 7 of the paper, and steps both with one
 //! fixed Gauss-Seidel order at every communication point `t_k`:
 //!
-//! 1. read the plant's outputs `q, qd, base.*, ee.*`,
+//! 1. read the plant's outputs `q, qd, base.*, ee.*` and its Integer
+//!    outputs that are controller inputs of the same name (the parameter
+//!    contract `contract.*`),
 //! 2. set them as the controller's inputs,
 //! 3. read the controller's `tau`,
 //! 4. set it as the plant's input,
@@ -94,6 +96,16 @@ pub const MEASURED: [(&str, usize); 8] = [
     ("ee.quat", 4),
 ];
 
+/// Names of the plant's Integer outputs connected to the controller's
+/// Integer inputs of the same name (the parameter contract).
+pub fn contract_names() -> Vec<String> {
+    spacerobot::fmus::contract::GROUPS
+        .iter()
+        .map(|g| g.name.to_string())
+        .chain([spacerobot::fmus::contract::INTEGRATOR.to_string()])
+        .collect()
+}
+
 /// Names `base[1]..base[n]`.
 pub fn vector_names(base: &str, n: usize) -> Vec<String> {
     (1..=n).map(|i| format!("{base}[{i}]")).collect()
@@ -157,6 +169,31 @@ impl Slave {
                 _ => Err(format!("{}: {n} is not a Real", self.name)),
             })
             .collect()
+    }
+
+    /// Value references of Integer variables.
+    pub fn integer_vrs(&self, names: &[String]) -> Result<Vec<u32>, String> {
+        names
+            .iter()
+            .map(|n| match self.var(n)? {
+                (vr, Kind::Integer) => Ok(vr),
+                _ => Err(format!("{}: {n} is not an Integer", self.name)),
+            })
+            .collect()
+    }
+
+    pub fn get_integers(&mut self, vrs: &[u32], out: &mut [i32]) -> Result<(), String> {
+        self.inst
+            .get_integer(vrs, out)
+            .map(|_| ())
+            .map_err(|e| self.failed(format!("fmi2GetInteger: {e:?}")))
+    }
+
+    pub fn set_integers(&mut self, vrs: &[u32], vals: &[i32]) -> Result<(), String> {
+        self.inst
+            .set_integer(vrs, vals)
+            .map(|_| ())
+            .map_err(|e| self.failed(format!("fmi2SetInteger: {e:?}")))
     }
 
     /// Sets a parameter or input by name, converting `value` to its type.
@@ -352,6 +389,10 @@ pub struct Coupled {
     c_meas: Vec<u32>,
     p_tau: Vec<u32>,
     c_tau: Vec<u32>,
+    p_int: Vec<u32>,
+    c_int: Vec<u32>,
+    /// The contract values of the last exchange, in [`contract_names`] order.
+    pub contract: Vec<i32>,
     /// The measured signals of the last exchange, in [`Coupled::measured_names`] order.
     pub measured: Vec<f64>,
     /// The torque of the last exchange.
@@ -373,7 +414,11 @@ impl Coupled {
         let c = Slave::load(controller, "controller")?;
         let measured = Self::measured_names();
         let tau = vector_names("tau", 6);
+        let ints = contract_names();
         let mut lp = Coupled {
+            p_int: p.integer_vrs(&ints)?,
+            c_int: c.integer_vrs(&ints)?,
+            contract: vec![0; ints.len()],
             p_meas: p.real_vrs(&measured)?,
             c_meas: c.real_vrs(&measured)?,
             p_tau: p.real_vrs(&tau)?,
@@ -388,6 +433,8 @@ impl Coupled {
         lp.ctrl.initialize(t0, t_end, controller_params)?;
         lp.plant.get_reals(&lp.p_meas, &mut lp.measured)?;
         lp.ctrl.set_reals(&lp.c_meas, &lp.measured)?;
+        lp.plant.get_integers(&lp.p_int, &mut lp.contract)?;
+        lp.ctrl.set_integers(&lp.c_int, &lp.contract)?;
         lp.ctrl.exit_initialization()?;
         Ok(lp)
     }
@@ -405,6 +452,8 @@ impl Coupled {
     pub fn exchange(&mut self) -> Result<(), String> {
         self.plant.get_reals(&self.p_meas, &mut self.measured)?;
         self.ctrl.set_reals(&self.c_meas, &self.measured)?;
+        self.plant.get_integers(&self.p_int, &mut self.contract)?;
+        self.ctrl.set_integers(&self.c_int, &self.contract)?;
         self.ctrl.get_reals(&self.c_tau, &mut self.tau)?;
         self.plant.set_reals(&self.p_tau, &self.tau)
     }

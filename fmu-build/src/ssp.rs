@@ -9,17 +9,25 @@
 //! - one `ssd:Component` per FMU (`type="application/x-fmu-sharedlibrary"`,
 //!   `source="resources/<Model>.fmu"`, instance names [`PLANT`] and
 //!   [`CONTROLLER`]), each declaring an `ssd:Connector` (kind input/output,
-//!   `ssc:Real`) for every connected variable: libcosim refuses a
-//!   connection whose connectors are not declared, and needs the type element;
+//!   `ssc:Real` or `ssc:Integer`) for every connected variable: libcosim
+//!   refuses a connection whose connectors are not declared, and needs the
+//!   type element;
 //! - one `ssd:Connection` per signal of Figure 7: the plant's measured outputs
-//!   ([`crate::cosim::MEASURED`]) to the controller inputs of the same names,
-//!   the controller's `tau[1..6]` to the plant's `tau[1..6]`;
-//! - an inline `ssd:ParameterBindings` / `ssv:ParameterSet` per component
-//!   with **every** parameter (causality `parameter`) of that FMU at its start
-//!   value: the paper's Table 1 (robot), Table 2 (start state, solver) and the
-//!   planner/tracker gains, equal to the FMU defaults by construction (read
-//!   from the same descriptions the modelDescription.xml is written from), so
-//!   the archive documents the whole scenario;
+//!   ([`crate::cosim::MEASURED`]) and its Integer parameter contract
+//!   ([`crate::cosim::contract_names`]) to the controller inputs of the same
+//!   names, the controller's `tau[1..6]` to the plant's `tau[1..6]`;
+//! - the parameters, at the FMU defaults by construction (read from the same
+//!   descriptions the modelDescription.xml is written from), so the archive
+//!   documents the whole scenario, in two `ssd:ParameterBinding`s per
+//!   component: first an inline `ssv:ParameterSet` with that FMU's own
+//!   parameters (Table 2's start state and the solver; the planner/tracker
+//!   gains), then the robot parameters both FMUs have (Table 1, `theta_reg`:
+//!   every parameter of the same name in both) as **one** parameter set, the
+//!   file [`ROBOT_SSV`] that both components bind with `source=`. Editing
+//!   that file changes the robot in both FMUs together, so the parameter
+//!   contract holds. libcosim applies only the first binding of a component
+//!   (its own set; the robot parameters then keep the FMU defaults, equal in
+//!   both); tools that apply every binding (SSP 1.0 section 5) apply both;
 //! - `ssd:DefaultExperiment startTime="0" stopTime="15"` carrying the OSP
 //!   annotation (`osp:FixedStepAlgorithm baseStepSize="0.001"`) that libcosim
 //!   takes as its master algorithm; without it (and without a step size given
@@ -31,7 +39,7 @@ use std::path::{Path, PathBuf};
 use model_description::{Causality, ModelDescription, VarType};
 
 use crate::archive::{write_zip, ArchiveEntry};
-use crate::cosim::{vector_names, MEASURED};
+use crate::cosim::{contract_names, vector_names, MEASURED};
 use crate::fmu::registered;
 
 /// Name of the system and of the archive (`<SYSTEM_NAME>.ssp`).
@@ -41,6 +49,9 @@ pub const PLANT: &str = "plant";
 pub const CONTROLLER: &str = "controller";
 pub const PLANT_MODEL: &str = "ContinuumSpaceRobot";
 pub const CONTROLLER_MODEL: &str = "ExplicitTimeController";
+
+/// The shared robot parameter set, bound by both components.
+pub const ROBOT_SSV: &str = "resources/RobotParameters.ssv";
 
 const NS_SSD: &str = "http://ssp-standard.org/SSP1/SystemStructureDescription";
 const NS_SSC: &str = "http://ssp-standard.org/SSP1/SystemStructureCommon";
@@ -56,11 +67,13 @@ pub struct Connection {
     pub end_connector: String,
 }
 
-/// The signals of Figure 7: plant measurements to the controller, `tau` back.
+/// The signals of Figure 7: plant measurements and parameter contract to the
+/// controller, `tau` back.
 pub fn connections() -> Vec<Connection> {
     let mut v: Vec<Connection> = MEASURED
         .iter()
         .flat_map(|(n, k)| vector_names(n, *k))
+        .chain(contract_names())
         .map(|n| Connection {
             start_element: PLANT,
             start_connector: n.clone(),
@@ -108,16 +121,76 @@ pub fn parameter_values(
     Ok(out)
 }
 
-/// Checks that `name` is a Real variable of `md` with the given causality.
-fn check_real(md: &ModelDescription, name: &str, causality: Causality) -> Result<(), String> {
+/// The `ssc` type element of variable `name` of `md`, checking its causality
+/// (connections carry Reals and Integers).
+fn connector_type(
+    md: &ModelDescription,
+    name: &str,
+    causality: Causality,
+) -> Result<&'static str, String> {
     match md.variables.iter().find(|v| v.name == name) {
-        Some(v) if v.is_real() && v.causality == causality => Ok(()),
+        Some(v) if v.causality == causality => match v.var_type {
+            VarType::Real { .. } => Ok("Real"),
+            VarType::Integer { .. } => Ok("Integer"),
+            VarType::Boolean { .. } => Err(format!(
+                "{}: {name} is a Boolean, which no connection carries",
+                md.model_name
+            )),
+        },
         Some(v) => Err(format!(
-            "{}: {name} is not a Real {causality:?} (found {:?}, {:?})",
-            md.model_name, v.causality, v.var_type
+            "{}: {name} is not an {causality:?} (found {:?})",
+            md.model_name, v.causality
         )),
         None => Err(format!("{}: no variable {name:?}", md.model_name)),
     }
+}
+
+/// The parameters of the same name in both FMUs (the robot's), in the
+/// plant's order; their start values must be equal.
+pub fn shared_parameters(
+    plant: &ModelDescription,
+    ctrl: &ModelDescription,
+) -> Result<Vec<(String, &'static str, String)>, String> {
+    let theirs = parameter_values(ctrl)?;
+    let mut out = Vec::new();
+    for p in parameter_values(plant)? {
+        if let Some(c) = theirs.iter().find(|c| c.0 == p.0) {
+            if c != &p {
+                return Err(format!(
+                    "parameter {} has different defaults in {} ({}) and {} ({})",
+                    p.0, plant.model_name, p.2, ctrl.model_name, c.2
+                ));
+            }
+            out.push(p);
+        }
+    }
+    Ok(out)
+}
+
+/// `<ssv:Parameter>` lines of `params`, indented by `indent`.
+fn parameter_lines(out: &mut String, indent: &str, params: &[(String, &'static str, String)]) {
+    for (p, kind, lit) in params {
+        let _ = writeln!(
+            out,
+            r#"{indent}<ssv:Parameter name="{}"><ssv:{kind} value="{}"/></ssv:Parameter>"#,
+            esc(p),
+            esc(lit)
+        );
+    }
+}
+
+/// The shared robot parameter set ([`ROBOT_SSV`]), an SSV 1.0 file.
+pub fn robot_ssv(plant: &ModelDescription, ctrl: &ModelDescription) -> Result<String, String> {
+    let mut x = String::new();
+    x.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
+    let _ = writeln!(
+        x,
+        r#"<ssv:ParameterSet xmlns:ssv="{NS_SSV}" version="1.0" name="robot" description="The robot parameters both FMUs have (Table 1, theta_reg): bound by both components, so they stay equal (the parameter contract)">"#
+    );
+    x.push_str("  <ssv:Parameters>\n");
+    parameter_lines(&mut x, "    ", &shared_parameters(plant, ctrl)?);
+    x.push_str("  </ssv:Parameters>\n</ssv:ParameterSet>\n");
+    Ok(x)
 }
 
 fn component(
@@ -125,6 +198,7 @@ fn component(
     name: &str,
     md: &ModelDescription,
     connectors: &[(String, &str)],
+    shared: &[(String, &'static str, String)],
 ) -> Result<(), String> {
     let id = &md.co_simulation.model_identifier;
     let _ = writeln!(
@@ -140,10 +214,10 @@ fn component(
         } else {
             Causality::Output
         };
-        check_real(md, c, causality)?;
+        let ty = connector_type(md, c, causality)?;
         let _ = writeln!(
             out,
-            r#"          <ssd:Connector name="{}" kind="{kind}"><ssc:Real/></ssd:Connector>"#,
+            r#"          <ssd:Connector name="{}" kind="{kind}"><ssc:{ty}/></ssd:Connector>"#,
             esc(c)
         );
     }
@@ -151,21 +225,20 @@ fn component(
     out.push_str("        <ssd:ParameterBindings>\n          <ssd:ParameterBinding>\n            <ssd:ParameterValues>\n");
     let _ = writeln!(
         out,
-        r#"              <ssv:ParameterSet version="1.0" name="{}" description="{} defaults: the paper's values (Tables 1 and 2)">"#,
+        r#"              <ssv:ParameterSet version="1.0" name="{}" description="{} defaults: the paper's values (Table 2, gains); the robot's (Table 1) are in {ROBOT_SSV}">"#,
         esc(&format!("{id}-paper")),
         esc(id)
     );
     out.push_str("                <ssv:Parameters>\n");
-    for (p, kind, lit) in parameter_values(md)? {
-        let _ = writeln!(
-            out,
-            r#"                  <ssv:Parameter name="{}"><ssv:{kind} value="{}"/></ssv:Parameter>"#,
-            esc(&p),
-            esc(&lit)
-        );
-    }
+    let own: Vec<_> = parameter_values(md)?
+        .into_iter()
+        .filter(|p| !shared.iter().any(|s| s.0 == p.0))
+        .collect();
+    parameter_lines(out, "                  ", &own);
     out.push_str("                </ssv:Parameters>\n              </ssv:ParameterSet>\n");
-    out.push_str("            </ssd:ParameterValues>\n          </ssd:ParameterBinding>\n        </ssd:ParameterBindings>\n");
+    out.push_str("            </ssd:ParameterValues>\n          </ssd:ParameterBinding>\n");
+    let _ = writeln!(out, r#"          <ssd:ParameterBinding source="{ROBOT_SSV}"/>"#);
+    out.push_str("        </ssd:ParameterBindings>\n");
     out.push_str("      </ssd:Component>\n");
     Ok(())
 }
@@ -208,8 +281,9 @@ pub fn ssd_xml(
         r#"  <ssd:System name="{SYSTEM_NAME}" description="Continuum free-floating space robot (plant) under the explicit-time planner and tracking controller: the paper's Figure 7, Section 7.3 scenario">"#
     );
     x.push_str("    <ssd:Elements>\n");
-    component(&mut x, PLANT, plant, &p_conn)?;
-    component(&mut x, CONTROLLER, ctrl, &c_conn)?;
+    let shared = shared_parameters(plant, ctrl)?;
+    component(&mut x, PLANT, plant, &p_conn, &shared)?;
+    component(&mut x, CONTROLLER, ctrl, &c_conn, &shared)?;
     x.push_str("    </ssd:Elements>\n    <ssd:Connections>\n");
     for c in &conns {
         let _ = writeln!(
@@ -247,10 +321,10 @@ pub fn ssp_entries(fmu_dir: &Path) -> Result<Vec<ArchiveEntry>, String> {
     let ex = plant.default_experiment.clone().unwrap_or_default();
     let step = ex.step_size.unwrap_or(1e-3);
     let stop = ex.stop_time.unwrap_or(15.0);
-    let mut entries = vec![ArchiveEntry::file(
-        "SystemStructure.ssd",
-        ssd_xml(plant, ctrl, step, stop)?,
-    )];
+    let mut entries = vec![
+        ArchiveEntry::file("SystemStructure.ssd", ssd_xml(plant, ctrl, step, stop)?),
+        ArchiveEntry::file(ROBOT_SSV, robot_ssv(plant, ctrl)?),
+    ];
     for id in [PLANT_MODEL, CONTROLLER_MODEL] {
         let p = fmu_dir.join(format!("{id}.fmu"));
         let bytes = std::fs::read(&p).map_err(|e| {
@@ -319,7 +393,10 @@ mod tests {
     #[test]
     fn figure7_connections() {
         let c = connections();
-        assert_eq!(c.len(), 6 + 6 + 3 + 4 + 3 + 3 + 3 + 4 + 6);
+        assert_eq!(c.len(), 6 + 6 + 3 + 4 + 3 + 3 + 3 + 4 + 5 + 6);
+        assert!(c.iter().any(|c| c.start_element == PLANT
+            && c.start_connector == "contract.stiffness"
+            && c.end_connector == "contract.stiffness"));
         assert!(c.iter().any(|c| c.start_element == CONTROLLER
             && c.start_connector == "tau[6]"
             && c.end_connector == "tau[6]"));
@@ -336,6 +413,18 @@ mod tests {
         assert!(x.contains(r#"<ssv:Parameter name="solver"><ssv:Integer value="4"/>"#));
         assert!(x.contains(r#"<ssv:Parameter name="ctrl.zoh_comp"><ssv:Boolean value="true"/>"#));
         assert!(x.contains(r#"baseStepSize="1e-3""#));
+        assert!(x.contains(
+            r#"<ssd:Connector name="contract.stiffness" kind="input"><ssc:Integer/>"#
+        ));
+        // the robot's parameters are in the shared set, bound by both
+        assert!(!x.contains(r#"<ssv:Parameter name="rod.E">"#));
+        assert_eq!(x.matches(&format!(r#"source="{ROBOT_SSV}""#)).count(), 2);
+        let shared = shared_parameters(p, k).unwrap();
+        assert_eq!(shared.len(), 22);
+        let ssv = robot_ssv(p, k).unwrap();
+        assert!(ssv.contains(r#"<ssv:Parameter name="rod.E"><ssv:Real value="#));
+        assert!(ssv.contains(r#"<ssv:Parameter name="theta_reg">"#));
+        assert!(!ssv.contains("solver"));
         assert_eq!(x.matches("<ssd:Connection ").count(), connections().len());
         // deterministic
         assert_eq!(x, ssd_xml(p, k, 1e-3, 15.0).unwrap());
