@@ -237,7 +237,10 @@ fn component(
     parameter_lines(out, "                  ", &own);
     out.push_str("                </ssv:Parameters>\n              </ssv:ParameterSet>\n");
     out.push_str("            </ssd:ParameterValues>\n          </ssd:ParameterBinding>\n");
-    let _ = writeln!(out, r#"          <ssd:ParameterBinding source="{ROBOT_SSV}"/>"#);
+    let _ = writeln!(
+        out,
+        r#"          <ssd:ParameterBinding source="{ROBOT_SSV}"/>"#
+    );
     out.push_str("        </ssd:ParameterBindings>\n");
     out.push_str("      </ssd:Component>\n");
     Ok(())
@@ -413,9 +416,9 @@ mod tests {
         assert!(x.contains(r#"<ssv:Parameter name="solver"><ssv:Integer value="4"/>"#));
         assert!(x.contains(r#"<ssv:Parameter name="ctrl.zoh_comp"><ssv:Boolean value="true"/>"#));
         assert!(x.contains(r#"baseStepSize="1e-3""#));
-        assert!(x.contains(
-            r#"<ssd:Connector name="contract.stiffness" kind="input"><ssc:Integer/>"#
-        ));
+        assert!(
+            x.contains(r#"<ssd:Connector name="contract.stiffness" kind="input"><ssc:Integer/>"#)
+        );
         // the robot's parameters are in the shared set, bound by both
         assert!(!x.contains(r#"<ssv:Parameter name="rod.E">"#));
         assert_eq!(x.matches(&format!(r#"source="{ROBOT_SSV}""#)).count(), 2);

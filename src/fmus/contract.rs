@@ -72,7 +72,8 @@ pub fn description(g: &Group) -> String {
 }
 
 /// Description of the integrator-class variable.
-pub const INTEGRATOR_DESCRIPTION: &str = "Parameter contract: the plant's integrator class, 1 explicit Euler \
+pub const INTEGRATOR_DESCRIPTION: &str =
+    "Parameter contract: the plant's integrator class, 1 explicit Euler \
     (solver = 1, needs ctrl.zoh_comp = false), 2 accurate (solver = 2, 3, 4), 0 = not checked; \
     the plant's output is connected to the controller's input of the same name";
 

@@ -4,7 +4,6 @@
 //! planner and the tracker at each communication point from the inputs set for
 //! it, and advances the planner's own state in `fmi2DoStep`.
 
-use crate::fmtnum::{Num, Nums};
 use super::contract::{self, GROUPS};
 use super::robot_params::{self, RobotParamVrs};
 use super::vars::{bytes, Table, Values, U};
@@ -13,6 +12,7 @@ use crate::control::planner::{
 };
 use crate::control::tracker::{BaseState, Previous, TrackMethod, Tracker, TrackerParams};
 use crate::fmi::{FmuModel, ModelError, ModelLog, ModelResult};
+use crate::fmtnum::{Num, Nums};
 use crate::model::coords::bending_from_paper;
 use crate::model::{forward_kinematics, so3, Configuration, Data, Model, Params, Vector12};
 use model_description::ModelDescription;
@@ -375,22 +375,25 @@ fn build() -> (ModelDescription, ControllerVrs) {
     let ee_inputs: Vec<u32> = (ee_r..ee_quat + 4).collect();
     let joint_and_ee: Vec<u32> = (q..qd + 12).chain(ee_r..ee_quat + 4).collect();
     let initial = initial_dependencies(&t, &vrs);
-    let model_structure = t.model_structure(|vr| {
-        if (tau..tau + 6).contains(&vr) {
-            all_inputs.clone()
-        } else if (qd_d..qdd_d + 6).contains(&vr)
-            || (e_pose..e_pose + 6).contains(&vr)
-            || vr == err_pos
-            || vr == err_att
-        {
-            // pose feedback from the measured end effector (plan.feedback = 1)
-            ee_inputs.clone()
-        } else if (s..s + 6).contains(&vr) {
-            joint_and_ee.clone()
-        } else {
-            vec![]
-        }
-    }, initial);
+    let model_structure = t.model_structure(
+        |vr| {
+            if (tau..tau + 6).contains(&vr) {
+                all_inputs.clone()
+            } else if (qd_d..qdd_d + 6).contains(&vr)
+                || (e_pose..e_pose + 6).contains(&vr)
+                || vr == err_pos
+                || vr == err_att
+            {
+                // pose feedback from the measured end effector (plan.feedback = 1)
+                ee_inputs.clone()
+            } else if (s..s + 6).contains(&vr) {
+                joint_and_ee.clone()
+            } else {
+                vec![]
+            }
+        },
+        initial,
+    );
     let md = t.into_description(
         MODEL_IDENTIFIER,
         "Explicit-time pose-feedback trajectory planner with dynamic-damping DLS and explicit-time terminal \
@@ -939,8 +942,12 @@ impl FmuModel for Controller {
         };
         self.check_contract(&own)?;
         // outputs at t must be those of the inputs held over the step
-        self.refresh_outputs()
-            .map_err(|e| ModelError::error(format!("the outputs at the start of the step: {}", e.message)))?;
+        self.refresh_outputs().map_err(|e| {
+            ModelError::error(format!(
+                "the outputs at the start of the step: {}",
+                e.message
+            ))
+        })?;
         let ee = self.measured_ee()?;
         let q = self.vals.vec::<6>(vrs().q);
         let Some(run) = self.run.as_deref_mut() else {

@@ -626,7 +626,8 @@ impl std::fmt::Display for SolverText<'_> {
 }
 
 /// What to try when the state runs away.
-const DIVERGED_HINT: &str = "try a smaller h_max, or the adaptive solver (solver = 3), and check the inputs tau and d";
+const DIVERGED_HINT: &str =
+    "try a smaller h_max, or the adaptive solver (solver = 3), and check the inputs tau and d";
 
 /// The message of a failed [`integrate`] over the communication step (the
 /// FMI layer puts the step's `t` and `h` before it): what happened, when,

@@ -172,9 +172,7 @@ impl Table {
         for n in names {
             let before = out.len();
             for v in &self.vars {
-                if v.name == *n
-                    || v.name.strip_prefix(n).is_some_and(|r| r.starts_with('['))
-                {
+                if v.name == *n || v.name.strip_prefix(n).is_some_and(|r| r.starts_with('[')) {
                     out.push(v.value_reference);
                 }
             }

@@ -1,0 +1,157 @@
+//! `<ModelStructure><InitialUnknowns>` of both FMUs against what the model
+//! code computes in Initialization Mode: every output is an initial unknown
+//! with `dependencies`; changing any known (an input, or a parameter with
+//! `initial="exact"`) changes only initial unknowns that list it; and the
+//! plant's initial outputs other than `qdd` do not depend on `tau` or `d`
+//! (so a master connecting the controller's `tau` sees no algebraic loop).
+
+use model_description::{Causality, Initial, ModelDescription, VarType};
+use spacerobot::fmi::FmuModel;
+use spacerobot::fmus::{controller, plant};
+
+fn outputs(m: &mut dyn FmuModel, md: &ModelDescription) -> Vec<(usize, u64)> {
+    // in Initialization Mode the layer calls update_outputs before a get
+    let _ = m.update_outputs();
+    md.variables
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| v.causality == Causality::Output)
+        .map(|(i, v)| {
+            let bits = match v.var_type {
+                VarType::Real { .. } => m.get_real(v.value_reference).to_bits(),
+                VarType::Integer { .. } => m.get_integer(v.value_reference) as u64,
+                VarType::Boolean { .. } => m.get_boolean(v.value_reference) as u64,
+            };
+            (i + 1, bits)
+        })
+        .collect()
+}
+
+/// Sets known `k` to a nearby value that keeps the parameters valid.
+fn perturb(m: &mut dyn FmuModel, k: &model_description::ScalarVariable) {
+    let vr = k.value_reference;
+    match k.var_type {
+        VarType::Real { start, .. } => {
+            let x = start.unwrap_or(0.0);
+            m.set_real(vr, x * (1.0 + 1e-3) + 1e-3).unwrap();
+        }
+        VarType::Integer { start, max, .. } => {
+            let x = start.unwrap_or(0);
+            let y = if max.is_some_and(|mx| x >= mx) {
+                x - 1
+            } else {
+                x + 1
+            };
+            m.set_integer(vr, y).unwrap();
+        }
+        VarType::Boolean { start } => m.set_boolean(vr, !start.unwrap_or(false)).unwrap(),
+    }
+}
+
+fn check(md: &ModelDescription, new: fn() -> Box<dyn FmuModel>) {
+    let ms = &md.model_structure;
+    let n_out = md
+        .variables
+        .iter()
+        .filter(|v| v.causality == Causality::Output)
+        .count();
+    assert_eq!(ms.initial_unknowns.len(), n_out, "{}", md.model_name);
+    let deps = |index: usize| -> &Vec<usize> {
+        ms.initial_unknowns
+            .iter()
+            .find(|u| u.index == index)
+            .and_then(|u| u.dependencies.as_ref())
+            .unwrap_or_else(|| panic!("{}: index {index} without dependencies", md.model_name))
+    };
+    let mut base = new();
+    base.setup_experiment(None, 0.0, None);
+    let before = outputs(base.as_mut(), md);
+    let mut changed_any = 0;
+    for (ki, k) in md.variables.iter().enumerate() {
+        let known = k.causality == Causality::Input
+            || (k.causality == Causality::Parameter && k.initial == Some(Initial::Exact));
+        if !known {
+            continue;
+        }
+        let mut m = new();
+        m.setup_experiment(None, 0.0, None);
+        perturb(m.as_mut(), k);
+        let after = outputs(m.as_mut(), md);
+        for ((index, a), (_, b)) in before.iter().zip(&after) {
+            if a != b {
+                changed_any += 1;
+                assert!(
+                    deps(*index).contains(&(ki + 1)),
+                    "{}: initial {} changes with {} but does not list it",
+                    md.model_name,
+                    md.variables[index - 1].name,
+                    k.name
+                );
+            }
+        }
+    }
+    assert!(
+        changed_any > 100,
+        "{}: the perturbations changed too little ({changed_any})",
+        md.model_name
+    );
+}
+
+#[test]
+fn plant_initial_unknowns_list_what_they_depend_on() {
+    check(plant::description(), plant::instantiate);
+}
+
+#[test]
+fn controller_initial_unknowns_list_what_they_depend_on() {
+    check(controller::description(), controller::instantiate);
+}
+
+#[test]
+fn plant_initial_outputs_other_than_qdd_do_not_depend_on_the_inputs() {
+    let md = plant::description();
+    let inputs: Vec<usize> = md
+        .variables
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| v.causality == Causality::Input)
+        .map(|(i, _)| i + 1)
+        .collect();
+    assert_eq!(inputs.len(), 12);
+    for u in &md.model_structure.initial_unknowns {
+        let name = &md.variables[u.index - 1].name;
+        let d = u.dependencies.as_ref().unwrap();
+        let on_inputs = inputs.iter().filter(|i| d.contains(i)).count();
+        if name.starts_with("qdd[") {
+            assert_eq!(on_inputs, 12, "{name}");
+        } else {
+            assert_eq!(on_inputs, 0, "{name} depends on tau or d");
+        }
+    }
+}
+
+#[test]
+fn controller_outputs_do_not_depend_on_the_contract_inputs() {
+    let md = controller::description();
+    let contract: Vec<usize> = md
+        .variables
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| v.name.starts_with("contract.") || v.name == "ctrl.check_params")
+        .map(|(i, _)| i + 1)
+        .collect();
+    assert_eq!(contract.len(), 6);
+    for u in md
+        .model_structure
+        .initial_unknowns
+        .iter()
+        .chain(&md.model_structure.outputs)
+    {
+        let d = u.dependencies.as_ref().unwrap();
+        assert!(
+            contract.iter().all(|c| !d.contains(c)),
+            "{}",
+            md.variables[u.index - 1].name
+        );
+    }
+}
