@@ -44,6 +44,10 @@ NS = {
 MODELS = {"plant": "ContinuumSpaceRobot", "controller": "ExplicitTimeController"}
 MEASURED = [("q", 6), ("qd", 6), ("base.r", 3), ("base.quat", 4), ("base.v", 3),
             ("base.w", 3), ("ee.r", 3), ("ee.quat", 4)]
+# the parameter contract: plant Integer outputs to the controller's inputs
+CONTRACT = ["contract.geometry", "contract.inertia", "contract.stiffness", "contract.theta_reg",
+            "contract.integrator"]
+ROBOT_SSV = "resources/RobotParameters.ssv"
 T_END = 1.0  # s of closed loop compared with the Rust runner
 RECORD_EVERY = 10  # steps (10 ms)
 
@@ -105,7 +109,7 @@ def ssd_root(ssp):
 def test_archive_layout_and_determinism(ssp, fmus, tmp_path):
     with zipfile.ZipFile(ssp) as z:
         listed = [n for n in z.namelist() if not n.endswith("/")]
-        assert sorted(listed) == sorted([SSD] + [f"resources/{m}.fmu" for m in MODELS.values()])
+        assert sorted(listed) == sorted([SSD, ROBOT_SSV] + [f"resources/{m}.fmu" for m in MODELS.values()])
         for m in MODELS.values():
             assert z.read(f"resources/{m}.fmu") == (fmus / f"{m}.fmu").read_bytes()
     again = tmp_path / "again.ssp"
@@ -128,8 +132,17 @@ def test_fmpy_reads_the_ssp(ssp):
 
     s = read_ssd(str(ssp), validate=True)
     assert [e.name for e in s.system.elements] == list(MODELS)
-    assert len(s.system.connections) == len(measured()) + 6
+    assert len(s.system.connections) == len(measured()) + len(CONTRACT) + 6
 
+
+def test_robot_parameter_set_is_valid_ssv_1_0(ssp):
+    from lxml import etree
+    import fmpy.ssp.ssd as fssd
+
+    with zipfile.ZipFile(ssp) as z:
+        root = etree.fromstring(z.read(ROBOT_SSV))
+    schema = etree.XMLSchema(file=str(Path(fssd.__file__).parent / "schema" / "SystemStructureParameterValues.xsd"))
+    assert schema.validate(root), "\n".join(str(e) for e in schema.error_log)
 
 def test_components_connectors_and_figure7_connections(ssd_root):
     comps = ssd_root.findall("ssd:System/ssd:Elements/ssd:Component", NS)
@@ -139,21 +152,23 @@ def test_components_connectors_and_figure7_connections(ssd_root):
     for c in comps:
         assert c.get("type") == "application/x-fmu-sharedlibrary"
         conns = {
-            x.get("name"): x.get("kind")
+            x.get("name"): (x.get("kind"), "Real" if x.find("ssc:Real", NS) is not None else
+                            "Integer" if x.find("ssc:Integer", NS) is not None else None)
             for x in c.findall("ssd:Connectors/ssd:Connector", NS)
-            if x.find("ssc:Real", NS) is not None
         }
         assert len(conns) == len(c.findall("ssd:Connectors/ssd:Connector", NS))
-        if c.get("name") == "plant":
-            want = {**{n: "output" for n in measured()}, **{n: "input" for n in names("tau", 6)}}
-        else:
-            want = {**{n: "input" for n in measured()}, **{n: "output" for n in names("tau", 6)}}
+        out, inp = ("output", "input") if c.get("name") == "plant" else ("input", "output")
+        want = {
+            **{n: (out, "Real") for n in measured()},
+            **{n: (out, "Integer") for n in CONTRACT},
+            **{n: (inp, "Real") for n in names("tau", 6)},
+        }
         assert conns == want
     got = {
         (x.get("startElement"), x.get("startConnector"), x.get("endElement"), x.get("endConnector"))
         for x in ssd_root.findall("ssd:System/ssd:Connections/ssd:Connection", NS)
     }
-    want = {("plant", n, "controller", n) for n in measured()} | {
+    want = {("plant", n, "controller", n) for n in measured() + CONTRACT} | {
         ("controller", n, "plant", n) for n in names("tau", 6)
     }
     assert got == want
@@ -163,18 +178,41 @@ def test_components_connectors_and_figure7_connections(ssd_root):
     assert float(algo.get("baseStepSize")) == 1e-3
 
 
-def test_parameter_sets_are_the_fmu_defaults(ssd_root, fmus):
+def _robot_set(ssp):
+    from lxml import etree
+
+    with zipfile.ZipFile(ssp) as z:
+        return etree.fromstring(z.read(ROBOT_SSV))
+
+
+def _set_values(param_set):
+    got = {}
+    for p in param_set.findall("ssv:Parameters/ssv:Parameter", NS):
+        (val,) = list(p)
+        got[p.get("name")] = (val.tag.split("}")[1], val.get("value"))
+    return got
+
+
+def test_parameter_sets_are_the_fmu_defaults(ssd_root, fmus, ssp):
     from fmpy import read_model_description
 
+    robot = _set_values(_robot_set(ssp))
+    mds = {k: read_model_description(str(fmus / f"{m}.fmu")) for k, m in MODELS.items()}
+    both = {v.name for v in mds["plant"].modelVariables if v.causality == "parameter"} & {
+        v.name for v in mds["controller"].modelVariables if v.causality == "parameter"
+    }
+    assert set(robot) == both and len(both) == 22, "the shared set is every parameter both FMUs have"
     for comp in ssd_root.findall("ssd:System/ssd:Elements/ssd:Component", NS):
-        md = read_model_description(str(fmus / f"{MODELS[comp.get('name')]}.fmu"))
+        md = mds[comp.get("name")]
         params = {v.name: v for v in md.modelVariables if v.causality == "parameter"}
-        sets = comp.findall("ssd:ParameterBindings/ssd:ParameterBinding/ssd:ParameterValues/ssv:ParameterSet", NS)
+        bindings = comp.findall("ssd:ParameterBindings/ssd:ParameterBinding", NS)
+        # first the FMU's own set (the one libcosim applies), then the shared robot set
+        assert [b.get("source") for b in bindings] == [None, ROBOT_SSV]
+        sets = bindings[0].findall("ssd:ParameterValues/ssv:ParameterSet", NS)
         assert len(sets) == 1
-        got = {}
-        for p in sets[0].findall("ssv:Parameters/ssv:Parameter", NS):
-            (val,) = list(p)
-            got[p.get("name")] = (val.tag.split("}")[1], val.get("value"))
+        own = _set_values(sets[0])
+        assert not set(own) & set(robot)
+        got = {**own, **robot}
         assert set(got) == set(params), "every parameter, no other name"
         for n, (kind, lit) in got.items():
             v = params[n]
@@ -186,6 +224,7 @@ def test_parameter_sets_are_the_fmu_defaults(ssd_root, fmus):
             else:
                 assert lit == v.start, n
     # the paper's values the scenario is about
+    assert float(robot["rod.E"][1]) == 1.05e11 and float(robot["theta_reg"][1]) == 1e-3
     plant = dict(_param_values(ssd_root, "plant"))
     ctrl = dict(_param_values(ssd_root, "controller"))
     assert plant["solver"] == "4" and float(plant["h_max"]) == 1e-3
