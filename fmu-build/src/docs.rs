@@ -74,6 +74,70 @@ fn row(out: &mut String, cells: &[String]) {
 }
 
 /// The documentation page of `md`.
+/// The section on connecting the plant and the controller: the parameter
+/// contract and the initial dependencies (for an FMU with `contract.*`
+/// variables).
+fn connecting(h: &mut String, md: &ModelDescription) {
+    use spacerobot::fmus::contract::{GROUPS, INTEGRATOR};
+    let Some(first) = md.variable_by_name(GROUPS[0].name) else {
+        return;
+    };
+    let plant = first.causality == model_description::Causality::Output;
+    h.push_str("<h2>Connecting the FMUs: the parameter contract</h2>\n");
+    h.push_str(
+        "<p>Connect every plant output to the controller input of the same name \
+         (<code>q</code>, <code>qd</code>, <code>base.*</code>, <code>ee.*</code>, and the Integers \
+         <code>contract.*</code>) and the controller's <code>tau</code> to the plant's. The controller's \
+         model uses the robot parameters both FMUs have (same names, same defaults); the plant publishes \
+         a fingerprint of each group of them, and the controller compares it with its own:</p>\n<table>\n\
+         <tr><th>Integer</th><th>Parameters (equal in both FMUs)</th></tr>\n",
+    );
+    for g in &GROUPS {
+        let _ = writeln!(
+            h,
+            "<tr><th><code>{}</code></th><td>{}: <code>{}</code></td></tr>",
+            g.name,
+            esc(g.what),
+            esc(&g.params.join(", "))
+        );
+    }
+    let _ = writeln!(
+        h,
+        "<tr><th><code>{INTEGRATOR}</code></th><td>the plant's integrator class: 1 explicit Euler \
+         (<code>solver = 1</code>), 2 accurate (<code>solver</code> 2, 3, 4)</td></tr>\n</table>"
+    );
+    h.push_str(
+        "<p>A fingerprint is FNV-1a 64 over the group's name and the exact bits of its values \
+         (<code>-0.0</code> as <code>0.0</code>), folded to a non-zero 32-bit integer; 0 means \
+         \u{201c}not checked\u{201d}. ",
+    );
+    if plant {
+        h.push_str(
+            "This plant computes them from its parameters (<code>initial=\"calculated\"</code>, \
+             readable in Initialization Mode).</p>\n",
+        );
+    } else {
+        h.push_str(
+            "At every <code>fmi2DoStep</code> (so first at its first sample) the controller \
+             compares each non-zero <code>contract.*</code> input with its own fingerprint: a \
+             mismatch is <code>fmi2Error</code>, and the message names the group and the \
+             parameters to make equal, with this controller's values. An explicit Euler plant \
+             (<code>contract.integrator = 1</code>) with <code>ctrl.zoh_comp = true</code> is an error \
+             too (set <code>ctrl.zoh_comp = false</code>, the paper's scheme). \
+             <code>ctrl.check_params = false</code> turns the check off for deliberate model-error \
+             studies. Inputs left at 0 are not checked.</p>\n",
+        );
+    }
+    h.push_str(
+        "<p>The <code>InitialUnknowns</code> list each output's exact dependencies on the inputs and \
+         the exact parameters. The plant's initial outputs depend on its start parameters \
+         (<code>q_start</code>, ...) and robot parameters, not on <code>tau</code>; only \
+         <code>qdd</code> depends on <code>tau</code> and <code>d</code>. The controller's initial \
+         outputs depend on its measured inputs and its parameters, never on <code>contract.*</code>, so \
+         a master sees no algebraic loop at initialization.</p>\n",
+    );
+}
+
 pub fn index_html(md: &ModelDescription) -> String {
     let cs = &md.co_simulation;
     let id = esc(&cs.model_identifier);
@@ -146,6 +210,8 @@ pub fn index_html(md: &ModelDescription) -> String {
         let _ = writeln!(h, "<tr><th>{k}</th><td>{v}</td></tr>");
     }
     h.push_str("</table>\n");
+
+    connecting(&mut h, md);
 
     let _ = writeln!(h, "<h2>Variables ({})</h2>", md.variables.len());
     h.push_str(

@@ -142,6 +142,26 @@ fn stale_guid_is_rejected() {
 }
 
 #[test]
+fn documentation_of_both_fmus_explains_the_parameter_contract() {
+    for (id, own) in [
+        ("ContinuumSpaceRobot", "computes them from its parameters"),
+        ("ExplicitTimeController", "ctrl.check_params = false"),
+    ] {
+        let md = fmu_build::fmu::registered(id).unwrap();
+        let html = index_html(md);
+        assert!(html.contains("Connecting the FMUs: the parameter contract"), "{id}");
+        for want in ["contract.stiffness", "rod.E, rod.Ixx", "contract.integrator", "InitialUnknowns", own] {
+            assert!(html.contains(want), "{id}: {want}");
+        }
+        assert_eq!(
+            html.matches("<tr><td>").count(),
+            md.variables.len() + md.units.len() + md.log_categories.len(),
+            "{id}"
+        );
+    }
+}
+
+#[test]
 fn documentation_lists_variables_units_and_paper() {
     let md = sample();
     let html = index_html(&md);
