@@ -196,6 +196,48 @@ impl Slave {
             .map_err(|e| self.failed(format!("fmi2SetInteger: {e:?}")))
     }
 
+    /// Value references and kinds of Real or Integer variables (for tables
+    /// of numbers, [`Slave::get_numbers`] / [`Slave::set_numbers`]).
+    pub fn number_vrs(&self, names: &[String]) -> Result<Vec<(u32, bool)>, String> {
+        names
+            .iter()
+            .map(|n| match self.var(n)? {
+                (vr, Kind::Real) => Ok((vr, false)),
+                (vr, Kind::Integer) => Ok((vr, true)),
+                _ => Err(format!("{}: {n} is not a Real or an Integer", self.name)),
+            })
+            .collect()
+    }
+
+    /// Reads Real and Integer variables as numbers.
+    pub fn get_numbers(&mut self, vrs: &[(u32, bool)], out: &mut [f64]) -> Result<(), String> {
+        for ((vr, int), o) in vrs.iter().zip(out.iter_mut()) {
+            if *int {
+                let mut x = [0];
+                self.get_integers(&[*vr], &mut x)?;
+                *o = f64::from(x[0]);
+            } else {
+                let mut x = [0.0];
+                self.get_reals(&[*vr], &mut x)?;
+                *o = x[0];
+            }
+        }
+        Ok(())
+    }
+
+    /// Sets Real and Integer variables from numbers (Integers rounded: a
+    /// table interpolated between equal Integers may be off in the last bit).
+    pub fn set_numbers(&mut self, vrs: &[(u32, bool)], vals: &[f64]) -> Result<(), String> {
+        for ((vr, int), v) in vrs.iter().zip(vals) {
+            if *int {
+                self.set_integers(&[*vr], &[v.round() as i32])?;
+            } else {
+                self.set_reals(&[*vr], &[*v])?;
+            }
+        }
+        Ok(())
+    }
+
     /// Sets a parameter or input by name, converting `value` to its type.
     pub fn set(&mut self, name: &str, value: f64) -> Result<(), String> {
         let (vr, kind) = self.var(name)?;

@@ -109,13 +109,13 @@ pub fn simulate_with_inputs(
     record_every: usize,
 ) -> Result<Table, String> {
     let mut s = Slave::load(fmu, "crosscheck")?;
-    let in_vr = s.real_vrs(&inputs.names)?;
-    let out_vr = s.real_vrs(outputs)?;
+    let in_vr = s.number_vrs(&inputs.names)?;
+    let out_vr = s.number_vrs(outputs)?;
     let mut u = vec![0.0; in_vr.len()];
     let mut y = vec![0.0; out_vr.len()];
     s.initialize(START, STOP, &[])?;
     interpolate(&inputs.time, &inputs.rows, START, &mut u);
-    s.set_reals(&in_vr, &u)?;
+    s.set_numbers(&in_vr, &u)?;
     s.exit_initialization()?;
     let mut res = Table {
         names: outputs.to_vec(),
@@ -123,17 +123,17 @@ pub fn simulate_with_inputs(
     };
     let n = ((STOP - START) / STEP).round() as usize;
     let mut time = START;
-    s.get_reals(&out_vr, &mut y)?;
+    s.get_numbers(&out_vr, &mut y)?;
     res.time.push(time);
     res.rows.push(y.clone());
     for k in 0..n {
         let next = START + (k + 1) as f64 * STEP;
         interpolate(&inputs.time, &inputs.rows, time, &mut u);
-        s.set_reals(&in_vr, &u)?;
+        s.set_numbers(&in_vr, &u)?;
         s.do_step(time, next - time)?;
         time = next;
         if (k + 1) % record_every == 0 || k + 1 == n {
-            s.get_reals(&out_vr, &mut y)?;
+            s.get_numbers(&out_vr, &mut y)?;
             res.time.push(time);
             res.rows.push(y.clone());
         }
@@ -208,12 +208,17 @@ pub fn controller_inputs(
     ctrl: &ModelDescription,
 ) -> Result<Table, String> {
     let measured = Coupled::measured_names();
+    let contract = crate::cosim::contract_names();
     let inputs = names_of(ctrl, Causality::Input);
-    // where each controller input stands among the measured signals
+    // where each controller input stands among the measured signals, then
+    // the parameter contract's Integers
     let mut at = Vec::with_capacity(inputs.len());
     for n in &inputs {
         match measured.iter().position(|m| m == n) {
             Some(i) => at.push(i),
+            None if contract.contains(n) => {
+                at.push(measured.len() + contract.iter().position(|c| c == n).unwrap_or(0))
+            }
             None => {
                 return Err(format!(
                     "controller input {n} is not a measured plant output"
@@ -232,7 +237,13 @@ pub fn controller_inputs(
         lp.exchange()?;
         if k % KNOT_EVERY == 0 {
             t.time.push(time);
-            t.rows.push(at.iter().map(|&i| lp.measured[i]).collect());
+            let signals: Vec<f64> = lp
+                .measured
+                .iter()
+                .copied()
+                .chain(lp.contract.iter().map(|&c| f64::from(c)))
+                .collect();
+            t.rows.push(at.iter().map(|&i| signals[i]).collect());
         }
         if k == n {
             break;

@@ -52,7 +52,7 @@ class Slave:
         md, unzipdir = plant
         self.md = md
         self.vr = {v.name: v.valueReference for v in md.modelVariables}
-        self.outputs = [v.valueReference for v in md.modelVariables if v.causality == "output"]
+        self.outputs = [v.valueReference for v in md.modelVariables if v.causality == "output" and v.type == "Real"]
         self.log = LogRecorder()
         self.messages = self.log.messages  # (status, category, text)
         self.fmu = FMU2Slave(
