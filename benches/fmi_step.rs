@@ -112,22 +112,22 @@ impl Api {
     fn in_process() -> Api {
         use spacerobot::fmi::abi;
         macro_rules! f {
-            ($f:path) => {
+            ($f:path, $t:ty) => {
                 // SAFETY: the same C signature as the alias (the abi's own
                 // pointer and enum types are these C types)
-                unsafe { std::mem::transmute::<*const (), _>($f as *const ()) }
+                unsafe { std::mem::transmute::<*const (), $t>($f as *const ()) }
             };
         }
         Api {
-            instantiate: f!(abi::fmi2Instantiate),
-            setup: f!(abi::fmi2SetupExperiment),
-            enter: f!(abi::fmi2EnterInitializationMode),
-            exit: f!(abi::fmi2ExitInitializationMode),
-            terminate: f!(abi::fmi2Terminate),
-            get_real: f!(abi::fmi2GetReal),
-            set_real: f!(abi::fmi2SetReal),
-            do_step: f!(abi::fmi2DoStep),
-            free_instance: f!(abi::fmi2FreeInstance),
+            instantiate: f!(abi::fmi2Instantiate, Instantiate),
+            setup: f!(abi::fmi2SetupExperiment, SetupExperiment),
+            enter: f!(abi::fmi2EnterInitializationMode, OneArg),
+            exit: f!(abi::fmi2ExitInitializationMode, OneArg),
+            terminate: f!(abi::fmi2Terminate, OneArg),
+            get_real: f!(abi::fmi2GetReal, GetSetReal),
+            set_real: f!(abi::fmi2SetReal, SetReal),
+            do_step: f!(abi::fmi2DoStep, DoStep),
+            free_instance: f!(abi::fmi2FreeInstance, FreeInstance),
             _lib: None,
         }
     }

@@ -31,6 +31,13 @@ fi
 section "Build FMUs (fmu-build build)"
 cargo run --release -p fmu-build -- build
 
+section "Lints (cargo clippy --workspace --all-targets -- -D warnings)"
+if cargo clippy --version >/dev/null 2>&1; then
+    cargo clippy -q --workspace --all-targets -- -D warnings
+else
+    echo "cargo clippy is not installed with this toolchain: lints skipped"
+fi
+
 section "Rust tests (cargo test --workspace)"
 cargo test --workspace
 

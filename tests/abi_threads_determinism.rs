@@ -80,9 +80,9 @@ fn concurrent_instances_match_sequential_ones() {
             .collect();
         let vrs = real_inputs(fmu);
         for n in 0..STEPS {
-            for (s, i) in insts.iter_mut().enumerate() {
+            for (s, (i, seq)) in insts.iter_mut().zip(&sequential).enumerate() {
                 assert!(
-                    advance(i, s, n, &vrs) == sequential[s][n],
+                    advance(i, s, n, &vrs) == seq[n],
                     "{}: interleaved instance {s} step {n}",
                     fmu.id
                 );

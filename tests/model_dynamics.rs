@@ -286,9 +286,12 @@ fn energy_is_conserved_through_straight_with_adaptive_integrator() {
     assert!(worst < 1e-8, "relative energy drift {worst:e}");
 }
 
+/// A change of the parameters and the error it must give.
+type BadCase = (Box<dyn Fn(&mut Params)>, ParamError);
+
 #[test]
 fn bad_parameters_are_typed_errors() {
-    let cases: Vec<(Box<dyn Fn(&mut Params)>, ParamError)> = vec![
+    let cases: Vec<BadCase> = vec![
         (
             Box::new(|p| p.base_mass = f64::NAN),
             ParamError::NotFinite {

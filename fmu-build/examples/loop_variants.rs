@@ -22,13 +22,16 @@ fn series(v: &[(String, Vec<f64>)]) -> Vec<Series<'_>> {
         .collect()
 }
 
+/// A setting: its name, plant parameters, controller parameters.
+type Variant = (&'static str, Vec<(&'static str, f64)>, Vec<(&'static str, f64)>);
+
 fn main() {
     let dir = PathBuf::from("target/fmu");
     let t_end: f64 = std::env::args()
         .nth(1)
         .and_then(|s| s.parse().ok())
         .unwrap_or(15.0);
-    let variants: [(&str, Vec<(&str, f64)>, Vec<(&str, f64)>); 5] = [
+    let variants: [Variant; 5] = [
         (
             "paper: Euler 1 ms, no zoh_comp",
             vec![("solver", 1.0)],

@@ -193,37 +193,6 @@ pub fn main(args: Vec<String>) -> i32 {
     }
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    fn s(v: &[&str]) -> Vec<String> {
-        v.iter().map(|x| x.to_string()).collect()
-    }
-
-    #[test]
-    fn parses_options() {
-        let o = parse_opts(
-            &s(&["--out", "d", "--profile=dev"]),
-            &["--out", "--profile"],
-        )
-        .unwrap();
-        assert_eq!(o.out, Some(PathBuf::from("d")));
-        assert_eq!(o.profile.as_deref(), Some("dev"));
-        assert!(parse_opts(&s(&["--so", "x"]), &["--out"]).is_err());
-        assert!(parse_opts(&s(&["--out"]), &["--out"]).is_err());
-        assert!(parse_opts(&s(&["stray"]), &["--out"]).is_err());
-    }
-
-    #[test]
-    fn unknown_command_fails() {
-        assert_eq!(main(s(&["frobnicate"])), 1);
-        assert_eq!(main(vec![]), 2);
-        assert_eq!(main(s(&["help"])), 0);
-        assert_eq!(main(s(&["loop", "--help"])), 0);
-    }
-}
-
 /// `loop`: the closed loop with parameter overrides, for scripts and tests.
 fn loop_cmd(args: &[String]) -> Result<(), String> {
     use crate::cosim::{run_loop, write_csv, LoopSpec};
@@ -277,4 +246,35 @@ fn loop_cmd(args: &[String]) -> Result<(), String> {
         println!("wrote {}", p.display());
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn s(v: &[&str]) -> Vec<String> {
+        v.iter().map(|x| x.to_string()).collect()
+    }
+
+    #[test]
+    fn parses_options() {
+        let o = parse_opts(
+            &s(&["--out", "d", "--profile=dev"]),
+            &["--out", "--profile"],
+        )
+        .unwrap();
+        assert_eq!(o.out, Some(PathBuf::from("d")));
+        assert_eq!(o.profile.as_deref(), Some("dev"));
+        assert!(parse_opts(&s(&["--so", "x"]), &["--out"]).is_err());
+        assert!(parse_opts(&s(&["--out"]), &["--out"]).is_err());
+        assert!(parse_opts(&s(&["stray"]), &["--out"]).is_err());
+    }
+
+    #[test]
+    fn unknown_command_fails() {
+        assert_eq!(main(s(&["frobnicate"])), 1);
+        assert_eq!(main(vec![]), 2);
+        assert_eq!(main(s(&["help"])), 0);
+        assert_eq!(main(s(&["loop", "--help"])), 0);
+    }
 }

@@ -187,7 +187,7 @@ pub fn plant_inputs(md: &ModelDescription) -> Result<Table, String> {
                 // theta joints (even): bend by up to 0.05 (segment) rad more
                 Some(i) if i % 2 == 0 => k * (q0[i - 1] + 0.025 * (i / 2) as f64 * ramp),
                 // phi joints (odd): a tenth of a N m, the closed loop's order
-                Some(i) => 0.05 * ((i + 1) / 2) as f64 * ramp,
+                Some(i) => 0.05 * i.div_ceil(2) as f64 * ramp,
                 None if n.starts_with("d[") => 0.0,
                 None => return Err(format!("plant input {n}: no profile defined")),
             };

@@ -130,7 +130,7 @@ pub fn metrics(r: &LoopResult) -> Metrics {
 
 /// First time after which `e` stays below `bound` (None if it ends above).
 pub fn settle_time(t: &[f64], e: &[f64], bound: f64) -> Option<f64> {
-    match e.iter().rposition(|v| !(*v < bound)) {
+    match e.iter().rposition(|v| v.is_nan() || *v >= bound) {
         None => t.first().copied(),
         Some(i) if i + 1 < t.len() => Some(t[i + 1]),
         _ => None,
@@ -227,7 +227,7 @@ pub fn main_job(fmu_dir: &Path, out: &Path) -> Result<(), String> {
                 .collect();
             eprint!("\r  [{bar}] {pct:3}%  t = {t:6.3} s");
             let _ = std::io::stderr().flush();
-        } else if pct % 10 == 0 {
+        } else if pct.is_multiple_of(10) {
             eprintln!("  {pct:3}%  t = {t:6.3} s");
         }
     })?;

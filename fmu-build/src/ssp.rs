@@ -321,7 +321,7 @@ pub fn ssd_xml(
 pub fn ssp_entries(fmu_dir: &Path) -> Result<Vec<ArchiveEntry>, String> {
     let plant = registered(PLANT_MODEL)?;
     let ctrl = registered(CONTROLLER_MODEL)?;
-    let ex = plant.default_experiment.clone().unwrap_or_default();
+    let ex = plant.default_experiment.unwrap_or_default();
     let step = ex.step_size.unwrap_or(1e-3);
     let stop = ex.stop_time.unwrap_or(15.0);
     let mut entries = vec![

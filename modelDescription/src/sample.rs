@@ -61,8 +61,8 @@ pub fn sample() -> ModelDescription {
     } = &mut angle.var_type
     {
         *display_unit = Some("deg".into());
-        *min = Some(-3.141592653589793);
-        *max = Some(3.141592653589793);
+        *min = Some(-std::f64::consts::PI);
+        *max = Some(std::f64::consts::PI);
     }
     let mut stiffness = real("E", 1, Parameter, Fixed, Exact, Some("Pa"), Some(1.05e11));
     stiffness.description = "Young's modulus".into();

@@ -541,6 +541,9 @@ struct Kin {
     model_r: Matrix3<f64>,
 }
 
+/// One memoized evaluation: state, time, pose fed back, result.
+type MemoEntry = (PlanState, f64, Option<Pose>, Eval);
+
 /// The joint-path planner (module doc). `Clone` snapshots it completely.
 #[derive(Clone, Debug)]
 pub struct Planner {
@@ -553,7 +556,7 @@ pub struct Planner {
     /// communication step evaluates the same point in `outputs_at` and in
     /// `advance`, and the look-ahead point again at the next step. A pure
     /// memo: results are bit-identical with or without it.
-    memo: [Option<(PlanState, f64, Option<Pose>, Eval)>; 2],
+    memo: [Option<MemoEntry>; 2],
     /// The model quantities of the last state evaluated: the look-ahead
     /// state is the next point's state (a pure memo, like `memo`).
     kin_memo: Option<(PlanState, Kin)>,
@@ -868,7 +871,7 @@ impl Planner {
         let (mut st, inputs, traj) = self.state.ok_or(PlannerError::NotInitialized)?;
         let fb = self.params.feedback == Feedback::Measured;
         let needed = (h / self.params.h_max - 1e-9).ceil().max(1.0);
-        if !(needed <= MAX_INTERNAL_STEPS as f64) {
+        if needed.is_nan() || needed > MAX_INTERNAL_STEPS as f64 {
             return Err(PlannerError::Param(
                 "plan.h_max (internal steps per communication step)",
                 needed,

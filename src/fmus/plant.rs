@@ -235,7 +235,7 @@ fn build() -> (ModelDescription, PlantVrs) {
                 vec![]
             }
         },
-        |vr| initial(vr),
+        initial,
     );
     let mut md = t.into_description(
         MODEL_IDENTIFIER,

@@ -342,7 +342,7 @@ fn first_step_size(
     default: f64,
 ) -> Result<f64, IntegrationError> {
     let needed = (h / settings.h_max - 1e-9).ceil();
-    if !(needed <= settings.max_steps as f64) {
+    if needed.is_nan() || needed > settings.max_steps as f64 {
         return Err(IntegrationError::TooManySteps {
             needed,
             max_steps: settings.max_steps,
@@ -411,9 +411,10 @@ fn project_momentum(data: &Data, y: &State, p: &Vector3<f64>, l: &Vector3<f64>) 
     }
 }
 
-/// Advances `y` from `t` over `h`. `h_adapt` carries the adaptive method's
-/// step-size proposal from call to call (ignored by fixed-step methods; `0`
-/// lets it choose). On error `y` and `h_adapt` are unchanged.
+/// Advances `y` from `t` over `h`. `h_adapt` carries the error-controlled
+/// methods' step-size proposal from call to call (ignored by fixed-step
+/// methods; `0` lets them choose). On error `y` and `h_adapt` are unchanged.
+#[allow(clippy::too_many_arguments)]
 pub fn integrate(
     model: &Model,
     data: &mut Data,
@@ -432,7 +433,7 @@ pub fn integrate(
     match settings.solver {
         Solver::Euler | Solver::Rk4 => {
             let needed = (h / settings.h_max - 1e-9).ceil().max(1.0);
-            if !(needed <= settings.max_steps as f64) {
+            if needed.is_nan() || needed > settings.max_steps as f64 {
                 return Err(IntegrationError::TooManySteps {
                     needed,
                     max_steps: settings.max_steps,
@@ -473,9 +474,8 @@ pub fn integrate(
                     stats.steps += 1;
                     let fac = grow_factor(err);
                     let hn = (hs * fac).min(settings.h_max);
-                    if !last {
-                        proposal = hn;
-                    } else if hs >= 0.5 * hc {
+                    // a short last step does not set the next call's first step
+                    if !last || hs >= 0.5 * hc {
                         proposal = hn;
                     }
                     hc = hn;

@@ -244,8 +244,8 @@ mod tests {
         for &w in &[0.3, 0.7, 0.999999, 1.0, 1.000001, 2.0, 9.8] {
             let f = series_fns(w);
             let c = closed(w);
-            for k in 0..3 {
-                assert!((f.c[k] - c[k]).abs() < 1e-14, "w={w} k={k}");
+            for (k, (a, b)) in f.c.iter().zip(c.iter()).enumerate() {
+                assert!((a - b).abs() < 1e-14, "w={w} k={k}");
             }
             // derivatives against central differences of the values
             let h = 1e-5;
