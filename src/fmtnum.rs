@@ -85,7 +85,11 @@ mod tests {
         while x.is_finite() {
             for v in [x, -x, x * 3.0, x / 7.0] {
                 let text = s(v);
-                assert_eq!(text.parse::<f64>().unwrap().to_bits(), v.to_bits(), "{text}");
+                assert_eq!(
+                    text.parse::<f64>().unwrap().to_bits(),
+                    v.to_bits(),
+                    "{text}"
+                );
             }
             x *= 10.0;
         }

@@ -836,10 +836,15 @@ fn divergence_is_never_ok() {
                 status_name(s)
             );
             let mut last = f64::NAN;
-            let st = unsafe { (fmu.fns().fmi2GetRealStatus)(i.c, abi::LAST_SUCCESSFUL_TIME, &mut last) };
+            let st =
+                unsafe { (fmu.fns().fmi2GetRealStatus)(i.c, abi::LAST_SUCCESSFUL_TIME, &mut last) };
             assert_eq!(st, OK, "{ctx}: fmi2GetRealStatus");
             assert_eq!(last, i.t, "{ctx}: last successful time");
-            let lines: Vec<_> = i.lines().into_iter().filter(|l| l.status == abi::DISCARD).collect();
+            let lines: Vec<_> = i
+                .lines()
+                .into_iter()
+                .filter(|l| l.status == abi::DISCARD)
+                .collect();
             assert_eq!(lines.len(), 1, "{ctx}: {lines:?}");
             assert!(
                 lines[0].message.starts_with("fmi2DoStep:")
@@ -876,7 +881,11 @@ fn divergence_is_never_ok() {
             fmu.id,
             status_name(s)
         );
-        let lines: Vec<_> = i.lines().into_iter().filter(|l| l.status == abi::DISCARD).collect();
+        let lines: Vec<_> = i
+            .lines()
+            .into_iter()
+            .filter(|l| l.status == abi::DISCARD)
+            .collect();
         assert!(
             lines.len() == 1 && lines[0].message.contains("collapse"),
             "{lines:?}"

@@ -81,8 +81,9 @@ fn a_plain_logger_gets_the_text_with_percent_and_hash_doubled() {
         );
         assert!(l.format_ok, "{}: argument {:?}", fmu.id, l.raw);
         assert!(
-            l.message
-                .starts_with(&format!("fmi2SetDebugLogging: unknown log category \"{name}\"")),
+            l.message.starts_with(&format!(
+                "fmi2SetDebugLogging: unknown log category \"{name}\""
+            )),
             "{}: {:?}",
             fmu.id,
             l.message
@@ -110,7 +111,11 @@ fn every_error_says_where_the_instance_stands_and_how_to_go_on() {
 
         assert_eq!(i.exit_init(), ERROR);
         let m = one_error(&i, "fmi2ExitInitializationMode in instantiated");
-        assert!(m.contains("only in initializationMode"), "{}: {m:?}", fmu.id);
+        assert!(
+            m.contains("only in initializationMode"),
+            "{}: {m:?}",
+            fmu.id
+        );
         in_error_then_reset(&mut i, "fmi2ExitInitializationMode in instantiated");
 
         let (s, _) = i.get_reals(&[999_999]);
@@ -155,7 +160,11 @@ fn model_messages_show_values_in_shortest_form() {
     for fmu in abi::fmus() {
         for (name, value, needle) in [
             ("tol", 1e300, "parameter tol = 1e300 must be in (0, 1)"),
-            ("h_max", -1e-300, "parameter h_max = -1e-300 must be positive"),
+            (
+                "h_max",
+                -1e-300,
+                "parameter h_max = -1e-300 must be positive",
+            ),
             ("ctrl.m", 1e300, "parameter ctrl.m = 1e300 must be in"),
         ] {
             if fmu.var(name).is_none() {
@@ -180,7 +189,10 @@ fn model_messages_show_values_in_shortest_form() {
 /// solver, and what to try.
 #[test]
 fn a_failed_plant_step_says_what_to_try() {
-    let plants: Vec<&Fmu> = abi::fmus().iter().filter(|f| f.var("solver").is_some()).collect();
+    let plants: Vec<&Fmu> = abi::fmus()
+        .iter()
+        .filter(|f| f.var("solver").is_some())
+        .collect();
     assert!(!plants.is_empty());
     for fmu in plants {
         let mut i = fmu.initialized("diverge", &[("solver", 1.0), ("h_max", 1e-2)]);
@@ -193,10 +205,22 @@ fn a_failed_plant_step_says_what_to_try() {
                 break;
             }
         }
-        assert!(failed, "{}: 2000 steps of Euler at 1e6 N m did not fail", fmu.id);
-        let lines: Vec<_> = i.lines().into_iter().filter(|l| l.status == abi::DISCARD).collect();
+        assert!(
+            failed,
+            "{}: 2000 steps of Euler at 1e6 N m did not fail",
+            fmu.id
+        );
+        let lines: Vec<_> = i
+            .lines()
+            .into_iter()
+            .filter(|l| l.status == abi::DISCARD)
+            .collect();
         assert_eq!(lines.len(), 1, "{}: {lines:#?}", fmu.id);
-        assert!(lines[0].format_ok, "{}: argument {:?}", fmu.id, lines[0].raw);
+        assert!(
+            lines[0].format_ok,
+            "{}: argument {:?}",
+            fmu.id, lines[0].raw
+        );
         let m = lines[0].message.clone();
         eprintln!("{}: {m}", fmu.id);
         for needle in [

@@ -20,7 +20,11 @@ fn defaults() -> Settings {
         VarType::Integer { start, .. } => start.unwrap() as f64,
         VarType::Boolean { start, .. } => start.unwrap() as i32 as f64,
     };
-    assert_eq!(start("solver"), 4.0, "the default integrator is the modal method");
+    assert_eq!(
+        start("solver"),
+        4.0,
+        "the default integrator is the modal method"
+    );
     Settings {
         solver: Solver::Modal,
         h_max: start("h_max"),
@@ -44,7 +48,11 @@ fn held(h: f64, t_end: f64) {
     assert!(de <= 1e-7, "end effector {de:e} m from the converged run");
     assert!(r.p_max <= 1e-8, "|P| = {:e}", r.p_max);
     // the converged run itself keeps the momentum: the comparison is fair
-    assert!(reference.p_max <= 1e-8, "reference |P| = {:e}", reference.p_max);
+    assert!(
+        reference.p_max <= 1e-8,
+        "reference |P| = {:e}",
+        reference.p_max
+    );
 }
 
 #[test]
@@ -69,10 +77,12 @@ fn free_swing_keeps_energy_and_momentum_by_default() {
     assert!(r.energy_drift <= 1e-6, "energy drift {:e}", r.energy_drift);
     assert!(r.p_max <= 1e-6, "|P| = {:e}", r.p_max);
     // the swing is large: it passes through straight
-    let min_theta = r
-        .q
-        .iter()
-        .map(|q| q[1].min(q[3]).min(q[5]))
-        .fold(f64::INFINITY, f64::min);
-    assert!(min_theta < 0.1, "no large swing: smallest theta {min_theta}");
+    let min_theta =
+        r.q.iter()
+            .map(|q| q[1].min(q[3]).min(q[5]))
+            .fold(f64::INFINITY, f64::min);
+    assert!(
+        min_theta < 0.1,
+        "no large swing: smallest theta {min_theta}"
+    );
 }

@@ -23,7 +23,11 @@ fn series(v: &[(String, Vec<f64>)]) -> Vec<Series<'_>> {
 }
 
 /// A setting: its name, plant parameters, controller parameters.
-type Variant = (&'static str, Vec<(&'static str, f64)>, Vec<(&'static str, f64)>);
+type Variant = (
+    &'static str,
+    Vec<(&'static str, f64)>,
+    Vec<(&'static str, f64)>,
+);
 
 fn main() {
     let dir = PathBuf::from("target/fmu");

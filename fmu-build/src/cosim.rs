@@ -452,7 +452,14 @@ impl Coupled {
         plant_params: &[(String, f64)],
         controller_params: &[(String, f64)],
     ) -> Result<Self, String> {
-        Self::start_in_order(plant, controller, span, plant_params, controller_params, false)
+        Self::start_in_order(
+            plant,
+            controller,
+            span,
+            plant_params,
+            controller_params,
+            false,
+        )
     }
 
     /// Like [`Coupled::start`]; with `controller_first` the controller

@@ -149,8 +149,17 @@ fn documentation_of_both_fmus_explains_the_parameter_contract() {
     ] {
         let md = fmu_build::fmu::registered(id).unwrap();
         let html = index_html(md);
-        assert!(html.contains("Connecting the FMUs: the parameter contract"), "{id}");
-        for want in ["contract.stiffness", "rod.E, rod.Ixx", "contract.integrator", "InitialUnknowns", own] {
+        assert!(
+            html.contains("Connecting the FMUs: the parameter contract"),
+            "{id}"
+        );
+        for want in [
+            "contract.stiffness",
+            "rod.E, rod.Ixx",
+            "contract.integrator",
+            "InitialUnknowns",
+            own,
+        ] {
             assert!(html.contains(want), "{id}: {want}");
         }
         assert_eq!(

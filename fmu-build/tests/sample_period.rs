@@ -96,7 +96,10 @@ fn steps_between_sample_instants_do_not_change_the_loop() {
     };
     let d_ts = max_diff(&ms, &ts2);
     eprintln!("Ts = 0.5 ms instead: {d_ts:.3e} rad");
-    assert!(d_ts > 1e-7, "a different sample period gave the same loop: {d_ts:e}");
+    assert!(
+        d_ts > 1e-7,
+        "a different sample period gave the same loop: {d_ts:e}"
+    );
 }
 
 #[test]
@@ -127,7 +130,10 @@ fn steps_that_jump_over_sample_instants_still_run() {
 #[test]
 fn initialization_order_does_not_matter() {
     let dir = fmus();
-    let plant = [("q_start[2]".to_string(), 0.83), ("q_start[4]".to_string(), 0.78)];
+    let plant = [
+        ("q_start[2]".to_string(), 0.83),
+        ("q_start[4]".to_string(), 0.78),
+    ];
     let run = |controller_first: bool| {
         let mut lp = Coupled::start_in_order(
             &dir.join("ContinuumSpaceRobot.fmu"),

@@ -167,9 +167,7 @@ impl Instance {
             None => {
                 instantiate_failed(
                     &mut logger,
-                    format_args!(
-                        "fmuType {fmu_type} is not an fmi2Type (fmi2CoSimulation = 1)"
-                    ),
+                    format_args!("fmuType {fmu_type} is not an fmi2Type (fmi2CoSimulation = 1)"),
                 );
                 return None;
             }
@@ -253,7 +251,8 @@ impl Instance {
     #[cold]
     fn fail(&mut self, args: fmt::Arguments<'_>) -> Fmi2Status {
         self.layer.machine = MachineState::Error;
-        self.logger.error(format_args!("{args}; {ERROR_STATE_NEXT}"));
+        self.logger
+            .error(format_args!("{args}; {ERROR_STATE_NEXT}"));
         Fmi2Status::Error
     }
 

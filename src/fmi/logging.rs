@@ -21,9 +21,9 @@ use std::fmt::{self, Write as _};
 use model_description::LogCategory as LogCategoryDesc;
 
 use super::model::ModelLog;
-use crate::fmtnum::Num;
 use super::state::Func;
 use super::types::{fmi2CallbackLogger, fmi2ComponentEnvironment, Fmi2Status};
+use crate::fmtnum::Num;
 
 /// The log categories this layer emits (names as in `<LogCategories>`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]

@@ -1203,8 +1203,7 @@ impl FmuModel for Controller {
             run.planner
                 .load_state(&misc[PREV_END..PREV_END + STATE_LEN])
                 .map_err(|_| bad())?;
-            run.clock =
-                SampleClock::from_slice(&misc[PREV_END + STATE_LEN..]).ok_or_else(bad)?;
+            run.clock = SampleClock::from_slice(&misc[PREV_END + STATE_LEN..]).ok_or_else(bad)?;
             next.run = Some(Box::new(run));
         } else if misc.len() != 3 {
             return Err(bad());

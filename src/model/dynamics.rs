@@ -141,7 +141,9 @@ pub enum DynamicsError {
 impl std::fmt::Display for DynamicsError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.write_str(match self {
-            DynamicsError::SingularMass => "the mass matrix became singular (not positive definite)",
+            DynamicsError::SingularMass => {
+                "the mass matrix became singular (not positive definite)"
+            }
             DynamicsError::NonFinite => "the acceleration became NaN or infinite",
         })
     }

@@ -507,17 +507,7 @@ pub fn integrate(
             let mut modes = modal::modes(model, data, tc, &cur.configuration(), input)?;
             while tc < t_end {
                 let (hs, last) = next_step(&stats, settings, tc, t_end, hc)?;
-                let att = modal::step(
-                    model,
-                    data,
-                    tc,
-                    &cur,
-                    &f0,
-                    &modes,
-                    hs,
-                    settings.tol,
-                    input,
-                )?;
+                let att = modal::step(model, data, tc, &cur, &f0, &modes, hs, settings.tol, input)?;
                 stats.evaluations += att.evaluations;
                 let err = att.err;
                 if att.converged && err.is_finite() && err <= 1.0 {

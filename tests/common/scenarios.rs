@@ -68,8 +68,13 @@ pub fn run(
     );
     let mut nu = Vector12::zeros();
     compute_all(&model, &mut data, &cfg, &nu);
-    let v0 = base_velocity_for_momentum(&data, &Vector3::zeros(), &Vector3::zeros(), &Vector6::zeros())
-        .unwrap();
+    let v0 = base_velocity_for_momentum(
+        &data,
+        &Vector3::zeros(),
+        &Vector3::zeros(),
+        &Vector6::zeros(),
+    )
+    .unwrap();
     nu.fixed_rows_mut::<6>(0).copy_from(&v0);
     let mut y = State::new(&cfg, &nu);
     let mut phi_last = [0.8; 3];
@@ -102,11 +107,19 @@ pub fn run(
         let t = k as f64 * h;
         let tau_q = torque(&model, t);
         let pl = phi_last;
-        let mut input = |_: f64, c: &Configuration| {
-            joint_input(&c.x, &tau_q, &Vector6::zeros(), &pl, 1e-3)
-        };
+        let mut input =
+            |_: f64, c: &Configuration| joint_input(&c.x, &tau_q, &Vector6::zeros(), &pl, 1e-3);
         let start = Instant::now();
-        let stats = integrate(&model, &mut data, &mut y, t, h, settings, &mut h_adapt, &mut input)?;
+        let stats = integrate(
+            &model,
+            &mut data,
+            &mut y,
+            t,
+            h,
+            settings,
+            &mut h_adapt,
+            &mut input,
+        )?;
         rec.wall += start.elapsed().as_secs_f64();
         rec.evaluations += stats.evaluations;
         rec.steps += stats.steps;
@@ -143,11 +156,10 @@ pub fn distance(a: &Record, b: &Record) -> (f64, f64) {
             dq = dq.max(d.abs());
         }
     }
-    let de = a
-        .ee
-        .iter()
-        .zip(&b.ee)
-        .map(|(x, y)| (x - y).norm())
-        .fold(0.0, f64::max);
+    let de =
+        a.ee.iter()
+            .zip(&b.ee)
+            .map(|(x, y)| (x - y).norm())
+            .fold(0.0, f64::max);
     (dq, de)
 }
