@@ -331,7 +331,7 @@ FLOOR = 1e-9
 # ---------------------------------------------------------------------------
 # The Section 7 scenarios (shared by the section7_*.py scripts and results_table.py)
 
-#: The paper's scheme (MODEL-NOTES section 7): the plant integrated by the same
+#: The paper's scheme (docs/model.md section 7): the plant integrated by the same
 #: explicit Euler step as the loop (solver 1, h_max = 1 ms = communication step)
 #: and no zero-order-hold correction in the controller.
 PAPER_PLANT = {"solver": 1}

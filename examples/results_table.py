@@ -237,7 +237,7 @@ def verdicts(pf, tf, cf):
     pct = lambda a, b: f"{100 * (b - a) / b:.0f} %"  # noqa: E731
     first = et3["first"]
     lines = [
-        "| claim (paper, MODEL-NOTES section 5) | here | verdict |",
+        "| claim (paper, docs/model.md section 5) | here | verdict |",
         "|---|---|---|",
         f"| planning error converges within T_p = 5 s (Figs. 8, 13) | explicit-time from q(0) = 0.83: ‖e‖ "
         f"first below 1e-6 at {ts(first)} s; the closed form {et3['pred']:.3f} s holds without damping "
@@ -246,7 +246,7 @@ def verdicts(pf, tf, cf):
         "least squares is active "
         f"(about 6-8.7 s) and stays below 1e-6 m only from {ts(et3['stay'])} s | agree on the first "
         "convergence (within T_p); not on staying converged: DLS damping (eps = 0.01) leaves a residual along "
-        "the damped direction (MODEL-NOTES section 6) |",
+        "the damped direction (docs/model.md section 6) |",
         f"| feedback planners remove the error, DLS only keeps it (Figs. 8-9, 13-14) | final errors of the "
         f"feedback planners are {'all below' if fb_ok else 'NOT all below'} 1e-6 m / 1e-3 deg (explicit-time "
         f"{sig3(et['pos'])} m, {sig3(et['att'])} deg: damping is off at the end of the path, so each law reaches "
@@ -311,12 +311,12 @@ communication steps) from `target/fmu/ContinuumSpaceRobot.fmu` and
 (`tests/python/test_examples.py` regenerates it and compares byte for byte).
 Numbers: 3 significant digits; times to the millisecond.
 
-Settings: the paper's scheme (MODEL-NOTES section 7): plant `solver = 1`
+Settings: the paper's scheme (docs/model.md section 7): plant `solver = 1`
 (explicit Euler, `h_max` = 1 ms = the communication step), controller
 `ctrl.zoh_comp = false`; the disturbance is the plant's `dist.amp = 20`,
 `dist.seed = 1` (D = 20 (sin t + r), r uniform per joint per ms); robust term
 `ctrl.k = 45`, `ctrl.phi = 0.05` (defaults); all other parameters default
-(INTERFACE.md). `e` is the planner's pose error `[p - p_d; sigma]`,
+(docs/interface.md). `e` is the planner's pose error `[p - p_d; sigma]`,
 `‖q - q_d‖` wraps the phi entries to (-pi, pi], the shape error is
 `‖x(q) - x(q_d)‖` with `x = theta (cos phi, sin phi)` per segment (well
 defined where a segment is straight; phi is not). Settling: the first time
@@ -331,7 +331,7 @@ own kinematic model), inputs set to the plant FMU's outputs at q = 0.8 (no
 initial error) or q = 0.83 (the paper's initial error); the task is planned
 from q = 0.8 (`plan.q_start`). Peak joint speed is the planned `qd_d`. The
 closed form is the explicit-time settling time `T_p (‖e0‖^m - tol^m)/e_c^m`
-to tol = 1e-6 (MODEL-NOTES section 4).
+to tol = 1e-6 (docs/model.md section 4).
 
 {pt}
 
@@ -366,7 +366,7 @@ damping is active on about 6-8.7 s; after the damped region each feedback
 planner reaches its own numerical floor (explicit-time about 1e-13 m).
 Tracking in the paper's Euler loop cancels the stiffness exactly only up to
 the plant's Euler step in bending coordinates (not Euler in q), which leaves
-about 3e-7 rad while the arm moves (MODEL-NOTES section 7, tests/tracker.rs);
+about 3e-7 rad while the arm moves (docs/model.md section 7, tests/tracker.rs);
 with an accurate plant (RK4) a zero-order-hold correction is needed
 (`ctrl.zoh_comp`, not used here).
 """

@@ -104,7 +104,7 @@ fn outputs_follow_the_inputs_set_for_the_point() {
     let mut m = controller::instantiate();
     m.exit_initialization_mode(&mut Log::default()).unwrap();
     let tau0 = m.get_real(vr("tau[2]"));
-    // holding Table 2's bending takes about 7.4e3 N m (MODEL-NOTES.md section 6)
+    // holding Table 2's bending takes about 7.4e3 N m (docs/model.md section 6)
     assert!((tau0 - 7428.0).abs() < 50.0, "tau[2] = {tau0}");
     // before the first step the planner starts from the inputs; at the next
     // sample its state is fixed
@@ -176,7 +176,7 @@ fn serialized_state_continues_bit_identically() {
 /// With its own model (`plan.feedback = 0`), a constant desired pose and the
 /// Section 7.1 initial error (measured q = 0.83, desired pose from 0.8), the
 /// explicit-time planner's pose error reaches zero at the closed-form time
-/// `T_p (||e0||/e_c)^m` (MODEL-NOTES.md section 4) and, with damping off
+/// `T_p (||e0||/e_c)^m` (docs/model.md section 4) and, with damping off
 /// (`plan.eps = 0` here), is below 1e-6 there.
 #[test]
 fn own_model_planner_settles_at_the_explicit_time() {

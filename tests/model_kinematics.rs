@@ -1,4 +1,4 @@
-//! Kinematics of the robot model against MODEL-NOTES.md section 1 and finite differences.
+//! Kinematics of the robot model against docs/model.md section 1 and finite differences.
 
 use nalgebra::{UnitQuaternion, Vector3, Vector6};
 use spacerobot::model::coords::bending_from_paper;

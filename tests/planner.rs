@@ -1,4 +1,4 @@
-//! Planner tests (paper Section 5 and 7.1; MODEL-NOTES.md sections 4-7).
+//! Planner tests (paper Section 5 and 7.1; docs/model.md sections 4-7).
 //! Run with `--nocapture` to see every figure.
 
 mod common_control;
@@ -227,7 +227,7 @@ fn table2_methods() {
         let get = |m: i64| rows.iter().find(|r| r.0 == q0 && r.1 == m).unwrap();
         let (et, ft, pt, dls) = (get(1), get(2), get(5), get(4));
         // the explicit-time planner's joint speeds are the lowest of the
-        // finite-time-type planners (paper Fig. 10; MODEL-NOTES section 6)
+        // finite-time-type planners (paper Fig. 10; docs/model.md section 6)
         assert!(et.2 < ft.2, "q0 {q0}: ET {} vs FT {}", et.2, ft.2);
         assert!(et.2 < pt.2, "q0 {q0}: ET {} vs PT {}", et.2, pt.2);
         // DLS only keeps its error; the feedback planners remove it

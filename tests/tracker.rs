@@ -1,4 +1,4 @@
-//! Tracking-controller tests (paper Sections 6 and 7.2; MODEL-NOTES.md
+//! Tracking-controller tests (paper Sections 6 and 7.2; docs/model.md
 //! section 7), library-level loops without FMI: sampled every 1 ms, torque
 //! held over each step. Run with `--nocapture` to see every figure.
 
@@ -170,7 +170,7 @@ fn zoh_compensation_with_accurate_plant() {
         );
         res.push(e);
     }
-    // MODEL-NOTES section 7 reports 7e-3 uncorrected; the mean-rate
+    // docs/model.md section 7 reports 7e-3 uncorrected; the mean-rate
     // correction (tracker module doc) keeps a constant-rate motion of every
     // mode exactly, so what is left is the planner path's curvature
     assert!(res[0] > 3e-3, "uncorrected {}", res[0]);

@@ -17,7 +17,7 @@
 //! * Interface outputs use `w >= 0` ([`positive_w`]); internal quaternions may
 //!   have either sign (a sign jump is allowed at the interface).
 //!
-//! # MRP conventions (paper Section 4.1, eqs. 38-40; MODEL-NOTES.md section 5)
+//! # MRP conventions (paper Section 4.1, eqs. 38-40; docs/model.md section 5)
 //!
 //! `sigma = q_v / (1 + q_0)`; whenever that would give `||sigma|| > 1`
 //! (equivalently `q_0 < 0`) the shadow set `-q_v / (1 - q_0)`, the MRP of
@@ -52,7 +52,7 @@
 //! # Euler angles
 //!
 //! 3-2-1 (yaw-pitch-roll) angles `(phi, theta, psi)` with
-//! `R = Rz(psi) Ry(theta) Rx(phi)` (INTERFACE.md `base.euler`).
+//! `R = Rz(psi) Ry(theta) Rx(phi)` (docs/interface.md `base.euler`).
 
 use nalgebra::{Matrix3, Matrix6, Quaternion, UnitQuaternion, Vector3, Vector6};
 use std::fmt;

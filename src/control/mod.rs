@@ -9,7 +9,7 @@
 //! * [`laws`]: convergence laws sharing [`laws::RadialLaw`] /
 //!   [`laws::ConvergenceLaw`]: explicit-time (Lemma 1, eq. 56),
 //!   predefined-time, finite-time, proportional, and the sliding surfaces of
-//!   the tracking controllers (eqs. 63-65, MODEL-NOTES.md section 7).
+//!   the tracking controllers (eqs. 63-65, docs/model.md section 7).
 //! * [`trajectory`]: the task: straight-line position and fixed-axis rotation
 //!   with trapezoidal velocity profiles.
 //!

@@ -1,12 +1,12 @@
 //! Joint-path planner (paper Section 5, eqs. 56-62; comparators of Section 7.1;
-//! MODEL-NOTES.md sections 4-7; INTERFACE.md `plan.*`).
+//! docs/model.md sections 4-7; docs/interface.md `plan.*`).
 //!
 //! # What it computes
 //!
 //! The planner owns a kinematic model of the robot: planned joint angles `q_d`
 //! in the paper's coordinates `[phi1, theta1, ..., theta3]` (rad) and the base
 //! pose `(r0, quat0)` this model implies. It assumes zero total momentum
-//! (INTERFACE.md: the paper's `C = 0`), so the base velocity is
+//! (docs/interface.md: the paper's `C = 0`), so the base velocity is
 //! `V0 = [v0; w0] = -H0^-1 Hm xdot` (eq. 32 with `C = 0`, momentum about the
 //! base centre of mass), `xdot = (dx/dq) qdot_d` the bending-coordinate rates.
 //!
@@ -35,12 +35,12 @@
 //! | method | law(e) | parameters |
 //! |---|---|---|
 //! | 1 explicit-time (eq. 56) | `-(e_c^m/(m T_p)) e / ||e||^m` | `Tp, m, ec` |
-//! | 2 finite-time (reconstructed, MODEL-NOTES 6) | `-c 2^-alpha ||e||^(2 alpha - 2) e` | `c, alpha` |
+//! | 2 finite-time (reconstructed, docs/model.md 6) | `-c 2^-alpha ||e||^(2 alpha - 2) e` | `c, alpha` |
 //! | 3 proportional | `-K e` | `K` |
 //! | 4 DLS only (eq. 74, no pose feedback) | `0` | |
-//! | 5 predefined-time (MODEL-NOTES 7) | `-(1/(p T_p)) exp(||e||^p) e / ||e||^p` | `p, Tp` |
+//! | 5 predefined-time (docs/model.md 7) | `-(1/(p T_p)) exp(||e||^p) e / ||e||^p` | `p, Tp` |
 //!
-//! # Damped least squares (eqs. 61-62, MODEL-NOTES.md section 5)
+//! # Damped least squares (eqs. 61-62, docs/model.md section 5)
 //!
 //! With the SVD `J = sum_i sigma_i u_i v_i^T`,
 //! `DLS(J) = sum_i sigma_i / (sigma_i^2 + lambda_i^2) v_i u_i^T`, where the
@@ -171,7 +171,7 @@ impl Feedback {
     }
 }
 
-/// Planner parameters (INTERFACE.md names and defaults in the field docs).
+/// Planner parameters (docs/interface.md names and defaults in the field docs).
 #[derive(Clone, Debug, PartialEq)]
 pub struct PlannerParams {
     /// `plan.method` (default 1, explicit-time).
@@ -230,7 +230,7 @@ impl Default for PlannerParams {
     }
 }
 
-/// Task parameters (INTERFACE.md `task.*`): the goal and timing; the start is
+/// Task parameters (docs/interface.md `task.*`): the goal and timing; the start is
 /// the forward kinematics at `plan.q_start` with the measured base.
 #[derive(Clone, Debug, PartialEq)]
 pub struct TaskParams {
@@ -275,7 +275,7 @@ impl Pose {
     }
 }
 
-/// What the planner outputs at one time (INTERFACE.md controller outputs).
+/// What the planner outputs at one time (docs/interface.md controller outputs).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PlannerOutput {
     /// Planned joint angles `[phi1, theta1, ...]` (rad), `theta >= 0` (module doc).
@@ -307,7 +307,7 @@ pub struct PlannerOutput {
 pub enum PlannerError {
     /// A robot parameter is invalid.
     Model(ParamError),
-    /// A planner gain is invalid (name as in INTERFACE.md).
+    /// A planner gain is invalid (name as in docs/interface.md).
     Law(LawError),
     /// A planner parameter outside its range: (name, value).
     Param(&'static str, f64),

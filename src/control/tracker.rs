@@ -1,6 +1,6 @@
 //! Model-based sliding-mode tracking controllers (paper Section 6, eqs. 63-65,
-//! 72; comparators of Section 7.2; MODEL-NOTES.md sections 5 and 7;
-//! INTERFACE.md `ctrl.*`).
+//! 72; comparators of Section 7.2; docs/model.md sections 5 and 7;
+//! docs/interface.md `ctrl.*`).
 //!
 //! # Joint-space model (paper coordinates)
 //!
@@ -37,7 +37,7 @@
 //! while `de != 0`; it is evaluated at `|e|_d = max(|e|, delta)` (continuous,
 //! bounded by `k1 (1-m) delta^-m`, [`crate::control::laws::floor_abs`]).
 //!
-//! # Corrections for the sampled loop (MODEL-NOTES.md section 7)
+//! # Corrections for the sampled loop (docs/model.md section 7)
 //!
 //! * `ctrl.zoh_comp`: the torque is held over the next communication step
 //!   while the spring force `K theta` keeps changing. Two things follow, and
@@ -149,7 +149,7 @@ impl TrackMethod {
     }
 }
 
-/// Tracker parameters (INTERFACE.md names and defaults in the field docs).
+/// Tracker parameters (docs/interface.md names and defaults in the field docs).
 #[derive(Clone, Debug, PartialEq)]
 pub struct TrackerParams {
     /// `ctrl.method` (1).

@@ -1,5 +1,5 @@
-//! Task trajectory of the end effector (paper Section 7; INTERFACE.md
-//! `task.*`; MODEL-NOTES.md section 6: a 10 s move with 2 s ramps).
+//! Task trajectory of the end effector (paper Section 7; docs/interface.md
+//! `task.*`; docs/model.md section 6: a 10 s move with 2 s ramps).
 //!
 //! From a start pose `(p0, q0)` to a goal pose `(pg, qg)` over
 //! `[t0, t0 + T]`, both parts following one trapezoidal profile
@@ -287,7 +287,7 @@ mod tests {
     use super::*;
 
     fn paper_task() -> TaskTrajectory {
-        // Table 2 start pose, INTERFACE.md task defaults
+        // Table 2 start pose, docs/interface.md task defaults
         TaskTrajectory::new(
             Vector3::new(1.031, 0.701, 0.880),
             &quat_wxyz(0.362, -0.669, 0.649, 0.0),

@@ -1,4 +1,4 @@
-//! `ExplicitTimeController`: planner + tracking controller FMU (INTERFACE.md,
+//! `ExplicitTimeController`: planner + tracking controller FMU (docs/interface.md,
 //! controller table; the paper's Figure 7). Glue between the FMI layer and
 //! [`crate::control`]: reads the measured state from its inputs, evaluates the
 //! planner and the tracker at each communication point from the inputs set for

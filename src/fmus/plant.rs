@@ -1,4 +1,4 @@
-//! `ContinuumSpaceRobot`: the plant FMU (INTERFACE.md, plant table). Glue
+//! `ContinuumSpaceRobot`: the plant FMU (docs/interface.md, plant table). Glue
 //! between the FMI layer and the robot model: reads parameters and inputs from
 //! its value store, integrates the model over each communication step and
 //! writes the outputs. No physics and no FMI rules live here.

@@ -285,7 +285,7 @@ impl Table {
 impl Table {
     /// The FMU's modelDescription from this table: the layer's capabilities
     /// and log categories, the units the variables use, the default experiment
-    /// both FMUs share (0 to 15 s in 1 ms steps, INTERFACE.md), and the GUID.
+    /// both FMUs share (0 to 15 s in 1 ms steps, docs/interface.md), and the GUID.
     pub fn into_description(
         self,
         model_identifier: &str,

@@ -1,6 +1,6 @@
 //! The paper's joint coordinates `q = [phi1, theta1, ..., phi3, theta3]` and the
 //! bending coordinates `x = [a1, b1, ...]`, `(a, b) = theta (cos phi, sin phi)`,
-//! in which the model is integrated (MODEL-NOTES.md section 6).
+//! in which the model is integrated (docs/model.md section 6).
 //!
 //! `(phi, theta)` is singular at `theta = 0`: there `phi` drops out. The maps
 //! here are used only at the interface:

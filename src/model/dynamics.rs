@@ -1,5 +1,5 @@
 //! Free-floating Lagrangian dynamics (paper Section 4.2, eqs. 42-55;
-//! MODEL-NOTES.md section 3):
+//! docs/model.md section 3):
 //!
 //! `M(qbar) nu_dot + C(qbar, nu) nu + [0; K x] = [0; tau]`, base free (`tau0 = 0`),
 //! `M = sum_k J_k^T diag(m_k I, R_k I_k R_k^T) J_k` over the base and every body

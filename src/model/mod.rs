@@ -1,5 +1,5 @@
 //! The robot model: the paper's continuum free-floating space robot (Sections
-//! 3.1, 3.2, 4; eqs. 1-55), read with MODEL-NOTES.md. Knows nothing about FMI.
+//! 3.1, 3.2, 4; eqs. 1-55), read with docs/model.md. Knows nothing about FMI.
 //!
 //! Pinocchio-style split: an immutable [`Model`] built from validated
 //! [`Params`], a reusable [`Data`] workspace, and algorithms as free functions

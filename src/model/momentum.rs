@@ -1,5 +1,5 @@
 //! Momentum of the free-floating system (paper Section 4.1, eqs. 31-33;
-//! MODEL-NOTES.md section 3).
+//! docs/model.md section 3).
 //!
 //! With `nu = [v0, w0, xdot]` taken at the base centre of mass `r0`, the base
 //! rows of `M nu` are `[P; L_r0] = H0 V0 + Hm xdot` (eq. 31), `H0 = M_00`,

@@ -1,5 +1,5 @@
 //! Physical parameters of the robot (paper Table 1, with the two corrections of
-//! MODEL-NOTES.md section 2), validated up front.
+//! docs/model.md section 2), validated up front.
 
 use nalgebra::Vector3;
 use std::fmt;
@@ -44,7 +44,7 @@ pub struct Params {
 
 impl Default for Params {
     /// Table 1 of the paper with `rod.A = 7.07e-4 m^2` and
-    /// `disc.I = diag(5.42, 5.42, 10.64) e-5 kg m^2` (MODEL-NOTES.md section 2).
+    /// `disc.I = diag(5.42, 5.42, 10.64) e-5 kg m^2` (docs/model.md section 2).
     fn default() -> Self {
         Self {
             base_mass: 240.0,

@@ -1,5 +1,5 @@
 //! Piecewise-constant-curvature kinematics of one segment (paper Section 3.1,
-//! eqs. 1-9; MODEL-NOTES.md section 1), in singularity-free bending coordinates.
+//! eqs. 1-9; docs/model.md section 1), in singularity-free bending coordinates.
 //!
 //! The paper describes a segment by `(phi, theta)`: the section at arc
 //! parameter `s in [0, 1]` sits at `Rz(phi) p(theta, s)`,

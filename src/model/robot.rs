@@ -43,7 +43,7 @@ pub struct Model {
 impl Model {
     /// Validates the parameters and lays out the bodies: per segment `disc.n`
     /// discs at `s = j/disc.n` (j = 1..n) and `rod.n` rod elements at
-    /// `s = (j + 1/2)/rod.n` (paper eq. 14 discretized, MODEL-NOTES.md section 2).
+    /// `s = (j + 1/2)/rod.n` (paper eq. 14 discretized, docs/model.md section 2).
     pub fn new(params: Params) -> Result<Self, ParamError> {
         params.validate()?;
         let mut bodies = Vec::with_capacity(SEGMENTS * (params.disc_n + params.rod_n));

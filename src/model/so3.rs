@@ -1,5 +1,5 @@
 //! Rotation helpers shared by the model and its users: 3-2-1 Euler angles
-//! `R = Rz(psi) Ry(theta) Rx(phi)` (MODEL-NOTES.md section 1, INTERFACE.md) and
+//! `R = Rz(psi) Ry(theta) Rx(phi)` (docs/model.md section 1, docs/interface.md) and
 //! the `w >= 0` quaternion sign convention.
 
 use nalgebra::{Matrix3, Quaternion, UnitQuaternion, Vector3};

@@ -1,5 +1,5 @@
 //! Explicit-time law (paper Section 3.3, Lemma 1 with `G(y) = y`, eq. 26 and
-//! the planner eq. 56; MODEL-NOTES.md section 4).
+//! the planner eq. 56; docs/model.md section 4).
 //!
 //! Vector-norm form (planner, eq. 56): `x_dot = -(x_c^m/(m T)) x / ||x||^m`,
 //! i.e. `g(r) = (x_c^m/(m T)) r^(1-m)`, `0 < m < 1/2`. With `V = x^T x / 2`,

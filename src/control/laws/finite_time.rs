@@ -1,7 +1,7 @@
 //! Finite-time laws (the paper's references 26, 27; planner comparator
-//! method 2 and tracker comparator method 3; MODEL-NOTES.md sections 6 and 7).
+//! method 2 and tracker comparator method 3; docs/model.md sections 6 and 7).
 //!
-//! * [`FiniteTime`], the planner's form (reconstructed, MODEL-NOTES.md
+//! * [`FiniteTime`], the planner's form (reconstructed, docs/model.md
 //!   section 6): `e_dot = -c 2^-alpha ||e||^(2 alpha - 2) e`, i.e.
 //!   `g(r) = c 2^-alpha r^(2 alpha - 1)`, which gives `V_dot = -c V^alpha` for
 //!   `V = ||e||^2 / 2` and the exact settling time `V0^(1-alpha)/(c (1-alpha))`.

@@ -31,7 +31,7 @@
 //! Rates are exactly zero at zero (no `0/0`). The factors `g'(r)`, singular at
 //! `r = 0` for the finite-time-type laws (`r^-m`), are only ever evaluated
 //! with the floor [`floor_abs`]`(r, delta) = max(|r|, delta)`, `delta > 0`
-//! (MODEL-NOTES.md section 7: `|e|_d = max(|e|, delta)`, `delta = 1e-6`).
+//! (docs/model.md section 7: `|e|_d = max(|e|, delta)`, `delta = 1e-6`).
 //! Non-finite inputs give non-finite outputs (no panic); for the
 //! predefined-time law `exp(r^p)` overflows to infinity when `r^p > 709`.
 
@@ -53,7 +53,7 @@ use std::fmt;
 /// A parameter of a law is out of its range (or not finite).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct LawError {
-    /// parameter name as in the paper / MODEL-NOTES.md
+    /// parameter name as in the paper / docs/model.md
     pub name: &'static str,
     /// the value given
     pub value: f64,

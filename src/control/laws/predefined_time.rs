@@ -1,6 +1,6 @@
 //! Predefined-time law of the Sanchez-Torres class (the paper's references 13,
 //! 22, 24; comparator method 5 of the planner and method 2 of the tracker;
-//! MODEL-NOTES.md section 7).
+//! docs/model.md section 7).
 //!
 //! `g(r) = exp(r^p) r^(1-p) / (p T)`, `0 < p < 1`:
 //!
@@ -24,7 +24,7 @@ pub struct PredefinedTime {
 
 impl PredefinedTime {
     /// `0 < p < 1`, `T > 0` (s, the bound on the settling time). Paper
-    /// comparator values (MODEL-NOTES.md section 7): `p = 0.3`, `T = T_p = 5`
+    /// comparator values (docs/model.md section 7): `p = 0.3`, `T = T_p = 5`
     /// (planner) or `T = T_c = 2.5` (tracker).
     pub fn new(p: f64, t: f64) -> Result<Self, LawError> {
         check("p", p, "0 < p < 1", p > 0.0 && p < 1.0)?;

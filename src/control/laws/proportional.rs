@@ -1,4 +1,4 @@
-//! Proportional law (planner comparator method 3, Section 7.1; MODEL-NOTES.md
+//! Proportional law (planner comparator method 3, Section 7.1; docs/model.md
 //! section 5): `e_dot = -K e`, `g(r) = K r`, `K = 3` in the paper. Asymptotic:
 //! the magnitude falls from `r0` to `r1` in `ln(r0/r1)/K` and never reaches 0.
 //! `K = 0` is allowed and means no feedback (planner method 4, DLS only).

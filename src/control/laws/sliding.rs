@@ -1,5 +1,5 @@
 //! Sliding surfaces of the tracking controllers (paper eqs. 63-65, 72;
-//! MODEL-NOTES.md section 7), elementwise over the joints:
+//! docs/model.md section 7), elementwise over the joints:
 //!
 //! `s = de + Phi(e)`, `Phi(e_i) = g(|e_i|) sign(e_i)` for a [`RadialLaw`] `g`,
 //! and its time derivative `s_dot = dde + Phi'(e) de`, with
@@ -74,7 +74,7 @@ impl<L: RadialLaw> SlidingSurface<L> {
 }
 
 /// Boundary-layer saturation of the robust term `k sat(s/phi)` (paper eq. 72,
-/// MODEL-NOTES.md section 7, `phi = 0.05`): elementwise `clamp(s_i/phi, -1, 1)`.
+/// docs/model.md section 7, `phi = 0.05`): elementwise `clamp(s_i/phi, -1, 1)`.
 /// `phi <= 0` (or `NaN`) gives the discontinuous `sign(s_i)` (0 at 0); a `NaN`
 /// component stays `NaN`.
 pub fn sat<const N: usize>(s: &SVector<f64, N>, phi: f64) -> SVector<f64, N> {
@@ -93,7 +93,7 @@ pub fn sat<const N: usize>(s: &SVector<f64, N>, phi: f64) -> SVector<f64, N> {
 
 impl SlidingSurface<Proportional> {
     /// The conventional linear surface `s = de + lambda e`, `lambda >= 0`
-    /// (1/s; `lambda = 2` in MODEL-NOTES.md section 7), whose `Phi'(e) = lambda`.
+    /// (1/s; `lambda = 2` in docs/model.md section 7), whose `Phi'(e) = lambda`.
     pub fn linear(lambda: f64) -> Result<Self, LawError> {
         SlidingSurface::new(Proportional::new(lambda)?, 1e-6)
     }
