@@ -160,26 +160,26 @@ impl Slave {
             .ok_or_else(|| format!("{}: no variable {name:?}", self.name))
     }
 
-    /// Value references of Real variables.
-    pub fn real_vrs(&self, names: &[String]) -> Result<Vec<u32>, String> {
+    /// Value references of variables that must all be of `kind` (`what`
+    /// names it in the error).
+    fn vrs_of(&self, names: &[String], kind: Kind, what: &str) -> Result<Vec<u32>, String> {
         names
             .iter()
             .map(|n| match self.var(n)? {
-                (vr, Kind::Real) => Ok(vr),
-                _ => Err(format!("{}: {n} is not a Real", self.name)),
+                (vr, k) if k == kind => Ok(vr),
+                _ => Err(format!("{}: {n} is not {what}", self.name)),
             })
             .collect()
     }
 
+    /// Value references of Real variables.
+    pub fn real_vrs(&self, names: &[String]) -> Result<Vec<u32>, String> {
+        self.vrs_of(names, Kind::Real, "a Real")
+    }
+
     /// Value references of Integer variables.
     pub fn integer_vrs(&self, names: &[String]) -> Result<Vec<u32>, String> {
-        names
-            .iter()
-            .map(|n| match self.var(n)? {
-                (vr, Kind::Integer) => Ok(vr),
-                _ => Err(format!("{}: {n} is not an Integer", self.name)),
-            })
-            .collect()
+        self.vrs_of(names, Kind::Integer, "an Integer")
     }
 
     pub fn get_integers(&mut self, vrs: &[u32], out: &mut [i32]) -> Result<(), String> {

@@ -479,6 +479,15 @@ pub fn instantiate() -> Box<dyn FmuModel> {
     Box::new(Controller::new())
 }
 
+/// A log that drops everything: for work on copies whose messages do not
+/// concern the importer (initial outputs, restarts, restored states).
+struct Quiet;
+
+impl ModelLog for Quiet {
+    fn warning(&mut self, _: &str) {}
+    fn event(&mut self, _: &str) {}
+}
+
 /// A communication point within this fraction of `ctrl.Ts` of a sample
 /// instant `t0 + k Ts` counts as that instant.
 const SAMPLE_TOL: f64 = 1e-9;
@@ -883,11 +892,6 @@ impl Controller {
             // before the first step, with pose feedback: the planner starts
             // from the inputs set now (on its own model, plan.feedback = 0, it
             // keeps the start it was initialized with, as Section 7.2 needs)
-            struct Quiet;
-            impl ModelLog for Quiet {
-                fn warning(&mut self, _: &str) {}
-                fn event(&mut self, _: &str) {}
-            }
             // (the goal's reach was checked at initialization)
             let fresh = self.build_running(&mut Quiet, false)?;
             let run = self.run.as_deref_mut().expect("checked above");
@@ -981,11 +985,6 @@ impl FmuModel for Controller {
         }
         // Initialization mode: the outputs the current parameters and inputs
         // give at the start (computed on a copy); a warning if they cannot be.
-        struct Quiet;
-        impl ModelLog for Quiet {
-            fn warning(&mut self, _: &str) {}
-            fn event(&mut self, _: &str) {}
-        }
         let mut next = self.clone();
         let computed = next.build_running(&mut Quiet, true).and_then(|run| {
             next.run = Some(Box::new(run));
@@ -1187,11 +1186,6 @@ impl FmuModel for Controller {
         if misc[2] != 0.0 {
             if misc.len() != PREV_END + STATE_LEN + CLOCK_LEN {
                 return Err(bad());
-            }
-            struct Quiet;
-            impl ModelLog for Quiet {
-                fn warning(&mut self, _: &str) {}
-                fn event(&mut self, _: &str) {}
             }
             let mut run = next.build_running(&mut Quiet, false)?;
             run.t = misc[3];
