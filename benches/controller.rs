@@ -1,7 +1,8 @@
 //! Cost of one controller communication step through its FMU model code:
 //! set the 32 measured inputs, read every output, `do_step` of 1 ms (the FMI
-//! layer adds well under 1 us on top, see `benches/fmi_step.rs`); and of its
-//! parts (planner outputs, planner advance, tracker) side by side.
+//! layer adds well under 1 us on top, see `benches/fmi_step.rs`), in
+//! Gauss-Seidel order and in Jacobi order (where `ctrl.delay` predicts the
+//! state one sample ahead), side by side.
 //!
 //! Run: `cargo bench --bench controller`
 
@@ -65,60 +66,104 @@ fn main() {
         .filter(|v| v.causality == model_description::Causality::Output)
         .map(|v| v.value_reference)
         .collect();
+    let delay_vr = cd.variable_by_name("ctrl.delay").unwrap().value_reference;
+    let io = Io {
+        pv,
+        cv,
+        tau_c,
+        tau_p,
+        outs,
+    };
+    // side by side in one run (the machine is shared): Gauss-Seidel order
+    // with the prediction off and at its default (auto: not used, the
+    // inputs are fresh when tau is read), Jacobi order with auto (predicts
+    // at every read of tau) and with the prediction off
+    let cases = [
+        ("Gauss-Seidel, ctrl.delay = off ", false, 1),
+        ("Gauss-Seidel, ctrl.delay = auto", false, 3),
+        ("Jacobi,       ctrl.delay = auto", true, 3),
+        ("Jacobi,       ctrl.delay = off ", true, 1),
+    ];
+    let mut times = vec![Vec::new(); cases.len()];
+    let mut plant_times = Vec::new();
+    for _round in 0..5 {
+        for (i, (_, jacobi, delay)) in cases.iter().enumerate() {
+            let (tc, tp) = run(&io, delay_vr, *delay, *jacobi);
+            times[i].push(tc);
+            plant_times.push(tp);
+        }
+    }
+    println!(
+        "controller communication step (set {} inputs, get {} outputs, do_step 1 ms), default plant (modal), 300 steps from the Table 2 start, median of 5 rounds:",
+        io.cv.len(),
+        io.outs.len()
+    );
+    for ((name, _, _), t) in cases.iter().zip(times) {
+        println!("  {name}: {:7.2} us", median(t) * 1e6);
+    }
+    println!(
+        "plant do_step 1 ms (default, modal), same runs:  {:7.2} us",
+        median(plant_times) * 1e6
+    );
+}
+
+struct Io {
+    pv: Vec<u32>,
+    cv: Vec<u32>,
+    tau_c: Vec<u32>,
+    tau_p: Vec<u32>,
+    outs: Vec<u32>,
+}
+
+/// Mean controller and plant time per step (s) of 300 steps of the closed
+/// loop; in Jacobi order `tau` (and every output) is read before the
+/// measured inputs are set.
+fn run(io: &Io, delay_vr: u32, delay: i32, jacobi: bool) -> (f64, f64) {
     let mut p = plant::instantiate();
-    p.set_integer(pd.variable_by_name("solver").unwrap().value_reference, 1)
-        .unwrap();
     p.exit_initialization_mode(&mut NoLog).unwrap();
     let mut c = controller::instantiate();
-    c.set_boolean(
-        cd.variable_by_name("ctrl.zoh_comp")
-            .unwrap()
-            .value_reference,
-        false,
-    )
-    .unwrap();
-    for (a, b) in pv.iter().zip(&cv) {
+    c.set_integer(delay_vr, delay).unwrap();
+    for (a, b) in io.pv.iter().zip(&io.cv) {
         let v = p.get_real(*a);
         c.set_real(*b, v).unwrap();
     }
     c.exit_initialization_mode(&mut NoLog).unwrap();
     let h = 1e-3;
-    let (mut ctrl_t, mut plant_t) = (Vec::new(), Vec::new());
-    let mut k = 0usize;
-    for _block in 0..10 {
-        let (mut tc, mut tp) = (0.0, 0.0);
-        for _ in 0..200 {
-            let t = k as f64 * h;
-            let meas: Vec<f64> = pv.iter().map(|vr| p.get_real(*vr)).collect();
-            let s = Instant::now();
-            for (vr, v) in cv.iter().zip(&meas) {
-                c.set_real(*vr, *v).unwrap();
-            }
+    let n = 300;
+    let (mut tc, mut tp) = (0.0, 0.0);
+    for k in 0..n {
+        let t = k as f64 * h;
+        let meas: Vec<f64> = io.pv.iter().map(|vr| p.get_real(*vr)).collect();
+        let s = Instant::now();
+        let read = |c: &mut Box<dyn spacerobot::fmi::FmuModel>| {
             let mut acc = 0.0;
-            for vr in &outs {
+            for vr in &io.outs {
                 acc += c.get_real(*vr);
             }
             std::hint::black_box(acc);
-            // tau as read before the step (the runners' Gauss-Seidel order;
-            // reading it after do_step would evaluate the new point with the
-            // old inputs, a second evaluation per step)
-            let tau: Vec<f64> = tau_c.iter().map(|vr| c.get_real(*vr)).collect();
-            c.do_step(t, h, &mut NoLog).unwrap();
-            tc += s.elapsed().as_secs_f64();
-            for (b, u) in tau_p.iter().zip(&tau) {
-                p.set_real(*b, *u).unwrap();
-            }
-            let s = Instant::now();
-            p.do_step(t, h, &mut NoLog).unwrap();
-            tp += s.elapsed().as_secs_f64();
-            k += 1;
+            io.tau_c
+                .iter()
+                .map(|vr| c.get_real(*vr))
+                .collect::<Vec<f64>>()
+        };
+        let mut tau = Vec::new();
+        if jacobi {
+            tau = read(&mut c);
         }
-        ctrl_t.push(tc / 200.0);
-        plant_t.push(tp / 200.0);
+        for (vr, v) in io.cv.iter().zip(&meas) {
+            c.set_real(*vr, *v).unwrap();
+        }
+        if !jacobi {
+            tau = read(&mut c);
+        }
+        c.do_step(t, h, &mut NoLog).unwrap();
+        tc += s.elapsed().as_secs_f64();
+        for (b, u) in io.tau_p.iter().zip(&tau) {
+            p.set_real(*b, *u).unwrap();
+        }
+        let s = Instant::now();
+        p.do_step(t, h, &mut NoLog).unwrap();
+        tp += s.elapsed().as_secs_f64();
     }
-    println!("controller communication step (set {} inputs, get {} outputs, do_step 1 ms): {:.2} us (median of 10 x 200)", cv.len(), outs.len(), median(ctrl_t) * 1e6);
-    println!(
-        "plant do_step 1 ms (Euler, h_max 1 ms), same run:                          {:.2} us",
-        median(plant_t) * 1e6
-    );
+    (tc / n as f64, tp / n as f64)
 }

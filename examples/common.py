@@ -165,7 +165,7 @@ class Slave:
         var = self.vars.get(name)
         if var is None:
             raise KeyError(f"{self.name}: no variable {name!r}")
-        if var.type == "Integer":
+        if var.type in ("Integer", "Enumeration"):
             self.fmu.setInteger([var.valueReference], [int(value)])
         elif var.type == "Boolean":
             self.fmu.setBoolean([var.valueReference], [float(value) != 0.0])
@@ -347,16 +347,21 @@ def q_start(value, name="q_start"):
     return {f"{name}[{i}]": float(value) for i in range(1, 7)}
 
 
+#: plan.model_start's items
+MODEL_START = {"q_start": 1, "measured": 2}
+
+
 def planning_run(method, q0, t_end, record_every=1):
     """Section 7.1: the controller FMU alone, its planner integrating its own
-    model (plan.feedback = 0) from joint angles q0 (0.8: no initial error;
-    0.83: the paper's initial error), its inputs set to the plant FMU's
-    measured outputs at q0 (``measured_at``)."""
+    model (plan.feedback = 0) from the measured joint angles q0
+    (plan.model_start = measured; 0.8: no initial error; 0.83: the paper's
+    initial error), its inputs set to the plant FMU's measured outputs at q0
+    (``measured_at``)."""
     from closed_loop_fmpy import measured_at, run_planner
 
     return run_planner(
         t_end,
-        ctrl_params={"plan.feedback": 0, "plan.method": method},
+        ctrl_params={"plan.feedback": 0, "plan.model_start": MODEL_START["measured"], "plan.method": method},
         inputs=measured_at(q0),
         record_every=record_every,
     )
@@ -364,15 +369,10 @@ def planning_run(method, q0, t_end, record_every=1):
 
 def tracking_run(method, disturbance, t_end, record_every=1):
     """Section 7.2: the robot at rest at q = 0.83 tracks the path planned from
-    the expected state q = 0.8 (plan.q_start = 0.8, plan.feedback = 0).
-
-    The planner's own model starts from the controller's q inputs at
-    exitInitializationMode; the Rust runner's order sets them to the measured
-    0.83, which would plan from the actual state (no tracking error at t = 0).
-    To reproduce Section 7.2 the controller's inputs at initialization are the
-    plant's outputs at the expected state 0.8 (``ctrl_init_inputs``); from the
-    first communication point on it sees the measured plant as usual."""
-    from closed_loop_fmpy import measured_at, run_loop
+    the expected state q = 0.8 (plan.q_start = 0.8, plan.feedback = 0): the
+    planner's own model starts at plan.q_start (plan.model_start = q_start,
+    the default), whatever the controller measures at its first sample."""
+    from closed_loop_fmpy import run_loop
 
     plant = {**PAPER_PLANT, **q_start(0.83)}
     if disturbance:
@@ -383,7 +383,6 @@ def tracking_run(method, disturbance, t_end, record_every=1):
         plant_params=plant,
         ctrl_params=ctrl,
         record_every=record_every,
-        ctrl_init_inputs=measured_at(0.8),
     )
 
 

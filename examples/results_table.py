@@ -106,7 +106,8 @@ def planning(t_end):
     # the closed form without damping: plan.eps = 1e-4 (tests/planner.rs)
     from closed_loop_fmpy import measured_at, run_planner
 
-    r = run_planner(min(4.0, t_end), ctrl_params={"plan.feedback": 0, "plan.method": 1, "plan.eps": 1e-4},
+    r = run_planner(min(4.0, t_end), ctrl_params={"plan.feedback": 0, "plan.model_start": 2, "plan.method": 1,
+                                                  "plan.eps": 1e-4},
                     inputs=measured_at(0.83))
     fig["undamped_first"] = first_below(r["time"], norm_rows(cols(r.as_dict(), "e_pose", 6)), 1e-6)
     return table(header, rows), fig
@@ -338,9 +339,9 @@ to tol = 1e-6 (docs/model.md section 4).
 ## 2. Tracking (Section 7.2, Figs. 16-19)
 
 Closed loop, robot at rest at q = 0.83 (plant `q_start`), tracking the path
-the planner plans from q = 0.8 with its own model (`plan.feedback = 0`; the
-controller's inputs at initialization are the plant's outputs at 0.8 so that
-its model starts on the planned path, see `common.tracking_run`). `u1` is the
+the planner plans from q = 0.8 with its own model (`plan.feedback = 0`; its
+model starts at `plan.q_start` = 0.8, on the planned path, whatever the
+controller measures: `plan.model_start = q_start`, the default). `u1` is the
 commanded `tau[1]` (a bending-plane torque, no stiffness term: the paper's
 Fig. 17); the feedback effort `u - u_ff` is not an FMU output, so it is not
 shown. `e` = `q - q_d`.

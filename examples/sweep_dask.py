@@ -165,7 +165,7 @@ class _Instance:
             if n not in self.vars:
                 raise KeyError(f"{self.name}: no variable {n!r}")
             v = self.vars[n]
-            if v.type == "Integer":
+            if v.type in ("Integer", "Enumeration"):
                 s.setInteger([v.valueReference], [int(x)])
             elif v.type == "Boolean":
                 s.setBoolean([v.valueReference], [bool(x)])

@@ -474,11 +474,16 @@ fn parameters_outside_their_declared_range_are_rejected_at_exit_initialization()
         let reference = reference(fmu);
         for v in fmu.parameters() {
             let (min, max) = match v.var_type {
-                VarType::Integer { min, max, .. } => (min.map(|m| m as f64), max.map(|m| m as f64)),
+                VarType::Integer { min, max, .. } | VarType::Enumeration { min, max, .. } => {
+                    (min.map(|m| m as f64), max.map(|m| m as f64))
+                }
                 VarType::Real { min, max, .. } => (min, max),
                 VarType::Boolean { .. } => (None, None),
             };
-            let step = if matches!(v.var_type, VarType::Integer { .. }) {
+            let step = if matches!(
+                v.var_type,
+                VarType::Integer { .. } | VarType::Enumeration { .. }
+            ) {
                 1.0
             } else {
                 1e-6
@@ -486,13 +491,19 @@ fn parameters_outside_their_declared_range_are_rejected_at_exit_initialization()
             let mut cases = Vec::new();
             if let Some(m) = min.filter(|m| *m > i32::MIN as f64) {
                 cases.push(m - step);
-                if matches!(v.var_type, VarType::Integer { .. }) {
+                if matches!(
+                    v.var_type,
+                    VarType::Integer { .. } | VarType::Enumeration { .. }
+                ) {
                     cases.push(i32::MIN as f64);
                 }
             }
             if let Some(m) = max.filter(|m| *m < i32::MAX as f64) {
                 cases.push(m + step);
-                if matches!(v.var_type, VarType::Integer { .. }) {
+                if matches!(
+                    v.var_type,
+                    VarType::Integer { .. } | VarType::Enumeration { .. }
+                ) {
                     cases.push(i32::MAX as f64);
                 }
             }

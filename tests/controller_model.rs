@@ -27,7 +27,8 @@ fn set(m: &mut dyn FmuModel, name: &str, v: f64) {
     let var = controller::description().variable_by_name(name).unwrap();
     match var.var_type {
         model_description::VarType::Real { .. } => m.set_real(var.value_reference, v).unwrap(),
-        model_description::VarType::Integer { .. } => {
+        model_description::VarType::Integer { .. }
+        | model_description::VarType::Enumeration { .. } => {
             m.set_integer(var.value_reference, v as i32).unwrap()
         }
         model_description::VarType::Boolean { .. } => {
@@ -182,6 +183,8 @@ fn serialized_state_continues_bit_identically() {
 fn own_model_planner_settles_at_the_explicit_time() {
     let mut m = controller::instantiate();
     set(m.as_mut(), "plan.feedback", 0.0);
+    // the model starts at the measured angles (the initial error)
+    set(m.as_mut(), "plan.model_start", 2.0);
     set(m.as_mut(), "plan.eps", 1e-4);
     set(m.as_mut(), "task.T", 1e-6); // the goal is reached at once: keep the start as the goal
     for i in 1..=6 {

@@ -295,7 +295,9 @@ impl Fuzzed {
                     st(fmi2SetReal(c, vr.as_ptr(), 2, v.as_ptr()))
                 }
                 Op::SetInteger(k, v) => {
-                    let vars = self.settable(|t| matches!(t, VarType::Integer { .. }));
+                    let vars = self.settable(|t| {
+                        matches!(t, VarType::Integer { .. } | VarType::Enumeration { .. })
+                    });
                     if vars.is_empty() {
                         return st(fmi2SetInteger(c, null(), 0, null()));
                     }

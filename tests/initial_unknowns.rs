@@ -19,7 +19,9 @@ fn outputs(m: &mut dyn FmuModel, md: &ModelDescription) -> Vec<(usize, u64)> {
         .map(|(i, v)| {
             let bits = match v.var_type {
                 VarType::Real { .. } => m.get_real(v.value_reference).to_bits(),
-                VarType::Integer { .. } => m.get_integer(v.value_reference) as u64,
+                VarType::Integer { .. } | VarType::Enumeration { .. } => {
+                    m.get_integer(v.value_reference) as u64
+                }
                 VarType::Boolean { .. } => m.get_boolean(v.value_reference) as u64,
             };
             (i + 1, bits)
@@ -35,7 +37,7 @@ fn perturb(m: &mut dyn FmuModel, k: &model_description::ScalarVariable) {
             let x = start.unwrap_or(0.0);
             m.set_real(vr, x * (1.0 + 1e-3) + 1e-3).unwrap();
         }
-        VarType::Integer { start, max, .. } => {
+        VarType::Integer { start, max, .. } | VarType::Enumeration { start, max, .. } => {
             let x = start.unwrap_or(0);
             let y = if max.is_some_and(|mx| x >= mx) {
                 x - 1

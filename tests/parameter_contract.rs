@@ -23,7 +23,9 @@ fn set(m: &mut dyn FmuModel, name: &str, v: f64) {
         .unwrap_or_else(|| panic!("no {name}"));
     let r = match var.var_type {
         VarType::Real { .. } => m.set_real(var.value_reference, v),
-        VarType::Integer { .. } => m.set_integer(var.value_reference, v as i32),
+        VarType::Integer { .. } | VarType::Enumeration { .. } => {
+            m.set_integer(var.value_reference, v as i32)
+        }
         VarType::Boolean { .. } => m.set_boolean(var.value_reference, v != 0.0),
     };
     r.unwrap();
@@ -32,7 +34,9 @@ fn set(m: &mut dyn FmuModel, name: &str, v: f64) {
 fn start(md: &ModelDescription, name: &str) -> f64 {
     match md.variable_by_name(name).unwrap().var_type {
         VarType::Real { start, .. } => start.unwrap(),
-        VarType::Integer { start, .. } => start.unwrap() as f64,
+        VarType::Integer { start, .. } | VarType::Enumeration { start, .. } => {
+            start.unwrap() as f64
+        }
         VarType::Boolean { start } => start.unwrap() as i32 as f64,
     }
 }

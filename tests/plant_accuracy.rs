@@ -17,7 +17,9 @@ fn defaults() -> Settings {
     let md = plant::description();
     let start = |name: &str| match md.variable_by_name(name).unwrap().var_type {
         VarType::Real { start, .. } => start.unwrap(),
-        VarType::Integer { start, .. } => start.unwrap() as f64,
+        VarType::Integer { start, .. } | VarType::Enumeration { start, .. } => {
+            start.unwrap() as f64
+        }
         VarType::Boolean { start, .. } => start.unwrap() as i32 as f64,
     };
     assert_eq!(

@@ -27,7 +27,8 @@ fn set(m: &mut dyn FmuModel, name: &str, v: f64) {
         .unwrap_or_else(|| panic!("no {name}"));
     match var.var_type {
         model_description::VarType::Real { .. } => m.set_real(var.value_reference, v).unwrap(),
-        model_description::VarType::Integer { .. } => {
+        model_description::VarType::Integer { .. }
+        | model_description::VarType::Enumeration { .. } => {
             m.set_integer(var.value_reference, v as i32).unwrap()
         }
         model_description::VarType::Boolean { .. } => {

@@ -66,6 +66,7 @@ fn main() {
             plant_params: pp.iter().map(|(k, v)| (k.to_string(), *v)).collect(),
             controller_params: cp.iter().map(|(k, v)| (k.to_string(), *v)).collect(),
             record_every: 10,
+            order: Default::default(),
         };
         match run_loop(&spec, |_| {}) {
             Ok(r) => {

@@ -27,9 +27,10 @@ commands:
         DIR/WriterSample.xml and DIR/WriterSample.fmu (default
         target/fmu-sample), packaged with PATH or the built libspacerobot.so
   loop [--fmus DIR] [--t-end T] [--h H] [--record-every N] [--csv PATH]
-       [--plant NAME=VALUE]... [--ctrl NAME=VALUE]...
-        run the closed loop (plant + controller, the documented Gauss-Seidel
-        order of fmu_build::cosim) on already built FMUs (default target/fmu)
+       [--order gs|jacobi] [--plant NAME=VALUE]... [--ctrl NAME=VALUE]...
+        run the closed loop (plant + controller, in Gauss-Seidel order by
+        default, or Jacobi: all outputs read, then all inputs set) on already
+        built FMUs (default target/fmu)
         with parameter overrides; prints the figures, writes the trajectory CSV
   ssp [--fmus DIR] [--out PATH]
         write the closed loop as an SSP 1.0 archive (SystemStructure.ssd with
@@ -205,6 +206,7 @@ fn loop_cmd(args: &[String]) -> Result<(), String> {
         plant_params: vec![],
         controller_params: vec![],
         record_every: 1,
+        order: Default::default(),
     };
     let mut csv: Option<PathBuf> = None;
     let mut it = args.iter();
@@ -231,6 +233,13 @@ fn loop_cmd(args: &[String]) -> Result<(), String> {
             "--t-end" => spec.t_end = num(it.next(), a)?,
             "--h" => spec.h = num(it.next(), a)?,
             "--record-every" => spec.record_every = num(it.next(), a)? as usize,
+            "--order" => {
+                spec.order = match it.next().map(String::as_str) {
+                    Some("gs") => crate::cosim::Order::GaussSeidel,
+                    Some("jacobi") => crate::cosim::Order::Jacobi,
+                    v => return Err(format!("--order {v:?}: expected gs or jacobi")),
+                }
+            }
             "--csv" => csv = Some(PathBuf::from(it.next().ok_or("--csv needs a value")?)),
             "--plant" => spec.plant_params.push(kv(it.next(), a)?),
             "--ctrl" => spec.controller_params.push(kv(it.next(), a)?),

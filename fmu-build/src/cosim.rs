@@ -137,7 +137,10 @@ impl Slave {
         for v in &md.model_variables.variables {
             let kind = match v.elem {
                 ScalarVariableElement::Real(_) => Kind::Real,
-                ScalarVariableElement::Integer(_) => Kind::Integer,
+                // an Enumeration is set and read as an Integer
+                ScalarVariableElement::Integer(_) | ScalarVariableElement::Enumeration => {
+                    Kind::Integer
+                }
                 ScalarVariableElement::Boolean(_) => Kind::Boolean,
                 _ => continue,
             };
@@ -303,6 +306,19 @@ impl Slave {
     }
 }
 
+/// The order in which a master exchanges values at a communication point.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum Order {
+    /// Plant outputs to the controller, then the controller's `tau` (computed
+    /// from them) to the plant ([`Coupled::exchange`]).
+    #[default]
+    GaussSeidel,
+    /// Every output read first, then every input set (libcosim's order and
+    /// that of parallel masters): the plant gets the `tau` the controller had
+    /// before the new measurement ([`Coupled::exchange_jacobi`]).
+    Jacobi,
+}
+
 /// What to run.
 #[derive(Clone, Debug)]
 pub struct LoopSpec {
@@ -315,6 +331,7 @@ pub struct LoopSpec {
     pub controller_params: Vec<(String, f64)>,
     /// Record every `record_every`-th communication point (and the last).
     pub record_every: usize,
+    pub order: Order,
 }
 
 /// Recorded signals (one column per name, one row per recorded point).
@@ -396,7 +413,7 @@ pub fn run_loop(spec: &LoopSpec, mut progress: impl FnMut(f64)) -> Result<LoopRe
     let start = Instant::now();
     for k in 0..=n {
         let t = k as f64 * spec.h;
-        lp.exchange()?;
+        lp.exchange_in(spec.order)?;
         if k % spec.record_every.max(1) == 0 || k == n {
             lp.plant.get_reals(&p_rec, &mut rp)?;
             lp.ctrl.get_reals(&c_rec, &mut rc)?;
@@ -522,6 +539,25 @@ impl Coupled {
         self.ctrl.set_integers(&self.c_int, &self.contract)?;
         self.ctrl.get_reals(&self.c_tau, &mut self.tau)?;
         self.plant.set_reals(&self.p_tau, &self.tau)
+    }
+
+    /// Jacobi order: every output first (the plant's measured signals and
+    /// contract, the controller's `tau`), then every input.
+    pub fn exchange_jacobi(&mut self) -> Result<(), String> {
+        self.plant.get_reals(&self.p_meas, &mut self.measured)?;
+        self.plant.get_integers(&self.p_int, &mut self.contract)?;
+        self.ctrl.get_reals(&self.c_tau, &mut self.tau)?;
+        self.ctrl.set_reals(&self.c_meas, &self.measured)?;
+        self.ctrl.set_integers(&self.c_int, &self.contract)?;
+        self.plant.set_reals(&self.p_tau, &self.tau)
+    }
+
+    /// [`Coupled::exchange`] or [`Coupled::exchange_jacobi`].
+    pub fn exchange_in(&mut self, order: Order) -> Result<(), String> {
+        match order {
+            Order::GaussSeidel => self.exchange(),
+            Order::Jacobi => self.exchange_jacobi(),
+        }
     }
 
     /// Item 5: `fmi2DoStep(t, h)` on the plant, then on the controller.

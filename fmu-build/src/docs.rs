@@ -39,6 +39,7 @@ fn type_name(v: &ScalarVariable) -> &'static str {
     match v.var_type {
         VarType::Real { .. } => "Real",
         VarType::Integer { .. } => "Integer",
+        VarType::Enumeration { .. } => "Enumeration",
         VarType::Boolean { .. } => "Boolean",
     }
 }
@@ -61,6 +62,7 @@ fn start_text(v: &ScalarVariable) -> String {
     match &v.var_type {
         VarType::Real { start, .. } => start.map(format_real).unwrap_or_default(),
         VarType::Integer { start, .. } => start.map(|x| x.to_string()).unwrap_or_default(),
+        VarType::Enumeration { start, .. } => start.map(|x| x.to_string()).unwrap_or_default(),
         VarType::Boolean { start } => start.map(|b| b.to_string()).unwrap_or_default(),
     }
 }
@@ -135,6 +137,28 @@ fn connecting(h: &mut String, md: &ModelDescription) {
          <code>qdd</code> depends on <code>tau</code> and <code>d</code>. The controller's initial \
          outputs depend on its measured inputs and its parameters, never on <code>contract.*</code>, so \
          a master sees no algebraic loop at initialization.</p>\n",
+    );
+    h.push_str(
+        "<h2>Master orders and steps</h2>\n<p><b>Gauss-Seidel</b> (plant outputs to the controller, then \
+         <code>tau</code> to the plant, then both <code>fmi2DoStep</code>) is the order the controller is \
+         made for. <b>Jacobi</b> (every output read, then every input set: libcosim, parallel masters) \
+         gives the plant a <code>tau</code> read before the measurement at that point reached the \
+         controller; the controller's <code>ctrl.delay</code> (Enumeration <code>off</code>, \
+         <code>on</code>, <code>auto</code>; default <code>auto</code>) handles it: with <code>auto</code>, \
+         when its outputs are read at a sample instant and no measured input was set since the last \
+         <code>fmi2DoStep</code>, it predicts the state there from its last sample, its robot model \
+         (integrated like the plant's default) and the torque it gave out, and computes <code>tau</code> \
+         for that state; once the inputs are set a read gives the Gauss-Seidel torque again (nothing \
+         latches on a read). <code>on</code> always predicts, <code>off</code> never (the torque is then \
+         one step late and the default scenario ends 0.1 m off). The prediction costs about one plant \
+         step per communication step. Measured on 3 s of the default scenario: Jacobi with the \
+         prediction follows the Gauss-Seidel loop to 1e-14 rad.</p>\n\
+         <p>The controller is a sampled-data system with period <code>ctrl.Ts</code> (default 1 ms): it \
+         samples its inputs and computes its outputs only at <code>t0 + k Ts</code> and holds them in \
+         between, so any communication steps that land on those instants give the same loop. A step \
+         that jumps over an instant is done (<code>fmi2OK</code>), the controller samples at its end, \
+         logs a warning the first time and reports the count at <code>fmi2Terminate</code>. The plant \
+         is accurate at any step with its default integrator (<code>solver = 4</code>).</p>\n",
     );
 }
 

@@ -213,6 +213,7 @@ pub fn main_job(fmu_dir: &Path, out: &Path) -> Result<(), String> {
         plant_params: vec![],
         controller_params: vec![],
         record_every: 10,
+        order: Default::default(),
     };
     println!(
         "main job: paper Section 7.3 (explicit-time planner, measured pose feedback, explicit-time tracker), \

@@ -115,6 +115,24 @@ pub fn parameter_values(
             VarType::Real { start, .. } => ("Real", dbl(start.ok_or_else(missing)?)),
             VarType::Integer { start, .. } => ("Integer", start.ok_or_else(missing)?.to_string()),
             VarType::Boolean { start } => ("Boolean", start.ok_or_else(missing)?.to_string()),
+            // an Enumeration as the Integer value of its item: SSV's own
+            // Enumeration element (the item's name) is refused by libcosim
+            VarType::Enumeration {
+                declared_type,
+                start,
+                ..
+            } => {
+                let value = start.ok_or_else(missing)?;
+                md.enumeration(declared_type)
+                    .and_then(|t| t.item(value))
+                    .ok_or_else(|| {
+                        format!(
+                            "{}: parameter {} starts at {value}, no item of its type {declared_type}",
+                            md.model_name, v.name
+                        )
+                    })?;
+                ("Integer", value.to_string())
+            }
         };
         out.push((v.name.clone(), kind, lit));
     }
@@ -132,8 +150,8 @@ fn connector_type(
         Some(v) if v.causality == causality => match v.var_type {
             VarType::Real { .. } => Ok("Real"),
             VarType::Integer { .. } => Ok("Integer"),
-            VarType::Boolean { .. } => Err(format!(
-                "{}: {name} is a Boolean, which no connection carries",
+            VarType::Boolean { .. } | VarType::Enumeration { .. } => Err(format!(
+                "{}: {name} is a Boolean or an Enumeration, which no connection carries",
                 md.model_name
             )),
         },

@@ -17,6 +17,7 @@ fn spec(plant: &[(&str, f64)], ctrl: &[(&str, f64)]) -> LoopSpec {
         plant_params: plant.iter().map(|(k, v)| (k.to_string(), *v)).collect(),
         controller_params: ctrl.iter().map(|(k, v)| (k.to_string(), *v)).collect(),
         record_every: 1,
+        order: Default::default(),
     }
 }
 

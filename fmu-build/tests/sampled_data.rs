@@ -21,6 +21,7 @@ fn shape_error_at_end(zoh_comp: bool) -> f64 {
         plant_params: vec![("solver".into(), 2.0), ("h_max".into(), 1e-4)],
         controller_params: vec![("ctrl.zoh_comp".into(), zoh_comp as i32 as f64)],
         record_every: 100,
+        order: Default::default(),
     };
     let r = run_loop(&spec, |_| {}).unwrap();
     *metrics(&r).shape_err.last().unwrap()

@@ -58,6 +58,37 @@ pub enum VarType {
     Boolean {
         start: Option<bool>,
     },
+    /// An Enumeration of the [`EnumerationType`] named `declared_type` in
+    /// [`ModelDescription::type_definitions`]; accessed as an Integer.
+    Enumeration {
+        declared_type: String,
+        start: Option<i32>,
+        min: Option<i32>,
+        max: Option<i32>,
+    },
+}
+
+/// One `<Item name value description>` of an Enumeration type.
+#[derive(Clone, Debug, PartialEq)]
+pub struct EnumItem {
+    pub name: String,
+    pub value: i32,
+    pub description: String,
+}
+
+/// A `<SimpleType>` with an `<Enumeration>` in `<TypeDefinitions>`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct EnumerationType {
+    pub name: String,
+    pub description: String,
+    pub items: Vec<EnumItem>,
+}
+
+impl EnumerationType {
+    /// The item with this value, if any.
+    pub fn item(&self, value: i32) -> Option<&EnumItem> {
+        self.items.iter().find(|i| i.value == value)
+    }
 }
 
 /// One `<ScalarVariable>`.
@@ -82,6 +113,9 @@ impl ScalarVariable {
     }
     pub fn is_boolean(&self) -> bool {
         matches!(self.var_type, VarType::Boolean { .. })
+    }
+    pub fn is_enumeration(&self) -> bool {
+        matches!(self.var_type, VarType::Enumeration { .. })
     }
 }
 
@@ -216,6 +250,7 @@ pub struct ModelDescription {
     pub generation_tool: String,
     pub co_simulation: CoSimulation,
     pub units: Vec<Unit>,
+    pub type_definitions: Vec<EnumerationType>,
     pub log_categories: Vec<LogCategory>,
     pub default_experiment: Option<DefaultExperiment>,
     pub variables: Vec<ScalarVariable>,
@@ -226,6 +261,10 @@ impl ModelDescription {
     /// Variable with this value reference, if any.
     pub fn variable(&self, vr: u32) -> Option<&ScalarVariable> {
         self.variables.iter().find(|v| v.value_reference == vr)
+    }
+    /// The Enumeration type with this name, if any.
+    pub fn enumeration(&self, name: &str) -> Option<&EnumerationType> {
+        self.type_definitions.iter().find(|t| t.name == name)
     }
     /// Variable with this name, if any.
     pub fn variable_by_name(&self, name: &str) -> Option<&ScalarVariable> {

@@ -181,6 +181,7 @@ pub fn sample() -> ModelDescription {
                 }],
             },
         ],
+        type_definitions: vec![],
         log_categories: vec![
             LogCategory {
                 name: "logEvents".into(),

@@ -14,8 +14,8 @@ use quick_xml::Writer;
 use sha2::{Digest, Sha256};
 
 use crate::{
-    BaseUnit, Causality, CoSimulation, DefaultExperiment, Initial, ModelDescription,
-    ScalarVariable, Unit, Unknown, VarType, Variability,
+    BaseUnit, Causality, CoSimulation, DefaultExperiment, EnumerationType, Initial,
+    ModelDescription, ScalarVariable, Unit, Unknown, VarType, Variability,
 };
 
 /// The FMI 2.0 `modelDescription.xml` of `md` (UTF-8, two-space indent,
@@ -42,6 +42,14 @@ pub fn to_xml(md: &ModelDescription) -> String {
         e.open(&mut w);
         for u in &md.units {
             write_unit(&mut w, u);
+        }
+        e.close(&mut w);
+    }
+    if !md.type_definitions.is_empty() {
+        let e = Elem::new("TypeDefinitions");
+        e.open(&mut w);
+        for t in &md.type_definitions {
+            write_enumeration_type(&mut w, t);
         }
         e.close(&mut w);
     }
@@ -296,6 +304,24 @@ fn base_unit_elem(b: &BaseUnit) -> Option<Elem> {
     Some(e)
 }
 
+fn write_enumeration_type(w: &mut Writer<Vec<u8>>, t: &EnumerationType) {
+    let mut e = Elem::new("SimpleType");
+    e.attr("name", &t.name);
+    e.opt_str("description", &t.description);
+    e.open(w);
+    let en = Elem::new("Enumeration");
+    en.open(w);
+    for i in &t.items {
+        let mut ie = Elem::new("Item");
+        ie.attr("name", &i.name);
+        ie.int("value", Some(i.value.into()));
+        ie.opt_str("description", &i.description);
+        ie.empty(w);
+    }
+    en.close(w);
+    e.close(w);
+}
+
 fn write_default_experiment(w: &mut Writer<Vec<u8>>, de: &DefaultExperiment) {
     let mut e = Elem::new("DefaultExperiment");
     e.real("startTime", de.start_time);
@@ -338,6 +364,19 @@ fn write_variable(w: &mut Writer<Vec<u8>>, v: &ScalarVariable) {
         }
         VarType::Integer { start, min, max } => {
             let mut t = Elem::new("Integer");
+            t.int("min", min.map(i64::from));
+            t.int("max", max.map(i64::from));
+            t.int("start", start.map(i64::from));
+            t.empty(w);
+        }
+        VarType::Enumeration {
+            declared_type,
+            start,
+            min,
+            max,
+        } => {
+            let mut t = Elem::new("Enumeration");
+            t.attr("declaredType", declared_type);
             t.int("min", min.map(i64::from));
             t.int("max", max.map(i64::from));
             t.int("start", start.map(i64::from));

@@ -326,6 +326,10 @@ fn variables_attributes_and_exact_reals() {
                 assert_eq!(t.name, "Boolean");
                 assert_eq!(t.attr("start").map(|s| s == "true"), *start);
             }
+            VarType::Enumeration { start, .. } => {
+                assert_eq!(t.name, "Enumeration");
+                assert_eq!(t.attr("start").map(|s| s.parse::<i32>().unwrap()), *start);
+            }
         }
     }
     let e = &vars.children[1];
@@ -335,6 +339,86 @@ fn variables_attributes_and_exact_reals() {
     // initial="calculated" output: no start
     assert_eq!(vars.children[6].children[0].attr("start"), None);
     assert_eq!(vars.children[4].children[0].keys(), ["min", "max", "start"]);
+}
+
+#[test]
+fn enumeration_types_and_variables() {
+    use model_description::{EnumItem, EnumerationType};
+    let mut md = sample();
+    md.type_definitions = vec![EnumerationType {
+        name: "Mode".into(),
+        description: "How <it> runs".into(),
+        items: vec![
+            EnumItem {
+                name: "slow".into(),
+                value: 1,
+                description: "the first".into(),
+            },
+            EnumItem {
+                name: "fast".into(),
+                value: 3,
+                description: String::new(),
+            },
+        ],
+    }];
+    md.variables.push(ScalarVariable {
+        name: "mode".into(),
+        value_reference: 9,
+        description: String::new(),
+        causality: Causality::Parameter,
+        variability: Variability::Fixed,
+        initial: Some(model_description::Initial::Exact),
+        var_type: VarType::Enumeration {
+            declared_type: "Mode".into(),
+            start: Some(3),
+            min: Some(1),
+            max: Some(3),
+        },
+    });
+    let root = parse(&to_xml(&md));
+    // the XSD's order: units, types, log categories
+    let names = root.child_names();
+    let pos = |n: &str| names.iter().position(|x| *x == n).unwrap();
+    assert!(pos("UnitDefinitions") < pos("TypeDefinitions"));
+    assert!(pos("TypeDefinitions") < pos("LogCategories"));
+    let st = &root.child("TypeDefinitions").children[0];
+    assert_eq!(st.name, "SimpleType");
+    assert_eq!(
+        st.attrs,
+        [
+            ("name".into(), "Mode".into()),
+            ("description".into(), "How <it> runs".into())
+        ]
+    );
+    let items = &st.child("Enumeration").children;
+    assert_eq!(items.len(), 2);
+    assert_eq!(
+        items[0].attrs,
+        [
+            ("name".to_string(), "slow".to_string()),
+            ("value".to_string(), "1".to_string()),
+            ("description".to_string(), "the first".to_string())
+        ]
+    );
+    assert_eq!(items[1].keys(), ["name", "value"]);
+    let v = root.child("ModelVariables").children.last().unwrap();
+    let e = &v.children[0];
+    assert_eq!(e.name, "Enumeration");
+    assert_eq!(
+        e.attrs,
+        [
+            ("declaredType".to_string(), "Mode".to_string()),
+            ("min".to_string(), "1".to_string()),
+            ("max".to_string(), "3".to_string()),
+            ("start".to_string(), "3".to_string())
+        ]
+    );
+    assert_eq!(
+        md.enumeration("Mode")
+            .and_then(|t| t.item(3))
+            .map(|i| i.name.as_str()),
+        Some("fast")
+    );
 }
 
 #[test]

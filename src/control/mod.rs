@@ -16,6 +16,8 @@
 //! * [`planner`]: the joint-path planner (Section 5, eqs. 56-62) with its own
 //!   free-floating kinematic model at zero momentum, and the comparators of
 //!   Section 7.1.
+//! * [`predictor`]: the state one sample ahead of a late measurement, on
+//!   the controller's own robot model (for a Jacobi-order master).
 //! * [`tracker`]: the model-based sliding-mode tracking controllers (Section 6,
 //!   eqs. 63-65, 72) and the comparators of Section 7.2.
 //!
@@ -25,5 +27,6 @@
 pub mod attitude;
 pub mod laws;
 pub mod planner;
+pub mod predictor;
 pub mod tracker;
 pub mod trajectory;

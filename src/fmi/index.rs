@@ -31,7 +31,7 @@ impl Kind {
     fn of(var: &ScalarVariable) -> Kind {
         match var.var_type {
             VarType::Real { .. } => Kind::Real,
-            VarType::Integer { .. } => Kind::Integer,
+            VarType::Integer { .. } | VarType::Enumeration { .. } => Kind::Integer,
             VarType::Boolean { .. } => Kind::Boolean,
         }
     }
@@ -72,7 +72,7 @@ pub fn settable_states(var: &ScalarVariable) -> StateMask {
     let complete = MachineState::StepComplete.bit();
     let has_start = match var.var_type {
         VarType::Real { start, .. } => start.is_some(),
-        VarType::Integer { start, .. } => start.is_some(),
+        VarType::Integer { start, .. } | VarType::Enumeration { start, .. } => start.is_some(),
         VarType::Boolean { start } => start.is_some(),
     };
     if var.variability == Variability::Constant {

@@ -10,12 +10,13 @@ use super::vars::{bytes, Table, Values, U};
 use crate::control::planner::{
     Feedback, PlanMethod, Planner, PlannerParams, Pose, TaskParams, STATE_LEN,
 };
+use crate::control::predictor::{Measured, Predictor};
 use crate::control::tracker::{BaseState, Previous, TrackMethod, Tracker, TrackerParams};
 use crate::fmi::{FmuModel, ModelError, ModelLog, ModelResult};
 use crate::fmtnum::{Num, Nums};
 use crate::model::coords::bending_from_paper;
 use crate::model::{forward_kinematics, so3, Configuration, Data, Model, Params, Vector12};
-use model_description::ModelDescription;
+use model_description::{EnumItem, EnumerationType, ModelDescription};
 use nalgebra::{Quaternion, UnitQuaternion, Vector3, Vector6};
 use std::sync::OnceLock;
 
@@ -64,6 +65,8 @@ pub struct ControllerVrs {
     pub ctrl_method: u32,
     pub zoh_comp: u32,
     pub ts: u32,
+    pub delay: u32,
+    pub model_start: u32,
     pub ctrl_tc: u32,
     pub ctrl_m: u32,
     pub ctrl_esc: u32,
@@ -82,6 +85,80 @@ pub struct ControllerVrs {
     /// `contract.integrator`.
     pub integrator: u32,
     pub check_params: u32,
+}
+
+/// `ctrl.delay`: what the controller does with a measurement that is one
+/// sample late (a Jacobi-order master).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Delay {
+    /// The inputs are taken as they are.
+    Off = 1,
+    /// The state at each sample instant is always predicted from the last sample.
+    On = 2,
+    /// Predicted when the outputs are read and no measured input was set
+    /// since the last `fmi2DoStep`.
+    Auto = 3,
+}
+
+impl Delay {
+    fn from_value(v: i64) -> Option<Self> {
+        [Delay::Off, Delay::On, Delay::Auto]
+            .into_iter()
+            .find(|d| *d as i64 == v)
+    }
+}
+
+/// The Enumeration type of `ctrl.delay`.
+fn delay_type() -> EnumerationType {
+    let item = |name: &str, value: Delay, description: &str| EnumItem {
+        name: name.into(),
+        value: value as i32,
+        description: description.into(),
+    };
+    EnumerationType {
+        name: "Delay".into(),
+        description: "Handling of a measurement one sample late".into(),
+        items: vec![
+            item("off", Delay::Off, "inputs taken as they are"),
+            item(
+                "on",
+                Delay::On,
+                "the state always predicted one sample ahead of the last sample",
+            ),
+            item(
+                "auto",
+                Delay::Auto,
+                "predicted when tau is read before new measured inputs",
+            ),
+        ],
+    }
+}
+
+/// `plan.model_start`: where the planner's own model starts (`plan.feedback = 0`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum ModelStart {
+    QStart = 1,
+    Measured = 2,
+}
+
+fn model_start_type() -> EnumerationType {
+    let item = |name: &str, value: ModelStart, description: &str| EnumItem {
+        name: name.into(),
+        value: value as i32,
+        description: description.into(),
+    };
+    EnumerationType {
+        name: "ModelStart".into(),
+        description: "Start of the planner's own model".into(),
+        items: vec![
+            item("q_start", ModelStart::QStart, "at plan.q_start"),
+            item(
+                "measured",
+                ModelStart::Measured,
+                "at the angles measured at the first sample",
+            ),
+        ],
+    }
 }
 
 /// The plant's default initial end-effector pose (Table 2, `q = 0.8`), the
@@ -316,6 +393,23 @@ fn build() -> (ModelDescription, ControllerVrs) {
          from this controller's own fingerprint, or a plant integrating with explicit Euler under ctrl.zoh_comp = true, \
          is an error; false for deliberate model-error studies",
     );
+    let delay = t.enum_param(
+        "ctrl.delay",
+        &delay_type(),
+        "auto",
+        "Measurement one sample late (a Jacobi-order master reads tau before it sets the measured inputs): \
+         off takes the inputs as they are; on always predicts the state at the sample instant from the last sample, \
+         the robot model and the torque held since; auto predicts when tau is read and no measured input was set \
+         since the last fmi2DoStep",
+    );
+    let model_start = t.enum_param(
+        "plan.model_start",
+        &model_start_type(),
+        "q_start",
+        "Where the planner's own model starts with plan.feedback = 0: q_start at plan.q_start (the expected \
+         state the task starts from: no planning error, Section 7.2), measured at the angles of the first sample \
+         (a start away from plan.q_start is an initial pose error, Section 7.1); with plan.feedback = 1 always measured",
+    );
     let vrs = ControllerVrs {
         q,
         qd,
@@ -357,6 +451,8 @@ fn build() -> (ModelDescription, ControllerVrs) {
         ctrl_method,
         zoh_comp,
         ts,
+        delay,
+        model_start,
         ctrl_tc,
         ctrl_m,
         ctrl_esc,
@@ -413,7 +509,8 @@ fn build() -> (ModelDescription, ControllerVrs) {
 /// `base.r`, `base.quat`, `ee.*`) and on the robot, task and planner
 /// parameters; `s` and `tau` also on the measured rates and base velocity
 /// and on the tracker's parameters. The `contract.*` inputs and
-/// `ctrl.check_params` enter no output (only the check in `fmi2DoStep`).
+/// `ctrl.check_params` enter no output (only the check in `fmi2DoStep`);
+/// `ctrl.delay` none before the first step (there is no earlier sample).
 fn initial_dependencies(t: &Table, v: &ControllerVrs) -> impl Fn(u32) -> Vec<u32> {
     let of = |names: &[&str]| t.vrs_of(names);
     let robot: Vec<u32> = GROUPS[..3].iter().flat_map(|g| of(g.params)).collect();
@@ -424,6 +521,7 @@ fn initial_dependencies(t: &Table, v: &ControllerVrs) -> impl Fn(u32) -> Vec<u32
                 x.causality == model_description::Causality::Parameter
                     && x.name.starts_with(prefix)
                     && x.name != "ctrl.check_params"
+                    && x.name != "ctrl.delay"
             })
             .map(|x| x.value_reference)
             .collect()
@@ -501,10 +599,11 @@ struct SampleClock {
     /// Grid index of the last sample (an off-grid sample: the last grid
     /// instant before it).
     k: u64,
-    /// Time of the last sample, and the pose and angles measured then.
+    /// Time of the last sample, what was measured then, and the torque
+    /// the controller holds from it (the outputs at that `fmi2DoStep`).
     t: f64,
-    ee: Pose,
-    q: Vector6<f64>,
+    meas: Measured,
+    tau: Vector6<f64>,
     /// The current communication point is a sample instant not taken yet:
     /// the outputs follow the inputs (direct feedthrough).
     pending: bool,
@@ -514,10 +613,58 @@ struct SampleClock {
     /// angles) is taken from the inputs at the first sample, whenever the
     /// master set them (before or after fmi2ExitInitializationMode).
     first: bool,
+    /// A measured input was set since the last `fmi2DoStep` (`ctrl.delay = auto`).
+    fresh: bool,
+    /// The torque last computed at the current sample instant: what a
+    /// master can have passed to the plant for the hold that starts here.
+    given: Option<Vector6<f64>>,
+}
+
+/// Length of a [`Measured`] in a serialized state.
+const MEASURED_LEN: usize = 6 + 6 + 3 + 4 + 3 + 3 + 3 + 4;
+
+fn measured_to(m: &Measured, v: &mut [f64]) {
+    let quat = |q: &UnitQuaternion<f64>| {
+        let q = q.quaternion();
+        [q.w, q.i, q.j, q.k]
+    };
+    let parts: [&[f64]; 8] = [
+        m.q.as_slice(),
+        m.qd.as_slice(),
+        m.base.r.as_slice(),
+        &quat(&m.base.q),
+        m.base.v.as_slice(),
+        m.base.w.as_slice(),
+        m.ee.p.as_slice(),
+        &quat(&m.ee.q),
+    ];
+    let mut i = 0;
+    for p in parts {
+        v[i..i + p.len()].copy_from_slice(p);
+        i += p.len();
+    }
+}
+
+fn measured_from(v: &[f64]) -> Measured {
+    let quat = |i: usize| {
+        UnitQuaternion::new_unchecked(Quaternion::new(v[i], v[i + 1], v[i + 2], v[i + 3]))
+    };
+    let v3 = |i: usize| Vector3::new(v[i], v[i + 1], v[i + 2]);
+    Measured {
+        q: Vector6::from_column_slice(&v[0..6]),
+        qd: Vector6::from_column_slice(&v[6..12]),
+        base: BaseState {
+            r: v3(12),
+            q: quat(15),
+            v: v3(19),
+            w: v3(22),
+        },
+        ee: Pose::new(v3(25), quat(28)),
+    }
 }
 
 /// Length of the sample clock in a serialized state.
-const CLOCK_LEN: usize = 3 + 1 + 7 + 6 + 3;
+const CLOCK_LEN: usize = 3 + 1 + MEASURED_LEN + 6 + 4 + 7;
 
 impl SampleClock {
     fn new(ts: f64, t0: f64) -> Self {
@@ -526,11 +673,18 @@ impl SampleClock {
             t0,
             k: 0,
             t: t0,
-            ee: Pose::new(Vector3::zeros(), nalgebra::UnitQuaternion::identity()),
-            q: Vector6::zeros(),
+            meas: Measured {
+                q: Vector6::zeros(),
+                qd: Vector6::zeros(),
+                base: BaseState::rest(),
+                ee: Pose::identity(),
+            },
+            tau: Vector6::zeros(),
             pending: true,
             misaligned: 0,
             first: true,
+            fresh: false,
+            given: None,
         }
     }
 
@@ -540,13 +694,15 @@ impl SampleClock {
         v[1] = self.t0;
         v[2] = self.k as f64;
         v[3] = self.t;
-        v[4..7].copy_from_slice(self.ee.p.as_slice());
-        let q = self.ee.q.quaternion();
-        v[7..11].copy_from_slice(&[q.w, q.i, q.j, q.k]);
-        v[11..17].copy_from_slice(self.q.as_slice());
-        v[17] = self.pending as i32 as f64;
-        v[18] = self.misaligned as f64;
-        v[19] = self.first as i32 as f64;
+        const M: usize = 4 + MEASURED_LEN;
+        measured_to(&self.meas, &mut v[4..M]);
+        v[M..M + 6].copy_from_slice(self.tau.as_slice());
+        v[M + 6] = self.pending as i32 as f64;
+        v[M + 7] = self.misaligned as f64;
+        v[M + 8] = self.first as i32 as f64;
+        v[M + 9] = self.fresh as i32 as f64;
+        v[M + 10] = self.given.is_some() as i32 as f64;
+        v[M + 11..M + 17].copy_from_slice(self.given.unwrap_or_default().as_slice());
         v
     }
 
@@ -554,20 +710,19 @@ impl SampleClock {
         if v.len() != CLOCK_LEN {
             return None;
         }
-        let q = nalgebra::Quaternion::new(v[7], v[8], v[9], v[10]);
+        const M: usize = 4 + MEASURED_LEN;
         Some(Self {
             ts: v[0],
             t0: v[1],
             k: v[2] as u64,
             t: v[3],
-            ee: Pose::new(
-                Vector3::new(v[4], v[5], v[6]),
-                nalgebra::UnitQuaternion::new_unchecked(q),
-            ),
-            q: Vector6::from_column_slice(&v[11..17]),
-            pending: v[17] != 0.0,
-            misaligned: v[18] as u64,
-            first: v[19] != 0.0,
+            meas: measured_from(&v[4..M]),
+            tau: Vector6::from_column_slice(&v[M..M + 6]),
+            pending: v[M + 6] != 0.0,
+            misaligned: v[M + 7] as u64,
+            first: v[M + 8] != 0.0,
+            fresh: v[M + 9] != 0.0,
+            given: (v[M + 10] != 0.0).then(|| Vector6::from_column_slice(&v[M + 11..M + 17])),
         })
     }
 }
@@ -591,10 +746,59 @@ struct Running {
     /// The previous sample period and the angles measured at its start.
     prev: Previous,
     clock: SampleClock,
-    /// `plan.feedback = 1`: the planner follows the measured pose.
-    pose_feedback: bool,
     /// This controller's own parameter-contract fingerprints ([`contract::GROUPS`] order).
     contract: [i32; 4],
+    delay: Delay,
+    predictor: Predictor,
+    /// The state predicted for the current sample instant (a cache: a
+    /// function of the clock only, cleared when it samples).
+    predicted: Option<Measured>,
+    /// Why the last prediction failed (the outputs then follow the inputs
+    /// as they are); logged at the next `fmi2DoStep`.
+    prediction_failed: Option<String>,
+    /// Predictions that failed so far (the first is logged).
+    prediction_failures: u64,
+}
+
+impl Running {
+    /// Whether the outputs at the current point come from the state
+    /// predicted from the last sample rather than from the inputs.
+    fn predicts(&self) -> bool {
+        let c = &self.clock;
+        c.pending
+            && !c.first
+            && match self.delay {
+                Delay::Off => false,
+                Delay::On => true,
+                Delay::Auto => !c.fresh,
+            }
+    }
+
+    /// The state at the current point predicted from the last sample and the
+    /// torque held since ([`Predictor::predict`]).
+    fn predicted(&mut self) -> ModelResult<Measured> {
+        if let Some(p) = self.predicted {
+            return Ok(p);
+        }
+        let c = &self.clock;
+        let h = self.t - c.t;
+        let p = if h > 0.0 {
+            self.predictor
+                .predict(c.t, &c.meas, &c.tau, h)
+                .map_err(|e| {
+                    ModelError::error(format!(
+                        "the state at t = {} s predicted from the sample at t = {} s (ctrl.delay) failed: {e}; \
+                         set ctrl.delay = off if the measured inputs are set before tau is read",
+                        Num(self.t),
+                        Num(c.t)
+                    ))
+                })?
+        } else {
+            c.meas
+        };
+        self.predicted = Some(p);
+        Ok(p)
+    }
 }
 
 /// The controller model code.
@@ -781,6 +985,17 @@ impl Controller {
         ))
     }
 
+    /// Everything the inputs measure.
+    fn measured(&self) -> ModelResult<Measured> {
+        let v = vrs();
+        Ok(Measured {
+            q: self.vals.vec::<6>(v.q),
+            qd: self.vals.vec::<6>(v.qd),
+            base: self.measured_base()?,
+            ee: self.measured_ee()?,
+        })
+    }
+
     /// `check_reach`: reject a goal beyond the arm's reach from the mount at the
     /// measured base (at initialization; not when restoring a saved state).
     fn build_running(&self, log: &mut dyn ModelLog, check_reach: bool) -> ModelResult<Running> {
@@ -796,11 +1011,29 @@ impl Controller {
                 Num(robot.arm_length())
             )));
         }
-        let q = self.vals.vec::<6>(vrs().q);
         let pose_feedback = plan.feedback == Feedback::Measured;
+        let model_start = match self.int(vrs().model_start) {
+            1 => ModelStart::QStart,
+            2 => ModelStart::Measured,
+            _ => {
+                return Err(bad(
+                    "plan.model_start",
+                    self.vals.get(vrs().model_start),
+                    "must be 1 (q_start) or 2 (measured)",
+                ))
+            }
+        };
+        // the planner's own model starts at the measured angles, or at the
+        // task's expected start
+        let q = if pose_feedback || model_start == ModelStart::Measured {
+            self.vals.vec::<6>(vrs().q)
+        } else {
+            plan.q_start
+        };
         let mut planner =
             Planner::new(plan, robot.clone()).map_err(|e| ModelError::error(format!("{e}")))?;
-        let tracker = Tracker::new(ctrl, robot).map_err(|e| ModelError::error(format!("{e}")))?;
+        let tracker =
+            Tracker::new(ctrl, robot.clone()).map_err(|e| ModelError::error(format!("{e}")))?;
         planner
             .init(&Pose::new(base.r, base.q), &q, &task)
             .map_err(|e| ModelError::error(format!("{e}")))?;
@@ -808,14 +1041,27 @@ impl Controller {
         if !(ts > 0.0 && ts.is_finite()) {
             return Err(bad("ctrl.Ts", ts, "must be positive and finite (s)"));
         }
+        let delay = Delay::from_value(self.int(vrs().delay)).ok_or_else(|| {
+            bad(
+                "ctrl.delay",
+                self.vals.get(vrs().delay),
+                "must be 1 (off), 2 (on) or 3 (auto)",
+            )
+        })?;
+        let predictor = Predictor::new(robot.clone(), tracker.params().theta_reg)
+            .map_err(|e| ModelError::error(e.to_string()))?;
         Ok(Running {
             planner,
             tracker,
             t: self.t_start,
             prev: Previous::first(ts),
             clock: SampleClock::new(ts, self.t_start),
-            pose_feedback,
             contract: contract::fingerprints(description(), &self.vals),
+            delay,
+            predictor,
+            predicted: None,
+            prediction_failed: None,
+            prediction_failures: 0,
         })
     }
 
@@ -884,14 +1130,10 @@ impl Controller {
             self.dirty = false;
             return Ok(());
         }
-        if self
-            .run
-            .as_deref()
-            .is_some_and(|r| r.clock.first && r.pose_feedback)
-        {
-            // before the first step, with pose feedback: the planner starts
-            // from the inputs set now (on its own model, plan.feedback = 0, it
-            // keeps the start it was initialized with, as Section 7.2 needs)
+        if self.run.as_deref().is_some_and(|r| r.clock.first) {
+            // before the first step: the planner starts from the inputs set
+            // now (the measured base, and the measured angles unless its own
+            // model starts at plan.q_start), whenever the master set them
             // (the goal's reach was checked at initialization)
             let fresh = self.build_running(&mut Quiet, false)?;
             let run = self.run.as_deref_mut().expect("checked above");
@@ -900,10 +1142,18 @@ impl Controller {
             run.clock = clock;
         }
         let v = *vrs();
-        let ee = self.measured_ee()?;
-        let base = self.measured_base()?;
-        let q = self.vals.vec::<6>(v.q);
-        let qd = self.vals.vec::<6>(v.qd);
+        let mut predicted = None;
+        if let Some(run) = self.run.as_deref_mut().filter(|r| r.predicts()) {
+            match run.predicted() {
+                Ok(p) => predicted = Some(p),
+                // a prediction is a refinement: without one, the inputs as they are
+                Err(e) => run.prediction_failed = Some(e.message),
+            }
+        }
+        let Measured { q, qd, base, ee } = match predicted {
+            Some(p) => p,
+            None => self.measured()?,
+        };
         let Some(run) = self.run.as_deref_mut() else {
             return Ok(());
         };
@@ -931,6 +1181,9 @@ impl Controller {
                 "planner/tracker outputs at t = {} s are not finite for the current inputs; check the measured inputs and the gains",
                 Num(t)
             )));
+        }
+        if run.clock.pending {
+            run.clock.given = Some(to.u);
         }
         let vals = &mut self.vals;
         vals.set_slice(v.tau, to.u.as_slice());
@@ -1017,8 +1270,11 @@ impl FmuModel for Controller {
     fn set_real(&mut self, vr: u32, value: f64) -> ModelResult {
         self.vals.set(vr, value);
         if vr < vrs().tau {
-            // an input: outputs follow it (direct feedthrough)
-            self.dirty = self.run.is_some();
+            // a measured input: outputs follow it (direct feedthrough)
+            if let Some(run) = self.run.as_deref_mut() {
+                run.clock.fresh = true;
+                self.dirty = true;
+            }
         }
         Ok(())
     }
@@ -1060,6 +1316,9 @@ impl FmuModel for Controller {
             return Err(ModelError::error("the model is not initialized"));
         };
         self.check_contract(&own)?;
+        // the torque given out for this instant, before the measured inputs
+        // set since (a Jacobi-order master passed it to the plant)
+        let given = self.run.as_deref().and_then(|r| r.clock.given);
         // at a sample instant: the outputs of the inputs set now, held from here
         self.refresh_outputs().map_err(|e| {
             ModelError::error(format!(
@@ -1067,8 +1326,8 @@ impl FmuModel for Controller {
                 e.message
             ))
         })?;
-        let ee = self.measured_ee()?;
-        let q = self.vals.vec::<6>(vrs().q);
+        let meas = self.measured()?;
+        let held = given.unwrap_or_else(|| self.vals.vec::<6>(vrs().tau));
         let Some(run) = self.run.as_deref_mut() else {
             return Err(ModelError::error("the model is not initialized"));
         };
@@ -1081,13 +1340,27 @@ impl FmuModel for Controller {
         } else {
             t
         };
+        if let Some(why) = run.prediction_failed.take() {
+            run.prediction_failures += 1;
+            if run.prediction_failures == 1 {
+                log.event(&format!(
+                    "warning: {why}; the outputs at t = {} s followed the inputs as they were (further failed predictions are not logged)",
+                    Num(t)
+                ));
+            }
+        }
         let c = &mut run.clock;
         c.first = false;
+        c.fresh = false;
         if c.pending {
             c.pending = false;
             c.t = t_now;
-            c.ee = ee;
-            c.q = q;
+            c.meas = meas;
+            c.tau = held;
+            c.given = None;
+            run.predicted = None;
+            // the hold keeps the torque the plant was given
+            self.vals.set_slice(vrs().tau, held.as_slice());
         }
         let t_end = t_now + h;
         let tol = SAMPLE_TOL * c.ts;
@@ -1124,7 +1397,7 @@ impl FmuModel for Controller {
             c.k = ((t_end - c.t0) / c.ts + SAMPLE_TOL).floor().max(0.0) as u64;
             t_end - c.t
         };
-        let (t_sample, ee_sample, q_sample) = (c.t, c.ee, c.q);
+        let (t_sample, ee_sample, q_sample) = (c.t, c.meas.ee, c.meas.q);
         run.planner
             .advance(t_sample, hold, &ee_sample)
             .map_err(|e| ModelError::error(format!("planner: {e}")))?;

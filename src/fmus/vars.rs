@@ -13,6 +13,8 @@ use model_description::*;
 #[derive(Default)]
 pub struct Table {
     pub vars: Vec<ScalarVariable>,
+    /// The Enumeration types the variables declare.
+    pub types: Vec<EnumerationType>,
 }
 
 /// A Real variable's unit and display unit.
@@ -107,6 +109,41 @@ impl Table {
                 start: Some(start),
                 min: Some(min),
                 max: Some(max),
+            },
+            description,
+        )
+    }
+
+    /// An Enumeration parameter of type `ty` (added to the type definitions
+    /// once), starting at the item named `start`, with `min`/`max` its
+    /// smallest and largest item values.
+    pub fn enum_param(
+        &mut self,
+        name: &str,
+        ty: &EnumerationType,
+        start: &str,
+        description: &str,
+    ) -> u32 {
+        let value = |n: &str| {
+            ty.items
+                .iter()
+                .find(|i| i.name == n)
+                .unwrap_or_else(|| panic!("{} has no item {n}", ty.name))
+                .value
+        };
+        if !self.types.iter().any(|t| t.name == ty.name) {
+            self.types.push(ty.clone());
+        }
+        self.push(
+            name.to_string(),
+            Causality::Parameter,
+            Variability::Fixed,
+            Some(Initial::Exact),
+            VarType::Enumeration {
+                declared_type: ty.name.clone(),
+                start: Some(value(start)),
+                min: ty.items.iter().map(|i| i.value).min(),
+                max: ty.items.iter().map(|i| i.value).max(),
             },
             description,
         )
@@ -301,6 +338,7 @@ impl Table {
             generation_tool: format!("fmu-build {}", env!("CARGO_PKG_VERSION")),
             co_simulation: crate::fmi::co_simulation_capabilities(model_identifier),
             units: units(&self.vars),
+            type_definitions: self.types,
             log_categories: crate::fmi::log_categories(),
             default_experiment: Some(DefaultExperiment {
                 start_time: Some(0.0),
@@ -386,7 +424,9 @@ impl Values {
             vars.iter()
                 .map(|v| match &v.var_type {
                     VarType::Real { start, .. } => start.unwrap_or(0.0),
-                    VarType::Integer { start, .. } => start.unwrap_or(0) as f64,
+                    VarType::Integer { start, .. } | VarType::Enumeration { start, .. } => {
+                        start.unwrap_or(0) as f64
+                    }
                     VarType::Boolean { start } => start.map(|b| b as i32 as f64).unwrap_or(0.0),
                 })
                 .collect(),

@@ -390,7 +390,7 @@ pub enum Ty {
 pub fn ty(v: &ScalarVariable) -> Ty {
     match v.var_type {
         VarType::Real { .. } => Ty::Real,
-        VarType::Integer { .. } => Ty::Integer,
+        VarType::Integer { .. } | VarType::Enumeration { .. } => Ty::Integer,
         VarType::Boolean { .. } => Ty::Boolean,
     }
 }
@@ -399,7 +399,9 @@ pub fn ty(v: &ScalarVariable) -> Ty {
 pub fn start(v: &ScalarVariable) -> Option<f64> {
     match v.var_type {
         VarType::Real { start, .. } => start,
-        VarType::Integer { start, .. } => start.map(|s| s as f64),
+        VarType::Integer { start, .. } | VarType::Enumeration { start, .. } => {
+            start.map(|s| s as f64)
+        }
         VarType::Boolean { start } => start.map(|s| s as i32 as f64),
     }
 }

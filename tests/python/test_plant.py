@@ -71,7 +71,7 @@ class Slave:
         self.fmu.enterInitializationMode()
         for name, value in params.items():
             var = next(v for v in self.md.modelVariables if v.name == name)
-            if var.type == "Integer":
+            if var.type in ("Integer", "Enumeration"):
                 self.fmu.setInteger([var.valueReference], [int(value)])
             elif var.type == "Boolean":
                 self.fmu.setBoolean([var.valueReference], [bool(value)])

@@ -8,12 +8,16 @@ being applied, and the closed loop against the Rust runner
 libcosim's fixed-step algorithm is Jacobi-like: every slave steps from t_k
 with the inputs transferred after the previous step, then all outputs are
 transferred. The controller still steps with the plant's outputs at t_k,
-but the plant steps with the `tau` the controller computed at the end of
-its previous step (from the plant outputs at t_{k-1}): one step of delay in
-the `tau` path, which the Rust runner (Gauss-Seidel: plant outputs ->
-controller -> tau -> plant) does not have. The comparison tolerances below
-cover that delay (see DELAY_ENVELOPE; measured by emulating both orders
-with fmpy, and libcosim equals the Jacobi emulation to rounding).
+but the plant steps with the `tau` the controller gave out at the end of
+its previous step, before the plant outputs at t_k reached it: one step of
+delay in the `tau` path, which the Rust runner (Gauss-Seidel: plant outputs
+-> controller -> tau -> plant) does not have. With `ctrl.delay = auto` (the
+default) the controller sees that no measured input was set since its step
+and predicts the state at t_k from its last sample, its robot model and the
+torque it gave out, so the Jacobi loop follows the Gauss-Seidel one (see
+PREDICTED_TOL); with `ctrl.delay = off` the delay shows (DELAY_ENVELOPE).
+Both orders are emulated with fmpy, and libcosim equals the Jacobi
+emulation to rounding.
 
 libcosim runs in a subprocess: a model error inside it raises a C++
 exception on a worker thread and aborts the whole process."""
@@ -51,8 +55,8 @@ ROBOT_SSV = "resources/RobotParameters.ssv"
 T_END = 1.0  # s of closed loop compared with the Rust runner
 RECORD_EVERY = 10  # steps (10 ms)
 
-# libcosim's order (Jacobi: one step of delay on tau) against the Rust
-# runner (Gauss-Seidel), FMU defaults, 1 ms steps. Measured max |difference|
+# Jacobi order with ctrl.delay = off (one step of delay on tau) against the
+# Rust runner (Gauss-Seidel), FMU defaults, 1 ms steps. Measured max |difference|
 # up to t = 0.1 / 0.5 / 1.0 s: end-effector position 1.4e-5 / 1.1e-3 /
 # 8.0e-3 m, joint angles 3.3e-4 / 9.5e-3 / 4.9e-2 rad: the delay removes
 # part of what ctrl.zoh_comp compensates (the stiffness change over the held
@@ -61,11 +65,16 @@ RECORD_EVERY = 10  # steps (10 ms)
 # Bounds: (up to time, ee.r tolerance in m, q tolerance in rad), about 3x
 # the measured envelope.
 DELAY_ENVELOPE = [(0.1, 5e-5, 1e-3), (0.5, 3.5e-3, 3e-2), (1.0, 2.5e-2, 0.15)]
+# Jacobi order with the default ctrl.delay = auto against the Rust runner:
+# the controller's prediction integrates the same model with the plant's
+# default integrator, so the loops agree far below the plant's accuracy
+# (measured 1.6e-14 rad in q over 3 s with the Rust runner's Jacobi order).
+# Bounds (ee.r in m, q in rad): the plant's own accuracy, about 1e-6.
+PREDICTED_TOL = (1e-7, 1e-6)
 # libcosim against the same Jacobi order emulated with fmpy: rounding
 # (measured 8e-15)
 JACOBI_TOL = 1e-9
-# sanity of libcosim's own run over T_END (measured: err.pos 9.7e-3 m at 1 s
-# against 1.2e-4 m for the Rust runner; |P|, |L| about 1e-6)
+# sanity of libcosim's own run over T_END (|P|, |L| about 1e-6)
 SANE_ERR_POS = 0.05  # m
 SANE_MOMENTUM = 1e-4  # kg m/s and kg m2/s
 COMPARED = [f"ee.r[{i}]" for i in range(1, 4)] + [f"q[{i}]" for i in range(1, 7)]
@@ -216,7 +225,8 @@ def test_parameter_sets_are_the_fmu_defaults(ssd_root, fmus, ssp):
         assert set(got) == set(params), "every parameter, no other name"
         for n, (kind, lit) in got.items():
             v = params[n]
-            assert kind == v.type, n
+            # an Enumeration is written as the Integer value of its item
+            assert kind == ("Integer" if v.type == "Enumeration" else v.type), n
             if kind == "Real":
                 assert float(lit) == float(v.start), n
             elif kind == "Integer":
@@ -359,12 +369,13 @@ def test_libcosim_applies_the_ssp_parameter_set(fmus, ssp, tmp_path):
     assert abs(res["plant.base.r[1]"][0] - 0.25) < 1e-3
 
 
-def emulate(fmus, t_end, order):
+def emulate(fmus, t_end, order, delay=None):
     """The closed loop with fmpy in the Gauss-Seidel order of the Rust runner
     (`order="gs"`) or in libcosim's Jacobi order (`"jacobi"`: both FMUs step,
     then outputs are exchanged, so the plant steps with the tau the controller
-    computed at the end of its previous step). Records COMPARED every
-    RECORD_EVERY steps after the step."""
+    gave out at the end of its previous step), with the controller's
+    ctrl.delay set to the item `delay` (None: its default). Records COMPARED
+    every RECORD_EVERY steps after the step."""
     from fmpy import extract, read_model_description
     from fmpy.fmi2 import FMU2Slave
 
@@ -382,6 +393,8 @@ def emulate(fmus, t_end, order):
     for s in (p, c):
         s.setupExperiment(startTime=0.0, stopTime=t_end)
         s.enterInitializationMode()
+    if delay is not None:
+        c.setInteger([cv["ctrl.delay"]], [DELAY_ITEMS[delay]])
     p.exitInitializationMode()
     c.setReal(cm, p.getReal(pm))
     c.exitInitializationMode()
@@ -407,6 +420,20 @@ def emulate(fmus, t_end, order):
     return {k: np.array(v) for k, v in out.items()}
 
 
+# ctrl.delay's items (the controller's Delay type)
+DELAY_ITEMS = {"off": 1, "on": 2, "auto": 3}
+
+
+def test_delay_items_are_the_declared_enumeration(fmus):
+    from fmpy import read_model_description
+
+    md = read_model_description(str(fmus / f"{MODELS['controller']}.fmu"))
+    (t,) = [t for t in md.typeDefinitions if t.name == "Delay"]
+    assert {i.name: int(i.value) for i in t.items} == DELAY_ITEMS
+    (v,) = [v for v in md.modelVariables if v.name == "ctrl.delay"]
+    assert v.type == "Enumeration" and v.declaredType.name == "Delay" and int(v.start) == DELAY_ITEMS["auto"]
+
+
 def rows_at(rust_csv, t):
     idx = np.array([int(np.argmin(np.abs(rust_csv["time"] - x))) for x in t])
     assert np.allclose(rust_csv["time"][idx], t, atol=1e-9)
@@ -426,16 +453,31 @@ def check_delay_envelope(t, got, rust_csv):
     return seen
 
 
+def check_predicted(t, got, rust_csv):
+    """max |got - Rust runner| within PREDICTED_TOL; returns the maxima."""
+    idx = rows_at(rust_csv, t)
+    d_ee = max(float(np.max(np.abs(got[x] - rust_csv[x][idx]))) for x in COMPARED[:3])
+    d_q = max(float(np.max(np.abs(got[x] - rust_csv[x][idx]))) for x in COMPARED[3:])
+    assert d_ee < PREDICTED_TOL[0] and d_q < PREDICTED_TOL[1], (d_ee, d_q)
+    return d_ee, d_q
+
+
 def test_jacobi_order_explains_the_difference(fmus, rust_csv):
     """Without libcosim: the Gauss-Seidel emulation is the Rust runner bit
-    for bit, and the Jacobi emulation stays within the delay envelope."""
-    gs = emulate(fmus, T_END, "gs")
-    idx = rows_at(rust_csv, gs["time"])
-    for x in COMPARED:
-        assert np.max(np.abs(gs[x] - rust_csv[x][idx])) <= 1e-12, x
+    for bit (with ctrl.delay = auto, whose prediction it never triggers, as
+    with off); the Jacobi emulation follows it with the prediction and
+    stays within the delay envelope without it."""
+    for delay in (None, "off"):
+        gs = emulate(fmus, T_END, "gs", delay)
+        idx = rows_at(rust_csv, gs["time"])
+        for x in COMPARED:
+            assert np.max(np.abs(gs[x] - rust_csv[x][idx])) <= 1e-12, (delay, x)
     jac = emulate(fmus, T_END, "jacobi")
-    seen = check_delay_envelope(jac["time"], jac, rust_csv)
-    print("Jacobi order vs Rust runner, max |d ee.r| m, |d q| rad:", seen)
+    print("Jacobi order (ctrl.delay = auto) vs Rust runner, max |d ee.r| m, |d q| rad:",
+          check_predicted(jac["time"], jac, rust_csv))
+    late = emulate(fmus, T_END, "jacobi", "off")
+    seen = check_delay_envelope(late["time"], late, rust_csv)
+    print("Jacobi order (ctrl.delay = off) vs Rust runner, max |d ee.r| m, |d q| rad:", seen)
     # the delay does change the result: the envelope is not slack everywhere
     assert seen[T_END][0] > 1e-4
 
@@ -452,8 +494,7 @@ def test_libcosim_closed_loop_matches_rust_runner(fmus, ssp, tmp_path, rust_csv)
     assert np.allclose(jac["time"], t, atol=1e-9)
     for x in COMPARED:
         assert np.max(np.abs(got[x] - jac[x])) < JACOBI_TOL, x
-    seen = check_delay_envelope(t, got, rust_csv)
-    print("libcosim vs Rust runner, max |d ee.r| m, |d q| rad:", seen)
+    print("libcosim vs Rust runner, max |d ee.r| m, |d q| rad:", check_predicted(t, got, rust_csv))
     # physically sane on its own: finite, tracking error bounded, momentum ~ 0
     for k, v in res.items():
         if isinstance(v, list) and v and isinstance(v[0], float):
