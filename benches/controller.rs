@@ -75,9 +75,10 @@ fn main() {
         outs,
     };
     // side by side in one run (the machine is shared): Gauss-Seidel order
-    // with the prediction off and at its default (auto: not used, the
-    // inputs are fresh when tau is read), Jacobi order with auto (predicts
-    // at every read of tau) and with the prediction off
+    // with the prediction off and at its default (auto: the reads get the
+    // inputs' torque, but every step predicts the torque a Jacobi master
+    // would have passed on), Jacobi order with auto (the read predicts too,
+    // the step reuses it) and with the prediction off
     let cases = [
         ("Gauss-Seidel, ctrl.delay = off ", false, 1),
         ("Gauss-Seidel, ctrl.delay = auto", false, 3),

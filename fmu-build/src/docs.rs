@@ -147,11 +147,12 @@ fn connecting(h: &mut String, md: &ModelDescription) {
          <code>on</code>, <code>auto</code>; default <code>auto</code>) handles it: with <code>auto</code>, \
          when its outputs are read at a sample instant and no measured input was set since the last \
          <code>fmi2DoStep</code>, it predicts the state there from its last sample, its robot model \
-         (integrated like the plant's default) and the torque it gave out, and computes <code>tau</code> \
+         (integrated like the plant's default) and the torque held since, and computes <code>tau</code> \
          for that state; once the inputs are set a read gives the Gauss-Seidel torque again (nothing \
-         latches on a read). <code>on</code> always predicts, <code>off</code> never (the torque is then \
-         one step late and the default scenario ends 0.1 m off). The prediction costs about one plant \
-         step per communication step. Measured on 3 s of the default scenario: Jacobi with the \
+         changes on a read: the torque taken as held is the one a read before new inputs gives, computed at \
+         every step). <code>on</code> always predicts, <code>off</code> never (the torque is then \
+         one step late and the default scenario ends 0.1 m off). The prediction costs about two plant \
+         steps per communication step, in either order (<code>off</code> saves it for a Gauss-Seidel master). Measured on 3 s of the default scenario: Jacobi with the \
          prediction follows the Gauss-Seidel loop to 1e-14 rad.</p>\n\
          <p>The controller is a sampled-data system with period <code>ctrl.Ts</code> (default 1 ms): it \
          samples its inputs and computes its outputs only at <code>t0 + k Ts</code> and holds them in \

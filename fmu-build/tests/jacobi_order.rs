@@ -1,9 +1,9 @@
 //! The closed loop under Jacobi order (every output read, then every input
 //! set: libcosim's and any parallel master's order). The plant then holds
-//! over `[t_k, t_k+1)` a torque the controller gave out before the
+//! over `[t_k, t_k+1)` a torque the controller gives before the
 //! measurement at `t_k` reached it. With `ctrl.delay = auto` (the default)
 //! the controller predicts the state at `t_k` from its last sample, its
-//! robot model and the torque it gave out; the acceptance is the
+//! robot model and the torque held since; the acceptance is the
 //! Gauss-Seidel run's figures within a factor 10: the largest shape error
 //! `|x(q) - x(q_d)|` on [0.5 s, end] and the final end-effector error.
 
@@ -125,4 +125,42 @@ fn gauss_seidel_is_the_same_with_auto_off_and_early_reads() {
     // with the prediction always on, a Gauss-Seidel master's fresh inputs
     // are taken as one sample late: another loop (the test can fail)
     assert_ne!(auto, gauss_seidel(&[("ctrl.delay", ON)], false));
+}
+
+/// Reading an output changes nothing: a Jacobi loop whose master also reads
+/// `tau` after setting the measured inputs (the Gauss-Seidel torque, which
+/// it does not pass on) runs bit for bit as one that does not. The torque
+/// the controller assumes held is a function of its state, not of what was
+/// read.
+#[test]
+fn extra_reads_do_not_change_a_jacobi_loop() {
+    let run = |extra_read: bool| {
+        let dir = fmus();
+        let mut lp = Coupled::start(
+            &dir.join("ContinuumSpaceRobot.fmu"),
+            &dir.join("ExplicitTimeController.fmu"),
+            (0.0, 0.31),
+            &[],
+            &[],
+        )
+        .unwrap();
+        let q_vrs = lp.plant.real_vrs(&vector_names("q", 6)).unwrap();
+        let tau = lp.ctrl.real_vrs(&vector_names("tau", 6)).unwrap();
+        let mut out = Vec::new();
+        for k in 0..300 {
+            lp.exchange_jacobi().unwrap();
+            if extra_read {
+                let mut u = [0.0; 6];
+                lp.ctrl.get_reals(&tau, &mut u).unwrap();
+            }
+            if k % 10 == 0 {
+                let mut q = [0.0; 6];
+                lp.plant.get_reals(&q_vrs, &mut q).unwrap();
+                out.push(q);
+            }
+            lp.step(k as f64 * 1e-3, 1e-3).unwrap();
+        }
+        out
+    };
+    assert_eq!(run(false), run(true));
 }

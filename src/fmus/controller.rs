@@ -8,10 +8,12 @@ use super::contract::{self, GROUPS};
 use super::robot_params::{self, RobotParamVrs};
 use super::vars::{bytes, Table, Values, U};
 use crate::control::planner::{
-    Feedback, PlanMethod, Planner, PlannerParams, Pose, TaskParams, STATE_LEN,
+    Feedback, PlanMethod, Planner, PlannerOutput, PlannerParams, Pose, TaskParams, STATE_LEN,
 };
 use crate::control::predictor::{Measured, Predictor};
-use crate::control::tracker::{BaseState, Previous, TrackMethod, Tracker, TrackerParams};
+use crate::control::tracker::{
+    BaseState, Previous, TrackMethod, Tracker, TrackerOutput, TrackerParams,
+};
 use crate::fmi::{FmuModel, ModelError, ModelLog, ModelResult};
 use crate::fmtnum::{Num, Nums};
 use crate::model::coords::bending_from_paper;
@@ -600,7 +602,7 @@ struct SampleClock {
     /// instant before it).
     k: u64,
     /// Time of the last sample, what was measured then, and the torque
-    /// the controller holds from it (the outputs at that `fmi2DoStep`).
+    /// the controller holds from it ([`Running::held_torque`]).
     t: f64,
     meas: Measured,
     tau: Vector6<f64>,
@@ -615,9 +617,6 @@ struct SampleClock {
     first: bool,
     /// A measured input was set since the last `fmi2DoStep` (`ctrl.delay = auto`).
     fresh: bool,
-    /// The torque last computed at the current sample instant: what a
-    /// master can have passed to the plant for the hold that starts here.
-    given: Option<Vector6<f64>>,
 }
 
 /// Length of a [`Measured`] in a serialized state.
@@ -664,7 +663,7 @@ fn measured_from(v: &[f64]) -> Measured {
 }
 
 /// Length of the sample clock in a serialized state.
-const CLOCK_LEN: usize = 3 + 1 + MEASURED_LEN + 6 + 4 + 7;
+const CLOCK_LEN: usize = 3 + 1 + MEASURED_LEN + 6 + 4;
 
 impl SampleClock {
     fn new(ts: f64, t0: f64) -> Self {
@@ -684,7 +683,6 @@ impl SampleClock {
             misaligned: 0,
             first: true,
             fresh: false,
-            given: None,
         }
     }
 
@@ -701,8 +699,6 @@ impl SampleClock {
         v[M + 7] = self.misaligned as f64;
         v[M + 8] = self.first as i32 as f64;
         v[M + 9] = self.fresh as i32 as f64;
-        v[M + 10] = self.given.is_some() as i32 as f64;
-        v[M + 11..M + 17].copy_from_slice(self.given.unwrap_or_default().as_slice());
         v
     }
 
@@ -722,7 +718,6 @@ impl SampleClock {
             misaligned: v[M + 7] as u64,
             first: v[M + 8] != 0.0,
             fresh: v[M + 9] != 0.0,
-            given: (v[M + 10] != 0.0).then(|| Vector6::from_column_slice(&v[M + 11..M + 17])),
         })
     }
 }
@@ -772,6 +767,67 @@ impl Running {
                 Delay::On => true,
                 Delay::Auto => !c.fresh,
             }
+    }
+
+    /// The predicted state at the current point, or `None` when the
+    /// prediction failed (recorded for the next `fmi2DoStep`'s log): a
+    /// prediction is a refinement, without one the inputs are taken as they are.
+    fn delayed_state(&mut self) -> Option<Measured> {
+        match self.predicted() {
+            Ok(p) => Some(p),
+            Err(e) => {
+                self.prediction_failed = Some(e.message);
+                None
+            }
+        }
+    }
+
+    /// The planner's and the tracker's outputs at the current point for
+    /// the measured (or predicted) state `m`; an error if any is not finite.
+    fn evaluate(&mut self, m: &Measured) -> ModelResult<(PlannerOutput, TrackerOutput)> {
+        let t = self.t;
+        let po = self
+            .planner
+            .outputs_at(t, &m.ee)
+            .map_err(|e| ModelError::error(format!("planner at t = {} s: {e}", Num(t))))?;
+        let to = self
+            .tracker
+            .evaluate(
+                &m.q, &m.qd, &m.base, &po.q_d, &po.qd_d, &po.qdd_d, &self.prev,
+            )
+            .map_err(|e| ModelError::error(format!("tracker at t = {} s: {e}", Num(t))))?;
+        let finite = po
+            .q_d
+            .iter()
+            .chain(po.qd_d.iter())
+            .chain(po.qdd_d.iter())
+            .chain(po.e_pose.iter())
+            .chain(to.s.iter())
+            .chain(to.u.iter())
+            .chain([po.err_pos, po.err_att].iter())
+            .all(|x| x.is_finite());
+        if !finite {
+            return Err(ModelError::error(format!(
+                "planner/tracker outputs at t = {} s are not finite for the current inputs; check the measured inputs and the gains",
+                Num(t)
+            )));
+        }
+        Ok((po, to))
+    }
+
+    /// The torque the controller holds from the current sample instant: with
+    /// `ctrl.delay = on` or `auto` the one a read before new measured inputs
+    /// gives (the predicted state's: what a Jacobi-order master passes to
+    /// the plant), whatever was read; otherwise (and at the first sample,
+    /// or when the prediction fails) `tau` as computed from the inputs.
+    fn held_torque(&mut self, from_inputs: Vector6<f64>) -> Vector6<f64> {
+        if self.delay == Delay::Off || self.clock.first || self.predicts() {
+            // the outputs just computed are that torque already
+            return from_inputs;
+        }
+        self.delayed_state()
+            .and_then(|p| self.evaluate(&p).ok())
+            .map_or(from_inputs, |(_, to)| to.u)
     }
 
     /// The state at the current point predicted from the last sample and the
@@ -1142,49 +1198,19 @@ impl Controller {
             run.clock = clock;
         }
         let v = *vrs();
-        let mut predicted = None;
-        if let Some(run) = self.run.as_deref_mut().filter(|r| r.predicts()) {
-            match run.predicted() {
-                Ok(p) => predicted = Some(p),
-                // a prediction is a refinement: without one, the inputs as they are
-                Err(e) => run.prediction_failed = Some(e.message),
-            }
-        }
-        let Measured { q, qd, base, ee } = match predicted {
+        let predicted = self
+            .run
+            .as_deref_mut()
+            .filter(|r| r.predicts())
+            .and_then(Running::delayed_state);
+        let state = match predicted {
             Some(p) => p,
             None => self.measured()?,
         };
         let Some(run) = self.run.as_deref_mut() else {
             return Ok(());
         };
-        let t = run.t;
-        let po = run
-            .planner
-            .outputs_at(t, &ee)
-            .map_err(|e| ModelError::error(format!("planner at t = {} s: {e}", Num(t))))?;
-        let to = run
-            .tracker
-            .evaluate(&q, &qd, &base, &po.q_d, &po.qd_d, &po.qdd_d, &run.prev)
-            .map_err(|e| ModelError::error(format!("tracker at t = {} s: {e}", Num(t))))?;
-        let finite = po
-            .q_d
-            .iter()
-            .chain(po.qd_d.iter())
-            .chain(po.qdd_d.iter())
-            .chain(po.e_pose.iter())
-            .chain(to.s.iter())
-            .chain(to.u.iter())
-            .chain([po.err_pos, po.err_att].iter())
-            .all(|x| x.is_finite());
-        if !finite {
-            return Err(ModelError::error(format!(
-                "planner/tracker outputs at t = {} s are not finite for the current inputs; check the measured inputs and the gains",
-                Num(t)
-            )));
-        }
-        if run.clock.pending {
-            run.clock.given = Some(to.u);
-        }
+        let (po, to) = run.evaluate(&state)?;
         let vals = &mut self.vals;
         vals.set_slice(v.tau, to.u.as_slice());
         vals.set_slice(v.q_d, po.q_d.as_slice());
@@ -1316,9 +1342,6 @@ impl FmuModel for Controller {
             return Err(ModelError::error("the model is not initialized"));
         };
         self.check_contract(&own)?;
-        // the torque given out for this instant, before the measured inputs
-        // set since (a Jacobi-order master passed it to the plant)
-        let given = self.run.as_deref().and_then(|r| r.clock.given);
         // at a sample instant: the outputs of the inputs set now, held from here
         self.refresh_outputs().map_err(|e| {
             ModelError::error(format!(
@@ -1327,7 +1350,7 @@ impl FmuModel for Controller {
             ))
         })?;
         let meas = self.measured()?;
-        let held = given.unwrap_or_else(|| self.vals.vec::<6>(vrs().tau));
+        let tau = self.vals.vec::<6>(vrs().tau);
         let Some(run) = self.run.as_deref_mut() else {
             return Err(ModelError::error("the model is not initialized"));
         };
@@ -1339,6 +1362,11 @@ impl FmuModel for Controller {
             run.t
         } else {
             t
+        };
+        let held = if run.clock.pending {
+            run.held_torque(tau)
+        } else {
+            tau
         };
         if let Some(why) = run.prediction_failed.take() {
             run.prediction_failures += 1;
@@ -1357,10 +1385,7 @@ impl FmuModel for Controller {
             c.t = t_now;
             c.meas = meas;
             c.tau = held;
-            c.given = None;
             run.predicted = None;
-            // the hold keeps the torque the plant was given
-            self.vals.set_slice(vrs().tau, held.as_slice());
         }
         let t_end = t_now + h;
         let tol = SAMPLE_TOL * c.ts;

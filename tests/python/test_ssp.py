@@ -8,13 +8,13 @@ being applied, and the closed loop against the Rust runner
 libcosim's fixed-step algorithm is Jacobi-like: every slave steps from t_k
 with the inputs transferred after the previous step, then all outputs are
 transferred. The controller still steps with the plant's outputs at t_k,
-but the plant steps with the `tau` the controller gave out at the end of
+but the plant steps with the `tau` the controller gives at the end of
 its previous step, before the plant outputs at t_k reached it: one step of
 delay in the `tau` path, which the Rust runner (Gauss-Seidel: plant outputs
 -> controller -> tau -> plant) does not have. With `ctrl.delay = auto` (the
 default) the controller sees that no measured input was set since its step
 and predicts the state at t_k from its last sample, its robot model and the
-torque it gave out, so the Jacobi loop follows the Gauss-Seidel one (see
+torque held since, so the Jacobi loop follows the Gauss-Seidel one (see
 PREDICTED_TOL); with `ctrl.delay = off` the delay shows (DELAY_ENVELOPE).
 Both orders are emulated with fmpy, and libcosim equals the Jacobi
 emulation to rounding.
@@ -373,7 +373,7 @@ def emulate(fmus, t_end, order, delay=None):
     """The closed loop with fmpy in the Gauss-Seidel order of the Rust runner
     (`order="gs"`) or in libcosim's Jacobi order (`"jacobi"`: both FMUs step,
     then outputs are exchanged, so the plant steps with the tau the controller
-    gave out at the end of its previous step), with the controller's
+    gives at the end of its previous step), with the controller's
     ctrl.delay set to the item `delay` (None: its default). Records COMPARED
     every RECORD_EVERY steps after the step."""
     from fmpy import extract, read_model_description
