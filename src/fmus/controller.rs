@@ -6,7 +6,7 @@
 
 use super::contract::{self, GROUPS};
 use super::robot_params::{self, RobotParamVrs};
-use super::vars::{bytes, Table, Values, U};
+use super::vars::{bytes, enumeration, Table, Values, U};
 use crate::control::planner::{
     Feedback, PlanMethod, Planner, PlannerOutput, PlannerParams, Pose, TaskParams, STATE_LEN,
 };
@@ -18,7 +18,7 @@ use crate::fmi::{FmuModel, ModelError, ModelLog, ModelResult};
 use crate::fmtnum::{Num, Nums};
 use crate::model::coords::bending_from_paper;
 use crate::model::{forward_kinematics, so3, Configuration, Data, Model, Params, Vector12};
-use model_description::{EnumItem, EnumerationType, ModelDescription};
+use model_description::{EnumerationType, ModelDescription};
 use nalgebra::{Quaternion, UnitQuaternion, Vector3, Vector6};
 use std::sync::OnceLock;
 
@@ -112,28 +112,23 @@ impl Delay {
 
 /// The Enumeration type of `ctrl.delay`.
 fn delay_type() -> EnumerationType {
-    let item = |name: &str, value: Delay, description: &str| EnumItem {
-        name: name.into(),
-        value: value as i32,
-        description: description.into(),
-    };
-    EnumerationType {
-        name: "Delay".into(),
-        description: "Handling of a measurement one sample late".into(),
-        items: vec![
-            item("off", Delay::Off, "inputs taken as they are"),
-            item(
+    enumeration(
+        "Delay",
+        "Handling of a measurement one sample late",
+        &[
+            ("off", Delay::Off as i32, "inputs taken as they are"),
+            (
                 "on",
-                Delay::On,
+                Delay::On as i32,
                 "the state always predicted one sample ahead of the last sample",
             ),
-            item(
+            (
                 "auto",
-                Delay::Auto,
+                Delay::Auto as i32,
                 "predicted when tau is read before new measured inputs",
             ),
         ],
-    }
+    )
 }
 
 /// `plan.model_start`: where the planner's own model starts (`plan.feedback = 0`).
@@ -143,24 +138,27 @@ enum ModelStart {
     Measured = 2,
 }
 
+impl ModelStart {
+    fn from_value(v: i64) -> Option<Self> {
+        [ModelStart::QStart, ModelStart::Measured]
+            .into_iter()
+            .find(|m| *m as i64 == v)
+    }
+}
+
 fn model_start_type() -> EnumerationType {
-    let item = |name: &str, value: ModelStart, description: &str| EnumItem {
-        name: name.into(),
-        value: value as i32,
-        description: description.into(),
-    };
-    EnumerationType {
-        name: "ModelStart".into(),
-        description: "Start of the planner's own model".into(),
-        items: vec![
-            item("q_start", ModelStart::QStart, "at plan.q_start"),
-            item(
+    enumeration(
+        "ModelStart",
+        "Start of the planner's own model",
+        &[
+            ("q_start", ModelStart::QStart as i32, "at plan.q_start"),
+            (
                 "measured",
-                ModelStart::Measured,
+                ModelStart::Measured as i32,
                 "at the angles measured at the first sample",
             ),
         ],
-    }
+    )
 }
 
 /// The plant's default initial end-effector pose (Table 2, `q = 0.8`), the
@@ -744,10 +742,16 @@ struct Running {
     /// This controller's own parameter-contract fingerprints ([`contract::GROUPS`] order).
     contract: [i32; 4],
     delay: Delay,
+    /// The task, and whether the planner's own model starts at
+    /// `plan.q_start` (else at the measured angles), for [`Running::start_planner`].
+    task: TaskParams,
+    model_at_q_start: bool,
     predictor: Predictor,
-    /// The state predicted for the current sample instant (a cache: a
-    /// function of the clock only, cleared when it samples).
+    /// The state predicted for the current sample instant and the torque
+    /// computed for it (caches: functions of the clock only, cleared when it
+    /// samples).
     predicted: Option<Measured>,
+    predicted_tau: Option<Vector6<f64>>,
     /// Why the last prediction failed (the outputs then follow the inputs
     /// as they are); logged at the next `fmi2DoStep`.
     prediction_failed: Option<String>,
@@ -756,6 +760,19 @@ struct Running {
 }
 
 impl Running {
+    /// (Re)starts the planner from the measured base pose and angles (its
+    /// own model at `plan.q_start` when so chosen).
+    fn start_planner(&mut self, base: &BaseState, q_meas: &Vector6<f64>) -> ModelResult {
+        let q = if self.model_at_q_start {
+            self.planner.params().q_start
+        } else {
+            *q_meas
+        };
+        self.planner
+            .init(&Pose::new(base.r, base.q), &q, &self.task)
+            .map_err(|e| ModelError::error(format!("{e}")))
+    }
+
     /// Whether the outputs at the current point come from the state
     /// predicted from the last sample rather than from the inputs.
     fn predicts(&self) -> bool {
@@ -821,9 +838,12 @@ impl Running {
     /// the plant), whatever was read; otherwise (and at the first sample,
     /// or when the prediction fails) `tau` as computed from the inputs.
     fn held_torque(&mut self, from_inputs: Vector6<f64>) -> Vector6<f64> {
-        if self.delay == Delay::Off || self.clock.first || self.predicts() {
-            // the outputs just computed are that torque already
+        if self.delay == Delay::Off || self.clock.first {
             return from_inputs;
+        }
+        if let Some(u) = self.predicted_tau {
+            // a read before the inputs computed it already
+            return u;
         }
         self.delayed_state()
             .and_then(|p| self.evaluate(&p).ok())
@@ -1067,32 +1087,21 @@ impl Controller {
                 Num(robot.arm_length())
             )));
         }
-        let pose_feedback = plan.feedback == Feedback::Measured;
-        let model_start = match self.int(vrs().model_start) {
-            1 => ModelStart::QStart,
-            2 => ModelStart::Measured,
-            _ => {
-                return Err(bad(
-                    "plan.model_start",
-                    self.vals.get(vrs().model_start),
-                    "must be 1 (q_start) or 2 (measured)",
-                ))
-            }
-        };
+        let model_start = ModelStart::from_value(self.int(vrs().model_start)).ok_or_else(|| {
+            bad(
+                "plan.model_start",
+                self.vals.get(vrs().model_start),
+                "must be 1 (q_start) or 2 (measured)",
+            )
+        })?;
         // the planner's own model starts at the measured angles, or at the
         // task's expected start
-        let q = if pose_feedback || model_start == ModelStart::Measured {
-            self.vals.vec::<6>(vrs().q)
-        } else {
-            plan.q_start
-        };
-        let mut planner =
+        let model_at_q_start =
+            plan.feedback != Feedback::Measured && model_start == ModelStart::QStart;
+        let planner =
             Planner::new(plan, robot.clone()).map_err(|e| ModelError::error(format!("{e}")))?;
         let tracker =
             Tracker::new(ctrl, robot.clone()).map_err(|e| ModelError::error(format!("{e}")))?;
-        planner
-            .init(&Pose::new(base.r, base.q), &q, &task)
-            .map_err(|e| ModelError::error(format!("{e}")))?;
         let ts = self.vals.get(vrs().ts);
         if !(ts > 0.0 && ts.is_finite()) {
             return Err(bad("ctrl.Ts", ts, "must be positive and finite (s)"));
@@ -1106,7 +1115,7 @@ impl Controller {
         })?;
         let predictor = Predictor::new(robot.clone(), tracker.params().theta_reg)
             .map_err(|e| ModelError::error(e.to_string()))?;
-        Ok(Running {
+        let mut run = Running {
             planner,
             tracker,
             t: self.t_start,
@@ -1114,11 +1123,16 @@ impl Controller {
             clock: SampleClock::new(ts, self.t_start),
             contract: contract::fingerprints(description(), &self.vals),
             delay,
+            task,
+            model_at_q_start,
             predictor,
             predicted: None,
+            predicted_tau: None,
             prediction_failed: None,
             prediction_failures: 0,
-        })
+        };
+        run.start_planner(&base, &self.vals.vec::<6>(vrs().q))?;
+        Ok(run)
     }
 
     /// The parameter contract: every connected (non-zero) `contract.*` input
@@ -1190,12 +1204,9 @@ impl Controller {
             // before the first step: the planner starts from the inputs set
             // now (the measured base, and the measured angles unless its own
             // model starts at plan.q_start), whenever the master set them
-            // (the goal's reach was checked at initialization)
-            let fresh = self.build_running(&mut Quiet, false)?;
+            let (base, q) = (self.measured_base()?, self.vals.vec::<6>(vrs().q));
             let run = self.run.as_deref_mut().expect("checked above");
-            let clock = run.clock;
-            *run = fresh;
-            run.clock = clock;
+            run.start_planner(&base, &q)?;
         }
         let v = *vrs();
         let predicted = self
@@ -1211,6 +1222,9 @@ impl Controller {
             return Ok(());
         };
         let (po, to) = run.evaluate(&state)?;
+        if predicted.is_some() {
+            run.predicted_tau = Some(to.u);
+        }
         let vals = &mut self.vals;
         vals.set_slice(v.tau, to.u.as_slice());
         vals.set_slice(v.q_d, po.q_d.as_slice());
@@ -1386,6 +1400,7 @@ impl FmuModel for Controller {
             c.meas = meas;
             c.tau = held;
             run.predicted = None;
+            run.predicted_tau = None;
         }
         let t_end = t_now + h;
         let tol = SAMPLE_TOL * c.ts;

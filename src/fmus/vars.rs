@@ -9,6 +9,22 @@
 
 use model_description::*;
 
+/// An Enumeration type from `(item name, value, item description)` rows.
+pub fn enumeration(name: &str, description: &str, items: &[(&str, i32, &str)]) -> EnumerationType {
+    EnumerationType {
+        name: name.into(),
+        description: description.into(),
+        items: items
+            .iter()
+            .map(|(n, v, d)| EnumItem {
+                name: (*n).into(),
+                value: *v,
+                description: (*d).into(),
+            })
+            .collect(),
+    }
+}
+
 /// Collects the variables of one FMU.
 #[derive(Default)]
 pub struct Table {
@@ -422,13 +438,7 @@ impl Values {
     pub fn start(vars: &[ScalarVariable]) -> Self {
         Values(
             vars.iter()
-                .map(|v| match &v.var_type {
-                    VarType::Real { start, .. } => start.unwrap_or(0.0),
-                    VarType::Integer { start, .. } | VarType::Enumeration { start, .. } => {
-                        start.unwrap_or(0) as f64
-                    }
-                    VarType::Boolean { start } => start.map(|b| b as i32 as f64).unwrap_or(0.0),
-                })
+                .map(|v| v.start_as_f64().unwrap_or(0.0))
                 .collect(),
         )
     }
