@@ -24,17 +24,8 @@ fn vr(name: &str) -> u32 {
 }
 
 fn set(m: &mut dyn FmuModel, name: &str, v: f64) {
-    let var = controller::description().variable_by_name(name).unwrap();
-    match var.var_type {
-        model_description::VarType::Real { .. } => m.set_real(var.value_reference, v).unwrap(),
-        model_description::VarType::Integer { .. }
-        | model_description::VarType::Enumeration { .. } => {
-            m.set_integer(var.value_reference, v as i32).unwrap()
-        }
-        model_description::VarType::Boolean { .. } => {
-            m.set_boolean(var.value_reference, v != 0.0).unwrap()
-        }
-    }
+    m.set_by_name(name, v)
+        .unwrap_or_else(|e| panic!("{name}: {}", e.message));
 }
 
 fn outputs(m: &mut dyn FmuModel) -> Vec<u64> {

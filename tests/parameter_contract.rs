@@ -5,7 +5,7 @@
 //! controller's first step, naming the group; `ctrl.check_params = false`
 //! lets a deliberate model-error study run; the fingerprint's stability.
 
-use model_description::{Causality, ModelDescription, VarType};
+use model_description::{Causality, ModelDescription};
 use spacerobot::fmi::{FmuModel, ModelLog, ModelStatus};
 use spacerobot::fmus::contract::{self, GROUPS};
 use spacerobot::fmus::{controller, plant};
@@ -17,28 +17,12 @@ impl ModelLog for Quiet {
 }
 
 fn set(m: &mut dyn FmuModel, name: &str, v: f64) {
-    let var = m
-        .description()
-        .variable_by_name(name)
-        .unwrap_or_else(|| panic!("no {name}"));
-    let r = match var.var_type {
-        VarType::Real { .. } => m.set_real(var.value_reference, v),
-        VarType::Integer { .. } | VarType::Enumeration { .. } => {
-            m.set_integer(var.value_reference, v as i32)
-        }
-        VarType::Boolean { .. } => m.set_boolean(var.value_reference, v != 0.0),
-    };
-    r.unwrap();
+    m.set_by_name(name, v)
+        .unwrap_or_else(|e| panic!("{name}: {}", e.message));
 }
 
 fn start(md: &ModelDescription, name: &str) -> f64 {
-    match md.variable_by_name(name).unwrap().var_type {
-        VarType::Real { start, .. } => start.unwrap(),
-        VarType::Integer { start, .. } | VarType::Enumeration { start, .. } => {
-            start.unwrap() as f64
-        }
-        VarType::Boolean { start } => start.unwrap() as i32 as f64,
-    }
+    md.variable_by_name(name).unwrap().start_as_f64().unwrap()
 }
 
 /// Every controller input with the plant output of the same name (the

@@ -8,20 +8,13 @@
 mod common;
 
 use common::scenarios::{converged, distance, held_torque, run};
-use model_description::VarType;
 use spacerobot::fmus::plant;
 use spacerobot::model::integrate::{Settings, Solver};
 
 /// The integrator settings of the plant's start values.
 fn defaults() -> Settings {
     let md = plant::description();
-    let start = |name: &str| match md.variable_by_name(name).unwrap().var_type {
-        VarType::Real { start, .. } => start.unwrap(),
-        VarType::Integer { start, .. } | VarType::Enumeration { start, .. } => {
-            start.unwrap() as f64
-        }
-        VarType::Boolean { start, .. } => start.unwrap() as i32 as f64,
-    };
+    let start = |name: &str| md.variable_by_name(name).unwrap().start_as_f64().unwrap();
     assert_eq!(
         start("solver"),
         4.0,

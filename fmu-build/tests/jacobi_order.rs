@@ -82,10 +82,9 @@ fn jacobi_order_with_the_prediction_is_within_10x_of_gauss_seidel() {
     assert!(shape > 10.0 * gs_shape && end > 10.0 * gs_end);
 }
 
-/// `q` every 10 ms over 0.3 s of a Gauss-Seidel loop; with `read_first` the
-/// master also reads `tau` (and every recorded output) before it sets the
-/// measured inputs, as fmpy's `simulate_fmu` records outputs first.
-fn gauss_seidel(ctrl: &[(&str, f64)], read_first: bool) -> Vec<[f64; 6]> {
+/// `q` every 10 ms over 0.3 s of a loop whose master does `exchange` at
+/// every communication point (controller parameters `ctrl`).
+fn q_every_10ms(ctrl: &[(&str, f64)], mut exchange: impl FnMut(&mut Coupled)) -> Vec<[f64; 6]> {
     let dir = fmus();
     let params: Vec<(String, f64)> = ctrl.iter().map(|(k, v)| (k.to_string(), *v)).collect();
     let mut lp = Coupled::start(
@@ -97,14 +96,9 @@ fn gauss_seidel(ctrl: &[(&str, f64)], read_first: bool) -> Vec<[f64; 6]> {
     )
     .unwrap();
     let q_vrs = lp.plant.real_vrs(&vector_names("q", 6)).unwrap();
-    let early = lp.ctrl.real_vrs(&vector_names("tau", 6)).unwrap();
     let mut out = Vec::new();
     for k in 0..300 {
-        if read_first {
-            let mut tau = [0.0; 6];
-            lp.ctrl.get_reals(&early, &mut tau).unwrap();
-        }
-        lp.exchange().unwrap();
+        exchange(&mut lp);
         if k % 10 == 0 {
             let mut q = [0.0; 6];
             lp.plant.get_reals(&q_vrs, &mut q).unwrap();
@@ -113,6 +107,25 @@ fn gauss_seidel(ctrl: &[(&str, f64)], read_first: bool) -> Vec<[f64; 6]> {
         lp.step(k as f64 * 1e-3, 1e-3).unwrap();
     }
     out
+}
+
+/// Reads the controller's `tau` (and drops it).
+fn read_tau(lp: &mut Coupled) {
+    let vrs = lp.ctrl.real_vrs(&vector_names("tau", 6)).unwrap();
+    let mut u = [0.0; 6];
+    lp.ctrl.get_reals(&vrs, &mut u).unwrap();
+}
+
+/// A Gauss-Seidel loop; with `read_first` the master also reads `tau`
+/// before it sets the measured inputs, as fmpy's `simulate_fmu` records
+/// outputs first.
+fn gauss_seidel(ctrl: &[(&str, f64)], read_first: bool) -> Vec<[f64; 6]> {
+    q_every_10ms(ctrl, |lp| {
+        if read_first {
+            read_tau(lp);
+        }
+        lp.exchange().unwrap();
+    })
 }
 
 #[test]
@@ -135,32 +148,12 @@ fn gauss_seidel_is_the_same_with_auto_off_and_early_reads() {
 #[test]
 fn extra_reads_do_not_change_a_jacobi_loop() {
     let run = |extra_read: bool| {
-        let dir = fmus();
-        let mut lp = Coupled::start(
-            &dir.join("ContinuumSpaceRobot.fmu"),
-            &dir.join("ExplicitTimeController.fmu"),
-            (0.0, 0.31),
-            &[],
-            &[],
-        )
-        .unwrap();
-        let q_vrs = lp.plant.real_vrs(&vector_names("q", 6)).unwrap();
-        let tau = lp.ctrl.real_vrs(&vector_names("tau", 6)).unwrap();
-        let mut out = Vec::new();
-        for k in 0..300 {
+        q_every_10ms(&[], |lp| {
             lp.exchange_jacobi().unwrap();
             if extra_read {
-                let mut u = [0.0; 6];
-                lp.ctrl.get_reals(&tau, &mut u).unwrap();
+                read_tau(lp);
             }
-            if k % 10 == 0 {
-                let mut q = [0.0; 6];
-                lp.plant.get_reals(&q_vrs, &mut q).unwrap();
-                out.push(q);
-            }
-            lp.step(k as f64 * 1e-3, 1e-3).unwrap();
-        }
-        out
+        })
     };
     assert_eq!(run(false), run(true));
 }

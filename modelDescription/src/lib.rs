@@ -117,6 +117,17 @@ impl ScalarVariable {
     pub fn is_enumeration(&self) -> bool {
         matches!(self.var_type, VarType::Enumeration { .. })
     }
+    /// The start value as a number (Integers and Enumerations exactly,
+    /// Booleans as 0 or 1); `None` without one.
+    pub fn start_as_f64(&self) -> Option<f64> {
+        match self.var_type {
+            VarType::Real { start, .. } => start,
+            VarType::Integer { start, .. } | VarType::Enumeration { start, .. } => {
+                start.map(f64::from)
+            }
+            VarType::Boolean { start } => start.map(|b| b as i32 as f64),
+        }
+    }
 }
 
 /// Exponents of the SI base units (`<BaseUnit>`), plus factor and offset.

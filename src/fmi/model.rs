@@ -78,6 +78,22 @@ pub trait FmuModel: Send {
     fn set_integer(&mut self, vr: u32, value: i32) -> ModelResult;
     fn set_boolean(&mut self, vr: u32, value: bool) -> ModelResult;
 
+    /// Sets the variable `name` with its own type's setter (`value`
+    /// converted: an Integer or Enumeration truncated, a Boolean true when
+    /// non-zero); an error if there is no such variable.
+    fn set_by_name(&mut self, name: &str, value: f64) -> ModelResult {
+        let Some(var) = self.description().variable_by_name(name) else {
+            return Err(ModelError::error(format!("no variable named {name}")));
+        };
+        let vr = var.value_reference;
+        match var.var_type {
+            model_description::VarType::Real { .. } => self.set_real(vr, value),
+            model_description::VarType::Integer { .. }
+            | model_description::VarType::Enumeration { .. } => self.set_integer(vr, value as i32),
+            model_description::VarType::Boolean { .. } => self.set_boolean(vr, value != 0.0),
+        }
+    }
+
     /// Brings every output that depends on the inputs up to date before
     /// `fmi2GetReal` reads any (direct feedthrough). An output that cannot be
     /// computed for the current inputs (e.g. they overflow it) is an error of

@@ -397,13 +397,7 @@ pub fn ty(v: &ScalarVariable) -> Ty {
 
 /// Start value as f64 (`None`: no start).
 pub fn start(v: &ScalarVariable) -> Option<f64> {
-    match v.var_type {
-        VarType::Real { start, .. } => start,
-        VarType::Integer { start, .. } | VarType::Enumeration { start, .. } => {
-            start.map(|s| s as f64)
-        }
-        VarType::Boolean { start } => start.map(|s| s as i32 as f64),
-    }
+    v.start_as_f64()
 }
 
 impl Fmu {
