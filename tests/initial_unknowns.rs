@@ -139,10 +139,15 @@ fn controller_outputs_do_not_depend_on_the_contract_inputs() {
         .variables
         .iter()
         .enumerate()
-        .filter(|(_, v)| v.name.starts_with("contract.") || v.name == "ctrl.check_params")
+        .filter(|(_, v)| {
+            // ctrl.delay acts from the second sample on only
+            v.name.starts_with("contract.")
+                || v.name == "ctrl.check_params"
+                || v.name == "ctrl.delay"
+        })
         .map(|(i, _)| i + 1)
         .collect();
-    assert_eq!(contract.len(), 6);
+    assert_eq!(contract.len(), 7);
     for u in md
         .model_structure
         .initial_unknowns
