@@ -110,7 +110,7 @@ impl Api {
     /// `spacerobot` rlib): the FMI layer without dlopen, compiled together
     /// with the in-process baseline.
     fn in_process() -> Api {
-        use spacerobot::fmi::abi;
+        use spacerobot::ffi as abi;
         macro_rules! f {
             ($f:path, $t:ty) => {
                 // SAFETY: the same C signature as the alias (the abi's own

@@ -1,4 +1,4 @@
-//! Memory of one instance of every registry FMU (issue item 4): bytes
+//! Memory of one instance of every registry FMU: bytes
 //! allocated by fmi2Instantiate + fmi2SetupExperiment +
 //! fmi2EnterInitializationMode + fmi2ExitInitializationMode, counted with a
 //! counting global allocator (in-process calls of the exported functions,
@@ -7,7 +7,7 @@
 //!
 //! `cargo bench --bench memory`
 
-use spacerobot::fmi::abi::*;
+use spacerobot::ffi::*;
 use spacerobot::fmi::types::{fmi2CallbackFunctions, fmi2FMUstate, Fmi2Status};
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::ffi::CString;

@@ -6,7 +6,7 @@ through fmpy (``closed_loop_fmpy.run_loop``), measured alternately in one run
 (``--repeat`` times each) so the shared machine's noise hits both alike.
 Prints each run, the medians, and the ratio Rust / fmpy; then the
 Rust runner's real-time factor with every parameter at its default beside the
-paper scheme's. Targets (issue 5):
+paper scheme's. Targets:
 >= 30x through the Rust runner, >= 10x through fmpy. Prints, asserts nothing.
 
     python examples/bench_rtf.py [--t-end 15] [--repeat 3]

@@ -1,4 +1,4 @@
-//! Issue item 4: instantiate/initialize/step/free cycles and FMU-state
+//! Instantiate/initialize/step/free cycles and FMU-state
 //! get/set/serialize/deserialize/free cycles through the C ABI of the built
 //! binary of every registry FMU (the same loader as the ABI tests), including
 //! the error paths (forbidden calls, non-finite values, a failed

@@ -6,13 +6,21 @@
 //!   integrators). Knows nothing about FMI.
 //! * [`control`]: attitude helpers, convergence laws, task trajectory,
 //!   planner and tracking controller. Knows nothing about FMI.
-//! * [`fmi`]: the generic FMI 2.0 Co-Simulation layer (C ABI, state machine,
-//!   logging, FMU state). Knows nothing about robots.
+//! * [`fmi`]: the generic FMI 2.0 Co-Simulation layer, the `fmi-layer` crate
+//!   (C ABI, state machine, logging, FMU state). Knows nothing about robots.
 //! * [`fmus`]: the two FMUs (variable tables + glue between the layers).
-//! * [`fmtnum`]: numbers in messages (shortest exact form).
+//! * [`ffi`]: the exported FMI 2.0 C symbols, bound to [`fmus::registry`].
+//! * [`fmtnum`]: numbers in messages (shortest exact form), the `fmtnum` crate.
 
 pub mod control;
-pub mod fmi;
-pub mod fmtnum;
 pub mod fmus;
 pub mod model;
+
+pub use fmi_layer as fmi;
+pub use fmtnum;
+
+/// The FMI 2.0 C API of `libspacerobot.so`: every `fmi2*` symbol, serving the
+/// FMUs of [`fmus::registry`] (`fmi2Instantiate` picks one by GUID).
+pub mod ffi {
+    fmi_layer::export_fmi2!(crate::fmus::registry);
+}

@@ -1,4 +1,4 @@
-//! Issue item 1, the call matrix: every FMI 2.0 common + Co-Simulation
+//! The call matrix: every FMI 2.0 common + Co-Simulation
 //! function, called through the C ABI of the built binary of every FMU of the
 //! registry, in every state of the Co-Simulation state machine that can be
 //! reached (several ways of reaching most of them), checked against this

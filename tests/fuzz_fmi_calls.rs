@@ -1,4 +1,4 @@
-//! Issue item 8: property-based fuzzing of random FMI call sequences with
+//! Property-based fuzzing of random FMI call sequences with
 //! random values, in-process through the library's exported C functions
 //! (`spacerobot::fmi::abi`, the same code as the FMU binary) for every FMU of
 //! the registry. Instances are created with `instantiate_with` and a Rust log

@@ -245,7 +245,7 @@ fn table2_methods() {
             assert!(r.3.e_pose.norm() * 100.0 < dls.3.e_pose.norm());
         }
         // Why the feedback planners' final residuals are not within 3x of
-        // each other (issue 4 asked for it): undamped, the pose error obeys
+        // each other (as one might expect): undamped, the pose error obeys
         // e_{k+1} = e_k - h g(||e_k||) e_k/||e_k||, and a finite-time-type law
         // (g(r) ~ r^b, b < 1) ends in the 2-cycle ||e|| = a with
         // 2 a = h g(a). The floors differ by orders of magnitude because the

@@ -154,7 +154,7 @@ fn disturbance_rms_and_peak_input() {
 
 #[test]
 fn zoh_compensation_with_accurate_plant() {
-    // issue 4: RK4 plant at 0.1 ms, torque held over 1 ms steps, k = 45
+    // RK4 plant at 0.1 ms, torque held over 1 ms steps, k = 45
     let mut res = Vec::new();
     for comp in [false, true] {
         let r = closed_loop(

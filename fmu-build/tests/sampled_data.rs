@@ -2,7 +2,7 @@
 //! 5): the torque is held over each 1 ms communication step while the plant
 //! integrates accurately (RK4, `h_max = 1e-4`). Without `ctrl.zoh_comp` the
 //! loop loses tracking; with it the shape tracking error at 2.5 s is far
-//! below the library-level bound of issue 4 (3e-4 rad), as in
+//! below the library-level bound (3e-4 rad), as in
 //! `tests/tracker.rs`, now with the previous sample kept across fmi2DoStep.
 
 mod common;

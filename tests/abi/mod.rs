@@ -749,7 +749,7 @@ impl Inst<'_> {
     }
 }
 
-// ----- the serialized format (documented in src/fmi/fmustate.rs) ------------
+// ----- the serialized format (documented in fmi-layer/src/fmustate.rs) ------------
 
 /// FNV-1a 64 (own copy).
 pub fn fnv1a64(bytes: &[u8]) -> u64 {

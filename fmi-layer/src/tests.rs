@@ -1311,10 +1311,18 @@ fn unsupported_functions_say_so() {
 
 mod c_abi {
     use super::*;
-    use crate::fmi::abi::*;
-    use crate::fmi::types::*;
+    use crate::abi::*;
+    use crate::types::*;
     use std::ffi::CStr;
     use std::ptr;
+
+    /// The exported symbols as a shared library of no FMU would have them.
+    mod exported {
+        fn no_fmus() -> &'static [crate::FmuEntry] {
+            &[]
+        }
+        crate::export_fmi2!(no_fmus);
+    }
 
     fn callbacks() -> fmi2CallbackFunctions {
         fmi2CallbackFunctions {
@@ -1365,8 +1373,8 @@ mod c_abi {
     fn instantiate_failures_return_null() {
         unsafe {
             let f = callbacks();
-            // real export: registry of this binary does not know the test GUID
-            let c = fmi2Instantiate(
+            // real export: its registry does not know the test GUID
+            let c = exported::fmi2Instantiate(
                 c"x".as_ptr(),
                 1,
                 c"{test-guid-a}".as_ptr(),
@@ -1431,7 +1439,7 @@ mod c_abi {
                 None,
             );
             assert!(c.is_null());
-            let c = fmi2Instantiate(
+            let c = exported::fmi2Instantiate(
                 c"x".as_ptr(),
                 1,
                 ptr::null(),

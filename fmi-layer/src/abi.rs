@@ -1,5 +1,8 @@
-//! The exported C ABI: every FMI 2.0 common and Co-Simulation function
-//! (standard sections 2.1 and 4.2) with its exact C name and signature.
+//! The C ABI: every FMI 2.0 common and Co-Simulation function (standard
+//! sections 2.1 and 4.2) with its exact C name and signature. They are not
+//! exported from here: [`crate::export_fmi2!`] defines the `#[no_mangle]`
+//! symbols in the library that builds the FMU binary and forwards to these
+//! (`fmi2Instantiate` to [`instantiate_with`] with that library's registry).
 //!
 //! Each function checks the component pointer (NULL or not created here ->
 //! `fmi2Error`, nothing else can be done), turns C pointers and lengths into
@@ -113,39 +116,13 @@ unsafe fn c_text<'a>(p: fmi2String) -> Option<Cow<'a, str>> {
 }
 
 /// `fmi2GetTypesPlatform`: `"default"`.
-#[no_mangle]
 pub unsafe extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
     c"default".as_ptr()
 }
 
 /// `fmi2GetVersion`: `"2.0"`.
-#[no_mangle]
 pub unsafe extern "C" fn fmi2GetVersion() -> *const c_char {
     c"2.0".as_ptr()
-}
-
-/// `fmi2Instantiate` over the FMUs of [`crate::fmus::registry`].
-#[no_mangle]
-pub unsafe extern "C" fn fmi2Instantiate(
-    instanceName: fmi2String,
-    fmuType: c_int,
-    fmuGUID: fmi2String,
-    fmuResourceLocation: fmi2String,
-    functions: *const fmi2CallbackFunctions,
-    visible: fmi2Boolean,
-    loggingOn: fmi2Boolean,
-) -> fmi2Component {
-    instantiate_with(
-        crate::fmus::registry(),
-        instanceName,
-        fmuType,
-        fmuGUID,
-        fmuResourceLocation,
-        functions,
-        visible,
-        loggingOn,
-        None,
-    )
 }
 
 /// `fmi2Instantiate` over `entries`. `sink` replaces the C logger of
@@ -202,7 +179,6 @@ pub unsafe fn instantiate_with(
 }
 
 /// `fmi2FreeInstance`: frees the instance; NULL is a no-op.
-#[no_mangle]
 pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
     let Some(inst) = component(c) else { return };
     let _ = catch_unwind(AssertUnwindSafe(|| inst.free_instance()));
@@ -214,7 +190,6 @@ pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
 }
 
 /// `fmi2SetDebugLogging`.
-#[no_mangle]
 pub unsafe extern "C" fn fmi2SetDebugLogging(
     c: fmi2Component,
     loggingOn: fmi2Boolean,
@@ -249,7 +224,6 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
 }
 
 /// `fmi2SetupExperiment`.
-#[no_mangle]
 pub unsafe extern "C" fn fmi2SetupExperiment(
     c: fmi2Component,
     toleranceDefined: fmi2Boolean,
@@ -268,7 +242,6 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
 }
 
 /// `fmi2EnterInitializationMode`.
-#[no_mangle]
 pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> Fmi2Status {
     call(c, Func::EnterInitializationMode, |inst| {
         inst.enter_initialization_mode()
@@ -276,7 +249,6 @@ pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> Fmi2St
 }
 
 /// `fmi2ExitInitializationMode`.
-#[no_mangle]
 pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> Fmi2Status {
     call(c, Func::ExitInitializationMode, |inst| {
         inst.exit_initialization_mode()
@@ -284,19 +256,16 @@ pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> Fmi2Sta
 }
 
 /// `fmi2Terminate`.
-#[no_mangle]
 pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> Fmi2Status {
     call(c, Func::Terminate, |inst| inst.terminate())
 }
 
 /// `fmi2Reset`.
-#[no_mangle]
 pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> Fmi2Status {
     call(c, Func::Reset, |inst| inst.reset())
 }
 
 /// `fmi2GetReal`.
-#[no_mangle]
 pub unsafe extern "C" fn fmi2GetReal(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
@@ -309,7 +278,6 @@ pub unsafe extern "C" fn fmi2GetReal(
 }
 
 /// `fmi2GetInteger`.
-#[no_mangle]
 pub unsafe extern "C" fn fmi2GetInteger(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
@@ -322,7 +290,6 @@ pub unsafe extern "C" fn fmi2GetInteger(
 }
 
 /// `fmi2GetBoolean`.
-#[no_mangle]
 pub unsafe extern "C" fn fmi2GetBoolean(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
@@ -335,7 +302,6 @@ pub unsafe extern "C" fn fmi2GetBoolean(
 }
 
 /// `fmi2GetString` (no String variables).
-#[no_mangle]
 pub unsafe extern "C" fn fmi2GetString(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
@@ -348,7 +314,6 @@ pub unsafe extern "C" fn fmi2GetString(
 }
 
 /// `fmi2SetReal`.
-#[no_mangle]
 pub unsafe extern "C" fn fmi2SetReal(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
@@ -361,7 +326,6 @@ pub unsafe extern "C" fn fmi2SetReal(
 }
 
 /// `fmi2SetInteger`.
-#[no_mangle]
 pub unsafe extern "C" fn fmi2SetInteger(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
@@ -374,7 +338,6 @@ pub unsafe extern "C" fn fmi2SetInteger(
 }
 
 /// `fmi2SetBoolean`.
-#[no_mangle]
 pub unsafe extern "C" fn fmi2SetBoolean(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
@@ -387,7 +350,6 @@ pub unsafe extern "C" fn fmi2SetBoolean(
 }
 
 /// `fmi2SetString` (no String variables).
-#[no_mangle]
 pub unsafe extern "C" fn fmi2SetString(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
@@ -401,7 +363,6 @@ pub unsafe extern "C" fn fmi2SetString(
 
 /// `fmi2GetFMUstate`: `*FMUstate` NULL -> a new state; else the given state
 /// (created here, same FMU) is overwritten.
-#[no_mangle]
 pub unsafe extern "C" fn fmi2GetFMUstate(
     c: fmi2Component,
     FMUstate: *mut fmi2FMUstate,
@@ -429,7 +390,6 @@ pub unsafe extern "C" fn fmi2GetFMUstate(
 }
 
 /// `fmi2SetFMUstate`.
-#[no_mangle]
 pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate) -> Fmi2Status {
     call(c, Func::SetFMUstate, |inst| match fmu_state(FMUstate) {
         Some(st) => inst.set_fmu_state(st),
@@ -444,7 +404,6 @@ pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstat
 }
 
 /// `fmi2FreeFMUstate`: frees `*FMUstate` and sets it to NULL (NULL: no-op).
-#[no_mangle]
 pub unsafe extern "C" fn fmi2FreeFMUstate(
     c: fmi2Component,
     FMUstate: *mut fmi2FMUstate,
@@ -480,7 +439,6 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
 }
 
 /// `fmi2SerializedFMUstateSize`.
-#[no_mangle]
 pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     c: fmi2Component,
     FMUstate: fmi2FMUstate,
@@ -498,7 +456,6 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
 }
 
 /// `fmi2SerializeFMUstate`.
-#[no_mangle]
 pub unsafe extern "C" fn fmi2SerializeFMUstate(
     c: fmi2Component,
     FMUstate: fmi2FMUstate,
@@ -518,7 +475,6 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
 
 /// `fmi2DeSerializeFMUstate`: `*FMUstate` NULL -> a new state; else the given
 /// state (created here, same FMU) is overwritten.
-#[no_mangle]
 pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     c: fmi2Component,
     serializedState: *const fmi2Byte,
@@ -552,7 +508,6 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
 }
 
 /// `fmi2GetDirectionalDerivative`: not supported (Error).
-#[no_mangle]
 pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     c: fmi2Component,
     _vUnknown_ref: *const fmi2ValueReference,
@@ -568,7 +523,6 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
 }
 
 /// `fmi2SetRealInputDerivatives`: not supported (Error).
-#[no_mangle]
 pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
     c: fmi2Component,
     _vr: *const fmi2ValueReference,
@@ -582,7 +536,6 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
 }
 
 /// `fmi2GetRealOutputDerivatives`: not supported (Error).
-#[no_mangle]
 pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
     c: fmi2Component,
     _vr: *const fmi2ValueReference,
@@ -596,7 +549,6 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
 }
 
 /// `fmi2DoStep`.
-#[no_mangle]
 pub unsafe extern "C" fn fmi2DoStep(
     c: fmi2Component,
     currentCommunicationPoint: fmi2Real,
@@ -613,13 +565,11 @@ pub unsafe extern "C" fn fmi2DoStep(
 }
 
 /// `fmi2CancelStep`: Error (no asynchronous steps).
-#[no_mangle]
 pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> Fmi2Status {
     call(c, Func::CancelStep, |inst| inst.cancel_step())
 }
 
 /// `fmi2GetStatus` (`s` is an `fmi2StatusKind`).
-#[no_mangle]
 pub unsafe extern "C" fn fmi2GetStatus(
     c: fmi2Component,
     s: c_int,
@@ -631,7 +581,6 @@ pub unsafe extern "C" fn fmi2GetStatus(
 }
 
 /// `fmi2GetRealStatus` (`s` is an `fmi2StatusKind`).
-#[no_mangle]
 pub unsafe extern "C" fn fmi2GetRealStatus(
     c: fmi2Component,
     s: c_int,
@@ -643,7 +592,6 @@ pub unsafe extern "C" fn fmi2GetRealStatus(
 }
 
 /// `fmi2GetIntegerStatus` (`s` is an `fmi2StatusKind`).
-#[no_mangle]
 pub unsafe extern "C" fn fmi2GetIntegerStatus(
     c: fmi2Component,
     s: c_int,
@@ -655,7 +603,6 @@ pub unsafe extern "C" fn fmi2GetIntegerStatus(
 }
 
 /// `fmi2GetBooleanStatus` (`s` is an `fmi2StatusKind`).
-#[no_mangle]
 pub unsafe extern "C" fn fmi2GetBooleanStatus(
     c: fmi2Component,
     s: c_int,
@@ -667,7 +614,6 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(
 }
 
 /// `fmi2GetStringStatus` (`s` is an `fmi2StatusKind`).
-#[no_mangle]
 pub unsafe extern "C" fn fmi2GetStringStatus(
     c: fmi2Component,
     s: c_int,

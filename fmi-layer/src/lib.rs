@@ -1,18 +1,21 @@
 //! The generic FMI 2.0 Co-Simulation layer: C ABI exports, the state machine
 //! (enforced once, here), logging through the importer's callback, FMU state
 //! get/set/serialize. It knows nothing about robots: an FMU plugs in by
-//! implementing [`FmuModel`] and listing itself in [`crate::fmus::registry`].
+//! implementing [`FmuModel`] and being listed in the registry that the
+//! library building the shared object passes to [`export_fmi2!`].
 //!
 //! * [`types`]: `#[repr(C)]` types of `fmi2TypesPlatform.h`/`fmi2FunctionTypes.h`.
 //! * [`state`]: machine states, functions and the table of section 4.2.4.
 //! * [`instance`]: [`Instance`], the safe core (one per FMU instance).
 //! * [`logging`]: log categories ([`log_categories`]), [`Logger`], [`LogSink`].
 //! * [`fmustate`]: [`FmuState`] and its serialized format.
-//! * [`abi`]: the exported `fmi2*` functions.
+//! * [`abi`]: the `fmi2*` functions with their C signatures.
+//! * [`export`]: [`export_fmi2!`], which exports them as C symbols bound to a registry.
 //!
 //! An FMU definition implements [`FmuModel`], puts [`log_categories`] into its
 //! description's `log_categories` and [`co_simulation_capabilities`] into its
-//! `co_simulation`, and adds an [`FmuEntry`] to the registry:
+//! `co_simulation`, and adds an [`FmuEntry`] to the registry that the shared
+//! library exports with `fmi_layer::export_fmi2!(crate::registry)`:
 //!
 //! ```ignore
 //! fn description() -> &'static ModelDescription {
@@ -34,6 +37,7 @@
 //! and turned into `fmi2Error` for that instance only.
 
 pub mod abi;
+pub mod export;
 pub mod fmustate;
 pub mod index;
 pub mod instance;

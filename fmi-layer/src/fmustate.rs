@@ -129,7 +129,7 @@ impl LayerState {
             ("last successful time", st.last_successful_time),
         ] {
             if !v.is_finite() {
-                return Err(format!("{name} {} is not finite", crate::fmtnum::Num(v)));
+                return Err(format!("{name} {} is not finite", fmtnum::Num(v)));
             }
         }
         Ok(st)

@@ -18,7 +18,7 @@ use super::logging::{Item, ListItem, LogCategory, LogSink, Logger, OptList};
 use super::model::{FmuEntry, FmuModel, ModelError, ModelResult, ModelStatus};
 use super::state::{allowed, Func, MachineState};
 use super::types::{Fmi2Status, Fmi2StatusKind, Fmi2Type};
-use crate::fmtnum::Num;
+use fmtnum::Num;
 use model_description::writer::{causality_str, variability_str};
 
 /// Relative tolerance of the communication point check in `fmi2DoStep`.

@@ -23,7 +23,7 @@ use model_description::LogCategory as LogCategoryDesc;
 use super::model::ModelLog;
 use super::state::Func;
 use super::types::{fmi2CallbackLogger, fmi2ComponentEnvironment, Fmi2Status};
-use crate::fmtnum::Num;
+use fmtnum::Num;
 
 /// The log categories this layer emits (names as in `<LogCategories>`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
