@@ -6,7 +6,7 @@
 
 use super::contract::{self, GROUPS};
 use super::robot_params::{self, RobotParamVrs};
-use super::vars::{bytes, enumeration, Table, Values, U};
+use super::vars::{bytes, declare_vrs, enumeration, Table, Values, U};
 use crate::control::planner::{
     Feedback, PlanMethod, Planner, PlannerOutput, PlannerParams, Pose, TaskParams, STATE_LEN,
 };
@@ -24,69 +24,244 @@ use std::sync::OnceLock;
 
 pub const MODEL_IDENTIFIER: &str = "ExplicitTimeController";
 
-/// Value references of the controller's variables (first element of each vector).
-#[derive(Clone, Copy, Debug)]
-pub struct ControllerVrs {
-    pub q: u32,
-    pub qd: u32,
-    pub base_r: u32,
-    pub base_quat: u32,
-    pub base_v: u32,
-    pub base_w: u32,
-    pub ee_r: u32,
-    pub ee_quat: u32,
-    pub tau: u32,
-    pub q_d: u32,
-    pub qd_d: u32,
-    pub qdd_d: u32,
-    pub ee_d_r: u32,
-    pub ee_d_quat: u32,
-    pub e_pose: u32,
-    pub s: u32,
-    pub err_pos: u32,
-    pub err_att: u32,
-    pub robot: RobotParamVrs,
-    pub r_goal: u32,
-    pub quat_goal: u32,
-    pub task_t0: u32,
-    pub task_t: u32,
-    pub accel_frac: u32,
-    pub plan_q_start: u32,
-    pub plan_method: u32,
-    pub plan_feedback: u32,
-    pub plan_tp: u32,
-    pub plan_m: u32,
-    pub plan_ec: u32,
-    pub plan_k: u32,
-    pub plan_c: u32,
-    pub plan_alpha: u32,
-    pub plan_p: u32,
-    pub plan_lambda_max: u32,
-    pub plan_eps: u32,
-    pub plan_h_max: u32,
-    pub ctrl_method: u32,
-    pub zoh_comp: u32,
-    pub ts: u32,
-    pub delay: u32,
-    pub model_start: u32,
-    pub ctrl_tc: u32,
-    pub ctrl_m: u32,
-    pub ctrl_esc: u32,
-    pub ctrl_sc: u32,
-    pub ctrl_p: u32,
-    pub ctrl_beta: u32,
-    pub ctrl_g: u32,
-    pub ctrl_rho: u32,
-    pub ctrl_lambda: u32,
-    pub ctrl_k: u32,
-    pub ctrl_phi: u32,
-    pub ctrl_delta: u32,
-    pub ctrl_u_max: u32,
-    /// The parameter contract's inputs, in [`contract::GROUPS`] order.
-    pub contract: [u32; 4],
-    /// `contract.integrator`.
-    pub integrator: u32,
-    pub check_params: u32,
+declare_vrs! {
+    /// Value references of the controller's variables (first element of each vector).
+    /// Declared by [`declare_controller_variables`], in this order (the value references).
+    pub struct ControllerVrs;
+    fn declare_controller_variables(t) {
+        let (ee_p, ee_q) = default_ee_pose();
+        let tp = TaskParams::default();
+        let qg = tp.quat_goal;
+        let pp = PlannerParams::default();
+        let cp = TrackerParams::default();
+    }
+    {
+        q = t.real_inputs(
+        "q",
+        U("rad"),
+        &[0.8; 6],
+        "Measured joint angles [phi1, theta1, ..., theta3]",
+        );
+        qd = t.real_inputs("qd", U("rad/s"), &[0.0; 6], "Measured joint rates");
+        base_r = t.real_inputs("base.r", U("m"), &[0.0; 3], "Measured base centre of mass");
+        base_quat = t.real_inputs(
+        "base.quat",
+        U(""),
+        &[1.0, 0.0, 0.0, 0.0],
+        "Measured base attitude quaternion (w, x, y, z)",
+        );
+        base_v = t.real_inputs("base.v", U("m/s"), &[0.0; 3], "Measured base velocity");
+        base_w = t.real_inputs(
+        "base.w",
+        U("rad/s"),
+        &[0.0; 3],
+        "Measured base angular velocity, inertial frame",
+        );
+        ee_r = t.real_inputs(
+        "ee.r",
+        U("m"),
+        ee_p.as_slice(),
+        "Measured end-effector position",
+        );
+        ee_quat = t.real_inputs(
+        "ee.quat",
+        U(""),
+        &ee_q,
+        "Measured end-effector attitude quaternion (w, x, y, z)",
+        );
+        tau = t.real_outputs("tau", U("N.m"), 6, "Joint force command, conjugate to q");
+        q_d = t.real_outputs("q_d", U("rad"), 6, "Planned joint angles");
+        qd_d = t.real_outputs("qd_d", U("rad/s"), 6, "Planned joint rates (eq. 61)");
+        qdd_d = t.real_outputs("qdd_d", U("rad/s2"), 6, "Planned joint accelerations");
+        ee_d_r = t.real_outputs(
+        "ee_d.r",
+        U("m"),
+        3,
+        "Desired end-effector position at this time",
+        );
+        ee_d_quat = t.real_outputs(
+        "ee_d.quat",
+        U(""),
+        4,
+        "Desired end-effector attitude quaternion (w, x, y, z), w >= 0",
+        );
+        e_pose = t.real_outputs(
+        "e_pose",
+        U(""),
+        6,
+        "Planner pose error [p - p_d (m); sigma (MRP of q_d^-1 q)]",
+        );
+        s = t.real_outputs("s", U("rad/s"), 6, "Tracking controller's sliding variable");
+        err_pos = t.real_output("err.pos", U("m"), "End-effector position error ||p - p_d||");
+        err_att = t.real_output(
+        "err.att",
+        U("rad"),
+        "End-effector attitude error angle 4 atan ||sigma||",
+        );
+        robot: RobotParamVrs = robot_params::declare(t);
+        r_goal = t.real_params(
+        "task.r_goal",
+        U("m"),
+        tp.r_goal.as_slice(),
+        "Goal end-effector position",
+        );
+        quat_goal = t.real_params(
+        "task.quat_goal",
+        U(""),
+        &[qg.w, qg.i, qg.j, qg.k],
+        "Goal end-effector attitude (w, x, y, z), normalized at initialization",
+        );
+        task_t0 = t.real_param("task.t0", U("s"), tp.t0, "Start time of the task");
+        task_t = t.real_param("task.T", U("s"), tp.duration, "Duration of the task");
+        accel_frac = t.real_param(
+        "task.accel_frac",
+        U(""),
+        tp.accel_frac,
+        "Fraction of task.T of each acceleration phase (trapezoidal profiles)",
+        );
+        plan_q_start = t.real_params(
+        "plan.q_start",
+        U("rad"),
+        pp.q_start.as_slice(),
+        "Joint angles the desired task starts from (the paper's expected initial state)",
+        );
+        plan_method = t.int_param("plan.method", 1, 1, 5, "Planner law: 1 explicit-time, 2 finite-time, 3 proportional, 4 DLS only, 5 predefined-time");
+        plan_feedback = t.int_param("plan.feedback", 1, 0, 1, "Pose feedback: 0 the planner's own kinematic model (Section 7.1), 1 the measured end-effector pose (Section 7.3)");
+        plan_tp = t.real_param(
+        "plan.Tp",
+        U("s"),
+        pp.tp,
+        "Explicit-time / predefined-time planning horizon T_p",
+        );
+        plan_m = t.real_param(
+        "plan.m",
+        U(""),
+        pp.m,
+        "Explicit-time exponent m, 0 < m < 1/2",
+        );
+        plan_ec = t.real_param("plan.ec", U(""), pp.ec, "Explicit-time error bound e_c");
+        plan_k = t.real_param("plan.K", U(""), pp.k, "Proportional planner gain K (1/s)");
+        plan_c = t.real_param("plan.c", U(""), pp.c, "Finite-time planner gain c");
+        plan_alpha = t.real_param(
+        "plan.alpha",
+        U(""),
+        pp.alpha,
+        "Finite-time planner exponent alpha, 1/2 < alpha < 1",
+        );
+        plan_p = t.real_param(
+        "plan.p",
+        U(""),
+        pp.p,
+        "Predefined-time planner exponent p, 0 < p < 1",
+        );
+        plan_lambda_max = t.real_param(
+        "plan.lambda_max",
+        U(""),
+        pp.lambda_max,
+        "Largest damping of the damped least squares",
+        );
+        plan_eps = t.real_param(
+        "plan.eps",
+        U(""),
+        pp.eps,
+        "Singular-value threshold below which damping acts (the paper gives none)",
+        );
+        plan_h_max = t.real_param(
+        "plan.h_max",
+        U("s"),
+        pp.h_max,
+        "Largest internal explicit Euler step of the planner's own model",
+        );
+        ctrl_method = t.int_param("ctrl.method", 1, 0, 4, "Tracking law: 0 off, 1 explicit-time SMC, 2 predefined-time SMC, 3 finite-time SMC, 4 conventional SMC");
+        zoh_comp = t.bool_param("ctrl.zoh_comp", true, "Held-step correction for an accurately integrated plant: add the spring change expected over the held sample period, K (Ts/2) thetadot, to the bending torques, with thetadot and the law's rate error taken as means over the previous period, (q_k - q_{k-1})/Ts (sampled rates at the first sample); false for the paper's Euler scheme");
+        ts = t.real_param("ctrl.Ts", U("s"), 1e-3, "Sample period: the controller samples its inputs and computes its outputs at t0 + k Ts only (a communication point within 1e-9 Ts of one counts as it) and holds them in between");
+        ctrl_tc = t.real_param(
+        "ctrl.Tc",
+        U("s"),
+        cp.tc,
+        "Explicit-time / predefined-time tracking horizon T_c",
+        );
+        ctrl_m = t.real_param(
+        "ctrl.m",
+        U(""),
+        cp.m,
+        "Explicit-time tracking exponent m, 0 < m < 1/2",
+        );
+        ctrl_esc = t.real_param(
+        "ctrl.esc",
+        U(""),
+        cp.esc,
+        "Explicit-time joint error bound e_sc",
+        );
+        ctrl_sc = t.real_param(
+        "ctrl.sc",
+        U(""),
+        cp.sc,
+        "Explicit-time sliding variable bound s_c",
+        );
+        ctrl_p = t.real_param("ctrl.p", U(""), cp.p, "Predefined-time tracking exponent p");
+        ctrl_beta = t.real_param("ctrl.beta", U(""), cp.beta, "Finite-time surface gain beta");
+        ctrl_g = t.real_param("ctrl.g", U(""), cp.g, "Finite-time exponent g");
+        ctrl_rho = t.real_param("ctrl.rho", U(""), cp.rho, "Finite-time reaching gain rho");
+        ctrl_lambda = t.real_param(
+        "ctrl.lambda",
+        U(""),
+        cp.lambda,
+        "Conventional sliding surface slope lambda (1/s)",
+        );
+        ctrl_k = t.real_param(
+        "ctrl.k",
+        U("rad/s2"),
+        cp.k,
+        "Robust gain k of k sat(s/phi), an acceleration (k > |D|)",
+        );
+        ctrl_phi = t.real_param(
+        "ctrl.phi",
+        U("rad/s"),
+        cp.phi,
+        "Boundary layer phi of sat(s/phi)",
+        );
+        ctrl_delta = t.real_param(
+        "ctrl.delta",
+        U("rad"),
+        cp.delta,
+        "Floor of |e| in the |e|^-m factors",
+        );
+        ctrl_u_max = t.real_param(
+        "ctrl.u_max",
+        U("N.m"),
+        cp.u_max,
+        "Elementwise torque saturation (0 = none)",
+        );
+        /// The parameter contract's inputs, in [`contract::GROUPS`] order.
+        contract: [u32; 4] = std::array::from_fn(|i| t.int_input(GROUPS[i].name, 0, &contract::description(&GROUPS[i])));
+        /// `contract.integrator`.
+        integrator = t.int_input(contract::INTEGRATOR, 0, contract::INTEGRATOR_DESCRIPTION);
+        check_params = t.bool_param(
+        "ctrl.check_params",
+        true,
+        "Check the parameter contract at every fmi2DoStep: a connected contract.* input (non-zero) that differs \
+        from this controller's own fingerprint, or a plant integrating with explicit Euler under ctrl.zoh_comp = true, \
+        is an error; false for deliberate model-error studies",
+        );
+        delay = t.enum_param(
+        "ctrl.delay",
+        &delay_type(),
+        "auto",
+        "Measurement one sample late (a Jacobi-order master reads tau before it sets the measured inputs): \
+        off takes the inputs as they are; on always predicts the state at the sample instant from the last sample, \
+        the robot model and the torque held since; auto predicts when tau is read and no measured input was set \
+        since the last fmi2DoStep",
+        );
+        model_start = t.enum_param(
+        "plan.model_start",
+        &model_start_type(),
+        "q_start",
+        "Where the planner's own model starts with plan.feedback = 0: q_start at plan.q_start (the expected \
+        state the task starts from: no planning error, Section 7.2), measured at the angles of the first sample \
+        (a start away from plan.q_start is an initial pose error, Section 7.1); with plan.feedback = 1 always measured",
+        );
+    }
 }
 
 /// `ctrl.delay`: what the controller does with a measurement that is one
@@ -181,295 +356,21 @@ fn default_ee_pose() -> (Vector3<f64>, [f64; 4]) {
 
 fn build() -> (ModelDescription, ControllerVrs) {
     let mut t = Table::default();
-    let (ee_p, ee_q) = default_ee_pose();
-    let q = t.real_inputs(
-        "q",
-        U("rad"),
-        &[0.8; 6],
-        "Measured joint angles [phi1, theta1, ..., theta3]",
-    );
-    let qd = t.real_inputs("qd", U("rad/s"), &[0.0; 6], "Measured joint rates");
-    let base_r = t.real_inputs("base.r", U("m"), &[0.0; 3], "Measured base centre of mass");
-    let base_quat = t.real_inputs(
-        "base.quat",
-        U(""),
-        &[1.0, 0.0, 0.0, 0.0],
-        "Measured base attitude quaternion (w, x, y, z)",
-    );
-    let base_v = t.real_inputs("base.v", U("m/s"), &[0.0; 3], "Measured base velocity");
-    let base_w = t.real_inputs(
-        "base.w",
-        U("rad/s"),
-        &[0.0; 3],
-        "Measured base angular velocity, inertial frame",
-    );
-    let ee_r = t.real_inputs(
-        "ee.r",
-        U("m"),
-        ee_p.as_slice(),
-        "Measured end-effector position",
-    );
-    let ee_quat = t.real_inputs(
-        "ee.quat",
-        U(""),
-        &ee_q,
-        "Measured end-effector attitude quaternion (w, x, y, z)",
-    );
-    let tau = t.real_outputs("tau", U("N.m"), 6, "Joint force command, conjugate to q");
-    let q_d = t.real_outputs("q_d", U("rad"), 6, "Planned joint angles");
-    let qd_d = t.real_outputs("qd_d", U("rad/s"), 6, "Planned joint rates (eq. 61)");
-    let qdd_d = t.real_outputs("qdd_d", U("rad/s2"), 6, "Planned joint accelerations");
-    let ee_d_r = t.real_outputs(
-        "ee_d.r",
-        U("m"),
-        3,
-        "Desired end-effector position at this time",
-    );
-    let ee_d_quat = t.real_outputs(
-        "ee_d.quat",
-        U(""),
-        4,
-        "Desired end-effector attitude quaternion (w, x, y, z), w >= 0",
-    );
-    let e_pose = t.real_outputs(
-        "e_pose",
-        U(""),
-        6,
-        "Planner pose error [p - p_d (m); sigma (MRP of q_d^-1 q)]",
-    );
-    let s = t.real_outputs("s", U("rad/s"), 6, "Tracking controller's sliding variable");
-    let err_pos = t.real_output("err.pos", U("m"), "End-effector position error ||p - p_d||");
-    let err_att = t.real_output(
-        "err.att",
-        U("rad"),
-        "End-effector attitude error angle 4 atan ||sigma||",
-    );
-    let robot = robot_params::declare(&mut t);
-    let tp = TaskParams::default();
-    let r_goal = t.real_params(
-        "task.r_goal",
-        U("m"),
-        tp.r_goal.as_slice(),
-        "Goal end-effector position",
-    );
-    let qg = tp.quat_goal;
-    let quat_goal = t.real_params(
-        "task.quat_goal",
-        U(""),
-        &[qg.w, qg.i, qg.j, qg.k],
-        "Goal end-effector attitude (w, x, y, z), normalized at initialization",
-    );
-    let task_t0 = t.real_param("task.t0", U("s"), tp.t0, "Start time of the task");
-    let task_t = t.real_param("task.T", U("s"), tp.duration, "Duration of the task");
-    let accel_frac = t.real_param(
-        "task.accel_frac",
-        U(""),
-        tp.accel_frac,
-        "Fraction of task.T of each acceleration phase (trapezoidal profiles)",
-    );
-    let pp = PlannerParams::default();
-    let plan_q_start = t.real_params(
-        "plan.q_start",
-        U("rad"),
-        pp.q_start.as_slice(),
-        "Joint angles the desired task starts from (the paper's expected initial state)",
-    );
-    let plan_method = t.int_param("plan.method", 1, 1, 5, "Planner law: 1 explicit-time, 2 finite-time, 3 proportional, 4 DLS only, 5 predefined-time");
-    let plan_feedback = t.int_param("plan.feedback", 1, 0, 1, "Pose feedback: 0 the planner's own kinematic model (Section 7.1), 1 the measured end-effector pose (Section 7.3)");
-    let plan_tp = t.real_param(
-        "plan.Tp",
-        U("s"),
-        pp.tp,
-        "Explicit-time / predefined-time planning horizon T_p",
-    );
-    let plan_m = t.real_param(
-        "plan.m",
-        U(""),
-        pp.m,
-        "Explicit-time exponent m, 0 < m < 1/2",
-    );
-    let plan_ec = t.real_param("plan.ec", U(""), pp.ec, "Explicit-time error bound e_c");
-    let plan_k = t.real_param("plan.K", U(""), pp.k, "Proportional planner gain K (1/s)");
-    let plan_c = t.real_param("plan.c", U(""), pp.c, "Finite-time planner gain c");
-    let plan_alpha = t.real_param(
-        "plan.alpha",
-        U(""),
-        pp.alpha,
-        "Finite-time planner exponent alpha, 1/2 < alpha < 1",
-    );
-    let plan_p = t.real_param(
-        "plan.p",
-        U(""),
-        pp.p,
-        "Predefined-time planner exponent p, 0 < p < 1",
-    );
-    let plan_lambda_max = t.real_param(
-        "plan.lambda_max",
-        U(""),
-        pp.lambda_max,
-        "Largest damping of the damped least squares",
-    );
-    let plan_eps = t.real_param(
-        "plan.eps",
-        U(""),
-        pp.eps,
-        "Singular-value threshold below which damping acts (the paper gives none)",
-    );
-    let plan_h_max = t.real_param(
-        "plan.h_max",
-        U("s"),
-        pp.h_max,
-        "Largest internal explicit Euler step of the planner's own model",
-    );
-    let cp = TrackerParams::default();
-    let ctrl_method = t.int_param("ctrl.method", 1, 0, 4, "Tracking law: 0 off, 1 explicit-time SMC, 2 predefined-time SMC, 3 finite-time SMC, 4 conventional SMC");
-    let zoh_comp = t.bool_param("ctrl.zoh_comp", true, "Held-step correction for an accurately integrated plant: add the spring change expected over the held sample period, K (Ts/2) thetadot, to the bending torques, with thetadot and the law's rate error taken as means over the previous period, (q_k - q_{k-1})/Ts (sampled rates at the first sample); false for the paper's Euler scheme");
-    let ts = t.real_param("ctrl.Ts", U("s"), 1e-3, "Sample period: the controller samples its inputs and computes its outputs at t0 + k Ts only (a communication point within 1e-9 Ts of one counts as it) and holds them in between");
-    let ctrl_tc = t.real_param(
-        "ctrl.Tc",
-        U("s"),
-        cp.tc,
-        "Explicit-time / predefined-time tracking horizon T_c",
-    );
-    let ctrl_m = t.real_param(
-        "ctrl.m",
-        U(""),
-        cp.m,
-        "Explicit-time tracking exponent m, 0 < m < 1/2",
-    );
-    let ctrl_esc = t.real_param(
-        "ctrl.esc",
-        U(""),
-        cp.esc,
-        "Explicit-time joint error bound e_sc",
-    );
-    let ctrl_sc = t.real_param(
-        "ctrl.sc",
-        U(""),
-        cp.sc,
-        "Explicit-time sliding variable bound s_c",
-    );
-    let ctrl_p = t.real_param("ctrl.p", U(""), cp.p, "Predefined-time tracking exponent p");
-    let ctrl_beta = t.real_param("ctrl.beta", U(""), cp.beta, "Finite-time surface gain beta");
-    let ctrl_g = t.real_param("ctrl.g", U(""), cp.g, "Finite-time exponent g");
-    let ctrl_rho = t.real_param("ctrl.rho", U(""), cp.rho, "Finite-time reaching gain rho");
-    let ctrl_lambda = t.real_param(
-        "ctrl.lambda",
-        U(""),
-        cp.lambda,
-        "Conventional sliding surface slope lambda (1/s)",
-    );
-    let ctrl_k = t.real_param(
-        "ctrl.k",
-        U("rad/s2"),
-        cp.k,
-        "Robust gain k of k sat(s/phi), an acceleration (k > |D|)",
-    );
-    let ctrl_phi = t.real_param(
-        "ctrl.phi",
-        U("rad/s"),
-        cp.phi,
-        "Boundary layer phi of sat(s/phi)",
-    );
-    let ctrl_delta = t.real_param(
-        "ctrl.delta",
-        U("rad"),
-        cp.delta,
-        "Floor of |e| in the |e|^-m factors",
-    );
-    let ctrl_u_max = t.real_param(
-        "ctrl.u_max",
-        U("N.m"),
-        cp.u_max,
-        "Elementwise torque saturation (0 = none)",
-    );
-    let contract: [u32; 4] =
-        std::array::from_fn(|i| t.int_input(GROUPS[i].name, 0, &contract::description(&GROUPS[i])));
-    let integrator = t.int_input(contract::INTEGRATOR, 0, contract::INTEGRATOR_DESCRIPTION);
-    let check_params = t.bool_param(
-        "ctrl.check_params",
-        true,
-        "Check the parameter contract at every fmi2DoStep: a connected contract.* input (non-zero) that differs \
-         from this controller's own fingerprint, or a plant integrating with explicit Euler under ctrl.zoh_comp = true, \
-         is an error; false for deliberate model-error studies",
-    );
-    let delay = t.enum_param(
-        "ctrl.delay",
-        &delay_type(),
-        "auto",
-        "Measurement one sample late (a Jacobi-order master reads tau before it sets the measured inputs): \
-         off takes the inputs as they are; on always predicts the state at the sample instant from the last sample, \
-         the robot model and the torque held since; auto predicts when tau is read and no measured input was set \
-         since the last fmi2DoStep",
-    );
-    let model_start = t.enum_param(
-        "plan.model_start",
-        &model_start_type(),
-        "q_start",
-        "Where the planner's own model starts with plan.feedback = 0: q_start at plan.q_start (the expected \
-         state the task starts from: no planning error, Section 7.2), measured at the angles of the first sample \
-         (a start away from plan.q_start is an initial pose error, Section 7.1); with plan.feedback = 1 always measured",
-    );
-    let vrs = ControllerVrs {
+    let vrs = declare_controller_variables(&mut t);
+    let ControllerVrs {
         q,
         qd,
-        base_r,
-        base_quat,
-        base_v,
-        base_w,
         ee_r,
         ee_quat,
         tau,
-        q_d,
         qd_d,
         qdd_d,
-        ee_d_r,
-        ee_d_quat,
         e_pose,
         s,
         err_pos,
         err_att,
-        robot,
-        r_goal,
-        quat_goal,
-        task_t0,
-        task_t,
-        accel_frac,
-        plan_q_start,
-        plan_method,
-        plan_feedback,
-        plan_tp,
-        plan_m,
-        plan_ec,
-        plan_k,
-        plan_c,
-        plan_alpha,
-        plan_p,
-        plan_lambda_max,
-        plan_eps,
-        plan_h_max,
-        ctrl_method,
-        zoh_comp,
-        ts,
-        delay,
-        model_start,
-        ctrl_tc,
-        ctrl_m,
-        ctrl_esc,
-        ctrl_sc,
-        ctrl_p,
-        ctrl_beta,
-        ctrl_g,
-        ctrl_rho,
-        ctrl_lambda,
-        ctrl_k,
-        ctrl_phi,
-        ctrl_delta,
-        ctrl_u_max,
-        contract,
-        integrator,
-        check_params,
-    };
+        ..
+    } = vrs;
     let all_inputs: Vec<u32> = (q..ee_quat + 4).collect();
     let ee_inputs: Vec<u32> = (ee_r..ee_quat + 4).collect();
     let joint_and_ee: Vec<u32> = (q..qd + 12).chain(ee_r..ee_quat + 4).collect();

@@ -5,7 +5,7 @@
 
 use super::contract::{self, GROUPS};
 use super::robot_params::{self, RobotParamVrs};
-use super::vars::{bytes, Table, Values, U};
+use super::vars::{bytes, declare_vrs, Table, Values, U};
 use crate::fmi::{FmuModel, ModelError, ModelLog, ModelResult};
 use crate::fmtnum::{Num, Nums};
 use crate::model::coords::{
@@ -25,206 +25,142 @@ use std::sync::OnceLock;
 
 pub const MODEL_IDENTIFIER: &str = "ContinuumSpaceRobot";
 
-/// Value references of the plant's variables (first element of each vector).
-#[derive(Clone, Copy, Debug)]
-pub struct PlantVrs {
-    pub tau: u32,
-    pub d: u32,
-    pub q: u32,
-    pub qd: u32,
-    pub qdd: u32,
-    pub base_r: u32,
-    pub base_quat: u32,
-    pub base_euler: u32,
-    pub base_v: u32,
-    pub base_w: u32,
-    pub ee_r: u32,
-    pub ee_quat: u32,
-    pub ee_v: u32,
-    pub ee_w: u32,
-    pub p: u32,
-    pub l: u32,
-    pub com: u32,
-    pub k: u32,
-    pub u: u32,
-    pub robot: RobotParamVrs,
-    pub q_start: u32,
-    pub qd_start: u32,
-    pub base_r_start: u32,
-    pub base_euler_start: u32,
-    pub base_v_start: u32,
-    pub base_w_start: u32,
-    pub zero_momentum: u32,
-    pub solver: u32,
-    pub h_max: u32,
-    pub tol: u32,
-    pub dist_amp: u32,
-    pub dist_seed: u32,
-    /// The parameter contract's fingerprints, in [`contract::GROUPS`] order.
-    pub contract: [u32; 4],
-    /// `contract.integrator`.
-    pub integrator: u32,
-}
-
-fn build() -> (ModelDescription, PlantVrs) {
-    let mut t = Table::default();
-    let z6 = [0.0; 6];
-    let tau = t.real_inputs(
+declare_vrs! {
+    /// Value references of the plant's variables (first element of each vector).
+    /// Declared by [`declare_plant_variables`], in this order (the value references).
+    pub struct PlantVrs;
+    fn declare_plant_variables(t) {
+        let z6 = [0.0; 6];
+    }
+    {
+        tau = t.real_inputs(
         "tau",
         U("N.m"),
         &holding_torque(&Params::default(), &Vector6::from_column_slice(&Q_START)),
         "Generalized joint forces conjugate to q = [phi1, theta1, ..., theta3]; the start values hold the default start pose at rest",
-    );
-    let d = t.real_inputs(
+        );
+        d = t.real_inputs(
         "d",
         U("rad/s2"),
         &z6,
         "Joint-acceleration disturbance, enters as the internal joint force A(q) d",
-    );
-    let q = t.real_outputs(
+        );
+        q = t.real_outputs(
         "q",
         U("rad"),
         6,
         "Joint angles [phi1, theta1, phi2, theta2, phi3, theta3]; theta >= 0, phi unwrapped",
-    );
-    let qd = t.real_outputs("qd", U("rad/s"), 6, "Joint rates");
-    let qdd = t.real_outputs(
+        );
+        qd = t.real_outputs("qd", U("rad/s"), 6, "Joint rates");
+        qdd = t.real_outputs(
         "qdd",
         U("rad/s2"),
         6,
         "Joint accelerations from the forward dynamics under the current inputs",
-    );
-    let base_r = t.real_outputs("base.r", U("m"), 3, "Base centre of mass, inertial frame");
-    let base_quat = t.real_outputs(
+        );
+        base_r = t.real_outputs("base.r", U("m"), 3, "Base centre of mass, inertial frame");
+        base_quat = t.real_outputs(
         "base.quat",
         U(""),
         4,
         "Base attitude quaternion (w, x, y, z), body to inertial, w >= 0",
-    );
-    let base_euler = t.real_outputs(
+        );
+        base_euler = t.real_outputs(
         "base.euler",
         U("rad"),
         3,
         "Base 3-2-1 Euler angles [phi0, theta0, psi0], R0 = Rz(psi0) Ry(theta0) Rx(phi0)",
-    );
-    let base_v = t.real_outputs("base.v", U("m/s"), 3, "Velocity of the base centre of mass");
-    let base_w = t.real_outputs(
+        );
+        base_v = t.real_outputs("base.v", U("m/s"), 3, "Velocity of the base centre of mass");
+        base_w = t.real_outputs(
         "base.w",
         U("rad/s"),
         3,
         "Base angular velocity, inertial frame",
-    );
-    let ee_r = t.real_outputs(
+        );
+        ee_r = t.real_outputs(
         "ee.r",
         U("m"),
         3,
         "End-effector position (tip of segment 3)",
-    );
-    let ee_quat = t.real_outputs(
+        );
+        ee_quat = t.real_outputs(
         "ee.quat",
         U(""),
         4,
         "End-effector attitude quaternion (w, x, y, z), w >= 0",
-    );
-    let ee_v = t.real_outputs("ee.v", U("m/s"), 3, "End-effector linear velocity");
-    let ee_w = t.real_outputs("ee.w", U("rad/s"), 3, "End-effector angular velocity");
-    let p = t.real_outputs("P", U("kg.m/s"), 3, "Total linear momentum");
-    let l = t.real_outputs(
+        );
+        ee_v = t.real_outputs("ee.v", U("m/s"), 3, "End-effector linear velocity");
+        ee_w = t.real_outputs("ee.w", U("rad/s"), 3, "End-effector angular velocity");
+        p = t.real_outputs("P", U("kg.m/s"), 3, "Total linear momentum");
+        l = t.real_outputs(
         "L",
         U("kg.m2/s"),
         3,
         "Total angular momentum about the inertial origin",
-    );
-    let com = t.real_outputs("com", U("m"), 3, "System centre of mass");
-    let k = t.real_output("K", U("J"), "Kinetic energy");
-    let u = t.real_output("U", U("J"), "Elastic potential energy");
-    let robot = robot_params::declare(&mut t);
-    let q_start = t.real_params(
+        );
+        com = t.real_outputs("com", U("m"), 3, "System centre of mass");
+        k = t.real_output("K", U("J"), "Kinetic energy");
+        u = t.real_output("U", U("J"), "Elastic potential energy");
+        robot: RobotParamVrs = robot_params::declare(t);
+        q_start = t.real_params(
         "q_start",
         U("rad"),
         &Q_START,
         "Initial joint angles (Table 2)",
-    );
-    let qd_start = t.real_params("qd_start", U("rad/s"), &z6, "Initial joint rates");
-    let base_r_start = t.real_params("base.r_start", U("m"), &[0.0; 3], "Initial base position");
-    let base_euler_start = t.real_params(
+        );
+        qd_start = t.real_params("qd_start", U("rad/s"), &z6, "Initial joint rates");
+        base_r_start = t.real_params("base.r_start", U("m"), &[0.0; 3], "Initial base position");
+        base_euler_start = t.real_params(
         "base.euler_start",
         U("rad"),
         &[0.0; 3],
         "Initial base 3-2-1 Euler angles",
-    );
-    let base_v_start = t.real_params(
+        );
+        base_v_start = t.real_params(
         "base.v_start",
         U("m/s"),
         &[0.0; 3],
         "Initial base velocity (used when zero_momentum = false)",
-    );
-    let base_w_start = t.real_params(
+        );
+        base_w_start = t.real_params(
         "base.w_start",
         U("rad/s"),
         &[0.0; 3],
         "Initial base angular velocity (used when zero_momentum = false)",
-    );
-    let zero_momentum = t.bool_param(
+        );
+        zero_momentum = t.bool_param(
         "zero_momentum",
         true,
         "Choose the initial base velocity so that the total momentum is zero",
-    );
-    let solver = t.int_param("solver", 4, 1, 4, "Integrator: 1 explicit Euler (paper's ode1), 2 classic RK4, 3 adaptive Dormand-Prince 5(4), 4 modal collocation with error control (exact bending modes; default)");
-    let h_max = t.real_param("h_max", U("s"), 1e-3, "Largest internal step; a communication step is split into ceil(h/h_max - 1e-9) equal steps (solvers 1, 2)");
-    let tol = t.real_param("tol", U(""), DEFAULT_TOL, "Relative tolerance of the error-controlled solvers 3 and 4 (the master's tolerance from fmi2SetupExperiment wins when given); solver 3 needs about 1e-8 for the accuracy solver 4 has at 1e-5");
-    let dist_amp = t.real_param(
+        );
+        solver = t.int_param("solver", 4, 1, 4, "Integrator: 1 explicit Euler (paper's ode1), 2 classic RK4, 3 adaptive Dormand-Prince 5(4), 4 modal collocation with error control (exact bending modes; default)");
+        h_max = t.real_param("h_max", U("s"), 1e-3, "Largest internal step; a communication step is split into ceil(h/h_max - 1e-9) equal steps (solvers 1, 2)");
+        tol = t.real_param("tol", U(""), DEFAULT_TOL, "Relative tolerance of the error-controlled solvers 3 and 4 (the master's tolerance from fmi2SetupExperiment wins when given); solver 3 needs about 1e-8 for the accuracy solver 4 has at 1e-5");
+        dist_amp = t.real_param(
         "dist.amp",
         U("rad/s2"),
         0.0,
         "Amplitude of the paper's disturbance D = amp (sin t + r), added to d",
-    );
-    let dist_seed = t.int_param(
+        );
+        dist_seed = t.int_param(
         "dist.seed",
         1,
         i32::MIN,
         i32::MAX,
         "Seed of the disturbance's counter-based random numbers",
-    );
-    let contract: [u32; 4] =
-        std::array::from_fn(|i| t.int_output(GROUPS[i].name, &contract::description(&GROUPS[i])));
-    let integrator = t.int_output(contract::INTEGRATOR, contract::INTEGRATOR_DESCRIPTION);
-    let vrs = PlantVrs {
-        tau,
-        d,
-        q,
-        qd,
-        qdd,
-        base_r,
-        base_quat,
-        base_euler,
-        base_v,
-        base_w,
-        ee_r,
-        ee_quat,
-        ee_v,
-        ee_w,
-        p,
-        l,
-        com,
-        k,
-        u,
-        robot,
-        q_start,
-        qd_start,
-        base_r_start,
-        base_euler_start,
-        base_v_start,
-        base_w_start,
-        zero_momentum,
-        solver,
-        h_max,
-        tol,
-        dist_amp,
-        dist_seed,
-        contract,
-        integrator,
-    };
+        );
+        /// The parameter contract's fingerprints, in [`contract::GROUPS`] order.
+        contract: [u32; 4] = std::array::from_fn(|i| t.int_output(GROUPS[i].name, &contract::description(&GROUPS[i])));
+        /// `contract.integrator`.
+        integrator = t.int_output(contract::INTEGRATOR, contract::INTEGRATOR_DESCRIPTION);
+    }
+}
+
+fn build() -> (ModelDescription, PlantVrs) {
+    let mut t = Table::default();
+    let vrs = declare_plant_variables(&mut t);
+    let PlantVrs { tau, qdd, .. } = vrs;
     let inputs: Vec<u32> = (0..12).map(|i| tau + i).collect();
     let initial = initial_dependencies(&t, &vrs);
     let model_structure = t.model_structure(

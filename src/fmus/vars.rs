@@ -9,6 +9,54 @@
 
 use model_description::*;
 
+/// One declaration per variable: declares an FMU's value-reference struct and
+/// the function that adds its variables to a [`Table`], from one list whose
+/// entries are `field = table call;` (the field holds the call's value
+/// reference, `u32` unless a type is given: `field: [u32; 4] = ...;`). The
+/// block before the list holds `let` statements the calls share. Value
+/// references follow the list's order, so appending keeps them stable.
+///
+/// ```ignore
+/// declare_vrs! {
+///     /// Value references of the FMU's variables.
+///     pub struct Vrs;
+///     fn declare_variables(t) { let z = [0.0; 3]; }
+///     {
+///         r = t.real_outputs("r", U("m"), 3, "Position");
+///         r_start = t.real_params("r_start", U("m"), &z, "Initial position");
+///     }
+/// }
+/// ```
+macro_rules! declare_vrs {
+    (@ty) => { u32 };
+    (@ty $t:ty) => { $t };
+    (
+        $(#[$sm:meta])*
+        pub struct $name:ident;
+        $(#[$dm:meta])*
+        $fvis:vis fn $declare:ident($t:ident) { $($pre:stmt;)* }
+        {
+            $( $(#[$fm:meta])* $field:ident $(: $fty:ty)? = $e:expr; )*
+        }
+    ) => {
+        $(#[$sm])*
+        #[derive(Clone, Copy, Debug)]
+        pub struct $name {
+            $( $(#[$fm])* pub $field: declare_vrs!(@ty $($fty)?), )*
+        }
+
+        $(#[$dm])*
+        ///
+        /// Adds the variables to `t`, in declaration order, and returns their value references.
+        $fvis fn $declare($t: &mut $crate::fmus::vars::Table) -> $name {
+            $($pre)*
+            $( let $field = $e; )*
+            $name { $($field),* }
+        }
+    };
+}
+pub(crate) use declare_vrs;
+
 /// An Enumeration type from `(item name, value, item description)` rows.
 pub fn enumeration(name: &str, description: &str, items: &[(&str, i32, &str)]) -> EnumerationType {
     EnumerationType {
