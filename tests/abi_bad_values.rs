@@ -310,9 +310,29 @@ fn huge_and_denormal_values_are_judged_by_what_they_do() {
                     let s = i.set_reals(&[v.value_reference], &[x]);
                     n += 1;
                     let ctx = format!("{}: {} = {x:e}", fmu.id, v.name);
+                    let (min, max) = match v.var_type {
+                        VarType::Real { min, max, .. } => (min, max),
+                        _ => (None, None),
+                    };
+                    let outside = min.is_some_and(|m| x <= m) || max.is_some_and(|m| x >= m);
+                    if s == ERROR && outside {
+                        // outside the declared range (an open end is on the bound)
+                        let m = i.error_lines().first().map(|l| l.message.clone());
+                        if !m.as_ref().is_some_and(|m| {
+                            m.starts_with("fmi2SetReal:")
+                                && m.contains(&v.name)
+                                && m.contains("must be")
+                                && m.contains("nothing was set")
+                        }) {
+                            failures
+                                .push(format!("{ctx}: refused without naming the range: {m:?}"));
+                        }
+                        outcomes.push("refused by fmi2SetReal (declared range)");
+                        continue;
+                    }
                     if s != OK {
                         failures.push(format!(
-                            "{ctx}: a finite value must be accepted, got {} {:?}",
+                            "{ctx}: a finite value inside its declared range must be accepted, got {} {:?}",
                             status_name(s),
                             i.lines()
                         ));
@@ -424,8 +444,10 @@ fn failed_initialization_changes_no_data() {
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
 
-/// A parameter value out of its domain: fmi2Set* OK, fmi2ExitInitializationMode
-/// fmi2Error with one line naming the parameter and the value, no data changed,
+/// A parameter value out of its domain is refused with fmi2Error and one line
+/// naming the parameter and the value: by fmi2Set* when the value is outside
+/// the parameter's declared range (the line also names the range), else by
+/// fmi2ExitInitializationMode (checks across parameters). No data changed,
 /// and after restoring the saved state and fixing nothing the run is the
 /// reference one.
 fn check_out_of_domain(
@@ -437,10 +459,40 @@ fn check_out_of_domain(
     let mut i = init_mode(fmu);
     let (s, mut st) = i.get_state();
     i.ok(s, "fmi2GetFMUstate");
+    let before = i.snapshot();
+    i.clear_log();
     let s = i.set_by_name(name, x);
+    if s == ERROR {
+        let func = i
+            .error_lines()
+            .first()
+            .map(|l| l.message.clone())
+            .unwrap_or_default();
+        let func = func.split(':').next().unwrap_or("").to_string();
+        if !func.starts_with("fmi2Set") {
+            return Err(format!(
+                "fmi2Set* returned fmi2Error but logged {:?}",
+                i.lines()
+            ));
+        }
+        one_clear_line(&i, &func, name, Some(x))?;
+        let m = &i.error_lines()[0].message;
+        if !m.contains("must be") || !m.contains("nothing was set") {
+            return Err(format!("the line does not name the range: {m:?}"));
+        }
+        let r = check_rejection_changes_nothing(
+            &mut i,
+            &before,
+            st,
+            ms::INITIALIZATION_MODE,
+            reference,
+        );
+        i.free_state(&mut st);
+        return r;
+    }
     if !ok_status(s) {
         return Err(format!(
-            "fmi2Set* rejected it already ({}): {:?}",
+            "fmi2Set* returned {}: {:?}",
             status_name(s),
             i.lines()
         ));
@@ -467,7 +519,7 @@ fn check_out_of_domain(
 /// Generic: every Integer (and Real) parameter with a declared min/max, set
 /// just outside it.
 #[test]
-fn parameters_outside_their_declared_range_are_rejected_at_exit_initialization() {
+fn parameters_outside_their_declared_range_are_rejected() {
     let mut failures = Vec::new();
     let mut n = 0;
     for fmu in abi::fmus() {
@@ -552,7 +604,7 @@ const DOMAIN_CASES: &[(&str, &str, &[f64])] = &[
 ];
 
 #[test]
-fn parameters_outside_their_physical_domain_are_rejected_at_exit_initialization() {
+fn parameters_outside_their_physical_domain_are_rejected() {
     let mut failures = Vec::new();
     let mut skipped = Vec::new();
     let mut n = 0;

@@ -152,20 +152,24 @@ fn every_error_says_where_the_instance_stands_and_how_to_go_on() {
     }
 }
 
-/// The values in messages: `1e300` as such, in a parameter the model
-/// rejects at `fmi2ExitInitializationMode`.
+/// The values in messages: `1e300` as such, in a parameter value that
+/// `fmi2SetReal` refuses as outside its declared range (the line names it).
 #[test]
 fn model_messages_show_values_in_shortest_form() {
     let mut ran = 0;
     for fmu in abi::fmus() {
         for (name, value, needle) in [
-            ("tol", 1e300, "parameter tol = 1e300 must be in (0, 1)"),
             (
-                "h_max",
-                -1e-300,
-                "parameter h_max = -1e-300 must be positive",
+                "tol",
+                1e300,
+                "parameter tol = 1e300 must be in (0, 1); nothing was set",
             ),
-            ("ctrl.m", 1e300, "parameter ctrl.m = 1e300 must be in"),
+            ("h_max", -1e-300, "parameter h_max = -1e-300 must be > 0"),
+            (
+                "ctrl.m",
+                1e300,
+                "parameter ctrl.m = 1e300 must be in (0, 0.5)",
+            ),
         ] {
             if fmu.var(name).is_none() {
                 continue;
@@ -173,10 +177,10 @@ fn model_messages_show_values_in_shortest_form() {
             let mut i = fmu.instantiate("values");
             assert_eq!(i.setup(0.0), OK);
             assert_eq!(i.enter_init(), OK);
-            assert_eq!(i.set_by_name(name, value), OK, "{}: {name}", fmu.id);
             i.clear_log();
-            assert_eq!(i.exit_init(), ERROR, "{}: {name} = {value}", fmu.id);
+            assert_eq!(i.set_by_name(name, value), ERROR, "{}: {name}", fmu.id);
             let m = one_error(&i, name);
+            assert!(m.starts_with("fmi2SetReal: "), "{}: {m:?}", fmu.id);
             assert!(m.contains(needle), "{}: {m:?}", fmu.id);
             in_error_then_reset(&mut i, name);
             ran += 1;

@@ -58,11 +58,28 @@ fn unit_text(v: &ScalarVariable) -> String {
     }
 }
 
-fn start_text(v: &ScalarVariable) -> String {
+/// The start value; an Enumeration's as `value (item name)`.
+fn start_text(md: &ModelDescription, v: &ScalarVariable) -> String {
     match &v.var_type {
         VarType::Real { start, .. } => start.map(format_real).unwrap_or_default(),
         VarType::Integer { start, .. } => start.map(|x| x.to_string()).unwrap_or_default(),
-        VarType::Enumeration { start, .. } => start.map(|x| x.to_string()).unwrap_or_default(),
+        VarType::Enumeration {
+            start,
+            declared_type,
+            ..
+        } => start
+            .map(|x| {
+                let item = md
+                    .type_definitions
+                    .iter()
+                    .find(|t| &t.name == declared_type)
+                    .and_then(|t| t.items.iter().find(|i| i.value == x));
+                match item {
+                    Some(i) => format!("{x} ({})", esc(&i.name)),
+                    None => x.to_string(),
+                }
+            })
+            .unwrap_or_default(),
         VarType::Boolean { start } => start.map(|b| b.to_string()).unwrap_or_default(),
     }
 }
@@ -241,8 +258,9 @@ pub fn index_html(md: &ModelDescription) -> String {
     let _ = writeln!(h, "<h2>Variables ({})</h2>", md.variables.len());
     h.push_str(
         "<table>\n<tr><th>Name</th><th>Causality</th><th>Variability</th><th>Initial</th>\
-         <th>Type</th><th>Unit</th><th>Start</th><th>Description</th></tr>\n",
+         <th>Type</th><th>Unit</th><th>Start</th><th>Range</th><th>Description</th></tr>\n",
     );
+    let ranges = spacerobot::fmus::ranges(md);
     for v in &md.variables {
         row(
             &mut h,
@@ -253,7 +271,11 @@ pub fn index_html(md: &ModelDescription) -> String {
                 v.initial.map(initial_str).unwrap_or("").into(),
                 type_name(v).into(),
                 unit_text(v),
-                start_text(v),
+                start_text(md, v),
+                ranges
+                    .and_then(|r| r.describe(v.value_reference))
+                    .map(esc)
+                    .unwrap_or_default(),
                 esc(&v.description),
             ],
         );

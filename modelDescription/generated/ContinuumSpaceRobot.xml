@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ContinuumSpaceRobot" guid="{ce96db85-842a-b5d4-a9b1-d4b6c73f1f42}" description="Free-floating satellite with a three-segment cable-driven continuum arm (piecewise constant curvature, Lagrangian dynamics, free base with momentum conservation); Tang et al., Appl. Sci. 2025, 15, 2730" author="spacerobot developers" version="0.1.0" generationTool="fmu-build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ContinuumSpaceRobot" guid="{9dbed6f3-eb51-ccb9-a506-2ebfcdeee2a7}" description="Free-floating satellite with a three-segment cable-driven continuum arm (piecewise constant curvature, Lagrangian dynamics, free base with momentum conservation); Tang et al., Appl. Sci. 2025, 15, 2730" author="spacerobot developers" version="0.1.0" generationTool="fmu-build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ContinuumSpaceRobot" canHandleVariableCommunicationStepSize="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -273,16 +273,16 @@
       <Real unit="J"/>
     </ScalarVariable>
     <ScalarVariable name="base.m" valueReference="70" description="Base mass" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="240"/>
+      <Real unit="kg" min="0" start="240"/>
     </ScalarVariable>
     <ScalarVariable name="base.I[1]" valueReference="71" description="Principal inertia of the base about its centre of mass, base frame" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="104.97"/>
+      <Real unit="kg.m2" min="0" start="104.97"/>
     </ScalarVariable>
     <ScalarVariable name="base.I[2]" valueReference="72" description="Principal inertia of the base about its centre of mass, base frame" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="34.97"/>
+      <Real unit="kg.m2" min="0" start="34.97"/>
     </ScalarVariable>
     <ScalarVariable name="base.I[3]" valueReference="73" description="Principal inertia of the base about its centre of mass, base frame" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="103.34"/>
+      <Real unit="kg.m2" min="0" start="103.34"/>
     </ScalarVariable>
     <ScalarVariable name="base.b[1]" valueReference="74" description="Arm mount point in the base frame, from the base centre of mass" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.35"/>
@@ -294,49 +294,49 @@
       <Real unit="m" start="0.5"/>
     </ScalarVariable>
     <ScalarVariable name="seg.l" valueReference="77" description="Length of each of the 3 segments" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.45"/>
+      <Real unit="m" min="0" start="0.45"/>
     </ScalarVariable>
     <ScalarVariable name="rod.rho" valueReference="78" description="Elastic rod density" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg/m3" start="4510"/>
+      <Real unit="kg/m3" min="0" start="4510"/>
     </ScalarVariable>
     <ScalarVariable name="rod.E" valueReference="79" description="Elastic rod Young&apos;s modulus" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m2" start="1.05e11"/>
+      <Real unit="N/m2" min="0" start="1.05e11"/>
     </ScalarVariable>
     <ScalarVariable name="rod.A" valueReference="80" description="Elastic rod cross-section area (Table 1 prints 0.07; 7.07e-4 is consistent with Ixx and Ir)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m2" start="0.000707"/>
+      <Real unit="m2" min="0" start="0.000707"/>
     </ScalarVariable>
     <ScalarVariable name="rod.Ixx" valueReference="81" description="Elastic rod area moment of inertia; bending stiffness E Ixx / l per segment" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m4" start="3.98e-8"/>
+      <Real unit="m4" min="0" start="3.98e-8"/>
     </ScalarVariable>
     <ScalarVariable name="rod.Ir[1]" valueReference="82" description="Principal inertia of one rod element of length seg.l/rod.n (z along the backbone)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="3.23e-5"/>
+      <Real unit="kg.m2" min="0" start="3.23e-5"/>
     </ScalarVariable>
     <ScalarVariable name="rod.Ir[2]" valueReference="83" description="Principal inertia of one rod element of length seg.l/rod.n (z along the backbone)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="3.23e-5"/>
+      <Real unit="kg.m2" min="0" start="3.23e-5"/>
     </ScalarVariable>
     <ScalarVariable name="rod.Ir[3]" valueReference="84" description="Principal inertia of one rod element of length seg.l/rod.n (z along the backbone)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="1.61e-5"/>
+      <Real unit="kg.m2" min="0" start="1.61e-5"/>
     </ScalarVariable>
     <ScalarVariable name="rod.n" valueReference="85" description="Rod elements per segment, at s = (j + 1/2)/rod.n" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="100" start="10"/>
     </ScalarVariable>
     <ScalarVariable name="disc.m" valueReference="86" description="Mass of one support disc" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="0.117"/>
+      <Real unit="kg" min="0" start="0.117"/>
     </ScalarVariable>
     <ScalarVariable name="disc.I[1]" valueReference="87" description="Principal inertia of one support disc (z along the backbone)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="5.42e-5"/>
+      <Real unit="kg.m2" min="0" start="5.42e-5"/>
     </ScalarVariable>
     <ScalarVariable name="disc.I[2]" valueReference="88" description="Principal inertia of one support disc (z along the backbone)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="5.42e-5"/>
+      <Real unit="kg.m2" min="0" start="5.42e-5"/>
     </ScalarVariable>
     <ScalarVariable name="disc.I[3]" valueReference="89" description="Principal inertia of one support disc (z along the backbone)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="0.0001064"/>
+      <Real unit="kg.m2" min="0" start="0.0001064"/>
     </ScalarVariable>
     <ScalarVariable name="disc.n" valueReference="90" description="Support discs per segment, at s = j/disc.n" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="100" start="3"/>
     </ScalarVariable>
     <ScalarVariable name="theta_reg" valueReference="91" description="Regularization of the phi joint force near a straight segment: mapped as tau_phi*theta/(theta^2 + theta_reg^2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.001"/>
+      <Real unit="rad" displayUnit="deg" min="0" start="0.001"/>
     </ScalarVariable>
     <ScalarVariable name="q_start[1]" valueReference="92" description="Initial joint angles (Table 2)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.8"/>
@@ -417,10 +417,10 @@
       <Integer min="1" max="4" start="4"/>
     </ScalarVariable>
     <ScalarVariable name="h_max" valueReference="118" description="Largest internal step; a communication step is split into ceil(h/h_max - 1e-9) equal steps (solvers 1, 2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.001"/>
+      <Real unit="s" min="0" start="0.001"/>
     </ScalarVariable>
     <ScalarVariable name="tol" valueReference="119" description="Relative tolerance of the error-controlled solvers 3 and 4 (the master&apos;s tolerance from fmi2SetupExperiment wins when given); solver 3 needs about 1e-8 for the accuracy solver 4 has at 1e-5" causality="parameter" variability="fixed" initial="exact">
-      <Real start="1e-5"/>
+      <Real min="0" max="1" start="1e-5"/>
     </ScalarVariable>
     <ScalarVariable name="dist.amp" valueReference="120" description="Amplitude of the paper&apos;s disturbance D = amp (sin t + r), added to d" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s2" displayUnit="deg/s2" start="0"/>

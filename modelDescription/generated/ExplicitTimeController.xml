@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ExplicitTimeController" guid="{c344f626-1249-d006-fed0-8858c7f4b1a1}" description="Explicit-time pose-feedback trajectory planner with dynamic-damping DLS and explicit-time terminal sliding-mode tracking controller (plus finite-time, predefined-time, proportional and conventional comparison laws) for the continuum free-floating space robot; Tang et al., Appl. Sci. 2025, 15, 2730" author="spacerobot developers" version="0.1.0" generationTool="fmu-build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ExplicitTimeController" guid="{e374d5de-b4f4-3b94-52fc-6efdf39c5f2f}" description="Explicit-time pose-feedback trajectory planner with dynamic-damping DLS and explicit-time terminal sliding-mode tracking controller (plus finite-time, predefined-time, proportional and conventional comparison laws) for the continuum free-floating space robot; Tang et al., Appl. Sci. 2025, 15, 2730" author="spacerobot developers" version="0.1.0" generationTool="fmu-build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ExplicitTimeController" canHandleVariableCommunicationStepSize="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -300,16 +300,16 @@
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="base.m" valueReference="77" description="Base mass" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="240"/>
+      <Real unit="kg" min="0" start="240"/>
     </ScalarVariable>
     <ScalarVariable name="base.I[1]" valueReference="78" description="Principal inertia of the base about its centre of mass, base frame" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="104.97"/>
+      <Real unit="kg.m2" min="0" start="104.97"/>
     </ScalarVariable>
     <ScalarVariable name="base.I[2]" valueReference="79" description="Principal inertia of the base about its centre of mass, base frame" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="34.97"/>
+      <Real unit="kg.m2" min="0" start="34.97"/>
     </ScalarVariable>
     <ScalarVariable name="base.I[3]" valueReference="80" description="Principal inertia of the base about its centre of mass, base frame" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="103.34"/>
+      <Real unit="kg.m2" min="0" start="103.34"/>
     </ScalarVariable>
     <ScalarVariable name="base.b[1]" valueReference="81" description="Arm mount point in the base frame, from the base centre of mass" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.35"/>
@@ -321,49 +321,49 @@
       <Real unit="m" start="0.5"/>
     </ScalarVariable>
     <ScalarVariable name="seg.l" valueReference="84" description="Length of each of the 3 segments" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.45"/>
+      <Real unit="m" min="0" start="0.45"/>
     </ScalarVariable>
     <ScalarVariable name="rod.rho" valueReference="85" description="Elastic rod density" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg/m3" start="4510"/>
+      <Real unit="kg/m3" min="0" start="4510"/>
     </ScalarVariable>
     <ScalarVariable name="rod.E" valueReference="86" description="Elastic rod Young&apos;s modulus" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m2" start="1.05e11"/>
+      <Real unit="N/m2" min="0" start="1.05e11"/>
     </ScalarVariable>
     <ScalarVariable name="rod.A" valueReference="87" description="Elastic rod cross-section area (Table 1 prints 0.07; 7.07e-4 is consistent with Ixx and Ir)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m2" start="0.000707"/>
+      <Real unit="m2" min="0" start="0.000707"/>
     </ScalarVariable>
     <ScalarVariable name="rod.Ixx" valueReference="88" description="Elastic rod area moment of inertia; bending stiffness E Ixx / l per segment" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m4" start="3.98e-8"/>
+      <Real unit="m4" min="0" start="3.98e-8"/>
     </ScalarVariable>
     <ScalarVariable name="rod.Ir[1]" valueReference="89" description="Principal inertia of one rod element of length seg.l/rod.n (z along the backbone)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="3.23e-5"/>
+      <Real unit="kg.m2" min="0" start="3.23e-5"/>
     </ScalarVariable>
     <ScalarVariable name="rod.Ir[2]" valueReference="90" description="Principal inertia of one rod element of length seg.l/rod.n (z along the backbone)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="3.23e-5"/>
+      <Real unit="kg.m2" min="0" start="3.23e-5"/>
     </ScalarVariable>
     <ScalarVariable name="rod.Ir[3]" valueReference="91" description="Principal inertia of one rod element of length seg.l/rod.n (z along the backbone)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="1.61e-5"/>
+      <Real unit="kg.m2" min="0" start="1.61e-5"/>
     </ScalarVariable>
     <ScalarVariable name="rod.n" valueReference="92" description="Rod elements per segment, at s = (j + 1/2)/rod.n" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="100" start="10"/>
     </ScalarVariable>
     <ScalarVariable name="disc.m" valueReference="93" description="Mass of one support disc" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="0.117"/>
+      <Real unit="kg" min="0" start="0.117"/>
     </ScalarVariable>
     <ScalarVariable name="disc.I[1]" valueReference="94" description="Principal inertia of one support disc (z along the backbone)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="5.42e-5"/>
+      <Real unit="kg.m2" min="0" start="5.42e-5"/>
     </ScalarVariable>
     <ScalarVariable name="disc.I[2]" valueReference="95" description="Principal inertia of one support disc (z along the backbone)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="5.42e-5"/>
+      <Real unit="kg.m2" min="0" start="5.42e-5"/>
     </ScalarVariable>
     <ScalarVariable name="disc.I[3]" valueReference="96" description="Principal inertia of one support disc (z along the backbone)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="0.0001064"/>
+      <Real unit="kg.m2" min="0" start="0.0001064"/>
     </ScalarVariable>
     <ScalarVariable name="disc.n" valueReference="97" description="Support discs per segment, at s = j/disc.n" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="100" start="3"/>
     </ScalarVariable>
     <ScalarVariable name="theta_reg" valueReference="98" description="Regularization of the phi joint force near a straight segment: mapped as tau_phi*theta/(theta^2 + theta_reg^2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.001"/>
+      <Real unit="rad" displayUnit="deg" min="0" start="0.001"/>
     </ScalarVariable>
     <ScalarVariable name="task.r_goal[1]" valueReference="99" description="Goal end-effector position" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.85"/>
@@ -390,10 +390,10 @@
       <Real unit="s" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="task.T" valueReference="107" description="Duration of the task" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="10"/>
+      <Real unit="s" min="0" start="10"/>
     </ScalarVariable>
     <ScalarVariable name="task.accel_frac" valueReference="108" description="Fraction of task.T of each acceleration phase (trapezoidal profiles)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.2"/>
+      <Real min="0" max="0.5" start="0.2"/>
     </ScalarVariable>
     <ScalarVariable name="plan.q_start[1]" valueReference="109" description="Joint angles the desired task starts from (the paper&apos;s expected initial state)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.8"/>
@@ -420,34 +420,34 @@
       <Integer min="0" max="1" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="plan.Tp" valueReference="117" description="Explicit-time / predefined-time planning horizon T_p" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="5"/>
+      <Real unit="s" min="0" start="5"/>
     </ScalarVariable>
     <ScalarVariable name="plan.m" valueReference="118" description="Explicit-time exponent m, 0 &lt; m &lt; 1/2" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.25"/>
+      <Real min="0" max="0.5" start="0.25"/>
     </ScalarVariable>
     <ScalarVariable name="plan.ec" valueReference="119" description="Explicit-time error bound e_c" causality="parameter" variability="fixed" initial="exact">
-      <Real start="3"/>
+      <Real min="0" start="3"/>
     </ScalarVariable>
     <ScalarVariable name="plan.K" valueReference="120" description="Proportional planner gain K (1/s)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="3"/>
+      <Real min="0" start="3"/>
     </ScalarVariable>
     <ScalarVariable name="plan.c" valueReference="121" description="Finite-time planner gain c" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.2"/>
+      <Real min="0" start="0.2"/>
     </ScalarVariable>
     <ScalarVariable name="plan.alpha" valueReference="122" description="Finite-time planner exponent alpha, 1/2 &lt; alpha &lt; 1" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.7"/>
+      <Real min="0.5" max="1" start="0.7"/>
     </ScalarVariable>
     <ScalarVariable name="plan.p" valueReference="123" description="Predefined-time planner exponent p, 0 &lt; p &lt; 1" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.3"/>
+      <Real min="0" max="1" start="0.3"/>
     </ScalarVariable>
     <ScalarVariable name="plan.lambda_max" valueReference="124" description="Largest damping of the damped least squares" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.01"/>
+      <Real min="0" start="0.01"/>
     </ScalarVariable>
     <ScalarVariable name="plan.eps" valueReference="125" description="Singular-value threshold below which damping acts (the paper gives none)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.01"/>
+      <Real min="0" start="0.01"/>
     </ScalarVariable>
     <ScalarVariable name="plan.h_max" valueReference="126" description="Largest internal explicit Euler step of the planner&apos;s own model" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.001"/>
+      <Real unit="s" min="0" start="0.001"/>
     </ScalarVariable>
     <ScalarVariable name="ctrl.method" valueReference="127" description="Tracking law: 0 off, 1 explicit-time SMC, 2 predefined-time SMC, 3 finite-time SMC, 4 conventional SMC" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="4" start="1"/>
@@ -456,46 +456,46 @@
       <Boolean start="true"/>
     </ScalarVariable>
     <ScalarVariable name="ctrl.Ts" valueReference="129" description="Sample period: the controller samples its inputs and computes its outputs at t0 + k Ts only (a communication point within 1e-9 Ts of one counts as it) and holds them in between" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.001"/>
+      <Real unit="s" min="0" start="0.001"/>
     </ScalarVariable>
     <ScalarVariable name="ctrl.Tc" valueReference="130" description="Explicit-time / predefined-time tracking horizon T_c" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="2.5"/>
+      <Real unit="s" min="0" start="2.5"/>
     </ScalarVariable>
     <ScalarVariable name="ctrl.m" valueReference="131" description="Explicit-time tracking exponent m, 0 &lt; m &lt; 1/2" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.3"/>
+      <Real min="0" max="0.5" start="0.3"/>
     </ScalarVariable>
     <ScalarVariable name="ctrl.esc" valueReference="132" description="Explicit-time joint error bound e_sc" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.05"/>
+      <Real min="0" start="0.05"/>
     </ScalarVariable>
     <ScalarVariable name="ctrl.sc" valueReference="133" description="Explicit-time sliding variable bound s_c" causality="parameter" variability="fixed" initial="exact">
-      <Real start="1"/>
+      <Real min="0" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="ctrl.p" valueReference="134" description="Predefined-time tracking exponent p" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.3"/>
+      <Real min="0" max="1" start="0.3"/>
     </ScalarVariable>
     <ScalarVariable name="ctrl.beta" valueReference="135" description="Finite-time surface gain beta" causality="parameter" variability="fixed" initial="exact">
-      <Real start="1"/>
+      <Real min="0" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="ctrl.g" valueReference="136" description="Finite-time exponent g" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.5"/>
+      <Real min="0" max="1" start="0.5"/>
     </ScalarVariable>
     <ScalarVariable name="ctrl.rho" valueReference="137" description="Finite-time reaching gain rho" causality="parameter" variability="fixed" initial="exact">
-      <Real start="2"/>
+      <Real min="0" start="2"/>
     </ScalarVariable>
     <ScalarVariable name="ctrl.lambda" valueReference="138" description="Conventional sliding surface slope lambda (1/s)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="2"/>
+      <Real min="0" start="2"/>
     </ScalarVariable>
     <ScalarVariable name="ctrl.k" valueReference="139" description="Robust gain k of k sat(s/phi), an acceleration (k &gt; |D|)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s2" displayUnit="deg/s2" start="45"/>
+      <Real unit="rad/s2" displayUnit="deg/s2" min="0" start="45"/>
     </ScalarVariable>
     <ScalarVariable name="ctrl.phi" valueReference="140" description="Boundary layer phi of sat(s/phi)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" displayUnit="deg/s" start="0.05"/>
+      <Real unit="rad/s" displayUnit="deg/s" min="0" start="0.05"/>
     </ScalarVariable>
     <ScalarVariable name="ctrl.delta" valueReference="141" description="Floor of |e| in the |e|^-m factors" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="1e-6"/>
+      <Real unit="rad" displayUnit="deg" min="0" start="1e-6"/>
     </ScalarVariable>
     <ScalarVariable name="ctrl.u_max" valueReference="142" description="Elementwise torque saturation (0 = none)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" start="0"/>
+      <Real unit="N.m" min="0" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="contract.geometry" valueReference="143" description="Parameter contract: fingerprint of the geometry parameters seg.l, base.b, rod.n, disc.n (FNV-1a of their exact bits, 0 = not checked); the plant&apos;s output is connected to the controller&apos;s input of the same name" causality="input" variability="discrete">
       <Integer start="0"/>

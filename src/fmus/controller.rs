@@ -6,7 +6,7 @@
 
 use super::contract::{self, GROUPS};
 use super::robot_params::{self, RobotParamVrs};
-use super::vars::{bytes, declare_vrs, enumeration, Table, Values, U};
+use super::vars::{bytes, declare_vrs, enumeration, Range, Ranges, Table, Values, U};
 use crate::control::planner::{
     Feedback, PlanMethod, Planner, PlannerOutput, PlannerParams, Pose, TaskParams, STATE_LEN,
 };
@@ -112,8 +112,8 @@ declare_vrs! {
         "Goal end-effector attitude (w, x, y, z), normalized at initialization",
         );
         task_t0 = t.real_param("task.t0", U("s"), tp.t0, "Start time of the task");
-        task_t = t.real_param("task.T", U("s"), tp.duration, "Duration of the task");
-        accel_frac = t.real_param(
+        task_t = t.within(Range::POSITIVE).real_param("task.T", U("s"), tp.duration, "Duration of the task");
+        accel_frac = t.within(Range::new(0.0, true, 0.5, false)).real_param(
         "task.accel_frac",
         U(""),
         tp.accel_frac,
@@ -127,46 +127,46 @@ declare_vrs! {
         );
         plan_method = t.int_param("plan.method", 1, 1, 5, "Planner law: 1 explicit-time, 2 finite-time, 3 proportional, 4 DLS only, 5 predefined-time");
         plan_feedback = t.int_param("plan.feedback", 1, 0, 1, "Pose feedback: 0 the planner's own kinematic model (Section 7.1), 1 the measured end-effector pose (Section 7.3)");
-        plan_tp = t.real_param(
+        plan_tp = t.within(Range::POSITIVE).real_param(
         "plan.Tp",
         U("s"),
         pp.tp,
         "Explicit-time / predefined-time planning horizon T_p",
         );
-        plan_m = t.real_param(
+        plan_m = t.within(Range::open(0.0, 0.5)).real_param(
         "plan.m",
         U(""),
         pp.m,
         "Explicit-time exponent m, 0 < m < 1/2",
         );
-        plan_ec = t.real_param("plan.ec", U(""), pp.ec, "Explicit-time error bound e_c");
-        plan_k = t.real_param("plan.K", U(""), pp.k, "Proportional planner gain K (1/s)");
-        plan_c = t.real_param("plan.c", U(""), pp.c, "Finite-time planner gain c");
-        plan_alpha = t.real_param(
+        plan_ec = t.within(Range::POSITIVE).real_param("plan.ec", U(""), pp.ec, "Explicit-time error bound e_c");
+        plan_k = t.within(Range::NON_NEGATIVE).real_param("plan.K", U(""), pp.k, "Proportional planner gain K (1/s)");
+        plan_c = t.within(Range::POSITIVE).real_param("plan.c", U(""), pp.c, "Finite-time planner gain c");
+        plan_alpha = t.within(Range::open(0.5, 1.0)).real_param(
         "plan.alpha",
         U(""),
         pp.alpha,
         "Finite-time planner exponent alpha, 1/2 < alpha < 1",
         );
-        plan_p = t.real_param(
+        plan_p = t.within(Range::open(0.0, 1.0)).real_param(
         "plan.p",
         U(""),
         pp.p,
         "Predefined-time planner exponent p, 0 < p < 1",
         );
-        plan_lambda_max = t.real_param(
+        plan_lambda_max = t.within(Range::NON_NEGATIVE).real_param(
         "plan.lambda_max",
         U(""),
         pp.lambda_max,
         "Largest damping of the damped least squares",
         );
-        plan_eps = t.real_param(
+        plan_eps = t.within(Range::NON_NEGATIVE).real_param(
         "plan.eps",
         U(""),
         pp.eps,
         "Singular-value threshold below which damping acts (the paper gives none)",
         );
-        plan_h_max = t.real_param(
+        plan_h_max = t.within(Range::POSITIVE).real_param(
         "plan.h_max",
         U("s"),
         pp.h_max,
@@ -174,60 +174,60 @@ declare_vrs! {
         );
         ctrl_method = t.int_param("ctrl.method", 1, 0, 4, "Tracking law: 0 off, 1 explicit-time SMC, 2 predefined-time SMC, 3 finite-time SMC, 4 conventional SMC");
         zoh_comp = t.bool_param("ctrl.zoh_comp", true, "Held-step correction for an accurately integrated plant: add the spring change expected over the held sample period, K (Ts/2) thetadot, to the bending torques, with thetadot and the law's rate error taken as means over the previous period, (q_k - q_{k-1})/Ts (sampled rates at the first sample); false for the paper's Euler scheme");
-        ts = t.real_param("ctrl.Ts", U("s"), 1e-3, "Sample period: the controller samples its inputs and computes its outputs at t0 + k Ts only (a communication point within 1e-9 Ts of one counts as it) and holds them in between");
-        ctrl_tc = t.real_param(
+        ts = t.within(Range::POSITIVE).real_param("ctrl.Ts", U("s"), 1e-3, "Sample period: the controller samples its inputs and computes its outputs at t0 + k Ts only (a communication point within 1e-9 Ts of one counts as it) and holds them in between");
+        ctrl_tc = t.within(Range::POSITIVE).real_param(
         "ctrl.Tc",
         U("s"),
         cp.tc,
         "Explicit-time / predefined-time tracking horizon T_c",
         );
-        ctrl_m = t.real_param(
+        ctrl_m = t.within(Range::open(0.0, 0.5)).real_param(
         "ctrl.m",
         U(""),
         cp.m,
         "Explicit-time tracking exponent m, 0 < m < 1/2",
         );
-        ctrl_esc = t.real_param(
+        ctrl_esc = t.within(Range::POSITIVE).real_param(
         "ctrl.esc",
         U(""),
         cp.esc,
         "Explicit-time joint error bound e_sc",
         );
-        ctrl_sc = t.real_param(
+        ctrl_sc = t.within(Range::POSITIVE).real_param(
         "ctrl.sc",
         U(""),
         cp.sc,
         "Explicit-time sliding variable bound s_c",
         );
-        ctrl_p = t.real_param("ctrl.p", U(""), cp.p, "Predefined-time tracking exponent p");
-        ctrl_beta = t.real_param("ctrl.beta", U(""), cp.beta, "Finite-time surface gain beta");
-        ctrl_g = t.real_param("ctrl.g", U(""), cp.g, "Finite-time exponent g");
-        ctrl_rho = t.real_param("ctrl.rho", U(""), cp.rho, "Finite-time reaching gain rho");
-        ctrl_lambda = t.real_param(
+        ctrl_p = t.within(Range::open(0.0, 1.0)).real_param("ctrl.p", U(""), cp.p, "Predefined-time tracking exponent p");
+        ctrl_beta = t.within(Range::POSITIVE).real_param("ctrl.beta", U(""), cp.beta, "Finite-time surface gain beta");
+        ctrl_g = t.within(Range::open(0.0, 1.0)).real_param("ctrl.g", U(""), cp.g, "Finite-time exponent g");
+        ctrl_rho = t.within(Range::POSITIVE).real_param("ctrl.rho", U(""), cp.rho, "Finite-time reaching gain rho");
+        ctrl_lambda = t.within(Range::POSITIVE).real_param(
         "ctrl.lambda",
         U(""),
         cp.lambda,
         "Conventional sliding surface slope lambda (1/s)",
         );
-        ctrl_k = t.real_param(
+        ctrl_k = t.within(Range::NON_NEGATIVE).real_param(
         "ctrl.k",
         U("rad/s2"),
         cp.k,
         "Robust gain k of k sat(s/phi), an acceleration (k > |D|)",
         );
-        ctrl_phi = t.real_param(
+        ctrl_phi = t.within(Range::POSITIVE).real_param(
         "ctrl.phi",
         U("rad/s"),
         cp.phi,
         "Boundary layer phi of sat(s/phi)",
         );
-        ctrl_delta = t.real_param(
+        ctrl_delta = t.within(Range::POSITIVE).real_param(
         "ctrl.delta",
         U("rad"),
         cp.delta,
         "Floor of |e| in the |e|^-m factors",
         );
-        ctrl_u_max = t.real_param(
+        ctrl_u_max = t.within(Range::NON_NEGATIVE).real_param(
         "ctrl.u_max",
         U("N.m"),
         cp.u_max,
@@ -354,7 +354,7 @@ fn default_ee_pose() -> (Vector3<f64>, [f64; 4]) {
     )
 }
 
-fn build() -> (ModelDescription, ControllerVrs) {
+fn build() -> (ModelDescription, ControllerVrs, Ranges) {
     let mut t = Table::default();
     let vrs = declare_controller_variables(&mut t);
     let ControllerVrs {
@@ -394,6 +394,7 @@ fn build() -> (ModelDescription, ControllerVrs) {
         },
         initial,
     );
+    let ranges = t.ranges();
     let md = t.into_description(
         MODEL_IDENTIFIER,
         "Explicit-time pose-feedback trajectory planner with dynamic-damping DLS and explicit-time terminal \
@@ -401,7 +402,7 @@ fn build() -> (ModelDescription, ControllerVrs) {
                       comparison laws) for the continuum free-floating space robot; Tang et al., Appl. Sci. 2025, 15, 2730",
         model_structure,
     );
-    (md, vrs)
+    (md, vrs, ranges)
 }
 
 /// What each output's initial value depends on (the outputs computed in
@@ -450,9 +451,14 @@ fn initial_dependencies(t: &Table, v: &ControllerVrs) -> impl Fn(u32) -> Vec<u32
     }
 }
 
-fn table() -> &'static (ModelDescription, ControllerVrs) {
-    static TABLE: OnceLock<(ModelDescription, ControllerVrs)> = OnceLock::new();
+fn table() -> &'static (ModelDescription, ControllerVrs, Ranges) {
+    static TABLE: OnceLock<(ModelDescription, ControllerVrs, Ranges)> = OnceLock::new();
     TABLE.get_or_init(build)
+}
+
+/// The declared range of each variable (what `fmi2Set*` accepts).
+pub fn ranges() -> &'static Ranges {
+    &table().2
 }
 
 /// The controller's modelDescription (single source of truth of its variables).
@@ -814,59 +820,25 @@ impl Controller {
         let v = vrs();
         let vals = &self.vals;
         let (robot, theta_reg) = robot_params::params(vals, &v.robot)?;
-        let positive = |name: &str, vr: u32| {
-            let x = vals.get(vr);
-            if x > 0.0 && x.is_finite() {
-                Ok(x)
-            } else {
-                Err(bad(name, x, "must be positive and finite"))
-            }
-        };
-        let nonneg = |name: &str, vr: u32| {
-            let x = vals.get(vr);
-            if x >= 0.0 && x.is_finite() {
-                Ok(x)
-            } else {
-                Err(bad(name, x, "must be finite and >= 0"))
-            }
-        };
-        let exponent = |name: &str, vr: u32| {
-            let x = vals.get(vr);
-            if x > 0.0 && x < 0.5 {
-                Ok(x)
-            } else {
-                Err(bad(name, x, "must be in (0, 1/2) (explicit-time exponent)"))
-            }
-        };
-        let unit_open = |name: &str, vr: u32| {
-            let x = vals.get(vr);
-            if x > 0.0 && x < 1.0 {
-                Ok(x)
-            } else {
-                Err(bad(name, x, "must be in (0, 1)"))
-            }
-        };
+        // single values are within their declared ranges (checked at fmi2Set*)
+        let get = |vr: u32| vals.get(vr);
         let method = PlanMethod::from_index(self.int(v.plan_method))
             .ok_or_else(|| bad("plan.method", vals.get(v.plan_method), "must be 1..5"))?;
         let feedback = Feedback::from_index(self.int(v.plan_feedback))
             .ok_or_else(|| bad("plan.feedback", vals.get(v.plan_feedback), "must be 0 or 1"))?;
-        let alpha = vals.get(v.plan_alpha);
-        if !(alpha > 0.5 && alpha < 1.0) {
-            return Err(bad("plan.alpha", alpha, "must be in (1/2, 1)"));
-        }
         let plan = PlannerParams {
             method,
             feedback,
-            tp: positive("plan.Tp", v.plan_tp)?,
-            m: exponent("plan.m", v.plan_m)?,
-            ec: positive("plan.ec", v.plan_ec)?,
-            k: nonneg("plan.K", v.plan_k)?,
-            c: positive("plan.c", v.plan_c)?,
-            alpha,
-            p: unit_open("plan.p", v.plan_p)?,
-            lambda_max: nonneg("plan.lambda_max", v.plan_lambda_max)?,
-            eps: nonneg("plan.eps", v.plan_eps)?,
-            h_max: positive("plan.h_max", v.plan_h_max)?,
+            tp: get(v.plan_tp),
+            m: get(v.plan_m),
+            ec: get(v.plan_ec),
+            k: get(v.plan_k),
+            c: get(v.plan_c),
+            alpha: get(v.plan_alpha),
+            p: get(v.plan_p),
+            lambda_max: get(v.plan_lambda_max),
+            eps: get(v.plan_eps),
+            h_max: get(v.plan_h_max),
             q_start: vals.vec::<6>(v.plan_q_start),
             report_sigma_min: false,
         };
@@ -886,40 +858,27 @@ impl Controller {
             r_goal: vals.vec::<3>(v.r_goal),
             quat_goal: Quaternion::new(qg[0] / n, qg[1] / n, qg[2] / n, qg[3] / n),
             t0: vals.get(v.task_t0),
-            duration: positive("task.T", v.task_t)?,
-            accel_frac: {
-                let f = vals.get(v.accel_frac);
-                if !(f > 0.0 && f <= 0.5) {
-                    return Err(bad("task.accel_frac", f, "must be in (0, 1/2]"));
-                }
-                f
-            },
+            duration: get(v.task_t),
+            accel_frac: get(v.accel_frac),
         };
-        if !task.t0.is_finite() {
-            return Err(bad("task.t0", task.t0, "must be finite"));
-        }
         let method = TrackMethod::from_index(self.int(v.ctrl_method))
             .ok_or_else(|| bad("ctrl.method", vals.get(v.ctrl_method), "must be 0..4"))?;
-        let g = vals.get(v.ctrl_g);
-        if !(g > 0.0 && g < 1.0) {
-            return Err(bad("ctrl.g", g, "must be in (0, 1)"));
-        }
         let ctrl = TrackerParams {
             method,
             zoh_comp: vals.get(v.zoh_comp) != 0.0,
-            tc: positive("ctrl.Tc", v.ctrl_tc)?,
-            m: exponent("ctrl.m", v.ctrl_m)?,
-            esc: positive("ctrl.esc", v.ctrl_esc)?,
-            sc: positive("ctrl.sc", v.ctrl_sc)?,
-            p: unit_open("ctrl.p", v.ctrl_p)?,
-            beta: positive("ctrl.beta", v.ctrl_beta)?,
-            g,
-            rho: positive("ctrl.rho", v.ctrl_rho)?,
-            lambda: positive("ctrl.lambda", v.ctrl_lambda)?,
-            k: nonneg("ctrl.k", v.ctrl_k)?,
-            phi: positive("ctrl.phi", v.ctrl_phi)?,
-            delta: positive("ctrl.delta", v.ctrl_delta)?,
-            u_max: nonneg("ctrl.u_max", v.ctrl_u_max)?,
+            tc: get(v.ctrl_tc),
+            m: get(v.ctrl_m),
+            esc: get(v.ctrl_esc),
+            sc: get(v.ctrl_sc),
+            p: get(v.ctrl_p),
+            beta: get(v.ctrl_beta),
+            g: get(v.ctrl_g),
+            rho: get(v.ctrl_rho),
+            lambda: get(v.ctrl_lambda),
+            k: get(v.ctrl_k),
+            phi: get(v.ctrl_phi),
+            delta: get(v.ctrl_delta),
+            u_max: get(v.ctrl_u_max),
             theta_reg,
             ..TrackerParams::default()
         };
@@ -1004,9 +963,6 @@ impl Controller {
         let tracker =
             Tracker::new(ctrl, robot.clone()).map_err(|e| ModelError::error(format!("{e}")))?;
         let ts = self.vals.get(vrs().ts);
-        if !(ts > 0.0 && ts.is_finite()) {
-            return Err(bad("ctrl.Ts", ts, "must be positive and finite (s)"));
-        }
         let delay = Delay::from_value(self.int(vrs().delay)).ok_or_else(|| {
             bad(
                 "ctrl.delay",
@@ -1209,6 +1165,7 @@ impl FmuModel for Controller {
     }
 
     fn set_real(&mut self, vr: u32, value: f64) -> ModelResult {
+        table().2.check(&description().variables, vr, value)?;
         self.vals.set(vr, value);
         if vr < vrs().tau {
             // a measured input: outputs follow it (direct feedthrough)
@@ -1221,6 +1178,9 @@ impl FmuModel for Controller {
     }
 
     fn set_integer(&mut self, vr: u32, value: i32) -> ModelResult {
+        table()
+            .2
+            .check(&description().variables, vr, value as f64)?;
         self.vals.set(vr, value as f64);
         Ok(())
     }
@@ -1397,6 +1357,8 @@ impl FmuModel for Controller {
             t_start: misc[0],
             dirty: misc[1] != 0.0,
         };
+        // a state whose parameters no fmi2Set* would have accepted
+        table().2.check_all(&description().variables, &next.vals)?;
         if misc[2] != 0.0 {
             if misc.len() != PREV_END + STATE_LEN + CLOCK_LEN {
                 return Err(bad());

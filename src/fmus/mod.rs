@@ -21,6 +21,15 @@ static REGISTRY: [FmuEntry; 2] = [
     },
 ];
 
+/// The declared ranges of the FMU `md` describes (by model name), if it is one of these.
+pub fn ranges(md: &model_description::ModelDescription) -> Option<&'static vars::Ranges> {
+    match md.model_name.as_str() {
+        plant::MODEL_IDENTIFIER => Some(plant::ranges()),
+        controller::MODEL_IDENTIFIER => Some(controller::ranges()),
+        _ => None,
+    }
+}
+
 /// Every FMU this shared library implements; `fmi2Instantiate` picks one by GUID.
 pub fn registry() -> &'static [FmuEntry] {
     &REGISTRY

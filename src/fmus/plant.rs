@@ -5,7 +5,7 @@
 
 use super::contract::{self, GROUPS};
 use super::robot_params::{self, RobotParamVrs};
-use super::vars::{bytes, declare_vrs, Table, Values, U};
+use super::vars::{bytes, declare_vrs, Range, Ranges, Table, Values, U};
 use crate::fmi::{FmuModel, ModelError, ModelLog, ModelResult};
 use crate::fmtnum::{Num, Nums};
 use crate::model::coords::{
@@ -135,8 +135,8 @@ declare_vrs! {
         "Choose the initial base velocity so that the total momentum is zero",
         );
         solver = t.int_param("solver", 4, 1, 4, "Integrator: 1 explicit Euler (paper's ode1), 2 classic RK4, 3 adaptive Dormand-Prince 5(4), 4 modal collocation with error control (exact bending modes; default)");
-        h_max = t.real_param("h_max", U("s"), 1e-3, "Largest internal step; a communication step is split into ceil(h/h_max - 1e-9) equal steps (solvers 1, 2)");
-        tol = t.real_param("tol", U(""), DEFAULT_TOL, "Relative tolerance of the error-controlled solvers 3 and 4 (the master's tolerance from fmi2SetupExperiment wins when given); solver 3 needs about 1e-8 for the accuracy solver 4 has at 1e-5");
+        h_max = t.within(Range::POSITIVE).real_param("h_max", U("s"), 1e-3, "Largest internal step; a communication step is split into ceil(h/h_max - 1e-9) equal steps (solvers 1, 2)");
+        tol = t.within(Range::open(0.0, 1.0)).real_param("tol", U(""), DEFAULT_TOL, "Relative tolerance of the error-controlled solvers 3 and 4 (the master's tolerance from fmi2SetupExperiment wins when given); solver 3 needs about 1e-8 for the accuracy solver 4 has at 1e-5");
         dist_amp = t.real_param(
         "dist.amp",
         U("rad/s2"),
@@ -157,7 +157,7 @@ declare_vrs! {
     }
 }
 
-fn build() -> (ModelDescription, PlantVrs) {
+fn build() -> (ModelDescription, PlantVrs, Ranges) {
     let mut t = Table::default();
     let vrs = declare_plant_variables(&mut t);
     let PlantVrs { tau, qdd, .. } = vrs;
@@ -173,6 +173,7 @@ fn build() -> (ModelDescription, PlantVrs) {
         },
         initial,
     );
+    let ranges = t.ranges();
     let mut md = t.into_description(
         MODEL_IDENTIFIER,
         "Free-floating satellite with a three-segment cable-driven continuum arm (piecewise constant curvature, \
@@ -182,7 +183,7 @@ fn build() -> (ModelDescription, PlantVrs) {
     if let Some(de) = md.default_experiment.as_mut() {
         de.tolerance = Some(DEFAULT_TOL);
     }
-    (md.with_guid(), vrs)
+    (md.with_guid(), vrs, ranges)
 }
 
 /// What each output's initial value (after `fmi2ExitInitializationMode`, and
@@ -263,9 +264,14 @@ pub fn holding_torque(params: &Params, q: &Vector6<f64>) -> [f64; 6] {
     tau
 }
 
-fn table() -> &'static (ModelDescription, PlantVrs) {
-    static TABLE: OnceLock<(ModelDescription, PlantVrs)> = OnceLock::new();
+fn table() -> &'static (ModelDescription, PlantVrs, Ranges) {
+    static TABLE: OnceLock<(ModelDescription, PlantVrs, Ranges)> = OnceLock::new();
     TABLE.get_or_init(build)
+}
+
+/// The declared range of each variable (what `fmi2Set*` accepts).
+pub fn ranges() -> &'static Ranges {
+    &table().2
 }
 
 /// The plant's modelDescription (single source of truth of its variables).
@@ -334,20 +340,9 @@ impl Plant {
                 )))
             }
         };
+        // single values are within their declared ranges (checked at fmi2Set*)
         let h_max = vals.get(v.h_max);
-        if !(h_max > 0.0 && h_max.is_finite()) {
-            return Err(ModelError::error(format!(
-                "parameter h_max = {} must be positive and finite",
-                Num(h_max)
-            )));
-        }
         let tol_param = vals.get(v.tol);
-        if !(tol_param > 0.0 && tol_param < 1.0) {
-            return Err(ModelError::error(format!(
-                "parameter tol = {} must be in (0, 1)",
-                Num(tol_param)
-            )));
-        }
         let tol = self
             .tolerance
             .filter(|t| *t > 0.0 && *t < 1.0)
@@ -628,6 +623,7 @@ impl FmuModel for Plant {
     }
 
     fn set_real(&mut self, vr: u32, value: f64) -> ModelResult {
+        table().2.check(&description().variables, vr, value)?;
         self.vals.set(vr, value);
         let v = vrs();
         if (v.tau..v.tau + 12).contains(&vr) {
@@ -637,6 +633,9 @@ impl FmuModel for Plant {
     }
 
     fn set_integer(&mut self, vr: u32, value: i32) -> ModelResult {
+        table()
+            .2
+            .check(&description().variables, vr, value as f64)?;
         self.vals.set(vr, value as f64);
         Ok(())
     }
@@ -801,6 +800,8 @@ impl FmuModel for Plant {
             t_start: misc[0],
             qdd_dirty: misc[2] != 0.0,
         };
+        // a state whose parameters no fmi2Set* would have accepted
+        table().2.check_all(&description().variables, &next.vals)?;
         next.tolerance = if misc[1].is_nan() {
             None
         } else {

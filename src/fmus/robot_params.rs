@@ -1,7 +1,7 @@
 //! The robot's model parameters as FMU variables, shared by both FMUs (same
 //! names and defaults: the controller's model-based law uses the same robot).
 
-use super::vars::{declare_vrs, Values, U};
+use super::vars::{declare_vrs, Range, Values, U};
 use crate::fmi::ModelError;
 use crate::model::params::check_count;
 use crate::model::Params;
@@ -16,20 +16,20 @@ declare_vrs! {
         let v3 = |v: Vector3<f64>| [v.x, v.y, v.z];
     }
     {
-        base_m = t.real_param("base.m", U("kg"), p.base_mass, "Base mass");
-        base_i = t.real_params("base.I", U("kg.m2"), &v3(p.base_inertia), "Principal inertia of the base about its centre of mass, base frame");
+        base_m = t.within(Range::POSITIVE).real_param("base.m", U("kg"), p.base_mass, "Base mass");
+        base_i = t.within(Range::POSITIVE).real_params("base.I", U("kg.m2"), &v3(p.base_inertia), "Principal inertia of the base about its centre of mass, base frame");
         base_b = t.real_params("base.b", U("m"), &v3(p.mount), "Arm mount point in the base frame, from the base centre of mass");
-        seg_l = t.real_param("seg.l", U("m"), p.seg_length, "Length of each of the 3 segments");
-        rod_rho = t.real_param("rod.rho", U("kg/m3"), p.rod_density, "Elastic rod density");
-        rod_e = t.real_param("rod.E", U("N/m2"), p.rod_modulus, "Elastic rod Young's modulus");
-        rod_a = t.real_param("rod.A", U("m2"), p.rod_area, "Elastic rod cross-section area (Table 1 prints 0.07; 7.07e-4 is consistent with Ixx and Ir)");
-        rod_ixx = t.real_param("rod.Ixx", U("m4"), p.rod_area_moment, "Elastic rod area moment of inertia; bending stiffness E Ixx / l per segment");
-        rod_ir = t.real_params("rod.Ir", U("kg.m2"), &v3(p.rod_inertia), "Principal inertia of one rod element of length seg.l/rod.n (z along the backbone)");
+        seg_l = t.within(Range::POSITIVE).real_param("seg.l", U("m"), p.seg_length, "Length of each of the 3 segments");
+        rod_rho = t.within(Range::POSITIVE).real_param("rod.rho", U("kg/m3"), p.rod_density, "Elastic rod density");
+        rod_e = t.within(Range::POSITIVE).real_param("rod.E", U("N/m2"), p.rod_modulus, "Elastic rod Young's modulus");
+        rod_a = t.within(Range::POSITIVE).real_param("rod.A", U("m2"), p.rod_area, "Elastic rod cross-section area (Table 1 prints 0.07; 7.07e-4 is consistent with Ixx and Ir)");
+        rod_ixx = t.within(Range::POSITIVE).real_param("rod.Ixx", U("m4"), p.rod_area_moment, "Elastic rod area moment of inertia; bending stiffness E Ixx / l per segment");
+        rod_ir = t.within(Range::POSITIVE).real_params("rod.Ir", U("kg.m2"), &v3(p.rod_inertia), "Principal inertia of one rod element of length seg.l/rod.n (z along the backbone)");
         rod_n = t.int_param("rod.n", p.rod_n as i32, 1, 100, "Rod elements per segment, at s = (j + 1/2)/rod.n");
-        disc_m = t.real_param("disc.m", U("kg"), p.disc_mass, "Mass of one support disc");
-        disc_i = t.real_params("disc.I", U("kg.m2"), &v3(p.disc_inertia), "Principal inertia of one support disc (z along the backbone)");
+        disc_m = t.within(Range::POSITIVE).real_param("disc.m", U("kg"), p.disc_mass, "Mass of one support disc");
+        disc_i = t.within(Range::POSITIVE).real_params("disc.I", U("kg.m2"), &v3(p.disc_inertia), "Principal inertia of one support disc (z along the backbone)");
         disc_n = t.int_param("disc.n", p.disc_n as i32, 1, 100, "Support discs per segment, at s = j/disc.n");
-        theta_reg = t.real_param(
+        theta_reg = t.within(Range::NON_NEGATIVE).real_param(
             "theta_reg",
             U("rad"),
             1e-3,
@@ -59,11 +59,7 @@ pub fn params(vals: &Values, v: &RobotParamVrs) -> Result<(Params, f64), ModelEr
         disc_n: count("disc.n", v.disc_n)?,
     };
     p.validate().map_err(|e| ModelError::error(e.to_string()))?;
+    // theta_reg >= 0 is its declared range (checked at fmi2Set*)
     let theta_reg = vals.get(v.theta_reg);
-    if !(theta_reg >= 0.0 && theta_reg.is_finite()) {
-        return Err(ModelError::error(format!(
-            "parameter theta_reg = {theta_reg} must be finite and >= 0"
-        )));
-    }
     Ok((p, theta_reg))
 }

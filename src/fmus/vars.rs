@@ -73,12 +73,139 @@ pub fn enumeration(name: &str, description: &str, items: &[(&str, i32, &str)]) -
     }
 }
 
+/// The interval a single value must lie in: its bounds are the variable's
+/// `min`/`max` in the modelDescription (which are inclusive), an open end is
+/// enforced by the FMU. Checked at `fmi2Set*` time ([`Ranges::check`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Range {
+    pub lo: f64,
+    pub lo_open: bool,
+    pub hi: f64,
+    pub hi_open: bool,
+}
+
+impl Range {
+    /// `(0, inf)`.
+    pub const POSITIVE: Range = Range::new(0.0, true, f64::INFINITY, true);
+    /// `[0, inf)`.
+    pub const NON_NEGATIVE: Range = Range::new(0.0, false, f64::INFINITY, true);
+
+    pub const fn new(lo: f64, lo_open: bool, hi: f64, hi_open: bool) -> Self {
+        Range {
+            lo,
+            lo_open,
+            hi,
+            hi_open,
+        }
+    }
+    /// `(lo, hi)`.
+    pub const fn open(lo: f64, hi: f64) -> Self {
+        Range::new(lo, true, hi, true)
+    }
+    /// `[lo, hi]`.
+    pub const fn closed(lo: f64, hi: f64) -> Self {
+        Range::new(lo, false, hi, false)
+    }
+
+    pub fn contains(&self, x: f64) -> bool {
+        let above = if self.lo_open {
+            x > self.lo
+        } else {
+            x >= self.lo
+        };
+        let below = if self.hi_open {
+            x < self.hi
+        } else {
+            x <= self.hi
+        };
+        above && below
+    }
+
+    /// The finite bounds, as the modelDescription's `min`/`max`.
+    fn min_max(&self) -> (Option<f64>, Option<f64>) {
+        (
+            Some(self.lo).filter(|x| x.is_finite()),
+            Some(self.hi).filter(|x| x.is_finite()),
+        )
+    }
+}
+
+impl std::fmt::Display for Range {
+    /// `> 0`, `>= 0`, `in (0, 0.5)`, `in [1, 4]`, ...
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        use crate::fmtnum::Num;
+        match (self.lo.is_finite(), self.hi.is_finite()) {
+            (true, false) => write!(
+                f,
+                "{} {}",
+                if self.lo_open { ">" } else { ">=" },
+                Num(self.lo)
+            ),
+            (false, true) => write!(
+                f,
+                "{} {}",
+                if self.hi_open { "<" } else { "<=" },
+                Num(self.hi)
+            ),
+            _ => write!(
+                f,
+                "in {}{}, {}{}",
+                if self.lo_open { '(' } else { '[' },
+                Num(self.lo),
+                Num(self.hi),
+                if self.hi_open { ')' } else { ']' }
+            ),
+        }
+    }
+}
+
+/// The declared ranges of an FMU's variables, by value reference, with what
+/// a message says of each ("in (0, 0.5)", "one of 1 (off), 2 (on)").
+#[derive(Clone, Debug, Default)]
+pub struct Ranges(Vec<Option<(Range, String)>>);
+
+impl Ranges {
+    /// `Ok` when variable `vr` (named `name`) may hold `x`, else an error that
+    /// names the variable, the value and the range.
+    pub fn check(&self, vars: &[ScalarVariable], vr: u32, x: f64) -> crate::fmi::ModelResult {
+        match self.0.get(vr as usize) {
+            Some(Some((r, what))) if !r.contains(x) => Err(crate::fmi::ModelError::error(format!(
+                "{} {} = {} must be {what}; nothing was set",
+                match vars[vr as usize].causality {
+                    Causality::Parameter => "parameter",
+                    _ => "variable",
+                },
+                vars[vr as usize].name,
+                crate::fmtnum::Num(x)
+            ))),
+            _ => Ok(()),
+        }
+    }
+
+    /// What variable `vr` must be ("> 0", "in (0, 0.5)", "one of 1 (off), ..."), if it has a range.
+    pub fn describe(&self, vr: u32) -> Option<&str> {
+        self.0
+            .get(vr as usize)?
+            .as_ref()
+            .map(|(_, what)| what.as_str())
+    }
+
+    /// [`Ranges::check`] of every value (a deserialized FMU state).
+    pub fn check_all(&self, vars: &[ScalarVariable], vals: &Values) -> crate::fmi::ModelResult {
+        (0..self.0.len() as u32).try_for_each(|vr| self.check(vars, vr, vals.get(vr)))
+    }
+}
+
 /// Collects the variables of one FMU.
 #[derive(Default)]
 pub struct Table {
     pub vars: Vec<ScalarVariable>,
     /// The Enumeration types the variables declare.
     pub types: Vec<EnumerationType>,
+    /// The range of each variable (index = value reference).
+    ranges: Vec<Option<(Range, String)>>,
+    /// The range [`Table::within`] gives the next declaration.
+    next_range: Option<Range>,
 }
 
 /// A Real variable's unit and display unit.
@@ -86,16 +213,68 @@ pub struct Table {
 pub struct U(pub &'static str);
 
 impl Table {
+    /// The next declaration's values must lie in `r` (every element of a
+    /// vector): a Real's `min`/`max` are its bounds, and `fmi2Set*` refuses
+    /// a value outside it. Integer and Enumeration declarations range over
+    /// their `min`/`max` anyway.
+    pub fn within(&mut self, r: Range) -> &mut Self {
+        self.next_range = Some(r);
+        self
+    }
+
+    /// The declared ranges (read by the FMU's `fmi2Set*`).
+    pub fn ranges(&self) -> Ranges {
+        Ranges(self.ranges.clone())
+    }
+
     fn push(
         &mut self,
         name: String,
         causality: Causality,
         variability: Variability,
         initial: Option<Initial>,
-        var_type: VarType,
+        mut var_type: VarType,
         description: &str,
     ) -> u32 {
         let vr = self.vars.len() as u32;
+        let range = match &mut var_type {
+            VarType::Real { min, max, .. } => self.next_range.inspect(|r| {
+                (*min, *max) = r.min_max();
+            }),
+            VarType::Integer { min, max, .. } | VarType::Enumeration { min, max, .. } => {
+                assert!(
+                    self.next_range.is_none(),
+                    "{name}: an Integer ranges over its min/max"
+                );
+                match (min, max) {
+                    (Some(lo), Some(hi)) if (*lo, *hi) != (i32::MIN, i32::MAX) => {
+                        Some(Range::closed(*lo as f64, *hi as f64))
+                    }
+                    _ => None,
+                }
+            }
+            VarType::Boolean { .. } => None,
+        };
+        let what = range.map(|r| match &var_type {
+            VarType::Enumeration { declared_type, .. } => {
+                let ty = self
+                    .types
+                    .iter()
+                    .find(|t| &t.name == declared_type)
+                    .unwrap();
+                let items: Vec<String> = ty
+                    .items
+                    .iter()
+                    .map(|i| format!("{} ({})", i.value, i.name))
+                    .collect();
+                format!("one of {}", items.join(", "))
+            }
+            _ => r.to_string(),
+        });
+        if let (Some(r), Some(start)) = (range, var_type_start(&var_type)) {
+            assert!(r.contains(start), "{name}: start value {start} outside {r}");
+        }
+        self.ranges.push(range.zip(what));
         self.vars.push(ScalarVariable {
             name,
             value_reference: vr,
@@ -123,37 +302,50 @@ impl Table {
         }
     }
 
+    /// Ends a declaration of several elements (the range applied to each).
+    fn end_declaration(&mut self) {
+        self.next_range = None;
+    }
+
     /// `n` Real parameters `name[1..n]` (fixed, exact) with start values `start`; returns the first vr.
     pub fn real_params(&mut self, name: &str, unit: U, start: &[f64], description: &str) -> u32 {
-        let first = self.vars.len() as u32;
-        for (i, s) in start.iter().enumerate() {
-            let n = if start.len() == 1 && !name.ends_with(']') {
-                name.to_string()
-            } else {
-                format!("{name}[{}]", i + 1)
-            };
-            self.push(
-                n,
-                Causality::Parameter,
-                Variability::Fixed,
-                Some(Initial::Exact),
-                Self::real_type(unit, Some(*s)),
-                description,
-            );
-        }
-        first
+        let vr = {
+            let first = self.vars.len() as u32;
+            for (i, s) in start.iter().enumerate() {
+                let n = if start.len() == 1 && !name.ends_with(']') {
+                    name.to_string()
+                } else {
+                    format!("{name}[{}]", i + 1)
+                };
+                self.push(
+                    n,
+                    Causality::Parameter,
+                    Variability::Fixed,
+                    Some(Initial::Exact),
+                    Self::real_type(unit, Some(*s)),
+                    description,
+                );
+            }
+            first
+        };
+        self.end_declaration();
+        vr
     }
 
     /// One scalar Real parameter.
     pub fn real_param(&mut self, name: &str, unit: U, start: f64, description: &str) -> u32 {
-        self.push(
-            name.to_string(),
-            Causality::Parameter,
-            Variability::Fixed,
-            Some(Initial::Exact),
-            Self::real_type(unit, Some(start)),
-            description,
-        )
+        let vr = {
+            self.push(
+                name.to_string(),
+                Causality::Parameter,
+                Variability::Fixed,
+                Some(Initial::Exact),
+                Self::real_type(unit, Some(start)),
+                description,
+            )
+        };
+        self.end_declaration();
+        vr
     }
 
     pub fn int_param(
@@ -164,18 +356,22 @@ impl Table {
         max: i32,
         description: &str,
     ) -> u32 {
-        self.push(
-            name.to_string(),
-            Causality::Parameter,
-            Variability::Fixed,
-            Some(Initial::Exact),
-            VarType::Integer {
-                start: Some(start),
-                min: Some(min),
-                max: Some(max),
-            },
-            description,
-        )
+        let vr = {
+            self.push(
+                name.to_string(),
+                Causality::Parameter,
+                Variability::Fixed,
+                Some(Initial::Exact),
+                VarType::Integer {
+                    start: Some(start),
+                    min: Some(min),
+                    max: Some(max),
+                },
+                description,
+            )
+        };
+        self.end_declaration();
+        vr
     }
 
     /// An Enumeration parameter of type `ty` (added to the type definitions
@@ -188,72 +384,88 @@ impl Table {
         start: &str,
         description: &str,
     ) -> u32 {
-        let value = |n: &str| {
-            ty.items
-                .iter()
-                .find(|i| i.name == n)
-                .unwrap_or_else(|| panic!("{} has no item {n}", ty.name))
-                .value
+        let vr = {
+            let value = |n: &str| {
+                ty.items
+                    .iter()
+                    .find(|i| i.name == n)
+                    .unwrap_or_else(|| panic!("{} has no item {n}", ty.name))
+                    .value
+            };
+            if !self.types.iter().any(|t| t.name == ty.name) {
+                self.types.push(ty.clone());
+            }
+            self.push(
+                name.to_string(),
+                Causality::Parameter,
+                Variability::Fixed,
+                Some(Initial::Exact),
+                VarType::Enumeration {
+                    declared_type: ty.name.clone(),
+                    start: Some(value(start)),
+                    min: ty.items.iter().map(|i| i.value).min(),
+                    max: ty.items.iter().map(|i| i.value).max(),
+                },
+                description,
+            )
         };
-        if !self.types.iter().any(|t| t.name == ty.name) {
-            self.types.push(ty.clone());
-        }
-        self.push(
-            name.to_string(),
-            Causality::Parameter,
-            Variability::Fixed,
-            Some(Initial::Exact),
-            VarType::Enumeration {
-                declared_type: ty.name.clone(),
-                start: Some(value(start)),
-                min: ty.items.iter().map(|i| i.value).min(),
-                max: ty.items.iter().map(|i| i.value).max(),
-            },
-            description,
-        )
+        self.end_declaration();
+        vr
     }
 
     pub fn bool_param(&mut self, name: &str, start: bool, description: &str) -> u32 {
-        self.push(
-            name.to_string(),
-            Causality::Parameter,
-            Variability::Fixed,
-            Some(Initial::Exact),
-            VarType::Boolean { start: Some(start) },
-            description,
-        )
+        let vr = {
+            self.push(
+                name.to_string(),
+                Causality::Parameter,
+                Variability::Fixed,
+                Some(Initial::Exact),
+                VarType::Boolean { start: Some(start) },
+                description,
+            )
+        };
+        self.end_declaration();
+        vr
     }
 
     /// A discrete Integer input with start value `start`.
     pub fn int_input(&mut self, name: &str, start: i32, description: &str) -> u32 {
-        self.push(
-            name.to_string(),
-            Causality::Input,
-            Variability::Discrete,
-            None,
-            VarType::Integer {
-                start: Some(start),
-                min: None,
-                max: None,
-            },
-            description,
-        )
+        let vr = {
+            self.push(
+                name.to_string(),
+                Causality::Input,
+                Variability::Discrete,
+                None,
+                VarType::Integer {
+                    start: Some(start),
+                    min: None,
+                    max: None,
+                },
+                description,
+            )
+        };
+        self.end_declaration();
+        vr
     }
 
     /// A discrete Integer output (`initial="calculated"`).
     pub fn int_output(&mut self, name: &str, description: &str) -> u32 {
-        self.push(
-            name.to_string(),
-            Causality::Output,
-            Variability::Discrete,
-            Some(Initial::Calculated),
-            VarType::Integer {
-                start: None,
-                min: None,
-                max: None,
-            },
-            description,
-        )
+        let vr = {
+            self.push(
+                name.to_string(),
+                Causality::Output,
+                Variability::Discrete,
+                Some(Initial::Calculated),
+                VarType::Integer {
+                    start: None,
+                    min: None,
+                    max: None,
+                },
+                description,
+            )
+        };
+        self.end_declaration();
+        vr
     }
 
     /// The value reference of the variable `name` (panics if there is none:
@@ -284,45 +496,57 @@ impl Table {
 
     /// `start.len()` continuous Real inputs `name[i]`; returns the first vr.
     pub fn real_inputs(&mut self, name: &str, unit: U, start: &[f64], description: &str) -> u32 {
-        let first = self.vars.len() as u32;
-        for (i, s) in start.iter().enumerate() {
-            self.push(
-                format!("{name}[{}]", i + 1),
-                Causality::Input,
-                Variability::Continuous,
-                None,
-                Self::real_type(unit, Some(*s)),
-                description,
-            );
-        }
-        first
+        let vr = {
+            let first = self.vars.len() as u32;
+            for (i, s) in start.iter().enumerate() {
+                self.push(
+                    format!("{name}[{}]", i + 1),
+                    Causality::Input,
+                    Variability::Continuous,
+                    None,
+                    Self::real_type(unit, Some(*s)),
+                    description,
+                );
+            }
+            first
+        };
+        self.end_declaration();
+        vr
     }
 
     /// `n` continuous Real outputs (`name[i]`, or `name` when `n == 0`... use [`Table::real_output`]); returns the first vr.
     pub fn real_outputs(&mut self, name: &str, unit: U, n: usize, description: &str) -> u32 {
-        let first = self.vars.len() as u32;
-        for i in 0..n {
+        let vr = {
+            let first = self.vars.len() as u32;
+            for i in 0..n {
+                self.push(
+                    format!("{name}[{}]", i + 1),
+                    Causality::Output,
+                    Variability::Continuous,
+                    Some(Initial::Calculated),
+                    Self::real_type(unit, None),
+                    description,
+                );
+            }
+            first
+        };
+        self.end_declaration();
+        vr
+    }
+
+    pub fn real_output(&mut self, name: &str, unit: U, description: &str) -> u32 {
+        let vr = {
             self.push(
-                format!("{name}[{}]", i + 1),
+                name.to_string(),
                 Causality::Output,
                 Variability::Continuous,
                 Some(Initial::Calculated),
                 Self::real_type(unit, None),
                 description,
-            );
-        }
-        first
-    }
-
-    pub fn real_output(&mut self, name: &str, unit: U, description: &str) -> u32 {
-        self.push(
-            name.to_string(),
-            Causality::Output,
-            Variability::Continuous,
-            Some(Initial::Calculated),
-            Self::real_type(unit, None),
-            description,
-        )
+            )
+        };
+        self.end_declaration();
+        vr
     }
 
     /// `ModelStructure`: every output, in index order, as an output and an
@@ -423,6 +647,15 @@ fn display_unit_of(unit: &str) -> Option<&'static str> {
         "rad/s" => Some("deg/s"),
         "rad/s2" => Some("deg/s2"),
         _ => None,
+    }
+}
+
+/// A variable's start value as a number.
+fn var_type_start(t: &VarType) -> Option<f64> {
+    match *t {
+        VarType::Real { start, .. } => start,
+        VarType::Integer { start, .. } | VarType::Enumeration { start, .. } => start.map(f64::from),
+        VarType::Boolean { start } => start.map(|b| b as i32 as f64),
     }
 }
 

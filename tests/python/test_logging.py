@@ -97,8 +97,7 @@ c.instantiate()  # fmpy's default callbacks: its C proxy, then print
 vr = {v.name: v.valueReference for v in md.modelVariables}
 c.setupExperiment(startTime=0.0)
 c.enterInitializationMode()
-c.setReal([vr["ctrl.m"]], [0.7])
-for call, args in ((c.exitInitializationMode, ()), (c.setDebugLogging, (True, [sys.argv[4]]))):
+for call, args in ((c.setReal, ([vr["ctrl.m"]], [0.7])), (c.setDebugLogging, (True, [sys.argv[4]]))):
     try:
         call(*args)
     except FMICallException as e:
@@ -118,7 +117,7 @@ def test_default_callbacks_survive_a_freed_capturing_helper(fmus, tmp_path):
     assert res.returncode == 0, f"return code {res.returncode}\nstdout:\n{out}\nstderr:\n{res.stderr}"
     # fmpy's default logger is printf-style: it prints the text, `#` doubled
     want = [
-        "[ERROR] fmi2ExitInitializationMode: parameter ctrl.m = 0.7 must be in (0, 1/2)",
+        "[ERROR] fmi2SetReal: parameter ctrl.m = 0.7 must be in (0, 0.5); nothing was set",
         f"[ERROR] fmi2SetDebugLogging: unknown log category \"{CATEGORY.replace('#', '##')}\"",
         ERROR_STATE_NEXT,
         "status 3",
@@ -181,9 +180,8 @@ def test_error_messages_speak_to_users(fmus, tmp_path):
     s, vr = instance(fmus[PLANT], tmp_path, "words", log.callbacks)
     s.setupExperiment(startTime=0.0)
     s.enterInitializationMode()
-    s.setReal([vr["tol"]], [1e300])
     with pytest.raises(FMICallException):
-        s.exitInitializationMode()
+        s.setReal([vr["tol"]], [1e300])
     s.reset()
     s.setupExperiment(startTime=0.0)
     s.enterInitializationMode()
@@ -194,7 +192,7 @@ def test_error_messages_speak_to_users(fmus, tmp_path):
         s.doStep(0.0, 1e-3)
     errors = log.errors()
     assert len(errors) == 3, log.messages
-    assert errors[0].startswith("fmi2ExitInitializationMode: parameter tol = 1e300 must be in (0, 1)")
+    assert errors[0].startswith("fmi2SetReal: parameter tol = 1e300 must be in (0, 1); nothing was set")
     assert errors[1].startswith("fmi2SetReal: value NaN of variable 'tau[1]'")
     assert errors[2].startswith(
         "fmi2DoStep: not allowed in state instantiated, only in stepComplete"), errors[2]

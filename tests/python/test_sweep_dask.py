@@ -83,7 +83,7 @@ def test_failing_task_returns_its_error(fmus):
     r = sweep_dask.run_task(task, plant.read_bytes(), ctrl.read_bytes())
     assert r["status"].startswith("error:"), r["status"]
     # the controller's own message, through the instance's plain logger
-    assert "controller: fmi2ExitInitializationMode: parameter ctrl.m = 0.7 must be in" in r["status"], r["status"]
+    assert "controller: fmi2SetReal: parameter ctrl.m = 0.7 must be in (0, 0.5)" in r["status"], r["status"]
     assert all(math.isnan(r[m]) for m in sweep_dask.METRICS)
     # a missing FMU is an error row too, not an exception
     r = sweep_dask.run_task(task, str(fmus / "missing.fmu"), str(ctrl))
