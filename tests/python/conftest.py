@@ -1,16 +1,9 @@
-"""Fixtures for the Python tests: where the built FMUs are, which FMUs are
-expected (one per checked-in modelDescription/generated/<id>.xml) and a
-helper to run the fmu-build CLI."""
-
-import os
-import subprocess
-from pathlib import Path
+"""Fixtures for the Python tests: the built FMUs (one expected per checked-in
+modelDescription/generated/<id>.xml) and the sample FMU of `fmu-build sample`."""
 
 import pytest
 
-ROOT = Path(__file__).resolve().parents[2]
-FMU_DIR = ROOT / "target" / "fmu"
-GOLDEN_DIR = ROOT / "modelDescription" / "generated"
+from project import FMU_DIR, GOLDEN_DIR, run_fmu_build
 
 
 def expected_ids():
@@ -23,15 +16,6 @@ def fmu_ids():
     """Expected FMUs plus any other .fmu found in target/fmu."""
     found = {p.stem for p in FMU_DIR.glob("*.fmu")}
     return sorted(found | set(expected_ids()))
-
-
-def run_fmu_build(*args):
-    """Runs `cargo run --release -p fmu-build -- ARGS` in the repo; returns stdout."""
-    cargo = os.environ.get("CARGO", "cargo")
-    cmd = [cargo, "run", "--release", "-q", "-p", "fmu-build", "--", *map(str, args)]
-    res = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True)
-    assert res.returncode == 0, f"{' '.join(cmd)} failed:\n{res.stdout}\n{res.stderr}"
-    return res.stdout
 
 
 @pytest.fixture(params=fmu_ids())

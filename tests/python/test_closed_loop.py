@@ -30,17 +30,14 @@ Figures measured on the 15 s run (printed with ``pytest -s``):
 
 import math
 import os
-import sys
-from pathlib import Path
 
 import numpy as np
 import pytest
 
-from conftest import FMU_DIR, ROOT, run_fmu_build
+from project import FMU_DIR, ROOT, run_fmu_build
 
-sys.path.insert(0, str(ROOT / "examples"))
-from closed_loop_fmpy import measured_at, run_loop, run_planner  # noqa: E402
-from common import COLUMNS, metrics  # noqa: E402
+from closed_loop_fmpy import measured_at, run_loop, run_planner
+from common import COLUMNS, metrics
 
 T_END = 15.0
 PAPER_PLANT = {"solver": 1}

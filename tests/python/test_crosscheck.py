@@ -12,16 +12,14 @@ rounding: REF_RTOL of each signal's scale (it is in fact bit for bit)."""
 
 import subprocess
 import sys
-from pathlib import Path
 
 import numpy as np
 import pytest
 from fmpy import read_model_description, simulate_fmu
 from fmpy.util import read_csv, read_ref_opt_file
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from conftest import FMU_DIR, ROOT, run_fmu_build  # noqa: E402
+from project import FMU_DIR, ROOT, run_fmu_build
 
 MODELS = ["ContinuumSpaceRobot", "ExplicitTimeController"]
 REF_RTOL = 1e-12  # of max(|ref|, range of ref) per signal

@@ -2,7 +2,7 @@
 
 import filecmp
 
-from conftest import ROOT, run_fmu_build
+from project import ROOT, run_fmu_build
 
 
 def _same_files(a, b):

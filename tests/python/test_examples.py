@@ -9,7 +9,7 @@ import time
 
 import pytest
 
-from conftest import FMU_DIR, ROOT, run_fmu_build
+from project import FMU_DIR, ROOT, run_fmu_build
 
 EXAMPLES = ROOT / "examples"
 PNG_MAGIC = b"\x89PNG\r\n\x1a\n"

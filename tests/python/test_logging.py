@@ -31,7 +31,7 @@ from fmpy.fmi2 import (
     free,
 )
 
-from conftest import FMU_DIR, run_fmu_build
+from project import FMU_DIR, run_fmu_build
 from fmu_log import ERROR_STATE_NEXT, FMI2_ERROR, LogRecorder, unescape
 
 PLANT = "ContinuumSpaceRobot"

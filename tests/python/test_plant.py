@@ -17,7 +17,7 @@ from fmpy import extract, read_model_description, simulate_fmu
 from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import FMU2Slave
 
-from conftest import FMU_DIR, run_fmu_build
+from project import FMU_DIR, run_fmu_build
 from fmu_log import ERROR_STATE_NEXT, FMI2_ERROR, LogRecorder
 
 ID = "ContinuumSpaceRobot"

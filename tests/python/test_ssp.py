@@ -36,7 +36,7 @@ import pytest
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 
-from conftest import FMU_DIR, ROOT, run_fmu_build  # noqa: E402
+from project import FMU_DIR, ROOT, run_fmu_build  # noqa: E402
 
 SSD = "SystemStructure.ssd"
 NS = {

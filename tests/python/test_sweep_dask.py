@@ -12,10 +12,9 @@ import sys
 
 import pytest
 
-from conftest import FMU_DIR, ROOT, run_fmu_build
+from project import FMU_DIR, ROOT, run_fmu_build
 
-sys.path.insert(0, str(ROOT / "examples"))
-import sweep_dask  # noqa: E402
+import sweep_dask
 
 SWEEP = ["--t-end", "0.5", "--seeds", "1,2", "--tc", "0.1,0.2", "--workers", "2"]
 

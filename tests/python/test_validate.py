@@ -10,7 +10,7 @@ from fmpy import read_model_description
 from fmpy.model_description import ValidationError
 from fmpy.validation import validate_fmu
 
-from conftest import GOLDEN_DIR
+from project import GOLDEN_DIR
 
 
 def test_built_fmu_is_valid(fmu_path):

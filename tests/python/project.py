@@ -1,0 +1,19 @@
+"""Where the project's files are and how to run its CLI, for the Python tests
+(imported by module name; pyproject.toml puts tests/python on the path)."""
+
+import os
+import subprocess
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[2]
+FMU_DIR = ROOT / "target" / "fmu"
+GOLDEN_DIR = ROOT / "modelDescription" / "generated"
+
+
+def run_fmu_build(*args):
+    """Runs `cargo run --release -p fmu-build -- ARGS` in the repo; returns stdout."""
+    cargo = os.environ.get("CARGO", "cargo")
+    cmd = [cargo, "run", "--release", "-q", "-p", "fmu-build", "--", *map(str, args)]
+    res = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True)
+    assert res.returncode == 0, f"{' '.join(cmd)} failed:\n{res.stdout}\n{res.stderr}"
+    return res.stdout
