@@ -38,7 +38,7 @@ fn outputs(m: &mut dyn FmuModel) -> Vec<u64> {
 }
 
 #[test]
-fn bad_parameters_are_rejected_naming_the_parameter() {
+fn bad_parameters_are_refused_when_set_naming_the_parameter() {
     for (name, value) in [
         ("plan.m", 0.0),
         ("plan.m", 0.5),
@@ -48,7 +48,6 @@ fn bad_parameters_are_rejected_naming_the_parameter() {
         ("plan.method", 0.0),
         ("plan.method", 6.0),
         ("ctrl.method", 5.0),
-        ("plan.feedback", 2.0),
         ("task.T", 0.0),
         ("task.accel_frac", 0.6),
         ("base.m", -1.0),
@@ -56,10 +55,15 @@ fn bad_parameters_are_rejected_naming_the_parameter() {
         ("ctrl.k", -1.0),
         ("plan.eps", -0.1),
     ] {
+        // outside the declared range: refused when set, naming the range
         let mut m = controller::instantiate();
-        set(m.as_mut(), name, value);
-        let e = m.exit_initialization_mode(&mut Log::default()).unwrap_err();
-        assert!(e.message.contains(name), "{name} = {value}: {}", e.message);
+        let e = m.set_by_name(name, value).unwrap_err();
+        assert!(
+            e.message.contains(name) && e.message.contains("must be"),
+            "{name} = {value}: {}",
+            e.message
+        );
+        assert!(m.exit_initialization_mode(&mut Log::default()).is_ok());
     }
     // a zero goal quaternion is an error, a non-unit one a warning
     let mut m = controller::instantiate();

@@ -134,6 +134,32 @@ fn serialized_state_continues_bit_identically() {
     for cut in [0, 7, buf.len() / 2, buf.len() - 1] {
         assert!(c.deserialize(&buf[..cut]).is_err());
     }
+    // a state of another model-state version is refused, naming both
+    let mut other = buf.clone();
+    assert_eq!(&other[..4], b"FLDS");
+    let v = u32::from_le_bytes(other[4..8].try_into().unwrap());
+    other[4..8].copy_from_slice(&(v + 1).to_le_bytes());
+    let e = c.deserialize(&other).unwrap_err().message;
+    assert_eq!(
+        e,
+        format!(
+            "the plant state is of version {}; this FMU reads version {v}",
+            v + 1
+        )
+    );
+    // a parameter outside its declared range is refused (the first 1e-3 in
+    // the values is a parameter that must not be negative: theta_reg or h_max)
+    let mut bad = plant::instantiate();
+    bad.deserialize(&buf).unwrap();
+    let mut w = Vec::new();
+    bad.serialize(&mut w);
+    let pos = w
+        .windows(8)
+        .position(|x| x == 1e-3f64.to_le_bytes())
+        .expect("a 1e-3 parameter is in the state");
+    w[pos..pos + 8].copy_from_slice(&(-1.0f64).to_le_bytes());
+    let e = c.deserialize(&w).unwrap_err().message;
+    assert!(e.contains("must be >"), "{e}");
 }
 
 #[test]
@@ -196,7 +222,7 @@ fn divergence_is_an_error_and_keeps_the_state() {
 }
 
 #[test]
-fn bad_parameters_are_rejected_at_initialization() {
+fn bad_parameters_are_rejected_naming_the_parameter() {
     for (name, value, expect) in [
         ("base.m", -1.0, "base.m"),
         ("rod.n", 0.0, "rod.n"),
@@ -207,9 +233,12 @@ fn bad_parameters_are_rejected_at_initialization() {
         ("q_start[2]", -0.1, "q_start[2]"),
         ("theta_reg", -1.0, "theta_reg"),
     ] {
+        // refused when set (outside the declared range), else at initialization
         let mut m = plant::instantiate();
-        set(m.as_mut(), name, value);
-        let e = m.exit_initialization_mode(&mut NoLog).unwrap_err();
+        let e = match m.set_by_name(name, value) {
+            Err(e) => e,
+            Ok(()) => m.exit_initialization_mode(&mut NoLog).unwrap_err(),
+        };
         assert!(e.message.contains(expect), "{name}: {}", e.message);
     }
 }

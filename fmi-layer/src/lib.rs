@@ -38,6 +38,7 @@
 
 pub mod abi;
 pub mod export;
+pub mod fields;
 pub mod fmustate;
 pub mod index;
 pub mod instance;

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ContinuumSpaceRobot" guid="{9dbed6f3-eb51-ccb9-a506-2ebfcdeee2a7}" description="Free-floating satellite with a three-segment cable-driven continuum arm (piecewise constant curvature, Lagrangian dynamics, free base with momentum conservation); Tang et al., Appl. Sci. 2025, 15, 2730" author="spacerobot developers" version="0.1.0" generationTool="fmu-build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ContinuumSpaceRobot" guid="{b055711a-8881-1b56-c1cd-e353e80e57c0}" description="Free-floating satellite with a three-segment cable-driven continuum arm (piecewise constant curvature, Lagrangian dynamics, free base with momentum conservation); Tang et al., Appl. Sci. 2025, 15, 2730" author="spacerobot developers" version="0.1.0" generationTool="fmu-build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ContinuumSpaceRobot" canHandleVariableCommunicationStepSize="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -54,6 +54,16 @@
       <BaseUnit kg="1" m="2" s="-1"/>
     </Unit>
   </UnitDefinitions>
+  <TypeDefinitions>
+    <SimpleType name="Solver" description="Integrator of the plant">
+      <Enumeration>
+        <Item name="euler" value="1" description="explicit Euler (the paper&apos;s ode1)"/>
+        <Item name="rk4" value="2" description="classic Runge-Kutta 4"/>
+        <Item name="dormand_prince" value="3" description="adaptive Dormand-Prince 5(4)"/>
+        <Item name="modal" value="4" description="modal collocation with error control"/>
+      </Enumeration>
+    </SimpleType>
+  </TypeDefinitions>
   <LogCategories>
     <Category name="logStatusError" description="Messages of calls that return fmi2Error (always logged)"/>
     <Category name="logStatusWarning" description="Messages of calls that return fmi2Warning or fmi2Discard"/>
@@ -414,7 +424,7 @@
       <Boolean start="true"/>
     </ScalarVariable>
     <ScalarVariable name="solver" valueReference="117" description="Integrator: 1 explicit Euler (paper&apos;s ode1), 2 classic RK4, 3 adaptive Dormand-Prince 5(4), 4 modal collocation with error control (exact bending modes; default)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="1" max="4" start="4"/>
+      <Enumeration declaredType="Solver" min="1" max="4" start="4"/>
     </ScalarVariable>
     <ScalarVariable name="h_max" valueReference="118" description="Largest internal step; a communication step is split into ceil(h/h_max - 1e-9) equal steps (solvers 1, 2)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" start="0.001"/>

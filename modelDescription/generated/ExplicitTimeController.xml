@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ExplicitTimeController" guid="{e374d5de-b4f4-3b94-52fc-6efdf39c5f2f}" description="Explicit-time pose-feedback trajectory planner with dynamic-damping DLS and explicit-time terminal sliding-mode tracking controller (plus finite-time, predefined-time, proportional and conventional comparison laws) for the continuum free-floating space robot; Tang et al., Appl. Sci. 2025, 15, 2730" author="spacerobot developers" version="0.1.0" generationTool="fmu-build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ExplicitTimeController" guid="{f8b34fea-b87d-1168-997d-421740d2400f}" description="Explicit-time pose-feedback trajectory planner with dynamic-damping DLS and explicit-time terminal sliding-mode tracking controller (plus finite-time, predefined-time, proportional and conventional comparison laws) for the continuum free-floating space robot; Tang et al., Appl. Sci. 2025, 15, 2730" author="spacerobot developers" version="0.1.0" generationTool="fmu-build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ExplicitTimeController" canHandleVariableCommunicationStepSize="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -46,6 +46,24 @@
     </Unit>
   </UnitDefinitions>
   <TypeDefinitions>
+    <SimpleType name="PlanMethod" description="Planner law">
+      <Enumeration>
+        <Item name="explicit_time" value="1" description="explicit-time (the paper&apos;s method)"/>
+        <Item name="finite_time" value="2" description="finite-time"/>
+        <Item name="proportional" value="3" description="proportional -K e"/>
+        <Item name="dls_only" value="4" description="damped least squares feed-forward, no pose feedback"/>
+        <Item name="predefined_time" value="5" description="predefined-time"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="TrackMethod" description="Tracking law">
+      <Enumeration>
+        <Item name="off" value="0" description="no torque"/>
+        <Item name="explicit_time" value="1" description="explicit-time terminal sliding mode (the paper&apos;s method)"/>
+        <Item name="predefined_time" value="2" description="predefined-time sliding mode"/>
+        <Item name="finite_time" value="3" description="finite-time sliding mode"/>
+        <Item name="conventional" value="4" description="conventional sliding mode, linear surface"/>
+      </Enumeration>
+    </SimpleType>
     <SimpleType name="Delay" description="Handling of a measurement one sample late">
       <Enumeration>
         <Item name="off" value="1" description="inputs taken as they are"/>
@@ -414,10 +432,10 @@
       <Real unit="rad" displayUnit="deg" start="0.8"/>
     </ScalarVariable>
     <ScalarVariable name="plan.method" valueReference="115" description="Planner law: 1 explicit-time, 2 finite-time, 3 proportional, 4 DLS only, 5 predefined-time" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="1" max="5" start="1"/>
+      <Enumeration declaredType="PlanMethod" min="1" max="5" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="plan.feedback" valueReference="116" description="Pose feedback: 0 the planner&apos;s own kinematic model (Section 7.1), 1 the measured end-effector pose (Section 7.3)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="1" start="1"/>
+    <ScalarVariable name="plan.feedback" valueReference="116" description="Pose feedback: false the planner&apos;s own kinematic model (Section 7.1), true the measured end-effector pose (Section 7.3)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
     </ScalarVariable>
     <ScalarVariable name="plan.Tp" valueReference="117" description="Explicit-time / predefined-time planning horizon T_p" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" start="5"/>
@@ -450,7 +468,7 @@
       <Real unit="s" min="0" start="0.001"/>
     </ScalarVariable>
     <ScalarVariable name="ctrl.method" valueReference="127" description="Tracking law: 0 off, 1 explicit-time SMC, 2 predefined-time SMC, 3 finite-time SMC, 4 conventional SMC" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="4" start="1"/>
+      <Enumeration declaredType="TrackMethod" min="0" max="4" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="ctrl.zoh_comp" valueReference="128" description="Held-step correction for an accurately integrated plant: add the spring change expected over the held sample period, K (Ts/2) thetadot, to the bending torques, with thetadot and the law&apos;s rate error taken as means over the previous period, (q_k - q_{k-1})/Ts (sampled rates at the first sample); false for the paper&apos;s Euler scheme" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>

@@ -6,7 +6,7 @@
 
 use super::contract::{self, GROUPS};
 use super::robot_params::{self, RobotParamVrs};
-use super::vars::{bytes, declare_vrs, enumeration, Range, Ranges, Table, Values, U};
+use super::vars::{declare_vrs, enumeration, Range, Ranges, Table, Values, U};
 use crate::control::planner::{
     Feedback, PlanMethod, Planner, PlannerOutput, PlannerParams, Pose, TaskParams, STATE_LEN,
 };
@@ -14,6 +14,7 @@ use crate::control::predictor::{Measured, Predictor};
 use crate::control::tracker::{
     BaseState, Previous, TrackMethod, Tracker, TrackerOutput, TrackerParams,
 };
+use crate::fmi::fields::{FieldWriter, Fields};
 use crate::fmi::{FmuModel, ModelError, ModelLog, ModelResult};
 use crate::fmtnum::{Num, Nums};
 use crate::model::coords::bending_from_paper;
@@ -23,6 +24,9 @@ use nalgebra::{Quaternion, UnitQuaternion, Vector3, Vector6};
 use std::sync::OnceLock;
 
 pub const MODEL_IDENTIFIER: &str = "ExplicitTimeController";
+
+/// Version of the controller's FMU-state fields (raise it when a field changes meaning).
+const STATE_VERSION: u32 = 1;
 
 declare_vrs! {
     /// Value references of the controller's variables (first element of each vector).
@@ -125,8 +129,8 @@ declare_vrs! {
         pp.q_start.as_slice(),
         "Joint angles the desired task starts from (the paper's expected initial state)",
         );
-        plan_method = t.int_param("plan.method", 1, 1, 5, "Planner law: 1 explicit-time, 2 finite-time, 3 proportional, 4 DLS only, 5 predefined-time");
-        plan_feedback = t.int_param("plan.feedback", 1, 0, 1, "Pose feedback: 0 the planner's own kinematic model (Section 7.1), 1 the measured end-effector pose (Section 7.3)");
+        plan_method = t.enum_param("plan.method", &plan_method_type(), "explicit_time", "Planner law: 1 explicit-time, 2 finite-time, 3 proportional, 4 DLS only, 5 predefined-time");
+        plan_feedback = t.bool_param("plan.feedback", true, "Pose feedback: false the planner's own kinematic model (Section 7.1), true the measured end-effector pose (Section 7.3)");
         plan_tp = t.within(Range::POSITIVE).real_param(
         "plan.Tp",
         U("s"),
@@ -172,7 +176,7 @@ declare_vrs! {
         pp.h_max,
         "Largest internal explicit Euler step of the planner's own model",
         );
-        ctrl_method = t.int_param("ctrl.method", 1, 0, 4, "Tracking law: 0 off, 1 explicit-time SMC, 2 predefined-time SMC, 3 finite-time SMC, 4 conventional SMC");
+        ctrl_method = t.enum_param("ctrl.method", &track_method_type(), "explicit_time", "Tracking law: 0 off, 1 explicit-time SMC, 2 predefined-time SMC, 3 finite-time SMC, 4 conventional SMC");
         zoh_comp = t.bool_param("ctrl.zoh_comp", true, "Held-step correction for an accurately integrated plant: add the spring change expected over the held sample period, K (Ts/2) thetadot, to the bending torques, with thetadot and the law's rate error taken as means over the previous period, (q_k - q_{k-1})/Ts (sampled rates at the first sample); false for the paper's Euler scheme");
         ts = t.within(Range::POSITIVE).real_param("ctrl.Ts", U("s"), 1e-3, "Sample period: the controller samples its inputs and computes its outputs at t0 + k Ts only (a communication point within 1e-9 Ts of one counts as it) and holds them in between");
         ctrl_tc = t.within(Range::POSITIVE).real_param(
@@ -319,6 +323,58 @@ impl ModelStart {
             .into_iter()
             .find(|m| *m as i64 == v)
     }
+}
+
+/// The Enumeration type of `plan.method` ([`PlanMethod`]).
+fn plan_method_type() -> EnumerationType {
+    use PlanMethod::*;
+    enumeration(
+        "PlanMethod",
+        "Planner law",
+        &[
+            (
+                "explicit_time",
+                ExplicitTime as i32,
+                "explicit-time (the paper's method)",
+            ),
+            ("finite_time", FiniteTime as i32, "finite-time"),
+            ("proportional", Proportional as i32, "proportional -K e"),
+            (
+                "dls_only",
+                DlsOnly as i32,
+                "damped least squares feed-forward, no pose feedback",
+            ),
+            ("predefined_time", PredefinedTime as i32, "predefined-time"),
+        ],
+    )
+}
+
+/// The Enumeration type of `ctrl.method` ([`TrackMethod`]).
+fn track_method_type() -> EnumerationType {
+    use TrackMethod::*;
+    enumeration(
+        "TrackMethod",
+        "Tracking law",
+        &[
+            ("off", Off as i32, "no torque"),
+            (
+                "explicit_time",
+                ExplicitTime as i32,
+                "explicit-time terminal sliding mode (the paper's method)",
+            ),
+            (
+                "predefined_time",
+                PredefinedTime as i32,
+                "predefined-time sliding mode",
+            ),
+            ("finite_time", FiniteTime as i32, "finite-time sliding mode"),
+            (
+                "conventional",
+                Conventional as i32,
+                "conventional sliding mode, linear surface",
+            ),
+        ],
+    )
 }
 
 fn model_start_type() -> EnumerationType {
@@ -568,8 +624,6 @@ fn measured_from(v: &[f64]) -> Measured {
 }
 
 /// Length of the sample clock in a serialized state.
-const CLOCK_LEN: usize = 3 + 1 + MEASURED_LEN + 6 + 4;
-
 impl SampleClock {
     fn new(ts: f64, t0: f64) -> Self {
         Self {
@@ -591,38 +645,35 @@ impl SampleClock {
         }
     }
 
-    fn to_vec(self) -> [f64; CLOCK_LEN] {
-        let mut v = [0.0; CLOCK_LEN];
-        v[0] = self.ts;
-        v[1] = self.t0;
-        v[2] = self.k as f64;
-        v[3] = self.t;
-        const M: usize = 4 + MEASURED_LEN;
-        measured_to(&self.meas, &mut v[4..M]);
-        v[M..M + 6].copy_from_slice(self.tau.as_slice());
-        v[M + 6] = self.pending as i32 as f64;
-        v[M + 7] = self.misaligned as f64;
-        v[M + 8] = self.first as i32 as f64;
-        v[M + 9] = self.fresh as i32 as f64;
-        v
+    /// Writes the clock as `clock.*` fields.
+    fn write(&self, w: &mut FieldWriter) {
+        let mut meas = [0.0; MEASURED_LEN];
+        measured_to(&self.meas, &mut meas);
+        w.f64("clock.ts", self.ts)
+            .f64("clock.t0", self.t0)
+            .count("clock.k", self.k)
+            .f64("clock.t", self.t)
+            .f64s("clock.meas", &meas)
+            .f64s("clock.tau", self.tau.as_slice())
+            .bool("clock.pending", self.pending)
+            .count("clock.misaligned", self.misaligned)
+            .bool("clock.first", self.first)
+            .bool("clock.fresh", self.fresh);
     }
 
-    fn from_slice(v: &[f64]) -> Option<Self> {
-        if v.len() != CLOCK_LEN {
-            return None;
-        }
-        const M: usize = 4 + MEASURED_LEN;
-        Some(Self {
-            ts: v[0],
-            t0: v[1],
-            k: v[2] as u64,
-            t: v[3],
-            meas: measured_from(&v[4..M]),
-            tau: Vector6::from_column_slice(&v[M..M + 6]),
-            pending: v[M + 6] != 0.0,
-            misaligned: v[M + 7] as u64,
-            first: v[M + 8] != 0.0,
-            fresh: v[M + 9] != 0.0,
+    /// Reads what [`SampleClock::write`] wrote.
+    fn read(f: &Fields) -> Result<Self, String> {
+        Ok(Self {
+            ts: f.f64("clock.ts")?,
+            t0: f.f64("clock.t0")?,
+            k: f.count("clock.k")?,
+            t: f.f64("clock.t")?,
+            meas: measured_from(&f.array::<MEASURED_LEN>("clock.meas")?),
+            tau: Vector6::from(f.array::<6>("clock.tau")?),
+            pending: f.bool("clock.pending")?,
+            misaligned: f.count("clock.misaligned")?,
+            first: f.bool("clock.first")?,
+            fresh: f.bool("clock.fresh")?,
         })
     }
 }
@@ -630,11 +681,6 @@ impl SampleClock {
 /// Relative drift of the controller's clock from the master's communication
 /// points that is tolerated before re-syncing (`do_step`).
 const CLOCK_SYNC: f64 = 1e-12;
-
-/// End of the `misc` fields before the planner state in a serialized state:
-/// start, dirty, running, t, h, has q_prev, q_prev (6); the sample clock
-/// follows the planner state.
-const PREV_END: usize = 12;
 
 /// What exists after `fmi2ExitInitializationMode`.
 #[derive(Clone)]
@@ -1326,57 +1372,48 @@ impl FmuModel for Controller {
     }
 
     fn serialize(&self, out: &mut Vec<u8>) {
-        bytes::put_f64s(out, &self.vals.0);
-        let mut misc = vec![self.t_start, self.dirty as i32 as f64];
+        let mut w = FieldWriter::new(out, STATE_VERSION);
+        w.f64s("values", &self.vals.0)
+            .f64("t_start", self.t_start)
+            .bool("dirty", self.dirty);
         if let Some(run) = &self.run {
-            misc.push(1.0);
-            misc.push(run.t);
-            misc.push(run.prev.h);
-            misc.push(run.prev.q.is_some() as i32 as f64);
-            misc.extend_from_slice(run.prev.q.unwrap_or_default().as_slice());
-            misc.extend_from_slice(&run.planner.state_vec());
-            misc.extend_from_slice(&run.clock.to_vec());
-        } else {
-            misc.push(0.0);
+            w.f64("run.t", run.t).f64("run.prev.h", run.prev.h);
+            if let Some(q) = run.prev.q {
+                w.f64s("run.prev.q", q.as_slice());
+            }
+            w.f64s("run.planner", &run.planner.state_vec());
+            run.clock.write(&mut w);
         }
-        bytes::put_f64s(out, &misc);
     }
 
     fn deserialize(&mut self, buf: &[u8]) -> ModelResult {
-        let bad =
-            || ModelError::error("the controller state in the buffer is malformed or truncated");
-        let mut b = buf;
-        let vals = bytes::get_f64s(&mut b, Some(self.vals.0.len())).ok_or_else(bad)?;
-        let misc = bytes::get_f64s(&mut b, None).ok_or_else(bad)?;
-        if !b.is_empty() || misc.len() < 3 {
-            return Err(bad());
-        }
+        let e = |m: String| ModelError::error(m);
+        let f = Fields::parse(buf, "controller", STATE_VERSION).map_err(e)?;
+        let vals = f.f64s("values", Some(self.vals.0.len())).map_err(e)?;
         let mut next = Controller {
             vals: Values(vals),
             run: None,
-            t_start: misc[0],
-            dirty: misc[1] != 0.0,
+            t_start: f.f64("t_start").map_err(e)?,
+            dirty: f.bool("dirty").map_err(e)?,
         };
         // a state whose parameters no fmi2Set* would have accepted
         table().2.check_all(&description().variables, &next.vals)?;
-        if misc[2] != 0.0 {
-            if misc.len() != PREV_END + STATE_LEN + CLOCK_LEN {
-                return Err(bad());
-            }
+        if f.has("run.t") {
             let mut run = next.build_running(&mut Quiet, false)?;
-            run.t = misc[3];
-            let q_prev = Vector6::from_column_slice(&misc[6..PREV_END]);
+            run.t = f.f64("run.t").map_err(e)?;
             run.prev = Previous {
-                q: (misc[5] != 0.0).then_some(q_prev),
-                h: misc[4],
+                q: if f.has("run.prev.q") {
+                    Some(Vector6::from(f.array::<6>("run.prev.q").map_err(e)?))
+                } else {
+                    None
+                },
+                h: f.f64("run.prev.h").map_err(e)?,
             };
             run.planner
-                .load_state(&misc[PREV_END..PREV_END + STATE_LEN])
-                .map_err(|_| bad())?;
-            run.clock = SampleClock::from_slice(&misc[PREV_END + STATE_LEN..]).ok_or_else(bad)?;
+                .load_state(&f.f64s("run.planner", Some(STATE_LEN)).map_err(e)?)
+                .map_err(|_| e("field 'run.planner' is not a planner state".into()))?;
+            run.clock = SampleClock::read(&f).map_err(e)?;
             next.run = Some(Box::new(run));
-        } else if misc.len() != 3 {
-            return Err(bad());
         }
         *self = next;
         Ok(())

@@ -5,7 +5,8 @@
 
 use super::contract::{self, GROUPS};
 use super::robot_params::{self, RobotParamVrs};
-use super::vars::{bytes, declare_vrs, Range, Ranges, Table, Values, U};
+use super::vars::{declare_vrs, enumeration, Range, Ranges, Table, Values, U};
+use crate::fmi::fields::{FieldWriter, Fields};
 use crate::fmi::{FmuModel, ModelError, ModelLog, ModelResult};
 use crate::fmtnum::{Num, Nums};
 use crate::model::coords::{
@@ -19,11 +20,14 @@ use crate::model::{
     compute_all, forward_dynamics, kinetic_energy, potential_energy, so3, Configuration, Data,
     Model, Params, Vector12,
 };
-use model_description::ModelDescription;
+use model_description::{EnumerationType, ModelDescription};
 use nalgebra::{Vector2, Vector3, Vector6};
 use std::sync::OnceLock;
 
 pub const MODEL_IDENTIFIER: &str = "ContinuumSpaceRobot";
+
+/// Version of the plant's FMU-state fields (raise it when a field changes meaning).
+const STATE_VERSION: u32 = 1;
 
 declare_vrs! {
     /// Value references of the plant's variables (first element of each vector).
@@ -134,7 +138,7 @@ declare_vrs! {
         true,
         "Choose the initial base velocity so that the total momentum is zero",
         );
-        solver = t.int_param("solver", 4, 1, 4, "Integrator: 1 explicit Euler (paper's ode1), 2 classic RK4, 3 adaptive Dormand-Prince 5(4), 4 modal collocation with error control (exact bending modes; default)");
+        solver = t.enum_param("solver", &solver_type(), "modal", "Integrator: 1 explicit Euler (paper's ode1), 2 classic RK4, 3 adaptive Dormand-Prince 5(4), 4 modal collocation with error control (exact bending modes; default)");
         h_max = t.within(Range::POSITIVE).real_param("h_max", U("s"), 1e-3, "Largest internal step; a communication step is split into ceil(h/h_max - 1e-9) equal steps (solvers 1, 2)");
         tol = t.within(Range::open(0.0, 1.0)).real_param("tol", U(""), DEFAULT_TOL, "Relative tolerance of the error-controlled solvers 3 and 4 (the master's tolerance from fmi2SetupExperiment wins when given); solver 3 needs about 1e-8 for the accuracy solver 4 has at 1e-5");
         dist_amp = t.real_param(
@@ -267,6 +271,20 @@ pub fn holding_torque(params: &Params, q: &Vector6<f64>) -> [f64; 6] {
 fn table() -> &'static (ModelDescription, PlantVrs, Ranges) {
     static TABLE: OnceLock<(ModelDescription, PlantVrs, Ranges)> = OnceLock::new();
     TABLE.get_or_init(build)
+}
+
+/// The Enumeration type of `solver`.
+fn solver_type() -> EnumerationType {
+    enumeration(
+        "Solver",
+        "Integrator of the plant",
+        &[
+            ("euler", 1, "explicit Euler (the paper's ode1)"),
+            ("rk4", 2, "classic Runge-Kutta 4"),
+            ("dormand_prince", 3, "adaptive Dormand-Prince 5(4)"),
+            ("modal", 4, "modal collocation with error control"),
+        ],
+    )
 }
 
 /// The declared range of each variable (what `fmi2Set*` accepts).
@@ -768,58 +786,45 @@ impl FmuModel for Plant {
     }
 
     fn serialize(&self, out: &mut Vec<u8>) {
-        bytes::put_f64s(out, &self.vals.0);
-        let mut misc = vec![
-            self.t_start,
-            self.tolerance.map_or(f64::NAN, |t| t),
-            self.qdd_dirty as i32 as f64,
-        ];
-        if let Some(run) = &self.run {
-            misc.push(1.0);
-            misc.extend_from_slice(run.y.0.as_slice());
-            misc.extend_from_slice(&run.phi_last);
-            misc.push(run.h_adapt);
-        } else {
-            misc.push(0.0);
+        let mut w = FieldWriter::new(out, STATE_VERSION);
+        w.f64s("values", &self.vals.0)
+            .f64("t_start", self.t_start)
+            .bool("qdd_dirty", self.qdd_dirty);
+        if let Some(t) = self.tolerance {
+            w.f64("tolerance", t);
         }
-        bytes::put_f64s(out, &misc);
+        if let Some(run) = &self.run {
+            w.f64s("run.y", run.y.0.as_slice())
+                .f64s("run.phi_last", &run.phi_last)
+                .f64("run.h_adapt", run.h_adapt);
+        }
     }
 
     fn deserialize(&mut self, buf: &[u8]) -> ModelResult {
-        let bad = || ModelError::error("the plant state in the buffer is malformed or truncated");
-        let mut b = buf;
-        let vals = bytes::get_f64s(&mut b, Some(self.vals.0.len())).ok_or_else(bad)?;
-        let misc = bytes::get_f64s(&mut b, None).ok_or_else(bad)?;
-        if !b.is_empty() || misc.len() < 4 {
-            return Err(bad());
-        }
+        let e = |m: String| ModelError::error(m);
+        let f = Fields::parse(buf, "plant", STATE_VERSION).map_err(e)?;
+        let vals = f.f64s("values", Some(self.vals.0.len())).map_err(e)?;
         let mut next = Plant {
             vals: Values(vals),
             run: None,
-            tolerance: None,
-            t_start: misc[0],
-            qdd_dirty: misc[2] != 0.0,
+            tolerance: if f.has("tolerance") {
+                Some(f.f64("tolerance").map_err(e)?)
+            } else {
+                None
+            },
+            t_start: f.f64("t_start").map_err(e)?,
+            qdd_dirty: f.bool("qdd_dirty").map_err(e)?,
         };
         // a state whose parameters no fmi2Set* would have accepted
         table().2.check_all(&description().variables, &next.vals)?;
-        next.tolerance = if misc[1].is_nan() {
-            None
-        } else {
-            Some(misc[1])
-        };
-        if misc[3] != 0.0 {
-            if misc.len() != 4 + 25 + 3 + 1 {
-                return Err(bad());
-            }
+        if f.has("run.y") {
             let mut run = next.initialize()?;
-            run.y = State(nalgebra::SVector::<f64, 25>::from_column_slice(
-                &misc[4..29],
+            run.y = State(nalgebra::SVector::<f64, 25>::from(
+                f.array::<25>("run.y").map_err(e)?,
             ));
-            run.phi_last = [misc[29], misc[30], misc[31]];
-            run.h_adapt = misc[32];
+            run.phi_last = f.array::<3>("run.phi_last").map_err(e)?;
+            run.h_adapt = f.f64("run.h_adapt").map_err(e)?;
             next.run = Some(Box::new(run));
-        } else if misc.len() != 4 {
-            return Err(bad());
         }
         *self = next;
         Ok(())

@@ -739,29 +739,3 @@ impl Values {
         self.0[first as usize..first as usize + v.len()].copy_from_slice(v);
     }
 }
-
-/// Little-endian byte writer/reader for model state serialization.
-pub mod bytes {
-    pub fn put_f64s(out: &mut Vec<u8>, v: &[f64]) {
-        out.extend_from_slice(&(v.len() as u64).to_le_bytes());
-        for x in v {
-            out.extend_from_slice(&x.to_le_bytes());
-        }
-    }
-
-    /// Reads what [`put_f64s`] wrote; `None` on a short buffer or a length mismatch.
-    pub fn get_f64s(buf: &mut &[u8], expected_len: Option<usize>) -> Option<Vec<f64>> {
-        if buf.len() < 8 {
-            return None;
-        }
-        let n = u64::from_le_bytes(buf[..8].try_into().ok()?) as usize;
-        if expected_len.is_some_and(|e| e != n) || buf.len() < 8 + 8 * n {
-            return None;
-        }
-        let v = (0..n)
-            .map(|i| f64::from_le_bytes(buf[8 + 8 * i..16 + 8 * i].try_into().unwrap()))
-            .collect();
-        *buf = &buf[8 + 8 * n..];
-        Some(v)
-    }
-}

@@ -35,6 +35,8 @@ pub fn fmus() -> PathBuf {
     let src = [
         newest(&root.join("src")),
         newest(&root.join("modelDescription/src")),
+        newest(&root.join("fmi-layer/src")),
+        newest(&root.join("fmtnum/src")),
         newest(&root.join("fmu-build/src")),
     ]
     .into_iter()

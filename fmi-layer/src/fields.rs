@@ -1,0 +1,213 @@
+//! Named fields for a model's part of a serialized FMU state
+//! ([`crate::FmuModel::serialize`]): a model writes its state as a version
+//! number and `name -> [f64]` records, and reads it back by name, so the
+//! bytes say what each number is and a state written by another version of
+//! the model is refused with a message naming both versions.
+//!
+//! Format, little-endian: magic `b"FLDS"`, the model's state version `u32`,
+//! the record count `u32`, then per record the name's length `u16` and its
+//! UTF-8 bytes, the value count `u32` and the values as `f64`.
+
+/// First bytes of a field-serialized model state.
+const MAGIC: [u8; 4] = *b"FLDS";
+
+/// Writes named fields into a model state.
+pub struct FieldWriter<'a> {
+    out: &'a mut Vec<u8>,
+    count_at: usize,
+    count: u32,
+}
+
+impl<'a> FieldWriter<'a> {
+    /// Starts a state of model-state version `version` at the end of `out`.
+    pub fn new(out: &'a mut Vec<u8>, version: u32) -> Self {
+        out.extend_from_slice(&MAGIC);
+        out.extend_from_slice(&version.to_le_bytes());
+        let count_at = out.len();
+        out.extend_from_slice(&0u32.to_le_bytes());
+        FieldWriter {
+            out,
+            count_at,
+            count: 0,
+        }
+    }
+
+    /// A field of `values`.
+    pub fn f64s(&mut self, name: &str, values: &[f64]) -> &mut Self {
+        let n = u16::try_from(name.len()).expect("field names are short");
+        self.out.extend_from_slice(&n.to_le_bytes());
+        self.out.extend_from_slice(name.as_bytes());
+        self.out
+            .extend_from_slice(&(values.len() as u32).to_le_bytes());
+        for v in values {
+            self.out.extend_from_slice(&v.to_le_bytes());
+        }
+        self.count += 1;
+        let c = self.count.to_le_bytes();
+        self.out[self.count_at..self.count_at + 4].copy_from_slice(&c);
+        self
+    }
+
+    /// A field of one value.
+    pub fn f64(&mut self, name: &str, value: f64) -> &mut Self {
+        self.f64s(name, &[value])
+    }
+
+    /// A flag (stored as 0 or 1).
+    pub fn bool(&mut self, name: &str, value: bool) -> &mut Self {
+        self.f64(name, value as i32 as f64)
+    }
+
+    /// A count (stored exactly up to 2^53).
+    pub fn count(&mut self, name: &str, value: u64) -> &mut Self {
+        self.f64(name, value as f64)
+    }
+}
+
+/// The fields of a model state, read by name.
+pub struct Fields<'a> {
+    records: Vec<(&'a str, &'a [u8])>,
+}
+
+impl<'a> Fields<'a> {
+    /// Parses `buf`, a state of model-state version `version` of `model`
+    /// (named in messages). Malformed bytes, another version or a repeated
+    /// field name are errors.
+    pub fn parse(buf: &'a [u8], model: &str, version: u32) -> Result<Self, String> {
+        let mut r = Cursor { buf, pos: 0 };
+        let truncated = || format!("the {model} state is truncated or malformed");
+        if r.take(4).ok_or_else(truncated)? != MAGIC {
+            return Err(format!("the bytes are not a {model} state (bad magic)"));
+        }
+        let found = r.u32().ok_or_else(truncated)?;
+        if found != version {
+            return Err(format!(
+                "the {model} state is of version {found}; this FMU reads version {version}"
+            ));
+        }
+        let n = r.u32().ok_or_else(truncated)?;
+        let mut records: Vec<(&str, &[u8])> = Vec::new();
+        for _ in 0..n {
+            let len = r.u16().ok_or_else(truncated)? as usize;
+            let name =
+                std::str::from_utf8(r.take(len).ok_or_else(truncated)?).map_err(|_| truncated())?;
+            let count = r.u32().ok_or_else(truncated)? as usize;
+            let bytes = r
+                .take(count.checked_mul(8).ok_or_else(truncated)?)
+                .ok_or_else(truncated)?;
+            if records.iter().any(|(n, _)| *n == name) {
+                return Err(format!("the {model} state has field '{name}' twice"));
+            }
+            records.push((name, bytes));
+        }
+        if r.pos != buf.len() {
+            return Err(truncated());
+        }
+        Ok(Fields { records })
+    }
+
+    /// Whether field `name` is present.
+    pub fn has(&self, name: &str) -> bool {
+        self.records.iter().any(|(n, _)| *n == name)
+    }
+
+    /// Field `name`, which must hold `len` values (`None`: any number).
+    pub fn f64s(&self, name: &str, len: Option<usize>) -> Result<Vec<f64>, String> {
+        let (_, bytes) = self
+            .records
+            .iter()
+            .find(|(n, _)| *n == name)
+            .ok_or_else(|| format!("the state has no field '{name}'"))?;
+        let n = bytes.len() / 8;
+        if len.is_some_and(|l| l != n) {
+            return Err(format!(
+                "field '{name}' holds {n} values, {} expected",
+                len.unwrap_or(0)
+            ));
+        }
+        Ok(bytes
+            .chunks_exact(8)
+            .map(|c| f64::from_le_bytes(c.try_into().unwrap()))
+            .collect())
+    }
+
+    /// Field `name` of exactly `N` values.
+    pub fn array<const N: usize>(&self, name: &str) -> Result<[f64; N], String> {
+        let v = self.f64s(name, Some(N))?;
+        Ok(std::array::from_fn(|i| v[i]))
+    }
+
+    /// Field `name` of one value.
+    pub fn f64(&self, name: &str) -> Result<f64, String> {
+        Ok(self.array::<1>(name)?[0])
+    }
+
+    /// A flag written by [`FieldWriter::bool`].
+    pub fn bool(&self, name: &str) -> Result<bool, String> {
+        Ok(self.f64(name)? != 0.0)
+    }
+
+    /// A count written by [`FieldWriter::count`] (a negative, fractional or
+    /// huge value is an error).
+    pub fn count(&self, name: &str) -> Result<u64, String> {
+        let x = self.f64(name)?;
+        if x >= 0.0 && x.fract() == 0.0 && x <= 9.007_199_254_740_992e15 {
+            Ok(x as u64)
+        } else {
+            Err(format!("field '{name}' = {x} is not a count"))
+        }
+    }
+}
+
+struct Cursor<'a> {
+    buf: &'a [u8],
+    pos: usize,
+}
+
+impl<'a> Cursor<'a> {
+    fn take(&mut self, n: usize) -> Option<&'a [u8]> {
+        let end = self.pos.checked_add(n).filter(|&e| e <= self.buf.len())?;
+        let s = &self.buf[self.pos..end];
+        self.pos = end;
+        Some(s)
+    }
+    fn u16(&mut self) -> Option<u16> {
+        self.take(2).map(|b| u16::from_le_bytes([b[0], b[1]]))
+    }
+    fn u32(&mut self) -> Option<u32> {
+        self.take(4)
+            .map(|b| u32::from_le_bytes([b[0], b[1], b[2], b[3]]))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn round_trip_by_name_and_version_check() {
+        let mut out = Vec::new();
+        FieldWriter::new(&mut out, 3)
+            .f64s("v", &[1.0, -2.5])
+            .bool("flag", true)
+            .count("k", 7);
+        let f = Fields::parse(&out, "test", 3).unwrap();
+        assert_eq!(f.f64s("v", Some(2)).unwrap(), vec![1.0, -2.5]);
+        assert!(f.bool("flag").unwrap());
+        assert_eq!(f.count("k").unwrap(), 7);
+        assert!(!f.has("w"));
+        assert!(f
+            .f64s("v", Some(3))
+            .unwrap_err()
+            .contains("holds 2 values, 3 expected"));
+        assert!(f.f64("w").unwrap_err().contains("no field 'w'"));
+        let e = Fields::parse(&out, "test", 4).err().unwrap();
+        assert_eq!(
+            e,
+            "the test state is of version 3; this FMU reads version 4"
+        );
+        for cut in 0..out.len() {
+            assert!(Fields::parse(&out[..cut], "test", 3).is_err(), "cut {cut}");
+        }
+    }
+}
