@@ -6,7 +6,10 @@
 
 use super::contract::{self, GROUPS};
 use super::robot_params::{self, RobotParamVrs};
-use super::vars::{declare_vrs, enumeration, Range, Ranges, Table, Values, U};
+use super::vars::{
+    declare_vrs, discrete_accessors, enumeration, has_causality, take_initial_outputs, Range,
+    Ranges, Table, Values, U,
+};
 use crate::control::planner::{
     Feedback, PlanMethod, Planner, PlannerOutput, PlannerParams, Pose, TaskParams, STATE_LEN,
 };
@@ -19,7 +22,7 @@ use crate::fmi::{FmuModel, ModelError, ModelLog, ModelResult};
 use crate::fmtnum::{Num, Nums};
 use crate::model::coords::bending_from_paper;
 use crate::model::{forward_kinematics, so3, Configuration, Data, Model, Params, Vector12};
-use model_description::{EnumerationType, ModelDescription};
+use model_description::{Causality, EnumerationType, ModelDescription};
 use nalgebra::{Quaternion, UnitQuaternion, Vector3, Vector6};
 use std::sync::OnceLock;
 
@@ -41,229 +44,229 @@ declare_vrs! {
     }
     {
         q = t.real_inputs(
-        "q",
-        U("rad"),
-        &[0.8; 6],
-        "Measured joint angles [phi1, theta1, ..., theta3]",
+            "q",
+            U("rad"),
+            &[0.8; 6],
+            "Measured joint angles [phi1, theta1, ..., theta3]",
         );
         qd = t.real_inputs("qd", U("rad/s"), &[0.0; 6], "Measured joint rates");
         base_r = t.real_inputs("base.r", U("m"), &[0.0; 3], "Measured base centre of mass");
         base_quat = t.real_inputs(
-        "base.quat",
-        U(""),
-        &[1.0, 0.0, 0.0, 0.0],
-        "Measured base attitude quaternion (w, x, y, z)",
+            "base.quat",
+            U(""),
+            &[1.0, 0.0, 0.0, 0.0],
+            "Measured base attitude quaternion (w, x, y, z)",
         );
         base_v = t.real_inputs("base.v", U("m/s"), &[0.0; 3], "Measured base velocity");
         base_w = t.real_inputs(
-        "base.w",
-        U("rad/s"),
-        &[0.0; 3],
-        "Measured base angular velocity, inertial frame",
+            "base.w",
+            U("rad/s"),
+            &[0.0; 3],
+            "Measured base angular velocity, inertial frame",
         );
         ee_r = t.real_inputs(
-        "ee.r",
-        U("m"),
-        ee_p.as_slice(),
-        "Measured end-effector position",
+            "ee.r",
+            U("m"),
+            ee_p.as_slice(),
+            "Measured end-effector position",
         );
         ee_quat = t.real_inputs(
-        "ee.quat",
-        U(""),
-        &ee_q,
-        "Measured end-effector attitude quaternion (w, x, y, z)",
+            "ee.quat",
+            U(""),
+            &ee_q,
+            "Measured end-effector attitude quaternion (w, x, y, z)",
         );
         tau = t.real_outputs("tau", U("N.m"), 6, "Joint force command, conjugate to q");
         q_d = t.real_outputs("q_d", U("rad"), 6, "Planned joint angles");
         qd_d = t.real_outputs("qd_d", U("rad/s"), 6, "Planned joint rates (eq. 61)");
         qdd_d = t.real_outputs("qdd_d", U("rad/s2"), 6, "Planned joint accelerations");
         ee_d_r = t.real_outputs(
-        "ee_d.r",
-        U("m"),
-        3,
-        "Desired end-effector position at this time",
+            "ee_d.r",
+            U("m"),
+            3,
+            "Desired end-effector position at this time",
         );
         ee_d_quat = t.real_outputs(
-        "ee_d.quat",
-        U(""),
-        4,
-        "Desired end-effector attitude quaternion (w, x, y, z), w >= 0",
+            "ee_d.quat",
+            U(""),
+            4,
+            "Desired end-effector attitude quaternion (w, x, y, z), w >= 0",
         );
         e_pose = t.real_outputs(
-        "e_pose",
-        U(""),
-        6,
-        "Planner pose error [p - p_d (m); sigma (MRP of q_d^-1 q)]",
+            "e_pose",
+            U(""),
+            6,
+            "Planner pose error [p - p_d (m); sigma (MRP of q_d^-1 q)]",
         );
         s = t.real_outputs("s", U("rad/s"), 6, "Tracking controller's sliding variable");
         err_pos = t.real_output("err.pos", U("m"), "End-effector position error ||p - p_d||");
         err_att = t.real_output(
-        "err.att",
-        U("rad"),
-        "End-effector attitude error angle 4 atan ||sigma||",
+            "err.att",
+            U("rad"),
+            "End-effector attitude error angle 4 atan ||sigma||",
         );
         robot: RobotParamVrs = robot_params::declare(t);
         r_goal = t.real_params(
-        "task.r_goal",
-        U("m"),
-        tp.r_goal.as_slice(),
-        "Goal end-effector position",
+            "task.r_goal",
+            U("m"),
+            tp.r_goal.as_slice(),
+            "Goal end-effector position",
         );
         quat_goal = t.real_params(
-        "task.quat_goal",
-        U(""),
-        &[qg.w, qg.i, qg.j, qg.k],
-        "Goal end-effector attitude (w, x, y, z), normalized at initialization",
+            "task.quat_goal",
+            U(""),
+            &[qg.w, qg.i, qg.j, qg.k],
+            "Goal end-effector attitude (w, x, y, z), normalized at initialization",
         );
         task_t0 = t.real_param("task.t0", U("s"), tp.t0, "Start time of the task");
         task_t = t.within(Range::POSITIVE).real_param("task.T", U("s"), tp.duration, "Duration of the task");
         accel_frac = t.within(Range::new(0.0, true, 0.5, false)).real_param(
-        "task.accel_frac",
-        U(""),
-        tp.accel_frac,
-        "Fraction of task.T of each acceleration phase (trapezoidal profiles)",
+            "task.accel_frac",
+            U(""),
+            tp.accel_frac,
+            "Fraction of task.T of each acceleration phase (trapezoidal profiles)",
         );
         plan_q_start = t.real_params(
-        "plan.q_start",
-        U("rad"),
-        pp.q_start.as_slice(),
-        "Joint angles the desired task starts from (the paper's expected initial state)",
+            "plan.q_start",
+            U("rad"),
+            pp.q_start.as_slice(),
+            "Joint angles the desired task starts from (the paper's expected initial state)",
         );
         plan_method = t.enum_param("plan.method", &plan_method_type(), "explicit_time", "Planner law: 1 explicit-time, 2 finite-time, 3 proportional, 4 DLS only, 5 predefined-time");
         plan_feedback = t.bool_param("plan.feedback", true, "Pose feedback: false the planner's own kinematic model (Section 7.1), true the measured end-effector pose (Section 7.3)");
         plan_tp = t.within(Range::POSITIVE).real_param(
-        "plan.Tp",
-        U("s"),
-        pp.tp,
-        "Explicit-time / predefined-time planning horizon T_p",
+            "plan.Tp",
+            U("s"),
+            pp.tp,
+            "Explicit-time / predefined-time planning horizon T_p",
         );
         plan_m = t.within(Range::open(0.0, 0.5)).real_param(
-        "plan.m",
-        U(""),
-        pp.m,
-        "Explicit-time exponent m, 0 < m < 1/2",
+            "plan.m",
+            U(""),
+            pp.m,
+            "Explicit-time exponent m, 0 < m < 1/2",
         );
         plan_ec = t.within(Range::POSITIVE).real_param("plan.ec", U(""), pp.ec, "Explicit-time error bound e_c");
         plan_k = t.within(Range::NON_NEGATIVE).real_param("plan.K", U(""), pp.k, "Proportional planner gain K (1/s)");
         plan_c = t.within(Range::POSITIVE).real_param("plan.c", U(""), pp.c, "Finite-time planner gain c");
         plan_alpha = t.within(Range::open(0.5, 1.0)).real_param(
-        "plan.alpha",
-        U(""),
-        pp.alpha,
-        "Finite-time planner exponent alpha, 1/2 < alpha < 1",
+            "plan.alpha",
+            U(""),
+            pp.alpha,
+            "Finite-time planner exponent alpha, 1/2 < alpha < 1",
         );
         plan_p = t.within(Range::open(0.0, 1.0)).real_param(
-        "plan.p",
-        U(""),
-        pp.p,
-        "Predefined-time planner exponent p, 0 < p < 1",
+            "plan.p",
+            U(""),
+            pp.p,
+            "Predefined-time planner exponent p, 0 < p < 1",
         );
         plan_lambda_max = t.within(Range::NON_NEGATIVE).real_param(
-        "plan.lambda_max",
-        U(""),
-        pp.lambda_max,
-        "Largest damping of the damped least squares",
+            "plan.lambda_max",
+            U(""),
+            pp.lambda_max,
+            "Largest damping of the damped least squares",
         );
         plan_eps = t.within(Range::NON_NEGATIVE).real_param(
-        "plan.eps",
-        U(""),
-        pp.eps,
-        "Singular-value threshold below which damping acts (the paper gives none)",
+            "plan.eps",
+            U(""),
+            pp.eps,
+            "Singular-value threshold below which damping acts (the paper gives none)",
         );
         plan_h_max = t.within(Range::POSITIVE).real_param(
-        "plan.h_max",
-        U("s"),
-        pp.h_max,
-        "Largest internal explicit Euler step of the planner's own model",
+            "plan.h_max",
+            U("s"),
+            pp.h_max,
+            "Largest internal explicit Euler step of the planner's own model",
         );
         ctrl_method = t.enum_param("ctrl.method", &track_method_type(), "explicit_time", "Tracking law: 0 off, 1 explicit-time SMC, 2 predefined-time SMC, 3 finite-time SMC, 4 conventional SMC");
         zoh_comp = t.bool_param("ctrl.zoh_comp", true, "Held-step correction for an accurately integrated plant: add the spring change expected over the held sample period, K (Ts/2) thetadot, to the bending torques, with thetadot and the law's rate error taken as means over the previous period, (q_k - q_{k-1})/Ts (sampled rates at the first sample); false for the paper's Euler scheme");
         ts = t.within(Range::POSITIVE).real_param("ctrl.Ts", U("s"), 1e-3, "Sample period: the controller samples its inputs and computes its outputs at t0 + k Ts only (a communication point within 1e-9 Ts of one counts as it) and holds them in between");
         ctrl_tc = t.within(Range::POSITIVE).real_param(
-        "ctrl.Tc",
-        U("s"),
-        cp.tc,
-        "Explicit-time / predefined-time tracking horizon T_c",
+            "ctrl.Tc",
+            U("s"),
+            cp.tc,
+            "Explicit-time / predefined-time tracking horizon T_c",
         );
         ctrl_m = t.within(Range::open(0.0, 0.5)).real_param(
-        "ctrl.m",
-        U(""),
-        cp.m,
-        "Explicit-time tracking exponent m, 0 < m < 1/2",
+            "ctrl.m",
+            U(""),
+            cp.m,
+            "Explicit-time tracking exponent m, 0 < m < 1/2",
         );
         ctrl_esc = t.within(Range::POSITIVE).real_param(
-        "ctrl.esc",
-        U(""),
-        cp.esc,
-        "Explicit-time joint error bound e_sc",
+            "ctrl.esc",
+            U(""),
+            cp.esc,
+            "Explicit-time joint error bound e_sc",
         );
         ctrl_sc = t.within(Range::POSITIVE).real_param(
-        "ctrl.sc",
-        U(""),
-        cp.sc,
-        "Explicit-time sliding variable bound s_c",
+            "ctrl.sc",
+            U(""),
+            cp.sc,
+            "Explicit-time sliding variable bound s_c",
         );
         ctrl_p = t.within(Range::open(0.0, 1.0)).real_param("ctrl.p", U(""), cp.p, "Predefined-time tracking exponent p");
         ctrl_beta = t.within(Range::POSITIVE).real_param("ctrl.beta", U(""), cp.beta, "Finite-time surface gain beta");
         ctrl_g = t.within(Range::open(0.0, 1.0)).real_param("ctrl.g", U(""), cp.g, "Finite-time exponent g");
         ctrl_rho = t.within(Range::POSITIVE).real_param("ctrl.rho", U(""), cp.rho, "Finite-time reaching gain rho");
         ctrl_lambda = t.within(Range::POSITIVE).real_param(
-        "ctrl.lambda",
-        U(""),
-        cp.lambda,
-        "Conventional sliding surface slope lambda (1/s)",
+            "ctrl.lambda",
+            U(""),
+            cp.lambda,
+            "Conventional sliding surface slope lambda (1/s)",
         );
         ctrl_k = t.within(Range::NON_NEGATIVE).real_param(
-        "ctrl.k",
-        U("rad/s2"),
-        cp.k,
-        "Robust gain k of k sat(s/phi), an acceleration (k > |D|)",
+            "ctrl.k",
+            U("rad/s2"),
+            cp.k,
+            "Robust gain k of k sat(s/phi), an acceleration (k > |D|)",
         );
         ctrl_phi = t.within(Range::POSITIVE).real_param(
-        "ctrl.phi",
-        U("rad/s"),
-        cp.phi,
-        "Boundary layer phi of sat(s/phi)",
+            "ctrl.phi",
+            U("rad/s"),
+            cp.phi,
+            "Boundary layer phi of sat(s/phi)",
         );
         ctrl_delta = t.within(Range::POSITIVE).real_param(
-        "ctrl.delta",
-        U("rad"),
-        cp.delta,
-        "Floor of |e| in the |e|^-m factors",
+            "ctrl.delta",
+            U("rad"),
+            cp.delta,
+            "Floor of |e| in the |e|^-m factors",
         );
         ctrl_u_max = t.within(Range::NON_NEGATIVE).real_param(
-        "ctrl.u_max",
-        U("N.m"),
-        cp.u_max,
-        "Elementwise torque saturation (0 = none)",
+            "ctrl.u_max",
+            U("N.m"),
+            cp.u_max,
+            "Elementwise torque saturation (0 = none)",
         );
         /// The parameter contract's inputs, in [`contract::GROUPS`] order.
         contract: [u32; 4] = std::array::from_fn(|i| t.int_input(GROUPS[i].name, 0, &contract::description(&GROUPS[i])));
         /// `contract.integrator`.
         integrator = t.int_input(contract::INTEGRATOR, 0, contract::INTEGRATOR_DESCRIPTION);
         check_params = t.bool_param(
-        "ctrl.check_params",
-        true,
-        "Check the parameter contract at every fmi2DoStep: a connected contract.* input (non-zero) that differs \
-        from this controller's own fingerprint, or a plant integrating with explicit Euler under ctrl.zoh_comp = true, \
-        is an error; false for deliberate model-error studies",
+            "ctrl.check_params",
+            true,
+            "Check the parameter contract at every fmi2DoStep: a connected contract.* input (non-zero) that differs \
+            from this controller's own fingerprint, or a plant integrating with explicit Euler under ctrl.zoh_comp = true, \
+            is an error; false for deliberate model-error studies",
         );
         delay = t.enum_param(
-        "ctrl.delay",
-        &delay_type(),
-        "auto",
-        "Measurement one sample late (a Jacobi-order master reads tau before it sets the measured inputs): \
-        off takes the inputs as they are; on always predicts the state at the sample instant from the last sample, \
-        the robot model and the torque held since; auto predicts when tau is read and no measured input was set \
-        since the last fmi2DoStep",
+            "ctrl.delay",
+            &delay_type(),
+            "auto",
+            "Measurement one sample late (a Jacobi-order master reads tau before it sets the measured inputs): \
+            off takes the inputs as they are; on always predicts the state at the sample instant from the last sample, \
+            the robot model and the torque held since; auto predicts when tau is read and no measured input was set \
+            since the last fmi2DoStep",
         );
         model_start = t.enum_param(
-        "plan.model_start",
-        &model_start_type(),
-        "q_start",
-        "Where the planner's own model starts with plan.feedback = 0: q_start at plan.q_start (the expected \
-        state the task starts from: no planning error, Section 7.2), measured at the angles of the first sample \
-        (a start away from plan.q_start is an initial pose error, Section 7.1); with plan.feedback = 1 always measured",
+            "plan.model_start",
+            &model_start_type(),
+            "q_start",
+            "Where the planner's own model starts with plan.feedback = 0: q_start at plan.q_start (the expected \
+            state the task starts from: no planning error, Section 7.2), measured at the angles of the first sample \
+            (a start away from plan.q_start is an initial pose error, Section 7.1); with plan.feedback = 1 always measured",
         );
     }
 }
@@ -527,12 +530,12 @@ pub fn vrs() -> &'static ControllerVrs {
     &table().1
 }
 
-/// Whether `vr` is an output (value references are positions in the table).
 fn is_output(vr: u32) -> bool {
-    description()
-        .variables
-        .get(vr as usize)
-        .is_some_and(|v| v.causality == model_description::Causality::Output)
+    has_causality(description(), vr, Causality::Output)
+}
+
+fn is_input(vr: u32) -> bool {
+    has_causality(description(), vr, Causality::Input)
 }
 
 /// Builds a controller instance with every variable at its start value.
@@ -1187,52 +1190,20 @@ impl FmuModel for Controller {
             next.dirty = true;
             next.refresh_outputs()
         });
-        if let Err(e) = computed {
-            return Err(ModelError {
-                status: crate::fmi::ModelStatus::Warning,
-                message: format!("outputs not computed in initialization mode: {}", e.message),
-            });
-        }
-        for var in &description().variables {
-            if var.causality == model_description::Causality::Output {
-                self.vals
-                    .set(var.value_reference, next.vals.get(var.value_reference));
-            }
-        }
-        Ok(())
+        take_initial_outputs(description(), &mut self.vals, &next.vals, computed)
     }
 
-    fn get_integer(&mut self, vr: u32) -> i32 {
-        self.vals.get(vr) as i32
-    }
-
-    fn get_boolean(&mut self, vr: u32) -> bool {
-        self.vals.get(vr) != 0.0
-    }
+    discrete_accessors!();
 
     fn set_real(&mut self, vr: u32, value: f64) -> ModelResult {
-        table().2.check(&description().variables, vr, value)?;
-        self.vals.set(vr, value);
-        if vr < vrs().tau {
+        self.vals.set_checked(ranges(), vr, value)?;
+        if is_input(vr) {
             // a measured input: outputs follow it (direct feedthrough)
             if let Some(run) = self.run.as_deref_mut() {
                 run.clock.fresh = true;
                 self.dirty = true;
             }
         }
-        Ok(())
-    }
-
-    fn set_integer(&mut self, vr: u32, value: i32) -> ModelResult {
-        table()
-            .2
-            .check(&description().variables, vr, value as f64)?;
-        self.vals.set(vr, value as f64);
-        Ok(())
-    }
-
-    fn set_boolean(&mut self, vr: u32, value: bool) -> ModelResult {
-        self.vals.set(vr, value as i32 as f64);
         Ok(())
     }
 
@@ -1397,7 +1368,7 @@ impl FmuModel for Controller {
             dirty: f.bool("dirty").map_err(e)?,
         };
         // a state whose parameters no fmi2Set* would have accepted
-        table().2.check_all(&description().variables, &next.vals)?;
+        ranges().check_all(&next.vals)?;
         if f.has("run.t") {
             let mut run = next.build_running(&mut Quiet, false)?;
             run.t = f.f64("run.t").map_err(e)?;

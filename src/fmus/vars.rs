@@ -57,6 +57,30 @@ macro_rules! declare_vrs {
 }
 pub(crate) use declare_vrs;
 
+/// The [`crate::fmi::FmuModel`] accessors of Integer, Enumeration and Boolean
+/// variables for an FMU model whose values are in `self.vals` ([`Values`])
+/// and whose declared ranges `ranges()` returns (put inside the `impl`).
+macro_rules! discrete_accessors {
+    () => {
+        fn get_integer(&mut self, vr: u32) -> i32 {
+            self.vals.int(vr)
+        }
+
+        fn get_boolean(&mut self, vr: u32) -> bool {
+            self.vals.flag(vr)
+        }
+
+        fn set_integer(&mut self, vr: u32, value: i32) -> ModelResult {
+            self.vals.set_checked(ranges(), vr, value as f64)
+        }
+
+        fn set_boolean(&mut self, vr: u32, value: bool) -> ModelResult {
+            self.vals.set_checked(ranges(), vr, value as i32 as f64)
+        }
+    };
+}
+pub(crate) use discrete_accessors;
+
 /// An Enumeration type from `(item name, value, item description)` rows.
 pub fn enumeration(name: &str, description: &str, items: &[(&str, i32, &str)]) -> EnumerationType {
     EnumerationType {
@@ -159,24 +183,31 @@ impl std::fmt::Display for Range {
     }
 }
 
-/// The declared ranges of an FMU's variables, by value reference, with what
-/// a message says of each ("in (0, 0.5)", "one of 1 (off), 2 (on)").
+/// One variable's declared range, with its name and what a message says of it.
+#[derive(Clone, Debug)]
+struct Declared {
+    name: String,
+    parameter: bool,
+    range: Range,
+    /// "in (0, 0.5)", "one of 1 (off), 2 (on)", ...
+    what: String,
+}
+
+/// The declared ranges of an FMU's variables, by value reference.
 #[derive(Clone, Debug, Default)]
-pub struct Ranges(Vec<Option<(Range, String)>>);
+pub struct Ranges(Vec<Option<Declared>>);
 
 impl Ranges {
-    /// `Ok` when variable `vr` (named `name`) may hold `x`, else an error that
-    /// names the variable, the value and the range.
-    pub fn check(&self, vars: &[ScalarVariable], vr: u32, x: f64) -> crate::fmi::ModelResult {
+    /// `Ok` when variable `vr` may hold `x`, else an error that names the
+    /// variable, the value and the range.
+    pub fn check(&self, vr: u32, x: f64) -> crate::fmi::ModelResult {
         match self.0.get(vr as usize) {
-            Some(Some((r, what))) if !r.contains(x) => Err(crate::fmi::ModelError::error(format!(
-                "{} {} = {} must be {what}; nothing was set",
-                match vars[vr as usize].causality {
-                    Causality::Parameter => "parameter",
-                    _ => "variable",
-                },
-                vars[vr as usize].name,
-                crate::fmtnum::Num(x)
+            Some(Some(d)) if !d.range.contains(x) => Err(crate::fmi::ModelError::error(format!(
+                "{} {} = {} must be {}; nothing was set",
+                if d.parameter { "parameter" } else { "variable" },
+                d.name,
+                crate::fmtnum::Num(x),
+                d.what
             ))),
             _ => Ok(()),
         }
@@ -184,17 +215,29 @@ impl Ranges {
 
     /// What variable `vr` must be ("> 0", "in (0, 0.5)", "one of 1 (off), ..."), if it has a range.
     pub fn describe(&self, vr: u32) -> Option<&str> {
-        self.0
-            .get(vr as usize)?
-            .as_ref()
-            .map(|(_, what)| what.as_str())
+        self.0.get(vr as usize)?.as_ref().map(|d| d.what.as_str())
     }
 
     /// [`Ranges::check`] of every value (a deserialized FMU state).
-    pub fn check_all(&self, vars: &[ScalarVariable], vals: &Values) -> crate::fmi::ModelResult {
-        (0..self.0.len() as u32).try_for_each(|vr| self.check(vars, vr, vals.get(vr)))
+    pub fn check_all(&self, vals: &Values) -> crate::fmi::ModelResult {
+        (0..self.0.len() as u32).try_for_each(|vr| self.check(vr, vals.get(vr)))
     }
 }
+
+/// Causality, variability and initial of a fixed exact parameter, of a
+/// continuous input and of a continuous calculated output.
+const PARAMETER: (Causality, Variability, Option<Initial>) = (
+    Causality::Parameter,
+    Variability::Fixed,
+    Some(Initial::Exact),
+);
+const INPUT: (Causality, Variability, Option<Initial>) =
+    (Causality::Input, Variability::Continuous, None);
+const OUTPUT: (Causality, Variability, Option<Initial>) = (
+    Causality::Output,
+    Variability::Continuous,
+    Some(Initial::Calculated),
+);
 
 /// Collects the variables of one FMU.
 #[derive(Default)]
@@ -203,7 +246,7 @@ pub struct Table {
     /// The Enumeration types the variables declare.
     pub types: Vec<EnumerationType>,
     /// The range of each variable (index = value reference).
-    ranges: Vec<Option<(Range, String)>>,
+    ranges: Vec<Option<Declared>>,
     /// The range [`Table::within`] gives the next declaration.
     next_range: Option<Range>,
 }
@@ -274,7 +317,13 @@ impl Table {
         if let (Some(r), Some(start)) = (range, var_type_start(&var_type)) {
             assert!(r.contains(start), "{name}: start value {start} outside {r}");
         }
-        self.ranges.push(range.zip(what));
+        self.ranges
+            .push(range.zip(what).map(|(range, what)| Declared {
+                name: name.clone(),
+                parameter: causality == Causality::Parameter,
+                range,
+                what,
+            }));
         self.vars.push(ScalarVariable {
             name,
             value_reference: vr,
@@ -307,45 +356,66 @@ impl Table {
         self.next_range = None;
     }
 
-    /// `n` Real parameters `name[1..n]` (fixed, exact) with start values `start`; returns the first vr.
-    pub fn real_params(&mut self, name: &str, unit: U, start: &[f64], description: &str) -> u32 {
-        let vr = {
-            let first = self.vars.len() as u32;
-            for (i, s) in start.iter().enumerate() {
-                let n = if start.len() == 1 && !name.ends_with(']') {
-                    name.to_string()
-                } else {
-                    format!("{name}[{}]", i + 1)
-                };
-                self.push(
-                    n,
-                    Causality::Parameter,
-                    Variability::Fixed,
-                    Some(Initial::Exact),
-                    Self::real_type(unit, Some(*s)),
-                    description,
-                );
-            }
-            first
-        };
+    /// Real variables `name[1]`, `name[2]`, ... (`name` alone when `indexed`
+    /// is false), one per start value, of causality, variability and initial
+    /// `kind`; returns the first vr.
+    fn reals(
+        &mut self,
+        name: &str,
+        indexed: bool,
+        kind: (Causality, Variability, Option<Initial>),
+        unit: U,
+        starts: &[Option<f64>],
+        description: &str,
+    ) -> u32 {
+        let first = self.vars.len() as u32;
+        for (i, s) in starts.iter().enumerate() {
+            let n = if indexed {
+                format!("{name}[{}]", i + 1)
+            } else {
+                name.to_string()
+            };
+            let (causality, variability, initial) = kind;
+            self.push(
+                n,
+                causality,
+                variability,
+                initial,
+                Self::real_type(unit, *s),
+                description,
+            );
+        }
         self.end_declaration();
-        vr
+        first
+    }
+
+    /// Real parameters `name[1..n]` (fixed, exact) with start values `start`
+    /// (a single one without index unless `name` ends in `]`); returns the first vr.
+    pub fn real_params(&mut self, name: &str, unit: U, start: &[f64], description: &str) -> u32 {
+        let starts: Vec<Option<f64>> = start.iter().copied().map(Some).collect();
+        let indexed = start.len() != 1 || name.ends_with(']');
+        self.reals(name, indexed, PARAMETER, unit, &starts, description)
     }
 
     /// One scalar Real parameter.
     pub fn real_param(&mut self, name: &str, unit: U, start: f64, description: &str) -> u32 {
-        let vr = {
-            self.push(
-                name.to_string(),
-                Causality::Parameter,
-                Variability::Fixed,
-                Some(Initial::Exact),
-                Self::real_type(unit, Some(start)),
-                description,
-            )
-        };
-        self.end_declaration();
-        vr
+        self.reals(name, false, PARAMETER, unit, &[Some(start)], description)
+    }
+
+    /// `start.len()` continuous Real inputs `name[i]`; returns the first vr.
+    pub fn real_inputs(&mut self, name: &str, unit: U, start: &[f64], description: &str) -> u32 {
+        let starts: Vec<Option<f64>> = start.iter().copied().map(Some).collect();
+        self.reals(name, true, INPUT, unit, &starts, description)
+    }
+
+    /// `n` continuous Real outputs `name[i]`; returns the first vr.
+    pub fn real_outputs(&mut self, name: &str, unit: U, n: usize, description: &str) -> u32 {
+        self.reals(name, true, OUTPUT, unit, &vec![None; n], description)
+    }
+
+    /// One scalar continuous Real output.
+    pub fn real_output(&mut self, name: &str, unit: U, description: &str) -> u32 {
+        self.reals(name, false, OUTPUT, unit, &[None], description)
     }
 
     pub fn int_param(
@@ -492,61 +562,6 @@ impl Table {
             assert!(out.len() > before, "no variable {n}");
         }
         out
-    }
-
-    /// `start.len()` continuous Real inputs `name[i]`; returns the first vr.
-    pub fn real_inputs(&mut self, name: &str, unit: U, start: &[f64], description: &str) -> u32 {
-        let vr = {
-            let first = self.vars.len() as u32;
-            for (i, s) in start.iter().enumerate() {
-                self.push(
-                    format!("{name}[{}]", i + 1),
-                    Causality::Input,
-                    Variability::Continuous,
-                    None,
-                    Self::real_type(unit, Some(*s)),
-                    description,
-                );
-            }
-            first
-        };
-        self.end_declaration();
-        vr
-    }
-
-    /// `n` continuous Real outputs (`name[i]`, or `name` when `n == 0`... use [`Table::real_output`]); returns the first vr.
-    pub fn real_outputs(&mut self, name: &str, unit: U, n: usize, description: &str) -> u32 {
-        let vr = {
-            let first = self.vars.len() as u32;
-            for i in 0..n {
-                self.push(
-                    format!("{name}[{}]", i + 1),
-                    Causality::Output,
-                    Variability::Continuous,
-                    Some(Initial::Calculated),
-                    Self::real_type(unit, None),
-                    description,
-                );
-            }
-            first
-        };
-        self.end_declaration();
-        vr
-    }
-
-    pub fn real_output(&mut self, name: &str, unit: U, description: &str) -> u32 {
-        let vr = {
-            self.push(
-                name.to_string(),
-                Causality::Output,
-                Variability::Continuous,
-                Some(Initial::Calculated),
-                Self::real_type(unit, None),
-                description,
-            )
-        };
-        self.end_declaration();
-        vr
     }
 
     /// `ModelStructure`: every output, in index order, as an output and an
@@ -709,6 +724,38 @@ pub fn units(used: &[ScalarVariable]) -> Vec<Unit> {
         .collect()
 }
 
+/// Whether variable `vr` of `md` has causality `c` (value references are
+/// positions in the table).
+pub fn has_causality(md: &ModelDescription, vr: u32, c: Causality) -> bool {
+    md.variables
+        .get(vr as usize)
+        .is_some_and(|v| v.causality == c)
+}
+
+/// The outputs read in Initialization Mode, computed on a copy of the model
+/// whose values are `from`: when that succeeded (`computed`), every output of
+/// `md` is copied into `to`; otherwise `to` keeps its values and the read is
+/// a warning that says why.
+pub fn take_initial_outputs(
+    md: &ModelDescription,
+    to: &mut Values,
+    from: &Values,
+    computed: crate::fmi::ModelResult,
+) -> crate::fmi::ModelResult {
+    if let Err(e) = computed {
+        return Err(crate::fmi::ModelError {
+            status: crate::fmi::ModelStatus::Warning,
+            message: format!("outputs not computed in initialization mode: {}", e.message),
+        });
+    }
+    for var in &md.variables {
+        if var.causality == Causality::Output {
+            to.set(var.value_reference, from.get(var.value_reference));
+        }
+    }
+    Ok(())
+}
+
 /// Every variable's current value, indexed by value reference (Integer and
 /// Boolean values are stored exactly as f64).
 #[derive(Clone, Debug, PartialEq)]
@@ -730,6 +777,22 @@ impl Values {
     #[inline]
     pub fn set(&mut self, vr: u32, v: f64) {
         self.0[vr as usize] = v;
+    }
+    /// `fmi2Set*` of variable `vr`: `v` after [`Ranges::check`].
+    pub fn set_checked(&mut self, ranges: &Ranges, vr: u32, v: f64) -> crate::fmi::ModelResult {
+        ranges.check(vr, v)?;
+        self.set(vr, v);
+        Ok(())
+    }
+    /// An Integer or Enumeration value.
+    #[inline]
+    pub fn int(&self, vr: u32) -> i32 {
+        self.get(vr) as i32
+    }
+    /// A Boolean value.
+    #[inline]
+    pub fn flag(&self, vr: u32) -> bool {
+        self.get(vr) != 0.0
     }
     /// `N` consecutive values from `first`.
     pub fn vec<const N: usize>(&self, first: u32) -> nalgebra::SVector<f64, N> {
