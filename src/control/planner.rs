@@ -81,7 +81,7 @@
 //! -theta)` only flips the sign of a column of `J`). The **outputs** use the
 //! interface's representation `theta >= 0`: a segment with `theta < 0` is
 //! reported as `(phi + pi, -theta)` with its `theta` rates negated
-//! ([`super::tracker::align_desired`]), so `phi_d` jumps by `pi` where a
+//! ([`crate::model::coords::align_desired`]), so `phi_d` jumps by `pi` where a
 //! planned segment passes through straight (Table 2's path does, segment 3 at
 //! about 7.4 s). [`Planner::q_d`] returns the raw internal state.
 //!
@@ -104,8 +104,8 @@ use super::attitude::{
 use super::laws::{
     ConvergenceLaw, ExplicitTime, FiniteTime, LawError, NormForm, PredefinedTime, Proportional,
 };
-use super::tracker::align_desired;
 use super::trajectory::{TaskSample, TaskTrajectory, TrajectoryError};
+use crate::model::coords::align_desired;
 use crate::model::coords::{bending_from_paper, paper_jacobian};
 use crate::model::momentum::{generalized_jacobian_from, momentum_matrices};
 use crate::model::params::ParamError;

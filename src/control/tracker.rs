@@ -111,7 +111,7 @@ use super::laws::{
     sat, Elementwise, ExplicitTime, FiniteTimePower, LawError, PredefinedTime, Proportional,
     SlidingSurface,
 };
-use crate::model::coords::{bending_from_paper, paper_accel_bias, paper_jacobian};
+use crate::model::coords::{align_desired, bending_from_paper, paper_accel_bias, paper_jacobian};
 use crate::model::params::ParamError;
 use crate::model::{
     compute_all, reduced_dynamics, Configuration, Data, Matrix6, Model, Params, Vector12,
@@ -385,24 +385,6 @@ pub fn straight_weight(theta: f64, lo: f64, hi: f64) -> f64 {
         let x = (theta - lo) / (hi - lo);
         x * x * (3.0 - 2.0 * x)
     }
-}
-
-/// Desired joint state in the measured representation (`theta_d >= 0`, module doc).
-pub fn align_desired(
-    q_d: &Vector6<f64>,
-    qd_d: &Vector6<f64>,
-    qdd_d: &Vector6<f64>,
-) -> (Vector6<f64>, Vector6<f64>, Vector6<f64>) {
-    let (mut q, mut qd, mut qdd) = (*q_d, *qd_d, *qdd_d);
-    for i in 0..3 {
-        if q[2 * i + 1] < 0.0 {
-            q[2 * i] += PI;
-            q[2 * i + 1] = -q[2 * i + 1];
-            qd[2 * i + 1] = -qd[2 * i + 1];
-            qdd[2 * i + 1] = -qdd[2 * i + 1];
-        }
-    }
-    (q, qd, qdd)
 }
 
 /// The tracking controller (module doc).

@@ -450,7 +450,7 @@ impl Plant {
         vals.set_slice(v.ee_r, ee.p.as_slice());
         vals.set_slice(
             v.ee_quat,
-            &so3::quat_wxyz_positive(&crate::control::attitude::quat_from_rotation_matrix(&ee.r)),
+            &so3::quat_wxyz_positive(&so3::quat_from_rotation_matrix(&ee.r)),
         );
         vals.set_slice(v.ee_v, ee.v.as_slice());
         vals.set_slice(v.ee_w, ee.w.as_slice());

@@ -188,3 +188,25 @@ pub fn joint_input(
     }
     (tau, delta)
 }
+
+/// A joint state `(q, qdot, qddot)` in the paper's coordinates moved to the
+/// representation the plant reports, `theta >= 0`: a segment with
+/// `theta < 0` becomes `(phi + pi, -theta)`, its `theta` rates negated (the
+/// same arc). Used for the desired state before it is compared with the
+/// measured one.
+pub fn align_desired(
+    q_d: &Vector6<f64>,
+    qd_d: &Vector6<f64>,
+    qdd_d: &Vector6<f64>,
+) -> (Vector6<f64>, Vector6<f64>, Vector6<f64>) {
+    let (mut q, mut qd, mut qdd) = (*q_d, *qd_d, *qdd_d);
+    for i in 0..3 {
+        if q[2 * i + 1] < 0.0 {
+            q[2 * i] += PI;
+            q[2 * i + 1] = -q[2 * i + 1];
+            qd[2 * i + 1] = -qd[2 * i + 1];
+            qdd[2 * i + 1] = -qdd[2 * i + 1];
+        }
+    }
+    (q, qd, qdd)
+}
