@@ -12,10 +12,12 @@ from __future__ import annotations
 
 import argparse
 import ctypes
+import hashlib
 import math
 import os
 import shutil
 import tempfile
+import threading
 import weakref
 from pathlib import Path
 
@@ -75,6 +77,10 @@ PLAN_METHODS = {1: "explicit-time", 2: "finite-time", 3: "proportional", 4: "DLS
 CTRL_METHODS = {1: "explicit-time", 2: "predefined-time", 3: "finite-time", 4: "conventional"}
 
 _EXTRACTED: dict[str, tuple] = {}
+_EXTRACT_LOCK = threading.Lock()
+
+#: ``fmi2Error``
+FMI2_ERROR = 3
 
 
 def fmu_path(model_id: str) -> Path:
@@ -84,16 +90,69 @@ def fmu_path(model_id: str) -> Path:
     return p
 
 
-def _unpacked(model_id: str):
-    """(model description, unzip directory) of an FMU, extracted once per process."""
-    if model_id not in _EXTRACTED:
-        path = fmu_path(model_id)
-        md = read_model_description(str(path))
-        d = tempfile.mkdtemp(prefix=f"{model_id}-")
-        extract(str(path), unzipdir=d)
-        weakref.finalize(md, shutil.rmtree, d, True)
-        _EXTRACTED[model_id] = (md, d)
-    return _EXTRACTED[model_id]
+def unpacked(fmu):
+    """(model description, unzip directory) of an FMU given as a model
+    identifier (under ``FMU_DIR``), a path, the archive's bytes, or such a
+    pair already; extracted once per process (keyed by the archive's sha256)."""
+    if isinstance(fmu, tuple):
+        return fmu
+    if isinstance(fmu, (bytes, bytearray)):
+        data = bytes(fmu)
+    else:
+        path = Path(fmu)
+        if not path.suffix and not path.exists():
+            path = fmu_path(str(fmu))
+        data = path.read_bytes()
+    key = hashlib.sha256(data).hexdigest()
+    with _EXTRACT_LOCK:
+        if key not in _EXTRACTED:
+            d = tempfile.mkdtemp(prefix=f"spacerobot-{key[:12]}-")
+            archive = Path(d) / "model.fmu"
+            archive.write_bytes(data)
+            unzipdir = extract(str(archive), unzipdir=str(Path(d) / "unzipped"))
+            md = read_model_description(unzipdir)
+            weakref.finalize(md, shutil.rmtree, d, True)
+            _EXTRACTED[key] = (md, unzipdir)
+        return _EXTRACTED[key]
+
+
+def _unescape(raw: str) -> str:
+    """The text of a logger ``message`` argument: ``%%`` read as ``%``, ``##`` as ``#``."""
+    return raw.replace("%%", "%").replace("##", "#")
+
+
+class LogRecorder:
+    """A plain logger callback (no fmpy proxy) that records every message.
+
+    The FMUs pass each message already formatted as the ``message`` argument
+    (``%`` written ``%%``, ``#`` written ``##``, no variadic arguments), so a
+    plain ctypes ``fmi2CallbackLoggerTYPE`` receives the whole text. Keep the
+    recorder as long as the instance it was given to (``Slave`` does).
+
+    ``messages``: (status, category, text), the text unescaped; ``raw``: the
+    ``message`` arguments as received (bytes)."""
+
+    def __init__(self):
+        from fmpy.fmi2 import (calloc, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE,
+                               fmi2CallbackFunctions, fmi2CallbackLoggerTYPE, free)
+
+        self.messages = []
+        self.raw = []
+        messages, raw = self.messages, self.raw  # no reference to self: no cycle
+
+        def log(env, instance, status, category, message):
+            raw.append(message)
+            messages.append((status, category.decode("utf-8", "replace"),
+                             _unescape(message.decode("utf-8", "replace"))))
+
+        self.callbacks = fmi2CallbackFunctions()
+        self.callbacks.logger = fmi2CallbackLoggerTYPE(log)
+        self.callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+        self.callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+
+    def errors(self):
+        """Texts of the fmi2Error (and fmi2Fatal) messages so far."""
+        return [m for s, _, m in self.messages if s >= FMI2_ERROR]
 
 
 class Buffer:
@@ -116,11 +175,17 @@ class IntBuffer:
 
 
 class Slave:
-    """One co-simulation instance of the plant or the controller through
-    ``fmpy.fmi2.FMU2Slave``, with variables by name."""
+    """One co-simulation instance of an FMU through ``fmpy.fmi2.FMU2Slave``,
+    with variables by name, each set with its own type's setter.
 
-    def __init__(self, model_id: str, instance_name: str):
-        md, unzipdir = _unpacked(model_id)
+    ``fmu``: what ``unpacked`` takes (a model identifier, a path, bytes, or
+    (model description, unzip directory)). ``record``: log through a
+    ``LogRecorder`` (``self.log``; logging stays off, so it records the
+    errors and warnings) instead of fmpy's default callbacks; ``callbacks``:
+    an ``fmi2CallbackFunctions`` of the caller's (kept alive by the caller)."""
+
+    def __init__(self, fmu, instance_name: str, record: bool = False, callbacks=None):
+        md, unzipdir = unpacked(fmu)
         self.md = md
         self.name = instance_name
         self.vars = {v.name: v for v in md.modelVariables}
@@ -130,10 +195,20 @@ class Slave:
             modelIdentifier=md.coSimulation.modelIdentifier,
             instanceName=instance_name,
         )
+        self.log = LogRecorder() if record else None
         # visible = false, loggingOn = false (as the Rust runner's InstanceCS::new)
-        self.fmu.instantiate(visible=False, loggingOn=False)
+        if self.log is not None:
+            callbacks = self.log.callbacks
+        self.fmu.instantiate(visible=False, callbacks=callbacks, loggingOn=False)
         self._c = self.fmu.component
         self.initialized = False
+
+    def errors(self) -> list[str]:
+        """The error messages recorded so far (``record=True``; else none)."""
+        return self.log.errors() if self.log is not None else []
+
+    def vrs(self, names) -> list[int]:
+        return [self.vr(n) for n in names]
 
     def vr(self, name: str) -> int:
         try:
@@ -196,11 +271,19 @@ class Slave:
     def do_step(self, t: float, h: float) -> None:
         self.fmu.fmi2DoStep(self._c, t, h, 1)
 
-    def close(self) -> None:
+    def close(self, quiet: bool = False) -> None:
+        """fmi2Terminate (after a finished initialization) and
+        fmi2FreeInstance; ``quiet``: a failing terminate (an instance in the
+        error state) is ignored, the instance is freed all the same."""
         try:
             if self.initialized:
-                self.fmu.terminate()
+                try:
+                    self.fmu.terminate()
+                except Exception:
+                    if not quiet:
+                        raise
         finally:
+            self.initialized = False
             self.fmu.freeInstance()
 
 

@@ -42,8 +42,8 @@ written with ``repr`` so they round-trip exactly), a printed summary and one PNG
 The FMUs are shipped to the workers as bytes (``--ship bytes``, the default:
 scattered once to every worker, so remote workers need no shared file system)
 or as file paths (``--ship path``). Each worker process unzips each FMU once
-into its own temporary folder. This file is uploaded to the workers with
-``Client.upload_file`` so the task function is importable there.
+into its own temporary folder. This file and ``common.py`` (the FMU helper) are uploaded to the workers
+with ``Client.upload_file`` so the task function is importable there.
 
 Examples::
 
@@ -56,15 +56,15 @@ from __future__ import annotations
 
 import argparse
 import csv
-import hashlib
 import itertools
 import math
 import os
 import sys
-import tempfile
-import threading
 import time
 from pathlib import Path
+
+import common
+from common import Slave
 
 ROOT = Path(__file__).resolve().parents[1]
 PLANT_ID = "ContinuumSpaceRobot"
@@ -96,95 +96,6 @@ CTRL_OUT = names("tau", 6) + names("q_d", 6) + names("ee_d.r", 3) + names("ee_d.
 
 # ---------------------------------------------------------------- worker side
 
-_CACHE: dict = {}
-_CACHE_LOCK = threading.Lock()
-
-
-def _unzipped(fmu) -> tuple:
-    """(model description, unzip dir) of an FMU given as bytes or a path;
-    unzipped once per process (keyed by the content's sha256)."""
-    from fmpy import extract, read_model_description
-
-    data = fmu if isinstance(fmu, (bytes, bytearray)) else Path(fmu).read_bytes()
-    key = hashlib.sha256(data).hexdigest()
-    with _CACHE_LOCK:
-        if key not in _CACHE:
-            d = Path(tempfile.mkdtemp(prefix=f"sweep_dask_{key[:12]}_"))
-            (d / "model.fmu").write_bytes(data)
-            unzipdir = extract(str(d / "model.fmu"), unzipdir=str(d / "unzipped"))
-            _CACHE[key] = (read_model_description(unzipdir), unzipdir)
-        return _CACHE[key]
-
-
-def _recording_callbacks(errors: list):
-    """``fmi2CallbackFunctions`` whose plain logger appends the text of each
-    error message to ``errors``. The FMUs pass the formatted text as the
-    ``message`` argument (``%`` as ``%%``, ``#`` as ``##``, no variadic
-    arguments), so no C proxy is needed. Keep the result as long as the
-    instance it is given to."""
-    from fmpy.fmi2 import (calloc, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE,
-                           fmi2CallbackFunctions, fmi2CallbackLoggerTYPE, free)
-
-    def log(env, instance, status, category, message):
-        if status >= 3:  # fmi2Error, fmi2Fatal
-            errors.append(message.decode("utf-8", "replace").replace("%%", "%").replace("##", "#"))
-
-    cb = fmi2CallbackFunctions()
-    cb.logger = fmi2CallbackLoggerTYPE(log)
-    cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
-    cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-    return cb
-
-
-class _Instance:
-    """One FMU2Slave with typed parameter setting by name; owns the logger
-    callback of its instance and keeps its error messages in ``errors``."""
-
-    def __init__(self, fmu, name):
-        from fmpy.fmi2 import FMU2Slave
-
-        md, unzipdir = _unzipped(fmu)
-        self.vars = {v.name: v for v in md.modelVariables}
-        self.errors = []
-        self.callbacks = _recording_callbacks(self.errors)
-        self.slave = FMU2Slave(guid=md.guid, unzipDirectory=unzipdir,
-                               modelIdentifier=md.coSimulation.modelIdentifier,
-                               instanceName=name)
-        self.slave.instantiate(callbacks=self.callbacks, loggingOn=False)
-        self.name = name
-        self.live = True
-
-    def vrs(self, ns):
-        return [self.vars[n].valueReference for n in ns]
-
-    def init(self, t_end, params):
-        s = self.slave
-        s.setupExperiment(startTime=0.0, stopTime=t_end)
-        s.enterInitializationMode()
-        for n, x in params.items():
-            if n not in self.vars:
-                raise KeyError(f"{self.name}: no variable {n!r}")
-            v = self.vars[n]
-            if v.type in ("Integer", "Enumeration"):
-                s.setInteger([v.valueReference], [int(x)])
-            elif v.type == "Boolean":
-                s.setBoolean([v.valueReference], [bool(x)])
-            else:
-                s.setReal([v.valueReference], [float(x)])
-
-    def free(self):
-        if self.live:
-            self.live = False
-            try:
-                self.slave.terminate()
-            except Exception:
-                pass
-            try:
-                self.slave.freeInstance()
-            except Exception:
-                pass
-
-
 def _joint_err(q, qd):
     """Joint tracking error in the segments' bending coordinates
     ``(theta cos phi, theta sin phi)`` (rad): ``sqrt(sum_i |b_i - b_d,i|^2)``.
@@ -214,18 +125,18 @@ def run_task(task: dict, plant_fmu, ctrl_fmu) -> dict:
     try:
         t_end, h = float(task["t_end"]), float(task["h"])
         tc = float(task["ctrl"].get("ctrl.Tc", 2.5))
-        plant = _Instance(plant_fmu, "plant")
-        ctrl = _Instance(ctrl_fmu, "controller")
+        plant = Slave(plant_fmu, "plant", record=True)
+        ctrl = Slave(ctrl_fmu, "controller", record=True)
         p_meas, c_meas = plant.vrs(MEAS_NAMES), ctrl.vrs(MEAS_NAMES)
         p_tau, c_out = plant.vrs(names("tau", 6)), ctrl.vrs(CTRL_OUT)
-        ps, cs = plant.slave, ctrl.slave
+        ps, cs = plant.fmu, ctrl.fmu
 
-        plant.init(t_end, task["plant"])
-        ps.exitInitializationMode()
+        plant.initialize(0.0, t_end, task["plant"])
+        plant.exit_initialization()
         # the controller's initialization sees the plant's initial outputs (task start)
-        ctrl.init(t_end, task["ctrl"])
+        ctrl.initialize(0.0, t_end, task["ctrl"])
         cs.setReal(c_meas, ps.getReal(p_meas))
-        cs.exitInitializationMode()
+        ctrl.exit_initialization()
 
         n = int(round(t_end / h))
         k_2tc = int(math.ceil(2.0 * tc / h - 1e-9))
@@ -270,14 +181,17 @@ def run_task(task: dict, plant_fmu, ctrl_fmu) -> dict:
         row["status"] = "ok"
     except Exception as e:  # a failing task reports, it does not crash the sweep
         msg = f"{type(e).__name__}: {e}"
-        said = [f"{inst.name}: {m}" for inst in (plant, ctrl) if inst is not None for m in inst.errors]
+        said = [f"{inst.name}: {m}" for inst in (plant, ctrl) if inst is not None for m in inst.errors()]
         if said:
             msg += " The FMU said: " + " / ".join(said)
         row["status"] = "error: " + msg.replace("\n", " ")
     finally:
         for inst in (ctrl, plant):
             if inst is not None:
-                inst.free()
+                try:
+                    inst.close(quiet=True)
+                except Exception:
+                    pass
     row["wall_s"] = time.perf_counter() - t0
     return row
 
@@ -429,7 +343,9 @@ def run_sweep(a, client=None) -> list:
     try:
         this = sys.modules[run_task.__module__]
         if run_task.__module__ != "__main__" and getattr(this, "__file__", None):
-            client.upload_file(this.__file__)  # makes run_task importable on every worker
+            # makes run_task (and the FMU helper it uses) importable on every worker
+            client.upload_file(common.__file__)
+            client.upload_file(this.__file__)
         if a.ship == "bytes":
             plant_arg, ctrl_arg = client.scatter([pp.read_bytes(), cp.read_bytes()], broadcast=True)
         else:

@@ -19,10 +19,8 @@ import sys
 from pathlib import Path
 
 import pytest
-from fmpy import extract, read_model_description
 from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import (
-    FMU2Slave,
     calloc,
     fmi2CallbackAllocateMemoryTYPE,
     fmi2CallbackFreeMemoryTYPE,
@@ -31,7 +29,8 @@ from fmpy.fmi2 import (
     free,
 )
 
-from project import FMU_DIR, run_fmu_build
+import common
+from project import FMU_DIR, ROOT, run_fmu_build
 from fmu_log import ERROR_STATE_NEXT, FMI2_ERROR, LogRecorder, unescape
 
 PLANT = "ContinuumSpaceRobot"
@@ -55,13 +54,10 @@ def fmus():
 
 
 def instance(fmu, tmp_path, name, callbacks=None):
-    """An instantiated FMU2Slave of `fmu` (fmpy's default callbacks if None)."""
-    md = read_model_description(fmu)
-    unzipdir = extract(fmu, unzipdir=tmp_path / name)
-    s = FMU2Slave(guid=md.guid, unzipDirectory=unzipdir,
-                  modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name)
-    s.instantiate(callbacks=callbacks, loggingOn=False)
-    return s, {v.name: v.valueReference for v in md.modelVariables}
+    """An instantiated FMU2Slave of `fmu` (fmpy's default callbacks if None)
+    and its value references by name."""
+    s = common.Slave(fmu, name, callbacks=callbacks)
+    return s.fmu, {n: v.valueReference for n, v in s.vars.items()}
 
 
 # The scenario of the subprocess: argv = plant .fmu, controller .fmu, a
@@ -108,7 +104,7 @@ print("survived", flush=True)
 
 
 def test_default_callbacks_survive_a_freed_capturing_helper(fmus, tmp_path):
-    env = dict(os.environ, PYTHONPATH=os.pathsep.join([str(HERE), os.environ.get("PYTHONPATH", "")]))
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join([str(HERE), str(ROOT / "examples"), os.environ.get("PYTHONPATH", "")]))
     res = subprocess.run(
         [sys.executable, "-c", SCENARIO, str(fmus[PLANT]), str(fmus[CTRL]), str(tmp_path), CATEGORY],
         cwd=HERE, env=env, capture_output=True, text=True, timeout=300,

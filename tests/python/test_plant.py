@@ -15,10 +15,10 @@ import numpy as np
 import pytest
 from fmpy import extract, read_model_description, simulate_fmu
 from fmpy.fmi1 import FMICallException
-from fmpy.fmi2 import FMU2Slave
 
 from project import FMU_DIR, run_fmu_build
-from fmu_log import ERROR_STATE_NEXT, FMI2_ERROR, LogRecorder
+import common
+from fmu_log import ERROR_STATE_NEXT, FMI2_ERROR
 
 ID = "ContinuumSpaceRobot"
 H = 1e-3
@@ -43,40 +43,26 @@ def plant(plant_fmu, tmp_path_factory):
     return md, unzipdir
 
 
-class Slave:
-    """An FMU2Slave whose messages a plain logger callback records: the
-    slave owns the recorder (callback and callbacks struct) as long as the
-    instance lives."""
+class Slave(common.Slave):
+    """The plant through the project's FMU helper, its messages recorded by a
+    plain logger callback (``self.log``, owned as long as the instance
+    lives), with the plant tests' shortcuts."""
 
     def __init__(self, plant, name="plant"):
-        md, unzipdir = plant
-        self.md = md
-        self.vr = {v.name: v.valueReference for v in md.modelVariables}
-        self.outputs = [v.valueReference for v in md.modelVariables if v.causality == "output" and v.type == "Real"]
-        self.log = LogRecorder()
+        super().__init__(plant, name, record=True)
+        self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
+        self.outputs = [v.valueReference for v in self.md.modelVariables if v.causality == "output" and v.type == "Real"]
         self.messages = self.log.messages  # (status, category, text)
-        self.fmu = FMU2Slave(
-            guid=md.guid,
-            unzipDirectory=unzipdir,
-            modelIdentifier=md.coSimulation.modelIdentifier,
-            instanceName=name,
-        )
-        self.fmu.instantiate(callbacks=self.log.callbacks, loggingOn=False)
 
     def vrs(self, name, n):
         return [self.vr[f"{name}[{i}]"] for i in range(1, n + 1)]
 
     def init(self, **params):
+        """setupExperiment (start 0, no stop time), the parameters, exitInitializationMode."""
         self.fmu.setupExperiment(startTime=0.0)
         self.fmu.enterInitializationMode()
         for name, value in params.items():
-            var = next(v for v in self.md.modelVariables if v.name == name)
-            if var.type in ("Integer", "Enumeration"):
-                self.fmu.setInteger([var.valueReference], [int(value)])
-            elif var.type == "Boolean":
-                self.fmu.setBoolean([var.valueReference], [bool(value)])
-            else:
-                self.fmu.setReal([var.valueReference], [float(value)])
+            self.set(name, value)
         self.fmu.exitInitializationMode()
         return self
 
