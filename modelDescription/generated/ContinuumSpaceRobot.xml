@@ -1,7 +1,14 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ContinuumSpaceRobot" guid="{b055711a-8881-1b56-c1cd-e353e80e57c0}" description="Free-floating satellite with a three-segment cable-driven continuum arm (piecewise constant curvature, Lagrangian dynamics, free base with momentum conservation); Tang et al., Appl. Sci. 2025, 15, 2730" author="spacerobot developers" version="0.1.0" generationTool="fmu-build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ContinuumSpaceRobot" guid="{e5a5aaee-904f-42d0-d868-183b83fe5e84}" description="Free-floating satellite with a three-segment cable-driven continuum arm (piecewise constant curvature, Lagrangian dynamics, free base with momentum conservation); Tang et al., Appl. Sci. 2025, 15, 2730" author="spacerobot developers" version="0.1.0" generationTool="fmu-build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ContinuumSpaceRobot" canHandleVariableCommunicationStepSize="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
   <UnitDefinitions>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+      <DisplayUnit name="deg/s2" factor="57.29577951308232"/>
+    </Unit>
     <Unit name="rad">
       <BaseUnit rad="1"/>
       <DisplayUnit name="deg" factor="57.29577951308232"/>
@@ -10,24 +17,20 @@
       <BaseUnit s="-1" rad="1"/>
       <DisplayUnit name="deg/s" factor="57.29577951308232"/>
     </Unit>
-    <Unit name="rad/s2">
-      <BaseUnit s="-2" rad="1"/>
-      <DisplayUnit name="deg/s2" factor="57.29577951308232"/>
-    </Unit>
     <Unit name="m">
       <BaseUnit m="1"/>
     </Unit>
     <Unit name="m/s">
       <BaseUnit m="1" s="-1"/>
     </Unit>
-    <Unit name="m2">
-      <BaseUnit m="2"/>
+    <Unit name="kg.m/s">
+      <BaseUnit kg="1" m="1" s="-1"/>
     </Unit>
-    <Unit name="m4">
-      <BaseUnit m="4"/>
+    <Unit name="kg.m2/s">
+      <BaseUnit kg="1" m="2" s="-1"/>
     </Unit>
-    <Unit name="s">
-      <BaseUnit s="1"/>
+    <Unit name="J">
+      <BaseUnit kg="1" m="2" s="-2"/>
     </Unit>
     <Unit name="kg">
       <BaseUnit kg="1"/>
@@ -41,17 +44,14 @@
     <Unit name="N/m2">
       <BaseUnit kg="1" m="-1" s="-2"/>
     </Unit>
-    <Unit name="N.m">
-      <BaseUnit kg="1" m="2" s="-2"/>
+    <Unit name="m2">
+      <BaseUnit m="2"/>
     </Unit>
-    <Unit name="J">
-      <BaseUnit kg="1" m="2" s="-2"/>
+    <Unit name="m4">
+      <BaseUnit m="4"/>
     </Unit>
-    <Unit name="kg.m/s">
-      <BaseUnit kg="1" m="1" s="-1"/>
-    </Unit>
-    <Unit name="kg.m2/s">
-      <BaseUnit kg="1" m="2" s="-1"/>
+    <Unit name="s">
+      <BaseUnit s="1"/>
     </Unit>
   </UnitDefinitions>
   <TypeDefinitions>

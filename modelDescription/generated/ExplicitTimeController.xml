@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ExplicitTimeController" guid="{f8b34fea-b87d-1168-997d-421740d2400f}" description="Explicit-time pose-feedback trajectory planner with dynamic-damping DLS and explicit-time terminal sliding-mode tracking controller (plus finite-time, predefined-time, proportional and conventional comparison laws) for the continuum free-floating space robot; Tang et al., Appl. Sci. 2025, 15, 2730" author="spacerobot developers" version="0.1.0" generationTool="fmu-build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ExplicitTimeController" guid="{a814d4e9-bf39-deb2-4e56-a635cf06a511}" description="Explicit-time pose-feedback trajectory planner with dynamic-damping DLS and explicit-time terminal sliding-mode tracking controller (plus finite-time, predefined-time, proportional and conventional comparison laws) for the continuum free-floating space robot; Tang et al., Appl. Sci. 2025, 15, 2730" author="spacerobot developers" version="0.1.0" generationTool="fmu-build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ExplicitTimeController" canHandleVariableCommunicationStepSize="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -10,24 +10,18 @@
       <BaseUnit s="-1" rad="1"/>
       <DisplayUnit name="deg/s" factor="57.29577951308232"/>
     </Unit>
-    <Unit name="rad/s2">
-      <BaseUnit s="-2" rad="1"/>
-      <DisplayUnit name="deg/s2" factor="57.29577951308232"/>
-    </Unit>
     <Unit name="m">
       <BaseUnit m="1"/>
     </Unit>
     <Unit name="m/s">
       <BaseUnit m="1" s="-1"/>
     </Unit>
-    <Unit name="m2">
-      <BaseUnit m="2"/>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
     </Unit>
-    <Unit name="m4">
-      <BaseUnit m="4"/>
-    </Unit>
-    <Unit name="s">
-      <BaseUnit s="1"/>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+      <DisplayUnit name="deg/s2" factor="57.29577951308232"/>
     </Unit>
     <Unit name="kg">
       <BaseUnit kg="1"/>
@@ -41,8 +35,14 @@
     <Unit name="N/m2">
       <BaseUnit kg="1" m="-1" s="-2"/>
     </Unit>
-    <Unit name="N.m">
-      <BaseUnit kg="1" m="2" s="-2"/>
+    <Unit name="m2">
+      <BaseUnit m="2"/>
+    </Unit>
+    <Unit name="m4">
+      <BaseUnit m="4"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
     </Unit>
   </UnitDefinitions>
   <TypeDefinitions>

@@ -674,44 +674,65 @@ fn var_type_start(t: &VarType) -> Option<f64> {
     }
 }
 
-/// The units used by the two FMUs, with their SI base-unit exponents.
-pub fn units(used: &[ScalarVariable]) -> Vec<Unit> {
-    let deg = 180.0 / std::f64::consts::PI;
-    let b = |kg: i32, m: i32, s: i32, rad: i32| BaseUnit {
-        kg,
-        m,
-        s,
-        rad,
+/// SI base-unit exponents of a unit written as factors joined by `.`, with
+/// at most one `/` and powers as digit suffixes (`kg.m2/s`, `N/m2`,
+/// `rad/s2`), over the base units `kg`, `m`, `s`, `rad` and the derived `N`
+/// (`kg.m/s2`) and `J` (`kg.m2/s2`). Panics on anything else: the units are
+/// fixed when the FMUs are built.
+pub fn base_unit(unit: &str) -> BaseUnit {
+    let mut b = BaseUnit {
         factor: 1.0,
         ..Default::default()
     };
-    let all: Vec<(&str, BaseUnit, Option<&str>)> = vec![
-        ("rad", b(0, 0, 0, 1), Some("deg")),
-        ("rad/s", b(0, 0, -1, 1), Some("deg/s")),
-        ("rad/s2", b(0, 0, -2, 1), Some("deg/s2")),
-        ("m", b(0, 1, 0, 0), None),
-        ("m/s", b(0, 1, -1, 0), None),
-        ("m2", b(0, 2, 0, 0), None),
-        ("m4", b(0, 4, 0, 0), None),
-        ("s", b(0, 0, 1, 0), None),
-        ("kg", b(1, 0, 0, 0), None),
-        ("kg.m2", b(1, 2, 0, 0), None),
-        ("kg/m3", b(1, -3, 0, 0), None),
-        ("N/m2", b(1, -1, -2, 0), None),
-        ("N.m", b(1, 2, -2, 0), None),
-        ("J", b(1, 2, -2, 0), None),
-        ("kg.m/s", b(1, 1, -1, 0), None),
-        ("kg.m2/s", b(1, 2, -1, 0), None),
-    ];
-    all.into_iter()
-        .filter(|(name, _, _)| {
-            used.iter()
-                .any(|v| matches!(&v.var_type, VarType::Real { unit: Some(u), .. } if u == name))
-        })
-        .map(|(name, base, du)| Unit {
+    let (num, den) = unit.split_once('/').unwrap_or((unit, ""));
+    for (part, sign) in [(num, 1), (den, -1)] {
+        for factor in part.split('.').filter(|f| !f.is_empty()) {
+            let digits = factor.trim_start_matches(|c: char| c.is_ascii_alphabetic());
+            let name = &factor[..factor.len() - digits.len()];
+            let power = if digits.is_empty() {
+                1
+            } else {
+                digits
+                    .parse::<i32>()
+                    .unwrap_or_else(|_| panic!("unit {unit}: bad power in {factor}"))
+            } * sign;
+            let (kg, m, s, rad) = match name {
+                "kg" => (1, 0, 0, 0),
+                "m" => (0, 1, 0, 0),
+                "s" => (0, 0, 1, 0),
+                "rad" => (0, 0, 0, 1),
+                "N" => (1, 1, -2, 0),
+                "J" => (1, 2, -2, 0),
+                _ => panic!("unit {unit}: unknown factor {name}"),
+            };
+            b.kg += kg * power;
+            b.m += m * power;
+            b.s += s * power;
+            b.rad += rad * power;
+        }
+    }
+    b
+}
+
+/// The unit definitions of the units `used` declares, in order of first
+/// use: SI base-unit exponents from [`base_unit`], `deg` display units on
+/// angles and angular rates.
+pub fn units(used: &[ScalarVariable]) -> Vec<Unit> {
+    let deg = 180.0 / std::f64::consts::PI;
+    let mut names: Vec<&str> = Vec::new();
+    for v in used {
+        if let VarType::Real { unit: Some(u), .. } = &v.var_type {
+            if !names.contains(&u.as_str()) {
+                names.push(u);
+            }
+        }
+    }
+    names
+        .into_iter()
+        .map(|name| Unit {
             name: name.to_string(),
-            base,
-            display_units: du
+            base: base_unit(name),
+            display_units: display_unit_of(name)
                 .map(|d| {
                     vec![DisplayUnit {
                         name: d.to_string(),
@@ -800,5 +821,34 @@ impl Values {
     }
     pub fn set_slice(&mut self, first: u32, v: &[f64]) {
         self.0[first as usize..first as usize + v.len()].copy_from_slice(v);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn base_units_of_compound_units() {
+        let e = |u: &str| {
+            let b = base_unit(u);
+            (b.kg, b.m, b.s, b.rad, b.factor)
+        };
+        assert_eq!(e("N/m2"), (1, -1, -2, 0, 1.0));
+        assert_eq!(e("N.m"), e("J"));
+        assert_eq!(e("kg.m2/s"), (1, 2, -1, 0, 1.0));
+        assert_eq!(e("rad/s2"), (0, 0, -2, 1, 1.0));
+        assert_eq!(e("kg/m3"), (1, -3, 0, 0, 1.0));
+        assert!(std::panic::catch_unwind(|| base_unit("furlong")).is_err());
+    }
+
+    #[test]
+    fn ranges_say_what_they_are() {
+        assert_eq!(Range::POSITIVE.to_string(), "> 0");
+        assert_eq!(Range::NON_NEGATIVE.to_string(), ">= 0");
+        assert_eq!(Range::open(0.0, 0.5).to_string(), "in (0, 0.5)");
+        assert_eq!(Range::new(0.0, true, 0.5, false).to_string(), "in (0, 0.5]");
+        assert!(!Range::POSITIVE.contains(0.0) && Range::NON_NEGATIVE.contains(0.0));
+        assert!(Range::closed(1.0, 4.0).contains(4.0) && !Range::open(0.0, 1.0).contains(1.0));
     }
 }
