@@ -140,6 +140,7 @@ fn run_cmd(cmd: &str, rest: &[String]) -> Result<(), String> {
         }
         "xml" => {
             let o = parse_opts(rest, &["--out"])?;
+            let given = o.out.is_some();
             let out = o
                 .out
                 .unwrap_or_else(|| workspace_root().join("modelDescription/generated"));
@@ -147,9 +148,18 @@ fn run_cmd(cmd: &str, rest: &[String]) -> Result<(), String> {
             if mds.is_empty() {
                 println!("the FMU registry is empty: no modelDescription.xml to write");
             }
-            for md in mds {
+            for md in &mds {
                 println!("wrote {}", write_xml(&out, md)?.display());
             }
+            // the variables table beside the docs (or beside the XML with --out)
+            let table = if given {
+                out.join("variables.md")
+            } else {
+                workspace_root().join("docs/variables.md")
+            };
+            std::fs::write(&table, crate::docs::variables_markdown(&mds))
+                .map_err(|e| format!("{}: {e}", table.display()))?;
+            println!("wrote {}", table.display());
             Ok(())
         }
         "sample" => {

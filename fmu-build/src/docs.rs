@@ -374,3 +374,55 @@ pub fn index_html(md: &ModelDescription) -> String {
     );
     h
 }
+
+/// A Markdown table cell: `|` escaped, line breaks as spaces.
+fn md_cell(s: &str) -> String {
+    s.replace('|', "\\|").replace('\n', " ")
+}
+
+/// `docs/variables.md`: every variable of every FMU in `mds` (name,
+/// causality, variability, type, unit, start, range, description), generated
+/// from the declarations like the modelDescriptions and checked in beside
+/// them.
+pub fn variables_markdown(mds: &[&ModelDescription]) -> String {
+    let mut h = String::from(
+        "# The FMUs' variables\n\n\
+         Generated from the FMUs' declarations (`src/fmus/`) by \
+         `cargo run -p fmu-build -- xml`, like `modelDescription/generated/`; do not edit. \
+         `docs/interface.md` explains the conventions, `docs/coupling.md` the connections.\n",
+    );
+    for md in mds {
+        let ranges = spacerobot::fmus::ranges(md);
+        let _ = write!(
+            h,
+            "\n## {} ({} variables)\n\n{}\n\n\
+             | Name | Causality | Variability | Type | Unit | Start | Range | Description |\n\
+             | --- | --- | --- | --- | --- | --- | --- | --- |\n",
+            md.model_name,
+            md.variables.len(),
+            md.description
+        );
+        for v in &md.variables {
+            let unit = match &v.var_type {
+                VarType::Real { unit: Some(u), .. } => u.as_str(),
+                _ => "",
+            };
+            let range = ranges
+                .and_then(|r| r.describe(v.value_reference))
+                .unwrap_or("");
+            let _ = writeln!(
+                h,
+                "| `{}` | {} | {} | {} | {} | {} | {} | {} |",
+                v.name,
+                causality_str(v.causality),
+                variability_str(v.variability),
+                type_name(v),
+                md_cell(unit),
+                md_cell(&start_text(md, v)),
+                md_cell(range),
+                md_cell(&v.description)
+            );
+        }
+    }
+    h
+}

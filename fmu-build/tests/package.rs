@@ -196,3 +196,28 @@ fn documentation_lists_variables_units_and_paper() {
         md.variables.len() + md.units.len() + md.log_categories.len()
     );
 }
+
+/// `docs/variables.md` is generated from the declarations like the
+/// modelDescriptions: the checked-in file must be the generated one.
+#[test]
+fn checked_in_variables_table_is_current() {
+    let mds: Vec<_> = spacerobot::fmus::registry()
+        .iter()
+        .map(|e| (e.description)())
+        .collect();
+    let want = fmu_build::docs::variables_markdown(&mds);
+    let path = fmu_build::cargo::workspace_root().join("docs/variables.md");
+    let have = std::fs::read_to_string(&path).unwrap_or_default();
+    assert!(
+        have == want,
+        "{} is out of date: run `cargo run -p fmu-build -- xml` and commit it",
+        path.display()
+    );
+    for md in &mds {
+        assert!(have.contains(&format!(
+            "## {} ({} variables)",
+            md.model_name,
+            md.variables.len()
+        )));
+    }
+}
