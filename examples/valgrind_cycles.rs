@@ -64,7 +64,12 @@ fn main() {
                     assert!(ok_status(s));
                     assert!(ok_status(i.enter_init()));
                     if fmu.var("h_max").is_some() {
-                        assert!(ok_status(i.set_by_name("h_max", -1.0)));
+                        // refused by fmi2SetReal (outside its declared range) ...
+                        assert_eq!(i.set_by_name("h_max", -1.0), ERROR);
+                        assert!(ok_status(i.reset()));
+                        assert!(ok_status(i.enter_init()));
+                        // ... and by fmi2ExitInitializationMode (a start pose check)
+                        assert!(ok_status(i.set_by_name("q_start[2]", -0.1)));
                         assert_eq!(i.exit_init(), ERROR);
                     }
                 }

@@ -764,9 +764,8 @@ impl FmuModel for Plant {
         w.f64s("values", &self.vals.0)
             .f64("t_start", self.t_start)
             .bool("qdd_dirty", self.qdd_dirty);
-        if let Some(t) = self.tolerance {
-            w.f64("tolerance", t);
-        }
+        // NaN: no tolerance from fmi2SetupExperiment
+        w.f64("tolerance", self.tolerance.unwrap_or(f64::NAN));
         if let Some(run) = &self.run {
             w.f64s("run.y", run.y.0.as_slice())
                 .f64s("run.phi_last", &run.phi_last)
@@ -781,13 +780,15 @@ impl FmuModel for Plant {
         let mut next = Plant {
             vals: Values(vals),
             run: None,
-            tolerance: if f.has("tolerance") {
-                Some(f.f64("tolerance").map_err(e)?)
-            } else {
-                None
-            },
+            tolerance: None,
             t_start: f.f64("t_start").map_err(e)?,
             qdd_dirty: f.bool("qdd_dirty").map_err(e)?,
+        };
+        let tolerance = f.f64("tolerance").map_err(e)?;
+        next.tolerance = if tolerance.is_nan() {
+            None
+        } else {
+            Some(tolerance)
         };
         // a state whose parameters no fmi2Set* would have accepted
         ranges().check_all(&next.vals)?;
