@@ -40,6 +40,14 @@ impl ModelError {
 
 pub type ModelResult<T = ()> = Result<T, ModelError>;
 
+/// An error of the model's own code becomes an error of the FMI call, with
+/// its message (so model code can use `?` on it).
+impl<E: std::error::Error> From<E> for ModelError {
+    fn from(e: E) -> Self {
+        Self::error(e.to_string())
+    }
+}
+
 /// Where model code sends non-error messages; the layer decides (from
 /// `fmi2SetDebugLogging` and the categories) whether they reach the importer.
 pub trait ModelLog {

@@ -726,7 +726,7 @@ impl Running {
         };
         self.planner
             .init(&Pose::new(base.r, base.q), &q, &self.task)
-            .map_err(|e| ModelError::error(format!("{e}")))
+            .map_err(ModelError::from)
     }
 
     /// Whether the outputs at the current point come from the state
@@ -1007,10 +1007,8 @@ impl Controller {
         // task's expected start
         let model_at_q_start =
             plan.feedback != Feedback::Measured && model_start == ModelStart::QStart;
-        let planner =
-            Planner::new(plan, robot.clone()).map_err(|e| ModelError::error(format!("{e}")))?;
-        let tracker =
-            Tracker::new(ctrl, robot.clone()).map_err(|e| ModelError::error(format!("{e}")))?;
+        let planner = Planner::new(plan, robot.clone())?;
+        let tracker = Tracker::new(ctrl, robot.clone())?;
         let ts = self.vals.get(vrs().ts);
         let delay = Delay::from_value(self.int(vrs().delay)).ok_or_else(|| {
             bad(
@@ -1019,8 +1017,7 @@ impl Controller {
                 "must be 1 (off), 2 (on) or 3 (auto)",
             )
         })?;
-        let predictor = Predictor::new(robot.clone(), tracker.params().theta_reg)
-            .map_err(|e| ModelError::error(e.to_string()))?;
+        let predictor = Predictor::new(robot.clone(), tracker.params().theta_reg)?;
         let mut run = Running {
             planner,
             tracker,

@@ -383,7 +383,7 @@ impl Plant {
                 )));
             }
         }
-        let model = Model::new(params).map_err(|e| ModelError::error(e.to_string()))?;
+        let model = Model::new(params)?;
         let mut data = Data::new(&model);
         let qd0 = vals.vec::<6>(v.qd_start);
         let x = bending_from_paper(&q0);

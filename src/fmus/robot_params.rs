@@ -41,7 +41,7 @@ declare_vrs! {
 /// Reads and validates the robot parameters; the error names the parameter and value.
 pub fn params(vals: &Values, v: &RobotParamVrs) -> Result<(Params, f64), ModelError> {
     let count = |name: &'static str, vr: u32| {
-        check_count(name, vals.get(vr) as i64).map_err(|e| ModelError::error(e.to_string()))
+        check_count(name, vals.get(vr) as i64).map_err(ModelError::from)
     };
     let p = Params {
         base_mass: vals.get(v.base_m),
@@ -58,7 +58,7 @@ pub fn params(vals: &Values, v: &RobotParamVrs) -> Result<(Params, f64), ModelEr
         disc_inertia: vals.vec::<3>(v.disc_i),
         disc_n: count("disc.n", v.disc_n)?,
     };
-    p.validate().map_err(|e| ModelError::error(e.to_string()))?;
+    p.validate()?;
     // theta_reg >= 0 is its declared range (checked at fmi2Set*)
     let theta_reg = vals.get(v.theta_reg);
     Ok((p, theta_reg))
