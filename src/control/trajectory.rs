@@ -283,8 +283,17 @@ impl TaskTrajectory {
 
 #[cfg(test)]
 mod tests {
-    use super::super::attitude::{quat_wxyz, rotation_matrix, rotation_vector, skew};
     use super::*;
+    use nalgebra::Matrix3;
+
+    /// Quaternion from `(w, x, y, z)`.
+    fn quat_wxyz(w: f64, x: f64, y: f64, z: f64) -> Quaternion<f64> {
+        Quaternion::new(w, x, y, z)
+    }
+
+    fn rotation_matrix(q: &UnitQuaternion<f64>) -> Matrix3<f64> {
+        q.to_rotation_matrix().into_inner()
+    }
 
     fn paper_task() -> TaskTrajectory {
         // Table 2 start pose, docs/interface.md task defaults
@@ -457,11 +466,13 @@ mod tests {
                 let fd_v = (sp.p - sm.p) / (2.0 * h);
                 assert!((fd_v - s.v).norm() < 1e-7, "t {t}");
                 // angular velocity via log(q(t-h)^-1 q(t+h)) (body frame), to inertial
-                let wb = rotation_vector(&(sm.q.inverse() * sp.q)) / (2.0 * h);
+                let wb = (sm.q.inverse() * sp.q).scaled_axis() / (2.0 * h);
                 assert!((rotation_matrix(&s.q) * wb - s.w).norm() < 1e-7, "t {t}");
                 // and via R_dot R^T = [w x]
                 let rd = (rotation_matrix(&sp.q) - rotation_matrix(&sm.q)) / (2.0 * h);
-                assert!((rd * rotation_matrix(&s.q).transpose() - skew(&s.w)).amax() < 1e-7);
+                assert!(
+                    (rd * rotation_matrix(&s.q).transpose() - s.w.cross_matrix()).amax() < 1e-7
+                );
                 // accelerations away from the jumps of s_ddot
                 let near = [pr.ramp_time(), pr.duration() - pr.ramp_time()]
                     .iter()

@@ -71,7 +71,7 @@ fn crba_rows(model: &Model, data: &mut Data, joint_block: bool) {
     let mm = &mut data.mass;
     mm.fixed_view_mut::<3, 3>(0, 0)
         .copy_from(&(Matrix3::identity() * mtot));
-    let k = super::pcc::skew(&mc);
+    let k = mc.cross_matrix();
     mm.fixed_view_mut::<3, 3>(0, 3).copy_from(&(-k));
     mm.fixed_view_mut::<3, 3>(3, 0).copy_from(&k);
     mm.fixed_view_mut::<3, 3>(3, 3).copy_from(&i00);

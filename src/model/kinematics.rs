@@ -180,7 +180,7 @@ pub fn body_jacobian(b: &BodyData, p0: &Vector3<f64>) -> nalgebra::SMatrix<f64, 
     j.fixed_view_mut::<3, 3>(0, 0)
         .copy_from(&Matrix3::identity());
     j.fixed_view_mut::<3, 3>(0, 3)
-        .copy_from(&(-super::pcc::skew(&(b.p - p0))));
+        .copy_from(&(-(b.p - p0).cross_matrix()));
     j.fixed_view_mut::<3, 3>(3, 3)
         .copy_from(&Matrix3::identity());
     j.fixed_view_mut::<3, 6>(0, 6).copy_from(&b.jv);

@@ -130,12 +130,6 @@ pub fn series_fns_to(w: f64, second: bool) -> SeriesFns {
     out
 }
 
-/// Skew-symmetric cross-product matrix, `[v]x y = v x y`.
-#[inline]
-pub fn skew(v: &Vector3<f64>) -> Matrix3<f64> {
-    Matrix3::new(0.0, -v.z, v.y, v.z, 0.0, -v.x, -v.y, v.x, 0.0)
-}
-
 /// Kinematics of the section at arc parameter `s` of one segment, in the
 /// segment's start frame.
 #[derive(Clone, Copy, Debug)]
@@ -184,7 +178,7 @@ pub fn section_and_bias(
 fn section_from(l: f64, x: &Vector2<f64>, s: f64, f: &SeriesFns) -> Section {
     let [c1, c2, c3] = f.c;
     let rho = e_map(x) * s;
-    let k = skew(&rho);
+    let k = rho.cross_matrix();
     let k2 = k * k;
     let r = Matrix3::identity() + k * c1 + k2 * c2;
     let v = Vector3::new(x.x, x.y, 0.0);

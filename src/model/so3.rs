@@ -78,3 +78,66 @@ pub fn positive_w(q: &UnitQuaternion<f64>) -> UnitQuaternion<f64> {
         *q
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::Rotation3;
+    use std::f64::consts::PI;
+
+    /// Deterministic angles on a grid inside `(-a, a)`.
+    fn grid(a: f64, n: usize) -> impl Iterator<Item = f64> {
+        (0..n).map(move |k| a * (2.0 * (k as f64 + 0.5) / n as f64 - 1.0))
+    }
+
+    #[test]
+    fn euler_321_matches_elementary_rotations_and_round_trips() {
+        for phi in grid(PI, 7) {
+            for theta in grid(PI / 2.0 - 1e-3, 7) {
+                for psi in grid(PI, 7) {
+                    let e = Vector3::new(phi, theta, psi);
+                    let r = quat_from_euler321(&e).to_rotation_matrix().into_inner();
+                    // R = Rz(psi) Ry(theta) Rx(phi), and its explicit entries
+                    let rz = Rotation3::from_axis_angle(&Vector3::z_axis(), psi);
+                    let ry = Rotation3::from_axis_angle(&Vector3::y_axis(), theta);
+                    let rx = Rotation3::from_axis_angle(&Vector3::x_axis(), phi);
+                    assert!(((rz * ry * rx).into_inner() - r).amax() < 1e-14);
+                    let (sf, cf) = phi.sin_cos();
+                    let (st, ct) = theta.sin_cos();
+                    let (sp, cp) = psi.sin_cos();
+                    assert!((r[(2, 0)] + st).abs() < 1e-15);
+                    assert!((r[(0, 0)] - cp * ct).abs() < 1e-15);
+                    assert!((r[(2, 1)] - ct * sf).abs() < 1e-15);
+                    assert!((r[(1, 2)] - (sp * st * cf - cp * sf)).abs() < 1e-15);
+                    assert!((euler321_from_matrix(&r) - e).norm() < 1e-9);
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn rotation_matrix_to_quaternion_all_branches() {
+        // rotations near 180 deg about each axis hit every branch of Shepperd's method
+        for axis in [
+            Vector3::x(),
+            Vector3::y(),
+            Vector3::z(),
+            Vector3::new(1.0, 1.0, 1.0),
+        ] {
+            for &a in &[0.0, 0.5, 3.0, PI] {
+                let q = UnitQuaternion::from_axis_angle(&nalgebra::Unit::new_normalize(axis), a);
+                let r = q.to_rotation_matrix().into_inner();
+                let q2 = quat_from_rotation_matrix(&r);
+                assert!((q2.to_rotation_matrix().into_inner() - r).amax() < 1e-14);
+                assert!((q2.norm() - 1.0).abs() < 1e-15);
+                assert!(q2.w >= 0.0);
+                let w = quat_wxyz_positive(&q);
+                if q.w.abs() > 1e-12 {
+                    assert!(
+                        (Quaternion::new(w[0], w[1], w[2], w[3]) - q2.into_inner()).norm() < 1e-14
+                    );
+                }
+            }
+        }
+    }
+}
