@@ -17,6 +17,7 @@
 //! | rest | the model's [`FmuModel::serialize`] bytes |
 //! | 8 | FNV-1a 64 checksum `u64` of every byte before it |
 
+use std::fmt;
 use std::sync::OnceLock;
 
 use model_description::ModelDescription;
@@ -42,6 +43,80 @@ pub fn fnv1a64(bytes: &[u8]) -> u64 {
     }
     h
 }
+
+/// Why serialized bytes are not an FMU state this instance can load.
+#[derive(Clone, Debug, PartialEq)]
+pub enum DecodeError {
+    /// Fewer bytes than a field needs.
+    Truncated {
+        needed: usize,
+        offset: usize,
+        available: usize,
+    },
+    /// The bytes do not start with [`SERIAL_MAGIC`].
+    BadMagic,
+    /// Another [`FORMAT_VERSION`].
+    FormatVersion(u32),
+    /// The state of another FMU: its GUID, and this FMU's.
+    ForeignGuid { state: String, fmu: String },
+    /// The buffer's length and the one its header announces (`None`: an
+    /// impossible size).
+    Length { actual: usize, announced: Option<u64> },
+    /// The stored and the computed checksum differ.
+    Checksum { stored: u64, computed: u64 },
+    /// The layer fields are of the wrong length.
+    LayerLength(usize),
+    /// The machine state byte is none a state can be taken in.
+    MachineState(u8),
+    /// Unknown flag bits.
+    Flags(u8),
+    /// A time field (named) is not finite.
+    Time(&'static str, f64),
+    /// The model refused its part (its message).
+    Model(String),
+}
+
+impl fmt::Display for DecodeError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::Truncated {
+                needed,
+                offset,
+                available,
+            } => write!(
+                f,
+                "truncated: {needed} bytes needed at offset {offset}, {available} available"
+            ),
+            Self::BadMagic => write!(f, "not a serialized FMU state of this library (bad magic)"),
+            Self::FormatVersion(v) => write!(
+                f,
+                "unsupported format version {v} (supported: {FORMAT_VERSION})"
+            ),
+            Self::ForeignGuid { state, fmu } => write!(
+                f,
+                "state belongs to the FMU with GUID '{state}', this FMU has GUID '{fmu}'"
+            ),
+            Self::Length { actual, announced } => match announced {
+                Some(v) => write!(f, "buffer is {actual} bytes, the header announces {v}"),
+                None => write!(
+                    f,
+                    "buffer is {actual} bytes, the header announces an impossible size"
+                ),
+            },
+            Self::Checksum { stored, computed } => write!(
+                f,
+                "checksum mismatch (stored {stored:016x}, computed {computed:016x})"
+            ),
+            Self::LayerLength(n) => write!(f, "layer fields are {n} bytes, expected {LAYER_LEN}"),
+            Self::MachineState(m) => write!(f, "invalid machine state {m}"),
+            Self::Flags(b) => write!(f, "invalid flags 0x{b:02x}"),
+            Self::Time(name, v) => write!(f, "{name} {} is not finite", fmtnum::Num(*v)),
+            Self::Model(m) => write!(f, "model state rejected: {m}"),
+        }
+    }
+}
+
+impl std::error::Error for DecodeError {}
 
 /// The layer's part of an instance state (everything except logging setup).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -94,20 +169,16 @@ impl LayerState {
         out.extend_from_slice(&self.step_count.to_le_bytes());
     }
 
-    fn read(bytes: &[u8]) -> Result<Self, String> {
+    fn read(bytes: &[u8]) -> Result<Self, DecodeError> {
         if bytes.len() != LAYER_LEN as usize {
-            return Err(format!(
-                "layer fields are {} bytes, expected {}",
-                bytes.len(),
-                LAYER_LEN
-            ));
+            return Err(DecodeError::LayerLength(bytes.len()));
         }
         let machine = MachineState::from_u8(bytes[0])
             .filter(|m| is_snapshot_state(*m))
-            .ok_or_else(|| format!("invalid machine state {}", bytes[0]))?;
+            .ok_or(DecodeError::MachineState(bytes[0]))?;
         let flags = bytes[1];
         if flags & !0b111 != 0 {
-            return Err(format!("invalid flags 0x{flags:02x}"));
+            return Err(DecodeError::Flags(flags));
         }
         let f = |i: usize| {
             let o = 2 + 8 * i;
@@ -129,7 +200,7 @@ impl LayerState {
             ("last successful time", st.last_successful_time),
         ] {
             if !v.is_finite() {
-                return Err(format!("{name} {} is not finite", fmtnum::Num(v)));
+                return Err(DecodeError::Time(name, v));
             }
         }
         Ok(st)
@@ -216,46 +287,40 @@ impl FmuState {
         description: &'static ModelDescription,
         template: &dyn FmuModel,
         bytes: &[u8],
-    ) -> Result<FmuState, String> {
+    ) -> Result<FmuState, DecodeError> {
         let mut r = Reader { bytes, pos: 0 };
         let magic = r.take(8)?;
         if magic != SERIAL_MAGIC {
-            return Err("not a serialized FMU state of this library (bad magic)".into());
+            return Err(DecodeError::BadMagic);
         }
         let version = r.u32()?;
         if version != FORMAT_VERSION {
-            return Err(format!(
-                "unsupported format version {version} (supported: {FORMAT_VERSION})"
-            ));
+            return Err(DecodeError::FormatVersion(version));
         }
         let guid_len = r.u32()? as usize;
         let guid = r.take(guid_len)?;
         if guid != description.guid.as_bytes() {
-            return Err(format!(
-                "state belongs to the FMU with GUID '{}', this FMU has GUID '{}'",
-                String::from_utf8_lossy(guid),
-                description.guid
-            ));
+            return Err(DecodeError::ForeignGuid {
+                state: String::from_utf8_lossy(guid).into_owned(),
+                fmu: description.guid.clone(),
+            });
         }
         let payload_len = r.u64()?;
         let expected = (r.pos as u64)
             .checked_add(payload_len)
             .and_then(|v| v.checked_add(8));
         if expected != Some(bytes.len() as u64) {
-            return Err(format!(
-                "buffer is {} bytes, the header announces {}",
-                bytes.len(),
-                expected.map_or_else(|| "an impossible size".to_string(), |v| v.to_string())
-            ));
+            return Err(DecodeError::Length {
+                actual: bytes.len(),
+                announced: expected,
+            });
         }
         let payload = r.take(payload_len as usize)?;
         let body_end = r.pos;
         let stored = r.u64()?;
         let computed = fnv1a64(&bytes[..body_end]);
         if stored != computed {
-            return Err(format!(
-                "checksum mismatch (stored {stored:016x}, computed {computed:016x})"
-            ));
+            return Err(DecodeError::Checksum { stored, computed });
         }
         let mut p = Reader {
             bytes: payload,
@@ -266,7 +331,7 @@ impl FmuState {
         let mut model = template.clone_model();
         model
             .deserialize(&payload[p.pos..])
-            .map_err(|e| format!("model state rejected: {}", e.message))?;
+            .map_err(|e| DecodeError::Model(e.message))?;
         let st = FmuState::new(description, layer, model);
         let _ = st.serialized.set(bytes.to_vec());
         Ok(st)
@@ -280,28 +345,25 @@ struct Reader<'a> {
 }
 
 impl<'a> Reader<'a> {
-    fn take(&mut self, n: usize) -> Result<&'a [u8], String> {
+    fn take(&mut self, n: usize) -> Result<&'a [u8], DecodeError> {
         let end = self
             .pos
             .checked_add(n)
             .filter(|&e| e <= self.bytes.len())
-            .ok_or_else(|| {
-                format!(
-                    "truncated: {} bytes needed at offset {}, {} available",
-                    n,
-                    self.pos,
-                    self.bytes.len()
-                )
+            .ok_or(DecodeError::Truncated {
+                needed: n,
+                offset: self.pos,
+                available: self.bytes.len(),
             })?;
         let s = &self.bytes[self.pos..end];
         self.pos = end;
         Ok(s)
     }
-    fn u32(&mut self) -> Result<u32, String> {
+    fn u32(&mut self) -> Result<u32, DecodeError> {
         let b = self.take(4)?;
         Ok(u32::from_le_bytes([b[0], b[1], b[2], b[3]]))
     }
-    fn u64(&mut self) -> Result<u64, String> {
+    fn u64(&mut self) -> Result<u64, DecodeError> {
         let b = self.take(8)?;
         let mut a = [0u8; 8];
         a.copy_from_slice(b);

@@ -99,9 +99,30 @@ pub fn settable_states(var: &ScalarVariable) -> StateMask {
     }
 }
 
+/// Two variables of one description share a value reference: the reference
+/// and both names.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct DuplicateReference {
+    pub value_reference: u32,
+    pub first: String,
+    pub second: String,
+}
+
+impl std::fmt::Display for DuplicateReference {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "value reference {} is used by both '{}' and '{}'",
+            self.value_reference, self.first, self.second
+        )
+    }
+}
+
+impl std::error::Error for DuplicateReference {}
+
 impl VarIndex {
     /// Builds the index; a duplicate value reference is an error (names both).
-    pub fn build(desc: &ModelDescription) -> Result<Self, String> {
+    pub fn build(desc: &ModelDescription) -> Result<Self, DuplicateReference> {
         let n = desc.variables.len();
         let info: Vec<VarInfo> = desc
             .variables
@@ -120,12 +141,11 @@ impl VarIndex {
         pairs.sort_unstable();
         for w in pairs.windows(2) {
             if w[0].0 == w[1].0 {
-                return Err(format!(
-                    "value reference {} is used by both '{}' and '{}'",
-                    w[0].0,
-                    desc.variables[w[0].1 as usize].name,
-                    desc.variables[w[1].1 as usize].name
-                ));
+                return Err(DuplicateReference {
+                    value_reference: w[0].0,
+                    first: desc.variables[w[0].1 as usize].name.clone(),
+                    second: desc.variables[w[1].1 as usize].name.clone(),
+                });
             }
         }
         let max_vr = pairs.last().map(|p| p.0 as u64).unwrap_or(0);

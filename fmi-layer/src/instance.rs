@@ -398,13 +398,7 @@ impl Instance {
         );
         match self.logger.configure(logging_on, categories) {
             Ok(()) => self.done(),
-            Err(name) => {
-                let known: Vec<&str> = LogCategory::ALL.iter().map(|c| c.name()).collect();
-                self.fail(format_args!(
-                    "unknown log category \"{name}\" (known: {})",
-                    known.join(", ")
-                ))
-            }
+            Err(e) => self.fail(format_args!("{e}")),
         }
     }
 

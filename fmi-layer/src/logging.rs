@@ -186,6 +186,24 @@ impl LogSink for CLogSink {
     }
 }
 
+/// A log category name `fmi2SetDebugLogging` does not know.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct UnknownCategory(pub String);
+
+impl fmt::Display for UnknownCategory {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let known: Vec<&str> = LogCategory::ALL.iter().map(|c| c.name()).collect();
+        write!(
+            f,
+            "unknown log category \"{}\" (known: {})",
+            self.0,
+            known.join(", ")
+        )
+    }
+}
+
+impl std::error::Error for UnknownCategory {}
+
 /// An instance's logging state: the sink, `loggingOn`, the enabled categories,
 /// the function being executed (message prefix) and whether a warning was
 /// issued during that call.
@@ -239,12 +257,12 @@ impl Logger {
     }
 
     /// `fmi2SetDebugLogging`: sets `loggingOn` and the enabled categories
-    /// (`None`: all). Unknown names are returned as the error (nothing changed).
+    /// (`None`: all). An unknown name is the error (nothing changed).
     pub fn configure(
         &mut self,
         logging_on: bool,
         categories: Option<&[&str]>,
-    ) -> Result<(), String> {
+    ) -> Result<(), UnknownCategory> {
         let mask = match categories {
             None => ALL_CATEGORIES,
             Some(names) => {
@@ -252,7 +270,7 @@ impl Logger {
                 for name in names {
                     match LogCategory::from_name(name) {
                         Some(c) => mask |= c.bit(),
-                        None => return Err((*name).to_string()),
+                        None => return Err(UnknownCategory((*name).to_string())),
                     }
                 }
                 mask
