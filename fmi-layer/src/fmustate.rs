@@ -61,7 +61,10 @@ pub enum DecodeError {
     ForeignGuid { state: String, fmu: String },
     /// The buffer's length and the one its header announces (`None`: an
     /// impossible size).
-    Length { actual: usize, announced: Option<u64> },
+    Length {
+        actual: usize,
+        announced: Option<u64>,
+    },
     /// The stored and the computed checksum differ.
     Checksum { stored: u64, computed: u64 },
     /// The layer fields are of the wrong length.

@@ -296,7 +296,10 @@ impl Table {
                     _ => None,
                 }
             }
-            VarType::Boolean { .. } => None,
+            VarType::Boolean { .. } => {
+                assert!(self.next_range.is_none(), "{name}: a Boolean has no range");
+                None
+            }
         };
         let what = range.map(|r| match &var_type {
             VarType::Enumeration { declared_type, .. } => {
@@ -351,11 +354,6 @@ impl Table {
         }
     }
 
-    /// Ends a declaration of several elements (the range applied to each).
-    fn end_declaration(&mut self) {
-        self.next_range = None;
-    }
-
     /// Real variables `name[1]`, `name[2]`, ... (`name` alone when `indexed`
     /// is false), one per start value, of causality, variability and initial
     /// `kind`; returns the first vr.
@@ -385,7 +383,8 @@ impl Table {
                 description,
             );
         }
-        self.end_declaration();
+        // the range given by `within` applied to every element
+        self.next_range = None;
         first
     }
 
@@ -418,6 +417,7 @@ impl Table {
         self.reals(name, false, OUTPUT, unit, &[None], description)
     }
 
+    /// An Integer parameter in `[min, max]`.
     pub fn int_param(
         &mut self,
         name: &str,
@@ -426,22 +426,18 @@ impl Table {
         max: i32,
         description: &str,
     ) -> u32 {
-        let vr = {
-            self.push(
-                name.to_string(),
-                Causality::Parameter,
-                Variability::Fixed,
-                Some(Initial::Exact),
-                VarType::Integer {
-                    start: Some(start),
-                    min: Some(min),
-                    max: Some(max),
-                },
-                description,
-            )
-        };
-        self.end_declaration();
-        vr
+        self.push(
+            name.to_string(),
+            Causality::Parameter,
+            Variability::Fixed,
+            Some(Initial::Exact),
+            VarType::Integer {
+                start: Some(start),
+                min: Some(min),
+                max: Some(max),
+            },
+            description,
+        )
     }
 
     /// An Enumeration parameter of type `ty` (added to the type definitions
@@ -454,88 +450,73 @@ impl Table {
         start: &str,
         description: &str,
     ) -> u32 {
-        let vr = {
-            let value = |n: &str| {
-                ty.items
-                    .iter()
-                    .find(|i| i.name == n)
-                    .unwrap_or_else(|| panic!("{} has no item {n}", ty.name))
-                    .value
-            };
-            if !self.types.iter().any(|t| t.name == ty.name) {
-                self.types.push(ty.clone());
-            }
-            self.push(
-                name.to_string(),
-                Causality::Parameter,
-                Variability::Fixed,
-                Some(Initial::Exact),
-                VarType::Enumeration {
-                    declared_type: ty.name.clone(),
-                    start: Some(value(start)),
-                    min: ty.items.iter().map(|i| i.value).min(),
-                    max: ty.items.iter().map(|i| i.value).max(),
-                },
-                description,
-            )
+        let value = |n: &str| {
+            ty.items
+                .iter()
+                .find(|i| i.name == n)
+                .unwrap_or_else(|| panic!("{} has no item {n}", ty.name))
+                .value
         };
-        self.end_declaration();
-        vr
+        if !self.types.iter().any(|t| t.name == ty.name) {
+            self.types.push(ty.clone());
+        }
+        self.push(
+            name.to_string(),
+            Causality::Parameter,
+            Variability::Fixed,
+            Some(Initial::Exact),
+            VarType::Enumeration {
+                declared_type: ty.name.clone(),
+                start: Some(value(start)),
+                min: ty.items.iter().map(|i| i.value).min(),
+                max: ty.items.iter().map(|i| i.value).max(),
+            },
+            description,
+        )
     }
 
+    /// A Boolean parameter.
     pub fn bool_param(&mut self, name: &str, start: bool, description: &str) -> u32 {
-        let vr = {
-            self.push(
-                name.to_string(),
-                Causality::Parameter,
-                Variability::Fixed,
-                Some(Initial::Exact),
-                VarType::Boolean { start: Some(start) },
-                description,
-            )
-        };
-        self.end_declaration();
-        vr
+        self.push(
+            name.to_string(),
+            Causality::Parameter,
+            Variability::Fixed,
+            Some(Initial::Exact),
+            VarType::Boolean { start: Some(start) },
+            description,
+        )
     }
 
     /// A discrete Integer input with start value `start`.
     pub fn int_input(&mut self, name: &str, start: i32, description: &str) -> u32 {
-        let vr = {
-            self.push(
-                name.to_string(),
-                Causality::Input,
-                Variability::Discrete,
-                None,
-                VarType::Integer {
-                    start: Some(start),
-                    min: None,
-                    max: None,
-                },
-                description,
-            )
-        };
-        self.end_declaration();
-        vr
+        self.push(
+            name.to_string(),
+            Causality::Input,
+            Variability::Discrete,
+            None,
+            VarType::Integer {
+                start: Some(start),
+                min: None,
+                max: None,
+            },
+            description,
+        )
     }
 
     /// A discrete Integer output (`initial="calculated"`).
     pub fn int_output(&mut self, name: &str, description: &str) -> u32 {
-        let vr = {
-            self.push(
-                name.to_string(),
-                Causality::Output,
-                Variability::Discrete,
-                Some(Initial::Calculated),
-                VarType::Integer {
-                    start: None,
-                    min: None,
-                    max: None,
-                },
-                description,
-            )
-        };
-        self.end_declaration();
-        vr
+        self.push(
+            name.to_string(),
+            Causality::Output,
+            Variability::Discrete,
+            Some(Initial::Calculated),
+            VarType::Integer {
+                start: None,
+                min: None,
+                max: None,
+            },
+            description,
+        )
     }
 
     /// The value reference of the variable `name` (panics if there is none:
