@@ -93,22 +93,27 @@ def fmu_path(model_id: str) -> Path:
 def unpacked(fmu):
     """(model description, unzip directory) of an FMU given as a model
     identifier (under ``FMU_DIR``), a path, the archive's bytes, or such a
-    pair already; extracted once per process (keyed by the archive's sha256)."""
+    pair already; extracted once per process (a path keyed by its name, size
+    and modification time, so a rebuilt archive is extracted again; bytes by
+    their sha256)."""
     if isinstance(fmu, tuple):
         return fmu
     if isinstance(fmu, (bytes, bytearray)):
         data = bytes(fmu)
+        key = hashlib.sha256(data).hexdigest()
     else:
         path = Path(fmu)
         if not path.suffix and not path.exists():
             path = fmu_path(str(fmu))
-        data = path.read_bytes()
-    key = hashlib.sha256(data).hexdigest()
+        path = path.resolve()
+        st = path.stat()
+        data = None
+        key = hashlib.sha256(f"{path}\0{st.st_size}\0{st.st_mtime_ns}".encode()).hexdigest()
     with _EXTRACT_LOCK:
         if key not in _EXTRACTED:
             d = tempfile.mkdtemp(prefix=f"spacerobot-{key[:12]}-")
             archive = Path(d) / "model.fmu"
-            archive.write_bytes(data)
+            archive.write_bytes(data if data is not None else path.read_bytes())
             unzipdir = extract(str(archive), unzipdir=str(Path(d) / "unzipped"))
             md = read_model_description(unzipdir)
             weakref.finalize(md, shutil.rmtree, d, True)
