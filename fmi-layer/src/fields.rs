@@ -8,8 +8,67 @@
 //! the record count `u32`, then per record the name's length `u16` and its
 //! UTF-8 bytes, the value count `u32` and the values as `f64`.
 
+use std::fmt;
+
 /// First bytes of a field-serialized model state.
 const MAGIC: [u8; 4] = *b"FLDS";
+
+/// Why a model state cannot be read; `model` names the model in messages.
+#[derive(Clone, Debug, PartialEq)]
+pub enum FieldError {
+    /// The bytes end early or do not parse.
+    Malformed { model: String },
+    /// The bytes do not start with the field magic.
+    NotAState { model: String },
+    /// A state of another model-state version.
+    Version {
+        model: String,
+        found: u32,
+        reads: u32,
+    },
+    /// A field name stands twice.
+    Twice { model: String, name: String },
+    /// No field of that name.
+    Missing(String),
+    /// A field holds another number of values.
+    Length {
+        name: String,
+        holds: usize,
+        expected: usize,
+    },
+    /// A count field holds a negative, fractional or too large value.
+    NotACount { name: String, value: f64 },
+}
+
+impl fmt::Display for FieldError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::Malformed { model } => write!(f, "the {model} state is truncated or malformed"),
+            Self::NotAState { model } => write!(f, "the bytes are not a {model} state (bad magic)"),
+            Self::Version {
+                model,
+                found,
+                reads,
+            } => write!(
+                f,
+                "the {model} state is of version {found}; this FMU reads version {reads}"
+            ),
+            Self::Twice { model, name } => write!(f, "the {model} state has field '{name}' twice"),
+            Self::Missing(name) => write!(f, "the state has no field '{name}'"),
+            Self::Length {
+                name,
+                holds,
+                expected,
+            } => write!(
+                f,
+                "field '{name}' holds {holds} values, {expected} expected"
+            ),
+            Self::NotACount { name, value } => write!(f, "field '{name}' = {value} is not a count"),
+        }
+    }
+}
+
+impl std::error::Error for FieldError {}
 
 /// Writes named fields into a model state.
 pub struct FieldWriter<'a> {
@@ -73,35 +132,44 @@ impl<'a> Fields<'a> {
     /// Parses `buf`, a state of model-state version `version` of `model`
     /// (named in messages). Malformed bytes, another version or a repeated
     /// field name are errors.
-    pub fn parse(buf: &'a [u8], model: &str, version: u32) -> Result<Self, String> {
+    pub fn parse(buf: &'a [u8], model: &str, version: u32) -> Result<Self, FieldError> {
         let mut r = Cursor { buf, pos: 0 };
-        let truncated = || format!("the {model} state is truncated or malformed");
-        if r.take(4).ok_or_else(truncated)? != MAGIC {
-            return Err(format!("the bytes are not a {model} state (bad magic)"));
+        let malformed = || FieldError::Malformed {
+            model: model.to_string(),
+        };
+        if r.take(4).ok_or_else(malformed)? != MAGIC {
+            return Err(FieldError::NotAState {
+                model: model.to_string(),
+            });
         }
-        let found = r.u32().ok_or_else(truncated)?;
+        let found = r.u32().ok_or_else(malformed)?;
         if found != version {
-            return Err(format!(
-                "the {model} state is of version {found}; this FMU reads version {version}"
-            ));
+            return Err(FieldError::Version {
+                model: model.to_string(),
+                found,
+                reads: version,
+            });
         }
-        let n = r.u32().ok_or_else(truncated)?;
+        let n = r.u32().ok_or_else(malformed)?;
         let mut records: Vec<(&str, &[u8])> = Vec::new();
         for _ in 0..n {
-            let len = r.u16().ok_or_else(truncated)? as usize;
+            let len = r.u16().ok_or_else(malformed)? as usize;
             let name =
-                std::str::from_utf8(r.take(len).ok_or_else(truncated)?).map_err(|_| truncated())?;
-            let count = r.u32().ok_or_else(truncated)? as usize;
+                std::str::from_utf8(r.take(len).ok_or_else(malformed)?).map_err(|_| malformed())?;
+            let count = r.u32().ok_or_else(malformed)? as usize;
             let bytes = r
-                .take(count.checked_mul(8).ok_or_else(truncated)?)
-                .ok_or_else(truncated)?;
+                .take(count.checked_mul(8).ok_or_else(malformed)?)
+                .ok_or_else(malformed)?;
             if records.iter().any(|(n, _)| *n == name) {
-                return Err(format!("the {model} state has field '{name}' twice"));
+                return Err(FieldError::Twice {
+                    model: model.to_string(),
+                    name: name.to_string(),
+                });
             }
             records.push((name, bytes));
         }
         if r.pos != buf.len() {
-            return Err(truncated());
+            return Err(malformed());
         }
         Ok(Fields { records })
     }
@@ -112,18 +180,19 @@ impl<'a> Fields<'a> {
     }
 
     /// Field `name`, which must hold `len` values (`None`: any number).
-    pub fn f64s(&self, name: &str, len: Option<usize>) -> Result<Vec<f64>, String> {
+    pub fn f64s(&self, name: &str, len: Option<usize>) -> Result<Vec<f64>, FieldError> {
         let (_, bytes) = self
             .records
             .iter()
             .find(|(n, _)| *n == name)
-            .ok_or_else(|| format!("the state has no field '{name}'"))?;
+            .ok_or_else(|| FieldError::Missing(name.to_string()))?;
         let n = bytes.len() / 8;
-        if len.is_some_and(|l| l != n) {
-            return Err(format!(
-                "field '{name}' holds {n} values, {} expected",
-                len.unwrap_or(0)
-            ));
+        if let Some(expected) = len.filter(|l| *l != n) {
+            return Err(FieldError::Length {
+                name: name.to_string(),
+                holds: n,
+                expected,
+            });
         }
         Ok(bytes
             .chunks_exact(8)
@@ -132,29 +201,32 @@ impl<'a> Fields<'a> {
     }
 
     /// Field `name` of exactly `N` values.
-    pub fn array<const N: usize>(&self, name: &str) -> Result<[f64; N], String> {
+    pub fn array<const N: usize>(&self, name: &str) -> Result<[f64; N], FieldError> {
         let v = self.f64s(name, Some(N))?;
         Ok(std::array::from_fn(|i| v[i]))
     }
 
     /// Field `name` of one value.
-    pub fn f64(&self, name: &str) -> Result<f64, String> {
+    pub fn f64(&self, name: &str) -> Result<f64, FieldError> {
         Ok(self.array::<1>(name)?[0])
     }
 
     /// A flag written by [`FieldWriter::bool`].
-    pub fn bool(&self, name: &str) -> Result<bool, String> {
+    pub fn bool(&self, name: &str) -> Result<bool, FieldError> {
         Ok(self.f64(name)? != 0.0)
     }
 
     /// A count written by [`FieldWriter::count`] (a negative, fractional or
     /// huge value is an error).
-    pub fn count(&self, name: &str) -> Result<u64, String> {
+    pub fn count(&self, name: &str) -> Result<u64, FieldError> {
         let x = self.f64(name)?;
         if x >= 0.0 && x.fract() == 0.0 && x <= 9.007_199_254_740_992e15 {
             Ok(x as u64)
         } else {
-            Err(format!("field '{name}' = {x} is not a count"))
+            Err(FieldError::NotACount {
+                name: name.to_string(),
+                value: x,
+            })
         }
     }
 }
@@ -196,14 +268,17 @@ mod tests {
         assert!(f.bool("flag").unwrap());
         assert_eq!(f.count("k").unwrap(), 7);
         assert!(!f.has("w"));
-        assert!(f
-            .f64s("v", Some(3))
-            .unwrap_err()
-            .contains("holds 2 values, 3 expected"));
-        assert!(f.f64("w").unwrap_err().contains("no field 'w'"));
+        assert_eq!(
+            f.f64s("v", Some(3)).unwrap_err().to_string(),
+            "field 'v' holds 2 values, 3 expected"
+        );
+        assert_eq!(
+            f.f64("w").unwrap_err().to_string(),
+            "the state has no field 'w'"
+        );
         let e = Fields::parse(&out, "test", 4).err().unwrap();
         assert_eq!(
-            e,
+            e.to_string(),
             "the test state is of version 3; this FMU reads version 4"
         );
         for cut in 0..out.len() {

@@ -17,7 +17,7 @@ use crate::control::predictor::{Measured, Predictor};
 use crate::control::tracker::{
     BaseState, Previous, TrackMethod, Tracker, TrackerOutput, TrackerParams,
 };
-use crate::fmi::fields::{FieldWriter, Fields};
+use crate::fmi::fields::{FieldError, FieldWriter, Fields};
 use crate::fmi::{FmuModel, ModelError, ModelLog, ModelResult};
 use crate::fmtnum::{Num, Nums};
 use crate::model::coords::bending_from_paper;
@@ -665,7 +665,7 @@ impl SampleClock {
     }
 
     /// Reads what [`SampleClock::write`] wrote.
-    fn read(f: &Fields) -> Result<Self, String> {
+    fn read(f: &Fields) -> Result<Self, FieldError> {
         Ok(Self {
             ts: f.f64("clock.ts")?,
             t0: f.f64("clock.t0")?,
@@ -1355,32 +1355,31 @@ impl FmuModel for Controller {
     }
 
     fn deserialize(&mut self, buf: &[u8]) -> ModelResult {
-        let e = |m: String| ModelError::error(m);
-        let f = Fields::parse(buf, "controller", STATE_VERSION).map_err(e)?;
-        let vals = f.f64s("values", Some(self.vals.0.len())).map_err(e)?;
+        let f = Fields::parse(buf, "controller", STATE_VERSION)?;
+        let vals = f.f64s("values", Some(self.vals.0.len()))?;
         let mut next = Controller {
             vals: Values(vals),
             run: None,
-            t_start: f.f64("t_start").map_err(e)?,
-            dirty: f.bool("dirty").map_err(e)?,
+            t_start: f.f64("t_start")?,
+            dirty: f.bool("dirty")?,
         };
         // a state whose parameters no fmi2Set* would have accepted
         ranges().check_all(&next.vals)?;
         if f.has("run.t") {
             let mut run = next.build_running(&mut Quiet, false)?;
-            run.t = f.f64("run.t").map_err(e)?;
+            run.t = f.f64("run.t")?;
             run.prev = Previous {
                 q: if f.has("run.prev.q") {
-                    Some(Vector6::from(f.array::<6>("run.prev.q").map_err(e)?))
+                    Some(Vector6::from(f.array::<6>("run.prev.q")?))
                 } else {
                     None
                 },
-                h: f.f64("run.prev.h").map_err(e)?,
+                h: f.f64("run.prev.h")?,
             };
             run.planner
-                .load_state(&f.f64s("run.planner", Some(STATE_LEN)).map_err(e)?)
-                .map_err(|_| e("field 'run.planner' is not a planner state".into()))?;
-            run.clock = SampleClock::read(&f).map_err(e)?;
+                .load_state(&f.f64s("run.planner", Some(STATE_LEN))?)
+                .map_err(|_| ModelError::error("field 'run.planner' is not a planner state"))?;
+            run.clock = SampleClock::read(&f)?;
             next.run = Some(Box::new(run));
         }
         *self = next;

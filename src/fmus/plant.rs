@@ -774,17 +774,16 @@ impl FmuModel for Plant {
     }
 
     fn deserialize(&mut self, buf: &[u8]) -> ModelResult {
-        let e = |m: String| ModelError::error(m);
-        let f = Fields::parse(buf, "plant", STATE_VERSION).map_err(e)?;
-        let vals = f.f64s("values", Some(self.vals.0.len())).map_err(e)?;
+        let f = Fields::parse(buf, "plant", STATE_VERSION)?;
+        let vals = f.f64s("values", Some(self.vals.0.len()))?;
         let mut next = Plant {
             vals: Values(vals),
             run: None,
             tolerance: None,
-            t_start: f.f64("t_start").map_err(e)?,
-            qdd_dirty: f.bool("qdd_dirty").map_err(e)?,
+            t_start: f.f64("t_start")?,
+            qdd_dirty: f.bool("qdd_dirty")?,
         };
-        let tolerance = f.f64("tolerance").map_err(e)?;
+        let tolerance = f.f64("tolerance")?;
         next.tolerance = if tolerance.is_nan() {
             None
         } else {
@@ -794,11 +793,9 @@ impl FmuModel for Plant {
         ranges().check_all(&next.vals)?;
         if f.has("run.y") {
             let mut run = next.initialize()?;
-            run.y = State(nalgebra::SVector::<f64, 25>::from(
-                f.array::<25>("run.y").map_err(e)?,
-            ));
-            run.phi_last = f.array::<3>("run.phi_last").map_err(e)?;
-            run.h_adapt = f.f64("run.h_adapt").map_err(e)?;
+            run.y = State(nalgebra::SVector::<f64, 25>::from(f.array::<25>("run.y")?));
+            run.phi_last = f.array::<3>("run.phi_last")?;
+            run.h_adapt = f.f64("run.h_adapt")?;
             next.run = Some(Box::new(run));
         }
         *self = next;
