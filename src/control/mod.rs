@@ -30,3 +30,46 @@ pub mod planner;
 pub mod predictor;
 pub mod tracker;
 pub mod trajectory;
+
+use crate::model::params::ParamError;
+use laws::LawError;
+use std::fmt;
+
+/// Why a part of the controller (the planner or the tracker) cannot be set
+/// up from its parameters: the part of [`planner::PlannerError`] and
+/// [`tracker::TrackerError`] they share.
+#[derive(Clone, Debug, PartialEq)]
+pub enum SetupError {
+    /// A robot parameter is invalid.
+    Model(ParamError),
+    /// A law's gain is invalid (name as in docs/interface.md).
+    Law(LawError),
+    /// A parameter outside its range: (name, value).
+    Param(&'static str, f64),
+}
+
+impl SetupError {
+    /// The message, for the part named `part` (`"planner"`, `"tracker"`).
+    pub(crate) fn write(&self, part: &str, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::Model(e) => write!(f, "the {part}'s robot model: {e}"),
+            Self::Law(e) => write!(f, "{part} {e}"),
+            Self::Param(n, v) => write!(
+                f,
+                "{part} parameter {n} = {} is out of range",
+                crate::fmtnum::Num(*v)
+            ),
+        }
+    }
+}
+
+impl From<LawError> for SetupError {
+    fn from(e: LawError) -> Self {
+        Self::Law(e)
+    }
+}
+impl From<ParamError> for SetupError {
+    fn from(e: ParamError) -> Self {
+        Self::Model(e)
+    }
+}

@@ -102,13 +102,13 @@ use super::attitude::{
     quat_from_rotation_vector, to_wxyz,
 };
 use super::laws::{
-    ConvergenceLaw, ExplicitTime, FiniteTime, LawError, NormForm, PredefinedTime, Proportional,
+    ConvergenceLaw, ExplicitTime, FiniteTime, NormForm, PredefinedTime, Proportional,
 };
 use super::trajectory::{TaskSample, TaskTrajectory, TrajectoryError};
+use super::SetupError;
 use crate::model::coords::align_desired;
 use crate::model::coords::{bending_from_paper, paper_jacobian};
 use crate::model::momentum::{generalized_jacobian_from, momentum_matrices};
-use crate::model::params::ParamError;
 use crate::model::{
     crba_momentum, forward_kinematics, Configuration, Data, Matrix6, Model, Params, Vector12,
 };
@@ -305,12 +305,8 @@ pub struct PlannerOutput {
 /// Why the planner has no answer.
 #[derive(Clone, Debug, PartialEq)]
 pub enum PlannerError {
-    /// A robot parameter is invalid.
-    Model(ParamError),
-    /// A planner gain is invalid (name as in docs/interface.md).
-    Law(LawError),
-    /// A planner parameter outside its range: (name, value).
-    Param(&'static str, f64),
+    /// A robot parameter, a gain or another parameter is invalid.
+    Setup(SetupError),
     /// The task cannot be built.
     Trajectory(TrajectoryError),
     /// `outputs_at`/`advance` before `init`.
@@ -326,13 +322,7 @@ pub enum PlannerError {
 impl fmt::Display for PlannerError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            Self::Model(e) => write!(f, "the planner's robot model: {e}"),
-            Self::Law(e) => write!(f, "planner {e}"),
-            Self::Param(n, v) => write!(
-                f,
-                "planner parameter {n} = {} is out of range",
-                crate::fmtnum::Num(*v)
-            ),
+            Self::Setup(e) => e.write("planner", f),
             Self::Trajectory(e) => write!(f, "planner task: {e}"),
             Self::NotInitialized => write!(f, "the planner was used before its initialization"),
             Self::Singular => write!(
@@ -347,19 +337,21 @@ impl fmt::Display for PlannerError {
 
 impl std::error::Error for PlannerError {}
 
-impl From<LawError> for PlannerError {
-    fn from(e: LawError) -> Self {
-        Self::Law(e)
+impl PlannerError {
+    /// A planner parameter outside its range: [`SetupError::Param`].
+    fn param(name: &'static str, value: f64) -> Self {
+        Self::Setup(SetupError::Param(name, value))
+    }
+}
+
+impl<E: Into<SetupError>> From<E> for PlannerError {
+    fn from(e: E) -> Self {
+        Self::Setup(e.into())
     }
 }
 impl From<TrajectoryError> for PlannerError {
     fn from(e: TrajectoryError) -> Self {
         Self::Trajectory(e)
-    }
-}
-impl From<ParamError> for PlannerError {
-    fn from(e: ParamError) -> Self {
-        Self::Model(e)
     }
 }
 
@@ -571,16 +563,16 @@ impl Planner {
         let pr = NormForm(Proportional::new(params.k)?);
         let pt = NormForm(PredefinedTime::new(params.p, params.tp)?);
         if !(params.lambda_max.is_finite() && params.lambda_max >= 0.0) {
-            return Err(PlannerError::Param("plan.lambda_max", params.lambda_max));
+            return Err(PlannerError::param("plan.lambda_max", params.lambda_max));
         }
         if !(params.eps.is_finite() && params.eps >= 0.0) {
-            return Err(PlannerError::Param("plan.eps", params.eps));
+            return Err(PlannerError::param("plan.eps", params.eps));
         }
         if !(params.h_max.is_finite() && params.h_max > 0.0) {
-            return Err(PlannerError::Param("plan.h_max", params.h_max));
+            return Err(PlannerError::param("plan.h_max", params.h_max));
         }
         if let Some(v) = params.q_start.iter().find(|v| !v.is_finite()) {
-            return Err(PlannerError::Param("plan.q_start", *v));
+            return Err(PlannerError::param("plan.q_start", *v));
         }
         let law = match params.method {
             PlanMethod::ExplicitTime => Law::Explicit(et),
@@ -866,13 +858,13 @@ impl Planner {
     /// On error the state is unchanged.
     pub fn advance(&mut self, t: f64, h: f64, measured: &Pose) -> Result<(), PlannerError> {
         if !(h > 0.0 && h.is_finite()) {
-            return Err(PlannerError::Param("step size", h));
+            return Err(PlannerError::param("step size", h));
         }
         let (mut st, inputs, traj) = self.state.ok_or(PlannerError::NotInitialized)?;
         let fb = self.params.feedback == Feedback::Measured;
         let needed = (h / self.params.h_max - 1e-9).ceil().max(1.0);
         if needed.is_nan() || needed > MAX_INTERNAL_STEPS as f64 {
-            return Err(PlannerError::Param(
+            return Err(PlannerError::param(
                 "plan.h_max (internal steps per communication step)",
                 needed,
             ));

@@ -108,11 +108,10 @@
 //! The evaluation allocates nothing (the model's preallocated [`Data`]).
 
 use super::laws::{
-    sat, Elementwise, ExplicitTime, FiniteTimePower, LawError, PredefinedTime, Proportional,
-    SlidingSurface,
+    sat, Elementwise, ExplicitTime, FiniteTimePower, PredefinedTime, Proportional, SlidingSurface,
 };
+use super::SetupError;
 use crate::model::coords::{align_desired, bending_from_paper, paper_accel_bias, paper_jacobian};
-use crate::model::params::ParamError;
 use crate::model::{
     compute_all, reduced_dynamics, Configuration, Data, Matrix6, Model, Params, Vector12,
 };
@@ -284,12 +283,8 @@ pub struct TrackerOutput {
 /// Why the tracker has no answer.
 #[derive(Clone, Debug, PartialEq)]
 pub enum TrackerError {
-    /// A robot parameter is invalid.
-    Model(ParamError),
-    /// A gain is invalid.
-    Law(LawError),
-    /// A parameter outside its range: (name, value).
-    Param(&'static str, f64),
+    /// A robot parameter, a gain or another parameter is invalid.
+    Setup(SetupError),
     /// The measured state gives no dynamics (non-finite or singular mass matrix).
     Dynamics,
     /// The command is not finite.
@@ -299,13 +294,7 @@ pub enum TrackerError {
 impl fmt::Display for TrackerError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            Self::Model(e) => write!(f, "the tracker's robot model: {e}"),
-            Self::Law(e) => write!(f, "tracker {e}"),
-            Self::Param(n, v) => write!(
-                f,
-                "tracker parameter {n} = {} is out of range",
-                crate::fmtnum::Num(*v)
-            ),
+            Self::Setup(e) => e.write("tracker", f),
             Self::Dynamics => write!(
                 f,
                 "the measured state gives the tracker no dynamics (its mass matrix is singular or not finite)"
@@ -317,14 +306,9 @@ impl fmt::Display for TrackerError {
 
 impl std::error::Error for TrackerError {}
 
-impl From<LawError> for TrackerError {
-    fn from(e: LawError) -> Self {
-        Self::Law(e)
-    }
-}
-impl From<ParamError> for TrackerError {
-    fn from(e: ParamError) -> Self {
-        Self::Model(e)
+impl<E: Into<SetupError>> From<E> for TrackerError {
+    fn from(e: E) -> Self {
+        Self::Setup(e.into())
     }
 }
 
@@ -420,7 +404,7 @@ impl Tracker {
             ),
         ] {
             if !(v.is_finite() && ok) {
-                return Err(TrackerError::Param(name, v));
+                return Err(SetupError::Param(name, v).into());
             }
         }
         let law = match params.method {
