@@ -5,10 +5,11 @@ mod common_control;
 
 use common_control::*;
 use nalgebra::Vector6;
+use spacerobot::control::laws::registry::{LawRow, PLANNING_LAWS};
 use spacerobot::control::laws::{ExplicitTime, FiniteTime, PredefinedTime, RadialLaw};
 use spacerobot::control::planner::{
-    dls_damping, dls_gain, dls_gain_bound, dls_solve, dls_solve_fast, Feedback, PlanMethod,
-    Planner, PlannerParams, TaskParams, STATE_LEN,
+    dls_damping, dls_gain, dls_gain_bound, dls_solve, dls_solve_fast, Feedback, Planner,
+    PlannerParams, TaskParams, STATE_LEN,
 };
 use spacerobot::model::{Matrix6, Params};
 
@@ -57,7 +58,7 @@ fn dls_damping_closed_form() {
 fn sweep(name: &str, config: impl Fn(f64) -> Vector6<f64>, a: f64, b: f64, eps: f64) {
     let task = TaskParams::default();
     let eval_with = |n: usize, eps: f64, report: bool| {
-        let mut pl = planner(PlanMethod::ExplicitTime, Feedback::Model, eps);
+        let mut pl = planner(plan_law("explicit_time"), Feedback::Model, eps);
         if !report {
             pl = Planner::new(
                 PlannerParams {
@@ -160,7 +161,7 @@ fn dls_bounded_and_continuous_through_equal_joints() {
 
 #[test]
 fn explicit_time_closed_form_with_own_model() {
-    let mut pl = planner(PlanMethod::ExplicitTime, Feedback::Model, 1e-4);
+    let mut pl = planner(plan_law("explicit_time"), Feedback::Model, 1e-4);
     let start = pl.forward_pose(&base0(), &Vector6::repeat(0.8));
     pl.init_with_poses(
         &base0(),
@@ -208,7 +209,12 @@ fn table2_methods() {
     let mut rows = Vec::new();
     for q0 in [0.8, 0.83] {
         for m in [1, 2, 3, 4, 5] {
-            let run = plan_table2(PlanMethod::from_index(m).unwrap(), 0.01, q0, 15.0);
+            let run = plan_table2(
+                LawRow::with_value(PLANNING_LAWS, m).unwrap(),
+                0.01,
+                q0,
+                15.0,
+            );
             let l = *run.last();
             let (ts, smin) = run.sigma_min();
             let peak = run.peak_joint_speed();
@@ -224,7 +230,7 @@ fn table2_methods() {
         }
     }
     for q0 in [0.8, 0.83] {
-        let get = |m: i64| rows.iter().find(|r| r.0 == q0 && r.1 == m).unwrap();
+        let get = |m: i32| rows.iter().find(|r| r.0 == q0 && r.1 == m).unwrap();
         let (et, ft, pt, dls) = (get(1), get(2), get(5), get(4));
         // the explicit-time planner's joint speeds are the lowest of the
         // finite-time-type planners (paper Fig. 10; docs/model.md section 6)
@@ -253,10 +259,20 @@ fn table2_methods() {
         // 1 - p = 0.7, finite-time 2 alpha - 1 = 0.4); each residual is its
         // own floor within 3x.
         let p = PlannerParams::default();
-        let floors: [(i64, Box<dyn RadialLaw>); 3] = [
-            (1, Box::new(ExplicitTime::new(p.ec, p.m, p.tp).unwrap())),
-            (2, Box::new(FiniteTime::new(p.c, p.alpha).unwrap())),
-            (5, Box::new(PredefinedTime::new(p.p, p.tp).unwrap())),
+        let g = |name: &str| p.gains.get(name);
+        let floors: [(i32, Box<dyn RadialLaw>); 3] = [
+            (
+                1,
+                Box::new(ExplicitTime::new(g("plan.ec"), g("plan.m"), g("plan.Tp")).unwrap()),
+            ),
+            (
+                2,
+                Box::new(FiniteTime::new(g("plan.c"), g("plan.alpha")).unwrap()),
+            ),
+            (
+                5,
+                Box::new(PredefinedTime::new(g("plan.p"), g("plan.Tp")).unwrap()),
+            ),
         ];
         for (m, law) in &floors {
             let a = two_cycle_amplitude(law.as_ref(), p.h_max);
@@ -287,7 +303,7 @@ fn two_cycle_amplitude(law: &dyn RadialLaw, h: f64) -> f64 {
 
 #[test]
 fn state_roundtrip_and_clone() {
-    let mut pl = planner(PlanMethod::ExplicitTime, Feedback::Measured, 0.01);
+    let mut pl = planner(plan_law("explicit_time"), Feedback::Measured, 0.01);
     let mut st = vec![0.0; STATE_LEN];
     pl.save_state(&mut st).unwrap();
     assert_eq!(st[0], 0.0);
@@ -316,20 +332,20 @@ fn state_roundtrip_and_clone() {
     let mut bad = saved.clone();
     bad[3] = f64::NAN;
     assert!(other.load_state(&bad).is_err());
-    assert!(Planner::new(
-        PlannerParams {
-            m: 0.6,
-            ..PlannerParams::default()
-        },
-        Params::default()
-    )
-    .is_err());
+    let mut params = PlannerParams::default();
+    assert!(params.gains.set("plan.m", 0.6));
+    assert_eq!(
+        Planner::new(params, Params::default())
+            .unwrap_err()
+            .to_string(),
+        "planner gain m = 0.6 is out of range: expected 0 < m < 1/2"
+    );
 }
 
 #[test]
 fn advance_splits_into_internal_steps() {
     // one 10 ms step equals ten 1 ms steps (feedback 0)
-    let mut a = planner(PlanMethod::ExplicitTime, Feedback::Model, 0.01);
+    let mut a = planner(plan_law("explicit_time"), Feedback::Model, 0.01);
     a.init(&base0(), &Vector6::repeat(0.83), &TaskParams::default())
         .unwrap();
     let mut b = a.clone();
@@ -386,11 +402,11 @@ fn fast_dls_equals_svd_dls() {
 #[test]
 fn fast_dls_planner_run_equals_svd_run() {
     // the Table 2 task, 15 s: the FMU's path against the SVD at every step
-    let svd = plan_table2(PlanMethod::ExplicitTime, 0.01, 0.83, 15.0);
+    let svd = plan_table2(plan_law("explicit_time"), 0.01, 0.83, 15.0);
     let mut pl = Planner::new(
         PlannerParams {
             report_sigma_min: false,
-            ..planner(PlanMethod::ExplicitTime, Feedback::Model, 0.01)
+            ..planner(plan_law("explicit_time"), Feedback::Model, 0.01)
                 .params()
                 .clone()
         },

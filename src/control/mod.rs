@@ -9,7 +9,9 @@
 //! * [`laws`]: convergence laws sharing [`laws::RadialLaw`] /
 //!   [`laws::ConvergenceLaw`]: explicit-time (Lemma 1, eq. 56),
 //!   predefined-time, finite-time, proportional, and the sliding surfaces of
-//!   the tracking controllers (eqs. 63-65, docs/model.md section 7).
+//!   the tracking controllers (eqs. 63-65, docs/model.md section 7);
+//!   [`laws::registry`]: the planning and tracking laws the interface offers,
+//!   one row each (name, value, gains, how to build it).
 //! * [`trajectory`]: the task: straight-line position and fixed-axis rotation
 //!   with trapezoidal velocity profiles.
 //!
@@ -22,7 +24,7 @@
 //!   eqs. 63-65, 72) and the comparators of Section 7.2.
 //!
 //! The planner and the tracker use the robot model ([`crate::model`]); the
-//! other modules do not.
+//! other modules do not. Both report invalid parameters as a [`SetupError`].
 
 pub mod attitude;
 pub mod laws;

@@ -30,7 +30,8 @@
 //! Section 7.1) or the measured one (`plan.feedback = 1`, Section 7.3). `J`
 //! always comes from the planner's own model.
 //!
-//! Laws (`plan.method`), all vector-norm forms ([`NormForm`]):
+//! Laws (`plan.method`, the rows of [`PLANNING_LAWS`]), all vector-norm
+//! forms ([`super::laws::NormForm`]):
 //!
 //! | method | law(e) | parameters |
 //! |---|---|---|
@@ -101,8 +102,8 @@ use super::attitude::{
     attitude_error_angle, pose_error, pose_error_jacobian, positive_w, quat_from_rotation_matrix,
     quat_from_rotation_vector, to_wxyz,
 };
-use super::laws::{
-    ConvergenceLaw, ExplicitTime, FiniteTime, NormForm, PredefinedTime, Proportional,
+use super::laws::registry::{
+    build_planning, Gains, PlanLaw, PlanningLaw, DEFAULT_PLANNING, PLANNING_LAWS,
 };
 use super::trajectory::{TaskSample, TaskTrajectory, TrajectoryError};
 use super::SetupError;
@@ -115,6 +116,7 @@ use crate::model::{
 use nalgebra::{Cholesky, Matrix3, Quaternion, UnitQuaternion, Vector3, Vector6, SVD};
 use std::f64::consts::PI;
 use std::fmt;
+use std::sync::Arc;
 
 /// Most internal Euler steps one `advance` may take (a longer step is an error).
 pub const MAX_INTERNAL_STEPS: u64 = 1_000_000;
@@ -122,51 +124,26 @@ pub const MAX_INTERNAL_STEPS: u64 = 1_000_000;
 /// Number of `f64`s of the planner's serialized state (module doc).
 pub const STATE_LEN: usize = 1 + 6 + 3 + 4 + 3 + 4 + 3 + 4 + 3;
 
-/// Planner law (`plan.method`).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum PlanMethod {
-    /// 1: explicit-time (eq. 56, the paper's method).
-    ExplicitTime = 1,
-    /// 2: finite-time (ref. 26, reconstructed form).
-    FiniteTime = 2,
-    /// 3: proportional `-K e`.
-    Proportional = 3,
-    /// 4: DLS only, feed-forward without pose feedback (eq. 74).
-    DlsOnly = 4,
-    /// 5: predefined-time (ref. 24).
-    PredefinedTime = 5,
-}
-
-impl PlanMethod {
-    /// From the interface integer `plan.method`.
-    pub fn from_index(i: i64) -> Option<Self> {
-        Some(match i {
-            1 => Self::ExplicitTime,
-            2 => Self::FiniteTime,
-            3 => Self::Proportional,
-            4 => Self::DlsOnly,
-            5 => Self::PredefinedTime,
-            _ => return None,
-        })
-    }
-}
+/// Planner law (`plan.method`): a row of the registry's
+/// [`PLANNING_LAWS`] ([`super::laws::registry::planning_law`] finds one by name).
+pub type PlanMethod = &'static PlanLaw;
 
 /// Where the pose in the pose error comes from (`plan.feedback`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Feedback {
-    /// 0: the planner's own kinematic model (Section 7.1).
+    /// false: the planner's own kinematic model (Section 7.1).
     Model = 0,
-    /// 1: the measured end-effector pose (Section 7.3).
+    /// true: the measured end-effector pose (Section 7.3).
     Measured = 1,
 }
 
-impl Feedback {
-    /// From the interface integer `plan.feedback`.
-    pub fn from_index(i: i64) -> Option<Self> {
-        match i {
-            0 => Some(Self::Model),
-            1 => Some(Self::Measured),
-            _ => None,
+impl From<bool> for Feedback {
+    /// From the interface's Boolean `plan.feedback`.
+    fn from(measured: bool) -> Self {
+        if measured {
+            Self::Measured
+        } else {
+            Self::Model
         }
     }
 }
@@ -174,24 +151,14 @@ impl Feedback {
 /// Planner parameters (docs/interface.md names and defaults in the field docs).
 #[derive(Clone, Debug, PartialEq)]
 pub struct PlannerParams {
-    /// `plan.method` (default 1, explicit-time).
+    /// `plan.method` (default explicit-time).
     pub method: PlanMethod,
-    /// `plan.feedback` (default 1, measured pose).
+    /// `plan.feedback` (default true, measured pose).
     pub feedback: Feedback,
-    /// `plan.Tp` (5 s): explicit-time and predefined-time horizon.
-    pub tp: f64,
-    /// `plan.m` (0.25): explicit-time exponent, `0 < m < 1/2`.
-    pub m: f64,
-    /// `plan.ec` (3): explicit-time error bound `e_c`.
-    pub ec: f64,
-    /// `plan.K` (3 1/s): proportional gain.
-    pub k: f64,
-    /// `plan.c` (0.2): finite-time gain.
-    pub c: f64,
-    /// `plan.alpha` (0.7): finite-time exponent, `1/2 < alpha < 1`.
-    pub alpha: f64,
-    /// `plan.p` (0.3): predefined-time exponent, `0 < p < 1`.
-    pub p: f64,
+    /// The gains of every planning law (`plan.Tp`, `plan.m`, ...; names,
+    /// defaults and ranges in [`PLANNING_LAWS`]), each validated whatever
+    /// the method.
+    pub gains: Gains,
     /// `plan.lambda_max` (0.01): largest DLS damping.
     pub lambda_max: f64,
     /// `plan.eps` (0.01): singular-value threshold of the damping (0: none).
@@ -212,15 +179,9 @@ pub struct PlannerParams {
 impl Default for PlannerParams {
     fn default() -> Self {
         Self {
-            method: PlanMethod::ExplicitTime,
+            method: DEFAULT_PLANNING,
             feedback: Feedback::Measured,
-            tp: 5.0,
-            m: 0.25,
-            ec: 3.0,
-            k: 3.0,
-            c: 0.2,
-            alpha: 0.7,
-            p: 0.3,
+            gains: Gains::defaults(PLANNING_LAWS),
             lambda_max: 0.01,
             eps: 0.01,
             h_max: 1e-3,
@@ -452,29 +413,6 @@ pub fn dls_solve_fast(
     (x, Some(s))
 }
 
-/// The selected law as a vector field `e -> e_dot`.
-#[derive(Clone, Copy, Debug, PartialEq)]
-enum Law {
-    Explicit(NormForm<ExplicitTime>),
-    Finite(NormForm<FiniteTime>),
-    Prop(NormForm<Proportional>),
-    None,
-    Predefined(NormForm<PredefinedTime>),
-}
-
-impl Law {
-    #[inline]
-    fn rate(&self, e: &Vector6<f64>) -> Vector6<f64> {
-        match self {
-            Law::Explicit(l) => l.rate(e),
-            Law::Finite(l) => l.rate(e),
-            Law::Prop(l) => l.rate(e),
-            Law::None => Vector6::zeros(),
-            Law::Predefined(l) => l.rate(e),
-        }
-    }
-}
-
 /// The planner's integrated state.
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct PlanState {
@@ -542,7 +480,8 @@ pub struct Planner {
     params: PlannerParams,
     model: Model,
     data: Data,
-    law: Law,
+    /// The chosen law as a vector field `e -> e_dot`; `None`: zero (DLS only).
+    law: Option<Arc<dyn PlanningLaw>>,
     state: Option<(PlanState, TaskInputs, TaskTrajectory)>,
     /// The last two evaluations, keyed by (state, time, pose fed back): a
     /// communication step evaluates the same point in `outputs_at` and in
@@ -558,10 +497,7 @@ impl Planner {
     /// Validates the parameters (every gain, whatever the method) and builds
     /// the planner's robot model.
     pub fn new(params: PlannerParams, model_params: Params) -> Result<Self, PlannerError> {
-        let et = NormForm(ExplicitTime::new(params.ec, params.m, params.tp)?);
-        let ft = NormForm(FiniteTime::new(params.c, params.alpha)?);
-        let pr = NormForm(Proportional::new(params.k)?);
-        let pt = NormForm(PredefinedTime::new(params.p, params.tp)?);
+        let law = build_planning(params.method, &params.gains)?;
         if !(params.lambda_max.is_finite() && params.lambda_max >= 0.0) {
             return Err(PlannerError::param("plan.lambda_max", params.lambda_max));
         }
@@ -574,13 +510,6 @@ impl Planner {
         if let Some(v) = params.q_start.iter().find(|v| !v.is_finite()) {
             return Err(PlannerError::param("plan.q_start", *v));
         }
-        let law = match params.method {
-            PlanMethod::ExplicitTime => Law::Explicit(et),
-            PlanMethod::FiniteTime => Law::Finite(ft),
-            PlanMethod::Proportional => Law::Prop(pr),
-            PlanMethod::DlsOnly => Law::None,
-            PlanMethod::PredefinedTime => Law::Predefined(pt),
-        };
         let model = Model::new(model_params)?;
         let data = Data::new(&model);
         Ok(Self {
@@ -778,7 +707,11 @@ impl Planner {
             sample.v.x, sample.v.y, sample.v.z, sample.w.x, sample.w.y, sample.w.z,
         );
         // xi = -J_e V_ed (C = 0), rhs = law(e) - xi
-        let rhs = self.law.rate(&e) + je * vd;
+        let rate = match &self.law {
+            Some(law) => law.rate(&e),
+            None => Vector6::zeros(),
+        };
+        let rhs = rate + je * vd;
         let (lambda_max, eps) = (self.params.lambda_max, self.params.eps);
         let (qd, sigma_min) = if self.params.report_sigma_min {
             dls_solve(&j, &rhs, lambda_max, eps)

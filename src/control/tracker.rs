@@ -16,7 +16,8 @@
 //!
 //! # Laws (elementwise, `sig(x)^a = |x|^a sign(x)`, `|e|_d = max(|e|, delta)`)
 //!
-//! `e = q - q_d`, `de = qdot - qdot_d`, and every law gives `u = B_q + A_q v`:
+//! `e = q - q_d`, `de = qdot - qdot_d`, and every law (a row of
+//! [`TRACKING_LAWS`]) gives `u = B_q + A_q v`:
 //!
 //! | `ctrl.method` | surface `s` | `v` |
 //! |---|---|---|
@@ -107,9 +108,10 @@
 //!
 //! The evaluation allocates nothing (the model's preallocated [`Data`]).
 
-use super::laws::{
-    sat, Elementwise, ExplicitTime, FiniteTimePower, PredefinedTime, Proportional, SlidingSurface,
+use super::laws::registry::{
+    build_tracking, Gains, TrackLaw, TrackingLaw, DEFAULT_TRACKING, TRACKING_LAWS,
 };
+use super::laws::sat;
 use super::SetupError;
 use crate::model::coords::{align_desired, bending_from_paper, paper_accel_bias, paper_jacobian};
 use crate::model::{
@@ -118,61 +120,23 @@ use crate::model::{
 use nalgebra::{UnitQuaternion, Vector3, Vector6};
 use std::f64::consts::PI;
 use std::fmt;
+use std::sync::Arc;
 
-/// Tracking law (`ctrl.method`).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum TrackMethod {
-    /// 0: off, `u = 0`.
-    Off = 0,
-    /// 1: explicit-time SMC (eqs. 63-65, 72).
-    ExplicitTime = 1,
-    /// 2: predefined-time SMC.
-    PredefinedTime = 2,
-    /// 3: finite-time SMC.
-    FiniteTime = 3,
-    /// 4: conventional SMC (linear surface).
-    Conventional = 4,
-}
-
-impl TrackMethod {
-    /// From the interface integer `ctrl.method`.
-    pub fn from_index(i: i64) -> Option<Self> {
-        Some(match i {
-            0 => Self::Off,
-            1 => Self::ExplicitTime,
-            2 => Self::PredefinedTime,
-            3 => Self::FiniteTime,
-            4 => Self::Conventional,
-            _ => return None,
-        })
-    }
-}
+/// Tracking law (`ctrl.method`): a row of the registry's
+/// [`TRACKING_LAWS`] ([`super::laws::registry::tracking_law`] finds one by name).
+pub type TrackMethod = &'static TrackLaw;
 
 /// Tracker parameters (docs/interface.md names and defaults in the field docs).
 #[derive(Clone, Debug, PartialEq)]
 pub struct TrackerParams {
-    /// `ctrl.method` (1).
+    /// `ctrl.method` (default explicit-time).
     pub method: TrackMethod,
     /// `ctrl.zoh_comp` (true): the held-step correction (module doc).
     pub zoh_comp: bool,
-    /// `ctrl.Tc` (2.5 s).
-    pub tc: f64,
-    /// `ctrl.m` (0.3), `0 < m < 1/2`.
-    pub m: f64,
-    /// `ctrl.esc` (0.05 rad): surface error bound `e_sc`.
-    pub esc: f64,
-    /// `ctrl.sc` (1 rad/s): reaching-law bound `s_c`.
-    pub sc: f64,
-    /// `ctrl.p` (0.3): predefined-time exponent.
-    pub p: f64,
-    /// `ctrl.beta` (1): finite-time surface gain.
-    pub beta: f64,
-    /// `ctrl.g` (0.5): finite-time exponent.
-    pub g: f64,
-    /// `ctrl.rho` (2): finite-time reaching gain.
-    pub rho: f64,
-    /// `ctrl.lambda` (2 1/s): conventional surface slope.
-    pub lambda: f64,
+    /// The gains of every tracking law (`ctrl.Tc`, `ctrl.m`, ...; names,
+    /// defaults and ranges in [`TRACKING_LAWS`]), each validated whatever
+    /// the method.
+    pub gains: Gains,
     /// `ctrl.k` (45 rad/s^2): robust gain (0 = no robust term).
     pub k: f64,
     /// `ctrl.phi` (0.05 rad/s): boundary layer.
@@ -196,17 +160,9 @@ pub struct TrackerParams {
 impl Default for TrackerParams {
     fn default() -> Self {
         Self {
-            method: TrackMethod::ExplicitTime,
+            method: DEFAULT_TRACKING,
             zoh_comp: true,
-            tc: 2.5,
-            m: 0.3,
-            esc: 0.05,
-            sc: 1.0,
-            p: 0.3,
-            beta: 1.0,
-            g: 0.5,
-            rho: 2.0,
-            lambda: 2.0,
+            gains: Gains::defaults(TRACKING_LAWS),
             k: 45.0,
             phi: 0.05,
             delta: 1e-6,
@@ -312,45 +268,6 @@ impl<E: Into<SetupError>> From<E> for TrackerError {
     }
 }
 
-#[derive(Clone, Copy, Debug, PartialEq)]
-enum Law {
-    Off,
-    Explicit(SlidingSurface<ExplicitTime>, Elementwise<ExplicitTime>),
-    Predefined(SlidingSurface<PredefinedTime>, Elementwise<PredefinedTime>),
-    Finite(
-        SlidingSurface<FiniteTimePower>,
-        Elementwise<FiniteTimePower>,
-    ),
-    Conventional(SlidingSurface<Proportional>),
-}
-
-impl Law {
-    /// `(s, Phi'(e) de + reaching(s))`: the surface and what is subtracted
-    /// from `qdd_d` besides the robust term.
-    #[inline]
-    fn terms(&self, e: &Vector6<f64>, de: &Vector6<f64>) -> (Vector6<f64>, Vector6<f64>) {
-        match self {
-            Law::Off => (Vector6::zeros(), Vector6::zeros()),
-            Law::Explicit(sf, r) => {
-                let s = sf.surface(e, de);
-                (s, sf.phi_rate(e, de) + r.value(&s))
-            }
-            Law::Predefined(sf, r) => {
-                let s = sf.surface(e, de);
-                (s, sf.phi_rate(e, de) + r.value(&s))
-            }
-            Law::Finite(sf, r) => {
-                let s = sf.surface(e, de);
-                (s, sf.phi_rate(e, de) + r.value(&s))
-            }
-            Law::Conventional(sf) => {
-                let s = sf.surface(e, de);
-                (s, sf.phi_rate(e, de))
-            }
-        }
-    }
-}
-
 /// Wraps an angle to `(-pi, pi]`.
 #[inline]
 fn wrap(a: f64) -> f64 {
@@ -371,26 +288,40 @@ pub fn straight_weight(theta: f64, lo: f64, hi: f64) -> f64 {
     }
 }
 
+/// `(A_x, B_x, J_x, b)` at a measured state: the reduced model in bending
+/// coordinates, `dx/dq` and `xdd - J_x qdd`.
+fn bending_model(
+    model: &Model,
+    data: &mut Data,
+    q: &Vector6<f64>,
+    qd: &Vector6<f64>,
+    base: &BaseState,
+) -> Result<(Matrix6, Vector6<f64>, Matrix6, Vector6<f64>), TrackerError> {
+    let jx = paper_jacobian(q);
+    let cfg = Configuration::new(base.r, base.q, bending_from_paper(q));
+    let mut nu = Vector12::zeros();
+    nu.fixed_rows_mut::<3>(0).copy_from(&base.v);
+    nu.fixed_rows_mut::<3>(3).copy_from(&base.w);
+    nu.fixed_rows_mut::<6>(6).copy_from(&(jx * qd));
+    compute_all(model, data, &cfg, &nu);
+    let (ax, bx) = reduced_dynamics(model, data, &cfg).map_err(|_| TrackerError::Dynamics)?;
+    Ok((ax, bx, jx, paper_accel_bias(q, qd)))
+}
+
 /// The tracking controller (module doc).
 #[derive(Clone, Debug)]
 pub struct Tracker {
     params: TrackerParams,
     model: Model,
     data: Data,
-    law: Law,
+    /// The chosen law; `None`: off (no torque).
+    law: Option<Arc<dyn TrackingLaw>>,
 }
 
 impl Tracker {
     /// Validates every gain (whatever the method) and builds the model.
     pub fn new(params: TrackerParams, model_params: Params) -> Result<Self, TrackerError> {
-        let d = params.delta;
-        let et = SlidingSurface::new(ExplicitTime::new(params.esc, params.m, params.tc)?, d)?;
-        let etr = Elementwise(ExplicitTime::new(params.sc, params.m, params.tc)?);
-        let pt = SlidingSurface::new(PredefinedTime::new(params.p, params.tc)?, d)?;
-        let ptr = Elementwise(PredefinedTime::new(params.p, params.tc)?);
-        let ft = SlidingSurface::new(FiniteTimePower::new(params.beta, params.g)?, d)?;
-        let ftr = Elementwise(FiniteTimePower::new(params.rho, params.g)?);
-        let cv = SlidingSurface::new(Proportional::new(params.lambda)?, d)?;
+        let law = build_tracking(params.method, &params.gains, params.delta)?;
         for (name, v, ok) in [
             ("ctrl.k", params.k, params.k >= 0.0),
             ("ctrl.phi", params.phi, params.phi > 0.0),
@@ -407,13 +338,6 @@ impl Tracker {
                 return Err(SetupError::Param(name, v).into());
             }
         }
-        let law = match params.method {
-            TrackMethod::Off => Law::Off,
-            TrackMethod::ExplicitTime => Law::Explicit(et, etr),
-            TrackMethod::PredefinedTime => Law::Predefined(pt, ptr),
-            TrackMethod::FiniteTime => Law::Finite(ft, ftr),
-            TrackMethod::Conventional => Law::Conventional(cv),
-        };
         let model = Model::new(model_params)?;
         let data = Data::new(&model);
         Ok(Self {
@@ -429,26 +353,6 @@ impl Tracker {
         &self.params
     }
 
-    /// `(A_x, B_x, J_x, b)` at a measured state: the reduced model in bending
-    /// coordinates, `dx/dq` and `xdd - J_x qdd`.
-    fn bending_model(
-        &mut self,
-        q: &Vector6<f64>,
-        qd: &Vector6<f64>,
-        base: &BaseState,
-    ) -> Result<(Matrix6, Vector6<f64>, Matrix6, Vector6<f64>), TrackerError> {
-        let jx = paper_jacobian(q);
-        let cfg = Configuration::new(base.r, base.q, bending_from_paper(q));
-        let mut nu = Vector12::zeros();
-        nu.fixed_rows_mut::<3>(0).copy_from(&base.v);
-        nu.fixed_rows_mut::<3>(3).copy_from(&base.w);
-        nu.fixed_rows_mut::<6>(6).copy_from(&(jx * qd));
-        compute_all(&self.model, &mut self.data, &cfg, &nu);
-        let (ax, bx) =
-            reduced_dynamics(&self.model, &self.data, &cfg).map_err(|_| TrackerError::Dynamics)?;
-        Ok((ax, bx, jx, paper_accel_bias(q, qd)))
-    }
-
     /// `(A_q, B_q)` of eq. 55 in paper coordinates at a measured state.
     pub fn joint_space_model(
         &mut self,
@@ -456,7 +360,7 @@ impl Tracker {
         qd: &Vector6<f64>,
         base: &BaseState,
     ) -> Result<(Matrix6, Vector6<f64>), TrackerError> {
-        let (ax, bx, jx, b) = self.bending_model(q, qd, base)?;
+        let (ax, bx, jx, b) = bending_model(&self.model, &mut self.data, q, qd, base)?;
         Ok((jx.transpose() * ax * jx, jx.transpose() * (ax * b + bx)))
     }
 
@@ -499,7 +403,8 @@ impl Tracker {
             None => (*qd, qd_d),
         };
         let de = qd_law - qd_d_law;
-        if self.params.method == TrackMethod::Off {
+        let Some(law) = self.law.as_deref() else {
+            // off: no torque at all
             return Ok(TrackerOutput {
                 u: Vector6::zeros(),
                 s: Vector6::zeros(),
@@ -508,11 +413,11 @@ impl Tracker {
                 u_ff: Vector6::zeros(),
                 feedback: Vector6::zeros(),
             });
-        }
-        let (ax, bx, jx, b) = self.bending_model(q, qd, base)?;
+        };
+        let (ax, bx, jx, b) = bending_model(&self.model, &mut self.data, q, qd, base)?;
         let p = &self.params;
         // the paper's law in (phi, theta): commanded qdd = v_q
-        let (s_q, terms_q) = self.law.terms(&e, &de);
+        let (s_q, terms_q) = law.terms(&e, &de);
         let v_q = qdd_d - terms_q - sat(&s_q, p.phi) * p.k;
         // as a bending-coordinate acceleration
         let mut xdd = jx * v_q + b;
@@ -532,7 +437,7 @@ impl Tracker {
                 }
                 None => jx * qd - jxd * qd_d,
             };
-            let (s_x, terms_x) = self.law.terms(&e_x, &de_x);
+            let (s_x, terms_x) = law.terms(&e_x, &de_x);
             let v_x = xdd_d - terms_x - sat(&s_x, p.phi) * p.k;
             for i in 0..3 {
                 for j in [2 * i, 2 * i + 1] {

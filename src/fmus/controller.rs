@@ -10,13 +10,12 @@ use super::vars::{
     declare_vrs, discrete_accessors, enumeration, has_causality, take_initial_outputs, Range,
     Ranges, Table, Values, U,
 };
+use crate::control::laws::registry::{Gains, LawRow, PLANNING_LAWS, TRACKING_LAWS};
 use crate::control::planner::{
-    Feedback, PlanMethod, Planner, PlannerOutput, PlannerParams, Pose, TaskParams, STATE_LEN,
+    Feedback, Planner, PlannerOutput, PlannerParams, Pose, TaskParams, STATE_LEN,
 };
 use crate::control::predictor::{Measured, Predictor};
-use crate::control::tracker::{
-    BaseState, Previous, TrackMethod, Tracker, TrackerOutput, TrackerParams,
-};
+use crate::control::tracker::{BaseState, Previous, Tracker, TrackerOutput, TrackerParams};
 use crate::fmi::fields::{FieldWriter, Fields};
 use crate::fmi::{FmuModel, ModelError, ModelLog, ModelResult};
 use crate::fmtnum::{Num, Nums};
@@ -132,35 +131,15 @@ declare_vrs! {
             pp.q_start.as_slice(),
             "Joint angles the desired task starts from (the paper's expected initial state)",
         );
-        plan_method = t.enum_param("plan.method", &plan_method_type(), "explicit_time", "Planner law: 1 explicit-time, 2 finite-time, 3 proportional, 4 DLS only, 5 predefined-time");
+        plan_method = t.enum_param(
+            "plan.method",
+            &law_type("PlanMethod", "Planner law", PLANNING_LAWS),
+            pp.method.name,
+            &law_choice("Planner law", PLANNING_LAWS),
+        );
         plan_feedback = t.bool_param("plan.feedback", true, "Pose feedback: false the planner's own kinematic model (Section 7.1), true the measured end-effector pose (Section 7.3)");
-        plan_tp = t.within(Range::POSITIVE).real_param(
-            "plan.Tp",
-            U("s"),
-            pp.tp,
-            "Explicit-time / predefined-time planning horizon T_p",
-        );
-        plan_m = t.within(Range::open(0.0, 0.5)).real_param(
-            "plan.m",
-            U(""),
-            pp.m,
-            "Explicit-time exponent m, 0 < m < 1/2",
-        );
-        plan_ec = t.within(Range::POSITIVE).real_param("plan.ec", U(""), pp.ec, "Explicit-time error bound e_c");
-        plan_k = t.within(Range::NON_NEGATIVE).real_param("plan.K", U(""), pp.k, "Proportional planner gain K (1/s)");
-        plan_c = t.within(Range::POSITIVE).real_param("plan.c", U(""), pp.c, "Finite-time planner gain c");
-        plan_alpha = t.within(Range::open(0.5, 1.0)).real_param(
-            "plan.alpha",
-            U(""),
-            pp.alpha,
-            "Finite-time planner exponent alpha, 1/2 < alpha < 1",
-        );
-        plan_p = t.within(Range::open(0.0, 1.0)).real_param(
-            "plan.p",
-            U(""),
-            pp.p,
-            "Predefined-time planner exponent p, 0 < p < 1",
-        );
+        /// The gains of every planning law ([`PLANNING_LAWS`]), in [`Gains::iter`] order.
+        plan_gains = declare_gains(t, &pp.gains);
         plan_lambda_max = t.within(Range::NON_NEGATIVE).real_param(
             "plan.lambda_max",
             U(""),
@@ -179,43 +158,16 @@ declare_vrs! {
             pp.h_max,
             "Largest internal explicit Euler step of the planner's own model",
         );
-        ctrl_method = t.enum_param("ctrl.method", &track_method_type(), "explicit_time", "Tracking law: 0 off, 1 explicit-time SMC, 2 predefined-time SMC, 3 finite-time SMC, 4 conventional SMC");
+        ctrl_method = t.enum_param(
+            "ctrl.method",
+            &law_type("TrackMethod", "Tracking law", TRACKING_LAWS),
+            cp.method.name,
+            &law_choice("Tracking law", TRACKING_LAWS),
+        );
         zoh_comp = t.bool_param("ctrl.zoh_comp", true, "Held-step correction for an accurately integrated plant: add the spring change expected over the held sample period, K (Ts/2) thetadot, to the bending torques, with thetadot and the law's rate error taken as means over the previous period, (q_k - q_{k-1})/Ts (sampled rates at the first sample); false for the paper's Euler scheme");
         ts = t.within(Range::POSITIVE).real_param("ctrl.Ts", U("s"), 1e-3, "Sample period: the controller samples its inputs and computes its outputs at t0 + k Ts only (a communication point within 1e-9 Ts of one counts as it) and holds them in between");
-        ctrl_tc = t.within(Range::POSITIVE).real_param(
-            "ctrl.Tc",
-            U("s"),
-            cp.tc,
-            "Explicit-time / predefined-time tracking horizon T_c",
-        );
-        ctrl_m = t.within(Range::open(0.0, 0.5)).real_param(
-            "ctrl.m",
-            U(""),
-            cp.m,
-            "Explicit-time tracking exponent m, 0 < m < 1/2",
-        );
-        ctrl_esc = t.within(Range::POSITIVE).real_param(
-            "ctrl.esc",
-            U(""),
-            cp.esc,
-            "Explicit-time joint error bound e_sc",
-        );
-        ctrl_sc = t.within(Range::POSITIVE).real_param(
-            "ctrl.sc",
-            U(""),
-            cp.sc,
-            "Explicit-time sliding variable bound s_c",
-        );
-        ctrl_p = t.within(Range::open(0.0, 1.0)).real_param("ctrl.p", U(""), cp.p, "Predefined-time tracking exponent p");
-        ctrl_beta = t.within(Range::POSITIVE).real_param("ctrl.beta", U(""), cp.beta, "Finite-time surface gain beta");
-        ctrl_g = t.within(Range::open(0.0, 1.0)).real_param("ctrl.g", U(""), cp.g, "Finite-time exponent g");
-        ctrl_rho = t.within(Range::POSITIVE).real_param("ctrl.rho", U(""), cp.rho, "Finite-time reaching gain rho");
-        ctrl_lambda = t.within(Range::POSITIVE).real_param(
-            "ctrl.lambda",
-            U(""),
-            cp.lambda,
-            "Conventional sliding surface slope lambda (1/s)",
-        );
+        /// The gains of every tracking law ([`TRACKING_LAWS`]), in [`Gains::iter`] order.
+        ctrl_gains = declare_gains(t, &cp.gains);
         ctrl_k = t.within(Range::NON_NEGATIVE).real_param(
             "ctrl.k",
             U("rad/s2"),
@@ -285,10 +237,10 @@ pub enum Delay {
 }
 
 impl Delay {
-    fn from_value(v: i64) -> Option<Self> {
+    fn from_value(v: i32) -> Option<Self> {
         [Delay::Off, Delay::On, Delay::Auto]
             .into_iter()
-            .find(|d| *d as i64 == v)
+            .find(|d| *d as i32 == v)
     }
 }
 
@@ -321,63 +273,62 @@ enum ModelStart {
 }
 
 impl ModelStart {
-    fn from_value(v: i64) -> Option<Self> {
+    fn from_value(v: i32) -> Option<Self> {
         [ModelStart::QStart, ModelStart::Measured]
             .into_iter()
-            .find(|m| *m as i64 == v)
+            .find(|m| *m as i32 == v)
     }
 }
 
-/// The Enumeration type of `plan.method` ([`PlanMethod`]).
-fn plan_method_type() -> EnumerationType {
-    use PlanMethod::*;
-    enumeration(
-        "PlanMethod",
-        "Planner law",
-        &[
-            (
-                "explicit_time",
-                ExplicitTime as i32,
-                "explicit-time (the paper's method)",
-            ),
-            ("finite_time", FiniteTime as i32, "finite-time"),
-            ("proportional", Proportional as i32, "proportional -K e"),
-            (
-                "dls_only",
-                DlsOnly as i32,
-                "damped least squares feed-forward, no pose feedback",
-            ),
-            ("predefined_time", PredefinedTime as i32, "predefined-time"),
-        ],
-    )
+/// The Enumeration type of a method parameter: an item per law of `table`,
+/// by increasing value.
+fn law_type<B>(name: &str, description: &str, table: &'static [LawRow<B>]) -> EnumerationType {
+    let items: Vec<(&str, i32, &str)> = LawRow::by_value(table)
+        .iter()
+        .map(|r| (r.name, r.value, r.description))
+        .collect();
+    enumeration(name, description, &items)
 }
 
-/// The Enumeration type of `ctrl.method` ([`TrackMethod`]).
-fn track_method_type() -> EnumerationType {
-    use TrackMethod::*;
-    enumeration(
-        "TrackMethod",
-        "Tracking law",
-        &[
-            ("off", Off as i32, "no torque"),
-            (
-                "explicit_time",
-                ExplicitTime as i32,
-                "explicit-time terminal sliding mode (the paper's method)",
-            ),
-            (
-                "predefined_time",
-                PredefinedTime as i32,
-                "predefined-time sliding mode",
-            ),
-            ("finite_time", FiniteTime as i32, "finite-time sliding mode"),
-            (
-                "conventional",
-                Conventional as i32,
-                "conventional sliding mode, linear surface",
-            ),
-        ],
-    )
+/// The description of a method parameter: `"{what}: 1 explicit-time, 2 ..."`.
+fn law_choice<B>(what: &str, table: &'static [LawRow<B>]) -> String {
+    let items: Vec<String> = LawRow::by_value(table)
+        .iter()
+        .map(|r| format!("{} {}", r.value, r.label))
+        .collect();
+    format!("{what}: {}", items.join(", "))
+}
+
+/// Declares the gains `gains` (their names, units, ranges, descriptions and
+/// defaults as start values), in [`Gains::iter`] order; returns the first vr.
+fn declare_gains(t: &mut Table, gains: &Gains) -> u32 {
+    let first = t.vars.len() as u32;
+    for (g, _) in gains.iter() {
+        let r = g.range;
+        t.within(Range::new(r.lo, r.lo_open, r.hi, r.hi_open))
+            .real_param(g.name, U(g.unit), g.default, g.description);
+    }
+    first
+}
+
+/// The values of the gains of `table` declared from `first` by [`declare_gains`].
+fn gains_from<B>(vals: &Values, first: u32, table: &'static [LawRow<B>]) -> Gains {
+    let mut gains = Gains::defaults(table);
+    for (vr, g) in (first..).zip(gains.values_mut()) {
+        *g = vals.get(vr);
+    }
+    gains
+}
+
+/// The item of an Enumeration parameter `name` with value `value`. Its
+/// declared range (checked at `fmi2SetInteger`, and of a restored state)
+/// lets only item values through, so `None` is an internal error.
+fn item<T>(found: Option<T>, name: &str, value: i32) -> ModelResult<T> {
+    found.ok_or_else(|| {
+        ModelError::error(format!(
+            "internal error: parameter {name} = {value} is no item of its Enumeration type"
+        ))
+    })
 }
 
 fn model_start_type() -> EnumerationType {
@@ -857,10 +808,6 @@ impl Controller {
         }
     }
 
-    fn int(&self, vr: u32) -> i64 {
-        self.vals.get(vr) as i64
-    }
-
     /// Reads and validates every parameter (the error names it and its value).
     fn parameters(
         &self,
@@ -871,20 +818,15 @@ impl Controller {
         let (robot, theta_reg) = robot_params::params(vals, &v.robot)?;
         // single values are within their declared ranges (checked at fmi2Set*)
         let get = |vr: u32| vals.get(vr);
-        let method = PlanMethod::from_index(self.int(v.plan_method))
-            .ok_or_else(|| bad("plan.method", vals.get(v.plan_method), "must be 1..5"))?;
-        let feedback = Feedback::from_index(self.int(v.plan_feedback))
-            .ok_or_else(|| bad("plan.feedback", vals.get(v.plan_feedback), "must be 0 or 1"))?;
+        let method = vals.int(v.plan_method);
         let plan = PlannerParams {
-            method,
-            feedback,
-            tp: get(v.plan_tp),
-            m: get(v.plan_m),
-            ec: get(v.plan_ec),
-            k: get(v.plan_k),
-            c: get(v.plan_c),
-            alpha: get(v.plan_alpha),
-            p: get(v.plan_p),
+            method: item(
+                LawRow::with_value(PLANNING_LAWS, method),
+                "plan.method",
+                method,
+            )?,
+            feedback: Feedback::from(vals.flag(v.plan_feedback)),
+            gains: gains_from(vals, v.plan_gains, PLANNING_LAWS),
             lambda_max: get(v.plan_lambda_max),
             eps: get(v.plan_eps),
             h_max: get(v.plan_h_max),
@@ -910,20 +852,15 @@ impl Controller {
             duration: get(v.task_t),
             accel_frac: get(v.accel_frac),
         };
-        let method = TrackMethod::from_index(self.int(v.ctrl_method))
-            .ok_or_else(|| bad("ctrl.method", vals.get(v.ctrl_method), "must be 0..4"))?;
+        let method = vals.int(v.ctrl_method);
         let ctrl = TrackerParams {
-            method,
+            method: item(
+                LawRow::with_value(TRACKING_LAWS, method),
+                "ctrl.method",
+                method,
+            )?,
             zoh_comp: vals.get(v.zoh_comp) != 0.0,
-            tc: get(v.ctrl_tc),
-            m: get(v.ctrl_m),
-            esc: get(v.ctrl_esc),
-            sc: get(v.ctrl_sc),
-            p: get(v.ctrl_p),
-            beta: get(v.ctrl_beta),
-            g: get(v.ctrl_g),
-            rho: get(v.ctrl_rho),
-            lambda: get(v.ctrl_lambda),
+            gains: gains_from(vals, v.ctrl_gains, TRACKING_LAWS),
             k: get(v.ctrl_k),
             phi: get(v.ctrl_phi),
             delta: get(v.ctrl_delta),
@@ -996,13 +933,12 @@ impl Controller {
                 Num(robot.arm_length())
             )));
         }
-        let model_start = ModelStart::from_value(self.int(vrs().model_start)).ok_or_else(|| {
-            bad(
-                "plan.model_start",
-                self.vals.get(vrs().model_start),
-                "must be 1 (q_start) or 2 (measured)",
-            )
-        })?;
+        let model_start = self.vals.int(vrs().model_start);
+        let model_start = item(
+            ModelStart::from_value(model_start),
+            "plan.model_start",
+            model_start,
+        )?;
         // the planner's own model starts at the measured angles, or at the
         // task's expected start
         let model_at_q_start =
@@ -1010,13 +946,8 @@ impl Controller {
         let planner = Planner::new(plan, robot.clone())?;
         let tracker = Tracker::new(ctrl, robot.clone())?;
         let ts = self.vals.get(vrs().ts);
-        let delay = Delay::from_value(self.int(vrs().delay)).ok_or_else(|| {
-            bad(
-                "ctrl.delay",
-                self.vals.get(vrs().delay),
-                "must be 1 (off), 2 (on) or 3 (auto)",
-            )
-        })?;
+        let delay = self.vals.int(vrs().delay);
+        let delay = item(Delay::from_value(delay), "ctrl.delay", delay)?;
         let predictor = Predictor::new(robot.clone(), tracker.params().theta_reg)?;
         let mut run = Running {
             planner,

@@ -26,6 +26,11 @@
 //! | [`FiniteTimePower`] (tracker, `rho sig(s)^g`) | `k r^gamma` | `r0^(1-gamma)/(k (1-gamma))` |
 //! | [`Proportional`] | `k r` | infinite (exponential) |
 //!
+//! The planner and the tracker choose among these laws through the
+//! [`registry`]: a table of planning laws and one of tracking laws, a row
+//! per law with its interface name and value, its gains and its build
+//! function. A new law is a file here and a row there.
+//!
 //! # Numbers
 //!
 //! Rates are exactly zero at zero (no `0/0`). The factors `g'(r)`, singular at
@@ -39,13 +44,14 @@ mod explicit_time;
 mod finite_time;
 mod predefined_time;
 mod proportional;
+pub mod registry;
 pub mod sliding;
 
 pub use explicit_time::ExplicitTime;
 pub use finite_time::{FiniteTime, FiniteTimePower};
 pub use predefined_time::PredefinedTime;
 pub use proportional::Proportional;
-pub use sliding::{sat, SlidingSurface};
+pub use sliding::{sat, SlidingMode, SlidingSurface};
 
 use nalgebra::SVector;
 use std::fmt;

@@ -17,8 +17,10 @@
 //! `k1 = e_sc^m/(m T_c)`, `|e|_d = max(|e|, delta)`, `delta = 1e-6`. The
 //! robust term uses [`sat`].
 
-use super::{floor_abs, signed_speed, LawError, Proportional, RadialLaw};
-use nalgebra::SVector;
+use super::registry::TrackingLaw;
+use super::{floor_abs, signed_speed, Elementwise, LawError, Proportional, RadialLaw};
+use nalgebra::{SVector, Vector6};
+use std::fmt;
 
 /// Elementwise sliding surface `s = de + Phi(e)` with derivative floor `delta`.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -70,6 +72,36 @@ impl<L: RadialLaw> SlidingSurface<L> {
         de: &SVector<f64, N>,
     ) -> SVector<f64, N> {
         self.phi_derivative(e).component_mul(de)
+    }
+}
+
+/// A sliding-mode tracking law: the surface `s = de + Phi(e)` and the
+/// reaching law `Phi_r(s)` ([`Elementwise::value`]), so that the commanded
+/// acceleration is `qdd_d - Phi'(e) de - Phi_r(s)` (less the robust term).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SlidingMode<S, R> {
+    pub surface: SlidingSurface<S>,
+    pub reaching: Elementwise<R>,
+}
+
+impl<S, R> TrackingLaw for SlidingMode<S, R>
+where
+    S: RadialLaw + fmt::Debug + Send + Sync,
+    R: RadialLaw + fmt::Debug + Send + Sync,
+{
+    #[inline]
+    fn terms(&self, e: &Vector6<f64>, de: &Vector6<f64>) -> (Vector6<f64>, Vector6<f64>) {
+        let s = self.surface.surface(e, de);
+        (s, self.surface.phi_rate(e, de) + self.reaching.value(&s))
+    }
+}
+
+/// A surface alone is a tracking law without reaching term (the
+/// conventional law: only the robust term `k sat(s/phi)` reaches `s = 0`).
+impl<S: RadialLaw + fmt::Debug + Send + Sync> TrackingLaw for SlidingSurface<S> {
+    #[inline]
+    fn terms(&self, e: &Vector6<f64>, de: &Vector6<f64>) -> (Vector6<f64>, Vector6<f64>) {
+        (self.surface(e, de), self.phi_rate(e, de))
     }
 }
 
