@@ -9,7 +9,9 @@
 //! * [`laws`]: convergence laws sharing [`laws::RadialLaw`] /
 //!   [`laws::ConvergenceLaw`]: explicit-time (Lemma 1, eq. 56),
 //!   predefined-time, finite-time, proportional, and the sliding surfaces of
-//!   the tracking controllers (eqs. 63-65, docs/model.md section 7).
+//!   the tracking controllers (eqs. 63-65, docs/model.md section 7);
+//!   [`laws::registry`]: the planning and tracking laws the interface offers,
+//!   one row each (name, value, gains, how to build it).
 //! * [`trajectory`]: the task: straight-line position and fixed-axis rotation
 //!   with trapezoidal velocity profiles.
 //!
@@ -22,7 +24,7 @@
 //!   eqs. 63-65, 72) and the comparators of Section 7.2.
 //!
 //! The planner and the tracker use the robot model ([`crate::model`]); the
-//! other modules do not.
+//! other modules do not. Both report invalid parameters as a [`SetupError`].
 
 pub mod attitude;
 pub mod laws;
@@ -30,3 +32,46 @@ pub mod planner;
 pub mod predictor;
 pub mod tracker;
 pub mod trajectory;
+
+use crate::model::params::ParamError;
+use laws::LawError;
+use std::fmt;
+
+/// Why a part of the controller (the planner or the tracker) cannot be set
+/// up from its parameters: the part of [`planner::PlannerError`] and
+/// [`tracker::TrackerError`] they share.
+#[derive(Clone, Debug, PartialEq)]
+pub enum SetupError {
+    /// A robot parameter is invalid.
+    Model(ParamError),
+    /// A law's gain is invalid (name as in docs/interface.md).
+    Law(LawError),
+    /// A parameter outside its range: (name, value).
+    Param(&'static str, f64),
+}
+
+impl SetupError {
+    /// The message, for the part named `part` (`"planner"`, `"tracker"`).
+    pub(crate) fn write(&self, part: &str, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::Model(e) => write!(f, "the {part}'s robot model: {e}"),
+            Self::Law(e) => write!(f, "{part} {e}"),
+            Self::Param(n, v) => write!(
+                f,
+                "{part} parameter {n} = {} is out of range",
+                crate::fmtnum::Num(*v)
+            ),
+        }
+    }
+}
+
+impl From<LawError> for SetupError {
+    fn from(e: LawError) -> Self {
+        Self::Law(e)
+    }
+}
+impl From<ParamError> for SetupError {
+    fn from(e: ParamError) -> Self {
+        Self::Model(e)
+    }
+}
