@@ -275,13 +275,13 @@ fn phi_precompensation_makes_the_applied_force_exact() {
     let q_d = q - Vector6::repeat(0.01);
     let z = Vector6::zeros();
     let u_on = on
-        .torque(&q, &qd, &base, &q_d, &z, &z, &Previous::first(H))
+        .evaluate(&q, &qd, &base, &q_d, &z, &z, &Previous::first(H))
         .unwrap()
-        .0;
+        .u;
     let u_off = off
-        .torque(&q, &qd, &base, &q_d, &z, &z, &Previous::first(H))
+        .evaluate(&q, &qd, &base, &q_d, &z, &z, &Previous::first(H))
         .unwrap()
-        .0;
+        .u;
     let x = bending_from_paper(&q);
     let phi = [q[0], q[2], q[4]];
     let applied = force_to_bending(&x, &u_on, &phi, 1e-3);
@@ -315,10 +315,10 @@ fn feed_forward_matches_joint_space_model_and_off_is_zero() {
         Params::default(),
     )
     .unwrap();
-    let (u, s) = off
-        .torque(&q, &qd, &base, &q_d, &qd, &qdd_d, &Previous::first(H))
+    let o = off
+        .evaluate(&q, &qd, &base, &q_d, &qd, &qdd_d, &Previous::first(H))
         .unwrap();
-    assert_eq!((u, s), (Vector6::zeros(), Vector6::zeros()));
+    assert_eq!((o.u, o.s), (Vector6::zeros(), Vector6::zeros()));
     // saturation clamps elementwise
     let mut sat = Tracker::new(
         TrackerParams {
@@ -328,9 +328,10 @@ fn feed_forward_matches_joint_space_model_and_off_is_zero() {
         Params::default(),
     )
     .unwrap();
-    let (u, _) = sat
-        .torque(&q, &qd, &base, &q_d, &qd, &qdd_d, &Previous::first(H))
-        .unwrap();
+    let u = sat
+        .evaluate(&q, &qd, &base, &q_d, &qd, &qdd_d, &Previous::first(H))
+        .unwrap()
+        .u;
     assert!(u.amax() <= 100.0 && u[1] == 100.0);
 }
 

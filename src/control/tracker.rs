@@ -476,23 +476,6 @@ impl Tracker {
             feedback,
         })
     }
-
-    /// `(u, s)`: the joint force command (N m) and the sliding variable (rad/s)
-    /// at a measured state (see [`Tracker::evaluate`]).
-    #[allow(clippy::too_many_arguments)]
-    pub fn torque(
-        &mut self,
-        q: &Vector6<f64>,
-        qd: &Vector6<f64>,
-        base: &BaseState,
-        q_d: &Vector6<f64>,
-        qd_d: &Vector6<f64>,
-        qdd_d: &Vector6<f64>,
-        prev: &Previous,
-    ) -> Result<(Vector6<f64>, Vector6<f64>), TrackerError> {
-        let o = self.evaluate(q, qd, base, q_d, qd_d, qdd_d, prev)?;
-        Ok((o.u, o.s))
-    }
 }
 
 #[cfg(test)]
