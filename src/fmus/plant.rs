@@ -1,7 +1,9 @@
 //! `ContinuumSpaceRobot`: the plant FMU (docs/interface.md, plant table). Glue
 //! between the FMI layer and the robot model: reads parameters and inputs from
-//! its value store, integrates the model over each communication step and
-//! writes the outputs. No physics and no FMI rules live here.
+//! its value store, starts and steps the model's
+//! [`Simulation`](crate::model::simulation::Simulation) over each
+//! communication step, writes the outputs and words the messages. No physics
+//! and no FMI rules live here.
 
 use super::contract::{self, GROUPS};
 use super::robot_params::{self, RobotParamVrs};
@@ -12,19 +14,14 @@ use super::vars::{
 use crate::fmi::fields::{FieldWriter, Fields};
 use crate::fmi::{FmuModel, ModelError, ModelLog, ModelResult};
 use crate::fmtnum::{Num, Nums};
-use crate::model::coords::{
-    bending_from_paper, bending_rates_from_paper, joint_input, paper_accel_from_bending,
-    paper_from_bending,
+use crate::model::integrate::{IntegrationError, Settings, Solver, State};
+use crate::model::momentum::{center_of_mass, momentum};
+use crate::model::simulation::{
+    AccelerationError, BaseVelocity, Disturbance, Simulation, Start, StartError, StepError,
 };
-use crate::model::disturbance::disturbance;
-use crate::model::integrate::{integrate, IntegrationError, Settings, Solver, State};
-use crate::model::momentum::{base_velocity_for_momentum, center_of_mass, momentum};
-use crate::model::{
-    compute_all, forward_dynamics, kinetic_energy, potential_energy, so3, Configuration, Data,
-    Model, Params, Vector12,
-};
+use crate::model::{kinetic_energy, potential_energy, so3, Params};
 use model_description::{Causality, EnumerationType, ModelDescription};
-use nalgebra::{Vector2, Vector3, Vector6};
+use nalgebra::Vector6;
 use std::sync::OnceLock;
 
 pub const MODEL_IDENTIFIER: &str = "ContinuumSpaceRobot";
@@ -314,25 +311,12 @@ pub fn instantiate() -> Box<dyn FmuModel> {
     Box::new(Plant::new())
 }
 
-/// What exists after `fmi2ExitInitializationMode`.
-#[derive(Clone)]
-struct Running {
-    model: Model,
-    data: Data,
-    settings: Settings,
-    theta_reg: f64,
-    y: State,
-    /// `phi` of the last output (unwrapping reference, direction of a straight segment).
-    phi_last: [f64; 3],
-    /// Adaptive step-size proposal carried between steps.
-    h_adapt: f64,
-}
-
 /// The plant model code.
 #[derive(Clone)]
 pub struct Plant {
     vals: Values,
-    run: Option<Box<Running>>,
+    /// What exists after `fmi2ExitInitializationMode`.
+    run: Option<Box<Simulation>>,
     tolerance: Option<f64>,
     t_start: f64,
     /// `qdd` must be recomputed (an input changed).
@@ -350,7 +334,7 @@ impl Plant {
         }
     }
 
-    fn initialize(&mut self) -> ModelResult<Running> {
+    fn initialize(&mut self) -> ModelResult<Simulation> {
         let v = vrs();
         let vals = &self.vals;
         let (params, theta_reg) = robot_params::params(vals, &v.robot)?;
@@ -372,58 +356,37 @@ impl Plant {
             .tolerance
             .filter(|t| *t > 0.0 && *t < 1.0)
             .unwrap_or(tol_param);
-        let q0 = vals.vec::<6>(v.q_start);
-        for i in 0..3 {
-            let th = q0[2 * i + 1];
-            if th < 0.0 {
-                return Err(ModelError::error(format!(
-                    "parameter q_start[{}] = {} is a bending angle theta and must be >= 0",
-                    2 * i + 2,
-                    Num(th)
-                )));
-            }
-        }
-        let model = Model::new(params)?;
-        let mut data = Data::new(&model);
-        let qd0 = vals.vec::<6>(v.qd_start);
-        let x = bending_from_paper(&q0);
-        let xd = bending_rates_from_paper(&q0, &qd0);
-        let cfg = Configuration::new(
-            vals.vec::<3>(v.base_r_start),
-            so3::quat_from_euler321(&vals.vec::<3>(v.base_euler_start)),
-            x,
-        );
-        let mut nu = Vector12::zeros();
-        nu.fixed_rows_mut::<6>(6).copy_from(&xd);
-        if vals.get(v.zero_momentum) != 0.0 {
-            compute_all(&model, &mut data, &cfg, &nu);
-            let v0 = base_velocity_for_momentum(&data, &Vector3::zeros(), &Vector3::zeros(), &xd)
-                .ok_or_else(|| ModelError::error("the base momentum matrix H0 is singular"))?;
-            nu.fixed_rows_mut::<6>(0).copy_from(&v0);
-        } else {
-            nu.fixed_rows_mut::<3>(0)
-                .copy_from(&vals.vec::<3>(v.base_v_start));
-            nu.fixed_rows_mut::<3>(3)
-                .copy_from(&vals.vec::<3>(v.base_w_start));
-        }
-        let phi_last = [q0[0], q0[2], q0[4]];
-        compute_all(&model, &mut data, &cfg, &nu);
-        let conserved = momentum(&data, &nu);
-        Ok(Running {
-            model,
-            data,
-            settings: Settings {
-                solver,
-                h_max,
-                tol,
-                max_steps: 1_000_000,
-                momentum: Some(conserved),
+        let start = Start {
+            q: vals.vec::<6>(v.q_start),
+            qd: vals.vec::<6>(v.qd_start),
+            r0: vals.vec::<3>(v.base_r_start),
+            q0: so3::quat_from_euler321(&vals.vec::<3>(v.base_euler_start)),
+            base_velocity: if vals.get(v.zero_momentum) != 0.0 {
+                BaseVelocity::ZeroMomentum
+            } else {
+                BaseVelocity::Given {
+                    v: vals.vec::<3>(v.base_v_start),
+                    w: vals.vec::<3>(v.base_w_start),
+                }
             },
-            theta_reg,
-            y: State::new(&cfg, &nu),
-            phi_last,
-            h_adapt: 0.0,
-        })
+        };
+        let settings = Settings {
+            solver,
+            h_max,
+            tol,
+            max_steps: 1_000_000,
+            momentum: None,
+        };
+        match Simulation::new(params, theta_reg, settings, &start) {
+            Err(StartError::NegativeBendingAngle { index, value }) => {
+                Err(ModelError::error(format!(
+                    "parameter q_start[{}] = {} is a bending angle theta and must be >= 0",
+                    index + 1,
+                    Num(value)
+                )))
+            }
+            r => Ok(r?),
+        }
     }
 
     /// Writes every output from the running state and the current inputs.
@@ -432,12 +395,10 @@ impl Plant {
         let Some(run) = self.run.as_deref_mut() else {
             return Ok(());
         };
-        let cfg = run.y.configuration();
-        let nu = run.y.nu();
-        let (model, data) = (&run.model, &mut run.data);
-        compute_all(model, data, &cfg, &nu);
-        let xd = nu.fixed_rows::<6>(6).into_owned();
-        let (q, qd) = paper_from_bending(&cfg.x, &xd, &run.phi_last);
+        let cfg = run.configuration();
+        let nu = run.nu();
+        let (q, qd) = run.paper_state();
+        let (model, data) = run.evaluate();
         let vals = &mut self.vals;
         vals.set_slice(v.q, q.as_slice());
         vals.set_slice(v.qd, qd.as_slice());
@@ -474,30 +435,19 @@ impl Plant {
         let Some(run) = self.run.as_deref_mut() else {
             return Ok(());
         };
-        let cfg = run.y.configuration();
-        let nu = run.y.nu();
         let tau_q = self.vals.vec::<6>(v.tau);
         let dq = self.vals.vec::<6>(v.d);
-        let (tau, delta) = joint_input(&cfg.x, &tau_q, &dq, &run.phi_last, run.theta_reg);
-        compute_all(&run.model, &mut run.data, &cfg, &nu);
-        let nud = forward_dynamics(&run.model, &mut run.data, &cfg, &tau, &delta).map_err(|e| {
-            ModelError::error(format!(
-                "qdd is not finite for the current inputs tau = {}, d = {} ({e}); check the inputs tau and d",
-                Nums(tau_q.as_slice()),
-                Nums(dq.as_slice())
-            ))
+        let qdd = run.paper_acceleration(&tau_q, &dq).map_err(|e| {
+            let (tau, d) = (Nums(tau_q.as_slice()), Nums(dq.as_slice()));
+            ModelError::error(match e {
+                AccelerationError::Dynamics(e) => format!(
+                    "qdd is not finite for the current inputs tau = {tau}, d = {d} ({e}); check the inputs tau and d"
+                ),
+                AccelerationError::NonFinite => format!(
+                    "qdd is not finite for the current inputs tau = {tau}, d = {d}; check the inputs tau and d"
+                ),
+            })
         })?;
-        let xd = nu.fixed_rows::<6>(6).into_owned();
-        let xdd = nud.fixed_rows::<6>(6).into_owned();
-        let qd = self.vals.vec::<6>(v.qd);
-        let qdd = paper_accel_from_bending(&cfg.x, &xd, &xdd, &qd);
-        if qdd.iter().any(|a| !a.is_finite()) {
-            return Err(ModelError::error(format!(
-                "qdd is not finite for the current inputs tau = {}, d = {}; check the inputs tau and d",
-                Nums(tau_q.as_slice()),
-                Nums(dq.as_slice())
-            )));
-        }
         self.vals.set_slice(v.qdd, qdd.as_slice());
         self.qdd_dirty = false;
         Ok(())
@@ -538,9 +488,6 @@ impl Default for Plant {
         Self::new()
     }
 }
-
-/// Largest bending angle (rad) or generalized speed accepted as a physical result.
-const DIVERGED: f64 = 1e6;
 
 // ----- message texts ---------------------------------------------------------
 
@@ -603,6 +550,21 @@ fn integration_failure(e: &IntegrationError, settings: &Settings) -> String {
     }
 }
 
+/// The message of a failed step from `t` (the FMI layer puts the step's `t`
+/// and `h` before it).
+fn step_failure(e: &StepError, settings: &Settings, t: f64) -> String {
+    match *e {
+        StepError::Integration(ref e) => integration_failure(e, settings),
+        StepError::Diverged { x_max, nu_max } => format!(
+            "the state diverged (largest bending angle {} rad, largest generalized speed {}) with {}; the values stay those at t = {} s; {DIVERGED_HINT}",
+            Num(x_max),
+            Num(nu_max),
+            SolverText(settings),
+            Num(t)
+        ),
+    }
+}
+
 impl FmuModel for Plant {
     fn description(&self) -> &'static ModelDescription {
         description()
@@ -651,8 +613,8 @@ impl FmuModel for Plant {
         // Built on a copy: a failure leaves every value as it was.
         let mut next = self.clone();
         let run = next.initialize()?;
-        let settings = run.settings;
-        let bodies = run.model.bodies.len() + 1;
+        let settings = *run.settings();
+        let bodies = run.model().bodies.len() + 1;
         next.run = Some(Box::new(run));
         next.write_outputs()?;
         next.write_contract();
@@ -673,7 +635,7 @@ impl FmuModel for Plant {
         let v = vrs();
         let tau: Vec<f64> = (0..6).map(|i| self.vals.get(v.tau + i)).collect();
         let run = self.run.as_deref().expect("set above");
-        let hold = holding_torque(&run.model.params, &self.vals.vec::<6>(v.q_start));
+        let hold = holding_torque(&run.model().params, &self.vals.vec::<6>(v.q_start));
         let starts = holding_torque(&Params::default(), &Vector6::from_column_slice(&Q_START));
         if tau == starts && tau != hold {
             log.event(&format!(
@@ -702,48 +664,11 @@ impl FmuModel for Plant {
         let Some(run) = self.run.as_deref_mut() else {
             return Err(ModelError::error("the model is not initialized"));
         };
-        let phi_last = run.phi_last;
-        let theta_reg = run.theta_reg;
-        let mut input = |ts: f64, cfg: &Configuration| {
-            let dist = disturbance(amp, seed, ts, t_start);
-            let d = d_q + Vector6::from_column_slice(&dist);
-            joint_input(&cfg.x, &tau_q, &d, &phi_last, theta_reg)
-        };
-        let mut y = run.y;
-        let mut h_adapt = run.h_adapt;
-        let stats = integrate(
-            &run.model,
-            &mut run.data,
-            &mut y,
-            t,
-            h,
-            &run.settings,
-            &mut h_adapt,
-            &mut input,
-        )
-        .map_err(|e| ModelError::discard(integration_failure(&e, &run.settings)))?;
-        let x_max = (0..3)
-            .map(|i| Vector2::new(y.0[7 + 2 * i], y.0[8 + 2 * i]).norm())
-            .fold(0.0, f64::max);
-        let nu_max = y.nu().amax();
-        if !(x_max < DIVERGED && nu_max < DIVERGED) {
-            return Err(ModelError::discard(format!(
-                "the state diverged (largest bending angle {} rad, largest generalized speed {}) with {}; the values stay those at t = {} s; {DIVERGED_HINT}",
-                Num(x_max),
-                Num(nu_max),
-                SolverText(&run.settings),
-                Num(t)
-            )));
-        }
-        run.y = y;
-        run.h_adapt = h_adapt;
-        let (q, _) = paper_from_bending(
-            &y.configuration().x,
-            &y.nu().fixed_rows::<6>(6).into_owned(),
-            &run.phi_last,
-        );
-        run.phi_last = [q[0], q[2], q[4]];
-        if matches!(run.settings.solver, Solver::Adaptive | Solver::Modal) {
+        let dist = Disturbance { amp, seed, t_start };
+        let stats = run
+            .step(t, h, &tau_q, &d_q, &dist)
+            .map_err(|e| ModelError::discard(step_failure(&e, run.settings(), t)))?;
+        if matches!(run.settings().solver, Solver::Adaptive | Solver::Modal) {
             log.event(&format!(
                 "at t = {}, h = {}: {} steps, {} rejected",
                 Num(t),
@@ -767,9 +692,9 @@ impl FmuModel for Plant {
         // NaN: no tolerance from fmi2SetupExperiment
         w.f64("tolerance", self.tolerance.unwrap_or(f64::NAN));
         if let Some(run) = &self.run {
-            w.f64s("run.y", run.y.0.as_slice())
-                .f64s("run.phi_last", &run.phi_last)
-                .f64("run.h_adapt", run.h_adapt);
+            w.f64s("run.y", run.state().0.as_slice())
+                .f64s("run.phi_last", &run.phi_last())
+                .f64("run.h_adapt", run.h_adapt());
         }
     }
 
@@ -794,11 +719,12 @@ impl FmuModel for Plant {
         ranges().check_all(&next.vals)?;
         if f.has("run.y") {
             let mut run = next.initialize()?;
-            run.y = State(nalgebra::SVector::<f64, 25>::from(
+            let y = State(nalgebra::SVector::<f64, 25>::from(
                 f.array::<25>("run.y").map_err(e)?,
             ));
-            run.phi_last = f.array::<3>("run.phi_last").map_err(e)?;
-            run.h_adapt = f.f64("run.h_adapt").map_err(e)?;
+            let phi_last = f.array::<3>("run.phi_last").map_err(e)?;
+            let h_adapt = f.f64("run.h_adapt").map_err(e)?;
+            run.restore(y, phi_last, h_adapt);
             next.run = Some(Box::new(run));
         }
         *self = next;

@@ -17,6 +17,7 @@ pub mod momentum;
 pub mod params;
 pub mod pcc;
 pub mod robot;
+pub mod simulation;
 pub mod so3;
 
 pub use dynamics::{

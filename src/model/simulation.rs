@@ -1,0 +1,387 @@
+//! The robot as something to step: the one entry point that starts the
+//! free-floating robot from a description in the paper's coordinates and
+//! advances it over held-input steps, with the joint inputs mapped to the
+//! bending coordinates the model is integrated in ([`joint_input`]).
+//!
+//! Over a step `[t, t + h]` the joint force `tau_q` (N m, conjugate to the
+//! paper's `q = [phi1, theta1, ..., theta3]`) is held, and the joint
+//! acceleration disturbance `d(s) = d_q + D(s)` (rad/s^2 in `q`; `D` the
+//! paper's eq. 71, [`Disturbance`]) enters as the internal joint force
+//! `A(q) d`; both are mapped at every integrator stage at the stage's
+//! configuration. The model then obeys (docs/model.md section 3)
+//! `M nu_dot + C nu + [0; K x] = [0; tau_x] + [0; A delta]`, integrated by
+//! [`integrate`] with the [`Settings`] given at the start.
+//!
+//! Between steps it keeps what makes the paper-coordinate view continuous:
+//! the `phi` of the last step's end (unwrapping reference, and the bending
+//! plane of a straight segment), and the error-controlled methods' step-size
+//! proposal. Nothing here allocates after [`Simulation::new`].
+
+use super::coords::{
+    bending_from_paper, bending_rates_from_paper, joint_input, paper_accel_from_bending,
+    paper_from_bending,
+};
+use super::disturbance::disturbance;
+use super::dynamics::{compute_all, forward_dynamics, DynamicsError};
+use super::integrate::{integrate, IntegrationError, Settings, State, Stats};
+use super::kinematics::Configuration;
+use super::momentum::{base_velocity_for_momentum, momentum};
+use super::params::{ParamError, Params, SEGMENTS};
+use super::robot::{Data, Model, Vector12};
+use nalgebra::{UnitQuaternion, Vector2, Vector3, Vector6};
+use std::fmt;
+
+/// Largest bending angle `|(a_i, b_i)|` (rad) or generalized speed `|nu_k|`
+/// (m/s, rad/s) accepted as a physical result of a step.
+pub const DIVERGED: f64 = 1e6;
+
+/// The base velocity of the start.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum BaseVelocity {
+    /// The one that makes the total momentum zero for the start's joint rates:
+    /// `V0 = -H0^-1 Hm xdot` (eq. 32).
+    ZeroMomentum,
+    /// Given: linear velocity of the base centre of mass `v` (m/s) and angular
+    /// velocity `w` (rad/s), both inertial.
+    Given { v: Vector3<f64>, w: Vector3<f64> },
+}
+
+/// Where the robot starts.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Start {
+    /// Joint angles in the paper's coordinates (rad), every `theta_i >= 0`.
+    pub q: Vector6<f64>,
+    /// Joint rates in the paper's coordinates (rad/s).
+    pub qd: Vector6<f64>,
+    /// Base centre of mass, inertial (m).
+    pub r0: Vector3<f64>,
+    /// Base attitude, body to inertial.
+    pub q0: UnitQuaternion<f64>,
+    pub base_velocity: BaseVelocity,
+}
+
+impl Start {
+    /// At rest with zero momentum at joint angles `q`, the base at the origin
+    /// with the identity attitude.
+    pub fn at_rest(q: Vector6<f64>) -> Self {
+        Self {
+            q,
+            qd: Vector6::zeros(),
+            r0: Vector3::zeros(),
+            q0: UnitQuaternion::identity(),
+            base_velocity: BaseVelocity::ZeroMomentum,
+        }
+    }
+}
+
+/// Why a start description gives no robot.
+#[derive(Clone, Debug, PartialEq)]
+pub enum StartError {
+    /// `q[index]` (0-based) is a bending angle `theta` and is negative.
+    NegativeBendingAngle { index: usize, value: f64 },
+    /// The parameters describe no robot.
+    Params(ParamError),
+    /// The base block `H0` of the mass matrix is not positive definite, so no
+    /// base velocity gives zero momentum.
+    SingularBaseInertia,
+}
+
+impl fmt::Display for StartError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::NegativeBendingAngle { index, value } => write!(
+                f,
+                "start joint angle q[{index}] = {value} is a bending angle theta and must be >= 0"
+            ),
+            Self::Params(e) => e.fmt(f),
+            Self::SingularBaseInertia => f.write_str("the base momentum matrix H0 is singular"),
+        }
+    }
+}
+
+impl std::error::Error for StartError {}
+
+impl From<ParamError> for StartError {
+    fn from(e: ParamError) -> Self {
+        Self::Params(e)
+    }
+}
+
+/// Why a step produced no result (the simulation is left as it was).
+#[derive(Clone, Debug, PartialEq)]
+pub enum StepError {
+    /// The integrator failed.
+    Integration(IntegrationError),
+    /// The step ended beyond [`DIVERGED`]: the largest bending angle (rad) and
+    /// the largest generalized speed of its end.
+    Diverged { x_max: f64, nu_max: f64 },
+}
+
+impl fmt::Display for StepError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::Integration(e) => e.fmt(f),
+            Self::Diverged { x_max, nu_max } => write!(
+                f,
+                "the state diverged (largest bending angle {x_max} rad, largest generalized speed {nu_max})"
+            ),
+        }
+    }
+}
+
+impl std::error::Error for StepError {}
+
+/// Why the joint acceleration has no value.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum AccelerationError {
+    /// The forward dynamics failed.
+    Dynamics(DynamicsError),
+    /// The paper-coordinate acceleration is NaN or infinite.
+    NonFinite,
+}
+
+impl fmt::Display for AccelerationError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::Dynamics(e) => e.fmt(f),
+            Self::NonFinite => f.write_str("the joint acceleration is NaN or infinite"),
+        }
+    }
+}
+
+impl std::error::Error for AccelerationError {}
+
+/// The paper's joint disturbance `D(t) = amp (sin t + r)` (eq. 71; rad/s^2 per
+/// joint), sampled from `t_start` ([`super::disturbance`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Disturbance {
+    pub amp: f64,
+    pub seed: i32,
+    pub t_start: f64,
+}
+
+impl Disturbance {
+    /// No disturbance.
+    pub const NONE: Self = Self {
+        amp: 0.0,
+        seed: 1,
+        t_start: 0.0,
+    };
+
+    /// `D(t)` (zero when `amp = 0`).
+    pub fn at(&self, t: f64) -> Vector6<f64> {
+        Vector6::from_column_slice(&disturbance(self.amp, self.seed, t, self.t_start))
+    }
+}
+
+/// The robot being stepped: model, workspace, state, integrator settings,
+/// `theta_reg` (the `phi` force regularization, [`super::coords`]), the
+/// `phi` continuity and the adaptive step memory.
+#[derive(Clone, Debug)]
+pub struct Simulation {
+    model: Model,
+    data: Data,
+    settings: Settings,
+    theta_reg: f64,
+    y: State,
+    /// `phi` at the end of the last step (or the start).
+    phi_last: [f64; SEGMENTS],
+    /// Error-controlled methods' step-size proposal (0: none yet).
+    h_adapt: f64,
+}
+
+impl Simulation {
+    /// Validates `start` (every `theta_i >= 0`), builds the model from
+    /// `params`, and sets the start state: `x = theta (cos phi, sin phi)`,
+    /// `xdot = (dx/dq) qd`, the base velocity as `start` says. The
+    /// `momentum` of `settings` becomes the start's `(P, L about the
+    /// origin)`, which no internal force changes.
+    pub fn new(
+        params: Params,
+        theta_reg: f64,
+        settings: Settings,
+        start: &Start,
+    ) -> Result<Self, StartError> {
+        let q0 = start.q;
+        for i in 0..SEGMENTS {
+            let th = q0[2 * i + 1];
+            if th < 0.0 {
+                return Err(StartError::NegativeBendingAngle {
+                    index: 2 * i + 1,
+                    value: th,
+                });
+            }
+        }
+        let model = Model::new(params)?;
+        let mut data = Data::new(&model);
+        let x = bending_from_paper(&q0);
+        let xd = bending_rates_from_paper(&q0, &start.qd);
+        let cfg = Configuration::new(start.r0, start.q0, x);
+        let mut nu = Vector12::zeros();
+        nu.fixed_rows_mut::<6>(6).copy_from(&xd);
+        match start.base_velocity {
+            BaseVelocity::ZeroMomentum => {
+                compute_all(&model, &mut data, &cfg, &nu);
+                let v0 =
+                    base_velocity_for_momentum(&data, &Vector3::zeros(), &Vector3::zeros(), &xd)
+                        .ok_or(StartError::SingularBaseInertia)?;
+                nu.fixed_rows_mut::<6>(0).copy_from(&v0);
+            }
+            BaseVelocity::Given { v, w } => {
+                nu.fixed_rows_mut::<3>(0).copy_from(&v);
+                nu.fixed_rows_mut::<3>(3).copy_from(&w);
+            }
+        }
+        let phi_last = [q0[0], q0[2], q0[4]];
+        compute_all(&model, &mut data, &cfg, &nu);
+        let conserved = momentum(&data, &nu);
+        Ok(Self {
+            model,
+            data,
+            settings: Settings {
+                momentum: Some(conserved),
+                ..settings
+            },
+            theta_reg,
+            y: State::new(&cfg, &nu),
+            phi_last,
+            h_adapt: 0.0,
+        })
+    }
+
+    /// Advances from `t` over `h` with `tau_q` (N m) held and the disturbance
+    /// `d_q + dist(s)` (rad/s^2), both in the paper's coordinates; then checks
+    /// the end against [`DIVERGED`] and continues `phi` from it. On error
+    /// nothing changes.
+    pub fn step(
+        &mut self,
+        t: f64,
+        h: f64,
+        tau_q: &Vector6<f64>,
+        d_q: &Vector6<f64>,
+        dist: &Disturbance,
+    ) -> Result<Stats, StepError> {
+        let phi_last = self.phi_last;
+        let theta_reg = self.theta_reg;
+        let mut input = |ts: f64, cfg: &Configuration| {
+            let d = d_q + dist.at(ts);
+            joint_input(&cfg.x, tau_q, &d, &phi_last, theta_reg)
+        };
+        let mut y = self.y;
+        let mut h_adapt = self.h_adapt;
+        let stats = integrate(
+            &self.model,
+            &mut self.data,
+            &mut y,
+            t,
+            h,
+            &self.settings,
+            &mut h_adapt,
+            &mut input,
+        )
+        .map_err(StepError::Integration)?;
+        let x_max = (0..SEGMENTS)
+            .map(|i| Vector2::new(y.0[7 + 2 * i], y.0[8 + 2 * i]).norm())
+            .fold(0.0, f64::max);
+        let nu_max = y.nu().amax();
+        if !(x_max < DIVERGED && nu_max < DIVERGED) {
+            return Err(StepError::Diverged { x_max, nu_max });
+        }
+        self.y = y;
+        self.h_adapt = h_adapt;
+        let (q, _) = paper_from_bending(
+            &y.configuration().x,
+            &y.nu().fixed_rows::<6>(6).into_owned(),
+            &self.phi_last,
+        );
+        self.phi_last = [q[0], q[2], q[4]];
+        Ok(stats)
+    }
+
+    /// `(q, qdot)` in the paper's coordinates (rad, rad/s): `theta >= 0`,
+    /// `phi` continued from the last step ([`paper_from_bending`]).
+    pub fn paper_state(&self) -> (Vector6<f64>, Vector6<f64>) {
+        let cfg = self.y.configuration();
+        let xd = self.y.nu().fixed_rows::<6>(6).into_owned();
+        paper_from_bending(&cfg.x, &xd, &self.phi_last)
+    }
+
+    /// The joint acceleration `qddot` (rad/s^2, paper coordinates) the
+    /// forward dynamics gives now under the joint force `tau_q` and the
+    /// disturbance `d_q` (no [`Disturbance`]), mapped as in [`Self::step`].
+    pub fn paper_acceleration(
+        &mut self,
+        tau_q: &Vector6<f64>,
+        d_q: &Vector6<f64>,
+    ) -> Result<Vector6<f64>, AccelerationError> {
+        let cfg = self.y.configuration();
+        let nu = self.y.nu();
+        let (tau, delta) = joint_input(&cfg.x, tau_q, d_q, &self.phi_last, self.theta_reg);
+        compute_all(&self.model, &mut self.data, &cfg, &nu);
+        let nud = forward_dynamics(&self.model, &mut self.data, &cfg, &tau, &delta)
+            .map_err(AccelerationError::Dynamics)?;
+        let xd = nu.fixed_rows::<6>(6).into_owned();
+        let xdd = nud.fixed_rows::<6>(6).into_owned();
+        let (_, qd) = paper_from_bending(&cfg.x, &xd, &self.phi_last);
+        let qdd = paper_accel_from_bending(&cfg.x, &xd, &xdd, &qd);
+        if qdd.iter().any(|a| !a.is_finite()) {
+            return Err(AccelerationError::NonFinite);
+        }
+        Ok(qdd)
+    }
+
+    /// Kinematics, `M` and `C nu` at the current state ([`compute_all`]), for
+    /// measurements such as frames, momentum and energy.
+    pub fn evaluate(&mut self) -> (&Model, &Data) {
+        let cfg = self.y.configuration();
+        let nu = self.y.nu();
+        compute_all(&self.model, &mut self.data, &cfg, &nu);
+        (&self.model, &self.data)
+    }
+
+    /// Base pose and bending coordinates now.
+    pub fn configuration(&self) -> Configuration {
+        self.y.configuration()
+    }
+
+    /// Generalized velocity `nu = [v0 (m/s), w0 (rad/s), xdot]` now.
+    pub fn nu(&self) -> Vector12 {
+        self.y.nu()
+    }
+
+    /// The packed state.
+    pub fn state(&self) -> &State {
+        &self.y
+    }
+
+    /// `phi` the paper coordinates are continued from.
+    pub fn phi_last(&self) -> [f64; SEGMENTS] {
+        self.phi_last
+    }
+
+    /// Step-size proposal of the error-controlled methods (0: none yet).
+    pub fn h_adapt(&self) -> f64 {
+        self.h_adapt
+    }
+
+    /// Puts back a state saved from [`Self::state`], [`Self::phi_last`] and
+    /// [`Self::h_adapt`] of a simulation with the same model and settings.
+    pub fn restore(&mut self, y: State, phi_last: [f64; SEGMENTS], h_adapt: f64) {
+        self.y = y;
+        self.phi_last = phi_last;
+        self.h_adapt = h_adapt;
+    }
+
+    pub fn model(&self) -> &Model {
+        &self.model
+    }
+
+    /// The integrator settings (with the conserved momentum of the start).
+    pub fn settings(&self) -> &Settings {
+        &self.settings
+    }
+
+    pub fn theta_reg(&self) -> f64 {
+        self.theta_reg
+    }
+}
