@@ -16,12 +16,12 @@ use std::process::Command;
 use std::time::Instant;
 
 use model_description::Causality;
-use nalgebra::{UnitQuaternion, Vector3, Vector6};
+use nalgebra::Vector6;
 use spacerobot::fmi::ModelLog;
 use spacerobot::fmus::plant;
-use spacerobot::model::coords::bending_from_paper;
-use spacerobot::model::integrate::{integrate, Settings, State};
-use spacerobot::model::{Configuration, Data, Model, Params, Vector12};
+use spacerobot::model::integrate::Settings;
+use spacerobot::model::simulation::{Disturbance, Simulation, Start};
+use spacerobot::model::Params;
 
 const ID: &str = "ContinuumSpaceRobot";
 const H: f64 = 1e-3;
@@ -282,17 +282,18 @@ fn main() {
     let k = 1.05e11 * 3.98e-8 / 0.45;
     let hold: [f64; 6] = std::array::from_fn(|j| if j % 2 == 1 { k * 0.8 } else { 0.0 });
 
-    // (a) the model's integrator alone, (b) the plant's FmuModel::do_step
-    // (integrate + input mapping + all outputs), (c) fmi2DoStep via the C ABI
-    let model = Model::new(Params::default()).unwrap();
-    let mut data = Data::new(&model);
-    let x = bending_from_paper(&Vector6::repeat(0.8));
-    let cfg = Configuration::new(Vector3::zeros(), UnitQuaternion::identity(), x);
-    let mut y = State::new(&cfg, &Vector12::zeros());
-    let tau_x = x * model.stiffness;
+    // (a) the model's stepping entry point alone (input mapping, integration,
+    // divergence check), (b) the plant's FmuModel::do_step (that and all
+    // outputs), (c) fmi2DoStep via the C ABI
     let settings = Settings::default(); // RK4, h_max = 1e-3
-    let mut ha = 0.0;
-    let mut input = |_t: f64, _c: &Configuration| (tau_x, Vector6::zeros());
+    let mut sim = Simulation::new(
+        Params::default(),
+        1e-3,
+        settings,
+        &Start::at_rest(Vector6::repeat(0.8)),
+    )
+    .unwrap();
+    let tau_q = Vector6::from_column_slice(&hold);
 
     let mut m = plant::instantiate();
     m.setup_experiment(None, 0.0, None);
@@ -319,15 +320,12 @@ fn main() {
             let which = (k + r) % 4;
             let dt = match which {
                 0 => per_call(n, |i| {
-                    integrate(
-                        &model,
-                        &mut data,
-                        &mut y,
+                    sim.step(
                         t0 + i as f64 * H,
                         H,
-                        &settings,
-                        &mut ha,
-                        &mut input,
+                        &tau_q,
+                        &Vector6::zeros(),
+                        &Disturbance::NONE,
                     )
                     .unwrap();
                 }),
@@ -383,10 +381,14 @@ fn main() {
     );
     println!("medians of {reps} interleaved repetitions x {n} steps:");
     println!(
-        "  (a) model::integrate::integrate           {:8.2} us",
+        "  (a) model::simulation::Simulation::step   {:8.2} us",
         a * 1e6
     );
-    println!("  (b) plant FmuModel::do_step (in process)  {:8.2} us  (outputs, input mapping: +{:.2} us over (a))", b * 1e6, (b - a) * 1e6);
+    println!(
+        "  (b) plant FmuModel::do_step (in process)  {:8.2} us  (outputs: +{:.2} us over (a))",
+        b * 1e6,
+        (b - a) * 1e6
+    );
     println!(
         "  (c) fmi2DoStep, C ABI linked in process   {:8.2} us",
         cl_t * 1e6

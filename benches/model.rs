@@ -1,13 +1,15 @@
 //! Speed of the robot model at the paper's parameters: one full dynamics
 //! evaluation (kinematics with all body Jacobians, M, velocity-product term,
-//! Cholesky solve) and one 1 ms RK4 step, plus the heap allocations each makes
+//! Cholesky solve) and one 1 ms RK4 plant step (the model's stepping entry
+//! point, `Simulation::step`), plus the heap allocations each makes
 //! (counted by a wrapping global allocator; the target is zero).
 //!
 //! Run: `cargo bench --bench model`
 
 use nalgebra::{UnitQuaternion, Vector3, Vector6};
 use spacerobot::model::coords::bending_from_paper;
-use spacerobot::model::integrate::{integrate, Settings, State};
+use spacerobot::model::integrate::Settings;
+use spacerobot::model::simulation::{Disturbance, Simulation, Start};
 use spacerobot::model::*;
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicU64, Ordering};
@@ -59,25 +61,31 @@ fn main() {
         evals.push(t.elapsed().as_secs_f64() / n as f64);
     }
     let a_eval = ALLOCS.load(Ordering::Relaxed) - a0;
-    let settings = Settings::default();
-    let mut y = State::new(&cfg, &nu);
-    let mut input = |_t: f64, _c: &Configuration| (tau, Vector6::zeros());
+    // a plant step through the model's stepping entry point: at rest at the
+    // same pose, its holding torque held (paper coordinates)
+    let mut sim = Simulation::new(
+        Params::default(),
+        1e-3,
+        Settings::default(),
+        &Start::at_rest(Vector6::repeat(0.8)),
+    )
+    .unwrap();
+    let mut hold = Vector6::zeros();
+    for i in 0..3 {
+        hold[2 * i + 1] = model.stiffness * 0.8;
+    }
     let mut steps = Vec::with_capacity(7);
-    let mut ha = 0.0;
     let m = 2_000;
     let a1 = ALLOCS.load(Ordering::Relaxed);
     for r in 0..7 {
         let t = Instant::now();
         for i in 0..m {
-            integrate(
-                &model,
-                &mut data,
-                &mut y,
+            sim.step(
                 (r * m + i) as f64 * 1e-3,
                 1e-3,
-                &settings,
-                &mut ha,
-                &mut input,
+                &hold,
+                &Vector6::zeros(),
+                &Disturbance::NONE,
             )
             .unwrap();
         }

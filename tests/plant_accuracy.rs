@@ -24,8 +24,7 @@ fn defaults() -> Settings {
         solver: Solver::Modal,
         h_max: start("h_max"),
         tol: start("tol"),
-        // the plant conserves the momentum of its start (zero here)
-        momentum: Some((nalgebra::Vector3::zeros(), nalgebra::Vector3::zeros())),
+        // the simulation conserves the momentum of its start (zero here)
         ..Settings::default()
     }
 }

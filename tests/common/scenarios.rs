@@ -1,7 +1,8 @@
 //! The plant's integration scenarios, shared by the accuracy tests and the
 //! integrator benchmark: the robot at Table 2's pose (`q = 0.8` everywhere),
 //! at rest, zero momentum, stepped at a fixed communication step with the joint
-//! torque held over each step (the FMU's own input mapping).
+//! torque held over each step through the model's stepping entry point
+//! ([`Simulation`], the plant FMU's own path).
 //!
 //! - held torque: `tau = K theta0` on the theta joints (the holding torque of
 //!   the start pose) plus `30 sin(f t)` N m on them and `0.02 sin(f t)` N m on
@@ -10,12 +11,10 @@
 //!   through straight.
 
 use nalgebra::{Vector3, Vector6};
-use spacerobot::model::coords::{bending_from_paper, joint_input, paper_from_bending};
-use spacerobot::model::integrate::{integrate, IntegrationError, Settings, Solver, State};
-use spacerobot::model::momentum::{base_velocity_for_momentum, momentum};
-use spacerobot::model::{
-    compute_all, kinetic_energy, potential_energy, Configuration, Data, Model, Params, Vector12,
-};
+use spacerobot::model::integrate::{Settings, Solver};
+use spacerobot::model::momentum::momentum;
+use spacerobot::model::simulation::{Disturbance, Simulation, Start, StepError};
+use spacerobot::model::{kinetic_energy, potential_energy, Model, Params};
 use std::time::Instant;
 
 /// What one run recorded at every communication point.
@@ -51,34 +50,18 @@ pub fn held_torque(model: &Model, t: f64) -> Vector6<f64> {
 }
 
 /// Steps the plant from Table 2's pose over `[0, t_end]` at communication
-/// step `h`, the torque `torque(t_k)` held over each step.
+/// step `h`, the torque `torque(t_k)` held over each step (the model's
+/// [`Simulation`], as the plant FMU steps it, `theta_reg = 1e-3`).
 pub fn run(
     settings: &Settings,
     h: f64,
     t_end: f64,
     torque: &dyn Fn(&Model, f64) -> Vector6<f64>,
-) -> Result<Record, IntegrationError> {
-    let model = Model::new(Params::default()).unwrap();
-    let mut data = Data::new(&model);
+) -> Result<Record, StepError> {
     let q0 = Vector6::repeat(0.8);
-    let cfg = Configuration::new(
-        Vector3::zeros(),
-        nalgebra::UnitQuaternion::identity(),
-        bending_from_paper(&q0),
-    );
-    let mut nu = Vector12::zeros();
-    compute_all(&model, &mut data, &cfg, &nu);
-    let v0 = base_velocity_for_momentum(
-        &data,
-        &Vector3::zeros(),
-        &Vector3::zeros(),
-        &Vector6::zeros(),
-    )
-    .unwrap();
-    nu.fixed_rows_mut::<6>(0).copy_from(&v0);
-    let mut y = State::new(&cfg, &nu);
-    let mut phi_last = [0.8; 3];
-    let e0 = potential_energy(&model, &cfg);
+    let mut sim = Simulation::new(Params::default(), 1e-3, *settings, &Start::at_rest(q0))
+        .expect("valid start");
+    let e0 = potential_energy(sim.model(), &sim.configuration());
     let n = (t_end / h).round() as usize;
     let mut rec = Record {
         t: vec![0.0],
@@ -91,44 +74,29 @@ pub fn run(
         rejected: 0,
         wall: 0.0,
     };
-    let observe = |y: &State, data: &mut Data, rec: &mut Record| {
-        let cfg = y.configuration();
-        let nu = y.nu();
-        compute_all(&model, data, &cfg, &nu);
+    let observe = |sim: &mut Simulation, rec: &mut Record| {
+        let cfg = sim.configuration();
+        let nu = sim.nu();
+        let (model, data) = sim.evaluate();
         rec.ee.push(data.frames[3].p);
         let (p, _) = momentum(data, &nu);
         rec.p_max = rec.p_max.max(p.norm());
-        let e = kinetic_energy(data, &nu) + potential_energy(&model, &cfg);
+        let e = kinetic_energy(data, &nu) + potential_energy(model, &cfg);
         rec.energy_drift = rec.energy_drift.max(((e - e0) / e0).abs());
     };
-    observe(&y, &mut data, &mut rec);
-    let mut h_adapt = 0.0;
+    observe(&mut sim, &mut rec);
     for k in 0..n {
         let t = k as f64 * h;
-        let tau_q = torque(&model, t);
-        let pl = phi_last;
-        let mut input =
-            |_: f64, c: &Configuration| joint_input(&c.x, &tau_q, &Vector6::zeros(), &pl, 1e-3);
+        let tau_q = torque(sim.model(), t);
         let start = Instant::now();
-        let stats = integrate(
-            &model,
-            &mut data,
-            &mut y,
-            t,
-            h,
-            settings,
-            &mut h_adapt,
-            &mut input,
-        )?;
+        let stats = sim.step(t, h, &tau_q, &Vector6::zeros(), &Disturbance::NONE)?;
         rec.wall += start.elapsed().as_secs_f64();
         rec.evaluations += stats.evaluations;
         rec.steps += stats.steps;
         rec.rejected += stats.rejected;
-        let (q, _) = paper_from_bending(&y.configuration().x, &Vector6::zeros(), &phi_last);
-        phi_last = [q[0], q[2], q[4]];
         rec.t.push((k + 1) as f64 * h);
-        rec.q.push(q);
-        observe(&y, &mut data, &mut rec);
+        rec.q.push(sim.paper_state().0);
+        observe(&mut sim, &mut rec);
     }
     Ok(rec)
 }

@@ -1,5 +1,6 @@
 //! Shared helpers of the planner and tracker tests: planner runs, a
-//! library-level plant loop (no FMI), and small statistics.
+//! library-level closed loop (no FMI) around the model's stepping entry point
+//! ([`Simulation`]), and small statistics.
 #![allow(dead_code)]
 
 use nalgebra::{UnitQuaternion, Vector3, Vector6};
@@ -85,33 +86,32 @@ pub fn plan_table2(method: PlanMethod, eps: f64, q0: f64, t_end: f64) -> PlanRun
 // Library-level closed loop (no FMI): the plant, the disturbance, the loop.
 
 use spacerobot::control::tracker::{BaseState, Previous, TrackMethod, Tracker, TrackerParams};
-use spacerobot::model::coords::{
-    bending_from_paper, force_to_bending, paper_from_bending, paper_jacobian,
-};
-use spacerobot::model::integrate::{integrate, Settings, Solver, State};
-use spacerobot::model::{Configuration, Data, Model, Vector12};
+use spacerobot::model::coords::bending_from_paper;
+use spacerobot::model::integrate::{Settings, Solver};
+use spacerobot::model::simulation::{Disturbance, Simulation, Start};
 use std::sync::OnceLock;
 
-/// The paper's disturbance `D = amp (sin t + r)` (eq. 71): the plant FMU's
-/// own counter-hash disturbance ([`spacerobot::model::disturbance`]), from
-/// `t_start = 0`.
-pub fn disturbance(amp: f64, seed: u64, t: f64) -> Vector6<f64> {
-    Vector6::from_column_slice(&spacerobot::model::disturbance::disturbance(
+/// The paper's disturbance `D = amp (sin t + r)` (eq. 71) with seed `seed`:
+/// the plant FMU's own counter-hash disturbance, from `t_start = 0`.
+pub fn disturbance(amp: f64, seed: u64) -> Disturbance {
+    Disturbance {
         amp,
-        seed as i32,
-        t,
-        0.0,
-    ))
+        seed: seed as i32,
+        t_start: 0.0,
+    }
 }
 
-/// The plant: the full model, integrated over each held step.
-pub struct Plant {
-    pub model: Model,
-    data: Data,
-    pub state: State,
-    settings: Settings,
-    phi: [f64; 3],
-    pub theta_reg: f64,
+/// The plant, as the plant FMU steps it: at rest (zero momentum) at joint
+/// angles `q0`, base at the origin, integrated by `solver` with internal step
+/// `h_max`, the `phi` force regularized by `theta_reg`.
+pub fn plant(q0: &Vector6<f64>, solver: Solver, h_max: f64, theta_reg: f64) -> Simulation {
+    let settings = Settings {
+        solver,
+        h_max,
+        ..Settings::default()
+    };
+    Simulation::new(Params::default(), theta_reg, settings, &Start::at_rest(*q0))
+        .expect("valid plant start")
 }
 
 /// Measured joint and base state.
@@ -122,78 +122,20 @@ pub struct Meas {
     pub base: BaseState,
 }
 
-impl Plant {
-    /// At rest (zero momentum) at joint angles `q0`, base at the origin.
-    pub fn new(q0: &Vector6<f64>, solver: Solver, h_max: f64) -> Self {
-        let model = Model::new(Params::default()).unwrap();
-        let data = Data::new(&model);
-        let cfg = Configuration::new(
-            Vector3::zeros(),
-            UnitQuaternion::identity(),
-            bending_from_paper(q0),
-        );
-        let state = State::new(&cfg, &Vector12::zeros());
-        Self {
-            model,
-            data,
-            state,
-            settings: Settings {
-                solver,
-                h_max,
-                ..Settings::default()
-            },
-            phi: [q0[0], q0[2], q0[4]],
-            theta_reg: 1e-3,
-        }
-    }
-
-    pub fn measure(&self) -> Meas {
-        let cfg = self.state.configuration();
-        let nu = self.state.nu();
-        let xd = nu.fixed_rows::<6>(6).into_owned();
-        let (q, qd) = paper_from_bending(&cfg.x, &xd, &self.phi);
-        Meas {
-            q,
-            qd,
-            base: BaseState {
-                r: cfg.r0,
-                q: cfg.q0,
-                v: nu.fixed_rows::<3>(0).into_owned(),
-                w: nu.fixed_rows::<3>(3).into_owned(),
-            },
-        }
-    }
-
-    /// Holds the joint force `u` (conjugate to q) over `[t, t + h]`; the
-    /// disturbance `d(t)` (q coordinates) enters as `delta_x = J_x d`.
-    pub fn step(&mut self, t: f64, h: f64, u: &Vector6<f64>, dist: Option<(f64, u64)>) {
-        let phi = self.phi;
-        let reg = self.theta_reg;
-        let mut input = |ts: f64, cfg: &Configuration| {
-            let tau = force_to_bending(&cfg.x, u, &phi, reg);
-            let delta = match dist {
-                Some((amp, seed)) => {
-                    let (q, _) = paper_from_bending(&cfg.x, &Vector6::zeros(), &phi);
-                    paper_jacobian(&q) * disturbance(amp, seed, ts)
-                }
-                None => Vector6::zeros(),
-            };
-            (tau, delta)
-        };
-        let mut ha = 0.0;
-        integrate(
-            &self.model,
-            &mut self.data,
-            &mut self.state,
-            t,
-            h,
-            &self.settings,
-            &mut ha,
-            &mut input,
-        )
-        .expect("plant step");
-        let m = self.measure();
-        self.phi = [m.q[0], m.q[2], m.q[4]];
+/// What the plant's outputs report: `(q, qd)` in paper coordinates and the base.
+pub fn measure(plant: &Simulation) -> Meas {
+    let (q, qd) = plant.paper_state();
+    let cfg = plant.configuration();
+    let nu = plant.nu();
+    Meas {
+        q,
+        qd,
+        base: BaseState {
+            r: cfg.r0,
+            q: cfg.q0,
+            v: nu.fixed_rows::<3>(0).into_owned(),
+            w: nu.fixed_rows::<3>(3).into_owned(),
+        },
     }
 }
 
@@ -259,7 +201,8 @@ pub fn tracker_params(method: TrackMethod, k: f64, zoh_comp: bool) -> TrackerPar
 
 /// Robot starting at `q = 0.83` (at rest) tracking [`planned_path`] to `t_end`:
 /// sampled every `H`, torque held over each step, plant integrated by
-/// `solver` with internal step `h_max`.
+/// `solver` with internal step `h_max`; `dist`: the disturbance's
+/// `(amp, seed)`.
 pub fn closed_loop(
     tp: TrackerParams,
     solver: Solver,
@@ -268,9 +211,9 @@ pub fn closed_loop(
     dist: Option<(f64, u64)>,
 ) -> LoopRun {
     let path = planned_path();
-    let mut plant = Plant::new(&Vector6::repeat(0.83), solver, h_max);
     let mut tr = Tracker::new(tp, Params::default()).unwrap();
-    plant.theta_reg = tr.params().theta_reg;
+    let mut plant = plant(&Vector6::repeat(0.83), solver, h_max, tr.params().theta_reg);
+    let dist = dist.map_or(Disturbance::NONE, |(amp, seed)| disturbance(amp, seed));
     let n = (t_end / H).round() as usize;
     let mut run = LoopRun {
         e: Vec::with_capacity(n + 1),
@@ -284,7 +227,7 @@ pub fn closed_loop(
     let mut prev = Previous::first(H);
     for k in 0..=n {
         let t = k as f64 * H;
-        let m = plant.measure();
+        let m = measure(&plant);
         let p = &path.out[k];
         let o = tr
             .evaluate(&m.q, &m.qd, &m.base, &p.q_d, &p.qd_d, &p.qdd_d, &prev)
@@ -299,7 +242,9 @@ pub fn closed_loop(
         run.du.push(u_prev.map_or(0.0, |up| (o.u - up).amax()));
         u_prev = Some(o.u);
         if k < n {
-            plant.step(t, H, &o.u, dist);
+            plant
+                .step(t, H, &o.u, &Vector6::zeros(), &dist)
+                .expect("plant step");
         }
     }
     run
