@@ -27,7 +27,7 @@ fn mass_matrix_is_symmetric_positive_definite() {
         // kinetic energy from M equals the sum of the bodies' energies
         let nu = random_nu(&mut rng);
         forward_kinematics(&model, &mut data, &cfg, &nu);
-        crba(&model, &mut data);
+        assemble_mass_matrix(&model, &mut data);
         let mut k = 0.5 * model.params.base_mass * nu.fixed_rows::<3>(0).norm_squared();
         let w0 = nu.fixed_rows::<3>(3).into_owned();
         let i0 = data.r0 * Matrix3::from_diagonal(&model.params.base_inertia) * data.r0.transpose();

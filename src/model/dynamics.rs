@@ -12,25 +12,27 @@ use super::kinematics::{forward_kinematics, world_inertia, Configuration};
 use super::robot::{Data, Matrix12, Matrix6, Model, Vector12};
 use nalgebra::{Cholesky, Matrix3, Matrix3x6, Vector3, Vector6, U12, U6};
 
-/// Composite-rigid-body assembly of the mass matrix `M` (12x12) into
-/// `data.mass`. Needs [`forward_kinematics`] first. Exploits the structure of
-/// each body's Jacobian: base columns `[I, -[p - r0]x; 0, I]`, joint columns
-/// zero beyond the body's segment; only the upper triangle of the joint block
-/// is accumulated.
-pub fn crba(model: &Model, data: &mut Data) {
+/// The mass matrix `M = sum_k J_k^T diag(m_k I, R_k I_k R_k^T) J_k` (12x12)
+/// into `data.mass`, summed body by body from the Jacobian products. Needs
+/// [`forward_kinematics`] first. Exploits the structure of each body's
+/// Jacobian: base columns `[I, -[p - r0]x; 0, I]`, joint columns zero beyond
+/// the body's segment; only the upper triangle of the joint block is
+/// accumulated.
+pub fn assemble_mass_matrix(model: &Model, data: &mut Data) {
     data.computed_for = None;
-    crba_rows(model, data, true)
+    assemble_mass_rows(model, data, true)
 }
 
 /// Only the base rows of `M` (`H0 = M_00`, `Hm = M_0q`, and their transposes),
 /// all that momentum and the generalized Jacobian need (eqs. 31-33); the joint
 /// block `M_qq` of `data.mass` is left as it was.
-pub fn crba_momentum(model: &Model, data: &mut Data) {
+pub fn assemble_momentum_matrix(model: &Model, data: &mut Data) {
     data.computed_for = None;
-    crba_rows(model, data, false)
+    assemble_mass_rows(model, data, false)
 }
 
-fn crba_rows(model: &Model, data: &mut Data, joint_block: bool) {
+/// The base rows of `M`, and its joint block when `joint_block`.
+fn assemble_mass_rows(model: &Model, data: &mut Data, joint_block: bool) {
     let p = &model.params;
     let mut mtot = p.base_mass;
     let mut mc = Vector3::zeros();
@@ -124,7 +126,7 @@ pub fn compute_all(model: &Model, data: &mut Data, cfg: &Configuration, nu: &Vec
         return;
     }
     forward_kinematics(model, data, cfg, nu);
-    crba(model, data);
+    assemble_mass_matrix(model, data);
     bias_forces(model, data);
     data.computed_for = Some(key);
 }
@@ -210,7 +212,7 @@ pub fn reduced_dynamics(
     Ok((a, b))
 }
 
-/// Kinetic energy `K = nu^T M nu / 2` (J). Needs [`crba`].
+/// Kinetic energy `K = nu^T M nu / 2` (J). Needs [`assemble_mass_matrix`].
 pub fn kinetic_energy(data: &Data, nu: &Vector12) -> f64 {
     0.5 * nu.dot(&(data.mass * nu))
 }
@@ -223,6 +225,6 @@ pub fn potential_energy(model: &Model, cfg: &Configuration) -> f64 {
 /// The 12x12 mass matrix as a fresh value (convenience for tests and tools).
 pub fn mass_matrix(model: &Model, data: &mut Data, cfg: &Configuration) -> Matrix12 {
     forward_kinematics(model, data, cfg, &Vector12::zeros());
-    crba(model, data);
+    assemble_mass_matrix(model, data);
     data.mass
 }

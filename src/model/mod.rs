@@ -3,7 +3,7 @@
 //!
 //! Pinocchio-style split: an immutable [`Model`] built from validated
 //! [`Params`], a reusable [`Data`] workspace, and algorithms as free functions
-//! ([`forward_kinematics`], [`crba`], [`bias_forces`], [`forward_dynamics`],
+//! ([`forward_kinematics`], [`assemble_mass_matrix`], [`bias_forces`], [`forward_dynamics`],
 //! [`reduced_dynamics`], ...). The arm is integrated in the singularity-free
 //! bending coordinates of [`pcc`]; [`coords`] maps to the paper's `(phi, theta)`.
 
@@ -20,9 +20,12 @@ pub mod robot;
 pub mod simulation;
 pub mod so3;
 
+/// Former name of [`assemble_momentum_matrix`], still used by
+/// `src/control/planner.rs`; remove once that uses the new name.
+pub use dynamics::assemble_momentum_matrix as crba_momentum;
 pub use dynamics::{
-    bias_forces, compute_all, crba, crba_momentum, forward_dynamics, kinetic_energy,
-    potential_energy, reduced_dynamics,
+    assemble_mass_matrix, assemble_momentum_matrix, bias_forces, compute_all, forward_dynamics,
+    kinetic_energy, potential_energy, reduced_dynamics,
 };
 pub use kinematics::{forward_kinematics, Configuration};
 pub use params::{ParamError, Params};

@@ -10,7 +10,7 @@ use super::robot::{Data, Matrix6, Model, Vector12};
 use nalgebra::{Cholesky, SMatrix, Vector3, Vector6, U6};
 
 /// Total linear momentum `P` (kg m/s) and angular momentum about the inertial
-/// origin `L` (kg m^2/s). Needs [`super::dynamics::crba`].
+/// origin `L` (kg m^2/s). Needs [`super::dynamics::assemble_mass_matrix`].
 pub fn momentum(data: &Data, nu: &Vector12) -> (Vector3<f64>, Vector3<f64>) {
     let h = data.mass.fixed_rows::<6>(0) * nu;
     let p = h.fixed_rows::<3>(0).into_owned();
@@ -27,7 +27,7 @@ pub fn center_of_mass(model: &Model, data: &Data) -> Vector3<f64> {
     s / model.total_mass
 }
 
-/// `(H0, Hm)` of eq. 31 (momentum about `r0`). Needs [`super::dynamics::crba`].
+/// `(H0, Hm)` of eq. 31 (momentum about `r0`). Needs [`super::dynamics::assemble_mass_matrix`].
 pub fn momentum_matrices(data: &Data) -> (Matrix6, Matrix6) {
     (
         data.mass.fixed_view::<6, 6>(0, 0).into_owned(),
@@ -52,7 +52,7 @@ pub fn base_velocity_for_momentum(
 
 /// Generalized Jacobian of the end effector (eq. 33), `J_g = J_m - J_0 H0^-1 Hm`
 /// (6x6, rows `[v; w]`, columns the bending-coordinate rates): the end-effector
-/// twist for joint rates at zero total momentum. Needs `crba` and
+/// twist for joint rates at zero total momentum. Needs `assemble_mass_matrix` and
 /// `forward_kinematics` (any `nu`).
 pub fn generalized_jacobian(data: &Data) -> Option<Matrix6> {
     let (h0, hm) = momentum_matrices(data);

@@ -101,7 +101,7 @@ pub struct BodyData {
     pub alpha_bias: Vector3<f64>,
     /// Rotational inertia in the inertial frame, `R I R^T` (kg m^2); filled
     /// by `forward_kinematics` for the bodies (zero for the segment frames),
-    /// read by `crba` and `bias_forces`.
+    /// read by `assemble_mass_matrix` and `bias_forces`.
     pub iw: Matrix3<f64>,
 }
 
