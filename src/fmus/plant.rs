@@ -1,7 +1,7 @@
 //! `ContinuumSpaceRobot`: the plant FMU (docs/interface.md, plant table). Glue
 //! between the FMI layer and the robot model: reads parameters and inputs from
 //! its value store, starts and steps the model's
-//! [`Simulation`](crate::model::simulation::Simulation) over each
+//! [`crate::model::simulation::Simulation`] over each
 //! communication step, writes the outputs and words the messages. No physics
 //! and no FMI rules live here.
 
