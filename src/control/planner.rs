@@ -111,7 +111,8 @@ use crate::model::coords::align_desired;
 use crate::model::coords::{bending_from_paper, paper_jacobian};
 use crate::model::momentum::{generalized_jacobian_from, momentum_matrices};
 use crate::model::{
-    crba_momentum, forward_kinematics, Configuration, Data, Matrix6, Model, Params, Vector12,
+    assemble_momentum_matrix, forward_kinematics, Configuration, Data, Matrix6, Model, Params,
+    Vector12,
 };
 use nalgebra::{Cholesky, Matrix3, Quaternion, UnitQuaternion, Vector3, Vector6, SVD};
 use std::f64::consts::PI;
@@ -663,7 +664,7 @@ impl Planner {
         }
         let cfg = Configuration::new(st.r0, st.quat0, bending_from_paper(&st.q_d));
         forward_kinematics(&self.model, &mut self.data, &cfg, &Vector12::zeros());
-        crba_momentum(&self.model, &mut self.data);
+        assemble_momentum_matrix(&self.model, &mut self.data);
         let jx = paper_jacobian(&st.q_d);
         let (h0, hm) = momentum_matrices(&self.data);
         let h0_inv_hm = Cholesky::new(h0).ok_or(PlannerError::Singular)?.solve(&hm);

@@ -20,9 +20,6 @@ pub mod robot;
 pub mod simulation;
 pub mod so3;
 
-/// Former name of [`assemble_momentum_matrix`], still used by
-/// `src/control/planner.rs`; remove once that uses the new name.
-pub use dynamics::assemble_momentum_matrix as crba_momentum;
 pub use dynamics::{
     assemble_mass_matrix, assemble_momentum_matrix, bias_forces, compute_all, forward_dynamics,
     kinetic_energy, potential_energy, reduced_dynamics,
