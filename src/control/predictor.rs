@@ -17,11 +17,11 @@
 use super::attitude::quat_from_rotation_matrix;
 use super::planner::Pose;
 use super::tracker::BaseState;
-use crate::model::coords::{
-    bending_from_paper, bending_rates_from_paper, joint_input, paper_from_bending,
+use crate::model::integrate::{Settings, Solver};
+use crate::model::simulation::{
+    BaseVelocity, Disturbance, Simulation, Start, StartError, StepError,
 };
-use crate::model::integrate::{integrate, IntegrationError, Settings, Solver, State};
-use crate::model::{forward_kinematics, Configuration, Data, Model, ParamError, Params, Vector12};
+use crate::model::Params;
 use nalgebra::Vector6;
 
 /// What the controller measures of the robot at one instant.
@@ -35,77 +35,85 @@ pub struct Measured {
     pub ee: Pose,
 }
 
+/// Why a prediction has no result.
+#[derive(Clone, Debug, PartialEq)]
+pub enum PredictError {
+    /// The measured state is no start of the model.
+    Start(StartError),
+    /// The step from it failed.
+    Step(StepError),
+}
+
+impl std::fmt::Display for PredictError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Self::Start(e) => e.fmt(f),
+            Self::Step(e) => e.fmt(f),
+        }
+    }
+}
+
+impl std::error::Error for PredictError {}
+
 /// Tolerance of the prediction's error-controlled integrator (the plant's default).
 pub const TOL: f64 = 1e-5;
 
-/// The controller's model of the plant for [`Predictor::predict`].
+/// The controller's model of the plant for [`Predictor::predict`]: the
+/// robot stepped as the plant steps it ([`Simulation`]).
 #[derive(Clone, Debug)]
 pub struct Predictor {
-    model: Model,
-    data: Data,
-    settings: Settings,
-    theta_reg: f64,
+    sim: Simulation,
 }
 
 impl Predictor {
     /// The robot of `params`; the `phi` force regularized with `theta_reg` (rad).
-    pub fn new(params: Params, theta_reg: f64) -> Result<Self, ParamError> {
-        let model = Model::new(params)?;
-        let data = Data::new(&model);
-        Ok(Self {
-            model,
-            data,
-            settings: Settings {
-                solver: Solver::Modal,
-                h_max: 1e-3,
-                tol: TOL,
-                max_steps: 10_000,
-                momentum: None,
-            },
+    pub fn new(params: Params, theta_reg: f64) -> Result<Self, StartError> {
+        let settings = Settings {
+            solver: Solver::Modal,
+            h_max: 1e-3,
+            tol: TOL,
+            max_steps: 10_000,
+            momentum: None,
+        };
+        let sim = Simulation::new(
+            params,
             theta_reg,
-        })
+            settings,
+            &Start::at_rest(Vector6::zeros()),
+        )?;
+        Ok(Self { sim })
     }
 
     /// The state `h` (s) after `from` with the joint force `tau` (N m,
-    /// conjugate to `q`) held; momentum is that of `from`. `t` is the time
-    /// of `from` (the model is time-invariant; it only labels errors).
+    /// conjugate to `q`) held and no disturbance; momentum is that of `from`.
+    /// `t` is the time of `from` (the model is time-invariant; it only labels
+    /// errors).
     pub fn predict(
         &mut self,
         t: f64,
         from: &Measured,
         tau: &Vector6<f64>,
         h: f64,
-    ) -> Result<Measured, IntegrationError> {
-        let x = bending_from_paper(&from.q);
-        let cfg = Configuration::new(from.base.r, from.base.q, x);
-        let mut nu = Vector12::zeros();
-        nu.fixed_rows_mut::<3>(0).copy_from(&from.base.v);
-        nu.fixed_rows_mut::<3>(3).copy_from(&from.base.w);
-        nu.fixed_rows_mut::<6>(6)
-            .copy_from(&bending_rates_from_paper(&from.q, &from.qd));
-        let phi_last = [from.q[0], from.q[2], from.q[4]];
-        let theta_reg = self.theta_reg;
-        let zero = Vector6::zeros();
-        let mut input =
-            |_: f64, c: &Configuration| joint_input(&c.x, tau, &zero, &phi_last, theta_reg);
-        let mut y = State::new(&cfg, &nu);
-        let mut h_adapt = 0.0;
-        integrate(
-            &self.model,
-            &mut self.data,
-            &mut y,
-            t,
-            h,
-            &self.settings,
-            &mut h_adapt,
-            &mut input,
-        )?;
-        let cfg = y.configuration();
-        let nu = y.nu();
-        let xd = nu.fixed_rows::<6>(6).into_owned();
-        let (q, qd) = paper_from_bending(&cfg.x, &xd, &phi_last);
-        forward_kinematics(&self.model, &mut self.data, &cfg, &nu);
-        let ee = &self.data.frames[3];
+    ) -> Result<Measured, PredictError> {
+        let start = Start {
+            q: from.q,
+            qd: from.qd,
+            r0: from.base.r,
+            q0: from.base.q,
+            base_velocity: BaseVelocity::Given {
+                v: from.base.v,
+                w: from.base.w,
+            },
+        };
+        self.sim.restart(&start).map_err(PredictError::Start)?;
+        self.sim
+            .step(t, h, tau, &Vector6::zeros(), &Disturbance::NONE)
+            .map_err(PredictError::Step)?;
+        let (q, qd) = self.sim.paper_state();
+        let cfg = self.sim.configuration();
+        let nu = self.sim.nu();
+        let (_, data) = self.sim.kinematics();
+        let ee = &data.frames[3];
         Ok(Measured {
             q,
             qd,

@@ -24,7 +24,7 @@ use super::coords::{
 use super::disturbance::disturbance;
 use super::dynamics::{compute_all, forward_dynamics, DynamicsError};
 use super::integrate::{integrate, IntegrationError, Settings, State, Stats};
-use super::kinematics::Configuration;
+use super::kinematics::{forward_kinematics, Configuration};
 use super::momentum::{base_velocity_for_momentum, momentum};
 use super::params::{ParamError, Params, SEGMENTS};
 use super::robot::{Data, Model, Vector12};
@@ -192,8 +192,7 @@ pub struct Simulation {
 
 impl Simulation {
     /// Validates `start` (every `theta_i >= 0`), builds the model from
-    /// `params`, and sets the start state: `x = theta (cos phi, sin phi)`,
-    /// `xdot = (dx/dq) qd`, the base velocity as `start` says. The
+    /// `params`, and sets the start state ([`Self::restart`]). The
     /// `momentum` of `settings` becomes the start's `(P, L about the
     /// origin)`, which no internal force changes.
     pub fn new(
@@ -213,7 +212,32 @@ impl Simulation {
             }
         }
         let model = Model::new(params)?;
-        let mut data = Data::new(&model);
+        let data = Data::new(&model);
+        let mut sim = Self {
+            model,
+            data,
+            settings,
+            theta_reg,
+            y: State(Default::default()),
+            phi_last: [0.0; SEGMENTS],
+            h_adapt: 0.0,
+        };
+        sim.restart(start)?;
+        let (cfg, nu) = (sim.y.configuration(), sim.y.nu());
+        compute_all(&sim.model, &mut sim.data, &cfg, &nu);
+        sim.settings.momentum = Some(momentum(&sim.data, &nu));
+        Ok(sim)
+    }
+
+    /// Moves to `start` on the same model and integrator settings:
+    /// `x = theta (cos phi, sin phi)`, `xdot = (dx/dq) qd`, the base velocity
+    /// as `start` says, `phi` continued from `start.q`, no step-size
+    /// proposal. The modal method then projects each step onto the momentum
+    /// that step starts with (a measured state carries its own). Unlike
+    /// [`Self::new`], a negative `theta` is taken as the same shape with `phi`
+    /// turned by `pi`.
+    pub fn restart(&mut self, start: &Start) -> Result<(), StartError> {
+        let q0 = start.q;
         let x = bending_from_paper(&q0);
         let xd = bending_rates_from_paper(&q0, &start.qd);
         let cfg = Configuration::new(start.r0, start.q0, x);
@@ -221,10 +245,14 @@ impl Simulation {
         nu.fixed_rows_mut::<6>(6).copy_from(&xd);
         match start.base_velocity {
             BaseVelocity::ZeroMomentum => {
-                compute_all(&model, &mut data, &cfg, &nu);
-                let v0 =
-                    base_velocity_for_momentum(&data, &Vector3::zeros(), &Vector3::zeros(), &xd)
-                        .ok_or(StartError::SingularBaseInertia)?;
+                compute_all(&self.model, &mut self.data, &cfg, &nu);
+                let v0 = base_velocity_for_momentum(
+                    &self.data,
+                    &Vector3::zeros(),
+                    &Vector3::zeros(),
+                    &xd,
+                )
+                .ok_or(StartError::SingularBaseInertia)?;
                 nu.fixed_rows_mut::<6>(0).copy_from(&v0);
             }
             BaseVelocity::Given { v, w } => {
@@ -232,21 +260,11 @@ impl Simulation {
                 nu.fixed_rows_mut::<3>(3).copy_from(&w);
             }
         }
-        let phi_last = [q0[0], q0[2], q0[4]];
-        compute_all(&model, &mut data, &cfg, &nu);
-        let conserved = momentum(&data, &nu);
-        Ok(Self {
-            model,
-            data,
-            settings: Settings {
-                momentum: Some(conserved),
-                ..settings
-            },
-            theta_reg,
-            y: State::new(&cfg, &nu),
-            phi_last,
-            h_adapt: 0.0,
-        })
+        self.y = State::new(&cfg, &nu);
+        self.phi_last = [q0[0], q0[2], q0[4]];
+        self.h_adapt = 0.0;
+        self.settings.momentum = None;
+        Ok(())
     }
 
     /// Advances from `t` over `h` with `tau_q` (N m) held and the disturbance
@@ -328,6 +346,15 @@ impl Simulation {
             return Err(AccelerationError::NonFinite);
         }
         Ok(qdd)
+    }
+
+    /// The frames at the current state ([`forward_kinematics`]: poses and
+    /// velocities of the base and the segment ends), without the dynamics.
+    pub fn kinematics(&mut self) -> (&Model, &Data) {
+        let cfg = self.y.configuration();
+        let nu = self.y.nu();
+        forward_kinematics(&self.model, &mut self.data, &cfg, &nu);
+        (&self.model, &self.data)
     }
 
     /// Kinematics, `M` and `C nu` at the current state ([`compute_all`]), for
