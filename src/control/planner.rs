@@ -649,45 +649,6 @@ impl Planner {
                 return Ok(*ev);
             }
         }
-        let ev = self.eval_uncached(traj, st, t, pose)?;
-        self.memo[1] = self.memo[0].take();
-        self.memo[0] = Some((*st, t, pose.copied(), ev));
-        Ok(ev)
-    }
-
-    /// [`Kin`] at `st`, memoized for the last state.
-    fn kin(&mut self, st: &PlanState) -> Result<Kin, PlannerError> {
-        if let Some((mst, k)) = &self.kin_memo {
-            if mst == st {
-                return Ok(*k);
-            }
-        }
-        let cfg = Configuration::new(st.r0, st.quat0, bending_from_paper(&st.q_d));
-        forward_kinematics(&self.model, &mut self.data, &cfg, &Vector12::zeros());
-        assemble_momentum_matrix(&self.model, &mut self.data);
-        let jx = paper_jacobian(&st.q_d);
-        let (h0, hm) = momentum_matrices(&self.data);
-        let h0_inv_hm = Cholesky::new(h0).ok_or(PlannerError::Singular)?.solve(&hm);
-        let jg = generalized_jacobian_from(&self.data, &h0_inv_hm) * jx;
-        let f = &self.data.frames[3];
-        let k = Kin {
-            jx,
-            jg,
-            h0_inv_hm,
-            model_pose: Pose::new(f.p, quat_from_rotation_matrix(&f.r)),
-            model_r: f.r,
-        };
-        self.kin_memo = Some((*st, k));
-        Ok(k)
-    }
-
-    fn eval_uncached(
-        &mut self,
-        traj: &TaskTrajectory,
-        st: &PlanState,
-        t: f64,
-        pose: Option<&Pose>,
-    ) -> Result<Eval, PlannerError> {
         let Kin {
             jx,
             jg,
@@ -725,14 +686,43 @@ impl Planner {
         if qd.iter().chain(v0.iter()).any(|v| !v.is_finite()) {
             return Err(PlannerError::NonFinite);
         }
-        Ok(Eval {
+        let ev = Eval {
             qd,
             v0,
             e,
             model_pose,
             sample,
             sigma_min,
-        })
+        };
+        self.memo[1] = self.memo[0].take();
+        self.memo[0] = Some((*st, t, pose.copied(), ev));
+        Ok(ev)
+    }
+
+    /// [`Kin`] at `st`, memoized for the last state.
+    fn kin(&mut self, st: &PlanState) -> Result<Kin, PlannerError> {
+        if let Some((mst, k)) = &self.kin_memo {
+            if mst == st {
+                return Ok(*k);
+            }
+        }
+        let cfg = Configuration::new(st.r0, st.quat0, bending_from_paper(&st.q_d));
+        forward_kinematics(&self.model, &mut self.data, &cfg, &Vector12::zeros());
+        assemble_momentum_matrix(&self.model, &mut self.data);
+        let jx = paper_jacobian(&st.q_d);
+        let (h0, hm) = momentum_matrices(&self.data);
+        let h0_inv_hm = Cholesky::new(h0).ok_or(PlannerError::Singular)?.solve(&hm);
+        let jg = generalized_jacobian_from(&self.data, &h0_inv_hm) * jx;
+        let f = &self.data.frames[3];
+        let k = Kin {
+            jx,
+            jg,
+            h0_inv_hm,
+            model_pose: Pose::new(f.p, quat_from_rotation_matrix(&f.r)),
+            model_r: f.r,
+        };
+        self.kin_memo = Some((*st, k));
+        Ok(k)
     }
 
     /// One explicit Euler step of length `dt` with rates `ev`.
