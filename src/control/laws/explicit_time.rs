@@ -81,11 +81,7 @@ impl RadialLaw for ExplicitTime {
 #[cfg(test)]
 mod tests {
     use super::super::testutil::*;
-    use super::super::{ConvergenceLaw, Elementwise, NormForm};
     use super::*;
-    use nalgebra::Vector6;
-
-    const EPS: f64 = 1e-9;
 
     #[test]
     fn rejects_bad_parameters() {

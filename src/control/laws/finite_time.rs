@@ -128,11 +128,7 @@ impl RadialLaw for FiniteTimePower {
 #[cfg(test)]
 mod tests {
     use super::super::testutil::*;
-    use super::super::{signed_speed, ConvergenceLaw, Elementwise, NormForm};
     use super::*;
-    use nalgebra::Vector6;
-
-    const EPS: f64 = 1e-9;
 
     #[test]
     fn rejects_bad_parameters() {

@@ -230,8 +230,13 @@ impl<L: RadialLaw, const N: usize> ConvergenceLaw<N> for Elementwise<L> {
 
 #[cfg(test)]
 pub(crate) mod testutil {
-    //! Seeded RNG and integrators for the law tests.
+    //! Seeded RNG, integrators and common imports for the law tests.
     use super::*;
+    pub use super::{signed_speed, ConvergenceLaw, Elementwise, NormForm};
+    pub use nalgebra::Vector6;
+
+    /// Tolerance of the settling-time comparisons.
+    pub const EPS: f64 = 1e-9;
 
     /// splitmix64.
     pub struct Rng(pub u64);

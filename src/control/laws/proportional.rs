@@ -56,9 +56,7 @@ impl RadialLaw for Proportional {
 #[cfg(test)]
 mod tests {
     use super::super::testutil::*;
-    use super::super::{ConvergenceLaw, NormForm};
     use super::*;
-    use nalgebra::Vector6;
 
     #[test]
     fn exponential_decay() {

@@ -136,7 +136,6 @@ mod tests {
     use super::super::testutil::*;
     use super::super::{ExplicitTime, FiniteTimePower, PredefinedTime};
     use super::*;
-    use nalgebra::Vector6;
 
     /// `d/dt Phi(e(t)) = Phi'(e) de` against central differences along a smooth
     /// error trajectory away from zero, for each surface.
