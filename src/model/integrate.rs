@@ -203,7 +203,11 @@ fn checked(y: State, t: f64) -> Result<State, IntegrationError> {
     }
 }
 
-fn euler_step(
+/// One step of a fixed-step method from `y` at `t` over `h`: explicit Euler
+/// `y + h k1`, or classic RK4 `y + (k1 + 2 k2 + 2 k3 + k4) h/6`; then the
+/// base quaternion is renormalized.
+fn fixed_step(
+    solver: Solver,
     model: &Model,
     data: &mut Data,
     t: f64,
@@ -212,36 +216,26 @@ fn euler_step(
     input: &mut dyn JointInput,
 ) -> Result<State, IntegrationError> {
     let k1 = derivative(model, data, t, y, input)?;
-    let mut out = State(y.0 + k1 * h);
-    out.normalize_quaternion();
-    checked(out, t + h)
-}
-
-fn rk4_step(
-    model: &Model,
-    data: &mut Data,
-    t: f64,
-    y: &State,
-    h: f64,
-    input: &mut dyn JointInput,
-) -> Result<State, IntegrationError> {
-    let k1 = derivative(model, data, t, y, input)?;
-    let k2 = derivative(
-        model,
-        data,
-        t + 0.5 * h,
-        &State(y.0 + k1 * (0.5 * h)),
-        input,
-    )?;
-    let k3 = derivative(
-        model,
-        data,
-        t + 0.5 * h,
-        &State(y.0 + k2 * (0.5 * h)),
-        input,
-    )?;
-    let k4 = derivative(model, data, t + h, &State(y.0 + k3 * h), input)?;
-    let mut out = State(y.0 + (k1 + (k2 + k3) * 2.0 + k4) * (h / 6.0));
+    let mut out = if solver == Solver::Euler {
+        State(y.0 + k1 * h)
+    } else {
+        let k2 = derivative(
+            model,
+            data,
+            t + 0.5 * h,
+            &State(y.0 + k1 * (0.5 * h)),
+            input,
+        )?;
+        let k3 = derivative(
+            model,
+            data,
+            t + 0.5 * h,
+            &State(y.0 + k2 * (0.5 * h)),
+            input,
+        )?;
+        let k4 = derivative(model, data, t + h, &State(y.0 + k3 * h), input)?;
+        State(y.0 + (k1 + (k2 + k3) * 2.0 + k4) * (h / 6.0))
+    };
     out.normalize_quaternion();
     checked(out, t + h)
 }
@@ -443,10 +437,7 @@ pub fn integrate(
             let hs = h / n as f64;
             for i in 0..n {
                 let ti = t + i as f64 * hs;
-                cur = match settings.solver {
-                    Solver::Euler => euler_step(model, data, ti, &cur, hs, input)?,
-                    _ => rk4_step(model, data, ti, &cur, hs, input)?,
-                };
+                cur = fixed_step(settings.solver, model, data, ti, &cur, hs, input)?;
                 stats.steps += 1;
             }
             stats.evaluations = stats.steps
