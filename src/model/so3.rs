@@ -11,13 +11,35 @@ pub fn quat_from_euler321(e: &Vector3<f64>) -> UnitQuaternion<f64> {
         * UnitQuaternion::from_axis_angle(&Vector3::x_axis(), e.x)
 }
 
-/// 3-2-1 Euler angles `[phi, theta, psi]` of a rotation matrix (theta in [-pi/2, pi/2]).
+/// 3-2-1 Euler angles `[phi, theta, psi]` of a rotation matrix
+/// `R = Rz(psi) Ry(theta) Rx(phi)`:
+///
+/// * `theta = atan2(-R31, hypot(R11, R21))` in `[-pi/2, pi/2]` (accurate
+///   near `+-pi/2`, where `asin(-R31)` is not);
+/// * `phi = atan2(R32, R33)` in `(-pi, pi]`, or 0 at gimbal lock
+///   (`cos theta = hypot(R11, R21) <` 1e-12), where only one combination of
+///   `phi` and `psi` is defined;
+/// * `psi` from `R Rx(phi)^T = Rz(psi) Ry(theta)`, whose second column is
+///   `(-sin psi, cos psi, 0)`: `psi = atan2(s R13 - c R12, c R22 - s R23)`,
+///   `(s, c) = (sin phi, cos phi)`. Taking `psi` with the `phi` found makes
+///   the angles give back `R` to rounding even near gimbal lock, where
+///   `phi` alone is ill-conditioned (`R32`, `R33` are of size `cos theta`).
 pub fn euler321_from_matrix(r: &Matrix3<f64>) -> Vector3<f64> {
-    let theta = (-r[(2, 0)]).clamp(-1.0, 1.0).asin();
-    let phi = r[(2, 1)].atan2(r[(2, 2)]);
-    let psi = r[(1, 0)].atan2(r[(0, 0)]);
+    let c = r[(0, 0)].hypot(r[(1, 0)]);
+    let theta = (-r[(2, 0)]).atan2(c);
+    let phi = if c < GIMBAL_LOCK {
+        0.0
+    } else {
+        r[(2, 1)].atan2(r[(2, 2)])
+    };
+    let (s1, c1) = phi.sin_cos();
+    let psi = (s1 * r[(0, 2)] - c1 * r[(0, 1)]).atan2(c1 * r[(1, 1)] - s1 * r[(1, 2)]);
     Vector3::new(phi, theta, psi)
 }
+
+/// Below this `cos theta` the 3-2-1 angles are at gimbal lock (see
+/// [`euler321_from_matrix`]).
+const GIMBAL_LOCK: f64 = 1e-12;
 
 /// `[w, x, y, z]` of `q` with the sign chosen so that `w >= 0`.
 pub fn quat_wxyz_positive(q: &UnitQuaternion<f64>) -> [f64; 4] {
@@ -111,6 +133,23 @@ mod tests {
                     assert!((r[(1, 2)] - (sp * st * cf - cp * sf)).abs() < 1e-15);
                     assert!((euler321_from_matrix(&r) - e).norm() < 1e-9);
                 }
+            }
+        }
+    }
+
+    #[test]
+    fn euler_321_at_and_near_gimbal_lock() {
+        for th in [PI / 2.0, -PI / 2.0] {
+            for d in [0.0, 1e-14, 1e-9, 1e-6] {
+                let theta = th - d * th.signum();
+                let e = Vector3::new(0.4, theta, -1.1);
+                let r = quat_from_euler321(&e).to_rotation_matrix().into_inner();
+                let back = euler321_from_matrix(&r);
+                let r2 = quat_from_euler321(&back).to_rotation_matrix().into_inner();
+                // the rotation comes back, and so does theta
+                assert!((r2 - r).amax() < 1e-12, "theta {theta}: {back}");
+                assert!((back.y - theta).abs() < 1e-12, "theta {theta}: {back}");
+                assert!(back.iter().all(|a| a.abs() <= PI));
             }
         }
     }
