@@ -2,7 +2,7 @@
 //! `R = Rz(psi) Ry(theta) Rx(phi)` (docs/model.md section 1, docs/interface.md) and
 //! the `w >= 0` quaternion sign convention.
 
-use nalgebra::{Matrix3, Quaternion, UnitQuaternion, Vector3};
+use nalgebra::{Matrix3, Quaternion, Rotation3, UnitQuaternion, Vector3};
 
 /// Unit quaternion from 3-2-1 Euler angles `[phi, theta, psi]`: `R = Rz(psi) Ry(theta) Rx(phi)`.
 pub fn quat_from_euler321(e: &Vector3<f64>) -> UnitQuaternion<f64> {
@@ -48,45 +48,12 @@ pub fn quat_wxyz_positive(q: &UnitQuaternion<f64>) -> [f64; 4] {
     [s * q.w, s * q.i, s * q.j, s * q.k]
 }
 
-/// Unit quaternion of a rotation matrix (Shepperd's method, numerically robust
-/// for all angles). The input is assumed orthonormal; the result is
-/// renormalized. Returns `w >= 0`.
+/// Unit quaternion of a rotation matrix (nalgebra's branch-on-the-largest-
+/// diagonal conversion, robust for all angles), renormalized, with `w >= 0`.
+/// The input is assumed orthonormal.
 pub fn quat_from_rotation_matrix(r: &Matrix3<f64>) -> UnitQuaternion<f64> {
-    let tr = r[(0, 0)] + r[(1, 1)] + r[(2, 2)];
-    let q = if tr >= r[(0, 0)] && tr >= r[(1, 1)] && tr >= r[(2, 2)] {
-        let s = 2.0 * (1.0 + tr).max(0.0).sqrt();
-        Quaternion::new(
-            0.25 * s,
-            (r[(2, 1)] - r[(1, 2)]) / s,
-            (r[(0, 2)] - r[(2, 0)]) / s,
-            (r[(1, 0)] - r[(0, 1)]) / s,
-        )
-    } else if r[(0, 0)] >= r[(1, 1)] && r[(0, 0)] >= r[(2, 2)] {
-        let s = 2.0 * (1.0 + r[(0, 0)] - r[(1, 1)] - r[(2, 2)]).max(0.0).sqrt();
-        Quaternion::new(
-            (r[(2, 1)] - r[(1, 2)]) / s,
-            0.25 * s,
-            (r[(0, 1)] + r[(1, 0)]) / s,
-            (r[(0, 2)] + r[(2, 0)]) / s,
-        )
-    } else if r[(1, 1)] >= r[(2, 2)] {
-        let s = 2.0 * (1.0 + r[(1, 1)] - r[(0, 0)] - r[(2, 2)]).max(0.0).sqrt();
-        Quaternion::new(
-            (r[(0, 2)] - r[(2, 0)]) / s,
-            (r[(0, 1)] + r[(1, 0)]) / s,
-            0.25 * s,
-            (r[(1, 2)] + r[(2, 1)]) / s,
-        )
-    } else {
-        let s = 2.0 * (1.0 + r[(2, 2)] - r[(0, 0)] - r[(1, 1)]).max(0.0).sqrt();
-        Quaternion::new(
-            (r[(1, 0)] - r[(0, 1)]) / s,
-            (r[(0, 2)] + r[(2, 0)]) / s,
-            (r[(1, 2)] + r[(2, 1)]) / s,
-            0.25 * s,
-        )
-    };
-    positive_w(&UnitQuaternion::new_normalize(q))
+    let q = UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(*r));
+    positive_w(&UnitQuaternion::new_normalize(q.into_inner()))
 }
 
 /// Sign convention of the interface: returns `q` or `-q` (the same rotation)
@@ -104,7 +71,6 @@ pub fn positive_w(q: &UnitQuaternion<f64>) -> UnitQuaternion<f64> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use nalgebra::Rotation3;
     use std::f64::consts::PI;
 
     /// Deterministic angles on a grid inside `(-a, a)`.
@@ -156,7 +122,7 @@ mod tests {
 
     #[test]
     fn rotation_matrix_to_quaternion_all_branches() {
-        // rotations near 180 deg about each axis hit every branch of Shepperd's method
+        // rotations near 180 deg about each axis hit every branch of the conversion
         for axis in [
             Vector3::x(),
             Vector3::y(),
