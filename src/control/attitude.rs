@@ -97,20 +97,6 @@ pub fn normalize(q: &Quaternion<f64>) -> Result<UnitQuaternion<f64>, AttitudeErr
 
 pub use crate::model::so3::{positive_w, quat_from_rotation_matrix};
 
-/// Unit quaternion of a rotation vector `phi` (axis times angle):
-/// `(cos(|phi|/2), sin(|phi|/2) phi/|phi|)`, with the series near zero.
-pub fn quat_from_rotation_vector(phi: &Vector3<f64>) -> UnitQuaternion<f64> {
-    let a = phi.norm();
-    let half = 0.5 * a;
-    // sin(a/2)/a, series below 1e-4 (error < 1e-18)
-    let k = if a < 1e-4 {
-        0.5 - a * a / 48.0
-    } else {
-        half.sin() / a
-    };
-    UnitQuaternion::new_normalize(Quaternion::from_parts(half.cos(), phi * k))
-}
-
 /// Modified Rodrigues parameters of a unit quaternion (paper eq. 39),
 /// `||sigma|| <= 1` always: `q_v / (1 + q_0)` for `q_0 >= 0`, else the shadow
 /// set `-q_v / (1 - q_0)` (the MRP of `-q`). The switch at `q_0 < 0` is the
@@ -365,7 +351,7 @@ mod tests {
             let q0 = rng.quat();
             let w_b = rng.vec3(2.0);
             let t = rng.range(0.0, 1.0);
-            let q_at = |t: f64| q0 * quat_from_rotation_vector(&(w_b * t));
+            let q_at = |t: f64| q0 * UnitQuaternion::from_scaled_axis(w_b * t);
             let s = mrp_from_quat(&q_at(t));
             if s.norm() > 0.99 {
                 continue; // too close to the shadow switch for a central difference
@@ -391,10 +377,14 @@ mod tests {
             let (ae, be, ad, bd) = (rng.vec3(1.0), rng.vec3(1.0), rng.vec3(1.0), rng.vec3(1.0));
             let (pe0, ve, pd0, vd) = (rng.vec3(1.0), rng.vec3(1.0), rng.vec3(1.0), rng.vec3(1.0));
             let qe = |t: f64| {
-                quat_from_rotation_vector(&(ae * t)) * qe0 * quat_from_rotation_vector(&(be * t))
+                UnitQuaternion::from_scaled_axis(ae * t)
+                    * qe0
+                    * UnitQuaternion::from_scaled_axis(be * t)
             };
             let qd = |t: f64| {
-                quat_from_rotation_vector(&(ad * t)) * qd0 * quat_from_rotation_vector(&(bd * t))
+                UnitQuaternion::from_scaled_axis(ad * t)
+                    * qd0
+                    * UnitQuaternion::from_scaled_axis(bd * t)
             };
             let e = |t: f64| pose_error(&(pe0 + ve * t), &qe(t), &(pd0 + vd * t), &qd(t));
             let t = rng.range(0.0, 1.0);
@@ -434,26 +424,5 @@ mod tests {
             let expect = ((r_rel.trace() - 1.0) / 2.0).clamp(-1.0, 1.0).acos();
             assert!((angle - expect).abs() < 1e-6);
         }
-    }
-
-    #[test]
-    fn rotation_vector_roundtrip() {
-        let mut rng = Rng(8);
-        for _ in 0..100 {
-            let phi = rng.vec3(1.0).normalize() * rng.range(0.0, PI * 0.999);
-            let q = quat_from_rotation_vector(&phi);
-            assert!((q.scaled_axis() - phi).norm() < 1e-12);
-            assert!(same_rotation(
-                &q,
-                &UnitQuaternion::from_scaled_axis(phi),
-                1e-15
-            ));
-        }
-        let tiny = Vector3::new(1e-9, -2e-9, 3e-10);
-        assert!((quat_from_rotation_vector(&tiny).scaled_axis() - tiny).norm() < 1e-22);
-        assert_eq!(
-            quat_from_rotation_vector(&Vector3::zeros()),
-            UnitQuaternion::identity()
-        );
     }
 }

@@ -100,7 +100,7 @@
 
 use super::attitude::{
     attitude_error_angle, pose_error, pose_error_jacobian, positive_w, quat_from_rotation_matrix,
-    quat_from_rotation_vector, to_wxyz,
+    to_wxyz,
 };
 use super::laws::registry::{
     build_planning, Gains, PlanLaw, PlanningLaw, DEFAULT_PLANNING, PLANNING_LAWS,
@@ -732,7 +732,7 @@ impl Planner {
         PlanState {
             q_d: st.q_d + ev.qd * dt,
             r0: st.r0 + v0 * dt,
-            quat0: quat_from_rotation_vector(&(w0 * dt)) * st.quat0,
+            quat0: UnitQuaternion::from_scaled_axis(w0 * dt) * st.quat0,
         }
     }
 
