@@ -122,16 +122,28 @@ pub fn mrp_g(sigma: &Vector3<f64>) -> Matrix3<f64> {
         + sigma * sigma.transpose() * 2.0
 }
 
-/// Pose error `e = [p_e - p_ed; mrp(q_ed^-1 (x) q_e)]` (paper eqs. 36-39), m and
+/// A pose: position (m) and attitude (body to inertial).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Pose {
+    pub p: Vector3<f64>,
+    pub q: UnitQuaternion<f64>,
+}
+
+impl Pose {
+    pub fn new(p: Vector3<f64>, q: UnitQuaternion<f64>) -> Self {
+        Self { p, q }
+    }
+    pub fn identity() -> Self {
+        Self::new(Vector3::zeros(), UnitQuaternion::identity())
+    }
+}
+
+/// Pose error `e = [p_e - p_ed; mrp(q_ed^-1 (x) q_e)]` (paper eqs. 36-39) of
+/// the actual pose `(p_e, q_e)` from the desired `(p_ed, q_ed)`, m and
 /// dimensionless MRP.
-pub fn pose_error(
-    p_e: &Vector3<f64>,
-    q_e: &UnitQuaternion<f64>,
-    p_ed: &Vector3<f64>,
-    q_ed: &UnitQuaternion<f64>,
-) -> Vector6<f64> {
-    let s = mrp_from_quat(&(q_ed.inverse() * q_e));
-    let d = p_e - p_ed;
+pub fn pose_error(actual: &Pose, desired: &Pose) -> Vector6<f64> {
+    let s = mrp_from_quat(&(desired.q.inverse() * actual.q));
+    let d = actual.p - desired.p;
     Vector6::new(d.x, d.y, d.z, s.x, s.y, s.z)
 }
 
@@ -257,17 +269,6 @@ mod tests {
     }
 
     #[test]
-    fn positive_w_keeps_rotation() {
-        let mut rng = Rng(2);
-        for _ in 0..50 {
-            let q = rng.quat();
-            let p = positive_w(&q);
-            assert!(p.w >= 0.0);
-            assert!(same_rotation(&p, &q, 1e-14));
-        }
-    }
-
-    #[test]
     fn mrp_of_known_rotation() {
         let q = axis_angle(Vector3::z(), PI / 2.0);
         let s = mrp_from_quat(&q);
@@ -297,8 +298,9 @@ mod tests {
             assert!(s.norm() <= 1.0 + 1e-15);
             assert!(same_rotation(&quat_from_mrp(&s), &q, 1e-13));
             // q and -q have the same MRP; the unswitched set of the one with
-            // w >= 0 is it
+            // w >= 0 (the same rotation) is it
             let p = positive_w(&q);
+            assert!(p.w >= 0.0 && same_rotation(&p, &q, 1e-14));
             assert!((s - p.imag() / (1.0 + p.w)).norm() < 1e-14);
             let minus_q = UnitQuaternion::new_unchecked(-q.into_inner());
             assert!((mrp_from_quat(&minus_q) - s).norm() < 1e-14);
@@ -386,7 +388,12 @@ mod tests {
                     * qd0
                     * UnitQuaternion::from_scaled_axis(bd * t)
             };
-            let e = |t: f64| pose_error(&(pe0 + ve * t), &qe(t), &(pd0 + vd * t), &qd(t));
+            let e = |t: f64| {
+                pose_error(
+                    &Pose::new(pe0 + ve * t, qe(t)),
+                    &Pose::new(pd0 + vd * t, qd(t)),
+                )
+            };
             let t = rng.range(0.0, 1.0);
             let e0 = e(t);
             let sigma = Vector3::new(e0[3], e0[4], e0[5]);
@@ -416,7 +423,10 @@ mod tests {
         let mut rng = Rng(7);
         for _ in 0..50 {
             let (qe, qd) = (rng.quat(), rng.quat());
-            let e = pose_error(&Vector3::zeros(), &qe, &Vector3::zeros(), &qd);
+            let e = pose_error(
+                &Pose::new(Vector3::zeros(), qe),
+                &Pose::new(Vector3::zeros(), qd),
+            );
             let err = quat_from_mrp(&Vector3::new(e[3], e[4], e[5]));
             assert!(same_rotation(&(qd * err), &qe, 1e-13));
             let angle = attitude_error_angle(&Vector3::new(e[3], e[4], e[5]));

@@ -98,6 +98,7 @@
 //! The evaluation path allocates nothing (fixed-size `nalgebra` types, the
 //! model's preallocated [`Data`]).
 
+pub use super::attitude::Pose;
 use super::attitude::{
     attitude_error_angle, pose_error, pose_error_jacobian, positive_w, quat_from_rotation_matrix,
     to_wxyz,
@@ -218,22 +219,6 @@ impl Default for TaskParams {
             duration: 10.0,
             accel_frac: 0.2,
         }
-    }
-}
-
-/// A pose: position (m) and attitude (body to inertial).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Pose {
-    pub p: Vector3<f64>,
-    pub q: UnitQuaternion<f64>,
-}
-
-impl Pose {
-    pub fn new(p: Vector3<f64>, q: UnitQuaternion<f64>) -> Self {
-        Self { p, q }
-    }
-    pub fn identity() -> Self {
-        Self::new(Vector3::zeros(), UnitQuaternion::identity())
     }
 }
 
@@ -661,7 +646,7 @@ impl Planner {
             None => (model_pose.p, model_pose.q, model_r),
         };
         let sample = traj.sample(t);
-        let e = pose_error(&p, &q, &sample.p, &sample.q);
+        let e = pose_error(&Pose::new(p, q), &Pose::new(sample.p, sample.q));
         let sigma = Vector3::new(e[3], e[4], e[5]);
         let je = pose_error_jacobian(&sigma, &r_e);
         let j = je * jg;

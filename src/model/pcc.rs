@@ -298,6 +298,13 @@ mod fd_tests {
     #[test]
     fn section_derivatives_match_finite_differences() {
         let l = 0.45;
+        // `a` equals the finite difference `fd` to `tol` relative to `1 + |fd|`
+        let close = |a: Vector3<f64>, fd: Vector3<f64>, tol: f64, what: &str| {
+            assert!(
+                (a - fd).norm() < tol * (1.0 + fd.norm()),
+                "{what}: {a} vs {fd}"
+            );
+        };
         for &(x, xd, s) in &[
             (Vector2::new(0.3, -0.5), Vector2::new(0.7, 0.2), 0.6),
             (Vector2::new(1e-9, 0.0), Vector2::new(0.7, -0.4), 1.0),
@@ -307,34 +314,13 @@ mod fd_tests {
             let h = 1e-6;
             let sec = section(l, &x, s);
             let (sp, sm) = (section(l, &(x + xd * h), s), section(l, &(x - xd * h), s));
-            let v_fd = (sp.p - sm.p) / (2.0 * h);
-            assert!(
-                (sec.dp * xd - v_fd).norm() < 1e-8 * (1.0 + v_fd.norm()),
-                "dp"
-            );
+            close(sec.dp * xd, (sp.p - sm.p) / (2.0 * h), 1e-8, "dp");
             let d = sp.r * sm.r.transpose();
             let w_fd = nalgebra::UnitQuaternion::from_matrix(&d).scaled_axis() / (2.0 * h);
-            assert!(
-                (sec.om * xd - w_fd).norm() < 1e-8 * (1.0 + w_fd.norm()),
-                "om {} vs {}",
-                sec.om * xd,
-                w_fd
-            );
+            close(sec.om * xd, w_fd, 1e-8, "om");
             let b = section_bias(l, &x, &xd, s);
-            let a_fd = (sp.dp * xd - sm.dp * xd) / (2.0 * h);
-            assert!(
-                (b.p - a_fd).norm() < 1e-7 * (1.0 + a_fd.norm()),
-                "p bias {} vs {}",
-                b.p,
-                a_fd
-            );
-            let al_fd = (sp.om * xd - sm.om * xd) / (2.0 * h);
-            assert!(
-                (b.om - al_fd).norm() < 1e-7 * (1.0 + al_fd.norm()),
-                "om bias {} vs {}",
-                b.om,
-                al_fd
-            );
+            close(b.p, (sp.dp * xd - sm.dp * xd) / (2.0 * h), 1e-7, "p bias");
+            close(b.om, (sp.om * xd - sm.om * xd) / (2.0 * h), 1e-7, "om bias");
         }
     }
 }
