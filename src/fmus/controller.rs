@@ -42,184 +42,54 @@ declare_vrs! {
         let cp = TrackerParams::default();
     }
     {
-        q = t.real_inputs(
-            "q",
-            U("rad"),
-            &[0.8; 6],
-            "Measured joint angles [phi1, theta1, ..., theta3]",
-        );
+        q = t.real_inputs("q", U("rad"), &[0.8; 6], "Measured joint angles [phi1, theta1, ..., theta3]");
         qd = t.real_inputs("qd", U("rad/s"), &[0.0; 6], "Measured joint rates");
         base_r = t.real_inputs("base.r", U("m"), &[0.0; 3], "Measured base centre of mass");
-        base_quat = t.real_inputs(
-            "base.quat",
-            U(""),
-            &[1.0, 0.0, 0.0, 0.0],
-            "Measured base attitude quaternion (w, x, y, z)",
-        );
+        base_quat = t.real_inputs("base.quat", U(""), &[1.0, 0.0, 0.0, 0.0], "Measured base attitude quaternion (w, x, y, z)");
         base_v = t.real_inputs("base.v", U("m/s"), &[0.0; 3], "Measured base velocity");
-        base_w = t.real_inputs(
-            "base.w",
-            U("rad/s"),
-            &[0.0; 3],
-            "Measured base angular velocity, inertial frame",
-        );
-        ee_r = t.real_inputs(
-            "ee.r",
-            U("m"),
-            ee_p.as_slice(),
-            "Measured end-effector position",
-        );
-        ee_quat = t.real_inputs(
-            "ee.quat",
-            U(""),
-            &ee_q,
-            "Measured end-effector attitude quaternion (w, x, y, z)",
-        );
+        base_w = t.real_inputs("base.w", U("rad/s"), &[0.0; 3], "Measured base angular velocity, inertial frame");
+        ee_r = t.real_inputs("ee.r", U("m"), ee_p.as_slice(), "Measured end-effector position");
+        ee_quat = t.real_inputs("ee.quat", U(""), &ee_q, "Measured end-effector attitude quaternion (w, x, y, z)");
         tau = t.real_outputs("tau", U("N.m"), 6, "Joint force command, conjugate to q");
         q_d = t.real_outputs("q_d", U("rad"), 6, "Planned joint angles");
         qd_d = t.real_outputs("qd_d", U("rad/s"), 6, "Planned joint rates (eq. 61)");
         qdd_d = t.real_outputs("qdd_d", U("rad/s2"), 6, "Planned joint accelerations");
-        ee_d_r = t.real_outputs(
-            "ee_d.r",
-            U("m"),
-            3,
-            "Desired end-effector position at this time",
-        );
-        ee_d_quat = t.real_outputs(
-            "ee_d.quat",
-            U(""),
-            4,
-            "Desired end-effector attitude quaternion (w, x, y, z), w >= 0",
-        );
-        e_pose = t.real_outputs(
-            "e_pose",
-            U(""),
-            6,
-            "Planner pose error [p - p_d (m); sigma (MRP of q_d^-1 q)]",
-        );
+        ee_d_r = t.real_outputs("ee_d.r", U("m"), 3, "Desired end-effector position at this time");
+        ee_d_quat = t.real_outputs("ee_d.quat", U(""), 4, "Desired end-effector attitude quaternion (w, x, y, z), w >= 0");
+        e_pose = t.real_outputs("e_pose", U(""), 6, "Planner pose error [p - p_d (m); sigma (MRP of q_d^-1 q)]");
         s = t.real_outputs("s", U("rad/s"), 6, "Tracking controller's sliding variable");
         err_pos = t.real_output("err.pos", U("m"), "End-effector position error ||p - p_d||");
-        err_att = t.real_output(
-            "err.att",
-            U("rad"),
-            "End-effector attitude error angle 4 atan ||sigma||",
-        );
+        err_att = t.real_output("err.att", U("rad"), "End-effector attitude error angle 4 atan ||sigma||");
         robot: RobotParamVrs = robot_params::declare(t);
-        r_goal = t.real_params(
-            "task.r_goal",
-            U("m"),
-            tp.r_goal.as_slice(),
-            "Goal end-effector position",
-        );
-        quat_goal = t.real_params(
-            "task.quat_goal",
-            U(""),
-            &[qg.w, qg.i, qg.j, qg.k],
-            "Goal end-effector attitude (w, x, y, z), normalized at initialization",
-        );
+        r_goal = t.real_params("task.r_goal", U("m"), tp.r_goal.as_slice(), "Goal end-effector position");
+        quat_goal = t.real_params("task.quat_goal", U(""), &[qg.w, qg.i, qg.j, qg.k], "Goal end-effector attitude (w, x, y, z), normalized at initialization");
         task_t0 = t.real_param("task.t0", U("s"), tp.t0, "Start time of the task");
         task_t = t.within(Range::POSITIVE).real_param("task.T", U("s"), tp.duration, "Duration of the task");
-        accel_frac = t.within(Range::new(0.0, true, 0.5, false)).real_param(
-            "task.accel_frac",
-            U(""),
-            tp.accel_frac,
-            "Fraction of task.T of each acceleration phase (trapezoidal profiles)",
-        );
-        plan_q_start = t.real_params(
-            "plan.q_start",
-            U("rad"),
-            pp.q_start.as_slice(),
-            "Joint angles the desired task starts from (the paper's expected initial state)",
-        );
-        plan_method = t.enum_param(
-            "plan.method",
-            &law_type("PlanMethod", "Planner law", PLANNING_LAWS),
-            pp.method.name,
-            &law_choice("Planner law", PLANNING_LAWS),
-        );
+        accel_frac = t.within(Range::new(0.0, true, 0.5, false)).real_param("task.accel_frac", U(""), tp.accel_frac, "Fraction of task.T of each acceleration phase (trapezoidal profiles)");
+        plan_q_start = t.real_params("plan.q_start", U("rad"), pp.q_start.as_slice(), "Joint angles the desired task starts from (the paper's expected initial state)");
+        plan_method = t.enum_param("plan.method", &law_type("PlanMethod", "Planner law", PLANNING_LAWS), pp.method.name, &law_choice("Planner law", PLANNING_LAWS));
         plan_feedback = t.bool_param("plan.feedback", true, "Pose feedback: false the planner's own kinematic model (Section 7.1), true the measured end-effector pose (Section 7.3)");
         /// The gains of every planning law ([`PLANNING_LAWS`]), in [`Gains::iter`] order.
         plan_gains = declare_gains(t, &pp.gains);
-        plan_lambda_max = t.within(Range::NON_NEGATIVE).real_param(
-            "plan.lambda_max",
-            U(""),
-            pp.lambda_max,
-            "Largest damping of the damped least squares",
-        );
-        plan_eps = t.within(Range::NON_NEGATIVE).real_param(
-            "plan.eps",
-            U(""),
-            pp.eps,
-            "Singular-value threshold below which damping acts (the paper gives none)",
-        );
-        plan_h_max = t.within(Range::POSITIVE).real_param(
-            "plan.h_max",
-            U("s"),
-            pp.h_max,
-            "Largest internal explicit Euler step of the planner's own model",
-        );
-        ctrl_method = t.enum_param(
-            "ctrl.method",
-            &law_type("TrackMethod", "Tracking law", TRACKING_LAWS),
-            cp.method.name,
-            &law_choice("Tracking law", TRACKING_LAWS),
-        );
+        plan_lambda_max = t.within(Range::NON_NEGATIVE).real_param("plan.lambda_max", U(""), pp.lambda_max, "Largest damping of the damped least squares");
+        plan_eps = t.within(Range::NON_NEGATIVE).real_param("plan.eps", U(""), pp.eps, "Singular-value threshold below which damping acts (the paper gives none)");
+        plan_h_max = t.within(Range::POSITIVE).real_param("plan.h_max", U("s"), pp.h_max, "Largest internal explicit Euler step of the planner's own model");
+        ctrl_method = t.enum_param("ctrl.method", &law_type("TrackMethod", "Tracking law", TRACKING_LAWS), cp.method.name, &law_choice("Tracking law", TRACKING_LAWS));
         zoh_comp = t.bool_param("ctrl.zoh_comp", true, "Held-step correction for an accurately integrated plant: add the spring change expected over the held sample period, K (Ts/2) thetadot, to the bending torques, with thetadot and the law's rate error taken as means over the previous period, (q_k - q_{k-1})/Ts (sampled rates at the first sample); false for the paper's Euler scheme");
         ts = t.within(Range::POSITIVE).real_param("ctrl.Ts", U("s"), 1e-3, "Sample period: the controller samples its inputs and computes its outputs at t0 + k Ts only (a communication point within 1e-9 Ts of one counts as it) and holds them in between");
         /// The gains of every tracking law ([`TRACKING_LAWS`]), in [`Gains::iter`] order.
         ctrl_gains = declare_gains(t, &cp.gains);
-        ctrl_k = t.within(Range::NON_NEGATIVE).real_param(
-            "ctrl.k",
-            U("rad/s2"),
-            cp.k,
-            "Robust gain k of k sat(s/phi), an acceleration (k > |D|)",
-        );
-        ctrl_phi = t.within(Range::POSITIVE).real_param(
-            "ctrl.phi",
-            U("rad/s"),
-            cp.phi,
-            "Boundary layer phi of sat(s/phi)",
-        );
-        ctrl_delta = t.within(Range::POSITIVE).real_param(
-            "ctrl.delta",
-            U("rad"),
-            cp.delta,
-            "Floor of |e| in the |e|^-m factors",
-        );
-        ctrl_u_max = t.within(Range::NON_NEGATIVE).real_param(
-            "ctrl.u_max",
-            U("N.m"),
-            cp.u_max,
-            "Elementwise torque saturation (0 = none)",
-        );
+        ctrl_k = t.within(Range::NON_NEGATIVE).real_param("ctrl.k", U("rad/s2"), cp.k, "Robust gain k of k sat(s/phi), an acceleration (k > |D|)");
+        ctrl_phi = t.within(Range::POSITIVE).real_param("ctrl.phi", U("rad/s"), cp.phi, "Boundary layer phi of sat(s/phi)");
+        ctrl_delta = t.within(Range::POSITIVE).real_param("ctrl.delta", U("rad"), cp.delta, "Floor of |e| in the |e|^-m factors");
+        ctrl_u_max = t.within(Range::NON_NEGATIVE).real_param("ctrl.u_max", U("N.m"), cp.u_max, "Elementwise torque saturation (0 = none)");
         /// The parameter contract's inputs, in [`contract::GROUPS`] order.
         contract: [u32; 4] = std::array::from_fn(|i| t.int_input(GROUPS[i].name, 0, &contract::description(&GROUPS[i])));
         /// `contract.integrator`.
         integrator = t.int_input(contract::INTEGRATOR, 0, contract::INTEGRATOR_DESCRIPTION);
-        check_params = t.bool_param(
-            "ctrl.check_params",
-            true,
-            "Check the parameter contract at every fmi2DoStep: a connected contract.* input (non-zero) that differs \
-            from this controller's own fingerprint, or a plant integrating with explicit Euler under ctrl.zoh_comp = true, \
-            is an error; false for deliberate model-error studies",
-        );
-        delay = t.enum_param(
-            "ctrl.delay",
-            &delay_type(),
-            "auto",
-            "Measurement one sample late (a Jacobi-order master reads tau before it sets the measured inputs): \
-            off takes the inputs as they are; on always predicts the state at the sample instant from the last sample, \
-            the robot model and the torque held since; auto predicts when tau is read and no measured input was set \
-            since the last fmi2DoStep",
-        );
-        model_start = t.enum_param(
-            "plan.model_start",
-            &model_start_type(),
-            "q_start",
-            "Where the planner's own model starts with plan.feedback = 0: q_start at plan.q_start (the expected \
-            state the task starts from: no planning error, Section 7.2), measured at the angles of the first sample \
-            (a start away from plan.q_start is an initial pose error, Section 7.1); with plan.feedback = 1 always measured",
-        );
+        check_params = t.bool_param("ctrl.check_params", true, "Check the parameter contract at every fmi2DoStep: a connected contract.* input (non-zero) that differs from this controller's own fingerprint, or a plant integrating with explicit Euler under ctrl.zoh_comp = true, is an error; false for deliberate model-error studies");
+        delay = t.enum_param("ctrl.delay", &delay_type(), "auto", "Measurement one sample late (a Jacobi-order master reads tau before it sets the measured inputs): off takes the inputs as they are; on always predicts the state at the sample instant from the last sample, the robot model and the torque held since; auto predicts when tau is read and no measured input was set since the last fmi2DoStep");
+        model_start = t.enum_param("plan.model_start", &model_start_type(), "q_start", "Where the planner's own model starts with plan.feedback = 0: q_start at plan.q_start (the expected state the task starts from: no planning error, Section 7.2), measured at the angles of the first sample (a start away from plan.q_start is an initial pose error, Section 7.1); with plan.feedback = 1 always measured");
     }
 }
 

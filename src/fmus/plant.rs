@@ -37,123 +37,38 @@ declare_vrs! {
         let z6 = [0.0; 6];
     }
     {
-        tau = t.real_inputs(
-            "tau",
-            U("N.m"),
-            &holding_torque(&Params::default(), &Vector6::from_column_slice(&Q_START)),
-            "Generalized joint forces conjugate to q = [phi1, theta1, ..., theta3]; the start values hold the default start pose at rest",
-        );
-        d = t.real_inputs(
-            "d",
-            U("rad/s2"),
-            &z6,
-            "Joint-acceleration disturbance, enters as the internal joint force A(q) d",
-        );
-        q = t.real_outputs(
-            "q",
-            U("rad"),
-            6,
-            "Joint angles [phi1, theta1, phi2, theta2, phi3, theta3]; theta >= 0, phi unwrapped",
-        );
+        tau = t.real_inputs("tau", U("N.m"), &holding_torque(&Params::default(), &Vector6::from_column_slice(&Q_START)), "Generalized joint forces conjugate to q = [phi1, theta1, ..., theta3]; the start values hold the default start pose at rest");
+        d = t.real_inputs("d", U("rad/s2"), &z6, "Joint-acceleration disturbance, enters as the internal joint force A(q) d");
+        q = t.real_outputs("q", U("rad"), 6, "Joint angles [phi1, theta1, phi2, theta2, phi3, theta3]; theta >= 0, phi unwrapped");
         qd = t.real_outputs("qd", U("rad/s"), 6, "Joint rates");
-        qdd = t.real_outputs(
-            "qdd",
-            U("rad/s2"),
-            6,
-            "Joint accelerations from the forward dynamics under the current inputs",
-        );
+        qdd = t.real_outputs("qdd", U("rad/s2"), 6, "Joint accelerations from the forward dynamics under the current inputs");
         base_r = t.real_outputs("base.r", U("m"), 3, "Base centre of mass, inertial frame");
-        base_quat = t.real_outputs(
-            "base.quat",
-            U(""),
-            4,
-            "Base attitude quaternion (w, x, y, z), body to inertial, w >= 0",
-        );
-        base_euler = t.real_outputs(
-            "base.euler",
-            U("rad"),
-            3,
-            "Base 3-2-1 Euler angles [phi0, theta0, psi0], R0 = Rz(psi0) Ry(theta0) Rx(phi0)",
-        );
+        base_quat = t.real_outputs("base.quat", U(""), 4, "Base attitude quaternion (w, x, y, z), body to inertial, w >= 0");
+        base_euler = t.real_outputs("base.euler", U("rad"), 3, "Base 3-2-1 Euler angles [phi0, theta0, psi0], R0 = Rz(psi0) Ry(theta0) Rx(phi0)");
         base_v = t.real_outputs("base.v", U("m/s"), 3, "Velocity of the base centre of mass");
-        base_w = t.real_outputs(
-            "base.w",
-            U("rad/s"),
-            3,
-            "Base angular velocity, inertial frame",
-        );
-        ee_r = t.real_outputs(
-            "ee.r",
-            U("m"),
-            3,
-            "End-effector position (tip of segment 3)",
-        );
-        ee_quat = t.real_outputs(
-            "ee.quat",
-            U(""),
-            4,
-            "End-effector attitude quaternion (w, x, y, z), w >= 0",
-        );
+        base_w = t.real_outputs("base.w", U("rad/s"), 3, "Base angular velocity, inertial frame");
+        ee_r = t.real_outputs("ee.r", U("m"), 3, "End-effector position (tip of segment 3)");
+        ee_quat = t.real_outputs("ee.quat", U(""), 4, "End-effector attitude quaternion (w, x, y, z), w >= 0");
         ee_v = t.real_outputs("ee.v", U("m/s"), 3, "End-effector linear velocity");
         ee_w = t.real_outputs("ee.w", U("rad/s"), 3, "End-effector angular velocity");
         p = t.real_outputs("P", U("kg.m/s"), 3, "Total linear momentum");
-        l = t.real_outputs(
-            "L",
-            U("kg.m2/s"),
-            3,
-            "Total angular momentum about the inertial origin",
-        );
+        l = t.real_outputs("L", U("kg.m2/s"), 3, "Total angular momentum about the inertial origin");
         com = t.real_outputs("com", U("m"), 3, "System centre of mass");
         k = t.real_output("K", U("J"), "Kinetic energy");
         u = t.real_output("U", U("J"), "Elastic potential energy");
         robot: RobotParamVrs = robot_params::declare(t);
-        q_start = t.real_params(
-            "q_start",
-            U("rad"),
-            &Q_START,
-            "Initial joint angles (Table 2)",
-        );
+        q_start = t.real_params("q_start", U("rad"), &Q_START, "Initial joint angles (Table 2)");
         qd_start = t.real_params("qd_start", U("rad/s"), &z6, "Initial joint rates");
         base_r_start = t.real_params("base.r_start", U("m"), &[0.0; 3], "Initial base position");
-        base_euler_start = t.real_params(
-            "base.euler_start",
-            U("rad"),
-            &[0.0; 3],
-            "Initial base 3-2-1 Euler angles",
-        );
-        base_v_start = t.real_params(
-            "base.v_start",
-            U("m/s"),
-            &[0.0; 3],
-            "Initial base velocity (used when zero_momentum = false)",
-        );
-        base_w_start = t.real_params(
-            "base.w_start",
-            U("rad/s"),
-            &[0.0; 3],
-            "Initial base angular velocity (used when zero_momentum = false)",
-        );
-        zero_momentum = t.bool_param(
-            "zero_momentum",
-            true,
-            "Choose the initial base velocity so that the total momentum is zero",
-        );
+        base_euler_start = t.real_params("base.euler_start", U("rad"), &[0.0; 3], "Initial base 3-2-1 Euler angles");
+        base_v_start = t.real_params("base.v_start", U("m/s"), &[0.0; 3], "Initial base velocity (used when zero_momentum = false)");
+        base_w_start = t.real_params("base.w_start", U("rad/s"), &[0.0; 3], "Initial base angular velocity (used when zero_momentum = false)");
+        zero_momentum = t.bool_param("zero_momentum", true, "Choose the initial base velocity so that the total momentum is zero");
         solver = t.enum_param("solver", &solver_type(), "modal", "Integrator: 1 explicit Euler (paper's ode1), 2 classic RK4, 3 adaptive Dormand-Prince 5(4), 4 modal collocation with error control (exact bending modes; default)");
         h_max = t.within(Range::POSITIVE).real_param("h_max", U("s"), 1e-3, "Largest internal step; a communication step is split into ceil(h/h_max - 1e-9) equal steps (solvers 1, 2)");
         tol = t.within(Range::open(0.0, 1.0)).real_param("tol", U(""), DEFAULT_TOL, "Relative tolerance of the error-controlled solvers 3 and 4 (the master's tolerance from fmi2SetupExperiment wins when given); solver 3 needs about 1e-8 for the accuracy solver 4 has at 1e-5");
-        dist_amp = t.real_param(
-            "dist.amp",
-            U("rad/s2"),
-            0.0,
-            "Amplitude of the paper's disturbance D = amp (sin t + r), added to d",
-        );
-        dist_seed = t.int_param(
-            "dist.seed",
-            1,
-            i32::MIN,
-            i32::MAX,
-            "Seed of the disturbance's counter-based random numbers",
-        );
+        dist_amp = t.real_param("dist.amp", U("rad/s2"), 0.0, "Amplitude of the paper's disturbance D = amp (sin t + r), added to d");
+        dist_seed = t.int_param("dist.seed", 1, i32::MIN, i32::MAX, "Seed of the disturbance's counter-based random numbers");
         /// The parameter contract's fingerprints, in [`contract::GROUPS`] order.
         contract: [u32; 4] = std::array::from_fn(|i| t.int_output(GROUPS[i].name, &contract::description(&GROUPS[i])));
         /// `contract.integrator`.

@@ -29,12 +29,7 @@ declare_vrs! {
         disc_m = t.within(Range::POSITIVE).real_param("disc.m", U("kg"), p.disc_mass, "Mass of one support disc");
         disc_i = t.within(Range::POSITIVE).real_params("disc.I", U("kg.m2"), &v3(p.disc_inertia), "Principal inertia of one support disc (z along the backbone)");
         disc_n = t.int_param("disc.n", p.disc_n as i32, 1, 100, "Support discs per segment, at s = j/disc.n");
-        theta_reg = t.within(Range::NON_NEGATIVE).real_param(
-            "theta_reg",
-            U("rad"),
-            1e-3,
-            "Regularization of the phi joint force near a straight segment: mapped as tau_phi*theta/(theta^2 + theta_reg^2)",
-        );
+        theta_reg = t.within(Range::NON_NEGATIVE).real_param("theta_reg", U("rad"), 1e-3, "Regularization of the phi joint force near a straight segment: mapped as tau_phi*theta/(theta^2 + theta_reg^2)");
     }
 }
 
