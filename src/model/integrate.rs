@@ -369,6 +369,27 @@ fn next_step(
     Ok((hs, last))
 }
 
+/// Counts an accepted step of `hs` (error norm `err`, tried as `hc`) and
+/// returns the next trial size `min(hs grow_factor(err), h_max)`, which
+/// also becomes the next call's first-step `proposal` unless this was a
+/// short last step (`last` and `hs < hc/2`).
+fn accepted(
+    stats: &mut Stats,
+    err: f64,
+    hs: f64,
+    hc: f64,
+    last: bool,
+    h_max: f64,
+    proposal: &mut f64,
+) -> f64 {
+    stats.steps += 1;
+    let hn = (hs * grow_factor(err)).min(h_max);
+    if !last || hs >= 0.5 * hc {
+        *proposal = hn;
+    }
+    hn
+}
+
 /// Step-size factor after an accepted step with error norm `err` (both
 /// error-controlled methods' estimates are of local order 5).
 fn grow_factor(err: f64) -> f64 {
@@ -462,14 +483,7 @@ pub fn integrate(
                     ynew.normalize_quaternion();
                     cur = checked(ynew, tc + hs)?;
                     tc = if last { t_end } else { tc + hs };
-                    stats.steps += 1;
-                    let fac = grow_factor(err);
-                    let hn = (hs * fac).min(settings.h_max);
-                    // a short last step does not set the next call's first step
-                    if !last || hs >= 0.5 * hc {
-                        proposal = hn;
-                    }
-                    hc = hn;
+                    hc = accepted(&mut stats, err, hs, hc, last, settings.h_max, &mut proposal);
                 } else {
                     stats.rejected += 1;
                     let fac = shrink_factor(err, true);
@@ -514,13 +528,7 @@ pub fn integrate(
                     f0 = derivative(model, data, tc, &ynew, input)?;
                     stats.evaluations += 1;
                     cur = project_momentum(data, &ynew, &p_ref, &l_ref);
-                    stats.steps += 1;
-                    let fac = grow_factor(err);
-                    let hn = (hs * fac).min(settings.h_max);
-                    if !last || hs >= 0.5 * hc {
-                        proposal = hn;
-                    }
-                    hc = hn;
+                    hc = accepted(&mut stats, err, hs, hc, last, settings.h_max, &mut proposal);
                     if tc < t_end {
                         modes = modal::modes(model, data, tc, &cur.configuration(), input)?;
                     }
