@@ -7,8 +7,8 @@
 use super::contract::{self, GROUPS};
 use super::robot_params::{self, RobotParamVrs};
 use super::vars::{
-    declare_vrs, discrete_accessors, enumeration, has_causality, take_initial_outputs, Range,
-    Ranges, Table, Values, U,
+    declare_vrs, discrete_accessors, enumeration, fmu_table, has_causality, take_initial_outputs,
+    Range, Ranges, Table, Values, U,
 };
 use crate::control::laws::registry::{Gains, LawRow, PLANNING_LAWS, TRACKING_LAWS};
 use crate::control::planner::{
@@ -23,7 +23,6 @@ use crate::model::coords::bending_from_paper;
 use crate::model::{forward_kinematics, so3, Configuration, Data, Model, Params, Vector12};
 use model_description::{Causality, EnumerationType, ModelDescription};
 use nalgebra::{Quaternion, UnitQuaternion, Vector3, Vector6};
-use std::sync::OnceLock;
 
 pub const MODEL_IDENTIFIER: &str = "ExplicitTimeController";
 
@@ -331,32 +330,10 @@ fn initial_dependencies(t: &Table, v: &ControllerVrs) -> impl Fn(u32) -> Vec<u32
     }
 }
 
-fn table() -> &'static (ModelDescription, ControllerVrs, Ranges) {
-    static TABLE: OnceLock<(ModelDescription, ControllerVrs, Ranges)> = OnceLock::new();
-    TABLE.get_or_init(build)
-}
-
-/// The declared range of each variable (what `fmi2Set*` accepts).
-pub fn ranges() -> &'static Ranges {
-    &table().2
-}
-
-/// The controller's modelDescription (single source of truth of its variables).
-pub fn description() -> &'static ModelDescription {
-    &table().0
-}
-
-/// The controller's value references.
-pub fn vrs() -> &'static ControllerVrs {
-    &table().1
-}
+fmu_table!(ControllerVrs, build);
 
 fn is_output(vr: u32) -> bool {
     has_causality(description(), vr, Causality::Output)
-}
-
-fn is_input(vr: u32) -> bool {
-    has_causality(description(), vr, Causality::Input)
 }
 
 /// Builds a controller instance with every variable at its start value.

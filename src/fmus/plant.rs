@@ -8,8 +8,8 @@
 use super::contract::{self, GROUPS};
 use super::robot_params::{self, RobotParamVrs};
 use super::vars::{
-    declare_vrs, discrete_accessors, enumeration, has_causality, take_initial_outputs, Range,
-    Ranges, Table, Values, U,
+    declare_vrs, discrete_accessors, enumeration, fmu_table, take_initial_outputs, Range, Ranges,
+    Table, Values, U,
 };
 use crate::fmi::fields::{FieldWriter, Fields};
 use crate::fmi::{FmuModel, ModelError, ModelLog, ModelResult};
@@ -20,9 +20,8 @@ use crate::model::simulation::{
     AccelerationError, BaseVelocity, Disturbance, Simulation, Start, StartError, StepError,
 };
 use crate::model::{kinetic_energy, potential_energy, so3, Params};
-use model_description::{Causality, EnumerationType, ModelDescription};
+use model_description::{EnumerationType, ModelDescription};
 use nalgebra::Vector6;
-use std::sync::OnceLock;
 
 pub const MODEL_IDENTIFIER: &str = "ContinuumSpaceRobot";
 
@@ -183,10 +182,7 @@ pub fn holding_torque(params: &Params, q: &Vector6<f64>) -> [f64; 6] {
     tau
 }
 
-fn table() -> &'static (ModelDescription, PlantVrs, Ranges) {
-    static TABLE: OnceLock<(ModelDescription, PlantVrs, Ranges)> = OnceLock::new();
-    TABLE.get_or_init(build)
-}
+fmu_table!(PlantVrs, build);
 
 /// The Enumeration type of `solver`.
 fn solver_type() -> EnumerationType {
@@ -200,25 +196,6 @@ fn solver_type() -> EnumerationType {
             ("modal", 4, "modal collocation with error control"),
         ],
     )
-}
-
-fn is_input(vr: u32) -> bool {
-    has_causality(description(), vr, Causality::Input)
-}
-
-/// The declared range of each variable (what `fmi2Set*` accepts).
-pub fn ranges() -> &'static Ranges {
-    &table().2
-}
-
-/// The plant's modelDescription (single source of truth of its variables).
-pub fn description() -> &'static ModelDescription {
-    &table().0
-}
-
-/// The plant's value references.
-pub fn vrs() -> &'static PlantVrs {
-    &table().1
 }
 
 /// Builds a plant instance with every variable at its start value.

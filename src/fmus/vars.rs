@@ -81,6 +81,45 @@ macro_rules! discrete_accessors {
 }
 pub(crate) use discrete_accessors;
 
+/// An FMU's table, built once by `$build` (`fn() -> (ModelDescription,
+/// $vrs, Ranges)`), and its accessors: `description()` (the
+/// modelDescription, single source of truth of the variables), `vrs()` (the
+/// value references), `ranges()` (the declared ranges, what `fmi2Set*`
+/// accepts) and `is_input(vr)`.
+macro_rules! fmu_table {
+    ($vrs:ty, $build:path) => {
+        fn table() -> &'static (ModelDescription, $vrs, Ranges) {
+            static TABLE: std::sync::OnceLock<(ModelDescription, $vrs, Ranges)> =
+                std::sync::OnceLock::new();
+            TABLE.get_or_init($build)
+        }
+
+        /// The declared range of each variable (what `fmi2Set*` accepts).
+        pub fn ranges() -> &'static Ranges {
+            &table().2
+        }
+
+        /// The modelDescription (single source of truth of the variables).
+        pub fn description() -> &'static ModelDescription {
+            &table().0
+        }
+
+        /// The value references.
+        pub fn vrs() -> &'static $vrs {
+            &table().1
+        }
+
+        fn is_input(vr: u32) -> bool {
+            $crate::fmus::vars::has_causality(
+                description(),
+                vr,
+                model_description::Causality::Input,
+            )
+        }
+    };
+}
+pub(crate) use fmu_table;
+
 /// An Enumeration type from `(item name, value, item description)` rows.
 pub fn enumeration(name: &str, description: &str, items: &[(&str, i32, &str)]) -> EnumerationType {
     EnumerationType {
