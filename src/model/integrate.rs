@@ -219,20 +219,10 @@ fn fixed_step(
     let mut out = if solver == Solver::Euler {
         State(y.0 + k1 * h)
     } else {
-        let k2 = derivative(
-            model,
-            data,
-            t + 0.5 * h,
-            &State(y.0 + k1 * (0.5 * h)),
-            input,
-        )?;
-        let k3 = derivative(
-            model,
-            data,
-            t + 0.5 * h,
-            &State(y.0 + k2 * (0.5 * h)),
-            input,
-        )?;
+        // the derivative at the half step along the slope `k`
+        let mut mid = |k| derivative(model, data, t + 0.5 * h, &State(y.0 + k * (0.5 * h)), input);
+        let k2 = mid(k1)?;
+        let k3 = mid(k2)?;
         let k4 = derivative(model, data, t + h, &State(y.0 + k3 * h), input)?;
         State(y.0 + (k1 + (k2 + k3) * 2.0 + k4) * (h / 6.0))
     };
