@@ -110,19 +110,13 @@ impl Predictor {
             .step(t, h, tau, &Vector6::zeros(), &Disturbance::NONE)
             .map_err(PredictError::Step)?;
         let (q, qd) = self.sim.paper_state();
-        let cfg = self.sim.configuration();
-        let nu = self.sim.nu();
+        let base = BaseState::of(&self.sim);
         let (_, data) = self.sim.kinematics();
         let ee = &data.frames[3];
         Ok(Measured {
             q,
             qd,
-            base: BaseState {
-                r: cfg.r0,
-                q: cfg.q0,
-                v: nu.fixed_rows::<3>(0).into_owned(),
-                w: nu.fixed_rows::<3>(3).into_owned(),
-            },
+            base,
             ee: Pose::new(ee.p, quat_from_rotation_matrix(&ee.r)),
         })
     }

@@ -114,6 +114,7 @@ use super::laws::registry::{
 use super::laws::sat;
 use super::SetupError;
 use crate::model::coords::{align_desired, bending_from_paper, paper_accel_bias, paper_jacobian};
+use crate::model::simulation::Simulation;
 use crate::model::{
     compute_all, reduced_dynamics, Configuration, Data, Matrix6, Model, Params, Vector12,
 };
@@ -193,6 +194,18 @@ impl BaseState {
             q: UnitQuaternion::identity(),
             v: Vector3::zeros(),
             w: Vector3::zeros(),
+        }
+    }
+
+    /// The base state of a stepped robot now (what the plant measures).
+    pub fn of(sim: &Simulation) -> Self {
+        let cfg = sim.configuration();
+        let nu = sim.nu();
+        Self {
+            r: cfg.r0,
+            q: cfg.q0,
+            v: nu.fixed_rows::<3>(0).into_owned(),
+            w: nu.fixed_rows::<3>(3).into_owned(),
         }
     }
 }

@@ -136,17 +136,10 @@ pub struct Meas {
 /// What the plant's outputs report: `(q, qd)` in paper coordinates and the base.
 pub fn measure(plant: &Simulation) -> Meas {
     let (q, qd) = plant.paper_state();
-    let cfg = plant.configuration();
-    let nu = plant.nu();
     Meas {
         q,
         qd,
-        base: BaseState {
-            r: cfg.r0,
-            q: cfg.q0,
-            v: nu.fixed_rows::<3>(0).into_owned(),
-            w: nu.fixed_rows::<3>(3).into_owned(),
-        },
+        base: BaseState::of(plant),
     }
 }
 
