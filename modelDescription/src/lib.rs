@@ -6,6 +6,7 @@
 //! writer, by the generated documentation and by the tests. Nothing in here
 //! knows about any particular model.
 
+pub mod fmi3;
 pub mod sample;
 pub mod writer;
 
