@@ -6,7 +6,7 @@ use model_description::sample::sample;
 use model_description::ModelDescription;
 
 use crate::cargo::{build_shared_library, target_dir, workspace_root};
-use crate::fmu::{check_description, write_fmu, write_xml, BuiltFmu};
+use crate::fmu::{check_description, write_fmu_for, write_xml_for, BuiltFmu, FmiVersion};
 
 const USAGE: &str = "\
 usage: fmu-build <command> [options]
@@ -14,18 +14,23 @@ usage: fmu-build <command> [options]
 commands:
   build [--out DIR] [--profile PROFILE]
         build libspacerobot.so (cargo, default profile release) and package
-        every registered FMU as DIR/<ModelIdentifier>.fmu (default target/fmu)
+        every registered FMU as DIR/<ModelIdentifier>.fmu (FMI 2.0) and
+        DIR/fmi3/<ModelIdentifier>.fmu (FMI 3.0, same binary; default DIR
+        target/fmu)
   xml [--out DIR]
         write every FMU's modelDescription.xml to DIR/<ModelIdentifier>.xml
-        (default modelDescription/generated, the checked-in copies)
+        (FMI 2.0) and DIR/fmi3/<ModelIdentifier>.xml (FMI 3.0; default DIR
+        modelDescription/generated, the checked-in copies) and the variables
+        table docs/variables.md
   run [--out DIR] [--profile PROFILE]
         build the FMUs, then run the main job: the paper's combined scenario
         (Section 7.3) through the co-simulation runner; writes CSV and PNG
         plots under out/main/
   sample [--out DIR] [--so PATH]
         developer aid: write the writer's sample description as
-        DIR/WriterSample.xml and DIR/WriterSample.fmu (default
-        target/fmu-sample), packaged with PATH or the built libspacerobot.so
+        DIR/WriterSample.xml and DIR/WriterSample.fmu, and in FMI 3.0 as
+        DIR/fmi3/WriterSample.xml and .fmu (default target/fmu-sample),
+        packaged with PATH or the built libspacerobot.so
   loop [--fmus DIR] [--t-end T] [--h H] [--record-every N] [--csv PATH]
        [--order gs|jacobi] [--plant NAME=VALUE]... [--ctrl NAME=VALUE]...
         run the closed loop (plant + controller, in Gauss-Seidel order by
@@ -100,16 +105,22 @@ fn descriptions() -> Result<Vec<&'static ModelDescription>, String> {
 }
 
 fn report(b: &BuiltFmu) {
+    let version = match b.version {
+        FmiVersion::V2 => String::new(),
+        v => format!(" (FMI {})", v.label()),
+    };
     println!(
-        "built {}: {} ({} bytes, GUID {})",
+        "built {}{version}: {} ({} bytes, {} {})",
         b.model_identifier,
         b.path.display(),
         b.size,
+        b.version.token_name(),
         b.guid
     );
 }
 
-/// `build`: the shared library, then one .fmu per registry entry.
+/// `build`: the shared library, then per registry entry the FMI 2.0
+/// `<out>/<id>.fmu` and the FMI 3.0 `<out>/fmi3/<id>.fmu` (same binary).
 pub fn build(out: &Path, profile: &str) -> Result<Vec<BuiltFmu>, String> {
     let mds = descriptions()?;
     let so = build_shared_library(profile)?;
@@ -117,10 +128,12 @@ pub fn build(out: &Path, profile: &str) -> Result<Vec<BuiltFmu>, String> {
         println!("the FMU registry (spacerobot::fmus::registry) is empty: no FMU to package");
     }
     let mut built = Vec::new();
-    for md in mds {
-        let b = write_fmu(out, md, &so)?;
-        report(&b);
-        built.push(b);
+    for version in FmiVersion::ALL {
+        for md in &mds {
+            let b = write_fmu_for(out, md, &so, version)?;
+            report(&b);
+            built.push(b);
+        }
     }
     Ok(built)
 }
@@ -148,8 +161,10 @@ fn run_cmd(cmd: &str, rest: &[String]) -> Result<(), String> {
             if mds.is_empty() {
                 println!("the FMU registry is empty: no modelDescription.xml to write");
             }
-            for md in &mds {
-                println!("wrote {}", write_xml(&out, md)?.display());
+            for version in FmiVersion::ALL {
+                for md in &mds {
+                    println!("wrote {}", write_xml_for(&out, md, version)?.display());
+                }
             }
             // the variables table beside the docs (or beside the XML with --out)
             let table = if given {
@@ -170,8 +185,10 @@ fn run_cmd(cmd: &str, rest: &[String]) -> Result<(), String> {
                 None => build_shared_library("release")?,
             };
             let md = sample();
-            println!("wrote {}", write_xml(&out, &md)?.display());
-            report(&write_fmu(&out, &md, &so)?);
+            for version in FmiVersion::ALL {
+                println!("wrote {}", write_xml_for(&out, &md, version)?.display());
+                report(&write_fmu_for(&out, &md, &so, version)?);
+            }
             Ok(())
         }
         "loop" => loop_cmd(rest),

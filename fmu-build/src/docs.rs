@@ -3,8 +3,12 @@
 
 use std::fmt::Write;
 
+use model_description::fmi3::{view, View3};
 use model_description::writer::{causality_str, format_real, initial_str, variability_str};
+use model_description::writer3::TIME_NAME;
 use model_description::{ModelDescription, ScalarVariable, VarType};
+
+use crate::fmu::FmiVersion;
 
 /// The paper the models implement.
 pub const PAPER: &str = "Tang, Liu, Yang, Ma, Yan: Explicit-Time Trajectory Tracking for a \
@@ -180,7 +184,15 @@ fn connecting(h: &mut String, md: &ModelDescription) {
     );
 }
 
+/// The FMI 2.0 documentation page of `md`.
 pub fn index_html(md: &ModelDescription) -> String {
+    index_html_for(md, FmiVersion::V2)
+}
+
+/// The documentation page of the `version` archive of `md`. The FMI 3.0
+/// page is the FMI 2.0 one with the FMI 3.0 names of the functions, binary
+/// folder and token, plus a section on the FMI 3.0 variables.
+pub fn index_html_for(md: &ModelDescription, version: FmiVersion) -> String {
     let cs = &md.co_simulation;
     let id = esc(&cs.model_identifier);
     let mut h = String::new();
@@ -194,22 +206,50 @@ pub fn index_html(md: &ModelDescription) -> String {
     if !md.description.is_empty() {
         let _ = writeln!(h, "<p>{}</p>", esc(&md.description));
     }
-    let _ = writeln!(
-        h,
-        "<p>This is an FMI 2.0 Co-Simulation FMU (model identifier <code>{id}</code>) for \
-         64-bit Linux. The binary <code>binaries/linux64/{id}.so</code> implements the \
-         model; an importer sets parameters and inputs, calls <code>fmi2DoStep</code> and \
-         reads the outputs. The modelDescription.xml and this page are generated from the \
-         same variable table.</p>"
-    );
+    match version {
+        FmiVersion::V2 => {
+            let _ = writeln!(
+                h,
+                "<p>This is an FMI 2.0 Co-Simulation FMU (model identifier <code>{id}</code>) for \
+                 64-bit Linux. The binary <code>binaries/linux64/{id}.so</code> implements the \
+                 model; an importer sets parameters and inputs, calls <code>fmi2DoStep</code> and \
+                 reads the outputs. The modelDescription.xml and this page are generated from the \
+                 same variable table.</p>"
+            );
+        }
+        FmiVersion::V3 => {
+            let _ = writeln!(
+                h,
+                "<p>This is an FMI 3.0 Co-Simulation FMU (model identifier <code>{id}</code>) for \
+                 64-bit Linux. The binary <code>binaries/x86_64-linux/{id}.so</code> implements the \
+                 model (the same binary as in the FMI 2.0 archive); an importer sets parameters and \
+                 inputs, calls <code>fmi3DoStep</code> and reads the outputs. The modelDescription.xml \
+                 and this page are generated from the same variable table; the section \
+                 <a href=\"#fmi3\">FMI 3.0 variables</a> shows how the FMI 2.0 scalars below form \
+                 the FMI 3.0 variables.</p>"
+            );
+        }
+    }
 
     h.push_str("<h2>Overview</h2>\n<table>\n");
     let mut info = vec![
         ("Model name", esc(&md.model_name)),
         ("Model identifier", format!("<code>{id}</code>")),
-        ("FMI version", "2.0 (Co-Simulation)".to_string()),
-        ("GUID", format!("<code>{}</code>", esc(&md.guid))),
+        (
+            "FMI version",
+            format!("{} (Co-Simulation)", version.label()),
+        ),
     ];
+    match version {
+        FmiVersion::V2 => info.push(("GUID", format!("<code>{}</code>", esc(&md.guid)))),
+        FmiVersion::V3 => {
+            let token = version.token(md).unwrap_or_default();
+            info.push((
+                "Instantiation token",
+                format!("<code>{}</code>", esc(&token)),
+            ));
+        }
+    }
     for (k, v) in [
         ("Version", &md.version),
         ("Author", &md.author),
@@ -253,7 +293,16 @@ pub fn index_html(md: &ModelDescription) -> String {
     }
     h.push_str("</table>\n");
 
-    connecting(&mut h, md);
+    match version {
+        FmiVersion::V2 => connecting(&mut h, md),
+        FmiVersion::V3 => {
+            // The same text with the FMI 3.0 functions (fmi3DoStep,
+            // fmi3Error, ...), which play the same roles.
+            let mut c = String::new();
+            connecting(&mut c, md);
+            h.push_str(&c.replace("fmi2", "fmi3"));
+        }
+    }
 
     let _ = writeln!(h, "<h2>Variables ({})</h2>", md.variables.len());
     h.push_str(
@@ -281,6 +330,10 @@ pub fn index_html(md: &ModelDescription) -> String {
         );
     }
     h.push_str("</table>\n");
+
+    if version == FmiVersion::V3 {
+        fmi3_section(&mut h, md);
+    }
 
     if !md.units.is_empty() {
         h.push_str(
@@ -375,6 +428,107 @@ pub fn index_html(md: &ModelDescription) -> String {
     h
 }
 
+/// `q[1]`, `q[6]`: the first and last FMI 2.0 scalar of an array as text.
+fn element_range(md: &ModelDescription, elements: &[usize]) -> (String, String) {
+    let first = &md.variables[elements[0]];
+    let last = &md.variables[elements[elements.len() - 1]];
+    (
+        format!("{} ({})", first.name, first.value_reference),
+        format!("{} ({})", last.name, last.value_reference),
+    )
+}
+
+/// The FMI 3.0 page's section on its variables: the rules and the arrays.
+fn fmi3_section(h: &mut String, md: &ModelDescription) {
+    let Ok(v3) = view(md) else {
+        return;
+    };
+    let arrays: Vec<_> = v3.variables.iter().filter(|v| v.is_array).collect();
+    let _ = writeln!(
+        h,
+        "<h2 id=\"fmi3\">FMI 3.0 variables ({})</h2>\n\
+         <p>The FMI 3.0 modelDescription.xml declares the independent variable \
+         <code>{TIME_NAME}</code> (<code>Float64</code>, value reference {}), then the variables \
+         above in the same order with FMI 3.0 types: Real as <code>Float64</code>, Integer as \
+         <code>Int32</code>, Enumeration as <code>Enumeration</code> (read and set with \
+         <code>fmi3GetInt64</code>/<code>fmi3SetInt64</code>), Boolean as <code>Boolean</code>. \
+         Each run of scalars <code>x[1]</code> ... <code>x[n]</code> is one array \
+         <code>x</code> of dimension n, whose value reference is that of <code>x[1]</code>; element k \
+         is <code>x[k]</code>. The other variables keep their names and value references. \
+         The <code>ModelStructure</code> dependencies are given per variable (value references) and, \
+         per element, by <code>fmi3GetVariableDependencies</code>.</p>",
+        v3.variables.len() + 1,
+        v3.time_value_reference
+    );
+    if arrays.is_empty() {
+        return;
+    }
+    h.push_str(
+        "<table>\n<tr><th>FMI 3.0 array</th><th>Type</th><th>Dimension</th>\
+         <th>Value reference</th><th>FMI 2.0 elements (value references)</th></tr>\n",
+    );
+    for a in arrays {
+        let (first, last) = element_range(md, &a.elements);
+        row(
+            h,
+            &[
+                format!("<code>{}</code>", esc(&a.name)),
+                a.var_type.name().into(),
+                a.len().to_string(),
+                a.value_reference.to_string(),
+                if a.len() == 1 {
+                    format!("<code>{}</code>", esc(&first))
+                } else {
+                    format!(
+                        "<code>{}</code> ... <code>{}</code>",
+                        esc(&first),
+                        esc(&last)
+                    )
+                },
+            ],
+        );
+    }
+    h.push_str("</table>\n");
+}
+
+/// The FMI 3.0 arrays of `md` as a Markdown table (for `docs/variables.md`).
+fn fmi3_markdown(h: &mut String, md: &ModelDescription, v3: &View3) {
+    let arrays: Vec<_> = v3.variables.iter().filter(|v| v.is_array).collect();
+    let _ = write!(
+        h,
+        "\n### FMI 3.0 ({} variables)\n\n\
+         The FMI 3.0 archive declares `{TIME_NAME}` (value reference {}) first, then the variables \
+         above in order; these runs of scalars are arrays (value reference of the first element), \
+         every other variable keeps its name and value reference.\n\n",
+        v3.variables.len() + 1,
+        v3.time_value_reference
+    );
+    if arrays.is_empty() {
+        return;
+    }
+    h.push_str(
+        "| FMI 3.0 array | Type | Dimension | Value reference | FMI 2.0 elements (value references) |\n\
+         | --- | --- | --- | --- | --- |\n",
+    );
+    for a in arrays {
+        let (first, last) = element_range(md, &a.elements);
+        let elements = if a.len() == 1 {
+            format!("`{first}`")
+        } else {
+            format!("`{first}` ... `{last}`")
+        };
+        let _ = writeln!(
+            h,
+            "| `{}` | {} | {} | {} | {} |",
+            a.name,
+            a.var_type.name(),
+            a.len(),
+            a.value_reference,
+            md_cell(&elements)
+        );
+    }
+}
+
 /// A Markdown table cell: `|` escaped, line breaks as spaces.
 fn md_cell(s: &str) -> String {
     s.replace('|', "\\|").replace('\n', " ")
@@ -422,6 +576,9 @@ pub fn variables_markdown(mds: &[&ModelDescription]) -> String {
                 md_cell(range),
                 md_cell(&v.description)
             );
+        }
+        if let Ok(v3) = view(md) {
+            fmi3_markdown(&mut h, md, &v3);
         }
     }
     h

@@ -1,21 +1,104 @@
 //! Packaging one FMU: modelDescription.xml, the Linux binary and the
-//! generated documentation, as a deterministic zip.
+//! generated documentation, as a deterministic zip. The same code packages
+//! the FMI 2.0 and the FMI 3.0 archive of a description ([`FmiVersion`]);
+//! both hold the same shared library, which implements both interfaces.
 
 use std::path::{Path, PathBuf};
 
 use model_description::writer::{guid, to_xml};
+use model_description::writer3::{try_instantiation_token, try_to_xml3};
 use model_description::ModelDescription;
 
 use crate::archive::{write_zip, ArchiveEntry};
-use crate::docs::index_html;
+use crate::docs::index_html_for;
+
+/// The FMI version an archive is packaged for.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum FmiVersion {
+    V2,
+    V3,
+}
+
+impl FmiVersion {
+    /// Both versions, FMI 2.0 first.
+    pub const ALL: [FmiVersion; 2] = [FmiVersion::V2, FmiVersion::V3];
+
+    /// `"2.0"` or `"3.0"`.
+    pub fn label(self) -> &'static str {
+        match self {
+            FmiVersion::V2 => "2.0",
+            FmiVersion::V3 => "3.0",
+        }
+    }
+
+    /// The `modelDescription.xml` of `md` for this version.
+    pub fn xml(self, md: &ModelDescription) -> Result<String, String> {
+        match self {
+            FmiVersion::V2 => Ok(to_xml(md)),
+            FmiVersion::V3 => try_to_xml3(md).map_err(|e| no_fmi3(md, &e)),
+        }
+    }
+
+    /// The GUID (FMI 2.0) or instantiation token (FMI 3.0) of `md`.
+    pub fn token(self, md: &ModelDescription) -> Result<String, String> {
+        match self {
+            FmiVersion::V2 => Ok(md.guid.clone()),
+            FmiVersion::V3 => try_instantiation_token(md).map_err(|e| no_fmi3(md, &e)),
+        }
+    }
+
+    /// What the token is called in the standard and the build report.
+    pub fn token_name(self) -> &'static str {
+        match self {
+            FmiVersion::V2 => "GUID",
+            FmiVersion::V3 => "instantiation token",
+        }
+    }
+
+    /// The platform folder under `binaries/` (FMI 2.0 `linux64`, FMI 3.0
+    /// the platform tuple `x86_64-linux`).
+    pub fn platform(self) -> &'static str {
+        match self {
+            FmiVersion::V2 => "linux64",
+            FmiVersion::V3 => "x86_64-linux",
+        }
+    }
+
+    /// The prefix of the C functions (`fmi2`, `fmi3`).
+    pub fn api(self) -> &'static str {
+        match self {
+            FmiVersion::V2 => "fmi2",
+            FmiVersion::V3 => "fmi3",
+        }
+    }
+
+    /// Where this version's archives (and golden XML copies) go, relative to
+    /// the FMI 2.0 folder: the folder itself for FMI 2.0, its `fmi3/`
+    /// subfolder for FMI 3.0.
+    pub fn dir(self, base: &Path) -> PathBuf {
+        match self {
+            FmiVersion::V2 => base.to_path_buf(),
+            FmiVersion::V3 => base.join("fmi3"),
+        }
+    }
+}
+
+fn no_fmi3(md: &ModelDescription, e: &dyn std::fmt::Display) -> String {
+    format!(
+        "{}: no FMI 3.0 modelDescription.xml: {e}",
+        md.co_simulation.model_identifier
+    )
+}
 
 /// What [`write_fmu`] produced.
 #[derive(Clone, Debug)]
 pub struct BuiltFmu {
     pub path: PathBuf,
     pub size: u64,
+    /// The GUID (FMI 2.0) or the instantiation token (FMI 3.0).
     pub guid: String,
     pub model_identifier: String,
+    pub version: FmiVersion,
 }
 
 /// The registered FMU description with model identifier `id`.
@@ -27,8 +110,9 @@ pub fn registered(id: &str) -> Result<&'static ModelDescription, String> {
         .ok_or_else(|| format!("no registered FMU {id}"))
 }
 
-/// Checks what the packager relies on: a usable model identifier and a GUID
-/// that matches the description (see `ModelDescription::with_guid`).
+/// Checks what the packager relies on: a usable model identifier, a GUID
+/// that matches the description (see `ModelDescription::with_guid`) and an
+/// FMI 3.0 form of it (see `model_description::fmi3`).
 pub fn check_description(md: &ModelDescription) -> Result<(), String> {
     let id = &md.co_simulation.model_identifier;
     let valid_id = id
@@ -48,47 +132,82 @@ pub fn check_description(md: &ModelDescription) -> Result<(), String> {
             md.guid
         ));
     }
-    Ok(())
+    FmiVersion::V3.token(md).map(|_| ())
 }
 
-/// The archive entries of the FMU of `md` with shared library bytes `so`.
+/// The FMI 2.0 archive entries of the FMU of `md` with shared library bytes `so`.
 pub fn fmu_entries(md: &ModelDescription, so: Vec<u8>) -> Vec<ArchiveEntry> {
-    let id = &md.co_simulation.model_identifier;
-    vec![
-        ArchiveEntry::file("modelDescription.xml", to_xml(md)),
-        ArchiveEntry::executable(format!("binaries/linux64/{id}.so"), so),
-        ArchiveEntry::file("documentation/index.html", index_html(md)),
-    ]
+    fmu_entries_for(md, so, FmiVersion::V2).expect("the FMI 2.0 form always exists")
 }
 
-/// Writes `<out_dir>/<ModelIdentifier>.fmu` with the shared library at `so_path`.
+/// The archive entries of the `version` FMU of `md` with shared library
+/// bytes `so`: modelDescription.xml, `binaries/<platform>/<id>.so`,
+/// `documentation/index.html`.
+pub fn fmu_entries_for(
+    md: &ModelDescription,
+    so: Vec<u8>,
+    version: FmiVersion,
+) -> Result<Vec<ArchiveEntry>, String> {
+    let id = &md.co_simulation.model_identifier;
+    Ok(vec![
+        ArchiveEntry::file("modelDescription.xml", version.xml(md)?),
+        ArchiveEntry::executable(format!("binaries/{}/{id}.so", version.platform()), so),
+        ArchiveEntry::file("documentation/index.html", index_html_for(md, version)),
+    ])
+}
+
+/// Writes the FMI 2.0 `<out_dir>/<ModelIdentifier>.fmu` with the shared
+/// library at `so_path`.
 pub fn write_fmu(
     out_dir: &Path,
     md: &ModelDescription,
     so_path: &Path,
 ) -> Result<BuiltFmu, String> {
+    write_fmu_for(out_dir, md, so_path, FmiVersion::V2)
+}
+
+/// Writes the `version` archive `<version.dir(out_dir)>/<ModelIdentifier>.fmu`
+/// (FMI 3.0: in `out_dir/fmi3/`) with the shared library at `so_path`.
+pub fn write_fmu_for(
+    out_dir: &Path,
+    md: &ModelDescription,
+    so_path: &Path,
+    version: FmiVersion,
+) -> Result<BuiltFmu, String> {
     check_description(md)?;
     let so =
         std::fs::read(so_path).map_err(|e| format!("cannot read {}: {e}", so_path.display()))?;
     let id = md.co_simulation.model_identifier.clone();
-    let path = out_dir.join(format!("{id}.fmu"));
-    write_zip(&path, &fmu_entries(md, so))
+    let path = version.dir(out_dir).join(format!("{id}.fmu"));
+    write_zip(&path, &fmu_entries_for(md, so, version)?)
         .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
     let size = std::fs::metadata(&path).map(|m| m.len()).unwrap_or(0);
     Ok(BuiltFmu {
         path,
         size,
-        guid: md.guid.clone(),
+        guid: version.token(md)?,
         model_identifier: id,
+        version,
     })
 }
 
-/// Writes `<out_dir>/<ModelIdentifier>.xml` (the checked-in golden copies).
+/// Writes the FMI 2.0 `<out_dir>/<ModelIdentifier>.xml` (the checked-in
+/// golden copies).
 pub fn write_xml(out_dir: &Path, md: &ModelDescription) -> Result<PathBuf, String> {
-    let path = out_dir.join(format!("{}.xml", md.co_simulation.model_identifier));
-    std::fs::create_dir_all(out_dir)
-        .map_err(|e| format!("cannot create {}: {e}", out_dir.display()))?;
-    std::fs::write(&path, to_xml(md))
+    write_xml_for(out_dir, md, FmiVersion::V2)
+}
+
+/// Writes the `version` modelDescription.xml as
+/// `<version.dir(out_dir)>/<ModelIdentifier>.xml` (FMI 3.0: in `out_dir/fmi3/`).
+pub fn write_xml_for(
+    out_dir: &Path,
+    md: &ModelDescription,
+    version: FmiVersion,
+) -> Result<PathBuf, String> {
+    let dir = version.dir(out_dir);
+    let path = dir.join(format!("{}.xml", md.co_simulation.model_identifier));
+    std::fs::create_dir_all(&dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+    std::fs::write(&path, version.xml(md)?)
         .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
     Ok(path)
 }

@@ -313,7 +313,11 @@ mod tests {
             ..Default::default()
         };
         let v = view(&md).unwrap();
-        let names: Vec<_> = v.variables.iter().map(|v| (v.name.as_str(), v.len())).collect();
+        let names: Vec<_> = v
+            .variables
+            .iter()
+            .map(|v| (v.name.as_str(), v.len()))
+            .collect();
         assert_eq!(names, [("q", 2), ("x", 1), ("v", 1)]);
         assert_eq!(v.variables[0].value_reference, 0);
         assert!(v.variables[2].is_array && !v.variables[1].is_array);

@@ -9,6 +9,7 @@
 pub mod fmi3;
 pub mod sample;
 pub mod writer;
+pub mod writer3;
 
 /// `causality` attribute of a ScalarVariable (FMI 2.0 section 2.2.7).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -293,6 +294,10 @@ impl ModelDescription {
     /// The `modelDescription.xml` text ([`writer::to_xml`]).
     pub fn to_xml(&self) -> String {
         writer::to_xml(self)
+    }
+    /// The FMI 3.0 `modelDescription.xml` text ([`writer3::to_xml3`]).
+    pub fn to_xml3(&self) -> String {
+        writer3::to_xml3(self)
     }
     /// 1-based index of the variable with this value reference in
     /// `ModelVariables` (as used by `ModelStructure`), if any.

@@ -14,7 +14,7 @@ use quick_xml::Writer;
 use sha2::{Digest, Sha256};
 
 use crate::{
-    BaseUnit, Causality, CoSimulation, DefaultExperiment, EnumerationType, Initial,
+    BaseUnit, Causality, CoSimulation, DefaultExperiment, EnumerationType, Initial, LogCategory,
     ModelDescription, ScalarVariable, Unit, Unknown, VarType, Variability,
 };
 
@@ -53,17 +53,7 @@ pub fn to_xml(md: &ModelDescription) -> String {
         }
         e.close(&mut w);
     }
-    if !md.log_categories.is_empty() {
-        let e = Elem::new("LogCategories");
-        e.open(&mut w);
-        for c in &md.log_categories {
-            let mut ce = Elem::new("Category");
-            ce.attr("name", &c.name);
-            ce.opt_str("description", &c.description);
-            ce.empty(&mut w);
-        }
-        e.close(&mut w);
-    }
+    write_log_categories(&mut w, &md.log_categories);
     if let Some(de) = &md.default_experiment {
         write_default_experiment(&mut w, de);
     }
@@ -166,57 +156,57 @@ fn xml_char(c: char) -> bool {
     matches!(c, '\t' | '\n' | '\r' | '\u{20}'..='\u{D7FF}' | '\u{E000}'..='\u{FFFD}' | '\u{10000}'..)
 }
 
-fn ok(r: std::io::Result<()>) {
+pub(crate) fn ok(r: std::io::Result<()>) {
     r.expect("writing XML to memory cannot fail");
 }
 
 /// One element under construction; attribute values are escaped on insertion.
-struct Elem {
+pub(crate) struct Elem {
     start: BytesStart<'static>,
     name: &'static str,
 }
 
 impl Elem {
-    fn new(name: &'static str) -> Self {
+    pub(crate) fn new(name: &'static str) -> Self {
         Self {
             start: BytesStart::new(name),
             name,
         }
     }
-    fn attr(&mut self, key: &'static str, value: &str) {
+    pub(crate) fn attr(&mut self, key: &'static str, value: &str) {
         let value = escape_attr(value).into_owned();
         self.start.push_attribute(Attribute {
             key: QName(key),
             value: Cow::Owned(value),
         });
     }
-    fn opt_str(&mut self, key: &'static str, value: &str) {
+    pub(crate) fn opt_str(&mut self, key: &'static str, value: &str) {
         if !value.is_empty() {
             self.attr(key, value);
         }
     }
-    fn flag(&mut self, key: &'static str, value: bool) {
+    pub(crate) fn flag(&mut self, key: &'static str, value: bool) {
         if value {
             self.attr(key, "true");
         }
     }
-    fn real(&mut self, key: &'static str, value: Option<f64>) {
+    pub(crate) fn real(&mut self, key: &'static str, value: Option<f64>) {
         if let Some(x) = value {
             self.attr(key, &format_real(x));
         }
     }
-    fn int(&mut self, key: &'static str, value: Option<i64>) {
+    pub(crate) fn int(&mut self, key: &'static str, value: Option<i64>) {
         if let Some(x) = value {
             self.attr(key, &x.to_string());
         }
     }
-    fn open(&self, w: &mut Writer<Vec<u8>>) {
+    pub(crate) fn open(&self, w: &mut Writer<Vec<u8>>) {
         ok(w.write_event(Event::Start(self.start.borrow())));
     }
-    fn close(&self, w: &mut Writer<Vec<u8>>) {
+    pub(crate) fn close(&self, w: &mut Writer<Vec<u8>>) {
         ok(w.write_event(Event::End(BytesEnd::new(self.name))));
     }
-    fn empty(self, w: &mut Writer<Vec<u8>>) {
+    pub(crate) fn empty(self, w: &mut Writer<Vec<u8>>) {
         ok(w.write_event(Event::Empty(self.start)));
     }
 }
@@ -254,7 +244,7 @@ fn write_co_simulation(w: &mut Writer<Vec<u8>>, cs: &CoSimulation) {
     e.empty(w);
 }
 
-fn write_unit(w: &mut Writer<Vec<u8>>, u: &Unit) {
+pub(crate) fn write_unit(w: &mut Writer<Vec<u8>>, u: &Unit) {
     let mut e = Elem::new("Unit");
     e.attr("name", &u.name);
     let base = base_unit_elem(&u.base);
@@ -322,7 +312,23 @@ fn write_enumeration_type(w: &mut Writer<Vec<u8>>, t: &EnumerationType) {
     e.close(w);
 }
 
-fn write_default_experiment(w: &mut Writer<Vec<u8>>, de: &DefaultExperiment) {
+/// `<LogCategories>` (nothing if there are none); the same in FMI 2.0 and 3.0.
+pub(crate) fn write_log_categories(w: &mut Writer<Vec<u8>>, categories: &[LogCategory]) {
+    if categories.is_empty() {
+        return;
+    }
+    let e = Elem::new("LogCategories");
+    e.open(w);
+    for c in categories {
+        let mut ce = Elem::new("Category");
+        ce.attr("name", &c.name);
+        ce.opt_str("description", &c.description);
+        ce.empty(w);
+    }
+    e.close(w);
+}
+
+pub(crate) fn write_default_experiment(w: &mut Writer<Vec<u8>>, de: &DefaultExperiment) {
     let mut e = Elem::new("DefaultExperiment");
     e.real("startTime", de.start_time);
     e.real("stopTime", de.stop_time);
