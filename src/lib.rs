@@ -9,7 +9,7 @@
 //! * [`fmi`]: the generic FMI 2.0 Co-Simulation layer, the `fmi-layer` crate
 //!   (C ABI, state machine, logging, FMU state). Knows nothing about robots.
 //! * [`fmus`]: the two FMUs (variable tables + glue between the layers).
-//! * [`ffi`]: the exported FMI 2.0 C symbols, bound to [`fmus::registry`].
+//! * [`ffi`]: the exported FMI 2.0 and FMI 3.0 C symbols, bound to [`fmus::registry`].
 //! * [`fmtnum`]: numbers in messages (shortest exact form), the `fmtnum` crate.
 
 pub mod control;
@@ -23,4 +23,5 @@ pub use fmtnum;
 /// FMUs of [`fmus::registry`] (`fmi2Instantiate` picks one by GUID).
 pub mod ffi {
     fmi_layer::export_fmi2!(crate::fmus::registry);
+    fmi_layer::export_fmi3!(crate::fmus::registry);
 }

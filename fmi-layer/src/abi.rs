@@ -26,17 +26,17 @@ use super::state::Func;
 use super::types::*;
 
 /// Tag of a live [`Component`].
-const COMPONENT_MAGIC: u64 = 0x434f_4d50_464d_4932; // "COMPFMI2"
+pub(crate) const COMPONENT_MAGIC: u64 = 0x434f_4d50_464d_4932; // "COMPFMI2"
 
 /// What an `fmi2Component` points to.
 #[repr(C)]
-struct Component {
-    magic: u64,
-    inst: Instance,
+pub(crate) struct Component {
+    pub(crate) magic: u64,
+    pub(crate) inst: Instance,
 }
 
 /// The instance behind `c`, if `c` is a live component of this library.
-unsafe fn component<'a>(c: fmi2Component) -> Option<&'a mut Instance> {
+pub(crate) unsafe fn component<'a>(c: fmi2Component) -> Option<&'a mut Instance> {
     if c.is_null() || !(c as usize).is_multiple_of(std::mem::align_of::<Component>()) {
         return None;
     }
@@ -50,7 +50,7 @@ unsafe fn component<'a>(c: fmi2Component) -> Option<&'a mut Instance> {
 }
 
 /// Runs `f` on the instance behind `c`, catching panics.
-unsafe fn call(
+pub(crate) unsafe fn call(
     c: fmi2Component,
     func: Func,
     f: impl FnOnce(&mut Instance) -> Fmi2Status,
@@ -72,7 +72,7 @@ unsafe fn call(
 }
 
 /// `n` elements at `p` (`None`: `p` is NULL while `n > 0`, or `n` is absurd).
-unsafe fn in_slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
+pub(crate) unsafe fn in_slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
     if n == 0 {
         Some(&[])
     } else if p.is_null() || n > isize::MAX as usize / std::mem::size_of::<T>().max(1) {
@@ -83,7 +83,7 @@ unsafe fn in_slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
 }
 
 /// Mutable variant of [`in_slice`].
-unsafe fn out_slice<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
+pub(crate) unsafe fn out_slice<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
     if n == 0 {
         Some(&mut [])
     } else if p.is_null() || n > isize::MAX as usize / std::mem::size_of::<T>().max(1) {
@@ -94,7 +94,7 @@ unsafe fn out_slice<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
 }
 
 /// The FMU state behind `p`, if it is a live state created by this library.
-unsafe fn fmu_state<'a>(p: fmi2FMUstate) -> Option<&'a mut FmuState> {
+pub(crate) unsafe fn fmu_state<'a>(p: fmi2FMUstate) -> Option<&'a mut FmuState> {
     if p.is_null() || !(p as usize).is_multiple_of(std::mem::align_of::<FmuState>()) {
         return None;
     }
@@ -107,7 +107,7 @@ unsafe fn fmu_state<'a>(p: fmi2FMUstate) -> Option<&'a mut FmuState> {
 }
 
 /// A C string argument as text (`None` for NULL).
-unsafe fn c_text<'a>(p: fmi2String) -> Option<Cow<'a, str>> {
+pub(crate) unsafe fn c_text<'a>(p: fmi2String) -> Option<Cow<'a, str>> {
     if p.is_null() {
         None
     } else {

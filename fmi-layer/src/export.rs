@@ -393,3 +393,150 @@ macro_rules! export_fmi2 {
         }
     };
 }
+
+/// Defines `#[no_mangle]` forwarders to the namesakes in [`crate::abi3`]
+/// (used by [`export_fmi3!`]; signatures as in `fmi3FunctionTypes.h`).
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __fmi3_forward {
+    ($($name:ident($($arg:ident: $ty:ty),* $(,)?) $(-> $ret:ty)?;)*) => {$(
+        #[no_mangle]
+        #[allow(non_snake_case, clippy::missing_safety_doc, clippy::too_many_arguments)]
+        pub unsafe extern "C" fn $name($($arg: $ty),*) $(-> $ret)? {
+            $crate::abi3::$name($($arg),*)
+        }
+    )*};
+}
+
+/// Exports the FMI 3.0 C API (every function of `fmi3Functions.h`) from
+/// this crate, serving the FMUs that `$registry()` lists, as
+/// [`export_fmi2!`] does for FMI 2.0. Both may be invoked in one library:
+///
+/// ```ignore
+/// pub mod ffi {
+///     fmi_layer::export_fmi2!(crate::fmus::registry);
+///     fmi_layer::export_fmi3!(crate::fmus::registry);
+/// }
+/// ```
+#[macro_export]
+macro_rules! export_fmi3 {
+    ($registry:path) => {
+        /// The FMI 3.0 symbols (`#[no_mangle]`: exported whatever the module).
+        pub mod fmi3_symbols {
+            #![allow(unused_imports)]
+            use $crate::types3::*;
+            use ::std::ffi::c_char;
+
+            #[no_mangle]
+            #[allow(non_snake_case, clippy::missing_safety_doc, clippy::too_many_arguments)]
+            pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
+                instanceName: fmi3String,
+                instantiationToken: fmi3String,
+                resourcePath: fmi3String,
+                visible: fmi3BooleanIn,
+                loggingOn: fmi3BooleanIn,
+                eventModeUsed: fmi3BooleanIn,
+                earlyReturnAllowed: fmi3BooleanIn,
+                requiredIntermediateVariables: *const fmi3ValueReference,
+                nRequiredIntermediateVariables: usize,
+                instanceEnvironment: fmi3InstanceEnvironment,
+                logMessage: Option<fmi3LogMessageCallback>,
+                intermediateUpdate: Option<fmi3IntermediateUpdateCallback>,
+            ) -> fmi3Instance {
+                $crate::abi3::instantiate_co_simulation_with(
+                    $registry(),
+                    instanceName,
+                    instantiationToken,
+                    resourcePath,
+                    visible,
+                    loggingOn,
+                    eventModeUsed,
+                    earlyReturnAllowed,
+                    requiredIntermediateVariables,
+                    nRequiredIntermediateVariables,
+                    instanceEnvironment,
+                    logMessage,
+                    intermediateUpdate,
+                    None,
+                )
+            }
+
+            $crate::__fmi3_forward! {
+                fmi3GetVersion() -> *const c_char;
+                fmi3SetDebugLogging(instance: fmi3Instance, loggingOn: fmi3BooleanIn, nCategories: usize, categories: *const fmi3String) -> Fmi3Status;
+                fmi3InstantiateModelExchange(instanceName: fmi3String, instantiationToken: fmi3String, resourcePath: fmi3String, visible: fmi3BooleanIn, loggingOn: fmi3BooleanIn, instanceEnvironment: fmi3InstanceEnvironment, logMessage: Option<fmi3LogMessageCallback>) -> fmi3Instance;
+                fmi3InstantiateScheduledExecution(instanceName: fmi3String, instantiationToken: fmi3String, resourcePath: fmi3String, visible: fmi3BooleanIn, loggingOn: fmi3BooleanIn, instanceEnvironment: fmi3InstanceEnvironment, logMessage: Option<fmi3LogMessageCallback>, clockUpdate: Option<fmi3ClockUpdateCallback>, lockPreemption: Option<fmi3LockPreemptionCallback>, unlockPreemption: Option<fmi3UnlockPreemptionCallback>) -> fmi3Instance;
+                fmi3FreeInstance(instance: fmi3Instance);
+                fmi3EnterInitializationMode(instance: fmi3Instance, toleranceDefined: fmi3BooleanIn, tolerance: fmi3Float64, startTime: fmi3Float64, stopTimeDefined: fmi3BooleanIn, stopTime: fmi3Float64) -> Fmi3Status;
+                fmi3ExitInitializationMode(instance: fmi3Instance) -> Fmi3Status;
+                fmi3EnterEventMode(instance: fmi3Instance) -> Fmi3Status;
+                fmi3Terminate(instance: fmi3Instance) -> Fmi3Status;
+                fmi3Reset(instance: fmi3Instance) -> Fmi3Status;
+                fmi3GetFloat32(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *mut fmi3Float32, nValues: usize) -> Fmi3Status;
+                fmi3GetFloat64(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *mut fmi3Float64, nValues: usize) -> Fmi3Status;
+                fmi3GetInt8(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *mut fmi3Int8, nValues: usize) -> Fmi3Status;
+                fmi3GetUInt8(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *mut fmi3UInt8, nValues: usize) -> Fmi3Status;
+                fmi3GetInt16(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *mut fmi3Int16, nValues: usize) -> Fmi3Status;
+                fmi3GetUInt16(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *mut fmi3UInt16, nValues: usize) -> Fmi3Status;
+                fmi3GetInt32(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *mut fmi3Int32, nValues: usize) -> Fmi3Status;
+                fmi3GetUInt32(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *mut fmi3UInt32, nValues: usize) -> Fmi3Status;
+                fmi3GetInt64(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *mut fmi3Int64, nValues: usize) -> Fmi3Status;
+                fmi3GetUInt64(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *mut fmi3UInt64, nValues: usize) -> Fmi3Status;
+                fmi3GetBoolean(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *mut fmi3Boolean, nValues: usize) -> Fmi3Status;
+                fmi3GetString(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *mut fmi3String, nValues: usize) -> Fmi3Status;
+                fmi3GetBinary(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, valueSizes: *mut usize, values: *mut fmi3Binary, nValues: usize) -> Fmi3Status;
+                fmi3GetClock(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *mut fmi3Clock) -> Fmi3Status;
+                fmi3SetFloat32(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *const fmi3Float32, nValues: usize) -> Fmi3Status;
+                fmi3SetFloat64(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *const fmi3Float64, nValues: usize) -> Fmi3Status;
+                fmi3SetInt8(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *const fmi3Int8, nValues: usize) -> Fmi3Status;
+                fmi3SetUInt8(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *const fmi3UInt8, nValues: usize) -> Fmi3Status;
+                fmi3SetInt16(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *const fmi3Int16, nValues: usize) -> Fmi3Status;
+                fmi3SetUInt16(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *const fmi3UInt16, nValues: usize) -> Fmi3Status;
+                fmi3SetInt32(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *const fmi3Int32, nValues: usize) -> Fmi3Status;
+                fmi3SetUInt32(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *const fmi3UInt32, nValues: usize) -> Fmi3Status;
+                fmi3SetInt64(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *const fmi3Int64, nValues: usize) -> Fmi3Status;
+                fmi3SetUInt64(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *const fmi3UInt64, nValues: usize) -> Fmi3Status;
+                fmi3SetBoolean(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *const fmi3BooleanIn, nValues: usize) -> Fmi3Status;
+                fmi3SetString(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *const fmi3String, nValues: usize) -> Fmi3Status;
+                fmi3SetBinary(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, valueSizes: *const usize, values: *const fmi3Binary, nValues: usize) -> Fmi3Status;
+                fmi3SetClock(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *const fmi3Clock) -> Fmi3Status;
+                fmi3GetNumberOfVariableDependencies(instance: fmi3Instance, valueReference: fmi3ValueReference, nDependencies: *mut usize) -> Fmi3Status;
+                fmi3GetVariableDependencies(instance: fmi3Instance, dependent: fmi3ValueReference, elementIndicesOfDependent: *mut usize, independents: *mut fmi3ValueReference, elementIndicesOfIndependents: *mut usize, dependencyKinds: *mut Fmi3DependencyKind, nDependencies: usize) -> Fmi3Status;
+                fmi3GetFMUState(instance: fmi3Instance, FMUState: *mut fmi3FMUState) -> Fmi3Status;
+                fmi3SetFMUState(instance: fmi3Instance, FMUState: fmi3FMUState) -> Fmi3Status;
+                fmi3FreeFMUState(instance: fmi3Instance, FMUState: *mut fmi3FMUState) -> Fmi3Status;
+                fmi3SerializedFMUStateSize(instance: fmi3Instance, FMUState: fmi3FMUState, size: *mut usize) -> Fmi3Status;
+                fmi3SerializeFMUState(instance: fmi3Instance, FMUState: fmi3FMUState, serializedState: *mut fmi3Byte, size: usize) -> Fmi3Status;
+                fmi3DeserializeFMUState(instance: fmi3Instance, serializedState: *const fmi3Byte, size: usize, FMUState: *mut fmi3FMUState) -> Fmi3Status;
+                fmi3GetDirectionalDerivative(instance: fmi3Instance, unknowns: *const fmi3ValueReference, nUnknowns: usize, knowns: *const fmi3ValueReference, nKnowns: usize, seed: *const fmi3Float64, nSeed: usize, sensitivity: *mut fmi3Float64, nSensitivity: usize) -> Fmi3Status;
+                fmi3GetAdjointDerivative(instance: fmi3Instance, unknowns: *const fmi3ValueReference, nUnknowns: usize, knowns: *const fmi3ValueReference, nKnowns: usize, seed: *const fmi3Float64, nSeed: usize, sensitivity: *mut fmi3Float64, nSensitivity: usize) -> Fmi3Status;
+                fmi3EnterConfigurationMode(instance: fmi3Instance) -> Fmi3Status;
+                fmi3ExitConfigurationMode(instance: fmi3Instance) -> Fmi3Status;
+                fmi3GetIntervalDecimal(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, intervals: *mut fmi3Float64, qualifiers: *mut fmi3IntervalQualifier) -> Fmi3Status;
+                fmi3GetIntervalFraction(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, counters: *mut fmi3UInt64, resolutions: *mut fmi3UInt64, qualifiers: *mut fmi3IntervalQualifier) -> Fmi3Status;
+                fmi3GetShiftDecimal(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, shifts: *mut fmi3Float64) -> Fmi3Status;
+                fmi3GetShiftFraction(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, counters: *mut fmi3UInt64, resolutions: *mut fmi3UInt64) -> Fmi3Status;
+                fmi3SetIntervalDecimal(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, intervals: *const fmi3Float64) -> Fmi3Status;
+                fmi3SetIntervalFraction(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, counters: *const fmi3UInt64, resolutions: *const fmi3UInt64) -> Fmi3Status;
+                fmi3SetShiftDecimal(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, shifts: *const fmi3Float64) -> Fmi3Status;
+                fmi3SetShiftFraction(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, counters: *const fmi3UInt64, resolutions: *const fmi3UInt64) -> Fmi3Status;
+                fmi3EvaluateDiscreteStates(instance: fmi3Instance) -> Fmi3Status;
+                fmi3UpdateDiscreteStates(instance: fmi3Instance, discreteStatesNeedUpdate: *mut fmi3Boolean, terminateSimulation: *mut fmi3Boolean, nominalsOfContinuousStatesChanged: *mut fmi3Boolean, valuesOfContinuousStatesChanged: *mut fmi3Boolean, nextEventTimeDefined: *mut fmi3Boolean, nextEventTime: *mut fmi3Float64) -> Fmi3Status;
+                fmi3EnterContinuousTimeMode(instance: fmi3Instance) -> Fmi3Status;
+                fmi3CompletedIntegratorStep(instance: fmi3Instance, noSetFMUStatePriorToCurrentPoint: fmi3BooleanIn, enterEventMode: *mut fmi3Boolean, terminateSimulation: *mut fmi3Boolean) -> Fmi3Status;
+                fmi3SetTime(instance: fmi3Instance, time: fmi3Float64) -> Fmi3Status;
+                fmi3SetContinuousStates(instance: fmi3Instance, continuousStates: *const fmi3Float64, nContinuousStates: usize) -> Fmi3Status;
+                fmi3GetContinuousStateDerivatives(instance: fmi3Instance, derivatives: *mut fmi3Float64, nContinuousStates: usize) -> Fmi3Status;
+                fmi3GetEventIndicators(instance: fmi3Instance, eventIndicators: *mut fmi3Float64, nEventIndicators: usize) -> Fmi3Status;
+                fmi3GetContinuousStates(instance: fmi3Instance, continuousStates: *mut fmi3Float64, nContinuousStates: usize) -> Fmi3Status;
+                fmi3GetNominalsOfContinuousStates(instance: fmi3Instance, nominals: *mut fmi3Float64, nContinuousStates: usize) -> Fmi3Status;
+                fmi3GetNumberOfEventIndicators(instance: fmi3Instance, nEventIndicators: *mut usize) -> Fmi3Status;
+                fmi3GetNumberOfContinuousStates(instance: fmi3Instance, nContinuousStates: *mut usize) -> Fmi3Status;
+                fmi3EnterStepMode(instance: fmi3Instance) -> Fmi3Status;
+                fmi3GetOutputDerivatives(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, orders: *const fmi3Int32, values: *mut fmi3Float64, nValues: usize) -> Fmi3Status;
+                fmi3DoStep(instance: fmi3Instance, currentCommunicationPoint: fmi3Float64, communicationStepSize: fmi3Float64, noSetFMUStatePriorToCurrentPoint: fmi3BooleanIn, eventHandlingNeeded: *mut fmi3Boolean, terminateSimulation: *mut fmi3Boolean, earlyReturn: *mut fmi3Boolean, lastSuccessfulTime: *mut fmi3Float64) -> Fmi3Status;
+                fmi3ActivateModelPartition(instance: fmi3Instance, clockReference: fmi3ValueReference, activationTime: fmi3Float64) -> Fmi3Status;
+            }
+        }
+    };
+}

@@ -14,9 +14,10 @@ use model_description::ModelDescription;
 
 use super::fmustate::{FmuState, LayerState};
 use super::index::{Kind, VarIndex};
+use super::index3::Index3;
 use super::logging::{Item, ListItem, LogCategory, LogSink, Logger, OptList};
 use super::model::{FmuEntry, FmuModel, ModelError, ModelResult, ModelStatus};
-use super::state::{allowed, Func, MachineState};
+use super::state::{allowed, Api, Func, MachineState};
 use super::types::{Fmi2Status, Fmi2StatusKind, Fmi2Type};
 use fmtnum::Num;
 use model_description::writer::{causality_str, variability_str};
@@ -28,15 +29,27 @@ pub const TIME_TOLERANCE: f64 = 1e-9;
 /// call leaves the instance in the error state, where these calls lead out.
 pub const ERROR_STATE_NEXT: &str = "the instance is now in the error state; go on with fmi2SetFMUstate (a state saved earlier), fmi2Reset, or fmi2FreeInstance";
 
+/// [`ERROR_STATE_NEXT`] of an FMI 3.0 instance.
+pub const ERROR_STATE_NEXT3: &str = "the instance is now in the error state; go on with fmi3SetFMUState (a state saved earlier), fmi3Reset, or fmi3FreeInstance";
+
 /// The end of every message of a failed `fmi2Instantiate`.
 pub const NOT_INSTANTIATED: &str =
     "no instance was created (fmi2Instantiate returns NULL); call fmi2Instantiate again with corrected arguments";
 
-/// Logs why `fmi2Instantiate` fails (the one place its messages are ended).
+/// [`NOT_INSTANTIATED`] of `fmi3InstantiateCoSimulation`.
+pub const NOT_INSTANTIATED3: &str =
+    "no instance was created (fmi3InstantiateCoSimulation returns NULL); call it again with corrected arguments";
+
+/// Logs why `fmi2Instantiate` (or, for a logger of FMI 3.0,
+/// `fmi3InstantiateCoSimulation`) fails: the one place these messages are ended.
 #[cold]
 pub fn instantiate_failed(logger: &mut Logger, reason: fmt::Arguments<'_>) {
     logger.begin(Func::Instantiate);
-    logger.error(format_args!("{reason}; {NOT_INSTANTIATED}"));
+    let next = match logger.api() {
+        Api::Fmi2 => NOT_INSTANTIATED,
+        Api::Fmi3 => NOT_INSTANTIATED3,
+    };
+    logger.error(format_args!("{reason}; {next}"));
 }
 
 /// `Display` of the states in `mask`, e.g. `stepComplete or stepFailed`.
@@ -80,6 +93,10 @@ pub struct Instance {
     scratch_real: Vec<f64>,
     scratch_int: Vec<i32>,
     scratch_bool: Vec<bool>,
+    /// The FMI 3.0 variables, for an instance created through FMI 3.0.
+    fmi3: Option<&'static Index3>,
+    /// FMI 2.0 value references of the elements an FMI 3.0 setter addresses.
+    scratch_vr: Vec<u32>,
 }
 
 /// Starts a method: sets the function for the log prefix, traces the call
@@ -94,7 +111,7 @@ macro_rules! enter {
         if $self.logger.enabled(LogCategory::Calls) {
             $self.logger.call(format_args!($($fmt)*));
         }
-        if !allowed($func, $self.layer.machine) {
+        if !allowed($self.logger.current(), $self.layer.machine) {
             return $self.forbidden();
         }
     }};
@@ -181,6 +198,17 @@ impl Instance {
             );
             return None;
         };
+        Self::build(entry, instance_name, logger, None)
+    }
+
+    /// The instance of `entry` (its description checked, its model built),
+    /// in the instantiated state; `None` (reason logged) if either fails.
+    fn build(
+        entry: &FmuEntry,
+        instance_name: &str,
+        mut logger: Logger,
+        fmi3: Option<&'static Index3>,
+    ) -> Option<Instance> {
         let description = (entry.description)();
         let index = match VarIndex::build(description) {
             Ok(ix) => ix,
@@ -215,6 +243,8 @@ impl Instance {
             scratch_real: Vec::new(),
             scratch_int: Vec::new(),
             scratch_bool: Vec::new(),
+            fmi3,
+            scratch_vr: Vec::new(),
         })
     }
 
@@ -251,8 +281,11 @@ impl Instance {
     #[cold]
     fn fail(&mut self, args: fmt::Arguments<'_>) -> Fmi2Status {
         self.layer.machine = MachineState::Error;
-        self.logger
-            .error(format_args!("{args}; {ERROR_STATE_NEXT}"));
+        let next = match self.logger.api() {
+            Api::Fmi2 => ERROR_STATE_NEXT,
+            Api::Fmi3 => ERROR_STATE_NEXT3,
+        };
+        self.logger.error(format_args!("{args}; {next}"));
         Fmi2Status::Error
     }
 
@@ -260,10 +293,19 @@ impl Instance {
     fn forbidden(&mut self) -> Fmi2Status {
         let state = self.layer.machine;
         let func = self.logger.current();
+        let rule = match self.logger.api() {
+            Api::Fmi2 => "FMI 2.0 section 4.2.4",
+            Api::Fmi3 => "FMI 3.0 Co-Simulation state machine, without event mode",
+        };
         self.fail(format_args!(
-            "not allowed in state {state}, only in {} (FMI 2.0 section 4.2.4)",
+            "not allowed in state {state}, only in {} ({rule})",
             States(func.allowed_states())
         ))
+    }
+
+    /// The C name of `func` in this instance's API.
+    fn api_name(&self, func: Func) -> &'static str {
+        func.in_api(self.logger.api()).name()
     }
 
     #[cold]
@@ -420,24 +462,39 @@ impl Instance {
             Num(start_time),
             OptNum(stop_time)
         );
+        match self.apply_setup(tolerance, start_time, stop_time) {
+            Ok(()) => self.done(),
+            Err(status) => status,
+        }
+    }
+
+    /// The experiment of `fmi2SetupExperiment` (and of
+    /// `fmi3EnterInitializationMode`): checks it, hands it to the model and
+    /// records it (the start time is the first communication point).
+    fn apply_setup(
+        &mut self,
+        tolerance: Option<f64>,
+        start_time: f64,
+        stop_time: Option<f64>,
+    ) -> Result<(), Fmi2Status> {
         if !start_time.is_finite() {
-            return self.fail(format_args!("startTime {} is not finite", Num(start_time)));
+            return Err(self.fail(format_args!("startTime {} is not finite", Num(start_time))));
         }
         if let Some(tol) = tolerance {
             if !(tol.is_finite() && tol > 0.0) {
-                return self.fail(format_args!(
+                return Err(self.fail(format_args!(
                     "tolerance {} must be finite and > 0",
                     Num(tol)
-                ));
+                )));
             }
         }
         if let Some(stop) = stop_time {
             if !(stop.is_finite() && stop >= start_time) {
-                return self.fail(format_args!(
+                return Err(self.fail(format_args!(
                     "stopTime {} must be finite and >= startTime {}",
                     Num(stop),
                     Num(start_time)
-                ));
+                )));
             }
         }
         self.model
@@ -449,7 +506,7 @@ impl Instance {
         l.time = start_time;
         l.last_successful_time = start_time;
         l.stop_time = stop_time;
-        self.done()
+        Ok(())
     }
 
     /// `fmi2EnterInitializationMode`. If `fmi2SetupExperiment` was skipped,
@@ -574,7 +631,7 @@ impl Instance {
     }
 
     /// Validates every value first (vr, type, causality/variability against
-    /// the state, `valid`), then applies them in order; if the model rejects
+    /// the state, `invalid`: why a value cannot be taken), then applies them in order; if the model rejects
     /// one, the values already applied by this call are restored, so a
     /// rejected call changes no data.
     #[allow(clippy::too_many_arguments)]
@@ -583,7 +640,7 @@ impl Instance {
         kind: Kind,
         vr: Option<&[u32]>,
         value: Option<&[I]>,
-        valid: fn(I) -> bool,
+        invalid: fn(I) -> Option<&'static str>,
         conv: fn(I) -> T,
         get: fn(&mut dyn FmuModel, u32) -> T,
         set: fn(&mut dyn FmuModel, u32, T) -> ModelResult,
@@ -609,10 +666,10 @@ impl Instance {
                     Item(&v)
                 ));
             }
-            if !valid(v) {
+            if let Some(why) = invalid(v) {
                 let var = &self.description.variables[pos];
                 return self.fail(format_args!(
-                    "value {} of variable '{}' (vr {r}) is not finite; nothing was set",
+                    "value {} of variable '{}' (vr {r}) {why}; nothing was set",
                     Item(&v),
                     var.name
                 ));
@@ -663,7 +720,7 @@ impl Instance {
             Kind::Real,
             vr,
             value,
-            f64::is_finite,
+            |v| (!v.is_finite()).then_some("is not finite"),
             |v| v,
             |m, r| m.get_real(r),
             |m, r, v| m.set_real(r, v),
@@ -684,7 +741,7 @@ impl Instance {
             Kind::Integer,
             vr,
             value,
-            |_| true,
+            |_| None,
             |v| v,
             |m, r| m.get_integer(r),
             |m, r, v| m.set_integer(r, v),
@@ -705,7 +762,7 @@ impl Instance {
             Kind::Boolean,
             vr,
             value,
-            |_| true,
+            |_| None,
             |v| v != 0,
             |m, r| m.get_boolean(r),
             |m, r, v| m.set_boolean(r, v),
@@ -815,8 +872,12 @@ impl Instance {
                 ModelStatus::Discard => {
                     self.layer.machine = MachineState::StepFailed;
                     self.logger.discard(format_args!(
-                        "the step from t = {tn} over h = {hn} was discarded: {}; the instance is now in the stepFailed state (its values can be read); go on with fmi2SetFMUstate (a state saved earlier), fmi2Reset, fmi2Terminate, or fmi2FreeInstance",
-                        e.message
+                        "the step from t = {tn} over h = {hn} was discarded: {}; the instance is now in the stepFailed state (its values can be read); go on with {} (a state saved earlier), {}, {}, or {}",
+                        e.message,
+                        self.api_name(Func::SetFMUstate),
+                        self.api_name(Func::Reset),
+                        self.api_name(Func::Terminate),
+                        self.api_name(Func::FreeInstance),
                     ));
                     return Fmi2Status::Discard;
                 }
@@ -969,7 +1030,7 @@ impl Instance {
             self.logger
                 .call(format_args!("reuse existing state: {}", reuse.is_some()));
         }
-        if !allowed(Func::GetFMUstate, self.layer.machine) {
+        if !allowed(self.logger.current(), self.layer.machine) {
             return (self.forbidden(), None);
         }
         match reuse {
@@ -1008,7 +1069,7 @@ impl Instance {
         if self.logger.enabled(LogCategory::Calls) {
             self.logger.call(format_args!(""));
         }
-        if !allowed(Func::FreeFMUstate, self.layer.machine) {
+        if !allowed(self.logger.current(), self.layer.machine) {
             return (self.forbidden(), Some(st));
         }
         drop(st);
@@ -1075,7 +1136,7 @@ impl Instance {
                 reuse.is_some()
             ));
         }
-        if !allowed(Func::DeSerializeFMUstate, self.layer.machine) {
+        if !allowed(self.logger.current(), self.layer.machine) {
             return (self.forbidden(), None);
         }
         let Some(bytes) = bytes else {
@@ -1108,3 +1169,8 @@ impl fmt::Debug for Instance {
             .finish()
     }
 }
+
+// After `enter!`, which the FMI 3.0 methods use too.
+#[path = "instance3.rs"]
+mod fmi3;
+pub use fmi3::{DependencyArrays, StepOutputs};

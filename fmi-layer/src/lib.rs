@@ -37,15 +37,18 @@
 //! and turned into `fmi2Error` for that instance only.
 
 pub mod abi;
+pub mod abi3;
 pub mod export;
 pub mod fields;
 pub mod fmustate;
 pub mod index;
+pub mod index3;
 pub mod instance;
 pub mod logging;
 mod model;
 pub mod state;
 pub mod types;
+pub mod types3;
 
 #[cfg(test)]
 mod tests;

@@ -21,8 +21,9 @@ use std::fmt::{self, Write as _};
 use model_description::LogCategory as LogCategoryDesc;
 
 use super::model::ModelLog;
-use super::state::Func;
+use super::state::{Api, Func};
 use super::types::{fmi2CallbackLogger, fmi2ComponentEnvironment, Fmi2Status};
+use super::types3::{fmi3InstanceEnvironment, fmi3LogMessageCallback, Fmi3Status};
 use fmtnum::Num;
 
 /// The log categories this layer emits (names as in `<LogCategories>`).
@@ -186,6 +187,41 @@ impl LogSink for CLogSink {
     }
 }
 
+/// The importer's `fmi3LogMessageCallback` and its environment pointer. FMI
+/// 3.0's `message` is plain text (no format, no variable references): sent
+/// as it is, NUL bytes replaced.
+pub struct C3LogSink {
+    callback: fmi3LogMessageCallback,
+    env: fmi3InstanceEnvironment,
+}
+
+// SAFETY: as for `CLogSink`: the pointer only goes back to the importer's
+// callback, and one instance is not called concurrently (FMI 3.0 section 2.2.2).
+unsafe impl Send for C3LogSink {}
+
+impl C3LogSink {
+    /// A sink for `callback`, called with `env`.
+    pub fn new(callback: fmi3LogMessageCallback, env: fmi3InstanceEnvironment) -> Self {
+        Self { callback, env }
+    }
+}
+
+impl LogSink for C3LogSink {
+    fn log(&mut self, status: Fmi2Status, category: LogCategory, message: &str) {
+        let msg = to_cstring(message);
+        // SAFETY: the importer gave us this callback for this purpose; both
+        // strings are NUL-terminated and outlive the call.
+        unsafe {
+            (self.callback)(
+                self.env,
+                Fmi3Status::from(status),
+                category.c_name().as_ptr(),
+                msg.as_ptr(),
+            )
+        }
+    }
+}
+
 /// A log category name `fmi2SetDebugLogging` does not know.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct UnknownCategory(pub String);
@@ -212,6 +248,7 @@ pub struct Logger {
     logging_on: bool,
     enabled: u8,
     current: Func,
+    api: Api,
     warned: bool,
     buf: String,
 }
@@ -222,24 +259,37 @@ impl Logger {
     /// A logger sending to `sink` (None: nothing is sent), `loggingOn` as given
     /// to `fmi2Instantiate`, every category enabled.
     pub fn new(sink: Option<Box<dyn LogSink>>, logging_on: bool) -> Self {
+        Self::for_api(sink, logging_on, Api::Fmi2)
+    }
+
+    /// As [`Logger::new`], for an instance created through `api`: function
+    /// names are `api`'s ([`Func::in_api`]).
+    pub fn for_api(sink: Option<Box<dyn LogSink>>, logging_on: bool, api: Api) -> Self {
         Self {
             sink,
             logging_on,
             enabled: ALL_CATEGORIES,
-            current: Func::Instantiate,
+            current: Func::Instantiate.in_api(api),
+            api,
             warned: false,
             buf: String::new(),
         }
     }
 
-    /// Starts a new FMI call: message prefix `func`, no warning yet.
+    /// Starts a new FMI call: message prefix `func` as named in this
+    /// logger's API, no warning yet.
     #[inline]
     pub fn begin(&mut self, func: Func) {
-        self.current = func;
+        self.current = func.in_api(self.api);
         self.warned = false;
     }
 
-    /// The function whose call is in progress.
+    /// The API the instance was created through.
+    pub fn api(&self) -> Api {
+        self.api
+    }
+
+    /// The function whose call is in progress (in this logger's API).
     pub fn current(&self) -> Func {
         self.current
     }
@@ -357,7 +407,7 @@ macro_rules! display_items {
         }
     )*};
 }
-display_items!(u32, i32, bool, &str);
+display_items!(u8, u32, i32, i64, usize, bool, &str);
 
 /// `Display` of one value as in a [`List`] (`f64` through [`Num`]).
 pub struct Item<'a, T: ?Sized>(pub &'a T);

@@ -12,7 +12,7 @@ use super::fmustate::FmuState;
 use super::instance::{Instance, ERROR_STATE_NEXT, NOT_INSTANTIATED};
 use super::logging::{log_categories, LogCategory, LogSink};
 use super::model::{FmuEntry, FmuModel, ModelError, ModelLog, ModelResult};
-use super::state::{allowed, Func, MachineState};
+use super::state::{allowed, Api, Func, MachineState};
 use super::types::Fmi2Status;
 
 // ----- the test model -------------------------------------------------------
@@ -485,6 +485,7 @@ fn standard_table(f: Func) -> &'static str {
         DoStep => "C",
         CancelStep => "P",
         GetStatus | GetRealStatus | GetIntegerStatus | GetBooleanStatus | GetStringStatus => "CPFT",
+        _ => unreachable!("{f}: an FMI 3.0 function (see tests3.rs)"),
     }
 }
 
@@ -506,7 +507,7 @@ fn letter(s: MachineState) -> char {
 #[test]
 fn state_table_matches_standard() {
     let mut n = 0;
-    for f in Func::all() {
+    for f in Func::of_api(Api::Fmi2) {
         for s in MachineState::ALL {
             let expected = standard_table(f).contains(letter(s));
             assert_eq!(allowed(f, s), expected, "{} in {}", f.name(), s);
@@ -594,6 +595,7 @@ fn invoke(inst: &mut Instance, f: Func) -> Fmi2Status {
         GetTypesPlatform | GetVersion | Instantiate | FreeInstance => {
             unreachable!("not an instance method")
         }
+        _ => unreachable!("{f}: an FMI 3.0 function (see tests3.rs)"),
     }
 }
 
@@ -621,7 +623,7 @@ fn every_function_in_every_reachable_state() {
         MachineState::Error,
     ];
     let mut checked = 0;
-    for f in Func::all() {
+    for f in Func::of_api(Api::Fmi2) {
         if matches!(
             f,
             Func::GetTypesPlatform | Func::GetVersion | Func::Instantiate | Func::FreeInstance
