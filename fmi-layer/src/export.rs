@@ -1,4 +1,4 @@
-//! [`export_fmi2!`]: the exported C symbols of FMI 2.0, defined in the crate
+//! [`crate::export_fmi2!`]: the exported C symbols of FMI 2.0 (and [`crate::export_fmi3!`], those of FMI 3.0), defined in the crate
 //! that builds the shared library and bound there to its FMUs.
 //!
 //! The layer's functions in [`crate::abi`] carry the standard's names and C
@@ -395,7 +395,7 @@ macro_rules! export_fmi2 {
 }
 
 /// Defines `#[no_mangle]` forwarders to the namesakes in [`crate::abi3`]
-/// (used by [`export_fmi3!`]; signatures as in `fmi3FunctionTypes.h`).
+/// (used by [`crate::export_fmi3!`]; signatures as in `fmi3FunctionTypes.h`).
 #[doc(hidden)]
 #[macro_export]
 macro_rules! __fmi3_forward {
@@ -410,7 +410,7 @@ macro_rules! __fmi3_forward {
 
 /// Exports the FMI 3.0 C API (every function of `fmi3Functions.h`) from
 /// this crate, serving the FMUs that `$registry()` lists, as
-/// [`export_fmi2!`] does for FMI 2.0. Both may be invoked in one library:
+/// [`crate::export_fmi2!`] does for FMI 2.0. Both may be invoked in one library:
 ///
 /// ```ignore
 /// pub mod ffi {

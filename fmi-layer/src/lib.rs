@@ -1,16 +1,21 @@
-//! The generic FMI 2.0 Co-Simulation layer: C ABI exports, the state machine
-//! (enforced once, here), logging through the importer's callback, FMU state
-//! get/set/serialize. It knows nothing about robots: an FMU plugs in by
-//! implementing [`FmuModel`] and being listed in the registry that the
-//! library building the shared object passes to [`export_fmi2!`].
+//! The generic FMI 2.0 and FMI 3.0 Co-Simulation layer: C ABI exports, the
+//! state machine (enforced once, here, one table for both standards), logging
+//! through the importer's callback, FMU state get/set/serialize. It knows
+//! nothing about robots: an FMU plugs in by implementing [`FmuModel`] and
+//! being listed in the registry that the library building the shared object
+//! passes to [`export_fmi2!`] and [`export_fmi3!`].
 //!
-//! * [`types`]: `#[repr(C)]` types of `fmi2TypesPlatform.h`/`fmi2FunctionTypes.h`.
-//! * [`state`]: machine states, functions and the table of section 4.2.4.
-//! * [`instance`]: [`Instance`], the safe core (one per FMU instance).
+//! * [`types`], [`types3`]: `#[repr(C)]` types of the FMI 2.0 and FMI 3.0 headers.
+//! * [`state`]: machine states, functions and the table (FMI 2.0 section
+//!   4.2.4, FMI 3.0 Co-Simulation without event mode).
+//! * [`instance`]: [`Instance`], the safe core (one per FMU instance); its
+//!   FMI 3.0 methods where FMI 3.0 differs (arrays, types, dependencies).
+//! * [`index3`]: the FMI 3.0 variables of an FMU (from `model_description::fmi3`).
 //! * [`logging`]: log categories ([`log_categories`]), [`Logger`], [`LogSink`].
 //! * [`fmustate`]: [`FmuState`] and its serialized format.
-//! * [`abi`]: the `fmi2*` functions with their C signatures.
-//! * [`export`]: [`export_fmi2!`], which exports them as C symbols bound to a registry.
+//! * [`abi`], [`abi3`]: the `fmi2*` and `fmi3*` functions with their C signatures.
+//! * [`export`]: [`export_fmi2!`], [`export_fmi3!`], which export them as C
+//!   symbols bound to a registry.
 //!
 //! An FMU definition implements [`FmuModel`], puts [`log_categories`] into its
 //! description's `log_categories` and [`co_simulation_capabilities`] into its
