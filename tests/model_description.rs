@@ -1,14 +1,45 @@
 //! Golden test: the modelDescription.xml generated for every registered FMU
-//! equals the checked-in `modelDescription/generated/<ModelIdentifier>.xml`.
+//! equals the checked-in `modelDescription/generated/<ModelIdentifier>.xml`
+//! (FMI 2.0) and `modelDescription/generated/fmi3/<ModelIdentifier>.xml`
+//! (FMI 3.0).
 //! Run with `UPDATE_GOLDEN=1` to rewrite those files after an intended change
 //! (or use `cargo run -p fmu-build -- xml`).
 
 use std::path::{Path, PathBuf};
 
 use model_description::writer::{guid, to_xml};
+use model_description::writer3::to_xml3;
 
 fn golden_dir() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("modelDescription/generated")
+}
+
+/// Compares `xml` with `<dir>/<id>.xml` (or writes it there if `update`).
+fn compare(dir: &Path, id: &str, xml: &str, update: bool, problems: &mut Vec<String>) {
+    let path = dir.join(format!("{id}.xml"));
+    if update {
+        std::fs::create_dir_all(dir).unwrap();
+        std::fs::write(&path, xml).unwrap();
+        return;
+    }
+    match std::fs::read_to_string(&path) {
+        Err(e) => problems.push(format!(
+            "{id}: checked-in {} is missing ({e}); create it with UPDATE_GOLDEN=1 cargo test --test model_description",
+            path.display()
+        )),
+        Ok(golden) if golden != xml => {
+            let line = golden.lines().zip(xml.lines()).position(|(a, b)| a != b).map_or_else(
+                || golden.lines().count().min(xml.lines().count()) + 1,
+                |i| i + 1,
+            );
+            problems.push(format!(
+                "{id}: generated modelDescription.xml differs from {} (first at line {line}); \
+                 if intended, rerun with UPDATE_GOLDEN=1",
+                path.display()
+            ));
+        }
+        Ok(_) => {}
+    }
 }
 
 #[test]
@@ -24,30 +55,8 @@ fn generated_xml_matches_checked_in_copies() {
             guid(md),
             "{id}: GUID is stale (build the description with with_guid())"
         );
-        let xml = to_xml(md);
-        let path = dir.join(format!("{id}.xml"));
-        if update {
-            std::fs::create_dir_all(&dir).unwrap();
-            std::fs::write(&path, &xml).unwrap();
-            continue;
-        }
-        match std::fs::read_to_string(&path) {
-            Err(e) => problems.push(format!(
-                "{id}: checked-in {} is missing ({e}); create it with UPDATE_GOLDEN=1 cargo test --test model_description",
-                path.display()
-            )),
-            Ok(golden) if golden != xml => {
-                let line = golden.lines().zip(xml.lines()).position(|(a, b)| a != b).map_or_else(
-                    || golden.lines().count().min(xml.lines().count()) + 1,
-                    |i| i + 1,
-                );
-                problems.push(format!(
-                    "{id}: generated modelDescription.xml differs from {} (first at line {line}); \
-                     if intended, rerun with UPDATE_GOLDEN=1",
-                    path.display()
-                ));
-            }
-            Ok(_) => {}
+        for (dir, xml) in [(dir.clone(), to_xml(md)), (dir.join("fmi3"), to_xml3(md))] {
+            compare(&dir, id, &xml, update, &mut problems);
         }
     }
     assert!(problems.is_empty(), "{}", problems.join("\n"));
@@ -63,6 +72,17 @@ fn model_identifiers_and_guids_are_unique() {
     guids.sort_unstable();
     guids.dedup();
     assert_eq!(guids.len(), n, "two registry entries share a GUID");
+    let mut tokens: Vec<String> = spacerobot::fmus::registry()
+        .iter()
+        .map(|e| model_description::writer3::instantiation_token((e.description)()))
+        .collect();
+    tokens.sort_unstable();
+    tokens.dedup();
+    assert_eq!(
+        tokens.len(),
+        n,
+        "two registry entries share an instantiation token"
+    );
 
     let mut ids: Vec<&str> = spacerobot::fmus::registry()
         .iter()

@@ -8,6 +8,14 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[2]
 FMU_DIR = ROOT / "target" / "fmu"
 GOLDEN_DIR = ROOT / "modelDescription" / "generated"
+# FMI 3.0 archives and golden XML copies: the fmi3/ subfolders of the FMI 2.0 ones
+FMU3_DIR = FMU_DIR / "fmi3"
+GOLDEN3_DIR = GOLDEN_DIR / "fmi3"
+
+
+def fmu3_path(model_identifier):
+    """Path of the FMI 3.0 archive of a model (built by `fmu-build build`)."""
+    return FMU3_DIR / f"{model_identifier}.fmu"
 
 
 def run_fmu_build(*args):

@@ -6,8 +6,9 @@ from project import ROOT, run_fmu_build
 
 
 def _same_files(a, b):
-    names_a = sorted(p.name for p in a.iterdir())
-    names_b = sorted(p.name for p in b.iterdir())
+    """Names (relative paths, files only) of the identical trees a and b."""
+    names_a = sorted(str(p.relative_to(a)) for p in a.rglob("*") if p.is_file())
+    names_b = sorted(str(p.relative_to(b)) for p in b.rglob("*") if p.is_file())
     assert names_a == names_b
     for n in names_a:
         assert filecmp.cmp(a / n, b / n, shallow=False), f"{n} differs between builds"
@@ -18,7 +19,12 @@ def test_sample_package_is_deterministic(sample_dir, tmp_path):
     so = next(iter((sample_dir).glob("*.fmu")))  # any file works as the binary
     for d in ("one", "two"):
         run_fmu_build("sample", "--out", tmp_path / d, "--so", so)
-    assert _same_files(tmp_path / "one", tmp_path / "two") == ["WriterSample.fmu", "WriterSample.xml"]
+    assert _same_files(tmp_path / "one", tmp_path / "two") == [
+        "WriterSample.fmu",
+        "WriterSample.xml",
+        "fmi3/WriterSample.fmu",
+        "fmi3/WriterSample.xml",
+    ]
 
 
 def test_build_is_deterministic(tmp_path):
@@ -31,3 +37,6 @@ def test_build_is_deterministic(tmp_path):
     built = sorted(p.stem for p in (tmp_path / "one").glob("*.fmu"))
     golden = sorted(p.stem for p in (ROOT / "modelDescription" / "generated").glob("*.xml"))
     assert built == golden
+    built3 = sorted(p.stem for p in (tmp_path / "one" / "fmi3").glob("*.fmu"))
+    golden3 = sorted(p.stem for p in (ROOT / "modelDescription" / "generated" / "fmi3").glob("*.xml"))
+    assert built3 == golden3 == golden

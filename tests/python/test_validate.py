@@ -10,7 +10,7 @@ from fmpy import read_model_description
 from fmpy.model_description import ValidationError
 from fmpy.validation import validate_fmu
 
-from project import GOLDEN_DIR
+from project import GOLDEN3_DIR, GOLDEN_DIR
 
 
 def test_built_fmu_is_valid(fmu_path):
@@ -86,3 +86,133 @@ def test_sample_values_round_trip(sample_dir):
 def test_sample_fmu_extracted_folder_is_valid(sample_dir, tmp_path):
     shutil.unpack_archive(str(sample_dir / "WriterSample.fmu"), str(tmp_path), "zip")
     assert validate_fmu(str(tmp_path)) == []
+
+
+# --- FMI 3.0 -----------------------------------------------------------------
+# The FMI 3.0 archives (target/fmu/fmi3/) hold the same binary; its FMI 3.0
+# functions are not exercised here, only the modelDescription.xml: fmpy's
+# fmi3 XSD and checks, and the mapping from the FMI 2.0 scalars.
+
+FMI3_TYPES = {"Real": "Float64", "Integer": "Int32", "Enumeration": "Enumeration", "Boolean": "Boolean"}
+
+
+def _element(name):
+    """("q", 3) for "q[3]", (name, 0) for a scalar name."""
+    m = re.fullmatch(r"(.*)\[(\d+)\]", name)
+    return (m.group(1), int(m.group(2))) if m else (name, 0)
+
+
+def _starts(v):
+    return v.start.split() if v.start is not None else []
+
+
+def _same_start(v2, start3):
+    if v2.start is None:
+        return start3 is None
+    if v2.type == "Real":
+        return float(start3) == float(v2.start)
+    if v2.type == "Boolean":
+        return start3 in ("true", "1") if v2.start in ("true", "1") else start3 in ("false", "0")
+    return int(start3) == int(v2.start)
+
+
+def test_fmi3_archive_is_valid(fmu3_path):
+    assert validate_fmu(str(fmu3_path)) == []
+    md = read_model_description(str(fmu3_path), validate=True)
+    assert md.fmiVersion == "3.0"
+    ident = md.coSimulation.modelIdentifier
+    assert ident == fmu3_path.stem
+    assert md.instantiationToken.startswith("{") and len(md.instantiationToken) == 38
+    fmi2 = fmu3_path.parent.parent / f"{ident}.fmu"
+    with zipfile.ZipFile(fmu3_path) as z, zipfile.ZipFile(fmi2) as z2:
+        names = z.namelist()
+        assert "documentation/index.html" in names
+        assert 'id="fmi3"' in z.read("documentation/index.html").decode()
+        assert z.read(f"binaries/x86_64-linux/{ident}.so") == z2.read(f"binaries/linux64/{ident}.so")
+        golden = GOLDEN3_DIR / f"{ident}.xml"
+        assert golden.is_file(), f"no checked-in {golden}"
+        assert z.read("modelDescription.xml") == golden.read_bytes()
+
+
+def test_fmi3_variables_map_the_fmi2_scalars(fmu3_path):
+    ident = fmu3_path.stem
+    md2 = read_model_description(str(GOLDEN_DIR / f"{ident}.xml"), validate=False)
+    md3 = read_model_description(str(fmu3_path), validate=True)
+    v3 = {v.name: v for v in md3.modelVariables}
+    assert len(v3) == len(md3.modelVariables)
+
+    time = md3.modelVariables[0]
+    assert (time.name, time.type, time.causality) == ("time", "Float64", "independent")
+    assert time.valueReference == max(v.valueReference for v in md2.modelVariables) + 1
+    assert v3["q"].shape == (6,) and v3["tau"].shape == (6,)
+    if ident == "ContinuumSpaceRobot":
+        assert v3["qd"].shape == (6,) and v3["base.quat"].shape == (4,)
+
+    seen = set()
+    first_vr = {}
+    for v2 in md2.modelVariables:
+        base, k = _element(v2.name)
+        v = v3[base]
+        assert (base, k) not in seen, v2.name
+        seen.add((base, k))
+        assert v.type == FMI3_TYPES[v2.type], v2.name
+        assert (v.causality, v.variability, v.initial) == (v2.causality, v2.variability, v2.initial), v2.name
+        starts = _starts(v)
+        if k == 0:
+            assert v.shape == () and v.valueReference == v2.valueReference, v2.name
+            assert _same_start(v2, starts[0] if starts else None), v2.name
+        else:
+            assert 1 <= k <= v.shape[0], v2.name
+            if k == 1:
+                first_vr[base] = v2.valueReference
+            assert v.valueReference == first_vr[base], v2.name
+            assert _same_start(v2, starts[k - 1] if starts else None), v2.name
+            if starts:
+                assert len(starts) == v.shape[0], v2.name
+    # every FMI 3.0 value (but time) is one FMI 2.0 scalar
+    n_values = sum((v.shape[0] if v.shape else 1) for v in md3.modelVariables[1:])
+    assert n_values == len(md2.modelVariables) == len(seen)
+
+    # ModelStructure: the FMI 2.0 dependencies, collapsed to FMI 3.0 variables
+    for kind2, kind3 in [(md2.outputs, md3.outputs), (md2.initialUnknowns, md3.initialUnknowns)]:
+        want = {}
+        for u in kind2:
+            base = _element(u.variable.name)[0]
+            deps = want.setdefault(base, set())
+            if u.dependencies is None or deps is None:
+                want[base] = None
+            else:
+                deps.update(_element(d.name)[0] for d in u.dependencies)
+        have = {
+            u.variable.name: None if u.dependencies is None else {d.name for d in u.dependencies} for u in kind3
+        }
+        assert len(have) == len(kind3)
+        assert have == want
+
+
+def test_fmi3_sample_is_valid(sample_dir):
+    fmu = sample_dir / "fmi3" / "WriterSample.fmu"
+    assert validate_fmu(str(fmu)) == []
+    md = read_model_description(str(sample_dir / "fmi3" / "WriterSample.xml"), validate=True)
+    assert md.fmiVersion == "3.0"
+    v = {sv.name: sv for sv in md.modelVariables}
+    assert v["arm.q"].shape == (1,) and v["arm.q"].displayUnit == "deg"
+    assert float(v["E"].start) == 1.05e11 and float(v["k_small"].start) == 1e-8
+    deps = {o.variable.name: o.dependencies for o in md.outputs}
+    assert [d.name for d in deps["arm.tip.x"]] == ["arm.q", "E"]
+    assert deps["steps"] == [] and deps["ok"] is None
+
+
+def test_fmi3_schema_validation_really_runs(sample_dir, tmp_path):
+    xml = (sample_dir / "fmi3" / "WriterSample.xml").read_text()
+    cases = {
+        "attribute": xml.replace('causality="input"', 'causality="input" bogus="1"'),
+        "dimension": xml.replace('<Dimension start="1"/>', '<Dimension start="-1"/>'),
+        "order": xml.replace("<ModelStructure>", "<ModelStructure>\n    <Unknown valueReference=\"0\"/>"),
+    }
+    for name, bad in cases.items():
+        assert bad != xml, name
+        path = tmp_path / f"{name}.xml"
+        path.write_text(bad)
+        with pytest.raises(ValidationError):
+            read_model_description(str(path), validate=True)
