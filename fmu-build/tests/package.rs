@@ -5,10 +5,13 @@ use std::io::{Cursor, Read};
 use std::path::PathBuf;
 
 use fmu_build::archive::{zip_bytes, ArchiveEntry};
-use fmu_build::docs::index_html;
-use fmu_build::fmu::{check_description, fmu_entries, write_fmu};
+use fmu_build::docs::{index_html, index_html_for};
+use fmu_build::fmu::{
+    check_description, fmu_entries, fmu_entries_for, write_fmu, write_fmu_for, FmiVersion,
+};
 use model_description::sample::{sample, SAMPLE_IDENTIFIER};
 use model_description::writer::to_xml;
+use model_description::writer3::{instantiation_token, to_xml3};
 use zip::{CompressionMethod, ZipArchive};
 
 const FAKE_SO: &[u8] = b"\x7fELF stand-in shared library bytes for packaging tests";
@@ -219,5 +222,96 @@ fn checked_in_variables_table_is_current() {
             md.model_name,
             md.variables.len()
         )));
+    }
+}
+
+#[test]
+fn fmi3_archive_layout_and_contents() {
+    let md = sample();
+    let bytes =
+        zip_bytes(&fmu_entries_for(&md, FAKE_SO.to_vec(), FmiVersion::V3).unwrap()).unwrap();
+    let mut z = ZipArchive::new(Cursor::new(bytes)).unwrap();
+    let so_name = format!("binaries/x86_64-linux/{SAMPLE_IDENTIFIER}.so");
+    let names: Vec<String> = (0..z.len())
+        .map(|i| z.by_index(i).unwrap().name().unwrap().to_string())
+        .collect();
+    assert_eq!(
+        names,
+        [
+            "modelDescription.xml",
+            "binaries/",
+            "binaries/x86_64-linux/",
+            so_name.as_str(),
+            "documentation/",
+            "documentation/index.html"
+        ]
+    );
+    let mut read = |name: &str| {
+        let mut data = Vec::new();
+        z.by_name(name).unwrap().read_to_end(&mut data).unwrap();
+        data
+    };
+    assert_eq!(read("modelDescription.xml"), to_xml3(&md).into_bytes());
+    assert_eq!(read(&so_name), FAKE_SO);
+    let html = String::from_utf8(read("documentation/index.html")).unwrap();
+    assert_eq!(html, index_html_for(&md, FmiVersion::V3));
+    assert!(html.contains(&instantiation_token(&md)));
+    assert!(html.contains("3.0 (Co-Simulation)"));
+    assert!(html.contains("<h2 id=\"fmi3\">FMI 3.0 variables"));
+    assert!(html.contains("<tr><td><code>arm.q</code></td><td>Float64</td><td>1</td><td>0</td>"));
+    // the FMI 2.0 page is the one index_html writes, without the FMI 3.0 parts
+    let html2 = index_html_for(&md, FmiVersion::V2);
+    assert_eq!(html2, index_html(&md));
+    assert!(!html2.contains("id=\"fmi3\"") && !html2.contains("fmi3"));
+}
+
+#[test]
+fn fmi3_builds_are_byte_identical_and_beside_the_fmi2_ones() {
+    let a = scratch("fmi3");
+    let so = a.join("lib.so");
+    std::fs::write(&so, FAKE_SO).unwrap();
+    let out = a.join("out");
+    let f2 = write_fmu(&out, &sample(), &so).unwrap();
+    let f3 = write_fmu_for(&out, &sample(), &so, FmiVersion::V3).unwrap();
+    let again = write_fmu_for(&a.join("again"), &sample(), &so, FmiVersion::V3).unwrap();
+    assert_eq!(f2.version, FmiVersion::V2);
+    assert_eq!(f3.version, FmiVersion::V3);
+    assert_eq!(
+        f3.path,
+        out.join("fmi3").join(format!("{SAMPLE_IDENTIFIER}.fmu"))
+    );
+    assert_eq!(f3.guid, instantiation_token(&sample()));
+    assert_eq!(f2.guid, sample().guid);
+    assert_eq!(
+        std::fs::read(&f3.path).unwrap(),
+        std::fs::read(&again.path).unwrap()
+    );
+    let _ = std::fs::remove_dir_all(a);
+}
+
+#[test]
+fn documentation_of_the_fmi3_archives_names_the_fmi3_functions() {
+    for id in ["ContinuumSpaceRobot", "ExplicitTimeController"] {
+        let md = fmu_build::fmu::registered(id).unwrap();
+        let html = index_html_for(md, FmiVersion::V3);
+        for want in [
+            "fmi3DoStep",
+            "binaries/x86_64-linux/",
+            "<code>q</code></td><td>Float64</td><td>6</td>",
+        ] {
+            assert!(html.contains(want), "{id}: {want}");
+        }
+        // the page's own text names no FMI 2.0 function (variable and log
+        // category descriptions are the FMU's and may)
+        let contract = html
+            .split("<h2>Connecting the FMUs")
+            .nth(1)
+            .and_then(|s| s.split("<h2>Variables").next())
+            .unwrap();
+        assert!(!contract.contains("fmi2"), "{id}");
+        assert!(
+            html.contains("Connecting the FMUs: the parameter contract"),
+            "{id}"
+        );
     }
 }
