@@ -1,5 +1,6 @@
 //! The FMI 2.0 `modelDescription.xml` data model (FMI 2.0.x standard,
-//! section 2.2) and its writer.
+//! section 2.2) and its writer; the FMI 3.0 view of it ([`fmi3`]) and the
+//! FMI 3.0 writer ([`writer3`]).
 //!
 //! An FMU definition builds one [`ModelDescription`]; the same value is read by
 //! the C layer (value references, causality, variability, types), by the XML

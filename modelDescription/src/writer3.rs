@@ -44,6 +44,8 @@ pub enum Error3 {
     /// Some elements of an array have a start value and some do not: FMI
     /// 3.0 gives an array one list of start values for all its elements.
     PartialStart { name: String },
+    /// A variable is called like the independent variable ([`TIME_NAME`]).
+    TimeNameTaken,
 }
 
 impl fmt::Display for Error3 {
@@ -53,6 +55,10 @@ impl fmt::Display for Error3 {
             Error3::PartialStart { name } => write!(
                 f,
                 "the FMI 3.0 array '{name}' needs a start value for every element or for none"
+            ),
+            Error3::TimeNameTaken => write!(
+                f,
+                "a variable is named '{TIME_NAME}', the name of the FMI 3.0 independent variable"
             ),
         }
     }
@@ -116,6 +122,9 @@ pub fn try_instantiation_token(md: &ModelDescription) -> Result<String, Error3> 
 }
 
 fn write(md: &ModelDescription, v3: &View3, token: &str) -> Result<String, Error3> {
+    if v3.variables.iter().any(|v| v.name == TIME_NAME) {
+        return Err(Error3::TimeNameTaken);
+    }
     let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
     ok(w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None))));
 

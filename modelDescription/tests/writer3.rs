@@ -539,6 +539,9 @@ fn descriptions_without_an_fmi3_form_are_refused() {
         Err(Error3::PartialStart { name: "q".into() })
     );
     let mut md = with_arrays();
+    md.variables[4].name = TIME_NAME.into();
+    assert_eq!(try_to_xml3(&md), Err(Error3::TimeNameTaken));
+    let mut md = with_arrays();
     md.variables[1].description = "different".into();
     let err = try_to_xml3(&md).unwrap_err();
     assert!(matches!(err, Error3::View(_)), "{err}");
