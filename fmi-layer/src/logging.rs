@@ -72,9 +72,9 @@ impl LogCategory {
     /// Description as written into `<LogCategories>`.
     pub fn description(self) -> &'static str {
         match self {
-            LogCategory::StatusError => "Messages of calls that return fmi2Error (always logged)",
+            LogCategory::StatusError => "Messages of calls that return an error status, fmi2Error or fmi3Error (always logged)",
             LogCategory::StatusWarning => {
-                "Messages of calls that return fmi2Warning or fmi2Discard"
+                "Messages of calls that return a warning or discard status (fmi2Warning, fmi2Discard, fmi3Warning, fmi3Discard)"
             }
             LogCategory::Events => {
                 "Noteworthy model events (initialization, integrator statistics)"

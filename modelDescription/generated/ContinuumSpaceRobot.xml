@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ContinuumSpaceRobot" guid="{e5a5aaee-904f-42d0-d868-183b83fe5e84}" description="Free-floating satellite with a three-segment cable-driven continuum arm (piecewise constant curvature, Lagrangian dynamics, free base with momentum conservation); Tang et al., Appl. Sci. 2025, 15, 2730" author="spacerobot developers" version="0.1.0" generationTool="fmu-build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ContinuumSpaceRobot" guid="{0b7c6138-31d0-f5bf-bd93-5ae451079d9a}" description="Free-floating satellite with a three-segment cable-driven continuum arm (piecewise constant curvature, Lagrangian dynamics, free base with momentum conservation); Tang et al., Appl. Sci. 2025, 15, 2730" author="spacerobot developers" version="0.1.0" generationTool="fmu-build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ContinuumSpaceRobot" canHandleVariableCommunicationStepSize="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
   <UnitDefinitions>
     <Unit name="N.m">
@@ -65,8 +65,8 @@
     </SimpleType>
   </TypeDefinitions>
   <LogCategories>
-    <Category name="logStatusError" description="Messages of calls that return fmi2Error (always logged)"/>
-    <Category name="logStatusWarning" description="Messages of calls that return fmi2Warning or fmi2Discard"/>
+    <Category name="logStatusError" description="Messages of calls that return an error status, fmi2Error or fmi3Error (always logged)"/>
+    <Category name="logStatusWarning" description="Messages of calls that return a warning or discard status (fmi2Warning, fmi2Discard, fmi3Warning, fmi3Discard)"/>
     <Category name="logEvents" description="Noteworthy model events (initialization, integrator statistics)"/>
     <Category name="logCalls" description="Every FMI function call with its arguments"/>
   </LogCategories>
@@ -429,7 +429,7 @@
     <ScalarVariable name="h_max" valueReference="118" description="Largest internal step; a communication step is split into ceil(h/h_max - 1e-9) equal steps (solvers 1, 2)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" start="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="tol" valueReference="119" description="Relative tolerance of the error-controlled solvers 3 and 4 (the master&apos;s tolerance from fmi2SetupExperiment wins when given); solver 3 needs about 1e-8 for the accuracy solver 4 has at 1e-5" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tol" valueReference="119" description="Relative tolerance of the error-controlled solvers 3 and 4 (the master&apos;s tolerance from fmi2SetupExperiment or fmi3EnterInitializationMode wins when given); solver 3 needs about 1e-8 for the accuracy solver 4 has at 1e-5" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="1e-5"/>
     </ScalarVariable>
     <ScalarVariable name="dist.amp" valueReference="120" description="Amplitude of the paper&apos;s disturbance D = amp (sin t + r), added to d" causality="parameter" variability="fixed" initial="exact">

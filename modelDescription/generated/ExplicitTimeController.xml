@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ExplicitTimeController" guid="{a814d4e9-bf39-deb2-4e56-a635cf06a511}" description="Explicit-time pose-feedback trajectory planner with dynamic-damping DLS and explicit-time terminal sliding-mode tracking controller (plus finite-time, predefined-time, proportional and conventional comparison laws) for the continuum free-floating space robot; Tang et al., Appl. Sci. 2025, 15, 2730" author="spacerobot developers" version="0.1.0" generationTool="fmu-build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ExplicitTimeController" guid="{962b49ea-0301-4029-18f9-21532e6dc069}" description="Explicit-time pose-feedback trajectory planner with dynamic-damping DLS and explicit-time terminal sliding-mode tracking controller (plus finite-time, predefined-time, proportional and conventional comparison laws) for the continuum free-floating space robot; Tang et al., Appl. Sci. 2025, 15, 2730" author="spacerobot developers" version="0.1.0" generationTool="fmu-build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ExplicitTimeController" canHandleVariableCommunicationStepSize="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -79,8 +79,8 @@
     </SimpleType>
   </TypeDefinitions>
   <LogCategories>
-    <Category name="logStatusError" description="Messages of calls that return fmi2Error (always logged)"/>
-    <Category name="logStatusWarning" description="Messages of calls that return fmi2Warning or fmi2Discard"/>
+    <Category name="logStatusError" description="Messages of calls that return an error status, fmi2Error or fmi3Error (always logged)"/>
+    <Category name="logStatusWarning" description="Messages of calls that return a warning or discard status (fmi2Warning, fmi2Discard, fmi3Warning, fmi3Discard)"/>
     <Category name="logEvents" description="Noteworthy model events (initialization, integrator statistics)"/>
     <Category name="logCalls" description="Every FMI function call with its arguments"/>
   </LogCategories>
@@ -530,10 +530,10 @@
     <ScalarVariable name="contract.integrator" valueReference="147" description="Parameter contract: the plant&apos;s integrator class, 1 explicit Euler (solver = 1, needs ctrl.zoh_comp = false), 2 accurate (solver = 2, 3, 4), 0 = not checked; the plant&apos;s output is connected to the controller&apos;s input of the same name" causality="input" variability="discrete">
       <Integer start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="ctrl.check_params" valueReference="148" description="Check the parameter contract at every fmi2DoStep: a connected contract.* input (non-zero) that differs from this controller&apos;s own fingerprint, or a plant integrating with explicit Euler under ctrl.zoh_comp = true, is an error; false for deliberate model-error studies" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ctrl.check_params" valueReference="148" description="Check the parameter contract at every step (fmi2DoStep, fmi3DoStep): a connected contract.* input (non-zero) that differs from this controller&apos;s own fingerprint, or a plant integrating with explicit Euler under ctrl.zoh_comp = true, is an error; false for deliberate model-error studies" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="ctrl.delay" valueReference="149" description="Measurement one sample late (a Jacobi-order master reads tau before it sets the measured inputs): off takes the inputs as they are; on always predicts the state at the sample instant from the last sample, the robot model and the torque held since; auto predicts when tau is read and no measured input was set since the last fmi2DoStep" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ctrl.delay" valueReference="149" description="Measurement one sample late (a Jacobi-order master reads tau before it sets the measured inputs): off takes the inputs as they are; on always predicts the state at the sample instant from the last sample, the robot model and the torque held since; auto predicts when tau is read and no measured input was set since the last step" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="Delay" min="1" max="3" start="3"/>
     </ScalarVariable>
     <ScalarVariable name="plan.model_start" valueReference="150" description="Where the planner&apos;s own model starts with plan.feedback = 0: q_start at plan.q_start (the expected state the task starts from: no planning error, Section 7.2), measured at the angles of the first sample (a start away from plan.q_start is an initial pose error, Section 7.1); with plan.feedback = 1 always measured" causality="parameter" variability="fixed" initial="exact">

@@ -86,8 +86,8 @@ declare_vrs! {
         contract: [u32; 4] = std::array::from_fn(|i| t.int_input(GROUPS[i].name, 0, &contract::description(&GROUPS[i])));
         /// `contract.integrator`.
         integrator = t.int_input(contract::INTEGRATOR, 0, contract::INTEGRATOR_DESCRIPTION);
-        check_params = t.bool_param("ctrl.check_params", true, "Check the parameter contract at every fmi2DoStep: a connected contract.* input (non-zero) that differs from this controller's own fingerprint, or a plant integrating with explicit Euler under ctrl.zoh_comp = true, is an error; false for deliberate model-error studies");
-        delay = t.enum_param("ctrl.delay", &delay_type(), "auto", "Measurement one sample late (a Jacobi-order master reads tau before it sets the measured inputs): off takes the inputs as they are; on always predicts the state at the sample instant from the last sample, the robot model and the torque held since; auto predicts when tau is read and no measured input was set since the last fmi2DoStep");
+        check_params = t.bool_param("ctrl.check_params", true, "Check the parameter contract at every step (fmi2DoStep, fmi3DoStep): a connected contract.* input (non-zero) that differs from this controller's own fingerprint, or a plant integrating with explicit Euler under ctrl.zoh_comp = true, is an error; false for deliberate model-error studies");
+        delay = t.enum_param("ctrl.delay", &delay_type(), "auto", "Measurement one sample late (a Jacobi-order master reads tau before it sets the measured inputs): off takes the inputs as they are; on always predicts the state at the sample instant from the last sample, the robot model and the torque held since; auto predicts when tau is read and no measured input was set since the last step");
         model_start = t.enum_param("plan.model_start", &model_start_type(), "q_start", "Where the planner's own model starts with plan.feedback = 0: q_start at plan.q_start (the expected state the task starts from: no planning error, Section 7.2), measured at the angles of the first sample (a start away from plan.q_start is an initial pose error, Section 7.1); with plan.feedback = 1 always measured");
     }
 }

@@ -65,7 +65,7 @@ declare_vrs! {
         zero_momentum = t.bool_param("zero_momentum", true, "Choose the initial base velocity so that the total momentum is zero");
         solver = t.enum_param("solver", &solver_type(), "modal", "Integrator: 1 explicit Euler (paper's ode1), 2 classic RK4, 3 adaptive Dormand-Prince 5(4), 4 modal collocation with error control (exact bending modes; default)");
         h_max = t.within(Range::POSITIVE).real_param("h_max", U("s"), 1e-3, "Largest internal step; a communication step is split into ceil(h/h_max - 1e-9) equal steps (solvers 1, 2)");
-        tol = t.within(Range::open(0.0, 1.0)).real_param("tol", U(""), DEFAULT_TOL, "Relative tolerance of the error-controlled solvers 3 and 4 (the master's tolerance from fmi2SetupExperiment wins when given); solver 3 needs about 1e-8 for the accuracy solver 4 has at 1e-5");
+        tol = t.within(Range::open(0.0, 1.0)).real_param("tol", U(""), DEFAULT_TOL, "Relative tolerance of the error-controlled solvers 3 and 4 (the master's tolerance from fmi2SetupExperiment or fmi3EnterInitializationMode wins when given); solver 3 needs about 1e-8 for the accuracy solver 4 has at 1e-5");
         dist_amp = t.real_param("dist.amp", U("rad/s2"), 0.0, "Amplitude of the paper's disturbance D = amp (sin t + r), added to d");
         dist_seed = t.int_param("dist.seed", 1, i32::MIN, i32::MAX, "Seed of the disturbance's counter-based random numbers");
         /// The parameter contract's fingerprints, in [`contract::GROUPS`] order.

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="ContinuumSpaceRobot" instantiationToken="{fa9eeb97-9541-b78e-3ee8-1a12f40efd63}" description="Free-floating satellite with a three-segment cable-driven continuum arm (piecewise constant curvature, Lagrangian dynamics, free base with momentum conservation); Tang et al., Appl. Sci. 2025, 15, 2730" author="spacerobot developers" version="0.1.0" generationTool="fmu-build 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="ContinuumSpaceRobot" instantiationToken="{fce7268a-3364-96a6-6794-c08e89074902}" description="Free-floating satellite with a three-segment cable-driven continuum arm (piecewise constant curvature, Lagrangian dynamics, free base with momentum conservation); Tang et al., Appl. Sci. 2025, 15, 2730" author="spacerobot developers" version="0.1.0" generationTool="fmu-build 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="ContinuumSpaceRobot" canGetAndSetFMUState="true" canSerializeFMUState="true" providesPerElementDependencies="true" canHandleVariableCommunicationStepSize="true" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="N.m">
@@ -63,8 +63,8 @@
     </EnumerationType>
   </TypeDefinitions>
   <LogCategories>
-    <Category name="logStatusError" description="Messages of calls that return fmi2Error (always logged)"/>
-    <Category name="logStatusWarning" description="Messages of calls that return fmi2Warning or fmi2Discard"/>
+    <Category name="logStatusError" description="Messages of calls that return an error status, fmi2Error or fmi3Error (always logged)"/>
+    <Category name="logStatusWarning" description="Messages of calls that return a warning or discard status (fmi2Warning, fmi2Discard, fmi3Warning, fmi3Discard)"/>
     <Category name="logEvents" description="Noteworthy model events (initialization, integrator statistics)"/>
     <Category name="logCalls" description="Every FMI function call with its arguments"/>
   </LogCategories>
@@ -167,7 +167,7 @@
     <Boolean name="zero_momentum" valueReference="116" description="Choose the initial base velocity so that the total momentum is zero" causality="parameter" variability="fixed" initial="exact" start="true"/>
     <Enumeration name="solver" valueReference="117" description="Integrator: 1 explicit Euler (paper&apos;s ode1), 2 classic RK4, 3 adaptive Dormand-Prince 5(4), 4 modal collocation with error control (exact bending modes; default)" causality="parameter" variability="fixed" declaredType="Solver" initial="exact" min="1" max="4" start="4"/>
     <Float64 name="h_max" valueReference="118" description="Largest internal step; a communication step is split into ceil(h/h_max - 1e-9) equal steps (solvers 1, 2)" causality="parameter" variability="fixed" initial="exact" unit="s" min="0" start="0.001"/>
-    <Float64 name="tol" valueReference="119" description="Relative tolerance of the error-controlled solvers 3 and 4 (the master&apos;s tolerance from fmi2SetupExperiment wins when given); solver 3 needs about 1e-8 for the accuracy solver 4 has at 1e-5" causality="parameter" variability="fixed" initial="exact" min="0" max="1" start="1e-5"/>
+    <Float64 name="tol" valueReference="119" description="Relative tolerance of the error-controlled solvers 3 and 4 (the master&apos;s tolerance from fmi2SetupExperiment or fmi3EnterInitializationMode wins when given); solver 3 needs about 1e-8 for the accuracy solver 4 has at 1e-5" causality="parameter" variability="fixed" initial="exact" min="0" max="1" start="1e-5"/>
     <Float64 name="dist.amp" valueReference="120" description="Amplitude of the paper&apos;s disturbance D = amp (sin t + r), added to d" causality="parameter" variability="fixed" initial="exact" unit="rad/s2" displayUnit="deg/s2" start="0"/>
     <Int32 name="dist.seed" valueReference="121" description="Seed of the disturbance&apos;s counter-based random numbers" causality="parameter" variability="fixed" initial="exact" min="-2147483648" max="2147483647" start="1"/>
     <Int32 name="contract.geometry" valueReference="122" description="Parameter contract: fingerprint of the geometry parameters seg.l, base.b, rod.n, disc.n (FNV-1a of their exact bits, 0 = not checked); the plant&apos;s output is connected to the controller&apos;s input of the same name" causality="output" variability="discrete" initial="calculated"/>
