@@ -407,12 +407,12 @@ const TABLE: [(Func, &str, StateMask); 109] = [
     (
         Func::Fmi3GetDirectionalDerivative,
         "fmi3GetDirectionalDerivative",
-        GETTERS,
+        ANY_INSTANCE,
     ),
     (
         Func::Fmi3GetAdjointDerivative,
         "fmi3GetAdjointDerivative",
-        GETTERS,
+        ANY_INSTANCE,
     ),
     (
         Func::Fmi3EnterConfigurationMode,
