@@ -52,6 +52,8 @@ pub mod types3;
 
 #[cfg(test)]
 mod tests;
+#[cfg(test)]
+mod tests3;
 
 pub use fmustate::FmuState;
 pub use instance::Instance;

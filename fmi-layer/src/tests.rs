@@ -17,22 +17,22 @@ use super::types::Fmi2Status;
 
 // ----- the test model -------------------------------------------------------
 
-const VR_T: u32 = 0; // Real parameter fixed, time constant
-const VR_U: u32 = 1; // Real input with start
-const VR_Y: u32 = 2; // Real output (state)
-const VR_GAIN: u32 = 3; // Real parameter tunable
-const VR_Z: u32 = 4; // Real output = gain * u
-const VR_N: u32 = 5; // Integer parameter fixed (substeps)
-const VR_EN: u32 = 6; // Boolean parameter fixed
-const VR_MODE: u32 = 7; // Integer input: 0 ok, 1 step error, 2 step discard, 3 step panic, 4 step warning, 5 panic in get z
-const VR_TC: u32 = 8; // Real calculated parameter 1/T
-const VR_STEPS: u32 = 9; // Integer output
-const VR_NOSTART: u32 = 10; // Real input without start
-const VR_LOCAL: u32 = 11; // Real local, calculated
-const VR_FLAG: u32 = 12; // Boolean input with start
-const VR_UNKNOWN: u32 = 100;
+pub(super) const VR_T: u32 = 0; // Real parameter fixed, time constant
+pub(super) const VR_U: u32 = 1; // Real input with start
+pub(super) const VR_Y: u32 = 2; // Real output (state)
+pub(super) const VR_GAIN: u32 = 3; // Real parameter tunable
+pub(super) const VR_Z: u32 = 4; // Real output = gain * u
+pub(super) const VR_N: u32 = 5; // Integer parameter fixed (substeps)
+pub(super) const VR_EN: u32 = 6; // Boolean parameter fixed
+pub(super) const VR_MODE: u32 = 7; // Integer input: 0 ok, 1 step error, 2 step discard, 3 step panic, 4 step warning, 5 panic in get z
+pub(super) const VR_TC: u32 = 8; // Real calculated parameter 1/T
+pub(super) const VR_STEPS: u32 = 9; // Integer output
+pub(super) const VR_NOSTART: u32 = 10; // Real input without start
+pub(super) const VR_LOCAL: u32 = 11; // Real local, calculated
+pub(super) const VR_FLAG: u32 = 12; // Boolean input with start
+pub(super) const VR_UNKNOWN: u32 = 100;
 
-fn real(
+pub(super) fn real(
     name: &str,
     vr: u32,
     c: Causality,
@@ -57,7 +57,7 @@ fn real(
     }
 }
 
-fn integer(
+pub(super) fn integer(
     name: &str,
     vr: u32,
     c: Causality,
@@ -79,7 +79,7 @@ fn integer(
     }
 }
 
-fn boolean(
+pub(super) fn boolean(
     name: &str,
     vr: u32,
     c: Causality,
@@ -158,12 +158,12 @@ fn build_description(guid: &str) -> ModelDescription {
     }
 }
 
-fn desc_a() -> &'static ModelDescription {
+pub(super) fn desc_a() -> &'static ModelDescription {
     static D: OnceLock<ModelDescription> = OnceLock::new();
     D.get_or_init(|| build_description("{test-guid-a}"))
 }
 
-fn desc_b() -> &'static ModelDescription {
+pub(super) fn desc_b() -> &'static ModelDescription {
     static D: OnceLock<ModelDescription> = OnceLock::new();
     D.get_or_init(|| build_description("{test-guid-b}"))
 }
@@ -208,7 +208,7 @@ fn model_b() -> Box<dyn FmuModel> {
     Box::new(FirstOrder::new(desc_b()))
 }
 
-fn entries() -> &'static [FmuEntry] {
+pub(super) fn entries() -> &'static [FmuEntry] {
     static E: [FmuEntry; 2] = [
         FmuEntry {
             description: desc_a,
@@ -365,16 +365,16 @@ impl FmuModel for FirstOrder {
 
 // ----- helpers ----------------------------------------------------------------
 
-type Logs = Arc<Mutex<Vec<(Fmi2Status, LogCategory, String)>>>;
+pub(super) type Logs = Arc<Mutex<Vec<(Fmi2Status, LogCategory, String)>>>;
 
-fn sink(logs: &Logs) -> Box<dyn LogSink> {
+pub(super) fn sink(logs: &Logs) -> Box<dyn LogSink> {
     let logs = logs.clone();
     Box::new(move |s: Fmi2Status, c: LogCategory, m: &str| {
         logs.lock().unwrap().push((s, c, m.to_string()))
     })
 }
 
-fn new_logs() -> Logs {
+pub(super) fn new_logs() -> Logs {
     Arc::new(Mutex::new(Vec::new()))
 }
 
@@ -489,7 +489,7 @@ fn standard_table(f: Func) -> &'static str {
     }
 }
 
-fn letter(s: MachineState) -> char {
+pub(super) fn letter(s: MachineState) -> char {
     match s {
         MachineState::StartAndEnd => 'S',
         MachineState::Instantiated => 'I',
