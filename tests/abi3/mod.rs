@@ -1,0 +1,576 @@
+//! Shared helpers of the FMI 3.0 C-ABI tests: loads the FMU binary of every
+//! FMU of the registry (`spacerobot::fmus::registry()`) from its built FMI
+//! 3.0 archive (`target/fmu/fmi3/<id>.fmu`, `binaries/x86_64-linux/<id>.so`),
+//! resolves every FMI 3.0 function with `libloading` and wraps one instance
+//! with a capturing logger. Where the library comes from, in this order:
+//! `SPACEROBOT_FMU_SO=<path>`; the archive (extracted to
+//! `target/abi3-tests/<id>-<pid>.so`); `target/release/libspacerobot.so`.
+//!
+//! The types are this test's own copy of `fmi3PlatformTypes.h` /
+//! `fmi3FunctionTypes.h`. The FMI 3.0 log callback is not variadic, so it is
+//! a plain `extern "C" fn`.
+#![allow(
+    dead_code,
+    non_snake_case,
+    non_camel_case_types,
+    clippy::missing_safety_doc,
+    clippy::type_complexity
+)]
+
+use std::ffi::{c_char, c_void, CStr, CString};
+use std::path::{Path, PathBuf};
+use std::sync::{Arc, Mutex, OnceLock};
+
+use model_description::fmi3::{view, Type3, Variable3, View3};
+use model_description::{Causality, ModelDescription};
+
+pub type Instance = *mut c_void;
+pub type FMUState = *mut c_void;
+pub type VR = u32;
+pub type Status = i32;
+pub type CStrP = *const c_char;
+
+pub const OK: Status = 0;
+pub const WARNING: Status = 1;
+pub const DISCARD: Status = 2;
+pub const ERROR: Status = 3;
+pub const FATAL: Status = 4;
+
+pub type LogFn = unsafe extern "C" fn(*mut c_void, Status, CStrP, CStrP);
+
+/// One message of the log callback.
+#[derive(Clone, Debug)]
+pub struct LogLine {
+    pub status: Status,
+    pub category: String,
+    pub message: String,
+}
+
+#[derive(Default)]
+pub struct LogBox {
+    pub lines: Mutex<Vec<LogLine>>,
+}
+
+unsafe fn text(p: CStrP) -> String {
+    if p.is_null() {
+        "<NULL>".into()
+    } else {
+        CStr::from_ptr(p).to_string_lossy().into_owned()
+    }
+}
+
+pub unsafe extern "C" fn logger(env: *mut c_void, status: Status, category: CStrP, message: CStrP) {
+    let line = LogLine {
+        status,
+        category: text(category),
+        message: text(message),
+    };
+    if let Some(b) = (env as *const LogBox).as_ref() {
+        if let Ok(mut v) = b.lines.lock() {
+            v.push(line);
+        }
+    }
+}
+
+macro_rules! fmi3_functions {
+    ($($name:ident : $ty:ty;)*) => {
+        /// Every exported FMI 3.0 function of one loaded library.
+        #[derive(Clone, Copy)]
+        pub struct Fns { $(pub $name: $ty,)* }
+        /// The C names of [`Fns`].
+        pub const FUNCTION_NAMES: &[&str] = &[$(stringify!($name),)*];
+        impl Fns {
+            unsafe fn load(lib: &libloading::Library) -> Result<Fns, String> {
+                Ok(Fns { $($name: *lib
+                    .get::<$ty>(concat!(stringify!($name), "\0").as_bytes())
+                    .map_err(|e| format!("symbol {}: {e}", stringify!($name)))?,)* })
+            }
+        }
+    };
+}
+
+type I = Instance;
+type P<T> = *mut T;
+type C<T> = *const T;
+
+fmi3_functions! {
+    fmi3GetVersion: unsafe extern "C" fn() -> CStrP;
+    fmi3SetDebugLogging: unsafe extern "C" fn(I, bool, usize, C<CStrP>) -> Status;
+    fmi3InstantiateModelExchange: unsafe extern "C" fn(CStrP, CStrP, CStrP, bool, bool, *mut c_void, Option<LogFn>) -> I;
+    fmi3InstantiateCoSimulation: unsafe extern "C" fn(CStrP, CStrP, CStrP, bool, bool, bool, bool, C<VR>, usize, *mut c_void, Option<LogFn>, *const c_void) -> I;
+    fmi3InstantiateScheduledExecution: unsafe extern "C" fn(CStrP, CStrP, CStrP, bool, bool, *mut c_void, Option<LogFn>, *const c_void, *const c_void, *const c_void) -> I;
+    fmi3FreeInstance: unsafe extern "C" fn(I);
+    fmi3EnterInitializationMode: unsafe extern "C" fn(I, bool, f64, f64, bool, f64) -> Status;
+    fmi3ExitInitializationMode: unsafe extern "C" fn(I) -> Status;
+    fmi3EnterEventMode: unsafe extern "C" fn(I) -> Status;
+    fmi3Terminate: unsafe extern "C" fn(I) -> Status;
+    fmi3Reset: unsafe extern "C" fn(I) -> Status;
+    fmi3GetFloat32: unsafe extern "C" fn(I, C<VR>, usize, P<f32>, usize) -> Status;
+    fmi3GetFloat64: unsafe extern "C" fn(I, C<VR>, usize, P<f64>, usize) -> Status;
+    fmi3GetInt8: unsafe extern "C" fn(I, C<VR>, usize, P<i8>, usize) -> Status;
+    fmi3GetUInt8: unsafe extern "C" fn(I, C<VR>, usize, P<u8>, usize) -> Status;
+    fmi3GetInt16: unsafe extern "C" fn(I, C<VR>, usize, P<i16>, usize) -> Status;
+    fmi3GetUInt16: unsafe extern "C" fn(I, C<VR>, usize, P<u16>, usize) -> Status;
+    fmi3GetInt32: unsafe extern "C" fn(I, C<VR>, usize, P<i32>, usize) -> Status;
+    fmi3GetUInt32: unsafe extern "C" fn(I, C<VR>, usize, P<u32>, usize) -> Status;
+    fmi3GetInt64: unsafe extern "C" fn(I, C<VR>, usize, P<i64>, usize) -> Status;
+    fmi3GetUInt64: unsafe extern "C" fn(I, C<VR>, usize, P<u64>, usize) -> Status;
+    fmi3GetBoolean: unsafe extern "C" fn(I, C<VR>, usize, P<u8>, usize) -> Status;
+    fmi3GetString: unsafe extern "C" fn(I, C<VR>, usize, P<CStrP>, usize) -> Status;
+    fmi3GetBinary: unsafe extern "C" fn(I, C<VR>, usize, P<usize>, P<C<u8>>, usize) -> Status;
+    fmi3GetClock: unsafe extern "C" fn(I, C<VR>, usize, P<u8>) -> Status;
+    fmi3SetFloat32: unsafe extern "C" fn(I, C<VR>, usize, C<f32>, usize) -> Status;
+    fmi3SetFloat64: unsafe extern "C" fn(I, C<VR>, usize, C<f64>, usize) -> Status;
+    fmi3SetInt8: unsafe extern "C" fn(I, C<VR>, usize, C<i8>, usize) -> Status;
+    fmi3SetUInt8: unsafe extern "C" fn(I, C<VR>, usize, C<u8>, usize) -> Status;
+    fmi3SetInt16: unsafe extern "C" fn(I, C<VR>, usize, C<i16>, usize) -> Status;
+    fmi3SetUInt16: unsafe extern "C" fn(I, C<VR>, usize, C<u16>, usize) -> Status;
+    fmi3SetInt32: unsafe extern "C" fn(I, C<VR>, usize, C<i32>, usize) -> Status;
+    fmi3SetUInt32: unsafe extern "C" fn(I, C<VR>, usize, C<u32>, usize) -> Status;
+    fmi3SetInt64: unsafe extern "C" fn(I, C<VR>, usize, C<i64>, usize) -> Status;
+    fmi3SetUInt64: unsafe extern "C" fn(I, C<VR>, usize, C<u64>, usize) -> Status;
+    fmi3SetBoolean: unsafe extern "C" fn(I, C<VR>, usize, C<u8>, usize) -> Status;
+    fmi3SetString: unsafe extern "C" fn(I, C<VR>, usize, C<CStrP>, usize) -> Status;
+    fmi3SetBinary: unsafe extern "C" fn(I, C<VR>, usize, C<usize>, C<C<u8>>, usize) -> Status;
+    fmi3SetClock: unsafe extern "C" fn(I, C<VR>, usize, C<u8>) -> Status;
+    fmi3GetNumberOfVariableDependencies: unsafe extern "C" fn(I, VR, P<usize>) -> Status;
+    fmi3GetVariableDependencies: unsafe extern "C" fn(I, VR, P<usize>, P<VR>, P<usize>, P<i32>, usize) -> Status;
+    fmi3GetFMUState: unsafe extern "C" fn(I, P<FMUState>) -> Status;
+    fmi3SetFMUState: unsafe extern "C" fn(I, FMUState) -> Status;
+    fmi3FreeFMUState: unsafe extern "C" fn(I, P<FMUState>) -> Status;
+    fmi3SerializedFMUStateSize: unsafe extern "C" fn(I, FMUState, P<usize>) -> Status;
+    fmi3SerializeFMUState: unsafe extern "C" fn(I, FMUState, P<u8>, usize) -> Status;
+    fmi3DeserializeFMUState: unsafe extern "C" fn(I, C<u8>, usize, P<FMUState>) -> Status;
+    fmi3GetDirectionalDerivative: unsafe extern "C" fn(I, C<VR>, usize, C<VR>, usize, C<f64>, usize, P<f64>, usize) -> Status;
+    fmi3GetAdjointDerivative: unsafe extern "C" fn(I, C<VR>, usize, C<VR>, usize, C<f64>, usize, P<f64>, usize) -> Status;
+    fmi3EnterConfigurationMode: unsafe extern "C" fn(I) -> Status;
+    fmi3ExitConfigurationMode: unsafe extern "C" fn(I) -> Status;
+    fmi3GetIntervalDecimal: unsafe extern "C" fn(I, C<VR>, usize, P<f64>, P<i32>) -> Status;
+    fmi3GetIntervalFraction: unsafe extern "C" fn(I, C<VR>, usize, P<u64>, P<u64>, P<i32>) -> Status;
+    fmi3GetShiftDecimal: unsafe extern "C" fn(I, C<VR>, usize, P<f64>) -> Status;
+    fmi3GetShiftFraction: unsafe extern "C" fn(I, C<VR>, usize, P<u64>, P<u64>) -> Status;
+    fmi3SetIntervalDecimal: unsafe extern "C" fn(I, C<VR>, usize, C<f64>) -> Status;
+    fmi3SetIntervalFraction: unsafe extern "C" fn(I, C<VR>, usize, C<u64>, C<u64>) -> Status;
+    fmi3SetShiftDecimal: unsafe extern "C" fn(I, C<VR>, usize, C<f64>) -> Status;
+    fmi3SetShiftFraction: unsafe extern "C" fn(I, C<VR>, usize, C<u64>, C<u64>) -> Status;
+    fmi3EvaluateDiscreteStates: unsafe extern "C" fn(I) -> Status;
+    fmi3UpdateDiscreteStates: unsafe extern "C" fn(I, P<bool>, P<bool>, P<bool>, P<bool>, P<bool>, P<f64>) -> Status;
+    fmi3EnterContinuousTimeMode: unsafe extern "C" fn(I) -> Status;
+    fmi3CompletedIntegratorStep: unsafe extern "C" fn(I, bool, P<bool>, P<bool>) -> Status;
+    fmi3SetTime: unsafe extern "C" fn(I, f64) -> Status;
+    fmi3SetContinuousStates: unsafe extern "C" fn(I, C<f64>, usize) -> Status;
+    fmi3GetContinuousStateDerivatives: unsafe extern "C" fn(I, P<f64>, usize) -> Status;
+    fmi3GetEventIndicators: unsafe extern "C" fn(I, P<f64>, usize) -> Status;
+    fmi3GetContinuousStates: unsafe extern "C" fn(I, P<f64>, usize) -> Status;
+    fmi3GetNominalsOfContinuousStates: unsafe extern "C" fn(I, P<f64>, usize) -> Status;
+    fmi3GetNumberOfEventIndicators: unsafe extern "C" fn(I, P<usize>) -> Status;
+    fmi3GetNumberOfContinuousStates: unsafe extern "C" fn(I, P<usize>) -> Status;
+    fmi3EnterStepMode: unsafe extern "C" fn(I) -> Status;
+    fmi3GetOutputDerivatives: unsafe extern "C" fn(I, C<VR>, usize, C<i32>, P<f64>, usize) -> Status;
+    fmi3DoStep: unsafe extern "C" fn(I, f64, f64, bool, P<bool>, P<bool>, P<bool>, P<f64>) -> Status;
+    fmi3ActivateModelPartition: unsafe extern "C" fn(I, VR, f64) -> Status;
+}
+
+pub struct Lib {
+    pub path: PathBuf,
+    pub fns: Fns,
+    _lib: libloading::Library,
+}
+
+/// One FMU of the registry with its loaded binary and FMI 3.0 view.
+pub struct Fmu {
+    pub id: String,
+    pub token: String,
+    pub desc: &'static ModelDescription,
+    pub view: View3,
+    pub lib: Arc<Lib>,
+}
+
+fn target_dir() -> PathBuf {
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    match std::env::var_os("CARGO_TARGET_DIR").map(PathBuf::from) {
+        Some(p) if p.is_absolute() => p,
+        Some(p) => root.join(p),
+        None => root.join("target"),
+    }
+}
+
+fn extract_so(fmu: &Path, id: &str) -> Result<PathBuf, String> {
+    let file = std::fs::File::open(fmu).map_err(|e| format!("{}: {e}", fmu.display()))?;
+    let mut zip = zip::ZipArchive::new(file).map_err(|e| format!("{}: {e}", fmu.display()))?;
+    let entry = format!("binaries/x86_64-linux/{id}.so");
+    let mut f = zip
+        .by_name(&entry)
+        .map_err(|e| format!("{}: no {entry}: {e}", fmu.display()))?;
+    let dir = target_dir().join("abi3-tests");
+    std::fs::create_dir_all(&dir).map_err(|e| e.to_string())?;
+    let out = dir.join(format!("{id}-{}.so", std::process::id()));
+    let mut w = std::fs::File::create(&out).map_err(|e| e.to_string())?;
+    std::io::copy(&mut f, &mut w).map_err(|e| e.to_string())?;
+    Ok(out)
+}
+
+/// Path of the binary for FMU `id` (module documentation).
+pub fn so_path(id: &str) -> PathBuf {
+    if let Some(p) = std::env::var_os("SPACEROBOT_FMU_SO") {
+        return PathBuf::from(p);
+    }
+    let fmu = target_dir().join("fmu/fmi3").join(format!("{id}.fmu"));
+    if fmu.exists() {
+        return extract_so(&fmu, id).unwrap_or_else(|e| panic!("{e}"));
+    }
+    let p = target_dir().join("release/libspacerobot.so");
+    assert!(
+        p.exists(),
+        "neither {} nor {} exists; run `cargo run --release -p fmu-build -- build` first",
+        fmu.display(),
+        p.display()
+    );
+    eprintln!("note: {} not found, testing {}", fmu.display(), p.display());
+    p
+}
+
+fn load(path: &Path) -> Arc<Lib> {
+    // SAFETY: our own FMU binary.
+    let lib = unsafe { libloading::Library::new(path) }
+        .unwrap_or_else(|e| panic!("cannot dlopen {}: {e}", path.display()));
+    let fns = unsafe { Fns::load(&lib) }
+        .unwrap_or_else(|e| panic!("{}: missing FMI 3.0 function: {e}", path.display()));
+    Arc::new(Lib {
+        path: path.to_path_buf(),
+        fns,
+        _lib: lib,
+    })
+}
+
+/// Every FMU of the registry, each with its loaded FMI 3.0 binary.
+pub fn fmus() -> &'static [Fmu] {
+    static FMUS: OnceLock<Vec<Fmu>> = OnceLock::new();
+    FMUS.get_or_init(|| {
+        spacerobot::fmus::registry()
+            .iter()
+            .map(|e| {
+                let desc = (e.description)();
+                let id = desc.co_simulation.model_identifier.clone();
+                let path = so_path(&id);
+                let lib = load(&path);
+                if path.starts_with(target_dir().join("abi3-tests")) {
+                    let _ = std::fs::remove_file(&path);
+                }
+                Fmu {
+                    token: model_description::writer3::instantiation_token(desc),
+                    view: view(desc).expect("FMI 3.0 view"),
+                    id,
+                    desc,
+                    lib,
+                }
+            })
+            .collect()
+    })
+}
+
+impl Fmu {
+    pub fn fns(&self) -> &Fns {
+        &self.lib.fns
+    }
+    pub fn var(&self, name: &str) -> &Variable3 {
+        self.view
+            .variables
+            .iter()
+            .find(|v| v.name == name)
+            .unwrap_or_else(|| panic!("{}: no FMI 3.0 variable {name}", self.id))
+    }
+    pub fn causality(&self, v: &Variable3) -> Causality {
+        v.first(self.desc).causality
+    }
+    pub fn select(&self, f: impl Fn(&Variable3, Causality) -> bool) -> Vec<&Variable3> {
+        self.view
+            .variables
+            .iter()
+            .filter(|v| f(v, self.causality(v)))
+            .collect()
+    }
+    /// The Float64 outputs: (value references, number of values).
+    pub fn float_outputs(&self) -> (Vec<VR>, usize) {
+        let vs = self.select(|v, c| c == Causality::Output && v.var_type == Type3::Float64);
+        (
+            vs.iter().map(|v| v.value_reference).collect(),
+            vs.iter().map(|v| v.len()).sum(),
+        )
+    }
+    pub fn instantiate(&self, name: &str) -> Inst<'_> {
+        self.try_instantiate(name, self.token.as_str(), false)
+            .unwrap_or_else(|l| panic!("{}: fmi3InstantiateCoSimulation failed: {l:?}", self.id))
+    }
+    pub fn try_instantiate(
+        &self,
+        name: &str,
+        token: &str,
+        event_mode: bool,
+    ) -> Result<Inst<'_>, Vec<LogLine>> {
+        let log = Box::new(LogBox::default());
+        let n = CString::new(name).unwrap();
+        let t = CString::new(token).unwrap();
+        let c = unsafe {
+            (self.fns().fmi3InstantiateCoSimulation)(
+                n.as_ptr(),
+                t.as_ptr(),
+                c"file:///nonexistent/resources/".as_ptr(),
+                false,
+                true,
+                event_mode,
+                false,
+                std::ptr::null(),
+                0,
+                &*log as *const LogBox as *mut c_void,
+                Some(logger),
+                std::ptr::null(),
+            )
+        };
+        if c.is_null() {
+            return Err(log.lines.lock().unwrap().clone());
+        }
+        Ok(Inst {
+            fmu: self,
+            c,
+            log,
+            t: 0.0,
+        })
+    }
+    /// In step mode at t = 0.
+    pub fn running(&self, name: &str) -> Inst<'_> {
+        let mut i = self.instantiate(name);
+        i.ok(i.enter_init(0.0), "fmi3EnterInitializationMode");
+        i.ok(i.exit_init(), "fmi3ExitInitializationMode");
+        i.t = 0.0;
+        i
+    }
+}
+
+/// One instance through the C ABI; freed on drop.
+pub struct Inst<'a> {
+    pub fmu: &'a Fmu,
+    pub c: Instance,
+    pub log: Box<LogBox>,
+    pub t: f64,
+}
+
+// SAFETY: FMI 3.0 allows instances on different threads; one instance is
+// used by one thread at a time.
+unsafe impl Send for Inst<'_> {}
+
+impl Drop for Inst<'_> {
+    fn drop(&mut self) {
+        if !self.c.is_null() {
+            unsafe { (self.fmu.fns().fmi3FreeInstance)(self.c) };
+            self.c = std::ptr::null_mut();
+        }
+    }
+}
+
+impl Inst<'_> {
+    pub fn f(&self) -> &Fns {
+        self.fmu.fns()
+    }
+    pub fn ok(&self, s: Status, what: &str) {
+        assert!(
+            s == OK,
+            "{}: {what} returned {s}: {:?}",
+            self.fmu.id,
+            self.lines()
+        );
+    }
+    pub fn lines(&self) -> Vec<LogLine> {
+        self.log.lines.lock().unwrap().clone()
+    }
+    pub fn clear_log(&self) {
+        self.log.lines.lock().unwrap().clear();
+    }
+    pub fn errors(&self) -> Vec<String> {
+        self.lines()
+            .into_iter()
+            .filter(|l| l.status == ERROR)
+            .map(|l| l.message)
+            .collect()
+    }
+    pub fn last_error(&self) -> String {
+        self.errors().pop().unwrap_or_default()
+    }
+    pub fn enter_init(&self, start: f64) -> Status {
+        unsafe { (self.f().fmi3EnterInitializationMode)(self.c, false, 0.0, start, false, 0.0) }
+    }
+    pub fn exit_init(&self) -> Status {
+        unsafe { (self.f().fmi3ExitInitializationMode)(self.c) }
+    }
+    pub fn terminate(&self) -> Status {
+        unsafe { (self.f().fmi3Terminate)(self.c) }
+    }
+    pub fn reset(&mut self) -> Status {
+        self.t = 0.0;
+        unsafe { (self.f().fmi3Reset)(self.c) }
+    }
+    /// `fmi3DoStep` at `t` over `h`: status, the three flags, lastSuccessfulTime.
+    pub fn do_step_at(&self, t: f64, h: f64) -> (Status, [bool; 3], f64) {
+        let (mut a, mut b, mut e, mut last) = (true, true, true, f64::NAN);
+        let s = unsafe {
+            (self.f().fmi3DoStep)(self.c, t, h, false, &mut a, &mut b, &mut e, &mut last)
+        };
+        (s, [a, b, e], last)
+    }
+    /// A step from the expected communication point; checks the outputs of a successful step.
+    pub fn step(&mut self, h: f64) -> Status {
+        let (s, flags, last) = self.do_step_at(self.t, h);
+        if s == OK || s == WARNING {
+            assert_eq!(flags, [false; 3], "{}", self.fmu.id);
+            assert_eq!(last.to_bits(), (self.t + h).to_bits(), "{}", self.fmu.id);
+            self.t += h;
+        }
+        s
+    }
+    pub fn get_f64(&self, vrs: &[VR], n: usize) -> (Status, Vec<f64>) {
+        let mut v = vec![f64::NAN; n];
+        let s = unsafe {
+            (self.f().fmi3GetFloat64)(self.c, vrs.as_ptr(), vrs.len(), v.as_mut_ptr(), n)
+        };
+        (s, v)
+    }
+    pub fn set_f64(&self, vrs: &[VR], v: &[f64]) -> Status {
+        unsafe { (self.f().fmi3SetFloat64)(self.c, vrs.as_ptr(), vrs.len(), v.as_ptr(), v.len()) }
+    }
+    pub fn get_i32(&self, vrs: &[VR], n: usize) -> (Status, Vec<i32>) {
+        let mut v = vec![i32::MIN; n];
+        let s =
+            unsafe { (self.f().fmi3GetInt32)(self.c, vrs.as_ptr(), vrs.len(), v.as_mut_ptr(), n) };
+        (s, v)
+    }
+    pub fn set_i32(&self, vrs: &[VR], v: &[i32]) -> Status {
+        unsafe { (self.f().fmi3SetInt32)(self.c, vrs.as_ptr(), vrs.len(), v.as_ptr(), v.len()) }
+    }
+    pub fn get_i64(&self, vrs: &[VR], n: usize) -> (Status, Vec<i64>) {
+        let mut v = vec![i64::MIN; n];
+        let s =
+            unsafe { (self.f().fmi3GetInt64)(self.c, vrs.as_ptr(), vrs.len(), v.as_mut_ptr(), n) };
+        (s, v)
+    }
+    pub fn set_i64(&self, vrs: &[VR], v: &[i64]) -> Status {
+        unsafe { (self.f().fmi3SetInt64)(self.c, vrs.as_ptr(), vrs.len(), v.as_ptr(), v.len()) }
+    }
+    pub fn get_bool(&self, vrs: &[VR], n: usize) -> (Status, Vec<u8>) {
+        let mut v = vec![7u8; n];
+        let s = unsafe {
+            (self.f().fmi3GetBoolean)(self.c, vrs.as_ptr(), vrs.len(), v.as_mut_ptr(), n)
+        };
+        (s, v)
+    }
+    pub fn set_bool(&self, vrs: &[VR], v: &[u8]) -> Status {
+        unsafe { (self.f().fmi3SetBoolean)(self.c, vrs.as_ptr(), vrs.len(), v.as_ptr(), v.len()) }
+    }
+    /// Every Float64 output, as bits.
+    pub fn output_bits(&self) -> Vec<u64> {
+        let (vrs, n) = self.fmu.float_outputs();
+        let (s, v) = self.get_f64(&vrs, n);
+        self.ok(s, "fmi3GetFloat64 of the outputs");
+        v.into_iter().map(f64::to_bits).collect()
+    }
+    pub fn get_state(&self) -> (Status, FMUState) {
+        let mut st = std::ptr::null_mut();
+        let s = unsafe { (self.f().fmi3GetFMUState)(self.c, &mut st) };
+        (s, st)
+    }
+    pub fn set_state(&self, st: FMUState) -> Status {
+        unsafe { (self.f().fmi3SetFMUState)(self.c, st) }
+    }
+    pub fn free_state(&self, st: &mut FMUState) -> Status {
+        unsafe { (self.f().fmi3FreeFMUState)(self.c, st) }
+    }
+    pub fn serialize(&self, st: FMUState) -> (Status, Vec<u8>) {
+        let mut n = 0;
+        let s = unsafe { (self.f().fmi3SerializedFMUStateSize)(self.c, st, &mut n) };
+        if s != OK {
+            return (s, vec![]);
+        }
+        let mut buf = vec![0u8; n];
+        let s = unsafe { (self.f().fmi3SerializeFMUState)(self.c, st, buf.as_mut_ptr(), n) };
+        (s, buf)
+    }
+    pub fn deserialize(&self, bytes: &[u8]) -> (Status, FMUState) {
+        let mut st = std::ptr::null_mut();
+        let s = unsafe {
+            (self.f().fmi3DeserializeFMUState)(self.c, bytes.as_ptr(), bytes.len(), &mut st)
+        };
+        (s, st)
+    }
+}
+
+/// The end of every error message of an instance.
+pub const ERROR_STATE_NEXT3: &str = "the instance is now in the error state; go on with fmi3SetFMUState (a state saved earlier), fmi3Reset, or fmi3FreeInstance";
+
+/// Offset of the machine-state byte in a serialized FMU state (the layer's
+/// format: magic 8, version 4, GUID length 4 + GUID, payload length 8,
+/// layer length 4).
+pub fn machine_state_offset(bytes: &[u8]) -> usize {
+    let guid_len = u32::from_le_bytes(bytes[12..16].try_into().unwrap()) as usize;
+    16 + guid_len + 8 + 4
+}
+
+/// `bytes` with the machine state replaced (FNV-1a checksum recomputed).
+pub fn with_machine_state(bytes: &[u8], state: u8) -> Vec<u8> {
+    let mut b = bytes.to_vec();
+    let off = machine_state_offset(&b);
+    b[off] = state;
+    let n = b.len() - 8;
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for &x in &b[..n] {
+        h ^= x as u64;
+        h = h.wrapping_mul(0x0000_0100_0000_01b3);
+    }
+    b[n..].copy_from_slice(&h.to_le_bytes());
+    b
+}
+
+/// Machine states as numbered in the serialized format.
+pub const INSTANTIATED: u8 = 1;
+pub const INITIALIZATION_MODE: u8 = 2;
+pub const STEP_COMPLETE: u8 = 3;
+pub const STEP_FAILED: u8 = 5;
+pub const TERMINATED: u8 = 7;
+pub const ERROR_STATE: u8 = 8;
+pub const STATE_NAMES: [&str; 10] = [
+    "startAndEnd",
+    "instantiated",
+    "initializationMode",
+    "stepComplete",
+    "stepInProgress",
+    "stepFailed",
+    "stepCanceled",
+    "terminated",
+    "error",
+    "fatal",
+];
+
+impl Inst<'_> {
+    /// The whole serialized FMU state now.
+    pub fn snapshot(&self) -> Vec<u8> {
+        let (s, mut st) = self.get_state();
+        self.ok(s, "fmi3GetFMUState");
+        let (s, bytes) = self.serialize(st);
+        self.ok(s, "fmi3SerializeFMUState");
+        self.ok(self.free_state(&mut st), "fmi3FreeFMUState");
+        bytes
+    }
+    /// The machine state (read from a serialized FMU state; the log is left as it was).
+    pub fn machine_state(&self) -> u8 {
+        let n = self.lines().len();
+        let b = self.snapshot();
+        self.log.lines.lock().unwrap().truncate(n);
+        b[machine_state_offset(&b)]
+    }
+    /// Puts the instance into `state` through a crafted FMU state.
+    pub fn force_state(&self, state: u8) {
+        let b = with_machine_state(&self.snapshot(), state);
+        let (s, mut st) = self.deserialize(&b);
+        self.ok(s, "fmi3DeserializeFMUState");
+        self.ok(self.set_state(st), "fmi3SetFMUState");
+        self.ok(self.free_state(&mut st), "fmi3FreeFMUState");
+    }
+}
