@@ -1,0 +1,126 @@
+//! The built `target/fmu/fmi3/ContinuumSpaceRobot.fmu` through the `fmi`
+//! crate's independent FMI 3.0 importer: unzip, parse the FMI 3.0
+//! modelDescription.xml, dlopen `binaries/x86_64-linux`, instantiate for
+//! Co-Simulation, set the torque input as one array, step with fmi3DoStep and
+//! read the outputs as arrays; they must equal the in-process model code bit
+//! for bit (as tests/importer_plant.rs checks for FMI 2.0). Run
+//! `cargo run --release -p fmu-build -- build` first.
+
+mod common;
+
+use std::path::PathBuf;
+
+use fmi::fmi3::import::Fmi3Import;
+use fmi::fmi3::{CoSimulation, Common, Fmi3Model, GetSet};
+use fmi::traits::FmiImport;
+use model_description::fmi3::Type3;
+use model_description::Causality;
+use spacerobot::fmi::ModelLog;
+use spacerobot::fmus::plant;
+
+const H: f64 = 1e-3;
+
+struct NoLog;
+impl ModelLog for NoLog {
+    fn warning(&mut self, _: &str) {}
+    fn event(&mut self, _: &str) {}
+}
+
+fn fmu_path() -> PathBuf {
+    let p =
+        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target/fmu/fmi3/ContinuumSpaceRobot.fmu");
+    assert!(
+        p.is_file(),
+        "{} missing: run `cargo run --release -p fmu-build -- build`",
+        p.display()
+    );
+    p
+}
+
+/// Ignored: fmi-schema 0.8.0 (the `fmi` crate's FMI 3.0 XML reader) parses
+/// `<Float64>` with `strict(unknown_attribute)` and has no `unit` /
+/// `displayUnit` fields, so it refuses every FMU whose Float64 variables
+/// carry a unit (`XmlParse(UnknownField { name: "FmiFloat64", field: "unit" })`),
+/// although the FMI 3.0 schema (fmi3Variable.xsd, RealVariableAttributes)
+/// allows them. Run with `--ignored` once the crate reads them.
+#[test]
+#[ignore = "fmi-schema 0.8 rejects the standard's unit attribute on <Float64>"]
+fn fmi3_import_simulates_like_the_model_code() {
+    let imp: Fmi3Import =
+        fmi::import::from_path(fmu_path()).expect("the fmi crate imports the FMI 3.0 .fmu");
+    let md = imp.model_description();
+    assert_eq!(md.fmi_version, "3.0");
+    let mut inst = imp
+        .instantiate_cs("importer3", false, true, false, false, &[])
+        .expect("fmi3InstantiateCoSimulation");
+    let m0 = plant::instantiate();
+    let desc = m0.description();
+    let view = model_description::fmi3::view(desc).unwrap();
+    let tau = view.variables.iter().find(|v| v.name == "tau").unwrap();
+    assert_eq!(tau.len(), 6);
+    let outputs: Vec<_> = view
+        .variables
+        .iter()
+        .filter(|v| v.var_type == Type3::Float64 && v.first(desc).causality == Causality::Output)
+        .collect();
+    let out_vrs: Vec<u32> = outputs.iter().map(|v| v.value_reference).collect();
+    let out_el: Vec<u32> = outputs
+        .iter()
+        .flat_map(|v| {
+            v.elements
+                .iter()
+                .map(|&p| desc.variables[p].value_reference)
+        })
+        .collect();
+    assert!(out_el.len() > 50);
+    let tau_el: Vec<u32> = tau
+        .elements
+        .iter()
+        .map(|&p| desc.variables[p].value_reference)
+        .collect();
+
+    inst.enter_initialization_mode(None, 0.0, None)
+        .expect("fmi3EnterInitializationMode");
+    inst.exit_initialization_mode()
+        .expect("fmi3ExitInitializationMode");
+    let mut m = plant::instantiate();
+    m.setup_experiment(None, 0.0, None);
+    m.exit_initialization_mode(&mut NoLog).unwrap();
+    for i in 0..200 {
+        let t = i as f64 * H;
+        let u = common::smooth_torques(t);
+        inst.set_float64(&[tau.value_reference], &u)
+            .expect("fmi3SetFloat64(tau)");
+        for (vr, x) in tau_el.iter().zip(u) {
+            m.set_real(*vr, x).unwrap();
+        }
+        let (mut ev, mut term, mut early, mut last) = (true, true, true, 0.0);
+        inst.do_step(t, H, true, &mut ev, &mut term, &mut early, &mut last)
+            .expect("fmi3DoStep");
+        assert_eq!((ev, term, early), (false, false, false));
+        assert_eq!(last.to_bits(), (t + H).to_bits());
+        m.do_step(t, H, &mut NoLog).unwrap();
+        if i % 50 == 49 {
+            let mut got = vec![f64::NAN; out_el.len()];
+            inst.get_float64(&out_vrs, &mut got)
+                .expect("fmi3GetFloat64(outputs)");
+            for (vr, g) in out_el.iter().zip(&got) {
+                let want = m.get_real(*vr);
+                assert_eq!(
+                    g.to_bits(),
+                    want.to_bits(),
+                    "vr {vr} at t = {}: FMU {g:e}, model {want:e}",
+                    t + H
+                );
+            }
+            let mut time = [f64::NAN];
+            inst.get_float64(&[view.time_value_reference], &mut time)
+                .expect("time");
+            assert_eq!(time[0].to_bits(), (t + H).to_bits());
+        }
+    }
+    // an error comes back as Err (and the instance can be reset)
+    let mut v = [0.0; 5];
+    assert!(inst.get_float64(&[tau.value_reference], &mut v).is_err());
+    inst.reset().expect("fmi3Reset");
+}
