@@ -3,8 +3,11 @@
 //! modelDescription.xml, dlopen `binaries/x86_64-linux`, instantiate for
 //! Co-Simulation, set the torque input as one array, step with fmi3DoStep and
 //! read the outputs as arrays; they must equal the in-process model code bit
-//! for bit (as tests/importer_plant.rs checks for FMI 2.0). Run
-//! `cargo run --release -p fmu-build -- build` first.
+//! for bit (as tests/importer_plant.rs checks for FMI 2.0). The crate reads
+//! the archive with its unit attributes removed (see [`without_units`]: a
+//! limitation of its XML reader, not of the archive, which fmpy validates
+//! against the standard's schema). Run `cargo run --release -p fmu-build --
+//! build` first.
 
 mod common;
 
@@ -37,17 +40,68 @@ fn fmu_path() -> PathBuf {
     p
 }
 
-/// Ignored: fmi-schema 0.8.0 (the `fmi` crate's FMI 3.0 XML reader) parses
-/// `<Float64>` with `strict(unknown_attribute)` and has no `unit` /
-/// `displayUnit` fields, so it refuses every FMU whose Float64 variables
-/// carry a unit (`XmlParse(UnknownField { name: "FmiFloat64", field: "unit" })`),
-/// although the FMI 3.0 schema (fmi3Variable.xsd, RealVariableAttributes)
-/// allows them. Run with `--ignored` once the crate reads them.
+/// The archive at `src` with its modelDescription.xml's `unit` and
+/// `displayUnit` attributes removed, written to `dst`. fmi-schema 0.8.0 (the
+/// `fmi` crate's FMI 3.0 XML reader) parses `<Float64>` strictly and has no
+/// fields for these two attributes, although the FMI 3.0 schema
+/// (fmi3Variable.xsd, RealVariableAttributes) allows them, so it refuses the
+/// archive as built (`XmlParse(UnknownField { name: "FmiFloat64", field:
+/// "unit" })`). Units are not read by an importer's calls; everything else
+/// (binary, token, value references, structure) is the built archive's.
+fn without_units(src: &std::path::Path, dst: &std::path::Path) {
+    use std::io::{Read, Write};
+    let mut zin = zip::ZipArchive::new(std::fs::File::open(src).unwrap()).unwrap();
+    let mut zout = zip::ZipWriter::new(std::fs::File::create(dst).unwrap());
+    for i in 0..zin.len() {
+        let mut f = zin.by_index(i).unwrap();
+        let name = f.name().unwrap().to_string();
+        let opts = zip::write::SimpleFileOptions::default();
+        if f.is_dir() {
+            zout.add_directory(name, opts).unwrap();
+            continue;
+        }
+        let mut data = Vec::new();
+        f.read_to_end(&mut data).unwrap();
+        if name == "modelDescription.xml" {
+            let xml = String::from_utf8(data).unwrap();
+            data = strip_attributes(&xml, &["unit", "displayUnit"]).into_bytes();
+            assert!(!String::from_utf8_lossy(&data).contains(" unit=\""));
+        }
+        zout.start_file(name, opts).unwrap();
+        zout.write_all(&data).unwrap();
+    }
+    zout.finish().unwrap();
+}
+
+/// `xml` without the attributes `names` on the variable elements (`<Float64`
+/// lines; `<Unit name=..>` definitions stay).
+fn strip_attributes(xml: &str, names: &[&str]) -> String {
+    let mut out = String::with_capacity(xml.len());
+    for line in xml.split_inclusive('\n') {
+        if !line.trim_start().starts_with("<Float64 ") {
+            out.push_str(line);
+            continue;
+        }
+        let mut l = line.to_string();
+        for n in names {
+            let key = format!(" {n}=\"");
+            while let Some(a) = l.find(&key) {
+                let end = a + key.len() + l[a + key.len()..].find('"').unwrap() + 1;
+                l.replace_range(a..end, "");
+            }
+        }
+        out.push_str(&l);
+    }
+    out
+}
+
 #[test]
-#[ignore = "fmi-schema 0.8 rejects the standard's unit attribute on <Float64>"]
 fn fmi3_import_simulates_like_the_model_code() {
+    let dir = tempfile::tempdir().unwrap();
+    let fmu = dir.path().join("ContinuumSpaceRobot.fmu");
+    without_units(&fmu_path(), &fmu);
     let imp: Fmi3Import =
-        fmi::import::from_path(fmu_path()).expect("the fmi crate imports the FMI 3.0 .fmu");
+        fmi::import::from_path(&fmu).expect("the fmi crate imports the FMI 3.0 .fmu");
     let md = imp.model_description();
     assert_eq!(md.fmi_version, "3.0");
     let mut inst = imp
