@@ -4,12 +4,18 @@
 //! the error paths (forbidden calls, non-finite values, a failed
 //! initialization, a diverging step, corrupted serialized states).
 //!
+//! Then the same life and FMU-state cycles through the FMI 3.0 C ABI (array
+//! inputs, Int64/Boolean values, refused values, `fmi3Reset`).
+//!
 //! `cargo run --release --example valgrind_cycles -- [CYCLES]` (default
 //! 10000); `scripts/valgrind.sh` runs it under valgrind memcheck with a
 //! reduced count.
 
 #[path = "../tests/abi/mod.rs"]
 mod abi;
+#[path = "../tests/abi3/mod.rs"]
+#[allow(dead_code)]
+mod abi3;
 
 use abi::{ok_status, ERROR};
 
@@ -142,5 +148,103 @@ fn main() {
             fmu.id
         );
     }
+    for fmu in abi3::fmus() {
+        fmi3_cycles(fmu, cycles);
+    }
     println!("done in {:.1} s", started.elapsed().as_secs_f64());
+}
+
+/// Life cycles and FMU-state cycles of one FMU through FMI 3.0.
+fn fmi3_cycles(fmu: &abi3::Fmu, cycles: usize) {
+    use model_description::fmi3::Type3;
+    use model_description::Causality;
+    let inputs = fmu.select(|v, c| c == Causality::Input && v.var_type == Type3::Float64);
+    let vrs: Vec<u32> = inputs.iter().map(|v| v.value_reference).collect();
+    let starts: Vec<f64> = inputs
+        .iter()
+        .flat_map(|v| v.elements.iter())
+        .map(|&p| fmu.desc.variables[p].start_as_f64().unwrap_or(0.0))
+        .collect();
+    let (out_vrs, n_out) = fmu.float_outputs();
+    let enums = fmu.select(|v, c| c == Causality::Parameter && v.var_type == Type3::Enumeration);
+    let bools = fmu.select(|v, c| c == Causality::Parameter && v.var_type == Type3::Boolean);
+    let mut calls = 0u64;
+    for n in 0..cycles {
+        let mut i = fmu.instantiate("cycle3");
+        assert!(ok_status3(i.enter_init(0.0)));
+        if let Some(e) = enums.first() {
+            let (s, v) = i.get_i64(&[e.value_reference], 1);
+            assert!(ok_status3(s));
+            assert!(ok_status3(i.set_i64(&[e.value_reference], &v)));
+        }
+        if let Some(b) = bools.first() {
+            let (s, v) = i.get_bool(&[b.value_reference], 1);
+            assert!(ok_status3(s));
+            assert!(ok_status3(i.set_bool(&[b.value_reference], &v)));
+        }
+        assert!(ok_status3(i.exit_init()));
+        for k in 0..3 {
+            let vals: Vec<f64> = starts
+                .iter()
+                .map(|s0| s0 + 0.01 * (k as f64 + n as f64 % 7.0))
+                .collect();
+            assert!(ok_status3(i.set_f64(&vrs, &vals)));
+            assert!(ok_status3(i.step(1e-3)), "{:?}", i.lines());
+            let (s, _) = i.get_f64(&out_vrs, n_out);
+            assert!(ok_status3(s));
+        }
+        match n % 4 {
+            0 => {
+                if !vrs.is_empty() {
+                    let mut bad = starts.clone();
+                    bad[0] = f64::NAN;
+                    assert_eq!(i.set_f64(&vrs, &bad), abi3::ERROR);
+                }
+            }
+            1 => assert_eq!(i.do_step_at(i.t + 1.0, 1e-3).0, abi3::ERROR),
+            2 => {
+                assert!(ok_status3(i.reset()));
+                if let Some(b) = bools.first() {
+                    assert_eq!(i.set_bool(&[b.value_reference], &[2]), abi3::ERROR);
+                }
+            }
+            _ => assert!(ok_status3(i.terminate())),
+        }
+        i.clear_log();
+        drop(i); // fmi3FreeInstance
+        calls += 14;
+    }
+    let mut i = fmu.running("states3");
+    assert!(ok_status3(i.step(1e-3)));
+    for n in 0..cycles {
+        let (s, mut st) = i.get_state();
+        assert!(ok_status3(s));
+        let (s, bytes) = i.serialize(st);
+        assert!(ok_status3(s));
+        let (s, mut st2) = i.deserialize(&bytes);
+        assert!(ok_status3(s));
+        assert!(ok_status3(i.set_state(st2)));
+        if n % 5 == 0 {
+            let mut bad = bytes.clone();
+            let k = n % bad.len();
+            bad[k] ^= 0x10;
+            let (s, p) = i.deserialize(&bad);
+            assert_eq!(s, abi3::ERROR);
+            assert!(p.is_null());
+            assert!(ok_status3(i.set_state(st)));
+        }
+        assert!(ok_status3(i.free_state(&mut st)));
+        assert!(ok_status3(i.free_state(&mut st2)));
+        i.clear_log();
+        calls += 6;
+    }
+    drop(i);
+    println!(
+        "{} (FMI 3.0): {cycles} instance cycles + {cycles} FMU-state cycles ({calls} calls) OK",
+        fmu.id
+    );
+}
+
+fn ok_status3(s: abi3::Status) -> bool {
+    s == abi3::OK || s == abi3::WARNING
 }

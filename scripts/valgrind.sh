@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Runs examples/valgrind_cycles.rs under valgrind memcheck: instance and
-# FMU-state cycles through the C ABI of every built FMU binary (target/fmu,
+# FMU-state cycles through the FMI 2.0 and the FMI 3.0 C ABI of every built
+# FMU binary (target/fmu and target/fmu/fmi3,
 # build them first with `cargo run --release -p fmu-build -- build`).
 #   scripts/valgrind.sh [CYCLES]   (default 50)
 # Fails on any definite or indirect leak and on any memory error.
