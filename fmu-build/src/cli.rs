@@ -44,7 +44,8 @@ commands:
   crosscheck [--fmus DIR] [--out DIR]
         write the FMI cross-check folders DIR/fmus/2.0/cs/linux64/spacerobot/
         <version>/<Model>/ (.fmu, _in.csv, _ref.csv, _ref.opt, README.md;
-        default DIR target/crosscheck) for the built FMUs
+        default DIR target/crosscheck) for the built FMUs; the same under
+        DIR/fmus/3.0/... for the FMI 3.0 archives in <fmus>/fmi3/ (if built)
   help  show this text
 ";
 

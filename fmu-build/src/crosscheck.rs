@@ -2,7 +2,17 @@
 //! vendor-repository folder
 //! `DIR/fmus/2.0/cs/linux64/spacerobot/<version>/<Model>/` with
 //! `<Model>.fmu`, `<Model>_in.csv`, `<Model>_ref.csv`, `<Model>_ref.opt` and
-//! `README.md`, in the layout `fmpy.cross_check.validate_vendor_repo` checks.
+//! `README.md`, in the layout `fmpy.cross_check.validate_vendor_repo` checks;
+//! and, when the FMI 3.0 archives were built (`<fmus>/fmi3/`), the same
+//! files for them under `DIR/fmus/3.0/cs/linux64/spacerobot/<version>/<Model>/`.
+//!
+//! The FMI 3.0 CSVs name the FMI 3.0 variables: an array (`q`, the FMI 2.0
+//! scalars `q[1]..q[6]`) is one column whose cells hold its elements
+//! separated by spaces, the format `fmpy.util.read_csv` and `write_csv` use
+//! for arrays (so fmpy's FMI 3.0 `simulate_fmu(input=...)` sets `q` from it
+//! in one call). Their values are those of the FMI 2.0 tables: both
+//! archives carry the same binary, whose FMI 3.0 interface gives the same
+//! bits (tests/python/test_fmi3.py, test_crosscheck.py).
 //!
 //! The reference results come from simulating the built `.fmu` itself
 //! through the `fmi` crate's importer ([`crate::cosim::Slave`]) exactly as
@@ -23,7 +33,7 @@ use std::path::{Path, PathBuf};
 use model_description::{Causality, ModelDescription};
 
 use crate::cosim::{Coupled, Slave};
-use crate::fmu::registered;
+use crate::fmu::{registered, FmiVersion};
 
 /// Cross-check settings of both models (written to `_ref.opt`).
 pub const START: f64 = 0.0;
@@ -68,6 +78,81 @@ impl Table {
         }
         s
     }
+}
+
+/// The columns of a [`Table`] as FMI 3.0 variables: for each, its name and
+/// the table's column indices of its elements, in element order.
+pub type Groups = Vec<(String, Vec<usize>)>;
+
+impl Table {
+    /// CSV with the columns grouped as `groups` (from [`fmi3_groups`]): an
+    /// array's cell is its elements separated by single spaces (fmpy's
+    /// format for array variables), a scalar's cell is its value.
+    pub fn to_csv_grouped(&self, groups: &Groups) -> String {
+        let mut s = String::from("time");
+        for (n, _) in groups {
+            s.push(',');
+            s.push_str(n);
+        }
+        s.push('\n');
+        for (t, r) in self.time.iter().zip(&self.rows) {
+            let _ = write!(s, "{t:e}");
+            for (_, cols) in groups {
+                s.push(',');
+                for (k, &j) in cols.iter().enumerate() {
+                    if k > 0 {
+                        s.push(' ');
+                    }
+                    let _ = write!(s, "{:e}", r[j]);
+                }
+            }
+            s.push('\n');
+        }
+        s
+    }
+}
+
+/// Groups the columns `names` (FMI 2.0 names of `md`'s variables) into
+/// `md`'s FMI 3.0 variables ([`model_description::fmi3::view`]): every
+/// array must come whole and in element order, in consecutive columns.
+pub fn fmi3_groups(md: &ModelDescription, names: &[String]) -> Result<Groups, String> {
+    let view = model_description::fmi3::view(md)
+        .map_err(|e| format!("{}: no FMI 3.0 form: {e}", md.model_name))?;
+    let mut groups: Vec<(usize, String, Vec<usize>)> = Vec::new();
+    for (j, n) in names.iter().enumerate() {
+        let pos = md
+            .variables
+            .iter()
+            .position(|v| &v.name == n)
+            .ok_or_else(|| format!("{}: no variable {n}", md.model_name))?;
+        let (var, element) = view.owner[pos];
+        let v3 = &view.variables[var];
+        match groups.last_mut() {
+            Some((last, _, cols)) if *last == var && element == cols.len() + 1 => cols.push(j),
+            _ if element <= 1 => groups.push((var, v3.name.clone(), vec![j])),
+            _ => {
+                return Err(format!(
+                    "{}: column {n} is not where element {element} of {} belongs",
+                    md.model_name, v3.name
+                ))
+            }
+        }
+    }
+    groups
+        .into_iter()
+        .map(|(var, name, cols)| {
+            let want = view.variables[var].len();
+            if cols.len() == want {
+                Ok((name, cols))
+            } else {
+                Err(format!(
+                    "{}: {} of the {want} elements of {name} are columns",
+                    md.model_name,
+                    cols.len()
+                ))
+            }
+        })
+        .collect()
 }
 
 /// fmpy's input interpolation at `time` (no duplicate time points).
@@ -282,9 +367,48 @@ fn readme(md: &ModelDescription, inputs_doc: &str, n_out: usize) -> String {
     )
 }
 
+/// README of an FMI 3.0 model folder.
+fn readme3(md: &ModelDescription, inputs_doc: &str, n_out: usize, token: &str) -> String {
+    let id = &md.co_simulation.model_identifier;
+    format!(
+        "# {id} (FMI 3.0 Co-Simulation, x86_64-linux)\n\n\
+         {desc}\n\n\
+         - Exporting tool: `{TOOL}` {ver} (Rust; packaged by `fmu-build`), instantiation token `{token}`.\n\
+         - Platform: x86_64-linux (shared library `binaries/x86_64-linux/{id}.so`, the same file as in the \
+         FMI 2.0 archive `fmus/2.0/cs/linux64/{TOOL}/{ver}/{id}/{id}.fmu`). No event mode, no clocks.\n\
+         - Variables: the FMI 2.0 scalars `x[1]..x[n]` are the FMI 3.0 array `x`; in `{id}_in.csv` and \
+         `{id}_ref.csv` an array is one column whose cells list its elements separated by spaces \
+         (the format of `fmpy.util.read_csv`).\n\
+         - Simulation: start {START} s, stop {STOP} s, fixed communication step {STEP} s \
+         (`{id}_ref.opt`); the FMU's parameters are left at their defaults (the paper's values).\n\
+         - Inputs (`{id}_in.csv`): {inputs_doc} Rows every {knot} ms; between rows the importer \
+         interpolates linearly (fmpy's rule for continuous inputs), at each communication point.\n\
+         - Reference (`{id}_ref.csv`): every output ({n_out} variables) every {rec} ms: the values of the \
+         FMI 2.0 reference, simulated from the FMI 2.0 archive through the Rust `fmi` crate importer \
+         the way `fmpy.simulate_fmu` does, grouped into the FMI 3.0 arrays. The binary's FMI 3.0 \
+         interface gives the same bits: this `.fmu` simulated from `{id}_in.csv` with fmpy 0.3.32's \
+         `FMU3Slave` in `simulate_fmu`'s call sequence reproduces the file exactly. (fmpy 0.3.32's \
+         `simulate_fmu(input=...)` itself takes the plant's inputs, two arrays of 6, but not \
+         Float64 input arrays of different lengths such as the controller's `q` and `base.r`.)\n\n\
+         Regenerate with `cargo run --release -p fmu-build -- crosscheck`.\n",
+        desc = md.description,
+        ver = env!("CARGO_PKG_VERSION"),
+        knot = KNOT_EVERY as f64 * STEP * 1e3,
+        rec = RECORD_EVERY as f64 * STEP * 1e3,
+    )
+}
+
 /// The model folder `out/fmus/2.0/cs/linux64/spacerobot/<version>/<id>`.
 pub fn model_dir(out: &Path, id: &str) -> PathBuf {
-    out.join("fmus/2.0/cs/linux64")
+    model_dir_for(out, FmiVersion::V2, id)
+}
+
+/// The model folder `out/fmus/<2.0|3.0>/cs/linux64/spacerobot/<version>/<id>`
+/// (the cross-check platform names are those of FMI 2.0 for both).
+pub fn model_dir_for(out: &Path, version: FmiVersion, id: &str) -> PathBuf {
+    out.join("fmus")
+        .join(version.label())
+        .join("cs/linux64")
         .join(TOOL)
         .join(env!("CARGO_PKG_VERSION"))
         .join(id)
@@ -294,13 +418,15 @@ fn write(path: &Path, data: impl AsRef<[u8]>) -> Result<(), String> {
     std::fs::write(path, data).map_err(|e| format!("cannot write {}: {e}", path.display()))
 }
 
+/// One model's FMI 2.0 folder; returns it and the reference table (for the
+/// FMI 3.0 folder).
 fn write_model(
     out: &Path,
     fmu: &Path,
     md: &ModelDescription,
     inputs: &Table,
     inputs_doc: &str,
-) -> Result<PathBuf, String> {
+) -> Result<(PathBuf, Table), String> {
     let id = &md.co_simulation.model_identifier;
     let dir = model_dir(out, id);
     std::fs::create_dir_all(&dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
@@ -323,6 +449,40 @@ fn write_model(
         &dir.join("README.md"),
         readme(md, inputs_doc, outputs.len()),
     )?;
+    Ok((dir, r))
+}
+
+/// One model's FMI 3.0 folder from its FMI 3.0 archive `fmu3` and the FMI
+/// 2.0 tables (columns grouped into the FMI 3.0 variables).
+fn write_model3(
+    out: &Path,
+    fmu3: &Path,
+    md: &ModelDescription,
+    inputs: &Table,
+    reference: &Table,
+    inputs_doc: &str,
+) -> Result<PathBuf, String> {
+    let id = &md.co_simulation.model_identifier;
+    let dir = model_dir_for(out, FmiVersion::V3, id);
+    std::fs::create_dir_all(&dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+    let gin = fmi3_groups(md, &inputs.names)?;
+    let gref = fmi3_groups(md, &reference.names)?;
+    let token = FmiVersion::V3.token(md)?;
+    std::fs::copy(fmu3, dir.join(format!("{id}.fmu")))
+        .map_err(|e| format!("cannot copy {}: {e}", fmu3.display()))?;
+    write(
+        &dir.join(format!("{id}_in.csv")),
+        inputs.to_csv_grouped(&gin),
+    )?;
+    write(
+        &dir.join(format!("{id}_ref.csv")),
+        reference.to_csv_grouped(&gref),
+    )?;
+    write(&dir.join(format!("{id}_ref.opt")), ref_opt())?;
+    write(
+        &dir.join("README.md"),
+        readme3(md, inputs_doc, gref.len(), &token),
+    )?;
     Ok(dir)
 }
 
@@ -335,7 +495,18 @@ pub fn cli(args: &[String]) -> Result<(), String> {
     Ok(())
 }
 
-/// Writes both model folders under `out` from the FMUs in `fmu_dir`.
+const PLANT_INPUTS_DOC: &str =
+    "a smooth joint-force profile: `tau[2i] = k (0.8 + 0.025 i (1 - cos(pi t)))` on the bending \
+     joints (k = E Ixx / l, the torque that holds the Table 2 start), \
+     `tau[2i-1] = 0.05 i (1 - cos(pi t))` N m on the bending-plane joints, `d[1..6] = 0`.";
+const CONTROLLER_INPUTS_DOC: &str =
+    "the plant's measured outputs (`q`, `qd`, `base.*`, `ee.*`) recorded from the closed loop \
+     of both FMUs with their default parameters (Gauss-Seidel order: plant outputs -> \
+     controller -> tau -> plant, then both step).";
+
+/// Writes both model folders under `out` from the FMUs in `fmu_dir` (FMI
+/// 2.0), and both FMI 3.0 folders if `fmu_dir/fmi3/` holds the FMI 3.0
+/// archives (both or neither).
 pub fn write_crosscheck(fmu_dir: &Path, out: &Path) -> Result<Vec<PathBuf>, String> {
     let plant = registered(crate::ssp::PLANT_MODEL)?;
     let ctrl = registered(crate::ssp::CONTROLLER_MODEL)?;
@@ -349,28 +520,44 @@ pub fn write_crosscheck(fmu_dir: &Path, out: &Path) -> Result<Vec<PathBuf>, Stri
             ));
         }
     }
+    let dir3 = FmiVersion::V3.dir(fmu_dir);
+    let pf3 = dir3.join(format!("{}.fmu", crate::ssp::PLANT_MODEL));
+    let cf3 = dir3.join(format!("{}.fmu", crate::ssp::CONTROLLER_MODEL));
+    let with3 = match (pf3.is_file(), cf3.is_file()) {
+        (true, true) => true,
+        (false, false) => false,
+        _ => {
+            return Err(format!(
+                "only one of {} and {} exists (run `fmu-build build` first)",
+                pf3.display(),
+                cf3.display()
+            ))
+        }
+    };
     let pin = plant_inputs(plant)?;
     let cin = controller_inputs(&pf, &cf, ctrl)?;
-    Ok(vec![
-        write_model(
+    let (pdir, pref) = write_model(out, &pf, plant, &pin, PLANT_INPUTS_DOC)?;
+    let (cdir, cref) = write_model(out, &cf, ctrl, &cin, CONTROLLER_INPUTS_DOC)?;
+    let mut dirs = vec![pdir, cdir];
+    if with3 {
+        dirs.push(write_model3(
             out,
-            &pf,
+            &pf3,
             plant,
             &pin,
-            "a smooth joint-force profile: `tau[2i] = k (0.8 + 0.025 i (1 - cos(pi t)))` on the bending \
-             joints (k = E Ixx / l, the torque that holds the Table 2 start), \
-             `tau[2i-1] = 0.05 i (1 - cos(pi t))` N m on the bending-plane joints, `d[1..6] = 0`.",
-        )?,
-        write_model(
+            &pref,
+            PLANT_INPUTS_DOC,
+        )?);
+        dirs.push(write_model3(
             out,
-            &cf,
+            &cf3,
             ctrl,
             &cin,
-            "the plant's measured outputs (`q`, `qd`, `base.*`, `ee.*`) recorded from the closed loop \
-             of both FMUs with their default parameters (Gauss-Seidel order: plant outputs -> \
-             controller -> tau -> plant, then both step).",
-        )?,
-    ])
+            &cref,
+            CONTROLLER_INPUTS_DOC,
+        )?);
+    }
+    Ok(dirs)
 }
 
 #[cfg(test)]
@@ -413,6 +600,57 @@ mod tests {
             .parse()
             .unwrap();
         assert_eq!(v, 0.1 + 0.2);
+    }
+
+    #[test]
+    fn fmi3_columns_group_into_arrays() {
+        let md = registered(crate::ssp::PLANT_MODEL).unwrap();
+        let names: Vec<String> = [
+            "tau[1]", "tau[2]", "tau[3]", "tau[4]", "tau[5]", "tau[6]", "K",
+        ]
+        .iter()
+        .map(|s| s.to_string())
+        .collect();
+        let g = fmi3_groups(md, &names).unwrap();
+        assert_eq!(
+            g,
+            vec![
+                ("tau".to_string(), (0..6).collect()),
+                ("K".to_string(), vec![6])
+            ]
+        );
+        let t = Table {
+            names,
+            time: vec![0.0],
+            rows: vec![vec![1.0, 2.0, 3.0, 4.0, 5.0, 0.1 + 0.2, -0.5]],
+        };
+        assert_eq!(
+            t.to_csv_grouped(&g),
+            "time,tau,K\n0e0,1e0 2e0 3e0 4e0 5e0 3.0000000000000004e-1,-5e-1\n"
+        );
+        // an array must come whole and in order
+        let part: Vec<String> = vec!["tau[1]".into(), "tau[2]".into()];
+        assert!(fmi3_groups(md, &part).is_err());
+        let swapped: Vec<String> = vec!["tau[2]".into(), "tau[1]".into()];
+        assert!(fmi3_groups(md, &swapped).is_err());
+        assert!(fmi3_groups(md, &["nope".to_string()]).is_err());
+    }
+
+    #[test]
+    fn model_dirs_per_version() {
+        let v = env!("CARGO_PKG_VERSION");
+        assert_eq!(
+            model_dir(Path::new("o"), "M"),
+            Path::new("o/fmus/2.0/cs/linux64/spacerobot")
+                .join(v)
+                .join("M")
+        );
+        assert_eq!(
+            model_dir_for(Path::new("o"), FmiVersion::V3, "M"),
+            Path::new("o/fmus/3.0/cs/linux64/spacerobot")
+                .join(v)
+                .join("M")
+        );
     }
 
     #[test]

@@ -8,7 +8,15 @@ importer with the same call sequence and the same input interpolation as
 fmpy's `simulate_fmu` (inputs set at each communication point before
 fmi2DoStep, linearly interpolated between the 10 ms rows of `_in.csv` with
 fmpy's formula, outputs read after the step), so the agreement is to
-rounding: REF_RTOL of each signal's scale (it is in fact bit for bit)."""
+rounding: REF_RTOL of each signal's scale (it is in fact bit for bit).
+
+The FMI 3.0 archives (target/fmu/fmi3/) get the same folders under
+`fmus/3.0/cs/...`; their CSVs name the FMI 3.0 variables, an array (`q`)
+one column of space-separated elements (fmpy.util.read_csv's format), with
+the values of the FMI 2.0 tables. fmpy's vendor-repository walker skips FMI
+3.0 folders, so each is checked with its per-folder validation
+(`validate_test_fmu`); the FMI 3.0 archive re-simulated from its `_in.csv`
+reproduces `_ref.csv` bit for bit."""
 
 import subprocess
 import sys
@@ -35,15 +43,19 @@ def crate_version():
 @pytest.fixture(scope="module")
 def repo(tmp_path_factory):
     for m in MODELS:
-        if not (FMU_DIR / f"{m}.fmu").is_file():
+        if not (FMU_DIR / f"{m}.fmu").is_file() or not (FMU_DIR / "fmi3" / f"{m}.fmu").is_file():
             run_fmu_build("build")
     out = tmp_path_factory.mktemp("xc")
     run_fmu_build("crosscheck", "--fmus", FMU_DIR, "--out", out)
     return out
 
 
-def model_dir(repo, m):
-    return repo / "fmus" / "2.0" / "cs" / "linux64" / "spacerobot" / crate_version() / m
+def model_dir(repo, m, version="2.0"):
+    return repo / "fmus" / version / "cs" / "linux64" / "spacerobot" / crate_version() / m
+
+
+def model_dir3(repo, m):
+    return model_dir(repo, m, "3.0")
 
 
 def test_layout(repo):
@@ -68,7 +80,8 @@ def test_validate_vendor_repo(repo):
     )
     assert p.returncode == 0, p.stdout + p.stderr
     assert "0 problems found" in p.stdout, p.stdout
-    assert "Validated 2 FMUs" in p.stdout, p.stdout
+    # fmpy counts the FMI 3.0 folders too (it validates only 1.0 and 2.0 ones)
+    assert "Validated 4 FMUs" in p.stdout, p.stdout
 
 
 def test_csvs_cover_inputs_and_outputs(repo):
@@ -115,3 +128,155 @@ def test_fmpy_reproduces_reference(repo, m):
         assert err <= REF_RTOL, (n, err)
         worst = max(worst, err)
     print(f"{m}: {len(outs)} outputs, worst relative difference {worst:.3g}")
+
+
+# ---------------------------------------------------------------------------
+# FMI 3.0
+
+
+def bits(a):
+    return np.ascontiguousarray(np.asarray(a, dtype=np.float64)).view(np.uint64)
+
+
+def test_layout_fmi3(repo):
+    for m in MODELS:
+        d = model_dir3(repo, m)
+        assert sorted(p.name for p in d.iterdir()) == sorted(
+            [f"{m}.fmu", f"{m}_in.csv", f"{m}_ref.csv", f"{m}_ref.opt", "README.md"]
+        )
+        assert (d / f"{m}.fmu").read_bytes() == (FMU_DIR / "fmi3" / f"{m}.fmu").read_bytes()
+        for f in (f"{m}_in.csv", f"{m}_ref.csv"):
+            assert (d / f).stat().st_size < 1e6, f
+        assert (d / f"{m}_ref.opt").read_text() == (model_dir(repo, m) / f"{m}_ref.opt").read_text()
+        readme = (d / "README.md").read_text()
+        assert readme.startswith(f"# {m} (FMI 3.0 Co-Simulation, x86_64-linux)"), readme[:80]
+        assert "instantiation token" in readme
+
+
+def test_validate_fmi3_folders(repo):
+    """fmpy's checks of one vendor-repository FMU folder (the FMI 3.0
+    modelDescription.xml against the schema, FMI version from the path,
+    co-simulation, `_ref.opt`, every CSV column an FMU variable)."""
+    from fmpy.cross_check.validate_vendor_repo import validate_test_fmu
+
+    for m in MODELS:
+        assert validate_test_fmu(str(model_dir3(repo, m))) == [], m
+
+
+def test_fmi3_csvs_are_the_fmi2_values(repo):
+    """Every input / output of the FMI 3.0 description is a column; array
+    columns have the array's length; the values are the FMI 2.0 tables' bits
+    (element k of `q` is column `q[k]`)."""
+    for m in MODELS:
+        d3, d2 = model_dir3(repo, m), model_dir(repo, m)
+        md = read_model_description(str(d3 / f"{m}.fmu"))
+        for suffix, causality in (("_in.csv", "input"), ("_ref.csv", "output")):
+            names = [v.name for v in md.modelVariables if v.causality == causality]
+            t3 = read_csv(str(d3 / f"{m}{suffix}"), variable_names=names)
+            t2 = read_csv(str(d2 / f"{m}{suffix}"))
+            assert list(t3.dtype.names) == ["time"] + names
+            assert np.array_equal(bits(t3["time"]), bits(t2["time"]))
+            for v in md.modelVariables:
+                if v.causality != causality:
+                    continue
+                n = int(np.prod([int(x.start) for x in v.dimensions])) if v.dimensions else None
+                if n is None:
+                    assert t3[v.name].shape == (len(t3),)
+                    assert np.array_equal(bits(t3[v.name]), bits(t2[v.name])), (m, v.name)
+                else:
+                    assert t3[v.name].shape == (len(t3), n), (m, v.name)
+                    for k in range(n):
+                        assert np.array_equal(bits(t3[v.name][:, k]), bits(t2[f"{v.name}[{k + 1}]"])), (m, v.name, k)
+
+
+def simulate_like_fmpy(fmu, inp, opt, outputs, tmp_path):
+    """fmpy's simulate_fmu call sequence for an FMI 3.0 co-simulation FMU
+    with a CSV input (each input interpolated with fmpy's
+    ``Input.interpolate``, set at every communication point before
+    fmi3DoStep, outputs read after it), one variable at a time: fmpy
+    0.3.32's ``Input`` stacks all Float64 inputs into one table, which
+    fails for arrays of different lengths (the controller's q and base.r)."""
+    from fmpy import extract
+    from fmpy.fmi3 import FMU3Slave
+    from fmpy.simulation import Input
+
+    md = read_model_description(str(fmu))
+    f = FMU3Slave(guid=md.guid, unzipDirectory=extract(str(fmu), unzipdir=str(tmp_path / "u")),
+                  modelIdentifier=md.coSimulation.modelIdentifier, instanceName="xc3")
+    f.instantiate()
+    vars_ = {v.name: v for v in md.modelVariables}
+    t = inp["time"]
+
+    def apply(time):
+        for name in inp.dtype.names[1:]:
+            v = vars_[name]
+            table = np.asarray(inp[name], dtype=np.float64).reshape(len(t), -1).T
+            discrete = v.variability in ("discrete", "tunable") or v.type != "Float64"
+            vals, _ = Input.interpolate(time=time, t=t, table=table, discrete=discrete)
+            vals = np.ravel(vals)
+            if v.type == "Float64":
+                f.setFloat64([v.valueReference], [float(x) for x in vals])
+            else:
+                f.setInt32([v.valueReference], [int(x) for x in vals])
+
+    size = {n: int(np.prod([int(x.start) for x in vars_[n].dimensions])) if vars_[n].dimensions else 1 for n in outputs}
+    start, stop, h = opt["StartTime"], opt["StopTime"], opt["StepSize"]
+    f.enterInitializationMode(tolerance=None, startTime=start, stopTime=stop)
+    apply(start)
+    f.exitInitializationMode()
+
+    def read():
+        row = []
+        for n in outputs:
+            v = vars_[n]
+            get = f.getFloat64 if v.type == "Float64" else f.getInt32
+            row.extend(float(x) for x in get([v.valueReference], size[n]))
+        return np.array(row)
+
+    n = round((stop - start) / h)
+    rows, times = [read()], [start]
+    time = start
+    for k in range(n):
+        nxt = start + (k + 1) * h
+        apply(time)
+        f.doStep(time, nxt - time)
+        time = nxt
+        rows.append(read())
+        times.append(time)
+    f.terminate()
+    f.freeInstance()
+    return np.array(times), np.array(rows), size
+
+
+@pytest.mark.parametrize("m", MODELS)
+def test_fmi3_reproduces_reference_bit_for_bit(repo, m, tmp_path):
+    d = model_dir3(repo, m)
+    ref = read_csv(str(d / f"{m}_ref.csv"))
+    inp = read_csv(str(d / f"{m}_in.csv"))
+    opt = read_ref_opt_file(str(d / f"{m}_ref.opt"))
+    outs = list(ref.dtype.names[1:])
+    times, rows, size = simulate_like_fmpy(d / f"{m}.fmu", inp, opt, outs, tmp_path)
+    idx = np.searchsorted(times, ref["time"] - 1e-9)
+    assert np.array_equal(times[idx], ref["time"])
+    j = 0
+    for n in outs:
+        got = rows[idx, j : j + size[n]]
+        want = np.asarray(ref[n], dtype=np.float64).reshape(len(ref), size[n])
+        assert np.array_equal(bits(got), bits(want)), n
+        j += size[n]
+
+
+def test_fmpy_simulate_fmu_reproduces_plant_reference(repo):
+    """fmpy's own simulate_fmu with the FMI 3.0 `_in.csv` (tau and d, both
+    arrays of 6) gives the `_ref.csv` bits."""
+    m = "ContinuumSpaceRobot"
+    d = model_dir3(repo, m)
+    ref = read_csv(str(d / f"{m}_ref.csv"))
+    inp = read_csv(str(d / f"{m}_in.csv"))
+    opt = read_ref_opt_file(str(d / f"{m}_ref.opt"))
+    outs = list(ref.dtype.names[1:])
+    res = simulate_fmu(str(d / f"{m}.fmu"), start_time=opt["StartTime"], stop_time=opt["StopTime"],
+                       output_interval=opt["StepSize"], input=inp, output=outs)
+    idx = np.searchsorted(res["time"], ref["time"] - 1e-9)
+    for n in outs:
+        assert np.array_equal(bits(res[n][idx]), bits(ref[n])), n
