@@ -638,8 +638,8 @@ def test_fmu_state_continuation(unzip_root, step_size, model):
         s.fmu.freeFMUState(state)
         restored = other.fmu.deserializeFMUState(blob)
         other.fmu.setFMUState(restored)
-        assert other.fmu.getFloat64([other.vars["time"].valueReference]) == [100 * h] or \
-            abs(other.fmu.getFloat64([other.vars["time"].valueReference])[0] - 100 * h) < 1e-12
+        (t_restored,) = other.fmu.getFloat64([other.vars["time"].valueReference])
+        assert abs(t_restored - 100 * h) < 1e-12, t_restored
         third = run(other, 100, 200)
         other.fmu.freeFMUState(restored)
         assert_same_bits(first, third, f"{model}: continuation after deserializeFMUState in another instance")
@@ -677,11 +677,9 @@ def test_nan_into_float64_input(unzip_root):
         msg = expect_error(s, s.fmu.setFloat64, [vr], [0.0, 0.0, float("nan"), 0.0, 0.0, 0.0])
         assert msg.startswith("fmi3SetFloat64: value NaN of variable 'tau[3]'"), msg
         assert "nothing was set" in msg
-        s.fmu.reset()
-        s.fmu.enterInitializationMode(startTime=0.0)
-        # the controller's array input after initialization (step mode)
     finally:
         s.fmu.freeInstance()
+    # an array input of the controller after initialization (step mode)
     c = Slave3(CTRL, "nan-ctrl", unzip_root)
     try:
         c.fmu.enterInitializationMode(startTime=0.0)
