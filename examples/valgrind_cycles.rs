@@ -14,7 +14,6 @@
 #[path = "../tests/abi/mod.rs"]
 mod abi;
 #[path = "../tests/abi3/mod.rs"]
-#[allow(dead_code)]
 mod abi3;
 
 use abi::{ok_status, ERROR};
