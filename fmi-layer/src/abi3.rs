@@ -364,6 +364,7 @@ macro_rules! no_variables_of_type {
                     Func::$func,
                     $type,
                     in_slice(valueReferences, nValueReferences),
+                    nValues,
                     nValues == 0 || !values.is_null(),
                 )
             })
@@ -405,6 +406,7 @@ pub unsafe extern "C" fn fmi3GetBinary(
             Func::Fmi3GetBinary,
             "Binary",
             in_slice(valueReferences, nValueReferences),
+            nValues,
             nValues == 0 || !values.is_null(),
         )
     })
@@ -425,6 +427,7 @@ pub unsafe extern "C" fn fmi3SetBinary(
             Func::Fmi3SetBinary,
             "Binary",
             in_slice(valueReferences, nValueReferences),
+            nValues,
             nValues == 0 || !values.is_null(),
         )
     })

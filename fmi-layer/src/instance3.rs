@@ -442,13 +442,14 @@ impl Instance {
     }
 
     /// A getter or setter of a type this FMU has no variable of (`func`
-    /// names it, e.g. `fmi3GetInt8`): no value reference is OK, any value
-    /// reference is an error naming its variable's type.
+    /// names it, e.g. `fmi3GetInt8`): no value reference (and no value) is
+    /// OK, any value reference is an error naming its variable's type.
     pub fn no_variables_of_type(
         &mut self,
         func: Func,
         type_name: &str,
         vr: Option<&[u32]>,
+        n_values: usize,
         values_present: bool,
     ) -> Fmi2Status {
         enter!(self, func, "valueReferences={}", OptList(vr));
@@ -460,6 +461,9 @@ impl Instance {
             return self.null_arg("valueReferences");
         };
         let Some(&r) = vr.first() else {
+            if n_values != 0 {
+                return self.wrong_count3(n_values, 0);
+            }
             return self.done();
         };
         if !values_present {

@@ -1213,7 +1213,7 @@ fn wrong_types_are_refused() {
     }
     // types without variables: named by the function, the variable's real type given
     let (mut i, logs) = arrays(MachineState::StepComplete);
-    let s = i.no_variables_of_type(Func::Fmi3GetUInt8, "UInt8", Some(&[VR_UA]), true);
+    let s = i.no_variables_of_type(Func::Fmi3GetUInt8, "UInt8", Some(&[VR_UA]), 3, true);
     expect_error(
         &mut i,
         &logs,
@@ -1222,8 +1222,17 @@ fn wrong_types_are_refused() {
     );
     let (mut i, _) = arrays(MachineState::StepComplete);
     assert_eq!(
-        i.no_variables_of_type(Func::Fmi3SetString, "String", Some(&[]), false),
+        i.no_variables_of_type(Func::Fmi3SetString, "String", Some(&[]), 0, false),
         Fmi2Status::OK
+    );
+    // no value reference but values: the count is wrong
+    let (mut i, logs) = arrays(MachineState::StepComplete);
+    let s = i.no_variables_of_type(Func::Fmi3GetInt8, "Int8", Some(&[]), 2, true);
+    expect_error(
+        &mut i,
+        &logs,
+        s,
+        "fmi3GetInt8: nValues = 2, but the value references address 0 values (an array counts all its elements)",
     );
 }
 
