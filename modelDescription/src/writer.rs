@@ -24,39 +24,12 @@ pub fn to_xml(md: &ModelDescription) -> String {
     let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
     ok(w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None))));
 
-    let mut root = Elem::new("fmiModelDescription");
-    root.attr("fmiVersion", "2.0");
-    root.attr("modelName", &md.model_name);
-    root.attr("guid", &md.guid);
-    root.opt_str("description", &md.description);
-    root.opt_str("author", &md.author);
-    root.opt_str("version", &md.version);
-    root.opt_str("generationTool", &md.generation_tool);
-    root.attr("variableNamingConvention", "structured");
+    let mut root = root_element(md, "2.0", "guid", &md.guid);
     root.attr("numberOfEventIndicators", "0");
     root.open(&mut w);
 
     write_co_simulation(&mut w, &md.co_simulation);
-    if !md.units.is_empty() {
-        let e = Elem::new("UnitDefinitions");
-        e.open(&mut w);
-        for u in &md.units {
-            write_unit(&mut w, u);
-        }
-        e.close(&mut w);
-    }
-    if !md.type_definitions.is_empty() {
-        let e = Elem::new("TypeDefinitions");
-        e.open(&mut w);
-        for t in &md.type_definitions {
-            write_enumeration_type(&mut w, t);
-        }
-        e.close(&mut w);
-    }
-    write_log_categories(&mut w, &md.log_categories);
-    if let Some(de) = &md.default_experiment {
-        write_default_experiment(&mut w, de);
-    }
+    write_definitions(&mut w, md, write_enumeration_type);
 
     let vars = Elem::new("ModelVariables");
     vars.open(&mut w);
@@ -81,6 +54,60 @@ pub fn to_xml(md: &ModelDescription) -> String {
     let mut s = String::from_utf8(w.into_inner()).expect("writer emits UTF-8 only");
     s.push('\n');
     s
+}
+
+/// `<fmiModelDescription>` with the attributes both standards write, in
+/// their common order: `fmiVersion`, `modelName`, the identifying attribute
+/// (`guid` in FMI 2.0, `instantiationToken` in FMI 3.0), `description`,
+/// `author`, `version`, `generationTool`, `variableNamingConvention`.
+pub(crate) fn root_element(
+    md: &ModelDescription,
+    fmi_version: &str,
+    id_key: &'static str,
+    id: &str,
+) -> Elem {
+    let mut root = Elem::new("fmiModelDescription");
+    root.attr("fmiVersion", fmi_version);
+    root.attr("modelName", &md.model_name);
+    root.attr(id_key, id);
+    root.opt_str("description", &md.description);
+    root.opt_str("author", &md.author);
+    root.opt_str("version", &md.version);
+    root.opt_str("generationTool", &md.generation_tool);
+    root.attr("variableNamingConvention", "structured");
+    root
+}
+
+/// The elements between the interface element and `<ModelVariables>`, the
+/// same in both standards but for the Enumeration types (`enumeration`
+/// writes one): `UnitDefinitions` (`<Unit>`, `<BaseUnit>`, `<DisplayUnit>`
+/// have one form in both), `TypeDefinitions`, `LogCategories`,
+/// `DefaultExperiment`; empty ones left out.
+pub(crate) fn write_definitions(
+    w: &mut Writer<Vec<u8>>,
+    md: &ModelDescription,
+    enumeration: fn(&mut Writer<Vec<u8>>, &EnumerationType),
+) {
+    if !md.units.is_empty() {
+        let e = Elem::new("UnitDefinitions");
+        e.open(w);
+        for u in &md.units {
+            write_unit(w, u);
+        }
+        e.close(w);
+    }
+    if !md.type_definitions.is_empty() {
+        let e = Elem::new("TypeDefinitions");
+        e.open(w);
+        for t in &md.type_definitions {
+            enumeration(w, t);
+        }
+        e.close(w);
+    }
+    write_log_categories(w, &md.log_categories);
+    if let Some(de) = &md.default_experiment {
+        write_default_experiment(w, de);
+    }
 }
 
 /// Deterministic GUID of `md`: the first 16 bytes of the SHA-256 of
@@ -244,7 +271,7 @@ fn write_co_simulation(w: &mut Writer<Vec<u8>>, cs: &CoSimulation) {
     e.empty(w);
 }
 
-pub(crate) fn write_unit(w: &mut Writer<Vec<u8>>, u: &Unit) {
+fn write_unit(w: &mut Writer<Vec<u8>>, u: &Unit) {
     let mut e = Elem::new("Unit");
     e.attr("name", &u.name);
     let base = base_unit_elem(&u.base);
@@ -313,7 +340,7 @@ fn write_enumeration_type(w: &mut Writer<Vec<u8>>, t: &EnumerationType) {
 }
 
 /// `<LogCategories>` (nothing if there are none); the same in FMI 2.0 and 3.0.
-pub(crate) fn write_log_categories(w: &mut Writer<Vec<u8>>, categories: &[LogCategory]) {
+fn write_log_categories(w: &mut Writer<Vec<u8>>, categories: &[LogCategory]) {
     if categories.is_empty() {
         return;
     }
@@ -328,7 +355,7 @@ pub(crate) fn write_log_categories(w: &mut Writer<Vec<u8>>, categories: &[LogCat
     e.close(w);
 }
 
-pub(crate) fn write_default_experiment(w: &mut Writer<Vec<u8>>, de: &DefaultExperiment) {
+fn write_default_experiment(w: &mut Writer<Vec<u8>>, de: &DefaultExperiment) {
     let mut e = Elem::new("DefaultExperiment");
     e.real("startTime", de.start_time);
     e.real("stopTime", de.stop_time);

@@ -26,8 +26,8 @@ use sha2::{Digest, Sha256};
 
 use crate::fmi3::{view, Type3, Variable3, View3, ViewError};
 use crate::writer::{
-    causality_str, format_real, initial_str, ok, variability_str, write_default_experiment,
-    write_log_categories, write_unit, Elem,
+    causality_str, format_real, initial_str, ok, root_element, variability_str, write_definitions,
+    Elem,
 };
 use crate::{Causality, CoSimulation, EnumerationType, ModelDescription, Unknown, VarType};
 
@@ -128,39 +128,11 @@ fn write(md: &ModelDescription, v3: &View3, token: &str) -> Result<String, Error
     let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
     ok(w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None))));
 
-    let mut root = Elem::new("fmiModelDescription");
-    root.attr("fmiVersion", "3.0");
-    root.attr("modelName", &md.model_name);
-    root.attr("instantiationToken", token);
-    root.opt_str("description", &md.description);
-    root.opt_str("author", &md.author);
-    root.opt_str("version", &md.version);
-    root.opt_str("generationTool", &md.generation_tool);
-    root.attr("variableNamingConvention", "structured");
+    let root = root_element(md, "3.0", "instantiationToken", token);
     root.open(&mut w);
 
     write_co_simulation(&mut w, &md.co_simulation);
-    if !md.units.is_empty() {
-        let e = Elem::new("UnitDefinitions");
-        e.open(&mut w);
-        for u in &md.units {
-            // <Unit>, <BaseUnit> and <DisplayUnit> keep their FMI 2.0 form.
-            write_unit(&mut w, u);
-        }
-        e.close(&mut w);
-    }
-    if !md.type_definitions.is_empty() {
-        let e = Elem::new("TypeDefinitions");
-        e.open(&mut w);
-        for t in &md.type_definitions {
-            write_enumeration_type(&mut w, t);
-        }
-        e.close(&mut w);
-    }
-    write_log_categories(&mut w, &md.log_categories);
-    if let Some(de) = &md.default_experiment {
-        write_default_experiment(&mut w, de);
-    }
+    write_definitions(&mut w, md, write_enumeration_type);
 
     let vars = Elem::new("ModelVariables");
     vars.open(&mut w);
