@@ -595,21 +595,27 @@ impl Instance {
     /// standard's footnote 2 only guarantees outputs; reading more is harmless).
     pub fn get_real(&mut self, vr: Option<&[u32]>, value: Option<&mut [f64]>) -> Fmi2Status {
         enter!(self, Func::GetReal, "vr={}", OptList(vr));
-        let mut warned = false;
+        if let Err(status) = self.refresh_outputs(vr) {
+            return status;
+        }
+        self.get_values(Kind::Real, vr, value, |m, r| m.get_real(r), |v| v)
+    }
+
+    /// Before Reals are read (`vr` not empty): the model brings the outputs
+    /// that depend on inputs up to date. A model warning is logged (the
+    /// call then answers `fmi2Warning` through [`Instance::done`]), an error
+    /// is the call's.
+    fn refresh_outputs(&mut self, vr: Option<&[u32]>) -> Result<(), Fmi2Status> {
         if vr.is_some_and(|v| !v.is_empty()) {
             match self.model.update_outputs() {
                 Ok(()) => {}
                 Err(e) if e.status == ModelStatus::Warning => {
                     self.logger.warning(format_args!("{}", e.message));
-                    warned = true;
                 }
-                Err(e) => return self.model_error(e),
+                Err(e) => return Err(self.model_error(e)),
             }
         }
-        match self.get_values(Kind::Real, vr, value, |m, r| m.get_real(r), |v| v) {
-            Fmi2Status::OK if warned => Fmi2Status::Warning,
-            s => s,
-        }
+        Ok(())
     }
 
     /// `fmi2GetInteger`.

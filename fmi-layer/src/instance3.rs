@@ -304,21 +304,10 @@ impl Instance {
     /// `fmi3GetFloat64` (Float64 variables and `time`).
     pub fn get_float64(&mut self, vr: Option<&[u32]>, values: Option<&mut [f64]>) -> Fmi2Status {
         enter!(self, Func::GetReal, "valueReferences={}", OptList(vr));
-        let mut warned = false;
-        if vr.is_some_and(|v| !v.is_empty()) {
-            match self.model.update_outputs() {
-                Ok(()) => {}
-                Err(e) if e.status == ModelStatus::Warning => {
-                    self.logger.warning(format_args!("{}", e.message));
-                    warned = true;
-                }
-                Err(e) => return self.model_error(e),
-            }
+        if let Err(status) = self.refresh_outputs(vr) {
+            return status;
         }
-        match self.get3(Type3::Float64, vr, values, |m, r| m.get_real(r), Some) {
-            Fmi2Status::OK if warned => Fmi2Status::Warning,
-            s => s,
-        }
+        self.get3(Type3::Float64, vr, values, |m, r| m.get_real(r), Some)
     }
 
     /// `fmi3GetInt32` (Int32 variables).
