@@ -505,48 +505,17 @@ impl Inst<'_> {
 /// The end of every error message of an instance.
 pub const ERROR_STATE_NEXT3: &str = "the instance is now in the error state; go on with fmi3SetFMUState (a state saved earlier), fmi3Reset, or fmi3FreeInstance";
 
-/// Offset of the machine-state byte in a serialized FMU state (the layer's
-/// format: magic 8, version 4, GUID length 4 + GUID, payload length 8,
-/// layer length 4).
-pub fn machine_state_offset(bytes: &[u8]) -> usize {
-    let guid_len = u32::from_le_bytes(bytes[12..16].try_into().unwrap()) as usize;
-    16 + guid_len + 8 + 4
-}
-
-/// `bytes` with the machine state replaced (FNV-1a checksum recomputed).
-pub fn with_machine_state(bytes: &[u8], state: u8) -> Vec<u8> {
-    let mut b = bytes.to_vec();
-    let off = machine_state_offset(&b);
-    b[off] = state;
-    let n = b.len() - 8;
-    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
-    for &x in &b[..n] {
-        h ^= x as u64;
-        h = h.wrapping_mul(0x0000_0100_0000_01b3);
-    }
-    b[n..].copy_from_slice(&h.to_le_bytes());
-    b
-}
-
-/// Machine states as numbered in the serialized format.
-pub const INSTANTIATED: u8 = 1;
-pub const INITIALIZATION_MODE: u8 = 2;
-pub const STEP_COMPLETE: u8 = 3;
-pub const STEP_FAILED: u8 = 5;
-pub const TERMINATED: u8 = 7;
-pub const ERROR_STATE: u8 = 8;
-pub const STATE_NAMES: [&str; 10] = [
-    "startAndEnd",
-    "instantiated",
-    "initializationMode",
-    "stepComplete",
-    "stepInProgress",
-    "stepFailed",
-    "stepCanceled",
-    "terminated",
-    "error",
-    "fatal",
-];
+// Also loaded by tests/abi/mod.rs; a target using both (examples/valgrind_cycles.rs) has two copies.
+#[allow(clippy::duplicate_mod)]
+#[path = "../abi/state_bytes.rs"]
+mod state_bytes;
+#[allow(unused_imports)]
+pub use state_bytes::ms::{
+    ERROR as ERROR_STATE, INITIALIZATION_MODE, INSTANTIATED, NAMES as STATE_NAMES, STEP_COMPLETE,
+    STEP_FAILED, TERMINATED,
+};
+#[allow(unused_imports)]
+pub use state_bytes::{machine_state_offset, with_machine_state};
 
 impl Inst<'_> {
     /// The whole serialized FMU state now.
