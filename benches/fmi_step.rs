@@ -3,7 +3,9 @@
 //! libloading, real callbacks: a variadic C logger, calloc, free), against
 //! the same step of the model code in process, measured side by side in
 //! this run; `fmi2GetReal` of every output; the real-time factor of a 15 s
-//! open-loop run (holding torque) through the C ABI. Medians of interleaved
+//! open-loop run (holding torque) through the C ABI; the same step, reads
+//! and writes through the FMI 3.0 C ABI of the same binary (array
+//! variables), interleaved with FMI 2.0's. Medians of interleaved
 //! repetitions. Prints figures, asserts nothing about timing.
 //!
 //! Run: `cargo bench --bench fmi_step` (builds target/fmu/ContinuumSpaceRobot.fmu
@@ -22,6 +24,9 @@ use spacerobot::fmus::plant;
 use spacerobot::model::integrate::Settings;
 use spacerobot::model::simulation::{Disturbance, Simulation, Start};
 use spacerobot::model::Params;
+
+#[path = "../tests/abi3/mod.rs"]
+mod abi3;
 
 const ID: &str = "ContinuumSpaceRobot";
 const H: f64 = 1e-3;
@@ -276,7 +281,7 @@ fn main() {
     let outputs: Vec<u32> = d
         .variables
         .iter()
-        .filter(|v| v.causality == Causality::Output)
+        .filter(|v| v.causality == Causality::Output && v.is_real())
         .map(|v| v.value_reference)
         .collect();
     let k = 1.05e11 * 3.98e-8 / 0.45;
@@ -355,13 +360,53 @@ fn main() {
     let mut g_all = vec![];
     let mut g_one = vec![];
     let mut s_tau = vec![];
-    for _ in 0..reps {
-        g_all.push(per_call(20_000, |_| c.get(&outputs, &mut buf)));
+    // the same through FMI 3.0: every output in one call (17 array and scalar
+    // variables), the torque as one array; steps of both, interleaved
+    let fmu3 = abi3::fmus()
+        .iter()
+        .find(|f| f.id == ID)
+        .expect("FMI 3.0 plant");
+    let mut i3 = fmu3.running("bench3");
+    // logging off, as for the FMI 2.0 instance (the test helper turns it on)
+    assert_eq!(
+        unsafe { (fmu3.fns().fmi3SetDebugLogging)(i3.c, false, 0, std::ptr::null()) },
+        abi3::OK
+    );
+    let (out3, n3) = fmu3.float_outputs();
+    assert_eq!(n3, outputs.len());
+    let tau3 = [fmu3.var("tau").value_reference];
+    let f3 = fmu3.fns();
+    let set3 =
+        |i3: &abi3::Inst| unsafe { (f3.fmi3SetFloat64)(i3.c, tau3.as_ptr(), 1, hold.as_ptr(), 6) };
+    assert_eq!(set3(&i3), abi3::OK);
+    let (mut g3_all, mut s3_tau, mut st2, mut st3) = (vec![], vec![], vec![], vec![]);
+    let mut buf3 = vec![0.0; n3];
+    for r in 0..reps {
+        let get3 = |i3: &abi3::Inst, b: &mut [f64]| unsafe {
+            (f3.fmi3GetFloat64)(i3.c, out3.as_ptr(), out3.len(), b.as_mut_ptr(), b.len())
+        };
+        if r % 2 == 0 {
+            g_all.push(per_call(20_000, |_| c.get(&outputs, &mut buf)));
+            g3_all.push(per_call(20_000, |_| {
+                assert_eq!(get3(&i3, &mut buf3), abi3::OK)
+            }));
+        } else {
+            g3_all.push(per_call(20_000, |_| {
+                assert_eq!(get3(&i3, &mut buf3), abi3::OK)
+            }));
+            g_all.push(per_call(20_000, |_| c.get(&outputs, &mut buf)));
+        }
         g_one.push(per_call(20_000, |_| c.get(&outputs[..1], &mut buf[..1])));
         s_tau.push(per_call(20_000, |_| c.set(&tau, &hold)));
+        s3_tau.push(per_call(20_000, |_| assert_eq!(set3(&i3), abi3::OK)));
+        let t2 = step as f64 * H;
+        st2.push(per_call(n, |i| c.step(t2 + i as f64 * H)));
+        step += n;
+        st3.push(per_call(n, |_| assert_eq!(i3.step(H), abi3::OK)));
     }
-    std::hint::black_box(&buf);
+    std::hint::black_box((&buf, &buf3));
     drop(c);
+    drop(i3);
 
     // 15 s open loop through the C ABI: set tau, step, read every output
     let mut rtf = vec![];
@@ -429,7 +474,7 @@ fn main() {
         "fmi2GetReal of all {} outputs: {:.3} us per call ({:.1} ns per value)",
         outputs.len(),
         median(g_all.clone()) * 1e6,
-        median(g_all) * 1e9 / outputs.len() as f64
+        median(g_all.clone()) * 1e9 / outputs.len() as f64
     );
     println!(
         "fmi2GetReal of 1 value:          {:.3} us per call (bare C-ABI call cost)",
@@ -437,7 +482,20 @@ fn main() {
     );
     println!(
         "fmi2SetReal of the 6 torques:    {:.3} us per call",
-        median(s_tau) * 1e6
+        median(s_tau.clone()) * 1e6
+    );
+    println!(
+        "FMI 3.0 beside FMI 2.0 (same .so, medians of {reps} interleaved blocks): all outputs {:.3} us (fmi3GetFloat64, {} variables) vs {:.3} us (fmi2GetReal, {} scalars), ratio {:.3}; torques {:.3} vs {:.3} us; 1 ms step {:.2} vs {:.2} us, ratio {:.3}",
+        median(g3_all.clone()) * 1e6,
+        out3.len(),
+        median(g_all.clone()) * 1e6,
+        outputs.len(),
+        median(g3_all) / median(g_all),
+        median(s3_tau) * 1e6,
+        median(s_tau) * 1e6,
+        median(st3.clone()) * 1e6,
+        median(st2.clone()) * 1e6,
+        median(st3) / median(st2)
     );
     println!("15 s open loop (holding torque; SetReal tau + DoStep + GetReal all outputs per 1 ms): real-time factor {:.1} (median of 3; runs {:?})",
         median(rtf.clone()), rtf.iter().map(|r| format!("{r:.1}")).collect::<Vec<_>>());
