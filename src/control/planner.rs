@@ -86,14 +86,35 @@
 //! planned segment passes through straight (Table 2's path does, segment 3 at
 //! about 7.4 s). [`Planner::q_d`] returns the raw internal state.
 //!
+//! # Bending coordinates ([`PlannerParams::coords`])
+//!
+//! With [`Coords::Bending`] the planner's joint state is `x_d`, the bending
+//! coordinates `[a1, b1, ..., b3]` (`(a, b) = theta (cos phi, sin phi)`), and
+//! everything above holds with `x` in place of `q`: the same law on the same
+//! pose error, `J = J_e J_g,x` with the generalized Jacobian in `x` as the
+//! model computes it (no `dx/dq` factor: `J_g,x = J_g,q (dx/dq)^-1` would be
+//! singular where a segment is straight), `xdot_d = DLS(J) (law(e) + J_e V_ed)`,
+//! `x_d` integrated by the same Euler steps and `xdd_d` by the same forward
+//! difference. A segment passing through straight is then no singularity of
+//! the map: where the paper's coordinates lose the `phi` column (and the DLS
+//! damps), the `x` columns stay. `q_d, qd_d, qdd_d` are derived from
+//! `(x_d, xd_d, xdd_d)` by [`paper_from_bending`] and
+//! [`paper_accel_from_bending`] (`theta >= 0`, `phi` continued along the
+//! internal steps from the measured `phi` at initialization and held where a
+//! segment is straight): the path is smooth in `x`, while its `phi` still
+//! turns fast near a straight crossing (it is undefined there).
+//! [`Coords::Paper`] (the default) is the paper's planner, unchanged.
+//!
 //! # State
 //!
 //! [`Planner::save_state`] / [`Planner::load_state`] write and read
-//! [`STATE_LEN`] `f64`s: `[initialized (0/1), q_d (6), r0 (3),
-//! quat0 (w, x, y, z) (4), task start p (3), task start quat (4),
-//! task goal p (3), task goal quat (4), task t0, task T, task accel_frac]`.
+//! [`STATE_LEN`] `f64`s: `[initialized (0/1), joint state (6): q_d or x_d,
+//! r0 (3), quat0 (w, x, y, z) (4), task start p (3), task start quat (4),
+//! task goal p (3), task goal quat (4), task t0, task T, task accel_frac,
+//! coords (1 paper, 2 bending), phi of the q_d output (3, bending only)]`.
 //! The task is rebuilt from its stored inputs, so a restored planner is
-//! bit-identical to the saved one.
+//! bit-identical to the saved one. A state saved under the other `coords`
+//! is refused.
 //!
 //! The evaluation path allocates nothing (fixed-size `nalgebra` types, the
 //! model's preallocated [`Data`]).
@@ -107,10 +128,13 @@ use super::laws::registry::{
     build_planning, Gains, PlanLaw, PlanningLaw, DEFAULT_PLANNING, PLANNING_LAWS,
 };
 use super::trajectory::{TaskSample, TaskTrajectory, TrajectoryError};
-use super::SetupError;
-use crate::model::coords::align_desired;
-use crate::model::coords::{bending_from_paper, paper_jacobian};
+use super::{Coords, SetupError};
+use crate::model::coords::{
+    align_desired, bending_from_paper, paper_accel_bias, paper_accel_from_bending,
+    paper_from_bending, paper_jacobian,
+};
 use crate::model::momentum::{generalized_jacobian_from, momentum_matrices};
+use crate::model::params::SEGMENTS;
 use crate::model::{
     assemble_momentum_matrix, forward_kinematics, Configuration, Data, Matrix6, Model, Params,
     Vector12,
@@ -124,7 +148,7 @@ use std::sync::Arc;
 pub const MAX_INTERNAL_STEPS: u64 = 1_000_000;
 
 /// Number of `f64`s of the planner's serialized state (module doc).
-pub const STATE_LEN: usize = 1 + 6 + 3 + 4 + 3 + 4 + 3 + 4 + 3;
+pub const STATE_LEN: usize = 1 + 6 + 3 + 4 + 3 + 4 + 3 + 4 + 3 + 1 + 3;
 
 /// Planner law (`plan.method`): a row of the registry's
 /// [`PLANNING_LAWS`] ([`super::laws::registry::planning_law`] finds one by name).
@@ -170,6 +194,11 @@ pub struct PlannerParams {
     /// `plan.q_start` (0.8 rad all): joint angles the task's start pose is
     /// computed from (the paper's expected initial state).
     pub q_start: Vector6<f64>,
+    /// Library only for now, not yet an FMU parameter (default
+    /// [`Coords::Paper`]): the coordinates the planner integrates its joint
+    /// path in and whose Jacobian the DLS inverts (module doc, "Bending
+    /// coordinates").
+    pub coords: Coords,
     /// Library only, not an FMU parameter (default false): take the SVD at
     /// every evaluation, so that [`PlannerOutput::sigma_min`] is always known.
     /// Otherwise the planner uses [`dls_solve_fast`], which skips the SVD
@@ -188,6 +217,7 @@ impl Default for PlannerParams {
             eps: 0.01,
             h_max: 1e-3,
             q_start: Vector6::repeat(0.8),
+            coords: Coords::Paper,
             report_sigma_min: false,
         }
     }
@@ -231,6 +261,16 @@ pub struct PlannerOutput {
     pub qd_d: Vector6<f64>,
     /// Planned joint accelerations (rad/s^2), forward difference (module doc).
     pub qdd_d: Vector6<f64>,
+    /// Planned bending coordinates `x_d` (rad): the planner's state under
+    /// [`Coords::Bending`], `x(q_d)` under [`Coords::Paper`].
+    pub x_d: Vector6<f64>,
+    /// Planned bending-coordinate rates (rad/s): the DLS solution under
+    /// [`Coords::Bending`], `(dx/dq) qd_d` under [`Coords::Paper`].
+    pub xd_d: Vector6<f64>,
+    /// Planned bending-coordinate accelerations (rad/s^2): the forward
+    /// difference of `xd_d` under [`Coords::Bending`],
+    /// `(dx/dq) qdd_d + d^2x/dq^2 [qd_d, qd_d]` under [`Coords::Paper`].
+    pub xdd_d: Vector6<f64>,
     /// Pose error `[p - p_d; sigma]` (m, MRP).
     pub e_pose: Vector6<f64>,
     /// Desired end-effector pose at `t` (quaternion with `w >= 0`).
@@ -243,7 +283,8 @@ pub struct PlannerOutput {
     pub err_pos: f64,
     /// Attitude error angle `4 atan ||sigma||` (rad).
     pub err_att: f64,
-    /// Smallest singular value of `J = J_e J_g,q`; NaN where the SVD was not
+    /// Smallest singular value of `J = J_e J_g,q` (`J_e J_g,x` under
+    /// [`Coords::Bending`]); NaN where the SVD was not
     /// taken (every singular value above `plan.eps`, see
     /// [`PlannerParams::report_sigma_min`]).
     pub sigma_min: f64,
@@ -402,7 +443,13 @@ pub fn dls_solve_fast(
 /// The planner's integrated state.
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct PlanState {
-    q_d: Vector6<f64>,
+    /// The planned joint state in the planner's coordinates: `q_d`
+    /// ([`Coords::Paper`]) or `x_d` ([`Coords::Bending`]).
+    j: Vector6<f64>,
+    /// [`Coords::Bending`] only (zeros otherwise): the `phi` of each segment
+    /// for the `q_d` output, continued along the internal steps and held
+    /// where the segment is straight ([`paper_from_bending`]).
+    phi: [f64; SEGMENTS],
     r0: Vector3<f64>,
     quat0: UnitQuaternion<f64>,
 }
@@ -436,6 +483,7 @@ impl TaskInputs {
 /// One evaluation of eq. 61 at a planner state.
 #[derive(Clone, Copy, Debug)]
 struct Eval {
+    /// The joint rates in the planner's coordinates (`qd_d` or `xd_d`).
     qd: Vector6<f64>,
     /// base twist `[v0; w0]` at zero momentum
     v0: Vector6<f64>,
@@ -447,7 +495,8 @@ struct Eval {
 
 /// What eq. 61 needs of the planner's model at one state (no time, no pose
 /// error): `J_x = dx/dq`, `J_g,q = J_g J_x`, `H0^-1 Hm` (base motion at zero
-/// momentum), the model's end-effector pose and rotation matrix.
+/// momentum), the model's end-effector pose and rotation matrix. Under
+/// [`Coords::Bending`], `J_x = I` and `jg` is `J_g` itself (in `x`).
 #[derive(Clone, Copy, Debug)]
 struct Kin {
     jx: Matrix6,
@@ -588,10 +637,23 @@ impl Planner {
             return Err(PlannerError::NonFinite);
         }
         let traj = inputs.build()?;
-        let st = PlanState {
-            q_d: *q_meas,
-            r0: base.p,
-            quat0: base.q,
+        let st = match self.params.coords {
+            Coords::Paper => PlanState {
+                j: *q_meas,
+                phi: [0.0; SEGMENTS],
+                r0: base.p,
+                quat0: base.q,
+            },
+            Coords::Bending => {
+                let x = bending_from_paper(q_meas);
+                let phi_meas = [q_meas[0], q_meas[2], q_meas[4]];
+                PlanState {
+                    j: x,
+                    phi: Self::phi_of(&x, &phi_meas),
+                    r0: base.p,
+                    quat0: base.q,
+                }
+            }
         };
         self.state = Some((st, inputs, traj));
         self.memo = [None, None];
@@ -609,9 +671,30 @@ impl Planner {
         self.state.as_ref().map(|s| &s.2)
     }
 
-    /// Planned joint angles (after initialization).
+    /// Planned joint angles (after initialization): under [`Coords::Paper`]
+    /// the raw internal state (`theta` may be negative, module doc), under
+    /// [`Coords::Bending`] `x_d` mapped by [`paper_from_bending`] (`theta >= 0`).
     pub fn q_d(&self) -> Option<Vector6<f64>> {
-        self.state.as_ref().map(|s| s.0.q_d)
+        self.state.as_ref().map(|s| match self.params.coords {
+            Coords::Paper => s.0.j,
+            Coords::Bending => paper_from_bending(&s.0.j, &Vector6::zeros(), &s.0.phi).0,
+        })
+    }
+
+    /// Planned bending coordinates (after initialization): the internal state
+    /// under [`Coords::Bending`], `x(q_d)` under [`Coords::Paper`].
+    pub fn x_d(&self) -> Option<Vector6<f64>> {
+        self.state.as_ref().map(|s| match self.params.coords {
+            Coords::Paper => bending_from_paper(&s.0.j),
+            Coords::Bending => s.0.j,
+        })
+    }
+
+    /// The `phi` of each segment of `x`, continued from `prev` (held where
+    /// the segment is straight).
+    fn phi_of(x: &Vector6<f64>, prev: &[f64; SEGMENTS]) -> [f64; SEGMENTS] {
+        let q = paper_from_bending(x, &Vector6::zeros(), prev).0;
+        [q[0], q[2], q[4]]
     }
 
     /// The planner model's base pose (after initialization).
@@ -691,13 +774,26 @@ impl Planner {
                 return Ok(*k);
             }
         }
-        let cfg = Configuration::new(st.r0, st.quat0, bending_from_paper(&st.q_d));
+        let bending = self.params.coords == Coords::Bending;
+        let x = if bending {
+            st.j
+        } else {
+            bending_from_paper(&st.j)
+        };
+        let cfg = Configuration::new(st.r0, st.quat0, x);
         forward_kinematics(&self.model, &mut self.data, &cfg, &Vector12::zeros());
         assemble_momentum_matrix(&self.model, &mut self.data);
-        let jx = paper_jacobian(&st.q_d);
+        let jx = if bending {
+            Matrix6::identity()
+        } else {
+            paper_jacobian(&st.j)
+        };
         let (h0, hm) = momentum_matrices(&self.data);
         let h0_inv_hm = Cholesky::new(h0).ok_or(PlannerError::Singular)?.solve(&hm);
-        let jg = generalized_jacobian_from(&self.data, &h0_inv_hm) * jx;
+        let jg_x = generalized_jacobian_from(&self.data, &h0_inv_hm);
+        // J_g in x as it is under Coords::Bending: not J_g,q (dx/dq)^-1,
+        // which is singular where a segment is straight
+        let jg = if bending { jg_x } else { jg_x * jx };
         let f = &self.data.frames[3];
         let k = Kin {
             jx,
@@ -710,12 +806,19 @@ impl Planner {
         Ok(k)
     }
 
-    /// One explicit Euler step of length `dt` with rates `ev`.
-    fn euler(st: &PlanState, ev: &Eval, dt: f64) -> PlanState {
+    /// One explicit Euler step of length `dt` with rates `ev` (the `phi` of
+    /// the `q_d` output continued under [`Coords::Bending`]).
+    fn euler(&self, st: &PlanState, ev: &Eval, dt: f64) -> PlanState {
         let w0 = Vector3::new(ev.v0[3], ev.v0[4], ev.v0[5]);
         let v0 = Vector3::new(ev.v0[0], ev.v0[1], ev.v0[2]);
+        let j = st.j + ev.qd * dt;
+        let phi = match self.params.coords {
+            Coords::Paper => st.phi,
+            Coords::Bending => Self::phi_of(&j, &st.phi),
+        };
         PlanState {
-            q_d: st.q_d + ev.qd * dt,
+            j,
+            phi,
             r0: st.r0 + v0 * dt,
             quat0: UnitQuaternion::from_scaled_axis(w0 * dt) * st.quat0,
         }
@@ -734,7 +837,7 @@ impl Planner {
         let fb = self.params.feedback == Feedback::Measured;
         let ev = self.eval(&traj, &st, t, fb.then_some(measured))?;
         let dt = self.params.h_max;
-        let st1 = Self::euler(&st, &ev, dt);
+        let st1 = self.euler(&st, &ev, dt);
         let meas1 = if fb {
             // model pose after the look-ahead step
             let m1 = self.kin(&st1)?.model_pose;
@@ -744,13 +847,31 @@ impl Planner {
         };
         let ev1 = self.eval(&traj, &st1, t + dt, meas1.as_ref())?;
         let qdd = (ev1.qd - ev.qd) / dt;
-        let (q_out, qd_out, qdd_out) = align_desired(&st.q_d, &ev.qd, &qdd);
+        let (q_out, qd_out, qdd_out, x_out, xd_out, xdd_out) = match self.params.coords {
+            Coords::Paper => {
+                let (q, qd) = (&st.j, &ev.qd);
+                let jx = paper_jacobian(q);
+                let (q_out, qd_out, qdd_out) = align_desired(q, qd, &qdd);
+                let x = bending_from_paper(q);
+                let xdd = jx * qdd + paper_accel_bias(q, qd);
+                (q_out, qd_out, qdd_out, x, jx * qd, xdd)
+            }
+            Coords::Bending => {
+                let (x, xd, xdd) = (&st.j, &ev.qd, &qdd);
+                let (q, qd) = paper_from_bending(x, xd, &st.phi);
+                let qdd_q = paper_accel_from_bending(x, xd, xdd, &qd);
+                (q, qd, qdd_q, *x, *xd, *xdd)
+            }
+        };
         let s = &ev.sample;
         let sigma = Vector3::new(ev.e[3], ev.e[4], ev.e[5]);
         Ok(PlannerOutput {
             q_d: q_out,
             qd_d: qd_out,
             qdd_d: qdd_out,
+            x_d: x_out,
+            xd_d: xd_out,
+            xdd_d: xdd_out,
             e_pose: ev.e,
             ee_d: Pose::new(s.p, positive_w(&s.q)),
             ee_d_twist: Vector6::new(s.v.x, s.v.y, s.v.z, s.w.x, s.w.y, s.w.z),
@@ -799,7 +920,7 @@ impl Planner {
             } else {
                 self.eval(&traj, &st, ti, None)?
             };
-            st = Self::euler(&st, &ev, dt);
+            st = self.euler(&st, &ev, dt);
         }
         self.state = Some((st, inputs, traj));
         Ok(())
@@ -813,7 +934,7 @@ impl Planner {
         out[..STATE_LEN].fill(0.0);
         if let Some((st, ti, _)) = &self.state {
             out[0] = 1.0;
-            out[1..7].copy_from_slice(st.q_d.as_slice());
+            out[1..7].copy_from_slice(st.j.as_slice());
             out[7..10].copy_from_slice(st.r0.as_slice());
             out[10..14].copy_from_slice(&to_wxyz(st.quat0.quaternion()));
             out[14..17].copy_from_slice(ti.p0.as_slice());
@@ -823,6 +944,8 @@ impl Planner {
             out[28] = ti.t0;
             out[29] = ti.duration;
             out[30] = ti.accel_frac;
+            out[31] = self.params.coords as i32 as f64;
+            out[32..35].copy_from_slice(&st.phi);
         }
         Ok(())
     }
@@ -849,11 +972,12 @@ impl Planner {
         let v3 = |k: usize| Vector3::new(s[k], s[k + 1], s[k + 2]);
         let qt = |k: usize| Quaternion::new(s[k], s[k + 1], s[k + 2], s[k + 3]);
         let q0 = qt(10);
-        if (q0.norm() - 1.0).abs() > 1e-6 {
+        if (q0.norm() - 1.0).abs() > 1e-6 || s[31] != self.params.coords as i32 as f64 {
             return Err(PlannerError::BadState);
         }
         let st = PlanState {
-            q_d: Vector6::from_column_slice(&s[1..7]),
+            j: Vector6::from_column_slice(&s[1..7]),
+            phi: [s[32], s[33], s[34]],
             r0: v3(7),
             quat0: UnitQuaternion::new_unchecked(q0),
         };

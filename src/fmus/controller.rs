@@ -678,6 +678,8 @@ impl Controller {
             eps: get(v.plan_eps),
             h_max: get(v.plan_h_max),
             q_start: vals.vec::<6>(v.plan_q_start),
+            // not an FMU parameter yet (phase 1 of plan.coords)
+            coords: Default::default(),
             report_sigma_min: false,
         };
         let qg = vals.vec::<4>(v.quat_goal);
