@@ -106,13 +106,46 @@
 //! more than `theta_hi = 0.03 rad`) this is exactly `u = B_q + A_q v_q`.
 //! The reported `s` is blended the same way.
 //!
+//! # Tracking in bending coordinates (`coords`, [`Coords::Bending`])
+//!
+//! The same law acts elementwise on the bending coordinates of every
+//! segment, bent or not (every `w_i = 0` above, but with the desired state
+//! given in `x`: [`Tracker::evaluate_x`], or mapped from `q_d` by
+//! [`Tracker::evaluate`]):
+//!
+//! ```text
+//! x = x(q),  e = x - x_d,  de = J_x qdot - xd_d,  v = xdd_d - terms(e, de) - k sat(s/phi)
+//! f_x = A_x v + B_x                      (a force conjugate to x)
+//! u   = J_x^T f_x,  J_x = dx/dq           (exact: u_theta = c f_a + s f_b, u_phi = theta (-s f_a + c f_b))
+//! ```
+//!
+//! (`c, s = cos phi, sin phi`, `phi` the measured one.) `u` is what the
+//! plant takes (`tau`, conjugate to `q`); the plant maps it back with
+//! [`crate::model::coords::force_to_bending`]:
+//! `f_applied = u_theta (c, s) + u_phi theta/(theta^2 + theta_reg^2) (-s, c)`,
+//! i.e. the radial part `f_r = c f_a + s f_b` of `f_x` exactly and its
+//! tangential part `f_t = -s f_a + c f_b` times
+//! `g(theta) = theta^2/(theta^2 + theta_reg^2)`, times the `phi_comp` factor
+//! `(theta_c^2 + theta_reg^2)/theta_c^2`: exact for `theta >= 10 theta_reg`
+//! (1e-2 rad at the default `theta_reg` = 1e-3), `0.505 f_t` at
+//! `theta = theta_reg`, nothing at `theta = 0` (`u_phi = theta f_t = 0`
+//! there: a force across the bending plane of a straight segment cannot pass
+//! through `tau` in `(phi, theta)`). Measured in closed loop by
+//! `cargo run --release --example bending_tracker`.
+//!
+//! With `zoh_comp` the rates are the means over the previous step,
+//! `de = (x_k - x_{k-1})/h - (xd_d - (h/2) xdd_d)`, and the predicted
+//! mid-step spring force `K (h/2) xdot_bar` is added to `f_x` (the spring
+//! force conjugate to `x` is `K x`, every entry). The reported `e`, `de`,
+//! `s` are then in `x`.
+//!
 //! The evaluation allocates nothing (the model's preallocated [`Data`]).
 
 use super::laws::registry::{
     build_tracking, Gains, TrackLaw, TrackingLaw, DEFAULT_TRACKING, TRACKING_LAWS,
 };
 use super::laws::sat;
-use super::SetupError;
+use super::{Coords, SetupError};
 use crate::model::coords::{align_desired, bending_from_paper, paper_accel_bias, paper_jacobian};
 use crate::model::simulation::Simulation;
 use crate::model::{
@@ -156,6 +189,9 @@ pub struct TrackerParams {
     /// Above this bending angle (rad, default 0.03) a segment is tracked by the
     /// paper's `(phi, theta)` law; blended in between.
     pub theta_hi: f64,
+    /// `ctrl.coords` (default [`Coords::Paper`]): the coordinates the law
+    /// acts in (module doc, "Tracking in bending coordinates").
+    pub coords: Coords,
 }
 
 impl Default for TrackerParams {
@@ -172,6 +208,7 @@ impl Default for TrackerParams {
             phi_comp: true,
             theta_lo: 0.01,
             theta_hi: 0.03,
+            coords: Coords::Paper,
         }
     }
 }
@@ -238,9 +275,10 @@ pub struct TrackerOutput {
     pub u: Vector6<f64>,
     /// Sliding variable (rad/s).
     pub s: Vector6<f64>,
-    /// Joint error `q - q_d` (rad, `phi` wrapped, module doc).
+    /// Joint error `q - q_d` (rad, `phi` wrapped, module doc); under
+    /// [`Coords::Bending`] `x - x_d`.
     pub e: Vector6<f64>,
-    /// Joint-rate error (rad/s).
+    /// Joint-rate error (rad/s), of `x` under [`Coords::Bending`].
     pub de: Vector6<f64>,
     /// Model feed-forward `B_q + A_q qdd_d` (N m).
     pub u_ff: Vector6<f64>,
@@ -391,6 +429,18 @@ impl Tracker {
         qdd_d: &Vector6<f64>,
         prev: &Previous,
     ) -> Result<TrackerOutput, TrackerError> {
+        if self.params.coords == Coords::Bending {
+            let jxd = paper_jacobian(q_d);
+            return self.evaluate_x(
+                q,
+                qd,
+                base,
+                &bending_from_paper(q_d),
+                &(jxd * qd_d),
+                &(jxd * qdd_d + paper_accel_bias(q_d, qd_d)),
+                prev,
+            );
+        }
         let (q_d, qd_d, qdd_d) = align_desired(q_d, qd_d, qdd_d);
         let mut e = q - q_d;
         for i in 0..3 {
@@ -468,6 +518,80 @@ impl Tracker {
                 u[2 * i + 1] += self.model.stiffness * 0.5 * h * qd_law[2 * i + 1];
             }
             if p.phi_comp {
+                let tc = q[2 * i + 1].abs().max(10.0 * p.theta_reg);
+                if tc > 0.0 {
+                    u[2 * i] *= (tc * tc + p.theta_reg * p.theta_reg) / (tc * tc);
+                }
+            }
+        }
+        if p.u_max > 0.0 {
+            u = u.map(|v| v.clamp(-p.u_max, p.u_max));
+        }
+        if u.iter().any(|v| !v.is_finite()) {
+            return Err(TrackerError::NonFinite);
+        }
+        Ok(TrackerOutput {
+            u,
+            s,
+            e,
+            de,
+            u_ff,
+            feedback,
+        })
+    }
+}
+
+impl Tracker {
+    /// The law in bending coordinates (module doc, "Tracking in bending
+    /// coordinates"), whatever [`TrackerParams::coords`]: the desired state
+    /// `(x_d, xd_d, xdd_d)` in `x`, the measured one in `q`. The command `u`
+    /// is conjugate to `q` as the plant takes it.
+    #[allow(clippy::too_many_arguments)]
+    pub fn evaluate_x(
+        &mut self,
+        q: &Vector6<f64>,
+        qd: &Vector6<f64>,
+        base: &BaseState,
+        x_d: &Vector6<f64>,
+        xd_d: &Vector6<f64>,
+        xdd_d: &Vector6<f64>,
+        prev: &Previous,
+    ) -> Result<TrackerOutput, TrackerError> {
+        let x = bending_from_paper(q);
+        let e = x - x_d;
+        let h = prev.h;
+        let zoh = self.params.zoh_comp && h > 0.0;
+        let q_prev = prev.q.filter(|qp| zoh && qp != q);
+        let (xd_law, xd_d_law) = match &q_prev {
+            Some(qp) => ((x - bending_from_paper(qp)) / h, xd_d - xdd_d * (0.5 * h)),
+            None => (paper_jacobian(q) * qd, *xd_d),
+        };
+        let de = xd_law - xd_d_law;
+        let Some(law) = self.law.as_deref() else {
+            return Ok(TrackerOutput {
+                u: Vector6::zeros(),
+                s: Vector6::zeros(),
+                e,
+                de,
+                u_ff: Vector6::zeros(),
+                feedback: Vector6::zeros(),
+            });
+        };
+        let (ax, bx, jx, _) = bending_model(&self.model, &mut self.data, q, qd, base)?;
+        let p = &self.params;
+        let (s, terms) = law.terms(&e, &de);
+        let v = xdd_d - terms - sat(&s, p.phi) * p.k;
+        let jt = jx.transpose();
+        let f_ff = ax * xdd_d + bx;
+        let mut f = ax * v + bx;
+        let u_ff = jt * f_ff;
+        let feedback = jt * (f - f_ff);
+        if zoh {
+            f += xd_law * (self.model.stiffness * 0.5 * h);
+        }
+        let mut u = jt * f;
+        if p.phi_comp {
+            for i in 0..3 {
                 let tc = q[2 * i + 1].abs().max(10.0 * p.theta_reg);
                 if tc > 0.0 {
                     u[2 * i] *= (tc * tc + p.theta_reg * p.theta_reg) / (tc * tc);

@@ -253,3 +253,136 @@ pub fn closed_loop(
     }
     run
 }
+
+// ---------------------------------------------------------------------------
+// The combined scenario (Section 7.3) at library level: planner with
+// measured pose feedback and tracker, Gauss-Seidel at 1 ms.
+
+use spacerobot::control::Coords;
+use spacerobot::model::coords::force_to_bending;
+use spacerobot::model::so3;
+
+/// Every sample of a combined run.
+pub struct CombinedRun {
+    pub out: Vec<PlannerOutput>,
+    /// `max_i |x(q) - x_d|_i` (rad), measured against the planner's `x_d`.
+    pub e_x: Vec<f64>,
+    /// `max_i |q - q_d|_i` (rad, phi wrapped; the paper's joint error).
+    pub e_q: Vec<f64>,
+    /// `max_i |feedback|_i` (N m).
+    pub feedback: Vec<f64>,
+    /// Measured `theta3` (rad).
+    pub theta3: Vec<f64>,
+    /// How much of the force the tracker means the plant misses: per
+    /// segment `|f_applied - f_meant| / |f_meant|`, the largest. `f_meant`:
+    /// the command without its `phi_comp` factor mapped with the exact
+    /// `1/theta` (the `J_x^-T` of `u = J_x^T f_x`, so `f_x` itself under
+    /// `ctrl.coords = bending`); `f_applied`: the command as the plant maps
+    /// it (`theta_reg`).
+    pub force_err: Vec<f64>,
+    /// The same, absolute: `max |f_applied - f_meant|` (N m).
+    pub force_miss: Vec<f64>,
+}
+
+/// The measured end-effector pose of a plant.
+pub fn ee_pose(plant: &mut Simulation) -> Pose {
+    let (_, data) = plant.evaluate();
+    let ee = data.frames[3];
+    Pose::new(ee.p, so3::quat_from_rotation_matrix(&ee.r))
+}
+
+/// Section 7.3's loop: the plant at rest at `q = 0.8` (its default start),
+/// explicit Euler at the 1 ms step (the paper's scheme, `zoh_comp = false`),
+/// the explicit-time planner with measured pose feedback (coordinates
+/// `plan`) and tracker (coordinates `ctrl`), every other parameter default,
+/// to `t_end`.
+pub fn combined(plan: Coords, ctrl: Coords, t_end: f64) -> CombinedRun {
+    let pp = PlannerParams {
+        coords: plan,
+        report_sigma_min: true,
+        ..PlannerParams::default()
+    };
+    let tp = TrackerParams {
+        coords: ctrl,
+        zoh_comp: false,
+        ..TrackerParams::default()
+    };
+    let theta_reg = tp.theta_reg;
+    let mut pl = Planner::new(pp, Params::default()).unwrap();
+    let mut tr = Tracker::new(tp, Params::default()).unwrap();
+    let mut sim = plant(&Vector6::repeat(0.8), Solver::Euler, H, theta_reg);
+    let m0 = measure(&sim);
+    pl.init(
+        &Pose::new(m0.base.r, m0.base.q),
+        &m0.q,
+        &TaskParams::default(),
+    )
+    .unwrap();
+    let n = (t_end / H).round() as usize;
+    let mut run = CombinedRun {
+        out: Vec::with_capacity(n + 1),
+        e_x: Vec::with_capacity(n + 1),
+        e_q: Vec::with_capacity(n + 1),
+        feedback: Vec::with_capacity(n + 1),
+        theta3: Vec::with_capacity(n + 1),
+        force_err: Vec::with_capacity(n + 1),
+        force_miss: Vec::with_capacity(n + 1),
+    };
+    let mut prev = Previous::first(H);
+    for k in 0..=n {
+        let t = k as f64 * H;
+        let m = measure(&sim);
+        let ee = ee_pose(&mut sim);
+        let po = pl.outputs_at(t, &ee).expect("planner output");
+        let o = match ctrl {
+            Coords::Paper => tr.evaluate(&m.q, &m.qd, &m.base, &po.q_d, &po.qd_d, &po.qdd_d, &prev),
+            Coords::Bending => {
+                tr.evaluate_x(&m.q, &m.qd, &m.base, &po.x_d, &po.xd_d, &po.xdd_d, &prev)
+            }
+        }
+        .expect("tracker");
+        prev = Previous::after(m.q, H);
+        let x = bending_from_paper(&m.q);
+        run.e_x.push((x - po.x_d).amax());
+        let (q_d, _, _) = spacerobot::model::coords::align_desired(&po.q_d, &po.qd_d, &po.qdd_d);
+        let mut eq = m.q - q_d;
+        for i in 0..3 {
+            eq[2 * i] = (eq[2 * i] + std::f64::consts::PI).rem_euclid(2.0 * std::f64::consts::PI)
+                - std::f64::consts::PI;
+        }
+        run.e_q.push(eq.amax());
+        run.feedback.push(o.feedback.amax());
+        run.theta3.push(m.q[5]);
+        // what the plant applies against what the tracker meant (the
+        // command's phi entries without the phi_comp factor are theta f_t)
+        let phi = sim.phi_last();
+        let applied = force_to_bending(&x, &o.u, &phi, theta_reg);
+        let mut u_raw = o.u;
+        for i in 0..3 {
+            let tc = m.q[2 * i + 1].abs().max(10.0 * theta_reg);
+            u_raw[2 * i] /= (tc * tc + theta_reg * theta_reg) / (tc * tc);
+        }
+        let meant = force_to_bending(&x, &u_raw, &phi, 0.0);
+        let mut worst: f64 = 0.0;
+        let mut miss: f64 = 0.0;
+        for i in 0..3 {
+            let d = ((applied[2 * i] - meant[2 * i]).powi(2)
+                + (applied[2 * i + 1] - meant[2 * i + 1]).powi(2))
+            .sqrt();
+            let r = (meant[2 * i].powi(2) + meant[2 * i + 1].powi(2)).sqrt();
+            miss = miss.max(d);
+            if r > 0.0 {
+                worst = worst.max(d / r);
+            }
+        }
+        run.force_err.push(worst);
+        run.force_miss.push(miss);
+        run.out.push(po);
+        if k < n {
+            sim.step(t, H, &o.u, &Vector6::zeros(), &Disturbance::NONE)
+                .expect("plant step");
+            pl.advance(t, H, &ee).expect("planner step");
+        }
+    }
+    run
+}
