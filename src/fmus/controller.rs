@@ -16,6 +16,7 @@ use crate::control::planner::{
 };
 use crate::control::predictor::{Measured, Predictor};
 use crate::control::tracker::{BaseState, Previous, Tracker, TrackerOutput, TrackerParams};
+use crate::control::Coords;
 use crate::fmi::fields::{FieldError, FieldWriter, Fields};
 use crate::fmi::{FmuModel, ModelError, ModelLog, ModelResult};
 use crate::fmtnum::{Num, Nums};
@@ -27,7 +28,8 @@ use nalgebra::{Quaternion, UnitQuaternion, Vector3, Vector6};
 pub const MODEL_IDENTIFIER: &str = "ExplicitTimeController";
 
 /// Version of the controller's FMU-state fields (raise it when a field changes meaning).
-const STATE_VERSION: u32 = 1;
+/// 2: the planner's state (`run.planner`) has 35 numbers (`plan.coords`).
+const STATE_VERSION: u32 = 2;
 
 declare_vrs! {
     /// Value references of the controller's variables (first element of each vector).
@@ -89,6 +91,10 @@ declare_vrs! {
         check_params = t.bool_param("ctrl.check_params", true, "Check the parameter contract at every step (fmi2DoStep, fmi3DoStep): a connected contract.* input (non-zero) that differs from this controller's own fingerprint, or a plant integrating with explicit Euler under ctrl.zoh_comp = true, is an error; false for deliberate model-error studies");
         delay = t.enum_param("ctrl.delay", &delay_type(), "auto", "Measurement one sample late (a Jacobi-order master reads tau before it sets the measured inputs): off takes the inputs as they are; on always predicts the state at the sample instant from the last sample, the robot model and the torque held since; auto predicts when tau is read and no measured input was set since the last step");
         model_start = t.enum_param("plan.model_start", &model_start_type(), "q_start", "Where the planner's own model starts with plan.feedback = 0: q_start at plan.q_start (the expected state the task starts from: no planning error, Section 7.2), measured at the angles of the first sample (a start away from plan.q_start is an initial pose error, Section 7.1); with plan.feedback = 1 always measured");
+        plan_coords = t.enum_param("plan.coords", &coords_type(), "paper", "Coordinates the planner integrates the joint path in: paper q = [phi1, theta1, ...] (the paper's; phi is singular where a segment is straight) or bending x = [a1, b1, ...], (a, b) = theta (cos phi, sin phi) (smooth through straight; needs ctrl.coords = bending)");
+        ctrl_coords = t.enum_param("ctrl.coords", &coords_type(), "paper", "Coordinates the tracking law acts in: paper (on q - q_d, the paper's; bending coordinates blended in near straight) or bending (on x - x_d with the same gains and bounds; the force conjugate to x sent as tau = (dx/dq)^T f_x)");
+        x_d = t.real_outputs("x_d", U("rad"), 6, "Planned bending coordinates [a1, b1, ..., b3], (a, b) = theta (cos phi, sin phi)");
+        xd_d = t.real_outputs("xd_d", U("rad/s"), 6, "Planned bending-coordinate rates");
     }
 }
 
@@ -147,6 +153,32 @@ impl ModelStart {
             .into_iter()
             .find(|m| *m as i32 == v)
     }
+}
+
+/// The Enumeration type of `plan.coords` and `ctrl.coords` (values of [`Coords`]).
+fn coords_type() -> EnumerationType {
+    enumeration(
+        "Coords",
+        "Joint coordinates",
+        &[
+            (
+                "paper",
+                Coords::Paper as i32,
+                "the paper's q = [phi1, theta1, ..., phi3, theta3]",
+            ),
+            (
+                "bending",
+                Coords::Bending as i32,
+                "bending coordinates x = [a1, b1, ..., a3, b3], (a, b) = theta (cos phi, sin phi)",
+            ),
+        ],
+    )
+}
+
+fn coords_from_value(v: i32) -> Option<Coords> {
+    [Coords::Paper, Coords::Bending]
+        .into_iter()
+        .find(|c| *c as i32 == v)
 }
 
 /// The Enumeration type of a method parameter: an item per law of `table`,
@@ -248,6 +280,8 @@ fn build() -> (ModelDescription, ControllerVrs, Ranges) {
         s,
         err_pos,
         err_att,
+        x_d,
+        xd_d,
         ..
     } = vrs;
     let all_inputs: Vec<u32> = (q..ee_quat + 4).collect();
@@ -259,6 +293,7 @@ fn build() -> (ModelDescription, ControllerVrs, Ranges) {
             if (tau..tau + 6).contains(&vr) {
                 all_inputs.clone()
             } else if (qd_d..qdd_d + 6).contains(&vr)
+                || (x_d..xd_d + 6).contains(&vr)
                 || (e_pose..e_pose + 6).contains(&vr)
                 || vr == err_pos
                 || vr == err_att
@@ -561,17 +596,22 @@ impl Running {
             .planner
             .outputs_at(t, &m.ee)
             .map_err(|e| ModelError::error(format!("planner at t = {} s: {e}", Num(t))))?;
-        let to = self
-            .tracker
-            .evaluate(
+        let to = match self.tracker.params().coords {
+            Coords::Paper => self.tracker.evaluate(
                 &m.q, &m.qd, &m.base, &po.q_d, &po.qd_d, &po.qdd_d, &self.prev,
-            )
-            .map_err(|e| ModelError::error(format!("tracker at t = {} s: {e}", Num(t))))?;
+            ),
+            Coords::Bending => self.tracker.evaluate_x(
+                &m.q, &m.qd, &m.base, &po.x_d, &po.xd_d, &po.xdd_d, &self.prev,
+            ),
+        }
+        .map_err(|e| ModelError::error(format!("tracker at t = {} s: {e}", Num(t))))?;
         let finite = po
             .q_d
             .iter()
             .chain(po.qd_d.iter())
             .chain(po.qdd_d.iter())
+            .chain(po.x_d.iter())
+            .chain(po.xd_d.iter())
             .chain(po.e_pose.iter())
             .chain(to.s.iter())
             .chain(to.u.iter())
@@ -665,6 +705,10 @@ impl Controller {
         let (robot, theta_reg) = robot_params::params(vals, &v.robot)?;
         // single values are within their declared ranges (checked at fmi2Set*)
         let get = |vr: u32| vals.get(vr);
+        let coords = |vr: u32, name: &str| {
+            let c = vals.int(vr);
+            item(coords_from_value(c), name, c)
+        };
         let method = vals.int(v.plan_method);
         let plan = PlannerParams {
             method: item(
@@ -678,8 +722,7 @@ impl Controller {
             eps: get(v.plan_eps),
             h_max: get(v.plan_h_max),
             q_start: vals.vec::<6>(v.plan_q_start),
-            // not an FMU parameter yet (phase 1 of plan.coords)
-            coords: Default::default(),
+            coords: coords(v.plan_coords, "plan.coords")?,
             report_sigma_min: false,
         };
         let qg = vals.vec::<4>(v.quat_goal);
@@ -715,8 +758,16 @@ impl Controller {
             delta: get(v.ctrl_delta),
             u_max: get(v.ctrl_u_max),
             theta_reg,
+            coords: coords(v.ctrl_coords, "ctrl.coords")?,
             ..TrackerParams::default()
         };
+        if plan.coords == Coords::Bending && ctrl.coords == Coords::Paper {
+            return Err(ModelError::error(
+                "parameters plan.coords = bending and ctrl.coords = paper do not go together: the paper's tracker \
+                 takes the path as q_d, whose phi rates are singular where a planned segment is straight (phi held, \
+                 its rate lost); set ctrl.coords = bending (or plan.coords = paper)",
+            ));
+        }
         Ok((robot, plan, task, ctrl))
     }
 
@@ -913,6 +964,8 @@ impl Controller {
         vals.set_slice(v.q_d, po.q_d.as_slice());
         vals.set_slice(v.qd_d, po.qd_d.as_slice());
         vals.set_slice(v.qdd_d, po.qdd_d.as_slice());
+        vals.set_slice(v.x_d, po.x_d.as_slice());
+        vals.set_slice(v.xd_d, po.xd_d.as_slice());
         vals.set_slice(v.ee_d_r, po.ee_d.p.as_slice());
         vals.set_slice(v.ee_d_quat, &so3::quat_wxyz_positive(&po.ee_d.q));
         vals.set_slice(v.e_pose, po.e_pose.as_slice());

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="ExplicitTimeController" instantiationToken="{969ddade-ece3-f651-6869-80762201d6e0}" description="Explicit-time pose-feedback trajectory planner with dynamic-damping DLS and explicit-time terminal sliding-mode tracking controller (plus finite-time, predefined-time, proportional and conventional comparison laws) for the continuum free-floating space robot; Tang et al., Appl. Sci. 2025, 15, 2730" author="spacerobot developers" version="0.1.0" generationTool="fmu-build 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="ExplicitTimeController" instantiationToken="{9ac9d73a-4bf7-2f71-7479-c93e82b33e8e}" description="Explicit-time pose-feedback trajectory planner with dynamic-damping DLS and explicit-time terminal sliding-mode tracking controller (plus finite-time, predefined-time, proportional and conventional comparison laws) for the continuum free-floating space robot; Tang et al., Appl. Sci. 2025, 15, 2730" author="spacerobot developers" version="0.1.0" generationTool="fmu-build 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="ExplicitTimeController" canGetAndSetFMUState="true" canSerializeFMUState="true" providesPerElementDependencies="true" canHandleVariableCommunicationStepSize="true" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -69,6 +69,10 @@
       <Item name="q_start" value="1" description="at plan.q_start"/>
       <Item name="measured" value="2" description="at the angles measured at the first sample"/>
     </EnumerationType>
+    <EnumerationType name="Coords" description="Joint coordinates">
+      <Item name="paper" value="1" description="the paper&apos;s q = [phi1, theta1, ..., phi3, theta3]"/>
+      <Item name="bending" value="2" description="bending coordinates x = [a1, b1, ..., a3, b3], (a, b) = theta (cos phi, sin phi)"/>
+    </EnumerationType>
   </TypeDefinitions>
   <LogCategories>
     <Category name="logStatusError" description="Messages of calls that return an error status, fmi2Error or fmi3Error (always logged)"/>
@@ -78,7 +82,7 @@
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="15" stepSize="0.001"/>
   <ModelVariables>
-    <Float64 name="time" valueReference="151" description="Simulation time" causality="independent" variability="continuous"/>
+    <Float64 name="time" valueReference="165" description="Simulation time" causality="independent" variability="continuous"/>
     <Float64 name="q" valueReference="0" description="Measured joint angles [phi1, theta1, ..., theta3]" causality="input" variability="continuous" unit="rad" displayUnit="deg" start="0.8 0.8 0.8 0.8 0.8 0.8">
       <Dimension start="6"/>
     </Float64>
@@ -199,6 +203,14 @@
     <Boolean name="ctrl.check_params" valueReference="148" description="Check the parameter contract at every step (fmi2DoStep, fmi3DoStep): a connected contract.* input (non-zero) that differs from this controller&apos;s own fingerprint, or a plant integrating with explicit Euler under ctrl.zoh_comp = true, is an error; false for deliberate model-error studies" causality="parameter" variability="fixed" initial="exact" start="true"/>
     <Enumeration name="ctrl.delay" valueReference="149" description="Measurement one sample late (a Jacobi-order master reads tau before it sets the measured inputs): off takes the inputs as they are; on always predicts the state at the sample instant from the last sample, the robot model and the torque held since; auto predicts when tau is read and no measured input was set since the last step" causality="parameter" variability="fixed" declaredType="Delay" initial="exact" min="1" max="3" start="3"/>
     <Enumeration name="plan.model_start" valueReference="150" description="Where the planner&apos;s own model starts with plan.feedback = 0: q_start at plan.q_start (the expected state the task starts from: no planning error, Section 7.2), measured at the angles of the first sample (a start away from plan.q_start is an initial pose error, Section 7.1); with plan.feedback = 1 always measured" causality="parameter" variability="fixed" declaredType="ModelStart" initial="exact" min="1" max="2" start="1"/>
+    <Enumeration name="plan.coords" valueReference="151" description="Coordinates the planner integrates the joint path in: paper q = [phi1, theta1, ...] (the paper&apos;s; phi is singular where a segment is straight) or bending x = [a1, b1, ...], (a, b) = theta (cos phi, sin phi) (smooth through straight; needs ctrl.coords = bending)" causality="parameter" variability="fixed" declaredType="Coords" initial="exact" min="1" max="2" start="1"/>
+    <Enumeration name="ctrl.coords" valueReference="152" description="Coordinates the tracking law acts in: paper (on q - q_d, the paper&apos;s; bending coordinates blended in near straight) or bending (on x - x_d with the same gains and bounds; the force conjugate to x sent as tau = (dx/dq)^T f_x)" causality="parameter" variability="fixed" declaredType="Coords" initial="exact" min="1" max="2" start="1"/>
+    <Float64 name="x_d" valueReference="153" description="Planned bending coordinates [a1, b1, ..., b3], (a, b) = theta (cos phi, sin phi)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg">
+      <Dimension start="6"/>
+    </Float64>
+    <Float64 name="xd_d" valueReference="159" description="Planned bending-coordinate rates" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s">
+      <Dimension start="6"/>
+    </Float64>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="32" dependencies="0 6 12 15 19 22 25 28"/>
@@ -211,15 +223,19 @@
     <Output valueReference="69" dependencies="0 6 12 15 25 28"/>
     <Output valueReference="75" dependencies="25 28"/>
     <Output valueReference="76" dependencies="25 28"/>
-    <InitialUnknown valueReference="32" dependencies="0 6 12 15 19 22 25 28 77 78 81 84 85 86 87 88 89 92 93 94 97 98 99 102 106 107 108 109 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 150"/>
-    <InitialUnknown valueReference="38" dependencies="0 12 15 25 28 77 78 81 84 85 86 87 88 89 92 93 94 97 99 102 106 107 108 109 115 116 117 118 119 120 121 122 123 124 125 126 150"/>
-    <InitialUnknown valueReference="44" dependencies="0 12 15 25 28 77 78 81 84 85 86 87 88 89 92 93 94 97 99 102 106 107 108 109 115 116 117 118 119 120 121 122 123 124 125 126 150"/>
-    <InitialUnknown valueReference="50" dependencies="0 12 15 25 28 77 78 81 84 85 86 87 88 89 92 93 94 97 99 102 106 107 108 109 115 116 117 118 119 120 121 122 123 124 125 126 150"/>
-    <InitialUnknown valueReference="56" dependencies="0 12 15 25 28 77 78 81 84 85 86 87 88 89 92 93 94 97 99 102 106 107 108 109 115 116 117 118 119 120 121 122 123 124 125 126 150"/>
-    <InitialUnknown valueReference="59" dependencies="0 12 15 25 28 77 78 81 84 85 86 87 88 89 92 93 94 97 99 102 106 107 108 109 115 116 117 118 119 120 121 122 123 124 125 126 150"/>
-    <InitialUnknown valueReference="63" dependencies="0 12 15 25 28 77 78 81 84 85 86 87 88 89 92 93 94 97 99 102 106 107 108 109 115 116 117 118 119 120 121 122 123 124 125 126 150"/>
-    <InitialUnknown valueReference="69" dependencies="0 6 12 15 19 22 25 28 77 78 81 84 85 86 87 88 89 92 93 94 97 98 99 102 106 107 108 109 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 150"/>
-    <InitialUnknown valueReference="75" dependencies="0 12 15 25 28 77 78 81 84 85 86 87 88 89 92 93 94 97 99 102 106 107 108 109 115 116 117 118 119 120 121 122 123 124 125 126 150"/>
-    <InitialUnknown valueReference="76" dependencies="0 12 15 25 28 77 78 81 84 85 86 87 88 89 92 93 94 97 99 102 106 107 108 109 115 116 117 118 119 120 121 122 123 124 125 126 150"/>
+    <Output valueReference="153" dependencies="25 28"/>
+    <Output valueReference="159" dependencies="25 28"/>
+    <InitialUnknown valueReference="32" dependencies="0 6 12 15 19 22 25 28 77 78 81 84 85 86 87 88 89 92 93 94 97 98 99 102 106 107 108 109 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 150 151 152"/>
+    <InitialUnknown valueReference="38" dependencies="0 12 15 25 28 77 78 81 84 85 86 87 88 89 92 93 94 97 99 102 106 107 108 109 115 116 117 118 119 120 121 122 123 124 125 126 150 151"/>
+    <InitialUnknown valueReference="44" dependencies="0 12 15 25 28 77 78 81 84 85 86 87 88 89 92 93 94 97 99 102 106 107 108 109 115 116 117 118 119 120 121 122 123 124 125 126 150 151"/>
+    <InitialUnknown valueReference="50" dependencies="0 12 15 25 28 77 78 81 84 85 86 87 88 89 92 93 94 97 99 102 106 107 108 109 115 116 117 118 119 120 121 122 123 124 125 126 150 151"/>
+    <InitialUnknown valueReference="56" dependencies="0 12 15 25 28 77 78 81 84 85 86 87 88 89 92 93 94 97 99 102 106 107 108 109 115 116 117 118 119 120 121 122 123 124 125 126 150 151"/>
+    <InitialUnknown valueReference="59" dependencies="0 12 15 25 28 77 78 81 84 85 86 87 88 89 92 93 94 97 99 102 106 107 108 109 115 116 117 118 119 120 121 122 123 124 125 126 150 151"/>
+    <InitialUnknown valueReference="63" dependencies="0 12 15 25 28 77 78 81 84 85 86 87 88 89 92 93 94 97 99 102 106 107 108 109 115 116 117 118 119 120 121 122 123 124 125 126 150 151"/>
+    <InitialUnknown valueReference="69" dependencies="0 6 12 15 19 22 25 28 77 78 81 84 85 86 87 88 89 92 93 94 97 98 99 102 106 107 108 109 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 150 151 152"/>
+    <InitialUnknown valueReference="75" dependencies="0 12 15 25 28 77 78 81 84 85 86 87 88 89 92 93 94 97 99 102 106 107 108 109 115 116 117 118 119 120 121 122 123 124 125 126 150 151"/>
+    <InitialUnknown valueReference="76" dependencies="0 12 15 25 28 77 78 81 84 85 86 87 88 89 92 93 94 97 99 102 106 107 108 109 115 116 117 118 119 120 121 122 123 124 125 126 150 151"/>
+    <InitialUnknown valueReference="153" dependencies="0 12 15 25 28 77 78 81 84 85 86 87 88 89 92 93 94 97 99 102 106 107 108 109 115 116 117 118 119 120 121 122 123 124 125 126 150 151"/>
+    <InitialUnknown valueReference="159" dependencies="0 12 15 25 28 77 78 81 84 85 86 87 88 89 92 93 94 97 99 102 106 107 108 109 115 116 117 118 119 120 121 122 123 124 125 126 150 151"/>
   </ModelStructure>
 </fmiModelDescription>
