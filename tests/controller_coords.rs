@@ -1,6 +1,7 @@
 //! `plan.coords` and `ctrl.coords` of the controller FMU (model code below
 //! the C layer): the combinations refused at initialization, and the
-//! outputs `x_d`, `xd_d` against `q_d`, `qd_d`.
+//! outputs `x_d`, `xd_d` against `q_d`, `qd_d`; `tau_fb` (the feedback part
+//! of `tau`) and `plan.sigma_min`.
 
 use nalgebra::Vector6;
 use spacerobot::fmi::{FmuModel, ModelLog};
@@ -84,4 +85,62 @@ fn x_d_and_xd_d_follow_q_d() {
         }
         assert!(vec6(m.as_mut(), "xd_d").amax() > 0.0);
     }
+}
+
+fn real(m: &mut dyn FmuModel, name: &str) -> f64 {
+    m.get_real(
+        controller::description()
+            .variable_by_name(name)
+            .unwrap()
+            .value_reference,
+    )
+}
+
+#[test]
+fn tau_fb_is_the_feedback_part_and_sigma_min_the_damped_singular_value() {
+    // measured inputs held at q = 0.8 at rest (no plant, taken as they are:
+    // ctrl.delay = off). The robust term
+    // k sat(s/phi) is feedback only: the change of tau between ctrl.k = 45
+    // and ctrl.k = 0 is the change of tau_fb (the held-step correction off;
+    // the phi-force scaling at theta = 0.8 is 1 + 2e-6). The Table 2 start is
+    // near-singular: smallest singular value about 2.7e-3 < plan.eps = 0.01.
+    let h = 1e-3;
+    for (plan, ctrl) in [(1.0, 1.0), (2.0, 2.0), (1.0, 2.0)] {
+        let run = |k: f64, u_max: f64| {
+            let mut m = instance(plan, ctrl);
+            m.set_by_name("ctrl.k", k).unwrap();
+            m.set_by_name("ctrl.u_max", u_max).unwrap();
+            m.set_by_name("ctrl.zoh_comp", 0.0).unwrap();
+            // inputs as they are (no prediction from the held torque)
+            m.set_by_name("ctrl.delay", 1.0).unwrap();
+            m.exit_initialization_mode(&mut Log).unwrap();
+            for i in 0..50 {
+                m.do_step(i as f64 * h, h, &mut Log).unwrap();
+            }
+            let sigma = real(m.as_mut(), "plan.sigma_min");
+            (vec6(m.as_mut(), "tau"), vec6(m.as_mut(), "tau_fb"), sigma)
+        };
+        let (tau_a, fb_a, sigma) = run(45.0, 0.0);
+        let (tau_b, fb_b, _) = run(0.0, 0.0);
+        let d_fb = fb_a - fb_b;
+        assert!(d_fb.amax() > 1e-3, "{plan} {ctrl}: {d_fb}");
+        assert!(
+            ((tau_a - tau_b) - d_fb).amax() < 1e-5 * d_fb.amax(),
+            "{plan} {ctrl}: {} vs {d_fb}",
+            tau_a - tau_b
+        );
+        assert!(sigma > 1e-4 && sigma < 1e-2, "{plan} {ctrl}: {sigma}");
+        // ctrl.u_max clamps tau, not tau_fb
+        let u_max = 0.5 * fb_a.amax();
+        let (tau_c, fb_c, _) = run(45.0, u_max);
+        assert!(tau_c.amax() <= u_max, "{plan} {ctrl}: {tau_c}");
+        assert!(fb_c.amax() > u_max, "{plan} {ctrl}: {fb_c}");
+    }
+    // plan.eps below the start's smallest singular value: no SVD, eps reported
+    let mut m = instance(2.0, 2.0);
+    m.set_by_name("plan.eps", 1e-3).unwrap();
+    m.exit_initialization_mode(&mut Log).unwrap();
+    m.do_step(0.0, h, &mut Log).unwrap();
+    assert_eq!(real(m.as_mut(), "plan.sigma_min"), 1e-3);
+    assert!(vec6(m.as_mut(), "xdd_d").iter().all(|v| v.is_finite()));
 }

@@ -674,7 +674,7 @@ fn do_step_outputs_and_null_pointers() {
             .unwrap()
             .view
             .time_value_reference;
-        assert_eq!(time_vr, VR_FLAG + 1);
+        assert_eq!(time_vr, model_description::fmi3::TIME_VALUE_REFERENCE);
         let mut t = [0.0; 2];
         assert_eq!(
             fmi3GetFloat64(c, [time_vr, VR_Y].as_ptr(), 2, t.as_mut_ptr(), 2),
@@ -830,7 +830,7 @@ const VR_E: u32 = 20; // Enumeration input (items 1..3)
 const VR_B: u32 = 21; // Boolean input
 const VR_NA: u32 = 22; // Integer input
 const VR_C: u32 = 23; // Real calculated parameter c = 2k
-const VR_TIME: u32 = 24; // FMI 3.0 time
+const VR_TIME: u32 = model_description::fmi3::TIME_VALUE_REFERENCE; // FMI 3.0 time
 
 fn array_description() -> &'static ModelDescription {
     static D: OnceLock<ModelDescription> = OnceLock::new();
@@ -1202,7 +1202,7 @@ fn wrong_types_are_refused() {
             |i| i.set_float64(Some(&[VR_B]), Some(&[1.0])),
         ),
         (
-            "fmi3GetInt32: variable 'time' (vr 24) is of type Float64, not Int32",
+            "fmi3GetInt32: variable 'time' (vr 1000000) is of type Float64, not Int32",
             |i| i.get_int32(Some(&[VR_TIME]), Some(&mut [0])),
         ),
     ];
@@ -1284,7 +1284,7 @@ fn time_is_readable_and_not_settable() {
         &mut i,
         &logs,
         s,
-        "fmi3SetFloat64: variable 'time' (vr 24) is the independent variable and cannot be set; nothing was set",
+        "fmi3SetFloat64: variable 'time' (vr 1000000) is the independent variable and cannot be set; nothing was set",
     );
 }
 
@@ -1453,7 +1453,7 @@ fn variable_dependencies_per_element() {
         &mut i,
         &logs,
         s,
-        "fmi3GetNumberOfVariableDependencies: unknown value reference 24",
+        "fmi3GetNumberOfVariableDependencies: unknown value reference 1000000",
     );
     // wrong nDependencies, NULL arrays
     let (mut i, logs) = arrays(MachineState::StepComplete);

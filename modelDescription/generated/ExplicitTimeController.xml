@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ExplicitTimeController" guid="{59d95042-c342-223a-7ace-a9b3e56d1a9a}" description="Explicit-time pose-feedback trajectory planner with dynamic-damping DLS and explicit-time terminal sliding-mode tracking controller (plus finite-time, predefined-time, proportional and conventional comparison laws) for the continuum free-floating space robot; Tang et al., Appl. Sci. 2025, 15, 2730" author="spacerobot developers" version="0.1.0" generationTool="fmu-build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ExplicitTimeController" guid="{3c6044fa-a045-0b39-7574-58eeac79e20f}" description="Explicit-time pose-feedback trajectory planner with dynamic-damping DLS and explicit-time terminal sliding-mode tracking controller (plus finite-time, predefined-time, proportional and conventional comparison laws) for the continuum free-floating space robot; Tang et al., Appl. Sci. 2025, 15, 2730" author="spacerobot developers" version="0.1.0" generationTool="fmu-build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ExplicitTimeController" canHandleVariableCommunicationStepSize="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -587,6 +587,45 @@
     <ScalarVariable name="xd_d[6]" valueReference="164" description="Planned bending-coordinate rates" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
+    <ScalarVariable name="xdd_d[1]" valueReference="165" description="Planned bending-coordinate accelerations" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="xdd_d[2]" valueReference="166" description="Planned bending-coordinate accelerations" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="xdd_d[3]" valueReference="167" description="Planned bending-coordinate accelerations" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="xdd_d[4]" valueReference="168" description="Planned bending-coordinate accelerations" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="xdd_d[5]" valueReference="169" description="Planned bending-coordinate accelerations" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="xdd_d[6]" valueReference="170" description="Planned bending-coordinate accelerations" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_fb[1]" valueReference="171" description="Feedback part of tau: tau minus the model feed-forward B + A qdd_d (in the coordinates of ctrl.coords, mapped to q), before the held-step correction and ctrl.u_max" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_fb[2]" valueReference="172" description="Feedback part of tau: tau minus the model feed-forward B + A qdd_d (in the coordinates of ctrl.coords, mapped to q), before the held-step correction and ctrl.u_max" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_fb[3]" valueReference="173" description="Feedback part of tau: tau minus the model feed-forward B + A qdd_d (in the coordinates of ctrl.coords, mapped to q), before the held-step correction and ctrl.u_max" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_fb[4]" valueReference="174" description="Feedback part of tau: tau minus the model feed-forward B + A qdd_d (in the coordinates of ctrl.coords, mapped to q), before the held-step correction and ctrl.u_max" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_fb[5]" valueReference="175" description="Feedback part of tau: tau minus the model feed-forward B + A qdd_d (in the coordinates of ctrl.coords, mapped to q), before the held-step correction and ctrl.u_max" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_fb[6]" valueReference="176" description="Feedback part of tau: tau minus the model feed-forward B + A qdd_d (in the coordinates of ctrl.coords, mapped to q), before the held-step correction and ctrl.u_max" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="plan.sigma_min" valueReference="177" description="Smallest singular value of the planner&apos;s Jacobian where it is below plan.eps (the damping acts there); plan.eps where every singular value is at or above it (not computed there)" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -647,6 +686,19 @@
       <Unknown index="163" dependencies="26 27 28 29 30 31 32"/>
       <Unknown index="164" dependencies="26 27 28 29 30 31 32"/>
       <Unknown index="165" dependencies="26 27 28 29 30 31 32"/>
+      <Unknown index="166" dependencies="26 27 28 29 30 31 32"/>
+      <Unknown index="167" dependencies="26 27 28 29 30 31 32"/>
+      <Unknown index="168" dependencies="26 27 28 29 30 31 32"/>
+      <Unknown index="169" dependencies="26 27 28 29 30 31 32"/>
+      <Unknown index="170" dependencies="26 27 28 29 30 31 32"/>
+      <Unknown index="171" dependencies="26 27 28 29 30 31 32"/>
+      <Unknown index="172" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
+      <Unknown index="173" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
+      <Unknown index="174" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
+      <Unknown index="175" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
+      <Unknown index="176" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
+      <Unknown index="177" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
+      <Unknown index="178" dependencies="26 27 28 29 30 31 32"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="33" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 151 152 153"/>
@@ -706,6 +758,19 @@
       <Unknown index="163" dependencies="1 2 3 4 5 6 13 14 15 16 17 18 19 26 27 28 29 30 31 32 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 151 152"/>
       <Unknown index="164" dependencies="1 2 3 4 5 6 13 14 15 16 17 18 19 26 27 28 29 30 31 32 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 151 152"/>
       <Unknown index="165" dependencies="1 2 3 4 5 6 13 14 15 16 17 18 19 26 27 28 29 30 31 32 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 151 152"/>
+      <Unknown index="166" dependencies="1 2 3 4 5 6 13 14 15 16 17 18 19 26 27 28 29 30 31 32 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 151 152"/>
+      <Unknown index="167" dependencies="1 2 3 4 5 6 13 14 15 16 17 18 19 26 27 28 29 30 31 32 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 151 152"/>
+      <Unknown index="168" dependencies="1 2 3 4 5 6 13 14 15 16 17 18 19 26 27 28 29 30 31 32 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 151 152"/>
+      <Unknown index="169" dependencies="1 2 3 4 5 6 13 14 15 16 17 18 19 26 27 28 29 30 31 32 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 151 152"/>
+      <Unknown index="170" dependencies="1 2 3 4 5 6 13 14 15 16 17 18 19 26 27 28 29 30 31 32 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 151 152"/>
+      <Unknown index="171" dependencies="1 2 3 4 5 6 13 14 15 16 17 18 19 26 27 28 29 30 31 32 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 151 152"/>
+      <Unknown index="172" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 151 152 153"/>
+      <Unknown index="173" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 151 152 153"/>
+      <Unknown index="174" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 151 152 153"/>
+      <Unknown index="175" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 151 152 153"/>
+      <Unknown index="176" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 151 152 153"/>
+      <Unknown index="177" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 151 152 153"/>
+      <Unknown index="178" dependencies="1 2 3 4 5 6 13 14 15 16 17 18 19 26 27 28 29 30 31 32 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 151 152"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -16,8 +16,9 @@
 //! * Types: Real -> `Float64`, Integer -> `Int32`, Enumeration ->
 //!   `Enumeration` (an `fmi3Int64` at the C interface), Boolean -> `Boolean`.
 //! * FMI 3.0 requires one independent variable: `time` (`Float64`,
-//!   `causality="independent"`), with the value reference one above the
-//!   largest FMI 2.0 one ([`View3::time_value_reference`]).
+//!   `causality="independent"`), with the fixed value reference
+//!   [`TIME_VALUE_REFERENCE`]: variables added later do not move it. The
+//!   FMI 2.0 value references must stay below it.
 //!
 //! Value references that FMI 2.0 gives to elements 2..n of an array are not
 //! used by FMI 3.0.
@@ -25,6 +26,13 @@
 use std::fmt;
 
 use crate::{ModelDescription, ScalarVariable, VarType};
+
+/// The FMI 3.0 value reference of `time`, the same in every FMU of this
+/// project and never taken by a declared variable (the FMI 2.0 value
+/// references are below it; [`view`] refuses a description where one is not).
+/// Fixed, so that adding variables leaves every FMI 3.0 value reference as it
+/// was; it fits a signed 32-bit integer, as some importers store references.
+pub const TIME_VALUE_REFERENCE: u32 = 1_000_000;
 
 /// The FMI 3.0 type of a variable.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -96,7 +104,7 @@ impl Variable3 {
 #[derive(Clone, Debug, PartialEq)]
 pub struct View3 {
     pub variables: Vec<Variable3>,
-    /// Value reference of `time`.
+    /// Value reference of `time` ([`TIME_VALUE_REFERENCE`]).
     pub time_value_reference: u32,
     /// For every FMI 2.0 scalar (by position): the index in
     /// [`View3::variables`] of the FMI 3.0 variable it belongs to, and its
@@ -110,8 +118,8 @@ pub enum ViewError {
     /// `name[k]` does not follow `name[k-1]`, or differs from `name[1]` in
     /// more than its start value.
     BrokenArray { name: String, element: String },
-    /// The FMI 2.0 value references reach `u32::MAX`: no room for `time`.
-    NoRoomForTime,
+    /// A declared value reference is [`TIME_VALUE_REFERENCE`] or above it.
+    ReservedForTime { name: String, value_reference: u32 },
 }
 
 impl fmt::Display for ViewError {
@@ -121,9 +129,13 @@ impl fmt::Display for ViewError {
                 f,
                 "'{element}' cannot be an element of the FMI 3.0 array '{name}': the elements must be consecutive, numbered from 1, and differ only in their start values"
             ),
-            ViewError::NoRoomForTime => {
-                f.write_str("no value reference is left for the FMI 3.0 variable 'time'")
-            }
+            ViewError::ReservedForTime {
+                name,
+                value_reference,
+            } => write!(
+                f,
+                "'{name}' has the value reference {value_reference}: value references from {TIME_VALUE_REFERENCE} on are reserved (FMI 3.0 'time' is {TIME_VALUE_REFERENCE})"
+            ),
         }
     }
 }
@@ -215,15 +227,18 @@ pub fn view(md: &ModelDescription) -> Result<View3, ViewError> {
             }
         }
     }
-    let max_vr = vars.iter().map(|v| v.value_reference).max();
-    let time_value_reference = match max_vr {
-        None => 0,
-        Some(u32::MAX) => return Err(ViewError::NoRoomForTime),
-        Some(m) => m + 1,
-    };
+    if let Some(v) = vars
+        .iter()
+        .find(|v| v.value_reference >= TIME_VALUE_REFERENCE)
+    {
+        return Err(ViewError::ReservedForTime {
+            name: v.name.clone(),
+            value_reference: v.value_reference,
+        });
+    }
     Ok(View3 {
         variables,
-        time_value_reference,
+        time_value_reference: TIME_VALUE_REFERENCE,
         owner,
     })
 }
@@ -322,7 +337,7 @@ mod tests {
         assert_eq!(v.variables[0].value_reference, 0);
         assert!(v.variables[2].is_array && !v.variables[1].is_array);
         assert_eq!(v.owner, [(0, 1), (0, 2), (1, 0), (2, 1)]);
-        assert_eq!(v.time_value_reference, 8);
+        assert_eq!(v.time_value_reference, TIME_VALUE_REFERENCE);
     }
 
     #[test]
@@ -339,6 +354,13 @@ mod tests {
             ..Default::default()
         };
         assert!(view(&md).is_err());
+        let md = ModelDescription {
+            variables: vec![real("x", TIME_VALUE_REFERENCE, 0.0)],
+            ..Default::default()
+        };
+        let err = view(&md).unwrap_err();
+        assert!(matches!(err, ViewError::ReservedForTime { .. }));
+        assert!(err.to_string().contains("'x'"), "{err}");
         assert_eq!(split_index("a.b[12]"), Some(("a.b", 12)));
         assert_eq!(split_index("a[x]"), None);
     }

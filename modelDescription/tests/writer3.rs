@@ -198,16 +198,9 @@ fn check_round_trip(md: &ModelDescription) {
     assert_eq!(time.attr("variability"), Some("continuous"));
     assert_eq!(time.attr("description"), Some(TIME_DESCRIPTION));
     assert_eq!(time.attr("start"), None);
-    let max_vr = md
-        .variables
-        .iter()
-        .map(|v| v.value_reference)
-        .max()
-        .unwrap();
-    assert_eq!(
-        time.attr("valueReference"),
-        Some(&*(max_vr + 1).to_string())
-    );
+    // fixed, and above every declared value reference
+    assert_eq!(time.attr("valueReference"), Some("1000000"));
+    assert!(md.variables.iter().all(|v| v.value_reference < 1_000_000));
 
     let mut vrs = HashSet::new();
     let mut names = HashSet::new();
@@ -425,7 +418,7 @@ fn arrays_round_trip_with_exact_starts_and_dependencies() {
             ("Float64", "z", 0),
         ]
     );
-    assert_eq!(vars[0].attr("valueReference"), Some("53"));
+    assert_eq!(vars[0].attr("valueReference"), Some("1000000"));
     assert_eq!(vars[1].attr("valueReference"), Some("10"));
     let q: Vec<f64> = starts(&vars[1])
         .iter()

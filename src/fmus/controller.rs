@@ -95,6 +95,9 @@ declare_vrs! {
         ctrl_coords = t.enum_param("ctrl.coords", &coords_type(), "paper", "Coordinates the tracking law acts in: paper (on q - q_d, the paper's; bending coordinates blended in near straight) or bending (on x - x_d with the same gains and bounds; the force conjugate to x sent as tau = (dx/dq)^T f_x)");
         x_d = t.real_outputs("x_d", U("rad"), 6, "Planned bending coordinates [a1, b1, ..., b3], (a, b) = theta (cos phi, sin phi)");
         xd_d = t.real_outputs("xd_d", U("rad/s"), 6, "Planned bending-coordinate rates");
+        xdd_d = t.real_outputs("xdd_d", U("rad/s2"), 6, "Planned bending-coordinate accelerations");
+        tau_fb = t.real_outputs("tau_fb", U("N.m"), 6, "Feedback part of tau: tau minus the model feed-forward B + A qdd_d (in the coordinates of ctrl.coords, mapped to q), before the held-step correction and ctrl.u_max");
+        plan_sigma_min = t.real_output("plan.sigma_min", U(""), "Smallest singular value of the planner's Jacobian where it is below plan.eps (the damping acts there); plan.eps where every singular value is at or above it (not computed there)");
     }
 }
 
@@ -282,6 +285,9 @@ fn build() -> (ModelDescription, ControllerVrs, Ranges) {
         err_att,
         x_d,
         xd_d,
+        xdd_d,
+        tau_fb,
+        plan_sigma_min,
         ..
     } = vrs;
     let all_inputs: Vec<u32> = (q..ee_quat + 4).collect();
@@ -290,10 +296,11 @@ fn build() -> (ModelDescription, ControllerVrs, Ranges) {
     let initial = initial_dependencies(&t, &vrs);
     let model_structure = t.model_structure(
         |vr| {
-            if (tau..tau + 6).contains(&vr) {
+            if (tau..tau + 6).contains(&vr) || (tau_fb..tau_fb + 6).contains(&vr) {
                 all_inputs.clone()
             } else if (qd_d..qdd_d + 6).contains(&vr)
-                || (x_d..xd_d + 6).contains(&vr)
+                || (x_d..xdd_d + 6).contains(&vr)
+                || vr == plan_sigma_min
                 || (e_pose..e_pose + 6).contains(&vr)
                 || vr == err_pos
                 || vr == err_att
@@ -357,7 +364,10 @@ fn initial_dependencies(t: &Table, v: &ControllerVrs) -> impl Fn(u32) -> Vec<u32
     .concat();
     let v = *v;
     move |vr: u32| {
-        if (v.tau..v.tau + 6).contains(&vr) || (v.s..v.s + 6).contains(&vr) {
+        if [v.tau, v.s, v.tau_fb]
+            .iter()
+            .any(|&first| (first..first + 6).contains(&vr))
+        {
             tracker.clone()
         } else {
             planner.clone()
@@ -612,9 +622,11 @@ impl Running {
             .chain(po.qdd_d.iter())
             .chain(po.x_d.iter())
             .chain(po.xd_d.iter())
+            .chain(po.xdd_d.iter())
             .chain(po.e_pose.iter())
             .chain(to.s.iter())
             .chain(to.u.iter())
+            .chain(to.feedback.iter())
             .chain([po.err_pos, po.err_att].iter())
             .all(|x| x.is_finite());
         if !finite {
@@ -966,6 +978,10 @@ impl Controller {
         vals.set_slice(v.qdd_d, po.qdd_d.as_slice());
         vals.set_slice(v.x_d, po.x_d.as_slice());
         vals.set_slice(v.xd_d, po.xd_d.as_slice());
+        vals.set_slice(v.xdd_d, po.xdd_d.as_slice());
+        vals.set_slice(v.tau_fb, to.feedback.as_slice());
+        // NaN where the SVD was not taken (every singular value above eps)
+        vals.set(v.plan_sigma_min, po.sigma_min.min(run.planner.params().eps));
         vals.set_slice(v.ee_d_r, po.ee_d.p.as_slice());
         vals.set_slice(v.ee_d_quat, &so3::quat_wxyz_positive(&po.ee_d.q));
         vals.set_slice(v.e_pose, po.e_pose.as_slice());

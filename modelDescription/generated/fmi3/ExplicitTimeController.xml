@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="ExplicitTimeController" instantiationToken="{9ac9d73a-4bf7-2f71-7479-c93e82b33e8e}" description="Explicit-time pose-feedback trajectory planner with dynamic-damping DLS and explicit-time terminal sliding-mode tracking controller (plus finite-time, predefined-time, proportional and conventional comparison laws) for the continuum free-floating space robot; Tang et al., Appl. Sci. 2025, 15, 2730" author="spacerobot developers" version="0.1.0" generationTool="fmu-build 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="ExplicitTimeController" instantiationToken="{4f2e9ee4-f744-6aeb-783e-00832211a7c4}" description="Explicit-time pose-feedback trajectory planner with dynamic-damping DLS and explicit-time terminal sliding-mode tracking controller (plus finite-time, predefined-time, proportional and conventional comparison laws) for the continuum free-floating space robot; Tang et al., Appl. Sci. 2025, 15, 2730" author="spacerobot developers" version="0.1.0" generationTool="fmu-build 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="ExplicitTimeController" canGetAndSetFMUState="true" canSerializeFMUState="true" providesPerElementDependencies="true" canHandleVariableCommunicationStepSize="true" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -82,7 +82,7 @@
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="15" stepSize="0.001"/>
   <ModelVariables>
-    <Float64 name="time" valueReference="165" description="Simulation time" causality="independent" variability="continuous"/>
+    <Float64 name="time" valueReference="1000000" description="Simulation time" causality="independent" variability="continuous"/>
     <Float64 name="q" valueReference="0" description="Measured joint angles [phi1, theta1, ..., theta3]" causality="input" variability="continuous" unit="rad" displayUnit="deg" start="0.8 0.8 0.8 0.8 0.8 0.8">
       <Dimension start="6"/>
     </Float64>
@@ -211,6 +211,13 @@
     <Float64 name="xd_d" valueReference="159" description="Planned bending-coordinate rates" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s">
       <Dimension start="6"/>
     </Float64>
+    <Float64 name="xdd_d" valueReference="165" description="Planned bending-coordinate accelerations" causality="output" variability="continuous" initial="calculated" unit="rad/s2" displayUnit="deg/s2">
+      <Dimension start="6"/>
+    </Float64>
+    <Float64 name="tau_fb" valueReference="171" description="Feedback part of tau: tau minus the model feed-forward B + A qdd_d (in the coordinates of ctrl.coords, mapped to q), before the held-step correction and ctrl.u_max" causality="output" variability="continuous" initial="calculated" unit="N.m">
+      <Dimension start="6"/>
+    </Float64>
+    <Float64 name="plan.sigma_min" valueReference="177" description="Smallest singular value of the planner&apos;s Jacobian where it is below plan.eps (the damping acts there); plan.eps where every singular value is at or above it (not computed there)" causality="output" variability="continuous" initial="calculated"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="32" dependencies="0 6 12 15 19 22 25 28"/>
@@ -225,6 +232,9 @@
     <Output valueReference="76" dependencies="25 28"/>
     <Output valueReference="153" dependencies="25 28"/>
     <Output valueReference="159" dependencies="25 28"/>
+    <Output valueReference="165" dependencies="25 28"/>
+    <Output valueReference="171" dependencies="0 6 12 15 19 22 25 28"/>
+    <Output valueReference="177" dependencies="25 28"/>
     <InitialUnknown valueReference="32" dependencies="0 6 12 15 19 22 25 28 77 78 81 84 85 86 87 88 89 92 93 94 97 98 99 102 106 107 108 109 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 150 151 152"/>
     <InitialUnknown valueReference="38" dependencies="0 12 15 25 28 77 78 81 84 85 86 87 88 89 92 93 94 97 99 102 106 107 108 109 115 116 117 118 119 120 121 122 123 124 125 126 150 151"/>
     <InitialUnknown valueReference="44" dependencies="0 12 15 25 28 77 78 81 84 85 86 87 88 89 92 93 94 97 99 102 106 107 108 109 115 116 117 118 119 120 121 122 123 124 125 126 150 151"/>
@@ -237,5 +247,8 @@
     <InitialUnknown valueReference="76" dependencies="0 12 15 25 28 77 78 81 84 85 86 87 88 89 92 93 94 97 99 102 106 107 108 109 115 116 117 118 119 120 121 122 123 124 125 126 150 151"/>
     <InitialUnknown valueReference="153" dependencies="0 12 15 25 28 77 78 81 84 85 86 87 88 89 92 93 94 97 99 102 106 107 108 109 115 116 117 118 119 120 121 122 123 124 125 126 150 151"/>
     <InitialUnknown valueReference="159" dependencies="0 12 15 25 28 77 78 81 84 85 86 87 88 89 92 93 94 97 99 102 106 107 108 109 115 116 117 118 119 120 121 122 123 124 125 126 150 151"/>
+    <InitialUnknown valueReference="165" dependencies="0 12 15 25 28 77 78 81 84 85 86 87 88 89 92 93 94 97 99 102 106 107 108 109 115 116 117 118 119 120 121 122 123 124 125 126 150 151"/>
+    <InitialUnknown valueReference="171" dependencies="0 6 12 15 19 22 25 28 77 78 81 84 85 86 87 88 89 92 93 94 97 98 99 102 106 107 108 109 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 150 151 152"/>
+    <InitialUnknown valueReference="177" dependencies="0 12 15 25 28 77 78 81 84 85 86 87 88 89 92 93 94 97 99 102 106 107 108 109 115 116 117 118 119 120 121 122 123 124 125 126 150 151"/>
   </ModelStructure>
 </fmiModelDescription>
