@@ -284,7 +284,6 @@ fn build() -> (ModelDescription, ControllerVrs, Ranges) {
         err_pos,
         err_att,
         x_d,
-        xd_d,
         xdd_d,
         tau_fb,
         plan_sigma_min,

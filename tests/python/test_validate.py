@@ -143,7 +143,9 @@ def test_fmi3_variables_map_the_fmi2_scalars(fmu3_path):
 
     time = md3.modelVariables[0]
     assert (time.name, time.type, time.causality) == ("time", "Float64", "independent")
-    assert time.valueReference == max(v.valueReference for v in md2.modelVariables) + 1
+    # fixed (variables added later do not move it), above every declared one
+    assert time.valueReference == 1_000_000
+    assert all(v.valueReference < 1_000_000 for v in md2.modelVariables)
     assert v3["q"].shape == (6,) and v3["tau"].shape == (6,)
     if ident == "ContinuumSpaceRobot":
         assert v3["qd"].shape == (6,) and v3["base.quat"].shape == (4,)
