@@ -488,3 +488,78 @@ def combined_run(disturbance, t_end, record_every=1):
 
 def norm_rows(x):
     return np.sqrt((np.asarray(x) ** 2).sum(axis=1))
+
+
+# ---------------------------------------------------------------------------
+# Beyond the paper: planning and tracking in bending coordinates
+
+#: plan.coords / ctrl.coords items
+COORDS = {"paper": 1, "bending": 2}
+#: (plan.coords, ctrl.coords) pairs compared: the paper's, both bending, and
+#: the paper's planner under the bending tracker.
+COORD_PAIRS = [("paper", "paper"), ("bending", "bending"), ("paper", "bending")]
+#: Starts: the Table 2 start, the same with segment 3 straight (theta3 = 0),
+#: and the fully straight arm (q = 0, a singularity of the arm itself).
+STARTS = {
+    "Table 2": [0.8] * 6,
+    "Table 2, theta3 = 0": [0.8] * 5 + [0.0],
+    "straight, q = 0": [0.0] * 6,
+}
+#: Controller outputs the bending-coordinate runs record beyond the standard columns.
+COORD_EXTRA = vector_names("x_d", 6) + vector_names("xd_d", 6) + vector_names("xdd_d", 6) + vector_names(
+    "tau_fb", 6
+) + ["plan.sigma_min", "plan.eps"]
+
+
+def coords_run(plan, ctrl, start="Table 2", t_end=15.0, record_every=1, eps=None):
+    """The combined scenario (Section 7.3 settings: measured pose feedback,
+    explicit-time planner and tracker, the paper's Euler scheme) with
+    ``plan.coords = plan``, ``ctrl.coords = ctrl`` from one of ``STARTS``
+    (plant ``q_start``; the planner starts from the measured pose, so the goal
+    is the same and the path differs); ``eps``: ``plan.eps`` (default 0.01)."""
+    from closed_loop_fmpy import run_loop
+
+    plant = {**PAPER_PLANT, **{f"q_start[{i + 1}]": v for i, v in enumerate(STARTS[start])}}
+    ctrl_params = {**PAPER_CTRL, "plan.coords": COORDS[plan], "ctrl.coords": COORDS[ctrl]}
+    if eps is not None:
+        ctrl_params["plan.eps"] = eps
+    return run_loop(t_end, plant_params=plant, ctrl_params=ctrl_params, record_every=record_every,
+                    extra_controller=COORD_EXTRA)
+
+
+def damped_windows(t, damped):
+    """The time intervals ``[(a, b), ...]`` (s) where ``damped`` holds."""
+    d = np.asarray(damped, dtype=bool)
+    edges = np.flatnonzero(np.diff(np.concatenate(([False], d, [False])).astype(int)))
+    return [(float(t[a]), float(t[b - 1])) for a, b in zip(edges[::2], edges[1::2])]
+
+
+def coords_metrics(d: dict, h=1e-3) -> dict:
+    """The figures of a ``coords_run``: smoothness of the planned bending
+    path, damping, pose error after the first convergence, feedback torque."""
+    t = np.asarray(d["time"])
+    sigma, eps = np.asarray(d["plan.sigma_min"]), np.asarray(d["plan.eps"])
+    damped = sigma < eps
+    pos = np.asarray(d["err.pos"])
+    below = np.flatnonzero(pos < 1e-6)
+    first = None if below.size == 0 else int(below[0])
+    xd, xdd = cols(d, "xd_d", 6), cols(d, "xdd_d", 6)
+    phid = cols(d, "qd_d", 6)[:, 0::2]
+    cross = (t >= CROSSING[0] - 1e-9) & (t <= CROSSING[1] + 1e-9)
+    fb = np.abs(cols(d, "tau_fb", 6)).max(axis=1)
+    return dict(
+        peak_xd=float(np.abs(xd).max()),
+        peak_xdd=float(np.abs(xdd).max()),
+        peak_phid=float(np.abs(phid).max()),
+        damped_s=float(damped.sum() * h),
+        windows=damped_windows(t, damped),
+        sigma_min=float(sigma[damped].min()) if damped.any() else None,
+        damped_cross_s=float((damped & cross).sum() * h),
+        sigma_cross=float(sigma[damped & cross].min()) if (damped & cross).any() else None,
+        first=None if first is None else float(t[first]),
+        after=None if first is None else float(pos[first:].max()),
+        pos0=float(pos[0]),
+        final=float(pos[-1]),
+        peak_fb=float(fb.max()),
+        peak_fb_cross=float(fb[cross].max()) if cross.any() else 0.0,
+    )

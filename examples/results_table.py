@@ -22,6 +22,8 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from common import (  # noqa: E402
     CROSSING,
     CTRL_METHODS,
+    coords_metrics,
+    coords_run,
     PLAN_METHODS,
     cols,
     combined_run,
@@ -223,6 +225,118 @@ def combined(t_end):
     return table(header, rows), fig
 
 
+#: The runs of section 4: (plan.coords, ctrl.coords, start, plan.eps or None for the default 0.01).
+COORD_RUNS = [
+    ("paper", "paper", "Table 2", None),
+    ("bending", "bending", "Table 2", None),
+    ("paper", "bending", "Table 2", None),
+    ("paper", "paper", "Table 2", 0.002),
+    ("bending", "bending", "Table 2", 0.002),
+    ("paper", "paper", "Table 2, theta3 = 0", None),
+    ("bending", "bending", "Table 2, theta3 = 0", None),
+    ("bending", "bending", "Table 2, theta3 = 0", 0.002),
+    ("paper", "paper", "straight, q = 0", None),
+    ("bending", "bending", "straight, q = 0", None),
+]
+
+
+def windows_text(total, windows, most=3):
+    if not windows:
+        return "0"
+    w = ", ".join(f"{a:.3f}-{b:.3f}" for a, b in windows[:most])
+    return f"{sig3(total)} ({w}{', ...' if len(windows) > most else ''})"
+
+
+def coordinates(t_end):
+    rows, fig = [], {}
+    for plan, ctrl, start, eps in COORD_RUNS:
+        mt = coords_metrics(coords_run(plan, ctrl, start, t_end, eps=eps).as_dict())
+        fig[(plan, ctrl, start, eps)] = mt
+        rows.append(
+            [
+                f"{plan} / {ctrl}",
+                start,
+                "0.01" if eps is None else f"{eps:g}",
+                sig3(mt["peak_xd"]),
+                sig3(mt["peak_xdd"]),
+                sig3(mt["peak_phid"]),
+                windows_text(mt["damped_s"], mt["windows"]),
+                sig3(mt["sigma_min"]) if mt["sigma_min"] is not None else "-",
+                sig3(mt["damped_cross_s"]),
+                ts(mt["first"]),
+                sig3(mt["after"]) if mt["after"] is not None else "-",
+                sig3(mt["final"]),
+                sig3(mt["peak_fb"]),
+                sig3(mt["peak_fb_cross"]),
+            ]
+        )
+    header = [
+        "plan.coords / ctrl.coords",
+        "start",
+        "plan.eps",
+        "peak \\|xd_d\\| (rad/s)",
+        "peak \\|xdd_d\\| (rad/s²)",
+        "peak \\|phi rate\\| of qd_d (rad/s, for information)",
+        "damping active (s: windows)",
+        "smallest plan.sigma_min while damped",
+        "damping active in [6.5, 8.5] s (s)",
+        "pos. err. first < 1e-6 m at (s)",
+        "max pos. err. from then on (m)",
+        "final pos. err. (m)",
+        "peak \\|tau_fb\\| (N m)",
+        "peak \\|tau_fb\\| in [6.5, 8.5] s (N m)",
+    ]
+    return table(header, rows), fig
+
+
+def coordinate_verdicts(f):
+    """What section 4 shows, in words (numbers from its table)."""
+    pp, bb = f[("paper", "paper", "Table 2", None)], f[("bending", "bending", "Table 2", None)]
+    pb = f[("paper", "bending", "Table 2", None)]
+    pp2, bb2 = f[("paper", "paper", "Table 2", 0.002)], f[("bending", "bending", "Table 2", 0.002)]
+    ps, bs = f[("paper", "paper", "Table 2, theta3 = 0", None)], f[("bending", "bending", "Table 2, theta3 = 0", None)]
+    bs2 = f[("bending", "bending", "Table 2, theta3 = 0", 0.002)]
+    pz, bz = f[("paper", "paper", "straight, q = 0", None)], f[("bending", "bending", "straight, q = 0", None)]
+    bend = [bb, bb2, bs, bs2]
+    no_cross = all(m["damped_cross_s"] == 0.0 for m in bend)
+    tight = [m for m in (bb2, bs, bs2) if m["after"] is not None and m["after"] < 1e-6]
+    start_w = bb["windows"][0] if bb["windows"] else (0.0, 0.0)
+    lines = [
+        "| target (bending option) | here | verdict |",
+        "|---|---|---|",
+        f"| no damped window at the straight crossing | damping active in [6.5, 8.5] s: "
+        f"{', '.join(sig3(m['damped_cross_s']) + ' s' for m in bend)} (bending rows) against "
+        f"{sig3(pp['damped_cross_s'])} s in the paper's coordinates (smallest singular value there "
+        f"{sig3(pp['sigma_cross'])}: the phi3 column of the Jacobian vanishes with theta3) | "
+        f"{'met' if no_cross else 'NOT met'} |",
+        f"| pose error below 1e-6 m from the first convergence to the end | from the Table 2 start "
+        f"{sig3(bb['after'])} m at the default plan.eps = 0.01: the damping acts on "
+        f"{start_w[0]:.3f}-{start_w[1]:.3f} s, where the smallest singular value {sig3(bb['sigma_min'])} "
+        "is below plan.eps, in both coordinates: a near-singularity of the arm at the Table 2 start, not of "
+        f"the coordinates; with plan.eps = 0.002 (below it) nothing is damped and the error stays below "
+        f"{sig3(bb2['after'])} m (paper coordinates at 0.002: still damped at the crossing, {sig3(pp2['after'])} m). "
+        f"Segment 3 straight at the start: {sig3(bs['after'])} m after the first convergence at "
+        f"{ts(bs['first'])} s ({sig3(bs2['after'])} m at plan.eps = 0.002) against {sig3(ps['after'])} m in "
+        f"the paper's coordinates | {'met' if len(tight) == 3 else 'NOT met'} where the arm is not singular "
+        "(plan.eps below its smallest singular value) |",
+        f"| smooth planned path | peak \\|xdd_d\\| {sig3(bb2['peak_xdd'])} vs {sig3(pp2['peak_xdd'])} rad/s² "
+        f"(plan.eps = 0.002), {sig3(bb['peak_xdd'])} vs {sig3(pp['peak_xdd'])} rad/s² (0.01; there the paper "
+        "planner's damping slows the crossing itself); the planned phi rates are larger in bending "
+        f"coordinates ({sig3(bb['peak_phid'])} vs {sig3(pp['peak_phid'])} rad/s): phi turns like 1/theta near "
+        "straight in any planner that does not slow down there, and no force acts along it | - |",
+        f"| low feedback effort through the crossing | peak \\|tau_fb\\| in [6.5, 8.5] s {sig3(bb['peak_fb_cross'])} "
+        f"N m (bending) vs {sig3(pp['peak_fb_cross'])} N m (paper); the bending tracker under the paper planner "
+        f"{sig3(pb['peak_fb_cross'])} N m. The larger peaks of the theta3 = 0 rows "
+        f"({sig3(bs['peak_fb'])} N m) are the first steps' initial pose error, the same in both coordinates "
+        f"({sig3(ps['peak_fb'])} N m) | met |",
+        f"| (no target) the fully straight arm q = 0 | a singularity of the arm itself: the position error ends at "
+        f"{sig3(pz['final'])} m (paper) and {sig3(bz['final'])} m (bending), damping active "
+        f"{sig3(pz['damped_s'])} s and {sig3(bz['damped_s'])} s; the first steps plan "
+        f"\\|xd_d\\| = {sig3(pz['peak_xd'])} rad/s (the initial position error is {sig3(pz['pos0'])} m) | - |",
+    ]
+    return "\n".join(lines)
+
+
 def verdicts(pf, tf, cf):
     """The paper's claims against the measured figures, in words (numbers from the tables)."""
     et, pt, ft = pf[(0.8, 1)], pf[(0.8, 5)], pf[(0.8, 2)]
@@ -303,6 +417,7 @@ def render(t_end):
     pt, pf = planning(t_end)
     tt, tf = tracking(t_end)
     ct, cf = combined(t_end)
+    xt, xf = coordinates(t_end)
     horizon = f"{t_end:g} s"
     return f"""# Section 7 of the paper through the FMUs (fmpy)
 
@@ -357,6 +472,25 @@ is nearly straight (theta3 ~ 1e-5 rad near 7.37 s); outside that window it is
 small.
 
 {ct}
+
+## 4. Beyond the paper: planning and tracking in bending coordinates
+
+The combined scenario of section 3 (measured pose feedback, explicit-time
+planner and tracker, the paper's Euler scheme, no disturbance) with
+`plan.coords` / `ctrl.coords` (docs/model.md section 5): the paper's
+coordinates `q = (phi, theta)` per segment, or the bending coordinates
+`x = theta (cos phi, sin phi)`. Starts (plant `q_start`): the Table 2 start,
+the same with segment 3 straight (`theta3 = 0`), and the fully straight arm
+(`q = 0`); the goal is the same, the planner starts from the measured pose.
+Smoothness is the planned `xd_d`, `xdd_d` (the phi rates only for
+information); the damping is active where the controller's `plan.sigma_min`
+is below `plan.eps`; `tau_fb` is the feedback part of the command. Figure:
+`examples/figures/bending_coords_crossing.png` (`python
+examples/bending_coords.py`).
+
+{xt}
+
+{coordinate_verdicts(xf)}
 
 ## Claims
 

@@ -11,7 +11,7 @@ use spacerobot::fmus::{controller, plant};
 
 fn outputs(m: &mut dyn FmuModel, md: &ModelDescription) -> Vec<(usize, u64)> {
     // in Initialization Mode the layer calls update_outputs before a get
-    let _ = m.update_outputs();
+    m.update_outputs().expect("valid parameters");
     md.variables
         .iter()
         .enumerate()
@@ -29,8 +29,18 @@ fn outputs(m: &mut dyn FmuModel, md: &ModelDescription) -> Vec<(usize, u64)> {
         .collect()
 }
 
+/// The controller's Enumeration parameters whose other item is a combination
+/// it refuses with the other parameters at their defaults (`plan.coords =
+/// bending` or `tau.coords = bending` need `ctrl.coords = bending`): they are
+/// perturbed together with `ctrl.coords`.
+const WITH_CTRL_COORDS: [&str; 2] = ["plan.coords", "tau.coords"];
+
 /// Sets known `k` to a nearby value that keeps the parameters valid.
 fn perturb(m: &mut dyn FmuModel, k: &model_description::ScalarVariable) {
+    let has_ctrl_coords = m.description().variable_by_name("ctrl.coords").is_some();
+    if has_ctrl_coords && WITH_CTRL_COORDS.contains(&k.name.as_str()) {
+        m.set_by_name("ctrl.coords", 2.0).unwrap();
+    }
     let vr = k.value_reference;
     match k.var_type {
         VarType::Real { start, .. } => {

@@ -183,7 +183,11 @@ fn each_group_and_each_parameter_is_detected() {
     for g in &GROUPS {
         for (name, _) in contract::members(md, g) {
             let x = start(md, &name);
-            let changed = if name.ends_with(".n") {
+            let discrete = matches!(
+                md.variable_by_name(&name).unwrap().var_type,
+                model_description::VarType::Enumeration { .. }
+            );
+            let changed = if name.ends_with(".n") || discrete {
                 x + 1.0
             } else if x == 0.0 {
                 1e-3
@@ -204,7 +208,7 @@ fn each_group_and_each_parameter_is_detected() {
             seen += 1;
         }
     }
-    assert_eq!(seen, 22, "every robot parameter both FMUs have");
+    assert_eq!(seen, 23, "every robot parameter both FMUs have");
 }
 
 #[test]

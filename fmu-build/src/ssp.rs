@@ -21,7 +21,7 @@
 //!   documents the whole scenario, in two `ssd:ParameterBinding`s per
 //!   component: first an inline `ssv:ParameterSet` with that FMU's own
 //!   parameters (Table 2's start state and the solver; the planner/tracker
-//!   gains), then the robot parameters both FMUs have (Table 1, `theta_reg`:
+//!   gains), then the robot parameters both FMUs have (Table 1, `theta_reg`, `tau.coords`:
 //!   every parameter of the same name in both) as **one** parameter set, the
 //!   file [`ROBOT_SSV`] that both components bind with `source=`. Editing
 //!   that file changes the robot in both FMUs together, so the parameter
@@ -203,7 +203,7 @@ pub fn robot_ssv(plant: &ModelDescription, ctrl: &ModelDescription) -> Result<St
     x.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
     let _ = writeln!(
         x,
-        r#"<ssv:ParameterSet xmlns:ssv="{NS_SSV}" version="1.0" name="robot" description="The robot parameters both FMUs have (Table 1, theta_reg): bound by both components, so they stay equal (the parameter contract)">"#
+        r#"<ssv:ParameterSet xmlns:ssv="{NS_SSV}" version="1.0" name="robot" description="The robot parameters both FMUs have (Table 1, theta_reg, tau.coords): bound by both components, so they stay equal (the parameter contract)">"#
     );
     x.push_str("  <ssv:Parameters>\n");
     parameter_lines(&mut x, "    ", &shared_parameters(plant, ctrl)?);
@@ -441,10 +441,11 @@ mod tests {
         assert!(!x.contains(r#"<ssv:Parameter name="rod.E">"#));
         assert_eq!(x.matches(&format!(r#"source="{ROBOT_SSV}""#)).count(), 2);
         let shared = shared_parameters(p, k).unwrap();
-        assert_eq!(shared.len(), 22);
+        assert_eq!(shared.len(), 23);
         let ssv = robot_ssv(p, k).unwrap();
         assert!(ssv.contains(r#"<ssv:Parameter name="rod.E"><ssv:Real value="#));
         assert!(ssv.contains(r#"<ssv:Parameter name="theta_reg">"#));
+        assert!(ssv.contains(r#"<ssv:Parameter name="tau.coords">"#));
         assert!(!ssv.contains("solver"));
         assert_eq!(x.matches("<ssd:Connection ").count(), connections().len());
         // deterministic

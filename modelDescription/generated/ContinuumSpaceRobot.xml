@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ContinuumSpaceRobot" guid="{0b7c6138-31d0-f5bf-bd93-5ae451079d9a}" description="Free-floating satellite with a three-segment cable-driven continuum arm (piecewise constant curvature, Lagrangian dynamics, free base with momentum conservation); Tang et al., Appl. Sci. 2025, 15, 2730" author="spacerobot developers" version="0.1.0" generationTool="fmu-build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ContinuumSpaceRobot" guid="{83ce6e66-9aad-3b5c-f68b-499a1c9a0809}" description="Free-floating satellite with a three-segment cable-driven continuum arm (piecewise constant curvature, Lagrangian dynamics, free base with momentum conservation); Tang et al., Appl. Sci. 2025, 15, 2730" author="spacerobot developers" version="0.1.0" generationTool="fmu-build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ContinuumSpaceRobot" canHandleVariableCommunicationStepSize="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
   <UnitDefinitions>
     <Unit name="N.m">
@@ -63,6 +63,12 @@
         <Item name="modal" value="4" description="modal collocation with error control"/>
       </Enumeration>
     </SimpleType>
+    <SimpleType name="Coords" description="Joint coordinates">
+      <Enumeration>
+        <Item name="paper" value="1" description="the paper&apos;s q = [phi1, theta1, ..., phi3, theta3]"/>
+        <Item name="bending" value="2" description="bending coordinates x = [a1, b1, ..., a3, b3], (a, b) = theta (cos phi, sin phi)"/>
+      </Enumeration>
+    </SimpleType>
   </TypeDefinitions>
   <LogCategories>
     <Category name="logStatusError" description="Messages of calls that return an error status, fmi2Error or fmi3Error (always logged)"/>
@@ -72,22 +78,22 @@
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="15" tolerance="1e-5" stepSize="0.001"/>
   <ModelVariables>
-    <ScalarVariable name="tau[1]" valueReference="0" description="Generalized joint forces conjugate to q = [phi1, theta1, ..., theta3]; the start values hold the default start pose at rest" causality="input" variability="continuous">
+    <ScalarVariable name="tau[1]" valueReference="0" description="Generalized joint forces conjugate to q = [phi1, theta1, ..., theta3] (tau.coords = paper) or to the bending coordinates x (tau.coords = bending); the start values hold the default start pose at rest in q" causality="input" variability="continuous">
       <Real unit="N.m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="tau[2]" valueReference="1" description="Generalized joint forces conjugate to q = [phi1, theta1, ..., theta3]; the start values hold the default start pose at rest" causality="input" variability="continuous">
+    <ScalarVariable name="tau[2]" valueReference="1" description="Generalized joint forces conjugate to q = [phi1, theta1, ..., theta3] (tau.coords = paper) or to the bending coordinates x (tau.coords = bending); the start values hold the default start pose at rest in q" causality="input" variability="continuous">
       <Real unit="N.m" start="7429.333333333333"/>
     </ScalarVariable>
-    <ScalarVariable name="tau[3]" valueReference="2" description="Generalized joint forces conjugate to q = [phi1, theta1, ..., theta3]; the start values hold the default start pose at rest" causality="input" variability="continuous">
+    <ScalarVariable name="tau[3]" valueReference="2" description="Generalized joint forces conjugate to q = [phi1, theta1, ..., theta3] (tau.coords = paper) or to the bending coordinates x (tau.coords = bending); the start values hold the default start pose at rest in q" causality="input" variability="continuous">
       <Real unit="N.m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="tau[4]" valueReference="3" description="Generalized joint forces conjugate to q = [phi1, theta1, ..., theta3]; the start values hold the default start pose at rest" causality="input" variability="continuous">
+    <ScalarVariable name="tau[4]" valueReference="3" description="Generalized joint forces conjugate to q = [phi1, theta1, ..., theta3] (tau.coords = paper) or to the bending coordinates x (tau.coords = bending); the start values hold the default start pose at rest in q" causality="input" variability="continuous">
       <Real unit="N.m" start="7429.333333333333"/>
     </ScalarVariable>
-    <ScalarVariable name="tau[5]" valueReference="4" description="Generalized joint forces conjugate to q = [phi1, theta1, ..., theta3]; the start values hold the default start pose at rest" causality="input" variability="continuous">
+    <ScalarVariable name="tau[5]" valueReference="4" description="Generalized joint forces conjugate to q = [phi1, theta1, ..., theta3] (tau.coords = paper) or to the bending coordinates x (tau.coords = bending); the start values hold the default start pose at rest in q" causality="input" variability="continuous">
       <Real unit="N.m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="tau[6]" valueReference="5" description="Generalized joint forces conjugate to q = [phi1, theta1, ..., theta3]; the start values hold the default start pose at rest" causality="input" variability="continuous">
+    <ScalarVariable name="tau[6]" valueReference="5" description="Generalized joint forces conjugate to q = [phi1, theta1, ..., theta3] (tau.coords = paper) or to the bending coordinates x (tau.coords = bending); the start values hold the default start pose at rest in q" causality="input" variability="continuous">
       <Real unit="N.m" start="7429.333333333333"/>
     </ScalarVariable>
     <ScalarVariable name="d[1]" valueReference="6" description="Joint-acceleration disturbance, enters as the internal joint force A(q) d" causality="input" variability="continuous">
@@ -447,11 +453,14 @@
     <ScalarVariable name="contract.stiffness" valueReference="124" description="Parameter contract: fingerprint of the rod stiffness parameters rod.E, rod.Ixx (FNV-1a of their exact bits, 0 = not checked); the plant&apos;s output is connected to the controller&apos;s input of the same name" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="contract.theta_reg" valueReference="125" description="Parameter contract: fingerprint of the phi-force regularization parameters theta_reg (FNV-1a of their exact bits, 0 = not checked); the plant&apos;s output is connected to the controller&apos;s input of the same name" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="contract.theta_reg" valueReference="125" description="Parameter contract: fingerprint of the joint force input parameters theta_reg, tau.coords (FNV-1a of their exact bits, 0 = not checked); the plant&apos;s output is connected to the controller&apos;s input of the same name" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
     <ScalarVariable name="contract.integrator" valueReference="126" description="Parameter contract: the plant&apos;s integrator class, 1 explicit Euler (solver = 1, needs ctrl.zoh_comp = false), 2 accurate (solver = 2, 3, 4), 0 = not checked; the plant&apos;s output is connected to the controller&apos;s input of the same name" causality="output" variability="discrete" initial="calculated">
       <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="tau.coords" valueReference="127" description="Coordinates the joint force tau is conjugate to: paper q = [phi1, theta1, ...] (the phi force mapped as tau_phi*theta/(theta^2 + theta_reg^2), so no force across the bending plane passes where a segment is straight) or bending x = [a1, b1, ...], (a, b) = theta (cos phi, sin phi) (applied as it is; needs the controller&apos;s ctrl.coords = bending); the same value in both FMUs" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="Coords" min="1" max="2" start="1"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
@@ -533,12 +542,12 @@
       <Unknown index="22" dependencies="93 94 95 96 97 98 99 100 101 102 103 104"/>
       <Unknown index="23" dependencies="93 94 95 96 97 98 99 100 101 102 103 104"/>
       <Unknown index="24" dependencies="93 94 95 96 97 98 99 100 101 102 103 104"/>
-      <Unknown index="25" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117"/>
-      <Unknown index="26" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117"/>
-      <Unknown index="27" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117"/>
-      <Unknown index="28" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117"/>
-      <Unknown index="29" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117"/>
-      <Unknown index="30" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117"/>
+      <Unknown index="25" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 128"/>
+      <Unknown index="26" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 128"/>
+      <Unknown index="27" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 128"/>
+      <Unknown index="28" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 128"/>
+      <Unknown index="29" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 128"/>
+      <Unknown index="30" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 128"/>
       <Unknown index="31" dependencies="105 106 107"/>
       <Unknown index="32" dependencies="105 106 107"/>
       <Unknown index="33" dependencies="105 106 107"/>
@@ -582,7 +591,7 @@
       <Unknown index="123" dependencies="75 76 77 78 86 91"/>
       <Unknown index="124" dependencies="71 72 73 74 79 81 83 84 85 87 88 89 90"/>
       <Unknown index="125" dependencies="80 82"/>
-      <Unknown index="126" dependencies="92"/>
+      <Unknown index="126" dependencies="92 128"/>
       <Unknown index="127" dependencies="118"/>
     </InitialUnknowns>
   </ModelStructure>

@@ -37,20 +37,7 @@ use crate::model::params::ParamError;
 use laws::LawError;
 use std::fmt;
 
-/// The joint coordinates a part of the controller works in
-/// (docs/model.md section 5; [`crate::model::coords`] maps between them).
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub enum Coords {
-    /// The paper's `q = [phi1, theta1, ..., phi3, theta3]` (the default).
-    /// `phi` is undefined where a segment is straight (`theta = 0`): there
-    /// its Jacobian column vanishes.
-    #[default]
-    Paper = 1,
-    /// The bending coordinates `x = [a1, b1, ..., a3, b3]`,
-    /// `(a, b) = theta (cos phi, sin phi)`, smooth through a straight
-    /// segment (the coordinates the plant integrates in).
-    Bending = 2,
-}
+pub use crate::model::coords::Coords;
 
 /// Why a part of the controller (the planner or the tracker) cannot be set
 /// up from its parameters: the part of [`planner::PlannerError`] and
@@ -63,6 +50,8 @@ pub enum SetupError {
     Law(LawError),
     /// A parameter outside its range: (name, value).
     Param(&'static str, f64),
+    /// Parameters valid one by one that do not go together (the reason).
+    Combination(&'static str),
 }
 
 impl SetupError {
@@ -76,6 +65,9 @@ impl SetupError {
                 "{part} parameter {n} = {} is out of range",
                 crate::fmtnum::Num(*v)
             ),
+            Self::Combination(why) => {
+                write!(f, "the {part}'s parameters do not go together: {why}")
+            }
         }
     }
 }

@@ -17,6 +17,7 @@
 use super::attitude::quat_from_rotation_matrix;
 use super::planner::Pose;
 use super::tracker::BaseState;
+use super::Coords;
 use crate::model::integrate::{Settings, Solver};
 use crate::model::simulation::{
     BaseVelocity, Disturbance, Simulation, Start, StartError, StepError,
@@ -66,8 +67,10 @@ pub struct Predictor {
 }
 
 impl Predictor {
-    /// The robot of `params`; the `phi` force regularized with `theta_reg` (rad).
-    pub fn new(params: Params, theta_reg: f64) -> Result<Self, StartError> {
+    /// The robot of `params`, taking the joint force as conjugate to `input`
+    /// (the plant's `tau.coords`); the `phi` force regularized with
+    /// `theta_reg` (rad).
+    pub fn new(params: Params, theta_reg: f64, input: Coords) -> Result<Self, StartError> {
         let settings = Settings {
             solver: Solver::Modal,
             h_max: 1e-3,
@@ -75,17 +78,18 @@ impl Predictor {
             max_steps: 10_000,
             momentum: None,
         };
-        let sim = Simulation::new(
+        let mut sim = Simulation::new(
             params,
             theta_reg,
             settings,
             &Start::at_rest(Vector6::zeros()),
         )?;
+        sim.set_input_coords(input);
         Ok(Self { sim })
     }
 
     /// The state `h` (s) after `from` with the joint force `tau` (N m,
-    /// conjugate to `q`) held and no disturbance; momentum is that of `from`.
+    /// conjugate to the `input` of [`Self::new`]) held and no disturbance; momentum is that of `from`.
     /// `t` is the time of `from` (the model is time-invariant; it only labels
     /// errors).
     pub fn predict(

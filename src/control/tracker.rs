@@ -119,8 +119,11 @@
 //! u   = J_x^T f_x,  J_x = dx/dq           (exact: u_theta = c f_a + s f_b, u_phi = theta (-s f_a + c f_b))
 //! ```
 //!
-//! (`c, s = cos phi, sin phi`, `phi` the measured one.) `u` is what the
-//! plant takes (`tau`, conjugate to `q`); the plant maps it back with
+//! (`c, s = cos phi, sin phi`, `phi` the measured one.) With `input =
+//! Bending` (`tau.coords = bending` in both FMUs) `u = f_x` itself, which the
+//! plant applies as it is: nothing is lost at a straight segment, and the
+//! `phi_comp` factor below does not apply. With `input = Paper` `u` is what the
+//! plant takes as `tau`, conjugate to `q`; the plant maps it back with
 //! [`crate::model::coords::force_to_bending`]:
 //! `f_applied = u_theta (c, s) + u_phi theta/(theta^2 + theta_reg^2) (-s, c)`,
 //! i.e. the radial part `f_r = c f_a + s f_b` of `f_x` exactly and its
@@ -192,6 +195,10 @@ pub struct TrackerParams {
     /// `ctrl.coords` (default [`Coords::Paper`]): the coordinates the law
     /// acts in (module doc, "Tracking in bending coordinates").
     pub coords: Coords,
+    /// `tau.coords` (default [`Coords::Paper`]): the coordinates the command
+    /// `u` is conjugate to, as the plant takes it; [`Coords::Bending`] needs
+    /// `coords = Bending` (module doc).
+    pub input: Coords,
 }
 
 impl Default for TrackerParams {
@@ -209,6 +216,7 @@ impl Default for TrackerParams {
             theta_lo: 0.01,
             theta_hi: 0.03,
             coords: Coords::Paper,
+            input: Coords::Paper,
         }
     }
 }
@@ -271,7 +279,8 @@ impl Previous {
 /// Everything one tracker evaluation computes.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct TrackerOutput {
-    /// Joint force command (N m), conjugate to `q`.
+    /// Joint force command (N m), conjugate to `q`, or to `x` under
+    /// [`TrackerParams::input`] = [`Coords::Bending`] (as are `u_ff` and `feedback`).
     pub u: Vector6<f64>,
     /// Sliding variable (rad/s).
     pub s: Vector6<f64>,
@@ -373,6 +382,13 @@ impl Tracker {
     /// Validates every gain (whatever the method) and builds the model.
     pub fn new(params: TrackerParams, model_params: Params) -> Result<Self, TrackerError> {
         let law = build_tracking(params.method, &params.gains, params.delta)?;
+        if params.input == Coords::Bending && params.coords == Coords::Paper {
+            return Err(SetupError::Combination(
+                "tau.coords = bending needs ctrl.coords = bending (the paper law's force conjugate \
+                 to q has no image in x where a segment is straight)",
+            )
+            .into());
+        }
         for (name, v, ok) in [
             ("ctrl.k", params.k, params.k >= 0.0),
             ("ctrl.phi", params.phi, params.phi > 0.0),
@@ -545,7 +561,7 @@ impl Tracker {
     /// The law in bending coordinates (module doc, "Tracking in bending
     /// coordinates"), whatever [`TrackerParams::coords`]: the desired state
     /// `(x_d, xd_d, xdd_d)` in `x`, the measured one in `q`. The command `u`
-    /// is conjugate to `q` as the plant takes it.
+    /// is conjugate to [`TrackerParams::input`], as the plant takes it.
     #[allow(clippy::too_many_arguments)]
     pub fn evaluate_x(
         &mut self,
@@ -581,16 +597,21 @@ impl Tracker {
         let p = &self.params;
         let (s, terms) = law.terms(&e, &de);
         let v = xdd_d - terms - sat(&s, p.phi) * p.k;
+        // the command in the plant's input coordinates
         let jt = jx.transpose();
+        let to_input = |f: Vector6<f64>| match p.input {
+            Coords::Paper => jt * f,
+            Coords::Bending => f,
+        };
         let f_ff = ax * xdd_d + bx;
         let mut f = ax * v + bx;
-        let u_ff = jt * f_ff;
-        let feedback = jt * (f - f_ff);
+        let u_ff = to_input(f_ff);
+        let feedback = to_input(f - f_ff);
         if zoh {
             f += xd_law * (self.model.stiffness * 0.5 * h);
         }
-        let mut u = jt * f;
-        if p.phi_comp {
+        let mut u = to_input(f);
+        if p.phi_comp && p.input == Coords::Paper {
             for i in 0..3 {
                 let tc = q[2 * i + 1].abs().max(10.0 * p.theta_reg);
                 if tc > 0.0 {

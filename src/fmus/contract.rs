@@ -49,8 +49,8 @@ pub const GROUPS: [Group; 4] = [
     },
     Group {
         name: "contract.theta_reg",
-        what: "phi-force regularization",
-        params: &["theta_reg"],
+        what: "joint force input",
+        params: &["theta_reg", "tau.coords"],
     },
 ];
 

@@ -51,7 +51,7 @@ declare_vrs! {
         base_w = t.real_inputs("base.w", U("rad/s"), &[0.0; 3], "Measured base angular velocity, inertial frame");
         ee_r = t.real_inputs("ee.r", U("m"), ee_p.as_slice(), "Measured end-effector position");
         ee_quat = t.real_inputs("ee.quat", U(""), &ee_q, "Measured end-effector attitude quaternion (w, x, y, z)");
-        tau = t.real_outputs("tau", U("N.m"), 6, "Joint force command, conjugate to q");
+        tau = t.real_outputs("tau", U("N.m"), 6, "Joint force command, conjugate to q (tau.coords = paper) or to the bending coordinates x (tau.coords = bending)");
         q_d = t.real_outputs("q_d", U("rad"), 6, "Planned joint angles");
         qd_d = t.real_outputs("qd_d", U("rad/s"), 6, "Planned joint rates (eq. 61)");
         qdd_d = t.real_outputs("qdd_d", U("rad/s2"), 6, "Planned joint accelerations");
@@ -91,13 +91,14 @@ declare_vrs! {
         check_params = t.bool_param("ctrl.check_params", true, "Check the parameter contract at every step (fmi2DoStep, fmi3DoStep): a connected contract.* input (non-zero) that differs from this controller's own fingerprint, or a plant integrating with explicit Euler under ctrl.zoh_comp = true, is an error; false for deliberate model-error studies");
         delay = t.enum_param("ctrl.delay", &delay_type(), "auto", "Measurement one sample late (a Jacobi-order master reads tau before it sets the measured inputs): off takes the inputs as they are; on always predicts the state at the sample instant from the last sample, the robot model and the torque held since; auto predicts when tau is read and no measured input was set since the last step");
         model_start = t.enum_param("plan.model_start", &model_start_type(), "q_start", "Where the planner's own model starts with plan.feedback = 0: q_start at plan.q_start (the expected state the task starts from: no planning error, Section 7.2), measured at the angles of the first sample (a start away from plan.q_start is an initial pose error, Section 7.1); with plan.feedback = 1 always measured");
-        plan_coords = t.enum_param("plan.coords", &coords_type(), "paper", "Coordinates the planner integrates the joint path in: paper q = [phi1, theta1, ...] (the paper's; phi is singular where a segment is straight) or bending x = [a1, b1, ...], (a, b) = theta (cos phi, sin phi) (smooth through straight; needs ctrl.coords = bending)");
-        ctrl_coords = t.enum_param("ctrl.coords", &coords_type(), "paper", "Coordinates the tracking law acts in: paper (on q - q_d, the paper's; bending coordinates blended in near straight) or bending (on x - x_d with the same gains and bounds; the force conjugate to x sent as tau = (dx/dq)^T f_x)");
+        plan_coords = t.enum_param("plan.coords", &robot_params::coords_type(), "paper", "Coordinates the planner integrates the joint path in: paper q = [phi1, theta1, ...] (the paper's; phi is singular where a segment is straight) or bending x = [a1, b1, ...], (a, b) = theta (cos phi, sin phi) (smooth through straight; needs ctrl.coords = bending)");
+        ctrl_coords = t.enum_param("ctrl.coords", &robot_params::coords_type(), "paper", "Coordinates the tracking law acts in: paper (on q - q_d, the paper's; bending coordinates blended in near straight) or bending (on x - x_d with the same gains and bounds; the force f_x conjugate to x sent as tau = (dx/dq)^T f_x, or as f_x itself with tau.coords = bending)");
         x_d = t.real_outputs("x_d", U("rad"), 6, "Planned bending coordinates [a1, b1, ..., b3], (a, b) = theta (cos phi, sin phi)");
         xd_d = t.real_outputs("xd_d", U("rad/s"), 6, "Planned bending-coordinate rates");
         xdd_d = t.real_outputs("xdd_d", U("rad/s2"), 6, "Planned bending-coordinate accelerations");
         tau_fb = t.real_outputs("tau_fb", U("N.m"), 6, "Feedback part of tau: tau minus the model feed-forward B + A qdd_d (in the coordinates of ctrl.coords, mapped to q), before the held-step correction and ctrl.u_max");
         plan_sigma_min = t.real_output("plan.sigma_min", U(""), "Smallest singular value of the planner's Jacobian where it is below plan.eps (the damping acts there); plan.eps where every singular value is at or above it (not computed there)");
+        tau_coords = robot_params::declare_tau_coords(t);
     }
 }
 
@@ -156,32 +157,6 @@ impl ModelStart {
             .into_iter()
             .find(|m| *m as i32 == v)
     }
-}
-
-/// The Enumeration type of `plan.coords` and `ctrl.coords` (values of [`Coords`]).
-fn coords_type() -> EnumerationType {
-    enumeration(
-        "Coords",
-        "Joint coordinates",
-        &[
-            (
-                "paper",
-                Coords::Paper as i32,
-                "the paper's q = [phi1, theta1, ..., phi3, theta3]",
-            ),
-            (
-                "bending",
-                Coords::Bending as i32,
-                "bending coordinates x = [a1, b1, ..., a3, b3], (a, b) = theta (cos phi, sin phi)",
-            ),
-        ],
-    )
-}
-
-fn coords_from_value(v: i32) -> Option<Coords> {
-    [Coords::Paper, Coords::Bending]
-        .into_iter()
-        .find(|c| *c as i32 == v)
 }
 
 /// The Enumeration type of a method parameter: an item per law of `table`,
@@ -358,7 +333,7 @@ fn initial_dependencies(t: &Table, v: &ControllerVrs) -> impl Fn(u32) -> Vec<u32
     let tracker: Vec<u32> = [
         planner.as_slice(),
         &params_with("ctrl."),
-        &of(&["theta_reg", "qd", "base.v", "base.w"]),
+        &of(&["theta_reg", "tau.coords", "qd", "base.v", "base.w"]),
     ]
     .concat();
     let v = *v;
@@ -716,10 +691,7 @@ impl Controller {
         let (robot, theta_reg) = robot_params::params(vals, &v.robot)?;
         // single values are within their declared ranges (checked at fmi2Set*)
         let get = |vr: u32| vals.get(vr);
-        let coords = |vr: u32, name: &str| {
-            let c = vals.int(vr);
-            item(coords_from_value(c), name, c)
-        };
+        let coords = |vr: u32, name: &str| robot_params::coords(vals, vr, name);
         let method = vals.int(v.plan_method);
         let plan = PlannerParams {
             method: item(
@@ -770,8 +742,16 @@ impl Controller {
             u_max: get(v.ctrl_u_max),
             theta_reg,
             coords: coords(v.ctrl_coords, "ctrl.coords")?,
+            input: coords(v.tau_coords, "tau.coords")?,
             ..TrackerParams::default()
         };
+        if ctrl.input == Coords::Bending && ctrl.coords == Coords::Paper {
+            return Err(ModelError::error(
+                "parameters tau.coords = bending and ctrl.coords = paper do not go together: the paper's tracker \
+                 computes a force conjugate to q, which has no image in bending coordinates where a segment is \
+                 straight; set ctrl.coords = bending (or tau.coords = paper, in both FMUs)",
+            ));
+        }
         if plan.coords == Coords::Bending && ctrl.coords == Coords::Paper {
             return Err(ModelError::error(
                 "parameters plan.coords = bending and ctrl.coords = paper do not go together: the paper's tracker \
@@ -859,7 +839,8 @@ impl Controller {
         let ts = self.vals.get(vrs().ts);
         let delay = self.vals.int(vrs().delay);
         let delay = item(Delay::from_value(delay), "ctrl.delay", delay)?;
-        let predictor = Predictor::new(robot.clone(), tracker.params().theta_reg)?;
+        let tp = tracker.params();
+        let predictor = Predictor::new(robot.clone(), tp.theta_reg, tp.input)?;
         let mut run = Running {
             planner,
             tracker,

@@ -14,6 +14,7 @@ use super::vars::{
 use crate::fmi::fields::{FieldWriter, Fields};
 use crate::fmi::{FmuModel, ModelError, ModelLog, ModelResult};
 use crate::fmtnum::{Num, Nums};
+use crate::model::coords::{bending_from_paper, Coords};
 use crate::model::integrate::{IntegrationError, Settings, Solver, State};
 use crate::model::momentum::{center_of_mass, momentum};
 use crate::model::simulation::{
@@ -36,7 +37,7 @@ declare_vrs! {
         let z6 = [0.0; 6];
     }
     {
-        tau = t.real_inputs("tau", U("N.m"), &holding_torque(&Params::default(), &Vector6::from_column_slice(&Q_START)), "Generalized joint forces conjugate to q = [phi1, theta1, ..., theta3]; the start values hold the default start pose at rest");
+        tau = t.real_inputs("tau", U("N.m"), &holding_torque(&Params::default(), &Vector6::from_column_slice(&Q_START)), "Generalized joint forces conjugate to q = [phi1, theta1, ..., theta3] (tau.coords = paper) or to the bending coordinates x (tau.coords = bending); the start values hold the default start pose at rest in q");
         d = t.real_inputs("d", U("rad/s2"), &z6, "Joint-acceleration disturbance, enters as the internal joint force A(q) d");
         q = t.real_outputs("q", U("rad"), 6, "Joint angles [phi1, theta1, phi2, theta2, phi3, theta3]; theta >= 0, phi unwrapped");
         qd = t.real_outputs("qd", U("rad/s"), 6, "Joint rates");
@@ -72,6 +73,7 @@ declare_vrs! {
         contract: [u32; 4] = std::array::from_fn(|i| t.int_output(GROUPS[i].name, &contract::description(&GROUPS[i])));
         /// `contract.integrator`.
         integrator = t.int_output(contract::INTEGRATOR, contract::INTEGRATOR_DESCRIPTION);
+        tau_coords = robot_params::declare_tau_coords(t);
     }
 }
 
@@ -182,6 +184,18 @@ pub fn holding_torque(params: &Params, q: &Vector6<f64>) -> [f64; 6] {
     tau
 }
 
+/// [`holding_torque`] in the coordinates `input` of the joint force: in
+/// bending coordinates the spring force `K x(q)`, every entry.
+pub fn holding_force(params: &Params, q: &Vector6<f64>, input: Coords) -> [f64; 6] {
+    match input {
+        Coords::Paper => holding_torque(params, q),
+        Coords::Bending => {
+            let f = bending_from_paper(q) * params.stiffness();
+            [f[0], f[1], f[2], f[3], f[4], f[5]]
+        }
+    }
+}
+
 fmu_table!(PlantVrs, build);
 
 /// The Enumeration type of `solver`.
@@ -269,7 +283,11 @@ impl Plant {
             max_steps: 1_000_000,
             momentum: None,
         };
-        match Simulation::new(params, theta_reg, settings, &start) {
+        let input = robot_params::coords(vals, v.tau_coords, "tau.coords")?;
+        match Simulation::new(params, theta_reg, settings, &start).map(|mut sim| {
+            sim.set_input_coords(input);
+            sim
+        }) {
             Err(StartError::NegativeBendingAngle { index, value }) => {
                 Err(ModelError::error(format!(
                     "parameter q_start[{}] = {} is a bending angle theta and must be >= 0",
@@ -527,7 +545,11 @@ impl FmuModel for Plant {
         let v = vrs();
         let tau: Vec<f64> = (0..6).map(|i| self.vals.get(v.tau + i)).collect();
         let run = self.run.as_deref().expect("set above");
-        let hold = holding_torque(&run.model().params, &self.vals.vec::<6>(v.q_start));
+        let hold = holding_force(
+            &run.model().params,
+            &self.vals.vec::<6>(v.q_start),
+            run.input_coords(),
+        );
         let starts = holding_torque(&Params::default(), &Vector6::from_column_slice(&Q_START));
         if tau == starts && tau != hold {
             log.event(&format!(

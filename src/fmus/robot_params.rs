@@ -1,10 +1,12 @@
 //! The robot's model parameters as FMU variables, shared by both FMUs (same
 //! names and defaults: the controller's model-based law uses the same robot).
 
-use super::vars::{declare_vrs, Range, Values, U};
+use super::vars::{declare_vrs, enumeration, Range, Table, Values, U};
+use crate::control::Coords;
 use crate::fmi::ModelError;
 use crate::model::params::check_count;
 use crate::model::Params;
+use model_description::EnumerationType;
 use nalgebra::Vector3;
 
 declare_vrs! {
@@ -57,4 +59,54 @@ pub fn params(vals: &Values, v: &RobotParamVrs) -> Result<(Params, f64), ModelEr
     // theta_reg >= 0 is its declared range (checked at fmi2Set*)
     let theta_reg = vals.get(v.theta_reg);
     Ok((p, theta_reg))
+}
+
+/// The Enumeration type of `tau.coords`, `plan.coords` and `ctrl.coords`
+/// (values of [`Coords`]).
+pub fn coords_type() -> EnumerationType {
+    enumeration(
+        "Coords",
+        "Joint coordinates",
+        &[
+            (
+                "paper",
+                Coords::Paper as i32,
+                "the paper's q = [phi1, theta1, ..., phi3, theta3]",
+            ),
+            (
+                "bending",
+                Coords::Bending as i32,
+                "bending coordinates x = [a1, b1, ..., a3, b3], (a, b) = theta (cos phi, sin phi)",
+            ),
+        ],
+    )
+}
+
+/// The [`Coords`] of the Enumeration parameter `name` (value reference `vr`).
+pub fn coords(vals: &Values, vr: u32, name: &str) -> Result<Coords, ModelError> {
+    let c = vals.int(vr);
+    [Coords::Paper, Coords::Bending]
+        .into_iter()
+        .find(|k| *k as i32 == c)
+        .ok_or_else(|| {
+            ModelError::error(format!(
+                "internal error: parameter {name} = {c} is no item of its Enumeration type"
+            ))
+        })
+}
+
+/// Declares `tau.coords`, the coordinates of the joint force (the plant's
+/// input `tau`, the controller's output `tau`): the same parameter in both
+/// FMUs, declared last in each (so earlier value references stay), in the
+/// parameter contract's joint-input group.
+pub fn declare_tau_coords(t: &mut Table) -> u32 {
+    t.enum_param(
+        "tau.coords",
+        &coords_type(),
+        "paper",
+        "Coordinates the joint force tau is conjugate to: paper q = [phi1, theta1, ...] (the phi force mapped \
+         as tau_phi*theta/(theta^2 + theta_reg^2), so no force across the bending plane passes where a \
+         segment is straight) or bending x = [a1, b1, ...], (a, b) = theta (cos phi, sin phi) (applied as it \
+         is; needs the controller's ctrl.coords = bending); the same value in both FMUs",
+    )
 }

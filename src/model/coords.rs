@@ -133,6 +133,22 @@ pub fn paper_accel_from_bending(
     qdd
 }
 
+/// The joint coordinates a part of the controller, or the plant's joint
+/// force input, works in (docs/model.md section 5; this module maps between
+/// them).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Coords {
+    /// The paper's `q = [phi1, theta1, ..., phi3, theta3]` (the default).
+    /// `phi` is undefined where a segment is straight (`theta = 0`): there
+    /// its Jacobian column vanishes.
+    #[default]
+    Paper = 1,
+    /// The bending coordinates `x = [a1, b1, ..., a3, b3]`,
+    /// `(a, b) = theta (cos phi, sin phi)`, smooth through a straight
+    /// segment (the coordinates the plant integrates in).
+    Bending = 2,
+}
+
 /// Joint forces conjugate to `q` (N m) mapped to forces conjugate to `x` at
 /// bending coordinates `x`, with the `phi` force regularized near straight
 /// (module doc). `phi_last` gives the bending-plane direction at a straight segment.
@@ -161,18 +177,24 @@ pub fn force_to_bending(
     t
 }
 
-/// Bending-coordinate joint force and disturbance for paper-coordinate
-/// inputs: `tau_x` by [`force_to_bending`], and the disturbance `d` (rad/s^2 in
-/// `q`) as the bending acceleration `(dx/dq) d`, whose joint force `A (dx/dq) d`
-/// is the paper's `A(q) d` written in bending coordinates.
+/// Bending-coordinate joint force and disturbance: the joint force `tau`
+/// conjugate to `input`'s coordinates, so `tau_x` by [`force_to_bending`] for
+/// [`Coords::Paper`] and `tau` itself for [`Coords::Bending`]; the
+/// disturbance `d` (rad/s^2 in `q`) as the bending acceleration `(dx/dq) d`,
+/// whose joint force `A (dx/dq) d` is the paper's `A(q) d` written in bending
+/// coordinates.
 pub fn joint_input(
     x: &Vector6<f64>,
-    tau_q: &Vector6<f64>,
+    tau: &Vector6<f64>,
+    input: Coords,
     d_q: &Vector6<f64>,
     phi_last: &[f64; SEGMENTS],
     theta_reg: f64,
 ) -> (Vector6<f64>, Vector6<f64>) {
-    let tau = force_to_bending(x, tau_q, phi_last, theta_reg);
+    let tau = match input {
+        Coords::Paper => force_to_bending(x, tau, phi_last, theta_reg),
+        Coords::Bending => *tau,
+    };
     let mut delta = Vector6::zeros();
     for i in 0..SEGMENTS {
         let xi = Vector2::new(x[2 * i], x[2 * i + 1]);

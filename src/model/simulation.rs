@@ -4,7 +4,8 @@
 //! bending coordinates the model is integrated in ([`joint_input`]).
 //!
 //! Over a step `[t, t + h]` the joint force `tau_q` (N m, conjugate to the
-//! paper's `q = [phi1, theta1, ..., theta3]`) is held, and the joint
+//! paper's `q = [phi1, theta1, ..., theta3]`, or to the bending coordinates
+//! `x` after [`Simulation::set_input_coords`]) is held, and the joint
 //! acceleration disturbance `d(s) = d_q + D(s)` (rad/s^2 in `q`; `D` the
 //! paper's eq. 71, [`Disturbance`]) enters as the internal joint force
 //! `A(q) d`; both are mapped at every integrator stage at the stage's
@@ -19,7 +20,7 @@
 
 use super::coords::{
     bending_from_paper, bending_rates_from_paper, joint_input, paper_accel_from_bending,
-    paper_from_bending,
+    paper_from_bending, Coords,
 };
 use super::disturbance::disturbance;
 use super::dynamics::{compute_all, forward_dynamics, DynamicsError};
@@ -183,6 +184,8 @@ pub struct Simulation {
     data: Data,
     settings: Settings,
     theta_reg: f64,
+    /// The coordinates the joint force input is conjugate to.
+    input: Coords,
     y: State,
     /// `phi` at the end of the last step (or the start).
     phi_last: [f64; SEGMENTS],
@@ -218,6 +221,7 @@ impl Simulation {
             data,
             settings,
             theta_reg,
+            input: Coords::Paper,
             y: State(Default::default()),
             phi_last: [0.0; SEGMENTS],
             h_adapt: 0.0,
@@ -267,8 +271,9 @@ impl Simulation {
         Ok(())
     }
 
-    /// Advances from `t` over `h` with `tau_q` (N m) held and the disturbance
-    /// `d_q + dist(s)` (rad/s^2), both in the paper's coordinates; then checks
+    /// Advances from `t` over `h` with `tau_q` (N m, conjugate to
+    /// [`Self::input_coords`]) held and the disturbance `d_q + dist(s)`
+    /// (rad/s^2, in the paper's coordinates); then checks
     /// the end against [`DIVERGED`] and continues `phi` from it. On error
     /// nothing changes.
     pub fn step(
@@ -279,11 +284,10 @@ impl Simulation {
         d_q: &Vector6<f64>,
         dist: &Disturbance,
     ) -> Result<Stats, StepError> {
-        let phi_last = self.phi_last;
-        let theta_reg = self.theta_reg;
+        let (phi_last, theta_reg, coords) = (self.phi_last, self.theta_reg, self.input);
         let mut input = |ts: f64, cfg: &Configuration| {
             let d = d_q + dist.at(ts);
-            joint_input(&cfg.x, tau_q, &d, &phi_last, theta_reg)
+            joint_input(&cfg.x, tau_q, coords, &d, &phi_last, theta_reg)
         };
         let mut y = self.y;
         let mut h_adapt = self.h_adapt;
@@ -334,7 +338,14 @@ impl Simulation {
     ) -> Result<Vector6<f64>, AccelerationError> {
         let cfg = self.y.configuration();
         let nu = self.y.nu();
-        let (tau, delta) = joint_input(&cfg.x, tau_q, d_q, &self.phi_last, self.theta_reg);
+        let (tau, delta) = joint_input(
+            &cfg.x,
+            tau_q,
+            self.input,
+            d_q,
+            &self.phi_last,
+            self.theta_reg,
+        );
         compute_all(&self.model, &mut self.data, &cfg, &nu);
         let nud = forward_dynamics(&self.model, &mut self.data, &cfg, &tau, &delta)
             .map_err(AccelerationError::Dynamics)?;
@@ -410,5 +421,19 @@ impl Simulation {
 
     pub fn theta_reg(&self) -> f64 {
         self.theta_reg
+    }
+
+    /// The coordinates the joint force of [`Self::step`] and
+    /// [`Self::paper_acceleration`] is conjugate to ([`Coords::Paper`] unless set).
+    pub fn input_coords(&self) -> Coords {
+        self.input
+    }
+
+    /// Takes the joint force as conjugate to `input` from now on:
+    /// [`Coords::Paper`] (`q`, the `phi` force regularized by `theta_reg`) or
+    /// [`Coords::Bending`] (`x`, applied as it is, also across the bending
+    /// plane of a straight segment).
+    pub fn set_input_coords(&mut self, input: Coords) {
+        self.input = input
     }
 }

@@ -30,6 +30,7 @@ SCRIPTS = {
         "fig18b_shape_error.png",
         "fig19b_shape_rate_error.png",
     ],
+    "bending_coords.py": ["bending_coords_crossing.png"],
     "section7_combined.py": [
         "fig20_21_combined_end_effector_errors.png",
         "combined_joint_tracking.png",

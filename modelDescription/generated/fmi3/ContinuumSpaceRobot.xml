@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="ContinuumSpaceRobot" instantiationToken="{f95ad66b-2e73-efa2-349f-0138c054d4eb}" description="Free-floating satellite with a three-segment cable-driven continuum arm (piecewise constant curvature, Lagrangian dynamics, free base with momentum conservation); Tang et al., Appl. Sci. 2025, 15, 2730" author="spacerobot developers" version="0.1.0" generationTool="fmu-build 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="ContinuumSpaceRobot" instantiationToken="{10b91a67-cff9-0f49-0cb6-f354caa14a87}" description="Free-floating satellite with a three-segment cable-driven continuum arm (piecewise constant curvature, Lagrangian dynamics, free base with momentum conservation); Tang et al., Appl. Sci. 2025, 15, 2730" author="spacerobot developers" version="0.1.0" generationTool="fmu-build 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="ContinuumSpaceRobot" canGetAndSetFMUState="true" canSerializeFMUState="true" providesPerElementDependencies="true" canHandleVariableCommunicationStepSize="true" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="N.m">
@@ -61,6 +61,10 @@
       <Item name="dormand_prince" value="3" description="adaptive Dormand-Prince 5(4)"/>
       <Item name="modal" value="4" description="modal collocation with error control"/>
     </EnumerationType>
+    <EnumerationType name="Coords" description="Joint coordinates">
+      <Item name="paper" value="1" description="the paper&apos;s q = [phi1, theta1, ..., phi3, theta3]"/>
+      <Item name="bending" value="2" description="bending coordinates x = [a1, b1, ..., a3, b3], (a, b) = theta (cos phi, sin phi)"/>
+    </EnumerationType>
   </TypeDefinitions>
   <LogCategories>
     <Category name="logStatusError" description="Messages of calls that return an error status, fmi2Error or fmi3Error (always logged)"/>
@@ -71,7 +75,7 @@
   <DefaultExperiment startTime="0" stopTime="15" tolerance="1e-5" stepSize="0.001"/>
   <ModelVariables>
     <Float64 name="time" valueReference="1000000" description="Simulation time" causality="independent" variability="continuous"/>
-    <Float64 name="tau" valueReference="0" description="Generalized joint forces conjugate to q = [phi1, theta1, ..., theta3]; the start values hold the default start pose at rest" causality="input" variability="continuous" unit="N.m" start="0 7429.333333333333 0 7429.333333333333 0 7429.333333333333">
+    <Float64 name="tau" valueReference="0" description="Generalized joint forces conjugate to q = [phi1, theta1, ..., theta3] (tau.coords = paper) or to the bending coordinates x (tau.coords = bending); the start values hold the default start pose at rest in q" causality="input" variability="continuous" unit="N.m" start="0 7429.333333333333 0 7429.333333333333 0 7429.333333333333">
       <Dimension start="6"/>
     </Float64>
     <Float64 name="d" valueReference="6" description="Joint-acceleration disturbance, enters as the internal joint force A(q) d" causality="input" variability="continuous" unit="rad/s2" displayUnit="deg/s2" start="0 0 0 0 0 0">
@@ -173,8 +177,9 @@
     <Int32 name="contract.geometry" valueReference="122" description="Parameter contract: fingerprint of the geometry parameters seg.l, base.b, rod.n, disc.n (FNV-1a of their exact bits, 0 = not checked); the plant&apos;s output is connected to the controller&apos;s input of the same name" causality="output" variability="discrete" initial="calculated"/>
     <Int32 name="contract.inertia" valueReference="123" description="Parameter contract: fingerprint of the masses and inertias parameters base.m, base.I, rod.rho, rod.A, rod.Ir, disc.m, disc.I (FNV-1a of their exact bits, 0 = not checked); the plant&apos;s output is connected to the controller&apos;s input of the same name" causality="output" variability="discrete" initial="calculated"/>
     <Int32 name="contract.stiffness" valueReference="124" description="Parameter contract: fingerprint of the rod stiffness parameters rod.E, rod.Ixx (FNV-1a of their exact bits, 0 = not checked); the plant&apos;s output is connected to the controller&apos;s input of the same name" causality="output" variability="discrete" initial="calculated"/>
-    <Int32 name="contract.theta_reg" valueReference="125" description="Parameter contract: fingerprint of the phi-force regularization parameters theta_reg (FNV-1a of their exact bits, 0 = not checked); the plant&apos;s output is connected to the controller&apos;s input of the same name" causality="output" variability="discrete" initial="calculated"/>
+    <Int32 name="contract.theta_reg" valueReference="125" description="Parameter contract: fingerprint of the joint force input parameters theta_reg, tau.coords (FNV-1a of their exact bits, 0 = not checked); the plant&apos;s output is connected to the controller&apos;s input of the same name" causality="output" variability="discrete" initial="calculated"/>
     <Int32 name="contract.integrator" valueReference="126" description="Parameter contract: the plant&apos;s integrator class, 1 explicit Euler (solver = 1, needs ctrl.zoh_comp = false), 2 accurate (solver = 2, 3, 4), 0 = not checked; the plant&apos;s output is connected to the controller&apos;s input of the same name" causality="output" variability="discrete" initial="calculated"/>
+    <Enumeration name="tau.coords" valueReference="127" description="Coordinates the joint force tau is conjugate to: paper q = [phi1, theta1, ...] (the phi force mapped as tau_phi*theta/(theta^2 + theta_reg^2), so no force across the bending plane passes where a segment is straight) or bending x = [a1, b1, ...], (a, b) = theta (cos phi, sin phi) (applied as it is; needs the controller&apos;s ctrl.coords = bending); the same value in both FMUs" causality="parameter" variability="fixed" declaredType="Coords" initial="exact" min="1" max="2" start="1"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="12" dependencies=""/>
@@ -201,7 +206,7 @@
     <Output valueReference="126" dependencies=""/>
     <InitialUnknown valueReference="12" dependencies="92"/>
     <InitialUnknown valueReference="18" dependencies="92 98"/>
-    <InitialUnknown valueReference="24" dependencies="0 6 70 71 74 77 78 79 80 81 82 85 86 87 90 91 92 98 104 107 110 113 116"/>
+    <InitialUnknown valueReference="24" dependencies="0 6 70 71 74 77 78 79 80 81 82 85 86 87 90 91 92 98 104 107 110 113 116 127"/>
     <InitialUnknown valueReference="30" dependencies="104"/>
     <InitialUnknown valueReference="33" dependencies="107"/>
     <InitialUnknown valueReference="37" dependencies="107"/>
@@ -219,7 +224,7 @@
     <InitialUnknown valueReference="122" dependencies="74 77 85 90"/>
     <InitialUnknown valueReference="123" dependencies="70 71 78 80 82 86 87"/>
     <InitialUnknown valueReference="124" dependencies="79 81"/>
-    <InitialUnknown valueReference="125" dependencies="91"/>
+    <InitialUnknown valueReference="125" dependencies="91 127"/>
     <InitialUnknown valueReference="126" dependencies="117"/>
   </ModelStructure>
 </fmiModelDescription>
