@@ -495,9 +495,6 @@ def norm_rows(x):
 
 #: plan.coords / ctrl.coords items
 COORDS = {"paper": 1, "bending": 2}
-#: (plan.coords, ctrl.coords) pairs compared: the paper's, both bending, and
-#: the paper's planner under the bending tracker.
-COORD_PAIRS = [("paper", "paper"), ("bending", "bending"), ("paper", "bending")]
 #: Starts: the Table 2 start, the same with segment 3 straight (theta3 = 0),
 #: and the fully straight arm (q = 0, a singularity of the arm itself).
 STARTS = {
@@ -511,16 +508,24 @@ COORD_EXTRA = vector_names("x_d", 6) + vector_names("xd_d", 6) + vector_names("x
 ) + ["plan.sigma_min", "plan.eps"]
 
 
-def coords_run(plan, ctrl, start="Table 2", t_end=15.0, record_every=1, eps=None):
+def coords_run(plan, ctrl, tau="paper", start="Table 2", t_end=15.0, record_every=1, eps=None):
     """The combined scenario (Section 7.3 settings: measured pose feedback,
     explicit-time planner and tracker, the paper's Euler scheme) with
-    ``plan.coords = plan``, ``ctrl.coords = ctrl`` from one of ``STARTS``
-    (plant ``q_start``; the planner starts from the measured pose, so the goal
-    is the same and the path differs); ``eps``: ``plan.eps`` (default 0.01)."""
+    ``plan.coords = plan``, ``ctrl.coords = ctrl``, ``tau.coords = tau`` (in
+    both FMUs) from one of ``STARTS``: the robot at rest there (plant
+    ``q_start``) and the task planned from there (``plan.q_start``) to the
+    same goal; ``eps``: ``plan.eps`` (default 0.01)."""
     from closed_loop_fmpy import run_loop
 
-    plant = {**PAPER_PLANT, **{f"q_start[{i + 1}]": v for i, v in enumerate(STARTS[start])}}
-    ctrl_params = {**PAPER_CTRL, "plan.coords": COORDS[plan], "ctrl.coords": COORDS[ctrl]}
+    at = {f"q_start[{i + 1}]": v for i, v in enumerate(STARTS[start])}
+    plant = {**PAPER_PLANT, **at, "tau.coords": COORDS[tau]}
+    ctrl_params = {
+        **PAPER_CTRL,
+        **{f"plan.{k}": v for k, v in at.items()},
+        "plan.coords": COORDS[plan],
+        "ctrl.coords": COORDS[ctrl],
+        "tau.coords": COORDS[tau],
+    }
     if eps is not None:
         ctrl_params["plan.eps"] = eps
     return run_loop(t_end, plant_params=plant, ctrl_params=ctrl_params, record_every=record_every,

@@ -225,18 +225,19 @@ def combined(t_end):
     return table(header, rows), fig
 
 
-#: The runs of section 4: (plan.coords, ctrl.coords, start, plan.eps or None for the default 0.01).
+#: The runs of section 4: (plan.coords, ctrl.coords, tau.coords, start, plan.eps or None for the default 0.01).
 COORD_RUNS = [
-    ("paper", "paper", "Table 2", None),
-    ("bending", "bending", "Table 2", None),
-    ("paper", "bending", "Table 2", None),
-    ("paper", "paper", "Table 2", 0.002),
-    ("bending", "bending", "Table 2", 0.002),
-    ("paper", "paper", "Table 2, theta3 = 0", None),
-    ("bending", "bending", "Table 2, theta3 = 0", None),
-    ("bending", "bending", "Table 2, theta3 = 0", 0.002),
-    ("paper", "paper", "straight, q = 0", None),
-    ("bending", "bending", "straight, q = 0", None),
+    ("paper", "paper", "paper", "Table 2", None),
+    ("bending", "bending", "paper", "Table 2", None),
+    ("bending", "bending", "bending", "Table 2", None),
+    ("paper", "bending", "paper", "Table 2", None),
+    ("paper", "paper", "paper", "Table 2", 0.002),
+    ("bending", "bending", "bending", "Table 2", 0.002),
+    ("paper", "paper", "paper", "Table 2, theta3 = 0", None),
+    ("bending", "bending", "paper", "Table 2, theta3 = 0", None),
+    ("bending", "bending", "bending", "Table 2, theta3 = 0", None),
+    ("paper", "paper", "paper", "straight, q = 0", None),
+    ("bending", "bending", "bending", "straight, q = 0", None),
 ]
 
 
@@ -249,12 +250,12 @@ def windows_text(total, windows, most=3):
 
 def coordinates(t_end):
     rows, fig = [], {}
-    for plan, ctrl, start, eps in COORD_RUNS:
-        mt = coords_metrics(coords_run(plan, ctrl, start, t_end, eps=eps).as_dict())
-        fig[(plan, ctrl, start, eps)] = mt
+    for plan, ctrl, tau, start, eps in COORD_RUNS:
+        mt = coords_metrics(coords_run(plan, ctrl, tau, start, t_end, eps=eps).as_dict())
+        fig[(plan, ctrl, tau, start, eps)] = mt
         rows.append(
             [
-                f"{plan} / {ctrl}",
+                f"{plan} / {ctrl} / {tau}",
                 start,
                 "0.01" if eps is None else f"{eps:g}",
                 sig3(mt["peak_xd"]),
@@ -271,7 +272,7 @@ def coordinates(t_end):
             ]
         )
     header = [
-        "plan.coords / ctrl.coords",
+        "plan.coords / ctrl.coords / tau.coords",
         "start",
         "plan.eps",
         "peak \\|xd_d\\| (rad/s)",
@@ -291,48 +292,52 @@ def coordinates(t_end):
 
 def coordinate_verdicts(f):
     """What section 4 shows, in words (numbers from its table)."""
-    pp, bb = f[("paper", "paper", "Table 2", None)], f[("bending", "bending", "Table 2", None)]
-    pb = f[("paper", "bending", "Table 2", None)]
-    pp2, bb2 = f[("paper", "paper", "Table 2", 0.002)], f[("bending", "bending", "Table 2", 0.002)]
-    ps, bs = f[("paper", "paper", "Table 2, theta3 = 0", None)], f[("bending", "bending", "Table 2, theta3 = 0", None)]
-    bs2 = f[("bending", "bending", "Table 2, theta3 = 0", 0.002)]
-    pz, bz = f[("paper", "paper", "straight, q = 0", None)], f[("bending", "bending", "straight, q = 0", None)]
-    bend = [bb, bb2, bs, bs2]
+    t2, s3, z = "Table 2", "Table 2, theta3 = 0", "straight, q = 0"
+    pp, bp, bb = f[("paper", "paper", "paper", t2, None)], f[("bending", "bending", "paper", t2, None)], f[
+        ("bending", "bending", "bending", t2, None)
+    ]
+    pb = f[("paper", "bending", "paper", t2, None)]
+    pp2, bb2 = f[("paper", "paper", "paper", t2, 0.002)], f[("bending", "bending", "bending", t2, 0.002)]
+    ps, bps, bs = (f[("paper", "paper", "paper", s3, None)], f[("bending", "bending", "paper", s3, None)],
+                   f[("bending", "bending", "bending", s3, None)])
+    pz, bz = f[("paper", "paper", "paper", z, None)], f[("bending", "bending", "bending", z, None)]
+    bend = [bp, bb, bb2, bps, bs]
     no_cross = all(m["damped_cross_s"] == 0.0 for m in bend)
-    tight = [m for m in (bb2, bs, bs2) if m["after"] is not None and m["after"] < 1e-6]
+    tight = bb2["after"] < 1e-6 and bs["after"] < 1e-6
     start_w = bb["windows"][0] if bb["windows"] else (0.0, 0.0)
     lines = [
         "| target (bending option) | here | verdict |",
         "|---|---|---|",
         f"| no damped window at the straight crossing | damping active in [6.5, 8.5] s: "
-        f"{', '.join(sig3(m['damped_cross_s']) + ' s' for m in bend)} (bending rows) against "
-        f"{sig3(pp['damped_cross_s'])} s in the paper's coordinates (smallest singular value there "
-        f"{sig3(pp['sigma_cross'])}: the phi3 column of the Jacobian vanishes with theta3) | "
+        f"{', '.join(sig3(m['damped_cross_s']) + ' s' for m in bend)} (the bending-planner rows) against "
+        f"{sig3(pp['damped_cross_s'])} s in the paper's coordinates, whose smallest singular value there is "
+        f"{sig3(pp['sigma_cross'])} (the phi3 column of the Jacobian vanishes with theta3) | "
         f"{'met' if no_cross else 'NOT met'} |",
-        f"| pose error below 1e-6 m from the first convergence to the end | from the Table 2 start "
-        f"{sig3(bb['after'])} m at the default plan.eps = 0.01: the damping acts on "
-        f"{start_w[0]:.3f}-{start_w[1]:.3f} s, where the smallest singular value {sig3(bb['sigma_min'])} "
-        "is below plan.eps, in both coordinates: a near-singularity of the arm at the Table 2 start, not of "
-        f"the coordinates; with plan.eps = 0.002 (below it) nothing is damped and the error stays below "
-        f"{sig3(bb2['after'])} m (paper coordinates at 0.002: still damped at the crossing, {sig3(pp2['after'])} m). "
-        f"Segment 3 straight at the start: {sig3(bs['after'])} m after the first convergence at "
-        f"{ts(bs['first'])} s ({sig3(bs2['after'])} m at plan.eps = 0.002) against {sig3(ps['after'])} m in "
-        f"the paper's coordinates | {'met' if len(tight) == 3 else 'NOT met'} where the arm is not singular "
-        "(plan.eps below its smallest singular value) |",
+        f"| pose error below 1e-6 m from the first convergence to the end | all runs start on the planned "
+        f"path (error 0 at t = 0). From the Table 2 start {sig3(bb['after'])} m at the default plan.eps = 0.01: "
+        f"the damping acts on {start_w[0]:.3f}-{start_w[1]:.3f} s, where the smallest singular value "
+        f"({sig3(bb['sigma_min'])}) is below plan.eps in both coordinates: a near-singularity of the arm at "
+        f"the Table 2 start, not of the coordinates; with plan.eps = 0.002 (below it) nothing is damped and the "
+        f"error stays below {sig3(bb2['after'])} m (the paper's coordinates at 0.002: still damped at the "
+        f"crossing, {sig3(pp2['after'])} m). Segment 3 straight at the start: {sig3(bs['after'])} m with "
+        f"tau.coords = bending, no damping at all, against {sig3(bps['after'])} m with tau.coords = paper (the "
+        "plant's theta_reg mapping drops the force across the bending plane while theta3 < 1e-2 rad) and "
+        f"{sig3(ps['after'])} m in the paper's coordinates | {'met' if tight else 'NOT met'} where the arm is "
+        "not singular, with tau.coords = bending (and plan.eps below the start's smallest singular value) |",
         f"| smooth planned path | peak \\|xdd_d\\| {sig3(bb2['peak_xdd'])} vs {sig3(pp2['peak_xdd'])} rad/s² "
-        f"(plan.eps = 0.002), {sig3(bb['peak_xdd'])} vs {sig3(pp['peak_xdd'])} rad/s² (0.01; there the paper "
-        "planner's damping slows the crossing itself); the planned phi rates are larger in bending "
-        f"coordinates ({sig3(bb['peak_phid'])} vs {sig3(pp['peak_phid'])} rad/s): phi turns like 1/theta near "
-        "straight in any planner that does not slow down there, and no force acts along it | - |",
+        f"(plan.eps = 0.002), {sig3(bb['peak_xdd'])} vs {sig3(pp['peak_xdd'])} rad/s² (0.01, where the paper "
+        "planner's damping slows the whole crossing); the planned phi rates are larger in bending "
+        f"coordinates ({sig3(bb['peak_phid'])} vs {sig3(pp['peak_phid'])} rad/s; {sig3(bs['peak_phid'])} vs "
+        f"{sig3(ps['peak_phid'])} rad/s from theta3 = 0): phi turns like 1/theta near straight in any planner "
+        "that does not slow down there, and no force acts along it | - |",
         f"| low feedback effort through the crossing | peak \\|tau_fb\\| in [6.5, 8.5] s {sig3(bb['peak_fb_cross'])} "
         f"N m (bending) vs {sig3(pp['peak_fb_cross'])} N m (paper); the bending tracker under the paper planner "
-        f"{sig3(pb['peak_fb_cross'])} N m. The larger peaks of the theta3 = 0 rows "
-        f"({sig3(bs['peak_fb'])} N m) are the first steps' initial pose error, the same in both coordinates "
-        f"({sig3(ps['peak_fb'])} N m) | met |",
-        f"| (no target) the fully straight arm q = 0 | a singularity of the arm itself: the position error ends at "
-        f"{sig3(pz['final'])} m (paper) and {sig3(bz['final'])} m (bending), damping active "
-        f"{sig3(pz['damped_s'])} s and {sig3(bz['damped_s'])} s; the first steps plan "
-        f"\\|xd_d\\| = {sig3(pz['peak_xd'])} rad/s (the initial position error is {sig3(pz['pos0'])} m) | - |",
+        f"{sig3(pb['peak_fb_cross'])} N m | met |",
+        f"| (no target) the fully straight arm q = 0 | a singularity of the arm itself: damping active "
+        f"{sig3(pz['damped_s'])} s (paper) and {sig3(bz['damped_s'])} s (bending), smallest singular value "
+        f"{sig3(pz['sigma_min'])} and {sig3(bz['sigma_min'])}; the position error reaches {sig3(pz['after'])} m "
+        f"and {sig3(bz['after'])} m before it converges ({sig3(pz['final'])} m and {sig3(bz['final'])} m at "
+        "the end) | - |",
     ]
     return "\n".join(lines)
 
@@ -477,11 +482,13 @@ small.
 
 The combined scenario of section 3 (measured pose feedback, explicit-time
 planner and tracker, the paper's Euler scheme, no disturbance) with
-`plan.coords` / `ctrl.coords` (docs/model.md section 5): the paper's
-coordinates `q = (phi, theta)` per segment, or the bending coordinates
-`x = theta (cos phi, sin phi)`. Starts (plant `q_start`): the Table 2 start,
-the same with segment 3 straight (`theta3 = 0`), and the fully straight arm
-(`q = 0`); the goal is the same, the planner starts from the measured pose.
+`plan.coords` / `ctrl.coords` / `tau.coords` (docs/model.md section 5): the
+paper's coordinates `q = (phi, theta)` per segment, or the bending
+coordinates `x = theta (cos phi, sin phi)`; `tau.coords` is set in both FMUs
+(the plant's joint-force input). Starts: the Table 2 start, the same with
+segment 3 straight (`theta3 = 0`), and the fully straight arm (`q = 0`); the
+robot at rest there (plant `q_start`) and the task planned from there
+(`plan.q_start`) to the same goal.
 Smoothness is the planned `xd_d`, `xdd_d` (the phi rates only for
 information); the damping is active where the controller's `plan.sigma_min`
 is below `plan.eps`; `tau_fb` is the feedback part of the command. Figure:

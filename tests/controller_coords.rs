@@ -144,3 +144,42 @@ fn tau_fb_is_the_feedback_part_and_sigma_min_the_damped_singular_value() {
     assert_eq!(real(m.as_mut(), "plan.sigma_min"), 1e-3);
     assert!(vec6(m.as_mut(), "xdd_d").iter().all(|v| v.is_finite()));
 }
+
+#[test]
+fn tau_coords_bending_needs_the_bending_tracker() {
+    for (ctrl, ok) in [(1.0, false), (2.0, true)] {
+        let mut m = instance(1.0, ctrl);
+        m.set_by_name("tau.coords", 2.0).unwrap();
+        let r = m.exit_initialization_mode(&mut Log);
+        assert_eq!(r.is_ok(), ok, "ctrl.coords {ctrl}");
+        if let Err(e) = r {
+            assert!(
+                e.message.contains("tau.coords = bending")
+                    && e.message.contains("ctrl.coords = paper"),
+                "{}",
+                e.message
+            );
+        }
+    }
+    // f_x sent as it is: with the same measured inputs and ctrl.delay = off,
+    // tau under tau.coords = paper is (dx/dq)^T times tau under bending
+    let h = 1e-3;
+    let run = |tau_coords: f64| {
+        let mut m = instance(2.0, 2.0);
+        m.set_by_name("tau.coords", tau_coords).unwrap();
+        m.set_by_name("ctrl.delay", 1.0).unwrap();
+        m.exit_initialization_mode(&mut Log).unwrap();
+        for k in 0..20 {
+            m.do_step(k as f64 * h, h, &mut Log).unwrap();
+        }
+        (vec6(m.as_mut(), "tau"), vec6(m.as_mut(), "q"))
+    };
+    let (tau_q, q) = run(1.0);
+    let (f_x, _) = run(2.0);
+    let mapped = paper_jacobian(&q).transpose() * f_x;
+    // the paper input's phi_comp factor at theta = 0.8 is 1 + 1.6e-6
+    assert!(
+        (tau_q - mapped).amax() < 1e-5 * tau_q.amax(),
+        "{tau_q} vs {mapped}"
+    );
+}

@@ -380,3 +380,50 @@ fn bad_parameters_are_typed_errors() {
         assert!(err.to_string().contains("parameter"), "{err}");
     }
 }
+
+#[test]
+fn bending_input_is_the_force_conjugate_to_x() {
+    use spacerobot::model::coords::{force_to_bending, Coords};
+    use spacerobot::model::simulation::{Disturbance, Simulation, Start};
+    let settings = Settings {
+        solver: Solver::Euler,
+        h_max: 1e-3,
+        tol: 1e-6,
+        max_steps: 1000,
+        momentum: None,
+    };
+    let new = |q: Vector6<f64>, input| {
+        let mut s = Simulation::new(Params::default(), 1e-3, settings, &Start::at_rest(q)).unwrap();
+        s.set_input_coords(input);
+        s
+    };
+    // bent arm: tau_q and its image f_x = force_to_bending(tau_q) give the
+    // same dynamics, bit for bit
+    let q = Vector6::new(0.8, 0.8, -0.4, 0.5, 2.0, 0.3);
+    let tau_q = Vector6::new(0.5, 60.0, -0.2, 40.0, 0.3, 20.0);
+    let mut a = new(q, Coords::Paper);
+    let mut b = new(q, Coords::Bending);
+    let x = a.configuration().x;
+    let f_x = force_to_bending(&x, &tau_q, &a.phi_last(), a.theta_reg());
+    let d = Vector6::zeros();
+    assert_eq!(
+        a.paper_acceleration(&tau_q, &d).unwrap(),
+        b.paper_acceleration(&f_x, &d).unwrap()
+    );
+    // straight arm at rest: a phi force moves nothing (it has no direction
+    // there), the force across the bending plane bends segment 3 that way
+    let mut a = new(Vector6::zeros(), Coords::Paper);
+    let mut b = new(Vector6::zeros(), Coords::Bending);
+    let push = Vector6::new(0.0, 0.0, 0.0, 0.0, 1.0, 0.0);
+    let across = Vector6::new(0.0, 0.0, 0.0, 0.0, 0.0, 1.0);
+    for _ in 0..10 {
+        a.step(0.0, 1e-3, &push, &d, &Disturbance::NONE).unwrap();
+        b.step(0.0, 1e-3, &across, &d, &Disturbance::NONE).unwrap();
+    }
+    assert_eq!(a.configuration().x.amax(), 0.0);
+    let xb = b.configuration().x;
+    assert!(xb[5] > 1e-8, "{xb}");
+    // (the arm reacts; a trace across the plane through the base's offset mount)
+    assert!(xb[4].abs() < 1e-3 * xb[5], "{xb}");
+    assert_eq!(b.input_coords(), Coords::Bending);
+}

@@ -108,3 +108,51 @@ fn bending_law_from_q_d_equals_evaluate_x() {
     assert!((p.e - (q - q_d)).amax() < 1e-12);
     assert!((p.u - a.u).amax() > 0.0);
 }
+
+#[test]
+fn bending_input_sends_f_x_itself() {
+    // tau.coords = bending: u is the force conjugate to x, f_x; mapped with
+    // J_x^T it is the command of tau.coords = paper (without the paper
+    // input's phi_comp factor), and so are the feed-forward and feedback
+    let q = Vector6::new(0.8, 0.8, -0.4, 0.5, 2.0, 0.05);
+    let qd = Vector6::new(0.1, -0.2, 0.05, 0.3, -0.1, 0.2);
+    let base = BaseState::rest();
+    let x_d = bending_from_paper(&(q + Vector6::repeat(0.01)));
+    let xd_d = Vector6::new(0.02, -0.01, 0.03, 0.0, 0.01, -0.02);
+    let xdd_d = Vector6::new(0.3, -0.1, 0.2, 0.0, 0.5, -0.4);
+    let prev = Previous::after(q - qd * H, H);
+    let params = |input| TrackerParams {
+        coords: Coords::Bending,
+        input,
+        phi_comp: false,
+        ..TrackerParams::default()
+    };
+    let mut tq = Tracker::new(params(Coords::Paper), Params::default()).unwrap();
+    let mut tx = Tracker::new(params(Coords::Bending), Params::default()).unwrap();
+    let a = tq
+        .evaluate_x(&q, &qd, &base, &x_d, &xd_d, &xdd_d, &prev)
+        .unwrap();
+    let b = tx
+        .evaluate_x(&q, &qd, &base, &x_d, &xd_d, &xdd_d, &prev)
+        .unwrap();
+    let jt = paper_jacobian(&q).transpose();
+    for (u_q, f_x) in [(a.u, b.u), (a.u_ff, b.u_ff), (a.feedback, b.feedback)] {
+        assert!(
+            (u_q - jt * f_x).amax() < 1e-12 * u_q.amax().max(1.0),
+            "{u_q} vs {}",
+            jt * f_x
+        );
+    }
+    assert!((a.u - b.u).amax() > 1e-3, "the two inputs differ");
+    assert_eq!((a.s, a.e), (b.s, b.e));
+    // the paper law's force has no image in x at a straight segment: refused
+    let err = Tracker::new(
+        TrackerParams {
+            input: Coords::Bending,
+            ..TrackerParams::default()
+        },
+        Params::default(),
+    )
+    .unwrap_err();
+    assert!(err.to_string().contains("tau.coords = bending"), "{err}");
+}

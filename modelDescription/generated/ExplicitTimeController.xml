@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ExplicitTimeController" guid="{6413fe38-61b9-ab83-3d58-2fa7d7390ae9}" description="Explicit-time pose-feedback trajectory planner with dynamic-damping DLS and explicit-time terminal sliding-mode tracking controller (plus finite-time, predefined-time, proportional and conventional comparison laws) for the continuum free-floating space robot; Tang et al., Appl. Sci. 2025, 15, 2730" author="spacerobot developers" version="0.1.0" generationTool="fmu-build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ExplicitTimeController" guid="{4085db4b-bfd4-baa0-17e4-ca374bd5ed92}" description="Explicit-time pose-feedback trajectory planner with dynamic-damping DLS and explicit-time terminal sliding-mode tracking controller (plus finite-time, predefined-time, proportional and conventional comparison laws) for the continuum free-floating space robot; Tang et al., Appl. Sci. 2025, 15, 2730" author="spacerobot developers" version="0.1.0" generationTool="fmu-build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ExplicitTimeController" canHandleVariableCommunicationStepSize="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -605,22 +605,22 @@
     <ScalarVariable name="xdd_d[6]" valueReference="170" description="Planned bending-coordinate accelerations" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_fb[1]" valueReference="171" description="Feedback part of tau: tau minus the model feed-forward B + A qdd_d (in the coordinates of ctrl.coords, mapped to q), before the held-step correction and ctrl.u_max" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tau_fb[1]" valueReference="171" description="Feedback part of tau: tau minus the model feed-forward B + A qdd_d (the law in ctrl.coords, the force in tau.coords), before the held-step correction and ctrl.u_max" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_fb[2]" valueReference="172" description="Feedback part of tau: tau minus the model feed-forward B + A qdd_d (in the coordinates of ctrl.coords, mapped to q), before the held-step correction and ctrl.u_max" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tau_fb[2]" valueReference="172" description="Feedback part of tau: tau minus the model feed-forward B + A qdd_d (the law in ctrl.coords, the force in tau.coords), before the held-step correction and ctrl.u_max" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_fb[3]" valueReference="173" description="Feedback part of tau: tau minus the model feed-forward B + A qdd_d (in the coordinates of ctrl.coords, mapped to q), before the held-step correction and ctrl.u_max" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tau_fb[3]" valueReference="173" description="Feedback part of tau: tau minus the model feed-forward B + A qdd_d (the law in ctrl.coords, the force in tau.coords), before the held-step correction and ctrl.u_max" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_fb[4]" valueReference="174" description="Feedback part of tau: tau minus the model feed-forward B + A qdd_d (in the coordinates of ctrl.coords, mapped to q), before the held-step correction and ctrl.u_max" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tau_fb[4]" valueReference="174" description="Feedback part of tau: tau minus the model feed-forward B + A qdd_d (the law in ctrl.coords, the force in tau.coords), before the held-step correction and ctrl.u_max" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_fb[5]" valueReference="175" description="Feedback part of tau: tau minus the model feed-forward B + A qdd_d (in the coordinates of ctrl.coords, mapped to q), before the held-step correction and ctrl.u_max" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tau_fb[5]" valueReference="175" description="Feedback part of tau: tau minus the model feed-forward B + A qdd_d (the law in ctrl.coords, the force in tau.coords), before the held-step correction and ctrl.u_max" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_fb[6]" valueReference="176" description="Feedback part of tau: tau minus the model feed-forward B + A qdd_d (in the coordinates of ctrl.coords, mapped to q), before the held-step correction and ctrl.u_max" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tau_fb[6]" valueReference="176" description="Feedback part of tau: tau minus the model feed-forward B + A qdd_d (the law in ctrl.coords, the force in tau.coords), before the held-step correction and ctrl.u_max" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <ScalarVariable name="plan.sigma_min" valueReference="177" description="Smallest singular value of the planner&apos;s Jacobian where it is below plan.eps (the damping acts there); plan.eps where every singular value is at or above it (not computed there)" causality="output" variability="continuous" initial="calculated">

@@ -96,7 +96,7 @@ declare_vrs! {
         x_d = t.real_outputs("x_d", U("rad"), 6, "Planned bending coordinates [a1, b1, ..., b3], (a, b) = theta (cos phi, sin phi)");
         xd_d = t.real_outputs("xd_d", U("rad/s"), 6, "Planned bending-coordinate rates");
         xdd_d = t.real_outputs("xdd_d", U("rad/s2"), 6, "Planned bending-coordinate accelerations");
-        tau_fb = t.real_outputs("tau_fb", U("N.m"), 6, "Feedback part of tau: tau minus the model feed-forward B + A qdd_d (in the coordinates of ctrl.coords, mapped to q), before the held-step correction and ctrl.u_max");
+        tau_fb = t.real_outputs("tau_fb", U("N.m"), 6, "Feedback part of tau: tau minus the model feed-forward B + A qdd_d (the law in ctrl.coords, the force in tau.coords), before the held-step correction and ctrl.u_max");
         plan_sigma_min = t.real_output("plan.sigma_min", U(""), "Smallest singular value of the planner's Jacobian where it is below plan.eps (the damping acts there); plan.eps where every singular value is at or above it (not computed there)");
         tau_coords = robot_params::declare_tau_coords(t);
     }

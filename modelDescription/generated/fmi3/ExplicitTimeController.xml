@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="ExplicitTimeController" instantiationToken="{461e05ad-0099-a77a-7a36-c963dc727613}" description="Explicit-time pose-feedback trajectory planner with dynamic-damping DLS and explicit-time terminal sliding-mode tracking controller (plus finite-time, predefined-time, proportional and conventional comparison laws) for the continuum free-floating space robot; Tang et al., Appl. Sci. 2025, 15, 2730" author="spacerobot developers" version="0.1.0" generationTool="fmu-build 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="ExplicitTimeController" instantiationToken="{fb025b15-4125-0347-091b-9e591da4d4e9}" description="Explicit-time pose-feedback trajectory planner with dynamic-damping DLS and explicit-time terminal sliding-mode tracking controller (plus finite-time, predefined-time, proportional and conventional comparison laws) for the continuum free-floating space robot; Tang et al., Appl. Sci. 2025, 15, 2730" author="spacerobot developers" version="0.1.0" generationTool="fmu-build 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="ExplicitTimeController" canGetAndSetFMUState="true" canSerializeFMUState="true" providesPerElementDependencies="true" canHandleVariableCommunicationStepSize="true" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -214,7 +214,7 @@
     <Float64 name="xdd_d" valueReference="165" description="Planned bending-coordinate accelerations" causality="output" variability="continuous" initial="calculated" unit="rad/s2" displayUnit="deg/s2">
       <Dimension start="6"/>
     </Float64>
-    <Float64 name="tau_fb" valueReference="171" description="Feedback part of tau: tau minus the model feed-forward B + A qdd_d (in the coordinates of ctrl.coords, mapped to q), before the held-step correction and ctrl.u_max" causality="output" variability="continuous" initial="calculated" unit="N.m">
+    <Float64 name="tau_fb" valueReference="171" description="Feedback part of tau: tau minus the model feed-forward B + A qdd_d (the law in ctrl.coords, the force in tau.coords), before the held-step correction and ctrl.u_max" causality="output" variability="continuous" initial="calculated" unit="N.m">
       <Dimension start="6"/>
     </Float64>
     <Float64 name="plan.sigma_min" valueReference="177" description="Smallest singular value of the planner&apos;s Jacobian where it is below plan.eps (the damping acts there); plan.eps where every singular value is at or above it (not computed there)" causality="output" variability="continuous" initial="calculated"/>
