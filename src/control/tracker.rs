@@ -328,6 +328,46 @@ impl<E: Into<SetupError>> From<E> for TrackerError {
     }
 }
 
+impl TrackerOutput {
+    /// The law off (`ctrl.method = off`): no force at all.
+    fn off(e: Vector6<f64>, de: Vector6<f64>) -> Self {
+        Self {
+            u: Vector6::zeros(),
+            s: Vector6::zeros(),
+            e,
+            de,
+            u_ff: Vector6::zeros(),
+            feedback: Vector6::zeros(),
+        }
+    }
+}
+
+/// Pre-compensates the plant's `phi`-force regularization in a command
+/// conjugate to `q` (module doc): each `u_phi` times
+/// `(theta_c^2 + theta_reg^2)/theta_c^2`, `theta_c = max(|theta|, 10 theta_reg)`.
+fn compensate_phi(u: &mut Vector6<f64>, q: &Vector6<f64>, theta_reg: f64) {
+    for i in 0..3 {
+        let tc = q[2 * i + 1].abs().max(10.0 * theta_reg);
+        if tc > 0.0 {
+            u[2 * i] *= (tc * tc + theta_reg * theta_reg) / (tc * tc);
+        }
+    }
+}
+
+/// The command as sent: clamped elementwise to `[-u_max, u_max]` when
+/// `u_max > 0`; an error if not finite.
+fn saturated(u: Vector6<f64>, u_max: f64) -> Result<Vector6<f64>, TrackerError> {
+    let u = if u_max > 0.0 {
+        u.map(|v| v.clamp(-u_max, u_max))
+    } else {
+        u
+    };
+    if u.iter().any(|v| !v.is_finite()) {
+        return Err(TrackerError::NonFinite);
+    }
+    Ok(u)
+}
+
 /// Wraps an angle to `(-pi, pi]`.
 #[inline]
 fn wrap(a: f64) -> f64 {
@@ -483,15 +523,7 @@ impl Tracker {
         };
         let de = qd_law - qd_d_law;
         let Some(law) = self.law.as_deref() else {
-            // off: no torque at all
-            return Ok(TrackerOutput {
-                u: Vector6::zeros(),
-                s: Vector6::zeros(),
-                e,
-                de,
-                u_ff: Vector6::zeros(),
-                feedback: Vector6::zeros(),
-            });
+            return Ok(TrackerOutput::off(e, de));
         };
         let (ax, bx, jx, b) = bending_model(&self.model, &mut self.data, q, qd, base)?;
         let p = &self.params;
@@ -529,25 +561,16 @@ impl Tracker {
         let u_ff = jt * (ax * (jx * qdd_d + b) + bx);
         let mut u = jt * (ax * xdd + bx);
         let feedback = u - u_ff;
-        for i in 0..3 {
-            if zoh {
+        if zoh {
+            for i in 0..3 {
                 u[2 * i + 1] += self.model.stiffness * 0.5 * h * qd_law[2 * i + 1];
             }
-            if p.phi_comp {
-                let tc = q[2 * i + 1].abs().max(10.0 * p.theta_reg);
-                if tc > 0.0 {
-                    u[2 * i] *= (tc * tc + p.theta_reg * p.theta_reg) / (tc * tc);
-                }
-            }
         }
-        if p.u_max > 0.0 {
-            u = u.map(|v| v.clamp(-p.u_max, p.u_max));
-        }
-        if u.iter().any(|v| !v.is_finite()) {
-            return Err(TrackerError::NonFinite);
+        if p.phi_comp {
+            compensate_phi(&mut u, q, p.theta_reg);
         }
         Ok(TrackerOutput {
-            u,
+            u: saturated(u, p.u_max)?,
             s,
             e,
             de,
@@ -584,14 +607,7 @@ impl Tracker {
         };
         let de = xd_law - xd_d_law;
         let Some(law) = self.law.as_deref() else {
-            return Ok(TrackerOutput {
-                u: Vector6::zeros(),
-                s: Vector6::zeros(),
-                e,
-                de,
-                u_ff: Vector6::zeros(),
-                feedback: Vector6::zeros(),
-            });
+            return Ok(TrackerOutput::off(e, de));
         };
         let (ax, bx, jx, _) = bending_model(&self.model, &mut self.data, q, qd, base)?;
         let p = &self.params;
@@ -612,21 +628,10 @@ impl Tracker {
         }
         let mut u = to_input(f);
         if p.phi_comp && p.input == Coords::Paper {
-            for i in 0..3 {
-                let tc = q[2 * i + 1].abs().max(10.0 * p.theta_reg);
-                if tc > 0.0 {
-                    u[2 * i] *= (tc * tc + p.theta_reg * p.theta_reg) / (tc * tc);
-                }
-            }
-        }
-        if p.u_max > 0.0 {
-            u = u.map(|v| v.clamp(-p.u_max, p.u_max));
-        }
-        if u.iter().any(|v| !v.is_finite()) {
-            return Err(TrackerError::NonFinite);
+            compensate_phi(&mut u, q, p.theta_reg);
         }
         Ok(TrackerOutput {
-            u,
+            u: saturated(u, p.u_max)?,
             s,
             e,
             de,
