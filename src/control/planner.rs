@@ -194,10 +194,9 @@ pub struct PlannerParams {
     /// `plan.q_start` (0.8 rad all): joint angles the task's start pose is
     /// computed from (the paper's expected initial state).
     pub q_start: Vector6<f64>,
-    /// Library only for now, not yet an FMU parameter (default
-    /// [`Coords::Paper`]): the coordinates the planner integrates its joint
-    /// path in and whose Jacobian the DLS inverts (module doc, "Bending
-    /// coordinates").
+    /// `plan.coords` (default [`Coords::Paper`]): the coordinates the
+    /// planner integrates its joint path in and whose Jacobian the DLS
+    /// inverts (module doc, "Bending coordinates").
     pub coords: Coords,
     /// Library only, not an FMU parameter (default false): take the SVD at
     /// every evaluation, so that [`PlannerOutput::sigma_min`] is always known.
