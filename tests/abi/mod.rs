@@ -256,37 +256,13 @@ pub struct Fmu {
     pub lib: Arc<Lib>,
 }
 
-fn workspace_root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-}
-
-fn target_dir() -> PathBuf {
-    std::env::var_os("CARGO_TARGET_DIR")
-        .map(PathBuf::from)
-        .map(|p| {
-            if p.is_absolute() {
-                p
-            } else {
-                workspace_root().join(p)
-            }
-        })
-        .unwrap_or_else(|| workspace_root().join("target"))
-}
+#[path = "archive.rs"]
+mod archive;
+use archive::target_dir;
 
 /// Extracts `binaries/linux64/<id>.so` of `fmu` into the target directory.
 fn extract_so(fmu: &Path, id: &str) -> Result<PathBuf, String> {
-    let file = std::fs::File::open(fmu).map_err(|e| format!("{}: {e}", fmu.display()))?;
-    let mut zip = zip::ZipArchive::new(file).map_err(|e| format!("{}: {e}", fmu.display()))?;
-    let entry = format!("binaries/linux64/{id}.so");
-    let mut f = zip
-        .by_name(&entry)
-        .map_err(|e| format!("{}: no {entry}: {e}", fmu.display()))?;
-    let dir = target_dir().join("abi-tests");
-    std::fs::create_dir_all(&dir).map_err(|e| e.to_string())?;
-    let out = dir.join(format!("{id}-{}.so", std::process::id()));
-    let mut w = std::fs::File::create(&out).map_err(|e| e.to_string())?;
-    std::io::copy(&mut f, &mut w).map_err(|e| e.to_string())?;
-    Ok(out)
+    archive::extract_so(fmu, "linux64", "abi-tests", id)
 }
 
 /// The cdylib cargo built next to the running test executable.

@@ -186,28 +186,14 @@ pub struct Fmu {
     pub lib: Arc<Lib>,
 }
 
-fn target_dir() -> PathBuf {
-    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
-    match std::env::var_os("CARGO_TARGET_DIR").map(PathBuf::from) {
-        Some(p) if p.is_absolute() => p,
-        Some(p) => root.join(p),
-        None => root.join("target"),
-    }
-}
+// Also loaded by tests/abi/mod.rs; a target using both (examples/valgrind_cycles.rs) has two copies.
+#[allow(clippy::duplicate_mod)]
+#[path = "../abi/archive.rs"]
+mod archive;
+use archive::target_dir;
 
 fn extract_so(fmu: &Path, id: &str) -> Result<PathBuf, String> {
-    let file = std::fs::File::open(fmu).map_err(|e| format!("{}: {e}", fmu.display()))?;
-    let mut zip = zip::ZipArchive::new(file).map_err(|e| format!("{}: {e}", fmu.display()))?;
-    let entry = format!("binaries/x86_64-linux/{id}.so");
-    let mut f = zip
-        .by_name(&entry)
-        .map_err(|e| format!("{}: no {entry}: {e}", fmu.display()))?;
-    let dir = target_dir().join("abi3-tests");
-    std::fs::create_dir_all(&dir).map_err(|e| e.to_string())?;
-    let out = dir.join(format!("{id}-{}.so", std::process::id()));
-    let mut w = std::fs::File::create(&out).map_err(|e| e.to_string())?;
-    std::io::copy(&mut f, &mut w).map_err(|e| e.to_string())?;
-    Ok(out)
+    archive::extract_so(fmu, "x86_64-linux", "abi3-tests", id)
 }
 
 /// Path of the binary for FMU `id` (module documentation).
