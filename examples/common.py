@@ -459,7 +459,8 @@ def tracking_run(method, disturbance, t_end, record_every=1):
     """Section 7.2: the robot at rest at q = 0.83 tracks the path planned from
     the expected state q = 0.8 (plan.q_start = 0.8, plan.feedback = 0): the
     planner's own model starts at plan.q_start (plan.model_start = q_start,
-    the default), whatever the controller measures at its first sample."""
+    the default), whatever the controller measures at its first sample.
+    Records the feedback part of the command, ``tau_fb``, too."""
     from closed_loop_fmpy import run_loop
 
     plant = {**PAPER_PLANT, **q_start(0.83)}
@@ -471,6 +472,7 @@ def tracking_run(method, disturbance, t_end, record_every=1):
         plant_params=plant,
         ctrl_params=ctrl,
         record_every=record_every,
+        extra_controller=vector_names("tau_fb", 6),
     )
 
 

@@ -134,8 +134,9 @@ def tracking(t_end):
             du_late = float(du1[10:].max()) if du1.size > 10 else 0.0
             settle5 = settle_time(t[pre], e[pre], 1e-5)
             first6 = first_below(t, e, 1e-6)
+            fb = float(np.abs(cols(d, "tau_fb", 6)).max())
             fig[(dist, m)] = dict(u1=float(u1.max()), e2=float(e[k2]), tv=tv, du_late=du_late,
-                                  settle5=settle5, first6=first6, ee=float(mt["pos_err"][-1]))
+                                  settle5=settle5, first6=first6, ee=float(mt["pos_err"][-1]), fb=fb)
             rows.append(
                 [
                     f"{'abcd'[m - 1]}: {CTRL_METHODS[m]} ({m})",
@@ -149,6 +150,7 @@ def tracking(t_end):
                     sig3(tv),
                     sig3(du_late),
                     sig3(mt["peak_tau"]),
+                    sig3(fb),
                     sig3(e[-1]),
                     sig3(mt["pos_err"][-1]),
                 ]
@@ -165,6 +167,7 @@ def tracking(t_end):
         "total variation of u1 (N m)",
         "max \\|Δu1\\| per step after 10 ms (N m)",
         "peak \\|u\\| (N m)",
+        "peak \\|tau_fb\\| (N m)",
         "final ‖e‖ (rad)",
         "final ee pos. err. (m)",
     ]
@@ -398,10 +401,12 @@ def verdicts(pf, tf, cf):
         f"conventional {sig3(tr[4]['tv'])}). With D the boundary layer dominates: peak \\|u1\\| "
         f"{sig3(trd[1]['u1'])} vs {sig3(trd[2]['u1'])} N m, total variation {sig3(trd[1]['tv'])} vs "
         f"{sig3(trd[2]['tv'])} N m. The total peak \\|u\\| (about 1.9e4 N m) is the stiffness compensation, "
-        f"the same for every law | {'agree' if u_low else 'disagree'} on the peak of \\|u1\\| (by "
+        f"the same for every law; the feedback part alone (the controller's tau_fb) peaks at "
+        f"{sig3(tr[1]['fb'])} N m (explicit-time) vs {sig3(tr[2]['fb'])} (predefined-time), "
+        f"{sig3(tr[3]['fb'])} (finite-time), {sig3(tr[4]['fb'])} N m (conventional) | "
+        f"{'agree' if u_low else 'disagree'} on the peak of \\|u1\\| (by "
         f"{pct(tr[1]['u1'], tr[2]['u1'])}), {'agree' if tv_low else 'disagree'} on smoothness (total variation) "
-        "without disturbance; no difference under D; not about \\|u\\|. The feedback effort \\|u - u_ff\\| "
-        "is not an FMU output: \\|u1\\| (no stiffness term, the paper's Fig. 17) stands in for it |",
+        "without disturbance; no difference under D; not about \\|u\\| |",
         f"| combined run: position error below 1e-6 m, attitude error below 1e-3 deg (Figs. 20-21) | at the "
         f"end {sig3(cf[False]['pos'])} m, {sig3(cf[False]['att'])} deg, joint error {sig3(cf[False]['e'])} rad "
         f"(table 3); below 1e-6 m from {ts(cf[False]['stay'])} s; during the move up to "
@@ -463,8 +468,8 @@ the planner plans from q = 0.8 with its own model (`plan.feedback = 0`; its
 model starts at `plan.q_start` = 0.8, on the planned path, whatever the
 controller measures: `plan.model_start = q_start`, the default). `u1` is the
 commanded `tau[1]` (a bending-plane torque, no stiffness term: the paper's
-Fig. 17); the feedback effort `u - u_ff` is not an FMU output, so it is not
-shown. `e` = `q - q_d`.
+Fig. 17); `tau_fb` is the feedback part of the command (`tau` minus the
+model feed-forward, before the saturation). `e` = `q - q_d`.
 
 {tt}
 
