@@ -210,7 +210,7 @@ def test_parameter_sets_are_the_fmu_defaults(ssd_root, fmus, ssp):
     both = {v.name for v in mds["plant"].modelVariables if v.causality == "parameter"} & {
         v.name for v in mds["controller"].modelVariables if v.causality == "parameter"
     }
-    assert set(robot) == both and len(both) == 22, "the shared set is every parameter both FMUs have"
+    assert set(robot) == both and len(both) == 23, "the shared set is every parameter both FMUs have"
     for comp in ssd_root.findall("ssd:System/ssd:Elements/ssd:Component", NS):
         md = mds[comp.get("name")]
         params = {v.name: v for v in md.modelVariables if v.causality == "parameter"}
