@@ -6,12 +6,26 @@
 //! (so a master connecting the controller's `tau` sees no algebraic loop).
 
 use model_description::{Causality, Initial, ModelDescription, VarType};
-use spacerobot::fmi::FmuModel;
+use spacerobot::fmi::{FmuModel, ModelLog};
 use spacerobot::fmus::{controller, plant};
+
+/// Messages are not what this test checks.
+struct NoLog;
+
+impl ModelLog for NoLog {
+    fn warning(&mut self, _: &str) {}
+    fn event(&mut self, _: &str) {}
+}
 
 fn outputs(m: &mut dyn FmuModel, md: &ModelDescription) -> Vec<(usize, u64)> {
     // in Initialization Mode the layer calls update_outputs before a get
-    m.update_outputs().expect("valid parameters");
+    let reals: Vec<u32> = md
+        .variables
+        .iter()
+        .filter(|v| v.causality == Causality::Output && matches!(v.var_type, VarType::Real { .. }))
+        .map(|v| v.value_reference)
+        .collect();
+    m.update_outputs(&reals, &mut NoLog).expect("valid parameters");
     md.variables
         .iter()
         .enumerate()

@@ -606,8 +606,8 @@ impl Instance {
     /// call then answers `fmi2Warning` through [`Instance::done`]), an error
     /// is the call's.
     fn refresh_outputs(&mut self, vr: Option<&[u32]>) -> Result<(), Fmi2Status> {
-        if vr.is_some_and(|v| !v.is_empty()) {
-            match self.model.update_outputs() {
+        if let Some(vr) = vr.filter(|v| !v.is_empty()) {
+            match self.model.update_outputs(vr, &mut self.logger) {
                 Ok(()) => {}
                 Err(e) if e.status == ModelStatus::Warning => {
                     self.logger.warning(format_args!("{}", e.message));

@@ -385,6 +385,9 @@ impl ModelLog for Logger {
     fn event(&mut self, message: &str) {
         Logger::event(self, format_args!("{message}"));
     }
+    fn repeat_warning(&mut self) {
+        self.warned = true;
+    }
 }
 
 /// An element of a [`List`]: numbers as in messages ([`Num`] for `f64`).

@@ -55,6 +55,10 @@ pub trait ModelLog {
     fn warning(&mut self, message: &str);
     /// Category `logEvents`: noteworthy model events (integrator statistics, ...).
     fn event(&mut self, message: &str);
+    /// The calling function's status becomes `fmi2Warning` for a condition
+    /// whose message an earlier call logged ([`ModelLog::warning`]); nothing
+    /// is sent. Default: nothing (a log that keeps no status).
+    fn repeat_warning(&mut self) {}
 }
 
 /// One FMU's model: its variables' values, its parameters' validation and its
@@ -103,10 +107,12 @@ pub trait FmuModel: Send {
     }
 
     /// Brings every output that depends on the inputs up to date before
-    /// `fmi2GetReal` reads any (direct feedthrough). An output that cannot be
-    /// computed for the current inputs (e.g. they overflow it) is an error of
-    /// that `fmi2GetReal` call, never a non-finite value. Default: nothing to do.
-    fn update_outputs(&mut self) -> ModelResult {
+    /// `fmi2GetReal` reads the Reals `vr` (not empty; direct feedthrough).
+    /// An output that cannot be computed for the current inputs (e.g. they
+    /// overflow it) is an error of that `fmi2GetReal` call, never a
+    /// non-finite value; a warning goes to `log` (the call then answers
+    /// `fmi2Warning`). Default: nothing to do.
+    fn update_outputs(&mut self, _vr: &[u32], _log: &mut dyn ModelLog) -> ModelResult {
         Ok(())
     }
 

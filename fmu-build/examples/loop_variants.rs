@@ -61,11 +61,13 @@ fn main() {
         let spec = LoopSpec {
             plant: dir.join("ContinuumSpaceRobot.fmu"),
             controller: dir.join("ExplicitTimeController.fmu"),
+            t_start: 0.0,
             t_end,
             h: 1e-3,
             plant_params: pp.iter().map(|(k, v)| (k.to_string(), *v)).collect(),
             controller_params: cp.iter().map(|(k, v)| (k.to_string(), *v)).collect(),
             record_every: 10,
+            time: Default::default(),
             order: Default::default(),
         };
         match run_loop(&spec, |_| {}) {

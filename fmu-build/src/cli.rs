@@ -31,12 +31,16 @@ commands:
         DIR/WriterSample.xml and DIR/WriterSample.fmu, and in FMI 3.0 as
         DIR/fmi3/WriterSample.xml and .fmu (default target/fmu-sample),
         packaged with PATH or the built libspacerobot.so
-  loop [--fmus DIR] [--t-end T] [--h H] [--record-every N] [--csv PATH]
-       [--order gs|jacobi] [--plant NAME=VALUE]... [--ctrl NAME=VALUE]...
+  loop [--fmus DIR] [--t-start S] [--t-end T] [--h H] [--record-every N]
+       [--csv PATH] [--order gs|jacobi] [--time product|sum]
+       [--plant NAME=VALUE]... [--ctrl NAME=VALUE]...
         run the closed loop (plant + controller, in Gauss-Seidel order by
         default, or Jacobi: all outputs read, then all inputs set) on already
-        built FMUs (default target/fmu)
-        with parameter overrides; prints the figures, writes the trajectory CSV
+        built FMUs (default target/fmu) from startTime S (default 0) for T s
+        (default 15; the task starts at S + task.t0), communication points
+        S + n H (--time product, default) or summed up t += H (--time sum),
+        with parameter overrides; prints the figures and the calls that
+        returned a warning, writes the trajectory CSV
   ssp [--fmus DIR] [--out PATH]
         write the closed loop as an SSP 1.0 archive (SystemStructure.ssd with
         the paper's parameter sets, resources/<Model>.fmu from DIR, default
@@ -229,12 +233,14 @@ fn loop_cmd(args: &[String]) -> Result<(), String> {
     let mut spec = LoopSpec {
         plant: PathBuf::new(),
         controller: PathBuf::new(),
+        t_start: 0.0,
         t_end: 15.0,
         h: 1e-3,
         plant_params: vec![],
         controller_params: vec![],
         record_every: 1,
         order: Default::default(),
+        time: Default::default(),
     };
     let mut csv: Option<PathBuf> = None;
     let mut it = args.iter();
@@ -258,7 +264,15 @@ fn loop_cmd(args: &[String]) -> Result<(), String> {
     while let Some(a) = it.next() {
         match a.as_str() {
             "--fmus" => fmus = PathBuf::from(it.next().ok_or("--fmus needs a value")?),
+            "--t-start" => spec.t_start = num(it.next(), a)?,
             "--t-end" => spec.t_end = num(it.next(), a)?,
+            "--time" => {
+                spec.time = match it.next().map(String::as_str) {
+                    Some("product") => crate::cosim::MasterTime::Product,
+                    Some("sum") => crate::cosim::MasterTime::Sum,
+                    v => return Err(format!("--time {v:?}: expected product or sum")),
+                }
+            }
             "--h" => spec.h = num(it.next(), a)?,
             "--record-every" => spec.record_every = num(it.next(), a)? as usize,
             "--order" => {

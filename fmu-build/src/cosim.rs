@@ -16,6 +16,7 @@
 
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
+use fmi::fmi2::Fmi2Res;
 use fmi::fmi2::schema::ScalarVariableElement;
 use fmi::traits::FmiImport;
 use std::collections::HashMap;
@@ -68,8 +69,18 @@ fn capture_fmu_messages() {
 /// Takes the kept messages of instance `name`, as `"; the FMU logged: ..."`
 /// (empty if there are none).
 fn fmu_said(name: &str) -> String {
+    let mine = take_messages(name);
+    if mine.is_empty() {
+        String::new()
+    } else {
+        format!("; the FMU logged: {}", mine.join(" | "))
+    }
+}
+
+/// Takes the kept messages of instance `name`.
+fn take_messages(name: &str) -> Vec<String> {
     let Ok(mut v) = FMU_MESSAGES.0.lock() else {
-        return String::new();
+        return Vec::new();
     };
     let mine: Vec<String> = v
         .iter()
@@ -77,11 +88,7 @@ fn fmu_said(name: &str) -> String {
         .map(|(_, m)| m.clone())
         .collect();
     v.retain(|(t, _)| t != name);
-    if mine.is_empty() {
-        String::new()
-    } else {
-        format!("; the FMU logged: {}", mine.join(" | "))
-    }
+    mine
 }
 
 /// Plant outputs connected to the controller inputs of the same name (Figure 7).
@@ -124,6 +131,30 @@ pub struct Slave {
     vars: HashMap<String, (u32, Kind)>,
     _import: Fmi2Import,
     pub name: String,
+    /// Calls that returned `fmi2Warning`, by function (`fmi2DoStep`, ...).
+    pub warnings: Warnings,
+}
+
+/// How many calls of a slave returned `fmi2Warning`.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Warnings {
+    pub get_real: u64,
+    pub do_step: u64,
+    pub terminate: u64,
+    /// Every other function.
+    pub other: u64,
+}
+
+impl Warnings {
+    /// Warnings of every function.
+    pub fn total(&self) -> u64 {
+        self.get_real + self.do_step + self.terminate + self.other
+    }
+}
+
+/// 1 for `fmi2Warning`, else 0.
+fn warned(r: &Fmi2Res) -> u64 {
+    u64::from(matches!(r, Fmi2Res::Warning))
 }
 
 impl Slave {
@@ -153,6 +184,7 @@ impl Slave {
             vars,
             _import: import,
             name: name.to_string(),
+            warnings: Warnings::default(),
         })
     }
 
@@ -188,14 +220,14 @@ impl Slave {
     pub fn get_integers(&mut self, vrs: &[u32], out: &mut [i32]) -> Result<(), String> {
         self.inst
             .get_integer(vrs, out)
-            .map(|_| ())
+            .map(|r| self.warnings.other += warned(&r))
             .map_err(|e| self.failed(format!("fmi2GetInteger: {e:?}")))
     }
 
     pub fn set_integers(&mut self, vrs: &[u32], vals: &[i32]) -> Result<(), String> {
         self.inst
             .set_integer(vrs, vals)
-            .map(|_| ())
+            .map(|r| self.warnings.other += warned(&r))
             .map_err(|e| self.failed(format!("fmi2SetInteger: {e:?}")))
     }
 
@@ -249,21 +281,21 @@ impl Slave {
             Kind::Integer => self.inst.set_integer(&[vr], &[value as i32]),
             Kind::Boolean => self.inst.set_boolean(&[vr], &[(value != 0.0) as i32]),
         };
-        r.map(|_| ())
+        r.map(|r| self.warnings.other += warned(&r))
             .map_err(|e| self.failed(format!("setting {name} = {value}: {e:?}")))
     }
 
     pub fn get_reals(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), String> {
         self.inst
             .get_real(vrs, out)
-            .map(|_| ())
+            .map(|r| self.warnings.get_real += warned(&r))
             .map_err(|e| self.failed(format!("fmi2GetReal: {e:?}")))
     }
 
     pub fn set_reals(&mut self, vrs: &[u32], vals: &[f64]) -> Result<(), String> {
         self.inst
             .set_real(vrs, vals)
-            .map(|_| ())
+            .map(|r| self.warnings.other += warned(&r))
             .map_err(|e| self.failed(format!("fmi2SetReal: {e:?}")))
     }
 
@@ -289,15 +321,39 @@ impl Slave {
     pub fn exit_initialization(&mut self) -> Result<(), String> {
         self.inst
             .exit_initialization_mode()
-            .map(|_| ())
+            .map(|r| self.warnings.other += warned(&r))
             .map_err(|e| self.failed(format!("fmi2ExitInitializationMode: {e:?}")))
     }
 
     pub fn do_step(&mut self, t: f64, h: f64) -> Result<(), String> {
         self.inst
             .do_step(t, h, true)
-            .map(|_| ())
+            .map(|r| self.warnings.do_step += warned(&r))
             .map_err(|e| self.failed(format!("fmi2DoStep(t = {t}, h = {h}): {e:?}")))
+    }
+
+    /// `fmi2Terminate`.
+    pub fn terminate(&mut self) -> Result<(), String> {
+        self.inst
+            .terminate()
+            .map(|r| self.warnings.terminate += warned(&r))
+            .map_err(|e| self.failed(format!("fmi2Terminate: {e:?}")))
+    }
+
+    /// `fmi2SetDebugLogging(fmi2True, categories)`: the FMU's messages of
+    /// those categories reach the `log` crate (warnings and errors are kept
+    /// for [`Slave::take_messages`]).
+    pub fn log_categories(&mut self, categories: &[&str]) -> Result<(), String> {
+        self.inst
+            .set_debug_logging(true, categories)
+            .map(|r| self.warnings.other += warned(&r))
+            .map_err(|e| self.failed(format!("fmi2SetDebugLogging: {e:?}")))
+    }
+
+    /// The warnings and errors this instance logged since the last call
+    /// (the latest few, all instances together keep at most 32).
+    pub fn take_messages(&self) -> Vec<String> {
+        take_messages(&self.name)
     }
 
     /// Error text of a failed call: instance, call, and what the FMU logged.
@@ -324,6 +380,10 @@ pub enum Order {
 pub struct LoopSpec {
     pub plant: PathBuf,
     pub controller: PathBuf,
+    /// The experiment's start time (s): both FMUs' `startTime`; the task
+    /// starts at `t_start + task.t0`.
+    pub t_start: f64,
+    /// Length of the run (s): it covers `[t_start, t_start + t_end]`.
     pub t_end: f64,
     /// Communication step (s).
     pub h: f64,
@@ -332,6 +392,18 @@ pub struct LoopSpec {
     /// Record every `record_every`-th communication point (and the last).
     pub record_every: usize,
     pub order: Order,
+    pub time: MasterTime,
+}
+
+/// How a master computes its communication points (both are found in
+/// masters; the loop must not depend on which).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum MasterTime {
+    /// `t_n = t_start + n h`.
+    #[default]
+    Product,
+    /// `t_n+1 = t_n + h`, rounding errors summed up.
+    Sum,
 }
 
 /// Recorded signals (one column per name, one row per recorded point).
@@ -341,6 +413,8 @@ pub struct LoopResult {
     pub rows: Vec<Vec<f64>>,
     pub wall_seconds: f64,
     pub steps: usize,
+    /// Calls that returned `fmi2Warning`: plant, controller.
+    pub warnings: [Warnings; 2],
 }
 
 impl LoopResult {
@@ -388,12 +462,12 @@ pub fn recorded_controller() -> Vec<String> {
     v
 }
 
-/// Runs the closed loop; `progress(t)` is called about every 1% of the horizon.
+/// Runs the closed loop; `progress(t - t_start)` is called about every 1% of the horizon.
 pub fn run_loop(spec: &LoopSpec, mut progress: impl FnMut(f64)) -> Result<LoopResult, String> {
     let mut lp = Coupled::start(
         &spec.plant,
         &spec.controller,
-        (0.0, spec.t_end),
+        (spec.t_start, spec.t_start + spec.t_end),
         &spec.plant_params,
         &spec.controller_params,
     )?;
@@ -411,8 +485,11 @@ pub fn run_loop(spec: &LoopSpec, mut progress: impl FnMut(f64)) -> Result<LoopRe
     let mut rc = vec![0.0; c_rec.len()];
     let every = (n / 100).max(1);
     let start = Instant::now();
+    let mut t = spec.t_start;
     for k in 0..=n {
-        let t = k as f64 * spec.h;
+        if spec.time == MasterTime::Product {
+            t = spec.t_start + k as f64 * spec.h;
+        }
         lp.exchange_in(spec.order)?;
         if k % spec.record_every.max(1) == 0 || k == n {
             lp.plant.get_reals(&p_rec, &mut rp)?;
@@ -428,14 +505,19 @@ pub fn run_loop(spec: &LoopSpec, mut progress: impl FnMut(f64)) -> Result<LoopRe
         }
         lp.step(t, spec.h)?;
         if k % every == 0 {
-            progress(t);
+            progress(t - spec.t_start);
         }
+        t += spec.h;
     }
+    let wall_seconds = start.elapsed().as_secs_f64();
+    lp.plant.terminate()?;
+    lp.ctrl.terminate()?;
     Ok(LoopResult {
         names,
         rows,
-        wall_seconds: start.elapsed().as_secs_f64(),
+        wall_seconds,
         steps: n,
+        warnings: [lp.plant.warnings, lp.ctrl.warnings],
     })
 }
 

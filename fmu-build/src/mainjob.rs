@@ -188,6 +188,16 @@ pub fn print_summary(r: &LoopResult, spec: &LoopSpec) -> (Vec<f64>, Metrics) {
         m.peak_bending_speed
     );
     println!("  peak |tau|                         {:.1} N m", m.peak_tau);
+    for (w, name) in r.warnings.iter().zip(["plant", "controller"]) {
+        println!(
+            "  {name:10} calls answering fmi2Warning: {} (fmi2GetReal {}, fmi2DoStep {}, fmi2Terminate {}, other {})",
+            w.total(),
+            w.get_real,
+            w.do_step,
+            w.terminate,
+            w.other
+        );
+    }
     println!(
         "  wall time                          {:.2} s ({} steps)",
         r.wall_seconds, r.steps
@@ -205,6 +215,7 @@ pub fn main_job(fmu_dir: &Path, out: &Path) -> Result<(), String> {
     let spec = LoopSpec {
         plant: fmu_dir.join("ContinuumSpaceRobot.fmu"),
         controller: fmu_dir.join("ExplicitTimeController.fmu"),
+        t_start: 0.0,
         t_end: 15.0,
         h: 1e-3,
         // Every parameter at the FMUs' defaults: the plant's modal
@@ -213,6 +224,7 @@ pub fn main_job(fmu_dir: &Path, out: &Path) -> Result<(), String> {
         plant_params: vec![],
         controller_params: vec![],
         record_every: 10,
+        time: Default::default(),
         order: Default::default(),
     };
     println!(

@@ -19,11 +19,13 @@ fn run(order: Order, ctrl: &[(&str, f64)]) -> LoopResult {
     let spec = LoopSpec {
         plant: dir.join("ContinuumSpaceRobot.fmu"),
         controller: dir.join("ExplicitTimeController.fmu"),
+        t_start: 0.0,
         t_end: T_END,
         h: 1e-3,
         plant_params: vec![],
         controller_params: ctrl.iter().map(|(k, v)| (k.to_string(), *v)).collect(),
         record_every: 10,
+        time: Default::default(),
         order,
     };
     run_loop(&spec, |_| {}).unwrap()

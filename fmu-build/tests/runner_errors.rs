@@ -12,11 +12,13 @@ fn spec(plant: &[(&str, f64)], ctrl: &[(&str, f64)]) -> LoopSpec {
     LoopSpec {
         plant: dir.join("ContinuumSpaceRobot.fmu"),
         controller: dir.join("ExplicitTimeController.fmu"),
+        t_start: 0.0,
         t_end: 0.01,
         h: 1e-3,
         plant_params: plant.iter().map(|(k, v)| (k.to_string(), *v)).collect(),
         controller_params: ctrl.iter().map(|(k, v)| (k.to_string(), *v)).collect(),
         record_every: 1,
+        time: Default::default(),
         order: Default::default(),
     }
 }

@@ -16,11 +16,13 @@ fn shape_error_at_end(zoh_comp: bool) -> f64 {
     let spec = LoopSpec {
         plant: dir.join("ContinuumSpaceRobot.fmu"),
         controller: dir.join("ExplicitTimeController.fmu"),
+        t_start: 0.0,
         t_end: 2.5,
         h: 1e-3,
         plant_params: vec![("solver".into(), 2.0), ("h_max".into(), 1e-4)],
         controller_params: vec![("ctrl.zoh_comp".into(), zoh_comp as i32 as f64)],
         record_every: 100,
+        time: Default::default(),
         order: Default::default(),
     };
     let r = run_loop(&spec, |_| {}).unwrap();

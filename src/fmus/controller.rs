@@ -29,7 +29,10 @@ pub const MODEL_IDENTIFIER: &str = "ExplicitTimeController";
 
 /// Version of the controller's FMU-state fields (raise it when a field changes meaning).
 /// 2: the planner's state (`run.planner`) has 35 numbers (`plan.coords`).
-const STATE_VERSION: u32 = 2;
+/// 3: the sample clock on the integer grid (`clock.now`, `clock.hold`,
+/// `clock.steps`; no `run.t`), `inputs_set`, `inputs_unset_told`,
+/// `run.prediction_failures`.
+const STATE_VERSION: u32 = 3;
 
 declare_vrs! {
     /// Value references of the controller's variables (first element of each vector).
@@ -64,7 +67,7 @@ declare_vrs! {
         robot: RobotParamVrs = robot_params::declare(t);
         r_goal = t.real_params("task.r_goal", U("m"), tp.r_goal.as_slice(), "Goal end-effector position");
         quat_goal = t.real_params("task.quat_goal", U(""), &[qg.w, qg.i, qg.j, qg.k], "Goal end-effector attitude (w, x, y, z), normalized at initialization");
-        task_t0 = t.real_param("task.t0", U("s"), tp.t0, "Start time of the task");
+        task_t0 = t.within(Range::NON_NEGATIVE).real_param("task.t0", U("s"), tp.t0, "Start of the task, measured from the experiment's start time: the task starts at startTime + task.t0 (>= 0)");
         task_t = t.within(Range::POSITIVE).real_param("task.T", U("s"), tp.duration, "Duration of the task");
         accel_frac = t.within(Range::new(0.0, true, 0.5, false)).real_param("task.accel_frac", U(""), tp.accel_frac, "Fraction of task.T of each acceleration phase (trapezoidal profiles)");
         plan_q_start = t.real_params("plan.q_start", U("rad"), pp.q_start.as_slice(), "Joint angles the desired task starts from (the paper's expected initial state)");
@@ -77,7 +80,7 @@ declare_vrs! {
         plan_h_max = t.within(Range::POSITIVE).real_param("plan.h_max", U("s"), pp.h_max, "Largest internal explicit Euler step of the planner's own model");
         ctrl_method = t.enum_param("ctrl.method", &law_type("TrackMethod", "Tracking law", TRACKING_LAWS), cp.method.name, &law_choice("Tracking law", TRACKING_LAWS));
         zoh_comp = t.bool_param("ctrl.zoh_comp", true, "Held-step correction for an accurately integrated plant: add the spring change expected over the held sample period, K (Ts/2) thetadot, to the bending torques, with thetadot and the law's rate error taken as means over the previous period, (q_k - q_{k-1})/Ts (sampled rates at the first sample); false for the paper's Euler scheme");
-        ts = t.within(Range::POSITIVE).real_param("ctrl.Ts", U("s"), 1e-3, "Sample period: the controller samples its inputs and computes its outputs at t0 + k Ts only (a communication point within 1e-9 Ts of one counts as it) and holds them in between");
+        ts = t.within(Range::POSITIVE).real_param("ctrl.Ts", U("s"), 1e-3, "Sample period: the controller samples its inputs and computes its outputs at startTime + k Ts only (k an integer; a communication point within 1e-3 Ts of one is that instant) and holds them in between");
         /// The gains of every tracking law ([`TRACKING_LAWS`]), in [`Gains::iter`] order.
         ctrl_gains = declare_gains(t, &cp.gains);
         ctrl_k = t.within(Range::NON_NEGATIVE).real_param("ctrl.k", U("rad/s2"), cp.k, "Robust gain k of k sat(s/phi), an acceleration (k > |D|)");
@@ -370,34 +373,64 @@ impl ModelLog for Quiet {
 }
 
 /// A communication point within this fraction of `ctrl.Ts` of a sample
-/// instant `t0 + k Ts` counts as that instant.
-const SAMPLE_TOL: f64 = 1e-9;
+/// instant `t0 + k Ts` is that instant. Wide enough for any master's time
+/// arithmetic (one that adds `t += h` drifts from `t0 + n h` by about 3e-10 s
+/// in 15 s from 1000 s, 3e-7 s in an hour from 0), narrow enough that no
+/// step meant to end between two instants is taken for one.
+const SAMPLE_TOL: f64 = 1e-3;
 
-/// The controller's sample clock: instants `t0 + k Ts`; what was measured at
-/// the last sample (the planner advances from it once the hold is over).
+/// The controller's sample clock. Every time it gives the planner and the
+/// tracker comes from the integer grid index `k`: a sample on the grid is
+/// at `t0 + k Ts` exactly and holds for `Ts` exactly, whatever the master's
+/// time arithmetic; only a step that jumps over an instant (counted and
+/// warned about) samples at the master's time.
 #[derive(Clone, Copy, Debug)]
 struct SampleClock {
     ts: f64,
+    /// The grid's origin: the experiment's start time.
     t0: f64,
     /// Grid index of the last sample (an off-grid sample: the last grid
     /// instant before it).
     k: u64,
-    /// Time of the last sample, what was measured then, and the torque
-    /// the controller holds from it ([`Running::held_torque`]).
+    /// Time of the last sample (`t0 + k Ts` on the grid), what was measured
+    /// then, and the torque the controller holds from it
+    /// ([`Running::held_torque`]).
     t: f64,
     meas: Measured,
     tau: Vector6<f64>,
+    /// The current communication point (a sample instant on the grid:
+    /// `t0 + k Ts`; inside a hold the master's time, which nothing uses).
+    now: f64,
+    /// Length of the hold that ended at the current point (`Ts` on the
+    /// grid; `Ts` before the first step).
+    hold: f64,
     /// The current communication point is a sample instant not taken yet:
     /// the outputs follow the inputs (direct feedthrough).
     pending: bool,
-    /// Steps that jumped over a sample instant or ended off the grid.
+    /// Steps that jumped over a sample instant, and steps in all.
     misaligned: u64,
+    steps: u64,
     /// No step was taken yet: the planner's start (the measured base and
     /// angles) is taken from the inputs at the first sample, whenever the
     /// master set them (before or after fmi2ExitInitializationMode).
     first: bool,
     /// A measured input was set since the last `fmi2DoStep` (`ctrl.delay = auto`).
     fresh: bool,
+}
+
+/// Where a communication step leaves the sample clock ([`SampleClock::landing`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Landing {
+    /// Inside the hold: nothing is sampled.
+    Inside,
+    /// A sample at `t` (grid index `k`, the last grid instant at or before
+    /// `t`) after a hold of `hold`; `skipped` grid instants were jumped over.
+    Sample {
+        t: f64,
+        k: u64,
+        hold: f64,
+        skipped: u64,
+    },
 }
 
 /// Length of a [`Measured`] in a serialized state.
@@ -443,7 +476,6 @@ fn measured_from(v: &[f64]) -> Measured {
     }
 }
 
-/// Length of the sample clock in a serialized state.
 impl SampleClock {
     fn new(ts: f64, t0: f64) -> Self {
         Self {
@@ -458,10 +490,56 @@ impl SampleClock {
                 ee: Pose::identity(),
             },
             tau: Vector6::zeros(),
+            now: t0,
+            hold: ts,
             pending: true,
             misaligned: 0,
+            steps: 0,
             first: true,
             fresh: false,
+        }
+    }
+
+    /// The sample instant `t0 + k Ts`.
+    fn instant(&self, k: u64) -> f64 {
+        self.t0 + k as f64 * self.ts
+    }
+
+    /// Whether the last sample was on the grid.
+    fn last_on_grid(&self) -> bool {
+        self.t == self.instant(self.k)
+    }
+
+    /// Where a step ending at the master's time `t_end` lands: inside the
+    /// hold (before the next instant `t0 + (k+1) Ts` less the tolerance), on
+    /// an instant (within [`SAMPLE_TOL`]` Ts` of it: that instant exactly),
+    /// or past the next instant off the grid (sampled at `t_end`).
+    fn landing(&self, t_end: f64) -> Landing {
+        let tol = SAMPLE_TOL * self.ts;
+        let next = self.k + 1;
+        if t_end < self.instant(next) - tol {
+            return Landing::Inside;
+        }
+        let n = ((t_end - self.t0) / self.ts).round().max(next as f64) as u64;
+        let (t, k) = if (t_end - self.instant(n)).abs() <= tol {
+            (self.instant(n), n)
+        } else {
+            // off the grid: the last instant before t_end (at least `next`)
+            let k = ((t_end - self.t0) / self.ts).floor().max(next as f64) as u64;
+            (t_end, k)
+        };
+        // instants next..k lie in (last sample, t]; all but an on-grid t are skipped
+        let skipped = k - next + u64::from(t != self.instant(k));
+        let hold = if skipped == 0 && self.last_on_grid() {
+            self.ts
+        } else {
+            t - self.t
+        };
+        Landing::Sample {
+            t,
+            k,
+            hold,
+            skipped,
         }
     }
 
@@ -475,8 +553,11 @@ impl SampleClock {
             .f64("clock.t", self.t)
             .f64s("clock.meas", &meas)
             .f64s("clock.tau", self.tau.as_slice())
+            .f64("clock.now", self.now)
+            .f64("clock.hold", self.hold)
             .bool("clock.pending", self.pending)
             .count("clock.misaligned", self.misaligned)
+            .count("clock.steps", self.steps)
             .bool("clock.first", self.first)
             .bool("clock.fresh", self.fresh);
     }
@@ -490,25 +571,22 @@ impl SampleClock {
             t: f.f64("clock.t")?,
             meas: measured_from(&f.array::<MEASURED_LEN>("clock.meas")?),
             tau: Vector6::from(f.array::<6>("clock.tau")?),
+            now: f.f64("clock.now")?,
+            hold: f.f64("clock.hold")?,
             pending: f.bool("clock.pending")?,
             misaligned: f.count("clock.misaligned")?,
+            steps: f.count("clock.steps")?,
             first: f.bool("clock.first")?,
             fresh: f.bool("clock.fresh")?,
         })
     }
 }
 
-/// Relative drift of the controller's clock from the master's communication
-/// points that is tolerated before re-syncing (`do_step`).
-const CLOCK_SYNC: f64 = 1e-12;
-
 /// What exists after `fmi2ExitInitializationMode`.
 #[derive(Clone)]
 struct Running {
     planner: Planner,
     tracker: Tracker,
-    /// Time of the current communication point (s).
-    t: f64,
     /// The previous sample period and the angles measured at its start.
     prev: Previous,
     clock: SampleClock,
@@ -575,7 +653,7 @@ impl Running {
     /// The planner's and the tracker's outputs at the current point for
     /// the measured (or predicted) state `m`; an error if any is not finite.
     fn evaluate(&mut self, m: &Measured) -> ModelResult<(PlannerOutput, TrackerOutput)> {
-        let t = self.t;
+        let t = self.clock.now;
         let po = self
             .planner
             .outputs_at(t, &m.ee)
@@ -637,15 +715,15 @@ impl Running {
             return Ok(p);
         }
         let c = &self.clock;
-        let h = self.t - c.t;
-        let p = if h > 0.0 {
+        let h = c.hold;
+        let p = if !c.first {
             self.predictor
                 .predict(c.t, &c.meas, &c.tau, h)
                 .map_err(|e| {
                     ModelError::error(format!(
                         "the state at t = {} s predicted from the sample at t = {} s (ctrl.delay) failed: {e}; \
                          set ctrl.delay = off if the measured inputs are set before tau is read",
-                        Num(self.t),
+                        Num(c.now),
                         Num(c.t)
                     ))
                 })?
@@ -665,7 +743,16 @@ pub struct Controller {
     t_start: f64,
     /// Outputs must be recomputed from the inputs (an input changed, or a step).
     dirty: bool,
+    /// Bit `i`: the measured Real input at value reference `q + i` was set
+    /// since instantiation or reset ([`ALL_MEASURED`]: every one).
+    inputs_set: u32,
+    /// The warning about measured inputs never set was logged.
+    unset_told: bool,
 }
+
+/// The measured Real inputs (`q` .. `ee.quat`), as bits of `inputs_set`.
+const ALL_MEASURED: u32 = u32::MAX;
+const _: () = assert!(MEASURED_LEN == 32);
 
 fn bad(name: &str, value: f64, why: &str) -> ModelError {
     ModelError::error(format!("parameter {name} = {} {why}", Num(value)))
@@ -678,7 +765,67 @@ impl Controller {
             run: None,
             t_start: 0.0,
             dirty: false,
+            inputs_set: 0,
+            unset_told: false,
         }
+    }
+
+    /// Until every measured Real input was set once (since instantiation or
+    /// `fmi2Reset`) the outputs come from some inputs' start values: a
+    /// warning status for every output read and every step, its message
+    /// logged once.
+    fn warn_unset_inputs(&mut self, log: &mut dyn ModelLog) {
+        if self.inputs_set == ALL_MEASURED {
+            return;
+        }
+        if self.unset_told {
+            log.repeat_warning();
+            return;
+        }
+        self.unset_told = true;
+        log.warning(&format!(
+            "the outputs are computed from the start values of measured inputs that were never set ({}), not from the plant: \
+             the master must pass the plant's outputs to every measured input in Initialization Mode, or set them before it \
+             reads an output or steps; until all are set, every output read and every step returns a warning status \
+             (this message is logged once)",
+            self.unset_input_names().join(", ")
+        ));
+    }
+
+    /// The measured inputs not set yet: a vector by its name when none of
+    /// its elements was set, else the elements.
+    fn unset_input_names(&self) -> Vec<String> {
+        let q = vrs().q;
+        let mut groups: Vec<(String, Vec<String>, usize)> = Vec::new();
+        for i in 0..32u32 {
+            let Some(var) = description()
+                .variables
+                .iter()
+                .find(|v| v.value_reference == q + i)
+            else {
+                continue;
+            };
+            let name = &var.name;
+            let base = name.split('[').next().unwrap_or(name).to_string();
+            if groups.last().is_none_or(|g| g.0 != base) {
+                groups.push((base.clone(), Vec::new(), 0));
+            }
+            let g = groups.last_mut().expect("pushed above");
+            g.2 += 1;
+            if self.inputs_set & (1 << i) == 0 {
+                g.1.push(name.clone());
+            }
+        }
+        groups
+            .into_iter()
+            .flat_map(|(base, unset, n)| {
+                if unset.len() == n {
+                    vec![base]
+                } else {
+                    unset
+                }
+            })
+            .collect()
     }
 
     /// Reads and validates every parameter (the error names it and its value).
@@ -723,7 +870,8 @@ impl Controller {
         let task = TaskParams {
             r_goal: vals.vec::<3>(v.r_goal),
             quat_goal: Quaternion::new(qg[0] / n, qg[1] / n, qg[2] / n, qg[3] / n),
-            t0: vals.get(v.task_t0),
+            // measured from the experiment's start
+            t0: self.t_start + vals.get(v.task_t0),
             duration: get(v.task_t),
             accel_frac: get(v.accel_frac),
         };
@@ -844,7 +992,6 @@ impl Controller {
         let mut run = Running {
             planner,
             tracker,
-            t: self.t_start,
             prev: Previous::first(ts),
             clock: SampleClock::new(ts, self.t_start),
             contract: contract::fingerprints(description(), &self.vals),
@@ -999,7 +1146,10 @@ impl FmuModel for Controller {
         self.vals.get(vr)
     }
 
-    fn update_outputs(&mut self) -> ModelResult {
+    fn update_outputs(&mut self, vr: &[u32], log: &mut dyn ModelLog) -> ModelResult {
+        if vr.iter().any(|&v| is_output(v)) {
+            self.warn_unset_inputs(log);
+        }
         if self.run.is_some() {
             return self.refresh_outputs().map_err(|e| {
                 ModelError::error(format!(
@@ -1024,6 +1174,9 @@ impl FmuModel for Controller {
     fn set_real(&mut self, vr: u32, value: f64) -> ModelResult {
         self.vals.set_checked(ranges(), vr, value)?;
         if is_input(vr) {
+            if let Some(bit) = vr.checked_sub(vrs().q).filter(|i| *i < 32) {
+                self.inputs_set |= 1 << bit;
+            }
             // a measured input: outputs follow it (direct feedthrough)
             if let Some(run) = self.run.as_deref_mut() {
                 run.clock.fresh = true;
@@ -1060,6 +1213,7 @@ impl FmuModel for Controller {
             return Err(ModelError::error("the model is not initialized"));
         };
         self.check_contract(&own)?;
+        self.warn_unset_inputs(log);
         // at a sample instant: the outputs of the inputs set now, held from here
         self.refresh_outputs().map_err(|e| {
             ModelError::error(format!(
@@ -1072,15 +1226,6 @@ impl FmuModel for Controller {
         let Some(run) = self.run.as_deref_mut() else {
             return Err(ModelError::error("the model is not initialized"));
         };
-        // The controller keeps its own clock, t_k + Ts as the planner's
-        // look-ahead computes it, so that look-ahead is reused at the next
-        // sample (a master's k h differs from it in the last bits); the
-        // master's point re-syncs it when they drift apart.
-        let t_now = if (t - run.t).abs() <= CLOCK_SYNC * t.abs().max(1.0) {
-            run.t
-        } else {
-            t
-        };
         let held = if run.clock.pending {
             run.held_torque(tau)
         } else {
@@ -1089,78 +1234,85 @@ impl FmuModel for Controller {
         if let Some(why) = run.prediction_failed.take() {
             run.prediction_failures += 1;
             if run.prediction_failures == 1 {
-                log.event(&format!(
-                    "warning: {why}; the outputs at t = {} s followed the inputs as they were (further failed predictions are not logged)",
-                    Num(t)
+                log.warning(&format!(
+                    "{why}; the controller computed the outputs at t = {} s from the measured inputs as they were instead (the torque of a Gauss-Seidel master; further failed predictions are counted and reported at the end)",
+                    Num(run.clock.now)
                 ));
             }
         }
         let c = &mut run.clock;
         c.first = false;
         c.fresh = false;
+        c.steps += 1;
         if c.pending {
             c.pending = false;
-            c.t = t_now;
+            c.t = c.now;
             c.meas = meas;
             c.tau = held;
             run.predicted = None;
             run.predicted_tau = None;
         }
-        let t_end = t_now + h;
-        let tol = SAMPLE_TOL * c.ts;
-        let t_next = c.t0 + (c.k + 1) as f64 * c.ts;
-        if t_end < t_next - tol {
+        // the master's end of the step, placed on the controller's grid
+        let t_end = t + h;
+        let Landing::Sample {
+            t: t_sample,
+            k,
+            hold,
+            skipped,
+        } = c.landing(t_end)
+        else {
             // inside the hold: nothing is sampled
-            run.t = t_end;
+            c.now = t_end;
             self.dirty = true;
             return Ok(());
-        }
-        let hold = if (t_end - t_next).abs() <= tol {
-            // lands on the next sample instant: a full period when the last
-            // sample was on the grid too (t_k + Ts is the planner's own clock)
-            let last_on_grid = (c.t - (c.t0 + c.k as f64 * c.ts)).abs() <= tol;
-            c.k += 1;
-            if last_on_grid {
-                c.ts
-            } else {
-                t_end - c.t
-            }
-        } else {
-            // jumped over a sample instant: sample at the step's end instead
+        };
+        if skipped > 0 {
             c.misaligned += 1;
             if c.misaligned == 1 {
-                log.event(&format!(
-                    "warning: the step from t = {} s over h = {} s jumps over a sample instant t0 + k Ts (ctrl.Ts = {} s): the controller samples at t = {} s instead and has held its outputs for the {} s since its last sample; steps that land on the sample instants keep it a sampled-data system",
+                log.warning(&format!(
+                    "the step from t = {} s over h = {} s jumps over {skipped} sample instant{} startTime + k ctrl.Ts (ctrl.Ts = {} s): \
+                     the controller samples at t = {} s only, after holding its outputs for {} s, so the loop is no longer the \
+                     sampled-data system at ctrl.Ts; steps that end on every sample instant (h = ctrl.Ts, or steps that add up \
+                     to it) keep it one (further such steps are counted and reported at the end)",
                     Num(t),
                     Num(h),
+                    if skipped == 1 { "" } else { "s" },
                     Num(c.ts),
-                    Num(t_end),
-                    Num(t_end - c.t)
+                    Num(t_sample),
+                    Num(hold)
                 ));
             }
-            c.k = ((t_end - c.t0) / c.ts + SAMPLE_TOL).floor().max(0.0) as u64;
-            t_end - c.t
-        };
-        let (t_sample, ee_sample, q_sample) = (c.t, c.meas.ee, c.meas.q);
+        }
+        let (t_last, ee_last, q_last) = (c.t, c.meas.ee, c.meas.q);
         run.planner
-            .advance(t_sample, hold, &ee_sample)
+            .advance(t_last, hold, &ee_last)
             .map_err(|e| ModelError::error(format!("planner: {e}")))?;
-        run.prev = Previous::after(q_sample, hold);
-        run.t = t_sample + hold;
-        run.clock.pending = true;
+        run.prev = Previous::after(q_last, hold);
+        let c = &mut run.clock;
+        (c.now, c.k, c.hold, c.pending) = (t_sample, k, hold, true);
         self.dirty = true;
         Ok(())
     }
 
     fn terminate(&mut self, log: &mut dyn ModelLog) {
-        if let Some(run) = self.run.as_deref() {
-            let n = run.clock.misaligned;
-            if n > 0 {
-                log.event(&format!(
-                    "{n} communication steps did not land on the sample instants t0 + k Ts (ctrl.Ts = {} s); at each the controller sampled at the step's end",
-                    Num(run.clock.ts)
-                ));
-            }
+        let Some(run) = self.run.as_deref() else {
+            return;
+        };
+        let c = &run.clock;
+        if c.misaligned > 0 {
+            log.warning(&format!(
+                "{} of {} communication steps jumped over sample instants startTime + k ctrl.Ts (ctrl.Ts = {} s); at each the controller sampled at the step's end only",
+                c.misaligned,
+                c.steps,
+                Num(c.ts)
+            ));
+        }
+        if run.prediction_failures > 0 {
+            log.warning(&format!(
+                "{} of {} predictions of the state at a sample instant (ctrl.delay) failed; at each the controller computed its outputs from the measured inputs as they were",
+                run.prediction_failures,
+                c.steps
+            ));
         }
     }
 
@@ -1172,9 +1324,12 @@ impl FmuModel for Controller {
         let mut w = FieldWriter::new(out, STATE_VERSION);
         w.f64s("values", &self.vals.0)
             .f64("t_start", self.t_start)
-            .bool("dirty", self.dirty);
+            .bool("dirty", self.dirty)
+            .count("inputs_set", u64::from(self.inputs_set))
+            .bool("inputs_unset_told", self.unset_told);
         if let Some(run) = &self.run {
-            w.f64("run.t", run.t).f64("run.prev.h", run.prev.h);
+            w.f64("run.prev.h", run.prev.h)
+                .count("run.prediction_failures", run.prediction_failures);
             if let Some(q) = run.prev.q {
                 w.f64s("run.prev.q", q.as_slice());
             }
@@ -1191,12 +1346,15 @@ impl FmuModel for Controller {
             run: None,
             t_start: f.f64("t_start")?,
             dirty: f.bool("dirty")?,
+            inputs_set: u32::try_from(f.count("inputs_set")?)
+                .map_err(|_| ModelError::error("field 'inputs_set' is no set of measured inputs"))?,
+            unset_told: f.bool("inputs_unset_told")?,
         };
         // a state whose parameters no fmi2Set* would have accepted
         ranges().check_all(&next.vals)?;
-        if f.has("run.t") {
+        if f.has("run.prev.h") {
             let mut run = next.build_running(&mut Quiet, false)?;
-            run.t = f.f64("run.t")?;
+            run.prediction_failures = f.count("run.prediction_failures")?;
             run.prev = Previous {
                 q: if f.has("run.prev.q") {
                     Some(Vector6::from(f.array::<6>("run.prev.q")?))
@@ -1213,5 +1371,91 @@ impl FmuModel for Controller {
         }
         *self = next;
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{Landing, SampleClock};
+
+    /// Steps `h` from `t0` with the master's time `t += h` (or `t0 + n h`),
+    /// as the controller's `do_step` moves its clock; returns the landings.
+    fn walk(t0: f64, ts: f64, h: f64, n: usize, summed: bool) -> (SampleClock, Vec<Landing>) {
+        let mut c = SampleClock::new(ts, t0);
+        let mut t = t0;
+        let mut out = Vec::new();
+        for i in 0..n {
+            if c.pending {
+                (c.t, c.pending) = (c.now, false);
+            }
+            let t_end = if summed { t + h } else { t0 + (i + 1) as f64 * h };
+            let l = c.landing(t_end);
+            match l {
+                Landing::Inside => c.now = t_end,
+                Landing::Sample { t, k, hold, .. } => {
+                    (c.now, c.k, c.hold, c.pending) = (t, k, hold, true)
+                }
+            }
+            out.push(l);
+            t = t_end;
+        }
+        (c, out)
+    }
+
+    #[test]
+    fn aligned_steps_sample_on_the_integer_grid_whatever_the_time_arithmetic() {
+        for t0 in [0.0, 100.0, 1000.0] {
+            for summed in [false, true] {
+                let (c, l) = walk(t0, 1e-3, 1e-3, 15_000, summed);
+                for (i, x) in l.iter().enumerate() {
+                    let k = i as u64 + 1;
+                    let want = Landing::Sample {
+                        t: t0 + k as f64 * 1e-3,
+                        k,
+                        hold: 1e-3,
+                        skipped: 0,
+                    };
+                    assert_eq!(*x, want, "t0 = {t0}, summed = {summed}, step {i}");
+                }
+                assert_eq!(c.k, 15_000);
+            }
+        }
+    }
+
+    #[test]
+    fn steps_between_instants_hold_and_land_exactly() {
+        let (c, l) = walk(100.0, 1e-3, 5e-4, 2_000, true);
+        for (i, x) in l.iter().enumerate() {
+            if i % 2 == 0 {
+                assert_eq!(*x, Landing::Inside, "step {i}");
+            } else {
+                let k = (i as u64 + 1) / 2;
+                let t = 100.0 + k as f64 * 1e-3;
+                assert_eq!(*x, Landing::Sample { t, k, hold: 1e-3, skipped: 0 });
+            }
+        }
+        assert_eq!(c.k, 1_000);
+    }
+
+    #[test]
+    fn steps_over_instants_are_told_apart() {
+        // 10 ms steps land on the grid but jump over nine instants each
+        let (_, l) = walk(0.0, 1e-3, 1e-2, 3, false);
+        assert_eq!(
+            l[1],
+            Landing::Sample { t: 20.0 * 1e-3, k: 20, hold: 20.0 * 1e-3 - 10.0 * 1e-3, skipped: 9 }
+        );
+        // 1.5 ms steps: off the grid every other step
+        let (_, l) = walk(0.0, 1e-3, 1.5e-3, 2, false);
+        assert_eq!(l[0], Landing::Sample { t: 1.5e-3, k: 1, hold: 1.5e-3, skipped: 1 });
+        assert_eq!(
+            l[1],
+            Landing::Sample { t: 3.0 * 1e-3, k: 3, hold: 3.0 * 1e-3 - 1.5e-3, skipped: 1 }
+        );
+        // a point 1e-3 Ts from an instant is that instant; 2e-3 Ts is not
+        let c = SampleClock::new(1e-3, 0.0);
+        assert!(matches!(c.landing(1e-3 + 0.9e-6), Landing::Sample { skipped: 0, .. }));
+        assert_eq!(c.landing(1e-3 - 2e-6), Landing::Inside);
+        assert!(matches!(c.landing(1e-3 + 2e-6), Landing::Sample { skipped: 1, .. }));
     }
 }

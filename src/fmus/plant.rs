@@ -492,7 +492,7 @@ impl FmuModel for Plant {
         self.vals.get(vr)
     }
 
-    fn update_outputs(&mut self) -> ModelResult {
+    fn update_outputs(&mut self, _vr: &[u32], _log: &mut dyn ModelLog) -> ModelResult {
         if self.run.is_none() {
             return self.initial_outputs();
         }
