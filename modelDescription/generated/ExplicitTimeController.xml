@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ExplicitTimeController" guid="{4085db4b-bfd4-baa0-17e4-ca374bd5ed92}" description="Explicit-time pose-feedback trajectory planner with dynamic-damping DLS and explicit-time terminal sliding-mode tracking controller (plus finite-time, predefined-time, proportional and conventional comparison laws) for the continuum free-floating space robot; Tang et al., Appl. Sci. 2025, 15, 2730" author="spacerobot developers" version="0.1.0" generationTool="fmu-build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ExplicitTimeController" guid="{539929d3-c7d2-f8a5-badd-026f92c2f3d8}" description="Explicit-time pose-feedback trajectory planner with dynamic-damping DLS and explicit-time terminal sliding-mode tracking controller (plus finite-time, predefined-time, proportional and conventional comparison laws) for the continuum free-floating space robot; Tang et al., Appl. Sci. 2025, 15, 2730" author="spacerobot developers" version="0.1.0" generationTool="fmu-build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ExplicitTimeController" canHandleVariableCommunicationStepSize="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -410,8 +410,8 @@
     <ScalarVariable name="task.quat_goal[4]" valueReference="105" description="Goal end-effector attitude (w, x, y, z), normalized at initialization" causality="parameter" variability="fixed" initial="exact">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="task.t0" valueReference="106" description="Start time of the task" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0"/>
+    <ScalarVariable name="task.t0" valueReference="106" description="Start of the task, measured from the experiment&apos;s start time: the task starts at startTime + task.t0 (&gt;= 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="task.T" valueReference="107" description="Duration of the task" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" start="10"/>
@@ -479,7 +479,7 @@
     <ScalarVariable name="ctrl.zoh_comp" valueReference="128" description="Held-step correction for an accurately integrated plant: add the spring change expected over the held sample period, K (Ts/2) thetadot, to the bending torques, with thetadot and the law&apos;s rate error taken as means over the previous period, (q_k - q_{k-1})/Ts (sampled rates at the first sample); false for the paper&apos;s Euler scheme" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="ctrl.Ts" valueReference="129" description="Sample period: the controller samples its inputs and computes its outputs at t0 + k Ts only (a communication point within 1e-9 Ts of one counts as it) and holds them in between" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ctrl.Ts" valueReference="129" description="Sample period: the controller samples its inputs and computes its outputs at startTime + k Ts only (k an integer; a communication point within 1e-3 Ts of one is that instant) and holds them in between" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" start="0.001"/>
     </ScalarVariable>
     <ScalarVariable name="ctrl.Tc" valueReference="130" description="Explicit-time / predefined-time tracking horizon T_c" causality="parameter" variability="fixed" initial="exact">
