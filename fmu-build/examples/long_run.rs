@@ -14,7 +14,11 @@
 //! table, least-squares drift rates per simulated hour, the ratio of the drift
 //! at `T` to the drift at `T/2` (about 2 for linear growth, about 1.4 for a
 //! random walk, below 1.4 for bounded drift, 4 for quadratic growth), and the
-//! RSS after the first simulated minute against the RSS at the end.
+//! RSS after the first simulated minute against the RSS at the end. The
+//! master adds up its time, `t += h` (`--time-product`: `t = k h`), the
+//! arithmetic that drifts most from the sample grid; the report gives the
+//! controller's count of steps off its grid (0 expected) and its calls
+//! that answered `fmi2Warning`.
 //!
 //! ```text
 //! cargo run --release -p fmu-build -- build
@@ -51,6 +55,9 @@ pub struct Opts {
     /// override it: e.g. `solver = 2` for a diagnostic RK4 run).
     pub plant_extra: Vec<(String, f64)>,
     pub ctrl_extra: Vec<(String, f64)>,
+    /// The master's time as a running sum `t += h` (else `k h`): over an
+    /// hour it drifts from `k h` by about 3e-7 s.
+    pub time_sum: bool,
 }
 
 impl Default for Opts {
@@ -65,6 +72,7 @@ impl Default for Opts {
             verbose: false,
             plant_extra: vec![],
             ctrl_extra: vec![],
+            time_sum: true,
         }
     }
 }
@@ -107,6 +115,12 @@ pub struct Report {
     pub non_finite: Option<(f64, String)>,
     /// Largest |value| seen among the exchanged signals (q, qd, base, ee, tau).
     pub max_abs_exchanged: f64,
+    /// The controller's calls that answered fmi2Warning, and the steps it
+    /// counted as jumping over a sample instant (its fmi2Terminate message).
+    pub ctrl_warnings: fmu_build::cosim::Warnings,
+    pub off_grid: u64,
+    /// The master's time at the last step's end, and its difference from `steps h`.
+    pub t_last: f64,
 }
 
 /// Least-squares line `y = a + b t`; returns `b` (per unit of `t`).
@@ -192,8 +206,11 @@ pub fn run(opts: &Opts) -> Result<Report, String> {
     if opts.verbose {
         print_header();
     }
+    let mut t = 0.0;
     for k in 0..=n {
-        let t = k as f64 * opts.h;
+        if !opts.time_sum {
+            t = k as f64 * opts.h;
+        }
         lp.exchange()?;
         for (i, v) in lp.measured.iter().chain(lp.tau.iter()).enumerate() {
             if !v.is_finite() {
@@ -240,8 +257,26 @@ pub fn run(opts: &Opts) -> Result<Report, String> {
             break;
         }
         lp.step(t, opts.h)?;
+        t += opts.h;
     }
     rep.wall = start.elapsed().as_secs_f64();
+    rep.t_last = t;
+    // the controller's count of off-grid steps is in its fmi2Terminate warning
+    lp.ctrl.log_categories(&["logStatusWarning"])?;
+    lp.ctrl.terminate()?;
+    rep.ctrl_warnings = lp.ctrl.warnings;
+    rep.off_grid = lp
+        .ctrl
+        .take_messages()
+        .iter()
+        .find_map(|m| {
+            let (_, rest) = m.split_once("fmi2Terminate: ")?;
+            let (n, tail) = rest.split_once(" of ")?;
+            tail.contains("jumped over sample instants")
+                .then(|| n.parse().ok())
+                .flatten()
+        })
+        .unwrap_or(0);
     Ok(rep)
 }
 
@@ -375,6 +410,15 @@ pub fn print_report(opts: &Opts, rep: &Report) {
         rep.wall,
         rep.steps as f64 * opts.h / rep.wall.max(1e-9)
     );
+    println!(
+        "master time {} (last point {} s, {:.3e} s from steps x h); controller: {} steps off the sample grid, \
+         calls answering fmi2Warning {:?}",
+        if opts.time_sum { "t += h" } else { "k h" },
+        rep.t_last,
+        rep.t_last - rep.steps as f64 * opts.h,
+        rep.off_grid,
+        rep.ctrl_warnings
+    );
     match &rep.non_finite {
         None => println!(
             "all exchanged signals finite (largest |value| {:.3e}); P, L, com, err finite at every sample",
@@ -422,7 +466,7 @@ pub fn print_report(opts: &Opts, rep: &Report) {
 fn usage() -> ! {
     eprintln!(
         "usage: long_run [--hours H | --minutes M | --seconds S] [--sample S] [--h H] \
-         [--dist-amp A] [--seed N] [--fmus DIR] [--quiet] [--plant NAME=V]... [--ctrl NAME=V]..."
+         [--dist-amp A] [--seed N] [--fmus DIR] [--quiet] [--time-product] [--plant NAME=V]... [--ctrl NAME=V]..."
     );
     std::process::exit(2)
 }
@@ -447,6 +491,7 @@ fn main() {
             "--seed" => o.seed = num(it.next()) as i32,
             "--fmus" => o.fmus = PathBuf::from(it.next().unwrap_or_else(|| usage())),
             "--quiet" => o.verbose = false,
+            "--time-product" => o.time_sum = false,
             "--plant" | "--ctrl" => {
                 let v = it.next().unwrap_or_else(|| usage());
                 let (n, x) = v.split_once('=').unwrap_or_else(|| usage());

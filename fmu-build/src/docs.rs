@@ -176,11 +176,18 @@ fn connecting(h: &mut String, md: &ModelDescription) {
          steps per communication step, in either order (<code>off</code> saves it for a Gauss-Seidel master). Measured on 3 s of the default scenario: Jacobi with the \
          prediction follows the Gauss-Seidel loop to 1e-14 rad.</p>\n\
          <p>The controller is a sampled-data system with period <code>ctrl.Ts</code> (default 1 ms): it \
-         samples its inputs and computes its outputs only at <code>t0 + k Ts</code> and holds them in \
-         between, so any communication steps that land on those instants give the same loop. A step \
-         that jumps over an instant is done (<code>fmi2OK</code>), the controller samples at its end, \
-         logs a warning the first time and reports the count at <code>fmi2Terminate</code>. The plant \
-         is accurate at any step with its default integrator (<code>solver = 4</code>).</p>\n",
+         samples its inputs and computes its outputs only at <code>startTime + k Ts</code> (<code>k</code> \
+         an integer; a communication point within 1e-3 <code>Ts</code> of one is that instant) and holds \
+         them in between, so any communication steps that land on those instants give the same loop, \
+         whatever the master's time arithmetic and start time. The task starts at <code>startTime + \
+         task.t0</code>. A step that jumps over an instant is done, but the controller samples at its end \
+         only: the first such step answers <code>fmi2Warning</code> with a message under \
+         <code>logStatusWarning</code>, and <code>fmi2Terminate</code> answers <code>fmi2Warning</code> \
+         with their count. Until every measured input (<code>q</code>, <code>qd</code>, \
+         <code>base.*</code>, <code>ee.*</code>) was set once, every output read and every step answers \
+         <code>fmi2Warning</code>: the outputs come from the inputs' start values (the message, logged \
+         once, names the inputs; pass the plant's outputs in Initialization Mode). The plant is accurate \
+         at any step with its default integrator (<code>solver = 4</code>).</p>\n",
     );
 }
 

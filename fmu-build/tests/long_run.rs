@@ -14,7 +14,9 @@
 //!   see the example's report);
 //! - after the task (from 30 s on, the controller holding the goal pose) the
 //!   drift rates stay below `b`;
-//! - the resident memory grows by less than 1 MB from 30 s to the end.
+//! - the resident memory grows by less than 1 MB from 30 s to the end;
+//! - the master adding up its time (`t += h`), no step leaves the
+//!   controller's sample grid and no call answers `fmi2Warning`.
 //!
 //! One test in this file, so no other test's allocations share the process.
 //!
@@ -49,6 +51,10 @@ fn two_minute_closed_loop_stays_finite_conserves_and_does_not_leak() {
     long_run::print_report(&opts, &rep);
     assert_eq!(rep.non_finite, None, "non-finite signal");
     assert_eq!(rep.steps, 120_000);
+    // the master adds t += h: every step still lands on the sample grid
+    assert!(opts.time_sum);
+    assert_eq!(rep.off_grid, 0, "steps off the sample grid");
+    assert_eq!(rep.ctrl_warnings.total(), 0, "{:?}", rep.ctrl_warnings);
     assert_eq!(rep.samples.len(), 25);
     let last = rep.samples.last().unwrap();
     assert!((last.t - t_end).abs() < 1e-9);
