@@ -141,7 +141,7 @@ impl fmt::Display for IntegrationError {
             Self::NonFinite { t } => {
                 write!(f, "the state became non-finite at t = {t} s (diverged)")
             }
-            Self::Dynamics { t, error } => write!(f, "dynamics failed at t = {t} s: {error:?}"),
+            Self::Dynamics { t, error } => write!(f, "dynamics failed at t = {t} s: {error}"),
             Self::StepSizeCollapse { t, h } => {
                 write!(f, "adaptive step size collapsed to {h:e} s at t = {t} s")
             }
