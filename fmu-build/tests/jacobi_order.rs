@@ -134,8 +134,9 @@ fn gauss_seidel(ctrl: &[(&str, f64)], read_first: bool) -> Vec<[f64; 6]> {
 fn gauss_seidel_is_the_same_with_auto_off_and_early_reads() {
     let auto = gauss_seidel(&[], false);
     assert_eq!(auto, gauss_seidel(&[("ctrl.delay", OFF)], false));
-    // nothing latches on a read: the early read predicts, the read after
-    // the inputs are set gives the Gauss-Seidel torque
+    // the early read predicts (and the controller then takes its torque as
+    // held, for its next prediction only), the read after the inputs are
+    // set gives the Gauss-Seidel torque: the plant runs the same
     assert_eq!(auto, gauss_seidel(&[], true));
     // with the prediction always on, a Gauss-Seidel master's fresh inputs
     // are taken as one sample late: another loop (the test can fail)
@@ -145,8 +146,8 @@ fn gauss_seidel_is_the_same_with_auto_off_and_early_reads() {
 /// Reading an output changes nothing: a Jacobi loop whose master also reads
 /// `tau` after setting the measured inputs (the Gauss-Seidel torque, which
 /// it does not pass on) runs bit for bit as one that does not. The torque
-/// the controller assumes held is a function of its state, not of what was
-/// read.
+/// the controller assumes held is the one its outputs were first computed
+/// with at the sample (here the early read's), not the last one read.
 #[test]
 fn extra_reads_do_not_change_a_jacobi_loop() {
     let run = |extra_read: bool| {

@@ -598,9 +598,11 @@ struct Running {
     task: TaskParams,
     model_at_q_start: bool,
     predictor: Predictor,
-    /// The state predicted for the current sample instant and the torque
-    /// computed for it (caches: functions of the clock only, cleared when it
-    /// samples).
+    /// The state predicted for the current sample instant (a cache: a
+    /// function of the clock only) and the torque computed for it, which
+    /// is there only if an output was computed from the prediction at this
+    /// instant and is then the torque held from it ([`Running::held_torque`];
+    /// in the FMU state). Both cleared when the clock samples.
     predicted: Option<Measured>,
     predicted_tau: Option<Vector6<f64>>,
     /// Why the last prediction failed (the outputs then follow the inputs
@@ -690,22 +692,25 @@ impl Running {
         Ok((po, to))
     }
 
-    /// The torque the controller holds from the current sample instant: with
-    /// `ctrl.delay = on` or `auto` the one a read before new measured inputs
-    /// gives (the predicted state's: what a Jacobi-order master passes to
-    /// the plant), whatever was read; otherwise (and at the first sample,
-    /// or when the prediction fails) `tau` as computed from the inputs.
+    /// The torque the controller holds from the current sample instant (the
+    /// one its next prediction integrates with): the torque the outputs
+    /// were first computed with at this instant. That is the predicted
+    /// state's when an output was read before new measured inputs were set
+    /// (`ctrl.delay = auto`: a Jacobi-order master, which passes it to the
+    /// plant; `on`: always), else `tau` as computed from the inputs (a
+    /// Gauss-Seidel master's, `off`, the first sample, a failed
+    /// prediction). The first read, not the last: a Jacobi master that
+    /// reads again after setting the inputs (to record) still passed the
+    /// first on, and a prediction that integrates another torque than the
+    /// plant's feeds its error into the next one. Not the predicted torque in every case: a Gauss-Seidel
+    /// plant never holds it, and a prediction with a torque the plant did
+    /// not hold drifts from the measurement by about 1.1x per step (the
+    /// stiff bending modes under the held-step correction) until it fails.
     fn held_torque(&mut self, from_inputs: Vector6<f64>) -> Vector6<f64> {
         if self.delay == Delay::Off || self.clock.first {
             return from_inputs;
         }
-        if let Some(u) = self.predicted_tau {
-            // a read before the inputs computed it already
-            return u;
-        }
-        self.delayed_state()
-            .and_then(|p| self.evaluate(&p).ok())
-            .map_or(from_inputs, |(_, to)| to.u)
+        self.predicted_tau.unwrap_or(from_inputs)
     }
 
     /// The state at the current point predicted from the last sample and the
@@ -1334,6 +1339,10 @@ impl FmuModel for Controller {
                 w.f64s("run.prev.q", q.as_slice());
             }
             w.f64s("run.planner", &run.planner.state_vec());
+            if let Some(u) = run.predicted_tau {
+                // the torque held from this sample instant (Running::held_torque)
+                w.f64s("run.predicted_tau", u.as_slice());
+            }
             run.clock.write(&mut w);
         }
     }
@@ -1367,6 +1376,9 @@ impl FmuModel for Controller {
                 .load_state(&f.f64s("run.planner", Some(STATE_LEN))?)
                 .map_err(|_| ModelError::error("field 'run.planner' is not a planner state"))?;
             run.clock = SampleClock::read(&f)?;
+            if f.has("run.predicted_tau") {
+                run.predicted_tau = Some(Vector6::from(f.array::<6>("run.predicted_tau")?));
+            }
             next.run = Some(Box::new(run));
         }
         *self = next;
