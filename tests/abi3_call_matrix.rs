@@ -95,18 +95,24 @@ fn reach<'a>(fmu: &'a Fmu, state: u8) -> Inst<'a> {
     let i = fmu.instantiate("matrix");
     match state {
         INSTANTIATED => {}
-        INITIALIZATION_MODE => i.ok(i.enter_init(0.0), "enter"),
+        INITIALIZATION_MODE => {
+            i.ok(i.enter_init(0.0), "enter");
+            i.set_inputs();
+        }
         STEP_COMPLETE => {
             i.ok(i.enter_init(0.0), "enter");
+            i.set_inputs();
             i.ok(i.exit_init(), "exit");
         }
         STEP_FAILED => {
             i.ok(i.enter_init(0.0), "enter");
+            i.set_inputs();
             i.ok(i.exit_init(), "exit");
             i.force_state(STEP_FAILED);
         }
         TERMINATED => {
             i.ok(i.enter_init(0.0), "enter");
+            i.set_inputs();
             i.ok(i.exit_init(), "exit");
             i.ok(i.terminate(), "terminate");
         }

@@ -56,7 +56,7 @@ fn advance(i: &mut Inst, seed: usize, n: usize) -> Vec<u64> {
     let s = i.set_f64(&vrs, &vals);
     i.ok(s, "fmi3SetFloat64(inputs)");
     let s = i.step(H);
-    i.ok(s, "fmi3DoStep");
+    i.ok_or_warning(s, "fmi3DoStep");
     i.output_bits()
 }
 

@@ -22,7 +22,7 @@ use std::path::{Path, PathBuf};
 use std::sync::{Arc, Mutex, OnceLock};
 
 use model_description::fmi3::{view, Type3, Variable3, View3};
-use model_description::{Causality, ModelDescription};
+use model_description::{Causality, ModelDescription, VarType};
 
 pub type Instance = *mut c_void;
 pub type FMUState = *mut c_void;
@@ -323,10 +323,11 @@ impl Fmu {
             t: 0.0,
         })
     }
-    /// In step mode at t = 0.
+    /// In step mode at t = 0, every Float64 input set (to its start values).
     pub fn running(&self, name: &str) -> Inst<'_> {
         let mut i = self.instantiate(name);
         i.ok(i.enter_init(0.0), "fmi3EnterInitializationMode");
+        i.set_inputs();
         i.ok(i.exit_init(), "fmi3ExitInitializationMode");
         i.t = 0.0;
         i
@@ -366,6 +367,16 @@ impl Inst<'_> {
             self.lines()
         );
     }
+    /// `s` is OK or a warning (the random inputs of the determinism tests
+    /// are no physical state: the controller's prediction may fail there).
+    pub fn ok_or_warning(&self, s: Status, what: &str) {
+        assert!(
+            s == OK || s == WARNING,
+            "{}: {what} returned {s}: {:?}",
+            self.fmu.id,
+            self.lines()
+        );
+    }
     pub fn lines(&self) -> Vec<LogLine> {
         self.log.lines.lock().unwrap().clone()
     }
@@ -381,6 +392,25 @@ impl Inst<'_> {
     }
     pub fn last_error(&self) -> String {
         self.errors().pop().unwrap_or_default()
+    }
+    /// Sets every Float64 input to its start values, as a master that
+    /// passes values before it reads outputs (the controller warns about
+    /// measured inputs never set).
+    pub fn set_inputs(&self) {
+        let inputs = self
+            .fmu
+            .select(|v, c| c == Causality::Input && v.var_type == Type3::Float64);
+        for v in inputs {
+            let start: Vec<f64> = v
+                .elements
+                .iter()
+                .map(|&e| match self.fmu.desc.variables[e].var_type {
+                    VarType::Real { start, .. } => start.unwrap_or(0.0),
+                    _ => 0.0,
+                })
+                .collect();
+            self.ok(self.set_f64(&[v.value_reference], &start), "set inputs");
+        }
     }
     pub fn enter_init(&self, start: f64) -> Status {
         unsafe { (self.f().fmi3EnterInitializationMode)(self.c, false, 0.0, start, false, 0.0) }
