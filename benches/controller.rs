@@ -14,6 +14,7 @@ struct NoLog;
 impl ModelLog for NoLog {
     fn warning(&mut self, _: &str) {}
     fn event(&mut self, _: &str) {}
+    fn integrator(&mut self, _: &str) {}
 }
 
 fn median(mut v: Vec<f64>) -> f64 {

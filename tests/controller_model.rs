@@ -14,6 +14,7 @@ impl ModelLog for Log {
         self.warnings.push(m.to_string());
     }
     fn event(&mut self, _m: &str) {}
+    fn integrator(&mut self, _m: &str) {}
 }
 
 fn vr(name: &str) -> u32 {

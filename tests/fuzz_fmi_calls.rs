@@ -428,6 +428,7 @@ impl Fuzzed {
                         c"logStatusWarning",
                         c"logEvents",
                         c"logCalls",
+                        c"logIntegrator",
                         c"noSuchCategory",
                     ];
                     let ps: Vec<*const c_char> = names

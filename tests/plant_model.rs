@@ -11,6 +11,7 @@ struct NoLog;
 impl ModelLog for NoLog {
     fn warning(&mut self, _m: &str) {}
     fn event(&mut self, _m: &str) {}
+    fn integrator(&mut self, _m: &str) {}
 }
 
 fn get(m: &mut dyn FmuModel, name: &str) -> f64 {

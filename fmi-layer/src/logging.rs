@@ -38,15 +38,19 @@ pub enum LogCategory {
     Events = 2,
     /// Every FMI call with its arguments.
     Calls = 3,
+    /// The integrator's work in each communication step (model code's
+    /// [`ModelLog::integrator`]).
+    Integrator = 4,
 }
 
 impl LogCategory {
     /// Every category, in `<LogCategories>` order.
-    pub const ALL: [LogCategory; 4] = [
+    pub const ALL: [LogCategory; 5] = [
         LogCategory::StatusError,
         LogCategory::StatusWarning,
         LogCategory::Events,
         LogCategory::Calls,
+        LogCategory::Integrator,
     ];
 
     /// Name as used in `<LogCategories>` and `fmi2SetDebugLogging`.
@@ -56,6 +60,7 @@ impl LogCategory {
             LogCategory::StatusWarning => "logStatusWarning",
             LogCategory::Events => "logEvents",
             LogCategory::Calls => "logCalls",
+            LogCategory::Integrator => "logIntegrator",
         }
     }
 
@@ -66,6 +71,7 @@ impl LogCategory {
             LogCategory::StatusWarning => c"logStatusWarning",
             LogCategory::Events => c"logEvents",
             LogCategory::Calls => c"logCalls",
+            LogCategory::Integrator => c"logIntegrator",
         }
     }
 
@@ -77,9 +83,12 @@ impl LogCategory {
                 "Messages of calls that return a warning or discard status (fmi2Warning, fmi2Discard, fmi3Warning, fmi3Discard)"
             }
             LogCategory::Events => {
-                "Noteworthy model events (initialization, integrator statistics)"
+                "Noteworthy model events (initialization, one summary of the run at terminate)"
             }
             LogCategory::Calls => "Every FMI function call with its arguments",
+            LogCategory::Integrator => {
+                "Integrator statistics of each communication step, one line per step (internal steps taken and rejected)"
+            }
         }
     }
 
@@ -253,7 +262,16 @@ pub struct Logger {
     buf: String,
 }
 
-const ALL_CATEGORIES: u8 = 0b1111;
+/// The bits of every category in [`LogCategory::ALL`].
+const ALL_CATEGORIES: u8 = {
+    let mut mask = 0u8;
+    let mut i = 0;
+    while i < LogCategory::ALL.len() {
+        mask |= LogCategory::ALL[i].bit();
+        i += 1;
+    }
+    mask
+};
 
 impl Logger {
     /// A logger sending to `sink` (None: nothing is sent), `loggingOn` as given
@@ -367,6 +385,13 @@ impl Logger {
         }
     }
 
+    /// A line of integrator statistics; sent if enabled.
+    pub fn integrator(&mut self, args: fmt::Arguments<'_>) {
+        if self.enabled(LogCategory::Integrator) {
+            self.send(Fmi2Status::OK, LogCategory::Integrator, args);
+        }
+    }
+
     /// A call trace line (caller checks [`Logger::enabled`] first to skip
     /// building the arguments).
     pub fn call(&mut self, args: fmt::Arguments<'_>) {
@@ -384,6 +409,9 @@ impl ModelLog for Logger {
     }
     fn event(&mut self, message: &str) {
         Logger::event(self, format_args!("{message}"));
+    }
+    fn integrator(&mut self, message: &str) {
+        Logger::integrator(self, format_args!("{message}"));
     }
 }
 

@@ -53,8 +53,12 @@ impl<E: std::error::Error> From<E> for ModelError {
 pub trait ModelLog {
     /// Category `logStatusWarning`; the calling function's status becomes `fmi2Warning`.
     fn warning(&mut self, message: &str);
-    /// Category `logEvents`: noteworthy model events (integrator statistics, ...).
+    /// Category `logEvents`: noteworthy model events (initialization, a
+    /// summary of the run at terminate, ...).
     fn event(&mut self, message: &str);
+    /// Category `logIntegrator`: the integrator's work over one
+    /// communication step (internal steps taken, rejected, ...).
+    fn integrator(&mut self, message: &str);
 }
 
 /// One FMU's model: its variables' values, its parameters' validation and its

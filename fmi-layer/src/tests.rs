@@ -322,6 +322,7 @@ impl FmuModel for FirstOrder {
         }
         self.steps += 1;
         log.event("step done");
+        log.integrator(&format!("{} substeps", self.n));
         Ok(())
     }
     fn clone_model(&self) -> Box<dyn FmuModel> {
@@ -1167,7 +1168,8 @@ fn log_categories_are_listed() {
             "logStatusError",
             "logStatusWarning",
             "logEvents",
-            "logCalls"
+            "logCalls",
+            "logIntegrator"
         ]
     );
     assert!(cats.iter().all(|c| !c.description.is_empty()));
@@ -1221,6 +1223,39 @@ fn debug_logging_categories() {
         assert_eq!(l.len(), 1, "{l:?}");
         assert_eq!(l[0].1, LogCategory::Events);
     }
+    // only the integrator's lines, and all of them again with None
+    assert_eq!(
+        i.set_debug_logging(true, Some(&["logIntegrator"])),
+        Fmi2Status::OK
+    );
+    logs.lock().unwrap().clear();
+    assert_eq!(step(&mut i, 0.1), Fmi2Status::OK);
+    {
+        let l = logs.lock().unwrap();
+        assert_eq!(l.len(), 1, "{l:?}");
+        assert_eq!(l[0].1, LogCategory::Integrator);
+        assert!(
+            l[0].2.starts_with("fmi2DoStep: ") && l[0].2.ends_with(" substeps"),
+            "{l:?}"
+        );
+    }
+    assert_eq!(i.set_debug_logging(true, None), Fmi2Status::OK);
+    logs.lock().unwrap().clear();
+    assert_eq!(step(&mut i, 0.1), Fmi2Status::OK);
+    {
+        let l = logs.lock().unwrap();
+        for c in [
+            LogCategory::Events,
+            LogCategory::Calls,
+            LogCategory::Integrator,
+        ] {
+            assert!(l.iter().any(|e| e.1 == c), "{c:?} missing: {l:?}");
+        }
+    }
+    assert_eq!(
+        i.set_debug_logging(true, Some(&["logEvents"])),
+        Fmi2Status::OK
+    );
     // warnings: status Warning whether or not it is logged
     assert_eq!(i.set_integer(Some(&[VR_MODE]), Some(&[4])), Fmi2Status::OK);
     logs.lock().unwrap().clear();
@@ -1752,6 +1787,7 @@ fn overhead() {
     impl ModelLog for NoLog {
         fn warning(&mut self, _: &str) {}
         fn event(&mut self, _: &str) {}
+        fn integrator(&mut self, _: &str) {}
     }
     let t0 = Instant::now();
     for _ in 0..n {

@@ -367,6 +367,7 @@ struct Quiet;
 impl ModelLog for Quiet {
     fn warning(&mut self, _: &str) {}
     fn event(&mut self, _: &str) {}
+    fn integrator(&mut self, _: &str) {}
 }
 
 /// A communication point within this fraction of `ctrl.Ts` of a sample

@@ -133,7 +133,7 @@ def test_plain_logger_receives_the_text(fmus, tmp_path):
     raw = log.raw[0].decode()
     escaped = CATEGORY.replace("%", "%%").replace("#", "##")
     assert raw == f'fmi2SetDebugLogging: unknown log category "{escaped}" (known: logStatusError, ' \
-                  f"logStatusWarning, logEvents, logCalls); {ERROR_STATE_NEXT}", raw
+                  f"logStatusWarning, logEvents, logCalls, logIntegrator); {ERROR_STATE_NEXT}", raw
     assert unescape(raw).startswith(f'fmi2SetDebugLogging: unknown log category "{CATEGORY}"')
     assert log.messages[0][1] == "logStatusError"
     s.reset()

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="ContinuumSpaceRobot" instantiationToken="{10b91a67-cff9-0f49-0cb6-f354caa14a87}" description="Free-floating satellite with a three-segment cable-driven continuum arm (piecewise constant curvature, Lagrangian dynamics, free base with momentum conservation); Tang et al., Appl. Sci. 2025, 15, 2730" author="spacerobot developers" version="0.1.0" generationTool="fmu-build 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="ContinuumSpaceRobot" instantiationToken="{78a11a48-b3eb-4051-afe7-50ac845fd990}" description="Free-floating satellite with a three-segment cable-driven continuum arm (piecewise constant curvature, Lagrangian dynamics, free base with momentum conservation); Tang et al., Appl. Sci. 2025, 15, 2730" author="spacerobot developers" version="0.1.0" generationTool="fmu-build 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="ContinuumSpaceRobot" canGetAndSetFMUState="true" canSerializeFMUState="true" providesPerElementDependencies="true" canHandleVariableCommunicationStepSize="true" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="N.m">
@@ -69,8 +69,9 @@
   <LogCategories>
     <Category name="logStatusError" description="Messages of calls that return an error status, fmi2Error or fmi3Error (always logged)"/>
     <Category name="logStatusWarning" description="Messages of calls that return a warning or discard status (fmi2Warning, fmi2Discard, fmi3Warning, fmi3Discard)"/>
-    <Category name="logEvents" description="Noteworthy model events (initialization, integrator statistics)"/>
+    <Category name="logEvents" description="Noteworthy model events (initialization, one summary of the run at terminate)"/>
     <Category name="logCalls" description="Every FMI function call with its arguments"/>
+    <Category name="logIntegrator" description="Integrator statistics of each communication step, one line per step (internal steps taken and rejected)"/>
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="15" tolerance="1e-5" stepSize="0.001"/>
   <ModelVariables>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="ExplicitTimeController" instantiationToken="{fb025b15-4125-0347-091b-9e591da4d4e9}" description="Explicit-time pose-feedback trajectory planner with dynamic-damping DLS and explicit-time terminal sliding-mode tracking controller (plus finite-time, predefined-time, proportional and conventional comparison laws) for the continuum free-floating space robot; Tang et al., Appl. Sci. 2025, 15, 2730" author="spacerobot developers" version="0.1.0" generationTool="fmu-build 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="ExplicitTimeController" instantiationToken="{0e22092a-7a9e-9649-801b-00b753394461}" description="Explicit-time pose-feedback trajectory planner with dynamic-damping DLS and explicit-time terminal sliding-mode tracking controller (plus finite-time, predefined-time, proportional and conventional comparison laws) for the continuum free-floating space robot; Tang et al., Appl. Sci. 2025, 15, 2730" author="spacerobot developers" version="0.1.0" generationTool="fmu-build 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="ExplicitTimeController" canGetAndSetFMUState="true" canSerializeFMUState="true" providesPerElementDependencies="true" canHandleVariableCommunicationStepSize="true" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -77,8 +77,9 @@
   <LogCategories>
     <Category name="logStatusError" description="Messages of calls that return an error status, fmi2Error or fmi3Error (always logged)"/>
     <Category name="logStatusWarning" description="Messages of calls that return a warning or discard status (fmi2Warning, fmi2Discard, fmi3Warning, fmi3Discard)"/>
-    <Category name="logEvents" description="Noteworthy model events (initialization, integrator statistics)"/>
+    <Category name="logEvents" description="Noteworthy model events (initialization, one summary of the run at terminate)"/>
     <Category name="logCalls" description="Every FMI function call with its arguments"/>
+    <Category name="logIntegrator" description="Integrator statistics of each communication step, one line per step (internal steps taken and rejected)"/>
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="15" stepSize="0.001"/>
   <ModelVariables>
