@@ -163,6 +163,110 @@ fn serialized_state_continues_bit_identically() {
     assert!(e.contains("must be >"), "{e}");
 }
 
+/// Keeps the `logEvents` and `logIntegrator` lines.
+#[derive(Default)]
+struct Lines {
+    events: Vec<String>,
+    integrator: Vec<String>,
+}
+impl ModelLog for Lines {
+    fn warning(&mut self, _m: &str) {}
+    fn event(&mut self, m: &str) {
+        self.events.push(m.to_string());
+    }
+    fn integrator(&mut self, m: &str) {
+        self.integrator.push(m.to_string());
+    }
+}
+
+/// The summary `terminate` sends (its one `logEvents` line).
+fn summary(m: &mut dyn FmuModel) -> String {
+    let mut log = Lines::default();
+    m.terminate(&mut log);
+    assert_eq!(log.events.len(), 1, "{:?}", log.events);
+    assert!(log.integrator.is_empty());
+    log.events.pop().unwrap()
+}
+
+/// The run's statistics are part of the FMU state: a plant restored from a
+/// serialized state (or a copy) reports the run up to the saved point and
+/// goes on counting from there; `fmi2Reset` and a new initialization start
+/// from zero. Each communication step sends one `logIntegrator` line and no
+/// `logEvents` line.
+#[test]
+fn the_run_summary_is_part_of_the_fmu_state() {
+    let mut a = plant::instantiate();
+    a.setup_experiment(None, 0.0, None);
+    a.exit_initialization_mode(&mut NoLog).unwrap();
+    assert_eq!(
+        summary(a.as_mut()),
+        "no communication step since the initialization at t = 0 s"
+    );
+    let step = |m: &mut dyn FmuModel, k: usize, log: &mut Lines| {
+        let t = k as f64 * 1e-3;
+        for (j, tj) in common::smooth_torques(t).iter().enumerate() {
+            set(m, &format!("tau[{}]", j + 1), *tj);
+        }
+        m.do_step(t, 1e-3, log).unwrap();
+    };
+    let mut log = Lines::default();
+    for k in 0..30 {
+        step(a.as_mut(), k, &mut log);
+    }
+    assert!(log.events.is_empty(), "{:?}", log.events);
+    assert_eq!(log.integrator.len(), 30);
+    assert!(
+        log.integrator[29].starts_with("at t = 0.029, h = 0.001: "),
+        "{:?}",
+        log.integrator[29]
+    );
+    let at30 = summary(a.as_mut());
+    assert!(
+        at30.starts_with("30 communication steps from t = 0 s to 0.03"),
+        "{at30}"
+    );
+
+    let mut buf = Vec::new();
+    a.serialize(&mut buf);
+    let copy = a.clone_model();
+    for k in 30..50 {
+        step(a.as_mut(), k, &mut Lines::default());
+    }
+    let at50 = summary(a.as_mut());
+    assert!(
+        at50.starts_with("50 communication steps from t = 0 s to 0.05"),
+        "{at50}"
+    );
+    let mut b = plant::instantiate();
+    b.deserialize(&buf).unwrap();
+    assert_eq!(summary(b.as_mut()), at30);
+    for mut m in [b, copy] {
+        assert_eq!(summary(m.as_mut()), at30);
+        for k in 30..50 {
+            step(m.as_mut(), k, &mut Lines::default());
+        }
+        assert_eq!(summary(m.as_mut()), at50);
+    }
+    // a restored state before the initialization has no run to summarize
+    let fresh = plant::instantiate();
+    let mut before = Vec::new();
+    fresh.serialize(&mut before);
+    a.deserialize(&before).unwrap();
+    let mut log = Lines::default();
+    a.terminate(&mut log);
+    assert!(log.events.is_empty(), "{:?}", log.events);
+    // a new run counts from zero
+    a.reset();
+    a.setup_experiment(None, 0.0, None);
+    a.exit_initialization_mode(&mut NoLog).unwrap();
+    step(a.as_mut(), 0, &mut Lines::default());
+    assert!(
+        summary(a.as_mut())
+            .starts_with("1 communication step from t = 0 s to 0.001 s: 1 internal step ("),
+        "after reset"
+    );
+}
+
 #[test]
 fn straight_start_simulates() {
     let mut m = plant::instantiate();

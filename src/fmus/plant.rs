@@ -15,7 +15,7 @@ use crate::fmi::fields::{FieldWriter, Fields};
 use crate::fmi::{FmuModel, ModelError, ModelLog, ModelResult};
 use crate::fmtnum::{Num, Nums};
 use crate::model::coords::{bending_from_paper, Coords};
-use crate::model::integrate::{IntegrationError, Settings, Solver, State};
+use crate::model::integrate::{IntegrationError, Settings, Solver, State, Stats};
 use crate::model::momentum::{center_of_mass, momentum};
 use crate::model::simulation::{
     AccelerationError, BaseVelocity, Disturbance, Simulation, Start, StartError, StepError,
@@ -27,7 +27,8 @@ use nalgebra::Vector6;
 pub const MODEL_IDENTIFIER: &str = "ContinuumSpaceRobot";
 
 /// Version of the plant's FMU-state fields (raise it when a field changes meaning).
-const STATE_VERSION: u32 = 1;
+/// 2: the run's integrator statistics (`stats.*`).
+const STATE_VERSION: u32 = 2;
 
 declare_vrs! {
     /// Value references of the plant's variables (first element of each vector).
@@ -227,6 +228,91 @@ pub struct Plant {
     t_start: f64,
     /// `qdd` must be recomputed (an input changed).
     qdd_dirty: bool,
+    /// The integrator's work since `fmi2ExitInitializationMode`.
+    stats: RunStats,
+}
+
+/// The integrator's work summed over the communication steps since
+/// `fmi2ExitInitializationMode`: the summary logged at `fmi2Terminate`
+/// (category `logEvents`, where the per-step lines of `logIntegrator` would
+/// be too many). Part of the FMU state, so a restored state reports the run
+/// up to where it was saved.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+struct RunStats {
+    /// Communication steps done.
+    comm_steps: u64,
+    /// Internal steps accepted and rejected, and evaluations of the dynamics.
+    steps: u64,
+    rejected: u64,
+    evaluations: u64,
+    /// The most internal steps (accepted and rejected) of one communication
+    /// step, and the time that step started from.
+    busiest: u64,
+    busiest_t: f64,
+    /// End of the last communication step.
+    t_end: f64,
+}
+
+impl RunStats {
+    /// Counts the communication step from `t` over `h` that took `s`.
+    fn add(&mut self, t: f64, h: f64, s: &Stats) {
+        self.comm_steps += 1;
+        self.steps += s.steps;
+        self.rejected += s.rejected;
+        self.evaluations += s.evaluations;
+        let tried = s.steps + s.rejected;
+        if tried > self.busiest {
+            self.busiest = tried;
+            self.busiest_t = t;
+        }
+        self.t_end = t + h;
+    }
+
+    fn write(&self, w: &mut FieldWriter<'_>) {
+        w.count("stats.comm_steps", self.comm_steps)
+            .count("stats.steps", self.steps)
+            .count("stats.rejected", self.rejected)
+            .count("stats.evaluations", self.evaluations)
+            .count("stats.busiest", self.busiest)
+            .f64("stats.busiest_t", self.busiest_t)
+            .f64("stats.t_end", self.t_end);
+    }
+
+    fn read(f: &Fields<'_>) -> ModelResult<Self> {
+        Ok(Self {
+            comm_steps: f.count("stats.comm_steps")?,
+            steps: f.count("stats.steps")?,
+            rejected: f.count("stats.rejected")?,
+            evaluations: f.count("stats.evaluations")?,
+            busiest: f.count("stats.busiest")?,
+            busiest_t: f.f64("stats.busiest_t")?,
+            t_end: f.f64("stats.t_end")?,
+        })
+    }
+
+    /// The summary of the run that started at `t_start`.
+    fn summary(&self, t_start: f64) -> String {
+        if self.comm_steps == 0 {
+            return format!(
+                "no communication step since the initialization at t = {} s",
+                Num(t_start)
+            );
+        }
+        format!(
+            "{} from t = {} s to {} s: {} ({:.2} per communication step), \
+             {} rejected, {} evaluations of the dynamics; the most in one communication step: {}, \
+             rejected ones included, in the one from t = {} s",
+            Count(self.comm_steps, "communication step"),
+            Num(t_start),
+            Num(self.t_end),
+            Count(self.steps, "internal step"),
+            self.steps as f64 / self.comm_steps as f64,
+            self.rejected,
+            self.evaluations,
+            Count(self.busiest, "internal step"),
+            Num(self.busiest_t)
+        )
+    }
 }
 
 impl Plant {
@@ -237,6 +323,7 @@ impl Plant {
             tolerance: None,
             t_start: 0.0,
             qdd_dirty: false,
+            stats: RunStats::default(),
         }
     }
 
@@ -426,6 +513,16 @@ impl std::fmt::Display for SolverText<'_> {
     }
 }
 
+/// `n` and `what`, plural unless `n` is 1.
+struct Count(u64, &'static str);
+
+impl std::fmt::Display for Count {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let s = if self.0 == 1 { "" } else { "s" };
+        write!(f, "{} {}{s}", self.0, self.1)
+    }
+}
+
 /// What to try when the state runs away.
 const DIVERGED_HINT: &str =
     "try a smaller h_max, or the adaptive solver (solver = 3), and check the inputs tau and d";
@@ -526,6 +623,7 @@ impl FmuModel for Plant {
         let settings = *run.settings();
         let bodies = run.model().bodies.len() + 1;
         next.run = Some(Box::new(run));
+        next.stats = RunStats::default();
         next.write_outputs()?;
         next.write_contract();
         next.update_qdd()
@@ -582,8 +680,9 @@ impl FmuModel for Plant {
         let stats = run
             .step(t, h, &tau_q, &d_q, &dist)
             .map_err(|e| ModelError::discard(step_failure(&e, run.settings(), t)))?;
+        self.stats.add(t, h, &stats);
         if matches!(run.settings().solver, Solver::Adaptive | Solver::Modal) {
-            log.event(&format!(
+            log.integrator(&format!(
                 "at t = {}, h = {}: {} steps, {} rejected",
                 Num(t),
                 Num(h),
@@ -592,6 +691,12 @@ impl FmuModel for Plant {
             ));
         }
         self.write_outputs()
+    }
+
+    fn terminate(&mut self, log: &mut dyn ModelLog) {
+        if self.run.is_some() {
+            log.event(&self.stats.summary(self.t_start));
+        }
     }
 
     fn clone_model(&self) -> Box<dyn FmuModel> {
@@ -609,6 +714,7 @@ impl FmuModel for Plant {
             w.f64s("run.y", run.state().0.as_slice())
                 .f64s("run.phi_last", &run.phi_last())
                 .f64("run.h_adapt", run.h_adapt());
+            self.stats.write(&mut w);
         }
     }
 
@@ -621,6 +727,7 @@ impl FmuModel for Plant {
             tolerance: None,
             t_start: f.f64("t_start")?,
             qdd_dirty: f.bool("qdd_dirty")?,
+            stats: RunStats::default(),
         };
         let tolerance = f.f64("tolerance")?;
         next.tolerance = if tolerance.is_nan() {
@@ -637,6 +744,7 @@ impl FmuModel for Plant {
             let h_adapt = f.f64("run.h_adapt")?;
             run.restore(y, phi_last, h_adapt);
             next.run = Some(Box::new(run));
+            next.stats = RunStats::read(&f)?;
         }
         *self = next;
         Ok(())

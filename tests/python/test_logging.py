@@ -197,3 +197,36 @@ def test_error_messages_speak_to_users(fmus, tmp_path):
         for rust in ("Some(", "None", "000000000000", "Rk4", "Euler,"):
             assert rust not in m, m
     s.freeInstance()
+
+
+def test_integrator_lines_and_the_run_summary(fmus, tmp_path):
+    """The plant's line per communication step is under logIntegrator, not
+    logEvents; logEvents gets one summary at fmi2Terminate instead."""
+    steps = 5
+    lines = {}
+    for cats in (["logEvents"], ["logIntegrator"]):
+        log = LogRecorder()
+        s, _ = instance(fmus[PLANT], tmp_path, f"cats-{cats[0]}", log.callbacks)
+        s.setDebugLogging(True, cats)
+        s.setupExperiment(startTime=0.0)
+        s.enterInitializationMode()
+        s.exitInitializationMode()
+        for k in range(steps):
+            s.doStep(k * 1e-3, 1e-3)
+        s.terminate()
+        lines[cats[0]] = log.messages
+        s.freeInstance()
+    integrator = lines["logIntegrator"]
+    assert len(integrator) == steps, integrator
+    for k, (status, cat, text) in enumerate(integrator):
+        assert cat == "logIntegrator" and status == 0, (cat, status)
+        head = "fmi2DoStep: at t = "
+        assert text.startswith(head) and text.endswith(" rejected"), text
+        t, h = text[len(head):].split(":")[0].split(", h = ")
+        assert (float(t), float(h)) == (k * 1e-3, 1e-3), text
+    events = lines["logEvents"]
+    assert all(cat == "logEvents" for _, cat, _ in events), events
+    assert not any(t.startswith("fmi2DoStep") for _, _, t in events), events
+    done = [t for _, _, t in events if t.startswith("fmi2Terminate: ")]
+    assert len(done) == 1, events
+    assert done[0].startswith(f"fmi2Terminate: {steps} communication steps from t = 0 s to "), done[0]
