@@ -16,14 +16,15 @@ commands:
         build libspacerobot.so (cargo, default profile release) and package
         every registered FMU as DIR/<ModelIdentifier>.fmu (FMI 2.0) and
         DIR/fmi3/<ModelIdentifier>.fmu (FMI 3.0, same binary; default DIR
-        target/fmu)
+        target/fmu), and the closed loop of the FMI 2.0 archives as the SSP
+        DIR/ContinuumSpaceRobotLoop.ssp (what `ssp` writes)
   xml [--out DIR]
         write every FMU's modelDescription.xml to DIR/<ModelIdentifier>.xml
         (FMI 2.0) and DIR/fmi3/<ModelIdentifier>.xml (FMI 3.0; default DIR
         modelDescription/generated, the checked-in copies) and the variables
         table docs/variables.md
   run [--out DIR] [--profile PROFILE]
-        build the FMUs, then run the main job: the paper's combined scenario
+        build the FMUs and the SSP (as `build`), then run the main job: the paper's combined scenario
         (Section 7.3) through the co-simulation runner; writes CSV and PNG
         plots under out/main/
   sample [--out DIR] [--so PATH]
@@ -40,7 +41,8 @@ commands:
   ssp [--fmus DIR] [--out PATH]
         write the closed loop as an SSP 1.0 archive (SystemStructure.ssd with
         the paper's parameter sets, resources/<Model>.fmu from DIR, default
-        target/fmu) to PATH (default target/ssp/ContinuumSpaceRobotLoop.ssp)
+        target/fmu) to PATH (default DIR/ContinuumSpaceRobotLoop.ssp, beside
+        the archives; `build` writes it there too)
   crosscheck [--fmus DIR] [--out DIR]
         write the FMI cross-check folders DIR/fmus/2.0/cs/linux64/spacerobot/
         <version>/<Model>/ (.fmu, _in.csv, _ref.csv, _ref.opt, README.md;
@@ -121,7 +123,10 @@ fn report(b: &BuiltFmu) {
 }
 
 /// `build`: the shared library, then per registry entry the FMI 2.0
-/// `<out>/<id>.fmu` and the FMI 3.0 `<out>/fmi3/<id>.fmu` (same binary).
+/// `<out>/<id>.fmu` and the FMI 3.0 `<out>/fmi3/<id>.fmu` (same binary),
+/// then, when the plant and the controller are among them, the SSP of
+/// their FMI 2.0 archives beside them ([`crate::ssp::write_beside`], the
+/// bytes of `fmu-build ssp`).
 pub fn build(out: &Path, profile: &str) -> Result<Vec<BuiltFmu>, String> {
     let mds = descriptions()?;
     let so = build_shared_library(profile)?;
@@ -135,6 +140,14 @@ pub fn build(out: &Path, profile: &str) -> Result<Vec<BuiltFmu>, String> {
             report(&b);
             built.push(b);
         }
+    }
+    let has = |id: &str| {
+        built
+            .iter()
+            .any(|b| b.version == FmiVersion::V2 && b.model_identifier == id)
+    };
+    if has(crate::ssp::PLANT_MODEL) && has(crate::ssp::CONTROLLER_MODEL) {
+        crate::ssp::report(&crate::ssp::write_beside(out)?);
     }
     Ok(built)
 }

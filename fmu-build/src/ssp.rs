@@ -1,6 +1,8 @@
-//! The closed loop of the paper's Figure 7 as an SSP 1.0 archive
-//! (`fmu-build ssp`): `SystemStructure.ssd` plus both FMUs under
-//! `resources/`, written with the deterministic zip helper.
+//! The closed loop of the paper's Figure 7 as an SSP 1.0 archive:
+//! `SystemStructure.ssd` plus both FMI 2.0 FMUs under `resources/`, written
+//! with the deterministic zip helper. `fmu-build build` writes it beside the
+//! archives (`target/fmu/ContinuumSpaceRobotLoop.ssp`); `fmu-build ssp`
+//! writes the same bytes from archives already built.
 //!
 //! The SSD follows the SSP 1.0 schema (namespaces
 //! `http://ssp-standard.org/SSP1/...`, checked against the normative XSD
@@ -366,6 +368,24 @@ pub fn write_ssp(fmu_dir: &Path, out: &Path) -> Result<PathBuf, String> {
     Ok(out.to_path_buf())
 }
 
+/// Where the SSP of the archives in `fmu_dir` goes by default: beside them,
+/// `<fmu_dir>/<SYSTEM_NAME>.ssp`.
+pub fn default_path(fmu_dir: &Path) -> PathBuf {
+    fmu_dir.join(format!("{SYSTEM_NAME}.ssp"))
+}
+
+/// Writes the SSP of the archives in `fmu_dir` to [`default_path`] (what
+/// `fmu-build build` does after packaging); returns its path.
+pub fn write_beside(fmu_dir: &Path) -> Result<PathBuf, String> {
+    write_ssp(fmu_dir, &default_path(fmu_dir))
+}
+
+/// Prints the line of a written SSP archive.
+pub fn report(p: &Path) {
+    let size = std::fs::metadata(p).map(|m| m.len()).unwrap_or(0);
+    println!("wrote {} ({size} bytes)", p.display());
+}
+
 /// Parses `[--fmus DIR] [--out PATH]` (defaults `target/fmu` and
 /// `target/<default_out>`).
 pub fn fmus_out_args(
@@ -373,9 +393,16 @@ pub fn fmus_out_args(
     cmd: &str,
     default_out: &str,
 ) -> Result<(PathBuf, PathBuf), String> {
-    let target = crate::cargo::target_dir();
-    let mut fmus = target.join("fmu");
-    let mut out = target.join(default_out);
+    let (fmus, out) = fmus_opt_out_args(args, cmd)?;
+    let out = out.unwrap_or_else(|| crate::cargo::target_dir().join(default_out));
+    Ok((fmus, out))
+}
+
+/// Parses `[--fmus DIR] [--out PATH]`: the FMU folder (default
+/// `target/fmu`) and the output if given.
+fn fmus_opt_out_args(args: &[String], cmd: &str) -> Result<(PathBuf, Option<PathBuf>), String> {
+    let mut fmus = crate::cargo::target_dir().join("fmu");
+    let mut out = None;
     let mut it = args.iter();
     while let Some(a) = it.next() {
         let (k, inline) = match a.split_once('=') {
@@ -390,20 +417,19 @@ pub fn fmus_out_args(
         };
         match k {
             "--fmus" => fmus = PathBuf::from(value()?),
-            "--out" => out = PathBuf::from(value()?),
+            "--out" => out = Some(PathBuf::from(value()?)),
             _ => return Err(format!("{cmd}: unexpected argument {a:?}")),
         }
     }
     Ok((fmus, out))
 }
 
-/// `fmu-build ssp [--fmus DIR] [--out PATH]`.
+/// `fmu-build ssp [--fmus DIR] [--out PATH]` (default PATH: beside the
+/// archives, [`default_path`]).
 pub fn cli(args: &[String]) -> Result<(), String> {
-    let default = format!("ssp/{SYSTEM_NAME}.ssp");
-    let (fmus, out) = fmus_out_args(args, "ssp", &default)?;
-    let p = write_ssp(&fmus, &out)?;
-    let size = std::fs::metadata(&p).map(|m| m.len()).unwrap_or(0);
-    println!("wrote {} ({size} bytes)", p.display());
+    let (fmus, out) = fmus_opt_out_args(args, "ssp")?;
+    let out = out.unwrap_or_else(|| default_path(&fmus));
+    report(&write_ssp(&fmus, &out)?);
     Ok(())
 }
 
@@ -450,5 +476,45 @@ mod tests {
         assert_eq!(x.matches("<ssd:Connection ").count(), connections().len());
         // deterministic
         assert_eq!(x, ssd_xml(p, k, 1e-3, 15.0).unwrap());
+    }
+
+    /// `build`'s SSP (beside the archives) and the `ssp` command's are the
+    /// same bytes, wherever the latter writes; both pack the archives found.
+    #[test]
+    fn the_archive_beside_the_fmus_is_the_ssp_commands() {
+        let dir = std::env::temp_dir().join(format!("fmu-build-ssp-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(&dir).unwrap();
+        assert!(write_beside(&dir)
+            .unwrap_err()
+            .contains("run `fmu-build build` first"));
+        for id in [PLANT_MODEL, CONTROLLER_MODEL] {
+            std::fs::write(dir.join(format!("{id}.fmu")), format!("stand-in {id}")).unwrap();
+        }
+        let beside = write_beside(&dir).unwrap();
+        assert_eq!(beside, dir.join("ContinuumSpaceRobotLoop.ssp"));
+        let bytes = std::fs::read(&beside).unwrap();
+        let elsewhere = dir.join("elsewhere.ssp");
+        let fmus = dir.to_str().unwrap().to_string();
+        cli(&[
+            "--fmus".into(),
+            fmus.clone(),
+            format!("--out={}", elsewhere.display()),
+        ])
+        .unwrap();
+        assert_eq!(std::fs::read(&elsewhere).unwrap(), bytes);
+        std::fs::remove_file(&beside).unwrap();
+        cli(&["--fmus".into(), fmus]).unwrap();
+        assert_eq!(std::fs::read(&beside).unwrap(), bytes);
+        let z = zip::ZipArchive::new(std::io::Cursor::new(bytes)).unwrap();
+        let names: Vec<String> = z.file_names().map(|n| n.unwrap().into_owned()).collect();
+        for want in [
+            "SystemStructure.ssd",
+            "resources/ContinuumSpaceRobot.fmu",
+            "resources/ExplicitTimeController.fmu",
+        ] {
+            assert!(names.iter().any(|n| n == want), "{want}: {names:?}");
+        }
+        let _ = std::fs::remove_dir_all(&dir);
     }
 }

@@ -7,6 +7,8 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
 FMU_DIR = ROOT / "target" / "fmu"
+# the SSP of the closed loop, written by `fmu-build build` beside the FMI 2.0 archives
+SSP_PATH = FMU_DIR / "ContinuumSpaceRobotLoop.ssp"
 GOLDEN_DIR = ROOT / "modelDescription" / "generated"
 # FMI 3.0 archives and golden XML copies: the fmi3/ subfolders of the FMI 2.0 ones
 FMU3_DIR = FMU_DIR / "fmi3"

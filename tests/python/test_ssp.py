@@ -1,4 +1,5 @@
-"""The SSP 1.0 archive of the closed loop (`fmu-build ssp`): its structure
+"""The SSP 1.0 archive of the closed loop (written by `fmu-build build`
+beside the archives, and by `fmu-build ssp` from built ones): its structure
 against the normative SSP 1.0 XSD (shipped with fmpy), the Figure 7 wiring,
 the parameter sets (equal to the FMU defaults), determinism; and the
 archive through DNV's libcosim (libcosimpy): loading, the parameter sets
@@ -36,7 +37,7 @@ import pytest
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 
-from project import FMU_DIR, ROOT, run_fmu_build  # noqa: E402
+from project import FMU_DIR, ROOT, SSP_PATH, run_fmu_build  # noqa: E402
 
 SSD = "SystemStructure.ssd"
 NS = {
@@ -90,18 +91,18 @@ def measured():
 
 @pytest.fixture(scope="module")
 def fmus():
-    for m in MODELS.values():
-        if not (FMU_DIR / f"{m}.fmu").is_file():
-            run_fmu_build("build")
+    """The FMU folder with both archives and the SSP `fmu-build build` writes
+    beside them (built if one is missing)."""
+    if not all((FMU_DIR / f"{m}.fmu").is_file() for m in MODELS.values()) or not SSP_PATH.is_file():
+        run_fmu_build("build")
     return FMU_DIR
 
 
 @pytest.fixture(scope="module")
-def ssp(fmus, tmp_path_factory):
-    out = tmp_path_factory.mktemp("ssp") / "ContinuumSpaceRobotLoop.ssp"
-    run_fmu_build("ssp", "--fmus", fmus, "--out", out)
-    assert out.is_file()
-    return out
+def ssp(fmus):
+    """The SSP of `fmu-build build`, no separate step."""
+    assert SSP_PATH.is_file(), f"{SSP_PATH} is missing after `fmu-build build`"
+    return SSP_PATH
 
 
 @pytest.fixture(scope="module")
@@ -121,6 +122,7 @@ def test_archive_layout_and_determinism(ssp, fmus, tmp_path):
         assert sorted(listed) == sorted([SSD, ROBOT_SSV] + [f"resources/{m}.fmu" for m in MODELS.values()])
         for m in MODELS.values():
             assert z.read(f"resources/{m}.fmu") == (fmus / f"{m}.fmu").read_bytes()
+    # `fmu-build ssp` writes the same bytes as `build` did
     again = tmp_path / "again.ssp"
     run_fmu_build("ssp", "--fmus", fmus, "--out", again)
     assert again.read_bytes() == ssp.read_bytes()
