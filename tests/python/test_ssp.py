@@ -371,6 +371,42 @@ def test_libcosim_applies_the_ssp_parameter_set(fmus, ssp, tmp_path):
     assert abs(res["plant.base.r[1]"][0] - 0.25) < 1e-3
 
 
+def _set_integer(ssd, name, value):
+    """`ssd` with the Integer value of parameter `name` replaced."""
+    head = f'<ssv:Parameter name="{name}"><ssv:Integer value="'
+    i = ssd.index(head) + len(head)
+    return ssd[:i] + str(value) + ssd[ssd.index('"', i):]
+
+
+def test_libcosim_ignores_enumeration_parameters(fmus, ssp, tmp_path):
+    """libcosim does not set FMI 2.0 Enumeration parameters from an SSP
+    parameter set (README, "Which archive for which tool"): with ctrl.delay =
+    off and solver = rk4 in the SSD its run is the default one bit for bit,
+    while fmpy with ctrl.delay = off in the same (Jacobi) order differs."""
+    require_libcosim_can_initialize(fmus, ssp, tmp_path)
+    t_end = 0.1
+    d = tmp_path / "edited"
+    with zipfile.ZipFile(ssp) as z:
+        z.extractall(d)
+    ssd = (d / SSD).read_text()
+    edited = _set_integer(_set_integer(ssd, "ctrl.delay", DELAY_ITEMS["off"]), "solver", 2)
+    assert edited != ssd
+    (d / SSD).write_text(edited)
+    runs = {}
+    for name, path in (("default", ssp), ("edited", d)):
+        (tmp_path / f"run-{name}").mkdir()
+        p, res = run_libcosim(path, tmp_path / f"run-{name}", t_end=t_end)
+        assert p.returncode == 0, p.stderr[-3000:]
+        runs[name] = res
+    for x in COMPARED:
+        assert runs["edited"][f"plant.{x}"] == runs["default"][f"plant.{x}"], x
+    late = emulate(fmus, t_end, "jacobi", "off")
+    moved = max(np.max(np.abs(np.array(runs["edited"][f"plant.ee.r[{i}]"]) - late[f"ee.r[{i}]"]))
+                for i in range(1, 4))
+    print("fmpy with ctrl.delay = off vs libcosim with it in the SSD, max |d ee.r| m:", moved)
+    assert moved > 1e-7, moved
+
+
 def emulate(fmus, t_end, order, delay=None):
     """The closed loop with fmpy in the Gauss-Seidel order of the Rust runner
     (`order="gs"`) or in libcosim's Jacobi order (`"jacobi"`: both FMUs step,
