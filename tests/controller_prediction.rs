@@ -33,6 +33,7 @@ impl ModelLog for Log {
     fn event(&mut self, m: &str) {
         self.events.push(m.to_string());
     }
+    fn integrator(&mut self, _: &str) {}
 }
 
 impl Log {

@@ -15,6 +15,7 @@ struct NoLog;
 impl ModelLog for NoLog {
     fn warning(&mut self, _: &str) {}
     fn event(&mut self, _: &str) {}
+    fn integrator(&mut self, _: &str) {}
 }
 
 fn outputs(m: &mut dyn FmuModel, md: &ModelDescription) -> Vec<(usize, u64)> {

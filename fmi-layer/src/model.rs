@@ -53,12 +53,16 @@ impl<E: std::error::Error> From<E> for ModelError {
 pub trait ModelLog {
     /// Category `logStatusWarning`; the calling function's status becomes `fmi2Warning`.
     fn warning(&mut self, message: &str);
-    /// Category `logEvents`: noteworthy model events (integrator statistics, ...).
+    /// Category `logEvents`: noteworthy model events (initialization, a
+    /// summary of the run at terminate, ...).
     fn event(&mut self, message: &str);
     /// The calling function's status becomes `fmi2Warning` for a condition
     /// whose message an earlier call logged ([`ModelLog::warning`]); nothing
     /// is sent. Default: nothing (a log that keeps no status).
     fn repeat_warning(&mut self) {}
+    /// Category `logIntegrator`: the integrator's work over one
+    /// communication step (internal steps taken, rejected, ...).
+    fn integrator(&mut self, message: &str);
 }
 
 /// One FMU's model: its variables' values, its parameters' validation and its
