@@ -26,7 +26,8 @@ fn outputs(m: &mut dyn FmuModel, md: &ModelDescription) -> Vec<(usize, u64)> {
         .filter(|v| v.causality == Causality::Output && matches!(v.var_type, VarType::Real { .. }))
         .map(|v| v.value_reference)
         .collect();
-    m.update_outputs(&reals, &mut NoLog).expect("valid parameters");
+    m.update_outputs(&reals, &mut NoLog)
+        .expect("valid parameters");
     md.variables
         .iter()
         .enumerate()

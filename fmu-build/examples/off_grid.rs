@@ -68,14 +68,18 @@ fn main() -> Result<(), String> {
     let mut shape = 0.0;
     for s in 0..3 {
         let (ph, th, phd, thd) = (q[2 * s], q[2 * s + 1], c[2 * s], c[2 * s + 1]);
-        shape += (th * ph.cos() - thd * phd.cos()).powi(2) + (th * ph.sin() - thd * phd.sin()).powi(2);
+        shape +=
+            (th * ph.cos() - thd * phd.cos()).powi(2) + (th * ph.sin() - thd * phd.sin()).powi(2);
     }
     println!(
         "steps {kind}, {seconds} s: {steps} steps; final err.pos {:.3e} m, shape error {:.3e} rad",
         c[6],
         shape.sqrt()
     );
-    println!("controller calls answering fmi2Warning: {:?}", lp.ctrl.warnings);
+    println!(
+        "controller calls answering fmi2Warning: {:?}",
+        lp.ctrl.warnings
+    );
     for m in lp.ctrl.take_messages() {
         println!("  {m}");
     }

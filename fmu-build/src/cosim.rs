@@ -16,8 +16,8 @@
 
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
-use fmi::fmi2::Fmi2Res;
 use fmi::fmi2::schema::ScalarVariableElement;
+use fmi::fmi2::Fmi2Res;
 use fmi::traits::FmiImport;
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};

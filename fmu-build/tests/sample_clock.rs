@@ -104,7 +104,10 @@ fn the_loop_is_the_same_for_any_time_arithmetic_and_start() {
                     .map(|(_, e)| *e)
                     .fold(0.0, f64::max);
                 eprintln!("  shape error on [10.5, 15] s: {late:.3e} rad");
-                assert!(late < 1e-8, "t0 = {t0}: shape error {late:e} rad after 10.5 s");
+                assert!(
+                    late < 1e-8,
+                    "t0 = {t0}: shape error {late:e} rad after 10.5 s"
+                );
                 match &from_zero {
                     None => from_zero = Some(product),
                     Some(z) => {
@@ -265,7 +268,10 @@ fn the_controller_alone_is_the_same_for_any_time_arithmetic() {
             let (a, wa) = controller_alone(t0, 12.0, h, MasterTime::Product, &inputs);
             let (b, wb) = controller_alone(t0, 12.0, h, MasterTime::Sum, &inputs);
             let differ = a.iter().zip(&b).filter(|(x, y)| x != y).count();
-            eprintln!("controller alone, t0 = {t0} s, h = {h} s: {differ} of {} values differ", a.len());
+            eprintln!(
+                "controller alone, t0 = {t0} s, h = {h} s: {differ} of {} values differ",
+                a.len()
+            );
             assert_eq!(a.len(), b.len());
             assert_eq!(differ, 0, "t0 = {t0}, h = {h}");
             assert_eq!((wa, wb), (0, 0), "t0 = {t0}, h = {h}");

@@ -824,13 +824,15 @@ impl Controller {
         }
         groups
             .into_iter()
-            .flat_map(|(base, unset, n)| {
-                if unset.len() == n {
-                    vec![base]
-                } else {
-                    unset
-                }
-            })
+            .flat_map(
+                |(base, unset, n)| {
+                    if unset.len() == n {
+                        vec![base]
+                    } else {
+                        unset
+                    }
+                },
+            )
             .collect()
     }
 
@@ -1356,8 +1358,9 @@ impl FmuModel for Controller {
             run: None,
             t_start: f.f64("t_start")?,
             dirty: f.bool("dirty")?,
-            inputs_set: u32::try_from(f.count("inputs_set")?)
-                .map_err(|_| ModelError::error("field 'inputs_set' is no set of measured inputs"))?,
+            inputs_set: u32::try_from(f.count("inputs_set")?).map_err(|_| {
+                ModelError::error("field 'inputs_set' is no set of measured inputs")
+            })?,
             unset_told: f.bool("inputs_unset_told")?,
         };
         // a state whose parameters no fmi2Set* would have accepted
@@ -1401,7 +1404,11 @@ mod tests {
             if c.pending {
                 (c.t, c.pending) = (c.now, false);
             }
-            let t_end = if summed { t + h } else { t0 + (i + 1) as f64 * h };
+            let t_end = if summed {
+                t + h
+            } else {
+                t0 + (i + 1) as f64 * h
+            };
             let l = c.landing(t_end);
             match l {
                 Landing::Inside => c.now = t_end,
@@ -1442,9 +1449,17 @@ mod tests {
             if i % 2 == 0 {
                 assert_eq!(*x, Landing::Inside, "step {i}");
             } else {
-                let k = (i as u64 + 1) / 2;
+                let k = (i as u64).div_ceil(2);
                 let t = 100.0 + k as f64 * 1e-3;
-                assert_eq!(*x, Landing::Sample { t, k, hold: 1e-3, skipped: 0 });
+                assert_eq!(
+                    *x,
+                    Landing::Sample {
+                        t,
+                        k,
+                        hold: 1e-3,
+                        skipped: 0
+                    }
+                );
             }
         }
         assert_eq!(c.k, 1_000);
@@ -1456,19 +1471,43 @@ mod tests {
         let (_, l) = walk(0.0, 1e-3, 1e-2, 3, false);
         assert_eq!(
             l[1],
-            Landing::Sample { t: 20.0 * 1e-3, k: 20, hold: 20.0 * 1e-3 - 10.0 * 1e-3, skipped: 9 }
+            Landing::Sample {
+                t: 20.0 * 1e-3,
+                k: 20,
+                hold: 20.0 * 1e-3 - 10.0 * 1e-3,
+                skipped: 9
+            }
         );
         // 1.5 ms steps: off the grid every other step
         let (_, l) = walk(0.0, 1e-3, 1.5e-3, 2, false);
-        assert_eq!(l[0], Landing::Sample { t: 1.5e-3, k: 1, hold: 1.5e-3, skipped: 1 });
+        assert_eq!(
+            l[0],
+            Landing::Sample {
+                t: 1.5e-3,
+                k: 1,
+                hold: 1.5e-3,
+                skipped: 1
+            }
+        );
         assert_eq!(
             l[1],
-            Landing::Sample { t: 3.0 * 1e-3, k: 3, hold: 3.0 * 1e-3 - 1.5e-3, skipped: 1 }
+            Landing::Sample {
+                t: 3.0 * 1e-3,
+                k: 3,
+                hold: 3.0 * 1e-3 - 1.5e-3,
+                skipped: 1
+            }
         );
         // a point 1e-3 Ts from an instant is that instant; 2e-3 Ts is not
         let c = SampleClock::new(1e-3, 0.0);
-        assert!(matches!(c.landing(1e-3 + 0.9e-6), Landing::Sample { skipped: 0, .. }));
+        assert!(matches!(
+            c.landing(1e-3 + 0.9e-6),
+            Landing::Sample { skipped: 0, .. }
+        ));
         assert_eq!(c.landing(1e-3 - 2e-6), Landing::Inside);
-        assert!(matches!(c.landing(1e-3 + 2e-6), Landing::Sample { skipped: 1, .. }));
+        assert!(matches!(
+            c.landing(1e-3 + 2e-6),
+            Landing::Sample { skipped: 1, .. }
+        ));
     }
 }
