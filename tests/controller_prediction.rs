@@ -19,6 +19,8 @@ use spacerobot::control::predictor::{Measured, Predictor};
 use spacerobot::control::tracker::BaseState;
 use spacerobot::control::Coords;
 use spacerobot::fmi::{FmuModel, ModelLog};
+// the Real signals the controller measures (plant output -> controller input)
+use spacerobot::fmus::controller::MEASURED;
 use spacerobot::fmus::{controller, plant};
 use spacerobot::model::{Model, Params};
 
@@ -52,18 +54,6 @@ fn vr(m: &dyn FmuModel, name: &str) -> u32 {
         .unwrap_or_else(|| panic!("no {name}"))
         .value_reference
 }
-
-/// Real signals the controller measures (plant output -> controller input).
-const MEASURED: [(&str, usize); 8] = [
-    ("q", 6),
-    ("qd", 6),
-    ("base.r", 3),
-    ("base.quat", 4),
-    ("base.v", 3),
-    ("base.w", 3),
-    ("ee.r", 3),
-    ("ee.quat", 4),
-];
 
 #[derive(Clone, Copy, PartialEq)]
 enum Order {

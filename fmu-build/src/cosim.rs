@@ -92,16 +92,7 @@ fn take_messages(name: &str) -> Vec<String> {
 }
 
 /// Plant outputs connected to the controller inputs of the same name (Figure 7).
-pub const MEASURED: [(&str, usize); 8] = [
-    ("q", 6),
-    ("qd", 6),
-    ("base.r", 3),
-    ("base.quat", 4),
-    ("base.v", 3),
-    ("base.w", 3),
-    ("ee.r", 3),
-    ("ee.quat", 4),
-];
+pub use spacerobot::fmus::controller::MEASURED;
 
 /// Names of the plant's Integer outputs connected to the controller's
 /// Integer inputs of the same name (the parameter contract).

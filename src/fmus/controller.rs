@@ -434,8 +434,29 @@ enum Landing {
     },
 }
 
-/// Length of a [`Measured`] in a serialized state.
-const MEASURED_LEN: usize = 6 + 6 + 3 + 4 + 3 + 3 + 3 + 4;
+/// The measured Real inputs (name, number of elements), in declaration
+/// order: the plant's outputs of the same names (Figure 7).
+pub const MEASURED: [(&str, usize); 8] = [
+    ("q", 6),
+    ("qd", 6),
+    ("base.r", 3),
+    ("base.quat", 4),
+    ("base.v", 3),
+    ("base.w", 3),
+    ("ee.r", 3),
+    ("ee.quat", 4),
+];
+
+/// Length of a [`Measured`] in a serialized state (every measured input).
+const MEASURED_LEN: usize = {
+    let mut n = 0;
+    let mut i = 0;
+    while i < MEASURED.len() {
+        n += MEASURED[i].1;
+        i += 1;
+    }
+    n
+};
 
 fn measured_to(m: &Measured, v: &mut [f64]) {
     let quat = |q: &UnitQuaternion<f64>| {
@@ -799,41 +820,22 @@ impl Controller {
     }
 
     /// The measured inputs not set yet: a vector by its name when none of
-    /// its elements was set, else the elements.
+    /// its elements was set, else the elements (`q[2]`, ...).
     fn unset_input_names(&self) -> Vec<String> {
-        let q = vrs().q;
-        let mut groups: Vec<(String, Vec<String>, usize)> = Vec::new();
-        for i in 0..32u32 {
-            let Some(var) = description()
-                .variables
-                .iter()
-                .find(|v| v.value_reference == q + i)
-            else {
-                continue;
-            };
-            let name = &var.name;
-            let base = name.split('[').next().unwrap_or(name).to_string();
-            if groups.last().is_none_or(|g| g.0 != base) {
-                groups.push((base.clone(), Vec::new(), 0));
+        let mut names = Vec::new();
+        let mut bit = 0;
+        for (name, n) in MEASURED {
+            let unset: Vec<usize> = (1..=n)
+                .filter(|i| self.inputs_set & (1 << (bit + i - 1)) == 0)
+                .collect();
+            if unset.len() == n {
+                names.push(name.to_string());
+            } else {
+                names.extend(unset.iter().map(|i| format!("{name}[{i}]")));
             }
-            let g = groups.last_mut().expect("pushed above");
-            g.2 += 1;
-            if self.inputs_set & (1 << i) == 0 {
-                g.1.push(name.clone());
-            }
+            bit += n;
         }
-        groups
-            .into_iter()
-            .flat_map(
-                |(base, unset, n)| {
-                    if unset.len() == n {
-                        vec![base]
-                    } else {
-                        unset
-                    }
-                },
-            )
-            .collect()
+        names
     }
 
     /// Reads and validates every parameter (the error names it and its value).
@@ -1392,7 +1394,22 @@ impl FmuModel for Controller {
 
 #[cfg(test)]
 mod tests {
-    use super::{Landing, SampleClock};
+    use super::{description, vrs, Landing, SampleClock, MEASURED, MEASURED_LEN};
+
+    #[test]
+    fn the_measured_inputs_are_declared_in_order_from_q() {
+        let mut vr = vrs().q;
+        for (name, n) in MEASURED {
+            for i in 1..=n {
+                let v = description()
+                    .variable_by_name(&format!("{name}[{i}]"))
+                    .expect("declared");
+                assert_eq!(v.value_reference, vr, "{name}[{i}]");
+                vr += 1;
+            }
+        }
+        assert_eq!((vr - vrs().q) as usize, MEASURED_LEN);
+    }
 
     /// Steps `h` from `t0` with the master's time `t += h` (or `t0 + n h`),
     /// as the controller's `do_step` moves its clock; returns the landings.
