@@ -169,12 +169,13 @@ fn connecting(h: &mut String, md: &ModelDescription) {
          when its outputs are read at a sample instant and no measured input was set since the last \
          <code>fmi2DoStep</code>, it predicts the state there from its last sample, its robot model \
          (integrated like the plant's default) and the torque held since, and computes <code>tau</code> \
-         for that state; once the inputs are set a read gives the Gauss-Seidel torque again (nothing \
-         changes on a read: the torque taken as held is the one a read before new inputs gives, computed at \
-         every step). <code>on</code> always predicts, <code>off</code> never (the torque is then \
-         one step late and the default scenario ends 0.1 m off). The prediction costs about two plant \
-         steps per communication step, in either order (<code>off</code> saves it for a Gauss-Seidel master). Measured on 3 s of the default scenario: Jacobi with the \
-         prediction follows the Gauss-Seidel loop to 1e-14 rad.</p>\n\
+         for that state; once the inputs are set a read gives the Gauss-Seidel torque again. The torque \
+         the controller takes as held (what its next prediction integrates) is the predicted one when an \
+         output was read before the inputs were set, else the one of the inputs, so a Gauss-Seidel master \
+         computes no prediction at all. <code>on</code> always predicts, <code>off</code> never (the torque \
+         is then one step late and the default scenario ends 0.1 m off). A prediction costs about two plant \
+         steps. Measured on 3 s of the default scenario: Jacobi with the prediction follows the \
+         Gauss-Seidel loop to 1e-14 rad.</p>\n\
          <p>The controller is a sampled-data system with period <code>ctrl.Ts</code> (default 1 ms): it \
          samples its inputs and computes its outputs only at <code>startTime + k Ts</code> (<code>k</code> \
          an integer; a communication point within 1e-3 <code>Ts</code> of one is that instant) and holds \
