@@ -70,6 +70,19 @@ fn main() {
     );
     for entry in spacerobot::fmus::registry() {
         let desc = (entry.description)();
+        // the Real inputs at their start values, set in Initialization Mode
+        // as a master does (the controller warns about inputs never set)
+        let (in_vrs, in_vals): (Vec<u32>, Vec<f64>) = desc
+            .variables
+            .iter()
+            .filter(|v| v.causality == model_description::Causality::Input)
+            .filter_map(|v| match v.var_type {
+                model_description::VarType::Real { start, .. } => {
+                    Some((v.value_reference, start.unwrap_or(0.0)))
+                }
+                _ => None,
+            })
+            .unzip();
         let guid = CString::new(desc.guid.as_str()).unwrap();
         // warm up the statics (description, index) so they are not counted
         unsafe {
@@ -82,15 +95,23 @@ fn main() {
             assert!(!c.is_null());
             assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), Fmi2Status::OK);
             assert_eq!(fmi2EnterInitializationMode(c), Fmi2Status::OK);
+            let s = fmi2SetReal(c, in_vrs.as_ptr(), in_vrs.len(), in_vals.as_ptr());
+            assert_eq!(s, Fmi2Status::OK);
             assert_eq!(fmi2ExitInitializationMode(c), Fmi2Status::OK);
             c
         };
         let (init_bytes, init_allocs, live) = since(m);
-        unsafe { assert_eq!(fmi2DoStep(c, 0.0, 1e-3, 1), Fmi2Status::OK) };
+        // a master sets the inputs at every communication point
+        let step = |t: f64| unsafe {
+            let s = fmi2SetReal(c, in_vrs.as_ptr(), in_vrs.len(), in_vals.as_ptr());
+            assert_eq!(s, Fmi2Status::OK);
+            assert_eq!(fmi2DoStep(c, t, 1e-3, 1), Fmi2Status::OK);
+        };
+        step(0.0);
         let m = mark();
         let steps = 100;
         for k in 1..=steps {
-            unsafe { assert_eq!(fmi2DoStep(c, k as f64 * 1e-3, 1e-3, 1), Fmi2Status::OK) };
+            step(k as f64 * 1e-3);
         }
         let step_allocs = since(m).1 as f64 / steps as f64;
         let m = mark();
