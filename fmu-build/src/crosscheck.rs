@@ -186,7 +186,10 @@ pub fn names_of(md: &ModelDescription, c: Causality) -> Vec<String> {
 
 /// Simulates one FMU alone the way fmpy does, driven by `inputs` (every
 /// input of the FMU must be a column), recording `outputs` every
-/// `record_every` communication points.
+/// `record_every` communication points. The outputs are read at every
+/// point, as `fmpy.simulate_fmu` reads them at its output interval (the
+/// step here): what the controller computes depends on whether its outputs
+/// were read before its inputs were set (`ctrl.delay = auto`).
 pub fn simulate_with_inputs(
     fmu: &Path,
     inputs: &Table,
@@ -217,8 +220,8 @@ pub fn simulate_with_inputs(
         s.set_numbers(&in_vr, &u)?;
         s.do_step(time, next - time)?;
         time = next;
+        s.get_numbers(&out_vr, &mut y)?;
         if (k + 1) % record_every == 0 || k + 1 == n {
-            s.get_numbers(&out_vr, &mut y)?;
             res.time.push(time);
             res.rows.push(y.clone());
         }
