@@ -7,8 +7,7 @@
 
 use std::path::{Path, PathBuf};
 
-use model_description::writer::{guid, to_xml};
-use model_description::writer3::to_xml3;
+use model_description::writer::{guid, to_xml, to_xml3};
 
 fn golden_dir() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("modelDescription/generated")
@@ -74,7 +73,7 @@ fn model_identifiers_and_guids_are_unique() {
     assert_eq!(guids.len(), n, "two registry entries share a GUID");
     let mut tokens: Vec<String> = spacerobot::fmus::registry()
         .iter()
-        .map(|e| model_description::writer3::instantiation_token((e.description)()))
+        .map(|e| model_description::writer::instantiation_token((e.description)()))
         .collect();
     tokens.sort_unstable();
     tokens.dedup();

@@ -81,7 +81,7 @@ impl Index3 {
             })
             .collect();
         Ok(Index3 {
-            token: model_description::writer3::instantiation_token(md),
+            token: model_description::writer::instantiation_token(md),
             view,
             by_vr,
             dependencies,

@@ -9,7 +9,7 @@ use std::ffi::c_char;
 use std::ptr;
 use std::sync::OnceLock;
 
-use model_description::writer3::instantiation_token;
+use model_description::writer::instantiation_token;
 use model_description::{
     Causality, Initial, ModelDescription, ModelStructure, ScalarVariable, Unknown, VarType,
     Variability,

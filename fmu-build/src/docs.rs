@@ -4,8 +4,9 @@
 use std::fmt::Write;
 
 use model_description::fmi3::{view, View3};
-use model_description::writer::{causality_str, format_real, initial_str, variability_str};
-use model_description::writer3::TIME_NAME;
+use model_description::writer::{
+    causality_str, format_real, initial_str, variability_str, TIME_NAME,
+};
 use model_description::{ModelDescription, ScalarVariable, VarType};
 
 use crate::fmu::FmiVersion;

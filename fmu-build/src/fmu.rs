@@ -5,8 +5,7 @@
 
 use std::path::{Path, PathBuf};
 
-use model_description::writer::{guid, to_xml};
-use model_description::writer3::{try_instantiation_token, try_to_xml3};
+use model_description::writer::{guid, to_xml, try_instantiation_token, try_to_xml3};
 use model_description::ModelDescription;
 
 use crate::archive::{write_zip, ArchiveEntry};

@@ -10,8 +10,7 @@ use fmu_build::fmu::{
     check_description, fmu_entries, fmu_entries_for, write_fmu, write_fmu_for, FmiVersion,
 };
 use model_description::sample::{sample, SAMPLE_IDENTIFIER};
-use model_description::writer::to_xml;
-use model_description::writer3::{instantiation_token, to_xml3};
+use model_description::writer::{instantiation_token, to_xml, to_xml3};
 use zip::{CompressionMethod, ZipArchive};
 
 const FAKE_SO: &[u8] = b"\x7fELF stand-in shared library bytes for packaging tests";

@@ -1,6 +1,6 @@
 //! The FMI 2.0 `modelDescription.xml` data model (FMI 2.0.x standard,
-//! section 2.2) and its writer; the FMI 3.0 view of it ([`fmi3`]) and the
-//! FMI 3.0 writer ([`writer3`]).
+//! section 2.2), the FMI 3.0 view of it ([`fmi3`]) and the one writer of
+//! both standards' XML ([`writer`]).
 //!
 //! An FMU definition builds one [`ModelDescription`]; the same value is read by
 //! the C layer (value references, causality, variability, types), by the XML
@@ -10,7 +10,6 @@
 pub mod fmi3;
 pub mod sample;
 pub mod writer;
-pub mod writer3;
 
 /// `causality` attribute of a ScalarVariable (FMI 2.0 section 2.2.7).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -296,9 +295,9 @@ impl ModelDescription {
     pub fn to_xml(&self) -> String {
         writer::to_xml(self)
     }
-    /// The FMI 3.0 `modelDescription.xml` text ([`writer3::to_xml3`]).
+    /// The FMI 3.0 `modelDescription.xml` text ([`writer::to_xml3`]).
     pub fn to_xml3(&self) -> String {
-        writer3::to_xml3(self)
+        writer::to_xml3(self)
     }
     /// 1-based index of the variable with this value reference in
     /// `ModelVariables` (as used by `ModelStructure`), if any.

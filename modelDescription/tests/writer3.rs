@@ -8,9 +8,8 @@ use std::collections::HashSet;
 
 use model_description::fmi3::view;
 use model_description::sample::sample;
-use model_description::writer::guid;
-use model_description::writer3::{
-    instantiation_token, to_xml3, try_to_xml3, Error3, TIME_DESCRIPTION, TIME_NAME,
+use model_description::writer::{
+    guid, instantiation_token, to_xml3, try_to_xml3, Error3, TIME_DESCRIPTION, TIME_NAME,
 };
 use model_description::{
     Causality, EnumItem, EnumerationType, Initial, ModelDescription, ModelStructure,

@@ -244,7 +244,7 @@ pub fn fmus() -> &'static [Fmu] {
                     let _ = std::fs::remove_file(&path);
                 }
                 Fmu {
-                    token: model_description::writer3::instantiation_token(desc),
+                    token: model_description::writer::instantiation_token(desc),
                     view: view(desc).expect("FMI 3.0 view"),
                     id,
                     desc,

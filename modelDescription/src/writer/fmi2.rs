@@ -1,0 +1,99 @@
+//! What the FMI 2.0 `modelDescription.xml` writes its own way: the `guid`,
+//! `<ScalarVariable>` with a nested type element (`<Real>`, `<Integer>`,
+//! `<Enumeration>`, `<Boolean>`), Enumeration types in
+//! `<SimpleType><Enumeration>`, and a ModelStructure of 1-based indices.
+
+use super::{document, unknown, Elem, Standard, Var, Xml};
+use crate::{CoSimulation, ModelDescription, Unknown, VarType};
+
+/// The FMI 2.0 writer: every scalar is a variable.
+struct Fmi2;
+
+/// The FMI 2.0 `modelDescription.xml` of `md` (UTF-8, two-space indent,
+/// trailing newline).
+pub fn to_xml(md: &ModelDescription) -> String {
+    document(md, &Fmi2, &md.guid)
+}
+
+/// Deterministic GUID of `md`: the first 16 bytes of the SHA-256 of
+/// [`to_xml`] of `md` with an empty `guid`, as `{xxxxxxxx-xxxx-xxxx-xxxx-xxxxxxxxxxxx}`.
+pub fn guid(md: &ModelDescription) -> String {
+    super::digest_id(&document(md, &Fmi2, ""))
+}
+
+impl Standard for Fmi2 {
+    const FMI_VERSION: &'static str = "2.0";
+    const ID_ATTRIBUTE: &'static str = "guid";
+    const MORE_ROOT_ATTRIBUTES: &'static [(&'static str, &'static str)] =
+        &[("numberOfEventIndicators", "0")];
+    const ENUMERATION_TYPE: &'static [&'static str] = &["SimpleType", "Enumeration"];
+
+    fn co_simulation(e: &mut Elem, cs: &CoSimulation) {
+        e.flag(
+            "canHandleVariableCommunicationStepSize",
+            cs.can_handle_variable_communication_step_size,
+        );
+        e.flag("canInterpolateInputs", cs.can_interpolate_inputs);
+        let order = cs.max_output_derivative_order;
+        e.int(
+            "maxOutputDerivativeOrder",
+            (order > 0).then_some(order.into()),
+        );
+        e.flag("canRunAsynchronuously", cs.can_run_asynchronuously);
+        e.flag(
+            "canBeInstantiatedOnlyOncePerProcess",
+            cs.can_be_instantiated_only_once_per_process,
+        );
+        e.flag(
+            "canNotUseMemoryManagementFunctions",
+            cs.can_not_use_memory_management_functions,
+        );
+        e.flag("canGetAndSetFMUstate", cs.can_get_and_set_fmu_state);
+        e.flag("canSerializeFMUstate", cs.can_serialize_fmu_state);
+        e.flag(
+            "providesDirectionalDerivative",
+            cs.provides_directional_derivative,
+        );
+    }
+
+    fn variables<'a>(&'a self, md: &'a ModelDescription) -> Vec<Var<'a>> {
+        md.variables.iter().map(Var::scalar).collect()
+    }
+
+    /// `<ScalarVariable>` with the common attributes and `initial`, the type
+    /// element inside it with the rest.
+    fn write_variable(w: &mut Xml, var: &Var) {
+        let mut e = Elem::new("ScalarVariable");
+        var.common(&mut e);
+        var.initial(&mut e);
+        e.open(w);
+        let mut t = Elem::new(match var.scalars[0].var_type {
+            VarType::Real { .. } => "Real",
+            VarType::Integer { .. } => "Integer",
+            VarType::Enumeration { .. } => "Enumeration",
+            VarType::Boolean { .. } => "Boolean",
+        });
+        var.declared_type(&mut t);
+        var.value(&mut t);
+        t.empty(w);
+        e.close(w);
+    }
+
+    /// `<Outputs>`, `<Derivatives>` and `<InitialUnknowns>` of `<Unknown>`s
+    /// as they are in `md`.
+    fn model_structure(&self, md: &ModelDescription) -> Vec<(Option<&'static str>, Vec<Elem>)> {
+        let ms = &md.model_structure;
+        let group = |name, unknowns: &[Unknown]| {
+            let entries = unknowns
+                .iter()
+                .map(|u| unknown("Unknown", "index", u.index, u.dependencies.as_ref()))
+                .collect();
+            (Some(name), entries)
+        };
+        vec![
+            group("Outputs", &ms.outputs),
+            group("Derivatives", &ms.derivatives),
+            group("InitialUnknowns", &ms.initial_unknowns),
+        ]
+    }
+}
