@@ -4,7 +4,7 @@
 //! `<SimpleType><Enumeration>`, and a ModelStructure of 1-based indices.
 
 use super::{document, unknown, Elem, Standard, Var, Xml};
-use crate::{CoSimulation, ModelDescription, Unknown, VarType};
+use crate::{ModelDescription, Unknown, VarType};
 
 /// The FMI 2.0 writer: every scalar is a variable.
 struct Fmi2;
@@ -27,34 +27,18 @@ impl Standard for Fmi2 {
     const MORE_ROOT_ATTRIBUTES: &'static [(&'static str, &'static str)] =
         &[("numberOfEventIndicators", "0")];
     const ENUMERATION_TYPE: &'static [&'static str] = &["SimpleType", "Enumeration"];
-
-    fn co_simulation(e: &mut Elem, cs: &CoSimulation) {
-        e.flag(
-            "canHandleVariableCommunicationStepSize",
-            cs.can_handle_variable_communication_step_size,
-        );
-        e.flag("canInterpolateInputs", cs.can_interpolate_inputs);
-        let order = cs.max_output_derivative_order;
-        e.int(
-            "maxOutputDerivativeOrder",
-            (order > 0).then_some(order.into()),
-        );
-        e.flag("canRunAsynchronuously", cs.can_run_asynchronuously);
-        e.flag(
-            "canBeInstantiatedOnlyOncePerProcess",
-            cs.can_be_instantiated_only_once_per_process,
-        );
-        e.flag(
-            "canNotUseMemoryManagementFunctions",
-            cs.can_not_use_memory_management_functions,
-        );
-        e.flag("canGetAndSetFMUstate", cs.can_get_and_set_fmu_state);
-        e.flag("canSerializeFMUstate", cs.can_serialize_fmu_state);
-        e.flag(
-            "providesDirectionalDerivative",
-            cs.provides_directional_derivative,
-        );
-    }
+    const CO_SIMULATION: &'static [&'static str] = &[
+        "needsExecutionTool",
+        "canHandleVariableCommunicationStepSize",
+        "canInterpolateInputs",
+        "maxOutputDerivativeOrder",
+        "canRunAsynchronuously",
+        "canBeInstantiatedOnlyOncePerProcess",
+        "canNotUseMemoryManagementFunctions",
+        "canGetAndSetFMUstate",
+        "canSerializeFMUstate",
+        "providesDirectionalDerivative",
+    ];
 
     fn variables<'a>(&'a self, md: &'a ModelDescription) -> Vec<Var<'a>> {
         md.variables.iter().map(Var::scalar).collect()

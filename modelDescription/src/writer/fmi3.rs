@@ -16,9 +16,7 @@ use std::fmt;
 
 use super::{document, unknown, Elem, Standard, Var, Xml};
 use crate::fmi3::{view, Type3, Variable3, View3, ViewError};
-use crate::{
-    Causality, CoSimulation, ModelDescription, ScalarVariable, Unknown, VarType, Variability,
-};
+use crate::{Causality, ModelDescription, ScalarVariable, Unknown, VarType, Variability};
 
 /// Name of the independent variable.
 pub const TIME_NAME: &str = "time";
@@ -158,30 +156,17 @@ impl Standard for Fmi3 {
     const ID_ATTRIBUTE: &'static str = "instantiationToken";
     const MORE_ROOT_ATTRIBUTES: &'static [(&'static str, &'static str)] = &[];
     const ENUMERATION_TYPE: &'static [&'static str] = &["EnumerationType"];
-
-    fn co_simulation(e: &mut Elem, cs: &CoSimulation) {
-        e.flag(
-            "canBeInstantiatedOnlyOncePerProcess",
-            cs.can_be_instantiated_only_once_per_process,
-        );
-        e.flag("canGetAndSetFMUState", cs.can_get_and_set_fmu_state);
-        e.flag("canSerializeFMUState", cs.can_serialize_fmu_state);
-        e.flag(
-            "providesDirectionalDerivatives",
-            cs.provides_directional_derivative,
-        );
-        e.attr("providesPerElementDependencies", "true");
-        e.flag(
-            "canHandleVariableCommunicationStepSize",
-            cs.can_handle_variable_communication_step_size,
-        );
-        let order = cs.max_output_derivative_order;
-        e.int(
-            "maxOutputDerivativeOrder",
-            (order > 0).then_some(order.into()),
-        );
-        e.attr("hasEventMode", "false");
-    }
+    const CO_SIMULATION: &'static [&'static str] = &[
+        "needsExecutionTool",
+        "canBeInstantiatedOnlyOncePerProcess",
+        "canGetAndSetFMUState",
+        "canSerializeFMUState",
+        "providesDirectionalDerivatives",
+        "providesPerElementDependencies",
+        "canHandleVariableCommunicationStepSize",
+        "maxOutputDerivativeOrder",
+        "hasEventMode",
+    ];
 
     /// `time`, then the variables of the view.
     fn variables<'a>(&'a self, md: &'a ModelDescription) -> Vec<Var<'a>> {

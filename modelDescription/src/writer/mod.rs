@@ -47,10 +47,10 @@ trait Standard {
     /// The elements an Enumeration type is, outermost first: the first has
     /// the type's name and description, the last the `<Item>`s.
     const ENUMERATION_TYPE: &'static [&'static str];
+    /// The attributes of `<CoSimulation>` after `modelIdentifier`, in order
+    /// (see [`capability`]).
+    const CO_SIMULATION: &'static [&'static str];
 
-    /// The capability flags of `<CoSimulation>` after `modelIdentifier` and
-    /// `needsExecutionTool`.
-    fn co_simulation(e: &mut Elem, cs: &CoSimulation);
     /// The variables of `<ModelVariables>`, in order.
     fn variables<'a>(&'a self, md: &'a ModelDescription) -> Vec<Var<'a>>;
     /// Writes one variable: where its attributes go, as which elements.
@@ -103,8 +103,11 @@ fn document<S: Standard>(md: &ModelDescription, s: &S, id: &str) -> String {
     let cs = &md.co_simulation;
     let mut e = Elem::new("CoSimulation");
     e.attr("modelIdentifier", &cs.model_identifier);
-    e.flag("needsExecutionTool", cs.needs_execution_tool);
-    S::co_simulation(&mut e, cs);
+    for &key in S::CO_SIMULATION {
+        if let Some(value) = capability(cs, key) {
+            e.attr(key, &value);
+        }
+    }
     e.empty(&mut w);
 
     list(&mut w, "UnitDefinitions", &md.units, write_unit);
@@ -142,6 +145,34 @@ fn document<S: Standard>(md: &ModelDescription, s: &S, id: &str) -> String {
     let mut s = String::from_utf8(w.into_inner()).expect("writer emits UTF-8 only");
     s.push('\n');
     s
+}
+
+/// The value of the `<CoSimulation>` attribute `key` of either standard,
+/// `None` to leave it out: capability flags only when true,
+/// `maxOutputDerivativeOrder` when above 0; FMI 3.0 always writes
+/// `providesPerElementDependencies="true"` and `hasEventMode="false"`.
+fn capability(cs: &CoSimulation, key: &str) -> Option<String> {
+    let flag = match key {
+        "maxOutputDerivativeOrder" => {
+            let order = cs.max_output_derivative_order;
+            return (order > 0).then(|| order.to_string());
+        }
+        "providesPerElementDependencies" => return Some("true".into()),
+        "hasEventMode" => return Some("false".into()),
+        "needsExecutionTool" => cs.needs_execution_tool,
+        "canHandleVariableCommunicationStepSize" => cs.can_handle_variable_communication_step_size,
+        "canInterpolateInputs" => cs.can_interpolate_inputs,
+        "canRunAsynchronuously" => cs.can_run_asynchronuously,
+        "canBeInstantiatedOnlyOncePerProcess" => cs.can_be_instantiated_only_once_per_process,
+        "canNotUseMemoryManagementFunctions" => cs.can_not_use_memory_management_functions,
+        "canGetAndSetFMUstate" | "canGetAndSetFMUState" => cs.can_get_and_set_fmu_state,
+        "canSerializeFMUstate" | "canSerializeFMUState" => cs.can_serialize_fmu_state,
+        "providesDirectionalDerivative" | "providesDirectionalDerivatives" => {
+            cs.provides_directional_derivative
+        }
+        _ => unreachable!("no CoSimulation attribute {key}"),
+    };
+    flag.then(|| "true".into())
 }
 
 /// The GUID or instantiation token of a document written with an empty
@@ -237,11 +268,6 @@ impl Elem {
     fn opt_str(&mut self, key: &'static str, value: &str) {
         if !value.is_empty() {
             self.attr(key, value);
-        }
-    }
-    fn flag(&mut self, key: &'static str, value: bool) {
-        if value {
-            self.attr(key, "true");
         }
     }
     fn real(&mut self, key: &'static str, value: Option<f64>) {
