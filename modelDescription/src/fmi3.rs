@@ -174,13 +174,11 @@ pub fn view(md: &ModelDescription) -> Result<View3, ViewError> {
     let mut variables: Vec<Variable3> = Vec::new();
     let mut owner = vec![(0, 0); vars.len()];
     let mut i = 0;
-    while i < vars.len() {
-        let v = &vars[i];
-        match split_index(&v.name) {
+    while let Some(v) = vars.get(i) {
+        let (name, elements, is_array) = match split_index(&v.name) {
             Some((base, 1)) => {
                 let mut elements = vec![i];
-                let mut j = i + 1;
-                while let Some(w) = vars.get(j) {
+                while let Some(w) = vars.get(i + elements.len()) {
                     match split_index(&w.name) {
                         Some((b, k)) if b == base => {
                             if k != elements.len() + 1 || !same_but_start(v, w) {
@@ -189,24 +187,12 @@ pub fn view(md: &ModelDescription) -> Result<View3, ViewError> {
                                     element: w.name.clone(),
                                 });
                             }
-                            elements.push(j);
-                            j += 1;
+                            elements.push(i + elements.len());
                         }
                         _ => break,
                     }
                 }
-                let n = variables.len();
-                for (k, &pos) in elements.iter().enumerate() {
-                    owner[pos] = (n, k + 1);
-                }
-                variables.push(Variable3 {
-                    name: base.to_string(),
-                    value_reference: v.value_reference,
-                    var_type: Type3::of(v),
-                    elements,
-                    is_array: true,
-                });
-                i = j;
+                (base.to_string(), elements, true)
             }
             Some((base, _)) => {
                 return Err(ViewError::BrokenArray {
@@ -214,18 +200,19 @@ pub fn view(md: &ModelDescription) -> Result<View3, ViewError> {
                     element: v.name.clone(),
                 })
             }
-            None => {
-                owner[i] = (variables.len(), 0);
-                variables.push(Variable3 {
-                    name: v.name.clone(),
-                    value_reference: v.value_reference,
-                    var_type: Type3::of(v),
-                    elements: vec![i],
-                    is_array: false,
-                });
-                i += 1;
-            }
+            None => (v.name.clone(), vec![i], false),
+        };
+        for (k, &pos) in elements.iter().enumerate() {
+            owner[pos] = (variables.len(), if is_array { k + 1 } else { 0 });
         }
+        i += elements.len();
+        variables.push(Variable3 {
+            name,
+            value_reference: v.value_reference,
+            var_type: Type3::of(v),
+            elements,
+            is_array,
+        });
     }
     if let Some(v) = vars
         .iter()
