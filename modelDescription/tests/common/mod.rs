@@ -52,6 +52,16 @@ fn node(e: &BytesStart) -> Node {
     }
 }
 
+/// [`parse`] of a whole written `modelDescription.xml`: checks the XML
+/// declaration, the root element and the trailing newline.
+pub fn parse_document(xml: &str) -> Node {
+    assert!(xml.starts_with("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"));
+    assert!(xml.ends_with("</fmiModelDescription>\n"));
+    let root = parse(xml);
+    assert_eq!(root.name, "fmiModelDescription");
+    root
+}
+
 /// Parses `xml` into its root element; panics on text content or bad nesting.
 pub fn parse(xml: &str) -> Node {
     let mut r = Reader::from_str(xml);

@@ -17,7 +17,7 @@ use model_description::{
 };
 
 mod common;
-use common::{parse, Node};
+use common::{parse, parse_document, Node};
 
 fn real(name: &str, vr: u32, causality: Causality, start: Option<f64>) -> ScalarVariable {
     let (variability, initial) = match causality {
@@ -265,14 +265,22 @@ fn check_round_trip(md: &ModelDescription) {
     assert_eq!(elements, md.variables.len());
 }
 
+/// `(element, valueReference, dependencies)` of every ModelStructure entry.
+fn structure_entries(root: &Node) -> Vec<(&str, &str, Option<&str>)> {
+    let ms = root.child("ModelStructure");
+    ms.children
+        .iter()
+        .map(|u| {
+            let vr = u.attr("valueReference").unwrap();
+            (u.name.as_str(), vr, u.attr("dependencies"))
+        })
+        .collect()
+}
+
 #[test]
 fn root_co_simulation_and_child_order() {
     let md = sample();
-    let xml = to_xml3(&md);
-    assert!(xml.starts_with("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"));
-    assert!(xml.ends_with("</fmiModelDescription>\n"));
-    let root = parse(&xml);
-    assert_eq!(root.name, "fmiModelDescription");
+    let root = parse_document(&to_xml3(&md));
     assert_eq!(
         root.keys(),
         [
@@ -370,20 +378,8 @@ fn sample_round_trips() {
     assert_eq!(tip.attr("start"), None);
     assert_eq!(tip.attr("initial"), Some("calculated"));
 
-    let ms = root.child("ModelStructure");
-    let entries: Vec<(&str, &str, Option<&str>)> = ms
-        .children
-        .iter()
-        .map(|u| {
-            (
-                u.name.as_str(),
-                u.attr("valueReference").unwrap(),
-                u.attr("dependencies"),
-            )
-        })
-        .collect();
     assert_eq!(
-        entries,
+        structure_entries(&root),
         [
             ("Output", "6", Some("0 1")),
             ("Output", "7", Some("")),
@@ -454,20 +450,8 @@ fn arrays_round_trip_with_exact_starts_and_dependencies() {
 
     // Outputs: y (elements depend on q[2], x and on q[4], q[3]: q and x
     // once each, as value references), z on everything.
-    let ms = root.child("ModelStructure");
-    let entries: Vec<(&str, &str, Option<&str>)> = ms
-        .children
-        .iter()
-        .map(|u| {
-            (
-                u.name.as_str(),
-                u.attr("valueReference").unwrap(),
-                u.attr("dependencies"),
-            )
-        })
-        .collect();
     assert_eq!(
-        entries,
+        structure_entries(&root),
         [
             ("Output", "50", Some("10 3")),
             ("Output", "52", None),

@@ -9,7 +9,7 @@ use model_description::{
 };
 
 mod common;
-use common::parse;
+use common::{parse, parse_document};
 
 fn minimal() -> ModelDescription {
     ModelDescription {
@@ -40,11 +40,7 @@ fn minimal() -> ModelDescription {
 #[test]
 fn root_attributes_and_child_order() {
     let md = sample();
-    let xml = to_xml(&md);
-    assert!(xml.starts_with("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"));
-    assert!(xml.ends_with("</fmiModelDescription>\n"));
-    let root = parse(&xml);
-    assert_eq!(root.name, "fmiModelDescription");
+    let root = parse_document(&to_xml(&md));
     assert_eq!(
         root.keys(),
         [
