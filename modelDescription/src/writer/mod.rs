@@ -70,7 +70,10 @@ struct Var<'a> {
     is_array: bool,
 }
 
+/// The attributes of a variable come in groups that the standards place
+/// differently; the first scalar carries them but the start value.
 impl<'a> Var<'a> {
+    /// The scalar `v` as a variable of its own.
     fn scalar(v: &'a ScalarVariable) -> Self {
         Var {
             name: &v.name,
@@ -78,6 +81,69 @@ impl<'a> Var<'a> {
             scalars: vec![v],
             is_array: false,
         }
+    }
+    /// `name`, `valueReference`, `description`, `causality`, `variability`.
+    fn common(&self, e: &mut Elem) {
+        let first = self.scalars[0];
+        e.attr("name", self.name);
+        e.attr("valueReference", &self.value_reference.to_string());
+        e.opt_str("description", &first.description);
+        e.attr("causality", causality_str(first.causality));
+        e.attr("variability", variability_str(first.variability));
+    }
+    /// `declaredType` of an Enumeration.
+    fn declared_type(&self, e: &mut Elem) {
+        if let VarType::Enumeration { declared_type, .. } = &self.scalars[0].var_type {
+            e.attr("declaredType", declared_type);
+        }
+    }
+    /// `initial`.
+    fn initial(&self, e: &mut Elem) {
+        if let Some(i) = self.scalars[0].initial {
+            e.attr("initial", initial_str(i));
+        }
+    }
+    /// `unit`, `displayUnit`, `min`, `max`, `start`: the elements' start
+    /// values separated by spaces, left out unless every element has one.
+    fn value(&self, e: &mut Elem) {
+        match &self.scalars[0].var_type {
+            VarType::Real {
+                unit,
+                display_unit,
+                min,
+                max,
+                ..
+            } => {
+                if let Some(u) = unit {
+                    e.attr("unit", u);
+                }
+                if let Some(d) = display_unit {
+                    e.attr("displayUnit", d);
+                }
+                e.real("min", *min);
+                e.real("max", *max);
+            }
+            VarType::Integer { min, max, .. } | VarType::Enumeration { min, max, .. } => {
+                e.int("min", min.map(i64::from));
+                e.int("max", max.map(i64::from));
+            }
+            VarType::Boolean { .. } => {}
+        }
+        let starts: Option<Vec<String>> = self.scalars.iter().map(|v| start_value(v)).collect();
+        if let Some(s) = starts {
+            e.attr("start", &s.join(" "));
+        }
+    }
+}
+
+/// The start value of `v` as written, if it has one.
+fn start_value(v: &ScalarVariable) -> Option<String> {
+    match v.var_type {
+        VarType::Real { start, .. } => start.map(format_real),
+        VarType::Integer { start, .. } | VarType::Enumeration { start, .. } => {
+            start.map(|x| x.to_string())
+        }
+        VarType::Boolean { start } => start.map(|b| b.to_string()),
     }
 }
 
@@ -380,74 +446,6 @@ fn write_default_experiment(w: &mut Xml, de: &DefaultExperiment) {
     e.real("tolerance", de.tolerance);
     e.real("stepSize", de.step_size);
     e.empty(w);
-}
-
-/// The start value of `v` as written, if it has one.
-fn start_value(v: &ScalarVariable) -> Option<String> {
-    match v.var_type {
-        VarType::Real { start, .. } => start.map(format_real),
-        VarType::Integer { start, .. } | VarType::Enumeration { start, .. } => {
-            start.map(|x| x.to_string())
-        }
-        VarType::Boolean { start } => start.map(|b| b.to_string()),
-    }
-}
-
-/// The attributes of a variable, in the groups that the standards place
-/// differently; the first scalar carries them but the start value.
-impl Var<'_> {
-    /// `name`, `valueReference`, `description`, `causality`, `variability`.
-    fn common(&self, e: &mut Elem) {
-        let first = self.scalars[0];
-        e.attr("name", self.name);
-        e.attr("valueReference", &self.value_reference.to_string());
-        e.opt_str("description", &first.description);
-        e.attr("causality", causality_str(first.causality));
-        e.attr("variability", variability_str(first.variability));
-    }
-    /// `declaredType` of an Enumeration.
-    fn declared_type(&self, e: &mut Elem) {
-        if let VarType::Enumeration { declared_type, .. } = &self.scalars[0].var_type {
-            e.attr("declaredType", declared_type);
-        }
-    }
-    /// `initial`.
-    fn initial(&self, e: &mut Elem) {
-        if let Some(i) = self.scalars[0].initial {
-            e.attr("initial", initial_str(i));
-        }
-    }
-    /// `unit`, `displayUnit`, `min`, `max`, `start`: the elements' start
-    /// values separated by spaces, left out unless every element has one.
-    fn value(&self, e: &mut Elem) {
-        match &self.scalars[0].var_type {
-            VarType::Real {
-                unit,
-                display_unit,
-                min,
-                max,
-                ..
-            } => {
-                if let Some(u) = unit {
-                    e.attr("unit", u);
-                }
-                if let Some(d) = display_unit {
-                    e.attr("displayUnit", d);
-                }
-                e.real("min", *min);
-                e.real("max", *max);
-            }
-            VarType::Integer { min, max, .. } | VarType::Enumeration { min, max, .. } => {
-                e.int("min", min.map(i64::from));
-                e.int("max", max.map(i64::from));
-            }
-            VarType::Boolean { .. } => {}
-        }
-        let starts: Option<Vec<String>> = self.scalars.iter().map(|v| start_value(v)).collect();
-        if let Some(s) = starts {
-            e.attr("start", &s.join(" "));
-        }
-    }
 }
 
 /// One ModelStructure entry `<tag key="id" dependencies="...">`, without
