@@ -25,7 +25,7 @@ use super::instance::{instantiate_failed, DependencyArrays, Instance, StepOutput
 use super::logging::{C3LogSink, LogSink, Logger};
 use super::model::FmuEntry;
 use super::state::{Api, Func};
-use super::types3::*;
+use super::types::*;
 
 /// Why the functions of features this FMU lacks fail.
 const NO_EVENT_MODE: &str =

@@ -424,7 +424,7 @@ macro_rules! export_fmi3 {
         /// The FMI 3.0 symbols (`#[no_mangle]`: exported whatever the module).
         pub mod fmi3_symbols {
             #![allow(unused_imports)]
-            use $crate::types3::*;
+            use $crate::types::*;
             use ::std::ffi::c_char;
 
             #[no_mangle]

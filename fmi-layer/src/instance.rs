@@ -13,8 +13,8 @@ use std::fmt;
 use model_description::ModelDescription;
 
 use super::fmustate::{FmuState, LayerState};
+use super::index::Index3;
 use super::index::{Kind, VarIndex};
-use super::index3::Index3;
 use super::logging::{Item, ListItem, LogCategory, LogSink, Logger, OptList};
 use super::model::{FmuEntry, FmuModel, ModelError, ModelResult, ModelStatus};
 use super::state::{allowed, Api, Func, MachineState};

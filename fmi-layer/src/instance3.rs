@@ -11,9 +11,9 @@ use std::fmt;
 use model_description::fmi3::{Type3, Variable3};
 
 use super::*;
-use crate::index3::{index3, Target3};
+use crate::index::{index3, Target3};
 use crate::logging::ListItem;
-use crate::types3::Fmi3DependencyKind;
+use crate::types::Fmi3DependencyKind;
 
 /// `Display` of an FMI 3.0 variable for messages: `'q' (vr 12, 6 elements)`.
 struct Var3Name<'a>(&'a Variable3);

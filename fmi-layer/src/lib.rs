@@ -5,12 +5,12 @@
 //! being listed in the registry that the library building the shared object
 //! passes to [`export_fmi2!`] and [`export_fmi3!`].
 //!
-//! * [`types`], [`types3`]: `#[repr(C)]` types of the FMI 2.0 and FMI 3.0 headers.
+//! * [`types`]: `#[repr(C)]` types of the FMI 2.0 and FMI 3.0 headers.
 //! * [`state`]: machine states, functions and the table (FMI 2.0 section
 //!   4.2.4, FMI 3.0 Co-Simulation without event mode).
 //! * [`instance`]: [`Instance`], the safe core (one per FMU instance); its
 //!   FMI 3.0 methods where FMI 3.0 differs (arrays, types, dependencies).
-//! * [`index3`]: the FMI 3.0 variables of an FMU (from `model_description::fmi3`).
+//! * [`index`]: the variables of an FMU by value reference (FMI 2.0), and its FMI 3.0 variables (from `model_description::fmi3`).
 //! * [`logging`]: log categories ([`log_categories`]), [`Logger`], [`LogSink`].
 //! * [`fmustate`]: [`FmuState`] and its serialized format.
 //! * [`abi`], [`abi3`]: the `fmi2*` and `fmi3*` functions with their C signatures.
@@ -47,13 +47,11 @@ pub mod export;
 pub mod fields;
 pub mod fmustate;
 pub mod index;
-pub mod index3;
 pub mod instance;
 pub mod logging;
 mod model;
 pub mod state;
 pub mod types;
-pub mod types3;
 
 #[cfg(test)]
 mod tests;

@@ -23,7 +23,7 @@ use model_description::LogCategory as LogCategoryDesc;
 use super::model::ModelLog;
 use super::state::{Api, Func};
 use super::types::{fmi2CallbackLogger, fmi2ComponentEnvironment, Fmi2Status};
-use super::types3::{fmi3InstanceEnvironment, fmi3LogMessageCallback, Fmi3Status};
+use super::types::{fmi3InstanceEnvironment, fmi3LogMessageCallback, Fmi3Status};
 use fmtnum::Num;
 
 /// The log categories this layer emits (names as in `<LogCategories>`).

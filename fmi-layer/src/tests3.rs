@@ -23,7 +23,7 @@ use super::model::{FmuEntry, FmuModel, ModelLog, ModelResult};
 use super::state::{allowed, Api, Func, MachineState};
 use super::tests::*;
 use super::types::Fmi2Status;
-use super::types3::*;
+use super::types::*;
 
 // ----- the state table -------------------------------------------------------
 
@@ -670,7 +670,7 @@ fn do_step_outputs_and_null_pointers() {
         assert_eq!(fmi3GetFloat64(c, &VR_Y, 1, &mut y, 1), Fmi3Status::OK);
         assert!((y - (1.0 - (-0.75f64).exp())).abs() < 1e-12, "{y}");
         // time, readable through GetFloat64 at its own value reference
-        let time_vr = super::index3::index3(desc_a())
+        let time_vr = super::index::index3(desc_a())
             .unwrap()
             .view
             .time_value_reference;
@@ -1092,7 +1092,7 @@ fn expect_error(i: &mut Instance, logs: &Logs, status: Fmi2Status, start: &str) 
 
 #[test]
 fn the_array_model_has_the_expected_view() {
-    let ix = super::index3::index3(array_description()).unwrap();
+    let ix = super::index::index3(array_description()).unwrap();
     let names: Vec<(&str, u32, usize)> = ix
         .view
         .variables
