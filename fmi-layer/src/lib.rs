@@ -13,7 +13,10 @@
 //! * [`index`]: the variables of an FMU by value reference (FMI 2.0), and its FMI 3.0 variables (from `model_description::fmi3`).
 //! * [`logging`]: log categories ([`log_categories`]), [`Logger`], [`LogSink`].
 //! * [`fmustate`]: [`FmuState`] and its serialized format.
-//! * [`abi`], [`abi3`]: the `fmi2*` and `fmi3*` functions with their C signatures.
+//! * [`surface`]: THE table of every C function (name, arguments, interface
+//!   type, allowed states, the call it forwards to), read by [`state`],
+//!   [`abi`] and [`export`].
+//! * [`abi`]: the `fmi2*` and `fmi3*` functions with their C signatures.
 //! * [`export`]: [`export_fmi2!`], [`export_fmi3!`], which export them as C
 //!   symbols bound to a registry.
 //!
@@ -42,7 +45,6 @@
 //! and turned into `fmi2Error` for that instance only.
 
 pub mod abi;
-pub mod abi3;
 pub mod export;
 pub mod fields;
 pub mod fmustate;
@@ -51,6 +53,7 @@ pub mod instance;
 pub mod logging;
 mod model;
 pub mod state;
+pub mod surface;
 pub mod types;
 
 #[cfg(test)]

@@ -16,7 +16,7 @@ use model_description::{
 };
 
 use super::abi::Component;
-use super::abi3::*;
+use super::abi::*;
 use super::instance::{DependencyArrays, Instance, StepOutputs, ERROR_STATE_NEXT3};
 use super::logging::LogCategory;
 use super::model::{FmuEntry, FmuModel, ModelLog, ModelResult};

@@ -1,0 +1,539 @@
+//! THE surface table: every C function of FMI 2.0 and FMI 3.0 that the
+//! library exports, declared once. A row is
+//!
+//! ```text
+//! Standard Interface Func [states where the standard allows it]
+//!     fn cName(argument: CType, ...) -> CType = the call it forwards to;
+//! ```
+//!
+//! and [`fmi_surface!`](crate::fmi_surface) hands the whole table to a
+//! callback macro. Three read it:
+//!
+//! * [`crate::state`]: the `Func` enum and the table of allowed states (the
+//!   state checks of every instance method);
+//! * [`crate::abi`]: one `pub unsafe extern "C" fn` per row, its body the
+//!   row's call (an instantiation row, marked `[via name(entries, sink)]`,
+//!   becomes `name`, which takes the registry and a test log sink);
+//! * [`crate::export`]: the `#[no_mangle]` symbol of every row, forwarding
+//!   to its namesake in [`crate::abi`] (or to the instantiation function with
+//!   the library's registry).
+//!
+//! `Interface` is the interface type the standard puts the function in
+//! ([`Interface`]): `Common` to all, `CoSimulation`, `ModelExchange`,
+//! `ScheduledExecution`. This FMU implements Co-Simulation; the FMI 3.0
+//! Model Exchange and Scheduled Execution rows are the standard's symbols of
+//! `fmi3Functions.h`, which answer that the interface type is not
+//! implemented. FMI 2.0 has no Model Exchange row: Model Exchange adds rows.
+//! The FMI 3.0 rows whose call is an FMI 2.0 function's are that function,
+//! named in the log by their FMI 3.0 names ([`crate::state::Func::in_api`]).
+
+/// The interface type of a row of the surface table.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Interface {
+    /// Common to every interface type (FMI 2.0 section 2.1, FMI 3.0 2.3).
+    Common,
+    CoSimulation,
+    ModelExchange,
+    ScheduledExecution,
+}
+
+/// Expands `$callback! { {$pass} rows }` with every row of the surface table
+/// (module docs of [`crate::surface`]); `$pass` is handed through unchanged.
+/// The types are those of [`crate::types`], `c_char` and `c_int`, in scope
+/// where the callback expands.
+#[doc(hidden)]
+#[macro_export]
+macro_rules! fmi_surface {
+    ([$($callback:tt)*] $($pass:tt)*) => { $($callback)*! { {$($pass)*}
+// ----- FMI 2.0 (sections 2.1 and 4.2) ---------------------------------------
+Fmi2 Common GetTypesPlatform [ANY_INSTANCE | S_START | S_PROGRESS | S_FATAL]
+    fn fmi2GetTypesPlatform() -> *const c_char = c"default".as_ptr();
+Fmi2 Common GetVersion [ANY_INSTANCE | S_START | S_PROGRESS | S_FATAL]
+    fn fmi2GetVersion() -> *const c_char = c"2.0".as_ptr();
+Fmi2 Common SetDebugLogging [ANY_INSTANCE | S_PROGRESS]
+    fn fmi2SetDebugLogging(c: fmi2Component, loggingOn: fmi2Boolean, nCategories: usize,
+        categories: *const fmi2String) -> Fmi2Status
+    = set_debug_logging(c, loggingOn != 0, nCategories, categories);
+Fmi2 CoSimulation Instantiate [S_START]
+    fn fmi2Instantiate [via instantiate_with(entries, sink)] (instanceName: fmi2String,
+        fmuType: c_int, fmuGUID: fmi2String, fmuResourceLocation: fmi2String,
+        functions: *const fmi2CallbackFunctions, visible: fmi2Boolean, loggingOn: fmi2Boolean)
+        -> fmi2Component
+    = instantiate2(entries, instanceName, fmuType, fmuGUID, functions, loggingOn, sink);
+Fmi2 Common FreeInstance [ANY_INSTANCE]
+    fn fmi2FreeInstance(c: fmi2Component) = free_instance(c);
+Fmi2 Common SetupExperiment [S_INST]
+    fn fmi2SetupExperiment(c: fmi2Component, toleranceDefined: fmi2Boolean, tolerance: fmi2Real,
+        startTime: fmi2Real, stopTimeDefined: fmi2Boolean, stopTime: fmi2Real) -> Fmi2Status
+    = call(c, Func::SetupExperiment, |inst| inst.setup_experiment(
+        (toleranceDefined != 0).then_some(tolerance), startTime,
+        (stopTimeDefined != 0).then_some(stopTime)));
+Fmi2 Common EnterInitializationMode [S_INST]
+    fn fmi2EnterInitializationMode(c: fmi2Component) -> Fmi2Status
+    = call(c, Func::EnterInitializationMode, |inst| inst.enter_initialization_mode());
+Fmi2 Common ExitInitializationMode [S_INIT]
+    fn fmi2ExitInitializationMode(c: fmi2Component) -> Fmi2Status
+    = call(c, Func::ExitInitializationMode, |inst| inst.exit_initialization_mode());
+Fmi2 Common Terminate [S_COMPLETE | S_FAILED]
+    fn fmi2Terminate(c: fmi2Component) -> Fmi2Status
+    = call(c, Func::Terminate, |inst| inst.terminate());
+Fmi2 Common Reset [ANY_INSTANCE]
+    fn fmi2Reset(c: fmi2Component) -> Fmi2Status = call(c, Func::Reset, |inst| inst.reset());
+Fmi2 Common GetReal [GETTERS]
+    fn fmi2GetReal(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize,
+        value: *mut fmi2Real) -> Fmi2Status
+    = call(c, Func::GetReal, |inst| inst.get_real(in_slice(vr, nvr), out_slice(value, nvr)));
+Fmi2 Common GetInteger [GETTERS]
+    fn fmi2GetInteger(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize,
+        value: *mut fmi2Integer) -> Fmi2Status
+    = call(c, Func::GetInteger, |inst| inst.get_integer(in_slice(vr, nvr), out_slice(value, nvr)));
+Fmi2 Common GetBoolean [GETTERS]
+    fn fmi2GetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize,
+        value: *mut fmi2Boolean) -> Fmi2Status
+    = call(c, Func::GetBoolean, |inst| inst.get_boolean(in_slice(vr, nvr), out_slice(value, nvr)));
+Fmi2 Common GetString [GETTERS]
+    fn fmi2GetString(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize,
+        value: *mut fmi2String) -> Fmi2Status
+    = call(c, Func::GetString, |inst| inst.get_string(in_slice(vr, nvr), !value.is_null()));
+Fmi2 Common SetReal [SETTERS]
+    fn fmi2SetReal(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize,
+        value: *const fmi2Real) -> Fmi2Status
+    = call(c, Func::SetReal, |inst| inst.set_real(in_slice(vr, nvr), in_slice(value, nvr)));
+Fmi2 Common SetInteger [SETTERS]
+    fn fmi2SetInteger(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize,
+        value: *const fmi2Integer) -> Fmi2Status
+    = call(c, Func::SetInteger, |inst| inst.set_integer(in_slice(vr, nvr), in_slice(value, nvr)));
+Fmi2 Common SetBoolean [SETTERS]
+    fn fmi2SetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize,
+        value: *const fmi2Boolean) -> Fmi2Status
+    = call(c, Func::SetBoolean, |inst| inst.set_boolean(in_slice(vr, nvr), in_slice(value, nvr)));
+Fmi2 Common SetString [SETTERS]
+    fn fmi2SetString(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize,
+        value: *const fmi2String) -> Fmi2Status
+    = call(c, Func::SetString, |inst| inst.set_string(in_slice(vr, nvr), !value.is_null()));
+Fmi2 Common GetFMUstate [ANY_INSTANCE]
+    fn fmi2GetFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> Fmi2Status
+    = get_fmu_state(c, FMUstate);
+Fmi2 Common SetFMUstate [ANY_INSTANCE]
+    fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate) -> Fmi2Status
+    = set_fmu_state(c, FMUstate);
+Fmi2 Common FreeFMUstate [ANY_INSTANCE]
+    fn fmi2FreeFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> Fmi2Status
+    = free_fmu_state(c, FMUstate);
+Fmi2 Common SerializedFMUstateSize [ANY_INSTANCE]
+    fn fmi2SerializedFMUstateSize(c: fmi2Component, FMUstate: fmi2FMUstate, size: *mut usize)
+        -> Fmi2Status
+    = with_fmu_state(c, Func::SerializedFMUstateSize, FMUstate,
+        |inst, st| inst.serialized_fmu_state_size(st, size.as_mut()));
+Fmi2 Common SerializeFMUstate [ANY_INSTANCE]
+    fn fmi2SerializeFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate,
+        serializedState: *mut fmi2Byte, size: usize) -> Fmi2Status
+    = with_fmu_state(c, Func::SerializeFMUstate, FMUstate,
+        |inst, st| inst.serialize_fmu_state(st, out_slice(serializedState as *mut u8, size)));
+Fmi2 Common DeSerializeFMUstate [ANY_INSTANCE]
+    fn fmi2DeSerializeFMUstate(c: fmi2Component, serializedState: *const fmi2Byte, size: usize,
+        FMUstate: *mut fmi2FMUstate) -> Fmi2Status
+    = deserialize_fmu_state(c, in_slice(serializedState as *const u8, size), FMUstate);
+Fmi2 Common GetDirectionalDerivative [GETTERS]
+    fn fmi2GetDirectionalDerivative(c: fmi2Component, _vUnknown_ref: *const fmi2ValueReference,
+        _nUnknown: usize, _vKnown_ref: *const fmi2ValueReference, _nKnown: usize,
+        _dvKnown: *const fmi2Real, _dvUnknown: *mut fmi2Real) -> Fmi2Status
+    = call(c, Func::GetDirectionalDerivative, |inst| inst.get_directional_derivative());
+Fmi2 CoSimulation SetRealInputDerivatives [S_INST | S_INIT | S_COMPLETE]
+    fn fmi2SetRealInputDerivatives(c: fmi2Component, _vr: *const fmi2ValueReference,
+        _nvr: usize, _order: *const fmi2Integer, _value: *const fmi2Real) -> Fmi2Status
+    = call(c, Func::SetRealInputDerivatives, |inst| inst.set_real_input_derivatives());
+Fmi2 CoSimulation GetRealOutputDerivatives [S_COMPLETE | S_FAILED | S_CANCELED | S_TERM | S_ERROR]
+    fn fmi2GetRealOutputDerivatives(c: fmi2Component, _vr: *const fmi2ValueReference,
+        _nvr: usize, _order: *const fmi2Integer, _value: *mut fmi2Real) -> Fmi2Status
+    = call(c, Func::GetRealOutputDerivatives, |inst| inst.get_real_output_derivatives());
+Fmi2 CoSimulation DoStep [S_COMPLETE]
+    fn fmi2DoStep(c: fmi2Component, currentCommunicationPoint: fmi2Real,
+        communicationStepSize: fmi2Real, noSetFMUStatePriorToCurrentPoint: fmi2Boolean)
+        -> Fmi2Status
+    = call(c, Func::DoStep, |inst| inst.do_step(currentCommunicationPoint,
+        communicationStepSize, noSetFMUStatePriorToCurrentPoint != 0));
+Fmi2 CoSimulation CancelStep [S_PROGRESS]
+    fn fmi2CancelStep(c: fmi2Component) -> Fmi2Status
+    = call(c, Func::CancelStep, |inst| inst.cancel_step());
+Fmi2 CoSimulation GetStatus [STATUS]
+    fn fmi2GetStatus(c: fmi2Component, s: c_int, value: *mut Fmi2Status) -> Fmi2Status
+    = call(c, Func::GetStatus, |inst| inst.get_status(s, !value.is_null()));
+Fmi2 CoSimulation GetRealStatus [STATUS]
+    fn fmi2GetRealStatus(c: fmi2Component, s: c_int, value: *mut fmi2Real) -> Fmi2Status
+    = call(c, Func::GetRealStatus, |inst| inst.get_real_status(s, value.as_mut()));
+Fmi2 CoSimulation GetIntegerStatus [STATUS]
+    fn fmi2GetIntegerStatus(c: fmi2Component, s: c_int, value: *mut fmi2Integer) -> Fmi2Status
+    = call(c, Func::GetIntegerStatus, |inst| inst.get_integer_status(s, value.as_mut()));
+Fmi2 CoSimulation GetBooleanStatus [STATUS]
+    fn fmi2GetBooleanStatus(c: fmi2Component, s: c_int, value: *mut fmi2Boolean) -> Fmi2Status
+    = call(c, Func::GetBooleanStatus, |inst| inst.get_boolean_status(s, value.as_mut()));
+Fmi2 CoSimulation GetStringStatus [STATUS]
+    fn fmi2GetStringStatus(c: fmi2Component, s: c_int, value: *mut fmi2String) -> Fmi2Status
+    = call(c, Func::GetStringStatus, |inst| inst.get_string_status(s, !value.is_null()));
+// ----- FMI 3.0 (fmi3Functions.h; sections 2.3, 3.2, 4.2, 5.2) ---------------
+Fmi3 Common Fmi3GetVersion [ANY_INSTANCE | S_START | S_PROGRESS | S_FATAL]
+    fn fmi3GetVersion() -> *const c_char = c"3.0".as_ptr();
+Fmi3 Common Fmi3SetDebugLogging [ANY_INSTANCE]
+    fn fmi3SetDebugLogging(instance: fmi3Instance, loggingOn: fmi3BooleanIn, nCategories: usize,
+        categories: *const fmi3String) -> Fmi3Status
+    = set_debug_logging(instance, loggingOn != 0, nCategories, categories);
+Fmi3 ModelExchange Fmi3InstantiateModelExchange [S_START]
+    fn fmi3InstantiateModelExchange(_instanceName: fmi3String, _instantiationToken: fmi3String,
+        _resourcePath: fmi3String, _visible: fmi3BooleanIn, _loggingOn: fmi3BooleanIn,
+        instanceEnvironment: fmi3InstanceEnvironment,
+        logMessage: Option<fmi3LogMessageCallback>) -> fmi3Instance
+    = refuse_instantiation(logMessage, instanceEnvironment, Func::Fmi3InstantiateModelExchange,
+        "Model Exchange is not implemented (the modelDescription.xml has no <ModelExchange>)");
+Fmi3 CoSimulation Fmi3InstantiateCoSimulation [S_START]
+    fn fmi3InstantiateCoSimulation [via instantiate_co_simulation_with(entries, sink)] (
+        instanceName: fmi3String, instantiationToken: fmi3String, resourcePath: fmi3String,
+        visible: fmi3BooleanIn, loggingOn: fmi3BooleanIn, eventModeUsed: fmi3BooleanIn,
+        earlyReturnAllowed: fmi3BooleanIn,
+        requiredIntermediateVariables: *const fmi3ValueReference,
+        nRequiredIntermediateVariables: usize, instanceEnvironment: fmi3InstanceEnvironment,
+        logMessage: Option<fmi3LogMessageCallback>,
+        intermediateUpdate: Option<fmi3IntermediateUpdateCallback>) -> fmi3Instance
+    = instantiate3(entries, instanceName, instantiationToken, loggingOn, eventModeUsed,
+        instanceEnvironment, logMessage, sink);
+Fmi3 ScheduledExecution Fmi3InstantiateScheduledExecution [S_START]
+    fn fmi3InstantiateScheduledExecution(_instanceName: fmi3String,
+        _instantiationToken: fmi3String, _resourcePath: fmi3String, _visible: fmi3BooleanIn,
+        _loggingOn: fmi3BooleanIn, instanceEnvironment: fmi3InstanceEnvironment,
+        logMessage: Option<fmi3LogMessageCallback>,
+        _clockUpdate: Option<fmi3ClockUpdateCallback>,
+        _lockPreemption: Option<fmi3LockPreemptionCallback>,
+        _unlockPreemption: Option<fmi3UnlockPreemptionCallback>) -> fmi3Instance
+    = refuse_instantiation(logMessage, instanceEnvironment,
+        Func::Fmi3InstantiateScheduledExecution, "Scheduled Execution is not implemented \
+        (the modelDescription.xml has no <ScheduledExecution>)");
+Fmi3 Common Fmi3FreeInstance [ANY_INSTANCE]
+    fn fmi3FreeInstance(instance: fmi3Instance) = free_instance(instance);
+Fmi3 Common Fmi3EnterInitializationMode [S_INST]
+    fn fmi3EnterInitializationMode(instance: fmi3Instance, toleranceDefined: fmi3BooleanIn,
+        tolerance: fmi3Float64, startTime: fmi3Float64, stopTimeDefined: fmi3BooleanIn,
+        stopTime: fmi3Float64) -> Fmi3Status
+    = call(instance, Func::EnterInitializationMode, |inst| inst.enter_initialization_mode3(
+        (toleranceDefined != 0).then_some(tolerance), startTime,
+        (stopTimeDefined != 0).then_some(stopTime)));
+Fmi3 Common Fmi3ExitInitializationMode [S_INIT]
+    fn fmi3ExitInitializationMode(instance: fmi3Instance) -> Fmi3Status
+    = fmi2ExitInitializationMode(instance);
+Fmi3 Common Fmi3EnterEventMode [ANY_INSTANCE]
+    fn fmi3EnterEventMode(instance: fmi3Instance) -> Fmi3Status
+    = unsupported(instance, Func::Fmi3EnterEventMode, NO_EVENT_MODE);
+Fmi3 Common Fmi3Terminate [S_COMPLETE | S_FAILED]
+    fn fmi3Terminate(instance: fmi3Instance) -> Fmi3Status = fmi2Terminate(instance);
+Fmi3 Common Fmi3Reset [ANY_INSTANCE]
+    fn fmi3Reset(instance: fmi3Instance) -> Fmi3Status = fmi2Reset(instance);
+Fmi3 Common Fmi3GetFloat32 [GETTERS]
+    fn fmi3GetFloat32(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
+        values: *mut fmi3Float32, nValues: usize) -> Fmi3Status
+    = no_variables(instance, Func::Fmi3GetFloat32, "Float32", in_slice(vr, nvr), nValues,
+        values.is_null());
+Fmi3 Common Fmi3GetFloat64 [GETTERS]
+    fn fmi3GetFloat64(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
+        values: *mut fmi3Float64, nValues: usize) -> Fmi3Status
+    = call(instance, Func::GetReal,
+        |inst| inst.get_float64(in_slice(vr, nvr), out_slice(values, nValues)));
+Fmi3 Common Fmi3GetInt8 [GETTERS]
+    fn fmi3GetInt8(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
+        values: *mut fmi3Int8, nValues: usize) -> Fmi3Status
+    = no_variables(instance, Func::Fmi3GetInt8, "Int8", in_slice(vr, nvr), nValues,
+        values.is_null());
+Fmi3 Common Fmi3GetUInt8 [GETTERS]
+    fn fmi3GetUInt8(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
+        values: *mut fmi3UInt8, nValues: usize) -> Fmi3Status
+    = no_variables(instance, Func::Fmi3GetUInt8, "UInt8", in_slice(vr, nvr), nValues,
+        values.is_null());
+Fmi3 Common Fmi3GetInt16 [GETTERS]
+    fn fmi3GetInt16(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
+        values: *mut fmi3Int16, nValues: usize) -> Fmi3Status
+    = no_variables(instance, Func::Fmi3GetInt16, "Int16", in_slice(vr, nvr), nValues,
+        values.is_null());
+Fmi3 Common Fmi3GetUInt16 [GETTERS]
+    fn fmi3GetUInt16(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
+        values: *mut fmi3UInt16, nValues: usize) -> Fmi3Status
+    = no_variables(instance, Func::Fmi3GetUInt16, "UInt16", in_slice(vr, nvr), nValues,
+        values.is_null());
+Fmi3 Common Fmi3GetInt32 [GETTERS]
+    fn fmi3GetInt32(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
+        values: *mut fmi3Int32, nValues: usize) -> Fmi3Status
+    = call(instance, Func::GetInteger,
+        |inst| inst.get_int32(in_slice(vr, nvr), out_slice(values, nValues)));
+Fmi3 Common Fmi3GetUInt32 [GETTERS]
+    fn fmi3GetUInt32(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
+        values: *mut fmi3UInt32, nValues: usize) -> Fmi3Status
+    = no_variables(instance, Func::Fmi3GetUInt32, "UInt32", in_slice(vr, nvr), nValues,
+        values.is_null());
+Fmi3 Common Fmi3GetInt64 [GETTERS]
+    fn fmi3GetInt64(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
+        values: *mut fmi3Int64, nValues: usize) -> Fmi3Status
+    = call(instance, Func::Fmi3GetInt64,
+        |inst| inst.get_int64(in_slice(vr, nvr), out_slice(values, nValues)));
+Fmi3 Common Fmi3GetUInt64 [GETTERS]
+    fn fmi3GetUInt64(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
+        values: *mut fmi3UInt64, nValues: usize) -> Fmi3Status
+    = no_variables(instance, Func::Fmi3GetUInt64, "UInt64", in_slice(vr, nvr), nValues,
+        values.is_null());
+Fmi3 Common Fmi3GetBoolean [GETTERS]
+    fn fmi3GetBoolean(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
+        values: *mut fmi3Boolean, nValues: usize) -> Fmi3Status
+    = call(instance, Func::GetBoolean,
+        |inst| inst.get_boolean3(in_slice(vr, nvr), out_slice(values, nValues)));
+Fmi3 Common Fmi3GetString [GETTERS]
+    fn fmi3GetString(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
+        values: *mut fmi3String, nValues: usize) -> Fmi3Status
+    = no_variables(instance, Func::Fmi3GetString, "String", in_slice(vr, nvr), nValues,
+        values.is_null());
+Fmi3 Common Fmi3GetBinary [GETTERS]
+    fn fmi3GetBinary(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
+        _valueSizes: *mut usize, values: *mut fmi3Binary, nValues: usize) -> Fmi3Status
+    = no_variables(instance, Func::Fmi3GetBinary, "Binary", in_slice(vr, nvr), nValues,
+        values.is_null());
+Fmi3 Common Fmi3GetClock [ANY_INSTANCE]
+    fn fmi3GetClock(instance: fmi3Instance, _vr: *const fmi3ValueReference, _nvr: usize,
+        _values: *mut fmi3Clock) -> Fmi3Status
+    = unsupported(instance, Func::Fmi3GetClock, NO_CLOCKS);
+Fmi3 Common Fmi3SetFloat32 [SETTERS]
+    fn fmi3SetFloat32(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
+        values: *const fmi3Float32, nValues: usize) -> Fmi3Status
+    = no_variables(instance, Func::Fmi3SetFloat32, "Float32", in_slice(vr, nvr), nValues,
+        values.is_null());
+Fmi3 Common Fmi3SetFloat64 [SETTERS]
+    fn fmi3SetFloat64(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
+        values: *const fmi3Float64, nValues: usize) -> Fmi3Status
+    = call(instance, Func::SetReal,
+        |inst| inst.set_float64(in_slice(vr, nvr), in_slice(values, nValues)));
+Fmi3 Common Fmi3SetInt8 [SETTERS]
+    fn fmi3SetInt8(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
+        values: *const fmi3Int8, nValues: usize) -> Fmi3Status
+    = no_variables(instance, Func::Fmi3SetInt8, "Int8", in_slice(vr, nvr), nValues,
+        values.is_null());
+Fmi3 Common Fmi3SetUInt8 [SETTERS]
+    fn fmi3SetUInt8(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
+        values: *const fmi3UInt8, nValues: usize) -> Fmi3Status
+    = no_variables(instance, Func::Fmi3SetUInt8, "UInt8", in_slice(vr, nvr), nValues,
+        values.is_null());
+Fmi3 Common Fmi3SetInt16 [SETTERS]
+    fn fmi3SetInt16(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
+        values: *const fmi3Int16, nValues: usize) -> Fmi3Status
+    = no_variables(instance, Func::Fmi3SetInt16, "Int16", in_slice(vr, nvr), nValues,
+        values.is_null());
+Fmi3 Common Fmi3SetUInt16 [SETTERS]
+    fn fmi3SetUInt16(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
+        values: *const fmi3UInt16, nValues: usize) -> Fmi3Status
+    = no_variables(instance, Func::Fmi3SetUInt16, "UInt16", in_slice(vr, nvr), nValues,
+        values.is_null());
+Fmi3 Common Fmi3SetInt32 [SETTERS]
+    fn fmi3SetInt32(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
+        values: *const fmi3Int32, nValues: usize) -> Fmi3Status
+    = call(instance, Func::SetInteger,
+        |inst| inst.set_int32(in_slice(vr, nvr), in_slice(values, nValues)));
+Fmi3 Common Fmi3SetUInt32 [SETTERS]
+    fn fmi3SetUInt32(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
+        values: *const fmi3UInt32, nValues: usize) -> Fmi3Status
+    = no_variables(instance, Func::Fmi3SetUInt32, "UInt32", in_slice(vr, nvr), nValues,
+        values.is_null());
+Fmi3 Common Fmi3SetInt64 [SETTERS]
+    fn fmi3SetInt64(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
+        values: *const fmi3Int64, nValues: usize) -> Fmi3Status
+    = call(instance, Func::Fmi3SetInt64,
+        |inst| inst.set_int64(in_slice(vr, nvr), in_slice(values, nValues)));
+Fmi3 Common Fmi3SetUInt64 [SETTERS]
+    fn fmi3SetUInt64(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
+        values: *const fmi3UInt64, nValues: usize) -> Fmi3Status
+    = no_variables(instance, Func::Fmi3SetUInt64, "UInt64", in_slice(vr, nvr), nValues,
+        values.is_null());
+Fmi3 Common Fmi3SetBoolean [SETTERS]
+    fn fmi3SetBoolean(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
+        values: *const fmi3BooleanIn, nValues: usize) -> Fmi3Status
+    = call(instance, Func::SetBoolean,
+        |inst| inst.set_boolean3(in_slice(vr, nvr), in_slice(values, nValues)));
+Fmi3 Common Fmi3SetString [SETTERS]
+    fn fmi3SetString(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
+        values: *const fmi3String, nValues: usize) -> Fmi3Status
+    = no_variables(instance, Func::Fmi3SetString, "String", in_slice(vr, nvr), nValues,
+        values.is_null());
+Fmi3 Common Fmi3SetBinary [SETTERS]
+    fn fmi3SetBinary(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
+        _valueSizes: *const usize, values: *const fmi3Binary, nValues: usize) -> Fmi3Status
+    = no_variables(instance, Func::Fmi3SetBinary, "Binary", in_slice(vr, nvr), nValues,
+        values.is_null());
+Fmi3 Common Fmi3SetClock [ANY_INSTANCE]
+    fn fmi3SetClock(instance: fmi3Instance, _vr: *const fmi3ValueReference, _nvr: usize,
+        _values: *const fmi3Clock) -> Fmi3Status
+    = unsupported(instance, Func::Fmi3SetClock, NO_CLOCKS);
+Fmi3 Common Fmi3GetNumberOfVariableDependencies [ANY_INSTANCE]
+    fn fmi3GetNumberOfVariableDependencies(instance: fmi3Instance,
+        valueReference: fmi3ValueReference, nDependencies: *mut usize) -> Fmi3Status
+    = call(instance, Func::Fmi3GetNumberOfVariableDependencies,
+        |inst| inst.number_of_variable_dependencies(valueReference, nDependencies.as_mut()));
+Fmi3 Common Fmi3GetVariableDependencies [ANY_INSTANCE]
+    fn fmi3GetVariableDependencies(instance: fmi3Instance, dependent: fmi3ValueReference,
+        elementIndicesOfDependent: *mut usize, independents: *mut fmi3ValueReference,
+        elementIndicesOfIndependents: *mut usize, dependencyKinds: *mut Fmi3DependencyKind,
+        nDependencies: usize) -> Fmi3Status
+    = call(instance, Func::Fmi3GetVariableDependencies, |inst| inst.variable_dependencies(
+        dependent, DependencyArrays {
+            element_indices_of_dependent: out_slice(elementIndicesOfDependent, nDependencies),
+            independents: out_slice(independents, nDependencies),
+            element_indices_of_independents:
+                out_slice(elementIndicesOfIndependents, nDependencies),
+            dependency_kinds: out_slice(dependencyKinds, nDependencies),
+        }, nDependencies));
+Fmi3 Common Fmi3GetFMUState [ANY_INSTANCE]
+    fn fmi3GetFMUState(instance: fmi3Instance, FMUState: *mut fmi3FMUState) -> Fmi3Status
+    = fmi2GetFMUstate(instance, FMUState);
+Fmi3 Common Fmi3SetFMUState [ANY_INSTANCE]
+    fn fmi3SetFMUState(instance: fmi3Instance, FMUState: fmi3FMUState) -> Fmi3Status
+    = fmi2SetFMUstate(instance, FMUState);
+Fmi3 Common Fmi3FreeFMUState [ANY_INSTANCE]
+    fn fmi3FreeFMUState(instance: fmi3Instance, FMUState: *mut fmi3FMUState) -> Fmi3Status
+    = fmi2FreeFMUstate(instance, FMUState);
+Fmi3 Common Fmi3SerializedFMUStateSize [ANY_INSTANCE]
+    fn fmi3SerializedFMUStateSize(instance: fmi3Instance, FMUState: fmi3FMUState,
+        size: *mut usize) -> Fmi3Status
+    = fmi2SerializedFMUstateSize(instance, FMUState, size);
+Fmi3 Common Fmi3SerializeFMUState [ANY_INSTANCE]
+    fn fmi3SerializeFMUState(instance: fmi3Instance, FMUState: fmi3FMUState,
+        serializedState: *mut fmi3Byte, size: usize) -> Fmi3Status
+    = fmi2SerializeFMUstate(instance, FMUState, serializedState as *mut c_char, size);
+Fmi3 Common Fmi3DeserializeFMUState [ANY_INSTANCE]
+    fn fmi3DeserializeFMUState(instance: fmi3Instance, serializedState: *const fmi3Byte,
+        size: usize, FMUState: *mut fmi3FMUState) -> Fmi3Status
+    = fmi2DeSerializeFMUstate(instance, serializedState as *const c_char, size, FMUState);
+Fmi3 Common Fmi3GetDirectionalDerivative [ANY_INSTANCE]
+    fn fmi3GetDirectionalDerivative(instance: fmi3Instance, _unknowns: *const fmi3ValueReference,
+        _nUnknowns: usize, _knowns: *const fmi3ValueReference, _nKnowns: usize,
+        _seed: *const fmi3Float64, _nSeed: usize, _sensitivity: *mut fmi3Float64,
+        _nSensitivity: usize) -> Fmi3Status
+    = unsupported(instance, Func::Fmi3GetDirectionalDerivative,
+        "providesDirectionalDerivatives is false");
+Fmi3 Common Fmi3GetAdjointDerivative [ANY_INSTANCE]
+    fn fmi3GetAdjointDerivative(instance: fmi3Instance, _unknowns: *const fmi3ValueReference,
+        _nUnknowns: usize, _knowns: *const fmi3ValueReference, _nKnowns: usize,
+        _seed: *const fmi3Float64, _nSeed: usize, _sensitivity: *mut fmi3Float64,
+        _nSensitivity: usize) -> Fmi3Status
+    = unsupported(instance, Func::Fmi3GetAdjointDerivative,
+        "providesAdjointDerivatives is false");
+Fmi3 Common Fmi3EnterConfigurationMode [ANY_INSTANCE]
+    fn fmi3EnterConfigurationMode(instance: fmi3Instance) -> Fmi3Status
+    = unsupported(instance, Func::Fmi3EnterConfigurationMode, NO_CONFIGURATION);
+Fmi3 Common Fmi3ExitConfigurationMode [ANY_INSTANCE]
+    fn fmi3ExitConfigurationMode(instance: fmi3Instance) -> Fmi3Status
+    = unsupported(instance, Func::Fmi3ExitConfigurationMode, NO_CONFIGURATION);
+Fmi3 Common Fmi3GetIntervalDecimal [ANY_INSTANCE]
+    fn fmi3GetIntervalDecimal(instance: fmi3Instance, _vr: *const fmi3ValueReference,
+        _nvr: usize, _intervals: *mut fmi3Float64, _qualifiers: *mut fmi3IntervalQualifier)
+        -> Fmi3Status
+    = unsupported(instance, Func::Fmi3GetIntervalDecimal, NO_CLOCKS);
+Fmi3 Common Fmi3GetIntervalFraction [ANY_INSTANCE]
+    fn fmi3GetIntervalFraction(instance: fmi3Instance, _vr: *const fmi3ValueReference,
+        _nvr: usize, _counters: *mut fmi3UInt64, _resolutions: *mut fmi3UInt64,
+        _qualifiers: *mut fmi3IntervalQualifier) -> Fmi3Status
+    = unsupported(instance, Func::Fmi3GetIntervalFraction, NO_CLOCKS);
+Fmi3 Common Fmi3GetShiftDecimal [ANY_INSTANCE]
+    fn fmi3GetShiftDecimal(instance: fmi3Instance, _vr: *const fmi3ValueReference, _nvr: usize,
+        _shifts: *mut fmi3Float64) -> Fmi3Status
+    = unsupported(instance, Func::Fmi3GetShiftDecimal, NO_CLOCKS);
+Fmi3 Common Fmi3GetShiftFraction [ANY_INSTANCE]
+    fn fmi3GetShiftFraction(instance: fmi3Instance, _vr: *const fmi3ValueReference,
+        _nvr: usize, _counters: *mut fmi3UInt64, _resolutions: *mut fmi3UInt64) -> Fmi3Status
+    = unsupported(instance, Func::Fmi3GetShiftFraction, NO_CLOCKS);
+Fmi3 Common Fmi3SetIntervalDecimal [ANY_INSTANCE]
+    fn fmi3SetIntervalDecimal(instance: fmi3Instance, _vr: *const fmi3ValueReference,
+        _nvr: usize, _intervals: *const fmi3Float64) -> Fmi3Status
+    = unsupported(instance, Func::Fmi3SetIntervalDecimal, NO_CLOCKS);
+Fmi3 Common Fmi3SetIntervalFraction [ANY_INSTANCE]
+    fn fmi3SetIntervalFraction(instance: fmi3Instance, _vr: *const fmi3ValueReference,
+        _nvr: usize, _counters: *const fmi3UInt64, _resolutions: *const fmi3UInt64)
+        -> Fmi3Status
+    = unsupported(instance, Func::Fmi3SetIntervalFraction, NO_CLOCKS);
+Fmi3 Common Fmi3SetShiftDecimal [ANY_INSTANCE]
+    fn fmi3SetShiftDecimal(instance: fmi3Instance, _vr: *const fmi3ValueReference, _nvr: usize,
+        _shifts: *const fmi3Float64) -> Fmi3Status
+    = unsupported(instance, Func::Fmi3SetShiftDecimal, NO_CLOCKS);
+Fmi3 Common Fmi3SetShiftFraction [ANY_INSTANCE]
+    fn fmi3SetShiftFraction(instance: fmi3Instance, _vr: *const fmi3ValueReference,
+        _nvr: usize, _counters: *const fmi3UInt64, _resolutions: *const fmi3UInt64)
+        -> Fmi3Status
+    = unsupported(instance, Func::Fmi3SetShiftFraction, NO_CLOCKS);
+Fmi3 Common Fmi3EvaluateDiscreteStates [ANY_INSTANCE]
+    fn fmi3EvaluateDiscreteStates(instance: fmi3Instance) -> Fmi3Status
+    = unsupported(instance, Func::Fmi3EvaluateDiscreteStates, NO_EVENT_MODE);
+Fmi3 Common Fmi3UpdateDiscreteStates [ANY_INSTANCE]
+    fn fmi3UpdateDiscreteStates(instance: fmi3Instance,
+        _discreteStatesNeedUpdate: *mut fmi3Boolean, _terminateSimulation: *mut fmi3Boolean,
+        _nominalsOfContinuousStatesChanged: *mut fmi3Boolean,
+        _valuesOfContinuousStatesChanged: *mut fmi3Boolean,
+        _nextEventTimeDefined: *mut fmi3Boolean, _nextEventTime: *mut fmi3Float64) -> Fmi3Status
+    = unsupported(instance, Func::Fmi3UpdateDiscreteStates, NO_EVENT_MODE);
+Fmi3 ModelExchange Fmi3EnterContinuousTimeMode [ANY_INSTANCE]
+    fn fmi3EnterContinuousTimeMode(instance: fmi3Instance) -> Fmi3Status
+    = unsupported(instance, Func::Fmi3EnterContinuousTimeMode, NO_MODEL_EXCHANGE);
+Fmi3 ModelExchange Fmi3CompletedIntegratorStep [ANY_INSTANCE]
+    fn fmi3CompletedIntegratorStep(instance: fmi3Instance,
+        _noSetFMUStatePriorToCurrentPoint: fmi3BooleanIn, _enterEventMode: *mut fmi3Boolean,
+        _terminateSimulation: *mut fmi3Boolean) -> Fmi3Status
+    = unsupported(instance, Func::Fmi3CompletedIntegratorStep, NO_MODEL_EXCHANGE);
+Fmi3 ModelExchange Fmi3SetTime [ANY_INSTANCE]
+    fn fmi3SetTime(instance: fmi3Instance, _time: fmi3Float64) -> Fmi3Status
+    = unsupported(instance, Func::Fmi3SetTime, NO_MODEL_EXCHANGE);
+Fmi3 ModelExchange Fmi3SetContinuousStates [ANY_INSTANCE]
+    fn fmi3SetContinuousStates(instance: fmi3Instance, _continuousStates: *const fmi3Float64,
+        _nContinuousStates: usize) -> Fmi3Status
+    = unsupported(instance, Func::Fmi3SetContinuousStates, NO_MODEL_EXCHANGE);
+Fmi3 ModelExchange Fmi3GetContinuousStateDerivatives [ANY_INSTANCE]
+    fn fmi3GetContinuousStateDerivatives(instance: fmi3Instance, _derivatives: *mut fmi3Float64,
+        _nContinuousStates: usize) -> Fmi3Status
+    = unsupported(instance, Func::Fmi3GetContinuousStateDerivatives, NO_MODEL_EXCHANGE);
+Fmi3 ModelExchange Fmi3GetEventIndicators [ANY_INSTANCE]
+    fn fmi3GetEventIndicators(instance: fmi3Instance, _eventIndicators: *mut fmi3Float64,
+        _nEventIndicators: usize) -> Fmi3Status
+    = unsupported(instance, Func::Fmi3GetEventIndicators, NO_MODEL_EXCHANGE);
+Fmi3 ModelExchange Fmi3GetContinuousStates [ANY_INSTANCE]
+    fn fmi3GetContinuousStates(instance: fmi3Instance, _continuousStates: *mut fmi3Float64,
+        _nContinuousStates: usize) -> Fmi3Status
+    = unsupported(instance, Func::Fmi3GetContinuousStates, NO_MODEL_EXCHANGE);
+Fmi3 ModelExchange Fmi3GetNominalsOfContinuousStates [ANY_INSTANCE]
+    fn fmi3GetNominalsOfContinuousStates(instance: fmi3Instance, _nominals: *mut fmi3Float64,
+        _nContinuousStates: usize) -> Fmi3Status
+    = unsupported(instance, Func::Fmi3GetNominalsOfContinuousStates, NO_MODEL_EXCHANGE);
+Fmi3 ModelExchange Fmi3GetNumberOfEventIndicators [ANY_INSTANCE]
+    fn fmi3GetNumberOfEventIndicators(instance: fmi3Instance, _nEventIndicators: *mut usize)
+        -> Fmi3Status
+    = unsupported(instance, Func::Fmi3GetNumberOfEventIndicators, NO_MODEL_EXCHANGE);
+Fmi3 ModelExchange Fmi3GetNumberOfContinuousStates [ANY_INSTANCE]
+    fn fmi3GetNumberOfContinuousStates(instance: fmi3Instance, _nContinuousStates: *mut usize)
+        -> Fmi3Status
+    = unsupported(instance, Func::Fmi3GetNumberOfContinuousStates, NO_MODEL_EXCHANGE);
+Fmi3 CoSimulation Fmi3EnterStepMode [ANY_INSTANCE]
+    fn fmi3EnterStepMode(instance: fmi3Instance) -> Fmi3Status
+    = unsupported(instance, Func::Fmi3EnterStepMode, "step mode is entered from event mode, \
+        which this FMU does not have; after fmi3ExitInitializationMode the instance is in \
+        step mode already");
+Fmi3 CoSimulation Fmi3GetOutputDerivatives [ANY_INSTANCE]
+    fn fmi3GetOutputDerivatives(instance: fmi3Instance, _vr: *const fmi3ValueReference,
+        _nvr: usize, _orders: *const fmi3Int32, _values: *mut fmi3Float64, _nValues: usize)
+        -> Fmi3Status
+    = unsupported(instance, Func::Fmi3GetOutputDerivatives, "maxOutputDerivativeOrder is 0");
+Fmi3 CoSimulation Fmi3DoStep [S_COMPLETE]
+    fn fmi3DoStep(instance: fmi3Instance, currentCommunicationPoint: fmi3Float64,
+        communicationStepSize: fmi3Float64, noSetFMUStatePriorToCurrentPoint: fmi3BooleanIn,
+        eventHandlingNeeded: *mut fmi3Boolean, terminateSimulation: *mut fmi3Boolean,
+        earlyReturn: *mut fmi3Boolean, lastSuccessfulTime: *mut fmi3Float64) -> Fmi3Status
+    = call(instance, Func::DoStep, |inst| inst.do_step3(currentCommunicationPoint,
+        communicationStepSize, noSetFMUStatePriorToCurrentPoint != 0, StepOutputs {
+            event_handling_needed: eventHandlingNeeded.as_mut(),
+            terminate_simulation: terminateSimulation.as_mut(),
+            early_return: earlyReturn.as_mut(),
+            last_successful_time: lastSuccessfulTime.as_mut(),
+        }));
+Fmi3 ScheduledExecution Fmi3ActivateModelPartition [ANY_INSTANCE]
+    fn fmi3ActivateModelPartition(instance: fmi3Instance, _clockReference: fmi3ValueReference,
+        _activationTime: fmi3Float64) -> Fmi3Status
+    = unsupported(instance, Func::Fmi3ActivateModelPartition,
+        "Scheduled Execution is not implemented");
+    } };
+}
