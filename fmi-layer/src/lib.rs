@@ -44,6 +44,8 @@
 //! puts the instance into the error state; a model panic is caught, logged
 //! and turned into `fmi2Error` for that instance only.
 
+#![deny(clippy::undocumented_unsafe_blocks)]
+
 pub mod abi;
 pub mod export;
 pub mod fields;

@@ -1397,6 +1397,8 @@ mod c_abi {
 
     #[test]
     fn platform_and_version() {
+        // SAFETY: the layer's C functions called as an importer calls them: instances
+        // they created, arrays valid for the lengths passed, NULL where tested.
         unsafe {
             assert_eq!(
                 CStr::from_ptr(fmi2GetTypesPlatform()).to_str().unwrap(),
@@ -1408,6 +1410,8 @@ mod c_abi {
 
     #[test]
     fn instantiate_failures_return_null() {
+        // SAFETY: the layer's C functions called as an importer calls them: instances
+        // they created, arrays valid for the lengths passed, NULL where tested.
         unsafe {
             let f = callbacks();
             // real export: its registry does not know the test GUID
@@ -1491,6 +1495,8 @@ mod c_abi {
 
     #[test]
     fn null_component_and_garbage_pointers() {
+        // SAFETY: the layer's C functions called as an importer calls them: instances
+        // they created, arrays valid for the lengths passed, NULL where tested.
         unsafe {
             let n: fmi2Component = ptr::null_mut();
             assert_eq!(fmi2DoStep(n, 0.0, 0.1, 0), Fmi2Status::Error);
@@ -1509,6 +1515,8 @@ mod c_abi {
 
     #[test]
     fn get_set_and_null_arrays() {
+        // SAFETY: the layer's C functions called as an importer calls them: instances
+        // they created, arrays valid for the lengths passed, NULL where tested.
         unsafe {
             let logs = new_logs();
             let c = running_c(&logs);
@@ -1566,6 +1574,8 @@ mod c_abi {
 
     #[test]
     fn debug_logging_through_c() {
+        // SAFETY: the layer's C functions called as an importer calls them: instances
+        // they created, arrays valid for the lengths passed, NULL where tested.
         unsafe {
             let logs = new_logs();
             let c = running_c(&logs);
@@ -1595,6 +1605,8 @@ mod c_abi {
 
     #[test]
     fn panic_is_contained_to_its_instance() {
+        // SAFETY: the layer's C functions called as an importer calls them: instances
+        // they created, arrays valid for the lengths passed, NULL where tested.
         unsafe {
             let la = new_logs();
             let lb = new_logs();
@@ -1642,6 +1654,8 @@ mod c_abi {
 
     #[test]
     fn fmu_states_through_c() {
+        // SAFETY: the layer's C functions called as an importer calls them: instances
+        // they created, arrays valid for the lengths passed, NULL where tested.
         unsafe {
             let logs = new_logs();
             let c = running_c(&logs);
@@ -1711,6 +1725,8 @@ mod c_abi {
 
     #[test]
     fn status_functions_through_c() {
+        // SAFETY: the layer's C functions called as an importer calls them: instances
+        // they created, arrays valid for the lengths passed, NULL where tested.
         unsafe {
             let logs = new_logs();
             let c = running_c(&logs);

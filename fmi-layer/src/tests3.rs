@@ -488,6 +488,8 @@ fn every_fmi3_function_in_every_reachable_state() {
             continue;
         }
         for s in REACHABLE {
+            // SAFETY: the layer's C functions called as an importer calls them: instances
+            // they created, arrays valid for the lengths passed, NULL where tested.
             unsafe {
                 let (c, logs) = reach3(s);
                 let status = invoke3(c, f);
@@ -541,6 +543,8 @@ fn every_fmi3_function_in_every_reachable_state() {
 
 #[test]
 fn version_and_other_interface_types() {
+    // SAFETY: the layer's C functions called as an importer calls them: instances
+    // they created, arrays valid for the lengths passed, NULL where tested.
     unsafe {
         assert_eq!(
             std::ffi::CStr::from_ptr(fmi3GetVersion()).to_str(),
@@ -605,6 +609,8 @@ fn version_and_other_interface_types() {
 
 #[test]
 fn instantiation_refusals() {
+    // SAFETY: the layer's C functions called as an importer calls them: instances
+    // they created, arrays valid for the lengths passed, NULL where tested.
     unsafe {
         let logs = new_logs();
         assert!(inst3(token_a(), &logs, true).is_null());
@@ -659,6 +665,8 @@ fn instantiation_refusals() {
 
 #[test]
 fn do_step_outputs_and_null_pointers() {
+    // SAFETY: the layer's C functions called as an importer calls them: instances
+    // they created, arrays valid for the lengths passed, NULL where tested.
     unsafe {
         let (c, logs) = reach3(MachineState::StepComplete);
         assert_eq!(fmi3SetFloat64(c, &VR_U, 1, &1.0, 1), Fmi3Status::OK);
@@ -704,6 +712,8 @@ fn do_step_outputs_and_null_pointers() {
 
 #[test]
 fn enter_initialization_mode_takes_the_experiment() {
+    // SAFETY: the layer's C functions called as an importer calls them: instances
+    // they created, arrays valid for the lengths passed, NULL where tested.
     unsafe {
         let logs = new_logs();
         let c = inst3(token_a(), &logs, false);
@@ -736,6 +746,8 @@ fn enter_initialization_mode_takes_the_experiment() {
 
 #[test]
 fn fmu_state_serialization_round_trip3() {
+    // SAFETY: the layer's C functions called as an importer calls them: instances
+    // they created, arrays valid for the lengths passed, NULL where tested.
     unsafe {
         let (c, _) = reach3(MachineState::StepComplete);
         assert_eq!(fmi3SetFloat64(c, &VR_U, 1, &1.0, 1), Fmi3Status::OK);
