@@ -385,24 +385,58 @@ unsafe fn set_debug_logging(
 /// `fmi2GetFMUstate`: `*FMUstate` NULL -> a new state; else the given state
 /// (created here, same FMU) is overwritten.
 unsafe fn get_fmu_state(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> Fmi2Status {
+    // SAFETY: the caller's contract is `into_fmu_state`'s.
+    unsafe {
+        into_fmu_state(c, Func::GetFMUstate, FMUstate, |inst, st| {
+            inst.get_fmu_state(st)
+        })
+    }
+}
+
+/// `fmi2DeSerializeFMUstate`: as [`get_fmu_state`], from `bytes`.
+unsafe fn deserialize_fmu_state(
+    c: fmi2Component,
+    bytes: Option<&[u8]>,
+    FMUstate: *mut fmi2FMUstate,
+) -> Fmi2Status {
+    // SAFETY: the caller's contract is `into_fmu_state`'s.
+    unsafe {
+        into_fmu_state(c, Func::DeSerializeFMUstate, FMUstate, |inst, st| {
+            inst.deserialize_fmu_state(bytes, st)
+        })
+    }
+}
+
+/// An FMU state written by `f` into `*FMUstate`: NULL -> a new state (`f`
+/// with `None` returns it); else the given state (created here, same FMU) is
+/// overwritten.
+///
+/// # Safety
+/// `c` as for [`component`]; `FMUstate` NULL or valid.
+unsafe fn into_fmu_state(
+    c: fmi2Component,
+    func: Func,
+    FMUstate: *mut fmi2FMUstate,
+    f: impl FnOnce(&mut Instance, Option<&mut FmuState>) -> (Fmi2Status, Option<Box<FmuState>>),
+) -> Fmi2Status {
     // SAFETY: the importer's instance; `FMUstate` NULL (checked) or valid.
     unsafe {
-        call(c, Func::GetFMUstate, |inst| {
+        call(c, func, |inst| {
             if FMUstate.is_null() {
-                return inst.reject(Func::GetFMUstate, format_args!("argument FMUstate is NULL"));
+                return inst.reject(func, format_args!("argument FMUstate is NULL"));
             }
             let current = *FMUstate;
             if current.is_null() {
-                let (status, new) = inst.get_fmu_state(None);
+                let (status, new) = f(inst, None);
                 if let Some(st) = new {
                     *FMUstate = Box::into_raw(st) as fmi2FMUstate;
                 }
                 return status;
             }
             match fmu_state(current) {
-                Some(st) => inst.get_fmu_state(Some(st)).0,
+                Some(st) => f(inst, Some(st)).0,
                 None => inst.reject(
-                    Func::GetFMUstate,
+                    func,
                     format_args!("*FMUstate is not an FMU state created by this FMU"),
                 ),
             }
@@ -478,41 +512,6 @@ unsafe fn with_fmu_state(
                 func,
                 format_args!("FMUstate is NULL or not an FMU state created by this FMU"),
             ),
-        })
-    }
-}
-
-/// `fmi2DeSerializeFMUstate`: `*FMUstate` NULL -> a new state; else the given
-/// state (created here, same FMU) is overwritten.
-unsafe fn deserialize_fmu_state(
-    c: fmi2Component,
-    bytes: Option<&[u8]>,
-    FMUstate: *mut fmi2FMUstate,
-) -> Fmi2Status {
-    // SAFETY: the importer's instance; `FMUstate` NULL (checked) or valid.
-    unsafe {
-        call(c, Func::DeSerializeFMUstate, |inst| {
-            if FMUstate.is_null() {
-                return inst.reject(
-                    Func::DeSerializeFMUstate,
-                    format_args!("argument FMUstate is NULL"),
-                );
-            }
-            let current = *FMUstate;
-            if current.is_null() {
-                let (status, new) = inst.deserialize_fmu_state(bytes, None);
-                if let Some(st) = new {
-                    *FMUstate = Box::into_raw(st) as fmi2FMUstate;
-                }
-                return status;
-            }
-            match fmu_state(current) {
-                Some(st) => inst.deserialize_fmu_state(bytes, Some(st)).0,
-                None => inst.reject(
-                    Func::DeSerializeFMUstate,
-                    format_args!("*FMUstate is not an FMU state created by this FMU"),
-                ),
-            }
         })
     }
 }

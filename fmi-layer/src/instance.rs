@@ -145,6 +145,67 @@ macro_rules! setters {
     )*};
 }
 
+/// How a setter takes a value of the C type `I` into the model's `T`: why
+/// a value is refused (`invalid`), its conversion, the model's getter and
+/// setter, and the instance's scratch buffer of old values.
+struct SetAccess<I, T: 'static> {
+    invalid: fn(I) -> Option<&'static str>,
+    conv: fn(I) -> T,
+    get: fn(&mut dyn FmuModel, u32) -> T,
+    set: fn(&mut dyn FmuModel, u32, T) -> ModelResult,
+    scratch: fn(&mut Instance) -> &mut Vec<T>,
+}
+
+/// Reals (`fmi2Real`, `fmi3Float64`): NaN and ±Inf are refused.
+const FINITE_REAL: SetAccess<f64, f64> = SetAccess {
+    invalid: |v| (!v.is_finite()).then_some("is not finite"),
+    conv: |v| v,
+    get: |m, r| m.get_real(r),
+    set: |m, r, v| m.set_real(r, v),
+    scratch: |s| &mut s.scratch_real,
+};
+
+/// Integers (`fmi2Integer`, `fmi3Int32`).
+const INTEGER: SetAccess<i32, i32> = SetAccess {
+    invalid: |_| None,
+    conv: |v| v,
+    get: |m, r| m.get_integer(r),
+    set: |m, r, v| m.set_integer(r, v),
+    scratch: |s| &mut s.scratch_int,
+};
+
+/// FMI 3.0's Enumerations are `fmi3Int64`: a value outside the 32-bit range
+/// of their items is refused.
+const INT64_ENUM: SetAccess<i64, i32> = SetAccess {
+    invalid: |v| {
+        i32::try_from(v)
+            .is_err()
+            .then_some("is no item of the Enumeration (out of the 32-bit range of its items)")
+    },
+    conv: |v| v as i32,
+    get: |m, r| m.get_integer(r),
+    set: |m, r, v| m.set_integer(r, v),
+    scratch: |s| &mut s.scratch_int,
+};
+
+/// FMI 2.0's `fmi2Boolean` is an `int`: any nonzero value is true.
+const INT_BOOL: SetAccess<c_int, bool> = SetAccess {
+    invalid: |_| None,
+    conv: |v| v != 0,
+    get: |m, r| m.get_boolean(r),
+    set: |m, r, v| m.set_boolean(r, v),
+    scratch: |s| &mut s.scratch_bool,
+};
+
+/// FMI 3.0's `fmi3Boolean` is a C `bool`: a byte other than 0 or 1 is refused.
+const C_BOOL: SetAccess<u8, bool> = SetAccess {
+    invalid: |v| (v > 1).then_some("is not a C bool (0 or 1)"),
+    conv: |v| v != 0,
+    get: |m, r| m.get_boolean(r),
+    set: |m, r, v| m.set_boolean(r, v),
+    scratch: |s| &mut s.scratch_bool,
+};
+
 /// The `value` array of a getter (`&mut [T]`) or setter (`&[T]`).
 trait ValueArray {
     fn count(&self) -> usize;
@@ -657,37 +718,24 @@ impl Instance {
 
     setters! {
         /// `fmi2SetReal`: NaN and ±Inf are rejected.
-        set_real(SetReal, "vr={}, value={}", f64) => set_values(Kind::Real;
-            |v| (!v.is_finite()).then_some("is not finite"), |v| v,
-            |m, r| m.get_real(r), |m, r, v| m.set_real(r, v), |s| &mut s.scratch_real);
+        set_real(SetReal, "vr={}, value={}", f64) => set_values(Kind::Real; FINITE_REAL);
         /// `fmi2SetInteger`.
-        set_integer(SetInteger, "vr={}, value={}", i32) => set_values(Kind::Integer;
-            |_| None, |v| v,
-            |m, r| m.get_integer(r), |m, r, v| m.set_integer(r, v), |s| &mut s.scratch_int);
+        set_integer(SetInteger, "vr={}, value={}", i32) => set_values(Kind::Integer; INTEGER);
         /// `fmi2SetBoolean`: any nonzero value is true.
-        set_boolean(SetBoolean, "vr={}, value={}", c_int) => set_values(Kind::Boolean;
-            |_| None, |v| v != 0,
-            |m, r| m.get_boolean(r), |m, r, v| m.set_boolean(r, v), |s| &mut s.scratch_bool);
+        set_boolean(SetBoolean, "vr={}, value={}", c_int) => set_values(Kind::Boolean; INT_BOOL);
         /// `fmi3SetFloat64`: NaN and ±Inf are rejected.
-        set_float64(SetReal, "valueReferences={}, values={}", f64) => set3(Type3::Float64;
-            |v| (!v.is_finite()).then_some("is not finite"), |v| v,
-            |m, r| m.get_real(r), |m, r, v| m.set_real(r, v), |s| &mut s.scratch_real);
+        set_float64(SetReal, "valueReferences={}, values={}", f64)
+            => set3(Type3::Float64; FINITE_REAL);
         /// `fmi3SetInt32`.
-        set_int32(SetInteger, "valueReferences={}, values={}", i32) => set3(Type3::Int32;
-            |_| None, |v| v,
-            |m, r| m.get_integer(r), |m, r, v| m.set_integer(r, v), |s| &mut s.scratch_int);
+        set_int32(SetInteger, "valueReferences={}, values={}", i32) => set3(Type3::Int32; INTEGER);
         /// `fmi3SetInt64` (Enumerations; a value outside the 32-bit range no
         /// item can have is rejected before the model sees it).
-        set_int64(Fmi3SetInt64, "valueReferences={}, values={}", i64) => set3(Type3::Enumeration;
-            |v| i32::try_from(v).is_err().then_some(
-                "is no item of the Enumeration (out of the 32-bit range of its items)"),
-            |v| v as i32,
-            |m, r| m.get_integer(r), |m, r, v| m.set_integer(r, v), |s| &mut s.scratch_int);
+        set_int64(Fmi3SetInt64, "valueReferences={}, values={}", i64)
+            => set3(Type3::Enumeration; INT64_ENUM);
         /// `fmi3SetBoolean`: each value a C `bool` byte; one other than 0 or 1 is
         /// rejected.
-        set_boolean3(SetBoolean, "valueReferences={}, values={}", u8) => set3(Type3::Boolean;
-            |v| (v > 1).then_some("is not a C bool (0 or 1)"), |v| v != 0,
-            |m, r| m.get_boolean(r), |m, r, v| m.set_boolean(r, v), |s| &mut s.scratch_bool);
+        set_boolean3(SetBoolean, "valueReferences={}, values={}", u8)
+            => set3(Type3::Boolean; C_BOOL);
     }
 
     /// Before Reals are read (`vr` not empty): the model brings the outputs
@@ -711,18 +759,20 @@ impl Instance {
     /// the state, `invalid`: why a value cannot be taken), then applies them in order; if the model rejects
     /// one, the values already applied by this call are restored, so a
     /// rejected call changes no data.
-    #[allow(clippy::too_many_arguments)]
     fn set_values<I: Copy + ListItem, T: Copy>(
         &mut self,
         kind: Kind,
         vr: Option<&[u32]>,
         value: Option<&[I]>,
-        invalid: fn(I) -> Option<&'static str>,
-        conv: fn(I) -> T,
-        get: fn(&mut dyn FmuModel, u32) -> T,
-        set: fn(&mut dyn FmuModel, u32, T) -> ModelResult,
-        scratch: fn(&mut Self) -> &mut Vec<T>,
+        access: SetAccess<I, T>,
     ) -> Fmi2Status {
+        let SetAccess {
+            invalid,
+            conv,
+            get,
+            set,
+            scratch,
+        } = access;
         let (vr, value) = match self.array_args(vr, value) {
             Ok(a) => a,
             Err(status) => return status,
@@ -1410,17 +1460,12 @@ impl Instance {
     /// A setter of FMI 3.0 type `ty`: the value references expanded into
     /// their FMI 2.0 elements, then FMI 2.0's checked, all-or-nothing
     /// [`Instance::set_values`].
-    #[allow(clippy::too_many_arguments)]
     fn set3<I: Copy + ListItem, T: Copy>(
         &mut self,
         ty: Type3,
         vr: Option<&[u32]>,
         values: Option<&[I]>,
-        invalid: fn(I) -> Option<&'static str>,
-        conv: fn(I) -> T,
-        get: fn(&mut dyn FmuModel, u32) -> T,
-        set: fn(&mut dyn FmuModel, u32, T) -> ModelResult,
-        scratch: fn(&mut Self) -> &mut Vec<T>,
+        access: SetAccess<I, T>,
     ) -> Fmi2Status {
         let ix = match self.index3_or_fail() {
             Ok(ix) => ix,
@@ -1465,16 +1510,7 @@ impl Instance {
                 Type3::Int32 | Type3::Enumeration => Kind::Integer,
                 Type3::Boolean => Kind::Boolean,
             };
-            self.set_values(
-                kind,
-                Some(&elements),
-                Some(values),
-                invalid,
-                conv,
-                get,
-                set,
-                scratch,
-            )
+            self.set_values(kind, Some(&elements), Some(values), access)
         };
         self.scratch_vr = elements;
         status
