@@ -164,7 +164,7 @@ fn to_c<T, U: From<T>>(x: T) -> U {
 /// Defines the functions of the surface table (one `pub unsafe extern "C"
 /// fn` per row, or the instantiation function of its `[via ...]`).
 macro_rules! abi_functions {
-    ({} $($api:ident $iface:ident $func:ident [$($states:tt)*]
+    ({} $($api:ident $iface:ident $func:ident [$($states:tt)*] $(as $fmi3:ident)?
         fn $name:ident $([via $via:ident($entries:ident, $sink:ident)])?
         ($($arg:ident: $ty:ty),* $(,)?) $(-> $ret:ty)? = $body:expr;)*) => {$(
         abi_function! { [$($via $entries $sink)?] $iface $name ($($arg: $ty),*) ($($ret)?) $body }

@@ -69,7 +69,7 @@ macro_rules! __export_standard {
 #[doc(hidden)]
 #[macro_export]
 macro_rules! __export_rows {
-    ({$want:ident $registry:path} $($api:ident $iface:ident $func:ident [$($states:tt)*]
+    ({$want:ident $registry:path} $($api:ident $iface:ident $func:ident [$($states:tt)*] $(as $fmi3:ident)?
         fn $name:ident $([via $via:ident($entries:ident, $sink:ident)])?
         ($($arg:ident: $ty:ty),* $(,)?) $(-> $ret:ty)? = $body:expr;)*) => {$(
         $crate::__export_row! {

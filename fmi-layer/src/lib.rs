@@ -60,8 +60,6 @@ pub mod types;
 
 #[cfg(test)]
 mod tests;
-#[cfg(test)]
-mod tests3;
 
 pub use fmustate::FmuState;
 pub use instance::Instance;

@@ -117,6 +117,8 @@ struct Row {
     api: Api,
     interface: Interface,
     states: StateMask,
+    /// An FMI 2.0 function's FMI 3.0 counterpart (the row's `as`).
+    fmi3: Option<Func>,
 }
 
 /// Defines [`Func`] and [`TABLE`] from the surface table ([`crate::surface`]):
@@ -126,7 +128,7 @@ struct Row {
 /// derivatives) are allowed in every state of an instance: they answer
 /// `fmi3Error` with the reason, not with a state-machine message.
 macro_rules! state_table {
-    ({} $($api:ident $iface:ident $func:ident [$($states:tt)*]
+    ({} $($api:ident $iface:ident $func:ident [$($states:tt)*] $(as $fmi3:ident)?
         fn $name:ident $([via $via:ident($entries:ident, $sink:ident)])?
         ($($arg:ident: $ty:ty),* $(,)?) $(-> $ret:ty)? = $body:expr;)*) => {
         /// Every function of the surface table: the FMI 2.0 common +
@@ -144,7 +146,18 @@ macro_rules! state_table {
             api: Api::$api,
             interface: Interface::$iface,
             states: $($states)*,
+            fmi3: counterpart!($($fmi3)?),
         },)*];
+    };
+}
+
+/// `Some` of a row's `as` counterpart.
+macro_rules! counterpart {
+    () => {
+        None
+    };
+    ($fmi3:ident) => {
+        Some(Func::$fmi3)
     };
 }
 
@@ -165,38 +178,9 @@ impl Func {
     /// else itself.
     #[inline]
     pub fn in_api(self, api: Api) -> Func {
-        if api == Api::Fmi2 {
-            return self;
-        }
-        match self {
-            Func::GetVersion => Func::Fmi3GetVersion,
-            Func::SetDebugLogging => Func::Fmi3SetDebugLogging,
-            Func::Instantiate => Func::Fmi3InstantiateCoSimulation,
-            Func::FreeInstance => Func::Fmi3FreeInstance,
-            Func::SetupExperiment | Func::EnterInitializationMode => {
-                Func::Fmi3EnterInitializationMode
-            }
-            Func::ExitInitializationMode => Func::Fmi3ExitInitializationMode,
-            Func::Terminate => Func::Fmi3Terminate,
-            Func::Reset => Func::Fmi3Reset,
-            Func::GetReal => Func::Fmi3GetFloat64,
-            Func::GetInteger => Func::Fmi3GetInt32,
-            Func::GetBoolean => Func::Fmi3GetBoolean,
-            Func::GetString => Func::Fmi3GetString,
-            Func::SetReal => Func::Fmi3SetFloat64,
-            Func::SetInteger => Func::Fmi3SetInt32,
-            Func::SetBoolean => Func::Fmi3SetBoolean,
-            Func::SetString => Func::Fmi3SetString,
-            Func::GetFMUstate => Func::Fmi3GetFMUState,
-            Func::SetFMUstate => Func::Fmi3SetFMUState,
-            Func::FreeFMUstate => Func::Fmi3FreeFMUState,
-            Func::SerializedFMUstateSize => Func::Fmi3SerializedFMUStateSize,
-            Func::SerializeFMUstate => Func::Fmi3SerializeFMUState,
-            Func::DeSerializeFMUstate => Func::Fmi3DeserializeFMUState,
-            Func::GetDirectionalDerivative => Func::Fmi3GetDirectionalDerivative,
-            Func::GetRealOutputDerivatives => Func::Fmi3GetOutputDerivatives,
-            Func::DoStep => Func::Fmi3DoStep,
-            f => f,
+        match api {
+            Api::Fmi2 => self,
+            Api::Fmi3 => TABLE[self as usize].fmi3.unwrap_or(self),
         }
     }
 

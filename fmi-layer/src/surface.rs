@@ -2,7 +2,7 @@
 //! library exports, declared once. A row is
 //!
 //! ```text
-//! Standard Interface Func [states where the standard allows it]
+//! Standard Interface Func [states where the standard allows it] (as Fmi3Func)
 //!     fn cName(argument: CType, ...) -> CType = the call it forwards to;
 //! ```
 //!
@@ -25,7 +25,8 @@
 //! `fmi3Functions.h`, which answer that the interface type is not
 //! implemented. FMI 2.0 has no Model Exchange row: Model Exchange adds rows.
 //! The FMI 3.0 rows whose call is an FMI 2.0 function's are that function,
-//! named in the log by their FMI 3.0 names ([`crate::state::Func::in_api`]).
+//! named in the log and checked by their FMI 3.0 names: an FMI 2.0 row's
+//! `as Fmi3Func` ([`crate::state::Func::in_api`]).
 
 /// The interface type of a row of the surface table.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -48,93 +49,93 @@ macro_rules! fmi_surface {
 // ----- FMI 2.0 (sections 2.1 and 4.2) ---------------------------------------
 Fmi2 Common GetTypesPlatform [ANY_INSTANCE | S_START | S_PROGRESS | S_FATAL]
     fn fmi2GetTypesPlatform() -> *const c_char = c"default".as_ptr();
-Fmi2 Common GetVersion [ANY_INSTANCE | S_START | S_PROGRESS | S_FATAL]
+Fmi2 Common GetVersion [ANY_INSTANCE | S_START | S_PROGRESS | S_FATAL] as Fmi3GetVersion
     fn fmi2GetVersion() -> *const c_char = c"2.0".as_ptr();
-Fmi2 Common SetDebugLogging [ANY_INSTANCE | S_PROGRESS]
+Fmi2 Common SetDebugLogging [ANY_INSTANCE | S_PROGRESS] as Fmi3SetDebugLogging
     fn fmi2SetDebugLogging(c: fmi2Component, loggingOn: fmi2Boolean, nCategories: usize,
         categories: *const fmi2String) -> Fmi2Status
     = set_debug_logging(c, loggingOn != 0, nCategories, categories);
-Fmi2 CoSimulation Instantiate [S_START]
+Fmi2 CoSimulation Instantiate [S_START] as Fmi3InstantiateCoSimulation
     fn fmi2Instantiate [via instantiate_with(entries, sink)] (instanceName: fmi2String,
         fmuType: c_int, fmuGUID: fmi2String, fmuResourceLocation: fmi2String,
         functions: *const fmi2CallbackFunctions, visible: fmi2Boolean, loggingOn: fmi2Boolean)
         -> fmi2Component
     = instantiate2(entries, instanceName, fmuType, fmuGUID, functions, loggingOn, sink);
-Fmi2 Common FreeInstance [ANY_INSTANCE]
+Fmi2 Common FreeInstance [ANY_INSTANCE] as Fmi3FreeInstance
     fn fmi2FreeInstance(c: fmi2Component) = free_instance(c);
-Fmi2 Common SetupExperiment [S_INST]
+Fmi2 Common SetupExperiment [S_INST] as Fmi3EnterInitializationMode
     fn fmi2SetupExperiment(c: fmi2Component, toleranceDefined: fmi2Boolean, tolerance: fmi2Real,
         startTime: fmi2Real, stopTimeDefined: fmi2Boolean, stopTime: fmi2Real) -> Fmi2Status
     = call(c, Func::SetupExperiment, |inst| inst.setup_experiment(
         (toleranceDefined != 0).then_some(tolerance), startTime,
         (stopTimeDefined != 0).then_some(stopTime)));
-Fmi2 Common EnterInitializationMode [S_INST]
+Fmi2 Common EnterInitializationMode [S_INST] as Fmi3EnterInitializationMode
     fn fmi2EnterInitializationMode(c: fmi2Component) -> Fmi2Status
     = call(c, Func::EnterInitializationMode, |inst| inst.enter_initialization_mode());
-Fmi2 Common ExitInitializationMode [S_INIT]
+Fmi2 Common ExitInitializationMode [S_INIT] as Fmi3ExitInitializationMode
     fn fmi2ExitInitializationMode(c: fmi2Component) -> Fmi2Status
     = call(c, Func::ExitInitializationMode, |inst| inst.exit_initialization_mode());
-Fmi2 Common Terminate [S_COMPLETE | S_FAILED]
+Fmi2 Common Terminate [S_COMPLETE | S_FAILED] as Fmi3Terminate
     fn fmi2Terminate(c: fmi2Component) -> Fmi2Status
     = call(c, Func::Terminate, |inst| inst.terminate());
-Fmi2 Common Reset [ANY_INSTANCE]
+Fmi2 Common Reset [ANY_INSTANCE] as Fmi3Reset
     fn fmi2Reset(c: fmi2Component) -> Fmi2Status = call(c, Func::Reset, |inst| inst.reset());
-Fmi2 Common GetReal [GETTERS]
+Fmi2 Common GetReal [GETTERS] as Fmi3GetFloat64
     fn fmi2GetReal(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize,
         value: *mut fmi2Real) -> Fmi2Status
     = call(c, Func::GetReal, |inst| inst.get_real(in_slice(vr, nvr), out_slice(value, nvr)));
-Fmi2 Common GetInteger [GETTERS]
+Fmi2 Common GetInteger [GETTERS] as Fmi3GetInt32
     fn fmi2GetInteger(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize,
         value: *mut fmi2Integer) -> Fmi2Status
     = call(c, Func::GetInteger, |inst| inst.get_integer(in_slice(vr, nvr), out_slice(value, nvr)));
-Fmi2 Common GetBoolean [GETTERS]
+Fmi2 Common GetBoolean [GETTERS] as Fmi3GetBoolean
     fn fmi2GetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize,
         value: *mut fmi2Boolean) -> Fmi2Status
     = call(c, Func::GetBoolean, |inst| inst.get_boolean(in_slice(vr, nvr), out_slice(value, nvr)));
-Fmi2 Common GetString [GETTERS]
+Fmi2 Common GetString [GETTERS] as Fmi3GetString
     fn fmi2GetString(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize,
         value: *mut fmi2String) -> Fmi2Status
     = call(c, Func::GetString, |inst| inst.get_string(in_slice(vr, nvr), !value.is_null()));
-Fmi2 Common SetReal [SETTERS]
+Fmi2 Common SetReal [SETTERS] as Fmi3SetFloat64
     fn fmi2SetReal(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize,
         value: *const fmi2Real) -> Fmi2Status
     = call(c, Func::SetReal, |inst| inst.set_real(in_slice(vr, nvr), in_slice(value, nvr)));
-Fmi2 Common SetInteger [SETTERS]
+Fmi2 Common SetInteger [SETTERS] as Fmi3SetInt32
     fn fmi2SetInteger(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize,
         value: *const fmi2Integer) -> Fmi2Status
     = call(c, Func::SetInteger, |inst| inst.set_integer(in_slice(vr, nvr), in_slice(value, nvr)));
-Fmi2 Common SetBoolean [SETTERS]
+Fmi2 Common SetBoolean [SETTERS] as Fmi3SetBoolean
     fn fmi2SetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize,
         value: *const fmi2Boolean) -> Fmi2Status
     = call(c, Func::SetBoolean, |inst| inst.set_boolean(in_slice(vr, nvr), in_slice(value, nvr)));
-Fmi2 Common SetString [SETTERS]
+Fmi2 Common SetString [SETTERS] as Fmi3SetString
     fn fmi2SetString(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize,
         value: *const fmi2String) -> Fmi2Status
     = call(c, Func::SetString, |inst| inst.set_string(in_slice(vr, nvr), !value.is_null()));
-Fmi2 Common GetFMUstate [ANY_INSTANCE]
+Fmi2 Common GetFMUstate [ANY_INSTANCE] as Fmi3GetFMUState
     fn fmi2GetFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> Fmi2Status
     = get_fmu_state(c, FMUstate);
-Fmi2 Common SetFMUstate [ANY_INSTANCE]
+Fmi2 Common SetFMUstate [ANY_INSTANCE] as Fmi3SetFMUState
     fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate) -> Fmi2Status
     = set_fmu_state(c, FMUstate);
-Fmi2 Common FreeFMUstate [ANY_INSTANCE]
+Fmi2 Common FreeFMUstate [ANY_INSTANCE] as Fmi3FreeFMUState
     fn fmi2FreeFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> Fmi2Status
     = free_fmu_state(c, FMUstate);
-Fmi2 Common SerializedFMUstateSize [ANY_INSTANCE]
+Fmi2 Common SerializedFMUstateSize [ANY_INSTANCE] as Fmi3SerializedFMUStateSize
     fn fmi2SerializedFMUstateSize(c: fmi2Component, FMUstate: fmi2FMUstate, size: *mut usize)
         -> Fmi2Status
     = with_fmu_state(c, Func::SerializedFMUstateSize, FMUstate,
         |inst, st| inst.serialized_fmu_state_size(st, size.as_mut()));
-Fmi2 Common SerializeFMUstate [ANY_INSTANCE]
+Fmi2 Common SerializeFMUstate [ANY_INSTANCE] as Fmi3SerializeFMUState
     fn fmi2SerializeFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate,
         serializedState: *mut fmi2Byte, size: usize) -> Fmi2Status
     = with_fmu_state(c, Func::SerializeFMUstate, FMUstate,
         |inst, st| inst.serialize_fmu_state(st, out_slice(serializedState as *mut u8, size)));
-Fmi2 Common DeSerializeFMUstate [ANY_INSTANCE]
+Fmi2 Common DeSerializeFMUstate [ANY_INSTANCE] as Fmi3DeserializeFMUState
     fn fmi2DeSerializeFMUstate(c: fmi2Component, serializedState: *const fmi2Byte, size: usize,
         FMUstate: *mut fmi2FMUstate) -> Fmi2Status
     = deserialize_fmu_state(c, in_slice(serializedState as *const u8, size), FMUstate);
-Fmi2 Common GetDirectionalDerivative [GETTERS]
+Fmi2 Common GetDirectionalDerivative [GETTERS] as Fmi3GetDirectionalDerivative
     fn fmi2GetDirectionalDerivative(c: fmi2Component, _vUnknown_ref: *const fmi2ValueReference,
         _nUnknown: usize, _vKnown_ref: *const fmi2ValueReference, _nKnown: usize,
         _dvKnown: *const fmi2Real, _dvUnknown: *mut fmi2Real) -> Fmi2Status
@@ -143,11 +144,11 @@ Fmi2 CoSimulation SetRealInputDerivatives [S_INST | S_INIT | S_COMPLETE]
     fn fmi2SetRealInputDerivatives(c: fmi2Component, _vr: *const fmi2ValueReference,
         _nvr: usize, _order: *const fmi2Integer, _value: *const fmi2Real) -> Fmi2Status
     = call(c, Func::SetRealInputDerivatives, |inst| inst.set_real_input_derivatives());
-Fmi2 CoSimulation GetRealOutputDerivatives [S_COMPLETE | S_FAILED | S_CANCELED | S_TERM | S_ERROR]
+Fmi2 CoSimulation GetRealOutputDerivatives [S_COMPLETE | S_FAILED | S_CANCELED | S_TERM | S_ERROR] as Fmi3GetOutputDerivatives
     fn fmi2GetRealOutputDerivatives(c: fmi2Component, _vr: *const fmi2ValueReference,
         _nvr: usize, _order: *const fmi2Integer, _value: *mut fmi2Real) -> Fmi2Status
     = call(c, Func::GetRealOutputDerivatives, |inst| inst.get_real_output_derivatives());
-Fmi2 CoSimulation DoStep [S_COMPLETE]
+Fmi2 CoSimulation DoStep [S_COMPLETE] as Fmi3DoStep
     fn fmi2DoStep(c: fmi2Component, currentCommunicationPoint: fmi2Real,
         communicationStepSize: fmi2Real, noSetFMUStatePriorToCurrentPoint: fmi2Boolean)
         -> Fmi2Status

@@ -486,7 +486,7 @@ fn standard_table(f: Func) -> &'static str {
         DoStep => "C",
         CancelStep => "P",
         GetStatus | GetRealStatus | GetIntegerStatus | GetBooleanStatus | GetStringStatus => "CPFT",
-        _ => unreachable!("{f}: an FMI 3.0 function (see tests3.rs)"),
+        _ => unreachable!("{f}: an FMI 3.0 function (see tests/fmi3.rs)"),
     }
 }
 
@@ -596,7 +596,7 @@ fn invoke(inst: &mut Instance, f: Func) -> Fmi2Status {
         GetTypesPlatform | GetVersion | Instantiate | FreeInstance => {
             unreachable!("not an instance method")
         }
-        _ => unreachable!("{f}: an FMI 3.0 function (see tests3.rs)"),
+        _ => unreachable!("{f}: an FMI 3.0 function (see tests/fmi3.rs)"),
     }
 }
 
@@ -1830,3 +1830,7 @@ fn capabilities_match_the_layer() {
     );
     assert_eq!(cs.max_output_derivative_order, 0);
 }
+
+// ----- FMI 3.0 ---------------------------------------------------------------------------
+
+mod fmi3;

@@ -1,7 +1,7 @@
 //! Tests of the FMI 3.0 Co-Simulation layer: the state table against an
 //! independent transcription, every FMI 3.0 function in every reachable
-//! state through the C functions of [`crate::abi3`] (with the test model of
-//! `tests.rs`), and the FMI 3.0 specifics through [`Instance`] with a small
+//! state through the FMI 3.0 functions of [`crate::abi`] (with the test model of
+//! `tests/mod.rs`), and the FMI 3.0 specifics through [`Instance`] with a small
 //! array model: arrays, types, `time`, Int64 Enumerations, C bool bytes,
 //! all-or-nothing setters, variable dependencies and the `fmi3DoStep` outputs.
 
@@ -15,15 +15,15 @@ use model_description::{
     Variability,
 };
 
-use super::abi::Component;
-use super::abi::*;
-use super::instance::{DependencyArrays, Instance, StepOutputs, ERROR_STATE_NEXT3};
-use super::logging::LogCategory;
-use super::model::{FmuEntry, FmuModel, ModelLog, ModelResult};
-use super::state::{allowed, Api, Func, MachineState};
-use super::tests::*;
-use super::types::Fmi2Status;
-use super::types::*;
+use super::*;
+use crate::abi::Component;
+use crate::abi::*;
+use crate::instance::{DependencyArrays, Instance, StepOutputs, ERROR_STATE_NEXT3};
+use crate::logging::LogCategory;
+use crate::model::{FmuEntry, FmuModel, ModelLog, ModelResult};
+use crate::state::{allowed, Api, Func, MachineState};
+use crate::types::Fmi2Status;
+use crate::types::*;
 
 // ----- the state table -------------------------------------------------------
 
@@ -678,7 +678,7 @@ fn do_step_outputs_and_null_pointers() {
         assert_eq!(fmi3GetFloat64(c, &VR_Y, 1, &mut y, 1), Fmi3Status::OK);
         assert!((y - (1.0 - (-0.75f64).exp())).abs() < 1e-12, "{y}");
         // time, readable through GetFloat64 at its own value reference
-        let time_vr = super::index::index3(desc_a())
+        let time_vr = crate::index::index3(desc_a())
             .unwrap()
             .view
             .time_value_reference;
@@ -979,7 +979,7 @@ impl FmuModel for Arrays {
             VR_K => self.k = value,
             1..=3 => {
                 if value > 1e3 {
-                    return Err(super::model::ModelError::error(format!(
+                    return Err(crate::model::ModelError::error(format!(
                         "u = {value} is too large"
                     )));
                 }
@@ -993,7 +993,7 @@ impl FmuModel for Arrays {
         match vr {
             VR_E => {
                 if !(1..=3).contains(&value) {
-                    return Err(super::model::ModelError::error(format!(
+                    return Err(crate::model::ModelError::error(format!(
                         "{value} is no item of Choice"
                     )));
                 }
@@ -1104,7 +1104,7 @@ fn expect_error(i: &mut Instance, logs: &Logs, status: Fmi2Status, start: &str) 
 
 #[test]
 fn the_array_model_has_the_expected_view() {
-    let ix = super::index::index3(array_description()).unwrap();
+    let ix = crate::index::index3(array_description()).unwrap();
     let names: Vec<(&str, u32, usize)> = ix
         .view
         .variables
