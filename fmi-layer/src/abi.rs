@@ -9,7 +9,7 @@
 //! Each function checks the instance pointer (NULL or not created here ->
 //! `fmi2Error`, nothing else can be done), turns C pointers and lengths into
 //! the `Option`s and slices of [`Instance`] and runs it inside
-//! `catch_unwind` ([`call`]): a panic is logged, puts only that instance
+//! `catch_unwind` (`call`): a panic is logged, puts only that instance
 //! into the error state and returns `fmi2Error` (`NULL` for an
 //! instantiation). An FMI 3.0 function returns the same outcome as an
 //! `fmi3Status`. Model Exchange and Scheduled Execution instantiation return
