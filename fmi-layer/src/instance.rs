@@ -1399,6 +1399,23 @@ impl Instance {
         ))
     }
 
+    /// The arguments of an FMI 3.0 getter or setter: the instance's FMI 3.0
+    /// variables and both arrays (a NULL one is the call's error).
+    fn args3<'v, V>(
+        &mut self,
+        vr: Option<&'v [u32]>,
+        values: Option<V>,
+    ) -> Result<(&'static Index3, &'v [u32], V), Fmi2Status> {
+        let ix = self.index3_or_fail()?;
+        let Some(vr) = vr else {
+            return Err(self.null_arg("valueReferences"));
+        };
+        let Some(values) = values else {
+            return Err(self.null_arg("values"));
+        };
+        Ok((ix, vr, values))
+    }
+
     /// A getter of FMI 3.0 type `ty`: every value reference a variable of
     /// that type (or `time`, for Float64), its elements written in order;
     /// the number of values must be `nValues`.
@@ -1410,15 +1427,9 @@ impl Instance {
         get: fn(&mut dyn FmuModel, u32) -> O,
         time: fn(f64) -> Option<O>,
     ) -> Fmi2Status {
-        let ix = match self.index3_or_fail() {
-            Ok(ix) => ix,
+        let (ix, vr, values) = match self.args3(vr, values) {
+            Ok(a) => a,
             Err(s) => return s,
-        };
-        let Some(vr) = vr else {
-            return self.null_arg("valueReferences");
-        };
-        let Some(values) = values else {
-            return self.null_arg("values");
         };
         let mut k = 0;
         for &r in vr {
@@ -1467,15 +1478,9 @@ impl Instance {
         values: Option<&[I]>,
         access: SetAccess<I, T>,
     ) -> Fmi2Status {
-        let ix = match self.index3_or_fail() {
-            Ok(ix) => ix,
+        let (ix, vr, values) = match self.args3(vr, values) {
+            Ok(a) => a,
             Err(s) => return s,
-        };
-        let Some(vr) = vr else {
-            return self.null_arg("valueReferences");
-        };
-        let Some(values) = values else {
-            return self.null_arg("values");
         };
         let mut elements = std::mem::take(&mut self.scratch_vr);
         elements.clear();
