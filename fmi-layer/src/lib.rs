@@ -5,15 +5,18 @@
 //! being listed in the registry that the library building the shared object
 //! passes to [`export_fmi2!`] and [`export_fmi3!`].
 //!
-//! * [`types`], [`types3`]: `#[repr(C)]` types of the FMI 2.0 and FMI 3.0 headers.
+//! * [`types`]: `#[repr(C)]` types of the FMI 2.0 and FMI 3.0 headers.
 //! * [`state`]: machine states, functions and the table (FMI 2.0 section
 //!   4.2.4, FMI 3.0 Co-Simulation without event mode).
 //! * [`instance`]: [`Instance`], the safe core (one per FMU instance); its
 //!   FMI 3.0 methods where FMI 3.0 differs (arrays, types, dependencies).
-//! * [`index3`]: the FMI 3.0 variables of an FMU (from `model_description::fmi3`).
+//! * [`index`]: the variables of an FMU by value reference (FMI 2.0), and its FMI 3.0 variables (from `model_description::fmi3`).
 //! * [`logging`]: log categories ([`log_categories`]), [`Logger`], [`LogSink`].
 //! * [`fmustate`]: [`FmuState`] and its serialized format.
-//! * [`abi`], [`abi3`]: the `fmi2*` and `fmi3*` functions with their C signatures.
+//! * [`surface`]: THE table of every C function (name, arguments, interface
+//!   type, allowed states, the call it forwards to), read by [`state`],
+//!   [`abi`] and [`export`].
+//! * [`abi`]: the `fmi2*` and `fmi3*` functions with their C signatures.
 //! * [`export`]: [`export_fmi2!`], [`export_fmi3!`], which export them as C
 //!   symbols bound to a registry.
 //!
@@ -41,24 +44,22 @@
 //! puts the instance into the error state; a model panic is caught, logged
 //! and turned into `fmi2Error` for that instance only.
 
+#![deny(clippy::undocumented_unsafe_blocks)]
+
 pub mod abi;
-pub mod abi3;
 pub mod export;
 pub mod fields;
 pub mod fmustate;
 pub mod index;
-pub mod index3;
 pub mod instance;
 pub mod logging;
 mod model;
 pub mod state;
+pub mod surface;
 pub mod types;
-pub mod types3;
 
 #[cfg(test)]
 mod tests;
-#[cfg(test)]
-mod tests3;
 
 pub use fmustate::FmuState;
 pub use instance::Instance;
