@@ -91,9 +91,9 @@ impl Loop {
         let h = 1e-3;
         for k in 0..n {
             self.exchange_measured();
-            for i in 0..6 {
-                let u = self.ctrl.get_real(tau_c + i);
-                self.plant.set_real(tau_p + i, u).unwrap();
+            for (c, p) in tau_c.vrs().into_iter().zip(tau_p.vrs()) {
+                let u = self.ctrl.get_real(c);
+                self.plant.set_real(p, u).unwrap();
             }
             let t = k as f64 * h;
             self.plant
@@ -158,7 +158,7 @@ fn rod_e_mismatch(e: f64) {
     }
     assert!(!msg.contains("contract.geometry"), "{msg}");
     // the plant is still where it started: the loop has not diverged
-    let q1 = lp.plant.get_real(plant::vrs().q + 1);
+    let q1 = lp.plant.get_real(plant::vrs().q.vrs()[1]);
     assert!((q1 - 0.8).abs() < 1e-3, "{q1}");
 }
 

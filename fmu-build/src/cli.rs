@@ -21,8 +21,10 @@ commands:
   xml [--out DIR]
         write every FMU's modelDescription.xml to DIR/<ModelIdentifier>.xml
         (FMI 2.0) and DIR/fmi3/<ModelIdentifier>.xml (FMI 3.0; default DIR
-        modelDescription/generated, the checked-in copies) and the variables
-        table docs/variables.md
+        modelDescription/generated, the checked-in copies), the variables
+        table docs/variables.md and DIR/value_references.csv (the checked-in
+        ledger of value references with new variables appended; refused if
+        an existing value reference moved)
   run [--out DIR] [--profile PROFILE]
         build the FMUs and the SSP (as `build`), then run the main job: the paper's combined scenario
         (Section 7.3) through the co-simulation runner; writes CSV and PNG
@@ -193,6 +195,15 @@ fn run_cmd(cmd: &str, rest: &[String]) -> Result<(), String> {
             std::fs::write(&table, crate::docs::variables_markdown(&mds))
                 .map_err(|e| format!("{}: {e}", table.display()))?;
             println!("wrote {}", table.display());
+            // the value-reference ledger: the checked-in one, new variables appended
+            let checked_in =
+                workspace_root().join("modelDescription/generated/value_references.csv");
+            let ledger = std::fs::read_to_string(&checked_in).unwrap_or_default();
+            let ledger = spacerobot::fmus::vr_table::updated(&ledger)
+                .map_err(|e| format!("{}:\n{e}", checked_in.display()))?;
+            let path = out.join("value_references.csv");
+            std::fs::write(&path, ledger).map_err(|e| format!("{}: {e}", path.display()))?;
+            println!("wrote {}", path.display());
             Ok(())
         }
         "sample" => {

@@ -64,8 +64,8 @@ pub const INTEGRATOR_ACCURATE: i32 = 2;
 /// Description of a group's variable (the same text in both FMUs).
 pub fn description(g: &Group) -> String {
     format!(
-        "Parameter contract: fingerprint of the {} parameters {} (FNV-1a of their exact bits, 0 = not checked); \
-         the plant's output is connected to the controller's input of the same name",
+        "Parameter contract: fingerprint of the {} parameters {} (FNV-1a of their exact bits, 0 = \
+         not checked); the plant's output is connected to the controller's input of the same name",
         g.what,
         g.params.join(", ")
     )

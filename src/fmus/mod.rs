@@ -7,6 +7,7 @@ pub mod controller;
 pub mod plant;
 pub mod robot_params;
 pub mod vars;
+pub mod vr_table;
 
 use crate::fmi::FmuEntry;
 

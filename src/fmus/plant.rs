@@ -8,8 +8,8 @@
 use super::contract::{self, GROUPS};
 use super::robot_params::{self, RobotParamVrs};
 use super::vars::{
-    declare_vrs, discrete_accessors, enumeration, fmu_table, take_initial_outputs, Range, Ranges,
-    Table, Values, U,
+    discrete_accessors, enumeration, fmu_table, take_initial_outputs, Range, Ranges, Table, Values,
+    VecVr, U,
 };
 use crate::fmi::fields::{FieldWriter, Fields};
 use crate::fmi::{FmuModel, ModelError, ModelLog, ModelResult};
@@ -21,7 +21,7 @@ use crate::model::simulation::{
     AccelerationError, BaseVelocity, Disturbance, Simulation, Start, StartError, StepError,
 };
 use crate::model::{kinetic_energy, potential_energy, so3, Params};
-use model_description::{EnumerationType, ModelDescription};
+use model_description::{Causality, EnumerationType, ModelDescription};
 use nalgebra::Vector6;
 
 pub const MODEL_IDENTIFIER: &str = "ContinuumSpaceRobot";
@@ -30,63 +30,220 @@ pub const MODEL_IDENTIFIER: &str = "ContinuumSpaceRobot";
 /// 2: the run's integrator statistics (`stats.*`).
 const STATE_VERSION: u32 = 2;
 
-declare_vrs! {
-    /// Value references of the plant's variables (first element of each vector).
-    /// Declared by [`declare_plant_variables`], in this order (the value references).
-    pub struct PlantVrs;
-    fn declare_plant_variables(t) {
-        let z6 = [0.0; 6];
-    }
-    {
-        tau = t.real_inputs("tau", U("N.m"), &holding_torque(&Params::default(), &Vector6::from_column_slice(&Q_START)), "Generalized joint forces conjugate to q = [phi1, theta1, ..., theta3] (tau.coords = paper) or to the bending coordinates x (tau.coords = bending); the start values hold the default start pose at rest in q");
-        d = t.real_inputs("d", U("rad/s2"), &z6, "Joint-acceleration disturbance, enters as the internal joint force A(q) d");
-        q = t.real_outputs("q", U("rad"), 6, "Joint angles [phi1, theta1, phi2, theta2, phi3, theta3]; theta >= 0, phi unwrapped");
-        qd = t.real_outputs("qd", U("rad/s"), 6, "Joint rates");
-        qdd = t.real_outputs("qdd", U("rad/s2"), 6, "Joint accelerations from the forward dynamics under the current inputs");
-        base_r = t.real_outputs("base.r", U("m"), 3, "Base centre of mass, inertial frame");
-        base_quat = t.real_outputs("base.quat", U(""), 4, "Base attitude quaternion (w, x, y, z), body to inertial, w >= 0");
-        base_euler = t.real_outputs("base.euler", U("rad"), 3, "Base 3-2-1 Euler angles [phi0, theta0, psi0], R0 = Rz(psi0) Ry(theta0) Rx(phi0)");
-        base_v = t.real_outputs("base.v", U("m/s"), 3, "Velocity of the base centre of mass");
-        base_w = t.real_outputs("base.w", U("rad/s"), 3, "Base angular velocity, inertial frame");
-        ee_r = t.real_outputs("ee.r", U("m"), 3, "End-effector position (tip of segment 3)");
-        ee_quat = t.real_outputs("ee.quat", U(""), 4, "End-effector attitude quaternion (w, x, y, z), w >= 0");
-        ee_v = t.real_outputs("ee.v", U("m/s"), 3, "End-effector linear velocity");
-        ee_w = t.real_outputs("ee.w", U("rad/s"), 3, "End-effector angular velocity");
-        p = t.real_outputs("P", U("kg.m/s"), 3, "Total linear momentum");
-        l = t.real_outputs("L", U("kg.m2/s"), 3, "Total angular momentum about the inertial origin");
-        com = t.real_outputs("com", U("m"), 3, "System centre of mass");
-        k = t.real_output("K", U("J"), "Kinetic energy");
-        u = t.real_output("U", U("J"), "Elastic potential energy");
-        robot: RobotParamVrs = robot_params::declare(t);
-        q_start = t.real_params("q_start", U("rad"), &Q_START, "Initial joint angles (Table 2)");
-        qd_start = t.real_params("qd_start", U("rad/s"), &z6, "Initial joint rates");
-        base_r_start = t.real_params("base.r_start", U("m"), &[0.0; 3], "Initial base position");
-        base_euler_start = t.real_params("base.euler_start", U("rad"), &[0.0; 3], "Initial base 3-2-1 Euler angles");
-        base_v_start = t.real_params("base.v_start", U("m/s"), &[0.0; 3], "Initial base velocity (used when zero_momentum = false)");
-        base_w_start = t.real_params("base.w_start", U("rad/s"), &[0.0; 3], "Initial base angular velocity (used when zero_momentum = false)");
-        zero_momentum = t.bool_param("zero_momentum", true, "Choose the initial base velocity so that the total momentum is zero");
-        solver = t.enum_param("solver", &solver_type(), "modal", "Integrator: 1 explicit Euler (paper's ode1), 2 classic RK4, 3 adaptive Dormand-Prince 5(4), 4 modal collocation with error control (exact bending modes; default)");
-        h_max = t.within(Range::POSITIVE).real_param("h_max", U("s"), 1e-3, "Largest internal step; a communication step is split into ceil(h/h_max - 1e-9) equal steps (solvers 1, 2)");
-        tol = t.within(Range::open(0.0, 1.0)).real_param("tol", U(""), DEFAULT_TOL, "Relative tolerance of the error-controlled solvers 3 and 4 (the master's tolerance from fmi2SetupExperiment or fmi3EnterInitializationMode wins when given); solver 3 needs about 1e-8 for the accuracy solver 4 has at 1e-5");
-        dist_amp = t.real_param("dist.amp", U("rad/s2"), 0.0, "Amplitude of the paper's disturbance D = amp (sin t + r), added to d");
-        dist_seed = t.int_param("dist.seed", 1, i32::MIN, i32::MAX, "Seed of the disturbance's counter-based random numbers");
-        /// The parameter contract's fingerprints, in [`contract::GROUPS`] order.
-        contract: [u32; 4] = std::array::from_fn(|i| t.int_output(GROUPS[i].name, &contract::description(&GROUPS[i])));
-        /// `contract.integrator`.
-        integrator = t.int_output(contract::INTEGRATOR, contract::INTEGRATOR_DESCRIPTION);
-        tau_coords = robot_params::declare_tau_coords(t);
+/// The plant's blocks: the value references each had at r23 (frozen) and
+/// where the ones added later go (see [`Block`]); the robot parameters and
+/// `tau.coords` are [`robot_params::BLOCK`] and [`robot_params::JOINT_INPUT`].
+pub mod blocks {
+    use crate::fmus::vars::Block;
+
+    /// `tau`, `d`.
+    pub const INPUTS: Block = Block::frozen("inputs", 12, 2000);
+    /// `q` .. `U`.
+    pub const OUTPUTS: Block = Block::frozen("outputs", 58, 2100);
+    /// `q_start` .. `zero_momentum`.
+    pub const START: Block = Block::frozen("start values", 25, 2200);
+    /// `solver` .. `dist.seed`.
+    pub const SETTINGS: Block = Block::frozen("settings", 5, 2300);
+    /// `contract.*`.
+    pub const CONTRACT: Block = Block::frozen("contract", 5, 2400);
+}
+
+/// Value references of the plant's variables, one field per variable (a
+/// vector's handle: [`VecVr`]), the robot parameters as a child block.
+#[derive(Clone, Copy, Debug)]
+pub struct PlantVrs {
+    pub tau: VecVr<6>,
+    pub d: VecVr<6>,
+    pub q: VecVr<6>,
+    pub qd: VecVr<6>,
+    pub qdd: VecVr<6>,
+    pub base_r: VecVr<3>,
+    pub base_quat: VecVr<4>,
+    pub base_euler: VecVr<3>,
+    pub base_v: VecVr<3>,
+    pub base_w: VecVr<3>,
+    pub ee_r: VecVr<3>,
+    pub ee_quat: VecVr<4>,
+    pub ee_v: VecVr<3>,
+    pub ee_w: VecVr<3>,
+    pub p: VecVr<3>,
+    pub l: VecVr<3>,
+    pub com: VecVr<3>,
+    pub k: u32,
+    pub u: u32,
+    pub robot: RobotParamVrs,
+    pub q_start: VecVr<6>,
+    pub qd_start: VecVr<6>,
+    pub base_r_start: VecVr<3>,
+    pub base_euler_start: VecVr<3>,
+    pub base_v_start: VecVr<3>,
+    pub base_w_start: VecVr<3>,
+    pub zero_momentum: u32,
+    pub solver: u32,
+    pub h_max: u32,
+    pub tol: u32,
+    pub dist_amp: u32,
+    pub dist_seed: u32,
+    /// The parameter contract's fingerprints, in [`contract::GROUPS`] order.
+    pub contract: [u32; 4],
+    /// `contract.integrator`.
+    pub integrator: u32,
+    pub tau_coords: u32,
+}
+
+/// Declares the plant's variables, block by block, in the order of the
+/// modelDescription (a struct expression evaluates its fields in order).
+fn declare_plant_variables(t: &mut Table) -> PlantVrs {
+    let z3 = [0.0; 3];
+    let z6 = [0.0; 6];
+    let tau_start = holding_torque(&Params::default(), &Vector6::from_column_slice(&Q_START));
+    PlantVrs {
+        tau: t.block(blocks::INPUTS).real_inputs(
+            "tau",
+            U("N.m"),
+            &tau_start,
+            "Generalized joint forces conjugate to q = [phi1, theta1, ..., theta3] \
+             (tau.coords = paper) or to the bending coordinates x (tau.coords = bending); \
+             the start values hold the default start pose at rest in q",
+        ),
+        d: t.real_inputs(
+            "d",
+            U("rad/s2"),
+            &z6,
+            "Joint-acceleration disturbance, enters as the internal joint force A(q) d",
+        ),
+        q: t.block(blocks::OUTPUTS).real_outputs(
+            "q",
+            U("rad"),
+            "Joint angles [phi1, theta1, phi2, theta2, phi3, theta3]; theta >= 0, phi unwrapped",
+        ),
+        qd: t.real_outputs("qd", U("rad/s"), "Joint rates"),
+        qdd: t.real_outputs(
+            "qdd",
+            U("rad/s2"),
+            "Joint accelerations from the forward dynamics under the current inputs",
+        ),
+        base_r: t.real_outputs("base.r", U("m"), "Base centre of mass, inertial frame"),
+        base_quat: t.real_outputs(
+            "base.quat",
+            U(""),
+            "Base attitude quaternion (w, x, y, z), body to inertial, w >= 0",
+        ),
+        base_euler: t.real_outputs(
+            "base.euler",
+            U("rad"),
+            "Base 3-2-1 Euler angles [phi0, theta0, psi0], R0 = Rz(psi0) Ry(theta0) Rx(phi0)",
+        ),
+        base_v: t.real_outputs("base.v", U("m/s"), "Velocity of the base centre of mass"),
+        base_w: t.real_outputs(
+            "base.w",
+            U("rad/s"),
+            "Base angular velocity, inertial frame",
+        ),
+        ee_r: t.real_outputs("ee.r", U("m"), "End-effector position (tip of segment 3)"),
+        ee_quat: t.real_outputs(
+            "ee.quat",
+            U(""),
+            "End-effector attitude quaternion (w, x, y, z), w >= 0",
+        ),
+        ee_v: t.real_outputs("ee.v", U("m/s"), "End-effector linear velocity"),
+        ee_w: t.real_outputs("ee.w", U("rad/s"), "End-effector angular velocity"),
+        p: t.real_outputs("P", U("kg.m/s"), "Total linear momentum"),
+        l: t.real_outputs(
+            "L",
+            U("kg.m2/s"),
+            "Total angular momentum about the inertial origin",
+        ),
+        com: t.real_outputs("com", U("m"), "System centre of mass"),
+        k: t.real_output("K", U("J"), "Kinetic energy"),
+        u: t.real_output("U", U("J"), "Elastic potential energy"),
+        robot: robot_params::declare(t),
+        q_start: t.block(blocks::START).real_params(
+            "q_start",
+            U("rad"),
+            &Q_START,
+            "Initial joint angles (Table 2)",
+        ),
+        qd_start: t.real_params("qd_start", U("rad/s"), &z6, "Initial joint rates"),
+        base_r_start: t.real_params("base.r_start", U("m"), &z3, "Initial base position"),
+        base_euler_start: t.real_params(
+            "base.euler_start",
+            U("rad"),
+            &z3,
+            "Initial base 3-2-1 Euler angles",
+        ),
+        base_v_start: t.real_params(
+            "base.v_start",
+            U("m/s"),
+            &z3,
+            "Initial base velocity (used when zero_momentum = false)",
+        ),
+        base_w_start: t.real_params(
+            "base.w_start",
+            U("rad/s"),
+            &z3,
+            "Initial base angular velocity (used when zero_momentum = false)",
+        ),
+        zero_momentum: t.bool_param(
+            "zero_momentum",
+            true,
+            "Choose the initial base velocity so that the total momentum is zero",
+        ),
+        solver: t.block(blocks::SETTINGS).enum_param(
+            "solver",
+            &solver_type(),
+            "modal",
+            "Integrator: 1 explicit Euler (paper's ode1), 2 classic RK4, 3 adaptive \
+             Dormand-Prince 5(4), 4 modal collocation with error control (exact bending modes; \
+             default)",
+        ),
+        h_max: t.within(Range::POSITIVE).real_param(
+            "h_max",
+            U("s"),
+            1e-3,
+            "Largest internal step; a communication step is split into ceil(h/h_max - 1e-9) \
+             equal steps (solvers 1, 2)",
+        ),
+        tol: t.within(Range::open(0.0, 1.0)).real_param(
+            "tol",
+            U(""),
+            DEFAULT_TOL,
+            "Relative tolerance of the error-controlled solvers 3 and 4 (the master's tolerance \
+             from fmi2SetupExperiment or fmi3EnterInitializationMode wins when given); solver 3 \
+             needs about 1e-8 for the accuracy solver 4 has at 1e-5",
+        ),
+        dist_amp: t.real_param(
+            "dist.amp",
+            U("rad/s2"),
+            0.0,
+            "Amplitude of the paper's disturbance D = amp (sin t + r), added to d",
+        ),
+        dist_seed: t.int_param(
+            "dist.seed",
+            1,
+            i32::MIN,
+            i32::MAX,
+            "Seed of the disturbance's counter-based random numbers",
+        ),
+        contract: {
+            t.block(blocks::CONTRACT);
+            GROUPS
+                .each_ref()
+                .map(|g| t.int_output(g.name, &contract::description(g)))
+        },
+        integrator: t.int_output(contract::INTEGRATOR, contract::INTEGRATOR_DESCRIPTION),
+        tau_coords: robot_params::declare_tau_coords(t),
     }
 }
 
 fn build() -> (ModelDescription, PlantVrs, Ranges) {
     let mut t = Table::default();
     let vrs = declare_plant_variables(&mut t);
-    let PlantVrs { tau, qdd, .. } = vrs;
-    let inputs: Vec<u32> = (0..12).map(|i| tau + i).collect();
+    let (inputs, qdd) = ([vrs.tau.vrs(), vrs.d.vrs()].concat(), vrs.qdd);
     let initial = initial_dependencies(&t, &vrs);
     let model_structure = t.model_structure(
         |vr| {
-            if (qdd..qdd + 6).contains(&vr) {
+            if qdd.contains(vr) {
                 inputs.clone()
             } else {
                 vec![]
@@ -97,8 +254,9 @@ fn build() -> (ModelDescription, PlantVrs, Ranges) {
     let ranges = t.ranges();
     let mut md = t.into_description(
         MODEL_IDENTIFIER,
-        "Free-floating satellite with a three-segment cable-driven continuum arm (piecewise constant curvature, \
-                      Lagrangian dynamics, free base with momentum conservation); Tang et al., Appl. Sci. 2025, 15, 2730",
+        "Free-floating satellite with a three-segment cable-driven continuum arm (piecewise \
+         constant curvature, Lagrangian dynamics, free base with momentum conservation); Tang et \
+         al., Appl. Sci. 2025, 15, 2730",
         model_structure,
     );
     if let Some(de) = md.default_experiment.as_mut() {
@@ -138,20 +296,19 @@ fn initial_dependencies(t: &Table, v: &PlantVrs) -> impl Fn(u32) -> Vec<u32> {
     let solver = vec![v.solver];
     let (v, groups) = (*v, [geometry, inertia, stiffness, theta_reg]);
     move |vr: u32| -> Vec<u32> {
-        let is = |first: u32, n: u32| (first..first + n).contains(&vr);
-        if is(v.q, 6) {
+        if v.q.contains(vr) {
             q_start.clone()
-        } else if is(v.qd, 6) {
+        } else if v.qd.contains(vr) {
             qd.clone()
-        } else if is(v.qdd, 6) {
+        } else if v.qdd.contains(vr) {
             accel.clone()
-        } else if is(v.base_r, 3) {
+        } else if v.base_r.contains(vr) {
             r_start.clone()
-        } else if is(v.base_quat, 4) || is(v.base_euler, 3) {
+        } else if v.base_quat.contains(vr) || v.base_euler.contains(vr) {
             rot.clone()
-        } else if is(v.ee_r, 3) || is(v.ee_quat, 4) {
+        } else if v.ee_r.contains(vr) || v.ee_quat.contains(vr) {
             pose.clone()
-        } else if is(v.com, 3) {
+        } else if v.com.contains(vr) {
             com.clone()
         } else if vr == v.u {
             energy.clone()
@@ -350,16 +507,16 @@ impl Plant {
             .filter(|t| *t > 0.0 && *t < 1.0)
             .unwrap_or(tol_param);
         let start = Start {
-            q: vals.vec::<6>(v.q_start),
-            qd: vals.vec::<6>(v.qd_start),
-            r0: vals.vec::<3>(v.base_r_start),
-            q0: so3::quat_from_euler321(&vals.vec::<3>(v.base_euler_start)),
+            q: v.q_start.get(vals),
+            qd: v.qd_start.get(vals),
+            r0: v.base_r_start.get(vals),
+            q0: so3::quat_from_euler321(&v.base_euler_start.get(vals)),
             base_velocity: if vals.get(v.zero_momentum) != 0.0 {
                 BaseVelocity::ZeroMomentum
             } else {
                 BaseVelocity::Given {
-                    v: vals.vec::<3>(v.base_v_start),
-                    w: vals.vec::<3>(v.base_w_start),
+                    v: v.base_v_start.get(vals),
+                    w: v.base_w_start.get(vals),
                 }
             },
         };
@@ -397,25 +554,28 @@ impl Plant {
         let (q, qd) = run.paper_state();
         let (model, data) = run.evaluate();
         let vals = &mut self.vals;
-        vals.set_slice(v.q, q.as_slice());
-        vals.set_slice(v.qd, qd.as_slice());
-        vals.set_slice(v.base_r, cfg.r0.as_slice());
-        vals.set_slice(v.base_quat, &so3::quat_wxyz_positive(&cfg.q0));
-        vals.set_slice(v.base_euler, so3::euler321_from_matrix(&data.r0).as_slice());
-        vals.set_slice(v.base_v, nu.fixed_rows::<3>(0).into_owned().as_slice());
-        vals.set_slice(v.base_w, nu.fixed_rows::<3>(3).into_owned().as_slice());
+        v.q.set(vals, q.as_slice());
+        v.qd.set(vals, qd.as_slice());
+        v.base_r.set(vals, cfg.r0.as_slice());
+        v.base_quat.set(vals, &so3::quat_wxyz_positive(&cfg.q0));
+        v.base_euler
+            .set(vals, so3::euler321_from_matrix(&data.r0).as_slice());
+        v.base_v
+            .set(vals, nu.fixed_rows::<3>(0).into_owned().as_slice());
+        v.base_w
+            .set(vals, nu.fixed_rows::<3>(3).into_owned().as_slice());
         let ee = data.frames[3];
-        vals.set_slice(v.ee_r, ee.p.as_slice());
-        vals.set_slice(
-            v.ee_quat,
+        v.ee_r.set(vals, ee.p.as_slice());
+        v.ee_quat.set(
+            vals,
             &so3::quat_wxyz_positive(&so3::quat_from_rotation_matrix(&ee.r)),
         );
-        vals.set_slice(v.ee_v, ee.v.as_slice());
-        vals.set_slice(v.ee_w, ee.w.as_slice());
+        v.ee_v.set(vals, ee.v.as_slice());
+        v.ee_w.set(vals, ee.w.as_slice());
         let (p, l) = momentum(data, &nu);
-        vals.set_slice(v.p, p.as_slice());
-        vals.set_slice(v.l, l.as_slice());
-        vals.set_slice(v.com, center_of_mass(model, data).as_slice());
+        v.p.set(vals, p.as_slice());
+        v.l.set(vals, l.as_slice());
+        v.com.set(vals, center_of_mass(model, data).as_slice());
         vals.set(v.k, kinetic_energy(data, &nu));
         vals.set(v.u, potential_energy(model, &cfg));
         // qdd is computed when it is read (it depends on the inputs too)
@@ -432,8 +592,8 @@ impl Plant {
         let Some(run) = self.run.as_deref_mut() else {
             return Ok(());
         };
-        let tau_q = self.vals.vec::<6>(v.tau);
-        let dq = self.vals.vec::<6>(v.d);
+        let tau_q = v.tau.get(&self.vals);
+        let dq = v.d.get(&self.vals);
         let qdd = run.paper_acceleration(&tau_q, &dq).map_err(|e| {
             let (tau, d) = (Nums(tau_q.as_slice()), Nums(dq.as_slice()));
             ModelError::error(match e {
@@ -445,7 +605,7 @@ impl Plant {
                 ),
             })
         })?;
-        self.vals.set_slice(v.qdd, qdd.as_slice());
+        v.qdd.set(&mut self.vals, qdd.as_slice());
         self.qdd_dirty = false;
         Ok(())
     }
@@ -582,7 +742,7 @@ impl FmuModel for Plant {
     }
 
     fn get_real(&mut self, vr: u32) -> f64 {
-        if (vrs().qdd..vrs().qdd + 6).contains(&vr) && self.qdd_dirty {
+        if vrs().qdd.contains(vr) && self.qdd_dirty {
             // An error here leaves the previous qdd; the step reports the failure.
             let _ = self.update_qdd();
         }
@@ -641,11 +801,11 @@ impl FmuModel for Plant {
         *self = next;
         log.event(&format!("{bodies} bodies, {}", SolverText(&settings)));
         let v = vrs();
-        let tau: Vec<f64> = (0..6).map(|i| self.vals.get(v.tau + i)).collect();
+        let tau: [f64; 6] = v.tau.get(&self.vals).into();
         let run = self.run.as_deref().expect("set above");
         let hold = holding_force(
             &run.model().params,
-            &self.vals.vec::<6>(v.q_start),
+            &v.q_start.get(&self.vals),
             run.input_coords(),
         );
         let starts = holding_torque(&Params::default(), &Vector6::from_column_slice(&Q_START));
@@ -668,8 +828,8 @@ impl FmuModel for Plant {
 
     fn do_step(&mut self, t: f64, h: f64, log: &mut dyn ModelLog) -> ModelResult {
         let v = *vrs();
-        let tau_q = self.vals.vec::<6>(v.tau);
-        let d_q = self.vals.vec::<6>(v.d);
+        let tau_q = v.tau.get(&self.vals);
+        let d_q = v.d.get(&self.vals);
         let amp = self.vals.get(v.dist_amp);
         let seed = self.vals.get(v.dist_seed) as i32;
         let t_start = self.t_start;

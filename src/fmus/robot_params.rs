@@ -1,7 +1,7 @@
 //! The robot's model parameters as FMU variables, shared by both FMUs (same
 //! names and defaults: the controller's model-based law uses the same robot).
 
-use super::vars::{declare_vrs, enumeration, Range, Table, Values, U};
+use super::vars::{enumeration, Block, Range, Table, Values, VecVr, U};
 use crate::control::Coords;
 use crate::fmi::ModelError;
 use crate::model::params::check_count;
@@ -9,29 +9,124 @@ use crate::model::Params;
 use model_description::EnumerationType;
 use nalgebra::Vector3;
 
-declare_vrs! {
-    /// Value references of the robot parameters.
-    pub struct RobotParamVrs;
-    /// Declares the robot parameters with the defaults of [`Params::default`].
-    pub fn declare(t) {
-        let p = Params::default();
-        let v3 = |v: Vector3<f64>| [v.x, v.y, v.z];
-    }
-    {
-        base_m = t.within(Range::POSITIVE).real_param("base.m", U("kg"), p.base_mass, "Base mass");
-        base_i = t.within(Range::POSITIVE).real_params("base.I", U("kg.m2"), &v3(p.base_inertia), "Principal inertia of the base about its centre of mass, base frame");
-        base_b = t.real_params("base.b", U("m"), &v3(p.mount), "Arm mount point in the base frame, from the base centre of mass");
-        seg_l = t.within(Range::POSITIVE).real_param("seg.l", U("m"), p.seg_length, "Length of each of the 3 segments");
-        rod_rho = t.within(Range::POSITIVE).real_param("rod.rho", U("kg/m3"), p.rod_density, "Elastic rod density");
-        rod_e = t.within(Range::POSITIVE).real_param("rod.E", U("N/m2"), p.rod_modulus, "Elastic rod Young's modulus");
-        rod_a = t.within(Range::POSITIVE).real_param("rod.A", U("m2"), p.rod_area, "Elastic rod cross-section area (Table 1 prints 0.07; 7.07e-4 is consistent with Ixx and Ir)");
-        rod_ixx = t.within(Range::POSITIVE).real_param("rod.Ixx", U("m4"), p.rod_area_moment, "Elastic rod area moment of inertia; bending stiffness E Ixx / l per segment");
-        rod_ir = t.within(Range::POSITIVE).real_params("rod.Ir", U("kg.m2"), &v3(p.rod_inertia), "Principal inertia of one rod element of length seg.l/rod.n (z along the backbone)");
-        rod_n = t.int_param("rod.n", p.rod_n as i32, 1, 100, "Rod elements per segment, at s = (j + 1/2)/rod.n");
-        disc_m = t.within(Range::POSITIVE).real_param("disc.m", U("kg"), p.disc_mass, "Mass of one support disc");
-        disc_i = t.within(Range::POSITIVE).real_params("disc.I", U("kg.m2"), &v3(p.disc_inertia), "Principal inertia of one support disc (z along the backbone)");
-        disc_n = t.int_param("disc.n", p.disc_n as i32, 1, 100, "Support discs per segment, at s = j/disc.n");
-        theta_reg = t.within(Range::NON_NEGATIVE).real_param("theta_reg", U("rad"), 1e-3, "Regularization of the phi joint force near a straight segment: mapped as tau_phi*theta/(theta^2 + theta_reg^2)");
+/// The robot parameters' block: 22 value references at r23, later ones from 1000 (both FMUs).
+pub const BLOCK: Block = Block::frozen("robot parameters", 22, 1000);
+
+/// The joint input's block (`tau.coords`, declared last in both FMUs): later ones from 1100.
+pub const JOINT_INPUT: Block = Block::frozen("joint input", 1, 1100);
+
+/// Value references of the robot parameters (the same names and defaults in both FMUs).
+#[derive(Clone, Copy, Debug)]
+pub struct RobotParamVrs {
+    pub base_m: u32,
+    pub base_i: VecVr<3>,
+    pub base_b: VecVr<3>,
+    pub seg_l: u32,
+    pub rod_rho: u32,
+    pub rod_e: u32,
+    pub rod_a: u32,
+    pub rod_ixx: u32,
+    pub rod_ir: VecVr<3>,
+    pub rod_n: u32,
+    pub disc_m: u32,
+    pub disc_i: VecVr<3>,
+    pub disc_n: u32,
+    pub theta_reg: u32,
+}
+
+/// Declares the robot parameters with the defaults of [`Params::default`], as block [`BLOCK`].
+pub fn declare(t: &mut Table) -> RobotParamVrs {
+    let p = Params::default();
+    let v3 = |v: Vector3<f64>| [v.x, v.y, v.z];
+    let kg = U("kg");
+    let kg_m2 = U("kg.m2");
+    t.block(BLOCK);
+    RobotParamVrs {
+        base_m: t
+            .within(Range::POSITIVE)
+            .real_param("base.m", kg, p.base_mass, "Base mass"),
+        base_i: t.within(Range::POSITIVE).real_params(
+            "base.I",
+            kg_m2,
+            &v3(p.base_inertia),
+            "Principal inertia of the base about its centre of mass, base frame",
+        ),
+        base_b: t.real_params(
+            "base.b",
+            U("m"),
+            &v3(p.mount),
+            "Arm mount point in the base frame, from the base centre of mass",
+        ),
+        seg_l: t.within(Range::POSITIVE).real_param(
+            "seg.l",
+            U("m"),
+            p.seg_length,
+            "Length of each of the 3 segments",
+        ),
+        rod_rho: t.within(Range::POSITIVE).real_param(
+            "rod.rho",
+            U("kg/m3"),
+            p.rod_density,
+            "Elastic rod density",
+        ),
+        rod_e: t.within(Range::POSITIVE).real_param(
+            "rod.E",
+            U("N/m2"),
+            p.rod_modulus,
+            "Elastic rod Young's modulus",
+        ),
+        rod_a: t.within(Range::POSITIVE).real_param(
+            "rod.A",
+            U("m2"),
+            p.rod_area,
+            "Elastic rod cross-section area (Table 1 prints 0.07; 7.07e-4 is consistent with \
+             Ixx and Ir)",
+        ),
+        rod_ixx: t.within(Range::POSITIVE).real_param(
+            "rod.Ixx",
+            U("m4"),
+            p.rod_area_moment,
+            "Elastic rod area moment of inertia; bending stiffness E Ixx / l per segment",
+        ),
+        rod_ir: t.within(Range::POSITIVE).real_params(
+            "rod.Ir",
+            kg_m2,
+            &v3(p.rod_inertia),
+            "Principal inertia of one rod element of length seg.l/rod.n (z along the backbone)",
+        ),
+        rod_n: t.int_param(
+            "rod.n",
+            p.rod_n as i32,
+            1,
+            100,
+            "Rod elements per segment, at s = (j + 1/2)/rod.n",
+        ),
+        disc_m: t.within(Range::POSITIVE).real_param(
+            "disc.m",
+            kg,
+            p.disc_mass,
+            "Mass of one support disc",
+        ),
+        disc_i: t.within(Range::POSITIVE).real_params(
+            "disc.I",
+            kg_m2,
+            &v3(p.disc_inertia),
+            "Principal inertia of one support disc (z along the backbone)",
+        ),
+        disc_n: t.int_param(
+            "disc.n",
+            p.disc_n as i32,
+            1,
+            100,
+            "Support discs per segment, at s = j/disc.n",
+        ),
+        theta_reg: t.within(Range::NON_NEGATIVE).real_param(
+            "theta_reg",
+            U("rad"),
+            1e-3,
+            "Regularization of the phi joint force near a straight segment: mapped as \
+             tau_phi*theta/(theta^2 + theta_reg^2)",
+        ),
     }
 }
 
@@ -42,17 +137,17 @@ pub fn params(vals: &Values, v: &RobotParamVrs) -> Result<(Params, f64), ModelEr
     };
     let p = Params {
         base_mass: vals.get(v.base_m),
-        base_inertia: vals.vec::<3>(v.base_i),
-        mount: vals.vec::<3>(v.base_b),
+        base_inertia: v.base_i.get(vals),
+        mount: v.base_b.get(vals),
         seg_length: vals.get(v.seg_l),
         rod_density: vals.get(v.rod_rho),
         rod_modulus: vals.get(v.rod_e),
         rod_area: vals.get(v.rod_a),
         rod_area_moment: vals.get(v.rod_ixx),
-        rod_inertia: vals.vec::<3>(v.rod_ir),
+        rod_inertia: v.rod_ir.get(vals),
         rod_n: count("rod.n", v.rod_n)?,
         disc_mass: vals.get(v.disc_m),
-        disc_inertia: vals.vec::<3>(v.disc_i),
+        disc_inertia: v.disc_i.get(vals),
         disc_n: count("disc.n", v.disc_n)?,
     };
     p.validate()?;
@@ -97,16 +192,17 @@ pub fn coords(vals: &Values, vr: u32, name: &str) -> Result<Coords, ModelError> 
 
 /// Declares `tau.coords`, the coordinates of the joint force (the plant's
 /// input `tau`, the controller's output `tau`): the same parameter in both
-/// FMUs, declared last in each (so earlier value references stay), in the
-/// parameter contract's joint-input group.
+/// FMUs, declared last in each as block [`JOINT_INPUT`], in the parameter
+/// contract's joint-input group.
 pub fn declare_tau_coords(t: &mut Table) -> u32 {
-    t.enum_param(
+    t.block(JOINT_INPUT).enum_param(
         "tau.coords",
         &coords_type(),
         "paper",
-        "Coordinates the joint force tau is conjugate to: paper q = [phi1, theta1, ...] (the phi force mapped \
-         as tau_phi*theta/(theta^2 + theta_reg^2), so no force across the bending plane passes where a \
-         segment is straight) or bending x = [a1, b1, ...], (a, b) = theta (cos phi, sin phi) (applied as it \
-         is; needs the controller's ctrl.coords = bending); the same value in both FMUs",
+        "Coordinates the joint force tau is conjugate to: paper q = [phi1, theta1, ...] (the phi \
+         force mapped as tau_phi*theta/(theta^2 + theta_reg^2), so no force across the bending \
+         plane passes where a segment is straight) or bending x = [a1, b1, ...], (a, b) = theta \
+         (cos phi, sin phi) (applied as it is; needs the controller's ctrl.coords = bending); the \
+         same value in both FMUs",
     )
 }

@@ -1,7 +1,8 @@
 //! Building an FMU's variable table: the single source of truth of its
 //! variables (name, value reference, causality, variability, initial, unit,
-//! start, description). Value references are given in declaration order, so
-//! appending variables keeps existing references stable.
+//! start, description), declared in blocks ([`Block`]) whose value
+//! references never move: those a block had at r23 are frozen, a variable
+//! added later takes the next one of its block's reserved range.
 //!
 //! Also the unit table (SI base-unit exponents, `deg` display units on angles)
 //! shared by both FMUs, and the value store [`Values`] the models keep their
@@ -9,53 +10,93 @@
 
 use model_description::*;
 
-/// One declaration per variable: declares an FMU's value-reference struct and
-/// the function that adds its variables to a [`Table`], from one list whose
-/// entries are `field = table call;` (the field holds the call's value
-/// reference, `u32` unless a type is given: `field: [u32; 4] = ...;`). The
-/// block before the list holds `let` statements the calls share. Value
-/// references follow the list's order, so appending keeps them stable.
-///
-/// ```ignore
-/// declare_vrs! {
-///     /// Value references of the FMU's variables.
-///     pub struct Vrs;
-///     fn declare_variables(t) { let z = [0.0; 3]; }
-///     {
-///         r = t.real_outputs("r", U("m"), 3, "Position");
-///         r_start = t.real_params("r_start", U("m"), &z, "Initial position");
-///     }
-/// }
-/// ```
-macro_rules! declare_vrs {
-    (@ty) => { u32 };
-    (@ty $t:ty) => { $t };
-    (
-        $(#[$sm:meta])*
-        pub struct $name:ident;
-        $(#[$dm:meta])*
-        $fvis:vis fn $declare:ident($t:ident) { $($pre:stmt;)* }
-        {
-            $( $(#[$fm:meta])* $field:ident $(: $fty:ty)? = $e:expr; )*
-        }
-    ) => {
-        $(#[$sm])*
-        #[derive(Clone, Copy, Debug)]
-        pub struct $name {
-            $( $(#[$fm])* pub $field: declare_vrs!(@ty $($fty)?), )*
-        }
+/// First value reference of the reserved ranges: above every value reference
+/// of r23 (the plant's 0..=127, the controller's 0..=178).
+pub const RESERVED_FROM: u32 = 1000;
 
-        $(#[$dm])*
-        ///
-        /// Adds the variables to `t`, in declaration order, and returns their value references.
-        $fvis fn $declare($t: &mut $crate::fmus::vars::Table) -> $name {
-            $($pre)*
-            $( let $field = $e; )*
-            $name { $($field),* }
-        }
-    };
+/// Number of value references in each block's reserved range.
+pub const RESERVED_LEN: u32 = 100;
+
+/// A block of declarations (the robot parameters, the start values, each
+/// law's gains, the outputs, ...) and where its value references come from.
+/// The first `frozen` scalars a block declares are those it had at r23: they
+/// take the value references of that release, which followed the declaration
+/// order (the table's frozen cursor, shared by all blocks); every scalar after
+/// them takes the next value reference of the block's reserved range
+/// `reserve..reserve + RESERVED_LEN`. So a variable appended to a block, or a
+/// new block anywhere, moves no existing value reference; one inserted among
+/// a block's frozen variables would, and `tests/value_references.rs` fails.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Block {
+    pub name: &'static str,
+    frozen: u32,
+    reserve: u32,
 }
-pub(crate) use declare_vrs;
+
+impl Block {
+    /// A block that had `frozen` scalars at r23; later ones from `reserve`.
+    pub const fn frozen(name: &'static str, frozen: u32, reserve: u32) -> Self {
+        assert!(reserve >= RESERVED_FROM && reserve.is_multiple_of(RESERVED_LEN));
+        Block {
+            name,
+            frozen,
+            reserve,
+        }
+    }
+
+    /// A block added after r23: every value reference from `reserve`.
+    pub const fn new(name: &'static str, reserve: u32) -> Self {
+        Block::frozen(name, 0, reserve)
+    }
+}
+
+/// The block being declared and how many scalars it has declared so far.
+#[derive(Clone, Copy, Debug)]
+struct Open {
+    block: Block,
+    declared: u32,
+}
+
+/// The value references of a vector variable `name[1]` .. `name[N]`, in
+/// element order: the typed handle code reads and writes it through (no
+/// arithmetic on value references).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct VecVr<const N: usize>([u32; N]);
+
+impl<const N: usize> VecVr<N> {
+    /// The elements' value references, in order.
+    pub fn vrs(&self) -> [u32; N] {
+        self.0
+    }
+
+    /// The value reference of the first element (the FMI 3.0 array's).
+    pub fn first(&self) -> u32 {
+        self.0[0]
+    }
+
+    /// Whether `vr` is one of the elements.
+    pub fn contains(&self, vr: u32) -> bool {
+        self.0.contains(&vr)
+    }
+
+    /// The 0-based element index of `vr`, if it is one.
+    pub fn position(&self, vr: u32) -> Option<usize> {
+        self.0.iter().position(|v| *v == vr)
+    }
+
+    /// The current values.
+    pub fn get(&self, vals: &Values) -> nalgebra::SVector<f64, N> {
+        nalgebra::SVector::<f64, N>::from_fn(|i, _| vals.get(self.0[i]))
+    }
+
+    /// Sets every element (`v` has `N` values).
+    pub fn set(&self, vals: &mut Values, v: &[f64]) {
+        assert_eq!(v.len(), N, "a vector of {N} values");
+        for (vr, x) in self.0.iter().zip(v) {
+            vals.set(*vr, *x);
+        }
+    }
+}
 
 /// The [`crate::fmi::FmuModel`] accessors of Integer, Enumeration and Boolean
 /// variables for an FMU model whose values are in `self.vals` ([`Values`])
@@ -85,13 +126,19 @@ pub(crate) use discrete_accessors;
 /// $vrs, Ranges)`), and its accessors: `description()` (the
 /// modelDescription, single source of truth of the variables), `vrs()` (the
 /// value references), `ranges()` (the declared ranges, what `fmi2Set*`
-/// accepts) and `is_input(vr)`.
+/// accepts), `is_input(vr)` and `is_output(vr)`.
 macro_rules! fmu_table {
     ($vrs:ty, $build:path) => {
-        fn table() -> &'static (ModelDescription, $vrs, Ranges) {
-            static TABLE: std::sync::OnceLock<(ModelDescription, $vrs, Ranges)> =
-                std::sync::OnceLock::new();
-            TABLE.get_or_init($build)
+        /// The table and each value reference's causality.
+        type Built = (ModelDescription, $vrs, Ranges, Vec<Option<Causality>>);
+
+        fn table() -> &'static Built {
+            static TABLE: std::sync::OnceLock<Built> = std::sync::OnceLock::new();
+            TABLE.get_or_init(|| {
+                let (md, vrs, ranges) = $build();
+                let causalities = $crate::fmus::vars::causalities(&md);
+                (md, vrs, ranges, causalities)
+            })
         }
 
         /// The declared range of each variable (what `fmi2Set*` accepts).
@@ -109,12 +156,14 @@ macro_rules! fmu_table {
             &table().1
         }
 
+        #[allow(dead_code)]
         fn is_input(vr: u32) -> bool {
-            $crate::fmus::vars::has_causality(
-                description(),
-                vr,
-                model_description::Causality::Input,
-            )
+            table().3.get(vr as usize) == Some(&Some(Causality::Input))
+        }
+
+        #[allow(dead_code)]
+        fn is_output(vr: u32) -> bool {
+            table().3.get(vr as usize) == Some(&Some(Causality::Output))
         }
     };
 }
@@ -288,6 +337,12 @@ pub struct Table {
     ranges: Vec<Option<Declared>>,
     /// The range [`Table::within`] gives the next declaration.
     next_range: Option<Range>,
+    /// The next frozen value reference (r23's, in declaration order).
+    cursor: u32,
+    /// The block being declared ([`Table::block`]).
+    open: Option<Open>,
+    /// The blocks declared before it.
+    closed: Vec<Block>,
 }
 
 /// A Real variable's unit and display unit.
@@ -309,6 +364,63 @@ impl Table {
         Ranges(self.ranges.clone())
     }
 
+    /// The declarations that follow are block `b`'s (until the next block).
+    pub fn block(&mut self, b: Block) -> &mut Self {
+        self.close_block();
+        if let Some(c) = self.closed.iter().find(|c| c.reserve == b.reserve) {
+            panic!(
+                "blocks {} and {} share the reserved range from {}",
+                c.name, b.name, b.reserve
+            );
+        }
+        self.open = Some(Open {
+            block: b,
+            declared: 0,
+        });
+        self
+    }
+
+    /// Ends the open block: it must have declared at least its frozen variables.
+    fn close_block(&mut self) {
+        if let Some(o) = self.open.take() {
+            assert!(
+                o.declared >= o.block.frozen,
+                "block {} declares {} scalars, fewer than the {} it had at r23: \
+                 a removed variable would move the value references after it",
+                o.block.name,
+                o.declared,
+                o.block.frozen
+            );
+            self.closed.push(o.block);
+        }
+    }
+
+    /// The value reference of the next scalar of the open block.
+    fn next_vr(&mut self, name: &str) -> u32 {
+        let o = self
+            .open
+            .as_mut()
+            .unwrap_or_else(|| panic!("{name} is declared outside a block"));
+        let vr = if o.declared < o.block.frozen {
+            self.cursor += 1;
+            self.cursor - 1
+        } else {
+            let extra = o.declared - o.block.frozen;
+            assert!(
+                extra < RESERVED_LEN,
+                "block {} has used its reserved range",
+                o.block.name
+            );
+            o.block.reserve + extra
+        };
+        o.declared += 1;
+        assert!(
+            self.vars.iter().all(|v| v.value_reference != vr),
+            "{name}: value reference {vr} is taken"
+        );
+        vr
+    }
+
     fn push(
         &mut self,
         name: String,
@@ -318,7 +430,7 @@ impl Table {
         mut var_type: VarType,
         description: &str,
     ) -> u32 {
-        let vr = self.vars.len() as u32;
+        let vr = self.next_vr(&name);
         let range = match &mut var_type {
             VarType::Real { min, max, .. } => self.next_range.inspect(|r| {
                 (*min, *max) = r.min_max();
@@ -359,13 +471,15 @@ impl Table {
         if let (Some(r), Some(start)) = (range, var_type_start(&var_type)) {
             assert!(r.contains(start), "{name}: start value {start} outside {r}");
         }
-        self.ranges
-            .push(range.zip(what).map(|(range, what)| Declared {
-                name: name.clone(),
-                parameter: causality == Causality::Parameter,
-                range,
-                what,
-            }));
+        if self.ranges.len() <= vr as usize {
+            self.ranges.resize(vr as usize + 1, None);
+        }
+        self.ranges[vr as usize] = range.zip(what).map(|(range, what)| Declared {
+            name: name.clone(),
+            parameter: causality == Causality::Parameter,
+            range,
+            what,
+        });
         self.vars.push(ScalarVariable {
             name,
             value_reference: vr,
@@ -395,17 +509,17 @@ impl Table {
 
     /// Real variables `name[1]`, `name[2]`, ... (`name` alone when `indexed`
     /// is false), one per start value, of causality, variability and initial
-    /// `kind`; returns the first vr.
-    fn reals(
+    /// `kind`; returns their value references.
+    fn reals<const N: usize>(
         &mut self,
         name: &str,
         indexed: bool,
         kind: (Causality, Variability, Option<Initial>),
         unit: U,
-        starts: &[Option<f64>],
+        starts: [Option<f64>; N],
         description: &str,
-    ) -> u32 {
-        let first = self.vars.len() as u32;
+    ) -> [u32; N] {
+        let mut vrs = [0; N];
         for (i, s) in starts.iter().enumerate() {
             let n = if indexed {
                 format!("{name}[{}]", i + 1)
@@ -413,7 +527,7 @@ impl Table {
                 name.to_string()
             };
             let (causality, variability, initial) = kind;
-            self.push(
+            vrs[i] = self.push(
                 n,
                 causality,
                 variability,
@@ -424,36 +538,51 @@ impl Table {
         }
         // the range given by `within` applied to every element
         self.next_range = None;
-        first
+        vrs
     }
 
-    /// Real parameters `name[1..n]` (fixed, exact) with start values `start`
-    /// (a single one without index unless `name` ends in `]`); returns the first vr.
-    pub fn real_params(&mut self, name: &str, unit: U, start: &[f64], description: &str) -> u32 {
-        let starts: Vec<Option<f64>> = start.iter().copied().map(Some).collect();
-        let indexed = start.len() != 1 || name.ends_with(']');
-        self.reals(name, indexed, PARAMETER, unit, &starts, description)
+    /// Real parameters `name[1]` .. `name[N]` (fixed, exact) with start values `start`.
+    pub fn real_params<const N: usize>(
+        &mut self,
+        name: &str,
+        unit: U,
+        start: &[f64; N],
+        description: &str,
+    ) -> VecVr<N> {
+        VecVr(self.reals(name, true, PARAMETER, unit, start.map(Some), description))
     }
 
     /// One scalar Real parameter.
     pub fn real_param(&mut self, name: &str, unit: U, start: f64, description: &str) -> u32 {
-        self.reals(name, false, PARAMETER, unit, &[Some(start)], description)
+        let [vr] = self.reals(name, false, PARAMETER, unit, [Some(start)], description);
+        vr
     }
 
-    /// `start.len()` continuous Real inputs `name[i]`; returns the first vr.
-    pub fn real_inputs(&mut self, name: &str, unit: U, start: &[f64], description: &str) -> u32 {
-        let starts: Vec<Option<f64>> = start.iter().copied().map(Some).collect();
-        self.reals(name, true, INPUT, unit, &starts, description)
+    /// Continuous Real inputs `name[1]` .. `name[N]` with start values `start`.
+    pub fn real_inputs<const N: usize>(
+        &mut self,
+        name: &str,
+        unit: U,
+        start: &[f64; N],
+        description: &str,
+    ) -> VecVr<N> {
+        VecVr(self.reals(name, true, INPUT, unit, start.map(Some), description))
     }
 
-    /// `n` continuous Real outputs `name[i]`; returns the first vr.
-    pub fn real_outputs(&mut self, name: &str, unit: U, n: usize, description: &str) -> u32 {
-        self.reals(name, true, OUTPUT, unit, &vec![None; n], description)
+    /// Continuous Real outputs `name[1]` .. `name[N]`.
+    pub fn real_outputs<const N: usize>(
+        &mut self,
+        name: &str,
+        unit: U,
+        description: &str,
+    ) -> VecVr<N> {
+        VecVr(self.reals(name, true, OUTPUT, unit, [None; N], description))
     }
 
     /// One scalar continuous Real output.
     pub fn real_output(&mut self, name: &str, unit: U, description: &str) -> u32 {
-        self.reals(name, false, OUTPUT, unit, &[None], description)
+        let [vr] = self.reals(name, false, OUTPUT, unit, [None], description);
+        vr
     }
 
     /// An Integer parameter in `[min, max]`.
@@ -647,11 +776,12 @@ impl Table {
     /// and log categories, the units the variables use, the default experiment
     /// both FMUs share (0 to 15 s in 1 ms steps, docs/interface.md), and the GUID.
     pub fn into_description(
-        self,
+        mut self,
         model_identifier: &str,
         description: &str,
         model_structure: ModelStructure,
     ) -> ModelDescription {
+        self.close_block();
         ModelDescription {
             model_name: model_identifier.to_string(),
             guid: String::new(),
@@ -765,12 +895,13 @@ pub fn units(used: &[ScalarVariable]) -> Vec<Unit> {
         .collect()
 }
 
-/// Whether variable `vr` of `md` has causality `c` (value references are
-/// positions in the table).
-pub fn has_causality(md: &ModelDescription, vr: u32, c: Causality) -> bool {
-    md.variables
-        .get(vr as usize)
-        .is_some_and(|v| v.causality == c)
+/// The causality of each variable of `md`, indexed by value reference.
+pub fn causalities(md: &ModelDescription) -> Vec<Option<Causality>> {
+    let mut out = vec![None; Values::start(&md.variables).0.len()];
+    for v in &md.variables {
+        out[v.value_reference as usize] = Some(v.causality);
+    }
+    out
 }
 
 /// The outputs read in Initialization Mode, computed on a copy of the model
@@ -803,13 +934,15 @@ pub fn take_initial_outputs(
 pub struct Values(pub Vec<f64>);
 
 impl Values {
-    /// Start values of a table (outputs 0).
+    /// Start values of a table (outputs 0), indexed by value reference (a
+    /// value reference no variable has holds 0).
     pub fn start(vars: &[ScalarVariable]) -> Self {
-        Values(
-            vars.iter()
-                .map(|v| v.start_as_f64().unwrap_or(0.0))
-                .collect(),
-        )
+        let len = vars.iter().map(|v| v.value_reference as usize + 1).max();
+        let mut vals = vec![0.0; len.unwrap_or(0)];
+        for v in vars {
+            vals[v.value_reference as usize] = v.start_as_f64().unwrap_or(0.0);
+        }
+        Values(vals)
     }
     #[inline]
     pub fn get(&self, vr: u32) -> f64 {
@@ -835,13 +968,6 @@ impl Values {
     pub fn flag(&self, vr: u32) -> bool {
         self.get(vr) != 0.0
     }
-    /// `N` consecutive values from `first`.
-    pub fn vec<const N: usize>(&self, first: u32) -> nalgebra::SVector<f64, N> {
-        nalgebra::SVector::<f64, N>::from_fn(|i, _| self.0[first as usize + i])
-    }
-    pub fn set_slice(&mut self, first: u32, v: &[f64]) {
-        self.0[first as usize..first as usize + v.len()].copy_from_slice(v);
-    }
 }
 
 #[cfg(test)]
@@ -860,6 +986,61 @@ mod tests {
         assert_eq!(e("rad/s2"), (0, 0, -2, 1, 1.0));
         assert_eq!(e("kg/m3"), (1, -3, 0, 0, 1.0));
         assert!(std::panic::catch_unwind(|| base_unit("furlong")).is_err());
+    }
+
+    /// Declares `x[1..2]` (and `y` when `append`) in block A, a new block C
+    /// (when `new_block`), then `z` in block B; the value references and the
+    /// range check of `y`.
+    fn declare(append: bool, new_block: bool) -> ([u32; 2], Option<u32>, u32, Ranges) {
+        const A: Block = Block::frozen("a", 2, 1000);
+        const B: Block = Block::frozen("b", 1, 1100);
+        let mut t = Table::default();
+        let x = t.block(A).real_outputs::<2>("x", U(""), "x");
+        let y = append.then(|| t.within(Range::POSITIVE).real_param("y", U(""), 1.0, "y"));
+        if new_block {
+            t.block(Block::new("c", 1200)).real_output("c", U(""), "c");
+        }
+        let z = t.block(B).real_param("z", U(""), 0.0, "z");
+        (x.vrs(), y, z, t.ranges())
+    }
+
+    #[test]
+    fn appended_variables_and_new_blocks_move_no_value_reference() {
+        let (x, y, z, _) = declare(false, false);
+        assert_eq!((x, y, z), ([0, 1], None, 2));
+        let (x, y, z, ranges) = declare(true, true);
+        assert_eq!((x, y, z), ([0, 1], Some(1000), 2));
+        assert!(ranges.check(1000, 0.0).is_err() && ranges.check(1000, 2.0).is_ok());
+        assert!(ranges.check(2, -1.0).is_ok());
+    }
+
+    #[test]
+    fn a_block_with_fewer_variables_than_it_had_is_refused() {
+        let r = std::panic::catch_unwind(|| {
+            let mut t = Table::default();
+            t.block(Block::frozen("a", 2, 1000))
+                .real_output("x", U(""), "x");
+            t.block(Block::new("b", 1100));
+        });
+        assert!(r.is_err());
+    }
+
+    #[test]
+    fn values_are_indexed_by_value_reference() {
+        let mut t = Table::default();
+        t.block(Block::frozen("a", 1, 1000))
+            .real_param("x", U(""), 3.0, "x");
+        t.real_param("y", U(""), 4.0, "y");
+        let vals = Values::start(&t.vars);
+        assert_eq!((vals.get(0), vals.get(1000)), (3.0, 4.0));
+        let mut v = vals.clone();
+        let h = VecVr([1000, 0]);
+        h.set(&mut v, &[5.0, 6.0]);
+        assert_eq!(h.get(&v).as_slice(), &[5.0, 6.0]);
+        assert_eq!(
+            (v.get(0), h.position(0), h.contains(1)),
+            (6.0, Some(1), false)
+        );
     }
 
     #[test]
