@@ -168,6 +168,15 @@ fn serialized_state_continues_bit_identically() {
     for cut in [0, 9, buf.len() / 2, buf.len() - 1] {
         assert!(c.deserialize(&buf[..cut]).is_err());
     }
+    // the values are stored by variable name, and a state of an older
+    // build (values by position) is refused saying so
+    let has = |name: &str| buf.windows(name.len()).any(|w| w == name.as_bytes());
+    assert!(has("var.ctrl.Ts") && has("var.tau") && has("clock.meas.ee.quat") && !has("values"));
+    let mut old = buf.clone();
+    let v = u32::from_le_bytes(old[4..8].try_into().unwrap());
+    old[4..8].copy_from_slice(&(v - 1).to_le_bytes());
+    let e = c.deserialize(&old).unwrap_err().message;
+    assert!(e.contains("saved by an older build"), "{e}");
 }
 
 /// With its own model (`plan.feedback = 0`), a constant desired pose and the

@@ -148,6 +148,16 @@ fn serialized_state_continues_bit_identically() {
             v + 1
         )
     );
+    // one saved by an older build (values by position) is refused saying so
+    other[4..8].copy_from_slice(&(v - 1).to_le_bytes());
+    let e = c.deserialize(&other).unwrap_err().message;
+    assert!(
+        e.starts_with(&format!(
+            "the plant state was saved by an older build of this FMU (state version {}",
+            v - 1
+        )) && e.contains("save the state again"),
+        "{e}"
+    );
     // a parameter outside its declared range is refused (the first 1e-3 in
     // the values is a parameter that must not be negative: theta_reg or h_max)
     let mut bad = plant::instantiate();

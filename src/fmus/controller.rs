@@ -7,8 +7,8 @@
 use super::contract::{self, GROUPS};
 use super::robot_params::{self, RobotParamVrs};
 use super::vars::{
-    discrete_accessors, enumeration, fmu_table, take_initial_outputs, Block, Range, Ranges, Table,
-    Values, VecVr, RESERVED_LEN, U,
+    discrete_accessors, enumeration, fmu_table, read_values, state_error, take_initial_outputs,
+    write_values, Block, Range, Ranges, Table, Values, VecVr, RESERVED_LEN, U,
 };
 use crate::control::laws::registry::{Gains, LawRow, PLANNING_LAWS, TRACKING_LAWS};
 use crate::control::planner::{
@@ -32,7 +32,9 @@ pub const MODEL_IDENTIFIER: &str = "ExplicitTimeController";
 /// 3: the sample clock on the integer grid (`clock.now`, `clock.hold`,
 /// `clock.steps`; no `run.t`), `inputs_set`, `inputs_unset_told`,
 /// `run.prediction_failures`.
-const STATE_VERSION: u32 = 3;
+/// 4: the values by variable name (`var.*`, no `values`), the clock's
+/// measured state by name (`clock.meas.*`).
+const STATE_VERSION: u32 = 4;
 
 /// The controller's blocks: the value references each had at r23 (frozen)
 /// and where the ones added later go (see [`Block`]); the robot parameters
@@ -812,7 +814,7 @@ pub const MEASURED: [(&str, usize); 8] = [
     ("ee.quat", 4),
 ];
 
-/// Length of a [`Measured`] in a serialized state (every measured input).
+/// Number of measured Real inputs.
 const MEASURED_LEN: usize = {
     let mut n = 0;
     let mut i = 0;
@@ -823,44 +825,40 @@ const MEASURED_LEN: usize = {
     n
 };
 
-fn measured_to(m: &Measured, v: &mut [f64]) {
+/// Writes a measured state as the fields `clock.meas.*`, one per quantity.
+fn write_measured(w: &mut FieldWriter, m: &Measured) {
     let quat = |q: &UnitQuaternion<f64>| {
         let q = q.quaternion();
         [q.w, q.i, q.j, q.k]
     };
-    let parts: [&[f64]; 8] = [
-        m.q.as_slice(),
-        m.qd.as_slice(),
-        m.base.r.as_slice(),
-        &quat(&m.base.q),
-        m.base.v.as_slice(),
-        m.base.w.as_slice(),
-        m.ee.p.as_slice(),
-        &quat(&m.ee.q),
-    ];
-    let mut i = 0;
-    for p in parts {
-        v[i..i + p.len()].copy_from_slice(p);
-        i += p.len();
-    }
+    w.f64s("clock.meas.q", m.q.as_slice())
+        .f64s("clock.meas.qd", m.qd.as_slice())
+        .f64s("clock.meas.base.r", m.base.r.as_slice())
+        .f64s("clock.meas.base.quat", &quat(&m.base.q))
+        .f64s("clock.meas.base.v", m.base.v.as_slice())
+        .f64s("clock.meas.base.w", m.base.w.as_slice())
+        .f64s("clock.meas.ee.r", m.ee.p.as_slice())
+        .f64s("clock.meas.ee.quat", &quat(&m.ee.q));
 }
 
-fn measured_from(v: &[f64]) -> Measured {
-    let quat = |i: usize| {
-        UnitQuaternion::new_unchecked(Quaternion::new(v[i], v[i + 1], v[i + 2], v[i + 3]))
+/// Reads what [`write_measured`] wrote.
+fn read_measured(f: &Fields) -> Result<Measured, FieldError> {
+    let quat = |name: &str| {
+        let [w, i, j, k] = f.array::<4>(name)?;
+        Ok::<_, FieldError>(UnitQuaternion::new_unchecked(Quaternion::new(w, i, j, k)))
     };
-    let v3 = |i: usize| Vector3::new(v[i], v[i + 1], v[i + 2]);
-    Measured {
-        q: Vector6::from_column_slice(&v[0..6]),
-        qd: Vector6::from_column_slice(&v[6..12]),
+    let v3 = |name: &str| f.array::<3>(name).map(Vector3::from);
+    Ok(Measured {
+        q: Vector6::from(f.array::<6>("clock.meas.q")?),
+        qd: Vector6::from(f.array::<6>("clock.meas.qd")?),
         base: BaseState {
-            r: v3(12),
-            q: quat(15),
-            v: v3(19),
-            w: v3(22),
+            r: v3("clock.meas.base.r")?,
+            q: quat("clock.meas.base.quat")?,
+            v: v3("clock.meas.base.v")?,
+            w: v3("clock.meas.base.w")?,
         },
-        ee: Pose::new(v3(25), quat(28)),
-    }
+        ee: Pose::new(v3("clock.meas.ee.r")?, quat("clock.meas.ee.quat")?),
+    })
 }
 
 impl SampleClock {
@@ -932,14 +930,12 @@ impl SampleClock {
 
     /// Writes the clock as `clock.*` fields.
     fn write(&self, w: &mut FieldWriter) {
-        let mut meas = [0.0; MEASURED_LEN];
-        measured_to(&self.meas, &mut meas);
         w.f64("clock.ts", self.ts)
             .f64("clock.t0", self.t0)
             .count("clock.k", self.k)
-            .f64("clock.t", self.t)
-            .f64s("clock.meas", &meas)
-            .f64s("clock.tau", self.tau.as_slice())
+            .f64("clock.t", self.t);
+        write_measured(w, &self.meas);
+        w.f64s("clock.tau", self.tau.as_slice())
             .f64("clock.now", self.now)
             .f64("clock.hold", self.hold)
             .bool("clock.pending", self.pending)
@@ -956,7 +952,7 @@ impl SampleClock {
             t0: f.f64("clock.t0")?,
             k: f.count("clock.k")?,
             t: f.f64("clock.t")?,
-            meas: measured_from(&f.array::<MEASURED_LEN>("clock.meas")?),
+            meas: read_measured(f)?,
             tau: Vector6::from(f.array::<6>("clock.tau")?),
             now: f.f64("clock.now")?,
             hold: f.f64("clock.hold")?,
@@ -1697,8 +1693,8 @@ impl FmuModel for Controller {
 
     fn serialize(&self, out: &mut Vec<u8>) {
         let mut w = FieldWriter::new(out, STATE_VERSION);
-        w.f64s("values", &self.vals.0)
-            .f64("t_start", self.t_start)
+        write_values(&mut w, description(), &self.vals);
+        w.f64("t_start", self.t_start)
             .bool("dirty", self.dirty)
             .count("inputs_set", u64::from(self.inputs_set))
             .bool("inputs_unset_told", self.unset_told);
@@ -1718,10 +1714,11 @@ impl FmuModel for Controller {
     }
 
     fn deserialize(&mut self, buf: &[u8]) -> ModelResult {
-        let f = Fields::parse(buf, "controller", STATE_VERSION)?;
-        let vals = f.f64s("values", Some(self.vals.0.len()))?;
+        let f = Fields::parse(buf, "controller", STATE_VERSION)
+            .map_err(|e| state_error(e, "controller"))?;
+        let vals = read_values(&f, description())?;
         let mut next = Controller {
-            vals: Values(vals),
+            vals,
             run: None,
             t_start: f.f64("t_start")?,
             dirty: f.bool("dirty")?,

@@ -8,8 +8,8 @@
 use super::contract::{self, GROUPS};
 use super::robot_params::{self, RobotParamVrs};
 use super::vars::{
-    discrete_accessors, enumeration, fmu_table, take_initial_outputs, Range, Ranges, Table, Values,
-    VecVr, U,
+    discrete_accessors, enumeration, fmu_table, read_values, state_error, take_initial_outputs,
+    write_values, Range, Ranges, Table, Values, VecVr, U,
 };
 use crate::fmi::fields::{FieldWriter, Fields};
 use crate::fmi::{FmuModel, ModelError, ModelLog, ModelResult};
@@ -28,7 +28,7 @@ pub const MODEL_IDENTIFIER: &str = "ContinuumSpaceRobot";
 
 /// Version of the plant's FMU-state fields (raise it when a field changes meaning).
 /// 2: the run's integrator statistics (`stats.*`).
-const STATE_VERSION: u32 = 2;
+const STATE_VERSION: u32 = 3;
 
 /// The plant's blocks: the value references each had at r23 (frozen) and
 /// where the ones added later go (see [`Block`]); the robot parameters and
@@ -865,8 +865,8 @@ impl FmuModel for Plant {
 
     fn serialize(&self, out: &mut Vec<u8>) {
         let mut w = FieldWriter::new(out, STATE_VERSION);
-        w.f64s("values", &self.vals.0)
-            .f64("t_start", self.t_start)
+        write_values(&mut w, description(), &self.vals);
+        w.f64("t_start", self.t_start)
             .bool("qdd_dirty", self.qdd_dirty);
         // NaN: no tolerance from fmi2SetupExperiment
         w.f64("tolerance", self.tolerance.unwrap_or(f64::NAN));
@@ -879,10 +879,10 @@ impl FmuModel for Plant {
     }
 
     fn deserialize(&mut self, buf: &[u8]) -> ModelResult {
-        let f = Fields::parse(buf, "plant", STATE_VERSION)?;
-        let vals = f.f64s("values", Some(self.vals.0.len()))?;
+        let f = Fields::parse(buf, "plant", STATE_VERSION).map_err(|e| state_error(e, "plant"))?;
+        let vals = read_values(&f, description())?;
         let mut next = Plant {
-            vals: Values(vals),
+            vals,
             run: None,
             tolerance: None,
             t_start: f.f64("t_start")?,

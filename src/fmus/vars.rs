@@ -8,6 +8,7 @@
 //! shared by both FMUs, and the value store [`Values`] the models keep their
 //! variables in (indexed by value reference).
 
+use crate::fmi::fields::{FieldError, FieldWriter, Fields};
 use model_description::*;
 
 /// First value reference of the reserved ranges: above every value reference
@@ -926,6 +927,82 @@ pub fn take_initial_outputs(
         }
     }
     Ok(())
+}
+
+/// How a variable's value is stored in an FMU state.
+#[derive(Clone, Copy, PartialEq)]
+enum Stored {
+    /// One number (Real, Integer, Enumeration: exact as numbers).
+    Number,
+    /// One Boolean.
+    Bool,
+    /// An FMI 3.0 array's elements.
+    Numbers,
+}
+
+/// The FMU-state fields of the values of `md`, one per FMI 3.0 variable (an
+/// array, `q` for `q[1]` .. `q[6]`, is one field of its elements): the
+/// field name `var.<name>`, the value references and how they are stored.
+fn state_fields(md: &ModelDescription) -> Vec<(String, Vec<u32>, Stored)> {
+    let v3 = model_description::fmi3::view(md).expect("the FMUs have an FMI 3.0 view");
+    v3.variables
+        .iter()
+        .map(|v| {
+            let vrs = v.elements.iter().map(|&i| md.variables[i].value_reference);
+            let stored = match (v.is_array, v.var_type) {
+                (true, _) => Stored::Numbers,
+                (false, model_description::fmi3::Type3::Boolean) => Stored::Bool,
+                (false, _) => Stored::Number,
+            };
+            (format!("var.{}", v.name), vrs.collect(), stored)
+        })
+        .collect()
+}
+
+/// Writes every variable's value into an FMU state, by name ([`state_fields`]).
+pub fn write_values(w: &mut FieldWriter<'_>, md: &ModelDescription, vals: &Values) {
+    for (name, vrs, stored) in state_fields(md) {
+        match stored {
+            Stored::Number => w.f64(&name, vals.get(vrs[0])),
+            Stored::Bool => w.bool(&name, vals.flag(vrs[0])),
+            Stored::Numbers => {
+                let v: Vec<f64> = vrs.iter().map(|vr| vals.get(*vr)).collect();
+                w.f64s(&name, &v)
+            }
+        };
+    }
+}
+
+/// Reads what [`write_values`] wrote: every variable of `md` must be there.
+pub fn read_values(f: &Fields<'_>, md: &ModelDescription) -> Result<Values, FieldError> {
+    let mut vals = Values::start(&md.variables);
+    for (name, vrs, stored) in state_fields(md) {
+        match stored {
+            Stored::Number => vals.set(vrs[0], f.f64(&name)?),
+            Stored::Bool => vals.set(vrs[0], f64::from(u8::from(f.bool(&name)?))),
+            Stored::Numbers => {
+                for (vr, x) in vrs.iter().zip(f.f64s(&name, Some(vrs.len()))?) {
+                    vals.set(*vr, x);
+                }
+            }
+        }
+    }
+    Ok(vals)
+}
+
+/// The error of an FMU state that cannot be read; one saved by an older
+/// build (an older state `version`) says so.
+pub fn state_error(e: FieldError, model: &str) -> crate::fmi::ModelError {
+    match e {
+        FieldError::Version { found, reads, .. } if found < reads => {
+            crate::fmi::ModelError::error(format!(
+                "the {model} state was saved by an older build of this FMU (state version \
+                 {found}, which stored the values by position); this FMU reads version {reads}, \
+                 the values by variable name: save the state again with this build"
+            ))
+        }
+        e => e.into(),
+    }
 }
 
 /// Every variable's current value, indexed by value reference (Integer and
