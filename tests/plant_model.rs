@@ -123,7 +123,11 @@ fn serialized_state_continues_bit_identically() {
             m.do_step(t, 1e-3, &mut NoLog).unwrap();
         }
     }
-    for vr in 0..plant::description().variables.len() as u32 {
+    for vr in plant::description()
+        .variables
+        .iter()
+        .map(|v| v.value_reference)
+    {
         assert_eq!(
             a.get_real(vr).to_bits(),
             b.get_real(vr).to_bits(),
@@ -329,7 +333,11 @@ fn divergence_is_an_error_and_keeps_the_state() {
                 break;
             }
         }
-        for vr in 0..plant::description().variables.len() as u32 {
+        for vr in plant::description()
+            .variables
+            .iter()
+            .map(|v| v.value_reference)
+        {
             assert!(m.get_real(vr).is_finite());
         }
     }
