@@ -4,7 +4,9 @@
 
 pub mod contract;
 pub mod controller;
+pub mod controller_vrs;
 pub mod plant;
+pub mod plant_vrs;
 pub mod robot_params;
 pub mod vars;
 pub mod vr_table;
