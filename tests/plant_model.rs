@@ -123,7 +123,11 @@ fn serialized_state_continues_bit_identically() {
             m.do_step(t, 1e-3, &mut NoLog).unwrap();
         }
     }
-    for vr in 0..plant::description().variables.len() as u32 {
+    for vr in plant::description()
+        .variables
+        .iter()
+        .map(|v| v.value_reference)
+    {
         assert_eq!(
             a.get_real(vr).to_bits(),
             b.get_real(vr).to_bits(),
@@ -147,6 +151,16 @@ fn serialized_state_continues_bit_identically() {
             "the plant state is of version {}; this FMU reads version {v}",
             v + 1
         )
+    );
+    // one saved by an older build (values by position) is refused saying so
+    other[4..8].copy_from_slice(&(v - 1).to_le_bytes());
+    let e = c.deserialize(&other).unwrap_err().message;
+    assert!(
+        e.starts_with(&format!(
+            "the plant state was saved by an older build of this FMU (state version {}",
+            v - 1
+        )) && e.contains("save the state again"),
+        "{e}"
     );
     // a parameter outside its declared range is refused (the first 1e-3 in
     // the values is a parameter that must not be negative: theta_reg or h_max)
@@ -319,7 +333,11 @@ fn divergence_is_an_error_and_keeps_the_state() {
                 break;
             }
         }
-        for vr in 0..plant::description().variables.len() as u32 {
+        for vr in plant::description()
+            .variables
+            .iter()
+            .map(|v| v.value_reference)
+        {
             assert!(m.get_real(vr).is_finite());
         }
     }
