@@ -17,7 +17,7 @@ fn mass_matrix_is_symmetric_positive_definite() {
     let mut data = Data::new(&model);
     let mut rng = SplitMix(11);
     for cfg in test_configurations(&mut rng) {
-        let m = dynamics::mass_matrix(&model, &mut data, &cfg);
+        let m = *assemble_mass_matrix(&model, &mut data, &cfg);
         assert!((m - m.transpose()).norm() <= 1e-14 * m.norm());
         let eig = m.symmetric_eigen().eigenvalues;
         assert!(
@@ -26,8 +26,7 @@ fn mass_matrix_is_symmetric_positive_definite() {
         );
         // kinetic energy from M equals the sum of the bodies' energies
         let nu = random_nu(&mut rng);
-        forward_kinematics(&model, &mut data, &cfg, &nu);
-        assemble_mass_matrix(&model, &mut data);
+        dynamics_terms(&model, &mut data, &cfg, &nu);
         let mut k = 0.5 * model.params.base_mass * nu.fixed_rows::<3>(0).norm_squared();
         let w0 = nu.fixed_rows::<3>(3).into_owned();
         let i0 = data.r0 * Matrix3::from_diagonal(&model.params.base_inertia) * data.r0.transpose();
@@ -36,7 +35,7 @@ fn mass_matrix_is_symmetric_positive_definite() {
             let iw = bd.r * Matrix3::from_diagonal(&b.inertia) * bd.r.transpose();
             k += 0.5 * b.mass * bd.v.norm_squared() + 0.5 * bd.w.dot(&(iw * bd.w));
         }
-        let km = kinetic_energy(&data, &nu);
+        let km = kinetic_energy(&data.mass, &nu);
         assert!(
             (k - km).abs() <= 1e-12 * k,
             "K = {k} vs nu^T M nu / 2 = {km}"
@@ -76,7 +75,7 @@ fn t_matrix(qt: &Vec12) -> SMatrix<f64, 12, 12> {
 
 fn m_true(model: &Model, data: &mut Data, qt: &Vec12) -> SMatrix<f64, 12, 12> {
     let t = t_matrix(qt);
-    t.transpose() * dynamics::mass_matrix(model, data, &config_of(qt)) * t
+    t.transpose() * assemble_mass_matrix(model, data, &config_of(qt)) * t
 }
 
 #[test]
@@ -115,8 +114,8 @@ fn velocity_product_term_equals_lagrange_in_true_coordinates() {
         let tdot_qd = (t_matrix(&(qt + qtd * h)) - t_matrix(&(qt - qtd * h))) / (2.0 * h) * qtd;
         let nu = t * qtd;
         let cfg = config_of(&qt);
-        compute_all(&model, &mut data, &cfg, &nu);
-        let ours = t.transpose() * (data.mass * tdot_qd + data.bias);
+        let (mass, bias) = dynamics_terms(&model, &mut data, &cfg, &nu);
+        let ours = t.transpose() * (mass * tdot_qd + bias);
         let rel = (ours - c_true).norm() / c_true.norm();
         worst = worst.max(rel);
         assert!(
@@ -138,19 +137,17 @@ fn reduced_model_equals_full_forward_dynamics() {
         for k in 0..6 {
             u[k] = rng.uniform(-50.0, 50.0);
         }
-        compute_all(&model, &mut data, &cfg, &nu);
-        let (a, b) = reduced_dynamics(&model, &data, &cfg).unwrap();
+        let (a, b) = reduced_dynamics(&model, &mut data, &cfg, &nu).unwrap();
         let xdd = a.cholesky().unwrap().solve(&(u - b));
-        let full = forward_dynamics(&model, &mut data, &cfg, &u, &Vector6::zeros()).unwrap();
+        let full = forward_dynamics(&model, &mut data, &cfg, &nu, &u, &Vector6::zeros()).unwrap();
         let fj = full.fixed_rows::<6>(6).into_owned();
         assert_close(&xdd, &fj, 1e-9, "A^-1 (u - B) vs full forward dynamics");
         // the disturbance delta enters as the joint force A delta
         let delta = Vector6::new(1.0, -2.0, 0.5, 3.0, -1.0, 0.25);
-        compute_all(&model, &mut data, &cfg, &nu);
-        let with_d = forward_dynamics(&model, &mut data, &cfg, &u, &delta).unwrap();
-        compute_all(&model, &mut data, &cfg, &nu);
-        let with_ad =
-            forward_dynamics(&model, &mut data, &cfg, &(u + a * delta), &Vector6::zeros()).unwrap();
+        let with_d = forward_dynamics(&model, &mut data, &cfg, &nu, &u, &delta).unwrap();
+        let u_ad = u + a * delta;
+        let with_ad = forward_dynamics(&model, &mut data, &cfg, &nu, &u_ad, &Vector6::zeros());
+        let with_ad = with_ad.unwrap();
         assert_close(&with_d, &with_ad, 1e-9, "delta vs A delta");
     }
 }
@@ -180,7 +177,7 @@ fn momentum_run(h: f64, t_end: f64) -> (f64, f64) {
     let x0 = bending_from_paper(&Vector6::repeat(0.8));
     let cfg = Configuration::new(Vector3::zeros(), UnitQuaternion::identity(), x0);
     let mut y = State::new(&cfg, &Vector12::zeros());
-    compute_all(&model, &mut data, &cfg, &Vector12::zeros());
+    forward_kinematics(&model, &mut data, &cfg, &Vector12::zeros());
     let com0 = center_of_mass(&model, &data);
     let settings = Settings {
         solver: Solver::Rk4,
@@ -196,6 +193,7 @@ fn momentum_run(h: f64, t_end: f64) -> (f64, f64) {
             &model,
             &mut data,
             &mut y,
+            None,
             i as f64 * h,
             h,
             &settings,
@@ -204,8 +202,8 @@ fn momentum_run(h: f64, t_end: f64) -> (f64, f64) {
         )
         .unwrap();
         let (cfg, nu) = (y.configuration(), y.nu());
-        compute_all(&model, &mut data, &cfg, &nu);
-        let (p, l) = momentum(&data, &nu);
+        let (mass, _) = dynamics_terms(&model, &mut data, &cfg, &nu);
+        let (p, l) = momentum(mass, &cfg.r0, &nu);
         pmax = pmax.max(p.norm()).max(l.norm());
         cmax = cmax.max((center_of_mass(&model, &data) - com0).norm());
     }
@@ -262,6 +260,7 @@ fn energy_is_conserved_through_straight_with_adaptive_integrator() {
             &model,
             &mut data,
             &mut y,
+            None,
             i as f64 * h,
             h,
             &settings,
@@ -270,8 +269,8 @@ fn energy_is_conserved_through_straight_with_adaptive_integrator() {
         )
         .unwrap();
         let (cfg, nu) = (y.configuration(), y.nu());
-        compute_all(&model, &mut data, &cfg, &nu);
-        let e = kinetic_energy(&data, &nu) + potential_energy(&model, &cfg);
+        let (mass, _) = dynamics_terms(&model, &mut data, &cfg, &nu);
+        let e = kinetic_energy(mass, &nu) + potential_energy(&model, &cfg);
         worst = worst.max(((e - e0) / e0).abs());
         if cfg.x[0].signum() != prev_sign {
             crossings += 1;

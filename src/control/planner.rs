@@ -780,16 +780,15 @@ impl Planner {
             bending_from_paper(&st.j)
         };
         let cfg = Configuration::new(st.r0, st.quat0, x);
-        forward_kinematics(&self.model, &mut self.data, &cfg, &Vector12::zeros());
-        assemble_momentum_matrix(&self.model, &mut self.data);
+        let mass = assemble_momentum_matrix(&self.model, &mut self.data, &cfg);
         let jx = if bending {
             Matrix6::identity()
         } else {
             paper_jacobian(&st.j)
         };
-        let (h0, hm) = momentum_matrices(&self.data);
+        let (h0, hm) = momentum_matrices(mass);
         let h0_inv_hm = Cholesky::new(h0).ok_or(PlannerError::Singular)?.solve(&hm);
-        let jg_x = generalized_jacobian_from(&self.data, &h0_inv_hm);
+        let jg_x = generalized_jacobian_from(&self.data.frames[3], &cfg.r0, &h0_inv_hm);
         // J_g in x as it is under Coords::Bending: not J_g,q (dx/dq)^-1,
         // which is singular where a segment is straight
         let jg = if bending { jg_x } else { jg_x * jx };

@@ -151,9 +151,7 @@ use super::laws::sat;
 use super::{Coords, SetupError};
 use crate::model::coords::{align_desired, bending_from_paper, paper_accel_bias, paper_jacobian};
 use crate::model::simulation::Simulation;
-use crate::model::{
-    compute_all, reduced_dynamics, Configuration, Data, Matrix6, Model, Params, Vector12,
-};
+use crate::model::{reduced_dynamics, Configuration, Data, Matrix6, Model, Params, Vector12};
 use nalgebra::{UnitQuaternion, Vector3, Vector6};
 use std::f64::consts::PI;
 use std::fmt;
@@ -403,8 +401,7 @@ fn bending_model(
     nu.fixed_rows_mut::<3>(0).copy_from(&base.v);
     nu.fixed_rows_mut::<3>(3).copy_from(&base.w);
     nu.fixed_rows_mut::<6>(6).copy_from(&(jx * qd));
-    compute_all(model, data, &cfg, &nu);
-    let (ax, bx) = reduced_dynamics(model, data, &cfg).map_err(|_| TrackerError::Dynamics)?;
+    let (ax, bx) = reduced_dynamics(model, data, &cfg, &nu).map_err(|_| TrackerError::Dynamics)?;
     Ok((ax, bx, jx, paper_accel_bias(q, qd)))
 }
 

@@ -412,11 +412,11 @@ impl Plant {
         );
         vals.set_slice(v.ee_v, ee.v.as_slice());
         vals.set_slice(v.ee_w, ee.w.as_slice());
-        let (p, l) = momentum(data, &nu);
+        let (p, l) = momentum(&data.mass, &cfg.r0, &nu);
         vals.set_slice(v.p, p.as_slice());
         vals.set_slice(v.l, l.as_slice());
         vals.set_slice(v.com, center_of_mass(model, data).as_slice());
-        vals.set(v.k, kinetic_energy(data, &nu));
+        vals.set(v.k, kinetic_energy(&data.mass, &nu));
         vals.set(v.u, potential_energy(model, &cfg));
         // qdd is computed when it is read (it depends on the inputs too)
         self.qdd_dirty = true;

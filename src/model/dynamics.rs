@@ -7,32 +7,82 @@
 //! `C nu = sum_k J_k^T [m_k Jdot_k nu; I_k^w alpha_bias_k + w_k x (I_k^w w_k)]`,
 //! and the elastic force `K x` with `K = E I_xx / l` per bending coordinate
 //! (`U = sum (K/2) theta_i^2 = sum (K/2)(a_i^2 + b_i^2)`).
+//!
+//! Every public function takes the state it is about (`cfg`, `nu`) or the
+//! terms it needs (`M`, `C nu`) in its signature: none relies on an earlier
+//! call. Those that take `data` compute the kinematics they need into it
+//! and leave their results there (`data.mass`, `data.bias`, the bodies and
+//! frames) as well as returning them. [`dynamics_terms`] is the one entry
+//! point for several quantities of one state: it computes the kinematics
+//! once.
 
 use super::kinematics::{forward_kinematics, world_inertia, Configuration};
 use super::robot::{Data, Matrix12, Matrix6, Model, Vector12};
 use nalgebra::{Cholesky, Matrix3, Matrix3x6, Vector3, Vector6, U12, U6};
 
-/// The mass matrix `M = sum_k J_k^T diag(m_k I, R_k I_k R_k^T) J_k` (12x12)
-/// into `data.mass`, summed body by body from the Jacobian products. Needs
-/// [`forward_kinematics`] first. Exploits the structure of each body's
-/// Jacobian: base columns `[I, -[p - r0]x; 0, I]`, joint columns zero beyond
-/// the body's segment; only the upper triangle of the joint block is
+/// The mass matrix `M(cfg) = sum_k J_k^T diag(m_k I, R_k I_k R_k^T) J_k`
+/// (12x12, eq. 46; kg, kg m, kg m^2) into `data.mass`, with the kinematics
+/// at `(cfg, nu = 0)`.
+pub fn assemble_mass_matrix<'a>(
+    model: &Model,
+    data: &'a mut Data,
+    cfg: &Configuration,
+) -> &'a Matrix12 {
+    forward_kinematics(model, data, cfg, &Vector12::zeros());
+    mass_from_kinematics(model, data, true);
+    &data.mass
+}
+
+/// Only the base rows of `M(cfg)` (`H0 = M_00`, `Hm = M_0q`, and their
+/// transposes; eq. 31), all that momentum and the generalized Jacobian need
+/// (eqs. 31-33), with the kinematics at `(cfg, nu = 0)`; the joint block
+/// `M_qq` of `data.mass` is left as it was.
+pub fn assemble_momentum_matrix<'a>(
+    model: &Model,
+    data: &'a mut Data,
+    cfg: &Configuration,
+) -> &'a Matrix12 {
+    forward_kinematics(model, data, cfg, &Vector12::zeros());
+    mass_from_kinematics(model, data, false);
+    &data.mass
+}
+
+/// The velocity-product term `C(cfg, nu) nu` (12; N, N m) into `data.bias`,
+/// with the kinematics at `(cfg, nu)`.
+pub fn bias_forces<'a>(
+    model: &Model,
+    data: &'a mut Data,
+    cfg: &Configuration,
+    nu: &Vector12,
+) -> &'a Vector12 {
+    forward_kinematics(model, data, cfg, nu);
+    bias_from_kinematics(model, data);
+    &data.bias
+}
+
+/// Everything the dynamics of one state needs, the kinematics computed
+/// once: the kinematics at `(cfg, nu)`, `M(cfg)` ([`assemble_mass_matrix`])
+/// and `C(cfg, nu) nu` ([`bias_forces`]). Returns `(M, C nu)`, also left in
+/// `data.mass` and `data.bias`.
+pub fn dynamics_terms<'a>(
+    model: &Model,
+    data: &'a mut Data,
+    cfg: &Configuration,
+    nu: &Vector12,
+) -> (&'a Matrix12, &'a Vector12) {
+    forward_kinematics(model, data, cfg, nu);
+    mass_from_kinematics(model, data, true);
+    bias_from_kinematics(model, data);
+    (&data.mass, &data.bias)
+}
+
+/// The base rows of `M` into `data.mass`, and its joint block when
+/// `joint_block`, from the kinematics in `data`: summed body by body from
+/// the Jacobian products, exploiting the structure of each body's Jacobian
+/// (base columns `[I, -[p - r0]x; 0, I]`, joint columns zero beyond the
+/// body's segment); only the upper triangle of the joint block is
 /// accumulated.
-pub fn assemble_mass_matrix(model: &Model, data: &mut Data) {
-    data.computed_for = None;
-    assemble_mass_rows(model, data, true)
-}
-
-/// Only the base rows of `M` (`H0 = M_00`, `Hm = M_0q`, and their transposes),
-/// all that momentum and the generalized Jacobian need (eqs. 31-33); the joint
-/// block `M_qq` of `data.mass` is left as it was.
-pub fn assemble_momentum_matrix(model: &Model, data: &mut Data) {
-    data.computed_for = None;
-    assemble_mass_rows(model, data, false)
-}
-
-/// The base rows of `M`, and its joint block when `joint_block`.
-fn assemble_mass_rows(model: &Model, data: &mut Data, joint_block: bool) {
+fn mass_from_kinematics(model: &Model, data: &mut Data, joint_block: bool) {
     let p = &model.params;
     let mut mtot = p.base_mass;
     let mut mc = Vector3::zeros();
@@ -91,11 +141,10 @@ fn assemble_mass_rows(model: &Model, data: &mut Data, joint_block: bool) {
     }
 }
 
-/// Velocity-product term `C(qbar, nu) nu` into `data.bias` (Kane's method;
-/// equals Lagrange's `Mdot nu - d/dqbar(nu^T M nu)/2` mapped to the
-/// quasi-velocities). Needs [`forward_kinematics`] with the same `nu`.
-pub fn bias_forces(model: &Model, data: &mut Data) {
-    data.computed_for = None;
+/// Velocity-product term `C(qbar, nu) nu` into `data.bias` from the
+/// kinematics in `data` (Kane's method; equals Lagrange's
+/// `Mdot nu - d/dqbar(nu^T M nu)/2` mapped to the quasi-velocities).
+fn bias_from_kinematics(model: &Model, data: &mut Data) {
     let p = &model.params;
     let i0 = world_inertia(&data.r0, &p.base_inertia);
     let w0 = data.frames[0].w;
@@ -115,20 +164,6 @@ pub fn bias_forces(model: &Model, data: &mut Data) {
     data.bias.fixed_rows_mut::<3>(0).copy_from(&f_lin);
     data.bias.fixed_rows_mut::<3>(3).copy_from(&f_ang);
     data.bias.fixed_rows_mut::<6>(6).copy_from(&fq);
-}
-
-/// Kinematics, `M` and `C nu` in one call (everything the dynamics needs).
-/// Skips the work when `data` already holds the results for exactly this
-/// `(cfg, nu)` (an integrator step starts where the outputs were computed).
-pub fn compute_all(model: &Model, data: &mut Data, cfg: &Configuration, nu: &Vector12) {
-    let key = super::kinematics::state_key(cfg, nu);
-    if data.computed_for == Some(key) {
-        return;
-    }
-    forward_kinematics(model, data, cfg, nu);
-    assemble_mass_matrix(model, data);
-    bias_forces(model, data);
-    data.computed_for = Some(key);
 }
 
 /// Why a dynamics evaluation has no answer.
@@ -153,30 +188,47 @@ impl std::fmt::Display for DynamicsError {
 
 impl std::error::Error for DynamicsError {}
 
-/// Forward dynamics of the free-floating robot: the generalized acceleration
-/// `nu_dot` for joint forces `tau` (conjugate to the bending coordinates,
-/// N m) with the elastic force `-K x` added, and a joint-acceleration
-/// disturbance `delta` entering as the internal joint force `A delta`
-/// (so the joint acceleration gains exactly `delta`, and momentum is kept).
-/// Stores `nu_dot` in `data.nu_dot`. Needs [`compute_all`] first.
+/// Forward dynamics of the free-floating robot at `(cfg, nu)`: the
+/// generalized acceleration `nu_dot` (m/s^2, rad/s^2) for joint forces `tau`
+/// (conjugate to the bending coordinates, N m) and the joint-acceleration
+/// disturbance `delta` (rad/s^2), by [`dynamics_terms`] then
+/// [`acceleration`].
 pub fn forward_dynamics(
     model: &Model,
     data: &mut Data,
+    cfg: &Configuration,
+    nu: &Vector12,
+    tau: &Vector6<f64>,
+    delta: &Vector6<f64>,
+) -> Result<Vector12, DynamicsError> {
+    let (mass, bias) = dynamics_terms(model, data, cfg, nu);
+    acceleration(model, mass, bias, cfg, tau, delta)
+}
+
+/// The generalized acceleration from the terms `mass = M(cfg)` and
+/// `bias = C nu` of a state: `M nu_dot = [0; tau - K x] - C nu` (eqs.
+/// 46-51, base free), the elastic force `-K x` added to the joint forces
+/// `tau` (N m), and a joint-acceleration disturbance `delta` (rad/s^2)
+/// entering as the internal joint force `A delta` (so the joint acceleration
+/// gains exactly `delta`, and momentum is kept).
+pub fn acceleration(
+    model: &Model,
+    mass: &Matrix12,
+    bias: &Vector12,
     cfg: &Configuration,
     tau: &Vector6<f64>,
     delta: &Vector6<f64>,
 ) -> Result<Vector12, DynamicsError> {
     let joint_force = tau - cfg.x * model.stiffness;
-    data.joint_force = joint_force;
-    let mut rhs = -data.bias;
+    let mut rhs = -bias;
     let mut jr = rhs.fixed_rows_mut::<6>(6);
     jr += joint_force;
-    let chol = Cholesky::<f64, U12>::new(data.mass).ok_or(DynamicsError::SingularMass)?;
+    let chol = Cholesky::<f64, U12>::new(*mass).ok_or(DynamicsError::SingularMass)?;
     let mut nu_dot = chol.solve(&rhs);
     if delta.iter().any(|d| *d != 0.0) {
         // Joint force A delta: x_dd += delta, base += -M00^-1 M0q delta.
-        let m00 = data.mass.fixed_view::<6, 6>(0, 0).into_owned();
-        let m0q = data.mass.fixed_view::<6, 6>(0, 6).into_owned();
+        let m00 = mass.fixed_view::<6, 6>(0, 0).into_owned();
+        let m0q = mass.fixed_view::<6, 6>(0, 6).into_owned();
         let c00 = Cholesky::<f64, U6>::new(m00).ok_or(DynamicsError::SingularMass)?;
         let base = c00.solve(&(m0q * delta));
         let mut b = nu_dot.fixed_rows_mut::<6>(0);
@@ -187,23 +239,25 @@ pub fn forward_dynamics(
     if nu_dot.iter().any(|v| !v.is_finite()) {
         return Err(DynamicsError::NonFinite);
     }
-    data.nu_dot = nu_dot;
     Ok(nu_dot)
 }
 
 /// Reduced joint-space model with the base eliminated (paper eqs. 52-55):
 /// `A xdd + B = tau`, `A = M_qq - M_q0 M_00^-1 M_0q`,
-/// `B = C_q + K x - M_q0 M_00^-1 C_0` (bending coordinates). Needs [`compute_all`].
+/// `B = C_q + K x - M_q0 M_00^-1 C_0` (bending coordinates; kg m^2, N m) at
+/// `(cfg, nu)`, from [`dynamics_terms`].
 pub fn reduced_dynamics(
     model: &Model,
-    data: &Data,
+    data: &mut Data,
     cfg: &Configuration,
+    nu: &Vector12,
 ) -> Result<(Matrix6, Vector6<f64>), DynamicsError> {
-    let m00 = data.mass.fixed_view::<6, 6>(0, 0).into_owned();
-    let m0q = data.mass.fixed_view::<6, 6>(0, 6).into_owned();
-    let mqq = data.mass.fixed_view::<6, 6>(6, 6).into_owned();
-    let c0 = data.bias.fixed_rows::<6>(0).into_owned();
-    let cq = data.bias.fixed_rows::<6>(6).into_owned();
+    let (mass, bias) = dynamics_terms(model, data, cfg, nu);
+    let m00 = mass.fixed_view::<6, 6>(0, 0).into_owned();
+    let m0q = mass.fixed_view::<6, 6>(0, 6).into_owned();
+    let mqq = mass.fixed_view::<6, 6>(6, 6).into_owned();
+    let c0 = bias.fixed_rows::<6>(0).into_owned();
+    let cq = bias.fixed_rows::<6>(6).into_owned();
     let chol = Cholesky::<f64, U6>::new(m00).ok_or(DynamicsError::SingularMass)?;
     let x = chol.solve(&m0q); // M00^-1 M0q
     let y = chol.solve(&c0);
@@ -212,19 +266,12 @@ pub fn reduced_dynamics(
     Ok((a, b))
 }
 
-/// Kinetic energy `K = nu^T M nu / 2` (J). Needs [`assemble_mass_matrix`].
-pub fn kinetic_energy(data: &Data, nu: &Vector12) -> f64 {
-    0.5 * nu.dot(&(data.mass * nu))
+/// Kinetic energy `K = nu^T M nu / 2` (J) for `mass = M`.
+pub fn kinetic_energy(mass: &Matrix12, nu: &Vector12) -> f64 {
+    0.5 * nu.dot(&(mass * nu))
 }
 
 /// Elastic potential energy `U = sum (E I_xx / 2 l) theta_i^2` (J).
 pub fn potential_energy(model: &Model, cfg: &Configuration) -> f64 {
     0.5 * model.stiffness * cfg.x.norm_squared()
-}
-
-/// The 12x12 mass matrix as a fresh value (convenience for tests and tools).
-pub fn mass_matrix(model: &Model, data: &mut Data, cfg: &Configuration) -> Matrix12 {
-    forward_kinematics(model, data, cfg, &Vector12::zeros());
-    assemble_mass_matrix(model, data);
-    data.mass
 }

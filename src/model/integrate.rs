@@ -2,197 +2,49 @@
 //! paper's ode1), classic RK4, and the embedded Dormand-Prince 5(4) pair with
 //! error control.
 //!
-//! State vector `y` (25): `[r0 (3), quat0 (w, x, y, z) (4), x (6), v0 (3), w0 (3), xdot (6)]`,
-//! `r0_dot = v0`, `quat0_dot = (0, w0) (x) quat0 / 2` (w0 inertial), `x_dot = xdot`,
-//! `nu_dot` from [`forward_dynamics`]. The quaternion is renormalized after each
-//! internal step. Open loop, the stiff bending modes (about 1.6e3 rad/s) make
+//! The state and its derivative are those of [`super::ode`] (re-exported
+//! here). The quaternion is renormalized after each internal step. Open loop, the stiff bending modes (about 1.6e3 rad/s) make
 //! explicit Euler unstable at any practical step and limit RK4 to about 1 ms;
 //! the adaptive method resolves them to its tolerance.
 
-use super::dynamics::{compute_all, forward_dynamics, DynamicsError};
-use super::kinematics::Configuration;
 use super::modal;
 use super::momentum::{base_velocity_for_momentum, momentum};
-use super::robot::{Data, Model, Vector12};
-use nalgebra::{Quaternion, SVector, UnitQuaternion, Vector3, Vector6};
-use std::fmt;
+pub use super::ode::{
+    derivative, derivative_from_terms, IntegrationError, JointInput, Settings, Solver, State,
+    StateVec, Stats, NY,
+};
+use super::robot::{Data, Matrix12, Model, Vector12};
+use nalgebra::Vector3;
 
-/// Length of the state vector.
-pub const NY: usize = 25;
-pub type StateVec = SVector<f64, NY>;
+/// The dynamics terms `(M, C nu)` of one state, computed by the caller.
+pub type Terms<'a> = (&'a Matrix12, &'a Vector12);
 
-/// Position and velocity of the robot, packed as described in the module doc.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct State(pub StateVec);
-
-impl State {
-    pub fn new(cfg: &Configuration, nu: &Vector12) -> Self {
-        let mut y = StateVec::zeros();
-        y.fixed_rows_mut::<3>(0).copy_from(&cfg.r0);
-        let q = cfg.q0.quaternion();
-        y[3] = q.w;
-        y[4] = q.i;
-        y[5] = q.j;
-        y[6] = q.k;
-        y.fixed_rows_mut::<6>(7).copy_from(&cfg.x);
-        y.fixed_rows_mut::<12>(13).copy_from(nu);
-        State(y)
-    }
-    pub fn configuration(&self) -> Configuration {
-        let y = &self.0;
-        Configuration {
-            r0: y.fixed_rows::<3>(0).into_owned(),
-            q0: UnitQuaternion::from_quaternion(Quaternion::new(y[3], y[4], y[5], y[6])),
-            x: y.fixed_rows::<6>(7).into_owned(),
-        }
-    }
-    pub fn nu(&self) -> Vector12 {
-        self.0.fixed_rows::<12>(13).into_owned()
-    }
-    pub fn is_finite(&self) -> bool {
-        self.0.iter().all(|v| v.is_finite())
-    }
-    pub(crate) fn normalize_quaternion(&mut self) {
-        let n = (self.0[3] * self.0[3]
-            + self.0[4] * self.0[4]
-            + self.0[5] * self.0[5]
-            + self.0[6] * self.0[6])
-            .sqrt();
-        for k in 3..7 {
-            self.0[k] /= n;
-        }
-    }
+/// What is known of the terms of the state an evaluation is next asked for.
+#[derive(Clone, Copy)]
+enum Known<'a> {
+    /// Nothing: they are computed.
+    Nothing,
+    /// The caller's.
+    Given(Terms<'a>),
+    /// `data.mass` and `data.bias` (the last evaluation was at that state).
+    InData,
 }
 
-/// Joint forces acting during integration, evaluated at every stage.
-pub trait JointInput {
-    /// `(tau_x, delta)` at time `t` and configuration `cfg`: joint forces
-    /// conjugate to the bending coordinates (without the elastic force) and the
-    /// joint-acceleration disturbance (see [`forward_dynamics`]).
-    fn at(&mut self, t: f64, cfg: &Configuration) -> (Vector6<f64>, Vector6<f64>);
-}
-
-impl<F: FnMut(f64, &Configuration) -> (Vector6<f64>, Vector6<f64>)> JointInput for F {
-    fn at(&mut self, t: f64, cfg: &Configuration) -> (Vector6<f64>, Vector6<f64>) {
-        self(t, cfg)
-    }
-}
-
-/// Integration method.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Solver {
-    /// Explicit Euler (MATLAB ode1, the paper's scheme).
-    Euler,
-    /// Classic fourth-order Runge-Kutta.
-    Rk4,
-    /// Dormand-Prince 5(4) with error control.
-    Adaptive,
-    /// Modal collocation with error control ([`super::modal`]).
-    Modal,
-}
-
-/// Settings of [`integrate`].
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Settings {
-    pub solver: Solver,
-    /// Largest internal step (s); fixed-step methods split a step into
-    /// `ceil(h/h_max - 1e-9)` equal internal steps.
-    pub h_max: f64,
-    /// Relative and absolute tolerance of the adaptive method.
-    pub tol: f64,
-    /// Most internal steps one call may take.
-    pub max_steps: u64,
-    /// The conserved momentum `(P, L about the origin)` that the modal method
-    /// projects the base velocity onto at each internal step and each call's
-    /// start (`None`: the momentum at the call's start).
-    pub momentum: Option<(Vector3<f64>, Vector3<f64>)>,
-}
-
-impl Default for Settings {
-    fn default() -> Self {
-        Self {
-            solver: Solver::Rk4,
-            h_max: 1e-3,
-            tol: 1e-8,
-            max_steps: 1_000_000,
-            momentum: None,
-        }
-    }
-}
-
-/// Why an integration call produced no result (the state is left unchanged).
-#[derive(Clone, Debug, PartialEq)]
-pub enum IntegrationError {
-    /// The state or its derivative became NaN or infinite at time `t`.
-    NonFinite { t: f64 },
-    /// The mass matrix could not be factorized at time `t`.
-    Dynamics { t: f64, error: DynamicsError },
-    /// The adaptive step size fell below what `t` can resolve.
-    StepSizeCollapse { t: f64, h: f64 },
-    /// More than `max_steps` internal steps would be needed.
-    TooManySteps { needed: f64, max_steps: u64 },
-    /// A step size that is not positive and finite.
-    BadStep { h: f64 },
-}
-
-impl fmt::Display for IntegrationError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            Self::NonFinite { t } => {
-                write!(f, "the state became non-finite at t = {t} s (diverged)")
-            }
-            Self::Dynamics { t, error } => write!(f, "dynamics failed at t = {t} s: {error}"),
-            Self::StepSizeCollapse { t, h } => {
-                write!(f, "adaptive step size collapsed to {h:e} s at t = {t} s")
-            }
-            Self::TooManySteps { needed, max_steps } => {
-                write!(
-                    f,
-                    "the step needs {needed} internal steps, more than the limit {max_steps}"
-                )
-            }
-            Self::BadStep { h } => write!(f, "step size {h} is not positive and finite"),
-        }
-    }
-}
-
-impl std::error::Error for IntegrationError {}
-
-/// Counters of one [`integrate`] call.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct Stats {
-    pub steps: u64,
-    pub rejected: u64,
-    pub evaluations: u64,
-}
-
-/// `dy/dt` at `(t, y)`.
-pub fn derivative(
+/// `dy/dt` at `(t, y)`: from the terms of `y` that `known` names (then it
+/// becomes [`Known::Nothing`]: they serve once), else computed into `data`.
+fn derivative_at(
     model: &Model,
     data: &mut Data,
     t: f64,
     y: &State,
+    known: &mut Known,
     input: &mut dyn JointInput,
 ) -> Result<StateVec, IntegrationError> {
-    let cfg = y.configuration();
-    let nu = y.nu();
-    compute_all(model, data, &cfg, &nu);
-    let (tau, delta) = input.at(t, &cfg);
-    let nud = forward_dynamics(model, data, &cfg, &tau, &delta).map_err(|error| match error {
-        DynamicsError::NonFinite => IntegrationError::NonFinite { t },
-        error => IntegrationError::Dynamics { t, error },
-    })?;
-    let mut yd = StateVec::zeros();
-    let v0 = nu.fixed_rows::<3>(0);
-    let w0: Vector3<f64> = nu.fixed_rows::<3>(3).into_owned();
-    yd.fixed_rows_mut::<3>(0).copy_from(&v0);
-    let (qw, qv) = (cfg.q0.w, cfg.q0.imag());
-    yd[3] = -0.5 * w0.dot(&qv);
-    yd.fixed_rows_mut::<3>(4)
-        .copy_from(&((w0 * qw + w0.cross(&qv)) * 0.5));
-    yd.fixed_rows_mut::<6>(7).copy_from(&nu.fixed_rows::<6>(6));
-    yd.fixed_rows_mut::<12>(13).copy_from(&nud);
-    Ok(yd)
+    match std::mem::replace(known, Known::Nothing) {
+        Known::Given((mass, bias)) => derivative_from_terms(model, mass, bias, t, y, input),
+        Known::InData => derivative_from_terms(model, &data.mass, &data.bias, t, y, input),
+        Known::Nothing => derivative(model, data, t, y, input),
+    }
 }
 
 fn checked(y: State, t: f64) -> Result<State, IntegrationError> {
@@ -205,7 +57,8 @@ fn checked(y: State, t: f64) -> Result<State, IntegrationError> {
 
 /// One step of a fixed-step method from `y` at `t` over `h`: explicit Euler
 /// `y + h k1`, or classic RK4 `y + (k1 + 2 k2 + 2 k3 + k4) h/6`; then the
-/// base quaternion is renormalized.
+/// base quaternion is renormalized. `known`: see [`derivative_at`].
+#[allow(clippy::too_many_arguments)]
 fn fixed_step(
     solver: Solver,
     model: &Model,
@@ -213,9 +66,10 @@ fn fixed_step(
     t: f64,
     y: &State,
     h: f64,
+    known: &mut Known,
     input: &mut dyn JointInput,
 ) -> Result<State, IntegrationError> {
-    let k1 = derivative(model, data, t, y, input)?;
+    let k1 = derivative_at(model, data, t, y, known, input)?;
     let mut out = if solver == Solver::Euler {
         State(y.0 + k1 * h)
     } else {
@@ -274,7 +128,10 @@ const E: [f64; 7] = [
 ];
 
 /// One attempted Dormand-Prince step: the fifth-order result and the error norm
-/// (RMS of the error over `tol (1 + max(|y|, |y_new|))`).
+/// (RMS of the error over `tol (1 + max(|y|, |y_new|))`). The last stage is
+/// evaluated at the fifth-order result, so on return `data` holds its terms.
+/// `known`: see [`derivative_at`].
+#[allow(clippy::too_many_arguments)]
 fn dp_step(
     model: &Model,
     data: &mut Data,
@@ -282,10 +139,11 @@ fn dp_step(
     y: &State,
     h: f64,
     tol: f64,
+    known: &mut Known,
     input: &mut dyn JointInput,
 ) -> Result<(State, f64), IntegrationError> {
     let mut k = [StateVec::zeros(); 7];
-    k[0] = derivative(model, data, t, y, input)?;
+    k[0] = derivative_at(model, data, t, y, known, input)?;
     for s in 1..7 {
         let mut ys = y.0;
         for (j, kj) in k.iter().enumerate().take(s) {
@@ -403,10 +261,11 @@ fn shrink_factor(err: f64, usable: bool) -> f64 {
 }
 
 /// `y` with the base velocity `V0 = H0^-1 ([P; L - r0 x P] - Hm xdot)` of the
-/// momentum `(p, l)` (eq. 32; `data` holds the mass matrix at `y`).
-fn project_momentum(data: &Data, y: &State, p: &Vector3<f64>, l: &Vector3<f64>) -> State {
+/// momentum `(p, l)` (eq. 32; `mass`: `M` at the configuration of `y`).
+fn project_momentum(mass: &Matrix12, y: &State, p: &Vector3<f64>, l: &Vector3<f64>) -> State {
     let xd = y.0.fixed_rows::<6>(19).into_owned();
-    match base_velocity_for_momentum(data, p, l, &xd) {
+    let r0 = y.0.fixed_rows::<3>(0).into_owned();
+    match base_velocity_for_momentum(mass, &r0, p, l, &xd) {
         Some(v0) if v0.iter().all(|v| v.is_finite()) => {
             let mut out = *y;
             out.0.fixed_rows_mut::<6>(13).copy_from(&v0);
@@ -418,18 +277,22 @@ fn project_momentum(data: &Data, y: &State, p: &Vector3<f64>, l: &Vector3<f64>) 
 
 /// Advances `y` from `t` over `h`. `h_adapt` carries the error-controlled
 /// methods' step-size proposal from call to call (ignored by fixed-step
-/// methods; `0` lets them choose). On error `y` and `h_adapt` are unchanged.
+/// methods; `0` lets them choose). `start`: the dynamics terms `(M, C nu)`
+/// of `y` when the caller has them (they spare the first evaluation; `None`:
+/// computed). `data` is the workspace. On error `y` and `h_adapt` are unchanged.
 #[allow(clippy::too_many_arguments)]
 pub fn integrate(
     model: &Model,
     data: &mut Data,
     y: &mut State,
+    start: Option<Terms>,
     t: f64,
     h: f64,
     settings: &Settings,
     h_adapt: &mut f64,
     input: &mut dyn JointInput,
 ) -> Result<Stats, IntegrationError> {
+    let mut known = start.map_or(Known::Nothing, Known::Given);
     if !(h > 0.0 && h.is_finite()) {
         return Err(IntegrationError::BadStep { h });
     }
@@ -448,7 +311,16 @@ pub fn integrate(
             let hs = h / n as f64;
             for i in 0..n {
                 let ti = t + i as f64 * hs;
-                cur = fixed_step(settings.solver, model, data, ti, &cur, hs, input)?;
+                cur = fixed_step(
+                    settings.solver,
+                    model,
+                    data,
+                    ti,
+                    &cur,
+                    hs,
+                    &mut known,
+                    input,
+                )?;
                 stats.steps += 1;
             }
             stats.evaluations = stats.steps
@@ -466,11 +338,17 @@ pub fn integrate(
             let mut proposal = hc;
             while tc < t_end {
                 let (hs, last) = next_step(&stats, settings, tc, t_end, hc)?;
-                let (ynew, err) = dp_step(model, data, tc, &cur, hs, settings.tol, input)?;
+                let (y5, err) =
+                    dp_step(model, data, tc, &cur, hs, settings.tol, &mut known, input)?;
                 stats.evaluations += 6;
                 if err.is_finite() && err <= 1.0 {
-                    let mut ynew = ynew;
+                    let mut ynew = y5;
                     ynew.normalize_quaternion();
+                    // the last stage was evaluated at `y5`: first same as last
+                    // when the normalization moved no bit
+                    if ynew.same_point(&y5) {
+                        known = Known::InData;
+                    }
                     cur = checked(ynew, tc + hs)?;
                     tc = if last { t_end } else { tc + hs };
                     hc = accepted(&mut stats, err, hs, hc, last, settings.h_max, &mut proposal);
@@ -490,16 +368,21 @@ pub fn integrate(
             let mut tc = t;
             let mut hc = first_step_size(h, settings, *h_adapt, settings.h_max)?;
             let mut proposal = hc;
-            let mut f0 = derivative(model, data, tc, &cur, input)?;
+            let mut f0 = derivative_at(model, data, tc, &cur, &mut known, input)?;
+            let mass = match start {
+                Some((mass, _)) => mass,
+                None => &data.mass,
+            };
             stats.evaluations += 1;
             // the momentum every step is projected back onto (no external force
             // acts); `M` depends on the configuration only, so the start's
             // dynamics serve, the derivative changing by the order of the drift
+            let r0 = cur.configuration().r0;
             let (p_ref, l_ref) = settings
                 .momentum
-                .unwrap_or_else(|| momentum(data, &cur.nu()));
-            cur = project_momentum(data, &cur, &p_ref, &l_ref);
-            let mut modes = modal::modes(model, data, tc, &cur.configuration(), input)?;
+                .unwrap_or_else(|| momentum(mass, &r0, &cur.nu()));
+            cur = project_momentum(mass, &cur, &p_ref, &l_ref);
+            let mut modes = modal::modes(model, mass, tc, &cur.configuration(), input)?;
             while tc < t_end {
                 let (hs, last) = next_step(&stats, settings, tc, t_end, hc)?;
                 let att = modal::step(model, data, tc, &cur, &f0, &modes, hs, settings.tol, input)?;
@@ -517,10 +400,11 @@ pub fn integrate(
                     // matrix for the projection), then the momentum restored
                     f0 = derivative(model, data, tc, &ynew, input)?;
                     stats.evaluations += 1;
-                    cur = project_momentum(data, &ynew, &p_ref, &l_ref);
+                    cur = project_momentum(&data.mass, &ynew, &p_ref, &l_ref);
                     hc = accepted(&mut stats, err, hs, hc, last, settings.h_max, &mut proposal);
                     if tc < t_end {
-                        modes = modal::modes(model, data, tc, &cur.configuration(), input)?;
+                        let cfg = cur.configuration();
+                        modes = modal::modes(model, &data.mass, tc, &cfg, input)?;
                     }
                 } else {
                     stats.rejected += 1;

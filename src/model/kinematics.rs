@@ -102,32 +102,10 @@ pub fn world_inertia(r: &Matrix3<f64>, i: &Vector3<f64>) -> Matrix3<f64> {
     r * Matrix3::from_diagonal(i) * r.transpose()
 }
 
-/// Bit pattern of `(cfg, nu)`, the key of the workspace memos.
-pub fn state_key(cfg: &Configuration, nu: &Vector12) -> [u64; 25] {
-    let mut key = [0u64; 25];
-    let q = cfg.q0.quaternion();
-    let quat = [q.w, q.i, q.j, q.k];
-    let vals = cfg
-        .r0
-        .iter()
-        .chain(quat.iter())
-        .chain(cfg.x.iter())
-        .chain(nu.iter());
-    for (k, v) in key.iter_mut().zip(vals) {
-        *k = v.to_bits();
-    }
-    key
-}
-
 /// Fills `data` with the pose, velocity, joint Jacobian columns and
 /// `Jdot nu` of the base frame, every body and every segment frame (the
-/// end effector is `data.frames[3]`).
+/// end effector is `data.frames[3]`) at `(cfg, nu)` (eqs. 10-26).
 pub fn forward_kinematics(model: &Model, data: &mut Data, cfg: &Configuration, nu: &Vector12) {
-    let key = state_key(cfg, nu);
-    if data.kinematics_for == Some(key) {
-        return; // the bodies and frames already hold exactly this
-    }
-    data.computed_for = None;
     let l = model.params.seg_length;
     let r0 = cfg.q0.to_rotation_matrix().into_inner();
     data.r0 = r0;
@@ -170,7 +148,6 @@ pub fn forward_kinematics(model: &Model, data: &mut Data, cfg: &Configuration, n
         propagate(l, &f, i, &xi, &xdi, 1.0, moving, &mut end);
         data.frames[i + 1] = end;
     }
-    data.kinematics_for = Some(key);
 }
 
 /// Full 6x12 Jacobian `[v; w] = J nu` of a point-and-frame with kinematic

@@ -4,7 +4,9 @@
 //! Pinocchio-style split: an immutable [`Model`] built from validated
 //! [`Params`], a reusable [`Data`] workspace, and algorithms as free functions
 //! ([`forward_kinematics`], [`assemble_mass_matrix`], [`bias_forces`], [`forward_dynamics`],
-//! [`reduced_dynamics`], ...). The arm is integrated in the singularity-free
+//! [`reduced_dynamics`], ...), each with the state it is about in its
+//! signature ([`dynamics_terms`]: kinematics, `M` and `C nu` of one state at
+//! once). The arm is integrated in the singularity-free
 //! bending coordinates of [`pcc`]; [`coords`] maps to the paper's `(phi, theta)`.
 
 pub mod coords;
@@ -14,6 +16,7 @@ pub mod integrate;
 pub mod kinematics;
 pub mod modal;
 pub mod momentum;
+pub mod ode;
 pub mod params;
 pub mod pcc;
 pub mod robot;
@@ -21,8 +24,8 @@ pub mod simulation;
 pub mod so3;
 
 pub use dynamics::{
-    assemble_mass_matrix, assemble_momentum_matrix, bias_forces, compute_all, forward_dynamics,
-    kinetic_energy, potential_energy, reduced_dynamics,
+    acceleration, assemble_mass_matrix, assemble_momentum_matrix, bias_forces, dynamics_terms,
+    forward_dynamics, kinetic_energy, potential_energy, reduced_dynamics,
 };
 pub use kinematics::{forward_kinematics, Configuration};
 pub use params::{ParamError, Params};

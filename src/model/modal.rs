@@ -27,9 +27,9 @@
 //! interpolation (nodes `0, 1` only); steps are sized to keep it below the
 //! tolerance, like the Dormand-Prince controller of [`super::integrate`].
 
-use super::integrate::{derivative, IntegrationError, JointInput, State, StateVec, NY};
 use super::kinematics::Configuration;
-use super::robot::{Data, Matrix6, Model};
+use super::ode::{derivative, IntegrationError, JointInput, State, StateVec, NY};
+use super::robot::{Data, Matrix12, Matrix6, Model};
 use nalgebra::{Cholesky, SMatrix, SymmetricEigen, UnitQuaternion, Vector3, Vector6, U12, U6};
 
 /// Collocation nodes (fractions of the step): Lobatto, 3 points.
@@ -122,18 +122,18 @@ fn lagrange_basis<const N: usize>(nodes: &[f64; N]) -> [[f64; N]; N] {
     basis
 }
 
-/// The linear part at the state whose dynamics `data` holds (after
-/// [`derivative`] at `(t, y)`): `K_eff` by forward differences of the joint
-/// input (cheap: no dynamics), `M^-1 [0; I]` from a Cholesky factor of `M`.
+/// The linear part at `(t, cfg)` with mass matrix `mass = M(cfg)`: `K_eff`
+/// by forward differences of the joint input (cheap: no dynamics),
+/// `M^-1 [0; I]` from a Cholesky factor of `M`.
 pub fn modes(
     model: &Model,
-    data: &Data,
+    mass: &Matrix12,
     t: f64,
     cfg: &Configuration,
     input: &mut dyn JointInput,
 ) -> Result<Modes, IntegrationError> {
     let bad = || IntegrationError::NonFinite { t };
-    let chol = Cholesky::<f64, U12>::new(data.mass).ok_or_else(bad)?;
+    let chol = Cholesky::<f64, U12>::new(*mass).ok_or_else(bad)?;
     let mut e = Mat12x6::zeros();
     for j in 0..6 {
         e[(6 + j, j)] = 1.0;
@@ -345,8 +345,8 @@ pub struct Attempt {
 const MAX_SWEEPS: usize = 8;
 
 /// One attempted step from `(t0, y0)` over `h`; `f0` is the derivative at
-/// the start (its dynamics must be what `data` holds) and `modes` the linear
-/// part there.
+/// the start and `modes` the linear part there; `data` is the workspace of
+/// the node evaluations.
 #[allow(clippy::too_many_arguments)]
 pub fn step(
     model: &Model,

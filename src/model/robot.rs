@@ -3,7 +3,7 @@
 //! algorithms need is sized here, so the stepping path does not allocate.
 
 use super::params::{ParamError, Params, SEGMENTS};
-use nalgebra::{Matrix3, Matrix3x6, SMatrix, SVector, Vector3, Vector6};
+use nalgebra::{Matrix3, Matrix3x6, SMatrix, SVector, Vector3};
 
 /// Number of generalized velocities: base linear and angular velocity, then the
 /// six bending-coordinate rates.
@@ -100,8 +100,7 @@ pub struct BodyData {
     /// `Jdot_w * nu`, the angular acceleration at zero generalized acceleration (rad/s^2).
     pub alpha_bias: Vector3<f64>,
     /// Rotational inertia in the inertial frame, `R I R^T` (kg m^2); filled
-    /// by `forward_kinematics` for the bodies (zero for the segment frames),
-    /// read by `assemble_mass_matrix` and `bias_forces`.
+    /// by `forward_kinematics` for the bodies (zero for the segment frames).
     pub iw: Matrix3<f64>,
 }
 
@@ -122,7 +121,9 @@ impl Default for BodyData {
     }
 }
 
-/// Reusable workspace of the algorithms. Create once per [`Model`].
+/// Reusable workspace of the algorithms. Create once per [`Model`]. It holds
+/// what the last algorithm computed (each documents what it fills); no
+/// algorithm reads what an earlier call left here.
 #[derive(Clone, Debug)]
 pub struct Data {
     /// Base orientation.
@@ -134,21 +135,12 @@ pub struct Data {
     /// Start frame of each segment and the end effector (the end frame of the
     /// last segment): `frames[i]` is the start of segment i, `frames[3]` the tip.
     pub frames: [BodyData; SEGMENTS + 1],
-    /// Mass matrix `M` (paper eq. 46), generalized velocities `[v0, w0, xdot]`.
+    /// Mass matrix `M` (paper eq. 46), generalized velocities `[v0, w0, xdot]`
+    /// (filled by `assemble_mass_matrix` and `dynamics_terms`).
     pub mass: Matrix12,
-    /// Velocity-product (Coriolis/centrifugal) term `C qbardot`.
+    /// Velocity-product (Coriolis/centrifugal) term `C qbardot` (filled by
+    /// `bias_forces` and `dynamics_terms`).
     pub bias: Vector12,
-    /// Generalized acceleration from the last forward-dynamics call.
-    pub nu_dot: Vector12,
-    /// Joint part of the last generalized joint force applied (elastic force included).
-    pub joint_force: Vector6<f64>,
-    /// The `(configuration, nu)` that `mass` and `bias` were last computed for
-    /// by [`super::dynamics::compute_all`] (bit patterns); any other algorithm
-    /// that writes the workspace clears it.
-    pub computed_for: Option<[u64; 25]>,
-    /// The `(configuration, nu)` the kinematic quantities (bodies, frames)
-    /// were last computed for by [`super::kinematics::forward_kinematics`].
-    pub kinematics_for: Option<[u64; 25]>,
 }
 
 impl Data {
@@ -160,10 +152,6 @@ impl Data {
             frames: [BodyData::default(); SEGMENTS + 1],
             mass: Matrix12::zeros(),
             bias: Vector12::zeros(),
-            nu_dot: Vector12::zeros(),
-            joint_force: Vector6::zeros(),
-            computed_for: None,
-            kinematics_for: None,
         }
     }
 }

@@ -23,7 +23,7 @@ use super::coords::{
     paper_from_bending, Coords,
 };
 use super::disturbance::disturbance;
-use super::dynamics::{compute_all, forward_dynamics, DynamicsError};
+use super::dynamics::{acceleration, dynamics_terms, DynamicsError};
 use super::integrate::{integrate, IntegrationError, Settings, State, Stats};
 use super::kinematics::{forward_kinematics, Configuration};
 use super::momentum::{base_velocity_for_momentum, momentum};
@@ -175,13 +175,29 @@ impl Disturbance {
     }
 }
 
+/// What the workspace of a [`Simulation`] holds for its current state.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Held {
+    /// Nothing known (it was last used for another state).
+    Nothing,
+    /// The kinematics ([`forward_kinematics`]).
+    Kinematics,
+    /// The kinematics, `M` and `C nu` ([`dynamics_terms`]).
+    Terms,
+}
+
 /// The robot being stepped: model, workspace, state, integrator settings,
 /// `theta_reg` (the `phi` force regularization, [`super::coords`]), the
-/// `phi` continuity and the adaptive step memory.
+/// `phi` continuity and the adaptive step memory. The state and the
+/// workspace are private, so the simulation knows what the workspace holds
+/// for the state: each quantity is computed once per state, however many
+/// outputs read it and whether or not the next step starts from it.
 #[derive(Clone, Debug)]
 pub struct Simulation {
     model: Model,
     data: Data,
+    /// What `data` holds for `y`.
+    held: Held,
     settings: Settings,
     theta_reg: f64,
     /// The coordinates the joint force input is conjugate to.
@@ -219,6 +235,7 @@ impl Simulation {
         let mut sim = Self {
             model,
             data,
+            held: Held::Nothing,
             settings,
             theta_reg,
             input: Coords::Paper,
@@ -228,8 +245,8 @@ impl Simulation {
         };
         sim.restart(start)?;
         let (cfg, nu) = (sim.y.configuration(), sim.y.nu());
-        compute_all(&sim.model, &mut sim.data, &cfg, &nu);
-        sim.settings.momentum = Some(momentum(&sim.data, &nu));
+        sim.evaluate();
+        sim.settings.momentum = Some(momentum(&sim.data.mass, &cfg.r0, &nu));
         Ok(sim)
     }
 
@@ -249,9 +266,10 @@ impl Simulation {
         nu.fixed_rows_mut::<6>(6).copy_from(&xd);
         match start.base_velocity {
             BaseVelocity::ZeroMomentum => {
-                compute_all(&self.model, &mut self.data, &cfg, &nu);
+                let (mass, _) = dynamics_terms(&self.model, &mut self.data, &cfg, &nu);
                 let v0 = base_velocity_for_momentum(
-                    &self.data,
+                    mass,
+                    &cfg.r0,
                     &Vector3::zeros(),
                     &Vector3::zeros(),
                     &xd,
@@ -265,6 +283,7 @@ impl Simulation {
             }
         }
         self.y = State::new(&cfg, &nu);
+        self.held = Held::Nothing;
         self.phi_last = [q0[0], q0[2], q0[4]];
         self.h_adapt = 0.0;
         self.settings.momentum = None;
@@ -291,10 +310,15 @@ impl Simulation {
         };
         let mut y = self.y;
         let mut h_adapt = self.h_adapt;
+        // the terms the outputs of this state were computed from serve as
+        // the first evaluation
+        let start = (self.held == Held::Terms).then_some((self.data.mass, self.data.bias));
+        self.held = Held::Nothing;
         let stats = integrate(
             &self.model,
             &mut self.data,
             &mut y,
+            start.as_ref().map(|(m, b)| (m, b)),
             t,
             h,
             &self.settings,
@@ -346,9 +370,16 @@ impl Simulation {
             &self.phi_last,
             self.theta_reg,
         );
-        compute_all(&self.model, &mut self.data, &cfg, &nu);
-        let nud = forward_dynamics(&self.model, &mut self.data, &cfg, &tau, &delta)
-            .map_err(AccelerationError::Dynamics)?;
+        self.evaluate();
+        let nud = acceleration(
+            &self.model,
+            &self.data.mass,
+            &self.data.bias,
+            &cfg,
+            &tau,
+            &delta,
+        )
+        .map_err(AccelerationError::Dynamics)?;
         let xd = nu.fixed_rows::<6>(6).into_owned();
         let xdd = nud.fixed_rows::<6>(6).into_owned();
         let (_, qd) = paper_from_bending(&cfg.x, &xd, &self.phi_last);
@@ -362,18 +393,23 @@ impl Simulation {
     /// The frames at the current state ([`forward_kinematics`]: poses and
     /// velocities of the base and the segment ends), without the dynamics.
     pub fn kinematics(&mut self) -> (&Model, &Data) {
-        let cfg = self.y.configuration();
-        let nu = self.y.nu();
-        forward_kinematics(&self.model, &mut self.data, &cfg, &nu);
+        if self.held == Held::Nothing {
+            let (cfg, nu) = (self.y.configuration(), self.y.nu());
+            forward_kinematics(&self.model, &mut self.data, &cfg, &nu);
+            self.held = Held::Kinematics;
+        }
         (&self.model, &self.data)
     }
 
-    /// Kinematics, `M` and `C nu` at the current state ([`compute_all`]), for
-    /// measurements such as frames, momentum and energy.
+    /// Kinematics, `M` and `C nu` at the current state ([`dynamics_terms`];
+    /// `data.mass`, `data.bias`), for measurements such as frames, momentum
+    /// and energy.
     pub fn evaluate(&mut self) -> (&Model, &Data) {
-        let cfg = self.y.configuration();
-        let nu = self.y.nu();
-        compute_all(&self.model, &mut self.data, &cfg, &nu);
+        if self.held != Held::Terms {
+            let (cfg, nu) = (self.y.configuration(), self.y.nu());
+            dynamics_terms(&self.model, &mut self.data, &cfg, &nu);
+            self.held = Held::Terms;
+        }
         (&self.model, &self.data)
     }
 
@@ -406,6 +442,7 @@ impl Simulation {
     /// [`Self::h_adapt`] of a simulation with the same model and settings.
     pub fn restore(&mut self, y: State, phi_last: [f64; SEGMENTS], h_adapt: f64) {
         self.y = y;
+        self.held = Held::Nothing;
         self.phi_last = phi_last;
         self.h_adapt = h_adapt;
     }

@@ -79,9 +79,9 @@ pub fn run(
         let nu = sim.nu();
         let (model, data) = sim.evaluate();
         rec.ee.push(data.frames[3].p);
-        let (p, _) = momentum(data, &nu);
+        let (p, _) = momentum(&data.mass, &cfg.r0, &nu);
         rec.p_max = rec.p_max.max(p.norm());
-        let e = kinetic_energy(data, &nu) + potential_energy(model, &cfg);
+        let e = kinetic_energy(&data.mass, &nu) + potential_energy(model, &cfg);
         rec.energy_drift = rec.energy_drift.max(((e - e0) / e0).abs());
     };
     observe(&mut sim, &mut rec);

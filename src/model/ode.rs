@@ -1,0 +1,239 @@
+//! The ODE of the free-floating robot, shared by the integrators
+//! ([`super::integrate`], [`super::modal`]): the packed state, its
+//! right-hand side, the joint input, the settings and the errors.
+//!
+//! State vector `y` (25): `[r0 (3), quat0 (w, x, y, z) (4), x (6), v0 (3), w0 (3), xdot (6)]`,
+//! `r0_dot = v0`, `quat0_dot = (0, w0) (x) quat0 / 2` (w0 inertial), `x_dot = xdot`,
+//! `nu_dot` from the forward dynamics (paper eqs. 46-51, [`acceleration`]).
+
+use super::dynamics::{acceleration, dynamics_terms, DynamicsError};
+use super::kinematics::Configuration;
+use super::robot::{Data, Matrix12, Model, Vector12};
+use nalgebra::{Quaternion, SVector, UnitQuaternion, Vector3, Vector6};
+use std::fmt;
+
+/// Length of the state vector.
+pub const NY: usize = 25;
+pub type StateVec = SVector<f64, NY>;
+
+/// Position and velocity of the robot, packed as described in the module doc.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct State(pub StateVec);
+
+impl State {
+    pub fn new(cfg: &Configuration, nu: &Vector12) -> Self {
+        let mut y = StateVec::zeros();
+        y.fixed_rows_mut::<3>(0).copy_from(&cfg.r0);
+        let q = cfg.q0.quaternion();
+        y[3] = q.w;
+        y[4] = q.i;
+        y[5] = q.j;
+        y[6] = q.k;
+        y.fixed_rows_mut::<6>(7).copy_from(&cfg.x);
+        y.fixed_rows_mut::<12>(13).copy_from(nu);
+        State(y)
+    }
+    pub fn configuration(&self) -> Configuration {
+        let y = &self.0;
+        Configuration {
+            r0: y.fixed_rows::<3>(0).into_owned(),
+            q0: UnitQuaternion::from_quaternion(Quaternion::new(y[3], y[4], y[5], y[6])),
+            x: y.fixed_rows::<6>(7).into_owned(),
+        }
+    }
+    pub fn nu(&self) -> Vector12 {
+        self.0.fixed_rows::<12>(13).into_owned()
+    }
+    pub fn is_finite(&self) -> bool {
+        self.0.iter().all(|v| v.is_finite())
+    }
+    /// Whether `self` and `other` have the same configuration and `nu` bit
+    /// for bit (the quaternion as [`Self::configuration`] normalizes it):
+    /// then every result computed at one holds for the other.
+    pub fn same_point(&self, other: &State) -> bool {
+        fn bits(s: &State) -> [u64; NY] {
+            let q = s.configuration().q0.into_inner();
+            let mut out = [0u64; NY];
+            for (k, v) in out.iter_mut().zip(s.0.iter()) {
+                *k = v.to_bits();
+            }
+            for (k, v) in [q.w, q.i, q.j, q.k].into_iter().enumerate() {
+                out[3 + k] = v.to_bits();
+            }
+            out
+        }
+        bits(self) == bits(other)
+    }
+    /// Divides the base quaternion `y[3..7]` by its norm.
+    pub(crate) fn normalize_quaternion(&mut self) {
+        let n = (self.0[3] * self.0[3]
+            + self.0[4] * self.0[4]
+            + self.0[5] * self.0[5]
+            + self.0[6] * self.0[6])
+            .sqrt();
+        for k in 3..7 {
+            self.0[k] /= n;
+        }
+    }
+}
+
+/// Joint forces acting during integration, evaluated at every stage.
+pub trait JointInput {
+    /// `(tau_x, delta)` at time `t` and configuration `cfg`: joint forces
+    /// conjugate to the bending coordinates (without the elastic force) and the
+    /// joint-acceleration disturbance (see [`acceleration`]).
+    fn at(&mut self, t: f64, cfg: &Configuration) -> (Vector6<f64>, Vector6<f64>);
+}
+
+impl<F: FnMut(f64, &Configuration) -> (Vector6<f64>, Vector6<f64>)> JointInput for F {
+    fn at(&mut self, t: f64, cfg: &Configuration) -> (Vector6<f64>, Vector6<f64>) {
+        self(t, cfg)
+    }
+}
+
+/// Integration method.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Solver {
+    /// Explicit Euler (MATLAB ode1, the paper's scheme).
+    Euler,
+    /// Classic fourth-order Runge-Kutta.
+    Rk4,
+    /// Dormand-Prince 5(4) with error control.
+    Adaptive,
+    /// Modal collocation with error control ([`super::modal`]).
+    Modal,
+}
+
+/// Settings of [`super::integrate::integrate`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Settings {
+    pub solver: Solver,
+    /// Largest internal step (s); fixed-step methods split a step into
+    /// `ceil(h/h_max - 1e-9)` equal internal steps.
+    pub h_max: f64,
+    /// Relative and absolute tolerance of the adaptive method.
+    pub tol: f64,
+    /// Most internal steps one call may take.
+    pub max_steps: u64,
+    /// The conserved momentum `(P, L about the origin)` that the modal method
+    /// projects the base velocity onto at each internal step and each call's
+    /// start (`None`: the momentum at the call's start).
+    pub momentum: Option<(Vector3<f64>, Vector3<f64>)>,
+}
+
+impl Default for Settings {
+    fn default() -> Self {
+        Self {
+            solver: Solver::Rk4,
+            h_max: 1e-3,
+            tol: 1e-8,
+            max_steps: 1_000_000,
+            momentum: None,
+        }
+    }
+}
+
+/// Why an integration call produced no result (the state is left unchanged).
+#[derive(Clone, Debug, PartialEq)]
+pub enum IntegrationError {
+    /// The state or its derivative became NaN or infinite at time `t`.
+    NonFinite { t: f64 },
+    /// The mass matrix could not be factorized at time `t`.
+    Dynamics { t: f64, error: DynamicsError },
+    /// The adaptive step size fell below what `t` can resolve.
+    StepSizeCollapse { t: f64, h: f64 },
+    /// More than `max_steps` internal steps would be needed.
+    TooManySteps { needed: f64, max_steps: u64 },
+    /// A step size that is not positive and finite.
+    BadStep { h: f64 },
+}
+
+impl fmt::Display for IntegrationError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::NonFinite { t } => {
+                write!(f, "the state became non-finite at t = {t} s (diverged)")
+            }
+            Self::Dynamics { t, error } => write!(f, "dynamics failed at t = {t} s: {error}"),
+            Self::StepSizeCollapse { t, h } => {
+                write!(f, "adaptive step size collapsed to {h:e} s at t = {t} s")
+            }
+            Self::TooManySteps { needed, max_steps } => {
+                write!(
+                    f,
+                    "the step needs {needed} internal steps, more than the limit {max_steps}"
+                )
+            }
+            Self::BadStep { h } => write!(f, "step size {h} is not positive and finite"),
+        }
+    }
+}
+
+impl std::error::Error for IntegrationError {}
+
+/// Counters of one [`super::integrate::integrate`] call.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Stats {
+    pub steps: u64,
+    pub rejected: u64,
+    pub evaluations: u64,
+}
+
+/// `dy/dt` at `(t, y)`: the dynamics terms `M`, `C nu` of `y` computed
+/// into `data` ([`dynamics_terms`], with the kinematics), then
+/// [`derivative_from_terms`].
+pub fn derivative(
+    model: &Model,
+    data: &mut Data,
+    t: f64,
+    y: &State,
+    input: &mut dyn JointInput,
+) -> Result<StateVec, IntegrationError> {
+    let cfg = y.configuration();
+    let nu = y.nu();
+    let (mass, bias) = dynamics_terms(model, data, &cfg, &nu);
+    rate(model, mass, bias, t, &cfg, &nu, input)
+}
+
+/// `dy/dt` at `(t, y)` from the terms `mass = M`, `bias = C nu` of `y`
+/// (as [`dynamics_terms`] gives them): `nu_dot` by [`acceleration`] under
+/// the joint input at `(t, y)`, the rest by the kinematic relations of the
+/// module doc.
+pub fn derivative_from_terms(
+    model: &Model,
+    mass: &Matrix12,
+    bias: &Vector12,
+    t: f64,
+    y: &State,
+    input: &mut dyn JointInput,
+) -> Result<StateVec, IntegrationError> {
+    rate(model, mass, bias, t, &y.configuration(), &y.nu(), input)
+}
+
+#[allow(clippy::too_many_arguments)]
+fn rate(
+    model: &Model,
+    mass: &Matrix12,
+    bias: &Vector12,
+    t: f64,
+    cfg: &Configuration,
+    nu: &Vector12,
+    input: &mut dyn JointInput,
+) -> Result<StateVec, IntegrationError> {
+    let (tau, delta) = input.at(t, cfg);
+    let nud = acceleration(model, mass, bias, cfg, &tau, &delta).map_err(|error| match error {
+        DynamicsError::NonFinite => IntegrationError::NonFinite { t },
+        error => IntegrationError::Dynamics { t, error },
+    })?;
+    let mut yd = StateVec::zeros();
+    let v0 = nu.fixed_rows::<3>(0);
+    let w0: Vector3<f64> = nu.fixed_rows::<3>(3).into_owned();
+    yd.fixed_rows_mut::<3>(0).copy_from(&v0);
+    let (qw, qv) = (cfg.q0.w, cfg.q0.imag());
+    yd[3] = -0.5 * w0.dot(&qv);
+    yd.fixed_rows_mut::<3>(4)
+        .copy_from(&((w0 * qw + w0.cross(&qv)) * 0.5));
+    yd.fixed_rows_mut::<6>(7).copy_from(&nu.fixed_rows::<6>(6));
+    yd.fixed_rows_mut::<12>(13).copy_from(&nud);
+    Ok(yd)
+}
