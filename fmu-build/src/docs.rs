@@ -8,7 +8,7 @@ use model_description::writer::{causality_str, format_real, initial_str, variabi
 use model_description::writer3::TIME_NAME;
 use model_description::{ModelDescription, ScalarVariable, VarType};
 
-use crate::fmu::FmiVersion;
+use crate::version::FmiVersion;
 
 /// The paper the models implement.
 pub const PAPER: &str = "Tang, Liu, Yang, Ma, Yan: Explicit-Time Trajectory Tracking for a \

@@ -1,6 +1,7 @@
 //! Library behind the `fmu-build` CLI: deterministic zip archives
 //! ([`archive`]), FMU packaging ([`fmu`]), generated documentation
-//! ([`docs`]), building the shared library ([`cargo`]) and the CLI ([`cli`]).
+//! ([`docs`]), what differs between FMI 2.0 and 3.0 ([`version`]), building
+//! the shared library ([`cargo`]) and the CLI ([`cli`]).
 
 pub mod archive;
 pub mod cargo;
@@ -12,3 +13,4 @@ pub mod fmu;
 pub mod mainjob;
 pub mod plot;
 pub mod ssp;
+pub mod version;
