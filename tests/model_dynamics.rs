@@ -192,8 +192,8 @@ fn momentum_run(h: f64, t_end: f64) -> (f64, f64) {
         integrate(
             &model,
             &mut data,
+            &mut None,
             &mut y,
-            None,
             i as f64 * h,
             h,
             &settings,
@@ -259,8 +259,8 @@ fn energy_is_conserved_through_straight_with_adaptive_integrator() {
         integrate(
             &model,
             &mut data,
+            &mut None,
             &mut y,
-            None,
             i as f64 * h,
             h,
             &settings,

@@ -10,42 +10,11 @@
 use super::modal;
 use super::momentum::{base_velocity_for_momentum, momentum};
 pub use super::ode::{
-    derivative, derivative_from_terms, IntegrationError, JointInput, Settings, Solver, State,
-    StateVec, Stats, NY,
+    derivative, IntegrationError, JointInput, Settings, Solver, State, StateVec, Stats, Workspace,
+    NY,
 };
-use super::robot::{Data, Matrix12, Model, Vector12};
+use super::robot::{Data, Matrix12, Model};
 use nalgebra::Vector3;
-
-/// The dynamics terms `(M, C nu)` of one state, computed by the caller.
-pub type Terms<'a> = (&'a Matrix12, &'a Vector12);
-
-/// What is known of the terms of the state an evaluation is next asked for.
-#[derive(Clone, Copy)]
-enum Known<'a> {
-    /// Nothing: they are computed.
-    Nothing,
-    /// The caller's.
-    Given(Terms<'a>),
-    /// `data.mass` and `data.bias` (the last evaluation was at that state).
-    InData,
-}
-
-/// `dy/dt` at `(t, y)`: from the terms of `y` that `known` names (then it
-/// becomes [`Known::Nothing`]: they serve once), else computed into `data`.
-fn derivative_at(
-    model: &Model,
-    data: &mut Data,
-    t: f64,
-    y: &State,
-    known: &mut Known,
-    input: &mut dyn JointInput,
-) -> Result<StateVec, IntegrationError> {
-    match std::mem::replace(known, Known::Nothing) {
-        Known::Given((mass, bias)) => derivative_from_terms(model, mass, bias, t, y, input),
-        Known::InData => derivative_from_terms(model, &data.mass, &data.bias, t, y, input),
-        Known::Nothing => derivative(model, data, t, y, input),
-    }
-}
 
 fn checked(y: State, t: f64) -> Result<State, IntegrationError> {
     if y.is_finite() {
@@ -57,27 +26,25 @@ fn checked(y: State, t: f64) -> Result<State, IntegrationError> {
 
 /// One step of a fixed-step method from `y` at `t` over `h`: explicit Euler
 /// `y + h k1`, or classic RK4 `y + (k1 + 2 k2 + 2 k3 + k4) h/6`; then the
-/// base quaternion is renormalized. `known`: see [`derivative_at`].
-#[allow(clippy::too_many_arguments)]
+/// base quaternion is renormalized.
 fn fixed_step(
     solver: Solver,
     model: &Model,
-    data: &mut Data,
+    ws: &mut Workspace,
     t: f64,
     y: &State,
     h: f64,
-    known: &mut Known,
     input: &mut dyn JointInput,
 ) -> Result<State, IntegrationError> {
-    let k1 = derivative_at(model, data, t, y, known, input)?;
+    let k1 = derivative(model, ws, t, y, input)?;
     let mut out = if solver == Solver::Euler {
         State(y.0 + k1 * h)
     } else {
         // the derivative at the half step along the slope `k`
-        let mut mid = |k| derivative(model, data, t + 0.5 * h, &State(y.0 + k * (0.5 * h)), input);
+        let mut mid = |k| derivative(model, ws, t + 0.5 * h, &State(y.0 + k * (0.5 * h)), input);
         let k2 = mid(k1)?;
         let k3 = mid(k2)?;
-        let k4 = derivative(model, data, t + h, &State(y.0 + k3 * h), input)?;
+        let k4 = derivative(model, ws, t + h, &State(y.0 + k3 * h), input)?;
         State(y.0 + (k1 + (k2 + k3) * 2.0 + k4) * (h / 6.0))
     };
     out.normalize_quaternion();
@@ -129,21 +96,19 @@ const E: [f64; 7] = [
 
 /// One attempted Dormand-Prince step: the fifth-order result and the error norm
 /// (RMS of the error over `tol (1 + max(|y|, |y_new|))`). The last stage is
-/// evaluated at the fifth-order result, so on return `data` holds its terms.
-/// `known`: see [`derivative_at`].
-#[allow(clippy::too_many_arguments)]
+/// evaluated at the fifth-order result (first same as last when the
+/// normalization moves no bit).
 fn dp_step(
     model: &Model,
-    data: &mut Data,
+    ws: &mut Workspace,
     t: f64,
     y: &State,
     h: f64,
     tol: f64,
-    known: &mut Known,
     input: &mut dyn JointInput,
 ) -> Result<(State, f64), IntegrationError> {
     let mut k = [StateVec::zeros(); 7];
-    k[0] = derivative_at(model, data, t, y, known, input)?;
+    k[0] = derivative(model, ws, t, y, input)?;
     for s in 1..7 {
         let mut ys = y.0;
         for (j, kj) in k.iter().enumerate().take(s) {
@@ -151,7 +116,7 @@ fn dp_step(
                 ys += kj * (h * A[s][j]);
             }
         }
-        k[s] = derivative(model, data, t + C[s] * h, &State(ys), input)?;
+        k[s] = derivative(model, ws, t + C[s] * h, &State(ys), input)?;
     }
     let mut y5 = y.0;
     let mut err = StateVec::zeros();
@@ -277,22 +242,41 @@ fn project_momentum(mass: &Matrix12, y: &State, p: &Vector3<f64>, l: &Vector3<f6
 
 /// Advances `y` from `t` over `h`. `h_adapt` carries the error-controlled
 /// methods' step-size proposal from call to call (ignored by fixed-step
-/// methods; `0` lets them choose). `start`: the dynamics terms `(M, C nu)`
-/// of `y` when the caller has them (they spare the first evaluation; `None`:
-/// computed). `data` is the workspace. On error `y` and `h_adapt` are unchanged.
+/// methods; `0` lets them choose). `data` is the workspace and `terms_at`
+/// the state whose dynamics terms it holds (`None`: unknown; see
+/// [`Workspace`]), updated on return. On error `y` and `h_adapt` are unchanged.
 #[allow(clippy::too_many_arguments)]
 pub fn integrate(
     model: &Model,
     data: &mut Data,
+    terms_at: &mut Option<State>,
     y: &mut State,
-    start: Option<Terms>,
     t: f64,
     h: f64,
     settings: &Settings,
     h_adapt: &mut f64,
     input: &mut dyn JointInput,
 ) -> Result<Stats, IntegrationError> {
-    let mut known = start.map_or(Known::Nothing, Known::Given);
+    let mut ws = Workspace {
+        data,
+        terms_at: *terms_at,
+    };
+    let result = integrate_in(model, &mut ws, y, t, h, settings, h_adapt, input);
+    *terms_at = ws.terms_at;
+    result
+}
+
+#[allow(clippy::too_many_arguments)]
+fn integrate_in(
+    model: &Model,
+    ws: &mut Workspace,
+    y: &mut State,
+    t: f64,
+    h: f64,
+    settings: &Settings,
+    h_adapt: &mut f64,
+    input: &mut dyn JointInput,
+) -> Result<Stats, IntegrationError> {
     if !(h > 0.0 && h.is_finite()) {
         return Err(IntegrationError::BadStep { h });
     }
@@ -311,16 +295,7 @@ pub fn integrate(
             let hs = h / n as f64;
             for i in 0..n {
                 let ti = t + i as f64 * hs;
-                cur = fixed_step(
-                    settings.solver,
-                    model,
-                    data,
-                    ti,
-                    &cur,
-                    hs,
-                    &mut known,
-                    input,
-                )?;
+                cur = fixed_step(settings.solver, model, ws, ti, &cur, hs, input)?;
                 stats.steps += 1;
             }
             stats.evaluations = stats.steps
@@ -338,17 +313,11 @@ pub fn integrate(
             let mut proposal = hc;
             while tc < t_end {
                 let (hs, last) = next_step(&stats, settings, tc, t_end, hc)?;
-                let (y5, err) =
-                    dp_step(model, data, tc, &cur, hs, settings.tol, &mut known, input)?;
+                let (ynew, err) = dp_step(model, ws, tc, &cur, hs, settings.tol, input)?;
                 stats.evaluations += 6;
                 if err.is_finite() && err <= 1.0 {
-                    let mut ynew = y5;
+                    let mut ynew = ynew;
                     ynew.normalize_quaternion();
-                    // the last stage was evaluated at `y5`: first same as last
-                    // when the normalization moved no bit
-                    if ynew.same_point(&y5) {
-                        known = Known::InData;
-                    }
                     cur = checked(ynew, tc + hs)?;
                     tc = if last { t_end } else { tc + hs };
                     hc = accepted(&mut stats, err, hs, hc, last, settings.h_max, &mut proposal);
@@ -368,11 +337,8 @@ pub fn integrate(
             let mut tc = t;
             let mut hc = first_step_size(h, settings, *h_adapt, settings.h_max)?;
             let mut proposal = hc;
-            let mut f0 = derivative_at(model, data, tc, &cur, &mut known, input)?;
-            let mass = match start {
-                Some((mass, _)) => mass,
-                None => &data.mass,
-            };
+            let mut f0 = derivative(model, ws, tc, &cur, input)?;
+            let mass = &ws.data.mass;
             stats.evaluations += 1;
             // the momentum every step is projected back onto (no external force
             // acts); `M` depends on the configuration only, so the start's
@@ -385,7 +351,7 @@ pub fn integrate(
             let mut modes = modal::modes(model, mass, tc, &cur.configuration(), input)?;
             while tc < t_end {
                 let (hs, last) = next_step(&stats, settings, tc, t_end, hc)?;
-                let att = modal::step(model, data, tc, &cur, &f0, &modes, hs, settings.tol, input)?;
+                let att = modal::step(model, ws, tc, &cur, &f0, &modes, hs, settings.tol, input)?;
                 stats.evaluations += att.evaluations;
                 let err = att.err;
                 if att.converged && err.is_finite() && err <= 1.0 {
@@ -398,13 +364,13 @@ pub fn integrate(
                     // order of the step's error, so the derivative is kept
                     // the next start's dynamics (at the call's end: the mass
                     // matrix for the projection), then the momentum restored
-                    f0 = derivative(model, data, tc, &ynew, input)?;
+                    f0 = derivative(model, ws, tc, &ynew, input)?;
                     stats.evaluations += 1;
-                    cur = project_momentum(&data.mass, &ynew, &p_ref, &l_ref);
+                    cur = project_momentum(&ws.data.mass, &ynew, &p_ref, &l_ref);
                     hc = accepted(&mut stats, err, hs, hc, last, settings.h_max, &mut proposal);
                     if tc < t_end {
                         let cfg = cur.configuration();
-                        modes = modal::modes(model, &data.mass, tc, &cfg, input)?;
+                        modes = modal::modes(model, &ws.data.mass, tc, &cfg, input)?;
                     }
                 } else {
                     stats.rejected += 1;

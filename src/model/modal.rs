@@ -28,8 +28,8 @@
 //! tolerance, like the Dormand-Prince controller of [`super::integrate`].
 
 use super::kinematics::Configuration;
-use super::ode::{derivative, IntegrationError, JointInput, State, StateVec, NY};
-use super::robot::{Data, Matrix12, Matrix6, Model};
+use super::ode::{derivative, IntegrationError, JointInput, State, StateVec, Workspace, NY};
+use super::robot::{Matrix12, Matrix6, Model};
 use nalgebra::{Cholesky, SMatrix, SymmetricEigen, UnitQuaternion, Vector3, Vector6, U12, U6};
 
 /// Collocation nodes (fractions of the step): Lobatto, 3 points.
@@ -345,12 +345,12 @@ pub struct Attempt {
 const MAX_SWEEPS: usize = 8;
 
 /// One attempted step from `(t0, y0)` over `h`; `f0` is the derivative at
-/// the start and `modes` the linear part there; `data` is the workspace of
+/// the start and `modes` the linear part there; `ws` is the workspace of
 /// the node evaluations.
 #[allow(clippy::too_many_arguments)]
 pub fn step(
     model: &Model,
-    data: &mut Data,
+    ws: &mut Workspace,
     t0: f64,
     y0: &State,
     f0: &StateVec,
@@ -376,7 +376,7 @@ pub fn step(
     let mut converged = false;
     for _ in 0..MAX_SWEEPS {
         for i in 1..M {
-            let f = derivative(model, data, t0 + NODES[i] * h, &states[i], input)?;
+            let f = derivative(model, ws, t0 + NODES[i] * h, &states[i], input)?;
             evaluations += 1;
             vals[i] = node_values(&states[i], &f);
         }

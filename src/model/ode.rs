@@ -179,37 +179,40 @@ pub struct Stats {
     pub evaluations: u64,
 }
 
-/// `dy/dt` at `(t, y)`: the dynamics terms `M`, `C nu` of `y` computed
-/// into `data` ([`dynamics_terms`], with the kinematics), then
-/// [`derivative_from_terms`].
+/// The workspace of a run of evaluations: the algorithms' [`Data`] and the
+/// state whose dynamics terms `data.mass`, `data.bias` (and kinematics) it
+/// holds, as [`dynamics_terms`] left them (`None`: unknown). The terms are
+/// a function of the state alone, so an evaluation at that same state (a
+/// stage that did not move, a step that starts where the last one was
+/// evaluated) reuses them with the same result.
+pub struct Workspace<'a> {
+    pub data: &'a mut Data,
+    pub terms_at: Option<State>,
+}
+
+/// `dy/dt` at `(t, y)`: the dynamics terms `M`, `C nu` of `y` (reused when
+/// `ws` holds them, else computed into it by [`dynamics_terms`]), then
+/// `nu_dot` by [`acceleration`] under the joint input at `(t, y)`, the rest
+/// by the kinematic relations of the module doc.
 pub fn derivative(
     model: &Model,
-    data: &mut Data,
+    ws: &mut Workspace,
     t: f64,
     y: &State,
     input: &mut dyn JointInput,
 ) -> Result<StateVec, IntegrationError> {
     let cfg = y.configuration();
     let nu = y.nu();
-    let (mass, bias) = dynamics_terms(model, data, &cfg, &nu);
-    rate(model, mass, bias, t, &cfg, &nu, input)
+    if !ws.terms_at.is_some_and(|at| at.same_point(y)) {
+        dynamics_terms(model, ws.data, &cfg, &nu);
+        ws.terms_at = Some(*y);
+    }
+    rate(model, &ws.data.mass, &ws.data.bias, t, &cfg, &nu, input)
 }
 
-/// `dy/dt` at `(t, y)` from the terms `mass = M`, `bias = C nu` of `y`
-/// (as [`dynamics_terms`] gives them): `nu_dot` by [`acceleration`] under
-/// the joint input at `(t, y)`, the rest by the kinematic relations of the
-/// module doc.
-pub fn derivative_from_terms(
-    model: &Model,
-    mass: &Matrix12,
-    bias: &Vector12,
-    t: f64,
-    y: &State,
-    input: &mut dyn JointInput,
-) -> Result<StateVec, IntegrationError> {
-    rate(model, mass, bias, t, &y.configuration(), &y.nu(), input)
-}
-
+/// `dy/dt` at `(t, cfg, nu)` from the terms `mass = M`, `bias = C nu` of
+/// that state: `nu_dot` by [`acceleration`] under the joint input at
+/// `(t, cfg)`, the rest by the kinematic relations of the module doc.
 #[allow(clippy::too_many_arguments)]
 fn rate(
     model: &Model,

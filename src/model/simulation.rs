@@ -311,21 +311,26 @@ impl Simulation {
         let mut y = self.y;
         let mut h_adapt = self.h_adapt;
         // the terms the outputs of this state were computed from serve as
-        // the first evaluation
-        let start = (self.held == Held::Terms).then_some((self.data.mass, self.data.bias));
-        self.held = Held::Nothing;
-        let stats = integrate(
+        // the first evaluation, and those of the last evaluation serve the
+        // next outputs when it was at the end
+        let mut terms_at = (self.held == Held::Terms).then_some(self.y);
+        let result = integrate(
             &self.model,
             &mut self.data,
+            &mut terms_at,
             &mut y,
-            start.as_ref().map(|(m, b)| (m, b)),
             t,
             h,
             &self.settings,
             &mut h_adapt,
             &mut input,
-        )
-        .map_err(StepError::Integration)?;
+        );
+        let held_for = |s: &State| match terms_at {
+            Some(at) if at.same_point(s) => Held::Terms,
+            _ => Held::Nothing,
+        };
+        self.held = held_for(&self.y);
+        let stats = result.map_err(StepError::Integration)?;
         let x_max = (0..SEGMENTS)
             .map(|i| Vector2::new(y.0[7 + 2 * i], y.0[8 + 2 * i]).norm())
             .fold(0.0, f64::max);
@@ -334,6 +339,7 @@ impl Simulation {
             return Err(StepError::Diverged { x_max, nu_max });
         }
         self.y = y;
+        self.held = held_for(&y);
         self.h_adapt = h_adapt;
         let (q, _) = paper_from_bending(
             &y.configuration().x,
