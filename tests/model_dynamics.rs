@@ -4,7 +4,7 @@
 
 use nalgebra::{Matrix3, SMatrix, SVector, UnitQuaternion, Vector3, Vector6};
 use spacerobot::model::coords::bending_from_paper;
-use spacerobot::model::integrate::{integrate, Settings, Solver, State};
+use spacerobot::model::integrate::{integrate, Settings, Solver, State, Workspace};
 use spacerobot::model::momentum::{center_of_mass, momentum};
 use spacerobot::model::*;
 
@@ -191,8 +191,7 @@ fn momentum_run(h: f64, t_end: f64) -> (f64, f64) {
     for i in 0..n {
         integrate(
             &model,
-            &mut data,
-            &mut None,
+            &mut Workspace::new(&mut data),
             &mut y,
             i as f64 * h,
             h,
@@ -258,8 +257,7 @@ fn energy_is_conserved_through_straight_with_adaptive_integrator() {
     for i in 0..2000 {
         integrate(
             &model,
-            &mut data,
-            &mut None,
+            &mut Workspace::new(&mut data),
             &mut y,
             i as f64 * h,
             h,

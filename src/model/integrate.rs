@@ -2,10 +2,12 @@
 //! paper's ode1), classic RK4, and the embedded Dormand-Prince 5(4) pair with
 //! error control.
 //!
-//! The state and its derivative are those of [`super::ode`] (re-exported
-//! here). The quaternion is renormalized after each internal step. Open loop, the stiff bending modes (about 1.6e3 rad/s) make
-//! explicit Euler unstable at any practical step and limit RK4 to about 1 ms;
-//! the adaptive method resolves them to its tolerance.
+//! The state, its derivative and the settings are those of [`super::ode`]
+//! (re-exported here); the modal method is [`super::modal`]. The quaternion
+//! is renormalized after each internal step. Open loop, the stiff bending
+//! modes (about 1.6e3 rad/s) make explicit Euler unstable at any practical
+//! step and limit RK4 to about 1 ms; the adaptive method resolves them to
+//! its tolerance.
 
 use super::modal;
 use super::momentum::{base_velocity_for_momentum, momentum};
@@ -13,7 +15,7 @@ pub use super::ode::{
     derivative, IntegrationError, JointInput, Settings, Solver, State, StateVec, Stats, Workspace,
     NY,
 };
-use super::robot::{Data, Matrix12, Model};
+use super::robot::{Matrix12, Model};
 use nalgebra::Vector3;
 
 fn checked(y: State, t: f64) -> Result<State, IntegrationError> {
@@ -242,32 +244,11 @@ fn project_momentum(mass: &Matrix12, y: &State, p: &Vector3<f64>, l: &Vector3<f6
 
 /// Advances `y` from `t` over `h`. `h_adapt` carries the error-controlled
 /// methods' step-size proposal from call to call (ignored by fixed-step
-/// methods; `0` lets them choose). `data` is the workspace and `terms_at`
-/// the state whose dynamics terms it holds (`None`: unknown; see
-/// [`Workspace`]), updated on return. On error `y` and `h_adapt` are unchanged.
+/// methods; `0` lets them choose). `ws`: the workspace and the state whose
+/// terms it holds ([`Workspace`]), which the call keeps up to date. On
+/// error `y` and `h_adapt` are unchanged.
 #[allow(clippy::too_many_arguments)]
 pub fn integrate(
-    model: &Model,
-    data: &mut Data,
-    terms_at: &mut Option<State>,
-    y: &mut State,
-    t: f64,
-    h: f64,
-    settings: &Settings,
-    h_adapt: &mut f64,
-    input: &mut dyn JointInput,
-) -> Result<Stats, IntegrationError> {
-    let mut ws = Workspace {
-        data,
-        terms_at: *terms_at,
-    };
-    let result = integrate_in(model, &mut ws, y, t, h, settings, h_adapt, input);
-    *terms_at = ws.terms_at;
-    result
-}
-
-#[allow(clippy::too_many_arguments)]
-fn integrate_in(
     model: &Model,
     ws: &mut Workspace,
     y: &mut State,

@@ -190,6 +190,16 @@ pub struct Workspace<'a> {
     pub terms_at: Option<State>,
 }
 
+impl<'a> Workspace<'a> {
+    /// `data`, holding the terms of no known state.
+    pub fn new(data: &'a mut Data) -> Self {
+        Self {
+            data,
+            terms_at: None,
+        }
+    }
+}
+
 /// `dy/dt` at `(t, y)`: the dynamics terms `M`, `C nu` of `y` (reused when
 /// `ws` holds them, else computed into it by [`dynamics_terms`]), then
 /// `nu_dot` by [`acceleration`] under the joint input at `(t, y)`, the rest

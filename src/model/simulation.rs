@@ -24,7 +24,7 @@ use super::coords::{
 };
 use super::disturbance::disturbance;
 use super::dynamics::{acceleration, dynamics_terms, DynamicsError};
-use super::integrate::{integrate, IntegrationError, Settings, State, Stats};
+use super::integrate::{integrate, IntegrationError, Settings, State, Stats, Workspace};
 use super::kinematics::{forward_kinematics, Configuration};
 use super::momentum::{base_velocity_for_momentum, momentum};
 use super::params::{ParamError, Params, SEGMENTS};
@@ -313,11 +313,13 @@ impl Simulation {
         // the terms the outputs of this state were computed from serve as
         // the first evaluation, and those of the last evaluation serve the
         // next outputs when it was at the end
-        let mut terms_at = (self.held == Held::Terms).then_some(self.y);
+        let mut ws = Workspace {
+            data: &mut self.data,
+            terms_at: (self.held == Held::Terms).then_some(self.y),
+        };
         let result = integrate(
             &self.model,
-            &mut self.data,
-            &mut terms_at,
+            &mut ws,
             &mut y,
             t,
             h,
@@ -325,6 +327,7 @@ impl Simulation {
             &mut h_adapt,
             &mut input,
         );
+        let terms_at = ws.terms_at;
         let held_for = |s: &State| match terms_at {
             Some(at) if at.same_point(s) => Held::Terms,
             _ => Held::Nothing,
