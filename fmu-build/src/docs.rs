@@ -9,7 +9,7 @@ use model_description::writer::{
 };
 use model_description::{ModelDescription, ScalarVariable, VarType};
 
-use crate::fmu::FmiVersion;
+use crate::version::FmiVersion;
 
 /// The paper the models implement.
 pub const PAPER: &str = "Tang, Liu, Yang, Ma, Yan: Explicit-Time Trajectory Tracking for a \

@@ -369,11 +369,11 @@ impl Plant {
         );
         v.ee_v.set(vals, ee.v.as_slice());
         v.ee_w.set(vals, ee.w.as_slice());
-        let (p, l) = momentum(data, &nu);
+        let (p, l) = momentum(&data.mass, &cfg.r0, &nu);
         v.p.set(vals, p.as_slice());
         v.l.set(vals, l.as_slice());
         v.com.set(vals, center_of_mass(model, data).as_slice());
-        vals.set(v.k, kinetic_energy(data, &nu));
+        vals.set(v.k, kinetic_energy(&data.mass, &nu));
         vals.set(v.u, potential_energy(model, &cfg));
         // qdd is computed when it is read (it depends on the inputs too)
         self.qdd_dirty = true;
