@@ -1,12 +1,12 @@
 //! `spacerobot`: the continuum free-floating space robot of Tang et al. (2025)
-//! as a physics library, plus the FMI 2.0 Co-Simulation layer and the two FMU
-//! definitions built on it.
+//! as a physics library, plus the FMI 2.0 and FMI 3.0 Co-Simulation layer and
+//! the two FMU definitions built on it.
 //!
 //! * [`model`]: robot model (PCC kinematics, momentum, Lagrangian dynamics,
 //!   integrators). Knows nothing about FMI.
 //! * [`control`]: attitude helpers, convergence laws, task trajectory,
 //!   planner and tracking controller. Knows nothing about FMI.
-//! * [`fmi`]: the generic FMI 2.0 Co-Simulation layer, the `fmi-layer` crate
+//! * [`fmi`]: the generic FMI 2.0 and FMI 3.0 Co-Simulation layer, the `fmi-layer` crate
 //!   (C ABI, state machine, logging, FMU state). Knows nothing about robots.
 //! * [`fmus`]: the two FMUs (variable tables + glue between the layers).
 //! * [`ffi`]: the exported FMI 2.0 and FMI 3.0 C symbols, bound to [`fmus::registry`].

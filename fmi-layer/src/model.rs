@@ -87,9 +87,10 @@ pub trait FmuModel: Send {
     fn get_integer(&mut self, vr: u32) -> i32;
     fn get_boolean(&mut self, vr: u32) -> bool;
 
-    /// Set one value. Range checks of parameters belong in
-    /// [`FmuModel::exit_initialization_mode`]; an input the model cannot take
-    /// is rejected here (no data changed).
+    /// Set one value. A value outside its variable's declared range, or an
+    /// input the model cannot take, is rejected here (no data changed);
+    /// checks that need several parameters together belong in
+    /// [`FmuModel::exit_initialization_mode`].
     fn set_real(&mut self, vr: u32, value: f64) -> ModelResult;
     fn set_integer(&mut self, vr: u32, value: i32) -> ModelResult;
     fn set_boolean(&mut self, vr: u32, value: bool) -> ModelResult;
