@@ -625,7 +625,7 @@ impl Running {
     /// plant never holds it, and a prediction with a torque the plant did
     /// not hold drifts from the measurement by about 1.1x per step (the
     /// stiff bending modes under the held-step correction) until it fails.
-    fn held_torque(&mut self, from_inputs: Vector6<f64>) -> Vector6<f64> {
+    fn held_torque(&self, from_inputs: Vector6<f64>) -> Vector6<f64> {
         if self.delay == Delay::Off || self.clock.first {
             return from_inputs;
         }
@@ -1216,7 +1216,7 @@ impl FmuModel for Controller {
         }
         if run.prediction_failures > 0 {
             log.warning(&format!(
-                "{} of {} predictions of the state at a sample instant (ctrl.delay) failed; at each the controller computed its outputs from the measured inputs as they were",
+                "{} predictions of the state at a sample instant (ctrl.delay) failed in {} communication steps; at each the controller computed its outputs from the measured inputs as they were",
                 run.prediction_failures,
                 c.steps
             ));
