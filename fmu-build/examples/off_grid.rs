@@ -65,16 +65,11 @@ fn main() -> Result<(), String> {
     lp.plant.get_reals(&q_vrs, &mut q)?;
     lp.ctrl.get_reals(&c_vrs, &mut c)?;
     lp.ctrl.terminate()?;
-    let mut shape = 0.0;
-    for s in 0..3 {
-        let (ph, th, phd, thd) = (q[2 * s], q[2 * s + 1], c[2 * s], c[2 * s + 1]);
-        shape +=
-            (th * ph.cos() - thd * phd.cos()).powi(2) + (th * ph.sin() - thd * phd.sin()).powi(2);
-    }
+    let q_d: [f64; 6] = std::array::from_fn(|i| c[i]);
+    let shape = fmu_build::mainjob::shape_error(&q, &q_d);
     println!(
         "steps {kind}, {seconds} s: {steps} steps; final err.pos {:.3e} m, shape error {:.3e} rad",
-        c[6],
-        shape.sqrt()
+        c[6], shape
     );
     println!(
         "controller calls answering fmi2Warning: {:?}",

@@ -50,6 +50,20 @@ fn wrap(a: f64) -> f64 {
 
 /// Errors and peaks from a recorded run (plant measurements against the
 /// controller's desired values).
+/// The shape error `|x(q) - x(q_d)|` (rad) of joint angles `q` against the
+/// planned `q_d` (both `[phi1, theta1, ..]`), in the bending coordinates
+/// `x = theta (cos phi, sin phi)` per segment, which are smooth where a
+/// segment is straight.
+pub fn shape_error(q: &[f64; 6], q_d: &[f64; 6]) -> f64 {
+    let mut se = 0.0;
+    for seg in 0..3 {
+        let (ph, th) = (q[2 * seg], q[2 * seg + 1]);
+        let (phd, thd) = (q_d[2 * seg], q_d[2 * seg + 1]);
+        se += (th * ph.cos() - thd * phd.cos()).powi(2) + (th * ph.sin() - thd * phd.sin()).powi(2);
+    }
+    se.sqrt()
+}
+
 pub fn metrics(r: &LoopResult) -> Metrics {
     let (ee, eed) = (vcols(r, "ee.r", 3), vcols(r, "ee_d.r", 3));
     let (qe, qed) = (vcols(r, "ee.quat", 4), vcols(r, "ee_d.quat", 4));
@@ -105,18 +119,8 @@ pub fn metrics(r: &LoopResult) -> Metrics {
             m.peak_joint_speed = m.peak_joint_speed.max(qdot[i][k].abs());
             m.peak_tau = m.peak_tau.max(tau[i][k].abs());
         }
-        let mut se = 0.0;
-        for seg in 0..3 {
-            let (ph, th, phd_, thd_) = (
-                q[2 * seg][k],
-                q[2 * seg + 1][k],
-                qd[2 * seg][k],
-                qd[2 * seg + 1][k],
-            );
-            se += (th * ph.cos() - thd_ * phd_.cos()).powi(2)
-                + (th * ph.sin() - thd_ * phd_.sin()).powi(2);
-        }
-        m.shape_err.push(se.sqrt());
+        let at = |c: &[Vec<f64>]| std::array::from_fn(|i| c[i][k]);
+        m.shape_err.push(shape_error(&at(&q), &at(&qd)));
         for seg in 0..3 {
             let (th, thd, phd) = (q[2 * seg + 1][k], qdot[2 * seg + 1][k], qdot[2 * seg][k]);
             m.bending_speed[seg].push((thd * thd + th * th * phd * phd).sqrt());
