@@ -516,7 +516,8 @@ unsafe fn with_fmu_state(
     }
 }
 
-/// A function of a feature this FMU does not have: `fmi3Error`, `why` logged.
+/// A function of a feature this FMU does not have: `fmi2Error` or
+/// `fmi3Error`, `why` logged ([`Instance::unsupported`]).
 unsafe fn unsupported(instance: fmi3Instance, func: Func, why: &str) -> Fmi2Status {
     // SAFETY: the importer's instance (tag-checked).
     unsafe { call(instance, func, |inst| inst.unsupported(func, why)) }

@@ -14,8 +14,8 @@ use model_description::fmi3::{Type3, Variable3};
 use model_description::ModelDescription;
 
 use super::fmustate::{FmuState, LayerState};
-use super::index::{index3, Index3, Kind, Target3, VarIndex};
-use super::logging::{Item, ListItem, LogCategory, LogSink, Logger, OptList};
+use super::index::{index3, Dependency3, Index3, Kind, Target3, VarIndex};
+use super::logging::{Item, ListItem, LogSink, Logger, OptList};
 use super::model::{FmuEntry, FmuModel, ModelError, ModelResult, ModelStatus};
 use super::state::{allowed, Api, Func, MachineState};
 use super::types::{Fmi2Status, Fmi2StatusKind, Fmi2Type, Fmi3DependencyKind};
@@ -108,13 +108,22 @@ macro_rules! enter {
     };
     ($self:ident, $func:expr, $($fmt:tt)*) => {{
         $self.logger.begin($func);
-        if $self.logger.enabled(LogCategory::Calls) {
-            $self.logger.call(format_args!($($fmt)*));
-        }
+        $self.logger.call(format_args!($($fmt)*));
         if !allowed($self.logger.current(), $self.layer.machine) {
             return $self.forbidden();
         }
     }};
+}
+
+/// The `Ok` value of a check, or returns its `Err` status from the method
+/// (the `?` of the methods that return an `fmi2Status`).
+macro_rules! check {
+    ($result:expr) => {
+        match $result {
+            Ok(value) => value,
+            Err(status) => return status,
+        }
+    };
 }
 
 /// Defines typed getters (`&mut self, vr, values`) that log their call as
@@ -125,9 +134,7 @@ macro_rules! getters {
         $(#[$doc])*
         pub fn $name(&mut self, vr: Option<&[u32]>, values: Option<&mut [$t]>) -> Fmi2Status {
             enter!(self, Func::$func, $log, OptList(vr));
-            $(if let Err(status) = self.$refresh(vr) {
-                return status;
-            })?
+            $(check!(self.$refresh(vr));)?
             self.$how($first, vr, values, $($arg),*)
         }
     )*};
@@ -254,71 +261,54 @@ impl Instance {
     ) -> Option<Instance> {
         let mut logger = Logger::new(sink, logging_on);
         logger.begin(Func::Instantiate);
-        if logger.enabled(LogCategory::Calls) {
-            logger.call(format_args!(
-                "instanceName=\"{instance_name}\", fmuType={fmu_type}, fmuGUID=\"{guid}\", loggingOn={logging_on}"
-            ));
-        }
-        match Fmi2Type::from_raw(fmu_type) {
-            Some(Fmi2Type::CoSimulation) => {}
-            Some(Fmi2Type::ModelExchange) => {
-                instantiate_failed(
-                    &mut logger,
-                    format_args!(
-                        "fmuType fmi2ModelExchange is not supported: this FMU implements Co-Simulation only"
-                    ),
-                );
-                return None;
+        logger.call(format_args!(
+            "instanceName=\"{instance_name}\", fmuType={fmu_type}, fmuGUID=\"{guid}\", loggingOn={logging_on}"
+        ));
+        let found = match Fmi2Type::from_raw(fmu_type) {
+            Some(Fmi2Type::CoSimulation) => {
+                match entries.iter().find(|e| (e.description)().guid == guid) {
+                    Some(entry) => Ok((entry, None)),
+                    None => Err(format!(
+                        "fmuGUID \"{guid}\" does not match the GUID of any FMU in this binary (use the guid of its modelDescription.xml)"
+                    )),
+                }
             }
-            None => {
-                instantiate_failed(
-                    &mut logger,
-                    format_args!("fmuType {fmu_type} is not an fmi2Type (fmi2CoSimulation = 1)"),
-                );
-                return None;
-            }
-        }
-        let Some(entry) = entries.iter().find(|e| (e.description)().guid == guid) else {
-            instantiate_failed(
-                &mut logger,
-                format_args!(
-                    "fmuGUID \"{guid}\" does not match the GUID of any FMU in this binary (use the guid of its modelDescription.xml)"
-                ),
-            );
-            return None;
+            Some(Fmi2Type::ModelExchange) => Err(
+                "fmuType fmi2ModelExchange is not supported: this FMU implements Co-Simulation only"
+                    .to_string(),
+            ),
+            None => Err(format!(
+                "fmuType {fmu_type} is not an fmi2Type (fmi2CoSimulation = 1)"
+            )),
         };
-        Self::build(entry, instance_name, logger, None)
+        Self::build(found, instance_name, logger)
     }
 
-    /// The instance of `entry` (its description checked, its model built),
-    /// in the instantiated state; `None` (reason logged) if either fails.
+    /// The instance of the entry `found` (its description checked, its
+    /// model built; with its FMI 3.0 variables for an FMI 3.0 instance), in
+    /// the instantiated state; `None` (the reason logged) if the entry was
+    /// not found (`Err`: why) or either fails.
     fn build(
-        entry: &FmuEntry,
+        found: Result<(&FmuEntry, Option<&'static Index3>), String>,
         instance_name: &str,
         mut logger: Logger,
-        fmi3: Option<&'static Index3>,
     ) -> Option<Instance> {
-        let description = (entry.description)();
-        let index = match VarIndex::build(description) {
-            Ok(ix) => ix,
-            Err(e) => {
-                instantiate_failed(
-                    &mut logger,
-                    format_args!(
-                        "invalid model description of '{}': {e}",
-                        description.model_name
-                    ),
-                );
-                return None;
-            }
-        };
-        let model = match std::panic::catch_unwind(entry.instantiate) {
-            Ok(m) => m,
-            Err(p) => {
-                instantiate_failed(
-                    &mut logger,
-                    format_args!("panic while creating the model: {}", panic_text(&*p)),
-                );
+        let parts = found.and_then(|(entry, fmi3)| {
+            let description = (entry.description)();
+            let index = VarIndex::build(description).map_err(|e| {
+                format!(
+                    "invalid model description of '{}': {e}",
+                    description.model_name
+                )
+            })?;
+            let model = std::panic::catch_unwind(entry.instantiate)
+                .map_err(|p| format!("panic while creating the model: {}", panic_text(&*p)))?;
+            Ok((description, index, model, fmi3))
+        });
+        let (description, index, model, fmi3) = match parts {
+            Ok(parts) => parts,
+            Err(reason) => {
+                instantiate_failed(&mut logger, format_args!("{reason}"));
                 return None;
             }
         };
@@ -402,18 +392,19 @@ impl Instance {
         self.fail(format_args!("argument {what} is NULL"))
     }
 
+    /// The argument `what` (`None`: it is NULL, the call's error).
+    fn required<T>(&mut self, arg: Option<T>, what: &str) -> Result<T, Fmi2Status> {
+        arg.ok_or_else(|| self.null_arg(what))
+    }
+
     /// The `vr`/`value` pair of a getter or setter: neither NULL, equal lengths.
     fn array_args<'v, V: ValueArray>(
         &mut self,
         vr: Option<&'v [u32]>,
         value: Option<V>,
     ) -> Result<(&'v [u32], V), Fmi2Status> {
-        let Some(vr) = vr else {
-            return Err(self.null_arg("vr"));
-        };
-        let Some(value) = value else {
-            return Err(self.null_arg("value"));
-        };
+        let vr = self.required(vr, "vr")?;
+        let value = self.required(value, "value")?;
         if vr.len() != value.count() {
             return Err(self.fail(format_args!(
                 "vr and value have different lengths ({} and {})",
@@ -431,6 +422,19 @@ impl Instance {
             Fmi2Status::Warning
         } else {
             Fmi2Status::OK
+        }
+    }
+
+    /// The outcome of a model call that may warn: a warning is logged (the
+    /// call then answers `fmi2Warning` through [`Instance::done`]) and counts
+    /// as done; any other error is returned.
+    fn unless_warning(&mut self, result: ModelResult) -> ModelResult {
+        match result {
+            Err(e) if e.status == ModelStatus::Warning => {
+                self.logger.warning(format_args!("{}", e.message));
+                Ok(())
+            }
+            other => other,
         }
     }
 
@@ -470,9 +474,7 @@ impl Instance {
     /// `fmi2FreeInstance` (the C layer frees the memory): traces the call.
     pub fn free_instance(&mut self) {
         self.logger.begin(Func::FreeInstance);
-        if self.logger.enabled(LogCategory::Calls) {
-            self.logger.call(format_args!(""));
-        }
+        self.logger.call(format_args!(""));
     }
 
     #[inline]
@@ -551,10 +553,8 @@ impl Instance {
             Num(start_time),
             OptNum(stop_time)
         );
-        match self.apply_setup(tolerance, start_time, stop_time) {
-            Ok(()) => self.done(),
-            Err(status) => status,
-        }
+        check!(self.apply_setup(tolerance, start_time, stop_time));
+        self.done()
     }
 
     /// The experiment of `fmi2SetupExperiment` (and of
@@ -628,12 +628,9 @@ impl Instance {
     /// treated as an error (it is no valid result here).
     pub fn exit_initialization_mode(&mut self) -> Fmi2Status {
         enter!(self, Func::ExitInitializationMode);
-        match self.model.exit_initialization_mode(&mut self.logger) {
-            Ok(()) => {}
-            Err(e) if e.status == ModelStatus::Warning => {
-                self.logger.warning(format_args!("{}", e.message))
-            }
-            Err(e) => return self.fail(format_args!("{}", e.message)),
+        let result = self.model.exit_initialization_mode(&mut self.logger);
+        if let Err(e) = self.unless_warning(result) {
+            return self.fail(format_args!("{}", e.message));
         }
         self.layer.machine = MachineState::StepComplete;
         self.done()
@@ -667,10 +664,7 @@ impl Instance {
         get: fn(&mut dyn FmuModel, u32) -> T,
         conv: fn(T) -> O,
     ) -> Fmi2Status {
-        let (vr, value) = match self.array_args(vr, value) {
-            Ok(a) => a,
-            Err(status) => return status,
-        };
+        let (vr, value) = check!(self.array_args(vr, value));
         for (&r, out) in vr.iter().zip(value.iter_mut()) {
             match self.lookup(r, kind) {
                 Ok(_) => *out = conv(get(&mut *self.model, r)),
@@ -744,13 +738,9 @@ impl Instance {
     /// is the call's.
     fn refresh_outputs(&mut self, vr: Option<&[u32]>) -> Result<(), Fmi2Status> {
         if let Some(vr) = vr.filter(|v| !v.is_empty()) {
-            match self.model.update_outputs(vr, &mut self.logger) {
-                Ok(()) => {}
-                Err(e) if e.status == ModelStatus::Warning => {
-                    self.logger.warning(format_args!("{}", e.message));
-                }
-                Err(e) => return Err(self.model_error(e)),
-            }
+            let result = self.model.update_outputs(vr, &mut self.logger);
+            self.unless_warning(result)
+                .map_err(|e| self.model_error(e))?;
         }
         Ok(())
     }
@@ -773,10 +763,7 @@ impl Instance {
             set,
             scratch,
         } = access;
-        let (vr, value) = match self.array_args(vr, value) {
-            Ok(a) => a,
-            Err(status) => return status,
-        };
+        let (vr, value) = check!(self.array_args(vr, value));
         let state = self.layer.machine;
         for (&r, &v) in vr.iter().zip(value) {
             let pos = match self.lookup(r, kind) {
@@ -813,18 +800,13 @@ impl Instance {
         old.extend(vr.iter().map(|&r| get(&mut *self.model, r)));
         let mut result = None;
         for (i, (&r, &v)) in vr.iter().zip(value).enumerate() {
-            match set(&mut *self.model, r, conv(v)) {
-                Ok(()) => {}
-                Err(e) if e.status == ModelStatus::Warning => {
-                    self.logger.warning(format_args!("{}", e.message))
+            let set_one = set(&mut *self.model, r, conv(v));
+            if let Err(e) = self.unless_warning(set_one) {
+                for j in (0..i).rev() {
+                    let _ = set(&mut *self.model, vr[j], old[j]);
                 }
-                Err(e) => {
-                    for j in (0..i).rev() {
-                        let _ = set(&mut *self.model, vr[j], old[j]);
-                    }
-                    result = Some(e);
-                    break;
-                }
+                result = Some(e);
+                break;
             }
         }
         *scratch(self) = old;
@@ -835,10 +817,7 @@ impl Instance {
     }
 
     fn no_strings(&mut self, vr: Option<&[u32]>, value_present: bool) -> Fmi2Status {
-        let Some(vr) = vr else {
-            return self.null_arg("vr");
-        };
-        let Some(&r) = vr.first() else {
+        let Some(&r) = check!(self.required(vr, "vr")).first() else {
             return self.done();
         };
         if !value_present {
@@ -860,32 +839,6 @@ impl Instance {
     pub fn set_string(&mut self, vr: Option<&[u32]>, value_present: bool) -> Fmi2Status {
         enter!(self, Func::SetString, "vr={}", OptList(vr));
         self.no_strings(vr, value_present)
-    }
-
-    // ----- unsupported optional functions ---------------------------------
-
-    /// `fmi2GetDirectionalDerivative`: not supported.
-    pub fn get_directional_derivative(&mut self) -> Fmi2Status {
-        enter!(self, Func::GetDirectionalDerivative);
-        self.fail(format_args!(
-            "not supported (providesDirectionalDerivative is false)"
-        ))
-    }
-
-    /// `fmi2SetRealInputDerivatives`: not supported.
-    pub fn set_real_input_derivatives(&mut self) -> Fmi2Status {
-        enter!(self, Func::SetRealInputDerivatives);
-        self.fail(format_args!(
-            "not supported (canInterpolateInputs is false)"
-        ))
-    }
-
-    /// `fmi2GetRealOutputDerivatives`: not supported.
-    pub fn get_real_output_derivatives(&mut self) -> Fmi2Status {
-        enter!(self, Func::GetRealOutputDerivatives);
-        self.fail(format_args!(
-            "not supported (maxOutputDerivativeOrder is 0)"
-        ))
     }
 
     // ----- stepping (section 4.2.2) --------------------------------------
@@ -929,29 +882,27 @@ impl Instance {
                 ));
             }
         }
-        match self.model.do_step(t, h, &mut self.logger) {
+        let result = self.model.do_step(t, h, &mut self.logger);
+        match self.unless_warning(result) {
             Ok(()) => {}
-            Err(e) => match e.status {
-                ModelStatus::Warning => self.logger.warning(format_args!("{}", e.message)),
-                ModelStatus::Discard => {
-                    self.layer.machine = MachineState::StepFailed;
-                    self.logger.discard(format_args!(
-                        "the step from t = {tn} over h = {hn} was discarded: {}; the instance is now in the stepFailed state (its values can be read); go on with {} (a state saved earlier), {}, {}, or {}",
-                        e.message,
-                        self.api_name(Func::SetFMUstate),
-                        self.api_name(Func::Reset),
-                        self.api_name(Func::Terminate),
-                        self.api_name(Func::FreeInstance),
-                    ));
-                    return Fmi2Status::Discard;
-                }
-                ModelStatus::Error => {
-                    return self.fail(format_args!(
-                        "the step from t = {tn} over h = {hn} failed: {}",
-                        e.message
-                    ));
-                }
-            },
+            Err(e) if e.status == ModelStatus::Discard => {
+                self.layer.machine = MachineState::StepFailed;
+                self.logger.discard(format_args!(
+                    "the step from t = {tn} over h = {hn} was discarded: {}; the instance is now in the stepFailed state (its values can be read); go on with {} (a state saved earlier), {}, {}, or {}",
+                    e.message,
+                    self.api_name(Func::SetFMUstate),
+                    self.api_name(Func::Reset),
+                    self.api_name(Func::Terminate),
+                    self.api_name(Func::FreeInstance),
+                ));
+                return Fmi2Status::Discard;
+            }
+            Err(e) => {
+                return self.fail(format_args!(
+                    "the step from t = {tn} over h = {hn} failed: {}",
+                    e.message
+                ));
+            }
         }
         let l = &mut self.layer;
         l.time = t + h;
@@ -980,10 +931,7 @@ impl Instance {
         let Some(k) = Fmi2StatusKind::from_raw(kind) else {
             return Err(self.fail(format_args!("{kind} is not an fmi2StatusKind")));
         };
-        if !value_present {
-            return Err(self.null_arg("value"));
-        }
-        Ok(k)
+        self.required(value_present.then_some(k), "value")
     }
 
     /// A status kind this function cannot report: `fmi2Discard` with a log.
@@ -997,15 +945,11 @@ impl Instance {
     /// steps (never here) -> `fmi2Discard`, like every non-fmi2Status kind.
     pub fn get_status(&mut self, kind: c_int, value_present: bool) -> Fmi2Status {
         enter!(self, Func::GetStatus, "s={kind}");
-        let k = match self.status_kind(kind, value_present) {
-            Ok(k) => k,
-            Err(s) => return s,
-        };
-        match k {
-            Fmi2StatusKind::DoStepStatus => {
+        match check!(self.status_kind(kind, value_present)) {
+            k @ Fmi2StatusKind::DoStepStatus => {
                 self.no_status(k, "fmi2DoStep never returns fmi2Pending")
             }
-            _ => self.no_status(k, "not a status of type fmi2Status"),
+            k => self.no_status(k, "not a status of type fmi2Status"),
         }
     }
 
@@ -1013,10 +957,7 @@ impl Instance {
     /// successful step (the start time before the first).
     pub fn get_real_status(&mut self, kind: c_int, value: Option<&mut f64>) -> Fmi2Status {
         enter!(self, Func::GetRealStatus, "s={kind}");
-        let k = match self.status_kind(kind, value.is_some()) {
-            Ok(k) => k,
-            Err(s) => return s,
-        };
+        let k = check!(self.status_kind(kind, value.is_some()));
         match (k, value) {
             (Fmi2StatusKind::LastSuccessfulTime, Some(v)) => {
                 *v = self.layer.last_successful_time;
@@ -1029,20 +970,15 @@ impl Instance {
     /// `fmi2GetIntegerStatus`: FMI 2.0 defines no Integer status.
     pub fn get_integer_status(&mut self, kind: c_int, value: Option<&mut c_int>) -> Fmi2Status {
         enter!(self, Func::GetIntegerStatus, "s={kind}");
-        match self.status_kind(kind, value.is_some()) {
-            Ok(k) => self.no_status(k, "FMI 2.0 defines no status of type fmi2Integer"),
-            Err(s) => s,
-        }
+        let k = check!(self.status_kind(kind, value.is_some()));
+        self.no_status(k, "FMI 2.0 defines no status of type fmi2Integer")
     }
 
     /// `fmi2GetBooleanStatus`: `fmi2Terminated` is always false (the slave
     /// never asks to end the simulation).
     pub fn get_boolean_status(&mut self, kind: c_int, value: Option<&mut c_int>) -> Fmi2Status {
         enter!(self, Func::GetBooleanStatus, "s={kind}");
-        let k = match self.status_kind(kind, value.is_some()) {
-            Ok(k) => k,
-            Err(s) => return s,
-        };
+        let k = check!(self.status_kind(kind, value.is_some()));
         match (k, value) {
             (Fmi2StatusKind::Terminated, Some(v)) => {
                 *v = 0;
@@ -1056,26 +992,27 @@ impl Instance {
     /// asynchronous steps (never here).
     pub fn get_string_status(&mut self, kind: c_int, value_present: bool) -> Fmi2Status {
         enter!(self, Func::GetStringStatus, "s={kind}");
-        match self.status_kind(kind, value_present) {
-            Ok(k @ Fmi2StatusKind::PendingStatus) => {
+        match check!(self.status_kind(kind, value_present)) {
+            k @ Fmi2StatusKind::PendingStatus => {
                 self.no_status(k, "no asynchronous step is pending")
             }
-            Ok(k) => self.no_status(k, "not a status of type fmi2String"),
-            Err(s) => s,
+            k => self.no_status(k, "not a status of type fmi2String"),
         }
     }
 
     // ----- FMU state (section 2.1.8) ---------------------------------------
 
-    fn same_fmu(&self, st: &FmuState) -> bool {
-        std::ptr::eq(st.description, self.description)
+    /// `Ok` for a state of this FMU; else the call's error names both GUIDs.
+    fn own_state(&mut self, st: &FmuState) -> Result<(), Fmi2Status> {
+        if std::ptr::eq(st.description, self.description)
             || st.description.guid == self.description.guid
-    }
-
-    #[cold]
-    fn foreign_state(&mut self, st_guid: &str) -> Fmi2Status {
-        let own = &self.description.guid;
-        self.fail(format_args!("the FMU state belongs to the FMU with GUID \"{st_guid}\", not to this FMU (GUID \"{own}\")"))
+        {
+            return Ok(());
+        }
+        let (st_guid, own) = (st.guid(), &self.description.guid);
+        Err(self.fail(format_args!(
+            "the FMU state belongs to the FMU with GUID \"{st_guid}\", not to this FMU (GUID \"{own}\")"
+        )))
     }
 
     fn snapshot(&self) -> FmuState {
@@ -1090,17 +1027,15 @@ impl Instance {
         reuse: Option<&mut FmuState>,
     ) -> (Fmi2Status, Option<Box<FmuState>>) {
         self.logger.begin(Func::GetFMUstate);
-        if self.logger.enabled(LogCategory::Calls) {
-            self.logger
-                .call(format_args!("reuse existing state: {}", reuse.is_some()));
-        }
+        self.logger
+            .call(format_args!("reuse existing state: {}", reuse.is_some()));
         if !allowed(self.logger.current(), self.layer.machine) {
             return (self.forbidden(), None);
         }
         match reuse {
             Some(st) => {
-                if !self.same_fmu(st) {
-                    return (self.foreign_state(st.guid()), None);
+                if let Err(status) = self.own_state(st) {
+                    return (status, None);
                 }
                 *st = self.snapshot();
                 (self.done(), None)
@@ -1118,9 +1053,7 @@ impl Instance {
             "state in machine state {}",
             st.machine_state()
         );
-        if !self.same_fmu(st) {
-            return self.foreign_state(st.guid());
-        }
+        check!(self.own_state(st));
         self.model = st.model.clone_model();
         self.layer = st.layer;
         self.done()
@@ -1130,9 +1063,7 @@ impl Instance {
     /// is handed back (not freed).
     pub fn free_fmu_state(&mut self, st: Box<FmuState>) -> (Fmi2Status, Option<Box<FmuState>>) {
         self.logger.begin(Func::FreeFMUstate);
-        if self.logger.enabled(LogCategory::Calls) {
-            self.logger.call(format_args!(""));
-        }
+        self.logger.call(format_args!(""));
         if !allowed(self.logger.current(), self.layer.machine) {
             return (self.forbidden(), Some(st));
         }
@@ -1147,12 +1078,8 @@ impl Instance {
         size: Option<&mut usize>,
     ) -> Fmi2Status {
         enter!(self, Func::SerializedFMUstateSize);
-        if !self.same_fmu(st) {
-            return self.foreign_state(st.guid());
-        }
-        let Some(size) = size else {
-            return self.null_arg("size");
-        };
+        check!(self.own_state(st));
+        let size = check!(self.required(size, "size"));
         *size = st.bytes().len();
         self.done()
     }
@@ -1167,12 +1094,8 @@ impl Instance {
             "size={}",
             out.as_ref().map_or(0, |o| o.len())
         );
-        if !self.same_fmu(st) {
-            return self.foreign_state(st.guid());
-        }
-        let Some(out) = out else {
-            return self.null_arg("serializedState");
-        };
+        check!(self.own_state(st));
+        let out = check!(self.required(out, "serializedState"));
         let bytes = st.bytes();
         if out.len() < bytes.len() {
             let (have, need) = (out.len(), bytes.len());
@@ -1193,23 +1116,19 @@ impl Instance {
         reuse: Option<&mut FmuState>,
     ) -> (Fmi2Status, Option<Box<FmuState>>) {
         self.logger.begin(Func::DeSerializeFMUstate);
-        if self.logger.enabled(LogCategory::Calls) {
-            let n = bytes.map_or(0, |b| b.len());
-            self.logger.call(format_args!(
-                "size={n}, reuse existing state: {}",
-                reuse.is_some()
-            ));
-        }
+        let n = bytes.map_or(0, |b| b.len());
+        self.logger.call(format_args!(
+            "size={n}, reuse existing state: {}",
+            reuse.is_some()
+        ));
         if !allowed(self.logger.current(), self.layer.machine) {
             return (self.forbidden(), None);
         }
         let Some(bytes) = bytes else {
             return (self.null_arg("serializedState"), None);
         };
-        if let Some(st) = reuse.as_deref() {
-            if !self.same_fmu(st) {
-                return (self.foreign_state(st.guid()), None);
-            }
+        if let Some(Err(status)) = reuse.as_deref().map(|st| self.own_state(st)) {
+            return (status, None);
         }
         match FmuState::decode(self.description, &*self.model, bytes) {
             Err(msg) => (self.fail(format_args!("{msg}; nothing was changed")), None),
@@ -1295,48 +1214,34 @@ impl Instance {
     ) -> Option<Instance> {
         let mut logger = Logger::for_api(sink, logging_on, Api::Fmi3);
         logger.begin(Func::Instantiate);
-        if logger.enabled(LogCategory::Calls) {
-            logger.call(format_args!(
-                "instanceName=\"{instance_name}\", instantiationToken=\"{token}\", loggingOn={logging_on}, eventModeUsed={event_mode_used}"
-            ));
-        }
-        if event_mode_used {
-            instantiate_failed(
-                &mut logger,
-                format_args!(
-                    "eventModeUsed = true, but this FMU has no event mode (hasEventMode=\"false\"): instantiate it with eventModeUsed = false"
-                ),
-            );
-            return None;
-        }
-        let mut found = None;
-        for entry in entries {
-            match index3((entry.description)()) {
-                Ok(ix) if ix.token == token => {
-                    found = Some((entry, ix));
-                    break;
-                }
-                Ok(_) => {}
-                Err(e) => {
-                    let name = &(entry.description)().model_name;
-                    instantiate_failed(
-                        &mut logger,
-                        format_args!("the FMU '{name}' has no FMI 3.0 interface: {e}"),
-                    );
-                    return None;
-                }
-            }
-        }
-        let Some((entry, ix)) = found else {
-            instantiate_failed(
-                &mut logger,
-                format_args!(
+        logger.call(format_args!(
+            "instanceName=\"{instance_name}\", instantiationToken=\"{token}\", loggingOn={logging_on}, eventModeUsed={event_mode_used}"
+        ));
+        let found = if event_mode_used {
+            Err(
+                "eventModeUsed = true, but this FMU has no event mode (hasEventMode=\"false\"): instantiate it with eventModeUsed = false"
+                    .to_string(),
+            )
+        } else {
+            let hit = entries
+                .iter()
+                .find_map(|entry| match index3((entry.description)()) {
+                    Ok(ix) if ix.token == token => Some(Ok((entry, Some(ix)))),
+                    Ok(_) => None,
+                    Err(e) => {
+                        let name = &(entry.description)().model_name;
+                        Some(Err(format!(
+                            "the FMU '{name}' has no FMI 3.0 interface: {e}"
+                        )))
+                    }
+                });
+            hit.unwrap_or_else(|| {
+                Err(format!(
                     "instantiationToken \"{token}\" does not match the token of any FMU in this binary (use the instantiationToken of its FMI 3.0 modelDescription.xml)"
-                ),
-            );
-            return None;
+                ))
+            })
         };
-        Self::build(entry, instance_name, logger, Some(ix))
+        Self::build(found, instance_name, logger)
     }
 
     /// The FMI 3.0 variables; `None` logs the error (an instance of FMI 2.0
@@ -1407,13 +1312,8 @@ impl Instance {
         values: Option<V>,
     ) -> Result<(&'static Index3, &'v [u32], V), Fmi2Status> {
         let ix = self.index3_or_fail()?;
-        let Some(vr) = vr else {
-            return Err(self.null_arg("valueReferences"));
-        };
-        let Some(values) = values else {
-            return Err(self.null_arg("values"));
-        };
-        Ok((ix, vr, values))
+        let vr = self.required(vr, "valueReferences")?;
+        Ok((ix, vr, self.required(values, "values")?))
     }
 
     /// A getter of FMI 3.0 type `ty`: every value reference a variable of
@@ -1427,10 +1327,7 @@ impl Instance {
         get: fn(&mut dyn FmuModel, u32) -> O,
         time: fn(f64) -> Option<O>,
     ) -> Fmi2Status {
-        let (ix, vr, values) = match self.args3(vr, values) {
-            Ok(a) => a,
-            Err(s) => return s,
-        };
+        let (ix, vr, values) = check!(self.args3(vr, values));
         let mut k = 0;
         for &r in vr {
             match ix.target(r) {
@@ -1478,10 +1375,7 @@ impl Instance {
         values: Option<&[I]>,
         access: SetAccess<I, T>,
     ) -> Fmi2Status {
-        let (ix, vr, values) = match self.args3(vr, values) {
-            Ok(a) => a,
-            Err(s) => return s,
-        };
+        let (ix, vr, values) = check!(self.args3(vr, values));
         let mut elements = std::mem::take(&mut self.scratch_vr);
         elements.clear();
         for &r in vr {
@@ -1533,14 +1427,8 @@ impl Instance {
         values_present: bool,
     ) -> Fmi2Status {
         enter!(self, func, "valueReferences={}", OptList(vr));
-        let ix = match self.index3_or_fail() {
-            Ok(ix) => ix,
-            Err(s) => return s,
-        };
-        let Some(vr) = vr else {
-            return self.null_arg("valueReferences");
-        };
-        let Some(&r) = vr.first() else {
+        let ix = check!(self.index3_or_fail());
+        let Some(&r) = check!(self.required(vr, "valueReferences")).first() else {
             if n_values != 0 {
                 return self.wrong_count3(n_values, 0);
             }
@@ -1576,31 +1464,26 @@ impl Instance {
             Func::Fmi3GetNumberOfVariableDependencies,
             "valueReference={vr}"
         );
-        let ix = match self.index3_or_fail() {
-            Ok(ix) => ix,
-            Err(s) => return s,
-        };
-        let Some(n) = n else {
-            return self.null_arg("nDependencies");
-        };
-        match ix.dependencies(vr) {
-            Ok(deps) => {
-                *n = deps.len();
-                self.done()
-            }
-            Err(var) => self.no_dependencies(vr, var),
-        }
+        let ix = check!(self.index3_or_fail());
+        let n = check!(self.required(n, "nDependencies"));
+        *n = check!(self.dependencies3(ix, vr)).len();
+        self.done()
     }
 
-    #[cold]
-    fn no_dependencies(&mut self, vr: u32, var: Option<&Variable3>) -> Fmi2Status {
-        match var {
+    /// The dependencies of the variable `vr`; the call's error for an
+    /// unknown value reference or a variable that has none to report.
+    fn dependencies3(
+        &mut self,
+        ix: &'static Index3,
+        vr: u32,
+    ) -> Result<&'static [Dependency3], Fmi2Status> {
+        ix.dependencies(vr).map_err(|var| match var {
             None => self.fail(format_args!("unknown value reference {vr}")),
             Some(var) => self.fail(format_args!(
                 "variable {} is neither an output nor an initial unknown, so it has no dependencies to report",
                 Var3Name(var)
             )),
-        }
+        })
     }
 
     /// `fmi3GetVariableDependencies`: the arrays must hold exactly
@@ -1616,14 +1499,8 @@ impl Instance {
             Func::Fmi3GetVariableDependencies,
             "dependent={dependent}, nDependencies={n}"
         );
-        let ix = match self.index3_or_fail() {
-            Ok(ix) => ix,
-            Err(s) => return s,
-        };
-        let deps = match ix.dependencies(dependent) {
-            Ok(d) => d,
-            Err(var) => return self.no_dependencies(dependent, var),
-        };
+        let ix = check!(self.index3_or_fail());
+        let deps = check!(self.dependencies3(ix, dependent));
         if n != deps.len() {
             return self.fail(format_args!(
                 "nDependencies = {n}, but the variable with vr {dependent} has {} (fmi3GetNumberOfVariableDependencies)",
@@ -1680,11 +1557,17 @@ impl Instance {
         status
     }
 
-    /// A function of a feature this FMU does not have: `fmi3Error` with
-    /// `why` (the table allows every such function in every state, so the
-    /// message is this reason, not a state-machine one).
+    /// A function of a feature this FMU does not have (a row of the surface
+    /// table): `fmi2Error`/`fmi3Error` with `why`, the capability flag that
+    /// says so in FMI 2.0 (`not supported (...)`), the missing feature in FMI
+    /// 3.0 (`not supported: ...`; the table allows every such FMI 3.0
+    /// function in every state, so the message is this reason, not a
+    /// state-machine one).
     pub fn unsupported(&mut self, func: Func, why: &str) -> Fmi2Status {
         enter!(self, func);
-        self.fail(format_args!("not supported: {why}"))
+        match func.api() {
+            Api::Fmi2 => self.fail(format_args!("not supported ({why})")),
+            Api::Fmi3 => self.fail(format_args!("not supported: {why}")),
+        }
     }
 }

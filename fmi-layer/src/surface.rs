@@ -139,15 +139,15 @@ Fmi2 Common GetDirectionalDerivative [GETTERS] as Fmi3GetDirectionalDerivative
     fn fmi2GetDirectionalDerivative(c: fmi2Component, _vUnknown_ref: *const fmi2ValueReference,
         _nUnknown: usize, _vKnown_ref: *const fmi2ValueReference, _nKnown: usize,
         _dvKnown: *const fmi2Real, _dvUnknown: *mut fmi2Real) -> Fmi2Status
-    = call(c, Func::GetDirectionalDerivative, |inst| inst.get_directional_derivative());
+    = unsupported(c, Func::GetDirectionalDerivative, "providesDirectionalDerivative is false");
 Fmi2 CoSimulation SetRealInputDerivatives [S_INST | S_INIT | S_COMPLETE]
     fn fmi2SetRealInputDerivatives(c: fmi2Component, _vr: *const fmi2ValueReference,
         _nvr: usize, _order: *const fmi2Integer, _value: *const fmi2Real) -> Fmi2Status
-    = call(c, Func::SetRealInputDerivatives, |inst| inst.set_real_input_derivatives());
+    = unsupported(c, Func::SetRealInputDerivatives, "canInterpolateInputs is false");
 Fmi2 CoSimulation GetRealOutputDerivatives [S_COMPLETE | S_FAILED | S_CANCELED | S_TERM | S_ERROR] as Fmi3GetOutputDerivatives
     fn fmi2GetRealOutputDerivatives(c: fmi2Component, _vr: *const fmi2ValueReference,
         _nvr: usize, _order: *const fmi2Integer, _value: *mut fmi2Real) -> Fmi2Status
-    = call(c, Func::GetRealOutputDerivatives, |inst| inst.get_real_output_derivatives());
+    = unsupported(c, Func::GetRealOutputDerivatives, "maxOutputDerivativeOrder is 0");
 Fmi2 CoSimulation DoStep [S_COMPLETE] as Fmi3DoStep
     fn fmi2DoStep(c: fmi2Component, currentCommunicationPoint: fmi2Real,
         communicationStepSize: fmi2Real, noSetFMUStatePriorToCurrentPoint: fmi2Boolean)

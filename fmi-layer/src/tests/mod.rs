@@ -583,9 +583,9 @@ fn invoke(inst: &mut Instance, f: Func) -> Fmi2Status {
             let st = helper_state();
             inst.deserialize_fmu_state(Some(st.bytes()), None).0
         }
-        GetDirectionalDerivative => inst.get_directional_derivative(),
-        SetRealInputDerivatives => inst.set_real_input_derivatives(),
-        GetRealOutputDerivatives => inst.get_real_output_derivatives(),
+        GetDirectionalDerivative | SetRealInputDerivatives | GetRealOutputDerivatives => {
+            inst.unsupported(f, "the capability flag is false")
+        }
         DoStep => step(inst, 0.1),
         CancelStep => inst.cancel_step(),
         GetStatus => inst.get_status(0, true),
@@ -1328,16 +1328,7 @@ fn two_instances_are_independent() {
 }
 
 #[test]
-fn unsupported_functions_say_so() {
-    let (mut i, logs) = running();
-    assert_eq!(i.get_directional_derivative(), Fmi2Status::Error);
-    assert!(last_error(&logs).starts_with("fmi2GetDirectionalDerivative: not supported"));
-    let (mut i, logs) = running();
-    assert_eq!(i.set_real_input_derivatives(), Fmi2Status::Error);
-    assert!(last_error(&logs).starts_with("fmi2SetRealInputDerivatives: not supported"));
-    let (mut i, logs) = running();
-    assert_eq!(i.get_real_output_derivatives(), Fmi2Status::Error);
-    assert!(last_error(&logs).starts_with("fmi2GetRealOutputDerivatives: not supported"));
+fn unsupported_status_requests_are_errors() {
     let (mut i, _) = running();
     assert_eq!(i.get_status(9, true), Fmi2Status::Error);
     let (mut i, _) = running();
@@ -1393,6 +1384,58 @@ mod c_abi {
         assert_eq!(fmi2EnterInitializationMode(c), Fmi2Status::OK);
         assert_eq!(fmi2ExitInitializationMode(c), Fmi2Status::OK);
         c
+    }
+
+    #[test]
+    fn unsupported_functions_say_so() {
+        let (vr, order, known, seed) = ([VR_Y], [1], [VR_U], [1.0]);
+        let expected = [
+            "fmi2GetDirectionalDerivative: not supported (providesDirectionalDerivative is false)",
+            "fmi2SetRealInputDerivatives: not supported (canInterpolateInputs is false)",
+            "fmi2GetRealOutputDerivatives: not supported (maxOutputDerivativeOrder is 0)",
+        ];
+        for (k, message) in expected.into_iter().enumerate() {
+            let logs = new_logs();
+            let mut out = [0.0];
+            // SAFETY: the layer's C functions called as an importer calls them: an
+            // instance they created, arrays of one element.
+            let status = unsafe {
+                let c = running_c(&logs);
+                let status = match k {
+                    0 => fmi2GetDirectionalDerivative(
+                        c,
+                        vr.as_ptr(),
+                        1,
+                        known.as_ptr(),
+                        1,
+                        seed.as_ptr(),
+                        out.as_mut_ptr(),
+                    ),
+                    1 => fmi2SetRealInputDerivatives(
+                        c,
+                        known.as_ptr(),
+                        1,
+                        order.as_ptr(),
+                        seed.as_ptr(),
+                    ),
+                    _ => fmi2GetRealOutputDerivatives(
+                        c,
+                        vr.as_ptr(),
+                        1,
+                        order.as_ptr(),
+                        out.as_mut_ptr(),
+                    ),
+                };
+                fmi2FreeInstance(c);
+                status
+            };
+            assert_eq!(status, Fmi2Status::Error);
+            assert!(
+                last_error(&logs).starts_with(message),
+                "{}",
+                last_error(&logs)
+            );
+        }
     }
 
     #[test]
