@@ -42,25 +42,34 @@ pub(crate) struct Component {
     pub(crate) inst: Instance,
 }
 
+/// The `T` behind `p`, if `p` is a live `T` of this library: a `#[repr(C)]`
+/// struct whose first field is the tag `magic` ([`Component`], [`FmuState`]).
+///
+/// # Safety
+/// `p` is NULL or what this library returned as a `T` (and was not freed),
+/// or at least points to readable memory of a `u64`.
+unsafe fn tagged<'a, T>(p: *mut std::ffi::c_void, magic: u64) -> Option<&'a mut T> {
+    if p.is_null() || !(p as usize).is_multiple_of(std::mem::align_of::<T>()) {
+        return None;
+    }
+    // SAFETY: non-NULL and aligned; the importer passes what this library
+    // returned. The tag (the first field) rules out most wrong pointers, and
+    // a tagged pointer is a live `T` (the tag is cleared when freed).
+    unsafe {
+        if ptr::read(p as *const u64) != magic {
+            return None;
+        }
+        Some(&mut *(p as *mut T))
+    }
+}
+
 /// The instance behind `c`, if `c` is a live component of this library.
 ///
 /// # Safety
-/// `c` is NULL or what an instantiation of this library returned (and was
-/// not freed), or at least points to readable memory of a `u64`.
+/// As [`tagged`].
 pub(crate) unsafe fn component<'a>(c: fmi2Component) -> Option<&'a mut Instance> {
-    if c.is_null() || !(c as usize).is_multiple_of(std::mem::align_of::<Component>()) {
-        return None;
-    }
-    let comp = c as *mut Component;
-    // SAFETY: non-NULL and aligned; the importer passes what an
-    // instantiation returned. The tag rules out most wrong pointers, and a
-    // tagged pointer is a live `Component` (the tag is cleared when freed).
-    unsafe {
-        if ptr::read(ptr::addr_of!((*comp).magic)) != COMPONENT_MAGIC {
-            return None;
-        }
-        Some(&mut (*comp).inst)
-    }
+    // SAFETY: the caller's contract is `tagged`'s.
+    unsafe { tagged::<Component>(c, COMPONENT_MAGIC) }.map(|comp| &mut comp.inst)
 }
 
 /// Runs `f` on the instance behind `c`, catching panics.
@@ -127,19 +136,10 @@ pub(crate) unsafe fn out_slice<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]
 /// The FMU state behind `p`, if it is a live state created by this library.
 ///
 /// # Safety
-/// As [`component`], for an FMU state.
+/// As [`tagged`].
 pub(crate) unsafe fn fmu_state<'a>(p: fmi2FMUstate) -> Option<&'a mut FmuState> {
-    if p.is_null() || !(p as usize).is_multiple_of(std::mem::align_of::<FmuState>()) {
-        return None;
-    }
-    let st = p as *mut FmuState;
-    // SAFETY: as in `component`: non-NULL, aligned, tag checked before use.
-    unsafe {
-        if ptr::read(ptr::addr_of!((*st).magic)) != STATE_MAGIC {
-            return None;
-        }
-        Some(&mut *st)
-    }
+    // SAFETY: the caller's contract is `tagged`'s.
+    unsafe { tagged(p, STATE_MAGIC) }
 }
 
 /// A C string argument as text (`None` for NULL).
@@ -246,7 +246,7 @@ unsafe fn instantiate2(
         // SAFETY: as `instanceName`.
         let guid = unsafe { c_text(fmuGUID) };
         let (Some(name), Some(guid)) = (name.as_deref(), guid) else {
-            let mut logger = Logger::new(sink, logging_on);
+            let mut logger = Logger::for_api(sink, logging_on, Api::Fmi2);
             let what = if instanceName.is_null() {
                 "instanceName"
             } else {
@@ -382,34 +382,9 @@ unsafe fn set_debug_logging(
     }
 }
 
-/// `fmi2GetFMUstate`: `*FMUstate` NULL -> a new state; else the given state
-/// (created here, same FMU) is overwritten.
-unsafe fn get_fmu_state(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> Fmi2Status {
-    // SAFETY: the caller's contract is `into_fmu_state`'s.
-    unsafe {
-        into_fmu_state(c, Func::GetFMUstate, FMUstate, |inst, st| {
-            inst.get_fmu_state(st)
-        })
-    }
-}
-
-/// `fmi2DeSerializeFMUstate`: as [`get_fmu_state`], from `bytes`.
-unsafe fn deserialize_fmu_state(
-    c: fmi2Component,
-    bytes: Option<&[u8]>,
-    FMUstate: *mut fmi2FMUstate,
-) -> Fmi2Status {
-    // SAFETY: the caller's contract is `into_fmu_state`'s.
-    unsafe {
-        into_fmu_state(c, Func::DeSerializeFMUstate, FMUstate, |inst, st| {
-            inst.deserialize_fmu_state(bytes, st)
-        })
-    }
-}
-
-/// An FMU state written by `f` into `*FMUstate`: NULL -> a new state (`f`
-/// with `None` returns it); else the given state (created here, same FMU) is
-/// overwritten.
+/// `fmi2GetFMUstate`, `fmi2DeSerializeFMUstate`: an FMU state written by `f`
+/// into `*FMUstate`: NULL -> a new state (`f` with `None` returns it); else
+/// the given state (created here, same FMU) is overwritten.
 ///
 /// # Safety
 /// `c` as for [`component`]; `FMUstate` NULL or valid.
@@ -523,16 +498,17 @@ unsafe fn unsupported(instance: fmi3Instance, func: Func, why: &str) -> Fmi2Stat
     unsafe { call(instance, func, |inst| inst.unsupported(func, why)) }
 }
 
-/// A getter or setter of a type this FMU has no variable of: no value
-/// reference is OK, any is an error naming the variable's real type.
+/// A getter or setter of a type this FMU has no variable of (the type is
+/// the name of `func` after `fmi3Get`/`fmi3Set`): no value reference is OK,
+/// any is an error naming the variable's real type.
 unsafe fn no_variables(
     instance: fmi3Instance,
     func: Func,
-    type_name: &str,
     vr: Option<&[u32]>,
     n_values: usize,
     values_null: bool,
 ) -> Fmi2Status {
+    let type_name = &func.name()["fmi3Get".len()..];
     // SAFETY: the importer's instance (tag-checked).
     unsafe {
         call(instance, func, |inst| {

@@ -142,7 +142,7 @@ impl<'a> Fields<'a> {
                 model: model.to_string(),
             });
         }
-        let found = r.u32().ok_or_else(malformed)?;
+        let found = u32::from_le_bytes(r.le().ok_or_else(malformed)?);
         if found != version {
             return Err(FieldError::Version {
                 model: model.to_string(),
@@ -150,13 +150,13 @@ impl<'a> Fields<'a> {
                 reads: version,
             });
         }
-        let n = r.u32().ok_or_else(malformed)?;
+        let n = u32::from_le_bytes(r.le().ok_or_else(malformed)?);
         let mut records: Vec<(&str, &[u8])> = Vec::new();
         for _ in 0..n {
-            let len = r.u16().ok_or_else(malformed)? as usize;
+            let len = u16::from_le_bytes(r.le().ok_or_else(malformed)?) as usize;
             let name =
                 std::str::from_utf8(r.take(len).ok_or_else(malformed)?).map_err(|_| malformed())?;
-            let count = r.u32().ok_or_else(malformed)? as usize;
+            let count = u32::from_le_bytes(r.le().ok_or_else(malformed)?) as usize;
             let bytes = r
                 .take(count.checked_mul(8).ok_or_else(malformed)?)
                 .ok_or_else(malformed)?;
@@ -231,24 +231,25 @@ impl<'a> Fields<'a> {
     }
 }
 
-struct Cursor<'a> {
-    buf: &'a [u8],
-    pos: usize,
+/// Bounds-checked reading of `buf` from `pos` (here and in the FMU state's
+/// own format, [`crate::fmustate`]).
+pub(crate) struct Cursor<'a> {
+    pub(crate) buf: &'a [u8],
+    pub(crate) pos: usize,
 }
 
 impl<'a> Cursor<'a> {
-    fn take(&mut self, n: usize) -> Option<&'a [u8]> {
+    /// The next `n` bytes (`None`: fewer are left).
+    pub(crate) fn take(&mut self, n: usize) -> Option<&'a [u8]> {
         let end = self.pos.checked_add(n).filter(|&e| e <= self.buf.len())?;
         let s = &self.buf[self.pos..end];
         self.pos = end;
         Some(s)
     }
-    fn u16(&mut self) -> Option<u16> {
-        self.take(2).map(|b| u16::from_le_bytes([b[0], b[1]]))
-    }
-    fn u32(&mut self) -> Option<u32> {
-        self.take(4)
-            .map(|b| u32::from_le_bytes([b[0], b[1], b[2], b[3]]))
+
+    /// The next `N` bytes, e.g. of a little-endian integer.
+    pub(crate) fn le<const N: usize>(&mut self) -> Option<[u8; N]> {
+        self.take(N).and_then(|b| b.try_into().ok())
     }
 }
 

@@ -22,6 +22,7 @@ use std::sync::OnceLock;
 
 use model_description::ModelDescription;
 
+use super::fields::Cursor;
 use super::model::FmuModel;
 use super::state::MachineState;
 
@@ -291,24 +292,24 @@ impl FmuState {
         template: &dyn FmuModel,
         bytes: &[u8],
     ) -> Result<FmuState, DecodeError> {
-        let mut r = Reader { bytes, pos: 0 };
-        let magic = r.take(8)?;
+        let mut r = Cursor { buf: bytes, pos: 0 };
+        let magic = take(&mut r, 8)?;
         if magic != SERIAL_MAGIC {
             return Err(DecodeError::BadMagic);
         }
-        let version = r.u32()?;
+        let version = u32::from_le_bytes(le(&mut r)?);
         if version != FORMAT_VERSION {
             return Err(DecodeError::FormatVersion(version));
         }
-        let guid_len = r.u32()? as usize;
-        let guid = r.take(guid_len)?;
+        let guid_len = u32::from_le_bytes(le(&mut r)?) as usize;
+        let guid = take(&mut r, guid_len)?;
         if guid != description.guid.as_bytes() {
             return Err(DecodeError::ForeignGuid {
                 state: String::from_utf8_lossy(guid).into_owned(),
                 fmu: description.guid.clone(),
             });
         }
-        let payload_len = r.u64()?;
+        let payload_len = u64::from_le_bytes(le(&mut r)?);
         let expected = (r.pos as u64)
             .checked_add(payload_len)
             .and_then(|v| v.checked_add(8));
@@ -318,19 +319,19 @@ impl FmuState {
                 announced: expected,
             });
         }
-        let payload = r.take(payload_len as usize)?;
+        let payload = take(&mut r, payload_len as usize)?;
         let body_end = r.pos;
-        let stored = r.u64()?;
+        let stored = u64::from_le_bytes(le(&mut r)?);
         let computed = fnv1a64(&bytes[..body_end]);
         if stored != computed {
             return Err(DecodeError::Checksum { stored, computed });
         }
-        let mut p = Reader {
-            bytes: payload,
+        let mut p = Cursor {
+            buf: payload,
             pos: 0,
         };
-        let layer_len = p.u32()?;
-        let layer = LayerState::read(p.take(layer_len as usize)?)?;
+        let layer_len = u32::from_le_bytes(le(&mut p)?);
+        let layer = LayerState::read(take(&mut p, layer_len as usize)?)?;
         let mut model = template.clone_model();
         model
             .deserialize(&payload[p.pos..])
@@ -341,35 +342,17 @@ impl FmuState {
     }
 }
 
-/// Bounds-checked little-endian reader.
-struct Reader<'a> {
-    bytes: &'a [u8],
-    pos: usize,
+/// The next `n` bytes of `r`, or where they are missing.
+fn take<'a>(r: &mut Cursor<'a>, n: usize) -> Result<&'a [u8], DecodeError> {
+    let (offset, available) = (r.pos, r.buf.len());
+    r.take(n).ok_or(DecodeError::Truncated {
+        needed: n,
+        offset,
+        available,
+    })
 }
 
-impl<'a> Reader<'a> {
-    fn take(&mut self, n: usize) -> Result<&'a [u8], DecodeError> {
-        let end = self
-            .pos
-            .checked_add(n)
-            .filter(|&e| e <= self.bytes.len())
-            .ok_or(DecodeError::Truncated {
-                needed: n,
-                offset: self.pos,
-                available: self.bytes.len(),
-            })?;
-        let s = &self.bytes[self.pos..end];
-        self.pos = end;
-        Ok(s)
-    }
-    fn u32(&mut self) -> Result<u32, DecodeError> {
-        let b = self.take(4)?;
-        Ok(u32::from_le_bytes([b[0], b[1], b[2], b[3]]))
-    }
-    fn u64(&mut self) -> Result<u64, DecodeError> {
-        let b = self.take(8)?;
-        let mut a = [0u8; 8];
-        a.copy_from_slice(b);
-        Ok(u64::from_le_bytes(a))
-    }
+/// The next `N` bytes of `r` (a little-endian integer), or where they are missing.
+fn le<const N: usize>(r: &mut Cursor<'_>) -> Result<[u8; N], DecodeError> {
+    take(r, N).map(|b| b.try_into().unwrap_or([0; N]))
 }

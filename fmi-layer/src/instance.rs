@@ -259,7 +259,7 @@ impl Instance {
         sink: Option<Box<dyn LogSink>>,
         logging_on: bool,
     ) -> Option<Instance> {
-        let mut logger = Logger::new(sink, logging_on);
+        let mut logger = Logger::for_api(sink, logging_on, Api::Fmi2);
         logger.begin(Func::Instantiate);
         logger.call(format_args!(
             "instanceName=\"{instance_name}\", fmuType={fmu_type}, fmuGUID=\"{guid}\", loggingOn={logging_on}"

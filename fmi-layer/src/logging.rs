@@ -55,13 +55,7 @@ impl LogCategory {
 
     /// Name as used in `<LogCategories>` and `fmi2SetDebugLogging`.
     pub fn name(self) -> &'static str {
-        match self {
-            LogCategory::StatusError => "logStatusError",
-            LogCategory::StatusWarning => "logStatusWarning",
-            LogCategory::Events => "logEvents",
-            LogCategory::Calls => "logCalls",
-            LogCategory::Integrator => "logIntegrator",
-        }
+        self.c_name().to_str().unwrap_or_default()
     }
 
     /// The same name as a C string, for the callback.
@@ -262,26 +256,13 @@ pub struct Logger {
     buf: String,
 }
 
-/// The bits of every category in [`LogCategory::ALL`].
-const ALL_CATEGORIES: u8 = {
-    let mut mask = 0u8;
-    let mut i = 0;
-    while i < LogCategory::ALL.len() {
-        mask |= LogCategory::ALL[i].bit();
-        i += 1;
-    }
-    mask
-};
+/// The bits of every category in [`LogCategory::ALL`] (numbered from 0).
+const ALL_CATEGORIES: u8 = (1 << LogCategory::ALL.len()) - 1;
 
 impl Logger {
     /// A logger sending to `sink` (None: nothing is sent), `loggingOn` as given
-    /// to `fmi2Instantiate`, every category enabled.
-    pub fn new(sink: Option<Box<dyn LogSink>>, logging_on: bool) -> Self {
-        Self::for_api(sink, logging_on, Api::Fmi2)
-    }
-
-    /// As [`Logger::new`], for an instance created through `api`: function
-    /// names are `api`'s ([`Func::in_api`]).
+    /// to the instantiation, every category enabled, for an instance created
+    /// through `api`: function names are `api`'s ([`Func::in_api`]).
     pub fn for_api(sink: Option<Box<dyn LogSink>>, logging_on: bool, api: Api) -> Self {
         Self {
             sink,
@@ -349,8 +330,13 @@ impl Logger {
         Ok(())
     }
 
-    /// Formats `args` after the current function name and sends it.
+    /// Formats `args` after the current function name and sends it: an
+    /// error always (if there is a sink), anything else if its category is
+    /// enabled.
     fn send(&mut self, status: Fmi2Status, category: LogCategory, args: fmt::Arguments<'_>) {
+        if category != LogCategory::StatusError && !self.enabled(category) {
+            return;
+        }
         if let Some(sink) = self.sink.as_mut() {
             self.buf.clear();
             let _ = write!(self.buf, "{}: {}", self.current.name(), args);
@@ -366,38 +352,27 @@ impl Logger {
     /// A warning: marks the call as `fmi2Warning`; sent if enabled.
     pub fn warning(&mut self, args: fmt::Arguments<'_>) {
         self.warned = true;
-        if self.enabled(LogCategory::StatusWarning) {
-            self.send(Fmi2Status::Warning, LogCategory::StatusWarning, args);
-        }
+        self.send(Fmi2Status::Warning, LogCategory::StatusWarning, args);
     }
 
     /// The reason of an `fmi2Discard`; sent if `logStatusWarning` is enabled.
     pub fn discard(&mut self, args: fmt::Arguments<'_>) {
-        if self.enabled(LogCategory::StatusWarning) {
-            self.send(Fmi2Status::Discard, LogCategory::StatusWarning, args);
-        }
+        self.send(Fmi2Status::Discard, LogCategory::StatusWarning, args);
     }
 
     /// A model event; sent if enabled.
     pub fn event(&mut self, args: fmt::Arguments<'_>) {
-        if self.enabled(LogCategory::Events) {
-            self.send(Fmi2Status::OK, LogCategory::Events, args);
-        }
+        self.send(Fmi2Status::OK, LogCategory::Events, args);
     }
 
     /// A line of integrator statistics; sent if enabled.
     pub fn integrator(&mut self, args: fmt::Arguments<'_>) {
-        if self.enabled(LogCategory::Integrator) {
-            self.send(Fmi2Status::OK, LogCategory::Integrator, args);
-        }
+        self.send(Fmi2Status::OK, LogCategory::Integrator, args);
     }
 
-    /// A call trace line (caller checks [`Logger::enabled`] first to skip
-    /// building the arguments).
+    /// A call trace line; sent (and `args` formatted) if enabled.
     pub fn call(&mut self, args: fmt::Arguments<'_>) {
-        if self.enabled(LogCategory::Calls) {
-            self.send(Fmi2Status::OK, LogCategory::Calls, args);
-        }
+        self.send(Fmi2Status::OK, LogCategory::Calls, args);
     }
 }
 

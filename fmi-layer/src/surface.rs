@@ -114,7 +114,7 @@ Fmi2 Common SetString [SETTERS] as Fmi3SetString
     = call(c, Func::SetString, |inst| inst.set_string(in_slice(vr, nvr), !value.is_null()));
 Fmi2 Common GetFMUstate [ANY_INSTANCE] as Fmi3GetFMUState
     fn fmi2GetFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> Fmi2Status
-    = get_fmu_state(c, FMUstate);
+    = into_fmu_state(c, Func::GetFMUstate, FMUstate, |inst, st| inst.get_fmu_state(st));
 Fmi2 Common SetFMUstate [ANY_INSTANCE] as Fmi3SetFMUState
     fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate) -> Fmi2Status
     = set_fmu_state(c, FMUstate);
@@ -134,7 +134,8 @@ Fmi2 Common SerializeFMUstate [ANY_INSTANCE] as Fmi3SerializeFMUState
 Fmi2 Common DeSerializeFMUstate [ANY_INSTANCE] as Fmi3DeserializeFMUState
     fn fmi2DeSerializeFMUstate(c: fmi2Component, serializedState: *const fmi2Byte, size: usize,
         FMUstate: *mut fmi2FMUstate) -> Fmi2Status
-    = deserialize_fmu_state(c, in_slice(serializedState as *const u8, size), FMUstate);
+    = into_fmu_state(c, Func::DeSerializeFMUstate, FMUstate, |inst, st| inst
+        .deserialize_fmu_state(in_slice(serializedState as *const u8, size), st));
 Fmi2 Common GetDirectionalDerivative [GETTERS] as Fmi3GetDirectionalDerivative
     fn fmi2GetDirectionalDerivative(c: fmi2Component, _vUnknown_ref: *const fmi2ValueReference,
         _nUnknown: usize, _vKnown_ref: *const fmi2ValueReference, _nKnown: usize,
@@ -230,8 +231,7 @@ Fmi3 Common Fmi3Reset [ANY_INSTANCE]
 Fmi3 Common Fmi3GetFloat32 [GETTERS]
     fn fmi3GetFloat32(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
         values: *mut fmi3Float32, nValues: usize) -> Fmi3Status
-    = no_variables(instance, Func::Fmi3GetFloat32, "Float32", in_slice(vr, nvr), nValues,
-        values.is_null());
+    = no_variables(instance, Func::Fmi3GetFloat32, in_slice(vr, nvr), nValues, values.is_null());
 Fmi3 Common Fmi3GetFloat64 [GETTERS]
     fn fmi3GetFloat64(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
         values: *mut fmi3Float64, nValues: usize) -> Fmi3Status
@@ -240,23 +240,19 @@ Fmi3 Common Fmi3GetFloat64 [GETTERS]
 Fmi3 Common Fmi3GetInt8 [GETTERS]
     fn fmi3GetInt8(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
         values: *mut fmi3Int8, nValues: usize) -> Fmi3Status
-    = no_variables(instance, Func::Fmi3GetInt8, "Int8", in_slice(vr, nvr), nValues,
-        values.is_null());
+    = no_variables(instance, Func::Fmi3GetInt8, in_slice(vr, nvr), nValues, values.is_null());
 Fmi3 Common Fmi3GetUInt8 [GETTERS]
     fn fmi3GetUInt8(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
         values: *mut fmi3UInt8, nValues: usize) -> Fmi3Status
-    = no_variables(instance, Func::Fmi3GetUInt8, "UInt8", in_slice(vr, nvr), nValues,
-        values.is_null());
+    = no_variables(instance, Func::Fmi3GetUInt8, in_slice(vr, nvr), nValues, values.is_null());
 Fmi3 Common Fmi3GetInt16 [GETTERS]
     fn fmi3GetInt16(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
         values: *mut fmi3Int16, nValues: usize) -> Fmi3Status
-    = no_variables(instance, Func::Fmi3GetInt16, "Int16", in_slice(vr, nvr), nValues,
-        values.is_null());
+    = no_variables(instance, Func::Fmi3GetInt16, in_slice(vr, nvr), nValues, values.is_null());
 Fmi3 Common Fmi3GetUInt16 [GETTERS]
     fn fmi3GetUInt16(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
         values: *mut fmi3UInt16, nValues: usize) -> Fmi3Status
-    = no_variables(instance, Func::Fmi3GetUInt16, "UInt16", in_slice(vr, nvr), nValues,
-        values.is_null());
+    = no_variables(instance, Func::Fmi3GetUInt16, in_slice(vr, nvr), nValues, values.is_null());
 Fmi3 Common Fmi3GetInt32 [GETTERS]
     fn fmi3GetInt32(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
         values: *mut fmi3Int32, nValues: usize) -> Fmi3Status
@@ -265,8 +261,7 @@ Fmi3 Common Fmi3GetInt32 [GETTERS]
 Fmi3 Common Fmi3GetUInt32 [GETTERS]
     fn fmi3GetUInt32(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
         values: *mut fmi3UInt32, nValues: usize) -> Fmi3Status
-    = no_variables(instance, Func::Fmi3GetUInt32, "UInt32", in_slice(vr, nvr), nValues,
-        values.is_null());
+    = no_variables(instance, Func::Fmi3GetUInt32, in_slice(vr, nvr), nValues, values.is_null());
 Fmi3 Common Fmi3GetInt64 [GETTERS]
     fn fmi3GetInt64(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
         values: *mut fmi3Int64, nValues: usize) -> Fmi3Status
@@ -275,8 +270,7 @@ Fmi3 Common Fmi3GetInt64 [GETTERS]
 Fmi3 Common Fmi3GetUInt64 [GETTERS]
     fn fmi3GetUInt64(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
         values: *mut fmi3UInt64, nValues: usize) -> Fmi3Status
-    = no_variables(instance, Func::Fmi3GetUInt64, "UInt64", in_slice(vr, nvr), nValues,
-        values.is_null());
+    = no_variables(instance, Func::Fmi3GetUInt64, in_slice(vr, nvr), nValues, values.is_null());
 Fmi3 Common Fmi3GetBoolean [GETTERS]
     fn fmi3GetBoolean(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
         values: *mut fmi3Boolean, nValues: usize) -> Fmi3Status
@@ -285,13 +279,11 @@ Fmi3 Common Fmi3GetBoolean [GETTERS]
 Fmi3 Common Fmi3GetString [GETTERS]
     fn fmi3GetString(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
         values: *mut fmi3String, nValues: usize) -> Fmi3Status
-    = no_variables(instance, Func::Fmi3GetString, "String", in_slice(vr, nvr), nValues,
-        values.is_null());
+    = no_variables(instance, Func::Fmi3GetString, in_slice(vr, nvr), nValues, values.is_null());
 Fmi3 Common Fmi3GetBinary [GETTERS]
     fn fmi3GetBinary(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
         _valueSizes: *mut usize, values: *mut fmi3Binary, nValues: usize) -> Fmi3Status
-    = no_variables(instance, Func::Fmi3GetBinary, "Binary", in_slice(vr, nvr), nValues,
-        values.is_null());
+    = no_variables(instance, Func::Fmi3GetBinary, in_slice(vr, nvr), nValues, values.is_null());
 Fmi3 Common Fmi3GetClock [ANY_INSTANCE]
     fn fmi3GetClock(instance: fmi3Instance, _vr: *const fmi3ValueReference, _nvr: usize,
         _values: *mut fmi3Clock) -> Fmi3Status
@@ -299,8 +291,7 @@ Fmi3 Common Fmi3GetClock [ANY_INSTANCE]
 Fmi3 Common Fmi3SetFloat32 [SETTERS]
     fn fmi3SetFloat32(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
         values: *const fmi3Float32, nValues: usize) -> Fmi3Status
-    = no_variables(instance, Func::Fmi3SetFloat32, "Float32", in_slice(vr, nvr), nValues,
-        values.is_null());
+    = no_variables(instance, Func::Fmi3SetFloat32, in_slice(vr, nvr), nValues, values.is_null());
 Fmi3 Common Fmi3SetFloat64 [SETTERS]
     fn fmi3SetFloat64(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
         values: *const fmi3Float64, nValues: usize) -> Fmi3Status
@@ -309,23 +300,19 @@ Fmi3 Common Fmi3SetFloat64 [SETTERS]
 Fmi3 Common Fmi3SetInt8 [SETTERS]
     fn fmi3SetInt8(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
         values: *const fmi3Int8, nValues: usize) -> Fmi3Status
-    = no_variables(instance, Func::Fmi3SetInt8, "Int8", in_slice(vr, nvr), nValues,
-        values.is_null());
+    = no_variables(instance, Func::Fmi3SetInt8, in_slice(vr, nvr), nValues, values.is_null());
 Fmi3 Common Fmi3SetUInt8 [SETTERS]
     fn fmi3SetUInt8(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
         values: *const fmi3UInt8, nValues: usize) -> Fmi3Status
-    = no_variables(instance, Func::Fmi3SetUInt8, "UInt8", in_slice(vr, nvr), nValues,
-        values.is_null());
+    = no_variables(instance, Func::Fmi3SetUInt8, in_slice(vr, nvr), nValues, values.is_null());
 Fmi3 Common Fmi3SetInt16 [SETTERS]
     fn fmi3SetInt16(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
         values: *const fmi3Int16, nValues: usize) -> Fmi3Status
-    = no_variables(instance, Func::Fmi3SetInt16, "Int16", in_slice(vr, nvr), nValues,
-        values.is_null());
+    = no_variables(instance, Func::Fmi3SetInt16, in_slice(vr, nvr), nValues, values.is_null());
 Fmi3 Common Fmi3SetUInt16 [SETTERS]
     fn fmi3SetUInt16(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
         values: *const fmi3UInt16, nValues: usize) -> Fmi3Status
-    = no_variables(instance, Func::Fmi3SetUInt16, "UInt16", in_slice(vr, nvr), nValues,
-        values.is_null());
+    = no_variables(instance, Func::Fmi3SetUInt16, in_slice(vr, nvr), nValues, values.is_null());
 Fmi3 Common Fmi3SetInt32 [SETTERS]
     fn fmi3SetInt32(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
         values: *const fmi3Int32, nValues: usize) -> Fmi3Status
@@ -334,8 +321,7 @@ Fmi3 Common Fmi3SetInt32 [SETTERS]
 Fmi3 Common Fmi3SetUInt32 [SETTERS]
     fn fmi3SetUInt32(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
         values: *const fmi3UInt32, nValues: usize) -> Fmi3Status
-    = no_variables(instance, Func::Fmi3SetUInt32, "UInt32", in_slice(vr, nvr), nValues,
-        values.is_null());
+    = no_variables(instance, Func::Fmi3SetUInt32, in_slice(vr, nvr), nValues, values.is_null());
 Fmi3 Common Fmi3SetInt64 [SETTERS]
     fn fmi3SetInt64(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
         values: *const fmi3Int64, nValues: usize) -> Fmi3Status
@@ -344,8 +330,7 @@ Fmi3 Common Fmi3SetInt64 [SETTERS]
 Fmi3 Common Fmi3SetUInt64 [SETTERS]
     fn fmi3SetUInt64(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
         values: *const fmi3UInt64, nValues: usize) -> Fmi3Status
-    = no_variables(instance, Func::Fmi3SetUInt64, "UInt64", in_slice(vr, nvr), nValues,
-        values.is_null());
+    = no_variables(instance, Func::Fmi3SetUInt64, in_slice(vr, nvr), nValues, values.is_null());
 Fmi3 Common Fmi3SetBoolean [SETTERS]
     fn fmi3SetBoolean(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
         values: *const fmi3BooleanIn, nValues: usize) -> Fmi3Status
@@ -354,13 +339,11 @@ Fmi3 Common Fmi3SetBoolean [SETTERS]
 Fmi3 Common Fmi3SetString [SETTERS]
     fn fmi3SetString(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
         values: *const fmi3String, nValues: usize) -> Fmi3Status
-    = no_variables(instance, Func::Fmi3SetString, "String", in_slice(vr, nvr), nValues,
-        values.is_null());
+    = no_variables(instance, Func::Fmi3SetString, in_slice(vr, nvr), nValues, values.is_null());
 Fmi3 Common Fmi3SetBinary [SETTERS]
     fn fmi3SetBinary(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
         _valueSizes: *const usize, values: *const fmi3Binary, nValues: usize) -> Fmi3Status
-    = no_variables(instance, Func::Fmi3SetBinary, "Binary", in_slice(vr, nvr), nValues,
-        values.is_null());
+    = no_variables(instance, Func::Fmi3SetBinary, in_slice(vr, nvr), nValues, values.is_null());
 Fmi3 Common Fmi3SetClock [ANY_INSTANCE]
     fn fmi3SetClock(instance: fmi3Instance, _vr: *const fmi3ValueReference, _nvr: usize,
         _values: *const fmi3Clock) -> Fmi3Status
