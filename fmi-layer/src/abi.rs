@@ -246,19 +246,11 @@ unsafe fn instantiate2(
         // SAFETY: as `instanceName`.
         let guid = unsafe { c_text(fmuGUID) };
         let (Some(name), Some(guid)) = (name.as_deref(), guid) else {
-            let mut logger = Logger::for_api(sink, logging_on, Api::Fmi2);
-            let what = if instanceName.is_null() {
-                "instanceName"
-            } else {
-                "fmuGUID"
-            };
-            instantiate_failed(&mut logger, format_args!("argument {what} is NULL"));
-            return ptr::null_mut();
+            let logger = Logger::for_api(sink, logging_on, Api::Fmi2);
+            return null_argument(logger, instanceName.is_null(), "fmuGUID");
         };
-        match Instance::instantiate(entries, name, fmuType, &guid, sink, logging_on) {
-            Some(inst) => new_component(inst),
-            None => ptr::null_mut(),
-        }
+        Instance::instantiate(entries, name, fmuType, &guid, sink, logging_on)
+            .map_or(ptr::null_mut(), new_component)
     }));
     result.unwrap_or(ptr::null_mut())
 }
@@ -284,21 +276,21 @@ unsafe fn instantiate3(
         // SAFETY: NULL or NUL-terminated strings (the importer's contract).
         let (name, token) = unsafe { (c_text(instanceName), c_text(instantiationToken)) };
         let (Some(name), Some(token)) = (name, token) else {
-            let mut logger = Logger::for_api(sink, logging_on, Api::Fmi3);
-            let what = if instanceName.is_null() {
-                "instanceName"
-            } else {
-                "instantiationToken"
-            };
-            instantiate_failed(&mut logger, format_args!("argument {what} is NULL"));
-            return ptr::null_mut();
+            let logger = Logger::for_api(sink, logging_on, Api::Fmi3);
+            return null_argument(logger, instanceName.is_null(), "instantiationToken");
         };
-        match Instance::instantiate3(entries, &name, &token, eventModeUsed != 0, sink, logging_on) {
-            Some(inst) => new_component(inst),
-            None => ptr::null_mut(),
-        }
+        Instance::instantiate3(entries, &name, &token, eventModeUsed != 0, sink, logging_on)
+            .map_or(ptr::null_mut(), new_component)
     }));
     result.unwrap_or(ptr::null_mut())
+}
+
+/// A failed instantiation: `instanceName` (if `name_null`) or the argument
+/// `other` is NULL; logged through `logger`, NULL.
+fn null_argument(mut logger: Logger, name_null: bool, other: &str) -> fmi2Component {
+    let what = if name_null { "instanceName" } else { other };
+    instantiate_failed(&mut logger, format_args!("argument {what} is NULL"));
+    ptr::null_mut()
 }
 
 /// The pointer handed to the importer for a new instance.
