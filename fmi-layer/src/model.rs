@@ -40,10 +40,11 @@ impl ModelError {
 
 pub type ModelResult<T = ()> = Result<T, ModelError>;
 
-/// An error of the model's own code becomes an error of the FMI call, with
-/// its message (so model code can use `?` on it).
-impl<E: std::error::Error> From<E> for ModelError {
-    fn from(e: E) -> Self {
+/// A saved FMU state that cannot be read back (or a value that cannot be
+/// stored in one) fails the FMI call with the field's message. The model
+/// code's own errors are converted by the FMU crate, one `From` per type.
+impl From<crate::fields::FieldError> for ModelError {
+    fn from(e: crate::fields::FieldError) -> Self {
         Self::error(e.to_string())
     }
 }

@@ -331,9 +331,19 @@ impl PlannerError {
     }
 }
 
-impl<E: Into<SetupError>> From<E> for PlannerError {
-    fn from(e: E) -> Self {
-        Self::Setup(e.into())
+impl From<SetupError> for PlannerError {
+    fn from(e: SetupError) -> Self {
+        Self::Setup(e)
+    }
+}
+impl From<super::laws::LawError> for PlannerError {
+    fn from(e: super::laws::LawError) -> Self {
+        Self::Setup(SetupError::Law(e))
+    }
+}
+impl From<crate::model::params::ParamError> for PlannerError {
+    fn from(e: crate::model::params::ParamError) -> Self {
+        Self::Setup(SetupError::Model(e))
     }
 }
 impl From<TrajectoryError> for PlannerError {

@@ -320,9 +320,19 @@ impl fmt::Display for TrackerError {
 
 impl std::error::Error for TrackerError {}
 
-impl<E: Into<SetupError>> From<E> for TrackerError {
-    fn from(e: E) -> Self {
-        Self::Setup(e.into())
+impl From<SetupError> for TrackerError {
+    fn from(e: SetupError) -> Self {
+        Self::Setup(e)
+    }
+}
+impl From<super::laws::LawError> for TrackerError {
+    fn from(e: super::laws::LawError) -> Self {
+        Self::Setup(SetupError::Law(e))
+    }
+}
+impl From<crate::model::params::ParamError> for TrackerError {
+    fn from(e: crate::model::params::ParamError) -> Self {
+        Self::Setup(SetupError::Model(e))
     }
 }
 

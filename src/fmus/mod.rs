@@ -5,6 +5,7 @@
 pub mod contract;
 pub mod controller;
 pub mod controller_vrs;
+mod errors;
 pub mod plant;
 pub mod plant_vrs;
 pub mod robot_params;
