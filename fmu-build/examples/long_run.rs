@@ -30,7 +30,7 @@
 //! short version (CI).
 #![allow(dead_code)]
 
-use fmu_build::cosim::{vector_names, Coupled};
+use fmu_build::cosim::{vector_names, CosimError, Coupled};
 use std::io::Write;
 use std::path::PathBuf;
 use std::time::Instant;
@@ -165,7 +165,7 @@ pub fn diff_norm(a: &[f64], b: &[f64]) -> f64 {
 }
 
 /// Runs the closed loop for `opts.t_end` simulated seconds.
-pub fn run(opts: &Opts) -> Result<Report, String> {
+pub fn run(opts: &Opts) -> Result<Report, CosimError> {
     let mut plant_params = vec![
         ("solver".to_string(), 1.0),
         ("dist.amp".to_string(), opts.dist_amp),

@@ -11,11 +11,12 @@
 //! cargo run --release -p fmu-build --example off_grid -- 0.01 15
 //! ```
 
+use anyhow::anyhow;
 use fmu_build::cosim::{vector_names, Coupled};
 
-fn main() -> Result<(), String> {
+fn main() -> anyhow::Result<()> {
     let args: Vec<String> = std::env::args().skip(1).collect();
-    let usage = || "usage: off_grid (random | STEP) SECONDS".to_string();
+    let usage = || anyhow!("usage: off_grid (random | STEP) SECONDS");
     let (kind, seconds) = match args.as_slice() {
         [k, s] => (k.clone(), s.parse::<f64>().map_err(|_| usage())?),
         _ => return Err(usage()),

@@ -1,7 +1,24 @@
 //! Building the `spacerobot` shared library with cargo.
 
 use std::path::{Path, PathBuf};
-use std::process::Command;
+use std::process::{Command, ExitStatus};
+
+/// Why the shared library was not built.
+#[derive(Debug, thiserror::Error)]
+pub enum CargoError {
+    /// cargo could not be started.
+    #[error("cannot run {}: {error}", .cargo.display())]
+    Spawn {
+        cargo: PathBuf,
+        error: std::io::Error,
+    },
+    /// cargo ran and failed (its own messages are on stderr).
+    #[error("cargo build of spacerobot failed ({0})")]
+    Failed(ExitStatus),
+    /// cargo succeeded but the library is not where it should be.
+    #[error("cargo build succeeded but {} is missing", .0.display())]
+    Missing(PathBuf),
+}
 
 /// The workspace root (the directory of the top-level `Cargo.toml`).
 pub fn workspace_root() -> PathBuf {
@@ -38,7 +55,7 @@ pub fn profile_dir(profile: &str) -> PathBuf {
 
 /// Runs `cargo build --lib -p spacerobot --profile PROFILE` (cargo from the
 /// `CARGO` env var if set) and returns the path of `libspacerobot.so`.
-pub fn build_shared_library(profile: &str) -> Result<PathBuf, String> {
+pub fn build_shared_library(profile: &str) -> Result<PathBuf, CargoError> {
     let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
     let profile_arg = if profile == "debug" { "dev" } else { profile };
     let status = Command::new(&cargo)
@@ -52,16 +69,16 @@ pub fn build_shared_library(profile: &str) -> Result<PathBuf, String> {
             profile_arg,
         ])
         .status()
-        .map_err(|e| format!("cannot run {}: {e}", Path::new(&cargo).display()))?;
+        .map_err(|error| CargoError::Spawn {
+            cargo: PathBuf::from(&cargo),
+            error,
+        })?;
     if !status.success() {
-        return Err(format!("cargo build of spacerobot failed ({status})"));
+        return Err(CargoError::Failed(status));
     }
     let so = profile_dir(profile).join("libspacerobot.so");
     if !so.is_file() {
-        return Err(format!(
-            "cargo build succeeded but {} is missing",
-            so.display()
-        ));
+        return Err(CargoError::Missing(so));
     }
     Ok(so)
 }

@@ -1,7 +1,9 @@
 //! Command-line interface of `fmu-build`.
 
+use std::num::ParseFloatError;
 use std::path::{Path, PathBuf};
 
+use anyhow::{anyhow, bail, Context};
 use model_description::sample::sample;
 use model_description::ModelDescription;
 
@@ -57,6 +59,61 @@ commands:
   help  show this text
 ";
 
+/// A command line that does not parse: every message starts with the
+/// subcommand.
+#[derive(Debug, thiserror::Error, PartialEq)]
+pub enum ArgError {
+    /// No such subcommand (the usage follows).
+    #[error("unknown command {0:?}\n\n{USAGE}")]
+    UnknownCommand(String),
+    /// An argument the subcommand does not take.
+    #[error("{cmd}: unexpected argument {arg:?}")]
+    Unexpected { cmd: String, arg: String },
+    /// An option at the end of the line, without its value.
+    #[error("{cmd}: {option} needs {what}")]
+    NoValue {
+        cmd: String,
+        option: String,
+        /// `"a value"`, `"NAME=VALUE"`.
+        what: &'static str,
+    },
+    /// A value that is not one of those the option takes.
+    #[error("{cmd}: {option} {value:?}: expected {expected}")]
+    Expected {
+        cmd: String,
+        option: String,
+        value: String,
+        /// What it takes (`"gs or jacobi"`, `"NAME=VALUE"`).
+        expected: &'static str,
+    },
+    /// A value that is not a number.
+    #[error("{cmd}: {option} {value:?}: {error}")]
+    NotANumber {
+        cmd: String,
+        option: String,
+        value: String,
+        error: ParseFloatError,
+    },
+}
+
+impl ArgError {
+    /// `cmd: unexpected argument "arg"`.
+    pub fn unexpected(cmd: &str, arg: &str) -> Self {
+        Self::Unexpected {
+            cmd: cmd.to_string(),
+            arg: arg.to_string(),
+        }
+    }
+    /// `cmd: option needs a value`.
+    pub fn no_value(cmd: &str, option: &str) -> Self {
+        Self::NoValue {
+            cmd: cmd.to_string(),
+            option: option.to_string(),
+            what: "a value",
+        }
+    }
+}
+
 /// Parsed options of a subcommand.
 #[derive(Debug, Default, PartialEq)]
 struct Opts {
@@ -65,7 +122,7 @@ struct Opts {
     so: Option<PathBuf>,
 }
 
-fn parse_opts(args: &[String], allowed: &[&str]) -> Result<Opts, String> {
+fn parse_opts(cmd: &str, args: &[String], allowed: &[&str]) -> Result<Opts, ArgError> {
     let mut o = Opts::default();
     let mut it = args.iter();
     while let Some(a) = it.next() {
@@ -74,14 +131,14 @@ fn parse_opts(args: &[String], allowed: &[&str]) -> Result<Opts, String> {
             _ => (a.as_str(), None),
         };
         if !allowed.contains(&key) {
-            return Err(format!("unexpected argument {a:?}"));
+            return Err(ArgError::unexpected(cmd, a));
         }
         let value = match inline {
             Some(v) => v,
             None => it
                 .next()
                 .cloned()
-                .ok_or_else(|| format!("{key} needs a value"))?,
+                .ok_or_else(|| ArgError::no_value(cmd, key))?,
         };
         match key {
             "--out" => o.out = Some(PathBuf::from(value)),
@@ -94,7 +151,7 @@ fn parse_opts(args: &[String], allowed: &[&str]) -> Result<Opts, String> {
 }
 
 /// Every registered FMU description, checked.
-fn descriptions() -> Result<Vec<&'static ModelDescription>, String> {
+fn descriptions() -> anyhow::Result<Vec<&'static ModelDescription>> {
     let mds: Vec<_> = spacerobot::fmus::registry()
         .iter()
         .map(|e| (e.description)())
@@ -108,7 +165,7 @@ fn descriptions() -> Result<Vec<&'static ModelDescription>, String> {
         .collect();
     ids.sort_unstable();
     if let Some(w) = ids.windows(2).find(|w| w[0] == w[1]) {
-        return Err(format!("model identifier {} is registered twice", w[0]));
+        bail!("model identifier {} is registered twice", w[0]);
     }
     Ok(mds)
 }
@@ -133,7 +190,7 @@ fn report(b: &BuiltFmu) {
 /// then, when the plant and the controller are among them, the SSP of
 /// their FMI 2.0 archives beside them ([`crate::ssp::write_beside`], the
 /// bytes of `fmu-build ssp`).
-pub fn build(out: &Path, profile: &str) -> Result<Vec<BuiltFmu>, String> {
+pub fn build(out: &Path, profile: &str) -> anyhow::Result<Vec<BuiltFmu>> {
     let mds = descriptions()?;
     let so = build_shared_library(profile)?;
     if mds.is_empty() {
@@ -158,21 +215,21 @@ pub fn build(out: &Path, profile: &str) -> Result<Vec<BuiltFmu>, String> {
     Ok(built)
 }
 
-fn run_cmd(cmd: &str, rest: &[String]) -> Result<(), String> {
+fn run_cmd(cmd: &str, rest: &[String]) -> anyhow::Result<()> {
     match cmd {
         "build" | "run" => {
-            let o = parse_opts(rest, &["--out", "--profile"])?;
+            let o = parse_opts(cmd, rest, &["--out", "--profile"])?;
             let out = o.out.unwrap_or_else(|| target_dir().join("fmu"));
             let built = build(&out, o.profile.as_deref().unwrap_or("release"))?;
             if cmd == "run" {
                 let _ = built;
                 let results = workspace_root().join("out").join("main");
-                crate::mainjob::main_job(&out, &results)?;
+                crate::mainjob::main_job(&out, &results).context("main job")?;
             }
             Ok(())
         }
         "xml" => {
-            let o = parse_opts(rest, &["--out"])?;
+            let o = parse_opts(cmd, rest, &["--out"])?;
             let given = o.out.is_some();
             let out = o
                 .out
@@ -193,21 +250,22 @@ fn run_cmd(cmd: &str, rest: &[String]) -> Result<(), String> {
                 workspace_root().join("docs/variables.md")
             };
             std::fs::write(&table, crate::docs::variables_markdown(&mds))
-                .map_err(|e| format!("{}: {e}", table.display()))?;
+                .with_context(|| format!("cannot write {}", table.display()))?;
             println!("wrote {}", table.display());
             // the value-reference ledger: the checked-in one, new variables appended
             let checked_in =
                 workspace_root().join("modelDescription/generated/value_references.csv");
             let ledger = std::fs::read_to_string(&checked_in).unwrap_or_default();
             let ledger = spacerobot::fmus::vr_table::updated(&ledger)
-                .map_err(|e| format!("{}:\n{e}", checked_in.display()))?;
+                .map_err(|e| anyhow!("{}:\n{e}", checked_in.display()))?;
             let path = out.join("value_references.csv");
-            std::fs::write(&path, ledger).map_err(|e| format!("{}: {e}", path.display()))?;
+            std::fs::write(&path, ledger)
+                .with_context(|| format!("cannot write {}", path.display()))?;
             println!("wrote {}", path.display());
             Ok(())
         }
         "sample" => {
-            let o = parse_opts(rest, &["--out", "--so"])?;
+            let o = parse_opts(cmd, rest, &["--out", "--so"])?;
             let out = o.out.unwrap_or_else(|| target_dir().join("fmu-sample"));
             let so = match o.so {
                 Some(p) => p,
@@ -227,7 +285,7 @@ fn run_cmd(cmd: &str, rest: &[String]) -> Result<(), String> {
             print!("{USAGE}");
             Ok(())
         }
-        other => Err(format!("unknown command {other:?}\n\n{USAGE}")),
+        other => Err(ArgError::UnknownCommand(other.to_string()).into()),
     }
 }
 
@@ -244,14 +302,14 @@ pub fn main(args: Vec<String>) -> i32 {
     match run_cmd(cmd, rest) {
         Ok(()) => 0,
         Err(e) => {
-            eprintln!("fmu-build: error: {e}");
+            eprintln!("fmu-build: error: {e:#}");
             1
         }
     }
 }
 
 /// `loop`: the closed loop with parameter overrides, for scripts and tests.
-fn loop_cmd(args: &[String]) -> Result<(), String> {
+fn loop_cmd(args: &[String]) -> anyhow::Result<()> {
     use crate::cosim::{run_loop, write_csv, LoopSpec};
     let mut fmus = target_dir().join("fmu");
     let mut spec = LoopSpec {
@@ -268,48 +326,65 @@ fn loop_cmd(args: &[String]) -> Result<(), String> {
     };
     let mut csv: Option<PathBuf> = None;
     let mut it = args.iter();
-    let num = |v: Option<&String>, k: &str| -> Result<f64, String> {
-        v.ok_or_else(|| format!("{k} needs a value"))?
-            .parse::<f64>()
-            .map_err(|e| format!("{k}: {e}"))
+    const CMD: &str = "loop";
+    let value = |v: Option<&String>, k: &str| v.cloned().ok_or_else(|| ArgError::no_value(CMD, k));
+    let not_a_number = |k: &str, v: &str, error| ArgError::NotANumber {
+        cmd: CMD.into(),
+        option: k.into(),
+        value: v.into(),
+        error,
     };
-    let kv = |v: Option<&String>, k: &str| -> Result<(String, f64), String> {
-        let v = v.ok_or_else(|| format!("{k} needs NAME=VALUE"))?;
+    let expected = |k: &str, v: &str, expected| ArgError::Expected {
+        cmd: CMD.into(),
+        option: k.into(),
+        value: v.into(),
+        expected,
+    };
+    let num = |v: Option<&String>, k: &str| -> Result<f64, ArgError> {
+        let v = value(v, k)?;
+        v.parse::<f64>().map_err(|e| not_a_number(k, &v, e))
+    };
+    let kv = |v: Option<&String>, k: &str| -> Result<(String, f64), ArgError> {
+        let v = v.ok_or_else(|| ArgError::NoValue {
+            cmd: CMD.into(),
+            option: k.into(),
+            what: "NAME=VALUE",
+        })?;
         let (n, x) = v
             .split_once('=')
-            .ok_or_else(|| format!("{k} {v:?}: expected NAME=VALUE"))?;
+            .ok_or_else(|| expected(k, v, "NAME=VALUE"))?;
         let x = match x {
             "true" => 1.0,
             "false" => 0.0,
-            _ => x.parse::<f64>().map_err(|e| format!("{k} {v:?}: {e}"))?,
+            _ => x.parse::<f64>().map_err(|e| not_a_number(k, v, e))?,
         };
         Ok((n.to_string(), x))
     };
     while let Some(a) = it.next() {
         match a.as_str() {
-            "--fmus" => fmus = PathBuf::from(it.next().ok_or("--fmus needs a value")?),
+            "--fmus" => fmus = PathBuf::from(value(it.next(), a)?),
             "--t-start" => spec.t_start = num(it.next(), a)?,
             "--t-end" => spec.t_end = num(it.next(), a)?,
             "--time" => {
-                spec.time = match it.next().map(String::as_str) {
-                    Some("product") => crate::cosim::MasterTime::Product,
-                    Some("sum") => crate::cosim::MasterTime::Sum,
-                    v => return Err(format!("--time {v:?}: expected product or sum")),
+                spec.time = match value(it.next(), a)?.as_str() {
+                    "product" => crate::cosim::MasterTime::Product,
+                    "sum" => crate::cosim::MasterTime::Sum,
+                    v => return Err(expected(a, v, "product or sum").into()),
                 }
             }
             "--h" => spec.h = num(it.next(), a)?,
             "--record-every" => spec.record_every = num(it.next(), a)? as usize,
             "--order" => {
-                spec.order = match it.next().map(String::as_str) {
-                    Some("gs") => crate::cosim::Order::GaussSeidel,
-                    Some("jacobi") => crate::cosim::Order::Jacobi,
-                    v => return Err(format!("--order {v:?}: expected gs or jacobi")),
+                spec.order = match value(it.next(), a)?.as_str() {
+                    "gs" => crate::cosim::Order::GaussSeidel,
+                    "jacobi" => crate::cosim::Order::Jacobi,
+                    v => return Err(expected(a, v, "gs or jacobi").into()),
                 }
             }
-            "--csv" => csv = Some(PathBuf::from(it.next().ok_or("--csv needs a value")?)),
+            "--csv" => csv = Some(PathBuf::from(value(it.next(), a)?)),
             "--plant" => spec.plant_params.push(kv(it.next(), a)?),
             "--ctrl" => spec.controller_params.push(kv(it.next(), a)?),
-            other => return Err(format!("loop: unexpected argument {other:?}")),
+            other => return Err(ArgError::unexpected(CMD, other).into()),
         }
     }
     spec.plant = fmus.join("ContinuumSpaceRobot.fmu");
@@ -334,15 +409,16 @@ mod tests {
     #[test]
     fn parses_options() {
         let o = parse_opts(
+            "build",
             &s(&["--out", "d", "--profile=dev"]),
             &["--out", "--profile"],
         )
         .unwrap();
         assert_eq!(o.out, Some(PathBuf::from("d")));
         assert_eq!(o.profile.as_deref(), Some("dev"));
-        assert!(parse_opts(&s(&["--so", "x"]), &["--out"]).is_err());
-        assert!(parse_opts(&s(&["--out"]), &["--out"]).is_err());
-        assert!(parse_opts(&s(&["stray"]), &["--out"]).is_err());
+        assert!(parse_opts("xml", &s(&["--so", "x"]), &["--out"]).is_err());
+        assert!(parse_opts("xml", &s(&["--out"]), &["--out"]).is_err());
+        assert!(parse_opts("xml", &s(&["stray"]), &["--out"]).is_err());
     }
 
     #[test]

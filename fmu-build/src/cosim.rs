@@ -17,7 +17,7 @@
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
 use fmi::fmi2::schema::ScalarVariableElement;
-use fmi::fmi2::Fmi2Res;
+use fmi::fmi2::{Fmi2Error, Fmi2Res};
 use fmi::traits::FmiImport;
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
@@ -66,15 +66,65 @@ fn capture_fmu_messages() {
     });
 }
 
-/// Takes the kept messages of instance `name`, as `"; the FMU logged: ..."`
-/// (empty if there are none).
-fn fmu_said(name: &str) -> String {
-    let mine = take_messages(name);
-    if mine.is_empty() {
-        String::new()
-    } else {
-        format!("; the FMU logged: {}", mine.join(" | "))
+/// What an instance logged before a call failed (its kept warnings and
+/// errors): shown as `"; the FMU logged: a | b"`, nothing if there are none.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct FmuLog(pub Vec<String>);
+
+impl FmuLog {
+    /// Takes the kept messages of instance `name`.
+    fn take(name: &str) -> Self {
+        Self(take_messages(name))
     }
+}
+
+impl std::fmt::Display for FmuLog {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        if self.0.is_empty() {
+            Ok(())
+        } else {
+            write!(f, "; the FMU logged: {}", self.0.join(" | "))
+        }
+    }
+}
+
+/// Why the master could not load, set up, exchange or step an FMU, or
+/// write its results. Every message starts with the instance's name.
+#[derive(Debug, thiserror::Error)]
+pub enum CosimError {
+    /// The `.fmu` cannot be opened or unpacked.
+    #[error("{}: {error}", .path.display())]
+    Import { path: PathBuf, error: fmi::Error },
+    /// `fmi2Instantiate` returned no instance.
+    #[error("{instance}: fmi2Instantiate failed: {error}{logged}")]
+    Instantiate {
+        instance: String,
+        error: fmi::Error,
+        logged: FmuLog,
+    },
+    /// The FMU has no variable of this name.
+    #[error("{instance}: no variable {name:?}")]
+    NoVariable { instance: String, name: String },
+    /// The variable is not of the type the master reads or sets it as.
+    #[error("{instance}: {name} is not {expected}")]
+    WrongType {
+        instance: String,
+        name: String,
+        /// `"a Real"`, `"an Integer"`, `"a Real or an Integer"`.
+        expected: &'static str,
+    },
+    /// An FMI call failed: the call (with its arguments where they matter),
+    /// the status and what the FMU logged.
+    #[error("{instance}: {call}: {status:?}{logged}")]
+    Call {
+        instance: String,
+        call: String,
+        status: Fmi2Error,
+        logged: FmuLog,
+    },
+    /// The results could not be written.
+    #[error(transparent)]
+    Write(#[from] crate::file::FileError),
 }
 
 /// Takes the kept messages of instance `name`.
@@ -150,10 +200,13 @@ fn warned(r: &Fmi2Res) -> u64 {
 
 impl Slave {
     /// Unzips and instantiates `path` (co-simulation).
-    pub fn load(path: &Path, name: &str) -> Result<Self, String> {
+    pub fn load(path: &Path, name: &str) -> Result<Self, CosimError> {
         capture_fmu_messages();
         let import: Fmi2Import =
-            fmi::import::from_path(path).map_err(|e| format!("{}: {e}", path.display()))?;
+            fmi::import::from_path(path).map_err(|error| CosimError::Import {
+                path: path.to_path_buf(),
+                error,
+            })?;
         let md = import.model_description();
         let mut vars = HashMap::new();
         for v in &md.model_variables.variables {
@@ -168,8 +221,13 @@ impl Slave {
             };
             vars.insert(v.name.clone(), (v.value_reference, kind));
         }
-        let inst = InstanceCS::new(&import, name, false, false)
-            .map_err(|e| format!("{name}: fmi2Instantiate failed: {e}{}", fmu_said(name)))?;
+        let inst = InstanceCS::new(&import, name, false, false).map_err(|error| {
+            CosimError::Instantiate {
+                instance: name.to_string(),
+                error,
+                logged: FmuLog::take(name),
+            }
+        })?;
         Ok(Self {
             inst,
             vars,
@@ -179,64 +237,81 @@ impl Slave {
         })
     }
 
-    fn var(&self, name: &str) -> Result<(u32, Kind), String> {
+    fn var(&self, name: &str) -> Result<(u32, Kind), CosimError> {
         self.vars
             .get(name)
             .copied()
-            .ok_or_else(|| format!("{}: no variable {name:?}", self.name))
+            .ok_or_else(|| CosimError::NoVariable {
+                instance: self.name.clone(),
+                name: name.to_string(),
+            })
+    }
+
+    /// The error of variable `name` not being `expected`.
+    fn wrong_type(&self, name: &str, expected: &'static str) -> CosimError {
+        CosimError::WrongType {
+            instance: self.name.clone(),
+            name: name.to_string(),
+            expected,
+        }
     }
 
     /// Value references of variables that must all be of `kind` (`what`
     /// names it in the error).
-    fn vrs_of(&self, names: &[String], kind: Kind, what: &str) -> Result<Vec<u32>, String> {
+    fn vrs_of(
+        &self,
+        names: &[String],
+        kind: Kind,
+        what: &'static str,
+    ) -> Result<Vec<u32>, CosimError> {
         names
             .iter()
             .map(|n| match self.var(n)? {
                 (vr, k) if k == kind => Ok(vr),
-                _ => Err(format!("{}: {n} is not {what}", self.name)),
+                _ => Err(self.wrong_type(n, what)),
             })
             .collect()
     }
 
     /// Value references of Real variables.
-    pub fn real_vrs(&self, names: &[String]) -> Result<Vec<u32>, String> {
+    pub fn real_vrs(&self, names: &[String]) -> Result<Vec<u32>, CosimError> {
         self.vrs_of(names, Kind::Real, "a Real")
     }
 
     /// Value references of Integer variables.
-    pub fn integer_vrs(&self, names: &[String]) -> Result<Vec<u32>, String> {
+    pub fn integer_vrs(&self, names: &[String]) -> Result<Vec<u32>, CosimError> {
         self.vrs_of(names, Kind::Integer, "an Integer")
     }
 
-    pub fn get_integers(&mut self, vrs: &[u32], out: &mut [i32]) -> Result<(), String> {
+    pub fn get_integers(&mut self, vrs: &[u32], out: &mut [i32]) -> Result<(), CosimError> {
         self.inst
             .get_integer(vrs, out)
             .map(|r| self.warnings.other += warned(&r))
-            .map_err(|e| self.failed(format!("fmi2GetInteger: {e:?}")))
+            .map_err(|e| self.failed("fmi2GetInteger", e))
     }
 
-    pub fn set_integers(&mut self, vrs: &[u32], vals: &[i32]) -> Result<(), String> {
+    pub fn set_integers(&mut self, vrs: &[u32], vals: &[i32]) -> Result<(), CosimError> {
         self.inst
             .set_integer(vrs, vals)
             .map(|r| self.warnings.other += warned(&r))
-            .map_err(|e| self.failed(format!("fmi2SetInteger: {e:?}")))
+            .map_err(|e| self.failed("fmi2SetInteger", e))
     }
 
     /// Value references and kinds of Real or Integer variables (for tables
     /// of numbers, [`Slave::get_numbers`] / [`Slave::set_numbers`]).
-    pub fn number_vrs(&self, names: &[String]) -> Result<Vec<(u32, bool)>, String> {
+    pub fn number_vrs(&self, names: &[String]) -> Result<Vec<(u32, bool)>, CosimError> {
         names
             .iter()
             .map(|n| match self.var(n)? {
                 (vr, Kind::Real) => Ok((vr, false)),
                 (vr, Kind::Integer) => Ok((vr, true)),
-                _ => Err(format!("{}: {n} is not a Real or an Integer", self.name)),
+                _ => Err(self.wrong_type(n, "a Real or an Integer")),
             })
             .collect()
     }
 
     /// Reads Real and Integer variables as numbers.
-    pub fn get_numbers(&mut self, vrs: &[(u32, bool)], out: &mut [f64]) -> Result<(), String> {
+    pub fn get_numbers(&mut self, vrs: &[(u32, bool)], out: &mut [f64]) -> Result<(), CosimError> {
         for ((vr, int), o) in vrs.iter().zip(out.iter_mut()) {
             if *int {
                 let mut x = [0];
@@ -253,7 +328,7 @@ impl Slave {
 
     /// Sets Real and Integer variables from numbers (Integers rounded: a
     /// table interpolated between equal Integers may be off in the last bit).
-    pub fn set_numbers(&mut self, vrs: &[(u32, bool)], vals: &[f64]) -> Result<(), String> {
+    pub fn set_numbers(&mut self, vrs: &[(u32, bool)], vals: &[f64]) -> Result<(), CosimError> {
         for ((vr, int), v) in vrs.iter().zip(vals) {
             if *int {
                 self.set_integers(&[*vr], &[v.round() as i32])?;
@@ -265,7 +340,7 @@ impl Slave {
     }
 
     /// Sets a parameter or input by name, converting `value` to its type.
-    pub fn set(&mut self, name: &str, value: f64) -> Result<(), String> {
+    pub fn set(&mut self, name: &str, value: f64) -> Result<(), CosimError> {
         let (vr, kind) = self.var(name)?;
         let r = match kind {
             Kind::Real => self.inst.set_real(&[vr], &[value]),
@@ -273,21 +348,21 @@ impl Slave {
             Kind::Boolean => self.inst.set_boolean(&[vr], &[(value != 0.0) as i32]),
         };
         r.map(|r| self.warnings.other += warned(&r))
-            .map_err(|e| self.failed(format!("setting {name} = {value}: {e:?}")))
+            .map_err(|e| self.failed(format!("setting {name} = {value}"), e))
     }
 
-    pub fn get_reals(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), String> {
+    pub fn get_reals(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), CosimError> {
         self.inst
             .get_real(vrs, out)
             .map(|r| self.warnings.get_real += warned(&r))
-            .map_err(|e| self.failed(format!("fmi2GetReal: {e:?}")))
+            .map_err(|e| self.failed("fmi2GetReal", e))
     }
 
-    pub fn set_reals(&mut self, vrs: &[u32], vals: &[f64]) -> Result<(), String> {
+    pub fn set_reals(&mut self, vrs: &[u32], vals: &[f64]) -> Result<(), CosimError> {
         self.inst
             .set_real(vrs, vals)
             .map(|r| self.warnings.other += warned(&r))
-            .map_err(|e| self.failed(format!("fmi2SetReal: {e:?}")))
+            .map_err(|e| self.failed("fmi2SetReal", e))
     }
 
     /// Setup experiment, parameters, initialization mode.
@@ -296,49 +371,49 @@ impl Slave {
         start: f64,
         stop: f64,
         params: &[(String, f64)],
-    ) -> Result<(), String> {
+    ) -> Result<(), CosimError> {
         self.inst
             .setup_experiment(None, start, Some(stop))
-            .map_err(|e| self.failed(format!("fmi2SetupExperiment: {e:?}")))?;
+            .map_err(|e| self.failed("fmi2SetupExperiment", e))?;
         self.inst
             .enter_initialization_mode()
-            .map_err(|e| self.failed(format!("fmi2EnterInitializationMode: {e:?}")))?;
+            .map_err(|e| self.failed("fmi2EnterInitializationMode", e))?;
         for (k, v) in params {
             self.set(k, *v)?;
         }
         Ok(())
     }
 
-    pub fn exit_initialization(&mut self) -> Result<(), String> {
+    pub fn exit_initialization(&mut self) -> Result<(), CosimError> {
         self.inst
             .exit_initialization_mode()
             .map(|r| self.warnings.other += warned(&r))
-            .map_err(|e| self.failed(format!("fmi2ExitInitializationMode: {e:?}")))
+            .map_err(|e| self.failed("fmi2ExitInitializationMode", e))
     }
 
-    pub fn do_step(&mut self, t: f64, h: f64) -> Result<(), String> {
+    pub fn do_step(&mut self, t: f64, h: f64) -> Result<(), CosimError> {
         self.inst
             .do_step(t, h, true)
             .map(|r| self.warnings.do_step += warned(&r))
-            .map_err(|e| self.failed(format!("fmi2DoStep(t = {t}, h = {h}): {e:?}")))
+            .map_err(|e| self.failed(format!("fmi2DoStep(t = {t}, h = {h})"), e))
     }
 
     /// `fmi2Terminate`.
-    pub fn terminate(&mut self) -> Result<(), String> {
+    pub fn terminate(&mut self) -> Result<(), CosimError> {
         self.inst
             .terminate()
             .map(|r| self.warnings.terminate += warned(&r))
-            .map_err(|e| self.failed(format!("fmi2Terminate: {e:?}")))
+            .map_err(|e| self.failed("fmi2Terminate", e))
     }
 
     /// `fmi2SetDebugLogging(fmi2True, categories)`: the FMU's messages of
     /// those categories reach the `log` crate (warnings and errors are kept
     /// for [`Slave::take_messages`]).
-    pub fn log_categories(&mut self, categories: &[&str]) -> Result<(), String> {
+    pub fn log_categories(&mut self, categories: &[&str]) -> Result<(), CosimError> {
         self.inst
             .set_debug_logging(true, categories)
             .map(|r| self.warnings.other += warned(&r))
-            .map_err(|e| self.failed(format!("fmi2SetDebugLogging: {e:?}")))
+            .map_err(|e| self.failed("fmi2SetDebugLogging", e))
     }
 
     /// The warnings and errors this instance logged since the last call
@@ -347,9 +422,14 @@ impl Slave {
         take_messages(&self.name)
     }
 
-    /// Error text of a failed call: instance, call, and what the FMU logged.
-    fn failed(&self, what: String) -> String {
-        format!("{}: {what}{}", self.name, fmu_said(&self.name))
+    /// The error of a failed call: instance, call, status and what the FMU logged.
+    fn failed(&self, call: impl Into<String>, status: Fmi2Error) -> CosimError {
+        CosimError::Call {
+            instance: self.name.clone(),
+            call: call.into(),
+            status,
+            logged: FmuLog::take(&self.name),
+        }
     }
 }
 
@@ -454,7 +534,7 @@ pub fn recorded_controller() -> Vec<String> {
 }
 
 /// Runs the closed loop; `progress(t - t_start)` is called about every 1% of the horizon.
-pub fn run_loop(spec: &LoopSpec, mut progress: impl FnMut(f64)) -> Result<LoopResult, String> {
+pub fn run_loop(spec: &LoopSpec, mut progress: impl FnMut(f64)) -> Result<LoopResult, CosimError> {
     let mut lp = Coupled::start(
         &spec.plant,
         &spec.controller,
@@ -541,7 +621,7 @@ impl Coupled {
         span: (f64, f64),
         plant_params: &[(String, f64)],
         controller_params: &[(String, f64)],
-    ) -> Result<Self, String> {
+    ) -> Result<Self, CosimError> {
         Self::start_in_order(
             plant,
             controller,
@@ -563,7 +643,7 @@ impl Coupled {
         plant_params: &[(String, f64)],
         controller_params: &[(String, f64)],
         controller_first: bool,
-    ) -> Result<Self, String> {
+    ) -> Result<Self, CosimError> {
         let p = Slave::load(plant, "plant")?;
         let c = Slave::load(controller, "controller")?;
         let measured = Self::measured_names();
@@ -605,7 +685,7 @@ impl Coupled {
 
     /// Items 1-4 at the current point: plant outputs to the controller,
     /// the controller's `tau` to the plant.
-    pub fn exchange(&mut self) -> Result<(), String> {
+    pub fn exchange(&mut self) -> Result<(), CosimError> {
         self.plant.get_reals(&self.p_meas, &mut self.measured)?;
         self.ctrl.set_reals(&self.c_meas, &self.measured)?;
         self.plant.get_integers(&self.p_int, &mut self.contract)?;
@@ -616,7 +696,7 @@ impl Coupled {
 
     /// Jacobi order: every output first (the plant's measured signals and
     /// contract, the controller's `tau`), then every input.
-    pub fn exchange_jacobi(&mut self) -> Result<(), String> {
+    pub fn exchange_jacobi(&mut self) -> Result<(), CosimError> {
         self.plant.get_reals(&self.p_meas, &mut self.measured)?;
         self.plant.get_integers(&self.p_int, &mut self.contract)?;
         self.ctrl.get_reals(&self.c_tau, &mut self.tau)?;
@@ -626,7 +706,7 @@ impl Coupled {
     }
 
     /// [`Coupled::exchange`] or [`Coupled::exchange_jacobi`].
-    pub fn exchange_in(&mut self, order: Order) -> Result<(), String> {
+    pub fn exchange_in(&mut self, order: Order) -> Result<(), CosimError> {
         match order {
             Order::GaussSeidel => self.exchange(),
             Order::Jacobi => self.exchange_jacobi(),
@@ -634,18 +714,18 @@ impl Coupled {
     }
 
     /// Item 5: `fmi2DoStep(t, h)` on the plant, then on the controller.
-    pub fn step(&mut self, t: f64, h: f64) -> Result<(), String> {
+    pub fn step(&mut self, t: f64, h: f64) -> Result<(), CosimError> {
         self.plant.do_step(t, h)?;
         self.ctrl.do_step(t, h)
     }
 }
 
 /// Writes a result as CSV (header line of names).
-pub fn write_csv(path: &Path, r: &LoopResult) -> Result<(), String> {
+pub fn write_csv(path: &Path, r: &LoopResult) -> Result<(), CosimError> {
     use std::io::Write;
-    let f = std::fs::File::create(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let io = |e: std::io::Error| crate::file::FileError::new("write", path, e);
+    let f = std::fs::File::create(path).map_err(io)?;
     let mut w = std::io::BufWriter::new(f);
-    let io = |e: std::io::Error| format!("{}: {e}", path.display());
     writeln!(w, "{}", r.names.join(",")).map_err(io)?;
     for row in &r.rows {
         let line: Vec<String> = row.iter().map(|v| format!("{v:e}")).collect();

@@ -30,10 +30,67 @@
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
+use model_description::fmi3::ViewError;
 use model_description::{Causality, ModelDescription};
 
-use crate::cosim::{Coupled, Slave};
-use crate::fmu::{registered, FmiVersion};
+use crate::cosim::{CosimError, Coupled, Slave};
+use crate::file::{copy, create_dir_all, write, FileError};
+use crate::fmu::{registered, FmiVersion, NoFmi3, NotRegistered};
+
+/// Why the cross-check folders were not written. A model is named by its
+/// model name, an archive by its model identifier.
+#[derive(Debug, thiserror::Error)]
+pub enum CrosscheckError {
+    /// The description has no FMI 3.0 form to group the columns by.
+    #[error("{model}: no FMI 3.0 form: {reason}")]
+    NoFmi3View { model: String, reason: ViewError },
+    /// A column that is no variable of the model.
+    #[error("{model}: no variable {name}")]
+    NoVariable { model: String, name: String },
+    /// An array's element out of its place among the columns.
+    #[error("{model}: column {column} is not where element {element} of {array} belongs")]
+    MisplacedElement {
+        model: String,
+        column: String,
+        element: usize,
+        array: String,
+    },
+    /// An array of which only some elements are columns.
+    #[error("{model}: {columns} of the {elements} elements of {array} are columns")]
+    PartialArray {
+        model: String,
+        columns: usize,
+        elements: usize,
+        array: String,
+    },
+    /// A parameter the plant's input profile is computed from has no Real start value.
+    #[error("{model}: no Real start value for {name}")]
+    NoStart { model: String, name: String },
+    /// A plant input the input profile does not cover.
+    #[error("plant input {0}: no profile defined")]
+    NoProfile(String),
+    /// A controller input that no plant output feeds.
+    #[error("controller input {0} is not a measured plant output")]
+    NotMeasured(String),
+    /// The reference simulation gave a NaN or an infinity.
+    #[error("{model_identifier}: non-finite output at t = {t}")]
+    NonFinite { model_identifier: String, t: f64 },
+    /// An FMI 2.0 archive is not built.
+    #[error("{} is missing (run `fmu-build build` first)", .0.display())]
+    Missing(PathBuf),
+    /// One FMI 3.0 archive is built and the other one is not.
+    #[error("only one of {} and {} exists (run `fmu-build build` first)", .0.display(), .1.display())]
+    OnlyOneFmi3(PathBuf, PathBuf),
+    #[error(transparent)]
+    NotRegistered(#[from] NotRegistered),
+    #[error(transparent)]
+    NoFmi3(#[from] NoFmi3),
+    /// Simulating an FMU failed.
+    #[error(transparent)]
+    Cosim(#[from] CosimError),
+    #[error(transparent)]
+    File(#[from] FileError),
+}
 
 /// Cross-check settings of both models (written to `_ref.opt`).
 pub const START: f64 = 0.0;
@@ -115,26 +172,34 @@ impl Table {
 /// Groups the columns `names` (FMI 2.0 names of `md`'s variables) into
 /// `md`'s FMI 3.0 variables ([`model_description::fmi3::view`]): every
 /// array must come whole and in element order, in consecutive columns.
-pub fn fmi3_groups(md: &ModelDescription, names: &[String]) -> Result<Groups, String> {
-    let view = model_description::fmi3::view(md)
-        .map_err(|e| format!("{}: no FMI 3.0 form: {e}", md.model_name))?;
+pub fn fmi3_groups(md: &ModelDescription, names: &[String]) -> Result<Groups, CrosscheckError> {
+    let model = || md.model_name.clone();
+    let view = model_description::fmi3::view(md).map_err(|reason| CrosscheckError::NoFmi3View {
+        model: model(),
+        reason,
+    })?;
     let mut groups: Vec<(usize, String, Vec<usize>)> = Vec::new();
     for (j, n) in names.iter().enumerate() {
         let pos = md
             .variables
             .iter()
             .position(|v| &v.name == n)
-            .ok_or_else(|| format!("{}: no variable {n}", md.model_name))?;
+            .ok_or_else(|| CrosscheckError::NoVariable {
+                model: model(),
+                name: n.clone(),
+            })?;
         let (var, element) = view.owner[pos];
         let v3 = &view.variables[var];
         match groups.last_mut() {
             Some((last, _, cols)) if *last == var && element == cols.len() + 1 => cols.push(j),
             _ if element <= 1 => groups.push((var, v3.name.clone(), vec![j])),
             _ => {
-                return Err(format!(
-                    "{}: column {n} is not where element {element} of {} belongs",
-                    md.model_name, v3.name
-                ))
+                return Err(CrosscheckError::MisplacedElement {
+                    model: model(),
+                    column: n.clone(),
+                    element,
+                    array: v3.name.clone(),
+                })
             }
         }
     }
@@ -145,11 +210,12 @@ pub fn fmi3_groups(md: &ModelDescription, names: &[String]) -> Result<Groups, St
             if cols.len() == want {
                 Ok((name, cols))
             } else {
-                Err(format!(
-                    "{}: {} of the {want} elements of {name} are columns",
-                    md.model_name,
-                    cols.len()
-                ))
+                Err(CrosscheckError::PartialArray {
+                    model: model(),
+                    columns: cols.len(),
+                    elements: want,
+                    array: name,
+                })
             }
         })
         .collect()
@@ -195,7 +261,7 @@ pub fn simulate_with_inputs(
     inputs: &Table,
     outputs: &[String],
     record_every: usize,
-) -> Result<Table, String> {
+) -> Result<Table, CosimError> {
     let mut s = Slave::load(fmu, "crosscheck")?;
     let in_vr = s.number_vrs(&inputs.names)?;
     let out_vr = s.number_vrs(outputs)?;
@@ -237,7 +303,7 @@ fn knot_times() -> Vec<f64> {
         .collect()
 }
 
-fn start_of(md: &ModelDescription, name: &str) -> Result<f64, String> {
+fn start_of(md: &ModelDescription, name: &str) -> Result<f64, CrosscheckError> {
     md.variables
         .iter()
         .find(|v| v.name == name)
@@ -245,7 +311,10 @@ fn start_of(md: &ModelDescription, name: &str) -> Result<f64, String> {
             model_description::VarType::Real { start, .. } => start,
             _ => None,
         })
-        .ok_or_else(|| format!("{}: no Real start value for {name}", md.model_name))
+        .ok_or_else(|| CrosscheckError::NoStart {
+            model: md.model_name.clone(),
+            name: name.to_string(),
+        })
 }
 
 /// The plant's input table: a smooth torque profile around the torque that
@@ -253,7 +322,7 @@ fn start_of(md: &ModelDescription, name: &str) -> Result<f64, String> {
 /// the bending stiffness), `1 - cos(pi t)` shaped so it starts at rest
 /// (`tau[2i] = k (0.8 + 0.025 i r)`, `tau[2i-1] = 0.05 i r` N m, `r = 1 - cos(pi t)`);
 /// `d[1..6] = 0`.
-pub fn plant_inputs(md: &ModelDescription) -> Result<Table, String> {
+pub fn plant_inputs(md: &ModelDescription) -> Result<Table, CrosscheckError> {
     let k = start_of(md, "rod.E")? * start_of(md, "rod.Ixx")? / start_of(md, "seg.l")?;
     let q0: Vec<f64> = (1..=6)
         .map(|i| start_of(md, &format!("q_start[{i}]")))
@@ -277,7 +346,7 @@ pub fn plant_inputs(md: &ModelDescription) -> Result<Table, String> {
                 // phi joints (odd): a tenth of a N m, the closed loop's order
                 Some(i) => 0.05 * i.div_ceil(2) as f64 * ramp,
                 None if n.starts_with("d[") => 0.0,
-                None => return Err(format!("plant input {n}: no profile defined")),
+                None => return Err(CrosscheckError::NoProfile(n.clone())),
             };
             row.push(v);
         }
@@ -294,7 +363,7 @@ pub fn controller_inputs(
     plant_fmu: &Path,
     ctrl_fmu: &Path,
     ctrl: &ModelDescription,
-) -> Result<Table, String> {
+) -> Result<Table, CrosscheckError> {
     let measured = Coupled::measured_names();
     let contract = crate::cosim::contract_names();
     let inputs = names_of(ctrl, Causality::Input);
@@ -307,11 +376,7 @@ pub fn controller_inputs(
             None if contract.contains(n) => {
                 at.push(measured.len() + contract.iter().position(|c| c == n).unwrap_or(0))
             }
-            None => {
-                return Err(format!(
-                    "controller input {n} is not a measured plant output"
-                ))
-            }
+            None => return Err(CrosscheckError::NotMeasured(n.clone())),
         }
     }
     let mut lp = Coupled::start(plant_fmu, ctrl_fmu, (START, STOP), &[], &[])?;
@@ -417,10 +482,6 @@ pub fn model_dir_for(out: &Path, version: FmiVersion, id: &str) -> PathBuf {
         .join(id)
 }
 
-fn write(path: &Path, data: impl AsRef<[u8]>) -> Result<(), String> {
-    std::fs::write(path, data).map_err(|e| format!("cannot write {}: {e}", path.display()))
-}
-
 /// One model's FMI 2.0 folder; returns it and the reference table (for the
 /// FMI 3.0 folder).
 fn write_model(
@@ -429,10 +490,10 @@ fn write_model(
     md: &ModelDescription,
     inputs: &Table,
     inputs_doc: &str,
-) -> Result<(PathBuf, Table), String> {
+) -> Result<(PathBuf, Table), CrosscheckError> {
     let id = &md.co_simulation.model_identifier;
     let dir = model_dir(out, id);
-    std::fs::create_dir_all(&dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+    create_dir_all(&dir)?;
     let outputs = names_of(md, Causality::Output);
     let r = simulate_with_inputs(fmu, inputs, &outputs, RECORD_EVERY)?;
     if let Some((i, _)) = r
@@ -441,10 +502,12 @@ fn write_model(
         .enumerate()
         .find(|(_, row)| row.iter().any(|v| !v.is_finite()))
     {
-        return Err(format!("{id}: non-finite output at t = {}", r.time[i]));
+        return Err(CrosscheckError::NonFinite {
+            model_identifier: id.clone(),
+            t: r.time[i],
+        });
     }
-    std::fs::copy(fmu, dir.join(format!("{id}.fmu")))
-        .map_err(|e| format!("cannot copy {}: {e}", fmu.display()))?;
+    copy(fmu, &dir.join(format!("{id}.fmu")))?;
     write(&dir.join(format!("{id}_in.csv")), inputs.to_csv())?;
     write(&dir.join(format!("{id}_ref.csv")), r.to_csv())?;
     write(&dir.join(format!("{id}_ref.opt")), ref_opt())?;
@@ -464,15 +527,14 @@ fn write_model3(
     inputs: &Table,
     reference: &Table,
     inputs_doc: &str,
-) -> Result<PathBuf, String> {
+) -> Result<PathBuf, CrosscheckError> {
     let id = &md.co_simulation.model_identifier;
     let dir = model_dir_for(out, FmiVersion::V3, id);
-    std::fs::create_dir_all(&dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+    create_dir_all(&dir)?;
     let gin = fmi3_groups(md, &inputs.names)?;
     let gref = fmi3_groups(md, &reference.names)?;
     let token = FmiVersion::V3.token(md)?;
-    std::fs::copy(fmu3, dir.join(format!("{id}.fmu")))
-        .map_err(|e| format!("cannot copy {}: {e}", fmu3.display()))?;
+    copy(fmu3, &dir.join(format!("{id}.fmu")))?;
     write(
         &dir.join(format!("{id}_in.csv")),
         inputs.to_csv_grouped(&gin),
@@ -490,7 +552,7 @@ fn write_model3(
 }
 
 /// `fmu-build crosscheck [--fmus DIR] [--out DIR]`.
-pub fn cli(args: &[String]) -> Result<(), String> {
+pub fn cli(args: &[String]) -> anyhow::Result<()> {
     let (fmus, out) = crate::ssp::fmus_out_args(args, "crosscheck", "crosscheck")?;
     for d in write_crosscheck(&fmus, &out)? {
         println!("wrote {}", d.display());
@@ -510,17 +572,14 @@ const CONTROLLER_INPUTS_DOC: &str =
 /// Writes both model folders under `out` from the FMUs in `fmu_dir` (FMI
 /// 2.0), and both FMI 3.0 folders if `fmu_dir/fmi3/` holds the FMI 3.0
 /// archives (both or neither).
-pub fn write_crosscheck(fmu_dir: &Path, out: &Path) -> Result<Vec<PathBuf>, String> {
+pub fn write_crosscheck(fmu_dir: &Path, out: &Path) -> Result<Vec<PathBuf>, CrosscheckError> {
     let plant = registered(crate::ssp::PLANT_MODEL)?;
     let ctrl = registered(crate::ssp::CONTROLLER_MODEL)?;
     let pf = fmu_dir.join(format!("{}.fmu", crate::ssp::PLANT_MODEL));
     let cf = fmu_dir.join(format!("{}.fmu", crate::ssp::CONTROLLER_MODEL));
     for f in [&pf, &cf] {
         if !f.is_file() {
-            return Err(format!(
-                "{} is missing (run `fmu-build build` first)",
-                f.display()
-            ));
+            return Err(CrosscheckError::Missing(f.clone()));
         }
     }
     let dir3 = FmiVersion::V3.dir(fmu_dir);
@@ -529,13 +588,7 @@ pub fn write_crosscheck(fmu_dir: &Path, out: &Path) -> Result<Vec<PathBuf>, Stri
     let with3 = match (pf3.is_file(), cf3.is_file()) {
         (true, true) => true,
         (false, false) => false,
-        _ => {
-            return Err(format!(
-                "only one of {} and {} exists (run `fmu-build build` first)",
-                pf3.display(),
-                cf3.display()
-            ))
-        }
+        _ => return Err(CrosscheckError::OnlyOneFmi3(pf3, cf3)),
     };
     let pin = plant_inputs(plant)?;
     let cin = controller_inputs(&pf, &cf, ctrl)?;

@@ -10,7 +10,34 @@ use model_description::ModelDescription;
 
 use crate::archive::{write_zip, ArchiveEntry};
 use crate::docs::index_html_for;
-pub use crate::version::FmiVersion;
+use crate::file::FileError;
+pub use crate::version::{FmiVersion, NoFmi3};
+
+/// No FMU of the registry has this model identifier.
+#[derive(Debug, thiserror::Error)]
+#[error("no registered FMU {0}")]
+pub struct NotRegistered(pub String);
+
+/// Why an FMU (or its modelDescription.xml) was not written.
+#[derive(Debug, thiserror::Error)]
+pub enum PackageError {
+    /// The model identifier is not a C identifier.
+    #[error("model identifier {0:?} is not a valid C identifier")]
+    InvalidIdentifier(String),
+    /// The description's GUID is not the digest of the description.
+    #[error(
+        "{model_identifier}: GUID {guid:?} does not match the description (expected {expected}); build it with with_guid()"
+    )]
+    GuidMismatch {
+        model_identifier: String,
+        guid: String,
+        expected: String,
+    },
+    #[error(transparent)]
+    NoFmi3(#[from] NoFmi3),
+    #[error(transparent)]
+    File(#[from] FileError),
+}
 
 /// What [`write_fmu`] produced.
 #[derive(Clone, Debug)]
@@ -24,18 +51,18 @@ pub struct BuiltFmu {
 }
 
 /// The registered FMU description with model identifier `id`.
-pub fn registered(id: &str) -> Result<&'static ModelDescription, String> {
+pub fn registered(id: &str) -> Result<&'static ModelDescription, NotRegistered> {
     spacerobot::fmus::registry()
         .iter()
         .map(|e| (e.description)())
         .find(|m| m.co_simulation.model_identifier == id)
-        .ok_or_else(|| format!("no registered FMU {id}"))
+        .ok_or_else(|| NotRegistered(id.to_string()))
 }
 
 /// Checks what the packager relies on: a usable model identifier, a GUID
 /// that matches the description (see `ModelDescription::with_guid`) and an
 /// FMI 3.0 form of it (see `model_description::fmi3`).
-pub fn check_description(md: &ModelDescription) -> Result<(), String> {
+pub fn check_description(md: &ModelDescription) -> Result<(), PackageError> {
     let id = &md.co_simulation.model_identifier;
     let valid_id = id
         .chars()
@@ -43,18 +70,18 @@ pub fn check_description(md: &ModelDescription) -> Result<(), String> {
         .is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
         && id.chars().all(|c| c.is_ascii_alphanumeric() || c == '_');
     if !valid_id {
-        return Err(format!(
-            "model identifier {id:?} is not a valid C identifier"
-        ));
+        return Err(PackageError::InvalidIdentifier(id.clone()));
     }
     let expected = guid(md);
     if md.guid != expected {
-        return Err(format!(
-            "{id}: GUID {:?} does not match the description (expected {expected}); build it with with_guid()",
-            md.guid
-        ));
+        return Err(PackageError::GuidMismatch {
+            model_identifier: id.clone(),
+            guid: md.guid.clone(),
+            expected,
+        });
     }
-    FmiVersion::V3.token(md).map(|_| ())
+    FmiVersion::V3.token(md)?;
+    Ok(())
 }
 
 /// The FMI 2.0 archive entries of the FMU of `md` with shared library bytes `so`.
@@ -69,7 +96,7 @@ pub fn fmu_entries_for(
     md: &ModelDescription,
     so: Vec<u8>,
     version: FmiVersion,
-) -> Result<Vec<ArchiveEntry>, String> {
+) -> Result<Vec<ArchiveEntry>, NoFmi3> {
     let id = &md.co_simulation.model_identifier;
     Ok(vec![
         ArchiveEntry::file("modelDescription.xml", version.xml(md)?),
@@ -84,7 +111,7 @@ pub fn write_fmu(
     out_dir: &Path,
     md: &ModelDescription,
     so_path: &Path,
-) -> Result<BuiltFmu, String> {
+) -> Result<BuiltFmu, PackageError> {
     write_fmu_for(out_dir, md, so_path, FmiVersion::V2)
 }
 
@@ -95,14 +122,13 @@ pub fn write_fmu_for(
     md: &ModelDescription,
     so_path: &Path,
     version: FmiVersion,
-) -> Result<BuiltFmu, String> {
+) -> Result<BuiltFmu, PackageError> {
     check_description(md)?;
-    let so =
-        std::fs::read(so_path).map_err(|e| format!("cannot read {}: {e}", so_path.display()))?;
+    let so = crate::file::read(so_path)?;
     let id = md.co_simulation.model_identifier.clone();
     let path = version.dir(out_dir).join(format!("{id}.fmu"));
     write_zip(&path, &fmu_entries_for(md, so, version)?)
-        .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+        .map_err(|e| FileError::new("write", &path, e))?;
     let size = std::fs::metadata(&path).map(|m| m.len()).unwrap_or(0);
     Ok(BuiltFmu {
         path,
@@ -115,7 +141,7 @@ pub fn write_fmu_for(
 
 /// Writes the FMI 2.0 `<out_dir>/<ModelIdentifier>.xml` (the checked-in
 /// golden copies).
-pub fn write_xml(out_dir: &Path, md: &ModelDescription) -> Result<PathBuf, String> {
+pub fn write_xml(out_dir: &Path, md: &ModelDescription) -> Result<PathBuf, PackageError> {
     write_xml_for(out_dir, md, FmiVersion::V2)
 }
 
@@ -125,11 +151,10 @@ pub fn write_xml_for(
     out_dir: &Path,
     md: &ModelDescription,
     version: FmiVersion,
-) -> Result<PathBuf, String> {
+) -> Result<PathBuf, PackageError> {
     let dir = version.dir(out_dir);
     let path = dir.join(format!("{}.xml", md.co_simulation.model_identifier));
-    std::fs::create_dir_all(&dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
-    std::fs::write(&path, version.xml(md)?)
-        .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+    crate::file::create_dir_all(&dir)?;
+    crate::file::write(&path, version.xml(md)?)?;
     Ok(path)
 }

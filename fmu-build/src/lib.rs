@@ -1,7 +1,9 @@
 //! Library behind the `fmu-build` CLI: deterministic zip archives
 //! ([`archive`]), FMU packaging ([`fmu`]), generated documentation
 //! ([`docs`]), what differs between FMI 2.0 and 3.0 ([`version`]), building
-//! the shared library ([`cargo`]) and the CLI ([`cli`]).
+//! the shared library ([`cargo`]) and the CLI ([`cli`]). Each module's
+//! errors are its own `thiserror` type, file errors [`file::FileError`]; the
+//! CLI's command dispatch collects them with `anyhow`.
 
 pub mod archive;
 pub mod cargo;
@@ -9,6 +11,7 @@ pub mod cli;
 pub mod cosim;
 pub mod crosscheck;
 pub mod docs;
+pub mod file;
 pub mod fmu;
 pub mod mainjob;
 pub mod plot;

@@ -4,8 +4,9 @@
 //! communication steps, 15 s) through the co-simulation runner, with a
 //! progress display, a short report, CSV trajectories and PNG plots.
 
-use crate::cosim::{run_loop, write_csv, LoopResult, LoopSpec};
-use crate::plot::{plot_panels, Panel, Series};
+use crate::cosim::{run_loop, write_csv, CosimError, LoopResult, LoopSpec};
+use crate::file::FileError;
+use crate::plot::{plot_panels, Panel, PlotError, Series};
 use std::io::{IsTerminal, Write};
 use std::path::Path;
 
@@ -213,9 +214,20 @@ pub fn print_summary(r: &LoopResult, spec: &LoopSpec) -> (Vec<f64>, Metrics) {
     (t, m)
 }
 
+/// Why the main job stopped: its folder, the closed loop (or its CSV) or a plot.
+#[derive(Debug, thiserror::Error)]
+pub enum MainJobError {
+    #[error(transparent)]
+    Folder(#[from] FileError),
+    #[error(transparent)]
+    Loop(#[from] CosimError),
+    #[error(transparent)]
+    Plot(#[from] PlotError),
+}
+
 /// Runs the combined scenario and writes `out/closed_loop.csv` and the plots.
-pub fn main_job(fmu_dir: &Path, out: &Path) -> Result<(), String> {
-    std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
+pub fn main_job(fmu_dir: &Path, out: &Path) -> Result<(), MainJobError> {
+    crate::file::create_dir_all(out)?;
     let spec = LoopSpec {
         plant: fmu_dir.join("ContinuumSpaceRobot.fmu"),
         controller: fmu_dir.join("ExplicitTimeController.fmu"),
@@ -273,7 +285,7 @@ fn panel<'a>(title: &str, y_label: &str, log_y: bool, series: Vec<Series<'a>>) -
 }
 
 /// The main job's PNG plots.
-pub fn plots(out: &Path, t: &[f64], r: &LoopResult, m: &Metrics) -> Result<(), String> {
+pub fn plots(out: &Path, t: &[f64], r: &LoopResult, m: &Metrics) -> Result<(), PlotError> {
     plot_panels(
         &out.join("errors.png"),
         t,

@@ -5,8 +5,18 @@
 
 use plotters::prelude::*;
 use plotters::style::{register_font, FontStyle};
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
+
+/// A plot that could not be drawn or written: the file and what plotters
+/// reported (its drawing errors are generic over the backend, so the text
+/// is kept).
+#[derive(Debug, thiserror::Error)]
+#[error("{}: {message}", .path.display())]
+pub struct PlotError {
+    pub path: PathBuf,
+    pub message: String,
+}
 
 const FONT_PATHS: [&str; 3] = [
     "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf",
@@ -54,11 +64,14 @@ const COLORS: [RGBColor; 6] = [
 ];
 
 /// Draws panels stacked vertically into `path` (PNG), x axis time in s.
-pub fn plot_panels(path: &Path, x: &[f64], panels: &[Panel]) -> Result<(), String> {
+pub fn plot_panels(path: &Path, x: &[f64], panels: &[Panel]) -> Result<(), PlotError> {
     let text = font_available();
     let h = 300 * panels.len() as u32;
     let root = BitMapBackend::new(path, (1000, h)).into_drawing_area();
-    let err = |e: String| format!("{}: {e}", path.display());
+    let err = |message: String| PlotError {
+        path: path.to_path_buf(),
+        message,
+    };
     root.fill(&WHITE).map_err(|e| err(e.to_string()))?;
     let areas = root.split_evenly((panels.len(), 1));
     let (x0, x1) = (

@@ -41,8 +41,65 @@ use std::path::{Path, PathBuf};
 use model_description::{Causality, ModelDescription, VarType};
 
 use crate::archive::{write_zip, ArchiveEntry};
+use crate::cli::ArgError;
 use crate::cosim::{contract_names, vector_names, MEASURED};
-use crate::fmu::registered;
+use crate::file::FileError;
+use crate::fmu::{registered, NotRegistered};
+
+/// Why the SSP (or its robot parameter set) was not written. A model is
+/// named by its model name.
+#[derive(Debug, thiserror::Error)]
+pub enum SspError {
+    /// A parameter without a start value has no value to write.
+    #[error("{model}: parameter {parameter} has no start value")]
+    NoStart { model: String, parameter: String },
+    /// An Enumeration parameter starts at a value its type has no item for.
+    #[error(
+        "{model}: parameter {parameter} starts at {value}, no item of its type {declared_type}"
+    )]
+    NoItem {
+        model: String,
+        parameter: String,
+        value: i32,
+        declared_type: String,
+    },
+    /// A connector that no connection carries (a Boolean or an Enumeration).
+    #[error("{model}: {name} is a Boolean or an Enumeration, which no connection carries")]
+    NotConnectable { model: String, name: String },
+    /// A connector of the wrong causality.
+    #[error("{model}: {name} is not an {expected:?} (found {found:?})")]
+    WrongCausality {
+        model: String,
+        name: String,
+        expected: Causality,
+        found: Causality,
+    },
+    /// A connector that is no variable of the model.
+    #[error("{model}: no variable {name:?}")]
+    NoVariable { model: String, name: String },
+    /// A robot parameter with different defaults in the two FMUs (the
+    /// shared parameter set would change one of them).
+    #[error("parameter {parameter} has different defaults in {plant} ({plant_value}) and {controller} ({controller_value})")]
+    DifferentDefaults {
+        parameter: String,
+        plant: String,
+        plant_value: String,
+        controller: String,
+        controller_value: String,
+    },
+    /// An FMU of the loop is not registered.
+    #[error(transparent)]
+    NotRegistered(#[from] NotRegistered),
+    /// An archive of the loop is not built.
+    #[error("cannot read {}: {error} (run `fmu-build build` first)", .path.display())]
+    MissingFmu {
+        path: PathBuf,
+        error: std::io::Error,
+    },
+    /// The SSP archive could not be written.
+    #[error(transparent)]
+    Write(#[from] FileError),
+}
 
 /// Name of the system and of the archive (`<SYSTEM_NAME>.ssp`).
 pub const SYSTEM_NAME: &str = "ContinuumSpaceRobotLoop";
@@ -106,13 +163,16 @@ fn dbl(x: f64) -> String {
 /// description order.
 pub fn parameter_values(
     md: &ModelDescription,
-) -> Result<Vec<(String, &'static str, String)>, String> {
+) -> Result<Vec<(String, &'static str, String)>, SspError> {
     let mut out = Vec::new();
     for v in &md.variables {
         if v.causality != Causality::Parameter {
             continue;
         }
-        let missing = || format!("{}: parameter {} has no start value", md.model_name, v.name);
+        let missing = || SspError::NoStart {
+            model: md.model_name.clone(),
+            parameter: v.name.clone(),
+        };
         let (kind, lit) = match &v.var_type {
             VarType::Real { start, .. } => ("Real", dbl(start.ok_or_else(missing)?)),
             VarType::Integer { start, .. } => ("Integer", start.ok_or_else(missing)?.to_string()),
@@ -127,11 +187,11 @@ pub fn parameter_values(
                 let value = start.ok_or_else(missing)?;
                 md.enumeration(declared_type)
                     .and_then(|t| t.item(value))
-                    .ok_or_else(|| {
-                        format!(
-                            "{}: parameter {} starts at {value}, no item of its type {declared_type}",
-                            md.model_name, v.name
-                        )
+                    .ok_or_else(|| SspError::NoItem {
+                        model: md.model_name.clone(),
+                        parameter: v.name.clone(),
+                        value,
+                        declared_type: declared_type.clone(),
                     })?;
                 ("Integer", value.to_string())
             }
@@ -147,21 +207,24 @@ fn connector_type(
     md: &ModelDescription,
     name: &str,
     causality: Causality,
-) -> Result<&'static str, String> {
+) -> Result<&'static str, SspError> {
+    let model = md.model_name.clone();
+    let name = name.to_string();
     match md.variables.iter().find(|v| v.name == name) {
         Some(v) if v.causality == causality => match v.var_type {
             VarType::Real { .. } => Ok("Real"),
             VarType::Integer { .. } => Ok("Integer"),
-            VarType::Boolean { .. } | VarType::Enumeration { .. } => Err(format!(
-                "{}: {name} is a Boolean or an Enumeration, which no connection carries",
-                md.model_name
-            )),
+            VarType::Boolean { .. } | VarType::Enumeration { .. } => {
+                Err(SspError::NotConnectable { model, name })
+            }
         },
-        Some(v) => Err(format!(
-            "{}: {name} is not an {causality:?} (found {:?})",
-            md.model_name, v.causality
-        )),
-        None => Err(format!("{}: no variable {name:?}", md.model_name)),
+        Some(v) => Err(SspError::WrongCausality {
+            model,
+            name,
+            expected: causality,
+            found: v.causality,
+        }),
+        None => Err(SspError::NoVariable { model, name }),
     }
 }
 
@@ -170,16 +233,19 @@ fn connector_type(
 pub fn shared_parameters(
     plant: &ModelDescription,
     ctrl: &ModelDescription,
-) -> Result<Vec<(String, &'static str, String)>, String> {
+) -> Result<Vec<(String, &'static str, String)>, SspError> {
     let theirs = parameter_values(ctrl)?;
     let mut out = Vec::new();
     for p in parameter_values(plant)? {
         if let Some(c) = theirs.iter().find(|c| c.0 == p.0) {
             if c != &p {
-                return Err(format!(
-                    "parameter {} has different defaults in {} ({}) and {} ({})",
-                    p.0, plant.model_name, p.2, ctrl.model_name, c.2
-                ));
+                return Err(SspError::DifferentDefaults {
+                    parameter: p.0,
+                    plant: plant.model_name.clone(),
+                    plant_value: p.2,
+                    controller: ctrl.model_name.clone(),
+                    controller_value: c.2.clone(),
+                });
             }
             out.push(p);
         }
@@ -200,7 +266,7 @@ fn parameter_lines(out: &mut String, indent: &str, params: &[(String, &'static s
 }
 
 /// The shared robot parameter set ([`ROBOT_SSV`]), an SSV 1.0 file.
-pub fn robot_ssv(plant: &ModelDescription, ctrl: &ModelDescription) -> Result<String, String> {
+pub fn robot_ssv(plant: &ModelDescription, ctrl: &ModelDescription) -> Result<String, SspError> {
     let mut x = String::new();
     x.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
     let _ = writeln!(
@@ -219,7 +285,7 @@ fn component(
     md: &ModelDescription,
     connectors: &[(String, &str)],
     shared: &[(String, &'static str, String)],
-) -> Result<(), String> {
+) -> Result<(), SspError> {
     let id = &md.co_simulation.model_identifier;
     let _ = writeln!(
         out,
@@ -274,7 +340,7 @@ pub fn ssd_xml(
     ctrl: &ModelDescription,
     step: f64,
     stop: f64,
-) -> Result<String, String> {
+) -> Result<String, SspError> {
     let conns = connections();
     let mut p_conn: Vec<(String, &str)> = Vec::new();
     let mut c_conn: Vec<(String, &str)> = Vec::new();
@@ -338,7 +404,7 @@ pub fn ssd_xml(
 }
 
 /// The archive entries: the SSD and `resources/<Model>.fmu` read from `fmu_dir`.
-pub fn ssp_entries(fmu_dir: &Path) -> Result<Vec<ArchiveEntry>, String> {
+pub fn ssp_entries(fmu_dir: &Path) -> Result<Vec<ArchiveEntry>, SspError> {
     let plant = registered(PLANT_MODEL)?;
     let ctrl = registered(CONTROLLER_MODEL)?;
     let ex = plant.default_experiment.unwrap_or_default();
@@ -350,11 +416,9 @@ pub fn ssp_entries(fmu_dir: &Path) -> Result<Vec<ArchiveEntry>, String> {
     ];
     for id in [PLANT_MODEL, CONTROLLER_MODEL] {
         let p = fmu_dir.join(format!("{id}.fmu"));
-        let bytes = std::fs::read(&p).map_err(|e| {
-            format!(
-                "cannot read {}: {e} (run `fmu-build build` first)",
-                p.display()
-            )
+        let bytes = std::fs::read(&p).map_err(|error| SspError::MissingFmu {
+            path: p.clone(),
+            error,
         })?;
         entries.push(ArchiveEntry::file(format!("resources/{id}.fmu"), bytes));
     }
@@ -362,9 +426,9 @@ pub fn ssp_entries(fmu_dir: &Path) -> Result<Vec<ArchiveEntry>, String> {
 }
 
 /// Writes the SSP archive to `out`; returns its path.
-pub fn write_ssp(fmu_dir: &Path, out: &Path) -> Result<PathBuf, String> {
+pub fn write_ssp(fmu_dir: &Path, out: &Path) -> Result<PathBuf, SspError> {
     let entries = ssp_entries(fmu_dir)?;
-    write_zip(out, &entries).map_err(|e| format!("cannot write {}: {e}", out.display()))?;
+    write_zip(out, &entries).map_err(|e| FileError::new("write", out, e))?;
     Ok(out.to_path_buf())
 }
 
@@ -376,7 +440,7 @@ pub fn default_path(fmu_dir: &Path) -> PathBuf {
 
 /// Writes the SSP of the archives in `fmu_dir` to [`default_path`] (what
 /// `fmu-build build` does after packaging); returns its path.
-pub fn write_beside(fmu_dir: &Path) -> Result<PathBuf, String> {
+pub fn write_beside(fmu_dir: &Path) -> Result<PathBuf, SspError> {
     write_ssp(fmu_dir, &default_path(fmu_dir))
 }
 
@@ -392,7 +456,7 @@ pub fn fmus_out_args(
     args: &[String],
     cmd: &str,
     default_out: &str,
-) -> Result<(PathBuf, PathBuf), String> {
+) -> Result<(PathBuf, PathBuf), ArgError> {
     let (fmus, out) = fmus_opt_out_args(args, cmd)?;
     let out = out.unwrap_or_else(|| crate::cargo::target_dir().join(default_out));
     Ok((fmus, out))
@@ -400,7 +464,7 @@ pub fn fmus_out_args(
 
 /// Parses `[--fmus DIR] [--out PATH]`: the FMU folder (default
 /// `target/fmu`) and the output if given.
-fn fmus_opt_out_args(args: &[String], cmd: &str) -> Result<(PathBuf, Option<PathBuf>), String> {
+fn fmus_opt_out_args(args: &[String], cmd: &str) -> Result<(PathBuf, Option<PathBuf>), ArgError> {
     let mut fmus = crate::cargo::target_dir().join("fmu");
     let mut out = None;
     let mut it = args.iter();
@@ -413,12 +477,12 @@ fn fmus_opt_out_args(args: &[String], cmd: &str) -> Result<(PathBuf, Option<Path
             inline
                 .clone()
                 .or_else(|| it.next().cloned())
-                .ok_or_else(|| format!("{cmd}: {k} needs a value"))
+                .ok_or_else(|| ArgError::no_value(cmd, k))
         };
         match k {
             "--fmus" => fmus = PathBuf::from(value()?),
             "--out" => out = Some(PathBuf::from(value()?)),
-            _ => return Err(format!("{cmd}: unexpected argument {a:?}")),
+            _ => return Err(ArgError::unexpected(cmd, a)),
         }
     }
     Ok((fmus, out))
@@ -426,7 +490,7 @@ fn fmus_opt_out_args(args: &[String], cmd: &str) -> Result<(PathBuf, Option<Path
 
 /// `fmu-build ssp [--fmus DIR] [--out PATH]` (default PATH: beside the
 /// archives, [`default_path`]).
-pub fn cli(args: &[String]) -> Result<(), String> {
+pub fn cli(args: &[String]) -> anyhow::Result<()> {
     let (fmus, out) = fmus_opt_out_args(args, "ssp")?;
     let out = out.unwrap_or_else(|| default_path(&fmus));
     report(&write_ssp(&fmus, &out)?);
@@ -487,6 +551,7 @@ mod tests {
         std::fs::create_dir_all(&dir).unwrap();
         assert!(write_beside(&dir)
             .unwrap_err()
+            .to_string()
             .contains("run `fmu-build build` first"));
         for id in [PLANT_MODEL, CONTROLLER_MODEL] {
             std::fs::write(dir.join(format!("{id}.fmu")), format!("stand-in {id}")).unwrap();

@@ -6,7 +6,7 @@
 use std::path::{Path, PathBuf};
 
 use model_description::writer::to_xml;
-use model_description::writer::{try_instantiation_token, try_to_xml3};
+use model_description::writer::{try_instantiation_token, try_to_xml3, Error3};
 use model_description::ModelDescription;
 
 /// The FMI version an archive is packaged for.
@@ -29,18 +29,18 @@ impl FmiVersion {
     }
 
     /// The `modelDescription.xml` of `md` for this version.
-    pub fn xml(self, md: &ModelDescription) -> Result<String, String> {
+    pub fn xml(self, md: &ModelDescription) -> Result<String, NoFmi3> {
         match self {
             FmiVersion::V2 => Ok(to_xml(md)),
-            FmiVersion::V3 => try_to_xml3(md).map_err(|e| no_fmi3(md, &e)),
+            FmiVersion::V3 => try_to_xml3(md).map_err(|e| NoFmi3::new(md, e)),
         }
     }
 
     /// The GUID (FMI 2.0) or instantiation token (FMI 3.0) of `md`.
-    pub fn token(self, md: &ModelDescription) -> Result<String, String> {
+    pub fn token(self, md: &ModelDescription) -> Result<String, NoFmi3> {
         match self {
             FmiVersion::V2 => Ok(md.guid.clone()),
-            FmiVersion::V3 => try_instantiation_token(md).map_err(|e| no_fmi3(md, &e)),
+            FmiVersion::V3 => try_instantiation_token(md).map_err(|e| NoFmi3::new(md, e)),
         }
     }
 
@@ -80,9 +80,21 @@ impl FmiVersion {
     }
 }
 
-fn no_fmi3(md: &ModelDescription, e: &dyn std::fmt::Display) -> String {
-    format!(
-        "{}: no FMI 3.0 modelDescription.xml: {e}",
-        md.co_simulation.model_identifier
-    )
+/// The description has no FMI 3.0 form (so neither an FMI 3.0
+/// modelDescription.xml nor an instantiation token).
+#[derive(Debug, thiserror::Error)]
+#[error("{model_identifier}: no FMI 3.0 modelDescription.xml: {reason}")]
+pub struct NoFmi3 {
+    pub model_identifier: String,
+    /// What the FMI 3.0 writer refused.
+    pub reason: Error3,
+}
+
+impl NoFmi3 {
+    fn new(md: &ModelDescription, reason: Error3) -> Self {
+        Self {
+            model_identifier: md.co_simulation.model_identifier.clone(),
+            reason,
+        }
+    }
 }

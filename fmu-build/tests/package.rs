@@ -135,7 +135,7 @@ fn archive_rejects_bad_paths() {
 fn stale_guid_is_rejected() {
     let mut md = sample();
     md.model_name.push('!');
-    let err = check_description(&md).unwrap_err();
+    let err = check_description(&md).unwrap_err().to_string();
     assert!(err.contains("GUID"), "{err}");
     assert!(check_description(&md.with_guid()).is_ok());
     let mut bad = sample();

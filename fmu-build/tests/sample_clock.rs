@@ -350,6 +350,6 @@ fn a_negative_task_start_is_refused() {
     let dir = fmus();
     let mut c = Slave::load(&dir.join("ExplicitTimeController.fmu"), "controller").unwrap();
     c.initialize(0.0, 1.0, &[]).unwrap();
-    let e = c.set("task.t0", -0.5).unwrap_err();
+    let e = c.set("task.t0", -0.5).unwrap_err().to_string();
     assert!(e.contains("task.t0"), "{e}");
 }
