@@ -292,70 +292,70 @@ fn bad_parameters_are_typed_errors() {
         (
             Box::new(|p| p.base_mass = f64::NAN),
             ParamError::NotFinite {
-                name: "base.m",
+                param: Param::BaseMass,
                 value: f64::NAN,
             },
         ),
         (
             Box::new(|p| p.base_mass = 0.0),
             ParamError::NotPositive {
-                name: "base.m",
+                param: Param::BaseMass,
                 value: 0.0,
             },
         ),
         (
             Box::new(|p| p.seg_length = -0.45),
             ParamError::NotPositive {
-                name: "seg.l",
+                param: Param::SegLength,
                 value: -0.45,
             },
         ),
         (
             Box::new(|p| p.base_inertia.y = -1.0),
             ParamError::NotPositive {
-                name: "base.I[2]",
+                param: Param::BaseInertia(1),
                 value: -1.0,
             },
         ),
         (
             Box::new(|p| p.rod_modulus = f64::INFINITY),
             ParamError::NotFinite {
-                name: "rod.E",
+                param: Param::RodModulus,
                 value: f64::INFINITY,
             },
         ),
         (
             Box::new(|p| p.rod_area = 0.0),
             ParamError::NotPositive {
-                name: "rod.A",
+                param: Param::RodArea,
                 value: 0.0,
             },
         ),
         (
             Box::new(|p| p.rod_n = 0),
             ParamError::CountOutOfRange {
-                name: "rod.n",
+                param: Param::RodN,
                 value: 0,
             },
         ),
         (
             Box::new(|p| p.disc_n = 101),
             ParamError::CountOutOfRange {
-                name: "disc.n",
+                param: Param::DiscN,
                 value: 101,
             },
         ),
         (
             Box::new(|p| p.disc_mass = -0.1),
             ParamError::NotPositive {
-                name: "disc.m",
+                param: Param::DiscMass,
                 value: -0.1,
             },
         ),
         (
             Box::new(|p| p.mount.z = f64::NEG_INFINITY),
             ParamError::NotFinite {
-                name: "base.b[3]",
+                param: Param::Mount(2),
                 value: f64::NEG_INFINITY,
             },
         ),
@@ -366,8 +366,14 @@ fn bad_parameters_are_typed_errors() {
         let err = Model::new(p).unwrap_err();
         match (&err, &expected) {
             (
-                ParamError::NotFinite { name: a, value: va },
-                ParamError::NotFinite { name: b, value: vb },
+                ParamError::NotFinite {
+                    param: a,
+                    value: va,
+                },
+                ParamError::NotFinite {
+                    param: b,
+                    value: vb,
+                },
             ) => {
                 assert_eq!(a, b);
                 assert!(va.to_bits() == vb.to_bits() || (va.is_nan() && vb.is_nan()));

@@ -1,12 +1,16 @@
 //! The plant's variables (docs/interface.md, plant table): the
 //! value-reference struct [`PlantVrs`], one field per variable, its blocks
-//! and their reserved ranges ([`Block`]), and the declarations.
+//! and their reserved ranges ([`Block`]), the declarations, and the
+//! modelDescription built from them ([`build`]: the feedthrough of `qdd` and
+//! each output's initial dependencies).
 
 use super::contract::{self, GROUPS};
-use super::plant::{holding_torque, solver_type, DEFAULT_TOL, Q_START};
+use super::plant::MODEL_IDENTIFIER;
 use super::robot_params::{self, RobotParamVrs};
-use super::vars::{Range, Table, VecVr, U};
-use crate::model::Params;
+use super::vars::{enumeration, Range, Ranges, Table, VecVr, U};
+use crate::model::integrate::Solver;
+use crate::model::{holding_torque, Params};
+use model_description::{EnumerationType, ModelDescription};
 use nalgebra::Vector6;
 
 /// The plant's blocks: the value references each had at r23 (frozen) and
@@ -213,4 +217,135 @@ pub(super) fn declare_plant_variables(t: &mut Table) -> PlantVrs {
         integrator: t.int_output(contract::INTEGRATOR, contract::INTEGRATOR_DESCRIPTION),
         tau_coords: robot_params::declare_tau_coords(t),
     }
+}
+
+/// The plant's modelDescription (GUID included), value references and declared ranges.
+pub(super) fn build() -> (ModelDescription, PlantVrs, Ranges) {
+    let mut t = Table::default();
+    let vrs = declare_plant_variables(&mut t);
+    let (inputs, qdd) = ([vrs.tau.vrs(), vrs.d.vrs()].concat(), vrs.qdd);
+    let initial = initial_dependencies(&t, &vrs);
+    let model_structure = t.model_structure(
+        |vr| {
+            if qdd.contains(vr) {
+                inputs.clone()
+            } else {
+                vec![]
+            }
+        },
+        initial,
+    );
+    let ranges = t.ranges();
+    let mut md = t.into_description(
+        MODEL_IDENTIFIER,
+        "Free-floating satellite with a three-segment cable-driven continuum arm (piecewise \
+         constant curvature, Lagrangian dynamics, free base with momentum conservation); Tang et \
+         al., Appl. Sci. 2025, 15, 2730",
+        model_structure,
+    );
+    if let Some(de) = md.default_experiment.as_mut() {
+        de.tolerance = Some(DEFAULT_TOL);
+    }
+    (md.with_guid(), vrs, ranges)
+}
+
+/// What each output's initial value (after `fmi2ExitInitializationMode`, and
+/// read in Initialization Mode) depends on: the start state and the robot
+/// parameters the quantity is computed from; only `qdd` also on the inputs
+/// `tau` and `d` (so a master that connects the controller's `tau` to the
+/// plant sees no algebraic loop at initialization). The integrator settings
+/// (`solver`, `h_max`, `tol`) and the disturbance (`dist.*`) enter no initial
+/// output, except `solver` the integrator class.
+fn initial_dependencies(t: &Table, v: &PlantVrs) -> impl Fn(u32) -> Vec<u32> {
+    let of = |names: &[&str]| t.vrs_of(names);
+    let geometry = of(GROUPS[0].params);
+    let inertia = of(GROUPS[1].params);
+    let stiffness = of(GROUPS[2].params);
+    let theta_reg = of(GROUPS[3].params);
+    let cat = |parts: &[&[u32]]| -> Vec<u32> { parts.concat() };
+    let q_start = of(&["q_start"]);
+    let qd_start = of(&["qd_start"]);
+    let r_start = of(&["base.r_start"]);
+    let euler_start = of(&["base.euler_start"]);
+    let v_start = of(&["base.v_start", "base.w_start", "zero_momentum"]);
+    let pose = cat(&[&q_start, &r_start, &euler_start, &geometry]);
+    // the base velocity makes the momentum zero (or is given): every mass,
+    // the whole configuration and the joint rates
+    let velocity = cat(&[&pose, &qd_start, &v_start, &inertia]);
+    let accel = cat(&[&velocity, &stiffness, &theta_reg, &of(&["tau", "d"])]);
+    let com = cat(&[&pose, &inertia]);
+    let energy = cat(&[&q_start, &stiffness, &of(&["seg.l"])]);
+    let qd = cat(&[&q_start, &qd_start]);
+    let rot = euler_start.clone();
+    let solver = vec![v.solver];
+    let (v, groups) = (*v, [geometry, inertia, stiffness, theta_reg]);
+    move |vr: u32| -> Vec<u32> {
+        if v.q.contains(vr) {
+            q_start.clone()
+        } else if v.qd.contains(vr) {
+            qd.clone()
+        } else if v.qdd.contains(vr) {
+            accel.clone()
+        } else if v.base_r.contains(vr) {
+            r_start.clone()
+        } else if v.base_quat.contains(vr) || v.base_euler.contains(vr) {
+            rot.clone()
+        } else if v.ee_r.contains(vr) || v.ee_quat.contains(vr) {
+            pose.clone()
+        } else if v.com.contains(vr) {
+            com.clone()
+        } else if vr == v.u {
+            energy.clone()
+        } else if let Some(i) = v.contract.iter().position(|c| *c == vr) {
+            groups[i].clone()
+        } else if vr == v.integrator {
+            solver.clone()
+        } else {
+            // base.v, base.w, ee.v, ee.w, P, L, K
+            velocity.clone()
+        }
+    }
+}
+
+/// Default tolerance of the error-controlled integrators (`tol`, and the
+/// `DefaultExperiment`): with the modal method it keeps the plant within
+/// about 1e-7 rad of a converged run under held torque (benches/integrators.rs).
+pub const DEFAULT_TOL: f64 = 1e-5;
+
+/// Default `q_start` (the paper's Table 2 pose).
+pub(super) const Q_START: [f64; 6] = [0.8; 6];
+
+/// The items of `solver`'s Enumeration type: the integrator, and the item's
+/// name, value and description.
+const SOLVERS: [(Solver, &str, i32, &str); 4] = [
+    (
+        Solver::Euler,
+        "euler",
+        1,
+        "explicit Euler (the paper's ode1)",
+    ),
+    (Solver::Rk4, "rk4", 2, "classic Runge-Kutta 4"),
+    (
+        Solver::Adaptive,
+        "dormand_prince",
+        3,
+        "adaptive Dormand-Prince 5(4)",
+    ),
+    (
+        Solver::Modal,
+        "modal",
+        4,
+        "modal collocation with error control",
+    ),
+];
+
+/// The Enumeration type of `solver`.
+fn solver_type() -> EnumerationType {
+    let items = SOLVERS.map(|(_, name, value, description)| (name, value, description));
+    enumeration("Solver", "Integrator of the plant", &items)
+}
+
+/// The integrator that the `solver` value `value` names (`None`: no item has it).
+pub(super) fn solver(value: i32) -> Option<Solver> {
+    SOLVERS.iter().find(|s| s.2 == value).map(|s| s.0)
 }

@@ -4,7 +4,7 @@
 use super::vars::{enumeration, Block, Range, Table, Values, VecVr, U};
 use crate::control::Coords;
 use crate::fmi::ModelError;
-use crate::model::params::check_count;
+use crate::model::params::{check_count, Param, ParamError};
 use crate::model::Params;
 use model_description::EnumerationType;
 use nalgebra::Vector3;
@@ -132,28 +132,58 @@ pub fn declare(t: &mut Table) -> RobotParamVrs {
 
 /// Reads and validates the robot parameters; the error names the parameter and value.
 pub fn params(vals: &Values, v: &RobotParamVrs) -> Result<(Params, f64), ModelError> {
-    let count = |name: &'static str, vr: u32| {
-        check_count(name, vals.get(vr) as i64).map_err(ModelError::from)
+    let count = |param: Param, vr: u32| check_count(param, vals.get(vr) as i64);
+    let read = || -> Result<Params, ParamError> {
+        let p = Params {
+            base_mass: vals.get(v.base_m),
+            base_inertia: v.base_i.get(vals),
+            mount: v.base_b.get(vals),
+            seg_length: vals.get(v.seg_l),
+            rod_density: vals.get(v.rod_rho),
+            rod_modulus: vals.get(v.rod_e),
+            rod_area: vals.get(v.rod_a),
+            rod_area_moment: vals.get(v.rod_ixx),
+            rod_inertia: v.rod_ir.get(vals),
+            rod_n: count(Param::RodN, v.rod_n)?,
+            disc_mass: vals.get(v.disc_m),
+            disc_inertia: v.disc_i.get(vals),
+            disc_n: count(Param::DiscN, v.disc_n)?,
+        };
+        p.validate()?;
+        Ok(p)
     };
-    let p = Params {
-        base_mass: vals.get(v.base_m),
-        base_inertia: v.base_i.get(vals),
-        mount: v.base_b.get(vals),
-        seg_length: vals.get(v.seg_l),
-        rod_density: vals.get(v.rod_rho),
-        rod_modulus: vals.get(v.rod_e),
-        rod_area: vals.get(v.rod_a),
-        rod_area_moment: vals.get(v.rod_ixx),
-        rod_inertia: v.rod_ir.get(vals),
-        rod_n: count("rod.n", v.rod_n)?,
-        disc_mass: vals.get(v.disc_m),
-        disc_inertia: v.disc_i.get(vals),
-        disc_n: count("disc.n", v.disc_n)?,
-    };
-    p.validate()?;
+    let p = read().map_err(|e| param_error(&e))?;
     // theta_reg >= 0 is its declared range (checked at fmi2Set*)
     let theta_reg = vals.get(v.theta_reg);
     Ok((p, theta_reg))
+}
+
+/// The variable of the robot parameter `p` (`rod.E`, `base.I[2]`), as [`declare`] names it.
+pub fn param_name(p: Param) -> String {
+    let (name, element) = match p {
+        Param::BaseMass => ("base.m", None),
+        Param::BaseInertia(i) => ("base.I", Some(i)),
+        Param::Mount(i) => ("base.b", Some(i)),
+        Param::SegLength => ("seg.l", None),
+        Param::RodDensity => ("rod.rho", None),
+        Param::RodModulus => ("rod.E", None),
+        Param::RodArea => ("rod.A", None),
+        Param::RodAreaMoment => ("rod.Ixx", None),
+        Param::RodInertia(i) => ("rod.Ir", Some(i)),
+        Param::RodN => ("rod.n", None),
+        Param::DiscMass => ("disc.m", None),
+        Param::DiscInertia(i) => ("disc.I", Some(i)),
+        Param::DiscN => ("disc.n", None),
+    };
+    match element {
+        Some(i) => format!("{name}[{}]", i + 1),
+        None => name.to_string(),
+    }
+}
+
+/// A robot parameter's error as the FMUs report it: the parameter named by its variable.
+pub fn param_error(e: &ParamError) -> ModelError {
+    ModelError::error(e.named(&param_name(e.param())).to_string())
 }
 
 /// The Enumeration type of `tau.coords`, `plan.coords` and `ctrl.coords`
@@ -205,4 +235,68 @@ pub fn declare_tau_coords(t: &mut Table) -> u32 {
          (cos phi, sin phi) (applied as it is; needs the controller's ctrl.coords = bending); the \
          same value in both FMUs",
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fmus::{controller, plant};
+
+    /// Every parameter's name is a variable of both FMUs, with the start
+    /// value of its field in [`Params::default`].
+    #[test]
+    fn every_param_names_its_variable() {
+        let p = Params::default();
+        let v3 = |v: Vector3<f64>, i: usize| v[i];
+        let mut params = vec![
+            (Param::BaseMass, p.base_mass),
+            (Param::SegLength, p.seg_length),
+            (Param::RodDensity, p.rod_density),
+            (Param::RodModulus, p.rod_modulus),
+            (Param::RodArea, p.rod_area),
+            (Param::RodAreaMoment, p.rod_area_moment),
+            (Param::RodN, p.rod_n as f64),
+            (Param::DiscMass, p.disc_mass),
+            (Param::DiscN, p.disc_n as f64),
+        ];
+        for i in 0..3 {
+            params.push((Param::BaseInertia(i), v3(p.base_inertia, i)));
+            params.push((Param::Mount(i), v3(p.mount, i)));
+            params.push((Param::RodInertia(i), v3(p.rod_inertia, i)));
+            params.push((Param::DiscInertia(i), v3(p.disc_inertia, i)));
+        }
+        for md in [plant::description(), controller::description()] {
+            for (param, start) in &params {
+                let name = param_name(*param);
+                let var = md
+                    .variable_by_name(&name)
+                    .unwrap_or_else(|| panic!("{param}: no variable {name}"));
+                assert_eq!(var.start_as_f64(), Some(*start), "{name}");
+            }
+        }
+    }
+
+    /// The message names the variable, as the model's own names it by field.
+    #[test]
+    fn param_error_names_the_variable() {
+        let e = ParamError::NotPositive {
+            param: Param::RodInertia(1),
+            value: -1.0,
+        };
+        assert_eq!(
+            param_error(&e).message,
+            "parameter rod.Ir[2] = -1 must be positive"
+        );
+        assert_eq!(
+            e.to_string(),
+            "parameter rod_inertia[1] = -1 must be positive"
+        );
+        let mut p = Params::default();
+        p.rod_modulus = 0.0;
+        let e = p.validate().unwrap_err();
+        assert_eq!(
+            param_error(&e).message,
+            "parameter rod.E = 0 must be positive"
+        );
+    }
 }

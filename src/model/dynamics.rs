@@ -16,7 +16,9 @@
 //! point for several quantities of one state: it computes the kinematics
 //! once.
 
+use super::coords::{bending_from_paper, Coords};
 use super::kinematics::{forward_kinematics, world_inertia, Configuration};
+use super::params::Params;
 use super::robot::{Data, Matrix12, Matrix6, Model, Vector12};
 use nalgebra::{Cholesky, Matrix3, Matrix3x6, Vector3, Vector6, U12, U6};
 
@@ -274,4 +276,27 @@ pub fn kinetic_energy(mass: &Matrix12, nu: &Vector12) -> f64 {
 /// Elastic potential energy `U = sum (E I_xx / 2 l) theta_i^2` (J).
 pub fn potential_energy(model: &Model, cfg: &Configuration) -> f64 {
     0.5 * model.stiffness * cfg.x.norm_squared()
+}
+
+/// The joint torque (paper coordinates, N m) that holds the arm at rest at
+/// `q`: `K theta_i` on each theta joint, nothing on the phi joints.
+pub fn holding_torque(params: &Params, q: &Vector6<f64>) -> [f64; 6] {
+    let k = params.stiffness();
+    let mut tau = [0.0; 6];
+    for i in 0..3 {
+        tau[2 * i + 1] = k * q[2 * i + 1];
+    }
+    tau
+}
+
+/// [`holding_torque`] in the coordinates `input` of the joint force: in
+/// bending coordinates the spring force `K x(q)`, every entry.
+pub fn holding_force(params: &Params, q: &Vector6<f64>, input: Coords) -> [f64; 6] {
+    match input {
+        Coords::Paper => holding_torque(params, q),
+        Coords::Bending => {
+            let f = bending_from_paper(q) * params.stiffness();
+            [f[0], f[1], f[2], f[3], f[4], f[5]]
+        }
+    }
 }

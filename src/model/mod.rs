@@ -20,13 +20,15 @@ pub mod ode;
 pub mod params;
 pub mod pcc;
 pub mod robot;
+pub mod run;
 pub mod simulation;
 pub mod so3;
 
 pub use dynamics::{
     acceleration, assemble_mass_matrix, assemble_momentum_matrix, bias_forces, dynamics_terms,
-    forward_dynamics, kinetic_energy, potential_energy, reduced_dynamics,
+    forward_dynamics, holding_force, holding_torque, kinetic_energy, potential_energy,
+    reduced_dynamics,
 };
 pub use kinematics::{forward_kinematics, Configuration};
-pub use params::{ParamError, Params};
+pub use params::{Param, ParamError, Params};
 pub use robot::{Data, Matrix12, Matrix6, Model, Vector12, NQ, NV};

@@ -64,27 +64,92 @@ impl Default for Params {
     }
 }
 
-/// A parameter that cannot describe a robot. `name` is the FMU parameter name.
+/// A robot parameter, as [`ParamError`] names it: a field of [`Params`]
+/// and, for a vector, its element (0-based).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Param {
+    BaseMass,
+    BaseInertia(usize),
+    Mount(usize),
+    SegLength,
+    RodDensity,
+    RodModulus,
+    RodArea,
+    RodAreaMoment,
+    RodInertia(usize),
+    RodN,
+    DiscMass,
+    DiscInertia(usize),
+    DiscN,
+}
+
+impl fmt::Display for Param {
+    /// The field of [`Params`] (`rod_modulus`, `base_inertia[1]`).
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let (name, element) = match *self {
+            Self::BaseMass => ("base_mass", None),
+            Self::BaseInertia(i) => ("base_inertia", Some(i)),
+            Self::Mount(i) => ("mount", Some(i)),
+            Self::SegLength => ("seg_length", None),
+            Self::RodDensity => ("rod_density", None),
+            Self::RodModulus => ("rod_modulus", None),
+            Self::RodArea => ("rod_area", None),
+            Self::RodAreaMoment => ("rod_area_moment", None),
+            Self::RodInertia(i) => ("rod_inertia", Some(i)),
+            Self::RodN => ("rod_n", None),
+            Self::DiscMass => ("disc_mass", None),
+            Self::DiscInertia(i) => ("disc_inertia", Some(i)),
+            Self::DiscN => ("disc_n", None),
+        };
+        match element {
+            Some(i) => write!(f, "{name}[{i}]"),
+            None => f.write_str(name),
+        }
+    }
+}
+
+/// A parameter that cannot describe a robot.
 #[derive(Clone, Debug, PartialEq)]
 pub enum ParamError {
     /// NaN or infinite.
-    NotFinite { name: &'static str, value: f64 },
+    NotFinite { param: Param, value: f64 },
     /// Zero or negative where a positive value is required.
-    NotPositive { name: &'static str, value: f64 },
+    NotPositive { param: Param, value: f64 },
     /// An element count outside `1..=MAX_ELEMENTS`.
-    CountOutOfRange { name: &'static str, value: i64 },
+    CountOutOfRange { param: Param, value: i64 },
 }
 
-impl fmt::Display for ParamError {
+impl ParamError {
+    /// The parameter at fault.
+    pub fn param(&self) -> Param {
+        match *self {
+            Self::NotFinite { param, .. }
+            | Self::NotPositive { param, .. }
+            | Self::CountOutOfRange { param, .. } => param,
+        }
+    }
+
+    /// The message with the parameter called `name` (an interface names it
+    /// by its own variable).
+    pub fn named<'a>(&'a self, name: &'a dyn fmt::Display) -> impl fmt::Display + 'a {
+        Named(self, name)
+    }
+}
+
+/// A [`ParamError`]'s message with the parameter called by the name given.
+struct Named<'a>(&'a ParamError, &'a dyn fmt::Display);
+
+impl fmt::Display for Named<'_> {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            ParamError::NotFinite { name, value } => {
+        let name = self.1;
+        match self.0 {
+            ParamError::NotFinite { value, .. } => {
                 write!(f, "parameter {name} = {value} is not finite")
             }
-            ParamError::NotPositive { name, value } => {
+            ParamError::NotPositive { value, .. } => {
                 write!(f, "parameter {name} = {value} must be positive")
             }
-            ParamError::CountOutOfRange { name, value } => {
+            ParamError::CountOutOfRange { value, .. } => {
                 write!(
                     f,
                     "parameter {name} = {value} must be in 1..={MAX_ELEMENTS}"
@@ -94,60 +159,68 @@ impl fmt::Display for ParamError {
     }
 }
 
+impl fmt::Display for ParamError {
+    /// The message with the parameter named by its field of [`Params`].
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        self.named(&self.param()).fmt(f)
+    }
+}
+
 impl std::error::Error for ParamError {}
 
 /// A finite number, else [`ParamError::NotFinite`].
-pub fn check_finite(name: &'static str, value: f64) -> Result<f64, ParamError> {
+pub fn check_finite(param: Param, value: f64) -> Result<f64, ParamError> {
     if value.is_finite() {
         Ok(value)
     } else {
-        Err(ParamError::NotFinite { name, value })
+        Err(ParamError::NotFinite { param, value })
     }
 }
 
 /// A finite positive number, else the matching [`ParamError`].
-pub fn check_positive(name: &'static str, value: f64) -> Result<f64, ParamError> {
-    check_finite(name, value)?;
+pub fn check_positive(param: Param, value: f64) -> Result<f64, ParamError> {
+    check_finite(param, value)?;
     if value > 0.0 {
         Ok(value)
     } else {
-        Err(ParamError::NotPositive { name, value })
+        Err(ParamError::NotPositive { param, value })
     }
 }
 
 /// An element count in `1..=MAX_ELEMENTS`.
-pub fn check_count(name: &'static str, value: i64) -> Result<usize, ParamError> {
+pub fn check_count(param: Param, value: i64) -> Result<usize, ParamError> {
     if (1..=MAX_ELEMENTS as i64).contains(&value) {
         Ok(value as usize)
     } else {
-        Err(ParamError::CountOutOfRange { name, value })
+        Err(ParamError::CountOutOfRange { param, value })
     }
 }
 
 impl Params {
     /// Checks every parameter; the first bad one is returned.
     pub fn validate(&self) -> Result<(), ParamError> {
-        check_positive("base.m", self.base_mass)?;
-        for (name, v) in [("base.I[1]", 0), ("base.I[2]", 1), ("base.I[3]", 2)] {
-            check_positive(name, self.base_inertia[v])?;
+        use Param::*;
+        check_positive(BaseMass, self.base_mass)?;
+        for (i, &x) in self.base_inertia.iter().enumerate() {
+            check_positive(BaseInertia(i), x)?;
         }
-        for (name, v) in [("base.b[1]", 0), ("base.b[2]", 1), ("base.b[3]", 2)] {
-            check_finite(name, self.mount[v])?;
+        for (i, &x) in self.mount.iter().enumerate() {
+            check_finite(Mount(i), x)?;
         }
-        check_positive("seg.l", self.seg_length)?;
-        check_positive("rod.rho", self.rod_density)?;
-        check_positive("rod.E", self.rod_modulus)?;
-        check_positive("rod.A", self.rod_area)?;
-        check_positive("rod.Ixx", self.rod_area_moment)?;
-        for (name, v) in [("rod.Ir[1]", 0), ("rod.Ir[2]", 1), ("rod.Ir[3]", 2)] {
-            check_positive(name, self.rod_inertia[v])?;
+        check_positive(SegLength, self.seg_length)?;
+        check_positive(RodDensity, self.rod_density)?;
+        check_positive(RodModulus, self.rod_modulus)?;
+        check_positive(RodArea, self.rod_area)?;
+        check_positive(RodAreaMoment, self.rod_area_moment)?;
+        for (i, &x) in self.rod_inertia.iter().enumerate() {
+            check_positive(RodInertia(i), x)?;
         }
-        check_count("rod.n", self.rod_n as i64)?;
-        check_positive("disc.m", self.disc_mass)?;
-        for (name, v) in [("disc.I[1]", 0), ("disc.I[2]", 1), ("disc.I[3]", 2)] {
-            check_positive(name, self.disc_inertia[v])?;
+        check_count(RodN, self.rod_n as i64)?;
+        check_positive(DiscMass, self.disc_mass)?;
+        for (i, &x) in self.disc_inertia.iter().enumerate() {
+            check_positive(DiscInertia(i), x)?;
         }
-        check_count("disc.n", self.disc_n as i64)?;
+        check_count(DiscN, self.disc_n as i64)?;
         Ok(())
     }
 

@@ -23,12 +23,15 @@ use super::coords::{
     paper_from_bending, Coords,
 };
 use super::disturbance::disturbance;
-use super::dynamics::{acceleration, dynamics_terms, DynamicsError};
+use super::dynamics::{
+    acceleration, dynamics_terms, kinetic_energy, potential_energy, DynamicsError,
+};
 use super::integrate::{integrate, IntegrationError, Settings, State, Stats, Workspace};
 use super::kinematics::{forward_kinematics, Configuration};
-use super::momentum::{base_velocity_for_momentum, momentum};
+use super::momentum::{base_velocity_for_momentum, center_of_mass, momentum};
 use super::params::{ParamError, Params, SEGMENTS};
 use super::robot::{Data, Model, Vector12};
+use super::so3;
 use nalgebra::{UnitQuaternion, Vector2, Vector3, Vector6};
 use std::fmt;
 
@@ -175,6 +178,37 @@ impl Disturbance {
     }
 }
 
+/// What can be measured of the robot at a state ([`Simulation::measure`]):
+/// SI units, inertial frame unless said, quaternions `(w, x, y, z)` with
+/// `w >= 0`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Measurement {
+    /// Joint angles (rad) and rates (rad/s), paper coordinates ([`Simulation::paper_state`]).
+    pub q: Vector6<f64>,
+    pub qd: Vector6<f64>,
+    /// Base centre of mass (m), attitude (body to inertial) as a quaternion
+    /// and as 3-2-1 Euler angles (rad), velocity (m/s), angular velocity (rad/s).
+    pub base_r: Vector3<f64>,
+    pub base_quat: [f64; 4],
+    pub base_euler: Vector3<f64>,
+    pub base_v: Vector3<f64>,
+    pub base_w: Vector3<f64>,
+    /// End effector (tip of segment 3): position (m), attitude, velocity
+    /// (m/s), angular velocity (rad/s).
+    pub ee_r: Vector3<f64>,
+    pub ee_quat: [f64; 4],
+    pub ee_v: Vector3<f64>,
+    pub ee_w: Vector3<f64>,
+    /// Total linear momentum (kg m/s) and angular momentum about the origin (kg m^2/s).
+    pub p: Vector3<f64>,
+    pub l: Vector3<f64>,
+    /// System centre of mass (m).
+    pub com: Vector3<f64>,
+    /// Kinetic and elastic potential energy (J).
+    pub kinetic: f64,
+    pub potential: f64,
+}
+
 /// What the workspace of a [`Simulation`] holds for its current state.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 enum Held {
@@ -247,6 +281,20 @@ impl Simulation {
         let (cfg, nu) = (sim.y.configuration(), sim.y.nu());
         sim.evaluate();
         sim.settings.momentum = Some(momentum(&sim.data.mass, &cfg.r0, &nu));
+        Ok(sim)
+    }
+
+    /// [`Self::new`] with the joint force conjugate to `input` from the
+    /// start ([`Self::set_input_coords`]).
+    pub fn with_input(
+        params: Params,
+        theta_reg: f64,
+        settings: Settings,
+        start: &Start,
+        input: Coords,
+    ) -> Result<Self, StartError> {
+        let mut sim = Self::new(params, theta_reg, settings, start)?;
+        sim.set_input_coords(input);
         Ok(sim)
     }
 
@@ -420,6 +468,35 @@ impl Simulation {
             self.held = Held::Terms;
         }
         (&self.model, &self.data)
+    }
+
+    /// What can be measured now ([`Measurement`]), from the kinematics and
+    /// dynamics terms of the state ([`Self::evaluate`]).
+    pub fn measure(&mut self) -> Measurement {
+        let cfg = self.configuration();
+        let nu = self.nu();
+        let (q, qd) = self.paper_state();
+        let (model, data) = self.evaluate();
+        let ee = data.frames[3];
+        let (p, l) = momentum(&data.mass, &cfg.r0, &nu);
+        Measurement {
+            q,
+            qd,
+            base_r: cfg.r0,
+            base_quat: so3::quat_wxyz_positive(&cfg.q0),
+            base_euler: so3::euler321_from_matrix(&data.r0),
+            base_v: nu.fixed_rows::<3>(0).into_owned(),
+            base_w: nu.fixed_rows::<3>(3).into_owned(),
+            ee_r: ee.p,
+            ee_quat: so3::quat_wxyz_positive(&so3::quat_from_rotation_matrix(&ee.r)),
+            ee_v: ee.v,
+            ee_w: ee.w,
+            p,
+            l,
+            com: center_of_mass(model, data),
+            kinetic: kinetic_energy(&data.mass, &nu),
+            potential: potential_energy(model, &cfg),
+        }
     }
 
     /// Base pose and bending coordinates now.
