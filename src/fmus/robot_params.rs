@@ -291,8 +291,10 @@ mod tests {
             e.to_string(),
             "parameter rod_inertia[1] = -1 must be positive"
         );
-        let mut p = Params::default();
-        p.rod_modulus = 0.0;
+        let p = Params {
+            rod_modulus: 0.0,
+            ..Params::default()
+        };
         let e = p.validate().unwrap_err();
         assert_eq!(
             param_error(&e).message,
