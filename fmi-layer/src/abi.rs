@@ -26,7 +26,9 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::ptr;
 
 use super::fmustate::{FmuState, STATE_MAGIC};
-use super::instance::{instantiate_failed, DependencyArrays, Instance, StepOutputs};
+use super::instance::{
+    instantiate_failed, DependencyArrays, Instance, StateSlot, StatusValue, StepOutputs,
+};
 use super::logging::{C3LogSink, CLogSink, LogSink, Logger};
 use super::model::FmuEntry;
 use super::state::{Api, Func};
@@ -374,9 +376,9 @@ unsafe fn set_debug_logging(
     }
 }
 
-/// `fmi2GetFMUstate`, `fmi2DeSerializeFMUstate`: an FMU state written by `f`
-/// into `*FMUstate`: NULL -> a new state (`f` with `None` returns it); else
-/// the given state (created here, same FMU) is overwritten.
+/// `fmi2GetFMUstate`, `fmi2DeSerializeFMUstate`: `f` puts an FMU state
+/// into `*FMUstate`: NULL -> a new state; else the given state (created
+/// here, same FMU) is overwritten.
 ///
 /// # Safety
 /// `c` as for [`component`]; `FMUstate` NULL or valid.
@@ -384,24 +386,19 @@ unsafe fn into_fmu_state(
     c: fmi2Component,
     func: Func,
     FMUstate: *mut fmi2FMUstate,
-    f: impl FnOnce(&mut Instance, Option<&mut FmuState>) -> (Fmi2Status, Option<Box<FmuState>>),
+    f: impl FnOnce(&mut Instance, StateSlot<'_>) -> Fmi2Status,
 ) -> Fmi2Status {
     // SAFETY: the importer's instance; `FMUstate` NULL (checked) or valid.
     unsafe {
         call(c, func, |inst| {
-            if FMUstate.is_null() {
+            let Some(slot) = FMUstate.as_mut() else {
                 return inst.reject(func, format_args!("argument FMUstate is NULL"));
+            };
+            if slot.is_null() {
+                return f(inst, StateSlot::New(slot));
             }
-            let current = *FMUstate;
-            if current.is_null() {
-                let (status, new) = f(inst, None);
-                if let Some(st) = new {
-                    *FMUstate = Box::into_raw(st) as fmi2FMUstate;
-                }
-                return status;
-            }
-            match fmu_state(current) {
-                Some(st) => f(inst, Some(st)).0,
+            match fmu_state(*slot) {
+                Some(st) => f(inst, StateSlot::Reuse(st)),
                 None => inst.reject(
                     func,
                     format_args!("*FMUstate is not an FMU state created by this FMU"),
@@ -434,29 +431,25 @@ unsafe fn free_fmu_state(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> Fmi2S
     // state tagged live was created by Box::into_raw here.
     unsafe {
         call(c, Func::FreeFMUstate, |inst| {
-            if FMUstate.is_null() {
+            let Some(slot) = FMUstate.as_mut() else {
                 return inst.reject(
                     Func::FreeFMUstate,
                     format_args!("argument FMUstate is NULL"),
                 );
-            }
-            let current = *FMUstate;
-            if current.is_null() {
+            };
+            if slot.is_null() {
                 return Fmi2Status::OK;
             }
-            if fmu_state(current).is_none() {
+            if fmu_state(*slot).is_none() {
                 return inst.reject(
                     Func::FreeFMUstate,
                     format_args!("*FMUstate is not an FMU state created by this FMU"),
                 );
             }
-            let boxed = Box::from_raw(current as *mut FmuState);
-            let (status, back) = inst.free_fmu_state(boxed);
-            match back {
-                Some(st) => {
-                    let _ = Box::into_raw(st);
-                }
-                None => *FMUstate = ptr::null_mut(),
+            let status = inst.free_fmu_state();
+            if status == Fmi2Status::OK {
+                drop(Box::from_raw(*slot as *mut FmuState));
+                *slot = ptr::null_mut();
             }
             status
         })
@@ -488,6 +481,21 @@ unsafe fn with_fmu_state(
 unsafe fn unsupported(instance: fmi3Instance, func: Func, why: &str) -> Fmi2Status {
     // SAFETY: the importer's instance (tag-checked).
     unsafe { call(instance, func, |inst| inst.unsupported(func, why)) }
+}
+
+/// `fmi2Get*Status` (`func`) of status kind `kind`, its value pointer
+/// `value` as `as_value` makes it a [`StatusValue`].
+unsafe fn status<'a, T: 'a>(
+    c: fmi2Component,
+    func: Func,
+    kind: c_int,
+    value: *mut T,
+    as_value: impl FnOnce(&'a mut T) -> StatusValue<'a>,
+) -> Fmi2Status {
+    // SAFETY: the importer's instance (tag-checked); `value` NULL or valid.
+    let value = unsafe { value.as_mut() }.map_or(StatusValue::Null, as_value);
+    // SAFETY: as above.
+    unsafe { call(c, func, |inst| inst.get_status(func, kind, value)) }
 }
 
 /// A getter or setter of a type this FMU has no variable of (the type is

@@ -18,7 +18,7 @@ use super::index::{index3, Dependency3, Index3, Kind, Target3, VarIndex};
 use super::logging::{Item, ListItem, LogSink, Logger, OptList};
 use super::model::{FmuEntry, FmuModel, ModelError, ModelResult, ModelStatus};
 use super::state::{allowed, Api, Func, MachineState};
-use super::types::{Fmi2Status, Fmi2StatusKind, Fmi2Type, Fmi3DependencyKind};
+use super::types::{fmi2FMUstate, Fmi2Status, Fmi2StatusKind, Fmi2Type, Fmi3DependencyKind};
 use fmtnum::Num;
 use model_description::writer::{causality_str, variability_str};
 
@@ -213,19 +213,37 @@ const C_BOOL: SetAccess<u8, bool> = SetAccess {
     scratch: |s| &mut s.scratch_bool,
 };
 
-/// The `value` array of a getter (`&mut [T]`) or setter (`&[T]`).
-trait ValueArray {
-    fn count(&self) -> usize;
+/// Where `fmi2GetFMUstate` and `fmi2DeSerializeFMUstate` put their FMU
+/// state: over a state the importer passed in (`*FMUstate`), or as a new
+/// one into the NULL `*FMUstate`.
+pub enum StateSlot<'a> {
+    Reuse(&'a mut FmuState),
+    New(&'a mut fmi2FMUstate),
 }
-impl<T> ValueArray for &[T] {
-    fn count(&self) -> usize {
-        self.len()
+
+impl StateSlot<'_> {
+    /// Whether an existing state is overwritten.
+    fn reuses(&self) -> bool {
+        matches!(self, StateSlot::Reuse(_))
+    }
+
+    fn put(self, st: FmuState) {
+        match self {
+            StateSlot::Reuse(target) => *target = st,
+            StateSlot::New(p) => *p = Box::into_raw(Box::new(st)) as fmi2FMUstate,
+        }
     }
 }
-impl<T> ValueArray for &mut [T] {
-    fn count(&self) -> usize {
-        self.len()
-    }
+
+/// The value pointer of an `fmi2Get*Status` function, by the function
+/// (`Null`: NULL); where a status can be reported, its place.
+pub enum StatusValue<'a> {
+    Null,
+    Status,
+    Real(&'a mut f64),
+    Integer,
+    Boolean(&'a mut c_int),
+    String,
 }
 
 /// Why a value reference was rejected.
@@ -398,18 +416,18 @@ impl Instance {
     }
 
     /// The `vr`/`value` pair of a getter or setter: neither NULL, equal lengths.
-    fn array_args<'v, V: ValueArray>(
+    fn array_args<'v, T, V: AsRef<[T]>>(
         &mut self,
         vr: Option<&'v [u32]>,
         value: Option<V>,
     ) -> Result<(&'v [u32], V), Fmi2Status> {
         let vr = self.required(vr, "vr")?;
         let value = self.required(value, "value")?;
-        if vr.len() != value.count() {
+        let n = value.as_ref().len();
+        if vr.len() != n {
             return Err(self.fail(format_args!(
-                "vr and value have different lengths ({} and {})",
-                vr.len(),
-                value.count()
+                "vr and value have different lengths ({} and {n})",
+                vr.len()
             )));
         }
         Ok((vr, value))
@@ -545,57 +563,58 @@ impl Instance {
         start_time: f64,
         stop_time: Option<f64>,
     ) -> Fmi2Status {
+        self.experiment(Func::SetupExperiment, tolerance, start_time, stop_time)
+    }
+
+    /// The experiment of `fmi2SetupExperiment` and of
+    /// `fmi3EnterInitializationMode` (`func`): checks it, hands it to the
+    /// model and records it.
+    fn experiment(
+        &mut self,
+        func: Func,
+        tolerance: Option<f64>,
+        start_time: f64,
+        stop_time: Option<f64>,
+    ) -> Fmi2Status {
         enter!(
             self,
-            Func::SetupExperiment,
+            func,
             "tolerance={}, startTime={}, stopTime={}",
             OptNum(tolerance),
             Num(start_time),
             OptNum(stop_time)
         );
-        check!(self.apply_setup(tolerance, start_time, stop_time));
+        if !start_time.is_finite() {
+            return self.fail(format_args!("startTime {} is not finite", Num(start_time)));
+        }
+        if let Some(tol) = tolerance.filter(|t| !(t.is_finite() && *t > 0.0)) {
+            return self.fail(format_args!(
+                "tolerance {} must be finite and > 0",
+                Num(tol)
+            ));
+        }
+        if let Some(stop) = stop_time.filter(|s| !(s.is_finite() && *s >= start_time)) {
+            return self.fail(format_args!(
+                "stopTime {} must be finite and >= startTime {}",
+                Num(stop),
+                Num(start_time)
+            ));
+        }
+        self.start_experiment(tolerance, start_time, stop_time);
+        self.layer.tolerance = tolerance;
+        self.layer.stop_time = stop_time;
         self.done()
     }
 
-    /// The experiment of `fmi2SetupExperiment` (and of
-    /// `fmi3EnterInitializationMode`): checks it, hands it to the model and
-    /// records it (the start time is the first communication point).
-    fn apply_setup(
-        &mut self,
-        tolerance: Option<f64>,
-        start_time: f64,
-        stop_time: Option<f64>,
-    ) -> Result<(), Fmi2Status> {
-        if !start_time.is_finite() {
-            return Err(self.fail(format_args!("startTime {} is not finite", Num(start_time))));
-        }
-        if let Some(tol) = tolerance {
-            if !(tol.is_finite() && tol > 0.0) {
-                return Err(self.fail(format_args!(
-                    "tolerance {} must be finite and > 0",
-                    Num(tol)
-                )));
-            }
-        }
-        if let Some(stop) = stop_time {
-            if !(stop.is_finite() && stop >= start_time) {
-                return Err(self.fail(format_args!(
-                    "stopTime {} must be finite and >= startTime {}",
-                    Num(stop),
-                    Num(start_time)
-                )));
-            }
-        }
-        self.model
-            .setup_experiment(tolerance, start_time, stop_time);
+    /// Hands the experiment to the model and records its start time, the
+    /// first communication point.
+    fn start_experiment(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) {
+        self.model.setup_experiment(tolerance, start, stop);
         let l = &mut self.layer;
         l.setup_done = true;
-        l.tolerance = tolerance;
-        l.start_time = start_time;
-        l.time = start_time;
-        l.last_successful_time = start_time;
-        l.stop_time = stop_time;
-        Ok(())
+        l.start_time = start;
+        l.time = start;
+        l.last_successful_time = start;
     }
 
     /// `fmi2EnterInitializationMode`. If `fmi2SetupExperiment` was skipped,
@@ -612,12 +631,7 @@ impl Instance {
                 "fmi2SetupExperiment was not called; using startTime {}, no tolerance, no stopTime",
                 Num(start)
             ));
-            self.model.setup_experiment(None, start, None);
-            let l = &mut self.layer;
-            l.setup_done = true;
-            l.start_time = start;
-            l.time = start;
-            l.last_successful_time = start;
+            self.start_experiment(None, start, None);
         }
         self.layer.machine = MachineState::InitializationMode;
         self.done()
@@ -816,7 +830,15 @@ impl Instance {
         }
     }
 
-    fn no_strings(&mut self, vr: Option<&[u32]>, value_present: bool) -> Fmi2Status {
+    /// `fmi2GetString`, `fmi2SetString` (`func`): this FMU has no String
+    /// variables; nvr = 0 is OK.
+    pub fn no_strings(
+        &mut self,
+        func: Func,
+        vr: Option<&[u32]>,
+        value_present: bool,
+    ) -> Fmi2Status {
+        enter!(self, func, "vr={}", OptList(vr));
         let Some(&r) = check!(self.required(vr, "vr")).first() else {
             return self.done();
         };
@@ -827,18 +849,6 @@ impl Instance {
             Some(pos) => self.bad_vr(r, "String", BadVr::WrongType(pos), None),
             None => self.bad_vr(r, "String", BadVr::Unknown, None),
         }
-    }
-
-    /// `fmi2GetString`: this FMU has no String variables; nvr = 0 is OK.
-    pub fn get_string(&mut self, vr: Option<&[u32]>, value_present: bool) -> Fmi2Status {
-        enter!(self, Func::GetString, "vr={}", OptList(vr));
-        self.no_strings(vr, value_present)
-    }
-
-    /// `fmi2SetString`: this FMU has no String variables; nvr = 0 is OK.
-    pub fn set_string(&mut self, vr: Option<&[u32]>, value_present: bool) -> Fmi2Status {
-        enter!(self, Func::SetString, "vr={}", OptList(vr));
-        self.no_strings(vr, value_present)
     }
 
     // ----- stepping (section 4.2.2) --------------------------------------
@@ -921,83 +931,40 @@ impl Instance {
 
     // ----- status (section 4.2.3) ------------------------------------------
 
-    /// Common part of `fmi2Get*Status`: the kind must be an `fmi2StatusKind`
-    /// and the value pointer non-NULL.
-    fn status_kind(
-        &mut self,
-        kind: c_int,
-        value_present: bool,
-    ) -> Result<Fmi2StatusKind, Fmi2Status> {
+    /// `fmi2GetStatus`, `fmi2GetRealStatus`, ... (`func`): the kind must be an
+    /// `fmi2StatusKind` and the value pointer non-NULL. Reported are
+    /// `fmi2LastSuccessfulTime` (the end of the last successful step, the
+    /// start time before the first) and `fmi2Terminated` (always false: the
+    /// slave never asks to end the simulation); every other kind answers
+    /// `fmi2Discard`: `fmi2DoStepStatus` and `fmi2PendingStatus` only exist
+    /// for asynchronous steps (never here), FMI 2.0 defines no Integer status.
+    pub fn get_status(&mut self, func: Func, kind: c_int, value: StatusValue<'_>) -> Fmi2Status {
+        enter!(self, func, "s={kind}");
         let Some(k) = Fmi2StatusKind::from_raw(kind) else {
-            return Err(self.fail(format_args!("{kind} is not an fmi2StatusKind")));
+            return self.fail(format_args!("{kind} is not an fmi2StatusKind"));
         };
-        self.required(value_present.then_some(k), "value")
-    }
-
-    /// A status kind this function cannot report: `fmi2Discard` with a log.
-    fn no_status(&mut self, kind: Fmi2StatusKind, why: &str) -> Fmi2Status {
-        self.logger
-            .discard(format_args!("{} is not available: {why}", kind.name()));
-        Fmi2Status::Discard
-    }
-
-    /// `fmi2GetStatus`: `fmi2DoStepStatus` only exists for asynchronous
-    /// steps (never here) -> `fmi2Discard`, like every non-fmi2Status kind.
-    pub fn get_status(&mut self, kind: c_int, value_present: bool) -> Fmi2Status {
-        enter!(self, Func::GetStatus, "s={kind}");
-        match check!(self.status_kind(kind, value_present)) {
-            k @ Fmi2StatusKind::DoStepStatus => {
-                self.no_status(k, "fmi2DoStep never returns fmi2Pending")
-            }
-            k => self.no_status(k, "not a status of type fmi2Status"),
-        }
-    }
-
-    /// `fmi2GetRealStatus`: `fmi2LastSuccessfulTime` is the end of the last
-    /// successful step (the start time before the first).
-    pub fn get_real_status(&mut self, kind: c_int, value: Option<&mut f64>) -> Fmi2Status {
-        enter!(self, Func::GetRealStatus, "s={kind}");
-        let k = check!(self.status_kind(kind, value.is_some()));
-        match (k, value) {
-            (Fmi2StatusKind::LastSuccessfulTime, Some(v)) => {
+        use Fmi2StatusKind as K;
+        let why = match (k, value) {
+            (_, StatusValue::Null) => return self.null_arg("value"),
+            (K::LastSuccessfulTime, StatusValue::Real(v)) => {
                 *v = self.layer.last_successful_time;
-                self.done()
+                return self.done();
             }
-            _ => self.no_status(k, "not a status of type fmi2Real"),
-        }
-    }
-
-    /// `fmi2GetIntegerStatus`: FMI 2.0 defines no Integer status.
-    pub fn get_integer_status(&mut self, kind: c_int, value: Option<&mut c_int>) -> Fmi2Status {
-        enter!(self, Func::GetIntegerStatus, "s={kind}");
-        let k = check!(self.status_kind(kind, value.is_some()));
-        self.no_status(k, "FMI 2.0 defines no status of type fmi2Integer")
-    }
-
-    /// `fmi2GetBooleanStatus`: `fmi2Terminated` is always false (the slave
-    /// never asks to end the simulation).
-    pub fn get_boolean_status(&mut self, kind: c_int, value: Option<&mut c_int>) -> Fmi2Status {
-        enter!(self, Func::GetBooleanStatus, "s={kind}");
-        let k = check!(self.status_kind(kind, value.is_some()));
-        match (k, value) {
-            (Fmi2StatusKind::Terminated, Some(v)) => {
+            (K::Terminated, StatusValue::Boolean(v)) => {
                 *v = 0;
-                self.done()
+                return self.done();
             }
-            _ => self.no_status(k, "not a status of type fmi2Boolean"),
-        }
-    }
-
-    /// `fmi2GetStringStatus`: `fmi2PendingStatus` only exists for
-    /// asynchronous steps (never here).
-    pub fn get_string_status(&mut self, kind: c_int, value_present: bool) -> Fmi2Status {
-        enter!(self, Func::GetStringStatus, "s={kind}");
-        match check!(self.status_kind(kind, value_present)) {
-            k @ Fmi2StatusKind::PendingStatus => {
-                self.no_status(k, "no asynchronous step is pending")
-            }
-            k => self.no_status(k, "not a status of type fmi2String"),
-        }
+            (K::DoStepStatus, StatusValue::Status) => "fmi2DoStep never returns fmi2Pending",
+            (K::PendingStatus, StatusValue::String) => "no asynchronous step is pending",
+            (_, StatusValue::Status) => "not a status of type fmi2Status",
+            (_, StatusValue::Real(_)) => "not a status of type fmi2Real",
+            (_, StatusValue::Integer) => "FMI 2.0 defines no status of type fmi2Integer",
+            (_, StatusValue::Boolean(_)) => "not a status of type fmi2Boolean",
+            (_, StatusValue::String) => "not a status of type fmi2String",
+        };
+        self.logger
+            .discard(format_args!("{} is not available: {why}", k.name()));
+        Fmi2Status::Discard
     }
 
     // ----- FMU state (section 2.1.8) ---------------------------------------
@@ -1019,28 +986,25 @@ impl Instance {
         FmuState::new(self.description, self.layer, self.model.clone_model())
     }
 
-    /// `fmi2GetFMUstate`: a deep copy of the model and the layer's state.
-    /// With `reuse` (a state previously returned, `*FMUstate != NULL`) that
-    /// state is overwritten and `None` returned; else a new state is returned.
-    pub fn get_fmu_state(
-        &mut self,
-        reuse: Option<&mut FmuState>,
-    ) -> (Fmi2Status, Option<Box<FmuState>>) {
-        self.logger.begin(Func::GetFMUstate);
-        self.logger
-            .call(format_args!("reuse existing state: {}", reuse.is_some()));
-        if !allowed(self.logger.current(), self.layer.machine) {
-            return (self.forbidden(), None);
-        }
-        match reuse {
-            Some(st) => {
-                if let Err(status) = self.own_state(st) {
-                    return (status, None);
-                }
-                *st = self.snapshot();
-                (self.done(), None)
-            }
-            None => (self.done(), Some(Box::new(self.snapshot()))),
+    /// `fmi2GetFMUstate`: a deep copy of the model and the layer's state,
+    /// put into `slot`.
+    pub fn get_fmu_state(&mut self, slot: StateSlot<'_>) -> Fmi2Status {
+        enter!(
+            self,
+            Func::GetFMUstate,
+            "reuse existing state: {}",
+            slot.reuses()
+        );
+        check!(self.own_slot(&slot));
+        slot.put(self.snapshot());
+        self.done()
+    }
+
+    /// `Ok` for a new slot or one over a state of this FMU ([`Instance::own_state`]).
+    fn own_slot(&mut self, slot: &StateSlot<'_>) -> Result<(), Fmi2Status> {
+        match slot {
+            StateSlot::Reuse(st) => self.own_state(st),
+            StateSlot::New(_) => Ok(()),
         }
     }
 
@@ -1059,16 +1023,11 @@ impl Instance {
         self.done()
     }
 
-    /// `fmi2FreeFMUstate`: drops `st`. If the call is not allowed the state
-    /// is handed back (not freed).
-    pub fn free_fmu_state(&mut self, st: Box<FmuState>) -> (Fmi2Status, Option<Box<FmuState>>) {
-        self.logger.begin(Func::FreeFMUstate);
-        self.logger.call(format_args!(""));
-        if !allowed(self.logger.current(), self.layer.machine) {
-            return (self.forbidden(), Some(st));
-        }
-        drop(st);
-        (self.done(), None)
+    /// `fmi2FreeFMUstate`: traces the call and checks the state machine;
+    /// the C layer frees the state if this returns `fmi2OK`.
+    pub fn free_fmu_state(&mut self) -> Fmi2Status {
+        enter!(self, Func::FreeFMUstate);
+        self.done()
     }
 
     /// `fmi2SerializedFMUstateSize`.
@@ -1108,37 +1067,28 @@ impl Instance {
     }
 
     /// `fmi2DeSerializeFMUstate`: checks magic, version, GUID, lengths and
-    /// checksum, then builds an FMU state (into `reuse` if given, else a new
-    /// one is returned). On any failure nothing is created or changed.
+    /// checksum, then puts the FMU state into `slot`. On any failure nothing
+    /// is created or changed.
     pub fn deserialize_fmu_state(
         &mut self,
         bytes: Option<&[u8]>,
-        reuse: Option<&mut FmuState>,
-    ) -> (Fmi2Status, Option<Box<FmuState>>) {
-        self.logger.begin(Func::DeSerializeFMUstate);
-        let n = bytes.map_or(0, |b| b.len());
-        self.logger.call(format_args!(
-            "size={n}, reuse existing state: {}",
-            reuse.is_some()
-        ));
-        if !allowed(self.logger.current(), self.layer.machine) {
-            return (self.forbidden(), None);
-        }
-        let Some(bytes) = bytes else {
-            return (self.null_arg("serializedState"), None);
-        };
-        if let Some(Err(status)) = reuse.as_deref().map(|st| self.own_state(st)) {
-            return (status, None);
-        }
+        slot: StateSlot<'_>,
+    ) -> Fmi2Status {
+        enter!(
+            self,
+            Func::DeSerializeFMUstate,
+            "size={}, reuse existing state: {}",
+            bytes.map_or(0, |b| b.len()),
+            slot.reuses()
+        );
+        let bytes = check!(self.required(bytes, "serializedState"));
+        check!(self.own_slot(&slot));
         match FmuState::decode(self.description, &*self.model, bytes) {
-            Err(msg) => (self.fail(format_args!("{msg}; nothing was changed")), None),
-            Ok(st) => match reuse {
-                Some(target) => {
-                    *target = st;
-                    (self.done(), None)
-                }
-                None => (self.done(), Some(Box::new(st))),
-            },
+            Ok(st) => {
+                slot.put(st);
+                self.done()
+            }
+            Err(msg) => self.fail(format_args!("{msg}; nothing was changed")),
         }
     }
 }
@@ -1263,19 +1213,12 @@ impl Instance {
         start_time: f64,
         stop_time: Option<f64>,
     ) -> Fmi2Status {
-        enter!(
-            self,
-            Func::EnterInitializationMode,
-            "tolerance={}, startTime={}, stopTime={}",
-            OptNum(tolerance),
-            Num(start_time),
-            OptNum(stop_time)
-        );
-        if let Err(status) = self.apply_setup(tolerance, start_time, stop_time) {
-            return status;
+        let f = Func::EnterInitializationMode;
+        let status = self.experiment(f, tolerance, start_time, stop_time);
+        if status != Fmi2Status::Error {
+            self.layer.machine = MachineState::InitializationMode;
         }
-        self.layer.machine = MachineState::InitializationMode;
-        self.done()
+        status
     }
 
     // ----- getters and setters (FMI 3.0 section 2.2.6.2) ----------------

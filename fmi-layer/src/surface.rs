@@ -95,7 +95,8 @@ Fmi2 Common GetBoolean [GETTERS] as Fmi3GetBoolean
 Fmi2 Common GetString [GETTERS] as Fmi3GetString
     fn fmi2GetString(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize,
         value: *mut fmi2String) -> Fmi2Status
-    = call(c, Func::GetString, |inst| inst.get_string(in_slice(vr, nvr), !value.is_null()));
+    = call(c, Func::GetString,
+        |inst| inst.no_strings(Func::GetString, in_slice(vr, nvr), !value.is_null()));
 Fmi2 Common SetReal [SETTERS] as Fmi3SetFloat64
     fn fmi2SetReal(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize,
         value: *const fmi2Real) -> Fmi2Status
@@ -111,7 +112,8 @@ Fmi2 Common SetBoolean [SETTERS] as Fmi3SetBoolean
 Fmi2 Common SetString [SETTERS] as Fmi3SetString
     fn fmi2SetString(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize,
         value: *const fmi2String) -> Fmi2Status
-    = call(c, Func::SetString, |inst| inst.set_string(in_slice(vr, nvr), !value.is_null()));
+    = call(c, Func::SetString,
+        |inst| inst.no_strings(Func::SetString, in_slice(vr, nvr), !value.is_null()));
 Fmi2 Common GetFMUstate [ANY_INSTANCE] as Fmi3GetFMUState
     fn fmi2GetFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> Fmi2Status
     = into_fmu_state(c, Func::GetFMUstate, FMUstate, |inst, st| inst.get_fmu_state(st));
@@ -160,19 +162,19 @@ Fmi2 CoSimulation CancelStep [S_PROGRESS]
     = call(c, Func::CancelStep, |inst| inst.cancel_step());
 Fmi2 CoSimulation GetStatus [STATUS]
     fn fmi2GetStatus(c: fmi2Component, s: c_int, value: *mut Fmi2Status) -> Fmi2Status
-    = call(c, Func::GetStatus, |inst| inst.get_status(s, !value.is_null()));
+    = status(c, Func::GetStatus, s, value, |_| StatusValue::Status);
 Fmi2 CoSimulation GetRealStatus [STATUS]
     fn fmi2GetRealStatus(c: fmi2Component, s: c_int, value: *mut fmi2Real) -> Fmi2Status
-    = call(c, Func::GetRealStatus, |inst| inst.get_real_status(s, value.as_mut()));
+    = status(c, Func::GetRealStatus, s, value, StatusValue::Real);
 Fmi2 CoSimulation GetIntegerStatus [STATUS]
     fn fmi2GetIntegerStatus(c: fmi2Component, s: c_int, value: *mut fmi2Integer) -> Fmi2Status
-    = call(c, Func::GetIntegerStatus, |inst| inst.get_integer_status(s, value.as_mut()));
+    = status(c, Func::GetIntegerStatus, s, value, |_| StatusValue::Integer);
 Fmi2 CoSimulation GetBooleanStatus [STATUS]
     fn fmi2GetBooleanStatus(c: fmi2Component, s: c_int, value: *mut fmi2Boolean) -> Fmi2Status
-    = call(c, Func::GetBooleanStatus, |inst| inst.get_boolean_status(s, value.as_mut()));
+    = status(c, Func::GetBooleanStatus, s, value, StatusValue::Boolean);
 Fmi2 CoSimulation GetStringStatus [STATUS]
     fn fmi2GetStringStatus(c: fmi2Component, s: c_int, value: *mut fmi2String) -> Fmi2Status
-    = call(c, Func::GetStringStatus, |inst| inst.get_string_status(s, !value.is_null()));
+    = status(c, Func::GetStringStatus, s, value, |_| StatusValue::String);
 // ----- FMI 3.0 (fmi3Functions.h; sections 2.3, 3.2, 4.2, 5.2) ---------------
 Fmi3 Common Fmi3GetVersion [ANY_INSTANCE | S_START | S_PROGRESS | S_FATAL]
     fn fmi3GetVersion() -> *const c_char = c"3.0".as_ptr();

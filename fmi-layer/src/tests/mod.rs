@@ -9,11 +9,11 @@ use model_description::{
 };
 
 use super::fmustate::FmuState;
-use super::instance::{Instance, ERROR_STATE_NEXT, NOT_INSTANTIATED};
+use super::instance::{Instance, StateSlot, StatusValue, ERROR_STATE_NEXT, NOT_INSTANTIATED};
 use super::logging::{log_categories, LogCategory, LogSink};
 use super::model::{FmuEntry, FmuModel, ModelError, ModelLog, ModelResult};
 use super::state::{allowed, Api, Func, MachineState};
-use super::types::Fmi2Status;
+use super::types::{fmi2FMUstate, Fmi2Status};
 
 // ----- the test model -------------------------------------------------------
 
@@ -546,10 +546,30 @@ fn reach(s: MachineState) -> (Instance, Logs) {
     (i, l)
 }
 
+/// `get_fmu_state` into a new slot: its status and the state it created.
+pub(super) fn new_state(i: &mut Instance) -> (Fmi2Status, Option<Box<FmuState>>) {
+    into_new(|slot| i.get_fmu_state(slot))
+}
+
+/// `deserialize_fmu_state` of `bytes` into a new slot.
+fn new_state_from(i: &mut Instance, bytes: Option<&[u8]>) -> (Fmi2Status, Option<Box<FmuState>>) {
+    into_new(|slot| i.deserialize_fmu_state(bytes, slot))
+}
+
+fn into_new(f: impl FnOnce(StateSlot<'_>) -> Fmi2Status) -> (Fmi2Status, Option<Box<FmuState>>) {
+    let mut p: fmi2FMUstate = std::ptr::null_mut();
+    let status = f(StateSlot::New(&mut p));
+    // SAFETY: a non-NULL `p` is the state the slot made with Box::into_raw.
+    (
+        status,
+        (!p.is_null()).then(|| unsafe { Box::from_raw(p as *mut FmuState) }),
+    )
+}
+
 /// A state of the test FMU taken in stepComplete (for the FMU state functions).
 fn helper_state() -> Box<FmuState> {
     let (mut h, _) = running();
-    h.get_fmu_state(None).1.expect("state")
+    new_state(&mut h).1.expect("state")
 }
 
 /// Calls `f` on `inst` with valid arguments.
@@ -565,14 +585,14 @@ fn invoke(inst: &mut Instance, f: Func) -> Fmi2Status {
         GetReal => inst.get_real(Some(&[VR_U]), Some(&mut [0.0])),
         GetInteger => inst.get_integer(Some(&[VR_N]), Some(&mut [0])),
         GetBoolean => inst.get_boolean(Some(&[VR_EN]), Some(&mut [0])),
-        GetString => inst.get_string(Some(&[]), true),
+        GetString => inst.no_strings(f, Some(&[]), true),
         SetReal => inst.set_real(Some(&[VR_U]), Some(&[0.5])),
         SetInteger => inst.set_integer(Some(&[VR_MODE]), Some(&[0])),
         SetBoolean => inst.set_boolean(Some(&[VR_FLAG]), Some(&[1])),
-        SetString => inst.set_string(Some(&[]), true),
-        GetFMUstate => inst.get_fmu_state(None).0,
+        SetString => inst.no_strings(f, Some(&[]), true),
+        GetFMUstate => new_state(inst).0,
         SetFMUstate => inst.set_fmu_state(&helper_state()),
-        FreeFMUstate => inst.free_fmu_state(helper_state()).0,
+        FreeFMUstate => inst.free_fmu_state(),
         SerializedFMUstateSize => inst.serialized_fmu_state_size(&helper_state(), Some(&mut 0)),
         SerializeFMUstate => {
             let st = helper_state();
@@ -581,18 +601,18 @@ fn invoke(inst: &mut Instance, f: Func) -> Fmi2Status {
         }
         DeSerializeFMUstate => {
             let st = helper_state();
-            inst.deserialize_fmu_state(Some(st.bytes()), None).0
+            new_state_from(inst, Some(st.bytes())).0
         }
         GetDirectionalDerivative | SetRealInputDerivatives | GetRealOutputDerivatives => {
             inst.unsupported(f, "the capability flag is false")
         }
         DoStep => step(inst, 0.1),
         CancelStep => inst.cancel_step(),
-        GetStatus => inst.get_status(0, true),
-        GetRealStatus => inst.get_real_status(2, Some(&mut 0.0)),
-        GetIntegerStatus => inst.get_integer_status(2, Some(&mut 0)),
-        GetBooleanStatus => inst.get_boolean_status(3, Some(&mut 1)),
-        GetStringStatus => inst.get_string_status(1, true),
+        GetStatus => inst.get_status(f, 0, StatusValue::Status),
+        GetRealStatus => inst.get_status(f, 2, StatusValue::Real(&mut 0.0)),
+        GetIntegerStatus => inst.get_status(f, 2, StatusValue::Integer),
+        GetBooleanStatus => inst.get_status(f, 3, StatusValue::Boolean(&mut 1)),
+        GetStringStatus => inst.get_status(f, 1, StatusValue::String),
         GetTypesPlatform | GetVersion | Instantiate | FreeInstance => {
             unreachable!("not an instance method")
         }
@@ -700,10 +720,16 @@ fn discard_goes_to_step_failed_and_keeps_last_successful_time() {
     assert_eq!(step(&mut i, 0.25), Fmi2Status::Discard);
     assert_eq!(i.state(), MachineState::StepFailed);
     let mut t = f64::NAN;
-    assert_eq!(i.get_real_status(2, Some(&mut t)), Fmi2Status::OK);
+    assert_eq!(
+        i.get_status(Func::GetRealStatus, 2, StatusValue::Real(&mut t)),
+        Fmi2Status::OK
+    );
     assert_eq!(t, 0.25);
     let mut term = 1;
-    assert_eq!(i.get_boolean_status(3, Some(&mut term)), Fmi2Status::OK);
+    assert_eq!(
+        i.get_status(Func::GetBooleanStatus, 3, StatusValue::Boolean(&mut term)),
+        Fmi2Status::OK
+    );
     assert_eq!(term, 0);
     assert_eq!(i.terminate(), Fmi2Status::OK);
 }
@@ -865,11 +891,23 @@ fn boolean_nonzero_is_true() {
 #[test]
 fn strings() {
     let (mut i, _) = running();
-    assert_eq!(i.get_string(Some(&[]), false), Fmi2Status::OK);
-    assert_eq!(i.set_string(Some(&[]), false), Fmi2Status::OK);
-    assert_eq!(i.get_string(Some(&[VR_U]), true), Fmi2Status::Error);
+    assert_eq!(
+        i.no_strings(Func::GetString, Some(&[]), false),
+        Fmi2Status::OK
+    );
+    assert_eq!(
+        i.no_strings(Func::SetString, Some(&[]), false),
+        Fmi2Status::OK
+    );
+    assert_eq!(
+        i.no_strings(Func::GetString, Some(&[VR_U]), true),
+        Fmi2Status::Error
+    );
     let (mut i, logs) = running();
-    assert_eq!(i.set_string(Some(&[VR_UNKNOWN]), true), Fmi2Status::Error);
+    assert_eq!(
+        i.no_strings(Func::SetString, Some(&[VR_UNKNOWN]), true),
+        Fmi2Status::Error
+    );
     assert!(last_error(&logs).starts_with("fmi2SetString: unknown value reference 100"));
 }
 
@@ -994,7 +1032,7 @@ fn fmu_state_rollback_is_bit_identical() {
     for _ in 0..5 {
         assert_eq!(step(&mut i, 0.1), Fmi2Status::OK);
     }
-    let (s, st) = i.get_fmu_state(None);
+    let (s, st) = new_state(&mut i);
     assert_eq!(s, Fmi2Status::OK);
     let st = st.unwrap();
     let run = |i: &mut Instance| {
@@ -1014,15 +1052,16 @@ fn fmu_state_rollback_is_bit_identical() {
     assert_eq!(i.step_count(), 10);
     // the state stays valid and can be reused for GetFMUstate
     let mut st = st;
-    assert_eq!(i.get_fmu_state(Some(&mut st)).0, Fmi2Status::OK);
+    assert_eq!(i.get_fmu_state(StateSlot::Reuse(&mut st)), Fmi2Status::OK);
     assert_eq!(st.machine_state(), MachineState::StepComplete);
-    assert_eq!(i.free_fmu_state(st).0, Fmi2Status::OK);
+    drop(st);
+    assert_eq!(i.free_fmu_state(), Fmi2Status::OK);
 }
 
 #[test]
 fn set_fmu_state_leaves_error_state() {
     let (mut i, _) = running();
-    let st = i.get_fmu_state(None).1.unwrap();
+    let st = new_state(&mut i).1.unwrap();
     assert_eq!(i.do_step(0.0, -1.0, false), Fmi2Status::Error);
     assert_eq!(i.state(), MachineState::Error);
     assert_eq!(step(&mut i, 0.1), Fmi2Status::Error);
@@ -1036,7 +1075,7 @@ fn fmu_state_of_other_fmu_is_rejected() {
     let (mut a, logs) = running();
     let (mut b, _) = make("{test-guid-b}", false);
     to_step_complete(&mut b);
-    let sb = b.get_fmu_state(None).1.unwrap();
+    let sb = new_state(&mut b).1.unwrap();
     assert_eq!(a.set_fmu_state(&sb), Fmi2Status::Error);
     assert!(last_error(&logs).contains("{test-guid-b}"));
 }
@@ -1048,7 +1087,7 @@ fn serialize_round_trip() {
     for _ in 0..3 {
         assert_eq!(step(&mut i, 0.2), Fmi2Status::OK);
     }
-    let st = i.get_fmu_state(None).1.unwrap();
+    let st = new_state(&mut i).1.unwrap();
     let mut size = 0;
     assert_eq!(
         i.serialized_fmu_state_size(&st, Some(&mut size)),
@@ -1059,7 +1098,7 @@ fn serialize_round_trip() {
     assert_eq!(&buf[..8], b"RSFMI2ST");
     // a second instance restores from the bytes
     let (mut j, _) = fresh();
-    let (s, st2) = j.deserialize_fmu_state(Some(&buf), None);
+    let (s, st2) = new_state_from(&mut j, Some(&buf));
     assert_eq!(s, Fmi2Status::OK);
     let st2 = st2.unwrap();
     assert_eq!(st2.bytes(), &buf[..]);
@@ -1081,10 +1120,10 @@ fn serialize_round_trip() {
 fn bad_serialized_states_are_rejected_without_change() {
     let (mut a, _) = running();
     assert_eq!(step(&mut a, 0.1), Fmi2Status::OK);
-    let good = a.get_fmu_state(None).1.unwrap().bytes().to_vec();
+    let good = new_state(&mut a).1.unwrap().bytes().to_vec();
     let (mut b, _) = make("{test-guid-b}", false);
     to_step_complete(&mut b);
-    let other = b.get_fmu_state(None).1.unwrap().bytes().to_vec();
+    let other = new_state(&mut b).1.unwrap().bytes().to_vec();
 
     let mut corrupted = good.clone();
     let mid = corrupted.len() / 2;
@@ -1110,12 +1149,11 @@ fn bad_serialized_states_are_rejected_without_change() {
     for (what, bytes, needle) in cases {
         let (mut i, logs) = running();
         assert_eq!(step(&mut i, 0.1), Fmi2Status::OK);
-        let mut target = i.get_fmu_state(None).1.unwrap();
+        let mut target = new_state(&mut i).1.unwrap();
         let before_target = target.bytes().to_vec();
         let before_out = outputs(&mut i);
-        let (s, new) = i.deserialize_fmu_state(Some(&bytes), Some(&mut target));
+        let s = i.deserialize_fmu_state(Some(&bytes), StateSlot::Reuse(&mut target));
         assert_eq!(s, Fmi2Status::Error, "{what}");
-        assert!(new.is_none());
         let m = last_error(&logs);
         assert!(
             m.starts_with("fmi2DeSerializeFMUstate:") && m.contains(needle),
@@ -1132,20 +1170,20 @@ fn bad_serialized_states_are_rejected_without_change() {
         assert_eq!(step(&mut i, 0.1), Fmi2Status::OK);
     }
     let (mut i, _) = running();
-    assert_eq!(i.deserialize_fmu_state(None, None).0, Fmi2Status::Error);
+    assert_eq!(new_state_from(&mut i, None).0, Fmi2Status::Error);
 }
 
 #[test]
 fn reset_is_like_fresh() {
     let (mut fresh_inst, _) = fresh();
-    let fresh_bytes = fresh_inst.get_fmu_state(None).1.unwrap().bytes().to_vec();
+    let fresh_bytes = new_state(&mut fresh_inst).1.unwrap().bytes().to_vec();
     let (mut i, _) = fresh();
     assert_eq!(set_r(&mut i, VR_T, 3.0), Fmi2Status::OK);
     to_step_complete(&mut i);
     assert_eq!(set_r(&mut i, VR_U, 1.0), Fmi2Status::OK);
     assert_eq!(step(&mut i, 0.3), Fmi2Status::OK);
     assert_eq!(i.reset(), Fmi2Status::OK);
-    let reset_bytes = i.get_fmu_state(None).1.unwrap().bytes().to_vec();
+    let reset_bytes = new_state(&mut i).1.unwrap().bytes().to_vec();
     assert_eq!(reset_bytes, fresh_bytes);
     // and it runs from the start again
     to_step_complete(&mut i);
@@ -1330,9 +1368,15 @@ fn two_instances_are_independent() {
 #[test]
 fn unsupported_status_requests_are_errors() {
     let (mut i, _) = running();
-    assert_eq!(i.get_status(9, true), Fmi2Status::Error);
+    assert_eq!(
+        i.get_status(Func::GetStatus, 9, StatusValue::Status),
+        Fmi2Status::Error
+    );
     let (mut i, _) = running();
-    assert_eq!(i.get_real_status(2, None), Fmi2Status::Error);
+    assert_eq!(
+        i.get_status(Func::GetRealStatus, 2, StatusValue::Null),
+        Fmi2Status::Error
+    );
 }
 
 // ----- through the C ABI ----------------------------------------------------------------
