@@ -2,7 +2,7 @@
 //! variable position, its type and the states in which it may be set
 //! (FMI 2.0 standard section 2.2.7 and footnotes 1, 3, 6 of the table in
 //! section 4.2.4). Built once per instance at `fmi2Instantiate`, so the hot
-//! path of `fmi2Get*`/`fmi2Set*` is an array lookup.
+//! path of `fmi2Get*`/`fmi2Set*` is a binary search.
 //!
 //! FMI 3.0 ([`Index3`]): what an FMI 3.0 instance needs to know about its FMU's variables, built
 //! once per FMU from [`model_description::fmi3::view`] (the mapping the FMI
@@ -55,19 +55,10 @@ pub struct VarInfo {
     pub settable: StateMask,
 }
 
-/// Largest vr range stored densely, relative to the variable count.
-const DENSE_LIMIT: u64 = 4096;
-
-enum Lookup {
-    /// `slots[vr]` = position + 1 (0: no such vr).
-    Dense(Vec<u32>),
-    /// Sorted `(vr, position)` pairs, for sparse value references.
-    Sparse(Vec<(u32, u32)>),
-}
-
 /// vr -> (position in `description.variables`, [`VarInfo`]).
 pub struct VarIndex {
-    lookup: Lookup,
+    /// `(vr, position)` pairs, sorted by vr.
+    by_vr: Vec<(u32, u32)>,
     info: Vec<VarInfo>,
 }
 
@@ -133,7 +124,6 @@ impl std::error::Error for DuplicateReference {}
 impl VarIndex {
     /// Builds the index; a duplicate value reference is an error (names both).
     pub fn build(desc: &ModelDescription) -> Result<Self, DuplicateReference> {
-        let n = desc.variables.len();
         let info: Vec<VarInfo> = desc
             .variables
             .iter()
@@ -158,32 +148,14 @@ impl VarIndex {
                 });
             }
         }
-        let max_vr = pairs.last().map(|p| p.0 as u64).unwrap_or(0);
-        let lookup = if max_vr < DENSE_LIMIT + 4 * n as u64 {
-            let mut slots = vec![0u32; max_vr as usize + 1];
-            for &(vr, pos) in &pairs {
-                slots[vr as usize] = pos + 1;
-            }
-            Lookup::Dense(slots)
-        } else {
-            Lookup::Sparse(pairs)
-        };
-        Ok(Self { lookup, info })
+        Ok(Self { by_vr: pairs, info })
     }
 
     /// Position of the variable with value reference `vr`.
     #[inline]
     pub fn position(&self, vr: u32) -> Option<usize> {
-        match &self.lookup {
-            Lookup::Dense(slots) => match slots.get(vr as usize) {
-                Some(&p) if p != 0 => Some(p as usize - 1),
-                _ => None,
-            },
-            Lookup::Sparse(pairs) => pairs
-                .binary_search_by_key(&vr, |p| p.0)
-                .ok()
-                .map(|i| pairs[i].1 as usize),
-        }
+        let i = self.by_vr.binary_search_by_key(&vr, |p| p.0).ok()?;
+        Some(self.by_vr[i].1 as usize)
     }
 
     /// Info of the variable at `pos`.

@@ -15,7 +15,7 @@ use model_description::ModelDescription;
 
 use super::fmustate::{FmuState, LayerState};
 use super::index::{index3, Dependency3, Index3, Kind, Target3, VarIndex};
-use super::logging::{Item, ListItem, LogSink, Logger, OptList};
+use super::logging::{Item, ListItem, LogCategory, LogSink, Logger, OptList};
 use super::model::{FmuEntry, FmuModel, ModelError, ModelResult, ModelStatus};
 use super::state::{allowed, Api, Func, MachineState};
 use super::types::{fmi2FMUstate, Fmi2Status, Fmi2StatusKind, Fmi2Type, Fmi3DependencyKind};
@@ -100,15 +100,17 @@ pub struct Instance {
 }
 
 /// Starts a method: sets the function for the log prefix, traces the call
-/// (formatted only if `logCalls` is on) and returns `fmi2Error` if the state
-/// machine forbids the call.
+/// (its arguments evaluated and formatted only if `logCalls` is on) and
+/// returns `fmi2Error` if the state machine forbids the call.
 macro_rules! enter {
     ($self:ident, $func:expr) => {
         enter!($self, $func, "")
     };
     ($self:ident, $func:expr, $($fmt:tt)*) => {{
         $self.logger.begin($func);
-        $self.logger.call(format_args!($($fmt)*));
+        if $self.logger.enabled(LogCategory::Calls) {
+            $self.logger.call(format_args!($($fmt)*));
+        }
         if !allowed($self.logger.current(), $self.layer.machine) {
             return $self.forbidden();
         }
@@ -712,16 +714,16 @@ impl Instance {
             => get_values(Kind::Boolean; |m, r| m.get_boolean(r), |v| v as c_int);
         /// `fmi3GetFloat64` (Float64 variables and `time`).
         get_float64(GetReal, "valueReferences={}", f64) + refresh_outputs
-            => get3(Type3::Float64; |m, r| m.get_real(r), Some);
+            => get3(Type3::Float64; |m, r| m.get_real(r), Some(|t| t));
         /// `fmi3GetInt32` (Int32 variables).
         get_int32(GetInteger, "valueReferences={}", i32)
-            => get3(Type3::Int32; |m, r| m.get_integer(r), |_| None);
+            => get3(Type3::Int32; |m, r| m.get_integer(r), None);
         /// `fmi3GetInt64` (Enumeration variables, whose values are `fmi3Int64`).
         get_int64(Fmi3GetInt64, "valueReferences={}", i64)
-            => get3(Type3::Enumeration; |m, r| i64::from(m.get_integer(r)), |_| None);
+            => get3(Type3::Enumeration; |m, r| i64::from(m.get_integer(r)), None);
         /// `fmi3GetBoolean` (C `bool`, written as 0 or 1).
         get_boolean3(GetBoolean, "valueReferences={}", bool)
-            => get3(Type3::Boolean; |m, r| m.get_boolean(r), |_| None);
+            => get3(Type3::Boolean; |m, r| m.get_boolean(r), None);
     }
 
     setters! {
@@ -1260,52 +1262,27 @@ impl Instance {
     }
 
     /// A getter of FMI 3.0 type `ty`: every value reference a variable of
-    /// that type (or `time`, for Float64), its elements written in order;
-    /// the number of values must be `nValues`.
+    /// that type (or `time`, for Float64: `time` converts it), its elements
+    /// written in order; the number of values must be `nValues`.
     fn get3<O: Copy>(
         &mut self,
         ty: Type3,
         vr: Option<&[u32]>,
         values: Option<&mut [O]>,
         get: fn(&mut dyn FmuModel, u32) -> O,
-        time: fn(f64) -> Option<O>,
+        time: Option<fn(f64) -> O>,
     ) -> Fmi2Status {
         let (ix, vr, values) = check!(self.args3(vr, values));
-        let mut k = 0;
-        for &r in vr {
-            match ix.target(r) {
-                Some(Target3::Time) => match time(self.layer.time) {
-                    Some(t) if k < values.len() => {
-                        values[k] = t;
-                        k += 1;
-                    }
-                    Some(_) => k += 1,
-                    None => {
-                        return self.fail(format_args!(
-                            "variable 'time' (vr {r}) is of type Float64, not {}",
-                            ty.name()
-                        ))
-                    }
-                },
-                Some(Target3::Variable(var)) => {
-                    if var.var_type != ty {
-                        return self.wrong_type3(var, ty);
-                    }
-                    if k + var.len() <= values.len() {
-                        for (out, &pos) in values[k..].iter_mut().zip(&var.elements) {
-                            let r2 = self.description.variables[pos].value_reference;
-                            *out = get(&mut *self.model, r2);
-                        }
-                    }
-                    k += var.len();
-                }
-                None => return self.unknown_vr3(r, ty.name()),
+        let n = values.len();
+        self.elements3(ix, ty, vr, n, false, |inst, elements| {
+            for (out, &r) in values.iter_mut().zip(elements) {
+                *out = match time {
+                    Some(t) if r == ix.view.time_value_reference => t(inst.layer.time),
+                    _ => get(&mut *inst.model, r),
+                };
             }
-        }
-        if k != values.len() {
-            return self.wrong_count3(values.len(), k);
-        }
-        self.done()
+            inst.done()
+        })
     }
 
     /// A setter of FMI 3.0 type `ty`: the value references expanded into
@@ -1319,41 +1296,66 @@ impl Instance {
         access: SetAccess<I, T>,
     ) -> Fmi2Status {
         let (ix, vr, values) = check!(self.args3(vr, values));
+        let kind = match ty {
+            Type3::Float64 => Kind::Real,
+            Type3::Int32 | Type3::Enumeration => Kind::Integer,
+            Type3::Boolean => Kind::Boolean,
+        };
+        self.elements3(ix, ty, vr, values.len(), true, |inst, elements| {
+            inst.set_values(kind, Some(elements), Some(values), access)
+        })
+    }
+
+    /// `f` on the FMI 2.0 value references of the elements that the FMI 3.0
+    /// value references `vr` of type `ty` address, in order (`time`, read
+    /// as Float64, as its own value reference); the call's error for `time`
+    /// set (`set`) or read as another type, a variable of another type, an
+    /// unknown value reference or another number of elements than `n_values`.
+    fn elements3(
+        &mut self,
+        ix: &'static Index3,
+        ty: Type3,
+        vr: &[u32],
+        n_values: usize,
+        set: bool,
+        f: impl FnOnce(&mut Self, &[u32]) -> Fmi2Status,
+    ) -> Fmi2Status {
         let mut elements = std::mem::take(&mut self.scratch_vr);
         elements.clear();
+        let mut status = None;
         for &r in vr {
-            match ix.target(r) {
-                Some(Target3::Time) => {
-                    self.scratch_vr = elements;
-                    return self.fail(format_args!(
-                        "variable 'time' (vr {r}) is the independent variable and cannot be set; nothing was set"
-                    ));
+            status = match ix.target(r) {
+                Some(Target3::Variable(var)) if var.var_type == ty => {
+                    elements.extend(
+                        var.elements
+                            .iter()
+                            .map(|&pos| self.description.variables[pos].value_reference),
+                    );
+                    continue;
                 }
-                Some(Target3::Variable(var)) if var.var_type != ty => {
-                    self.scratch_vr = elements;
-                    return self.wrong_type3(var, ty);
+                Some(Target3::Time) if !set && ty == Type3::Float64 => {
+                    elements.push(r);
+                    continue;
                 }
-                Some(Target3::Variable(var)) => elements.extend(
-                    var.elements
-                        .iter()
-                        .map(|&pos| self.description.variables[pos].value_reference),
-                ),
-                None => {
-                    self.scratch_vr = elements;
-                    return self.unknown_vr3(r, ty.name());
-                }
-            }
-        }
-        let status = if elements.len() != values.len() {
-            self.wrong_count3(values.len(), elements.len())
-        } else {
-            let kind = match ty {
-                Type3::Float64 => Kind::Real,
-                Type3::Int32 | Type3::Enumeration => Kind::Integer,
-                Type3::Boolean => Kind::Boolean,
+                Some(Target3::Time) if set => Some(self.fail(format_args!(
+                    "variable 'time' (vr {r}) is the independent variable and cannot be set; nothing was set"
+                ))),
+                Some(Target3::Time) => Some(self.fail(format_args!(
+                    "variable 'time' (vr {r}) is of type Float64, not {}",
+                    ty.name()
+                ))),
+                Some(Target3::Variable(var)) => Some(self.wrong_type3(var, ty)),
+                None => Some(self.unknown_vr3(r, ty.name())),
             };
-            self.set_values(kind, Some(&elements), Some(values), access)
-        };
+            break;
+        }
+        let status = status.unwrap_or_else(|| {
+            if elements.len() != n_values {
+                self.wrong_count3(n_values, elements.len())
+            } else {
+                f(self, &elements)
+            }
+        });
         self.scratch_vr = elements;
         status
     }
