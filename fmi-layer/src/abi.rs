@@ -29,7 +29,7 @@ use super::fmustate::{FmuState, STATE_MAGIC};
 use super::instance::{
     instantiate_failed, DependencyArrays, Instance, StateSlot, StatusValue, StepOutputs,
 };
-use super::logging::{C3LogSink, CLogSink, LogSink, Logger};
+use super::logging::{CLogSink, LogSink, Logger};
 use super::model::FmuEntry;
 use super::state::{Api, Func};
 use super::types::*;
@@ -237,7 +237,7 @@ unsafe fn instantiate2(
         let name = unsafe { c_text(instanceName) };
         let sink = sink.or_else(|| {
             funcs.logger.map(|l| {
-                Box::new(CLogSink::new(
+                Box::new(CLogSink::fmi2(
                     l,
                     funcs.componentEnvironment,
                     name.as_deref().unwrap_or(""),
@@ -272,7 +272,10 @@ unsafe fn instantiate3(
 ) -> fmi3Instance {
     let result = catch_unwind(AssertUnwindSafe(|| {
         let sink = sink.or_else(|| {
-            logMessage.map(|l| Box::new(C3LogSink::new(l, instanceEnvironment)) as Box<dyn LogSink>)
+            logMessage.map(|callback| {
+                let env = instanceEnvironment;
+                Box::new(CLogSink::Fmi3 { callback, env }) as Box<dyn LogSink>
+            })
         });
         let logging_on = loggingOn != 0;
         // SAFETY: NULL or NUL-terminated strings (the importer's contract).
@@ -312,7 +315,8 @@ fn refuse_instantiation(
     reason: &str,
 ) -> fmi3Instance {
     let _ = catch_unwind(AssertUnwindSafe(|| {
-        let sink = logMessage.map(|l| Box::new(C3LogSink::new(l, env)) as Box<dyn LogSink>);
+        let sink = logMessage
+            .map(|callback| Box::new(CLogSink::Fmi3 { callback, env }) as Box<dyn LogSink>);
         let mut logger = Logger::for_api(sink, true, Api::Fmi3);
         logger.begin(func);
         logger.error(format_args!(

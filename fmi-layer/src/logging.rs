@@ -120,30 +120,40 @@ impl<F: FnMut(Fmi2Status, LogCategory, &str) + Send> LogSink for F {
     }
 }
 
-/// The importer's `fmi2CallbackLogger`, its environment pointer and the
-/// instance name it is called with.
-pub struct CLogSink {
-    logger: fmi2CallbackLogger,
-    env: fmi2ComponentEnvironment,
-    instance_name: CString,
+/// The importer's logging callback and its environment pointer: FMI 2.0's
+/// `fmi2CallbackLogger`, called with the instance name; FMI 3.0's
+/// `fmi3LogMessageCallback`, whose `message` is plain text (no format, no
+/// variable references): sent as it is, NUL bytes replaced.
+pub enum CLogSink {
+    Fmi2 {
+        logger: fmi2CallbackLogger,
+        env: fmi2ComponentEnvironment,
+        instance_name: CString,
+    },
+    Fmi3 {
+        callback: fmi3LogMessageCallback,
+        env: fmi3InstanceEnvironment,
+    },
 }
 
 // SAFETY: the environment pointer is only handed back to the importer's own
-// callback; FMI 2.0 leaves thread-safety of one instance to the importer
-// (section 2.1.3: an instance is not called concurrently).
+// callback; FMI 2.0 and FMI 3.0 leave thread-safety of one instance to the
+// importer (FMI 2.0 section 2.1.3, FMI 3.0 section 2.2.2: an instance is not
+// called concurrently).
 unsafe impl Send for CLogSink {}
 
 impl CLogSink {
     /// A sink for `logger`, called with `env` and `instance_name`.
-    pub fn new(
+    pub fn fmi2(
         logger: fmi2CallbackLogger,
         env: fmi2ComponentEnvironment,
         instance_name: &str,
     ) -> Self {
-        Self {
+        let instance_name = to_cstring(instance_name);
+        CLogSink::Fmi2 {
             logger,
             env,
-            instance_name: to_cstring(instance_name),
+            instance_name,
         }
     }
 }
@@ -173,54 +183,26 @@ pub fn escape_message(message: &str) -> CString {
 
 impl LogSink for CLogSink {
     fn log(&mut self, status: Fmi2Status, category: LogCategory, message: &str) {
-        let msg = escape_message(message);
-        // SAFETY: the importer gave us this callback for this purpose; every
-        // pointer is a valid NUL-terminated string that outlives the call.
-        // The message is the format and needs no variadic argument: every
-        // `%` in it is part of a `%%`.
-        unsafe {
-            (self.logger)(
-                self.env,
-                self.instance_name.as_ptr(),
-                status,
-                category.c_name().as_ptr(),
-                msg.as_ptr(),
-            )
-        }
-    }
-}
-
-/// The importer's `fmi3LogMessageCallback` and its environment pointer. FMI
-/// 3.0's `message` is plain text (no format, no variable references): sent
-/// as it is, NUL bytes replaced.
-pub struct C3LogSink {
-    callback: fmi3LogMessageCallback,
-    env: fmi3InstanceEnvironment,
-}
-
-// SAFETY: as for `CLogSink`: the pointer only goes back to the importer's
-// callback, and one instance is not called concurrently (FMI 3.0 section 2.2.2).
-unsafe impl Send for C3LogSink {}
-
-impl C3LogSink {
-    /// A sink for `callback`, called with `env`.
-    pub fn new(callback: fmi3LogMessageCallback, env: fmi3InstanceEnvironment) -> Self {
-        Self { callback, env }
-    }
-}
-
-impl LogSink for C3LogSink {
-    fn log(&mut self, status: Fmi2Status, category: LogCategory, message: &str) {
-        let msg = to_cstring(message);
-        // SAFETY: the importer gave us this callback for this purpose; both
-        // strings are NUL-terminated and outlive the call.
-        unsafe {
-            (self.callback)(
-                self.env,
-                Fmi3Status::from(status),
-                category.c_name().as_ptr(),
-                msg.as_ptr(),
-            )
+        let category = category.c_name().as_ptr();
+        match self {
+            CLogSink::Fmi2 {
+                logger,
+                env,
+                instance_name,
+            } => {
+                let msg = escape_message(message);
+                // SAFETY: the importer gave us this callback for this
+                // purpose; every pointer is a valid NUL-terminated string
+                // that outlives the call. The message is the format and
+                // needs no variadic argument: every `%` in it is part of a `%%`.
+                unsafe { logger(*env, instance_name.as_ptr(), status, category, msg.as_ptr()) }
+            }
+            CLogSink::Fmi3 { callback, env } => {
+                let msg = to_cstring(message);
+                // SAFETY: the importer gave us this callback for this
+                // purpose; both strings are NUL-terminated and outlive the call.
+                unsafe { callback(*env, Fmi3Status::from(status), category, msg.as_ptr()) }
+            }
         }
     }
 }

@@ -6,7 +6,10 @@
 //!     fn cName(argument: CType, ...) -> CType = the call it forwards to;
 //! ```
 //!
-//! and [`fmi_surface!`](crate::fmi_surface) hands the whole table to a
+//! (the FMI 3.0 getters and setters of one value type each, which differ
+//! only in the type, are listed as `Func cName(value type)` and written out
+//! as such rows by [`__surface_rows!`](crate::__surface_rows)), and
+//! [`fmi_surface!`](crate::fmi_surface) hands the whole table to a
 //! callback macro. Three read it:
 //!
 //! * [`crate::state`]: the `Func` enum and the table of allowed states (the
@@ -45,7 +48,7 @@ pub enum Interface {
 #[doc(hidden)]
 #[macro_export]
 macro_rules! fmi_surface {
-    ([$($callback:tt)*] $($pass:tt)*) => { $($callback)*! { {$($pass)*}
+    ([$($callback:tt)*] $($pass:tt)*) => { $crate::__surface_rows! { [$($callback)*] {$($pass)*} [
 // ----- FMI 2.0 (sections 2.1 and 4.2) ---------------------------------------
 Fmi2 Common GetTypesPlatform [ANY_INSTANCE | S_START | S_PROGRESS | S_FATAL]
     fn fmi2GetTypesPlatform() -> *const c_char = c"default".as_ptr();
@@ -230,58 +233,23 @@ Fmi3 Common Fmi3Terminate [S_COMPLETE | S_FAILED]
     fn fmi3Terminate(instance: fmi3Instance) -> Fmi3Status = fmi2Terminate(instance);
 Fmi3 Common Fmi3Reset [ANY_INSTANCE]
     fn fmi3Reset(instance: fmi3Instance) -> Fmi3Status = fmi2Reset(instance);
-Fmi3 Common Fmi3GetFloat32 [GETTERS]
-    fn fmi3GetFloat32(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
-        values: *mut fmi3Float32, nValues: usize) -> Fmi3Status
-    = no_variables(instance, Func::Fmi3GetFloat32, in_slice(vr, nvr), nValues, values.is_null());
-Fmi3 Common Fmi3GetFloat64 [GETTERS]
-    fn fmi3GetFloat64(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
-        values: *mut fmi3Float64, nValues: usize) -> Fmi3Status
-    = call(instance, Func::GetReal,
-        |inst| inst.get_float64(in_slice(vr, nvr), out_slice(values, nValues)));
-Fmi3 Common Fmi3GetInt8 [GETTERS]
-    fn fmi3GetInt8(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
-        values: *mut fmi3Int8, nValues: usize) -> Fmi3Status
-    = no_variables(instance, Func::Fmi3GetInt8, in_slice(vr, nvr), nValues, values.is_null());
-Fmi3 Common Fmi3GetUInt8 [GETTERS]
-    fn fmi3GetUInt8(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
-        values: *mut fmi3UInt8, nValues: usize) -> Fmi3Status
-    = no_variables(instance, Func::Fmi3GetUInt8, in_slice(vr, nvr), nValues, values.is_null());
-Fmi3 Common Fmi3GetInt16 [GETTERS]
-    fn fmi3GetInt16(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
-        values: *mut fmi3Int16, nValues: usize) -> Fmi3Status
-    = no_variables(instance, Func::Fmi3GetInt16, in_slice(vr, nvr), nValues, values.is_null());
-Fmi3 Common Fmi3GetUInt16 [GETTERS]
-    fn fmi3GetUInt16(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
-        values: *mut fmi3UInt16, nValues: usize) -> Fmi3Status
-    = no_variables(instance, Func::Fmi3GetUInt16, in_slice(vr, nvr), nValues, values.is_null());
-Fmi3 Common Fmi3GetInt32 [GETTERS]
-    fn fmi3GetInt32(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
-        values: *mut fmi3Int32, nValues: usize) -> Fmi3Status
-    = call(instance, Func::GetInteger,
-        |inst| inst.get_int32(in_slice(vr, nvr), out_slice(values, nValues)));
-Fmi3 Common Fmi3GetUInt32 [GETTERS]
-    fn fmi3GetUInt32(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
-        values: *mut fmi3UInt32, nValues: usize) -> Fmi3Status
-    = no_variables(instance, Func::Fmi3GetUInt32, in_slice(vr, nvr), nValues, values.is_null());
-Fmi3 Common Fmi3GetInt64 [GETTERS]
-    fn fmi3GetInt64(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
-        values: *mut fmi3Int64, nValues: usize) -> Fmi3Status
-    = call(instance, Func::Fmi3GetInt64,
-        |inst| inst.get_int64(in_slice(vr, nvr), out_slice(values, nValues)));
-Fmi3 Common Fmi3GetUInt64 [GETTERS]
-    fn fmi3GetUInt64(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
-        values: *mut fmi3UInt64, nValues: usize) -> Fmi3Status
-    = no_variables(instance, Func::Fmi3GetUInt64, in_slice(vr, nvr), nValues, values.is_null());
-Fmi3 Common Fmi3GetBoolean [GETTERS]
-    fn fmi3GetBoolean(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
-        values: *mut fmi3Boolean, nValues: usize) -> Fmi3Status
-    = call(instance, Func::GetBoolean,
-        |inst| inst.get_boolean3(in_slice(vr, nvr), out_slice(values, nValues)));
-Fmi3 Common Fmi3GetString [GETTERS]
-    fn fmi3GetString(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
-        values: *mut fmi3String, nValues: usize) -> Fmi3Status
-    = no_variables(instance, Func::Fmi3GetString, in_slice(vr, nvr), nValues, values.is_null());
+]
+// The FMI 3.0 getters and setters of one value type each (rows of
+// `__surface_rows!`):
+getters [
+    Fmi3GetFloat32 fmi3GetFloat32(fmi3Float32),
+    Fmi3GetFloat64 fmi3GetFloat64(fmi3Float64) = GetReal get_float64,
+    Fmi3GetInt8 fmi3GetInt8(fmi3Int8),
+    Fmi3GetUInt8 fmi3GetUInt8(fmi3UInt8),
+    Fmi3GetInt16 fmi3GetInt16(fmi3Int16),
+    Fmi3GetUInt16 fmi3GetUInt16(fmi3UInt16),
+    Fmi3GetInt32 fmi3GetInt32(fmi3Int32) = GetInteger get_int32,
+    Fmi3GetUInt32 fmi3GetUInt32(fmi3UInt32),
+    Fmi3GetInt64 fmi3GetInt64(fmi3Int64) = Fmi3GetInt64 get_int64,
+    Fmi3GetUInt64 fmi3GetUInt64(fmi3UInt64),
+    Fmi3GetBoolean fmi3GetBoolean(fmi3Boolean) = GetBoolean get_boolean3,
+    Fmi3GetString fmi3GetString(fmi3String),
+] [
 Fmi3 Common Fmi3GetBinary [GETTERS]
     fn fmi3GetBinary(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
         _valueSizes: *mut usize, values: *mut fmi3Binary, nValues: usize) -> Fmi3Status
@@ -290,58 +258,20 @@ Fmi3 Common Fmi3GetClock [ANY_INSTANCE]
     fn fmi3GetClock(instance: fmi3Instance, _vr: *const fmi3ValueReference, _nvr: usize,
         _values: *mut fmi3Clock) -> Fmi3Status
     = unsupported(instance, Func::Fmi3GetClock, NO_CLOCKS);
-Fmi3 Common Fmi3SetFloat32 [SETTERS]
-    fn fmi3SetFloat32(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
-        values: *const fmi3Float32, nValues: usize) -> Fmi3Status
-    = no_variables(instance, Func::Fmi3SetFloat32, in_slice(vr, nvr), nValues, values.is_null());
-Fmi3 Common Fmi3SetFloat64 [SETTERS]
-    fn fmi3SetFloat64(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
-        values: *const fmi3Float64, nValues: usize) -> Fmi3Status
-    = call(instance, Func::SetReal,
-        |inst| inst.set_float64(in_slice(vr, nvr), in_slice(values, nValues)));
-Fmi3 Common Fmi3SetInt8 [SETTERS]
-    fn fmi3SetInt8(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
-        values: *const fmi3Int8, nValues: usize) -> Fmi3Status
-    = no_variables(instance, Func::Fmi3SetInt8, in_slice(vr, nvr), nValues, values.is_null());
-Fmi3 Common Fmi3SetUInt8 [SETTERS]
-    fn fmi3SetUInt8(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
-        values: *const fmi3UInt8, nValues: usize) -> Fmi3Status
-    = no_variables(instance, Func::Fmi3SetUInt8, in_slice(vr, nvr), nValues, values.is_null());
-Fmi3 Common Fmi3SetInt16 [SETTERS]
-    fn fmi3SetInt16(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
-        values: *const fmi3Int16, nValues: usize) -> Fmi3Status
-    = no_variables(instance, Func::Fmi3SetInt16, in_slice(vr, nvr), nValues, values.is_null());
-Fmi3 Common Fmi3SetUInt16 [SETTERS]
-    fn fmi3SetUInt16(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
-        values: *const fmi3UInt16, nValues: usize) -> Fmi3Status
-    = no_variables(instance, Func::Fmi3SetUInt16, in_slice(vr, nvr), nValues, values.is_null());
-Fmi3 Common Fmi3SetInt32 [SETTERS]
-    fn fmi3SetInt32(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
-        values: *const fmi3Int32, nValues: usize) -> Fmi3Status
-    = call(instance, Func::SetInteger,
-        |inst| inst.set_int32(in_slice(vr, nvr), in_slice(values, nValues)));
-Fmi3 Common Fmi3SetUInt32 [SETTERS]
-    fn fmi3SetUInt32(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
-        values: *const fmi3UInt32, nValues: usize) -> Fmi3Status
-    = no_variables(instance, Func::Fmi3SetUInt32, in_slice(vr, nvr), nValues, values.is_null());
-Fmi3 Common Fmi3SetInt64 [SETTERS]
-    fn fmi3SetInt64(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
-        values: *const fmi3Int64, nValues: usize) -> Fmi3Status
-    = call(instance, Func::Fmi3SetInt64,
-        |inst| inst.set_int64(in_slice(vr, nvr), in_slice(values, nValues)));
-Fmi3 Common Fmi3SetUInt64 [SETTERS]
-    fn fmi3SetUInt64(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
-        values: *const fmi3UInt64, nValues: usize) -> Fmi3Status
-    = no_variables(instance, Func::Fmi3SetUInt64, in_slice(vr, nvr), nValues, values.is_null());
-Fmi3 Common Fmi3SetBoolean [SETTERS]
-    fn fmi3SetBoolean(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
-        values: *const fmi3BooleanIn, nValues: usize) -> Fmi3Status
-    = call(instance, Func::SetBoolean,
-        |inst| inst.set_boolean3(in_slice(vr, nvr), in_slice(values, nValues)));
-Fmi3 Common Fmi3SetString [SETTERS]
-    fn fmi3SetString(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
-        values: *const fmi3String, nValues: usize) -> Fmi3Status
-    = no_variables(instance, Func::Fmi3SetString, in_slice(vr, nvr), nValues, values.is_null());
+] setters [
+    Fmi3SetFloat32 fmi3SetFloat32(fmi3Float32),
+    Fmi3SetFloat64 fmi3SetFloat64(fmi3Float64) = SetReal set_float64,
+    Fmi3SetInt8 fmi3SetInt8(fmi3Int8),
+    Fmi3SetUInt8 fmi3SetUInt8(fmi3UInt8),
+    Fmi3SetInt16 fmi3SetInt16(fmi3Int16),
+    Fmi3SetUInt16 fmi3SetUInt16(fmi3UInt16),
+    Fmi3SetInt32 fmi3SetInt32(fmi3Int32) = SetInteger set_int32,
+    Fmi3SetUInt32 fmi3SetUInt32(fmi3UInt32),
+    Fmi3SetInt64 fmi3SetInt64(fmi3Int64) = Fmi3SetInt64 set_int64,
+    Fmi3SetUInt64 fmi3SetUInt64(fmi3UInt64),
+    Fmi3SetBoolean fmi3SetBoolean(fmi3BooleanIn) = SetBoolean set_boolean3,
+    Fmi3SetString fmi3SetString(fmi3String),
+] [
 Fmi3 Common Fmi3SetBinary [SETTERS]
     fn fmi3SetBinary(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
         _valueSizes: *const usize, values: *const fmi3Binary, nValues: usize) -> Fmi3Status
@@ -521,5 +451,55 @@ Fmi3 ScheduledExecution Fmi3ActivateModelPartition [ANY_INSTANCE]
         _activationTime: fmi3Float64) -> Fmi3Status
     = unsupported(instance, Func::Fmi3ActivateModelPartition,
         "Scheduled Execution is not implemented");
-    } };
+] } };
+}
+
+/// The rows of [`fmi_surface!`](crate::fmi_surface) in one list: `[head]`,
+/// the FMI 3.0 getters, `[middle]`, the setters, `[tail]`, each getter and
+/// setter written out as the row of `fmi3Get<T>`/`fmi3Set<T>(instance, vr,
+/// nvr, values, nValues)` from `Func cName(value type)`, its call
+/// `= Checked method` (the [`crate::Instance`] method, checked and logged as
+/// `Func::Checked`) for a type this FMU has variables of, else
+/// `no_variables`.
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __surface_rows {
+    ([$($callback:tt)*] {$($pass:tt)*} [$($head:tt)*]
+        getters [$($gf:ident $gn:ident($gt:ty) $(= $gc:ident $gm:ident)?,)*] [$($middle:tt)*]
+        setters [$($sf:ident $sn:ident($st:ty) $(= $sc:ident $sm:ident)?,)*] [$($tail:tt)*]) => {
+        $($callback)*! { {$($pass)*} $($head)*
+        $(Fmi3 Common $gf [GETTERS]
+            fn $gn(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
+                values: *mut $gt, nValues: usize) -> Fmi3Status
+            = $crate::__value_call!($gf out_slice(instance, vr, nvr, values, nValues) $($gc $gm)?);)*
+        $($middle)*
+        $(Fmi3 Common $sf [SETTERS]
+            fn $sn(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
+                values: *const $st, nValues: usize) -> Fmi3Status
+            = $crate::__value_call!($sf in_slice(instance, vr, nvr, values, nValues) $($sc $sm)?);)*
+        $($tail)* }
+    };
+}
+
+/// The call of a getter or setter row of [`__surface_rows!`](crate::__surface_rows):
+/// `no_variables`, or `$method` checked as `$checked` with the values
+/// through `$slice` (`out_slice` for a getter, `in_slice` for a setter).
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __value_call {
+    ($func:ident $slice:ident($inst:ident, $vr:ident, $nvr:ident, $values:ident, $n:ident)) => {
+        no_variables(
+            $inst,
+            Func::$func,
+            in_slice($vr, $nvr),
+            $n,
+            $values.is_null(),
+        )
+    };
+    ($func:ident $slice:ident($inst:ident, $vr:ident, $nvr:ident, $values:ident, $n:ident)
+        $checked:ident $method:ident) => {
+        call($inst, Func::$checked, |inst| {
+            inst.$method(in_slice($vr, $nvr), $slice($values, $n))
+        })
+    };
 }
