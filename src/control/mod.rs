@@ -20,6 +20,9 @@
 //!   Section 7.1.
 //! * [`predictor`]: the state one sample ahead of a late measurement, on
 //!   the controller's own robot model (for a Jacobi-order master).
+//! * [`sampled`]: the sampled-data controller: the planner and the tracker
+//!   at the instants of a fixed sample grid, held in between, with the
+//!   one-sample prediction for a late measurement.
 //! * [`tracker`]: the model-based sliding-mode tracking controllers (Section 6,
 //!   eqs. 63-65, 72) and the comparators of Section 7.2.
 //!
@@ -30,6 +33,7 @@ pub mod attitude;
 pub mod laws;
 pub mod planner;
 pub mod predictor;
+pub mod sampled;
 pub mod tracker;
 pub mod trajectory;
 

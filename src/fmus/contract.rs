@@ -16,6 +16,7 @@
 //! different one (up to a 2^-32 collision chance).
 
 use super::vars::Values;
+use crate::fmtnum::Num;
 use model_description::ModelDescription;
 
 /// One group of parameters both FMUs have.
@@ -133,6 +134,64 @@ pub fn integrator_class(solver: i32) -> i32 {
     } else {
         INTEGRATOR_ACCURATE
     }
+}
+
+/// The parameter contract: every connected (non-zero) fingerprint of the
+/// plant, `plant` ([`GROUPS`] order), must equal the controller's own, `own`,
+/// and an explicit Euler plant (`integrator`, its class) needs the
+/// held-step correction off (`zoh = false`). The error names the groups and
+/// the parameters to make equal, with the controller's values (`vals`, of an
+/// FMU with description `md`).
+pub fn check(
+    md: &ModelDescription,
+    vals: &Values,
+    own: &[i32; 4],
+    plant: &[i32; 4],
+    integrator: i32,
+    zoh: bool,
+) -> Result<(), String> {
+    let mut problems = Vec::new();
+    for (i, g) in GROUPS.iter().enumerate() {
+        let plant = plant[i];
+        if plant != 0 && plant != own[i] {
+            let values: Vec<String> = members(md, g)
+                .iter()
+                .map(|(n, vr)| format!("{n} = {}", Num(vals.get(*vr))))
+                .collect();
+            problems.push(format!(
+                "the plant's {} parameters ({} = {plant}) differ from this controller's ({}): make {} equal in both FMUs \
+                 (this controller has {})",
+                g.what,
+                g.name,
+                own[i],
+                g.params.join(", "),
+                values.join(", ")
+            ));
+        }
+    }
+    let class = integrator;
+    match class {
+        0 | INTEGRATOR_ACCURATE => {}
+        INTEGRATOR_EULER if zoh => problems.push(format!(
+            "the plant integrates with explicit Euler ({} = {class}, solver = 1) and ctrl.zoh_comp = true: \
+             the held-step correction assumes an accurate plant and makes this loop diverge; \
+             set ctrl.zoh_comp = false (the paper's scheme) or give the plant solver = 2, 3 or 4",
+            INTEGRATOR
+        )),
+        INTEGRATOR_EULER => {}
+        c => problems.push(format!(
+            "{} = {c} is no known integrator class (1 explicit Euler, 2 accurate, 0 not checked); \
+             connect it to the plant's output of the same name",
+            INTEGRATOR
+        )),
+    }
+    if problems.is_empty() {
+        return Ok(());
+    }
+    Err(format!(
+        "parameter contract with the plant not met: {}; or set ctrl.check_params = false for a deliberate model-error study",
+        problems.join("; ")
+    ))
 }
 
 #[cfg(test)]

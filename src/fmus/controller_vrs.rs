@@ -3,13 +3,199 @@
 //! blocks and their reserved ranges ([`Block`]), and the declarations.
 
 use super::contract::{self, GROUPS};
-use super::controller::MEASURED_LEN;
-use super::controller::{default_ee_pose, delay_type, law_choice, law_type, model_start_type};
+use super::controller::{DELAY_ITEMS, MODEL_IDENTIFIER, MODEL_START_ITEMS};
 use super::robot_params::{self, RobotParamVrs};
-use super::vars::{Block, Range, Table, Values, VecVr, RESERVED_LEN, U};
+use super::vars::{enumeration, Block, Range, Ranges, Table, Values, VecVr, RESERVED_LEN, U};
 use crate::control::laws::registry::{Gains, LawRow, PLANNING_LAWS, TRACKING_LAWS};
 use crate::control::planner::{PlannerParams, TaskParams};
 use crate::control::tracker::TrackerParams;
+use crate::model::coords::bending_from_paper;
+use crate::model::{forward_kinematics, so3, Configuration, Data, Model, Params, Vector12};
+use model_description::{EnumerationType, ModelDescription};
+use nalgebra::{UnitQuaternion, Vector3, Vector6};
+
+/// The measured Real inputs (name, number of elements), in declaration
+/// order: the plant's outputs of the same names (Figure 7).
+pub const MEASURED: [(&str, usize); 8] = [
+    ("q", 6),
+    ("qd", 6),
+    ("base.r", 3),
+    ("base.quat", 4),
+    ("base.v", 3),
+    ("base.w", 3),
+    ("ee.r", 3),
+    ("ee.quat", 4),
+];
+
+/// Number of measured Real inputs.
+pub const MEASURED_LEN: usize = {
+    let mut n = 0;
+    let mut i = 0;
+    while i < MEASURED.len() {
+        n += MEASURED[i].1;
+        i += 1;
+    }
+    n
+};
+
+/// The Enumeration type of the items `(name, value, _, description)`.
+fn items_type<T>(name: &str, description: &str, items: &[(&str, i32, T, &str)]) -> EnumerationType {
+    let items: Vec<(&str, i32, &str)> = items.iter().map(|(n, v, _, d)| (*n, *v, *d)).collect();
+    enumeration(name, description, &items)
+}
+
+/// The Enumeration type of `ctrl.delay`.
+fn delay_type() -> EnumerationType {
+    items_type(
+        "Delay",
+        "Handling of a measurement one sample late",
+        &DELAY_ITEMS,
+    )
+}
+
+/// The Enumeration type of `plan.model_start`.
+fn model_start_type() -> EnumerationType {
+    items_type(
+        "ModelStart",
+        "Start of the planner's own model",
+        &MODEL_START_ITEMS,
+    )
+}
+
+/// The Enumeration type of a method parameter: an item per law of `table`,
+/// by increasing value.
+fn law_type<B>(name: &str, description: &str, table: &'static [LawRow<B>]) -> EnumerationType {
+    let items: Vec<(&str, i32, &str)> = LawRow::by_value(table)
+        .iter()
+        .map(|r| (r.name, r.value, r.description))
+        .collect();
+    enumeration(name, description, &items)
+}
+
+/// The description of a method parameter: `"{what}: 1 explicit-time, 2 ..."`.
+fn law_choice<B>(what: &str, table: &'static [LawRow<B>]) -> String {
+    let items: Vec<String> = LawRow::by_value(table)
+        .iter()
+        .map(|r| format!("{} {}", r.value, r.label))
+        .collect();
+    format!("{what}: {}", items.join(", "))
+}
+
+/// The plant's default initial end-effector pose (Table 2, `q = 0.8`), the
+/// start value of the controller's `ee.*` inputs.
+fn default_ee_pose() -> (Vector3<f64>, [f64; 4]) {
+    let model = Model::new(Params::default()).expect("default parameters are valid");
+    let mut data = Data::new(&model);
+    let cfg = Configuration::new(
+        Vector3::zeros(),
+        UnitQuaternion::identity(),
+        bending_from_paper(&Vector6::repeat(0.8)),
+    );
+    forward_kinematics(&model, &mut data, &cfg, &Vector12::zeros());
+    let ee = &data.frames[3];
+    (
+        ee.p,
+        so3::quat_wxyz_positive(&crate::control::attitude::quat_from_rotation_matrix(&ee.r)),
+    )
+}
+
+/// The controller's modelDescription, value references and ranges.
+pub(super) fn build() -> (ModelDescription, ControllerVrs, Ranges) {
+    let mut t = Table::default();
+    let vrs = declare_controller_variables(&mut t);
+    let v = &vrs;
+    let all_inputs = v.measured().to_vec();
+    let ee_inputs = [v.ee_r.vrs().as_slice(), &v.ee_quat.vrs()].concat();
+    // r23 listed `q`, `qd`, `base.r` and `base.quat[1..3]` here (the range
+    // `q .. qd + 12`); kept as it was, so the modelDescription stays the same
+    let base_quat = v.base_quat.vrs();
+    let joint_and_ee = [
+        v.q.vrs().as_slice(),
+        &v.qd.vrs(),
+        &v.base_r.vrs(),
+        &base_quat[..3],
+        &ee_inputs,
+    ]
+    .concat();
+    let (tau, tau_fb, s, e_pose) = (v.tau, v.tau_fb, v.s, v.e_pose);
+    let planned = [v.qd_d, v.qdd_d, v.x_d, v.xd_d, v.xdd_d];
+    let scalars = [v.plan_sigma_min, v.err_pos, v.err_att];
+    let initial = initial_dependencies(&t, &vrs);
+    let model_structure = t.model_structure(
+        |vr| {
+            if tau.contains(vr) || tau_fb.contains(vr) {
+                all_inputs.clone()
+            } else if planned.iter().any(|p| p.contains(vr))
+                || scalars.contains(&vr)
+                || e_pose.contains(vr)
+            {
+                // pose feedback from the measured end effector (plan.feedback = 1)
+                ee_inputs.clone()
+            } else if s.contains(vr) {
+                joint_and_ee.clone()
+            } else {
+                vec![]
+            }
+        },
+        initial,
+    );
+    let ranges = t.ranges();
+    let md = t.into_description(
+        MODEL_IDENTIFIER,
+        "Explicit-time pose-feedback trajectory planner with dynamic-damping DLS and \
+         explicit-time terminal sliding-mode tracking controller (plus finite-time, \
+         predefined-time, proportional and conventional comparison laws) for the continuum \
+         free-floating space robot; Tang et al., Appl. Sci. 2025, 15, 2730",
+        model_structure,
+    );
+    (md, vrs, ranges)
+}
+
+/// What each output's initial value depends on (the outputs computed in
+/// Initialization Mode and at `fmi2ExitInitializationMode`): the planner's
+/// outputs on the measured pose inputs it starts from and follows (`q`,
+/// `base.r`, `base.quat`, `ee.*`) and on the robot, task and planner
+/// parameters; `s` and `tau` also on the measured rates and base velocity
+/// and on the tracker's parameters. The `contract.*` inputs and
+/// `ctrl.check_params` enter no output (only the check in `fmi2DoStep`);
+/// `ctrl.delay` none before the first step (there is no earlier sample).
+fn initial_dependencies(t: &Table, v: &ControllerVrs) -> impl Fn(u32) -> Vec<u32> {
+    let of = |names: &[&str]| t.vrs_of(names);
+    let robot: Vec<u32> = GROUPS[..3].iter().flat_map(|g| of(g.params)).collect();
+    let params_with = |prefix: &str| -> Vec<u32> {
+        t.vars
+            .iter()
+            .filter(|x| {
+                x.causality == model_description::Causality::Parameter
+                    && x.name.starts_with(prefix)
+                    && x.name != "ctrl.check_params"
+                    && x.name != "ctrl.delay"
+            })
+            .map(|x| x.value_reference)
+            .collect()
+    };
+    let planner: Vec<u32> = [
+        robot.as_slice(),
+        &params_with("task."),
+        &params_with("plan."),
+        &of(&["q", "base.r", "base.quat", "ee.r", "ee.quat"]),
+    ]
+    .concat();
+    let tracker: Vec<u32> = [
+        planner.as_slice(),
+        &params_with("ctrl."),
+        &of(&["theta_reg", "tau.coords", "qd", "base.v", "base.w"]),
+    ]
+    .concat();
+    let tracked = [v.tau, v.s, v.tau_fb];
+    move |vr: u32| {
+        if tracked.iter().any(|x| x.contains(vr)) {
+            tracker.clone()
+        } else {
+            planner.clone()
+        }
+    }
+}
 
 /// The controller's blocks: the value references each had at r23 (frozen)
 /// and where the ones added later go (see [`Block`]); the robot parameters
@@ -19,7 +205,7 @@ use crate::control::tracker::TrackerParams;
 pub mod blocks {
     use crate::fmus::vars::Block;
 
-    /// The measured inputs `q` .. `ee.quat` ([`super::super::controller::MEASURED`]).
+    /// The measured inputs `q` .. `ee.quat` ([`super::MEASURED`]).
     pub const MEASURED: Block = Block::frozen("measured inputs", 32, 3000);
     /// `tau` .. `err.att`.
     pub const OUTPUTS: Block = Block::frozen("outputs", 45, 3100);
@@ -147,7 +333,7 @@ pub struct ControllerVrs {
 }
 
 impl ControllerVrs {
-    /// The measured inputs' value references, in [`super::controller::MEASURED`] order.
+    /// The measured inputs' value references, in [`MEASURED`] order.
     pub fn measured(&self) -> [u32; MEASURED_LEN] {
         let parts: [&[u32]; 8] = [
             &self.q.vrs(),
