@@ -5,6 +5,7 @@
 //! (inputs set, outputs read, steps), writes its outputs and turns what it
 //! reports into log messages.
 
+pub(super) mod laws;
 mod messages;
 mod params;
 mod state;

@@ -1,8 +1,10 @@
 //! The controller's variables (docs/interface.md, controller table): the
 //! value-reference struct [`ControllerVrs`], one field per variable, its
-//! blocks and their reserved ranges ([`Block`]), and the declarations.
+//! blocks and their reserved ranges ([`Block`]), the declarations and the
+//! model structure ([`build`]: the dependencies of the outputs).
 
 use super::contract::{self, GROUPS};
+use super::controller::laws::{gain_text, item_text, PLAN_ITEMS, TRACK_ITEMS};
 use super::controller::{DELAY_ITEMS, MODEL_IDENTIFIER, MODEL_START_ITEMS};
 use super::robot_params::{self, RobotParamVrs};
 use super::vars::{enumeration, Block, Range, Ranges, Table, Values, VecVr, RESERVED_LEN, U};
@@ -64,10 +66,15 @@ fn model_start_type() -> EnumerationType {
 
 /// The Enumeration type of a method parameter: an item per law of `table`,
 /// by increasing value.
-fn law_type<B>(name: &str, description: &str, table: &'static [LawRow<B>]) -> EnumerationType {
+fn law_type<B>(
+    name: &str,
+    description: &str,
+    table: &'static [LawRow<B>],
+    texts: &[(&str, &'static str)],
+) -> EnumerationType {
     let items: Vec<(&str, i32, &str)> = LawRow::by_value(table)
         .iter()
-        .map(|r| (r.name, r.value, r.description))
+        .map(|r| (r.name, r.value, item_text(texts, r)))
         .collect();
     enumeration(name, description, &items)
 }
@@ -363,8 +370,8 @@ pub(super) fn declare_controller_variables(t: &mut Table) -> ControllerVrs {
     let pp = PlannerParams::default();
     let cp = TrackerParams::default();
     let z3 = [0.0; 3];
-    let plan_law = law_type("PlanMethod", "Planner law", PLANNING_LAWS);
-    let ctrl_law = law_type("TrackMethod", "Tracking law", TRACKING_LAWS);
+    let plan_law = law_type("PlanMethod", "Planner law", PLANNING_LAWS, PLAN_ITEMS);
+    let ctrl_law = law_type("TrackMethod", "Tracking law", TRACKING_LAWS, TRACK_ITEMS);
     ControllerVrs {
         q: t.block(blocks::MEASURED).real_inputs(
             "q",
@@ -648,10 +655,10 @@ fn declare_gains<B>(
                 continue;
             }
             declared.push(g.name);
-            let r = g.range;
+            let (r, (unit, description)) = (g.range, gain_text(g));
             let vr = t
                 .within(Range::new(r.lo, r.lo_open, r.hi, r.hi_open))
-                .real_param(g.name, U(g.unit), g.default, g.description);
+                .real_param(g.name, U(unit), g.default, description);
             vrs.push(vr);
         }
     }

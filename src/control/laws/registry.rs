@@ -2,18 +2,19 @@
 //! (`ctrl.method`): one row per law in [`PLANNING_LAWS`] and
 //! [`TRACKING_LAWS`].
 //!
-//! A row ([`LawRow`]) holds everything the rest of the code needs of a law:
-//! its name and integer value (the interface's Enumeration item), a short
-//! label and a description, its gains ([`GainSpec`]: parameter name, unit,
-//! default, range, description) and a function that builds the law object
-//! from the gain values, checking them. The planner and the tracker build
-//! every row of their table (so every gain is validated whatever law is
-//! chosen) and keep the chosen one; the controller FMU declares the gains and
-//! the Enumeration items from the rows. Nothing here knows about FMI.
+//! A row ([`LawRow`]) holds what the control code needs of a law: its name
+//! and integer value, a short label, its gains ([`GainSpec`]: name, default,
+//! range) and a function that builds the law object from the gain values,
+//! checking them. The planner and the tracker build every row of their
+//! table (so every gain is validated whatever law is chosen) and keep the
+//! chosen one; the controller FMU declares the gains and the Enumeration
+//! items from the rows, with the units and descriptions it gives them
+//! (`src/fmus/controller/laws.rs`). Nothing here knows about FMI.
 //!
 //! Adding a law: its formula in a file of this directory (a [`RadialLaw`]
 //! with a constructor that checks its parameters, see the other files), and
-//! a row in the table. A gain shared with another law (such as `plan.Tp`) is
+//! a row in the table (and the FMU's unit and description of each new gain
+//! and of the Enumeration item). A gain shared with another law (such as `plan.Tp`) is
 //! a `const` [`GainSpec`] named in both rows and declared once, where it
 //! first appears. The FMU declares the gains of a table as one block, in
 //! the order of their first appearance in the table: a new law's row goes at
@@ -84,28 +85,23 @@ impl GainRange {
     }
 }
 
-/// One gain of a law.
+/// One gain of a law: the name the law reads it by (the FMU's parameter
+/// name, `"plan.Tp"`), its default and the interval it must lie in.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct GainSpec {
-    /// Parameter name, as in docs/interface.md (`"plan.Tp"`).
     pub name: &'static str,
-    /// Unit (`""`: none).
-    pub unit: &'static str,
     pub default: f64,
     pub range: GainRange,
-    pub description: &'static str,
 }
 
-/// One law of a table: what the interface calls it and how it is built.
+/// One law of a table: its name, value and label, and how it is built.
 pub struct LawRow<B> {
-    /// Enumeration item name (`"explicit_time"`).
+    /// Name (`"explicit_time"`, the FMU's Enumeration item).
     pub name: &'static str,
-    /// Enumeration item value, the interface's integer.
+    /// Value (the FMU's item value).
     pub value: i32,
-    /// Short name in the method parameter's description (`"explicit-time"`).
+    /// Short name (`"explicit-time"`).
     pub label: &'static str,
-    /// Enumeration item description.
-    pub description: &'static str,
     /// The gains the law uses.
     pub gains: &'static [GainSpec],
     /// Builds the law from the gain values (read by name from the [`Gains`]),
@@ -238,10 +234,8 @@ fn track(law: impl TrackingLaw + 'static) -> Option<Arc<dyn TrackingLaw>> {
 /// `plan.Tp`: the explicit-time and the predefined-time planning horizon.
 const PLAN_TP: GainSpec = GainSpec {
     name: "plan.Tp",
-    unit: "s",
     default: 5.0,
     range: GainRange::POSITIVE,
-    description: "Explicit-time / predefined-time planning horizon T_p",
 };
 
 /// The planning laws, all vector-norm forms ([`NormForm`]). The first row is
@@ -251,22 +245,17 @@ pub const PLANNING_LAWS: &[PlanLaw] = &[
         name: "explicit_time",
         value: 1,
         label: "explicit-time",
-        description: "explicit-time (the paper's method)",
         gains: &[
             PLAN_TP,
             GainSpec {
                 name: "plan.m",
-                unit: "",
                 default: 0.25,
                 range: GainRange::open(0.0, 0.5),
-                description: "Explicit-time exponent m, 0 < m < 1/2",
             },
             GainSpec {
                 name: "plan.ec",
-                unit: "",
                 default: 3.0,
                 range: GainRange::POSITIVE,
-                description: "Explicit-time error bound e_c",
             },
         ],
         build: |g| {
@@ -278,13 +267,10 @@ pub const PLANNING_LAWS: &[PlanLaw] = &[
         name: "proportional",
         value: 3,
         label: "proportional",
-        description: "proportional -K e",
         gains: &[GainSpec {
             name: "plan.K",
-            unit: "",
             default: 3.0,
             range: GainRange::NON_NEGATIVE,
-            description: "Proportional planner gain K (1/s)",
         }],
         build: |g| Ok(plan(NormForm(Proportional::new(g.get("plan.K"))?))),
     },
@@ -292,21 +278,16 @@ pub const PLANNING_LAWS: &[PlanLaw] = &[
         name: "finite_time",
         value: 2,
         label: "finite-time",
-        description: "finite-time",
         gains: &[
             GainSpec {
                 name: "plan.c",
-                unit: "",
                 default: 0.2,
                 range: GainRange::POSITIVE,
-                description: "Finite-time planner gain c",
             },
             GainSpec {
                 name: "plan.alpha",
-                unit: "",
                 default: 0.7,
                 range: GainRange::open(0.5, 1.0),
-                description: "Finite-time planner exponent alpha, 1/2 < alpha < 1",
             },
         ],
         build: |g| {
@@ -318,7 +299,6 @@ pub const PLANNING_LAWS: &[PlanLaw] = &[
         name: "dls_only",
         value: 4,
         label: "DLS only",
-        description: "damped least squares feed-forward, no pose feedback",
         gains: &[],
         build: |_| Ok(None),
     },
@@ -326,14 +306,11 @@ pub const PLANNING_LAWS: &[PlanLaw] = &[
         name: "predefined_time",
         value: 5,
         label: "predefined-time",
-        description: "predefined-time",
         gains: &[
             GainSpec {
                 name: "plan.p",
-                unit: "",
                 default: 0.3,
                 range: GainRange::open(0.0, 1.0),
-                description: "Predefined-time planner exponent p, 0 < p < 1",
             },
             PLAN_TP,
         ],
@@ -347,10 +324,8 @@ pub const PLANNING_LAWS: &[PlanLaw] = &[
 /// `ctrl.Tc`: the explicit-time and the predefined-time tracking horizon.
 const CTRL_TC: GainSpec = GainSpec {
     name: "ctrl.Tc",
-    unit: "s",
     default: 2.5,
     range: GainRange::POSITIVE,
-    description: "Explicit-time / predefined-time tracking horizon T_c",
 };
 
 /// The tracking laws, elementwise sliding modes ([`SlidingMode`]; the
@@ -361,29 +336,22 @@ pub const TRACKING_LAWS: &[TrackLaw] = &[
         name: "explicit_time",
         value: 1,
         label: "explicit-time SMC",
-        description: "explicit-time terminal sliding mode (the paper's method)",
         gains: &[
             CTRL_TC,
             GainSpec {
                 name: "ctrl.m",
-                unit: "",
                 default: 0.3,
                 range: GainRange::open(0.0, 0.5),
-                description: "Explicit-time tracking exponent m, 0 < m < 1/2",
             },
             GainSpec {
                 name: "ctrl.esc",
-                unit: "",
                 default: 0.05,
                 range: GainRange::POSITIVE,
-                description: "Explicit-time joint error bound e_sc",
             },
             GainSpec {
                 name: "ctrl.sc",
-                unit: "",
                 default: 1.0,
                 range: GainRange::POSITIVE,
-                description: "Explicit-time sliding variable bound s_c",
             },
         ],
         build: |g, delta| {
@@ -397,7 +365,6 @@ pub const TRACKING_LAWS: &[TrackLaw] = &[
         name: "off",
         value: 0,
         label: "off",
-        description: "no torque",
         gains: &[],
         build: |_, _| Ok(None),
     },
@@ -405,14 +372,11 @@ pub const TRACKING_LAWS: &[TrackLaw] = &[
         name: "predefined_time",
         value: 2,
         label: "predefined-time SMC",
-        description: "predefined-time sliding mode",
         gains: &[
             GainSpec {
                 name: "ctrl.p",
-                unit: "",
                 default: 0.3,
                 range: GainRange::open(0.0, 1.0),
-                description: "Predefined-time tracking exponent p",
             },
             CTRL_TC,
         ],
@@ -427,28 +391,21 @@ pub const TRACKING_LAWS: &[TrackLaw] = &[
         name: "finite_time",
         value: 3,
         label: "finite-time SMC",
-        description: "finite-time sliding mode",
         gains: &[
             GainSpec {
                 name: "ctrl.beta",
-                unit: "",
                 default: 1.0,
                 range: GainRange::POSITIVE,
-                description: "Finite-time surface gain beta",
             },
             GainSpec {
                 name: "ctrl.g",
-                unit: "",
                 default: 0.5,
                 range: GainRange::open(0.0, 1.0),
-                description: "Finite-time exponent g",
             },
             GainSpec {
                 name: "ctrl.rho",
-                unit: "",
                 default: 2.0,
                 range: GainRange::POSITIVE,
-                description: "Finite-time reaching gain rho",
             },
         ],
         build: |g, delta| {
@@ -463,13 +420,10 @@ pub const TRACKING_LAWS: &[TrackLaw] = &[
         name: "conventional",
         value: 4,
         label: "conventional SMC",
-        description: "conventional sliding mode, linear surface",
         gains: &[GainSpec {
             name: "ctrl.lambda",
-            unit: "",
             default: 2.0,
             range: GainRange::POSITIVE,
-            description: "Conventional sliding surface slope lambda (1/s)",
         }],
         build: |g, delta| {
             let surface = SlidingSurface::new(Proportional::new(g.get("ctrl.lambda"))?, delta)?;
