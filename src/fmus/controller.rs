@@ -458,7 +458,7 @@ impl FmuModel for Controller {
 
 #[cfg(test)]
 mod tests {
-    use super::{description, vrs, MEASURED, MEASURED_LEN};
+    use super::{description, vrs, Controller, FmuModel, Quiet, MEASURED, MEASURED_LEN};
 
     #[test]
     fn the_measured_inputs_are_declared_in_order() {
@@ -472,5 +472,24 @@ mod tests {
             }
         }
         assert_eq!(vrs.next(), None, "{MEASURED_LEN} measured inputs");
+    }
+
+    #[test]
+    fn initial_outputs_are_computed_once_until_a_value_is_set() {
+        let (mut c, v) = (Controller::new(), vrs());
+        let (tau, q1) = (v.tau.vrs()[1], v.q.vrs()[0]);
+        let first = c.update_outputs(&[tau], &mut Quiet);
+        let tau_at = |c: &mut Controller| c.get_real(tau);
+        let u = tau_at(&mut c);
+        assert!(c.initial.is_some() && u != 0.0);
+        assert_eq!(c.update_outputs(&[tau], &mut Quiet), first);
+        // another angle: computed again, another torque
+        c.set_real(q1, 0.7).unwrap();
+        assert!(c.initial.is_none());
+        assert_eq!(c.update_outputs(&[tau], &mut Quiet), first);
+        assert_ne!(tau_at(&mut c), u);
+        c.set_real(q1, 0.8).unwrap();
+        c.update_outputs(&[tau], &mut Quiet).unwrap();
+        assert_eq!(tau_at(&mut c), u);
     }
 }
