@@ -13,7 +13,9 @@ mod state;
 use super::contract;
 pub use super::controller_vrs::{blocks, ControllerVrs, GainVrs, MEASURED};
 use super::controller_vrs::{build, MEASURED_LEN};
-use super::vars::{fmu_table, read_values, state_error, take_initial_outputs, write_values};
+use super::vars::{
+    discrete_accessors, fmu_table, read_values, state_error, take_initial_outputs, write_values,
+};
 use super::vars::{Ranges, Values, VecVr};
 use crate::control::planner::{PlannerParams, Pose, TaskParams};
 use crate::control::predictor::Measured;
@@ -80,6 +82,14 @@ const ALL_MEASURED: u32 = u32::MAX;
 const _: () = assert!(MEASURED_LEN == 32);
 
 impl Controller {
+    /// Sets an Integer, Enumeration or Boolean value (within its declared
+    /// range); the initial outputs are computed again when next read.
+    fn set_discrete(&mut self, vr: u32, x: f64) -> ModelResult {
+        self.vals.set_checked(ranges(), vr, x)?;
+        self.initial = None;
+        Ok(())
+    }
+
     pub fn new() -> Self {
         Self {
             vals: Values::start(&description().variables),
@@ -290,14 +300,6 @@ impl FmuModel for Controller {
         self.vals.get(vr)
     }
 
-    fn get_integer(&mut self, vr: u32) -> i32 {
-        self.vals.int(vr)
-    }
-
-    fn get_boolean(&mut self, vr: u32) -> bool {
-        self.vals.flag(vr)
-    }
-
     fn update_outputs(&mut self, vr: &[u32], log: &mut dyn ModelLog) -> ModelResult {
         if vr.iter().any(|&v| is_output(v)) {
             self.warn_unset_inputs(log);
@@ -343,17 +345,7 @@ impl FmuModel for Controller {
         Ok(())
     }
 
-    fn set_integer(&mut self, vr: u32, value: i32) -> ModelResult {
-        self.vals.set_checked(ranges(), vr, value as f64)?;
-        self.initial = None;
-        Ok(())
-    }
-
-    fn set_boolean(&mut self, vr: u32, value: bool) -> ModelResult {
-        self.vals.set_checked(ranges(), vr, value as i32 as f64)?;
-        self.initial = None;
-        Ok(())
-    }
+    discrete_accessors!(set_discrete);
 
     fn setup_experiment(
         &mut self,

@@ -5,6 +5,7 @@
 //! layer's own `FieldError` is converted in `fmi_layer::model`).
 
 use crate::control::planner::PlannerError;
+use crate::control::sampled::{SampleError, SetupFailure};
 use crate::control::tracker::TrackerError;
 use crate::fmi::ModelError;
 use crate::model::params::ParamError;
@@ -34,6 +35,20 @@ impl From<PlannerError> for ModelError {
 /// The tracker cannot be set up or has no answer.
 impl From<TrackerError> for ModelError {
     fn from(e: TrackerError) -> Self {
+        Self::error(e.to_string())
+    }
+}
+
+/// The sampled-data controller cannot be set up from its parameters.
+impl From<SetupFailure> for ModelError {
+    fn from(e: SetupFailure) -> Self {
+        Self::error(e.to_string())
+    }
+}
+
+/// The sampled-data controller has no answer at a sample.
+impl From<SampleError> for ModelError {
+    fn from(e: SampleError) -> Self {
         Self::error(e.to_string())
     }
 }

@@ -10,17 +10,14 @@ use super::contract;
 use super::plant_vrs::{self, build, Q_START};
 pub use super::plant_vrs::{blocks, PlantVrs, DEFAULT_TOL};
 use super::robot_params;
-use super::vars::{fmu_table, take_initial_outputs, Ranges, Values};
+use super::vars::{discrete_accessors, fmu_table, take_initial_outputs, Ranges, Values};
 use crate::fmi::{FmuModel, ModelError, ModelLog, ModelResult};
-use crate::fmtnum::{Num, Nums};
+use crate::fmtnum::Num;
 use crate::model::integrate::{Settings, Solver};
 use crate::model::run::{RunStats, StepFailure};
-use crate::model::simulation::{
-    AccelerationError, BaseVelocity, Disturbance, Simulation, Start, StartError,
-};
-use crate::model::{holding_force, holding_torque, so3, Params};
+use crate::model::simulation::{BaseVelocity, Disturbance, Simulation, Start};
+use crate::model::so3;
 use model_description::{Causality, ModelDescription};
-use nalgebra::Vector6;
 
 pub const MODEL_IDENTIFIER: &str = "ContinuumSpaceRobot";
 
@@ -79,11 +76,7 @@ impl Plant {
         let (v, vals) = (vrs(), &self.vals);
         let (params, theta_reg) = robot_params::params(vals, &v.robot)?;
         let s = vals.get(v.solver) as i32;
-        let solver = plant_vrs::solver(s).ok_or_else(|| {
-            ModelError::error(format!(
-                "parameter solver = {s} must be 1 (Euler), 2 (RK4), 3 (adaptive) or 4 (modal)"
-            ))
-        })?;
+        let solver = plant_vrs::solver(s).ok_or_else(|| messages::unknown_solver(s))?;
         // single values are within their declared ranges (checked at fmi2Set*);
         // the master's tolerance wins when it is one
         let tol = self.tolerance.filter(|t| *t > 0.0 && *t < 1.0);
@@ -108,15 +101,8 @@ impl Plant {
             base_velocity,
         };
         let input = robot_params::coords(vals, v.tau_coords, "tau.coords")?;
-        Simulation::with_input(params, theta_reg, settings, &start, input).map_err(|e| match e {
-            StartError::NegativeBendingAngle { index, value } => ModelError::error(format!(
-                "parameter q_start[{}] = {} is a bending angle theta and must be >= 0",
-                index + 1,
-                Num(value)
-            )),
-            StartError::Params(e) => robot_params::param_error(&e),
-            e => ModelError::error(e.to_string()),
-        })
+        Simulation::with_input(params, theta_reg, settings, &start, input)
+            .map_err(messages::start_error)
     }
 
     /// Builds the simulation from the current values and writes every
@@ -164,16 +150,9 @@ impl Plant {
             return Ok(());
         };
         let (tau_q, dq) = (v.tau.get(&self.vals), v.d.get(&self.vals));
-        let qdd = run.paper_acceleration(&tau_q, &dq).map_err(|e| {
-            let (tau, d) = (Nums(tau_q.as_slice()), Nums(dq.as_slice()));
-            let why = match e {
-                AccelerationError::Dynamics(e) => format!(" ({e})"),
-                AccelerationError::NonFinite => String::new(),
-            };
-            ModelError::error(format!(
-                "qdd is not finite for the current inputs tau = {tau}, d = {d}{why}; check the inputs tau and d"
-            ))
-        })?;
+        let qdd = run
+            .paper_acceleration(&tau_q, &dq)
+            .map_err(|e| messages::qdd_failure(&tau_q, &dq, e))?;
         v.qdd.set(&mut self.vals, qdd.as_slice());
         self.qdd_dirty = false;
         Ok(())
@@ -245,14 +224,6 @@ impl FmuModel for Plant {
         self.vals.get(vr)
     }
 
-    fn get_integer(&mut self, vr: u32) -> i32 {
-        self.vals.int(vr)
-    }
-
-    fn get_boolean(&mut self, vr: u32) -> bool {
-        self.vals.flag(vr)
-    }
-
     fn update_outputs(&mut self, _vr: &[u32], _log: &mut dyn ModelLog) -> ModelResult {
         if self.run.is_none() {
             return self.initial_outputs();
@@ -264,13 +235,7 @@ impl FmuModel for Plant {
         self.set(vr, value)
     }
 
-    fn set_integer(&mut self, vr: u32, value: i32) -> ModelResult {
-        self.set(vr, value as f64)
-    }
-
-    fn set_boolean(&mut self, vr: u32, value: bool) -> ModelResult {
-        self.set(vr, value as i32 as f64)
-    }
+    discrete_accessors!(set);
 
     fn setup_experiment(
         &mut self,
@@ -292,36 +257,11 @@ impl FmuModel for Plant {
             .iter()
             .find(|var| !next.vals.get(var.value_reference).is_finite())
         {
-            return Err(ModelError::error(format!(
-                "the initial state gives a non-finite {} (check q_start, qd_start, base.*_start)",
-                var.name
-            )));
+            return Err(messages::non_finite_start(&var.name));
         }
         *self = next;
         let (v, run) = (vrs(), self.run.as_deref().expect("started"));
-        let settings = *run.settings();
-        log.event(&format!(
-            "{} bodies, {settings}",
-            run.model().bodies.len() + 1
-        ));
-        let tau: [f64; 6] = v.tau.get(&self.vals).into();
-        let q_start = v.q_start.get(&self.vals);
-        let hold = holding_force(&run.model().params, &q_start, run.input_coords());
-        let starts = holding_torque(&Params::default(), &Vector6::from_column_slice(&Q_START));
-        if tau == starts && tau != hold {
-            log.event(&format!(
-                "tau keeps its start values, the holding torque of the default start pose; \
-                 at this q_start and these parameters the arm is held at rest by tau = {}, so it will move",
-                Nums(&hold)
-            ));
-        }
-        if settings.solver == Solver::Euler {
-            log.event(
-                "explicit Euler (solver = 1) is the paper's scheme: pair it with the controller's \
-                 ctrl.zoh_comp = false and h_max equal to the communication step; the held-step \
-                 correction assumes an accurate plant and makes this loop diverge",
-            );
-        }
+        messages::start_advice(run, &v.tau.get(&self.vals), &v.q_start.get(&self.vals), log);
         Ok(())
     }
 
@@ -375,9 +315,8 @@ impl FmuModel for Plant {
     }
 }
 
-#[path = "plant_state.rs"]
+mod messages;
 mod state;
 
 #[cfg(test)]
-#[path = "plant_tests.rs"]
 mod tests;

@@ -100,10 +100,12 @@ impl<const N: usize> VecVr<N> {
 }
 
 /// The [`crate::fmi::FmuModel`] accessors of Integer, Enumeration and Boolean
-/// variables for an FMU model whose values are in `self.vals` ([`Values`])
-/// and whose declared ranges `ranges()` returns (put inside the `impl`).
+/// variables for an FMU model whose values are in `self.vals` ([`Values`]):
+/// reads straight from `self.vals`, writes through the model's own
+/// `self.$set(vr, x)` (which checks the declared range and marks what the
+/// new value invalidates); put inside the `impl`.
 macro_rules! discrete_accessors {
-    () => {
+    ($set:ident) => {
         fn get_integer(&mut self, vr: u32) -> i32 {
             self.vals.int(vr)
         }
@@ -113,11 +115,11 @@ macro_rules! discrete_accessors {
         }
 
         fn set_integer(&mut self, vr: u32, value: i32) -> ModelResult {
-            self.vals.set_checked(ranges(), vr, value as f64)
+            self.$set(vr, value as f64)
         }
 
         fn set_boolean(&mut self, vr: u32, value: bool) -> ModelResult {
-            self.vals.set_checked(ranges(), vr, value as i32 as f64)
+            self.$set(vr, value as i32 as f64)
         }
     };
 }
