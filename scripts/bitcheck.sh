@@ -69,8 +69,14 @@ b = list(csv.reader(open(sys.argv[2])))
 if a[0] != b[0] or len(a) != len(b):
     print("  the columns or the number of rows differ")
     sys.exit()
+def gap(x, y):
+    # a cell is one number, or an FMI 3.0 array's elements separated by spaces
+    xs, ys = x.split(), y.split()
+    if len(xs) != len(ys):
+        return float("inf")
+    return max((abs(float(u) - float(v)) for u, v in zip(xs, ys)), default=0.0)
 for j, name in enumerate(a[0]):
-    d = [abs(float(x[j]) - float(y[j])) for x, y in zip(a[1:], b[1:]) if x[j] != y[j]]
+    d = [gap(x[j], y[j]) for x, y in zip(a[1:], b[1:]) if x[j] != y[j]]
     if d:
         print(f"  {name}: {len(d)} rows differ, by at most {max(d):.3e}")
 EOF
