@@ -5,7 +5,7 @@ mod common_control;
 
 use common_control::*;
 use nalgebra::Vector6;
-use spacerobot::control::laws::registry::{LawRow, PLANNING_LAWS};
+use spacerobot::control::laws::registry::{LawRow, PlanGain, PLANNING_LAWS};
 use spacerobot::control::laws::{ExplicitTime, FiniteTime, PredefinedTime, RadialLaw};
 use spacerobot::control::planner::{
     dls_damping, dls_gain, dls_gain_bound, dls_solve, dls_solve_fast, Feedback, Planner,
@@ -58,7 +58,7 @@ fn dls_damping_closed_form() {
 fn sweep(name: &str, config: impl Fn(f64) -> Vector6<f64>, a: f64, b: f64, eps: f64) {
     let task = TaskParams::default();
     let eval_with = |n: usize, eps: f64, report: bool| {
-        let mut pl = planner(plan_law("explicit_time"), Feedback::Model, eps);
+        let mut pl = planner(plan_law(PlanKind::ExplicitTime), Feedback::Model, eps);
         if !report {
             pl = Planner::new(
                 PlannerParams {
@@ -161,7 +161,7 @@ fn dls_bounded_and_continuous_through_equal_joints() {
 
 #[test]
 fn explicit_time_closed_form_with_own_model() {
-    let mut pl = planner(plan_law("explicit_time"), Feedback::Model, 1e-4);
+    let mut pl = planner(plan_law(PlanKind::ExplicitTime), Feedback::Model, 1e-4);
     let start = pl.forward_pose(&base0(), &Vector6::repeat(0.8));
     pl.init_with_poses(
         &base0(),
@@ -259,19 +259,21 @@ fn table2_methods() {
         // 1 - p = 0.7, finite-time 2 alpha - 1 = 0.4); each residual is its
         // own floor within 3x.
         let p = PlannerParams::default();
-        let g = |name: &str| p.gains.get(name);
+        let g = |key: PlanGain| p.gains.get(key);
         let floors: [(i32, Box<dyn RadialLaw>); 3] = [
             (
                 1,
-                Box::new(ExplicitTime::new(g("plan.ec"), g("plan.m"), g("plan.Tp")).unwrap()),
+                Box::new(
+                    ExplicitTime::new(g(PlanGain::Ec), g(PlanGain::M), g(PlanGain::Tp)).unwrap(),
+                ),
             ),
             (
                 2,
-                Box::new(FiniteTime::new(g("plan.c"), g("plan.alpha")).unwrap()),
+                Box::new(FiniteTime::new(g(PlanGain::C), g(PlanGain::Alpha)).unwrap()),
             ),
             (
                 5,
-                Box::new(PredefinedTime::new(g("plan.p"), g("plan.Tp")).unwrap()),
+                Box::new(PredefinedTime::new(g(PlanGain::P), g(PlanGain::Tp)).unwrap()),
             ),
         ];
         for (m, law) in &floors {
@@ -303,7 +305,7 @@ fn two_cycle_amplitude(law: &dyn RadialLaw, h: f64) -> f64 {
 
 #[test]
 fn state_roundtrip_and_clone() {
-    let mut pl = planner(plan_law("explicit_time"), Feedback::Measured, 0.01);
+    let mut pl = planner(plan_law(PlanKind::ExplicitTime), Feedback::Measured, 0.01);
     let mut st = vec![0.0; STATE_LEN];
     pl.save_state(&mut st).unwrap();
     assert_eq!(st[0], 0.0);
@@ -333,7 +335,7 @@ fn state_roundtrip_and_clone() {
     bad[3] = f64::NAN;
     assert!(other.load_state(&bad).is_err());
     let mut params = PlannerParams::default();
-    assert!(params.gains.set("plan.m", 0.6));
+    assert!(params.gains.set(PlanGain::M, 0.6));
     assert_eq!(
         Planner::new(params, Params::default())
             .unwrap_err()
@@ -345,7 +347,7 @@ fn state_roundtrip_and_clone() {
 #[test]
 fn advance_splits_into_internal_steps() {
     // one 10 ms step equals ten 1 ms steps (feedback 0)
-    let mut a = planner(plan_law("explicit_time"), Feedback::Model, 0.01);
+    let mut a = planner(plan_law(PlanKind::ExplicitTime), Feedback::Model, 0.01);
     a.init(&base0(), &Vector6::repeat(0.83), &TaskParams::default())
         .unwrap();
     let mut b = a.clone();
@@ -402,11 +404,11 @@ fn fast_dls_equals_svd_dls() {
 #[test]
 fn fast_dls_planner_run_equals_svd_run() {
     // the Table 2 task, 15 s: the FMU's path against the SVD at every step
-    let svd = plan_table2(plan_law("explicit_time"), 0.01, 0.83, 15.0);
+    let svd = plan_table2(plan_law(PlanKind::ExplicitTime), 0.01, 0.83, 15.0);
     let mut pl = Planner::new(
         PlannerParams {
             report_sigma_min: false,
-            ..planner(plan_law("explicit_time"), Feedback::Model, 0.01)
+            ..planner(plan_law(PlanKind::ExplicitTime), Feedback::Model, 0.01)
                 .params()
                 .clone()
         },

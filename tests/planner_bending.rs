@@ -18,7 +18,7 @@ use spacerobot::model::Params;
 fn planner_in(coords: Coords, eps: f64) -> Planner {
     let p = PlannerParams {
         coords,
-        ..planner(plan_law("explicit_time"), Feedback::Model, eps)
+        ..planner(plan_law(PlanKind::ExplicitTime), Feedback::Model, eps)
             .params()
             .clone()
     };

@@ -20,8 +20,8 @@ const TC: f64 = 2.5;
 const S_BOUND: f64 = 2e-5;
 const E_BOUND: f64 = 1e-6;
 
-fn name(m: TrackMethod) -> &'static str {
-    m.label
+fn name(m: TrackMethod) -> String {
+    format!("{:?}", m.kind)
 }
 
 #[test]
@@ -29,9 +29,9 @@ fn no_robust_term_explicit_time_settles_within_2tc_with_least_effort() {
     let t_end = 2.0 * TC;
     let mut effort = Vec::new();
     for m in [
-        track_law("explicit_time"),
-        track_law("predefined_time"),
-        track_law("finite_time"),
+        track_law(TrackKind::ExplicitTime),
+        track_law(TrackKind::PredefinedTime),
+        track_law(TrackKind::FiniteTime),
     ] {
         let r = closed_loop(tracker_params(m, 0.0, false), Solver::Euler, H, t_end, None);
         let ts = LoopRun::settle(&r.s, S_BOUND);
@@ -47,7 +47,7 @@ fn no_robust_term_explicit_time_settles_within_2tc_with_least_effort() {
             r.s.last().unwrap(),
             LoopRun::peak(&r.u_abs, 0.0, t_end)
         );
-        if m == track_law("explicit_time") {
+        if m == track_law(TrackKind::ExplicitTime) {
             // paper's bound: reaching <= Tc (|s0|/s_c)^m per joint, sliding <= Tc
             let s0 = r.s[0];
             let e0 = 0.03f64;
@@ -82,14 +82,14 @@ fn conventional_converges_only_exponentially() {
     // with the robust term (k = 45); on s = 0 the error obeys de = -lambda e
     let t_end = 2.0 * TC;
     let r = closed_loop(
-        tracker_params(track_law("conventional"), 45.0, false),
+        tracker_params(track_law(TrackKind::Conventional), 45.0, false),
         Solver::Euler,
         H,
         t_end,
         None,
     );
     let et = closed_loop(
-        tracker_params(track_law("explicit_time"), 45.0, false),
+        tracker_params(track_law(TrackKind::ExplicitTime), 45.0, false),
         Solver::Euler,
         H,
         t_end,
@@ -111,10 +111,10 @@ fn conventional_converges_only_exponentially() {
 fn disturbance_rms_and_peak_input() {
     let t_end = 15.0;
     for m in [
-        track_law("explicit_time"),
-        track_law("predefined_time"),
-        track_law("finite_time"),
-        track_law("conventional"),
+        track_law(TrackKind::ExplicitTime),
+        track_law(TrackKind::PredefinedTime),
+        track_law(TrackKind::FiniteTime),
+        track_law(TrackKind::Conventional),
     ] {
         let r = closed_loop(
             tracker_params(m, 45.0, false),
@@ -152,7 +152,7 @@ fn zoh_compensation_with_accurate_plant() {
     let mut res = Vec::new();
     for comp in [false, true] {
         let r = closed_loop(
-            tracker_params(track_law("explicit_time"), 45.0, comp),
+            tracker_params(track_law(TrackKind::ExplicitTime), 45.0, comp),
             Solver::Rk4,
             1e-4,
             TC,
@@ -177,7 +177,7 @@ fn zoh_compensation_through_the_straight_crossing() {
     // at the FMU's default (RK4, h_max = 1 ms) and finer
     for h_max in [1e-3, 1e-4] {
         let r = closed_loop(
-            tracker_params(track_law("explicit_time"), 45.0, true),
+            tracker_params(track_law(TrackKind::ExplicitTime), 45.0, true),
             Solver::Rk4,
             h_max,
             15.0,
@@ -309,7 +309,7 @@ fn feed_forward_matches_joint_space_model_and_off_is_zero() {
     assert!((b0[1] - 9286.666 * 0.8).abs() < 1.0, "{}", b0[1]);
     let mut off = Tracker::new(
         TrackerParams {
-            method: track_law("off"),
+            method: track_law(TrackKind::Off),
             ..TrackerParams::default()
         },
         Params::default(),

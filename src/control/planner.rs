@@ -125,7 +125,7 @@ use super::attitude::{
     to_wxyz,
 };
 use super::laws::registry::{
-    build_planning, Gains, PlanLaw, PlanningLaw, DEFAULT_PLANNING, PLANNING_LAWS,
+    build_planning, Gains, PlanGain, PlanLaw, PlanningLaw, DEFAULT_PLANNING, PLANNING_LAWS,
 };
 use super::trajectory::{TaskSample, TaskTrajectory, TrajectoryError};
 use super::{Coords, SetupError};
@@ -151,7 +151,8 @@ pub const MAX_INTERNAL_STEPS: u64 = 1_000_000;
 pub const STATE_LEN: usize = 1 + 6 + 3 + 4 + 3 + 4 + 3 + 4 + 3 + 1 + 3;
 
 /// Planner law (`plan.method`): a row of the registry's
-/// [`PLANNING_LAWS`] ([`super::laws::registry::planning_law`] finds one by name).
+/// [`PLANNING_LAWS`] ([`super::laws::registry::planning_law`] finds one by its
+/// [`super::laws::registry::PlanKind`]).
 pub type PlanMethod = &'static PlanLaw;
 
 /// Where the pose in the pose error comes from (`plan.feedback`).
@@ -181,10 +182,10 @@ pub struct PlannerParams {
     pub method: PlanMethod,
     /// `plan.feedback` (default true, measured pose).
     pub feedback: Feedback,
-    /// The gains of every planning law (`plan.Tp`, `plan.m`, ...; names,
+    /// The gains of every planning law (keyed by [`PlanGain`];
     /// defaults and ranges in [`PLANNING_LAWS`]), each validated whatever
     /// the method.
-    pub gains: Gains,
+    pub gains: Gains<PlanGain>,
     /// `plan.lambda_max` (0.01): largest DLS damping.
     pub lambda_max: f64,
     /// `plan.eps` (0.01): singular-value threshold of the damping (0: none).

@@ -145,7 +145,7 @@
 //! The evaluation allocates nothing (the model's preallocated [`Data`]).
 
 use super::laws::registry::{
-    build_tracking, Gains, TrackLaw, TrackingLaw, DEFAULT_TRACKING, TRACKING_LAWS,
+    build_tracking, Gains, TrackGain, TrackLaw, TrackingLaw, DEFAULT_TRACKING, TRACKING_LAWS,
 };
 use super::laws::sat;
 use super::{Coords, SetupError};
@@ -158,7 +158,8 @@ use std::fmt;
 use std::sync::Arc;
 
 /// Tracking law (`ctrl.method`): a row of the registry's
-/// [`TRACKING_LAWS`] ([`super::laws::registry::tracking_law`] finds one by name).
+/// [`TRACKING_LAWS`] ([`super::laws::registry::tracking_law`] finds one by its
+/// [`super::laws::registry::TrackKind`]).
 pub type TrackMethod = &'static TrackLaw;
 
 /// Tracker parameters (docs/interface.md names and defaults in the field docs).
@@ -168,10 +169,10 @@ pub struct TrackerParams {
     pub method: TrackMethod,
     /// `ctrl.zoh_comp` (true): the held-step correction (module doc).
     pub zoh_comp: bool,
-    /// The gains of every tracking law (`ctrl.Tc`, `ctrl.m`, ...; names,
+    /// The gains of every tracking law (keyed by [`TrackGain`];
     /// defaults and ranges in [`TRACKING_LAWS`]), each validated whatever
     /// the method.
-    pub gains: Gains,
+    pub gains: Gains<TrackGain>,
     /// `ctrl.k` (45 rad/s^2): robust gain (0 = no robust term).
     pub k: f64,
     /// `ctrl.phi` (0.05 rad/s): boundary layer.

@@ -4,11 +4,13 @@
 //! model structure ([`build`]: the dependencies of the outputs).
 
 use super::contract::{self, GROUPS};
-use super::controller::laws::{gain_text, item_text, PLAN_ITEMS, TRACK_ITEMS};
+use super::controller::laws::LawNames;
 use super::controller::{DELAY_ITEMS, MODEL_IDENTIFIER, MODEL_START_ITEMS};
 use super::robot_params::{self, RobotParamVrs};
 use super::vars::{enumeration, Block, Range, Ranges, Table, Values, VecVr, RESERVED_LEN, U};
-use crate::control::laws::registry::{Gains, LawRow, PLANNING_LAWS, TRACKING_LAWS};
+use crate::control::laws::registry::{
+    Gains, LawKind, LawRow, PlanKind, TrackKind, PLANNING_LAWS, TRACKING_LAWS,
+};
 use crate::control::planner::{PlannerParams, TaskParams};
 use crate::control::tracker::TrackerParams;
 use crate::model::coords::bending_from_paper;
@@ -66,24 +68,26 @@ fn model_start_type() -> EnumerationType {
 
 /// The Enumeration type of a method parameter: an item per law of `table`,
 /// by increasing value.
-fn law_type<B>(
+fn law_type<K: LawNames, B>(
     name: &str,
     description: &str,
-    table: &'static [LawRow<B>],
-    texts: &[(&str, &'static str)],
+    table: &'static [LawRow<K, B>],
 ) -> EnumerationType {
     let items: Vec<(&str, i32, &str)> = LawRow::by_value(table)
         .iter()
-        .map(|r| (r.name, r.value, item_text(texts, r)))
+        .map(|r| {
+            let item = r.kind.item();
+            (item.name, r.value(), item.description)
+        })
         .collect();
     enumeration(name, description, &items)
 }
 
 /// The description of a method parameter: `"{what}: 1 explicit-time, 2 ..."`.
-fn law_choice<B>(what: &str, table: &'static [LawRow<B>]) -> String {
+fn law_choice<K: LawNames, B>(what: &str, table: &'static [LawRow<K, B>]) -> String {
     let items: Vec<String> = LawRow::by_value(table)
         .iter()
-        .map(|r| format!("{} {}", r.value, r.label))
+        .map(|r| format!("{} {}", r.value(), r.kind.item().label))
         .collect();
     format!("{what}: {}", items.join(", "))
 }
@@ -236,44 +240,44 @@ pub mod blocks {
 
 /// The gains each planning law declared first at r23 (frozen; a law not
 /// listed had none).
-const PLAN_GAINS_R23: &[(&str, u32)] = &[
-    ("explicit_time", 3),
-    ("proportional", 1),
-    ("finite_time", 2),
-    ("predefined_time", 1),
+const PLAN_GAINS_R23: &[(PlanKind, u32)] = &[
+    (PlanKind::ExplicitTime, 3),
+    (PlanKind::Proportional, 1),
+    (PlanKind::FiniteTime, 2),
+    (PlanKind::PredefinedTime, 1),
 ];
 
 /// The gains each tracking law declared first at r23.
-const CTRL_GAINS_R23: &[(&str, u32)] = &[
-    ("explicit_time", 4),
-    ("predefined_time", 1),
-    ("finite_time", 3),
-    ("conventional", 1),
+const CTRL_GAINS_R23: &[(TrackKind, u32)] = &[
+    (TrackKind::ExplicitTime, 4),
+    (TrackKind::PredefinedTime, 1),
+    (TrackKind::FiniteTime, 3),
+    (TrackKind::Conventional, 1),
 ];
 
 /// The block of the gains planning law `row` declares first: its r23 ones
 /// frozen, later ones from `10000 + 100 value`.
-pub fn plan_gains_block<B>(row: &LawRow<B>) -> Block {
+pub fn plan_gains_block<B>(row: &LawRow<PlanKind, B>) -> Block {
     gains_block(row, PLAN_GAINS_R23, 10_000)
 }
 
 /// The block of the gains tracking law `row` declares first: its r23 ones
 /// frozen, later ones from `20000 + 100 value`.
-pub fn ctrl_gains_block<B>(row: &LawRow<B>) -> Block {
+pub fn ctrl_gains_block<B>(row: &LawRow<TrackKind, B>) -> Block {
     gains_block(row, CTRL_GAINS_R23, 20_000)
 }
 
-fn gains_block<B>(row: &LawRow<B>, r23: &[(&str, u32)], from: u32) -> Block {
+fn gains_block<K: LawNames, B>(row: &LawRow<K, B>, r23: &[(K, u32)], from: u32) -> Block {
     let frozen = r23
         .iter()
-        .find(|(n, _)| *n == row.name)
+        .find(|(k, _)| *k == row.kind)
         .map_or(0, |(_, n)| *n);
-    let value = u32::try_from(row.value).expect("law values are small and non-negative");
+    let value = u32::try_from(row.value()).expect("law values are small and non-negative");
     assert!(
         value < 100,
         "law value {value}: the gains' reserved ranges end at 100 laws"
     );
-    Block::frozen(row.name, frozen, from + RESERVED_LEN * value)
+    Block::frozen(row.kind.item().name, frozen, from + RESERVED_LEN * value)
 }
 
 /// Value references of the controller's variables, one field per variable
@@ -370,8 +374,8 @@ pub(super) fn declare_controller_variables(t: &mut Table) -> ControllerVrs {
     let pp = PlannerParams::default();
     let cp = TrackerParams::default();
     let z3 = [0.0; 3];
-    let plan_law = law_type("PlanMethod", "Planner law", PLANNING_LAWS, PLAN_ITEMS);
-    let ctrl_law = law_type("TrackMethod", "Tracking law", TRACKING_LAWS, TRACK_ITEMS);
+    let plan_law = law_type("PlanMethod", "Planner law", PLANNING_LAWS);
+    let ctrl_law = law_type("TrackMethod", "Tracking law", TRACKING_LAWS);
     ControllerVrs {
         q: t.block(blocks::MEASURED).real_inputs(
             "q",
@@ -478,7 +482,7 @@ pub(super) fn declare_controller_variables(t: &mut Table) -> ControllerVrs {
         plan_method: t.enum_param(
             "plan.method",
             &plan_law,
-            pp.method.name,
+            pp.method.kind.item().name,
             &law_choice("Planner law", PLANNING_LAWS),
         ),
         plan_feedback: t.bool_param(
@@ -509,7 +513,7 @@ pub(super) fn declare_controller_variables(t: &mut Table) -> ControllerVrs {
         ctrl_method: t.block(blocks::TRACKER).enum_param(
             "ctrl.method",
             &ctrl_law,
-            cp.method.name,
+            cp.method.kind.item().name,
             &law_choice("Tracking law", TRACKING_LAWS),
         ),
         zoh_comp: t.bool_param(
@@ -641,24 +645,24 @@ pub(super) fn declare_controller_variables(t: &mut Table) -> ControllerVrs {
 /// Declares the gains of every law of `table` (their names, units, ranges,
 /// descriptions and defaults as start values) in [`Gains::iter`] order: each
 /// law's first-declared gains as its block `block(row)`.
-fn declare_gains<B>(
+fn declare_gains<K: LawNames, B>(
     t: &mut Table,
-    table: &'static [LawRow<B>],
-    block: fn(&LawRow<B>) -> Block,
+    table: &'static [LawRow<K, B>],
+    block: fn(&LawRow<K, B>) -> Block,
 ) -> GainVrs {
     let mut vrs = Vec::new();
-    let mut declared: Vec<&str> = Vec::new();
+    let mut declared: Vec<K::Gain> = Vec::new();
     for row in table {
         t.block(block(row));
         for g in row.gains {
-            if declared.contains(&g.name) {
+            if declared.contains(&g.key) {
                 continue;
             }
-            declared.push(g.name);
-            let (r, (unit, description)) = (g.range, gain_text(g));
+            declared.push(g.key);
+            let (r, p) = (g.range, K::gain(g.key));
             let vr = t
                 .within(Range::new(r.lo, r.lo_open, r.hi, r.hi_open))
-                .real_param(g.name, U(unit), g.default, description);
+                .real_param(p.name, U(p.unit), g.default, p.description);
             vrs.push(vr);
         }
     }
@@ -666,7 +670,11 @@ fn declare_gains<B>(
 }
 
 /// The values of the gains of `table` declared by [`declare_gains`].
-pub(super) fn gains_from<B>(vals: &Values, vrs: &GainVrs, table: &'static [LawRow<B>]) -> Gains {
+pub(super) fn gains_from<K: LawKind, B>(
+    vals: &Values,
+    vrs: &GainVrs,
+    table: &'static [LawRow<K, B>],
+) -> Gains<K::Gain> {
     let mut gains = Gains::defaults(table);
     for (vr, g) in vrs.0.iter().zip(gains.values_mut()) {
         *g = vals.get(*vr);

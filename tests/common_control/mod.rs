@@ -5,19 +5,20 @@
 
 use nalgebra::{UnitQuaternion, Vector3, Vector6};
 use spacerobot::control::laws::registry::{planning_law, tracking_law};
+pub use spacerobot::control::laws::registry::{PlanKind, TrackKind};
 use spacerobot::control::planner::{
     Feedback, PlanMethod, Planner, PlannerOutput, PlannerParams, Pose, TaskParams,
 };
 use spacerobot::model::Params;
 
-/// The planning law named `name` (`"explicit_time"`, ...).
-pub fn plan_law(name: &str) -> PlanMethod {
-    planning_law(name).expect("a registered planning law")
+/// The planning law `kind`.
+pub fn plan_law(kind: PlanKind) -> PlanMethod {
+    planning_law(kind).expect("a registered planning law")
 }
 
-/// The tracking law named `name` (`"explicit_time"`, `"off"`, ...).
-pub fn track_law(name: &str) -> TrackMethod {
-    tracking_law(name).expect("a registered tracking law")
+/// The tracking law `kind`.
+pub fn track_law(kind: TrackKind) -> TrackMethod {
+    tracking_law(kind).expect("a registered tracking law")
 }
 
 /// Communication / sampling step of every loop here (s): the paper's 1 ms.
@@ -147,7 +148,7 @@ pub fn measure(plant: &Simulation) -> Meas {
 /// model (feedback 0), explicit-time method, default parameters, 15 s at 1 ms.
 pub fn planned_path() -> &'static PlanRun {
     static PATH: OnceLock<PlanRun> = OnceLock::new();
-    PATH.get_or_init(|| plan_table2(plan_law("explicit_time"), 0.01, 0.8, 15.0))
+    PATH.get_or_init(|| plan_table2(plan_law(PlanKind::ExplicitTime), 0.01, 0.8, 15.0))
 }
 
 /// Record of one closed-loop run, sampled at every `t_k = k H`.

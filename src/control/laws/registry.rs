@@ -2,24 +2,26 @@
 //! (`ctrl.method`): one row per law in [`PLANNING_LAWS`] and
 //! [`TRACKING_LAWS`].
 //!
-//! A row ([`LawRow`]) holds what the control code needs of a law: its name
-//! and integer value, a short label, its gains ([`GainSpec`]: name, default,
-//! range) and a function that builds the law object from the gain values,
-//! checking them. The planner and the tracker build every row of their
-//! table (so every gain is validated whatever law is chosen) and keep the
-//! chosen one; the controller FMU declares the gains and the Enumeration
-//! items from the rows, with the units and descriptions it gives them
-//! (`src/fmus/controller/laws.rs`). Nothing here knows about FMI.
+//! A row ([`LawRow`]) holds what the control code needs of a law: its kind
+//! ([`PlanKind`], [`TrackKind`], whose discriminant is the law's integer
+//! value), its gains ([`GainSpec`]: key, default, range; the keys are
+//! [`PlanGain`] and [`TrackGain`]) and a function that builds the law object
+//! from the gain values, checking them. The planner and the tracker build
+//! every row of their table (so every gain is validated whatever law is
+//! chosen) and keep the chosen one; the controller FMU declares the gains and
+//! the Enumeration items from the rows, with the names, units and
+//! descriptions it gives them (`src/fmus/controller/laws.rs`). Nothing here
+//! knows about FMI.
 //!
 //! Adding a law: its formula in a file of this directory (a [`RadialLaw`]
-//! with a constructor that checks its parameters, see the other files), and
-//! a row in the table (and the FMU's unit and description of each new gain
-//! and of the Enumeration item). A gain shared with another law (such as `plan.Tp`) is
-//! a `const` [`GainSpec`] named in both rows and declared once, where it
-//! first appears. The FMU declares the gains of a table as one block, in
-//! the order of their first appearance in the table: a new law's row goes at
-//! the end, so its gains follow the existing ones (the parameters declared
-//! after the block get new value references).
+//! with a constructor that checks its parameters, see the other files), its
+//! kind and any new gain keys, and a row in the table (and the FMU's names
+//! and texts of the new kind and gains). A gain shared with another law
+//! (such as [`PlanGain::Tp`]) is a `const` [`GainSpec`] named in both rows
+//! and declared once, where it first appears. The FMU declares the gains of a
+//! table as one block, in the order of their first appearance in the table:
+//! a new law's row goes at the end, so its gains follow the existing ones
+//! (the parameters declared after the block get new value references).
 //!
 //! [`RadialLaw`]: super::RadialLaw
 
@@ -85,26 +87,109 @@ impl GainRange {
     }
 }
 
-/// One gain of a law: the name the law reads it by (the FMU's parameter
-/// name, `"plan.Tp"`), its default and the interval it must lie in.
+/// A planning law (`plan.method`); its discriminant is the law's interface
+/// value.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum PlanKind {
+    ExplicitTime = 1,
+    FiniteTime = 2,
+    Proportional = 3,
+    DlsOnly = 4,
+    PredefinedTime = 5,
+}
+
+/// A tracking law (`ctrl.method`); its discriminant is the law's interface
+/// value.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum TrackKind {
+    Off = 0,
+    ExplicitTime = 1,
+    PredefinedTime = 2,
+    FiniteTime = 3,
+    Conventional = 4,
+}
+
+/// A gain of the planning laws (docs/model.md section 6 symbols).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum PlanGain {
+    /// Explicit-time and predefined-time horizon `T_p` (s).
+    Tp,
+    /// Explicit-time exponent `m`.
+    M,
+    /// Explicit-time error bound `e_c`.
+    Ec,
+    /// Proportional gain `K` (1/s).
+    K,
+    /// Finite-time gain `c`.
+    C,
+    /// Finite-time exponent `alpha`.
+    Alpha,
+    /// Predefined-time exponent `p`.
+    P,
+}
+
+/// A gain of the tracking laws (docs/model.md section 7 symbols).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum TrackGain {
+    /// Explicit-time and predefined-time horizon `T_c` (s).
+    Tc,
+    /// Explicit-time exponent `m`.
+    M,
+    /// Explicit-time joint error bound `e_sc`.
+    Esc,
+    /// Explicit-time sliding variable bound `s_c`.
+    Sc,
+    /// Predefined-time exponent `p`.
+    P,
+    /// Finite-time surface gain `beta`.
+    Beta,
+    /// Finite-time exponent `g`.
+    G,
+    /// Finite-time reaching gain `rho`.
+    Rho,
+    /// Conventional surface slope `lambda` (1/s).
+    Lambda,
+}
+
+/// The kind of the laws of one table: its laws' identity, and the key of
+/// their gains.
+pub trait LawKind: Copy + Eq + fmt::Debug + Send + Sync + 'static {
+    /// The key of a gain of the table's laws.
+    type Gain: Copy + Eq + fmt::Debug + Send + Sync + 'static;
+    /// The law's interface value.
+    fn value(self) -> i32;
+}
+
+impl LawKind for PlanKind {
+    type Gain = PlanGain;
+    fn value(self) -> i32 {
+        self as i32
+    }
+}
+
+impl LawKind for TrackKind {
+    type Gain = TrackGain;
+    fn value(self) -> i32 {
+        self as i32
+    }
+}
+
+/// One gain of a law: the key the law reads it by, its default and the
+/// interval it must lie in.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct GainSpec {
-    pub name: &'static str,
+pub struct GainSpec<G> {
+    pub key: G,
     pub default: f64,
     pub range: GainRange,
 }
 
-/// One law of a table: its name, value and label, and how it is built.
-pub struct LawRow<B> {
-    /// Name (`"explicit_time"`, the FMU's Enumeration item).
-    pub name: &'static str,
-    /// Value (the FMU's item value).
-    pub value: i32,
-    /// Short name (`"explicit-time"`).
-    pub label: &'static str,
+/// One law of a table: its kind, its gains, and how it is built.
+pub struct LawRow<K: LawKind, B> {
+    /// Which law (its value is the interface's item value).
+    pub kind: K,
     /// The gains the law uses.
-    pub gains: &'static [GainSpec],
-    /// Builds the law from the gain values (read by name from the [`Gains`]),
+    pub gains: &'static [GainSpec<K::Gain>],
+    /// Builds the law from the gain values (read by key from the [`Gains`]),
     /// checking them; `None`: no law (no pose feedback, no torque).
     pub build: B,
 }
@@ -115,72 +200,75 @@ pub type PlanBuilt = Result<Option<Arc<dyn PlanningLaw>>, LawError>;
 pub type TrackBuilt = Result<Option<Arc<dyn TrackingLaw>>, LawError>;
 
 /// A row of [`PLANNING_LAWS`]: built from the gain values.
-pub type PlanLaw = LawRow<fn(&Gains) -> PlanBuilt>;
+pub type PlanLaw = LawRow<PlanKind, fn(&Gains<PlanGain>) -> PlanBuilt>;
 /// A row of [`TRACKING_LAWS`]: built from the gain values and the floor
 /// `delta` (`ctrl.delta`) of `|e|` in the surfaces' singular factors.
-pub type TrackLaw = LawRow<fn(&Gains, f64) -> TrackBuilt>;
+pub type TrackLaw = LawRow<TrackKind, fn(&Gains<TrackGain>, f64) -> TrackBuilt>;
 
-impl<B> PartialEq for LawRow<B> {
+impl<K: LawKind, B> PartialEq for LawRow<K, B> {
     fn eq(&self, other: &Self) -> bool {
-        self.value == other.value && self.name == other.name
+        self.kind == other.kind
     }
 }
 
-impl<B> fmt::Debug for LawRow<B> {
+impl<K: LawKind, B> fmt::Debug for LawRow<K, B> {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         f.debug_struct("LawRow")
-            .field("name", &self.name)
-            .field("value", &self.value)
+            .field("kind", &self.kind)
             .finish_non_exhaustive()
     }
 }
 
-impl<B> LawRow<B> {
-    /// The row of `table` named `name`.
-    pub fn named(table: &'static [Self], name: &str) -> Option<&'static Self> {
-        table.iter().find(|r| r.name == name)
+impl<K: LawKind, B> LawRow<K, B> {
+    /// The law's interface value.
+    pub fn value(&self) -> i32 {
+        self.kind.value()
+    }
+    /// The row of `table` of law `kind`.
+    pub fn of(table: &'static [Self], kind: K) -> Option<&'static Self> {
+        table.iter().find(|r| r.kind == kind)
     }
     /// The row of `table` with the interface value `value`.
     pub fn with_value(table: &'static [Self], value: i32) -> Option<&'static Self> {
-        table.iter().find(|r| r.value == value)
+        table.iter().find(|r| r.value() == value)
     }
     /// The rows of `table` by increasing value (the Enumeration's order).
     pub fn by_value(table: &'static [Self]) -> Vec<&'static Self> {
         let mut rows: Vec<&Self> = table.iter().collect();
-        rows.sort_by_key(|r| r.value);
+        rows.sort_by_key(|r| r.value());
         rows
     }
 }
 
-/// The values of the gains of a table of laws, by name: every gain of the
+/// The values of the gains of a table of laws, by key: every gain of the
 /// table once, in the order of its first appearance.
 #[derive(Clone, Debug, PartialEq)]
-pub struct Gains(Vec<(&'static GainSpec, f64)>);
+pub struct Gains<G: 'static>(Vec<(&'static GainSpec<G>, f64)>);
 
-impl Gains {
+impl<G: Copy + PartialEq + 'static> Gains<G> {
     /// Every gain of `table` at its default.
-    pub fn defaults<B>(table: &'static [LawRow<B>]) -> Self {
-        let mut v: Vec<(&'static GainSpec, f64)> = Vec::new();
+    pub fn defaults<K: LawKind<Gain = G>, B>(table: &'static [LawRow<K, B>]) -> Self {
+        let mut v: Vec<(&'static GainSpec<G>, f64)> = Vec::new();
         for g in table.iter().flat_map(|r| r.gains) {
-            if !v.iter().any(|(s, _)| s.name == g.name) {
+            if !v.iter().any(|(s, _)| s.key == g.key) {
                 v.push((g, g.default));
             }
         }
         Gains(v)
     }
-    /// The value of the gain `name`; NaN (which no law accepts) if the table
+    /// The value of the gain `key`; NaN (which no law accepts) if the table
     /// has no such gain.
-    pub fn get(&self, name: &str) -> f64 {
+    pub fn get(&self, key: G) -> f64 {
         self.0
             .iter()
-            .find(|(s, _)| s.name == name)
+            .find(|(s, _)| s.key == key)
             .map_or(f64::NAN, |(_, v)| *v)
     }
-    /// Sets the gain `name`; `false` (and nothing set) if the table has no
+    /// Sets the gain `key`; `false` (and nothing set) if the table has no
     /// such gain.
     #[must_use]
-    pub fn set(&mut self, name: &str, value: f64) -> bool {
-        match self.0.iter_mut().find(|(s, _)| s.name == name) {
+    pub fn set(&mut self, key: G, value: f64) -> bool {
+        match self.0.iter_mut().find(|(s, _)| s.key == key) {
             Some((_, v)) => {
                 *v = value;
                 true
@@ -189,7 +277,7 @@ impl Gains {
         }
     }
     /// Every gain and its value.
-    pub fn iter(&self) -> impl Iterator<Item = (&'static GainSpec, f64)> + '_ {
+    pub fn iter(&self) -> impl Iterator<Item = (&'static GainSpec<G>, f64)> + '_ {
         self.0.iter().copied()
     }
     /// Every gain's value, in [`Gains::iter`]'s order.
@@ -200,9 +288,9 @@ impl Gains {
 
 /// Builds every row of `table` (each checks its gains, in table order), then
 /// `chosen`: the chosen law, or the first error.
-fn build_all<B, T>(
-    table: &'static [LawRow<B>],
-    chosen: &LawRow<B>,
+fn build_all<K: LawKind, B, T>(
+    table: &'static [LawRow<K, B>],
+    chosen: &LawRow<K, B>,
     build: impl Fn(&B) -> Result<T, LawError>,
 ) -> Result<T, LawError> {
     for row in table {
@@ -213,13 +301,13 @@ fn build_all<B, T>(
 
 /// Builds every planning law from `gains` (validating every gain) and
 /// returns `chosen` (`None` for no pose feedback).
-pub fn build_planning(chosen: &PlanLaw, gains: &Gains) -> PlanBuilt {
+pub fn build_planning(chosen: &PlanLaw, gains: &Gains<PlanGain>) -> PlanBuilt {
     build_all(PLANNING_LAWS, chosen, |b| b(gains))
 }
 
 /// Builds every tracking law from `gains` and `delta` (validating every
 /// gain) and returns `chosen` (`None` for no torque).
-pub fn build_tracking(chosen: &TrackLaw, gains: &Gains, delta: f64) -> TrackBuilt {
+pub fn build_tracking(chosen: &TrackLaw, gains: &Gains<TrackGain>, delta: f64) -> TrackBuilt {
     build_all(TRACKING_LAWS, chosen, |b| b(gains, delta))
 }
 
@@ -231,9 +319,9 @@ fn track(law: impl TrackingLaw + 'static) -> Option<Arc<dyn TrackingLaw>> {
     Some(Arc::new(law))
 }
 
-/// `plan.Tp`: the explicit-time and the predefined-time planning horizon.
-const PLAN_TP: GainSpec = GainSpec {
-    name: "plan.Tp",
+/// [`PlanGain::Tp`]: the explicit-time and the predefined-time planning horizon.
+const PLAN_TP: GainSpec<PlanGain> = GainSpec {
+    key: PlanGain::Tp,
     default: 5.0,
     range: GainRange::POSITIVE,
 };
@@ -242,88 +330,79 @@ const PLAN_TP: GainSpec = GainSpec {
 /// the default.
 pub const PLANNING_LAWS: &[PlanLaw] = &[
     LawRow {
-        name: "explicit_time",
-        value: 1,
-        label: "explicit-time",
+        kind: PlanKind::ExplicitTime,
         gains: &[
             PLAN_TP,
             GainSpec {
-                name: "plan.m",
+                key: PlanGain::M,
                 default: 0.25,
                 range: GainRange::open(0.0, 0.5),
             },
             GainSpec {
-                name: "plan.ec",
+                key: PlanGain::Ec,
                 default: 3.0,
                 range: GainRange::POSITIVE,
             },
         ],
         build: |g| {
-            let law = ExplicitTime::new(g.get("plan.ec"), g.get("plan.m"), g.get("plan.Tp"))?;
+            let law =
+                ExplicitTime::new(g.get(PlanGain::Ec), g.get(PlanGain::M), g.get(PlanGain::Tp))?;
             Ok(plan(NormForm(law)))
         },
     },
     LawRow {
-        name: "proportional",
-        value: 3,
-        label: "proportional",
+        kind: PlanKind::Proportional,
         gains: &[GainSpec {
-            name: "plan.K",
+            key: PlanGain::K,
             default: 3.0,
             range: GainRange::NON_NEGATIVE,
         }],
-        build: |g| Ok(plan(NormForm(Proportional::new(g.get("plan.K"))?))),
+        build: |g| Ok(plan(NormForm(Proportional::new(g.get(PlanGain::K))?))),
     },
     LawRow {
-        name: "finite_time",
-        value: 2,
-        label: "finite-time",
+        kind: PlanKind::FiniteTime,
         gains: &[
             GainSpec {
-                name: "plan.c",
+                key: PlanGain::C,
                 default: 0.2,
                 range: GainRange::POSITIVE,
             },
             GainSpec {
-                name: "plan.alpha",
+                key: PlanGain::Alpha,
                 default: 0.7,
                 range: GainRange::open(0.5, 1.0),
             },
         ],
         build: |g| {
-            let law = FiniteTime::new(g.get("plan.c"), g.get("plan.alpha"))?;
+            let law = FiniteTime::new(g.get(PlanGain::C), g.get(PlanGain::Alpha))?;
             Ok(plan(NormForm(law)))
         },
     },
     LawRow {
-        name: "dls_only",
-        value: 4,
-        label: "DLS only",
+        kind: PlanKind::DlsOnly,
         gains: &[],
         build: |_| Ok(None),
     },
     LawRow {
-        name: "predefined_time",
-        value: 5,
-        label: "predefined-time",
+        kind: PlanKind::PredefinedTime,
         gains: &[
             GainSpec {
-                name: "plan.p",
+                key: PlanGain::P,
                 default: 0.3,
                 range: GainRange::open(0.0, 1.0),
             },
             PLAN_TP,
         ],
         build: |g| {
-            let law = PredefinedTime::new(g.get("plan.p"), g.get("plan.Tp"))?;
+            let law = PredefinedTime::new(g.get(PlanGain::P), g.get(PlanGain::Tp))?;
             Ok(plan(NormForm(law)))
         },
     },
 ];
 
-/// `ctrl.Tc`: the explicit-time and the predefined-time tracking horizon.
-const CTRL_TC: GainSpec = GainSpec {
-    name: "ctrl.Tc",
+/// [`TrackGain::Tc`]: the explicit-time and the predefined-time tracking horizon.
+const CTRL_TC: GainSpec<TrackGain> = GainSpec {
+    key: TrackGain::Tc,
     default: 2.5,
     range: GainRange::POSITIVE,
 };
@@ -333,100 +412,91 @@ const CTRL_TC: GainSpec = GainSpec {
 /// the default.
 pub const TRACKING_LAWS: &[TrackLaw] = &[
     LawRow {
-        name: "explicit_time",
-        value: 1,
-        label: "explicit-time SMC",
+        kind: TrackKind::ExplicitTime,
         gains: &[
             CTRL_TC,
             GainSpec {
-                name: "ctrl.m",
+                key: TrackGain::M,
                 default: 0.3,
                 range: GainRange::open(0.0, 0.5),
             },
             GainSpec {
-                name: "ctrl.esc",
+                key: TrackGain::Esc,
                 default: 0.05,
                 range: GainRange::POSITIVE,
             },
             GainSpec {
-                name: "ctrl.sc",
+                key: TrackGain::Sc,
                 default: 1.0,
                 range: GainRange::POSITIVE,
             },
         ],
         build: |g, delta| {
-            let (m, tc) = (g.get("ctrl.m"), g.get("ctrl.Tc"));
-            let surface = SlidingSurface::new(ExplicitTime::new(g.get("ctrl.esc"), m, tc)?, delta)?;
-            let reaching = Elementwise(ExplicitTime::new(g.get("ctrl.sc"), m, tc)?);
+            let (m, tc) = (g.get(TrackGain::M), g.get(TrackGain::Tc));
+            let surface =
+                SlidingSurface::new(ExplicitTime::new(g.get(TrackGain::Esc), m, tc)?, delta)?;
+            let reaching = Elementwise(ExplicitTime::new(g.get(TrackGain::Sc), m, tc)?);
             Ok(track(SlidingMode { surface, reaching }))
         },
     },
     LawRow {
-        name: "off",
-        value: 0,
-        label: "off",
+        kind: TrackKind::Off,
         gains: &[],
         build: |_, _| Ok(None),
     },
     LawRow {
-        name: "predefined_time",
-        value: 2,
-        label: "predefined-time SMC",
+        kind: TrackKind::PredefinedTime,
         gains: &[
             GainSpec {
-                name: "ctrl.p",
+                key: TrackGain::P,
                 default: 0.3,
                 range: GainRange::open(0.0, 1.0),
             },
             CTRL_TC,
         ],
         build: |g, delta| {
-            let (p, tc) = (g.get("ctrl.p"), g.get("ctrl.Tc"));
+            let (p, tc) = (g.get(TrackGain::P), g.get(TrackGain::Tc));
             let surface = SlidingSurface::new(PredefinedTime::new(p, tc)?, delta)?;
             let reaching = Elementwise(PredefinedTime::new(p, tc)?);
             Ok(track(SlidingMode { surface, reaching }))
         },
     },
     LawRow {
-        name: "finite_time",
-        value: 3,
-        label: "finite-time SMC",
+        kind: TrackKind::FiniteTime,
         gains: &[
             GainSpec {
-                name: "ctrl.beta",
+                key: TrackGain::Beta,
                 default: 1.0,
                 range: GainRange::POSITIVE,
             },
             GainSpec {
-                name: "ctrl.g",
+                key: TrackGain::G,
                 default: 0.5,
                 range: GainRange::open(0.0, 1.0),
             },
             GainSpec {
-                name: "ctrl.rho",
+                key: TrackGain::Rho,
                 default: 2.0,
                 range: GainRange::POSITIVE,
             },
         ],
         build: |g, delta| {
-            let gamma = g.get("ctrl.g");
+            let gamma = g.get(TrackGain::G);
             let surface =
-                SlidingSurface::new(FiniteTimePower::new(g.get("ctrl.beta"), gamma)?, delta)?;
-            let reaching = Elementwise(FiniteTimePower::new(g.get("ctrl.rho"), gamma)?);
+                SlidingSurface::new(FiniteTimePower::new(g.get(TrackGain::Beta), gamma)?, delta)?;
+            let reaching = Elementwise(FiniteTimePower::new(g.get(TrackGain::Rho), gamma)?);
             Ok(track(SlidingMode { surface, reaching }))
         },
     },
     LawRow {
-        name: "conventional",
-        value: 4,
-        label: "conventional SMC",
+        kind: TrackKind::Conventional,
         gains: &[GainSpec {
-            name: "ctrl.lambda",
+            key: TrackGain::Lambda,
             default: 2.0,
             range: GainRange::POSITIVE,
         }],
         build: |g, delta| {
-            let surface = SlidingSurface::new(Proportional::new(g.get("ctrl.lambda"))?, delta)?;
+            let surface = SlidingSurface::new(Proportional::new(g.get(TrackGain::Lambda))?, delta)?;
             Ok(track(surface))
         },
     },
@@ -437,32 +507,29 @@ pub const DEFAULT_PLANNING: &PlanLaw = &PLANNING_LAWS[0];
 /// The first (default) tracking law.
 pub const DEFAULT_TRACKING: &TrackLaw = &TRACKING_LAWS[0];
 
-/// The planning law named `name` (`"explicit_time"`).
-pub fn planning_law(name: &str) -> Option<&'static PlanLaw> {
-    LawRow::named(PLANNING_LAWS, name)
+/// The row of the planning law `kind`.
+pub fn planning_law(kind: PlanKind) -> Option<&'static PlanLaw> {
+    LawRow::of(PLANNING_LAWS, kind)
 }
 
-/// The tracking law named `name` (`"explicit_time"`, `"off"`).
-pub fn tracking_law(name: &str) -> Option<&'static TrackLaw> {
-    LawRow::named(TRACKING_LAWS, name)
+/// The row of the tracking law `kind`.
+pub fn tracking_law(kind: TrackKind) -> Option<&'static TrackLaw> {
+    LawRow::of(TRACKING_LAWS, kind)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
 
-    fn check_table<B>(table: &'static [LawRow<B>]) {
+    fn check_table<K: LawKind, B>(table: &'static [LawRow<K, B>]) {
         let rows = LawRow::by_value(table);
         for w in rows.windows(2) {
-            assert!(w[0].value < w[1].value, "values unique");
-        }
-        for r in table {
-            assert!(table.iter().filter(|o| o.name == r.name).count() == 1);
+            assert!(w[0].value() < w[1].value(), "values unique");
         }
         // a gain shared by two laws is the same specification in both
         for g in table.iter().flat_map(|r| r.gains) {
             for h in table.iter().flat_map(|r| r.gains) {
-                assert!(g.name != h.name || g == h, "{} differs", g.name);
+                assert!(g.key != h.key || g == h, "{:?} differs", g.key);
             }
         }
     }
@@ -474,47 +541,37 @@ mod tests {
         let g = Gains::defaults(PLANNING_LAWS);
         for r in PLANNING_LAWS {
             let law = build_planning(r, &g).unwrap();
-            assert_eq!(law.is_none(), r.name == "dls_only");
+            assert_eq!(law.is_none(), r.kind == PlanKind::DlsOnly);
             for s in r.gains {
-                assert!(g.get(s.name).is_finite(), "{}", s.name);
+                assert!(g.get(s.key).is_finite(), "{:?}", s.key);
             }
         }
         let g = Gains::defaults(TRACKING_LAWS);
         for r in TRACKING_LAWS {
             let law = build_tracking(r, &g, 1e-6).unwrap();
-            assert_eq!(law.is_none(), r.name == "off");
+            assert_eq!(law.is_none(), r.kind == TrackKind::Off);
         }
-        let names: Vec<&str> = Gains::defaults(PLANNING_LAWS)
+        let keys: Vec<PlanGain> = Gains::defaults(PLANNING_LAWS)
             .iter()
-            .map(|(s, _)| s.name)
+            .map(|(s, _)| s.key)
             .collect();
-        assert_eq!(
-            names,
-            [
-                "plan.Tp",
-                "plan.m",
-                "plan.ec",
-                "plan.K",
-                "plan.c",
-                "plan.alpha",
-                "plan.p"
-            ]
-        );
+        use PlanGain::*;
+        assert_eq!(keys, [Tp, M, Ec, K, C, Alpha, P]);
     }
 
     #[test]
     fn every_gain_is_validated_whatever_the_law() {
         let mut g = Gains::defaults(PLANNING_LAWS);
-        assert!(g.set("plan.alpha", 0.2));
-        assert!(!g.set("plan.nonesuch", 0.2));
-        let e = build_planning(planning_law("dls_only").unwrap(), &g).unwrap_err();
+        assert!(g.set(PlanGain::Alpha, 0.2));
+        let e = build_planning(planning_law(PlanKind::DlsOnly).unwrap(), &g).unwrap_err();
         assert_eq!(e.name, "alpha");
         let mut g = Gains::defaults(TRACKING_LAWS);
-        assert!(g.set("ctrl.lambda", -1.0));
-        let e = build_tracking(tracking_law("off").unwrap(), &g, 1e-6).unwrap_err();
+        assert!(g.set(TrackGain::Lambda, -1.0));
+        let off = tracking_law(TrackKind::Off).unwrap();
+        let e = build_tracking(off, &g, 1e-6).unwrap_err();
         assert_eq!(e.name, "K");
         let g = Gains::defaults(TRACKING_LAWS);
-        let e = build_tracking(tracking_law("off").unwrap(), &g, 0.0).unwrap_err();
+        let e = build_tracking(off, &g, 0.0).unwrap_err();
         assert_eq!(e.name, "delta");
     }
 }
