@@ -9,7 +9,7 @@ use spacerobot::control::laws::registry::{LawRow, PlanGain, PLANNING_LAWS};
 use spacerobot::control::laws::{ExplicitTime, FiniteTime, PredefinedTime, RadialLaw};
 use spacerobot::control::planner::{
     dls_damping, dls_gain, dls_gain_bound, dls_solve, dls_solve_fast, Feedback, Planner,
-    PlannerParams, TaskParams, STATE_LEN,
+    PlannerError, PlannerParam, PlannerParams, TaskParams, MAX_INTERNAL_STEPS, STATE_LEN,
 };
 use spacerobot::model::{Matrix6, Params};
 
@@ -342,6 +342,31 @@ fn state_roundtrip_and_clone() {
             .to_string(),
         "planner gain m = 0.6 is out of range: expected 0 < m < 1/2"
     );
+    // a planner parameter is named by its field, the key says which
+    let mut params = PlannerParams::default();
+    params.h_max = 0.0;
+    let e = Planner::new(params, Params::default()).unwrap_err();
+    assert_eq!(e, PlannerError::Param(PlannerParam::HMax, 0.0));
+    assert_eq!(e.to_string(), "planner parameter h_max = 0 is out of range");
+    assert_eq!(
+        e.named(|_| "plan.h_max").to_string(),
+        "planner parameter plan.h_max = 0 is out of range"
+    );
+    // a step of more internal steps than MAX_INTERNAL_STEPS
+    let mut params = PlannerParams::default();
+    params.h_max = 1e-9;
+    let mut pl = Planner::new(params, Params::default()).unwrap();
+    let q = Vector6::repeat(0.83);
+    pl.init(&base0(), &q, &TaskParams::default()).unwrap();
+    let meas = pl.forward_pose(&base0(), &q);
+    let e = pl.advance(0.0, 0.01, &meas).unwrap_err();
+    assert!(
+        matches!(e, PlannerError::Steps(n) if n > MAX_INTERNAL_STEPS as f64),
+        "{e}"
+    );
+    assert!(e
+        .to_string()
+        .starts_with("planner parameter h_max (internal steps per communication step) = "));
 }
 
 #[test]

@@ -7,7 +7,10 @@ mod common_control;
 use common_control::*;
 use nalgebra::Vector6;
 use spacerobot::control::laws::{ExplicitTime, RadialLaw};
-use spacerobot::control::tracker::{BaseState, Previous, TrackMethod, Tracker, TrackerParams};
+use spacerobot::control::tracker::{
+    BaseState, Previous, TrackMethod, Tracker, TrackerError, TrackerParam, TrackerParams,
+};
+use spacerobot::control::Coords;
 use spacerobot::model::coords::{bending_from_paper, force_to_bending};
 use spacerobot::model::integrate::Solver;
 use spacerobot::model::Params;
@@ -378,4 +381,38 @@ fn zoh_mean_rate_needs_a_new_sample() {
     let mean = de_with(true);
     assert!((mean - qd).amax() < 1e-9, "{mean:?}");
     assert_eq!(de_with(false), qd * 3.0);
+}
+
+#[test]
+fn bad_parameters_are_named_by_their_fields() {
+    let refused = |p: TrackerParams| Tracker::new(p, Params::default()).unwrap_err();
+    let e = refused(TrackerParams {
+        u_max: -1.0,
+        ..TrackerParams::default()
+    });
+    assert_eq!(e, TrackerError::Param(TrackerParam::UMax, -1.0));
+    assert_eq!(
+        e.to_string(),
+        "tracker parameter u_max = -1 is out of range"
+    );
+    assert_eq!(
+        e.named(|_| "ctrl.u_max").to_string(),
+        "tracker parameter ctrl.u_max = -1 is out of range"
+    );
+    let e = refused(TrackerParams {
+        theta_hi: 0.01,
+        ..TrackerParams::default()
+    });
+    assert_eq!(e, TrackerError::Param(TrackerParam::ThetaHi, 0.01));
+    // a command conjugate to x needs the law in x
+    let e = refused(TrackerParams {
+        input: Coords::Bending,
+        ..TrackerParams::default()
+    });
+    assert_eq!(e, TrackerError::InputNeedsBending);
+    assert_eq!(
+        e.to_string(),
+        "the tracker's parameters do not go together: input = bending needs coords = bending \
+         (the paper law's force conjugate to q has no image in x where a segment is straight)"
+    );
 }

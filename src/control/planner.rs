@@ -129,6 +129,7 @@ use super::laws::registry::{
 };
 use super::trajectory::{TaskSample, TaskTrajectory, TrajectoryError};
 use super::{Coords, SetupError};
+use crate::fmtnum::Num;
 use crate::model::coords::{
     align_desired, bending_from_paper, paper_accel_bias, paper_accel_from_bending,
     paper_from_bending, paper_jacobian,
@@ -290,11 +291,42 @@ pub struct PlannerOutput {
     pub sigma_min: f64,
 }
 
+/// A planner parameter an error names ([`PlannerError::Param`]): a field of
+/// [`PlannerParams`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum PlannerParam {
+    /// [`PlannerParams::lambda_max`].
+    LambdaMax,
+    /// [`PlannerParams::eps`].
+    Eps,
+    /// [`PlannerParams::h_max`].
+    HMax,
+    /// [`PlannerParams::q_start`].
+    QStart,
+}
+
+impl PlannerParam {
+    /// The field's name in [`PlannerParams`] (`lambda_max`).
+    pub fn field(self) -> &'static str {
+        match self {
+            Self::LambdaMax => "lambda_max",
+            Self::Eps => "eps",
+            Self::HMax => "h_max",
+            Self::QStart => "q_start",
+        }
+    }
+}
+
 /// Why the planner has no answer.
 #[derive(Clone, Debug, PartialEq)]
 pub enum PlannerError {
     /// A robot parameter, a gain or another parameter is invalid.
     Setup(SetupError),
+    /// A planner parameter outside its range: (parameter, value).
+    Param(PlannerParam, f64),
+    /// A communication step that needs more than [`MAX_INTERNAL_STEPS`]
+    /// internal steps of `h_max`: the number needed.
+    Steps(f64),
     /// The task cannot be built.
     Trajectory(TrajectoryError),
     /// `outputs_at`/`advance` before `init`.
@@ -309,26 +341,54 @@ pub enum PlannerError {
 
 impl fmt::Display for PlannerError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            Self::Setup(e) => e.write("planner", f),
-            Self::Trajectory(e) => write!(f, "planner task: {e}"),
-            Self::NotInitialized => write!(f, "the planner was used before its initialization"),
-            Self::Singular => write!(
-                f,
-                "the base inertia matrix H0 of the planner's model is not positive definite (the measured state is not finite or not physical)"
-            ),
-            Self::NonFinite => write!(f, "the planner's result is NaN or infinite"),
-            Self::BadState => write!(f, "the planner state has the wrong length or is not finite"),
-        }
+        self.named(PlannerParam::field).fmt(f)
     }
 }
 
 impl std::error::Error for PlannerError {}
 
 impl PlannerError {
-    /// A planner parameter outside its range: [`SetupError::Param`].
-    fn param(name: &'static str, value: f64) -> Self {
-        Self::Setup(SetupError::Param(name, value))
+    /// The message with each planner parameter called by `name` (an
+    /// interface names it by its own variable); [`fmt::Display`] calls it
+    /// by its field.
+    pub fn named(&self, name: fn(PlannerParam) -> &'static str) -> impl fmt::Display + '_ {
+        NamedPlanner(self, name)
+    }
+}
+
+/// A [`PlannerError`]'s message with the parameters called by the names given.
+struct NamedPlanner<'a>(&'a PlannerError, fn(PlannerParam) -> &'static str);
+
+impl fmt::Display for NamedPlanner<'_> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let name = self.1;
+        match self.0 {
+            PlannerError::Setup(e) => e.write("planner", f),
+            PlannerError::Param(p, v) => write!(
+                f,
+                "planner parameter {} = {} is out of range",
+                name(*p),
+                Num(*v)
+            ),
+            PlannerError::Steps(n) => write!(
+                f,
+                "planner parameter {} (internal steps per communication step) = {} is out of range",
+                name(PlannerParam::HMax),
+                Num(*n)
+            ),
+            PlannerError::Trajectory(e) => write!(f, "planner task: {e}"),
+            PlannerError::NotInitialized => {
+                write!(f, "the planner was used before its initialization")
+            }
+            PlannerError::Singular => write!(
+                f,
+                "the base inertia matrix H0 of the planner's model is not positive definite (the measured state is not finite or not physical)"
+            ),
+            PlannerError::NonFinite => write!(f, "the planner's result is NaN or infinite"),
+            PlannerError::BadState => {
+                write!(f, "the planner state has the wrong length or is not finite")
+            }
+        }
     }
 }
 
@@ -544,16 +604,19 @@ impl Planner {
     pub fn new(params: PlannerParams, model_params: Params) -> Result<Self, PlannerError> {
         let law = build_planning(params.method, &params.gains)?;
         if !(params.lambda_max.is_finite() && params.lambda_max >= 0.0) {
-            return Err(PlannerError::param("plan.lambda_max", params.lambda_max));
+            return Err(PlannerError::Param(
+                PlannerParam::LambdaMax,
+                params.lambda_max,
+            ));
         }
         if !(params.eps.is_finite() && params.eps >= 0.0) {
-            return Err(PlannerError::param("plan.eps", params.eps));
+            return Err(PlannerError::Param(PlannerParam::Eps, params.eps));
         }
         if !(params.h_max.is_finite() && params.h_max > 0.0) {
-            return Err(PlannerError::param("plan.h_max", params.h_max));
+            return Err(PlannerError::Param(PlannerParam::HMax, params.h_max));
         }
         if let Some(v) = params.q_start.iter().find(|v| !v.is_finite()) {
-            return Err(PlannerError::param("plan.q_start", *v));
+            return Err(PlannerError::Param(PlannerParam::QStart, *v));
         }
         let model = Model::new(model_params)?;
         let data = Data::new(&model);
@@ -897,16 +960,13 @@ impl Planner {
     /// On error the state is unchanged.
     pub fn advance(&mut self, t: f64, h: f64, measured: &Pose) -> Result<(), PlannerError> {
         if !(h > 0.0 && h.is_finite()) {
-            return Err(PlannerError::param("step size", h));
+            return Err(SetupError::Param("step size", h).into());
         }
         let (mut st, inputs, traj) = self.state.ok_or(PlannerError::NotInitialized)?;
         let fb = self.params.feedback == Feedback::Measured;
         let needed = (h / self.params.h_max - 1e-9).ceil().max(1.0);
         if needed.is_nan() || needed > MAX_INTERNAL_STEPS as f64 {
-            return Err(PlannerError::param(
-                "plan.h_max (internal steps per communication step)",
-                needed,
-            ));
+            return Err(PlannerError::Steps(needed));
         }
         let n = needed as u64;
         let dt = h / n as f64;

@@ -149,6 +149,7 @@ use super::laws::registry::{
 };
 use super::laws::sat;
 use super::{Coords, SetupError};
+use crate::fmtnum::Num;
 use crate::model::coords::{align_desired, bending_from_paper, paper_accel_bias, paper_jacobian};
 use crate::model::simulation::Simulation;
 use crate::model::{reduced_dynamics, Configuration, Data, Matrix6, Model, Params, Vector12};
@@ -295,11 +296,54 @@ pub struct TrackerOutput {
     pub feedback: Vector6<f64>,
 }
 
+/// A tracker parameter an error names ([`TrackerError::Param`],
+/// [`TrackerError::InputNeedsBending`]): a field of [`TrackerParams`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum TrackerParam {
+    /// [`TrackerParams::k`].
+    K,
+    /// [`TrackerParams::phi`].
+    Phi,
+    /// [`TrackerParams::u_max`].
+    UMax,
+    /// [`TrackerParams::theta_reg`].
+    ThetaReg,
+    /// [`TrackerParams::theta_lo`].
+    ThetaLo,
+    /// [`TrackerParams::theta_hi`].
+    ThetaHi,
+    /// [`TrackerParams::coords`].
+    Coords,
+    /// [`TrackerParams::input`].
+    Input,
+}
+
+impl TrackerParam {
+    /// The field's name in [`TrackerParams`] (`u_max`).
+    pub fn field(self) -> &'static str {
+        match self {
+            Self::K => "k",
+            Self::Phi => "phi",
+            Self::UMax => "u_max",
+            Self::ThetaReg => "theta_reg",
+            Self::ThetaLo => "theta_lo",
+            Self::ThetaHi => "theta_hi",
+            Self::Coords => "coords",
+            Self::Input => "input",
+        }
+    }
+}
+
 /// Why the tracker has no answer.
 #[derive(Clone, Debug, PartialEq)]
 pub enum TrackerError {
     /// A robot parameter, a gain or another parameter is invalid.
     Setup(SetupError),
+    /// A tracker parameter outside its range: (parameter, value).
+    Param(TrackerParam, f64),
+    /// A command conjugate to the bending coordinates
+    /// (`input = Bending`) from the paper's law (`coords = Paper`).
+    InputNeedsBending,
     /// The measured state gives no dynamics (non-finite or singular mass matrix).
     Dynamics,
     /// The command is not finite.
@@ -308,18 +352,50 @@ pub enum TrackerError {
 
 impl fmt::Display for TrackerError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            Self::Setup(e) => e.write("tracker", f),
-            Self::Dynamics => write!(
-                f,
-                "the measured state gives the tracker no dynamics (its mass matrix is singular or not finite)"
-            ),
-            Self::NonFinite => write!(f, "the tracker's command is NaN or infinite"),
-        }
+        self.named(TrackerParam::field).fmt(f)
     }
 }
 
 impl std::error::Error for TrackerError {}
+
+impl TrackerError {
+    /// The message with each tracker parameter called by `name` (an
+    /// interface names it by its own variable); [`fmt::Display`] calls it
+    /// by its field.
+    pub fn named(&self, name: fn(TrackerParam) -> &'static str) -> impl fmt::Display + '_ {
+        NamedTracker(self, name)
+    }
+}
+
+/// A [`TrackerError`]'s message with the parameters called by the names given.
+struct NamedTracker<'a>(&'a TrackerError, fn(TrackerParam) -> &'static str);
+
+impl fmt::Display for NamedTracker<'_> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let name = self.1;
+        match self.0 {
+            TrackerError::Setup(e) => e.write("tracker", f),
+            TrackerError::Param(p, v) => write!(
+                f,
+                "tracker parameter {} = {} is out of range",
+                name(*p),
+                Num(*v)
+            ),
+            TrackerError::InputNeedsBending => write!(
+                f,
+                "the tracker's parameters do not go together: {} = bending needs {} = bending (the paper law's \
+                 force conjugate to q has no image in x where a segment is straight)",
+                name(TrackerParam::Input),
+                name(TrackerParam::Coords)
+            ),
+            TrackerError::Dynamics => write!(
+                f,
+                "the measured state gives the tracker no dynamics (its mass matrix is singular or not finite)"
+            ),
+            TrackerError::NonFinite => write!(f, "the tracker's command is NaN or infinite"),
+        }
+    }
+}
 
 impl From<SetupError> for TrackerError {
     fn from(e: SetupError) -> Self {
@@ -431,26 +507,30 @@ impl Tracker {
     pub fn new(params: TrackerParams, model_params: Params) -> Result<Self, TrackerError> {
         let law = build_tracking(params.method, &params.gains, params.delta)?;
         if params.input == Coords::Bending && params.coords == Coords::Paper {
-            return Err(SetupError::Combination(
-                "tau.coords = bending needs ctrl.coords = bending (the paper law's force conjugate \
-                 to q has no image in x where a segment is straight)",
-            )
-            .into());
+            return Err(TrackerError::InputNeedsBending);
         }
-        for (name, v, ok) in [
-            ("ctrl.k", params.k, params.k >= 0.0),
-            ("ctrl.phi", params.phi, params.phi > 0.0),
-            ("ctrl.u_max", params.u_max, params.u_max >= 0.0),
-            ("theta_reg", params.theta_reg, params.theta_reg >= 0.0),
-            ("theta_lo", params.theta_lo, params.theta_lo >= 0.0),
+        for (param, v, ok) in [
+            (TrackerParam::K, params.k, params.k >= 0.0),
+            (TrackerParam::Phi, params.phi, params.phi > 0.0),
+            (TrackerParam::UMax, params.u_max, params.u_max >= 0.0),
             (
-                "theta_hi",
+                TrackerParam::ThetaReg,
+                params.theta_reg,
+                params.theta_reg >= 0.0,
+            ),
+            (
+                TrackerParam::ThetaLo,
+                params.theta_lo,
+                params.theta_lo >= 0.0,
+            ),
+            (
+                TrackerParam::ThetaHi,
                 params.theta_hi,
                 params.theta_hi > params.theta_lo,
             ),
         ] {
             if !(v.is_finite() && ok) {
-                return Err(SetupError::Param(name, v).into());
+                return Err(TrackerError::Param(param, v));
             }
         }
         let model = Model::new(model_params)?;

@@ -28,7 +28,7 @@ use crate::model::{so3, Params};
 use model_description::{Causality, ModelDescription};
 use nalgebra::{Quaternion, UnitQuaternion};
 use params::{choice, item};
-pub(super) use params::{DELAY_ITEMS, MODEL_START_ITEMS};
+pub(super) use params::{plan_param_name, track_param_name, DELAY_ITEMS, MODEL_START_ITEMS};
 use state::STATE_VERSION;
 
 pub const MODEL_IDENTIFIER: &str = "ExplicitTimeController";
@@ -394,7 +394,7 @@ impl FmuModel for Controller {
         for e in &events {
             messages::step_event(log, e, run.ctl.clock().ts);
         }
-        stepped.map_err(|e| ModelError::error(format!("planner: {e}")))?;
+        stepped.map_err(|e| ModelError::error(format!("planner: {}", e.named(plan_param_name))))?;
         self.dirty = true;
         Ok(())
     }

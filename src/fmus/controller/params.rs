@@ -1,12 +1,13 @@
 //! The controller's parameters read back from its variables into the
 //! control library's types, and the items of its Enumeration parameters
-//! that choose a policy of the sampled-data controller.
+//! that choose a policy of the sampled-data controller; the names the
+//! planner's and tracker's errors call their parameters by.
 
 use super::vrs;
 use crate::control::laws::registry::{LawRow, PLANNING_LAWS, TRACKING_LAWS};
-use crate::control::planner::{Feedback, PlannerParams, TaskParams};
+use crate::control::planner::{Feedback, PlannerParam, PlannerParams, TaskParams};
 use crate::control::sampled::{Delay, ModelStart};
-use crate::control::tracker::TrackerParams;
+use crate::control::tracker::{TrackerParam, TrackerParams};
 use crate::control::Coords;
 use crate::fmi::{ModelError, ModelLog, ModelResult};
 use crate::fmtnum::Num;
@@ -15,6 +16,33 @@ use crate::fmus::robot_params;
 use crate::fmus::vars::Values;
 use crate::model::Params;
 use nalgebra::Quaternion;
+
+/// The variable of the planner parameter `p` (`plan.h_max`), as the
+/// declarations name it.
+pub(in crate::fmus) fn plan_param_name(p: PlannerParam) -> &'static str {
+    match p {
+        PlannerParam::LambdaMax => "plan.lambda_max",
+        PlannerParam::Eps => "plan.eps",
+        PlannerParam::HMax => "plan.h_max",
+        PlannerParam::QStart => "plan.q_start",
+    }
+}
+
+/// The variable of the tracker parameter `p` (`ctrl.u_max`), as the
+/// declarations name it; `theta_lo` and `theta_hi` are no variable (the
+/// tracker's defaults) and keep their field names.
+pub(in crate::fmus) fn track_param_name(p: TrackerParam) -> &'static str {
+    match p {
+        TrackerParam::K => "ctrl.k",
+        TrackerParam::Phi => "ctrl.phi",
+        TrackerParam::UMax => "ctrl.u_max",
+        TrackerParam::ThetaReg => "theta_reg",
+        TrackerParam::ThetaLo => "theta_lo",
+        TrackerParam::ThetaHi => "theta_hi",
+        TrackerParam::Coords => "ctrl.coords",
+        TrackerParam::Input => "tau.coords",
+    }
+}
 
 /// The items of `ctrl.delay` (name, value, policy, description): what the
 /// controller does with a measurement one sample late (a Jacobi-order master).
