@@ -343,8 +343,10 @@ fn state_roundtrip_and_clone() {
         "planner gain m = 0.6 is out of range: expected 0 < m < 1/2"
     );
     // a planner parameter is named by its field, the key says which
-    let mut params = PlannerParams::default();
-    params.h_max = 0.0;
+    let params = PlannerParams {
+        h_max: 0.0,
+        ..PlannerParams::default()
+    };
     let e = Planner::new(params, Params::default()).unwrap_err();
     assert_eq!(e, PlannerError::Param(PlannerParam::HMax, 0.0));
     assert_eq!(e.to_string(), "planner parameter h_max = 0 is out of range");
@@ -353,8 +355,10 @@ fn state_roundtrip_and_clone() {
         "planner parameter plan.h_max = 0 is out of range"
     );
     // a step of more internal steps than MAX_INTERNAL_STEPS
-    let mut params = PlannerParams::default();
-    params.h_max = 1e-9;
+    let params = PlannerParams {
+        h_max: 1e-9,
+        ..PlannerParams::default()
+    };
     let mut pl = Planner::new(params, Params::default()).unwrap();
     let q = Vector6::repeat(0.83);
     pl.init(&base0(), &q, &TaskParams::default()).unwrap();

@@ -8,7 +8,7 @@ mod common_control;
 
 use common_control::*;
 use nalgebra::Vector6;
-use spacerobot::control::tracker::{BaseState, Previous, Tracker, TrackerParams};
+use spacerobot::control::tracker::{BaseState, Previous, Tracker, TrackerError, TrackerParams};
 use spacerobot::control::Coords;
 use spacerobot::model::coords::{bending_from_paper, paper_accel_bias, paper_jacobian};
 use spacerobot::model::Params;
@@ -154,5 +154,5 @@ fn bending_input_sends_f_x_itself() {
         Params::default(),
     )
     .unwrap_err();
-    assert!(err.to_string().contains("tau.coords = bending"), "{err}");
+    assert_eq!(err, TrackerError::InputNeedsBending, "{err}");
 }
