@@ -26,9 +26,7 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::ptr;
 
 use super::fmustate::{FmuState, STATE_MAGIC};
-use super::instance::{
-    instantiate_failed, DependencyArrays, Instance, StateSlot, StatusValue, StepOutputs,
-};
+use super::instance::{instantiate_failed, Instance, StateSlot, StatusValue, StepOutputs};
 use super::logging::{CLogSink, LogSink, Logger};
 use super::model::FmuEntry;
 use super::state::{Api, Func};

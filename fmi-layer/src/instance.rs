@@ -1143,14 +1143,6 @@ pub struct StepOutputs<'a> {
     pub last_successful_time: Option<&'a mut f64>,
 }
 
-/// The value arrays of `fmi3GetVariableDependencies`, each `None` for NULL.
-pub struct DependencyArrays<'a> {
-    pub element_indices_of_dependent: Option<&'a mut [usize]>,
-    pub independents: Option<&'a mut [u32]>,
-    pub element_indices_of_independents: Option<&'a mut [usize]>,
-    pub dependency_kinds: Option<&'a mut [Fmi3DependencyKind]>,
-}
-
 impl Instance {
     /// `fmi3InstantiateCoSimulation` (section 4.2.1 of FMI 3.0): finds the
     /// entry whose FMI 3.0 instantiation token is `token`. Refused: event
@@ -1431,12 +1423,17 @@ impl Instance {
         })
     }
 
-    /// `fmi3GetVariableDependencies`: the arrays must hold exactly
+    /// `fmi3GetVariableDependencies`: the arrays (`elementIndicesOfDependent`,
+    /// `independents`, `elementIndicesOfIndependents`, `dependencyKinds`,
+    /// each `None` for NULL) must hold exactly
     /// `fmi3GetNumberOfVariableDependencies` entries.
     pub fn variable_dependencies(
         &mut self,
         dependent: u32,
-        out: DependencyArrays<'_>,
+        element_indices_of_dependent: Option<&mut [usize]>,
+        independents: Option<&mut [u32]>,
+        element_indices_of_independents: Option<&mut [usize]>,
+        dependency_kinds: Option<&mut [Fmi3DependencyKind]>,
         n: usize,
     ) -> Fmi2Status {
         enter!(
@@ -1453,10 +1450,10 @@ impl Instance {
             ));
         }
         let (Some(ed), Some(ind), Some(ei), Some(kinds)) = (
-            out.element_indices_of_dependent,
-            out.independents,
-            out.element_indices_of_independents,
-            out.dependency_kinds,
+            element_indices_of_dependent,
+            independents,
+            element_indices_of_independents,
+            dependency_kinds,
         ) else {
             return self.null_arg("one of the dependency arrays");
         };

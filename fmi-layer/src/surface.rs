@@ -291,13 +291,10 @@ Fmi3 Common Fmi3GetVariableDependencies [ANY_INSTANCE]
         elementIndicesOfIndependents: *mut usize, dependencyKinds: *mut Fmi3DependencyKind,
         nDependencies: usize) -> Fmi3Status
     = call(instance, Func::Fmi3GetVariableDependencies, |inst| inst.variable_dependencies(
-        dependent, DependencyArrays {
-            element_indices_of_dependent: out_slice(elementIndicesOfDependent, nDependencies),
-            independents: out_slice(independents, nDependencies),
-            element_indices_of_independents:
-                out_slice(elementIndicesOfIndependents, nDependencies),
-            dependency_kinds: out_slice(dependencyKinds, nDependencies),
-        }, nDependencies));
+        dependent, out_slice(elementIndicesOfDependent, nDependencies),
+        out_slice(independents, nDependencies),
+        out_slice(elementIndicesOfIndependents, nDependencies),
+        out_slice(dependencyKinds, nDependencies), nDependencies));
 Fmi3 Common Fmi3GetFMUState [ANY_INSTANCE]
     fn fmi3GetFMUState(instance: fmi3Instance, FMUState: *mut fmi3FMUState) -> Fmi3Status
     = fmi2GetFMUstate(instance, FMUState);

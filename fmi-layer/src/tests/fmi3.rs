@@ -18,7 +18,7 @@ use model_description::{
 use super::*;
 use crate::abi::Component;
 use crate::abi::*;
-use crate::instance::{DependencyArrays, Instance, StepOutputs, ERROR_STATE_NEXT3};
+use crate::instance::{Instance, StepOutputs, ERROR_STATE_NEXT3};
 use crate::logging::LogCategory;
 use crate::model::{FmuEntry, FmuModel, ModelLog, ModelResult};
 use crate::state::{allowed, Api, Func, MachineState};
@@ -1417,13 +1417,16 @@ fn dependencies(i: &mut Instance, vr: u32) -> Vec<(usize, u32, usize, Fmi3Depend
     let mut ind = vec![u32::MAX; n];
     let mut ie = vec![usize::MAX; n];
     let mut k = vec![Fmi3DependencyKind::Independent; n];
-    let out = DependencyArrays {
-        element_indices_of_dependent: Some(&mut ed),
-        independents: Some(&mut ind),
-        element_indices_of_independents: Some(&mut ie),
-        dependency_kinds: Some(&mut k),
-    };
-    assert_eq!(i.variable_dependencies(vr, out, n), Fmi2Status::OK);
+    let out = (
+        Some(&mut ed[..]),
+        Some(&mut ind[..]),
+        Some(&mut ie[..]),
+        Some(&mut k[..]),
+    );
+    assert_eq!(
+        i.variable_dependencies(vr, out.0, out.1, out.2, out.3, n),
+        Fmi2Status::OK
+    );
     (0..n).map(|j| (ed[j], ind[j], ie[j], k[j])).collect()
 }
 
@@ -1473,13 +1476,14 @@ fn variable_dependencies_per_element() {
     let mut b = [0u32; 3];
     let mut c = [0usize; 3];
     let mut d = [Independent; 3];
-    let out = DependencyArrays {
-        element_indices_of_dependent: Some(&mut a),
-        independents: Some(&mut b),
-        element_indices_of_independents: Some(&mut c),
-        dependency_kinds: Some(&mut d),
-    };
-    let s = i.variable_dependencies(VR_YA, out, 3);
+    let s = i.variable_dependencies(
+        VR_YA,
+        Some(&mut a),
+        Some(&mut b),
+        Some(&mut c),
+        Some(&mut d),
+        3,
+    );
     expect_error(
         &mut i,
         &logs,
@@ -1487,13 +1491,7 @@ fn variable_dependencies_per_element() {
         "fmi3GetVariableDependencies: nDependencies = 3, but the variable with vr 10 has 4",
     );
     let (mut i, logs) = arrays(MachineState::StepComplete);
-    let out = DependencyArrays {
-        element_indices_of_dependent: None,
-        independents: None,
-        element_indices_of_independents: None,
-        dependency_kinds: None,
-    };
-    let s = i.variable_dependencies(VR_C, out, 1);
+    let s = i.variable_dependencies(VR_C, None, None, None, None, 1);
     expect_error(
         &mut i,
         &logs,
