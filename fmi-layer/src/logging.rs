@@ -397,7 +397,7 @@ macro_rules! display_items {
 }
 display_items!(u8, u32, i32, i64, usize, bool, &str);
 
-/// `Display` of one value as in a [`List`] (`f64` through [`Num`]).
+/// `Display` of one value as in an [`OptList`] (`f64` through [`Num`]).
 pub struct Item<'a, T: ?Sized>(pub &'a T);
 
 impl<T: ListItem + ?Sized> fmt::Display for Item<'_, T> {
@@ -406,35 +406,27 @@ impl<T: ListItem + ?Sized> fmt::Display for Item<'_, T> {
     }
 }
 
-/// `Display` of a slice for call traces, at most 16 elements.
-pub struct List<'a, T>(pub &'a [T]);
+/// `Display` of an optional slice for call traces: `NULL` for `None`, else
+/// at most 16 elements.
+pub struct OptList<'a, T>(pub Option<&'a [T]>);
 
-impl<T: ListItem> fmt::Display for List<'_, T> {
+impl<T: ListItem> fmt::Display for OptList<'_, T> {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         const MAX: usize = 16;
+        let Some(s) = self.0 else {
+            return f.write_str("NULL");
+        };
         f.write_str("[")?;
-        for (i, v) in self.0.iter().take(MAX).enumerate() {
+        for (i, v) in s.iter().take(MAX).enumerate() {
             if i > 0 {
                 f.write_str(", ")?;
             }
             v.show(f)?;
         }
-        if self.0.len() > MAX {
-            write!(f, ", ... ({} in all)", self.0.len())?;
+        if s.len() > MAX {
+            write!(f, ", ... ({} in all)", s.len())?;
         }
         f.write_str("]")
-    }
-}
-
-/// `Display` of an optional slice for call traces (`NULL` for `None`).
-pub struct OptList<'a, T>(pub Option<&'a [T]>);
-
-impl<T: ListItem> fmt::Display for OptList<'_, T> {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self.0 {
-            Some(s) => List(s).fmt(f),
-            None => f.write_str("NULL"),
-        }
     }
 }
 
@@ -455,9 +447,11 @@ mod tests {
     #[test]
     fn lists_show_numbers_in_shortest_form() {
         let v = [1e300, 0.5, f64::NAN, 5.0];
-        assert_eq!(List(&v).to_string(), "[1e300, 0.5, NaN, 5]");
+        assert_eq!(OptList(Some(&v[..])).to_string(), "[1e300, 0.5, NaN, 5]");
         assert_eq!(OptList::<f64>(None).to_string(), "NULL");
         let many: Vec<u32> = (0..20).collect();
-        assert!(List(&many).to_string().ends_with(", ... (20 in all)]"));
+        assert!(OptList(Some(&many[..]))
+            .to_string()
+            .ends_with(", ... (20 in all)]"));
     }
 }
