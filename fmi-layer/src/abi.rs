@@ -401,13 +401,19 @@ unsafe fn into_fmu_state(
             }
             match fmu_state(*slot) {
                 Some(st) => f(inst, StateSlot::Reuse(st)),
-                None => inst.reject(
-                    func,
-                    format_args!("*FMUstate is not an FMU state created by this FMU"),
-                ),
+                None => not_a_state(inst, func, "*FMUstate is"),
             }
         })
     }
+}
+
+/// The error of `func` that an FMU state argument is not one of this FMU
+/// (`what`: the argument and how it fails, e.g. `*FMUstate is`).
+fn not_a_state(inst: &mut Instance, func: Func, what: &str) -> Fmi2Status {
+    inst.reject(
+        func,
+        format_args!("{what} not an FMU state created by this FMU"),
+    )
 }
 
 /// `fmi2SetFMUstate`.
@@ -419,10 +425,7 @@ unsafe fn set_fmu_state(c: fmi2Component, FMUstate: fmi2FMUstate) -> Fmi2Status 
             None if FMUstate.is_null() => {
                 inst.reject(Func::SetFMUstate, format_args!("argument FMUstate is NULL"))
             }
-            None => inst.reject(
-                Func::SetFMUstate,
-                format_args!("FMUstate is not an FMU state created by this FMU"),
-            ),
+            None => not_a_state(inst, Func::SetFMUstate, "FMUstate is"),
         })
     }
 }
@@ -443,10 +446,7 @@ unsafe fn free_fmu_state(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> Fmi2S
                 return Fmi2Status::OK;
             }
             if fmu_state(*slot).is_none() {
-                return inst.reject(
-                    Func::FreeFMUstate,
-                    format_args!("*FMUstate is not an FMU state created by this FMU"),
-                );
+                return not_a_state(inst, Func::FreeFMUstate, "*FMUstate is");
             }
             let status = inst.free_fmu_state();
             if status == Fmi2Status::OK {
@@ -470,10 +470,7 @@ unsafe fn with_fmu_state(
     unsafe {
         call(c, func, |inst| match fmu_state(FMUstate) {
             Some(st) => f(inst, st),
-            None => inst.reject(
-                func,
-                format_args!("FMUstate is NULL or not an FMU state created by this FMU"),
-            ),
+            None => not_a_state(inst, func, "FMUstate is NULL or"),
         })
     }
 }
