@@ -279,11 +279,6 @@ impl Instance {
         sink: Option<Box<dyn LogSink>>,
         logging_on: bool,
     ) -> Option<Instance> {
-        let mut logger = Logger::for_api(sink, logging_on, Api::Fmi2);
-        logger.begin(Func::Instantiate);
-        logger.call(format_args!(
-            "instanceName=\"{instance_name}\", fmuType={fmu_type}, fmuGUID=\"{guid}\", loggingOn={logging_on}"
-        ));
         let found = match Fmi2Type::from_raw(fmu_type) {
             Some(Fmi2Type::CoSimulation) => {
                 match entries.iter().find(|e| (e.description)().guid == guid) {
@@ -301,18 +296,25 @@ impl Instance {
                 "fmuType {fmu_type} is not an fmi2Type (fmi2CoSimulation = 1)"
             )),
         };
-        Self::build(found, instance_name, logger)
+        let logger = Logger::for_api(sink, logging_on, Api::Fmi2);
+        Self::build(found, instance_name, logger, format_args!(
+            "instanceName=\"{instance_name}\", fmuType={fmu_type}, fmuGUID=\"{guid}\", loggingOn={logging_on}"
+        ))
     }
 
     /// The instance of the entry `found` (its description checked, its
     /// model built; with its FMI 3.0 variables for an FMI 3.0 instance), in
-    /// the instantiated state; `None` (the reason logged) if the entry was
-    /// not found (`Err`: why) or either fails.
+    /// the instantiated state, the call traced with its arguments `call`
+    /// through `logger`; `None` (the reason logged) if the entry was not
+    /// found (`Err`: why) or either fails.
     fn build(
         found: Result<(&FmuEntry, Option<&'static Index3>), String>,
         instance_name: &str,
         mut logger: Logger,
+        call: fmt::Arguments<'_>,
     ) -> Option<Instance> {
+        logger.begin(Func::Instantiate);
+        logger.call(call);
         let parts = found.and_then(|(entry, fmi3)| {
             let description = (entry.description)();
             let index = VarIndex::build(description).map_err(|e| {
@@ -1156,11 +1158,6 @@ impl Instance {
         sink: Option<Box<dyn LogSink>>,
         logging_on: bool,
     ) -> Option<Instance> {
-        let mut logger = Logger::for_api(sink, logging_on, Api::Fmi3);
-        logger.begin(Func::Instantiate);
-        logger.call(format_args!(
-            "instanceName=\"{instance_name}\", instantiationToken=\"{token}\", loggingOn={logging_on}, eventModeUsed={event_mode_used}"
-        ));
         let found = if event_mode_used {
             Err(
                 "eventModeUsed = true, but this FMU has no event mode (hasEventMode=\"false\"): instantiate it with eventModeUsed = false"
@@ -1185,7 +1182,10 @@ impl Instance {
                 ))
             })
         };
-        Self::build(found, instance_name, logger)
+        let logger = Logger::for_api(sink, logging_on, Api::Fmi3);
+        Self::build(found, instance_name, logger, format_args!(
+            "instanceName=\"{instance_name}\", instantiationToken=\"{token}\", loggingOn={logging_on}, eventModeUsed={event_mode_used}"
+        ))
     }
 
     /// The FMI 3.0 variables; `None` logs the error (an instance of FMI 2.0
