@@ -1217,21 +1217,30 @@ impl Instance {
 
     // ----- getters and setters (FMI 3.0 section 2.2.6.2) ----------------
 
+    /// The error of the value reference `vr`, whose target is `target`,
+    /// addressed as a variable of type `ty`, which it is not (`note` ends
+    /// the message of a known target).
     #[cold]
-    fn wrong_type3(&mut self, var: &Variable3, ty: Type3) -> Fmi2Status {
-        self.fail(format_args!(
-            "variable {} is of type {}, not {}",
-            Var3Name(var),
-            var.var_type.name(),
-            ty.name()
-        ))
-    }
-
-    #[cold]
-    fn unknown_vr3(&mut self, vr: u32, ty: &str) -> Fmi2Status {
-        self.fail(format_args!(
-            "unknown value reference {vr} for a variable of type {ty}"
-        ))
+    fn wrong_type3(
+        &mut self,
+        vr: u32,
+        target: Option<Target3<'_>>,
+        ty: &str,
+        note: fmt::Arguments<'_>,
+    ) -> Fmi2Status {
+        match target {
+            Some(Target3::Time) => self.fail(format_args!(
+                "variable 'time' (vr {vr}) is of type Float64, not {ty}{note}"
+            )),
+            Some(Target3::Variable(var)) => self.fail(format_args!(
+                "variable {} is of type {}, not {ty}{note}",
+                Var3Name(var),
+                var.var_type.name()
+            )),
+            None => self.fail(format_args!(
+                "unknown value reference {vr} for a variable of type {ty}"
+            )),
+        }
     }
 
     #[cold]
@@ -1332,12 +1341,7 @@ impl Instance {
                 Some(Target3::Time) if set => Some(self.fail(format_args!(
                     "variable 'time' (vr {r}) is the independent variable and cannot be set; nothing was set"
                 ))),
-                Some(Target3::Time) => Some(self.fail(format_args!(
-                    "variable 'time' (vr {r}) is of type Float64, not {}",
-                    ty.name()
-                ))),
-                Some(Target3::Variable(var)) => Some(self.wrong_type3(var, ty)),
-                None => Some(self.unknown_vr3(r, ty.name())),
+                target => Some(self.wrong_type3(r, target, ty.name(), format_args!(""))),
             };
             break;
         }
@@ -1374,17 +1378,8 @@ impl Instance {
         if !values_present {
             return self.null_arg("values");
         }
-        match ix.target(r) {
-            Some(Target3::Time) => self.fail(format_args!(
-                "variable 'time' (vr {r}) is of type Float64, not {type_name} (this FMU has no {type_name} variables)"
-            )),
-            Some(Target3::Variable(var)) => self.fail(format_args!(
-                "variable {} is of type {}, not {type_name} (this FMU has no {type_name} variables)",
-                Var3Name(var),
-                var.var_type.name()
-            )),
-            None => self.unknown_vr3(r, type_name),
-        }
+        let note = format_args!(" (this FMU has no {type_name} variables)");
+        self.wrong_type3(r, ix.target(r), type_name, note)
     }
 
     // ----- variable dependencies (FMI 3.0 section 2.2.10) -----------------
