@@ -233,15 +233,9 @@ unsafe fn instantiate2(
         let funcs: fmi2CallbackFunctions = unsafe { ptr::read(functions) };
         // SAFETY: NULL or a NUL-terminated string (the importer's contract).
         let name = unsafe { c_text(instanceName) };
-        let sink = sink.or_else(|| {
-            funcs.logger.map(|l| {
-                Box::new(CLogSink::fmi2(
-                    l,
-                    funcs.componentEnvironment,
-                    name.as_deref().unwrap_or(""),
-                )) as Box<dyn LogSink>
-            })
-        });
+        let env = funcs.componentEnvironment;
+        let sink =
+            sink.or_else(|| CLogSink::fmi2(funcs.logger, env, name.as_deref().unwrap_or("")));
         let logging_on = loggingOn != 0;
         // SAFETY: as `instanceName`.
         let guid = unsafe { c_text(fmuGUID) };
@@ -269,12 +263,7 @@ unsafe fn instantiate3(
     sink: Option<Box<dyn LogSink>>,
 ) -> fmi3Instance {
     let result = catch_unwind(AssertUnwindSafe(|| {
-        let sink = sink.or_else(|| {
-            logMessage.map(|callback| {
-                let env = instanceEnvironment;
-                Box::new(CLogSink::Fmi3 { callback, env }) as Box<dyn LogSink>
-            })
-        });
+        let sink = sink.or_else(|| CLogSink::fmi3(logMessage, instanceEnvironment));
         let logging_on = loggingOn != 0;
         // SAFETY: NULL or NUL-terminated strings (the importer's contract).
         let (name, token) = unsafe { (c_text(instanceName), c_text(instantiationToken)) };
@@ -313,9 +302,7 @@ fn refuse_instantiation(
     reason: &str,
 ) -> fmi3Instance {
     let _ = catch_unwind(AssertUnwindSafe(|| {
-        let sink = logMessage
-            .map(|callback| Box::new(CLogSink::Fmi3 { callback, env }) as Box<dyn LogSink>);
-        let mut logger = Logger::for_api(sink, true, Api::Fmi3);
+        let mut logger = Logger::for_api(CLogSink::fmi3(logMessage, env), true, Api::Fmi3);
         logger.begin(func);
         logger.error(format_args!(
             "{reason}; no instance was created (NULL); use fmi3InstantiateCoSimulation"

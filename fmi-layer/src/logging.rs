@@ -143,18 +143,29 @@ pub enum CLogSink {
 unsafe impl Send for CLogSink {}
 
 impl CLogSink {
-    /// A sink for `logger`, called with `env` and `instance_name`.
+    /// The sink of FMI 2.0's `logger` (`None`: NULL), called with `env` and
+    /// `instance_name`.
     pub fn fmi2(
-        logger: fmi2CallbackLogger,
+        logger: Option<fmi2CallbackLogger>,
         env: fmi2ComponentEnvironment,
         instance_name: &str,
-    ) -> Self {
+    ) -> Option<Box<dyn LogSink>> {
         let instance_name = to_cstring(instance_name);
-        CLogSink::Fmi2 {
-            logger,
-            env,
-            instance_name,
-        }
+        logger.map(|logger| {
+            Box::new(CLogSink::Fmi2 {
+                logger,
+                env,
+                instance_name,
+            }) as _
+        })
+    }
+
+    /// The sink of FMI 3.0's `callback` (`None`: NULL), called with `env`.
+    pub fn fmi3(
+        callback: Option<fmi3LogMessageCallback>,
+        env: fmi3InstanceEnvironment,
+    ) -> Option<Box<dyn LogSink>> {
+        callback.map(|callback| Box::new(CLogSink::Fmi3 { callback, env }) as _)
     }
 }
 
@@ -375,7 +386,7 @@ impl ModelLog for Logger {
     }
 }
 
-/// An element of a [`List`]: numbers as in messages ([`Num`] for `f64`).
+/// An element of an [`OptList`]: numbers as in messages ([`Num`] for `f64`).
 pub trait ListItem {
     fn show(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result;
 }
