@@ -516,10 +516,7 @@ impl Instance {
         why: BadVr,
         value: Option<&dyn fmt::Display>,
     ) -> Fmi2Status {
-        let value = match value {
-            Some(v) => format!(" (value {v})"),
-            None => String::new(),
-        };
+        let value = value.map_or(String::new(), |v| format!(" (value {v})"));
         match why {
             BadVr::Unknown => self.fail(format_args!(
                 "unknown value reference {vr} for a variable of type {kind}{value}"
@@ -849,10 +846,11 @@ impl Instance {
         if !value_present {
             return self.null_arg("value");
         }
-        match self.index.position(r) {
-            Some(pos) => self.bad_vr(r, "String", BadVr::WrongType(pos), None),
-            None => self.bad_vr(r, "String", BadVr::Unknown, None),
-        }
+        let why = self
+            .index
+            .position(r)
+            .map_or(BadVr::Unknown, BadVr::WrongType);
+        self.bad_vr(r, "String", why, None)
     }
 
     // ----- stepping (section 4.2.2) --------------------------------------
