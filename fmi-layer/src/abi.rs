@@ -26,9 +26,7 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::ptr;
 
 use super::fmustate::{FmuState, STATE_MAGIC};
-use super::instance::{
-    instantiate_failed, DependencyArrays, Instance, StateSlot, StatusValue, StepOutputs,
-};
+use super::instance::{instantiate_failed, Instance, StateSlot, StatusValue, StepOutputs};
 use super::logging::{CLogSink, LogSink, Logger};
 use super::model::FmuEntry;
 use super::state::{Api, Func};
@@ -235,15 +233,9 @@ unsafe fn instantiate2(
         let funcs: fmi2CallbackFunctions = unsafe { ptr::read(functions) };
         // SAFETY: NULL or a NUL-terminated string (the importer's contract).
         let name = unsafe { c_text(instanceName) };
-        let sink = sink.or_else(|| {
-            funcs.logger.map(|l| {
-                Box::new(CLogSink::fmi2(
-                    l,
-                    funcs.componentEnvironment,
-                    name.as_deref().unwrap_or(""),
-                )) as Box<dyn LogSink>
-            })
-        });
+        let env = funcs.componentEnvironment;
+        let sink =
+            sink.or_else(|| CLogSink::fmi2(funcs.logger, env, name.as_deref().unwrap_or("")));
         let logging_on = loggingOn != 0;
         // SAFETY: as `instanceName`.
         let guid = unsafe { c_text(fmuGUID) };
@@ -271,12 +263,7 @@ unsafe fn instantiate3(
     sink: Option<Box<dyn LogSink>>,
 ) -> fmi3Instance {
     let result = catch_unwind(AssertUnwindSafe(|| {
-        let sink = sink.or_else(|| {
-            logMessage.map(|callback| {
-                let env = instanceEnvironment;
-                Box::new(CLogSink::Fmi3 { callback, env }) as Box<dyn LogSink>
-            })
-        });
+        let sink = sink.or_else(|| CLogSink::fmi3(logMessage, instanceEnvironment));
         let logging_on = loggingOn != 0;
         // SAFETY: NULL or NUL-terminated strings (the importer's contract).
         let (name, token) = unsafe { (c_text(instanceName), c_text(instantiationToken)) };
@@ -315,9 +302,7 @@ fn refuse_instantiation(
     reason: &str,
 ) -> fmi3Instance {
     let _ = catch_unwind(AssertUnwindSafe(|| {
-        let sink = logMessage
-            .map(|callback| Box::new(CLogSink::Fmi3 { callback, env }) as Box<dyn LogSink>);
-        let mut logger = Logger::for_api(sink, true, Api::Fmi3);
+        let mut logger = Logger::for_api(CLogSink::fmi3(logMessage, env), true, Api::Fmi3);
         logger.begin(func);
         logger.error(format_args!(
             "{reason}; no instance was created (NULL); use fmi3InstantiateCoSimulation"
@@ -403,13 +388,19 @@ unsafe fn into_fmu_state(
             }
             match fmu_state(*slot) {
                 Some(st) => f(inst, StateSlot::Reuse(st)),
-                None => inst.reject(
-                    func,
-                    format_args!("*FMUstate is not an FMU state created by this FMU"),
-                ),
+                None => not_a_state(inst, func, "*FMUstate is"),
             }
         })
     }
+}
+
+/// The error of `func` that an FMU state argument is not one of this FMU
+/// (`what`: the argument and how it fails, e.g. `*FMUstate is`).
+fn not_a_state(inst: &mut Instance, func: Func, what: &str) -> Fmi2Status {
+    inst.reject(
+        func,
+        format_args!("{what} not an FMU state created by this FMU"),
+    )
 }
 
 /// `fmi2SetFMUstate`.
@@ -421,10 +412,7 @@ unsafe fn set_fmu_state(c: fmi2Component, FMUstate: fmi2FMUstate) -> Fmi2Status 
             None if FMUstate.is_null() => {
                 inst.reject(Func::SetFMUstate, format_args!("argument FMUstate is NULL"))
             }
-            None => inst.reject(
-                Func::SetFMUstate,
-                format_args!("FMUstate is not an FMU state created by this FMU"),
-            ),
+            None => not_a_state(inst, Func::SetFMUstate, "FMUstate is"),
         })
     }
 }
@@ -445,10 +433,7 @@ unsafe fn free_fmu_state(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> Fmi2S
                 return Fmi2Status::OK;
             }
             if fmu_state(*slot).is_none() {
-                return inst.reject(
-                    Func::FreeFMUstate,
-                    format_args!("*FMUstate is not an FMU state created by this FMU"),
-                );
+                return not_a_state(inst, Func::FreeFMUstate, "*FMUstate is");
             }
             let status = inst.free_fmu_state();
             if status == Fmi2Status::OK {
@@ -472,10 +457,7 @@ unsafe fn with_fmu_state(
     unsafe {
         call(c, func, |inst| match fmu_state(FMUstate) {
             Some(st) => f(inst, st),
-            None => inst.reject(
-                func,
-                format_args!("FMUstate is NULL or not an FMU state created by this FMU"),
-            ),
+            None => not_a_state(inst, func, "FMUstate is NULL or"),
         })
     }
 }

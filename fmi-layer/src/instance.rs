@@ -279,11 +279,6 @@ impl Instance {
         sink: Option<Box<dyn LogSink>>,
         logging_on: bool,
     ) -> Option<Instance> {
-        let mut logger = Logger::for_api(sink, logging_on, Api::Fmi2);
-        logger.begin(Func::Instantiate);
-        logger.call(format_args!(
-            "instanceName=\"{instance_name}\", fmuType={fmu_type}, fmuGUID=\"{guid}\", loggingOn={logging_on}"
-        ));
         let found = match Fmi2Type::from_raw(fmu_type) {
             Some(Fmi2Type::CoSimulation) => {
                 match entries.iter().find(|e| (e.description)().guid == guid) {
@@ -301,18 +296,25 @@ impl Instance {
                 "fmuType {fmu_type} is not an fmi2Type (fmi2CoSimulation = 1)"
             )),
         };
-        Self::build(found, instance_name, logger)
+        let logger = Logger::for_api(sink, logging_on, Api::Fmi2);
+        Self::build(found, instance_name, logger, format_args!(
+            "instanceName=\"{instance_name}\", fmuType={fmu_type}, fmuGUID=\"{guid}\", loggingOn={logging_on}"
+        ))
     }
 
     /// The instance of the entry `found` (its description checked, its
     /// model built; with its FMI 3.0 variables for an FMI 3.0 instance), in
-    /// the instantiated state; `None` (the reason logged) if the entry was
-    /// not found (`Err`: why) or either fails.
+    /// the instantiated state, the call traced with its arguments `call`
+    /// through `logger`; `None` (the reason logged) if the entry was not
+    /// found (`Err`: why) or either fails.
     fn build(
         found: Result<(&FmuEntry, Option<&'static Index3>), String>,
         instance_name: &str,
         mut logger: Logger,
+        call: fmt::Arguments<'_>,
     ) -> Option<Instance> {
+        logger.begin(Func::Instantiate);
+        logger.call(call);
         let parts = found.and_then(|(entry, fmi3)| {
             let description = (entry.description)();
             let index = VarIndex::build(description).map_err(|e| {
@@ -514,10 +516,7 @@ impl Instance {
         why: BadVr,
         value: Option<&dyn fmt::Display>,
     ) -> Fmi2Status {
-        let value = match value {
-            Some(v) => format!(" (value {v})"),
-            None => String::new(),
-        };
+        let value = value.map_or(String::new(), |v| format!(" (value {v})"));
         match why {
             BadVr::Unknown => self.fail(format_args!(
                 "unknown value reference {vr} for a variable of type {kind}{value}"
@@ -847,10 +846,11 @@ impl Instance {
         if !value_present {
             return self.null_arg("value");
         }
-        match self.index.position(r) {
-            Some(pos) => self.bad_vr(r, "String", BadVr::WrongType(pos), None),
-            None => self.bad_vr(r, "String", BadVr::Unknown, None),
-        }
+        let why = self
+            .index
+            .position(r)
+            .map_or(BadVr::Unknown, BadVr::WrongType);
+        self.bad_vr(r, "String", why, None)
     }
 
     // ----- stepping (section 4.2.2) --------------------------------------
@@ -1143,14 +1143,6 @@ pub struct StepOutputs<'a> {
     pub last_successful_time: Option<&'a mut f64>,
 }
 
-/// The value arrays of `fmi3GetVariableDependencies`, each `None` for NULL.
-pub struct DependencyArrays<'a> {
-    pub element_indices_of_dependent: Option<&'a mut [usize]>,
-    pub independents: Option<&'a mut [u32]>,
-    pub element_indices_of_independents: Option<&'a mut [usize]>,
-    pub dependency_kinds: Option<&'a mut [Fmi3DependencyKind]>,
-}
-
 impl Instance {
     /// `fmi3InstantiateCoSimulation` (section 4.2.1 of FMI 3.0): finds the
     /// entry whose FMI 3.0 instantiation token is `token`. Refused: event
@@ -1164,11 +1156,6 @@ impl Instance {
         sink: Option<Box<dyn LogSink>>,
         logging_on: bool,
     ) -> Option<Instance> {
-        let mut logger = Logger::for_api(sink, logging_on, Api::Fmi3);
-        logger.begin(Func::Instantiate);
-        logger.call(format_args!(
-            "instanceName=\"{instance_name}\", instantiationToken=\"{token}\", loggingOn={logging_on}, eventModeUsed={event_mode_used}"
-        ));
         let found = if event_mode_used {
             Err(
                 "eventModeUsed = true, but this FMU has no event mode (hasEventMode=\"false\"): instantiate it with eventModeUsed = false"
@@ -1193,7 +1180,10 @@ impl Instance {
                 ))
             })
         };
-        Self::build(found, instance_name, logger)
+        let logger = Logger::for_api(sink, logging_on, Api::Fmi3);
+        Self::build(found, instance_name, logger, format_args!(
+            "instanceName=\"{instance_name}\", instantiationToken=\"{token}\", loggingOn={logging_on}, eventModeUsed={event_mode_used}"
+        ))
     }
 
     /// The FMI 3.0 variables; `None` logs the error (an instance of FMI 2.0
@@ -1225,21 +1215,30 @@ impl Instance {
 
     // ----- getters and setters (FMI 3.0 section 2.2.6.2) ----------------
 
+    /// The error of the value reference `vr`, whose target is `target`,
+    /// addressed as a variable of type `ty`, which it is not (`note` ends
+    /// the message of a known target).
     #[cold]
-    fn wrong_type3(&mut self, var: &Variable3, ty: Type3) -> Fmi2Status {
-        self.fail(format_args!(
-            "variable {} is of type {}, not {}",
-            Var3Name(var),
-            var.var_type.name(),
-            ty.name()
-        ))
-    }
-
-    #[cold]
-    fn unknown_vr3(&mut self, vr: u32, ty: &str) -> Fmi2Status {
-        self.fail(format_args!(
-            "unknown value reference {vr} for a variable of type {ty}"
-        ))
+    fn wrong_type3(
+        &mut self,
+        vr: u32,
+        target: Option<Target3<'_>>,
+        ty: &str,
+        note: fmt::Arguments<'_>,
+    ) -> Fmi2Status {
+        match target {
+            Some(Target3::Time) => self.fail(format_args!(
+                "variable 'time' (vr {vr}) is of type Float64, not {ty}{note}"
+            )),
+            Some(Target3::Variable(var)) => self.fail(format_args!(
+                "variable {} is of type {}, not {ty}{note}",
+                Var3Name(var),
+                var.var_type.name()
+            )),
+            None => self.fail(format_args!(
+                "unknown value reference {vr} for a variable of type {ty}"
+            )),
+        }
     }
 
     #[cold]
@@ -1340,12 +1339,7 @@ impl Instance {
                 Some(Target3::Time) if set => Some(self.fail(format_args!(
                     "variable 'time' (vr {r}) is the independent variable and cannot be set; nothing was set"
                 ))),
-                Some(Target3::Time) => Some(self.fail(format_args!(
-                    "variable 'time' (vr {r}) is of type Float64, not {}",
-                    ty.name()
-                ))),
-                Some(Target3::Variable(var)) => Some(self.wrong_type3(var, ty)),
-                None => Some(self.unknown_vr3(r, ty.name())),
+                target => Some(self.wrong_type3(r, target, ty.name(), format_args!(""))),
             };
             break;
         }
@@ -1382,17 +1376,8 @@ impl Instance {
         if !values_present {
             return self.null_arg("values");
         }
-        match ix.target(r) {
-            Some(Target3::Time) => self.fail(format_args!(
-                "variable 'time' (vr {r}) is of type Float64, not {type_name} (this FMU has no {type_name} variables)"
-            )),
-            Some(Target3::Variable(var)) => self.fail(format_args!(
-                "variable {} is of type {}, not {type_name} (this FMU has no {type_name} variables)",
-                Var3Name(var),
-                var.var_type.name()
-            )),
-            None => self.unknown_vr3(r, type_name),
-        }
+        let note = format_args!(" (this FMU has no {type_name} variables)");
+        self.wrong_type3(r, ix.target(r), type_name, note)
     }
 
     // ----- variable dependencies (FMI 3.0 section 2.2.10) -----------------
@@ -1431,12 +1416,17 @@ impl Instance {
         })
     }
 
-    /// `fmi3GetVariableDependencies`: the arrays must hold exactly
+    /// `fmi3GetVariableDependencies`: the arrays (`elementIndicesOfDependent`,
+    /// `independents`, `elementIndicesOfIndependents`, `dependencyKinds`,
+    /// each `None` for NULL) must hold exactly
     /// `fmi3GetNumberOfVariableDependencies` entries.
     pub fn variable_dependencies(
         &mut self,
         dependent: u32,
-        out: DependencyArrays<'_>,
+        element_indices_of_dependent: Option<&mut [usize]>,
+        independents: Option<&mut [u32]>,
+        element_indices_of_independents: Option<&mut [usize]>,
+        dependency_kinds: Option<&mut [Fmi3DependencyKind]>,
         n: usize,
     ) -> Fmi2Status {
         enter!(
@@ -1453,10 +1443,10 @@ impl Instance {
             ));
         }
         let (Some(ed), Some(ind), Some(ei), Some(kinds)) = (
-            out.element_indices_of_dependent,
-            out.independents,
-            out.element_indices_of_independents,
-            out.dependency_kinds,
+            element_indices_of_dependent,
+            independents,
+            element_indices_of_independents,
+            dependency_kinds,
         ) else {
             return self.null_arg("one of the dependency arrays");
         };
