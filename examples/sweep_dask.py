@@ -409,6 +409,16 @@ def swept_axes(rows):
             if len({r[c] for r in rows}) > 1]
 
 
+COMBINED_T_END = 15.0  # s, the paper's combined planning-and-tracking scenario
+
+
+def runs_per_core_minute(rtf):
+    """Closed-loop runs of the combined scenario (``COMBINED_T_END`` model
+    seconds each) that one core completes in a minute of wall time at the
+    per-task real-time factor ``rtf``."""
+    return 60.0 * rtf / COMBINED_T_END
+
+
 def print_summary(rows, a):
     ok = [r for r in rows if r["status"] == "ok"]
     print(f"sweep: {len(rows)} tasks ({a.mode}), t_end {a.t_end} s, h {a.h} s, plant solver "
@@ -434,7 +444,11 @@ def print_summary(rows, a):
             print(f"  {c:26} {stat(c)} {unit}")
         tot = sum(r["wall_s"] for r in ok)
         sim = sum(r["steps"] for r in ok) * a.h
-        print(f"  task time {tot:.1f} s for {sim:.1f} simulated s ({sim / tot:.2f}x real time per task)")
+        rtf = sim / tot
+        print(f"  task time {tot:.1f} s for {sim:.1f} simulated s ({rtf:.2f}x real time per task)")
+        # one task runs on one core: a core-minute simulates 60 rtf model seconds
+        print(f"  {runs_per_core_minute(rtf):.2f} runs of the combined {COMBINED_T_END:g} s scenario per "
+              f"core-minute at this real-time factor (for sizing a Monte-Carlo study)")
 
 
 def plot(path: Path, rows, x=None):

@@ -6,6 +6,7 @@ task returns its error instead of raising, and the task list is
 deterministic in the arguments."""
 
 import math
+import re
 import struct
 import subprocess
 import sys
@@ -58,6 +59,11 @@ def test_one_row_per_task_all_ok_finite(sweep):
         assert r["pos_err_final"] < 1e-3 and r["att_err_final_deg"] < 0.1
         assert 5e3 < r["peak_tau"] < 2e4
     assert "4 ok, 0 failed" in stdout
+    # the sizing figure: runs of the 15 s scenario per core-minute, 60 s x RTF / 15 s
+    rtf = float(re.search(r"\(([0-9.]+)x real time per task\)", stdout).group(1))
+    per_min = float(re.search(r"([0-9.]+) runs of the combined 15 s scenario per core-minute", stdout).group(1))
+    # (both printed to 2 decimals)
+    assert per_min == pytest.approx(4.0 * rtf, abs=0.03), stdout
     png = out / "sweep.png"
     assert png.is_file() and png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and png.stat().st_size > 10_000
 
