@@ -9,6 +9,7 @@ use model_description::ModelDescription;
 
 use crate::cargo::{build_shared_library, target_dir, workspace_root};
 use crate::fmu::{check_description, write_fmu_for, write_xml_for, BuiltFmu, FmiVersion};
+use crate::provenance::Provenance;
 
 const USAGE: &str = "\
 usage: fmu-build <command> [options]
@@ -193,13 +194,14 @@ fn report(b: &BuiltFmu) {
 pub fn build(out: &Path, profile: &str) -> anyhow::Result<Vec<BuiltFmu>> {
     let mds = descriptions()?;
     let so = build_shared_library(profile)?;
+    let prov = Provenance::collect(profile)?;
     if mds.is_empty() {
         println!("the FMU registry (spacerobot::fmus::registry) is empty: no FMU to package");
     }
     let mut built = Vec::new();
     for version in FmiVersion::ALL {
         for md in &mds {
-            let b = write_fmu_for(out, md, &so, version)?;
+            let b = write_fmu_for(out, md, &so, version, &prov)?;
             report(&b);
             built.push(b);
         }
@@ -272,9 +274,10 @@ fn run_cmd(cmd: &str, rest: &[String]) -> anyhow::Result<()> {
                 None => build_shared_library("release")?,
             };
             let md = sample();
+            let prov = Provenance::collect("release")?;
             for version in FmiVersion::ALL {
                 println!("wrote {}", write_xml_for(&out, &md, version)?.display());
-                report(&write_fmu_for(&out, &md, &so, version)?);
+                report(&write_fmu_for(&out, &md, &so, version, &prov)?);
             }
             Ok(())
         }

@@ -429,6 +429,14 @@ pub fn index_html_for(md: &ModelDescription, version: FmiVersion) -> String {
         h.push_str("</table>\n");
     }
 
+    h.push_str(
+        "<h2>Build and licenses</h2>\n<p><a href=\"build.txt\"><code>build.txt</code></a> beside this page \
+         gives the crate version, git commit, target triple, compiler and cargo profile the binary was built \
+         with (not the modelDescription: its GUID would change with every commit). \
+         <a href=\"licenses/README.txt\"><code>licenses/</code></a> holds the project's license (MIT OR \
+         Apache-2.0) and the license files of every crate compiled into the binary, listed in its \
+         <code>README.txt</code>.</p>\n",
+    );
     let _ = write!(
         h,
         "<h2>Reference</h2>\n<p>{}</p>\n</body>\n</html>\n",

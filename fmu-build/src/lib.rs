@@ -1,6 +1,6 @@
 //! Library behind the `fmu-build` CLI: deterministic zip archives
 //! ([`archive`]), FMU packaging ([`fmu`]), generated documentation
-//! ([`docs`]), what differs between FMI 2.0 and 3.0 ([`version`]), building
+//! ([`docs`]), build information and licenses ([`provenance`]), what differs between FMI 2.0 and 3.0 ([`version`]), building
 //! the shared library ([`cargo`]) and the CLI ([`cli`]). Each module's
 //! errors are its own `thiserror` type, file errors [`file::FileError`]; the
 //! CLI's command dispatch collects them with `anyhow`.
@@ -15,5 +15,6 @@ pub mod file;
 pub mod fmu;
 pub mod mainjob;
 pub mod plot;
+pub mod provenance;
 pub mod ssp;
 pub mod version;

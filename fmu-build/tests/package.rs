@@ -9,11 +9,43 @@ use fmu_build::docs::{index_html, index_html_for};
 use fmu_build::fmu::{
     check_description, fmu_entries, fmu_entries_for, write_fmu, write_fmu_for, FmiVersion,
 };
+use fmu_build::provenance::{BuildInfo, CrateLicense, Provenance};
 use model_description::sample::{sample, SAMPLE_IDENTIFIER};
 use model_description::writer::{instantiation_token, to_xml, to_xml3};
 use zip::{CompressionMethod, ZipArchive};
 
 const FAKE_SO: &[u8] = b"\x7fELF stand-in shared library bytes for packaging tests";
+
+/// A stand-in for the build information and licenses of a real build.
+fn stand_in() -> Provenance {
+    Provenance {
+        build: BuildInfo {
+            version: "0.0.0".into(),
+            commit: "0123abc".into(),
+            target: "x86_64-unknown-linux-gnu".into(),
+            rustc: "rustc 1.0.0".into(),
+            profile: "release".into(),
+        },
+        own_crates: vec!["spacerobot".into()],
+        own_license: vec![("LICENSE-MIT".into(), b"own license".to_vec())],
+        crates: vec![CrateLicense {
+            name: "dep".into(),
+            version: "1.2.3".into(),
+            license: "MIT".into(),
+            files: vec![("LICENSE".into(), b"dep license".to_vec())],
+        }],
+    }
+}
+
+/// The entries a build with `stand_in()` adds after the documentation page.
+const STAND_IN_ENTRIES: [&str; 6] = [
+    "documentation/build.txt",
+    "documentation/licenses/",
+    "documentation/licenses/README.txt",
+    "documentation/licenses/LICENSE-MIT",
+    "documentation/licenses/dep-1.2.3/",
+    "documentation/licenses/dep-1.2.3/LICENSE",
+];
 
 fn scratch(name: &str) -> PathBuf {
     let d = std::env::temp_dir().join(format!("fmu-build-test-{}-{name}", std::process::id()));
@@ -25,23 +57,22 @@ fn scratch(name: &str) -> PathBuf {
 #[test]
 fn fmu_layout_and_metadata() {
     let md = sample();
-    let bytes = zip_bytes(&fmu_entries(&md, FAKE_SO.to_vec())).unwrap();
+    let bytes = zip_bytes(&fmu_entries(&md, FAKE_SO.to_vec(), &stand_in())).unwrap();
     let mut z = ZipArchive::new(Cursor::new(bytes)).unwrap();
     let so_name = format!("binaries/linux64/{SAMPLE_IDENTIFIER}.so");
     let names: Vec<String> = (0..z.len())
         .map(|i| z.by_index(i).unwrap().name().unwrap().to_string())
         .collect();
-    assert_eq!(
-        names,
-        [
-            "modelDescription.xml",
-            "binaries/",
-            "binaries/linux64/",
-            so_name.as_str(),
-            "documentation/",
-            "documentation/index.html"
-        ]
-    );
+    let mut expected = vec![
+        "modelDescription.xml",
+        "binaries/",
+        "binaries/linux64/",
+        so_name.as_str(),
+        "documentation/",
+        "documentation/index.html",
+    ];
+    expected.extend(STAND_IN_ENTRIES);
+    assert_eq!(names, expected);
     for i in 0..z.len() {
         let mut f = z.by_index(i).unwrap();
         let t = f.last_modified().expect("timestamp");
@@ -72,6 +103,16 @@ fn fmu_layout_and_metadata() {
             match name.as_str() {
                 "modelDescription.xml" => assert_eq!(data, to_xml(&md).into_bytes()),
                 "documentation/index.html" => assert_eq!(data, index_html(&md).into_bytes()),
+                "documentation/build.txt" => {
+                    assert_eq!(data, stand_in().build.text().into_bytes())
+                }
+                "documentation/licenses/README.txt" => {
+                    let text = String::from_utf8(data).unwrap();
+                    assert!(text.contains("dep 1.2.3: MIT (LICENSE)"), "{text}");
+                    assert!(text.contains("This project (spacerobot)"), "{text}");
+                }
+                "documentation/licenses/LICENSE-MIT" => assert_eq!(data, b"own license"),
+                "documentation/licenses/dep-1.2.3/LICENSE" => assert_eq!(data, b"dep license"),
                 _ => assert_eq!(data, FAKE_SO),
             }
         }
@@ -83,8 +124,13 @@ fn repeated_builds_are_byte_identical() {
     let (a, b) = (scratch("a"), scratch("b"));
     let so = a.join("lib.so");
     std::fs::write(&so, FAKE_SO).unwrap();
-    let fa = write_fmu(&a.join("out"), &sample(), &so).unwrap();
-    let fb = write_fmu(&b.join("out"), &sample(), &so).unwrap();
+    // the build information and licenses of this checkout, collected twice
+    let (pa, pb) = (
+        Provenance::collect("release").unwrap(),
+        Provenance::collect("release").unwrap(),
+    );
+    let fa = write_fmu(&a.join("out"), &sample(), &so, &pa).unwrap();
+    let fb = write_fmu(&b.join("out"), &sample(), &so, &pb).unwrap();
     assert_eq!(
         fa.path.file_name().unwrap(),
         format!("{SAMPLE_IDENTIFIER}.fmu").as_str()
@@ -98,7 +144,7 @@ fn repeated_builds_are_byte_identical() {
     assert!(ba == bb, "two builds of the same FMU differ");
     // A different binary gives a different archive.
     std::fs::write(&so, b"other").unwrap();
-    let fc = write_fmu(&b.join("out2"), &sample(), &so).unwrap();
+    let fc = write_fmu(&b.join("out2"), &sample(), &so, &pa).unwrap();
     assert_ne!(std::fs::read(fc.path).unwrap(), ba);
     let _ = std::fs::remove_dir_all(a);
     let _ = std::fs::remove_dir_all(b);
@@ -228,23 +274,23 @@ fn checked_in_variables_table_is_current() {
 fn fmi3_archive_layout_and_contents() {
     let md = sample();
     let bytes =
-        zip_bytes(&fmu_entries_for(&md, FAKE_SO.to_vec(), FmiVersion::V3).unwrap()).unwrap();
+        zip_bytes(&fmu_entries_for(&md, FAKE_SO.to_vec(), FmiVersion::V3, &stand_in()).unwrap())
+            .unwrap();
     let mut z = ZipArchive::new(Cursor::new(bytes)).unwrap();
     let so_name = format!("binaries/x86_64-linux/{SAMPLE_IDENTIFIER}.so");
     let names: Vec<String> = (0..z.len())
         .map(|i| z.by_index(i).unwrap().name().unwrap().to_string())
         .collect();
-    assert_eq!(
-        names,
-        [
-            "modelDescription.xml",
-            "binaries/",
-            "binaries/x86_64-linux/",
-            so_name.as_str(),
-            "documentation/",
-            "documentation/index.html"
-        ]
-    );
+    let mut expected = vec![
+        "modelDescription.xml",
+        "binaries/",
+        "binaries/x86_64-linux/",
+        so_name.as_str(),
+        "documentation/",
+        "documentation/index.html",
+    ];
+    expected.extend(STAND_IN_ENTRIES);
+    assert_eq!(names, expected);
     let mut read = |name: &str| {
         let mut data = Vec::new();
         z.by_name(name).unwrap().read_to_end(&mut data).unwrap();
@@ -270,9 +316,10 @@ fn fmi3_builds_are_byte_identical_and_beside_the_fmi2_ones() {
     let so = a.join("lib.so");
     std::fs::write(&so, FAKE_SO).unwrap();
     let out = a.join("out");
-    let f2 = write_fmu(&out, &sample(), &so).unwrap();
-    let f3 = write_fmu_for(&out, &sample(), &so, FmiVersion::V3).unwrap();
-    let again = write_fmu_for(&a.join("again"), &sample(), &so, FmiVersion::V3).unwrap();
+    let prov = stand_in();
+    let f2 = write_fmu(&out, &sample(), &so, &prov).unwrap();
+    let f3 = write_fmu_for(&out, &sample(), &so, FmiVersion::V3, &prov).unwrap();
+    let again = write_fmu_for(&a.join("again"), &sample(), &so, FmiVersion::V3, &prov).unwrap();
     assert_eq!(f2.version, FmiVersion::V2);
     assert_eq!(f3.version, FmiVersion::V3);
     assert_eq!(

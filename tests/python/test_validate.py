@@ -3,6 +3,7 @@
 
 import re
 import shutil
+import subprocess
 import zipfile
 
 import pytest
@@ -10,7 +11,7 @@ from fmpy import read_model_description
 from fmpy.model_description import ValidationError
 from fmpy.validation import validate_fmu
 
-from project import GOLDEN3_DIR, GOLDEN_DIR
+from project import GOLDEN3_DIR, GOLDEN_DIR, ROOT
 
 
 def test_built_fmu_is_valid(fmu_path):
@@ -25,6 +26,28 @@ def test_built_fmu_is_valid(fmu_path):
         golden = GOLDEN_DIR / f"{ident}.xml"
         assert golden.is_file(), f"no checked-in {golden}"
         assert z.read("modelDescription.xml") == golden.read_bytes()
+        check_build_and_licenses(z)
+
+
+def check_build_and_licenses(z):
+    """documentation/build.txt names this checkout's commit and the compiler;
+    documentation/licenses/ holds the project's license and, for every crate
+    its README lists, that crate's license files."""
+    names = set(z.namelist())
+    build = dict(line.split(": ", 1) for line in z.read("documentation/build.txt").decode().splitlines())
+    head = subprocess.run(["git", "rev-parse", "HEAD"], cwd=ROOT, capture_output=True, text=True)
+    if head.returncode == 0:
+        assert build["git commit"].split()[0] == head.stdout.strip(), build
+    assert build["compiler"].startswith("rustc "), build
+    assert build["target"] == "x86_64-unknown-linux-gnu", build
+    for own in ("LICENSE-MIT", "LICENSE-APACHE"):
+        assert z.read(f"documentation/licenses/{own}") == (ROOT / own).read_bytes()
+    readme = z.read("documentation/licenses/README.txt").decode()
+    crates = re.findall(r"^(\S+) (\d\S*): .* \((.*)\)$", readme, re.M)
+    assert any(c[0] == "nalgebra" for c in crates), readme
+    for name, version, files in crates:
+        for f in files.split(", "):
+            assert f"documentation/licenses/{name}-{version}/{f}" in names, (name, f)
 
 
 def test_sample_xml_is_schema_valid(sample_dir):
@@ -132,6 +155,11 @@ def test_fmi3_archive_is_valid(fmu3_path):
         golden = GOLDEN3_DIR / f"{ident}.xml"
         assert golden.is_file(), f"no checked-in {golden}"
         assert z.read("modelDescription.xml") == golden.read_bytes()
+        check_build_and_licenses(z)
+        # one binary, one build: the same build information and licenses
+        for n in z2.namelist():
+            if n.startswith("documentation/") and n != "documentation/index.html" and not n.endswith("/"):
+                assert z.read(n) == z2.read(n), n
 
 
 def test_fmi3_variables_map_the_fmi2_scalars(fmu3_path):
