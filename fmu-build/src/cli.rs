@@ -7,6 +7,7 @@ use anyhow::{anyhow, bail, Context};
 use model_description::sample::sample;
 use model_description::ModelDescription;
 
+use crate::archive::ArchiveEntry;
 use crate::cargo::{build_shared_library, target_dir, workspace_root};
 use crate::fmu::{check_description, write_fmu_for, write_xml_for, BuiltFmu, FmiVersion};
 use crate::provenance::Provenance;
@@ -194,24 +195,46 @@ fn report(b: &BuiltFmu) {
 pub fn build(out: &Path, profile: &str) -> anyhow::Result<Vec<BuiltFmu>> {
     let mds = descriptions()?;
     let so = build_shared_library(profile)?;
-    let prov = Provenance::collect(profile)?;
+    let prov = Provenance::collect(profile)?.entries();
     if mds.is_empty() {
         println!("the FMU registry (spacerobot::fmus::registry) is empty: no FMU to package");
     }
-    let mut built = Vec::new();
-    for version in FmiVersion::ALL {
-        for md in &mds {
-            let b = write_fmu_for(out, md, &so, version, &prov)?;
-            report(&b);
-            built.push(b);
-        }
-    }
-    let has = |id: &str| {
+    let write_all =
+        |extra: &dyn Fn(&ModelDescription, FmiVersion) -> anyhow::Result<Vec<ArchiveEntry>>| {
+            let mut built = Vec::new();
+            for version in FmiVersion::ALL {
+                for md in &mds {
+                    built.push(write_fmu_for(out, md, &so, version, &extra(md, version)?)?);
+                }
+            }
+            anyhow::Ok(built)
+        };
+    let mut built = write_all(&|_, _| Ok(prov.clone()))?;
+    let has = |built: &[BuiltFmu], id: &str| {
         built
             .iter()
             .any(|b| b.version == FmiVersion::V2 && b.model_identifier == id)
     };
-    if has(crate::ssp::PLANT_MODEL) && has(crate::ssp::CONTROLLER_MODEL) {
+    let pair = has(&built, crate::ssp::PLANT_MODEL) && has(&built, crate::ssp::CONTROLLER_MODEL);
+    if pair {
+        // the reference results, simulated from the archives just written,
+        // go into each archive beside the build information
+        let refs = crate::lsref::simulate(out)?;
+        built = write_all(&|md, version| {
+            let mut extra = prov.clone();
+            if let Some(r) = refs
+                .iter()
+                .find(|r| r.model_identifier == md.co_simulation.model_identifier)
+            {
+                extra.extend(r.entries(md, version)?);
+            }
+            Ok(extra)
+        })?;
+    }
+    for b in &built {
+        report(b);
+    }
+    if pair {
         crate::ssp::report(&crate::ssp::write_beside(out)?);
     }
     Ok(built)
@@ -274,7 +297,7 @@ fn run_cmd(cmd: &str, rest: &[String]) -> anyhow::Result<()> {
                 None => build_shared_library("release")?,
             };
             let md = sample();
-            let prov = Provenance::collect("release")?;
+            let prov = Provenance::collect("release")?.entries();
             for version in FmiVersion::ALL {
                 println!("wrote {}", write_xml_for(&out, &md, version)?.display());
                 report(&write_fmu_for(&out, &md, &so, version, &prov)?);

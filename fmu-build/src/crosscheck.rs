@@ -106,6 +106,46 @@ pub const KNOT_EVERY: usize = 10;
 /// Tool folder name in the repository layout.
 pub const TOOL: &str = "spacerobot";
 
+/// The time grid of a reference simulation: communication points
+/// `start + k step` up to `stop` (s), outputs recorded every `record_every`
+/// points, input rows every `knot_every` points.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Grid {
+    pub start: f64,
+    pub stop: f64,
+    pub step: f64,
+    pub record_every: usize,
+    pub knot_every: usize,
+}
+
+/// The cross-check folders' grid.
+pub const CROSSCHECK: Grid = Grid {
+    start: START,
+    stop: STOP,
+    step: STEP,
+    record_every: RECORD_EVERY,
+    knot_every: KNOT_EVERY,
+};
+
+impl Grid {
+    /// The number of communication steps.
+    pub fn steps(&self) -> usize {
+        ((self.stop - self.start) / self.step).round() as usize
+    }
+
+    /// The communication point `k`, `start + k step`.
+    pub fn point(&self, k: usize) -> f64 {
+        self.start + k as f64 * self.step
+    }
+
+    /// The input rows' times, every `knot_every` points.
+    pub fn knot_times(&self) -> Vec<f64> {
+        (0..=self.steps() / self.knot_every)
+            .map(|j| self.point(j * self.knot_every))
+            .collect()
+    }
+}
+
 /// A table with a time column first.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Table {
@@ -250,57 +290,55 @@ pub fn names_of(md: &ModelDescription, c: Causality) -> Vec<String> {
         .collect()
 }
 
-/// Simulates one FMU alone the way fmpy does, driven by `inputs` (every
-/// input of the FMU must be a column), recording `outputs` every
-/// `record_every` communication points. The outputs are read at every
-/// point, as `fmpy.simulate_fmu` reads them at its output interval (the
-/// step here): what the controller computes depends on whether its outputs
-/// were read before its inputs were set (`ctrl.delay = auto`).
+/// Simulates one FMU alone the way fmpy does on `grid`, driven by
+/// `inputs` (every input of the FMU must be a column; `None`: the inputs
+/// keep their start values), recording `outputs` every
+/// `grid.record_every` communication points and at the end. The outputs
+/// are read at every point, as `fmpy.simulate_fmu` reads them at its output
+/// interval (the step here): what the controller computes depends on
+/// whether its outputs were read before its inputs were set (`ctrl.delay =
+/// auto`).
 pub fn simulate_with_inputs(
     fmu: &Path,
-    inputs: &Table,
+    inputs: Option<&Table>,
     outputs: &[String],
-    record_every: usize,
+    grid: &Grid,
 ) -> Result<Table, CosimError> {
-    let mut s = Slave::load(fmu, "crosscheck")?;
-    let in_vr = s.number_vrs(&inputs.names)?;
+    let mut s = Slave::load(fmu, "reference")?;
+    let (in_names, in_time, in_rows) = match inputs {
+        Some(t) => (t.names.clone(), t.time.clone(), t.rows.clone()),
+        None => (Vec::new(), vec![grid.start], vec![Vec::new()]),
+    };
+    let in_vr = s.number_vrs(&in_names)?;
     let out_vr = s.number_vrs(outputs)?;
     let mut u = vec![0.0; in_vr.len()];
     let mut y = vec![0.0; out_vr.len()];
-    s.initialize(START, STOP, &[])?;
-    interpolate(&inputs.time, &inputs.rows, START, &mut u);
+    s.initialize(grid.start, grid.stop, &[])?;
+    interpolate(&in_time, &in_rows, grid.start, &mut u);
     s.set_numbers(&in_vr, &u)?;
     s.exit_initialization()?;
     let mut res = Table {
         names: outputs.to_vec(),
         ..Default::default()
     };
-    let n = ((STOP - START) / STEP).round() as usize;
-    let mut time = START;
+    let n = grid.steps();
+    let mut time = grid.start;
     s.get_numbers(&out_vr, &mut y)?;
     res.time.push(time);
     res.rows.push(y.clone());
     for k in 0..n {
-        let next = START + (k + 1) as f64 * STEP;
-        interpolate(&inputs.time, &inputs.rows, time, &mut u);
+        let next = grid.point(k + 1);
+        interpolate(&in_time, &in_rows, time, &mut u);
         s.set_numbers(&in_vr, &u)?;
         s.do_step(time, next - time)?;
         time = next;
         s.get_numbers(&out_vr, &mut y)?;
-        if (k + 1) % record_every == 0 || k + 1 == n {
+        if (k + 1) % grid.record_every == 0 || k + 1 == n {
             res.time.push(time);
             res.rows.push(y.clone());
         }
     }
     Ok(res)
-}
-
-/// Knot times `START + j * KNOT_EVERY * STEP`, j = 0..=n/KNOT_EVERY.
-fn knot_times() -> Vec<f64> {
-    let n = ((STOP - START) / STEP).round() as usize;
-    (0..=n / KNOT_EVERY)
-        .map(|j| START + (j * KNOT_EVERY) as f64 * STEP)
-        .collect()
 }
 
 fn start_of(md: &ModelDescription, name: &str) -> Result<f64, CrosscheckError> {
@@ -322,7 +360,7 @@ fn start_of(md: &ModelDescription, name: &str) -> Result<f64, CrosscheckError> {
 /// the bending stiffness), `1 - cos(pi t)` shaped so it starts at rest
 /// (`tau[2i] = k (0.8 + 0.025 i r)`, `tau[2i-1] = 0.05 i r` N m, `r = 1 - cos(pi t)`);
 /// `d[1..6] = 0`.
-pub fn plant_inputs(md: &ModelDescription) -> Result<Table, CrosscheckError> {
+pub fn plant_inputs(md: &ModelDescription, grid: &Grid) -> Result<Table, CrosscheckError> {
     let k = start_of(md, "rod.E")? * start_of(md, "rod.Ixx")? / start_of(md, "seg.l")?;
     let q0: Vec<f64> = (1..=6)
         .map(|i| start_of(md, &format!("q_start[{i}]")))
@@ -332,7 +370,7 @@ pub fn plant_inputs(md: &ModelDescription) -> Result<Table, CrosscheckError> {
         names: inputs.clone(),
         ..Default::default()
     };
-    for time in knot_times() {
+    for time in grid.knot_times() {
         let ramp = 1.0 - (std::f64::consts::PI * time).cos();
         let mut row = Vec::with_capacity(inputs.len());
         for n in &inputs {
@@ -357,12 +395,13 @@ pub fn plant_inputs(md: &ModelDescription) -> Result<Table, CrosscheckError> {
 }
 
 /// The controller's input table: the plant's measured outputs from the
-/// closed loop (Gauss-Seidel order of [`crate::cosim`], FMU defaults),
-/// sampled every [`KNOT_EVERY`] steps.
+/// closed loop (Gauss-Seidel order of [`crate::cosim`], FMU defaults) on
+/// `grid`, sampled every `grid.knot_every` steps.
 pub fn controller_inputs(
     plant_fmu: &Path,
     ctrl_fmu: &Path,
     ctrl: &ModelDescription,
+    grid: &Grid,
 ) -> Result<Table, CrosscheckError> {
     let measured = Coupled::measured_names();
     let contract = crate::cosim::contract_names();
@@ -379,16 +418,16 @@ pub fn controller_inputs(
             None => return Err(CrosscheckError::NotMeasured(n.clone())),
         }
     }
-    let mut lp = Coupled::start(plant_fmu, ctrl_fmu, (START, STOP), &[], &[])?;
-    let n = ((STOP - START) / STEP).round() as usize;
+    let mut lp = Coupled::start(plant_fmu, ctrl_fmu, (grid.start, grid.stop), &[], &[])?;
+    let n = grid.steps();
     let mut t = Table {
         names: inputs.clone(),
         ..Default::default()
     };
     for k in 0..=n {
-        let time = START + k as f64 * STEP;
+        let time = grid.point(k);
         lp.exchange()?;
-        if k % KNOT_EVERY == 0 {
+        if k % grid.knot_every == 0 {
             t.time.push(time);
             let signals: Vec<f64> = lp
                 .measured
@@ -401,7 +440,7 @@ pub fn controller_inputs(
         if k == n {
             break;
         }
-        lp.step(time, STEP)?;
+        lp.step(time, grid.step)?;
     }
     Ok(t)
 }
@@ -495,7 +534,7 @@ fn write_model(
     let dir = model_dir(out, id);
     create_dir_all(&dir)?;
     let outputs = names_of(md, Causality::Output);
-    let r = simulate_with_inputs(fmu, inputs, &outputs, RECORD_EVERY)?;
+    let r = simulate_with_inputs(fmu, Some(inputs), &outputs, &CROSSCHECK)?;
     if let Some((i, _)) = r
         .rows
         .iter()
@@ -590,8 +629,8 @@ pub fn write_crosscheck(fmu_dir: &Path, out: &Path) -> Result<Vec<PathBuf>, Cros
         (false, false) => false,
         _ => return Err(CrosscheckError::OnlyOneFmi3(pf3, cf3)),
     };
-    let pin = plant_inputs(plant)?;
-    let cin = controller_inputs(&pf, &cf, ctrl)?;
+    let pin = plant_inputs(plant, &CROSSCHECK)?;
+    let cin = controller_inputs(&pf, &cf, ctrl, &CROSSCHECK)?;
     let (pdir, pref) = write_model(out, &pf, plant, &pin, PLANT_INPUTS_DOC)?;
     let (cdir, cref) = write_model(out, &cf, ctrl, &cin, CONTROLLER_INPUTS_DOC)?;
     let mut dirs = vec![pdir, cdir];

@@ -429,6 +429,31 @@ pub fn index_html_for(md: &ModelDescription, version: FmiVersion) -> String {
         h.push_str("</table>\n");
     }
 
+    let id = md.co_simulation.model_identifier.as_str();
+    if crate::lsref::covers(id) {
+        let stimulus = if crate::lsref::has_stimulus(id) {
+            format!(
+                ", with the measured inputs of <code>{id}_in.csv</code> (the plant's outputs in the closed \
+                 loop of both FMUs) set in Initialization Mode and before every step, interpolated linearly"
+            )
+        } else {
+            ", with the inputs at their start values".to_string()
+        };
+        let _ = write!(
+            h,
+            "<h2>Reference results</h2>\n<p><code>{folder}/</code> holds the results of the \
+             DefaultExperiment, <code>{id}_out.csv</code> (parameters at their start values{stimulus}; \
+             outputs every {every} communication steps), listed in <code>fmi-ls-manifest.xml</code> as the \
+             layered standard fmi-ls-ref (draft {ver}) describes. A re-simulation from these files matches \
+             when every value y satisfies |y - r| &lt;= {rtol:e} |r| + {atol:e} for the reference r; \
+             fmpy reproduces them bit for bit.</p>\n",
+            folder = crate::lsref::FOLDER,
+            every = crate::lsref::RECORD_EVERY,
+            ver = crate::lsref::LS_VERSION,
+            rtol = crate::lsref::REL_TOL,
+            atol = crate::lsref::ABS_TOL,
+        );
+    }
     h.push_str(
         "<h2>Build and licenses</h2>\n<p><a href=\"build.txt\"><code>build.txt</code></a> beside this page \
          gives the crate version, git commit, target triple, compiler and cargo profile the binary was built \

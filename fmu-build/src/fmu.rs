@@ -11,7 +11,6 @@ use model_description::ModelDescription;
 use crate::archive::{write_zip, ArchiveEntry};
 use crate::docs::index_html_for;
 use crate::file::FileError;
-use crate::provenance::Provenance;
 pub use crate::version::{FmiVersion, NoFmi3};
 
 /// No FMU of the registry has this model identifier.
@@ -86,20 +85,25 @@ pub fn check_description(md: &ModelDescription) -> Result<(), PackageError> {
 }
 
 /// The FMI 2.0 archive entries of the FMU of `md` with shared library bytes
-/// `so` built as `prov` says.
-pub fn fmu_entries(md: &ModelDescription, so: Vec<u8>, prov: &Provenance) -> Vec<ArchiveEntry> {
-    fmu_entries_for(md, so, FmiVersion::V2, prov).expect("the FMI 2.0 form always exists")
+/// `so`, then `extra`.
+pub fn fmu_entries(
+    md: &ModelDescription,
+    so: Vec<u8>,
+    extra: &[ArchiveEntry],
+) -> Vec<ArchiveEntry> {
+    fmu_entries_for(md, so, FmiVersion::V2, extra).expect("the FMI 2.0 form always exists")
 }
 
 /// The archive entries of the `version` FMU of `md` with shared library
 /// bytes `so`: modelDescription.xml, `binaries/<platform>/<id>.so`,
-/// `documentation/index.html`, then the build information and the licenses
-/// of `prov` ([`Provenance::entries`]).
+/// `documentation/index.html`, then `extra` (the build information and
+/// licenses of [`crate::provenance::Provenance::entries`], the reference
+/// results of [`crate::lsref`]).
 pub fn fmu_entries_for(
     md: &ModelDescription,
     so: Vec<u8>,
     version: FmiVersion,
-    prov: &Provenance,
+    extra: &[ArchiveEntry],
 ) -> Result<Vec<ArchiveEntry>, NoFmi3> {
     let id = &md.co_simulation.model_identifier;
     let mut entries = vec![
@@ -107,36 +111,36 @@ pub fn fmu_entries_for(
         ArchiveEntry::executable(format!("binaries/{}/{id}.so", version.platform()), so),
         ArchiveEntry::file("documentation/index.html", index_html_for(md, version)),
     ];
-    entries.extend(prov.entries());
+    entries.extend_from_slice(extra);
     Ok(entries)
 }
 
 /// Writes the FMI 2.0 `<out_dir>/<ModelIdentifier>.fmu` with the shared
-/// library at `so_path`, built as `prov` says.
+/// library at `so_path` and the `extra` entries.
 pub fn write_fmu(
     out_dir: &Path,
     md: &ModelDescription,
     so_path: &Path,
-    prov: &Provenance,
+    extra: &[ArchiveEntry],
 ) -> Result<BuiltFmu, PackageError> {
-    write_fmu_for(out_dir, md, so_path, FmiVersion::V2, prov)
+    write_fmu_for(out_dir, md, so_path, FmiVersion::V2, extra)
 }
 
 /// Writes the `version` archive `<version.dir(out_dir)>/<ModelIdentifier>.fmu`
-/// (FMI 3.0: in `out_dir/fmi3/`) with the shared library at `so_path`,
-/// built as `prov` says.
+/// (FMI 3.0: in `out_dir/fmi3/`) with the shared library at `so_path` and
+/// the `extra` entries.
 pub fn write_fmu_for(
     out_dir: &Path,
     md: &ModelDescription,
     so_path: &Path,
     version: FmiVersion,
-    prov: &Provenance,
+    extra: &[ArchiveEntry],
 ) -> Result<BuiltFmu, PackageError> {
     check_description(md)?;
     let so = crate::file::read(so_path)?;
     let id = md.co_simulation.model_identifier.clone();
     let path = version.dir(out_dir).join(format!("{id}.fmu"));
-    write_zip(&path, &fmu_entries_for(md, so, version, prov)?)
+    write_zip(&path, &fmu_entries_for(md, so, version, extra)?)
         .map_err(|e| FileError::new("write", &path, e))?;
     let size = std::fs::metadata(&path).map(|m| m.len()).unwrap_or(0);
     Ok(BuiltFmu {

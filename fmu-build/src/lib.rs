@@ -13,6 +13,7 @@ pub mod crosscheck;
 pub mod docs;
 pub mod file;
 pub mod fmu;
+pub mod lsref;
 pub mod mainjob;
 pub mod plot;
 pub mod provenance;

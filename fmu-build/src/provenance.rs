@@ -7,15 +7,14 @@
 //! The crates are the normal dependencies of the `spacerobot` library that
 //! cargo resolves for the build's target ([`compiled_crates`]), without
 //! procedural macros: those run inside the compiler and are not part of the
-//! binary; their folders and license fields come from `cargo metadata`. The modelDescription carries
+//! binary; `cargo tree` also gives their license expressions, and their
+//! license files are read from the folders cargo unpacked them into. The modelDescription carries
 //! none of this (its GUID would change with every commit); two builds of one
 //! commit give the same bytes.
 
-use std::collections::{BTreeMap, BTreeSet};
+use std::collections::BTreeSet;
 use std::path::{Path, PathBuf};
 use std::process::Command;
-
-use serde_json::Value;
 
 use crate::archive::ArchiveEntry;
 use crate::cargo::workspace_root;
@@ -36,9 +35,13 @@ pub enum ProvenanceError {
     /// A tool (`git`, `rustc`, `cargo`) could not be started or failed.
     #[error("`{command}` failed: {reason}")]
     Tool { command: String, reason: String },
-    /// `cargo metadata` answered something this module cannot read.
-    #[error("cargo metadata: {0}")]
-    Metadata(String),
+    /// A crate of the graph is not unpacked in cargo's registry folder.
+    #[error("crate {name} {version} is not unpacked under {} (run a cargo build first)", .src.display())]
+    NotUnpacked {
+        name: String,
+        version: String,
+        src: PathBuf,
+    },
     /// A crate compiled into the binary ships no license file.
     #[error("crate {name} {version} ({license}) ships no license file in {}", .dir.display())]
     NoLicenseFile {
@@ -216,32 +219,25 @@ fn license_files(dir: &Path) -> Result<Vec<(String, Vec<u8>)>, ProvenanceError> 
         .collect()
 }
 
-fn field<'a>(v: &'a Value, key: &str) -> Result<&'a Value, ProvenanceError> {
-    v.get(key)
-        .ok_or_else(|| ProvenanceError::Metadata(format!("no `{key}`")))
-}
-
-fn text(v: &Value, key: &str) -> Result<String, ProvenanceError> {
-    field(v, key)?
-        .as_str()
-        .map(str::to_string)
-        .ok_or_else(|| ProvenanceError::Metadata(format!("`{key}` is not a string")))
-}
-
-fn array<'a>(v: &'a Value, key: &str) -> Result<&'a Vec<Value>, ProvenanceError> {
-    field(v, key)?
-        .as_array()
-        .ok_or_else(|| ProvenanceError::Metadata(format!("`{key}` is not an array")))
-}
-
 /// The crates compiled into the FMU library for `target`, as (name,
 /// version, whether it is a workspace member): the library's normal
 /// dependencies, transitively, without procedural macros (and what only
-/// they use), with the features of the library's own build. `cargo tree`
-/// resolves those; `cargo metadata` unifies the features of the whole
-/// workspace (dev-dependencies included) and so lists crates the library
-/// does not link.
+/// they use), with the features of the library's own build, as `cargo
+/// tree -p spacerobot -e normal,no-proc-macro` resolves them (`cargo
+/// metadata` unifies the features of the whole workspace, dev-dependencies
+/// included, and so lists crates the library does not link).
 pub fn compiled_crates(target: &str) -> Result<Vec<(String, String, bool)>, ProvenanceError> {
+    Ok(compiled_crates_with_license(target)?
+        .into_iter()
+        .map(|(name, version, member, _)| (name, version, member))
+        .collect())
+}
+
+/// [`compiled_crates`] with each crate's license expression (`{l}` of
+/// `cargo tree`; empty where the crate names none).
+fn compiled_crates_with_license(
+    target: &str,
+) -> Result<Vec<(String, String, bool, String)>, ProvenanceError> {
     let tree = run(
         &cargo(),
         &[
@@ -253,22 +249,57 @@ pub fn compiled_crates(target: &str) -> Result<Vec<(String, String, bool)>, Prov
             "--prefix",
             "none",
             "--format",
-            "{p}",
+            "{p}|{l}",
             "--target",
             target,
         ],
     )?;
     let mut out = BTreeSet::new();
-    for line in tree.lines().map(|l| l.trim_end_matches(" (*)")) {
-        let mut parts = line.split(' ');
+    for line in tree.lines() {
+        let (package, license) = line.split_once('|').unwrap_or((line, ""));
+        let license = license.trim_end_matches(" (*)").trim();
+        let mut parts = package.split(' ');
         let (Some(name), Some(version)) = (parts.next(), parts.next()) else {
             continue;
         };
         let version = version.strip_prefix('v').unwrap_or(version);
         // a path dependency (a workspace member) prints its folder after the version
-        out.insert((name.to_string(), version.to_string(), line.contains(" (/")));
+        let member = package.contains(" (/");
+        out.insert((
+            name.to_string(),
+            version.to_string(),
+            member,
+            license.to_string(),
+        ));
     }
     Ok(out.into_iter().collect())
+}
+
+/// The folder cargo unpacked a registry crate into:
+/// `$CARGO_HOME/registry/src/<index>/<name>-<version>` (`CARGO_HOME`
+/// defaults to `~/.cargo`).
+fn registry_dir(name: &str, version: &str) -> Result<PathBuf, ProvenanceError> {
+    let home = std::env::var_os("CARGO_HOME")
+        .map(PathBuf::from)
+        .or_else(|| std::env::var_os("HOME").map(|h| PathBuf::from(h).join(".cargo")))
+        .unwrap_or_else(|| PathBuf::from(".cargo"));
+    let src = home.join("registry/src");
+    let folder = format!("{name}-{version}");
+    let indexes = std::fs::read_dir(&src).map_err(|e| FileError::new("read", &src, e))?;
+    let mut found: Vec<PathBuf> = indexes
+        .filter_map(|e| e.ok())
+        .map(|e| e.path().join(&folder))
+        .filter(|p| p.join("Cargo.toml").is_file())
+        .collect();
+    found.sort();
+    found
+        .into_iter()
+        .next()
+        .ok_or_else(|| ProvenanceError::NotUnpacked {
+            name: name.to_string(),
+            version: version.to_string(),
+            src,
+        })
 }
 
 impl Provenance {
@@ -276,44 +307,19 @@ impl Provenance {
     /// of the crates cargo compiles into the FMU library for the host.
     pub fn collect(profile: &str) -> Result<Self, ProvenanceError> {
         let build = BuildInfo::collect(profile)?;
-        let manifest = workspace_root().join("Cargo.toml");
-        let json = run(
-            &cargo(),
-            &[
-                "metadata",
-                "--format-version",
-                "1",
-                "--filter-platform",
-                &build.target,
-                "--manifest-path",
-                &manifest.to_string_lossy(),
-            ],
-        )?;
-        let meta: Value =
-            serde_json::from_str(&json).map_err(|e| ProvenanceError::Metadata(e.to_string()))?;
-        let packages: BTreeMap<(String, String), &Value> = array(&meta, "packages")?
-            .iter()
-            .map(|p| Ok(((text(p, "name")?, text(p, "version")?), p)))
-            .collect::<Result<_, ProvenanceError>>()?;
         let mut own_crates = Vec::new();
         let mut crates = Vec::new();
-        for (name, version, member) in compiled_crates(&build.target)? {
+        for (name, version, member, license) in compiled_crates_with_license(&build.target)? {
             if member {
                 own_crates.push(name);
                 continue;
             }
-            let p = packages
-                .get(&(name.clone(), version.clone()))
-                .ok_or_else(|| ProvenanceError::Metadata(format!("no package {name} {version}")))?;
-            let license = p
-                .get("license")
-                .and_then(Value::as_str)
-                .unwrap_or("(no license expression)")
-                .to_string();
-            let dir = PathBuf::from(text(p, "manifest_path")?)
-                .parent()
-                .map(Path::to_path_buf)
-                .unwrap_or_default();
+            let license = if license.is_empty() {
+                "(no license expression)".to_string()
+            } else {
+                license
+            };
+            let dir = registry_dir(&name, &version)?;
             let files = license_files(&dir)?;
             if files.is_empty() {
                 return Err(ProvenanceError::NoLicenseFile {

@@ -57,7 +57,7 @@ fn scratch(name: &str) -> PathBuf {
 #[test]
 fn fmu_layout_and_metadata() {
     let md = sample();
-    let bytes = zip_bytes(&fmu_entries(&md, FAKE_SO.to_vec(), &stand_in())).unwrap();
+    let bytes = zip_bytes(&fmu_entries(&md, FAKE_SO.to_vec(), &stand_in().entries())).unwrap();
     let mut z = ZipArchive::new(Cursor::new(bytes)).unwrap();
     let so_name = format!("binaries/linux64/{SAMPLE_IDENTIFIER}.so");
     let names: Vec<String> = (0..z.len())
@@ -129,8 +129,8 @@ fn repeated_builds_are_byte_identical() {
         Provenance::collect("release").unwrap(),
         Provenance::collect("release").unwrap(),
     );
-    let fa = write_fmu(&a.join("out"), &sample(), &so, &pa).unwrap();
-    let fb = write_fmu(&b.join("out"), &sample(), &so, &pb).unwrap();
+    let fa = write_fmu(&a.join("out"), &sample(), &so, &pa.entries()).unwrap();
+    let fb = write_fmu(&b.join("out"), &sample(), &so, &pb.entries()).unwrap();
     assert_eq!(
         fa.path.file_name().unwrap(),
         format!("{SAMPLE_IDENTIFIER}.fmu").as_str()
@@ -144,7 +144,7 @@ fn repeated_builds_are_byte_identical() {
     assert!(ba == bb, "two builds of the same FMU differ");
     // A different binary gives a different archive.
     std::fs::write(&so, b"other").unwrap();
-    let fc = write_fmu(&b.join("out2"), &sample(), &so, &pa).unwrap();
+    let fc = write_fmu(&b.join("out2"), &sample(), &so, &pa.entries()).unwrap();
     assert_ne!(std::fs::read(fc.path).unwrap(), ba);
     let _ = std::fs::remove_dir_all(a);
     let _ = std::fs::remove_dir_all(b);
@@ -273,9 +273,10 @@ fn checked_in_variables_table_is_current() {
 #[test]
 fn fmi3_archive_layout_and_contents() {
     let md = sample();
-    let bytes =
-        zip_bytes(&fmu_entries_for(&md, FAKE_SO.to_vec(), FmiVersion::V3, &stand_in()).unwrap())
-            .unwrap();
+    let bytes = zip_bytes(
+        &fmu_entries_for(&md, FAKE_SO.to_vec(), FmiVersion::V3, &stand_in().entries()).unwrap(),
+    )
+    .unwrap();
     let mut z = ZipArchive::new(Cursor::new(bytes)).unwrap();
     let so_name = format!("binaries/x86_64-linux/{SAMPLE_IDENTIFIER}.so");
     let names: Vec<String> = (0..z.len())
@@ -316,7 +317,7 @@ fn fmi3_builds_are_byte_identical_and_beside_the_fmi2_ones() {
     let so = a.join("lib.so");
     std::fs::write(&so, FAKE_SO).unwrap();
     let out = a.join("out");
-    let prov = stand_in();
+    let prov = stand_in().entries();
     let f2 = write_fmu(&out, &sample(), &so, &prov).unwrap();
     let f3 = write_fmu_for(&out, &sample(), &so, FmiVersion::V3, &prov).unwrap();
     let again = write_fmu_for(&a.join("again"), &sample(), &so, FmiVersion::V3, &prov).unwrap();
