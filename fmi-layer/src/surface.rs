@@ -7,8 +7,10 @@
 //! ```
 //!
 //! (the FMI 3.0 getters and setters of one value type each, which differ
-//! only in the type, are listed as `Func cName(value type)` and written out
-//! as such rows by [`__surface_rows!`](crate::__surface_rows)), and
+//! only in the type, are listed as `Func cName(value type)`, the FMI 3.0
+//! functions of features this FMU does not have as `Func cName(arguments)
+//! = why;`, and written out as such rows by
+//! [`__surface_rows!`](crate::__surface_rows)), and
 //! [`fmi_surface!`](crate::fmi_surface) hands the whole table to a
 //! callback macro. Three read it:
 //!
@@ -48,7 +50,7 @@ pub enum Interface {
 #[doc(hidden)]
 #[macro_export]
 macro_rules! fmi_surface {
-    ([$($callback:tt)*] $($pass:tt)*) => { $crate::__surface_rows! { [$($callback)*] {$($pass)*} [
+    ([$($callback:tt)*] $($pass:tt)*) => { $crate::__surface_rows! { [$($callback)*] {$($pass)*} [] [
 // ----- FMI 2.0 (sections 2.1 and 4.2) ---------------------------------------
 Fmi2 Common GetTypesPlatform [ANY_INSTANCE | S_START | S_PROGRESS | S_FATAL]
     fn fmi2GetTypesPlatform() -> *const c_char = c"default".as_ptr();
@@ -226,9 +228,9 @@ Fmi3 Common Fmi3EnterInitializationMode [S_INST]
 Fmi3 Common Fmi3ExitInitializationMode [S_INIT]
     fn fmi3ExitInitializationMode(instance: fmi3Instance) -> Fmi3Status
     = fmi2ExitInitializationMode(instance);
-Fmi3 Common Fmi3EnterEventMode [ANY_INSTANCE]
-    fn fmi3EnterEventMode(instance: fmi3Instance) -> Fmi3Status
-    = unsupported(instance, Func::Fmi3EnterEventMode, NO_EVENT_MODE);
+] unsupported Common [
+    Fmi3EnterEventMode fmi3EnterEventMode() = NO_EVENT_MODE;
+] [
 Fmi3 Common Fmi3Terminate [S_COMPLETE | S_FAILED]
     fn fmi3Terminate(instance: fmi3Instance) -> Fmi3Status = fmi2Terminate(instance);
 Fmi3 Common Fmi3Reset [ANY_INSTANCE]
@@ -254,10 +256,9 @@ Fmi3 Common Fmi3GetBinary [GETTERS]
     fn fmi3GetBinary(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
         _valueSizes: *mut usize, values: *mut fmi3Binary, nValues: usize) -> Fmi3Status
     = no_variables(instance, Func::Fmi3GetBinary, in_slice(vr, nvr), nValues, values.is_null());
-Fmi3 Common Fmi3GetClock [ANY_INSTANCE]
-    fn fmi3GetClock(instance: fmi3Instance, _vr: *const fmi3ValueReference, _nvr: usize,
-        _values: *mut fmi3Clock) -> Fmi3Status
-    = unsupported(instance, Func::Fmi3GetClock, NO_CLOCKS);
+] unsupported Common [
+    Fmi3GetClock fmi3GetClock(_vr: *const fmi3ValueReference, _nvr: usize,
+        _values: *mut fmi3Clock) = NO_CLOCKS;
 ] setters [
     Fmi3SetFloat32 fmi3SetFloat32(fmi3Float32),
     Fmi3SetFloat64 fmi3SetFloat64(fmi3Float64) = SetReal set_float64,
@@ -276,10 +277,10 @@ Fmi3 Common Fmi3SetBinary [SETTERS]
     fn fmi3SetBinary(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
         _valueSizes: *const usize, values: *const fmi3Binary, nValues: usize) -> Fmi3Status
     = no_variables(instance, Func::Fmi3SetBinary, in_slice(vr, nvr), nValues, values.is_null());
-Fmi3 Common Fmi3SetClock [ANY_INSTANCE]
-    fn fmi3SetClock(instance: fmi3Instance, _vr: *const fmi3ValueReference, _nvr: usize,
-        _values: *const fmi3Clock) -> Fmi3Status
-    = unsupported(instance, Func::Fmi3SetClock, NO_CLOCKS);
+] unsupported Common [
+    Fmi3SetClock fmi3SetClock(_vr: *const fmi3ValueReference, _nvr: usize,
+        _values: *const fmi3Clock) = NO_CLOCKS;
+] [
 Fmi3 Common Fmi3GetNumberOfVariableDependencies [ANY_INSTANCE]
     fn fmi3GetNumberOfVariableDependencies(instance: fmi3Instance,
         valueReference: fmi3ValueReference, nDependencies: *mut usize) -> Fmi3Status
@@ -316,121 +317,68 @@ Fmi3 Common Fmi3DeserializeFMUState [ANY_INSTANCE]
     fn fmi3DeserializeFMUState(instance: fmi3Instance, serializedState: *const fmi3Byte,
         size: usize, FMUState: *mut fmi3FMUState) -> Fmi3Status
     = fmi2DeSerializeFMUstate(instance, serializedState as *const c_char, size, FMUState);
-Fmi3 Common Fmi3GetDirectionalDerivative [ANY_INSTANCE]
-    fn fmi3GetDirectionalDerivative(instance: fmi3Instance, _unknowns: *const fmi3ValueReference,
+] unsupported Common [
+    Fmi3GetDirectionalDerivative fmi3GetDirectionalDerivative(_unknowns: *const fmi3ValueReference,
         _nUnknowns: usize, _knowns: *const fmi3ValueReference, _nKnowns: usize,
         _seed: *const fmi3Float64, _nSeed: usize, _sensitivity: *mut fmi3Float64,
-        _nSensitivity: usize) -> Fmi3Status
-    = unsupported(instance, Func::Fmi3GetDirectionalDerivative,
-        "providesDirectionalDerivatives is false");
-Fmi3 Common Fmi3GetAdjointDerivative [ANY_INSTANCE]
-    fn fmi3GetAdjointDerivative(instance: fmi3Instance, _unknowns: *const fmi3ValueReference,
+        _nSensitivity: usize) = "providesDirectionalDerivatives is false";
+    Fmi3GetAdjointDerivative fmi3GetAdjointDerivative(_unknowns: *const fmi3ValueReference,
         _nUnknowns: usize, _knowns: *const fmi3ValueReference, _nKnowns: usize,
         _seed: *const fmi3Float64, _nSeed: usize, _sensitivity: *mut fmi3Float64,
-        _nSensitivity: usize) -> Fmi3Status
-    = unsupported(instance, Func::Fmi3GetAdjointDerivative,
-        "providesAdjointDerivatives is false");
-Fmi3 Common Fmi3EnterConfigurationMode [ANY_INSTANCE]
-    fn fmi3EnterConfigurationMode(instance: fmi3Instance) -> Fmi3Status
-    = unsupported(instance, Func::Fmi3EnterConfigurationMode, NO_CONFIGURATION);
-Fmi3 Common Fmi3ExitConfigurationMode [ANY_INSTANCE]
-    fn fmi3ExitConfigurationMode(instance: fmi3Instance) -> Fmi3Status
-    = unsupported(instance, Func::Fmi3ExitConfigurationMode, NO_CONFIGURATION);
-Fmi3 Common Fmi3GetIntervalDecimal [ANY_INSTANCE]
-    fn fmi3GetIntervalDecimal(instance: fmi3Instance, _vr: *const fmi3ValueReference,
-        _nvr: usize, _intervals: *mut fmi3Float64, _qualifiers: *mut fmi3IntervalQualifier)
-        -> Fmi3Status
-    = unsupported(instance, Func::Fmi3GetIntervalDecimal, NO_CLOCKS);
-Fmi3 Common Fmi3GetIntervalFraction [ANY_INSTANCE]
-    fn fmi3GetIntervalFraction(instance: fmi3Instance, _vr: *const fmi3ValueReference,
-        _nvr: usize, _counters: *mut fmi3UInt64, _resolutions: *mut fmi3UInt64,
-        _qualifiers: *mut fmi3IntervalQualifier) -> Fmi3Status
-    = unsupported(instance, Func::Fmi3GetIntervalFraction, NO_CLOCKS);
-Fmi3 Common Fmi3GetShiftDecimal [ANY_INSTANCE]
-    fn fmi3GetShiftDecimal(instance: fmi3Instance, _vr: *const fmi3ValueReference, _nvr: usize,
-        _shifts: *mut fmi3Float64) -> Fmi3Status
-    = unsupported(instance, Func::Fmi3GetShiftDecimal, NO_CLOCKS);
-Fmi3 Common Fmi3GetShiftFraction [ANY_INSTANCE]
-    fn fmi3GetShiftFraction(instance: fmi3Instance, _vr: *const fmi3ValueReference,
-        _nvr: usize, _counters: *mut fmi3UInt64, _resolutions: *mut fmi3UInt64) -> Fmi3Status
-    = unsupported(instance, Func::Fmi3GetShiftFraction, NO_CLOCKS);
-Fmi3 Common Fmi3SetIntervalDecimal [ANY_INSTANCE]
-    fn fmi3SetIntervalDecimal(instance: fmi3Instance, _vr: *const fmi3ValueReference,
-        _nvr: usize, _intervals: *const fmi3Float64) -> Fmi3Status
-    = unsupported(instance, Func::Fmi3SetIntervalDecimal, NO_CLOCKS);
-Fmi3 Common Fmi3SetIntervalFraction [ANY_INSTANCE]
-    fn fmi3SetIntervalFraction(instance: fmi3Instance, _vr: *const fmi3ValueReference,
-        _nvr: usize, _counters: *const fmi3UInt64, _resolutions: *const fmi3UInt64)
-        -> Fmi3Status
-    = unsupported(instance, Func::Fmi3SetIntervalFraction, NO_CLOCKS);
-Fmi3 Common Fmi3SetShiftDecimal [ANY_INSTANCE]
-    fn fmi3SetShiftDecimal(instance: fmi3Instance, _vr: *const fmi3ValueReference, _nvr: usize,
-        _shifts: *const fmi3Float64) -> Fmi3Status
-    = unsupported(instance, Func::Fmi3SetShiftDecimal, NO_CLOCKS);
-Fmi3 Common Fmi3SetShiftFraction [ANY_INSTANCE]
-    fn fmi3SetShiftFraction(instance: fmi3Instance, _vr: *const fmi3ValueReference,
-        _nvr: usize, _counters: *const fmi3UInt64, _resolutions: *const fmi3UInt64)
-        -> Fmi3Status
-    = unsupported(instance, Func::Fmi3SetShiftFraction, NO_CLOCKS);
-Fmi3 Common Fmi3EvaluateDiscreteStates [ANY_INSTANCE]
-    fn fmi3EvaluateDiscreteStates(instance: fmi3Instance) -> Fmi3Status
-    = unsupported(instance, Func::Fmi3EvaluateDiscreteStates, NO_EVENT_MODE);
-Fmi3 Common Fmi3UpdateDiscreteStates [ANY_INSTANCE]
-    fn fmi3UpdateDiscreteStates(instance: fmi3Instance,
-        _discreteStatesNeedUpdate: *mut fmi3Boolean, _terminateSimulation: *mut fmi3Boolean,
+        _nSensitivity: usize) = "providesAdjointDerivatives is false";
+    Fmi3EnterConfigurationMode fmi3EnterConfigurationMode() = NO_CONFIGURATION;
+    Fmi3ExitConfigurationMode fmi3ExitConfigurationMode() = NO_CONFIGURATION;
+    Fmi3GetIntervalDecimal fmi3GetIntervalDecimal(_vr: *const fmi3ValueReference, _nvr: usize,
+        _intervals: *mut fmi3Float64, _qualifiers: *mut fmi3IntervalQualifier) = NO_CLOCKS;
+    Fmi3GetIntervalFraction fmi3GetIntervalFraction(_vr: *const fmi3ValueReference, _nvr: usize,
+        _counters: *mut fmi3UInt64, _resolutions: *mut fmi3UInt64,
+        _qualifiers: *mut fmi3IntervalQualifier) = NO_CLOCKS;
+    Fmi3GetShiftDecimal fmi3GetShiftDecimal(_vr: *const fmi3ValueReference, _nvr: usize,
+        _shifts: *mut fmi3Float64) = NO_CLOCKS;
+    Fmi3GetShiftFraction fmi3GetShiftFraction(_vr: *const fmi3ValueReference, _nvr: usize,
+        _counters: *mut fmi3UInt64, _resolutions: *mut fmi3UInt64) = NO_CLOCKS;
+    Fmi3SetIntervalDecimal fmi3SetIntervalDecimal(_vr: *const fmi3ValueReference, _nvr: usize,
+        _intervals: *const fmi3Float64) = NO_CLOCKS;
+    Fmi3SetIntervalFraction fmi3SetIntervalFraction(_vr: *const fmi3ValueReference, _nvr: usize,
+        _counters: *const fmi3UInt64, _resolutions: *const fmi3UInt64) = NO_CLOCKS;
+    Fmi3SetShiftDecimal fmi3SetShiftDecimal(_vr: *const fmi3ValueReference, _nvr: usize,
+        _shifts: *const fmi3Float64) = NO_CLOCKS;
+    Fmi3SetShiftFraction fmi3SetShiftFraction(_vr: *const fmi3ValueReference, _nvr: usize,
+        _counters: *const fmi3UInt64, _resolutions: *const fmi3UInt64) = NO_CLOCKS;
+    Fmi3EvaluateDiscreteStates fmi3EvaluateDiscreteStates() = NO_EVENT_MODE;
+    Fmi3UpdateDiscreteStates fmi3UpdateDiscreteStates(_discreteStatesNeedUpdate: *mut fmi3Boolean,
+        _terminateSimulation: *mut fmi3Boolean,
         _nominalsOfContinuousStatesChanged: *mut fmi3Boolean,
-        _valuesOfContinuousStatesChanged: *mut fmi3Boolean,
-        _nextEventTimeDefined: *mut fmi3Boolean, _nextEventTime: *mut fmi3Float64) -> Fmi3Status
-    = unsupported(instance, Func::Fmi3UpdateDiscreteStates, NO_EVENT_MODE);
-Fmi3 ModelExchange Fmi3EnterContinuousTimeMode [ANY_INSTANCE]
-    fn fmi3EnterContinuousTimeMode(instance: fmi3Instance) -> Fmi3Status
-    = unsupported(instance, Func::Fmi3EnterContinuousTimeMode, NO_MODEL_EXCHANGE);
-Fmi3 ModelExchange Fmi3CompletedIntegratorStep [ANY_INSTANCE]
-    fn fmi3CompletedIntegratorStep(instance: fmi3Instance,
+        _valuesOfContinuousStatesChanged: *mut fmi3Boolean, _nextEventTimeDefined: *mut fmi3Boolean,
+        _nextEventTime: *mut fmi3Float64) = NO_EVENT_MODE;
+] unsupported ModelExchange [
+    Fmi3EnterContinuousTimeMode fmi3EnterContinuousTimeMode() = NO_MODEL_EXCHANGE;
+    Fmi3CompletedIntegratorStep fmi3CompletedIntegratorStep(
         _noSetFMUStatePriorToCurrentPoint: fmi3BooleanIn, _enterEventMode: *mut fmi3Boolean,
-        _terminateSimulation: *mut fmi3Boolean) -> Fmi3Status
-    = unsupported(instance, Func::Fmi3CompletedIntegratorStep, NO_MODEL_EXCHANGE);
-Fmi3 ModelExchange Fmi3SetTime [ANY_INSTANCE]
-    fn fmi3SetTime(instance: fmi3Instance, _time: fmi3Float64) -> Fmi3Status
-    = unsupported(instance, Func::Fmi3SetTime, NO_MODEL_EXCHANGE);
-Fmi3 ModelExchange Fmi3SetContinuousStates [ANY_INSTANCE]
-    fn fmi3SetContinuousStates(instance: fmi3Instance, _continuousStates: *const fmi3Float64,
-        _nContinuousStates: usize) -> Fmi3Status
-    = unsupported(instance, Func::Fmi3SetContinuousStates, NO_MODEL_EXCHANGE);
-Fmi3 ModelExchange Fmi3GetContinuousStateDerivatives [ANY_INSTANCE]
-    fn fmi3GetContinuousStateDerivatives(instance: fmi3Instance, _derivatives: *mut fmi3Float64,
-        _nContinuousStates: usize) -> Fmi3Status
-    = unsupported(instance, Func::Fmi3GetContinuousStateDerivatives, NO_MODEL_EXCHANGE);
-Fmi3 ModelExchange Fmi3GetEventIndicators [ANY_INSTANCE]
-    fn fmi3GetEventIndicators(instance: fmi3Instance, _eventIndicators: *mut fmi3Float64,
-        _nEventIndicators: usize) -> Fmi3Status
-    = unsupported(instance, Func::Fmi3GetEventIndicators, NO_MODEL_EXCHANGE);
-Fmi3 ModelExchange Fmi3GetContinuousStates [ANY_INSTANCE]
-    fn fmi3GetContinuousStates(instance: fmi3Instance, _continuousStates: *mut fmi3Float64,
-        _nContinuousStates: usize) -> Fmi3Status
-    = unsupported(instance, Func::Fmi3GetContinuousStates, NO_MODEL_EXCHANGE);
-Fmi3 ModelExchange Fmi3GetNominalsOfContinuousStates [ANY_INSTANCE]
-    fn fmi3GetNominalsOfContinuousStates(instance: fmi3Instance, _nominals: *mut fmi3Float64,
-        _nContinuousStates: usize) -> Fmi3Status
-    = unsupported(instance, Func::Fmi3GetNominalsOfContinuousStates, NO_MODEL_EXCHANGE);
-Fmi3 ModelExchange Fmi3GetNumberOfEventIndicators [ANY_INSTANCE]
-    fn fmi3GetNumberOfEventIndicators(instance: fmi3Instance, _nEventIndicators: *mut usize)
-        -> Fmi3Status
-    = unsupported(instance, Func::Fmi3GetNumberOfEventIndicators, NO_MODEL_EXCHANGE);
-Fmi3 ModelExchange Fmi3GetNumberOfContinuousStates [ANY_INSTANCE]
-    fn fmi3GetNumberOfContinuousStates(instance: fmi3Instance, _nContinuousStates: *mut usize)
-        -> Fmi3Status
-    = unsupported(instance, Func::Fmi3GetNumberOfContinuousStates, NO_MODEL_EXCHANGE);
-Fmi3 CoSimulation Fmi3EnterStepMode [ANY_INSTANCE]
-    fn fmi3EnterStepMode(instance: fmi3Instance) -> Fmi3Status
-    = unsupported(instance, Func::Fmi3EnterStepMode, "step mode is entered from event mode, \
+        _terminateSimulation: *mut fmi3Boolean) = NO_MODEL_EXCHANGE;
+    Fmi3SetTime fmi3SetTime(_time: fmi3Float64) = NO_MODEL_EXCHANGE;
+    Fmi3SetContinuousStates fmi3SetContinuousStates(_continuousStates: *const fmi3Float64,
+        _nContinuousStates: usize) = NO_MODEL_EXCHANGE;
+    Fmi3GetContinuousStateDerivatives fmi3GetContinuousStateDerivatives(
+        _derivatives: *mut fmi3Float64, _nContinuousStates: usize) = NO_MODEL_EXCHANGE;
+    Fmi3GetEventIndicators fmi3GetEventIndicators(_eventIndicators: *mut fmi3Float64,
+        _nEventIndicators: usize) = NO_MODEL_EXCHANGE;
+    Fmi3GetContinuousStates fmi3GetContinuousStates(_continuousStates: *mut fmi3Float64,
+        _nContinuousStates: usize) = NO_MODEL_EXCHANGE;
+    Fmi3GetNominalsOfContinuousStates fmi3GetNominalsOfContinuousStates(_nominals: *mut fmi3Float64,
+        _nContinuousStates: usize) = NO_MODEL_EXCHANGE;
+    Fmi3GetNumberOfEventIndicators fmi3GetNumberOfEventIndicators(
+        _nEventIndicators: *mut usize) = NO_MODEL_EXCHANGE;
+    Fmi3GetNumberOfContinuousStates fmi3GetNumberOfContinuousStates(
+        _nContinuousStates: *mut usize) = NO_MODEL_EXCHANGE;
+] unsupported CoSimulation [
+    Fmi3EnterStepMode fmi3EnterStepMode() = "step mode is entered from event mode, \
         which this FMU does not have; after fmi3ExitInitializationMode the instance is in \
-        step mode already");
-Fmi3 CoSimulation Fmi3GetOutputDerivatives [ANY_INSTANCE]
-    fn fmi3GetOutputDerivatives(instance: fmi3Instance, _vr: *const fmi3ValueReference,
-        _nvr: usize, _orders: *const fmi3Int32, _values: *mut fmi3Float64, _nValues: usize)
-        -> Fmi3Status
-    = unsupported(instance, Func::Fmi3GetOutputDerivatives, "maxOutputDerivativeOrder is 0");
+        step mode already";
+    Fmi3GetOutputDerivatives fmi3GetOutputDerivatives(_vr: *const fmi3ValueReference, _nvr: usize,
+        _orders: *const fmi3Int32, _values: *mut fmi3Float64,
+        _nValues: usize) = "maxOutputDerivativeOrder is 0";
+] [
 Fmi3 CoSimulation Fmi3DoStep [S_COMPLETE]
     fn fmi3DoStep(instance: fmi3Instance, currentCommunicationPoint: fmi3Float64,
         communicationStepSize: fmi3Float64, noSetFMUStatePriorToCurrentPoint: fmi3BooleanIn,
@@ -443,38 +391,54 @@ Fmi3 CoSimulation Fmi3DoStep [S_COMPLETE]
             early_return: earlyReturn.as_mut(),
             last_successful_time: lastSuccessfulTime.as_mut(),
         }));
-Fmi3 ScheduledExecution Fmi3ActivateModelPartition [ANY_INSTANCE]
-    fn fmi3ActivateModelPartition(instance: fmi3Instance, _clockReference: fmi3ValueReference,
-        _activationTime: fmi3Float64) -> Fmi3Status
-    = unsupported(instance, Func::Fmi3ActivateModelPartition,
-        "Scheduled Execution is not implemented");
+] unsupported ScheduledExecution [
+    Fmi3ActivateModelPartition fmi3ActivateModelPartition(_clockReference: fmi3ValueReference,
+        _activationTime: fmi3Float64) = "Scheduled Execution is not implemented";
 ] } };
 }
 
-/// The rows of [`fmi_surface!`](crate::fmi_surface) in one list: `[head]`,
-/// the FMI 3.0 getters, `[middle]`, the setters, `[tail]`, each getter and
-/// setter written out as the row of `fmi3Get<T>`/`fmi3Set<T>(instance, vr,
-/// nvr, values, nValues)` from `Func cName(value type)`, its call
-/// `= Checked method` (the [`crate::Instance`] method, checked and logged as
+/// The rows of [`fmi_surface!`](crate::fmi_surface) in one list, gathered
+/// section by section into `[$rows]`: a section `[...]` of rows as they
+/// are, `getters`/`setters [...]` of FMI 3.0 getters and setters, each
+/// written out as the row of `fmi3Get<T>`/`fmi3Set<T>(instance, vr, nvr,
+/// values, nValues)` from `Func cName(value type)`, its call `= Checked
+/// method` (the [`crate::Instance`] method, checked and logged as
 /// `Func::Checked`) for a type this FMU has variables of, else
-/// `no_variables`.
+/// `no_variables`; `unsupported Interface [...]` of FMI 3.0 functions of
+/// features this FMU does not have, each `Func cName(arguments after the
+/// instance) = why;`, allowed in every state of an instance, answering
+/// `fmi3Error` with `why`.
 #[doc(hidden)]
 #[macro_export]
 macro_rules! __surface_rows {
-    ([$($callback:tt)*] {$($pass:tt)*} [$($head:tt)*]
-        getters [$($gf:ident $gn:ident($gt:ty) $(= $gc:ident $gm:ident)?,)*] [$($middle:tt)*]
-        setters [$($sf:ident $sn:ident($st:ty) $(= $sc:ident $sm:ident)?,)*] [$($tail:tt)*]) => {
-        $($callback)*! { {$($pass)*} $($head)*
-        $(Fmi3 Common $gf [GETTERS]
-            fn $gn(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
-                values: *mut $gt, nValues: usize) -> Fmi3Status
-            = $crate::__value_call!($gf out_slice(instance, vr, nvr, values, nValues) $($gc $gm)?);)*
-        $($middle)*
-        $(Fmi3 Common $sf [SETTERS]
-            fn $sn(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
-                values: *const $st, nValues: usize) -> Fmi3Status
-            = $crate::__value_call!($sf in_slice(instance, vr, nvr, values, nValues) $($sc $sm)?);)*
-        $($tail)* }
+    ([$($callback:tt)*] {$($pass:tt)*} [$($rows:tt)*]) => {
+        $($callback)*! { {$($pass)*} $($rows)* }
+    };
+    ($cb:tt $pass:tt [$($rows:tt)*] [$($more:tt)*] $($rest:tt)*) => {
+        $crate::__surface_rows! { $cb $pass [$($rows)* $($more)*] $($rest)* }
+    };
+    ($cb:tt $pass:tt [$($rows:tt)*]
+        getters [$($f:ident $n:ident($t:ty) $(= $c:ident $m:ident)?,)*] $($rest:tt)*) => {
+        $crate::__surface_rows! { $cb $pass [$($rows)* $(Fmi3 Common $f [GETTERS]
+            fn $n(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
+                values: *mut $t, nValues: usize) -> Fmi3Status
+            = $crate::__value_call!($f out_slice(instance, vr, nvr, values, nValues) $($c $m)?);
+        )*] $($rest)* }
+    };
+    ($cb:tt $pass:tt [$($rows:tt)*]
+        setters [$($f:ident $n:ident($t:ty) $(= $c:ident $m:ident)?,)*] $($rest:tt)*) => {
+        $crate::__surface_rows! { $cb $pass [$($rows)* $(Fmi3 Common $f [SETTERS]
+            fn $n(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
+                values: *const $t, nValues: usize) -> Fmi3Status
+            = $crate::__value_call!($f in_slice(instance, vr, nvr, values, nValues) $($c $m)?);
+        )*] $($rest)* }
+    };
+    ($cb:tt $pass:tt [$($rows:tt)*] unsupported $iface:ident
+        [$($f:ident $n:ident($($a:ident: $t:ty),* $(,)?) = $why:expr;)*] $($rest:tt)*) => {
+        $crate::__surface_rows! { $cb $pass [$($rows)* $(Fmi3 $iface $f [ANY_INSTANCE]
+            fn $n(instance: fmi3Instance, $($a: $t),*) -> Fmi3Status
+            = unsupported(instance, Func::$f, $why);
+        )*] $($rest)* }
     };
 }
 
