@@ -46,6 +46,31 @@
 
 #![deny(clippy::undocumented_unsafe_blocks)]
 
+/// Defines an enum whose variants are numbered from 0 in the order written,
+/// with `ALL` (every variant, in that order) and the method `$method`
+/// (each variant's name `$name`, of type `$ty`).
+macro_rules! named_enum {
+    ($(#[$meta:meta])* pub enum $enum:ident { $($(#[$vmeta:meta])* $v:ident = $name:expr,)* }
+        $(#[$mmeta:meta])* fn $method:ident -> $ty:ty) => {
+        $(#[$meta])*
+        pub enum $enum {
+            $($(#[$vmeta])* $v,)*
+        }
+
+        impl $enum {
+            /// Every variant, in order (`ALL[v as usize]` is `v`).
+            pub const ALL: [$enum; [$(stringify!($v)),*].len()] = [$($enum::$v),*];
+
+            $(#[$mmeta])*
+            pub fn $method(self) -> $ty {
+                match self {
+                    $($enum::$v => $name,)*
+                }
+            }
+        }
+    };
+}
+
 pub mod abi;
 pub mod export;
 pub mod fields;

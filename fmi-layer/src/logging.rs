@@ -26,47 +26,32 @@ use super::types::{fmi2CallbackLogger, fmi2ComponentEnvironment, Fmi2Status};
 use super::types::{fmi3InstanceEnvironment, fmi3LogMessageCallback, Fmi3Status};
 use fmtnum::Num;
 
-/// The log categories this layer emits (names as in `<LogCategories>`).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-#[repr(u8)]
-pub enum LogCategory {
-    /// Messages of calls that return `fmi2Error` (always sent).
-    StatusError = 0,
-    /// Messages of calls that return `fmi2Warning` or `fmi2Discard`.
-    StatusWarning = 1,
-    /// Noteworthy model events (model code's [`ModelLog::event`]).
-    Events = 2,
-    /// Every FMI call with its arguments.
-    Calls = 3,
-    /// The integrator's work in each communication step (model code's
-    /// [`ModelLog::integrator`]).
-    Integrator = 4,
+named_enum! {
+    /// The log categories this layer emits (names as in `<LogCategories>`, in
+    /// their order).
+    #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+    #[repr(u8)]
+    pub enum LogCategory {
+        /// Messages of calls that return `fmi2Error` (always sent).
+        StatusError = c"logStatusError",
+        /// Messages of calls that return `fmi2Warning` or `fmi2Discard`.
+        StatusWarning = c"logStatusWarning",
+        /// Noteworthy model events (model code's [`ModelLog::event`]).
+        Events = c"logEvents",
+        /// Every FMI call with its arguments.
+        Calls = c"logCalls",
+        /// The integrator's work in each communication step (model code's
+        /// [`ModelLog::integrator`]).
+        Integrator = c"logIntegrator",
+    }
+    /// The name as a C string, for the callback.
+    fn c_name -> &'static CStr
 }
 
 impl LogCategory {
-    /// Every category, in `<LogCategories>` order.
-    pub const ALL: [LogCategory; 5] = [
-        LogCategory::StatusError,
-        LogCategory::StatusWarning,
-        LogCategory::Events,
-        LogCategory::Calls,
-        LogCategory::Integrator,
-    ];
-
     /// Name as used in `<LogCategories>` and `fmi2SetDebugLogging`.
     pub fn name(self) -> &'static str {
         self.c_name().to_str().unwrap_or_default()
-    }
-
-    /// The same name as a C string, for the callback.
-    pub fn c_name(self) -> &'static CStr {
-        match self {
-            LogCategory::StatusError => c"logStatusError",
-            LogCategory::StatusWarning => c"logStatusWarning",
-            LogCategory::Events => c"logEvents",
-            LogCategory::Calls => c"logCalls",
-            LogCategory::Integrator => c"logIntegrator",
-        }
     }
 
     /// Description as written into `<LogCategories>`.

@@ -14,62 +14,36 @@ use std::fmt;
 
 pub use crate::surface::Interface;
 
-/// State of a Co-Simulation slave (section 4.2.4, figure and table).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-#[repr(u8)]
-pub enum MachineState {
-    /// Before `fmi2Instantiate` / after `fmi2FreeInstance` (no instance exists).
-    StartAndEnd = 0,
-    Instantiated = 1,
-    InitializationMode = 2,
-    StepComplete = 3,
-    /// Asynchronous `fmi2DoStep` running: never entered (no async support).
-    StepInProgress = 4,
-    /// `fmi2DoStep` returned `fmi2Discard`.
-    StepFailed = 5,
-    /// After `fmi2CancelStep`: never entered (no async support).
-    StepCanceled = 6,
-    Terminated = 7,
-    /// A function returned `fmi2Error`.
-    Error = 8,
-    /// A function returned `fmi2Fatal`: never entered by this library.
-    Fatal = 9,
+named_enum! {
+    /// State of a Co-Simulation slave (section 4.2.4, figure and table).
+    #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+    #[repr(u8)]
+    pub enum MachineState {
+        /// Before `fmi2Instantiate` / after `fmi2FreeInstance` (no instance exists).
+        StartAndEnd = "startAndEnd",
+        Instantiated = "instantiated",
+        InitializationMode = "initializationMode",
+        StepComplete = "stepComplete",
+        /// Asynchronous `fmi2DoStep` running: never entered (no async support).
+        StepInProgress = "stepInProgress",
+        /// `fmi2DoStep` returned `fmi2Discard`.
+        StepFailed = "stepFailed",
+        /// After `fmi2CancelStep`: never entered (no async support).
+        StepCanceled = "stepCanceled",
+        Terminated = "terminated",
+        /// A function returned `fmi2Error`.
+        Error = "error",
+        /// A function returned `fmi2Fatal`: never entered by this library.
+        Fatal = "fatal",
+    }
+    /// Name as used in the standard's state diagram.
+    fn name -> &'static str
 }
 
 impl MachineState {
-    /// Every state, in table order.
-    pub const ALL: [MachineState; 10] = [
-        MachineState::StartAndEnd,
-        MachineState::Instantiated,
-        MachineState::InitializationMode,
-        MachineState::StepComplete,
-        MachineState::StepInProgress,
-        MachineState::StepFailed,
-        MachineState::StepCanceled,
-        MachineState::Terminated,
-        MachineState::Error,
-        MachineState::Fatal,
-    ];
-
     /// Bit of this state in a [`StateMask`].
     pub const fn bit(self) -> StateMask {
         1 << (self as u8)
-    }
-
-    /// Name as used in the standard's state diagram.
-    pub fn name(self) -> &'static str {
-        match self {
-            MachineState::StartAndEnd => "startAndEnd",
-            MachineState::Instantiated => "instantiated",
-            MachineState::InitializationMode => "initializationMode",
-            MachineState::StepComplete => "stepComplete",
-            MachineState::StepInProgress => "stepInProgress",
-            MachineState::StepFailed => "stepFailed",
-            MachineState::StepCanceled => "stepCanceled",
-            MachineState::Terminated => "terminated",
-            MachineState::Error => "error",
-            MachineState::Fatal => "fatal",
-        }
     }
 
     /// Inverse of `self as u8` (used by FMU state deserialization).

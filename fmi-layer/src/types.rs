@@ -46,81 +46,59 @@ pub const FMI2_TRUE: fmi2Boolean = 1;
 /// `fmi2False`.
 pub const FMI2_FALSE: fmi2Boolean = 0;
 
-/// `fmi2Status` (section 2.1.3): result of every FMI function.
-#[repr(C)]
-#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
-pub enum Fmi2Status {
-    OK = 0,
-    Warning = 1,
-    Discard = 2,
-    Error = 3,
-    Fatal = 4,
-    Pending = 5,
-}
-
-impl Fmi2Status {
-    /// The C name, e.g. `"fmi2Error"`.
-    pub fn name(self) -> &'static str {
-        match self {
-            Fmi2Status::OK => "fmi2OK",
-            Fmi2Status::Warning => "fmi2Warning",
-            Fmi2Status::Discard => "fmi2Discard",
-            Fmi2Status::Error => "fmi2Error",
-            Fmi2Status::Fatal => "fmi2Fatal",
-            Fmi2Status::Pending => "fmi2Pending",
-        }
+named_enum! {
+    /// `fmi2Status` (section 2.1.3): result of every FMI function.
+    #[repr(C)]
+    #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+    pub enum Fmi2Status {
+        OK = "fmi2OK",
+        Warning = "fmi2Warning",
+        Discard = "fmi2Discard",
+        Error = "fmi2Error",
+        Fatal = "fmi2Fatal",
+        Pending = "fmi2Pending",
     }
+    /// The C name, e.g. `"fmi2Error"`.
+    fn name -> &'static str
 }
 
-/// `fmi2Type` (section 2.1.5): which interface `fmi2Instantiate` is asked for.
-#[repr(C)]
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Fmi2Type {
-    ModelExchange = 0,
-    CoSimulation = 1,
+named_enum! {
+    /// `fmi2Type` (section 2.1.5): which interface `fmi2Instantiate` is asked for.
+    #[repr(C)]
+    #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+    pub enum Fmi2Type {
+        ModelExchange = "fmi2ModelExchange",
+        CoSimulation = "fmi2CoSimulation",
+    }
+    /// The C name, e.g. `"fmi2CoSimulation"`.
+    fn name -> &'static str
+}
+
+named_enum! {
+    /// `fmi2StatusKind` (section 4.2.3): what `fmi2Get*Status` is asked for.
+    #[repr(C)]
+    #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+    pub enum Fmi2StatusKind {
+        DoStepStatus = "fmi2DoStepStatus",
+        PendingStatus = "fmi2PendingStatus",
+        LastSuccessfulTime = "fmi2LastSuccessfulTime",
+        Terminated = "fmi2Terminated",
+    }
+    /// The C name, e.g. `"fmi2LastSuccessfulTime"`.
+    fn name -> &'static str
 }
 
 impl Fmi2Type {
     /// Converts the raw C value; `None` if it is no `fmi2Type`.
     pub fn from_raw(raw: c_int) -> Option<Self> {
-        match raw {
-            0 => Some(Fmi2Type::ModelExchange),
-            1 => Some(Fmi2Type::CoSimulation),
-            _ => None,
-        }
+        Self::ALL.get(usize::try_from(raw).ok()?).copied()
     }
-}
-
-/// `fmi2StatusKind` (section 4.2.3): what `fmi2Get*Status` is asked for.
-#[repr(C)]
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Fmi2StatusKind {
-    DoStepStatus = 0,
-    PendingStatus = 1,
-    LastSuccessfulTime = 2,
-    Terminated = 3,
 }
 
 impl Fmi2StatusKind {
     /// Converts the raw C value; `None` if it is no `fmi2StatusKind`.
     pub fn from_raw(raw: c_int) -> Option<Self> {
-        match raw {
-            0 => Some(Fmi2StatusKind::DoStepStatus),
-            1 => Some(Fmi2StatusKind::PendingStatus),
-            2 => Some(Fmi2StatusKind::LastSuccessfulTime),
-            3 => Some(Fmi2StatusKind::Terminated),
-            _ => None,
-        }
-    }
-
-    /// The C name, e.g. `"fmi2LastSuccessfulTime"`.
-    pub fn name(self) -> &'static str {
-        match self {
-            Fmi2StatusKind::DoStepStatus => "fmi2DoStepStatus",
-            Fmi2StatusKind::PendingStatus => "fmi2PendingStatus",
-            Fmi2StatusKind::LastSuccessfulTime => "fmi2LastSuccessfulTime",
-            Fmi2StatusKind::Terminated => "fmi2Terminated",
-        }
+        Self::ALL.get(usize::try_from(raw).ok()?).copied()
     }
 }
 
