@@ -347,18 +347,12 @@ unsafe fn set_debug_logging(
                     format_args!("argument categories is NULL but nCategories = {nCategories}"),
                 );
             };
-            let mut names: Vec<Cow<str>> = Vec::with_capacity(ptrs.len());
-            for (i, &p) in ptrs.iter().enumerate() {
-                match c_text(p) {
-                    Some(n) => names.push(n),
-                    None => {
-                        return inst.reject(
-                            Func::SetDebugLogging,
-                            format_args!("categories[{i}] is NULL"),
-                        )
-                    }
-                }
-            }
+            let names: Option<Vec<Cow<str>>> = ptrs.iter().map(|&p| c_text(p)).collect();
+            let Some(names) = names else {
+                let i = ptrs.iter().position(|p| p.is_null()).unwrap_or_default();
+                let reason = format_args!("categories[{i}] is NULL");
+                return inst.reject(Func::SetDebugLogging, reason);
+            };
             let refs: Vec<&str> = names.iter().map(|n| n.as_ref()).collect();
             inst.set_debug_logging(logging_on, Some(&refs))
         })

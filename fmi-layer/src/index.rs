@@ -71,11 +71,7 @@ pub fn settable_states(var: &ScalarVariable) -> StateMask {
     let inst = MachineState::Instantiated.bit();
     let init = MachineState::InitializationMode.bit();
     let complete = MachineState::StepComplete.bit();
-    let has_start = match var.var_type {
-        VarType::Real { start, .. } => start.is_some(),
-        VarType::Integer { start, .. } | VarType::Enumeration { start, .. } => start.is_some(),
-        VarType::Boolean { start } => start.is_some(),
-    };
+    let has_start = var.start_as_f64().is_some();
     if var.variability == Variability::Constant {
         return 0;
     }
@@ -250,21 +246,21 @@ impl Index3 {
         if vr == self.view.time_value_reference {
             return Some(Target3::Time);
         }
-        self.by_vr
-            .binary_search_by_key(&vr, |&(r, _)| r)
-            .ok()
-            .map(|i| Target3::Variable(&self.view.variables[self.by_vr[i].1]))
+        self.find(vr)
+            .map(|i| Target3::Variable(&self.view.variables[i]))
+    }
+
+    /// The index in `view.variables` of the variable with this value reference.
+    fn find(&self, vr: u32) -> Option<usize> {
+        let i = self.by_vr.binary_search_by_key(&vr, |&(r, _)| r).ok()?;
+        Some(self.by_vr[i].1)
     }
 
     /// The dependencies of the variable with this value reference: `Err`
     /// with `None` for an unknown reference, `Err(Some(var))` for a variable
     /// that is no output or initial unknown.
     pub fn dependencies(&self, vr: u32) -> Result<&[Dependency3], Option<&Variable3>> {
-        let i = self
-            .by_vr
-            .binary_search_by_key(&vr, |&(r, _)| r)
-            .map_err(|_| None)?;
-        let pos = self.by_vr[i].1;
+        let pos = self.find(vr).ok_or(None)?;
         self.dependencies[pos]
             .as_deref()
             .ok_or(Some(&self.view.variables[pos]))

@@ -1121,17 +1121,11 @@ struct Var3Name<'a>(&'a Variable3);
 impl fmt::Display for Var3Name<'_> {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         let v = self.0;
+        write!(f, "'{}' (vr {}", v.name, v.value_reference)?;
         if v.is_array {
-            write!(
-                f,
-                "'{}' (vr {}, {} elements)",
-                v.name,
-                v.value_reference,
-                v.len()
-            )
-        } else {
-            write!(f, "'{}' (vr {})", v.name, v.value_reference)
+            write!(f, ", {} elements", v.len())?;
         }
+        f.write_str(")")
     }
 }
 
