@@ -225,9 +225,9 @@ unsafe fn instantiate2(
     loggingOn: fmi2Boolean,
     sink: Option<Box<dyn LogSink>>,
 ) -> fmi2Component {
-    let result = catch_unwind(AssertUnwindSafe(|| {
+    new_component(|| {
         if functions.is_null() {
-            return ptr::null_mut();
+            return None;
         }
         // SAFETY: non-NULL; the importer's struct. Copied: we keep no pointer to it.
         let funcs: fmi2CallbackFunctions = unsafe { ptr::read(functions) };
@@ -244,9 +244,7 @@ unsafe fn instantiate2(
             return null_argument(logger, instanceName.is_null(), "fmuGUID");
         };
         Instance::instantiate(entries, name, fmuType, &guid, sink, logging_on)
-            .map_or(ptr::null_mut(), new_component)
-    }));
-    result.unwrap_or(ptr::null_mut())
+    })
 }
 
 /// `fmi3InstantiateCoSimulation`. Early return and intermediate variables
@@ -262,7 +260,7 @@ unsafe fn instantiate3(
     logMessage: Option<fmi3LogMessageCallback>,
     sink: Option<Box<dyn LogSink>>,
 ) -> fmi3Instance {
-    let result = catch_unwind(AssertUnwindSafe(|| {
+    new_component(|| {
         let sink = sink.or_else(|| CLogSink::fmi3(logMessage, instanceEnvironment));
         let logging_on = loggingOn != 0;
         // SAFETY: NULL or NUL-terminated strings (the importer's contract).
@@ -272,25 +270,27 @@ unsafe fn instantiate3(
             return null_argument(logger, instanceName.is_null(), "instantiationToken");
         };
         Instance::instantiate3(entries, &name, &token, eventModeUsed != 0, sink, logging_on)
-            .map_or(ptr::null_mut(), new_component)
-    }));
-    result.unwrap_or(ptr::null_mut())
+    })
 }
 
 /// A failed instantiation: `instanceName` (if `name_null`) or the argument
-/// `other` is NULL; logged through `logger`, NULL.
-fn null_argument(mut logger: Logger, name_null: bool, other: &str) -> fmi2Component {
+/// `other` is NULL; logged through `logger`, no instance.
+fn null_argument(mut logger: Logger, name_null: bool, other: &str) -> Option<Instance> {
     let what = if name_null { "instanceName" } else { other };
     instantiate_failed(&mut logger, format_args!("argument {what} is NULL"));
-    ptr::null_mut()
+    None
 }
 
-/// The pointer handed to the importer for a new instance.
-fn new_component(inst: Instance) -> fmi2Component {
-    Box::into_raw(Box::new(Component {
-        magic: COMPONENT_MAGIC,
-        inst,
-    })) as fmi2Component
+/// The pointer handed to the importer for the instance that `build` (run
+/// inside `catch_unwind`) creates; NULL for none or a panic.
+fn new_component(build: impl FnOnce() -> Option<Instance>) -> fmi2Component {
+    match catch_unwind(AssertUnwindSafe(build)) {
+        Ok(Some(inst)) => Box::into_raw(Box::new(Component {
+            magic: COMPONENT_MAGIC,
+            inst,
+        })) as fmi2Component,
+        _ => ptr::null_mut(),
+    }
 }
 
 /// A failed instantiation of another interface type: the reason logged

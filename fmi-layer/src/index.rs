@@ -20,24 +20,19 @@ use model_description::{
 use super::state::{MachineState, StateMask};
 use super::types::Fmi3DependencyKind;
 
-/// Type of a variable (there are no String variables).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Kind {
-    Real,
-    Integer,
-    Boolean,
+named_enum! {
+    /// Type of a variable (there are no String variables).
+    #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+    pub enum Kind {
+        Real = "Real",
+        Integer = "Integer",
+        Boolean = "Boolean",
+    }
+    /// The FMI type name.
+    fn name -> &'static str
 }
 
 impl Kind {
-    /// The FMI type name.
-    pub fn name(self) -> &'static str {
-        match self {
-            Kind::Real => "Real",
-            Kind::Integer => "Integer",
-            Kind::Boolean => "Boolean",
-        }
-    }
-
     fn of(var: &ScalarVariable) -> Kind {
         match var.var_type {
             VarType::Real { .. } => Kind::Real,

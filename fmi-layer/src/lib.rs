@@ -47,8 +47,9 @@
 #![deny(clippy::undocumented_unsafe_blocks)]
 
 /// Defines an enum whose variants are numbered from 0 in the order written,
-/// with `ALL` (every variant, in that order) and the method `$method`
-/// (each variant's name `$name`, of type `$ty`).
+/// with `ALL` (every variant, in that order), `from_raw` (the variant of a
+/// number, as C passes it in) and the method `$method` (each variant's name
+/// `$name`, of type `$ty`).
 macro_rules! named_enum {
     ($(#[$meta:meta])* pub enum $enum:ident { $($(#[$vmeta:meta])* $v:ident = $name:expr,)* }
         $(#[$mmeta:meta])* fn $method:ident -> $ty:ty) => {
@@ -60,6 +61,11 @@ macro_rules! named_enum {
         impl $enum {
             /// Every variant, in order (`ALL[v as usize]` is `v`).
             pub const ALL: [$enum; [$(stringify!($v)),*].len()] = [$($enum::$v),*];
+
+            /// The variant numbered `raw`; `None` if there is none.
+            pub fn from_raw(raw: impl TryInto<usize>) -> Option<Self> {
+                Self::ALL.get(raw.try_into().ok()?).copied()
+            }
 
             $(#[$mmeta])*
             pub fn $method(self) -> $ty {

@@ -48,7 +48,7 @@ impl MachineState {
 
     /// Inverse of `self as u8` (used by FMU state deserialization).
     pub fn from_u8(v: u8) -> Option<Self> {
-        Self::ALL.get(v as usize).copied()
+        Self::from_raw(v)
     }
 }
 

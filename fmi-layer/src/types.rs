@@ -88,20 +88,6 @@ named_enum! {
     fn name -> &'static str
 }
 
-impl Fmi2Type {
-    /// Converts the raw C value; `None` if it is no `fmi2Type`.
-    pub fn from_raw(raw: c_int) -> Option<Self> {
-        Self::ALL.get(usize::try_from(raw).ok()?).copied()
-    }
-}
-
-impl Fmi2StatusKind {
-    /// Converts the raw C value; `None` if it is no `fmi2StatusKind`.
-    pub fn from_raw(raw: c_int) -> Option<Self> {
-        Self::ALL.get(usize::try_from(raw).ok()?).copied()
-    }
-}
-
 /// `fmi2CallbackLogger`: variadic in C (`const char* message, ...`). This
 /// library passes the formatted text as `message`, `%` written `%%` and `#`
 /// written `##` ([`super::logging::escape_message`]), and no variadic
