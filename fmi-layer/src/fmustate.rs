@@ -17,7 +17,6 @@
 //! | rest | the model's [`FmuModel::serialize`] bytes |
 //! | 8 | FNV-1a 64 checksum `u64` of every byte before it |
 
-use std::fmt;
 use std::sync::OnceLock;
 
 use model_description::ModelDescription;
@@ -44,83 +43,6 @@ pub fn fnv1a64(bytes: &[u8]) -> u64 {
     }
     h
 }
-
-/// Why serialized bytes are not an FMU state this instance can load.
-#[derive(Clone, Debug, PartialEq)]
-pub enum DecodeError {
-    /// Fewer bytes than a field needs.
-    Truncated {
-        needed: usize,
-        offset: usize,
-        available: usize,
-    },
-    /// The bytes do not start with [`SERIAL_MAGIC`].
-    BadMagic,
-    /// Another [`FORMAT_VERSION`].
-    FormatVersion(u32),
-    /// The state of another FMU: its GUID, and this FMU's.
-    ForeignGuid { state: String, fmu: String },
-    /// The buffer's length and the one its header announces (`None`: an
-    /// impossible size).
-    Length {
-        actual: usize,
-        announced: Option<u64>,
-    },
-    /// The stored and the computed checksum differ.
-    Checksum { stored: u64, computed: u64 },
-    /// The layer fields are of the wrong length.
-    LayerLength(usize),
-    /// The machine state byte is none a state can be taken in.
-    MachineState(u8),
-    /// Unknown flag bits.
-    Flags(u8),
-    /// A time field (named) is not finite.
-    Time(&'static str, f64),
-    /// The model refused its part (its message).
-    Model(String),
-}
-
-impl fmt::Display for DecodeError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            Self::Truncated {
-                needed,
-                offset,
-                available,
-            } => write!(
-                f,
-                "truncated: {needed} bytes needed at offset {offset}, {available} available"
-            ),
-            Self::BadMagic => write!(f, "not a serialized FMU state of this library (bad magic)"),
-            Self::FormatVersion(v) => write!(
-                f,
-                "unsupported format version {v} (supported: {FORMAT_VERSION})"
-            ),
-            Self::ForeignGuid { state, fmu } => write!(
-                f,
-                "state belongs to the FMU with GUID '{state}', this FMU has GUID '{fmu}'"
-            ),
-            Self::Length { actual, announced } => match announced {
-                Some(v) => write!(f, "buffer is {actual} bytes, the header announces {v}"),
-                None => write!(
-                    f,
-                    "buffer is {actual} bytes, the header announces an impossible size"
-                ),
-            },
-            Self::Checksum { stored, computed } => write!(
-                f,
-                "checksum mismatch (stored {stored:016x}, computed {computed:016x})"
-            ),
-            Self::LayerLength(n) => write!(f, "layer fields are {n} bytes, expected {LAYER_LEN}"),
-            Self::MachineState(m) => write!(f, "invalid machine state {m}"),
-            Self::Flags(b) => write!(f, "invalid flags 0x{b:02x}"),
-            Self::Time(name, v) => write!(f, "{name} {} is not finite", fmtnum::Num(*v)),
-            Self::Model(m) => write!(f, "model state rejected: {m}"),
-        }
-    }
-}
-
-impl std::error::Error for DecodeError {}
 
 /// The layer's part of an instance state (everything except logging setup).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -173,16 +95,17 @@ impl LayerState {
         out.extend_from_slice(&self.step_count.to_le_bytes());
     }
 
-    fn read(bytes: &[u8]) -> Result<Self, DecodeError> {
+    fn read(bytes: &[u8]) -> Result<Self, String> {
         if bytes.len() != LAYER_LEN as usize {
-            return Err(DecodeError::LayerLength(bytes.len()));
+            let n = bytes.len();
+            return Err(format!("layer fields are {n} bytes, expected {LAYER_LEN}"));
         }
         let machine = MachineState::from_u8(bytes[0])
             .filter(|m| is_snapshot_state(*m))
-            .ok_or(DecodeError::MachineState(bytes[0]))?;
+            .ok_or_else(|| format!("invalid machine state {}", bytes[0]))?;
         let flags = bytes[1];
         if flags & !0b111 != 0 {
-            return Err(DecodeError::Flags(flags));
+            return Err(format!("invalid flags 0x{flags:02x}"));
         }
         let f = |i: usize| {
             let o = 2 + 8 * i;
@@ -204,7 +127,7 @@ impl LayerState {
             ("last successful time", st.last_successful_time),
         ] {
             if !v.is_finite() {
-                return Err(DecodeError::Time(name, v));
+                return Err(format!("{name} {} is not finite", fmtnum::Num(v)));
             }
         }
         Ok(st)
@@ -286,45 +209,51 @@ impl FmuState {
 
     /// Parses `bytes` into a new FMU state of `description`; the model part is
     /// loaded into a copy of `template`. Any failure is returned as a message
-    /// and creates nothing.
+    /// (why the bytes are not an FMU state this instance can load) and creates
+    /// nothing.
     pub fn decode(
         description: &'static ModelDescription,
         template: &dyn FmuModel,
         bytes: &[u8],
-    ) -> Result<FmuState, DecodeError> {
+    ) -> Result<FmuState, String> {
         let mut r = Cursor { buf: bytes, pos: 0 };
         let magic = take(&mut r, 8)?;
         if magic != SERIAL_MAGIC {
-            return Err(DecodeError::BadMagic);
+            return Err("not a serialized FMU state of this library (bad magic)".into());
         }
         let version = u32::from_le_bytes(le(&mut r)?);
         if version != FORMAT_VERSION {
-            return Err(DecodeError::FormatVersion(version));
+            return Err(format!(
+                "unsupported format version {version} (supported: {FORMAT_VERSION})"
+            ));
         }
         let guid_len = u32::from_le_bytes(le(&mut r)?) as usize;
         let guid = take(&mut r, guid_len)?;
         if guid != description.guid.as_bytes() {
-            return Err(DecodeError::ForeignGuid {
-                state: String::from_utf8_lossy(guid).into_owned(),
-                fmu: description.guid.clone(),
-            });
+            let (state, fmu) = (String::from_utf8_lossy(guid), &description.guid);
+            return Err(format!(
+                "state belongs to the FMU with GUID '{state}', this FMU has GUID '{fmu}'"
+            ));
         }
         let payload_len = u64::from_le_bytes(le(&mut r)?);
         let expected = (r.pos as u64)
             .checked_add(payload_len)
             .and_then(|v| v.checked_add(8));
         if expected != Some(bytes.len() as u64) {
-            return Err(DecodeError::Length {
-                actual: bytes.len(),
-                announced: expected,
-            });
+            let announced = expected.map_or("an impossible size".into(), |v| v.to_string());
+            let actual = bytes.len();
+            return Err(format!(
+                "buffer is {actual} bytes, the header announces {announced}"
+            ));
         }
         let payload = take(&mut r, payload_len as usize)?;
         let body_end = r.pos;
         let stored = u64::from_le_bytes(le(&mut r)?);
         let computed = fnv1a64(&bytes[..body_end]);
         if stored != computed {
-            return Err(DecodeError::Checksum { stored, computed });
+            return Err(format!(
+                "checksum mismatch (stored {stored:016x}, computed {computed:016x})"
+            ));
         }
         let mut p = Cursor {
             buf: payload,
@@ -335,7 +264,7 @@ impl FmuState {
         let mut model = template.clone_model();
         model
             .deserialize(&payload[p.pos..])
-            .map_err(|e| DecodeError::Model(e.message))?;
+            .map_err(|e| format!("model state rejected: {}", e.message))?;
         let st = FmuState::new(description, layer, model);
         let _ = st.serialized.set(bytes.to_vec());
         Ok(st)
@@ -343,16 +272,14 @@ impl FmuState {
 }
 
 /// The next `n` bytes of `r`, or where they are missing.
-fn take<'a>(r: &mut Cursor<'a>, n: usize) -> Result<&'a [u8], DecodeError> {
+fn take<'a>(r: &mut Cursor<'a>, n: usize) -> Result<&'a [u8], String> {
     let (offset, available) = (r.pos, r.buf.len());
-    r.take(n).ok_or(DecodeError::Truncated {
-        needed: n,
-        offset,
-        available,
+    r.take(n).ok_or_else(|| {
+        format!("truncated: {n} bytes needed at offset {offset}, {available} available")
     })
 }
 
 /// The next `N` bytes of `r` (a little-endian integer), or where they are missing.
-fn le<const N: usize>(r: &mut Cursor<'_>) -> Result<[u8; N], DecodeError> {
+fn le<const N: usize>(r: &mut Cursor<'_>) -> Result<[u8; N], String> {
     take(r, N).map(|b| b.try_into().unwrap_or([0; N]))
 }
