@@ -91,30 +91,10 @@ pub fn settable_states(var: &ScalarVariable) -> StateMask {
     }
 }
 
-/// Two variables of one description share a value reference: the reference
-/// and both names.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct DuplicateReference {
-    pub value_reference: u32,
-    pub first: String,
-    pub second: String,
-}
-
-impl std::fmt::Display for DuplicateReference {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(
-            f,
-            "value reference {} is used by both '{}' and '{}'",
-            self.value_reference, self.first, self.second
-        )
-    }
-}
-
-impl std::error::Error for DuplicateReference {}
-
 impl VarIndex {
-    /// Builds the index; a duplicate value reference is an error (names both).
-    pub fn build(desc: &ModelDescription) -> Result<Self, DuplicateReference> {
+    /// Builds the index; two variables that share a value reference are the
+    /// error, which names the reference and both variables.
+    pub fn build(desc: &ModelDescription) -> Result<Self, String> {
         let info: Vec<VarInfo> = desc
             .variables
             .iter()
@@ -132,11 +112,11 @@ impl VarIndex {
         pairs.sort_unstable();
         for w in pairs.windows(2) {
             if w[0].0 == w[1].0 {
-                return Err(DuplicateReference {
-                    value_reference: w[0].0,
-                    first: desc.variables[w[0].1 as usize].name.clone(),
-                    second: desc.variables[w[1].1 as usize].name.clone(),
-                });
+                let name = |p: (u32, u32)| &desc.variables[p.1 as usize].name;
+                let (vr, first, second) = (w[0].0, name(w[0]), name(w[1]));
+                return Err(format!(
+                    "value reference {vr} is used by both '{first}' and '{second}'"
+                ));
             }
         }
         Ok(Self { by_vr: pairs, info })

@@ -203,24 +203,6 @@ impl LogSink for CLogSink {
     }
 }
 
-/// A log category name `fmi2SetDebugLogging` does not know.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct UnknownCategory(pub String);
-
-impl fmt::Display for UnknownCategory {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let known: Vec<&str> = LogCategory::ALL.iter().map(|c| c.name()).collect();
-        write!(
-            f,
-            "unknown log category \"{}\" (known: {})",
-            self.0,
-            known.join(", ")
-        )
-    }
-}
-
-impl std::error::Error for UnknownCategory {}
-
 /// An instance's logging state: the sink, `loggingOn`, the enabled categories,
 /// the function being executed (message prefix) and whether a warning was
 /// issued during that call.
@@ -284,21 +266,24 @@ impl Logger {
     }
 
     /// `fmi2SetDebugLogging`: sets `loggingOn` and the enabled categories
-    /// (`None`: all). An unknown name is the error (nothing changed).
+    /// (`None`: all). An unknown name is the error, which names the known
+    /// ones (nothing changed).
     pub fn configure(
         &mut self,
         logging_on: bool,
         categories: Option<&[&str]>,
-    ) -> Result<(), UnknownCategory> {
+    ) -> Result<(), String> {
         let mask = match categories {
             None => ALL_CATEGORIES,
             Some(names) => {
                 let mut mask = 0u8;
                 for name in names {
-                    match LogCategory::from_name(name) {
-                        Some(c) => mask |= c.bit(),
-                        None => return Err(UnknownCategory((*name).to_string())),
-                    }
+                    let Some(c) = LogCategory::from_name(name) else {
+                        let known: Vec<&str> = LogCategory::ALL.iter().map(|c| c.name()).collect();
+                        let known = known.join(", ");
+                        return Err(format!("unknown log category \"{name}\" (known: {known})"));
+                    };
+                    mask |= c.bit();
                 }
                 mask
             }
