@@ -359,9 +359,9 @@ unsafe fn set_debug_logging(
     }
 }
 
-/// `fmi2GetFMUstate`, `fmi2DeSerializeFMUstate`: `f` puts an FMU state
-/// into `*FMUstate`: NULL -> a new state; else the given state (created
-/// here, same FMU) is overwritten.
+/// `fmi2GetFMUstate`, `fmi2DeSerializeFMUstate`, `fmi2FreeFMUstate`: `f`
+/// on the slot `*FMUstate`: NULL -> a new state; else the given state
+/// (created here, same FMU), overwritten or freed.
 ///
 /// # Safety
 /// `c` as for [`component`]; `FMUstate` NULL or valid.
@@ -411,28 +411,21 @@ unsafe fn set_fmu_state(c: fmi2Component, FMUstate: fmi2FMUstate) -> Fmi2Status 
     }
 }
 
-/// `fmi2FreeFMUstate`: frees `*FMUstate` and sets it to NULL (NULL: no-op).
+/// `fmi2FreeFMUstate`: frees `*FMUstate` and sets it to NULL (NULL: no-op),
+/// its argument checked as by [`into_fmu_state`].
 unsafe fn free_fmu_state(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> Fmi2Status {
-    // SAFETY: the importer's instance; `FMUstate` NULL (checked) or valid; a
-    // state tagged live was created by Box::into_raw here.
+    // SAFETY: the importer's instance; `FMUstate` non-NULL (checked) and valid
+    // where the slot is an existing state, which was created by Box::into_raw
+    // here and is no longer borrowed once freed.
     unsafe {
-        call(c, Func::FreeFMUstate, |inst| {
-            let Some(slot) = FMUstate.as_mut() else {
-                return inst.reject(
-                    Func::FreeFMUstate,
-                    format_args!("argument FMUstate is NULL"),
-                );
-            };
-            if slot.is_null() {
+        into_fmu_state(c, Func::FreeFMUstate, FMUstate, |inst, slot| {
+            let StateSlot::Reuse(st) = slot else {
                 return Fmi2Status::OK;
-            }
-            if fmu_state(*slot).is_none() {
-                return not_a_state(inst, Func::FreeFMUstate, "*FMUstate is");
-            }
+            };
             let status = inst.free_fmu_state();
             if status == Fmi2Status::OK {
-                drop(Box::from_raw(*slot as *mut FmuState));
-                *slot = ptr::null_mut();
+                drop(Box::from_raw(st as *mut FmuState));
+                *FMUstate = ptr::null_mut();
             }
             status
         })
