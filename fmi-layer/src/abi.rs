@@ -225,9 +225,9 @@ unsafe fn instantiate2(
     loggingOn: fmi2Boolean,
     sink: Option<Box<dyn LogSink>>,
 ) -> fmi2Component {
-    let result = catch_unwind(AssertUnwindSafe(|| {
+    new_component(|| {
         if functions.is_null() {
-            return ptr::null_mut();
+            return None;
         }
         // SAFETY: non-NULL; the importer's struct. Copied: we keep no pointer to it.
         let funcs: fmi2CallbackFunctions = unsafe { ptr::read(functions) };
@@ -244,9 +244,7 @@ unsafe fn instantiate2(
             return null_argument(logger, instanceName.is_null(), "fmuGUID");
         };
         Instance::instantiate(entries, name, fmuType, &guid, sink, logging_on)
-            .map_or(ptr::null_mut(), new_component)
-    }));
-    result.unwrap_or(ptr::null_mut())
+    })
 }
 
 /// `fmi3InstantiateCoSimulation`. Early return and intermediate variables
@@ -262,7 +260,7 @@ unsafe fn instantiate3(
     logMessage: Option<fmi3LogMessageCallback>,
     sink: Option<Box<dyn LogSink>>,
 ) -> fmi3Instance {
-    let result = catch_unwind(AssertUnwindSafe(|| {
+    new_component(|| {
         let sink = sink.or_else(|| CLogSink::fmi3(logMessage, instanceEnvironment));
         let logging_on = loggingOn != 0;
         // SAFETY: NULL or NUL-terminated strings (the importer's contract).
@@ -272,25 +270,27 @@ unsafe fn instantiate3(
             return null_argument(logger, instanceName.is_null(), "instantiationToken");
         };
         Instance::instantiate3(entries, &name, &token, eventModeUsed != 0, sink, logging_on)
-            .map_or(ptr::null_mut(), new_component)
-    }));
-    result.unwrap_or(ptr::null_mut())
+    })
 }
 
 /// A failed instantiation: `instanceName` (if `name_null`) or the argument
-/// `other` is NULL; logged through `logger`, NULL.
-fn null_argument(mut logger: Logger, name_null: bool, other: &str) -> fmi2Component {
+/// `other` is NULL; logged through `logger`, no instance.
+fn null_argument(mut logger: Logger, name_null: bool, other: &str) -> Option<Instance> {
     let what = if name_null { "instanceName" } else { other };
     instantiate_failed(&mut logger, format_args!("argument {what} is NULL"));
-    ptr::null_mut()
+    None
 }
 
-/// The pointer handed to the importer for a new instance.
-fn new_component(inst: Instance) -> fmi2Component {
-    Box::into_raw(Box::new(Component {
-        magic: COMPONENT_MAGIC,
-        inst,
-    })) as fmi2Component
+/// The pointer handed to the importer for the instance that `build` (run
+/// inside `catch_unwind`) creates; NULL for none or a panic.
+fn new_component(build: impl FnOnce() -> Option<Instance>) -> fmi2Component {
+    match catch_unwind(AssertUnwindSafe(build)) {
+        Ok(Some(inst)) => Box::into_raw(Box::new(Component {
+            magic: COMPONENT_MAGIC,
+            inst,
+        })) as fmi2Component,
+        _ => ptr::null_mut(),
+    }
 }
 
 /// A failed instantiation of another interface type: the reason logged
@@ -347,27 +347,21 @@ unsafe fn set_debug_logging(
                     format_args!("argument categories is NULL but nCategories = {nCategories}"),
                 );
             };
-            let mut names: Vec<Cow<str>> = Vec::with_capacity(ptrs.len());
-            for (i, &p) in ptrs.iter().enumerate() {
-                match c_text(p) {
-                    Some(n) => names.push(n),
-                    None => {
-                        return inst.reject(
-                            Func::SetDebugLogging,
-                            format_args!("categories[{i}] is NULL"),
-                        )
-                    }
-                }
-            }
+            let names: Option<Vec<Cow<str>>> = ptrs.iter().map(|&p| c_text(p)).collect();
+            let Some(names) = names else {
+                let i = ptrs.iter().position(|p| p.is_null()).unwrap_or_default();
+                let reason = format_args!("categories[{i}] is NULL");
+                return inst.reject(Func::SetDebugLogging, reason);
+            };
             let refs: Vec<&str> = names.iter().map(|n| n.as_ref()).collect();
             inst.set_debug_logging(logging_on, Some(&refs))
         })
     }
 }
 
-/// `fmi2GetFMUstate`, `fmi2DeSerializeFMUstate`: `f` puts an FMU state
-/// into `*FMUstate`: NULL -> a new state; else the given state (created
-/// here, same FMU) is overwritten.
+/// `fmi2GetFMUstate`, `fmi2DeSerializeFMUstate`, `fmi2FreeFMUstate`: `f`
+/// on the slot `*FMUstate`: NULL -> a new state; else the given state
+/// (created here, same FMU), overwritten or freed.
 ///
 /// # Safety
 /// `c` as for [`component`]; `FMUstate` NULL or valid.
@@ -417,28 +411,21 @@ unsafe fn set_fmu_state(c: fmi2Component, FMUstate: fmi2FMUstate) -> Fmi2Status 
     }
 }
 
-/// `fmi2FreeFMUstate`: frees `*FMUstate` and sets it to NULL (NULL: no-op).
+/// `fmi2FreeFMUstate`: frees `*FMUstate` and sets it to NULL (NULL: no-op),
+/// its argument checked as by [`into_fmu_state`].
 unsafe fn free_fmu_state(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> Fmi2Status {
-    // SAFETY: the importer's instance; `FMUstate` NULL (checked) or valid; a
-    // state tagged live was created by Box::into_raw here.
+    // SAFETY: the importer's instance; `FMUstate` non-NULL (checked) and valid
+    // where the slot is an existing state, which was created by Box::into_raw
+    // here and is no longer borrowed once freed.
     unsafe {
-        call(c, Func::FreeFMUstate, |inst| {
-            let Some(slot) = FMUstate.as_mut() else {
-                return inst.reject(
-                    Func::FreeFMUstate,
-                    format_args!("argument FMUstate is NULL"),
-                );
-            };
-            if slot.is_null() {
+        into_fmu_state(c, Func::FreeFMUstate, FMUstate, |inst, slot| {
+            let StateSlot::Reuse(st) = slot else {
                 return Fmi2Status::OK;
-            }
-            if fmu_state(*slot).is_none() {
-                return not_a_state(inst, Func::FreeFMUstate, "*FMUstate is");
-            }
+            };
             let status = inst.free_fmu_state();
             if status == Fmi2Status::OK {
-                drop(Box::from_raw(*slot as *mut FmuState));
-                *slot = ptr::null_mut();
+                drop(Box::from_raw(st as *mut FmuState));
+                *FMUstate = ptr::null_mut();
             }
             status
         })

@@ -20,24 +20,19 @@ use model_description::{
 use super::state::{MachineState, StateMask};
 use super::types::Fmi3DependencyKind;
 
-/// Type of a variable (there are no String variables).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Kind {
-    Real,
-    Integer,
-    Boolean,
+named_enum! {
+    /// Type of a variable (there are no String variables).
+    #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+    pub enum Kind {
+        Real = "Real",
+        Integer = "Integer",
+        Boolean = "Boolean",
+    }
+    /// The FMI type name.
+    fn name -> &'static str
 }
 
 impl Kind {
-    /// The FMI type name.
-    pub fn name(self) -> &'static str {
-        match self {
-            Kind::Real => "Real",
-            Kind::Integer => "Integer",
-            Kind::Boolean => "Boolean",
-        }
-    }
-
     fn of(var: &ScalarVariable) -> Kind {
         match var.var_type {
             VarType::Real { .. } => Kind::Real,
@@ -71,11 +66,7 @@ pub fn settable_states(var: &ScalarVariable) -> StateMask {
     let inst = MachineState::Instantiated.bit();
     let init = MachineState::InitializationMode.bit();
     let complete = MachineState::StepComplete.bit();
-    let has_start = match var.var_type {
-        VarType::Real { start, .. } => start.is_some(),
-        VarType::Integer { start, .. } | VarType::Enumeration { start, .. } => start.is_some(),
-        VarType::Boolean { start } => start.is_some(),
-    };
+    let has_start = var.start_as_f64().is_some();
     if var.variability == Variability::Constant {
         return 0;
     }
@@ -100,30 +91,10 @@ pub fn settable_states(var: &ScalarVariable) -> StateMask {
     }
 }
 
-/// Two variables of one description share a value reference: the reference
-/// and both names.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct DuplicateReference {
-    pub value_reference: u32,
-    pub first: String,
-    pub second: String,
-}
-
-impl std::fmt::Display for DuplicateReference {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(
-            f,
-            "value reference {} is used by both '{}' and '{}'",
-            self.value_reference, self.first, self.second
-        )
-    }
-}
-
-impl std::error::Error for DuplicateReference {}
-
 impl VarIndex {
-    /// Builds the index; a duplicate value reference is an error (names both).
-    pub fn build(desc: &ModelDescription) -> Result<Self, DuplicateReference> {
+    /// Builds the index; two variables that share a value reference are the
+    /// error, which names the reference and both variables.
+    pub fn build(desc: &ModelDescription) -> Result<Self, String> {
         let info: Vec<VarInfo> = desc
             .variables
             .iter()
@@ -141,11 +112,11 @@ impl VarIndex {
         pairs.sort_unstable();
         for w in pairs.windows(2) {
             if w[0].0 == w[1].0 {
-                return Err(DuplicateReference {
-                    value_reference: w[0].0,
-                    first: desc.variables[w[0].1 as usize].name.clone(),
-                    second: desc.variables[w[1].1 as usize].name.clone(),
-                });
+                let name = |p: (u32, u32)| &desc.variables[p.1 as usize].name;
+                let (vr, first, second) = (w[0].0, name(w[0]), name(w[1]));
+                return Err(format!(
+                    "value reference {vr} is used by both '{first}' and '{second}'"
+                ));
             }
         }
         Ok(Self { by_vr: pairs, info })
@@ -250,21 +221,21 @@ impl Index3 {
         if vr == self.view.time_value_reference {
             return Some(Target3::Time);
         }
-        self.by_vr
-            .binary_search_by_key(&vr, |&(r, _)| r)
-            .ok()
-            .map(|i| Target3::Variable(&self.view.variables[self.by_vr[i].1]))
+        self.find(vr)
+            .map(|i| Target3::Variable(&self.view.variables[i]))
+    }
+
+    /// The index in `view.variables` of the variable with this value reference.
+    fn find(&self, vr: u32) -> Option<usize> {
+        let i = self.by_vr.binary_search_by_key(&vr, |&(r, _)| r).ok()?;
+        Some(self.by_vr[i].1)
     }
 
     /// The dependencies of the variable with this value reference: `Err`
     /// with `None` for an unknown reference, `Err(Some(var))` for a variable
     /// that is no output or initial unknown.
     pub fn dependencies(&self, vr: u32) -> Result<&[Dependency3], Option<&Variable3>> {
-        let i = self
-            .by_vr
-            .binary_search_by_key(&vr, |&(r, _)| r)
-            .map_err(|_| None)?;
-        let pos = self.by_vr[i].1;
+        let pos = self.find(vr).ok_or(None)?;
         self.dependencies[pos]
             .as_deref()
             .ok_or(Some(&self.view.variables[pos]))

@@ -26,47 +26,32 @@ use super::types::{fmi2CallbackLogger, fmi2ComponentEnvironment, Fmi2Status};
 use super::types::{fmi3InstanceEnvironment, fmi3LogMessageCallback, Fmi3Status};
 use fmtnum::Num;
 
-/// The log categories this layer emits (names as in `<LogCategories>`).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-#[repr(u8)]
-pub enum LogCategory {
-    /// Messages of calls that return `fmi2Error` (always sent).
-    StatusError = 0,
-    /// Messages of calls that return `fmi2Warning` or `fmi2Discard`.
-    StatusWarning = 1,
-    /// Noteworthy model events (model code's [`ModelLog::event`]).
-    Events = 2,
-    /// Every FMI call with its arguments.
-    Calls = 3,
-    /// The integrator's work in each communication step (model code's
-    /// [`ModelLog::integrator`]).
-    Integrator = 4,
+named_enum! {
+    /// The log categories this layer emits (names as in `<LogCategories>`, in
+    /// their order).
+    #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+    #[repr(u8)]
+    pub enum LogCategory {
+        /// Messages of calls that return `fmi2Error` (always sent).
+        StatusError = c"logStatusError",
+        /// Messages of calls that return `fmi2Warning` or `fmi2Discard`.
+        StatusWarning = c"logStatusWarning",
+        /// Noteworthy model events (model code's [`ModelLog::event`]).
+        Events = c"logEvents",
+        /// Every FMI call with its arguments.
+        Calls = c"logCalls",
+        /// The integrator's work in each communication step (model code's
+        /// [`ModelLog::integrator`]).
+        Integrator = c"logIntegrator",
+    }
+    /// The name as a C string, for the callback.
+    fn c_name -> &'static CStr
 }
 
 impl LogCategory {
-    /// Every category, in `<LogCategories>` order.
-    pub const ALL: [LogCategory; 5] = [
-        LogCategory::StatusError,
-        LogCategory::StatusWarning,
-        LogCategory::Events,
-        LogCategory::Calls,
-        LogCategory::Integrator,
-    ];
-
     /// Name as used in `<LogCategories>` and `fmi2SetDebugLogging`.
     pub fn name(self) -> &'static str {
         self.c_name().to_str().unwrap_or_default()
-    }
-
-    /// The same name as a C string, for the callback.
-    pub fn c_name(self) -> &'static CStr {
-        match self {
-            LogCategory::StatusError => c"logStatusError",
-            LogCategory::StatusWarning => c"logStatusWarning",
-            LogCategory::Events => c"logEvents",
-            LogCategory::Calls => c"logCalls",
-            LogCategory::Integrator => c"logIntegrator",
-        }
     }
 
     /// Description as written into `<LogCategories>`.
@@ -218,24 +203,6 @@ impl LogSink for CLogSink {
     }
 }
 
-/// A log category name `fmi2SetDebugLogging` does not know.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct UnknownCategory(pub String);
-
-impl fmt::Display for UnknownCategory {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let known: Vec<&str> = LogCategory::ALL.iter().map(|c| c.name()).collect();
-        write!(
-            f,
-            "unknown log category \"{}\" (known: {})",
-            self.0,
-            known.join(", ")
-        )
-    }
-}
-
-impl std::error::Error for UnknownCategory {}
-
 /// An instance's logging state: the sink, `loggingOn`, the enabled categories,
 /// the function being executed (message prefix) and whether a warning was
 /// issued during that call.
@@ -299,21 +266,24 @@ impl Logger {
     }
 
     /// `fmi2SetDebugLogging`: sets `loggingOn` and the enabled categories
-    /// (`None`: all). An unknown name is the error (nothing changed).
+    /// (`None`: all). An unknown name is the error, which names the known
+    /// ones (nothing changed).
     pub fn configure(
         &mut self,
         logging_on: bool,
         categories: Option<&[&str]>,
-    ) -> Result<(), UnknownCategory> {
+    ) -> Result<(), String> {
         let mask = match categories {
             None => ALL_CATEGORIES,
             Some(names) => {
                 let mut mask = 0u8;
                 for name in names {
-                    match LogCategory::from_name(name) {
-                        Some(c) => mask |= c.bit(),
-                        None => return Err(UnknownCategory((*name).to_string())),
-                    }
+                    let Some(c) = LogCategory::from_name(name) else {
+                        let known: Vec<&str> = LogCategory::ALL.iter().map(|c| c.name()).collect();
+                        let known = known.join(", ");
+                        return Err(format!("unknown log category \"{name}\" (known: {known})"));
+                    };
+                    mask |= c.bit();
                 }
                 mask
             }
