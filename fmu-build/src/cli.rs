@@ -209,7 +209,14 @@ pub fn build(out: &Path, profile: &str) -> anyhow::Result<Vec<BuiltFmu>> {
             }
             anyhow::Ok(built)
         };
-    let mut built = write_all(&|_, _| Ok(prov.clone()))?;
+    // build information, licenses, terminals and icon of each archive
+    let scratch = target_dir().join("icons");
+    let base = |md: &ModelDescription, version| -> anyhow::Result<Vec<ArchiveEntry>> {
+        let mut extra = prov.clone();
+        extra.extend(crate::terminals::entries(md, version, &scratch)?);
+        Ok(extra)
+    };
+    let mut built = write_all(&|md, version| base(md, version))?;
     let has = |built: &[BuiltFmu], id: &str| {
         built
             .iter()
@@ -221,7 +228,7 @@ pub fn build(out: &Path, profile: &str) -> anyhow::Result<Vec<BuiltFmu>> {
         // go into each archive beside the build information
         let refs = crate::lsref::simulate(out)?;
         built = write_all(&|md, version| {
-            let mut extra = prov.clone();
+            let mut extra = base(md, version)?;
             if let Some(r) = refs
                 .iter()
                 .find(|r| r.model_identifier == md.co_simulation.model_identifier)

@@ -212,6 +212,16 @@ pub fn index_html_for(md: &ModelDescription, version: FmiVersion) -> String {
          <h1>{name}</h1>\n",
         name = esc(&md.model_name),
     );
+    if crate::terminals::covers(&cs.model_identifier) {
+        let icon = match version {
+            FmiVersion::V2 => format!("../{}", crate::terminals::MODEL_PNG),
+            FmiVersion::V3 => format!("../{}", crate::terminals::ICON_PNG),
+        };
+        let _ = writeln!(
+            h,
+            "<p><img src=\"{icon}\" alt=\"icon of {id}\" width=\"100\"></p>"
+        );
+    }
     if !md.description.is_empty() {
         let _ = writeln!(h, "<p>{}</p>", esc(&md.description));
     }
@@ -453,6 +463,32 @@ pub fn index_html_for(md: &ModelDescription, version: FmiVersion) -> String {
             rtol = crate::lsref::REL_TOL,
             atol = crate::lsref::ABS_TOL,
         );
+    }
+    if version == FmiVersion::V3 && crate::terminals::covers(id) {
+        if let Ok(ts) = crate::terminals::terminals() {
+            h.push_str(
+                "<h2>Terminals</h2>\n<p><code>terminalsAndIcons/terminalsAndIcons.xml</code> declares two \
+                 terminals that both FMUs carry with the same members (<code>matchingRule=\"plug\"</code>), \
+                 so a tool connects the plant and the controller with one connection each:</p>\n<table>\n\
+                 <tr><th>Terminal</th><th>terminalKind</th><th>Members</th></tr>\n",
+            );
+            for t in &ts {
+                let members: Vec<String> = t
+                    .members
+                    .iter()
+                    .map(|m| format!("<code>{}</code>", esc(m)))
+                    .collect();
+                row(
+                    &mut h,
+                    &[
+                        format!("<code>{}</code>", t.name),
+                        format!("<code>{}</code>", t.kind),
+                        members.join(", "),
+                    ],
+                );
+            }
+            h.push_str("</table>\n");
+        }
     }
     h.push_str(
         "<h2>Build and licenses</h2>\n<p><a href=\"build.txt\"><code>build.txt</code></a> beside this page \

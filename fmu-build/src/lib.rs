@@ -18,4 +18,5 @@ pub mod mainjob;
 pub mod plot;
 pub mod provenance;
 pub mod ssp;
+pub mod terminals;
 pub mod version;
