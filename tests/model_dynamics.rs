@@ -27,6 +27,8 @@ fn mass_matrix_is_symmetric_positive_definite() {
         // kinetic energy from M equals the sum of the bodies' energies
         let nu = random_nu(&mut rng);
         dynamics_terms(&model, &mut data, &cfg, &nu);
+        // the bodies' velocities: dynamics_terms fills only their positions
+        forward_kinematics(&model, &mut data, &cfg, &nu);
         let mut k = 0.5 * model.params.base_mass * nu.fixed_rows::<3>(0).norm_squared();
         let w0 = nu.fixed_rows::<3>(3).into_owned();
         let i0 = data.r0 * Matrix3::from_diagonal(&model.params.base_inertia) * data.r0.transpose();

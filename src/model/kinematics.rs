@@ -8,7 +8,7 @@
 //! For a body at `p`, `v = v0 + w0 x (p - r0) + Jv xdot`, `w = w0 + Jw xdot`.
 
 use super::params::SEGMENTS;
-use super::pcc::{section, section_and_bias, SectionBias};
+use super::pcc::{section, section_and_bias, Section, SectionBias};
 use super::robot::{BodyData, Data, Model, Vector12};
 use nalgebra::{Matrix3, Matrix3x6, UnitQuaternion, Vector2, Vector3, Vector6};
 
@@ -49,15 +49,26 @@ fn propagate(
     moving: bool,
     out: &mut BodyData,
 ) {
-    let (sec, bias) = if moving {
-        section_and_bias(l, xi, xdi, s)
+    if moving {
+        let (sec, bias) = section_and_bias(l, xi, xdi, s);
+        let rho = place_pose(f, i, &sec, out);
+        place_motion(f, i, &bias, xdi, &rho, out);
     } else {
-        let zero = SectionBias {
-            p: Vector3::zeros(),
-            om: Vector3::zeros(),
-        };
-        (section(l, xi, s), zero)
-    };
+        place_pose(f, i, &section(l, xi, s), out);
+        set_at_rest(out);
+    }
+}
+
+/// The pose and Jacobian columns of a section `sec` of segment `i` (in the
+/// segment's start frame) placed after the start frame `f` (inertial
+/// frame) into `out`; returns the offset `rho = R_f p_sec` (m).
+#[inline]
+pub(crate) fn place_pose(
+    f: &BodyData,
+    i: usize,
+    sec: &Section,
+    out: &mut BodyData,
+) -> Vector3<f64> {
     let ri = &f.r;
     let rho = ri * sec.p;
     out.p = f.p + rho;
@@ -77,20 +88,40 @@ fn propagate(
         out.jw.set_column(c, &Vector3::zeros());
     }
     out.ncols = c0 + 2;
-    if !moving {
-        out.v = Vector3::zeros();
-        out.w = Vector3::zeros();
-        out.a_bias = Vector3::zeros();
-        out.alpha_bias = Vector3::zeros();
-        return;
-    }
-    let v_rel = dp * xdi;
-    let w_rel = om * xdi;
-    out.v = f.v + f.w.cross(&rho) + v_rel;
+    rho
+}
+
+/// Zero velocity and velocity-product acceleration.
+#[inline]
+pub(crate) fn set_at_rest(out: &mut BodyData) {
+    out.v = Vector3::zeros();
+    out.w = Vector3::zeros();
+    out.a_bias = Vector3::zeros();
+    out.alpha_bias = Vector3::zeros();
+}
+
+/// The velocity and `Jdot nu` of a section of segment `i` whose pose `out`
+/// holds ([`place_pose`], offset `rho` from the start frame `f`), for the
+/// segment's bending rates `xdi` and its velocity-product terms `bias`
+/// (start-frame axes).
+#[inline]
+pub(crate) fn place_motion(
+    f: &BodyData,
+    i: usize,
+    bias: &SectionBias,
+    xdi: &Vector2<f64>,
+    rho: &Vector3<f64>,
+    out: &mut BodyData,
+) {
+    let ri = &f.r;
+    let c0 = 2 * i;
+    let v_rel = out.jv.fixed_view::<3, 2>(0, c0) * xdi;
+    let w_rel = out.jw.fixed_view::<3, 2>(0, c0) * xdi;
+    out.v = f.v + f.w.cross(rho) + v_rel;
     out.w = f.w + w_rel;
     out.a_bias = f.a_bias
-        + f.alpha_bias.cross(&rho)
-        + f.w.cross(&f.w.cross(&rho))
+        + f.alpha_bias.cross(rho)
+        + f.w.cross(&f.w.cross(rho))
         + f.w.cross(&v_rel) * 2.0
         + ri * bias.p;
     out.alpha_bias = f.alpha_bias + f.w.cross(&w_rel) + ri * bias.om;

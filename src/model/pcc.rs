@@ -132,7 +132,7 @@ pub fn series_fns_to(w: f64, second: bool) -> SeriesFns {
 
 /// Kinematics of the section at arc parameter `s` of one segment, in the
 /// segment's start frame.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, Default)]
 pub struct Section {
     /// Position of the section (m).
     pub p: Vector3<f64>,
@@ -175,7 +175,8 @@ pub fn section_and_bias(
     (section_from(l, x, s, &f), bias_from(l, x, xd, s, &f))
 }
 
-fn section_from(l: f64, x: &Vector2<f64>, s: f64, f: &SeriesFns) -> Section {
+/// [`section`] from the series `f` at `w = s^2 |x|^2`.
+pub(crate) fn section_from(l: f64, x: &Vector2<f64>, s: f64, f: &SeriesFns) -> Section {
     let [c1, c2, c3] = f.c;
     let rho = e_map(x) * s;
     let k = rho.cross_matrix();
@@ -205,7 +206,14 @@ pub fn section_bias(l: f64, x: &Vector2<f64>, xd: &Vector2<f64>, s: f64) -> Sect
     bias_from(l, x, xd, s, &series_fns(s * s * x.norm_squared()))
 }
 
-fn bias_from(l: f64, x: &Vector2<f64>, xd: &Vector2<f64>, s: f64, f: &SeriesFns) -> SectionBias {
+/// [`section_bias`] from the series `f` at `w = s^2 |x|^2`.
+pub(crate) fn bias_from(
+    l: f64,
+    x: &Vector2<f64>,
+    xd: &Vector2<f64>,
+    s: f64,
+    f: &SeriesFns,
+) -> SectionBias {
     let s2 = s * s;
     let dw = 2.0 * s2 * x.dot(xd);
     let ddw = 2.0 * s2 * xd.norm_squared();

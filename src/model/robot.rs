@@ -2,6 +2,7 @@
 //! reusable workspace [`Data`] (Pinocchio's model/data split): every buffer the
 //! algorithms need is sized here, so the stepping path does not allocate.
 
+use super::dynamics::Terms;
 use super::params::{ParamError, Params, SEGMENTS};
 use nalgebra::{Matrix3, Matrix3x6, SMatrix, SVector, Vector3};
 
@@ -141,6 +142,9 @@ pub struct Data {
     /// Velocity-product (Coriolis/centrifugal) term `C qbardot` (filled by
     /// `bias_forces` and `dynamics_terms`).
     pub bias: Vector12,
+    /// The configuration terms of the dynamics' recursion and the
+    /// configuration they are of.
+    pub(crate) terms: Terms,
 }
 
 impl Data {
@@ -152,6 +156,7 @@ impl Data {
             frames: [BodyData::default(); SEGMENTS + 1],
             mass: Matrix12::zeros(),
             bias: Vector12::zeros(),
+            terms: Terms::new(model),
         }
     }
 }

@@ -1,0 +1,386 @@
+//! The composite-inertia evaluation of `M` and `C nu` (the equations are in
+//! the doc of [`super`]): a configuration pass ([`configure`]) that fills
+//! [`Terms`], and a velocity pass ([`velocity_terms`]) that takes them and
+//! `nu`.
+
+use super::super::kinematics::{place_motion, place_pose, set_at_rest, Configuration};
+use super::super::params::SEGMENTS;
+use super::super::pcc::{bias_from, section_from, series_fns, SeriesFns};
+use super::super::robot::{BodyData, Data, Matrix12, Model, Vector12};
+use nalgebra::{Matrix2, Matrix3, Matrix3x2, Vector2, Vector3};
+
+/// What the configuration pass keeps of one body: its section in the
+/// start frame of its segment (start-frame axes, offset from the start
+/// point) and the series it was evaluated from.
+#[derive(Clone, Copy, Debug, Default)]
+struct BodyTerms {
+    /// Offset of the body from the segment's start point (m).
+    p: Vector3<f64>,
+    /// `dp/dx` (m/rad), the segment's two columns.
+    dp: Matrix3x2<f64>,
+    /// Angular-velocity map (rad/s per rad/s).
+    om: Matrix3x2<f64>,
+    /// Rotational inertia `R_s I R_s^T` (kg m^2).
+    inertia: Matrix3<f64>,
+    /// `c_k(w)` and derivatives at `w = s^2 |x_i|^2`.
+    series: SeriesFns,
+}
+
+/// What the configuration pass keeps of one segment.
+#[derive(Clone, Copy, Debug, Default)]
+struct SegmentTerms {
+    /// The series of the end section (`s = 1`).
+    end_series: SeriesFns,
+    /// `R_i p_end`: the end frame's offset from the start point (m).
+    end_offset: Vector3<f64>,
+    /// Twist at the base centre of mass `r0` of the end frame per unit rate
+    /// of the segment's coordinates: linear (m/s) and angular (rad/s) rows.
+    s_v: Matrix3x2<f64>,
+    s_w: Matrix3x2<f64>,
+}
+
+/// The configuration-only terms of the last configuration [`configure`]
+/// was run at.
+#[derive(Clone, Debug)]
+pub(crate) struct Terms {
+    /// The configuration these terms are of (`None`: none yet).
+    at: Option<Configuration>,
+    bodies: Vec<BodyTerms>,
+    segments: [SegmentTerms; SEGMENTS],
+    /// Poses and Jacobian columns of the base frame and the segment frames
+    /// (velocity fields unset).
+    frames: [BodyData; SEGMENTS + 1],
+    /// The base's rotational inertia in the inertial frame (kg m^2).
+    base_inertia: Matrix3<f64>,
+    /// `R0 mount` (m).
+    mount: Vector3<f64>,
+    mass: Matrix12,
+}
+
+impl Terms {
+    pub(crate) fn new(model: &Model) -> Self {
+        Self {
+            at: None,
+            bodies: vec![BodyTerms::default(); model.bodies.len()],
+            segments: [SegmentTerms::default(); SEGMENTS],
+            frames: [BodyData::default(); SEGMENTS + 1],
+            base_inertia: Matrix3::zeros(),
+            mount: Vector3::zeros(),
+            mass: Matrix12::zeros(),
+        }
+    }
+}
+
+#[inline]
+fn seg2(v: &[f64], i: usize) -> Vector2<f64> {
+    Vector2::new(v[2 * i], v[2 * i + 1])
+}
+
+/// A wrench (N, N m about `r0`) or a spatial inertia's action on a twist.
+#[derive(Clone, Copy, Debug, Default)]
+struct Composite {
+    /// Mass (kg).
+    m: f64,
+    /// First moment about the reference point, `sum m_k r_k` (kg m).
+    h: Vector3<f64>,
+    /// Rotational inertia about the reference point (kg m^2).
+    i: Matrix3<f64>,
+}
+
+impl Composite {
+    /// Momentum `(f, n about the point)` of the bodies moving rigidly with
+    /// the twist `(v at the point, w)`.
+    #[inline]
+    fn apply(&self, v: &Vector3<f64>, w: &Vector3<f64>) -> (Vector3<f64>, Vector3<f64>) {
+        (v * self.m + w.cross(&self.h), self.h.cross(v) + self.i * w)
+    }
+
+    /// The same bodies with axes turned by `r` and the reference point
+    /// moved by `-d` (the old point sits at `d` from the new one).
+    #[inline]
+    fn moved(&self, r: &Matrix3<f64>, d: &Vector3<f64>) -> Self {
+        let h = r * self.h;
+        let i = r * self.i * r.transpose();
+        let (hx, dx) = (h.cross_matrix(), d.cross_matrix());
+        let i = i - hx * dx - dx * hx - dx * dx * self.m;
+        Self {
+            m: self.m,
+            h: h + d * self.m,
+            // symmetric to the last bit
+            i: (i + i.transpose()) * 0.5,
+        }
+    }
+
+    #[inline]
+    fn add(&mut self, o: &Self) {
+        self.m += o.m;
+        self.h += o.h;
+        self.i += o.i;
+    }
+}
+
+/// Rotational inertia `r diag(d) r^T` (symmetric, kg m^2).
+#[inline]
+fn rotated_inertia(r: &Matrix3<f64>, d: &Vector3<f64>) -> Matrix3<f64> {
+    let mut rd = *r;
+    for c in 0..3 {
+        let mut col = rd.column_mut(c);
+        col *= d[c];
+    }
+    let mut out = Matrix3::zeros();
+    for a in 0..3 {
+        for b in a..3 {
+            let v = rd.row(a).dot(&r.row(b));
+            out[(a, b)] = v;
+            out[(b, a)] = v;
+        }
+    }
+    out
+}
+
+/// Runs the configuration pass at `cfg` into `data.terms` unless they are
+/// of `cfg` already: every body's section, the segment frames' poses and
+/// Jacobian columns, every body's position (`data.bodies[k].p`) and `M`.
+pub(crate) fn configure(model: &Model, data: &mut Data, cfg: &Configuration) {
+    if data.terms.at.as_ref() == Some(cfg) {
+        return;
+    }
+    let t = &mut data.terms;
+    let l = model.params.seg_length;
+    let r0 = cfg.q0.to_rotation_matrix().into_inner();
+    let p0 = cfg.r0;
+    t.base_inertia = rotated_inertia(&r0, &model.params.base_inertia);
+    t.mount = r0 * model.params.mount;
+    let f0 = &mut t.frames[0];
+    f0.p = p0 + t.mount;
+    f0.r = r0;
+    f0.jv = nalgebra::Matrix3x6::zeros();
+    f0.jw = nalgebra::Matrix3x6::zeros();
+    f0.ncols = 0;
+    let mut seg_inertia = [Composite::default(); SEGMENTS];
+    // the segment's own columns: momentum (f, n about r0) and the block of M
+    let mut own_f = [Matrix3x2::<f64>::zeros(); SEGMENTS];
+    let mut own_n = [Matrix3x2::<f64>::zeros(); SEGMENTS];
+    let mut own_m = [Matrix2::<f64>::zeros(); SEGMENTS];
+    let mut k = 0;
+    for i in 0..SEGMENTS {
+        let xi = seg2(cfg.x.as_slice(), i);
+        let x2 = xi.norm_squared();
+        let f = t.frames[i];
+        let mut comp = Composite::default();
+        let mut fo = Matrix3x2::zeros();
+        let mut no = Matrix3x2::zeros();
+        let mut mo = Matrix2::zeros();
+        while k < model.bodies.len() && model.bodies[k].segment == i {
+            let body = &model.bodies[k];
+            let s = body.s;
+            let series = series_fns(s * s * x2);
+            let sec = section_from(l, &xi, s, &series);
+            let il = rotated_inertia(&sec.r, &body.inertia);
+            let m = body.mass;
+            let p = sec.p;
+            comp.m += m;
+            comp.h += p * m;
+            let px = p.cross_matrix();
+            comp.i += il - px * px * m;
+            let mut iom = Matrix3x2::zeros();
+            for d in 0..2 {
+                let fv = sec.dp.column(d) * m;
+                let ij = il * sec.om.column(d);
+                fo.set_column(d, &(fo.column(d) + fv));
+                no.set_column(d, &(no.column(d) + p.cross(&fv) + ij));
+                iom.set_column(d, &ij);
+            }
+            for d in 0..2 {
+                for c in 0..=d {
+                    mo[(c, d)] += sec.dp.column(c).dot(&sec.dp.column(d)) * m
+                        + sec.om.column(c).dot(&iom.column(d));
+                }
+            }
+            data.bodies[k].p = f.p + f.r * p;
+            t.bodies[k] = BodyTerms {
+                p,
+                dp: sec.dp,
+                om: sec.om,
+                inertia: il,
+                series,
+            };
+            k += 1;
+        }
+        let end_series = series_fns(x2);
+        let end = section_from(l, &xi, 1.0, &end_series);
+        let mut fe = f;
+        let end_offset = place_pose(&f, i, &end, &mut fe);
+        let c0 = 2 * i;
+        let s_w = fe.jw.fixed_view::<3, 2>(0, c0).into_owned();
+        let mut s_v = fe.jv.fixed_view::<3, 2>(0, c0).into_owned();
+        let back = p0 - fe.p;
+        for d in 0..2 {
+            let col = s_v.column(d) + s_w.column(d).cross(&back);
+            s_v.set_column(d, &col);
+        }
+        t.frames[i + 1] = fe;
+        t.segments[i] = SegmentTerms {
+            end_series,
+            end_offset,
+            s_v,
+            s_w,
+        };
+        // to inertial axes about r0
+        let d = f.p - p0;
+        seg_inertia[i] = comp.moved(&f.r, &d);
+        let fw = f.r * fo;
+        let mut nw = f.r * no;
+        for c in 0..2 {
+            let col = nw.column(c) + d.cross(&fw.column(c));
+            nw.set_column(c, &col);
+        }
+        own_f[i] = fw;
+        own_n[i] = nw;
+        own_m[i] = mo;
+    }
+    // tip to base: the composite of the segments after j acts on j's columns
+    let mm = &mut t.mass;
+    let mut after = Composite::default();
+    let mut col_f = [Matrix3x2::<f64>::zeros(); SEGMENTS];
+    let mut col_n = [Matrix3x2::<f64>::zeros(); SEGMENTS];
+    for j in (0..SEGMENTS).rev() {
+        let sg = &t.segments[j];
+        let mut g_f = Matrix3x2::zeros();
+        let mut g_n = Matrix3x2::zeros();
+        for d in 0..2 {
+            let (gf, gn) = after.apply(
+                &sg.s_v.column(d).into_owned(),
+                &sg.s_w.column(d).into_owned(),
+            );
+            g_f.set_column(d, &gf);
+            g_n.set_column(d, &gn);
+        }
+        col_f[j] = own_f[j] + g_f;
+        col_n[j] = own_n[j] + g_n;
+        for d in 0..2 {
+            for c in 0..=d {
+                let v = own_m[j][(c, d)]
+                    + sg.s_v.column(c).dot(&g_f.column(d))
+                    + sg.s_w.column(c).dot(&g_n.column(d));
+                mm[(6 + 2 * j + c, 6 + 2 * j + d)] = v;
+                mm[(6 + 2 * j + d, 6 + 2 * j + c)] = v;
+            }
+        }
+        for (i, si) in t.segments.iter().enumerate().take(j) {
+            for c in 0..2 {
+                for d in 0..2 {
+                    let v = si.s_v.column(c).dot(&col_f[j].column(d))
+                        + si.s_w.column(c).dot(&col_n[j].column(d));
+                    mm[(6 + 2 * i + c, 6 + 2 * j + d)] = v;
+                    mm[(6 + 2 * j + d, 6 + 2 * i + c)] = v;
+                }
+            }
+        }
+        for d in 0..2 {
+            for r in 0..3 {
+                mm[(r, 6 + 2 * j + d)] = col_f[j][(r, d)];
+                mm[(6 + 2 * j + d, r)] = col_f[j][(r, d)];
+                mm[(3 + r, 6 + 2 * j + d)] = col_n[j][(r, d)];
+                mm[(6 + 2 * j + d, 3 + r)] = col_n[j][(r, d)];
+            }
+        }
+        after.add(&seg_inertia[j]);
+    }
+    let mtot = after.m + model.params.base_mass;
+    let hx = after.h.cross_matrix();
+    mm.fixed_view_mut::<3, 3>(0, 0)
+        .copy_from(&(Matrix3::identity() * mtot));
+    mm.fixed_view_mut::<3, 3>(0, 3).copy_from(&(-hx));
+    mm.fixed_view_mut::<3, 3>(3, 0).copy_from(&hx);
+    mm.fixed_view_mut::<3, 3>(3, 3)
+        .copy_from(&(after.i + t.base_inertia));
+    t.at = Some(*cfg);
+}
+
+/// The velocity pass at `(cfg, nu)` from the configuration terms of `cfg`
+/// (run [`configure`] first): the frames' poses and velocities into
+/// `data.frames`, `C nu` into `data.bias`, and `M` into `data.mass`.
+pub(crate) fn velocity_terms(model: &Model, data: &mut Data, cfg: &Configuration, nu: &Vector12) {
+    let t = &data.terms;
+    data.mass = t.mass;
+    data.r0 = t.frames[0].r;
+    data.p0 = cfg.r0;
+    data.frames = t.frames;
+    if nu.iter().all(|v| *v == 0.0) {
+        for f in data.frames.iter_mut() {
+            set_at_rest(f);
+        }
+        data.bias = Vector12::zeros();
+        return;
+    }
+    let l = model.params.seg_length;
+    let p0 = cfg.r0;
+    let v0 = nu.fixed_rows::<3>(0).into_owned();
+    let w0 = nu.fixed_rows::<3>(3).into_owned();
+    let xd = nu.fixed_rows::<6>(6).into_owned();
+    let f0 = &mut data.frames[0];
+    f0.v = v0 + w0.cross(&t.mount);
+    f0.w = w0;
+    f0.a_bias = w0.cross(&w0.cross(&t.mount));
+    f0.alpha_bias = Vector3::zeros();
+    // bias momentum (f, n about r0) of each segment's bodies, and their
+    // share of the segment's own rows
+    let mut seg_f = [Vector3::<f64>::zeros(); SEGMENTS];
+    let mut seg_n = [Vector3::<f64>::zeros(); SEGMENTS];
+    let mut own = [Vector2::<f64>::zeros(); SEGMENTS];
+    let mut k = 0;
+    for i in 0..SEGMENTS {
+        let xi = seg2(cfg.x.as_slice(), i);
+        let xdi = seg2(xd.as_slice(), i);
+        let f = data.frames[i];
+        let rt = f.r.transpose();
+        let wl = rt * f.w;
+        let al = rt * f.a_bias;
+        let alphal = rt * f.alpha_bias;
+        let mut fb = Vector3::zeros();
+        let mut nb = Vector3::zeros();
+        let mut cq = Vector2::zeros();
+        while k < model.bodies.len() && model.bodies[k].segment == i {
+            let body = &model.bodies[k];
+            let bt = &t.bodies[k];
+            let b = bias_from(l, &xi, &xdi, body.s, &bt.series);
+            let p = bt.p;
+            let v_rel = bt.dp * xdi;
+            let w_rel = bt.om * xdi;
+            let wk = wl + w_rel;
+            let ak = al + alphal.cross(&p) + wl.cross(&wl.cross(&p)) + wl.cross(&v_rel) * 2.0 + b.p;
+            let alphak = alphal + wl.cross(&w_rel) + b.om;
+            let fk = ak * body.mass;
+            let tk = bt.inertia * alphak + wk.cross(&(bt.inertia * wk));
+            fb += fk;
+            nb += p.cross(&fk) + tk;
+            cq += bt.dp.tr_mul(&fk) + bt.om.tr_mul(&tk);
+            k += 1;
+        }
+        let sg = &t.segments[i];
+        let eb = bias_from(l, &xi, &xdi, 1.0, &sg.end_series);
+        let mut fe = t.frames[i + 1];
+        place_motion(&f, i, &eb, &xdi, &sg.end_offset, &mut fe);
+        data.frames[i + 1] = fe;
+        let fw = f.r * fb;
+        seg_f[i] = fw;
+        seg_n[i] = f.r * nb + (f.p - p0).cross(&fw);
+        own[i] = cq;
+    }
+    let mut after_f = Vector3::zeros();
+    let mut after_n = Vector3::zeros();
+    for j in (0..SEGMENTS).rev() {
+        let sg = &t.segments[j];
+        let c = own[j] + sg.s_v.tr_mul(&after_f) + sg.s_w.tr_mul(&after_n);
+        data.bias[6 + 2 * j] = c[0];
+        data.bias[7 + 2 * j] = c[1];
+        after_f += seg_f[j];
+        after_n += seg_n[j];
+    }
+    let i0 = t.base_inertia;
+    data.bias.fixed_rows_mut::<3>(0).copy_from(&after_f);
+    data.bias
+        .fixed_rows_mut::<3>(3)
+        .copy_from(&(after_n + w0.cross(&(i0 * w0))));
+}
