@@ -1,6 +1,9 @@
 //! Speed of the robot model at the paper's parameters: one full dynamics
-//! evaluation (kinematics with all body Jacobians, M, velocity-product term,
-//! Cholesky solve) and one 1 ms RK4 plant step (the model's stepping entry
+//! evaluation (M, velocity-product term, Cholesky solve) by the reference
+//! (kinematics with all body Jacobians, summed body by body) and by the
+//! composite-inertia recursion on the same states, each a new
+//! configuration, with their ratio; the velocity terms alone; and one 1 ms
+//! RK4 plant step (the model's stepping entry
 //! point, `Simulation::step`), plus the heap allocations each makes
 //! (counted by a wrapping global allocator; the target is zero).
 //!
@@ -34,30 +37,96 @@ fn median(mut v: Vec<f64>) -> f64 {
     v[v.len() / 2]
 }
 
+/// `n` states near the paper's pose (all angles 0.8 rad, each perturbed),
+/// each with its own configuration, joint rates and base twist.
+fn states(n: usize) -> Vec<(Configuration, Vector12)> {
+    (0..n)
+        .map(|j| {
+            let f = j as f64;
+            let mut q = Vector6::repeat(0.8);
+            for k in 0..6 {
+                q[k] += 0.3 * (1.7 * f + k as f64).sin();
+            }
+            let x = bending_from_paper(&q);
+            let axis = Vector3::new((0.3 * f).sin(), (0.5 * f).cos(), 0.2);
+            let cfg = Configuration::new(
+                Vector3::new(0.01 * f, 0.0, 0.0),
+                UnitQuaternion::from_scaled_axis(axis),
+                x,
+            );
+            let mut nu = Vector12::zeros();
+            for k in 0..12 {
+                nu[k] = 0.1 * (k as f64 + 1.0 + f).sin();
+            }
+            (cfg, nu)
+        })
+        .collect()
+}
+
+type Dynamics = fn(
+    &Model,
+    &mut Data,
+    &Configuration,
+    &Vector12,
+    &Vector6<f64>,
+    &Vector6<f64>,
+) -> Result<Vector12, dynamics::DynamicsError>;
+
+/// Seconds per evaluation of `f` over `states` (each a new configuration),
+/// one round of `n` evaluations.
+fn round(
+    f: Dynamics,
+    model: &Model,
+    data: &mut Data,
+    states: &[(Configuration, Vector12)],
+    n: usize,
+) -> f64 {
+    let zero = Vector6::zeros();
+    let t = Instant::now();
+    let mut acc = 0.0;
+    for i in 0..n {
+        let (cfg, nu) = &states[i % states.len()];
+        let tau = cfg.x * model.stiffness;
+        acc += f(model, data, cfg, nu, &tau, &zero).unwrap()[6];
+    }
+    std::hint::black_box(acc);
+    t.elapsed().as_secs_f64() / n as f64
+}
+
 fn main() {
     let model = Model::new(Params::default()).unwrap();
     let mut data = Data::new(&model);
-    let x = bending_from_paper(&Vector6::repeat(0.8));
-    let cfg = Configuration::new(Vector3::zeros(), UnitQuaternion::identity(), x);
-    let mut nu = Vector12::zeros();
-    for k in 0..12 {
-        nu[k] = 0.1 * (k as f64 + 1.0).sin();
-    }
-    let tau = x * model.stiffness;
+    let states = states(64);
     let n = 20_000;
-    let mut evals = Vec::with_capacity(7);
+    // the reference (body by body) and the composite-inertia recursion on
+    // the same states, rounds interleaved
+    let (mut evals_ref, mut evals) = (Vec::with_capacity(7), Vec::with_capacity(7));
+    let mut data_ref = Data::new(&model);
     let a0 = ALLOCS.load(Ordering::Relaxed);
+    for _ in 0..7 {
+        evals_ref.push(round(
+            dynamics::reference::forward_dynamics,
+            &model,
+            &mut data_ref,
+            &states,
+            n,
+        ));
+        evals.push(round(forward_dynamics, &model, &mut data, &states, n));
+    }
+    let a_eval = ALLOCS.load(Ordering::Relaxed) - a0;
+    // C nu alone: a new nu at the configuration the data holds
+    let mut vel = Vec::with_capacity(7);
+    let (cfg, _) = states[0];
     for _ in 0..7 {
         let t = Instant::now();
         let mut acc = 0.0;
-        for _ in 0..n {
-            let zero = Vector6::zeros();
-            acc += forward_dynamics(&model, &mut data, &cfg, &nu, &tau, &zero).unwrap()[6];
+        for i in 0..n {
+            let nu = &states[i % states.len()].1;
+            acc += dynamics_terms(&model, &mut data, &cfg, nu).1[6];
         }
         std::hint::black_box(acc);
-        evals.push(t.elapsed().as_secs_f64() / n as f64);
+        vel.push(t.elapsed().as_secs_f64() / n as f64);
     }
-    let a_eval = ALLOCS.load(Ordering::Relaxed) - a0;
     // a plant step through the model's stepping entry point: at rest at the
     // same pose, its holding torque held (paper coordinates)
     let mut sim = Simulation::new(
@@ -90,9 +159,19 @@ fn main() {
     }
     let a_step = ALLOCS.load(Ordering::Relaxed) - a1;
     println!("bodies: {} arm + base", model.bodies.len());
+    let (t_ref, t_new) = (median(evals_ref), median(evals));
     println!(
-        "full dynamics evaluation (FK + Jacobians + M + C + solve): {:.2} us (median of 7 x {n})",
-        median(evals) * 1e6
+        "dynamics evaluation, reference (FK + Jacobians + M + C + solve): {:.2} us (median of 7 x {n})",
+        t_ref * 1e6
+    );
+    println!(
+        "dynamics evaluation, composite inertia (M + C + solve):          {:.2} us (median of 7 x {n})",
+        t_new * 1e6
+    );
+    println!("ratio new / reference: {:.3}", t_new / t_ref);
+    println!(
+        "velocity terms alone (C nu, new nu at a held configuration):    {:.2} us (median of 7 x {n})",
+        median(vel) * 1e6
     );
     println!(
         "one 1 ms RK4 step (4 evaluations):                       {:.2} us (median of 7 x {m})",
@@ -100,7 +179,7 @@ fn main() {
     );
     println!(
         "heap allocations: {a_eval} in {} evaluations, {a_step} in {} RK4 steps",
-        7 * n,
+        14 * n,
         7 * m
     );
 }

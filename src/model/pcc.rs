@@ -130,6 +130,65 @@ pub fn series_fns_to(w: f64, second: bool) -> SeriesFns {
     out
 }
 
+/// Terms enough for `w < 1`: the omitted tail of every `c_k`, `c_k'` and
+/// `c_k''` is below 2e-18 of its value at `w = 1`.
+const SHORT_TERMS: usize = 9;
+
+/// `COEF`, `D1` and `D2` cut to [`SHORT_TERMS`].
+const fn cut<const N: usize>(a: &[[f64; N]; 3]) -> [[f64; SHORT_TERMS]; 3] {
+    let mut t = [[0.0; SHORT_TERMS]; 3];
+    let mut k = 0;
+    while k < 3 {
+        let mut m = 0;
+        while m < SHORT_TERMS {
+            t[k][m] = a[k][m];
+            m += 1;
+        }
+        k += 1;
+    }
+    t
+}
+const COEF_SHORT: [[f64; SHORT_TERMS]; 3] = cut(&COEF);
+const D1_SHORT: [[f64; SHORT_TERMS]; 3] = cut(&D1);
+const D2_SHORT: [[f64; SHORT_TERMS]; 3] = cut(&D2);
+
+/// [`series_fns`] with the series cut to the terms that count in double
+/// precision, and without `c3''` (`d2[2]` left zero), which no section
+/// quantity uses: the same values to rounding, for the dynamics' recursion.
+pub(crate) fn series_fns_short(w: f64) -> SeriesFns {
+    if w < 1.0 {
+        SeriesFns {
+            c: [
+                horner(&COEF_SHORT[0], w),
+                horner(&COEF_SHORT[1], w),
+                horner(&COEF_SHORT[2], w),
+            ],
+            d1: [
+                horner(&D1_SHORT[0], w),
+                horner(&D1_SHORT[1], w),
+                horner(&D1_SHORT[2], w),
+            ],
+            d2: [horner(&D2_SHORT[0], w), horner(&D2_SHORT[1], w), 0.0],
+        }
+    } else {
+        let u = w.sqrt();
+        let (s, co) = u.sin_cos();
+        let h = 0.5 / w;
+        let c1 = s / u;
+        let c2 = (1.0 - co) / w;
+        let c3 = (1.0 - c1) / w;
+        let c0d = -0.5 * c1;
+        let c1d = (co - c1) * h;
+        let c2d = (c1 - 2.0 * c2) * h;
+        let c3d = (c2 - 3.0 * c3) * h;
+        SeriesFns {
+            c: [c1, c2, c3],
+            d1: [c1d, c2d, c3d],
+            d2: [(c0d - 3.0 * c1d) * h, (c1d - 4.0 * c2d) * h, 0.0],
+        }
+    }
+}
+
 /// Kinematics of the section at arc parameter `s` of one segment, in the
 /// segment's start frame.
 #[derive(Clone, Copy, Debug, Default)]
@@ -198,6 +257,54 @@ pub(crate) fn section_from(l: f64, x: &Vector2<f64>, s: f64, f: &SeriesFns) -> S
     let mut om = Matrix3x2::zeros();
     om.set_column(0, &(jl.column(1) * s));
     om.set_column(1, &(-jl.column(0) * s));
+    Section { p, r, dp, om }
+}
+
+/// [`section_from`] written out for the rotation vector's zero third
+/// component (`rho = s (-b, a, 0)`, `[rho]x^2 = rho rho^T - |rho|^2 I`):
+/// the same values to rounding in fewer operations.
+pub(crate) fn section_sparse(l: f64, x: &Vector2<f64>, s: f64, f: &SeriesFns) -> Section {
+    let [c1, c2, c3] = f.c;
+    let (r1, r2) = (-s * x.y, s * x.x);
+    let (q11, q12, q22) = (r1 * r1, r1 * r2, r2 * r2);
+    let nn = q11 + q22;
+    // I + ca [rho]x + cb [rho]x^2
+    let rod = |ca: f64, cb: f64| {
+        Matrix3::new(
+            1.0 - cb * q22,
+            cb * q12,
+            ca * r2,
+            cb * q12,
+            1.0 - cb * q11,
+            -ca * r1,
+            -ca * r2,
+            ca * r1,
+            1.0 - cb * nn,
+        )
+    };
+    let r = rod(c1, c2);
+    let jl = rod(c2, c3);
+    let s2 = s * s;
+    let p = Vector3::new(l * s2 * c2 * x.x, l * s2 * c2 * x.y, l * s * c1);
+    let g1 = 2.0 * s2 * s2 * f.d1[1] * l;
+    let g0 = 2.0 * s2 * s * f.d1[0] * l;
+    let e = l * s2 * c2;
+    let dp = Matrix3x2::new(
+        g1 * x.x * x.x + e,
+        g1 * x.x * x.y,
+        g1 * x.y * x.x,
+        g1 * x.y * x.y + e,
+        g0 * x.x,
+        g0 * x.y,
+    );
+    let om = Matrix3x2::new(
+        jl[(0, 1)] * s,
+        -jl[(0, 0)] * s,
+        jl[(1, 1)] * s,
+        -jl[(1, 0)] * s,
+        jl[(2, 1)] * s,
+        -jl[(2, 0)] * s,
+    );
     Section { p, r, dp, om }
 }
 
@@ -296,6 +403,41 @@ mod tests {
         let straight = section(l, &Vector2::zeros(), 0.5);
         assert_eq!(straight.p, Vector3::new(0.0, 0.0, 0.225));
         assert_eq!(straight.r, Matrix3::identity());
+    }
+}
+
+#[cfg(test)]
+mod short_tests {
+    use super::*;
+
+    #[test]
+    fn short_series_and_sparse_section_equal_the_full_ones() {
+        let l = 0.45;
+        for j in 0..400 {
+            let w = j as f64 * 0.025;
+            let (a, b) = (series_fns(w), series_fns_short(w));
+            for k in 0..3 {
+                assert!((a.c[k] - b.c[k]).abs() <= 4e-16 * a.c[k].abs(), "c w={w}");
+                assert!((a.d1[k] - b.d1[k]).abs() <= 1e-15 * a.d1[k].abs(), "d1 w={w}");
+            }
+            for k in 0..2 {
+                assert!((a.d2[k] - b.d2[k]).abs() <= 1e-14 * a.d2[k].abs(), "d2 w={w}");
+            }
+        }
+        for &(x, s) in &[
+            (Vector2::new(0.3, -0.5), 0.6),
+            (Vector2::new(1e-9, 0.0), 1.0),
+            (Vector2::new(0.0, 0.0), 0.5),
+            (Vector2::new(-2.0, 2.2), 1.0),
+            (Vector2::new(1.1, 0.4), 0.35),
+        ] {
+            let f = series_fns(s * s * x.norm_squared());
+            let (a, b) = (section_from(l, &x, s, &f), section_sparse(l, &x, s, &f));
+            assert!((a.p - b.p).amax() <= 1e-16);
+            assert!((a.r - b.r).amax() <= 1e-15);
+            assert!((a.dp - b.dp).amax() <= 1e-15);
+            assert!((a.om - b.om).amax() <= 1e-15);
+        }
     }
 }
 

@@ -5,7 +5,7 @@
 
 use super::super::kinematics::{place_motion, place_pose, set_at_rest, Configuration};
 use super::super::params::SEGMENTS;
-use super::super::pcc::{bias_from, section_from, series_fns, SeriesFns};
+use super::super::pcc::{bias_from, section_sparse, series_fns_short, SeriesFns};
 use super::super::robot::{BodyData, Data, Matrix12, Model, Vector12};
 use nalgebra::{Matrix2, Matrix3, Matrix3x2, Vector2, Vector3};
 
@@ -166,7 +166,8 @@ pub(crate) fn configure(model: &Model, data: &mut Data, cfg: &Configuration) {
     for i in 0..SEGMENTS {
         let xi = seg2(cfg.x.as_slice(), i);
         let x2 = xi.norm_squared();
-        let f = t.frames[i];
+        let (done, next) = t.frames.split_at_mut(i + 1);
+        let (f, fe) = (&done[i], &mut next[0]);
         let mut comp = Composite::default();
         let mut fo = Matrix3x2::zeros();
         let mut no = Matrix3x2::zeros();
@@ -174,8 +175,8 @@ pub(crate) fn configure(model: &Model, data: &mut Data, cfg: &Configuration) {
         while k < model.bodies.len() && model.bodies[k].segment == i {
             let body = &model.bodies[k];
             let s = body.s;
-            let series = series_fns(s * s * x2);
-            let sec = section_from(l, &xi, s, &series);
+            let series = series_fns_short(s * s * x2);
+            let sec = section_sparse(l, &xi, s, &series);
             let il = rotated_inertia(&sec.r, &body.inertia);
             let m = body.mass;
             let p = sec.p;
@@ -207,10 +208,9 @@ pub(crate) fn configure(model: &Model, data: &mut Data, cfg: &Configuration) {
             };
             k += 1;
         }
-        let end_series = series_fns(x2);
-        let end = section_from(l, &xi, 1.0, &end_series);
-        let mut fe = f;
-        let end_offset = place_pose(&f, i, &end, &mut fe);
+        let end_series = series_fns_short(x2);
+        let end = section_sparse(l, &xi, 1.0, &end_series);
+        let end_offset = place_pose(f, i, &end, fe);
         let c0 = 2 * i;
         let s_w = fe.jw.fixed_view::<3, 2>(0, c0).into_owned();
         let mut s_v = fe.jv.fixed_view::<3, 2>(0, c0).into_owned();
@@ -219,7 +219,6 @@ pub(crate) fn configure(model: &Model, data: &mut Data, cfg: &Configuration) {
             let col = s_v.column(d) + s_w.column(d).cross(&back);
             s_v.set_column(d, &col);
         }
-        t.frames[i + 1] = fe;
         t.segments[i] = SegmentTerms {
             end_series,
             end_offset,
@@ -333,7 +332,8 @@ pub(crate) fn velocity_terms(model: &Model, data: &mut Data, cfg: &Configuration
     for i in 0..SEGMENTS {
         let xi = seg2(cfg.x.as_slice(), i);
         let xdi = seg2(xd.as_slice(), i);
-        let f = data.frames[i];
+        let (done, next) = data.frames.split_at_mut(i + 1);
+        let (f, fe) = (&done[i], &mut next[0]);
         let rt = f.r.transpose();
         let wl = rt * f.w;
         let al = rt * f.a_bias;
@@ -360,9 +360,7 @@ pub(crate) fn velocity_terms(model: &Model, data: &mut Data, cfg: &Configuration
         }
         let sg = &t.segments[i];
         let eb = bias_from(l, &xi, &xdi, 1.0, &sg.end_series);
-        let mut fe = t.frames[i + 1];
-        place_motion(&f, i, &eb, &xdi, &sg.end_offset, &mut fe);
-        data.frames[i + 1] = fe;
+        place_motion(f, i, &eb, &xdi, &sg.end_offset, fe);
         let fw = f.r * fb;
         seg_f[i] = fw;
         seg_n[i] = f.r * nb + (f.p - p0).cross(&fw);
