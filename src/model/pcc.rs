@@ -339,6 +339,36 @@ pub(crate) fn bias_from(
     SectionBias { p, om }
 }
 
+/// [`bias_from`] written out for the zero third components of `rho` and
+/// `rhod` (`rho x rhod` is along `e_z`): the same values to rounding in
+/// fewer operations.
+pub(crate) fn bias_sparse(
+    l: f64,
+    x: &Vector2<f64>,
+    xd: &Vector2<f64>,
+    s: f64,
+    f: &SeriesFns,
+) -> SectionBias {
+    let s2 = s * s;
+    let dw = 2.0 * s2 * x.dot(xd);
+    let ddw = 2.0 * s2 * xd.norm_squared();
+    let gv = s2 * (f.d2[1] * dw * dw + f.d1[1] * ddw) * l;
+    let gd = 2.0 * s2 * f.d1[1] * dw * l;
+    let gz = s * (f.d2[0] * dw * dw + f.d1[0] * ddw) * l;
+    let p = Vector3::new(x.x * gv + xd.x * gd, x.y * gv + xd.y * gd, gz);
+    let (r1, r2) = (-s * x.y, s * x.x);
+    let (q1, q2) = (-s * xd.y, s * xd.x);
+    let z = r1 * q2 - r2 * q1;
+    let e = f.d1[2] * dw;
+    let c3 = f.c[2];
+    let om = Vector3::new(
+        z * (r2 * e + q2 * c3),
+        -z * (r1 * e + q1 * c3),
+        z * (f.d1[1] * dw),
+    );
+    SectionBias { p, om }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -411,17 +441,23 @@ mod short_tests {
     use super::*;
 
     #[test]
-    fn short_series_and_sparse_section_equal_the_full_ones() {
+    fn short_series_and_sparse_forms_equal_the_full_ones() {
         let l = 0.45;
         for j in 0..400 {
             let w = j as f64 * 0.025;
             let (a, b) = (series_fns(w), series_fns_short(w));
             for k in 0..3 {
                 assert!((a.c[k] - b.c[k]).abs() <= 4e-16 * a.c[k].abs(), "c w={w}");
-                assert!((a.d1[k] - b.d1[k]).abs() <= 1e-15 * a.d1[k].abs(), "d1 w={w}");
+                assert!(
+                    (a.d1[k] - b.d1[k]).abs() <= 1e-15 * a.d1[k].abs(),
+                    "d1 w={w}"
+                );
             }
             for k in 0..2 {
-                assert!((a.d2[k] - b.d2[k]).abs() <= 1e-14 * a.d2[k].abs(), "d2 w={w}");
+                assert!(
+                    (a.d2[k] - b.d2[k]).abs() <= 1e-14 * a.d2[k].abs(),
+                    "d2 w={w}"
+                );
             }
         }
         for &(x, s) in &[
@@ -432,6 +468,10 @@ mod short_tests {
             (Vector2::new(1.1, 0.4), 0.35),
         ] {
             let f = series_fns(s * s * x.norm_squared());
+            let xd = Vector2::new(0.7 - x.y, -0.4 + 0.5 * x.x);
+            let (a, b) = (bias_from(l, &x, &xd, s, &f), bias_sparse(l, &x, &xd, s, &f));
+            assert!((a.p - b.p).amax() <= 1e-15 * (1.0 + a.p.amax()));
+            assert!((a.om - b.om).amax() <= 1e-15 * (1.0 + a.om.amax()));
             let (a, b) = (section_from(l, &x, s, &f), section_sparse(l, &x, s, &f));
             assert!((a.p - b.p).amax() <= 1e-16);
             assert!((a.r - b.r).amax() <= 1e-15);

@@ -5,7 +5,7 @@
 
 use super::super::kinematics::{place_motion, place_pose, set_at_rest, Configuration};
 use super::super::params::SEGMENTS;
-use super::super::pcc::{bias_from, section_sparse, series_fns_short, SeriesFns};
+use super::super::pcc::{bias_sparse, section_sparse, series_fns_short, SeriesFns};
 use super::super::robot::{BodyData, Data, Matrix12, Model, Vector12};
 use nalgebra::{Matrix2, Matrix3, Matrix3x2, Vector2, Vector3};
 
@@ -119,9 +119,14 @@ impl Composite {
     }
 }
 
-/// Rotational inertia `r diag(d) r^T` (symmetric, kg m^2).
+/// Rotational inertia `r diag(d) r^T` (symmetric, kg m^2); for `d.x = d.y`
+/// (a disc or rod element), `d.x I + (d.z - d.x) z z^T` with `z = r e_z`.
 #[inline]
 fn rotated_inertia(r: &Matrix3<f64>, d: &Vector3<f64>) -> Matrix3<f64> {
+    if d.x == d.y {
+        let z = r.column(2);
+        return Matrix3::from_diagonal_element(d.x) + z * z.transpose() * (d.z - d.x);
+    }
     let mut rd = *r;
     for c in 0..3 {
         let mut col = rd.column_mut(c);
@@ -182,8 +187,8 @@ pub(crate) fn configure(model: &Model, data: &mut Data, cfg: &Configuration) {
             let p = sec.p;
             comp.m += m;
             comp.h += p * m;
-            let px = p.cross_matrix();
-            comp.i += il - px * px * m;
+            comp.i +=
+                il + (Matrix3::from_diagonal_element(p.norm_squared()) - p * p.transpose()) * m;
             let mut iom = Matrix3x2::zeros();
             for d in 0..2 {
                 let fv = sec.dp.column(d) * m;
@@ -344,7 +349,7 @@ pub(crate) fn velocity_terms(model: &Model, data: &mut Data, cfg: &Configuration
         while k < model.bodies.len() && model.bodies[k].segment == i {
             let body = &model.bodies[k];
             let bt = &t.bodies[k];
-            let b = bias_from(l, &xi, &xdi, body.s, &bt.series);
+            let b = bias_sparse(l, &xi, &xdi, body.s, &bt.series);
             let p = bt.p;
             let v_rel = bt.dp * xdi;
             let w_rel = bt.om * xdi;
@@ -359,7 +364,7 @@ pub(crate) fn velocity_terms(model: &Model, data: &mut Data, cfg: &Configuration
             k += 1;
         }
         let sg = &t.segments[i];
-        let eb = bias_from(l, &xi, &xdi, 1.0, &sg.end_series);
+        let eb = bias_sparse(l, &xi, &xdi, 1.0, &sg.end_series);
         place_motion(f, i, &eb, &xdi, &sg.end_offset, fe);
         let fw = f.r * fb;
         seg_f[i] = fw;
