@@ -131,7 +131,9 @@ pub struct Data {
     pub r0: Matrix3<f64>,
     /// Base centre of mass.
     pub p0: Vector3<f64>,
-    /// One entry per arm body, same order as [`Model::bodies`].
+    /// One entry per arm body, same order as [`Model::bodies`]: all of it
+    /// filled by `forward_kinematics`, only the positions `p` by
+    /// `dynamics_terms` (and the functions built on it).
     pub bodies: Vec<BodyData>,
     /// Start frame of each segment and the end effector (the end frame of the
     /// last segment): `frames[i]` is the start of segment i, `frames[3]` the tip.

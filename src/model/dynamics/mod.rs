@@ -8,13 +8,68 @@
 //! and the elastic force `K x` with `K = E I_xx / l` per bending coordinate
 //! (`U = sum (K/2) theta_i^2 = sum (K/2)(a_i^2 + b_i^2)`).
 //!
+//! # How `M` and `C nu` are computed
+//!
+//! Not body by body (that is [`reference`], which the tests and the bench
+//! compare with) but by a composite-inertia recursion over the three
+//! segments. Column `d` of segment `j` (a bending rate `xdot_d`) moves the
+//! bodies of segment `j` each in its own way (`dp_kd`, `om_kd` of its
+//! section), and everything after segment `j` rigidly with the twist
+//! `S_d = (v_d, w_d)` of segment `j`'s end frame (`v_d` the velocity of the
+//! point at the base centre of mass `r0`, m/s and rad/s per rad/s). All
+//! wrenches are taken about `r0` in inertial axes.
+//!
+//! *Configuration pass* (per configuration): for every body, in its
+//! segment's start frame `F_j` (offset `p_k` from the start point, m), the
+//! section (`p_k`, `dp_k`, `om_k`), `I_k = R_s diag(I) R_s^T` (kg m^2), and
+//! its sums over the segment, turned to inertial axes about `r0` once per
+//! segment (`R_j`, offset `d_j = p_Fj - r0`):
+//!
+//! * the segment's spatial inertia `(m_j, h_j = sum m_k r_k, I_j = sum I_k
+//!   - m_k [r_k]x^2)` (kg, kg m, kg m^2; `r_k` from `r0`), moved from the
+//!   start point by `h -> R h + m d`,
+//!   `I -> R I R^T - [h]x[d]x - [d]x[h]x - m [d]x^2` (`h` turned);
+//! * the momentum of the segment's bodies per own column,
+//!   `F_d = (f, n) = sum_k (m_k dp_kd, r_k x m_k dp_kd + I_k om_kd)`
+//!   (kg m, kg m^2: momentum per unit rate);
+//! * the own block `Mown_cd = sum_k m_k dp_kc . dp_kd + om_kc . I_k om_kd`
+//!   (kg m^2).
+//!
+//! Then from the tip to the base, with `Ic_{j+1}` the composite inertia of
+//! the segments after `j` (`Ic_3 = 0`) and `Ic (v, w) = (m v + w x h,
+//! h x v + I w)`:
+//!
+//! * `G_d = Ic_{j+1} S_d`, the column's momentum `F_d + G_d` is the base
+//!   rows `M_0d` (`[f; n]`),
+//! * `M_cd = Mown_cd + S_c . G_d` within segment `j`, and
+//!   `M_cd = S_c . (F_d + G_d)` for `c` of an earlier segment (its `S_c`),
+//! * `Ic_j = Ic_{j+1} + (m_j, h_j, I_j)`;
+//!
+//! the base block is the whole robot's: `M_00 = [m I, -[h]x; [h]x, I + I_0]`.
+//!
+//! *Velocity pass* (per `nu`): the start frame's `w`, `Jdot nu` (`a`,
+//! `alpha`) turned into its axes, then per body (m/s^2, rad/s^2)
+//! `a_k = a + alpha x p_k + w x (w x p_k) + 2 w x dp_k xdot + d2p_k[xdot, xdot]`,
+//! `alpha_k = alpha + w x om_k xdot + omdot_k xdot`, `w_k = w + om_k xdot`,
+//! the inertial wrench `(f_k, t_k) = (m_k a_k, I_k alpha_k + w_k x I_k w_k)`
+//! (N, N m), summed per segment as `B_j = sum (f_k, r_k x f_k + t_k)` and
+//! projected on the own columns `Cown_d = sum dp_kd . f_k + om_kd . t_k`;
+//! from the tip, `C_d = Cown_d + S_d . sum_{i > j} B_i` and the base rows
+//! `sum_i B_i + [0; w0 x I_0 w0]`.
+//!
+//! The configuration pass is kept in `data` with the configuration it is
+//! of: [`dynamics_terms`] at a configuration `data` holds it for (a new
+//! `nu` only, as the momentum projection of the modal integrator makes) runs
+//! the velocity pass alone. The frames (`data.frames`) come out as
+//! [`super::kinematics::forward_kinematics`] gives them; of the bodies only
+//! the positions (`data.bodies[k].p`) are filled.
+//!
 //! Every public function takes the state it is about (`cfg`, `nu`) or the
 //! terms it needs (`M`, `C nu`) in its signature: none relies on an earlier
-//! call. Those that take `data` compute the kinematics they need into it
-//! and leave their results there (`data.mass`, `data.bias`, the bodies and
-//! frames) as well as returning them. [`dynamics_terms`] is the one entry
-//! point for several quantities of one state: it computes the kinematics
-//! once.
+//! call. Those that take `data` compute what they need into it and leave
+//! their results there (`data.mass`, `data.bias`, the frames) as well as
+//! returning them. [`dynamics_terms`] is the one entry point for several
+//! quantities of one state.
 
 mod composite;
 pub mod reference;
