@@ -34,9 +34,11 @@ fn held(h: f64, t_end: f64) {
     let r = run(&defaults(), h, t_end, &held_torque).unwrap();
     let (dq, de) = distance(&r, &reference);
     eprintln!(
-        "held torque, h = {h} s, {t_end} s: max dq {dq:.3e} rad, max dee {de:.3e} m, max |P| {:.3e}, {:.2} evaluations/ms",
+        "held torque, h = {h} s, {t_end} s: max dq {dq:.3e} rad, max dee {de:.3e} m, max |P| {:.3e}, {:.2} evaluations/ms (and {:.2} velocity, {:.2} configuration passes alone)",
         r.p_max,
-        r.evaluations as f64 / (t_end * 1e3)
+        r.evaluations as f64 / (t_end * 1e3),
+        r.partial as f64 / (t_end * 1e3),
+        r.configurations as f64 / (t_end * 1e3)
     );
     assert!(dq <= 1e-6, "joint angles {dq:e} rad from the converged run");
     assert!(de <= 1e-7, "end effector {de:e} m from the converged run");
@@ -63,10 +65,12 @@ fn held_torque_10ms_steps_by_default() {
 fn free_swing_keeps_energy_and_momentum_by_default() {
     let r = run(&defaults(), 1e-3, 1.0, &|_, _| nalgebra::Vector6::zeros()).unwrap();
     eprintln!(
-        "free swing: energy drift {:.3e}, max |P| {:.3e}, {:.1} evaluations/ms",
+        "free swing: energy drift {:.3e}, max |P| {:.3e}, {:.1} evaluations/ms (and {:.1} velocity, {:.1} configuration passes alone)",
         r.energy_drift,
         r.p_max,
-        r.evaluations as f64 / 1e3
+        r.evaluations as f64 / 1e3,
+        r.partial as f64 / 1e3,
+        r.configurations as f64 / 1e3
     );
     assert!(r.energy_drift <= 1e-6, "energy drift {:e}", r.energy_drift);
     assert!(r.p_max <= 1e-6, "|P| = {:e}", r.p_max);

@@ -9,14 +9,15 @@
 //! step and limit RK4 to about 1 ms; the adaptive method resolves them to
 //! its tolerance.
 
+use super::dynamics::assemble_mass_matrix;
 use super::modal;
-use super::momentum::{base_velocity_for_momentum, momentum};
+use super::momentum::momentum;
+use super::ode::SlowTerms;
 pub use super::ode::{
     derivative, IntegrationError, JointInput, Settings, Solver, State, StateVec, Stats, Workspace,
     NY,
 };
-use super::robot::{Matrix12, Model};
-use nalgebra::Vector3;
+use super::robot::Model;
 
 fn checked(y: State, t: f64) -> Result<State, IntegrationError> {
     if y.is_finite() {
@@ -227,21 +228,6 @@ fn shrink_factor(err: f64, usable: bool) -> f64 {
     }
 }
 
-/// `y` with the base velocity `V0 = H0^-1 ([P; L - r0 x P] - Hm xdot)` of the
-/// momentum `(p, l)` (eq. 32; `mass`: `M` at the configuration of `y`).
-fn project_momentum(mass: &Matrix12, y: &State, p: &Vector3<f64>, l: &Vector3<f64>) -> State {
-    let xd = y.0.fixed_rows::<6>(19).into_owned();
-    let r0 = y.0.fixed_rows::<3>(0).into_owned();
-    match base_velocity_for_momentum(mass, &r0, p, l, &xd) {
-        Some(v0) if v0.iter().all(|v| v.is_finite()) => {
-            let mut out = *y;
-            out.0.fixed_rows_mut::<6>(13).copy_from(&v0);
-            out
-        }
-        _ => *y,
-    }
-}
-
 /// Advances `y` from `t` over `h`. `h_adapt` carries the error-controlled
 /// methods' step-size proposal from call to call (ignored by fixed-step
 /// methods; `0` lets them choose). `ws`: the workspace and the state whose
@@ -318,40 +304,67 @@ pub fn integrate(
             let mut tc = t;
             let mut hc = first_step_size(h, settings, *h_adapt, settings.h_max)?;
             let mut proposal = hc;
-            let mut f0 = derivative(model, ws, tc, &cur, input)?;
-            let mass = &ws.data.mass;
-            stats.evaluations += 1;
-            // the momentum every step is projected back onto (no external force
-            // acts); `M` depends on the configuration only, so the start's
-            // dynamics serve, the derivative changing by the order of the drift
-            let r0 = cur.configuration().r0;
-            let (p_ref, l_ref) = settings
+            // the start: `M` at its configuration (held, or by the
+            // configuration pass), the momentum every step is projected
+            // back onto (no external force acts), then the derivative at the
+            // projected state (from the held terms when the projection moved
+            // no bit)
+            let cfg = cur.configuration();
+            if !ws.terms_at.is_some_and(|at| at.same_point(&cur)) {
+                assemble_mass_matrix(model, ws.data, &cfg);
+                ws.terms_at = None;
+            }
+            let momentum_ref = settings
                 .momentum
-                .unwrap_or_else(|| momentum(mass, &r0, &cur.nu()));
-            cur = project_momentum(mass, &cur, &p_ref, &l_ref);
-            let mut modes = modal::modes(model, mass, tc, &cur.configuration(), input)?;
+                .unwrap_or_else(|| momentum(&ws.data.mass, &cfg.r0, &cur.nu()));
+            cur = modal::project_momentum(&ws.data.mass, &cur, &momentum_ref.0, &momentum_ref.1);
+            let held = ws.terms_at.is_some_and(|at| at.same_point(&cur));
+            let f0 = derivative(model, ws, tc, &cur, input)?;
+            if !held {
+                stats.evaluations += 1;
+            }
+            let bad = || IntegrationError::NonFinite { t: tc };
+            let slow = SlowTerms::new(&ws.data.mass, &ws.data.bias).ok_or_else(bad)?;
+            let mut start = modal::Start {
+                t: tc,
+                y: cur,
+                f: f0,
+                slow,
+            };
+            let mut modes = modal::modes(model, &start.slow.mass, tc, &cfg, input)?;
             while tc < t_end {
                 let (hs, last) = next_step(&stats, settings, tc, t_end, hc)?;
-                let att = modal::step(model, ws, tc, &cur, &f0, &modes, hs, settings.tol, input)?;
+                let att = modal::step(
+                    model,
+                    ws,
+                    &start,
+                    &modes,
+                    hs,
+                    settings.tol,
+                    &momentum_ref,
+                    input,
+                )?;
                 stats.evaluations += att.evaluations;
+                stats.partial += att.partial;
+                stats.configurations += att.configurations;
                 let err = att.err;
                 if att.converged && err.is_finite() && err <= 1.0 {
-                    let mut ynew = att.y;
-                    ynew.normalize_quaternion();
-                    let ynew = checked(ynew, tc + hs)?;
                     tc = if last { t_end } else { tc + hs };
-                    // next start: the dynamics there, then the base velocity that
-                    // restores the momentum (paper eq. 32); the change is of the
-                    // order of the step's error, so the derivative is kept
-                    // the next start's dynamics (at the call's end: the mass
-                    // matrix for the projection), then the momentum restored
-                    f0 = derivative(model, ws, tc, &ynew, input)?;
-                    stats.evaluations += 1;
-                    cur = project_momentum(&ws.data.mass, &ynew, &p_ref, &l_ref);
+                    // the end (momentum restored, its dynamics evaluated)
+                    // starts the next step
+                    cur = att.y;
+                    let slow = SlowTerms::new(&ws.data.mass, &ws.data.bias)
+                        .ok_or(IntegrationError::NonFinite { t: tc })?;
+                    start = modal::Start {
+                        t: tc,
+                        y: cur,
+                        f: att.f,
+                        slow,
+                    };
                     hc = accepted(&mut stats, err, hs, hc, last, settings.h_max, &mut proposal);
                     if tc < t_end {
                         let cfg = cur.configuration();
-                        modes = modal::modes(model, &ws.data.mass, tc, &cfg, input)?;
+                        modes = modal::modes(model, &start.slow.mass, tc, &cfg, input)?;
                     }
                 } else {
                     stats.rejected += 1;

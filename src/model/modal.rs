@@ -27,10 +27,16 @@
 //! interpolation (nodes `0, 1` only); steps are sized to keep it below the
 //! tolerance, like the Dormand-Prince controller of [`super::integrate`].
 
+use super::dynamics::{assemble_mass_matrix, velocity_bias};
 use super::kinematics::Configuration;
-use super::ode::{derivative, IntegrationError, JointInput, State, StateVec, Workspace, NY};
-use super::robot::{Matrix12, Matrix6, Model};
-use nalgebra::{Cholesky, SMatrix, SymmetricEigen, UnitQuaternion, Vector3, Vector6, U12, U6};
+use super::momentum::base_velocity_for_momentum;
+use super::ode::{
+    derivative, rate_with, IntegrationError, JointInput, SlowTerms, State, StateVec, Workspace, NY,
+};
+use super::robot::{Matrix12, Matrix6, Model, Vector12};
+use nalgebra::{
+    Cholesky, Matrix3, SMatrix, SymmetricEigen, UnitQuaternion, Vector3, Vector6, U12, U6,
+};
 
 /// Collocation nodes (fractions of the step): Lobatto, 3 points.
 const NODES: [f64; 4] = [0.0, 0.27639320225002106, 0.7236067977499789, 1.0];
@@ -331,82 +337,503 @@ pub fn scaled_distance(a: &StateVec, b: &StateVec, tol: f64) -> f64 {
     (sum / NY as f64).sqrt()
 }
 
+/// The start of a step: time, state (momentum restored), its derivative and
+/// the slow terms of its dynamics (`M`, `C nu` of that state).
+pub struct Start {
+    pub t: f64,
+    pub y: State,
+    pub f: StateVec,
+    pub slow: SlowTerms,
+}
+
 /// Outcome of one attempted step.
 pub struct Attempt {
+    /// The end state (momentum restored) and its derivative; the workspace
+    /// holds the dynamics terms of `y`.
     pub y: State,
+    pub f: StateVec,
     /// Error estimate in units of the tolerance.
     pub err: f64,
+    /// Full evaluations of the dynamics (`M`, `C nu` computed).
     pub evaluations: u64,
+    /// Velocity passes alone (`C nu` at a configuration held).
+    pub partial: u64,
+    /// Configuration passes alone (`M` at the middle of the step).
+    pub configurations: u64,
     /// Whether the node iteration converged.
     pub converged: bool,
 }
 
-/// Most node sweeps per attempt.
+/// Most node sweeps per surrogate (each sweep: one acceleration per node
+/// after the first, from the slow terms given).
 const MAX_SWEEPS: usize = 8;
+/// A sweep has converged when it moves no node by more than this (units of
+/// the tolerance).
+const SWEEP_SETTLED: f64 = 0.05;
+/// Most full evaluations at the end per attempt.
+const MAX_END_EVALUATIONS: u64 = 6;
+/// The end is settled when the slow terms evaluated there move it by at
+/// most this (units of the tolerance): then the end evaluated is the result.
+const END_SETTLED: f64 = 1e-6;
+/// The middle is settled when the correction moves it by at most this
+/// (units of the tolerance); else its slow terms are taken again.
+const MID_SETTLED: f64 = 0.1;
+/// Weight of the slow terms' interpolation error in the step's error: it
+/// does not average out over steps as the collocation error does (it drifts
+/// the energy of a free swing), so it is held to a tenth of the tolerance.
+const SLOW_WEIGHT: f64 = 10.0;
 
-/// One attempted step from `(t0, y0)` over `h`; `f0` is the derivative at
-/// the start and `modes` the linear part there; `ws` is the workspace of
-/// the node evaluations.
+/// `T(R) v` for `T = diag(R, R, I)`: base-axes to inertial-axes components
+/// of a generalized velocity or force (`R` the base attitude).
+fn to_inertial(r: &Matrix3<f64>, v: &Vector12) -> Vector12 {
+    let mut out = *v;
+    out.fixed_rows_mut::<3>(0)
+        .copy_from(&(r * v.fixed_rows::<3>(0)));
+    out.fixed_rows_mut::<3>(3)
+        .copy_from(&(r * v.fixed_rows::<3>(3)));
+    out
+}
+
+/// `T(R)^T v`, the inverse of [`to_inertial`].
+fn to_base(r: &Matrix3<f64>, v: &Vector12) -> Vector12 {
+    to_inertial(&r.transpose(), v)
+}
+
+/// `T(R) M T(R)^T`: a mass matrix in base axes turned to inertial axes.
+fn mass_to_inertial(r: &Matrix3<f64>, m: &Matrix12) -> Matrix12 {
+    let mut r6 = Matrix6::zeros();
+    r6.fixed_view_mut::<3, 3>(0, 0).copy_from(r);
+    r6.fixed_view_mut::<3, 3>(3, 3).copy_from(r);
+    let m00 = r6 * m.fixed_view::<6, 6>(0, 0) * r6.transpose();
+    let m0q = r6 * m.fixed_view::<6, 6>(0, 6);
+    let mut out = *m;
+    out.fixed_view_mut::<6, 6>(0, 0).copy_from(&m00);
+    out.fixed_view_mut::<6, 6>(0, 6).copy_from(&m0q);
+    out.fixed_view_mut::<6, 6>(6, 0).copy_from(&m0q.transpose());
+    out
+}
+
+/// The slow terms of a state in the base's axes: `M_b = T^T M T`,
+/// `(C nu)_b = T^T C nu` (functions of the bending coordinates and the
+/// base-axes velocity alone: a rigid turn of the whole robot turns them
+/// with it, and they are taken about the base centre of mass).
+#[derive(Clone, Copy)]
+struct BaseTerms {
+    mass: Matrix12,
+    bias: Vector12,
+}
+
+impl BaseTerms {
+    fn of(slow: &SlowTerms, y: &State) -> Self {
+        let r = y.configuration().q0.to_rotation_matrix().into_inner();
+        let rt = r.transpose();
+        Self {
+            mass: mass_to_inertial(&rt, &slow.mass),
+            bias: to_base(&r, &slow.bias),
+        }
+    }
+}
+
+/// The slow terms at one node in base axes: `M_b` and `(C nu)_b`, the
+/// latter, when `velocity`, an offset to the velocity pass at the
+/// configuration the workspace holds (at the node's own base-axes velocity).
+#[derive(Clone, Copy)]
+struct NodeTerms {
+    base: BaseTerms,
+    velocity: bool,
+}
+
+/// The prediction's slow terms at every node: frozen at the start (in base
+/// axes; the node's own attitude turns them).
+fn frozen_terms(t0: &BaseTerms) -> [NodeTerms; M] {
+    [NodeTerms {
+        base: *t0,
+        velocity: false,
+    }; M]
+}
+
+/// The slow terms at the predicted middle of the step, in base axes: the
+/// state they are of, `M_b`, `(C nu)_b` and the base-axes velocity.
+struct Middle {
+    y: State,
+    terms: BaseTerms,
+    nu_b: Vector12,
+}
+
+/// [`Middle`] at `y`: the configuration pass, then the velocity pass there
+/// (the workspace then holds `y`'s configuration).
+fn middle(
+    model: &Model,
+    ws: &mut Workspace,
+    y: &State,
+    t: f64,
+) -> Result<Middle, IntegrationError> {
+    let r = y.configuration().q0.to_rotation_matrix().into_inner();
+    let mass = mass_to_inertial(
+        &r.transpose(),
+        assemble_mass_matrix(model, ws.data, &y.configuration()),
+    );
+    ws.terms_at = None;
+    let nu_b = to_base(&r, &y.nu());
+    let bias = held_velocity_bias(model, ws, &nu_b, t)?;
+    Ok(Middle {
+        y: *y,
+        terms: BaseTerms { mass, bias },
+        nu_b,
+    })
+}
+
+/// The correction's slow terms at the nodes after the first, all in base
+/// axes, from the start's `t0`, the middle's `mid` and the end's `t1`, with
+/// `c0 = (C(q1, nu0) nu0)_b` and `cm = (C(q1, nu_m) nu_m)_b` (the end's
+/// configuration at the start's and the middle's velocities):
+/// `M_b = l0 M_b0 + lm M_bm + l1 M_b1` and
+/// `(C nu)_b = (C(q1, nu_i) nu_i)_b + l0 ((C nu)_b0 - c0) + lm ((C nu)_bm - cm)`
+/// (`l` the quadratic Lagrange basis of `0, 1/2, 1` at `c_i`): the velocity
+/// dependence exact at the node's own velocity (the bending modes' rates
+/// make it vary within a step), the configuration's interpolated. With
+/// `quadratic` false, the lines through the ends instead (`l0 = 1 - c`,
+/// `lm = 0`, `l1 = c`).
+fn corrected_terms(
+    t0: &BaseTerms,
+    mid: &Middle,
+    t1: &BaseTerms,
+    (c0, cm): (&Vector12, &Vector12),
+    quadratic: bool,
+) -> [NodeTerms; M] {
+    let mut out = frozen_terms(t0);
+    for (i, &c) in NODES.iter().enumerate().skip(1) {
+        let (l0, lm, l1) = if quadratic {
+            (
+                2.0 * (c - 0.5) * (c - 1.0),
+                -4.0 * c * (c - 1.0),
+                2.0 * c * (c - 0.5),
+            )
+        } else {
+            (1.0 - c, 0.0, c)
+        };
+        out[i] = NodeTerms {
+            base: BaseTerms {
+                mass: t0.mass * l0 + mid.terms.mass * lm + t1.mass * l1,
+                bias: (t0.bias - c0) * l0 + (mid.terms.bias - cm) * lm,
+            },
+            velocity: true,
+        };
+    }
+    out
+}
+
+/// `(C(q_held, nu) nu)_b` for the base-axes velocity `nu_b`: the velocity
+/// pass at the configuration `ws` holds, turned by its attitude.
+fn held_velocity_bias(
+    model: &Model,
+    ws: &mut Workspace,
+    nu_b: &Vector12,
+    t: f64,
+) -> Result<Vector12, IntegrationError> {
+    let bad = IntegrationError::NonFinite { t };
+    let r = ws
+        .data
+        .terms
+        .at
+        .ok_or(bad.clone())?
+        .q0
+        .to_rotation_matrix()
+        .into_inner();
+    let c = velocity_bias(model, ws.data, &to_inertial(&r, nu_b)).ok_or(bad)?;
+    Ok(to_base(&r, &c))
+}
+
+/// What the node iteration works on: the step's start, modes, size,
+/// tolerance and the `G_n` tables of the nodes.
+struct Frame<'a> {
+    start: &'a Start,
+    modes: &'a Modes,
+    h: f64,
+    tol: f64,
+    gts: [GTable; M],
+    xd0: Vector6<f64>,
+}
+
+/// A converged node iteration: the surrogate, and per node the state the
+/// acceleration was taken at with the velocity pass it used.
+struct Swept {
+    sg: Surrogate,
+    at: [State; M],
+    /// The velocity pass's part of `(C nu)_b` (base axes).
+    velocity: [Vector12; M],
+}
+
+/// Node sweeps from the node states `states` with the slow terms `slow` at
+/// the nodes: each sweep takes the accelerations at the nodes (the joint
+/// input and the elastic force at the node's state, `M` and `C nu` from
+/// `slow`, turned by the node's attitude), builds the surrogate and moves
+/// the nodes onto it, until no node moves by more than [`SWEEP_SETTLED`].
+/// Returns the converged iteration (`None`: it did not converge) and the
+/// velocity passes made.
+fn sweeps(
+    model: &Model,
+    ws: &mut Workspace,
+    fr: &Frame,
+    slow: &[NodeTerms; M],
+    states: &mut [State; M],
+    input: &mut dyn JointInput,
+) -> Result<(Option<Swept>, u64), IntegrationError> {
+    let mut vals = [node_values(&fr.start.y, &fr.start.f); M];
+    let mut velocity = [Vector12::zeros(); M];
+    let mut partial = 0;
+    for _ in 0..MAX_SWEEPS {
+        for i in 1..M {
+            let ti = fr.start.t + NODES[i] * fr.h;
+            let node = &slow[i];
+            let r = states[i]
+                .configuration()
+                .q0
+                .to_rotation_matrix()
+                .into_inner();
+            if node.velocity {
+                velocity[i] = held_velocity_bias(model, ws, &to_base(&r, &states[i].nu()), ti)?;
+                partial += 1;
+            }
+            let bias = to_inertial(&r, &(node.base.bias + velocity[i]));
+            let st = SlowTerms::new(&mass_to_inertial(&r, &node.base.mass), &bias)
+                .ok_or(IntegrationError::NonFinite { t: ti })?;
+            let f = rate_with(model, &st, ti, &states[i], input)?;
+            vals[i] = node_values(&states[i], &f);
+        }
+        let at = *states;
+        let sg = build(&NODES, &vals, fr.h, fr.modes, &fr.xd0);
+        let mut change: f64 = 0.0;
+        for i in 1..M {
+            let next = evaluate(&sg, fr.modes, &fr.start.y, NODES[i] * fr.h, &fr.gts[i]);
+            change = change.max(scaled_distance(&next.0, &states[i].0, fr.tol));
+            states[i] = next;
+        }
+        if change <= SWEEP_SETTLED {
+            return Ok((Some(Swept { sg, at, velocity }), partial));
+        }
+    }
+    Ok((None, partial))
+}
+
+/// The error of the slow terms' interpolation: how far the end moves when
+/// the accelerations of the converged correction `sw` are taken with the
+/// slow terms `alt` (the lines through the ends) instead of the quadratics
+/// through the middle (units of the tolerance). The quadratics are used;
+/// the size of their middle terms bounds their error.
+fn interpolation_error(
+    model: &Model,
+    fr: &Frame,
+    sw: &Swept,
+    alt: &[NodeTerms; M],
+    input: &mut dyn JointInput,
+) -> Result<f64, IntegrationError> {
+    let mut vals = [node_values(&fr.start.y, &fr.start.f); M];
+    for i in 1..M {
+        let ti = fr.start.t + NODES[i] * fr.h;
+        let r = sw.at[i]
+            .configuration()
+            .q0
+            .to_rotation_matrix()
+            .into_inner();
+        let bias = to_inertial(&r, &(alt[i].base.bias + sw.velocity[i]));
+        let st = SlowTerms::new(&mass_to_inertial(&r, &alt[i].base.mass), &bias)
+            .ok_or(IntegrationError::NonFinite { t: ti })?;
+        vals[i] = node_values(&sw.at[i], &rate_with(model, &st, ti, &sw.at[i], input)?);
+    }
+    let lin = build(&NODES, &vals, fr.h, fr.modes, &fr.xd0);
+    let a = evaluate(&sw.sg, fr.modes, &fr.start.y, fr.h, &fr.gts[M - 1]);
+    let b = evaluate(&lin, fr.modes, &fr.start.y, fr.h, &fr.gts[M - 1]);
+    Ok(scaled_distance(&a.0, &b.0, fr.tol))
+}
+
+/// The collocation error of a surrogate: what the highest-degree term of the
+/// node polynomials adds to the end state (units of the tolerance).
+fn collocation_error(fr: &Frame, sg: &Surrogate, y: &State) -> f64 {
+    let mut low = *sg;
+    low.a[M - 1] = nalgebra::SVector::zeros();
+    low.xbar[M - 1] = Vector6::zeros();
+    finish(&mut low, fr.modes, &fr.xd0);
+    let y_low = evaluate(&low, fr.modes, &fr.start.y, fr.h, &fr.gts[M - 1]);
+    scaled_distance(&y.0, &y_low.0, fr.tol)
+}
+
+/// The end of a surrogate as a result: the quaternion normalized, the
+/// momentum `(p, l)` restored with `M` at the end's configuration (eq. 32),
+/// then the full dynamics there. Returns the state, its derivative and its
+/// slow terms (the workspace holds them too).
+fn end_state(
+    model: &Model,
+    ws: &mut Workspace,
+    t: f64,
+    y: &State,
+    momentum: &(Vector3<f64>, Vector3<f64>),
+    input: &mut dyn JointInput,
+) -> Result<(State, StateVec, SlowTerms), IntegrationError> {
+    let mut y = *y;
+    y.normalize_quaternion();
+    if !y.is_finite() {
+        return Err(IntegrationError::NonFinite { t });
+    }
+    let cfg = y.configuration();
+    // the configuration pass alone (nu = 0 costs no velocity pass)
+    assemble_mass_matrix(model, ws.data, &cfg);
+    ws.terms_at = None;
+    let y = project_momentum(&ws.data.mass, &y, &momentum.0, &momentum.1);
+    let f = derivative(model, ws, t, &y, input)?;
+    let slow =
+        SlowTerms::new(&ws.data.mass, &ws.data.bias).ok_or(IntegrationError::NonFinite { t })?;
+    Ok((y, f, slow))
+}
+
+/// `y` with the base velocity `V0 = H0^-1 ([P; L - r0 x P] - Hm xdot)` of the
+/// momentum `(p, l)` (eq. 32; `mass`: `M` at the configuration of `y`).
+pub fn project_momentum(mass: &Matrix12, y: &State, p: &Vector3<f64>, l: &Vector3<f64>) -> State {
+    let xd = y.0.fixed_rows::<6>(19).into_owned();
+    let r0 = y.0.fixed_rows::<3>(0).into_owned();
+    match base_velocity_for_momentum(mass, &r0, p, l, &xd) {
+        Some(v0) if v0.iter().all(|v| v.is_finite()) => {
+            let mut out = *y;
+            out.0.fixed_rows_mut::<6>(13).copy_from(&v0);
+            out
+        }
+        _ => *y,
+    }
+}
+
+/// One attempted step from `start` over `h` (`modes`: the linear part at the
+/// start), keeping the momentum `(P, L about the origin)`.
+///
+/// The slow terms `M`, `C nu` are evaluated at the step's ends only; at the
+/// nodes inside they are interpolated linearly in time, while the joint
+/// input and the elastic force are taken at each node's own state. First
+/// the nodes are iterated with the slow terms frozen at the start; the end
+/// is evaluated in full; then the nodes are iterated again with the slow
+/// terms interpolated to that end. When that moves the end by at most
+/// [`END_SETTLED`] the evaluated end is the result (one full evaluation);
+/// else the moved end is evaluated in full and the iteration repeats (at
+/// most [`MAX_END_EVALUATIONS`]). The error estimate is the larger of the
+/// collocation error and the first move (the effect of the slow terms'
+/// change over the step, which bounds the error of the interpolated ones).
 #[allow(clippy::too_many_arguments)]
 pub fn step(
     model: &Model,
     ws: &mut Workspace,
-    t0: f64,
-    y0: &State,
-    f0: &StateVec,
+    start: &Start,
     modes: &Modes,
     h: f64,
     tol: f64,
+    momentum: &(Vector3<f64>, Vector3<f64>),
     input: &mut dyn JointInput,
 ) -> Result<Attempt, IntegrationError> {
-    let xd0 = y0.0.fixed_rows::<6>(19).into_owned();
-    let v0 = node_values(y0, f0);
-    let mut vals = [v0; M];
-    // prediction: frozen forcing (every node equal to the start)
-    let mut sg = build(&NODES, &[v0; M], h, modes, &xd0);
+    let t1 = start.t + h;
     let mut gts = [[[0.0; NG + 1]; 6]; M];
     for i in 1..M {
         gts[i] = g_table(modes, NODES[i] * h);
     }
-    let mut states = [*y0; M];
+    let fr = Frame {
+        start,
+        modes,
+        h,
+        tol,
+        gts,
+        xd0: start.y.0.fixed_rows::<6>(19).into_owned(),
+    };
+    // prediction: frozen forcing (every node equal to the start)
+    let v0 = node_values(&start.y, &start.f);
+    let sg = build(&NODES, &[v0; M], h, modes, &fr.xd0);
+    let mut states = [start.y; M];
     for i in 1..M {
-        states[i] = evaluate(&sg, modes, y0, NODES[i] * h, &gts[i]);
+        states[i] = evaluate(&sg, modes, &start.y, NODES[i] * h, &fr.gts[i]);
     }
-    let mut evaluations = 0;
-    let mut converged = false;
-    for _ in 0..MAX_SWEEPS {
-        for i in 1..M {
-            let f = derivative(model, ws, t0 + NODES[i] * h, &states[i], input)?;
-            evaluations += 1;
-            vals[i] = node_values(&states[i], &f);
-        }
-        sg = build(&NODES, &vals, h, modes, &xd0);
-        let mut change: f64 = 0.0;
-        for i in 1..M {
-            let next = evaluate(&sg, modes, y0, NODES[i] * h, &gts[i]);
-            change = change.max(scaled_distance(&next.0, &states[i].0, tol));
-            states[i] = next;
-        }
-        if change <= 0.05 {
-            converged = true;
-            break;
-        }
-    }
-    let y = evaluate(&sg, modes, y0, h, &gts[M - 1]);
-    // error estimate: what the highest-degree term of the node polynomials
-    // adds to the end state
-    let mut low = sg;
-    low.a[M - 1] = nalgebra::SVector::zeros();
-    low.xbar[M - 1] = Vector6::zeros();
-    finish(&mut low, modes, &xd0);
-    let y_low = evaluate(&low, modes, y0, h, &gts[M - 1]);
-    let err = scaled_distance(&y.0, &y_low.0, tol);
-    Ok(Attempt {
-        y,
-        err,
+    let not_converged = |evaluations, partial, configurations| Attempt {
+        y: start.y,
+        f: start.f,
+        err: f64::INFINITY,
         evaluations,
-        converged,
-    })
+        partial,
+        configurations,
+        converged: false,
+    };
+    // the slow terms frozen at the start
+    let base0 = BaseTerms::of(&start.slow, &start.y);
+    let nu_b0 = to_base(
+        &start.y.configuration().q0.to_rotation_matrix().into_inner(),
+        &start.y.nu(),
+    );
+    let (pred, mut partial) = sweeps(model, ws, &fr, &frozen_terms(&base0), &mut states, input)?;
+    let Some(pred) = pred else {
+        return Ok(not_converged(0, partial, 0));
+    };
+    let gt_mid = g_table(modes, 0.5 * h);
+    let mut mid = middle(
+        model,
+        ws,
+        &evaluate(&pred.sg, modes, &start.y, 0.5 * h, &gt_mid),
+        t1,
+    )?;
+    let mut configurations = 1;
+    partial += 1;
+    let mut sg = pred.sg;
+    {
+        // the prediction again with the slow terms on the lines through the
+        // start and the middle
+        let mut lines = frozen_terms(&base0);
+        for (i, c) in NODES.iter().enumerate().skip(1) {
+            let l = 2.0 * c;
+            lines[i].base = BaseTerms {
+                mass: base0.mass + (mid.terms.mass - base0.mass) * l,
+                bias: base0.bias + (mid.terms.bias - base0.bias) * l,
+            };
+        }
+        let (pred2, _) = sweeps(model, ws, &fr, &lines, &mut states, input)?;
+        if let Some(p2) = pred2 {
+            sg = p2.sg;
+        }
+    }
+    let mut y_raw = states[M - 1];
+    let mut evaluations = 0;
+    loop {
+        if evaluations >= MAX_END_EVALUATIONS {
+            return Ok(not_converged(evaluations, partial, configurations));
+        }
+        let (y, f, slow_end) = end_state(model, ws, t1, &y_raw, momentum, input)?;
+        evaluations += 1;
+        let base1 = BaseTerms::of(&slow_end, &y);
+        let c0 = held_velocity_bias(model, ws, &nu_b0, t1)?;
+        let cm = held_velocity_bias(model, ws, &mid.nu_b, t1)?;
+        partial += 2;
+        let slow = corrected_terms(&base0, &mid, &base1, (&c0, &cm), true);
+        let (corr, p) = sweeps(model, ws, &fr, &slow, &mut states, input)?;
+        partial += p;
+        let Some(corr) = corr else {
+            return Ok(not_converged(evaluations, partial, configurations));
+        };
+        let change = scaled_distance(&states[M - 1].0, &y_raw.0, tol);
+        let mid_now = evaluate(&corr.sg, modes, &start.y, 0.5 * h, &gt_mid);
+        let mid_change = scaled_distance(&mid_now.0, &mid.y.0, tol);
+        if change <= END_SETTLED && mid_change <= MID_SETTLED {
+            let lines = corrected_terms(&base0, &mid, &base1, (&c0, &cm), false);
+            let e_slow = interpolation_error(model, &fr, &corr, &lines, input)?;
+            let err = collocation_error(&fr, &sg, &y_raw).max(e_slow * SLOW_WEIGHT);
+            return Ok(Attempt {
+                y,
+                f,
+                err,
+                evaluations,
+                partial,
+                configurations,
+                converged: true,
+            });
+        }
+        if mid_change > MID_SETTLED {
+            mid = middle(model, ws, &mid_now, t1)?;
+            configurations += 1;
+            partial += 1;
+        }
+        sg = corr.sg;
+        y_raw = states[M - 1];
+    }
 }
 
 #[cfg(test)]

@@ -6,10 +6,10 @@
 //! `r0_dot = v0`, `quat0_dot = (0, w0) (x) quat0 / 2` (w0 inertial), `x_dot = xdot`,
 //! `nu_dot` from the forward dynamics (paper eqs. 46-51, [`acceleration`]).
 
-use super::dynamics::{acceleration, dynamics_terms, DynamicsError};
+use super::dynamics::{acceleration, acceleration_factored, dynamics_terms, DynamicsError};
 use super::kinematics::Configuration;
 use super::robot::{Data, Matrix12, Model, Vector12};
-use nalgebra::{Quaternion, SVector, UnitQuaternion, Vector3, Vector6};
+use nalgebra::{Cholesky, Quaternion, SVector, UnitQuaternion, Vector3, Vector6, U12};
 use std::fmt;
 
 /// Length of the state vector.
@@ -176,7 +176,14 @@ impl std::error::Error for IntegrationError {}
 pub struct Stats {
     pub steps: u64,
     pub rejected: u64,
+    /// Full evaluations of the dynamics ([`derivative`] calls: `M` and `C nu`
+    /// computed).
     pub evaluations: u64,
+    /// Velocity passes alone (`C nu` at a configuration whose pass is held;
+    /// about 0.3 of a full evaluation).
+    pub partial: u64,
+    /// Configuration passes alone (`M`; about 0.7 of a full evaluation).
+    pub configurations: u64,
 }
 
 /// The workspace of a run of evaluations: the algorithms' [`Data`] and the
@@ -234,10 +241,63 @@ fn rate(
     input: &mut dyn JointInput,
 ) -> Result<StateVec, IntegrationError> {
     let (tau, delta) = input.at(t, cfg);
-    let nud = acceleration(model, mass, bias, cfg, &tau, &delta).map_err(|error| match error {
+    let nud =
+        acceleration(model, mass, bias, cfg, &tau, &delta).map_err(|e| dynamics_error(e, t))?;
+    Ok(pack(cfg, nu, &nud))
+}
+
+/// The slow terms of the dynamics: the mass matrix `M` (with its Cholesky
+/// factor) and the velocity-product term `C nu`, of one state or
+/// interpolated between states.
+#[derive(Clone, Copy, Debug)]
+pub struct SlowTerms {
+    pub mass: Matrix12,
+    pub chol: Cholesky<f64, U12>,
+    pub bias: Vector12,
+}
+
+impl SlowTerms {
+    /// `mass`, factored, and `bias`; `None` when `mass` is not positive
+    /// definite.
+    pub fn new(mass: &Matrix12, bias: &Vector12) -> Option<Self> {
+        Some(Self {
+            mass: *mass,
+            chol: Cholesky::<f64, U12>::new(*mass)?,
+            bias: *bias,
+        })
+    }
+}
+
+/// `dy/dt` at `(t, y)` with the slow terms `slow` given, not evaluated:
+/// `M nu_dot = [0; tau(t, cfg) - K x] - C nu` with `M`, `C nu` from `slow`
+/// and the joint input and the elastic force at `y` itself. No dynamics
+/// evaluation: a solve with the factor of `slow`.
+pub fn rate_with(
+    model: &Model,
+    slow: &SlowTerms,
+    t: f64,
+    y: &State,
+    input: &mut dyn JointInput,
+) -> Result<StateVec, IntegrationError> {
+    let cfg = y.configuration();
+    let nu = y.nu();
+    let (tau, delta) = input.at(t, &cfg);
+    let nud = acceleration_factored(
+        model, &slow.chol, &slow.mass, &slow.bias, &cfg, &tau, &delta,
+    )
+    .map_err(|e| dynamics_error(e, t))?;
+    Ok(pack(&cfg, &nu, &nud))
+}
+
+fn dynamics_error(error: DynamicsError, t: f64) -> IntegrationError {
+    match error {
         DynamicsError::NonFinite => IntegrationError::NonFinite { t },
         error => IntegrationError::Dynamics { t, error },
-    })?;
+    }
+}
+
+/// `dy/dt` from the state and the generalized acceleration `nud`.
+fn pack(cfg: &Configuration, nu: &Vector12, nud: &Vector12) -> StateVec {
     let mut yd = StateVec::zeros();
     let v0 = nu.fixed_rows::<3>(0);
     let w0: Vector3<f64> = nu.fixed_rows::<3>(3).into_owned();
@@ -247,6 +307,6 @@ fn rate(
     yd.fixed_rows_mut::<3>(4)
         .copy_from(&((w0 * qw + w0.cross(&qv)) * 0.5));
     yd.fixed_rows_mut::<6>(7).copy_from(&nu.fixed_rows::<6>(6));
-    yd.fixed_rows_mut::<12>(13).copy_from(&nud);
-    Ok(yd)
+    yd.fixed_rows_mut::<12>(13).copy_from(nud);
+    yd
 }

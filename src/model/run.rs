@@ -115,10 +115,14 @@ fn write_integration(
 pub struct RunStats {
     /// Steps done.
     pub comm_steps: u64,
-    /// Internal steps accepted and rejected, and evaluations of the dynamics.
+    /// Internal steps accepted and rejected, and full evaluations of the
+    /// dynamics.
     pub steps: u64,
     pub rejected: u64,
     pub evaluations: u64,
+    /// Velocity passes and configuration passes alone ([`Stats`]).
+    pub partial: u64,
+    pub configurations: u64,
     /// The most internal steps (accepted and rejected) of one step, and the
     /// time (s) that step started from.
     pub busiest: u64,
@@ -134,6 +138,8 @@ impl RunStats {
         self.steps += s.steps;
         self.rejected += s.rejected;
         self.evaluations += s.evaluations;
+        self.partial += s.partial;
+        self.configurations += s.configurations;
         let tried = s.steps + s.rejected;
         if tried > self.busiest {
             self.busiest = tried;
@@ -152,8 +158,9 @@ impl RunStats {
         }
         format!(
             "{} from t = {} s to {} s: {} ({:.2} per communication step), \
-             {} rejected, {} evaluations of the dynamics; the most in one communication step: {}, \
-             rejected ones included, in the one from t = {} s",
+             {} rejected, {} evaluations of the dynamics ({:.2} per communication step; \
+             besides, {} velocity passes and {} configuration passes alone); the most in one \
+             communication step: {}, rejected ones included, in the one from t = {} s",
             Count(self.comm_steps, "communication step"),
             Num(t_start),
             Num(self.t_end),
@@ -161,6 +168,9 @@ impl RunStats {
             self.steps as f64 / self.comm_steps as f64,
             self.rejected,
             self.evaluations,
+            self.evaluations as f64 / self.comm_steps as f64,
+            self.partial,
+            self.configurations,
             Count(self.busiest, "internal step"),
             Num(self.busiest_t)
         )

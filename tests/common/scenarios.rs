@@ -29,6 +29,9 @@ pub struct Record {
     /// Largest |E(t) - E(0)| / E(0) (only meaningful without torque).
     pub energy_drift: f64,
     pub evaluations: u64,
+    /// Velocity passes and configuration passes alone (modal method).
+    pub partial: u64,
+    pub configurations: u64,
     pub steps: u64,
     pub rejected: u64,
     /// Wall time of the integration calls (s).
@@ -70,6 +73,8 @@ pub fn run(
         p_max: 0.0,
         energy_drift: 0.0,
         evaluations: 0,
+        partial: 0,
+        configurations: 0,
         steps: 0,
         rejected: 0,
         wall: 0.0,
@@ -92,6 +97,8 @@ pub fn run(
         let stats = sim.step(t, h, &tau_q, &Vector6::zeros(), &Disturbance::NONE)?;
         rec.wall += start.elapsed().as_secs_f64();
         rec.evaluations += stats.evaluations;
+        rec.partial += stats.partial;
+        rec.configurations += stats.configurations;
         rec.steps += stats.steps;
         rec.rejected += stats.rejected;
         rec.t.push((k + 1) as f64 * h);

@@ -60,6 +60,8 @@ fn write_stats(w: &mut FieldWriter<'_>, s: &RunStats) {
         .count("stats.steps", s.steps)
         .count("stats.rejected", s.rejected)
         .count("stats.evaluations", s.evaluations)
+        .count("stats.partial", s.partial)
+        .count("stats.configurations", s.configurations)
         .count("stats.busiest", s.busiest)
         .f64("stats.busiest_t", s.busiest_t)
         .f64("stats.t_end", s.t_end);
@@ -72,6 +74,8 @@ fn read_stats(f: &Fields<'_>) -> ModelResult<RunStats> {
         steps: f.count("stats.steps")?,
         rejected: f.count("stats.rejected")?,
         evaluations: f.count("stats.evaluations")?,
+        partial: f.count("stats.partial")?,
+        configurations: f.count("stats.configurations")?,
         busiest: f.count("stats.busiest")?,
         busiest_t: f.f64("stats.busiest_t")?,
         t_end: f.f64("stats.t_end")?,

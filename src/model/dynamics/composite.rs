@@ -44,7 +44,7 @@ struct SegmentTerms {
 #[derive(Clone, Debug)]
 pub(crate) struct Terms {
     /// The configuration these terms are of (`None`: none yet).
-    at: Option<Configuration>,
+    pub(crate) at: Option<Configuration>,
     bodies: Vec<BodyTerms>,
     segments: [SegmentTerms; SEGMENTS],
     /// Poses and Jacobian columns of the base frame and the segment frames

@@ -132,6 +132,19 @@ pub fn dynamics_terms<'a>(
     (&data.mass, &data.bias)
 }
 
+/// The velocity-product term `C(cfg, nu) nu` at the configuration `data`
+/// holds the configuration pass of (`None` when it holds none): the
+/// velocity pass alone; `data`'s frames, `M` and `C nu` are left as they
+/// were.
+pub(crate) fn velocity_bias(model: &Model, data: &mut Data, nu: &Vector12) -> Option<Vector12> {
+    let cfg = data.terms.at?;
+    let kept = (data.frames, data.r0, data.p0, data.mass, data.bias);
+    composite::velocity_terms(model, data, &cfg, nu);
+    let bias = data.bias;
+    (data.frames, data.r0, data.p0, data.mass, data.bias) = kept;
+    Some(bias)
+}
+
 /// Why a dynamics evaluation has no answer.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum DynamicsError {
@@ -185,11 +198,25 @@ pub fn acceleration(
     tau: &Vector6<f64>,
     delta: &Vector6<f64>,
 ) -> Result<Vector12, DynamicsError> {
+    let chol = Cholesky::<f64, U12>::new(*mass).ok_or(DynamicsError::SingularMass)?;
+    acceleration_factored(model, &chol, mass, bias, cfg, tau, delta)
+}
+
+/// [`acceleration`] with the Cholesky factor `chol` of `mass` given (a
+/// mass matrix that serves several states factored once).
+pub fn acceleration_factored(
+    model: &Model,
+    chol: &Cholesky<f64, U12>,
+    mass: &Matrix12,
+    bias: &Vector12,
+    cfg: &Configuration,
+    tau: &Vector6<f64>,
+    delta: &Vector6<f64>,
+) -> Result<Vector12, DynamicsError> {
     let joint_force = tau - cfg.x * model.stiffness;
     let mut rhs = -bias;
     let mut jr = rhs.fixed_rows_mut::<6>(6);
     jr += joint_force;
-    let chol = Cholesky::<f64, U12>::new(*mass).ok_or(DynamicsError::SingularMass)?;
     let mut nu_dot = chol.solve(&rhs);
     if delta.iter().any(|d| *d != 0.0) {
         // Joint force A delta: x_dd += delta, base += -M00^-1 M0q delta.
