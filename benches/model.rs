@@ -4,14 +4,15 @@
 //! composite-inertia recursion on the same states, each a new
 //! configuration, with their ratio; the velocity terms alone; and one 1 ms
 //! RK4 plant step (the model's stepping entry
-//! point, `Simulation::step`), plus the heap allocations each makes
+//! point, `Simulation::step`) at rest, one 1 ms step of the default (modal)
+//! integrator on a moving state, plus the heap allocations each makes
 //! (counted by a wrapping global allocator; the target is zero).
 //!
 //! Run: `cargo bench --bench model`
 
 use nalgebra::{UnitQuaternion, Vector3, Vector6};
 use spacerobot::model::coords::bending_from_paper;
-use spacerobot::model::integrate::Settings;
+use spacerobot::model::integrate::{Settings, Solver, Stats};
 use spacerobot::model::simulation::{Disturbance, Simulation, Start};
 use spacerobot::model::*;
 use std::alloc::{GlobalAlloc, Layout, System};
@@ -158,6 +159,46 @@ fn main() {
         steps.push(t.elapsed().as_secs_f64() / m as f64);
     }
     let a_step = ALLOCS.load(Ordering::Relaxed) - a1;
+    // the plant's default integrator (modal, its start values) on a moving
+    // state: the holding torque plus 30 sin(f t) N m on the theta joints
+    // (the held-torque scenario of tests/plant_accuracy.rs), 1 ms steps
+    let modal = Settings {
+        solver: Solver::Modal,
+        h_max: 1e-3,
+        tol: spacerobot::fmus::plant::DEFAULT_TOL,
+        ..Settings::default()
+    };
+    let mut sim = Simulation::new(
+        Params::default(),
+        1e-3,
+        modal,
+        &Start::at_rest(Vector6::repeat(0.8)),
+    )
+    .unwrap();
+    let moving = |t: f64| {
+        let mut u = hold;
+        for j in 0..6 {
+            u[j] += if j % 2 == 1 { 30.0 } else { 0.02 } * ((1.0 + 0.3 * j as f64) * t).sin();
+        }
+        u
+    };
+    let mut modal_steps = Vec::with_capacity(7);
+    let mut stats = Stats::default();
+    let a2 = ALLOCS.load(Ordering::Relaxed);
+    for r in 0..7 {
+        let t = Instant::now();
+        for i in 0..m {
+            let ts = (r * m + i) as f64 * 1e-3;
+            let s = sim
+                .step(ts, 1e-3, &moving(ts), &Vector6::zeros(), &Disturbance::NONE)
+                .unwrap();
+            stats.evaluations += s.evaluations;
+            stats.partial += s.partial;
+            stats.configurations += s.configurations;
+        }
+        modal_steps.push(t.elapsed().as_secs_f64() / m as f64);
+    }
+    let a_modal = ALLOCS.load(Ordering::Relaxed) - a2;
     println!("bodies: {} arm + base", model.bodies.len());
     let (t_ref, t_new) = (median(evals_ref), median(evals));
     println!(
@@ -177,9 +218,19 @@ fn main() {
         "one 1 ms RK4 step (4 evaluations):                       {:.2} us (median of 7 x {m})",
         median(steps) * 1e6
     );
+    let per = |c: u64| c as f64 / (7 * m) as f64;
     println!(
-        "heap allocations: {a_eval} in {} evaluations, {a_step} in {} RK4 steps",
+        "one 1 ms modal step, moving (default integrator):        {:.2} us (median of 7 x {m}; \
+         per step {:.2} evaluations, {:.2} velocity passes, {:.2} configuration passes)",
+        median(modal_steps) * 1e6,
+        per(stats.evaluations),
+        per(stats.partial),
+        per(stats.configurations)
+    );
+    println!(
+        "heap allocations: {a_eval} in {} evaluations, {a_step} in {} RK4 steps, {a_modal} in {} modal steps",
         14 * n,
+        7 * m,
         7 * m
     );
 }

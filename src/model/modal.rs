@@ -34,9 +34,7 @@ use super::ode::{
     derivative, rate_with, IntegrationError, JointInput, SlowTerms, State, StateVec, Workspace, NY,
 };
 use super::robot::{Matrix12, Matrix6, Model, Vector12};
-use nalgebra::{
-    Cholesky, Matrix3, SMatrix, SymmetricEigen, UnitQuaternion, Vector3, Vector6, U12, U6,
-};
+use nalgebra::{Cholesky, SMatrix, SymmetricEigen, UnitQuaternion, Vector3, Vector6, U12, U6};
 
 /// Collocation nodes (fractions of the step): Lobatto, 3 points.
 const NODES: [f64; 4] = [0.0, 0.27639320225002106, 0.7236067977499789, 1.0];
@@ -383,81 +381,64 @@ const MID_SETTLED: f64 = 0.1;
 /// the energy of a free swing), so it is held to a tenth of the tolerance.
 const SLOW_WEIGHT: f64 = 10.0;
 
-/// `T(R) v` for `T = diag(R, R, I)`: base-axes to inertial-axes components
-/// of a generalized velocity or force (`R` the base attitude).
-fn to_inertial(r: &Matrix3<f64>, v: &Vector12) -> Vector12 {
-    let mut out = *v;
-    out.fixed_rows_mut::<3>(0)
-        .copy_from(&(r * v.fixed_rows::<3>(0)));
-    out.fixed_rows_mut::<3>(3)
-        .copy_from(&(r * v.fixed_rows::<3>(3)));
-    out
-}
-
-/// `T(R)^T v`, the inverse of [`to_inertial`].
-fn to_base(r: &Matrix3<f64>, v: &Vector12) -> Vector12 {
-    to_inertial(&r.transpose(), v)
-}
-
-/// `T(R) M T(R)^T`: a mass matrix in base axes turned to inertial axes.
-fn mass_to_inertial(r: &Matrix3<f64>, m: &Matrix12) -> Matrix12 {
-    let mut r6 = Matrix6::zeros();
-    r6.fixed_view_mut::<3, 3>(0, 0).copy_from(r);
-    r6.fixed_view_mut::<3, 3>(3, 3).copy_from(r);
-    let m00 = r6 * m.fixed_view::<6, 6>(0, 0) * r6.transpose();
-    let m0q = r6 * m.fixed_view::<6, 6>(0, 6);
-    let mut out = *m;
-    out.fixed_view_mut::<6, 6>(0, 0).copy_from(&m00);
-    out.fixed_view_mut::<6, 6>(0, 6).copy_from(&m0q);
-    out.fixed_view_mut::<6, 6>(6, 0).copy_from(&m0q.transpose());
-    out
-}
-
-/// The slow terms of a state in the base's axes: `M_b = T^T M T`,
-/// `(C nu)_b = T^T C nu` (functions of the bending coordinates and the
-/// base-axes velocity alone: a rigid turn of the whole robot turns them
-/// with it, and they are taken about the base centre of mass).
-#[derive(Clone, Copy)]
-struct BaseTerms {
-    mass: Matrix12,
-    bias: Vector12,
-}
-
-impl BaseTerms {
-    fn of(slow: &SlowTerms, y: &State) -> Self {
-        let r = y.configuration().q0.to_rotation_matrix().into_inner();
-        let rt = r.transpose();
-        Self {
-            mass: mass_to_inertial(&rt, &slow.mass),
-            bias: to_base(&r, &slow.bias),
-        }
-    }
-}
-
-/// The slow terms at one node in base axes: `M_b` and `(C nu)_b`, the
-/// latter, when `velocity`, an offset to the velocity pass at the
-/// configuration the workspace holds (at the node's own base-axes velocity).
+/// The slow terms at one node: `M` (factored) and `C nu`, the latter, when
+/// `velocity`, an offset to the velocity pass at the configuration the
+/// workspace holds (at the node's own velocity).
 #[derive(Clone, Copy)]
 struct NodeTerms {
-    base: BaseTerms,
+    slow: SlowTerms,
     velocity: bool,
 }
 
-/// The prediction's slow terms at every node: frozen at the start (in base
-/// axes; the node's own attitude turns them).
-fn frozen_terms(t0: &BaseTerms) -> [NodeTerms; M] {
+/// The slow terms frozen at the start at every node.
+fn frozen_terms(t0: &SlowTerms) -> [NodeTerms; M] {
     [NodeTerms {
-        base: *t0,
+        slow: *t0,
         velocity: false,
     }; M]
 }
 
-/// The slow terms at the predicted middle of the step, in base axes: the
-/// state they are of, `M_b`, `(C nu)_b` and the base-axes velocity.
+/// Node terms `M = sum_k l_k(c_i) M_k` (factored) and the `C nu` (or
+/// offset) `sum_k l_k(c_i) C_k` for weights `l(c)` per node after the first.
+fn combined(
+    t0: &SlowTerms,
+    parts: &[(&Matrix12, &Vector12)],
+    weights: impl Fn(f64) -> [f64; 3],
+    velocity: bool,
+    t: f64,
+) -> Result<[NodeTerms; M], IntegrationError> {
+    let mut out = frozen_terms(t0);
+    for (i, &c) in NODES.iter().enumerate().skip(1) {
+        let l = weights(c);
+        let mut mass = Matrix12::zeros();
+        let mut bias = Vector12::zeros();
+        for (k, (m, b)) in parts.iter().enumerate() {
+            mass += *m * l[k];
+            bias += *b * l[k];
+        }
+        out[i] = NodeTerms {
+            slow: SlowTerms::new(&mass, &bias).ok_or(IntegrationError::NonFinite { t })?,
+            velocity,
+        };
+    }
+    Ok(out)
+}
+
+/// The quadratic Lagrange basis of the nodes `0, 1/2, 1` at `c`.
+fn quadratic(c: f64) -> [f64; 3] {
+    [
+        2.0 * (c - 0.5) * (c - 1.0),
+        -4.0 * c * (c - 1.0),
+        2.0 * c * (c - 0.5),
+    ]
+}
+
+/// The slow terms at the predicted middle of the step: the state they are
+/// of, `M` and `C nu`.
 struct Middle {
     y: State,
-    terms: BaseTerms,
-    nu_b: Vector12,
+    mass: Matrix12,
+    bias: Vector12,
 }
 
 /// [`Middle`] at `y`: the configuration pass, then the velocity pass there
@@ -468,80 +449,20 @@ fn middle(
     y: &State,
     t: f64,
 ) -> Result<Middle, IntegrationError> {
-    let r = y.configuration().q0.to_rotation_matrix().into_inner();
-    let mass = mass_to_inertial(
-        &r.transpose(),
-        assemble_mass_matrix(model, ws.data, &y.configuration()),
-    );
+    let mass = *assemble_mass_matrix(model, ws.data, &y.configuration());
     ws.terms_at = None;
-    let nu_b = to_base(&r, &y.nu());
-    let bias = held_velocity_bias(model, ws, &nu_b, t)?;
-    Ok(Middle {
-        y: *y,
-        terms: BaseTerms { mass, bias },
-        nu_b,
-    })
+    let bias = held_velocity_bias(model, ws, &y.nu(), t)?;
+    Ok(Middle { y: *y, mass, bias })
 }
 
-/// The correction's slow terms at the nodes after the first, all in base
-/// axes, from the start's `t0`, the middle's `mid` and the end's `t1`, with
-/// `c0 = (C(q1, nu0) nu0)_b` and `cm = (C(q1, nu_m) nu_m)_b` (the end's
-/// configuration at the start's and the middle's velocities):
-/// `M_b = l0 M_b0 + lm M_bm + l1 M_b1` and
-/// `(C nu)_b = (C(q1, nu_i) nu_i)_b + l0 ((C nu)_b0 - c0) + lm ((C nu)_bm - cm)`
-/// (`l` the quadratic Lagrange basis of `0, 1/2, 1` at `c_i`): the velocity
-/// dependence exact at the node's own velocity (the bending modes' rates
-/// make it vary within a step), the configuration's interpolated. With
-/// `quadratic` false, the lines through the ends instead (`l0 = 1 - c`,
-/// `lm = 0`, `l1 = c`).
-fn corrected_terms(
-    t0: &BaseTerms,
-    mid: &Middle,
-    t1: &BaseTerms,
-    (c0, cm): (&Vector12, &Vector12),
-    quadratic: bool,
-) -> [NodeTerms; M] {
-    let mut out = frozen_terms(t0);
-    for (i, &c) in NODES.iter().enumerate().skip(1) {
-        let (l0, lm, l1) = if quadratic {
-            (
-                2.0 * (c - 0.5) * (c - 1.0),
-                -4.0 * c * (c - 1.0),
-                2.0 * c * (c - 0.5),
-            )
-        } else {
-            (1.0 - c, 0.0, c)
-        };
-        out[i] = NodeTerms {
-            base: BaseTerms {
-                mass: t0.mass * l0 + mid.terms.mass * lm + t1.mass * l1,
-                bias: (t0.bias - c0) * l0 + (mid.terms.bias - cm) * lm,
-            },
-            velocity: true,
-        };
-    }
-    out
-}
-
-/// `(C(q_held, nu) nu)_b` for the base-axes velocity `nu_b`: the velocity
-/// pass at the configuration `ws` holds, turned by its attitude.
+/// `C(q_held, nu) nu`: the velocity pass at the configuration `ws` holds.
 fn held_velocity_bias(
     model: &Model,
     ws: &mut Workspace,
-    nu_b: &Vector12,
+    nu: &Vector12,
     t: f64,
 ) -> Result<Vector12, IntegrationError> {
-    let bad = IntegrationError::NonFinite { t };
-    let r = ws
-        .data
-        .terms
-        .at
-        .ok_or(bad.clone())?
-        .q0
-        .to_rotation_matrix()
-        .into_inner();
-    let c = velocity_bias(model, ws.data, &to_inertial(&r, nu_b)).ok_or(bad)?;
-    Ok(to_base(&r, &c))
+    velocity_bias(model, ws.data, nu).ok_or(IntegrationError::NonFinite { t })
 }
 
 /// What the node iteration works on: the step's start, modes, size,
@@ -560,23 +481,23 @@ struct Frame<'a> {
 struct Swept {
     sg: Surrogate,
     at: [State; M],
-    /// The velocity pass's part of `(C nu)_b` (base axes).
     velocity: [Vector12; M],
 }
 
 /// Node sweeps from the node states `states` with the slow terms `slow` at
 /// the nodes: each sweep takes the accelerations at the nodes (the joint
 /// input and the elastic force at the node's state, `M` and `C nu` from
-/// `slow`, turned by the node's attitude), builds the surrogate and moves
-/// the nodes onto it, until no node moves by more than [`SWEEP_SETTLED`].
-/// Returns the converged iteration (`None`: it did not converge) and the
-/// velocity passes made.
+/// `slow`), builds the surrogate and moves the nodes onto it, until no node
+/// moves by more than `settled` (units of the tolerance). Returns the
+/// converged iteration (`None`: it did not converge in [`MAX_SWEEPS`]) and
+/// the velocity passes made.
 fn sweeps(
     model: &Model,
     ws: &mut Workspace,
     fr: &Frame,
     slow: &[NodeTerms; M],
     states: &mut [State; M],
+    settled: f64,
     input: &mut dyn JointInput,
 ) -> Result<(Option<Swept>, u64), IntegrationError> {
     let mut vals = [node_values(&fr.start.y, &fr.start.f); M];
@@ -586,19 +507,17 @@ fn sweeps(
         for i in 1..M {
             let ti = fr.start.t + NODES[i] * fr.h;
             let node = &slow[i];
-            let r = states[i]
-                .configuration()
-                .q0
-                .to_rotation_matrix()
-                .into_inner();
-            if node.velocity {
-                velocity[i] = held_velocity_bias(model, ws, &to_base(&r, &states[i].nu()), ti)?;
+            let f = if node.velocity {
+                velocity[i] = held_velocity_bias(model, ws, &states[i].nu(), ti)?;
                 partial += 1;
-            }
-            let bias = to_inertial(&r, &(node.base.bias + velocity[i]));
-            let st = SlowTerms::new(&mass_to_inertial(&r, &node.base.mass), &bias)
-                .ok_or(IntegrationError::NonFinite { t: ti })?;
-            let f = rate_with(model, &st, ti, &states[i], input)?;
+                let st = SlowTerms {
+                    bias: node.slow.bias + velocity[i],
+                    ..node.slow
+                };
+                rate_with(model, &st, ti, &states[i], input)?
+            } else {
+                rate_with(model, &node.slow, ti, &states[i], input)?
+            };
             vals[i] = node_values(&states[i], &f);
         }
         let at = *states;
@@ -609,7 +528,7 @@ fn sweeps(
             change = change.max(scaled_distance(&next.0, &states[i].0, fr.tol));
             states[i] = next;
         }
-        if change <= SWEEP_SETTLED {
+        if change <= settled {
             return Ok((Some(Swept { sg, at, velocity }), partial));
         }
     }
@@ -631,14 +550,10 @@ fn interpolation_error(
     let mut vals = [node_values(&fr.start.y, &fr.start.f); M];
     for i in 1..M {
         let ti = fr.start.t + NODES[i] * fr.h;
-        let r = sw.at[i]
-            .configuration()
-            .q0
-            .to_rotation_matrix()
-            .into_inner();
-        let bias = to_inertial(&r, &(alt[i].base.bias + sw.velocity[i]));
-        let st = SlowTerms::new(&mass_to_inertial(&r, &alt[i].base.mass), &bias)
-            .ok_or(IntegrationError::NonFinite { t: ti })?;
+        let st = SlowTerms {
+            bias: alt[i].slow.bias + sw.velocity[i],
+            ..alt[i].slow
+        };
         vals[i] = node_values(&sw.at[i], &rate_with(model, &st, ti, &sw.at[i], input)?);
     }
     let lin = build(&NODES, &vals, fr.h, fr.modes, &fr.xd0);
@@ -755,56 +670,52 @@ pub fn step(
         configurations,
         converged: false,
     };
-    // the slow terms frozen at the start
-    let base0 = BaseTerms::of(&start.slow, &start.y);
-    let nu_b0 = to_base(
-        &start.y.configuration().q0.to_rotation_matrix().into_inner(),
-        &start.y.nu(),
-    );
-    let (pred, mut partial) = sweeps(model, ws, &fr, &frozen_terms(&base0), &mut states, input)?;
+    // the prediction: the slow terms frozen at the start
+    let t0 = &start.slow;
+    let nu0 = start.y.nu();
+    let frozen = frozen_terms(t0);
+    let (pred, mut partial) = sweeps(model, ws, &fr, &frozen, &mut states, SWEEP_SETTLED, input)?;
     let Some(pred) = pred else {
         return Ok(not_converged(0, partial, 0));
     };
     let gt_mid = g_table(modes, 0.5 * h);
-    let mut mid = middle(
-        model,
-        ws,
-        &evaluate(&pred.sg, modes, &start.y, 0.5 * h, &gt_mid),
-        t1,
-    )?;
+    let at_mid = evaluate(&pred.sg, modes, &start.y, 0.5 * h, &gt_mid);
+    let mut mid = middle(model, ws, &at_mid, t1)?;
     let mut configurations = 1;
     partial += 1;
-    let mut sg = pred.sg;
-    {
-        // the prediction again with the slow terms on the lines through the
-        // start and the middle
-        let mut lines = frozen_terms(&base0);
-        for (i, c) in NODES.iter().enumerate().skip(1) {
-            let l = 2.0 * c;
-            lines[i].base = BaseTerms {
-                mass: base0.mass + (mid.terms.mass - base0.mass) * l,
-                bias: base0.bias + (mid.terms.bias - base0.bias) * l,
-            };
-        }
-        let (pred2, _) = sweeps(model, ws, &fr, &lines, &mut states, input)?;
-        if let Some(p2) = pred2 {
-            sg = p2.sg;
-        }
-    }
+    // the prediction again, the slow terms on the lines through the start
+    // and the middle
+    let lines = combined(
+        t0,
+        &[(&t0.mass, &t0.bias), (&mid.mass, &mid.bias)],
+        |c| [1.0 - 2.0 * c, 2.0 * c, 0.0],
+        false,
+        t1,
+    )?;
+    let (pred2, _) = sweeps(model, ws, &fr, &lines, &mut states, SWEEP_SETTLED, input)?;
+    let mut sg = pred2.map_or(pred.sg, |p| p.sg);
     let mut y_raw = states[M - 1];
     let mut evaluations = 0;
     loop {
         if evaluations >= MAX_END_EVALUATIONS {
             return Ok(not_converged(evaluations, partial, configurations));
         }
-        let (y, f, slow_end) = end_state(model, ws, t1, &y_raw, momentum, input)?;
+        let (y, f, t_end) = end_state(model, ws, t1, &y_raw, momentum, input)?;
         evaluations += 1;
-        let base1 = BaseTerms::of(&slow_end, &y);
-        let c0 = held_velocity_bias(model, ws, &nu_b0, t1)?;
-        let cm = held_velocity_bias(model, ws, &mid.nu_b, t1)?;
+        // the end's configuration at the start's and the middle's velocities
+        let c0 = held_velocity_bias(model, ws, &nu0, t1)?;
+        let cm = held_velocity_bias(model, ws, &mid.y.nu(), t1)?;
         partial += 2;
-        let slow = corrected_terms(&base0, &mid, &base1, (&c0, &cm), true);
-        let (corr, p) = sweeps(model, ws, &fr, &slow, &mut states, input)?;
+        let (o0, om) = (t0.bias - c0, mid.bias - cm);
+        let zero = Vector12::zeros();
+        let slow = combined(
+            t0,
+            &[(&t0.mass, &o0), (&mid.mass, &om), (&t_end.mass, &zero)],
+            quadratic,
+            true,
+            t1,
+        )?;
+        let (corr, p) = sweeps(model, ws, &fr, &slow, &mut states, SWEEP_SETTLED, input)?;
         partial += p;
         let Some(corr) = corr else {
             return Ok(not_converged(evaluations, partial, configurations));
@@ -813,7 +724,13 @@ pub fn step(
         let mid_now = evaluate(&corr.sg, modes, &start.y, 0.5 * h, &gt_mid);
         let mid_change = scaled_distance(&mid_now.0, &mid.y.0, tol);
         if change <= END_SETTLED && mid_change <= MID_SETTLED {
-            let lines = corrected_terms(&base0, &mid, &base1, (&c0, &cm), false);
+            let lines = combined(
+                t0,
+                &[(&t0.mass, &o0), (&t_end.mass, &zero)],
+                |c| [1.0 - c, c, 0.0],
+                true,
+                t1,
+            )?;
             let e_slow = interpolation_error(model, &fr, &corr, &lines, input)?;
             let err = collocation_error(&fr, &sg, &y_raw).max(e_slow * SLOW_WEIGHT);
             return Ok(Attempt {
