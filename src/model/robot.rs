@@ -2,6 +2,7 @@
 //! reusable workspace [`Data`] (Pinocchio's model/data split): every buffer the
 //! algorithms need is sized here, so the stepping path does not allocate.
 
+use super::dynamics::Terms;
 use super::params::{ParamError, Params, SEGMENTS};
 use nalgebra::{Matrix3, Matrix3x6, SMatrix, SVector, Vector3};
 
@@ -130,7 +131,9 @@ pub struct Data {
     pub r0: Matrix3<f64>,
     /// Base centre of mass.
     pub p0: Vector3<f64>,
-    /// One entry per arm body, same order as [`Model::bodies`].
+    /// One entry per arm body, same order as [`Model::bodies`]: all of it
+    /// filled by `forward_kinematics`, only the positions `p` by
+    /// `dynamics_terms` (and the functions built on it).
     pub bodies: Vec<BodyData>,
     /// Start frame of each segment and the end effector (the end frame of the
     /// last segment): `frames[i]` is the start of segment i, `frames[3]` the tip.
@@ -141,6 +144,9 @@ pub struct Data {
     /// Velocity-product (Coriolis/centrifugal) term `C qbardot` (filled by
     /// `bias_forces` and `dynamics_terms`).
     pub bias: Vector12,
+    /// The configuration terms of the dynamics' recursion and the
+    /// configuration they are of.
+    pub(crate) terms: Terms,
 }
 
 impl Data {
@@ -152,6 +158,7 @@ impl Data {
             frames: [BodyData::default(); SEGMENTS + 1],
             mass: Matrix12::zeros(),
             bias: Vector12::zeros(),
+            terms: Terms::new(model),
         }
     }
 }

@@ -8,164 +8,141 @@
 //! and the elastic force `K x` with `K = E I_xx / l` per bending coordinate
 //! (`U = sum (K/2) theta_i^2 = sum (K/2)(a_i^2 + b_i^2)`).
 //!
+//! # How `M` and `C nu` are computed
+//!
+//! Not body by body (that is [`reference`], which the tests and the bench
+//! compare with) but by a composite-inertia recursion over the three
+//! segments. Column `d` of segment `j` (a bending rate `xdot_d`) moves the
+//! bodies of segment `j` each in its own way (`dp_kd`, `om_kd` of its
+//! section), and everything after segment `j` rigidly with the twist
+//! `S_d = (v_d, w_d)` of segment `j`'s end frame (`v_d` the velocity of the
+//! point at the base centre of mass `r0`, m/s and rad/s per rad/s). All
+//! wrenches are taken about `r0` in inertial axes.
+//!
+//! *Configuration pass* (per configuration): for every body, in its
+//! segment's start frame `F_j` (offset `p_k` from the start point, m), the
+//! section (`p_k`, `dp_k`, `om_k`), `I_k = R_s diag(I) R_s^T` (kg m^2), and
+//! its sums over the segment, turned to inertial axes about `r0` once per
+//! segment (`R_j`, offset `d_j = p_Fj - r0`):
+//!
+//! * the segment's spatial inertia `(m_j, h_j = sum m_k r_k, I_j = sum I_k
+//!   - m_k [r_k]x^2)` (kg, kg m, kg m^2; `r_k` from `r0`), moved from the
+//!   start point by `h -> R h + m d`,
+//!   `I -> R I R^T - [h]x[d]x - [d]x[h]x - m [d]x^2` (`h` turned);
+//! * the momentum of the segment's bodies per own column,
+//!   `F_d = (f, n) = sum_k (m_k dp_kd, r_k x m_k dp_kd + I_k om_kd)`
+//!   (kg m, kg m^2: momentum per unit rate);
+//! * the own block `Mown_cd = sum_k m_k dp_kc . dp_kd + om_kc . I_k om_kd`
+//!   (kg m^2).
+//!
+//! Then from the tip to the base, with `Ic_{j+1}` the composite inertia of
+//! the segments after `j` (`Ic_3 = 0`) and `Ic (v, w) = (m v + w x h,
+//! h x v + I w)`:
+//!
+//! * `G_d = Ic_{j+1} S_d`, the column's momentum `F_d + G_d` is the base
+//!   rows `M_0d` (`[f; n]`),
+//! * `M_cd = Mown_cd + S_c . G_d` within segment `j`, and
+//!   `M_cd = S_c . (F_d + G_d)` for `c` of an earlier segment (its `S_c`),
+//! * `Ic_j = Ic_{j+1} + (m_j, h_j, I_j)`;
+//!
+//! the base block is the whole robot's: `M_00 = [m I, -[h]x; [h]x, I + I_0]`.
+//!
+//! *Velocity pass* (per `nu`): the start frame's `w`, `Jdot nu` (`a`,
+//! `alpha`) turned into its axes, then per body (m/s^2, rad/s^2)
+//! `a_k = a + alpha x p_k + w x (w x p_k) + 2 w x dp_k xdot + d2p_k[xdot, xdot]`,
+//! `alpha_k = alpha + w x om_k xdot + omdot_k xdot`, `w_k = w + om_k xdot`,
+//! the inertial wrench `(f_k, t_k) = (m_k a_k, I_k alpha_k + w_k x I_k w_k)`
+//! (N, N m), summed per segment as `B_j = sum (f_k, r_k x f_k + t_k)` and
+//! projected on the own columns `Cown_d = sum dp_kd . f_k + om_kd . t_k`;
+//! from the tip, `C_d = Cown_d + S_d . sum_{i > j} B_i` and the base rows
+//! `sum_i B_i + [0; w0 x I_0 w0]`.
+//!
+//! The configuration pass is kept in `data` with the configuration it is
+//! of: [`dynamics_terms`] at a configuration `data` holds it for (a new
+//! `nu` only, as the momentum projection of the modal integrator makes) runs
+//! the velocity pass alone. The frames (`data.frames`) come out as
+//! [`super::kinematics::forward_kinematics`] gives them; of the bodies only
+//! the positions (`data.bodies[k].p`) are filled.
+//!
 //! Every public function takes the state it is about (`cfg`, `nu`) or the
 //! terms it needs (`M`, `C nu`) in its signature: none relies on an earlier
-//! call. Those that take `data` compute the kinematics they need into it
-//! and leave their results there (`data.mass`, `data.bias`, the bodies and
-//! frames) as well as returning them. [`dynamics_terms`] is the one entry
-//! point for several quantities of one state: it computes the kinematics
-//! once.
+//! call. Those that take `data` compute what they need into it and leave
+//! their results there (`data.mass`, `data.bias`, the frames) as well as
+//! returning them. [`dynamics_terms`] is the one entry point for several
+//! quantities of one state.
+
+mod composite;
+pub mod reference;
+
+pub(crate) use composite::Terms;
 
 use super::coords::{bending_from_paper, Coords};
-use super::kinematics::{forward_kinematics, world_inertia, Configuration};
+use super::kinematics::Configuration;
 use super::params::Params;
 use super::robot::{Data, Matrix12, Matrix6, Model, Vector12};
-use nalgebra::{Cholesky, Matrix3, Matrix3x6, Vector3, Vector6, U12, U6};
+use nalgebra::{Cholesky, Vector6, U12, U6};
 
-/// The mass matrix `M(cfg) = sum_k J_k^T diag(m_k I, R_k I_k R_k^T) J_k`
-/// (12x12, eq. 46; kg, kg m, kg m^2) into `data.mass`, with the kinematics
-/// at `(cfg, nu = 0)`.
+/// The mass matrix `M(cfg)` (12x12, eq. 46; kg, kg m, kg m^2) into
+/// `data.mass`, with the frames at `(cfg, nu = 0)`.
 pub fn assemble_mass_matrix<'a>(
     model: &Model,
     data: &'a mut Data,
     cfg: &Configuration,
 ) -> &'a Matrix12 {
-    forward_kinematics(model, data, cfg, &Vector12::zeros());
-    mass_from_kinematics(model, data, true);
-    &data.mass
+    dynamics_terms(model, data, cfg, &Vector12::zeros()).0
 }
 
-/// Only the base rows of `M(cfg)` (`H0 = M_00`, `Hm = M_0q`, and their
+/// The base rows of `M(cfg)` (`H0 = M_00`, `Hm = M_0q`, and their
 /// transposes; eq. 31), all that momentum and the generalized Jacobian need
-/// (eqs. 31-33), with the kinematics at `(cfg, nu = 0)`; the joint block
-/// `M_qq` of `data.mass` is left as it was.
+/// (eqs. 31-33), with the frames at `(cfg, nu = 0)`. The recursion forms
+/// them with the joint block, so this is [`assemble_mass_matrix`].
 pub fn assemble_momentum_matrix<'a>(
     model: &Model,
     data: &'a mut Data,
     cfg: &Configuration,
 ) -> &'a Matrix12 {
-    forward_kinematics(model, data, cfg, &Vector12::zeros());
-    mass_from_kinematics(model, data, false);
-    &data.mass
+    assemble_mass_matrix(model, data, cfg)
 }
 
 /// The velocity-product term `C(cfg, nu) nu` (12; N, N m) into `data.bias`,
-/// with the kinematics at `(cfg, nu)`.
+/// with the frames at `(cfg, nu)`.
 pub fn bias_forces<'a>(
     model: &Model,
     data: &'a mut Data,
     cfg: &Configuration,
     nu: &Vector12,
 ) -> &'a Vector12 {
-    forward_kinematics(model, data, cfg, nu);
-    bias_from_kinematics(model, data);
-    &data.bias
+    dynamics_terms(model, data, cfg, nu).1
 }
 
-/// Everything the dynamics of one state needs, the kinematics computed
-/// once: the kinematics at `(cfg, nu)`, `M(cfg)` ([`assemble_mass_matrix`])
-/// and `C(cfg, nu) nu` ([`bias_forces`]). Returns `(M, C nu)`, also left in
-/// `data.mass` and `data.bias`.
+/// Everything the dynamics of one state needs: the frames at `(cfg, nu)`
+/// (`data.frames`, `data.r0`, `data.p0`), the body positions
+/// (`data.bodies[k].p`), `M(cfg)` and `C(cfg, nu) nu`. Returns `(M, C nu)`,
+/// also left in `data.mass` and `data.bias`. The configuration pass is
+/// skipped when `data` holds it for `cfg` already (a new `nu` at the same
+/// configuration costs only the velocity pass).
 pub fn dynamics_terms<'a>(
     model: &Model,
     data: &'a mut Data,
     cfg: &Configuration,
     nu: &Vector12,
 ) -> (&'a Matrix12, &'a Vector12) {
-    forward_kinematics(model, data, cfg, nu);
-    mass_from_kinematics(model, data, true);
-    bias_from_kinematics(model, data);
+    composite::configure(model, data, cfg);
+    composite::velocity_terms(model, data, cfg, nu);
     (&data.mass, &data.bias)
 }
 
-/// The base rows of `M` into `data.mass`, and its joint block when
-/// `joint_block`, from the kinematics in `data`: summed body by body from
-/// the Jacobian products, exploiting the structure of each body's Jacobian
-/// (base columns `[I, -[p - r0]x; 0, I]`, joint columns zero beyond the
-/// body's segment); only the upper triangle of the joint block is
-/// accumulated.
-fn mass_from_kinematics(model: &Model, data: &mut Data, joint_block: bool) {
-    let p = &model.params;
-    let mut mtot = p.base_mass;
-    let mut mc = Vector3::zeros();
-    let mut i00 = world_inertia(&data.r0, &p.base_inertia);
-    let mut mvq = Matrix3x6::zeros();
-    let mut mwq = Matrix3x6::zeros();
-    let mut mqq = Matrix6::zeros();
-    for (body, bd) in model.bodies.iter().zip(data.bodies.iter()) {
-        let m = body.mass;
-        let rho = bd.p - data.p0;
-        let iw = bd.iw;
-        mtot += m;
-        mc += rho * m;
-        i00 += iw + (Matrix3::identity() * rho.norm_squared() - rho * rho.transpose()) * m;
-        let nc = bd.ncols;
-        let mut iwjw = Matrix3x6::zeros();
-        for c in 0..nc {
-            let jv = bd.jv.column(c);
-            let jw = bd.jw.column(c);
-            let ij = iw * jw;
-            iwjw.set_column(c, &ij);
-            let mjv = jv * m;
-            let col_v = mvq.column(c) + mjv;
-            mvq.set_column(c, &col_v);
-            let col_w = mwq.column(c) + rho.cross(&mjv) + ij;
-            mwq.set_column(c, &col_w);
-        }
-        if joint_block {
-            for c in 0..nc {
-                let mjv = bd.jv.column(c) * m;
-                let ij = iwjw.column(c);
-                for r in 0..=c {
-                    mqq[(r, c)] += bd.jv.column(r).dot(&mjv) + bd.jw.column(r).dot(&ij);
-                }
-            }
-        }
-    }
-    let mm = &mut data.mass;
-    mm.fixed_view_mut::<3, 3>(0, 0)
-        .copy_from(&(Matrix3::identity() * mtot));
-    let k = mc.cross_matrix();
-    mm.fixed_view_mut::<3, 3>(0, 3).copy_from(&(-k));
-    mm.fixed_view_mut::<3, 3>(3, 0).copy_from(&k);
-    mm.fixed_view_mut::<3, 3>(3, 3).copy_from(&i00);
-    mm.fixed_view_mut::<3, 6>(0, 6).copy_from(&mvq);
-    mm.fixed_view_mut::<3, 6>(3, 6).copy_from(&mwq);
-    mm.fixed_view_mut::<6, 3>(6, 0).copy_from(&mvq.transpose());
-    mm.fixed_view_mut::<6, 3>(6, 3).copy_from(&mwq.transpose());
-    if joint_block {
-        for c in 0..6 {
-            for r in 0..=c {
-                mm[(6 + r, 6 + c)] = mqq[(r, c)];
-                mm[(6 + c, 6 + r)] = mqq[(r, c)];
-            }
-        }
-    }
-}
-
-/// Velocity-product term `C(qbar, nu) nu` into `data.bias` from the
-/// kinematics in `data` (Kane's method; equals Lagrange's
-/// `Mdot nu - d/dqbar(nu^T M nu)/2` mapped to the quasi-velocities).
-fn bias_from_kinematics(model: &Model, data: &mut Data) {
-    let p = &model.params;
-    let i0 = world_inertia(&data.r0, &p.base_inertia);
-    let w0 = data.frames[0].w;
-    let mut f_lin = Vector3::zeros();
-    let mut f_ang = w0.cross(&(i0 * w0));
-    let mut fq = Vector6::zeros();
-    for (body, bd) in model.bodies.iter().zip(data.bodies.iter()) {
-        let iw = bd.iw;
-        let f = bd.a_bias * body.mass;
-        let t = iw * bd.alpha_bias + bd.w.cross(&(iw * bd.w));
-        f_lin += f;
-        f_ang += (bd.p - data.p0).cross(&f) + t;
-        for c in 0..bd.ncols {
-            fq[c] += bd.jv.column(c).dot(&f) + bd.jw.column(c).dot(&t);
-        }
-    }
-    data.bias.fixed_rows_mut::<3>(0).copy_from(&f_lin);
-    data.bias.fixed_rows_mut::<3>(3).copy_from(&f_ang);
-    data.bias.fixed_rows_mut::<6>(6).copy_from(&fq);
+/// The velocity-product term `C(cfg, nu) nu` at the configuration `data`
+/// holds the configuration pass of (`None` when it holds none): the
+/// velocity pass alone; `data`'s frames, `M` and `C nu` are left as they
+/// were.
+pub(crate) fn velocity_bias(model: &Model, data: &mut Data, nu: &Vector12) -> Option<Vector12> {
+    let cfg = data.terms.at?;
+    let kept = (data.frames, data.r0, data.p0, data.mass, data.bias);
+    composite::velocity_terms(model, data, &cfg, nu);
+    let bias = data.bias;
+    (data.frames, data.r0, data.p0, data.mass, data.bias) = kept;
+    Some(bias)
 }
 
 /// Why a dynamics evaluation has no answer.
@@ -221,11 +198,25 @@ pub fn acceleration(
     tau: &Vector6<f64>,
     delta: &Vector6<f64>,
 ) -> Result<Vector12, DynamicsError> {
+    let chol = Cholesky::<f64, U12>::new(*mass).ok_or(DynamicsError::SingularMass)?;
+    acceleration_factored(model, &chol, mass, bias, cfg, tau, delta)
+}
+
+/// [`acceleration`] with the Cholesky factor `chol` of `mass` given (a
+/// mass matrix that serves several states factored once).
+pub fn acceleration_factored(
+    model: &Model,
+    chol: &Cholesky<f64, U12>,
+    mass: &Matrix12,
+    bias: &Vector12,
+    cfg: &Configuration,
+    tau: &Vector6<f64>,
+    delta: &Vector6<f64>,
+) -> Result<Vector12, DynamicsError> {
     let joint_force = tau - cfg.x * model.stiffness;
     let mut rhs = -bias;
     let mut jr = rhs.fixed_rows_mut::<6>(6);
     jr += joint_force;
-    let chol = Cholesky::<f64, U12>::new(*mass).ok_or(DynamicsError::SingularMass)?;
     let mut nu_dot = chol.solve(&rhs);
     if delta.iter().any(|d| *d != 0.0) {
         // Joint force A delta: x_dd += delta, base += -M00^-1 M0q delta.
