@@ -76,10 +76,9 @@ fn main() {
         outs,
     };
     // side by side in one run (the machine is shared): Gauss-Seidel order
-    // with the prediction off and at its default (auto: the reads get the
-    // inputs' torque, but every step predicts the torque a Jacobi master
-    // would have passed on), Jacobi order with auto (the read predicts too,
-    // the step reuses it) and with the prediction off
+    // with the prediction off and at its default (auto: the reads come
+    // after the set, so nothing is predicted), Jacobi order with auto (the
+    // read before the set predicts) and with the prediction off
     let cases = [
         ("Gauss-Seidel, ctrl.delay = off ", false, 1),
         ("Gauss-Seidel, ctrl.delay = auto", false, 3),

@@ -344,6 +344,9 @@ pub struct SampledController {
     predicted: Option<Measured>,
     /// The last prediction that failed, reported at the next step.
     prediction_failed: Option<PredictionFailure>,
+    /// Predictions computed (successful or not) since this controller was
+    /// built: a diagnostic, not part of [`SampledState`].
+    predictions: u64,
 }
 
 impl SampledController {
@@ -387,6 +390,7 @@ impl SampledController {
             },
             predicted: None,
             prediction_failed: None,
+            predictions: 0,
         })
     }
 
@@ -403,6 +407,15 @@ impl SampledController {
     /// Restores the planner's state from [`Self::planner_state`].
     pub fn load_planner_state(&mut self, s: &[f64]) -> Result<(), PlannerError> {
         self.planner.load_state(s)
+    }
+
+    /// How many predictions of the state at a sample instant were computed
+    /// (successful or failed) since this controller was built: one per
+    /// sample instant whose outputs were computed from the last sample
+    /// ([`Self::predicts`]), none in a Gauss-Seidel loop under
+    /// [`Delay::Auto`].
+    pub fn predictions(&self) -> u64 {
+        self.predictions
     }
 
     /// The clock.
@@ -634,6 +647,7 @@ impl SampledController {
         }
         let c = &self.state.clock;
         let p = if !c.first {
+            self.predictions += 1;
             self.predictor
                 .predict(c.t, &c.meas, &c.tau, c.hold)
                 .map_err(|error| PredictionFailure {

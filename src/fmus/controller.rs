@@ -90,6 +90,13 @@ impl Controller {
         Ok(())
     }
 
+    /// How many predictions of the state at a sample instant (`ctrl.delay`)
+    /// this instance computed since initialization
+    /// ([`SampledController::predictions`]; a restored FMU state counts from 0).
+    pub fn predictions(&self) -> u64 {
+        self.run.as_deref().map_or(0, |r| r.ctl.predictions())
+    }
+
     pub fn new() -> Self {
         Self {
             vals: Values::start(&description().variables),

@@ -1,0 +1,208 @@
+//! The controller's one-sample prediction (`ctrl.delay = auto`, the
+//! default) is computed only where it is used: when an output is read at a
+//! sample instant while the measured inputs are still those of the last
+//! sample (a Jacobi-order master), never after the master set new measured
+//! inputs first (Gauss-Seidel). Reading outputs changes no later value of a
+//! Gauss-Seidel loop. Both FMUs' model code in process (below the C layer),
+//! 1 ms steps, every controller input connected to the plant output of the
+//! same name.
+
+use spacerobot::fmi::{FmuModel, ModelLog};
+use spacerobot::fmus::controller::{Controller, MEASURED};
+use spacerobot::fmus::plant;
+
+#[derive(Default)]
+struct Log {
+    events: Vec<String>,
+}
+
+impl ModelLog for Log {
+    fn warning(&mut self, m: &str) {
+        self.events.push(m.to_string());
+    }
+    fn event(&mut self, m: &str) {
+        self.events.push(m.to_string());
+    }
+    fn integrator(&mut self, _: &str) {}
+}
+
+impl Log {
+    /// The controller's messages about failed predictions.
+    fn failed_predictions(&self) -> usize {
+        self.events
+            .iter()
+            .filter(|e| e.contains("predict") && e.contains("failed"))
+            .count()
+    }
+}
+
+fn vr(m: &dyn FmuModel, name: &str) -> u32 {
+    m.description()
+        .variable_by_name(name)
+        .unwrap_or_else(|| panic!("no {name}"))
+        .value_reference
+}
+
+/// When a master reads every controller output, besides the `tau` it passes
+/// on after setting the measured inputs.
+#[derive(Clone, Copy, PartialEq, Debug)]
+enum Reads {
+    /// Never.
+    None,
+    /// After the measured inputs are set, before `tau` goes to the plant
+    /// (twice, in both orders, and through `update_outputs`).
+    AfterSet,
+    /// Also before the measured inputs are set: to the controller that is
+    /// the read of a Jacobi master.
+    BeforeSet,
+}
+
+/// A Gauss-Seidel loop (plant outputs -> controller inputs, then `tau` ->
+/// plant, then both steps) of `n` steps of 1 ms; returns, per step, the bits
+/// of the plant's `q, qd` after the step and of every controller output at
+/// the exchange (after the set), the controller's prediction count and the
+/// number of failed predictions it logged.
+fn gauss_seidel(n: usize, reads: Reads, delay: Option<i32>) -> (Vec<Vec<u64>>, u64, usize) {
+    let mut plant = plant::instantiate();
+    let mut ctrl = Controller::new();
+    let (mut plant_log, mut ctrl_log) = (Log::default(), Log::default());
+    fn names(base: &'static str, n: usize) -> impl Iterator<Item = String> {
+        (1..=n).map(move |i| format!("{base}[{i}]"))
+    }
+    let reals: Vec<(u32, u32)> = MEASURED
+        .iter()
+        .flat_map(|(n, k)| names(n, *k))
+        .map(|n| (vr(plant.as_ref(), &n), vr(&ctrl, &n)))
+        .collect();
+    let ints: Vec<(u32, u32)> = plant
+        .description()
+        .variables
+        .iter()
+        .filter(|v| v.name.starts_with("contract."))
+        .map(|v| (v.value_reference, vr(&ctrl, &v.name)))
+        .collect();
+    let tau: Vec<(u32, u32)> = names("tau", 6)
+        .map(|n| (vr(&ctrl, &n), vr(plant.as_ref(), &n)))
+        .collect();
+    let outputs: Vec<u32> = ctrl
+        .description()
+        .variables
+        .iter()
+        .filter(|v| v.causality == model_description::Causality::Output)
+        .map(|v| v.value_reference)
+        .collect();
+    let state: Vec<u32> = names("q", 6)
+        .chain(names("qd", 6))
+        .map(|n| vr(plant.as_ref(), &n))
+        .collect();
+    plant.setup_experiment(None, 0.0, Some(15.0));
+    ctrl.setup_experiment(None, 0.0, Some(15.0));
+    if let Some(d) = delay {
+        ctrl.set_integer(vr(&ctrl, "ctrl.delay"), d).unwrap();
+    }
+    plant.exit_initialization_mode(&mut plant_log).unwrap();
+    let set_measured = |plant: &mut Box<dyn FmuModel>, ctrl: &mut Controller| {
+        for &(p, c) in &reals {
+            let v = plant.get_real(p);
+            ctrl.set_real(c, v).unwrap();
+        }
+        for &(p, c) in &ints {
+            let v = plant.get_integer(p);
+            ctrl.set_integer(c, v).unwrap();
+        }
+    };
+    let read_all = |ctrl: &mut Controller, log: &mut Log| -> Vec<u64> {
+        ctrl.update_outputs(&outputs, log).unwrap();
+        let fwd: Vec<u64> = outputs
+            .iter()
+            .map(|&v| ctrl.get_real(v).to_bits())
+            .collect();
+        let back: Vec<u64> = outputs
+            .iter()
+            .rev()
+            .map(|&v| ctrl.get_real(v).to_bits())
+            .collect();
+        assert!(fwd.iter().eq(back.iter().rev()), "reads agree");
+        fwd
+    };
+    set_measured(&mut plant, &mut ctrl);
+    ctrl.exit_initialization_mode(&mut ctrl_log).unwrap();
+    let mut out = Vec::with_capacity(n);
+    for k in 0..n {
+        let t = k as f64 * 1e-3;
+        if reads == Reads::BeforeSet {
+            read_all(&mut ctrl, &mut ctrl_log);
+        }
+        set_measured(&mut plant, &mut ctrl);
+        let mut row = match reads {
+            Reads::None => Vec::new(),
+            _ => read_all(&mut ctrl, &mut ctrl_log),
+        };
+        for &(c, p) in &tau {
+            let u = ctrl.get_real(c);
+            plant.set_real(p, u).unwrap();
+        }
+        if reads == Reads::None {
+            // what the other loops read, read here only after the step's
+            // torque went to the plant
+            row = outputs
+                .iter()
+                .map(|&v| ctrl.get_real(v).to_bits())
+                .collect();
+        }
+        plant.do_step(t, 1e-3, &mut plant_log).unwrap();
+        ctrl.do_step(t, 1e-3, &mut ctrl_log).unwrap();
+        row.extend(state.iter().map(|&v| plant.get_real(v).to_bits()));
+        out.push(row);
+    }
+    ctrl.terminate(&mut ctrl_log);
+    let predictions = ctrl.predictions();
+    (out, predictions, ctrl_log.failed_predictions())
+}
+
+const N: usize = 400;
+
+/// Reading every output after the measured inputs are set computes no
+/// prediction and leaves the loop bit-identical; `ctrl.delay = auto` and
+/// `off` give the same loop.
+#[test]
+fn gauss_seidel_reads_compute_no_prediction_and_change_nothing() {
+    let (plain, p0, f0) = gauss_seidel(N, Reads::None, None);
+    let (read, p1, f1) = gauss_seidel(N, Reads::AfterSet, None);
+    let (off, p2, f2) = gauss_seidel(N, Reads::AfterSet, Some(1));
+    eprintln!(
+        "Gauss-Seidel, {N} steps: predictions {p0} (plain), {p1} (every output read), {p2} (off)"
+    );
+    assert_eq!((p0, p1, p2), (0, 0, 0), "predictions computed");
+    assert_eq!((f0, f1, f2), (0, 0, 0), "failed predictions");
+    let differs = plain.iter().zip(&read).position(|(a, b)| a != b);
+    assert_eq!(
+        differs, None,
+        "the loop with reads differs from step {differs:?} on"
+    );
+    let differs = plain.iter().zip(&off).position(|(a, b)| a != b);
+    assert_eq!(
+        differs, None,
+        "auto and off differ from step {differs:?} on"
+    );
+}
+
+/// A read before the measured inputs are set is a Jacobi master's read (the
+/// controller cannot tell the two orders apart by anything else): it gets
+/// the predicted state's outputs, one prediction per sample instant after
+/// the first however often it reads, and the torque of that first read is
+/// taken as held. This plant holds the torque of the set inputs instead,
+/// so these predictions drift and some fail (each reported); the
+/// Gauss-Seidel loop around them (the plant's state, the outputs after the
+/// set) is still bit-identical.
+#[test]
+fn reads_before_the_set_predict_once_per_sample_and_leave_the_loop_unchanged() {
+    let (plain, _, _) = gauss_seidel(N, Reads::None, None);
+    let (early, predictions, failed) = gauss_seidel(N, Reads::BeforeSet, None);
+    eprintln!(
+        "Gauss-Seidel with reads before the set, {N} steps: {predictions} predictions, {failed} failed"
+    );
+    assert_eq!(predictions, N as u64 - 1);
+    let differs = plain.iter().zip(&early).position(|(a, b)| a != b);
+    assert_eq!(differs, None, "the loop differs from step {differs:?} on");
+}
