@@ -4,10 +4,28 @@
 //! Gauss-Seidel order and in Jacobi order (where `ctrl.delay` predicts the
 //! state one sample ahead), side by side.
 //!
+//! Then the pieces of one controller step along the same kind of run,
+//! timed in the same run as one dynamics evaluation `E` (forward dynamics
+//! at the measured states) and printed in units of it: the planner (outputs
+//! and advance), the tracker, the whole step without prediction
+//! ([`SampledController`] outputs and step, Gauss-Seidel) and the
+//! one-sample prediction.
+//!
 //! Run: `cargo bench --bench controller`
 
+use nalgebra::{UnitQuaternion, Vector3, Vector6};
+use spacerobot::control::attitude::quat_from_rotation_matrix;
+use spacerobot::control::planner::Planner;
+use spacerobot::control::planner::{PlannerOutput, PlannerParams, Pose, TaskParams};
+use spacerobot::control::predictor::{Measured, Predictor};
+use spacerobot::control::sampled::{Delay, Measurement, ModelStart, SampledController, Sampling};
+use spacerobot::control::tracker::{BaseState, Previous, Tracker, TrackerParams};
 use spacerobot::fmi::ModelLog;
 use spacerobot::fmus::{controller, plant};
+use spacerobot::model::coords::{bending_from_paper, paper_jacobian};
+use spacerobot::model::{
+    forward_dynamics, forward_kinematics, Configuration, Data, Model, Params, Vector12,
+};
 use std::time::Instant;
 
 struct NoLog;
@@ -106,6 +124,174 @@ fn main() {
         "plant do_step 1 ms (default, modal), same runs:  {:7.2} us",
         median(plant_times) * 1e6
     );
+    pieces();
+}
+
+/// Ts and the communication step of the pieces (s).
+const H: f64 = 1e-3;
+/// Samples of the pieces' run.
+const SAMPLES: usize = 300;
+
+/// One sample of the pieces' run: the measurement, the planner's outputs,
+/// the torque and the previous sample.
+struct Sample {
+    t: f64,
+    m: Measured,
+    po: PlannerOutput,
+    u: Vector6<f64>,
+    prev: Previous,
+}
+
+/// The default plant's start (all angles 0.8 rad, at rest), measured.
+fn start() -> Measured {
+    let model = Model::new(Params::default()).unwrap();
+    let mut data = Data::new(&model);
+    let q = Vector6::repeat(0.8);
+    let cfg = Configuration::new(
+        Vector3::zeros(),
+        UnitQuaternion::identity(),
+        bending_from_paper(&q),
+    );
+    forward_kinematics(&model, &mut data, &cfg, &Vector12::zeros());
+    let ee = &data.frames[3];
+    Measured {
+        q,
+        qd: Vector6::zeros(),
+        base: BaseState::rest(),
+        ee: Pose::new(ee.p, quat_from_rotation_matrix(&ee.r)),
+    }
+}
+
+fn sampled_controller(delay: Delay) -> SampledController {
+    let sampling = Sampling {
+        ts: H,
+        t0: 0.0,
+        delay,
+        model_start: ModelStart::QStart,
+    };
+    SampledController::new(
+        &Params::default(),
+        PlannerParams::default(),
+        TaskParams::default(),
+        TrackerParams::default(),
+        sampling,
+    )
+    .unwrap()
+}
+
+fn measurement(m: &Measured) -> Measurement<spacerobot::control::sampled::SampleError> {
+    Measurement {
+        q: m.q,
+        qd: m.qd,
+        base: Ok(m.base),
+        ee: Ok(m.ee),
+    }
+}
+
+/// The Gauss-Seidel loop of the controller (no prediction) on its own model
+/// of the plant (the plant's default integrator); `SAMPLES` samples.
+fn run_samples(ctl: &mut SampledController) -> Vec<Sample> {
+    let tp = TrackerParams::default();
+    let mut plant = Predictor::new(Params::default(), tp.theta_reg, tp.input).unwrap();
+    let mut m = start();
+    let mut prev = Previous::first(H);
+    let mut out = Vec::with_capacity(SAMPLES);
+    for k in 0..SAMPLES {
+        let t = k as f64 * H;
+        let (po, to) = ctl.outputs(measurement(&m)).unwrap().unwrap();
+        ctl.step(m, to.u, t, H, &mut Vec::new()).unwrap();
+        out.push(Sample {
+            t,
+            m,
+            po,
+            u: to.u,
+            prev,
+        });
+        prev = Previous::after(m.q, H);
+        m = plant.predict(t, &m, &to.u, H).unwrap();
+    }
+    out
+}
+
+/// Mean time (s) of `f` over the samples.
+fn per_sample(samples: &[Sample], mut f: impl FnMut(&Sample) -> f64) -> f64 {
+    let s = Instant::now();
+    let mut acc = 0.0;
+    for x in samples {
+        acc += f(x);
+    }
+    std::hint::black_box(acc);
+    s.elapsed().as_secs_f64() / samples.len() as f64
+}
+
+/// The pieces of the controller step, each timed along the same samples,
+/// in rounds (the machine is shared), side by side with `E`.
+fn pieces() {
+    let samples = run_samples(&mut sampled_controller(Delay::Off));
+    let params = Params::default();
+    let model = Model::new(params.clone()).unwrap();
+    let mut data = Data::new(&model);
+    let tp = TrackerParams::default();
+    let mut tracker = Tracker::new(tp.clone(), params.clone()).unwrap();
+    let mut predictor = Predictor::new(params.clone(), tp.theta_reg, tp.input).unwrap();
+    let names = [
+        "E: one dynamics evaluation (forward dynamics)",
+        "planner outputs + advance",
+        "tracker evaluate",
+        "controller step, no prediction (outputs + step)",
+        "prediction (one sample)",
+    ];
+    let mut times = vec![Vec::new(); names.len()];
+    for _round in 0..7 {
+        times[0].push(per_sample(&samples, |x| {
+            let m = &x.m;
+            let cfg = Configuration::new(m.base.r, m.base.q, bending_from_paper(&m.q));
+            let mut nu = Vector12::zeros();
+            nu.fixed_rows_mut::<3>(0).copy_from(&m.base.v);
+            nu.fixed_rows_mut::<3>(3).copy_from(&m.base.w);
+            nu.fixed_rows_mut::<6>(6)
+                .copy_from(&(paper_jacobian(&m.q) * m.qd));
+            forward_dynamics(&model, &mut data, &cfg, &nu, &x.u, &Vector6::zeros()).unwrap()[6]
+        }));
+        let mut planner = Planner::new(PlannerParams::default(), params.clone()).unwrap();
+        let m0 = &samples[0].m;
+        planner
+            .init(
+                &Pose::new(m0.base.r, m0.base.q),
+                &PlannerParams::default().q_start,
+                &TaskParams::default(),
+            )
+            .unwrap();
+        times[1].push(per_sample(&samples, |x| {
+            let po = planner.outputs_at(x.t, &x.m.ee).unwrap();
+            planner.advance(x.t, H, &x.m.ee).unwrap();
+            po.qdd_d[0]
+        }));
+        times[2].push(per_sample(&samples, |x| {
+            let (po, m) = (&x.po, &x.m);
+            tracker
+                .evaluate(&m.q, &m.qd, &m.base, &po.q_d, &po.qd_d, &po.qdd_d, &x.prev)
+                .unwrap()
+                .u[0]
+        }));
+        let mut ctl = sampled_controller(Delay::Off);
+        times[3].push(per_sample(&samples, |x| {
+            let (_, to) = ctl.outputs(measurement(&x.m)).unwrap().unwrap();
+            ctl.step(x.m, to.u, x.t, H, &mut Vec::new()).unwrap();
+            to.u[0]
+        }));
+        times[4].push(per_sample(&samples, |x| {
+            predictor.predict(x.t, &x.m, &x.u, H).unwrap().q[0]
+        }));
+    }
+    let e = median(times[0].clone());
+    println!(
+        "pieces of the controller step along {SAMPLES} samples of 1 ms (Gauss-Seidel, the controller's own plant model), median of 7 rounds:"
+    );
+    for (name, t) in names.iter().zip(times) {
+        let t = median(t);
+        println!("  {name:48}: {:7.2} us = {:5.2} E", t * 1e6, t / e);
+    }
 }
 
 struct Io {

@@ -7,9 +7,19 @@
 //! 1 ms steps, every controller input connected to the plant output of the
 //! same name.
 
+use nalgebra::{UnitQuaternion, Vector3, Vector6};
+use spacerobot::control::attitude::quat_from_rotation_matrix;
+use spacerobot::control::planner::{PlannerParams, Pose, TaskParams};
+use spacerobot::control::predictor::{Measured, Predictor, TOL};
+use spacerobot::control::sampled::{
+    Delay, Measurement, ModelStart, SampleError, SampledController, Sampling,
+};
+use spacerobot::control::tracker::{BaseState, TrackerParams};
 use spacerobot::fmi::{FmuModel, ModelLog};
 use spacerobot::fmus::controller::{Controller, MEASURED};
 use spacerobot::fmus::plant;
+use spacerobot::model::coords::bending_from_paper;
+use spacerobot::model::{forward_kinematics, Configuration, Data, Model, Params, Vector12};
 
 #[derive(Default)]
 struct Log {
@@ -205,4 +215,177 @@ fn reads_before_the_set_predict_once_per_sample_and_leave_the_loop_unchanged() {
     assert_eq!(predictions, N as u64 - 1);
     let differs = plain.iter().zip(&early).position(|(a, b)| a != b);
     assert_eq!(differs, None, "the loop differs from step {differs:?} on");
+}
+
+/// The plant's `q` after every step of a loop of `n` steps of 1 ms in
+/// Gauss-Seidel or Jacobi order (the torque read before the measured inputs
+/// are set, as a Jacobi master passes it on).
+fn plant_q(n: usize, jacobi: bool) -> Vec<[f64; 6]> {
+    let mut plant = plant::instantiate();
+    let mut ctrl = Controller::new();
+    let (mut plant_log, mut ctrl_log) = (Log::default(), Log::default());
+    let names = |base: &'static str, n: usize| (1..=n).map(move |i| format!("{base}[{i}]"));
+    let reals: Vec<(u32, u32)> = MEASURED
+        .iter()
+        .flat_map(|(n, k)| names(n, *k))
+        .map(|n| (vr(plant.as_ref(), &n), vr(&ctrl, &n)))
+        .collect();
+    let tau: Vec<(u32, u32)> = names("tau", 6)
+        .map(|n| (vr(&ctrl, &n), vr(plant.as_ref(), &n)))
+        .collect();
+    let q: Vec<u32> = names("q", 6).map(|n| vr(plant.as_ref(), &n)).collect();
+    plant.setup_experiment(None, 0.0, Some(15.0));
+    ctrl.setup_experiment(None, 0.0, Some(15.0));
+    plant.exit_initialization_mode(&mut plant_log).unwrap();
+    let set = |plant: &mut Box<dyn FmuModel>, ctrl: &mut Controller| {
+        for &(p, c) in &reals {
+            let v = plant.get_real(p);
+            ctrl.set_real(c, v).unwrap();
+        }
+    };
+    set(&mut plant, &mut ctrl);
+    ctrl.exit_initialization_mode(&mut ctrl_log).unwrap();
+    let mut out = Vec::with_capacity(n);
+    for k in 0..n {
+        let t = k as f64 * 1e-3;
+        let early: Option<Vec<f64>> =
+            jacobi.then(|| tau.iter().map(|&(c, _)| ctrl.get_real(c)).collect());
+        set(&mut plant, &mut ctrl);
+        let held = early.unwrap_or_else(|| tau.iter().map(|&(c, _)| ctrl.get_real(c)).collect());
+        for (&(_, p), u) in tau.iter().zip(&held) {
+            plant.set_real(p, *u).unwrap();
+        }
+        plant.do_step(t, 1e-3, &mut plant_log).unwrap();
+        ctrl.do_step(t, 1e-3, &mut ctrl_log).unwrap();
+        out.push(std::array::from_fn(|i| plant.get_real(q[i])));
+    }
+    ctrl.terminate(&mut ctrl_log);
+    assert_eq!(ctrl_log.failed_predictions(), 0);
+    out
+}
+
+/// The Jacobi loop (the plant holding the predicted state's torque) follows
+/// the Gauss-Seidel loop to 1e-9 rad over 3 s of the combined scenario.
+#[test]
+fn jacobi_follows_gauss_seidel_to_1e_9_rad() {
+    let n = 3000;
+    let gs = plant_q(n, false);
+    let jac = plant_q(n, true);
+    let (mut worst, mut at) = (0.0f64, 0);
+    for (k, (a, b)) in gs.iter().zip(&jac).enumerate() {
+        let d = a
+            .iter()
+            .zip(b)
+            .map(|(x, y)| (x - y).abs())
+            .fold(0.0, f64::max);
+        if d > worst || d.is_nan() {
+            (worst, at) = (d, k);
+        }
+    }
+    eprintln!(
+        "Jacobi vs Gauss-Seidel over {n} ms: largest |q_J - q_GS| {worst:e} rad at step {at}"
+    );
+    assert!(worst <= 1e-9, "{worst} rad at step {at}");
+}
+
+/// The largest differences `(q, qd, ee.r)` (rad, rad/s, m) between two
+/// predictions.
+fn distance(a: &Measured, b: &Measured) -> [f64; 3] {
+    [
+        (a.q - b.q).amax(),
+        (a.qd - b.qd).amax(),
+        (a.ee.p - b.ee.p).amax(),
+    ]
+}
+
+/// The one-step prediction the controller computes against the converged
+/// prediction (the plant's modal integrator at tolerance 1e-11), from the
+/// measured states and held torques of 3 s of the combined scenario (every
+/// 10th sample; the controller in Gauss-Seidel order on its own model of the
+/// plant): within 5e-12 rad, 2e-8 rad/s and 1e-12 m (measured: 1.2e-12 rad,
+/// 3.5e-9 rad/s, 1.1e-13 m), and at most twice as far as the plant's default
+/// integrator (tolerance 1e-5) is from it; its error estimate is within
+/// that tolerance everywhere (no prediction falls back to the
+/// error-controlled integrator).
+#[test]
+fn one_step_prediction_is_close_to_the_converged_one() {
+    let params = Params::default();
+    let tp = TrackerParams::default();
+    let sampling = Sampling {
+        ts: 1e-3,
+        t0: 0.0,
+        delay: Delay::Off,
+        model_start: ModelStart::QStart,
+    };
+    let mut ctl = SampledController::new(
+        &params,
+        PlannerParams::default(),
+        TaskParams::default(),
+        tp.clone(),
+        sampling,
+    )
+    .unwrap();
+    let mut plant = Predictor::integrated(params.clone(), tp.theta_reg, tp.input, TOL).unwrap();
+    let mut fast = Predictor::new(params.clone(), tp.theta_reg, tp.input).unwrap();
+    let mut converged =
+        Predictor::integrated(params.clone(), tp.theta_reg, tp.input, 1e-11).unwrap();
+    let mut m = start();
+    let (mut worst, mut worst_plant) = ([0.0f64; 3], [0.0f64; 3]);
+    for k in 0..3000 {
+        let t = k as f64 * 1e-3;
+        let (_, to) = ctl
+            .outputs(Measurement::<SampleError> {
+                q: m.q,
+                qd: m.qd,
+                base: Ok(m.base),
+                ee: Ok(m.ee),
+            })
+            .unwrap()
+            .unwrap();
+        ctl.step(m, to.u, t, 1e-3, &mut Vec::new()).unwrap();
+        let next = plant.predict(t, &m, &to.u, 1e-3).unwrap();
+        if k % 10 == 0 {
+            let c = converged.predict(t, &m, &to.u, 1e-3).unwrap();
+            let f = fast.predict(t, &m, &to.u, 1e-3).unwrap();
+            for (w, d) in worst.iter_mut().zip(distance(&f, &c)) {
+                *w = w.max(d);
+            }
+            for (w, d) in worst_plant.iter_mut().zip(distance(&next, &c)) {
+                *w = w.max(d);
+            }
+        }
+        m = next;
+    }
+    eprintln!(
+        "vs the converged prediction, largest |dq| rad, |dqd| rad/s, |d ee.r| m: one step {:?}, the plant's default integrator {:?}",
+        worst, worst_plant
+    );
+    eprintln!(
+        "one-step predictions integrated with error control instead: {}",
+        fast.fallbacks()
+    );
+    assert_eq!(fast.fallbacks(), 0);
+    for ((w, p), bound) in worst.iter().zip(worst_plant).zip([5e-12, 2e-8, 1e-12]) {
+        assert!(*w <= bound && *w <= 2.0 * p, "{worst:?} vs {worst_plant:?}");
+    }
+}
+
+/// The default plant's start (all angles 0.8 rad, at rest), measured.
+fn start() -> Measured {
+    let model = Model::new(Params::default()).unwrap();
+    let mut data = Data::new(&model);
+    let q = Vector6::repeat(0.8);
+    let cfg = Configuration::new(
+        Vector3::zeros(),
+        UnitQuaternion::identity(),
+        bending_from_paper(&q),
+    );
+    forward_kinematics(&model, &mut data, &cfg, &Vector12::zeros());
+    let ee = &data.frames[3];
+    Measured {
+        q,
+        qd: Vector6::zeros(),
+        base: BaseState::rest(),
+        ee: Pose::new(ee.p, quat_from_rotation_matrix(&ee.r)),
+    }
 }

@@ -6,24 +6,43 @@
 //! from the controller before the measurement `y_k` reaches it; the
 //! controller has only `y_k-1` and the torque `tau_k-1` it held since. The
 //! predictor integrates the controller's own model of the robot from `y_k-1`
-//! over `t_k - t_k-1` with `tau_k-1` held, with the plant's default
-//! integrator (modal collocation, tolerance 1e-5, momentum conserved), and
-//! returns what the plant would measure at `t_k`: `(q, qdot)` in the paper's
-//! coordinates, the base state and the end-effector pose. The joint force
-//! enters as the plant applies it (`tau_phi` regularized with `theta_reg`,
-//! docs/model.md); the disturbance is unknown to the controller and taken
-//! as zero.
+//! over `t_k - t_k-1` with `tau_k-1` held and returns what the plant would
+//! measure at `t_k`: `(q, qdot)` in the paper's coordinates, the base state
+//! and the end-effector pose. The joint force enters as the plant applies it
+//! (`tau_phi` regularized with `theta_reg`, docs/model.md); the disturbance
+//! is unknown to the controller and taken as zero.
+//!
+//! The step ([`Predictor::new`]) is one step of the plant's modal
+//! integrator ([`crate::model::modal`]) over the whole sample, without its
+//! error control: the bending modes of the linear part
+//! `B = -M^-1 [0; I] K_eff` (frozen at the start) in closed form, the slow
+//! remainder collocated at the nodes with one sweep from the frozen-forcing
+//! prediction, so four evaluations of the full dynamics (the start and the
+//! three nodes after it) where the plant's step takes about seven (node
+//! sweeps to convergence, the end's dynamics for the momentum). The base
+//! velocity at the end is projected onto the start's momentum (eq. 32) with
+//! the mass matrix of the last node (the end of the sweep's prediction). Its
+//! distance to the converged prediction ([`Predictor::integrated`] at a
+//! tight tolerance) is that of the plant's own default integrator, bounded
+//! in tests/controller_lazy_prediction.rs.
 
 use super::attitude::quat_from_rotation_matrix;
 use super::planner::Pose;
 use super::tracker::BaseState;
 use super::Coords;
-use crate::model::integrate::{Settings, Solver};
-use crate::model::simulation::{
-    BaseVelocity, Disturbance, Simulation, Start, StartError, StepError,
+use crate::model::coords::{
+    bending_from_paper, bending_rates_from_paper, joint_input, paper_from_bending,
 };
-use crate::model::Params;
-use nalgebra::Vector6;
+use crate::model::integrate::{Settings, Solver};
+use crate::model::modal;
+use crate::model::momentum::{base_velocity_for_momentum, momentum};
+use crate::model::ode::{derivative, JointInput, State, Workspace};
+use crate::model::params::SEGMENTS;
+use crate::model::simulation::{
+    BaseVelocity, Disturbance, Simulation, Start, StartError, StepError, DIVERGED,
+};
+use crate::model::{forward_kinematics, Configuration, Data, Model, Params, Vector12};
+use nalgebra::{Vector2, Vector6};
 
 /// What the controller measures of the robot at one instant.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -56,42 +75,90 @@ impl std::fmt::Display for PredictError {
 
 impl std::error::Error for PredictError {}
 
-/// Tolerance of the prediction's error-controlled integrator (the plant's default).
+/// Tolerance of the plant's default integrator: of [`Predictor::integrated`]
+/// from [`Predictor::new`], and the bound on the one step's error estimate.
 pub const TOL: f64 = 1e-5;
 
-/// The controller's model of the plant for [`Predictor::predict`]: the
-/// robot stepped as the plant steps it ([`Simulation`]).
+/// The controller's model of the plant for [`Predictor::predict`].
 #[derive(Clone, Debug)]
 pub struct Predictor {
-    sim: Simulation,
+    model: Model,
+    data: Data,
+    theta_reg: f64,
+    input: Coords,
+    /// The robot stepped as the plant steps it (error-controlled modal
+    /// collocation): where the one step's error estimate exceeds [`TOL`],
+    /// or for every prediction ([`Predictor::integrated`]).
+    sim: Box<Simulation>,
+    always_integrated: bool,
+    /// Predictions the one step left to `sim` (its error estimate above [`TOL`]).
+    fallbacks: u64,
 }
 
 impl Predictor {
-    /// The robot of `params`, taking the joint force as conjugate to `input`
-    /// (the plant's `tau.coords`); the `phi` force regularized with
-    /// `theta_reg` (rad).
+    /// The one-step prediction (module doc) of the robot of `params`, taking
+    /// the joint force as conjugate to `input` (the plant's `tau.coords`); the
+    /// `phi` force regularized with `theta_reg` (rad).
     pub fn new(params: Params, theta_reg: f64, input: Coords) -> Result<Self, StartError> {
+        Self::build(params, theta_reg, input, TOL, false)
+    }
+
+    /// The prediction by the plant's default integrator (modal collocation
+    /// with error control, momentum conserved) at tolerance `tol`: the
+    /// reference of [`Self::new`]'s step.
+    pub fn integrated(
+        params: Params,
+        theta_reg: f64,
+        input: Coords,
+        tol: f64,
+    ) -> Result<Self, StartError> {
+        Self::build(params, theta_reg, input, tol, true)
+    }
+
+    fn build(
+        params: Params,
+        theta_reg: f64,
+        input: Coords,
+        tol: f64,
+        always_integrated: bool,
+    ) -> Result<Self, StartError> {
         let settings = Settings {
             solver: Solver::Modal,
             h_max: 1e-3,
-            tol: TOL,
+            tol,
             max_steps: 10_000,
             momentum: None,
         };
         let mut sim = Simulation::new(
-            params,
+            params.clone(),
             theta_reg,
             settings,
             &Start::at_rest(Vector6::zeros()),
         )?;
         sim.set_input_coords(input);
-        Ok(Self { sim })
+        let model = Model::new(params)?;
+        let data = Data::new(&model);
+        Ok(Self {
+            model,
+            data,
+            theta_reg,
+            input,
+            sim: Box::new(sim),
+            always_integrated,
+            fallbacks: 0,
+        })
+    }
+
+    /// How many predictions of [`Self::new`]'s one step were integrated
+    /// with error control instead (its error estimate above [`TOL`]).
+    pub fn fallbacks(&self) -> u64 {
+        self.fallbacks
     }
 
     /// The state `h` (s) after `from` with the joint force `tau` (N m,
-    /// conjugate to the `input` of [`Self::new`]) held and no disturbance; momentum is that of `from`.
-    /// `t` is the time of `from` (the model is time-invariant; it only labels
-    /// errors).
+    /// conjugate to the `input` of [`Self::new`]) held and no disturbance;
+    /// momentum is that of `from`. `t` is the time of `from` (the model is
+    /// time-invariant; it only labels errors).
     pub fn predict(
         &mut self,
         t: f64,
@@ -99,6 +166,12 @@ impl Predictor {
         tau: &Vector6<f64>,
         h: f64,
     ) -> Result<Measured, PredictError> {
+        if !self.always_integrated {
+            if let Some(m) = self.one_step(t, from, tau, h) {
+                return Ok(m);
+            }
+            self.fallbacks += 1;
+        }
         let start = Start {
             q: from.q,
             qd: from.qd,
@@ -109,13 +182,13 @@ impl Predictor {
                 w: from.base.w,
             },
         };
-        self.sim.restart(&start).map_err(PredictError::Start)?;
-        self.sim
-            .step(t, h, tau, &Vector6::zeros(), &Disturbance::NONE)
+        let sim = &mut self.sim;
+        sim.restart(&start).map_err(PredictError::Start)?;
+        sim.step(t, h, tau, &Vector6::zeros(), &Disturbance::NONE)
             .map_err(PredictError::Step)?;
-        let (q, qd) = self.sim.paper_state();
-        let base = BaseState::of(&self.sim);
-        let (_, data) = self.sim.kinematics();
+        let (q, qd) = sim.paper_state();
+        let base = BaseState::of(sim);
+        let (_, data) = sim.kinematics();
         let ee = &data.frames[3];
         Ok(Measured {
             q,
@@ -124,4 +197,95 @@ impl Predictor {
             ee: Pose::new(ee.p, quat_from_rotation_matrix(&ee.r)),
         })
     }
+
+    /// The one step (module doc); `None` where it is not good enough (its
+    /// error estimate above [`TOL`], a step longer than the plant's largest,
+    /// or no result) and the error-controlled integrator decides.
+    fn one_step(
+        &mut self,
+        t: f64,
+        from: &Measured,
+        tau: &Vector6<f64>,
+        h: f64,
+    ) -> Option<Measured> {
+        if !(h > 0.0 && h <= self.sim.settings().h_max) {
+            return None;
+        }
+        let phi_last = [from.q[0], from.q[2], from.q[4]];
+        let x = bending_from_paper(&from.q);
+        let mut nu = Vector12::zeros();
+        nu.fixed_rows_mut::<3>(0).copy_from(&from.base.v);
+        nu.fixed_rows_mut::<3>(3).copy_from(&from.base.w);
+        nu.fixed_rows_mut::<6>(6)
+            .copy_from(&bending_rates_from_paper(&from.q, &from.qd));
+        let y0 = State::new(&Configuration::new(from.base.r, from.base.q, x), &nu);
+        let (theta_reg, coords) = (self.theta_reg, self.input);
+        let mut input = |_: f64, cfg: &Configuration| {
+            joint_input(&cfg.x, tau, coords, &Vector6::zeros(), &phi_last, theta_reg)
+        };
+        let y = one_step(&self.model, &mut self.data, t, &y0, h, &mut input)?;
+        let x_max = (0..SEGMENTS)
+            .map(|i| Vector2::new(y.0[7 + 2 * i], y.0[8 + 2 * i]).norm())
+            .fold(0.0, f64::max);
+        let nu_max = y.nu().amax();
+        if !(x_max < DIVERGED && nu_max < DIVERGED) {
+            return None;
+        }
+        let cfg = y.configuration();
+        let nu = y.nu();
+        let (q, qd) = paper_from_bending(&cfg.x, &nu.fixed_rows::<6>(6).into_owned(), &phi_last);
+        // the end effector's pose: positions only
+        forward_kinematics(&self.model, &mut self.data, &cfg, &Vector12::zeros());
+        let ee = &self.data.frames[3];
+        Some(Measured {
+            q,
+            qd,
+            base: BaseState {
+                r: cfg.r0,
+                q: cfg.q0,
+                v: nu.fixed_rows::<3>(0).into_owned(),
+                w: nu.fixed_rows::<3>(3).into_owned(),
+            },
+            ee: Pose::new(ee.p, quat_from_rotation_matrix(&ee.r)),
+        })
+    }
+}
+
+/// Tolerance handed to [`modal::step`]: so loose that its first node sweep
+/// counts as converged (its error estimate is not used).
+const ONE_SWEEP: f64 = 1e6;
+
+/// One step of `h` from `(t, y0)` under `input` (module doc): the start's
+/// dynamics and modes, one node sweep of the plant's modal step, the base
+/// velocity at the end projected onto the start's momentum; `None` if it
+/// fails or its error estimate exceeds [`TOL`].
+fn one_step(
+    model: &Model,
+    data: &mut Data,
+    t: f64,
+    y0: &State,
+    h: f64,
+    input: &mut dyn JointInput,
+) -> Option<State> {
+    let mut ws = Workspace::new(data);
+    let f0 = derivative(model, &mut ws, t, y0, input).ok()?;
+    let mass0 = ws.data.mass;
+    let (p0, l0) = momentum(&mass0, &y0.configuration().r0, &y0.nu());
+    let modes = modal::modes(model, &mass0, t, &y0.configuration(), input).ok()?;
+    let att = modal::step(model, &mut ws, t, y0, &f0, &modes, h, ONE_SWEEP, input).ok()?;
+    // the estimate in units of the plant's tolerance (it scales as 1/tol)
+    let err = att.err * (ONE_SWEEP / TOL);
+    if err.is_nan() || err > 1.0 {
+        return None;
+    }
+    let mut y = att.y;
+    y.normalize_quaternion();
+    let xd = y.0.fixed_rows::<6>(19).into_owned();
+    let r0 = y.0.fixed_rows::<3>(0).into_owned();
+    if let Some(v0) = base_velocity_for_momentum(&ws.data.mass, &r0, &p0, &l0, &xd) {
+        if v0.iter().all(|v| v.is_finite()) {
+            y.0.fixed_rows_mut::<6>(13).copy_from(&v0);
+        }
+    }
+    y.is_finite().then_some(y)
 }
