@@ -129,13 +129,16 @@ fn main() {
 
 /// Ts and the communication step of the pieces (s).
 const H: f64 = 1e-3;
-/// Samples of the pieces' run.
+/// Samples of the pieces' run, and its rounds.
 const SAMPLES: usize = 300;
+const ROUNDS: usize = 15;
 
 /// One sample of the pieces' run: the measurement, the planner's outputs,
 /// the torque and the previous sample.
 struct Sample {
     t: f64,
+    /// The next sample's time.
+    t_next: f64,
     m: Measured,
     po: PlannerOutput,
     u: Vector6<f64>,
@@ -202,6 +205,7 @@ fn run_samples(ctl: &mut SampledController) -> Vec<Sample> {
         ctl.step(m, to.u, t, H, &mut Vec::new()).unwrap();
         out.push(Sample {
             t,
+            t_next: (k + 1) as f64 * H,
             m,
             po,
             u: to.u,
@@ -239,10 +243,11 @@ fn pieces() {
         "planner outputs + advance",
         "tracker evaluate",
         "controller step, no prediction (outputs + step)",
-        "prediction (one sample)",
+        "prediction (one sample, from scratch)",
+        "controller step, Jacobi order (read, set, read, step)",
     ];
     let mut times = vec![Vec::new(); names.len()];
-    for _round in 0..7 {
+    for _round in 0..ROUNDS {
         times[0].push(per_sample(&samples, |x| {
             let m = &x.m;
             let cfg = Configuration::new(m.base.r, m.base.q, bending_from_paper(&m.q));
@@ -263,7 +268,8 @@ fn pieces() {
             )
             .unwrap();
         times[1].push(per_sample(&samples, |x| {
-            let po = planner.outputs_at(x.t, &x.m.ee).unwrap();
+            // the look-ahead at the next instant, as the controller has it
+            let po = planner.outputs_ahead(x.t, x.t_next, &x.m.ee).unwrap();
             planner.advance(x.t, H, &x.m.ee).unwrap();
             po.qdd_d[0]
         }));
@@ -283,15 +289,39 @@ fn pieces() {
         times[4].push(per_sample(&samples, |x| {
             predictor.predict(x.t, &x.m, &x.u, H).unwrap().q[0]
         }));
+        // a Jacobi master: the outputs read before the inputs are set (the
+        // state predicted from the last sample, whose dynamics the tracker
+        // computed at its measured state), then after
+        let mut ctl = sampled_controller(Delay::Auto);
+        let mut last = samples[0].m;
+        times[5].push(per_sample(&samples, |x| {
+            let (_, early) = ctl.outputs(measurement(&last)).unwrap().unwrap();
+            ctl.measured_input_set();
+            let (_, to) = ctl.outputs(measurement(&x.m)).unwrap().unwrap();
+            ctl.step(x.m, to.u, x.t, H, &mut Vec::new()).unwrap();
+            last = x.m;
+            early.u[0]
+        }));
     }
-    let e = median(times[0].clone());
     println!(
-        "pieces of the controller step along {SAMPLES} samples of 1 ms (Gauss-Seidel, the controller's own plant model), median of 7 rounds:"
+        "pieces of the controller step along {SAMPLES} samples of 1 ms (Gauss-Seidel, the controller's own plant model), fastest of {ROUNDS} rounds:"
     );
-    for (name, t) in names.iter().zip(times) {
-        let t = median(t);
-        println!("  {name:48}: {:7.2} us = {:5.2} E", t * 1e6, t / e);
+    // the fastest round of each: the machine is shared, and a round slowed
+    // by other work tells nothing about the code
+    let best: Vec<f64> = times
+        .into_iter()
+        .map(|t| t.into_iter().fold(f64::INFINITY, f64::min))
+        .collect();
+    let e = best[0];
+    for (name, t) in names.iter().zip(&best) {
+        println!("  {name:54}: {:7.2} us = {:5.2} E", t * 1e6, t / e);
     }
+    let (gs, jacobi) = (best[3], best[5]);
+    println!(
+        "  (one-step predictions left to the error-controlled integrator: {})\n  the prediction in the Jacobi step (its excess over the Gauss-Seidel step, less one tracker evaluation): {:.2} E",
+        predictor.fallbacks(),
+        (jacobi - gs - best[2]) / e
+    );
 }
 
 struct Io {

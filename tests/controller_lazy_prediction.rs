@@ -265,7 +265,10 @@ fn plant_q(n: usize, jacobi: bool) -> Vec<[f64; 6]> {
 }
 
 /// The Jacobi loop (the plant holding the predicted state's torque) follows
-/// the Gauss-Seidel loop to 1e-9 rad over 3 s of the combined scenario.
+/// the Gauss-Seidel loop to 1e-9 rad over 3 s of the combined scenario
+/// (measured 4e-13 rad). Over 15 s the two loops part at about 7.37 s by
+/// some 4e-6 rad, with this prediction as with one integrated to the plant's
+/// tolerance: a point of the scenario that magnifies any difference.
 #[test]
 fn jacobi_follows_gauss_seidel_to_1e_9_rad() {
     let n = 3000;

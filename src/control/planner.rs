@@ -905,6 +905,20 @@ impl Planner {
     /// measured end-effector pose (used only with `plan.feedback = 1`). Does not
     /// advance the planner (only its scratch workspace changes).
     pub fn outputs_at(&mut self, t: f64, measured: &Pose) -> Result<PlannerOutput, PlannerError> {
+        self.outputs_ahead(t, t + self.params.h_max, measured)
+    }
+
+    /// [`Self::outputs_at`] with the look-ahead point (one Euler step of
+    /// `h_max` from the state at `t`) evaluated at the time `t_ahead` (s), `t +
+    /// h_max` to rounding: a sampled-data caller passes its next sample
+    /// instant, which the next call then evaluates at the same state and
+    /// time (the memo's hit) when the advance between is one step of `h_max`.
+    pub fn outputs_ahead(
+        &mut self,
+        t: f64,
+        t_ahead: f64,
+        measured: &Pose,
+    ) -> Result<PlannerOutput, PlannerError> {
         let (st, _, traj) = self.state.ok_or(PlannerError::NotInitialized)?;
         let fb = self.params.feedback == Feedback::Measured;
         let ev = self.eval(&traj, &st, t, fb.then_some(measured))?;
@@ -917,7 +931,7 @@ impl Planner {
         } else {
             None
         };
-        let ev1 = self.eval(&traj, &st1, t + dt, meas1.as_ref())?;
+        let ev1 = self.eval(&traj, &st1, t_ahead, meas1.as_ref())?;
         let qdd = (ev1.qd - ev.qd) / dt;
         let (q_out, qd_out, qdd_out, x_out, xd_out, xdd_out) = match self.params.coords {
             Coords::Paper => {

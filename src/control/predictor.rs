@@ -28,21 +28,22 @@
 
 use super::attitude::quat_from_rotation_matrix;
 use super::planner::Pose;
-use super::tracker::BaseState;
+use super::tracker::{BaseState, TermsAt};
 use super::Coords;
 use crate::model::coords::{
     bending_from_paper, bending_rates_from_paper, joint_input, paper_from_bending,
 };
+use crate::model::dynamics::{acceleration, dynamics_terms};
 use crate::model::integrate::{Settings, Solver};
 use crate::model::modal;
 use crate::model::momentum::{base_velocity_for_momentum, momentum};
-use crate::model::ode::{derivative, JointInput, State, Workspace};
+use crate::model::ode::{JointInput, State, StateVec, Workspace};
 use crate::model::params::SEGMENTS;
 use crate::model::simulation::{
     BaseVelocity, Disturbance, Simulation, Start, StartError, StepError, DIVERGED,
 };
-use crate::model::{forward_kinematics, Configuration, Data, Model, Params, Vector12};
-use nalgebra::{Vector2, Vector6};
+use crate::model::{forward_kinematics, Configuration, Data, Matrix12, Model, Params, Vector12};
+use nalgebra::{Vector2, Vector3, Vector6};
 
 /// What the controller measures of the robot at one instant.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -166,8 +167,23 @@ impl Predictor {
         tau: &Vector6<f64>,
         h: f64,
     ) -> Result<Measured, PredictError> {
+        self.predict_with(t, from, tau, h, None)
+    }
+
+    /// [`Self::predict`], reusing `known` (the tracker's `M` and `C nu`,
+    /// [`super::tracker::Tracker::terms`]) as the start's dynamics where
+    /// they are of exactly the start's configuration and velocity: the same
+    /// result, one evaluation fewer.
+    pub fn predict_with(
+        &mut self,
+        t: f64,
+        from: &Measured,
+        tau: &Vector6<f64>,
+        h: f64,
+        known: Option<TermsAt<'_>>,
+    ) -> Result<Measured, PredictError> {
         if !self.always_integrated {
-            if let Some(m) = self.one_step(t, from, tau, h) {
+            if let Some(m) = self.one_step(t, from, tau, h, known) {
                 return Ok(m);
             }
             self.fallbacks += 1;
@@ -207,6 +223,7 @@ impl Predictor {
         from: &Measured,
         tau: &Vector6<f64>,
         h: f64,
+        known: Option<TermsAt<'_>>,
     ) -> Option<Measured> {
         if !(h > 0.0 && h <= self.sim.settings().h_max) {
             return None;
@@ -218,12 +235,27 @@ impl Predictor {
         nu.fixed_rows_mut::<3>(3).copy_from(&from.base.w);
         nu.fixed_rows_mut::<6>(6)
             .copy_from(&bending_rates_from_paper(&from.q, &from.qd));
-        let y0 = State::new(&Configuration::new(from.base.r, from.base.q, x), &nu);
+        // the start as the tracker evaluates a measured state, its terms
+        // taken from the tracker where they are of this very start
+        let cfg = Configuration::new(from.base.r, from.base.q, x);
+        let (mass, bias) = match known.filter(|k| same_bits(k, &cfg, &nu)) {
+            Some(k) => (*k.mass, *k.bias),
+            None => {
+                let (m, b) = dynamics_terms(&self.model, &mut self.data, &cfg, &nu);
+                (*m, *b)
+            }
+        };
+        let start = StepStart {
+            cfg,
+            nu,
+            mass,
+            bias,
+        };
         let (theta_reg, coords) = (self.theta_reg, self.input);
         let mut input = |_: f64, cfg: &Configuration| {
             joint_input(&cfg.x, tau, coords, &Vector6::zeros(), &phi_last, theta_reg)
         };
-        let y = one_step(&self.model, &mut self.data, t, &y0, h, &mut input)?;
+        let y = one_step(&self.model, &mut self.data, t, &start, h, &mut input)?;
         let x_max = (0..SEGMENTS)
             .map(|i| Vector2::new(y.0[7 + 2 * i], y.0[8 + 2 * i]).norm())
             .fold(0.0, f64::max);
@@ -255,24 +287,55 @@ impl Predictor {
 /// counts as converged (its error estimate is not used).
 const ONE_SWEEP: f64 = 1e6;
 
-/// One step of `h` from `(t, y0)` under `input` (module doc): the start's
-/// dynamics and modes, one node sweep of the plant's modal step, the base
-/// velocity at the end projected onto the start's momentum; `None` if it
-/// fails or its error estimate exceeds [`TOL`].
+/// The start of a step: configuration, velocity, `M` and `C nu` there.
+struct StepStart {
+    cfg: Configuration,
+    nu: Vector12,
+    mass: Matrix12,
+    bias: Vector12,
+}
+
+/// `dy/dt` of the packed state (crate::model::ode) at `(cfg, nu)` with the
+/// generalized acceleration `nud`.
+fn state_rate(cfg: &Configuration, nu: &Vector12, nud: &Vector12) -> StateVec {
+    let mut yd = StateVec::zeros();
+    let w0: Vector3<f64> = nu.fixed_rows::<3>(3).into_owned();
+    yd.fixed_rows_mut::<3>(0).copy_from(&nu.fixed_rows::<3>(0));
+    let (qw, qv) = (cfg.q0.w, cfg.q0.imag());
+    yd[3] = -0.5 * w0.dot(&qv);
+    yd.fixed_rows_mut::<3>(4)
+        .copy_from(&((w0 * qw + w0.cross(&qv)) * 0.5));
+    yd.fixed_rows_mut::<6>(7).copy_from(&nu.fixed_rows::<6>(6));
+    yd.fixed_rows_mut::<12>(13).copy_from(nud);
+    yd
+}
+
+/// One step of `h` from `start` at `t` under `input` (module doc): the
+/// start's acceleration and modes, one node sweep of the plant's modal
+/// step, the base velocity at the end projected onto the start's momentum;
+/// `None` if it fails or its error estimate exceeds [`TOL`].
 fn one_step(
     model: &Model,
     data: &mut Data,
     t: f64,
-    y0: &State,
+    start: &StepStart,
     h: f64,
     input: &mut dyn JointInput,
 ) -> Option<State> {
+    let StepStart {
+        cfg,
+        nu,
+        mass,
+        bias,
+    } = start;
+    let (tau, delta) = input.at(t, cfg);
+    let nud = acceleration(model, mass, bias, cfg, &tau, &delta).ok()?;
+    let f0 = state_rate(cfg, nu, &nud);
+    let y0 = State::new(cfg, nu);
+    let (p0, l0) = momentum(mass, &cfg.r0, nu);
+    let modes = modal::modes(model, mass, t, cfg, input).ok()?;
     let mut ws = Workspace::new(data);
-    let f0 = derivative(model, &mut ws, t, y0, input).ok()?;
-    let mass0 = ws.data.mass;
-    let (p0, l0) = momentum(&mass0, &y0.configuration().r0, &y0.nu());
-    let modes = modal::modes(model, &mass0, t, &y0.configuration(), input).ok()?;
-    let att = modal::step(model, &mut ws, t, y0, &f0, &modes, h, ONE_SWEEP, input).ok()?;
+    let att = modal::step(model, &mut ws, t, &y0, &f0, &modes, h, ONE_SWEEP, input).ok()?;
     // the estimate in units of the plant's tolerance (it scales as 1/tol)
     let err = att.err * (ONE_SWEEP / TOL);
     if err.is_nan() || err > 1.0 {
@@ -288,4 +351,14 @@ fn one_step(
         }
     }
     y.is_finite().then_some(y)
+}
+
+/// Whether `known` is of the configuration `cfg` and velocity `nu` bit for bit.
+fn same_bits(known: &TermsAt<'_>, cfg: &Configuration, nu: &Vector12) -> bool {
+    let (a, b) = (known.cfg.q0.quaternion(), cfg.q0.quaternion());
+    let bits = |v: &[f64], w: &[f64]| v.iter().zip(w).all(|(x, y)| x.to_bits() == y.to_bits());
+    bits(known.cfg.r0.as_slice(), cfg.r0.as_slice())
+        && bits(a.coords.as_slice(), b.coords.as_slice())
+        && bits(known.cfg.x.as_slice(), cfg.x.as_slice())
+        && bits(known.nu.as_slice(), nu.as_slice())
 }

@@ -582,11 +582,21 @@ impl SampledController {
     /// The planner's and the tracker's outputs at the current point for
     /// the measured (or predicted) state `m`; an error if any is not finite.
     fn evaluate(&mut self, m: &Measured) -> Result<(PlannerOutput, TrackerOutput), SampleError> {
-        let t = self.state.clock.now;
+        let c = &self.state.clock;
+        let t = c.now;
+        // the planner's look-ahead point: the next instant where one step of
+        // its h_max reaches it (so the next sample's planner evaluation is
+        // that point's, memoized), else t + h_max
+        let h_max = self.planner.params().h_max;
+        let t_ahead = if h_max == c.ts && t == c.instant(c.k) {
+            c.instant(c.k + 1)
+        } else {
+            t + h_max
+        };
         let prev = &self.state.prev;
         let po = self
             .planner
-            .outputs_at(t, &m.ee)
+            .outputs_ahead(t, t_ahead, &m.ee)
             .map_err(|error| SampleError::Planner { t, error })?;
         let to = match self.tracker.params().coords {
             Coords::Paper => self
@@ -649,7 +659,7 @@ impl SampledController {
         let p = if !c.first {
             self.predictions += 1;
             self.predictor
-                .predict(c.t, &c.meas, &c.tau, c.hold)
+                .predict_with(c.t, &c.meas, &c.tau, c.hold, self.tracker.terms())
                 .map_err(|error| PredictionFailure {
                     t: c.now,
                     from: c.t,
@@ -876,7 +886,10 @@ mod tests {
         for k in 0..20u32 {
             let t = f64::from(k) * TS;
             let (po, to) = sampled(&mut ctl, &m);
-            let want_po = planner.outputs_at(t, &m.ee).unwrap();
+            // the look-ahead point at the next instant
+            let want_po = planner
+                .outputs_ahead(t, f64::from(k + 1) * TS, &m.ee)
+                .unwrap();
             let want = tracker
                 .evaluate(
                     &m.q,

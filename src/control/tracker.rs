@@ -152,7 +152,9 @@ use super::{Coords, SetupError};
 use crate::fmtnum::Num;
 use crate::model::coords::{align_desired, bending_from_paper, paper_accel_bias, paper_jacobian};
 use crate::model::simulation::Simulation;
-use crate::model::{reduced_dynamics, Configuration, Data, Matrix6, Model, Params, Vector12};
+use crate::model::{
+    reduced_dynamics, Configuration, Data, Matrix12, Matrix6, Model, Params, Vector12,
+};
 use nalgebra::{UnitQuaternion, Vector3, Vector6};
 use std::f64::consts::PI;
 use std::fmt;
@@ -474,10 +476,12 @@ pub fn straight_weight(theta: f64, lo: f64, hi: f64) -> f64 {
 }
 
 /// `(A_x, B_x, J_x, b)` at a measured state: the reduced model in bending
-/// coordinates, `dx/dq` and `xdd - J_x qdd`.
+/// coordinates, `dx/dq` and `xdd - J_x qdd`. `data` is left holding `M` and
+/// `C nu` at the state's `(cfg, nu)`, which `terms_at` records.
 fn bending_model(
     model: &Model,
     data: &mut Data,
+    terms_at: &mut Option<(Configuration, Vector12)>,
     q: &Vector6<f64>,
     qd: &Vector6<f64>,
     base: &BaseState,
@@ -488,8 +492,21 @@ fn bending_model(
     nu.fixed_rows_mut::<3>(0).copy_from(&base.v);
     nu.fixed_rows_mut::<3>(3).copy_from(&base.w);
     nu.fixed_rows_mut::<6>(6).copy_from(&(jx * qd));
-    let (ax, bx) = reduced_dynamics(model, data, &cfg, &nu).map_err(|_| TrackerError::Dynamics)?;
+    let reduced = reduced_dynamics(model, data, &cfg, &nu);
+    *terms_at = Some((cfg, nu));
+    let (ax, bx) = reduced.map_err(|_| TrackerError::Dynamics)?;
     Ok((ax, bx, jx, paper_accel_bias(q, qd)))
+}
+
+/// The dynamics terms `M` (12x12) and `C nu` (12) a tracker evaluation
+/// computed at the configuration `cfg` and velocity `nu` of its measured
+/// state ([`Tracker::terms`]), for another computation at that same state.
+#[derive(Clone, Copy, Debug)]
+pub struct TermsAt<'a> {
+    pub cfg: &'a Configuration,
+    pub nu: &'a Vector12,
+    pub mass: &'a Matrix12,
+    pub bias: &'a Vector12,
 }
 
 /// The tracking controller (module doc).
@@ -500,6 +517,9 @@ pub struct Tracker {
     data: Data,
     /// The chosen law; `None`: off (no torque).
     law: Option<Arc<dyn TrackingLaw>>,
+    /// The `(cfg, nu)` whose `M` and `C nu` `data` holds (the last measured
+    /// state evaluated); a pure memo.
+    terms_at: Option<(Configuration, Vector12)>,
 }
 
 impl Tracker {
@@ -540,6 +560,18 @@ impl Tracker {
             model,
             data,
             law,
+            terms_at: None,
+        })
+    }
+
+    /// `M` and `C nu` at the last measured state the tracker evaluated
+    /// (none before the first).
+    pub fn terms(&self) -> Option<TermsAt<'_>> {
+        self.terms_at.as_ref().map(|(cfg, nu)| TermsAt {
+            cfg,
+            nu,
+            mass: &self.data.mass,
+            bias: &self.data.bias,
         })
     }
 
@@ -555,7 +587,8 @@ impl Tracker {
         qd: &Vector6<f64>,
         base: &BaseState,
     ) -> Result<(Matrix6, Vector6<f64>), TrackerError> {
-        let (ax, bx, jx, b) = bending_model(&self.model, &mut self.data, q, qd, base)?;
+        let (ax, bx, jx, b) =
+            bending_model(&self.model, &mut self.data, &mut self.terms_at, q, qd, base)?;
         Ok((jx.transpose() * ax * jx, jx.transpose() * (ax * b + bx)))
     }
 
@@ -613,7 +646,8 @@ impl Tracker {
         let Some(law) = self.law.as_deref() else {
             return Ok(TrackerOutput::off(e, de));
         };
-        let (ax, bx, jx, b) = bending_model(&self.model, &mut self.data, q, qd, base)?;
+        let (ax, bx, jx, b) =
+            bending_model(&self.model, &mut self.data, &mut self.terms_at, q, qd, base)?;
         let p = &self.params;
         // the paper's law in (phi, theta): commanded qdd = v_q
         let (s_q, terms_q) = law.terms(&e, &de);
@@ -697,7 +731,8 @@ impl Tracker {
         let Some(law) = self.law.as_deref() else {
             return Ok(TrackerOutput::off(e, de));
         };
-        let (ax, bx, jx, _) = bending_model(&self.model, &mut self.data, q, qd, base)?;
+        let (ax, bx, jx, _) =
+            bending_model(&self.model, &mut self.data, &mut self.terms_at, q, qd, base)?;
         let p = &self.params;
         let (s, terms) = law.terms(&e, &de);
         let v = xdd_d - terms - sat(&s, p.phi) * p.k;
