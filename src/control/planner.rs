@@ -593,9 +593,12 @@ pub struct Planner {
     /// `advance`, and the look-ahead point again at the next step. A pure
     /// memo: results are bit-identical with or without it.
     memo: [Option<MemoEntry>; 2],
-    /// The model quantities of the last state evaluated: the look-ahead
-    /// state is the next point's state (a pure memo, like `memo`).
-    kin_memo: Option<(PlanState, Kin)>,
+    /// The model quantities of the last two states evaluated: the look-ahead
+    /// state is the next point's state, and a point whose outputs are
+    /// computed twice (a Jacobi master's read before the measured inputs are
+    /// set, then the step's for the inputs) evaluates the point's state and
+    /// its look-ahead state twice (a pure memo, like `memo`).
+    kin_memo: [Option<(PlanState, Kin)>; 2],
 }
 
 impl Planner {
@@ -627,7 +630,7 @@ impl Planner {
             law,
             state: None,
             memo: [None, None],
-            kin_memo: None,
+            kin_memo: [None, None],
         })
     }
 
@@ -730,7 +733,7 @@ impl Planner {
         };
         self.state = Some((st, inputs, traj));
         self.memo = [None, None];
-        self.kin_memo = None;
+        self.kin_memo = [None, None];
         Ok(())
     }
 
@@ -842,7 +845,7 @@ impl Planner {
 
     /// [`Kin`] at `st`, memoized for the last state.
     fn kin(&mut self, st: &PlanState) -> Result<Kin, PlannerError> {
-        if let Some((mst, k)) = &self.kin_memo {
+        for (mst, k) in self.kin_memo.iter().flatten() {
             if mst == st {
                 return Ok(*k);
             }
@@ -874,7 +877,8 @@ impl Planner {
             model_pose: Pose::new(f.p, quat_from_rotation_matrix(&f.r)),
             model_r: f.r,
         };
-        self.kin_memo = Some((*st, k));
+        self.kin_memo[1] = self.kin_memo[0].take();
+        self.kin_memo[0] = Some((*st, k));
         Ok(k)
     }
 
@@ -1049,7 +1053,7 @@ impl Planner {
         if s[0] == 0.0 {
             self.state = None;
             self.memo = [None, None];
-            self.kin_memo = None;
+            self.kin_memo = [None, None];
             return Ok(());
         }
         let v3 = |k: usize| Vector3::new(s[k], s[k + 1], s[k + 2]);
@@ -1076,7 +1080,7 @@ impl Planner {
         let traj = ti.build()?;
         self.state = Some((st, ti, traj));
         self.memo = [None, None];
-        self.kin_memo = None;
+        self.kin_memo = [None, None];
         Ok(())
     }
 }

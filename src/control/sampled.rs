@@ -584,11 +584,14 @@ impl SampledController {
     fn evaluate(&mut self, m: &Measured) -> Result<(PlannerOutput, TrackerOutput), SampleError> {
         let c = &self.state.clock;
         let t = c.now;
-        // the planner's look-ahead point: the next instant where one step of
-        // its h_max reaches it (so the next sample's planner evaluation is
-        // that point's, memoized), else t + h_max
-        let h_max = self.planner.params().h_max;
-        let t_ahead = if h_max == c.ts && t == c.instant(c.k) {
+        // the planner's look-ahead point: without pose feedback, the next
+        // instant where one step of its h_max reaches it (so the next
+        // sample's planner evaluation is that point's, memoized), else
+        // t + h_max (with feedback the next sample's pose is the measured one,
+        // not the look-ahead's)
+        let pp = self.planner.params();
+        let h_max = pp.h_max;
+        let t_ahead = if pp.feedback != Feedback::Measured && h_max == c.ts && t == c.instant(c.k) {
             c.instant(c.k + 1)
         } else {
             t + h_max
@@ -886,10 +889,8 @@ mod tests {
         for k in 0..20u32 {
             let t = f64::from(k) * TS;
             let (po, to) = sampled(&mut ctl, &m);
-            // the look-ahead point at the next instant
-            let want_po = planner
-                .outputs_ahead(t, f64::from(k + 1) * TS, &m.ee)
-                .unwrap();
+            // the look-ahead at t + h_max (with pose feedback, the default)
+            let want_po = planner.outputs_at(t, &m.ee).unwrap();
             let want = tracker
                 .evaluate(
                     &m.q,
