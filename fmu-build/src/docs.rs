@@ -169,14 +169,14 @@ fn connecting(h: &mut String, md: &ModelDescription) {
          <code>on</code>, <code>auto</code>; default <code>auto</code>) handles it: with <code>auto</code>, \
          when its outputs are read at a sample instant and no measured input was set since the last \
          <code>fmi2DoStep</code>, it predicts the state there from its last sample, its robot model \
-         (integrated like the plant's default) and the torque held since, and computes <code>tau</code> \
+         (one step of the plant's default integrator over the sample) and the torque held since, and computes <code>tau</code> \
          for that state; once the inputs are set a read gives the Gauss-Seidel torque again. The torque \
          the controller takes as held (what its next prediction integrates) is the predicted one when an \
          output was read before the inputs were set, else the one of the inputs, so a Gauss-Seidel master \
          computes no prediction at all. <code>on</code> always predicts, <code>off</code> never (the torque \
-         is then one step late and the default scenario ends 0.1 m off). A prediction costs about two plant \
-         steps. Measured on 3 s of the default scenario: Jacobi with the prediction follows the \
-         Gauss-Seidel loop to 1e-14 rad.</p>\n\
+         is then one step late and the default scenario ends 0.1 m off). A prediction costs less than a plant \
+         step. Measured on 3 s of the default scenario: Jacobi with the prediction follows the \
+         Gauss-Seidel loop to 1e-12 rad.</p>\n\
          <p>The controller is a sampled-data system with period <code>ctrl.Ts</code> (default 1 ms): it \
          samples its inputs and computes its outputs only at <code>startTime + k Ts</code> (<code>k</code> \
          an integer; a communication point within 1e-3 <code>Ts</code> of one is that instant) and holds \
