@@ -344,6 +344,9 @@ pub struct SampledController {
     predicted: Option<Measured>,
     /// The last prediction that failed, reported at the next step.
     prediction_failed: Option<PredictionFailure>,
+    /// Predictions computed (successful or not) since this controller was
+    /// built: a diagnostic, not part of [`SampledState`].
+    predictions: u64,
 }
 
 impl SampledController {
@@ -387,6 +390,7 @@ impl SampledController {
             },
             predicted: None,
             prediction_failed: None,
+            predictions: 0,
         })
     }
 
@@ -403,6 +407,15 @@ impl SampledController {
     /// Restores the planner's state from [`Self::planner_state`].
     pub fn load_planner_state(&mut self, s: &[f64]) -> Result<(), PlannerError> {
         self.planner.load_state(s)
+    }
+
+    /// How many predictions of the state at a sample instant were computed
+    /// (successful or failed) since this controller was built: one per
+    /// sample instant whose outputs were computed from the last sample
+    /// ([`Self::predicts`]), none in a Gauss-Seidel loop under
+    /// [`Delay::Auto`].
+    pub fn predictions(&self) -> u64 {
+        self.predictions
     }
 
     /// The clock.
@@ -569,11 +582,24 @@ impl SampledController {
     /// The planner's and the tracker's outputs at the current point for
     /// the measured (or predicted) state `m`; an error if any is not finite.
     fn evaluate(&mut self, m: &Measured) -> Result<(PlannerOutput, TrackerOutput), SampleError> {
-        let t = self.state.clock.now;
+        let c = &self.state.clock;
+        let t = c.now;
+        // the planner's look-ahead point: without pose feedback, the next
+        // instant where one step of its h_max reaches it (so the next
+        // sample's planner evaluation is that point's, memoized), else
+        // t + h_max (with feedback the next sample's pose is the measured one,
+        // not the look-ahead's)
+        let pp = self.planner.params();
+        let h_max = pp.h_max;
+        let t_ahead = if pp.feedback != Feedback::Measured && h_max == c.ts && t == c.instant(c.k) {
+            c.instant(c.k + 1)
+        } else {
+            t + h_max
+        };
         let prev = &self.state.prev;
         let po = self
             .planner
-            .outputs_at(t, &m.ee)
+            .outputs_ahead(t, t_ahead, &m.ee)
             .map_err(|error| SampleError::Planner { t, error })?;
         let to = match self.tracker.params().coords {
             Coords::Paper => self
@@ -634,8 +660,9 @@ impl SampledController {
         }
         let c = &self.state.clock;
         let p = if !c.first {
+            self.predictions += 1;
             self.predictor
-                .predict(c.t, &c.meas, &c.tau, c.hold)
+                .predict_with(c.t, &c.meas, &c.tau, c.hold, self.tracker.terms())
                 .map_err(|error| PredictionFailure {
                     t: c.now,
                     from: c.t,
@@ -862,6 +889,7 @@ mod tests {
         for k in 0..20u32 {
             let t = f64::from(k) * TS;
             let (po, to) = sampled(&mut ctl, &m);
+            // the look-ahead at t + h_max (with pose feedback, the default)
             let want_po = planner.outputs_at(t, &m.ee).unwrap();
             let want = tracker
                 .evaluate(
