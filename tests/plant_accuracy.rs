@@ -84,3 +84,29 @@ fn free_swing_keeps_energy_and_momentum_by_default() {
         "no large swing: smallest theta {min_theta}"
     );
 }
+
+/// The modal integrator follows a tightened tolerance (where its
+/// interpolated slow terms limit the step it evaluates them at every node):
+/// on 0.3 s of the held-torque scenario at 1 ms steps the distance to the
+/// converged run shrinks with the tolerance down to 1e-11, where it is at
+/// the converged run's own level (1e-12 rad, 1e-13 m).
+#[test]
+fn held_torque_follows_a_tight_tolerance() {
+    let reference = run(&converged(), 1e-3, 0.3, &held_torque).unwrap();
+    let mut last = f64::INFINITY;
+    for tol in [1e-7, 1e-9, 1e-11] {
+        let s = Settings { tol, ..defaults() };
+        let r = run(&s, 1e-3, 0.3, &held_torque).unwrap();
+        let (dq, de) = distance(&r, &reference);
+        eprintln!(
+            "tol {tol:e}: max dq {dq:.3e} rad, max dee {de:.3e} m, {:.2} evaluations/ms",
+            r.evaluations as f64 / 300.0
+        );
+        assert!(
+            dq < last || dq <= 1e-12,
+            "tol {tol:e}: dq {dq:e} after {last:e}"
+        );
+        last = dq;
+    }
+    assert!(last <= 1e-12, "tol 1e-11: dq {last:e} rad");
+}

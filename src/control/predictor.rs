@@ -13,17 +13,18 @@
 //! is unknown to the controller and taken as zero.
 //!
 //! The step ([`Predictor::new`]) is one step of the plant's modal
-//! integrator ([`crate::model::modal`]) over the whole sample, without its
-//! error control: the bending modes of the linear part
-//! `B = -M^-1 [0; I] K_eff` (frozen at the start) in closed form, the slow
-//! remainder collocated at the nodes with one sweep from the frozen-forcing
-//! prediction, so four evaluations of the full dynamics (the start and the
-//! three nodes after it) where the plant's step takes about seven (node
-//! sweeps to convergence, the end's dynamics for the momentum). The base
-//! velocity at the end is projected onto the start's momentum (eq. 32) with
-//! the mass matrix of the last node (the end of the sweep's prediction). Its
-//! distance to the converged prediction ([`Predictor::integrated`] at a
-//! tight tolerance) is that of the plant's own default integrator, bounded
+//! integrator ([`crate::model::modal`]) over the whole sample at the plant's
+//! tolerance: the bending modes of the linear part `B = -M^-1 [0; I] K_eff`
+//! (frozen at the start) in closed form, the slow terms `M`, `C nu`
+//! interpolated over the step from its start (the tracker's, reused), its
+//! middle and its end, the base velocity at the end projected onto the
+//! start's momentum (eq. 32): two full evaluations of the dynamics and
+//! velocity passes, where the error-controlled plant takes as many per
+//! accepted step. Where its error estimate exceeds the tolerance, or the
+//! sample is longer than the plant's largest step, the error-controlled
+//! integrator decides. Its distance to the converged prediction
+//! ([`Predictor::integrated`] at a tight tolerance) is that of the plant's
+//! own default integrator, bounded
 //! in tests/controller_lazy_prediction.rs.
 
 use super::attitude::quat_from_rotation_matrix;
@@ -36,8 +37,8 @@ use crate::model::coords::{
 use crate::model::dynamics::{acceleration, dynamics_terms};
 use crate::model::integrate::{Settings, Solver};
 use crate::model::modal;
-use crate::model::momentum::{base_velocity_for_momentum, momentum};
-use crate::model::ode::{JointInput, State, StateVec, Workspace};
+use crate::model::momentum::momentum;
+use crate::model::ode::{JointInput, SlowTerms, State, StateVec, Workspace};
 use crate::model::params::SEGMENTS;
 use crate::model::simulation::{
     BaseVelocity, Disturbance, Simulation, Start, StartError, StepError, DIVERGED,
@@ -283,10 +284,6 @@ impl Predictor {
     }
 }
 
-/// Tolerance handed to [`modal::step`]: so loose that its first node sweep
-/// counts as converged (its error estimate is not used).
-const ONE_SWEEP: f64 = 1e6;
-
 /// The start of a step: configuration, velocity, `M` and `C nu` there.
 struct StepStart {
     cfg: Configuration,
@@ -311,9 +308,10 @@ fn state_rate(cfg: &Configuration, nu: &Vector12, nud: &Vector12) -> StateVec {
 }
 
 /// One step of `h` from `start` at `t` under `input` (module doc): the
-/// start's acceleration and modes, one node sweep of the plant's modal
-/// step, the base velocity at the end projected onto the start's momentum;
-/// `None` if it fails or its error estimate exceeds [`TOL`].
+/// start's acceleration and modes, one step of the plant's modal
+/// integrator at the plant's tolerance with the momentum held at the
+/// start's; `None` if it fails, does not converge or its error estimate
+/// exceeds [`TOL`].
 fn one_step(
     model: &Model,
     data: &mut Data,
@@ -330,26 +328,21 @@ fn one_step(
     } = start;
     let (tau, delta) = input.at(t, cfg);
     let nud = acceleration(model, mass, bias, cfg, &tau, &delta).ok()?;
-    let f0 = state_rate(cfg, nu, &nud);
-    let y0 = State::new(cfg, nu);
-    let (p0, l0) = momentum(mass, &cfg.r0, nu);
+    let start = modal::Start {
+        t,
+        y: State::new(cfg, nu),
+        f: state_rate(cfg, nu, &nud),
+        slow: SlowTerms::new(mass, bias)?,
+    };
+    let held = momentum(mass, &cfg.r0, nu);
     let modes = modal::modes(model, mass, t, cfg, input).ok()?;
     let mut ws = Workspace::new(data);
-    let att = modal::step(model, &mut ws, t, &y0, &f0, &modes, h, ONE_SWEEP, input).ok()?;
-    // the estimate in units of the plant's tolerance (it scales as 1/tol)
-    let err = att.err * (ONE_SWEEP / TOL);
-    if err.is_nan() || err > 1.0 {
+    let att = modal::step(model, &mut ws, &start, &modes, h, TOL, &held, input).ok()?;
+    if !(att.converged && att.err <= 1.0) {
         return None;
     }
     let mut y = att.y;
     y.normalize_quaternion();
-    let xd = y.0.fixed_rows::<6>(19).into_owned();
-    let r0 = y.0.fixed_rows::<3>(0).into_owned();
-    if let Some(v0) = base_velocity_for_momentum(&ws.data.mass, &r0, &p0, &l0, &xd) {
-        if v0.iter().all(|v| v.is_finite()) {
-            y.0.fixed_rows_mut::<6>(13).copy_from(&v0);
-        }
-    }
     y.is_finite().then_some(y)
 }
 

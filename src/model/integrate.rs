@@ -332,21 +332,24 @@ pub fn integrate(
                 slow,
             };
             let mut modes = modal::modes(model, &start.slow.mass, tc, &cfg, input)?;
+            // once a step failed by its interpolated slow terms (a tight
+            // tolerance, fast motion), the rest of the call evaluates them
+            // at every node
+            let mut nodes = false;
             while tc < t_end {
                 let (hs, last) = next_step(&stats, settings, tc, t_end, hc)?;
-                let att = modal::step(
-                    model,
-                    ws,
-                    &start,
-                    &modes,
-                    hs,
-                    settings.tol,
-                    &momentum_ref,
-                    input,
-                )?;
-                stats.evaluations += att.evaluations;
-                stats.partial += att.partial;
-                stats.configurations += att.configurations;
+                let (tol, mref) = (settings.tol, &momentum_ref);
+                let mut att = if nodes {
+                    modal::step_nodes(model, ws, &start, &modes, hs, tol, mref, input)?
+                } else {
+                    modal::step(model, ws, &start, &modes, hs, tol, mref, input)?
+                };
+                if !nodes && att.slow_limited && !(att.converged && att.err <= 1.0) {
+                    count(&mut stats, &att);
+                    nodes = true;
+                    att = modal::step_nodes(model, ws, &start, &modes, hs, tol, mref, input)?;
+                }
+                count(&mut stats, &att);
                 let err = att.err;
                 if att.converged && err.is_finite() && err <= 1.0 {
                     tc = if last { t_end } else { tc + hs };
@@ -380,4 +383,11 @@ pub fn integrate(
     }
     *y = cur;
     Ok(stats)
+}
+
+/// Adds the dynamics work of a modal attempt to `stats`.
+fn count(stats: &mut Stats, att: &modal::Attempt) {
+    stats.evaluations += att.evaluations;
+    stats.partial += att.partial;
+    stats.configurations += att.configurations;
 }

@@ -360,6 +360,10 @@ pub struct Attempt {
     pub configurations: u64,
     /// Whether the node iteration converged.
     pub converged: bool,
+    /// Whether the error estimate is that of the interpolated slow terms
+    /// (the collocation error alone is below it): the step by
+    /// [`step_nodes`] may pass where this one failed.
+    pub slow_limited: bool,
 }
 
 /// Most node sweeps per surrogate (each sweep: one acceleration per node
@@ -669,6 +673,7 @@ pub fn step(
         partial,
         configurations,
         converged: false,
+        slow_limited: true,
     };
     // the prediction: the slow terms frozen at the start
     let t0 = &start.slow;
@@ -732,15 +737,16 @@ pub fn step(
                 t1,
             )?;
             let e_slow = interpolation_error(model, &fr, &corr, &lines, input)?;
-            let err = collocation_error(&fr, &sg, &y_raw).max(e_slow * SLOW_WEIGHT);
+            let e_coll = collocation_error(&fr, &sg, &y_raw);
             return Ok(Attempt {
                 y,
                 f,
-                err,
+                err: e_coll.max(e_slow * SLOW_WEIGHT),
                 evaluations,
                 partial,
                 configurations,
                 converged: true,
+                slow_limited: e_slow * SLOW_WEIGHT > e_coll,
             });
         }
         if mid_change > MID_SETTLED {
@@ -751,6 +757,77 @@ pub fn step(
         sg = corr.sg;
         y_raw = states[M - 1];
     }
+}
+
+/// One attempted step as [`step`], with the full dynamics evaluated at
+/// every node of every sweep instead of interpolated slow terms: about
+/// three times the evaluations of [`step`] on slow motion, and the higher
+/// order where the tolerance is tight or the motion fast (the integrator
+/// takes it where [`step`] failed by its slow terms). The error estimate is
+/// the collocation error.
+#[allow(clippy::too_many_arguments)]
+pub fn step_nodes(
+    model: &Model,
+    ws: &mut Workspace,
+    start: &Start,
+    modes: &Modes,
+    h: f64,
+    tol: f64,
+    momentum: &(Vector3<f64>, Vector3<f64>),
+    input: &mut dyn JointInput,
+) -> Result<Attempt, IntegrationError> {
+    let xd0 = start.y.0.fixed_rows::<6>(19).into_owned();
+    let v0 = node_values(&start.y, &start.f);
+    let mut vals = [v0; M];
+    // prediction: frozen forcing (every node equal to the start)
+    let mut sg = build(&NODES, &vals, h, modes, &xd0);
+    let mut gts = [[[0.0; NG + 1]; 6]; M];
+    let mut states = [start.y; M];
+    for i in 1..M {
+        gts[i] = g_table(modes, NODES[i] * h);
+        states[i] = evaluate(&sg, modes, &start.y, NODES[i] * h, &gts[i]);
+    }
+    let fr = Frame {
+        start,
+        modes,
+        h,
+        tol,
+        gts,
+        xd0,
+    };
+    let mut evaluations = 0;
+    let mut converged = false;
+    for _ in 0..MAX_SWEEPS {
+        for i in 1..M {
+            let f = derivative(model, ws, start.t + NODES[i] * h, &states[i], input)?;
+            evaluations += 1;
+            vals[i] = node_values(&states[i], &f);
+        }
+        sg = build(&NODES, &vals, h, modes, &xd0);
+        let mut change: f64 = 0.0;
+        for i in 1..M {
+            let next = evaluate(&sg, modes, &start.y, NODES[i] * h, &fr.gts[i]);
+            change = change.max(scaled_distance(&next.0, &states[i].0, tol));
+            states[i] = next;
+        }
+        if change <= SWEEP_SETTLED {
+            converged = true;
+            break;
+        }
+    }
+    let y_raw = evaluate(&sg, modes, &start.y, h, &fr.gts[M - 1]);
+    let err = collocation_error(&fr, &sg, &y_raw);
+    let (y, f, _) = end_state(model, ws, start.t + h, &y_raw, momentum, input)?;
+    Ok(Attempt {
+        y,
+        f,
+        err,
+        evaluations: evaluations + 1,
+        partial: 0,
+        configurations: 0,
+        converged,
+        slow_limited: false,
+    })
 }
 
 #[cfg(test)]
