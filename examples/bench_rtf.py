@@ -1,15 +1,24 @@
 #!/usr/bin/env python3
-"""Real-time factor of the combined 15 s scenario (paper settings: plant
-``solver = 1``, explicit Euler at the 1 ms communication step,
-``ctrl.zoh_comp = false``) through the Rust runner (``fmu-build loop``) and
-through fmpy (``closed_loop_fmpy.run_loop``), measured alternately in one run
-(``--repeat`` times each) so the shared machine's noise hits both alike.
-Prints each run, the medians, and the ratio Rust / fmpy; then the
-Rust runner's real-time factor with every parameter at its default beside the
-paper scheme's. Targets:
->= 30x through the Rust runner, >= 10x through fmpy. Prints, asserts nothing.
+"""Real-time factors of the combined 15 s scenario in every setting that
+matters, measured alternately in one run (``--repeat`` rounds, each setting
+once per round) so the shared machine's noise hits all alike, with each
+setting's median as a ratio of the paper scheme's median in the same run:
 
-    python examples/bench_rtf.py [--t-end 15] [--repeat 3]
+- the paper's scheme: plant ``solver = 1`` (explicit Euler at the 1 ms
+  communication step), ``ctrl.zoh_comp = false``, ``ctrl.delay = off``;
+- every parameter at its default (Gauss-Seidel; ``ctrl.delay = auto``);
+- the defaults with ``ctrl.delay = off``;
+- the defaults in Jacobi order (``--order jacobi``: the one-sample
+  prediction is computed at every sample);
+
+through the Rust runner (``fmu-build loop``), and the paper's scheme and the
+defaults through fmpy (``closed_loop_fmpy.run_loop``, Gauss-Seidel). Targets
+(ratios): defaults >= 0.5 of the paper's scheme through the Rust runner
+(Gauss-Seidel, ``auto`` and ``off`` alike), Jacobi >= 0.35, through fmpy
+>= 0.6; absolute: the paper's scheme >= 30x through the Rust runner,
+>= 10x through fmpy. Prints, asserts nothing.
+
+    python examples/bench_rtf.py [--t-end 15] [--repeat 3] [--no-fmpy]
 
 Needs both FMUs in ``target/fmu`` (``cargo run --release -p fmu-build --
 build``); the runner is started with ``cargo run --release -p fmu-build``
@@ -32,10 +41,21 @@ from closed_loop_fmpy import run_loop  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
 PLANT = {"solver": 1}
-CTRL = {"ctrl.zoh_comp": 0}
+CTRL = {"ctrl.zoh_comp": 0, "ctrl.delay": 1}
 
-
-PAPER_ARGS = ["--plant", "solver=1", "--ctrl", "ctrl.zoh_comp=false"]
+PAPER_ARGS = ["--plant", "solver=1", "--ctrl", "ctrl.zoh_comp=false", "--ctrl", "ctrl.delay=1"]
+# the Rust runner's settings: (label, arguments, target ratio to the paper's)
+RUST_SETTINGS = [
+    ("paper's scheme", PAPER_ARGS, None),
+    ("defaults (Gauss-Seidel, auto)", [], 0.5),
+    ("defaults, ctrl.delay = off", ["--ctrl", "ctrl.delay=1"], 0.5),
+    ("defaults, Jacobi", ["--order", "jacobi"], 0.35),
+]
+# fmpy's: (label, plant parameters, controller parameters, target ratio)
+FMPY_SETTINGS = [
+    ("paper's scheme", PLANT, CTRL, None),
+    ("defaults (Gauss-Seidel, auto)", {}, {}, 0.6),
+]
 
 
 def rust_rtf(t_end: float, args=PAPER_ARGS) -> float:
@@ -56,32 +76,48 @@ def rust_rtf(t_end: float, args=PAPER_ARGS) -> float:
     return float(m.group(1))
 
 
-def fmpy_rtf(t_end: float) -> float:
+def fmpy_rtf(t_end: float, plant=PLANT, ctrl=CTRL) -> float:
     # record_every = 1 as the Rust runner's `loop` records every point
-    r = run_loop(t_end, plant_params=PLANT, ctrl_params=CTRL, record_every=1)
+    r = run_loop(t_end, plant_params=plant, ctrl_params=ctrl, record_every=1)
     return t_end / r.wall
+
+
+def table(title: str, labels, runs, targets) -> None:
+    med = [statistics.median(r) for r in runs]
+    print(title)
+    for label, m, r, target in zip(labels, med, runs, targets):
+        ratio = m / med[0]
+        goal = "" if target is None else f" (target >= {target:g})"
+        spread = f"{min(r):.1f}-{max(r):.1f}x"
+        print(f"  {label:<32} median {m:5.1f}x ({spread}), ratio {ratio:.2f}{goal}")
 
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--t-end", type=float, default=15.0)
     ap.add_argument("--repeat", type=int, default=3)
+    ap.add_argument("--no-fmpy", action="store_true", help="the Rust runner only")
     a = ap.parse_args(argv)
-    rust, fmpy, defaults = [], [], []
+    rust = [[] for _ in RUST_SETTINGS]
+    fmpy = [[] for _ in FMPY_SETTINGS]
     for i in range(a.repeat):
-        rust.append(rust_rtf(a.t_end))
-        defaults.append(rust_rtf(a.t_end, []))
-        fmpy.append(fmpy_rtf(a.t_end))
-        print(f"run {i + 1}: Rust runner {rust[-1]:.1f}x (paper scheme), {defaults[-1]:.1f}x (defaults), "
-              f"fmpy {fmpy[-1]:.1f}x real time")
-    mr, mf, md = statistics.median(rust), statistics.median(fmpy), statistics.median(defaults)
-    print(f"combined scenario, {a.t_end:g} s, paper settings (Euler plant at 1 ms, ctrl.zoh_comp = false):")
-    print(f"  Rust runner (fmi crate importer): median {mr:.1f}x real time (target >= 30x)")
-    print(f"  fmpy FMU2Slave loop:              median {mf:.1f}x real time (target >= 10x)")
-    print(f"  ratio Rust / fmpy:                {mr / mf:.2f}")
-    print("combined scenario through the Rust runner with every parameter at its default")
-    print(f"  (plant: modal collocation, tol 1e-5): median {md:.1f}x real time, "
-          f"{md / mr:.2f} of the paper scheme's (target >= 0.5)")
+        line = []
+        for runs, (label, args, _) in zip(rust, RUST_SETTINGS):
+            runs.append(rust_rtf(a.t_end, args))
+            line.append(f"{label} {runs[-1]:.1f}x")
+        if not a.no_fmpy:
+            for runs, (label, plant, ctrl, _) in zip(fmpy, FMPY_SETTINGS):
+                runs.append(fmpy_rtf(a.t_end, plant, ctrl))
+                line.append(f"fmpy {label} {runs[-1]:.1f}x")
+        print(f"round {i + 1}: " + "; ".join(line), flush=True)
+    print(f"combined scenario, {a.t_end:g} s at 1 ms, real-time factors and ratios to the paper's scheme")
+    table("Rust runner (fmi crate importer; paper's scheme target >= 30x):",
+          [s[0] for s in RUST_SETTINGS], rust, [s[2] for s in RUST_SETTINGS])
+    if not a.no_fmpy:
+        table("fmpy FMU2Slave loop (paper's scheme target >= 10x):",
+              [s[0] for s in FMPY_SETTINGS], fmpy, [s[3] for s in FMPY_SETTINGS])
+        print(f"  ratio Rust / fmpy, paper's scheme: "
+              f"{statistics.median(rust[0]) / statistics.median(fmpy[0]):.2f}")
     return 0
 
 

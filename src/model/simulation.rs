@@ -525,12 +525,16 @@ impl Simulation {
     }
 
     /// Puts back a state saved from [`Self::state`], [`Self::phi_last`] and
-    /// [`Self::h_adapt`] of a simulation with the same model and settings.
+    /// [`Self::h_adapt`] of a simulation with the same model and settings,
+    /// with its dynamics terms evaluated as a step leaves them at its end: a
+    /// restored run then does the same work (and counts the same
+    /// evaluations) as the one it was saved from.
     pub fn restore(&mut self, y: State, phi_last: [f64; SEGMENTS], h_adapt: f64) {
         self.y = y;
         self.held = Held::Nothing;
         self.phi_last = phi_last;
         self.h_adapt = h_adapt;
+        self.evaluate();
     }
 
     pub fn model(&self) -> &Model {

@@ -3,6 +3,7 @@ a temporary folder and writes non-trivial PNGs; examples/RESULTS.md is
 regenerated on the full horizon (about 30-40 s on one core) and must equal the
 checked-in file byte for byte."""
 
+import re
 import subprocess
 import sys
 import time
@@ -83,8 +84,16 @@ def test_closed_loop_cli(tmp_path):
 
 def test_rtf_benchmark_runs():
     out, _ = run("bench_rtf.py", "--t-end", 0.2, "--repeat", 1)
-    for what in ("Rust runner (fmi crate importer): median", "fmpy FMU2Slave loop:", "ratio Rust / fmpy:"):
+    for what in ("Rust runner (fmi crate importer", "fmpy FMU2Slave loop", "ratio Rust / fmpy, paper's scheme:"):
         assert what in out, out
+    # every setting in both tables, the paper's scheme as the unit of the ratios
+    rows = re.findall(r"^  (.+?)\s+median\s+([0-9.]+)x \(.*\), ratio ([0-9.]+)", out, re.M)
+    labels = [r[0] for r in rows]
+    assert labels == ["paper's scheme", "defaults (Gauss-Seidel, auto)", "defaults, ctrl.delay = off",
+                      "defaults, Jacobi", "paper's scheme", "defaults (Gauss-Seidel, auto)"], out
+    for label, median, ratio in rows:
+        assert float(median) > 0, out
+    assert rows[0][2] == "1.00" and rows[4][2] == "1.00", out
 
 
 def test_results_table_is_current(tmp_path):
