@@ -174,7 +174,7 @@ fn connecting(h: &mut String, md: &ModelDescription) {
          the controller takes as held (what its next prediction integrates) is the predicted one when an \
          output was read before the inputs were set, else the one of the inputs, so a Gauss-Seidel master \
          computes no prediction at all. <code>on</code> always predicts, <code>off</code> never (the torque \
-         is then one step late and the default scenario ends 0.1 m off). A prediction costs less than a plant \
+         is then one step late and the default scenario ends 0.1 m off). A prediction costs about one plant \
          step. Measured on 3 s of the default scenario: Jacobi with the prediction follows the \
          Gauss-Seidel loop to 1e-12 rad.</p>\n\
          <p>The controller is a sampled-data system with period <code>ctrl.Ts</code> (default 1 ms): it \

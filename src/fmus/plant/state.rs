@@ -13,7 +13,8 @@ use crate::model::run::RunStats;
 /// Version of the plant's FMU-state fields (raise it when a field changes meaning).
 /// 2: the run's integrator statistics (`stats.*`).
 /// 3: the values by variable name (`var.*`, no `values`).
-const STATE_VERSION: u32 = 3;
+/// 4: the velocity and configuration passes (`stats.partial`, `stats.configurations`).
+const STATE_VERSION: u32 = 4;
 
 /// Appends the FMU state of `plant` to `out`.
 pub(super) fn write(plant: &Plant, out: &mut Vec<u8>) {
