@@ -13,19 +13,16 @@
 //!
 //! Run: `cargo bench --bench controller`
 
-use nalgebra::{UnitQuaternion, Vector3, Vector6};
-use spacerobot::control::attitude::quat_from_rotation_matrix;
+use nalgebra::Vector6;
 use spacerobot::control::planner::Planner;
 use spacerobot::control::planner::{PlannerOutput, PlannerParams, Pose, TaskParams};
 use spacerobot::control::predictor::{Measured, Predictor};
 use spacerobot::control::sampled::{Delay, Measurement, ModelStart, SampledController, Sampling};
-use spacerobot::control::tracker::{BaseState, Previous, Tracker, TrackerParams};
+use spacerobot::control::tracker::{Previous, Tracker, TrackerParams};
 use spacerobot::fmi::ModelLog;
 use spacerobot::fmus::{controller, plant};
 use spacerobot::model::coords::{bending_from_paper, paper_jacobian};
-use spacerobot::model::{
-    forward_dynamics, forward_kinematics, Configuration, Data, Model, Params, Vector12,
-};
+use spacerobot::model::{forward_dynamics, Configuration, Data, Model, Params, Vector12};
 use std::time::Instant;
 
 struct NoLog;
@@ -147,22 +144,8 @@ struct Sample {
 
 /// The default plant's start (all angles 0.8 rad, at rest), measured.
 fn start() -> Measured {
-    let model = Model::new(Params::default()).unwrap();
-    let mut data = Data::new(&model);
-    let q = Vector6::repeat(0.8);
-    let cfg = Configuration::new(
-        Vector3::zeros(),
-        UnitQuaternion::identity(),
-        bending_from_paper(&q),
-    );
-    forward_kinematics(&model, &mut data, &cfg, &Vector12::zeros());
-    let ee = &data.frames[3];
-    Measured {
-        q,
-        qd: Vector6::zeros(),
-        base: BaseState::rest(),
-        ee: Pose::new(ee.p, quat_from_rotation_matrix(&ee.r)),
-    }
+    let model = Model::new(Params::default()).expect("default parameters are valid");
+    Measured::at_rest(&model, &mut Data::new(&model), &Vector6::repeat(0.8))
 }
 
 fn sampled_controller(delay: Delay) -> SampledController {

@@ -7,19 +7,17 @@
 //! 1 ms steps, every controller input connected to the plant output of the
 //! same name.
 
-use nalgebra::{UnitQuaternion, Vector3, Vector6};
-use spacerobot::control::attitude::quat_from_rotation_matrix;
-use spacerobot::control::planner::{PlannerParams, Pose, TaskParams};
+use nalgebra::Vector6;
+use spacerobot::control::planner::{PlannerParams, TaskParams};
 use spacerobot::control::predictor::{Measured, Predictor, TOL};
 use spacerobot::control::sampled::{
     Delay, Measurement, ModelStart, SampleError, SampledController, Sampling,
 };
-use spacerobot::control::tracker::{BaseState, TrackerParams};
+use spacerobot::control::tracker::TrackerParams;
 use spacerobot::fmi::{FmuModel, ModelLog};
 use spacerobot::fmus::controller::{Controller, MEASURED};
 use spacerobot::fmus::plant;
-use spacerobot::model::coords::bending_from_paper;
-use spacerobot::model::{forward_kinematics, Configuration, Data, Model, Params, Vector12};
+use spacerobot::model::{Data, Model, Params};
 
 #[derive(Default)]
 struct Log {
@@ -375,20 +373,6 @@ fn one_step_prediction_is_close_to_the_converged_one() {
 
 /// The default plant's start (all angles 0.8 rad, at rest), measured.
 fn start() -> Measured {
-    let model = Model::new(Params::default()).unwrap();
-    let mut data = Data::new(&model);
-    let q = Vector6::repeat(0.8);
-    let cfg = Configuration::new(
-        Vector3::zeros(),
-        UnitQuaternion::identity(),
-        bending_from_paper(&q),
-    );
-    forward_kinematics(&model, &mut data, &cfg, &Vector12::zeros());
-    let ee = &data.frames[3];
-    Measured {
-        q,
-        qd: Vector6::zeros(),
-        base: BaseState::rest(),
-        ee: Pose::new(ee.p, quat_from_rotation_matrix(&ee.r)),
-    }
+    let model = Model::new(Params::default()).expect("default parameters are valid");
+    Measured::at_rest(&model, &mut Data::new(&model), &Vector6::repeat(0.8))
 }

@@ -57,6 +57,27 @@ pub struct Measured {
     pub ee: Pose,
 }
 
+impl Measured {
+    /// What the controller measures of the robot at rest with the joint
+    /// angles `q` (the paper's coordinates) and the base at the origin in
+    /// its reference attitude.
+    pub fn at_rest(model: &Model, data: &mut Data, q: &Vector6<f64>) -> Self {
+        let cfg = Configuration::new(
+            Vector3::zeros(),
+            nalgebra::UnitQuaternion::identity(),
+            bending_from_paper(q),
+        );
+        forward_kinematics(model, data, &cfg, &Vector12::zeros());
+        let ee = &data.frames[3];
+        Self {
+            q: *q,
+            qd: Vector6::zeros(),
+            base: BaseState::rest(),
+            ee: Pose::new(ee.p, quat_from_rotation_matrix(&ee.r)),
+        }
+    }
+}
+
 /// Why a prediction has no result.
 #[derive(Clone, Debug, PartialEq)]
 pub enum PredictError {

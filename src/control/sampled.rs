@@ -679,11 +679,8 @@ impl SampledController {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::control::attitude::quat_from_rotation_matrix;
     use crate::control::planner::PlannerOutput;
-    use crate::model::coords::bending_from_paper;
-    use crate::model::{forward_kinematics, Configuration, Data, Model, Vector12};
-    use nalgebra::{UnitQuaternion, Vector3};
+    use crate::model::{Data, Model};
 
     /// Sample period of these tests (s).
     const TS: f64 = 1e-3;
@@ -831,21 +828,7 @@ mod tests {
     /// the origin), measured.
     fn start() -> Measured {
         let model = Model::new(Params::default()).expect("default parameters are valid");
-        let mut data = Data::new(&model);
-        let q = Vector6::repeat(0.8);
-        let cfg = Configuration::new(
-            Vector3::zeros(),
-            UnitQuaternion::identity(),
-            bending_from_paper(&q),
-        );
-        forward_kinematics(&model, &mut data, &cfg, &Vector12::zeros());
-        let ee = &data.frames[3];
-        Measured {
-            q,
-            qd: Vector6::zeros(),
-            base: BaseState::rest(),
-            ee: Pose::new(ee.p, quat_from_rotation_matrix(&ee.r)),
-        }
+        Measured::at_rest(&model, &mut Data::new(&model), &Vector6::repeat(0.8))
     }
 
     fn measurement(m: &Measured) -> Measurement<SampleError> {
