@@ -12,7 +12,7 @@
 use super::dynamics::assemble_mass_matrix;
 use super::modal;
 use super::momentum::momentum;
-use super::ode::SlowTerms;
+use super::ode::derivative_slow;
 pub use super::ode::{
     derivative, IntegrationError, JointInput, Settings, Solver, State, StateVec, Stats, Workspace,
     NY,
@@ -319,19 +319,17 @@ pub fn integrate(
                 .unwrap_or_else(|| momentum(&ws.data.mass, &cfg.r0, &cur.nu()));
             cur = modal::project_momentum(&ws.data.mass, &cur, &momentum_ref.0, &momentum_ref.1);
             let held = ws.terms_at.is_some_and(|at| at.same_point(&cur));
-            let f0 = derivative(model, ws, tc, &cur, input)?;
+            let (f0, slow) = derivative_slow(model, ws, tc, &cur, input)?;
             if !held {
                 stats.evaluations += 1;
             }
-            let bad = || IntegrationError::NonFinite { t: tc };
-            let slow = SlowTerms::new(&ws.data.mass, &ws.data.bias).ok_or_else(bad)?;
             let mut start = modal::Start {
                 t: tc,
                 y: cur,
                 f: f0,
                 slow,
             };
-            let mut modes = modal::modes(model, &start.slow.mass, tc, &cfg, input)?;
+            let mut modes = modal::modes_factored(model, &start.slow.chol, tc, &cfg, input)?;
             // once a step failed by its interpolated slow terms (a tight
             // tolerance, fast motion), the rest of the call evaluates them
             // at every node
@@ -356,18 +354,16 @@ pub fn integrate(
                     // the end (momentum restored, its dynamics evaluated)
                     // starts the next step
                     cur = att.y;
-                    let slow = SlowTerms::new(&ws.data.mass, &ws.data.bias)
-                        .ok_or(IntegrationError::NonFinite { t: tc })?;
                     start = modal::Start {
                         t: tc,
                         y: cur,
                         f: att.f,
-                        slow,
+                        slow: att.slow,
                     };
                     hc = accepted(&mut stats, err, hs, hc, last, settings.h_max, &mut proposal);
                     if tc < t_end {
                         let cfg = cur.configuration();
-                        modes = modal::modes(model, &start.slow.mass, tc, &cfg, input)?;
+                        modes = modal::modes_factored(model, &start.slow.chol, tc, &cfg, input)?;
                     }
                 } else {
                     stats.rejected += 1;

@@ -113,18 +113,70 @@ pub(crate) fn place_motion(
     rho: &Vector3<f64>,
     out: &mut BodyData,
 ) {
+    let m = section_motion(f, &Motion::of(f), i, bias, xdi, rho, out);
+    m.set(out);
+}
+
+/// The velocity fields of a frame: linear and angular velocity (m/s,
+/// rad/s) and `Jdot nu` (m/s^2, rad/s^2), as in [`BodyData`].
+#[derive(Clone, Copy, Debug, Default)]
+pub(crate) struct Motion {
+    pub(crate) v: Vector3<f64>,
+    pub(crate) w: Vector3<f64>,
+    pub(crate) a_bias: Vector3<f64>,
+    pub(crate) alpha_bias: Vector3<f64>,
+}
+
+impl Motion {
+    /// The velocity fields of `b`.
+    #[inline]
+    pub(crate) fn of(b: &BodyData) -> Self {
+        Self {
+            v: b.v,
+            w: b.w,
+            a_bias: b.a_bias,
+            alpha_bias: b.alpha_bias,
+        }
+    }
+
+    /// Writes these velocity fields into `b`.
+    #[inline]
+    pub(crate) fn set(&self, b: &mut BodyData) {
+        b.v = self.v;
+        b.w = self.w;
+        b.a_bias = self.a_bias;
+        b.alpha_bias = self.alpha_bias;
+    }
+}
+
+/// [`place_motion`] with the start frame's pose `f` and velocity `fm` held
+/// apart: the velocity and `Jdot nu` of the section of segment `i` whose
+/// pose `pose` holds (offset `rho` from `f`), for the rates `xdi` and the
+/// section's velocity-product terms `bias` (start-frame axes).
+#[inline]
+pub(crate) fn section_motion(
+    f: &BodyData,
+    fm: &Motion,
+    i: usize,
+    bias: &SectionBias,
+    xdi: &Vector2<f64>,
+    rho: &Vector3<f64>,
+    pose: &BodyData,
+) -> Motion {
     let ri = &f.r;
     let c0 = 2 * i;
-    let v_rel = out.jv.fixed_view::<3, 2>(0, c0) * xdi;
-    let w_rel = out.jw.fixed_view::<3, 2>(0, c0) * xdi;
-    out.v = f.v + f.w.cross(rho) + v_rel;
-    out.w = f.w + w_rel;
-    out.a_bias = f.a_bias
-        + f.alpha_bias.cross(rho)
-        + f.w.cross(&f.w.cross(rho))
-        + f.w.cross(&v_rel) * 2.0
-        + ri * bias.p;
-    out.alpha_bias = f.alpha_bias + f.w.cross(&w_rel) + ri * bias.om;
+    let v_rel = pose.jv.fixed_view::<3, 2>(0, c0) * xdi;
+    let w_rel = pose.jw.fixed_view::<3, 2>(0, c0) * xdi;
+    Motion {
+        v: fm.v + fm.w.cross(rho) + v_rel,
+        w: fm.w + w_rel,
+        a_bias: fm.a_bias
+            + fm.alpha_bias.cross(rho)
+            + fm.w.cross(&fm.w.cross(rho))
+            + fm.w.cross(&v_rel) * 2.0
+            + ri * bias.p,
+        alpha_bias: fm.alpha_bias + fm.w.cross(&w_rel) + ri * bias.om,
+    }
 }
 
 /// Rotational inertia `R diag(i) R^T` in the inertial frame (kg m^2).

@@ -31,10 +31,11 @@ use super::dynamics::{assemble_mass_matrix, velocity_bias};
 use super::kinematics::Configuration;
 use super::momentum::base_velocity_for_momentum;
 use super::ode::{
-    derivative, rate_with, IntegrationError, JointInput, SlowTerms, State, StateVec, Workspace, NY,
+    derivative_slow, rate_with_bias, Factor12, IntegrationError, JointInput, SlowTerms, State,
+    StateVec, Workspace, NY,
 };
 use super::robot::{Matrix12, Matrix6, Model, Vector12};
-use nalgebra::{Cholesky, SMatrix, SymmetricEigen, UnitQuaternion, Vector3, Vector6, U12, U6};
+use nalgebra::{Cholesky, SMatrix, SymmetricEigen, UnitQuaternion, Vector3, Vector6, U6};
 
 /// Collocation nodes (fractions of the step): Lobatto, 3 points.
 const NODES: [f64; 4] = [0.0, 0.27639320225002106, 0.7236067977499789, 1.0];
@@ -60,12 +61,20 @@ pub struct Modes {
 /// `G_0 = cos(sqrt(mu) s)`, `G_1 = sin(sqrt(mu) s)/sqrt(mu)`, `G_n' = G_(n-1)`,
 /// `G_(n+2) = (s^n/n! - G_n)/mu`; the series where `|mu| s^2` is small.
 fn g_functions(mu: f64, s: f64) -> [f64; NG + 1] {
+    // s^n / n!
+    let mut pw = [1.0; NG + 1];
+    for n in 1..=NG {
+        pw[n] = pw[n - 1] * s / n as f64;
+    }
     let mut g = [0.0; NG + 1];
     let z = mu * s * s;
     if z.abs() < 0.25 {
-        for (n, gn) in g.iter_mut().enumerate() {
+        // the two highest by their series, the rest downward by
+        // `G_n = s^n/n! - mu G_(n+2)` (each step damps an error by
+        // `|z|/((n+1)(n+2))`)
+        for n in NG - 1..=NG {
             // term_0 = s^n/n!, term_(j+1) = term_j (-mu s^2)/((2j+n+1)(2j+n+2))
-            let mut term = s.powi(n as i32) / factorial(n);
+            let mut term = pw[n];
             let mut sum = term;
             for j in 0..12 {
                 let a = (2 * j + n + 1) as f64;
@@ -75,7 +84,10 @@ fn g_functions(mu: f64, s: f64) -> [f64; NG + 1] {
                     break;
                 }
             }
-            *gn = sum;
+            g[n] = sum;
+        }
+        for n in (0..NG - 1).rev() {
+            g[n] = pw[n] - mu * g[n + 2];
         }
     } else {
         if mu > 0.0 {
@@ -89,14 +101,10 @@ fn g_functions(mu: f64, s: f64) -> [f64; NG + 1] {
             g[1] = (w * s).sinh() / w;
         }
         for n in 0..NG - 1 {
-            g[n + 2] = (s.powi(n as i32) / factorial(n) - g[n]) / mu;
+            g[n + 2] = (pw[n] - g[n]) / mu;
         }
     }
     g
-}
-
-fn factorial(n: usize) -> f64 {
-    (1..=n).fold(1.0, |a, k| a * k as f64)
 }
 
 /// Monomial coefficients (in `u = s/h`) of the Lagrange basis polynomials of
@@ -136,13 +144,27 @@ pub fn modes(
     cfg: &Configuration,
     input: &mut dyn JointInput,
 ) -> Result<Modes, IntegrationError> {
+    let chol = Factor12::new(mass).ok_or(IntegrationError::NonFinite { t })?;
+    modes_factored(model, &chol, t, cfg, input)
+}
+
+/// [`modes`] with the factor `chol` of `M(cfg)` given (the slow terms of
+/// the step's start hold it).
+pub fn modes_factored(
+    model: &Model,
+    chol: &Factor12,
+    t: f64,
+    cfg: &Configuration,
+    input: &mut dyn JointInput,
+) -> Result<Modes, IntegrationError> {
     let bad = || IntegrationError::NonFinite { t };
-    let chol = Cholesky::<f64, U12>::new(*mass).ok_or_else(bad)?;
-    let mut e = Mat12x6::zeros();
+    // M^-1 [0; I]: the solves of the six joint unit vectors
+    let mut w = Mat12x6::zeros();
     for j in 0..6 {
-        e[(6 + j, j)] = 1.0;
+        let mut e = Vector12::zeros();
+        e[6 + j] = 1.0;
+        w.set_column(j, &chol.solve(&e));
     }
-    let w = chol.solve(&e);
     let (tau0, _) = input.at(t, cfg);
     let mut keff = Matrix6::identity() * model.stiffness;
     for j in 0..6 {
@@ -162,7 +184,10 @@ pub fn modes(
     let s = l.transpose() * keff * l;
     let eig = SymmetricEigen::new((s + s.transpose()) * 0.5);
     let phi = l * eig.eigenvectors;
-    let l_inv = l.try_inverse().ok_or_else(bad)?;
+    let mut l_inv = Matrix6::identity();
+    if !l.solve_lower_triangular_mut(&mut l_inv) {
+        return Err(bad());
+    }
     let phi_inv = eig.eigenvectors.transpose() * l_inv;
     Ok(Modes {
         b: -(w * keff),
@@ -200,23 +225,37 @@ fn node_values(y: &State, f: &StateVec) -> NodeValues {
     }
 }
 
-fn build<const N: usize>(
-    nodes: &[f64; N],
-    vals: &[NodeValues; N],
-    h: f64,
+/// The Lagrange basis of [`NODES`] in `s` (seconds) for the step `h`:
+/// `coef[i][k] = basis[i][k] / h^k`, so that the polynomial through node
+/// values `v_i` is `sum_k (sum_i v_i coef[i][k]) s^k`.
+fn basis_in_seconds(h: f64) -> [[f64; M]; M] {
+    let basis = lagrange_basis(&NODES);
+    let mut coef = [[0.0; M]; M];
+    let mut hk = 1.0;
+    for k in 0..M {
+        for i in 0..M {
+            coef[i][k] = basis[i][k] / hk;
+        }
+        hk *= h;
+    }
+    coef
+}
+
+/// The surrogate through the node values `vals` (basis `coef` of
+/// [`basis_in_seconds`]).
+fn build(
+    coef: &[[f64; M]; M],
+    vals: &[NodeValues; M],
     modes: &Modes,
     xd0: &Vector6<f64>,
 ) -> Surrogate {
-    let basis = lagrange_basis(nodes);
     let mut a = [nalgebra::SVector::<f64, 12>::zeros(); M];
     let mut xbar = [Vector6::zeros(); M];
-    let mut hk = 1.0;
-    for k in 0..N {
-        for i in 0..N {
-            a[k] += vals[i].nud * (basis[i][k] / hk);
-            xbar[k] += vals[i].x * (basis[i][k] / hk);
+    for k in 0..M {
+        for i in 0..M {
+            a[k] += vals[i].nud * coef[i][k];
+            xbar[k] += vals[i].x * coef[i][k];
         }
-        hk *= h;
     }
     let mut sg = Surrogate {
         a,
@@ -346,10 +385,11 @@ pub struct Start {
 
 /// Outcome of one attempted step.
 pub struct Attempt {
-    /// The end state (momentum restored) and its derivative; the workspace
-    /// holds the dynamics terms of `y`.
+    /// The end state (momentum restored), its derivative and the slow terms
+    /// of its dynamics; the workspace holds the dynamics terms of `y`.
     pub y: State,
     pub f: StateVec,
+    pub slow: SlowTerms,
     /// Error estimate in units of the tolerance.
     pub err: f64,
     /// Full evaluations of the dynamics (`M`, `C nu` computed).
@@ -385,47 +425,66 @@ const MID_SETTLED: f64 = 0.1;
 /// the energy of a free swing), so it is held to a tenth of the tolerance.
 const SLOW_WEIGHT: f64 = 10.0;
 
-/// The slow terms at one node: `M` (factored) and `C nu`, the latter, when
-/// `velocity`, an offset to the velocity pass at the configuration the
-/// workspace holds (at the node's own velocity).
+/// The slow terms at one node after the first: `M` (factored) and `C nu`,
+/// the latter, when `velocity`, an offset to the velocity pass at the
+/// configuration the workspace holds (at the node's own velocity).
 #[derive(Clone, Copy)]
 struct NodeTerms {
     slow: SlowTerms,
     velocity: bool,
 }
 
-/// The slow terms frozen at the start at every node.
-fn frozen_terms(t0: &SlowTerms) -> [NodeTerms; M] {
-    [NodeTerms {
-        slow: *t0,
-        velocity: false,
-    }; M]
+/// The slow terms the node accelerations of a sweep are taken with.
+#[derive(Clone, Copy)]
+enum Slow<'a> {
+    /// Those of the step's start at every node.
+    Frozen(&'a SlowTerms),
+    /// Per node after the first (node `i` at `[i - 1]`).
+    Nodes(&'a [NodeTerms; M - 1]),
+}
+
+impl Slow<'_> {
+    /// The slow terms of node `i >= 1` and whether their `C nu` is an
+    /// offset to the node's velocity pass.
+    fn node(&self, i: usize) -> (&SlowTerms, bool) {
+        match self {
+            Slow::Frozen(t0) => (t0, false),
+            Slow::Nodes(n) => (&n[i - 1].slow, n[i - 1].velocity),
+        }
+    }
 }
 
 /// Node terms `M = sum_k l_k(c_i) M_k` (factored) and the `C nu` (or
 /// offset) `sum_k l_k(c_i) C_k` for weights `l(c)` per node after the first.
 fn combined(
-    t0: &SlowTerms,
     parts: &[(&Matrix12, &Vector12)],
     weights: impl Fn(f64) -> [f64; 3],
     velocity: bool,
     t: f64,
-) -> Result<[NodeTerms; M], IntegrationError> {
-    let mut out = frozen_terms(t0);
-    for (i, &c) in NODES.iter().enumerate().skip(1) {
-        let l = weights(c);
+) -> Result<[NodeTerms; M - 1], IntegrationError> {
+    let mut ok = true;
+    let out = std::array::from_fn(|n| {
+        let l = weights(NODES[n + 1]);
         let mut mass = Matrix12::zeros();
         let mut bias = Vector12::zeros();
         for (k, (m, b)) in parts.iter().enumerate() {
             mass += *m * l[k];
             bias += *b * l[k];
         }
-        out[i] = NodeTerms {
-            slow: SlowTerms::new(&mass, &bias).ok_or(IntegrationError::NonFinite { t })?,
+        let chol = Factor12::new(&mass).unwrap_or_else(|| {
+            ok = false;
+            Factor12::NONE
+        });
+        NodeTerms {
+            slow: SlowTerms { mass, chol, bias },
             velocity,
-        };
+        }
+    });
+    if ok {
+        Ok(out)
+    } else {
+        Err(IntegrationError::NonFinite { t })
     }
-    Ok(out)
 }
 
 /// The quadratic Lagrange basis of the nodes `0, 1/2, 1` at `c`.
@@ -462,7 +521,7 @@ fn middle(
 /// `C(q_held, nu) nu`: the velocity pass at the configuration `ws` holds.
 fn held_velocity_bias(
     model: &Model,
-    ws: &mut Workspace,
+    ws: &Workspace,
     nu: &Vector12,
     t: f64,
 ) -> Result<Vector12, IntegrationError> {
@@ -470,14 +529,63 @@ fn held_velocity_bias(
 }
 
 /// What the node iteration works on: the step's start, modes, size,
-/// tolerance and the `G_n` tables of the nodes.
+/// tolerance, the Lagrange basis of the nodes and the `G_n` tables of the
+/// nodes.
 struct Frame<'a> {
     start: &'a Start,
     modes: &'a Modes,
     h: f64,
     tol: f64,
+    coef: [[f64; M]; M],
     gts: [GTable; M],
     xd0: Vector6<f64>,
+}
+
+impl<'a> Frame<'a> {
+    /// The frame of a step from `start` over `h` with the modes `modes`.
+    fn new(start: &'a Start, modes: &'a Modes, h: f64, tol: f64) -> Self {
+        let mut gts = [[[0.0; NG + 1]; 6]; M];
+        for i in 1..M {
+            gts[i] = g_table(modes, NODES[i] * h);
+        }
+        Self {
+            start,
+            modes,
+            h,
+            tol,
+            coef: basis_in_seconds(h),
+            gts,
+            xd0: start.y.0.fixed_rows::<6>(19).into_owned(),
+        }
+    }
+
+    /// The surrogate through the node values `vals`.
+    fn build(&self, vals: &[NodeValues; M]) -> Surrogate {
+        build(&self.coef, vals, self.modes, &self.xd0)
+    }
+
+    /// The state of the surrogate `sg` at node `i`.
+    fn at_node(&self, sg: &Surrogate, i: usize) -> State {
+        evaluate(
+            sg,
+            self.modes,
+            &self.start.y,
+            NODES[i] * self.h,
+            &self.gts[i],
+        )
+    }
+
+    /// The node states of the frozen-forcing prediction (every node's
+    /// values equal to the start's).
+    fn predicted(&self) -> [State; M] {
+        let v0 = node_values(&self.start.y, &self.start.f);
+        let sg = self.build(&[v0; M]);
+        let mut states = [self.start.y; M];
+        for (i, st) in states.iter_mut().enumerate().skip(1) {
+            *st = self.at_node(&sg, i);
+        }
+        states
+    }
 }
 
 /// A converged node iteration: the surrogate, and per node the state the
@@ -499,7 +607,7 @@ fn sweeps(
     model: &Model,
     ws: &mut Workspace,
     fr: &Frame,
-    slow: &[NodeTerms; M],
+    slow: Slow,
     states: &mut [State; M],
     settled: f64,
     input: &mut dyn JointInput,
@@ -510,27 +618,24 @@ fn sweeps(
     for _ in 0..MAX_SWEEPS {
         for i in 1..M {
             let ti = fr.start.t + NODES[i] * fr.h;
-            let node = &slow[i];
-            let f = if node.velocity {
+            let (node, offset) = slow.node(i);
+            let f = if offset {
                 velocity[i] = held_velocity_bias(model, ws, &states[i].nu(), ti)?;
                 partial += 1;
-                let st = SlowTerms {
-                    bias: node.slow.bias + velocity[i],
-                    ..node.slow
-                };
-                rate_with(model, &st, ti, &states[i], input)?
+                let bias = node.bias + velocity[i];
+                rate_with_bias(model, node, &bias, ti, &states[i], input)?
             } else {
-                rate_with(model, &node.slow, ti, &states[i], input)?
+                rate_with_bias(model, node, &node.bias, ti, &states[i], input)?
             };
             vals[i] = node_values(&states[i], &f);
         }
         let at = *states;
-        let sg = build(&NODES, &vals, fr.h, fr.modes, &fr.xd0);
+        let sg = fr.build(&vals);
         let mut change: f64 = 0.0;
-        for i in 1..M {
-            let next = evaluate(&sg, fr.modes, &fr.start.y, NODES[i] * fr.h, &fr.gts[i]);
-            change = change.max(scaled_distance(&next.0, &states[i].0, fr.tol));
-            states[i] = next;
+        for (i, st) in states.iter_mut().enumerate().skip(1) {
+            let next = fr.at_node(&sg, i);
+            change = change.max(scaled_distance(&next.0, &st.0, fr.tol));
+            *st = next;
         }
         if change <= settled {
             return Ok((Some(Swept { sg, at, velocity }), partial));
@@ -548,21 +653,20 @@ fn interpolation_error(
     model: &Model,
     fr: &Frame,
     sw: &Swept,
-    alt: &[NodeTerms; M],
+    alt: &[NodeTerms; M - 1],
     input: &mut dyn JointInput,
 ) -> Result<f64, IntegrationError> {
     let mut vals = [node_values(&fr.start.y, &fr.start.f); M];
     for i in 1..M {
         let ti = fr.start.t + NODES[i] * fr.h;
-        let st = SlowTerms {
-            bias: alt[i].slow.bias + sw.velocity[i],
-            ..alt[i].slow
-        };
-        vals[i] = node_values(&sw.at[i], &rate_with(model, &st, ti, &sw.at[i], input)?);
+        let node = &alt[i - 1].slow;
+        let bias = node.bias + sw.velocity[i];
+        let f = rate_with_bias(model, node, &bias, ti, &sw.at[i], input)?;
+        vals[i] = node_values(&sw.at[i], &f);
     }
-    let lin = build(&NODES, &vals, fr.h, fr.modes, &fr.xd0);
-    let a = evaluate(&sw.sg, fr.modes, &fr.start.y, fr.h, &fr.gts[M - 1]);
-    let b = evaluate(&lin, fr.modes, &fr.start.y, fr.h, &fr.gts[M - 1]);
+    let lin = fr.build(&vals);
+    let a = fr.at_node(&sw.sg, M - 1);
+    let b = fr.at_node(&lin, M - 1);
     Ok(scaled_distance(&a.0, &b.0, fr.tol))
 }
 
@@ -573,7 +677,7 @@ fn collocation_error(fr: &Frame, sg: &Surrogate, y: &State) -> f64 {
     low.a[M - 1] = nalgebra::SVector::zeros();
     low.xbar[M - 1] = Vector6::zeros();
     finish(&mut low, fr.modes, &fr.xd0);
-    let y_low = evaluate(&low, fr.modes, &fr.start.y, fr.h, &fr.gts[M - 1]);
+    let y_low = fr.at_node(&low, M - 1);
     scaled_distance(&y.0, &y_low.0, fr.tol)
 }
 
@@ -599,9 +703,7 @@ fn end_state(
     assemble_mass_matrix(model, ws.data, &cfg);
     ws.terms_at = None;
     let y = project_momentum(&ws.data.mass, &y, &momentum.0, &momentum.1);
-    let f = derivative(model, ws, t, &y, input)?;
-    let slow =
-        SlowTerms::new(&ws.data.mass, &ws.data.bias).ok_or(IntegrationError::NonFinite { t })?;
+    let (f, slow) = derivative_slow(model, ws, t, &y, input)?;
     Ok((y, f, slow))
 }
 
@@ -646,28 +748,13 @@ pub fn step(
     input: &mut dyn JointInput,
 ) -> Result<Attempt, IntegrationError> {
     let t1 = start.t + h;
-    let mut gts = [[[0.0; NG + 1]; 6]; M];
-    for i in 1..M {
-        gts[i] = g_table(modes, NODES[i] * h);
-    }
-    let fr = Frame {
-        start,
-        modes,
-        h,
-        tol,
-        gts,
-        xd0: start.y.0.fixed_rows::<6>(19).into_owned(),
-    };
+    let fr = Frame::new(start, modes, h, tol);
     // prediction: frozen forcing (every node equal to the start)
-    let v0 = node_values(&start.y, &start.f);
-    let sg = build(&NODES, &[v0; M], h, modes, &fr.xd0);
-    let mut states = [start.y; M];
-    for i in 1..M {
-        states[i] = evaluate(&sg, modes, &start.y, NODES[i] * h, &fr.gts[i]);
-    }
+    let mut states = fr.predicted();
     let not_converged = |evaluations, partial, configurations| Attempt {
         y: start.y,
         f: start.f,
+        slow: start.slow,
         err: f64::INFINITY,
         evaluations,
         partial,
@@ -678,8 +765,8 @@ pub fn step(
     // the prediction: the slow terms frozen at the start
     let t0 = &start.slow;
     let nu0 = start.y.nu();
-    let frozen = frozen_terms(t0);
-    let (pred, mut partial) = sweeps(model, ws, &fr, &frozen, &mut states, SWEEP_SETTLED, input)?;
+    let frozen = Slow::Frozen(t0);
+    let (pred, mut partial) = sweeps(model, ws, &fr, frozen, &mut states, SWEEP_SETTLED, input)?;
     let Some(pred) = pred else {
         return Ok(not_converged(0, partial, 0));
     };
@@ -691,13 +778,20 @@ pub fn step(
     // the prediction again, the slow terms on the lines through the start
     // and the middle
     let lines = combined(
-        t0,
         &[(&t0.mass, &t0.bias), (&mid.mass, &mid.bias)],
         |c| [1.0 - 2.0 * c, 2.0 * c, 0.0],
         false,
         t1,
     )?;
-    let (pred2, _) = sweeps(model, ws, &fr, &lines, &mut states, SWEEP_SETTLED, input)?;
+    let (pred2, _) = sweeps(
+        model,
+        ws,
+        &fr,
+        Slow::Nodes(&lines),
+        &mut states,
+        SWEEP_SETTLED,
+        input,
+    )?;
     let mut sg = pred2.map_or(pred.sg, |p| p.sg);
     let mut y_raw = states[M - 1];
     let mut evaluations = 0;
@@ -714,13 +808,20 @@ pub fn step(
         let (o0, om) = (t0.bias - c0, mid.bias - cm);
         let zero = Vector12::zeros();
         let slow = combined(
-            t0,
             &[(&t0.mass, &o0), (&mid.mass, &om), (&t_end.mass, &zero)],
             quadratic,
             true,
             t1,
         )?;
-        let (corr, p) = sweeps(model, ws, &fr, &slow, &mut states, SWEEP_SETTLED, input)?;
+        let (corr, p) = sweeps(
+            model,
+            ws,
+            &fr,
+            Slow::Nodes(&slow),
+            &mut states,
+            SWEEP_SETTLED,
+            input,
+        )?;
         partial += p;
         let Some(corr) = corr else {
             return Ok(not_converged(evaluations, partial, configurations));
@@ -730,7 +831,6 @@ pub fn step(
         let mid_change = scaled_distance(&mid_now.0, &mid.y.0, tol);
         if change <= END_SETTLED && mid_change <= MID_SETTLED {
             let lines = combined(
-                t0,
                 &[(&t0.mass, &o0), (&t_end.mass, &zero)],
                 |c| [1.0 - c, c, 0.0],
                 true,
@@ -741,6 +841,7 @@ pub fn step(
             return Ok(Attempt {
                 y,
                 f,
+                slow: t_end,
                 err: e_coll.max(e_slow * SLOW_WEIGHT),
                 evaluations,
                 partial,
@@ -776,51 +877,39 @@ pub fn step_nodes(
     momentum: &(Vector3<f64>, Vector3<f64>),
     input: &mut dyn JointInput,
 ) -> Result<Attempt, IntegrationError> {
-    let xd0 = start.y.0.fixed_rows::<6>(19).into_owned();
+    let fr = Frame::new(start, modes, h, tol);
     let v0 = node_values(&start.y, &start.f);
     let mut vals = [v0; M];
     // prediction: frozen forcing (every node equal to the start)
-    let mut sg = build(&NODES, &vals, h, modes, &xd0);
-    let mut gts = [[[0.0; NG + 1]; 6]; M];
-    let mut states = [start.y; M];
-    for i in 1..M {
-        gts[i] = g_table(modes, NODES[i] * h);
-        states[i] = evaluate(&sg, modes, &start.y, NODES[i] * h, &gts[i]);
-    }
-    let fr = Frame {
-        start,
-        modes,
-        h,
-        tol,
-        gts,
-        xd0,
-    };
+    let mut sg = fr.build(&vals);
+    let mut states = fr.predicted();
     let mut evaluations = 0;
     let mut converged = false;
     for _ in 0..MAX_SWEEPS {
         for i in 1..M {
-            let f = derivative(model, ws, start.t + NODES[i] * h, &states[i], input)?;
+            let (f, _) = derivative_slow(model, ws, start.t + NODES[i] * h, &states[i], input)?;
             evaluations += 1;
             vals[i] = node_values(&states[i], &f);
         }
-        sg = build(&NODES, &vals, h, modes, &xd0);
+        sg = fr.build(&vals);
         let mut change: f64 = 0.0;
-        for i in 1..M {
-            let next = evaluate(&sg, modes, &start.y, NODES[i] * h, &fr.gts[i]);
-            change = change.max(scaled_distance(&next.0, &states[i].0, tol));
-            states[i] = next;
+        for (i, st) in states.iter_mut().enumerate().skip(1) {
+            let next = fr.at_node(&sg, i);
+            change = change.max(scaled_distance(&next.0, &st.0, tol));
+            *st = next;
         }
         if change <= SWEEP_SETTLED {
             converged = true;
             break;
         }
     }
-    let y_raw = evaluate(&sg, modes, &start.y, h, &fr.gts[M - 1]);
+    let y_raw = fr.at_node(&sg, M - 1);
     let err = collocation_error(&fr, &sg, &y_raw);
-    let (y, f, _) = end_state(model, ws, start.t + h, &y_raw, momentum, input)?;
+    let (y, f, slow) = end_state(model, ws, start.t + h, &y_raw, momentum, input)?;
     Ok(Attempt {
         y,
         f,
+        slow,
         err,
         evaluations: evaluations + 1,
         partial: 0,
@@ -833,6 +922,10 @@ pub fn step_nodes(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    fn factorial(n: usize) -> f64 {
+        (1..=n).fold(1.0, |a, k| a * k as f64)
+    }
 
     #[test]
     fn g_functions_match_closed_forms_and_series() {

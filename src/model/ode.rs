@@ -6,10 +6,10 @@
 //! `r0_dot = v0`, `quat0_dot = (0, w0) (x) quat0 / 2` (w0 inertial), `x_dot = xdot`,
 //! `nu_dot` from the forward dynamics (paper eqs. 46-51, [`acceleration`]).
 
-use super::dynamics::{acceleration, acceleration_factored, dynamics_terms, DynamicsError};
+use super::dynamics::{acceleration, acceleration_solved, dynamics_terms, DynamicsError};
 use super::kinematics::Configuration;
 use super::robot::{Data, Matrix12, Model, Vector12};
-use nalgebra::{Cholesky, Quaternion, SVector, UnitQuaternion, Vector3, Vector6, U12};
+use nalgebra::{Quaternion, SVector, UnitQuaternion, Vector3, Vector6};
 use std::fmt;
 
 /// Length of the state vector.
@@ -246,13 +246,79 @@ fn rate(
     Ok(pack(cfg, nu, &nud))
 }
 
+/// The Cholesky factor `L` (`M = L L^T`) of a symmetric positive definite
+/// 12x12 matrix, rows of `L` stored with the reciprocals of its diagonal:
+/// a factorization and solves written out for the one size (the modal
+/// integrator factors several interpolated mass matrices per step).
+#[derive(Clone, Copy, Debug)]
+pub struct Factor12 {
+    /// `l[i][j]`, `j <= i` (the rest zero).
+    l: [[f64; 12]; 12],
+    /// `1 / l[i][i]`.
+    inv_diag: [f64; 12],
+}
+
+impl Factor12 {
+    /// No factor (all zero): a placeholder where a factorization failed.
+    pub(crate) const NONE: Self = Self {
+        l: [[0.0; 12]; 12],
+        inv_diag: [0.0; 12],
+    };
+
+    /// The factor of `m` (its lower triangle read), by rows (Cholesky-
+    /// Banachiewicz); `None` when a pivot is not positive (or not finite).
+    pub fn new(m: &Matrix12) -> Option<Self> {
+        let mut l = [[0.0; 12]; 12];
+        let mut inv_diag = [0.0; 12];
+        for i in 0..12 {
+            for j in 0..=i {
+                let mut s = m[(i, j)];
+                for (a, b) in l[i][..j].iter().zip(&l[j][..j]) {
+                    s -= a * b;
+                }
+                if i == j {
+                    if !(s > 0.0 && s.is_finite()) {
+                        return None;
+                    }
+                    let d = s.sqrt();
+                    l[i][i] = d;
+                    inv_diag[i] = 1.0 / d;
+                } else {
+                    l[i][j] = s * inv_diag[j];
+                }
+            }
+        }
+        Some(Self { l, inv_diag })
+    }
+
+    /// `M^-1 b`: `L y = b` forward, then `L^T x = y` backward.
+    pub fn solve(&self, b: &Vector12) -> Vector12 {
+        let mut y = [0.0; 12];
+        for i in 0..12 {
+            let mut s = b[i];
+            for (lk, yk) in self.l[i][..i].iter().zip(&y[..i]) {
+                s -= lk * yk;
+            }
+            y[i] = s * self.inv_diag[i];
+        }
+        for i in (0..12).rev() {
+            let xi = y[i] * self.inv_diag[i];
+            y[i] = xi;
+            for (yk, lk) in y[..i].iter_mut().zip(&self.l[i][..i]) {
+                *yk -= lk * xi;
+            }
+        }
+        Vector12::from_column_slice(&y)
+    }
+}
+
 /// The slow terms of the dynamics: the mass matrix `M` (with its Cholesky
 /// factor) and the velocity-product term `C nu`, of one state or
 /// interpolated between states.
 #[derive(Clone, Copy, Debug)]
 pub struct SlowTerms {
     pub mass: Matrix12,
-    pub chol: Cholesky<f64, U12>,
+    pub chol: Factor12,
     pub bias: Vector12,
 }
 
@@ -262,7 +328,7 @@ impl SlowTerms {
     pub fn new(mass: &Matrix12, bias: &Vector12) -> Option<Self> {
         Some(Self {
             mass: *mass,
-            chol: Cholesky::<f64, U12>::new(*mass)?,
+            chol: Factor12::new(mass)?,
             bias: *bias,
         })
     }
@@ -279,14 +345,56 @@ pub fn rate_with(
     y: &State,
     input: &mut dyn JointInput,
 ) -> Result<StateVec, IntegrationError> {
+    rate_with_bias(model, slow, &slow.bias, t, y, input)
+}
+
+/// [`rate_with`] with `M` from `slow` and `C nu = bias` in place of
+/// `slow.bias`.
+pub(crate) fn rate_with_bias(
+    model: &Model,
+    slow: &SlowTerms,
+    bias: &Vector12,
+    t: f64,
+    y: &State,
+    input: &mut dyn JointInput,
+) -> Result<StateVec, IntegrationError> {
     let cfg = y.configuration();
     let nu = y.nu();
     let (tau, delta) = input.at(t, &cfg);
-    let nud = acceleration_factored(
-        model, &slow.chol, &slow.mass, &slow.bias, &cfg, &tau, &delta,
+    let nud = acceleration_solved(
+        model,
+        |r| slow.chol.solve(r),
+        &slow.mass,
+        bias,
+        &cfg,
+        &tau,
+        &delta,
     )
     .map_err(|e| dynamics_error(e, t))?;
     Ok(pack(&cfg, &nu, &nud))
+}
+
+/// `dy/dt` at `(t, y)` as [`derivative`] gives it, with `M` factored by
+/// [`Factor12`]: the dynamics terms of `y` (reused when `ws` holds them)
+/// and, with their factor, `nu_dot` under the joint input at `(t, y)`.
+/// Returns the derivative and the slow terms of `y`.
+pub fn derivative_slow(
+    model: &Model,
+    ws: &mut Workspace,
+    t: f64,
+    y: &State,
+    input: &mut dyn JointInput,
+) -> Result<(StateVec, SlowTerms), IntegrationError> {
+    if !ws.terms_at.is_some_and(|at| at.same_point(y)) {
+        dynamics_terms(model, ws.data, &y.configuration(), &y.nu());
+        ws.terms_at = Some(*y);
+    }
+    let slow = SlowTerms::new(&ws.data.mass, &ws.data.bias).ok_or(IntegrationError::Dynamics {
+        t,
+        error: DynamicsError::SingularMass,
+    })?;
+    let f = rate_with(model, &slow, t, y, input)?;
+    Ok((f, slow))
 }
 
 fn dynamics_error(error: DynamicsError, t: f64) -> IntegrationError {

@@ -3,7 +3,7 @@
 //! [`Terms`], and a velocity pass ([`velocity_terms`]) that takes them and
 //! `nu`.
 
-use super::super::kinematics::{place_motion, place_pose, set_at_rest, Configuration};
+use super::super::kinematics::{place_pose, section_motion, Configuration, Motion};
 use super::super::params::SEGMENTS;
 use super::super::pcc::{bias_sparse, section_sparse, series_fns_short, SeriesFns};
 use super::super::robot::{BodyData, Data, Matrix12, Model, Vector12};
@@ -306,28 +306,45 @@ pub(crate) fn configure(model: &Model, data: &mut Data, cfg: &Configuration) {
 /// (run [`configure`] first): the frames' poses and velocities into
 /// `data.frames`, `C nu` into `data.bias`, and `M` into `data.mass`.
 pub(crate) fn velocity_terms(model: &Model, data: &mut Data, cfg: &Configuration, nu: &Vector12) {
+    let mut motion = [Motion::default(); SEGMENTS + 1];
+    let bias = velocity_pass(model, &data.terms, cfg, nu, &mut motion);
     let t = &data.terms;
     data.mass = t.mass;
     data.r0 = t.frames[0].r;
     data.p0 = cfg.r0;
     data.frames = t.frames;
+    for (f, m) in data.frames.iter_mut().zip(motion.iter()) {
+        m.set(f);
+    }
+    data.bias = bias;
+}
+
+/// `C(cfg, nu) nu` (12; N, N m) from the configuration terms `t` of `cfg`,
+/// and the velocity and `Jdot nu` of the base and segment frames into
+/// `motion`: the velocity pass alone, nothing else written.
+pub(crate) fn velocity_pass(
+    model: &Model,
+    t: &Terms,
+    cfg: &Configuration,
+    nu: &Vector12,
+    motion: &mut [Motion; SEGMENTS + 1],
+) -> Vector12 {
+    let mut bias = Vector12::zeros();
     if nu.iter().all(|v| *v == 0.0) {
-        for f in data.frames.iter_mut() {
-            set_at_rest(f);
-        }
-        data.bias = Vector12::zeros();
-        return;
+        *motion = [Motion::default(); SEGMENTS + 1];
+        return bias;
     }
     let l = model.params.seg_length;
     let p0 = cfg.r0;
     let v0 = nu.fixed_rows::<3>(0).into_owned();
     let w0 = nu.fixed_rows::<3>(3).into_owned();
     let xd = nu.fixed_rows::<6>(6).into_owned();
-    let f0 = &mut data.frames[0];
-    f0.v = v0 + w0.cross(&t.mount);
-    f0.w = w0;
-    f0.a_bias = w0.cross(&w0.cross(&t.mount));
-    f0.alpha_bias = Vector3::zeros();
+    motion[0] = Motion {
+        v: v0 + w0.cross(&t.mount),
+        w: w0,
+        a_bias: w0.cross(&w0.cross(&t.mount)),
+        alpha_bias: Vector3::zeros(),
+    };
     // bias momentum (f, n about r0) of each segment's bodies, and their
     // share of the segment's own rows
     let mut seg_f = [Vector3::<f64>::zeros(); SEGMENTS];
@@ -337,12 +354,12 @@ pub(crate) fn velocity_terms(model: &Model, data: &mut Data, cfg: &Configuration
     for i in 0..SEGMENTS {
         let xi = seg2(cfg.x.as_slice(), i);
         let xdi = seg2(xd.as_slice(), i);
-        let (done, next) = data.frames.split_at_mut(i + 1);
-        let (f, fe) = (&done[i], &mut next[0]);
+        let f = &t.frames[i];
+        let fm = motion[i];
         let rt = f.r.transpose();
-        let wl = rt * f.w;
-        let al = rt * f.a_bias;
-        let alphal = rt * f.alpha_bias;
+        let wl = rt * fm.w;
+        let al = rt * fm.a_bias;
+        let alphal = rt * fm.alpha_bias;
         let mut fb = Vector3::zeros();
         let mut nb = Vector3::zeros();
         let mut cq = Vector2::zeros();
@@ -365,7 +382,7 @@ pub(crate) fn velocity_terms(model: &Model, data: &mut Data, cfg: &Configuration
         }
         let sg = &t.segments[i];
         let eb = bias_sparse(l, &xi, &xdi, 1.0, &sg.end_series);
-        place_motion(f, i, &eb, &xdi, &sg.end_offset, fe);
+        motion[i + 1] = section_motion(f, &fm, i, &eb, &xdi, &sg.end_offset, &t.frames[i + 1]);
         let fw = f.r * fb;
         seg_f[i] = fw;
         seg_n[i] = f.r * nb + (f.p - p0).cross(&fw);
@@ -376,14 +393,14 @@ pub(crate) fn velocity_terms(model: &Model, data: &mut Data, cfg: &Configuration
     for j in (0..SEGMENTS).rev() {
         let sg = &t.segments[j];
         let c = own[j] + sg.s_v.tr_mul(&after_f) + sg.s_w.tr_mul(&after_n);
-        data.bias[6 + 2 * j] = c[0];
-        data.bias[7 + 2 * j] = c[1];
+        bias[6 + 2 * j] = c[0];
+        bias[7 + 2 * j] = c[1];
         after_f += seg_f[j];
         after_n += seg_n[j];
     }
     let i0 = t.base_inertia;
-    data.bias.fixed_rows_mut::<3>(0).copy_from(&after_f);
-    data.bias
-        .fixed_rows_mut::<3>(3)
+    bias.fixed_rows_mut::<3>(0).copy_from(&after_f);
+    bias.fixed_rows_mut::<3>(3)
         .copy_from(&(after_n + w0.cross(&(i0 * w0))));
+    bias
 }

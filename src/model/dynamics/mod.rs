@@ -77,8 +77,9 @@ pub mod reference;
 pub(crate) use composite::Terms;
 
 use super::coords::{bending_from_paper, Coords};
-use super::kinematics::Configuration;
+use super::kinematics::{Configuration, Motion};
 use super::params::Params;
+use super::params::SEGMENTS;
 use super::robot::{Data, Matrix12, Matrix6, Model, Vector12};
 use nalgebra::{Cholesky, Vector6, U12, U6};
 
@@ -136,13 +137,16 @@ pub fn dynamics_terms<'a>(
 /// holds the configuration pass of (`None` when it holds none): the
 /// velocity pass alone; `data`'s frames, `M` and `C nu` are left as they
 /// were.
-pub(crate) fn velocity_bias(model: &Model, data: &mut Data, nu: &Vector12) -> Option<Vector12> {
+pub(crate) fn velocity_bias(model: &Model, data: &Data, nu: &Vector12) -> Option<Vector12> {
     let cfg = data.terms.at?;
-    let kept = (data.frames, data.r0, data.p0, data.mass, data.bias);
-    composite::velocity_terms(model, data, &cfg, nu);
-    let bias = data.bias;
-    (data.frames, data.r0, data.p0, data.mass, data.bias) = kept;
-    Some(bias)
+    let mut motion = [Motion::default(); SEGMENTS + 1];
+    Some(composite::velocity_pass(
+        model,
+        &data.terms,
+        &cfg,
+        nu,
+        &mut motion,
+    ))
 }
 
 /// Why a dynamics evaluation has no answer.
@@ -213,11 +217,25 @@ pub fn acceleration_factored(
     tau: &Vector6<f64>,
     delta: &Vector6<f64>,
 ) -> Result<Vector12, DynamicsError> {
+    acceleration_solved(model, |r| chol.solve(r), mass, bias, cfg, tau, delta)
+}
+
+/// [`acceleration`] with `solve(r) = mass^-1 r` given (a factor of `mass`
+/// of any kind).
+pub(crate) fn acceleration_solved(
+    model: &Model,
+    solve: impl FnOnce(&Vector12) -> Vector12,
+    mass: &Matrix12,
+    bias: &Vector12,
+    cfg: &Configuration,
+    tau: &Vector6<f64>,
+    delta: &Vector6<f64>,
+) -> Result<Vector12, DynamicsError> {
     let joint_force = tau - cfg.x * model.stiffness;
     let mut rhs = -bias;
     let mut jr = rhs.fixed_rows_mut::<6>(6);
     jr += joint_force;
-    let mut nu_dot = chol.solve(&rhs);
+    let mut nu_dot = solve(&rhs);
     if delta.iter().any(|d| *d != 0.0) {
         // Joint force A delta: x_dd += delta, base += -M00^-1 M0q delta.
         let m00 = mass.fixed_view::<6, 6>(0, 0).into_owned();
