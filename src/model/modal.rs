@@ -417,6 +417,14 @@ const MAX_END_EVALUATIONS: u64 = 6;
 /// The end is settled when the slow terms evaluated there move it by at
 /// most this (units of the tolerance): then the end evaluated is the result.
 const END_SETTLED: f64 = 1e-6;
+/// An end iteration that moved the end by at most this (units of the
+/// tolerance) lends its velocity passes to the next: `C nu` at the old
+/// end's configuration (and the old node states) instead of the new ones,
+/// an error of about the move times the slow terms' effect on the end (the
+/// ratio of the next iteration's move to this one's, under 1e-4 at 1 ms
+/// steps of the held-torque scenario, where the first move is 2.5e-3 at
+/// the median, 2e-2 at most), so about [`END_SETTLED`] at this bound.
+const REUSE_SETTLED: f64 = 0.05;
 /// The middle is settled when the correction moves it by at most this
 /// (units of the tolerance); else its slow terms are taken again.
 const MID_SETTLED: f64 = 0.1;
@@ -600,14 +608,18 @@ struct Swept {
 /// the nodes: each sweep takes the accelerations at the nodes (the joint
 /// input and the elastic force at the node's state, `M` and `C nu` from
 /// `slow`), builds the surrogate and moves the nodes onto it, until no node
-/// moves by more than `settled` (units of the tolerance). Returns the
-/// converged iteration (`None`: it did not converge in [`MAX_SWEEPS`]) and
-/// the velocity passes made.
+/// moves by more than `settled` (units of the tolerance). Where `C nu` is
+/// an offset to a velocity pass, `held` gives the passes per node (made at
+/// an earlier sweep's node states) or `None`: a pass at each node's state.
+/// Returns the converged iteration (`None`: it did not converge in
+/// [`MAX_SWEEPS`]) and the velocity passes made.
+#[allow(clippy::too_many_arguments)]
 fn sweeps(
     model: &Model,
     ws: &mut Workspace,
     fr: &Frame,
     slow: Slow,
+    held: Option<&[Vector12; M]>,
     states: &mut [State; M],
     settled: f64,
     input: &mut dyn JointInput,
@@ -620,8 +632,13 @@ fn sweeps(
             let ti = fr.start.t + NODES[i] * fr.h;
             let (node, offset) = slow.node(i);
             let f = if offset {
-                velocity[i] = held_velocity_bias(model, ws, &states[i].nu(), ti)?;
-                partial += 1;
+                velocity[i] = match held {
+                    Some(v) => v[i],
+                    None => {
+                        partial += 1;
+                        held_velocity_bias(model, ws, &states[i].nu(), ti)?
+                    }
+                };
                 let bias = node.bias + velocity[i];
                 rate_with_bias(model, node, &bias, ti, &states[i], input)?
             } else {
@@ -766,7 +783,16 @@ pub fn step(
     let t0 = &start.slow;
     let nu0 = start.y.nu();
     let frozen = Slow::Frozen(t0);
-    let (pred, mut partial) = sweeps(model, ws, &fr, frozen, &mut states, SWEEP_SETTLED, input)?;
+    let (pred, mut partial) = sweeps(
+        model,
+        ws,
+        &fr,
+        frozen,
+        None,
+        &mut states,
+        SWEEP_SETTLED,
+        input,
+    )?;
     let Some(pred) = pred else {
         return Ok(not_converged(0, partial, 0));
     };
@@ -788,6 +814,7 @@ pub fn step(
         ws,
         &fr,
         Slow::Nodes(&lines),
+        None,
         &mut states,
         SWEEP_SETTLED,
         input,
@@ -795,6 +822,10 @@ pub fn step(
     let mut sg = pred2.map_or(pred.sg, |p| p.sg);
     let mut y_raw = states[M - 1];
     let mut evaluations = 0;
+    // the velocity passes of the last end iteration when it moved the end
+    // by at most REUSE_SETTLED and kept the middle: `C nu` at the end's
+    // configuration at the start's, the middle's and the nodes' velocities
+    let mut reuse: Option<(Vector12, Vector12, [Vector12; M])> = None;
     loop {
         if evaluations >= MAX_END_EVALUATIONS {
             return Ok(not_converged(evaluations, partial, configurations));
@@ -802,9 +833,16 @@ pub fn step(
         let (y, f, t_end) = end_state(model, ws, t1, &y_raw, momentum, input)?;
         evaluations += 1;
         // the end's configuration at the start's and the middle's velocities
-        let c0 = held_velocity_bias(model, ws, &nu0, t1)?;
-        let cm = held_velocity_bias(model, ws, &mid.y.nu(), t1)?;
-        partial += 2;
+        let (c0, cm) = match &reuse {
+            Some((c0, cm, _)) => (*c0, *cm),
+            None => {
+                partial += 2;
+                (
+                    held_velocity_bias(model, ws, &nu0, t1)?,
+                    held_velocity_bias(model, ws, &mid.y.nu(), t1)?,
+                )
+            }
+        };
         let (o0, om) = (t0.bias - c0, mid.bias - cm);
         let zero = Vector12::zeros();
         let slow = combined(
@@ -818,6 +856,7 @@ pub fn step(
             ws,
             &fr,
             Slow::Nodes(&slow),
+            reuse.as_ref().map(|r| &r.2),
             &mut states,
             SWEEP_SETTLED,
             input,
@@ -850,10 +889,12 @@ pub fn step(
                 slow_limited: e_slow * SLOW_WEIGHT > e_coll,
             });
         }
+        reuse = (change <= REUSE_SETTLED).then_some((c0, cm, corr.velocity));
         if mid_change > MID_SETTLED {
             mid = middle(model, ws, &mid_now, t1)?;
             configurations += 1;
             partial += 1;
+            reuse = None;
         }
         sg = corr.sg;
         y_raw = states[M - 1];
