@@ -12,11 +12,11 @@
 use super::dynamics::assemble_mass_matrix;
 use super::modal;
 use super::momentum::momentum;
-use super::ode::derivative_slow;
 pub use super::ode::{
     derivative, IntegrationError, JointInput, Settings, Solver, State, StateVec, Stats, Workspace,
     NY,
 };
+use super::ode::{derivative_slow, SlowTerms};
 use super::robot::Model;
 
 fn checked(y: State, t: f64) -> Result<State, IntegrationError> {
@@ -319,7 +319,8 @@ pub fn integrate(
                 .unwrap_or_else(|| momentum(&ws.data.mass, &cfg.r0, &cur.nu()));
             cur = modal::project_momentum(&ws.data.mass, &cur, &momentum_ref.0, &momentum_ref.1);
             let held = ws.terms_at.is_some_and(|at| at.same_point(&cur));
-            let (f0, slow) = derivative_slow(model, ws, tc, &cur, input)?;
+            let mut slow = SlowTerms::NONE;
+            let f0 = derivative_slow(model, ws, tc, &cur, input, &mut slow)?;
             if !held {
                 stats.evaluations += 1;
             }

@@ -48,11 +48,12 @@ type Mat12x6 = SMatrix<f64, 12, 6>;
 /// The linear part of one step: `B = -M^-1 [0; I] K_eff` and its modes.
 #[derive(Clone, Copy, Debug)]
 pub struct Modes {
-    /// `B` (12x6): rows 0..6 the base, 6..12 the joints.
-    b: Mat12x6,
     /// Mode shapes `Phi = L V` (columns) and their inverse.
     phi: Matrix6,
     phi_inv: Matrix6,
+    /// `B_0 Phi`: the base rows of `B` (rows 0..6; 6..12 are the joints')
+    /// on the modes.
+    b0_phi: Matrix6,
     /// `mu_j` (1/s^2): `omega_j^2` of the stable modes.
     mu: Vector6<f64>,
 }
@@ -189,10 +190,12 @@ pub fn modes_factored(
         return Err(bad());
     }
     let phi_inv = eig.eigenvectors.transpose() * l_inv;
+    let b = -(w * keff);
+    let b0_phi = b.fixed_view::<6, 6>(0, 0) * phi;
     Ok(Modes {
-        b: -(w * keff),
         phi,
         phi_inv,
+        b0_phi,
         mu: eig.eigenvalues,
     })
 }
@@ -292,8 +295,15 @@ fn g_table(modes: &Modes, s: f64) -> GTable {
 }
 
 /// The surrogate's state at `s` (whose [`g_table`] is `gt`) from the step's
-/// start state `y0`.
-fn evaluate(sg: &Surrogate, modes: &Modes, y0: &State, s: f64, gt: &GTable) -> State {
+/// start state `y0` (`q0`: its attitude).
+fn evaluate(
+    sg: &Surrogate,
+    modes: &Modes,
+    y0: &State,
+    q0: &UnitQuaternion<f64>,
+    s: f64,
+    gt: &GTable,
+) -> State {
     // modal solution with w(0) = 0
     let mut w = Vector6::zeros();
     let mut wd = Vector6::zeros();
@@ -339,19 +349,13 @@ fn evaluate(sg: &Surrogate, modes: &Modes, y0: &State, s: f64, gt: &GTable) -> S
     }
     let x = xb + modes.phi * w;
     let xd = xbd + modes.phi * wd;
-    let z1 = modes.phi * w1;
-    let z2 = modes.phi * w2;
     let nu0_start = y0.0.fixed_rows::<6>(13).into_owned();
-    let b0 = modes.b.fixed_view::<6, 6>(0, 0);
-    let nu0 = nu0_start + ai.fixed_rows::<6>(0) + b0 * z1;
-    let disp = nu0_start * s + aii.fixed_rows::<6>(0) + b0 * z2;
+    let nu0 = nu0_start + ai.fixed_rows::<6>(0) + modes.b0_phi * w1;
+    let disp = nu0_start * s + aii.fixed_rows::<6>(0) + modes.b0_phi * w2;
     let mut out = y0.0;
     for i in 0..3 {
         out[i] += disp[i];
     }
-    let q0 = UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(
-        y0.0[3], y0.0[4], y0.0[5], y0.0[6],
-    ));
     let rot: Vector3<f64> = disp.fixed_rows::<3>(3).into_owned();
     let q = UnitQuaternion::from_scaled_axis(rot) * q0;
     out[3] = q.w;
@@ -442,6 +446,14 @@ struct NodeTerms {
     velocity: bool,
 }
 
+impl NodeTerms {
+    /// None yet: a placeholder for [`combined`].
+    const NONE: Self = Self {
+        slow: SlowTerms::NONE,
+        velocity: false,
+    };
+}
+
 /// The slow terms the node accelerations of a sweep are taken with.
 #[derive(Clone, Copy)]
 enum Slow<'a> {
@@ -463,36 +475,36 @@ impl Slow<'_> {
 }
 
 /// Node terms `M = sum_k l_k(c_i) M_k` (factored) and the `C nu` (or
-/// offset) `sum_k l_k(c_i) C_k` for weights `l(c)` per node after the first.
+/// offset) `sum_k l_k(c_i) C_k` for weights `l(c)` per node after the
+/// first, into `out`.
 fn combined(
+    out: &mut [NodeTerms; M - 1],
     parts: &[(&Matrix12, &Vector12)],
     weights: impl Fn(f64) -> [f64; 3],
     velocity: bool,
     t: f64,
-) -> Result<[NodeTerms; M - 1], IntegrationError> {
-    let mut ok = true;
-    let out = std::array::from_fn(|n| {
+) -> Result<(), IntegrationError> {
+    for (n, node) in out.iter_mut().enumerate() {
         let l = weights(NODES[n + 1]);
-        let mut mass = Matrix12::zeros();
-        let mut bias = Vector12::zeros();
+        let st = &mut node.slow;
+        st.mass.fill(0.0);
+        st.bias.fill(0.0);
         for (k, (m, b)) in parts.iter().enumerate() {
-            mass += *m * l[k];
-            bias += *b * l[k];
+            let (out, m) = (st.mass.as_mut_slice(), m.as_slice());
+            for j in 0..144 {
+                out[j] += m[j] * l[k];
+            }
+            let (out, b) = (st.bias.as_mut_slice(), b.as_slice());
+            for j in 0..12 {
+                out[j] += b[j] * l[k];
+            }
         }
-        let chol = Factor12::new(&mass).unwrap_or_else(|| {
-            ok = false;
-            Factor12::NONE
-        });
-        NodeTerms {
-            slow: SlowTerms { mass, chol, bias },
-            velocity,
+        node.velocity = velocity;
+        if !st.chol.factor(&st.mass) {
+            return Err(IntegrationError::NonFinite { t });
         }
-    });
-    if ok {
-        Ok(out)
-    } else {
-        Err(IntegrationError::NonFinite { t })
     }
+    Ok(())
 }
 
 /// The quadratic Lagrange basis of the nodes `0, 1/2, 1` at `c`.
@@ -547,6 +559,8 @@ struct Frame<'a> {
     coef: [[f64; M]; M],
     gts: [GTable; M],
     xd0: Vector6<f64>,
+    /// The start's attitude.
+    q0: UnitQuaternion<f64>,
 }
 
 impl<'a> Frame<'a> {
@@ -564,6 +578,7 @@ impl<'a> Frame<'a> {
             coef: basis_in_seconds(h),
             gts,
             xd0: start.y.0.fixed_rows::<6>(19).into_owned(),
+            q0: start.y.configuration().q0,
         }
     }
 
@@ -574,13 +589,12 @@ impl<'a> Frame<'a> {
 
     /// The state of the surrogate `sg` at node `i`.
     fn at_node(&self, sg: &Surrogate, i: usize) -> State {
-        evaluate(
-            sg,
-            self.modes,
-            &self.start.y,
-            NODES[i] * self.h,
-            &self.gts[i],
-        )
+        self.at(sg, NODES[i] * self.h, &self.gts[i])
+    }
+
+    /// The state of the surrogate `sg` at `s` (whose [`g_table`] is `gt`).
+    fn at(&self, sg: &Surrogate, s: f64, gt: &GTable) -> State {
+        evaluate(sg, self.modes, &self.start.y, &self.q0, s, gt)
     }
 
     /// The node states of the frozen-forcing prediction (every node's
@@ -596,11 +610,11 @@ impl<'a> Frame<'a> {
     }
 }
 
-/// A converged node iteration: the surrogate, and per node the state the
-/// acceleration was taken at with the velocity pass it used.
+/// A converged node iteration: the surrogate, and per node the values it
+/// was built from and the velocity pass used.
 struct Swept {
     sg: Surrogate,
-    at: [State; M],
+    vals: [NodeValues; M],
     velocity: [Vector12; M],
 }
 
@@ -646,7 +660,6 @@ fn sweeps(
             };
             vals[i] = node_values(&states[i], &f);
         }
-        let at = *states;
         let sg = fr.build(&vals);
         let mut change: f64 = 0.0;
         for (i, st) in states.iter_mut().enumerate().skip(1) {
@@ -655,36 +668,45 @@ fn sweeps(
             *st = next;
         }
         if change <= settled {
-            return Ok((Some(Swept { sg, at, velocity }), partial));
+            let sw = Swept { sg, vals, velocity };
+            return Ok((Some(sw), partial));
         }
     }
     Ok((None, partial))
 }
 
 /// The error of the slow terms' interpolation: how far the end moves when
-/// the accelerations of the converged correction `sw` are taken with the
-/// slow terms `alt` (the lines through the ends) instead of the quadratics
-/// through the middle (units of the tolerance). The quadratics are used;
-/// the size of their middle terms bounds their error.
+/// the node accelerations `a` of the converged correction `sw`, taken with
+/// the quadratics `quad` through the start, the middle and the end
+/// (`masses`: `M` there, `offsets`: the start's and the middle's `C nu`
+/// offsets, the end's zero), are taken with the lines through the ends
+/// instead (units of the tolerance). To first order in the difference
+/// `dM`, `dC` of the quadratic less the linear interpolation, a node's
+/// acceleration moves by `M_q^-1 (dC + dM a)` (the disturbance's share
+/// through `M` left out). The quadratics are used; the size of their middle
+/// terms bounds their error.
 fn interpolation_error(
-    model: &Model,
     fr: &Frame,
     sw: &Swept,
-    alt: &[NodeTerms; M - 1],
-    input: &mut dyn JointInput,
-) -> Result<f64, IntegrationError> {
-    let mut vals = [node_values(&fr.start.y, &fr.start.f); M];
-    for i in 1..M {
-        let ti = fr.start.t + NODES[i] * fr.h;
-        let node = &alt[i - 1].slow;
-        let bias = node.bias + sw.velocity[i];
-        let f = rate_with_bias(model, node, &bias, ti, &sw.at[i], input)?;
-        vals[i] = node_values(&sw.at[i], &f);
+    quad: &[NodeTerms; M - 1],
+    masses: [&Matrix12; 3],
+    offsets: [&Vector12; 2],
+) -> f64 {
+    let mut vals = sw.vals;
+    for (i, v) in vals.iter_mut().enumerate().skip(1) {
+        let c = NODES[i];
+        let q = quadratic(c);
+        let w = [q[0] - (1.0 - c), q[1], q[2] - c];
+        let mut r = offsets[0] * w[0] + offsets[1] * w[1];
+        for (m, wk) in masses.iter().zip(w) {
+            r.gemv(wk, m, &v.nud, 1.0);
+        }
+        v.nud += quad[i - 1].slow.chol.solve(&r);
     }
     let lin = fr.build(&vals);
     let a = fr.at_node(&sw.sg, M - 1);
     let b = fr.at_node(&lin, M - 1);
-    Ok(scaled_distance(&a.0, &b.0, fr.tol))
+    scaled_distance(&a.0, &b.0, fr.tol)
 }
 
 /// The collocation error of a surrogate: what the highest-degree term of the
@@ -700,8 +722,8 @@ fn collocation_error(fr: &Frame, sg: &Surrogate, y: &State) -> f64 {
 
 /// The end of a surrogate as a result: the quaternion normalized, the
 /// momentum `(p, l)` restored with `M` at the end's configuration (eq. 32),
-/// then the full dynamics there. Returns the state, its derivative and its
-/// slow terms (the workspace holds them too).
+/// then the full dynamics there. Returns the state and its derivative, its
+/// slow terms into `slow` (the workspace holds them too).
 fn end_state(
     model: &Model,
     ws: &mut Workspace,
@@ -709,7 +731,8 @@ fn end_state(
     y: &State,
     momentum: &(Vector3<f64>, Vector3<f64>),
     input: &mut dyn JointInput,
-) -> Result<(State, StateVec, SlowTerms), IntegrationError> {
+    slow: &mut SlowTerms,
+) -> Result<(State, StateVec), IntegrationError> {
     let mut y = *y;
     y.normalize_quaternion();
     if !y.is_finite() {
@@ -720,8 +743,8 @@ fn end_state(
     assemble_mass_matrix(model, ws.data, &cfg);
     ws.terms_at = None;
     let y = project_momentum(&ws.data.mass, &y, &momentum.0, &momentum.1);
-    let (f, slow) = derivative_slow(model, ws, t, &y, input)?;
-    Ok((y, f, slow))
+    let f = derivative_slow(model, ws, t, &y, input, slow)?;
+    Ok((y, f))
 }
 
 /// `y` with the base velocity `V0 = H0^-1 ([P; L - r0 x P] - Hm xdot)` of the
@@ -797,13 +820,15 @@ pub fn step(
         return Ok(not_converged(0, partial, 0));
     };
     let gt_mid = g_table(modes, 0.5 * h);
-    let at_mid = evaluate(&pred.sg, modes, &start.y, 0.5 * h, &gt_mid);
+    let at_mid = fr.at(&pred.sg, 0.5 * h, &gt_mid);
     let mut mid = middle(model, ws, &at_mid, t1)?;
     let mut configurations = 1;
     partial += 1;
     // the prediction again, the slow terms on the lines through the start
     // and the middle
-    let lines = combined(
+    let mut nodes = [NodeTerms::NONE; M - 1];
+    combined(
+        &mut nodes,
         &[(&t0.mass, &t0.bias), (&mid.mass, &mid.bias)],
         |c| [1.0 - 2.0 * c, 2.0 * c, 0.0],
         false,
@@ -813,7 +838,7 @@ pub fn step(
         model,
         ws,
         &fr,
-        Slow::Nodes(&lines),
+        Slow::Nodes(&nodes),
         None,
         &mut states,
         SWEEP_SETTLED,
@@ -826,11 +851,12 @@ pub fn step(
     // by at most REUSE_SETTLED and kept the middle: `C nu` at the end's
     // configuration at the start's, the middle's and the nodes' velocities
     let mut reuse: Option<(Vector12, Vector12, [Vector12; M])> = None;
+    let mut t_end = SlowTerms::NONE;
     loop {
         if evaluations >= MAX_END_EVALUATIONS {
             return Ok(not_converged(evaluations, partial, configurations));
         }
-        let (y, f, t_end) = end_state(model, ws, t1, &y_raw, momentum, input)?;
+        let (y, f) = end_state(model, ws, t1, &y_raw, momentum, input, &mut t_end)?;
         evaluations += 1;
         // the end's configuration at the start's and the middle's velocities
         let (c0, cm) = match &reuse {
@@ -845,7 +871,8 @@ pub fn step(
         };
         let (o0, om) = (t0.bias - c0, mid.bias - cm);
         let zero = Vector12::zeros();
-        let slow = combined(
+        combined(
+            &mut nodes,
             &[(&t0.mass, &o0), (&mid.mass, &om), (&t_end.mass, &zero)],
             quadratic,
             true,
@@ -855,7 +882,7 @@ pub fn step(
             model,
             ws,
             &fr,
-            Slow::Nodes(&slow),
+            Slow::Nodes(&nodes),
             reuse.as_ref().map(|r| &r.2),
             &mut states,
             SWEEP_SETTLED,
@@ -866,16 +893,16 @@ pub fn step(
             return Ok(not_converged(evaluations, partial, configurations));
         };
         let change = scaled_distance(&states[M - 1].0, &y_raw.0, tol);
-        let mid_now = evaluate(&corr.sg, modes, &start.y, 0.5 * h, &gt_mid);
+        let mid_now = fr.at(&corr.sg, 0.5 * h, &gt_mid);
         let mid_change = scaled_distance(&mid_now.0, &mid.y.0, tol);
         if change <= END_SETTLED && mid_change <= MID_SETTLED {
-            let lines = combined(
-                &[(&t0.mass, &o0), (&t_end.mass, &zero)],
-                |c| [1.0 - c, c, 0.0],
-                true,
-                t1,
-            )?;
-            let e_slow = interpolation_error(model, &fr, &corr, &lines, input)?;
+            let e_slow = interpolation_error(
+                &fr,
+                &corr,
+                &nodes,
+                [&t0.mass, &mid.mass, &t_end.mass],
+                [&o0, &om],
+            );
             let e_coll = collocation_error(&fr, &sg, &y_raw);
             return Ok(Attempt {
                 y,
@@ -926,9 +953,11 @@ pub fn step_nodes(
     let mut states = fr.predicted();
     let mut evaluations = 0;
     let mut converged = false;
+    let mut slow = SlowTerms::NONE;
     for _ in 0..MAX_SWEEPS {
         for i in 1..M {
-            let (f, _) = derivative_slow(model, ws, start.t + NODES[i] * h, &states[i], input)?;
+            let ti = start.t + NODES[i] * h;
+            let f = derivative_slow(model, ws, ti, &states[i], input, &mut slow)?;
             evaluations += 1;
             vals[i] = node_values(&states[i], &f);
         }
@@ -946,7 +975,7 @@ pub fn step_nodes(
     }
     let y_raw = fr.at_node(&sg, M - 1);
     let err = collocation_error(&fr, &sg, &y_raw);
-    let (y, f, slow) = end_state(model, ws, start.t + h, &y_raw, momentum, input)?;
+    let (y, f) = end_state(model, ws, start.t + h, &y_raw, momentum, input, &mut slow)?;
     Ok(Attempt {
         y,
         f,

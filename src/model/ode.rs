@@ -9,7 +9,7 @@
 use super::dynamics::{acceleration, acceleration_solved, dynamics_terms, DynamicsError};
 use super::kinematics::Configuration;
 use super::robot::{Data, Matrix12, Model, Vector12};
-use nalgebra::{Quaternion, SVector, UnitQuaternion, Vector3, Vector6};
+use nalgebra::{ArrayStorage, Quaternion, SVector, UnitQuaternion, Vector3, Vector6};
 use std::fmt;
 
 /// Length of the state vector.
@@ -268,8 +268,14 @@ impl Factor12 {
     /// The factor of `m` (its lower triangle read), by rows (Cholesky-
     /// Banachiewicz); `None` when a pivot is not positive (or not finite).
     pub fn new(m: &Matrix12) -> Option<Self> {
-        let mut l = [[0.0; 12]; 12];
-        let mut inv_diag = [0.0; 12];
+        let mut f = Self::NONE;
+        f.factor(m).then_some(f)
+    }
+
+    /// [`Self::new`] into `self`: `false` (and `self` not a factor) when a
+    /// pivot is not positive (or not finite).
+    pub(crate) fn factor(&mut self, m: &Matrix12) -> bool {
+        let (l, inv_diag) = (&mut self.l, &mut self.inv_diag);
         for i in 0..12 {
             for j in 0..=i {
                 let mut s = m[(i, j)];
@@ -278,7 +284,7 @@ impl Factor12 {
                 }
                 if i == j {
                     if !(s > 0.0 && s.is_finite()) {
-                        return None;
+                        return false;
                     }
                     let d = s.sqrt();
                     l[i][i] = d;
@@ -288,7 +294,7 @@ impl Factor12 {
                 }
             }
         }
-        Some(Self { l, inv_diag })
+        true
     }
 
     /// `M^-1 b`: `L y = b` forward, then `L^T x = y` backward.
@@ -323,14 +329,26 @@ pub struct SlowTerms {
 }
 
 impl SlowTerms {
+    /// None: zero terms, no factor (a placeholder to be set).
+    pub(crate) const NONE: Self = Self {
+        mass: Matrix12::from_array_storage(ArrayStorage([[0.0; 12]; 12])),
+        chol: Factor12::NONE,
+        bias: Vector12::from_array_storage(ArrayStorage([[0.0; 12]; 1])),
+    };
+
     /// `mass`, factored, and `bias`; `None` when `mass` is not positive
     /// definite.
     pub fn new(mass: &Matrix12, bias: &Vector12) -> Option<Self> {
-        Some(Self {
-            mass: *mass,
-            chol: Factor12::new(mass)?,
-            bias: *bias,
-        })
+        let mut t = Self::NONE;
+        t.set(mass, bias).then_some(t)
+    }
+
+    /// [`Self::new`] into `self`: `false` when `mass` is not positive
+    /// definite.
+    pub(crate) fn set(&mut self, mass: &Matrix12, bias: &Vector12) -> bool {
+        self.mass = *mass;
+        self.bias = *bias;
+        self.chol.factor(mass)
     }
 }
 
@@ -376,25 +394,27 @@ pub(crate) fn rate_with_bias(
 
 /// `dy/dt` at `(t, y)` as [`derivative`] gives it, with `M` factored by
 /// [`Factor12`]: the dynamics terms of `y` (reused when `ws` holds them)
-/// and, with their factor, `nu_dot` under the joint input at `(t, y)`.
-/// Returns the derivative and the slow terms of `y`.
+/// into `slow` (`M` factored, `C nu`) and, with their factor, `nu_dot` under
+/// the joint input at `(t, y)`.
 pub fn derivative_slow(
     model: &Model,
     ws: &mut Workspace,
     t: f64,
     y: &State,
     input: &mut dyn JointInput,
-) -> Result<(StateVec, SlowTerms), IntegrationError> {
+    slow: &mut SlowTerms,
+) -> Result<StateVec, IntegrationError> {
     if !ws.terms_at.is_some_and(|at| at.same_point(y)) {
         dynamics_terms(model, ws.data, &y.configuration(), &y.nu());
         ws.terms_at = Some(*y);
     }
-    let slow = SlowTerms::new(&ws.data.mass, &ws.data.bias).ok_or(IntegrationError::Dynamics {
-        t,
-        error: DynamicsError::SingularMass,
-    })?;
-    let f = rate_with(model, &slow, t, y, input)?;
-    Ok((f, slow))
+    if !slow.set(&ws.data.mass, &ws.data.bias) {
+        return Err(IntegrationError::Dynamics {
+            t,
+            error: DynamicsError::SingularMass,
+        });
+    }
+    rate_with(model, slow, t, y, input)
 }
 
 fn dynamics_error(error: DynamicsError, t: f64) -> IntegrationError {
