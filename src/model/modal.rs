@@ -459,17 +459,25 @@ impl NodeTerms {
 enum Slow<'a> {
     /// Those of the step's start at every node.
     Frozen(&'a SlowTerms),
+    /// Per node after the first (node `i` at `[i - 1]`): the factor of
+    /// `M` and `C nu` (`M` itself, for the disturbance's share, the
+    /// start's).
+    Factors(&'a SlowTerms, &'a [Factor12; M - 1], &'a [Vector12; M - 1]),
     /// Per node after the first (node `i` at `[i - 1]`).
     Nodes(&'a [NodeTerms; M - 1]),
 }
 
 impl Slow<'_> {
-    /// The slow terms of node `i >= 1` and whether their `C nu` is an
-    /// offset to the node's velocity pass.
-    fn node(&self, i: usize) -> (&SlowTerms, bool) {
+    /// The slow terms of node `i >= 1` (the factor of `M`, `M`, `C nu`)
+    /// and whether their `C nu` is an offset to the node's velocity pass.
+    fn node(&self, i: usize) -> (&Factor12, &Matrix12, &Vector12, bool) {
         match self {
-            Slow::Frozen(t0) => (t0, false),
-            Slow::Nodes(n) => (&n[i - 1].slow, n[i - 1].velocity),
+            Slow::Frozen(t0) => (&t0.chol, &t0.mass, &t0.bias, false),
+            Slow::Factors(t0, chol, bias) => (&chol[i - 1], &t0.mass, &bias[i - 1], false),
+            Slow::Nodes(n) => {
+                let st = &n[i - 1].slow;
+                (&st.chol, &st.mass, &st.bias, n[i - 1].velocity)
+            }
         }
     }
 }
@@ -517,10 +525,11 @@ fn quadratic(c: f64) -> [f64; 3] {
 }
 
 /// The slow terms at the predicted middle of the step: the state they are
-/// of, `M` and `C nu`.
+/// of, `M` (and its factor) and `C nu`.
 struct Middle {
     y: State,
     mass: Matrix12,
+    chol: Factor12,
     bias: Vector12,
 }
 
@@ -535,7 +544,13 @@ fn middle(
     let mass = *assemble_mass_matrix(model, ws.data, &y.configuration());
     ws.terms_at = None;
     let bias = held_velocity_bias(model, ws, &y.nu(), t)?;
-    Ok(Middle { y: *y, mass, bias })
+    let chol = Factor12::new(&mass).ok_or(IntegrationError::NonFinite { t })?;
+    Ok(Middle {
+        y: *y,
+        mass,
+        chol,
+        bias,
+    })
 }
 
 /// `C(q_held, nu) nu`: the velocity pass at the configuration `ws` holds.
@@ -644,7 +659,7 @@ fn sweeps(
     for _ in 0..MAX_SWEEPS {
         for i in 1..M {
             let ti = fr.start.t + NODES[i] * fr.h;
-            let (node, offset) = slow.node(i);
+            let (chol, mass, node_bias, offset) = slow.node(i);
             let f = if offset {
                 velocity[i] = match held {
                     Some(v) => v[i],
@@ -653,10 +668,10 @@ fn sweeps(
                         held_velocity_bias(model, ws, &states[i].nu(), ti)?
                     }
                 };
-                let bias = node.bias + velocity[i];
-                rate_with_bias(model, node, &bias, ti, &states[i], input)?
+                let bias = node_bias + velocity[i];
+                rate_with_bias(model, chol, mass, &bias, ti, &states[i], input)?
             } else {
-                rate_with_bias(model, node, &node.bias, ti, &states[i], input)?
+                rate_with_bias(model, chol, mass, node_bias, ti, &states[i], input)?
             };
             vals[i] = node_values(&states[i], &f);
         }
@@ -825,20 +840,22 @@ pub fn step(
     let mut configurations = 1;
     partial += 1;
     // the prediction again, the slow terms on the lines through the start
-    // and the middle
-    let mut nodes = [NodeTerms::NONE; M - 1];
-    combined(
-        &mut nodes,
-        &[(&t0.mass, &t0.bias), (&mid.mass, &mid.bias)],
-        |c| [1.0 - 2.0 * c, 2.0 * c, 0.0],
-        false,
-        t1,
-    )?;
+    // and the middle: `C nu`, and for `M` the line through the factors
+    // (`L L^T` as near `M` as `M`'s line, without a factorization per node)
+    let mut line = [Vector12::zeros(); M - 1];
+    let mut line_chol = [Factor12::NONE; M - 1];
+    for n in 0..M - 1 {
+        let w = [1.0 - 2.0 * NODES[n + 1], 2.0 * NODES[n + 1]];
+        line[n] = t0.bias * w[0] + mid.bias * w[1];
+        if !line_chol[n].blend(&[(&t0.chol, w[0]), (&mid.chol, w[1])]) {
+            return Err(IntegrationError::NonFinite { t: t1 });
+        }
+    }
     let (pred2, _) = sweeps(
         model,
         ws,
         &fr,
-        Slow::Nodes(&nodes),
+        Slow::Factors(t0, &line_chol, &line),
         None,
         &mut states,
         SWEEP_SETTLED,
@@ -852,6 +869,7 @@ pub fn step(
     // configuration at the start's, the middle's and the nodes' velocities
     let mut reuse: Option<(Vector12, Vector12, [Vector12; M])> = None;
     let mut t_end = SlowTerms::NONE;
+    let mut nodes = [NodeTerms::NONE; M - 1];
     loop {
         if evaluations >= MAX_END_EVALUATIONS {
             return Ok(not_converged(evaluations, partial, configurations));

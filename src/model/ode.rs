@@ -297,6 +297,23 @@ impl Factor12 {
         true
     }
 
+    /// The lower triangular `L = sum_k w_k L_k` of the factors `parts`
+    /// into `self` (the factor of `L L^T`, a matrix between theirs):
+    /// `false` when a diagonal entry is not positive (or not finite).
+    pub(crate) fn blend(&mut self, parts: &[(&Factor12, f64)]) -> bool {
+        for i in 0..12 {
+            for j in 0..=i {
+                self.l[i][j] = parts.iter().map(|(f, w)| f.l[i][j] * w).sum();
+            }
+            let d = self.l[i][i];
+            if !(d > 0.0 && d.is_finite()) {
+                return false;
+            }
+            self.inv_diag[i] = 1.0 / d;
+        }
+        true
+    }
+
     /// `M^-1 b`: `L y = b` forward, then `L^T x = y` backward.
     pub fn solve(&self, b: &Vector12) -> Vector12 {
         let mut y = [0.0; 12];
@@ -363,14 +380,14 @@ pub fn rate_with(
     y: &State,
     input: &mut dyn JointInput,
 ) -> Result<StateVec, IntegrationError> {
-    rate_with_bias(model, slow, &slow.bias, t, y, input)
+    rate_with_bias(model, &slow.chol, &slow.mass, &slow.bias, t, y, input)
 }
 
-/// [`rate_with`] with `M` from `slow` and `C nu = bias` in place of
-/// `slow.bias`.
+/// [`rate_with`] from `M = mass` with its factor `chol` and `C nu = bias`.
 pub(crate) fn rate_with_bias(
     model: &Model,
-    slow: &SlowTerms,
+    chol: &Factor12,
+    mass: &Matrix12,
     bias: &Vector12,
     t: f64,
     y: &State,
@@ -379,16 +396,8 @@ pub(crate) fn rate_with_bias(
     let cfg = y.configuration();
     let nu = y.nu();
     let (tau, delta) = input.at(t, &cfg);
-    let nud = acceleration_solved(
-        model,
-        |r| slow.chol.solve(r),
-        &slow.mass,
-        bias,
-        &cfg,
-        &tau,
-        &delta,
-    )
-    .map_err(|e| dynamics_error(e, t))?;
+    let nud = acceleration_solved(model, |r| chol.solve(r), mass, bias, &cfg, &tau, &delta)
+        .map_err(|e| dynamics_error(e, t))?;
     Ok(pack(&cfg, &nu, &nud))
 }
 
@@ -437,4 +446,34 @@ fn pack(cfg: &Configuration, nu: &Vector12, nud: &Vector12) -> StateVec {
     yd.fixed_rows_mut::<6>(7).copy_from(&nu.fixed_rows::<6>(6));
     yd.fixed_rows_mut::<12>(13).copy_from(nud);
     yd
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn factor12_solves_a_mass_matrix() {
+        // a symmetric positive definite matrix with a wide spread of scales
+        let mut a = Matrix12::zeros();
+        for i in 0..12 {
+            for j in 0..12 {
+                a[(i, j)] = ((i * 7 + j * 3) % 5) as f64 * 0.1 + 0.05 * (i + j) as f64;
+            }
+        }
+        let mut m = a * a.transpose();
+        for i in 0..12 {
+            m[(i, i)] += 10f64.powi(i as i32 % 4 - 1);
+        }
+        let f = Factor12::new(&m).unwrap();
+        let b = Vector12::from_fn(|i, _| (i as f64 * 0.7).sin());
+        let x = f.solve(&b);
+        let r = m * x - b;
+        assert!(r.norm() <= 1e-12 * b.norm(), "residual {:e}", r.norm());
+        let mut bad = m;
+        bad[(5, 5)] = -1.0;
+        assert!(Factor12::new(&bad).is_none());
+        bad[(5, 5)] = f64::NAN;
+        assert!(Factor12::new(&bad).is_none());
+    }
 }
