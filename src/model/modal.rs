@@ -482,12 +482,14 @@ impl Slow<'_> {
     }
 }
 
-/// Node terms `M = sum_k l_k(c_i) M_k` (factored) and the `C nu` (or
-/// offset) `sum_k l_k(c_i) C_k` for weights `l(c)` per node after the
-/// first, into `out`.
+/// Node terms for weights `l(c)` per node after the first, into `out`:
+/// `M = sum_k l_k(c_i) M_k`, its factor taken as `L = sum_k l_k(c_i) L_k`
+/// (the factor of `L L^T`, as near the interpolated `M` as it is to the
+/// true one: no factorization per node), and the `C nu` (or offset)
+/// `sum_k l_k(c_i) C_k`.
 fn combined(
     out: &mut [NodeTerms; M - 1],
-    parts: &[(&Matrix12, &Vector12)],
+    parts: &[(&SlowTerms, &Vector12)],
     weights: impl Fn(f64) -> [f64; 3],
     velocity: bool,
     t: f64,
@@ -497,8 +499,8 @@ fn combined(
         let st = &mut node.slow;
         st.mass.fill(0.0);
         st.bias.fill(0.0);
-        for (k, (m, b)) in parts.iter().enumerate() {
-            let (out, m) = (st.mass.as_mut_slice(), m.as_slice());
+        for (k, (p, b)) in parts.iter().enumerate() {
+            let (out, m) = (st.mass.as_mut_slice(), p.mass.as_slice());
             for j in 0..144 {
                 out[j] += m[j] * l[k];
             }
@@ -508,7 +510,11 @@ fn combined(
             }
         }
         node.velocity = velocity;
-        if !st.chol.factor(&st.mass) {
+        let mut factors = [(&parts[0].0.chol, 0.0); 3];
+        for (f, ((p, _), lk)) in factors.iter_mut().zip(parts.iter().zip(l)) {
+            *f = (&p.chol, lk);
+        }
+        if !st.chol.blend(&factors[..parts.len()]) {
             return Err(IntegrationError::NonFinite { t });
         }
     }
@@ -528,9 +534,7 @@ fn quadratic(c: f64) -> [f64; 3] {
 /// of, `M` (and its factor) and `C nu`.
 struct Middle {
     y: State,
-    mass: Matrix12,
-    chol: Factor12,
-    bias: Vector12,
+    slow: SlowTerms,
 }
 
 /// [`Middle`] at `y`: the configuration pass, then the velocity pass there
@@ -544,13 +548,8 @@ fn middle(
     let mass = *assemble_mass_matrix(model, ws.data, &y.configuration());
     ws.terms_at = None;
     let bias = held_velocity_bias(model, ws, &y.nu(), t)?;
-    let chol = Factor12::new(&mass).ok_or(IntegrationError::NonFinite { t })?;
-    Ok(Middle {
-        y: *y,
-        mass,
-        chol,
-        bias,
-    })
+    let slow = SlowTerms::new(&mass, &bias).ok_or(IntegrationError::NonFinite { t })?;
+    Ok(Middle { y: *y, slow })
 }
 
 /// `C(q_held, nu) nu`: the velocity pass at the configuration `ws` holds.
@@ -846,8 +845,8 @@ pub fn step(
     let mut line_chol = [Factor12::NONE; M - 1];
     for n in 0..M - 1 {
         let w = [1.0 - 2.0 * NODES[n + 1], 2.0 * NODES[n + 1]];
-        line[n] = t0.bias * w[0] + mid.bias * w[1];
-        if !line_chol[n].blend(&[(&t0.chol, w[0]), (&mid.chol, w[1])]) {
+        line[n] = t0.bias * w[0] + mid.slow.bias * w[1];
+        if !line_chol[n].blend(&[(&t0.chol, w[0]), (&mid.slow.chol, w[1])]) {
             return Err(IntegrationError::NonFinite { t: t1 });
         }
     }
@@ -887,11 +886,11 @@ pub fn step(
                 )
             }
         };
-        let (o0, om) = (t0.bias - c0, mid.bias - cm);
+        let (o0, om) = (t0.bias - c0, mid.slow.bias - cm);
         let zero = Vector12::zeros();
         combined(
             &mut nodes,
-            &[(&t0.mass, &o0), (&mid.mass, &om), (&t_end.mass, &zero)],
+            &[(t0, &o0), (&mid.slow, &om), (&t_end, &zero)],
             quadratic,
             true,
             t1,
@@ -918,7 +917,7 @@ pub fn step(
                 &fr,
                 &corr,
                 &nodes,
-                [&t0.mass, &mid.mass, &t_end.mass],
+                [&t0.mass, &mid.slow.mass, &t_end.mass],
                 [&o0, &om],
             );
             let e_coll = collocation_error(&fr, &sg, &y_raw);
