@@ -497,16 +497,23 @@ fn combined(
     for (n, node) in out.iter_mut().enumerate() {
         let l = weights(NODES[n + 1]);
         let st = &mut node.slow;
-        st.mass.fill(0.0);
-        st.bias.fill(0.0);
         for (k, (p, b)) in parts.iter().enumerate() {
             let (out, m) = (st.mass.as_mut_slice(), p.mass.as_slice());
-            for j in 0..144 {
-                out[j] += m[j] * l[k];
-            }
-            let (out, b) = (st.bias.as_mut_slice(), b.as_slice());
-            for j in 0..12 {
-                out[j] += b[j] * l[k];
+            let (outb, b) = (st.bias.as_mut_slice(), b.as_slice());
+            if k == 0 {
+                for j in 0..144 {
+                    out[j] = m[j] * l[k];
+                }
+                for j in 0..12 {
+                    outb[j] = b[j] * l[k];
+                }
+            } else {
+                for j in 0..144 {
+                    out[j] += m[j] * l[k];
+                }
+                for j in 0..12 {
+                    outb[j] += b[j] * l[k];
+                }
             }
         }
         node.velocity = velocity;
@@ -767,7 +774,7 @@ pub fn project_momentum(mass: &Matrix12, y: &State, p: &Vector3<f64>, l: &Vector
     let xd = y.0.fixed_rows::<6>(19).into_owned();
     let r0 = y.0.fixed_rows::<3>(0).into_owned();
     match base_velocity_for_momentum(mass, &r0, p, l, &xd) {
-        Some(v0) if v0.iter().all(|v| v.is_finite()) => {
+        Some(v0) if v0.as_slice().iter().all(|v| v.is_finite()) => {
             let mut out = *y;
             out.0.fixed_rows_mut::<6>(13).copy_from(&v0);
             out

@@ -45,7 +45,7 @@ impl State {
         self.0.fixed_rows::<12>(13).into_owned()
     }
     pub fn is_finite(&self) -> bool {
-        self.0.iter().all(|v| v.is_finite())
+        self.0.as_slice().iter().all(|v| v.is_finite())
     }
     /// Whether `self` and `other` have the same configuration and `nu` bit
     /// for bit (the quaternion as [`Self::configuration`] normalizes it):
@@ -54,7 +54,7 @@ impl State {
         fn bits(s: &State) -> [u64; NY] {
             let q = s.configuration().q0.into_inner();
             let mut out = [0u64; NY];
-            for (k, v) in out.iter_mut().zip(s.0.iter()) {
+            for (k, v) in out.iter_mut().zip(s.0.as_slice()) {
                 *k = v.to_bits();
             }
             for (k, v) in [q.w, q.i, q.j, q.k].into_iter().enumerate() {

@@ -330,7 +330,7 @@ pub(crate) fn velocity_pass(
     motion: &mut [Motion; SEGMENTS + 1],
 ) -> Vector12 {
     let mut bias = Vector12::zeros();
-    if nu.iter().all(|v| *v == 0.0) {
+    if nu.as_slice().iter().all(|v| *v == 0.0) {
         *motion = [Motion::default(); SEGMENTS + 1];
         return bias;
     }

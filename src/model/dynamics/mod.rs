@@ -236,7 +236,7 @@ pub(crate) fn acceleration_solved(
     let mut jr = rhs.fixed_rows_mut::<6>(6);
     jr += joint_force;
     let mut nu_dot = solve(&rhs);
-    if delta.iter().any(|d| *d != 0.0) {
+    if delta.as_slice().iter().any(|d| *d != 0.0) {
         // Joint force A delta: x_dd += delta, base += -M00^-1 M0q delta.
         let m00 = mass.fixed_view::<6, 6>(0, 0).into_owned();
         let m0q = mass.fixed_view::<6, 6>(0, 6).into_owned();
@@ -247,7 +247,7 @@ pub(crate) fn acceleration_solved(
         let mut j = nu_dot.fixed_rows_mut::<6>(6);
         j += delta;
     }
-    if nu_dot.iter().any(|v| !v.is_finite()) {
+    if nu_dot.as_slice().iter().any(|v| !v.is_finite()) {
         return Err(DynamicsError::NonFinite);
     }
     Ok(nu_dot)
