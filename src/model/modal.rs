@@ -786,17 +786,25 @@ pub fn project_momentum(mass: &Matrix12, y: &State, p: &Vector3<f64>, l: &Vector
 /// One attempted step from `start` over `h` (`modes`: the linear part at the
 /// start), keeping the momentum `(P, L about the origin)`.
 ///
-/// The slow terms `M`, `C nu` are evaluated at the step's ends only; at the
-/// nodes inside they are interpolated linearly in time, while the joint
-/// input and the elastic force are taken at each node's own state. First
-/// the nodes are iterated with the slow terms frozen at the start; the end
-/// is evaluated in full; then the nodes are iterated again with the slow
-/// terms interpolated to that end. When that moves the end by at most
-/// [`END_SETTLED`] the evaluated end is the result (one full evaluation);
-/// else the moved end is evaluated in full and the iteration repeats (at
-/// most [`MAX_END_EVALUATIONS`]). The error estimate is the larger of the
-/// collocation error and the first move (the effect of the slow terms'
-/// change over the step, which bounds the error of the interpolated ones).
+/// The slow terms `M`, `C nu` are evaluated at the step's start, its
+/// predicted middle (a configuration pass and a velocity pass) and its end;
+/// at the nodes inside they are interpolated in time (`M` and `C nu` by
+/// the Lagrange weights, the factor of `M` as the same blend of the
+/// Cholesky factors), while the joint input and the elastic force are
+/// taken at each node's own state. First the nodes are iterated with the
+/// slow terms frozen at the start, then on the lines through the start and
+/// the middle; the end is evaluated in full; then the nodes are iterated
+/// again with the slow terms on the quadratics through the start, the
+/// middle and that end, `C nu` as its velocity pass at the end's
+/// configuration at each node's velocity plus the interpolated offsets of
+/// the start and the middle. When that moves the end by at most
+/// [`END_SETTLED`] the evaluated end is the result; else the moved end is
+/// evaluated in full and the iteration repeats (at most
+/// [`MAX_END_EVALUATIONS`]; after a move of at most `REUSE_SETTLED` with
+/// the last iteration's velocity passes). The error estimate is the larger
+/// of the collocation error and the interpolation error of the slow terms
+/// (the quadratics against the lines through the ends, weighted by
+/// `SLOW_WEIGHT`).
 #[allow(clippy::too_many_arguments)]
 pub fn step(
     model: &Model,
