@@ -335,23 +335,25 @@ fn evaluate(
     }
     let mut xb = Vector6::zeros();
     let mut xbd = Vector6::zeros();
-    let mut ai = nalgebra::SVector::<f64, 12>::zeros(); // int a
-    let mut aii = nalgebra::SVector::<f64, 12>::zeros(); // int int a
+    // int a, int int a of the base rows
+    let mut ai = Vector6::zeros();
+    let mut aii = Vector6::zeros();
     let mut sk = 1.0; // s^k
     for k in 0..M {
         xb += sg.xbar[k] * sk;
         if k + 1 < M {
             xbd += sg.xbar[k + 1] * ((k + 1) as f64 * sk);
         }
-        ai += sg.a[k] * (sk * s / (k + 1) as f64);
-        aii += sg.a[k] * (sk * s * s / ((k + 1) * (k + 2)) as f64);
+        let a0 = sg.a[k].fixed_rows::<6>(0);
+        ai += a0 * (sk * s / (k + 1) as f64);
+        aii += a0 * (sk * s * s / ((k + 1) * (k + 2)) as f64);
         sk *= s;
     }
     let x = xb + modes.phi * w;
     let xd = xbd + modes.phi * wd;
     let nu0_start = y0.0.fixed_rows::<6>(13).into_owned();
-    let nu0 = nu0_start + ai.fixed_rows::<6>(0) + modes.b0_phi * w1;
-    let disp = nu0_start * s + aii.fixed_rows::<6>(0) + modes.b0_phi * w2;
+    let nu0 = nu0_start + ai + modes.b0_phi * w1;
+    let disp = nu0_start * s + aii + modes.b0_phi * w2;
     let mut out = y0.0;
     for i in 0..3 {
         out[i] += disp[i];
@@ -696,10 +698,10 @@ fn sweeps(
     Ok((None, partial))
 }
 
-/// The error of the slow terms' interpolation: how far the end moves when
-/// the node accelerations `a` of the converged correction `sw`, taken with
-/// the quadratics `quad` through the start, the middle and the end
-/// (`masses`: `M` there, `offsets`: the start's and the middle's `C nu`
+/// The error of the slow terms' interpolation: how far the end `end` of
+/// the converged correction `sw` moves when its node accelerations `a`,
+/// taken with the quadratics `quad` through the start, the middle and the
+/// end (`masses`: `M` there, `offsets`: the start's and the middle's `C nu`
 /// offsets, the end's zero), are taken with the lines through the ends
 /// instead (units of the tolerance). To first order in the difference
 /// `dM`, `dC` of the quadratic less the linear interpolation, a node's
@@ -709,6 +711,7 @@ fn sweeps(
 fn interpolation_error(
     fr: &Frame,
     sw: &Swept,
+    end: &State,
     quad: &[NodeTerms; M - 1],
     masses: [&Matrix12; 3],
     offsets: [&Vector12; 2],
@@ -725,9 +728,8 @@ fn interpolation_error(
         v.nud += quad[i - 1].slow.chol.solve(&r);
     }
     let lin = fr.build(&vals);
-    let a = fr.at_node(&sw.sg, M - 1);
     let b = fr.at_node(&lin, M - 1);
-    scaled_distance(&a.0, &b.0, fr.tol)
+    scaled_distance(&end.0, &b.0, fr.tol)
 }
 
 /// The collocation error of a surrogate: what the highest-degree term of the
@@ -931,6 +933,7 @@ pub fn step(
             let e_slow = interpolation_error(
                 &fr,
                 &corr,
+                &states[M - 1],
                 &nodes,
                 [&t0.mass, &mid.slow.mass, &t_end.mass],
                 [&o0, &om],
