@@ -31,10 +31,11 @@ use super::dynamics::{assemble_mass_matrix, velocity_bias};
 use super::kinematics::Configuration;
 use super::momentum::base_velocity_for_momentum;
 use super::ode::{
-    derivative, rate_with, IntegrationError, JointInput, SlowTerms, State, StateVec, Workspace, NY,
+    derivative_slow, rate_with_bias, Factor12, IntegrationError, JointInput, SlowTerms, State,
+    StateVec, Workspace, NY,
 };
 use super::robot::{Matrix12, Matrix6, Model, Vector12};
-use nalgebra::{Cholesky, SMatrix, SymmetricEigen, UnitQuaternion, Vector3, Vector6, U12, U6};
+use nalgebra::{Cholesky, SMatrix, SymmetricEigen, UnitQuaternion, Vector3, Vector6, U6};
 
 /// Collocation nodes (fractions of the step): Lobatto, 3 points.
 const NODES: [f64; 4] = [0.0, 0.27639320225002106, 0.7236067977499789, 1.0];
@@ -47,11 +48,12 @@ type Mat12x6 = SMatrix<f64, 12, 6>;
 /// The linear part of one step: `B = -M^-1 [0; I] K_eff` and its modes.
 #[derive(Clone, Copy, Debug)]
 pub struct Modes {
-    /// `B` (12x6): rows 0..6 the base, 6..12 the joints.
-    b: Mat12x6,
     /// Mode shapes `Phi = L V` (columns) and their inverse.
     phi: Matrix6,
     phi_inv: Matrix6,
+    /// `B_0 Phi`: the base rows of `B` (rows 0..6; 6..12 are the joints')
+    /// on the modes.
+    b0_phi: Matrix6,
     /// `mu_j` (1/s^2): `omega_j^2` of the stable modes.
     mu: Vector6<f64>,
 }
@@ -60,12 +62,20 @@ pub struct Modes {
 /// `G_0 = cos(sqrt(mu) s)`, `G_1 = sin(sqrt(mu) s)/sqrt(mu)`, `G_n' = G_(n-1)`,
 /// `G_(n+2) = (s^n/n! - G_n)/mu`; the series where `|mu| s^2` is small.
 fn g_functions(mu: f64, s: f64) -> [f64; NG + 1] {
+    // s^n / n!
+    let mut pw = [1.0; NG + 1];
+    for n in 1..=NG {
+        pw[n] = pw[n - 1] * s / n as f64;
+    }
     let mut g = [0.0; NG + 1];
     let z = mu * s * s;
     if z.abs() < 0.25 {
-        for (n, gn) in g.iter_mut().enumerate() {
+        // the two highest by their series, the rest downward by
+        // `G_n = s^n/n! - mu G_(n+2)` (each step damps an error by
+        // `|z|/((n+1)(n+2))`)
+        for n in NG - 1..=NG {
             // term_0 = s^n/n!, term_(j+1) = term_j (-mu s^2)/((2j+n+1)(2j+n+2))
-            let mut term = s.powi(n as i32) / factorial(n);
+            let mut term = pw[n];
             let mut sum = term;
             for j in 0..12 {
                 let a = (2 * j + n + 1) as f64;
@@ -75,7 +85,10 @@ fn g_functions(mu: f64, s: f64) -> [f64; NG + 1] {
                     break;
                 }
             }
-            *gn = sum;
+            g[n] = sum;
+        }
+        for n in (0..NG - 1).rev() {
+            g[n] = pw[n] - mu * g[n + 2];
         }
     } else {
         if mu > 0.0 {
@@ -89,14 +102,10 @@ fn g_functions(mu: f64, s: f64) -> [f64; NG + 1] {
             g[1] = (w * s).sinh() / w;
         }
         for n in 0..NG - 1 {
-            g[n + 2] = (s.powi(n as i32) / factorial(n) - g[n]) / mu;
+            g[n + 2] = (pw[n] - g[n]) / mu;
         }
     }
     g
-}
-
-fn factorial(n: usize) -> f64 {
-    (1..=n).fold(1.0, |a, k| a * k as f64)
 }
 
 /// Monomial coefficients (in `u = s/h`) of the Lagrange basis polynomials of
@@ -136,13 +145,27 @@ pub fn modes(
     cfg: &Configuration,
     input: &mut dyn JointInput,
 ) -> Result<Modes, IntegrationError> {
+    let chol = Factor12::new(mass).ok_or(IntegrationError::NonFinite { t })?;
+    modes_factored(model, &chol, t, cfg, input)
+}
+
+/// [`modes`] with the factor `chol` of `M(cfg)` given (the slow terms of
+/// the step's start hold it).
+pub fn modes_factored(
+    model: &Model,
+    chol: &Factor12,
+    t: f64,
+    cfg: &Configuration,
+    input: &mut dyn JointInput,
+) -> Result<Modes, IntegrationError> {
     let bad = || IntegrationError::NonFinite { t };
-    let chol = Cholesky::<f64, U12>::new(*mass).ok_or_else(bad)?;
-    let mut e = Mat12x6::zeros();
+    // M^-1 [0; I]: the solves of the six joint unit vectors
+    let mut w = Mat12x6::zeros();
     for j in 0..6 {
-        e[(6 + j, j)] = 1.0;
+        let mut e = Vector12::zeros();
+        e[6 + j] = 1.0;
+        w.set_column(j, &chol.solve(&e));
     }
-    let w = chol.solve(&e);
     let (tau0, _) = input.at(t, cfg);
     let mut keff = Matrix6::identity() * model.stiffness;
     for j in 0..6 {
@@ -162,12 +185,17 @@ pub fn modes(
     let s = l.transpose() * keff * l;
     let eig = SymmetricEigen::new((s + s.transpose()) * 0.5);
     let phi = l * eig.eigenvectors;
-    let l_inv = l.try_inverse().ok_or_else(bad)?;
+    let mut l_inv = Matrix6::identity();
+    if !l.solve_lower_triangular_mut(&mut l_inv) {
+        return Err(bad());
+    }
     let phi_inv = eig.eigenvectors.transpose() * l_inv;
+    let b = -(w * keff);
+    let b0_phi = b.fixed_view::<6, 6>(0, 0) * phi;
     Ok(Modes {
-        b: -(w * keff),
         phi,
         phi_inv,
+        b0_phi,
         mu: eig.eigenvalues,
     })
 }
@@ -200,23 +228,37 @@ fn node_values(y: &State, f: &StateVec) -> NodeValues {
     }
 }
 
-fn build<const N: usize>(
-    nodes: &[f64; N],
-    vals: &[NodeValues; N],
-    h: f64,
+/// The Lagrange basis of [`NODES`] in `s` (seconds) for the step `h`:
+/// `coef[i][k] = basis[i][k] / h^k`, so that the polynomial through node
+/// values `v_i` is `sum_k (sum_i v_i coef[i][k]) s^k`.
+fn basis_in_seconds(h: f64) -> [[f64; M]; M] {
+    let basis = lagrange_basis(&NODES);
+    let mut coef = [[0.0; M]; M];
+    let mut hk = 1.0;
+    for k in 0..M {
+        for i in 0..M {
+            coef[i][k] = basis[i][k] / hk;
+        }
+        hk *= h;
+    }
+    coef
+}
+
+/// The surrogate through the node values `vals` (basis `coef` of
+/// [`basis_in_seconds`]).
+fn build(
+    coef: &[[f64; M]; M],
+    vals: &[NodeValues; M],
     modes: &Modes,
     xd0: &Vector6<f64>,
 ) -> Surrogate {
-    let basis = lagrange_basis(nodes);
     let mut a = [nalgebra::SVector::<f64, 12>::zeros(); M];
     let mut xbar = [Vector6::zeros(); M];
-    let mut hk = 1.0;
-    for k in 0..N {
-        for i in 0..N {
-            a[k] += vals[i].nud * (basis[i][k] / hk);
-            xbar[k] += vals[i].x * (basis[i][k] / hk);
+    for k in 0..M {
+        for i in 0..M {
+            a[k] += vals[i].nud * coef[i][k];
+            xbar[k] += vals[i].x * coef[i][k];
         }
-        hk *= h;
     }
     let mut sg = Surrogate {
         a,
@@ -253,8 +295,15 @@ fn g_table(modes: &Modes, s: f64) -> GTable {
 }
 
 /// The surrogate's state at `s` (whose [`g_table`] is `gt`) from the step's
-/// start state `y0`.
-fn evaluate(sg: &Surrogate, modes: &Modes, y0: &State, s: f64, gt: &GTable) -> State {
+/// start state `y0` (`q0`: its attitude).
+fn evaluate(
+    sg: &Surrogate,
+    modes: &Modes,
+    y0: &State,
+    q0: &UnitQuaternion<f64>,
+    s: f64,
+    gt: &GTable,
+) -> State {
     // modal solution with w(0) = 0
     let mut w = Vector6::zeros();
     let mut wd = Vector6::zeros();
@@ -286,33 +335,29 @@ fn evaluate(sg: &Surrogate, modes: &Modes, y0: &State, s: f64, gt: &GTable) -> S
     }
     let mut xb = Vector6::zeros();
     let mut xbd = Vector6::zeros();
-    let mut ai = nalgebra::SVector::<f64, 12>::zeros(); // int a
-    let mut aii = nalgebra::SVector::<f64, 12>::zeros(); // int int a
+    // int a, int int a of the base rows
+    let mut ai = Vector6::zeros();
+    let mut aii = Vector6::zeros();
     let mut sk = 1.0; // s^k
     for k in 0..M {
         xb += sg.xbar[k] * sk;
         if k + 1 < M {
             xbd += sg.xbar[k + 1] * ((k + 1) as f64 * sk);
         }
-        ai += sg.a[k] * (sk * s / (k + 1) as f64);
-        aii += sg.a[k] * (sk * s * s / ((k + 1) * (k + 2)) as f64);
+        let a0 = sg.a[k].fixed_rows::<6>(0);
+        ai += a0 * (sk * s / (k + 1) as f64);
+        aii += a0 * (sk * s * s / ((k + 1) * (k + 2)) as f64);
         sk *= s;
     }
     let x = xb + modes.phi * w;
     let xd = xbd + modes.phi * wd;
-    let z1 = modes.phi * w1;
-    let z2 = modes.phi * w2;
     let nu0_start = y0.0.fixed_rows::<6>(13).into_owned();
-    let b0 = modes.b.fixed_view::<6, 6>(0, 0);
-    let nu0 = nu0_start + ai.fixed_rows::<6>(0) + b0 * z1;
-    let disp = nu0_start * s + aii.fixed_rows::<6>(0) + b0 * z2;
+    let nu0 = nu0_start + ai + modes.b0_phi * w1;
+    let disp = nu0_start * s + aii + modes.b0_phi * w2;
     let mut out = y0.0;
     for i in 0..3 {
         out[i] += disp[i];
     }
-    let q0 = UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(
-        y0.0[3], y0.0[4], y0.0[5], y0.0[6],
-    ));
     let rot: Vector3<f64> = disp.fixed_rows::<3>(3).into_owned();
     let q = UnitQuaternion::from_scaled_axis(rot) * q0;
     out[3] = q.w;
@@ -346,10 +391,11 @@ pub struct Start {
 
 /// Outcome of one attempted step.
 pub struct Attempt {
-    /// The end state (momentum restored) and its derivative; the workspace
-    /// holds the dynamics terms of `y`.
+    /// The end state (momentum restored), its derivative and the slow terms
+    /// of its dynamics; the workspace holds the dynamics terms of `y`.
     pub y: State,
     pub f: StateVec,
+    pub slow: SlowTerms,
     /// Error estimate in units of the tolerance.
     pub err: f64,
     /// Full evaluations of the dynamics (`M`, `C nu` computed).
@@ -377,6 +423,14 @@ const MAX_END_EVALUATIONS: u64 = 6;
 /// The end is settled when the slow terms evaluated there move it by at
 /// most this (units of the tolerance): then the end evaluated is the result.
 const END_SETTLED: f64 = 1e-6;
+/// An end iteration that moved the end by at most this (units of the
+/// tolerance) lends its velocity passes to the next: `C nu` at the old
+/// end's configuration (and the old node states) instead of the new ones,
+/// an error of about the move times the slow terms' effect on the end (the
+/// ratio of the next iteration's move to this one's, under 1e-4 at 1 ms
+/// steps of the held-torque scenario, where the first move is 2.5e-3 at
+/// the median, 2e-2 at most), so about [`END_SETTLED`] at this bound.
+const REUSE_SETTLED: f64 = 0.05;
 /// The middle is settled when the correction moves it by at most this
 /// (units of the tolerance); else its slow terms are taken again.
 const MID_SETTLED: f64 = 0.1;
@@ -385,47 +439,95 @@ const MID_SETTLED: f64 = 0.1;
 /// the energy of a free swing), so it is held to a tenth of the tolerance.
 const SLOW_WEIGHT: f64 = 10.0;
 
-/// The slow terms at one node: `M` (factored) and `C nu`, the latter, when
-/// `velocity`, an offset to the velocity pass at the configuration the
-/// workspace holds (at the node's own velocity).
+/// The slow terms at one node after the first: `M` (factored) and `C nu`,
+/// the latter, when `velocity`, an offset to the velocity pass at the
+/// configuration the workspace holds (at the node's own velocity).
 #[derive(Clone, Copy)]
 struct NodeTerms {
     slow: SlowTerms,
     velocity: bool,
 }
 
-/// The slow terms frozen at the start at every node.
-fn frozen_terms(t0: &SlowTerms) -> [NodeTerms; M] {
-    [NodeTerms {
-        slow: *t0,
+impl NodeTerms {
+    /// None yet: a placeholder for [`combined`].
+    const NONE: Self = Self {
+        slow: SlowTerms::NONE,
         velocity: false,
-    }; M]
+    };
 }
 
-/// Node terms `M = sum_k l_k(c_i) M_k` (factored) and the `C nu` (or
-/// offset) `sum_k l_k(c_i) C_k` for weights `l(c)` per node after the first.
+/// The slow terms the node accelerations of a sweep are taken with.
+#[derive(Clone, Copy)]
+enum Slow<'a> {
+    /// Those of the step's start at every node.
+    Frozen(&'a SlowTerms),
+    /// Per node after the first (node `i` at `[i - 1]`): the factor of
+    /// `M` and `C nu` (`M` itself, for the disturbance's share, the
+    /// start's).
+    Factors(&'a SlowTerms, &'a [Factor12; M - 1], &'a [Vector12; M - 1]),
+    /// Per node after the first (node `i` at `[i - 1]`).
+    Nodes(&'a [NodeTerms; M - 1]),
+}
+
+impl Slow<'_> {
+    /// The slow terms of node `i >= 1` (the factor of `M`, `M`, `C nu`)
+    /// and whether their `C nu` is an offset to the node's velocity pass.
+    fn node(&self, i: usize) -> (&Factor12, &Matrix12, &Vector12, bool) {
+        match self {
+            Slow::Frozen(t0) => (&t0.chol, &t0.mass, &t0.bias, false),
+            Slow::Factors(t0, chol, bias) => (&chol[i - 1], &t0.mass, &bias[i - 1], false),
+            Slow::Nodes(n) => {
+                let st = &n[i - 1].slow;
+                (&st.chol, &st.mass, &st.bias, n[i - 1].velocity)
+            }
+        }
+    }
+}
+
+/// Node terms for weights `l(c)` per node after the first, into `out`:
+/// `M = sum_k l_k(c_i) M_k`, its factor taken as `L = sum_k l_k(c_i) L_k`
+/// (the factor of `L L^T`, as near the interpolated `M` as it is to the
+/// true one: no factorization per node), and the `C nu` (or offset)
+/// `sum_k l_k(c_i) C_k`.
 fn combined(
-    t0: &SlowTerms,
-    parts: &[(&Matrix12, &Vector12)],
+    out: &mut [NodeTerms; M - 1],
+    parts: &[(&SlowTerms, &Vector12)],
     weights: impl Fn(f64) -> [f64; 3],
     velocity: bool,
     t: f64,
-) -> Result<[NodeTerms; M], IntegrationError> {
-    let mut out = frozen_terms(t0);
-    for (i, &c) in NODES.iter().enumerate().skip(1) {
-        let l = weights(c);
-        let mut mass = Matrix12::zeros();
-        let mut bias = Vector12::zeros();
-        for (k, (m, b)) in parts.iter().enumerate() {
-            mass += *m * l[k];
-            bias += *b * l[k];
+) -> Result<(), IntegrationError> {
+    for (n, node) in out.iter_mut().enumerate() {
+        let l = weights(NODES[n + 1]);
+        let st = &mut node.slow;
+        for (k, (p, b)) in parts.iter().enumerate() {
+            let (out, m) = (st.mass.as_mut_slice(), p.mass.as_slice());
+            let (outb, b) = (st.bias.as_mut_slice(), b.as_slice());
+            if k == 0 {
+                for j in 0..144 {
+                    out[j] = m[j] * l[k];
+                }
+                for j in 0..12 {
+                    outb[j] = b[j] * l[k];
+                }
+            } else {
+                for j in 0..144 {
+                    out[j] += m[j] * l[k];
+                }
+                for j in 0..12 {
+                    outb[j] += b[j] * l[k];
+                }
+            }
         }
-        out[i] = NodeTerms {
-            slow: SlowTerms::new(&mass, &bias).ok_or(IntegrationError::NonFinite { t })?,
-            velocity,
-        };
+        node.velocity = velocity;
+        let mut factors = [(&parts[0].0.chol, 0.0); 3];
+        for (f, ((p, _), lk)) in factors.iter_mut().zip(parts.iter().zip(l)) {
+            *f = (&p.chol, lk);
+        }
+        if !st.chol.blend(&factors[..parts.len()]) {
+            return Err(IntegrationError::NonFinite { t });
+        }
     }
-    Ok(out)
+    Ok(())
 }
 
 /// The quadratic Lagrange basis of the nodes `0, 1/2, 1` at `c`.
@@ -438,11 +540,10 @@ fn quadratic(c: f64) -> [f64; 3] {
 }
 
 /// The slow terms at the predicted middle of the step: the state they are
-/// of, `M` and `C nu`.
+/// of, `M` (and its factor) and `C nu`.
 struct Middle {
     y: State,
-    mass: Matrix12,
-    bias: Vector12,
+    slow: SlowTerms,
 }
 
 /// [`Middle`] at `y`: the configuration pass, then the velocity pass there
@@ -456,13 +557,14 @@ fn middle(
     let mass = *assemble_mass_matrix(model, ws.data, &y.configuration());
     ws.terms_at = None;
     let bias = held_velocity_bias(model, ws, &y.nu(), t)?;
-    Ok(Middle { y: *y, mass, bias })
+    let slow = SlowTerms::new(&mass, &bias).ok_or(IntegrationError::NonFinite { t })?;
+    Ok(Middle { y: *y, slow })
 }
 
 /// `C(q_held, nu) nu`: the velocity pass at the configuration `ws` holds.
 fn held_velocity_bias(
     model: &Model,
-    ws: &mut Workspace,
+    ws: &Workspace,
     nu: &Vector12,
     t: f64,
 ) -> Result<Vector12, IntegrationError> {
@@ -470,21 +572,72 @@ fn held_velocity_bias(
 }
 
 /// What the node iteration works on: the step's start, modes, size,
-/// tolerance and the `G_n` tables of the nodes.
+/// tolerance, the Lagrange basis of the nodes and the `G_n` tables of the
+/// nodes.
 struct Frame<'a> {
     start: &'a Start,
     modes: &'a Modes,
     h: f64,
     tol: f64,
+    coef: [[f64; M]; M],
     gts: [GTable; M],
     xd0: Vector6<f64>,
+    /// The start's attitude.
+    q0: UnitQuaternion<f64>,
 }
 
-/// A converged node iteration: the surrogate, and per node the state the
-/// acceleration was taken at with the velocity pass it used.
+impl<'a> Frame<'a> {
+    /// The frame of a step from `start` over `h` with the modes `modes`.
+    fn new(start: &'a Start, modes: &'a Modes, h: f64, tol: f64) -> Self {
+        let mut gts = [[[0.0; NG + 1]; 6]; M];
+        for i in 1..M {
+            gts[i] = g_table(modes, NODES[i] * h);
+        }
+        Self {
+            start,
+            modes,
+            h,
+            tol,
+            coef: basis_in_seconds(h),
+            gts,
+            xd0: start.y.0.fixed_rows::<6>(19).into_owned(),
+            q0: start.y.configuration().q0,
+        }
+    }
+
+    /// The surrogate through the node values `vals`.
+    fn build(&self, vals: &[NodeValues; M]) -> Surrogate {
+        build(&self.coef, vals, self.modes, &self.xd0)
+    }
+
+    /// The state of the surrogate `sg` at node `i`.
+    fn at_node(&self, sg: &Surrogate, i: usize) -> State {
+        self.at(sg, NODES[i] * self.h, &self.gts[i])
+    }
+
+    /// The state of the surrogate `sg` at `s` (whose [`g_table`] is `gt`).
+    fn at(&self, sg: &Surrogate, s: f64, gt: &GTable) -> State {
+        evaluate(sg, self.modes, &self.start.y, &self.q0, s, gt)
+    }
+
+    /// The node states of the frozen-forcing prediction (every node's
+    /// values equal to the start's).
+    fn predicted(&self) -> [State; M] {
+        let v0 = node_values(&self.start.y, &self.start.f);
+        let sg = self.build(&[v0; M]);
+        let mut states = [self.start.y; M];
+        for (i, st) in states.iter_mut().enumerate().skip(1) {
+            *st = self.at_node(&sg, i);
+        }
+        states
+    }
+}
+
+/// A converged node iteration: the surrogate, and per node the values it
+/// was built from and the velocity pass used.
 struct Swept {
     sg: Surrogate,
-    at: [State; M],
+    vals: [NodeValues; M],
     velocity: [Vector12; M],
 }
 
@@ -492,14 +645,18 @@ struct Swept {
 /// the nodes: each sweep takes the accelerations at the nodes (the joint
 /// input and the elastic force at the node's state, `M` and `C nu` from
 /// `slow`), builds the surrogate and moves the nodes onto it, until no node
-/// moves by more than `settled` (units of the tolerance). Returns the
-/// converged iteration (`None`: it did not converge in [`MAX_SWEEPS`]) and
-/// the velocity passes made.
+/// moves by more than `settled` (units of the tolerance). Where `C nu` is
+/// an offset to a velocity pass, `held` gives the passes per node (made at
+/// an earlier sweep's node states) or `None`: a pass at each node's state.
+/// Returns the converged iteration (`None`: it did not converge in
+/// [`MAX_SWEEPS`]) and the velocity passes made.
+#[allow(clippy::too_many_arguments)]
 fn sweeps(
     model: &Model,
     ws: &mut Workspace,
     fr: &Frame,
-    slow: &[NodeTerms; M],
+    slow: Slow,
+    held: Option<&[Vector12; M]>,
     states: &mut [State; M],
     settled: f64,
     input: &mut dyn JointInput,
@@ -510,60 +667,69 @@ fn sweeps(
     for _ in 0..MAX_SWEEPS {
         for i in 1..M {
             let ti = fr.start.t + NODES[i] * fr.h;
-            let node = &slow[i];
-            let f = if node.velocity {
-                velocity[i] = held_velocity_bias(model, ws, &states[i].nu(), ti)?;
-                partial += 1;
-                let st = SlowTerms {
-                    bias: node.slow.bias + velocity[i],
-                    ..node.slow
+            let (chol, mass, node_bias, offset) = slow.node(i);
+            let f = if offset {
+                velocity[i] = match held {
+                    Some(v) => v[i],
+                    None => {
+                        partial += 1;
+                        held_velocity_bias(model, ws, &states[i].nu(), ti)?
+                    }
                 };
-                rate_with(model, &st, ti, &states[i], input)?
+                let bias = node_bias + velocity[i];
+                rate_with_bias(model, chol, mass, &bias, ti, &states[i], input)?
             } else {
-                rate_with(model, &node.slow, ti, &states[i], input)?
+                rate_with_bias(model, chol, mass, node_bias, ti, &states[i], input)?
             };
             vals[i] = node_values(&states[i], &f);
         }
-        let at = *states;
-        let sg = build(&NODES, &vals, fr.h, fr.modes, &fr.xd0);
+        let sg = fr.build(&vals);
         let mut change: f64 = 0.0;
-        for i in 1..M {
-            let next = evaluate(&sg, fr.modes, &fr.start.y, NODES[i] * fr.h, &fr.gts[i]);
-            change = change.max(scaled_distance(&next.0, &states[i].0, fr.tol));
-            states[i] = next;
+        for (i, st) in states.iter_mut().enumerate().skip(1) {
+            let next = fr.at_node(&sg, i);
+            change = change.max(scaled_distance(&next.0, &st.0, fr.tol));
+            *st = next;
         }
         if change <= settled {
-            return Ok((Some(Swept { sg, at, velocity }), partial));
+            let sw = Swept { sg, vals, velocity };
+            return Ok((Some(sw), partial));
         }
     }
     Ok((None, partial))
 }
 
-/// The error of the slow terms' interpolation: how far the end moves when
-/// the accelerations of the converged correction `sw` are taken with the
-/// slow terms `alt` (the lines through the ends) instead of the quadratics
-/// through the middle (units of the tolerance). The quadratics are used;
-/// the size of their middle terms bounds their error.
+/// The error of the slow terms' interpolation: how far the end `end` of
+/// the converged correction `sw` moves when its node accelerations `a`,
+/// taken with the quadratics `quad` through the start, the middle and the
+/// end (`masses`: `M` there, `offsets`: the start's and the middle's `C nu`
+/// offsets, the end's zero), are taken with the lines through the ends
+/// instead (units of the tolerance). To first order in the difference
+/// `dM`, `dC` of the quadratic less the linear interpolation, a node's
+/// acceleration moves by `M_q^-1 (dC + dM a)` (the disturbance's share
+/// through `M` left out). The quadratics are used; the size of their middle
+/// terms bounds their error.
 fn interpolation_error(
-    model: &Model,
     fr: &Frame,
     sw: &Swept,
-    alt: &[NodeTerms; M],
-    input: &mut dyn JointInput,
-) -> Result<f64, IntegrationError> {
-    let mut vals = [node_values(&fr.start.y, &fr.start.f); M];
-    for i in 1..M {
-        let ti = fr.start.t + NODES[i] * fr.h;
-        let st = SlowTerms {
-            bias: alt[i].slow.bias + sw.velocity[i],
-            ..alt[i].slow
-        };
-        vals[i] = node_values(&sw.at[i], &rate_with(model, &st, ti, &sw.at[i], input)?);
+    end: &State,
+    quad: &[NodeTerms; M - 1],
+    masses: [&Matrix12; 3],
+    offsets: [&Vector12; 2],
+) -> f64 {
+    let mut vals = sw.vals;
+    for (i, v) in vals.iter_mut().enumerate().skip(1) {
+        let c = NODES[i];
+        let q = quadratic(c);
+        let w = [q[0] - (1.0 - c), q[1], q[2] - c];
+        let mut r = offsets[0] * w[0] + offsets[1] * w[1];
+        for (m, wk) in masses.iter().zip(w) {
+            r.gemv(wk, m, &v.nud, 1.0);
+        }
+        v.nud += quad[i - 1].slow.chol.solve(&r);
     }
-    let lin = build(&NODES, &vals, fr.h, fr.modes, &fr.xd0);
-    let a = evaluate(&sw.sg, fr.modes, &fr.start.y, fr.h, &fr.gts[M - 1]);
-    let b = evaluate(&lin, fr.modes, &fr.start.y, fr.h, &fr.gts[M - 1]);
-    Ok(scaled_distance(&a.0, &b.0, fr.tol))
+    let lin = fr.build(&vals);
+    let b = fr.at_node(&lin, M - 1);
+    scaled_distance(&end.0, &b.0, fr.tol)
 }
 
 /// The collocation error of a surrogate: what the highest-degree term of the
@@ -573,14 +739,14 @@ fn collocation_error(fr: &Frame, sg: &Surrogate, y: &State) -> f64 {
     low.a[M - 1] = nalgebra::SVector::zeros();
     low.xbar[M - 1] = Vector6::zeros();
     finish(&mut low, fr.modes, &fr.xd0);
-    let y_low = evaluate(&low, fr.modes, &fr.start.y, fr.h, &fr.gts[M - 1]);
+    let y_low = fr.at_node(&low, M - 1);
     scaled_distance(&y.0, &y_low.0, fr.tol)
 }
 
 /// The end of a surrogate as a result: the quaternion normalized, the
 /// momentum `(p, l)` restored with `M` at the end's configuration (eq. 32),
-/// then the full dynamics there. Returns the state, its derivative and its
-/// slow terms (the workspace holds them too).
+/// then the full dynamics there. Returns the state and its derivative, its
+/// slow terms into `slow` (the workspace holds them too).
 fn end_state(
     model: &Model,
     ws: &mut Workspace,
@@ -588,7 +754,8 @@ fn end_state(
     y: &State,
     momentum: &(Vector3<f64>, Vector3<f64>),
     input: &mut dyn JointInput,
-) -> Result<(State, StateVec, SlowTerms), IntegrationError> {
+    slow: &mut SlowTerms,
+) -> Result<(State, StateVec), IntegrationError> {
     let mut y = *y;
     y.normalize_quaternion();
     if !y.is_finite() {
@@ -599,10 +766,8 @@ fn end_state(
     assemble_mass_matrix(model, ws.data, &cfg);
     ws.terms_at = None;
     let y = project_momentum(&ws.data.mass, &y, &momentum.0, &momentum.1);
-    let f = derivative(model, ws, t, &y, input)?;
-    let slow =
-        SlowTerms::new(&ws.data.mass, &ws.data.bias).ok_or(IntegrationError::NonFinite { t })?;
-    Ok((y, f, slow))
+    let f = derivative_slow(model, ws, t, &y, input, slow)?;
+    Ok((y, f))
 }
 
 /// `y` with the base velocity `V0 = H0^-1 ([P; L - r0 x P] - Hm xdot)` of the
@@ -611,7 +776,7 @@ pub fn project_momentum(mass: &Matrix12, y: &State, p: &Vector3<f64>, l: &Vector
     let xd = y.0.fixed_rows::<6>(19).into_owned();
     let r0 = y.0.fixed_rows::<3>(0).into_owned();
     match base_velocity_for_momentum(mass, &r0, p, l, &xd) {
-        Some(v0) if v0.iter().all(|v| v.is_finite()) => {
+        Some(v0) if v0.as_slice().iter().all(|v| v.is_finite()) => {
             let mut out = *y;
             out.0.fixed_rows_mut::<6>(13).copy_from(&v0);
             out
@@ -623,17 +788,25 @@ pub fn project_momentum(mass: &Matrix12, y: &State, p: &Vector3<f64>, l: &Vector
 /// One attempted step from `start` over `h` (`modes`: the linear part at the
 /// start), keeping the momentum `(P, L about the origin)`.
 ///
-/// The slow terms `M`, `C nu` are evaluated at the step's ends only; at the
-/// nodes inside they are interpolated linearly in time, while the joint
-/// input and the elastic force are taken at each node's own state. First
-/// the nodes are iterated with the slow terms frozen at the start; the end
-/// is evaluated in full; then the nodes are iterated again with the slow
-/// terms interpolated to that end. When that moves the end by at most
-/// [`END_SETTLED`] the evaluated end is the result (one full evaluation);
-/// else the moved end is evaluated in full and the iteration repeats (at
-/// most [`MAX_END_EVALUATIONS`]). The error estimate is the larger of the
-/// collocation error and the first move (the effect of the slow terms'
-/// change over the step, which bounds the error of the interpolated ones).
+/// The slow terms `M`, `C nu` are evaluated at the step's start, its
+/// predicted middle (a configuration pass and a velocity pass) and its end;
+/// at the nodes inside they are interpolated in time (`M` and `C nu` by
+/// the Lagrange weights, the factor of `M` as the same blend of the
+/// Cholesky factors), while the joint input and the elastic force are
+/// taken at each node's own state. First the nodes are iterated with the
+/// slow terms frozen at the start, then on the lines through the start and
+/// the middle; the end is evaluated in full; then the nodes are iterated
+/// again with the slow terms on the quadratics through the start, the
+/// middle and that end, `C nu` as its velocity pass at the end's
+/// configuration at each node's velocity plus the interpolated offsets of
+/// the start and the middle. When that moves the end by at most
+/// [`END_SETTLED`] the evaluated end is the result; else the moved end is
+/// evaluated in full and the iteration repeats (at most
+/// [`MAX_END_EVALUATIONS`]; after a move of at most `REUSE_SETTLED` with
+/// the last iteration's velocity passes). The error estimate is the larger
+/// of the collocation error and the interpolation error of the slow terms
+/// (the quadratics against the lines through the ends, weighted by
+/// `SLOW_WEIGHT`).
 #[allow(clippy::too_many_arguments)]
 pub fn step(
     model: &Model,
@@ -646,28 +819,13 @@ pub fn step(
     input: &mut dyn JointInput,
 ) -> Result<Attempt, IntegrationError> {
     let t1 = start.t + h;
-    let mut gts = [[[0.0; NG + 1]; 6]; M];
-    for i in 1..M {
-        gts[i] = g_table(modes, NODES[i] * h);
-    }
-    let fr = Frame {
-        start,
-        modes,
-        h,
-        tol,
-        gts,
-        xd0: start.y.0.fixed_rows::<6>(19).into_owned(),
-    };
+    let fr = Frame::new(start, modes, h, tol);
     // prediction: frozen forcing (every node equal to the start)
-    let v0 = node_values(&start.y, &start.f);
-    let sg = build(&NODES, &[v0; M], h, modes, &fr.xd0);
-    let mut states = [start.y; M];
-    for i in 1..M {
-        states[i] = evaluate(&sg, modes, &start.y, NODES[i] * h, &fr.gts[i]);
-    }
+    let mut states = fr.predicted();
     let not_converged = |evaluations, partial, configurations| Attempt {
         y: start.y,
         f: start.f,
+        slow: start.slow,
         err: f64::INFINITY,
         evaluations,
         partial,
@@ -678,69 +836,113 @@ pub fn step(
     // the prediction: the slow terms frozen at the start
     let t0 = &start.slow;
     let nu0 = start.y.nu();
-    let frozen = frozen_terms(t0);
-    let (pred, mut partial) = sweeps(model, ws, &fr, &frozen, &mut states, SWEEP_SETTLED, input)?;
+    let frozen = Slow::Frozen(t0);
+    let (pred, mut partial) = sweeps(
+        model,
+        ws,
+        &fr,
+        frozen,
+        None,
+        &mut states,
+        SWEEP_SETTLED,
+        input,
+    )?;
     let Some(pred) = pred else {
         return Ok(not_converged(0, partial, 0));
     };
     let gt_mid = g_table(modes, 0.5 * h);
-    let at_mid = evaluate(&pred.sg, modes, &start.y, 0.5 * h, &gt_mid);
+    let at_mid = fr.at(&pred.sg, 0.5 * h, &gt_mid);
     let mut mid = middle(model, ws, &at_mid, t1)?;
     let mut configurations = 1;
     partial += 1;
     // the prediction again, the slow terms on the lines through the start
-    // and the middle
-    let lines = combined(
-        t0,
-        &[(&t0.mass, &t0.bias), (&mid.mass, &mid.bias)],
-        |c| [1.0 - 2.0 * c, 2.0 * c, 0.0],
-        false,
-        t1,
+    // and the middle: `C nu`, and for `M` the line through the factors
+    // (`L L^T` as near `M` as `M`'s line, without a factorization per node)
+    let mut line = [Vector12::zeros(); M - 1];
+    let mut line_chol = [Factor12::NONE; M - 1];
+    for n in 0..M - 1 {
+        let w = [1.0 - 2.0 * NODES[n + 1], 2.0 * NODES[n + 1]];
+        line[n] = t0.bias * w[0] + mid.slow.bias * w[1];
+        if !line_chol[n].blend(&[(&t0.chol, w[0]), (&mid.slow.chol, w[1])]) {
+            return Err(IntegrationError::NonFinite { t: t1 });
+        }
+    }
+    let (pred2, _) = sweeps(
+        model,
+        ws,
+        &fr,
+        Slow::Factors(t0, &line_chol, &line),
+        None,
+        &mut states,
+        SWEEP_SETTLED,
+        input,
     )?;
-    let (pred2, _) = sweeps(model, ws, &fr, &lines, &mut states, SWEEP_SETTLED, input)?;
     let mut sg = pred2.map_or(pred.sg, |p| p.sg);
     let mut y_raw = states[M - 1];
     let mut evaluations = 0;
+    // the velocity passes of the last end iteration when it moved the end
+    // by at most REUSE_SETTLED and kept the middle: `C nu` at the end's
+    // configuration at the start's, the middle's and the nodes' velocities
+    let mut reuse: Option<(Vector12, Vector12, [Vector12; M])> = None;
+    let mut t_end = SlowTerms::NONE;
+    let mut nodes = [NodeTerms::NONE; M - 1];
     loop {
         if evaluations >= MAX_END_EVALUATIONS {
             return Ok(not_converged(evaluations, partial, configurations));
         }
-        let (y, f, t_end) = end_state(model, ws, t1, &y_raw, momentum, input)?;
+        let (y, f) = end_state(model, ws, t1, &y_raw, momentum, input, &mut t_end)?;
         evaluations += 1;
         // the end's configuration at the start's and the middle's velocities
-        let c0 = held_velocity_bias(model, ws, &nu0, t1)?;
-        let cm = held_velocity_bias(model, ws, &mid.y.nu(), t1)?;
-        partial += 2;
-        let (o0, om) = (t0.bias - c0, mid.bias - cm);
+        let (c0, cm) = match &reuse {
+            Some((c0, cm, _)) => (*c0, *cm),
+            None => {
+                partial += 2;
+                (
+                    held_velocity_bias(model, ws, &nu0, t1)?,
+                    held_velocity_bias(model, ws, &mid.y.nu(), t1)?,
+                )
+            }
+        };
+        let (o0, om) = (t0.bias - c0, mid.slow.bias - cm);
         let zero = Vector12::zeros();
-        let slow = combined(
-            t0,
-            &[(&t0.mass, &o0), (&mid.mass, &om), (&t_end.mass, &zero)],
+        combined(
+            &mut nodes,
+            &[(t0, &o0), (&mid.slow, &om), (&t_end, &zero)],
             quadratic,
             true,
             t1,
         )?;
-        let (corr, p) = sweeps(model, ws, &fr, &slow, &mut states, SWEEP_SETTLED, input)?;
+        let (corr, p) = sweeps(
+            model,
+            ws,
+            &fr,
+            Slow::Nodes(&nodes),
+            reuse.as_ref().map(|r| &r.2),
+            &mut states,
+            SWEEP_SETTLED,
+            input,
+        )?;
         partial += p;
         let Some(corr) = corr else {
             return Ok(not_converged(evaluations, partial, configurations));
         };
         let change = scaled_distance(&states[M - 1].0, &y_raw.0, tol);
-        let mid_now = evaluate(&corr.sg, modes, &start.y, 0.5 * h, &gt_mid);
+        let mid_now = fr.at(&corr.sg, 0.5 * h, &gt_mid);
         let mid_change = scaled_distance(&mid_now.0, &mid.y.0, tol);
         if change <= END_SETTLED && mid_change <= MID_SETTLED {
-            let lines = combined(
-                t0,
-                &[(&t0.mass, &o0), (&t_end.mass, &zero)],
-                |c| [1.0 - c, c, 0.0],
-                true,
-                t1,
-            )?;
-            let e_slow = interpolation_error(model, &fr, &corr, &lines, input)?;
+            let e_slow = interpolation_error(
+                &fr,
+                &corr,
+                &states[M - 1],
+                &nodes,
+                [&t0.mass, &mid.slow.mass, &t_end.mass],
+                [&o0, &om],
+            );
             let e_coll = collocation_error(&fr, &sg, &y_raw);
             return Ok(Attempt {
                 y,
                 f,
+                slow: t_end,
                 err: e_coll.max(e_slow * SLOW_WEIGHT),
                 evaluations,
                 partial,
@@ -749,10 +951,12 @@ pub fn step(
                 slow_limited: e_slow * SLOW_WEIGHT > e_coll,
             });
         }
+        reuse = (change <= REUSE_SETTLED).then_some((c0, cm, corr.velocity));
         if mid_change > MID_SETTLED {
             mid = middle(model, ws, &mid_now, t1)?;
             configurations += 1;
             partial += 1;
+            reuse = None;
         }
         sg = corr.sg;
         y_raw = states[M - 1];
@@ -776,51 +980,41 @@ pub fn step_nodes(
     momentum: &(Vector3<f64>, Vector3<f64>),
     input: &mut dyn JointInput,
 ) -> Result<Attempt, IntegrationError> {
-    let xd0 = start.y.0.fixed_rows::<6>(19).into_owned();
+    let fr = Frame::new(start, modes, h, tol);
     let v0 = node_values(&start.y, &start.f);
     let mut vals = [v0; M];
     // prediction: frozen forcing (every node equal to the start)
-    let mut sg = build(&NODES, &vals, h, modes, &xd0);
-    let mut gts = [[[0.0; NG + 1]; 6]; M];
-    let mut states = [start.y; M];
-    for i in 1..M {
-        gts[i] = g_table(modes, NODES[i] * h);
-        states[i] = evaluate(&sg, modes, &start.y, NODES[i] * h, &gts[i]);
-    }
-    let fr = Frame {
-        start,
-        modes,
-        h,
-        tol,
-        gts,
-        xd0,
-    };
+    let mut sg = fr.build(&vals);
+    let mut states = fr.predicted();
     let mut evaluations = 0;
     let mut converged = false;
+    let mut slow = SlowTerms::NONE;
     for _ in 0..MAX_SWEEPS {
         for i in 1..M {
-            let f = derivative(model, ws, start.t + NODES[i] * h, &states[i], input)?;
+            let ti = start.t + NODES[i] * h;
+            let f = derivative_slow(model, ws, ti, &states[i], input, &mut slow)?;
             evaluations += 1;
             vals[i] = node_values(&states[i], &f);
         }
-        sg = build(&NODES, &vals, h, modes, &xd0);
+        sg = fr.build(&vals);
         let mut change: f64 = 0.0;
-        for i in 1..M {
-            let next = evaluate(&sg, modes, &start.y, NODES[i] * h, &fr.gts[i]);
-            change = change.max(scaled_distance(&next.0, &states[i].0, tol));
-            states[i] = next;
+        for (i, st) in states.iter_mut().enumerate().skip(1) {
+            let next = fr.at_node(&sg, i);
+            change = change.max(scaled_distance(&next.0, &st.0, tol));
+            *st = next;
         }
         if change <= SWEEP_SETTLED {
             converged = true;
             break;
         }
     }
-    let y_raw = evaluate(&sg, modes, &start.y, h, &fr.gts[M - 1]);
+    let y_raw = fr.at_node(&sg, M - 1);
     let err = collocation_error(&fr, &sg, &y_raw);
-    let (y, f, _) = end_state(model, ws, start.t + h, &y_raw, momentum, input)?;
+    let (y, f) = end_state(model, ws, start.t + h, &y_raw, momentum, input, &mut slow)?;
     Ok(Attempt {
         y,
         f,
+        slow,
         err,
         evaluations: evaluations + 1,
         partial: 0,
@@ -833,6 +1027,10 @@ pub fn step_nodes(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    fn factorial(n: usize) -> f64 {
+        (1..=n).fold(1.0, |a, k| a * k as f64)
+    }
 
     #[test]
     fn g_functions_match_closed_forms_and_series() {

@@ -6,10 +6,10 @@
 //! `r0_dot = v0`, `quat0_dot = (0, w0) (x) quat0 / 2` (w0 inertial), `x_dot = xdot`,
 //! `nu_dot` from the forward dynamics (paper eqs. 46-51, [`acceleration`]).
 
-use super::dynamics::{acceleration, acceleration_factored, dynamics_terms, DynamicsError};
+use super::dynamics::{acceleration, acceleration_solved, dynamics_terms, DynamicsError};
 use super::kinematics::Configuration;
 use super::robot::{Data, Matrix12, Model, Vector12};
-use nalgebra::{Cholesky, Quaternion, SVector, UnitQuaternion, Vector3, Vector6, U12};
+use nalgebra::{ArrayStorage, Quaternion, SVector, UnitQuaternion, Vector3, Vector6};
 use std::fmt;
 
 /// Length of the state vector.
@@ -45,7 +45,7 @@ impl State {
         self.0.fixed_rows::<12>(13).into_owned()
     }
     pub fn is_finite(&self) -> bool {
-        self.0.iter().all(|v| v.is_finite())
+        self.0.as_slice().iter().all(|v| v.is_finite())
     }
     /// Whether `self` and `other` have the same configuration and `nu` bit
     /// for bit (the quaternion as [`Self::configuration`] normalizes it):
@@ -54,7 +54,7 @@ impl State {
         fn bits(s: &State) -> [u64; NY] {
             let q = s.configuration().q0.into_inner();
             let mut out = [0u64; NY];
-            for (k, v) in out.iter_mut().zip(s.0.iter()) {
+            for (k, v) in out.iter_mut().zip(s.0.as_slice()) {
                 *k = v.to_bits();
             }
             for (k, v) in [q.w, q.i, q.j, q.k].into_iter().enumerate() {
@@ -246,25 +246,126 @@ fn rate(
     Ok(pack(cfg, nu, &nud))
 }
 
+/// The Cholesky factor `L` (`M = L L^T`) of a symmetric positive definite
+/// 12x12 matrix, rows of `L` stored with the reciprocals of its diagonal:
+/// a factorization and solves written out for the one size (the modal
+/// integrator factors several interpolated mass matrices per step).
+#[derive(Clone, Copy, Debug)]
+pub struct Factor12 {
+    /// `l[i][j]`, `j <= i` (the rest zero).
+    l: [[f64; 12]; 12],
+    /// `1 / l[i][i]`.
+    inv_diag: [f64; 12],
+}
+
+impl Factor12 {
+    /// No factor (all zero): a placeholder where a factorization failed.
+    pub(crate) const NONE: Self = Self {
+        l: [[0.0; 12]; 12],
+        inv_diag: [0.0; 12],
+    };
+
+    /// The factor of `m` (its lower triangle read), by rows (Cholesky-
+    /// Banachiewicz); `None` when a pivot is not positive (or not finite).
+    pub fn new(m: &Matrix12) -> Option<Self> {
+        let mut f = Self::NONE;
+        f.factor(m).then_some(f)
+    }
+
+    /// [`Self::new`] into `self`: `false` (and `self` not a factor) when a
+    /// pivot is not positive (or not finite).
+    pub(crate) fn factor(&mut self, m: &Matrix12) -> bool {
+        let (l, inv_diag) = (&mut self.l, &mut self.inv_diag);
+        for i in 0..12 {
+            for j in 0..=i {
+                let mut s = m[(i, j)];
+                for (a, b) in l[i][..j].iter().zip(&l[j][..j]) {
+                    s -= a * b;
+                }
+                if i == j {
+                    if !(s > 0.0 && s.is_finite()) {
+                        return false;
+                    }
+                    let d = s.sqrt();
+                    l[i][i] = d;
+                    inv_diag[i] = 1.0 / d;
+                } else {
+                    l[i][j] = s * inv_diag[j];
+                }
+            }
+        }
+        true
+    }
+
+    /// The lower triangular `L = sum_k w_k L_k` of the factors `parts`
+    /// into `self` (the factor of `L L^T`, a matrix between theirs):
+    /// `false` when a diagonal entry is not positive (or not finite).
+    pub(crate) fn blend(&mut self, parts: &[(&Factor12, f64)]) -> bool {
+        for i in 0..12 {
+            for j in 0..=i {
+                self.l[i][j] = parts.iter().map(|(f, w)| f.l[i][j] * w).sum();
+            }
+            let d = self.l[i][i];
+            if !(d > 0.0 && d.is_finite()) {
+                return false;
+            }
+            self.inv_diag[i] = 1.0 / d;
+        }
+        true
+    }
+
+    /// `M^-1 b`: `L y = b` forward, then `L^T x = y` backward.
+    pub fn solve(&self, b: &Vector12) -> Vector12 {
+        let mut y = [0.0; 12];
+        for i in 0..12 {
+            let mut s = b[i];
+            for (lk, yk) in self.l[i][..i].iter().zip(&y[..i]) {
+                s -= lk * yk;
+            }
+            y[i] = s * self.inv_diag[i];
+        }
+        for i in (0..12).rev() {
+            let xi = y[i] * self.inv_diag[i];
+            y[i] = xi;
+            for (yk, lk) in y[..i].iter_mut().zip(&self.l[i][..i]) {
+                *yk -= lk * xi;
+            }
+        }
+        Vector12::from_column_slice(&y)
+    }
+}
+
 /// The slow terms of the dynamics: the mass matrix `M` (with its Cholesky
 /// factor) and the velocity-product term `C nu`, of one state or
 /// interpolated between states.
 #[derive(Clone, Copy, Debug)]
 pub struct SlowTerms {
     pub mass: Matrix12,
-    pub chol: Cholesky<f64, U12>,
+    pub chol: Factor12,
     pub bias: Vector12,
 }
 
 impl SlowTerms {
+    /// None: zero terms, no factor (a placeholder to be set).
+    pub(crate) const NONE: Self = Self {
+        mass: Matrix12::from_array_storage(ArrayStorage([[0.0; 12]; 12])),
+        chol: Factor12::NONE,
+        bias: Vector12::from_array_storage(ArrayStorage([[0.0; 12]; 1])),
+    };
+
     /// `mass`, factored, and `bias`; `None` when `mass` is not positive
     /// definite.
     pub fn new(mass: &Matrix12, bias: &Vector12) -> Option<Self> {
-        Some(Self {
-            mass: *mass,
-            chol: Cholesky::<f64, U12>::new(*mass)?,
-            bias: *bias,
-        })
+        let mut t = Self::NONE;
+        t.set(mass, bias).then_some(t)
+    }
+
+    /// [`Self::new`] into `self`: `false` when `mass` is not positive
+    /// definite.
+    pub(crate) fn set(&mut self, mass: &Matrix12, bias: &Vector12) -> bool {
+        self.mass = *mass;
+        self.bias = *bias;
+        self.chol.factor(mass)
     }
 }
 
@@ -279,14 +380,50 @@ pub fn rate_with(
     y: &State,
     input: &mut dyn JointInput,
 ) -> Result<StateVec, IntegrationError> {
+    rate_with_bias(model, &slow.chol, &slow.mass, &slow.bias, t, y, input)
+}
+
+/// [`rate_with`] from `M = mass` with its factor `chol` and `C nu = bias`.
+pub(crate) fn rate_with_bias(
+    model: &Model,
+    chol: &Factor12,
+    mass: &Matrix12,
+    bias: &Vector12,
+    t: f64,
+    y: &State,
+    input: &mut dyn JointInput,
+) -> Result<StateVec, IntegrationError> {
     let cfg = y.configuration();
     let nu = y.nu();
     let (tau, delta) = input.at(t, &cfg);
-    let nud = acceleration_factored(
-        model, &slow.chol, &slow.mass, &slow.bias, &cfg, &tau, &delta,
-    )
-    .map_err(|e| dynamics_error(e, t))?;
+    let nud = acceleration_solved(model, |r| chol.solve(r), mass, bias, &cfg, &tau, &delta)
+        .map_err(|e| dynamics_error(e, t))?;
     Ok(pack(&cfg, &nu, &nud))
+}
+
+/// `dy/dt` at `(t, y)` as [`derivative`] gives it, with `M` factored by
+/// [`Factor12`]: the dynamics terms of `y` (reused when `ws` holds them)
+/// into `slow` (`M` factored, `C nu`) and, with their factor, `nu_dot` under
+/// the joint input at `(t, y)`.
+pub fn derivative_slow(
+    model: &Model,
+    ws: &mut Workspace,
+    t: f64,
+    y: &State,
+    input: &mut dyn JointInput,
+    slow: &mut SlowTerms,
+) -> Result<StateVec, IntegrationError> {
+    if !ws.terms_at.is_some_and(|at| at.same_point(y)) {
+        dynamics_terms(model, ws.data, &y.configuration(), &y.nu());
+        ws.terms_at = Some(*y);
+    }
+    if !slow.set(&ws.data.mass, &ws.data.bias) {
+        return Err(IntegrationError::Dynamics {
+            t,
+            error: DynamicsError::SingularMass,
+        });
+    }
+    rate_with(model, slow, t, y, input)
 }
 
 fn dynamics_error(error: DynamicsError, t: f64) -> IntegrationError {
@@ -309,4 +446,34 @@ fn pack(cfg: &Configuration, nu: &Vector12, nud: &Vector12) -> StateVec {
     yd.fixed_rows_mut::<6>(7).copy_from(&nu.fixed_rows::<6>(6));
     yd.fixed_rows_mut::<12>(13).copy_from(nud);
     yd
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn factor12_solves_a_mass_matrix() {
+        // a symmetric positive definite matrix with a wide spread of scales
+        let mut a = Matrix12::zeros();
+        for i in 0..12 {
+            for j in 0..12 {
+                a[(i, j)] = ((i * 7 + j * 3) % 5) as f64 * 0.1 + 0.05 * (i + j) as f64;
+            }
+        }
+        let mut m = a * a.transpose();
+        for i in 0..12 {
+            m[(i, i)] += 10f64.powi(i as i32 % 4 - 1);
+        }
+        let f = Factor12::new(&m).unwrap();
+        let b = Vector12::from_fn(|i, _| (i as f64 * 0.7).sin());
+        let x = f.solve(&b);
+        let r = m * x - b;
+        assert!(r.norm() <= 1e-12 * b.norm(), "residual {:e}", r.norm());
+        let mut bad = m;
+        bad[(5, 5)] = -1.0;
+        assert!(Factor12::new(&bad).is_none());
+        bad[(5, 5)] = f64::NAN;
+        assert!(Factor12::new(&bad).is_none());
+    }
 }
