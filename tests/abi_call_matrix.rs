@@ -826,6 +826,10 @@ fn start_and_end_and_foreign_pointers() {
             ),
         ];
         for (what, n, ty, g, cbp, logs) in cases {
+            if ty == 0 && fmu.desc.model_exchange.is_some() {
+                // this FMU implements Model Exchange (tests/abi_me_call_matrix.rs)
+                continue;
+            }
             log.lines.lock().unwrap().clear();
             let c = unsafe { (fns.fmi2Instantiate)(n, ty, g, null(), cbp, 0, 0) };
             calls += 1;
@@ -960,7 +964,7 @@ fn every_variable_in_every_state() {
 #[test]
 fn unreachable_states_cannot_be_restored() {
     for fmu in abi::fmus() {
-        for bad in [ms::START_AND_END, ms::STEP_IN_PROGRESS, ms::FATAL, 10, 255] {
+        for bad in [ms::START_AND_END, ms::STEP_IN_PROGRESS, ms::FATAL, 12, 255] {
             let i = stepped(fmu);
             let before = i.snapshot();
             let bytes = abi::with_machine_state(&before, bad);

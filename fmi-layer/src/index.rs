@@ -65,7 +65,11 @@ pub struct VarIndex {
 pub fn settable_states(var: &ScalarVariable) -> StateMask {
     let inst = MachineState::Instantiated.bit();
     let init = MachineState::InitializationMode.bit();
+    // Model Exchange: eventMode is where parameters and inputs change
+    // between integrations, continuousTimeMode takes continuous inputs
     let complete = MachineState::StepComplete.bit();
+    let event = MachineState::EventMode.bit();
+    let ct = MachineState::ContinuousTimeMode.bit();
     let has_start = var.start_as_f64().is_some();
     if var.variability == Variability::Constant {
         return 0;
@@ -73,14 +77,20 @@ pub fn settable_states(var: &ScalarVariable) -> StateMask {
     match var.causality {
         Causality::Output | Causality::CalculatedParameter | Causality::Independent => 0,
         Causality::Parameter => match var.variability {
-            Variability::Tunable => inst | init | complete,
+            Variability::Tunable => inst | init | complete | event,
             _ => inst | init,
         },
         Causality::Input => {
+            let me = event
+                | if var.variability == Variability::Continuous {
+                    ct
+                } else {
+                    0
+                };
             if has_start {
-                inst | init | complete
+                inst | init | complete | me
             } else {
-                init | complete
+                init | complete | me
             }
         }
         Causality::Local => match (var.initial, has_start) {

@@ -17,8 +17,10 @@ use super::fmustate::{FmuState, LayerState};
 use super::index::{index3, Dependency3, Index3, Kind, Target3, VarIndex};
 use super::logging::{Item, ListItem, LogCategory, LogSink, Logger, OptList};
 use super::model::{FmuEntry, FmuModel, ModelError, ModelResult, ModelStatus};
-use super::state::{allowed, Api, Func, MachineState};
-use super::types::{fmi2FMUstate, Fmi2Status, Fmi2StatusKind, Fmi2Type, Fmi3DependencyKind};
+use super::state::{allowed, Api, Func, Interface, MachineState};
+use super::types::{
+    fmi2EventInfo, fmi2FMUstate, Fmi2Status, Fmi2StatusKind, Fmi2Type, Fmi3DependencyKind,
+};
 use fmtnum::Num;
 use model_description::writer::{causality_str, variability_str};
 
@@ -97,6 +99,9 @@ pub struct Instance {
     fmi3: Option<&'static Index3>,
     /// FMI 2.0 value references of the elements an FMI 3.0 setter addresses.
     scratch_vr: Vec<u32>,
+    /// The interface type the instance was created for: Co-Simulation or
+    /// Model Exchange (whose state machine it then follows).
+    interface: Interface,
 }
 
 /// Starts a method: sets the function for the log prefix, traces the call
@@ -111,7 +116,7 @@ macro_rules! enter {
         if $self.logger.enabled(LogCategory::Calls) {
             $self.logger.call(format_args!($($fmt)*));
         }
-        if !allowed($self.logger.current(), $self.layer.machine) {
+        if !allowed($self.logger.current(), $self.layer.machine) || $self.wrong_interface() {
             return $self.forbidden();
         }
     }};
@@ -279,25 +284,39 @@ impl Instance {
         sink: Option<Box<dyn LogSink>>,
         logging_on: bool,
     ) -> Option<Instance> {
-        let found = match Fmi2Type::from_raw(fmu_type) {
-            Some(Fmi2Type::CoSimulation) => {
-                match entries.iter().find(|e| (e.description)().guid == guid) {
-                    Some(entry) => Ok((entry, None)),
-                    None => Err(format!(
-                        "fmuGUID \"{guid}\" does not match the GUID of any FMU in this binary (use the guid of its modelDescription.xml)"
-                    )),
-                }
-            }
-            Some(Fmi2Type::ModelExchange) => Err(
-                "fmuType fmi2ModelExchange is not supported: this FMU implements Co-Simulation only"
-                    .to_string(),
-            ),
+        let by_guid = || {
+            match entries.iter().find(|e| (e.description)().guid == guid) {
+            Some(entry) => Ok((entry, None)),
             None => Err(format!(
-                "fmuType {fmu_type} is not an fmi2Type (fmi2CoSimulation = 1)"
+                "fmuGUID \"{guid}\" does not match the GUID of any FMU in this binary (use the guid of its modelDescription.xml)"
             )),
+        }
+        };
+        let (found, interface) = match Fmi2Type::from_raw(fmu_type) {
+            Some(Fmi2Type::CoSimulation) => (by_guid(), Interface::CoSimulation),
+            Some(Fmi2Type::ModelExchange) => {
+                let found = by_guid().and_then(|(entry, ix)| {
+                    let md = (entry.description)();
+                    if md.model_exchange.is_some() {
+                        Ok((entry, ix))
+                    } else {
+                        Err(format!(
+                            "fmuType fmi2ModelExchange is not supported: the FMU '{}' implements Co-Simulation only",
+                            md.model_name
+                        ))
+                    }
+                });
+                (found, Interface::ModelExchange)
+            }
+            None => (
+                Err(format!(
+                    "fmuType {fmu_type} is not an fmi2Type (fmi2ModelExchange = 0, fmi2CoSimulation = 1)"
+                )),
+                Interface::CoSimulation,
+            ),
         };
         let logger = Logger::for_api(sink, logging_on, Api::Fmi2);
-        Self::build(found, instance_name, logger, format_args!(
+        Self::build(found, interface, instance_name, logger, format_args!(
             "instanceName=\"{instance_name}\", fmuType={fmu_type}, fmuGUID=\"{guid}\", loggingOn={logging_on}"
         ))
     }
@@ -309,6 +328,7 @@ impl Instance {
     /// found (`Err`: why) or either fails.
     fn build(
         found: Result<(&FmuEntry, Option<&'static Index3>), String>,
+        interface: Interface,
         instance_name: &str,
         mut logger: Logger,
         call: fmt::Arguments<'_>,
@@ -346,6 +366,7 @@ impl Instance {
             scratch_bool: Vec::new(),
             fmi3,
             scratch_vr: Vec::new(),
+            interface,
         })
     }
 
@@ -390,13 +411,39 @@ impl Instance {
         Fmi2Status::Error
     }
 
+    /// Whether the current function is an FMI 2.0 function of the other
+    /// interface type than this instance's (the table allows some Model
+    /// Exchange functions in states a Co-Simulation instance is in too, and
+    /// the status functions of Co-Simulation in terminated).
+    #[inline]
+    fn wrong_interface(&self) -> bool {
+        let func = self.logger.current();
+        let iface = func.interface();
+        iface != Interface::Common && iface != self.interface && func.api() == Api::Fmi2
+    }
+
     #[cold]
     fn forbidden(&mut self) -> Fmi2Status {
         let state = self.layer.machine;
         let func = self.logger.current();
-        let rule = match self.logger.api() {
-            Api::Fmi2 => "FMI 2.0 section 4.2.4",
-            Api::Fmi3 => "FMI 3.0 Co-Simulation state machine, without event mode",
+        let other = match (func.interface(), self.interface) {
+            (Interface::ModelExchange, Interface::CoSimulation) => Some("Co-Simulation"),
+            (Interface::CoSimulation, Interface::ModelExchange) => Some("Model Exchange"),
+            _ => None,
+        };
+        if let Some(other) = other {
+            let kind = match func.interface() {
+                Interface::ModelExchange => "Model Exchange",
+                _ => "Co-Simulation",
+            };
+            return self.fail(format_args!(
+                "not allowed in state {state}: {func} is a {kind} function, and this instance was instantiated for {other}"
+            ));
+        }
+        let rule = match (self.logger.api(), self.interface) {
+            (Api::Fmi2, Interface::ModelExchange) => "FMI 2.0 section 3.2.3",
+            (Api::Fmi2, _) => "FMI 2.0 section 4.2.4",
+            (Api::Fmi3, _) => "FMI 3.0 Co-Simulation state machine, without event mode",
         };
         self.fail(format_args!(
             "not allowed in state {state}, only in {} ({rule})",
@@ -647,7 +694,10 @@ impl Instance {
         if let Err(e) = self.unless_warning(result) {
             return self.fail(format_args!("{}", e.message));
         }
-        self.layer.machine = MachineState::StepComplete;
+        self.layer.machine = match self.interface {
+            Interface::ModelExchange => MachineState::EventMode,
+            _ => MachineState::StepComplete,
+        };
         self.done()
     }
 
@@ -924,6 +974,165 @@ impl Instance {
         self.done()
     }
 
+    // ----- Model Exchange (section 3.2) --------------------------------------
+
+    /// `fmi2EnterEventMode`: eventMode (the states and time stay).
+    pub fn enter_event_mode(&mut self) -> Fmi2Status {
+        enter!(self, Func::EnterEventMode);
+        self.layer.machine = MachineState::EventMode;
+        self.done()
+    }
+
+    /// `fmi2NewDiscreteStates`: the model has no discrete states, no time
+    /// events and never asks to terminate; the point is accepted as by
+    /// `fmi2CompletedIntegratorStep`.
+    pub fn new_discrete_states(&mut self, info: Option<&mut fmi2EventInfo>) -> Fmi2Status {
+        enter!(self, Func::NewDiscreteStates);
+        let info = check!(self.required(info, "fmi2eventInfo"));
+        let result = self.model.completed_integrator_step(&mut self.logger);
+        if let Err(e) = self.unless_warning(result) {
+            return self.model_error(e);
+        }
+        *info = fmi2EventInfo::default();
+        self.done()
+    }
+
+    /// `fmi2EnterContinuousTimeMode`.
+    pub fn enter_continuous_time_mode(&mut self) -> Fmi2Status {
+        enter!(self, Func::EnterContinuousTimeMode);
+        self.layer.machine = MachineState::ContinuousTimeMode;
+        self.done()
+    }
+
+    /// `fmi2CompletedIntegratorStep`: no step event, no request to terminate.
+    pub fn completed_integrator_step(
+        &mut self,
+        no_set_prior: bool,
+        enter_event_mode: Option<&mut c_int>,
+        terminate: Option<&mut c_int>,
+    ) -> Fmi2Status {
+        enter!(
+            self,
+            Func::CompletedIntegratorStep,
+            "noSetFMUStatePriorToCurrentPoint={no_set_prior}"
+        );
+        let enter_event_mode = check!(self.required(enter_event_mode, "enterEventMode"));
+        let terminate = check!(self.required(terminate, "terminateSimulation"));
+        let result = self.model.completed_integrator_step(&mut self.logger);
+        if let Err(e) = self.unless_warning(result) {
+            return self.model_error(e);
+        }
+        *enter_event_mode = 0;
+        *terminate = 0;
+        self.layer.last_successful_time = self.layer.time;
+        self.layer.step_count += 1;
+        self.done()
+    }
+
+    /// `fmi2SetTime`: a finite time.
+    pub fn set_time(&mut self, t: f64) -> Fmi2Status {
+        enter!(self, Func::SetTime, "time={}", Num(t));
+        if !t.is_finite() {
+            return self.fail(format_args!("time {} is not finite", Num(t)));
+        }
+        self.layer.time = t;
+        self.model.set_time(t);
+        self.done()
+    }
+
+    /// The error of a state vector argument `what` of `n` values where the
+    /// FMU has `nx` states; `None` if `n` is right.
+    fn state_count(&mut self, what: &str, n: usize) -> Result<(), Fmi2Status> {
+        let nx = self.model.continuous_states();
+        if n == nx {
+            return Ok(());
+        }
+        Err(self.fail(format_args!(
+            "{what} has {n} elements, but this FMU has {nx} continuous states"
+        )))
+    }
+
+    /// The name of the `k`-th continuous state (of `<Derivatives>`).
+    fn state_name(&self, k: usize) -> &'static str {
+        let ms = &self.description.model_structure;
+        ms.states
+            .get(k)
+            .and_then(|&i| self.description.variables.get(i - 1))
+            .map_or("(unnamed state)", |v| v.name.as_str())
+    }
+
+    /// `fmi2SetContinuousStates`: `nx` finite values (a NaN or infinite one
+    /// is the call's error, naming its state; nothing is set).
+    pub fn set_continuous_states(&mut self, x: Option<&[f64]>, nx: usize) -> Fmi2Status {
+        enter!(self, Func::SetContinuousStates, "nx={nx}, x={}", OptList(x));
+        check!(self.state_count("x", nx));
+        let x = check!(self.required(x, "x"));
+        if let Some(k) = x.iter().position(|v| !v.is_finite()) {
+            let name = self.state_name(k);
+            return self.fail(format_args!(
+                "continuous state {} ('{name}') is {}; nothing was set",
+                k + 1,
+                Num(x[k])
+            ));
+        }
+        let result = self.model.set_continuous_states(x);
+        match self.unless_warning(result) {
+            Ok(()) => self.done(),
+            Err(e) => self.model_error(e),
+        }
+    }
+
+    /// `fmi2GetContinuousStates`.
+    pub fn get_continuous_states(&mut self, x: Option<&mut [f64]>, nx: usize) -> Fmi2Status {
+        enter!(self, Func::GetContinuousStates, "nx={nx}");
+        check!(self.state_count("x", nx));
+        let x = check!(self.required(x, "x"));
+        let result = self.model.get_continuous_states(x);
+        match self.unless_warning(result) {
+            Ok(()) => self.done(),
+            Err(e) => self.model_error(e),
+        }
+    }
+
+    /// `fmi2GetDerivatives`: a model `Discard` (dynamics that cannot be
+    /// evaluated at these states) is `fmi2Discard`, the instance stays in
+    /// its state.
+    pub fn get_derivatives(&mut self, dx: Option<&mut [f64]>, nx: usize) -> Fmi2Status {
+        enter!(self, Func::GetDerivatives, "nx={nx}");
+        check!(self.state_count("derivatives", nx));
+        let dx = check!(self.required(dx, "derivatives"));
+        let result = self.model.get_derivatives(dx);
+        match self.unless_warning(result) {
+            Ok(()) => self.done(),
+            Err(e) => self.model_error(e),
+        }
+    }
+
+    /// `fmi2GetEventIndicators`: this layer's FMUs have none
+    /// (`numberOfEventIndicators="0"`), so `ni` must be 0.
+    pub fn get_event_indicators(&mut self, _z: Option<&mut [f64]>, ni: usize) -> Fmi2Status {
+        enter!(self, Func::GetEventIndicators, "ni={ni}");
+        if ni != 0 {
+            return self.fail(format_args!(
+                "ni = {ni}, but this FMU has no event indicators (numberOfEventIndicators=\"0\")"
+            ));
+        }
+        self.done()
+    }
+
+    /// `fmi2GetNominalsOfContinuousStates`.
+    pub fn get_nominals_of_continuous_states(
+        &mut self,
+        nominals: Option<&mut [f64]>,
+        nx: usize,
+    ) -> Fmi2Status {
+        enter!(self, Func::GetNominalsOfContinuousStates, "nx={nx}");
+        check!(self.state_count("x_nominal", nx));
+        let nominals = check!(self.required(nominals, "x_nominal"));
+        self.model.nominals_of_continuous_states(nominals);
+        self.done()
+    }
+
     /// `fmi2CancelStep`: only allowed in stepInProgress, which is never
     /// entered (no asynchronous steps), so this is always an error.
     pub fn cancel_step(&mut self) -> Fmi2Status {
@@ -1020,6 +1229,21 @@ impl Instance {
             st.machine_state()
         );
         check!(self.own_state(st));
+        let me_state = matches!(
+            st.layer.machine,
+            MachineState::EventMode | MachineState::ContinuousTimeMode
+        );
+        let cs_state = matches!(
+            st.layer.machine,
+            MachineState::StepComplete | MachineState::StepFailed | MachineState::StepCanceled
+        );
+        let me = self.interface == Interface::ModelExchange;
+        if (me && cs_state) || (!me && me_state) {
+            let state = st.layer.machine;
+            return self.fail(format_args!(
+                "the FMU state was taken in state {state}, which an instance of this interface type never is in"
+            ));
+        }
         self.model = st.model.clone_model();
         self.layer = st.layer;
         self.done()
@@ -1175,7 +1399,7 @@ impl Instance {
             })
         };
         let logger = Logger::for_api(sink, logging_on, Api::Fmi3);
-        Self::build(found, instance_name, logger, format_args!(
+        Self::build(found, Interface::CoSimulation, instance_name, logger, format_args!(
             "instanceName=\"{instance_name}\", instantiationToken=\"{token}\", loggingOn={logging_on}, eventModeUsed={event_mode_used}"
         ))
     }

@@ -1,4 +1,5 @@
-//! The generic FMI 2.0 and FMI 3.0 Co-Simulation layer: C ABI exports, the
+//! The generic FMI 2.0 and FMI 3.0 Co-Simulation layer, and FMI 2.0 Model
+//! Exchange for an FMU that describes it: C ABI exports, the
 //! state machine (enforced once, here, one table for both standards), logging
 //! through the importer's callback, FMU state get/set/serialize. It knows
 //! nothing about robots: an FMU plugs in by implementing [`FmuModel`] and
@@ -98,6 +99,22 @@ pub use logging::{log_categories, LogCategory, LogSink, Logger};
 pub use model::*;
 pub use state::{Func, MachineState};
 pub use types::{Fmi2Status, Fmi2StatusKind, Fmi2Type};
+
+/// The `<ModelExchange>` capability flags (FMI 2.0 section 3.3) that match
+/// this layer: FMU state get/set and serialization; no directional
+/// derivatives; the importer's memory functions are never used.
+pub fn model_exchange_capabilities(model_identifier: &str) -> model_description::ModelExchange {
+    model_description::ModelExchange {
+        model_identifier: model_identifier.to_string(),
+        needs_execution_tool: false,
+        completed_integrator_step_not_needed: false,
+        can_be_instantiated_only_once_per_process: false,
+        can_not_use_memory_management_functions: true,
+        can_get_and_set_fmu_state: true,
+        can_serialize_fmu_state: true,
+        provides_directional_derivative: false,
+    }
+}
 
 /// The `<CoSimulation>` capability flags (FMI 2.0 section 4.3.1) that match
 /// this layer: variable step size, FMU state get/set and serialization; no

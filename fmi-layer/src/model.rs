@@ -136,6 +136,53 @@ pub trait FmuModel: Send {
     /// be what it was before the call (so a master can retry or roll back).
     fn do_step(&mut self, t: f64, h: f64, log: &mut dyn ModelLog) -> ModelResult;
 
+    // ----- Model Exchange (FMI 2.0 section 3) -------------------------------
+    //
+    // An FMU whose description has `<ModelExchange>` implements these; the
+    // layer has checked the state machine, the array lengths (the number of
+    // states of [`FmuModel::continuous_states`]) and that every state value
+    // is finite. The defaults are those of an FMU without continuous states.
+
+    /// The number of continuous states (the length of the state vector of
+    /// `fmi2GetContinuousStates` and `fmi2SetContinuousStates`).
+    fn continuous_states(&self) -> usize {
+        0
+    }
+
+    /// `fmi2SetTime`: the time the next derivatives and outputs are of.
+    fn set_time(&mut self, _t: f64) {}
+
+    /// `fmi2SetContinuousStates`: `x` has [`FmuModel::continuous_states`]
+    /// finite values. A state the model cannot take is `Discard`.
+    fn set_continuous_states(&mut self, _x: &[f64]) -> ModelResult {
+        Ok(())
+    }
+
+    /// `fmi2GetContinuousStates` (after initialization, and in
+    /// Initialization Mode the initial states).
+    fn get_continuous_states(&mut self, _x: &mut [f64]) -> ModelResult {
+        Ok(())
+    }
+
+    /// `fmi2GetDerivatives`: the time derivative of the states at the
+    /// current time, states and inputs. Dynamics that cannot be evaluated
+    /// there are `Discard` (the host may retry with a smaller step).
+    fn get_derivatives(&mut self, _dx: &mut [f64]) -> ModelResult {
+        Ok(())
+    }
+
+    /// `fmi2GetNominalsOfContinuousStates`.
+    fn nominals_of_continuous_states(&self, nominals: &mut [f64]) {
+        nominals.fill(1.0);
+    }
+
+    /// `fmi2CompletedIntegratorStep` and the end of an event iteration:
+    /// the host accepted the current states (a model keeps what it carries
+    /// from one accepted point to the next, e.g. an angle's branch).
+    fn completed_integrator_step(&mut self, _log: &mut dyn ModelLog) -> ModelResult {
+        Ok(())
+    }
+
     /// `fmi2Terminate`: a chance to report a summary of the run (the
     /// instance then is terminated whatever this logs).
     fn terminate(&mut self, _log: &mut dyn ModelLog) {}

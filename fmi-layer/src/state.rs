@@ -3,6 +3,10 @@
 //! and THE table of which function may be called in which state. Every
 //! instance method asks [`allowed`] and nothing else.
 //!
+//! Model Exchange (FMI 2.0 section 3.2.3) adds eventMode and
+//! continuousTimeMode; an instance of one interface type never enters the
+//! states of the other, so one table serves both.
+//!
 //! FMI 3.0 Co-Simulation without event mode has the same states (FMI 3.0's
 //! Step Mode is [`MachineState::StepComplete`], a step that returned
 //! `fmi3Discard` leaves the instance in [`MachineState::StepFailed`]), so one
@@ -35,6 +39,11 @@ named_enum! {
         Error = "error",
         /// A function returned `fmi2Fatal`: never entered by this library.
         Fatal = "fatal",
+        /// Model Exchange: after `fmi2ExitInitializationMode`,
+        /// `fmi2EnterEventMode` (FMI 2.0 section 3.2.3).
+        EventMode = "eventMode",
+        /// Model Exchange: after `fmi2EnterContinuousTimeMode`.
+        ContinuousTimeMode = "continuousTimeMode",
     }
     /// Name as used in the standard's state diagram.
     fn name -> &'static str
@@ -71,18 +80,33 @@ const S_CANCELED: StateMask = MachineState::StepCanceled.bit();
 const S_TERM: StateMask = MachineState::Terminated.bit();
 const S_ERROR: StateMask = MachineState::Error.bit();
 const S_FATAL: StateMask = MachineState::Fatal.bit();
+const S_EVENT: StateMask = MachineState::EventMode.bit();
+const S_CT: StateMask = MachineState::ContinuousTimeMode.bit();
 
 /// Mask of the states in which `fmi2GetReal` etc. may be called: values are
 /// for debugging only in stepFailed/stepCanceled/error (footnotes 7, 8).
-const GETTERS: StateMask = S_INIT | S_COMPLETE | S_FAILED | S_CANCELED | S_TERM | S_ERROR;
+/// Model Exchange: also in eventMode and continuousTimeMode (section 3.2.3).
+const GETTERS: StateMask =
+    S_INIT | S_COMPLETE | S_FAILED | S_CANCELED | S_TERM | S_ERROR | S_EVENT | S_CT;
 /// `fmi2Set*`: which variable may be set in which of these is decided per
 /// variable (section 2.2.7, footnotes 1, 3, 6 of the table).
-const SETTERS: StateMask = S_INST | S_INIT | S_COMPLETE;
+/// Model Exchange: also in eventMode and continuousTimeMode.
+const SETTERS: StateMask = S_INST | S_INIT | S_COMPLETE | S_EVENT | S_CT;
 /// `fmi2FreeInstance`, `fmi2Reset` and the FMU state functions.
 const ANY_INSTANCE: StateMask =
-    S_INST | S_INIT | S_COMPLETE | S_FAILED | S_CANCELED | S_TERM | S_ERROR;
+    S_INST | S_INIT | S_COMPLETE | S_FAILED | S_CANCELED | S_TERM | S_ERROR | S_EVENT | S_CT;
 /// `fmi2Get*Status`.
 const STATUS: StateMask = S_COMPLETE | S_PROGRESS | S_FAILED | S_TERM;
+/// Model Exchange, FMI 2.0 section 3.2.3: the states where a Model Exchange
+/// function may be called (a Co-Simulation instance is never in
+/// eventMode or continuousTimeMode, so these rows refuse it by state).
+const ME_MODES: StateMask = S_EVENT | S_CT;
+/// `fmi2GetEventIndicators`, `fmi2GetContinuousStates`.
+const ME_STATES_READ: StateMask = S_INIT | S_EVENT | S_CT | S_TERM | S_ERROR;
+/// `fmi2GetDerivatives`.
+const ME_DERIVATIVES: StateMask = S_INIT | S_EVENT | S_CT | S_TERM | S_ERROR;
+/// `fmi2GetNominalsOfContinuousStates`.
+const ME_NOMINALS: StateMask = S_INST | S_EVENT | S_CT | S_TERM | S_ERROR;
 
 /// One row of the surface table, as the state machine reads it.
 struct Row {
@@ -221,6 +245,6 @@ mod tests {
         for s in MachineState::ALL {
             assert_eq!(MachineState::from_u8(s as u8), Some(s));
         }
-        assert_eq!(MachineState::from_u8(10), None);
+        assert_eq!(MachineState::from_u8(12), None);
     }
 }

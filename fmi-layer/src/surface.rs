@@ -25,10 +25,12 @@
 //!
 //! `Interface` is the interface type the standard puts the function in
 //! ([`Interface`]): `Common` to all, `CoSimulation`, `ModelExchange`,
-//! `ScheduledExecution`. This FMU implements Co-Simulation; the FMI 3.0
+//! `ScheduledExecution`. This FMU implements Co-Simulation and, in FMI 2.0,
+//! Model Exchange; the FMI 3.0
 //! Model Exchange and Scheduled Execution rows are the standard's symbols of
 //! `fmi3Functions.h`, which answer that the interface type is not
-//! implemented. FMI 2.0 has no Model Exchange row: Model Exchange adds rows.
+//! implemented. The FMI 2.0 Model Exchange rows serve an FMU whose description
+//! has `<ModelExchange>` (an instance created with `fmi2ModelExchange`).
 //! The FMI 3.0 rows whose call is an FMI 2.0 function's are that function,
 //! named in the log and checked by their FMI 3.0 names: an FMI 2.0 row's
 //! `as Fmi3Func` ([`crate::state::Func::in_api`]).
@@ -80,7 +82,7 @@ Fmi2 Common EnterInitializationMode [S_INST] as Fmi3EnterInitializationMode
 Fmi2 Common ExitInitializationMode [S_INIT] as Fmi3ExitInitializationMode
     fn fmi2ExitInitializationMode(c: fmi2Component) -> Fmi2Status
     = call(c, Func::ExitInitializationMode, |inst| inst.exit_initialization_mode());
-Fmi2 Common Terminate [S_COMPLETE | S_FAILED] as Fmi3Terminate
+Fmi2 Common Terminate [S_COMPLETE | S_FAILED | ME_MODES] as Fmi3Terminate
     fn fmi2Terminate(c: fmi2Component) -> Fmi2Status
     = call(c, Func::Terminate, |inst| inst.terminate());
 Fmi2 Common Reset [ANY_INSTANCE] as Fmi3Reset
@@ -180,6 +182,46 @@ Fmi2 CoSimulation GetBooleanStatus [STATUS]
 Fmi2 CoSimulation GetStringStatus [STATUS]
     fn fmi2GetStringStatus(c: fmi2Component, s: c_int, value: *mut fmi2String) -> Fmi2Status
     = status(c, Func::GetStringStatus, s, value, |_| StatusValue::String);
+// ----- FMI 2.0 Model Exchange (section 3.2) ---------------------------------
+Fmi2 ModelExchange EnterEventMode [ME_MODES]
+    fn fmi2EnterEventMode(c: fmi2Component) -> Fmi2Status
+    = call(c, Func::EnterEventMode, |inst| inst.enter_event_mode());
+Fmi2 ModelExchange NewDiscreteStates [S_EVENT]
+    fn fmi2NewDiscreteStates(c: fmi2Component, fmi2eventInfo: *mut fmi2EventInfo) -> Fmi2Status
+    = call(c, Func::NewDiscreteStates, |inst| inst.new_discrete_states(fmi2eventInfo.as_mut()));
+Fmi2 ModelExchange EnterContinuousTimeMode [S_EVENT]
+    fn fmi2EnterContinuousTimeMode(c: fmi2Component) -> Fmi2Status
+    = call(c, Func::EnterContinuousTimeMode, |inst| inst.enter_continuous_time_mode());
+Fmi2 ModelExchange CompletedIntegratorStep [S_CT]
+    fn fmi2CompletedIntegratorStep(c: fmi2Component,
+        noSetFMUStatePriorToCurrentPoint: fmi2Boolean, enterEventMode: *mut fmi2Boolean,
+        terminateSimulation: *mut fmi2Boolean) -> Fmi2Status
+    = call(c, Func::CompletedIntegratorStep, |inst| inst.completed_integrator_step(
+        noSetFMUStatePriorToCurrentPoint != 0, enterEventMode.as_mut(),
+        terminateSimulation.as_mut()));
+Fmi2 ModelExchange SetTime [ME_MODES]
+    fn fmi2SetTime(c: fmi2Component, time: fmi2Real) -> Fmi2Status
+    = call(c, Func::SetTime, |inst| inst.set_time(time));
+Fmi2 ModelExchange SetContinuousStates [S_CT]
+    fn fmi2SetContinuousStates(c: fmi2Component, x: *const fmi2Real, nx: usize) -> Fmi2Status
+    = call(c, Func::SetContinuousStates, |inst| inst.set_continuous_states(in_slice(x, nx), nx));
+Fmi2 ModelExchange GetDerivatives [ME_DERIVATIVES]
+    fn fmi2GetDerivatives(c: fmi2Component, derivatives: *mut fmi2Real, nx: usize) -> Fmi2Status
+    = call(c, Func::GetDerivatives, |inst| inst.get_derivatives(out_slice(derivatives, nx), nx));
+Fmi2 ModelExchange GetEventIndicators [ME_STATES_READ]
+    fn fmi2GetEventIndicators(c: fmi2Component, eventIndicators: *mut fmi2Real, ni: usize)
+        -> Fmi2Status
+    = call(c, Func::GetEventIndicators,
+        |inst| inst.get_event_indicators(out_slice(eventIndicators, ni), ni));
+Fmi2 ModelExchange GetContinuousStates [ME_STATES_READ]
+    fn fmi2GetContinuousStates(c: fmi2Component, x: *mut fmi2Real, nx: usize) -> Fmi2Status
+    = call(c, Func::GetContinuousStates,
+        |inst| inst.get_continuous_states(out_slice(x, nx), nx));
+Fmi2 ModelExchange GetNominalsOfContinuousStates [ME_NOMINALS]
+    fn fmi2GetNominalsOfContinuousStates(c: fmi2Component, x_nominal: *mut fmi2Real, nx: usize)
+        -> Fmi2Status
+    = call(c, Func::GetNominalsOfContinuousStates,
+        |inst| inst.get_nominals_of_continuous_states(out_slice(x_nominal, nx), nx));
 // ----- FMI 3.0 (fmi3Functions.h; sections 2.3, 3.2, 4.2, 5.2) ---------------
 Fmi3 Common Fmi3GetVersion [ANY_INSTANCE | S_START | S_PROGRESS | S_FATAL]
     fn fmi3GetVersion() -> *const c_char = c"3.0".as_ptr();

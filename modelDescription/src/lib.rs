@@ -234,6 +234,21 @@ pub struct CoSimulation {
     pub provides_directional_derivative: bool,
 }
 
+/// Capability flags of `<ModelExchange>` (FMI 2.0 section 3.3); only the
+/// ones that are true are written. The description has this element when
+/// the FMU implements Model Exchange ([`ModelDescription::model_exchange`]).
+#[derive(Clone, Debug, PartialEq, Default)]
+pub struct ModelExchange {
+    pub model_identifier: String,
+    pub needs_execution_tool: bool,
+    pub completed_integrator_step_not_needed: bool,
+    pub can_be_instantiated_only_once_per_process: bool,
+    pub can_not_use_memory_management_functions: bool,
+    pub can_get_and_set_fmu_state: bool,
+    pub can_serialize_fmu_state: bool,
+    pub provides_directional_derivative: bool,
+}
+
 /// One `<Unknown index dependencies>`; indices are 1-based positions in
 /// `ModelVariables`. `dependencies: Some(vec![])` is written as `dependencies=""`
 /// (depends on nothing); `None` omits the attribute (depends on everything).
@@ -247,8 +262,13 @@ pub struct Unknown {
 #[derive(Clone, Debug, PartialEq, Default)]
 pub struct ModelStructure {
     pub outputs: Vec<Unknown>,
+    /// The state derivatives (FMI 2.0 `<Derivatives>`), in the order of
+    /// the continuous-state vector.
     pub derivatives: Vec<Unknown>,
     pub initial_unknowns: Vec<Unknown>,
+    /// The 1-based index of the state of each entry of `derivatives`, in
+    /// the same order (written as the derivative's `derivative` attribute).
+    pub states: Vec<usize>,
 }
 
 /// The whole `<fmiModelDescription>`.
@@ -262,6 +282,8 @@ pub struct ModelDescription {
     pub version: String,
     pub generation_tool: String,
     pub co_simulation: CoSimulation,
+    /// `<ModelExchange>`, for an FMU that implements it.
+    pub model_exchange: Option<ModelExchange>,
     pub units: Vec<Unit>,
     pub type_definitions: Vec<EnumerationType>,
     pub log_categories: Vec<LogCategory>,

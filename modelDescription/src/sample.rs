@@ -137,6 +137,7 @@ pub fn sample() -> ModelDescription {
             can_serialize_fmu_state: true,
             ..Default::default()
         },
+        model_exchange: None,
         units: vec![
             Unit {
                 name: "rad".into(),
@@ -215,6 +216,7 @@ pub fn sample() -> ModelDescription {
                 },
             ],
             derivatives: vec![],
+            states: vec![],
             initial_unknowns: vec![
                 Unknown {
                     index: 7,

@@ -138,6 +138,7 @@ fn with_arrays() -> ModelDescription {
                 },
             ],
             derivatives: vec![],
+            states: vec![],
             initial_unknowns: vec![
                 Unknown {
                     index: 12,

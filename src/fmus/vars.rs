@@ -330,6 +330,13 @@ const OUTPUT: (Causality, Variability, Option<Initial>) = (
     Some(Initial::Calculated),
 );
 
+/// A continuous calculated local (a continuous state, a state derivative).
+const LOCAL: (Causality, Variability, Option<Initial>) = (
+    Causality::Local,
+    Variability::Continuous,
+    Some(Initial::Calculated),
+);
+
 /// Collects the variables of one FMU.
 #[derive(Default)]
 pub struct Table {
@@ -582,6 +589,42 @@ impl Table {
         VecVr(self.reals(name, true, OUTPUT, unit, [None; N], description))
     }
 
+    /// Continuous calculated Real locals `name[1]` .. `name[N]` (continuous
+    /// states, for Model Exchange).
+    pub fn real_locals<const N: usize>(
+        &mut self,
+        name: &str,
+        unit: U,
+        description: &str,
+    ) -> VecVr<N> {
+        VecVr(self.reals(name, true, LOCAL, unit, [None; N], description))
+    }
+
+    /// The derivatives `der(name[1])` .. `der(name[N])` of the locals
+    /// [`Table::real_locals`] declared as `name` (continuous calculated
+    /// locals).
+    pub fn real_derivatives<const N: usize>(
+        &mut self,
+        name: &str,
+        unit: U,
+        description: &str,
+    ) -> VecVr<N> {
+        let mut vrs = [0; N];
+        for (i, vr) in vrs.iter_mut().enumerate() {
+            let (causality, variability, initial) = LOCAL;
+            *vr = self.push(
+                format!("der({name}[{}])", i + 1),
+                causality,
+                variability,
+                initial,
+                Self::real_type(unit, None),
+                description,
+            );
+        }
+        self.next_range = None;
+        VecVr(vrs)
+    }
+
     /// One scalar continuous Real output.
     pub fn real_output(&mut self, name: &str, unit: U, description: &str) -> u32 {
         let [vr] = self.reals(name, false, OUTPUT, unit, [None], description);
@@ -700,6 +743,15 @@ impl Table {
             .value_reference
     }
 
+    /// The 1-based index in `ModelVariables` of the variable `vr`.
+    pub fn index_of_vr(&self, vr: u32) -> usize {
+        self.vars
+            .iter()
+            .position(|v| v.value_reference == vr)
+            .unwrap_or_else(|| panic!("no variable has value reference {vr}"))
+            + 1
+    }
+
     /// Value references of every variable whose name is `name` or starts
     /// with `name[` (a vector), in table order.
     pub fn vrs_of(&self, names: &[&str]) -> Vec<u32> {
@@ -793,6 +845,7 @@ impl Table {
             version: env!("CARGO_PKG_VERSION").to_string(),
             generation_tool: format!("fmu-build {}", env!("CARGO_PKG_VERSION")),
             co_simulation: crate::fmi::co_simulation_capabilities(model_identifier),
+            model_exchange: None,
             units: units(&self.vars),
             type_definitions: self.types,
             log_categories: crate::fmi::log_categories(),

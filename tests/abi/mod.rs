@@ -81,6 +81,8 @@ pub fn status_name(s: RawStatus) -> String {
 
 /// `fmi2CoSimulation`.
 pub const CO_SIMULATION: c_int = 1;
+/// `fmi2ModelExchange`.
+pub const MODEL_EXCHANGE: c_int = 0;
 /// `fmi2StatusKind` values.
 pub const DO_STEP_STATUS: c_int = 0;
 pub const PENDING_STATUS: c_int = 1;
@@ -187,15 +189,15 @@ pub fn logger_fn() -> LoggerFn {
 // ----- the library -------------------------------------------------------------
 
 macro_rules! fmi_functions {
-    ($($name:ident : $ty:ty;)*) => {
-        /// Every exported FMI 2.0 function of one loaded library.
+    ($(#[$doc:meta])* $fns:ident $names:ident; $($name:ident : $ty:ty;)*) => {
+        $(#[$doc])*
         #[derive(Clone, Copy)]
-        pub struct Fns { $(pub $name: $ty,)* }
-        /// The C names of [`Fns`], in declaration order.
-        pub const FUNCTION_NAMES: &[&str] = &[$(stringify!($name),)*];
-        impl Fns {
-            unsafe fn load(lib: &libloading::Library) -> Result<Fns, String> {
-                Ok(Fns { $($name: *lib
+        pub struct $fns { $(pub $name: $ty,)* }
+        /// The C names of the struct's functions, in declaration order.
+        pub const $names: &[&str] = &[$(stringify!($name),)*];
+        impl $fns {
+            unsafe fn load(lib: &libloading::Library) -> Result<$fns, String> {
+                Ok($fns { $($name: *lib
                     .get::<$ty>(concat!(stringify!($name), "\0").as_bytes())
                     .map_err(|e| format!("symbol {}: {e}", stringify!($name)))?,)* })
             }
@@ -204,6 +206,8 @@ macro_rules! fmi_functions {
 }
 
 fmi_functions! {
+    /// Every exported FMI 2.0 common and Co-Simulation function of one loaded library.
+    Fns FUNCTION_NAMES;
     fmi2GetTypesPlatform: unsafe extern "C" fn() -> *const c_char;
     fmi2GetVersion: unsafe extern "C" fn() -> *const c_char;
     fmi2SetDebugLogging: unsafe extern "C" fn(fmi2Component, fmi2Boolean, usize, *const fmi2String) -> RawStatus;
@@ -240,10 +244,38 @@ fmi_functions! {
     fmi2GetStringStatus: unsafe extern "C" fn(fmi2Component, c_int, *mut fmi2String) -> RawStatus;
 }
 
+fmi_functions! {
+    /// The FMI 2.0 Model Exchange functions of one loaded library.
+    MeFns ME_FUNCTION_NAMES;
+    fmi2EnterEventMode: unsafe extern "C" fn(fmi2Component) -> RawStatus;
+    fmi2NewDiscreteStates: unsafe extern "C" fn(fmi2Component, *mut EventInfo) -> RawStatus;
+    fmi2EnterContinuousTimeMode: unsafe extern "C" fn(fmi2Component) -> RawStatus;
+    fmi2CompletedIntegratorStep: unsafe extern "C" fn(fmi2Component, fmi2Boolean, *mut fmi2Boolean, *mut fmi2Boolean) -> RawStatus;
+    fmi2SetTime: unsafe extern "C" fn(fmi2Component, fmi2Real) -> RawStatus;
+    fmi2SetContinuousStates: unsafe extern "C" fn(fmi2Component, *const fmi2Real, usize) -> RawStatus;
+    fmi2GetDerivatives: unsafe extern "C" fn(fmi2Component, *mut fmi2Real, usize) -> RawStatus;
+    fmi2GetEventIndicators: unsafe extern "C" fn(fmi2Component, *mut fmi2Real, usize) -> RawStatus;
+    fmi2GetContinuousStates: unsafe extern "C" fn(fmi2Component, *mut fmi2Real, usize) -> RawStatus;
+    fmi2GetNominalsOfContinuousStates: unsafe extern "C" fn(fmi2Component, *mut fmi2Real, usize) -> RawStatus;
+}
+
+/// `fmi2EventInfo`.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default)]
+pub struct EventInfo {
+    pub new_discrete_states_needed: fmi2Boolean,
+    pub terminate_simulation: fmi2Boolean,
+    pub nominals_of_continuous_states_changed: fmi2Boolean,
+    pub values_of_continuous_states_changed: fmi2Boolean,
+    pub next_event_time_defined: fmi2Boolean,
+    pub next_event_time: fmi2Real,
+}
+
 /// A loaded FMU binary (kept loaded for the whole test process).
 pub struct Lib {
     pub path: PathBuf,
     pub fns: Fns,
+    pub me: MeFns,
     _lib: libloading::Library,
 }
 
@@ -286,9 +318,12 @@ fn load(path: &Path) -> Arc<Lib> {
         .unwrap_or_else(|e| panic!("cannot dlopen {}: {e}", path.display()));
     let fns = unsafe { Fns::load(&lib) }
         .unwrap_or_else(|e| panic!("{}: missing FMI function: {e}", path.display()));
+    let me = unsafe { MeFns::load(&lib) }
+        .unwrap_or_else(|e| panic!("{}: missing FMI function: {e}", path.display()));
     Arc::new(Lib {
         path: path.to_path_buf(),
         fns,
+        me,
         _lib: lib,
     })
 }
@@ -430,6 +465,22 @@ impl Fmu {
 
     /// A new instance, or the log lines of the failure.
     pub fn try_instantiate(&self, name: &str, logging_on: bool) -> Result<Inst<'_>, Vec<LogLine>> {
+        self.try_instantiate_as(name, CO_SIMULATION, logging_on)
+    }
+
+    /// A new Model Exchange instance (logging on, every category), or panics.
+    pub fn instantiate_me(&self, name: &str) -> Inst<'_> {
+        self.try_instantiate_as(name, MODEL_EXCHANGE, true)
+            .unwrap_or_else(|logs| panic!("{}: fmi2Instantiate (ME) failed: {logs:?}", self.id))
+    }
+
+    /// A new instance of the interface type `fmu_type`, or the log lines of the failure.
+    pub fn try_instantiate_as(
+        &self,
+        name: &str,
+        fmu_type: c_int,
+        logging_on: bool,
+    ) -> Result<Inst<'_>, Vec<LogLine>> {
         let log = Box::new(LogBox::default());
         let cb = Box::new(CallbackFunctions {
             logger: Some(logger_fn()),
@@ -445,7 +496,7 @@ impl Fmu {
         let c = unsafe {
             (self.fns().fmi2Instantiate)(
                 cname.as_ptr(),
-                CO_SIMULATION,
+                fmu_type,
                 guid.as_ptr(),
                 res.as_ptr(),
                 &*cb,

@@ -57,7 +57,9 @@ pub mod ms {
     pub const TERMINATED: u8 = 7;
     pub const ERROR: u8 = 8;
     pub const FATAL: u8 = 9;
-    pub const NAMES: [&str; 10] = [
+    pub const EVENT_MODE: u8 = 10;
+    pub const CONTINUOUS_TIME_MODE: u8 = 11;
+    pub const NAMES: [&str; 12] = [
         "startAndEnd",
         "instantiated",
         "initializationMode",
@@ -68,5 +70,7 @@ pub mod ms {
         "terminated",
         "error",
         "fatal",
+        "eventMode",
+        "continuousTimeMode",
     ];
 }

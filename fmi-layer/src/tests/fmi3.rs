@@ -31,17 +31,19 @@ use crate::types::*;
 /// Co-Simulation state machine without event mode (letters as in
 /// `tests.rs`: S startAndEnd, I instantiated, N initializationMode, C step
 /// mode, P -, F step mode after a discarded step, X -, T terminated, E
-/// error, Z fatal). Functions of features the FMU lacks may be called in
+/// error, Z fatal; V eventMode, W continuousTimeMode: the Model Exchange
+/// states, in which the functions shared with Model Exchange are allowed
+/// too). Functions of features the FMU lacks may be called in
 /// every state of an instance and answer with the reason (the layer's
 /// design). Independent of `state.rs` on purpose.
 fn standard_table3(f: Func) -> &'static str {
     use Func::*;
     if unsupported_reason(f).is_some() {
-        return "INCFXTE";
+        return "INCFXTEVW";
     }
     match f {
-        Fmi3GetVersion => "SINCPFXTEZ",
-        Fmi3SetDebugLogging | Fmi3FreeInstance | Fmi3Reset => "INCFXTE",
+        Fmi3GetVersion => "SINCPFXTEZVW",
+        Fmi3SetDebugLogging | Fmi3FreeInstance | Fmi3Reset => "INCFXTEVW",
         Fmi3InstantiateModelExchange
         | Fmi3InstantiateCoSimulation
         | Fmi3InstantiateScheduledExecution => "S",
@@ -50,17 +52,17 @@ fn standard_table3(f: Func) -> &'static str {
         Fmi3Terminate => "CF",
         Fmi3GetFloat32 | Fmi3GetFloat64 | Fmi3GetInt8 | Fmi3GetUInt8 | Fmi3GetInt16
         | Fmi3GetUInt16 | Fmi3GetInt32 | Fmi3GetUInt32 | Fmi3GetInt64 | Fmi3GetUInt64
-        | Fmi3GetBoolean | Fmi3GetString | Fmi3GetBinary => "NCFXTE",
+        | Fmi3GetBoolean | Fmi3GetString | Fmi3GetBinary => "NCFXTEVW",
         Fmi3SetFloat32 | Fmi3SetFloat64 | Fmi3SetInt8 | Fmi3SetUInt8 | Fmi3SetInt16
         | Fmi3SetUInt16 | Fmi3SetInt32 | Fmi3SetUInt32 | Fmi3SetInt64 | Fmi3SetUInt64
-        | Fmi3SetBoolean | Fmi3SetString | Fmi3SetBinary => "INC",
-        Fmi3GetNumberOfVariableDependencies | Fmi3GetVariableDependencies => "INCFXTE",
+        | Fmi3SetBoolean | Fmi3SetString | Fmi3SetBinary => "INCVW",
+        Fmi3GetNumberOfVariableDependencies | Fmi3GetVariableDependencies => "INCFXTEVW",
         Fmi3GetFMUState
         | Fmi3SetFMUState
         | Fmi3FreeFMUState
         | Fmi3SerializedFMUStateSize
         | Fmi3SerializeFMUState
-        | Fmi3DeserializeFMUState => "INCFXTE",
+        | Fmi3DeserializeFMUState => "INCFXTEVW",
         Fmi3DoStep => "C",
         _ => unreachable!("{f}: not an FMI 3.0 function or missing here"),
     }
@@ -117,7 +119,7 @@ fn state_table3_matches_standard() {
             n += 1;
         }
     }
-    assert_eq!(n, 75 * 10);
+    assert_eq!(n, 75 * 12);
 }
 
 #[test]
@@ -913,6 +915,7 @@ fn array_description() -> &'static ModelDescription {
             model_structure: ModelStructure {
                 outputs: vec![out(4, vec![2]), out(5, vec![3]), out(6, vec![2, 4])],
                 derivatives: vec![],
+                states: vec![],
                 initial_unknowns: vec![
                     out(4, vec![1, 2]),
                     out(5, vec![1, 3]),

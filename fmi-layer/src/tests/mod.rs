@@ -12,7 +12,7 @@ use super::fmustate::FmuState;
 use super::instance::{Instance, StateSlot, StatusValue, ERROR_STATE_NEXT, NOT_INSTANTIATED};
 use super::logging::{log_categories, LogCategory, LogSink};
 use super::model::{FmuEntry, FmuModel, ModelError, ModelLog, ModelResult};
-use super::state::{allowed, Api, Func, MachineState};
+use super::state::{allowed, Api, Func, Interface, MachineState};
 use super::types::{fmi2FMUstate, Fmi2Status};
 
 // ----- the test model -------------------------------------------------------
@@ -463,29 +463,37 @@ fn outputs(inst: &mut Instance) -> [u64; 3] {
 /// Allowed states per function, transcribed from the table in FMI 2.0
 /// section 4.2.4 (letters: S startAndEnd, I instantiated, N initializationMode,
 /// C stepComplete, P stepInProgress, F stepFailed, X stepCanceled,
-/// T terminated, E error, Z fatal). Independent of `state.rs` on purpose.
+/// T terminated, E error, Z fatal) and, for Model Exchange, from the table of
+/// section 3.2.3 (V eventMode, W continuousTimeMode). Independent of
+/// `state.rs` on purpose.
 fn standard_table(f: Func) -> &'static str {
     use Func::*;
     match f {
-        GetTypesPlatform | GetVersion => "SINCPFXTEZ",
-        SetDebugLogging => "INCPFXTE",
+        GetTypesPlatform | GetVersion => "SINCPFXTEZVW",
+        SetDebugLogging => "INCPFXTEVW",
         Instantiate => "S",
-        FreeInstance | Reset => "INCFXTE",
+        FreeInstance | Reset => "INCFXTEVW",
         SetupExperiment | EnterInitializationMode => "I",
         ExitInitializationMode => "N",
-        Terminate => "CF",
-        GetReal | GetInteger | GetBoolean | GetString | GetDirectionalDerivative => "NCFXTE",
-        SetReal | SetInteger | SetBoolean | SetString | SetRealInputDerivatives => "INC",
+        Terminate => "CFVW",
+        GetReal | GetInteger | GetBoolean | GetString | GetDirectionalDerivative => "NCFXTEVW",
+        SetReal | SetInteger | SetBoolean | SetString => "INCVW",
+        SetRealInputDerivatives => "INC",
         GetFMUstate
         | SetFMUstate
         | FreeFMUstate
         | SerializedFMUstateSize
         | SerializeFMUstate
-        | DeSerializeFMUstate => "INCFXTE",
+        | DeSerializeFMUstate => "INCFXTEVW",
         GetRealOutputDerivatives => "CFXTE",
         DoStep => "C",
         CancelStep => "P",
         GetStatus | GetRealStatus | GetIntegerStatus | GetBooleanStatus | GetStringStatus => "CPFT",
+        EnterEventMode | SetTime => "VW",
+        NewDiscreteStates | EnterContinuousTimeMode => "V",
+        CompletedIntegratorStep | SetContinuousStates => "W",
+        GetDerivatives | GetEventIndicators | GetContinuousStates => "NVWTE",
+        GetNominalsOfContinuousStates => "IVWTE",
         _ => unreachable!("{f}: an FMI 3.0 function (see tests/fmi3.rs)"),
     }
 }
@@ -502,6 +510,8 @@ pub(super) fn letter(s: MachineState) -> char {
         MachineState::Terminated => 'T',
         MachineState::Error => 'E',
         MachineState::Fatal => 'Z',
+        MachineState::EventMode => 'V',
+        MachineState::ContinuousTimeMode => 'W',
     }
 }
 
@@ -515,7 +525,7 @@ fn state_table_matches_standard() {
             n += 1;
         }
     }
-    assert_eq!(n, 34 * 10);
+    assert_eq!(n, 44 * 12);
 }
 
 /// Brings a fresh instance into `s` by a call sequence.
@@ -613,6 +623,16 @@ fn invoke(inst: &mut Instance, f: Func) -> Fmi2Status {
         GetIntegerStatus => inst.get_status(f, 2, StatusValue::Integer),
         GetBooleanStatus => inst.get_status(f, 3, StatusValue::Boolean(&mut 1)),
         GetStringStatus => inst.get_status(f, 1, StatusValue::String),
+        EnterEventMode => inst.enter_event_mode(),
+        NewDiscreteStates => inst.new_discrete_states(Some(&mut Default::default())),
+        EnterContinuousTimeMode => inst.enter_continuous_time_mode(),
+        CompletedIntegratorStep => inst.completed_integrator_step(true, Some(&mut 0), Some(&mut 0)),
+        SetTime => inst.set_time(0.0),
+        SetContinuousStates => inst.set_continuous_states(Some(&[]), 0),
+        GetDerivatives => inst.get_derivatives(Some(&mut []), 0),
+        GetEventIndicators => inst.get_event_indicators(Some(&mut []), 0),
+        GetContinuousStates => inst.get_continuous_states(Some(&mut []), 0),
+        GetNominalsOfContinuousStates => inst.get_nominals_of_continuous_states(Some(&mut []), 0),
         GetTypesPlatform | GetVersion | Instantiate | FreeInstance => {
             unreachable!("not an instance method")
         }
@@ -649,6 +669,21 @@ fn every_function_in_every_reachable_state() {
             f,
             Func::GetTypesPlatform | Func::GetVersion | Func::Instantiate | Func::FreeInstance
         ) {
+            continue;
+        }
+        if f.interface() == Interface::ModelExchange {
+            // refused in every state of this Co-Simulation instance
+            for s in reachable {
+                let (mut inst, logs) = reach(s);
+                assert_eq!(invoke(&mut inst, f), Fmi2Status::Error, "{f} in {s}");
+                let expected = format!(
+                    "{f}: not allowed in state {s}: {f} is a Model Exchange function, and this \
+                     instance was instantiated for Co-Simulation"
+                );
+                let errs = errors(&logs);
+                assert!(errs.iter().any(|m| m.starts_with(&expected)), "{errs:?}");
+                checked += 1;
+            }
             continue;
         }
         for s in reachable {
@@ -693,7 +728,8 @@ fn every_function_in_every_reachable_state() {
             checked += 1;
         }
     }
-    assert_eq!(checked, 30 * 6);
+    // 30 functions of Co-Simulation and common, 10 of Model Exchange
+    assert_eq!(checked, 40 * 6);
 }
 
 #[test]

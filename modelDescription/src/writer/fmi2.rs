@@ -40,8 +40,31 @@ impl Standard for Fmi2 {
         "providesDirectionalDerivative",
     ];
 
+    const MODEL_EXCHANGE: &'static [&'static str] = &[
+        "needsExecutionTool",
+        "completedIntegratorStepNotNeeded",
+        "canBeInstantiatedOnlyOncePerProcess",
+        "canNotUseMemoryManagementFunctions",
+        "canGetAndSetFMUstate",
+        "canSerializeFMUstate",
+        "providesDirectionalDerivative",
+    ];
+
+    /// Every scalar; a state derivative with the index of its state.
     fn variables<'a>(&'a self, md: &'a ModelDescription) -> Vec<Var<'a>> {
-        md.variables.iter().map(Var::scalar).collect()
+        let ms = &md.model_structure;
+        let state_of = |i: usize| {
+            let k = ms.derivatives.iter().position(|u| u.index == i + 1)?;
+            ms.states.get(k).copied()
+        };
+        md.variables
+            .iter()
+            .enumerate()
+            .map(|(i, v)| Var {
+                derivative: state_of(i),
+                ..Var::scalar(v)
+            })
+            .collect()
     }
 
     /// `<ScalarVariable>` with the common attributes and `initial`, the type
@@ -59,6 +82,9 @@ impl Standard for Fmi2 {
         });
         var.declared_type(&mut t);
         var.value(&mut t);
+        if let Some(state) = var.derivative {
+            t.attr("derivative", &state.to_string());
+        }
         t.empty(w);
         e.close(w);
     }

@@ -167,6 +167,7 @@ impl Standard for Fmi3 {
         "maxOutputDerivativeOrder",
         "hasEventMode",
     ];
+    const MODEL_EXCHANGE: &'static [&'static str] = &[];
 
     /// `time`, then the variables of the view.
     fn variables<'a>(&'a self, md: &'a ModelDescription) -> Vec<Var<'a>> {
@@ -175,6 +176,7 @@ impl Standard for Fmi3 {
             value_reference: v.value_reference,
             scalars: v.elements.iter().map(|&pos| &md.variables[pos]).collect(),
             is_array: v.is_array,
+            derivative: None,
         });
         std::iter::once(Var::scalar(&self.time))
             .chain(view)
@@ -213,9 +215,11 @@ impl Standard for Fmi3 {
         let initial = vars
             .iter()
             .filter(|v| {
-                v.elements
-                    .iter()
-                    .any(|&pos| ms.initial_unknowns.iter().any(|u| u.index == pos + 1))
+                // the FMI 2.0 states and their derivatives are locals here
+                v.first(md).causality != Causality::Local
+                    && v.elements
+                        .iter()
+                        .any(|&pos| ms.initial_unknowns.iter().any(|u| u.index == pos + 1))
             })
             .map(|v| self.unknown("InitialUnknown", v, &ms.initial_unknowns))
             .collect();

@@ -29,7 +29,7 @@ pub use fmi3::{
 
 use crate::{
     BaseUnit, Causality, CoSimulation, DefaultExperiment, EnumerationType, Initial, LogCategory,
-    ModelDescription, ScalarVariable, Unit, VarType, Variability,
+    ModelDescription, ModelExchange, ScalarVariable, Unit, VarType, Variability,
 };
 
 type Xml = Writer<Vec<u8>>;
@@ -50,6 +50,9 @@ trait Standard {
     /// The attributes of `<CoSimulation>` after `modelIdentifier`, in order
     /// (see [`capability`]).
     const CO_SIMULATION: &'static [&'static str];
+    /// The attributes of `<ModelExchange>` after `modelIdentifier`, in
+    /// order; empty: this standard's document has no `<ModelExchange>`.
+    const MODEL_EXCHANGE: &'static [&'static str];
 
     /// The variables of `<ModelVariables>`, in order.
     fn variables<'a>(&'a self, md: &'a ModelDescription) -> Vec<Var<'a>>;
@@ -68,6 +71,8 @@ struct Var<'a> {
     /// The scalars, in element order; the first carries the attributes.
     scalars: Vec<&'a ScalarVariable>,
     is_array: bool,
+    /// The 1-based index of the state this variable is the derivative of.
+    derivative: Option<usize>,
 }
 
 /// The attributes of a variable come in groups that the standards place
@@ -80,6 +85,7 @@ impl<'a> Var<'a> {
             value_reference: v.value_reference,
             scalars: vec![v],
             is_array: false,
+            derivative: None,
         }
     }
     /// `name`, `valueReference`, `description`, `causality`, `variability`.
@@ -166,6 +172,21 @@ fn document<S: Standard>(md: &ModelDescription, s: &S, id: &str) -> String {
     }
     root.open(&mut w);
 
+    if let Some(me) = md
+        .model_exchange
+        .as_ref()
+        .filter(|_| !S::MODEL_EXCHANGE.is_empty())
+    {
+        let mut e = Elem::new("ModelExchange");
+        e.attr("modelIdentifier", &me.model_identifier);
+        for &key in S::MODEL_EXCHANGE {
+            if me_capability(me, key) {
+                e.attr(key, "true");
+            }
+        }
+        e.empty(&mut w);
+    }
+
     let cs = &md.co_simulation;
     let mut e = Elem::new("CoSimulation");
     e.attr("modelIdentifier", &cs.model_identifier);
@@ -239,6 +260,22 @@ fn capability(cs: &CoSimulation, key: &str) -> Option<String> {
         _ => unreachable!("no CoSimulation attribute {key}"),
     };
     flag.then(|| "true".into())
+}
+
+/// Whether the `<ModelExchange>` flag `key` of either standard is true.
+fn me_capability(me: &ModelExchange, key: &str) -> bool {
+    match key {
+        "needsExecutionTool" => me.needs_execution_tool,
+        "completedIntegratorStepNotNeeded" => me.completed_integrator_step_not_needed,
+        "canBeInstantiatedOnlyOncePerProcess" => me.can_be_instantiated_only_once_per_process,
+        "canNotUseMemoryManagementFunctions" => me.can_not_use_memory_management_functions,
+        "canGetAndSetFMUstate" | "canGetAndSetFMUState" => me.can_get_and_set_fmu_state,
+        "canSerializeFMUstate" | "canSerializeFMUState" => me.can_serialize_fmu_state,
+        "providesDirectionalDerivative" | "providesDirectionalDerivatives" => {
+            me.provides_directional_derivative
+        }
+        _ => unreachable!("no ModelExchange attribute {key}"),
+    }
 }
 
 /// The GUID or instantiation token of a document written with an empty
