@@ -1,6 +1,7 @@
 //! `<ModelStructure><InitialUnknowns>` of both FMUs against what the model
-//! code computes in Initialization Mode: every output is an initial unknown
-//! with `dependencies`; changing any known (an input, or a parameter with
+//! code computes in Initialization Mode: every output (and each continuous
+//! state and state derivative of Model Exchange) is an initial unknown with
+//! `dependencies`; changing any known (an input, or a parameter with
 //! `initial="exact"`) changes only initial unknowns that list it; and the
 //! plant's initial outputs other than `qdd` do not depend on `tau` or `d`
 //! (so a master connecting the controller's `tau` sees no algebraic loop).
@@ -18,20 +19,29 @@ impl ModelLog for NoLog {
     fn integrator(&mut self, _: &str) {}
 }
 
+/// The initial unknowns' values (the outputs and, for Model Exchange, the
+/// continuous states and their derivatives), by 1-based index.
 fn outputs(m: &mut dyn FmuModel, md: &ModelDescription) -> Vec<(usize, u64)> {
+    let unknown = |i: usize| {
+        md.model_structure
+            .initial_unknowns
+            .iter()
+            .any(|u| u.index == i + 1)
+    };
     // in Initialization Mode the layer calls update_outputs before a get
     let reals: Vec<u32> = md
         .variables
         .iter()
-        .filter(|v| v.causality == Causality::Output && matches!(v.var_type, VarType::Real { .. }))
-        .map(|v| v.value_reference)
+        .enumerate()
+        .filter(|(i, v)| unknown(*i) && matches!(v.var_type, VarType::Real { .. }))
+        .map(|(_, v)| v.value_reference)
         .collect();
     m.update_outputs(&reals, &mut NoLog)
         .expect("valid parameters");
     md.variables
         .iter()
         .enumerate()
-        .filter(|(_, v)| v.causality == Causality::Output)
+        .filter(|(i, _)| unknown(*i))
         .map(|(i, v)| {
             let bits = match v.var_type {
                 VarType::Real { .. } => m.get_real(v.value_reference).to_bits(),
@@ -83,7 +93,14 @@ fn check(md: &ModelDescription, new: fn() -> Box<dyn FmuModel>) {
         .iter()
         .filter(|v| v.causality == Causality::Output)
         .count();
-    assert_eq!(ms.initial_unknowns.len(), n_out, "{}", md.model_name);
+    // every output, and each continuous state and its derivative
+    let n_states = 2 * ms.derivatives.len();
+    assert_eq!(
+        ms.initial_unknowns.len(),
+        n_out + n_states,
+        "{}",
+        md.model_name
+    );
     let deps = |index: usize| -> &Vec<usize> {
         ms.initial_unknowns
             .iter()
@@ -150,7 +167,9 @@ fn plant_initial_outputs_other_than_qdd_do_not_depend_on_the_inputs() {
         let name = &md.variables[u.index - 1].name;
         let d = u.dependencies.as_ref().unwrap();
         let on_inputs = inputs.iter().filter(|i| d.contains(i)).count();
-        if name.starts_with("qdd[") {
+        // qdd, and the bending accelerations of Model Exchange (derivatives,
+        // no outputs: no algebraic loop through a connection)
+        if name.starts_with("qdd[") || name.starts_with("der(state.xd[") {
             assert_eq!(on_inputs, 12, "{name}");
         } else {
             assert_eq!(on_inputs, 0, "{name} depends on tau or d");

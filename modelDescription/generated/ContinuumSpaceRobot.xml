@@ -1,5 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ContinuumSpaceRobot" guid="{3e2717af-ebe2-4822-aea2-eb3ef85f0e37}" description="Free-floating satellite with a three-segment cable-driven continuum arm (piecewise constant curvature, Lagrangian dynamics, free base with momentum conservation); Tang et al., Appl. Sci. 2025, 15, 2730" author="spacerobot developers" version="0.1.0" generationTool="fmu-build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ContinuumSpaceRobot" guid="{8a24953a-4064-b267-668e-bced895b8e88}" description="Free-floating satellite with a three-segment cable-driven continuum arm (piecewise constant curvature, Lagrangian dynamics, free base with momentum conservation); Tang et al., Appl. Sci. 2025, 15, 2730" author="spacerobot developers" version="0.1.0" generationTool="fmu-build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="ContinuumSpaceRobot" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
   <CoSimulation modelIdentifier="ContinuumSpaceRobot" canHandleVariableCommunicationStepSize="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
   <UnitDefinitions>
     <Unit name="N.m">
@@ -430,13 +431,13 @@
     <ScalarVariable name="zero_momentum" valueReference="116" description="Choose the initial base velocity so that the total momentum is zero" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="solver" valueReference="117" description="Integrator: 1 explicit Euler (paper&apos;s ode1), 2 classic RK4, 3 adaptive Dormand-Prince 5(4), 4 modal collocation with error control (exact bending modes; default)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver" valueReference="117" description="Integrator: 1 explicit Euler (paper&apos;s ode1), 2 classic RK4, 3 adaptive Dormand-Prince 5(4), 4 modal collocation with error control (exact bending modes; default); Co-Simulation only, under Model Exchange the host integrates" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="Solver" min="1" max="4" start="4"/>
     </ScalarVariable>
-    <ScalarVariable name="h_max" valueReference="118" description="Largest internal step; a communication step is split into ceil(h/h_max - 1e-9) equal steps (solvers 1, 2)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="h_max" valueReference="118" description="Largest internal step; a communication step is split into ceil(h/h_max - 1e-9) equal steps (solvers 1, 2); Co-Simulation only" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" start="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="tol" valueReference="119" description="Relative tolerance of the error-controlled solvers 3 and 4 (the master&apos;s tolerance from fmi2SetupExperiment or fmi3EnterInitializationMode wins when given); solver 3 needs about 1e-8 for the accuracy solver 4 has at 1e-5" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tol" valueReference="119" description="Relative tolerance of the error-controlled solvers 3 and 4 (the master&apos;s tolerance from fmi2SetupExperiment or fmi3EnterInitializationMode wins when given); solver 3 needs about 1e-8 for the accuracy solver 4 has at 1e-5; Co-Simulation only" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="1e-5"/>
     </ScalarVariable>
     <ScalarVariable name="dist.amp" valueReference="120" description="Amplitude of the paper&apos;s disturbance D = amp (sin t + r), added to d" causality="parameter" variability="fixed" initial="exact">
@@ -462,6 +463,120 @@
     </ScalarVariable>
     <ScalarVariable name="tau.coords" valueReference="127" description="Coordinates the joint force tau is conjugate to: paper q = [phi1, theta1, ...] (the phi force mapped as tau_phi*theta/(theta^2 + theta_reg^2), so no force across the bending plane passes where a segment is straight) or bending x = [a1, b1, ...], (a, b) = theta (cos phi, sin phi) (applied as it is; needs the controller&apos;s ctrl.coords = bending); the same value in both FMUs" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="Coords" min="1" max="2" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.x[1]" valueReference="2500" description="Continuous state: bending coordinates (theta_i cos phi_i, theta_i sin phi_i) of the three segments" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.x[2]" valueReference="2501" description="Continuous state: bending coordinates (theta_i cos phi_i, theta_i sin phi_i) of the three segments" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.x[3]" valueReference="2502" description="Continuous state: bending coordinates (theta_i cos phi_i, theta_i sin phi_i) of the three segments" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.x[4]" valueReference="2503" description="Continuous state: bending coordinates (theta_i cos phi_i, theta_i sin phi_i) of the three segments" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.x[5]" valueReference="2504" description="Continuous state: bending coordinates (theta_i cos phi_i, theta_i sin phi_i) of the three segments" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.x[6]" valueReference="2505" description="Continuous state: bending coordinates (theta_i cos phi_i, theta_i sin phi_i) of the three segments" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.xd[1]" valueReference="2506" description="Continuous state: rates of the bending coordinates" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.xd[2]" valueReference="2507" description="Continuous state: rates of the bending coordinates" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.xd[3]" valueReference="2508" description="Continuous state: rates of the bending coordinates" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.xd[4]" valueReference="2509" description="Continuous state: rates of the bending coordinates" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.xd[5]" valueReference="2510" description="Continuous state: rates of the bending coordinates" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.xd[6]" valueReference="2511" description="Continuous state: rates of the bending coordinates" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.r0[1]" valueReference="2512" description="Continuous state: base centre of mass, inertial frame" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.r0[2]" valueReference="2513" description="Continuous state: base centre of mass, inertial frame" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.r0[3]" valueReference="2514" description="Continuous state: base centre of mass, inertial frame" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.quat[1]" valueReference="2515" description="Continuous state: base attitude quaternion (w, x, y, z), body to inertial, read normalized; its rate keeps its norm" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="state.quat[2]" valueReference="2516" description="Continuous state: base attitude quaternion (w, x, y, z), body to inertial, read normalized; its rate keeps its norm" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="state.quat[3]" valueReference="2517" description="Continuous state: base attitude quaternion (w, x, y, z), body to inertial, read normalized; its rate keeps its norm" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="state.quat[4]" valueReference="2518" description="Continuous state: base attitude quaternion (w, x, y, z), body to inertial, read normalized; its rate keeps its norm" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.x[1])" valueReference="2600" description="Rate of the bending coordinates" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s" derivative="129"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.x[2])" valueReference="2601" description="Rate of the bending coordinates" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s" derivative="130"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.x[3])" valueReference="2602" description="Rate of the bending coordinates" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s" derivative="131"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.x[4])" valueReference="2603" description="Rate of the bending coordinates" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s" derivative="132"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.x[5])" valueReference="2604" description="Rate of the bending coordinates" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s" derivative="133"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.x[6])" valueReference="2605" description="Rate of the bending coordinates" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s" derivative="134"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.xd[1])" valueReference="2606" description="Bending-coordinate acceleration from the forward dynamics under the inputs" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" displayUnit="deg/s2" derivative="135"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.xd[2])" valueReference="2607" description="Bending-coordinate acceleration from the forward dynamics under the inputs" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" displayUnit="deg/s2" derivative="136"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.xd[3])" valueReference="2608" description="Bending-coordinate acceleration from the forward dynamics under the inputs" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" displayUnit="deg/s2" derivative="137"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.xd[4])" valueReference="2609" description="Bending-coordinate acceleration from the forward dynamics under the inputs" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" displayUnit="deg/s2" derivative="138"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.xd[5])" valueReference="2610" description="Bending-coordinate acceleration from the forward dynamics under the inputs" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" displayUnit="deg/s2" derivative="139"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.xd[6])" valueReference="2611" description="Bending-coordinate acceleration from the forward dynamics under the inputs" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" displayUnit="deg/s2" derivative="140"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.r0[1])" valueReference="2612" description="Base velocity, from the conserved total momentum" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="141"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.r0[2])" valueReference="2613" description="Base velocity, from the conserved total momentum" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="142"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.r0[3])" valueReference="2614" description="Base velocity, from the conserved total momentum" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="143"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.quat[1])" valueReference="2615" description="Rate of the base attitude quaternion, (0, w0) (x) quat / 2 (unit 1/s)" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="144"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.quat[2])" valueReference="2616" description="Rate of the base attitude quaternion, (0, w0) (x) quat / 2 (unit 1/s)" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="145"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.quat[3])" valueReference="2617" description="Rate of the base attitude quaternion, (0, w0) (x) quat / 2 (unit 1/s)" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="146"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.quat[4])" valueReference="2618" description="Rate of the base attitude quaternion, (0, w0) (x) quat / 2 (unit 1/s)" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="147"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
@@ -530,6 +645,27 @@
       <Unknown index="126" dependencies=""/>
       <Unknown index="127" dependencies=""/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="148" dependencies="135"/>
+      <Unknown index="149" dependencies="136"/>
+      <Unknown index="150" dependencies="137"/>
+      <Unknown index="151" dependencies="138"/>
+      <Unknown index="152" dependencies="139"/>
+      <Unknown index="153" dependencies="140"/>
+      <Unknown index="154" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147"/>
+      <Unknown index="155" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147"/>
+      <Unknown index="156" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147"/>
+      <Unknown index="157" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147"/>
+      <Unknown index="158" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147"/>
+      <Unknown index="159" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147"/>
+      <Unknown index="160" dependencies="129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147"/>
+      <Unknown index="161" dependencies="129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147"/>
+      <Unknown index="162" dependencies="129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147"/>
+      <Unknown index="163" dependencies="129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147"/>
+      <Unknown index="164" dependencies="129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147"/>
+      <Unknown index="165" dependencies="129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147"/>
+      <Unknown index="166" dependencies="129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="13" dependencies="93 94 95 96 97 98"/>
       <Unknown index="14" dependencies="93 94 95 96 97 98"/>
@@ -594,6 +730,44 @@
       <Unknown index="125" dependencies="80 82"/>
       <Unknown index="126" dependencies="92 128"/>
       <Unknown index="127" dependencies="118"/>
+      <Unknown index="129" dependencies="93 94 95 96 97 98"/>
+      <Unknown index="130" dependencies="93 94 95 96 97 98"/>
+      <Unknown index="131" dependencies="93 94 95 96 97 98"/>
+      <Unknown index="132" dependencies="93 94 95 96 97 98"/>
+      <Unknown index="133" dependencies="93 94 95 96 97 98"/>
+      <Unknown index="134" dependencies="93 94 95 96 97 98"/>
+      <Unknown index="135" dependencies="93 94 95 96 97 98 99 100 101 102 103 104"/>
+      <Unknown index="136" dependencies="93 94 95 96 97 98 99 100 101 102 103 104"/>
+      <Unknown index="137" dependencies="93 94 95 96 97 98 99 100 101 102 103 104"/>
+      <Unknown index="138" dependencies="93 94 95 96 97 98 99 100 101 102 103 104"/>
+      <Unknown index="139" dependencies="93 94 95 96 97 98 99 100 101 102 103 104"/>
+      <Unknown index="140" dependencies="93 94 95 96 97 98 99 100 101 102 103 104"/>
+      <Unknown index="141" dependencies="105 106 107"/>
+      <Unknown index="142" dependencies="105 106 107"/>
+      <Unknown index="143" dependencies="105 106 107"/>
+      <Unknown index="144" dependencies="108 109 110"/>
+      <Unknown index="145" dependencies="108 109 110"/>
+      <Unknown index="146" dependencies="108 109 110"/>
+      <Unknown index="147" dependencies="108 109 110"/>
+      <Unknown index="148" dependencies="93 94 95 96 97 98 99 100 101 102 103 104"/>
+      <Unknown index="149" dependencies="93 94 95 96 97 98 99 100 101 102 103 104"/>
+      <Unknown index="150" dependencies="93 94 95 96 97 98 99 100 101 102 103 104"/>
+      <Unknown index="151" dependencies="93 94 95 96 97 98 99 100 101 102 103 104"/>
+      <Unknown index="152" dependencies="93 94 95 96 97 98 99 100 101 102 103 104"/>
+      <Unknown index="153" dependencies="93 94 95 96 97 98 99 100 101 102 103 104"/>
+      <Unknown index="154" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 121 122 128"/>
+      <Unknown index="155" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 121 122 128"/>
+      <Unknown index="156" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 121 122 128"/>
+      <Unknown index="157" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 121 122 128"/>
+      <Unknown index="158" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 121 122 128"/>
+      <Unknown index="159" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 121 122 128"/>
+      <Unknown index="160" dependencies="71 72 73 74 75 76 77 78 79 81 83 84 85 86 87 88 89 90 91 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117"/>
+      <Unknown index="161" dependencies="71 72 73 74 75 76 77 78 79 81 83 84 85 86 87 88 89 90 91 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117"/>
+      <Unknown index="162" dependencies="71 72 73 74 75 76 77 78 79 81 83 84 85 86 87 88 89 90 91 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117"/>
+      <Unknown index="163" dependencies="71 72 73 74 75 76 77 78 79 81 83 84 85 86 87 88 89 90 91 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117"/>
+      <Unknown index="164" dependencies="71 72 73 74 75 76 77 78 79 81 83 84 85 86 87 88 89 90 91 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117"/>
+      <Unknown index="165" dependencies="71 72 73 74 75 76 77 78 79 81 83 84 85 86 87 88 89 90 91 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117"/>
+      <Unknown index="166" dependencies="71 72 73 74 75 76 77 78 79 81 83 84 85 86 87 88 89 90 91 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

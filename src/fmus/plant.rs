@@ -13,6 +13,7 @@ use super::robot_params;
 use super::vars::{discrete_accessors, fmu_table, take_initial_outputs, Ranges, Values};
 use crate::fmi::{FmuModel, ModelError, ModelLog, ModelResult};
 use crate::fmtnum::Num;
+use crate::model::host::{self, HostVec, NZ};
 use crate::model::integrate::{Settings, Solver};
 use crate::model::run::{RunStats, StepFailure};
 use crate::model::simulation::{BaseVelocity, Disturbance, Simulation, Start};
@@ -45,6 +46,13 @@ pub struct Plant {
     /// initial outputs, which are in `vals` (`None`: a value was set since,
     /// they must be computed again). Not part of the FMU state.
     initial: Option<ModelResult>,
+    /// Model Exchange: the time of `fmi2SetTime`.
+    time: f64,
+    /// Model Exchange: the continuous states in `vals` were set by the host
+    /// and the simulation has not moved to them yet ([`Plant::sync_host`]).
+    host_pending: bool,
+    /// Model Exchange: the outputs are not those of the current states.
+    outputs_dirty: bool,
 }
 
 #[cfg(test)]
@@ -68,6 +76,9 @@ impl Plant {
             qdd_dirty: false,
             stats: RunStats::default(),
             initial: None,
+            time: 0.0,
+            host_pending: false,
+            outputs_dirty: false,
         }
     }
 
@@ -111,8 +122,83 @@ impl Plant {
         self.run = Some(Box::new(self.initialize()?));
         self.stats = RunStats::default();
         self.write_outputs();
+        self.write_states();
         self.write_contract();
         self.update_qdd()
+    }
+
+    /// Writes the continuous states (`state.*`) from the running state.
+    fn write_states(&mut self) {
+        let v = *vrs();
+        if let Some(run) = self.run.as_deref() {
+            let z = run.host_state();
+            for (vr, x) in v.states.vrs().iter().zip(z.iter()) {
+                self.vals.set(*vr, *x);
+            }
+        }
+    }
+
+    /// The continuous states in `vals`.
+    fn host_vec(&self) -> HostVec {
+        let v = vrs();
+        HostVec::from_iterator(v.states.vrs().iter().map(|vr| self.vals.get(*vr)))
+    }
+
+    /// Model Exchange: moves the simulation to the states the host set; a
+    /// state the dynamics cannot be evaluated at is `Discard` (the host may
+    /// retry with a smaller step).
+    fn sync_host(&mut self) -> ModelResult {
+        if !self.host_pending {
+            return Ok(());
+        }
+        let z = self.host_vec();
+        let Some(run) = self.run.as_deref_mut() else {
+            return Err(ModelError::error("the model is not initialized"));
+        };
+        run.set_host_state(&z)
+            .map_err(|e| messages::host_state(&z, e))?;
+        self.host_pending = false;
+        self.outputs_dirty = true;
+        self.qdd_dirty = true;
+        Ok(())
+    }
+
+    /// The state derivatives at the current time, states and inputs, also
+    /// written to `der(state.*)`.
+    fn derivatives(&mut self) -> ModelResult<HostVec> {
+        self.sync_host()?;
+        let (v, vals) = (*vrs(), &self.vals);
+        let (tau_q, d_q) = (v.tau.get(vals), v.d.get(vals));
+        let dist = self.disturbance();
+        let (t, z) = (self.time, self.host_vec());
+        let Some(run) = self.run.as_deref_mut() else {
+            return Err(ModelError::error("the model is not initialized"));
+        };
+        let dz = run
+            .host_derivative(t, &z, &tau_q, &d_q, &dist)
+            .map_err(|e| messages::derivative_failure(t, &tau_q, &d_q, e))?;
+        for (vr, x) in v.derivatives.vrs().iter().zip(dz.iter()) {
+            self.vals.set(*vr, *x);
+        }
+        Ok(dz)
+    }
+
+    /// The disturbance the parameters `dist.*` describe.
+    fn disturbance(&self) -> Disturbance {
+        let (v, vals) = (vrs(), &self.vals);
+        Disturbance {
+            amp: vals.get(v.dist_amp),
+            seed: vals.get(v.dist_seed) as i32,
+            t_start: self.t_start,
+        }
+    }
+
+    /// In Initialization Mode, a started copy (the initial state).
+    fn started(&self) -> ModelResult<Plant> {
+        let mut next = self.clone();
+        next.start()?;
+        next.time = next.t_start;
+        Ok(next)
     }
 
     /// Writes every output from the running state and the current inputs.
@@ -224,9 +310,30 @@ impl FmuModel for Plant {
         self.vals.get(vr)
     }
 
-    fn update_outputs(&mut self, _vr: &[u32], _log: &mut dyn ModelLog) -> ModelResult {
+    fn update_outputs(&mut self, vr: &[u32], _log: &mut dyn ModelLog) -> ModelResult {
+        let v = vrs();
+        let wants_derivatives = vr.iter().any(|r| v.derivatives.contains(*r));
         if self.run.is_none() {
-            return self.initial_outputs();
+            self.initial_outputs()?;
+            if wants_derivatives || vr.iter().any(|r| v.states.contains(*r)) {
+                let mut next = self.started()?;
+                let dz = next.derivatives()?;
+                for (r, x) in v.derivatives.vrs().iter().zip(dz.iter()) {
+                    self.vals.set(*r, *x);
+                }
+                for r in v.states.vrs() {
+                    self.vals.set(r, next.vals.get(r));
+                }
+            }
+            return Ok(());
+        }
+        self.sync_host()?;
+        if self.outputs_dirty {
+            self.write_outputs();
+            self.outputs_dirty = false;
+        }
+        if wants_derivatives {
+            self.derivatives()?;
         }
         self.update_qdd()
     }
@@ -245,6 +352,7 @@ impl FmuModel for Plant {
     ) {
         self.tolerance = tolerance;
         self.t_start = start_time;
+        self.time = start_time;
         self.initial = None;
     }
 
@@ -268,12 +376,7 @@ impl FmuModel for Plant {
     fn do_step(&mut self, t: f64, h: f64, log: &mut dyn ModelLog) -> ModelResult {
         let (v, vals) = (*vrs(), &self.vals);
         let (tau_q, d_q) = (v.tau.get(vals), v.d.get(vals));
-        let (amp, seed) = (vals.get(v.dist_amp), vals.get(v.dist_seed) as i32);
-        let dist = Disturbance {
-            amp,
-            seed,
-            t_start: self.t_start,
-        };
+        let dist = self.disturbance();
         let Some(run) = self.run.as_deref_mut() else {
             return Err(ModelError::error("the model is not initialized"));
         };
@@ -292,6 +395,58 @@ impl FmuModel for Plant {
             ));
         }
         self.write_outputs();
+        self.write_states();
+        Ok(())
+    }
+
+    fn continuous_states(&self) -> usize {
+        NZ
+    }
+
+    fn set_time(&mut self, t: f64) {
+        self.time = t;
+    }
+
+    fn set_continuous_states(&mut self, x: &[f64]) -> ModelResult {
+        for (vr, value) in vrs().states.vrs().iter().zip(x) {
+            self.vals.set(*vr, *value);
+        }
+        self.host_pending = true;
+        self.outputs_dirty = true;
+        self.qdd_dirty = true;
+        Ok(())
+    }
+
+    fn get_continuous_states(&mut self, x: &mut [f64]) -> ModelResult {
+        let from = if self.run.is_none() {
+            self.started()?.host_vec()
+        } else {
+            self.host_vec()
+        };
+        x.copy_from_slice(from.as_slice());
+        Ok(())
+    }
+
+    fn get_derivatives(&mut self, dx: &mut [f64]) -> ModelResult {
+        let dz = if self.run.is_none() {
+            self.started()?.derivatives()?
+        } else {
+            self.derivatives()?
+        };
+        dx.copy_from_slice(dz.as_slice());
+        Ok(())
+    }
+
+    fn nominals_of_continuous_states(&self, nominals: &mut [f64]) {
+        nominals.copy_from_slice(host::nominals().as_slice());
+    }
+
+    fn completed_integrator_step(&mut self, _log: &mut dyn ModelLog) -> ModelResult {
+        self.sync_host()?;
+        if let Some(run) = self.run.as_deref_mut() {
+            run.accept_host_state();
+            self.outputs_dirty = true;
+        }
         Ok(())
     }
 

@@ -8,9 +8,10 @@ use super::contract::{self, GROUPS};
 use super::plant::MODEL_IDENTIFIER;
 use super::robot_params::{self, RobotParamVrs};
 use super::vars::{enumeration, Range, Ranges, Table, VecVr, U};
+use crate::model::host::NZ;
 use crate::model::integrate::Solver;
 use crate::model::{holding_torque, Params};
-use model_description::{EnumerationType, ModelDescription};
+use model_description::{EnumerationType, ModelDescription, ModelStructure, Unknown};
 use nalgebra::Vector6;
 
 /// The plant's blocks: the value references each had at r23 (frozen) and
@@ -29,6 +30,10 @@ pub mod blocks {
     pub const SETTINGS: Block = Block::frozen("settings", 5, 2300);
     /// `contract.*`.
     pub const CONTRACT: Block = Block::frozen("contract", 5, 2400);
+    /// The continuous states of Model Exchange, `state.*`.
+    pub const STATES: Block = Block::new("continuous states", 2500);
+    /// Their derivatives, `der(state.*)`.
+    pub const DERIVATIVES: Block = Block::new("state derivatives", 2600);
 }
 
 /// Value references of the plant's variables, one field per variable (a
@@ -72,6 +77,44 @@ pub struct PlantVrs {
     /// `contract.integrator`.
     pub integrator: u32,
     pub tau_coords: u32,
+    /// The continuous states (Model Exchange; in Co-Simulation they show the
+    /// integrator's state), in the order of the state vector.
+    pub states: StateVrs,
+    /// Their derivatives, in the same order.
+    pub derivatives: StateVrs,
+}
+
+/// The value references of the parts of the continuous state vector (or
+/// of its derivative), in order: bending coordinates, their rates, the
+/// base position, the base attitude quaternion.
+#[derive(Clone, Copy, Debug)]
+pub struct StateVrs {
+    pub x: VecVr<6>,
+    pub xd: VecVr<6>,
+    pub r0: VecVr<3>,
+    pub quat: VecVr<4>,
+}
+
+impl StateVrs {
+    /// Every element's value reference, in the order of the state vector.
+    pub fn vrs(&self) -> [u32; NZ] {
+        let mut out = [0; NZ];
+        let parts = [
+            &self.x.vrs()[..],
+            &self.xd.vrs()[..],
+            &self.r0.vrs()[..],
+            &self.quat.vrs()[..],
+        ];
+        for (o, vr) in out.iter_mut().zip(parts.concat()) {
+            *o = vr;
+        }
+        out
+    }
+
+    /// Whether `vr` is one of the elements.
+    pub fn contains(&self, vr: u32) -> bool {
+        self.vrs().contains(&vr)
+    }
 }
 
 /// Declares the plant's variables, block by block, in the order of the
@@ -178,14 +221,14 @@ pub(super) fn declare_plant_variables(t: &mut Table) -> PlantVrs {
             "modal",
             "Integrator: 1 explicit Euler (paper's ode1), 2 classic RK4, 3 adaptive \
              Dormand-Prince 5(4), 4 modal collocation with error control (exact bending modes; \
-             default)",
+             default); Co-Simulation only, under Model Exchange the host integrates",
         ),
         h_max: t.within(Range::POSITIVE).real_param(
             "h_max",
             U("s"),
             1e-3,
             "Largest internal step; a communication step is split into ceil(h/h_max - 1e-9) \
-             equal steps (solvers 1, 2)",
+             equal steps (solvers 1, 2); Co-Simulation only",
         ),
         tol: t.within(Range::open(0.0, 1.0)).real_param(
             "tol",
@@ -193,7 +236,7 @@ pub(super) fn declare_plant_variables(t: &mut Table) -> PlantVrs {
             DEFAULT_TOL,
             "Relative tolerance of the error-controlled solvers 3 and 4 (the master's tolerance \
              from fmi2SetupExperiment or fmi3EnterInitializationMode wins when given); solver 3 \
-             needs about 1e-8 for the accuracy solver 4 has at 1e-5",
+             needs about 1e-8 for the accuracy solver 4 has at 1e-5; Co-Simulation only",
         ),
         dist_amp: t.real_param(
             "dist.amp",
@@ -216,6 +259,60 @@ pub(super) fn declare_plant_variables(t: &mut Table) -> PlantVrs {
         },
         integrator: t.int_output(contract::INTEGRATOR, contract::INTEGRATOR_DESCRIPTION),
         tau_coords: robot_params::declare_tau_coords(t),
+        states: declare_states(t),
+        derivatives: declare_derivatives(t),
+    }
+}
+
+/// The continuous states (block [`blocks::STATES`]).
+fn declare_states(t: &mut Table) -> StateVrs {
+    t.block(blocks::STATES);
+    StateVrs {
+        x: t.real_locals(
+            "state.x",
+            U("rad"),
+            "Continuous state: bending coordinates (theta_i cos phi_i, theta_i sin phi_i) of the \
+             three segments",
+        ),
+        xd: t.real_locals(
+            "state.xd",
+            U("rad/s"),
+            "Continuous state: rates of the bending coordinates",
+        ),
+        r0: t.real_locals(
+            "state.r0",
+            U("m"),
+            "Continuous state: base centre of mass, inertial frame",
+        ),
+        quat: t.real_locals(
+            "state.quat",
+            U(""),
+            "Continuous state: base attitude quaternion (w, x, y, z), body to inertial, read \
+             normalized; its rate keeps its norm",
+        ),
+    }
+}
+
+/// The state derivatives (block [`blocks::DERIVATIVES`]).
+fn declare_derivatives(t: &mut Table) -> StateVrs {
+    t.block(blocks::DERIVATIVES);
+    StateVrs {
+        x: t.real_derivatives("state.x", U("rad/s"), "Rate of the bending coordinates"),
+        xd: t.real_derivatives(
+            "state.xd",
+            U("rad/s2"),
+            "Bending-coordinate acceleration from the forward dynamics under the inputs",
+        ),
+        r0: t.real_derivatives(
+            "state.r0",
+            U("m/s"),
+            "Base velocity, from the conserved total momentum",
+        ),
+        quat: t.real_derivatives(
+            "state.quat",
+            U(""),
+            "Rate of the base attitude quaternion, (0, w0) (x) quat / 2 (unit 1/s)",
+        ),
     }
 }
 
@@ -235,6 +332,7 @@ pub(super) fn build() -> (ModelDescription, PlantVrs, Ranges) {
         },
         initial,
     );
+    let model_structure = with_states(&t, &vrs, model_structure);
     let ranges = t.ranges();
     let mut md = t.into_description(
         MODEL_IDENTIFIER,
@@ -246,7 +344,52 @@ pub(super) fn build() -> (ModelDescription, PlantVrs, Ranges) {
     if let Some(de) = md.default_experiment.as_mut() {
         de.tolerance = Some(DEFAULT_TOL);
     }
+    md.model_exchange = Some(crate::fmi::model_exchange_capabilities(MODEL_IDENTIFIER));
     (md.with_guid(), vrs, ranges)
+}
+
+/// `ms` with the continuous states: `<Derivatives>` (each derivative's
+/// dependencies: the states and inputs it is computed from) and the states
+/// and derivatives as initial unknowns (after the outputs, as they come
+/// after them in `ModelVariables`), with their initial dependencies.
+fn with_states(t: &Table, v: &PlantVrs, mut ms: ModelStructure) -> ModelStructure {
+    let index = |vr: u32| t.index_of_vr(vr);
+    let states = v.states.vrs();
+    let all_states: Vec<usize> = states.iter().map(|&s| index(s)).collect();
+    let inputs: Vec<usize> = [v.tau.vrs(), v.d.vrs()]
+        .concat()
+        .into_iter()
+        .map(index)
+        .collect();
+    let der = v.derivatives.vrs();
+    for (k, (&s, &d)) in states.iter().zip(&der).enumerate() {
+        let mut deps = if v.derivatives.x.contains(d) {
+            // der(x) = xd
+            vec![index(v.states.xd.vrs()[k])]
+        } else if v.derivatives.xd.contains(d) {
+            [all_states.clone(), inputs.clone()].concat()
+        } else {
+            // the base velocity and attitude rate: momentum, configuration, rates
+            all_states.clone()
+        };
+        deps.sort_unstable();
+        ms.derivatives.push(Unknown {
+            index: index(d),
+            dependencies: Some(deps),
+        });
+        ms.states.push(index(s));
+    }
+    let initial = initial_dependencies(t, v);
+    for vr in states.into_iter().chain(der) {
+        let mut deps: Vec<usize> = initial(vr).into_iter().map(index).collect();
+        deps.sort_unstable();
+        deps.dedup();
+        ms.initial_unknowns.push(Unknown {
+            index: index(vr),
+            dependencies: Some(deps),
+        });
+    }
+    ms
 }
 
 /// What each output's initial value (after `fmi2ExitInitializationMode`, and
@@ -255,7 +398,8 @@ pub(super) fn build() -> (ModelDescription, PlantVrs, Ranges) {
 /// `tau` and `d` (so a master that connects the controller's `tau` to the
 /// plant sees no algebraic loop at initialization). The integrator settings
 /// (`solver`, `h_max`, `tol`) and the disturbance (`dist.*`) enter no initial
-/// output, except `solver` the integrator class.
+/// output, except `solver` the integrator class; the disturbance enters the
+/// initial bending acceleration `der(state.xd)` (Model Exchange).
 fn initial_dependencies(t: &Table, v: &PlantVrs) -> impl Fn(u32) -> Vec<u32> {
     let of = |names: &[&str]| t.vrs_of(names);
     let geometry = of(GROUPS[0].params);
@@ -273,6 +417,7 @@ fn initial_dependencies(t: &Table, v: &PlantVrs) -> impl Fn(u32) -> Vec<u32> {
     // the whole configuration and the joint rates
     let velocity = cat(&[&pose, &qd_start, &v_start, &inertia]);
     let accel = cat(&[&velocity, &stiffness, &theta_reg, &of(&["tau", "d"])]);
+    let accel_dist = cat(&[&accel, &of(&["dist.amp", "dist.seed"])]);
     let com = cat(&[&pose, &inertia]);
     let energy = cat(&[&q_start, &stiffness, &of(&["seg.l"])]);
     let qd = cat(&[&q_start, &qd_start]);
@@ -280,15 +425,21 @@ fn initial_dependencies(t: &Table, v: &PlantVrs) -> impl Fn(u32) -> Vec<u32> {
     let solver = vec![v.solver];
     let (v, groups) = (*v, [geometry, inertia, stiffness, theta_reg]);
     move |vr: u32| -> Vec<u32> {
-        if v.q.contains(vr) {
+        if v.q.contains(vr) || v.states.x.contains(vr) {
             q_start.clone()
-        } else if v.qd.contains(vr) {
+        } else if v.qd.contains(vr) || v.states.xd.contains(vr) || v.derivatives.x.contains(vr) {
             qd.clone()
         } else if v.qdd.contains(vr) {
             accel.clone()
-        } else if v.base_r.contains(vr) {
+        } else if v.derivatives.xd.contains(vr) {
+            // the derivative at the start time includes the disturbance
+            accel_dist.clone()
+        } else if v.base_r.contains(vr) || v.states.r0.contains(vr) {
             r_start.clone()
-        } else if v.base_quat.contains(vr) || v.base_euler.contains(vr) {
+        } else if v.base_quat.contains(vr)
+            || v.base_euler.contains(vr)
+            || v.states.quat.contains(vr)
+        {
             rot.clone()
         } else if v.ee_r.contains(vr) || v.ee_quat.contains(vr) {
             pose.clone()
@@ -301,7 +452,7 @@ fn initial_dependencies(t: &Table, v: &PlantVrs) -> impl Fn(u32) -> Vec<u32> {
         } else if vr == v.integrator {
             solver.clone()
         } else {
-            // base.v, base.w, ee.v, ee.w, P, L, K
+            // base.v, base.w, ee.v, ee.w, P, L, K, der(state.r0), der(state.quat)
             velocity.clone()
         }
     }

@@ -12,6 +12,7 @@
 pub mod coords;
 pub mod disturbance;
 pub mod dynamics;
+pub mod host;
 pub mod integrate;
 pub mod kinematics;
 pub mod modal;

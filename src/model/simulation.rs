@@ -24,8 +24,10 @@ use super::coords::{
 };
 use super::disturbance::disturbance;
 use super::dynamics::{
-    acceleration, dynamics_terms, kinetic_energy, potential_energy, DynamicsError,
+    acceleration, assemble_momentum_matrix, dynamics_terms, kinetic_energy, potential_energy,
+    DynamicsError,
 };
+use super::host::{self, HostError, HostVec};
 use super::integrate::{integrate, IntegrationError, Settings, State, Stats, Workspace};
 use super::kinematics::{forward_kinematics, Configuration};
 use super::momentum::{base_velocity_for_momentum, center_of_mass, momentum};
@@ -445,6 +447,100 @@ impl Simulation {
             return Err(AccelerationError::NonFinite);
         }
         Ok(qdd)
+    }
+
+    /// The continuous state of a host's integrator ([`super::host`]) now.
+    pub fn host_state(&self) -> HostVec {
+        host::from_state(&self.y)
+    }
+
+    /// Moves to the host's state `z` ([`super::host`]): its configuration
+    /// (the quaternion normalized) and bending rates, and the base velocity
+    /// that the conserved momentum (that of the start, [`Settings::momentum`])
+    /// gives for them (eq. 32). `phi` and the step-size proposal stay. On
+    /// error nothing changes.
+    pub fn set_host_state(&mut self, z: &HostVec) -> Result<(), HostError> {
+        let cfg = host::configuration(z)?;
+        let (p, l) = match self.settings.momentum {
+            Some(m) => m,
+            None => {
+                let (cfg0, nu0) = (self.y.configuration(), self.y.nu());
+                self.evaluate();
+                momentum(&self.data.mass, &cfg0.r0, &nu0)
+            }
+        };
+        let xd = z.fixed_rows::<6>(host::XD).into_owned();
+        // the configuration pass is kept for the dynamics terms that follow
+        let mass = assemble_momentum_matrix(&self.model, &mut self.data, &cfg);
+        self.held = Held::Nothing;
+        let v0 = base_velocity_for_momentum(mass, &cfg.r0, &p, &l, &xd)
+            .filter(|v| v.iter().all(|c| c.is_finite()))
+            .ok_or(HostError::SingularBaseInertia)?;
+        let mut nu = Vector12::zeros();
+        nu.fixed_rows_mut::<6>(0).copy_from(&v0);
+        nu.fixed_rows_mut::<6>(6).copy_from(&xd);
+        self.y = State::new(&cfg, &nu);
+        self.settings.momentum = Some((p, l));
+        Ok(())
+    }
+
+    /// `dz/dt` at time `t` of the host state `z` that [`Self::set_host_state`]
+    /// moved to, under the joint force `tau_q` and the disturbance
+    /// `d_q + dist(t)` (mapped as in [`Self::step`]): the bending
+    /// acceleration from the forward dynamics ([`acceleration`] with the
+    /// terms of the state, [`Self::evaluate`]), the base velocity of the
+    /// state, and the rate of `z`'s quaternion as it is
+    /// ([`host::quaternion_rate`]).
+    pub fn host_derivative(
+        &mut self,
+        t: f64,
+        z: &HostVec,
+        tau_q: &Vector6<f64>,
+        d_q: &Vector6<f64>,
+        dist: &Disturbance,
+    ) -> Result<HostVec, AccelerationError> {
+        let cfg = self.y.configuration();
+        let nu = self.y.nu();
+        let d = d_q + dist.at(t);
+        let (tau, delta) = joint_input(
+            &cfg.x,
+            tau_q,
+            self.input,
+            &d,
+            &self.phi_last,
+            self.theta_reg,
+        );
+        self.evaluate();
+        let nud = acceleration(
+            &self.model,
+            &self.data.mass,
+            &self.data.bias,
+            &cfg,
+            &tau,
+            &delta,
+        )
+        .map_err(AccelerationError::Dynamics)?;
+        let w0 = nu.fixed_rows::<3>(3).into_owned();
+        let mut dz = HostVec::zeros();
+        dz.fixed_rows_mut::<6>(host::X)
+            .copy_from(&nu.fixed_rows::<6>(6));
+        dz.fixed_rows_mut::<6>(host::XD)
+            .copy_from(&nud.fixed_rows::<6>(6));
+        dz.fixed_rows_mut::<3>(host::R0)
+            .copy_from(&nu.fixed_rows::<3>(0));
+        let rate = host::quaternion_rate(&host::quaternion(z), &w0);
+        dz.fixed_rows_mut::<4>(host::QUAT).copy_from_slice(&rate);
+        if dz.iter().any(|v| !v.is_finite()) {
+            return Err(AccelerationError::NonFinite);
+        }
+        Ok(dz)
+    }
+
+    /// The host accepted the current state: `phi` is continued from it (as
+    /// at the end of a [`Self::step`]).
+    pub fn accept_host_state(&mut self) {
+        let (q, _) = self.paper_state();
+        self.phi_last = [q[0], q[2], q[4]];
     }
 
     /// The frames at the current state ([`forward_kinematics`]: poses and

@@ -204,9 +204,13 @@ def test_fmi3_variables_map_the_fmi2_scalars(fmu3_path):
     assert n_values == len(md2.modelVariables) == len(seen)
 
     # ModelStructure: the FMI 2.0 dependencies, collapsed to FMI 3.0 variables
+    # (but the continuous states and derivatives of FMI 2.0 Model Exchange,
+    # locals of the FMI 3.0 Co-Simulation archive)
     for kind2, kind3 in [(md2.outputs, md3.outputs), (md2.initialUnknowns, md3.initialUnknowns)]:
         want = {}
         for u in kind2:
+            if u.variable.causality == "local":
+                continue
             base = _element(u.variable.name)[0]
             deps = want.setdefault(base, set())
             if u.dependencies is None or deps is None:

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="ContinuumSpaceRobot" instantiationToken="{78a11a48-b3eb-4051-afe7-50ac845fd990}" description="Free-floating satellite with a three-segment cable-driven continuum arm (piecewise constant curvature, Lagrangian dynamics, free base with momentum conservation); Tang et al., Appl. Sci. 2025, 15, 2730" author="spacerobot developers" version="0.1.0" generationTool="fmu-build 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="ContinuumSpaceRobot" instantiationToken="{49793189-2a6e-7f4d-7073-782a2f53ffdb}" description="Free-floating satellite with a three-segment cable-driven continuum arm (piecewise constant curvature, Lagrangian dynamics, free base with momentum conservation); Tang et al., Appl. Sci. 2025, 15, 2730" author="spacerobot developers" version="0.1.0" generationTool="fmu-build 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="ContinuumSpaceRobot" canGetAndSetFMUState="true" canSerializeFMUState="true" providesPerElementDependencies="true" canHandleVariableCommunicationStepSize="true" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="N.m">
@@ -170,9 +170,9 @@
       <Dimension start="3"/>
     </Float64>
     <Boolean name="zero_momentum" valueReference="116" description="Choose the initial base velocity so that the total momentum is zero" causality="parameter" variability="fixed" initial="exact" start="true"/>
-    <Enumeration name="solver" valueReference="117" description="Integrator: 1 explicit Euler (paper&apos;s ode1), 2 classic RK4, 3 adaptive Dormand-Prince 5(4), 4 modal collocation with error control (exact bending modes; default)" causality="parameter" variability="fixed" declaredType="Solver" initial="exact" min="1" max="4" start="4"/>
-    <Float64 name="h_max" valueReference="118" description="Largest internal step; a communication step is split into ceil(h/h_max - 1e-9) equal steps (solvers 1, 2)" causality="parameter" variability="fixed" initial="exact" unit="s" min="0" start="0.001"/>
-    <Float64 name="tol" valueReference="119" description="Relative tolerance of the error-controlled solvers 3 and 4 (the master&apos;s tolerance from fmi2SetupExperiment or fmi3EnterInitializationMode wins when given); solver 3 needs about 1e-8 for the accuracy solver 4 has at 1e-5" causality="parameter" variability="fixed" initial="exact" min="0" max="1" start="1e-5"/>
+    <Enumeration name="solver" valueReference="117" description="Integrator: 1 explicit Euler (paper&apos;s ode1), 2 classic RK4, 3 adaptive Dormand-Prince 5(4), 4 modal collocation with error control (exact bending modes; default); Co-Simulation only, under Model Exchange the host integrates" causality="parameter" variability="fixed" declaredType="Solver" initial="exact" min="1" max="4" start="4"/>
+    <Float64 name="h_max" valueReference="118" description="Largest internal step; a communication step is split into ceil(h/h_max - 1e-9) equal steps (solvers 1, 2); Co-Simulation only" causality="parameter" variability="fixed" initial="exact" unit="s" min="0" start="0.001"/>
+    <Float64 name="tol" valueReference="119" description="Relative tolerance of the error-controlled solvers 3 and 4 (the master&apos;s tolerance from fmi2SetupExperiment or fmi3EnterInitializationMode wins when given); solver 3 needs about 1e-8 for the accuracy solver 4 has at 1e-5; Co-Simulation only" causality="parameter" variability="fixed" initial="exact" min="0" max="1" start="1e-5"/>
     <Float64 name="dist.amp" valueReference="120" description="Amplitude of the paper&apos;s disturbance D = amp (sin t + r), added to d" causality="parameter" variability="fixed" initial="exact" unit="rad/s2" displayUnit="deg/s2" start="0"/>
     <Int32 name="dist.seed" valueReference="121" description="Seed of the disturbance&apos;s counter-based random numbers" causality="parameter" variability="fixed" initial="exact" min="-2147483648" max="2147483647" start="1"/>
     <Int32 name="contract.geometry" valueReference="122" description="Parameter contract: fingerprint of the geometry parameters seg.l, base.b, rod.n, disc.n (FNV-1a of their exact bits, 0 = not checked); the plant&apos;s output is connected to the controller&apos;s input of the same name" causality="output" variability="discrete" initial="calculated"/>
@@ -181,6 +181,37 @@
     <Int32 name="contract.theta_reg" valueReference="125" description="Parameter contract: fingerprint of the joint force input parameters theta_reg, tau.coords (FNV-1a of their exact bits, 0 = not checked); the plant&apos;s output is connected to the controller&apos;s input of the same name" causality="output" variability="discrete" initial="calculated"/>
     <Int32 name="contract.integrator" valueReference="126" description="Parameter contract: the plant&apos;s integrator class, 1 explicit Euler (solver = 1, needs ctrl.zoh_comp = false), 2 accurate (solver = 2, 3, 4), 0 = not checked; the plant&apos;s output is connected to the controller&apos;s input of the same name" causality="output" variability="discrete" initial="calculated"/>
     <Enumeration name="tau.coords" valueReference="127" description="Coordinates the joint force tau is conjugate to: paper q = [phi1, theta1, ...] (the phi force mapped as tau_phi*theta/(theta^2 + theta_reg^2), so no force across the bending plane passes where a segment is straight) or bending x = [a1, b1, ...], (a, b) = theta (cos phi, sin phi) (applied as it is; needs the controller&apos;s ctrl.coords = bending); the same value in both FMUs" causality="parameter" variability="fixed" declaredType="Coords" initial="exact" min="1" max="2" start="1"/>
+    <Float64 name="state.x" valueReference="2500" description="Continuous state: bending coordinates (theta_i cos phi_i, theta_i sin phi_i) of the three segments" causality="local" variability="continuous" initial="calculated" unit="rad" displayUnit="deg">
+      <Dimension start="6"/>
+    </Float64>
+    <Float64 name="state.xd" valueReference="2506" description="Continuous state: rates of the bending coordinates" causality="local" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s">
+      <Dimension start="6"/>
+    </Float64>
+    <Float64 name="state.r0" valueReference="2512" description="Continuous state: base centre of mass, inertial frame" causality="local" variability="continuous" initial="calculated" unit="m">
+      <Dimension start="3"/>
+    </Float64>
+    <Float64 name="state.quat" valueReference="2515" description="Continuous state: base attitude quaternion (w, x, y, z), body to inertial, read normalized; its rate keeps its norm" causality="local" variability="continuous" initial="calculated">
+      <Dimension start="4"/>
+    </Float64>
+    <Float64 name="der(state.x[1])" valueReference="2600" description="Rate of the bending coordinates" causality="local" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="der(state.x[2])" valueReference="2601" description="Rate of the bending coordinates" causality="local" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="der(state.x[3])" valueReference="2602" description="Rate of the bending coordinates" causality="local" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="der(state.x[4])" valueReference="2603" description="Rate of the bending coordinates" causality="local" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="der(state.x[5])" valueReference="2604" description="Rate of the bending coordinates" causality="local" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="der(state.x[6])" valueReference="2605" description="Rate of the bending coordinates" causality="local" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="der(state.xd[1])" valueReference="2606" description="Bending-coordinate acceleration from the forward dynamics under the inputs" causality="local" variability="continuous" initial="calculated" unit="rad/s2" displayUnit="deg/s2"/>
+    <Float64 name="der(state.xd[2])" valueReference="2607" description="Bending-coordinate acceleration from the forward dynamics under the inputs" causality="local" variability="continuous" initial="calculated" unit="rad/s2" displayUnit="deg/s2"/>
+    <Float64 name="der(state.xd[3])" valueReference="2608" description="Bending-coordinate acceleration from the forward dynamics under the inputs" causality="local" variability="continuous" initial="calculated" unit="rad/s2" displayUnit="deg/s2"/>
+    <Float64 name="der(state.xd[4])" valueReference="2609" description="Bending-coordinate acceleration from the forward dynamics under the inputs" causality="local" variability="continuous" initial="calculated" unit="rad/s2" displayUnit="deg/s2"/>
+    <Float64 name="der(state.xd[5])" valueReference="2610" description="Bending-coordinate acceleration from the forward dynamics under the inputs" causality="local" variability="continuous" initial="calculated" unit="rad/s2" displayUnit="deg/s2"/>
+    <Float64 name="der(state.xd[6])" valueReference="2611" description="Bending-coordinate acceleration from the forward dynamics under the inputs" causality="local" variability="continuous" initial="calculated" unit="rad/s2" displayUnit="deg/s2"/>
+    <Float64 name="der(state.r0[1])" valueReference="2612" description="Base velocity, from the conserved total momentum" causality="local" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="der(state.r0[2])" valueReference="2613" description="Base velocity, from the conserved total momentum" causality="local" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="der(state.r0[3])" valueReference="2614" description="Base velocity, from the conserved total momentum" causality="local" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="der(state.quat[1])" valueReference="2615" description="Rate of the base attitude quaternion, (0, w0) (x) quat / 2 (unit 1/s)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="der(state.quat[2])" valueReference="2616" description="Rate of the base attitude quaternion, (0, w0) (x) quat / 2 (unit 1/s)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="der(state.quat[3])" valueReference="2617" description="Rate of the base attitude quaternion, (0, w0) (x) quat / 2 (unit 1/s)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="der(state.quat[4])" valueReference="2618" description="Rate of the base attitude quaternion, (0, w0) (x) quat / 2 (unit 1/s)" causality="local" variability="continuous" initial="calculated"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="12" dependencies=""/>

@@ -6,6 +6,7 @@ use super::Q_START;
 use crate::fmi::{ModelError, ModelLog};
 use crate::fmtnum::{Num, Nums};
 use crate::fmus::robot_params;
+use crate::model::host::{HostError, HostVec};
 use crate::model::integrate::Solver;
 use crate::model::simulation::{AccelerationError, Simulation, StartError};
 use crate::model::{holding_force, holding_torque, Params};
@@ -51,6 +52,35 @@ pub(super) fn qdd_failure(
     };
     ModelError::error(format!(
         "qdd is not finite for the current inputs tau = {tau}, d = {d}{why}; check the inputs tau and d"
+    ))
+}
+
+/// The host's continuous states `z` cannot be evaluated (`Discard`).
+pub(super) fn host_state(z: &HostVec, e: HostError) -> ModelError {
+    ModelError::discard(format!(
+        "the dynamics cannot be evaluated at the continuous states {}: {e}; retry with a \
+         smaller step",
+        Nums(z.as_slice())
+    ))
+}
+
+/// The state derivatives cannot be computed at time `t` for the inputs
+/// `tau_q`, `dq` (`Discard`).
+pub(super) fn derivative_failure(
+    t: f64,
+    tau_q: &Vector6<f64>,
+    dq: &Vector6<f64>,
+    e: AccelerationError,
+) -> ModelError {
+    let (tau, d) = (Nums(tau_q.as_slice()), Nums(dq.as_slice()));
+    let why = match e {
+        AccelerationError::Dynamics(e) => e.to_string(),
+        AccelerationError::NonFinite => "the state derivative is not finite".to_string(),
+    };
+    ModelError::discard(format!(
+        "the state derivatives cannot be evaluated at t = {} for tau = {tau}, d = {d}: {why}; \
+         retry with a smaller step",
+        Num(t)
     ))
 }
 

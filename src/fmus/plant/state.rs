@@ -13,14 +13,18 @@ use crate::model::run::RunStats;
 /// Version of the plant's FMU-state fields (raise it when a field changes meaning).
 /// 2: the run's integrator statistics (`stats.*`).
 /// 3: the values by variable name (`var.*`, no `values`).
-const STATE_VERSION: u32 = 3;
+/// 4: Model Exchange: `time`, `host_pending`, `outputs_dirty`.
+const STATE_VERSION: u32 = 4;
 
 /// Appends the FMU state of `plant` to `out`.
 pub(super) fn write(plant: &Plant, out: &mut Vec<u8>) {
     let mut w = FieldWriter::new(out, STATE_VERSION);
     write_values(&mut w, description(), &plant.vals);
     w.f64("t_start", plant.t_start)
-        .bool("qdd_dirty", plant.qdd_dirty);
+        .bool("qdd_dirty", plant.qdd_dirty)
+        .f64("time", plant.time)
+        .bool("host_pending", plant.host_pending)
+        .bool("outputs_dirty", plant.outputs_dirty);
     // NaN: no tolerance from fmi2SetupExperiment
     w.f64("tolerance", plant.tolerance.unwrap_or(f64::NAN));
     if let Some(run) = &plant.run {
@@ -38,6 +42,9 @@ pub(super) fn read(buf: &[u8]) -> ModelResult<Plant> {
     let mut next = Plant::with_values(read_values(&f, description())?);
     next.t_start = f.f64("t_start")?;
     next.qdd_dirty = f.bool("qdd_dirty")?;
+    next.time = f.f64("time")?;
+    next.host_pending = f.bool("host_pending")?;
+    next.outputs_dirty = f.bool("outputs_dirty")?;
     let tolerance = f.f64("tolerance")?;
     next.tolerance = (!tolerance.is_nan()).then_some(tolerance);
     // a state whose parameters no fmi2Set* would have accepted
