@@ -449,13 +449,27 @@ fn version_and_refused_instantiations() {
                 null(),
             )
         };
-        assert!(me.is_null() && se.is_null());
-        let lines = log.lines.lock().unwrap();
-        assert_eq!(lines.len(), 2);
-        assert!(lines[0]
+        // an FMU with <ModelExchange> gives an instance (tests/python/test_model_exchange.py)
+        let has_me = fmu.desc.model_exchange.is_some();
+        assert_eq!(me.is_null(), !has_me);
+        if !me.is_null() {
+            unsafe { (f.fmi3FreeInstance)(me) };
+        }
+        assert!(se.is_null());
+        let lines: Vec<_> = log
+            .lines
+            .lock()
+            .unwrap()
+            .iter()
+            .filter(|l| l.status == ERROR)
+            .cloned()
+            .collect();
+        let (me_lines, lines) = lines.split_at(if has_me { 0 } else { 1 });
+        assert_eq!(lines.len(), 1, "{lines:?}");
+        assert!(me_lines.iter().all(|l| l
             .message
-            .starts_with("fmi3InstantiateModelExchange: Model Exchange is not implemented"));
-        assert!(lines[1].message.starts_with(
+            .starts_with("fmi3InstantiateModelExchange: the FMU")));
+        assert!(lines[0].message.starts_with(
             "fmi3InstantiateScheduledExecution: Scheduled Execution is not implemented"
         ));
         assert!(lines

@@ -26,7 +26,9 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::ptr;
 
 use super::fmustate::{FmuState, STATE_MAGIC};
-use super::instance::{instantiate_failed, Instance, StateSlot, StatusValue, StepOutputs};
+use super::instance::{
+    instantiate_failed, Instance, StateSlot, StatusValue, StepOutputs, UpdateOutputs,
+};
 use super::logging::{CLogSink, LogSink, Logger};
 use super::model::FmuEntry;
 use super::state::{Api, Func};
@@ -210,8 +212,9 @@ const NO_EVENT_MODE: &str =
     "this FMU has no event mode (hasEventMode=\"false\"; instantiate with eventModeUsed = false)";
 const NO_CLOCKS: &str = "this FMU has no clocks";
 const NO_CONFIGURATION: &str = "this FMU has no structural parameters, so no configuration mode";
-const NO_MODEL_EXCHANGE: &str =
-    "this FMU implements Co-Simulation only; Model Exchange functions do not apply";
+const NO_MODEL_EXCHANGE: &str = "Model Exchange functions do not apply to an instance of \
+    fmi3InstantiateCoSimulation (an FMU with <ModelExchange> is instantiated for it by \
+    fmi3InstantiateModelExchange)";
 
 // ----- the calls of the table that are more than one method -------------------
 
@@ -271,6 +274,51 @@ unsafe fn instantiate3(
         };
         Instance::instantiate3(entries, &name, &token, eventModeUsed != 0, sink, logging_on)
     })
+}
+
+/// `fmi3InstantiateModelExchange`: an instance of an FMU whose description
+/// has `<ModelExchange>`, found by its instantiation token.
+unsafe fn instantiate3_me(
+    entries: &[FmuEntry],
+    instanceName: fmi3String,
+    instantiationToken: fmi3String,
+    loggingOn: fmi3BooleanIn,
+    instanceEnvironment: fmi3InstanceEnvironment,
+    logMessage: Option<fmi3LogMessageCallback>,
+    sink: Option<Box<dyn LogSink>>,
+) -> fmi3Instance {
+    new_component(|| {
+        let sink = sink.or_else(|| CLogSink::fmi3(logMessage, instanceEnvironment));
+        let logging_on = loggingOn != 0;
+        // SAFETY: NULL or NUL-terminated strings (the importer's contract).
+        let (name, token) = unsafe { (c_text(instanceName), c_text(instantiationToken)) };
+        let (Some(name), Some(token)) = (name, token) else {
+            let logger = Logger::for_api(sink, logging_on, Api::Fmi3);
+            return null_argument(logger, instanceName.is_null(), "instantiationToken");
+        };
+        Instance::instantiate3_model_exchange(entries, &name, &token, sink, logging_on)
+    })
+}
+
+/// A Model Exchange function of FMI 3.0 (`func`): `f` on a Model Exchange
+/// instance; on any other instance the function of a feature it lacks,
+/// `fmi3Error` with `why` in every state.
+unsafe fn model_exchange(
+    instance: fmi3Instance,
+    func: Func,
+    why: &str,
+    f: impl FnOnce(&mut Instance) -> Fmi2Status,
+) -> Fmi2Status {
+    // SAFETY: the importer's instance (tag-checked).
+    unsafe {
+        call(instance, func, |inst| {
+            if inst.is_model_exchange() {
+                f(inst)
+            } else {
+                inst.unsupported_in_any_state(func, why)
+            }
+        })
+    }
 }
 
 /// A failed instantiation: `instanceName` (if `name_null`) or the argument

@@ -46,13 +46,24 @@ pub const NOT_INSTANTIATED3: &str =
 /// `fmi3InstantiateCoSimulation`) fails: the one place these messages are ended.
 #[cold]
 pub fn instantiate_failed(logger: &mut Logger, reason: fmt::Arguments<'_>) {
-    logger.begin(Func::Instantiate);
-    let next = match logger.api() {
-        Api::Fmi2 => NOT_INSTANTIATED,
-        Api::Fmi3 => NOT_INSTANTIATED3,
+    instantiate_failed_as(logger, Func::Instantiate, reason)
+}
+
+/// [`instantiate_failed`] of the instantiation function `func`.
+#[cold]
+fn instantiate_failed_as(logger: &mut Logger, func: Func, reason: fmt::Arguments<'_>) {
+    logger.begin(func);
+    let next = match (logger.api(), func) {
+        (Api::Fmi2, _) => NOT_INSTANTIATED,
+        (Api::Fmi3, Func::Fmi3InstantiateModelExchange) => NOT_INSTANTIATED3_ME,
+        (Api::Fmi3, _) => NOT_INSTANTIATED3,
     };
     logger.error(format_args!("{reason}; {next}"));
 }
+
+/// [`NOT_INSTANTIATED`] of `fmi3InstantiateModelExchange`.
+pub const NOT_INSTANTIATED3_ME: &str =
+    "no instance was created (fmi3InstantiateModelExchange returns NULL); call it again with corrected arguments";
 
 /// `Display` of the states in `mask`, e.g. `stepComplete or stepFailed`.
 struct States(super::state::StateMask);
@@ -333,7 +344,13 @@ impl Instance {
         mut logger: Logger,
         call: fmt::Arguments<'_>,
     ) -> Option<Instance> {
-        logger.begin(Func::Instantiate);
+        let instantiation = match interface {
+            Interface::ModelExchange if logger.api() == Api::Fmi3 => {
+                Func::Fmi3InstantiateModelExchange
+            }
+            _ => Func::Instantiate,
+        };
+        logger.begin(instantiation);
         logger.call(call);
         let parts = found.and_then(|(entry, fmi3)| {
             let description = (entry.description)();
@@ -350,7 +367,7 @@ impl Instance {
         let (description, index, model, fmi3) = match parts {
             Ok(parts) => parts,
             Err(reason) => {
-                instantiate_failed(&mut logger, format_args!("{reason}"));
+                instantiate_failed_as(&mut logger, instantiation, format_args!("{reason}"));
                 return None;
             }
         };
@@ -443,6 +460,7 @@ impl Instance {
         let rule = match (self.logger.api(), self.interface) {
             (Api::Fmi2, Interface::ModelExchange) => "FMI 2.0 section 3.2.3",
             (Api::Fmi2, _) => "FMI 2.0 section 4.2.4",
+            (Api::Fmi3, Interface::ModelExchange) => "FMI 3.0 Model Exchange state machine",
             (Api::Fmi3, _) => "FMI 3.0 Co-Simulation state machine, without event mode",
         };
         self.fail(format_args!(
@@ -1353,6 +1371,16 @@ impl fmt::Display for Var3Name<'_> {
     }
 }
 
+/// The outputs of `fmi3UpdateDiscreteStates`, each `None` for a NULL pointer.
+pub struct UpdateOutputs<'a> {
+    pub discrete_states_need_update: Option<&'a mut bool>,
+    pub terminate_simulation: Option<&'a mut bool>,
+    pub nominals_changed: Option<&'a mut bool>,
+    pub values_changed: Option<&'a mut bool>,
+    pub next_event_time_defined: Option<&'a mut bool>,
+    pub next_event_time: Option<&'a mut f64>,
+}
+
 /// The outputs of `fmi3DoStep`, each `None` for a NULL pointer.
 pub struct StepOutputs<'a> {
     pub event_handling_needed: Option<&'a mut bool>,
@@ -1380,6 +1408,48 @@ impl Instance {
                     .to_string(),
             )
         } else {
+            Self::by_token(entries, token)
+        };
+        let logger = Logger::for_api(sink, logging_on, Api::Fmi3);
+        Self::build(found, Interface::CoSimulation, instance_name, logger, format_args!(
+            "instanceName=\"{instance_name}\", instantiationToken=\"{token}\", loggingOn={logging_on}, eventModeUsed={event_mode_used}"
+        ))
+    }
+
+    /// `fmi3InstantiateModelExchange` (FMI 3.0 section 3.2.1): the entry
+    /// whose FMI 3.0 instantiation token is `token`, which must describe
+    /// `<ModelExchange>`.
+    pub fn instantiate3_model_exchange(
+        entries: &[FmuEntry],
+        instance_name: &str,
+        token: &str,
+        sink: Option<Box<dyn LogSink>>,
+        logging_on: bool,
+    ) -> Option<Instance> {
+        let found = Self::by_token(entries, token).and_then(|(entry, ix)| {
+            let md = (entry.description)();
+            if md.model_exchange.is_some() {
+                Ok((entry, ix))
+            } else {
+                Err(format!(
+                    "the FMU '{}' implements Co-Simulation only (its modelDescription.xml has no <ModelExchange>); use fmi3InstantiateCoSimulation",
+                    md.model_name
+                ))
+            }
+        });
+        let logger = Logger::for_api(sink, logging_on, Api::Fmi3);
+        Self::build(found, Interface::ModelExchange, instance_name, logger, format_args!(
+            "instanceName=\"{instance_name}\", instantiationToken=\"{token}\", loggingOn={logging_on}"
+        ))
+    }
+
+    /// The entry whose FMI 3.0 instantiation token is `token`, with its FMI
+    /// 3.0 variables.
+    fn by_token<'e>(
+        entries: &'e [FmuEntry],
+        token: &str,
+    ) -> Result<(&'e FmuEntry, Option<&'static Index3>), String> {
+        {
             let hit = entries
                 .iter()
                 .find_map(|entry| match index3((entry.description)()) {
@@ -1397,11 +1467,81 @@ impl Instance {
                     "instantiationToken \"{token}\" does not match the token of any FMU in this binary (use the instantiationToken of its FMI 3.0 modelDescription.xml)"
                 ))
             })
+        }
+    }
+
+    /// Whether this instance was created for Model Exchange.
+    pub fn is_model_exchange(&self) -> bool {
+        self.interface == Interface::ModelExchange
+    }
+
+    /// `fmi3UpdateDiscreteStates`: as `fmi2NewDiscreteStates`, the outputs
+    /// all false (no time event).
+    pub fn update_discrete_states(&mut self, out: UpdateOutputs<'_>) -> Fmi2Status {
+        let UpdateOutputs {
+            discrete_states_need_update: Some(need),
+            terminate_simulation: Some(terminate),
+            nominals_changed: Some(nominals),
+            values_changed: Some(values),
+            next_event_time_defined: Some(defined),
+            next_event_time: Some(next),
+        } = out
+        else {
+            return self.reject(
+                Func::NewDiscreteStates,
+                format_args!("an output argument of fmi3UpdateDiscreteStates is NULL"),
+            );
         };
-        let logger = Logger::for_api(sink, logging_on, Api::Fmi3);
-        Self::build(found, Interface::CoSimulation, instance_name, logger, format_args!(
-            "instanceName=\"{instance_name}\", instantiationToken=\"{token}\", loggingOn={logging_on}, eventModeUsed={event_mode_used}"
-        ))
+        let mut info = fmi2EventInfo::default();
+        let status = self.new_discrete_states(Some(&mut info));
+        (*need, *terminate, *nominals, *values, *defined) = (false, false, false, false, false);
+        *next = 0.0;
+        status
+    }
+
+    /// `fmi3CompletedIntegratorStep`, its outputs C `bool`s.
+    pub fn completed_integrator_step3(
+        &mut self,
+        no_set_prior: bool,
+        enter_event_mode: Option<&mut bool>,
+        terminate: Option<&mut bool>,
+    ) -> Fmi2Status {
+        let (Some(enter), Some(term)) = (enter_event_mode, terminate) else {
+            return self.reject(
+                Func::CompletedIntegratorStep,
+                format_args!("argument enterEventMode or terminateSimulation is NULL"),
+            );
+        };
+        let (mut e, mut t) = (0, 0);
+        let status = self.completed_integrator_step(no_set_prior, Some(&mut e), Some(&mut t));
+        (*enter, *term) = (e != 0, t != 0);
+        status
+    }
+
+    /// `fmi3GetNumberOfContinuousStates`.
+    pub fn number_of_continuous_states(&mut self, n: Option<&mut usize>) -> Fmi2Status {
+        enter!(self, Func::Fmi3GetNumberOfContinuousStates);
+        let n = check!(self.required(n, "nContinuousStates"));
+        *n = self.model.continuous_states();
+        self.done()
+    }
+
+    /// `fmi3GetNumberOfEventIndicators`: none.
+    pub fn number_of_event_indicators(&mut self, n: Option<&mut usize>) -> Fmi2Status {
+        enter!(self, Func::Fmi3GetNumberOfEventIndicators);
+        let n = check!(self.required(n, "nEventIndicators"));
+        *n = 0;
+        self.done()
+    }
+
+    /// A Model Exchange function on an instance of another interface type
+    /// (`func`): `fmi3Error` with `why`, in whatever state.
+    pub fn unsupported_in_any_state(&mut self, func: Func, why: &str) -> Fmi2Status {
+        self.logger.begin(func);
+        if self.logger.enabled(LogCategory::Calls) {
+            self.logger.call(format_args!(""));
+        }
+        self.fail(format_args!("not supported: {why}"))
     }
 
     /// The FMI 3.0 variables; `None` logs the error (an instance of FMI 2.0

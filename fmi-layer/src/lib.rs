@@ -1,5 +1,5 @@
-//! The generic FMI 2.0 and FMI 3.0 Co-Simulation layer, and FMI 2.0 Model
-//! Exchange for an FMU that describes it: C ABI exports, the
+//! The generic FMI 2.0 and FMI 3.0 Co-Simulation layer, and Model Exchange
+//! of both for an FMU that describes it: C ABI exports, the
 //! state machine (enforced once, here, one table for both standards), logging
 //! through the importer's callback, FMU state get/set/serialize. It knows
 //! nothing about robots: an FMU plugs in by implementing [`FmuModel`] and

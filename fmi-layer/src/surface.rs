@@ -25,12 +25,15 @@
 //!
 //! `Interface` is the interface type the standard puts the function in
 //! ([`Interface`]): `Common` to all, `CoSimulation`, `ModelExchange`,
-//! `ScheduledExecution`. This FMU implements Co-Simulation and, in FMI 2.0,
-//! Model Exchange; the FMI 3.0
-//! Model Exchange and Scheduled Execution rows are the standard's symbols of
-//! `fmi3Functions.h`, which answer that the interface type is not
-//! implemented. The FMI 2.0 Model Exchange rows serve an FMU whose description
-//! has `<ModelExchange>` (an instance created with `fmi2ModelExchange`).
+//! `ScheduledExecution`. This FMU implements Co-Simulation and Model
+//! Exchange (the FMI 3.0 Model Exchange rows act on an instance of
+//! `fmi3InstantiateModelExchange` and answer any other that the interface
+//! type does not apply, in every state); the FMI 3.0 Scheduled Execution
+//! rows are the standard's symbols of `fmi3Functions.h`, which answer that
+//! the interface type is not implemented. The Model Exchange rows serve an
+//! FMU whose description has
+//! `<ModelExchange>` (an instance created with `fmi2ModelExchange` or by
+//! `fmi3InstantiateModelExchange`).
 //! The FMI 3.0 rows whose call is an FMI 2.0 function's are that function,
 //! named in the log and checked by their FMI 3.0 names: an FMI 2.0 row's
 //! `as Fmi3Func` ([`crate::state::Func::in_api`]).
@@ -183,41 +186,41 @@ Fmi2 CoSimulation GetStringStatus [STATUS]
     fn fmi2GetStringStatus(c: fmi2Component, s: c_int, value: *mut fmi2String) -> Fmi2Status
     = status(c, Func::GetStringStatus, s, value, |_| StatusValue::String);
 // ----- FMI 2.0 Model Exchange (section 3.2) ---------------------------------
-Fmi2 ModelExchange EnterEventMode [ME_MODES]
+Fmi2 ModelExchange EnterEventMode [ME_MODES] as Fmi3EnterEventMode
     fn fmi2EnterEventMode(c: fmi2Component) -> Fmi2Status
     = call(c, Func::EnterEventMode, |inst| inst.enter_event_mode());
-Fmi2 ModelExchange NewDiscreteStates [S_EVENT]
+Fmi2 ModelExchange NewDiscreteStates [S_EVENT] as Fmi3UpdateDiscreteStates
     fn fmi2NewDiscreteStates(c: fmi2Component, fmi2eventInfo: *mut fmi2EventInfo) -> Fmi2Status
     = call(c, Func::NewDiscreteStates, |inst| inst.new_discrete_states(fmi2eventInfo.as_mut()));
-Fmi2 ModelExchange EnterContinuousTimeMode [S_EVENT]
+Fmi2 ModelExchange EnterContinuousTimeMode [S_EVENT] as Fmi3EnterContinuousTimeMode
     fn fmi2EnterContinuousTimeMode(c: fmi2Component) -> Fmi2Status
     = call(c, Func::EnterContinuousTimeMode, |inst| inst.enter_continuous_time_mode());
-Fmi2 ModelExchange CompletedIntegratorStep [S_CT]
+Fmi2 ModelExchange CompletedIntegratorStep [S_CT] as Fmi3CompletedIntegratorStep
     fn fmi2CompletedIntegratorStep(c: fmi2Component,
         noSetFMUStatePriorToCurrentPoint: fmi2Boolean, enterEventMode: *mut fmi2Boolean,
         terminateSimulation: *mut fmi2Boolean) -> Fmi2Status
     = call(c, Func::CompletedIntegratorStep, |inst| inst.completed_integrator_step(
         noSetFMUStatePriorToCurrentPoint != 0, enterEventMode.as_mut(),
         terminateSimulation.as_mut()));
-Fmi2 ModelExchange SetTime [ME_MODES]
+Fmi2 ModelExchange SetTime [ME_MODES] as Fmi3SetTime
     fn fmi2SetTime(c: fmi2Component, time: fmi2Real) -> Fmi2Status
     = call(c, Func::SetTime, |inst| inst.set_time(time));
-Fmi2 ModelExchange SetContinuousStates [S_CT]
+Fmi2 ModelExchange SetContinuousStates [S_CT] as Fmi3SetContinuousStates
     fn fmi2SetContinuousStates(c: fmi2Component, x: *const fmi2Real, nx: usize) -> Fmi2Status
     = call(c, Func::SetContinuousStates, |inst| inst.set_continuous_states(in_slice(x, nx), nx));
-Fmi2 ModelExchange GetDerivatives [ME_DERIVATIVES]
+Fmi2 ModelExchange GetDerivatives [ME_DERIVATIVES] as Fmi3GetContinuousStateDerivatives
     fn fmi2GetDerivatives(c: fmi2Component, derivatives: *mut fmi2Real, nx: usize) -> Fmi2Status
     = call(c, Func::GetDerivatives, |inst| inst.get_derivatives(out_slice(derivatives, nx), nx));
-Fmi2 ModelExchange GetEventIndicators [ME_STATES_READ]
+Fmi2 ModelExchange GetEventIndicators [ME_STATES_READ] as Fmi3GetEventIndicators
     fn fmi2GetEventIndicators(c: fmi2Component, eventIndicators: *mut fmi2Real, ni: usize)
         -> Fmi2Status
     = call(c, Func::GetEventIndicators,
         |inst| inst.get_event_indicators(out_slice(eventIndicators, ni), ni));
-Fmi2 ModelExchange GetContinuousStates [ME_STATES_READ]
+Fmi2 ModelExchange GetContinuousStates [ME_STATES_READ] as Fmi3GetContinuousStates
     fn fmi2GetContinuousStates(c: fmi2Component, x: *mut fmi2Real, nx: usize) -> Fmi2Status
     = call(c, Func::GetContinuousStates,
         |inst| inst.get_continuous_states(out_slice(x, nx), nx));
-Fmi2 ModelExchange GetNominalsOfContinuousStates [ME_NOMINALS]
+Fmi2 ModelExchange GetNominalsOfContinuousStates [ME_NOMINALS] as Fmi3GetNominalsOfContinuousStates
     fn fmi2GetNominalsOfContinuousStates(c: fmi2Component, x_nominal: *mut fmi2Real, nx: usize)
         -> Fmi2Status
     = call(c, Func::GetNominalsOfContinuousStates,
@@ -230,12 +233,13 @@ Fmi3 Common Fmi3SetDebugLogging [ANY_INSTANCE]
         categories: *const fmi3String) -> Fmi3Status
     = set_debug_logging(instance, loggingOn != 0, nCategories, categories);
 Fmi3 ModelExchange Fmi3InstantiateModelExchange [S_START]
-    fn fmi3InstantiateModelExchange(_instanceName: fmi3String, _instantiationToken: fmi3String,
-        _resourcePath: fmi3String, _visible: fmi3BooleanIn, _loggingOn: fmi3BooleanIn,
+    fn fmi3InstantiateModelExchange [via instantiate_model_exchange_with(entries, sink)] (
+        instanceName: fmi3String, instantiationToken: fmi3String, resourcePath: fmi3String,
+        visible: fmi3BooleanIn, loggingOn: fmi3BooleanIn,
         instanceEnvironment: fmi3InstanceEnvironment,
         logMessage: Option<fmi3LogMessageCallback>) -> fmi3Instance
-    = refuse_instantiation(logMessage, instanceEnvironment, Func::Fmi3InstantiateModelExchange,
-        "Model Exchange is not implemented (the modelDescription.xml has no <ModelExchange>)");
+    = instantiate3_me(entries, instanceName, instantiationToken, loggingOn, instanceEnvironment,
+        logMessage, sink);
 Fmi3 CoSimulation Fmi3InstantiateCoSimulation [S_START]
     fn fmi3InstantiateCoSimulation [via instantiate_co_simulation_with(entries, sink)] (
         instanceName: fmi3String, instantiationToken: fmi3String, resourcePath: fmi3String,
@@ -270,10 +274,11 @@ Fmi3 Common Fmi3EnterInitializationMode [S_INST]
 Fmi3 Common Fmi3ExitInitializationMode [S_INIT]
     fn fmi3ExitInitializationMode(instance: fmi3Instance) -> Fmi3Status
     = fmi2ExitInitializationMode(instance);
-] unsupported Common [
-    Fmi3EnterEventMode fmi3EnterEventMode() = NO_EVENT_MODE;
-] [
-Fmi3 Common Fmi3Terminate [S_COMPLETE | S_FAILED]
+Fmi3 Common Fmi3EnterEventMode [ME_MODES]
+    fn fmi3EnterEventMode(instance: fmi3Instance) -> Fmi3Status
+    = model_exchange(instance, Func::Fmi3EnterEventMode, NO_EVENT_MODE,
+        |inst| inst.enter_event_mode());
+Fmi3 Common Fmi3Terminate [S_COMPLETE | S_FAILED | ME_MODES]
     fn fmi3Terminate(instance: fmi3Instance) -> Fmi3Status = fmi2Terminate(instance);
 Fmi3 Common Fmi3Reset [ANY_INSTANCE]
     fn fmi3Reset(instance: fmi3Instance) -> Fmi3Status = fmi2Reset(instance);
@@ -388,31 +393,76 @@ Fmi3 Common Fmi3DeserializeFMUState [ANY_INSTANCE]
     Fmi3SetShiftFraction fmi3SetShiftFraction(_vr: *const fmi3ValueReference, _nvr: usize,
         _counters: *const fmi3UInt64, _resolutions: *const fmi3UInt64) = NO_CLOCKS;
     Fmi3EvaluateDiscreteStates fmi3EvaluateDiscreteStates() = NO_EVENT_MODE;
-    Fmi3UpdateDiscreteStates fmi3UpdateDiscreteStates(_discreteStatesNeedUpdate: *mut fmi3Boolean,
-        _terminateSimulation: *mut fmi3Boolean,
-        _nominalsOfContinuousStatesChanged: *mut fmi3Boolean,
-        _valuesOfContinuousStatesChanged: *mut fmi3Boolean, _nextEventTimeDefined: *mut fmi3Boolean,
-        _nextEventTime: *mut fmi3Float64) = NO_EVENT_MODE;
-] unsupported ModelExchange [
-    Fmi3EnterContinuousTimeMode fmi3EnterContinuousTimeMode() = NO_MODEL_EXCHANGE;
-    Fmi3CompletedIntegratorStep fmi3CompletedIntegratorStep(
-        _noSetFMUStatePriorToCurrentPoint: fmi3BooleanIn, _enterEventMode: *mut fmi3Boolean,
-        _terminateSimulation: *mut fmi3Boolean) = NO_MODEL_EXCHANGE;
-    Fmi3SetTime fmi3SetTime(_time: fmi3Float64) = NO_MODEL_EXCHANGE;
-    Fmi3SetContinuousStates fmi3SetContinuousStates(_continuousStates: *const fmi3Float64,
-        _nContinuousStates: usize) = NO_MODEL_EXCHANGE;
-    Fmi3GetContinuousStateDerivatives fmi3GetContinuousStateDerivatives(
-        _derivatives: *mut fmi3Float64, _nContinuousStates: usize) = NO_MODEL_EXCHANGE;
-    Fmi3GetEventIndicators fmi3GetEventIndicators(_eventIndicators: *mut fmi3Float64,
-        _nEventIndicators: usize) = NO_MODEL_EXCHANGE;
-    Fmi3GetContinuousStates fmi3GetContinuousStates(_continuousStates: *mut fmi3Float64,
-        _nContinuousStates: usize) = NO_MODEL_EXCHANGE;
-    Fmi3GetNominalsOfContinuousStates fmi3GetNominalsOfContinuousStates(_nominals: *mut fmi3Float64,
-        _nContinuousStates: usize) = NO_MODEL_EXCHANGE;
-    Fmi3GetNumberOfEventIndicators fmi3GetNumberOfEventIndicators(
-        _nEventIndicators: *mut usize) = NO_MODEL_EXCHANGE;
-    Fmi3GetNumberOfContinuousStates fmi3GetNumberOfContinuousStates(
-        _nContinuousStates: *mut usize) = NO_MODEL_EXCHANGE;
+] [
+Fmi3 Common Fmi3UpdateDiscreteStates [S_EVENT]
+    fn fmi3UpdateDiscreteStates(instance: fmi3Instance,
+        discreteStatesNeedUpdate: *mut fmi3Boolean, terminateSimulation: *mut fmi3Boolean,
+        nominalsOfContinuousStatesChanged: *mut fmi3Boolean,
+        valuesOfContinuousStatesChanged: *mut fmi3Boolean, nextEventTimeDefined: *mut fmi3Boolean,
+        nextEventTime: *mut fmi3Float64) -> Fmi3Status
+    = model_exchange(instance, Func::Fmi3UpdateDiscreteStates, NO_EVENT_MODE,
+        |inst| inst.update_discrete_states(UpdateOutputs {
+            discrete_states_need_update: discreteStatesNeedUpdate.as_mut(),
+            terminate_simulation: terminateSimulation.as_mut(),
+            nominals_changed: nominalsOfContinuousStatesChanged.as_mut(),
+            values_changed: valuesOfContinuousStatesChanged.as_mut(),
+            next_event_time_defined: nextEventTimeDefined.as_mut(),
+            next_event_time: nextEventTime.as_mut(),
+        }));
+Fmi3 ModelExchange Fmi3EnterContinuousTimeMode [S_EVENT]
+    fn fmi3EnterContinuousTimeMode(instance: fmi3Instance) -> Fmi3Status
+    = model_exchange(instance, Func::Fmi3EnterContinuousTimeMode, NO_MODEL_EXCHANGE,
+        |inst| inst.enter_continuous_time_mode());
+Fmi3 ModelExchange Fmi3CompletedIntegratorStep [S_CT]
+    fn fmi3CompletedIntegratorStep(instance: fmi3Instance,
+        noSetFMUStatePriorToCurrentPoint: fmi3BooleanIn, enterEventMode: *mut fmi3Boolean,
+        terminateSimulation: *mut fmi3Boolean) -> Fmi3Status
+    = model_exchange(instance, Func::Fmi3CompletedIntegratorStep, NO_MODEL_EXCHANGE,
+        |inst| inst.completed_integrator_step3(noSetFMUStatePriorToCurrentPoint != 0,
+            enterEventMode.as_mut(), terminateSimulation.as_mut()));
+Fmi3 ModelExchange Fmi3SetTime [ME_MODES]
+    fn fmi3SetTime(instance: fmi3Instance, time: fmi3Float64) -> Fmi3Status
+    = model_exchange(instance, Func::Fmi3SetTime, NO_MODEL_EXCHANGE, |inst| inst.set_time(time));
+Fmi3 ModelExchange Fmi3SetContinuousStates [S_CT]
+    fn fmi3SetContinuousStates(instance: fmi3Instance, continuousStates: *const fmi3Float64,
+        nContinuousStates: usize) -> Fmi3Status
+    = model_exchange(instance, Func::Fmi3SetContinuousStates, NO_MODEL_EXCHANGE,
+        |inst| inst.set_continuous_states(in_slice(continuousStates, nContinuousStates),
+            nContinuousStates));
+Fmi3 ModelExchange Fmi3GetContinuousStateDerivatives [ME_DERIVATIVES]
+    fn fmi3GetContinuousStateDerivatives(instance: fmi3Instance, derivatives: *mut fmi3Float64,
+        nContinuousStates: usize) -> Fmi3Status
+    = model_exchange(instance, Func::Fmi3GetContinuousStateDerivatives, NO_MODEL_EXCHANGE,
+        |inst| inst.get_derivatives(out_slice(derivatives, nContinuousStates),
+            nContinuousStates));
+Fmi3 ModelExchange Fmi3GetEventIndicators [ME_STATES_READ]
+    fn fmi3GetEventIndicators(instance: fmi3Instance, eventIndicators: *mut fmi3Float64,
+        nEventIndicators: usize) -> Fmi3Status
+    = model_exchange(instance, Func::Fmi3GetEventIndicators, NO_MODEL_EXCHANGE,
+        |inst| inst.get_event_indicators(out_slice(eventIndicators, nEventIndicators),
+            nEventIndicators));
+Fmi3 ModelExchange Fmi3GetContinuousStates [ME_STATES_READ]
+    fn fmi3GetContinuousStates(instance: fmi3Instance, continuousStates: *mut fmi3Float64,
+        nContinuousStates: usize) -> Fmi3Status
+    = model_exchange(instance, Func::Fmi3GetContinuousStates, NO_MODEL_EXCHANGE,
+        |inst| inst.get_continuous_states(out_slice(continuousStates, nContinuousStates),
+            nContinuousStates));
+Fmi3 ModelExchange Fmi3GetNominalsOfContinuousStates [ME_NOMINALS]
+    fn fmi3GetNominalsOfContinuousStates(instance: fmi3Instance, nominals: *mut fmi3Float64,
+        nContinuousStates: usize) -> Fmi3Status
+    = model_exchange(instance, Func::Fmi3GetNominalsOfContinuousStates, NO_MODEL_EXCHANGE,
+        |inst| inst.get_nominals_of_continuous_states(out_slice(nominals, nContinuousStates),
+            nContinuousStates));
+Fmi3 ModelExchange Fmi3GetNumberOfEventIndicators [ANY_INSTANCE]
+    fn fmi3GetNumberOfEventIndicators(instance: fmi3Instance, nEventIndicators: *mut usize)
+        -> Fmi3Status
+    = model_exchange(instance, Func::Fmi3GetNumberOfEventIndicators, NO_MODEL_EXCHANGE,
+        |inst| inst.number_of_event_indicators(nEventIndicators.as_mut()));
+Fmi3 ModelExchange Fmi3GetNumberOfContinuousStates [ANY_INSTANCE]
+    fn fmi3GetNumberOfContinuousStates(instance: fmi3Instance, nContinuousStates: *mut usize)
+        -> Fmi3Status
+    = model_exchange(instance, Func::Fmi3GetNumberOfContinuousStates, NO_MODEL_EXCHANGE,
+        |inst| inst.number_of_continuous_states(nContinuousStates.as_mut()));
 ] unsupported CoSimulation [
     Fmi3EnterStepMode fmi3EnterStepMode() = "step mode is entered from event mode, \
         which this FMU does not have; after fmi3ExitInitializationMode the instance is in \

@@ -142,11 +142,16 @@ impl fmt::Display for ViewError {
 
 impl std::error::Error for ViewError {}
 
-/// `("q", 3)` for `"q[3]"`; `None` for a name without a trailing `[k]`.
-pub fn split_index(name: &str) -> Option<(&str, usize)> {
+/// `("q", 3)` for `"q[3]"`, `("der(x)", 2)` for the derivative `"der(x[2])"`;
+/// `None` for a name without a trailing `[k]`.
+pub fn split_index(name: &str) -> Option<(String, usize)> {
+    if let Some(inner) = name.strip_prefix("der(").and_then(|n| n.strip_suffix(')')) {
+        let (base, k) = split_index(inner)?;
+        return Some((format!("der({base})"), k));
+    }
     let open = name.strip_suffix(']')?.rfind('[')?;
     let index = name[open + 1..name.len() - 1].parse().ok()?;
-    Some((&name[..open], index))
+    Some((name[..open].to_string(), index))
 }
 
 /// Whether `a` and `b` may be elements of one array: everything but name,
@@ -180,7 +185,7 @@ pub fn view(md: &ModelDescription) -> Result<View3, ViewError> {
                 let mut elements = vec![i];
                 while let Some(w) = vars.get(i + elements.len()) {
                     match split_index(&w.name) {
-                        Some((b, k)) if b == base => {
+                        Some((b, k)) if b == *base => {
                             if k != elements.len() + 1 || !same_but_start(v, w) {
                                 return Err(ViewError::BrokenArray {
                                     name: base.to_string(),
@@ -192,11 +197,11 @@ pub fn view(md: &ModelDescription) -> Result<View3, ViewError> {
                         _ => break,
                     }
                 }
-                (base.to_string(), elements, true)
+                (base, elements, true)
             }
             Some((base, _)) => {
                 return Err(ViewError::BrokenArray {
-                    name: base.to_string(),
+                    name: base,
                     element: v.name.clone(),
                 })
             }
@@ -348,7 +353,11 @@ mod tests {
         let err = view(&md).unwrap_err();
         assert!(matches!(err, ViewError::ReservedForTime { .. }));
         assert!(err.to_string().contains("'x'"), "{err}");
-        assert_eq!(split_index("a.b[12]"), Some(("a.b", 12)));
+        assert_eq!(split_index("a.b[12]"), Some(("a.b".to_string(), 12)));
+        assert_eq!(
+            split_index("der(a.b[3])"),
+            Some(("der(a.b)".to_string(), 3))
+        );
         assert_eq!(split_index("a[x]"), None);
     }
 }

@@ -53,6 +53,9 @@ pub struct Plant {
     host_pending: bool,
     /// Model Exchange: the outputs are not those of the current states.
     outputs_dirty: bool,
+    /// `der(state.*)` must be recomputed (the time, a state or an input
+    /// changed). Not part of the FMU state (a restored plant recomputes).
+    derivatives_dirty: bool,
 }
 
 #[cfg(test)]
@@ -79,6 +82,7 @@ impl Plant {
             time: 0.0,
             host_pending: false,
             outputs_dirty: false,
+            derivatives_dirty: true,
         }
     }
 
@@ -121,6 +125,7 @@ impl Plant {
     fn start(&mut self) -> ModelResult {
         self.run = Some(Box::new(self.initialize()?));
         self.stats = RunStats::default();
+        self.derivatives_dirty = true;
         self.write_outputs();
         self.write_states();
         self.write_contract();
@@ -180,6 +185,7 @@ impl Plant {
         for (vr, x) in v.derivatives.vrs().iter().zip(dz.iter()) {
             self.vals.set(*vr, *x);
         }
+        self.derivatives_dirty = false;
         Ok(dz)
     }
 
@@ -280,6 +286,7 @@ impl Plant {
     fn set(&mut self, vr: u32, x: f64) -> ModelResult {
         self.vals.set_checked(ranges(), vr, x)?;
         self.initial = None;
+        self.derivatives_dirty = true;
         if is_input(vr) {
             self.qdd_dirty = true;
         }
@@ -307,6 +314,10 @@ impl FmuModel for Plant {
             // An error here leaves the previous qdd; the step reports the failure.
             let _ = self.update_qdd();
         }
+        if self.derivatives_dirty && self.run.is_some() && vrs().derivatives.contains(vr) {
+            // as for qdd: an error leaves the previous values
+            let _ = self.derivatives();
+        }
         self.vals.get(vr)
     }
 
@@ -332,7 +343,7 @@ impl FmuModel for Plant {
             self.write_outputs();
             self.outputs_dirty = false;
         }
-        if wants_derivatives {
+        if wants_derivatives && self.derivatives_dirty {
             self.derivatives()?;
         }
         self.update_qdd()
@@ -396,6 +407,7 @@ impl FmuModel for Plant {
         }
         self.write_outputs();
         self.write_states();
+        self.derivatives_dirty = true;
         Ok(())
     }
 
@@ -405,6 +417,7 @@ impl FmuModel for Plant {
 
     fn set_time(&mut self, t: f64) {
         self.time = t;
+        self.derivatives_dirty = true;
     }
 
     fn set_continuous_states(&mut self, x: &[f64]) -> ModelResult {
@@ -414,6 +427,7 @@ impl FmuModel for Plant {
         self.host_pending = true;
         self.outputs_dirty = true;
         self.qdd_dirty = true;
+        self.derivatives_dirty = true;
         Ok(())
     }
 
@@ -446,6 +460,7 @@ impl FmuModel for Plant {
         if let Some(run) = self.run.as_deref_mut() {
             run.accept_host_state();
             self.outputs_dirty = true;
+            self.derivatives_dirty = true;
         }
         Ok(())
     }

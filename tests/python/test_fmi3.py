@@ -262,7 +262,11 @@ class Slave2:
 
 
 def fmi3_param_name(name: str):
-    """``q_start[3]`` -> (``q_start``, 2); ``solver`` -> (``solver``, None)."""
+    """``q_start[3]`` -> (``q_start``, 2); ``der(state.x[2])`` -> (``der(state.x)``, 1);
+    ``solver`` -> (``solver``, None)."""
+    m = re.fullmatch(r"der\((.+)\[(\d+)\]\)", name)
+    if m:
+        return (f"der({m.group(1)})", int(m.group(2)) - 1)
     m = re.fullmatch(r"(.+)\[(\d+)\]", name)
     return (m.group(1), int(m.group(2)) - 1) if m else (name, None)
 
@@ -398,7 +402,9 @@ def test_description_is_fmi3():
     for m in (PLANT, CTRL):
         md = read_model_description(str(fmu3_path(m)), validate=True)
         assert md.fmiVersion == "3.0"
-        assert md.coSimulation is not None and md.modelExchange is None
+        assert md.coSimulation is not None
+        # the plant also implements Model Exchange (test_model_exchange.py)
+        assert (md.modelExchange is not None) == (m == PLANT)
         names = {v.name: v for v in md.modelVariables}
         assert names["time"].causality == "independent"
         assert not any("[" in n for n in names), [n for n in names if "[" in n]

@@ -1,18 +1,20 @@
-"""The plant as Model Exchange under fmpy: the archive validates with both
-interfaces, and fmpy's CVode (relative tolerance 1e-10) integrating the
-plant's Model Exchange interface from the Table 2 start with tau[2] held
-30 N m above its start value for 2 s follows the Co-Simulation plant with
-Dormand-Prince at tol = 1e-10 to 1e-6 rad in q and 1e-6 m / 1e-6 rad in the
-base pose at every 10 ms."""
+"""The plant as Model Exchange under fmpy: both archives (FMI 2.0 and 3.0)
+validate with both interfaces, and fmpy's CVode (relative tolerance 1e-10)
+integrating the plant's Model Exchange interface from the Table 2 start with
+tau[2] held 30 N m above its start value for 2 s follows the Co-Simulation
+plant with Dormand-Prince at tol = 1e-10 to 1e-6 rad in q and 1e-6 m /
+1e-6 rad in the base pose at every 10 ms; the FMI 3.0 archive's Model
+Exchange gives the FMI 2.0 one's results."""
 
 import numpy as np
 import pytest
 from fmpy import read_model_description, simulate_fmu
 from fmpy.validation import validate_fmu
 
-from project import FMU_DIR
+from project import FMU_DIR, fmu3_path
 
 PLANT = FMU_DIR / "ContinuumSpaceRobot.fmu"
+PLANT3 = fmu3_path("ContinuumSpaceRobot")
 Q = [f"q[{i}]" for i in range(1, 7)]
 R = [f"base.r[{i}]" for i in range(1, 4)]
 QUAT = [f"base.quat[{i}]" for i in range(1, 5)]
@@ -85,3 +87,40 @@ def test_cvode_on_model_exchange_follows_the_co_simulation_plant(plant):
     assert dq <= 1e-6
     assert dr <= 1e-6
     assert da <= 1e-6
+
+
+def test_fmi3_archive_declares_model_exchange():
+    assert validate_fmu(str(PLANT3)) == []
+    md = read_model_description(str(PLANT3), validate=True)
+    assert md.modelExchange is not None and md.coSimulation is not None
+    names = {v.name: v for v in md.modelVariables}
+    for state, n in [("state.x", 6), ("state.xd", 6), ("state.r0", 3), ("state.quat", 4)]:
+        der = names[f"der({state})"]
+        assert der.derivative is names[state] and names[state].shape == (n,)
+    assert [d.variable.name for d in md.derivatives] == [
+        "der(state.x)",
+        "der(state.xd)",
+        "der(state.r0)",
+        "der(state.quat)",
+    ]
+
+
+def test_fmi3_model_exchange_equals_fmi2(plant):
+    md = read_model_description(plant)
+    tau = [float(v.start) for v in md.modelVariables if v.name.startswith("tau[")]
+    tau[1] += 30.0
+    common = dict(
+        fmi_type="ModelExchange", solver="CVode", relative_tolerance=1e-10, stop_time=0.5,
+        output_interval=0.01,
+    )
+    two = simulate_fmu(plant, output=Q + R, start_values={"tau[2]": tau[1]}, **common)
+    three = simulate_fmu(str(PLANT3), output=["q", "base.r"], start_values={"tau": tau}, **common)
+    assert len(two) == len(three) == 51
+    gap = max(
+        np.max(np.abs(three["q"][:, i] - two[f"q[{i + 1}]"])) for i in range(6)
+    )
+    gap_r = max(
+        np.max(np.abs(three["base.r"][:, i] - two[f"base.r[{i + 1}]"])) for i in range(3)
+    )
+    print(f"FMI 3.0 vs FMI 2.0 Model Exchange: q {gap:.3g} rad, base.r {gap_r:.3g} m")
+    assert gap <= 1e-9 and gap_r <= 1e-9

@@ -120,7 +120,11 @@ FMI3_TYPES = {"Real": "Float64", "Integer": "Int32", "Enumeration": "Enumeration
 
 
 def _element(name):
-    """("q", 3) for "q[3]", (name, 0) for a scalar name."""
+    """("q", 3) for "q[3]", ("der(x)", 2) for "der(x[2])", (name, 0) for a
+    scalar name."""
+    m = re.fullmatch(r"der\((.*)\[(\d+)\]\)", name)
+    if m:
+        return (f"der({m.group(1)})", int(m.group(2)))
     m = re.fullmatch(r"(.*)\[(\d+)\]", name)
     return (m.group(1), int(m.group(2))) if m else (name, 0)
 
@@ -204,13 +208,14 @@ def test_fmi3_variables_map_the_fmi2_scalars(fmu3_path):
     assert n_values == len(md2.modelVariables) == len(seen)
 
     # ModelStructure: the FMI 2.0 dependencies, collapsed to FMI 3.0 variables
-    # (but the continuous states and derivatives of FMI 2.0 Model Exchange,
-    # locals of the FMI 3.0 Co-Simulation archive)
-    for kind2, kind3 in [(md2.outputs, md3.outputs), (md2.initialUnknowns, md3.initialUnknowns)]:
+    kinds = [
+        (md2.outputs, md3.outputs),
+        (md2.derivatives, md3.derivatives),
+        (md2.initialUnknowns, md3.initialUnknowns),
+    ]
+    for kind2, kind3 in kinds:
         want = {}
         for u in kind2:
-            if u.variable.causality == "local":
-                continue
             base = _element(u.variable.name)[0]
             deps = want.setdefault(base, set())
             if u.dependencies is None or deps is None:

@@ -38,6 +38,19 @@ use crate::types::*;
 /// design). Independent of `state.rs` on purpose.
 fn standard_table3(f: Func) -> &'static str {
     use Func::*;
+    // the Model Exchange functions (FMI 3.0 section 3.2), refused on a
+    // Co-Simulation instance in every state with their reason
+    match f {
+        Fmi3EnterEventMode | Fmi3SetTime => return "VW",
+        Fmi3UpdateDiscreteStates | Fmi3EnterContinuousTimeMode => return "V",
+        Fmi3CompletedIntegratorStep | Fmi3SetContinuousStates => return "W",
+        Fmi3GetContinuousStateDerivatives | Fmi3GetEventIndicators | Fmi3GetContinuousStates => {
+            return "NVWTE"
+        }
+        Fmi3GetNominalsOfContinuousStates => return "IVWTE",
+        Fmi3GetNumberOfEventIndicators | Fmi3GetNumberOfContinuousStates => return "INCFXTEVW",
+        _ => {}
+    }
     if unsupported_reason(f).is_some() {
         return "INCFXTEVW";
     }
@@ -49,7 +62,7 @@ fn standard_table3(f: Func) -> &'static str {
         | Fmi3InstantiateScheduledExecution => "S",
         Fmi3EnterInitializationMode => "I",
         Fmi3ExitInitializationMode => "N",
-        Fmi3Terminate => "CF",
+        Fmi3Terminate => "CFVW",
         Fmi3GetFloat32 | Fmi3GetFloat64 | Fmi3GetInt8 | Fmi3GetUInt8 | Fmi3GetInt16
         | Fmi3GetUInt16 | Fmi3GetInt32 | Fmi3GetUInt32 | Fmi3GetInt64 | Fmi3GetUInt64
         | Fmi3GetBoolean | Fmi3GetString | Fmi3GetBinary => "NCFXTEVW",
@@ -98,7 +111,9 @@ fn unsupported_reason(f: Func) -> Option<&'static str> {
         | Fmi3GetContinuousStates
         | Fmi3GetNominalsOfContinuousStates
         | Fmi3GetNumberOfEventIndicators
-        | Fmi3GetNumberOfContinuousStates => "this FMU implements Co-Simulation only",
+        | Fmi3GetNumberOfContinuousStates => {
+            "Model Exchange functions do not apply to an instance of fmi3InstantiateCoSimulation"
+        }
         Fmi3GetDirectionalDerivative => "providesDirectionalDerivatives is false",
         Fmi3GetAdjointDerivative => "providesAdjointDerivatives is false",
         Fmi3GetOutputDerivatives => "maxOutputDerivativeOrder is 0",
@@ -569,7 +584,8 @@ fn version_and_other_interface_types() {
         }
         let env = 0x1234 as *mut std::ffi::c_void;
         let tok = std::ffi::CString::new(token_a()).unwrap();
-        let me = fmi3InstantiateModelExchange(
+        let me = instantiate_model_exchange_with(
+            entries(),
             c"me".as_ptr(),
             tok.as_ptr(),
             ptr::null(),
@@ -577,6 +593,7 @@ fn version_and_other_interface_types() {
             1,
             env,
             Some(cb),
+            None,
         );
         assert!(me.is_null());
         let se = fmi3InstantiateScheduledExecution(
@@ -592,13 +609,19 @@ fn version_and_other_interface_types() {
             None,
         );
         assert!(se.is_null());
-        let lines = LINES.lock().unwrap().clone();
+        // the calls traced (logging on), then the errors
+        let mut lines = LINES.lock().unwrap().clone();
+        lines.retain(|l| l.1 != "logCalls");
         assert_eq!(lines.len(), 2, "{lines:?}");
         assert_eq!(lines[0].0, Fmi3Status::Error as i32);
         assert_eq!(lines[0].1, "logStatusError");
-        assert!(lines[0]
-            .2
-            .starts_with("fmi3InstantiateModelExchange: Model Exchange is not implemented"));
+        assert!(
+            lines[0]
+                .2
+                .starts_with("fmi3InstantiateModelExchange: the FMU"),
+            "{lines:?}"
+        );
+        assert!(lines[0].2.contains("implements Co-Simulation only"));
         assert!(lines[1].2.starts_with(
             "fmi3InstantiateScheduledExecution: Scheduled Execution is not implemented"
         ));

@@ -1,5 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="ContinuumSpaceRobot" instantiationToken="{49793189-2a6e-7f4d-7073-782a2f53ffdb}" description="Free-floating satellite with a three-segment cable-driven continuum arm (piecewise constant curvature, Lagrangian dynamics, free base with momentum conservation); Tang et al., Appl. Sci. 2025, 15, 2730" author="spacerobot developers" version="0.1.0" generationTool="fmu-build 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="ContinuumSpaceRobot" instantiationToken="{2e597be8-e390-3cc1-b426-b2a3ff524280}" description="Free-floating satellite with a three-segment cable-driven continuum arm (piecewise constant curvature, Lagrangian dynamics, free base with momentum conservation); Tang et al., Appl. Sci. 2025, 15, 2730" author="spacerobot developers" version="0.1.0" generationTool="fmu-build 0.1.0" variableNamingConvention="structured">
+  <ModelExchange modelIdentifier="ContinuumSpaceRobot" canGetAndSetFMUState="true" canSerializeFMUState="true" needsCompletedIntegratorStep="true"/>
   <CoSimulation modelIdentifier="ContinuumSpaceRobot" canGetAndSetFMUState="true" canSerializeFMUState="true" providesPerElementDependencies="true" canHandleVariableCommunicationStepSize="true" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="N.m">
@@ -193,25 +194,18 @@
     <Float64 name="state.quat" valueReference="2515" description="Continuous state: base attitude quaternion (w, x, y, z), body to inertial, read normalized; its rate keeps its norm" causality="local" variability="continuous" initial="calculated">
       <Dimension start="4"/>
     </Float64>
-    <Float64 name="der(state.x[1])" valueReference="2600" description="Rate of the bending coordinates" causality="local" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
-    <Float64 name="der(state.x[2])" valueReference="2601" description="Rate of the bending coordinates" causality="local" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
-    <Float64 name="der(state.x[3])" valueReference="2602" description="Rate of the bending coordinates" causality="local" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
-    <Float64 name="der(state.x[4])" valueReference="2603" description="Rate of the bending coordinates" causality="local" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
-    <Float64 name="der(state.x[5])" valueReference="2604" description="Rate of the bending coordinates" causality="local" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
-    <Float64 name="der(state.x[6])" valueReference="2605" description="Rate of the bending coordinates" causality="local" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
-    <Float64 name="der(state.xd[1])" valueReference="2606" description="Bending-coordinate acceleration from the forward dynamics under the inputs" causality="local" variability="continuous" initial="calculated" unit="rad/s2" displayUnit="deg/s2"/>
-    <Float64 name="der(state.xd[2])" valueReference="2607" description="Bending-coordinate acceleration from the forward dynamics under the inputs" causality="local" variability="continuous" initial="calculated" unit="rad/s2" displayUnit="deg/s2"/>
-    <Float64 name="der(state.xd[3])" valueReference="2608" description="Bending-coordinate acceleration from the forward dynamics under the inputs" causality="local" variability="continuous" initial="calculated" unit="rad/s2" displayUnit="deg/s2"/>
-    <Float64 name="der(state.xd[4])" valueReference="2609" description="Bending-coordinate acceleration from the forward dynamics under the inputs" causality="local" variability="continuous" initial="calculated" unit="rad/s2" displayUnit="deg/s2"/>
-    <Float64 name="der(state.xd[5])" valueReference="2610" description="Bending-coordinate acceleration from the forward dynamics under the inputs" causality="local" variability="continuous" initial="calculated" unit="rad/s2" displayUnit="deg/s2"/>
-    <Float64 name="der(state.xd[6])" valueReference="2611" description="Bending-coordinate acceleration from the forward dynamics under the inputs" causality="local" variability="continuous" initial="calculated" unit="rad/s2" displayUnit="deg/s2"/>
-    <Float64 name="der(state.r0[1])" valueReference="2612" description="Base velocity, from the conserved total momentum" causality="local" variability="continuous" initial="calculated" unit="m/s"/>
-    <Float64 name="der(state.r0[2])" valueReference="2613" description="Base velocity, from the conserved total momentum" causality="local" variability="continuous" initial="calculated" unit="m/s"/>
-    <Float64 name="der(state.r0[3])" valueReference="2614" description="Base velocity, from the conserved total momentum" causality="local" variability="continuous" initial="calculated" unit="m/s"/>
-    <Float64 name="der(state.quat[1])" valueReference="2615" description="Rate of the base attitude quaternion, (0, w0) (x) quat / 2 (unit 1/s)" causality="local" variability="continuous" initial="calculated"/>
-    <Float64 name="der(state.quat[2])" valueReference="2616" description="Rate of the base attitude quaternion, (0, w0) (x) quat / 2 (unit 1/s)" causality="local" variability="continuous" initial="calculated"/>
-    <Float64 name="der(state.quat[3])" valueReference="2617" description="Rate of the base attitude quaternion, (0, w0) (x) quat / 2 (unit 1/s)" causality="local" variability="continuous" initial="calculated"/>
-    <Float64 name="der(state.quat[4])" valueReference="2618" description="Rate of the base attitude quaternion, (0, w0) (x) quat / 2 (unit 1/s)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="der(state.x)" valueReference="2600" description="Rate of the bending coordinates" causality="local" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s" derivative="2500">
+      <Dimension start="6"/>
+    </Float64>
+    <Float64 name="der(state.xd)" valueReference="2606" description="Bending-coordinate acceleration from the forward dynamics under the inputs" causality="local" variability="continuous" initial="calculated" unit="rad/s2" displayUnit="deg/s2" derivative="2506">
+      <Dimension start="6"/>
+    </Float64>
+    <Float64 name="der(state.r0)" valueReference="2612" description="Base velocity, from the conserved total momentum" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="2512">
+      <Dimension start="3"/>
+    </Float64>
+    <Float64 name="der(state.quat)" valueReference="2615" description="Rate of the base attitude quaternion, (0, w0) (x) quat / 2 (unit 1/s)" causality="local" variability="continuous" initial="calculated" derivative="2515">
+      <Dimension start="4"/>
+    </Float64>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="12" dependencies=""/>
@@ -236,6 +230,10 @@
     <Output valueReference="124" dependencies=""/>
     <Output valueReference="125" dependencies=""/>
     <Output valueReference="126" dependencies=""/>
+    <ContinuousStateDerivative valueReference="2600" dependencies="2506"/>
+    <ContinuousStateDerivative valueReference="2606" dependencies="0 6 2500 2506 2512 2515"/>
+    <ContinuousStateDerivative valueReference="2612" dependencies="2500 2506 2512 2515"/>
+    <ContinuousStateDerivative valueReference="2615" dependencies="2500 2506 2512 2515"/>
     <InitialUnknown valueReference="12" dependencies="92"/>
     <InitialUnknown valueReference="18" dependencies="92 98"/>
     <InitialUnknown valueReference="24" dependencies="0 6 70 71 74 77 78 79 80 81 82 85 86 87 90 91 92 98 104 107 110 113 116 127"/>
@@ -258,5 +256,13 @@
     <InitialUnknown valueReference="124" dependencies="79 81"/>
     <InitialUnknown valueReference="125" dependencies="91 127"/>
     <InitialUnknown valueReference="126" dependencies="117"/>
+    <InitialUnknown valueReference="2500" dependencies="92"/>
+    <InitialUnknown valueReference="2506" dependencies="92 98"/>
+    <InitialUnknown valueReference="2512" dependencies="104"/>
+    <InitialUnknown valueReference="2515" dependencies="107"/>
+    <InitialUnknown valueReference="2600" dependencies="92 98"/>
+    <InitialUnknown valueReference="2606" dependencies="0 6 70 71 74 77 78 79 80 81 82 85 86 87 90 91 92 98 104 107 110 113 116 120 121 127"/>
+    <InitialUnknown valueReference="2612" dependencies="70 71 74 77 78 80 82 85 86 87 90 92 98 104 107 110 113 116"/>
+    <InitialUnknown valueReference="2615" dependencies="70 71 74 77 78 80 82 85 86 87 90 92 98 104 107 110 113 116"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -55,7 +55,7 @@ impl Standard for Fmi2 {
         let ms = &md.model_structure;
         let state_of = |i: usize| {
             let k = ms.derivatives.iter().position(|u| u.index == i + 1)?;
-            ms.states.get(k).copied()
+            ms.states.get(k).map(|&s| s as u64)
         };
         md.variables
             .iter()

@@ -1,5 +1,6 @@
-//! What the FMI 3.0 Co-Simulation `modelDescription.xml` writes its own
-//! way, through the FMI 3.0 view ([`crate::fmi3::view`]):
+//! What the FMI 3.0 `modelDescription.xml` (Co-Simulation, and Model
+//! Exchange where the description has it) writes its own way, through the
+//! FMI 3.0 view ([`crate::fmi3::view`]):
 //!
 //! * the `instantiationToken`, and `providesPerElementDependencies="true"`
 //!   and `hasEventMode="false"`, which are always written;
@@ -9,8 +10,10 @@
 //!   of start values;
 //! * the first variable is the independent variable `time`;
 //! * Enumeration types are `<EnumerationType>`;
-//! * `ModelStructure` lists `<Output>` and `<InitialUnknown>` elements whose
-//!   `valueReference` and `dependencies` are value references, not indices.
+//! * `ModelStructure` lists `<Output>`, `<ContinuousStateDerivative>` and
+//!   `<InitialUnknown>` elements whose `valueReference` and `dependencies`
+//!   are value references, not indices; a derivative's `derivative`
+//!   attribute is its state's value reference.
 
 use std::fmt;
 
@@ -138,6 +141,35 @@ impl Fmi3 {
         Ok(Fmi3 { view, time })
     }
 
+    /// The FMI 3.0 variables whose first element is a state derivative, in
+    /// the order of `<Derivatives>`.
+    fn derivative_variables<'a>(&'a self, md: &ModelDescription) -> Vec<&'a Variable3> {
+        let ms = &md.model_structure;
+        ms.derivatives
+            .iter()
+            .filter_map(|u| {
+                self.view
+                    .variables
+                    .iter()
+                    .find(|v| v.elements[0] + 1 == u.index)
+            })
+            .collect()
+    }
+
+    /// The value reference of the FMI 3.0 variable that `var` is the
+    /// derivative of (the state of its first element's `<Derivatives>`
+    /// entry), if it is one.
+    fn state_of(&self, md: &ModelDescription, var: &Variable3) -> Option<u64> {
+        let ms = &md.model_structure;
+        let k = ms
+            .derivatives
+            .iter()
+            .position(|u| u.index == var.elements[0] + 1)?;
+        let state = ms.states.get(k)? - 1;
+        let (iv, _) = self.view.owner[state];
+        Some(u64::from(self.view.variables[iv].value_reference))
+    }
+
     /// One `<Output>` or `<InitialUnknown>`: the variable's value reference and
     /// the value references of the variables it depends on (attribute left out
     /// when it depends on every known, empty when on none).
@@ -167,16 +199,24 @@ impl Standard for Fmi3 {
         "maxOutputDerivativeOrder",
         "hasEventMode",
     ];
-    const MODEL_EXCHANGE: &'static [&'static str] = &[];
+    const MODEL_EXCHANGE: &'static [&'static str] = &[
+        "needsExecutionTool",
+        "canBeInstantiatedOnlyOncePerProcess",
+        "canGetAndSetFMUState",
+        "canSerializeFMUState",
+        "providesDirectionalDerivatives",
+        "needsCompletedIntegratorStep",
+    ];
 
-    /// `time`, then the variables of the view.
+    /// `time`, then the variables of the view; a state derivative with the
+    /// value reference of its state.
     fn variables<'a>(&'a self, md: &'a ModelDescription) -> Vec<Var<'a>> {
         let view = self.view.variables.iter().map(|v| Var {
             name: &v.name,
             value_reference: v.value_reference,
             scalars: v.elements.iter().map(|&pos| &md.variables[pos]).collect(),
             is_array: v.is_array,
-            derivative: None,
+            derivative: self.state_of(md, v),
         });
         std::iter::once(Var::scalar(&self.time))
             .chain(view)
@@ -191,6 +231,9 @@ impl Standard for Fmi3 {
         var.declared_type(&mut e);
         var.initial(&mut e);
         var.value(&mut e);
+        if let Some(state) = var.derivative {
+            e.attr("derivative", &state.to_string());
+        }
         if var.is_array {
             e.open(w);
             let mut d = Elem::new("Dimension");
@@ -202,8 +245,9 @@ impl Standard for Fmi3 {
         }
     }
 
-    /// The outputs (by causality), then the initial unknowns (the variables
-    /// with an element among them), in `ModelVariables` order.
+    /// The outputs (by causality), the state derivatives (in state order),
+    /// then the initial unknowns (the variables with an element among them),
+    /// in `ModelVariables` order.
     fn model_structure(&self, md: &ModelDescription) -> Vec<(Option<&'static str>, Vec<Elem>)> {
         let ms = &md.model_structure;
         let vars = &self.view.variables;
@@ -212,17 +256,20 @@ impl Standard for Fmi3 {
             .filter(|v| v.first(md).causality == Causality::Output)
             .map(|v| self.unknown("Output", v, &ms.outputs))
             .collect();
+        let derivatives = self
+            .derivative_variables(md)
+            .into_iter()
+            .map(|v| self.unknown("ContinuousStateDerivative", v, &ms.derivatives))
+            .collect();
         let initial = vars
             .iter()
             .filter(|v| {
-                // the FMI 2.0 states and their derivatives are locals here
-                v.first(md).causality != Causality::Local
-                    && v.elements
-                        .iter()
-                        .any(|&pos| ms.initial_unknowns.iter().any(|u| u.index == pos + 1))
+                v.elements
+                    .iter()
+                    .any(|&pos| ms.initial_unknowns.iter().any(|u| u.index == pos + 1))
             })
             .map(|v| self.unknown("InitialUnknown", v, &ms.initial_unknowns))
             .collect();
-        vec![(None, outputs), (None, initial)]
+        vec![(None, outputs), (None, derivatives), (None, initial)]
     }
 }

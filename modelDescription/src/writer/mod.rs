@@ -71,8 +71,10 @@ struct Var<'a> {
     /// The scalars, in element order; the first carries the attributes.
     scalars: Vec<&'a ScalarVariable>,
     is_array: bool,
-    /// The 1-based index of the state this variable is the derivative of.
-    derivative: Option<usize>,
+    /// The state this variable is the derivative of, as the standard's
+    /// `derivative` attribute names it (FMI 2.0: its 1-based index, FMI 3.0:
+    /// its value reference).
+    derivative: Option<u64>,
 }
 
 /// The attributes of a variable come in groups that the standards place
@@ -267,6 +269,7 @@ fn me_capability(me: &ModelExchange, key: &str) -> bool {
     match key {
         "needsExecutionTool" => me.needs_execution_tool,
         "completedIntegratorStepNotNeeded" => me.completed_integrator_step_not_needed,
+        "needsCompletedIntegratorStep" => !me.completed_integrator_step_not_needed,
         "canBeInstantiatedOnlyOncePerProcess" => me.can_be_instantiated_only_once_per_process,
         "canNotUseMemoryManagementFunctions" => me.can_not_use_memory_management_functions,
         "canGetAndSetFMUstate" | "canGetAndSetFMUState" => me.can_get_and_set_fmu_state,
