@@ -17,8 +17,10 @@ use super::fmustate::{FmuState, LayerState};
 use super::index::{index3, Dependency3, Index3, Kind, Target3, VarIndex};
 use super::logging::{Item, ListItem, LogCategory, LogSink, Logger, OptList};
 use super::model::{FmuEntry, FmuModel, ModelError, ModelResult, ModelStatus};
-use super::state::{allowed, Api, Func, MachineState};
-use super::types::{fmi2FMUstate, Fmi2Status, Fmi2StatusKind, Fmi2Type, Fmi3DependencyKind};
+use super::state::{allowed, Api, Func, Interface, MachineState};
+use super::types::{
+    fmi2EventInfo, fmi2FMUstate, Fmi2Status, Fmi2StatusKind, Fmi2Type, Fmi3DependencyKind,
+};
 use fmtnum::Num;
 use model_description::writer::{causality_str, variability_str};
 
@@ -44,13 +46,24 @@ pub const NOT_INSTANTIATED3: &str =
 /// `fmi3InstantiateCoSimulation`) fails: the one place these messages are ended.
 #[cold]
 pub fn instantiate_failed(logger: &mut Logger, reason: fmt::Arguments<'_>) {
-    logger.begin(Func::Instantiate);
-    let next = match logger.api() {
-        Api::Fmi2 => NOT_INSTANTIATED,
-        Api::Fmi3 => NOT_INSTANTIATED3,
+    instantiate_failed_as(logger, Func::Instantiate, reason)
+}
+
+/// [`instantiate_failed`] of the instantiation function `func`.
+#[cold]
+fn instantiate_failed_as(logger: &mut Logger, func: Func, reason: fmt::Arguments<'_>) {
+    logger.begin(func);
+    let next = match (logger.api(), func) {
+        (Api::Fmi2, _) => NOT_INSTANTIATED,
+        (Api::Fmi3, Func::Fmi3InstantiateModelExchange) => NOT_INSTANTIATED3_ME,
+        (Api::Fmi3, _) => NOT_INSTANTIATED3,
     };
     logger.error(format_args!("{reason}; {next}"));
 }
+
+/// [`NOT_INSTANTIATED`] of `fmi3InstantiateModelExchange`.
+pub const NOT_INSTANTIATED3_ME: &str =
+    "no instance was created (fmi3InstantiateModelExchange returns NULL); call it again with corrected arguments";
 
 /// `Display` of the states in `mask`, e.g. `stepComplete or stepFailed`.
 struct States(super::state::StateMask);
@@ -97,6 +110,9 @@ pub struct Instance {
     fmi3: Option<&'static Index3>,
     /// FMI 2.0 value references of the elements an FMI 3.0 setter addresses.
     scratch_vr: Vec<u32>,
+    /// The interface type the instance was created for: Co-Simulation or
+    /// Model Exchange (whose state machine it then follows).
+    interface: Interface,
 }
 
 /// Starts a method: sets the function for the log prefix, traces the call
@@ -111,7 +127,7 @@ macro_rules! enter {
         if $self.logger.enabled(LogCategory::Calls) {
             $self.logger.call(format_args!($($fmt)*));
         }
-        if !allowed($self.logger.current(), $self.layer.machine) {
+        if !allowed($self.logger.current(), $self.layer.machine) || $self.wrong_interface() {
             return $self.forbidden();
         }
     }};
@@ -279,25 +295,39 @@ impl Instance {
         sink: Option<Box<dyn LogSink>>,
         logging_on: bool,
     ) -> Option<Instance> {
-        let found = match Fmi2Type::from_raw(fmu_type) {
-            Some(Fmi2Type::CoSimulation) => {
-                match entries.iter().find(|e| (e.description)().guid == guid) {
-                    Some(entry) => Ok((entry, None)),
-                    None => Err(format!(
-                        "fmuGUID \"{guid}\" does not match the GUID of any FMU in this binary (use the guid of its modelDescription.xml)"
-                    )),
-                }
-            }
-            Some(Fmi2Type::ModelExchange) => Err(
-                "fmuType fmi2ModelExchange is not supported: this FMU implements Co-Simulation only"
-                    .to_string(),
-            ),
+        let by_guid = || {
+            match entries.iter().find(|e| (e.description)().guid == guid) {
+            Some(entry) => Ok((entry, None)),
             None => Err(format!(
-                "fmuType {fmu_type} is not an fmi2Type (fmi2CoSimulation = 1)"
+                "fmuGUID \"{guid}\" does not match the GUID of any FMU in this binary (use the guid of its modelDescription.xml)"
             )),
+        }
+        };
+        let (found, interface) = match Fmi2Type::from_raw(fmu_type) {
+            Some(Fmi2Type::CoSimulation) => (by_guid(), Interface::CoSimulation),
+            Some(Fmi2Type::ModelExchange) => {
+                let found = by_guid().and_then(|(entry, ix)| {
+                    let md = (entry.description)();
+                    if md.model_exchange.is_some() {
+                        Ok((entry, ix))
+                    } else {
+                        Err(format!(
+                            "fmuType fmi2ModelExchange is not supported: the FMU '{}' implements Co-Simulation only",
+                            md.model_name
+                        ))
+                    }
+                });
+                (found, Interface::ModelExchange)
+            }
+            None => (
+                Err(format!(
+                    "fmuType {fmu_type} is not an fmi2Type (fmi2ModelExchange = 0, fmi2CoSimulation = 1)"
+                )),
+                Interface::CoSimulation,
+            ),
         };
         let logger = Logger::for_api(sink, logging_on, Api::Fmi2);
-        Self::build(found, instance_name, logger, format_args!(
+        Self::build(found, interface, instance_name, logger, format_args!(
             "instanceName=\"{instance_name}\", fmuType={fmu_type}, fmuGUID=\"{guid}\", loggingOn={logging_on}"
         ))
     }
@@ -309,11 +339,18 @@ impl Instance {
     /// found (`Err`: why) or either fails.
     fn build(
         found: Result<(&FmuEntry, Option<&'static Index3>), String>,
+        interface: Interface,
         instance_name: &str,
         mut logger: Logger,
         call: fmt::Arguments<'_>,
     ) -> Option<Instance> {
-        logger.begin(Func::Instantiate);
+        let instantiation = match interface {
+            Interface::ModelExchange if logger.api() == Api::Fmi3 => {
+                Func::Fmi3InstantiateModelExchange
+            }
+            _ => Func::Instantiate,
+        };
+        logger.begin(instantiation);
         logger.call(call);
         let parts = found.and_then(|(entry, fmi3)| {
             let description = (entry.description)();
@@ -330,7 +367,7 @@ impl Instance {
         let (description, index, model, fmi3) = match parts {
             Ok(parts) => parts,
             Err(reason) => {
-                instantiate_failed(&mut logger, format_args!("{reason}"));
+                instantiate_failed_as(&mut logger, instantiation, format_args!("{reason}"));
                 return None;
             }
         };
@@ -346,6 +383,7 @@ impl Instance {
             scratch_bool: Vec::new(),
             fmi3,
             scratch_vr: Vec::new(),
+            interface,
         })
     }
 
@@ -390,13 +428,40 @@ impl Instance {
         Fmi2Status::Error
     }
 
+    /// Whether the current function is an FMI 2.0 function of the other
+    /// interface type than this instance's (the table allows some Model
+    /// Exchange functions in states a Co-Simulation instance is in too, and
+    /// the status functions of Co-Simulation in terminated).
+    #[inline]
+    fn wrong_interface(&self) -> bool {
+        let func = self.logger.current();
+        let iface = func.interface();
+        iface != Interface::Common && iface != self.interface && func.api() == Api::Fmi2
+    }
+
     #[cold]
     fn forbidden(&mut self) -> Fmi2Status {
         let state = self.layer.machine;
         let func = self.logger.current();
-        let rule = match self.logger.api() {
-            Api::Fmi2 => "FMI 2.0 section 4.2.4",
-            Api::Fmi3 => "FMI 3.0 Co-Simulation state machine, without event mode",
+        let other = match (func.interface(), self.interface) {
+            (Interface::ModelExchange, Interface::CoSimulation) => Some("Co-Simulation"),
+            (Interface::CoSimulation, Interface::ModelExchange) => Some("Model Exchange"),
+            _ => None,
+        };
+        if let Some(other) = other {
+            let kind = match func.interface() {
+                Interface::ModelExchange => "Model Exchange",
+                _ => "Co-Simulation",
+            };
+            return self.fail(format_args!(
+                "not allowed in state {state}: {func} is a {kind} function, and this instance was instantiated for {other}"
+            ));
+        }
+        let rule = match (self.logger.api(), self.interface) {
+            (Api::Fmi2, Interface::ModelExchange) => "FMI 2.0 section 3.2.3",
+            (Api::Fmi2, _) => "FMI 2.0 section 4.2.4",
+            (Api::Fmi3, Interface::ModelExchange) => "FMI 3.0 Model Exchange state machine",
+            (Api::Fmi3, _) => "FMI 3.0 Co-Simulation state machine, without event mode",
         };
         self.fail(format_args!(
             "not allowed in state {state}, only in {} ({rule})",
@@ -647,7 +712,10 @@ impl Instance {
         if let Err(e) = self.unless_warning(result) {
             return self.fail(format_args!("{}", e.message));
         }
-        self.layer.machine = MachineState::StepComplete;
+        self.layer.machine = match self.interface {
+            Interface::ModelExchange => MachineState::EventMode,
+            _ => MachineState::StepComplete,
+        };
         self.done()
     }
 
@@ -924,6 +992,165 @@ impl Instance {
         self.done()
     }
 
+    // ----- Model Exchange (section 3.2) --------------------------------------
+
+    /// `fmi2EnterEventMode`: eventMode (the states and time stay).
+    pub fn enter_event_mode(&mut self) -> Fmi2Status {
+        enter!(self, Func::EnterEventMode);
+        self.layer.machine = MachineState::EventMode;
+        self.done()
+    }
+
+    /// `fmi2NewDiscreteStates`: the model has no discrete states, no time
+    /// events and never asks to terminate; the point is accepted as by
+    /// `fmi2CompletedIntegratorStep`.
+    pub fn new_discrete_states(&mut self, info: Option<&mut fmi2EventInfo>) -> Fmi2Status {
+        enter!(self, Func::NewDiscreteStates);
+        let info = check!(self.required(info, "fmi2eventInfo"));
+        let result = self.model.completed_integrator_step(&mut self.logger);
+        if let Err(e) = self.unless_warning(result) {
+            return self.model_error(e);
+        }
+        *info = fmi2EventInfo::default();
+        self.done()
+    }
+
+    /// `fmi2EnterContinuousTimeMode`.
+    pub fn enter_continuous_time_mode(&mut self) -> Fmi2Status {
+        enter!(self, Func::EnterContinuousTimeMode);
+        self.layer.machine = MachineState::ContinuousTimeMode;
+        self.done()
+    }
+
+    /// `fmi2CompletedIntegratorStep`: no step event, no request to terminate.
+    pub fn completed_integrator_step(
+        &mut self,
+        no_set_prior: bool,
+        enter_event_mode: Option<&mut c_int>,
+        terminate: Option<&mut c_int>,
+    ) -> Fmi2Status {
+        enter!(
+            self,
+            Func::CompletedIntegratorStep,
+            "noSetFMUStatePriorToCurrentPoint={no_set_prior}"
+        );
+        let enter_event_mode = check!(self.required(enter_event_mode, "enterEventMode"));
+        let terminate = check!(self.required(terminate, "terminateSimulation"));
+        let result = self.model.completed_integrator_step(&mut self.logger);
+        if let Err(e) = self.unless_warning(result) {
+            return self.model_error(e);
+        }
+        *enter_event_mode = 0;
+        *terminate = 0;
+        self.layer.last_successful_time = self.layer.time;
+        self.layer.step_count += 1;
+        self.done()
+    }
+
+    /// `fmi2SetTime`: a finite time.
+    pub fn set_time(&mut self, t: f64) -> Fmi2Status {
+        enter!(self, Func::SetTime, "time={}", Num(t));
+        if !t.is_finite() {
+            return self.fail(format_args!("time {} is not finite", Num(t)));
+        }
+        self.layer.time = t;
+        self.model.set_time(t);
+        self.done()
+    }
+
+    /// The error of a state vector argument `what` of `n` values where the
+    /// FMU has `nx` states; `None` if `n` is right.
+    fn state_count(&mut self, what: &str, n: usize) -> Result<(), Fmi2Status> {
+        let nx = self.model.continuous_states();
+        if n == nx {
+            return Ok(());
+        }
+        Err(self.fail(format_args!(
+            "{what} has {n} elements, but this FMU has {nx} continuous states"
+        )))
+    }
+
+    /// The name of the `k`-th continuous state (of `<Derivatives>`).
+    fn state_name(&self, k: usize) -> &'static str {
+        let ms = &self.description.model_structure;
+        ms.states
+            .get(k)
+            .and_then(|&i| self.description.variables.get(i - 1))
+            .map_or("(unnamed state)", |v| v.name.as_str())
+    }
+
+    /// `fmi2SetContinuousStates`: `nx` finite values (a NaN or infinite one
+    /// is the call's error, naming its state; nothing is set).
+    pub fn set_continuous_states(&mut self, x: Option<&[f64]>, nx: usize) -> Fmi2Status {
+        enter!(self, Func::SetContinuousStates, "nx={nx}, x={}", OptList(x));
+        check!(self.state_count("x", nx));
+        let x = check!(self.required(x, "x"));
+        if let Some(k) = x.iter().position(|v| !v.is_finite()) {
+            let name = self.state_name(k);
+            return self.fail(format_args!(
+                "continuous state {} ('{name}') is {}; nothing was set",
+                k + 1,
+                Num(x[k])
+            ));
+        }
+        let result = self.model.set_continuous_states(x);
+        match self.unless_warning(result) {
+            Ok(()) => self.done(),
+            Err(e) => self.model_error(e),
+        }
+    }
+
+    /// `fmi2GetContinuousStates`.
+    pub fn get_continuous_states(&mut self, x: Option<&mut [f64]>, nx: usize) -> Fmi2Status {
+        enter!(self, Func::GetContinuousStates, "nx={nx}");
+        check!(self.state_count("x", nx));
+        let x = check!(self.required(x, "x"));
+        let result = self.model.get_continuous_states(x);
+        match self.unless_warning(result) {
+            Ok(()) => self.done(),
+            Err(e) => self.model_error(e),
+        }
+    }
+
+    /// `fmi2GetDerivatives`: a model `Discard` (dynamics that cannot be
+    /// evaluated at these states) is `fmi2Discard`, the instance stays in
+    /// its state.
+    pub fn get_derivatives(&mut self, dx: Option<&mut [f64]>, nx: usize) -> Fmi2Status {
+        enter!(self, Func::GetDerivatives, "nx={nx}");
+        check!(self.state_count("derivatives", nx));
+        let dx = check!(self.required(dx, "derivatives"));
+        let result = self.model.get_derivatives(dx);
+        match self.unless_warning(result) {
+            Ok(()) => self.done(),
+            Err(e) => self.model_error(e),
+        }
+    }
+
+    /// `fmi2GetEventIndicators`: this layer's FMUs have none
+    /// (`numberOfEventIndicators="0"`), so `ni` must be 0.
+    pub fn get_event_indicators(&mut self, _z: Option<&mut [f64]>, ni: usize) -> Fmi2Status {
+        enter!(self, Func::GetEventIndicators, "ni={ni}");
+        if ni != 0 {
+            return self.fail(format_args!(
+                "ni = {ni}, but this FMU has no event indicators (numberOfEventIndicators=\"0\")"
+            ));
+        }
+        self.done()
+    }
+
+    /// `fmi2GetNominalsOfContinuousStates`.
+    pub fn get_nominals_of_continuous_states(
+        &mut self,
+        nominals: Option<&mut [f64]>,
+        nx: usize,
+    ) -> Fmi2Status {
+        enter!(self, Func::GetNominalsOfContinuousStates, "nx={nx}");
+        check!(self.state_count("x_nominal", nx));
+        let nominals = check!(self.required(nominals, "x_nominal"));
+        self.model.nominals_of_continuous_states(nominals);
+        self.done()
+    }
+
     /// `fmi2CancelStep`: only allowed in stepInProgress, which is never
     /// entered (no asynchronous steps), so this is always an error.
     pub fn cancel_step(&mut self) -> Fmi2Status {
@@ -1020,6 +1247,21 @@ impl Instance {
             st.machine_state()
         );
         check!(self.own_state(st));
+        let me_state = matches!(
+            st.layer.machine,
+            MachineState::EventMode | MachineState::ContinuousTimeMode
+        );
+        let cs_state = matches!(
+            st.layer.machine,
+            MachineState::StepComplete | MachineState::StepFailed | MachineState::StepCanceled
+        );
+        let me = self.interface == Interface::ModelExchange;
+        if (me && cs_state) || (!me && me_state) {
+            let state = st.layer.machine;
+            return self.fail(format_args!(
+                "the FMU state was taken in state {state}, which an instance of this interface type never is in"
+            ));
+        }
         self.model = st.model.clone_model();
         self.layer = st.layer;
         self.done()
@@ -1129,6 +1371,16 @@ impl fmt::Display for Var3Name<'_> {
     }
 }
 
+/// The outputs of `fmi3UpdateDiscreteStates`, each `None` for a NULL pointer.
+pub struct UpdateOutputs<'a> {
+    pub discrete_states_need_update: Option<&'a mut bool>,
+    pub terminate_simulation: Option<&'a mut bool>,
+    pub nominals_changed: Option<&'a mut bool>,
+    pub values_changed: Option<&'a mut bool>,
+    pub next_event_time_defined: Option<&'a mut bool>,
+    pub next_event_time: Option<&'a mut f64>,
+}
+
 /// The outputs of `fmi3DoStep`, each `None` for a NULL pointer.
 pub struct StepOutputs<'a> {
     pub event_handling_needed: Option<&'a mut bool>,
@@ -1156,6 +1408,48 @@ impl Instance {
                     .to_string(),
             )
         } else {
+            Self::by_token(entries, token)
+        };
+        let logger = Logger::for_api(sink, logging_on, Api::Fmi3);
+        Self::build(found, Interface::CoSimulation, instance_name, logger, format_args!(
+            "instanceName=\"{instance_name}\", instantiationToken=\"{token}\", loggingOn={logging_on}, eventModeUsed={event_mode_used}"
+        ))
+    }
+
+    /// `fmi3InstantiateModelExchange` (FMI 3.0 section 3.2.1): the entry
+    /// whose FMI 3.0 instantiation token is `token`, which must describe
+    /// `<ModelExchange>`.
+    pub fn instantiate3_model_exchange(
+        entries: &[FmuEntry],
+        instance_name: &str,
+        token: &str,
+        sink: Option<Box<dyn LogSink>>,
+        logging_on: bool,
+    ) -> Option<Instance> {
+        let found = Self::by_token(entries, token).and_then(|(entry, ix)| {
+            let md = (entry.description)();
+            if md.model_exchange.is_some() {
+                Ok((entry, ix))
+            } else {
+                Err(format!(
+                    "the FMU '{}' implements Co-Simulation only (its modelDescription.xml has no <ModelExchange>); use fmi3InstantiateCoSimulation",
+                    md.model_name
+                ))
+            }
+        });
+        let logger = Logger::for_api(sink, logging_on, Api::Fmi3);
+        Self::build(found, Interface::ModelExchange, instance_name, logger, format_args!(
+            "instanceName=\"{instance_name}\", instantiationToken=\"{token}\", loggingOn={logging_on}"
+        ))
+    }
+
+    /// The entry whose FMI 3.0 instantiation token is `token`, with its FMI
+    /// 3.0 variables.
+    fn by_token<'e>(
+        entries: &'e [FmuEntry],
+        token: &str,
+    ) -> Result<(&'e FmuEntry, Option<&'static Index3>), String> {
+        {
             let hit = entries
                 .iter()
                 .find_map(|entry| match index3((entry.description)()) {
@@ -1173,11 +1467,81 @@ impl Instance {
                     "instantiationToken \"{token}\" does not match the token of any FMU in this binary (use the instantiationToken of its FMI 3.0 modelDescription.xml)"
                 ))
             })
+        }
+    }
+
+    /// Whether this instance was created for Model Exchange.
+    pub fn is_model_exchange(&self) -> bool {
+        self.interface == Interface::ModelExchange
+    }
+
+    /// `fmi3UpdateDiscreteStates`: as `fmi2NewDiscreteStates`, the outputs
+    /// all false (no time event).
+    pub fn update_discrete_states(&mut self, out: UpdateOutputs<'_>) -> Fmi2Status {
+        let UpdateOutputs {
+            discrete_states_need_update: Some(need),
+            terminate_simulation: Some(terminate),
+            nominals_changed: Some(nominals),
+            values_changed: Some(values),
+            next_event_time_defined: Some(defined),
+            next_event_time: Some(next),
+        } = out
+        else {
+            return self.reject(
+                Func::NewDiscreteStates,
+                format_args!("an output argument of fmi3UpdateDiscreteStates is NULL"),
+            );
         };
-        let logger = Logger::for_api(sink, logging_on, Api::Fmi3);
-        Self::build(found, instance_name, logger, format_args!(
-            "instanceName=\"{instance_name}\", instantiationToken=\"{token}\", loggingOn={logging_on}, eventModeUsed={event_mode_used}"
-        ))
+        let mut info = fmi2EventInfo::default();
+        let status = self.new_discrete_states(Some(&mut info));
+        (*need, *terminate, *nominals, *values, *defined) = (false, false, false, false, false);
+        *next = 0.0;
+        status
+    }
+
+    /// `fmi3CompletedIntegratorStep`, its outputs C `bool`s.
+    pub fn completed_integrator_step3(
+        &mut self,
+        no_set_prior: bool,
+        enter_event_mode: Option<&mut bool>,
+        terminate: Option<&mut bool>,
+    ) -> Fmi2Status {
+        let (Some(enter), Some(term)) = (enter_event_mode, terminate) else {
+            return self.reject(
+                Func::CompletedIntegratorStep,
+                format_args!("argument enterEventMode or terminateSimulation is NULL"),
+            );
+        };
+        let (mut e, mut t) = (0, 0);
+        let status = self.completed_integrator_step(no_set_prior, Some(&mut e), Some(&mut t));
+        (*enter, *term) = (e != 0, t != 0);
+        status
+    }
+
+    /// `fmi3GetNumberOfContinuousStates`.
+    pub fn number_of_continuous_states(&mut self, n: Option<&mut usize>) -> Fmi2Status {
+        enter!(self, Func::Fmi3GetNumberOfContinuousStates);
+        let n = check!(self.required(n, "nContinuousStates"));
+        *n = self.model.continuous_states();
+        self.done()
+    }
+
+    /// `fmi3GetNumberOfEventIndicators`: none.
+    pub fn number_of_event_indicators(&mut self, n: Option<&mut usize>) -> Fmi2Status {
+        enter!(self, Func::Fmi3GetNumberOfEventIndicators);
+        let n = check!(self.required(n, "nEventIndicators"));
+        *n = 0;
+        self.done()
+    }
+
+    /// A Model Exchange function on an instance of another interface type
+    /// (`func`): `fmi3Error` with `why`, in whatever state.
+    pub fn unsupported_in_any_state(&mut self, func: Func, why: &str) -> Fmi2Status {
+        self.logger.begin(func);
+        if self.logger.enabled(LogCategory::Calls) {
+            self.logger.call(format_args!(""));
+        }
+        self.fail(format_args!("not supported: {why}"))
     }
 
     /// The FMI 3.0 variables; `None` logs the error (an instance of FMI 2.0

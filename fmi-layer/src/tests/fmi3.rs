@@ -31,36 +31,51 @@ use crate::types::*;
 /// Co-Simulation state machine without event mode (letters as in
 /// `tests.rs`: S startAndEnd, I instantiated, N initializationMode, C step
 /// mode, P -, F step mode after a discarded step, X -, T terminated, E
-/// error, Z fatal). Functions of features the FMU lacks may be called in
+/// error, Z fatal; V eventMode, W continuousTimeMode: the Model Exchange
+/// states, in which the functions shared with Model Exchange are allowed
+/// too). Functions of features the FMU lacks may be called in
 /// every state of an instance and answer with the reason (the layer's
 /// design). Independent of `state.rs` on purpose.
 fn standard_table3(f: Func) -> &'static str {
     use Func::*;
+    // the Model Exchange functions (FMI 3.0 section 3.2), refused on a
+    // Co-Simulation instance in every state with their reason
+    match f {
+        Fmi3EnterEventMode | Fmi3SetTime => return "VW",
+        Fmi3UpdateDiscreteStates | Fmi3EnterContinuousTimeMode => return "V",
+        Fmi3CompletedIntegratorStep | Fmi3SetContinuousStates => return "W",
+        Fmi3GetContinuousStateDerivatives | Fmi3GetEventIndicators | Fmi3GetContinuousStates => {
+            return "NVWTE"
+        }
+        Fmi3GetNominalsOfContinuousStates => return "IVWTE",
+        Fmi3GetNumberOfEventIndicators | Fmi3GetNumberOfContinuousStates => return "INCFXTEVW",
+        _ => {}
+    }
     if unsupported_reason(f).is_some() {
-        return "INCFXTE";
+        return "INCFXTEVW";
     }
     match f {
-        Fmi3GetVersion => "SINCPFXTEZ",
-        Fmi3SetDebugLogging | Fmi3FreeInstance | Fmi3Reset => "INCFXTE",
+        Fmi3GetVersion => "SINCPFXTEZVW",
+        Fmi3SetDebugLogging | Fmi3FreeInstance | Fmi3Reset => "INCFXTEVW",
         Fmi3InstantiateModelExchange
         | Fmi3InstantiateCoSimulation
         | Fmi3InstantiateScheduledExecution => "S",
         Fmi3EnterInitializationMode => "I",
         Fmi3ExitInitializationMode => "N",
-        Fmi3Terminate => "CF",
+        Fmi3Terminate => "CFVW",
         Fmi3GetFloat32 | Fmi3GetFloat64 | Fmi3GetInt8 | Fmi3GetUInt8 | Fmi3GetInt16
         | Fmi3GetUInt16 | Fmi3GetInt32 | Fmi3GetUInt32 | Fmi3GetInt64 | Fmi3GetUInt64
-        | Fmi3GetBoolean | Fmi3GetString | Fmi3GetBinary => "NCFXTE",
+        | Fmi3GetBoolean | Fmi3GetString | Fmi3GetBinary => "NCFXTEVW",
         Fmi3SetFloat32 | Fmi3SetFloat64 | Fmi3SetInt8 | Fmi3SetUInt8 | Fmi3SetInt16
         | Fmi3SetUInt16 | Fmi3SetInt32 | Fmi3SetUInt32 | Fmi3SetInt64 | Fmi3SetUInt64
-        | Fmi3SetBoolean | Fmi3SetString | Fmi3SetBinary => "INC",
-        Fmi3GetNumberOfVariableDependencies | Fmi3GetVariableDependencies => "INCFXTE",
+        | Fmi3SetBoolean | Fmi3SetString | Fmi3SetBinary => "INCVW",
+        Fmi3GetNumberOfVariableDependencies | Fmi3GetVariableDependencies => "INCFXTEVW",
         Fmi3GetFMUState
         | Fmi3SetFMUState
         | Fmi3FreeFMUState
         | Fmi3SerializedFMUStateSize
         | Fmi3SerializeFMUState
-        | Fmi3DeserializeFMUState => "INCFXTE",
+        | Fmi3DeserializeFMUState => "INCFXTEVW",
         Fmi3DoStep => "C",
         _ => unreachable!("{f}: not an FMI 3.0 function or missing here"),
     }
@@ -96,7 +111,9 @@ fn unsupported_reason(f: Func) -> Option<&'static str> {
         | Fmi3GetContinuousStates
         | Fmi3GetNominalsOfContinuousStates
         | Fmi3GetNumberOfEventIndicators
-        | Fmi3GetNumberOfContinuousStates => "this FMU implements Co-Simulation only",
+        | Fmi3GetNumberOfContinuousStates => {
+            "Model Exchange functions do not apply to an instance of fmi3InstantiateCoSimulation"
+        }
         Fmi3GetDirectionalDerivative => "providesDirectionalDerivatives is false",
         Fmi3GetAdjointDerivative => "providesAdjointDerivatives is false",
         Fmi3GetOutputDerivatives => "maxOutputDerivativeOrder is 0",
@@ -117,7 +134,7 @@ fn state_table3_matches_standard() {
             n += 1;
         }
     }
-    assert_eq!(n, 75 * 10);
+    assert_eq!(n, 75 * 12);
 }
 
 #[test]
@@ -567,7 +584,8 @@ fn version_and_other_interface_types() {
         }
         let env = 0x1234 as *mut std::ffi::c_void;
         let tok = std::ffi::CString::new(token_a()).unwrap();
-        let me = fmi3InstantiateModelExchange(
+        let me = instantiate_model_exchange_with(
+            entries(),
             c"me".as_ptr(),
             tok.as_ptr(),
             ptr::null(),
@@ -575,6 +593,7 @@ fn version_and_other_interface_types() {
             1,
             env,
             Some(cb),
+            None,
         );
         assert!(me.is_null());
         let se = fmi3InstantiateScheduledExecution(
@@ -590,13 +609,19 @@ fn version_and_other_interface_types() {
             None,
         );
         assert!(se.is_null());
-        let lines = LINES.lock().unwrap().clone();
+        // the calls traced (logging on), then the errors
+        let mut lines = LINES.lock().unwrap().clone();
+        lines.retain(|l| l.1 != "logCalls");
         assert_eq!(lines.len(), 2, "{lines:?}");
         assert_eq!(lines[0].0, Fmi3Status::Error as i32);
         assert_eq!(lines[0].1, "logStatusError");
-        assert!(lines[0]
-            .2
-            .starts_with("fmi3InstantiateModelExchange: Model Exchange is not implemented"));
+        assert!(
+            lines[0]
+                .2
+                .starts_with("fmi3InstantiateModelExchange: the FMU"),
+            "{lines:?}"
+        );
+        assert!(lines[0].2.contains("implements Co-Simulation only"));
         assert!(lines[1].2.starts_with(
             "fmi3InstantiateScheduledExecution: Scheduled Execution is not implemented"
         ));
@@ -913,6 +938,7 @@ fn array_description() -> &'static ModelDescription {
             model_structure: ModelStructure {
                 outputs: vec![out(4, vec![2]), out(5, vec![3]), out(6, vec![2, 4])],
                 derivatives: vec![],
+                states: vec![],
                 initial_unknowns: vec![
                     out(4, vec![1, 2]),
                     out(5, vec![1, 3]),

@@ -1,5 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="ContinuumSpaceRobot" instantiationToken="{78a11a48-b3eb-4051-afe7-50ac845fd990}" description="Free-floating satellite with a three-segment cable-driven continuum arm (piecewise constant curvature, Lagrangian dynamics, free base with momentum conservation); Tang et al., Appl. Sci. 2025, 15, 2730" author="spacerobot developers" version="0.1.0" generationTool="fmu-build 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="ContinuumSpaceRobot" instantiationToken="{2e597be8-e390-3cc1-b426-b2a3ff524280}" description="Free-floating satellite with a three-segment cable-driven continuum arm (piecewise constant curvature, Lagrangian dynamics, free base with momentum conservation); Tang et al., Appl. Sci. 2025, 15, 2730" author="spacerobot developers" version="0.1.0" generationTool="fmu-build 0.1.0" variableNamingConvention="structured">
+  <ModelExchange modelIdentifier="ContinuumSpaceRobot" canGetAndSetFMUState="true" canSerializeFMUState="true" needsCompletedIntegratorStep="true"/>
   <CoSimulation modelIdentifier="ContinuumSpaceRobot" canGetAndSetFMUState="true" canSerializeFMUState="true" providesPerElementDependencies="true" canHandleVariableCommunicationStepSize="true" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="N.m">
@@ -170,9 +171,9 @@
       <Dimension start="3"/>
     </Float64>
     <Boolean name="zero_momentum" valueReference="116" description="Choose the initial base velocity so that the total momentum is zero" causality="parameter" variability="fixed" initial="exact" start="true"/>
-    <Enumeration name="solver" valueReference="117" description="Integrator: 1 explicit Euler (paper&apos;s ode1), 2 classic RK4, 3 adaptive Dormand-Prince 5(4), 4 modal collocation with error control (exact bending modes; default)" causality="parameter" variability="fixed" declaredType="Solver" initial="exact" min="1" max="4" start="4"/>
-    <Float64 name="h_max" valueReference="118" description="Largest internal step; a communication step is split into ceil(h/h_max - 1e-9) equal steps (solvers 1, 2)" causality="parameter" variability="fixed" initial="exact" unit="s" min="0" start="0.001"/>
-    <Float64 name="tol" valueReference="119" description="Relative tolerance of the error-controlled solvers 3 and 4 (the master&apos;s tolerance from fmi2SetupExperiment or fmi3EnterInitializationMode wins when given); solver 3 needs about 1e-8 for the accuracy solver 4 has at 1e-5" causality="parameter" variability="fixed" initial="exact" min="0" max="1" start="1e-5"/>
+    <Enumeration name="solver" valueReference="117" description="Integrator: 1 explicit Euler (paper&apos;s ode1), 2 classic RK4, 3 adaptive Dormand-Prince 5(4), 4 modal collocation with error control (exact bending modes; default); Co-Simulation only, under Model Exchange the host integrates" causality="parameter" variability="fixed" declaredType="Solver" initial="exact" min="1" max="4" start="4"/>
+    <Float64 name="h_max" valueReference="118" description="Largest internal step; a communication step is split into ceil(h/h_max - 1e-9) equal steps (solvers 1, 2); Co-Simulation only" causality="parameter" variability="fixed" initial="exact" unit="s" min="0" start="0.001"/>
+    <Float64 name="tol" valueReference="119" description="Relative tolerance of the error-controlled solvers 3 and 4 (the master&apos;s tolerance from fmi2SetupExperiment or fmi3EnterInitializationMode wins when given); solver 3 needs about 1e-8 for the accuracy solver 4 has at 1e-5; Co-Simulation only" causality="parameter" variability="fixed" initial="exact" min="0" max="1" start="1e-5"/>
     <Float64 name="dist.amp" valueReference="120" description="Amplitude of the paper&apos;s disturbance D = amp (sin t + r), added to d" causality="parameter" variability="fixed" initial="exact" unit="rad/s2" displayUnit="deg/s2" start="0"/>
     <Int32 name="dist.seed" valueReference="121" description="Seed of the disturbance&apos;s counter-based random numbers" causality="parameter" variability="fixed" initial="exact" min="-2147483648" max="2147483647" start="1"/>
     <Int32 name="contract.geometry" valueReference="122" description="Parameter contract: fingerprint of the geometry parameters seg.l, base.b, rod.n, disc.n (FNV-1a of their exact bits, 0 = not checked); the plant&apos;s output is connected to the controller&apos;s input of the same name" causality="output" variability="discrete" initial="calculated"/>
@@ -181,6 +182,30 @@
     <Int32 name="contract.theta_reg" valueReference="125" description="Parameter contract: fingerprint of the joint force input parameters theta_reg, tau.coords (FNV-1a of their exact bits, 0 = not checked); the plant&apos;s output is connected to the controller&apos;s input of the same name" causality="output" variability="discrete" initial="calculated"/>
     <Int32 name="contract.integrator" valueReference="126" description="Parameter contract: the plant&apos;s integrator class, 1 explicit Euler (solver = 1, needs ctrl.zoh_comp = false), 2 accurate (solver = 2, 3, 4), 0 = not checked; the plant&apos;s output is connected to the controller&apos;s input of the same name" causality="output" variability="discrete" initial="calculated"/>
     <Enumeration name="tau.coords" valueReference="127" description="Coordinates the joint force tau is conjugate to: paper q = [phi1, theta1, ...] (the phi force mapped as tau_phi*theta/(theta^2 + theta_reg^2), so no force across the bending plane passes where a segment is straight) or bending x = [a1, b1, ...], (a, b) = theta (cos phi, sin phi) (applied as it is; needs the controller&apos;s ctrl.coords = bending); the same value in both FMUs" causality="parameter" variability="fixed" declaredType="Coords" initial="exact" min="1" max="2" start="1"/>
+    <Float64 name="state.x" valueReference="2500" description="Continuous state: bending coordinates (theta_i cos phi_i, theta_i sin phi_i) of the three segments" causality="local" variability="continuous" initial="calculated" unit="rad" displayUnit="deg">
+      <Dimension start="6"/>
+    </Float64>
+    <Float64 name="state.xd" valueReference="2506" description="Continuous state: rates of the bending coordinates" causality="local" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s">
+      <Dimension start="6"/>
+    </Float64>
+    <Float64 name="state.r0" valueReference="2512" description="Continuous state: base centre of mass, inertial frame" causality="local" variability="continuous" initial="calculated" unit="m">
+      <Dimension start="3"/>
+    </Float64>
+    <Float64 name="state.quat" valueReference="2515" description="Continuous state: base attitude quaternion (w, x, y, z), body to inertial, read normalized; its rate keeps its norm" causality="local" variability="continuous" initial="calculated">
+      <Dimension start="4"/>
+    </Float64>
+    <Float64 name="der(state.x)" valueReference="2600" description="Rate of the bending coordinates" causality="local" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s" derivative="2500">
+      <Dimension start="6"/>
+    </Float64>
+    <Float64 name="der(state.xd)" valueReference="2606" description="Bending-coordinate acceleration from the forward dynamics under the inputs" causality="local" variability="continuous" initial="calculated" unit="rad/s2" displayUnit="deg/s2" derivative="2506">
+      <Dimension start="6"/>
+    </Float64>
+    <Float64 name="der(state.r0)" valueReference="2612" description="Base velocity, from the conserved total momentum" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="2512">
+      <Dimension start="3"/>
+    </Float64>
+    <Float64 name="der(state.quat)" valueReference="2615" description="Rate of the base attitude quaternion, (0, w0) (x) quat / 2 (unit 1/s)" causality="local" variability="continuous" initial="calculated" derivative="2515">
+      <Dimension start="4"/>
+    </Float64>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="12" dependencies=""/>
@@ -205,6 +230,10 @@
     <Output valueReference="124" dependencies=""/>
     <Output valueReference="125" dependencies=""/>
     <Output valueReference="126" dependencies=""/>
+    <ContinuousStateDerivative valueReference="2600" dependencies="2506"/>
+    <ContinuousStateDerivative valueReference="2606" dependencies="0 6 2500 2506 2512 2515"/>
+    <ContinuousStateDerivative valueReference="2612" dependencies="2500 2506 2512 2515"/>
+    <ContinuousStateDerivative valueReference="2615" dependencies="2500 2506 2512 2515"/>
     <InitialUnknown valueReference="12" dependencies="92"/>
     <InitialUnknown valueReference="18" dependencies="92 98"/>
     <InitialUnknown valueReference="24" dependencies="0 6 70 71 74 77 78 79 80 81 82 85 86 87 90 91 92 98 104 107 110 113 116 127"/>
@@ -227,5 +256,13 @@
     <InitialUnknown valueReference="124" dependencies="79 81"/>
     <InitialUnknown valueReference="125" dependencies="91 127"/>
     <InitialUnknown valueReference="126" dependencies="117"/>
+    <InitialUnknown valueReference="2500" dependencies="92"/>
+    <InitialUnknown valueReference="2506" dependencies="92 98"/>
+    <InitialUnknown valueReference="2512" dependencies="104"/>
+    <InitialUnknown valueReference="2515" dependencies="107"/>
+    <InitialUnknown valueReference="2600" dependencies="92 98"/>
+    <InitialUnknown valueReference="2606" dependencies="0 6 70 71 74 77 78 79 80 81 82 85 86 87 90 91 92 98 104 107 110 113 116 120 121 127"/>
+    <InitialUnknown valueReference="2612" dependencies="70 71 74 77 78 80 82 85 86 87 90 92 98 104 107 110 113 116"/>
+    <InitialUnknown valueReference="2615" dependencies="70 71 74 77 78 80 82 85 86 87 90 92 98 104 107 110 113 116"/>
   </ModelStructure>
 </fmiModelDescription>
