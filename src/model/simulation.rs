@@ -411,16 +411,16 @@ impl Simulation {
         paper_from_bending(&cfg.x, &xd, &self.phi_last)
     }
 
-    /// The joint acceleration `qddot` (rad/s^2, paper coordinates) the
-    /// forward dynamics gives now under the joint force `tau_q` and the
-    /// disturbance `d_q` (no [`Disturbance`]), mapped as in [`Self::step`].
-    pub fn paper_acceleration(
+    /// `nu_dot` (base and bending accelerations) from the forward dynamics
+    /// at the current state under the joint force `tau_q` and the
+    /// disturbance `d_q` (rad/s^2, paper coordinates), mapped as in
+    /// [`Self::step`], with the state's terms ([`Self::evaluate`]).
+    fn generalized_acceleration(
         &mut self,
         tau_q: &Vector6<f64>,
         d_q: &Vector6<f64>,
-    ) -> Result<Vector6<f64>, AccelerationError> {
+    ) -> Result<Vector12, AccelerationError> {
         let cfg = self.y.configuration();
-        let nu = self.y.nu();
         let (tau, delta) = joint_input(
             &cfg.x,
             tau_q,
@@ -430,15 +430,21 @@ impl Simulation {
             self.theta_reg,
         );
         self.evaluate();
-        let nud = acceleration(
-            &self.model,
-            &self.data.mass,
-            &self.data.bias,
-            &cfg,
-            &tau,
-            &delta,
-        )
-        .map_err(AccelerationError::Dynamics)?;
+        let (model, data) = (&self.model, &self.data);
+        acceleration(model, &data.mass, &data.bias, &cfg, &tau, &delta)
+            .map_err(AccelerationError::Dynamics)
+    }
+
+    /// The joint acceleration `qddot` (rad/s^2, paper coordinates) the
+    /// forward dynamics gives now under the joint force `tau_q` and the
+    /// disturbance `d_q` (no [`Disturbance`]), mapped as in [`Self::step`].
+    pub fn paper_acceleration(
+        &mut self,
+        tau_q: &Vector6<f64>,
+        d_q: &Vector6<f64>,
+    ) -> Result<Vector6<f64>, AccelerationError> {
+        let (cfg, nu) = (self.y.configuration(), self.y.nu());
+        let nud = self.generalized_acceleration(tau_q, d_q)?;
         let xd = nu.fixed_rows::<6>(6).into_owned();
         let xdd = nud.fixed_rows::<6>(6).into_owned();
         let (_, qd) = paper_from_bending(&cfg.x, &xd, &self.phi_last);
@@ -499,27 +505,8 @@ impl Simulation {
         d_q: &Vector6<f64>,
         dist: &Disturbance,
     ) -> Result<HostVec, AccelerationError> {
-        let cfg = self.y.configuration();
         let nu = self.y.nu();
-        let d = d_q + dist.at(t);
-        let (tau, delta) = joint_input(
-            &cfg.x,
-            tau_q,
-            self.input,
-            &d,
-            &self.phi_last,
-            self.theta_reg,
-        );
-        self.evaluate();
-        let nud = acceleration(
-            &self.model,
-            &self.data.mass,
-            &self.data.bias,
-            &cfg,
-            &tau,
-            &delta,
-        )
-        .map_err(AccelerationError::Dynamics)?;
+        let nud = self.generalized_acceleration(tau_q, &(d_q + dist.at(t)))?;
         let w0 = nu.fixed_rows::<3>(3).into_owned();
         let mut dz = HostVec::zeros();
         dz.fixed_rows_mut::<6>(host::X)
