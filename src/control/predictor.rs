@@ -13,14 +13,16 @@
 //! is unknown to the controller and taken as zero.
 //!
 //! The step ([`Predictor::new`]) is one step of the plant's modal
-//! integrator ([`crate::model::modal`]) over the whole sample at the plant's
-//! tolerance: the bending modes of the linear part `B = -M^-1 [0; I] K_eff`
-//! (frozen at the start) in closed form, the slow terms `M`, `C nu`
-//! interpolated over the step from its start (the tracker's, reused), its
-//! middle and its end, the base velocity at the end projected onto the
-//! start's momentum (eq. 32): two full evaluations of the dynamics and
-//! velocity passes, where the error-controlled plant takes as many per
-//! accepted step. Where its error estimate exceeds the tolerance, or the
+//! collocation ([`crate::model::modal::step_linear`]) over the whole
+//! sample: the bending modes of the linear part `B = -M^-1 [0; I] K_eff`
+//! (frozen at the start) in closed form; the slow terms frozen at the start
+//! (the tracker's `M`, `C nu`, reused) for a first end, the full dynamics
+//! evaluated once there, then `M` on the line from the start to that end
+//! and `C nu` by velocity passes at the end's configuration at each node's
+//! velocity; the base velocity at the end projected onto the start's
+//! momentum (eq. 32). One full evaluation and four velocity passes, where
+//! the error-controlled plant takes about two full evaluations and six
+//! passes per step. Where its error estimate exceeds the tolerance, or the
 //! sample is longer than the plant's largest step, the error-controlled
 //! integrator decides. Its distance to the converged prediction
 //! ([`Predictor::integrated`] at a tight tolerance) is that of the plant's
@@ -329,9 +331,8 @@ fn state_rate(cfg: &Configuration, nu: &Vector12, nud: &Vector12) -> StateVec {
 }
 
 /// One step of `h` from `start` at `t` under `input` (module doc): the
-/// start's acceleration and modes, one step of the plant's modal
-/// integrator at the plant's tolerance with the momentum held at the
-/// start's; `None` if it fails, does not converge or its error estimate
+/// start's acceleration and modes, one [`modal::step_linear`] at the
+/// plant's tolerance with the momentum held at the start's; `None` if it fails, does not converge or its error estimate
 /// exceeds [`TOL`].
 fn one_step(
     model: &Model,
@@ -356,14 +357,13 @@ fn one_step(
         slow: SlowTerms::new(mass, bias)?,
     };
     let held = momentum(mass, &cfg.r0, nu);
-    let modes = modal::modes(model, mass, t, cfg, input).ok()?;
+    let modes = modal::modes_factored(model, &start.slow.chol, t, cfg, input).ok()?;
     let mut ws = Workspace::new(data);
-    let att = modal::step(model, &mut ws, &start, &modes, h, TOL, &held, input).ok()?;
-    if !(att.converged && att.err <= 1.0) {
+    let (y, err) =
+        modal::step_linear(model, &mut ws, &start, &modes, h, TOL, &held, input).ok()??;
+    if err > 1.0 {
         return None;
     }
-    let mut y = att.y;
-    y.normalize_quaternion();
     y.is_finite().then_some(y)
 }
 

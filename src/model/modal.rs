@@ -963,6 +963,84 @@ pub fn step(
     }
 }
 
+/// A step of one full evaluation (a prediction's, not an integrator's):
+/// the nodes iterated with the slow terms frozen at the start; the full
+/// dynamics evaluated once at that end; the nodes iterated again with `M`
+/// (its factor blended) on the line from the start to that end and `C nu`
+/// as the velocity pass at that end's configuration at each node's
+/// velocity plus the start's offset to it, shrinking along the line (the
+/// velocity dependence is what varies fast along a step: the bending modes'
+/// rates); the base velocity of the result restored to the momentum
+/// `(P, L)` with `M` of the evaluated end. One full evaluation, one velocity
+/// pass for the offset and one per node and sweep (one sweep on slow
+/// motion). Returns the end and its error estimate (units of `tol`): the
+/// larger of the collocation error and how far the line moved the end from
+/// the frozen one (the error of the line itself, the slow terms' curvature
+/// over the step, is a fraction of that move); `None` where a node
+/// iteration does not converge.
+#[allow(clippy::too_many_arguments)]
+pub fn step_linear(
+    model: &Model,
+    ws: &mut Workspace,
+    start: &Start,
+    modes: &Modes,
+    h: f64,
+    tol: f64,
+    momentum: &(Vector3<f64>, Vector3<f64>),
+    input: &mut dyn JointInput,
+) -> Result<Option<(State, f64)>, IntegrationError> {
+    let t1 = start.t + h;
+    let fr = Frame::new(start, modes, h, tol);
+    let mut states = fr.predicted();
+    let t0 = &start.slow;
+    let frozen = Slow::Frozen(t0);
+    let (pred, _) = sweeps(
+        model,
+        ws,
+        &fr,
+        frozen,
+        None,
+        &mut states,
+        SWEEP_SETTLED,
+        input,
+    )?;
+    if pred.is_none() {
+        return Ok(None);
+    }
+    let y_frozen = states[M - 1];
+    let mut t_end = SlowTerms::NONE;
+    end_state(model, ws, t1, &y_frozen, momentum, input, &mut t_end)?;
+    // the workspace holds the end's configuration: C nu there at the
+    // start's velocity gives the start's offset
+    let c0 = held_velocity_bias(model, ws, &start.y.nu(), t1)?;
+    let o0 = t0.bias - c0;
+    let zero = Vector12::zeros();
+    let mut nodes = [NodeTerms::NONE; M - 1];
+    let line = |c: f64| [1.0 - c, c, 0.0];
+    combined(&mut nodes, &[(t0, &o0), (&t_end, &zero)], line, true, t1)?;
+    let slow = Slow::Nodes(&nodes);
+    let (corr, _) = sweeps(
+        model,
+        ws,
+        &fr,
+        slow,
+        None,
+        &mut states,
+        SWEEP_SETTLED,
+        input,
+    )?;
+    let Some(corr) = corr else {
+        return Ok(None);
+    };
+    let y_raw = states[M - 1];
+    let err =
+        scaled_distance(&y_raw.0, &y_frozen.0, tol).max(collocation_error(&fr, &corr.sg, &y_raw));
+    let mut y = y_raw;
+    y.normalize_quaternion();
+    let y = project_momentum(&t_end.mass, &y, &momentum.0, &momentum.1);
+    Ok(Some((y, err)))
+}
+
 /// One attempted step as [`step`], with the full dynamics evaluated at
 /// every node of every sweep instead of interpolated slow terms: about
 /// three times the evaluations of [`step`] on slow motion, and the higher
