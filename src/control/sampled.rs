@@ -553,6 +553,19 @@ impl SampledController {
         Ok(landing)
     }
 
+    /// Whether a step from the current point to `t_end` needs no outputs of
+    /// the measured inputs set here: the outputs here were computed from
+    /// the prediction and the torque held from here is theirs
+    /// ([`Self::held_torque`]), and the step ends on a sample instant,
+    /// where the outputs are computed anew, so none of the measurement's
+    /// could be read in between (a Jacobi master's steps of `Ts`).
+    pub fn holds_prediction_to_next_sample(&self, t_end: f64) -> bool {
+        let c = &self.state.clock;
+        c.pending
+            && self.state.predicted_tau.is_some()
+            && matches!(c.landing(t_end), Landing::Sample { .. })
+    }
+
     /// Whether the outputs at the current point come from the state
     /// predicted from the last sample rather than from the measurement.
     pub fn predicts(&self) -> bool {
@@ -961,6 +974,32 @@ mod tests {
         assert_eq!(ctl.clock().tau, u_pred);
         assert_eq!(ctl.clock().meas, m1);
         assert_eq!(ctl.state.predicted_tau, None);
+    }
+
+    #[test]
+    fn only_a_predicted_sample_stepped_to_the_next_instant_needs_no_measured_outputs() {
+        // a Jacobi master's read before the set, then steps of Ts: the
+        // outputs of the measurement set afterwards are never read
+        let (mut ctl, m0, _, _) = after_one_sample(Delay::Auto);
+        assert!(
+            !ctl.holds_prediction_to_next_sample(2.0 * TS),
+            "nothing read yet"
+        );
+        sampled(&mut ctl, &m0);
+        ctl.measured_input_set();
+        assert!(ctl.holds_prediction_to_next_sample(2.0 * TS));
+        // off the grid past the next instant: sampled anew there, too
+        assert!(ctl.holds_prediction_to_next_sample(2.5 * TS));
+        // a step ending inside the hold: the outputs held are readable
+        assert!(!ctl.holds_prediction_to_next_sample(1.5 * TS));
+        // the inputs set before the read (Gauss-Seidel), and off: no prediction
+        let (mut gs, _, _, m1) = after_one_sample(Delay::Auto);
+        gs.measured_input_set();
+        sampled(&mut gs, &m1);
+        assert!(!gs.holds_prediction_to_next_sample(2.0 * TS));
+        let (mut off, m0, _, _) = after_one_sample(Delay::Off);
+        sampled(&mut off, &m0);
+        assert!(!off.holds_prediction_to_next_sample(2.0 * TS));
     }
 
     /// The torque at the second sample for the measurement `m` (no prediction).

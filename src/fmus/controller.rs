@@ -384,13 +384,20 @@ impl FmuModel for Controller {
         };
         self.check_contract(&own)?;
         self.warn_unset_inputs(log);
-        // at a sample instant: the outputs of the inputs set now, held from here
-        self.refresh_outputs().map_err(|e| {
-            ModelError::error(format!(
-                "the outputs at the start of the step: {}",
-                e.message
-            ))
-        })?;
+        // at a sample instant: the outputs of the inputs set now, held from
+        // here (none to compute where nothing could read them)
+        let unread = self
+            .run
+            .as_deref()
+            .is_some_and(|r| r.ctl.holds_prediction_to_next_sample(t + h));
+        if !unread {
+            self.refresh_outputs().map_err(|e| {
+                ModelError::error(format!(
+                    "the outputs at the start of the step: {}",
+                    e.message
+                ))
+            })?;
+        }
         let meas = self.measured()?;
         let tau = vrs().tau.get(&self.vals);
         let Some(run) = self.run.as_deref_mut() else {
