@@ -475,6 +475,29 @@ fn version_and_refused_instantiations() {
         assert!(lines
             .iter()
             .all(|l| l.status == ERROR && l.category == "logStatusError"));
+        // a NULL argument of the ME instantiation: named with its function
+        let log = Box::new(LogBox::default());
+        let env = &*log as *const LogBox as *mut std::ffi::c_void;
+        let me = unsafe {
+            (f.fmi3InstantiateModelExchange)(
+                c"me".as_ptr(),
+                null(),
+                null(),
+                false,
+                true,
+                env,
+                Some(logger),
+            )
+        };
+        assert!(me.is_null());
+        let lines = log.lines.lock().unwrap().clone();
+        assert_eq!(lines.len(), 1, "{lines:?}");
+        assert!(
+            lines[0]
+                .message
+                .starts_with("fmi3InstantiateModelExchange: argument instantiationToken is NULL"),
+            "{lines:?}"
+        );
         // each FMU's token selects its own FMU
         let i = fmu.running("own");
         let (vrs, n) = fmu.float_outputs();

@@ -27,7 +27,7 @@ use std::ptr;
 
 use super::fmustate::{FmuState, STATE_MAGIC};
 use super::instance::{
-    instantiate_failed, Instance, StateSlot, StatusValue, StepOutputs, UpdateOutputs,
+    instantiate_failed_as, Instance, StateSlot, StatusValue, StepOutputs, UpdateOutputs,
 };
 use super::logging::{CLogSink, LogSink, Logger};
 use super::model::FmuEntry;
@@ -244,7 +244,7 @@ unsafe fn instantiate2(
         let guid = unsafe { c_text(fmuGUID) };
         let (Some(name), Some(guid)) = (name.as_deref(), guid) else {
             let logger = Logger::for_api(sink, logging_on, Api::Fmi2);
-            return null_argument(logger, instanceName.is_null(), "fmuGUID");
+            return null_argument(logger, Func::Instantiate, instanceName.is_null(), "fmuGUID");
         };
         Instance::instantiate(entries, name, fmuType, &guid, sink, logging_on)
     })
@@ -270,7 +270,12 @@ unsafe fn instantiate3(
         let (name, token) = unsafe { (c_text(instanceName), c_text(instantiationToken)) };
         let (Some(name), Some(token)) = (name, token) else {
             let logger = Logger::for_api(sink, logging_on, Api::Fmi3);
-            return null_argument(logger, instanceName.is_null(), "instantiationToken");
+            return null_argument(
+                logger,
+                Func::Instantiate,
+                instanceName.is_null(),
+                "instantiationToken",
+            );
         };
         Instance::instantiate3(entries, &name, &token, eventModeUsed != 0, sink, logging_on)
     })
@@ -294,7 +299,12 @@ unsafe fn instantiate3_me(
         let (name, token) = unsafe { (c_text(instanceName), c_text(instantiationToken)) };
         let (Some(name), Some(token)) = (name, token) else {
             let logger = Logger::for_api(sink, logging_on, Api::Fmi3);
-            return null_argument(logger, instanceName.is_null(), "instantiationToken");
+            return null_argument(
+                logger,
+                Func::Fmi3InstantiateModelExchange,
+                instanceName.is_null(),
+                "instantiationToken",
+            );
         };
         Instance::instantiate3_model_exchange(entries, &name, &token, sink, logging_on)
     })
@@ -323,9 +333,9 @@ unsafe fn model_exchange(
 
 /// A failed instantiation: `instanceName` (if `name_null`) or the argument
 /// `other` is NULL; logged through `logger`, no instance.
-fn null_argument(mut logger: Logger, name_null: bool, other: &str) -> Option<Instance> {
+fn null_argument(mut logger: Logger, func: Func, name_null: bool, other: &str) -> Option<Instance> {
     let what = if name_null { "instanceName" } else { other };
-    instantiate_failed(&mut logger, format_args!("argument {what} is NULL"));
+    instantiate_failed_as(&mut logger, func, format_args!("argument {what} is NULL"));
     None
 }
 

@@ -51,7 +51,7 @@ pub fn instantiate_failed(logger: &mut Logger, reason: fmt::Arguments<'_>) {
 
 /// [`instantiate_failed`] of the instantiation function `func`.
 #[cold]
-fn instantiate_failed_as(logger: &mut Logger, func: Func, reason: fmt::Arguments<'_>) {
+pub fn instantiate_failed_as(logger: &mut Logger, func: Func, reason: fmt::Arguments<'_>) {
     logger.begin(func);
     let next = match (logger.api(), func) {
         (Api::Fmi2, _) => NOT_INSTANTIATED,
