@@ -698,6 +698,31 @@ fn sweeps(
     Ok((None, partial))
 }
 
+/// The node iteration from the frozen-forcing prediction (every node's
+/// values the start's) with the slow terms frozen at the start: the
+/// converged iteration (`None`: not converged), the node states and the
+/// velocity passes made.
+fn frozen_sweeps(
+    model: &Model,
+    ws: &mut Workspace,
+    fr: &Frame,
+    input: &mut dyn JointInput,
+) -> Result<(Option<Swept>, [State; M], u64), IntegrationError> {
+    let mut states = fr.predicted();
+    let frozen = Slow::Frozen(&fr.start.slow);
+    let (sw, partial) = sweeps(
+        model,
+        ws,
+        fr,
+        frozen,
+        None,
+        &mut states,
+        SWEEP_SETTLED,
+        input,
+    )?;
+    Ok((sw, states, partial))
+}
+
 /// The error of the slow terms' interpolation: how far the end `end` of
 /// the converged correction `sw` moves when its node accelerations `a`,
 /// taken with the quadratics `quad` through the start, the middle and the
@@ -820,8 +845,6 @@ pub fn step(
 ) -> Result<Attempt, IntegrationError> {
     let t1 = start.t + h;
     let fr = Frame::new(start, modes, h, tol);
-    // prediction: frozen forcing (every node equal to the start)
-    let mut states = fr.predicted();
     let not_converged = |evaluations, partial, configurations| Attempt {
         y: start.y,
         f: start.f,
@@ -836,17 +859,7 @@ pub fn step(
     // the prediction: the slow terms frozen at the start
     let t0 = &start.slow;
     let nu0 = start.y.nu();
-    let frozen = Slow::Frozen(t0);
-    let (pred, mut partial) = sweeps(
-        model,
-        ws,
-        &fr,
-        frozen,
-        None,
-        &mut states,
-        SWEEP_SETTLED,
-        input,
-    )?;
+    let (pred, mut states, mut partial) = frozen_sweeps(model, ws, &fr, input)?;
     let Some(pred) = pred else {
         return Ok(not_converged(0, partial, 0));
     };
@@ -991,19 +1004,8 @@ pub fn step_linear(
 ) -> Result<Option<(State, f64)>, IntegrationError> {
     let t1 = start.t + h;
     let fr = Frame::new(start, modes, h, tol);
-    let mut states = fr.predicted();
     let t0 = &start.slow;
-    let frozen = Slow::Frozen(t0);
-    let (pred, _) = sweeps(
-        model,
-        ws,
-        &fr,
-        frozen,
-        None,
-        &mut states,
-        SWEEP_SETTLED,
-        input,
-    )?;
+    let (pred, mut states, _) = frozen_sweeps(model, ws, &fr, input)?;
     if pred.is_none() {
         return Ok(None);
     }
