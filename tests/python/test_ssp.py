@@ -69,7 +69,8 @@ DELAY_ENVELOPE = [(0.1, 5e-5, 1e-3), (0.5, 3.5e-3, 3e-2), (1.0, 2.5e-2, 0.15)]
 # Jacobi order with the default ctrl.delay = auto against the Rust runner:
 # the controller's prediction integrates the same model with the plant's
 # default integrator, so the loops agree far below the plant's accuracy
-# (measured 1.6e-14 rad in q over 3 s with the Rust runner's Jacobi order).
+# (measured 2.6e-12 rad in q over T_END; 1.2e-11 rad over 3 s between the
+# Rust runner's two orders, tests/controller_lazy_prediction.rs).
 # Bounds (ee.r in m, q in rad): the plant's own accuracy, about 1e-6.
 PREDICTED_TOL = (1e-7, 1e-6)
 # libcosim against the same Jacobi order emulated with fmpy: rounding
