@@ -107,3 +107,40 @@ fn jacobians_match_finite_differences() {
         }
     }
 }
+
+/// The end-effector frame alone is the last segment frame of the whole
+/// forward kinematics, bit for bit (pose and Jacobian columns), at moving
+/// base poses and bent, straight and mixed arms.
+#[test]
+fn end_effector_frame_is_that_of_the_whole_kinematics() {
+    let model = Model::new(Params::default()).unwrap();
+    let mut data = Data::new(&model);
+    for (k, x) in [
+        [0.3, -0.2, 0.5, 0.1, -0.4, 0.25],
+        [0.0; 6],
+        [1e-9, 0.0, 0.0, 0.7, -1.2, 1e-6],
+    ]
+    .iter()
+    .enumerate()
+    {
+        let cfg = Configuration::new(
+            Vector3::new(0.1, -0.3, 2.0 + k as f64),
+            UnitQuaternion::from_euler_angles(0.2, -0.4 * k as f64, 1.1),
+            Vector6::from_row_slice(x),
+        );
+        forward_kinematics(&model, &mut data, &cfg, &Vector12::zeros());
+        let whole = &data.frames[3];
+        let alone = spacerobot::model::kinematics::end_effector_frame(&model, &cfg);
+        let bits = |a: &[f64], b: &[f64]| a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits());
+        assert!(bits(alone.p.as_slice(), whole.p.as_slice()), "p at {x:?}");
+        assert!(bits(alone.r.as_slice(), whole.r.as_slice()), "R at {x:?}");
+        assert!(
+            bits(alone.jv.as_slice(), whole.jv.as_slice()),
+            "Jv at {x:?}"
+        );
+        assert!(
+            bits(alone.jw.as_slice(), whole.jw.as_slice()),
+            "Jw at {x:?}"
+        );
+    }
+}

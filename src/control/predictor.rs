@@ -38,6 +38,7 @@ use crate::model::coords::{
 };
 use crate::model::dynamics::{acceleration, dynamics_terms};
 use crate::model::integrate::{Settings, Solver};
+use crate::model::kinematics::end_effector_frame;
 use crate::model::modal;
 use crate::model::momentum::momentum;
 use crate::model::ode::{JointInput, SlowTerms, State, StateVec, Workspace};
@@ -290,9 +291,8 @@ impl Predictor {
         let cfg = y.configuration();
         let nu = y.nu();
         let (q, qd) = paper_from_bending(&cfg.x, &nu.fixed_rows::<6>(6).into_owned(), &phi_last);
-        // the end effector's pose: positions only
-        forward_kinematics(&self.model, &mut self.data, &cfg, &Vector12::zeros());
-        let ee = &self.data.frames[3];
+        // the end effector's pose: the segment ends alone
+        let ee = &end_effector_frame(&self.model, &cfg);
         Some(Measured {
             q,
             qd,

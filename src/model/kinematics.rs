@@ -190,23 +190,10 @@ pub fn world_inertia(r: &Matrix3<f64>, i: &Vector3<f64>) -> Matrix3<f64> {
 /// end effector is `data.frames[3]`) at `(cfg, nu)` (eqs. 10-26).
 pub fn forward_kinematics(model: &Model, data: &mut Data, cfg: &Configuration, nu: &Vector12) {
     let l = model.params.seg_length;
-    let r0 = cfg.q0.to_rotation_matrix().into_inner();
-    data.r0 = r0;
+    data.frames[0] = base_frame(model, cfg, nu);
+    data.r0 = data.frames[0].r;
     data.p0 = cfg.r0;
-    let v0 = nu.fixed_rows::<3>(0).into_owned();
-    let w0 = nu.fixed_rows::<3>(3).into_owned();
     let xd = nu.fixed_rows::<6>(6).into_owned();
-    let mount = r0 * model.params.mount;
-    let f0 = &mut data.frames[0];
-    f0.p = cfg.r0 + mount;
-    f0.r = r0;
-    f0.jv = Matrix3x6::zeros();
-    f0.jw = Matrix3x6::zeros();
-    f0.ncols = 0;
-    f0.v = v0 + w0.cross(&mount);
-    f0.w = w0;
-    f0.a_bias = w0.cross(&w0.cross(&mount));
-    f0.alpha_bias = Vector3::zeros();
     let moving = nu.iter().any(|v| *v != 0.0);
     let mut k = 0;
     for i in 0..SEGMENTS {
@@ -231,6 +218,49 @@ pub fn forward_kinematics(model: &Model, data: &mut Data, cfg: &Configuration, n
         propagate(l, &f, i, &xi, &xdi, 1.0, moving, &mut end);
         data.frames[i + 1] = end;
     }
+}
+
+/// The base frame (the arm's mount, base attitude) at `(cfg, nu)`.
+fn base_frame(model: &Model, cfg: &Configuration, nu: &Vector12) -> BodyData {
+    let r0 = cfg.q0.to_rotation_matrix().into_inner();
+    let v0 = nu.fixed_rows::<3>(0).into_owned();
+    let w0 = nu.fixed_rows::<3>(3).into_owned();
+    let mount = r0 * model.params.mount;
+    BodyData {
+        p: cfg.r0 + mount,
+        r: r0,
+        jv: Matrix3x6::zeros(),
+        jw: Matrix3x6::zeros(),
+        ncols: 0,
+        v: v0 + w0.cross(&mount),
+        w: w0,
+        a_bias: w0.cross(&w0.cross(&mount)),
+        alpha_bias: Vector3::zeros(),
+        ..BodyData::default()
+    }
+}
+
+/// The end-effector frame (the last segment's end, at rest) at `cfg`: the
+/// segment ends alone, none of the bodies; what [`forward_kinematics`]
+/// gives as `data.frames[3]` at zero velocity, bit for bit.
+pub fn end_effector_frame(model: &Model, cfg: &Configuration) -> BodyData {
+    let l = model.params.seg_length;
+    let mut f = base_frame(model, cfg, &Vector12::zeros());
+    for i in 0..SEGMENTS {
+        let mut end = BodyData::default();
+        propagate(
+            l,
+            &f,
+            i,
+            &seg2(&cfg.x, i),
+            &Vector2::zeros(),
+            1.0,
+            false,
+            &mut end,
+        );
+        f = end;
+    }
+    f
 }
 
 /// Full 6x12 Jacobian `[v; w] = J nu` of a point-and-frame with kinematic
