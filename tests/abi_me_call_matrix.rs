@@ -1,6 +1,7 @@
 //! The Model Exchange call matrix and bad values: every FMI 2.0 function,
 //! called through the C ABI of the built binary on a Model Exchange instance
-//! of every FMU whose modelDescription has `<ModelExchange>` (the plant), in
+//! of every FMU whose modelDescription has `<ModelExchange>` (the plant, and
+//! the controller: a discrete-time FMU without continuous states), in
 //! every state of the Model Exchange state machine (several ways of reaching
 //! most of them), checked against this file's own copy of the table of FMI
 //! 2.0.x section 3.2.3:
@@ -13,7 +14,7 @@
 //! * `fmi2GetDirectionalDerivative` is not supported (`fmi2Error` with a
 //!   line) wherever it is allowed.
 //!
-//! Then the bad values of the Model Exchange functions: NaN or infinite
+//! Then the bad values of the plant's Model Exchange functions: NaN or infinite
 //! states (an error naming the state), wrong lengths and NULL arrays, event
 //! indicators the FMU does not have, states at which the dynamics cannot
 //! be evaluated (`fmi2Discard` from `fmi2GetDerivatives`, the instance stays
@@ -159,6 +160,18 @@ fn next_state(f: &str, state: u8) -> u8 {
 /// Number of continuous states of the plant.
 const NX: usize = 19;
 
+/// The number of continuous states of `f` (19 for the plant, none for the
+/// controller).
+fn nx(f: &Fmu) -> usize {
+    f.desc.model_structure.derivatives.len()
+}
+
+/// Whether `f` has time events: the FMU without continuous states is the
+/// sampled controller, whose event iterations name the next sample instant.
+fn sampled(f: &Fmu) -> bool {
+    nx(f) == 0
+}
+
 fn me_ok(i: &Inst<'_>, s: RawStatus, what: &str) {
     i.ok(s, what);
 }
@@ -187,21 +200,24 @@ fn completed(i: &Inst<'_>) -> (RawStatus, c_int, c_int) {
     (s, ev, term)
 }
 fn get_states(i: &Inst<'_>) -> (RawStatus, Vec<f64>) {
-    let mut x = vec![f64::NAN; NX];
-    let s = unsafe { (i.fmu.lib.me.fmi2GetContinuousStates)(i.c, x.as_mut_ptr(), NX) };
+    let n = nx(i.fmu);
+    let mut x = vec![f64::NAN; n];
+    let s = unsafe { (i.fmu.lib.me.fmi2GetContinuousStates)(i.c, x.as_mut_ptr(), n) };
     (s, x)
 }
 fn set_states(i: &Inst<'_>, x: &[f64]) -> RawStatus {
     unsafe { (i.fmu.lib.me.fmi2SetContinuousStates)(i.c, x.as_ptr(), x.len()) }
 }
 fn derivatives(i: &Inst<'_>) -> (RawStatus, Vec<f64>) {
-    let mut dx = vec![f64::NAN; NX];
-    let s = unsafe { (i.fmu.lib.me.fmi2GetDerivatives)(i.c, dx.as_mut_ptr(), NX) };
+    let n = nx(i.fmu);
+    let mut dx = vec![f64::NAN; n];
+    let s = unsafe { (i.fmu.lib.me.fmi2GetDerivatives)(i.c, dx.as_mut_ptr(), n) };
     (s, dx)
 }
 fn nominals(i: &Inst<'_>) -> (RawStatus, Vec<f64>) {
-    let mut n = vec![f64::NAN; NX];
-    let s = unsafe { (i.fmu.lib.me.fmi2GetNominalsOfContinuousStates)(i.c, n.as_mut_ptr(), NX) };
+    let nx = nx(i.fmu);
+    let mut n = vec![f64::NAN; nx];
+    let s = unsafe { (i.fmu.lib.me.fmi2GetNominalsOfContinuousStates)(i.c, n.as_mut_ptr(), nx) };
     (s, n)
 }
 
@@ -229,7 +245,11 @@ fn continuous(f: &'static Fmu) -> Inst<'static> {
     let (s, info) = new_discrete_states(&i);
     me_ok(&i, s, "fmi2NewDiscreteStates");
     assert_eq!(info.new_discrete_states_needed, 0);
-    assert_eq!(info.next_event_time_defined, 0);
+    // the controller's next sample instant (startTime 0 + ctrl.Ts), else none
+    assert_eq!(info.next_event_time_defined, c_int::from(sampled(f)));
+    if sampled(f) {
+        assert_eq!(info.next_event_time, 1e-3);
+    }
     me_ok(&i, enter_ct(&i), "fmi2EnterContinuousTimeMode");
     i
 }
@@ -276,7 +296,11 @@ fn error_forbidden_in_ct(f: &'static Fmu) -> Inst<'static> {
 fn error_nan_state(f: &'static Fmu) -> Inst<'static> {
     let i = continuous(f);
     let mut x = get_states(&i).1;
-    x[4] = f64::NAN;
+    match x.get_mut(4) {
+        Some(v) => *v = f64::NAN,
+        // no states: a NaN where there is none
+        None => x.push(f64::NAN),
+    }
     assert_eq!(set_states(&i, &x), ERROR);
     i
 }
@@ -471,8 +495,10 @@ fn call(i: &mut Inst<'static>, f: &str) -> (RawStatus, bool) {
                     me_ok(i, s0, "fmi2GetContinuousStates (preparation)");
                     x
                 } else {
-                    let mut x = vec![0.0; NX];
-                    x[15] = 1.0;
+                    let mut x = vec![0.0; nx(fmu)];
+                    if let Some(w) = x.get_mut(15) {
+                        *w = 1.0;
+                    }
                     x
                 };
                 i.clear_log();
@@ -525,6 +551,14 @@ fn me_fmus() -> Vec<&'static Fmu> {
         .filter(|f| f.desc.model_exchange.is_some())
         .collect();
     assert!(!fmus.is_empty(), "no FMU has <ModelExchange>");
+    fmus
+}
+
+/// The FMUs with a Model Exchange interface and continuous states (the
+/// plant): the bad values of the states.
+fn plant_fmus() -> Vec<&'static Fmu> {
+    let fmus: Vec<&'static Fmu> = me_fmus().into_iter().filter(|f| nx(f) == NX).collect();
+    assert!(!fmus.is_empty(), "no FMU has {NX} continuous states");
     fmus
 }
 
@@ -657,7 +691,7 @@ fn one_error(i: &Inst<'_>, f: &str) -> String {
 
 #[test]
 fn non_finite_states_are_errors_that_name_the_state() {
-    for fmu in me_fmus() {
+    for fmu in plant_fmus() {
         for (k, bad) in [(0, f64::NAN), (7, f64::INFINITY), (17, f64::NEG_INFINITY)] {
             let i = continuous(fmu);
             let mut x = get_states(&i).1;
@@ -680,7 +714,7 @@ type Call = Box<dyn Fn(&Inst<'_>) -> RawStatus>;
 
 #[test]
 fn wrong_lengths_null_arrays_and_event_indicators_are_errors() {
-    for fmu in me_fmus() {
+    for fmu in plant_fmus() {
         let me = fmu.lib.me;
         let x = [0.0; NX + 1];
         let cases: Vec<(&str, Call, &str)> = vec![
@@ -764,7 +798,7 @@ fn wrong_lengths_null_arrays_and_event_indicators_are_errors() {
 
 #[test]
 fn states_the_dynamics_cannot_take_are_discarded_with_a_message() {
-    for fmu in me_fmus() {
+    for fmu in plant_fmus() {
         // a zero attitude quaternion, a bending angle past the model's range
         for (k, value, want) in [
             (15, 0.0, "attitude quaternion has norm"),
@@ -802,7 +836,7 @@ fn states_the_dynamics_cannot_take_are_discarded_with_a_message() {
 
 #[test]
 fn the_initial_states_and_derivatives_are_those_of_the_start() {
-    for fmu in me_fmus() {
+    for fmu in plant_fmus() {
         let i = init_mode(fmu);
         let (s, x_init) = get_states(&i);
         me_ok(&i, s, "fmi2GetContinuousStates in initializationMode");

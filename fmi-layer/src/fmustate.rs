@@ -11,8 +11,8 @@
 //! | 8 | payload length `u64` (everything up to the checksum) |
 //! | 4 | layer field length `u32` (= [`LAYER_LEN`]) |
 //! | 1 | machine state (`MachineState as u8`) |
-//! | 1 | flags: bit 0 setupExperiment done, bit 1 tolerance defined, bit 2 stop time defined |
-//! | 8 each | `f64` start time, time, last successful time, stop time, tolerance |
+//! | 1 | flags: bit 0 setupExperiment done, bit 1 tolerance defined, bit 2 stop time defined, bit 3 next event time defined, bit 4 taken on a Model Exchange instance |
+//! | 8 each | `f64` start time, time, last successful time, stop time, tolerance, next event time |
 //! | 8 | `u64` step count |
 //! | rest | the model's [`FmuModel::serialize`] bytes |
 //! | 8 | FNV-1a 64 checksum `u64` of every byte before it |
@@ -23,14 +23,14 @@ use model_description::ModelDescription;
 
 use super::fields::Cursor;
 use super::model::FmuModel;
-use super::state::MachineState;
+use super::state::{Interface, MachineState};
 
 /// First bytes of every serialized FMU state.
 pub const SERIAL_MAGIC: [u8; 8] = *b"RSFMI2ST";
 /// Version of the serialized format.
-pub const FORMAT_VERSION: u32 = 1;
+pub const FORMAT_VERSION: u32 = 2;
 /// Length of the layer fields in the payload (after their own length field).
-pub const LAYER_LEN: u32 = 1 + 1 + 5 * 8 + 8;
+pub const LAYER_LEN: u32 = 1 + 1 + 6 * 8 + 8;
 /// Tag in [`FmuState::magic`] of a live FMU state.
 pub(crate) const STATE_MAGIC: u64 = 0x5346_4d49_3253_5441; // "SFMI2STA"
 
@@ -59,6 +59,9 @@ pub struct LayerState {
     pub tolerance: Option<f64>,
     /// Number of successful `fmi2DoStep` calls.
     pub step_count: u64,
+    /// Model Exchange: the time event the last event iteration announced
+    /// (`fmi2SetTime` may not pass it).
+    pub next_event_time: Option<f64>,
 }
 
 impl LayerState {
@@ -73,15 +76,18 @@ impl LayerState {
             stop_time: None,
             tolerance: None,
             step_count: 0,
+            next_event_time: None,
         }
     }
 
-    fn write(&self, out: &mut Vec<u8>) {
+    fn write(&self, interface: Interface, out: &mut Vec<u8>) {
         out.extend_from_slice(&LAYER_LEN.to_le_bytes());
         out.push(self.machine as u8);
         let flags = (self.setup_done as u8)
             | ((self.tolerance.is_some() as u8) << 1)
-            | ((self.stop_time.is_some() as u8) << 2);
+            | ((self.stop_time.is_some() as u8) << 2)
+            | ((self.next_event_time.is_some() as u8) << 3)
+            | (((interface == Interface::ModelExchange) as u8) << 4);
         out.push(flags);
         for v in [
             self.start_time,
@@ -89,13 +95,16 @@ impl LayerState {
             self.last_successful_time,
             self.stop_time.unwrap_or(0.0),
             self.tolerance.unwrap_or(0.0),
+            self.next_event_time.unwrap_or(0.0),
         ] {
             out.extend_from_slice(&v.to_le_bytes());
         }
         out.extend_from_slice(&self.step_count.to_le_bytes());
     }
 
-    fn read(bytes: &[u8]) -> Result<Self, String> {
+    /// The layer fields and the interface type of the instance they were
+    /// taken on.
+    fn read(bytes: &[u8]) -> Result<(Self, Interface), String> {
         if bytes.len() != LAYER_LEN as usize {
             let n = bytes.len();
             return Err(format!("layer fields are {n} bytes, expected {LAYER_LEN}"));
@@ -104,7 +113,7 @@ impl LayerState {
             .filter(|m| is_snapshot_state(*m))
             .ok_or_else(|| format!("invalid machine state {}", bytes[0]))?;
         let flags = bytes[1];
-        if flags & !0b111 != 0 {
+        if flags & !0b1_1111 != 0 {
             return Err(format!("invalid flags 0x{flags:02x}"));
         }
         let f = |i: usize| {
@@ -119,18 +128,59 @@ impl LayerState {
             last_successful_time: f(2),
             stop_time: (flags & 4 != 0).then(|| f(3)),
             tolerance: (flags & 2 != 0).then(|| f(4)),
-            step_count: u64::from_le_bytes(bytes[42..50].try_into().unwrap_or([0; 8])),
+            next_event_time: (flags & 8 != 0).then(|| f(5)),
+            step_count: u64::from_le_bytes(bytes[50..58].try_into().unwrap_or([0; 8])),
         };
+        let interface = if flags & 16 != 0 {
+            Interface::ModelExchange
+        } else {
+            Interface::CoSimulation
+        };
+        if !interface_has(interface, machine) {
+            return Err(format!(
+                "machine state {machine} is no state of a {} instance",
+                interface_name(interface)
+            ));
+        }
         for (name, v) in [
             ("start time", st.start_time),
             ("time", st.time),
             ("last successful time", st.last_successful_time),
+            ("next event time", st.next_event_time.unwrap_or(0.0)),
         ] {
             if !v.is_finite() {
                 return Err(format!("{name} {} is not finite", fmtnum::Num(v)));
             }
         }
-        Ok(st)
+        Ok((st, interface))
+    }
+}
+
+/// Whether an instance of `interface` can be in `machine`: the
+/// Co-Simulation step states and the Model Exchange modes belong to one
+/// interface type each.
+pub fn interface_has(interface: Interface, machine: MachineState) -> bool {
+    let me_only = matches!(
+        machine,
+        MachineState::EventMode | MachineState::ContinuousTimeMode
+    );
+    let cs_only = matches!(
+        machine,
+        MachineState::StepComplete | MachineState::StepFailed | MachineState::StepCanceled
+    );
+    match interface {
+        Interface::ModelExchange => !cs_only,
+        _ => !me_only,
+    }
+}
+
+/// The interface type's name in messages.
+pub fn interface_name(interface: Interface) -> &'static str {
+    match interface {
+        Interface::ModelExchange => "Model Exchange",
+        Interface::CoSimulation => "Co-Simulation",
+        Interface::ScheduledExecution => "Scheduled Execution",
+        Interface::Common => "any",
     }
 }
 
@@ -149,6 +199,9 @@ pub struct FmuState {
     pub(crate) magic: u64,
     pub(crate) description: &'static ModelDescription,
     pub(crate) layer: LayerState,
+    /// The interface type of the instance the state was taken on (restored
+    /// only into an instance of the same type).
+    pub(crate) interface: Interface,
     pub(crate) model: Box<dyn FmuModel>,
     /// Serialized bytes, computed on first need (size, then serialize).
     pub(crate) serialized: OnceLock<Vec<u8>>,
@@ -164,12 +217,14 @@ impl FmuState {
     pub(crate) fn new(
         description: &'static ModelDescription,
         layer: LayerState,
+        interface: Interface,
         model: Box<dyn FmuModel>,
     ) -> Self {
         Self {
             magic: STATE_MAGIC,
             description,
             layer,
+            interface,
             model,
             serialized: OnceLock::new(),
         }
@@ -193,7 +248,7 @@ impl FmuState {
     fn encode(&self) -> Vec<u8> {
         let guid = self.description.guid.as_bytes();
         let mut payload = Vec::with_capacity(64 + LAYER_LEN as usize);
-        self.layer.write(&mut payload);
+        self.layer.write(self.interface, &mut payload);
         self.model.serialize(&mut payload);
         let mut out = Vec::with_capacity(40 + guid.len() + payload.len());
         out.extend_from_slice(&SERIAL_MAGIC);
@@ -260,12 +315,12 @@ impl FmuState {
             pos: 0,
         };
         let layer_len = u32::from_le_bytes(le(&mut p)?);
-        let layer = LayerState::read(take(&mut p, layer_len as usize)?)?;
+        let (layer, interface) = LayerState::read(take(&mut p, layer_len as usize)?)?;
         let mut model = template.clone_model();
         model
             .deserialize(&payload[p.pos..])
             .map_err(|e| format!("model state rejected: {}", e.message))?;
-        let st = FmuState::new(description, layer, model);
+        let st = FmuState::new(description, layer, interface, model);
         let _ = st.serialized.set(bytes.to_vec());
         Ok(st)
     }

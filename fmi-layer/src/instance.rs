@@ -13,10 +13,10 @@ use std::fmt;
 use model_description::fmi3::{Type3, Variable3};
 use model_description::ModelDescription;
 
-use super::fmustate::{FmuState, LayerState};
+use super::fmustate::{interface_name, FmuState, LayerState};
 use super::index::{index3, Dependency3, Index3, Kind, Target3, VarIndex};
 use super::logging::{Item, ListItem, LogCategory, LogSink, Logger, OptList};
-use super::model::{FmuEntry, FmuModel, ModelError, ModelResult, ModelStatus};
+use super::model::{DiscreteUpdate, FmuEntry, FmuModel, ModelError, ModelResult, ModelStatus};
 use super::state::{allowed, Api, Func, Interface, MachineState};
 use super::types::{
     fmi2EventInfo, fmi2FMUstate, Fmi2Status, Fmi2StatusKind, Fmi2Type, Fmi3DependencyKind,
@@ -1001,9 +1001,11 @@ impl Instance {
         self.done()
     }
 
-    /// `fmi2NewDiscreteStates`: the model has no discrete states, no time
-    /// events and never asks to terminate; the point is accepted as by
-    /// `fmi2CompletedIntegratorStep`.
+    /// `fmi2NewDiscreteStates`: the point is accepted as by
+    /// `fmi2CompletedIntegratorStep`, then the model updates its discrete
+    /// states ([`FmuModel::update_discrete_states`]) and names its next time
+    /// event; one iteration always suffices (newDiscreteStatesNeeded false)
+    /// and the model never asks to terminate or changes continuous states.
     pub fn new_discrete_states(&mut self, info: Option<&mut fmi2EventInfo>) -> Fmi2Status {
         enter!(self, Func::NewDiscreteStates);
         let info = check!(self.required(info, "fmi2eventInfo"));
@@ -1011,7 +1013,21 @@ impl Instance {
         if let Err(e) = self.unless_warning(result) {
             return self.model_error(e);
         }
+        let t = self.layer.time;
+        let update = match self.model.update_discrete_states(t, &mut self.logger) {
+            Ok(u) => u,
+            Err(e) if e.status == ModelStatus::Warning => {
+                self.logger.warning(format_args!("{}", e.message));
+                DiscreteUpdate::default()
+            }
+            Err(e) => return self.model_error(e),
+        };
+        self.layer.next_event_time = update.next_event_time;
         *info = fmi2EventInfo::default();
+        if let Some(next) = update.next_event_time {
+            info.nextEventTimeDefined = 1;
+            info.nextEventTime = next;
+        }
         self.done()
     }
 
@@ -1047,11 +1063,24 @@ impl Instance {
         self.done()
     }
 
-    /// `fmi2SetTime`: a finite time.
+    /// `fmi2SetTime`: a finite time, not past the time event the last
+    /// event iteration announced (within [`TIME_TOLERANCE`]` * max(1, |t|)`).
     pub fn set_time(&mut self, t: f64) -> Fmi2Status {
         enter!(self, Func::SetTime, "time={}", Num(t));
         if !t.is_finite() {
             return self.fail(format_args!("time {} is not finite", Num(t)));
+        }
+        if let Some(next) = self.layer.next_event_time {
+            if t > next + TIME_TOLERANCE * next.abs().max(1.0) {
+                return self.fail(format_args!(
+                    "time {} is past the time event at {} that the last event iteration announced (nextEventTime); stop the integration there and handle the event ({} at that time, {}, {}) before going on",
+                    Num(t),
+                    Num(next),
+                    self.api_name(Func::EnterEventMode),
+                    self.api_name(Func::NewDiscreteStates),
+                    self.api_name(Func::EnterContinuousTimeMode),
+                ));
+            }
         }
         self.layer.time = t;
         self.model.set_time(t);
@@ -1212,7 +1241,12 @@ impl Instance {
     }
 
     fn snapshot(&self) -> FmuState {
-        FmuState::new(self.description, self.layer, self.model.clone_model())
+        FmuState::new(
+            self.description,
+            self.layer,
+            self.interface,
+            self.model.clone_model(),
+        )
     }
 
     /// `fmi2GetFMUstate`: a deep copy of the model and the layer's state,
@@ -1247,19 +1281,11 @@ impl Instance {
             st.machine_state()
         );
         check!(self.own_state(st));
-        let me_state = matches!(
-            st.layer.machine,
-            MachineState::EventMode | MachineState::ContinuousTimeMode
-        );
-        let cs_state = matches!(
-            st.layer.machine,
-            MachineState::StepComplete | MachineState::StepFailed | MachineState::StepCanceled
-        );
-        let me = self.interface == Interface::ModelExchange;
-        if (me && cs_state) || (!me && me_state) {
-            let state = st.layer.machine;
+        if st.interface != self.interface {
+            let (state, own) = (interface_name(st.interface), interface_name(self.interface));
             return self.fail(format_args!(
-                "the FMU state was taken in state {state}, which an instance of this interface type never is in"
+                "the FMU state was taken on a {state} instance (in state {}), this instance is {own}: a state is restored only into an instance of the interface type it was taken on",
+                st.layer.machine
             ));
         }
         self.model = st.model.clone_model();
@@ -1475,8 +1501,8 @@ impl Instance {
         self.interface == Interface::ModelExchange
     }
 
-    /// `fmi3UpdateDiscreteStates`: as `fmi2NewDiscreteStates`, the outputs
-    /// all false (no time event).
+    /// `fmi3UpdateDiscreteStates`: as `fmi2NewDiscreteStates`, the time
+    /// event in its outputs.
     pub fn update_discrete_states(&mut self, out: UpdateOutputs<'_>) -> Fmi2Status {
         let UpdateOutputs {
             discrete_states_need_update: Some(need),
@@ -1494,8 +1520,9 @@ impl Instance {
         };
         let mut info = fmi2EventInfo::default();
         let status = self.new_discrete_states(Some(&mut info));
-        (*need, *terminate, *nominals, *values, *defined) = (false, false, false, false, false);
-        *next = 0.0;
+        (*need, *terminate, *nominals, *values) = (false, false, false, false);
+        *defined = info.nextEventTimeDefined != 0;
+        *next = if *defined { info.nextEventTime } else { 0.0 };
         status
     }
 

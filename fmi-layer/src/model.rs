@@ -49,6 +49,15 @@ impl From<crate::fields::FieldError> for ModelError {
     }
 }
 
+/// What an event iteration leaves ([`FmuModel::update_discrete_states`]).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct DiscreteUpdate {
+    /// The absolute time (s) of the next time event, if there is one: the
+    /// host must stop its integration there and enter Event Mode; setting a
+    /// later time before that is an error.
+    pub next_event_time: Option<f64>,
+}
+
 /// Where model code sends non-error messages; the layer decides (from
 /// `fmi2SetDebugLogging` and the categories) whether they reach the importer.
 pub trait ModelLog {
@@ -181,6 +190,19 @@ pub trait FmuModel: Send {
     /// from one accepted point to the next, e.g. an angle's branch).
     fn completed_integrator_step(&mut self, _log: &mut dyn ModelLog) -> ModelResult {
         Ok(())
+    }
+
+    /// One event iteration (`fmi2NewDiscreteStates`, `fmi3UpdateDiscreteStates`)
+    /// at the time `t`, after [`FmuModel::completed_integrator_step`]
+    /// accepted the point: a model with discrete states updates them from
+    /// the inputs set now and says when its next time event is. Default:
+    /// nothing to do, no time event.
+    fn update_discrete_states(
+        &mut self,
+        _t: f64,
+        _log: &mut dyn ModelLog,
+    ) -> ModelResult<DiscreteUpdate> {
+        Ok(DiscreteUpdate::default())
     }
 
     /// `fmi2Terminate`: a chance to report a summary of the run (the

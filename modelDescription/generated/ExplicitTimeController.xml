@@ -1,5 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ExplicitTimeController" guid="{560e212e-c467-ec79-2b53-330ff39cc0ee}" description="Explicit-time pose-feedback trajectory planner with dynamic-damping DLS and explicit-time terminal sliding-mode tracking controller (plus finite-time, predefined-time, proportional and conventional comparison laws) for the continuum free-floating space robot; Tang et al., Appl. Sci. 2025, 15, 2730" author="spacerobot developers" version="0.1.0" generationTool="fmu-build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ExplicitTimeController" guid="{1f679f52-2fa2-1eb5-1940-61a9a10bf7db}" description="Explicit-time pose-feedback trajectory planner with dynamic-damping DLS and explicit-time terminal sliding-mode tracking controller (plus finite-time, predefined-time, proportional and conventional comparison laws) for the continuum free-floating space robot; Tang et al., Appl. Sci. 2025, 15, 2730" author="spacerobot developers" version="0.1.0" generationTool="fmu-build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="ExplicitTimeController" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
   <CoSimulation modelIdentifier="ExplicitTimeController" canHandleVariableCommunicationStepSize="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -189,139 +190,139 @@
     <ScalarVariable name="ee.quat[4]" valueReference="31" description="Measured end-effector attitude quaternion (w, x, y, z)" causality="input" variability="continuous">
       <Real start="-0"/>
     </ScalarVariable>
-    <ScalarVariable name="tau[1]" valueReference="32" description="Joint force command, conjugate to q (tau.coords = paper) or to the bending coordinates x (tau.coords = bending)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tau[1]" valueReference="32" description="Joint force command, conjugate to q (tau.coords = paper) or to the bending coordinates x (tau.coords = bending)" causality="output" variability="discrete" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="tau[2]" valueReference="33" description="Joint force command, conjugate to q (tau.coords = paper) or to the bending coordinates x (tau.coords = bending)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tau[2]" valueReference="33" description="Joint force command, conjugate to q (tau.coords = paper) or to the bending coordinates x (tau.coords = bending)" causality="output" variability="discrete" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="tau[3]" valueReference="34" description="Joint force command, conjugate to q (tau.coords = paper) or to the bending coordinates x (tau.coords = bending)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tau[3]" valueReference="34" description="Joint force command, conjugate to q (tau.coords = paper) or to the bending coordinates x (tau.coords = bending)" causality="output" variability="discrete" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="tau[4]" valueReference="35" description="Joint force command, conjugate to q (tau.coords = paper) or to the bending coordinates x (tau.coords = bending)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tau[4]" valueReference="35" description="Joint force command, conjugate to q (tau.coords = paper) or to the bending coordinates x (tau.coords = bending)" causality="output" variability="discrete" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="tau[5]" valueReference="36" description="Joint force command, conjugate to q (tau.coords = paper) or to the bending coordinates x (tau.coords = bending)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tau[5]" valueReference="36" description="Joint force command, conjugate to q (tau.coords = paper) or to the bending coordinates x (tau.coords = bending)" causality="output" variability="discrete" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="tau[6]" valueReference="37" description="Joint force command, conjugate to q (tau.coords = paper) or to the bending coordinates x (tau.coords = bending)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tau[6]" valueReference="37" description="Joint force command, conjugate to q (tau.coords = paper) or to the bending coordinates x (tau.coords = bending)" causality="output" variability="discrete" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="q_d[1]" valueReference="38" description="Planned joint angles" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="q_d[1]" valueReference="38" description="Planned joint angles" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="q_d[2]" valueReference="39" description="Planned joint angles" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="q_d[2]" valueReference="39" description="Planned joint angles" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="q_d[3]" valueReference="40" description="Planned joint angles" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="q_d[3]" valueReference="40" description="Planned joint angles" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="q_d[4]" valueReference="41" description="Planned joint angles" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="q_d[4]" valueReference="41" description="Planned joint angles" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="q_d[5]" valueReference="42" description="Planned joint angles" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="q_d[5]" valueReference="42" description="Planned joint angles" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="q_d[6]" valueReference="43" description="Planned joint angles" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="q_d[6]" valueReference="43" description="Planned joint angles" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="qd_d[1]" valueReference="44" description="Planned joint rates (eq. 61)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="qd_d[1]" valueReference="44" description="Planned joint rates (eq. 61)" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="qd_d[2]" valueReference="45" description="Planned joint rates (eq. 61)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="qd_d[2]" valueReference="45" description="Planned joint rates (eq. 61)" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="qd_d[3]" valueReference="46" description="Planned joint rates (eq. 61)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="qd_d[3]" valueReference="46" description="Planned joint rates (eq. 61)" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="qd_d[4]" valueReference="47" description="Planned joint rates (eq. 61)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="qd_d[4]" valueReference="47" description="Planned joint rates (eq. 61)" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="qd_d[5]" valueReference="48" description="Planned joint rates (eq. 61)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="qd_d[5]" valueReference="48" description="Planned joint rates (eq. 61)" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="qd_d[6]" valueReference="49" description="Planned joint rates (eq. 61)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="qd_d[6]" valueReference="49" description="Planned joint rates (eq. 61)" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="qdd_d[1]" valueReference="50" description="Planned joint accelerations" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="qdd_d[1]" valueReference="50" description="Planned joint accelerations" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="qdd_d[2]" valueReference="51" description="Planned joint accelerations" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="qdd_d[2]" valueReference="51" description="Planned joint accelerations" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="qdd_d[3]" valueReference="52" description="Planned joint accelerations" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="qdd_d[3]" valueReference="52" description="Planned joint accelerations" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="qdd_d[4]" valueReference="53" description="Planned joint accelerations" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="qdd_d[4]" valueReference="53" description="Planned joint accelerations" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="qdd_d[5]" valueReference="54" description="Planned joint accelerations" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="qdd_d[5]" valueReference="54" description="Planned joint accelerations" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="qdd_d[6]" valueReference="55" description="Planned joint accelerations" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="qdd_d[6]" valueReference="55" description="Planned joint accelerations" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="ee_d.r[1]" valueReference="56" description="Desired end-effector position at this time" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ee_d.r[1]" valueReference="56" description="Desired end-effector position at this time" causality="output" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ee_d.r[2]" valueReference="57" description="Desired end-effector position at this time" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ee_d.r[2]" valueReference="57" description="Desired end-effector position at this time" causality="output" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ee_d.r[3]" valueReference="58" description="Desired end-effector position at this time" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ee_d.r[3]" valueReference="58" description="Desired end-effector position at this time" causality="output" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ee_d.quat[1]" valueReference="59" description="Desired end-effector attitude quaternion (w, x, y, z), w &gt;= 0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ee_d.quat[1]" valueReference="59" description="Desired end-effector attitude quaternion (w, x, y, z), w &gt;= 0" causality="output" variability="discrete" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="ee_d.quat[2]" valueReference="60" description="Desired end-effector attitude quaternion (w, x, y, z), w &gt;= 0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ee_d.quat[2]" valueReference="60" description="Desired end-effector attitude quaternion (w, x, y, z), w &gt;= 0" causality="output" variability="discrete" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="ee_d.quat[3]" valueReference="61" description="Desired end-effector attitude quaternion (w, x, y, z), w &gt;= 0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ee_d.quat[3]" valueReference="61" description="Desired end-effector attitude quaternion (w, x, y, z), w &gt;= 0" causality="output" variability="discrete" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="ee_d.quat[4]" valueReference="62" description="Desired end-effector attitude quaternion (w, x, y, z), w &gt;= 0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ee_d.quat[4]" valueReference="62" description="Desired end-effector attitude quaternion (w, x, y, z), w &gt;= 0" causality="output" variability="discrete" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="e_pose[1]" valueReference="63" description="Planner pose error [p - p_d (m); sigma (MRP of q_d^-1 q)]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="e_pose[1]" valueReference="63" description="Planner pose error [p - p_d (m); sigma (MRP of q_d^-1 q)]" causality="output" variability="discrete" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="e_pose[2]" valueReference="64" description="Planner pose error [p - p_d (m); sigma (MRP of q_d^-1 q)]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="e_pose[2]" valueReference="64" description="Planner pose error [p - p_d (m); sigma (MRP of q_d^-1 q)]" causality="output" variability="discrete" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="e_pose[3]" valueReference="65" description="Planner pose error [p - p_d (m); sigma (MRP of q_d^-1 q)]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="e_pose[3]" valueReference="65" description="Planner pose error [p - p_d (m); sigma (MRP of q_d^-1 q)]" causality="output" variability="discrete" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="e_pose[4]" valueReference="66" description="Planner pose error [p - p_d (m); sigma (MRP of q_d^-1 q)]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="e_pose[4]" valueReference="66" description="Planner pose error [p - p_d (m); sigma (MRP of q_d^-1 q)]" causality="output" variability="discrete" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="e_pose[5]" valueReference="67" description="Planner pose error [p - p_d (m); sigma (MRP of q_d^-1 q)]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="e_pose[5]" valueReference="67" description="Planner pose error [p - p_d (m); sigma (MRP of q_d^-1 q)]" causality="output" variability="discrete" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="e_pose[6]" valueReference="68" description="Planner pose error [p - p_d (m); sigma (MRP of q_d^-1 q)]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="e_pose[6]" valueReference="68" description="Planner pose error [p - p_d (m); sigma (MRP of q_d^-1 q)]" causality="output" variability="discrete" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="s[1]" valueReference="69" description="Tracking controller&apos;s sliding variable" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="s[1]" valueReference="69" description="Tracking controller&apos;s sliding variable" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="s[2]" valueReference="70" description="Tracking controller&apos;s sliding variable" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="s[2]" valueReference="70" description="Tracking controller&apos;s sliding variable" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="s[3]" valueReference="71" description="Tracking controller&apos;s sliding variable" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="s[3]" valueReference="71" description="Tracking controller&apos;s sliding variable" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="s[4]" valueReference="72" description="Tracking controller&apos;s sliding variable" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="s[4]" valueReference="72" description="Tracking controller&apos;s sliding variable" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="s[5]" valueReference="73" description="Tracking controller&apos;s sliding variable" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="s[5]" valueReference="73" description="Tracking controller&apos;s sliding variable" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="s[6]" valueReference="74" description="Tracking controller&apos;s sliding variable" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="s[6]" valueReference="74" description="Tracking controller&apos;s sliding variable" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="err.pos" valueReference="75" description="End-effector position error ||p - p_d||" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="err.pos" valueReference="75" description="End-effector position error ||p - p_d||" causality="output" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="err.att" valueReference="76" description="End-effector attitude error angle 4 atan ||sigma||" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="err.att" valueReference="76" description="End-effector attitude error angle 4 atan ||sigma||" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="base.m" valueReference="77" description="Base mass" causality="parameter" variability="fixed" initial="exact">
@@ -540,7 +541,7 @@
     <ScalarVariable name="ctrl.check_params" valueReference="148" description="Check the parameter contract at every step (fmi2DoStep, fmi3DoStep): a connected contract.* input (non-zero) that differs from this controller&apos;s own fingerprint, or a plant integrating with explicit Euler under ctrl.zoh_comp = true, is an error; false for deliberate model-error studies" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="ctrl.delay" valueReference="149" description="Measurement one sample late (a Jacobi-order master reads tau before it sets the measured inputs): off takes the inputs as they are; on always predicts the state at the sample instant from the last sample, the robot model and the torque held since; auto predicts when tau is read and no measured input was set since the last step" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ctrl.delay" valueReference="149" description="Measurement one sample late (a Jacobi-order master reads tau before it sets the measured inputs): off takes the inputs as they are; on always predicts the state at the sample instant from the last sample, the robot model and the torque held since; auto predicts when tau is read and no measured input was set since the last step. Ignored under Model Exchange: the event iteration at each sample instant gives the inputs of that instant, there is nothing to predict" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="Delay" min="1" max="3" start="3"/>
     </ScalarVariable>
     <ScalarVariable name="plan.model_start" valueReference="150" description="Where the planner&apos;s own model starts with plan.feedback = 0: q_start at plan.q_start (the expected state the task starts from: no planning error, Section 7.2), measured at the angles of the first sample (a start away from plan.q_start is an initial pose error, Section 7.1); with plan.feedback = 1 always measured" causality="parameter" variability="fixed" initial="exact">
@@ -552,79 +553,79 @@
     <ScalarVariable name="ctrl.coords" valueReference="152" description="Coordinates the tracking law acts in: paper (on q - q_d, the paper&apos;s; bending coordinates blended in near straight) or bending (on x - x_d with the same gains and bounds; the force f_x conjugate to x sent as tau = (dx/dq)^T f_x, or as f_x itself with tau.coords = bending)" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="Coords" min="1" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="x_d[1]" valueReference="153" description="Planned bending coordinates [a1, b1, ..., b3], (a, b) = theta (cos phi, sin phi)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="x_d[1]" valueReference="153" description="Planned bending coordinates [a1, b1, ..., b3], (a, b) = theta (cos phi, sin phi)" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="x_d[2]" valueReference="154" description="Planned bending coordinates [a1, b1, ..., b3], (a, b) = theta (cos phi, sin phi)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="x_d[2]" valueReference="154" description="Planned bending coordinates [a1, b1, ..., b3], (a, b) = theta (cos phi, sin phi)" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="x_d[3]" valueReference="155" description="Planned bending coordinates [a1, b1, ..., b3], (a, b) = theta (cos phi, sin phi)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="x_d[3]" valueReference="155" description="Planned bending coordinates [a1, b1, ..., b3], (a, b) = theta (cos phi, sin phi)" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="x_d[4]" valueReference="156" description="Planned bending coordinates [a1, b1, ..., b3], (a, b) = theta (cos phi, sin phi)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="x_d[4]" valueReference="156" description="Planned bending coordinates [a1, b1, ..., b3], (a, b) = theta (cos phi, sin phi)" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="x_d[5]" valueReference="157" description="Planned bending coordinates [a1, b1, ..., b3], (a, b) = theta (cos phi, sin phi)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="x_d[5]" valueReference="157" description="Planned bending coordinates [a1, b1, ..., b3], (a, b) = theta (cos phi, sin phi)" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="x_d[6]" valueReference="158" description="Planned bending coordinates [a1, b1, ..., b3], (a, b) = theta (cos phi, sin phi)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="x_d[6]" valueReference="158" description="Planned bending coordinates [a1, b1, ..., b3], (a, b) = theta (cos phi, sin phi)" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="xd_d[1]" valueReference="159" description="Planned bending-coordinate rates" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="xd_d[1]" valueReference="159" description="Planned bending-coordinate rates" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="xd_d[2]" valueReference="160" description="Planned bending-coordinate rates" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="xd_d[2]" valueReference="160" description="Planned bending-coordinate rates" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="xd_d[3]" valueReference="161" description="Planned bending-coordinate rates" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="xd_d[3]" valueReference="161" description="Planned bending-coordinate rates" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="xd_d[4]" valueReference="162" description="Planned bending-coordinate rates" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="xd_d[4]" valueReference="162" description="Planned bending-coordinate rates" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="xd_d[5]" valueReference="163" description="Planned bending-coordinate rates" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="xd_d[5]" valueReference="163" description="Planned bending-coordinate rates" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="xd_d[6]" valueReference="164" description="Planned bending-coordinate rates" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="xd_d[6]" valueReference="164" description="Planned bending-coordinate rates" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="xdd_d[1]" valueReference="165" description="Planned bending-coordinate accelerations" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="xdd_d[1]" valueReference="165" description="Planned bending-coordinate accelerations" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="xdd_d[2]" valueReference="166" description="Planned bending-coordinate accelerations" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="xdd_d[2]" valueReference="166" description="Planned bending-coordinate accelerations" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="xdd_d[3]" valueReference="167" description="Planned bending-coordinate accelerations" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="xdd_d[3]" valueReference="167" description="Planned bending-coordinate accelerations" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="xdd_d[4]" valueReference="168" description="Planned bending-coordinate accelerations" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="xdd_d[4]" valueReference="168" description="Planned bending-coordinate accelerations" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="xdd_d[5]" valueReference="169" description="Planned bending-coordinate accelerations" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="xdd_d[5]" valueReference="169" description="Planned bending-coordinate accelerations" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="xdd_d[6]" valueReference="170" description="Planned bending-coordinate accelerations" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="xdd_d[6]" valueReference="170" description="Planned bending-coordinate accelerations" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_fb[1]" valueReference="171" description="Feedback part of tau: tau minus the model feed-forward B + A qdd_d (the law in ctrl.coords, the force in tau.coords), before the held-step correction and ctrl.u_max" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tau_fb[1]" valueReference="171" description="Feedback part of tau: tau minus the model feed-forward B + A qdd_d (the law in ctrl.coords, the force in tau.coords), before the held-step correction and ctrl.u_max" causality="output" variability="discrete" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_fb[2]" valueReference="172" description="Feedback part of tau: tau minus the model feed-forward B + A qdd_d (the law in ctrl.coords, the force in tau.coords), before the held-step correction and ctrl.u_max" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tau_fb[2]" valueReference="172" description="Feedback part of tau: tau minus the model feed-forward B + A qdd_d (the law in ctrl.coords, the force in tau.coords), before the held-step correction and ctrl.u_max" causality="output" variability="discrete" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_fb[3]" valueReference="173" description="Feedback part of tau: tau minus the model feed-forward B + A qdd_d (the law in ctrl.coords, the force in tau.coords), before the held-step correction and ctrl.u_max" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tau_fb[3]" valueReference="173" description="Feedback part of tau: tau minus the model feed-forward B + A qdd_d (the law in ctrl.coords, the force in tau.coords), before the held-step correction and ctrl.u_max" causality="output" variability="discrete" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_fb[4]" valueReference="174" description="Feedback part of tau: tau minus the model feed-forward B + A qdd_d (the law in ctrl.coords, the force in tau.coords), before the held-step correction and ctrl.u_max" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tau_fb[4]" valueReference="174" description="Feedback part of tau: tau minus the model feed-forward B + A qdd_d (the law in ctrl.coords, the force in tau.coords), before the held-step correction and ctrl.u_max" causality="output" variability="discrete" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_fb[5]" valueReference="175" description="Feedback part of tau: tau minus the model feed-forward B + A qdd_d (the law in ctrl.coords, the force in tau.coords), before the held-step correction and ctrl.u_max" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tau_fb[5]" valueReference="175" description="Feedback part of tau: tau minus the model feed-forward B + A qdd_d (the law in ctrl.coords, the force in tau.coords), before the held-step correction and ctrl.u_max" causality="output" variability="discrete" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_fb[6]" valueReference="176" description="Feedback part of tau: tau minus the model feed-forward B + A qdd_d (the law in ctrl.coords, the force in tau.coords), before the held-step correction and ctrl.u_max" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tau_fb[6]" valueReference="176" description="Feedback part of tau: tau minus the model feed-forward B + A qdd_d (the law in ctrl.coords, the force in tau.coords), before the held-step correction and ctrl.u_max" causality="output" variability="discrete" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="plan.sigma_min" valueReference="177" description="Smallest singular value of the planner&apos;s Jacobian where it is below plan.eps (the damping acts there); plan.eps where every singular value is at or above it (not computed there)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="plan.sigma_min" valueReference="177" description="Smallest singular value of the planner&apos;s Jacobian where it is below plan.eps (the damping acts there); plan.eps where every singular value is at or above it (not computed there)" causality="output" variability="discrete" initial="calculated">
       <Real/>
     </ScalarVariable>
     <ScalarVariable name="tau.coords" valueReference="178" description="Coordinates the joint force tau is conjugate to: paper q = [phi1, theta1, ...] (the phi force mapped as tau_phi*theta/(theta^2 + theta_reg^2), so no force across the bending plane passes where a segment is straight) or bending x = [a1, b1, ...], (a, b) = theta (cos phi, sin phi) (applied as it is; needs the controller&apos;s ctrl.coords = bending); the same value in both FMUs" causality="parameter" variability="fixed" initial="exact">

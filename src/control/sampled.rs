@@ -435,6 +435,14 @@ impl SampledController {
             .init(&Pose::new(base.r, base.q), &q, &self.task)
     }
 
+    /// The measurement always arrives at its sample instant (a host that
+    /// samples in an event iteration at each instant, as a Model Exchange
+    /// host does): nothing is predicted from here on, whatever the delay
+    /// policy ([`Delay::Off`]).
+    pub fn measure_at_instants(&mut self) {
+        self.delay = Delay::Off;
+    }
+
     /// The master set a measured input at the current point (before or
     /// after it read the outputs): [`Delay::Auto`] takes the inputs as they
     /// are from now on until the next step.

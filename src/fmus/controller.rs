@@ -19,14 +19,14 @@ use super::vars::{
 use super::vars::{Ranges, Values, VecVr};
 use crate::control::planner::{PlannerParams, Pose, TaskParams};
 use crate::control::predictor::Measured;
-use crate::control::sampled::{Measurement, SampledController, Sampling};
+use crate::control::sampled::{Measurement, SampledController, Sampling, SAMPLE_TOL};
 use crate::control::tracker::{BaseState, TrackerParams};
 use crate::fmi::fields::{FieldWriter, Fields};
-use crate::fmi::{FmuModel, ModelError, ModelLog, ModelResult};
+use crate::fmi::{DiscreteUpdate, FmuModel, ModelError, ModelLog, ModelResult};
 use crate::fmtnum::{Num, Nums};
 use crate::model::{so3, Params};
 use model_description::{Causality, ModelDescription};
-use nalgebra::{Quaternion, UnitQuaternion};
+use nalgebra::{Quaternion, UnitQuaternion, Vector6};
 use params::{choice, item};
 pub(super) use params::{plan_param_name, track_param_name, DELAY_ITEMS, MODEL_START_ITEMS};
 use state::STATE_VERSION;
@@ -58,6 +58,16 @@ struct Running {
     contract: [i32; 4],
 }
 
+/// Model Exchange: what the event iteration at the current sample instant
+/// sampled, which the sample clock takes when it moves on to the next
+/// instant (as a Co-Simulation step takes the sample it starts from).
+#[derive(Clone)]
+struct Sample {
+    meas: Measured,
+    /// The torque computed from `meas`.
+    tau: Vector6<f64>,
+}
+
 /// The controller model code.
 #[derive(Clone)]
 pub struct Controller {
@@ -75,6 +85,13 @@ pub struct Controller {
     /// current parameters and inputs (and are in `vals`), with this
     /// result; `None` after any of them was set.
     initial: Option<ModelResult>,
+    /// Model Exchange: the instance samples in event iterations
+    /// ([`FmuModel::update_discrete_states`], since the first one); its
+    /// outputs change only there.
+    me: bool,
+    /// Model Exchange: the sample of the current sample instant, once its
+    /// event iteration took it.
+    sample: Option<Box<Sample>>,
 }
 
 /// The measured Real inputs (`q` .. `ee.quat`), as bits of `inputs_set`.
@@ -106,6 +123,8 @@ impl Controller {
             inputs_set: 0,
             unset_told: false,
             initial: None,
+            me: false,
+            sample: None,
         }
     }
 
@@ -279,6 +298,26 @@ impl Controller {
         self.dirty = false;
         Ok(())
     }
+
+    /// Model Exchange: the sample at the current instant `t` (s) from the
+    /// inputs set now, with the checks of a Co-Simulation step: the
+    /// parameter contract and the measured inputs.
+    fn sample_now(&mut self, own: &[i32; 4], t: f64, log: &mut dyn ModelLog) -> ModelResult {
+        self.check_contract(own)?;
+        self.warn_unset_inputs(log);
+        self.dirty = true;
+        self.refresh_outputs().map_err(|e| {
+            ModelError::error(format!(
+                "the outputs at the sample instant t = {} s: {}",
+                Num(t),
+                e.message
+            ))
+        })?;
+        let meas = self.measured()?;
+        let tau = vrs().tau.get(&self.vals);
+        self.sample = Some(Box::new(Sample { meas, tau }));
+        Ok(())
+    }
 }
 
 impl Default for Controller {
@@ -343,8 +382,9 @@ impl FmuModel for Controller {
             if let Some(bit) = vrs().measured().iter().position(|m| *m == vr) {
                 self.inputs_set |= 1 << bit;
             }
-            // a measured input: outputs follow it (direct feedthrough)
-            if let Some(run) = self.run.as_deref_mut() {
+            // a measured input: outputs follow it (direct feedthrough),
+            // under Model Exchange in the next event iteration only
+            if let Some(run) = self.run.as_deref_mut().filter(|_| !self.me) {
                 run.ctl.measured_input_set();
                 self.dirty = true;
             }
@@ -406,6 +446,69 @@ impl FmuModel for Controller {
         Ok(())
     }
 
+    /// Model Exchange: an event iteration at a sample instant `t0 + k Ts`
+    /// samples the measured inputs set now and computes every output from
+    /// them (held until the next instant); at the first iteration of the
+    /// next instant the clock moves on to it first, as a Co-Simulation
+    /// step over `Ts` would. An iteration between instants changes
+    /// nothing. The next time event is the next instant.
+    fn update_discrete_states(
+        &mut self,
+        t: f64,
+        log: &mut dyn ModelLog,
+    ) -> ModelResult<DiscreteUpdate> {
+        let Some(run) = self.run.as_deref_mut() else {
+            return Err(ModelError::error("the model is not initialized"));
+        };
+        let own = run.contract;
+        if !self.me {
+            self.me = true;
+            run.ctl.measure_at_instants();
+        }
+        let c = *run.ctl.clock();
+        let tol = SAMPLE_TOL * c.ts;
+        let next = c.instant(c.k + 1);
+        let sampled = self.sample.is_some();
+        if (t - c.now).abs() <= tol {
+            // the current instant: (again) sampled from the inputs set now
+        } else if !sampled {
+            return Err(ModelError::error(format!(
+                "the event iteration at t = {} s is the first since fmi2ExitInitializationMode, but the first sample is at the start time {} s: the event iteration right after initialization must come first",
+                Num(t),
+                Num(c.now)
+            )));
+        } else if (t - next).abs() <= tol {
+            let Some(s) = self.sample.take() else {
+                return Err(ModelError::error("the model is not initialized"));
+            };
+            let mut events = Vec::new();
+            let stepped = run.ctl.step(s.meas, s.tau, c.now, c.ts, &mut events);
+            for e in &events {
+                messages::step_event(log, e, c.ts);
+            }
+            stepped
+                .map_err(|e| ModelError::error(format!("planner: {}", e.named(plan_param_name))))?;
+        } else if t < next {
+            // between two instants: the outputs are held
+            return Ok(DiscreteUpdate {
+                next_event_time: Some(next),
+            });
+        } else {
+            return Err(ModelError::error(format!(
+                "t = {} s is past the sample instant {} s (startTime + {} ctrl.Ts), which had no event iteration; the controller samples at every instant startTime + k ctrl.Ts (ctrl.Ts = {} s)",
+                Num(t),
+                Num(next),
+                c.k + 1,
+                Num(c.ts)
+            )));
+        }
+        self.sample_now(&own, t, log)?;
+        let c = self.run.as_deref().map(|r| *r.ctl.clock());
+        Ok(DiscreteUpdate {
+            next_event_time: c.map(|c| c.instant(c.k + 1)),
+        })
+    }
+
     fn terminate(&mut self, log: &mut dyn ModelLog) {
         if let Some(run) = self.run.as_deref() {
             messages::summary(log, &run.ctl);
@@ -422,7 +525,12 @@ impl FmuModel for Controller {
         w.f64("t_start", self.t_start)
             .bool("dirty", self.dirty)
             .count("inputs_set", u64::from(self.inputs_set))
-            .bool("inputs_unset_told", self.unset_told);
+            .bool("inputs_unset_told", self.unset_told)
+            .bool("me", self.me);
+        if let Some(s) = &self.sample {
+            state::write_measured(&mut w, "me.sample", &s.meas);
+            w.f64s("me.tau", s.tau.as_slice());
+        }
         if let Some(run) = &self.run {
             state::write_run(&mut w, &run.ctl);
         }
@@ -442,12 +550,23 @@ impl FmuModel for Controller {
             })?,
             unset_told: f.bool("inputs_unset_told")?,
             initial: None,
+            me: f.bool("me")?,
+            sample: None,
         };
+        if f.has("me.tau") {
+            next.sample = Some(Box::new(Sample {
+                meas: state::read_measured(&f, "me.sample")?,
+                tau: Vector6::from(f.array::<6>("me.tau")?),
+            }));
+        }
         // a state whose parameters no fmi2Set* would have accepted
         ranges().check_all(&next.vals)?;
         if f.has("run.prev.h") {
             let mut run = next.build_running(&mut Quiet, false)?;
             state::read_run(&f, &mut run.ctl)?;
+            if next.me {
+                run.ctl.measure_at_instants();
+            }
             next.run = Some(Box::new(run));
         }
         *self = next;

@@ -15,7 +15,7 @@ use crate::control::planner::{PlannerParams, TaskParams};
 use crate::control::tracker::TrackerParams;
 use crate::model::coords::bending_from_paper;
 use crate::model::{forward_kinematics, so3, Configuration, Data, Model, Params, Vector12};
-use model_description::{EnumerationType, ModelDescription};
+use model_description::{Causality, EnumerationType, ModelDescription, Variability};
 use nalgebra::{UnitQuaternion, Vector3, Vector6};
 
 /// The measured Real inputs (name, number of elements), in declaration
@@ -150,8 +150,17 @@ pub(super) fn build() -> (ModelDescription, ControllerVrs, Ranges) {
         },
         initial,
     );
+    // sampled outputs: constant between the sample instants (a discrete-time
+    // FMU under Model Exchange, the same declaration under Co-Simulation)
+    for x in t
+        .vars
+        .iter_mut()
+        .filter(|x| x.causality == Causality::Output)
+    {
+        x.variability = Variability::Discrete;
+    }
     let ranges = t.ranges();
-    let md = t.into_description(
+    let mut md = t.into_description(
         MODEL_IDENTIFIER,
         "Explicit-time pose-feedback trajectory planner with dynamic-damping DLS and \
          explicit-time terminal sliding-mode tracking controller (plus finite-time, \
@@ -159,7 +168,8 @@ pub(super) fn build() -> (ModelDescription, ControllerVrs, Ranges) {
          free-floating space robot; Tang et al., Appl. Sci. 2025, 15, 2730",
         model_structure,
     );
-    (md, vrs, ranges)
+    md.model_exchange = Some(crate::fmi::model_exchange_capabilities(MODEL_IDENTIFIER));
+    (md.with_guid(), vrs, ranges)
 }
 
 /// What each output's initial value depends on (the outputs computed in
@@ -584,7 +594,8 @@ pub(super) fn declare_controller_variables(t: &mut Table) -> ControllerVrs {
              measured inputs): off takes the inputs as they are; on always predicts the state \
              at the sample instant from the last sample, the robot model and the torque held \
              since; auto predicts when tau is read and no measured input was set since the \
-             last step",
+             last step. Ignored under Model Exchange: the event iteration at each sample \
+             instant gives the inputs of that instant, there is nothing to predict",
         ),
         model_start: t.enum_param(
             "plan.model_start",

@@ -1,5 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="ExplicitTimeController" instantiationToken="{29a0275c-d809-9a2b-8096-f13a284e145b}" description="Explicit-time pose-feedback trajectory planner with dynamic-damping DLS and explicit-time terminal sliding-mode tracking controller (plus finite-time, predefined-time, proportional and conventional comparison laws) for the continuum free-floating space robot; Tang et al., Appl. Sci. 2025, 15, 2730" author="spacerobot developers" version="0.1.0" generationTool="fmu-build 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="ExplicitTimeController" instantiationToken="{a7709fd4-d5ff-7320-a05b-8c6caed1cd11}" description="Explicit-time pose-feedback trajectory planner with dynamic-damping DLS and explicit-time terminal sliding-mode tracking controller (plus finite-time, predefined-time, proportional and conventional comparison laws) for the continuum free-floating space robot; Tang et al., Appl. Sci. 2025, 15, 2730" author="spacerobot developers" version="0.1.0" generationTool="fmu-build 0.1.0" variableNamingConvention="structured">
+  <ModelExchange modelIdentifier="ExplicitTimeController" canGetAndSetFMUState="true" canSerializeFMUState="true" needsCompletedIntegratorStep="true"/>
   <CoSimulation modelIdentifier="ExplicitTimeController" canGetAndSetFMUState="true" canSerializeFMUState="true" providesPerElementDependencies="true" canHandleVariableCommunicationStepSize="true" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -108,32 +109,32 @@
     <Float64 name="ee.quat" valueReference="28" description="Measured end-effector attitude quaternion (w, x, y, z)" causality="input" variability="continuous" start="0.36235775447667345 -0.6686039152750138 0.6493578845671661 -0">
       <Dimension start="4"/>
     </Float64>
-    <Float64 name="tau" valueReference="32" description="Joint force command, conjugate to q (tau.coords = paper) or to the bending coordinates x (tau.coords = bending)" causality="output" variability="continuous" initial="calculated" unit="N.m">
+    <Float64 name="tau" valueReference="32" description="Joint force command, conjugate to q (tau.coords = paper) or to the bending coordinates x (tau.coords = bending)" causality="output" variability="discrete" initial="calculated" unit="N.m">
       <Dimension start="6"/>
     </Float64>
-    <Float64 name="q_d" valueReference="38" description="Planned joint angles" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg">
+    <Float64 name="q_d" valueReference="38" description="Planned joint angles" causality="output" variability="discrete" initial="calculated" unit="rad" displayUnit="deg">
       <Dimension start="6"/>
     </Float64>
-    <Float64 name="qd_d" valueReference="44" description="Planned joint rates (eq. 61)" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s">
+    <Float64 name="qd_d" valueReference="44" description="Planned joint rates (eq. 61)" causality="output" variability="discrete" initial="calculated" unit="rad/s" displayUnit="deg/s">
       <Dimension start="6"/>
     </Float64>
-    <Float64 name="qdd_d" valueReference="50" description="Planned joint accelerations" causality="output" variability="continuous" initial="calculated" unit="rad/s2" displayUnit="deg/s2">
+    <Float64 name="qdd_d" valueReference="50" description="Planned joint accelerations" causality="output" variability="discrete" initial="calculated" unit="rad/s2" displayUnit="deg/s2">
       <Dimension start="6"/>
     </Float64>
-    <Float64 name="ee_d.r" valueReference="56" description="Desired end-effector position at this time" causality="output" variability="continuous" initial="calculated" unit="m">
+    <Float64 name="ee_d.r" valueReference="56" description="Desired end-effector position at this time" causality="output" variability="discrete" initial="calculated" unit="m">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="ee_d.quat" valueReference="59" description="Desired end-effector attitude quaternion (w, x, y, z), w &gt;= 0" causality="output" variability="continuous" initial="calculated">
+    <Float64 name="ee_d.quat" valueReference="59" description="Desired end-effector attitude quaternion (w, x, y, z), w &gt;= 0" causality="output" variability="discrete" initial="calculated">
       <Dimension start="4"/>
     </Float64>
-    <Float64 name="e_pose" valueReference="63" description="Planner pose error [p - p_d (m); sigma (MRP of q_d^-1 q)]" causality="output" variability="continuous" initial="calculated">
+    <Float64 name="e_pose" valueReference="63" description="Planner pose error [p - p_d (m); sigma (MRP of q_d^-1 q)]" causality="output" variability="discrete" initial="calculated">
       <Dimension start="6"/>
     </Float64>
-    <Float64 name="s" valueReference="69" description="Tracking controller&apos;s sliding variable" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s">
+    <Float64 name="s" valueReference="69" description="Tracking controller&apos;s sliding variable" causality="output" variability="discrete" initial="calculated" unit="rad/s" displayUnit="deg/s">
       <Dimension start="6"/>
     </Float64>
-    <Float64 name="err.pos" valueReference="75" description="End-effector position error ||p - p_d||" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="err.att" valueReference="76" description="End-effector attitude error angle 4 atan ||sigma||" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="err.pos" valueReference="75" description="End-effector position error ||p - p_d||" causality="output" variability="discrete" initial="calculated" unit="m"/>
+    <Float64 name="err.att" valueReference="76" description="End-effector attitude error angle 4 atan ||sigma||" causality="output" variability="discrete" initial="calculated" unit="rad" displayUnit="deg"/>
     <Float64 name="base.m" valueReference="77" description="Base mass" causality="parameter" variability="fixed" initial="exact" unit="kg" min="0" start="240"/>
     <Float64 name="base.I" valueReference="78" description="Principal inertia of the base about its centre of mass, base frame" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="0" start="104.97 34.97 103.34">
       <Dimension start="3"/>
@@ -202,23 +203,23 @@
     <Int32 name="contract.theta_reg" valueReference="146" description="Parameter contract: fingerprint of the joint force input parameters theta_reg, tau.coords (FNV-1a of their exact bits, 0 = not checked); the plant&apos;s output is connected to the controller&apos;s input of the same name" causality="input" variability="discrete" start="0"/>
     <Int32 name="contract.integrator" valueReference="147" description="Parameter contract: the plant&apos;s integrator class, 1 explicit Euler (solver = 1, needs ctrl.zoh_comp = false), 2 accurate (solver = 2, 3, 4), 0 = not checked; the plant&apos;s output is connected to the controller&apos;s input of the same name" causality="input" variability="discrete" start="0"/>
     <Boolean name="ctrl.check_params" valueReference="148" description="Check the parameter contract at every step (fmi2DoStep, fmi3DoStep): a connected contract.* input (non-zero) that differs from this controller&apos;s own fingerprint, or a plant integrating with explicit Euler under ctrl.zoh_comp = true, is an error; false for deliberate model-error studies" causality="parameter" variability="fixed" initial="exact" start="true"/>
-    <Enumeration name="ctrl.delay" valueReference="149" description="Measurement one sample late (a Jacobi-order master reads tau before it sets the measured inputs): off takes the inputs as they are; on always predicts the state at the sample instant from the last sample, the robot model and the torque held since; auto predicts when tau is read and no measured input was set since the last step" causality="parameter" variability="fixed" declaredType="Delay" initial="exact" min="1" max="3" start="3"/>
+    <Enumeration name="ctrl.delay" valueReference="149" description="Measurement one sample late (a Jacobi-order master reads tau before it sets the measured inputs): off takes the inputs as they are; on always predicts the state at the sample instant from the last sample, the robot model and the torque held since; auto predicts when tau is read and no measured input was set since the last step. Ignored under Model Exchange: the event iteration at each sample instant gives the inputs of that instant, there is nothing to predict" causality="parameter" variability="fixed" declaredType="Delay" initial="exact" min="1" max="3" start="3"/>
     <Enumeration name="plan.model_start" valueReference="150" description="Where the planner&apos;s own model starts with plan.feedback = 0: q_start at plan.q_start (the expected state the task starts from: no planning error, Section 7.2), measured at the angles of the first sample (a start away from plan.q_start is an initial pose error, Section 7.1); with plan.feedback = 1 always measured" causality="parameter" variability="fixed" declaredType="ModelStart" initial="exact" min="1" max="2" start="1"/>
     <Enumeration name="plan.coords" valueReference="151" description="Coordinates the planner integrates the joint path in: paper q = [phi1, theta1, ...] (the paper&apos;s; phi is singular where a segment is straight) or bending x = [a1, b1, ...], (a, b) = theta (cos phi, sin phi) (smooth through straight; needs ctrl.coords = bending)" causality="parameter" variability="fixed" declaredType="Coords" initial="exact" min="1" max="2" start="1"/>
     <Enumeration name="ctrl.coords" valueReference="152" description="Coordinates the tracking law acts in: paper (on q - q_d, the paper&apos;s; bending coordinates blended in near straight) or bending (on x - x_d with the same gains and bounds; the force f_x conjugate to x sent as tau = (dx/dq)^T f_x, or as f_x itself with tau.coords = bending)" causality="parameter" variability="fixed" declaredType="Coords" initial="exact" min="1" max="2" start="1"/>
-    <Float64 name="x_d" valueReference="153" description="Planned bending coordinates [a1, b1, ..., b3], (a, b) = theta (cos phi, sin phi)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg">
+    <Float64 name="x_d" valueReference="153" description="Planned bending coordinates [a1, b1, ..., b3], (a, b) = theta (cos phi, sin phi)" causality="output" variability="discrete" initial="calculated" unit="rad" displayUnit="deg">
       <Dimension start="6"/>
     </Float64>
-    <Float64 name="xd_d" valueReference="159" description="Planned bending-coordinate rates" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s">
+    <Float64 name="xd_d" valueReference="159" description="Planned bending-coordinate rates" causality="output" variability="discrete" initial="calculated" unit="rad/s" displayUnit="deg/s">
       <Dimension start="6"/>
     </Float64>
-    <Float64 name="xdd_d" valueReference="165" description="Planned bending-coordinate accelerations" causality="output" variability="continuous" initial="calculated" unit="rad/s2" displayUnit="deg/s2">
+    <Float64 name="xdd_d" valueReference="165" description="Planned bending-coordinate accelerations" causality="output" variability="discrete" initial="calculated" unit="rad/s2" displayUnit="deg/s2">
       <Dimension start="6"/>
     </Float64>
-    <Float64 name="tau_fb" valueReference="171" description="Feedback part of tau: tau minus the model feed-forward B + A qdd_d (the law in ctrl.coords, the force in tau.coords), before the held-step correction and ctrl.u_max" causality="output" variability="continuous" initial="calculated" unit="N.m">
+    <Float64 name="tau_fb" valueReference="171" description="Feedback part of tau: tau minus the model feed-forward B + A qdd_d (the law in ctrl.coords, the force in tau.coords), before the held-step correction and ctrl.u_max" causality="output" variability="discrete" initial="calculated" unit="N.m">
       <Dimension start="6"/>
     </Float64>
-    <Float64 name="plan.sigma_min" valueReference="177" description="Smallest singular value of the planner&apos;s Jacobian where it is below plan.eps (the damping acts there); plan.eps where every singular value is at or above it (not computed there)" causality="output" variability="continuous" initial="calculated"/>
+    <Float64 name="plan.sigma_min" valueReference="177" description="Smallest singular value of the planner&apos;s Jacobian where it is below plan.eps (the damping acts there); plan.eps where every singular value is at or above it (not computed there)" causality="output" variability="discrete" initial="calculated"/>
     <Enumeration name="tau.coords" valueReference="178" description="Coordinates the joint force tau is conjugate to: paper q = [phi1, theta1, ...] (the phi force mapped as tau_phi*theta/(theta^2 + theta_reg^2), so no force across the bending plane passes where a segment is straight) or bending x = [a1, b1, ...], (a, b) = theta (cos phi, sin phi) (applied as it is; needs the controller&apos;s ctrl.coords = bending); the same value in both FMUs" causality="parameter" variability="fixed" declaredType="Coords" initial="exact" min="1" max="2" start="1"/>
   </ModelVariables>
   <ModelStructure>

@@ -17,7 +17,9 @@ use nalgebra::{Quaternion, UnitQuaternion, Vector3, Vector6};
 /// `run.prediction_failures`.
 /// 4: the values by variable name (`var.*`, no `values`), the clock's
 /// measured state by name (`clock.meas.*`).
-pub(super) const STATE_VERSION: u32 = 4;
+/// 5: Model Exchange: `me` (the instance samples in event iterations) and
+/// the sample of the current instant (`me.sample.*`, `me.tau`).
+pub(super) const STATE_VERSION: u32 = 5;
 
 /// Writes the sampled-data controller's state as `run.*` and `clock.*` fields.
 pub(super) fn write_run(w: &mut FieldWriter, ctl: &SampledController) {
@@ -61,7 +63,7 @@ fn write_clock(w: &mut FieldWriter, c: &SampleClock) {
         .f64("clock.t0", c.t0)
         .count("clock.k", c.k)
         .f64("clock.t", c.t);
-    write_measured(w, &c.meas);
+    write_measured(w, "clock.meas", &c.meas);
     w.f64s("clock.tau", c.tau.as_slice())
         .f64("clock.now", c.now)
         .f64("clock.hold", c.hold)
@@ -79,7 +81,7 @@ fn read_clock(f: &Fields) -> Result<SampleClock, FieldError> {
         t0: f.f64("clock.t0")?,
         k: f.count("clock.k")?,
         t: f.f64("clock.t")?,
-        meas: read_measured(f)?,
+        meas: read_measured(f, "clock.meas")?,
         tau: Vector6::from(f.array::<6>("clock.tau")?),
         now: f.f64("clock.now")?,
         hold: f.f64("clock.hold")?,
@@ -91,38 +93,40 @@ fn read_clock(f: &Fields) -> Result<SampleClock, FieldError> {
     })
 }
 
-/// Writes a measured state as the fields `clock.meas.*`, one per quantity.
-fn write_measured(w: &mut FieldWriter, m: &Measured) {
+/// Writes a measured state as the fields `{prefix}.*`, one per quantity.
+pub(super) fn write_measured(w: &mut FieldWriter, prefix: &str, m: &Measured) {
     let quat = |q: &UnitQuaternion<f64>| {
         let q = q.quaternion();
         [q.w, q.i, q.j, q.k]
     };
-    w.f64s("clock.meas.q", m.q.as_slice())
-        .f64s("clock.meas.qd", m.qd.as_slice())
-        .f64s("clock.meas.base.r", m.base.r.as_slice())
-        .f64s("clock.meas.base.quat", &quat(&m.base.q))
-        .f64s("clock.meas.base.v", m.base.v.as_slice())
-        .f64s("clock.meas.base.w", m.base.w.as_slice())
-        .f64s("clock.meas.ee.r", m.ee.p.as_slice())
-        .f64s("clock.meas.ee.quat", &quat(&m.ee.q));
+    let n = |name: &str| format!("{prefix}.{name}");
+    w.f64s(&n("q"), m.q.as_slice())
+        .f64s(&n("qd"), m.qd.as_slice())
+        .f64s(&n("base.r"), m.base.r.as_slice())
+        .f64s(&n("base.quat"), &quat(&m.base.q))
+        .f64s(&n("base.v"), m.base.v.as_slice())
+        .f64s(&n("base.w"), m.base.w.as_slice())
+        .f64s(&n("ee.r"), m.ee.p.as_slice())
+        .f64s(&n("ee.quat"), &quat(&m.ee.q));
 }
 
 /// Reads what [`write_measured`] wrote.
-fn read_measured(f: &Fields) -> Result<Measured, FieldError> {
+pub(super) fn read_measured(f: &Fields, prefix: &str) -> Result<Measured, FieldError> {
+    let n = |name: &str| format!("{prefix}.{name}");
     let quat = |name: &str| {
-        let [w, i, j, k] = f.array::<4>(name)?;
+        let [w, i, j, k] = f.array::<4>(&n(name))?;
         Ok::<_, FieldError>(UnitQuaternion::new_unchecked(Quaternion::new(w, i, j, k)))
     };
-    let v3 = |name: &str| f.array::<3>(name).map(Vector3::from);
+    let v3 = |name: &str| f.array::<3>(&n(name)).map(Vector3::from);
     Ok(Measured {
-        q: Vector6::from(f.array::<6>("clock.meas.q")?),
-        qd: Vector6::from(f.array::<6>("clock.meas.qd")?),
+        q: Vector6::from(f.array::<6>(&n("q"))?),
+        qd: Vector6::from(f.array::<6>(&n("qd"))?),
         base: BaseState {
-            r: v3("clock.meas.base.r")?,
-            q: quat("clock.meas.base.quat")?,
-            v: v3("clock.meas.base.v")?,
-            w: v3("clock.meas.base.w")?,
+            r: v3("base.r")?,
+            q: quat("base.quat")?,
+            v: v3("base.v")?,
+            w: v3("base.w")?,
         },
-        ee: Pose::new(v3("clock.meas.ee.r")?, quat("clock.meas.ee.quat")?),
+        ee: Pose::new(v3("ee.r")?, quat("ee.quat")?),
     })
 }
