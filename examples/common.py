@@ -23,7 +23,7 @@ from pathlib import Path
 
 import numpy as np
 from fmpy import extract, read_model_description
-from fmpy.fmi2 import FMU2Slave, fmi2Integer, fmi2Real, fmi2ValueReference
+from fmpy.fmi2 import FMU2Model, FMU2Slave, fmi2Integer, fmi2Real, fmi2ValueReference
 
 ROOT = Path(__file__).resolve().parents[1]
 FMU_DIR = Path(os.environ.get("SPACEROBOT_FMU_DIR", ROOT / "target" / "fmu"))
@@ -180,8 +180,10 @@ class IntBuffer:
 
 
 class Slave:
-    """One co-simulation instance of an FMU through ``fmpy.fmi2.FMU2Slave``,
-    with variables by name, each set with its own type's setter.
+    """One co-simulation instance of an FMU through ``fmpy.fmi2.FMU2Slave``
+    (``model_exchange``: a Model Exchange instance through
+    ``fmpy.fmi2.FMU2Model``), with variables by name, each set with its own
+    type's setter.
 
     ``fmu``: what ``unpacked`` takes (a model identifier, a path, bytes, or
     (model description, unzip directory)). ``record``: log through a
@@ -189,15 +191,17 @@ class Slave:
     errors and warnings) instead of fmpy's default callbacks; ``callbacks``:
     an ``fmi2CallbackFunctions`` of the caller's (kept alive by the caller)."""
 
-    def __init__(self, fmu, instance_name: str, record: bool = False, callbacks=None):
+    def __init__(self, fmu, instance_name: str, record: bool = False, callbacks=None,
+                 model_exchange: bool = False):
         md, unzipdir = unpacked(fmu)
         self.md = md
         self.name = instance_name
         self.vars = {v.name: v for v in md.modelVariables}
-        self.fmu = FMU2Slave(
+        kind, interface = (FMU2Model, md.modelExchange) if model_exchange else (FMU2Slave, md.coSimulation)
+        self.fmu = kind(
             guid=md.guid,
             unzipDirectory=unzipdir,
-            modelIdentifier=md.coSimulation.modelIdentifier,
+            modelIdentifier=interface.modelIdentifier,
             instanceName=instance_name,
         )
         self.log = LogRecorder() if record else None
