@@ -126,3 +126,27 @@ def test_model_exchange_closed_loop_follows_co_simulation():
           f"CVode {me.steps} steps, {me.rhs} right-hand sides, {me.jac} Jacobians")
     assert moved > 0.1
     assert dq <= 1e-6
+
+
+def test_fmpy_drives_the_controller_alone_through_its_time_events(controller):
+    """fmpy's own Model Exchange host (fixed-step solver, which stops at each
+    nextEventTime): the outputs are constant between the sample instants and
+    change at them (recorded before and after each event); the FMI 3.0
+    archive gives the FMI 2.0 one's values. (fmpy's CVode host cannot run
+    the controller alone: without a stop time it evaluates past
+    nextEventTime, which fmi2SetTime refuses.)"""
+    from fmpy import simulate_fmu
+
+    common = dict(fmi_type="ModelExchange", solver="Euler", step_size=2.5e-4, stop_time=0.01,
+                  output_interval=2.5e-4)
+    two = simulate_fmu(controller, output=["qd_d[1]", "qd_d[4]"], **common)
+    three = simulate_fmu(str(CTRL3), output=["qd_d"], **common)
+    t = two["time"]
+    events = np.flatnonzero(np.diff(t) == 0)  # a sample instant: recorded twice
+    assert np.allclose(t[events], np.arange(1, len(events) + 1) * 1e-3, rtol=0, atol=1e-15)
+    assert len(events) == 10  # 1 ms .. 10 ms (the last at the stop time)
+    v = two["qd_d[4]"]
+    changes = np.flatnonzero(np.diff(v) != 0)
+    assert set(changes) <= set(events) and len(changes) >= 5
+    assert np.array_equal(three["qd_d"][:, 0], two["qd_d[1]"])
+    assert np.array_equal(three["qd_d"][:, 3], v)
