@@ -26,6 +26,11 @@ controller's for the same inputs bit for bit; only the plant's integration
 (CVode here, the plant's own integrator there) differs.
 
     python examples/closed_loop_me.py --t-end 3    # ME vs CS: q difference and real-time factors
+
+prints the largest difference in ``q`` at the sample instants from the
+Co-Simulation loop with the plant at ``solver = 3``, ``tol = 1e-10``, CVode's
+statistics, and the real-time factors of the ME loop, of that CS loop and of
+the CS loop with the plant's default integrator (all through fmpy).
 """
 
 from __future__ import annotations
@@ -194,7 +199,9 @@ def main(argv=None):
           f"{len(me.t)} sample instants over {a.t_end:g} s:")
     print(f"  max |q_ME - q_CS| = {dq[k]:.3g} rad (at t = {me.t[k]:.3f} s); q moves {np.ptp(cs_q, axis=0).max():.3g} rad")
     print(f"  CVode: {me.steps} steps, {me.rhs} right-hand sides, {me.jac} Jacobians")
-    print(f"  real-time factor: ME {me.rtf:.3g}x ({me.wall:.2f} s wall), CS {cs.rtf:.3g}x ({cs.wall:.2f} s wall)")
+    default = run_loop(a.t_end, 1e-3, plant_params, ctrl_params)
+    print(f"  real-time factor: ME {me.rtf:.3g}x ({me.wall:.2f} s wall), CS {cs.rtf:.3g}x ({cs.wall:.2f} s wall); "
+          f"CS with the plant's default integrator {default.rtf:.3g}x")
     return 0
 
 

@@ -193,6 +193,68 @@ fn connecting(h: &mut String, md: &ModelDescription) {
     );
 }
 
+/// The section on Model Exchange of an FMU that implements it, in the
+/// functions of `version`: the plant's continuous states, or the
+/// controller as a discrete-time FMU with time events.
+fn model_exchange(h: &mut String, md: &ModelDescription, version: FmiVersion) {
+    if md.model_exchange.is_none() {
+        return;
+    }
+    let v3 = version == FmiVersion::V3;
+    let f = |two: &'static str, three: &'static str| if v3 { three } else { two };
+    let instantiate = f(
+        "<code>fmi2Instantiate</code> with <code>fmi2ModelExchange</code>",
+        "<code>fmi3InstantiateModelExchange</code>",
+    );
+    let update = f("fmi2NewDiscreteStates", "fmi3UpdateDiscreteStates");
+    let (exit, set_time, error) = (
+        f("fmi2ExitInitializationMode", "fmi3ExitInitializationMode"),
+        f("fmi2SetTime", "fmi3SetTime"),
+        f("fmi2Error", "fmi3Error"),
+    );
+    let _ = write!(
+        h,
+        "<h2 id=\"model-exchange\">Model Exchange</h2>\n<p>The same binary also implements Model Exchange ({instantiate}). "
+    );
+    if !md.model_structure.derivatives.is_empty() {
+        let _ = writeln!(
+            h,
+            "The host integrates the plant's {} continuous states (<code>state.x</code>, \
+             <code>state.xd</code>: the bending coordinates and their rates; <code>state.r0</code>: the \
+             base position; <code>state.quat</code>: the base attitude) with its own solver; each \
+             derivative evaluation is one evaluation of the dynamics, and <code>solver</code>, \
+             <code>h_max</code> and <code>tol</code> have no role. The plant has no event indicators \
+             and no time events. With the controller as Model Exchange too, the host integrates the \
+             plant between the controller's time events, <code>tau</code> held.</p>",
+            md.model_structure.derivatives.len()
+        );
+        return;
+    }
+    let _ = writeln!(
+        h,
+        "The controller is then a discrete-time FMU: no continuous states, no event indicators. Its \
+         first sample is taken in the event iteration (<code>{update}</code>) right after \
+         <code>{exit}</code>, at <code>startTime</code>; each event iteration at a sample instant \
+         <code>startTime + k ctrl.Ts</code> samples the measured inputs set by then and computes \
+         <code>tau</code> and every other output, which stay constant until the next instant (the \
+         outputs are declared <code>variability=\"discrete\"</code>). An input set in Continuous-Time \
+         Mode, or an event iteration between two instants, changes no output; a repeated event \
+         iteration at one instant samples the inputs set last. Every event iteration announces the next \
+         instant as its time event, <code>nextEventTime = startTime + (k+1) ctrl.Ts</code> computed \
+         from the integer sample count, and the host must stop there: <code>{set_time}</code> past it \
+         before its event iteration is <code>{error}</code> with a message (an integrator that \
+         evaluates past the event, such as CVode without a stop time, meets this; a fixed-step host or \
+         CVode with its stop time at the event does not). The samples, the held-step correction \
+         (<code>ctrl.zoh_comp</code>, from the angles of the previous sample) and the parameter \
+         contract (checked at every sample) are those of Co-Simulation: for the same inputs at every \
+         instant the outputs equal those of a Co-Simulation controller under a Gauss-Seidel master, \
+         bit for bit. <code>ctrl.delay</code> is ignored: the event iteration gives the inputs of the \
+         instant, there is nothing to predict. The FMU state can be saved, restored and serialized \
+         under Model Exchange; a state is restored only into an instance of the interface type it was \
+         taken on.</p>"
+    );
+}
+
 /// The FMI 2.0 documentation page of `md`.
 pub fn index_html(md: &ModelDescription) -> String {
     index_html_for(md, FmiVersion::V2)
@@ -250,13 +312,23 @@ pub fn index_html_for(md: &ModelDescription, version: FmiVersion) -> String {
         }
     }
 
+    if md.model_exchange.is_some() {
+        h.push_str(
+            "<p>The same binary and variables also serve Model Exchange: see \
+             <a href=\"#model-exchange\">Model Exchange</a>.</p>\n",
+        );
+    }
     h.push_str("<h2>Overview</h2>\n<table>\n");
     let mut info = vec![
         ("Model name", esc(&md.model_name)),
         ("Model identifier", format!("<code>{id}</code>")),
         (
             "FMI version",
-            format!("{} (Co-Simulation)", version.label()),
+            if md.model_exchange.is_some() {
+                format!("{} (Co-Simulation and Model Exchange)", version.label())
+            } else {
+                format!("{} (Co-Simulation)", version.label())
+            },
         ),
     ];
     match version {
@@ -322,6 +394,7 @@ pub fn index_html_for(md: &ModelDescription, version: FmiVersion) -> String {
             h.push_str(&c.replace("fmi2", "fmi3"));
         }
     }
+    model_exchange(&mut h, md, version);
 
     let _ = writeln!(h, "<h2>Variables ({})</h2>", md.variables.len());
     h.push_str(

@@ -362,3 +362,40 @@ fn documentation_of_the_fmi3_archives_names_the_fmi3_functions() {
         );
     }
 }
+
+#[test]
+fn documentation_of_both_fmus_explains_model_exchange() {
+    for (id, wants) in [
+        (
+            "ContinuumSpaceRobot",
+            &["19 continuous states", "no time events"][..],
+        ),
+        (
+            "ExplicitTimeController",
+            &[
+                "discrete-time FMU",
+                "nextEventTime = startTime + (k+1) ctrl.Ts",
+                "<code>ctrl.delay</code> is ignored",
+            ][..],
+        ),
+    ] {
+        let md = fmu_build::fmu::registered(id).unwrap();
+        for (version, update) in [
+            (FmiVersion::V2, "fmi2NewDiscreteStates"),
+            (FmiVersion::V3, "fmi3UpdateDiscreteStates"),
+        ] {
+            let html = index_html_for(md, version);
+            assert!(html.contains("(Co-Simulation and Model Exchange)"), "{id}");
+            assert!(
+                html.contains("<h2 id=\"model-exchange\">Model Exchange</h2>"),
+                "{id}"
+            );
+            for want in wants {
+                assert!(html.contains(want), "{id} {version:?}: {want}");
+            }
+            if id == "ExplicitTimeController" {
+                assert!(html.contains(update), "{id} {version:?}: {update}");
+            }
+        }
+    }
+}
