@@ -186,13 +186,7 @@ fn enter_event(i: &Inst<'_>) -> RawStatus {
     unsafe { (i.fmu.lib.me.fmi2EnterEventMode)(i.c) }
 }
 fn new_discrete_states(i: &Inst<'_>) -> (RawStatus, EventInfo) {
-    let mut info = EventInfo {
-        new_discrete_states_needed: 7,
-        next_event_time_defined: 7,
-        ..Default::default()
-    };
-    let s = unsafe { (i.fmu.lib.me.fmi2NewDiscreteStates)(i.c, &mut info) };
-    (s, info)
+    i.new_discrete_states()
 }
 fn completed(i: &Inst<'_>) -> (RawStatus, c_int, c_int) {
     let (mut ev, mut term) = (7, 7);

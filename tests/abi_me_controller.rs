@@ -15,7 +15,7 @@
 
 mod abi;
 
-use abi::{ms, ok_status, EventInfo, Fmu, Inst, ERROR};
+use abi::{ms, Fmu, Inst, ERROR};
 
 const TS: f64 = 1e-3;
 
@@ -27,22 +27,12 @@ fn controller() -> &'static Fmu {
 }
 
 fn ok(i: &Inst<'_>, s: i32, what: &str) {
-    assert!(ok_status(s), "{what}: status {s}, log {:?}", i.lines());
-}
-
-fn new_discrete_states(i: &Inst<'_>) -> (i32, EventInfo) {
-    let mut info = EventInfo {
-        new_discrete_states_needed: 7,
-        next_event_time_defined: 7,
-        ..Default::default()
-    };
-    let s = unsafe { (i.fmu.lib.me.fmi2NewDiscreteStates)(i.c, &mut info) };
-    (s, info)
+    i.ok(s, what);
 }
 
 /// One event iteration that must succeed; the next event time.
 fn event_iteration(i: &Inst<'_>) -> f64 {
-    let (s, info) = new_discrete_states(i);
+    let (s, info) = i.new_discrete_states();
     ok(i, s, "fmi2NewDiscreteStates");
     assert_eq!(info.new_discrete_states_needed, 0);
     assert_eq!(info.terminate_simulation, 0);
@@ -51,21 +41,18 @@ fn event_iteration(i: &Inst<'_>) -> f64 {
 }
 
 fn set_time(i: &Inst<'_>, t: f64) -> i32 {
+    // SAFETY: a live instance of the loaded library.
     unsafe { (i.fmu.lib.me.fmi2SetTime)(i.c, t) }
 }
 fn enter_ct(i: &Inst<'_>) {
-    ok(
-        i,
-        unsafe { (i.fmu.lib.me.fmi2EnterContinuousTimeMode)(i.c) },
-        "fmi2EnterContinuousTimeMode",
-    );
+    // SAFETY: a live instance of the loaded library.
+    let s = unsafe { (i.fmu.lib.me.fmi2EnterContinuousTimeMode)(i.c) };
+    ok(i, s, "fmi2EnterContinuousTimeMode");
 }
 fn enter_event(i: &Inst<'_>) {
-    ok(
-        i,
-        unsafe { (i.fmu.lib.me.fmi2EnterEventMode)(i.c) },
-        "fmi2EnterEventMode",
-    );
+    // SAFETY: a live instance of the loaded library.
+    let s = unsafe { (i.fmu.lib.me.fmi2EnterEventMode)(i.c) };
+    ok(i, s, "fmi2EnterEventMode");
 }
 /// From an event iteration at the current time through continuous time to
 /// `t` and into Event Mode there.
@@ -227,7 +214,7 @@ fn the_parameter_contract_is_checked_at_every_sample_as_under_co_simulation() {
     // a discrete input: set in Event Mode
     ok(&i, i.set_integers(&[geometry], &[12345]), "fmi2SetInteger");
     i.clear_log();
-    let (s, _) = new_discrete_states(&i);
+    let (s, _) = i.new_discrete_states();
     assert_eq!(s, ERROR);
     let me = i.error_lines()[0].message.clone();
     let mut cs = controller().initialized("cs", &[]);

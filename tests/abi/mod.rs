@@ -623,6 +623,18 @@ impl Inst<'_> {
         }
         s
     }
+    /// `fmi2NewDiscreteStates` of a Model Exchange instance, its event info
+    /// (the flags start at 7, so a field the FMU does not write shows).
+    pub fn new_discrete_states(&self) -> (RawStatus, EventInfo) {
+        let mut info = EventInfo {
+            new_discrete_states_needed: 7,
+            next_event_time_defined: 7,
+            ..Default::default()
+        };
+        // SAFETY: a live instance and an event info the call may write.
+        let s = unsafe { (self.fmu.lib.me.fmi2NewDiscreteStates)(self.c, &mut info) };
+        (s, info)
+    }
     pub fn do_step_raw(&self, t: f64, h: f64) -> RawStatus {
         unsafe { (self.f().fmi2DoStep)(self.c, t, h, 1) }
     }
