@@ -473,7 +473,7 @@ impl FmuModel for Controller {
             // the current instant: (again) sampled from the inputs set now
         } else if !sampled {
             return Err(ModelError::error(format!(
-                "the event iteration at t = {} s is the first since fmi2ExitInitializationMode, but the first sample is at the start time {} s: the event iteration right after initialization must come first",
+                "the event iteration at t = {} s is the first after initialization, but the first sample is at the start time {} s: the event iteration right after initialization, at the start time, must come first",
                 Num(t),
                 Num(c.now)
             )));
