@@ -403,8 +403,8 @@ def test_description_is_fmi3():
         md = read_model_description(str(fmu3_path(m)), validate=True)
         assert md.fmiVersion == "3.0"
         assert md.coSimulation is not None
-        # the plant also implements Model Exchange (test_model_exchange.py)
-        assert (md.modelExchange is not None) == (m == PLANT)
+        # both also implement Model Exchange (test_model_exchange.py, test_controller_me.py)
+        assert md.modelExchange is not None
         names = {v.name: v for v in md.modelVariables}
         assert names["time"].causality == "independent"
         assert not any("[" in n for n in names), [n for n in names if "[" in n]
