@@ -8,10 +8,12 @@
 //! Co-Simulation controller reads them; its FMU state is saved, restored
 //! and serialized under Model Exchange and refused by a Co-Simulation
 //! instance; the parameter contract is checked at every sample with the
-//! Co-Simulation message. (The state machine in every state:
-//! `tests/abi_me_call_matrix.rs`; outputs equal to Co-Simulation's over a
-//! closed loop and the closed loop of the two Model Exchange FMUs:
-//! `tests/python/test_controller_me.py`.)
+//! Co-Simulation message; bad values of its Model Exchange calls are errors
+//! with messages (an array of no states may be NULL); instances sampled in
+//! concurrent threads give the bits of sequential runs. (The state machine
+//! in every state: `tests/abi_me_call_matrix.rs`; outputs equal to
+//! Co-Simulation's over a closed loop and the closed loop of the two Model
+//! Exchange FMUs: `tests/python/test_controller_me.py`.)
 
 mod abi;
 
@@ -233,4 +235,110 @@ fn the_parameter_contract_is_checked_at_every_sample_as_under_co_simulation() {
         text.contains("contract.geometry") && me.contains(text),
         "ME: {me}\nCS: {cs_m}"
     );
+}
+
+/// One call of a bad-value case.
+type Call = Box<dyn Fn(&Inst<'_>) -> i32>;
+
+#[test]
+fn bad_values_of_the_model_exchange_calls_are_errors_with_messages() {
+    let me = controller().lib.me;
+    let in_ct = || {
+        let i = me_instance(0.0);
+        event_iteration(&i);
+        enter_ct(&i);
+        i
+    };
+    // no states, no event indicators: arrays of none may be NULL
+    let i = in_ct();
+    // SAFETY: a live instance; zero-length arrays, never read or written.
+    let s = unsafe {
+        [
+            (me.fmi2GetContinuousStates)(i.c, std::ptr::null_mut(), 0),
+            (me.fmi2GetDerivatives)(i.c, std::ptr::null_mut(), 0),
+            (me.fmi2GetNominalsOfContinuousStates)(i.c, std::ptr::null_mut(), 0),
+            (me.fmi2GetEventIndicators)(i.c, std::ptr::null_mut(), 0),
+            (me.fmi2SetContinuousStates)(i.c, std::ptr::null(), 0),
+        ]
+    };
+    for s in s {
+        ok(&i, s, "a call with an array of no states");
+    }
+    let geometry = controller().vr("contract.geometry");
+    let cases: Vec<(&str, Call, &str)> = vec![
+        (
+            "SetContinuousStates",
+            // SAFETY: a live instance and one valid double.
+            Box::new(move |i| unsafe { (me.fmi2SetContinuousStates)(i.c, &0.0, 1) }),
+            "x has 1 elements, but this FMU has 0 continuous states",
+        ),
+        (
+            "GetEventIndicators",
+            Box::new(move |i| {
+                let mut z = [0.0; 1];
+                // SAFETY: a live instance and one writable double.
+                unsafe { (me.fmi2GetEventIndicators)(i.c, z.as_mut_ptr(), 1) }
+            }),
+            "this FMU has no event indicators",
+        ),
+        (
+            "SetTime",
+            Box::new(|i| set_time(i, f64::NAN)),
+            "time NaN is not finite",
+        ),
+        (
+            "SetInteger",
+            Box::new(move |i| i.set_integers(&[geometry], &[1])),
+            "cannot be set in state continuousTimeMode",
+        ),
+    ];
+    for (f, call, want) in cases {
+        let i = in_ct();
+        i.clear_log();
+        assert_eq!(call(&i), ERROR, "fmi2{f}");
+        let errors = i.error_lines();
+        assert_eq!(errors.len(), 1, "fmi2{f}: {errors:?}");
+        let m = &errors[0].message;
+        assert!(
+            m.starts_with(&format!("fmi2{f}:")) && m.contains(want),
+            "{m}"
+        );
+        assert_eq!(i.machine_state(), ms::ERROR);
+    }
+    let i = me_instance(0.0);
+    i.clear_log();
+    // SAFETY: a live instance; the event info argument is NULL on purpose.
+    let s = unsafe { (me.fmi2NewDiscreteStates)(i.c, std::ptr::null_mut()) };
+    assert_eq!(s, ERROR);
+    let m = &i.error_lines()[0].message;
+    assert!(m.contains("argument fmi2eventInfo is NULL"), "{m}");
+}
+
+/// `n` samples of a Model Exchange controller whose `q[1]` follows the
+/// signal of instance `seed`: the bits of every Real after each.
+fn sampled_run(seed: usize, n: usize) -> Vec<Vec<u64>> {
+    let i = me_instance(0.0);
+    (0..n)
+        .map(|k| {
+            if k > 0 {
+                advance_to(&i, k as f64 * TS);
+            }
+            set_q1(&i, q1_at(k + 7 * seed));
+            event_iteration(&i);
+            i.real_bits()
+        })
+        .collect()
+}
+
+#[test]
+fn concurrent_instances_sample_as_sequential_ones() {
+    let seeds = 0..4;
+    let sequential: Vec<_> = seeds.clone().map(|s| sampled_run(s, 300)).collect();
+    let threads: Vec<_> = seeds
+        .map(|s| std::thread::spawn(move || sampled_run(s, 300)))
+        .collect();
+    for (s, t) in threads.into_iter().enumerate() {
+        assert_eq!(t.join().unwrap(), sequential[s], "instance {s}");
+    }
+    assert_ne!(sequential[0], sequential[1]);
 }
