@@ -4,8 +4,10 @@
 //! the error paths (forbidden calls, non-finite values, a failed
 //! initialization, a diverging step, corrupted serialized states).
 //!
-//! Then the same life and FMU-state cycles through the FMI 3.0 C ABI (array
-//! inputs, Int64/Boolean values, refused values, `fmi3Reset`).
+//! Then Model Exchange cycles of every FMU with `<ModelExchange>` (event
+//! iterations, continuous time, FMU states, an error path), and the same
+//! life and FMU-state cycles through the FMI 3.0 C ABI (array inputs,
+//! Int64/Boolean values, refused values, `fmi3Reset`).
 //!
 //! `cargo run --release --example valgrind_cycles -- [CYCLES]` (default
 //! 10000); `scripts/valgrind.sh` runs it under valgrind memcheck with a
@@ -146,11 +148,65 @@ fn main() {
             "{}: {cycles} instance cycles + {cycles} FMU-state cycles ({calls} calls) OK",
             fmu.id
         );
+        if fmu.desc.model_exchange.is_some() {
+            me_cycles(fmu, cycles);
+        }
     }
     for fmu in abi3::fmus() {
         fmi3_cycles(fmu, cycles);
     }
     println!("done in {:.1} s", started.elapsed().as_secs_f64());
+}
+
+/// Model Exchange cycles of one FMU: instantiate, initialize, three event
+/// iterations at 1 ms with continuous time between them (the states read,
+/// their derivatives, the states set back), an FMU state saved, serialized,
+/// read back and restored, a forbidden call every few cycles, free.
+fn me_cycles(fmu: &abi::Fmu, cycles: usize) {
+    let me = fmu.lib.me;
+    let nx = fmu.desc.model_structure.derivatives.len();
+    for n in 0..cycles {
+        let mut i = fmu.instantiate_me("me-cycle");
+        assert!(ok_status(i.setup(0.0)));
+        assert!(ok_status(i.enter_init()));
+        assert!(ok_status(i.exit_init()));
+        let (mut x, mut dx) = (vec![0.0; nx], vec![0.0; nx]);
+        for k in 1..=3 {
+            let (s, _) = i.new_discrete_states();
+            assert!(ok_status(s), "{:?}", i.lines());
+            // SAFETY: a live instance; arrays of the FMU's number of states.
+            unsafe {
+                assert!(ok_status((me.fmi2EnterContinuousTimeMode)(i.c)));
+                assert!(ok_status((me.fmi2GetContinuousStates)(
+                    i.c,
+                    x.as_mut_ptr(),
+                    nx
+                )));
+                assert!(ok_status((me.fmi2GetDerivatives)(i.c, dx.as_mut_ptr(), nx)));
+                assert!(ok_status((me.fmi2SetTime)(i.c, k as f64 * 1e-3)));
+                assert!(ok_status((me.fmi2SetContinuousStates)(i.c, x.as_ptr(), nx)));
+                assert!(ok_status((me.fmi2EnterEventMode)(i.c)));
+            }
+        }
+        let (s, mut st) = i.get_state();
+        assert!(ok_status(s));
+        let (s, bytes) = i.serialize_state(st);
+        assert!(ok_status(s));
+        let (s, mut st2) = i.deserialize_state(&bytes);
+        assert!(ok_status(s));
+        assert!(ok_status(i.set_state(st2)));
+        assert!(ok_status(i.free_state(&mut st)));
+        assert!(ok_status(i.free_state(&mut st2)));
+        if n % 3 == 0 {
+            // fmi2DoStep on a Model Exchange instance: the error path
+            assert_eq!(i.do_step_raw(3e-3, 1e-3), ERROR);
+        } else {
+            assert!(ok_status(i.terminate()));
+        }
+        i.clear_log();
+        drop(i);
+    }
+    println!("{}: {cycles} Model Exchange cycles OK", fmu.id);
 }
 
 /// Life cycles and FMU-state cycles of one FMU through FMI 3.0.
