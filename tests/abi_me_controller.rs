@@ -1,7 +1,8 @@
 //! The controller as a discrete-time Model Exchange FMU, through the C ABI
 //! of the built binary: its time events are the sample instants
 //! `startTime + (k+1) ctrl.Ts` from the integer sample count, exactly; a
-//! time set past the next one is an error; its outputs change only in the
+//! time set past the next one holds the outputs, an event iteration there
+//! is an error; its outputs change only in the
 //! event iteration at a sample instant (not when inputs are set between
 //! instants, not in an event iteration between instants), and a repeated
 //! iteration at one instant samples the inputs set last, as a
@@ -110,20 +111,37 @@ fn time_events_are_the_sample_instants_from_the_integer_count() {
     }
 }
 
+/// An integrator may evaluate past a time event and interpolate back
+/// (CVode without a stop time): such times are taken, the outputs held;
+/// the event iteration there, which would skip the sample instant, is the
+/// error.
 #[test]
-fn a_time_past_the_next_sample_instant_is_an_error() {
+fn a_time_past_the_next_sample_instant_holds_the_outputs_and_its_event_is_an_error() {
     let i = me_instance(0.0);
     assert_eq!(event_iteration(&i), TS);
+    let held = tau_bits(&i);
     enter_ct(&i);
     ok(&i, set_time(&i, 0.5 * TS), "fmi2SetTime inside the hold");
-    ok(&i, set_time(&i, TS), "fmi2SetTime at the time event");
+    ok(&i, set_time(&i, 1.5 * TS), "fmi2SetTime past the time event");
+    assert_eq!(tau_bits(&i), held, "the outputs are held");
+    ok(&i, set_time(&i, TS), "fmi2SetTime back at the time event");
+    // the host's event iteration at the event: sampled as always
+    enter_event(&i);
+    assert_eq!(event_iteration(&i), 2.0 * TS);
+    assert_ne!(tau_bits(&i), held);
+    // an event iteration past the next instant skipped its sample
+    enter_ct(&i);
+    ok(&i, set_time(&i, 2.5 * TS), "fmi2SetTime past the time event");
+    enter_event(&i);
     i.clear_log();
-    assert_eq!(set_time(&i, 1.5 * TS), ERROR);
+    let (s, _) = i.new_discrete_states();
+    assert_eq!(s, ERROR);
     let errors = i.error_lines();
     assert_eq!(errors.len(), 1, "{errors:?}");
     let m = &errors[0].message;
     assert!(
-        m.starts_with("fmi2SetTime:") && m.contains("time 0.0015 is past the time event at 0.001"),
+        m.starts_with("fmi2NewDiscreteStates:")
+            && m.contains("t = 0.0025 s is past the sample instant 0.002 s"),
         "{m}"
     );
     assert_eq!(i.machine_state(), ms::ERROR);

@@ -1063,24 +1063,15 @@ impl Instance {
         self.done()
     }
 
-    /// `fmi2SetTime`: a finite time, not past the time event the last
-    /// event iteration announced (within [`TIME_TOLERANCE`]` * max(1, |t|)`).
+    /// `fmi2SetTime`: a finite time. A time past the time event the last
+    /// event iteration announced is taken as it is: an integrator may
+    /// evaluate past the event and interpolate back (CVode without a stop
+    /// time); the event is the host's to handle, and an event iteration
+    /// that comes too late is the model's to refuse.
     pub fn set_time(&mut self, t: f64) -> Fmi2Status {
         enter!(self, Func::SetTime, "time={}", Num(t));
         if !t.is_finite() {
             return self.fail(format_args!("time {} is not finite", Num(t)));
-        }
-        if let Some(next) = self.layer.next_event_time {
-            if t > next + TIME_TOLERANCE * next.abs().max(1.0) {
-                return self.fail(format_args!(
-                    "time {} is past the time event at {} that the last event iteration announced (nextEventTime); stop the integration there and handle the event ({} at that time, {}, {}) before going on",
-                    Num(t),
-                    Num(next),
-                    self.api_name(Func::EnterEventMode),
-                    self.api_name(Func::NewDiscreteStates),
-                    self.api_name(Func::EnterContinuousTimeMode),
-                ));
-            }
         }
         self.layer.time = t;
         self.model.set_time(t);

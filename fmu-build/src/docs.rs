@@ -241,10 +241,10 @@ fn model_exchange(h: &mut String, md: &ModelDescription, version: FmiVersion) {
          Mode, or an event iteration between two instants, changes no output; a repeated event \
          iteration at one instant samples the inputs set last. Every event iteration announces the next \
          instant as its time event, <code>nextEventTime = startTime + (k+1) ctrl.Ts</code> computed \
-         from the integer sample count, and the host must stop there: <code>{set_time}</code> past it \
-         before its event iteration is <code>{error}</code> with a message (an integrator that \
-         evaluates past the event, such as CVode without a stop time, meets this; a fixed-step host or \
-         CVode with its stop time at the event does not). The samples, the held-step correction \
+         from the integer sample count, which the host handles there: <code>{set_time}</code> past it \
+         holds the outputs (an integrator may evaluate past the event and interpolate back, as CVode \
+         without a stop time does), an event iteration after the instant skipped its sample and is \
+         <code>{error}</code> with a message. The samples, the held-step correction \
          (<code>ctrl.zoh_comp</code>, from the angles of the previous sample) and the parameter \
          contract (checked at every sample) are those of Co-Simulation: for the same inputs at every \
          instant the outputs equal those of a Co-Simulation controller under a Gauss-Seidel master, \

@@ -128,16 +128,17 @@ def test_model_exchange_closed_loop_follows_co_simulation():
     assert dq <= 1e-6
 
 
-def test_fmpy_drives_the_controller_alone_through_its_time_events(controller):
-    """fmpy's own Model Exchange host (fixed-step solver, which stops at each
-    nextEventTime): the outputs are constant between the sample instants and
-    change at them (recorded before and after each event); the FMI 3.0
-    archive gives the FMI 2.0 one's values. (fmpy's CVode host cannot run
-    the controller alone: without a stop time it evaluates past
-    nextEventTime, which fmi2SetTime refuses.)"""
+@pytest.mark.parametrize("solver", ["Euler", "CVode"])
+def test_fmpy_drives_the_controller_alone_through_its_time_events(controller, solver):
+    """fmpy's own Model Exchange host, with its fixed-step solver (which stops
+    at each nextEventTime) and with CVode (which sets no stop time and so
+    evaluates past nextEventTime before it handles the event): the outputs
+    are constant between the sample instants and change at them (recorded
+    before and after each event); the FMI 3.0 archive gives the FMI 2.0
+    one's values."""
     from fmpy import simulate_fmu
 
-    common = dict(fmi_type="ModelExchange", solver="Euler", step_size=2.5e-4, stop_time=0.01,
+    common = dict(fmi_type="ModelExchange", solver=solver, step_size=2.5e-4, stop_time=0.01,
                   output_interval=2.5e-4)
     two = simulate_fmu(controller, output=["qd_d[1]", "qd_d[4]"], **common)
     three = simulate_fmu(str(CTRL3), output=["qd_d"], **common)
