@@ -1151,6 +1151,127 @@ impl Instance {
         self.done()
     }
 
+    // ----- directional derivatives (FMI 2.0 section 2.1.9) -------------------
+
+    /// Whether the description of this instance's interface type says
+    /// `providesDirectionalDerivative="true"`.
+    fn provides_directional_derivative(&self) -> bool {
+        let md = self.description;
+        match self.interface {
+            Interface::ModelExchange => md
+                .model_exchange
+                .as_ref()
+                .is_some_and(|me| me.provides_directional_derivative),
+            _ => md.co_simulation.provides_directional_derivative,
+        }
+    }
+
+    /// `fmi2GetDirectionalDerivative`: `dvUnknown = J dvKnown` with `J`
+    /// the partial derivatives of the unknowns `vUnknown_ref` with respect
+    /// to the knowns `vKnown_ref` ([`Instance::seeded_derivative`]).
+    pub fn directional_derivative(
+        &mut self,
+        unknowns: Option<&[u32]>,
+        knowns: Option<&[u32]>,
+        seed: Option<&[f64]>,
+        out: Option<&mut [f64]>,
+    ) -> Fmi2Status {
+        enter!(
+            self,
+            Func::GetDirectionalDerivative,
+            "vUnknown_ref={}, vKnown_ref={}, dvKnown={}",
+            OptList(unknowns),
+            OptList(knowns),
+            OptList(seed)
+        );
+        if !self.provides_directional_derivative() {
+            return self.fail(format_args!(
+                "not supported (providesDirectionalDerivative is false)"
+            ));
+        }
+        let unknowns = check!(self.required(unknowns, "vUnknown_ref"));
+        let knowns = check!(self.required(knowns, "vKnown_ref"));
+        let seed = check!(self.required(seed, "dvKnown"));
+        let out = check!(self.required(out, "dvUnknown"));
+        self.seeded_derivative(unknowns, knowns, seed, out)
+    }
+
+    /// The check of every unknown (`known` false) or known of a
+    /// directional derivative: a Real that is an output or a state
+    /// derivative (in Initialization Mode any initial unknown), a
+    /// continuous state or an input (Co-Simulation: an input only).
+    fn derivative_operands(&mut self, vr: &[u32], known: bool) -> Result<(), Fmi2Status> {
+        let ms = &self.description.model_structure;
+        let me = self.interface == Interface::ModelExchange;
+        let init = self.layer.machine == MachineState::InitializationMode;
+        for &r in vr {
+            let pos = self
+                .lookup(r, Kind::Real)
+                .map_err(|why| self.bad_vr(r, Kind::Real.name(), why, None))?;
+            let var = &self.description.variables[pos];
+            let index = pos + 1;
+            let listed =
+                |list: &[model_description::Unknown]| list.iter().any(|u| u.index == index);
+            let (ok, what) = if known {
+                let state = me && ms.states.contains(&index);
+                let input = var.causality == model_description::Causality::Input;
+                let what = if me {
+                    "a continuous state or an input"
+                } else {
+                    "an input (Co-Simulation: the derivatives are those of the outputs at the communication point with respect to the inputs)"
+                };
+                (state || input, what)
+            } else {
+                let output = listed(&ms.outputs);
+                let derivative = me && listed(&ms.derivatives);
+                let initial = init && listed(&ms.initial_unknowns);
+                let what = match (me, init) {
+                    (_, true) => "an initial unknown (Initialization Mode)",
+                    (true, false) => "an output or a state derivative",
+                    (false, false) => "an output",
+                };
+                (output || derivative || initial, what)
+            };
+            if !ok {
+                let role = if known { "a known" } else { "an unknown" };
+                return Err(self.fail(format_args!(
+                    "variable '{}' (vr {r}, causality {}) cannot be {role} of a directional derivative: it must be {what}",
+                    var.name,
+                    causality_str(var.causality)
+                )));
+            }
+        }
+        Ok(())
+    }
+
+    /// The checked core of both standards' directional derivative: the
+    /// operands, a finite seed, then the model.
+    fn seeded_derivative(
+        &mut self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+        out: &mut [f64],
+    ) -> Fmi2Status {
+        check!(self.derivative_operands(unknowns, false));
+        check!(self.derivative_operands(knowns, true));
+        if let Some(k) = seed.iter().position(|v| !v.is_finite()) {
+            return self.fail(format_args!(
+                "seed element {} (of the known with vr {}) is {}",
+                k + 1,
+                knowns[k],
+                Num(seed[k])
+            ));
+        }
+        let result = self
+            .model
+            .directional_derivative(unknowns, knowns, seed, out);
+        match self.unless_warning(result) {
+            Ok(()) => self.done(),
+            Err(e) => self.model_error(e),
+        }
+    }
+
     /// `fmi2CancelStep`: only allowed in stepInProgress, which is never
     /// entered (no asynchronous steps), so this is always an error.
     pub fn cancel_step(&mut self) -> Fmi2Status {
@@ -1815,6 +1936,78 @@ impl Instance {
             kinds[i] = d.kind;
         }
         self.done()
+    }
+
+    // ----- directional derivatives (FMI 3.0 section 2.2.11) ---------------
+
+    /// `fmi3GetDirectionalDerivative`: the value references name whole
+    /// variables (an array is all its elements), `seed` has one value per
+    /// element of the knowns and `sensitivity` one per element of the
+    /// unknowns; then as FMI 2.0 ([`Instance::seeded_derivative`]).
+    pub fn directional_derivative3(
+        &mut self,
+        unknowns: Option<&[u32]>,
+        knowns: Option<&[u32]>,
+        seed: Option<&[f64]>,
+        sensitivity: Option<&mut [f64]>,
+    ) -> Fmi2Status {
+        if !self.provides_directional_derivative() {
+            return self.unsupported_in_any_state(
+                Func::GetDirectionalDerivative,
+                "providesDirectionalDerivatives is false",
+            );
+        }
+        enter!(
+            self,
+            Func::GetDirectionalDerivative,
+            "unknowns={}, knowns={}, seed={}",
+            OptList(unknowns),
+            OptList(knowns),
+            OptList(seed)
+        );
+        let ix = check!(self.index3_or_fail());
+        let unknowns = check!(self.required(unknowns, "unknowns"));
+        let knowns = check!(self.required(knowns, "knowns"));
+        let seed = check!(self.required(seed, "seed"));
+        let sensitivity = check!(self.required(sensitivity, "sensitivity"));
+        let unknowns =
+            check!(self.float64_elements(ix, unknowns, sensitivity.len(), "nSensitivity"));
+        let knowns = check!(self.float64_elements(ix, knowns, seed.len(), "nSeed"));
+        self.seeded_derivative(&unknowns, &knowns, seed, sensitivity)
+    }
+
+    /// The FMI 2.0 value references of the elements of the Float64
+    /// variables `vr`, which must be `n` (the argument `count`).
+    fn float64_elements(
+        &mut self,
+        ix: &'static Index3,
+        vr: &[u32],
+        n: usize,
+        count: &str,
+    ) -> Result<Vec<u32>, Fmi2Status> {
+        let mut elements = Vec::with_capacity(n);
+        for &r in vr {
+            match ix.target(r) {
+                Some(Target3::Variable(var)) if var.var_type == Type3::Float64 => elements.extend(
+                    var.elements
+                        .iter()
+                        .map(|&pos| self.description.variables[pos].value_reference),
+                ),
+                Some(Target3::Time) => {
+                    return Err(self.fail(format_args!(
+                        "variable 'time' (vr {r}) is the independent variable, neither a known nor an unknown of a directional derivative"
+                    )))
+                }
+                target => return Err(self.wrong_type3(r, target, "Float64", format_args!(""))),
+            }
+        }
+        if elements.len() != n {
+            return Err(self.fail(format_args!(
+                "{count} = {n}, but the value references address {} values (an array counts all its elements)",
+                elements.len()
+            )));
+        }
+        Ok(elements)
     }
 
     // ----- stepping (FMI 3.0 section 4.2.1) ----------------------------------

@@ -176,6 +176,27 @@ pub trait FmuModel: Send {
         nominals.fill(1.0);
     }
 
+    /// `fmi2GetDirectionalDerivative` (FMI 2.0 section 2.1.9): `out[i] =
+    /// sum_j d unknowns[i] / d knowns[j] * seed[j]` at the current point,
+    /// which the call must leave as it was (later results bit for bit the
+    /// same). The layer has checked that the description says it is
+    /// provided, that every value reference is a Real, that each unknown is
+    /// an output, a state derivative or (in Initialization Mode) an initial
+    /// unknown and each known a continuous state or an input (Co-Simulation:
+    /// an input), that the lengths agree and that the seed is finite.
+    /// Default: not provided.
+    fn directional_derivative(
+        &mut self,
+        _unknowns: &[u32],
+        _knowns: &[u32],
+        _seed: &[f64],
+        _out: &mut [f64],
+    ) -> ModelResult {
+        Err(ModelError::error(
+            "this FMU provides no directional derivatives",
+        ))
+    }
+
     /// `fmi2CompletedIntegratorStep` and the end of an event iteration:
     /// the host accepted the current states (a model keeps what it carries
     /// from one accepted point to the next, e.g. an angle's branch).

@@ -149,10 +149,12 @@ Fmi2 Common DeSerializeFMUstate [ANY_INSTANCE] as Fmi3DeserializeFMUState
     = into_fmu_state(c, Func::DeSerializeFMUstate, FMUstate, |inst, st| inst
         .deserialize_fmu_state(in_slice(serializedState as *const u8, size), st));
 Fmi2 Common GetDirectionalDerivative [GETTERS] as Fmi3GetDirectionalDerivative
-    fn fmi2GetDirectionalDerivative(c: fmi2Component, _vUnknown_ref: *const fmi2ValueReference,
-        _nUnknown: usize, _vKnown_ref: *const fmi2ValueReference, _nKnown: usize,
-        _dvKnown: *const fmi2Real, _dvUnknown: *mut fmi2Real) -> Fmi2Status
-    = unsupported(c, Func::GetDirectionalDerivative, "providesDirectionalDerivative is false");
+    fn fmi2GetDirectionalDerivative(c: fmi2Component, vUnknown_ref: *const fmi2ValueReference,
+        nUnknown: usize, vKnown_ref: *const fmi2ValueReference, nKnown: usize,
+        dvKnown: *const fmi2Real, dvUnknown: *mut fmi2Real) -> Fmi2Status
+    = call(c, Func::GetDirectionalDerivative, |inst| inst.directional_derivative(
+        in_slice(vUnknown_ref, nUnknown), in_slice(vKnown_ref, nKnown),
+        in_slice(dvKnown, nKnown), out_slice(dvUnknown, nUnknown)));
 Fmi2 CoSimulation SetRealInputDerivatives [S_INST | S_INIT | S_COMPLETE]
     fn fmi2SetRealInputDerivatives(c: fmi2Component, _vr: *const fmi2ValueReference,
         _nvr: usize, _order: *const fmi2Integer, _value: *const fmi2Real) -> Fmi2Status
@@ -364,11 +366,15 @@ Fmi3 Common Fmi3DeserializeFMUState [ANY_INSTANCE]
     fn fmi3DeserializeFMUState(instance: fmi3Instance, serializedState: *const fmi3Byte,
         size: usize, FMUState: *mut fmi3FMUState) -> Fmi3Status
     = fmi2DeSerializeFMUstate(instance, serializedState as *const c_char, size, FMUState);
+Fmi3 Common Fmi3GetDirectionalDerivative [GETTERS]
+    fn fmi3GetDirectionalDerivative(instance: fmi3Instance, unknowns: *const fmi3ValueReference,
+        nUnknowns: usize, knowns: *const fmi3ValueReference, nKnowns: usize,
+        seed: *const fmi3Float64, nSeed: usize, sensitivity: *mut fmi3Float64,
+        nSensitivity: usize) -> Fmi3Status
+    = call(instance, Func::GetDirectionalDerivative, |inst| inst.directional_derivative3(
+        in_slice(unknowns, nUnknowns), in_slice(knowns, nKnowns), in_slice(seed, nSeed),
+        out_slice(sensitivity, nSensitivity)));
 ] unsupported Common [
-    Fmi3GetDirectionalDerivative fmi3GetDirectionalDerivative(_unknowns: *const fmi3ValueReference,
-        _nUnknowns: usize, _knowns: *const fmi3ValueReference, _nKnowns: usize,
-        _seed: *const fmi3Float64, _nSeed: usize, _sensitivity: *mut fmi3Float64,
-        _nSensitivity: usize) = "providesDirectionalDerivatives is false";
     Fmi3GetAdjointDerivative fmi3GetAdjointDerivative(_unknowns: *const fmi3ValueReference,
         _nUnknowns: usize, _knowns: *const fmi3ValueReference, _nKnowns: usize,
         _seed: *const fmi3Float64, _nSeed: usize, _sensitivity: *mut fmi3Float64,

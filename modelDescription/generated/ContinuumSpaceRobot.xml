@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ContinuumSpaceRobot" guid="{8a24953a-4064-b267-668e-bced895b8e88}" description="Free-floating satellite with a three-segment cable-driven continuum arm (piecewise constant curvature, Lagrangian dynamics, free base with momentum conservation); Tang et al., Appl. Sci. 2025, 15, 2730" author="spacerobot developers" version="0.1.0" generationTool="fmu-build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
-  <ModelExchange modelIdentifier="ContinuumSpaceRobot" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
-  <CoSimulation modelIdentifier="ContinuumSpaceRobot" canHandleVariableCommunicationStepSize="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
+<fmiModelDescription fmiVersion="2.0" modelName="ContinuumSpaceRobot" guid="{8988e217-e98c-700b-532d-00102488fd81}" description="Free-floating satellite with a three-segment cable-driven continuum arm (piecewise constant curvature, Lagrangian dynamics, free base with momentum conservation); Tang et al., Appl. Sci. 2025, 15, 2730" author="spacerobot developers" version="0.1.0" generationTool="fmu-build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="ContinuumSpaceRobot" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
+  <CoSimulation modelIdentifier="ContinuumSpaceRobot" canHandleVariableCommunicationStepSize="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="N.m">
       <BaseUnit kg="1" m="2" s="-2"/>
@@ -581,64 +581,64 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="13" dependencies=""/>
-      <Unknown index="14" dependencies=""/>
-      <Unknown index="15" dependencies=""/>
-      <Unknown index="16" dependencies=""/>
-      <Unknown index="17" dependencies=""/>
-      <Unknown index="18" dependencies=""/>
-      <Unknown index="19" dependencies=""/>
-      <Unknown index="20" dependencies=""/>
-      <Unknown index="21" dependencies=""/>
-      <Unknown index="22" dependencies=""/>
-      <Unknown index="23" dependencies=""/>
-      <Unknown index="24" dependencies=""/>
-      <Unknown index="25" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
-      <Unknown index="26" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
-      <Unknown index="27" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
-      <Unknown index="28" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
-      <Unknown index="29" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
-      <Unknown index="30" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
-      <Unknown index="31" dependencies=""/>
-      <Unknown index="32" dependencies=""/>
-      <Unknown index="33" dependencies=""/>
-      <Unknown index="34" dependencies=""/>
-      <Unknown index="35" dependencies=""/>
-      <Unknown index="36" dependencies=""/>
-      <Unknown index="37" dependencies=""/>
-      <Unknown index="38" dependencies=""/>
-      <Unknown index="39" dependencies=""/>
-      <Unknown index="40" dependencies=""/>
-      <Unknown index="41" dependencies=""/>
-      <Unknown index="42" dependencies=""/>
-      <Unknown index="43" dependencies=""/>
-      <Unknown index="44" dependencies=""/>
-      <Unknown index="45" dependencies=""/>
-      <Unknown index="46" dependencies=""/>
-      <Unknown index="47" dependencies=""/>
-      <Unknown index="48" dependencies=""/>
-      <Unknown index="49" dependencies=""/>
-      <Unknown index="50" dependencies=""/>
-      <Unknown index="51" dependencies=""/>
-      <Unknown index="52" dependencies=""/>
-      <Unknown index="53" dependencies=""/>
-      <Unknown index="54" dependencies=""/>
-      <Unknown index="55" dependencies=""/>
-      <Unknown index="56" dependencies=""/>
-      <Unknown index="57" dependencies=""/>
-      <Unknown index="58" dependencies=""/>
-      <Unknown index="59" dependencies=""/>
+      <Unknown index="13" dependencies="129 130 131 132 133 134"/>
+      <Unknown index="14" dependencies="129 130 131 132 133 134"/>
+      <Unknown index="15" dependencies="129 130 131 132 133 134"/>
+      <Unknown index="16" dependencies="129 130 131 132 133 134"/>
+      <Unknown index="17" dependencies="129 130 131 132 133 134"/>
+      <Unknown index="18" dependencies="129 130 131 132 133 134"/>
+      <Unknown index="19" dependencies="129 130 131 132 133 134 135 136 137 138 139 140"/>
+      <Unknown index="20" dependencies="129 130 131 132 133 134 135 136 137 138 139 140"/>
+      <Unknown index="21" dependencies="129 130 131 132 133 134 135 136 137 138 139 140"/>
+      <Unknown index="22" dependencies="129 130 131 132 133 134 135 136 137 138 139 140"/>
+      <Unknown index="23" dependencies="129 130 131 132 133 134 135 136 137 138 139 140"/>
+      <Unknown index="24" dependencies="129 130 131 132 133 134 135 136 137 138 139 140"/>
+      <Unknown index="25" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147"/>
+      <Unknown index="26" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147"/>
+      <Unknown index="27" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147"/>
+      <Unknown index="28" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147"/>
+      <Unknown index="29" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147"/>
+      <Unknown index="30" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147"/>
+      <Unknown index="31" dependencies="141 142 143"/>
+      <Unknown index="32" dependencies="141 142 143"/>
+      <Unknown index="33" dependencies="141 142 143"/>
+      <Unknown index="34" dependencies="144 145 146 147"/>
+      <Unknown index="35" dependencies="144 145 146 147"/>
+      <Unknown index="36" dependencies="144 145 146 147"/>
+      <Unknown index="37" dependencies="144 145 146 147"/>
+      <Unknown index="38" dependencies="144 145 146 147"/>
+      <Unknown index="39" dependencies="144 145 146 147"/>
+      <Unknown index="40" dependencies="144 145 146 147"/>
+      <Unknown index="41" dependencies="129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147"/>
+      <Unknown index="42" dependencies="129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147"/>
+      <Unknown index="43" dependencies="129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147"/>
+      <Unknown index="44" dependencies="129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147"/>
+      <Unknown index="45" dependencies="129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147"/>
+      <Unknown index="46" dependencies="129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147"/>
+      <Unknown index="47" dependencies="129 130 131 132 133 134 141 142 143 144 145 146 147"/>
+      <Unknown index="48" dependencies="129 130 131 132 133 134 141 142 143 144 145 146 147"/>
+      <Unknown index="49" dependencies="129 130 131 132 133 134 141 142 143 144 145 146 147"/>
+      <Unknown index="50" dependencies="129 130 131 132 133 134 141 142 143 144 145 146 147"/>
+      <Unknown index="51" dependencies="129 130 131 132 133 134 141 142 143 144 145 146 147"/>
+      <Unknown index="52" dependencies="129 130 131 132 133 134 141 142 143 144 145 146 147"/>
+      <Unknown index="53" dependencies="129 130 131 132 133 134 141 142 143 144 145 146 147"/>
+      <Unknown index="54" dependencies="129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147"/>
+      <Unknown index="55" dependencies="129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147"/>
+      <Unknown index="56" dependencies="129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147"/>
+      <Unknown index="57" dependencies="129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147"/>
+      <Unknown index="58" dependencies="129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147"/>
+      <Unknown index="59" dependencies="129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147"/>
       <Unknown index="60" dependencies=""/>
       <Unknown index="61" dependencies=""/>
       <Unknown index="62" dependencies=""/>
       <Unknown index="63" dependencies=""/>
       <Unknown index="64" dependencies=""/>
       <Unknown index="65" dependencies=""/>
-      <Unknown index="66" dependencies=""/>
-      <Unknown index="67" dependencies=""/>
-      <Unknown index="68" dependencies=""/>
-      <Unknown index="69" dependencies=""/>
-      <Unknown index="70" dependencies=""/>
+      <Unknown index="66" dependencies="129 130 131 132 133 134 141 142 143 144 145 146 147"/>
+      <Unknown index="67" dependencies="129 130 131 132 133 134 141 142 143 144 145 146 147"/>
+      <Unknown index="68" dependencies="129 130 131 132 133 134 141 142 143 144 145 146 147"/>
+      <Unknown index="69" dependencies="129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147"/>
+      <Unknown index="70" dependencies="129 130 131 132 133 134"/>
       <Unknown index="123" dependencies=""/>
       <Unknown index="124" dependencies=""/>
       <Unknown index="125" dependencies=""/>

@@ -451,6 +451,16 @@ impl FmuModel for Plant {
         Ok(())
     }
 
+    fn directional_derivative(
+        &mut self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+        out: &mut [f64],
+    ) -> ModelResult {
+        self.directional(unknowns, knowns, seed, out)
+    }
+
     fn nominals_of_continuous_states(&self, nominals: &mut [f64]) {
         nominals.copy_from_slice(host::nominals().as_slice());
     }
@@ -485,6 +495,7 @@ impl FmuModel for Plant {
     }
 }
 
+mod jacobian;
 mod messages;
 mod state;
 

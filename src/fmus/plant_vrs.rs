@@ -320,18 +320,8 @@ fn declare_derivatives(t: &mut Table) -> StateVrs {
 pub(super) fn build() -> (ModelDescription, PlantVrs, Ranges) {
     let mut t = Table::default();
     let vrs = declare_plant_variables(&mut t);
-    let (inputs, qdd) = ([vrs.tau.vrs(), vrs.d.vrs()].concat(), vrs.qdd);
     let initial = initial_dependencies(&t, &vrs);
-    let model_structure = t.model_structure(
-        |vr| {
-            if qdd.contains(vr) {
-                inputs.clone()
-            } else {
-                vec![]
-            }
-        },
-        initial,
-    );
+    let model_structure = t.model_structure(output_dependencies(&vrs), initial);
     let model_structure = with_states(&t, &vrs, model_structure);
     let ranges = t.ranges();
     let mut md = t.into_description(
@@ -344,8 +334,53 @@ pub(super) fn build() -> (ModelDescription, PlantVrs, Ranges) {
     if let Some(de) = md.default_experiment.as_mut() {
         de.tolerance = Some(DEFAULT_TOL);
     }
-    md.model_exchange = Some(crate::fmi::model_exchange_capabilities(MODEL_IDENTIFIER));
+    let mut me = crate::fmi::model_exchange_capabilities(MODEL_IDENTIFIER);
+    // the state derivatives' and outputs' Jacobians (plant::jacobian); under
+    // Co-Simulation the outputs' with respect to the inputs
+    me.provides_directional_derivative = true;
+    md.co_simulation.provides_directional_derivative = true;
+    md.model_exchange = Some(me);
     (md.with_guid(), vrs, ranges)
+}
+
+/// What each output depends on (`<Outputs>`): the continuous states it is
+/// computed from and, for `qdd` only, the inputs `tau` and `d`. The base
+/// velocity follows from the conserved momentum for the whole state, so
+/// every velocity (and the kinetic energy) depends on every state; the
+/// momenta `P`, `L` are that conserved value and depend on none.
+fn output_dependencies(v: &PlantVrs) -> impl Fn(u32) -> Vec<u32> {
+    let s = v.states;
+    let cat = |parts: &[&[u32]]| -> Vec<u32> { parts.concat() };
+    let (x, xd, r0, quat) = (s.x.vrs(), s.xd.vrs(), s.r0.vrs(), s.quat.vrs());
+    let all = s.vrs().to_vec();
+    let pose = cat(&[&x, &r0, &quat]);
+    let rates = cat(&[&x, &xd]);
+    let accel = cat(&[&all, &v.tau.vrs(), &v.d.vrs()]);
+    let v = *v;
+    move |vr: u32| -> Vec<u32> {
+        if v.q.contains(vr) || vr == v.u {
+            x.to_vec()
+        } else if v.qd.contains(vr) {
+            rates.clone()
+        } else if v.qdd.contains(vr) {
+            accel.clone()
+        } else if v.base_r.contains(vr) {
+            r0.to_vec()
+        } else if v.base_quat.contains(vr) || v.base_euler.contains(vr) {
+            quat.to_vec()
+        } else if v.ee_r.contains(vr) || v.ee_quat.contains(vr) || v.com.contains(vr) {
+            pose.clone()
+        } else if v.p.contains(vr)
+            || v.l.contains(vr)
+            || vr == v.integrator
+            || v.contract.contains(&vr)
+        {
+            vec![]
+        } else {
+            // base.v, base.w, ee.v, ee.w, K
+            all.clone()
+        }
+    }
 }
 
 /// `ms` with the continuous states: `<Derivatives>` (each derivative's

@@ -200,6 +200,19 @@ pub fn modes_factored(
     })
 }
 
+impl Modes {
+    /// The modes' angular frequencies `sqrt(mu_j)` (rad/s), ascending as
+    /// the eigenvalues are sorted (NaN for an unstable mode, `mu_j < 0`).
+    pub fn frequencies(&self) -> Vector6<f64> {
+        let mut w = [0.0; 6];
+        for (o, m) in w.iter_mut().zip(self.mu.iter()) {
+            *o = m.sqrt();
+        }
+        w.sort_by(f64::total_cmp);
+        Vector6::from_column_slice(&w)
+    }
+}
+
 /// The surrogate of one step, built from node values: polynomial
 /// coefficients (in `s`, seconds) and the modal initial conditions.
 #[derive(Clone, Copy)]

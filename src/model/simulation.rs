@@ -32,7 +32,7 @@ use super::integrate::{integrate, IntegrationError, Settings, State, Stats, Work
 use super::kinematics::{forward_kinematics, Configuration};
 use super::momentum::{base_velocity_for_momentum, center_of_mass, momentum};
 use super::params::{ParamError, Params, SEGMENTS};
-use super::robot::{Data, Model, Vector12};
+use super::robot::{Data, Matrix6, Model, Vector12};
 use super::so3;
 use nalgebra::{UnitQuaternion, Vector2, Vector3, Vector6};
 use std::fmt;
@@ -243,6 +243,11 @@ pub struct Simulation {
     phi_last: [f64; SEGMENTS],
     /// Error-controlled methods' step-size proposal (0: none yet).
     h_adapt: f64,
+    /// The bending coordinates the elastic force `-K x` is taken at in the
+    /// accelerations of [`Self::host_derivative`] and
+    /// [`Self::paper_acceleration`] instead of the state's (`None`: the
+    /// state's), [`Self::freeze_elastic_force`].
+    elastic_at: Option<Vector6<f64>>,
 }
 
 impl Simulation {
@@ -278,6 +283,7 @@ impl Simulation {
             y: State(Default::default()),
             phi_last: [0.0; SEGMENTS],
             h_adapt: 0.0,
+            elastic_at: None,
         };
         sim.restart(start)?;
         let (cfg, nu) = (sim.y.configuration(), sim.y.nu());
@@ -421,7 +427,7 @@ impl Simulation {
         d_q: &Vector6<f64>,
     ) -> Result<Vector12, AccelerationError> {
         let cfg = self.y.configuration();
-        let (tau, delta) = joint_input(
+        let (mut tau, delta) = joint_input(
             &cfg.x,
             tau_q,
             self.input,
@@ -429,6 +435,10 @@ impl Simulation {
             &self.phi_last,
             self.theta_reg,
         );
+        if let Some(x0) = self.elastic_at {
+            // the dynamics subtract K x: what is left is K x0
+            tau += (cfg.x - x0) * self.model.stiffness;
+        }
         self.evaluate();
         let (model, data) = (&self.model, &self.data);
         acceleration(model, &data.mass, &data.bias, &cfg, &tau, &delta)
@@ -521,6 +531,70 @@ impl Simulation {
             return Err(AccelerationError::NonFinite);
         }
         Ok(dz)
+    }
+
+    /// Takes the elastic force `-K x` of the accelerations
+    /// ([`Self::host_derivative`], [`Self::paper_acceleration`]) at the
+    /// bending coordinates `x0` whatever the state (`None`: at the state's,
+    /// as always otherwise). With it, differences of the accelerations
+    /// between nearby states leave out the stiff linear part, which
+    /// [`Self::elastic_jacobian`] gives exactly.
+    pub fn freeze_elastic_force(&mut self, x0: Option<Vector6<f64>>) {
+        self.elastic_at = x0;
+    }
+
+    /// The stiff linear part of the Jacobian of the bending acceleration
+    /// with respect to the bending coordinates at the current state,
+    /// `d xdd/dx = -[M^-1]_xx K` (the joint block of `M^-1 [0; I] K`),
+    /// the derivative of the elastic force alone (1/s^2).
+    pub fn elastic_jacobian(&mut self) -> Result<Matrix6, AccelerationError> {
+        let k = self.model.stiffness;
+        let (_, data) = self.evaluate();
+        let chol = nalgebra::Cholesky::new(data.mass)
+            .ok_or(AccelerationError::Dynamics(DynamicsError::SingularMass))?;
+        let mut out = Matrix6::zeros();
+        for j in 0..6 {
+            let mut e = Vector12::zeros();
+            e[6 + j] = 1.0;
+            let col = chol.solve(&e);
+            out.set_column(j, &(-k * col.fixed_rows::<6>(6)));
+        }
+        Ok(out)
+    }
+
+    /// The paper-coordinate joint acceleration that the bending
+    /// acceleration `xdd` gives at the current state (`qdd` of
+    /// [`Self::paper_acceleration`] is this of the dynamics' `xdd`; it is
+    /// affine in `xdd`).
+    pub fn paper_acceleration_of(&self, xdd: &Vector6<f64>) -> Vector6<f64> {
+        let (cfg, nu) = (self.y.configuration(), self.y.nu());
+        let xd = nu.fixed_rows::<6>(6).into_owned();
+        let (_, qd) = paper_from_bending(&cfg.x, &xd, &self.phi_last);
+        paper_accel_from_bending(&cfg.x, &xd, xdd, &qd)
+    }
+
+    /// The angular frequencies (rad/s, ascending) of the bending modes that
+    /// the modal integrator propagates from the current state under the
+    /// joint force `tau_q` and the disturbance `d_q + dist(t)` held
+    /// ([`super::modal::modes`], `sqrt(mu_j)` of `-A^-1 K_eff`; NaN for an
+    /// unstable mode).
+    pub fn bending_frequencies(
+        &mut self,
+        t: f64,
+        tau_q: &Vector6<f64>,
+        d_q: &Vector6<f64>,
+        dist: &Disturbance,
+    ) -> Result<Vector6<f64>, AccelerationError> {
+        let (phi_last, theta_reg, coords) = (self.phi_last, self.theta_reg, self.input);
+        let mut input = |ts: f64, cfg: &Configuration| {
+            let d = d_q + dist.at(ts);
+            joint_input(&cfg.x, tau_q, coords, &d, &phi_last, theta_reg)
+        };
+        let cfg = self.y.configuration();
+        let (model, data) = self.evaluate();
+        let modes = super::modal::modes(model, &data.mass, t, &cfg, &mut input)
+            .map_err(|_| AccelerationError::Dynamics(DynamicsError::SingularMass))?;
+        Ok(modes.frequencies())
     }
 
     /// The host accepted the current state: `phi` is continued from it (as

@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="ContinuumSpaceRobot" instantiationToken="{2e597be8-e390-3cc1-b426-b2a3ff524280}" description="Free-floating satellite with a three-segment cable-driven continuum arm (piecewise constant curvature, Lagrangian dynamics, free base with momentum conservation); Tang et al., Appl. Sci. 2025, 15, 2730" author="spacerobot developers" version="0.1.0" generationTool="fmu-build 0.1.0" variableNamingConvention="structured">
-  <ModelExchange modelIdentifier="ContinuumSpaceRobot" canGetAndSetFMUState="true" canSerializeFMUState="true" needsCompletedIntegratorStep="true"/>
-  <CoSimulation modelIdentifier="ContinuumSpaceRobot" canGetAndSetFMUState="true" canSerializeFMUState="true" providesPerElementDependencies="true" canHandleVariableCommunicationStepSize="true" hasEventMode="false"/>
+<fmiModelDescription fmiVersion="3.0" modelName="ContinuumSpaceRobot" instantiationToken="{b93335f8-77bd-623c-bca2-87082f7265e5}" description="Free-floating satellite with a three-segment cable-driven continuum arm (piecewise constant curvature, Lagrangian dynamics, free base with momentum conservation); Tang et al., Appl. Sci. 2025, 15, 2730" author="spacerobot developers" version="0.1.0" generationTool="fmu-build 0.1.0" variableNamingConvention="structured">
+  <ModelExchange modelIdentifier="ContinuumSpaceRobot" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" needsCompletedIntegratorStep="true"/>
+  <CoSimulation modelIdentifier="ContinuumSpaceRobot" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesPerElementDependencies="true" canHandleVariableCommunicationStepSize="true" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="N.m">
       <BaseUnit kg="1" m="2" s="-2"/>
@@ -208,23 +208,23 @@
     </Float64>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="12" dependencies=""/>
-    <Output valueReference="18" dependencies=""/>
-    <Output valueReference="24" dependencies="0 6"/>
-    <Output valueReference="30" dependencies=""/>
-    <Output valueReference="33" dependencies=""/>
-    <Output valueReference="37" dependencies=""/>
-    <Output valueReference="40" dependencies=""/>
-    <Output valueReference="43" dependencies=""/>
-    <Output valueReference="46" dependencies=""/>
-    <Output valueReference="49" dependencies=""/>
-    <Output valueReference="53" dependencies=""/>
-    <Output valueReference="56" dependencies=""/>
+    <Output valueReference="12" dependencies="2500"/>
+    <Output valueReference="18" dependencies="2500 2506"/>
+    <Output valueReference="24" dependencies="0 6 2500 2506 2512 2515"/>
+    <Output valueReference="30" dependencies="2512"/>
+    <Output valueReference="33" dependencies="2515"/>
+    <Output valueReference="37" dependencies="2515"/>
+    <Output valueReference="40" dependencies="2500 2506 2512 2515"/>
+    <Output valueReference="43" dependencies="2500 2506 2512 2515"/>
+    <Output valueReference="46" dependencies="2500 2512 2515"/>
+    <Output valueReference="49" dependencies="2500 2512 2515"/>
+    <Output valueReference="53" dependencies="2500 2506 2512 2515"/>
+    <Output valueReference="56" dependencies="2500 2506 2512 2515"/>
     <Output valueReference="59" dependencies=""/>
     <Output valueReference="62" dependencies=""/>
-    <Output valueReference="65" dependencies=""/>
-    <Output valueReference="68" dependencies=""/>
-    <Output valueReference="69" dependencies=""/>
+    <Output valueReference="65" dependencies="2500 2512 2515"/>
+    <Output valueReference="68" dependencies="2500 2506 2512 2515"/>
+    <Output valueReference="69" dependencies="2500"/>
     <Output valueReference="122" dependencies=""/>
     <Output valueReference="123" dependencies=""/>
     <Output valueReference="124" dependencies=""/>

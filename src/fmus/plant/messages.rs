@@ -116,3 +116,11 @@ pub(super) fn start_advice(
         );
     }
 }
+
+/// The mass matrix at the point of a directional derivative cannot be
+/// factored (`Discard`: the states cannot be evaluated).
+pub(super) fn jacobian_failure(e: AccelerationError) -> ModelError {
+    ModelError::discard(format!(
+        "the directional derivative cannot be computed at the current states ({e})"
+    ))
+}
