@@ -2,7 +2,9 @@
 //! through the real binary: no crash, the status and the log line the FMI
 //! 3.0 Co-Simulation state machine (without event mode) asks for, the state
 //! after the call; functions of features the FMU lacks answer fmi3Error
-//! with "not supported: ...".
+//! with "not supported: ..." (`fmi3GetDirectionalDerivative` where
+//! `providesDirectionalDerivatives` is false; where it is true, it is
+//! allowed where the getters are).
 
 mod abi3;
 
@@ -64,7 +66,7 @@ fn allowed_in(name: &str) -> &'static [u8] {
         ERROR_STATE,
     ];
     const SET: &[u8] = &[INSTANTIATED, INITIALIZATION_MODE, STEP_COMPLETE];
-    if UNSUPPORTED.contains(&name) {
+    if UNSUPPORTED.contains(&name) && name != "fmi3GetDirectionalDerivative" {
         return ANY;
     }
     match name {
@@ -367,7 +369,11 @@ fn every_fmi3_function_in_every_reachable_state() {
                     i.lines().iter().all(|l| !l.message.starts_with("fmi2")),
                     "{ctx}"
                 );
-                if UNSUPPORTED.contains(&name) {
+                // the directional derivative of an FMU that provides it is
+                // allowed where the getters are
+                let provided = name == "fmi3GetDirectionalDerivative"
+                    && fmu.desc.co_simulation.provides_directional_derivative;
+                if UNSUPPORTED.contains(&name) && !provided {
                     assert_eq!(s, ERROR, "{ctx}");
                     assert_eq!(errs.len(), 1, "{ctx}");
                     assert!(

@@ -9,9 +9,10 @@
 //!   standard says;
 //! * forbidden calls return `fmi2Error` with exactly one error log line that
 //!   names the function and the state, and put the instance in the error state;
-//! * the unsupported functions (`fmi2GetDirectionalDerivative`,
-//!   `fmi2SetRealInputDerivatives`, `fmi2GetRealOutputDerivatives`,
-//!   `fmi2CancelStep`) return `fmi2Error` with a log line everywhere;
+//! * the unsupported functions (`fmi2GetDirectionalDerivative` of an FMU
+//!   without `providesDirectionalDerivative`, `fmi2SetRealInputDerivatives`,
+//!   `fmi2GetRealOutputDerivatives`, `fmi2CancelStep`) return `fmi2Error`
+//!   with a log line everywhere;
 //! * nothing crashes (the test process would die) or hangs (timeouts).
 //!
 //! The machine state after each call is read from the instance's serialized
@@ -613,7 +614,9 @@ fn matrix(fmu: &'static Fmu) -> usize {
                 failures.push(format!("{ctx}: returned {}", status_name(s)));
                 continue;
             }
-            if may && !f.unsupported() {
+            let provided = f == F::GetDirectionalDerivative
+                && fmu.desc.co_simulation.provides_directional_derivative;
+            if may && (provided || !f.unsupported()) {
                 if !success(f, s) {
                     failures.push(format!(
                         "{ctx}: allowed, but returned {}; log {errors:?}",

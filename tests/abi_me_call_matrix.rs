@@ -10,8 +10,9 @@
 //! * forbidden calls (and the Co-Simulation functions, in every state)
 //!   return `fmi2Error` with exactly one error line that names the function
 //!   and the state, and put the instance in the error state;
-//! * `fmi2GetDirectionalDerivative` is not supported (`fmi2Error` with a
-//!   line) wherever it is allowed.
+//! * `fmi2GetDirectionalDerivative` succeeds wherever it is allowed
+//!   (`providesDirectionalDerivative="true"`; without it, `fmi2Error` with a
+//!   line); its values are checked in `tests/abi_jacobian.rs`.
 //!
 //! Then the bad values of the Model Exchange functions: NaN or infinite
 //! states (an error naming the state), wrong lengths and NULL arrays, event
@@ -138,8 +139,15 @@ fn allowed(f: &str, state: u8) -> bool {
     cols[col] == 'x'
 }
 
-fn unsupported(f: &str) -> bool {
+/// A function the FMU does not provide (the directional derivative without
+/// `providesDirectionalDerivative` in `<ModelExchange>`).
+fn unsupported(f: &str, fmu: &Fmu) -> bool {
     f == "GetDirectionalDerivative"
+        && !fmu
+            .desc
+            .model_exchange
+            .as_ref()
+            .is_some_and(|me| me.provides_directional_derivative)
 }
 
 /// State after an allowed, successful call of `f` in `state`.
@@ -556,7 +564,7 @@ fn matrix(fmu: &'static Fmu) -> usize {
                 Vec::new()
             };
             let may = allowed(f, state);
-            if may && !unsupported(f) {
+            if may && !unsupported(f, fmu) {
                 if !ok_status(s) {
                     failures.push(format!(
                         "{ctx}: allowed, but returned {}; log {errors:?}",

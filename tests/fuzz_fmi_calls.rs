@@ -114,8 +114,9 @@ const FAILED: u8 = 5;
 const TERMINATED: u8 = 7;
 const ERROR: u8 = 8;
 
-/// States in which a successful call of each op is allowed.
-fn allowed(op: &Op, s: u8) -> bool {
+/// States in which a successful call of each op is allowed (`desc`: of the
+/// FMU called; the directional derivative where it provides one).
+fn allowed(op: &Op, s: u8, desc: &ModelDescription) -> bool {
     let getters = matches!(s, INIT | COMPLETE | FAILED | TERMINATED | ERROR);
     match op {
         Op::SetReal(..) | Op::SetRealPair(..) | Op::SetInteger(..) | Op::SetBoolean(..) => {
@@ -127,7 +128,9 @@ fn allowed(op: &Op, s: u8) -> bool {
         Op::Step(..) => s == COMPLETE,
         Op::Terminate => matches!(s, COMPLETE | FAILED),
         Op::Status(..) => matches!(s, COMPLETE | FAILED | TERMINATED),
-        Op::Unsupported(_) => false,
+        Op::Unsupported(k) => {
+            k % 4 == 0 && desc.co_simulation.provides_directional_derivative && getters
+        }
         _ => s != 0,
     }
 }
@@ -526,7 +529,7 @@ fn check_sequence(index: usize, ops: &[Op]) -> Result<(), TestCaseError> {
             prop_assert!(logged, "{}: fmi2Error without an error log line", ctx());
         } else if s == 0 || s == 1 {
             prop_assert!(
-                allowed(op, before),
+                allowed(op, before, f.desc),
                 "{}: succeeded although not allowed",
                 ctx()
             );

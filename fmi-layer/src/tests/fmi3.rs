@@ -49,6 +49,9 @@ fn standard_table3(f: Func) -> &'static str {
         }
         Fmi3GetNominalsOfContinuousStates => return "IVWTE",
         Fmi3GetNumberOfEventIndicators | Fmi3GetNumberOfContinuousStates => return "INCFXTEVW",
+        // where the getters are (an FMU without providesDirectionalDerivatives
+        // answers so in every state, before the state machine)
+        Fmi3GetDirectionalDerivative => return "NCFXTEVW",
         _ => {}
     }
     if unsupported_reason(f).is_some() {
