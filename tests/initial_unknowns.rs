@@ -207,3 +207,114 @@ fn controller_outputs_do_not_depend_on_the_contract_inputs() {
         );
     }
 }
+
+/// The plant's Real outputs by value reference (after the layer's
+/// refresh), for a Model Exchange plant at the states it was given.
+fn real_outputs(m: &mut dyn FmuModel, md: &ModelDescription) -> Vec<(usize, f64)> {
+    let reals: Vec<(usize, u32)> = md
+        .variables
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| {
+            v.causality == Causality::Output && matches!(v.var_type, VarType::Real { .. })
+        })
+        .map(|(i, v)| (i + 1, v.value_reference))
+        .collect();
+    let vrs: Vec<u32> = reals.iter().map(|r| r.1).collect();
+    m.update_outputs(&vrs, &mut NoLog).expect("outputs");
+    reals.iter().map(|&(i, vr)| (i, m.get_real(vr))).collect()
+}
+
+/// `<Outputs>` of the plant list exactly the continuous states and inputs
+/// each output is computed from: at a moving state with a non-zero total
+/// momentum (the base drifts and turns) and a base turned and moved off
+/// the origin, perturbing any state or input
+/// changes exactly the outputs that list it (beyond rounding: the momenta
+/// `P`, `L` are the conserved start value and list nothing).
+#[test]
+fn plant_outputs_list_exactly_the_states_and_inputs_they_depend_on() {
+    let md = plant::description();
+    let ms = &md.model_structure;
+    let start = |m: &mut dyn FmuModel| {
+        m.setup_experiment(None, 0.0, None);
+        m.set_by_name("zero_momentum", 0.0).unwrap();
+        for (k, v) in [0.02, -0.01, 0.03].iter().enumerate() {
+            m.set_by_name(&format!("base.v_start[{}]", k + 1), *v)
+                .unwrap();
+            m.set_by_name(&format!("base.w_start[{}]", k + 1), -2.0 * v)
+                .unwrap();
+        }
+        for k in 1..=6 {
+            m.set_by_name(&format!("qd_start[{k}]"), 0.05 * k as f64)
+                .unwrap();
+        }
+        // a base turned about every axis and off the origin
+        for (k, e) in [0.3, -0.2, 0.5].iter().enumerate() {
+            m.set_by_name(&format!("base.euler_start[{}]", k + 1), *e)
+                .unwrap();
+            m.set_by_name(&format!("base.r_start[{}]", k + 1), -e)
+                .unwrap();
+        }
+        m.exit_initialization_mode(&mut NoLog).unwrap();
+    };
+    let mut base = plant::instantiate();
+    start(base.as_mut());
+    let mut z = vec![0.0; base.continuous_states()];
+    base.get_continuous_states(&mut z).unwrap();
+    let before = real_outputs(base.as_mut(), md);
+    let knowns: Vec<(usize, Option<usize>)> = ms
+        .states
+        .iter()
+        .enumerate()
+        .map(|(k, &i)| (i, Some(k)))
+        .chain(
+            md.variables
+                .iter()
+                .enumerate()
+                .filter(|(_, v)| v.causality == Causality::Input)
+                .map(|(i, _)| (i + 1, None)),
+        )
+        .collect();
+    let deps = |index: usize| -> &Vec<usize> {
+        ms.outputs
+            .iter()
+            .find(|u| u.index == index)
+            .and_then(|u| u.dependencies.as_ref())
+            .unwrap()
+    };
+    let mut listed_unchanged = Vec::new();
+    for (ki, state) in knowns {
+        let mut m = plant::instantiate();
+        start(m.as_mut());
+        match state {
+            Some(k) => {
+                let mut x = z.clone();
+                x[k] += 1e-3 * x[k].abs().max(0.1);
+                m.set_continuous_states(&x).unwrap();
+            }
+            None => {
+                let vr = md.variables[ki - 1].value_reference;
+                let u = m.get_real(vr);
+                m.set_real(vr, u + 1.0).unwrap();
+            }
+        }
+        let after = real_outputs(m.as_mut(), md);
+        for ((index, a), (_, b)) in before.iter().zip(&after) {
+            let changed = (a - b).abs() > 1e-9 * a.abs().max(1.0);
+            let name = &md.variables[index - 1].name;
+            let known = &md.variables[ki - 1].name;
+            let listed = deps(*index).contains(&ki);
+            assert!(
+                !changed || listed,
+                "{name} changes with {known} but does not list it"
+            );
+            if listed && !changed {
+                listed_unchanged.push(format!("{name} / {known}"));
+            }
+        }
+    }
+    assert!(
+        listed_unchanged.is_empty(),
+        "listed but unchanged: {listed_unchanged:?}"
+    );
+}

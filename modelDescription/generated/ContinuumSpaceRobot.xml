@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ContinuumSpaceRobot" guid="{8988e217-e98c-700b-532d-00102488fd81}" description="Free-floating satellite with a three-segment cable-driven continuum arm (piecewise constant curvature, Lagrangian dynamics, free base with momentum conservation); Tang et al., Appl. Sci. 2025, 15, 2730" author="spacerobot developers" version="0.1.0" generationTool="fmu-build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ContinuumSpaceRobot" guid="{0d5e0411-e6c9-d5d2-f2c5-1756411b8033}" description="Free-floating satellite with a three-segment cable-driven continuum arm (piecewise constant curvature, Lagrangian dynamics, free base with momentum conservation); Tang et al., Appl. Sci. 2025, 15, 2730" author="spacerobot developers" version="0.1.0" generationTool="fmu-build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="ContinuumSpaceRobot" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="ContinuumSpaceRobot" canHandleVariableCommunicationStepSize="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -581,27 +581,27 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="13" dependencies="129 130 131 132 133 134"/>
-      <Unknown index="14" dependencies="129 130 131 132 133 134"/>
-      <Unknown index="15" dependencies="129 130 131 132 133 134"/>
-      <Unknown index="16" dependencies="129 130 131 132 133 134"/>
-      <Unknown index="17" dependencies="129 130 131 132 133 134"/>
-      <Unknown index="18" dependencies="129 130 131 132 133 134"/>
-      <Unknown index="19" dependencies="129 130 131 132 133 134 135 136 137 138 139 140"/>
-      <Unknown index="20" dependencies="129 130 131 132 133 134 135 136 137 138 139 140"/>
-      <Unknown index="21" dependencies="129 130 131 132 133 134 135 136 137 138 139 140"/>
-      <Unknown index="22" dependencies="129 130 131 132 133 134 135 136 137 138 139 140"/>
-      <Unknown index="23" dependencies="129 130 131 132 133 134 135 136 137 138 139 140"/>
-      <Unknown index="24" dependencies="129 130 131 132 133 134 135 136 137 138 139 140"/>
-      <Unknown index="25" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147"/>
-      <Unknown index="26" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147"/>
-      <Unknown index="27" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147"/>
-      <Unknown index="28" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147"/>
-      <Unknown index="29" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147"/>
-      <Unknown index="30" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147"/>
-      <Unknown index="31" dependencies="141 142 143"/>
-      <Unknown index="32" dependencies="141 142 143"/>
-      <Unknown index="33" dependencies="141 142 143"/>
+      <Unknown index="13" dependencies="129 130"/>
+      <Unknown index="14" dependencies="129 130"/>
+      <Unknown index="15" dependencies="131 132"/>
+      <Unknown index="16" dependencies="131 132"/>
+      <Unknown index="17" dependencies="133 134"/>
+      <Unknown index="18" dependencies="133 134"/>
+      <Unknown index="19" dependencies="129 130 135 136"/>
+      <Unknown index="20" dependencies="129 130 135 136"/>
+      <Unknown index="21" dependencies="131 132 137 138"/>
+      <Unknown index="22" dependencies="131 132 137 138"/>
+      <Unknown index="23" dependencies="133 134 139 140"/>
+      <Unknown index="24" dependencies="133 134 139 140"/>
+      <Unknown index="25" dependencies="1 2 3 4 5 6 7 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147"/>
+      <Unknown index="26" dependencies="1 2 3 4 5 6 8 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147"/>
+      <Unknown index="27" dependencies="1 2 3 4 5 6 9 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147"/>
+      <Unknown index="28" dependencies="1 2 3 4 5 6 10 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147"/>
+      <Unknown index="29" dependencies="1 2 3 4 5 6 11 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147"/>
+      <Unknown index="30" dependencies="1 2 3 4 5 6 12 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147"/>
+      <Unknown index="31" dependencies="141"/>
+      <Unknown index="32" dependencies="142"/>
+      <Unknown index="33" dependencies="143"/>
       <Unknown index="34" dependencies="144 145 146 147"/>
       <Unknown index="35" dependencies="144 145 146 147"/>
       <Unknown index="36" dependencies="144 145 146 147"/>
@@ -615,13 +615,13 @@
       <Unknown index="44" dependencies="129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147"/>
       <Unknown index="45" dependencies="129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147"/>
       <Unknown index="46" dependencies="129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147"/>
-      <Unknown index="47" dependencies="129 130 131 132 133 134 141 142 143 144 145 146 147"/>
-      <Unknown index="48" dependencies="129 130 131 132 133 134 141 142 143 144 145 146 147"/>
-      <Unknown index="49" dependencies="129 130 131 132 133 134 141 142 143 144 145 146 147"/>
-      <Unknown index="50" dependencies="129 130 131 132 133 134 141 142 143 144 145 146 147"/>
-      <Unknown index="51" dependencies="129 130 131 132 133 134 141 142 143 144 145 146 147"/>
-      <Unknown index="52" dependencies="129 130 131 132 133 134 141 142 143 144 145 146 147"/>
-      <Unknown index="53" dependencies="129 130 131 132 133 134 141 142 143 144 145 146 147"/>
+      <Unknown index="47" dependencies="129 130 131 132 133 134 141 144 145 146 147"/>
+      <Unknown index="48" dependencies="129 130 131 132 133 134 142 144 145 146 147"/>
+      <Unknown index="49" dependencies="129 130 131 132 133 134 143 144 145 146 147"/>
+      <Unknown index="50" dependencies="129 130 131 132 133 134 144 145 146 147"/>
+      <Unknown index="51" dependencies="129 130 131 132 133 134 144 145 146 147"/>
+      <Unknown index="52" dependencies="129 130 131 132 133 134 144 145 146 147"/>
+      <Unknown index="53" dependencies="129 130 131 132 133 134 144 145 146 147"/>
       <Unknown index="54" dependencies="129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147"/>
       <Unknown index="55" dependencies="129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147"/>
       <Unknown index="56" dependencies="129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147"/>
@@ -634,9 +634,9 @@
       <Unknown index="63" dependencies=""/>
       <Unknown index="64" dependencies=""/>
       <Unknown index="65" dependencies=""/>
-      <Unknown index="66" dependencies="129 130 131 132 133 134 141 142 143 144 145 146 147"/>
-      <Unknown index="67" dependencies="129 130 131 132 133 134 141 142 143 144 145 146 147"/>
-      <Unknown index="68" dependencies="129 130 131 132 133 134 141 142 143 144 145 146 147"/>
+      <Unknown index="66" dependencies="129 130 131 132 133 134 141 144 145 146 147"/>
+      <Unknown index="67" dependencies="129 130 131 132 133 134 142 144 145 146 147"/>
+      <Unknown index="68" dependencies="129 130 131 132 133 134 143 144 145 146 147"/>
       <Unknown index="69" dependencies="129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147"/>
       <Unknown index="70" dependencies="129 130 131 132 133 134"/>
       <Unknown index="123" dependencies=""/>

@@ -343,33 +343,39 @@ pub(super) fn build() -> (ModelDescription, PlantVrs, Ranges) {
     (md.with_guid(), vrs, ranges)
 }
 
-/// What each output depends on (`<Outputs>`): the continuous states it is
-/// computed from and, for `qdd` only, the inputs `tau` and `d`. The base
-/// velocity follows from the conserved momentum for the whole state, so
-/// every velocity (and the kinetic energy) depends on every state; the
-/// momenta `P`, `L` are that conserved value and depend on none.
+/// What each output depends on (`<Outputs>`), element by element: the
+/// continuous states it is computed from and, for `qdd` only, the inputs
+/// `tau` and `d`. A segment's joint angles and rates are those of its own
+/// bending coordinates; positions add the base position's same component;
+/// `qdd[k]` has `d[k]` added as it is. The base velocity follows from the
+/// conserved momentum for the whole state, so every velocity (and the
+/// kinetic energy) depends on every state; the momenta `P`, `L` are that
+/// conserved value and depend on none.
 fn output_dependencies(v: &PlantVrs) -> impl Fn(u32) -> Vec<u32> {
     let s = v.states;
     let cat = |parts: &[&[u32]]| -> Vec<u32> { parts.concat() };
     let (x, xd, r0, quat) = (s.x.vrs(), s.xd.vrs(), s.r0.vrs(), s.quat.vrs());
     let all = s.vrs().to_vec();
-    let pose = cat(&[&x, &r0, &quat]);
-    let rates = cat(&[&x, &xd]);
-    let accel = cat(&[&all, &v.tau.vrs(), &v.d.vrs()]);
+    // the bending coordinates (and rates) of the segment of joint k
+    let segment = move |of: &[u32; 6], k: usize| of[2 * (k / 2)..2 * (k / 2) + 2].to_vec();
     let v = *v;
     move |vr: u32| -> Vec<u32> {
-        if v.q.contains(vr) || vr == v.u {
-            x.to_vec()
-        } else if v.qd.contains(vr) {
-            rates.clone()
-        } else if v.qdd.contains(vr) {
-            accel.clone()
-        } else if v.base_r.contains(vr) {
-            r0.to_vec()
+        if let Some(k) = v.q.position(vr) {
+            segment(&x, k)
+        } else if let Some(k) = v.qd.position(vr) {
+            cat(&[&segment(&x, k), &segment(&xd, k)])
+        } else if let Some(k) = v.qdd.position(vr) {
+            cat(&[&all, &v.tau.vrs(), &[v.d.vrs()[k]]])
+        } else if let Some(k) = v.base_r.position(vr) {
+            vec![r0[k]]
         } else if v.base_quat.contains(vr) || v.base_euler.contains(vr) {
             quat.to_vec()
-        } else if v.ee_r.contains(vr) || v.ee_quat.contains(vr) || v.com.contains(vr) {
-            pose.clone()
+        } else if let Some(k) = v.ee_r.position(vr).or(v.com.position(vr)) {
+            cat(&[&x, &[r0[k]], &quat])
+        } else if v.ee_quat.contains(vr) {
+            cat(&[&x, &quat])
+        } else if vr == v.u {
+            x.to_vec()
         } else if v.p.contains(vr)
             || v.l.contains(vr)
             || vr == v.integrator

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="ContinuumSpaceRobot" instantiationToken="{b93335f8-77bd-623c-bca2-87082f7265e5}" description="Free-floating satellite with a three-segment cable-driven continuum arm (piecewise constant curvature, Lagrangian dynamics, free base with momentum conservation); Tang et al., Appl. Sci. 2025, 15, 2730" author="spacerobot developers" version="0.1.0" generationTool="fmu-build 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="ContinuumSpaceRobot" instantiationToken="{ca8fc4e1-1310-5b83-8cc8-f42e6f58cba5}" description="Free-floating satellite with a three-segment cable-driven continuum arm (piecewise constant curvature, Lagrangian dynamics, free base with momentum conservation); Tang et al., Appl. Sci. 2025, 15, 2730" author="spacerobot developers" version="0.1.0" generationTool="fmu-build 0.1.0" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="ContinuumSpaceRobot" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" needsCompletedIntegratorStep="true"/>
   <CoSimulation modelIdentifier="ContinuumSpaceRobot" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesPerElementDependencies="true" canHandleVariableCommunicationStepSize="true" hasEventMode="false"/>
   <UnitDefinitions>
@@ -217,7 +217,7 @@
     <Output valueReference="40" dependencies="2500 2506 2512 2515"/>
     <Output valueReference="43" dependencies="2500 2506 2512 2515"/>
     <Output valueReference="46" dependencies="2500 2512 2515"/>
-    <Output valueReference="49" dependencies="2500 2512 2515"/>
+    <Output valueReference="49" dependencies="2500 2515"/>
     <Output valueReference="53" dependencies="2500 2506 2512 2515"/>
     <Output valueReference="56" dependencies="2500 2506 2512 2515"/>
     <Output valueReference="59" dependencies=""/>
