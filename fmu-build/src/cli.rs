@@ -58,6 +58,18 @@ commands:
         <version>/<Model>/ (.fmu, _in.csv, _ref.csv, _ref.opt, README.md;
         default DIR target/crosscheck) for the built FMUs; the same under
         DIR/fmus/3.0/... for the FMI 3.0 archives in <fmus>/fmi3/ (if built)
+  linearize [--fmu PATH] [--out DIR] [--q Q1,...,Q6] [--qd QD1,...,QD6]
+            [--base-r X,Y,Z] [--base-euler PHI,THETA,PSI] [--base-v VX,VY,VZ]
+            [--base-w WX,WY,WZ] [--tau T1,...,T6] [--input NAME]...
+            [--output NAME]...
+        linearize the plant's Model Exchange interface (PATH, default
+        target/fmu/ContinuumSpaceRobot.fmu) at the pose q (default the
+        Table 2 start), joint rates qd (default 0), base pose and velocity
+        (default: at the origin, zero momentum) and torque tau (default the
+        holding torque of q) by its directional derivatives; writes A, B, C,
+        D and the eigenvalues of A as CSV to DIR (default out/linearize) and
+        prints the eigenvalues; inputs (default tau) and outputs (default q,
+        qd, ee.r, ee.quat) by name, a vector's name meaning all its elements
   help  show this text
 ";
 
@@ -312,6 +324,11 @@ fn run_cmd(cmd: &str, rest: &[String]) -> anyhow::Result<()> {
             Ok(())
         }
         "loop" => loop_cmd(rest),
+        "linearize" => crate::linearize::cli(
+            rest,
+            target_dir().join("fmu").join("ContinuumSpaceRobot.fmu"),
+            workspace_root().join("out").join("linearize"),
+        ),
         "ssp" => crate::ssp::cli(rest),
         "crosscheck" => crate::crosscheck::cli(rest),
         "help" | "--help" | "-h" => {
