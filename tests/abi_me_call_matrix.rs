@@ -858,3 +858,41 @@ fn model_exchange_functions_are_refused_on_a_co_simulation_instance() {
         );
     }
 }
+
+/// `contract.integrator` of a Model Exchange instance is 3, integrated by
+/// the host (after `fmi2ExitInitializationMode`, also after `fmi2Reset`
+/// and after an FMU state of its own is restored); a Co-Simulation instance's is its
+/// solver's class (2 for the default modal integrator).
+#[test]
+fn the_contract_says_the_host_integrates_a_model_exchange_instance() {
+    for fmu in me_fmus() {
+        let vr = fmu.vr("contract.integrator");
+        let class = |i: &Inst<'_>| {
+            let (s, v) = i.get_integers(&[vr]);
+            i.ok(s, "fmi2GetInteger");
+            v[0]
+        };
+        let i = event_mode(fmu);
+        assert_eq!(class(&i), 3);
+        let mut i = continuous(fmu);
+        assert_eq!(class(&i), 3);
+        let bytes = i.snapshot();
+        let s = i.reset();
+        i.ok(s, "fmi2Reset");
+        let s = i.setup(0.0);
+        i.ok(s, "fmi2SetupExperiment");
+        i.ok(i.enter_init(), "fmi2EnterInitializationMode");
+        i.ok(i.exit_init(), "fmi2ExitInitializationMode");
+        assert_eq!(class(&i), 3);
+        let (s, mut st) = i.deserialize_state(&bytes);
+        i.ok(s, "fmi2DeSerializeFMUstate");
+        i.ok(
+            unsafe { (fmu.fns().fmi2SetFMUstate)(i.c, st) },
+            "fmi2SetFMUstate",
+        );
+        assert_eq!(class(&i), 3);
+        i.free_state(&mut st);
+        let cs = fmu.initialized("cs", &[]);
+        assert_eq!(class(&cs), 2);
+    }
+}

@@ -360,8 +360,11 @@ impl Instance {
                     description.model_name
                 )
             })?;
-            let model = std::panic::catch_unwind(entry.instantiate)
+            let mut model = std::panic::catch_unwind(entry.instantiate)
                 .map_err(|p| format!("panic while creating the model: {}", panic_text(&*p)))?;
+            if interface == Interface::ModelExchange {
+                model.set_model_exchange();
+            }
             Ok((description, index, model, fmi3))
         });
         let (description, index, model, fmi3) = match parts {

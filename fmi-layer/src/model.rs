@@ -143,6 +143,11 @@ pub trait FmuModel: Send {
     // states of [`FmuModel::continuous_states`]) and that every state value
     // is finite. The defaults are those of an FMU without continuous states.
 
+    /// Called once after instantiation for an instance of Model Exchange
+    /// (the importing tool integrates the states; a model may report that,
+    /// and keeps it across `fmi2Reset` and FMU states). Default: nothing.
+    fn set_model_exchange(&mut self) {}
+
     /// The number of continuous states (the length of the state vector of
     /// `fmi2GetContinuousStates` and `fmi2SetContinuousStates`).
     fn continuous_states(&self) -> usize {

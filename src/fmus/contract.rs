@@ -61,6 +61,9 @@ pub const INTEGRATOR: &str = "contract.integrator";
 pub const INTEGRATOR_EULER: i32 = 1;
 /// Integrator class of the accurate integrators (`solver` = 2, 3, 4).
 pub const INTEGRATOR_ACCURATE: i32 = 2;
+/// Integrator class of a Model Exchange plant: integrated by the host
+/// (`solver`, `h_max` and `tol` have no role).
+pub const INTEGRATOR_HOST: i32 = 3;
 
 /// Description of a group's variable (the same text in both FMUs).
 pub fn description(g: &Group) -> String {
@@ -75,8 +78,9 @@ pub fn description(g: &Group) -> String {
 /// Description of the integrator-class variable.
 pub const INTEGRATOR_DESCRIPTION: &str =
     "Parameter contract: the plant's integrator class, 1 explicit Euler \
-    (solver = 1, needs ctrl.zoh_comp = false), 2 accurate (solver = 2, 3, 4), 0 = not checked; \
-    the plant's output is connected to the controller's input of the same name";
+    (solver = 1, needs ctrl.zoh_comp = false), 2 accurate (solver = 2, 3, 4), 3 integrated by the \
+    host (Model Exchange), 0 = not checked; the plant's output is connected to the controller's \
+    input of the same name";
 
 /// The scalar variables of a group in hashing order: `(name, vr)`.
 pub fn members(md: &ModelDescription, g: &Group) -> Vec<(String, u32)> {
@@ -127,9 +131,12 @@ pub fn fingerprints(md: &ModelDescription, vals: &Values) -> [i32; 4] {
     std::array::from_fn(|i| group_fingerprint(md, vals, &GROUPS[i]))
 }
 
-/// The integrator class of the plant's `solver` value.
-pub fn integrator_class(solver: i32) -> i32 {
-    if solver == 1 {
+/// The integrator class of the plant's `solver` value, or of a plant the
+/// host integrates (`host`: Model Exchange, whatever `solver` says).
+pub fn integrator_class(solver: i32, host: bool) -> i32 {
+    if host {
+        INTEGRATOR_HOST
+    } else if solver == 1 {
         INTEGRATOR_EULER
     } else {
         INTEGRATOR_ACCURATE
@@ -171,7 +178,7 @@ pub fn check(
     }
     let class = integrator;
     match class {
-        0 | INTEGRATOR_ACCURATE => {}
+        0 | INTEGRATOR_ACCURATE | INTEGRATOR_HOST => {}
         INTEGRATOR_EULER if zoh => problems.push(format!(
             "the plant integrates with explicit Euler ({} = {class}, solver = 1) and ctrl.zoh_comp = true: \
              the held-step correction assumes an accurate plant and makes this loop diverge; \
@@ -180,7 +187,8 @@ pub fn check(
         )),
         INTEGRATOR_EULER => {}
         c => problems.push(format!(
-            "{} = {c} is no known integrator class (1 explicit Euler, 2 accurate, 0 not checked); \
+            "{} = {c} is no known integrator class (1 explicit Euler, 2 accurate, 3 integrated by \
+             the host, 0 not checked); \
              connect it to the plant's output of the same name",
             INTEGRATOR
         )),
@@ -214,9 +222,10 @@ mod tests {
 
     #[test]
     fn integrator_classes() {
-        assert_eq!(integrator_class(1), INTEGRATOR_EULER);
+        assert_eq!(integrator_class(1, false), INTEGRATOR_EULER);
+        assert_eq!(integrator_class(1, true), INTEGRATOR_HOST);
         for s in 2..=4 {
-            assert_eq!(integrator_class(s), INTEGRATOR_ACCURATE);
+            assert_eq!(integrator_class(s, false), INTEGRATOR_ACCURATE);
         }
     }
 }

@@ -56,6 +56,10 @@ pub struct Plant {
     /// `der(state.*)` must be recomputed (the time, a state or an input
     /// changed). Not part of the FMU state (a restored plant recomputes).
     derivatives_dirty: bool,
+    /// A Model Exchange instance: the host integrates (`contract.integrator`
+    /// says so). Kept by `fmi2Reset` and FMU states, which are the
+    /// instance's.
+    host_integrated: bool,
 }
 
 #[cfg(test)]
@@ -83,6 +87,7 @@ impl Plant {
             host_pending: false,
             outputs_dirty: false,
             derivatives_dirty: true,
+            host_integrated: false,
         }
     }
 
@@ -257,7 +262,8 @@ impl Plant {
         for (vr, f) in v.contract.iter().zip(fp) {
             self.vals.set(*vr, f64::from(f));
         }
-        let class = contract::integrator_class(self.vals.get(v.solver) as i32);
+        let class =
+            contract::integrator_class(self.vals.get(v.solver) as i32, self.host_integrated);
         self.vals.set(v.integrator, f64::from(class));
     }
 
@@ -294,6 +300,17 @@ impl Plant {
     }
 }
 
+impl Plant {
+    /// Whether the host integrates this plant (Model Exchange); the
+    /// contract's integrator class follows.
+    fn set_host_integrated(&mut self, host: bool) {
+        self.host_integrated = host;
+        if self.run.is_some() {
+            self.write_contract();
+        }
+    }
+}
+
 impl Default for Plant {
     fn default() -> Self {
         Self::new()
@@ -306,7 +323,13 @@ impl FmuModel for Plant {
     }
 
     fn reset(&mut self) {
+        let host = self.host_integrated;
         *self = Plant::new();
+        self.host_integrated = host;
+    }
+
+    fn set_model_exchange(&mut self) {
+        self.set_host_integrated(true);
     }
 
     fn get_real(&mut self, vr: u32) -> f64 {
@@ -490,7 +513,11 @@ impl FmuModel for Plant {
     }
 
     fn deserialize(&mut self, buf: &[u8]) -> ModelResult {
+        let host = self.host_integrated;
         *self = state::read(buf)?;
+        if host {
+            self.set_host_integrated(true);
+        }
         Ok(())
     }
 }

@@ -221,14 +221,16 @@ pub(super) fn declare_plant_variables(t: &mut Table) -> PlantVrs {
             "modal",
             "Integrator: 1 explicit Euler (paper's ode1), 2 classic RK4, 3 adaptive \
              Dormand-Prince 5(4), 4 modal collocation with error control (exact bending modes; \
-             default); Co-Simulation only, under Model Exchange the host integrates",
+             default); Co-Simulation only: no role under Model Exchange, where the host \
+             integrates (contract.integrator = 3)",
         ),
         h_max: t.within(Range::POSITIVE).real_param(
             "h_max",
             U("s"),
             1e-3,
             "Largest internal step; a communication step is split into ceil(h/h_max - 1e-9) \
-             equal steps (solvers 1, 2); Co-Simulation only",
+             equal steps (solvers 1, 2); Co-Simulation only: no role under Model Exchange, where \
+             the host integrates",
         ),
         tol: t.within(Range::open(0.0, 1.0)).real_param(
             "tol",
@@ -236,7 +238,8 @@ pub(super) fn declare_plant_variables(t: &mut Table) -> PlantVrs {
             DEFAULT_TOL,
             "Relative tolerance of the error-controlled solvers 3 and 4 (the master's tolerance \
              from fmi2SetupExperiment or fmi3EnterInitializationMode wins when given); solver 3 \
-             needs about 1e-8 for the accuracy solver 4 has at 1e-5; Co-Simulation only",
+             needs about 1e-8 for the accuracy solver 4 has at 1e-5; Co-Simulation only: no role \
+             under Model Exchange, where the host integrates",
         ),
         dist_amp: t.real_param(
             "dist.amp",
