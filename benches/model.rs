@@ -6,7 +6,13 @@
 //! RK4 plant step (the model's stepping entry
 //! point, `Simulation::step`) at rest, one 1 ms step of the default (modal)
 //! integrator on a moving state, plus the heap allocations each makes
-//! (counted by a wrapping global allocator; the target is zero).
+//! (counted by a wrapping global allocator; the target is zero). Model
+//! Exchange (the plant FMU's model code, no C ABI): one state derivative
+//! (`fmi2SetContinuousStates` + `fmi2GetDerivatives`), one directional
+//! derivative column of the state derivatives, and the full Jacobian of
+//! the state derivatives and the Real outputs with respect to the 19 states
+//! and 12 inputs (31 columns), each also as a multiple of one dynamics
+//! evaluation.
 //!
 //! Run: `cargo bench --bench model`
 
@@ -18,6 +24,95 @@ use spacerobot::model::*;
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::time::Instant;
+
+use spacerobot::fmi::ModelLog;
+
+/// The plant's messages are not measured.
+struct NoLog;
+
+impl ModelLog for NoLog {
+    fn warning(&mut self, _: &str) {}
+    fn event(&mut self, _: &str) {}
+    fn integrator(&mut self, _: &str) {}
+}
+
+/// Model Exchange costs (seconds): one state derivative at a new state,
+/// one directional-derivative column of the state derivatives (averaged
+/// over the 31 knowns) and one full Jacobian of the state derivatives and
+/// every Real output (31 columns).
+fn model_exchange_costs() -> (f64, f64, f64) {
+    let md = spacerobot::fmus::plant::description();
+    let mut m = spacerobot::fmus::plant::instantiate();
+    m.set_model_exchange();
+    m.setup_experiment(None, 0.0, None);
+    m.exit_initialization_mode(&mut NoLog).unwrap();
+    let nx = m.continuous_states();
+    let mut z0 = vec![0.0; nx];
+    m.get_continuous_states(&mut z0).unwrap();
+    let moving = |k: usize| -> Vec<f64> {
+        let mut z = z0.clone();
+        for j in 0..6 {
+            z[6 + j] = 0.1 * ((k + j) as f64).sin();
+        }
+        z
+    };
+    let zs: Vec<Vec<f64>> = (0..16).map(moving).collect();
+    let vr = |i: usize| md.variables[i - 1].value_reference;
+    let ms = &md.model_structure;
+    let ders: Vec<u32> = ms.derivatives.iter().map(|u| vr(u.index)).collect();
+    let mut knowns: Vec<u32> = ms.states.iter().map(|&i| vr(i)).collect();
+    knowns.extend(
+        md.variables
+            .iter()
+            .filter(|v| v.causality == model_description::Causality::Input)
+            .map(|v| v.value_reference),
+    );
+    let mut all = ders.clone();
+    all.extend(
+        md.variables
+            .iter()
+            .filter(|v| {
+                v.causality == model_description::Causality::Output
+                    && matches!(v.var_type, model_description::VarType::Real { .. })
+            })
+            .map(|v| v.value_reference),
+    );
+    let mut dz = vec![0.0; nx];
+    let n = 2_000;
+    let mut der = Vec::with_capacity(7);
+    for _ in 0..7 {
+        let t = Instant::now();
+        for i in 0..n {
+            m.set_continuous_states(&zs[i % zs.len()]).unwrap();
+            m.get_derivatives(&mut dz).unwrap();
+        }
+        der.push(t.elapsed().as_secs_f64() / n as f64);
+    }
+    let mut out = vec![0.0; all.len()];
+    let (mut col, mut full) = (Vec::with_capacity(7), Vec::with_capacity(7));
+    let rounds = 40;
+    for _ in 0..7 {
+        let t = Instant::now();
+        for i in 0..rounds {
+            m.set_continuous_states(&zs[i % zs.len()]).unwrap();
+            for k in &knowns {
+                m.directional_derivative(&ders, &[*k], &[1.0], &mut out[..ders.len()])
+                    .unwrap();
+            }
+        }
+        col.push(t.elapsed().as_secs_f64() / (rounds * knowns.len()) as f64);
+        let t = Instant::now();
+        for i in 0..rounds {
+            m.set_continuous_states(&zs[i % zs.len()]).unwrap();
+            for k in &knowns {
+                m.directional_derivative(&all, &[*k], &[1.0], &mut out)
+                    .unwrap();
+            }
+        }
+        full.push(t.elapsed().as_secs_f64() / rounds as f64);
+    }
+    (median(der), median(col), median(full))
+}
 
 struct Counting;
 static ALLOCS: AtomicU64 = AtomicU64::new(0);
@@ -226,6 +321,22 @@ fn main() {
         per(stats.evaluations),
         per(stats.partial),
         per(stats.configurations)
+    );
+    let (t_der, t_col, t_full) = model_exchange_costs();
+    println!(
+        "Model Exchange, one state derivative (set states + derivatives): {:.2} us = {:.2} dynamics evaluations",
+        t_der * 1e6,
+        t_der / t_new
+    );
+    println!(
+        "Model Exchange, one directional derivative column of der(states): {:.2} us = {:.2} dynamics evaluations (mean over the 31 knowns)",
+        t_col * 1e6,
+        t_col / t_new
+    );
+    println!(
+        "Model Exchange, full Jacobian (der(states) and Real outputs, 31 columns): {:.1} us = {:.1} dynamics evaluations",
+        t_full * 1e6,
+        t_full / t_new
     );
     println!(
         "heap allocations: {a_eval} in {} evaluations, {a_step} in {} RK4 steps, {a_modal} in {} modal steps",
