@@ -198,6 +198,42 @@ pub fn index_html(md: &ModelDescription) -> String {
     index_html_for(md, FmiVersion::V2)
 }
 
+/// The section on the directional derivatives of an FMU that provides them
+/// (`providesDirectionalDerivative` in `<CoSimulation>` or
+/// `<ModelExchange>`); nothing otherwise.
+fn directional_derivatives(h: &mut String, md: &ModelDescription, version: FmiVersion) {
+    let me = md
+        .model_exchange
+        .as_ref()
+        .is_some_and(|me| me.provides_directional_derivative);
+    if !(me || md.co_simulation.provides_directional_derivative) {
+        return;
+    }
+    let f = match version {
+        FmiVersion::V2 => "fmi2GetDirectionalDerivative",
+        FmiVersion::V3 => "fmi3GetDirectionalDerivative",
+    };
+    let _ = writeln!(
+        h,
+        "<h2>Directional derivatives</h2>\n<p><code>{f}</code> gives the partial derivatives \
+         of unknowns with respect to knowns along a seed at the current point. Under Model \
+         Exchange the unknowns are the state derivatives and the Real outputs (in \
+         Initialization Mode every initial unknown) and the knowns the continuous states and \
+         the inputs; under Co-Simulation the unknowns are the outputs at the current \
+         communication point and the knowns the inputs. Any other variable, a NaN seed or \
+         NULL arrays are an error with a message. The call leaves the instance as it was.</p>\n\
+         <p>They are computed from the model's equations, never by an integrator: the parts \
+         known in closed form exactly (the rates of the positions, the stiff elastic part of \
+         the accelerations), the rest by one central difference along the seed with steps of \
+         6e-6 of the nominal values. One call costs about three evaluations of the \
+         right-hand side. The <code>dependencies</code> of the outputs in the \
+         modelDescription.xml list exactly the states and inputs each is computed from.</p>\n\
+         <p>The linear model <code>A, B, C, D</code> at an operating point follows from one \
+         call per state and input; the project's packager writes it as CSV with the \
+         eigenvalues of <code>A</code>: <code>fmu-build linearize --q ... --out DIR</code>.</p>"
+    );
+}
+
 /// The documentation page of the `version` archive of `md`. The FMI 3.0
 /// page is the FMI 2.0 one with the FMI 3.0 names of the functions, binary
 /// folder and token, plus a section on the FMI 3.0 variables.
@@ -322,6 +358,8 @@ pub fn index_html_for(md: &ModelDescription, version: FmiVersion) -> String {
             h.push_str(&c.replace("fmi2", "fmi3"));
         }
     }
+
+    directional_derivatives(&mut h, md, version);
 
     let _ = writeln!(h, "<h2>Variables ({})</h2>", md.variables.len());
     h.push_str(
