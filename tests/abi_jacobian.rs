@@ -333,9 +333,10 @@ fn every_column_equals_central_differences_in_both_standards() {
         let i3 = me3_at(&p);
         let nom = nominals(&i, &p);
         let (mut worst, mut worst_steps) = ((0.0, 0), (0.0, 0));
-        for j in 0..l.knowns.len() {
-            let fd6 = difference(&i, &p, &l, j, 1e-6 * nom[j]);
-            let fd7 = difference(&i, &p, &l, j, 1e-7 * nom[j]);
+        assert_eq!(nom.len(), l.knowns.len());
+        for (j, &n) in nom.iter().enumerate() {
+            let fd6 = difference(&i, &p, &l, j, 1e-6 * n);
+            let fd7 = difference(&i, &p, &l, j, 1e-7 * n);
             let dd = directional(&i, &l, j);
             let steps = rel(&fd7, &fd6);
             let err = rel(&dd, &fd6).max(rel(&dd, &fd7));
@@ -482,6 +483,11 @@ fn bad2(
     (s, i.error_lines().into_iter().map(|l| l.message).collect())
 }
 
+/// A bad call: what it is, the unknown and known value references, the
+/// number of unknowns, whether the unknowns are NULL, the seed and the
+/// message expected.
+type BadCase = (&'static str, [u32; 2], usize, bool, f64, &'static str);
+
 #[test]
 fn bad_values_are_errors_with_a_message() {
     let f = plant();
@@ -495,7 +501,7 @@ fn bad_values_are_errors_with_a_message() {
     );
     let mut out = [0.0; 2];
     let o = out.as_mut_ptr();
-    let cases: Vec<(&str, [u32; 2], usize, bool, f64, &str)> = vec![
+    let cases: Vec<BadCase> = vec![
         (
             "NULL unknowns",
             [0, 0],

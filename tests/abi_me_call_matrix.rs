@@ -877,12 +877,7 @@ fn the_contract_says_the_host_integrates_a_model_exchange_instance() {
         let mut i = continuous(fmu);
         assert_eq!(class(&i), 3);
         let bytes = i.snapshot();
-        let s = i.reset();
-        i.ok(s, "fmi2Reset");
-        let s = i.setup(0.0);
-        i.ok(s, "fmi2SetupExperiment");
-        i.ok(i.enter_init(), "fmi2EnterInitializationMode");
-        i.ok(i.exit_init(), "fmi2ExitInitializationMode");
+        i.reinitialize();
         assert_eq!(class(&i), 3);
         let (s, mut st) = i.deserialize_state(&bytes);
         i.ok(s, "fmi2DeSerializeFMUstate");

@@ -143,12 +143,7 @@ fn reset_gives_the_trajectory_of_a_fresh_instance() {
         let _ = run(fmu, 11, 0, 20, &mut i);
         assert_eq!(i.do_step_raw(i.t + 1.0, 1e-3), abi::ERROR);
         for round in 0..2 {
-            let s = i.reset();
-            i.ok(s, "fmi2Reset");
-            let s = i.setup(0.0);
-            i.ok(s, "fmi2SetupExperiment");
-            i.ok(i.enter_init(), "fmi2EnterInitializationMode");
-            i.ok(i.exit_init(), "fmi2ExitInitializationMode");
+            i.reinitialize();
             let got = run(fmu, 5, 0, STEPS, &mut i);
             assert!(
                 got == fresh,

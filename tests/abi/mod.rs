@@ -616,6 +616,18 @@ impl Inst<'_> {
     pub fn terminate(&self) -> RawStatus {
         unsafe { (self.f().fmi2Terminate)(self.c) }
     }
+    /// `fmi2Reset`, then `fmi2SetupExperiment` (start 0),
+    /// `fmi2EnterInitializationMode` and `fmi2ExitInitializationMode`, each
+    /// checked.
+    pub fn reinitialize(&mut self) {
+        let s = self.reset();
+        self.ok(s, "fmi2Reset");
+        let s = self.setup(0.0);
+        self.ok(s, "fmi2SetupExperiment");
+        self.ok(self.enter_init(), "fmi2EnterInitializationMode");
+        self.ok(self.exit_init(), "fmi2ExitInitializationMode");
+    }
+
     pub fn reset(&mut self) -> RawStatus {
         let s = unsafe { (self.f().fmi2Reset)(self.c) };
         if ok_status(s) {
