@@ -102,7 +102,9 @@ pub use types::{Fmi2Status, Fmi2StatusKind, Fmi2Type};
 
 /// The `<ModelExchange>` capability flags (FMI 2.0 section 3.3) that match
 /// this layer: FMU state get/set and serialization; no directional
-/// derivatives; the importer's memory functions are never used.
+/// derivatives (an FMU that implements [`FmuModel::directional_derivative`]
+/// sets `provides_directional_derivative`, here and in `<CoSimulation>`);
+/// the importer's memory functions are never used.
 pub fn model_exchange_capabilities(model_identifier: &str) -> model_description::ModelExchange {
     model_description::ModelExchange {
         model_identifier: model_identifier.to_string(),
