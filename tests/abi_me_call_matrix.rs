@@ -11,8 +11,9 @@
 //! * forbidden calls (and the Co-Simulation functions, in every state)
 //!   return `fmi2Error` with exactly one error line that names the function
 //!   and the state, and put the instance in the error state;
-//! * `fmi2GetDirectionalDerivative` is not supported (`fmi2Error` with a
-//!   line) wherever it is allowed.
+//! * `fmi2GetDirectionalDerivative` succeeds wherever it is allowed
+//!   (`providesDirectionalDerivative="true"`; without it, `fmi2Error` with a
+//!   line); its values are checked in `tests/abi_jacobian.rs`.
 //!
 //! Then the bad values of the plant's Model Exchange functions: NaN or infinite
 //! states (an error naming the state), wrong lengths and NULL arrays, event
@@ -139,8 +140,15 @@ fn allowed(f: &str, state: u8) -> bool {
     cols[col] == 'x'
 }
 
-fn unsupported(f: &str) -> bool {
+/// A function the FMU does not provide (the directional derivative without
+/// `providesDirectionalDerivative` in `<ModelExchange>`).
+fn unsupported(f: &str, fmu: &Fmu) -> bool {
     f == "GetDirectionalDerivative"
+        && !fmu
+            .desc
+            .model_exchange
+            .as_ref()
+            .is_some_and(|me| me.provides_directional_derivative)
 }
 
 /// State after an allowed, successful call of `f` in `state`.
@@ -584,7 +592,7 @@ fn matrix(fmu: &'static Fmu) -> usize {
                 Vec::new()
             };
             let may = allowed(f, state);
-            if may && !unsupported(f) {
+            if may && !unsupported(f, fmu) {
                 if !ok_status(s) {
                     failures.push(format!(
                         "{ctx}: allowed, but returned {}; log {errors:?}",
@@ -876,5 +884,38 @@ fn model_exchange_functions_are_refused_on_a_co_simulation_instance() {
             m.contains("is a Model Exchange function, and this instance was instantiated for Co-Simulation"),
             "{m}"
         );
+    }
+}
+
+/// `contract.integrator` of a Model Exchange instance is 3, integrated by
+/// the host (after `fmi2ExitInitializationMode`, also after `fmi2Reset`
+/// and after an FMU state of its own is restored); a Co-Simulation instance's is its
+/// solver's class (2 for the default modal integrator).
+#[test]
+fn the_contract_says_the_host_integrates_a_model_exchange_instance() {
+    for fmu in me_fmus() {
+        let vr = fmu.vr("contract.integrator");
+        let class = |i: &Inst<'_>| {
+            let (s, v) = i.get_integers(&[vr]);
+            i.ok(s, "fmi2GetInteger");
+            v[0]
+        };
+        let i = event_mode(fmu);
+        assert_eq!(class(&i), 3);
+        let mut i = continuous(fmu);
+        assert_eq!(class(&i), 3);
+        let bytes = i.snapshot();
+        i.reinitialize();
+        assert_eq!(class(&i), 3);
+        let (s, mut st) = i.deserialize_state(&bytes);
+        i.ok(s, "fmi2DeSerializeFMUstate");
+        i.ok(
+            unsafe { (fmu.fns().fmi2SetFMUstate)(i.c, st) },
+            "fmi2SetFMUstate",
+        );
+        assert_eq!(class(&i), 3);
+        i.free_state(&mut st);
+        let cs = fmu.initialized("cs", &[]);
+        assert_eq!(class(&cs), 2);
     }
 }

@@ -122,7 +122,11 @@ fn a_time_past_the_next_sample_instant_holds_the_outputs_and_its_event_is_an_err
     let held = tau_bits(&i);
     enter_ct(&i);
     ok(&i, set_time(&i, 0.5 * TS), "fmi2SetTime inside the hold");
-    ok(&i, set_time(&i, 1.5 * TS), "fmi2SetTime past the time event");
+    ok(
+        &i,
+        set_time(&i, 1.5 * TS),
+        "fmi2SetTime past the time event",
+    );
     assert_eq!(tau_bits(&i), held, "the outputs are held");
     ok(&i, set_time(&i, TS), "fmi2SetTime back at the time event");
     // the host's event iteration at the event: sampled as always
@@ -131,7 +135,11 @@ fn a_time_past_the_next_sample_instant_holds_the_outputs_and_its_event_is_an_err
     assert_ne!(tau_bits(&i), held);
     // an event iteration past the next instant skipped its sample
     enter_ct(&i);
-    ok(&i, set_time(&i, 2.5 * TS), "fmi2SetTime past the time event");
+    ok(
+        &i,
+        set_time(&i, 2.5 * TS),
+        "fmi2SetTime past the time event",
+    );
     enter_event(&i);
     i.clear_log();
     let (s, _) = i.new_discrete_states();

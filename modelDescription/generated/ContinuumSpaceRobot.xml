@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ContinuumSpaceRobot" guid="{8a24953a-4064-b267-668e-bced895b8e88}" description="Free-floating satellite with a three-segment cable-driven continuum arm (piecewise constant curvature, Lagrangian dynamics, free base with momentum conservation); Tang et al., Appl. Sci. 2025, 15, 2730" author="spacerobot developers" version="0.1.0" generationTool="fmu-build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
-  <ModelExchange modelIdentifier="ContinuumSpaceRobot" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
-  <CoSimulation modelIdentifier="ContinuumSpaceRobot" canHandleVariableCommunicationStepSize="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
+<fmiModelDescription fmiVersion="2.0" modelName="ContinuumSpaceRobot" guid="{1687d03a-b303-963a-9192-e81dafdc9855}" description="Free-floating satellite with a three-segment cable-driven continuum arm (piecewise constant curvature, Lagrangian dynamics, free base with momentum conservation); Tang et al., Appl. Sci. 2025, 15, 2730" author="spacerobot developers" version="0.1.0" generationTool="fmu-build 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="ContinuumSpaceRobot" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
+  <CoSimulation modelIdentifier="ContinuumSpaceRobot" canHandleVariableCommunicationStepSize="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="N.m">
       <BaseUnit kg="1" m="2" s="-2"/>
@@ -431,13 +431,13 @@
     <ScalarVariable name="zero_momentum" valueReference="116" description="Choose the initial base velocity so that the total momentum is zero" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="solver" valueReference="117" description="Integrator: 1 explicit Euler (paper&apos;s ode1), 2 classic RK4, 3 adaptive Dormand-Prince 5(4), 4 modal collocation with error control (exact bending modes; default); Co-Simulation only, under Model Exchange the host integrates" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver" valueReference="117" description="Integrator: 1 explicit Euler (paper&apos;s ode1), 2 classic RK4, 3 adaptive Dormand-Prince 5(4), 4 modal collocation with error control (exact bending modes; default); Co-Simulation only: no role under Model Exchange, where the host integrates (contract.integrator = 3)" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="Solver" min="1" max="4" start="4"/>
     </ScalarVariable>
-    <ScalarVariable name="h_max" valueReference="118" description="Largest internal step; a communication step is split into ceil(h/h_max - 1e-9) equal steps (solvers 1, 2); Co-Simulation only" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="h_max" valueReference="118" description="Largest internal step; a communication step is split into ceil(h/h_max - 1e-9) equal steps (solvers 1, 2); Co-Simulation only: no role under Model Exchange, where the host integrates" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" start="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="tol" valueReference="119" description="Relative tolerance of the error-controlled solvers 3 and 4 (the master&apos;s tolerance from fmi2SetupExperiment or fmi3EnterInitializationMode wins when given); solver 3 needs about 1e-8 for the accuracy solver 4 has at 1e-5; Co-Simulation only" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tol" valueReference="119" description="Relative tolerance of the error-controlled solvers 3 and 4 (the master&apos;s tolerance from fmi2SetupExperiment or fmi3EnterInitializationMode wins when given); solver 3 needs about 1e-8 for the accuracy solver 4 has at 1e-5; Co-Simulation only: no role under Model Exchange, where the host integrates" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="1e-5"/>
     </ScalarVariable>
     <ScalarVariable name="dist.amp" valueReference="120" description="Amplitude of the paper&apos;s disturbance D = amp (sin t + r), added to d" causality="parameter" variability="fixed" initial="exact">
@@ -458,7 +458,7 @@
     <ScalarVariable name="contract.theta_reg" valueReference="125" description="Parameter contract: fingerprint of the joint force input parameters theta_reg, tau.coords (FNV-1a of their exact bits, 0 = not checked); the plant&apos;s output is connected to the controller&apos;s input of the same name" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="contract.integrator" valueReference="126" description="Parameter contract: the plant&apos;s integrator class, 1 explicit Euler (solver = 1, needs ctrl.zoh_comp = false), 2 accurate (solver = 2, 3, 4), 0 = not checked; the plant&apos;s output is connected to the controller&apos;s input of the same name" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="contract.integrator" valueReference="126" description="Parameter contract: the plant&apos;s integrator class, 1 explicit Euler (solver = 1, needs ctrl.zoh_comp = false), 2 accurate (solver = 2, 3, 4), 3 integrated by the host (Model Exchange), 0 = not checked; the plant&apos;s output is connected to the controller&apos;s input of the same name" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
     <ScalarVariable name="tau.coords" valueReference="127" description="Coordinates the joint force tau is conjugate to: paper q = [phi1, theta1, ...] (the phi force mapped as tau_phi*theta/(theta^2 + theta_reg^2), so no force across the bending plane passes where a segment is straight) or bending x = [a1, b1, ...], (a, b) = theta (cos phi, sin phi) (applied as it is; needs the controller&apos;s ctrl.coords = bending); the same value in both FMUs" causality="parameter" variability="fixed" initial="exact">
@@ -581,64 +581,64 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="13" dependencies=""/>
-      <Unknown index="14" dependencies=""/>
-      <Unknown index="15" dependencies=""/>
-      <Unknown index="16" dependencies=""/>
-      <Unknown index="17" dependencies=""/>
-      <Unknown index="18" dependencies=""/>
-      <Unknown index="19" dependencies=""/>
-      <Unknown index="20" dependencies=""/>
-      <Unknown index="21" dependencies=""/>
-      <Unknown index="22" dependencies=""/>
-      <Unknown index="23" dependencies=""/>
-      <Unknown index="24" dependencies=""/>
-      <Unknown index="25" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
-      <Unknown index="26" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
-      <Unknown index="27" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
-      <Unknown index="28" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
-      <Unknown index="29" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
-      <Unknown index="30" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
-      <Unknown index="31" dependencies=""/>
-      <Unknown index="32" dependencies=""/>
-      <Unknown index="33" dependencies=""/>
-      <Unknown index="34" dependencies=""/>
-      <Unknown index="35" dependencies=""/>
-      <Unknown index="36" dependencies=""/>
-      <Unknown index="37" dependencies=""/>
-      <Unknown index="38" dependencies=""/>
-      <Unknown index="39" dependencies=""/>
-      <Unknown index="40" dependencies=""/>
-      <Unknown index="41" dependencies=""/>
-      <Unknown index="42" dependencies=""/>
-      <Unknown index="43" dependencies=""/>
-      <Unknown index="44" dependencies=""/>
-      <Unknown index="45" dependencies=""/>
-      <Unknown index="46" dependencies=""/>
-      <Unknown index="47" dependencies=""/>
-      <Unknown index="48" dependencies=""/>
-      <Unknown index="49" dependencies=""/>
-      <Unknown index="50" dependencies=""/>
-      <Unknown index="51" dependencies=""/>
-      <Unknown index="52" dependencies=""/>
-      <Unknown index="53" dependencies=""/>
-      <Unknown index="54" dependencies=""/>
-      <Unknown index="55" dependencies=""/>
-      <Unknown index="56" dependencies=""/>
-      <Unknown index="57" dependencies=""/>
-      <Unknown index="58" dependencies=""/>
-      <Unknown index="59" dependencies=""/>
+      <Unknown index="13" dependencies="129 130"/>
+      <Unknown index="14" dependencies="129 130"/>
+      <Unknown index="15" dependencies="131 132"/>
+      <Unknown index="16" dependencies="131 132"/>
+      <Unknown index="17" dependencies="133 134"/>
+      <Unknown index="18" dependencies="133 134"/>
+      <Unknown index="19" dependencies="129 130 135 136"/>
+      <Unknown index="20" dependencies="129 130 135 136"/>
+      <Unknown index="21" dependencies="131 132 137 138"/>
+      <Unknown index="22" dependencies="131 132 137 138"/>
+      <Unknown index="23" dependencies="133 134 139 140"/>
+      <Unknown index="24" dependencies="133 134 139 140"/>
+      <Unknown index="25" dependencies="1 2 3 4 5 6 7 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147"/>
+      <Unknown index="26" dependencies="1 2 3 4 5 6 8 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147"/>
+      <Unknown index="27" dependencies="1 2 3 4 5 6 9 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147"/>
+      <Unknown index="28" dependencies="1 2 3 4 5 6 10 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147"/>
+      <Unknown index="29" dependencies="1 2 3 4 5 6 11 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147"/>
+      <Unknown index="30" dependencies="1 2 3 4 5 6 12 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147"/>
+      <Unknown index="31" dependencies="141"/>
+      <Unknown index="32" dependencies="142"/>
+      <Unknown index="33" dependencies="143"/>
+      <Unknown index="34" dependencies="144 145 146 147"/>
+      <Unknown index="35" dependencies="144 145 146 147"/>
+      <Unknown index="36" dependencies="144 145 146 147"/>
+      <Unknown index="37" dependencies="144 145 146 147"/>
+      <Unknown index="38" dependencies="144 145 146 147"/>
+      <Unknown index="39" dependencies="144 145 146 147"/>
+      <Unknown index="40" dependencies="144 145 146 147"/>
+      <Unknown index="41" dependencies="129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147"/>
+      <Unknown index="42" dependencies="129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147"/>
+      <Unknown index="43" dependencies="129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147"/>
+      <Unknown index="44" dependencies="129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147"/>
+      <Unknown index="45" dependencies="129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147"/>
+      <Unknown index="46" dependencies="129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147"/>
+      <Unknown index="47" dependencies="129 130 131 132 133 134 141 144 145 146 147"/>
+      <Unknown index="48" dependencies="129 130 131 132 133 134 142 144 145 146 147"/>
+      <Unknown index="49" dependencies="129 130 131 132 133 134 143 144 145 146 147"/>
+      <Unknown index="50" dependencies="129 130 131 132 133 134 144 145 146 147"/>
+      <Unknown index="51" dependencies="129 130 131 132 133 134 144 145 146 147"/>
+      <Unknown index="52" dependencies="129 130 131 132 133 134 144 145 146 147"/>
+      <Unknown index="53" dependencies="129 130 131 132 133 134 144 145 146 147"/>
+      <Unknown index="54" dependencies="129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147"/>
+      <Unknown index="55" dependencies="129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147"/>
+      <Unknown index="56" dependencies="129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147"/>
+      <Unknown index="57" dependencies="129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147"/>
+      <Unknown index="58" dependencies="129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147"/>
+      <Unknown index="59" dependencies="129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147"/>
       <Unknown index="60" dependencies=""/>
       <Unknown index="61" dependencies=""/>
       <Unknown index="62" dependencies=""/>
       <Unknown index="63" dependencies=""/>
       <Unknown index="64" dependencies=""/>
       <Unknown index="65" dependencies=""/>
-      <Unknown index="66" dependencies=""/>
-      <Unknown index="67" dependencies=""/>
-      <Unknown index="68" dependencies=""/>
-      <Unknown index="69" dependencies=""/>
-      <Unknown index="70" dependencies=""/>
+      <Unknown index="66" dependencies="129 130 131 132 133 134 141 144 145 146 147"/>
+      <Unknown index="67" dependencies="129 130 131 132 133 134 142 144 145 146 147"/>
+      <Unknown index="68" dependencies="129 130 131 132 133 134 143 144 145 146 147"/>
+      <Unknown index="69" dependencies="129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147"/>
+      <Unknown index="70" dependencies="129 130 131 132 133 134"/>
       <Unknown index="123" dependencies=""/>
       <Unknown index="124" dependencies=""/>
       <Unknown index="125" dependencies=""/>

@@ -221,14 +221,16 @@ pub(super) fn declare_plant_variables(t: &mut Table) -> PlantVrs {
             "modal",
             "Integrator: 1 explicit Euler (paper's ode1), 2 classic RK4, 3 adaptive \
              Dormand-Prince 5(4), 4 modal collocation with error control (exact bending modes; \
-             default); Co-Simulation only, under Model Exchange the host integrates",
+             default); Co-Simulation only: no role under Model Exchange, where the host \
+             integrates (contract.integrator = 3)",
         ),
         h_max: t.within(Range::POSITIVE).real_param(
             "h_max",
             U("s"),
             1e-3,
             "Largest internal step; a communication step is split into ceil(h/h_max - 1e-9) \
-             equal steps (solvers 1, 2); Co-Simulation only",
+             equal steps (solvers 1, 2); Co-Simulation only: no role under Model Exchange, where \
+             the host integrates",
         ),
         tol: t.within(Range::open(0.0, 1.0)).real_param(
             "tol",
@@ -236,7 +238,8 @@ pub(super) fn declare_plant_variables(t: &mut Table) -> PlantVrs {
             DEFAULT_TOL,
             "Relative tolerance of the error-controlled solvers 3 and 4 (the master's tolerance \
              from fmi2SetupExperiment or fmi3EnterInitializationMode wins when given); solver 3 \
-             needs about 1e-8 for the accuracy solver 4 has at 1e-5; Co-Simulation only",
+             needs about 1e-8 for the accuracy solver 4 has at 1e-5; Co-Simulation only: no role \
+             under Model Exchange, where the host integrates",
         ),
         dist_amp: t.real_param(
             "dist.amp",
@@ -320,18 +323,8 @@ fn declare_derivatives(t: &mut Table) -> StateVrs {
 pub(super) fn build() -> (ModelDescription, PlantVrs, Ranges) {
     let mut t = Table::default();
     let vrs = declare_plant_variables(&mut t);
-    let (inputs, qdd) = ([vrs.tau.vrs(), vrs.d.vrs()].concat(), vrs.qdd);
     let initial = initial_dependencies(&t, &vrs);
-    let model_structure = t.model_structure(
-        |vr| {
-            if qdd.contains(vr) {
-                inputs.clone()
-            } else {
-                vec![]
-            }
-        },
-        initial,
-    );
+    let model_structure = t.model_structure(output_dependencies(&vrs), initial);
     let model_structure = with_states(&t, &vrs, model_structure);
     let ranges = t.ranges();
     let mut md = t.into_description(
@@ -344,8 +337,59 @@ pub(super) fn build() -> (ModelDescription, PlantVrs, Ranges) {
     if let Some(de) = md.default_experiment.as_mut() {
         de.tolerance = Some(DEFAULT_TOL);
     }
-    md.model_exchange = Some(crate::fmi::model_exchange_capabilities(MODEL_IDENTIFIER));
+    let mut me = crate::fmi::model_exchange_capabilities(MODEL_IDENTIFIER);
+    // the state derivatives' and outputs' Jacobians (plant::jacobian); under
+    // Co-Simulation the outputs' with respect to the inputs
+    me.provides_directional_derivative = true;
+    md.co_simulation.provides_directional_derivative = true;
+    md.model_exchange = Some(me);
     (md.with_guid(), vrs, ranges)
+}
+
+/// What each output depends on (`<Outputs>`), element by element: the
+/// continuous states it is computed from and, for `qdd` only, the inputs
+/// `tau` and `d`. A segment's joint angles and rates are those of its own
+/// bending coordinates; positions add the base position's same component;
+/// `qdd[k]` has `d[k]` added as it is. The base velocity follows from the
+/// conserved momentum for the whole state, so every velocity (and the
+/// kinetic energy) depends on every state; the momenta `P`, `L` are that
+/// conserved value and depend on none.
+fn output_dependencies(v: &PlantVrs) -> impl Fn(u32) -> Vec<u32> {
+    let s = v.states;
+    let cat = |parts: &[&[u32]]| -> Vec<u32> { parts.concat() };
+    let (x, xd, r0, quat) = (s.x.vrs(), s.xd.vrs(), s.r0.vrs(), s.quat.vrs());
+    let all = s.vrs().to_vec();
+    // the bending coordinates (and rates) of the segment of joint k
+    let segment = move |of: &[u32; 6], k: usize| of[2 * (k / 2)..2 * (k / 2) + 2].to_vec();
+    let v = *v;
+    move |vr: u32| -> Vec<u32> {
+        if let Some(k) = v.q.position(vr) {
+            segment(&x, k)
+        } else if let Some(k) = v.qd.position(vr) {
+            cat(&[&segment(&x, k), &segment(&xd, k)])
+        } else if let Some(k) = v.qdd.position(vr) {
+            cat(&[&all, &v.tau.vrs(), &[v.d.vrs()[k]]])
+        } else if let Some(k) = v.base_r.position(vr) {
+            vec![r0[k]]
+        } else if v.base_quat.contains(vr) || v.base_euler.contains(vr) {
+            quat.to_vec()
+        } else if let Some(k) = v.ee_r.position(vr).or(v.com.position(vr)) {
+            cat(&[&x, &[r0[k]], &quat])
+        } else if v.ee_quat.contains(vr) {
+            cat(&[&x, &quat])
+        } else if vr == v.u {
+            x.to_vec()
+        } else if v.p.contains(vr)
+            || v.l.contains(vr)
+            || vr == v.integrator
+            || v.contract.contains(&vr)
+        {
+            vec![]
+        } else {
+            // base.v, base.w, ee.v, ee.w, K
+            all.clone()
+        }
+    }
 }
 
 /// `ms` with the continuous states: `<Derivatives>` (each derivative's

@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="ContinuumSpaceRobot" instantiationToken="{2e597be8-e390-3cc1-b426-b2a3ff524280}" description="Free-floating satellite with a three-segment cable-driven continuum arm (piecewise constant curvature, Lagrangian dynamics, free base with momentum conservation); Tang et al., Appl. Sci. 2025, 15, 2730" author="spacerobot developers" version="0.1.0" generationTool="fmu-build 0.1.0" variableNamingConvention="structured">
-  <ModelExchange modelIdentifier="ContinuumSpaceRobot" canGetAndSetFMUState="true" canSerializeFMUState="true" needsCompletedIntegratorStep="true"/>
-  <CoSimulation modelIdentifier="ContinuumSpaceRobot" canGetAndSetFMUState="true" canSerializeFMUState="true" providesPerElementDependencies="true" canHandleVariableCommunicationStepSize="true" hasEventMode="false"/>
+<fmiModelDescription fmiVersion="3.0" modelName="ContinuumSpaceRobot" instantiationToken="{882ee7e9-a395-194c-5d24-1d5d6ea2b4ec}" description="Free-floating satellite with a three-segment cable-driven continuum arm (piecewise constant curvature, Lagrangian dynamics, free base with momentum conservation); Tang et al., Appl. Sci. 2025, 15, 2730" author="spacerobot developers" version="0.1.0" generationTool="fmu-build 0.1.0" variableNamingConvention="structured">
+  <ModelExchange modelIdentifier="ContinuumSpaceRobot" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" needsCompletedIntegratorStep="true"/>
+  <CoSimulation modelIdentifier="ContinuumSpaceRobot" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesPerElementDependencies="true" canHandleVariableCommunicationStepSize="true" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="N.m">
       <BaseUnit kg="1" m="2" s="-2"/>
@@ -171,16 +171,16 @@
       <Dimension start="3"/>
     </Float64>
     <Boolean name="zero_momentum" valueReference="116" description="Choose the initial base velocity so that the total momentum is zero" causality="parameter" variability="fixed" initial="exact" start="true"/>
-    <Enumeration name="solver" valueReference="117" description="Integrator: 1 explicit Euler (paper&apos;s ode1), 2 classic RK4, 3 adaptive Dormand-Prince 5(4), 4 modal collocation with error control (exact bending modes; default); Co-Simulation only, under Model Exchange the host integrates" causality="parameter" variability="fixed" declaredType="Solver" initial="exact" min="1" max="4" start="4"/>
-    <Float64 name="h_max" valueReference="118" description="Largest internal step; a communication step is split into ceil(h/h_max - 1e-9) equal steps (solvers 1, 2); Co-Simulation only" causality="parameter" variability="fixed" initial="exact" unit="s" min="0" start="0.001"/>
-    <Float64 name="tol" valueReference="119" description="Relative tolerance of the error-controlled solvers 3 and 4 (the master&apos;s tolerance from fmi2SetupExperiment or fmi3EnterInitializationMode wins when given); solver 3 needs about 1e-8 for the accuracy solver 4 has at 1e-5; Co-Simulation only" causality="parameter" variability="fixed" initial="exact" min="0" max="1" start="1e-5"/>
+    <Enumeration name="solver" valueReference="117" description="Integrator: 1 explicit Euler (paper&apos;s ode1), 2 classic RK4, 3 adaptive Dormand-Prince 5(4), 4 modal collocation with error control (exact bending modes; default); Co-Simulation only: no role under Model Exchange, where the host integrates (contract.integrator = 3)" causality="parameter" variability="fixed" declaredType="Solver" initial="exact" min="1" max="4" start="4"/>
+    <Float64 name="h_max" valueReference="118" description="Largest internal step; a communication step is split into ceil(h/h_max - 1e-9) equal steps (solvers 1, 2); Co-Simulation only: no role under Model Exchange, where the host integrates" causality="parameter" variability="fixed" initial="exact" unit="s" min="0" start="0.001"/>
+    <Float64 name="tol" valueReference="119" description="Relative tolerance of the error-controlled solvers 3 and 4 (the master&apos;s tolerance from fmi2SetupExperiment or fmi3EnterInitializationMode wins when given); solver 3 needs about 1e-8 for the accuracy solver 4 has at 1e-5; Co-Simulation only: no role under Model Exchange, where the host integrates" causality="parameter" variability="fixed" initial="exact" min="0" max="1" start="1e-5"/>
     <Float64 name="dist.amp" valueReference="120" description="Amplitude of the paper&apos;s disturbance D = amp (sin t + r), added to d" causality="parameter" variability="fixed" initial="exact" unit="rad/s2" displayUnit="deg/s2" start="0"/>
     <Int32 name="dist.seed" valueReference="121" description="Seed of the disturbance&apos;s counter-based random numbers" causality="parameter" variability="fixed" initial="exact" min="-2147483648" max="2147483647" start="1"/>
     <Int32 name="contract.geometry" valueReference="122" description="Parameter contract: fingerprint of the geometry parameters seg.l, base.b, rod.n, disc.n (FNV-1a of their exact bits, 0 = not checked); the plant&apos;s output is connected to the controller&apos;s input of the same name" causality="output" variability="discrete" initial="calculated"/>
     <Int32 name="contract.inertia" valueReference="123" description="Parameter contract: fingerprint of the masses and inertias parameters base.m, base.I, rod.rho, rod.A, rod.Ir, disc.m, disc.I (FNV-1a of their exact bits, 0 = not checked); the plant&apos;s output is connected to the controller&apos;s input of the same name" causality="output" variability="discrete" initial="calculated"/>
     <Int32 name="contract.stiffness" valueReference="124" description="Parameter contract: fingerprint of the rod stiffness parameters rod.E, rod.Ixx (FNV-1a of their exact bits, 0 = not checked); the plant&apos;s output is connected to the controller&apos;s input of the same name" causality="output" variability="discrete" initial="calculated"/>
     <Int32 name="contract.theta_reg" valueReference="125" description="Parameter contract: fingerprint of the joint force input parameters theta_reg, tau.coords (FNV-1a of their exact bits, 0 = not checked); the plant&apos;s output is connected to the controller&apos;s input of the same name" causality="output" variability="discrete" initial="calculated"/>
-    <Int32 name="contract.integrator" valueReference="126" description="Parameter contract: the plant&apos;s integrator class, 1 explicit Euler (solver = 1, needs ctrl.zoh_comp = false), 2 accurate (solver = 2, 3, 4), 0 = not checked; the plant&apos;s output is connected to the controller&apos;s input of the same name" causality="output" variability="discrete" initial="calculated"/>
+    <Int32 name="contract.integrator" valueReference="126" description="Parameter contract: the plant&apos;s integrator class, 1 explicit Euler (solver = 1, needs ctrl.zoh_comp = false), 2 accurate (solver = 2, 3, 4), 3 integrated by the host (Model Exchange), 0 = not checked; the plant&apos;s output is connected to the controller&apos;s input of the same name" causality="output" variability="discrete" initial="calculated"/>
     <Enumeration name="tau.coords" valueReference="127" description="Coordinates the joint force tau is conjugate to: paper q = [phi1, theta1, ...] (the phi force mapped as tau_phi*theta/(theta^2 + theta_reg^2), so no force across the bending plane passes where a segment is straight) or bending x = [a1, b1, ...], (a, b) = theta (cos phi, sin phi) (applied as it is; needs the controller&apos;s ctrl.coords = bending); the same value in both FMUs" causality="parameter" variability="fixed" declaredType="Coords" initial="exact" min="1" max="2" start="1"/>
     <Float64 name="state.x" valueReference="2500" description="Continuous state: bending coordinates (theta_i cos phi_i, theta_i sin phi_i) of the three segments" causality="local" variability="continuous" initial="calculated" unit="rad" displayUnit="deg">
       <Dimension start="6"/>
@@ -208,23 +208,23 @@
     </Float64>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="12" dependencies=""/>
-    <Output valueReference="18" dependencies=""/>
-    <Output valueReference="24" dependencies="0 6"/>
-    <Output valueReference="30" dependencies=""/>
-    <Output valueReference="33" dependencies=""/>
-    <Output valueReference="37" dependencies=""/>
-    <Output valueReference="40" dependencies=""/>
-    <Output valueReference="43" dependencies=""/>
-    <Output valueReference="46" dependencies=""/>
-    <Output valueReference="49" dependencies=""/>
-    <Output valueReference="53" dependencies=""/>
-    <Output valueReference="56" dependencies=""/>
+    <Output valueReference="12" dependencies="2500"/>
+    <Output valueReference="18" dependencies="2500 2506"/>
+    <Output valueReference="24" dependencies="0 6 2500 2506 2512 2515"/>
+    <Output valueReference="30" dependencies="2512"/>
+    <Output valueReference="33" dependencies="2515"/>
+    <Output valueReference="37" dependencies="2515"/>
+    <Output valueReference="40" dependencies="2500 2506 2512 2515"/>
+    <Output valueReference="43" dependencies="2500 2506 2512 2515"/>
+    <Output valueReference="46" dependencies="2500 2512 2515"/>
+    <Output valueReference="49" dependencies="2500 2515"/>
+    <Output valueReference="53" dependencies="2500 2506 2512 2515"/>
+    <Output valueReference="56" dependencies="2500 2506 2512 2515"/>
     <Output valueReference="59" dependencies=""/>
     <Output valueReference="62" dependencies=""/>
-    <Output valueReference="65" dependencies=""/>
-    <Output valueReference="68" dependencies=""/>
-    <Output valueReference="69" dependencies=""/>
+    <Output valueReference="65" dependencies="2500 2512 2515"/>
+    <Output valueReference="68" dependencies="2500 2506 2512 2515"/>
+    <Output valueReference="69" dependencies="2500"/>
     <Output valueReference="122" dependencies=""/>
     <Output valueReference="123" dependencies=""/>
     <Output valueReference="124" dependencies=""/>
