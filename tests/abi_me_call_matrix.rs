@@ -893,7 +893,7 @@ fn model_exchange_functions_are_refused_on_a_co_simulation_instance() {
 /// solver's class (2 for the default modal integrator).
 #[test]
 fn the_contract_says_the_host_integrates_a_model_exchange_instance() {
-    for fmu in me_fmus() {
+    for fmu in plant_fmus() {
         let vr = fmu.vr("contract.integrator");
         let class = |i: &Inst<'_>| {
             let (s, v) = i.get_integers(&[vr]);
