@@ -26,6 +26,7 @@ controller's for the same inputs bit for bit; only the plant's integration
 (CVode here, the plant's own integrator there) differs.
 
     python examples/closed_loop_me.py --t-end 3    # ME vs CS: q difference and real-time factors
+    python examples/closed_loop_me.py --t-end 2 --plant-only   # the plant alone: CVode's work
 
 prints the largest difference in ``q`` at the sample instants from the
 Co-Simulation loop with the plant at ``solver = 3``, ``tol = 1e-10``, CVode's
@@ -177,13 +178,60 @@ def run_me_loop(t_end, plant_params=None, ctrl_params=None, rtol=1e-10):
     return MeResult(np.array(ts), qs[:k], taus[:k], wall, t_end, stats)
 
 
+def run_me_plant(t_end, dtau2=30.0, rtol=1e-10):
+    """The plant alone as Model Exchange from its start with ``tau[2]`` held
+    ``dtau2`` N m above its start value, integrated by CVode (one interval,
+    no events) to ``t_end``; returns CVode's ``(steps, rhs, jac)`` counts and
+    the wall time (s)."""
+    from fmpy.sundials import CVodeSolver
+
+    cv = _cvode_functions()
+    plant = Slave(PLANT_ID, "plant", model_exchange=True)
+    try:
+        tau = plant.buffer(TAU)
+        plant.initialize(0.0, t_end, {})
+        plant.read(tau)
+        tau.view[1] += dtau2
+        plant.write(tau, tau)
+        plant.exit_initialization()
+        pm = plant.fmu
+        pm.newDiscreteStates()
+        pm.enterContinuousTimeMode()
+        solver = CVodeSolver(
+            nx=plant.md.numberOfContinuousStates, nz=0, get_x=pm.getContinuousStates,
+            set_x=pm.setContinuousStates, get_dx=pm.getDerivatives, get_z=pm.getEventIndicators,
+            get_nominals=pm.getNominalsOfContinuousStates, set_time=pm.setTime,
+            input=_NoInput(), startTime=0.0, relativeTolerance=rtol, maxNumSteps=10**7,
+        )
+        start = time.perf_counter()
+        t, n = 0.0, int(round(t_end / 1e-2))
+        for k in range(1, n + 1):
+            _, _, t = solver.step(t, k * t_end / n)
+            pm.completedIntegratorStep()
+        wall = time.perf_counter() - start
+        counter, stats = ctypes.c_long(0), []
+        for name in ("steps", "rhs", "jac"):
+            cv[name](solver.cvode_mem, ctypes.byref(counter))
+            stats.append(counter.value)
+    finally:
+        plant.close()
+    return stats, wall
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--t-end", type=float, default=3.0, help="horizon (s), default 3")
     ap.add_argument("--rtol", type=float, default=1e-10, help="CVode's relative tolerance")
     ap.add_argument("--plant", action="append", metavar="NAME=VALUE", help="plant parameter (repeatable)")
     ap.add_argument("--ctrl", action="append", metavar="NAME=VALUE", help="controller parameter (repeatable)")
+    ap.add_argument("--plant-only", action="store_true",
+                    help="the plant alone, tau[2] held 30 N m above its start: CVode's work and the real-time factor")
     a = ap.parse_args(argv)
+    if a.plant_only:
+        (steps, rhs, jac), wall = run_me_plant(a.t_end, rtol=a.rtol)
+        print(f"plant alone as ME, tau[2] + 30 N m, {a.t_end:g} s, CVode rtol {a.rtol:g}: {steps} steps, "
+              f"{rhs} right-hand sides, {jac} Jacobians; real-time factor {a.t_end / wall:.3g}x")
+        return 0
     from closed_loop_fmpy import run_loop
 
     plant_params, ctrl_params = parse_assignments(a.plant), parse_assignments(a.ctrl)
