@@ -92,13 +92,7 @@ fn main() {
         assert!(ok_status(s));
         let mut saved: abi::fmi2FMUstate = std::ptr::null_mut();
         for n in 0..cycles {
-            let (s, mut st) = i.get_state();
-            assert!(ok_status(s));
-            let (s, bytes) = i.serialize_state(st);
-            assert!(ok_status(s));
-            let (s, mut st2) = i.deserialize_state(&bytes);
-            assert!(ok_status(s));
-            assert!(ok_status(i.set_state(st2)));
+            let (mut st, bytes, mut st2) = state_round_trip(&i);
             // overwrite an existing state (fmi2GetFMUstate with *FMUstate != NULL)
             let s = unsafe { (fmu.fns().fmi2GetFMUstate)(i.c, &mut st2) };
             assert!(ok_status(s));
@@ -188,13 +182,7 @@ fn me_cycles(fmu: &abi::Fmu, cycles: usize) {
                 assert!(ok_status((me.fmi2EnterEventMode)(i.c)));
             }
         }
-        let (s, mut st) = i.get_state();
-        assert!(ok_status(s));
-        let (s, bytes) = i.serialize_state(st);
-        assert!(ok_status(s));
-        let (s, mut st2) = i.deserialize_state(&bytes);
-        assert!(ok_status(s));
-        assert!(ok_status(i.set_state(st2)));
+        let (mut st, _, mut st2) = state_round_trip(&i);
         assert!(ok_status(i.free_state(&mut st)));
         assert!(ok_status(i.free_state(&mut st2)));
         if n % 3 == 0 {
@@ -207,6 +195,19 @@ fn me_cycles(fmu: &abi::Fmu, cycles: usize) {
         drop(i);
     }
     println!("{}: {cycles} Model Exchange cycles OK", fmu.id);
+}
+
+/// An FMU state of `i` taken, serialized, deserialized and set: the state,
+/// its bytes and the deserialized state (both to be freed).
+fn state_round_trip(i: &abi::Inst<'_>) -> (abi::fmi2FMUstate, Vec<u8>, abi::fmi2FMUstate) {
+    let (s, st) = i.get_state();
+    assert!(ok_status(s));
+    let (s, bytes) = i.serialize_state(st);
+    assert!(ok_status(s));
+    let (s, st2) = i.deserialize_state(&bytes);
+    assert!(ok_status(s));
+    assert!(ok_status(i.set_state(st2)));
+    (st, bytes, st2)
 }
 
 /// Life cycles and FMU-state cycles of one FMU through FMI 3.0.
