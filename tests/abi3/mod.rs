@@ -294,13 +294,12 @@ impl Fmu {
         token: &str,
         event_mode: bool,
     ) -> Result<Inst<'_>, Vec<LogLine>> {
-        let log = Box::new(LogBox::default());
-        let n = CString::new(name).unwrap();
-        let t = CString::new(token).unwrap();
-        let c = unsafe {
+        // SAFETY: valid C strings and a logger environment that outlives the
+        // instance (it is kept in it).
+        self.create(name, token, |n, t, env| unsafe {
             (self.fns().fmi3InstantiateCoSimulation)(
-                n.as_ptr(),
-                t.as_ptr(),
+                n,
+                t,
                 c"file:///nonexistent/resources/".as_ptr(),
                 false,
                 true,
@@ -308,11 +307,29 @@ impl Fmu {
                 false,
                 std::ptr::null(),
                 0,
-                &*log as *const LogBox as *mut c_void,
+                env,
                 Some(logger),
                 std::ptr::null(),
             )
-        };
+        })
+    }
+    /// An instance that `instantiate` creates from the instance name, the
+    /// token and the logger environment (a [`LogBox`] kept in the instance);
+    /// the log if it gives NULL.
+    fn create(
+        &self,
+        name: &str,
+        token: &str,
+        instantiate: impl FnOnce(CStrP, CStrP, *mut c_void) -> Instance,
+    ) -> Result<Inst<'_>, Vec<LogLine>> {
+        let log = Box::new(LogBox::default());
+        let n = CString::new(name).unwrap();
+        let t = CString::new(token).unwrap();
+        let c = instantiate(
+            n.as_ptr(),
+            t.as_ptr(),
+            &*log as *const LogBox as *mut c_void,
+        );
         if c.is_null() {
             return Err(log.lines.lock().unwrap().clone());
         }
@@ -322,6 +339,47 @@ impl Fmu {
             log,
             t: 0.0,
         })
+    }
+    /// The number of continuous states (19 for the plant, none for the controller).
+    pub fn nx(&self) -> usize {
+        self.desc.model_structure.derivatives.len()
+    }
+    /// An instance of `fmi3InstantiateModelExchange`.
+    pub fn instantiate_me(&self, name: &str) -> Inst<'_> {
+        // SAFETY: valid C strings and a logger environment that outlives the
+        // instance (it is kept in it).
+        self.create(name, &self.token, |n, t, env| unsafe {
+            (self.fns().fmi3InstantiateModelExchange)(
+                n,
+                t,
+                c"file:///nonexistent/resources/".as_ptr(),
+                false,
+                true,
+                env,
+                Some(logger),
+            )
+        })
+        .unwrap_or_else(|l| panic!("{}: fmi3InstantiateModelExchange failed: {l:?}", self.id))
+    }
+    /// A Model Exchange instance in event mode after fmi3ExitInitializationMode
+    /// at `start`, every Float64 input set (to its start values).
+    pub fn me_event_mode(&self, name: &str, start: f64) -> Inst<'_> {
+        let mut i = self.instantiate_me(name);
+        i.ok(i.enter_init(start), "fmi3EnterInitializationMode");
+        i.set_inputs();
+        i.ok(i.exit_init(), "fmi3ExitInitializationMode");
+        i.t = start;
+        i
+    }
+    /// As [`Fmu::me_event_mode`] at 0, then one event iteration and
+    /// continuous-time mode.
+    pub fn me_continuous(&self, name: &str) -> Inst<'_> {
+        let i = self.me_event_mode(name, 0.0);
+        let (s, flags, _) = i.update_discrete_states();
+        i.ok(s, "fmi3UpdateDiscreteStates");
+        assert_eq!(flags, [false; 4], "{}", self.id);
+        i.ok(i.enter_ct(), "fmi3EnterContinuousTimeMode");
+        i
     }
     /// In step mode at t = 0, every Float64 input set (to its start values).
     pub fn running(&self, name: &str) -> Inst<'_> {
@@ -518,6 +576,100 @@ impl Inst<'_> {
     }
 }
 
+/// The Model Exchange calls (the lengths those of the FMU).
+impl Inst<'_> {
+    pub fn enter_event(&self) -> Status {
+        // SAFETY: a live instance of the loaded library.
+        unsafe { (self.f().fmi3EnterEventMode)(self.c) }
+    }
+    pub fn enter_ct(&self) -> Status {
+        // SAFETY: a live instance of the loaded library.
+        unsafe { (self.f().fmi3EnterContinuousTimeMode)(self.c) }
+    }
+    pub fn set_time(&self, t: f64) -> Status {
+        // SAFETY: a live instance of the loaded library.
+        unsafe { (self.f().fmi3SetTime)(self.c, t) }
+    }
+    /// `fmi3UpdateDiscreteStates`: status, (discreteStatesNeedUpdate,
+    /// terminateSimulation, nominalsOfContinuousStatesChanged,
+    /// valuesOfContinuousStatesChanged), nextEventTime if defined.
+    pub fn update_discrete_states(&self) -> (Status, [bool; 4], Option<f64>) {
+        let mut b = [true; 5];
+        let mut next = f64::NAN;
+        let [b0, b1, b2, b3, b4] = &mut b;
+        // SAFETY: a live instance; every output points to a local.
+        let s =
+            unsafe { (self.f().fmi3UpdateDiscreteStates)(self.c, b0, b1, b2, b3, b4, &mut next) };
+        (s, [b[0], b[1], b[2], b[3]], b[4].then_some(next))
+    }
+    /// `fmi3CompletedIntegratorStep`: status, enterEventMode, terminateSimulation.
+    pub fn completed(&self) -> (Status, bool, bool) {
+        let (mut e, mut t) = (true, true);
+        // SAFETY: a live instance; the outputs point to locals.
+        let s = unsafe { (self.f().fmi3CompletedIntegratorStep)(self.c, true, &mut e, &mut t) };
+        (s, e, t)
+    }
+    pub fn states(&self) -> (Status, Vec<f64>) {
+        let mut x = vec![f64::NAN; self.fmu.nx()];
+        // SAFETY: a live instance; `x` has the length passed.
+        let s = unsafe { (self.f().fmi3GetContinuousStates)(self.c, x.as_mut_ptr(), x.len()) };
+        (s, x)
+    }
+    pub fn set_states(&self, x: &[f64]) -> Status {
+        // SAFETY: a live instance; `x` has the length passed.
+        unsafe { (self.f().fmi3SetContinuousStates)(self.c, x.as_ptr(), x.len()) }
+    }
+    pub fn derivatives(&self) -> (Status, Vec<f64>) {
+        let mut d = vec![f64::NAN; self.fmu.nx()];
+        // SAFETY: a live instance; `d` has the length passed.
+        let s = unsafe {
+            (self.f().fmi3GetContinuousStateDerivatives)(self.c, d.as_mut_ptr(), d.len())
+        };
+        (s, d)
+    }
+    /// `n` explicit-Euler steps of `h` from `self.t` by the test as host
+    /// (in continuous-time mode), `inputs(step)` set before each step; the
+    /// states after each step.
+    pub fn euler(
+        &mut self,
+        h: f64,
+        n: usize,
+        inputs: impl Fn(usize) -> (Vec<VR>, Vec<f64>),
+    ) -> Vec<Vec<f64>> {
+        let (s, mut x) = self.states();
+        self.ok(s, "fmi3GetContinuousStates");
+        let t0 = self.t;
+        (0..n)
+            .map(|k| {
+                let (vrs, v) = inputs(k);
+                self.ok(self.set_f64(&vrs, &v), "fmi3SetFloat64(inputs)");
+                let (s, dx) = self.derivatives();
+                self.ok(s, "fmi3GetContinuousStateDerivatives");
+                for (xi, di) in x.iter_mut().zip(&dx) {
+                    *xi += h * di;
+                }
+                self.t = t0 + (k + 1) as f64 * h;
+                self.ok(self.set_time(self.t), "fmi3SetTime");
+                self.ok(self.set_states(&x), "fmi3SetContinuousStates");
+                let (s, enter, terminate) = self.completed();
+                self.ok(s, "fmi3CompletedIntegratorStep");
+                assert_eq!((enter, terminate), (false, false), "{}", self.fmu.id);
+                x.clone()
+            })
+            .collect()
+    }
+    pub fn nominals(&self) -> (Status, Vec<f64>) {
+        let mut n = vec![f64::NAN; self.fmu.nx()];
+        // SAFETY: a live instance; `n` has the length passed.
+        let s = unsafe {
+            (self.f().fmi3GetNominalsOfContinuousStates)(self.c, n.as_mut_ptr(), n.len())
+        };
+        (s, n)
+    }
+}
+
+pub mod matrix;
+
 /// The end of every error message of an instance.
 pub const ERROR_STATE_NEXT3: &str = "the instance is now in the error state; go on with fmi3SetFMUState (a state saved earlier), fmi3Reset, or fmi3FreeInstance";
 
@@ -527,8 +679,8 @@ pub const ERROR_STATE_NEXT3: &str = "the instance is now in the error state; go 
 mod state_bytes;
 #[allow(unused_imports)]
 pub use state_bytes::ms::{
-    ERROR as ERROR_STATE, INITIALIZATION_MODE, INSTANTIATED, NAMES as STATE_NAMES, STEP_COMPLETE,
-    STEP_FAILED, TERMINATED,
+    CONTINUOUS_TIME_MODE, ERROR as ERROR_STATE, EVENT_MODE, INITIALIZATION_MODE, INSTANTIATED,
+    NAMES as STATE_NAMES, STEP_COMPLETE, STEP_FAILED, TERMINATED,
 };
 #[allow(unused_imports)]
 pub use state_bytes::{machine_state_offset, with_machine_state};
