@@ -5,7 +5,9 @@
 //!   same FMU (same binary) for the same inputs over the same steps;
 //! * a run interrupted by get, serialize, free (state and instance),
 //!   instantiate, deserialize, set continues bit-identically;
-//! * fmi3Reset gives the same trajectory as a fresh instance.
+//! * fmi3Reset gives the same trajectory as a fresh instance;
+//! * Model Exchange instances of the plant, integrated by an explicit-Euler
+//!   host loop on several threads, give the states of a sequential run.
 
 mod abi;
 mod abi3;
@@ -69,17 +71,24 @@ fn trajectory(fmu: &'static Fmu, seed: usize) -> Vec<Vec<u64>> {
     run(&mut i, seed, 0, STEPS)
 }
 
+/// `run(seed)` for seeds 0..n one after another, then on n threads at once.
+fn sequential_and_concurrent<T: Send>(
+    n: usize,
+    run: impl Fn(usize) -> T + Sync,
+) -> (Vec<T>, Vec<T>) {
+    let sequential = (0..n).map(&run).collect();
+    let run = &run;
+    let concurrent = std::thread::scope(|sc| {
+        let hs: Vec<_> = (0..n).map(|s| sc.spawn(move || run(s))).collect();
+        hs.into_iter().map(|h| h.join().unwrap()).collect()
+    });
+    (sequential, concurrent)
+}
+
 #[test]
 fn concurrent_instances_match_sequential_ones() {
-    const N: usize = 3;
     for fmu in abi3::fmus() {
-        let sequential: Vec<_> = (0..N).map(|s| trajectory(fmu, s)).collect();
-        let concurrent: Vec<_> = std::thread::scope(|sc| {
-            let hs: Vec<_> = (0..N)
-                .map(|s| sc.spawn(move || trajectory(fmu, s)))
-                .collect();
-            hs.into_iter().map(|h| h.join().unwrap()).collect()
-        });
+        let (sequential, concurrent) = sequential_and_concurrent(3, |s| trajectory(fmu, s));
         assert_eq!(sequential, concurrent, "{}", fmu.id);
         assert_ne!(
             sequential[0], sequential[1],
@@ -158,4 +167,30 @@ fn serialization_round_trip_continues_bit_identically() {
             fmu.id
         );
     }
+}
+
+/// The plant's states after each of 100 explicit-Euler steps of 1e-6 s by
+/// a Model Exchange host from the default start (at rest), the inputs of
+/// instance `seed`.
+fn me_trajectory(fmu: &'static Fmu, seed: usize) -> Vec<Vec<u64>> {
+    let mut i = fmu.me_continuous(&format!("me{seed}"));
+    let (vrs, len, _) = inputs(fmu);
+    let x = i.euler(1e-6, 100, |n| {
+        (vrs.clone(), (0..len).map(|k| input(seed, k, n)).collect())
+    });
+    x.iter()
+        .map(|x| x.iter().map(|v| v.to_bits()).collect())
+        .collect()
+}
+
+#[test]
+fn concurrent_model_exchange_instances_match_sequential_ones() {
+    let fmu = abi3::fmus()
+        .iter()
+        .find(|f| f.desc.model_exchange.is_some() && f.nx() == 19)
+        .expect("the plant with Model Exchange");
+    let (sequential, concurrent) = sequential_and_concurrent(4, |s| me_trajectory(fmu, s));
+    assert_eq!(sequential, concurrent, "{}", fmu.id);
+    assert_ne!(sequential[0], sequential[1], "inputs differ, states must");
+    assert_ne!(sequential[0][0], sequential[0][99], "the states move");
 }
