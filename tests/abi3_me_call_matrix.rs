@@ -139,6 +139,16 @@ fn array_calls() -> [(&'static str, ArrayCall); 5] {
     ]
 }
 
+/// The FMI 3.0 name of the array argument of `f`.
+fn array_argument(f: &str) -> &'static str {
+    match f {
+        "fmi3GetContinuousStateDerivatives" => "derivatives",
+        "fmi3GetNominalsOfContinuousStates" => "nominals",
+        "fmi3GetEventIndicators" => "eventIndicators",
+        _ => "continuousStates",
+    }
+}
+
 #[test]
 fn wrong_lengths_and_null_arrays_are_errors() {
     for fmu in me_fmus() {
@@ -163,10 +173,14 @@ fn wrong_lengths_and_null_arrays_are_errors() {
                 let s = unsafe { run(&i, x.as_mut_ptr(), n) };
                 assert_eq!(s, ERROR, "{}: {f} with {n}", fmu.id);
                 let m = one_error(&i, f);
+                // the argument by its FMI 3.0 name
                 let want = if expected == 0 && f == "fmi3GetEventIndicators" {
-                    format!("= {n}, but this FMU has no event indicators")
+                    format!("nEventIndicators = {n}, but this FMU has no event indicators")
                 } else {
-                    format!("{n} elements, but this FMU has {expected} continuous states")
+                    format!(
+                        "{} has {n} elements, but this FMU has {expected} continuous states",
+                        array_argument(f)
+                    )
                 };
                 assert!(m.contains(&want), "{m}");
                 assert_eq!(i.machine_state(), ERROR_STATE);
@@ -182,7 +196,8 @@ fn wrong_lengths_and_null_arrays_are_errors() {
             } else {
                 assert_eq!(s, ERROR, "{}: {f}(NULL, {expected})", fmu.id);
                 let m = one_error(&i, f);
-                assert!(m.contains("is NULL"), "{m}");
+                let want = format!("argument {} is NULL", array_argument(f));
+                assert!(m.contains(&want), "{m}");
                 assert_eq!(i.machine_state(), ERROR_STATE);
             }
         }

@@ -477,6 +477,15 @@ impl Instance {
         func.in_api(self.logger.api()).name()
     }
 
+    /// An argument's name in this instance's standard: `fmi2` in FMI 2.0,
+    /// `fmi3` in FMI 3.0.
+    fn arg_name(&self, fmi2: &'static str, fmi3: &'static str) -> &'static str {
+        match self.logger.api() {
+            Api::Fmi2 => fmi2,
+            Api::Fmi3 => fmi3,
+        }
+    }
+
     #[cold]
     fn null_arg(&mut self, what: &str) -> Fmi2Status {
         self.fail(format_args!("argument {what} is NULL"))
@@ -1106,8 +1115,9 @@ impl Instance {
     /// is the call's error, naming its state; nothing is set).
     pub fn set_continuous_states(&mut self, x: Option<&[f64]>, nx: usize) -> Fmi2Status {
         enter!(self, Func::SetContinuousStates, "nx={nx}, x={}", OptList(x));
-        check!(self.state_count("x", nx));
-        let x = check!(self.required(x, "x"));
+        let arg = self.arg_name("x", "continuousStates");
+        check!(self.state_count(arg, nx));
+        let x = check!(self.required(x, arg));
         if let Some(k) = x.iter().position(|v| !v.is_finite()) {
             let name = self.state_name(k);
             return self.fail(format_args!(
@@ -1126,8 +1136,9 @@ impl Instance {
     /// `fmi2GetContinuousStates`.
     pub fn get_continuous_states(&mut self, x: Option<&mut [f64]>, nx: usize) -> Fmi2Status {
         enter!(self, Func::GetContinuousStates, "nx={nx}");
-        check!(self.state_count("x", nx));
-        let x = check!(self.required(x, "x"));
+        let arg = self.arg_name("x", "continuousStates");
+        check!(self.state_count(arg, nx));
+        let x = check!(self.required(x, arg));
         let result = self.model.get_continuous_states(x);
         match self.unless_warning(result) {
             Ok(()) => self.done(),
@@ -1154,8 +1165,9 @@ impl Instance {
     pub fn get_event_indicators(&mut self, _z: Option<&mut [f64]>, ni: usize) -> Fmi2Status {
         enter!(self, Func::GetEventIndicators, "ni={ni}");
         if ni != 0 {
+            let arg = self.arg_name("ni", "nEventIndicators");
             return self.fail(format_args!(
-                "ni = {ni}, but this FMU has no event indicators (numberOfEventIndicators=\"0\")"
+                "{arg} = {ni}, but this FMU has no event indicators (numberOfEventIndicators=\"0\")"
             ));
         }
         self.done()
@@ -1168,8 +1180,9 @@ impl Instance {
         nx: usize,
     ) -> Fmi2Status {
         enter!(self, Func::GetNominalsOfContinuousStates, "nx={nx}");
-        check!(self.state_count("x_nominal", nx));
-        let nominals = check!(self.required(nominals, "x_nominal"));
+        let arg = self.arg_name("x_nominal", "nominals");
+        check!(self.state_count(arg, nx));
+        let nominals = check!(self.required(nominals, arg));
         self.model.nominals_of_continuous_states(nominals);
         self.done()
     }
