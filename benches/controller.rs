@@ -29,7 +29,7 @@ struct NoLog;
 impl ModelLog for NoLog {
     fn warning(&mut self, _: &str) {}
     fn event(&mut self, _: &str) {}
-    fn integrator(&mut self, _: &str) {}
+    fn integrator(&mut self, _: std::fmt::Arguments<'_>) {}
 }
 
 fn median(mut v: Vec<f64>) -> f64 {

@@ -244,7 +244,7 @@ struct NoLog;
 impl ModelLog for NoLog {
     fn warning(&mut self, _m: &str) {}
     fn event(&mut self, _m: &str) {}
-    fn integrator(&mut self, _m: &str) {}
+    fn integrator(&mut self, _m: std::fmt::Arguments<'_>) {}
 }
 
 fn median(mut v: Vec<f64>) -> f64 {

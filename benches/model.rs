@@ -33,7 +33,7 @@ struct NoLog;
 impl ModelLog for NoLog {
     fn warning(&mut self, _: &str) {}
     fn event(&mut self, _: &str) {}
-    fn integrator(&mut self, _: &str) {}
+    fn integrator(&mut self, _: std::fmt::Arguments<'_>) {}
 }
 
 /// Model Exchange costs (seconds): one state derivative at a new state,

@@ -13,7 +13,7 @@ struct Log;
 impl ModelLog for Log {
     fn warning(&mut self, _m: &str) {}
     fn event(&mut self, _m: &str) {}
-    fn integrator(&mut self, _m: &str) {}
+    fn integrator(&mut self, _m: std::fmt::Arguments<'_>) {}
 }
 
 fn vec6(m: &mut dyn FmuModel, name: &str) -> Vector6<f64> {

@@ -31,7 +31,7 @@ impl ModelLog for Log {
     fn event(&mut self, m: &str) {
         self.events.push(m.to_string());
     }
-    fn integrator(&mut self, _: &str) {}
+    fn integrator(&mut self, _: std::fmt::Arguments<'_>) {}
 }
 
 impl Log {

@@ -14,7 +14,7 @@ impl ModelLog for Log {
         self.warnings.push(m.to_string());
     }
     fn event(&mut self, _m: &str) {}
-    fn integrator(&mut self, _m: &str) {}
+    fn integrator(&mut self, _m: std::fmt::Arguments<'_>) {}
 }
 
 fn vr(name: &str) -> u32 {

@@ -27,7 +27,7 @@ struct NoLog;
 impl ModelLog for NoLog {
     fn warning(&mut self, _: &str) {}
     fn event(&mut self, _: &str) {}
-    fn integrator(&mut self, _: &str) {}
+    fn integrator(&mut self, _: std::fmt::Arguments<'_>) {}
 }
 
 fn fmu_path() -> PathBuf {

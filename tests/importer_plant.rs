@@ -278,7 +278,7 @@ struct NoLog;
 impl ModelLog for NoLog {
     fn warning(&mut self, _m: &str) {}
     fn event(&mut self, _m: &str) {}
-    fn integrator(&mut self, _m: &str) {}
+    fn integrator(&mut self, _m: std::fmt::Arguments<'_>) {}
 }
 
 /// The FMU's outputs through the C ABI equal the model code's, called in

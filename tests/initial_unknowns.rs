@@ -16,7 +16,7 @@ struct NoLog;
 impl ModelLog for NoLog {
     fn warning(&mut self, _: &str) {}
     fn event(&mut self, _: &str) {}
-    fn integrator(&mut self, _: &str) {}
+    fn integrator(&mut self, _: std::fmt::Arguments<'_>) {}
 }
 
 /// The initial unknowns' values (the outputs and, for Model Exchange, the

@@ -14,7 +14,7 @@ struct Quiet;
 impl ModelLog for Quiet {
     fn warning(&mut self, _: &str) {}
     fn event(&mut self, _: &str) {}
-    fn integrator(&mut self, _: &str) {}
+    fn integrator(&mut self, _: std::fmt::Arguments<'_>) {}
 }
 
 fn set(m: &mut dyn FmuModel, name: &str, v: f64) {

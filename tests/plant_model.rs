@@ -11,7 +11,7 @@ struct NoLog;
 impl ModelLog for NoLog {
     fn warning(&mut self, _m: &str) {}
     fn event(&mut self, _m: &str) {}
-    fn integrator(&mut self, _m: &str) {}
+    fn integrator(&mut self, _m: std::fmt::Arguments<'_>) {}
 }
 
 fn get(m: &mut dyn FmuModel, name: &str) -> f64 {
@@ -188,7 +188,7 @@ impl ModelLog for Lines {
     fn event(&mut self, m: &str) {
         self.events.push(m.to_string());
     }
-    fn integrator(&mut self, m: &str) {
+    fn integrator(&mut self, m: std::fmt::Arguments<'_>) {
         self.integrator.push(m.to_string());
     }
 }

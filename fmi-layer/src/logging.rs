@@ -351,8 +351,8 @@ impl ModelLog for Logger {
     fn repeat_warning(&mut self) {
         self.warned = true;
     }
-    fn integrator(&mut self, message: &str) {
-        Logger::integrator(self, format_args!("{message}"));
+    fn integrator(&mut self, message: fmt::Arguments<'_>) {
+        Logger::integrator(self, message);
     }
 }
 

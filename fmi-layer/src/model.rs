@@ -72,7 +72,9 @@ pub trait ModelLog {
     fn repeat_warning(&mut self) {}
     /// Category `logIntegrator`: the integrator's work over one
     /// communication step (internal steps taken, rejected, ...).
-    fn integrator(&mut self, message: &str);
+    /// The message is formatted only where the category is on (it is sent
+    /// at every communication step).
+    fn integrator(&mut self, message: std::fmt::Arguments<'_>);
 }
 
 /// One FMU's model: its variables' values, its parameters' validation and its

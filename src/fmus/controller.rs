@@ -47,7 +47,7 @@ struct Quiet;
 impl ModelLog for Quiet {
     fn warning(&mut self, _: &str) {}
     fn event(&mut self, _: &str) {}
-    fn integrator(&mut self, _: &str) {}
+    fn integrator(&mut self, _: std::fmt::Arguments<'_>) {}
 }
 
 /// What exists after `fmi2ExitInitializationMode`.

@@ -420,7 +420,7 @@ impl FmuModel for Plant {
         })?;
         self.stats.add(t, h, &stats);
         if matches!(run.settings().solver, Solver::Adaptive | Solver::Modal) {
-            log.integrator(&format!(
+            log.integrator(format_args!(
                 "at t = {}, h = {}: {} steps, {} rejected",
                 Num(t),
                 Num(h),

@@ -322,7 +322,7 @@ impl FmuModel for FirstOrder {
         }
         self.steps += 1;
         log.event("step done");
-        log.integrator(&format!("{} substeps", self.n));
+        log.integrator(format_args!("{} substeps", self.n));
         Ok(())
     }
     fn clone_model(&self) -> Box<dyn FmuModel> {
@@ -1926,7 +1926,7 @@ fn overhead() {
     impl ModelLog for NoLog {
         fn warning(&mut self, _: &str) {}
         fn event(&mut self, _: &str) {}
-        fn integrator(&mut self, _: &str) {}
+        fn integrator(&mut self, _: std::fmt::Arguments<'_>) {}
     }
     let t0 = Instant::now();
     for _ in 0..n {

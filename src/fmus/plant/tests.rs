@@ -8,7 +8,7 @@ struct NoLog;
 impl ModelLog for NoLog {
     fn warning(&mut self, _m: &str) {}
     fn event(&mut self, _m: &str) {}
-    fn integrator(&mut self, _m: &str) {}
+    fn integrator(&mut self, _m: std::fmt::Arguments<'_>) {}
 }
 
 fn builds() -> u64 {
