@@ -263,22 +263,18 @@ unsafe fn instantiate3(
     logMessage: Option<fmi3LogMessageCallback>,
     sink: Option<Box<dyn LogSink>>,
 ) -> fmi3Instance {
-    new_component(|| {
-        let sink = sink.or_else(|| CLogSink::fmi3(logMessage, instanceEnvironment));
-        let logging_on = loggingOn != 0;
-        // SAFETY: NULL or NUL-terminated strings (the importer's contract).
-        let (name, token) = unsafe { (c_text(instanceName), c_text(instantiationToken)) };
-        let (Some(name), Some(token)) = (name, token) else {
-            let logger = Logger::for_api(sink, logging_on, Api::Fmi3);
-            return null_argument(
-                logger,
-                Func::Instantiate,
-                instanceName.is_null(),
-                "instantiationToken",
-            );
-        };
-        Instance::instantiate3(entries, &name, &token, eventModeUsed != 0, sink, logging_on)
-    })
+    let sink = sink.or_else(|| CLogSink::fmi3(logMessage, instanceEnvironment));
+    // SAFETY: the importer's strings, as `instantiate3_named` requires.
+    unsafe {
+        instantiate3_named(
+            Func::Instantiate,
+            instanceName,
+            instantiationToken,
+            loggingOn,
+            sink,
+            |n, t, s, l| Instance::instantiate3(entries, n, t, eventModeUsed != 0, s, l),
+        )
+    }
 }
 
 /// `fmi3InstantiateModelExchange`: an instance of an FMU whose description
@@ -292,21 +288,45 @@ unsafe fn instantiate3_me(
     logMessage: Option<fmi3LogMessageCallback>,
     sink: Option<Box<dyn LogSink>>,
 ) -> fmi3Instance {
+    let sink = sink.or_else(|| CLogSink::fmi3(logMessage, instanceEnvironment));
+    let func = Func::Fmi3InstantiateModelExchange;
+    // SAFETY: the importer's strings, as `instantiate3_named` requires.
+    unsafe {
+        instantiate3_named(
+            func,
+            instanceName,
+            instantiationToken,
+            loggingOn,
+            sink,
+            |n, t, s, l| Instance::instantiate3_model_exchange(entries, n, t, s, l),
+        )
+    }
+}
+
+/// An FMI 3.0 instantiation `func` under `catch_unwind`: the name and the
+/// token read (a NULL one refused under `func`'s name), then
+/// `build(name, token, sink, loggingOn)`.
+///
+/// # Safety
+/// `instanceName` and `instantiationToken` are NULL or NUL-terminated
+/// strings (the importer's contract).
+unsafe fn instantiate3_named(
+    func: Func,
+    instanceName: fmi3String,
+    instantiationToken: fmi3String,
+    loggingOn: fmi3BooleanIn,
+    sink: Option<Box<dyn LogSink>>,
+    build: impl FnOnce(&str, &str, Option<Box<dyn LogSink>>, bool) -> Option<Instance>,
+) -> fmi3Instance {
     new_component(|| {
-        let sink = sink.or_else(|| CLogSink::fmi3(logMessage, instanceEnvironment));
         let logging_on = loggingOn != 0;
         // SAFETY: NULL or NUL-terminated strings (the importer's contract).
         let (name, token) = unsafe { (c_text(instanceName), c_text(instantiationToken)) };
         let (Some(name), Some(token)) = (name, token) else {
             let logger = Logger::for_api(sink, logging_on, Api::Fmi3);
-            return null_argument(
-                logger,
-                Func::Fmi3InstantiateModelExchange,
-                instanceName.is_null(),
-                "instantiationToken",
-            );
+            return null_argument(logger, func, instanceName.is_null(), "instantiationToken");
         };
-        Instance::instantiate3_model_exchange(entries, &name, &token, sink, logging_on)
+        build(&name, &token, sink, logging_on)
     })
 }
 
