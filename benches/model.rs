@@ -223,6 +223,31 @@ fn main() {
         std::hint::black_box(acc);
         vel.push(t.elapsed().as_secs_f64() / n as f64);
     }
+    // C nu by the velocity forms: at each new configuration its pass alone,
+    // then the pass with the forms' build and one use; then the forms
+    // alone for new nu at a configuration held
+    let (mut conf, mut forms_build, mut forms_vel) = (Vec::new(), Vec::new(), Vec::new());
+    for _ in 0..7 {
+        let per_state = |f: &mut dyn FnMut(usize) -> f64| {
+            let t = Instant::now();
+            let acc: f64 = (0..n).map(|i| f(i % states.len())).sum();
+            std::hint::black_box(acc);
+            t.elapsed().as_secs_f64() / n as f64
+        };
+        let c = per_state(&mut |i| assemble_mass_matrix(&model, &mut data, &states[i].0)[(0, 0)]);
+        let b = per_state(&mut |i| {
+            let (cfg, nu) = &states[i];
+            assemble_mass_matrix(&model, &mut data, cfg);
+            dynamics::bias_forces_held(&model, &mut data, nu).unwrap()[6]
+        });
+        assemble_mass_matrix(&model, &mut data, &states[0].0);
+        let v = per_state(&mut |i| {
+            dynamics::bias_forces_held(&model, &mut data, &states[i].1).unwrap()[6]
+        });
+        conf.push(c);
+        forms_build.push(b - c - v);
+        forms_vel.push(v);
+    }
     // a plant step through the model's stepping entry point: at rest at the
     // same pose, its holding torque held (paper coordinates)
     let mut sim = Simulation::new(
@@ -308,6 +333,13 @@ fn main() {
     println!(
         "velocity terms alone (C nu, new nu at a held configuration):    {:.2} us (median of 7 x {n})",
         median(vel) * 1e6
+    );
+    println!(
+        "configuration pass alone (M):                                   {:.2} us (median of 7 x {n})\n\
+         C nu by the velocity forms: their build at a configuration {:.2} us, then per new nu {:.2} us (median of 7 x {n})",
+        median(conf) * 1e6,
+        median(forms_build) * 1e6,
+        median(forms_vel) * 1e6
     );
     println!(
         "one 1 ms RK4 step (4 evaluations):                       {:.2} us (median of 7 x {m})",

@@ -131,3 +131,30 @@ fn a_new_velocity_at_the_same_configuration_is_a_fresh_evaluation() {
         assert_eq!(kept.frames[3].v, fresh.frames[3].v);
     }
 }
+
+#[test]
+fn the_velocity_forms_equal_the_velocity_pass() {
+    // `C nu` by the segments' velocity forms (built once per configuration,
+    // then reused for every velocity) against the velocity pass, several
+    // velocities per configuration, at rest and moving
+    let model = Model::new(Params::default()).unwrap();
+    let mut held = Data::new(&model);
+    let mut fresh = Data::new(&model);
+    let mut rng = SplitMix(11);
+    let mut e_c = 0.0f64;
+    for _ in 0..1000 {
+        let (cfg, _, _) = random_state(&mut rng);
+        assemble_mass_matrix(&model, &mut held, &cfg);
+        for j in 0..4 {
+            let mut nu = random_nu(&mut rng) * rng.uniform(0.0, 3.0);
+            if j == 3 {
+                nu = Vector12::zeros();
+            }
+            let c = dynamics::bias_forces_held(&model, &mut held, &nu).unwrap();
+            let c_ref = *bias_forces(&model, &mut fresh, &cfg, &nu);
+            e_c = e_c.max(rel(c.as_slice(), c_ref.as_slice(), 1e-12));
+        }
+    }
+    println!("velocity forms vs the velocity pass: C nu max relative difference {e_c:.2e}");
+    assert!(e_c <= 1e-12, "C nu: {e_c:e}");
+}

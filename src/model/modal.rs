@@ -27,7 +27,7 @@
 //! interpolation (nodes `0, 1` only); steps are sized to keep it below the
 //! tolerance, like the Dormand-Prince controller of [`super::integrate`].
 
-use super::dynamics::{assemble_mass_matrix, velocity_bias};
+use super::dynamics::{assemble_mass_matrix, bias_forces_held, velocity_bias};
 use super::kinematics::Configuration;
 use super::momentum::base_velocity_for_momentum;
 use super::ode::{
@@ -584,6 +584,18 @@ fn held_velocity_bias(
     velocity_bias(model, ws.data, nu).ok_or(IntegrationError::NonFinite { t })
 }
 
+/// [`held_velocity_bias`] where the configuration held serves several
+/// velocities (the end's: the start's, the middle's and every node's):
+/// by the velocity forms, built at the first ([`bias_forces_held`]).
+fn repeated_velocity_bias(
+    model: &Model,
+    ws: &mut Workspace,
+    nu: &Vector12,
+    t: f64,
+) -> Result<Vector12, IntegrationError> {
+    bias_forces_held(model, ws.data, nu).ok_or(IntegrationError::NonFinite { t })
+}
+
 /// What the node iteration works on: the step's start, modes, size,
 /// tolerance, the Lagrange basis of the nodes and the `G_n` tables of the
 /// nodes.
@@ -686,7 +698,7 @@ fn sweeps(
                     Some(v) => v[i],
                     None => {
                         partial += 1;
-                        held_velocity_bias(model, ws, &states[i].nu(), ti)?
+                        repeated_velocity_bias(model, ws, &states[i].nu(), ti)?
                     }
                 };
                 let bias = node_bias + velocity[i];
@@ -924,8 +936,8 @@ pub fn step(
             None => {
                 partial += 2;
                 (
-                    held_velocity_bias(model, ws, &nu0, t1)?,
-                    held_velocity_bias(model, ws, &mid.y.nu(), t1)?,
+                    repeated_velocity_bias(model, ws, &nu0, t1)?,
+                    repeated_velocity_bias(model, ws, &mid.y.nu(), t1)?,
                 )
             }
         };
@@ -1027,7 +1039,7 @@ pub fn step_linear(
     end_state(model, ws, t1, &y_frozen, momentum, input, &mut t_end)?;
     // the workspace holds the end's configuration: C nu there at the
     // start's velocity gives the start's offset
-    let c0 = held_velocity_bias(model, ws, &start.y.nu(), t1)?;
+    let c0 = repeated_velocity_bias(model, ws, &start.y.nu(), t1)?;
     let o0 = t0.bias - c0;
     let zero = Vector12::zeros();
     let mut nodes = [NodeTerms::NONE; M - 1];

@@ -22,6 +22,8 @@ struct BodyTerms {
     om: Matrix3x2<f64>,
     /// Rotational inertia `R_s I R_s^T` (kg m^2).
     inertia: Matrix3<f64>,
+    /// `I om`, per column (kg m^2 per rad/s of a coordinate's rate).
+    iom: Matrix3x2<f64>,
     /// `c_k(w)` and derivatives at `w = s^2 |x_i|^2`.
     series: SeriesFns,
 }
@@ -37,6 +39,14 @@ struct SegmentTerms {
     /// of the segment's coordinates: linear (m/s) and angular (rad/s) rows.
     s_v: Matrix3x2<f64>,
     s_w: Matrix3x2<f64>,
+    /// The segment's bodies as one rigid body, in the start frame's axes
+    /// about its start point: `(m, h, I)` (kg, kg m, kg m^2).
+    inertia: Composite,
+    /// Their momentum per unit rate of the segment's own coordinates,
+    /// `F_d = sum m_k dp_kd` (kg m) and `sum p_k x m_k dp_kd + I_k om_kd`
+    /// (kg m^2), same axes and point.
+    own_f: Matrix3x2<f64>,
+    own_n: Matrix3x2<f64>,
 }
 
 /// The configuration-only terms of the last configuration [`configure`]
@@ -55,6 +65,9 @@ pub(crate) struct Terms {
     /// `R0 mount` (m).
     mount: Vector3<f64>,
     mass: Matrix12,
+    /// The velocity forms of the segments at this configuration (`None`:
+    /// not built yet; [`velocity_forms`]).
+    forms: Option<[SegmentForms; SEGMENTS]>,
 }
 
 impl Terms {
@@ -67,6 +80,7 @@ impl Terms {
             base_inertia: Matrix3::zeros(),
             mount: Vector3::zeros(),
             mass: Matrix12::zeros(),
+            forms: None,
         }
     }
 }
@@ -209,6 +223,7 @@ pub(crate) fn configure(model: &Model, data: &mut Data, cfg: &Configuration) {
                 dp: sec.dp,
                 om: sec.om,
                 inertia: il,
+                iom,
                 series,
             };
             k += 1;
@@ -229,6 +244,9 @@ pub(crate) fn configure(model: &Model, data: &mut Data, cfg: &Configuration) {
             end_offset,
             s_v,
             s_w,
+            inertia: comp,
+            own_f: fo,
+            own_n: no,
         };
         // to inertial axes about r0
         let d = f.p - p0;
@@ -300,6 +318,162 @@ pub(crate) fn configure(model: &Model, data: &mut Data, cfg: &Configuration) {
     mm.fixed_view_mut::<3, 3>(3, 3)
         .copy_from(&(after.i + t.base_inertia));
     t.at = Some(*cfg);
+    t.forms = None;
+}
+
+/// The velocity-product wrench of one segment's bodies as forms in the
+/// motion of its start frame (start-frame axes, about its start point):
+/// with that frame's angular velocity `w`, `Jdot nu` (`a`, `alpha`) and the
+/// segment's rates `xd`, the sums of the velocity pass over the bodies,
+/// `B = (f, n) = sum (f_k, p_k x f_k + t_k)` and `C_own = sum dp_k^T f_k +
+/// om_k^T t_k`, are
+///
+/// * `f = m a + alpha x h + w x (w x h) + 2 w x (F xd) + Tf(xd)`,
+/// * `n = h x a + I alpha + w x (I w) + sum_d xd_d B_d w + Tn(xd)`,
+/// * `C_own,c = F_c . a + N_c . alpha + w^T Q_c w + (xd_1, -xd_0)_c (w . u) + Tc(xd)`,
+///
+/// where `(m, h, I)` is the segment's rigid inertia, `F_d = sum m dp_d`,
+/// `N_d = sum p x m dp_d + I_k om_d` (the own momentum columns), and, with
+/// `P_d = sum m dp_d p^T`, `g_d = tr P_d`, `Y_d = sum I_k om_d`,
+/// `S_d = sum Z + Z^T` (`Z = [om_d]x I_k`):
+/// `B_d = 2 g_d 1 - 2 P_d + S_d - [Y_d]x`, `Q_c = P_c - S_c/2 - g_c 1`,
+/// `u = sum 2 m dp_1 x dp_0 + om_1 x I om_0 - om_0 x I om_1 + I (om_0 x om_1)`;
+/// `T(xd)` are the terms quadratic in `xd` alone (the sections' `d2p`,
+/// `omdot` and `w_rel x I w_rel`), kept per monomial `xd_0^2`, `xd_0 xd_1`,
+/// `xd_1^2`. Everything the bodies contribute is summed once per
+/// configuration; each velocity is then a few dozen operations per segment.
+#[derive(Clone, Copy, Debug, Default)]
+struct SegmentForms {
+    b: [Matrix3<f64>; 2],
+    q: [Matrix3<f64>; 2],
+    u: Vector3<f64>,
+    tf: [Vector3<f64>; 3],
+    tn: [Vector3<f64>; 3],
+    tc: [Vector2<f64>; 3],
+}
+
+/// The monomials `(xd_0^2, xd_0 xd_1, xd_1^2)`.
+#[inline]
+fn monomials(xd: &Vector2<f64>) -> [f64; 3] {
+    [xd.x * xd.x, xd.x * xd.y, xd.y * xd.y]
+}
+
+/// `[a]x b` for every column `b` of `m`: `[a]x m` (3x3).
+#[inline]
+fn cross_columns(a: &Vector3<f64>, m: &Matrix3<f64>) -> Matrix3<f64> {
+    Matrix3::from_columns(&[
+        a.cross(&m.column(0).into_owned()),
+        a.cross(&m.column(1).into_owned()),
+        a.cross(&m.column(2).into_owned()),
+    ])
+}
+
+/// [`SegmentForms`] of every segment from the configuration terms `t` of
+/// `cfg` (run [`configure`] first).
+fn velocity_forms(model: &Model, t: &Terms, cfg: &Configuration) -> [SegmentForms; SEGMENTS] {
+    let l = model.params.seg_length;
+    let mut out = [SegmentForms::default(); SEGMENTS];
+    let mut k = 0;
+    for (i, sf) in out.iter_mut().enumerate() {
+        let x = seg2(cfg.x.as_slice(), i);
+        let mut pd = [Matrix3::<f64>::zeros(); 2];
+        let mut sd = [Matrix3::<f64>::zeros(); 2];
+        let mut yd = [Vector3::<f64>::zeros(); 2];
+        let mut u = Vector3::zeros();
+        let mut tf = [Vector3::<f64>::zeros(); 3];
+        let mut tn = [Vector3::<f64>::zeros(); 3];
+        let mut tc = [Vector2::<f64>::zeros(); 3];
+        while k < model.bodies.len() && model.bodies[k].segment == i {
+            let body = &model.bodies[k];
+            let bt = &t.bodies[k];
+            let (m, p, il) = (body.mass, bt.p, &bt.inertia);
+            let mp = p * m;
+            let (dp0, dp1) = (bt.dp.column(0).into_owned(), bt.dp.column(1).into_owned());
+            let (om0, om1) = (bt.om.column(0).into_owned(), bt.om.column(1).into_owned());
+            let (y0, y1) = (bt.iom.column(0).into_owned(), bt.iom.column(1).into_owned());
+            for (d, (dpd, omd)) in [(&dp0, &om0), (&dp1, &om1)].into_iter().enumerate() {
+                pd[d] += dpd * mp.transpose();
+                let z = cross_columns(omd, il);
+                sd[d] += z + z.transpose();
+            }
+            yd[0] += y0;
+            yd[1] += y1;
+            u += dp1.cross(&dp0) * (2.0 * m) + om1.cross(&y0) - om0.cross(&y1)
+                + il * om0.cross(&om1);
+            // the terms quadratic in xd alone, per monomial: the sections'
+            // d2p[xd, xd] and omdot xd (pcc::bias_sparse written out in
+            // dw = a . xd, ddw = 2 s^2 |xd|^2, zeta = b . xd) and w_rel x I w_rel
+            let f = &bt.series;
+            let s = body.s;
+            let s2 = s * s;
+            let a = x * (2.0 * s2);
+            let bz = Vector2::new(-x.y, x.x);
+            let dw2 = [a.x * a.x, 2.0 * a.x * a.y, a.y * a.y];
+            let ddw = [2.0 * s2, 0.0, 2.0 * s2];
+            let kd = 2.0 * s2 * l * f.d1[1];
+            let gd = [[kd * a.x, kd * a.y, 0.0], [0.0, kd * a.x, kd * a.y]];
+            let zdw = [bz.x * a.x, bz.x * a.y + bz.y * a.x, bz.y * a.y];
+            let zx = [[bz.x, bz.y, 0.0], [0.0, bz.x, bz.y]];
+            let s3 = s2 * s;
+            let gyro = [
+                om0.cross(&y0),
+                om0.cross(&y1) + om1.cross(&y0),
+                om1.cross(&y1),
+            ];
+            for mo in 0..3 {
+                let gv = s2 * l * (f.d2[1] * dw2[mo] + f.d1[1] * ddw[mo]);
+                let gz = s * l * (f.d2[0] * dw2[mo] + f.d1[0] * ddw[mo]);
+                let bp = Vector3::new(x.x * gv + gd[0][mo], x.y * gv + gd[1][mo], gz);
+                let bom = Vector3::new(
+                    s3 * (x.x * f.d1[2] * zdw[mo] + f.c[2] * zx[0][mo]),
+                    s3 * (x.y * f.d1[2] * zdw[mo] + f.c[2] * zx[1][mo]),
+                    s2 * f.d1[1] * zdw[mo],
+                );
+                let fk = bp * m;
+                let tk = il * bom + gyro[mo];
+                tf[mo] += fk;
+                tn[mo] += p.cross(&fk) + tk;
+                tc[mo] += Vector2::new(dp0.dot(&fk) + om0.dot(&tk), dp1.dot(&fk) + om1.dot(&tk));
+            }
+            k += 1;
+        }
+        for d in 0..2 {
+            let g = pd[d].trace();
+            let e = Matrix3::from_diagonal_element(g);
+            sf.b[d] = e * 2.0 - pd[d] * 2.0 + sd[d] - yd[d].cross_matrix();
+            sf.q[d] = pd[d] - sd[d] * 0.5 - e;
+        }
+        sf.u = u;
+        sf.tf = tf;
+        sf.tn = tn;
+        sf.tc = tc;
+    }
+    out
+}
+
+/// `C(cfg, nu) nu` at the configuration whose terms `data` holds (`None`
+/// when it holds none) by the segments' velocity forms, built at the first
+/// call at a configuration ([`SegmentForms`]; equal to the velocity pass to
+/// rounding): for many velocities at one configuration. `data`'s frames,
+/// `M` and `C nu` are left as they were.
+pub(crate) fn velocity_bias_by_forms(
+    model: &Model,
+    data: &mut Data,
+    nu: &Vector12,
+) -> Option<Vector12> {
+    let cfg = data.terms.at?;
+    if data.terms.forms.is_none() {
+        data.terms.forms = Some(velocity_forms(model, &data.terms, &cfg));
+    }
+    let mut motion = [Motion::default(); SEGMENTS + 1];
+    Some(velocity_pass(
+        model,
+        &data.terms,
+        &cfg,
+        nu,
+        &mut motion,
+        true,
+    ))
 }
 
 /// The velocity pass at `(cfg, nu)` from the configuration terms of `cfg`
@@ -307,7 +481,7 @@ pub(crate) fn configure(model: &Model, data: &mut Data, cfg: &Configuration) {
 /// `data.frames`, `C nu` into `data.bias`, and `M` into `data.mass`.
 pub(crate) fn velocity_terms(model: &Model, data: &mut Data, cfg: &Configuration, nu: &Vector12) {
     let mut motion = [Motion::default(); SEGMENTS + 1];
-    let bias = velocity_pass(model, &data.terms, cfg, nu, &mut motion);
+    let bias = velocity_pass(model, &data.terms, cfg, nu, &mut motion, false);
     let t = &data.terms;
     data.mass = t.mass;
     data.r0 = t.frames[0].r;
@@ -328,6 +502,7 @@ pub(crate) fn velocity_pass(
     cfg: &Configuration,
     nu: &Vector12,
     motion: &mut [Motion; SEGMENTS + 1],
+    by_forms: bool,
 ) -> Vector12 {
     let mut bias = Vector12::zeros();
     if nu.as_slice().iter().all(|v| *v == 0.0) {
@@ -363,6 +538,36 @@ pub(crate) fn velocity_pass(
         let mut fb = Vector3::zeros();
         let mut nb = Vector3::zeros();
         let mut cq = Vector2::zeros();
+        if let (true, Some(forms)) = (by_forms, &t.forms) {
+            let (sf, sg) = (&forms[i], &t.segments[i]);
+            let (c, own_f, own_n) = (&sg.inertia, &sg.own_f, &sg.own_n);
+            let mo = monomials(&xdi);
+            fb = al * c.m
+                + alphal.cross(&c.h)
+                + wl.cross(&wl.cross(&c.h))
+                + wl.cross(&(own_f * xdi)) * 2.0;
+            nb = c.h.cross(&al)
+                + c.i * alphal
+                + wl.cross(&(c.i * wl))
+                + sf.b[0] * (wl * xdi.x)
+                + sf.b[1] * (wl * xdi.y);
+            let wu = wl.dot(&sf.u);
+            cq = own_f.tr_mul(&al)
+                + own_n.tr_mul(&alphal)
+                + Vector2::new(
+                    wl.dot(&(sf.q[0] * wl)) + xdi.y * wu,
+                    wl.dot(&(sf.q[1] * wl)) - xdi.x * wu,
+                );
+            for (j, m) in mo.iter().enumerate() {
+                fb += sf.tf[j] * *m;
+                nb += sf.tn[j] * *m;
+                cq += sf.tc[j] * *m;
+            }
+            k += model.bodies[k..]
+                .iter()
+                .take_while(|b| b.segment == i)
+                .count();
+        }
         while k < model.bodies.len() && model.bodies[k].segment == i {
             let body = &model.bodies[k];
             let bt = &t.bodies[k];

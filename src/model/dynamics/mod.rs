@@ -146,7 +146,19 @@ pub(crate) fn velocity_bias(model: &Model, data: &Data, nu: &Vector12) -> Option
         &cfg,
         nu,
         &mut motion,
+        false,
     ))
+}
+
+/// [`velocity_bias`] for many velocities at one configuration: the
+/// velocity forms of the segments (every body's share of `C nu` summed
+/// into forms in the segments' motion) are built at the first call at the
+/// configuration `data` holds, each call then costs about a tenth of a
+/// velocity pass (`None` when `data` holds no configuration). Equal to
+/// [`bias_forces`] to rounding; `data`'s frames, `M` and `C nu` are left
+/// as they were.
+pub fn bias_forces_held(model: &Model, data: &mut Data, nu: &Vector12) -> Option<Vector12> {
+    composite::velocity_bias_by_forms(model, data, nu)
 }
 
 /// Why a dynamics evaluation has no answer.
