@@ -27,6 +27,7 @@
 
 mod abi;
 
+use abi::matrix::{check_every_function, Drive, Matrix, Scenario};
 use abi::{ms, ok_status, status_name, Fmu, Inst, RawStatus, DISCARD, ERROR, OK};
 use model_description::Causality;
 use std::ffi::{c_char, c_int, CStr, CString};
@@ -186,8 +187,6 @@ fn next_state(f: F, state: u8) -> u8 {
 
 // ----- ways of reaching each state -------------------------------------------
 
-type Drive = fn(&'static Fmu) -> Inst<'static>;
-
 fn instantiated(f: &'static Fmu) -> Inst<'static> {
     f.instantiate("matrix")
 }
@@ -308,7 +307,7 @@ fn restored_from_error(f: &'static Fmu) -> Inst<'static> {
     i
 }
 
-const SCENARIOS: &[(&str, u8, Drive)] = &[
+const SCENARIOS: &[Scenario] = &[
     ("instantiated", ms::INSTANTIATED, instantiated),
     (
         "instantiated after setupExperiment",
@@ -580,103 +579,21 @@ fn success(f: F, s: RawStatus) -> bool {
     }
 }
 
-/// Runs the whole matrix for `fmu`; returns (calls, states) counted.
-fn matrix(fmu: &'static Fmu) -> usize {
-    let mut failures = Vec::new();
-    let mut calls = 0;
-    for &(scenario, state, drive) in SCENARIOS {
-        for &f in ALL_F.iter().filter(|f| **f != F::Instantiate) {
-            let mut i = drive(fmu);
-            let got = i.machine_state();
-            assert_eq!(
-                got,
-                state,
-                "{}: scenario '{scenario}' reached state {}",
-                fmu.id,
-                ms::NAMES[got as usize]
-            );
-            i.clear_log();
-            let (s, alive) = call(&mut i, f);
-            calls += 1;
-            let ctx = format!(
-                "{}: {} in '{scenario}' ({})",
-                fmu.id,
-                f.name(),
-                ms::NAMES[state as usize]
-            );
-            let errors: Vec<String> = if alive {
-                i.error_lines().into_iter().map(|l| l.message).collect()
-            } else {
-                Vec::new()
-            };
-            let may = allowed(f, state);
-            if s == abi::FATAL || !(0..=5).contains(&s) {
-                failures.push(format!("{ctx}: returned {}", status_name(s)));
-                continue;
-            }
-            let provided = f == F::GetDirectionalDerivative
-                && fmu.desc.co_simulation.provides_directional_derivative;
-            if may && (provided || !f.unsupported()) {
-                if !success(f, s) {
-                    failures.push(format!(
-                        "{ctx}: allowed, but returned {}; log {errors:?}",
-                        status_name(s)
-                    ));
-                    continue;
-                }
-                if !errors.is_empty() {
-                    failures.push(format!("{ctx}: succeeded but logged errors {errors:?}"));
-                }
-                if alive {
-                    let after = i.machine_state();
-                    let want = next_state(f, state);
-                    if after != want {
-                        failures.push(format!(
-                            "{ctx}: afterwards in state {}, expected {}",
-                            ms::NAMES[after as usize],
-                            ms::NAMES[want as usize]
-                        ));
-                    }
-                }
-            } else {
-                if s != ERROR {
-                    failures.push(format!(
-                        "{ctx}: {} but returned {}",
-                        if may { "unsupported" } else { "forbidden" },
-                        status_name(s)
-                    ));
-                    continue;
-                }
-                let name = f.name();
-                let prefix = format!("{name}:");
-                let matching: Vec<&String> =
-                    errors.iter().filter(|m| m.starts_with(&prefix)).collect();
-                if matching.len() != 1 || errors.len() != 1 {
-                    failures.push(format!("{ctx}: expected exactly one error line starting with '{prefix}', got {errors:?}"));
-                } else if !may && !matching[0].contains(ms::NAMES[state as usize]) {
-                    failures.push(format!(
-                        "{ctx}: the error line does not name the state: {:?}",
-                        matching[0]
-                    ));
-                }
-                let after = i.machine_state();
-                if after != ms::ERROR {
-                    failures.push(format!(
-                        "{ctx}: after fmi2Error in state {}",
-                        ms::NAMES[after as usize]
-                    ));
-                }
-            }
-        }
-    }
-    assert!(
-        failures.is_empty(),
-        "{} failures:\n{}",
-        failures.len(),
-        failures.join("\n")
-    );
-    calls
-}
+/// The Co-Simulation matrix.
+const MATRIX: Matrix<F> = Matrix {
+    scenarios: SCENARIOS,
+    functions: &ALL_F,
+    name: F::name,
+    call,
+    allowed,
+    provided: |f, fmu| {
+        !f.unsupported()
+            || (f == F::GetDirectionalDerivative
+                && fmu.desc.co_simulation.provides_directional_derivative)
+    },
+    succeeded: success,
+    next_state,
+};
 
 #[test]
 fn table_copy_is_complete() {
@@ -697,7 +614,7 @@ fn every_function_in_every_reachable_state() {
     let mut total = 0;
     for fmu in abi::fmus() {
         let n = abi::with_timeout(120.0, &format!("{} call matrix", fmu.id), move || {
-            matrix(fmu)
+            check_every_function(fmu, &MATRIX)
         });
         eprintln!(
             "{}: {n} calls x states checked ({} scenarios x 33 functions) in {}",

@@ -24,7 +24,8 @@
 
 mod abi;
 
-use abi::{ms, ok_status, status_name, EventInfo, Fmu, Inst, RawStatus, DISCARD, ERROR, OK};
+use abi::matrix::{check_every_function, Matrix, Scenario};
+use abi::{ms, ok_status, EventInfo, Fmu, Inst, RawStatus, DISCARD, ERROR, OK};
 use model_description::Causality;
 use std::ffi::{c_char, c_int};
 use std::ptr::{null, null_mut};
@@ -225,8 +226,6 @@ fn nominals(i: &Inst<'_>) -> (RawStatus, Vec<f64>) {
 
 // ----- ways of reaching each state -------------------------------------------
 
-type Drive = fn(&'static Fmu) -> Inst<'static>;
-
 fn instantiated(f: &'static Fmu) -> Inst<'static> {
     f.instantiate_me("me-matrix")
 }
@@ -327,7 +326,7 @@ fn restored_from_error(f: &'static Fmu) -> Inst<'static> {
     i
 }
 
-const SCENARIOS: &[(&str, u8, Drive)] = &[
+const SCENARIOS: &[Scenario] = &[
     ("instantiated", ms::INSTANTIATED, instantiated),
     ("initializationMode", ms::INITIALIZATION_MODE, init_mode),
     (
@@ -564,91 +563,18 @@ fn plant_fmus() -> Vec<&'static Fmu> {
     fmus
 }
 
-fn matrix(fmu: &'static Fmu) -> usize {
-    let mut failures = Vec::new();
-    let mut calls = 0;
-    for &(scenario, state, drive) in SCENARIOS {
-        for &f in ALL_F.iter().filter(|f| **f != "Instantiate") {
-            let mut i = drive(fmu);
-            let got = i.machine_state();
-            assert_eq!(
-                got,
-                state,
-                "{}: scenario '{scenario}' reached state {}",
-                fmu.id,
-                ms::NAMES[got as usize]
-            );
-            i.clear_log();
-            let (s, alive) = call(&mut i, f);
-            calls += 1;
-            let ctx = format!(
-                "{}: fmi2{f} in '{scenario}' ({})",
-                fmu.id,
-                ms::NAMES[state as usize]
-            );
-            let errors: Vec<String> = if alive {
-                i.error_lines().into_iter().map(|l| l.message).collect()
-            } else {
-                Vec::new()
-            };
-            let may = allowed(f, state);
-            if may && !unsupported(f, fmu) {
-                if !ok_status(s) {
-                    failures.push(format!(
-                        "{ctx}: allowed, but returned {}; log {errors:?}",
-                        status_name(s)
-                    ));
-                    continue;
-                }
-                if !errors.is_empty() {
-                    failures.push(format!("{ctx}: succeeded but logged errors {errors:?}"));
-                }
-                if alive {
-                    let (after, want) = (i.machine_state(), next_state(f, state));
-                    if after != want {
-                        failures.push(format!(
-                            "{ctx}: afterwards in state {}, expected {}",
-                            ms::NAMES[after as usize],
-                            ms::NAMES[want as usize]
-                        ));
-                    }
-                }
-            } else {
-                if s != ERROR {
-                    failures.push(format!(
-                        "{ctx}: {} but returned {}",
-                        if may { "unsupported" } else { "forbidden" },
-                        status_name(s)
-                    ));
-                    continue;
-                }
-                let prefix = format!("fmi2{f}:");
-                let matching: Vec<&String> =
-                    errors.iter().filter(|m| m.starts_with(&prefix)).collect();
-                if matching.len() != 1 || errors.len() != 1 {
-                    failures.push(format!(
-                        "{ctx}: expected exactly one error line starting with '{prefix}', got {errors:?}"
-                    ));
-                } else if !may && !matching[0].contains(ms::NAMES[state as usize]) {
-                    failures.push(format!(
-                        "{ctx}: the error line does not name the state: {:?}",
-                        matching[0]
-                    ));
-                }
-                if i.machine_state() != ms::ERROR {
-                    failures.push(format!("{ctx}: not in the error state after fmi2Error"));
-                }
-            }
-        }
-    }
-    assert!(
-        failures.is_empty(),
-        "{} failures:\n{}",
-        failures.len(),
-        failures.join("\n")
-    );
-    calls
-}
+/// The Model Exchange matrix: a function the table does not list (a
+/// Co-Simulation function) is forbidden in every state.
+const MATRIX: Matrix<&str> = Matrix {
+    scenarios: SCENARIOS,
+    functions: &ALL_F,
+    name: |f| format!("fmi2{f}"),
+    call,
+    allowed,
+    provided: |f, fmu| !unsupported(f, fmu),
+    succeeded: |_, s| ok_status(s),
+    next_state,
+};
 
 #[test]
 fn table_copy_is_complete() {
@@ -671,7 +597,7 @@ fn table_copy_is_complete() {
 fn every_function_in_every_reachable_state() {
     for fmu in me_fmus() {
         let n = abi::with_timeout(300.0, &format!("{} ME call matrix", fmu.id), move || {
-            matrix(fmu)
+            check_every_function(fmu, &MATRIX)
         });
         eprintln!(
             "{}: {n} calls checked ({} scenarios x 43 functions)",

@@ -806,6 +806,8 @@ impl Inst<'_> {
 mod state_bytes;
 pub use state_bytes::*;
 
+pub mod matrix;
+
 /// Runs `f` in a thread and panics if it has not finished after `secs`
 /// (a hang is a failure, not a stuck test run).
 pub fn with_timeout<T: Send + 'static>(
