@@ -7,6 +7,9 @@
 //! 1 ms steps, every controller input connected to the plant output of the
 //! same name.
 
+mod common;
+
+use common::fmu_model::{vr, Log};
 use nalgebra::Vector6;
 use spacerobot::control::planner::{PlannerParams, TaskParams};
 use spacerobot::control::predictor::{Measured, Predictor, TOL};
@@ -14,42 +17,10 @@ use spacerobot::control::sampled::{
     Delay, Measurement, ModelStart, SampleError, SampledController, Sampling,
 };
 use spacerobot::control::tracker::TrackerParams;
-use spacerobot::fmi::{FmuModel, ModelLog};
+use spacerobot::fmi::FmuModel;
 use spacerobot::fmus::controller::{Controller, MEASURED};
 use spacerobot::fmus::plant;
 use spacerobot::model::{Data, Model, Params};
-
-#[derive(Default)]
-struct Log {
-    events: Vec<String>,
-}
-
-impl ModelLog for Log {
-    fn warning(&mut self, m: &str) {
-        self.events.push(m.to_string());
-    }
-    fn event(&mut self, m: &str) {
-        self.events.push(m.to_string());
-    }
-    fn integrator(&mut self, _: std::fmt::Arguments<'_>) {}
-}
-
-impl Log {
-    /// The controller's messages about failed predictions.
-    fn failed_predictions(&self) -> usize {
-        self.events
-            .iter()
-            .filter(|e| e.contains("predict") && e.contains("failed"))
-            .count()
-    }
-}
-
-fn vr(m: &dyn FmuModel, name: &str) -> u32 {
-    m.description()
-        .variable_by_name(name)
-        .unwrap_or_else(|| panic!("no {name}"))
-        .value_reference
-}
 
 /// When a master reads every controller output, besides the `tau` it passes
 /// on after setting the measured inputs.
@@ -165,7 +136,7 @@ fn gauss_seidel(n: usize, reads: Reads, delay: Option<i32>) -> (Vec<Vec<u64>>, u
     }
     ctrl.terminate(&mut ctrl_log);
     let predictions = ctrl.predictions();
-    (out, predictions, ctrl_log.failed_predictions())
+    (out, predictions, ctrl_log.failed_predictions().len())
 }
 
 const N: usize = 400;
@@ -258,7 +229,7 @@ fn plant_q(n: usize, jacobi: bool) -> Vec<[f64; 6]> {
         out.push(std::array::from_fn(|i| plant.get_real(q[i])));
     }
     ctrl.terminate(&mut ctrl_log);
-    assert_eq!(ctrl_log.failed_predictions(), 0);
+    assert_eq!(ctrl_log.failed_predictions(), Vec::<&String>::new());
     out
 }
 

@@ -13,47 +13,19 @@
 //! predicted state's torque is, at every sample, the one the measurement
 //! then gives, in either master order.
 
+mod common;
+
+use common::fmu_model::{vr, Log};
 use nalgebra::{Quaternion, UnitQuaternion, Vector3, Vector6};
 use spacerobot::control::planner::Pose;
 use spacerobot::control::predictor::{Measured, Predictor};
 use spacerobot::control::tracker::BaseState;
 use spacerobot::control::Coords;
-use spacerobot::fmi::{FmuModel, ModelLog};
+use spacerobot::fmi::FmuModel;
 // the Real signals the controller measures (plant output -> controller input)
 use spacerobot::fmus::controller::MEASURED;
 use spacerobot::fmus::{controller, plant};
 use spacerobot::model::{Model, Params};
-
-#[derive(Default)]
-struct Log {
-    events: Vec<String>,
-}
-impl ModelLog for Log {
-    fn warning(&mut self, m: &str) {
-        self.events.push(m.to_string());
-    }
-    fn event(&mut self, m: &str) {
-        self.events.push(m.to_string());
-    }
-    fn integrator(&mut self, _: std::fmt::Arguments<'_>) {}
-}
-
-impl Log {
-    /// The controller's messages about failed predictions.
-    fn failed_predictions(&self) -> Vec<&String> {
-        self.events
-            .iter()
-            .filter(|e| e.contains("predict") && e.contains("failed"))
-            .collect()
-    }
-}
-
-fn vr(m: &dyn FmuModel, name: &str) -> u32 {
-    m.description()
-        .variable_by_name(name)
-        .unwrap_or_else(|| panic!("no {name}"))
-        .value_reference
-}
 
 #[derive(Clone, Copy, PartialEq)]
 enum Order {

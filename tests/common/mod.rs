@@ -1,8 +1,10 @@
 //! Shared helpers of the model tests: a seeded RNG, random configurations
 //! (including straight, nearly straight and nearly folded segments), and
-//! finite-difference helpers.
+//! finite-difference helpers; the FMUs' model code in process
+//! ([`fmu_model`]).
 #![allow(dead_code)]
 
+pub mod fmu_model;
 pub mod scenarios;
 
 use nalgebra::{Matrix3, UnitQuaternion, Vector3, Vector6};
