@@ -366,8 +366,14 @@ impl ControllerVrs {
             &self.ee_r.vrs(),
             &self.ee_quat.vrs(),
         ];
-        let all = parts.concat();
-        all.try_into().expect("MEASURED_LEN measured inputs")
+        // no allocation: it serves every set of an input
+        let mut out = [0; MEASURED_LEN];
+        let mut all = parts.into_iter().flatten();
+        for o in out.iter_mut() {
+            *o = *all.next().expect("MEASURED_LEN measured inputs");
+        }
+        assert!(all.next().is_none(), "MEASURED_LEN measured inputs");
+        out
     }
 }
 

@@ -105,15 +105,19 @@ impl StateVrs {
             &self.r0.vrs()[..],
             &self.quat.vrs()[..],
         ];
-        for (o, vr) in out.iter_mut().zip(parts.concat()) {
-            *o = vr;
+        for (o, vr) in out.iter_mut().zip(parts.into_iter().flatten()) {
+            *o = *vr;
         }
         out
     }
 
-    /// Whether `vr` is one of the elements.
+    /// Whether `vr` is one of the elements (no allocation: it serves every
+    /// get and set of a value).
     pub fn contains(&self, vr: u32) -> bool {
-        self.vrs().contains(&vr)
+        self.x.contains(vr)
+            || self.xd.contains(vr)
+            || self.r0.contains(vr)
+            || self.quat.contains(vr)
     }
 }
 

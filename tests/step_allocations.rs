@@ -1,0 +1,107 @@
+//! A closed-loop exchange allocates nothing on the heap: through the C ABI,
+//! for every registry FMU, 100 communication steps of setting every Real
+//! input, reading every Real output and `fmi2DoStep` count no allocation
+//! (a counting global allocator, this test binary only). The set and get
+//! paths run once per value per step in every master, so an allocation
+//! there costs more than the dynamics of small steps.
+
+use spacerobot::ffi::*;
+use spacerobot::fmi::types::{fmi2CallbackFunctions, Fmi2Status};
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::ffi::CString;
+use std::ptr::{null, null_mut};
+use std::sync::atomic::{AtomicUsize, Ordering::Relaxed};
+
+struct Counting;
+static ALLOCS: AtomicUsize = AtomicUsize::new(0);
+
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, l: Layout) -> *mut u8 {
+        ALLOCS.fetch_add(1, Relaxed);
+        System.alloc(l)
+    }
+    unsafe fn dealloc(&self, p: *mut u8, l: Layout) {
+        System.dealloc(p, l)
+    }
+    unsafe fn realloc(&self, p: *mut u8, l: Layout, n: usize) -> *mut u8 {
+        ALLOCS.fetch_add(1, Relaxed);
+        System.realloc(p, l, n)
+    }
+}
+
+#[global_allocator]
+static A: Counting = Counting;
+
+#[test]
+fn set_get_and_step_allocate_nothing() {
+    let cb = fmi2CallbackFunctions {
+        logger: None,
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: null_mut(),
+    };
+    let name = CString::new("alloc").unwrap();
+    for entry in spacerobot::fmus::registry() {
+        let desc = (entry.description)();
+        let real = |causality| -> Vec<(u32, f64)> {
+            desc.variables
+                .iter()
+                .filter(|v| v.causality == causality)
+                .filter_map(|v| match v.var_type {
+                    model_description::VarType::Real { start, .. } => {
+                        Some((v.value_reference, start.unwrap_or(0.0)))
+                    }
+                    _ => None,
+                })
+                .collect()
+        };
+        let (in_vrs, in_vals): (Vec<u32>, Vec<f64>) = real(model_description::Causality::Input)
+            .into_iter()
+            .unzip();
+        let out_vrs: Vec<u32> = real(model_description::Causality::Output)
+            .into_iter()
+            .map(|(vr, _)| vr)
+            .collect();
+        assert!(!in_vrs.is_empty() && !out_vrs.is_empty());
+        let mut outs = vec![0.0; out_vrs.len()];
+        let guid = CString::new(desc.guid.as_str()).unwrap();
+        let c = unsafe {
+            let c = fmi2Instantiate(name.as_ptr(), 1, guid.as_ptr(), null(), &cb, 0, 0);
+            assert!(!c.is_null());
+            assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), Fmi2Status::OK);
+            assert_eq!(fmi2EnterInitializationMode(c), Fmi2Status::OK);
+            let s = fmi2SetReal(c, in_vrs.as_ptr(), in_vrs.len(), in_vals.as_ptr());
+            assert_eq!(s, Fmi2Status::OK);
+            assert_eq!(fmi2ExitInitializationMode(c), Fmi2Status::OK);
+            c
+        };
+        let exchange = |t: f64, outs: &mut [f64]| unsafe {
+            let s = fmi2SetReal(c, in_vrs.as_ptr(), in_vrs.len(), in_vals.as_ptr());
+            assert_eq!(s, Fmi2Status::OK);
+            let s = fmi2GetReal(c, out_vrs.as_ptr(), out_vrs.len(), outs.as_mut_ptr());
+            assert_eq!(s, Fmi2Status::OK);
+            // one value at a time too, as some masters read
+            for (vr, o) in out_vrs.iter().zip(outs.iter_mut()) {
+                assert_eq!(fmi2GetReal(c, vr, 1, o), Fmi2Status::OK);
+            }
+            for (vr, v) in in_vrs.iter().zip(&in_vals) {
+                assert_eq!(fmi2SetReal(c, vr, 1, v), Fmi2Status::OK);
+            }
+            assert_eq!(fmi2DoStep(c, t, 1e-3, 1), Fmi2Status::OK);
+        };
+        exchange(0.0, &mut outs);
+        let before = ALLOCS.load(Relaxed);
+        for k in 1..=100 {
+            exchange(k as f64 * 1e-3, &mut outs);
+        }
+        let allocs = ALLOCS.load(Relaxed) - before;
+        unsafe { fmi2FreeInstance(c) };
+        assert!(outs.iter().all(|v| v.is_finite()));
+        assert_eq!(
+            allocs, 0,
+            "{}: {allocs} heap allocations in 100 steps of set, get and do_step",
+            desc.model_name
+        );
+    }
+}
