@@ -437,12 +437,12 @@ const MAX_END_EVALUATIONS: u64 = 6;
 /// most this (units of the tolerance): then the end evaluated is the result.
 const END_SETTLED: f64 = 1e-6;
 /// An end iteration that moved the end by at most this (units of the
-/// tolerance) lends its velocity passes to the next: `C nu` at the old
-/// end's configuration (and the old node states) instead of the new ones,
-/// an error of about the move times the slow terms' effect on the end (the
-/// ratio of the next iteration's move to this one's, under 1e-4 at 1 ms
-/// steps of the held-torque scenario, where the first move is 2.5e-3 at
-/// the median, 2e-2 at most), so about [`END_SETTLED`] at this bound.
+/// tolerance) ends the iteration: the moved end, evaluated in full, is the
+/// result, without a further sweep. The slow terms there would move it
+/// again by about the move times their effect on the end (the ratio of the
+/// next iteration's move to this one's, under 1e-4 at 1 ms steps of the
+/// held-torque scenario, where the first move is 2.5e-3 at the median,
+/// 2e-2 at most), so about [`END_SETTLED`] at this bound.
 const REUSE_SETTLED: f64 = 0.05;
 /// The middle is settled when the correction moves it by at most this
 /// (units of the tolerance); else its slow terms are taken again.
@@ -659,11 +659,10 @@ impl<'a> Frame<'a> {
 }
 
 /// A converged node iteration: the surrogate, and per node the values it
-/// was built from and the velocity pass used.
+/// was built from.
 struct Swept {
     sg: Surrogate,
     vals: [NodeValues; M],
-    velocity: [Vector12; M],
 }
 
 /// Node sweeps from the node states `states` with the slow terms `slow` at
@@ -671,8 +670,7 @@ struct Swept {
 /// input and the elastic force at the node's state, `M` and `C nu` from
 /// `slow`), builds the surrogate and moves the nodes onto it, until no node
 /// moves by more than `settled` (units of the tolerance). Where `C nu` is
-/// an offset to a velocity pass, `held` gives the passes per node (made at
-/// an earlier sweep's node states) or `None`: a pass at each node's state.
+/// an offset to a velocity pass, the pass is taken at each node's state.
 /// Returns the converged iteration (`None`: it did not converge in
 /// [`MAX_SWEEPS`]) and the velocity passes made.
 #[allow(clippy::too_many_arguments)]
@@ -681,27 +679,19 @@ fn sweeps(
     ws: &mut Workspace,
     fr: &Frame,
     slow: Slow,
-    held: Option<&[Vector12; M]>,
     states: &mut [State; M],
     settled: f64,
     input: &mut dyn JointInput,
 ) -> Result<(Option<Swept>, u64), IntegrationError> {
     let mut vals = [node_values(&fr.start.y, &fr.start.f); M];
-    let mut velocity = [Vector12::zeros(); M];
     let mut partial = 0;
     for _ in 0..MAX_SWEEPS {
         for i in 1..M {
             let ti = fr.start.t + NODES[i] * fr.h;
             let (chol, mass, node_bias, offset) = slow.node(i);
             let f = if offset {
-                velocity[i] = match held {
-                    Some(v) => v[i],
-                    None => {
-                        partial += 1;
-                        repeated_velocity_bias(model, ws, &states[i].nu(), ti)?
-                    }
-                };
-                let bias = node_bias + velocity[i];
+                partial += 1;
+                let bias = node_bias + repeated_velocity_bias(model, ws, &states[i].nu(), ti)?;
                 rate_with_bias(model, chol, mass, &bias, ti, &states[i], input)?
             } else {
                 rate_with_bias(model, chol, mass, node_bias, ti, &states[i], input)?
@@ -716,7 +706,7 @@ fn sweeps(
             *st = next;
         }
         if change <= settled {
-            let sw = Swept { sg, vals, velocity };
+            let sw = Swept { sg, vals };
             return Ok((Some(sw), partial));
         }
     }
@@ -735,16 +725,7 @@ fn frozen_sweeps(
 ) -> Result<(Option<Swept>, [State; M], u64), IntegrationError> {
     let mut states = fr.predicted();
     let frozen = Slow::Frozen(&fr.start.slow);
-    let (sw, partial) = sweeps(
-        model,
-        ws,
-        fr,
-        frozen,
-        None,
-        &mut states,
-        SWEEP_SETTLED,
-        input,
-    )?;
+    let (sw, partial) = sweeps(model, ws, fr, frozen, &mut states, SWEEP_SETTLED, input)?;
     Ok((sw, states, partial))
 }
 
@@ -850,10 +831,10 @@ pub fn project_momentum(mass: &Matrix12, y: &State, p: &Vector3<f64>, l: &Vector
 /// middle and that end, `C nu` as its velocity pass at the end's
 /// configuration at each node's velocity plus the interpolated offsets of
 /// the start and the middle. When that moves the end by at most
-/// [`END_SETTLED`] the evaluated end is the result; else the moved end is
-/// evaluated in full and the iteration repeats (at most
-/// [`MAX_END_EVALUATIONS`]; after a move of at most `REUSE_SETTLED` with
-/// the last iteration's velocity passes). The error estimate is the larger
+/// [`END_SETTLED`] the evaluated end is the result; after a move of at
+/// most [`REUSE_SETTLED`] the moved end, evaluated in full, is; else the
+/// moved end is evaluated and the iteration repeats (at most
+/// [`MAX_END_EVALUATIONS`]). The error estimate is the larger
 /// of the collocation error and the interpolation error of the slow terms
 /// (the quadratics against the lines through the ends, weighted by
 /// `SLOW_WEIGHT`).
@@ -910,7 +891,6 @@ pub fn step(
         ws,
         &fr,
         Slow::Factors(t0, &line_chol, &line),
-        None,
         &mut states,
         SWEEP_SETTLED,
         input,
@@ -918,29 +898,34 @@ pub fn step(
     let mut sg = pred2.map_or(pred.sg, |p| p.sg);
     let mut y_raw = states[M - 1];
     let mut evaluations = 0;
-    // the velocity passes of the last end iteration when it moved the end
-    // by at most REUSE_SETTLED and kept the middle: `C nu` at the end's
-    // configuration at the start's, the middle's and the nodes' velocities
-    let mut reuse: Option<(Vector12, Vector12, [Vector12; M])> = None;
     let mut t_end = SlowTerms::NONE;
     let mut nodes = [NodeTerms::NONE; M - 1];
+    // the error estimate of a correction whose moved end is the result
+    // once evaluated (see REUSE_SETTLED)
+    let mut settled: Option<(f64, bool)> = None;
     loop {
         if evaluations >= MAX_END_EVALUATIONS {
             return Ok(not_converged(evaluations, partial, configurations));
         }
         let (y, f) = end_state(model, ws, t1, &y_raw, momentum, input, &mut t_end)?;
         evaluations += 1;
+        if let Some((err, slow_limited)) = settled {
+            return Ok(Attempt {
+                y,
+                f,
+                slow: t_end,
+                err,
+                evaluations,
+                partial,
+                configurations,
+                converged: true,
+                slow_limited,
+            });
+        }
         // the end's configuration at the start's and the middle's velocities
-        let (c0, cm) = match &reuse {
-            Some((c0, cm, _)) => (*c0, *cm),
-            None => {
-                partial += 2;
-                (
-                    repeated_velocity_bias(model, ws, &nu0, t1)?,
-                    repeated_velocity_bias(model, ws, &mid.y.nu(), t1)?,
-                )
-            }
-        };
+        let c0 = repeated_velocity_bias(model, ws, &nu0, t1)?;
+        let cm = repeated_velocity_bias(model, ws, &mid.y.nu(), t1)?;
+        partial += 2;
         let (o0, om) = (t0.bias - c0, mid.slow.bias - cm);
         let zero = Vector12::zeros();
         combined(
@@ -955,7 +940,6 @@ pub fn step(
             ws,
             &fr,
             Slow::Nodes(&nodes),
-            reuse.as_ref().map(|r| &r.2),
             &mut states,
             SWEEP_SETTLED,
             input,
@@ -967,7 +951,7 @@ pub fn step(
         let change = scaled_distance(&states[M - 1].0, &y_raw.0, tol);
         let mid_now = fr.at(&corr.sg, 0.5 * h, &gt_mid);
         let mid_change = scaled_distance(&mid_now.0, &mid.y.0, tol);
-        if change <= END_SETTLED && mid_change <= MID_SETTLED {
+        if change <= REUSE_SETTLED && mid_change <= MID_SETTLED {
             let e_slow = interpolation_error(
                 &fr,
                 &corr,
@@ -977,24 +961,35 @@ pub fn step(
                 [&o0, &om],
             );
             let e_coll = collocation_error(&fr, &sg, &y_raw);
-            return Ok(Attempt {
-                y,
-                f,
-                slow: t_end,
-                err: e_coll.max(e_slow * SLOW_WEIGHT),
-                evaluations,
-                partial,
-                configurations,
-                converged: true,
-                slow_limited: e_slow * SLOW_WEIGHT > e_coll,
-            });
+            let est = (
+                e_coll.max(e_slow * SLOW_WEIGHT),
+                e_slow * SLOW_WEIGHT > e_coll,
+            );
+            if change <= END_SETTLED {
+                return Ok(Attempt {
+                    y,
+                    f,
+                    slow: t_end,
+                    err: est.0,
+                    evaluations,
+                    partial,
+                    configurations,
+                    converged: true,
+                    slow_limited: est.1,
+                });
+            }
+            // the moved end, evaluated, is the result: the slow terms there
+            // would move it again by about 1e-4 of this move (at most
+            // END_SETTLED x 5 at this bound), below what a further sweep
+            // resolves
+            settled = Some(est);
+            y_raw = states[M - 1];
+            continue;
         }
-        reuse = (change <= REUSE_SETTLED).then_some((c0, cm, corr.velocity));
         if mid_change > MID_SETTLED {
             mid = middle(model, ws, &mid_now, t1)?;
             configurations += 1;
             partial += 1;
-            reuse = None;
         }
         sg = corr.sg;
         y_raw = states[M - 1];
@@ -1046,16 +1041,7 @@ pub fn step_linear(
     let line = |c: f64| [1.0 - c, c, 0.0];
     combined(&mut nodes, &[(t0, &o0), (&t_end, &zero)], line, true, t1)?;
     let slow = Slow::Nodes(&nodes);
-    let (corr, _) = sweeps(
-        model,
-        ws,
-        &fr,
-        slow,
-        None,
-        &mut states,
-        SWEEP_SETTLED,
-        input,
-    )?;
+    let (corr, _) = sweeps(model, ws, &fr, slow, &mut states, SWEEP_SETTLED, input)?;
     let Some(corr) = corr else {
         return Ok(None);
     };

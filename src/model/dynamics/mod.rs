@@ -60,7 +60,17 @@
 //! The configuration pass is kept in `data` with the configuration it is
 //! of: [`dynamics_terms`] at a configuration `data` holds it for (a new
 //! `nu` only, as the momentum projection of the modal integrator makes) runs
-//! the velocity pass alone. The frames (`data.frames`) come out as
+//! the velocity pass alone.
+//!
+//! *Velocity forms* (for many velocities at one configuration,
+//! [`bias_forces_held`]): every term of a segment's `B_j` and `Cown` is
+//! linear in its start frame's `a`, `alpha` or bilinear/quadratic in
+//! `(w, xdot)`, so the sums over its bodies can be taken once per
+//! configuration as matrices and vectors (the segment's inertia and own
+//! columns for `a`, `alpha`; 3x3 forms for `w x xdot` and `w w`; one vector
+//! per monomial of `xdot`); a velocity then costs the recursion over the
+//! three segment frames and a few dozen operations per segment, not per
+//! body (the forms cost 1.4 velocity passes to build, each use 0.14). The frames (`data.frames`) come out as
 //! [`super::kinematics::forward_kinematics`] gives them; of the bodies only
 //! the positions (`data.bodies[k].p`) are filled.
 //!
