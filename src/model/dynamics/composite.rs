@@ -380,9 +380,27 @@ fn velocity_forms(model: &Model, t: &Terms, cfg: &Configuration) -> [SegmentForm
         let mut sd = [Matrix3::<f64>::zeros(); 2];
         let mut yd = [Vector3::<f64>::zeros(); 2];
         let mut u = Vector3::zeros();
-        let mut tf = [Vector3::<f64>::zeros(); 3];
-        let mut tn = [Vector3::<f64>::zeros(); 3];
-        let mut tc = [Vector2::<f64>::zeros(); 3];
+        // The terms quadratic in xd alone. With `dw = 2 s^2 x . xd`,
+        // `ddw = 2 s^2 |xd|^2`, `zeta = x_0 xd_1 - x_1 xd_0`
+        // (pcc::bias_sparse), per monomial `mo` of xd: the section's
+        // `d2p = (a1 X2 + a2 D) xh + 2 a2 v + (g1 X2 + g2 D) e_z` and
+        // `omdot = Z (r xh + sg e_z) + ta w` with the segment's
+        // `xh = (x, 0)`, `X2 = (x_0^2, 2 x_0 x_1, x_1^2)`, `D = (1, 0, 1)`,
+        // `Z = (-x_0 x_1, x_0^2 - x_1^2, x_0 x_1)`, the vectors `v`, `w` of
+        // the monomial, and the body's scalars `a1 = 4 s^6 l c2''`,
+        // `a2 = 2 s^4 l c2'`, `g1 = 4 s^5 l c1''`, `g2 = 2 s^3 l c1'`,
+        // `r = 2 s^5 c3'`, `sg = 2 s^4 c2'`, `ta = s^3 c3`: the bodies' sums
+        // weight a few vectors and matrices by those scalars, and
+        // `w_rel x I w_rel` has `om_c . (...) = +-(om_0 x om_1) . I om_d`.
+        let (mut sa1, mut sa2, mut sg1, mut sg2) = (0.0, 0.0, 0.0, 0.0);
+        let mut pa = [Vector3::<f64>::zeros(); 4];
+        let mut ir = [Matrix3::<f64>::zeros(); 3];
+        let mut gyro = [Vector3::<f64>::zeros(); 3];
+        let mut dx = [[0.0f64; 4]; 2];
+        let mut dv = [Vector2::<f64>::zeros(); 2];
+        let mut yr = [0.0f64; 2];
+        let mut yt = [Vector2::<f64>::zeros(); 2];
+        let mut ny = [0.0f64; 2];
         while k < model.bodies.len() && model.bodies[k].segment == i {
             let body = &model.bodies[k];
             let bt = &t.bodies[k];
@@ -398,42 +416,44 @@ fn velocity_forms(model: &Model, t: &Terms, cfg: &Configuration) -> [SegmentForm
             }
             yd[0] += y0;
             yd[1] += y1;
-            u += dp1.cross(&dp0) * (2.0 * m) + om1.cross(&y0) - om0.cross(&y1)
-                + il * om0.cross(&om1);
-            // the terms quadratic in xd alone, per monomial: the sections'
-            // d2p[xd, xd] and omdot xd (pcc::bias_sparse written out in
-            // dw = a . xd, ddw = 2 s^2 |xd|^2, zeta = b . xd) and w_rel x I w_rel
+            let n = om0.cross(&om1);
+            let (c01, c10) = (om0.cross(&y1), om1.cross(&y0));
+            u += dp1.cross(&dp0) * (2.0 * m) + c10 - c01 + il * n;
+            gyro[0] += om0.cross(&y0);
+            gyro[1] += c01 + c10;
+            gyro[2] += om1.cross(&y1);
+            ny[0] += n.dot(&y0);
+            ny[1] += n.dot(&y1);
             let f = &bt.series;
             let s = body.s;
             let s2 = s * s;
-            let a = x * (2.0 * s2);
-            let bz = Vector2::new(-x.y, x.x);
-            let dw2 = [a.x * a.x, 2.0 * a.x * a.y, a.y * a.y];
-            let ddw = [2.0 * s2, 0.0, 2.0 * s2];
-            let kd = 2.0 * s2 * l * f.d1[1];
-            let gd = [[kd * a.x, kd * a.y, 0.0], [0.0, kd * a.x, kd * a.y]];
-            let zdw = [bz.x * a.x, bz.x * a.y + bz.y * a.x, bz.y * a.y];
-            let zx = [[bz.x, bz.y, 0.0], [0.0, bz.x, bz.y]];
             let s3 = s2 * s;
-            let gyro = [
-                om0.cross(&y0),
-                om0.cross(&y1) + om1.cross(&y0),
-                om1.cross(&y1),
-            ];
-            for mo in 0..3 {
-                let gv = s2 * l * (f.d2[1] * dw2[mo] + f.d1[1] * ddw[mo]);
-                let gz = s * l * (f.d2[0] * dw2[mo] + f.d1[0] * ddw[mo]);
-                let bp = Vector3::new(x.x * gv + gd[0][mo], x.y * gv + gd[1][mo], gz);
-                let bom = Vector3::new(
-                    s3 * (x.x * f.d1[2] * zdw[mo] + f.c[2] * zx[0][mo]),
-                    s3 * (x.y * f.d1[2] * zdw[mo] + f.c[2] * zx[1][mo]),
-                    s2 * f.d1[1] * zdw[mo],
-                );
-                let fk = bp * m;
-                let tk = il * bom + gyro[mo];
-                tf[mo] += fk;
-                tn[mo] += p.cross(&fk) + tk;
-                tc[mo] += Vector2::new(dp0.dot(&fk) + om0.dot(&tk), dp1.dot(&fk) + om1.dot(&tk));
+            let s4 = s2 * s2;
+            let ma1 = m * 4.0 * s4 * s2 * l * f.d2[1];
+            let ma2 = m * 2.0 * s4 * l * f.d1[1];
+            let mg1 = m * 4.0 * s4 * s * l * f.d2[0];
+            let mg2 = m * 2.0 * s3 * l * f.d1[0];
+            let (r, sg, ta) = (2.0 * s4 * s * f.d1[2], 2.0 * s4 * f.d1[1], s3 * f.c[2]);
+            sa1 += ma1;
+            sa2 += ma2;
+            sg1 += mg1;
+            sg2 += mg2;
+            pa[0] += p * ma1;
+            pa[1] += p * ma2;
+            pa[2] += p * mg1;
+            pa[3] += p * mg2;
+            ir[0] += il * r;
+            ir[1] += il * sg;
+            ir[2] += il * ta;
+            for (c, (dpc, yc)) in [(&dp0, &y0), (&dp1, &y1)].into_iter().enumerate() {
+                let dxh = dpc.x * x.x + dpc.y * x.y;
+                dx[c][0] += ma1 * dxh;
+                dx[c][1] += ma2 * dxh;
+                dx[c][2] += mg1 * dpc.z;
+                dx[c][3] += mg2 * dpc.z;
+                dv[c] += Vector2::new(dpc.x, dpc.y) * ma2;
+                yr[c] += r * (yc.x * x.x + yc.y * x.y) + sg * yc.z;
+                yt[c] += Vector2::new(yc.x, yc.y) * ta;
             }
             k += 1;
         }
@@ -444,9 +464,50 @@ fn velocity_forms(model: &Model, t: &Terms, cfg: &Configuration) -> [SegmentForm
             sf.q[d] = pd[d] - sd[d] * 0.5 - e;
         }
         sf.u = u;
-        sf.tf = tf;
-        sf.tn = tn;
-        sf.tc = tc;
+        let xh = Vector3::new(x.x, x.y, 0.0);
+        let ez = Vector3::z();
+        let x2 = [x.x * x.x, 2.0 * x.x * x.y, x.y * x.y];
+        let dd = [1.0, 0.0, 1.0];
+        let zz = [-x.x * x.y, x.x * x.x - x.y * x.y, x.x * x.y];
+        let v = [
+            Vector2::new(x.x, 0.0),
+            Vector2::new(x.y, x.x),
+            Vector2::new(0.0, x.y),
+        ];
+        let w = [
+            Vector2::new(-x.y, 0.0),
+            Vector2::new(x.x, -x.y),
+            Vector2::new(0.0, x.x),
+        ];
+        let ir_dir = ir[0] * xh + ir[1] * ez;
+        for mo in 0..3 {
+            let (v3, w3) = (
+                Vector3::new(v[mo].x, v[mo].y, 0.0),
+                Vector3::new(w[mo].x, w[mo].y, 0.0),
+            );
+            let (cx, cz) = (x2[mo], dd[mo]);
+            sf.tf[mo] = xh * (sa1 * cx + sa2 * cz) + v3 * (2.0 * sa2) + ez * (sg1 * cx + sg2 * cz);
+            sf.tn[mo] = (pa[0] * cx + pa[1] * cz).cross(&xh)
+                + (pa[1] * 2.0).cross(&v3)
+                + (pa[2] * cx + pa[3] * cz).cross(&ez)
+                + ir_dir * zz[mo]
+                + ir[2] * w3
+                + gyro[mo];
+            for c in 0..2 {
+                sf.tc[mo][c] = dx[c][0] * cx
+                    + dx[c][1] * cz
+                    + 2.0 * dv[c].dot(&v[mo])
+                    + dx[c][2] * cx
+                    + dx[c][3] * cz
+                    + yr[c] * zz[mo]
+                    + yt[c].dot(&w[mo]);
+            }
+        }
+        // w_rel x I w_rel seen by the own columns
+        sf.tc[1][0] += ny[0];
+        sf.tc[2][0] += ny[1];
+        sf.tc[0][1] -= ny[0];
+        sf.tc[1][1] -= ny[1];
     }
     out
 }
