@@ -9,12 +9,16 @@
 //! at the measured states) and printed in units of it: the planner (outputs
 //! and advance), the tracker, the whole step without prediction
 //! ([`SampledController`] outputs and step, Gauss-Seidel) and the
-//! one-sample prediction.
+//! one-sample prediction. Last, the planner's DLS alone (eq. 61) on the
+//! planner's Jacobians at the same samples: the SVD, the symmetric
+//! eigendecomposition of `J^T J`, the planner's path (LU where no damping
+//! acts, else the eigendecomposition) and, as the reference line, the path
+//! it replaced (LU, else the SVD).
 //!
 //! Run: `cargo bench --bench controller`
 
 use nalgebra::Vector6;
-use spacerobot::control::planner::Planner;
+use spacerobot::control::planner::{dls_solve, dls_solve_eigen, dls_solve_fast, Planner};
 use spacerobot::control::planner::{PlannerOutput, PlannerParams, Pose, TaskParams};
 use spacerobot::control::predictor::{Measured, Predictor};
 use spacerobot::control::sampled::{Delay, Measurement, ModelStart, SampledController, Sampling};
@@ -22,6 +26,7 @@ use spacerobot::control::tracker::{Previous, Tracker, TrackerParams};
 use spacerobot::fmi::ModelLog;
 use spacerobot::fmus::{controller, plant};
 use spacerobot::model::coords::{bending_from_paper, paper_jacobian};
+use spacerobot::model::Matrix6;
 use spacerobot::model::{forward_dynamics, Configuration, Data, Model, Params, Vector12};
 use std::time::Instant;
 
@@ -230,6 +235,59 @@ fn pieces() {
         "controller step, Jacobi order (read, set, read, step)",
     ];
     let mut times = vec![Vec::new(); names.len()];
+    // the planner's DLS systems at the samples, as the first evaluation of
+    // its outputs has them
+    let systems: Vec<(Matrix6, Vector6<f64>)> = {
+        let mut planner = Planner::new(PlannerParams::default(), params.clone()).unwrap();
+        let m0 = &samples[0].m;
+        planner
+            .init(
+                &Pose::new(m0.base.r, m0.base.q),
+                &PlannerParams::default().q_start,
+                &TaskParams::default(),
+            )
+            .unwrap();
+        samples
+            .iter()
+            .map(|x| {
+                let sys = planner.dls_system(x.t, &x.m.ee).unwrap();
+                planner.advance(x.t, H, &x.m.ee).unwrap();
+                sys
+            })
+            .collect()
+    };
+    let (lm, eps) = (
+        PlannerParams::default().lambda_max,
+        PlannerParams::default().eps,
+    );
+    let damped = systems
+        .iter()
+        .filter(|(j, y)| dls_solve_fast(j, y, lm, eps).1.is_some())
+        .count();
+    let dls_names = [
+        "DLS: SVD (dls_solve)",
+        "DLS: eigendecomposition of J^T J (dls_solve_eigen)",
+        "DLS: the planner's (LU, else eigen: dls_solve_fast)",
+        "DLS: before (LU, else SVD), the reference",
+    ];
+    let mut dls_times = vec![Vec::new(); dls_names.len()];
+    let per_system = |f: &dyn Fn(&Matrix6, &Vector6<f64>) -> f64| {
+        let s = Instant::now();
+        let mut acc = 0.0;
+        for (j, y) in &systems {
+            acc += f(j, y);
+        }
+        std::hint::black_box(acc);
+        s.elapsed().as_secs_f64() / systems.len() as f64
+    };
+    for _round in 0..ROUNDS {
+        dls_times[0].push(per_system(&|j, y| dls_solve(j, y, lm, eps).0[0]));
+        dls_times[1].push(per_system(&|j, y| {
+            dls_solve_eigen(j, y, lm, eps).map_or(f64::NAN, |r| r.0[0])
+        }));
+        dls_times[2].push(per_system(&|j, y| dls_solve_fast(j, y, lm, eps).0[0]));
+        dls_times[3].push(per_system(&|j, y| dls_before(j, y, lm, eps)[0]));
+    }
     for _round in 0..ROUNDS {
         times[0].push(per_sample(&samples, |x| {
             let m = &x.m;
@@ -299,12 +357,34 @@ fn pieces() {
     for (name, t) in names.iter().zip(&best) {
         println!("  {name:54}: {:7.2} us = {:5.2} E", t * 1e6, t / e);
     }
+    println!(
+        "  the planner's DLS alone on its Jacobians at the same samples (damping active at {damped} of {}):",
+        systems.len()
+    );
+    for (name, t) in dls_names.iter().zip(dls_times) {
+        let t = t.into_iter().fold(f64::INFINITY, f64::min);
+        println!("  {name:54}: {:7.2} us = {:5.2} E", t * 1e6, t / e);
+    }
     let (gs, jacobi) = (best[3], best[5]);
     println!(
         "  (one-step predictions left to the error-controlled integrator: {})\n  the prediction in the Jacobi step (its excess over the Gauss-Seidel step, less one tracker evaluation): {:.2} E",
         predictor.fallbacks(),
         (jacobi - gs - best[2]) / e
     );
+}
+
+/// The planner's DLS before the eigendecomposition path, kept as the
+/// benchmark's reference: LU where `J^T J - eps^2 (1 + 1e-9) I` has a
+/// Cholesky factor, else the SVD.
+fn dls_before(j: &Matrix6, y: &Vector6<f64>, lambda_max: f64, eps: f64) -> Vector6<f64> {
+    let margin = eps.max(0.0).powi(2) * (1.0 + 1e-9);
+    let shifted = j.transpose() * j - Matrix6::identity() * margin;
+    if nalgebra::Cholesky::new(shifted).is_some() {
+        if let Some(x) = j.lu().solve(y).filter(|x| x.iter().all(|v| v.is_finite())) {
+            return x;
+        }
+    }
+    dls_solve(j, y, lambda_max, eps).0
 }
 
 struct Io {

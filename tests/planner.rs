@@ -97,19 +97,24 @@ fn sweep(name: &str, config: impl Fn(f64) -> Vector6<f64>, a: f64, b: f64, eps: 
         assert!(o.qd_d.norm() <= bound * rhs_bound(o) * (1.0 + 1e-9));
     }
     let (jc, jf) = (max_jump(&coarse), max_jump(&fine));
-    // the FMU's path (no SVD where every singular value exceeds eps) gives
-    // the same rates, and takes the SVD exactly where damping can act
+    // the FMU's path (LU where every singular value exceeds eps, else the
+    // eigendecomposition of J^T J) gives the same rates, and computes
+    // sigma_min exactly where damping can act (the eigen path's, measured
+    // within 1e-16 of the SVD's here)
     let fast = eval_with(800, eps, false);
     let mut skipped = 0;
+    let mut ds: f64 = 0.0;
     for (f, o) in fast.iter().zip(&fine) {
         assert!((f.qd_d - o.qd_d).norm() <= 1e-11 * o.qd_d.norm().max(1e-3));
         if f.sigma_min.is_nan() {
             skipped += 1;
             assert!(o.sigma_min > eps);
         } else {
-            assert_eq!(f.sigma_min, o.sigma_min);
+            ds = ds.max((f.sigma_min - o.sigma_min).abs());
         }
     }
+    eprintln!("{name}: sigma_min of the eigen path within {ds:.1e} of the SVD's");
+    assert!(ds < 1e-13);
     assert!(skipped > 0 && skipped < fast.len());
     // the undamped pseudo-inverse over the same sweep
     let undamped = eval(800, 0.0);
@@ -417,12 +422,12 @@ fn fast_dls_equals_svd_dls() {
                 fast_taken += 1;
             }
             Some(s) => {
-                assert_eq!(s, s_svd);
+                assert!((s - s_svd).abs() < 1e-14, "{s} vs {s_svd}");
                 svd_taken += 1;
             }
         }
     }
-    eprintln!("fast DLS: LU path {fast_taken}, SVD path {svd_taken} of 401");
+    eprintln!("fast DLS: LU path {fast_taken}, eigen path {svd_taken} of 401");
     assert!(fast_taken > 150 && svd_taken > 150);
     // non-finite input: NaN, never a panic
     let mut bad = Matrix6::identity();

@@ -53,6 +53,12 @@
 //! and bounded by `max_sigma f(sigma)` ([`dls_gain_bound`]). `eps = 0` turns the
 //! damping off (plain pseudo-inverse over the nonzero singular values).
 //!
+//! The planner evaluates the sum without an SVD ([`dls_solve_fast`]): LU
+//! where every `sigma_i > eps`, else `V diag(1/(sigma_i^2 + lambda_i^2)) V^T
+//! J^T y` from the symmetric eigendecomposition `J^T J = V diag(sigma_i^2)
+//! V^T` ([`dls_solve_eigen`]); the SVD ([`dls_solve`]) stays the reference
+//! and the fallback where no damping bounds `sigma^2 + lambda^2` away from 0.
+//!
 //! # Integration and `qdd_d`
 //!
 //! [`Planner::advance`] integrates `q_d` and the base pose with explicit Euler
@@ -140,7 +146,9 @@ use crate::model::{
     assemble_momentum_matrix, forward_kinematics, Configuration, Data, Matrix6, Model, Params,
     Vector12,
 };
-use nalgebra::{Cholesky, Matrix3, Quaternion, UnitQuaternion, Vector3, Vector6, SVD};
+use nalgebra::{
+    Cholesky, Matrix3, Quaternion, SymmetricEigen, UnitQuaternion, Vector3, Vector6, SVD,
+};
 use std::f64::consts::PI;
 use std::fmt;
 use std::sync::Arc;
@@ -200,11 +208,12 @@ pub struct PlannerParams {
     /// planner integrates its joint path in and whose Jacobian the DLS
     /// inverts (module doc, "Bending coordinates").
     pub coords: Coords,
-    /// Library only, not an FMU parameter (default false): take the SVD at
-    /// every evaluation, so that [`PlannerOutput::sigma_min`] is always known.
-    /// Otherwise the planner uses [`dls_solve_fast`], which skips the SVD
-    /// where no damping can act: the same rates to rounding, at a fifth of
-    /// the cost.
+    /// Library only, not an FMU parameter (default false): take the SVD
+    /// ([`dls_solve`], the reference) at every evaluation, so that
+    /// [`PlannerOutput::sigma_min`] is always known. Otherwise the planner
+    /// uses [`dls_solve_fast`]: LU where no damping can act, else the
+    /// eigendecomposition of `J^T J` ([`dls_solve_eigen`]); the same rates
+    /// to about `1e-16 ||J||^2 / min (sigma^2 + lambda^2)` relative.
     pub report_sigma_min: bool,
 }
 
@@ -285,9 +294,8 @@ pub struct PlannerOutput {
     /// Attitude error angle `4 atan ||sigma||` (rad).
     pub err_att: f64,
     /// Smallest singular value of `J = J_e J_g,q` (`J_e J_g,x` under
-    /// [`Coords::Bending`]); NaN where the SVD was not
-    /// taken (every singular value above `plan.eps`, see
-    /// [`PlannerParams::report_sigma_min`]).
+    /// [`Coords::Bending`]); NaN where not computed (every singular value
+    /// above `plan.eps`, see [`PlannerParams::report_sigma_min`]).
     pub sigma_min: f64,
 }
 
@@ -485,12 +493,80 @@ pub fn dls_solve(j: &Matrix6, y: &Vector6<f64>, lambda_max: f64, eps: f64) -> (V
     (out, smin)
 }
 
-/// `DLS(J) y` without an SVD where no damping can act. When
-/// `J^T J - eps^2 (1 + 1e-9) I` has a Cholesky factor, every singular value
-/// of `J` exceeds `eps`, so every `lambda_i` is 0 (eq. 62) and
-/// `DLS(J) y = J^-1 y`, solved by LU with partial pivoting. Otherwise, or if
-/// that solve fails, [`dls_solve`]. The smallest singular value is returned
-/// only when the SVD was taken.
+/// Most sweeps of the symmetric eigensolver of [`dls_solve_eigen`] (as
+/// [`SVD_MAX_ITERATIONS`]).
+const EIGEN_MAX_ITERATIONS: usize = 1000;
+
+/// Smallest `(sigma_i^2 + lambda_i^2) / ||J||^2` [`dls_solve_eigen`] accepts.
+/// Its relative error is about `1e-16 ||J||^2 / (sigma^2 + lambda^2)`, so at
+/// most about 1e-10 here (5e-12 at the defaults, `||J|| ~ 1`,
+/// `min (sigma^2 + lambda^2) = 4.8e-5`); below (no damping near a singular
+/// `J`, or a tiny `lambda_max`) the SVD is needed.
+const EIGEN_MIN_DENOM: f64 = 1e-6;
+
+/// `DLS(J) y` (eq. 61) and the smallest singular value of `J` without an SVD:
+/// with `J^T J = V diag(s_i^2) V^T` (symmetric eigendecomposition, `sigma_i =
+/// sqrt(max(s_i^2, 0))`), `DLS(J) y = V diag(1/(sigma_i^2 + lambda_i^2)) V^T
+/// J^T y`, the same sum as [`dls_solve`] since `J^T u_i = sigma_i v_i`.
+/// Squaring the condition number costs a relative error of about
+/// `1e-16 ||J||^2 / min_i (sigma_i^2 + lambda_i^2)`: `None` where that
+/// exceeds about 1e-10 (`EIGEN_MIN_DENOM`), for the caller to take the SVD.
+/// The smallest singular value is `||J v_min||` (the eigenvector of the
+/// smallest eigenvalue), accurate to about `1e-16 ||J||` like the SVD's
+/// (`sqrt(s_min^2)` itself is off by up to `1e-8 ||J||` near 0), except
+/// where the two smallest squared singular values lie within about
+/// `1e-16 ||J||^2` of each other: then up to about `1e-8 ||J||`. A
+/// non-finite `J` or `y`, or an eigensolver that does not converge, gives
+/// NaN.
+pub fn dls_solve_eigen(
+    j: &Matrix6,
+    y: &Vector6<f64>,
+    lambda_max: f64,
+    eps: f64,
+) -> Option<(Vector6<f64>, f64)> {
+    if j.iter().chain(y.iter()).any(|v| !v.is_finite()) {
+        return Some((Vector6::repeat(f64::NAN), f64::NAN));
+    }
+    dls_eigen_of(j, &j.tr_mul(j), y, lambda_max, eps)
+}
+
+/// [`dls_solve_eigen`] of finite `J`, `y` with `a = J^T J`.
+fn dls_eigen_of(
+    j: &Matrix6,
+    a: &Matrix6,
+    y: &Vector6<f64>,
+    lambda_max: f64,
+    eps: f64,
+) -> Option<(Vector6<f64>, f64)> {
+    let Some(eig) = SymmetricEigen::try_new(*a, f64::EPSILON, EIGEN_MAX_ITERATIONS) else {
+        return Some((Vector6::repeat(f64::NAN), f64::NAN));
+    };
+    let (s2, v) = (&eig.eigenvalues, &eig.eigenvectors);
+    let floor = EIGEN_MIN_DENOM * s2.amax();
+    let mut c = v.tr_mul(&j.tr_mul(y));
+    let mut imin = 0;
+    for i in 0..6 {
+        let s2i = s2[i].max(0.0);
+        let l = dls_damping(s2i.sqrt(), lambda_max, eps);
+        let d = s2i + l * l;
+        if !(d > 0.0 && d >= floor) {
+            return None;
+        }
+        c[i] /= d;
+        if s2[i] < s2[imin] {
+            imin = i;
+        }
+    }
+    Some((v * c, (j * v.column(imin)).norm()))
+}
+
+/// `DLS(J) y` (eq. 61) without an SVD. When `J^T J - eps^2 (1 + 1e-9) I` has
+/// a Cholesky factor, every singular value of `J` exceeds `eps`, so every
+/// `lambda_i` is 0 (eq. 62) and `DLS(J) y = J^-1 y`, solved by LU with
+/// partial pivoting (the smallest singular value not computed: `None`).
+/// Otherwise [`dls_solve_eigen`], and [`dls_solve`] where that declines or
+/// the LU solve fails. The SVD-based [`dls_solve`] stays the reference
+/// ([`PlannerParams::report_sigma_min`], the tests).
 pub fn dls_solve_fast(
     j: &Matrix6,
     y: &Vector6<f64>,
@@ -498,12 +574,14 @@ pub fn dls_solve_fast(
     eps: f64,
 ) -> (Vector6<f64>, Option<f64>) {
     if j.iter().chain(y.iter()).all(|v| v.is_finite()) {
+        let a = j.tr_mul(j);
         let margin = eps.max(0.0).powi(2) * (1.0 + 1e-9);
-        let shifted = j.transpose() * j - Matrix6::identity() * margin;
-        if Cholesky::new(shifted).is_some() {
+        if Cholesky::new(a - Matrix6::identity() * margin).is_some() {
             if let Some(x) = j.lu().solve(y).filter(|x| x.iter().all(|v| v.is_finite())) {
                 return (x, None);
             }
+        } else if let Some((x, s)) = dls_eigen_of(j, &a, y, lambda_max, eps) {
+            return (x, Some(s));
         }
     }
     let (x, s) = dls_solve(j, y, lambda_max, eps);
@@ -561,6 +639,17 @@ struct Eval {
     model_pose: Pose,
     sample: TaskSample,
     sigma_min: f64,
+}
+
+/// The DLS system of eq. 61 at one state and time: the model's [`Kin`],
+/// the task sample, the pose error `e`, `J = J_e J_g` and `rhs = law(e) -
+/// xi = law(e) + J_e V_ed`.
+struct System {
+    kin: Kin,
+    sample: TaskSample,
+    e: Vector6<f64>,
+    j: Matrix6,
+    rhs: Vector6<f64>,
 }
 
 /// What eq. 61 needs of the planner's model at one state (no time, no pose
@@ -793,31 +882,19 @@ impl Planner {
                 return Ok(*ev);
             }
         }
+        let System {
+            kin,
+            sample,
+            e,
+            j,
+            rhs,
+        } = self.system(traj, st, t, pose)?;
         let Kin {
             jx,
-            jg,
             h0_inv_hm,
             model_pose,
-            model_r,
-        } = self.kin(st)?;
-        let (p, q, r_e) = match pose {
-            Some(ps) => (ps.p, ps.q, ps.q.to_rotation_matrix().into_inner()),
-            None => (model_pose.p, model_pose.q, model_r),
-        };
-        let sample = traj.sample(t);
-        let e = pose_error(&Pose::new(p, q), &Pose::new(sample.p, sample.q));
-        let sigma = Vector3::new(e[3], e[4], e[5]);
-        let je = pose_error_jacobian(&sigma, &r_e);
-        let j = je * jg;
-        let vd = Vector6::new(
-            sample.v.x, sample.v.y, sample.v.z, sample.w.x, sample.w.y, sample.w.z,
-        );
-        // xi = -J_e V_ed (C = 0), rhs = law(e) - xi
-        let rate = match &self.law {
-            Some(law) => law.rate(&e),
-            None => Vector6::zeros(),
-        };
-        let rhs = rate + je * vd;
+            ..
+        } = kin;
         let (lambda_max, eps) = (self.params.lambda_max, self.params.eps);
         let (qd, sigma_min) = if self.params.report_sigma_min {
             dls_solve(&j, &rhs, lambda_max, eps)
@@ -841,6 +918,55 @@ impl Planner {
         self.memo[1] = self.memo[0].take();
         self.memo[0] = Some((*st, t, pose.copied(), ev));
         Ok(ev)
+    }
+
+    /// The DLS system of eq. 61 at state `st`, time `t`.
+    fn system(
+        &mut self,
+        traj: &TaskTrajectory,
+        st: &PlanState,
+        t: f64,
+        pose: Option<&Pose>,
+    ) -> Result<System, PlannerError> {
+        let kin = self.kin(st)?;
+        let (p, q, r_e) = match pose {
+            Some(ps) => (ps.p, ps.q, ps.q.to_rotation_matrix().into_inner()),
+            None => (kin.model_pose.p, kin.model_pose.q, kin.model_r),
+        };
+        let sample = traj.sample(t);
+        let e = pose_error(&Pose::new(p, q), &Pose::new(sample.p, sample.q));
+        let sigma = Vector3::new(e[3], e[4], e[5]);
+        let je = pose_error_jacobian(&sigma, &r_e);
+        let j = je * kin.jg;
+        let vd = Vector6::new(
+            sample.v.x, sample.v.y, sample.v.z, sample.w.x, sample.w.y, sample.w.z,
+        );
+        // xi = -J_e V_ed (C = 0), rhs = law(e) - xi
+        let rate = match &self.law {
+            Some(law) => law.rate(&e),
+            None => Vector6::zeros(),
+        };
+        Ok(System {
+            kin,
+            sample,
+            e,
+            j,
+            rhs: rate + je * vd,
+        })
+    }
+
+    /// The DLS system `(J, law(e) - xi)` (eq. 61) that [`Self::outputs_at`]
+    /// solves first at time `t` (s) for the current state; `measured` as
+    /// there. For checking a DLS against another (tests, benchmarks).
+    pub fn dls_system(
+        &mut self,
+        t: f64,
+        measured: &Pose,
+    ) -> Result<(Matrix6, Vector6<f64>), PlannerError> {
+        let (st, _, traj) = self.state.ok_or(PlannerError::NotInitialized)?;
+        let fb = self.params.feedback == Feedback::Measured;
+        let sys = self.system(&traj, &st, t, fb.then_some(measured))?;
+        Ok((sys.j, sys.rhs))
     }
 
     /// [`Kin`] at `st`, memoized for the last state.
