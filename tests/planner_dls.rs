@@ -175,9 +175,17 @@ impl Worst {
     }
 
     fn report(&self, name: &str) {
+        let svd = if self.svd_rel > 0.0 {
+            format!(
+                "dls_solve (SVD) beyond the bound in {} cases, largest relative error {:.2e}",
+                self.svd_over, self.svd_rel
+            )
+        } else {
+            "the reference is dls_solve (SVD)".to_string()
+        };
         eprintln!(
-            "{name}: {} cases ({} through the eigen path): largest error {:.2} of u ||J||^2/d_min (||x|| + ||y||/||J||) (bound {K}), largest relative error {:.2e}, sigma_min within {:.1} u ||J|| ({:.1e}); dls_solve (SVD) beyond the bound in {} cases, largest relative error {:.2e}",
-            self.n, self.eigen, self.ratio, self.rel, self.sigma, self.sigma_abs, self.svd_over, self.svd_rel
+            "{name}: {} cases ({} through the eigen path): largest error {:.2} of u ||J||^2/d_min (||x|| + ||y||/||J||) (bound {K}), largest relative error {:.2e}, sigma_min within {:.1} u ||J|| ({:.1e}); {svd}",
+            self.n, self.eigen, self.ratio, self.rel, self.sigma, self.sigma_abs
         );
     }
 }
@@ -215,7 +223,7 @@ fn eigen_dls_equals_svd_dls_on_random_jacobians() {
     w.report("random Jacobians");
     assert!(w.n >= 10_000 && w.ratio < K / 10.0);
     // an exactly zero column (a straight segment's phi in the paper's
-    // coordinates): sigma_min 0 to rounding
+    // coordinates): sigma_min exactly 0, as the SVD's
     let mut j =
         rng.orthogonal() * Matrix6::from_diagonal(&Vector6::new(1.2, 0.8, 0.5, 0.2, 0.05, 0.01));
     j.set_column(2, &Vector6::zeros());
@@ -226,7 +234,7 @@ fn eigen_dls_equals_svd_dls_on_random_jacobians() {
         "zero column: sigma_min {s:.1e} (SVD {s_svd:.1e}), |x - x_svd| {:.1e}",
         (x - x_svd).norm()
     );
-    assert!(s < 1e-15 && (x - x_svd).norm() < 1e-11 * x_svd.norm());
+    assert!(s == 0.0 && s_svd == 0.0 && (x - x_svd).norm() < 1e-11 * x_svd.norm());
 }
 
 #[test]

@@ -515,7 +515,8 @@ const EIGEN_MIN_DENOM: f64 = 1e-6;
 /// smallest eigenvalue), accurate to about `1e-16 ||J||` like the SVD's
 /// (`sqrt(s_min^2)` itself is off by up to `1e-8 ||J||` near 0), except
 /// where the two smallest squared singular values lie within about
-/// `1e-16 ||J||^2` of each other: then up to about `1e-8 ||J||`. A
+/// `1e-16 ||J||^2` of each other: then up to about `1e-8 ||J||`; 0 where
+/// `J` has a zero column, as the SVD gives there. A
 /// non-finite `J` or `y`, or an eigensolver that does not converge, gives
 /// NaN.
 pub fn dls_solve_eigen(
@@ -557,7 +558,14 @@ fn dls_eigen_of(
             imin = i;
         }
     }
-    Some((v * c, (j * v.column(imin)).norm()))
+    // an exactly zero column (a straight segment's phi): exactly singular
+    let zero_column = j.column_iter().any(|c| c.iter().all(|&x| x == 0.0));
+    let smin = if zero_column {
+        0.0
+    } else {
+        (j * v.column(imin)).norm()
+    };
+    Some((v * c, smin))
 }
 
 /// `DLS(J) y` (eq. 61) without an SVD. When `J^T J - eps^2 (1 + 1e-9) I` has
