@@ -284,7 +284,8 @@ impl Controller {
         v.xd_d.set(vals, po.xd_d.as_slice());
         v.xdd_d.set(vals, po.xdd_d.as_slice());
         v.tau_fb.set(vals, to.feedback.as_slice());
-        // NaN where the SVD was not taken (every singular value above eps)
+        // NaN where the singular values were not computed (all above eps:
+        // no damping acts), which the minimum with eps turns into eps
         vals.set(
             v.plan_sigma_min,
             po.sigma_min.min(run.ctl.planner().params().eps),
