@@ -205,6 +205,19 @@ fn run_samples(ctl: &mut SampledController) -> Vec<Sample> {
     out
 }
 
+/// The planner at its defaults, started at the measured base of `m0`.
+fn started_planner(params: &Params, m0: &Measured) -> Planner {
+    let mut planner = Planner::new(PlannerParams::default(), params.clone()).unwrap();
+    planner
+        .init(
+            &Pose::new(m0.base.r, m0.base.q),
+            &PlannerParams::default().q_start,
+            &TaskParams::default(),
+        )
+        .unwrap();
+    planner
+}
+
 /// Mean time (s) of `f` over the samples.
 fn per_sample(samples: &[Sample], mut f: impl FnMut(&Sample) -> f64) -> f64 {
     let s = Instant::now();
@@ -238,15 +251,7 @@ fn pieces() {
     // the planner's DLS systems at the samples, as the first evaluation of
     // its outputs has them
     let systems: Vec<(Matrix6, Vector6<f64>)> = {
-        let mut planner = Planner::new(PlannerParams::default(), params.clone()).unwrap();
-        let m0 = &samples[0].m;
-        planner
-            .init(
-                &Pose::new(m0.base.r, m0.base.q),
-                &PlannerParams::default().q_start,
-                &TaskParams::default(),
-            )
-            .unwrap();
+        let mut planner = started_planner(&params, &samples[0].m);
         samples
             .iter()
             .map(|x| {
@@ -299,15 +304,7 @@ fn pieces() {
                 .copy_from(&(paper_jacobian(&m.q) * m.qd));
             forward_dynamics(&model, &mut data, &cfg, &nu, &x.u, &Vector6::zeros()).unwrap()[6]
         }));
-        let mut planner = Planner::new(PlannerParams::default(), params.clone()).unwrap();
-        let m0 = &samples[0].m;
-        planner
-            .init(
-                &Pose::new(m0.base.r, m0.base.q),
-                &PlannerParams::default().q_start,
-                &TaskParams::default(),
-            )
-            .unwrap();
+        let mut planner = started_planner(&params, &samples[0].m);
         times[1].push(per_sample(&samples, |x| {
             // the look-ahead at the next instant, as the controller has it
             let po = planner.outputs_ahead(x.t, x.t_next, &x.m.ee).unwrap();

@@ -69,16 +69,7 @@ fn plant_alone(steps: usize) -> f64 {
 
 fn closed_loop(steps: usize, jacobi: bool) -> f64 {
     let (pd, cd) = (plant::description(), controller::description());
-    let measured = [
-        ("q", 6),
-        ("qd", 6),
-        ("base.r", 3),
-        ("base.quat", 4),
-        ("base.v", 3),
-        ("base.w", 3),
-        ("ee.r", 3),
-        ("ee.quat", 4),
-    ];
+    let measured = controller::MEASURED;
     let pv = vrs(&measured, |n| {
         pd.variable_by_name(n).unwrap().value_reference
     });
