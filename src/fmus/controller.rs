@@ -380,7 +380,7 @@ impl FmuModel for Controller {
         self.vals.set_checked(ranges(), vr, value)?;
         self.initial = None;
         if is_input(vr) {
-            if let Some(bit) = vrs().measured().iter().position(|m| *m == vr) {
+            if let Some(bit) = vrs().measured_position(vr) {
                 self.inputs_set |= 1 << bit;
             }
             // a measured input: outputs follow it (direct feedthrough),
@@ -585,6 +585,21 @@ impl FmuModel for Controller {
 #[cfg(test)]
 mod tests {
     use super::{description, vrs, Controller, FmuModel, Quiet, MEASURED, MEASURED_LEN};
+
+    #[test]
+    fn measured_position_is_the_position_in_measured() {
+        let m = vrs().measured();
+        for (i, vr) in m.iter().enumerate() {
+            assert_eq!(vrs().measured_position(*vr), Some(i));
+        }
+        let other = description()
+            .variables
+            .iter()
+            .map(|v| v.value_reference)
+            .find(|vr| !m.contains(vr))
+            .unwrap();
+        assert_eq!(vrs().measured_position(other), None);
+    }
 
     #[test]
     fn the_measured_inputs_are_declared_in_order() {

@@ -375,6 +375,29 @@ impl ControllerVrs {
         assert!(all.next().is_none(), "MEASURED_LEN measured inputs");
         out
     }
+
+    /// The position of `vr` in [`Self::measured`], if it is a measured
+    /// input: every set of an input asks, so nothing is built.
+    pub fn measured_position(&self, vr: u32) -> Option<usize> {
+        let blocks = [
+            (self.q.position(vr), self.q.vrs().len()),
+            (self.qd.position(vr), self.qd.vrs().len()),
+            (self.base_r.position(vr), self.base_r.vrs().len()),
+            (self.base_quat.position(vr), self.base_quat.vrs().len()),
+            (self.base_v.position(vr), self.base_v.vrs().len()),
+            (self.base_w.position(vr), self.base_w.vrs().len()),
+            (self.ee_r.position(vr), self.ee_r.vrs().len()),
+            (self.ee_quat.position(vr), self.ee_quat.vrs().len()),
+        ];
+        let mut offset = 0;
+        for (at, n) in blocks {
+            if let Some(i) = at {
+                return Some(offset + i);
+            }
+            offset += n;
+        }
+        None
+    }
 }
 
 /// The value references of a table's gains, in [`Gains::iter`] order.
