@@ -3,18 +3,13 @@
 //! outputs `x_d`, `xd_d` against `q_d`, `qd_d`; `tau_fb` (the feedback part
 //! of `tau`) and `plan.sigma_min`.
 
+mod common;
+
+use common::fmu_model::NoLog;
 use nalgebra::Vector6;
-use spacerobot::fmi::{FmuModel, ModelLog};
+use spacerobot::fmi::FmuModel;
 use spacerobot::fmus::controller;
 use spacerobot::model::coords::{bending_from_paper, paper_jacobian};
-
-#[derive(Default)]
-struct Log;
-impl ModelLog for Log {
-    fn warning(&mut self, _m: &str) {}
-    fn event(&mut self, _m: &str) {}
-    fn integrator(&mut self, _m: std::fmt::Arguments<'_>) {}
-}
 
 fn vec6(m: &mut dyn FmuModel, name: &str) -> Vector6<f64> {
     Vector6::from_fn(|i, _| {
@@ -43,7 +38,7 @@ fn the_paper_tracker_with_the_bending_planner_is_refused() {
         (2.0, 1.0, false),
     ] {
         let mut m = instance(plan, ctrl);
-        let r = m.exit_initialization_mode(&mut Log);
+        let r = m.exit_initialization_mode(&mut NoLog);
         assert_eq!(r.is_ok(), ok, "plan.coords {plan}, ctrl.coords {ctrl}");
         if let Err(e) = r {
             assert!(
@@ -66,10 +61,10 @@ fn x_d_and_xd_d_follow_q_d() {
     // the measured inputs at their start values (q = 0.8 at rest), 200 steps
     for (plan, ctrl) in [(1.0, 1.0), (2.0, 2.0), (1.0, 2.0)] {
         let mut m = instance(plan, ctrl);
-        m.exit_initialization_mode(&mut Log).unwrap();
+        m.exit_initialization_mode(&mut NoLog).unwrap();
         let h = 1e-3;
         for k in 0..200 {
-            m.do_step(k as f64 * h, h, &mut Log).unwrap();
+            m.do_step(k as f64 * h, h, &mut NoLog).unwrap();
             let q_d = vec6(m.as_mut(), "q_d");
             let qd_d = vec6(m.as_mut(), "qd_d");
             let x_d = vec6(m.as_mut(), "x_d");
@@ -114,9 +109,9 @@ fn tau_fb_is_the_feedback_part_and_sigma_min_the_damped_singular_value() {
             m.set_by_name("ctrl.zoh_comp", 0.0).unwrap();
             // inputs as they are (no prediction from the held torque)
             m.set_by_name("ctrl.delay", 1.0).unwrap();
-            m.exit_initialization_mode(&mut Log).unwrap();
+            m.exit_initialization_mode(&mut NoLog).unwrap();
             for i in 0..50 {
-                m.do_step(i as f64 * h, h, &mut Log).unwrap();
+                m.do_step(i as f64 * h, h, &mut NoLog).unwrap();
             }
             let sigma = real(m.as_mut(), "plan.sigma_min");
             (vec6(m.as_mut(), "tau"), vec6(m.as_mut(), "tau_fb"), sigma)
@@ -140,8 +135,8 @@ fn tau_fb_is_the_feedback_part_and_sigma_min_the_damped_singular_value() {
     // plan.eps below the start's smallest singular value: no SVD, eps reported
     let mut m = instance(2.0, 2.0);
     m.set_by_name("plan.eps", 1e-3).unwrap();
-    m.exit_initialization_mode(&mut Log).unwrap();
-    m.do_step(0.0, h, &mut Log).unwrap();
+    m.exit_initialization_mode(&mut NoLog).unwrap();
+    m.do_step(0.0, h, &mut NoLog).unwrap();
     assert_eq!(real(m.as_mut(), "plan.sigma_min"), 1e-3);
     assert!(vec6(m.as_mut(), "xdd_d").iter().all(|v| v.is_finite()));
 }
@@ -151,7 +146,7 @@ fn tau_coords_bending_needs_the_bending_tracker() {
     for (ctrl, ok) in [(1.0, false), (2.0, true)] {
         let mut m = instance(1.0, ctrl);
         m.set_by_name("tau.coords", 2.0).unwrap();
-        let r = m.exit_initialization_mode(&mut Log);
+        let r = m.exit_initialization_mode(&mut NoLog);
         assert_eq!(r.is_ok(), ok, "ctrl.coords {ctrl}");
         if let Err(e) = r {
             assert!(
@@ -169,9 +164,9 @@ fn tau_coords_bending_needs_the_bending_tracker() {
         let mut m = instance(2.0, 2.0);
         m.set_by_name("tau.coords", tau_coords).unwrap();
         m.set_by_name("ctrl.delay", 1.0).unwrap();
-        m.exit_initialization_mode(&mut Log).unwrap();
+        m.exit_initialization_mode(&mut NoLog).unwrap();
         for k in 0..20 {
-            m.do_step(k as f64 * h, h, &mut Log).unwrap();
+            m.do_step(k as f64 * h, h, &mut NoLog).unwrap();
         }
         (vec6(m.as_mut(), "tau"), vec6(m.as_mut(), "q"))
     };

@@ -13,22 +13,15 @@ mod common;
 
 use std::path::PathBuf;
 
+use common::fmu_model::NoLog;
 use fmi::fmi3::import::Fmi3Import;
 use fmi::fmi3::{CoSimulation, Common, Fmi3Model, GetSet};
 use fmi::traits::FmiImport;
 use model_description::fmi3::Type3;
 use model_description::Causality;
-use spacerobot::fmi::ModelLog;
 use spacerobot::fmus::plant;
 
 const H: f64 = 1e-3;
-
-struct NoLog;
-impl ModelLog for NoLog {
-    fn warning(&mut self, _: &str) {}
-    fn event(&mut self, _: &str) {}
-    fn integrator(&mut self, _: std::fmt::Arguments<'_>) {}
-}
 
 fn fmu_path() -> PathBuf {
     let p =

@@ -16,11 +16,11 @@ use std::process::Command;
 use std::sync::{Mutex, OnceLock};
 use std::time::SystemTime;
 
+use common::fmu_model::NoLog;
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
 use fmi::fmi2::Fmi2Error;
 use fmi::traits::{FmiImport, FmiInstance};
-use spacerobot::fmi::ModelLog;
 use spacerobot::fmus::plant;
 
 const ID: &str = "ContinuumSpaceRobot";
@@ -272,13 +272,6 @@ fn momentum_and_centre_of_mass_are_conserved_under_smooth_torque() {
     // the test means something only if the arm moved
     assert!(moved > 1e-3, "joints moved only {moved:e} rad");
     Common::terminate(&mut s.inst).expect("fmi2Terminate");
-}
-
-struct NoLog;
-impl ModelLog for NoLog {
-    fn warning(&mut self, _m: &str) {}
-    fn event(&mut self, _m: &str) {}
-    fn integrator(&mut self, _m: std::fmt::Arguments<'_>) {}
 }
 
 /// The FMU's outputs through the C ABI equal the model code's, called in

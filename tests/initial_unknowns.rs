@@ -6,18 +6,12 @@
 //! plant's initial outputs other than `qdd` do not depend on `tau` or `d`
 //! (so a master connecting the controller's `tau` sees no algebraic loop).
 
+mod common;
+
+use common::fmu_model::NoLog;
 use model_description::{Causality, Initial, ModelDescription, VarType};
-use spacerobot::fmi::{FmuModel, ModelLog};
+use spacerobot::fmi::FmuModel;
 use spacerobot::fmus::{controller, plant};
-
-/// Messages are not what this test checks.
-struct NoLog;
-
-impl ModelLog for NoLog {
-    fn warning(&mut self, _: &str) {}
-    fn event(&mut self, _: &str) {}
-    fn integrator(&mut self, _: std::fmt::Arguments<'_>) {}
-}
 
 /// The initial unknowns' values (the outputs and, for Model Exchange, the
 /// continuous states and their derivatives), by 1-based index.

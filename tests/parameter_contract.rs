@@ -5,17 +5,13 @@
 //! controller's first step, naming the group; `ctrl.check_params = false`
 //! lets a deliberate model-error study run; the fingerprint's stability.
 
+mod common;
+
+use common::fmu_model::NoLog;
 use model_description::{Causality, ModelDescription};
-use spacerobot::fmi::{FmuModel, ModelLog, ModelStatus};
+use spacerobot::fmi::{FmuModel, ModelStatus};
 use spacerobot::fmus::contract::{self, GROUPS};
 use spacerobot::fmus::{controller, plant};
-
-struct Quiet;
-impl ModelLog for Quiet {
-    fn warning(&mut self, _: &str) {}
-    fn event(&mut self, _: &str) {}
-    fn integrator(&mut self, _: std::fmt::Arguments<'_>) {}
-}
 
 fn set(m: &mut dyn FmuModel, name: &str, v: f64) {
     m.set_by_name(name, v)
@@ -66,9 +62,9 @@ impl Loop {
         for (k, v) in ctrl_params {
             set(lp.ctrl.as_mut(), k, *v);
         }
-        lp.plant.exit_initialization_mode(&mut Quiet).unwrap();
+        lp.plant.exit_initialization_mode(&mut NoLog).unwrap();
         lp.exchange_measured();
-        lp.ctrl.exit_initialization_mode(&mut Quiet).unwrap();
+        lp.ctrl.exit_initialization_mode(&mut NoLog).unwrap();
         lp
     }
 
@@ -97,10 +93,10 @@ impl Loop {
             }
             let t = k as f64 * h;
             self.plant
-                .do_step(t, h, &mut Quiet)
+                .do_step(t, h, &mut NoLog)
                 .map_err(|e| (k, "plant", e.status, e.message))?;
             self.ctrl
-                .do_step(t, h, &mut Quiet)
+                .do_step(t, h, &mut NoLog)
                 .map_err(|e| (k, "controller", e.status, e.message))?;
         }
         Ok(())
@@ -233,11 +229,11 @@ fn euler_plant_needs_zoh_comp_off() {
 fn unknown_integrator_class_is_an_error_and_zero_is_not_checked() {
     let mut c = controller::instantiate();
     c.setup_experiment(None, 0.0, None);
-    c.exit_initialization_mode(&mut Quiet).unwrap();
+    c.exit_initialization_mode(&mut NoLog).unwrap();
     // nothing connected: every contract input 0, no check
-    c.do_step(0.0, 1e-3, &mut Quiet).unwrap();
+    c.do_step(0.0, 1e-3, &mut NoLog).unwrap();
     c.set_integer(controller::vrs().integrator, 7).unwrap();
-    let e = c.do_step(1e-3, 1e-3, &mut Quiet).unwrap_err();
+    let e = c.do_step(1e-3, 1e-3, &mut NoLog).unwrap_err();
     assert!(
         e.message.contains("contract.integrator = 7"),
         "{}",

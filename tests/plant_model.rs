@@ -4,15 +4,9 @@
 
 mod common;
 
+use common::fmu_model::NoLog;
 use spacerobot::fmi::{FmuModel, ModelLog, ModelStatus};
 use spacerobot::fmus::plant;
-
-struct NoLog;
-impl ModelLog for NoLog {
-    fn warning(&mut self, _m: &str) {}
-    fn event(&mut self, _m: &str) {}
-    fn integrator(&mut self, _m: std::fmt::Arguments<'_>) {}
-}
 
 fn get(m: &mut dyn FmuModel, name: &str) -> f64 {
     let vr = plant::description()

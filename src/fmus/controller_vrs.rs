@@ -356,19 +356,9 @@ pub struct ControllerVrs {
 impl ControllerVrs {
     /// The measured inputs' value references, in [`MEASURED`] order.
     pub fn measured(&self) -> [u32; MEASURED_LEN] {
-        let parts: [&[u32]; 8] = [
-            &self.q.vrs(),
-            &self.qd.vrs(),
-            &self.base_r.vrs(),
-            &self.base_quat.vrs(),
-            &self.base_v.vrs(),
-            &self.base_w.vrs(),
-            &self.ee_r.vrs(),
-            &self.ee_quat.vrs(),
-        ];
         // no allocation: it serves every set of an input
         let mut out = [0; MEASURED_LEN];
-        let mut all = parts.into_iter().flatten();
+        let mut all = self.measured_blocks().into_iter().flatten();
         for o in out.iter_mut() {
             *o = *all.next().expect("MEASURED_LEN measured inputs");
         }
@@ -379,24 +369,24 @@ impl ControllerVrs {
     /// The position of `vr` in [`Self::measured`], if it is a measured
     /// input: every set of an input asks, so nothing is built.
     pub fn measured_position(&self, vr: u32) -> Option<usize> {
-        let blocks = [
-            (self.q.position(vr), self.q.vrs().len()),
-            (self.qd.position(vr), self.qd.vrs().len()),
-            (self.base_r.position(vr), self.base_r.vrs().len()),
-            (self.base_quat.position(vr), self.base_quat.vrs().len()),
-            (self.base_v.position(vr), self.base_v.vrs().len()),
-            (self.base_w.position(vr), self.base_w.vrs().len()),
-            (self.ee_r.position(vr), self.ee_r.vrs().len()),
-            (self.ee_quat.position(vr), self.ee_quat.vrs().len()),
-        ];
-        let mut offset = 0;
-        for (at, n) in blocks {
-            if let Some(i) = at {
-                return Some(offset + i);
-            }
-            offset += n;
-        }
-        None
+        self.measured_blocks()
+            .into_iter()
+            .flatten()
+            .position(|v| *v == vr)
+    }
+
+    /// The blocks of [`Self::measured`], in order.
+    fn measured_blocks(&self) -> [&[u32]; 8] {
+        [
+            self.q.as_slice(),
+            self.qd.as_slice(),
+            self.base_r.as_slice(),
+            self.base_quat.as_slice(),
+            self.base_v.as_slice(),
+            self.base_w.as_slice(),
+            self.ee_r.as_slice(),
+            self.ee_quat.as_slice(),
+        ]
     }
 }
 

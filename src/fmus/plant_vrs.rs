@@ -99,13 +99,7 @@ impl StateVrs {
     /// Every element's value reference, in the order of the state vector.
     pub fn vrs(&self) -> [u32; NZ] {
         let mut out = [0; NZ];
-        let parts = [
-            &self.x.vrs()[..],
-            &self.xd.vrs()[..],
-            &self.r0.vrs()[..],
-            &self.quat.vrs()[..],
-        ];
-        for (o, vr) in out.iter_mut().zip(parts.into_iter().flatten()) {
+        for (o, vr) in out.iter_mut().zip(self.blocks().into_iter().flatten()) {
             *o = *vr;
         }
         out
@@ -114,10 +108,17 @@ impl StateVrs {
     /// Whether `vr` is one of the elements (no allocation: it serves every
     /// get and set of a value).
     pub fn contains(&self, vr: u32) -> bool {
-        self.x.contains(vr)
-            || self.xd.contains(vr)
-            || self.r0.contains(vr)
-            || self.quat.contains(vr)
+        self.blocks().iter().any(|b| b.contains(&vr))
+    }
+
+    /// The blocks of [`Self::vrs`], in order.
+    fn blocks(&self) -> [&[u32]; 4] {
+        [
+            self.x.as_slice(),
+            self.xd.as_slice(),
+            self.r0.as_slice(),
+            self.quat.as_slice(),
+        ]
     }
 }
 

@@ -70,6 +70,11 @@ impl<const N: usize> VecVr<N> {
         self.0
     }
 
+    /// The elements' value references, borrowed.
+    pub fn as_slice(&self) -> &[u32] {
+        &self.0
+    }
+
     /// The value reference of the first element (the FMI 3.0 array's).
     pub fn first(&self) -> u32 {
         self.0[0]

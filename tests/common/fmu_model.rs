@@ -1,8 +1,17 @@
 //! Helpers of the tests that run the FMUs' model code in process (below the
 //! C layer, through `FmuModel`): a log that keeps the controller's messages,
-//! and value references by name.
+//! one that drops every message, and value references by name.
 
 use spacerobot::fmi::{FmuModel, ModelLog};
+
+/// Drops every message: for tests that check values, not messages.
+pub struct NoLog;
+
+impl ModelLog for NoLog {
+    fn warning(&mut self, _: &str) {}
+    fn event(&mut self, _: &str) {}
+    fn integrator(&mut self, _: std::fmt::Arguments<'_>) {}
+}
 
 /// Keeps the `logEvents` and warning lines, in order.
 #[derive(Default)]

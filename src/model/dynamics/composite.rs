@@ -343,7 +343,7 @@ pub(crate) fn configure(model: &Model, data: &mut Data, cfg: &Configuration) {
 /// `xd_1^2`. Everything the bodies contribute is summed once per
 /// configuration; each velocity is then a few dozen operations per segment.
 #[derive(Clone, Copy, Debug, Default)]
-struct SegmentForms {
+pub(crate) struct SegmentForms {
     b: [Matrix3<f64>; 2],
     q: [Matrix3<f64>; 2],
     u: Vector3<f64>,
@@ -526,14 +526,15 @@ pub(crate) fn velocity_bias_by_forms(
     if data.terms.forms.is_none() {
         data.terms.forms = Some(velocity_forms(model, &data.terms, &cfg));
     }
+    let t = &data.terms;
     let mut motion = [Motion::default(); SEGMENTS + 1];
     Some(velocity_pass(
         model,
-        &data.terms,
+        t,
         &cfg,
         nu,
         &mut motion,
-        true,
+        t.forms.as_ref(),
     ))
 }
 
@@ -542,7 +543,7 @@ pub(crate) fn velocity_bias_by_forms(
 /// `data.frames`, `C nu` into `data.bias`, and `M` into `data.mass`.
 pub(crate) fn velocity_terms(model: &Model, data: &mut Data, cfg: &Configuration, nu: &Vector12) {
     let mut motion = [Motion::default(); SEGMENTS + 1];
-    let bias = velocity_pass(model, &data.terms, cfg, nu, &mut motion, false);
+    let bias = velocity_pass(model, &data.terms, cfg, nu, &mut motion, None);
     let t = &data.terms;
     data.mass = t.mass;
     data.r0 = t.frames[0].r;
@@ -556,14 +557,16 @@ pub(crate) fn velocity_terms(model: &Model, data: &mut Data, cfg: &Configuration
 
 /// `C(cfg, nu) nu` (12; N, N m) from the configuration terms `t` of `cfg`,
 /// and the velocity and `Jdot nu` of the base and segment frames into
-/// `motion`: the velocity pass alone, nothing else written.
+/// `motion`: the velocity pass alone, nothing else written. With `forms`
+/// (the segments' velocity forms at `cfg`) each segment's share comes from
+/// them instead of body by body.
 pub(crate) fn velocity_pass(
     model: &Model,
     t: &Terms,
     cfg: &Configuration,
     nu: &Vector12,
     motion: &mut [Motion; SEGMENTS + 1],
-    by_forms: bool,
+    forms: Option<&[SegmentForms; SEGMENTS]>,
 ) -> Vector12 {
     let mut bias = Vector12::zeros();
     if nu.as_slice().iter().all(|v| *v == 0.0) {
@@ -599,7 +602,7 @@ pub(crate) fn velocity_pass(
         let mut fb = Vector3::zeros();
         let mut nb = Vector3::zeros();
         let mut cq = Vector2::zeros();
-        if let (true, Some(forms)) = (by_forms, &t.forms) {
+        if let Some(forms) = forms {
             let (sf, sg) = (&forms[i], &t.segments[i]);
             let (c, own_f, own_n) = (&sg.inertia, &sg.own_f, &sg.own_n);
             let mo = monomials(&xdi);

@@ -156,7 +156,7 @@ pub(crate) fn velocity_bias(model: &Model, data: &Data, nu: &Vector12) -> Option
         &cfg,
         nu,
         &mut motion,
-        false,
+        None,
     ))
 }
 
