@@ -2,7 +2,8 @@
 """Real-time factors of the combined 15 s scenario in every setting that
 matters, measured alternately in one run (``--repeat`` rounds, each setting
 once per round) so the shared machine's noise hits all alike, with each
-setting's median as a ratio of the paper scheme's median in the same run:
+setting's median and best run as ratios of the paper scheme's in the same
+run:
 
 - the paper's scheme: plant ``solver = 1`` (explicit Euler at the 1 ms
   communication step), ``ctrl.zoh_comp = false``, ``ctrl.delay = off``;
@@ -83,13 +84,18 @@ def fmpy_rtf(t_end: float, plant=PLANT, ctrl=CTRL) -> float:
 
 
 def table(title: str, labels, runs, targets) -> None:
+    """Per setting the median and the best (fastest) run, each as a ratio
+    of the paper scheme's: on a shared machine the best run is the least
+    disturbed one, so the ratio of the bests moves least from one
+    benchmark run to the next."""
     med = [statistics.median(r) for r in runs]
+    best = [max(r) for r in runs]
     print(title)
-    for label, m, r, target in zip(labels, med, runs, targets):
-        ratio = m / med[0]
+    for label, m, b, r, target in zip(labels, med, best, runs, targets):
         goal = "" if target is None else f" (target >= {target:g})"
-        spread = f"{min(r):.1f}-{max(r):.1f}x"
-        print(f"  {label:<32} median {m:5.1f}x ({spread}), ratio {ratio:.2f}{goal}")
+        spread = f"{min(r):.1f}-{b:.1f}x"
+        print(f"  {label:<32} median {m:5.1f}x ({spread}), ratio {m / med[0]:.2f}; "
+              f"best {b:5.1f}x, ratio {b / best[0]:.2f}{goal}")
 
 
 def main(argv=None) -> int:
