@@ -27,7 +27,7 @@
 //! interpolation (nodes `0, 1` only); steps are sized to keep it below the
 //! tolerance, like the Dormand-Prince controller of [`super::integrate`].
 
-use super::dynamics::{assemble_mass_matrix, bias_forces_held, velocity_bias};
+use super::dynamics::{assemble_mass_matrix, bias_forces_held, velocity_bias, DynamicsError};
 use super::kinematics::Configuration;
 use super::momentum::base_velocity_for_momentum;
 use super::ode::{
@@ -411,7 +411,8 @@ pub struct Attempt {
     pub slow: SlowTerms,
     /// Error estimate in units of the tolerance.
     pub err: f64,
-    /// Full evaluations of the dynamics (`M`, `C nu` computed).
+    /// Evaluations of the dynamics at an end (`M`, and `C nu` by a velocity
+    /// pass or by the velocity forms).
     pub evaluations: u64,
     /// Velocity passes alone (`C nu` at a configuration held).
     pub partial: u64,
@@ -801,6 +802,40 @@ fn end_state(
     Ok((y, f))
 }
 
+/// The slow terms at the end `y` of a surrogate that is not the result
+/// (yet): the quaternion normalized and the momentum restored as by
+/// [`end_state`], then `M` by the configuration pass and `C nu` by the
+/// velocity forms there (built here: the node iteration that follows takes
+/// them at every node's velocity), into `slow`. Returns the state. The
+/// workspace holds the configuration, not the terms of `y` (the forms'
+/// `C nu` equals the velocity pass's to rounding, not bit for bit):
+/// where this end becomes the result, [`derivative_slow`] takes them anew.
+fn end_terms(
+    model: &Model,
+    ws: &mut Workspace,
+    t: f64,
+    y: &State,
+    momentum: &(Vector3<f64>, Vector3<f64>),
+    slow: &mut SlowTerms,
+) -> Result<State, IntegrationError> {
+    let mut y = *y;
+    y.normalize_quaternion();
+    if !y.is_finite() {
+        return Err(IntegrationError::NonFinite { t });
+    }
+    assemble_mass_matrix(model, ws.data, &y.configuration());
+    ws.terms_at = None;
+    let y = project_momentum(&ws.data.mass, &y, &momentum.0, &momentum.1);
+    let bias = repeated_velocity_bias(model, ws, &y.nu(), t)?;
+    if !slow.set(&ws.data.mass, &bias) {
+        return Err(IntegrationError::Dynamics {
+            t,
+            error: DynamicsError::SingularMass,
+        });
+    }
+    Ok(y)
+}
+
 /// `y` with the base velocity `V0 = H0^-1 ([P; L - r0 x P] - Hm xdot)` of the
 /// momentum `(p, l)` (eq. 32; `mass`: `M` at the configuration of `y`).
 pub fn project_momentum(mass: &Matrix12, y: &State, p: &Vector3<f64>, l: &Vector3<f64>) -> State {
@@ -826,15 +861,17 @@ pub fn project_momentum(mass: &Matrix12, y: &State, p: &Vector3<f64>, l: &Vector
 /// Cholesky factors), while the joint input and the elastic force are
 /// taken at each node's own state. First the nodes are iterated with the
 /// slow terms frozen at the start, then on the lines through the start and
-/// the middle; the end is evaluated in full; then the nodes are iterated
-/// again with the slow terms on the quadratics through the start, the
-/// middle and that end, `C nu` as its velocity pass at the end's
-/// configuration at each node's velocity plus the interpolated offsets of
-/// the start and the middle. When that moves the end by at most
-/// [`END_SETTLED`] the evaluated end is the result; after a move of at
-/// most [`REUSE_SETTLED`] the moved end, evaluated in full, is; else the
-/// moved end is evaluated and the iteration repeats (at most
-/// [`MAX_END_EVALUATIONS`]). The error estimate is the larger
+/// the middle; at the end so found `M` is evaluated (the configuration
+/// pass, [`end_terms`]); then the nodes are iterated again with the slow
+/// terms on the quadratics through the start, the middle and that end,
+/// `C nu` as its velocity pass at the end's configuration at each node's
+/// velocity plus the interpolated offsets of the start and the middle
+/// (the end's own `C nu` enters through that pass alone: no full velocity
+/// pass at an end that is not the result). When that moves the end by at
+/// most [`END_SETTLED`] the evaluated end, its terms completed, is the
+/// result; after a move of at most [`REUSE_SETTLED`] the moved end,
+/// evaluated in full, is; else `M` is evaluated at the moved end and the
+/// iteration repeats (at most [`MAX_END_EVALUATIONS`]). The error estimate is the larger
 /// of the collocation error and the interpolation error of the slow terms
 /// (the quadratics against the lines through the ends, weighted by
 /// `SLOW_WEIGHT`).
@@ -907,9 +944,9 @@ pub fn step(
         if evaluations >= MAX_END_EVALUATIONS {
             return Ok(not_converged(evaluations, partial, configurations));
         }
-        let (y, f) = end_state(model, ws, t1, &y_raw, momentum, input, &mut t_end)?;
-        evaluations += 1;
         if let Some((err, slow_limited)) = settled {
+            let (y, f) = end_state(model, ws, t1, &y_raw, momentum, input, &mut t_end)?;
+            evaluations += 1;
             return Ok(Attempt {
                 y,
                 f,
@@ -922,6 +959,8 @@ pub fn step(
                 slow_limited,
             });
         }
+        let y = end_terms(model, ws, t1, &y_raw, momentum, &mut t_end)?;
+        evaluations += 1;
         // the end's configuration at the start's and the middle's velocities
         let c0 = repeated_velocity_bias(model, ws, &nu0, t1)?;
         let cm = repeated_velocity_bias(model, ws, &mid.y.nu(), t1)?;
@@ -966,6 +1005,9 @@ pub fn step(
                 e_slow * SLOW_WEIGHT > e_coll,
             );
             if change <= END_SETTLED {
+                // the evaluated end is the result: its terms in full
+                let f = derivative_slow(model, ws, t1, &y, input, &mut t_end)?;
+                partial += 1;
                 return Ok(Attempt {
                     y,
                     f,
@@ -997,16 +1039,17 @@ pub fn step(
 }
 
 /// A step of one full evaluation (a prediction's, not an integrator's):
-/// the nodes iterated with the slow terms frozen at the start; the full
-/// dynamics evaluated once at that end; the nodes iterated again with `M`
+/// the nodes iterated with the slow terms frozen at the start; `M`
+/// evaluated once at that end (the configuration pass); the nodes iterated
+/// again with `M`
 /// (its factor blended) on the line from the start to that end and `C nu`
 /// as the velocity pass at that end's configuration at each node's
 /// velocity plus the start's offset to it, shrinking along the line (the
 /// velocity dependence is what varies fast along a step: the bending modes'
 /// rates); the base velocity of the result restored to the momentum
-/// `(P, L)` with `M` of the evaluated end. One full evaluation, one velocity
-/// pass for the offset and one per node and sweep (one sweep on slow
-/// motion). Returns the end and its error estimate (units of `tol`): the
+/// `(P, L)` with `M` of the evaluated end. One configuration pass, the
+/// velocity forms there, one velocity by the forms for the offset and one
+/// per node and sweep (one sweep on slow motion). Returns the end and its error estimate (units of `tol`): the
 /// larger of the collocation error and how far the line moved the end from
 /// the frozen one (the error of the line itself, the slow terms' curvature
 /// over the step, is a fraction of that move); `None` where a node
@@ -1031,7 +1074,7 @@ pub fn step_linear(
     }
     let y_frozen = states[M - 1];
     let mut t_end = SlowTerms::NONE;
-    end_state(model, ws, t1, &y_frozen, momentum, input, &mut t_end)?;
+    end_terms(model, ws, t1, &y_frozen, momentum, &mut t_end)?;
     // the workspace holds the end's configuration: C nu there at the
     // start's velocity gives the start's offset
     let c0 = repeated_velocity_bias(model, ws, &start.y.nu(), t1)?;
