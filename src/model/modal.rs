@@ -804,12 +804,12 @@ fn end_state(
 
 /// The slow terms at the end `y` of a surrogate that is not the result
 /// (yet): the quaternion normalized and the momentum restored as by
-/// [`end_state`], then `M` by the configuration pass and `C nu` by the
-/// velocity forms there (built here: the node iteration that follows takes
-/// them at every node's velocity), into `slow`. Returns the state. The
-/// workspace holds the configuration, not the terms of `y` (the forms'
-/// `C nu` equals the velocity pass's to rounding, not bit for bit):
-/// where this end becomes the result, [`derivative_slow`] takes them anew.
+/// [`end_state`], then `M` by the configuration pass, factored, into
+/// `slow`; its `C nu` is not computed (NaN): the node iteration that
+/// follows takes the end's `C nu` at every node's velocity by the velocity
+/// forms at this configuration, with no offset. Returns the state. The
+/// workspace holds the configuration, not the terms of `y`: where this end
+/// becomes the result, [`derivative_slow`] completes them.
 fn end_terms(
     model: &Model,
     ws: &mut Workspace,
@@ -826,8 +826,7 @@ fn end_terms(
     assemble_mass_matrix(model, ws.data, &y.configuration());
     ws.terms_at = None;
     let y = project_momentum(&ws.data.mass, &y, &momentum.0, &momentum.1);
-    let bias = repeated_velocity_bias(model, ws, &y.nu(), t)?;
-    if !slow.set(&ws.data.mass, &bias) {
+    if !slow.set(&ws.data.mass, &Vector12::from_element(f64::NAN)) {
         return Err(IntegrationError::Dynamics {
             t,
             error: DynamicsError::SingularMass,
