@@ -788,18 +788,36 @@ fn end_state(
     input: &mut dyn JointInput,
     slow: &mut SlowTerms,
 ) -> Result<(State, StateVec), IntegrationError> {
+    let y = projected_end(model, ws, t, y, momentum)?;
+    let f = derivative_slow(model, ws, t, &y, input, slow)?;
+    Ok((y, f))
+}
+
+/// The end `y` of a surrogate made a state: the quaternion normalized,
+/// the configuration pass there (`M` into the workspace, which then holds
+/// the configuration, not the terms), the momentum `(p, l)` restored with
+/// that `M` (eq. 32).
+fn projected_end(
+    model: &Model,
+    ws: &mut Workspace,
+    t: f64,
+    y: &State,
+    momentum: &(Vector3<f64>, Vector3<f64>),
+) -> Result<State, IntegrationError> {
     let mut y = *y;
     y.normalize_quaternion();
     if !y.is_finite() {
         return Err(IntegrationError::NonFinite { t });
     }
-    let cfg = y.configuration();
     // the configuration pass alone (nu = 0 costs no velocity pass)
-    assemble_mass_matrix(model, ws.data, &cfg);
+    assemble_mass_matrix(model, ws.data, &y.configuration());
     ws.terms_at = None;
-    let y = project_momentum(&ws.data.mass, &y, &momentum.0, &momentum.1);
-    let f = derivative_slow(model, ws, t, &y, input, slow)?;
-    Ok((y, f))
+    Ok(project_momentum(
+        &ws.data.mass,
+        &y,
+        &momentum.0,
+        &momentum.1,
+    ))
 }
 
 /// The slow terms at the end `y` of a surrogate that is not the result
@@ -818,14 +836,7 @@ fn end_terms(
     momentum: &(Vector3<f64>, Vector3<f64>),
     slow: &mut SlowTerms,
 ) -> Result<State, IntegrationError> {
-    let mut y = *y;
-    y.normalize_quaternion();
-    if !y.is_finite() {
-        return Err(IntegrationError::NonFinite { t });
-    }
-    assemble_mass_matrix(model, ws.data, &y.configuration());
-    ws.terms_at = None;
-    let y = project_momentum(&ws.data.mass, &y, &momentum.0, &momentum.1);
+    let y = projected_end(model, ws, t, y, momentum)?;
     if !slow.set(&ws.data.mass, &Vector12::from_element(f64::NAN)) {
         return Err(IntegrationError::Dynamics {
             t,
@@ -870,8 +881,9 @@ pub fn project_momentum(mass: &Matrix12, y: &State, p: &Vector3<f64>, l: &Vector
 /// most [`END_SETTLED`] the evaluated end, its terms completed, is the
 /// result; after a move of at most [`REUSE_SETTLED`] the moved end,
 /// evaluated in full, is; else `M` is evaluated at the moved end and the
-/// iteration repeats (at most [`MAX_END_EVALUATIONS`]). The error estimate is the larger
-/// of the collocation error and the interpolation error of the slow terms
+/// iteration repeats (at most [`MAX_END_EVALUATIONS`]). The error estimate
+/// is the larger of the collocation error and the interpolation error of
+/// the slow terms
 /// (the quadratics against the lines through the ends, weighted by
 /// `SLOW_WEIGHT`).
 #[allow(clippy::too_many_arguments)]
@@ -1037,22 +1049,21 @@ pub fn step(
     }
 }
 
-/// A step of one full evaluation (a prediction's, not an integrator's):
-/// the nodes iterated with the slow terms frozen at the start; `M`
-/// evaluated once at that end (the configuration pass); the nodes iterated
-/// again with `M`
+/// A step of one configuration pass (a prediction's, not an
+/// integrator's): the nodes iterated with the slow terms frozen at the
+/// start; `M` evaluated once at that end; the nodes iterated again with `M`
 /// (its factor blended) on the line from the start to that end and `C nu`
-/// as the velocity pass at that end's configuration at each node's
-/// velocity plus the start's offset to it, shrinking along the line (the
-/// velocity dependence is what varies fast along a step: the bending modes'
-/// rates); the base velocity of the result restored to the momentum
-/// `(P, L)` with `M` of the evaluated end. One configuration pass, the
-/// velocity forms there, one velocity by the forms for the offset and one
-/// per node and sweep (one sweep on slow motion). Returns the end and its error estimate (units of `tol`): the
-/// larger of the collocation error and how far the line moved the end from
-/// the frozen one (the error of the line itself, the slow terms' curvature
-/// over the step, is a fraction of that move); `None` where a node
-/// iteration does not converge.
+/// as the velocity pass at that end's configuration at each node's velocity
+/// plus the start's offset to it, shrinking along the line (the velocity
+/// dependence is what varies fast along a step: the bending modes' rates);
+/// the base velocity of the result restored to the momentum `(P, L)` with
+/// `M` of the evaluated end. One configuration pass, the velocity forms
+/// there, one velocity by the forms for the offset and one per node and
+/// sweep (one sweep on slow motion). Returns the end and its error estimate
+/// (units of `tol`): the larger of the collocation error and how far the
+/// line moved the end from the frozen one (the error of the line itself,
+/// the slow terms' curvature over the step, is a fraction of that move);
+/// `None` where a node iteration does not converge.
 #[allow(clippy::too_many_arguments)]
 pub fn step_linear(
     model: &Model,

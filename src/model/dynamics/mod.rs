@@ -70,7 +70,10 @@
 //! columns for `a`, `alpha`; 3x3 forms for `w x xdot` and `w w`; one vector
 //! per monomial of `xdot`); a velocity then costs the recursion over the
 //! three segment frames and a few dozen operations per segment, not per
-//! body (the forms cost 1.4 velocity passes to build, each use 0.14). The frames (`data.frames`) come out as
+//! body (the forms cost about two velocity passes to build and a fifth of
+//! one per use, `cargo bench --bench model`).
+//!
+//! The frames (`data.frames`) come out as
 //! [`super::kinematics::forward_kinematics`] gives them; of the bodies only
 //! the positions (`data.bodies[k].p`) are filled.
 //!
@@ -163,7 +166,7 @@ pub(crate) fn velocity_bias(model: &Model, data: &Data, nu: &Vector12) -> Option
 /// [`velocity_bias`] for many velocities at one configuration: the
 /// velocity forms of the segments (every body's share of `C nu` summed
 /// into forms in the segments' motion) are built at the first call at the
-/// configuration `data` holds, each call then costs about a tenth of a
+/// configuration `data` holds, each call then costs about a fifth of a
 /// velocity pass (`None` when `data` holds no configuration). Equal to
 /// [`bias_forces`] to rounding; `data`'s frames, `M` and `C nu` are left
 /// as they were.
