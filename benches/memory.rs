@@ -7,8 +7,13 @@
 //!
 //! `cargo bench --bench memory`
 
+#[path = "../tests/common/c_instance.rs"]
+mod c_instance;
+
+use c_instance::{initialized, no_callbacks, reals};
+use model_description::Causality;
 use spacerobot::ffi::*;
-use spacerobot::fmi::types::{fmi2CallbackFunctions, fmi2FMUstate, Fmi2Status};
+use spacerobot::fmi::types::{fmi2FMUstate, Fmi2Status};
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::ffi::CString;
 use std::ptr::{null, null_mut};
@@ -56,13 +61,7 @@ fn since(m: Mark) -> (usize, usize, isize) {
 }
 
 fn main() {
-    let cb = fmi2CallbackFunctions {
-        logger: None,
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: null_mut(),
-    };
+    let cb = no_callbacks();
     let name = CString::new("memory").unwrap();
     println!(
         "{:<26} {:>14} {:>8} {:>12} {:>14} {:>16} {:>12}",
@@ -71,18 +70,7 @@ fn main() {
     for entry in spacerobot::fmus::registry() {
         let desc = (entry.description)();
         // the Real inputs at their start values, set in Initialization Mode
-        // as a master does (the controller warns about inputs never set)
-        let (in_vrs, in_vals): (Vec<u32>, Vec<f64>) = desc
-            .variables
-            .iter()
-            .filter(|v| v.causality == model_description::Causality::Input)
-            .filter_map(|v| match v.var_type {
-                model_description::VarType::Real { start, .. } => {
-                    Some((v.value_reference, start.unwrap_or(0.0)))
-                }
-                _ => None,
-            })
-            .unzip();
+        let (in_vrs, in_vals) = reals(desc, Causality::Input);
         let guid = CString::new(desc.guid.as_str()).unwrap();
         // warm up the statics (description, index) so they are not counted
         unsafe {
@@ -90,16 +78,7 @@ fn main() {
             fmi2FreeInstance(c);
         }
         let m = mark();
-        let c = unsafe {
-            let c = fmi2Instantiate(name.as_ptr(), 1, guid.as_ptr(), null(), &cb, 0, 0);
-            assert!(!c.is_null());
-            assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), Fmi2Status::OK);
-            assert_eq!(fmi2EnterInitializationMode(c), Fmi2Status::OK);
-            let s = fmi2SetReal(c, in_vrs.as_ptr(), in_vrs.len(), in_vals.as_ptr());
-            assert_eq!(s, Fmi2Status::OK);
-            assert_eq!(fmi2ExitInitializationMode(c), Fmi2Status::OK);
-            c
-        };
+        let c = unsafe { initialized(&name, &guid, &cb, &in_vrs, &in_vals) };
         let (init_bytes, init_allocs, live) = since(m);
         // a master sets the inputs at every communication point
         let step = |t: f64| unsafe {

@@ -5,11 +5,15 @@
 //! paths run once per value per step in every master, so an allocation
 //! there costs more than the dynamics of small steps.
 
+#[path = "common/c_instance.rs"]
+mod c_instance;
+
+use c_instance::{initialized, no_callbacks, reals};
+use model_description::Causality;
 use spacerobot::ffi::*;
-use spacerobot::fmi::types::{fmi2CallbackFunctions, Fmi2Status};
+use spacerobot::fmi::types::Fmi2Status;
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::ffi::CString;
-use std::ptr::{null, null_mut};
 use std::sync::atomic::{AtomicUsize, Ordering::Relaxed};
 
 struct Counting;
@@ -34,48 +38,16 @@ static A: Counting = Counting;
 
 #[test]
 fn set_get_and_step_allocate_nothing() {
-    let cb = fmi2CallbackFunctions {
-        logger: None,
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: null_mut(),
-    };
+    let cb = no_callbacks();
     let name = CString::new("alloc").unwrap();
     for entry in spacerobot::fmus::registry() {
         let desc = (entry.description)();
-        let real = |causality| -> Vec<(u32, f64)> {
-            desc.variables
-                .iter()
-                .filter(|v| v.causality == causality)
-                .filter_map(|v| match v.var_type {
-                    model_description::VarType::Real { start, .. } => {
-                        Some((v.value_reference, start.unwrap_or(0.0)))
-                    }
-                    _ => None,
-                })
-                .collect()
-        };
-        let (in_vrs, in_vals): (Vec<u32>, Vec<f64>) = real(model_description::Causality::Input)
-            .into_iter()
-            .unzip();
-        let out_vrs: Vec<u32> = real(model_description::Causality::Output)
-            .into_iter()
-            .map(|(vr, _)| vr)
-            .collect();
+        let (in_vrs, in_vals) = reals(desc, Causality::Input);
+        let (out_vrs, _) = reals(desc, Causality::Output);
         assert!(!in_vrs.is_empty() && !out_vrs.is_empty());
         let mut outs = vec![0.0; out_vrs.len()];
         let guid = CString::new(desc.guid.as_str()).unwrap();
-        let c = unsafe {
-            let c = fmi2Instantiate(name.as_ptr(), 1, guid.as_ptr(), null(), &cb, 0, 0);
-            assert!(!c.is_null());
-            assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), Fmi2Status::OK);
-            assert_eq!(fmi2EnterInitializationMode(c), Fmi2Status::OK);
-            let s = fmi2SetReal(c, in_vrs.as_ptr(), in_vrs.len(), in_vals.as_ptr());
-            assert_eq!(s, Fmi2Status::OK);
-            assert_eq!(fmi2ExitInitializationMode(c), Fmi2Status::OK);
-            c
-        };
+        let c = unsafe { initialized(&name, &guid, &cb, &in_vrs, &in_vals) };
         let exchange = |t: f64, outs: &mut [f64]| unsafe {
             let s = fmi2SetReal(c, in_vrs.as_ptr(), in_vrs.len(), in_vals.as_ptr());
             assert_eq!(s, Fmi2Status::OK);
